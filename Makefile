@@ -1,0 +1,38 @@
+# Two commands set everything up on a fresh machine: `make derive` and `make test`.
+# The first call creates .venv from pyproject.toml (with the dev extras) and installs
+# vmelastic in editable mode; later calls reuse it.
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed-stamp
+SCENE  ?=
+
+.PHONY: derive test check-generated lint clean help
+
+help:
+	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
+	@echo "make test             run the test suite (the README's test command)"
+	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
+	@echo "make lint             ruff on derive/ and tests/"
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	touch $@
+
+derive: $(STAMP)
+	$(BIN)/python -m derive
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+check-generated: $(STAMP)
+	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
+
+lint: $(STAMP)
+	$(BIN)/ruff check derive tests
+
+clean:
+	rm -rf $(VENV) build .pytest_cache

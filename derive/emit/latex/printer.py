@@ -1,0 +1,60 @@
+"""LaTeX printer in the paper's notation.
+
+With ``macros=True`` every symbol and quantity prints as its macro from tex/macros.tex
+(``\\vmstrain``, ``\\vmperimeter``), so a manuscript can restyle the notation in one place;
+with ``macros=False`` it prints the notation itself (for docstrings and ERRATA.md).
+Quantities referenced in compact displays are undefined functions named after the quantity.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.latex import LatexPrinter
+
+from ...forms import PositiveCubicRoot
+from ...symbols import ARGUMENTS, QUANTITY_NOTATION
+
+EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}"}
+
+
+class NotationPrinter(LatexPrinter):
+    printmethod = "_vmelastic_latex"
+
+    def __init__(self, macros: bool = True, settings=None):
+        super().__init__(settings or {})
+        self.macros = macros
+        self.by_name = {x.name: x for x in ARGUMENTS.values()}
+
+    def _print_Symbol(self, expr, style="plain"):
+        note = self.by_name.get(expr.name)
+        if note is not None:
+            return "\\" + note.macro if self.macros else note.latex
+        if expr.name in EXTRA_SYMBOLS:
+            return EXTRA_SYMBOLS[expr.name]
+        return super()._print_Symbol(expr, style=style)
+
+    def _print_Pi(self, expr):
+        return r"\pi"
+
+    def _print_Function(self, expr, exp=None):
+        name = type(expr).__name__
+        if name in QUANTITY_NOTATION:
+            latex, macro = QUANTITY_NOTATION[name]
+            head = "\\" + macro if self.macros else latex
+            args = ",".join(self._print(a) for a in expr.args)
+            out = rf"{head}\left({args}\right)"
+            return rf"{out}^{{{exp}}}" if exp else out
+        return super()._print_Function(expr, exp=exp)
+
+    def _print_PositiveCubicRoot(self, expr: PositiveCubicRoot, exp=None):
+        p, q = expr.args[:2]
+        x = sp.Symbol("x")
+        poly = self._print(x**3 + p * x + q)
+        out = rf"\operatorname{{root}}_{{+}}\left[{poly}\right]"
+        if expr.is_deficit:
+            out = rf"1 - {out}"
+        return out
+
+
+def latex(expr: sp.Expr, macros: bool = True) -> str:
+    return NotationPrinter(macros).doprint(expr)

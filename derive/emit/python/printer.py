@@ -1,0 +1,187 @@
+"""NumPy code printer and the numerical rewrites applied before printing.
+
+The rewrites change *how* an expression is evaluated, never *what* it is:
+
+* ``sqrt(a**2 + b**2)`` becomes ``hypot(a, b)`` (no overflow, no cancellation, one rounding);
+* every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
+  ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits and printed with 17
+  significant digits;
+* where such a constant is added to variables (``s0 - 3.72...``), its rounding error is added
+  back as a second constant, so that the difference keeps full relative accuracy even when it
+  nearly cancels (the constant is represented as hi + lo).
+
+The printer subclasses SymPy's NumPy printer and overrides ``_print_X`` methods.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+from sympy.printing.numpy import NumPyPrinter
+
+from ...forms import PositiveCubicRoot
+
+CONSTANT_DIGITS = 40
+
+
+class Hypot(sp.Function):
+    """sqrt(a**2 + b**2), evaluated as numpy.hypot."""
+
+    nargs = 2
+
+    @classmethod
+    def eval(cls, a, b):
+        if a.is_number and b.is_number:
+            return sp.sqrt(a**2 + b**2)
+        if a.could_extract_minus_sign():
+            return cls(-a, b)
+        if b.could_extract_minus_sign():
+            return cls(a, -b)
+        return None
+
+    def fdiff(self, argindex=1):
+        return self.args[argindex - 1] / self
+
+    def _eval_rewrite_as_sqrt(self, a, b, **kwargs):
+        return sp.sqrt(a**2 + b**2)
+
+
+def _square_root_of(term: sp.Expr) -> sp.Expr | None:
+    """x if term == x**2 (or a positive number c, giving sqrt(c)), else None."""
+    if term.is_Pow and term.exp == 2:
+        return term.base
+    if term.is_number and term.is_positive:
+        return sp.sqrt(term)
+    if term.is_Mul:
+        coeff, rest = term.as_coeff_Mul()
+        if coeff.is_positive and rest.is_Pow and rest.exp == 2:
+            return sp.sqrt(coeff) * rest.base
+    return None
+
+
+def to_hypot(expr: sp.Expr) -> sp.Expr:
+    def is_candidate(e):
+        return (e.is_Pow and e.exp == sp.Rational(1, 2) and e.base.is_Add
+                and len(e.base.args) == 2
+                and all(_square_root_of(t) is not None for t in e.base.args))
+
+    def replace(e):
+        a, b = (_square_root_of(t) for t in e.base.args)
+        return Hypot(a, b)
+
+    return expr.replace(is_candidate, replace)
+
+
+def freeze_constants(expr: sp.Expr) -> sp.Expr:
+    """Fold numeric, non-rational subexpressions into 40-digit Floats (bottom-up)."""
+
+    def fold(e):
+        if e.is_Atom:
+            if e.is_number and not e.is_Rational:
+                return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+            return e
+        if e.is_number and not e.is_Rational and not isinstance(e, sp.Sum):
+            return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+        if isinstance(e, sp.Sum):
+            return e.func(fold(e.function), *e.limits)
+        if e.is_Mul or e.is_Add:
+            numeric = [a for a in e.args if a.is_number]
+            rest = [fold(a) for a in e.args if not a.is_number]
+            if len(numeric) and not all(a.is_Rational for a in numeric):
+                folded = e.func(*numeric)
+                numeric = [sp.Float(sp.N(folded, CONSTANT_DIGITS), CONSTANT_DIGITS)]
+            return e.func(*numeric, *rest, evaluate=False) if numeric else e.func(*rest)
+        return e.func(*[fold(a) for a in e.args])
+
+    return fold(expr)
+
+
+def numerical_form(expr: sp.Expr) -> sp.Expr:
+    """The rewrites above, in order."""
+    return freeze_constants(to_hypot(expr))
+
+
+def float_literal(value: sp.Expr) -> str:
+    text = f"{float(value):.17g}"
+    if not any(ch in text for ch in ".en"):
+        text += ".0"
+    return text
+
+
+class KernelPrinter(NumPyPrinter):
+    """Prints kernels for ``import numpy as np`` and the generated runtime ``_rt``."""
+
+    printmethod = "_vmelastic_numpy"
+
+    def __init__(self, settings=None):
+        super().__init__({"fully_qualified_modules": True, **(settings or {})})
+
+    def _module_format(self, fqn, register=True):
+        if fqn.startswith("numpy."):
+            return "np." + fqn[len("numpy."):]
+        return super()._module_format(fqn, register)
+
+    def _print_Float(self, expr):
+        return float_literal(expr)
+
+    def _print_Rational(self, expr):
+        return f"({expr.p}/{expr.q})"
+
+    def _print_Integer(self, expr):
+        return str(expr.p)
+
+    def _print_Add(self, expr, order=None):
+        # hi + lo for a constant added to variables: keep its full value in the sum
+        terms = list(expr.args)
+        floats = [t for t in terms if t.is_Float]
+        if len(floats) == 1 and len(terms) > 1:
+            const = floats[0]
+            hi = sp.Float(float(const), 17)
+            lo = sp.Float(const - sp.Float(float(const), CONSTANT_DIGITS), CONSTANT_DIGITS)
+            others = [t for t in terms if t is not const]
+            inner = super()._print_Add(sp.Add(*others, evaluate=False)) if len(others) > 1 \
+                else self._print(others[0])
+            head = f"{inner} + {float_literal(hi)}" if hi >= 0 else \
+                f"{inner} - {float_literal(-hi)}"
+            if lo == 0 or abs(float(lo)) == 0.0:
+                return head
+            sign = "+" if lo > 0 else "-"
+            return f"({head}) {sign} {float_literal(abs(lo))}"
+        return super()._print_Add(expr, order=order)
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.base, expr.exp
+        if exp == sp.Rational(1, 2):
+            return f"{self._module_format('numpy.sqrt')}({self._print(base)})"
+        if exp == -sp.Rational(1, 2):
+            return f"1/{self._module_format('numpy.sqrt')}({self._print(base)})"
+        if exp.is_Integer and exp < 0:
+            return f"1/{self.parenthesize(sp.Pow(base, -exp), 0)}" if exp != -1 else \
+                f"1/{self.parenthesize(base, 1000)}"
+        if exp.is_Rational and exp.q == 2:
+            k = exp.p
+            root = f"{self._module_format('numpy.sqrt')}({self._print(base)})"
+            if k > 0:
+                return f"{root}*{self.parenthesize(base, 1000)}**{(k - 1) // 2}" if k > 3 \
+                    else f"{root}*{self.parenthesize(base, 1000)}"
+        if exp.is_Rational and exp.q == 3 and exp.p == 1:
+            return f"{self._module_format('numpy.cbrt')}({self._print(base)})"
+        return super()._print_Pow(expr, rational=rational)
+
+    def _print_Hypot(self, expr):
+        a, b = expr.args
+        return f"{self._module_format('numpy.hypot')}({self._print(a)}, {self._print(b)})"
+
+    def _print_PositiveCubicRoot(self, expr: PositiveCubicRoot):
+        args = ", ".join(self._print(a) for a in expr.args[:3])
+        flag = ", deficit=True" if expr.is_deficit else ""
+        return f"_rt.positive_cubic_root({args}{flag})"
+
+    def _print_Piecewise(self, expr):
+        pieces = list(expr.args)
+        if pieces[-1].cond != sp.true:
+            raise ValueError("Piecewise without a default branch cannot be emitted")
+        out = self._print(pieces[-1].expr)
+        for piece in reversed(pieces[:-1]):
+            out = (f"{self._module_format('numpy.where')}({self._print(piece.cond)}, "
+                   f"{self._print(piece.expr)}, {out})")
+        return out

@@ -1,0 +1,240 @@
+"""Derived quantities against the paper's printed expressions; disagreements become errata.
+
+Each comparison decides symbolically where SymPy can (:func:`derive.decide.vanishes`), and
+otherwise numerically at 50 digits on a fixed, seeded set of points. A disagreement is then
+settled by an independent reference (:mod:`derive.exact`, the polygon built vertex by vertex):
+the evidence table shows printed, derived and independent values side by side, and the
+erratum states which side the independent check supports. Nothing is bent toward the print.
+"""
+
+from __future__ import annotations
+
+import random
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import mpmath
+import sympy as sp
+
+from . import energy, exact, geometry, paper
+from .decide import vanishes
+from .forms import MPMATH_FORMS
+from .symbols import ell, ell0, eps, n, r, s0, theta
+
+DPS = 50
+AGREE = mpmath.mpf(10) ** (-40)
+
+
+@dataclass
+class Comparison:
+    name: str
+    where: str
+    printed_latex: str
+    printed: sp.Expr
+    derived: sp.Expr
+    agrees: bool
+    method: str
+    max_rel_diff: float | None = None
+    evidence: list[dict] = field(default_factory=list)  # rows of printed/derived/independent
+    columns: tuple[str, ...] = ()
+    verdict: str = ""
+    corrected: sp.Expr | None = None
+    notes: str = ""
+    kind: str = "expression"  # or "statement"
+
+
+def _mp(expr: sp.Expr, variables: list[sp.Symbol]) -> Callable:
+    return sp.lambdify(variables, expr, modules=[MPMATH_FORMS, "mpmath"])
+
+
+def _points(ranges: dict[sp.Symbol, tuple[float, float]], count: int, seed: int):
+    rng = random.Random(seed)
+    keys = list(ranges)
+    for _ in range(count):
+        yield {k: (mpmath.mpf(rng.randint(*ranges[k])) if k.is_integer
+                   else mpmath.mpf(rng.uniform(*ranges[k]))) for k in keys}
+
+
+def _rel(a, b):
+    scale = max(abs(a), abs(b), mpmath.mpf(10) ** (-DPS))
+    return abs(a - b) / scale
+
+
+def compare(name: str, item: paper.Printed, derived: sp.Expr,
+            ranges: dict[sp.Symbol, tuple[float, float]],
+            independent: Callable[[dict], mpmath.mpf] | None = None,
+            printed: sp.Expr | None = None, count: int = 24, seed: int = 1,
+            notes: str = "") -> Comparison:
+    printed = item.expr if printed is None else printed
+    decided = vanishes(printed - derived)
+    variables = list(ranges)
+    rows: list[dict] = []
+    worst = mpmath.mpf(0)
+    with mpmath.workdps(DPS):
+        f_p, f_d = _mp(printed, variables), _mp(derived, variables)
+        for k, pt in enumerate(_points(ranges, count, seed)):
+            args = [pt[v] for v in variables]
+            vp, vd = f_p(*args), f_d(*args)
+            worst = max(worst, _rel(vp, vd))
+            if k < 4:
+                row = {str(v): mpmath.nstr(pt[v], 6) for v in variables}
+                row.update(printed=vp, derived=vd)
+                if independent is not None:
+                    row["independent"] = independent(pt)
+                rows.append(row)
+    numeric_agree = worst < AGREE
+    if decided is None:
+        agrees, method = numeric_agree, f"numeric, {count} points at {DPS} digits"
+    else:
+        agrees, method = decided, "symbolic (SymPy proves the difference "
+        method += "vanishes)" if decided else "is non-zero)"
+    verdict = ""
+    if not agrees and independent is not None:
+        dev_p = max(_rel(row["printed"], row["independent"]) for row in rows)
+        dev_d = max(_rel(row["derived"], row["independent"]) for row in rows)
+        side = "derived" if dev_d < AGREE <= dev_p else (
+            "printed" if dev_p < AGREE <= dev_d else "neither")
+        verdict = (f"The independent check supports the {side} form: max relative deviation "
+                   f"from it {mpmath.nstr(dev_d, 3)} (derived), {mpmath.nstr(dev_p, 3)} "
+                   "(printed).")
+    cols = tuple(str(v) for v in variables) + ("printed", "derived") + (
+        ("independent",) if independent is not None else ())
+    return Comparison(name, item.where, item.latex, printed, derived, agrees, method,
+                      float(worst), rows, cols, verdict, None if agrees else derived, notes)
+
+
+def _hexagon_perimeter() -> Comparison:
+    derived = geometry.perimeter_expr(6, geometry.MAIN_TEXT_PHI)
+    printed = paper.HEXAGON_PERIMETER.expr
+    with mpmath.workdps(DPS):
+        f = _mp(printed.subs({eps: 0, ell: 1}), [theta])
+        odd = f(mpmath.mpf("0.3")) - f(mpmath.mpf("-0.3"))
+    notes = (
+        "The first edge term is printed 2(1 + t); the edges perpendicular to the shear axis "
+        "have length (1+eps) ell0 sqrt(1 + t^2), so it must be 2 sqrt(1 + t^2). The printed "
+        "form is not even in theta although the hexagon is mirror-symmetric about the shear "
+        f"direction: p(0.3) - p(-0.3) = {mpmath.nstr(odd, 8)} at eps = 0, ell = 1 (the derived "
+        "form gives 0 exactly), and its slope at theta = 0 does not vanish, so with it the "
+        "regular hexagon would not even be stationary in theta. Both agree at theta = 0 "
+        "(p = s0*(6) ell (1 + eps)), which is why the linear response is unaffected."
+    )
+    return compare(
+        "Deformed hexagon perimeter (main text)", paper.HEXAGON_PERIMETER, derived,
+        {eps: (-0.6, 0.8), theta: (-1.3, 1.3), ell: (0.3, 1.5)},
+        independent=lambda pt: exact.perimeter(pt[eps], pt[theta], pt[ell], 6, mpmath.pi / 2),
+        notes=notes)
+
+
+def _isoperimetric() -> Comparison:
+    return compare("Isoperimetric quotient s0*(n)", paper.ISOPERIMETRIC_QUOTIENT,
+                   geometry.isoperimetric_quotient_expr(), {n: (3, 12)}, count=6,
+                   notes="Checked symbolically; the tests also compare with P/sqrt(A) of "
+                   "polygons built vertex by vertex for n = 3..12 and n = 10^6.")
+
+
+def _polygon_area() -> Comparison:
+    return compare("Area of the regular n-gon", paper.POLYGON_AREA,
+                   geometry.regular_polygon_area_by_triangles(), {ell0: (0.5, 2), n: (3, 12)},
+                   count=6)
+
+
+def _energy_main_text() -> Comparison:
+    derived = energy.energy_expr(6, geometry.MAIN_TEXT_PHI)
+    printed = paper.ENERGY_MAIN_TEXT.expr.replace(
+        paper.PERIMETER_PLACEHOLDER,
+        sp.Lambda((eps, theta, ell), geometry.perimeter_expr(6, geometry.MAIN_TEXT_PHI)))
+    return compare("Rescaled energy (main text), with the corrected perimeter",
+                   paper.ENERGY_MAIN_TEXT, derived,
+                   {eps: (-0.5, 0.5), theta: (-1.0, 1.0), ell: (0.5, 1.2), s0: (3, 4.5),
+                    r: (0.1, 10)},
+                   printed=printed,
+                   notes="The main-text energy is right as printed once p is the corrected "
+                   "perimeter (erratum above); with the printed p it inherits that error.")
+
+
+def _energy_appendix() -> Comparison:
+    """Appendix C's rescaled energy, both readings of its nu_alpha, for n = 3..8."""
+    item = paper.ENERGY_APPENDIX_C
+    ell_app = sp.Symbol("ell", positive=True)
+    rows = []
+    readings = {"as printed (nu_alpha carries ell0 = ell)": item.expr.subs(ell0, ell),
+                "unit edges (nu_alpha without ell0)": item.expr.subs(ell0, 1)}
+    pt = {eps: mpmath.mpf("0.1"), theta: mpmath.mpf("0.4"), s0: mpmath.mpf("3.9"),
+          r: mpmath.mpf("2"), ell: mpmath.mpf("0.7")}
+    agree_n = []
+    with mpmath.workdps(DPS):
+        for k in geometry.EXPLICIT_SIDES:
+            # the derived energy in the appendix's variable ell = ell0/sqrt(A0):
+            # the undeformed area is ell_paper**2 = (k/4) cot(pi/k) ell**2
+            scale = sp.sqrt(sp.Rational(k, 4) * sp.cot(sp.pi / k))
+            derived = energy.energy_expr(k, 0).subs(ell, ell_app * scale)
+            vd = _mp(derived, [eps, theta, s0, r, ell_app])(*[pt[v] for v in
+                                                              (eps, theta, s0, r, ell)])
+            indep = exact.energy_appendix_geometry(pt[eps], pt[theta], pt[s0], pt[r], pt[ell], k)
+            row = {"n": str(k), "derived": vd, "independent": indep}
+            for label, expr in readings.items():
+                val = _mp(expr.subs(n, k).doit(), [eps, theta, s0, r, ell])(
+                    *[pt[v] for v in (eps, theta, s0, r, ell)])
+                row[label] = val
+                if "unit" in label and _rel(val, indep) < AGREE:
+                    agree_n.append(k)
+            rows.append(row)
+    corrected = (sp.Rational(1, 2) * (sp.Rational(1, 4) * n * sp.cot(sp.pi / n) * ell**2
+                                      * (1 + eps) ** 2 - 1) ** 2
+                 + r / 2 * (ell * (1 + eps) * sp.Symbol(r"\Sigma_\theta") - s0) ** 2)
+    notes = (
+        "With ell = ell0/sqrt(A0) as the appendix defines it, the area term must carry the "
+        "regular polygon's area factor (n/4) cot(pi/n), and nu_alpha must be unit vectors in "
+        "the perimeter term (as printed, nu_alpha already contains ell0, so the perimeter "
+        "scales as ell ell0). The unit-edge reading agrees with the geometry only for "
+        f"n = {agree_n} (where (n/4) cot(pi/n) = 1); the printed reading for no n. In the main "
+        "text's units (undeformed area ell^2) the correct energy is "
+        "1/2 (ell^2 (1+eps)^2 - 1)^2 + r/2 (ell sqrt(4 tan(pi/n)/n) (1+eps) Sigma_theta - s0)^2, "
+        "Sigma_theta = sum_alpha |F_theta nu_alpha| over unit edges: the generated energy. "
+        f"Evidence point: eps = 0.1, theta = 0.4, s0 = 3.9, r = 2, ell = 0.7, phi = 0."
+    )
+    cols = ("n", "as printed (nu_alpha carries ell0 = ell)", "unit edges (nu_alpha without ell0)",
+            "derived", "independent")
+    dev = max(_rel(row["derived"], row["independent"]) for row in rows)
+    return Comparison(
+        "Rescaled energy of appendix C (normalisation)", item.where, item.latex, item.expr,
+        corrected, agrees=False, method="numeric, one point per n at 50 digits, n = 3..8",
+        max_rel_diff=None, evidence=rows, columns=cols,
+        verdict=f"The independent check supports the derived form for every n (max relative "
+        f"deviation {mpmath.nstr(dev, 3)}).", corrected=corrected, notes=notes)
+
+
+def _rotation_statement() -> Comparison:
+    rows = []
+    with mpmath.workdps(DPS):
+        for k in (4, 6):
+            for th in ("0.2", "0.6"):
+                a = exact.perimeter(0, mpmath.mpf(th), 1, k, 0)
+                b = exact.perimeter(0, mpmath.mpf(th), 1, k, mpmath.pi / 2)
+                c = exact.perimeter(0, mpmath.mpf(th), 1, k, mpmath.pi / (2 * k))
+                rows.append({"n": str(k), "theta": th, "p(phi = 0)": a,
+                             "p(phi = pi/2)": b, "p(phi = pi/(2n))": c})
+    notes = (
+        "Area and perimeter are invariant under a rotation of the whole configuration, but "
+        "the self-shear F_theta has a fixed axis, so p(eps, theta) depends on the polygon's "
+        "orientation phi relative to that axis. Appendix C's edges nu_alpha (phi = 0, an edge "
+        "along the shear axis) and the main text's hexagon (phi = pi/2, an edge perpendicular "
+        "to it) are different cells for theta != 0. The table is computed from the polygons "
+        "built vertex by vertex. Issue 3 works out at which order in theta the dependence "
+        "starts for each n."
+    )
+    return Comparison(
+        "Orientation invariance of the mean-field model", "appendix C",
+        paper.ROTATION_INVARIANCE, sp.Integer(0), sp.Integer(0), agrees=False,
+        method="numeric, exact geometry at 50 digits", evidence=rows,
+        columns=("n", "theta", "p(phi = 0)", "p(phi = pi/2)", "p(phi = pi/(2n))"),
+        verdict="The perimeter depends on phi: the statement holds only for rotations of the "
+        "whole configuration, shear axis included.", notes=notes, kind="statement")
+
+
+COMPARISONS = (_hexagon_perimeter, _isoperimetric, _polygon_area, _energy_main_text,
+               _energy_appendix, _rotation_statement)
+
+
+def compare_all() -> list[Comparison]:
+    return [make() for make in COMPARISONS]

@@ -1,0 +1,225 @@
+"""Geometry of the regular n-gon under dilation and self-shear (paper: appendix C, section II).
+
+Definitions, nothing else assumed:
+
+* edge alpha of the regular n-gon points along psi_alpha = 2 pi alpha / n + phi and has length
+  ell0 (appendix C uses phi = 0; the main text's hexagon has an edge perpendicular to the shear
+  axis, phi = pi/2);
+* the deformation gradient is F = F_theta . F_eps with F_theta = [[1, tan theta], [0, 1]] and
+  F_eps = (1 + eps) I;
+* a deformed edge has length |F nu_alpha| and the perimeter is their sum; the area of the
+  deformed polygon is det F times the area of the regular one;
+* lengths are in the paper's units: the undeformed cell has area ell**2 (in units of A0).
+
+From these the module derives the area of the regular polygon (by triangles about the centre for
+symbolic n, by the shoelace formula on the vertices for explicit n, and checks they agree), the
+edge length that gives area ell**2, the isoperimetric quotient s0*(n) = P/sqrt(A), and the
+deformed perimeter p(eps, theta, ell; n, phi).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from .decide import vanishes
+from .registry import DEFAULT, Family, Variant, argument, quantity
+from .symbols import ALPHA, STRETCH, T, ell, ell0, eps, n, phi, theta
+
+#: Polygons derived in closed form for the paper (triangle to octagon; the hexagon is the main
+#: text's cell, the pentagon the curved-tissue comparison's).
+EXPLICIT_SIDES = (3, 4, 5, 6, 7, 8)
+
+#: The main text's orientation: one edge perpendicular to the shear axis.
+MAIN_TEXT_PHI = sp.pi / 2
+
+
+def edge_direction(psi: sp.Expr) -> sp.Matrix:
+    return sp.Matrix([sp.cos(psi), sp.sin(psi)])
+
+
+def edge_angle(alpha: sp.Expr, sides: sp.Expr, orientation: sp.Expr) -> sp.Expr:
+    return 2 * sp.pi * alpha / sides + orientation
+
+
+def shear(t: sp.Expr) -> sp.Matrix:
+    """F_theta of appendix C with t = tan(theta)."""
+    return sp.Matrix([[1, t], [0, 1]])
+
+
+def deformation(t: sp.Expr, stretch: sp.Expr = STRETCH) -> sp.Matrix:
+    """F = F_theta . F_eps, with stretch = 1 + eps."""
+    return shear(t) * (stretch * sp.eye(2))
+
+
+def sheared_edge_length(psi: sp.Expr, t: sp.Expr = T) -> sp.Expr:
+    """|F_theta nu| for a unit edge along psi.
+
+    |F nu|^2 = (cos psi + t sin psi)^2 + sin^2 psi. Where sin psi is a known non-zero number this
+    is rewritten exactly as |sin psi| sqrt((t + cot psi)^2 + 1), the main text's form; where
+    sin psi = 0 the edge lies on the shear axis and keeps its length.
+    """
+    image = shear(t) * edge_direction(psi)
+    radicand = image.dot(image)
+    s, c = sp.sin(psi), sp.cos(psi)
+    assert sp.expand(radicand - ((c + t * s) ** 2 + s**2)) == 0
+    if s.is_number:
+        if s == 0:
+            return sp.Abs(c)
+        return sp.Abs(s) * sp.sqrt((t + sp.cot(psi)) ** 2 + 1)
+    # opposite edges (psi and psi + pi) have the same length: write both with one sign
+    x, y = c + t * s, s
+    x, y = (-x if x.could_extract_minus_sign() else x), (-y if y.could_extract_minus_sign() else y)
+    return sp.sqrt(x**2 + y**2)
+
+
+@cache
+def regular_polygon_area_by_triangles() -> sp.Expr:
+    """Area of the regular n-gon of edge ell0, symbolic n: n triangles about the centre."""
+    R = sp.Symbol("R", positive=True)  # circumradius
+    v0 = R * edge_direction(0)
+    v1 = R * edge_direction(2 * sp.pi / n)
+    chord = sp.sqrt(sp.trigsimp((v1 - v0).dot(v1 - v0)))
+    (radius,) = sp.solve(sp.Eq(chord, ell0), R)
+    triangle = sp.Rational(1, 2) * (v0[0] * v1[1] - v0[1] * v1[0])
+    area = sp.simplify(sp.trigsimp((n * triangle).subs(R, radius)))
+    return sp.simplify(area.rewrite(sp.cot))
+
+
+def regular_polygon_vertices(sides: int, orientation: sp.Expr = 0) -> list[sp.Matrix]:
+    """Vertices of the regular polygon with edges ell0 * nu_alpha, by summing the edges."""
+    verts = [sp.zeros(2, 1)]
+    for alpha in range(sides - 1):
+        verts.append(verts[-1] + ell0 * edge_direction(edge_angle(alpha, sides, orientation)))
+    return verts
+
+
+@cache
+def regular_polygon_area_by_shoelace(sides: int) -> sp.Expr:
+    verts = regular_polygon_vertices(sides)
+    twice = sum(verts[k][0] * verts[(k + 1) % sides][1] - verts[(k + 1) % sides][0] * verts[k][1]
+                for k in range(sides))
+    return sp.nsimplify(sp.simplify(twice / 2))
+
+
+@cache
+def edge_length_for_unit_scale() -> sp.Expr:
+    """The edge length ell0 of the regular n-gon whose area is ell**2 (symbolic n)."""
+    (sol,) = sp.solve(sp.Eq(regular_polygon_area_by_triangles(), ell**2), ell0)
+    return sp.simplify(sol)
+
+
+def _edge_scale(sides: sp.Expr) -> sp.Expr:
+    return sp.simplify(edge_length_for_unit_scale().subs(n, sides) / ell)
+
+
+def _to_paper_variables(expr: sp.Expr) -> sp.Expr:
+    return expr.subs({T: sp.tan(theta), STRETCH: 1 + eps})
+
+
+@cache
+def perimeter_expr(sides: int | None = None, orientation: sp.Expr | None = None) -> sp.Expr:
+    """p(eps, theta, ell) for explicit ``sides`` (else symbolic n, as a sum over edges) and an
+    explicit orientation (else the symbol phi)."""
+    orient = phi if orientation is None else orientation
+    if sides is None:
+        edge_sum = sp.Sum(sheared_edge_length(edge_angle(ALPHA, n, orient)), (ALPHA, 0, n - 1))
+        scale = _edge_scale(n)
+    else:
+        edge_sum = sp.Add(*[sheared_edge_length(sp.simplify(edge_angle(a, sides, orient)))
+                            for a in range(sides)])
+        scale = _edge_scale(sp.Integer(sides))
+    # |F nu| = (1 + eps) |F_theta nu| since F_eps is a positive multiple of the identity
+    return _to_paper_variables(ell * STRETCH * scale * edge_sum)
+
+
+@cache
+def isoperimetric_quotient_expr() -> sp.Expr:
+    perimeter = n * ell0
+    quotient = sp.simplify(perimeter / sp.sqrt(regular_polygon_area_by_triangles()))
+    # the paper's form sqrt(4 n tan(pi/n)): same function, checked, not assumed
+    tidy = 2 * sp.sqrt(n * sp.tan(sp.pi / n))
+    assert sp.simplify((quotient**2 - tidy**2).rewrite(sp.tan)) == 0
+    return tidy
+
+
+def _sides_variants(build, with_default_orientation: bool = True) -> tuple[Variant, ...]:
+    variants = [Variant(build(None, None))]
+    for k in EXPLICIT_SIDES:
+        variants.append(Variant(build(k, None), fixed=(("n", k),)))
+        if with_default_orientation:
+            variants.append(Variant(build(k, MAIN_TEXT_PHI), fixed=(("n", k), ("phi", DEFAULT))))
+    return tuple(variants)
+
+
+ORIENTATION_NOTE = (
+    "phi is the polygon's orientation relative to the shear axis: edge alpha points along "
+    "2 pi alpha/n + phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is "
+    "the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: "
+    "the perimeter is invariant under rotating the whole configuration, not under rotating the "
+    "polygon relative to the shear axis."
+)
+
+
+@quantity("isoperimetric_quotient", topic="geometry")
+def isoperimetric_quotient() -> Family:
+    return Family(
+        name="isoperimetric_quotient",
+        topic="geometry",
+        args=(argument("n"),),
+        variants=(Variant(isoperimetric_quotient_expr()),),
+        description="Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon",
+        paper_ref="eq. (1), eq:isoperimetric",
+        notes="Tends to 2 sqrt(pi) as n -> infinity (the disc).",
+    )
+
+
+@quantity("polygon_area", topic="geometry")
+def polygon_area() -> Family:
+    general = regular_polygon_area_by_triangles()
+    for k in EXPLICIT_SIDES:
+        by_shoelace = regular_polygon_area_by_shoelace(k)
+        assert vanishes((by_shoelace - general.subs(n, k)) / ell0**2), k
+    return Family(
+        name="polygon_area",
+        topic="geometry",
+        args=(argument("ell0"), argument("n")),
+        variants=(Variant(general),),
+        description="Area of the regular n-gon of edge length ell0",
+        paper_ref="appendix C, A = (n/4) ell0^2 cot(pi/n)",
+        notes="Derived from n triangles about the centre; equal to the shoelace area of the "
+        "vertices built from the edges nu_alpha for every explicit n the pipeline derives.",
+    )
+
+
+@quantity("area", topic="geometry", depends=("polygon_area",))
+def area() -> Family:
+    # the undeformed polygon has area ell**2 by the choice of units; F multiplies areas by det F
+    det = sp.factor(deformation(sp.tan(theta), 1 + eps).det())
+    expr = det * ell**2
+    return Family(
+        name="area",
+        topic="geometry",
+        args=(argument("eps"), argument("ell")),
+        variants=(Variant(expr),),
+        description="Rescaled area a of the deformed cell (units of A0)",
+        paper_ref="section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular",
+        notes="Independent of theta (det F_theta = 1) and of n.",
+    )
+
+
+@quantity("perimeter", topic="geometry", depends=("polygon_area",))
+def perimeter() -> Family:
+    return Family(
+        name="perimeter",
+        topic="geometry",
+        args=(argument("eps"), argument("theta"), argument("ell", 1),
+              argument("n", 6), argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
+        variants=_sides_variants(perimeter_expr),
+        description="Rescaled perimeter p of the regular n-gon under dilation eps and "
+        "self-shear theta",
+        paper_ref="eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n)",
+        depends=("polygon_area",),
+        notes=ORIENTATION_NOTE,
+    )

@@ -1,0 +1,131 @@
+"""The paper's symbols: one table of name, SymPy symbol, domain, notation.
+
+Each domain is used twice: as SymPy assumptions on the symbol (so that, for example,
+``sqrt(ell**2)`` simplifies to ``ell``), and by the emitters for the domain checks of the
+generated functions. The LaTeX notation and the macro that carries it into ``tex/macros.tex``
+are stated here once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Domain:
+    """A real interval, optionally restricted to integers.
+
+    Bounds are exact SymPy numbers (or ``None`` for unbounded); ``lower_open``/``upper_open`` say
+    whether the bound itself is excluded.
+    """
+
+    lower: sp.Expr | None = None
+    upper: sp.Expr | None = None
+    lower_open: bool = False
+    upper_open: bool = False
+    integer: bool = False
+
+    def assumptions(self) -> dict[str, bool]:
+        """SymPy assumptions implied by the domain (the strongest ones SymPy can state)."""
+        out: dict[str, bool] = {"real": True}
+        if self.integer:
+            out["integer"] = True
+        if self.lower is not None:
+            lo = sp.sympify(self.lower)
+            if lo > 0 or (lo == 0 and self.lower_open):
+                out["positive"] = True
+            elif lo == 0:
+                out["nonnegative"] = True
+        return out
+
+    def describe(self) -> str:
+        """The interval in plain text, as the error messages print it."""
+        if self.integer and self.upper is None and self.lower is not None:
+            lo = int(self.lower) + (1 if self.lower_open else 0)
+            return f"integers >= {lo}"
+        lo = "-inf" if self.lower is None else _plain(self.lower)
+        hi = "inf" if self.upper is None else _plain(self.upper)
+        left = "(" if (self.lower is None or self.lower_open) else "["
+        right = ")" if (self.upper is None or self.upper_open) else "]"
+        return f"{left}{lo}, {hi}{right}"
+
+    def latex(self, var: str) -> str:
+        """The domain as a LaTeX condition on ``var``."""
+        if self.integer and self.lower is not None:
+            return rf"{var} \in \mathbb{{Z}},\ {var} \geq {sp.latex(self.lower)}"
+        lt, le = "<", r"\leq"
+        parts = []
+        if self.lower is not None:
+            parts.append(f"{sp.latex(self.lower)} {lt if self.lower_open else le} ")
+        parts.append(var)
+        if self.upper is not None:
+            parts.append(f" {lt if self.upper_open else le} {sp.latex(self.upper)}")
+        return "".join(parts) if len(parts) > 1 else rf"{var} \in \mathbb{{R}}"
+
+
+def _plain(value: sp.Expr) -> str:
+    value = sp.sympify(value)
+    return str(int(value)) if value.is_Integer else f"{str(value)} = {float(value):.17g}"
+
+
+@dataclass(frozen=True)
+class Notation:
+    """A symbol of the paper: its Python name, SymPy symbol, domain and LaTeX notation."""
+
+    name: str
+    symbol: sp.Symbol
+    domain: Domain
+    latex: str
+    macro: str
+    description: str
+
+
+def _notation(name: str, domain: Domain, latex: str, macro: str, description: str) -> Notation:
+    return Notation(name, sp.Symbol(name, **domain.assumptions()), domain, latex, macro,
+                    description)
+
+
+REALS = Domain()
+
+EPS = _notation("eps", Domain(lower=sp.Integer(-1), lower_open=True), r"\epsilon", "vmstrain",
+                "imposed isotropic strain (dilation > 0, compression < 0)")
+THETA = _notation("theta", Domain(lower=-sp.pi / 2, upper=sp.pi / 2, lower_open=True,
+                                  upper_open=True), r"\theta", "vmtilt",
+                  "self-shear (tilt) angle of the cell, t = tan(theta)")
+ELL = _notation("ell", Domain(lower=sp.Integer(0), lower_open=True), r"\ell", "vmsize",
+                "rescaled cell size: the undeformed cell has area ell**2 (units of A0)")
+ELL0 = _notation("ell0", Domain(lower=sp.Integer(0), lower_open=True), r"\ell_0", "vmedge",
+                 "edge length of the regular polygon")
+S0 = _notation("s0", Domain(lower=sp.Integer(0), lower_open=True), r"s_0", "vmshape",
+               "target shape index P0/sqrt(A0)")
+R = _notation("r", Domain(lower=sp.Integer(0)), r"r", "vmrigidity",
+              "rigidity ratio kappa_P/(kappa_A A0)")
+N = _notation("n", Domain(lower=sp.Integer(3), integer=True), r"n", "vmsides",
+              "number of sides of the regular polygon")
+PHI = _notation("phi", REALS, r"\varphi", "vmorient",
+                "orientation of the polygon: edge alpha points along 2 pi alpha/n + phi")
+
+# Internal symbols of the derivations (not arguments of generated functions).
+T = sp.Symbol("t", real=True)  # tan(theta)
+STRETCH = sp.Symbol("lambda", positive=True)  # 1 + eps
+ALPHA = sp.Symbol("alpha", integer=True, nonnegative=True)  # edge index
+U = sp.Symbol("u", real=True)  # deficit 1 - ell of the ground state
+
+ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI)}
+
+eps, theta, ell, ell0, s0, r, n, phi = (x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI))
+
+# Notation of derived quantities: name -> (LaTeX, macro). The emitters turn this and the
+# argument table into tex/macros.tex.
+QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
+    "perimeter": ("p", "vmperimeter"),
+    "area": ("a", "vmarea"),
+    "polygon_area": ("A", "vmpolygonarea"),
+    "energy": ("E", "vmenergy"),
+    "isoperimetric_quotient": ("s_0^{*}", "vmsstar"),
+    "ground_state_size": (r"\ell", "vmsize"),
+    "ground_state_deficit": (r"1 - \ell", ""),
+    "shape_index": ("s", "vmshapeindex"),
+}

@@ -1,0 +1,452 @@
+"""vmelastic.energy: generated NumPy functions.
+
+This file was written by `make derive` (python -m derive); do not edit it by hand.
+Template: derive/emit/python/templates/module.py.jinja
+Derived in: derive.energy
+SymPy 1.14.0
+"""
+
+import numpy as np
+
+from . import _runtime as _rt
+
+__all__ = ["energy", "ground_state_size", "ground_state_deficit"]
+
+
+def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
+    r"""Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell).
+    
+    .. math::
+    
+        E = \frac{r \left(\frac{2 \ell \left(\epsilon + 1\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}} - s_0\right)^{2}}{2} + \frac{\left(\ell^{2} \left(\epsilon + 1\right)^{2} - 1\right)^{2}}{2}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    theta : float or array_like
+        self-shear (tilt) angle of the cell, t = tan(theta).
+        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    ell : float or array_like
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    phi is the polygon's orientation relative to the shear axis: edge alpha points along 2
+    pi alpha/n + phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is
+    the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
+    the perimeter is invariant under rotating the whole configuration, not under rotating
+    the polygon relative to the shear axis.
+    Paper: eq. (2) and eq. (4); appendix C, last energy (normalisation: see ERRATA.md).
+    Derived in: derive.energy.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 3 and phi is None:
+        return _rt.finish(_energy__n3_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_energy__n4_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_energy__n5_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_energy__n6_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_energy__n7_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_energy__n8_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 3:
+        return _rt.finish(_energy__n3(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    if n == 4:
+        return _rt.finish(_energy__n4(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    if n == 5:
+        return _rt.finish(_energy__n5(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    if n == 6:
+        return _rt.finish(_energy__n6(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    if n == 7:
+        return _rt.finish(_energy__n7(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    if n == 8:
+        return _rt.finish(_energy__n8(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+    return _rt.finish(_energy__general(eps, theta, s0, r, ell, n, phi), eps, theta, s0, r, ell, phi)
+
+
+def _energy__general(eps, theta, s0, r, ell, n, phi):
+    # energy, fixed: none (general form); 39 operations, 1 intermediates
+    def _term0(alpha):
+        y0 = 6.2831853071795862*alpha/n + phi
+        y1 = np.sin(y0)
+        return np.hypot(y1*np.tan(theta) + np.cos(y0), y1)
+
+    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
+    x0 = eps + 1
+    return ((1/2))*r*(2*edge_sum0*ell*x0*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n3(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 3; 35 operations, 7 intermediates
+    x0 = eps + 1
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+    x4 = np.sin(x3)
+    x5 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+    x6 = np.cos(x5)
+    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 - np.sin(x5), x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n3_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 3, phi = default; 25 operations, 2 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.hypot(1, x1) + ((1/2))*np.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16) + ((1/2))*np.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n4(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 4; 26 operations, 4 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    return ((1/2))*r*(ell*x0*(2*np.hypot(x1 + x2*x3, x2) + 2*np.hypot(x1*x3 - x2, x1)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n4_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 4, phi = default; 18 operations, 1 intermediates
+    x0 = eps + 1
+    return ((1/2))*r*(ell*x0*(2*np.hypot(1, np.tan(theta)) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n5(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 5; 49 operations, 11 intermediates
+    x0 = eps + 1
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
+    x4 = np.sin(x3)
+    x5 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
+    x6 = np.sin(x5)
+    x7 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
+    x8 = np.cos(x7)
+    x9 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
+    x10 = np.cos(x9)
+    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x10*x2 - np.sin(x9), x10) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 + np.cos(x5), x6) + np.hypot(x2*x8 - np.sin(x7), x8)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n5_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 5, phi = default; 33 operations, 2 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.hypot(1, x1) + 0.30901699437494745*np.hypot(1, (x1 - 3.0776835371752536) + 1.5604510480123677e-16) + 0.80901699437494745*np.hypot(1, (x1 - 0.7265425280053609) + 1.3283798985961028e-17) + 0.80901699437494745*np.hypot(1, (x1 + 0.7265425280053609) - 1.3283798985961028e-17) + 0.30901699437494745*np.hypot(1, (x1 + 3.0776835371752536) - 1.5604510480123677e-16)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n6(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 6; 38 operations, 7 intermediates
+    x0 = eps + 1
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+    x4 = np.sin(x3)
+    x5 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+    x6 = np.cos(x5)
+    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.hypot(x1*x2 + np.cos(phi), x1) + 2*np.hypot(x2*x4 + np.cos(x3), x4) + 2*np.hypot(x2*x6 - np.sin(x5), x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n6_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 6, phi = default; 24 operations, 2 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.hypot(1, x1) + np.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16) + np.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n7(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 7; 63 operations, 15 intermediates
+    x0 = eps + 1
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
+    x4 = np.sin(x3)
+    x5 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
+    x6 = np.sin(x5)
+    x7 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
+    x8 = np.sin(x7)
+    x9 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
+    x10 = np.cos(x9)
+    x11 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
+    x12 = np.cos(x11)
+    x13 = (phi + 1.121997376282069) + 4.373738568383404e-17
+    x14 = np.cos(x13)
+    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x10*x2 - np.sin(x9), x10) + np.hypot(x12*x2 - np.sin(x11), x12) + np.hypot(x14*x2 - np.sin(x13), x14) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 + np.cos(x5), x6) + np.hypot(x2*x8 + np.cos(x7), x8)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n7_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 7, phi = default; 41 operations, 2 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.hypot(1, x1) + 0.22252093395631439*np.hypot(1, (x1 - 4.381286267534823) - 9.6671411668011828e-17) + 0.62348980185873348*np.hypot(1, (x1 - 1.2539603376627038) - 7.6374130217680354e-17) + 0.90096886790241915*np.hypot(1, (x1 - 0.48157461880752866) + 2.0566691423264659e-17) + 0.90096886790241915*np.hypot(1, (x1 + 0.48157461880752866) - 2.0566691423264659e-17) + 0.62348980185873348*np.hypot(1, (x1 + 1.2539603376627038) + 7.6374130217680354e-17) + 0.22252093395631439*np.hypot(1, (x1 + 4.381286267534823) + 9.6671411668011828e-17)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n8(eps, theta, s0, r, ell, phi):
+    # energy, fixed: n = 8; 40 operations, 7 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = (phi + 0.78539816339744828) + 3.061616997868383e-17
+    x5 = np.cos(x4)
+    x6 = np.sin(x4)
+    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.hypot(x1 + x2*x3, x2) + 2*np.hypot(x1*x3 - x2, x1) + 2*np.hypot(x3*x5 - x6, x5) + 2*np.hypot(x3*x6 + x5, x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def _energy__n8_phidefault(eps, theta, s0, r, ell):
+    # energy, fixed: n = 8, phi = default; 27 operations, 2 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.hypot(1, x1) + 1.4142135623730951*np.hypot(1, x1 - 1) + 1.4142135623730951*np.hypot(1, x1 + 1) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+
+
+def ground_state_size(s0, r, *, n=6):
+    r"""Ground-state size ell(s0, r; n) of the regular n-gon.
+    
+    .. math::
+    
+        \ell = \begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Incompatible regime s0 < s0*(n): the unique positive root ell_+ of the cubic 2*ell**3 +
+    ell*r*sstar**2 - 2*ell - r*s0*sstar = 0 (with sstar = s0*(n)); it lies in (s0/s0*(n),
+    1). Compatible regime s0 >= s0*(n): ell = 1. The root is computed by a cancellation-free
+    Cardano/trigonometric start and Newton polish; near s0*(n) the deficit 1 - ell comes
+    from the factored value of the cubic at ell = 1, so it keeps full relative accuracy. The
+    size is well conditioned except for small ell with r s0*^2 close to 2, where its
+    sensitivity to r is about 1/(3 ell^2).
+    Paper: appendix C, dE/d ell = 0 (cubic); section II.
+    Derived in: derive.energy.
+    """
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 3:
+        return _rt.finish(_ground_state_size__n3(s0, r), s0, r)
+    if n == 4:
+        return _rt.finish(_ground_state_size__n4(s0, r), s0, r)
+    if n == 5:
+        return _rt.finish(_ground_state_size__n5(s0, r), s0, r)
+    if n == 6:
+        return _rt.finish(_ground_state_size__n6(s0, r), s0, r)
+    if n == 7:
+        return _rt.finish(_ground_state_size__n7(s0, r), s0, r)
+    if n == 8:
+        return _rt.finish(_ground_state_size__n8(s0, r), s0, r)
+    return _rt.finish(_ground_state_size__general(s0, r, n), s0, r)
+
+
+def _ground_state_size__general(s0, r, n):
+    # ground_state_size, fixed: none (general form); 20 operations, 4 intermediates
+    x0 = np.tan(3.1415926535897931/n)
+    x1 = np.sqrt(n)*np.sqrt(x0)
+    x2 = 2*x1
+    x3 = r*x1
+    return np.where(np.greater_equal(s0, x2), 1, _rt.positive_cubic_root(2*n*r*x0 - 1, -s0*x3, -x3*(s0 - x2)))
+
+
+def _ground_state_size__n3(s0, r):
+    # ground_state_size, fixed: n = 3; 10 operations, 1 intermediates
+    x0 = 2.2795070569547775*r
+    return np.where(np.greater_equal(s0, 4.559014113909555), 1, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16)))
+
+
+def _ground_state_size__n4(s0, r):
+    # ground_state_size, fixed: n = 4; 10 operations, 1 intermediates
+    x0 = 2*r
+    return np.where(np.greater_equal(s0, 4), 1, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4)))
+
+
+def _ground_state_size__n5(s0, r):
+    # ground_state_size, fixed: n = 5; 10 operations, 1 intermediates
+    x0 = 1.9059676387669346*r
+    return np.where(np.greater_equal(s0, 3.8119352775338693), 1, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17)))
+
+
+def _ground_state_size__n6(s0, r):
+    # ground_state_size, fixed: n = 6; 10 operations, 1 intermediates
+    x0 = 1.8612097182041991*r
+    return np.where(np.greater_equal(s0, 3.7224194364083982), 1, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16)))
+
+
+def _ground_state_size__n7(s0, r):
+    # ground_state_size, fixed: n = 7; 10 operations, 1 intermediates
+    x0 = 1.8360344037225176*r
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 1, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17)))
+
+
+def _ground_state_size__n8(s0, r):
+    # ground_state_size, fixed: n = 8; 10 operations, 1 intermediates
+    x0 = 1.8203594422489093*r
+    return np.where(np.greater_equal(s0, 3.6407188844978187), 1, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17)))
+
+
+def ground_state_deficit(s0, r, *, n=6):
+    r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
+    
+    .. math::
+    
+        1 - \ell = \begin{cases} 0 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    1 - ell vanishes as s0 -> s0*(n) from below (linearly, about r s0* (s0* - s0)/(r s0*^2 +
+    4)); forming 1 - ground_state_size would lose every digit there. This function keeps
+    full relative accuracy for s0 within 1e-12 of s0*(n) for the closed-form n, whose s0* is
+    carried as a two-term constant; for other n, s0*(n) is computed at run time and its
+    rounding limits the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the
+    compatible regime.
+    Paper: appendix C (the same root as ground_state_size).
+    Derived in: derive.energy.
+    """
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 3:
+        return _rt.finish(_ground_state_deficit__n3(s0, r), s0, r)
+    if n == 4:
+        return _rt.finish(_ground_state_deficit__n4(s0, r), s0, r)
+    if n == 5:
+        return _rt.finish(_ground_state_deficit__n5(s0, r), s0, r)
+    if n == 6:
+        return _rt.finish(_ground_state_deficit__n6(s0, r), s0, r)
+    if n == 7:
+        return _rt.finish(_ground_state_deficit__n7(s0, r), s0, r)
+    if n == 8:
+        return _rt.finish(_ground_state_deficit__n8(s0, r), s0, r)
+    return _rt.finish(_ground_state_deficit__general(s0, r, n), s0, r)
+
+
+def _ground_state_deficit__general(s0, r, n):
+    # ground_state_deficit, fixed: none (general form); 20 operations, 4 intermediates
+    x0 = np.tan(3.1415926535897931/n)
+    x1 = np.sqrt(n)*np.sqrt(x0)
+    x2 = 2*x1
+    x3 = r*x1
+    return np.where(np.greater_equal(s0, x2), 0, _rt.positive_cubic_root(2*n*r*x0 - 1, -s0*x3, -x3*(s0 - x2), deficit=True))
+
+
+def _ground_state_deficit__n3(s0, r):
+    # ground_state_deficit, fixed: n = 3; 10 operations, 1 intermediates
+    x0 = 2.2795070569547775*r
+    return np.where(np.greater_equal(s0, 4.559014113909555), 0, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16), deficit=True))
+
+
+def _ground_state_deficit__n4(s0, r):
+    # ground_state_deficit, fixed: n = 4; 10 operations, 1 intermediates
+    x0 = 2*r
+    return np.where(np.greater_equal(s0, 4), 0, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4), deficit=True))
+
+
+def _ground_state_deficit__n5(s0, r):
+    # ground_state_deficit, fixed: n = 5; 10 operations, 1 intermediates
+    x0 = 1.9059676387669346*r
+    return np.where(np.greater_equal(s0, 3.8119352775338693), 0, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), deficit=True))
+
+
+def _ground_state_deficit__n6(s0, r):
+    # ground_state_deficit, fixed: n = 6; 10 operations, 1 intermediates
+    x0 = 1.8612097182041991*r
+    return np.where(np.greater_equal(s0, 3.7224194364083982), 0, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), deficit=True))
+
+
+def _ground_state_deficit__n7(s0, r):
+    # ground_state_deficit, fixed: n = 7; 10 operations, 1 intermediates
+    x0 = 1.8360344037225176*r
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 0, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), deficit=True))
+
+
+def _ground_state_deficit__n8(s0, r):
+    # ground_state_deficit, fixed: n = 8; 10 operations, 1 intermediates
+    x0 = 1.8203594422489093*r
+    return np.where(np.greater_equal(s0, 3.6407188844978187), 0, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), deficit=True))

@@ -1,0 +1,42 @@
+"""The generated package runs with NumPy only: SymPy, mpmath and jinja2 made unimportable."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+from .conftest import REPO
+
+SCRIPT = r"""
+import sys
+class Block:
+    def find_spec(self, name, path=None, target=None):
+        if name.split(".")[0] in ("sympy", "mpmath", "jinja2", "derive"):
+            raise ImportError(f"{name} is blocked in this test")
+        return None
+sys.meta_path.insert(0, Block())
+import numpy as np
+import vmelastic as vm
+x = np.linspace(-0.3, 0.3, 5)
+results = [
+    vm.perimeter(x, 0.2), vm.perimeter(x, 0.2, n=9, phi=0.1), vm.area(x, 0.9),
+    vm.energy(x, 0.1, 3.6, 2.0, 0.95), vm.ground_state_size(np.array([3.0, 4.0]), 1.0),
+    vm.ground_state_deficit(3.0, 1.0, n=5), vm.isoperimetric_quotient(7), vm.polygon_area(1.0, 6),
+]
+assert all(np.all(np.isfinite(r)) for r in results)
+assert "sympy" not in sys.modules and "mpmath" not in sys.modules
+print("ok", len(results))
+"""
+
+
+def test_generated_package_imports_and_runs_without_sympy():
+    proc = subprocess.run([sys.executable, "-c", SCRIPT], cwd=REPO / "generated",
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "ok 8"
+
+
+def test_generated_sources_never_mention_sympy_imports():
+    for path in (REPO / "generated" / "vmelastic").glob("*.py"):
+        text = path.read_text()
+        assert "import sympy" not in text and "from sympy" not in text, path

@@ -1,0 +1,136 @@
+"""The derive -> emit pipeline: committed outputs are current, reproducible and atomic."""
+
+from __future__ import annotations
+
+import difflib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from derive.emit.staging import MARKER
+
+from .conftest import REPO
+
+OUTPUTS = ("generated/vmelastic", "tex", "ERRATA.md")
+
+
+def _tree(root: Path) -> dict[str, bytes]:
+    out = {}
+    for item in OUTPUTS:
+        path = root / item
+        files = [path] if path.is_file() else sorted(p for p in path.rglob("*") if p.is_file())
+        for f in files:
+            rel = f.relative_to(root).as_posix()
+            if "__pycache__" not in rel and not rel.endswith(".egg-info"):
+                out[rel] = f.read_bytes()
+    return out
+
+
+@pytest.fixture(scope="module")
+def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
+    """Two derivations into empty folders, with different hash seeds, run side by side."""
+    runs = {}
+    procs = {}
+    for seed in ("0", "4242"):
+        out = tmp_path_factory.mktemp(f"derive_seed{seed}")
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        procs[seed] = (out, subprocess.Popen(
+            [sys.executable, "-m", "derive", "--out", str(out), "--quiet"], cwd=REPO, env=env,
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE))
+    for seed, (out, proc) in procs.items():
+        _, err = proc.communicate(timeout=600)
+        assert proc.returncode == 0, err.decode()
+        runs[seed] = _tree(out)
+    return runs
+
+
+def test_committed_outputs_match_a_fresh_derive(fresh_trees):
+    committed = _tree(REPO)
+    fresh = fresh_trees["0"]
+    problems = []
+    for rel in sorted(set(committed) | set(fresh)):
+        if rel not in fresh:
+            problems.append(f"{rel}: committed but no longer produced")
+        elif rel not in committed:
+            problems.append(f"{rel}: produced but not committed")
+        elif committed[rel] != fresh[rel]:
+            diff = difflib.unified_diff(committed[rel].decode().splitlines(),
+                                        fresh[rel].decode().splitlines(),
+                                        f"committed/{rel}", f"fresh/{rel}", lineterm="", n=1)
+            problems.append("\n".join(list(diff)[:40]))
+    assert not problems, "stale outputs; run `make derive`:\n" + "\n".join(problems)
+
+
+def test_derive_is_byte_identical_whatever_the_hash_seed(fresh_trees):
+    a, b = fresh_trees["0"], fresh_trees["4242"]
+    assert a.keys() == b.keys()
+    assert [k for k in a if a[k] != b[k]] == []
+
+
+def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
+    for rel, data in fresh_trees["0"].items():
+        head = "\n".join(data.decode().splitlines()[:8])
+        assert MARKER in head, rel
+        assert "Template:" in head and "SymPy" in head, rel
+
+
+def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
+    from derive import pipeline
+    from derive.emit.latex import emitter as latex_emitter
+
+    for item in OUTPUTS:
+        src = REPO / item
+        if src.is_dir():
+            shutil.copytree(src, tmp_path / item)
+        else:
+            shutil.copy(src, tmp_path / item)
+    before = _tree(tmp_path)
+
+    def broken(*args, **kwargs):
+        raise RuntimeError("emitter failed half-way")
+
+    monkeypatch.setattr(latex_emitter, "emit", broken)
+    with pytest.raises(RuntimeError, match="half-way"):
+        pipeline.run(tmp_path, quiet=True)
+    assert _tree(tmp_path) == before
+
+
+def test_commit_removes_only_stale_files_it_wrote(tmp_path):
+    from derive.emit.staging import Staging, header_lines
+
+    stage = Staging(owned_dirs={"tex"})
+    stage.add("tex/a.tex", "\n".join("% " + x for x in header_lines("t", ["m"])) + "\nA\n")
+    (tmp_path / "tex").mkdir()
+    stale = tmp_path / "tex" / "old.tex"
+    stale.write_text(f"% This file was {MARKER}\nold\n")
+    mine = tmp_path / "tex" / "notes.tex"
+    mine.write_text("% a user's own file\n")
+    changed = stage.commit(tmp_path)
+    assert sorted(changed) == ["tex/a.tex", "tex/old.tex"]
+    assert not stale.exists() and mine.exists()
+    assert stage.commit(tmp_path) == []  # nothing changes the second time
+
+
+def test_staging_refuses_files_without_header_and_invalid_python():
+    from derive.emit.staging import Staging, header_lines
+
+    stage = Staging()
+    with pytest.raises(ValueError, match="header"):
+        stage.add("x.py", "print(1)\n")
+    stage.add("y.py", "# " + "\n# ".join(header_lines("t", ["m"])) + "\ndef (:\n")
+    with pytest.raises(SyntaxError):
+        stage.validate()
+
+
+def test_cli_help_and_list_describe_the_pipeline():
+    out = subprocess.run([sys.executable, "-m", "derive", "--help"], cwd=REPO,
+                         capture_output=True, text=True, check=True).stdout
+    assert "--out" in out and "generated/vmelastic" in out
+    listing = subprocess.run([sys.executable, "-m", "derive", "--list"], cwd=REPO,
+                             capture_output=True, text=True, check=True).stdout
+    for name in ("perimeter", "energy", "ground_state_size", "isoperimetric_quotient"):
+        assert name in listing
