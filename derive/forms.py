@@ -28,7 +28,7 @@ class PositiveCubicRoot(sp.Function):
     nargs = (3, 4)
 
     @classmethod
-    def eval(cls, p, q, c, deficit=sp.Integer(0)):  # noqa: D102 - SymPy hook
+    def eval(cls, p, q, c, deficit=None):  # SymPy hook: never evaluates early
         return None
 
     @property

@@ -1,0 +1,139 @@
+"""Each generated kernel against a 50-digit mpmath evaluation of the same SymPy expression.
+
+Points are random in a typical domain plus extreme values (eps -> -1, |theta| -> pi/2, ell and
+r over 16 decades, s0 within 1e-12 of s0*(n)). The error is measured in units of the double
+epsilon and bounded by C (1 + kappa), kappa the componentwise condition number of the function
+at the point, computed at 50 digits: the generated code may lose no more than the problem
+itself does. The table of worst errors is printed (run pytest with -s to see it).
+"""
+
+from __future__ import annotations
+
+import random
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+import vmelastic as vm
+
+from derive.forms import MPMATH_FORMS
+from derive.registry import DEFAULT
+
+EPS = 2.0**-53
+ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
+GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
+
+TYPICAL = {"eps": (-0.5, 0.5), "theta": (-1.2, 1.2), "ell": (0.3, 1.5), "ell0": (0.1, 10.0),
+           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0)}
+EXTREME = {"eps": [-1 + 1e-12, -0.999999, 1e6], "theta": [1.5707963267948966, -1.5707963,
+                                                         1.5, 1e-9],
+           "ell": [1e-8, 1e8], "ell0": [1e-8, 1e8], "s0": [1e-6, 1e3],
+           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9]}
+
+ROWS: list[tuple] = []
+
+
+def _variants():
+    from derive.registry import Registry
+
+    reg = Registry.derive()
+    for fam in reg.families.values():
+        if fam.python:
+            for var in fam.variants:
+                yield pytest.param(fam, var, id=f"{fam.name}-{var.suffix()}")
+
+
+def _sides(fam, var):
+    fixed = var.fixed_map
+    if "n" in fixed:
+        return fixed["n"]
+    return GENERAL_N if any(a.name == "n" for a in fam.args) else None
+
+
+def _points(fam, var, sides):
+    rng = random.Random(12345)
+    names = [a.name for a in fam.free_args(var) if a.name != "n"]
+    pts = [{k: rng.uniform(*TYPICAL[k]) for k in names} for _ in range(24)]
+    for k in names:
+        for value in EXTREME[k]:
+            base = {j: rng.uniform(*TYPICAL[j]) for j in names}
+            base[k] = value
+            pts.append(base)
+    if "s0" in names and sides is not None:
+        sstar = float(mpmath.sqrt(4 * sides * mpmath.tan(mpmath.pi / sides)))
+        for rel in (-1e-12, -1e-9, 1e-12):
+            base = {j: rng.uniform(*TYPICAL[j]) for j in names}
+            base["s0"] = sstar * (1 + rel)
+            pts.append(base)
+    return names, pts
+
+
+def _call(fam, var, point, sides):
+    kwargs = dict(point)
+    if sides is not None:
+        kwargs["n"] = sides
+    if var.fixed_map.get("phi") == DEFAULT:
+        kwargs.pop("phi", None)
+    return getattr(vm, fam.name)(**kwargs)
+
+
+def _condition(f, args):
+    value = f(*args)
+    if value == 0:
+        return mpmath.inf
+    total = mpmath.mpf(0)
+    for i, x in enumerate(args):
+        if x == 0:
+            continue
+
+        def g(y, i=i):
+            shifted = list(args)
+            shifted[i] = y
+            return f(*shifted)
+
+        total += abs(x * mpmath.diff(g, x)) / abs(value)
+    return total
+
+
+@pytest.mark.parametrize("fam,var", list(_variants()))
+def test_generated_kernel_matches_50_digit_reference(fam, var):
+    sides = _sides(fam, var)
+    names, points = _points(fam, var, sides)
+    symbols = [a.symbol for a in fam.free_args(var) if a.name != "n"]
+    expr = var.expr
+    if sides is not None and not var.fixed_map.get("n"):
+        expr = expr.subs(sp.Symbol("n", integer=True, positive=True), sides)
+    f = sp.lambdify(symbols, expr, modules=[MPMATH_FORMS, "mpmath"])
+    worst = (0.0, 0.0)
+    with mpmath.workdps(50):
+        for pt in points:
+            got = _call(fam, var, pt, sides)
+            args = [mpmath.mpf(pt[k]) for k in names]
+            ref = f(*args)
+            err = abs(mpmath.mpf(got) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+            kappa = _condition(f, args) if err > ULP_BOUND else mpmath.mpf(0)
+            assert err <= ULP_BOUND * (1 + kappa), (
+                f"{fam.name}[{var.suffix()}] at {pt}: error {float(err):.3g} eps, "
+                f"condition {float(kappa):.3g}")
+            worst = max(worst, (float(err), float(kappa)))
+    ROWS.append((fam.name, var.suffix(), worst[0], worst[1]))
+
+
+def test_vectorised_call_equals_scalar_calls():
+    eps = np.linspace(-0.4, 0.4, 7)[:, None]
+    theta = np.linspace(-1.0, 1.0, 5)[None, :]
+    grid = vm.perimeter(eps, theta, 0.9, n=5)
+    assert grid.shape == (7, 5)
+    for i in range(7):
+        for j in range(5):
+            assert grid[i, j] == vm.perimeter(float(eps[i, 0]), float(theta[0, j]), 0.9, n=5)
+    assert isinstance(vm.perimeter(0.1, 0.2), float)
+    assert vm.ground_state_size(np.array([[3.0], [4.0]]), np.array([1.0, 2.0])).shape == (2, 2)
+
+
+def teardown_module(module):
+    if ROWS:
+        print("\nworst error per kernel (double epsilons; condition number where it was needed)")
+        for name, suffix, err, kappa in sorted(ROWS):
+            print(f"  {name:<24} {suffix:<16} {err:9.2f}   kappa {kappa:.3g}")
