@@ -88,6 +88,12 @@ def ground_state_expr(sides: int | None = None, deficit: bool = False) -> sp.Exp
     return sp.Piecewise((sp.Integer(1), s0 >= sstar), (PositiveCubicRoot(*coeffs), True))
 
 
+def _per_sides(build) -> list[Variant]:
+    """The general (symbolic n) variant and one per explicit n."""
+    return [Variant(build(None))] + [Variant(build(k), fixed=(("n", k),))
+                                     for k in geometry.EXPLICIT_SIDES]
+
+
 @quantity("energy", topic="energy", depends=("area", "perimeter"))
 def energy() -> Family:
     display = energy_from(_quantity_call("area", eps, ell),
@@ -114,16 +120,13 @@ def energy() -> Family:
 @quantity("ground_state_size", topic="energy",
           depends=("energy", "isoperimetric_quotient"))
 def ground_state_size() -> Family:
-    variants = [Variant(ground_state_expr(None))]
-    variants += [Variant(ground_state_expr(k), fixed=(("n", k),))
-                 for k in geometry.EXPLICIT_SIDES]
     cubic = ground_state_cubic()
     sstar_call = _quantity_call("isoperimetric_quotient", n)
     display = sp.Piecewise(
         (sp.Integer(1), s0 >= sstar_call),
         (PositiveCubicRoot(*(cubic[k].subs(SSTAR, sstar_call) for k in ("p", "q", "c"))),
          True))
-    variants = [Variant(v.expr, v.fixed, display) for v in variants]
+    variants = [Variant(v.expr, v.fixed, display) for v in _per_sides(ground_state_expr)]
     return Family(
         name="ground_state_size",
         topic="energy",
@@ -146,9 +149,7 @@ def ground_state_size() -> Family:
 
 @quantity("ground_state_deficit", topic="energy", depends=("ground_state_size",))
 def ground_state_deficit() -> Family:
-    variants = [Variant(ground_state_expr(None, deficit=True))]
-    variants += [Variant(ground_state_expr(k, deficit=True), fixed=(("n", k),))
-                 for k in geometry.EXPLICIT_SIDES]
+    variants = _per_sides(lambda k: ground_state_expr(k, deficit=True))
     return Family(
         name="ground_state_deficit",
         topic="energy",
