@@ -232,8 +232,167 @@ def _rotation_statement() -> Comparison:
         "whole configuration, shear axis included.", notes=notes, kind="statement")
 
 
+def _landau_hexagon(order: int, item: paper.Printed) -> Comparison:
+    from . import elasticity
+
+    coeff = elasticity.LANDAU_SCALE[order] * elasticity.energy_coefficients(
+        6, geometry.MAIN_TEXT_PHI)[order]
+    derived = elasticity._display_form(coeff, 6)
+    factorial = {2: 1, 4: 6}[order]  # alpha = d2E/dtheta2 at 0, beta = (d4E/dtheta4)/6
+
+    def independent(pt):
+        return exact.tilt_derivative(pt[eps], pt[s0], pt[r], pt[ell], 6, mpmath.pi / 2,
+                                     order) / factorial
+
+    name = {2: "Landau coefficient alpha (hexagon)", 4: "Landau coefficient beta (hexagon)"}
+    notes = {2: "", 4: (
+        "The printed beta and the derived one agree only where alpha = 0 (both give "
+        "72 sqrt(3) r ell^2 (1+eps)^2/128 there); away from the transition they differ, and "
+        "the printed one has the wrong dependence on s0 and on the strain. Independent check: "
+        "the fourth theta-derivative of the energy of the polygon built vertex by vertex, at "
+        "50 digits. Consequence: the true beta changes sign at (1+eps) s0* ell = (356/428) s0, "
+        "so the quartic truncation fails under compression beyond about 17% past eps*; the "
+        "printed beta changes sign elsewhere.")}[order]
+    return compare(name[order], item, derived,
+                   {eps: (-0.3, 0.3), s0: (3.0, 4.5), r: (0.1, 20), ell: (0.6, 1.2)},
+                   independent=independent, count=16, notes=notes)
+
+
+def _critical_strain() -> Comparison:
+    derived = s0 / (geometry.isoperimetric_quotient_expr().subs(n, 6) * ell) - 1
+    return compare("Critical strain eps* (hexagon)", paper.CRITICAL_STRAIN, derived,
+                   {s0: (3.0, 4.5), ell: (0.6, 1.0)}, count=8,
+                   notes="alpha = 0 at p(theta = 0) = s0; the generated critical_strain "
+                   "evaluates the same quantity at the ground-state size in a "
+                   "cancellation-free form.")
+
+
+def _a_cell() -> Comparison:
+    item = paper.A_CELL
+    rows = []
+    with mpmath.workdps(DPS):
+        for value in ("0.7", "1"):
+            le = mpmath.mpf(value)
+            edge = mpmath.sqrt(2) * le / mpmath.mpf(3) ** mpmath.mpf("0.75")
+            rows.append({"ell": value,
+                         "printed a_cell": 3 * mpmath.sqrt(3) / 2 * le**2,
+                         "area of the hexagon of eq. (3), edge sqrt(2) ell/3^(3/4)":
+                             exact.area_of(exact.vertices(6, mpmath.pi / 2, edge)),
+                         "ell^2": le**2})
+    return Comparison(
+        "Cell area a_cell in the bulk modulus", item.where, item.latex, item.expr,
+        ell**2, agrees=False, method="exact geometry at 50 digits", evidence=rows,
+        columns=tuple(rows[0]),
+        verdict="In the units of eqs. (3)-(4) the undeformed cell has area ell^2: the "
+        "printed (3 sqrt(3)/2) ell^2 is the area of a hexagon of edge ell, the appendix's "
+        "unit. The generated bulk modulus uses a_cell = ell^2; the printed value divides K "
+        "by a further 3 sqrt(3)/2 = 2.598.",
+        corrected=ell**2,
+        notes="Eq. (4)'s area term 1/2[ell^2 (1+eps)^2 - 1]^2 and eq. (3)'s prefactor "
+        "sqrt(2)/3^(3/4) (the edge of the unit-area hexagon) both fix the cell area at ell^2.")
+
+
+def _bulk_modulus_formula() -> Comparison:
+    from . import elasticity
+
+    item = paper.BULK_MODULUS_EXPLICIT
+    rigid, floppy = elasticity.bulk_modulus_branches(6)
+    lam = sp.Symbol("lambda", positive=True)
+    rows = []
+    with mpmath.workdps(DPS):
+        sstar = exact.isoperimetric_quotient(6)
+        for s0v, rv, offset, branch in (("3.6", "10", "0.01", "rigid (eps > eps*)"),
+                                        ("3.6", "10", "-0.02", "floppy (eps < eps*)"),
+                                        ("3.9", "1", "-0.02", "floppy (eps < eps*)")):
+            s0m, rm = mpmath.mpf(s0v), mpmath.mpf(rv)
+            le = exact.ground_state_size(s0m, rm, 6)
+            e = s0m / (sstar * le) - 1 + mpmath.mpf(offset)
+            theta, _ = exact.minimise_over_tilt(e, s0m, rm, le, 6, mpmath.pi / 2)
+            p = exact.perimeter(e, theta, le, 6, mpmath.pi / 2)
+            a = le**2 * (1 + e) ** 2
+            dp, d2p = p / (1 + e), 0  # p is linear in (1 + eps) at fixed theta
+            bracket = a**2 + rm * (p - s0m) * d2p + rm * dp**2
+            form = rigid if branch.startswith("rigid") else floppy
+            derived = form.subs({lam: 1 + sp.Float(e, DPS), eps: sp.Float(e, DPS),
+                                 ell: sp.Float(le, DPS), r: sp.Float(rm, DPS)})
+            rows.append({"branch": branch, "s0": s0v, "r": rv, "eps": mpmath.nstr(e, 8),
+                         "printed": bracket / (3 * mpmath.sqrt(3) * le**2),
+                         "printed, a_cell = ell^2": bracket / (2 * le**2),
+                         "derived": mpmath.mpf(sp.N(derived, DPS)),
+                         "independent": exact.bulk_modulus(e, s0m, rm, 6, mpmath.pi / 2)})
+    g_rigid, g_floppy = elasticity.bulk_modulus_branches(None)
+    corrected = sp.Piecewise((g_rigid, sp.Symbol("epsilon") > sp.Symbol("epsilon_*")),
+                             (g_floppy, True)).subs(lam, 1 + eps)
+    return Comparison(
+        "Explicit bulk modulus formula", item.where, item.latex, item.expr, corrected,
+        agrees=False, method="numeric at 50 digits against finite differences of a "
+        "brute-force minimisation over theta", evidence=rows,
+        columns=("branch", "s0", "r", "eps", "printed", "printed, a_cell = ell^2", "derived",
+                 "independent"),
+        verdict="The derived branches agree with the brute-force modulus to the finite "
+        "difference's accuracy (about 1e-17); the printed formula does not on either branch.",
+        corrected=corrected,
+        notes="Two errors: the area term must be (da/deps)^2 + (a - 1) d^2a/deps^2 = "
+        "6 ell^4 (1+eps)^2 - 2 ell^2, not a^2; and on the floppy branch the partial "
+        "derivatives at fixed theta_min miss the implicit dependence theta_min(eps): there "
+        "p = s0 along the whole branch, so the perimeter contributes nothing, whereas the "
+        "printed r (dp/deps)^2 stays finite. K = 3 ell^2 (1+eps)^2 - 1 (floppy) and "
+        "3 ell^2 (1+eps)^2 - 1 + r s0*^2/2 (rigid), with a_cell = ell^2.")
+
+
+def _critical_strain_table(s0v: str, rs: tuple[str, ...]) -> list[dict]:
+    rows = []
+    with mpmath.workdps(DPS):
+        sstar = exact.isoperimetric_quotient(6)
+        for rv in rs:
+            le = exact.ground_state_size(mpmath.mpf(s0v), mpmath.mpf(rv), 6)
+            rows.append({"s0": s0v, "r": rv, "ell": le,
+                         "eps*": mpmath.mpf(s0v) / (sstar * le) - 1})
+    return rows
+
+
+def _statement_r_shift() -> Comparison:
+    rows = _critical_strain_table("3.6", ("1", "10", "100"))
+    return Comparison(
+        "How the critical compression moves with r", "section III", paper.STATEMENT_R_SHIFT,
+        sp.Integer(0), sp.Integer(0), agrees=False,
+        method="exact ground state at 50 digits", evidence=rows,
+        columns=("s0", "r", "ell", "eps*"),
+        verdict="eps* does move up (toward zero) as r grows, but that means a smaller "
+        "compression triggers the self-shear: a stiffer perimeter supports less compression, "
+        "not more, because ell approaches s0/s0* and the tension-free perimeter is reached "
+        "sooner.", notes="Incompatible regime, hexagon, s0 = 3.6 < s0*(6) = 3.7224.",
+        kind="statement")
+
+
+def _statement_fig2b() -> Comparison:
+    rows = _critical_strain_table("3.9", ("1", "10", "100"))
+    return Comparison(
+        "Sign of the critical strain in the compatible regime", "Fig. 2 caption",
+        paper.STATEMENT_FIG2B, sp.Integer(0), sp.Integer(0), agrees=False,
+        method="exact ground state at 50 digits", evidence=rows,
+        columns=("s0", "r", "ell", "eps*"),
+        verdict="In the compatible regime eps* = s0/s0* - 1 > 0: the hardening is at a "
+        "critical dilation (as the text of section III says), not a compression.",
+        notes="Hexagon, s0 = 3.9 > s0*(6).", kind="statement")
+
+
+def _statement_r_insensitive() -> Comparison:
+    rows = _critical_strain_table("3.9", ("0.01", "1", "1000"))
+    same = all(abs(row["eps*"] - rows[0]["eps*"]) < AGREE for row in rows)
+    return Comparison(
+        "The critical dilation does not depend on r (compatible regime)", "section III",
+        paper.STATEMENT_R_INSENSITIVE, sp.Integer(0), sp.Integer(0), agrees=same,
+        method="exact ground state at 50 digits (ell = 1 for every r)", evidence=rows,
+        columns=("s0", "r", "ell", "eps*"), kind="statement")
+
+
 COMPARISONS = (_hexagon_perimeter, _isoperimetric, _polygon_area, _energy_main_text,
-               _energy_appendix, _rotation_statement)
+               _energy_appendix, _rotation_statement,
+               lambda: _landau_hexagon(2, paper.LANDAU_ALPHA),
+               lambda: _landau_hexagon(4, paper.LANDAU_BETA),
+               _critical_strain, _a_cell, _bulk_modulus_formula, _statement_r_shift,
+               _statement_fig2b, _statement_r_insensitive)
 
 
 def compare_all() -> list[Comparison]:

@@ -26,8 +26,8 @@ def vertices(sides: int, phi, edge=1):
 
 
 def deform(verts, theta, eps):
-    t = mpmath.tan(theta)
-    s = 1 + eps
+    t = mpmath.tan(mpmath.mpf(theta))
+    s = 1 + mpmath.mpf(eps)  # never 1 + float: that would round
     return [(s * (x + t * y), s * y) for x, y in verts]
 
 
@@ -55,7 +55,8 @@ def isoperimetric_quotient(sides: int):
 
 def cell(eps, theta, ell, sides: int, phi):
     """The deformed cell in the paper's units: undeformed area ell**2."""
-    return deform(vertices(sides, phi, ell * unit_area_edge(sides)), theta, eps)
+    return deform(vertices(sides, mpmath.mpf(phi), mpmath.mpf(ell) * unit_area_edge(sides)),
+                  theta, eps)
 
 
 def perimeter(eps, theta, ell, sides: int, phi):
@@ -67,6 +68,7 @@ def area(eps, theta, ell, sides: int, phi):
 
 
 def energy(eps, theta, s0, r, ell, sides: int, phi):
+    s0, r = mpmath.mpf(s0), mpmath.mpf(r)
     c = cell(eps, theta, ell, sides, phi)
     return (area_of(c) - 1) ** 2 / 2 + r * (perimeter_of(c) - s0) ** 2 / 2
 
@@ -90,3 +92,50 @@ def energy_appendix_geometry(eps, theta, s0, r, ell_app, sides: int):
     """The appendix's energy from its definitions with its own ell = ell0/sqrt(A0), A0 = 1."""
     c = deform(vertices(sides, 0, ell_app), theta, eps)
     return (area_of(c) - 1) ** 2 / 2 + r * (perimeter_of(c) - s0) ** 2 / 2
+
+
+def minimise_over_tilt(eps, s0, r, ell, sides: int, phi, tol=None):
+    """Golden-section search of E over theta in [0, 1.5]: E is unimodal there, since p is
+    smallest at theta = 0 and grows with |theta|. Returns (theta, E)."""
+    tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2 + 2)) if tol is None else tol
+    golden = (mpmath.sqrt(5) - 1) / 2
+
+    def f(th):
+        return energy(eps, th, s0, r, ell, sides, phi)
+
+    a, b = mpmath.mpf(0), mpmath.mpf("1.5")
+    c, d = b - golden * (b - a), a + golden * (b - a)
+    fc, fd = f(c), f(d)
+    while b - a > tol:
+        if fc < fd:
+            b, d, fd = d, c, fc
+            c = b - golden * (b - a)
+            fc = f(c)
+        else:
+            a, c, fc = c, d, fd
+            d = a + golden * (b - a)
+            fd = f(d)
+    theta = (a + b) / 2
+    at_zero = f(mpmath.mpf(0))
+    value = f(theta)
+    return (theta, value) if value < at_zero else (mpmath.mpf(0), at_zero)
+
+
+def minimised_energy(eps, s0, r, sides: int, phi):
+    ell = ground_state_size(s0, r, sides)
+    return minimise_over_tilt(eps, s0, r, ell, sides, phi)[1]
+
+
+def bulk_modulus(eps, s0, r, sides: int, phi, h=None):
+    """(1/2 a_cell) d^2/d eps^2 of the brute-force minimised energy, a_cell = ell^2, by a
+    central difference at 50 digits (h = 1e-9: truncation ~1e-18 relative)."""
+    h = mpmath.mpf("1e-9") if h is None else h
+    ell = ground_state_size(s0, r, sides)
+    e = [minimise_over_tilt(eps + k * h, s0, r, ell, sides, phi)[1] for k in (-1, 0, 1)]
+    return (e[0] - 2 * e[1] + e[2]) / h**2 / (2 * ell**2)
+
+
+def tilt_derivative(eps, s0, r, ell, sides: int, phi, order: int):
+    """d^order E/d theta^order at theta = 0 (numerical differentiation at high precision)."""
+    with mpmath.extradps(2 * DPS):
+        return mpmath.diff(lambda th: energy(eps, th, s0, r, ell, sides, phi), 0, order)

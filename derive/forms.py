@@ -26,6 +26,7 @@ class PositiveCubicRoot(sp.Function):
     """
 
     nargs = (3, 4)
+    is_real = True
 
     @classmethod
     def eval(cls, p, q, c, deficit=None):  # SymPy hook: never evaluates early
@@ -59,8 +60,49 @@ class PositiveCubicRoot(sp.Function):
                 return None
             out = self.mpmath_value(*[mpmath.mpf(v) for v in vals[:3]],
                                     deficit=int(vals[3]) if len(vals) == 4 else 0)
-        return sp.Float(out, sp.prec_to_dps(prec))
+        return sp.Float(out, mpmath.libmp.prec_to_dps(prec))
 
 
 #: Implementations of the forms for ``sympy.lambdify(..., modules=[MPMATH_FORMS, "mpmath"])``.
 MPMATH_FORMS = {"PositiveCubicRoot": PositiveCubicRoot.mpmath_value}
+
+
+class ConvexRoot(sp.Function):
+    r"""The root :math:`t > 0` of :math:`F(t) = T`, for :math:`F` convex on :math:`t \ge 0`
+    with :math:`F(0) = F'(0) = 0`; zero where :math:`T \le 0`.
+
+    Arguments: ``Lambda(t, F(t))``, the target ``T``, a starting point ``t0 > 0``. Evaluated by
+    Newton's method, which converges from any ``t0 > 0`` for such an F (after the first step
+    the iterates decrease monotonically to the root). F must be supplied in a form that is
+    free of cancellation near t = 0 (a sum of non-negative terms), so that the root keeps
+    its relative accuracy when T is tiny.
+    """
+
+    nargs = 3
+    is_real = True
+
+    @classmethod
+    def eval(cls, fn, target, start):  # SymPy hook: never evaluates early
+        return None
+
+    @property
+    def function(self) -> sp.Lambda:
+        return self.args[0]
+
+    @staticmethod
+    def mpmath_value(fn, target, start):
+        target = mpmath.mpf(target)
+        if target <= 0:
+            return mpmath.mpf(0)
+        t = mpmath.mpf(start)
+        for _ in range(400):
+            ft = fn(t) - target
+            dft = mpmath.diff(fn, t)
+            step = ft / dft
+            t = t - step
+            if abs(step) <= abs(t) * mpmath.mpf(10) ** (-mpmath.mp.dps + 3):
+                break
+        return t
+
+
+MPMATH_FORMS["ConvexRoot"] = ConvexRoot.mpmath_value

@@ -87,3 +87,61 @@ ROTATION_INVARIANCE = (
 
 ALL = (HEXAGON_PERIMETER, ISOPERIMETRIC_QUOTIENT, POLYGON_AREA, ENERGY_MAIN_TEXT,
        ENERGY_APPENDIX_C)
+
+_lam = 1 + eps
+_sstar6 = sp.sqrt(4 * 6 * sp.tan(sp.pi / 6))  # s0*(6) as the paper writes it, eq. (1)
+
+LANDAU_ALPHA = Printed(
+    "landau_alpha",
+    3 ** sp.Rational(5, 4) / (2 * sp.sqrt(2)) * r * ell * _lam * (_sstar6 * ell * _lam - s0),
+    "section IV, eq. (10) (eq:landauparameter), hexagon",
+    r"\alpha =\frac{3^\frac{5}{4}}{2\sqrt{2}}r\ell(1+\epsilon) \bigg(s_0^*(6)\ell(1+\epsilon)"
+    r"-s_0\bigg)",
+)
+
+LANDAU_BETA = Printed(
+    "landau_beta",
+    sp.Rational(3, 128) * 3 ** sp.Rational(1, 4) * r * ell * _lam
+    * (13 * sp.sqrt(2) * s0 - 28 * 3 ** sp.Rational(1, 4) * _lam * ell),
+    "section IV, the quartic coefficient beta below eq. (10), hexagon",
+    r"\beta = \frac{3}{128}3^{\frac{1}{4}} r \ell (1+\epsilon)\bigg(13\sqrt{2}s_0-28\times "
+    r"3^{\frac{1}{4}}(1+\epsilon)\ell\bigg)",
+)
+
+CRITICAL_STRAIN = Printed(
+    "critical_strain",
+    s0 / (ell * _sstar6) - 1,
+    "section IV, eq. (11) (eq:criticalstrain), hexagon",
+    r"\epsilon_{*}=\frac{1}{\ell}\frac{s_0}{s_0^{*}(6)}-1",
+)
+
+A_CELL = Printed(
+    "a_cell",
+    3 * sp.sqrt(3) / 2 * ell**2,
+    "section III, below eq. (8): the rescaled cell area in the bulk modulus",
+    r"a_{\text{cell}} = \frac{3\sqrt{3}}{2} \ell^2",
+)
+
+_a, _pp = sp.Function("a")(eps), sp.Function("p")(eps)
+BULK_MODULUS_EXPLICIT = Printed(
+    "bulk_modulus_explicit",
+    (_a**2 + r * (_pp - s0) * sp.diff(_pp, eps, 2) + r * sp.diff(_pp, eps) ** 2)
+    / (2 * sp.Symbol("a_cell")),
+    "section III, 'writing out Eq. 8 explicitly' (partial derivatives at theta_min)",
+    r"K =\frac{1}{2 a_{\text{cell}}} \left(a^2 + r\big(p(\theta_{min}) - s_0\big)\frac{\partial^2"
+    r" p(\theta_{min})}{\partial \epsilon^2} + r\left(\frac{\partial p(\theta_{min})}"
+    r"{\partial \epsilon}\right)^2\right)",
+)
+
+STATEMENT_R_SHIFT = (
+    "section III: 'Larger choices of r will shift the critical strain up, reflecting how a "
+    "higher perimeter tension may support higher compression before giving way to "
+    "spontaneous self-shear.'"
+)
+STATEMENT_FIG2B = (
+    "Fig. 2 caption: 'In the compatible regime, plot B shows the mean field bulk modulus "
+    "hardening at a critical compression.'"
+)
+STATEMENT_R_INSENSITIVE = (
+    "section III: 'Unlike the incompatible state, the critical dilation is insensitive to r.'"
+)

@@ -111,7 +111,7 @@ class Entry:
 _ENTRIES: dict[str, Entry] = {}
 
 #: The physics modules that register families, in the order they are imported.
-TOPIC_MODULES = ("derive.geometry", "derive.energy")
+TOPIC_MODULES = ("derive.geometry", "derive.energy", "derive.elasticity")
 
 
 def quantity(name: str, topic: str, depends: Iterable[str] = ()):

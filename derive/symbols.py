@@ -113,9 +113,15 @@ STRETCH = sp.Symbol("lambda", positive=True)  # 1 + eps
 ALPHA = sp.Symbol("alpha", integer=True, nonnegative=True)  # edge index
 U = sp.Symbol("u", real=True)  # deficit 1 - ell of the ground state
 
-ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI)}
+STRAIN = _notation("strain", Domain(lower=sp.Integer(0), upper=sp.Integer(1), lower_open=True,
+                                    upper_open=True), r"|\epsilon|", "vmstrainmag",
+                   "strain magnitude: dilation +strain against compression -strain")
 
-eps, theta, ell, ell0, s0, r, n, phi = (x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI))
+ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
+                                                      STRAIN)}
+
+eps, theta, ell, ell0, s0, r, n, phi, strain = (
+    x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
 
 # Notation of derived quantities: name -> (LaTeX, macro). The emitters turn this and the
 # argument table into tex/macros.tex.
@@ -128,4 +134,17 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "ground_state_size": (r"\ell", "vmsize"),
     "ground_state_deficit": (r"1 - \ell", ""),
     "shape_index": ("s", "vmshapeindex"),
+    "critical_strain": (r"\epsilon_{*}", "vmcritstrain"),
+    "critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcritshape"),
+    "landau_alpha": (r"\alpha", "vmalpha"),
+    "landau_beta": (r"\beta", "vmbeta"),
+    "landau_gamma": (r"\gamma", "vmgamma"),
+    "landau_cubic_term": (r"e_{3}", "vmethree"),
+    "landau_quintic_term": (r"e_{5}", "vmefive"),
+    "landau_tilt": (r"\theta_{\min}^{\mathrm{L}}", "vmtiltlandau"),
+    "minimising_tilt": (r"\theta_{\min}", "vmtiltmin"),
+    "minimised_energy": (r"E_{\min}", "vmenergymin"),
+    "bulk_modulus": ("K", "vmbulk"),
+    "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
+    "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
 }

@@ -15,9 +15,9 @@ import mpmath
 import numpy as np
 import pytest
 import sympy as sp
-import vmelastic as vm
 
-from derive.forms import MPMATH_FORMS
+import vmelastic as vm
+from derive.forms import MPMATH_FORMS, ConvexRoot
 from derive.registry import DEFAULT
 
 EPS = 2.0**-53
@@ -25,11 +25,11 @@ ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
 GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
 
 TYPICAL = {"eps": (-0.5, 0.5), "theta": (-1.2, 1.2), "ell": (0.3, 1.5), "ell0": (0.1, 10.0),
-           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0)}
+           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0), "strain": (1e-3, 0.5)}
 EXTREME = {"eps": [-1 + 1e-12, -0.999999, 1e6], "theta": [1.5707963267948966, -1.5707963,
                                                          1.5, 1e-9],
            "ell": [1e-8, 1e8], "ell0": [1e-8, 1e8], "s0": [1e-6, 1e3],
-           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9]}
+           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9], "strain": [1e-12, 0.999999]}
 
 ROWS: list[tuple] = []
 
@@ -98,6 +98,8 @@ def _condition(f, args):
 
 @pytest.mark.parametrize("fam,var", list(_variants()))
 def test_generated_kernel_matches_50_digit_reference(fam, var):
+    if var.expr.atoms(ConvexRoot):
+        pytest.skip("an iterative root: checked against vertex geometry in test_elasticity.py")
     sides = _sides(fam, var)
     names, points = _points(fam, var, sides)
     symbols = [a.symbol for a in fam.free_args(var) if a.name != "n"]
@@ -111,6 +113,9 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
             got = _call(fam, var, pt, sides)
             args = [mpmath.mpf(pt[k]) for k in names]
             ref = f(*args)
+            if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)
+                assert np.isnan(got), (fam.name, pt)
+                continue
             err = abs(mpmath.mpf(got) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
             kappa = _condition(f, args) if err > ULP_BOUND else mpmath.mpf(0)
             assert err <= ULP_BOUND * (1 + kappa), (

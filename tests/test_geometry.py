@@ -7,8 +7,8 @@ import random
 import mpmath
 import numpy as np
 import pytest
-import vmelastic as vm
 
+import vmelastic as vm
 from derive import exact
 
 EPS = 2.0**-53

@@ -5,8 +5,8 @@ from __future__ import annotations
 import mpmath
 import numpy as np
 import pytest
-import vmelastic as vm
 
+import vmelastic as vm
 from derive import exact
 from derive.forms import PositiveCubicRoot
 

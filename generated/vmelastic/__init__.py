@@ -5,10 +5,23 @@ checked against a 50-digit mpmath evaluation; none imports SymPy.
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/init.py.jinja
-Derived in: derive.energy, derive.geometry
+Derived in: derive.elasticity, derive.energy, derive.geometry
 SymPy 1.14.0
 """
 
+from .elasticity import bulk_modulus
+from .elasticity import bulk_modulus_asymmetry
+from .elasticity import bulk_modulus_jump
+from .elasticity import critical_shape_index
+from .elasticity import critical_strain
+from .elasticity import landau_alpha
+from .elasticity import landau_beta
+from .elasticity import landau_cubic_term
+from .elasticity import landau_gamma
+from .elasticity import landau_quintic_term
+from .elasticity import landau_tilt
+from .elasticity import minimised_energy
+from .elasticity import minimising_tilt
 from .energy import energy
 from .energy import ground_state_deficit
 from .energy import ground_state_size
@@ -18,6 +31,19 @@ from .geometry import perimeter
 from .geometry import polygon_area
 
 __all__ = [
+    "bulk_modulus",
+    "bulk_modulus_asymmetry",
+    "bulk_modulus_jump",
+    "critical_shape_index",
+    "critical_strain",
+    "landau_alpha",
+    "landau_beta",
+    "landau_cubic_term",
+    "landau_gamma",
+    "landau_quintic_term",
+    "landau_tilt",
+    "minimised_energy",
+    "minimising_tilt",
     "energy",
     "ground_state_deficit",
     "ground_state_size",

@@ -111,3 +111,25 @@ def positive_cubic_root(p, q, c, deficit=False):
         if deficit:
             return np.where(small, 1.0 - xs, u)
         return np.where(small, xs, 1.0 - u)
+
+
+def convex_root(f, df, target, start, max_steps=200):
+    """The root t > 0 of f(t) = target for f convex on t >= 0 with f(0) = f'(0) = 0.
+
+    Newton's method from ``start`` > 0: after the first step the iterates decrease
+    monotonically to the root, so the iteration stops when every step is below four ulps of
+    t. Where target <= 0 the result is 0.
+    """
+    target, start = np.broadcast_arrays(np.asarray(target, dtype=float),
+                                        np.asarray(start, dtype=float))
+    active = target > 0.0
+    t = np.where(active, start, 0.0)
+    with np.errstate(all="ignore"):
+        for _ in range(max_steps):
+            if not active.any():
+                break
+            step = np.where(active, (f(t) - target) / df(t), 0.0)
+            step = np.where(np.isfinite(step), step, 0.0)
+            t = np.where(active, t - step, t)
+            active &= np.abs(step) > 4 * np.finfo(float).eps * np.abs(t)
+    return np.where(target > 0.0, t, 0.0)

@@ -303,6 +303,11 @@ def ground_state_size(s0, r, *, n=6):
 
 def _ground_state_size__general(s0, r, n):
     # ground_state_size, fixed: none (general form); 20 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__general_body(s0, r, n)
+
+
+def _ground_state_size__general_body(s0, r, n):
     x0 = np.tan(3.1415926535897931/n)
     x1 = np.sqrt(n)*np.sqrt(x0)
     x2 = 2*x1
@@ -312,36 +317,66 @@ def _ground_state_size__general(s0, r, n):
 
 def _ground_state_size__n3(s0, r):
     # ground_state_size, fixed: n = 3; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n3_body(s0, r)
+
+
+def _ground_state_size__n3_body(s0, r):
     x0 = 2.2795070569547775*r
     return np.where(np.greater_equal(s0, 4.559014113909555), 1, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16)))
 
 
 def _ground_state_size__n4(s0, r):
     # ground_state_size, fixed: n = 4; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n4_body(s0, r)
+
+
+def _ground_state_size__n4_body(s0, r):
     x0 = 2*r
     return np.where(np.greater_equal(s0, 4), 1, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4)))
 
 
 def _ground_state_size__n5(s0, r):
     # ground_state_size, fixed: n = 5; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n5_body(s0, r)
+
+
+def _ground_state_size__n5_body(s0, r):
     x0 = 1.9059676387669346*r
     return np.where(np.greater_equal(s0, 3.8119352775338693), 1, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17)))
 
 
 def _ground_state_size__n6(s0, r):
     # ground_state_size, fixed: n = 6; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n6_body(s0, r)
+
+
+def _ground_state_size__n6_body(s0, r):
     x0 = 1.8612097182041991*r
     return np.where(np.greater_equal(s0, 3.7224194364083982), 1, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16)))
 
 
 def _ground_state_size__n7(s0, r):
     # ground_state_size, fixed: n = 7; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n7_body(s0, r)
+
+
+def _ground_state_size__n7_body(s0, r):
     x0 = 1.8360344037225176*r
     return np.where(np.greater_equal(s0, 3.6720688074450352), 1, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17)))
 
 
 def _ground_state_size__n8(s0, r):
     # ground_state_size, fixed: n = 8; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_size__n8_body(s0, r)
+
+
+def _ground_state_size__n8_body(s0, r):
     x0 = 1.8203594422489093*r
     return np.where(np.greater_equal(s0, 3.6407188844978187), 1, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17)))
 
@@ -409,6 +444,11 @@ def ground_state_deficit(s0, r, *, n=6):
 
 def _ground_state_deficit__general(s0, r, n):
     # ground_state_deficit, fixed: none (general form); 20 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__general_body(s0, r, n)
+
+
+def _ground_state_deficit__general_body(s0, r, n):
     x0 = np.tan(3.1415926535897931/n)
     x1 = np.sqrt(n)*np.sqrt(x0)
     x2 = 2*x1
@@ -418,35 +458,65 @@ def _ground_state_deficit__general(s0, r, n):
 
 def _ground_state_deficit__n3(s0, r):
     # ground_state_deficit, fixed: n = 3; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n3_body(s0, r)
+
+
+def _ground_state_deficit__n3_body(s0, r):
     x0 = 2.2795070569547775*r
     return np.where(np.greater_equal(s0, 4.559014113909555), 0, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16), deficit=True))
 
 
 def _ground_state_deficit__n4(s0, r):
     # ground_state_deficit, fixed: n = 4; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n4_body(s0, r)
+
+
+def _ground_state_deficit__n4_body(s0, r):
     x0 = 2*r
     return np.where(np.greater_equal(s0, 4), 0, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4), deficit=True))
 
 
 def _ground_state_deficit__n5(s0, r):
     # ground_state_deficit, fixed: n = 5; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n5_body(s0, r)
+
+
+def _ground_state_deficit__n5_body(s0, r):
     x0 = 1.9059676387669346*r
     return np.where(np.greater_equal(s0, 3.8119352775338693), 0, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), deficit=True))
 
 
 def _ground_state_deficit__n6(s0, r):
     # ground_state_deficit, fixed: n = 6; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n6_body(s0, r)
+
+
+def _ground_state_deficit__n6_body(s0, r):
     x0 = 1.8612097182041991*r
     return np.where(np.greater_equal(s0, 3.7224194364083982), 0, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), deficit=True))
 
 
 def _ground_state_deficit__n7(s0, r):
     # ground_state_deficit, fixed: n = 7; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n7_body(s0, r)
+
+
+def _ground_state_deficit__n7_body(s0, r):
     x0 = 1.8360344037225176*r
     return np.where(np.greater_equal(s0, 3.6720688074450352), 0, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), deficit=True))
 
 
 def _ground_state_deficit__n8(s0, r):
     # ground_state_deficit, fixed: n = 8; 10 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _ground_state_deficit__n8_body(s0, r)
+
+
+def _ground_state_deficit__n8_body(s0, r):
     x0 = 1.8203594422489093*r
     return np.where(np.greater_equal(s0, 3.6407188844978187), 0, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), deficit=True))

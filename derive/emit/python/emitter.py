@@ -14,6 +14,7 @@ from pathlib import Path
 
 import sympy as sp
 
+from ...forms import ConvexRoot
 from ...registry import DEFAULT, Argument, Family, Registry, Variant
 from ...symbols import ARGUMENTS, Domain
 from ..staging import Staging, environment, header_lines
@@ -32,6 +33,7 @@ class Kernel:
     helpers: list[dict] = field(default_factory=list)  # nested edge-sum term functions
     ops: int = 0
     summary: str = ""
+    guarded: bool = False  # evaluates np.where branches that may be invalid where unused
 
 
 def _kernel_name(family: Family, variant: Variant) -> str:
@@ -58,11 +60,25 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
             "var": printer.doprint(bound),
             "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
             "result": printer.doprint(reduced),
-            "lower": printer.doprint(lower),
-            "upper": printer.doprint(upper),
-            "target": f"edge_sum{k}",
         })
+        helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
+                                 f"{printer.doprint(upper)})")})
         placeholders[s] = sp.Symbol(f"edge_sum{k}", real=True)
+    roots = sorted(expr.atoms(ConvexRoot), key=sp.default_sort_key)
+    for k, node in enumerate(roots):
+        fn, target, start = node.args
+        (var,), body = fn.args[0], fn.args[1]
+        for tag, part in (("f", body), ("df", sp.diff(body, var))):
+            reps, reduced = _cse(numerical_form(part), "y")
+            helpers.append({
+                "name": f"_{tag}{k}",
+                "var": printer.doprint(var),
+                "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
+                "result": printer.doprint(reduced),
+            })
+        # the Lambda becomes a name for the helper pair; target and start stay in the tree
+        # so that they share the kernel's common subexpressions
+        placeholders[node] = ConvexRoot(sp.Symbol(f"fn{k}"), target, start)
     expr = expr.xreplace(placeholders)
     reps, reduced = _cse(expr, "x")
     ops = int(sp.count_ops([b for _, b in reps] + [reduced]))
@@ -76,6 +92,7 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
         result=printer.doprint(reduced),
         helpers=helpers,
         ops=ops,
+        guarded=bool(variant.expr.atoms(sp.Piecewise)),
         summary=f"{family.name}, fixed: {fixed}; {ops} operations, {len(reps)} intermediates",
     )
 

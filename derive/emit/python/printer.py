@@ -176,6 +176,26 @@ class KernelPrinter(NumPyPrinter):
         flag = ", deficit=True" if expr.is_deficit else ""
         return f"_rt.positive_cubic_root({args}{flag})"
 
+    def _print_Max(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"{self._module_format('numpy.maximum')}({out}, {self._print(a)})"
+        return out
+
+    def _print_Min(self, expr):
+        out = self._print(expr.args[0])
+        for a in expr.args[1:]:
+            out = f"{self._module_format('numpy.minimum')}({out}, {self._print(a)})"
+        return out
+
+    def _print_ConvexRoot(self, expr):
+        fn, target, start = expr.args
+        if not isinstance(fn, sp.Symbol) or not fn.name.startswith("fn"):
+            raise ValueError("ConvexRoot must have its function lifted into helpers first")
+        k = fn.name[2:]
+        return (f"_rt.convex_root(_f{k}, _df{k}, {self._print(target)}, "
+                f"{self._print(start)})")
+
     def _print_Piecewise(self, expr):
         pieces = list(expr.args)
         if pieces[-1].cond != sp.true:

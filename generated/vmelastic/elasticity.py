@@ -1,0 +1,4622 @@
+"""vmelastic.elasticity: generated NumPy functions.
+
+This file was written by `make derive` (python -m derive); do not edit it by hand.
+Template: derive/emit/python/templates/module.py.jinja
+Derived in: derive.elasticity
+SymPy 1.14.0
+"""
+
+import numpy as np
+
+from . import _runtime as _rt
+
+__all__ = ["critical_strain", "minimised_energy", "bulk_modulus", "bulk_modulus_asymmetry", "bulk_modulus_jump", "critical_shape_index", "landau_alpha", "landau_beta", "landau_cubic_term", "landau_gamma", "landau_quintic_term", "landau_tilt", "minimising_tilt"]
+
+
+def critical_strain(s0, r, *, n=6):
+    r"""Critical strain eps*(s0, r; n) where alpha changes sign.
+    
+    .. math::
+    
+        \epsilon_{*} = \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    eps* = s0/(s0*(n) ell) - 1 with ell the ground-state size: positive (dilation) in the
+    compatible regime, where it is s0/s0* - 1 and independent of r; negative (compression)
+    in the incompatible regime, where it depends on r through ell and tends to 0 as r grows.
+    Evaluated without cancellation: see derive/elasticity.py. The same for every orientation
+    phi. For n without a closed form, s0*(n) is computed at run time and its rounding adds
+    an absolute error of about one ulp of 1 + eps*.
+    Paper: eq. (11), eq:criticalstrain (for the hexagon; general n here).
+    Derived in: derive.elasticity.
+    """
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 10:
+        return _rt.finish(_critical_strain__n10(s0, r), s0, r)
+    if n == 12:
+        return _rt.finish(_critical_strain__n12(s0, r), s0, r)
+    if n == 3:
+        return _rt.finish(_critical_strain__n3(s0, r), s0, r)
+    if n == 4:
+        return _rt.finish(_critical_strain__n4(s0, r), s0, r)
+    if n == 5:
+        return _rt.finish(_critical_strain__n5(s0, r), s0, r)
+    if n == 6:
+        return _rt.finish(_critical_strain__n6(s0, r), s0, r)
+    if n == 7:
+        return _rt.finish(_critical_strain__n7(s0, r), s0, r)
+    if n == 8:
+        return _rt.finish(_critical_strain__n8(s0, r), s0, r)
+    return _rt.finish(_critical_strain__general(s0, r, n), s0, r)
+
+
+def _critical_strain__general(s0, r, n):
+    # critical_strain, fixed: none (general form); 36 operations, 11 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__general_body(s0, r, n)
+
+
+def _critical_strain__general_body(s0, r, n):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = -s0 + x4
+    x6 = -x5
+    x7 = 1/(x0*x2)
+    x8 = n*r*x1
+    x9 = r*x3
+    x10 = _rt.positive_cubic_root(2*x8 - 1, -s0*x9, -x6*x9, deficit=True)
+    return np.where(np.greater_equal(s0, x4), ((1/2))*x6*x7, x5*x7*(x10 - 2)/(2*x10**2 - 6*x10 + 4*x8 + 4))
+
+
+def _critical_strain__n3(s0, r):
+    # critical_strain, fixed: n = 3; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n3_body(s0, r)
+
+
+def _critical_strain__n3_body(s0, r):
+    x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x1 = 2.2795070569547775*r
+    x2 = _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 4.559014113909555), 0.2193456688254154*x0, -0.43869133765083079*x0*(x2 - 2)/(20.784609690826528*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n4(s0, r):
+    # critical_strain, fixed: n = 4; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n4_body(s0, r)
+
+
+def _critical_strain__n4_body(s0, r):
+    x0 = s0 - 4
+    x1 = 2*r
+    x2 = _rt.positive_cubic_root(8*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 4), ((1/4))*s0 - 1, -(1/2)*x0*(x2 - 2)/(16*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n5(s0, r):
+    # critical_strain, fixed: n = 5; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n5_body(s0, r)
+
+
+def _critical_strain__n5_body(s0, r):
+    x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x1 = 1.9059676387669346*r
+    x2 = _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.8119352775338693), 0.26233393990019416*x0, -0.52466787980038831*x0*(x2 - 2)/(14.530850560107218*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n6(s0, r):
+    # critical_strain, fixed: n = 6; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n6_body(s0, r)
+
+
+def _critical_strain__n6_body(s0, r):
+    x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x1 = 1.8612097182041991*r
+    x2 = _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.7224194364083982), 0.2686424829558855*x0, -0.537284965911771*x0*(x2 - 2)/(13.856406460551018*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n7(s0, r):
+    # critical_strain, fixed: n = 7; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n7_body(s0, r)
+
+
+def _critical_strain__n7_body(s0, r):
+    x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x1 = 1.8360344037225176*r
+    x2 = _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 0.27232605172662422*x0, -0.54465210345324844*x0*(x2 - 2)/(13.484089326610802*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n8(s0, r):
+    # critical_strain, fixed: n = 8; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n8_body(s0, r)
+
+
+def _critical_strain__n8_body(s0, r):
+    x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x1 = 1.8203594422489093*r
+    x2 = _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.6407188844978187), 0.27467102836695251*x0, -0.54934205673390502*x0*(x2 - 2)/(13.254833995939041*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n10(s0, r):
+    # critical_strain, fixed: n = 10; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n10_body(s0, r)
+
+
+def _critical_strain__n10_body(s0, r):
+    x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x1 = 1.8025529013954247*r
+    x2 = _rt.positive_cubic_root(6.4983939246581262*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.6051058027908494), 0.27738436947560929*x0, -0.55476873895121859*x0*(x2 - 2)/(12.996787849316252*r + 2*x2**2 - 6*x2 + 4))
+
+
+def _critical_strain__n12(s0, r):
+    # critical_strain, fixed: n = 12; 23 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _critical_strain__n12_body(s0, r)
+
+
+def _critical_strain__n12_body(s0, r):
+    x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x1 = 1.7931509443361071*r
+    x2 = _rt.positive_cubic_root(6.4307806183469447*r - 1, -s0*x1, -x0*x1, deficit=True)
+    return np.where(np.greater_equal(s0, 3.5863018886722142), 0.27883876791260265*x0, -0.55767753582520529*x0*(x2 - 2)/(12.861561236693889*r + 2*x2**2 - 6*x2 + 4))
+
+
+def minimised_energy(eps, s0, r, *, n=6):
+    r"""Energy minimised over the tilt, E(eps) = min_theta E(eps, theta).
+    
+    .. math::
+    
+        E_{\min} = \begin{cases} 2 n r \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + \frac{\left(\left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1\right)^{2}}{2} & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon > \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon > \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\\frac{\left(\left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1\right)^{2}}{2} & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state size,
+    for every n and orientation (the tilt removes all perimeter tension below eps* and none
+    above).
+    Paper: eq. (5).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 10:
+        return _rt.finish(_minimised_energy__n10(eps, s0, r), eps, s0, r)
+    if n == 12:
+        return _rt.finish(_minimised_energy__n12(eps, s0, r), eps, s0, r)
+    if n == 3:
+        return _rt.finish(_minimised_energy__n3(eps, s0, r), eps, s0, r)
+    if n == 4:
+        return _rt.finish(_minimised_energy__n4(eps, s0, r), eps, s0, r)
+    if n == 5:
+        return _rt.finish(_minimised_energy__n5(eps, s0, r), eps, s0, r)
+    if n == 6:
+        return _rt.finish(_minimised_energy__n6(eps, s0, r), eps, s0, r)
+    if n == 7:
+        return _rt.finish(_minimised_energy__n7(eps, s0, r), eps, s0, r)
+    if n == 8:
+        return _rt.finish(_minimised_energy__n8(eps, s0, r), eps, s0, r)
+    return _rt.finish(_minimised_energy__general(eps, s0, r, n), eps, s0, r)
+
+
+def _minimised_energy__general(eps, s0, r, n):
+    # minimised_energy, fixed: none (general form); 53 operations, 20 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__general_body(eps, s0, r, n)
+
+
+def _minimised_energy__general_body(eps, s0, r, n):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = np.greater_equal(s0, x4)
+    x6 = n*r*x1
+    x7 = 2*x6
+    x8 = x7 - 1
+    x9 = r*x3
+    x10 = -s0*x9
+    x11 = -s0 + x4
+    x12 = -x11
+    x13 = -x12*x9
+    x14 = np.where(x5, 1, _rt.positive_cubic_root(x8, x10, x13)**2)
+    x15 = ((1/2))*(x14*(eps + 1)**2 - 1)**2
+    x16 = 1/(x0*x2)
+    x17 = ((1/2))*x12*x16
+    x18 = _rt.positive_cubic_root(x8, x10, x13, deficit=True)
+    x19 = x11*x16*(x18 - 2)/(2*x18**2 - 6*x18 + 4*x6 + 4)
+    return np.where(np.where(x5, np.greater(eps, x17), np.greater(eps, x19)), x14*x7*(eps - np.where(x5, x17, x19))**2 + x15, x15)
+
+
+def _minimised_energy__n3(eps, s0, r):
+    # minimised_energy, fixed: n = 3; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n3_body(eps, s0, r)
+
+
+def _minimised_energy__n3_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r
+    x2 = x1 - 1
+    x3 = 2.2795070569547775*r
+    x4 = -s0*x3
+    x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.2193456688254154*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.43869133765083079*x5*(x10 - 2)/(20.784609690826528*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n4(eps, s0, r):
+    # minimised_energy, fixed: n = 4; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n4_body(eps, s0, r)
+
+
+def _minimised_energy__n4_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r
+    x2 = x1 - 1
+    x3 = 2*r
+    x4 = -s0*x3
+    x5 = s0 - 4
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = ((1/4))*s0 - 1
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -(1/2)*x5*(x10 - 2)/(16*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n5(eps, s0, r):
+    # minimised_energy, fixed: n = 5; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n5_body(eps, s0, r)
+
+
+def _minimised_energy__n5_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r
+    x2 = x1 - 1
+    x3 = 1.9059676387669346*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.26233393990019416*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.52466787980038831*x5*(x10 - 2)/(14.530850560107218*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n6(eps, s0, r):
+    # minimised_energy, fixed: n = 6; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n6_body(eps, s0, r)
+
+
+def _minimised_energy__n6_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r
+    x2 = x1 - 1
+    x3 = 1.8612097182041991*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.2686424829558855*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.537284965911771*x5*(x10 - 2)/(13.856406460551018*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n7(eps, s0, r):
+    # minimised_energy, fixed: n = 7; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n7_body(eps, s0, r)
+
+
+def _minimised_energy__n7_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r
+    x2 = x1 - 1
+    x3 = 1.8360344037225176*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.27232605172662422*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.54465210345324844*x5*(x10 - 2)/(13.484089326610802*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n8(eps, s0, r):
+    # minimised_energy, fixed: n = 8; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n8_body(eps, s0, r)
+
+
+def _minimised_energy__n8_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r
+    x2 = x1 - 1
+    x3 = 1.8203594422489093*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.27467102836695251*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.54934205673390502*x5*(x10 - 2)/(13.254833995939041*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n10(eps, s0, r):
+    # minimised_energy, fixed: n = 10; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n10_body(eps, s0, r)
+
+
+def _minimised_energy__n10_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r
+    x2 = x1 - 1
+    x3 = 1.8025529013954247*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.27738436947560929*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.55476873895121859*x5*(x10 - 2)/(12.996787849316252*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def _minimised_energy__n12(eps, s0, r):
+    # minimised_energy, fixed: n = 12; 40 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimised_energy__n12_body(eps, s0, r)
+
+
+def _minimised_energy__n12_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r
+    x2 = x1 - 1
+    x3 = 1.7931509443361071*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x6 = -x3*x5
+    x7 = np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2)
+    x8 = ((1/2))*(x7*(eps + 1)**2 - 1)**2
+    x9 = 0.27883876791260265*x5
+    x10 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x11 = -0.55767753582520529*x5*(x10 - 2)/(12.861561236693889*r + 2*x10**2 - 6*x10 + 4)
+    return np.where(np.where(x0, np.greater(eps, x9), np.greater(eps, x11)), x1*x7*(eps - np.where(x0, x9, x11))**2 + x8, x8)
+
+
+def bulk_modulus(eps, s0, r, *, n=6):
+    r"""Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2.
+    
+    .. math::
+    
+        K = \begin{cases} 2 n r \tan{\left(\frac{\pi}{n} \right)} + 3 \left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon > \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon > \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\3 \left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1 & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Minimisation before differentiation. Rigid branch eps > eps*: 3*ell**2*(eps + 1)**2 +
+    2*n*r*tan(pi/n) - 1; floppy branch eps <= eps*: 3*ell**2*(eps + 1)**2 - 1 (the value at
+    eps* itself), with ell the ground-state size. The jump at eps* is r s0*(n)^2/2.
+    Paper: eq. (8), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 10:
+        return _rt.finish(_bulk_modulus__n10(eps, s0, r), eps, s0, r)
+    if n == 12:
+        return _rt.finish(_bulk_modulus__n12(eps, s0, r), eps, s0, r)
+    if n == 3:
+        return _rt.finish(_bulk_modulus__n3(eps, s0, r), eps, s0, r)
+    if n == 4:
+        return _rt.finish(_bulk_modulus__n4(eps, s0, r), eps, s0, r)
+    if n == 5:
+        return _rt.finish(_bulk_modulus__n5(eps, s0, r), eps, s0, r)
+    if n == 6:
+        return _rt.finish(_bulk_modulus__n6(eps, s0, r), eps, s0, r)
+    if n == 7:
+        return _rt.finish(_bulk_modulus__n7(eps, s0, r), eps, s0, r)
+    if n == 8:
+        return _rt.finish(_bulk_modulus__n8(eps, s0, r), eps, s0, r)
+    return _rt.finish(_bulk_modulus__general(eps, s0, r, n), eps, s0, r)
+
+
+def _bulk_modulus__general(eps, s0, r, n):
+    # bulk_modulus, fixed: none (general form); 47 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__general_body(eps, s0, r, n)
+
+
+def _bulk_modulus__general_body(eps, s0, r, n):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = np.greater_equal(s0, x4)
+    x6 = n*r*x1
+    x7 = 2*x6 - 1
+    x8 = r*x3
+    x9 = -s0*x8
+    x10 = -s0 + x4
+    x11 = -x10
+    x12 = -x11*x8
+    x13 = 3*(eps + 1)**2*np.where(x5, 1, _rt.positive_cubic_root(x7, x9, x12)**2)
+    x14 = 1/(x0*x2)
+    x15 = _rt.positive_cubic_root(x7, x9, x12, deficit=True)
+    return np.where(np.where(x5, np.greater(eps, ((1/2))*x11*x14), np.greater(eps, x10*x14*(x15 - 2)/(2*x15**2 - 6*x15 + 4*x6 + 4))), x13 + x7, x13 - 1)
+
+
+def _bulk_modulus__n3(eps, s0, r):
+    # bulk_modulus, fixed: n = 3; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n3_body(eps, s0, r)
+
+
+def _bulk_modulus__n3_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.2193456688254154*x4), np.greater(eps, -0.43869133765083079*x4*(x7 - 2)/(20.784609690826528*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n4(eps, s0, r):
+    # bulk_modulus, fixed: n = 4; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n4_body(eps, s0, r)
+
+
+def _bulk_modulus__n4_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, ((1/4))*s0 - 1), np.greater(eps, -(1/2)*x4*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n5(eps, s0, r):
+    # bulk_modulus, fixed: n = 5; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n5_body(eps, s0, r)
+
+
+def _bulk_modulus__n5_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.26233393990019416*x4), np.greater(eps, -0.52466787980038831*x4*(x7 - 2)/(14.530850560107218*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n6(eps, s0, r):
+    # bulk_modulus, fixed: n = 6; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n6_body(eps, s0, r)
+
+
+def _bulk_modulus__n6_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.2686424829558855*x4), np.greater(eps, -0.537284965911771*x4*(x7 - 2)/(13.856406460551018*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n7(eps, s0, r):
+    # bulk_modulus, fixed: n = 7; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n7_body(eps, s0, r)
+
+
+def _bulk_modulus__n7_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.27232605172662422*x4), np.greater(eps, -0.54465210345324844*x4*(x7 - 2)/(13.484089326610802*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n8(eps, s0, r):
+    # bulk_modulus, fixed: n = 8; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n8_body(eps, s0, r)
+
+
+def _bulk_modulus__n8_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.27467102836695251*x4), np.greater(eps, -0.54934205673390502*x4*(x7 - 2)/(13.254833995939041*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n10(eps, s0, r):
+    # bulk_modulus, fixed: n = 10; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n10_body(eps, s0, r)
+
+
+def _bulk_modulus__n10_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.27738436947560929*x4), np.greater(eps, -0.55476873895121859*x4*(x7 - 2)/(12.996787849316252*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def _bulk_modulus__n12(eps, s0, r):
+    # bulk_modulus, fixed: n = 12; 34 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus__n12_body(eps, s0, r)
+
+
+def _bulk_modulus__n12_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = 3*(eps + 1)**2*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+    x7 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return np.where(np.where(x0, np.greater(eps, 0.27883876791260265*x4), np.greater(eps, -0.55767753582520529*x4*(x7 - 2)/(12.861561236693889*r + 2*x7**2 - 6*x7 + 4))), x1 + x6, x6 - 1)
+
+
+def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
+    r"""Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|).
+    
+    .. math::
+    
+        \Delta K = 2 n r \left(\begin{cases} 1 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, |\epsilon| > \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, |\epsilon| > \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\0 & \text{otherwise} \end{cases} - \begin{cases} 1 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, |\epsilon| < - \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, |\epsilon| < - \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\0 & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 12 |\epsilon| \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right)
+    
+    Parameters
+    ----------
+    strain : float or array_like
+        strain magnitude: dilation +strain against compression -strain.
+        Domain: (0, 1).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies between
+    -|eps| and +|eps|.
+    Paper: section III, Fig. 2 C.
+    Derived in: derive.elasticity.
+    """
+    strain = _rt.real("strain", strain, lower=0.0, lower_open=True, upper=1.0, upper_open=True, allowed="(0, 1)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 10:
+        return _rt.finish(_bulk_modulus_asymmetry__n10(strain, s0, r), strain, s0, r)
+    if n == 12:
+        return _rt.finish(_bulk_modulus_asymmetry__n12(strain, s0, r), strain, s0, r)
+    if n == 3:
+        return _rt.finish(_bulk_modulus_asymmetry__n3(strain, s0, r), strain, s0, r)
+    if n == 4:
+        return _rt.finish(_bulk_modulus_asymmetry__n4(strain, s0, r), strain, s0, r)
+    if n == 5:
+        return _rt.finish(_bulk_modulus_asymmetry__n5(strain, s0, r), strain, s0, r)
+    if n == 6:
+        return _rt.finish(_bulk_modulus_asymmetry__n6(strain, s0, r), strain, s0, r)
+    if n == 7:
+        return _rt.finish(_bulk_modulus_asymmetry__n7(strain, s0, r), strain, s0, r)
+    if n == 8:
+        return _rt.finish(_bulk_modulus_asymmetry__n8(strain, s0, r), strain, s0, r)
+    return _rt.finish(_bulk_modulus_asymmetry__general(strain, s0, r, n), strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__general(strain, s0, r, n):
+    # bulk_modulus_asymmetry, fixed: none (general form); 50 operations, 18 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__general_body(strain, s0, r, n)
+
+
+def _bulk_modulus_asymmetry__general_body(strain, s0, r, n):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = np.greater_equal(s0, x4)
+    x6 = n*r*x1
+    x7 = 2*x6
+    x8 = x7 - 1
+    x9 = r*x3
+    x10 = -s0*x9
+    x11 = -s0 + x4
+    x12 = -x11
+    x13 = -x12*x9
+    x14 = 1/(x0*x2)
+    x15 = ((1/2))*x12*x14
+    x16 = _rt.positive_cubic_root(x8, x10, x13, deficit=True)
+    x17 = x11*x14*(x16 - 2)/(2*x16**2 - 6*x16 + 4*x6 + 4)
+    return 12*strain*np.where(x5, 1, _rt.positive_cubic_root(x8, x10, x13)**2) + x7*(np.where(np.where(x5, np.greater(strain, x15), np.greater(strain, x17)), 1, 0) - np.where(np.where(x5, np.less(strain, -x15), np.less(strain, -x17)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n3(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 3; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n3_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r
+    x2 = x1 - 1
+    x3 = 2.2795070569547775*r
+    x4 = -s0*x3
+    x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x6 = -x3*x5
+    x7 = 0.2193456688254154*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.43869133765083079*x5*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n4(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 4; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n4_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n4_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r
+    x2 = x1 - 1
+    x3 = 2*r
+    x4 = -s0*x3
+    x5 = s0 - 4
+    x6 = -x3*x5
+    x7 = ((1/4))*s0 - 1
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -(1/2)*x5*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n5(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 5; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n5_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r
+    x2 = x1 - 1
+    x3 = 1.9059676387669346*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x6 = -x3*x5
+    x7 = 0.26233393990019416*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.52466787980038831*x5*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n6(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 6; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n6_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r
+    x2 = x1 - 1
+    x3 = 1.8612097182041991*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x6 = -x3*x5
+    x7 = 0.2686424829558855*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.537284965911771*x5*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n7(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 7; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n7_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r
+    x2 = x1 - 1
+    x3 = 1.8360344037225176*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x6 = -x3*x5
+    x7 = 0.27232605172662422*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.54465210345324844*x5*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n8(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 8; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n8_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r
+    x2 = x1 - 1
+    x3 = 1.8203594422489093*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x6 = -x3*x5
+    x7 = 0.27467102836695251*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.54934205673390502*x5*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n10(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 10; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n10_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r
+    x2 = x1 - 1
+    x3 = 1.8025529013954247*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x6 = -x3*x5
+    x7 = 0.27738436947560929*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.55476873895121859*x5*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def _bulk_modulus_asymmetry__n12(strain, s0, r):
+    # bulk_modulus_asymmetry, fixed: n = 12; 37 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _bulk_modulus_asymmetry__n12_body(strain, s0, r)
+
+
+def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r
+    x2 = x1 - 1
+    x3 = 1.7931509443361071*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x6 = -x3*x5
+    x7 = 0.27883876791260265*x5
+    x8 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x9 = -0.55767753582520529*x5*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4)
+    return 12*strain*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x6)**2) + x1*(np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0) - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0))
+
+
+def bulk_modulus_jump(r, *, n=6):
+    r"""Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-).
+    
+    .. math::
+    
+        \Delta K_{*} = 2 n r \tan{\left(\frac{\pi}{n} \right)}
+    
+    Parameters
+    ----------
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 switched on
+    (dilation, compatible regime) or off (compression, incompatible regime).
+    Paper: section III (the discontinuity of K).
+    Derived in: derive.elasticity.
+    """
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if n == 10:
+        return _rt.finish(_bulk_modulus_jump__n10(r), r)
+    if n == 12:
+        return _rt.finish(_bulk_modulus_jump__n12(r), r)
+    if n == 3:
+        return _rt.finish(_bulk_modulus_jump__n3(r), r)
+    if n == 4:
+        return _rt.finish(_bulk_modulus_jump__n4(r), r)
+    if n == 5:
+        return _rt.finish(_bulk_modulus_jump__n5(r), r)
+    if n == 6:
+        return _rt.finish(_bulk_modulus_jump__n6(r), r)
+    if n == 7:
+        return _rt.finish(_bulk_modulus_jump__n7(r), r)
+    if n == 8:
+        return _rt.finish(_bulk_modulus_jump__n8(r), r)
+    return _rt.finish(_bulk_modulus_jump__general(r, n), r)
+
+
+def _bulk_modulus_jump__general(r, n):
+    # bulk_modulus_jump, fixed: none (general form); 5 operations, 0 intermediates
+    return 2*n*r*np.tan(3.1415926535897931/n)
+
+
+def _bulk_modulus_jump__n3(r):
+    # bulk_modulus_jump, fixed: n = 3; 1 operations, 0 intermediates
+    return 10.392304845413264*r
+
+
+def _bulk_modulus_jump__n4(r):
+    # bulk_modulus_jump, fixed: n = 4; 1 operations, 0 intermediates
+    return 8*r
+
+
+def _bulk_modulus_jump__n5(r):
+    # bulk_modulus_jump, fixed: n = 5; 1 operations, 0 intermediates
+    return 7.2654252800536092*r
+
+
+def _bulk_modulus_jump__n6(r):
+    # bulk_modulus_jump, fixed: n = 6; 1 operations, 0 intermediates
+    return 6.9282032302755088*r
+
+
+def _bulk_modulus_jump__n7(r):
+    # bulk_modulus_jump, fixed: n = 7; 1 operations, 0 intermediates
+    return 6.7420446633054008*r
+
+
+def _bulk_modulus_jump__n8(r):
+    # bulk_modulus_jump, fixed: n = 8; 1 operations, 0 intermediates
+    return 6.6274169979695206*r
+
+
+def _bulk_modulus_jump__n10(r):
+    # bulk_modulus_jump, fixed: n = 10; 1 operations, 0 intermediates
+    return 6.4983939246581262*r
+
+
+def _bulk_modulus_jump__n12(r):
+    # bulk_modulus_jump, fixed: n = 12; 1 operations, 0 intermediates
+    return 6.4307806183469447*r
+
+
+def critical_shape_index(eps, ell=1.0, *, n=6):
+    r"""Effective critical shape index s0crit = s0*(n) ell (1 + eps), from alpha = 0.
+    
+    .. math::
+    
+        s_0^{\mathrm{critical}} = 2 \ell \sqrt{n} \left(\epsilon + 1\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    ell : float or array_like, default 1.0
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        A scalar integer (not an array).
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    The target shape index at which alpha vanishes for a cell of size ell under strain eps;
+    the paper sets ell = 1 (the default) for curved tissues.
+    Paper: eq. (14), eq:curvedcriticalshape.
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    return _rt.finish(_critical_shape_index__general(eps, ell, n), eps, ell)
+
+
+def _critical_shape_index__general(eps, ell, n):
+    # critical_shape_index, fixed: none (general form); 11 operations, 0 intermediates
+    return 2*ell*np.sqrt(n)*(eps + 1)*np.sqrt(np.tan(3.1415926535897931/n))
+
+
+def landau_alpha(eps, s0, r, *, n=6, phi=None):
+    r"""Landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    
+    .. math::
+    
+        \alpha = \frac{3 n r \left(\epsilon + 1\right) \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}{2}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
+    state size ell(s0, r; n). Independent of the orientation phi except for n in [4], where
+    harmonics cos(k phi) (k a multiple of n) enter; closed forms are emitted for those n
+    with phi as an argument. The general form (symbolic n) is used for every n without a
+    closed form; it is exact for those n. Near eps* the tension p0 - s0 is evaluated as s0*
+    ell (eps - eps*), so the coefficient keeps its relative accuracy.
+    Paper: eq. (10), eq:landauparameter.
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_alpha__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_alpha__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_alpha__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_alpha__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_alpha__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_alpha__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_alpha__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_alpha__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_alpha__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_alpha__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_alpha__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_alpha__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_alpha__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_alpha__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_alpha__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_alpha__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_alpha__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_alpha__general(eps, s0, r, n, phi):
+    # landau_alpha, fixed: none (general form); 47 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__general_body(eps, s0, r, n, phi)
+
+
+def _landau_alpha__general_body(eps, s0, r, n, phi):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = -s0 + x4
+    x6 = -x5
+    x7 = 1/(x0*x2)
+    x8 = np.greater_equal(s0, x4)
+    x9 = n*r*x1
+    x10 = 2*x9 - 1
+    x11 = r*x3
+    x12 = -s0*x11
+    x13 = -x11*x6
+    x14 = _rt.positive_cubic_root(x10, x12, x13, deficit=True)
+    return ((3/2))*x9*(eps + 1)*(eps - np.where(x8, ((1/2))*x6*x7, x5*x7*(x14 - 2)/(2*x14**2 - 6*x14 + 4*x9 + 4)))*np.where(x8, 1, _rt.positive_cubic_root(x10, x12, x13)**2)
+
+
+def _landau_alpha__n3(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 3; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n3_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 7.794228634059948*r*(eps + 1)*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x6 - 2)/(20.784609690826528*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n3_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 3, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n3_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n3_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 7.794228634059948*r*(eps + 1)*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x6 - 2)/(20.784609690826528*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n4(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 4; 36 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n4_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n4_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4)
+    x1 = s0 - 4
+    x2 = 8*r - 1
+    x3 = 2*r
+    x4 = -s0*x3
+    x5 = -x1*x3
+    x6 = _rt.positive_cubic_root(x2, x4, x5, deficit=True)
+    return x3*(eps + 1)*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x1*(x6 - 2)/(16*r + 2*x6**2 - 6*x6 + 4)))*(np.cos(4*phi) + 3)*np.where(x0, 1, _rt.positive_cubic_root(x2, x4, x5)**2)
+
+
+def _landau_alpha__n4_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 4, phi = default; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n4_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n4_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = s0 - 4
+    x2 = 8*r
+    x3 = x2 - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    return x2*(eps + 1)*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x1*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x3, x5, x6)**2)
+
+
+def _landau_alpha__n5(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 5; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n5_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n5_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.4490689600402069*r*(eps + 1)*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x6 - 2)/(14.530850560107218*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n5_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 5, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n5_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n5_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.4490689600402069*r*(eps + 1)*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x6 - 2)/(14.530850560107218*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n6(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 6; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n6_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.196152422706632*r*(eps + 1)*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x6 - 2)/(13.856406460551018*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n6_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 6, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n6_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n6_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.196152422706632*r*(eps + 1)*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x6 - 2)/(13.856406460551018*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n7(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 7; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n7_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n7_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.0565334974790508*r*(eps + 1)*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x6 - 2)/(13.484089326610802*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n7_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 7, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n7_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n7_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 5.0565334974790508*r*(eps + 1)*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x6 - 2)/(13.484089326610802*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n8(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 8; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n8_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n8_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.9705627484771409*r*(eps + 1)*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x6 - 2)/(13.254833995939041*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n8_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 8, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n8_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n8_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.9705627484771409*r*(eps + 1)*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x6 - 2)/(13.254833995939041*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n10(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 10; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n10_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n10_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.8737954434935951*r*(eps + 1)*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x6 - 2)/(12.996787849316252*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n10_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 10, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n10_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n10_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.8737954434935951*r*(eps + 1)*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x6 - 2)/(12.996787849316252*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n12(eps, s0, r, phi):
+    # landau_alpha, fixed: n = 12; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n12_body(eps, s0, r, phi)
+
+
+def _landau_alpha__n12_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.8230854637602087*r*(eps + 1)*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x6 - 2)/(12.861561236693889*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def _landau_alpha__n12_phidefault(eps, s0, r):
+    # landau_alpha, fixed: n = 12, phi = default; 33 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_alpha__n12_phidefault_body(eps, s0, r)
+
+
+def _landau_alpha__n12_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 4.8230854637602087*r*(eps + 1)*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x6 - 2)/(12.861561236693889*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)
+
+
+def landau_beta(eps, s0, r, *, n=6, phi=None):
+    r"""Landau coefficient beta (theta^4 term beta/4 theta^4).
+    
+    .. math::
+    
+        \beta = \frac{r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right)}{128}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
+    state size ell(s0, r; n). Independent of the orientation phi except for n in [3, 4, 6,
+    8], where harmonics cos(k phi) (k a multiple of n) enter; closed forms are emitted for
+    those n with phi as an argument. The general form (symbolic n) is used for every n
+    without a closed form; it is exact for those n. Near eps* the tension p0 - s0 is
+    evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative accuracy.
+    Paper: section IV, beta (see ERRATA.md).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_beta__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_beta__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_beta__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_beta__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_beta__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_beta__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_beta__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_beta__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_beta__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_beta__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_beta__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_beta__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_beta__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_beta__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_beta__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_beta__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_beta__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_beta__general(eps, s0, r, n, phi):
+    # landau_beta, fixed: none (general form); 51 operations, 19 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__general_body(eps, s0, r, n, phi)
+
+
+def _landau_beta__general_body(eps, s0, r, n, phi):
+    x0 = eps + 1
+    x1 = np.sqrt(n)
+    x2 = np.tan(3.1415926535897931/n)
+    x3 = np.sqrt(x2)
+    x4 = x1*x3
+    x5 = 2*x4
+    x6 = np.greater_equal(s0, x5)
+    x7 = n*x2
+    x8 = r*x7
+    x9 = 2*x8 - 1
+    x10 = r*x4
+    x11 = -s0*x10
+    x12 = -s0 + x5
+    x13 = -x12
+    x14 = -x10*x13
+    x15 = np.where(x6, 1, _rt.positive_cubic_root(x9, x11, x14))
+    x16 = x15*x7
+    x17 = 1/(x1*x3)
+    x18 = _rt.positive_cubic_root(x9, x11, x14, deficit=True)
+    return ((1/128))*r*x0*x15*(36*x0*x16 + 226*x16*(eps - np.where(x6, ((1/2))*x13*x17, x12*x17*(x18 - 2)/(2*x18**2 - 6*x18 + 4*x8 + 4))))
+
+
+def _landau_beta__n3(eps, s0, r, phi):
+    # landau_beta, fixed: n = 3; 41 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n3_body(eps, s0, r, phi)
+
+
+def _landau_beta__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = x6*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4)))
+    return ((1/128))*r*x7*(187.06148721743875*x7 + 249.41531628991834*x9*np.cos(6*phi) + 1174.3304475316988*x9)
+
+
+def _landau_beta__n3_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 3, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n3_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n3_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(924.9151312417805*x6*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4))) + 187.06148721743875*x7)
+
+
+def _landau_beta__n4(eps, s0, r, phi):
+    # landau_beta, fixed: n = 4; 56 operations, 11 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n4_body(eps, s0, r, phi)
+
+
+def _landau_beta__n4_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = np.cos(4*phi)
+    x9 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x10 = eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x4*(x9 - 2)/(16*r + 2*x9**2 - 6*x9 + 4))
+    return -(1/192)*r*x7*(16*x10*x6*x8 + 60*x10*x6*np.cos(8*phi) - 1356*x10*x6 - 24*x7*x8**2 - 144*x7*x8 - 216*x7)
+
+
+def _landau_beta__n4_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 4, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n4_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n4_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/3))*r*x7*(20*x6*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x4*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4))) + 6*x7)
+
+
+def _landau_beta__n5(eps, s0, r, phi):
+    # landau_beta, fixed: n = 5; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n5_body(eps, s0, r, phi)
+
+
+def _landau_beta__n5_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(820.99305664605777*x6*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))) + 130.77765504096496*x7)
+
+
+def _landau_beta__n5_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 5, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n5_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n5_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(820.99305664605777*x6*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))) + 130.77765504096496*x7)
+
+
+def _landau_beta__n6(eps, s0, r, phi):
+    # landau_beta, fixed: n = 6; 41 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n6_body(eps, s0, r, phi)
+
+
+def _landau_beta__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = x6*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4)))
+    return ((1/128))*r*x7*(124.70765814495917*x7 + 166.27687752661222*x9*np.cos(6*phi) + 782.88696502113248*x9)
+
+
+def _landau_beta__n6_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 6, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n6_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n6_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(616.61008749452037*x6*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4))) + 124.70765814495917*x7)
+
+
+def _landau_beta__n7(eps, s0, r, phi):
+    # landau_beta, fixed: n = 7; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n7_body(eps, s0, r, phi)
+
+
+def _landau_beta__n7_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(761.85104695351026*x6*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 121.35680393949721*x7)
+
+
+def _landau_beta__n7_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 7, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n7_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n7_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(761.85104695351026*x6*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 121.35680393949721*x7)
+
+
+def _landau_beta__n8(eps, s0, r, phi):
+    # landau_beta, fixed: n = 8; 43 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n8_body(eps, s0, r, phi)
+
+
+def _landau_beta__n8_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4))
+    return -(1/64)*r*x7*(16.5685424949238*x6*x9*np.cos(8*phi) - 374.4490603852779*x6*x9 - 59.64675298172569*x7)
+
+
+def _landau_beta__n8_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 8, phi = default; 37 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n8_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n8_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((9/16))*r*x7*(9.9411254969542817*x6*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4))) + 1.6568542494923801*x7)
+
+
+def _landau_beta__n10(eps, s0, r, phi):
+    # landau_beta, fixed: n = 10; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n10_body(eps, s0, r, phi)
+
+
+def _landau_beta__n10_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(734.31851348636826*x6*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))) + 116.97109064384628*x7)
+
+
+def _landau_beta__n10_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 10, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n10_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n10_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/128))*r*x7*(734.31851348636826*x6*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))) + 116.97109064384628*x7)
+
+
+def _landau_beta__n12(eps, s0, r, phi):
+    # landau_beta, fixed: n = 12; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n12_body(eps, s0, r, phi)
+
+
+def _landau_beta__n12_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/64))*r*x7*(363.33910493660238*x6*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 57.877025565122501*x7)
+
+
+def _landau_beta__n12_phidefault(eps, s0, r):
+    # landau_beta, fixed: n = 12, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_beta__n12_phidefault_body(eps, s0, r)
+
+
+def _landau_beta__n12_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/64))*r*x7*(363.33910493660238*x6*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 57.877025565122501*x7)
+
+
+def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
+    r"""Coefficient of theta^3 in the energy (odd order).
+    
+    .. math::
+    
+        e_{3} = 0
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
+    state size ell(s0, r; n). Odd order 3: zero for every n except n in [3, 4, 6]; for those
+    it is proportional to sin(k phi) harmonics (k the multiples of n up to 6), so it
+    vanishes at phi = 0 and at the main-text orientation phi = pi/2, and not for a general
+    orientation: there the Landau energy has an odd term. The general form (symbolic n) is
+    used for every n without a closed form; it is exact for those n. Near eps* the tension
+    p0 - s0 is evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative
+    accuracy.
+    Paper: section IV (the paper's expansion has no odd terms).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_cubic_term__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_cubic_term__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_cubic_term__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_cubic_term__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_cubic_term__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_cubic_term__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_cubic_term__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_cubic_term__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_cubic_term__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_cubic_term__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_cubic_term__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_cubic_term__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_cubic_term__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_cubic_term__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_cubic_term__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_cubic_term__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_cubic_term__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_cubic_term__general(eps, s0, r, n, phi):
+    # landau_cubic_term, fixed: none (general form); 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n3(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 3; 37 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_cubic_term__n3_body(eps, s0, r, phi)
+
+
+def _landau_cubic_term__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return -0.3247595264191645*r*(eps + 1)*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x6 - 2)/(20.784609690826528*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(6*phi)
+
+
+def _landau_cubic_term__n3_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 3, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n4(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 4; 35 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_cubic_term__n4_body(eps, s0, r, phi)
+
+
+def _landau_cubic_term__n4_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return r*(eps + 1)*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x4*(x6 - 2)/(16*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(4*phi)
+
+
+def _landau_cubic_term__n4_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 4, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n5(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 5; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n5_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 5, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n6(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 6; 37 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_cubic_term__n6_body(eps, s0, r, phi)
+
+
+def _landau_cubic_term__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return -0.21650635094610965*r*(eps + 1)*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x6 - 2)/(13.856406460551018*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(6*phi)
+
+
+def _landau_cubic_term__n6_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 6, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n7(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 7; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n7_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 7, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n8(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 8; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n8_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 8, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n10(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 10; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n10_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 10, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n12(eps, s0, r, phi):
+    # landau_cubic_term, fixed: n = 12; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_cubic_term__n12_phidefault(eps, s0, r):
+    # landau_cubic_term, fixed: n = 12, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def landau_gamma(eps, s0, r, *, n=6, phi=None):
+    r"""Landau coefficient gamma (theta^6 term gamma/6 theta^6).
+    
+    .. math::
+    
+        \gamma = \frac{r \left(\epsilon + 1\right) \left(10170 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 26266 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right)}{20480}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
+    state size ell(s0, r; n). Independent of the orientation phi except for n in [3, 4, 5,
+    6, 8, 10, 12], where harmonics cos(k phi) (k a multiple of n) enter; closed forms are
+    emitted for those n with phi as an argument. The general form (symbolic n) is used for
+    every n without a closed form; it is exact for those n. Near eps* the tension p0 - s0 is
+    evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative accuracy.
+    Paper: section IV, the O(theta^6) remainder.
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_gamma__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_gamma__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_gamma__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_gamma__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_gamma__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_gamma__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_gamma__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_gamma__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_gamma__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_gamma__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_gamma__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_gamma__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_gamma__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_gamma__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_gamma__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_gamma__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_gamma__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_gamma__general(eps, s0, r, n, phi):
+    # landau_gamma, fixed: none (general form); 51 operations, 19 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__general_body(eps, s0, r, n, phi)
+
+
+def _landau_gamma__general_body(eps, s0, r, n, phi):
+    x0 = eps + 1
+    x1 = np.sqrt(n)
+    x2 = np.tan(3.1415926535897931/n)
+    x3 = np.sqrt(x2)
+    x4 = x1*x3
+    x5 = 2*x4
+    x6 = np.greater_equal(s0, x5)
+    x7 = n*x2
+    x8 = r*x7
+    x9 = 2*x8 - 1
+    x10 = r*x4
+    x11 = -s0*x10
+    x12 = -s0 + x5
+    x13 = -x12
+    x14 = -x10*x13
+    x15 = np.where(x6, 1, _rt.positive_cubic_root(x9, x11, x14))
+    x16 = x15*x7
+    x17 = 1/(x1*x3)
+    x18 = _rt.positive_cubic_root(x9, x11, x14, deficit=True)
+    return ((1/20480))*r*x0*x15*(10170*x0*x16 + 26266*x16*(eps - np.where(x6, ((1/2))*x13*x17, x12*x17*(x18 - 2)/(2*x18**2 - 6*x18 + 4*x8 + 4))))
+
+
+def _landau_gamma__n3(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 3; 54 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n3_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = 6*phi
+    x9 = np.cos(x8)
+    x10 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x11 = x6*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x10 - 2)/(20.784609690826528*r + 2*x10**2 - 6*x10 + 4)))
+    return ((1/40960))*r*x7*(65471.520526103559*x11*x9 + 3273.5760263051779*x11*np.cos(12*phi) + 272964.27906962478*x11 + 22447.37846609265*x7*x9 + 623.53829072479584*x7*np.sin(x8)**2 + 105689.74027785289*x7)
+
+
+def _landau_gamma__n3_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 3, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n3_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n3_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/40960))*r*x7*(210766.3345698264*x6*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4))) + 83242.361811760245*x7)
+
+
+def _landau_gamma__n4(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 4; 69 operations, 14 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n4_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n4_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = 4*phi
+    x9 = np.cos(x8)
+    x10 = np.cos(8*phi)
+    x11 = x10*x7
+    x12 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x13 = x6*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x4*(x12 - 2)/(16*r + 2*x12**2 - 6*x12 + 4)))
+    return ((1/61440))*r*x7*(32520*x10*x13 - 1800*x11*x9 - 5400*x11 - 101636*x13*x9 + 3780*x13*np.cos(12*phi) + 315192*x13 - 480*x7*x9**2 + 39240*x7*x9 + 11520*x7*np.sin(x8)**2 + 122040*x7)
+
+
+def _landau_gamma__n4_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 4, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n4_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n4_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8*r - 1
+    x2 = 2*r
+    x3 = -s0*x2
+    x4 = s0 - 4
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/60))*r*x7*(244*x6*(eps - np.where(x0, ((1/4))*s0 - 1, -(1/2)*x4*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4))) + 150*x7)
+
+
+def _landau_gamma__n5(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 5; 43 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n5_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n5_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))
+    return -(1/20480)*r*x7*(7628.696544056289*x6*x9*np.cos(10*phi) - 95416.830202944038*x6*x9 - 36944.687549072602*x7)
+
+
+def _landau_gamma__n5_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 5, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n5_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n5_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/20480))*r*x7*(103045.52674700033*x6*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))) + 36944.687549072602*x7)
+
+
+def _landau_gamma__n6(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 6; 54 operations, 12 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n6_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = 6*phi
+    x9 = np.cos(x8)
+    x10 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x11 = x6*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x10 - 2)/(13.856406460551018*r + 2*x10**2 - 6*x10 + 4)))
+    return ((1/40960))*r*x7*(43647.680350735711*x11*x9 + 2182.3840175367854*x11*np.cos(12*phi) + 181976.18604641652*x11 + 14964.9189773951*x7*x9 + 415.69219381653056*x7*np.sin(x8)**2 + 70459.826851901933*x7)
+
+
+def _landau_gamma__n6_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 6, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n6_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n6_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/40960))*r*x7*(140510.88971321759*x6*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4))) + 55494.907874506825*x7)
+
+
+def _landau_gamma__n7(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 7; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n7_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n7_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/20480))*r*x7*(88543.272563189836*x6*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 34283.297112907967*x7)
+
+
+def _landau_gamma__n7_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 7, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n7_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n7_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008*r - 1
+    x2 = 1.8360344037225176*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/20480))*r*x7*(88543.272563189836*x6*(eps - np.where(x0, 0.27232605172662422*x4, -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 34283.297112907967*x7)
+
+
+def _landau_gamma__n8(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 8; 44 operations, 11 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n8_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n8_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = np.cos(8*phi)
+    x9 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x10 = x6*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x9 - 2)/(13.254833995939041*r + 2*x9**2 - 6*x9 + 4)))
+    return ((1/10240))*r*x7*(4490.0750161243504*x10*x8 + 43518.933717166859*x10 - 745.58441227157107*x7*x8 + 16850.207717337507*x7)
+
+
+def _landau_gamma__n8_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 8, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n8_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n8_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/1280))*r*x7*(6001.126091661401*x6*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4))) + 2013.077913133242*x7)
+
+
+def _landau_gamma__n10(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 10; 43 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n10_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n10_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))
+    return -(1/20480)*r*x7*(6823.3136208910328*x6*x9*np.cos(10*phi) - 85343.407412535176*x6*x9 - 33044.333106886574*x7)
+
+
+def _landau_gamma__n10_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 10, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n10_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n10_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/20480))*r*x7*(92166.721033426205*x6*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))) + 33044.333106886574*x7)
+
+
+def _landau_gamma__n12(eps, s0, r, phi):
+    # landau_gamma, fixed: n = 12; 41 operations, 10 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n12_body(eps, s0, r, phi)
+
+
+def _landau_gamma__n12_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    x9 = x6*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4)))
+    return ((1/20480))*r*x7*(32700.519444294216*x7 + 1012.8479473896439*x9*np.cos(12*phi) + 84455.441860750434*x9)
+
+
+def _landau_gamma__n12_phidefault(eps, s0, r):
+    # landau_gamma, fixed: n = 12, phi = default; 36 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_gamma__n12_phidefault_body(eps, s0, r)
+
+
+def _landau_gamma__n12_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447*r - 1
+    x2 = 1.7931509443361071*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/20480))*r*x7*(85468.289808140078*x6*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 32700.519444294216*x7)
+
+
+def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
+    r"""Coefficient of theta^5 in the energy (odd order).
+    
+    .. math::
+    
+        e_{5} = 0
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
+    state size ell(s0, r; n). Odd order 5: zero for every n except n in [3, 4, 5, 6, 8, 10];
+    for those it is proportional to sin(k phi) harmonics (k the multiples of n up to 10), so
+    it vanishes at phi = 0 and at the main-text orientation phi = pi/2, and not for a
+    general orientation: there the Landau energy has an odd term. The general form (symbolic
+    n) is used for every n without a closed form; it is exact for those n. Near eps* the
+    tension p0 - s0 is evaluated as s0* ell (eps - eps*), so the coefficient keeps its
+    relative accuracy.
+    Paper: section IV (the paper's expansion has no odd terms).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_quintic_term__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_quintic_term__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_quintic_term__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_quintic_term__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_quintic_term__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_quintic_term__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_quintic_term__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_quintic_term__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_quintic_term__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_quintic_term__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_quintic_term__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_quintic_term__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_quintic_term__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_quintic_term__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_quintic_term__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_quintic_term__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_quintic_term__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_quintic_term__general(eps, s0, r, n, phi):
+    # landau_quintic_term, fixed: none (general form); 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n3(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 3; 39 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n3_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = 10.392304845413264*r - 1
+    x2 = 2.2795070569547775*r
+    x3 = -s0*x2
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/2048))*r*x7*(301.37684051698466*x6*(eps - np.where(x0, 0.2193456688254154*x4, -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4))) - 124.70765814495917*x7)*np.sin(6*phi)
+
+
+def _landau_quintic_term__n3_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 3, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n4(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 4; 49 operations, 13 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n4_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n4_body(eps, s0, r, phi):
+    x0 = 4*phi
+    x1 = np.sin(x0)
+    x2 = np.greater_equal(s0, 4)
+    x3 = 8*r - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = s0 - 4
+    x7 = -x4*x6
+    x8 = np.where(x2, 1, _rt.positive_cubic_root(x3, x5, x7))
+    x9 = x8*(eps + 1)
+    x10 = x1*x9
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = x8*(eps - np.where(x2, ((1/4))*s0 - 1, -(1/2)*x6*(x11 - 2)/(16*r + 2*x11**2 - 6*x11 + 4)))
+    return ((1/128))*r*x9*(72*x1*x12 + 8*x10*np.cos(x0) + 24*x10 - 20*x12*np.sin(8*phi))
+
+
+def _landau_quintic_term__n4_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 4, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n5(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 5; 36 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n5_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n5_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092*r - 1
+    x2 = 1.9059676387669346*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 0.024832996562683233*r*(eps + 1)*(eps - np.where(x0, 0.26233393990019416*x4, -0.52466787980038831*x4*(x6 - 2)/(14.530850560107218*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(10*phi)
+
+
+def _landau_quintic_term__n5_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 5, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n6(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 6; 39 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n6_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088*r - 1
+    x2 = 1.8612097182041991*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2*x4
+    x6 = np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5))
+    x7 = x6*(eps + 1)
+    x8 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return ((1/2048))*r*x7*(200.91789367798975*x6*(eps - np.where(x0, 0.2686424829558855*x4, -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4))) - 83.138438763306112*x7)*np.sin(6*phi)
+
+
+def _landau_quintic_term__n6_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 6, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n7(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 7; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n7_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 7, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n8(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 8; 37 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n8_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n8_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206*r - 1
+    x2 = 1.8203594422489093*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return -0.12944173824159219*r*(eps + 1)*(eps - np.where(x0, 0.27467102836695251*x4, -0.54934205673390502*x4*(x6 - 2)/(13.254833995939041*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(8*phi)
+
+
+def _landau_quintic_term__n8_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 8, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n10(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 10; 36 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_quintic_term__n10_body(eps, s0, r, phi)
+
+
+def _landau_quintic_term__n10_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262*r - 1
+    x2 = 1.8025529013954247*r
+    x3 = -s0*x2
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2*x4
+    x6 = _rt.positive_cubic_root(x1, x3, x5, deficit=True)
+    return 0.02221130735967133*r*(eps + 1)*(eps - np.where(x0, 0.27738436947560929*x4, -0.55476873895121859*x4*(x6 - 2)/(12.996787849316252*r + 2*x6**2 - 6*x6 + 4)))*np.where(x0, 1, _rt.positive_cubic_root(x1, x3, x5)**2)*np.sin(10*phi)
+
+
+def _landau_quintic_term__n10_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 10, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n12(eps, s0, r, phi):
+    # landau_quintic_term, fixed: n = 12; 0 operations, 0 intermediates
+    return 0
+
+
+def _landau_quintic_term__n12_phidefault(eps, s0, r):
+    # landau_quintic_term, fixed: n = 12, phi = default; 0 operations, 0 intermediates
+    return 0
+
+
+def landau_tilt(eps, s0, r, *, n=6, phi=None):
+    r"""Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta).
+    
+    .. math::
+    
+        \theta_{\min}^{\mathrm{L}} = \begin{cases} 0 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon \geq \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon \geq \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\8 \sqrt{3} \sqrt{n} \sqrt{- \frac{\left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{1}{\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}{36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\left|{\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}}\right| & \text{otherwise} \end{cases}\right) & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)}\right) > 0, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} + 226 n \left(\epsilon - \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}\right) \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} > 0\right) \\\text{NaN} & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). NaN where
+    alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for the hexagon
+    beta changes sign at (1 + eps) s0* ell = (356/428) s0).
+    Paper: section IV, theta_min = +-sqrt(-alpha/beta).
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_tilt__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_tilt__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_tilt__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_tilt__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_tilt__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_tilt__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_tilt__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_tilt__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_tilt__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_tilt__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_tilt__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_tilt__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_tilt__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_tilt__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_tilt__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_tilt__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_tilt__general(eps, s0, r, n, phi):
+    # landau_tilt, fixed: none (general form); 76 operations, 25 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__general_body(eps, s0, r, n, phi)
+
+
+def _landau_tilt__general_body(eps, s0, r, n, phi):
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931/n)
+    x2 = np.sqrt(x1)
+    x3 = x0*x2
+    x4 = 2*x3
+    x5 = np.greater_equal(s0, x4)
+    x6 = -s0 + x4
+    x7 = -x6
+    x8 = 1/(x0*x2)
+    x9 = ((1/2))*x7*x8
+    x10 = n*x1
+    x11 = r*x10
+    x12 = 2*x11 - 1
+    x13 = r*x3
+    x14 = -s0*x13
+    x15 = -x13*x7
+    x16 = _rt.positive_cubic_root(x12, x14, x15, deficit=True)
+    x17 = x6*x8*(x16 - 2)/(4*x11 + 2*x16**2 - 6*x16 + 4)
+    x18 = _rt.positive_cubic_root(x12, x14, x15)
+    x19 = eps - np.where(x5, x9, x17)
+    x20 = np.where(x5, 1, x18)
+    x21 = eps + 1
+    x22 = 36*x10*x21
+    x23 = 226*x10
+    x24 = r*x21
+    return np.where(np.where(x5, np.greater_equal(eps, x9), np.greater_equal(eps, x17)), 0, np.where(np.where(x5, np.greater(x24*(x22 + x23*(eps - x9)), 0), np.greater(x18*x24*(x18*x22 + x18*x23*(eps - x17)), 0)), 13.856406460551018*x0*np.sqrt(-x1*x19*np.where(x5, 1, 1/(x18))/(x19*x20*x23 + x20*x22))*np.where(x5, 1, abs(x18)), np.nan))
+
+
+def _landau_tilt__n3(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 3; 69 operations, 19 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n3_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n3_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x2 = 0.2193456688254154*x1
+    x3 = 10.392304845413264*r - 1
+    x4 = 2.2795070569547775*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.43869133765083079*x1*(x7 - 2)/(20.784609690826528*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 187.06148721743875*x12
+    x14 = x10*x11
+    x15 = 249.41531628991834*np.cos(6*phi)
+    x16 = eps - x2
+    x17 = r*x12
+    x18 = x9*(eps - x8)
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x17*(187.06148721743875*x12 + x15*x16 + 1174.3304475316988*x16), 0), np.greater(x17*x9*(x13*x9 + x15*x18 + 1174.3304475316988*x18), 0)), 31.585776310859821*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(x11*x13 + x14*x15 + 1174.3304475316988*x14))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n3_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 3, phi = default; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n3_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n3_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4.559014113909555)
+    x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x2 = 0.2193456688254154*x1
+    x3 = 10.392304845413264*r - 1
+    x4 = 2.2795070569547775*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.43869133765083079*x1*(x7 - 2)/(20.784609690826528*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 187.06148721743875*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(924.9151312417805*eps + 187.06148721743875*x12 - 924.9151312417805*x2), 0), np.greater(x14*x9*(x13*x9 + 924.9151312417805*x9*(eps - x8)), 0)), 31.585776310859821*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(924.9151312417805*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n4(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 4; 103 operations, 22 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n4_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n4_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 4)
+    x1 = ((1/4))*s0
+    x2 = x1 - 1
+    x3 = s0 - 4
+    x4 = 8*r - 1
+    x5 = 2*r
+    x6 = -s0*x5
+    x7 = -x3*x5
+    x8 = _rt.positive_cubic_root(x4, x6, x7, deficit=True)
+    x9 = -(1/2)*x3*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4)
+    x10 = _rt.positive_cubic_root(x4, x6, x7)
+    x11 = np.cos(4*phi)
+    x12 = eps - np.where(x0, x2, x9)
+    x13 = np.where(x0, 1, x10)
+    x14 = eps + 1
+    x15 = 216*x14
+    x16 = 144*x11*x14
+    x17 = 24*x11**2*x14
+    x18 = np.cos(8*phi)
+    x19 = -x1 + x14
+    x20 = r*x14
+    x21 = eps - x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x9)), 0, np.where(np.where(x0, np.less(x20*(-1572*eps + 339*s0 + 16*x11*x19 - x16 - x17 + 60*x18*x19 - 1572), 0), np.less(x10*x20*(16*x10*x11*x21 - x10*x15 - x10*x16 - x10*x17 + 60*x10*x18*x21 - 1356*x10*x21), 0)), 19.595917942265423*np.sqrt(x12*(x11 + 3)*np.where(x0, 1, 1/(x10))/(16*x11*x12*x13 + 60*x12*x13*x18 - 1356*x12*x13 - x13*x15 - x13*x16 - x13*x17))*np.where(x0, 1, abs(x10)), np.nan))
+
+
+def _landau_tilt__n4_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 4, phi = default; 60 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n4_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n4_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 4)
+    x1 = ((1/4))*s0 - 1
+    x2 = s0 - 4
+    x3 = 8*r - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = -x2*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -(1/2)*x2*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x1, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 6*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x1), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(26*eps - 5*s0 + 26), 0), np.greater(x14*x9*(x13*x9 + 20*x9*(eps - x8)), 0)), 4.8989794855663558*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(20*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n5(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 5; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n5_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n5_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x2 = 0.26233393990019416*x1
+    x3 = 7.2654252800536092*r - 1
+    x4 = 1.9059676387669346*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.52466787980038831*x1*(x7 - 2)/(14.530850560107218*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 130.77765504096496*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(820.99305664605777*eps + 130.77765504096496*x12 - 820.99305664605777*x2), 0), np.greater(x14*x9*(x13*x9 + 820.99305664605777*x9*(eps - x8)), 0)), 26.409862303411323*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n5_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 5, phi = default; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n5_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n5_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x2 = 0.26233393990019416*x1
+    x3 = 7.2654252800536092*r - 1
+    x4 = 1.9059676387669346*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.52466787980038831*x1*(x7 - 2)/(14.530850560107218*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 130.77765504096496*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(820.99305664605777*eps + 130.77765504096496*x12 - 820.99305664605777*x2), 0), np.greater(x14*x9*(x13*x9 + 820.99305664605777*x9*(eps - x8)), 0)), 26.409862303411323*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n6(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 6; 69 operations, 19 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n6_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n6_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x2 = 0.2686424829558855*x1
+    x3 = 6.9282032302755088*r - 1
+    x4 = 1.8612097182041991*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.537284965911771*x1*(x7 - 2)/(13.856406460551018*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 124.70765814495917*x12
+    x14 = x10*x11
+    x15 = 166.27687752661222*np.cos(6*phi)
+    x16 = eps - x2
+    x17 = r*x12
+    x18 = x9*(eps - x8)
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x17*(124.70765814495917*x12 + x15*x16 + 782.88696502113248*x16), 0), np.greater(x17*x9*(x13*x9 + x15*x18 + 782.88696502113248*x18), 0)), 25.789678363765006*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(x11*x13 + x14*x15 + 782.88696502113248*x14))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n6_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 6, phi = default; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n6_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n6_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x2 = 0.2686424829558855*x1
+    x3 = 6.9282032302755088*r - 1
+    x4 = 1.8612097182041991*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.537284965911771*x1*(x7 - 2)/(13.856406460551018*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 124.70765814495917*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(616.61008749452037*eps + 124.70765814495917*x12 - 616.61008749452037*x2), 0), np.greater(x14*x9*(x13*x9 + 616.61008749452037*x9*(eps - x8)), 0)), 25.789678363765006*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(616.61008749452037*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n7(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 7; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n7_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n7_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x2 = 0.27232605172662422*x1
+    x3 = 6.7420446633054008*r - 1
+    x4 = 1.8360344037225176*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.54465210345324844*x1*(x7 - 2)/(13.484089326610802*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 121.35680393949721*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(761.85104695351026*eps + 121.35680393949721*x12 - 761.85104695351026*x2), 0), np.greater(x14*x9*(x13*x9 + 761.85104695351026*x9*(eps - x8)), 0)), 25.440838973534628*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n7_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 7, phi = default; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n7_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n7_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x2 = 0.27232605172662422*x1
+    x3 = 6.7420446633054008*r - 1
+    x4 = 1.8360344037225176*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.54465210345324844*x1*(x7 - 2)/(13.484089326610802*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 121.35680393949721*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(761.85104695351026*eps + 121.35680393949721*x12 - 761.85104695351026*x2), 0), np.greater(x14*x9*(x13*x9 + 761.85104695351026*x9*(eps - x8)), 0)), 25.440838973534628*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n8(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 8; 75 operations, 18 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n8_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n8_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x2 = 0.27467102836695251*x1
+    x3 = 6.6274169979695206*r - 1
+    x4 = 1.8203594422489093*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.54934205673390502*x1*(x7 - 2)/(13.254833995939041*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 59.64675298172569*x12
+    x14 = np.cos(8*phi)
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.less(x16*(144*eps - 203.64675298172568*x12 + 16.5685424949238*x14*x15 - 374.4490603852779*x15 + 144), 0), np.less(x16*x9*(-x13*x9 + 16.5685424949238*x14*x17*x9 - 374.4490603852779*x17*x9), 0)), 17.835807127868843*np.sqrt(x10*np.where(x0, 1, 1/(x9))/(16.5685424949238*x10*x11*x14 - 374.4490603852779*x10*x11 - x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n8_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 8, phi = default; 62 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n8_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n8_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x2 = 0.27467102836695251*x1
+    x3 = 6.6274169979695206*r - 1
+    x4 = 1.8203594422489093*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.54934205673390502*x1*(x7 - 2)/(13.254833995939041*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 1.6568542494923801*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(5.9411254969542808*eps + 5.6568542494923806*x12 - 9.9411254969542817*x2 - 4), 0), np.greater(x14*x9*(x13*x9 + 9.9411254969542817*x9*(eps - x8)), 0)), 2.9726345213114738*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(9.9411254969542817*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n10(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 10; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n10_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n10_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x2 = 0.27738436947560929*x1
+    x3 = 6.4983939246581262*r - 1
+    x4 = 1.8025529013954247*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.55476873895121859*x1*(x7 - 2)/(12.996787849316252*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 116.97109064384628*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(734.31851348636826*eps + 116.97109064384628*x12 - 734.31851348636826*x2), 0), np.greater(x14*x9*(x13*x9 + 734.31851348636826*x9*(eps - x8)), 0)), 24.976905668380542*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n10_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 10, phi = default; 61 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n10_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n10_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x2 = 0.27738436947560929*x1
+    x3 = 6.4983939246581262*r - 1
+    x4 = 1.8025529013954247*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.55476873895121859*x1*(x7 - 2)/(12.996787849316252*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 116.97109064384628*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(734.31851348636826*eps + 116.97109064384628*x12 - 734.31851348636826*x2), 0), np.greater(x14*x9*(x13*x9 + 734.31851348636826*x9*(eps - x8)), 0)), 24.976905668380542*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n12(eps, s0, r, phi):
+    # landau_tilt, fixed: n = 12; 62 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n12_body(eps, s0, r, phi)
+
+
+def _landau_tilt__n12_body(eps, s0, r, phi):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x2 = 0.27883876791260265*x1
+    x3 = 6.4307806183469447*r - 1
+    x4 = 1.7931509443361071*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.55767753582520529*x1*(x7 - 2)/(12.861561236693889*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 57.877025565122501*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(795.33910493660244*eps - 374.12297443487751*x12 - 363.33910493660238*x2 + 432), 0), np.greater(x14*x9*(x13*x9 + 363.33910493660238*x9*(eps - x8)), 0)), 17.569219381653056*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def _landau_tilt__n12_phidefault(eps, s0, r):
+    # landau_tilt, fixed: n = 12, phi = default; 62 operations, 15 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_tilt__n12_phidefault_body(eps, s0, r)
+
+
+def _landau_tilt__n12_phidefault_body(eps, s0, r):
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x2 = 0.27883876791260265*x1
+    x3 = 6.4307806183469447*r - 1
+    x4 = 1.7931509443361071*r
+    x5 = -s0*x4
+    x6 = -x1*x4
+    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
+    x8 = -0.55767753582520529*x1*(x7 - 2)/(12.861561236693889*r + 2*x7**2 - 6*x7 + 4)
+    x9 = _rt.positive_cubic_root(x3, x5, x6)
+    x10 = eps - np.where(x0, x2, x8)
+    x11 = np.where(x0, 1, x9)
+    x12 = eps + 1
+    x13 = 57.877025565122501*x12
+    x14 = r*x12
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(795.33910493660244*eps - 374.12297443487751*x12 - 363.33910493660238*x2 + 432), 0), np.greater(x14*x9*(x13*x9 + 363.33910493660238*x9*(eps - x8)), 0)), 17.569219381653056*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+
+
+def minimising_tilt(eps, s0, r, *, n=6, phi=None):
+    r"""Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0.
+    
+    .. math::
+    
+        \theta_{\min} = \operatorname{atan}{\left(\operatorname{ConvexRoot}{\left(\left( t \mapsto \begin{cases} \frac{t^{2} \sin^{4}{\left(\varphi \right)}}{t \sin{\left(\varphi \right)} \cos{\left(\varphi \right)} + \sqrt{\left(t \sin{\left(\varphi \right)} + \cos{\left(\varphi \right)}\right)^{2} + \sin^{2}{\left(\varphi \right)}} + 1} & \text{for}\: t \sin{\left(\varphi \right)} \cos{\left(\varphi \right)} \geq -1 \\- t \sin{\left(\varphi \right)} \cos{\left(\varphi \right)} + \sqrt{\left(t \sin{\left(\varphi \right)} + \cos{\left(\varphi \right)}\right)^{2} + \sin^{2}{\left(\varphi \right)}} - 1 & \text{otherwise} \end{cases} + \begin{cases} \frac{t^{2} \cos^{4}{\left(\varphi + \frac{\pi}{6} \right)}}{- t \sin{\left(\varphi + \frac{\pi}{6} \right)} \cos{\left(\varphi + \frac{\pi}{6} \right)} + \sqrt{\left(t \cos{\left(\varphi + \frac{\pi}{6} \right)} - \sin{\left(\varphi + \frac{\pi}{6} \right)}\right)^{2} + \cos^{2}{\left(\varphi + \frac{\pi}{6} \right)}} + 1} & \text{for}\: t \sin{\left(\varphi + \frac{\pi}{6} \right)} \cos{\left(\varphi + \frac{\pi}{6} \right)} \leq 1 \\t \sin{\left(\varphi + \frac{\pi}{6} \right)} \cos{\left(\varphi + \frac{\pi}{6} \right)} + \sqrt{\left(t \cos{\left(\varphi + \frac{\pi}{6} \right)} - \sin{\left(\varphi + \frac{\pi}{6} \right)}\right)^{2} + \cos^{2}{\left(\varphi + \frac{\pi}{6} \right)}} - 1 & \text{otherwise} \end{cases} + \begin{cases} \frac{t^{2} \sin^{4}{\left(\varphi + \frac{\pi}{3} \right)}}{t \sin{\left(\varphi + \frac{\pi}{3} \right)} \cos{\left(\varphi + \frac{\pi}{3} \right)} + \sqrt{\left(- t \sin{\left(\varphi + \frac{\pi}{3} \right)} - \cos{\left(\varphi + \frac{\pi}{3} \right)}\right)^{2} + \sin^{2}{\left(\varphi + \frac{\pi}{3} \right)}} + 1} & \text{for}\: t \sin{\left(\varphi + \frac{\pi}{3} \right)} \cos{\left(\varphi + \frac{\pi}{3} \right)} \geq -1 \\- t \sin{\left(\varphi + \frac{\pi}{3} \right)} \cos{\left(\varphi + \frac{\pi}{3} \right)} + \sqrt{\left(- t \sin{\left(\varphi + \frac{\pi}{3} \right)} - \cos{\left(\varphi + \frac{\pi}{3} \right)}\right)^{2} + \sin^{2}{\left(\varphi + \frac{\pi}{3} \right)}} - 1 & \text{otherwise} \end{cases} \right),\frac{3 \left(- \epsilon + \begin{cases} \frac{\sqrt[4]{3} \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right)}{6} & \text{for}\: s_0 \geq 2 \cdot 3^{\frac{3}{4}} \\\frac{\sqrt[4]{3} \left(- s_0 + 2 \cdot 3^{\frac{3}{4}}\right) \left(\operatorname{PositiveCubicRoot}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} - 2\right)}{3 \left(12 \sqrt{3} r + 2 \operatorname{PositiveCubicRoot}^{2}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} + 4\right)} & \text{otherwise} \end{cases}\right)}{\epsilon + 1},\frac{\sqrt{\max\left(0, \frac{3 \left(- \epsilon + \begin{cases} \frac{\sqrt[4]{3} \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right)}{6} & \text{for}\: s_0 \geq 2 \cdot 3^{\frac{3}{4}} \\\frac{\sqrt[4]{3} \left(- s_0 + 2 \cdot 3^{\frac{3}{4}}\right) \left(\operatorname{PositiveCubicRoot}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} - 2\right)}{3 \left(12 \sqrt{3} r + 2 \operatorname{PositiveCubicRoot}^{2}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(6 \sqrt{3} r - 1,- 3^{\frac{3}{4}} r s_0,- 3^{\frac{3}{4}} r \left(s_0 - 2 \cdot 3^{\frac{3}{4}}\right),1 \right)} + 4\right)} & \text{otherwise} \end{cases}\right)}{\epsilon + 1}\right)}}{\sqrt{\frac{\sin^{4}{\left(\varphi \right)}}{2} + \frac{\sin^{4}{\left(\varphi + \frac{\pi}{3} \right)}}{2} + \frac{\cos^{4}{\left(\varphi + \frac{\pi}{6} \right)}}{2}}} \right)} \right)}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Emitted for n in [3, 4, 5, 6, 7, 8, 10, 12].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for every n
+    and phi) and where p = s0. For eps < eps* the minimiser is the positive root of p(theta)
+    = s0 (-theta is the mirror image), found by Newton's method on the sum of the edges'
+    excess lengths, a sum of non-negative terms; for eps >= eps* it is 0. Emitted for
+    explicit n only.
+    Paper: eq. (6), eq:analyticalminimization.
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_minimising_tilt__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_minimising_tilt__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_minimising_tilt__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_minimising_tilt__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_minimising_tilt__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_minimising_tilt__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_minimising_tilt__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_minimising_tilt__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_minimising_tilt__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_minimising_tilt__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_minimising_tilt__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_minimising_tilt__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_minimising_tilt__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_minimising_tilt__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_minimising_tilt__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_minimising_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
+    raise ValueError(f"n = {n} has no closed form emitted; emitted: [3, 4, 5, 6, 7, 8, 10, 12]")
+
+
+def _minimising_tilt__n3(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 3; 49 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n3_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n3_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y8 = np.sin(y7)
+        y9 = np.cos(y7)
+        y10 = t*y8
+        y11 = np.hypot(y10 + y9, y8)
+        y12 = y10*y9
+        y13 = y12 + 1
+        y14 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y15 = np.cos(y14)
+        y16 = np.sin(y14)
+        y17 = t*y15
+        y18 = y16*y17
+        y19 = np.hypot(y16 - y17, y15)
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.less_equal(y18, 1), y0*y15**4/(-y18 + y19 + 1), y18 + y19 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y13 = np.cos(y12)
+        y14 = np.sin(y12)
+        y15 = t*y14
+        y16 = y13*y15
+        y17 = y13 + y15
+        y18 = np.hypot(y17, y14)
+        y19 = y16 + y18 + 1
+        y20 = y14**4
+        y21 = y13*y14
+        y22 = y14*y17/y18
+        y23 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y24 = np.sin(y23)
+        y25 = np.cos(y23)
+        y26 = t*y25
+        y27 = y24*y26
+        y28 = -y24 + y26
+        y29 = np.hypot(y28, y25)
+        y30 = -y27 + y29 + 1
+        y31 = y25**4
+        y32 = y25*y28/y29
+        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.less_equal(y27, 1), y31*y8/y30 + y31*y9*(y24*y25 - y32)/y30**2, y24*y25 + y32) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+
+    x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x1 = 2.2795070569547775*r
+    x2 = _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 3*(-eps + np.where(np.greater_equal(s0, 4.559014113909555), 0.2193456688254154*x0, -0.43869133765083079*x0*(x2 - 2)/(20.784609690826528*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 1.0471975511965979) - 1.072081766451091e-16)**4 + ((1/2))*np.cos((phi + 0.52359877559829893) - 5.3604088322554549e-17)**4)))
+
+
+def _minimising_tilt__n3_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 3, phi = default; 35 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n3_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n3_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.4330127018922193*t
+        y2 = ((1/2))*t
+        y3 = np.hypot((1/2), (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = ((1/16))*y0
+        y5 = 1.7320508075688772*t
+        y6 = np.hypot((1/2), (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return y0/(np.hypot(1, t) + 1) + np.where(np.greater_equal(y5, -4), y4/(y6 + y7), y6 - y7) + np.where(np.less_equal(y5, 4), y4/(-y1 + y3 + 1), y1 + y3 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193*t
+        y3 = ((1/2))*t
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = np.hypot((1/2), y4)
+        y6 = -y2 + y5 + 1
+        y7 = ((1/8))*t
+        y8 = ((1/2))*y4/y5
+        y9 = ((1/16))*t**2
+        y10 = 1.7320508075688772*t
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = np.hypot((1/2), y11)
+        y13 = y12 + y2 + 1
+        y14 = ((1/2))*y11/y12
+        return -t**3/(y0*y1**2) + 2*t/y1 + np.where(np.greater_equal(y10, -4), y7/y13 + y9*((-y14 - 0.4330127018922193) - 2.5087710554517257e-17)/y13**2, (y14 - 0.4330127018922193) - 2.5087710554517257e-17) + np.where(np.less_equal(y10, 4), y7/y6 + y9*((-y8 + 0.4330127018922193) + 2.5087710554517257e-17)/y6**2, (y8 + 0.4330127018922193) + 2.5087710554517257e-17)
+
+    x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x1 = 2.2795070569547775*r
+    x2 = _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 3*(-eps + np.where(np.greater_equal(s0, 4.559014113909555), 0.2193456688254154*x0, -0.43869133765083079*x0*(x2 - 2)/(20.784609690826528*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, ((4/3))*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n4(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 4; 41 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n4_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n4_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = np.hypot(t*y2 - y1, y2)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = -y10
+        y13 = t*y0 - y1
+        y14 = np.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0*y13/y14
+        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
+
+    x0 = s0 - 4
+    x1 = 2*r
+    x2 = _rt.positive_cubic_root(8*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 4*(-eps + np.where(np.greater_equal(s0, 4), ((1/4))*s0 - 1, -(1/2)*x0*(x2 - 2)/(16*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.cos(phi)**4)))
+
+
+def _minimising_tilt__n4_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 4, phi = default; 33 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n4_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n4_phidefault_body(eps, s0, r):
+    def _f0(t):
+        return 2*t**2/(np.hypot(1, t) + 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        return -2*t**3/(y0*y1**2) + 4*t/y1
+
+    x0 = s0 - 4
+    x1 = 2*r
+    x2 = _rt.positive_cubic_root(8*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 4*(-eps + np.where(np.greater_equal(s0, 4), ((1/4))*s0 - 1, -(1/2)*x0*(x2 - 2)/(16*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n5(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 5; 59 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n5_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n5_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
+        y8 = np.sin(y7)
+        y9 = np.cos(y7)
+        y10 = t*y8
+        y11 = np.hypot(y10 + y9, y8)
+        y12 = y10*y9
+        y13 = y12 + 1
+        y14 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
+        y15 = np.sin(y14)
+        y16 = np.cos(y14)
+        y17 = t*y15
+        y18 = np.hypot(y16 + y17, y15)
+        y19 = y16*y17
+        y20 = y19 + 1
+        y21 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
+        y22 = np.cos(y21)
+        y23 = np.sin(y21)
+        y24 = t*y22
+        y25 = y23*y24
+        y26 = np.hypot(y23 - y24, y22)
+        y27 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
+        y28 = np.cos(y27)
+        y29 = np.sin(y27)
+        y30 = t*y28
+        y31 = y29*y30
+        y32 = np.hypot(y29 - y30, y28)
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + np.where(np.less_equal(y25, 1), y0*y22**4/(-y25 + y26 + 1), y25 + y26 - 1) + np.where(np.less_equal(y31, 1), y0*y28**4/(-y31 + y32 + 1), y31 + y32 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
+        y13 = np.cos(y12)
+        y14 = np.sin(y12)
+        y15 = t*y14
+        y16 = y13*y15
+        y17 = y13 + y15
+        y18 = np.hypot(y17, y14)
+        y19 = y16 + y18 + 1
+        y20 = y14**4
+        y21 = y13*y14
+        y22 = y14*y17/y18
+        y23 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
+        y24 = np.cos(y23)
+        y25 = np.sin(y23)
+        y26 = t*y25
+        y27 = y24*y26
+        y28 = y24 + y26
+        y29 = np.hypot(y28, y25)
+        y30 = y27 + y29 + 1
+        y31 = y25**4
+        y32 = y24*y25
+        y33 = y25*y28/y29
+        y34 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
+        y35 = np.sin(y34)
+        y36 = np.cos(y34)
+        y37 = t*y36
+        y38 = y35*y37
+        y39 = -y35 + y37
+        y40 = np.hypot(y39, y36)
+        y41 = -y38 + y40 + 1
+        y42 = y36**4
+        y43 = y36*y39/y40
+        y44 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
+        y45 = np.sin(y44)
+        y46 = np.cos(y44)
+        y47 = t*y46
+        y48 = y45*y47
+        y49 = -y45 + y47
+        y50 = np.hypot(y49, y46)
+        y51 = -y48 + y50 + 1
+        y52 = y46**4
+        y53 = y46*y49/y50
+        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + np.where(np.less_equal(y38, 1), y42*y8/y41 + y42*y9*(y35*y36 - y43)/y41**2, y35*y36 + y43) + np.where(np.less_equal(y48, 1), y52*y8/y51 + y52*y9*(y45*y46 - y53)/y51**2, y45*y46 + y53) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+
+    x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x1 = 1.9059676387669346*r
+    x2 = _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 5*(-eps + np.where(np.greater_equal(s0, 3.8119352775338693), 0.26233393990019416*x0, -0.52466787980038831*x0*(x2 - 2)/(14.530850560107218*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 0.62831853071795862) + 2.4492935982947062e-17)**4 + ((1/2))*np.sin((phi + 1.2566370614359172) + 4.8985871965894125e-17)**4 + ((1/2))*np.cos((phi + 0.31415926535897931) + 1.2246467991473531e-17)**4 + ((1/2))*np.cos((phi + 0.94247779607693793) + 3.6739403974420595e-17)**4)))
+
+
+def _minimising_tilt__n5_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 5, phi = default; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n5_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n5_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.47552825814757677*t
+        y2 = 0.80901699437494745*t
+        y3 = np.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529*y0
+        y5 = 0.29389262614623657*t
+        y6 = 0.30901699437494745*t
+        y7 = np.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162*y0
+        y9 = np.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        y11 = np.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return y0/(np.hypot(1, t) + 1) + np.where(np.greater_equal(y1, -1), y4/(y11 + y12), y11 - y12) + np.where(np.less_equal(y1, 1), y4/(-y1 + y3 + 1), y1 + y3 - 1) + np.where(np.greater_equal(y5, -1), y8/(y10 + y9), -y10 + y9) + np.where(np.less_equal(y5, 1), y8/(-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657*t
+        y3 = 0.30901699437494745*t
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = np.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432*t
+        y8 = 0.30901699437494745*y4/y5
+        y9 = t**2
+        y10 = 0.0091186271093947162*y9
+        y11 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y12 = np.hypot(0.30901699437494745, y11)
+        y13 = y12 + y2 + 1
+        y14 = 0.30901699437494745*y11/y12
+        y15 = 0.47552825814757677*t
+        y16 = 0.80901699437494745*t
+        y17 = (y16 - 0.58778525229247314) + 7.9347508381900201e-18
+        y18 = np.hypot(0.80901699437494745, y17)
+        y19 = -y15 + y18 + 1
+        y20 = 0.85676274578121059*t
+        y21 = 0.80901699437494745*y17/y18
+        y22 = 0.42838137289060529*y9
+        y23 = (y16 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = np.hypot(0.80901699437494745, y23)
+        y25 = y15 + y24 + 1
+        y26 = 0.80901699437494745*y23/y24
+        return -t**3/(y0*y1**2) + 2*t/y1 + np.where(np.less_equal(y15, 1), y20/y19 + y22*((-y21 + 0.47552825814757677) + 2.0467250450043648e-17)/y19**2, (y21 + 0.47552825814757677) + 2.0467250450043648e-17) + np.where(np.greater_equal(y15, -1), y20/y25 + y22*((-y26 - 0.47552825814757677) - 2.0467250450043648e-17)/y25**2, (y26 - 0.47552825814757677) - 2.0467250450043648e-17) + np.where(np.greater_equal(y2, -1), y10*((-y14 - 0.29389262614623657) + 3.9673754190950101e-18)/y13**2 + y7/y13, (y14 - 0.29389262614623657) + 3.9673754190950101e-18) + np.where(np.less_equal(y2, 1), y10*((-y8 + 0.29389262614623657) - 3.9673754190950101e-18)/y6**2 + y7/y6, (y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+
+    x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x1 = 1.9059676387669346*r
+    x2 = _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 5*(-eps + np.where(np.greater_equal(s0, 3.8119352775338693), 0.26233393990019416*x0, -0.52466787980038831*x0*(x2 - 2)/(14.530850560107218*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, 1.0327955589886446*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n6(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 6; 46 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n6_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n6_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y8 = np.sin(y7)
+        y9 = np.cos(y7)
+        y10 = t*y8
+        y11 = np.hypot(y10 + y9, y8)
+        y12 = y10*y9
+        y13 = y12 + 1
+        y14 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y15 = np.cos(y14)
+        y16 = np.sin(y14)
+        y17 = t*y15
+        y18 = y16*y17
+        y19 = np.hypot(y16 - y17, y15)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y18, 1), y0*y15**4/(-y18 + y19 + 1), y18 + y19 - 1) + 2*np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y13 = np.cos(y12)
+        y14 = np.sin(y12)
+        y15 = t*y14
+        y16 = y13*y15
+        y17 = y13 + y15
+        y18 = np.hypot(y17, y14)
+        y19 = y16 + y18 + 1
+        y20 = y14**4
+        y21 = y13*y14
+        y22 = y14*y17/y18
+        y23 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y24 = np.sin(y23)
+        y25 = np.cos(y23)
+        y26 = t*y25
+        y27 = y24*y26
+        y28 = -y24 + y26
+        y29 = np.hypot(y28, y25)
+        y30 = -y27 + y29 + 1
+        y31 = y25**4
+        y32 = y25*y28/y29
+        return 2*np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + 2*np.where(np.less_equal(y27, 1), y31*y8/y30 + y31*y9*(y24*y25 - y32)/y30**2, y24*y25 + y32) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+
+    x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x1 = 1.8612097182041991*r
+    x2 = _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 6*(-eps + np.where(np.greater_equal(s0, 3.7224194364083982), 0.2686424829558855*x0, -0.537284965911771*x0*(x2 - 2)/(13.856406460551018*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin((phi + 1.0471975511965979) - 1.072081766451091e-16)**4 + np.cos((phi + 0.52359877559829893) - 5.3604088322554549e-17)**4)))
+
+
+def _minimising_tilt__n6_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 6, phi = default; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n6_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n6_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.4330127018922193*t
+        y2 = ((1/2))*t
+        y3 = np.hypot((1/2), (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = ((1/16))*y0
+        y5 = 1.7320508075688772*t
+        y6 = np.hypot((1/2), (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return 2*y0/(np.hypot(1, t) + 1) + 2*np.where(np.greater_equal(y5, -4), y4/(y6 + y7), y6 - y7) + 2*np.where(np.less_equal(y5, 4), y4/(-y1 + y3 + 1), y1 + y3 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193*t
+        y3 = ((1/2))*t
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = np.hypot((1/2), y4)
+        y6 = -y2 + y5 + 1
+        y7 = ((1/8))*t
+        y8 = ((1/2))*y4/y5
+        y9 = ((1/16))*t**2
+        y10 = 1.7320508075688772*t
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = np.hypot((1/2), y11)
+        y13 = y12 + y2 + 1
+        y14 = ((1/2))*y11/y12
+        return -2*t**3/(y0*y1**2) + 4*t/y1 + 2*np.where(np.greater_equal(y10, -4), y7/y13 + y9*((-y14 - 0.4330127018922193) - 2.5087710554517257e-17)/y13**2, (y14 - 0.4330127018922193) - 2.5087710554517257e-17) + 2*np.where(np.less_equal(y10, 4), y7/y6 + y9*((-y8 + 0.4330127018922193) + 2.5087710554517257e-17)/y6**2, (y8 + 0.4330127018922193) + 2.5087710554517257e-17)
+
+    x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x1 = 1.8612097182041991*r
+    x2 = _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 6*(-eps + np.where(np.greater_equal(s0, 3.7224194364083982), 0.2686424829558855*x0, -0.537284965911771*x0*(x2 - 2)/(13.856406460551018*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, 0.94280904158206336*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n7(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 7; 69 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n7_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n7_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
+        y8 = np.sin(y7)
+        y9 = np.cos(y7)
+        y10 = t*y8
+        y11 = np.hypot(y10 + y9, y8)
+        y12 = y10*y9
+        y13 = y12 + 1
+        y14 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
+        y15 = np.sin(y14)
+        y16 = np.cos(y14)
+        y17 = t*y15
+        y18 = np.hypot(y16 + y17, y15)
+        y19 = y16*y17
+        y20 = y19 + 1
+        y21 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
+        y22 = np.sin(y21)
+        y23 = np.cos(y21)
+        y24 = t*y22
+        y25 = np.hypot(y23 + y24, y22)
+        y26 = y23*y24
+        y27 = y26 + 1
+        y28 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
+        y29 = np.cos(y28)
+        y30 = np.sin(y28)
+        y31 = t*y29
+        y32 = y30*y31
+        y33 = np.hypot(y30 - y31, y29)
+        y34 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
+        y35 = np.cos(y34)
+        y36 = np.sin(y34)
+        y37 = t*y35
+        y38 = y36*y37
+        y39 = np.hypot(y36 - y37, y35)
+        y40 = (phi + 1.121997376282069) + 4.373738568383404e-17
+        y41 = np.cos(y40)
+        y42 = np.sin(y40)
+        y43 = t*y41
+        y44 = y42*y43
+        y45 = np.hypot(y42 - y43, y41)
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + np.where(np.greater_equal(y26, -1), y0*y22**4/(y25 + y27), y25 - y27) + np.where(np.less_equal(y32, 1), y0*y29**4/(-y32 + y33 + 1), y32 + y33 - 1) + np.where(np.less_equal(y38, 1), y0*y35**4/(-y38 + y39 + 1), y38 + y39 - 1) + np.where(np.less_equal(y44, 1), y0*y41**4/(-y44 + y45 + 1), y44 + y45 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
+        y13 = np.cos(y12)
+        y14 = np.sin(y12)
+        y15 = t*y14
+        y16 = y13*y15
+        y17 = y13 + y15
+        y18 = np.hypot(y17, y14)
+        y19 = y16 + y18 + 1
+        y20 = y14**4
+        y21 = y13*y14
+        y22 = y14*y17/y18
+        y23 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
+        y24 = np.cos(y23)
+        y25 = np.sin(y23)
+        y26 = t*y25
+        y27 = y24*y26
+        y28 = y24 + y26
+        y29 = np.hypot(y28, y25)
+        y30 = y27 + y29 + 1
+        y31 = y25**4
+        y32 = y24*y25
+        y33 = y25*y28/y29
+        y34 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
+        y35 = np.cos(y34)
+        y36 = np.sin(y34)
+        y37 = t*y36
+        y38 = y35*y37
+        y39 = y35 + y37
+        y40 = np.hypot(y39, y36)
+        y41 = y38 + y40 + 1
+        y42 = y36**4
+        y43 = y35*y36
+        y44 = y36*y39/y40
+        y45 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
+        y46 = np.sin(y45)
+        y47 = np.cos(y45)
+        y48 = t*y47
+        y49 = y46*y48
+        y50 = -y46 + y48
+        y51 = np.hypot(y50, y47)
+        y52 = -y49 + y51 + 1
+        y53 = y47**4
+        y54 = y47*y50/y51
+        y55 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
+        y56 = np.sin(y55)
+        y57 = np.cos(y55)
+        y58 = t*y57
+        y59 = y56*y58
+        y60 = -y56 + y58
+        y61 = np.hypot(y60, y57)
+        y62 = -y59 + y61 + 1
+        y63 = y57**4
+        y64 = y57*y60/y61
+        y65 = (phi + 1.121997376282069) + 4.373738568383404e-17
+        y66 = np.sin(y65)
+        y67 = np.cos(y65)
+        y68 = t*y67
+        y69 = y66*y68
+        y70 = -y66 + y68
+        y71 = np.hypot(y70, y67)
+        y72 = -y69 + y71 + 1
+        y73 = y67**4
+        y74 = y67*y70/y71
+        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + np.where(np.greater_equal(y38, -1), y42*y8/y41 + y42*y9*(-y43 - y44)/y41**2, -y43 + y44) + np.where(np.less_equal(y49, 1), y53*y8/y52 + y53*y9*(y46*y47 - y54)/y52**2, y46*y47 + y54) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11) + np.where(np.less_equal(y59, 1), y63*y8/y62 + y63*y9*(y56*y57 - y64)/y62**2, y56*y57 + y64) + np.where(np.less_equal(y69, 1), y73*y8/y72 + y73*y9*(y66*y67 - y74)/y72**2, y66*y67 + y74)
+
+    x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x1 = 1.8360344037225176*r
+    x2 = _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 7*(-eps + np.where(np.greater_equal(s0, 3.6720688074450352), 0.27232605172662422*x0, -0.54465210345324844*x0*(x2 - 2)/(13.484089326610802*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 0.44879895051282759) + 1.7494954273533617e-17)**4 + ((1/2))*np.sin((phi + 0.89759790102565518) + 3.4989908547067234e-17)**4 + ((1/2))*np.sin((phi + 1.3463968515384828) + 5.2484862820600853e-17)**4 + ((1/2))*np.cos((phi + 0.22439947525641379) + 8.7474771367668084e-18)**4 + ((1/2))*np.cos((phi + 0.67319842576924138) + 2.6242431410300427e-17)**4 + ((1/2))*np.cos((phi + 1.121997376282069) + 4.373738568383404e-17)**4)))
+
+
+def _minimising_tilt__n7_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 7, phi = default; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n7_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n7_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.48746395609091181*t
+        y2 = 0.62348980185873348*t
+        y3 = np.hypot((y2 - 0.7818314824680298) - 5.0743203625828678e-18, 0.62348980185873348)
+        y4 = 0.1511184245340404*y0
+        y5 = 0.3909157412340149*t
+        y6 = 0.90096886790241915*t
+        y7 = np.hypot((y6 - 0.43388373911755812) - 7.4071890789466767e-20, 0.90096886790241915)
+        y8 = 0.65892978418482751*y0
+        y9 = 0.21694186955877906*t
+        y10 = 0.22252093395631439*t
+        y11 = np.hypot((y10 - 0.97492791218182362) + 1.2323837650624249e-17, 0.22252093395631439)
+        y12 = 0.002451791281132128*y0
+        y13 = np.hypot((y10 + 0.97492791218182362) - 1.2323837650624249e-17, 0.22252093395631439)
+        y14 = y9 + 1
+        y15 = np.hypot((y6 + 0.43388373911755812) + 7.4071890789466767e-20, 0.90096886790241915)
+        y16 = y5 + 1
+        y17 = np.hypot((y2 + 0.7818314824680298) + 5.0743203625828678e-18, 0.62348980185873348)
+        y18 = y1 + 1
+        return y0/(np.hypot(1, t) + 1) + np.where(np.greater_equal(y9, -1), y12/(y13 + y14), y13 - y14) + np.where(np.less_equal(y9, 1), y12/(y11 - y9 + 1), y11 + y9 - 1) + np.where(np.greater_equal(y1, -1), y4/(y17 + y18), y17 - y18) + np.where(np.less_equal(y1, 1), y4/(-y1 + y3 + 1), y1 + y3 - 1) + np.where(np.greater_equal(y5, -1), y8/(y15 + y16), y15 - y16) + np.where(np.less_equal(y5, 1), y8/(-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.21694186955877906*t
+        y3 = 0.22252093395631439*t
+        y4 = (y3 - 0.97492791218182362) + 1.2323837650624249e-17
+        y5 = np.hypot(y4, 0.22252093395631439)
+        y6 = -y2 + y5 + 1
+        y7 = 0.0049035825622642561*t
+        y8 = 0.22252093395631439*y4/y5
+        y9 = t**2
+        y10 = 0.002451791281132128*y9
+        y11 = (y3 + 0.97492791218182362) - 1.2323837650624249e-17
+        y12 = np.hypot(y11, 0.22252093395631439)
+        y13 = y12 + y2 + 1
+        y14 = 0.22252093395631439*y11/y12
+        y15 = 0.48746395609091181*t
+        y16 = 0.62348980185873348*t
+        y17 = (y16 - 0.7818314824680298) - 5.0743203625828678e-18
+        y18 = np.hypot(y17, 0.62348980185873348)
+        y19 = -y15 + y18 + 1
+        y20 = 0.30223684906808079*t
+        y21 = 0.62348980185873348*y17/y18
+        y22 = 0.1511184245340404*y9
+        y23 = (y16 + 0.7818314824680298) + 5.0743203625828678e-18
+        y24 = np.hypot(y23, 0.62348980185873348)
+        y25 = y15 + y24 + 1
+        y26 = 0.62348980185873348*y23/y24
+        y27 = 0.3909157412340149*t
+        y28 = 0.90096886790241915*t
+        y29 = (y28 - 0.43388373911755812) - 7.4071890789466767e-20
+        y30 = np.hypot(y29, 0.90096886790241915)
+        y31 = -y27 + y30 + 1
+        y32 = 1.317859568369655*t
+        y33 = 0.90096886790241915*y29/y30
+        y34 = 0.65892978418482751*y9
+        y35 = (y28 + 0.43388373911755812) + 7.4071890789466767e-20
+        y36 = np.hypot(y35, 0.90096886790241915)
+        y37 = y27 + y36 + 1
+        y38 = 0.90096886790241915*y35/y36
+        return -t**3/(y0*y1**2) + 2*t/y1 + np.where(np.less_equal(y15, 1), y20/y19 + y22*((-y21 + 0.48746395609091181) - 6.1619188253121246e-18)/y19**2, (y21 + 0.48746395609091181) - 6.1619188253121246e-18) + np.where(np.greater_equal(y15, -1), y20/y25 + y22*((-y26 - 0.48746395609091181) + 6.1619188253121246e-18)/y25**2, (y26 - 0.48746395609091181) + 6.1619188253121246e-18) + np.where(np.less_equal(y27, 1), y32/y31 + y34*((-y33 + 0.3909157412340149) + 2.5371601812914339e-18)/y31**2, (y33 + 0.3909157412340149) + 2.5371601812914339e-18) + np.where(np.greater_equal(y27, -1), y32/y37 + y34*((-y38 - 0.3909157412340149) - 2.5371601812914339e-18)/y37**2, (y38 - 0.3909157412340149) - 2.5371601812914339e-18) + np.where(np.greater_equal(y2, -1), y10*((-y14 - 0.21694186955877906) - 3.7035945394733383e-20)/y13**2 + y7/y13, (y14 - 0.21694186955877906) - 3.7035945394733383e-20) + np.where(np.less_equal(y2, 1), y10*((-y8 + 0.21694186955877906) + 3.7035945394733383e-20)/y6**2 + y7/y6, (y8 + 0.21694186955877906) + 3.7035945394733383e-20)
+
+    x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x1 = 1.8360344037225176*r
+    x2 = _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 7*(-eps + np.where(np.greater_equal(s0, 3.6720688074450352), 0.27232605172662422*x0, -0.54465210345324844*x0*(x2 - 2)/(13.484089326610802*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, 0.87287156094396956*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n8(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 8; 48 operations, 5 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n8_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n8_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = np.hypot(t*y2 - y1, y2)
+        y8 = (phi + 0.78539816339744828) + 3.061616997868383e-17
+        y9 = np.sin(y8)
+        y10 = np.cos(y8)
+        y11 = t*y9
+        y12 = np.hypot(y10 + y11, y9)
+        y13 = y10*y11
+        y14 = y13 + 1
+        y15 = np.hypot(t*y10 - y9, y10)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y13, 1), y0*y10**4/(-y13 + y15 + 1), y13 + y15 - 1) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1) + 2*np.where(np.greater_equal(y13, -1), y0*y9**4/(y12 + y14), y12 - y14)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = -y10
+        y13 = t*y0 - y1
+        y14 = np.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0*y13/y14
+        y18 = (phi + 0.78539816339744828) + 3.061616997868383e-17
+        y19 = np.cos(y18)
+        y20 = np.sin(y18)
+        y21 = t*y20
+        y22 = y19*y21
+        y23 = y19 + y21
+        y24 = np.hypot(y23, y20)
+        y25 = y22 + y24 + 1
+        y26 = y20**4
+        y27 = y19*y20
+        y28 = y20*y23/y24
+        y29 = -y27
+        y30 = t*y19 - y20
+        y31 = np.hypot(y30, y19)
+        y32 = -y22 + y31 + 1
+        y33 = y19**4
+        y34 = y19*y30/y31
+        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y22, -1), y26*y8/y25 + y26*y9*(-y27 - y28)/y25**2, y28 + y29) + 2*np.where(np.less_equal(y22, 1), y33*y8/y32 + y33*y9*(-y29 - y34)/y32**2, y27 + y34) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
+
+    x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x1 = 1.8203594422489093*r
+    x2 = _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 8*(-eps + np.where(np.greater_equal(s0, 3.6407188844978187), 0.27467102836695251*x0, -0.54934205673390502*x0*(x2 - 2)/(13.254833995939041*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    x4 = (phi + 0.78539816339744828) + 3.061616997868383e-17
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin(x4)**4 + np.cos(phi)**4 + np.cos(x4)**4)))
+
+
+def _minimising_tilt__n8_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 8, phi = default; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n8_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n8_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = ((1/2))*t
+        y2 = 0.70710678118654757*t
+        y3 = np.hypot(0.70710678118654757, (y2 - 0.70710678118654757) + 4.8336466567264567e-17)
+        y4 = ((1/4))*y0
+        y5 = np.hypot(0.70710678118654757, (y2 + 0.70710678118654757) - 4.8336466567264567e-17)
+        y6 = y1 + 1
+        return 2*y0/(np.hypot(1, t) + 1) + 2*np.where(np.greater_equal(t, -2), y4/(y5 + y6), y5 - y6) + 2*np.where(np.less_equal(t, 2), y4/(-y1 + y3 + 1), y1 + y3 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = ((1/2))*t
+        y3 = 0.70710678118654757*t
+        y4 = (y3 - 0.70710678118654757) + 4.8336466567264567e-17
+        y5 = np.hypot(0.70710678118654757, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.70710678118654757*y4/y5
+        y8 = ((1/4))*t**2
+        y9 = (y3 + 0.70710678118654757) - 4.8336466567264567e-17
+        y10 = np.hypot(0.70710678118654757, y9)
+        y11 = y10 + y2 + 1
+        y12 = 0.70710678118654757*y9/y10
+        return -2*t**3/(y0*y1**2) + 4*t/y1 + 2*np.where(np.greater_equal(t, -2), y2/y11 + y8*(-y12 + (-1/2))/y11**2, y12 + (-1/2)) + 2*np.where(np.less_equal(t, 2), y2/y6 + y8*((1/2) - y7)/y6**2, y7 + (1/2))
+
+    x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x1 = 1.8203594422489093*r
+    x2 = _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 8*(-eps + np.where(np.greater_equal(s0, 3.6407188844978187), 0.27467102836695251*x0, -0.54934205673390502*x0*(x2 - 2)/(13.254833995939041*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, 0.81649658092772603*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n10(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 10; 54 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n10_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n10_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
+        y8 = np.sin(y7)
+        y9 = np.cos(y7)
+        y10 = t*y8
+        y11 = np.hypot(y10 + y9, y8)
+        y12 = y10*y9
+        y13 = y12 + 1
+        y14 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
+        y15 = np.sin(y14)
+        y16 = np.cos(y14)
+        y17 = t*y15
+        y18 = np.hypot(y16 + y17, y15)
+        y19 = y16*y17
+        y20 = y19 + 1
+        y21 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
+        y22 = np.cos(y21)
+        y23 = np.sin(y21)
+        y24 = t*y22
+        y25 = y23*y24
+        y26 = np.hypot(y23 - y24, y22)
+        y27 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
+        y28 = np.cos(y27)
+        y29 = np.sin(y27)
+        y30 = t*y28
+        y31 = y29*y30
+        y32 = np.hypot(y29 - y30, y28)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + 2*np.where(np.less_equal(y25, 1), y0*y22**4/(-y25 + y26 + 1), y25 + y26 - 1) + 2*np.where(np.less_equal(y31, 1), y0*y28**4/(-y31 + y32 + 1), y31 + y32 - 1) + 2*np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
+        y13 = np.cos(y12)
+        y14 = np.sin(y12)
+        y15 = t*y14
+        y16 = y13*y15
+        y17 = y13 + y15
+        y18 = np.hypot(y17, y14)
+        y19 = y16 + y18 + 1
+        y20 = y14**4
+        y21 = y13*y14
+        y22 = y14*y17/y18
+        y23 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
+        y24 = np.cos(y23)
+        y25 = np.sin(y23)
+        y26 = t*y25
+        y27 = y24*y26
+        y28 = y24 + y26
+        y29 = np.hypot(y28, y25)
+        y30 = y27 + y29 + 1
+        y31 = y25**4
+        y32 = y24*y25
+        y33 = y25*y28/y29
+        y34 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
+        y35 = np.sin(y34)
+        y36 = np.cos(y34)
+        y37 = t*y36
+        y38 = y35*y37
+        y39 = -y35 + y37
+        y40 = np.hypot(y39, y36)
+        y41 = -y38 + y40 + 1
+        y42 = y36**4
+        y43 = y36*y39/y40
+        y44 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
+        y45 = np.sin(y44)
+        y46 = np.cos(y44)
+        y47 = t*y46
+        y48 = y45*y47
+        y49 = -y45 + y47
+        y50 = np.hypot(y49, y46)
+        y51 = -y48 + y50 + 1
+        y52 = y46**4
+        y53 = y46*y49/y50
+        return 2*np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + 2*np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + 2*np.where(np.less_equal(y38, 1), y42*y8/y41 + y42*y9*(y35*y36 - y43)/y41**2, y35*y36 + y43) + 2*np.where(np.less_equal(y48, 1), y52*y8/y51 + y52*y9*(y45*y46 - y53)/y51**2, y45*y46 + y53) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+
+    x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x1 = 1.8025529013954247*r
+    x2 = _rt.positive_cubic_root(6.4983939246581262*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 10*(-eps + np.where(np.greater_equal(s0, 3.6051058027908494), 0.27738436947560929*x0, -0.55476873895121859*x0*(x2 - 2)/(12.996787849316252*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin((phi + 0.62831853071795862) + 2.4492935982947062e-17)**4 + np.sin((phi + 1.2566370614359172) + 4.8985871965894125e-17)**4 + np.cos((phi + 0.31415926535897931) + 1.2246467991473531e-17)**4 + np.cos((phi + 0.94247779607693793) + 3.6739403974420595e-17)**4)))
+
+
+def _minimising_tilt__n10_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 10, phi = default; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n10_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n10_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.47552825814757677*t
+        y2 = 0.80901699437494745*t
+        y3 = np.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529*y0
+        y5 = 0.29389262614623657*t
+        y6 = 0.30901699437494745*t
+        y7 = np.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162*y0
+        y9 = np.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        y11 = np.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return 2*y0/(np.hypot(1, t) + 1) + 2*np.where(np.greater_equal(y1, -1), y4/(y11 + y12), y11 - y12) + 2*np.where(np.less_equal(y1, 1), y4/(-y1 + y3 + 1), y1 + y3 - 1) + 2*np.where(np.greater_equal(y5, -1), y8/(y10 + y9), -y10 + y9) + 2*np.where(np.less_equal(y5, 1), y8/(-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657*t
+        y3 = 0.30901699437494745*t
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = np.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432*t
+        y8 = 0.30901699437494745*y4/y5
+        y9 = t**2
+        y10 = 0.0091186271093947162*y9
+        y11 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y12 = np.hypot(0.30901699437494745, y11)
+        y13 = y12 + y2 + 1
+        y14 = 0.30901699437494745*y11/y12
+        y15 = 0.47552825814757677*t
+        y16 = 0.80901699437494745*t
+        y17 = (y16 - 0.58778525229247314) + 7.9347508381900201e-18
+        y18 = np.hypot(0.80901699437494745, y17)
+        y19 = -y15 + y18 + 1
+        y20 = 0.85676274578121059*t
+        y21 = 0.80901699437494745*y17/y18
+        y22 = 0.42838137289060529*y9
+        y23 = (y16 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = np.hypot(0.80901699437494745, y23)
+        y25 = y15 + y24 + 1
+        y26 = 0.80901699437494745*y23/y24
+        return -2*t**3/(y0*y1**2) + 4*t/y1 + 2*np.where(np.less_equal(y15, 1), y20/y19 + y22*((-y21 + 0.47552825814757677) + 2.0467250450043648e-17)/y19**2, (y21 + 0.47552825814757677) + 2.0467250450043648e-17) + 2*np.where(np.greater_equal(y15, -1), y20/y25 + y22*((-y26 - 0.47552825814757677) - 2.0467250450043648e-17)/y25**2, (y26 - 0.47552825814757677) - 2.0467250450043648e-17) + 2*np.where(np.greater_equal(y2, -1), y10*((-y14 - 0.29389262614623657) + 3.9673754190950101e-18)/y13**2 + y7/y13, (y14 - 0.29389262614623657) + 3.9673754190950101e-18) + 2*np.where(np.less_equal(y2, 1), y10*((-y8 + 0.29389262614623657) - 3.9673754190950101e-18)/y6**2 + y7/y6, (y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+
+    x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x1 = 1.8025529013954247*r
+    x2 = _rt.positive_cubic_root(6.4983939246581262*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 10*(-eps + np.where(np.greater_equal(s0, 3.6051058027908494), 0.27738436947560929*x0, -0.55476873895121859*x0*(x2 - 2)/(12.996787849316252*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, 0.73029674334022143*np.sqrt(np.maximum(0, x3))))
+
+
+def _minimising_tilt__n12(eps, s0, r, phi):
+    # minimising_tilt, fixed: n = 12; 55 operations, 6 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n12_body(eps, s0, r, phi)
+
+
+def _minimising_tilt__n12_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t*y1
+        y4 = np.hypot(y2 + y3, y1)
+        y5 = y2*y3
+        y6 = y5 + 1
+        y7 = np.hypot(t*y2 - y1, y2)
+        y8 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y9 = np.sin(y8)
+        y10 = np.cos(y8)
+        y11 = t*y9
+        y12 = np.hypot(y10 + y11, y9)
+        y13 = y10*y11
+        y14 = y13 + 1
+        y15 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y16 = np.sin(y15)
+        y17 = np.cos(y15)
+        y18 = t*y16
+        y19 = np.hypot(y17 + y18, y16)
+        y20 = y17*y18
+        y21 = y20 + 1
+        y22 = np.hypot(t*y10 - y9, y10)
+        y23 = np.hypot(t*y17 - y16, y17)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y13, 1), y0*y10**4/(-y13 + y22 + 1), y13 + y22 - 1) + 2*np.where(np.greater_equal(y20, -1), y0*y16**4/(y19 + y21), y19 - y21) + 2*np.where(np.less_equal(y20, 1), y0*y17**4/(-y20 + y23 + 1), y20 + y23 - 1) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1) + 2*np.where(np.greater_equal(y13, -1), y0*y9**4/(y12 + y14), y12 - y14)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t*y1
+        y3 = y0*y2
+        y4 = y0 + y2
+        y5 = np.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2*t
+        y9 = t**2
+        y10 = y0*y1
+        y11 = y1*y4/y5
+        y12 = -y10
+        y13 = t*y0 - y1
+        y14 = np.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0*y13/y14
+        y18 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+        y19 = np.cos(y18)
+        y20 = np.sin(y18)
+        y21 = t*y20
+        y22 = y19*y21
+        y23 = y19 + y21
+        y24 = np.hypot(y23, y20)
+        y25 = y22 + y24 + 1
+        y26 = y20**4
+        y27 = y19*y20
+        y28 = y20*y23/y24
+        y29 = -y27
+        y30 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+        y31 = np.cos(y30)
+        y32 = np.sin(y30)
+        y33 = t*y32
+        y34 = y31*y33
+        y35 = y31 + y33
+        y36 = np.hypot(y35, y32)
+        y37 = y34 + y36 + 1
+        y38 = y32**4
+        y39 = y31*y32
+        y40 = y32*y35/y36
+        y41 = -y39
+        y42 = t*y19 - y20
+        y43 = np.hypot(y42, y19)
+        y44 = -y22 + y43 + 1
+        y45 = y19**4
+        y46 = y19*y42/y43
+        y47 = t*y31 - y32
+        y48 = np.hypot(y47, y31)
+        y49 = -y34 + y48 + 1
+        y50 = y31**4
+        y51 = y31*y47/y48
+        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y22, -1), y26*y8/y25 + y26*y9*(-y27 - y28)/y25**2, y28 + y29) + 2*np.where(np.greater_equal(y34, -1), y38*y8/y37 + y38*y9*(-y39 - y40)/y37**2, y40 + y41) + 2*np.where(np.less_equal(y22, 1), y45*y8/y44 + y45*y9*(-y29 - y46)/y44**2, y27 + y46) + 2*np.where(np.less_equal(y34, 1), y50*y8/y49 + y50*y9*(-y41 - y51)/y49**2, y39 + y51) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
+
+    x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x1 = 1.7931509443361071*r
+    x2 = _rt.positive_cubic_root(6.4307806183469447*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 12*(-eps + np.where(np.greater_equal(s0, 3.5863018886722142), 0.27883876791260265*x0, -0.55767753582520529*x0*(x2 - 2)/(12.861561236693889*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    x4 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
+    x5 = (phi + 1.0471975511965979) - 1.072081766451091e-16
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin(x4)**4 + np.sin(x5)**4 + np.cos(phi)**4 + np.cos(x4)**4 + np.cos(x5)**4)))
+
+
+def _minimising_tilt__n12_phidefault(eps, s0, r):
+    # minimising_tilt, fixed: n = 12, phi = default; 35 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _minimising_tilt__n12_phidefault_body(eps, s0, r)
+
+
+def _minimising_tilt__n12_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.8660254037844386*t
+        y2 = np.hypot(0.8660254037844386, y1 + (-1/2))
+        y3 = 0.4330127018922193*t
+        y4 = 1 - y3
+        y5 = ((9/16))*y0
+        y6 = 1.7320508075688772*t
+        y7 = np.less_equal(y6, 4)
+        y8 = y3 - 1
+        y9 = np.hypot(0.8660254037844386, y1 + (1/2))
+        y10 = y3 + 1
+        y11 = np.greater_equal(y6, -4)
+        y12 = ((1/2))*t
+        y13 = np.hypot((1/2), (y12 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y14 = ((1/16))*y0
+        y15 = np.hypot((1/2), (y12 + 0.8660254037844386) + 5.0175421109034514e-17)
+        return 2*y0/(np.hypot(1, t) + 1) + 2*np.where(y11, y14/(y10 + y15), -y10 + y15) + 2*np.where(y7, y14/(y13 + y4), y13 + y8) + 2*np.where(y11, y5/(y10 + y9), -y10 + y9) + 2*np.where(y7, y5/(y2 + y4), y2 + y8)
+
+    def _df0(t):
+        y0 = np.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.8660254037844386*t
+        y3 = y2 + (-1/2)
+        y4 = np.hypot(0.8660254037844386, y3)
+        y5 = 0.4330127018922193*t
+        y6 = 1 - y5
+        y7 = y4 + y6
+        y8 = ((9/8))*t
+        y9 = 0.8660254037844386*y3/y4
+        y10 = t**2
+        y11 = ((9/16))*y10
+        y12 = 1.7320508075688772*t
+        y13 = np.less_equal(y12, 4)
+        y14 = y2 + (1/2)
+        y15 = np.hypot(0.8660254037844386, y14)
+        y16 = y5 + 1
+        y17 = y15 + y16
+        y18 = 0.8660254037844386*y14/y15
+        y19 = np.greater_equal(y12, -4)
+        y20 = ((1/2))*t
+        y21 = (y20 - 0.8660254037844386) - 5.0175421109034514e-17
+        y22 = np.hypot((1/2), y21)
+        y23 = y22 + y6
+        y24 = ((1/8))*t
+        y25 = ((1/2))*y21/y22
+        y26 = ((1/16))*y10
+        y27 = (y20 + 0.8660254037844386) + 5.0175421109034514e-17
+        y28 = np.hypot((1/2), y27)
+        y29 = y16 + y28
+        y30 = ((1/2))*y27/y28
+        return -2*t**3/(y0*y1**2) + 4*t/y1 + 2*np.where(y13, y24/y23 + y26*((-y25 + 0.4330127018922193) + 2.5087710554517257e-17)/y23**2, (y25 + 0.4330127018922193) + 2.5087710554517257e-17) + 2*np.where(y19, y24/y29 + y26*((-y30 - 0.4330127018922193) - 2.5087710554517257e-17)/y29**2, (y30 - 0.4330127018922193) - 2.5087710554517257e-17) + 2*np.where(y19, y11*((-y18 - 0.4330127018922193) - 2.5087710554517257e-17)/y17**2 + y8/y17, (y18 - 0.4330127018922193) - 2.5087710554517257e-17) + 2*np.where(y13, y11*((-y9 + 0.4330127018922193) + 2.5087710554517257e-17)/y7**2 + y8/y7, (y9 + 0.4330127018922193) + 2.5087710554517257e-17)
+
+    x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x1 = 1.7931509443361071*r
+    x2 = _rt.positive_cubic_root(6.4307806183469447*r - 1, -s0*x1, -x0*x1, deficit=True)
+    x3 = 12*(-eps + np.where(np.greater_equal(s0, 3.5863018886722142), 0.27883876791260265*x0, -0.55767753582520529*x0*(x2 - 2)/(12.861561236693889*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, ((2/3))*np.sqrt(np.maximum(0, x3))))
