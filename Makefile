@@ -8,12 +8,13 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test check-generated lint clean help
+.PHONY: derive test figures check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
 	@echo "make test             run the test suite (the README's test command)"
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
+	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
 	@echo "make lint             ruff on derive/ and tests/"
 
 $(STAMP): pyproject.toml
@@ -27,6 +28,10 @@ derive: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+figures: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
+	$(BIN)/python figures/fig2.py
 
 check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed

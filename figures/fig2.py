@@ -1,0 +1,86 @@
+"""Fig. 2 A-C of the paper from the generated package only (vmelastic + matplotlib).
+
+A: bulk modulus against compression, incompatible regime (s0 = 3.6), r = 1, 10, 100.
+B: bulk modulus against dilation, compatible regime (s0 = 3.9), r = 1, 10, 100.
+C: Delta K = K(+|eps|) - K(-|eps|) against s0 for several strain magnitudes (r = 10).
+Hexagons in the main-text orientation; the critical strain is marked. Run: make figures.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import vmelastic as vm  # noqa: E402
+
+OUT = Path(__file__).resolve().parent
+RS = (1.0, 10.0, 100.0)
+COLOURS = ("tab:blue", "tab:orange", "tab:green")
+
+
+def _save(fig, name: str) -> None:
+    fig.tight_layout()
+    fig.savefig(OUT / f"{name}.png", dpi=150, metadata={"Software": None})
+    fig.savefig(OUT / f"{name}.pdf", metadata={"CreationDate": None, "ModDate": None,
+                                               "Producer": None, "Creator": None})
+    plt.close(fig)
+
+
+def panel_a() -> None:
+    s0 = 3.6
+    eps = -np.logspace(-6, -0.7, 1201)
+    fig, ax = plt.subplots(figsize=(4, 3))
+    for r, c in zip(RS, COLOURS, strict=True):
+        ax.plot(-eps, vm.bulk_modulus(eps, s0, r), color=c, label=f"r = {r:g}")
+        es = vm.critical_strain(s0, r)
+        ax.axvline(-es, color=c, ls=":", lw=1)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"compression $-\epsilon$")
+    ax.set_ylabel(r"$K(\epsilon)$")
+    ax.set_title(rf"A: incompatible, $s_0 = {s0}$ (dotted: $\epsilon_*$)", fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, "fig2A")
+
+
+def panel_b() -> None:
+    s0 = 3.9
+    eps = np.linspace(0.0, 0.1, 801)
+    fig, ax = plt.subplots(figsize=(4, 3))
+    for r, c in zip(RS, COLOURS, strict=True):
+        ax.plot(eps, vm.bulk_modulus(eps, s0, r), color=c, label=f"r = {r:g}")
+    ax.axvline(vm.critical_strain(s0, 1.0), color="k", ls=":", lw=1,
+               label=r"$\epsilon_* = s_0/s_0^* - 1$ (all r)")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"dilation $\epsilon$")
+    ax.set_ylabel(r"$K(\epsilon)$")
+    ax.set_title(rf"B: compatible, $s_0 = {s0}$", fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, "fig2B")
+
+
+def panel_c() -> None:
+    r = 10.0
+    s0 = np.linspace(3.55, 3.9, 1401)
+    fig, ax = plt.subplots(figsize=(4, 3))
+    for strain in (0.002, 0.01, 0.03):
+        ax.plot(s0, vm.bulk_modulus_asymmetry(strain, s0, r), label=rf"$|\epsilon| = {strain}$")
+    ax.axvline(vm.isoperimetric_quotient(6), color="k", ls=":", lw=1, label=r"$s_0^*(6)$")
+    ax.set_yscale("log")
+    ax.set_xlabel(r"$s_0$")
+    ax.set_ylabel(r"$\Delta K = K(|\epsilon|) - K(-|\epsilon|)$")
+    ax.set_title(rf"C: asymmetry, $r = {r:g}$", fontsize=9)
+    ax.legend(fontsize=8)
+    _save(fig, "fig2C")
+
+
+if __name__ == "__main__":
+    panel_a()
+    panel_b()
+    panel_c()
+    print("wrote", ", ".join(sorted(p.name for p in OUT.glob("fig2*.*"))))

@@ -1,0 +1,78 @@
+"""The mean-field cell against a relaxed periodic hexagonal tiling (8 cells, all vertices free).
+
+Where the single-cell affine picture is exact: for isotropic dilation of the ordered
+hexagonal tiling the relaxed energy per cell equals the mean-field minimised energy on both
+sides of eps*. The reason is geometric, not affine: at fixed cell area the regular hexagon
+has the least perimeter (so above eps* the regular tiling is optimal), and below eps* any
+perimeter >= that minimum is reachable at equal areas (so the perimeter term vanishes, as
+the tilt achieves in the mean field). Where it is not: the relaxed floppy cells are not the
+mean field's uniformly sheared hexagon (a uniform shear is incompatible with the fixed box);
+the tests compare energies, moduli and eps*, never shapes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+
+import vmelastic as vm
+
+from .vertex_tiling import HexTiling
+
+
+@pytest.fixture(scope="module")
+def tiling():
+    t = HexTiling(2, 2)
+    assert t.ncells == 8
+    return t
+
+
+@pytest.mark.parametrize("s0,r", [(3.6, 10.0), (3.3, 1.0)])
+def test_relaxed_tiling_ground_state_size_is_the_mean_field_root(tiling, s0, r):
+    res = minimize_scalar(lambda k: tiling.relax(k, s0, r, noise=0.0, restarts=1)[0],
+                          bounds=(0.8, 1.05), method="bounded", options={"xatol": 1e-10})
+    assert res.x == pytest.approx(vm.ground_state_size(s0, r), abs=1e-7)
+
+
+@pytest.mark.parametrize("s0,r", [(3.6, 10.0), (3.9, 2.0)])
+def test_relaxed_tiling_energy_is_the_minimised_mean_field_energy(tiling, s0, r):
+    ell = vm.ground_state_size(s0, r)
+    estar = vm.critical_strain(s0, r)
+    for eps in (estar - 0.05, estar - 0.005, estar + 0.005, estar + 0.05):
+        e = tiling.relax(ell * (1 + eps), s0, r, restarts=3)[0]
+        assert e == pytest.approx(vm.minimised_energy(eps, s0, r), rel=1e-10, abs=1e-14)
+
+
+@pytest.mark.parametrize("s0,r", [(3.6, 10.0), (3.9, 2.0)])
+def test_relaxed_tiling_bulk_modulus_on_both_sides_of_eps_star(tiling, s0, r):
+    ell = vm.ground_state_size(s0, r)
+    estar = vm.critical_strain(s0, r)
+    h = 1e-4
+    for eps in (estar - 0.02, estar + 0.02):
+        e = [tiling.relax(ell * (1 + eps + k * h), s0, r, restarts=3)[0] for k in (-1, 0, 1)]
+        k_fd = (e[0] - 2 * e[1] + e[2]) / h**2 / (2 * ell**2)
+        assert k_fd == pytest.approx(vm.bulk_modulus(eps, s0, r), rel=1e-5)
+
+
+def test_relaxed_tiling_loses_perimeter_tension_exactly_at_eps_star(tiling):
+    s0, r = 3.6, 10.0
+    ell = vm.ground_state_size(s0, r)
+
+    def tension(eps):
+        _, _, perim, _ = tiling.relax(ell * (1 + eps), s0, r, restarts=3)
+        return np.max(np.abs(perim - s0))
+
+    lo, hi = -0.05, 0.05  # tension-free below eps*, tense above
+    for _ in range(30):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if tension(mid) < 1e-7 else (lo, mid)
+    assert (lo + hi) / 2 == pytest.approx(vm.critical_strain(s0, r), abs=1e-6)
+
+
+def test_regular_tiling_is_a_saddle_in_the_compatible_regime(tiling):
+    s0, r = 3.9, 2.0
+    stuck = tiling.relax(1.0, s0, r, noise=0.0, restarts=1)[0]
+    assert stuck == pytest.approx(r / 2 * (vm.isoperimetric_quotient(6) - s0) ** 2, rel=1e-9)
+    relaxed = tiling.relax(1.0, s0, r, restarts=3)[0]
+    assert relaxed < 1e-14  # perturbed restarts find the tension-free, unit-area shapes

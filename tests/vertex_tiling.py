@@ -1,0 +1,84 @@
+"""A periodic hexagonal vertex-model tiling, relaxed over all vertex positions.
+
+Independent of derive/ and of the generated code: cells are hexagons of a honeycomb in a
+periodic rectangular box; the energy is sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of
+A0 = 1); the box is dilated by (1 + eps) times the cell size ell and every vertex is free.
+scipy's L-BFGS minimises it with the analytic gradient.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.optimize import minimize
+
+EDGE_UNIT = np.sqrt(2 / (3 * np.sqrt(3)))  # edge of the regular hexagon of unit area
+
+
+class HexTiling:
+    def __init__(self, mx: int = 2, my: int = 2):
+        a = EDGE_UNIT
+        self.box0 = np.array([mx * np.sqrt(3) * a, my * 3 * a])
+        verts: dict[tuple, int] = {}
+        positions, cells, offsets = [], [], []
+        for i in range(mx):
+            for j in range(2 * my):
+                centre = np.array([(i + 0.5 * (j % 2)) * np.sqrt(3) * a, j * 1.5 * a])
+                ids, offs = [], []
+                for k in range(6):
+                    ang = np.pi / 2 - k * np.pi / 3  # clockwise from the top vertex
+                    p = centre + a * np.array([np.cos(ang), np.sin(ang)])
+                    shift = np.floor(p / self.box0 + 1e-9)
+                    q = p - shift * self.box0
+                    key = tuple(np.round(q / a, 6) % np.round(self.box0 / a, 6))
+                    if key not in verts:
+                        verts[key] = len(positions)
+                        positions.append(q)
+                    ids.append(verts[key])
+                    offs.append(shift)
+                cells.append(ids[::-1])  # counter-clockwise
+                offsets.append(offs[::-1])
+        self.x0 = np.array(positions)
+        self.cells = np.array(cells)
+        self.offsets = np.array(offsets)
+        self.ncells = len(cells)
+
+    def polygons(self, x, box):
+        return x[self.cells] + self.offsets * box
+
+    def energy_and_gradient(self, flat, box, s0, r):
+        x = flat.reshape(-1, 2)
+        poly = self.polygons(x, box)
+        nxt, prv = np.roll(poly, -1, axis=1), np.roll(poly, 1, axis=1)
+        area = 0.5 * np.sum(poly[..., 0] * nxt[..., 1] - nxt[..., 0] * poly[..., 1], axis=1)
+        edges = nxt - poly
+        lengths = np.linalg.norm(edges, axis=2)
+        perim = lengths.sum(axis=1)
+        e = 0.5 * np.sum((area - 1) ** 2) + 0.5 * r * np.sum((perim - s0) ** 2)
+        d_area = 0.5 * np.stack([nxt[..., 1] - prv[..., 1], prv[..., 0] - nxt[..., 0]], axis=2)
+        unit = edges / lengths[..., None]
+        d_perim = np.roll(unit, 1, axis=1) - unit
+        g_cell = (area - 1)[:, None, None] * d_area + r * (perim - s0)[:, None, None] * d_perim
+        grad = np.zeros_like(x)
+        np.add.at(grad, self.cells, g_cell)
+        return e, grad.ravel(), area, perim
+
+    def relax(self, scale, s0, r, seed=0, restarts=3, noise=0.05):
+        """Minimum energy per cell at box = box0 * scale, over perturbed restarts."""
+        box = self.box0 * scale
+        rng = np.random.default_rng(seed)
+        best = None
+        for k in range(restarts):
+            x = self.x0 * scale + (noise * EDGE_UNIT * rng.standard_normal(self.x0.shape)
+                                   if k or noise else 0)
+
+            def fun(flat):
+                e, g, _, _ = self.energy_and_gradient(flat, box, s0, r)
+                return e, g
+
+            res = minimize(fun, x.ravel(), jac=True, method="L-BFGS-B",
+                           options={"gtol": 1e-13, "ftol": 1e-16, "maxiter": 20000,
+                                    "maxcor": 30})
+            if best is None or res.fun < best.fun:
+                best = res
+        e, _, area, perim = self.energy_and_gradient(best.x, box, s0, r)
+        return e / self.ncells, area, perim, best.x.reshape(-1, 2)
