@@ -89,11 +89,27 @@ def energy_coefficients(sides: int | None, orientation: sp.Expr | None) -> dict[
     return {m: sp.factor(e.coeff(theta, m)) for m in range(1, landau.ORDER + 1)}
 
 
+EPS_STAR = sp.Symbol("eps_star", real=True)  # eps* while a form is built
+
+
+def _emit(pre: sp.Expr, sides: int | None) -> sp.Expr:
+    """The emitted form: eps* and ell replaced by their evaluations, lambda = 1 + eps."""
+    out = pre.subs(EPS_STAR, critical_strain_expr(sides)).subs(STRETCH, 1 + eps)
+    return out.subs(ell, ground_state_expr(sides))
+
+
+def _show(pre: sp.Expr, sides: int | None) -> sp.Expr:
+    """The displayed form: ell as a symbol, eps* as a call, lambda = 1 + eps."""
+    return pre.subs(EPS_STAR, _call("critical_strain", s0, r)).subs(STRETCH, 1 + eps)
+
+
+def _tension_form(expr: sp.Expr, sides: int | None) -> sp.Expr:
+    """Tension Delta = p0 - s0 written as s0* ell (eps - eps*): cancellation-free near eps*."""
+    return expr.subs(TENSION, _sstar(sides) * ell * (eps - EPS_STAR))
+
+
 def _emit_form(expr: sp.Expr, sides: int | None) -> sp.Expr:
-    """Tension as s0* ell (eps - eps*), ell the ground state, lambda = 1 + eps."""
-    sstar = _sstar(sides)
-    out = expr.subs(TENSION, sstar * ell * (eps - critical_strain_expr(sides)))
-    return out.subs(STRETCH, 1 + eps).subs(ell, ground_state_expr(sides))
+    return _emit(_tension_form(expr, sides), sides)
 
 
 def _display_form(expr: sp.Expr, sides: int | None) -> sp.Expr:
@@ -154,7 +170,8 @@ def _landau_family(order: int, description: str, paper_ref: str) -> Family:
 def critical_strain() -> Family:
     variants = [Variant(critical_strain_expr(None),
                         display=s0 / (_call("isoperimetric_quotient", n) * ell) - 1)]
-    variants += [Variant(critical_strain_expr(k), (("n", k),)) for k in LANDAU_SIDES]
+    variants += [Variant(critical_strain_expr(k), (("n", k),),
+                         display=s0 / (_sstar(k) * ell) - 1) for k in LANDAU_SIDES]
     return Family(
         name="critical_strain", topic="elasticity",
         args=(argument("s0"), argument("r"), argument("n", 6)), variants=tuple(variants),
@@ -223,12 +240,13 @@ def landau_quintic_term() -> Family:
 
 @quantity("landau_tilt", topic="elasticity", depends=("landau_alpha", "landau_beta"))
 def landau_tilt() -> Family:
-    alpha_f, beta_f = landau_alpha(), landau_beta()
     variants = []
-    for va, vb in zip(alpha_f.variants, beta_f.variants, strict=True):
+    for va in _landau_variants(2):
         sides = va.fixed_map.get("n")
-        expr = sp.Piecewise((0, eps >= critical_strain_expr(sides)),
-                            (sp.sqrt(-va.expr / vb.expr), vb.expr > 0), (sp.nan, True))
+        coeffs = energy_coefficients(sides, _orientation(va.fixed_map))
+        a, b = (_tension_form(k * coeffs[m], sides) for k, m in ((2, 2), (4, 4)))
+        pre = sp.Piecewise((0, eps >= EPS_STAR), (sp.sqrt(-a / b), b > 0), (sp.nan, True))
+        expr = _emit(pre, sides)
         display = sp.Piecewise((0, sp.Symbol("alpha") >= 0),
                                (sp.sqrt(-sp.Symbol("alpha") / sp.Symbol("beta")), True))
         variants.append(Variant(expr, va.fixed, display))
@@ -287,9 +305,11 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None) -> sp.Expr:
 def minimising_tilt() -> Family:
     variants = []
     for k in LANDAU_SIDES:
-        variants.append(Variant(minimising_tilt_expr(k, None), (("n", k),)))
+        shown = sp.Piecewise((0, eps >= _call("critical_strain", s0, r)),
+                             (sp.Symbol(r"\theta_{p = s_0}"), True))
+        variants.append(Variant(minimising_tilt_expr(k, None), (("n", k),), shown))
         variants.append(Variant(minimising_tilt_expr(k, geometry.MAIN_TEXT_PHI),
-                                (("n", k), ("phi", DEFAULT))))
+                                (("n", k), ("phi", DEFAULT)), shown))
     return Family(
         name="minimising_tilt", topic="elasticity", args=LANDAU_ARGS, variants=tuple(variants),
         description="Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0",
@@ -315,14 +335,13 @@ def _branches(sides: int | None) -> tuple[sp.Expr, sp.Expr]:
 def minimised_energy_expr(sides: int | None) -> sp.Expr:
     sstar = _sstar(sides)
     floppy = sp.Rational(1, 2) * ((ell * (1 + eps)) ** 2 - 1) ** 2
-    eps_star = critical_strain_expr(sides)
+    eps_star = EPS_STAR
     rigid = floppy + r / 2 * (sstar * ell * (eps - eps_star)) ** 2
     # the tension form agrees with the definition
     check = energy_from(ell**2 * (1 + eps) ** 2, sstar * ell * (1 + eps)) - floppy \
         - r / 2 * (sstar * ell * (eps - (s0 / (sstar * ell) - 1))) ** 2
     assert sp.simplify(check) == 0
-    out = sp.Piecewise((rigid, eps > eps_star), (floppy, True))
-    return out.subs(ell, ground_state_expr(sides))
+    return sp.Piecewise((rigid, eps > eps_star), (floppy, True))
 
 
 @cache
@@ -339,13 +358,16 @@ def bulk_modulus_branches(sides: int | None) -> tuple[sp.Expr, sp.Expr]:
 @cache
 def bulk_modulus_expr(sides: int | None, at: sp.Expr = eps) -> sp.Expr:
     rigid, floppy = bulk_modulus_branches(sides)
-    out = sp.Piecewise((rigid.subs(eps, at), at > critical_strain_expr(sides)),
-                       (floppy.subs(eps, at), True))
-    return out.subs(ell, ground_state_expr(sides))
+    return sp.Piecewise((rigid.subs(eps, at), at > EPS_STAR), (floppy.subs(eps, at), True))
 
 
 def _per_sides(build) -> list[Variant]:
-    return [Variant(build(None))] + [Variant(build(k), (("n", k),)) for k in LANDAU_SIDES]
+    """General and explicit-n variants of a form built with eps* and ell as symbols."""
+    out = []
+    for fixed, sides in [((), None)] + [((("n", k),), k) for k in LANDAU_SIDES]:
+        pre = build(sides)
+        out.append(Variant(_emit(pre, sides), fixed, display=_show(pre, sides)))
+    return out
 
 
 ELASTIC_ARGS = (argument("eps"), argument("s0"), argument("r"), argument("n", 6))
@@ -410,10 +432,9 @@ def bulk_modulus_asymmetry() -> Family:
         jump = sp.simplify(rigid - floppy)
         assert eps not in jump.free_symbols and STRETCH not in jump.free_symbols
         smooth = sp.factor(sp.expand(floppy.subs(eps, strain) - floppy.subs(eps, -strain)))
-        eps_star = critical_strain_expr(sides)
-        step = sp.Piecewise((1, strain > eps_star), (0, True)) \
-            - sp.Piecewise((1, -strain > eps_star), (0, True))
-        return (smooth + jump * step).subs(ell, ground_state_expr(sides))
+        step = sp.Piecewise((1, strain > EPS_STAR), (0, True)) \
+            - sp.Piecewise((1, -strain > EPS_STAR), (0, True))
+        return smooth + jump * step
 
     return Family(
         name="bulk_modulus_asymmetry", topic="elasticity",
@@ -424,4 +445,48 @@ def bulk_modulus_asymmetry() -> Family:
         depends=("bulk_modulus",),
         notes="Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies "
         "between -|eps| and +|eps|.",
+    )
+
+
+@cache
+def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None) -> sp.Expr:
+    """K from the quartic Landau energy: min_theta (E0 + alpha/2 theta^2 + beta/4 theta^4)
+    = E0 - alpha^2/(4 beta) below eps*, E0 above; differentiated twice in eps."""
+    coeffs = energy_coefficients(sides, orientation)
+    sstar = _sstar(sides)
+    rigid, _ = _branches(sides)
+    alpha, beta = 2 * coeffs[2], 4 * coeffs[4]
+    landau_e = rigid - alpha**2 / (4 * beta)
+    # as a function of lambda with the tension written out, then differentiated
+    explicit = landau_e.subs(TENSION, sstar * ell * STRETCH - s0)
+    second = sp.diff(explicit, STRETCH, 2) / (2 * ell**2)  # d/d eps = d/d lambda
+    # back to the tension form (s0 = s0* ell lambda - Delta) for a stable evaluation
+    second = second.subs(s0, sstar * ell * STRETCH - TENSION)
+    k_rigid, _ = bulk_modulus_branches(sides)
+    pre = sp.Piecewise((k_rigid, eps >= EPS_STAR), (_tension_form(second, sides), True))
+    return _emit(pre, sides)
+
+
+@quantity("landau_bulk_modulus", topic="elasticity",
+          depends=("landau_alpha", "landau_beta", "bulk_modulus"))
+def landau_bulk_modulus() -> Family:
+    a, b, e0 = sp.Symbol("alpha"), sp.Symbol("beta"), sp.Symbol("E_0")
+    display = sp.Piecewise(
+        (sp.Derivative(e0, eps, 2) / (2 * ell**2), eps >= _call("critical_strain", s0, r)),
+        (sp.Derivative(e0 - a**2 / (4 * b), eps, 2) / (2 * ell**2), True))
+    variants = [Variant(landau_bulk_modulus_expr(None, None), display=display)]
+    for k in LANDAU_SIDES:
+        variants.append(Variant(landau_bulk_modulus_expr(k, None), (("n", k),), display))
+        variants.append(Variant(landau_bulk_modulus_expr(k, geometry.MAIN_TEXT_PHI),
+                                (("n", k), ("phi", DEFAULT)), display))
+    return Family(
+        name="landau_bulk_modulus", topic="elasticity", args=LANDAU_ARGS,
+        variants=tuple(variants),
+        description="Bulk modulus of the quartic Landau energy (the approximation to K)",
+        paper_ref="section IV, the Landau route to K",
+        depends=("landau_alpha", "landau_beta", "bulk_modulus"),
+        notes="(1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; "
+        "equal to the exact K at eps* from below and differing from it by O(eps* - eps) "
+        "further away (tests/test_elasticity.py measures the rate). Meaningless where "
+        "beta <= 0.",
     )

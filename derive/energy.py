@@ -101,7 +101,7 @@ def energy() -> Family:
     variants = tuple(Variant(energy_expr(v.fixed_map.get("n"),
                                          geometry.MAIN_TEXT_PHI
                                          if "phi" in v.fixed_map else None),
-                             fixed=v.fixed, display=display)
+                             fixed=v.fixed, display=None if v.fixed else display)
                      for v in geometry.perimeter().variants)
     return Family(
         name="energy",

@@ -145,6 +145,7 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "minimising_tilt": (r"\theta_{\min}", "vmtiltmin"),
     "minimised_energy": (r"E_{\min}", "vmenergymin"),
     "bulk_modulus": ("K", "vmbulk"),
+    "landau_bulk_modulus": (r"K^{\mathrm{L}}", "vmbulklandau"),
     "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
     "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
 }

@@ -155,3 +155,16 @@ def test_asymmetry_is_dilation_minus_compression():
         for x in (0.002, 0.05):
             k = vm.bulk_modulus(x, s0, 10.0) - vm.bulk_modulus(-x, s0, 10.0)
             assert vm.bulk_modulus_asymmetry(x, s0, 10.0) == pytest.approx(k, rel=1e-13)
+
+
+def test_landau_bulk_modulus_is_exact_at_eps_star_and_errs_linearly_below():
+    s0, r = 3.6, 10.0
+    estar = vm.critical_strain(s0, r)
+    errors = []
+    for below in (1e-4, 1e-5, 1e-6, 1e-7):
+        exact_k = vm.bulk_modulus(estar - below, s0, r)
+        errors.append(abs(vm.landau_bulk_modulus(estar - below, s0, r) - exact_k) / exact_k)
+    ratios = [errors[k] / errors[k + 1] for k in range(3)]
+    assert all(9 < q < 11 for q in ratios), (errors, ratios)
+    above = estar + 0.01
+    assert vm.landau_bulk_modulus(above, s0, r) == vm.bulk_modulus(above, s0, r)

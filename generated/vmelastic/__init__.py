@@ -16,6 +16,7 @@ from .elasticity import critical_shape_index
 from .elasticity import critical_strain
 from .elasticity import landau_alpha
 from .elasticity import landau_beta
+from .elasticity import landau_bulk_modulus
 from .elasticity import landau_cubic_term
 from .elasticity import landau_gamma
 from .elasticity import landau_quintic_term
@@ -38,6 +39,7 @@ __all__ = [
     "critical_strain",
     "landau_alpha",
     "landau_beta",
+    "landau_bulk_modulus",
     "landau_cubic_term",
     "landau_gamma",
     "landau_quintic_term",

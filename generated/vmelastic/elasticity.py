@@ -10,7 +10,7 @@ import numpy as np
 
 from . import _runtime as _rt
 
-__all__ = ["critical_strain", "minimised_energy", "bulk_modulus", "bulk_modulus_asymmetry", "bulk_modulus_jump", "critical_shape_index", "landau_alpha", "landau_beta", "landau_cubic_term", "landau_gamma", "landau_quintic_term", "landau_tilt", "minimising_tilt"]
+__all__ = ["critical_strain", "minimised_energy", "bulk_modulus", "bulk_modulus_asymmetry", "bulk_modulus_jump", "critical_shape_index", "landau_alpha", "landau_beta", "landau_bulk_modulus", "landau_cubic_term", "landau_gamma", "landau_quintic_term", "landau_tilt", "minimising_tilt"]
 
 
 def critical_strain(s0, r, *, n=6):
@@ -1937,6 +1937,646 @@ def _landau_beta__n12_phidefault_body(eps, s0, r):
     return ((1/64))*r*x7*(363.33910493660238*x6*(eps - np.where(x0, 0.27883876791260265*x4, -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 57.877025565122501*x7)
 
 
+def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
+    r"""Bulk modulus of the quartic Landau energy (the approximation to K).
+    
+    .. math::
+    
+        K^{\mathrm{L}} = \begin{cases} 2 n r \tan{\left(\frac{\pi}{n} \right)} + 3 \left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon \geq \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon \geq \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\- \frac{4942368 n^{4} r \left(\epsilon + 1\right) \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{3}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan^{4}{\left(\frac{\pi}{n} \right)}}{\left(36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}\right)^{3}} + \frac{37728 n^{3} r \left(\epsilon + 1\right) \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan^{3}{\left(\frac{\pi}{n} \right)}}{\left(36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}\right)^{2}} + \frac{18864 n^{3} r \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan^{3}{\left(\frac{\pi}{n} \right)}}{\left(36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}\right)^{2}} - \frac{72 n^{2} r \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan^{2}{\left(\frac{\pi}{n} \right)}}{36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}} - \frac{144 n^{2} r \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan^{2}{\left(\frac{\pi}{n} \right)}}{36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}} + 2 n r \tan{\left(\frac{\pi}{n} \right)} + 3 \left(\epsilon + 1\right)^{2} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) - 1 & \text{otherwise} \end{cases}
+    
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+    
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+    
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+    
+    Notes
+    -----
+    (1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; equal to
+    the exact K at eps* from below and differing from it by O(eps* - eps) further away
+    (tests/test_elasticity.py measures the rate). Meaningless where beta <= 0.
+    Paper: section IV, the Landau route to K.
+    Derived in: derive.elasticity.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
+    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 10 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 12 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 3 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_landau_bulk_modulus__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 10:
+        return _rt.finish(_landau_bulk_modulus__n10(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 12:
+        return _rt.finish(_landau_bulk_modulus__n12(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 3:
+        return _rt.finish(_landau_bulk_modulus__n3(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 4:
+        return _rt.finish(_landau_bulk_modulus__n4(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 5:
+        return _rt.finish(_landau_bulk_modulus__n5(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 6:
+        return _rt.finish(_landau_bulk_modulus__n6(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 7:
+        return _rt.finish(_landau_bulk_modulus__n7(eps, s0, r, phi), eps, s0, r, phi)
+    if n == 8:
+        return _rt.finish(_landau_bulk_modulus__n8(eps, s0, r, phi), eps, s0, r, phi)
+    return _rt.finish(_landau_bulk_modulus__general(eps, s0, r, n, phi), eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__general(eps, s0, r, n, phi):
+    # landau_bulk_modulus, fixed: none (general form); 107 operations, 32 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__general_body(eps, s0, r, n, phi)
+
+
+def _landau_bulk_modulus__general_body(eps, s0, r, n, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.sqrt(n)
+    x3 = np.tan(3.1415926535897931/n)
+    x4 = np.sqrt(x3)
+    x5 = x2*x4
+    x6 = 2*x5
+    x7 = np.greater_equal(s0, x6)
+    x8 = n*x3
+    x9 = r*x8
+    x10 = 2*x9 - 1
+    x11 = r*x5
+    x12 = -s0*x11
+    x13 = -s0 + x6
+    x14 = -x13
+    x15 = -x11*x14
+    x16 = _rt.positive_cubic_root(x10, x12, x15)
+    x17 = np.where(x7, 1, x16**2)
+    x18 = 1/(x2*x4)
+    x19 = ((1/2))*x14*x18
+    x20 = _rt.positive_cubic_root(x10, x12, x15, deficit=True)
+    x21 = x13*x18*(x20 - 2)/(2*x20**2 - 6*x20 + 4*x9 + 4)
+    x22 = np.where(x7, 1, x16)
+    x23 = x22*x8
+    x24 = eps - np.where(x7, x19, x21)
+    x25 = 36*x0*x23 + 226*x23*x24
+    x26 = n**2*x22*x3**2/x25
+    x27 = r*x0
+    x28 = n**3
+    x29 = x3**3
+    x30 = x24**2
+    x31 = 1/x25**2
+    return np.where(np.where(x7, np.greater_equal(eps, x19), np.greater_equal(eps, x21)), 3*x1*x17 + x10, -4942368*n**4*x27*x3**4*x30*np.where(x7, 1, x16**3)/x25**3 + 2*n*r*x3 + 37728*r*x0*x17*x24*x28*x29*x31 + 18864*r*x17*x28*x29*x30*x31 - 144*r*x24*x26 + 3*x1*x17 - 72*x26*x27 - 1)
+
+
+def _landau_bulk_modulus__n3(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 3; 87 operations, 23 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n3_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n3_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 4.559014113909555)
+    x3 = 10.392304845413264*r - 1
+    x4 = 2.2795070569547775*r
+    x5 = -s0*x4
+    x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.2193456688254154*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.43869133765083079*x6*(x11 - 2)/(20.784609690826528*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = np.cos(6*phi)
+    x18 = 187.06148721743875*x14 + 249.41531628991834*x16*x17 + 1174.3304475316988*x16
+    x19 = r/x18
+    x20 = 24*x17 + 131
+    x21 = x15**2
+    x22 = 1/x18**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 40405.281238966767*r*x0*x15*x20*x22*x9 - 209952*r*x0*x20**2*x21*np.where(x2, 1, x8**3)/x18**3 + 20202.640619483383*r*x20*x21*x22*x9 + 10.392304845413264*r + 3*x1*x9 - 1944*x14*x19 - 3888*x16*x19 - 1)
+
+
+def _landau_bulk_modulus__n3_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 3, phi = default; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n3_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n3_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 4.559014113909555)
+    x3 = 10.392304845413264*r - 1
+    x4 = 2.2795070569547775*r
+    x5 = -s0*x4
+    x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.2193456688254154*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.43869133765083079*x6*(x11 - 2)/(20.784609690826528*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 187.06148721743875*x14 + 924.9151312417805*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 4323365.0925694443*r*x0*x15*x20*x9 - 2403740448*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 2161682.5462847222*r*x19*x20*x9 + 10.392304845413264*r + 3*x1*x9 - 1944*x14*x18 - 3888*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n4(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 4; 108 operations, 27 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n4_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n4_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 4)
+    x3 = 8*r - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = s0 - 4
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = ((1/4))*s0 - 1
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -(1/2)*x6*(x11 - 2)/(16*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = np.cos(4*phi)
+    x16 = x15**2
+    x17 = eps - np.where(x2, x10, x12)
+    x18 = x13*x17
+    x19 = np.cos(8*phi)
+    x20 = 144*x14*x15 + 24*x14*x16 + 216*x14 - 16*x15*x18 - 60*x18*x19 + 1356*x18
+    x21 = (x15 + 3)**2
+    x22 = r*x21
+    x23 = x22/x20
+    x24 = 32*x15 + 6*x16 - 15*x19 + 393
+    x25 = x17**2
+    x26 = 1/x20**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1536*r*x0*x17*x21*x24*x26*x9 + 768*r*x21*x24*x25*x26*x9 + 8*r - 3072*x0*x22*x24**2*x25*np.where(x2, 1, x8**3)/x20**3 + 3*x1*x9 - 192*x14*x23 - 384*x18*x23 - 1)
+
+
+def _landau_bulk_modulus__n4_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 4, phi = default; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n4_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n4_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 4)
+    x3 = 8*r - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = s0 - 4
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = ((1/4))*s0 - 1
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -(1/2)*x6*(x11 - 2)/(16*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 6*x14 + 20*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 2496*r*x0*x15*x20*x9 - 32448*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 1248*r*x19*x20*x9 + 8*r + 3*x1*x9 - 48*x14*x18 - 96*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n5(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 5; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n5_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n5_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = 7.2654252800536092*r - 1
+    x4 = 1.9059676387669346*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.26233393990019416*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.52466787980038831*x6*(x11 - 2)/(14.530850560107218*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 130.77765504096496*x14 + 820.99305664605777*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1808659.9360225473*r*x0*x15*x20*x9 - 860714777.25399244*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 904329.96801127365*r*x19*x20*x9 + 7.2654252800536092*r + 3*x1*x9 - 950.1552810007571*x14*x18 - 1900.3105620015142*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n5_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 5, phi = default; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n5_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n5_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = 7.2654252800536092*r - 1
+    x4 = 1.9059676387669346*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.26233393990019416*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.52466787980038831*x6*(x11 - 2)/(14.530850560107218*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 130.77765504096496*x14 + 820.99305664605777*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1808659.9360225473*r*x0*x15*x20*x9 - 860714777.25399244*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 904329.96801127365*r*x19*x20*x9 + 7.2654252800536092*r + 3*x1*x9 - 950.1552810007571*x14*x18 - 1900.3105620015142*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n6(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 6; 87 operations, 23 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n6_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n6_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = 6.9282032302755088*r - 1
+    x4 = 1.8612097182041991*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.2686424829558855*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.537284965911771*x6*(x11 - 2)/(13.856406460551018*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = np.cos(6*phi)
+    x18 = 124.70765814495917*x14 + 166.27687752661222*x16*x17 + 782.88696502113248*x16
+    x19 = r/x18
+    x20 = 24*x17 + 131
+    x21 = x15**2
+    x22 = 1/x18**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 11971.93518191608*r*x0*x15*x20*x22*x9 - 41472*r*x0*x20**2*x21*np.where(x2, 1, x8**3)/x18**3 + 5985.9675909580401*r*x20*x21*x22*x9 + 6.9282032302755088*r + 3*x1*x9 - 864*x14*x19 - 1728*x16*x19 - 1)
+
+
+def _landau_bulk_modulus__n6_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 6, phi = default; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n6_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n6_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = 6.9282032302755088*r - 1
+    x4 = 1.8612097182041991*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.2686424829558855*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.537284965911771*x6*(x11 - 2)/(13.856406460551018*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 124.70765814495917*x14 + 616.61008749452037*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1280997.0644650206*r*x0*x15*x20*x9 - 474812928*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 640498.53223251028*r*x19*x20*x9 + 6.9282032302755088*r + 3*x1*x9 - 864*x14*x18 - 1728*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n7(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 7; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n7_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n7_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.6720688074450352)
+    x3 = 6.7420446633054008*r - 1
+    x4 = 1.8360344037225176*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.27232605172662422*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.54465210345324844*x6*(x11 - 2)/(13.484089326610802*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 121.35680393949721*x14 + 761.85104695351026*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1445268.9487890773*r*x0*x15*x20*x9 - 638236441.11119854*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 722634.47439453867*r*x19*x20*x9 + 6.7420446633054008*r + 3*x1*x9 - 818.19299235608707*x14*x18 - 1636.3859847121741*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n7_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 7, phi = default; 76 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n7_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n7_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.6720688074450352)
+    x3 = 6.7420446633054008*r - 1
+    x4 = 1.8360344037225176*r
+    x5 = -s0*x4
+    x6 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7)
+    x9 = np.where(x2, 1, x8**2)
+    x10 = 0.27232605172662422*x6
+    x11 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x12 = -0.54465210345324844*x6*(x11 - 2)/(13.484089326610802*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x2, 1, x8)
+    x14 = x0*x13
+    x15 = eps - np.where(x2, x10, x12)
+    x16 = x13*x15
+    x17 = 121.35680393949721*x14 + 761.85104695351026*x16
+    x18 = r/x17
+    x19 = x15**2
+    x20 = 1/x17**2
+    return np.where(np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), 3*x1*x9 + x3, 1445268.9487890773*r*x0*x15*x20*x9 - 638236441.11119854*r*x0*x19*np.where(x2, 1, x8**3)/x17**3 + 722634.47439453867*r*x19*x20*x9 + 6.7420446633054008*r + 3*x1*x9 - 818.19299235608707*x14*x18 - 1636.3859847121741*x16*x18 - 1)
+
+
+def _landau_bulk_modulus__n8(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 8; 85 operations, 23 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n8_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n8_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.6407188844978187)
+    x2 = 6.6274169979695206*r - 1
+    x3 = 1.8203594422489093*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27467102836695251*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.54934205673390502*x5*(x11 - 2)/(13.254833995939041*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.cos(8*phi)
+    x14 = (2.0710678118654751*x13 - 54.261976670875448) - 3.1010127090539067e-15
+    x15 = eps - np.where(x1, x10, x12)
+    x16 = 13.254833995939041*x15**2*x8
+    x17 = np.where(x1, 1, x7)
+    x18 = x0*x17
+    x19 = 3.6407188844978187*x15*x17
+    x20 = 4.5508986056222733*x13*x19 - 374.4490603852779*x15*x17 - 59.64675298172569*x18
+    x21 = 1/x20**2
+    x22 = 1/(x20)
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, 1908.6960954152221*r*x0*x14**2*x16*x17/x20**3 - 1737.2564798363624*r*x0*x14*x17*x19*x21 - 238.58701192690276*r*x14*x16*x21 + 395.30390458477802*r*x18*x22 + 217.15705997954529*r*x19*x22 + x9)
+
+
+def _landau_bulk_modulus__n8_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 8, phi = default; 74 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n8_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n8_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.6407188844978187)
+    x2 = 6.6274169979695206*r - 1
+    x3 = 1.8203594422489093*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27467102836695251*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.54934205673390502*x5*(x11 - 2)/(13.254833995939041*r + 2*x11**2 - 6*x11 + 4)
+    x13 = np.where(x1, 1, x7)
+    x14 = x0*x13
+    x15 = eps - np.where(x1, x10, x12)
+    x16 = 9.9411254969542817*x13*x15 + 1.6568542494923801*x14
+    x17 = 1/(x16)
+    x18 = 13.254833995939041*x15**2*x8
+    x19 = 1/x16**2
+    x20 = 3.6407188844978187*x13*x15
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, 69.960643984463033*r*x0*x13*x19*x20 - 111.43432900506518*r*x0*x13*x18/x16**3 - 10.980664016243834*r*x14*x17 - 6.032140554987369*r*x17*x20 + 9.6080810142133544*r*x18*x19 + x9)
+
+
+def _landau_bulk_modulus__n10(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 10; 74 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n10_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n10_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.6051058027908494)
+    x2 = 6.4983939246581262*r - 1
+    x3 = 1.8025529013954247*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27738436947560929*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.55476873895121859*x5*(x11 - 2)/(12.996787849316252*r + 2*x11**2 - 6*x11 + 4)
+    x13 = eps - np.where(x1, x10, x12)
+    x14 = 12.996787849316252*x13**2*x8
+    x15 = np.where(x1, 1, x7)
+    x16 = x0*x15
+    x17 = 734.31851348636826*x13*x15 + 116.97109064384628*x16
+    x18 = 1/x17**2
+    x19 = 1/(x17)
+    x20 = 3.6051058027908494*x13*x15
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, -42384123.202529244*r*x0*x14*x15/x17**3 + 358983.00123084331*r*x0*x15*x18*x20 + 49788.136724439675*r*x14*x18 - 760.1242248006057*r*x16*x19 - 421.69315763890461*r*x19*x20 + x9)
+
+
+def _landau_bulk_modulus__n10_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 10, phi = default; 74 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n10_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n10_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.6051058027908494)
+    x2 = 6.4983939246581262*r - 1
+    x3 = 1.8025529013954247*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27738436947560929*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.55476873895121859*x5*(x11 - 2)/(12.996787849316252*r + 2*x11**2 - 6*x11 + 4)
+    x13 = eps - np.where(x1, x10, x12)
+    x14 = 12.996787849316252*x13**2*x8
+    x15 = np.where(x1, 1, x7)
+    x16 = x0*x15
+    x17 = 734.31851348636826*x13*x15 + 116.97109064384628*x16
+    x18 = 1/x17**2
+    x19 = 1/(x17)
+    x20 = 3.6051058027908494*x13*x15
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, -42384123.202529244*r*x0*x14*x15/x17**3 + 358983.00123084331*r*x0*x15*x18*x20 + 49788.136724439675*r*x14*x18 - 760.1242248006057*r*x16*x19 - 421.69315763890461*r*x19*x20 + x9)
+
+
+def _landau_bulk_modulus__n12(eps, s0, r, phi):
+    # landau_bulk_modulus, fixed: n = 12; 74 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n12_body(eps, s0, r, phi)
+
+
+def _landau_bulk_modulus__n12_body(eps, s0, r, phi):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.5863018886722142)
+    x2 = 6.4307806183469447*r - 1
+    x3 = 1.7931509443361071*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27883876791260265*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.55767753582520529*x5*(x11 - 2)/(12.861561236693889*r + 2*x11**2 - 6*x11 + 4)
+    x13 = eps - np.where(x1, x10, x12)
+    x14 = 12.861561236693889*x13**2*x8
+    x15 = np.where(x1, 1, x7)
+    x16 = x0*x15
+    x17 = 363.33910493660238*x13*x15 + 57.877025565122501*x16
+    x18 = 1/x17**2
+    x19 = 1/(x17)
+    x20 = 3.5863018886722142*x13*x15
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, -5134358.580912686*r*x0*x14*x15/x17**3 + 87429.509662485012*r*x0*x15*x18*x20 + 12189.368376745155*r*x14*x18 - 372.19445425176042*r*x16*x19 - 207.56448609492887*r*x19*x20 + x9)
+
+
+def _landau_bulk_modulus__n12_phidefault(eps, s0, r):
+    # landau_bulk_modulus, fixed: n = 12, phi = default; 74 operations, 21 intermediates
+    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+        return _landau_bulk_modulus__n12_phidefault_body(eps, s0, r)
+
+
+def _landau_bulk_modulus__n12_phidefault_body(eps, s0, r):
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.5863018886722142)
+    x2 = 6.4307806183469447*r - 1
+    x3 = 1.7931509443361071*r
+    x4 = -s0*x3
+    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x6 = -x3*x5
+    x7 = _rt.positive_cubic_root(x2, x4, x6)
+    x8 = np.where(x1, 1, x7**2)
+    x9 = 3*x0**2*x8 + x2
+    x10 = 0.27883876791260265*x5
+    x11 = _rt.positive_cubic_root(x2, x4, x6, deficit=True)
+    x12 = -0.55767753582520529*x5*(x11 - 2)/(12.861561236693889*r + 2*x11**2 - 6*x11 + 4)
+    x13 = eps - np.where(x1, x10, x12)
+    x14 = 12.861561236693889*x13**2*x8
+    x15 = np.where(x1, 1, x7)
+    x16 = x0*x15
+    x17 = 363.33910493660238*x13*x15 + 57.877025565122501*x16
+    x18 = 1/x17**2
+    x19 = 1/(x17)
+    x20 = 3.5863018886722142*x13*x15
+    return np.where(np.where(x1, np.greater_equal(eps, x10), np.greater_equal(eps, x12)), x9, -5134358.580912686*r*x0*x14*x15/x17**3 + 87429.509662485012*r*x0*x15*x18*x20 + 12189.368376745155*r*x14*x18 - 372.19445425176042*r*x16*x19 - 207.56448609492887*r*x19*x20 + x9)
+
+
 def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
     r"""Coefficient of theta^3 in the energy (odd order).
     
@@ -2862,7 +3502,7 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
     
     .. math::
     
-        \theta_{\min}^{\mathrm{L}} = \begin{cases} 0 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon \geq \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon \geq \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\8 \sqrt{3} \sqrt{n} \sqrt{- \frac{\left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{1}{\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}{36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\left|{\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}}\right| & \text{otherwise} \end{cases}\right) & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)}\right) > 0, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} + 226 n \left(\epsilon - \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}\right) \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} > 0\right) \\\text{NaN} & \text{otherwise} \end{cases}
+        \theta_{\min}^{\mathrm{L}} = \begin{cases} 0 & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \epsilon \geq \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}, \epsilon \geq \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \\8 \sqrt{3} \sqrt{n} \sqrt{- \frac{\left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}{36 n \left(\epsilon + 1\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \begin{cases} \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}} & \text{otherwise} \end{cases}\right) \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}}} \left(\begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\sqrt{\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}} & \text{otherwise} \end{cases}\right) & \text{for}\: \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)}\right) > 0, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} + 226 n \left(\epsilon - \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)}\right) > 0\right), \operatorname{ITE}\left(s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} + 226 n \left(\epsilon - \frac{- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0}{2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}\right) \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} > 0, r \left(\epsilon + 1\right) \left(36 n \left(\epsilon + 1\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} + 226 n \left(\epsilon - \frac{\left(2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} - s_0\right) \left(\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 2\right)}{\sqrt{n} \left(4 n r \tan{\left(\frac{\pi}{n} \right)} + 2 \operatorname{PositiveCubicRoot}^{2}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} - 6 \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} + 4\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}\right) \tan{\left(\frac{\pi}{n} \right)} \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)}\right) \operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} > 0\right)\right) \\\text{NaN} & \text{otherwise} \end{cases}
     
     Parameters
     ----------
@@ -2948,7 +3588,7 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
 
 
 def _landau_tilt__general(eps, s0, r, n, phi):
-    # landau_tilt, fixed: none (general form); 76 operations, 25 intermediates
+    # landau_tilt, fixed: none (general form); 82 operations, 29 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__general_body(eps, s0, r, n, phi)
 
@@ -2973,17 +3613,21 @@ def _landau_tilt__general_body(eps, s0, r, n, phi):
     x16 = _rt.positive_cubic_root(x12, x14, x15, deficit=True)
     x17 = x6*x8*(x16 - 2)/(4*x11 + 2*x16**2 - 6*x16 + 4)
     x18 = _rt.positive_cubic_root(x12, x14, x15)
-    x19 = eps - np.where(x5, x9, x17)
-    x20 = np.where(x5, 1, x18)
-    x21 = eps + 1
-    x22 = 36*x10*x21
+    x19 = np.where(x5, 1, x18)
+    x20 = eps + 1
+    x21 = 36*x10*x20
+    x22 = x1*(eps - np.where(x5, x9, x17))
     x23 = 226*x10
-    x24 = r*x21
-    return np.where(np.where(x5, np.greater_equal(eps, x9), np.greater_equal(eps, x17)), 0, np.where(np.where(x5, np.greater(x24*(x22 + x23*(eps - x9)), 0), np.greater(x18*x24*(x18*x22 + x18*x23*(eps - x17)), 0)), 13.856406460551018*x0*np.sqrt(-x1*x19*np.where(x5, 1, 1/(x18))/(x19*x20*x23 + x20*x22))*np.where(x5, 1, abs(x18)), np.nan))
+    x24 = x23*(eps - x9)
+    x25 = r*x20
+    x26 = x23*(eps - x17)
+    x27 = x18*x21
+    x28 = x18*x25
+    return np.where(np.where(x5, np.greater_equal(eps, x9), np.greater_equal(eps, x17)), 0, np.where(np.where(x5, np.greater(x25*(x21 + x24), 0), np.where(x5, np.greater(x28*(x18*x24 + x27), 0), np.greater(x28*(x18*x26 + x27), 0))), 13.856406460551018*x0*np.sqrt(-x22/(226*n*x19*x22 + x19*x21))*np.where(x5, 1, np.sqrt(x18)), np.nan))
 
 
 def _landau_tilt__n3(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 3; 69 operations, 19 intermediates
+    # landau_tilt, fixed: n = 3; 79 operations, 25 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n3_body(eps, s0, r, phi)
 
@@ -3005,14 +3649,20 @@ def _landau_tilt__n3_body(eps, s0, r, phi):
     x13 = 187.06148721743875*x12
     x14 = x10*x11
     x15 = 249.41531628991834*np.cos(6*phi)
-    x16 = eps - x2
-    x17 = r*x12
-    x18 = x9*(eps - x8)
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x17*(187.06148721743875*x12 + x15*x16 + 1174.3304475316988*x16), 0), np.greater(x17*x9*(x13*x9 + x15*x18 + 1174.3304475316988*x18), 0)), 31.585776310859821*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(x11*x13 + x14*x15 + 1174.3304475316988*x14))*np.where(x0, 1, abs(x9)), np.nan))
+    x16 = 187.06148721743875*x12
+    x17 = eps - x2
+    x18 = x15*x17
+    x19 = r*x12
+    x20 = eps - x8
+    x21 = x15*x20
+    x22 = x13*x9
+    x23 = 1174.3304475316988*x9
+    x24 = x19*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x19*(x16 + 1174.3304475316988*x17 + x18), 0), np.where(x0, np.greater(x24*(x17*x23 + x18*x9 + x22), 0), np.greater(x24*(x20*x23 + x21*x9 + x22), 0))), 31.585776310859821*np.sqrt(-x10/(x11*x13 + x14*x15 + 1174.3304475316988*x14))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n3_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 3, phi = default; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 3, phi = default; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n3_phidefault_body(eps, s0, r)
 
@@ -3032,12 +3682,18 @@ def _landau_tilt__n3_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 187.06148721743875*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(924.9151312417805*eps + 187.06148721743875*x12 - 924.9151312417805*x2), 0), np.greater(x14*x9*(x13*x9 + 924.9151312417805*x9*(eps - x8)), 0)), 31.585776310859821*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(924.9151312417805*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 187.06148721743875*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 924.9151312417805*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 924.9151312417805*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 31.585776310859821*np.sqrt(-x10/(924.9151312417805*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n4(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 4; 103 operations, 22 intermediates
+    # landau_tilt, fixed: n = 4; 128 operations, 29 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n4_body(eps, s0, r, phi)
 
@@ -3046,55 +3702,68 @@ def _landau_tilt__n4_body(eps, s0, r, phi):
     x0 = np.greater_equal(s0, 4)
     x1 = ((1/4))*s0
     x2 = x1 - 1
-    x3 = s0 - 4
-    x4 = 8*r - 1
-    x5 = 2*r
-    x6 = -s0*x5
-    x7 = -x3*x5
-    x8 = _rt.positive_cubic_root(x4, x6, x7, deficit=True)
-    x9 = -(1/2)*x3*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4)
-    x10 = _rt.positive_cubic_root(x4, x6, x7)
-    x11 = np.cos(4*phi)
-    x12 = eps - np.where(x0, x2, x9)
-    x13 = np.where(x0, 1, x10)
-    x14 = eps + 1
-    x15 = 216*x14
-    x16 = 144*x11*x14
-    x17 = 24*x11**2*x14
-    x18 = np.cos(8*phi)
-    x19 = -x1 + x14
-    x20 = r*x14
-    x21 = eps - x9
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x9)), 0, np.where(np.where(x0, np.less(x20*(-1572*eps + 339*s0 + 16*x11*x19 - x16 - x17 + 60*x18*x19 - 1572), 0), np.less(x10*x20*(16*x10*x11*x21 - x10*x15 - x10*x16 - x10*x17 + 60*x10*x18*x21 - 1356*x10*x21), 0)), 19.595917942265423*np.sqrt(x12*(x11 + 3)*np.where(x0, 1, 1/(x10))/(16*x11*x12*x13 + 60*x12*x13*x18 - 1356*x12*x13 - x13*x15 - x13*x16 - x13*x17))*np.where(x0, 1, abs(x10)), np.nan))
+    x3 = 8*r - 1
+    x4 = 2*r
+    x5 = -s0*x4
+    x6 = s0 - 4
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x9 = 1/(16*r + 2*x8**2 - 6*x8 + 4)
+    x10 = x8 - 2
+    x11 = -x6
+    x12 = ((1/2))*x10*x11*x9
+    x13 = _rt.positive_cubic_root(x3, x5, x7)
+    x14 = np.cos(4*phi)
+    x15 = eps - np.where(x0, x2, x12)
+    x16 = np.where(x0, 1, x13)
+    x17 = eps + 1
+    x18 = 216*x17
+    x19 = 144*x14*x17
+    x20 = 24*x14**2*x17
+    x21 = np.cos(8*phi)
+    x22 = -x1 + x17
+    x23 = 1572*eps + x19 + x20
+    x24 = r*x17
+    x25 = eps - x12
+    x26 = 1356*x13
+    x27 = x13*x18 + x13*x19 + x13*x20
+    x28 = x13*x24
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x12)), 0, np.where(np.where(x0, np.less(x24*(339*s0 + 16*x14*x22 + 60*x21*x22 - x23 - 1572), 0), np.where(x0, np.less(x28*(16*x13*x14*x22 + 60*x13*x21*x22 - x22*x26 - x27), 0), np.less(x28*(16*x13*x14*x25 + 60*x13*x21*x25 - x25*x26 - x27), 0))), 19.595917942265423*np.sqrt(x15*(x14 + 3)/(16*x14*x15*x16 + 60*x15*x16*x21 - 1356*x15*x16 - x16*x18 - x16*x19 - x16*x20))*np.where(x0, 1, np.sqrt(x13)), np.nan))
 
 
 def _landau_tilt__n4_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 4, phi = default; 60 operations, 15 intermediates
+    # landau_tilt, fixed: n = 4, phi = default; 69 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n4_phidefault_body(eps, s0, r)
 
 
 def _landau_tilt__n4_phidefault_body(eps, s0, r):
     x0 = np.greater_equal(s0, 4)
-    x1 = ((1/4))*s0 - 1
-    x2 = s0 - 4
+    x1 = ((1/4))*s0
+    x2 = x1 - 1
     x3 = 8*r - 1
     x4 = 2*r
     x5 = -s0*x4
-    x6 = -x2*x4
-    x7 = _rt.positive_cubic_root(x3, x5, x6, deficit=True)
-    x8 = -(1/2)*x2*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4)
-    x9 = _rt.positive_cubic_root(x3, x5, x6)
-    x10 = eps - np.where(x0, x1, x8)
-    x11 = np.where(x0, 1, x9)
-    x12 = eps + 1
-    x13 = 6*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x1), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(26*eps - 5*s0 + 26), 0), np.greater(x14*x9*(x13*x9 + 20*x9*(eps - x8)), 0)), 4.8989794855663558*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(20*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x6 = s0 - 4
+    x7 = -x4*x6
+    x8 = _rt.positive_cubic_root(x3, x5, x7, deficit=True)
+    x9 = -x6*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4)
+    x10 = ((1/2))*x9
+    x11 = _rt.positive_cubic_root(x3, x5, x7)
+    x12 = eps - np.where(x0, x2, x10)
+    x13 = np.where(x0, 1, x11)
+    x14 = eps + 1
+    x15 = 6*x14
+    x16 = 26*eps
+    x17 = r*x14
+    x18 = x11*x15
+    x19 = 20*x11
+    x20 = x11*x17
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x10)), 0, np.where(np.where(x0, np.greater(x17*(-5*s0 + x16 + 26), 0), np.where(x0, np.greater(x20*(x18 + x19*(-x1 + x14)), 0), np.greater(x20*(x18 + x19*(eps - x10)), 0))), 4.8989794855663558*np.sqrt(-x12/(20*x12*x13 + x13*x15))*np.where(x0, 1, np.sqrt(x11)), np.nan))
 
 
 def _landau_tilt__n5(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 5; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 5; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n5_body(eps, s0, r, phi)
 
@@ -3114,12 +3783,18 @@ def _landau_tilt__n5_body(eps, s0, r, phi):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 130.77765504096496*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(820.99305664605777*eps + 130.77765504096496*x12 - 820.99305664605777*x2), 0), np.greater(x14*x9*(x13*x9 + 820.99305664605777*x9*(eps - x8)), 0)), 26.409862303411323*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 130.77765504096496*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 820.99305664605777*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 820.99305664605777*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 26.409862303411323*np.sqrt(-x10/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n5_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 5, phi = default; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 5, phi = default; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n5_phidefault_body(eps, s0, r)
 
@@ -3139,12 +3814,18 @@ def _landau_tilt__n5_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 130.77765504096496*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(820.99305664605777*eps + 130.77765504096496*x12 - 820.99305664605777*x2), 0), np.greater(x14*x9*(x13*x9 + 820.99305664605777*x9*(eps - x8)), 0)), 26.409862303411323*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 130.77765504096496*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 820.99305664605777*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 820.99305664605777*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 26.409862303411323*np.sqrt(-x10/(820.99305664605777*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n6(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 6; 69 operations, 19 intermediates
+    # landau_tilt, fixed: n = 6; 79 operations, 25 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n6_body(eps, s0, r, phi)
 
@@ -3166,14 +3847,20 @@ def _landau_tilt__n6_body(eps, s0, r, phi):
     x13 = 124.70765814495917*x12
     x14 = x10*x11
     x15 = 166.27687752661222*np.cos(6*phi)
-    x16 = eps - x2
-    x17 = r*x12
-    x18 = x9*(eps - x8)
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x17*(124.70765814495917*x12 + x15*x16 + 782.88696502113248*x16), 0), np.greater(x17*x9*(x13*x9 + x15*x18 + 782.88696502113248*x18), 0)), 25.789678363765006*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(x11*x13 + x14*x15 + 782.88696502113248*x14))*np.where(x0, 1, abs(x9)), np.nan))
+    x16 = 124.70765814495917*x12
+    x17 = eps - x2
+    x18 = x15*x17
+    x19 = r*x12
+    x20 = eps - x8
+    x21 = x15*x20
+    x22 = x13*x9
+    x23 = 782.88696502113248*x9
+    x24 = x19*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x19*(x16 + 782.88696502113248*x17 + x18), 0), np.where(x0, np.greater(x24*(x17*x23 + x18*x9 + x22), 0), np.greater(x24*(x20*x23 + x21*x9 + x22), 0))), 25.789678363765006*np.sqrt(-x10/(x11*x13 + x14*x15 + 782.88696502113248*x14))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n6_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 6, phi = default; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 6, phi = default; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n6_phidefault_body(eps, s0, r)
 
@@ -3193,12 +3880,18 @@ def _landau_tilt__n6_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 124.70765814495917*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(616.61008749452037*eps + 124.70765814495917*x12 - 616.61008749452037*x2), 0), np.greater(x14*x9*(x13*x9 + 616.61008749452037*x9*(eps - x8)), 0)), 25.789678363765006*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(616.61008749452037*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 124.70765814495917*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 616.61008749452037*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 616.61008749452037*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 25.789678363765006*np.sqrt(-x10/(616.61008749452037*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n7(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 7; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 7; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n7_body(eps, s0, r, phi)
 
@@ -3218,12 +3911,18 @@ def _landau_tilt__n7_body(eps, s0, r, phi):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 121.35680393949721*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(761.85104695351026*eps + 121.35680393949721*x12 - 761.85104695351026*x2), 0), np.greater(x14*x9*(x13*x9 + 761.85104695351026*x9*(eps - x8)), 0)), 25.440838973534628*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 121.35680393949721*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 761.85104695351026*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 761.85104695351026*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 25.440838973534628*np.sqrt(-x10/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n7_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 7, phi = default; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 7, phi = default; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n7_phidefault_body(eps, s0, r)
 
@@ -3243,12 +3942,18 @@ def _landau_tilt__n7_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 121.35680393949721*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(761.85104695351026*eps + 121.35680393949721*x12 - 761.85104695351026*x2), 0), np.greater(x14*x9*(x13*x9 + 761.85104695351026*x9*(eps - x8)), 0)), 25.440838973534628*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 121.35680393949721*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 761.85104695351026*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 761.85104695351026*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 25.440838973534628*np.sqrt(-x10/(761.85104695351026*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n8(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 8; 75 operations, 18 intermediates
+    # landau_tilt, fixed: n = 8; 87 operations, 23 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n8_body(eps, s0, r, phi)
 
@@ -3270,13 +3975,18 @@ def _landau_tilt__n8_body(eps, s0, r, phi):
     x13 = 59.64675298172569*x12
     x14 = np.cos(8*phi)
     x15 = eps - x2
-    x16 = r*x12
-    x17 = eps - x8
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.less(x16*(144*eps - 203.64675298172568*x12 + 16.5685424949238*x14*x15 - 374.4490603852779*x15 + 144), 0), np.less(x16*x9*(-x13*x9 + 16.5685424949238*x14*x17*x9 - 374.4490603852779*x17*x9), 0)), 17.835807127868843*np.sqrt(x10*np.where(x0, 1, 1/(x9))/(16.5685424949238*x10*x11*x14 - 374.4490603852779*x10*x11 - x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x16 = 16.5685424949238*x14
+    x17 = 144*eps - 203.64675298172568*x12 + 144
+    x18 = r*x12
+    x19 = eps - x8
+    x20 = x13*x9
+    x21 = 374.4490603852779*x9
+    x22 = x18*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.less(x18*(x15*x16 - 374.4490603852779*x15 + x17), 0), np.where(x0, np.less(x22*(16.5685424949238*x14*x15*x9 - x15*x21 - x20), 0), np.less(x22*(16.5685424949238*x14*x19*x9 - x19*x21 - x20), 0))), 17.835807127868843*np.sqrt(x10/(16.5685424949238*x10*x11*x14 - 374.4490603852779*x10*x11 - x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n8_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 8, phi = default; 62 operations, 15 intermediates
+    # landau_tilt, fixed: n = 8, phi = default; 69 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n8_phidefault_body(eps, s0, r)
 
@@ -3296,12 +4006,18 @@ def _landau_tilt__n8_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 1.6568542494923801*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(5.9411254969542808*eps + 5.6568542494923806*x12 - 9.9411254969542817*x2 - 4), 0), np.greater(x14*x9*(x13*x9 + 9.9411254969542817*x9*(eps - x8)), 0)), 2.9726345213114738*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(9.9411254969542817*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = eps - x2
+    x15 = 4*eps - 5.6568542494923806*x12 + 4
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 9.9411254969542817*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(9.9411254969542817*x14 - x15), 0), np.where(x0, np.greater(x20*(x14*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 2.9726345213114738*np.sqrt(-x10/(9.9411254969542817*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n10(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 10; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 10; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n10_body(eps, s0, r, phi)
 
@@ -3321,12 +4037,18 @@ def _landau_tilt__n10_body(eps, s0, r, phi):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 116.97109064384628*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(734.31851348636826*eps + 116.97109064384628*x12 - 734.31851348636826*x2), 0), np.greater(x14*x9*(x13*x9 + 734.31851348636826*x9*(eps - x8)), 0)), 24.976905668380542*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 116.97109064384628*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 734.31851348636826*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 734.31851348636826*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 24.976905668380542*np.sqrt(-x10/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n10_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 10, phi = default; 61 operations, 15 intermediates
+    # landau_tilt, fixed: n = 10, phi = default; 66 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n10_phidefault_body(eps, s0, r)
 
@@ -3346,12 +4068,18 @@ def _landau_tilt__n10_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 116.97109064384628*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(734.31851348636826*eps + 116.97109064384628*x12 - 734.31851348636826*x2), 0), np.greater(x14*x9*(x13*x9 + 734.31851348636826*x9*(eps - x8)), 0)), 24.976905668380542*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = 116.97109064384628*x12
+    x15 = eps - x2
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 734.31851348636826*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(x14 + 734.31851348636826*x15), 0), np.where(x0, np.greater(x20*(x15*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 24.976905668380542*np.sqrt(-x10/(734.31851348636826*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n12(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 12; 62 operations, 15 intermediates
+    # landau_tilt, fixed: n = 12; 69 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n12_body(eps, s0, r, phi)
 
@@ -3371,12 +4099,18 @@ def _landau_tilt__n12_body(eps, s0, r, phi):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 57.877025565122501*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(795.33910493660244*eps - 374.12297443487751*x12 - 363.33910493660238*x2 + 432), 0), np.greater(x14*x9*(x13*x9 + 363.33910493660238*x9*(eps - x8)), 0)), 17.569219381653056*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = eps - x2
+    x15 = 432*eps - 374.12297443487751*x12 + 432
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 363.33910493660238*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(363.33910493660238*x14 + x15), 0), np.where(x0, np.greater(x20*(x14*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 17.569219381653056*np.sqrt(-x10/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def _landau_tilt__n12_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 12, phi = default; 62 operations, 15 intermediates
+    # landau_tilt, fixed: n = 12, phi = default; 69 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _landau_tilt__n12_phidefault_body(eps, s0, r)
 
@@ -3396,8 +4130,14 @@ def _landau_tilt__n12_phidefault_body(eps, s0, r):
     x11 = np.where(x0, 1, x9)
     x12 = eps + 1
     x13 = 57.877025565122501*x12
-    x14 = r*x12
-    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x14*(795.33910493660244*eps - 374.12297443487751*x12 - 363.33910493660238*x2 + 432), 0), np.greater(x14*x9*(x13*x9 + 363.33910493660238*x9*(eps - x8)), 0)), 17.569219381653056*np.sqrt(-x10*np.where(x0, 1, 1/(x9))/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, abs(x9)), np.nan))
+    x14 = eps - x2
+    x15 = 432*eps - 374.12297443487751*x12 + 432
+    x16 = r*x12
+    x17 = eps - x8
+    x18 = x13*x9
+    x19 = 363.33910493660238*x9
+    x20 = x16*x9
+    return np.where(np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)), 0, np.where(np.where(x0, np.greater(x16*(363.33910493660238*x14 + x15), 0), np.where(x0, np.greater(x20*(x14*x19 + x18), 0), np.greater(x20*(x17*x19 + x18), 0))), 17.569219381653056*np.sqrt(-x10/(363.33910493660238*x10*x11 + x11*x13))*np.where(x0, 1, np.sqrt(x9)), np.nan))
 
 
 def minimising_tilt(eps, s0, r, *, n=6, phi=None):

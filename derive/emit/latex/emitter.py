@@ -57,9 +57,8 @@ def equation(family: Family, variant: Variant) -> dict:
     if isinstance(expr, sp.Equality):
         body = rf"{latex(expr.lhs)} = {latex(expr.rhs)}"
     else:
-        rhs = latex(variant.expr)
-        if variant.display is not None and not variant.fixed:
-            rhs = latex(variant.display)
+        shown = variant.display if variant.display is not None else variant.expr
+        rhs = latex(shown)
         body = rf"{_lhs(family, variant)} = {rhs}"
     return {"label": label(family, variant), "body": body,
             "condition": _condition(family, variant), "description": family.description,

@@ -52,7 +52,7 @@ class NotationPrinter(LatexPrinter):
         poly = self._print(x**3 + p * x + q)
         out = rf"\operatorname{{root}}_{{+}}\left[{poly}\right]"
         if expr.is_deficit:
-            out = rf"1 - {out}"
+            out = rf"\left(1 - {out}\right)"
         return out
 
 
