@@ -139,3 +139,95 @@ def tilt_derivative(eps, s0, r, ell, sides: int, phi, order: int):
     """d^order E/d theta^order at theta = 0 (numerical differentiation at high precision)."""
     with mpmath.extradps(2 * DPS):
         return mpmath.diff(lambda th: energy(eps, th, s0, r, ell, sides, phi), 0, order)
+
+
+# --- curved surfaces: references built from the geometry, not from the series ------------
+
+
+def straight_polygon_area_ratio(kappa, sides: int):
+    """Area of the straight-edged regular n-gon (circumradius 1) in Riemann normal
+    coordinates of a surface of curvature kappa, over its flat area: the integral of the
+    exact area element sin(sqrt(K) r)/(sqrt(K) r) (sinh for K < 0) over the polygon."""
+    kappa = mpmath.mpf(kappa)
+    apothem = mpmath.cos(mpmath.pi / sides)
+
+    def radial(th):  # int_0^(a sec th) sqrt(det g) r dr
+        rmax = apothem / mpmath.cos(th)
+        if kappa > 0:
+            k = mpmath.sqrt(kappa)
+            return (1 - mpmath.cos(k * rmax)) / kappa
+        if kappa < 0:
+            k = mpmath.sqrt(-kappa)
+            return (mpmath.cosh(k * rmax) - 1) / (-kappa)
+        return rmax**2 / 2
+
+    area = 2 * sides * mpmath.quad(radial, [0, mpmath.pi / sides])
+    flat = sides * apothem**2 * mpmath.tan(mpmath.pi / sides)
+    return area / flat
+
+
+def _geodesic_polygon(c, sides: int, sign: int):
+    """Vertices of the regular geodesic n-gon of circumradius c on the unit sphere (sign 1,
+    in R^3) or the unit hyperboloid (sign -1, Minkowski R^{2,1}), centred on the pole."""
+    out = []
+    for k in range(sides):
+        az = 2 * mpmath.pi * k / sides
+        if sign > 0:
+            out.append((mpmath.cos(c), mpmath.sin(c) * mpmath.cos(az),
+                        mpmath.sin(c) * mpmath.sin(az)))
+        else:
+            out.append((mpmath.cosh(c), mpmath.sinh(c) * mpmath.cos(az),
+                        mpmath.sinh(c) * mpmath.sin(az)))
+    return out
+
+
+def _inner(u, v, sign):
+    first = u[0] * v[0]
+    return (first if sign > 0 else -first) + u[1] * v[1] + u[2] * v[2]
+
+
+def geodesic_polygon_measures(c, sides: int, sign: int):
+    """(area, perimeter) of the regular geodesic polygon of circumradius c (unit |K|):
+    edges from the inner products of the vertices, interior angles from the tangent vectors
+    of the edges at each vertex, area from the angle excess (Gauss-Bonnet)."""
+    c = mpmath.mpf(c)
+    verts = _geodesic_polygon(c, sides, sign)
+    perimeter = mpmath.mpf(0)
+    angles = mpmath.mpf(0)
+    for k in range(sides):
+        p, q, o = verts[k], verts[(k + 1) % sides], verts[(k - 1) % sides]
+        ip = _inner(p, q, sign)
+        perimeter += mpmath.acos(ip) if sign > 0 else mpmath.acosh(-ip)
+
+        def tangent(to, p=p):
+            # project onto the tangent plane at p: <p, p> = 1 (sphere) or -1 (hyperboloid)
+            s = _inner(p, to, sign) / sign
+            return [to[i] - s * p[i] for i in range(3)]
+
+        t1, t2 = tangent(q), tangent(o)
+        cosang = _inner(t1, t2, sign) / mpmath.sqrt(_inner(t1, t1, sign) * _inner(t2, t2, sign))
+        angles += mpmath.acos(cosang)
+    excess = angles - (sides - 2) * mpmath.pi
+    return (excess if sign > 0 else -excess), perimeter
+
+
+def geodesic_area_ratio(kappa, sides: int):
+    kappa = mpmath.mpf(kappa)
+    sign = 1 if kappa > 0 else -1
+    c = mpmath.sqrt(abs(kappa))
+    area, _ = geodesic_polygon_measures(c, sides, sign)  # in units |K| = 1
+    flat = sides * c**2 * mpmath.sin(2 * mpmath.pi / sides) / 2
+    return area / flat
+
+
+def geodesic_shape_index(curvature_area, sides: int):
+    """P/sqrt(A) of the regular geodesic n-gon with K A given: the circumradius is found by
+    a root search on the measured area."""
+    ka = mpmath.mpf(curvature_area)
+    sign = 1 if ka > 0 else -1
+    target = abs(ka)
+    guess = mpmath.sqrt(2 * target / (sides * mpmath.sin(2 * mpmath.pi / sides)))
+    c = mpmath.findroot(lambda cc: geodesic_polygon_measures(cc, sides, sign)[0] - target,
+                        guess)
+    area, perimeter = geodesic_polygon_measures(c, sides, sign)
+    return perimeter / mpmath.sqrt(area)

@@ -145,3 +145,87 @@ STATEMENT_FIG2B = (
 STATEMENT_R_INSENSITIVE = (
     "section III: 'Unlike the incompatible state, the critical dilation is insensitive to r.'"
 )
+
+# --- section V and appendices A, B: curvature ------------------------------------------------
+_R = sp.Symbol("mathcal_R", real=True)  # the paper's scalar curvature, R = 2 K_G
+_Rc = sp.Symbol("R_cell", positive=True)
+_N = sp.Symbol("N", positive=True)
+_fn = sp.cos(sp.pi / n) ** 2 * (sp.Rational(2, 3) + sp.sec(sp.pi / n) ** 2 / 3)
+
+RIEMANN_DEFINITION = (
+    "appendix A: R^i_{jkl} = d_k Gamma^i_{jl} - d_l Gamma^i_{jk} + Gamma^i_{pk} Gamma^p_{kl} "
+    "+ Gamma^i_{pl} Gamma^p_{kj}"
+)
+METRIC_EXPANSION = (
+    "appendix A: g_ij = delta_ij - (1/3) R_{ijkl} x^k x^l + O(|x|^2)"
+)
+RIEMANN_2D = (
+    "appendix A: R_{iklj} = R (g_ik g_lj - g_ij g_kl), R = 2 K_G the Ricci scalar; "
+    "R_ij = g^{kl} R_{iklj} = R g_ij"
+)
+METRIC_DETERMINANT = Printed(
+    "metric_determinant",
+    1 - _R / 3 * sp.Symbol("r2", positive=True),
+    "appendix A and section V (eq. 17): det(g) = 1 - R|x|^2/3 + O(|x|^3)",
+    r"\det (g) = 1-\frac{1}{3} \mathcal{R}|x|^2  +\mathcal{O}(|x|^3)",
+)
+GAUSS_FROM_SCALAR = "section V, after eq. (17): 'the scalar curvature which is twice the " \
+    "Gaussian curvature K_G = 2 R'"
+AREA_EXPANSION = Printed(
+    "area_expansion",
+    1 - _R / 3 * sp.Symbol("M1_over_A", positive=True),
+    "section V, 'Computing area': A = int_D d^2x - (R/3) int_D |x|^2 d^2x",
+    r"A = \int_{D} d^2 x -  \frac{\mathcal{R}}{3}\int_{D} |x|^2 d^2x+ \text{h.o.t.}",
+)
+CURVED_AREA = Printed(
+    "curved_area",
+    1 - _R / 6 * _Rc**2 * _fn,
+    "section V, eq. (20) (eq:curvedarea), as A/A_flat",
+    r"A = \Bar{A}\left(1- \frac{\mathcal{R}}{6}R_{\text{cell}}^2 f(n) +\mathcal{O}"
+    r"(R_{\text{cell}}^4) \right)",
+)
+SHAPE_FACTOR = Printed(
+    "curvature_shape_factor", _fn,
+    "section V, f(n) below eq. (20)",
+    r"f(n)\equiv \cos^2\left(\frac{\pi}{n}\right)\left(\frac{2}{3}+\frac{1}{3}\sec^2\left("
+    r"\frac{\pi}{n}\right)\right)",
+)
+FLAT_AREA = Printed(
+    "flat_area", n * _Rc**2 * sp.cos(sp.pi / n) ** 2 * sp.tan(sp.pi / n),
+    "appendix B (and section V), the flat polygon of circumradius R_cell",
+    r"\int_{ D} d^2x = nR_{\text{cell}}^2 \cos\left(\frac{\pi}{n}\right)^2 \tan\left(\frac{\pi}{n}"
+    r"\right)",
+)
+SECOND_MOMENT = Printed(
+    "second_moment",
+    _R / 6 * _Rc**4 * sp.cos(sp.pi / n) ** 4 * n * (sp.Rational(2, 3)
+                                                   + sp.sec(sp.pi / n) ** 2 / 3)
+    * sp.tan(sp.pi / n),
+    "appendix B, (R/3) int_D |x|^2 d^2x",
+    r"\frac{\mathcal{R}}{6}R_{\text{cell}}^4 \cos^4\left(\frac{\pi}{n}\right) n \left(\frac{2}{3}"
+    r" +\frac{1}{3}\sec^2\left(\frac{\pi}{n}\right)\right)\tan \left(\frac{\pi}{n}\right)",
+)
+BDP_CLAIM = ("section V: 'in the limit n -> infinity the first correction yields "
+             "(R/6) R_cell^2 pi which reproduces the classical result of Bertrand-Diguet-Puiseux'")
+INDUCED_STRAIN_LINES = (
+    -1 + sp.sqrt(1 - _R / 6 * _Rc**2 * _fn),
+    -1 + sp.sqrt(1 - _fn * _R / 12 * _Rc**2),
+)
+INDUCED_STRAIN = Printed(
+    "induced_strain", INDUCED_STRAIN_LINES[0],
+    "section V, eq. (21), both lines",
+    r"\epsilon_{\mathcal{R}}(n)=-1+ \sqrt{1-\frac{\mathcal{R}}{6}R_{\text{cell}}^2 f(n)}"
+    r"=-1+\sqrt{ 1-\cos^2\left(\frac{\pi}{n}\right)\left(\frac{2}{3}+\frac{1}{3}\sec^2\left("
+    r"\frac{\pi}{n}\right)\right)\frac{\mathcal{R}}{12} R^2_{\text{cell}}}",
+)
+PENTAGON_SHIFT = Printed(
+    "printed_pentagon_shift",
+    sp.Float("3.812") * (1 - (7 + sp.sqrt(5)) / 36 * 4 * sp.pi / sp.Float("2.377") / _N)
+    ** sp.Rational(1, 2),
+    "section V, eq. (24) (eq:pentagonshift)",
+    r"s_0^{\text{critical}}(n=5,K_G) \approx 3.812 \left(1-\frac{(7+\sqrt{5})}{36}"
+    r"\frac{4\pi}{2.377 }\frac{1}{N}\right)^{1/2}",
+)
+PENTAGON_SYMBOL = _N
+SCALAR_CURVATURE = _R
+CELL_RADIUS = _Rc

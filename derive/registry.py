@@ -111,7 +111,8 @@ class Entry:
 _ENTRIES: dict[str, Entry] = {}
 
 #: The physics modules that register families, in the order they are imported.
-TOPIC_MODULES = ("derive.geometry", "derive.energy", "derive.elasticity")
+TOPIC_MODULES = ("derive.geometry", "derive.energy", "derive.elasticity", "derive.curvature",
+                 "derive.printed")
 
 
 def quantity(name: str, topic: str, depends: Iterable[str] = ()):

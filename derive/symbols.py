@@ -117,11 +117,33 @@ STRAIN = _notation("strain", Domain(lower=sp.Integer(0), upper=sp.Integer(1), lo
                                     upper_open=True), r"|\epsilon|", "vmstrainmag",
                    "strain magnitude: dilation +strain against compression -strain")
 
+X = _notation("x", REALS, "x", "vmx", "first normal coordinate")
+Y = _notation("y", REALS, "y", "vmy", "second normal coordinate")
+GAUSS = _notation("curvature", REALS, "K_G", "vmgauss", "Gaussian curvature K_G (1/length^2)")
+KAPPA = _notation("kappa", Domain(upper=sp.pi**2 / 4, upper_open=True), r"\kappa", "vmkappa",
+                  "dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, "
+                  "< 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits")
+KAPPA_AREA = _notation("curvature_area", Domain(lower=-sp.pi, upper=2 * sp.pi, lower_open=True,
+                                                upper_open=True), r"K_G A", "vmkarea",
+                       "Gaussian curvature times the cell area; a regular geodesic polygon of "
+                       "that area exists for -(n-2) pi < K_G A < 2 pi")
+RADIUS = _notation("radius", Domain(lower=sp.Integer(0), lower_open=True), r"R_{\mathrm{cell}}",
+                   "vmradius", "circumradius of the cell")
+CELLS = _notation("cells", Domain(lower=sp.Integer(3)), "N", "vmcells",
+                  "number of cells of unit mean area on the sphere of radius sqrt(N/(4 pi))")
+ORDER = _notation("order", Domain(lower=sp.Integer(1), integer=True), "m", "vmorder",
+                  "order of the series in the curvature (number of correction terms)")
+MOMENT = _notation("m", Domain(lower=sp.Integer(0), integer=True), "m", "vmmoment",
+                   "order of the polygon moment: the integral of |x|^(2m)")
+
 ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
-                                                      STRAIN)}
+                                                      STRAIN, X, Y, GAUSS, KAPPA, KAPPA_AREA,
+                                                      RADIUS, CELLS, ORDER, MOMENT)}
 
 eps, theta, ell, ell0, s0, r, n, phi, strain = (
     x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
+x, y, curvature, kappa, curvature_area, radius, cells = (
+    v.symbol for v in (X, Y, GAUSS, KAPPA, KAPPA_AREA, RADIUS, CELLS))
 
 # Notation of derived quantities: name -> (LaTeX, macro). The emitters turn this and the
 # argument table into tex/macros.tex.
@@ -146,6 +168,17 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "minimised_energy": (r"E_{\min}", "vmenergymin"),
     "bulk_modulus": ("K", "vmbulk"),
     "landau_bulk_modulus": (r"K^{\mathrm{L}}", "vmbulklandau"),
+    "metric_determinant": (r"\det g", "vmdetg"),
+    "area_element": (r"\sqrt{\det g}", "vmareaelement"),
+    "polygon_moment": (r"M_m", "vmpolymoment"),
+    "curvature_shape_factor": ("f", "vmshapefactor"),
+    "curved_area_ratio": (r"A/\bar{A}", "vmarearatio"),
+    "induced_strain": (r"\epsilon_{\mathcal{R}}", "vminducedstrain"),
+    "curved_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
+    "geodesic_area_ratio": (r"A_{\mathrm{geo}}/\bar{A}", "vmgeoarearatio"),
+    "geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmgeoshape"),
+    "sphere_critical_shape_index": (r"s_0^{\mathrm{critical}}(N)", "vmspherecrit"),
+    "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}(N)", "vmprintedshift"),
     "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
     "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
 }

@@ -1,9 +1,14 @@
-"""Fig. 2 A-C of the paper from the generated package only (vmelastic + matplotlib).
+"""Fig. 2 A-D of the paper from the generated package only (vmelastic + matplotlib).
 
 A: bulk modulus against compression, incompatible regime (s0 = 3.6), r = 1, 10, 100.
 B: bulk modulus against dilation, compatible regime (s0 = 3.9), r = 1, 10, 100.
 C: Delta K = K(+|eps|) - K(-|eps|) against s0 for several strain magnitudes (r = 10).
-Hexagons in the main-text orientation; the critical strain is marked. Run: make figures.
+D: critical shape index of pentagons against N (cells of unit mean area on a sphere of
+   radius sqrt(N/4 pi)): the paper's printed eq. (24), the corrected first-order formula, the
+   fourth-order series of the same straight-edged model, and two exact geodesic pentagons.
+   No simulation data is public, so none is shown (the paper's plot D digitised nothing we
+   could check).
+Hexagons in the main-text orientation for A-C; the critical strain is marked. Run: make figures.
 """
 
 from __future__ import annotations
@@ -79,8 +84,34 @@ def panel_c() -> None:
     _save(fig, "fig2C")
 
 
+def panel_d() -> None:
+    cells = np.logspace(np.log10(12), 3, 400)
+    sstar = vm.isoperimetric_quotient(5)
+    radius2 = 1 / vm.polygon_moment(1.0, 5, m=0)  # unit-area flat pentagon: R^2 = 1/2.3776
+    kappa = 4 * np.pi / cells * radius2
+    fig, ax = plt.subplots(figsize=(4.4, 3.2))
+    ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--",
+            label="paper, eq. (24) as printed")
+    ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue",
+            label="corrected first order")
+    ax.plot(cells, vm.sphere_critical_shape_index(cells, order=4), color="tab:cyan", ls=":",
+            label="same model, 4th order")
+    ax.plot(cells, sstar * np.sqrt(vm.geodesic_area_ratio(kappa, n=5)), color="tab:red",
+            label="geodesic pentagon, same $R$ (exact)")
+    ax.plot(cells, vm.sphere_geodesic_shape_index(cells), color="tab:green",
+            label="geodesic pentagon, own $P/\\sqrt{A}$ (exact)")
+    ax.axhline(sstar, color="0.6", lw=0.8)
+    ax.set_xscale("log")
+    ax.set_xlabel("N (cells on the sphere)")
+    ax.set_ylabel(r"$s_0^{\mathrm{critical}}$, pentagons")
+    ax.set_title("D: curvature shift (no simulation data shown: none is public)", fontsize=8)
+    ax.legend(fontsize=6.5)
+    _save(fig, "fig2D")
+
+
 if __name__ == "__main__":
     panel_a()
     panel_b()
     panel_c()
+    panel_d()
     print("wrote", ", ".join(sorted(p.name for p in OUT.glob("fig2*.*"))))

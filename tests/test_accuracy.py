@@ -25,11 +25,16 @@ ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
 GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
 
 TYPICAL = {"eps": (-0.5, 0.5), "theta": (-1.2, 1.2), "ell": (0.3, 1.5), "ell0": (0.1, 10.0),
-           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0), "strain": (1e-3, 0.5)}
+           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0), "strain": (1e-3, 0.5),
+           "x": (-1.0, 1.0), "y": (-1.0, 1.0), "curvature": (-2.0, 2.0), "kappa": (-1.0, 1.0),
+           "curvature_area": (-1.0, 1.0), "radius": (0.1, 3.0), "cells": (10.0, 1000.0)}
 EXTREME = {"eps": [-1 + 1e-12, -0.999999, 1e6], "theta": [1.5707963267948966, -1.5707963,
                                                          1.5, 1e-9],
            "ell": [1e-8, 1e8], "ell0": [1e-8, 1e8], "s0": [1e-6, 1e3],
-           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9], "strain": [1e-12, 0.999999]}
+           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9], "strain": [1e-12, 0.999999],
+           "x": [0.0, 1e-8], "y": [0.0, -1e-8], "curvature": [0.0, 1e-12, -1e-12],
+           "kappa": [1e-12, -1e-12, 2.4, -30.0], "curvature_area": [1e-12, -1e-12, 6.2, -3.1],
+           "radius": [1e-6, 1e3], "cells": [3.0, 1e8]}
 
 ROWS: list[tuple] = []
 
@@ -44,16 +49,26 @@ def _variants():
                 yield pytest.param(fam, var, id=f"{fam.name}-{var.suffix()}")
 
 
-def _sides(fam, var):
-    fixed = var.fixed_map
-    if "n" in fixed:
-        return fixed["n"]
-    return GENERAL_N if any(a.name == "n" for a in fam.args) else None
+def _integer_args(fam, var) -> dict:
+    """Values for the integer arguments: the fixed ones, or an n with no closed form."""
+    out = {}
+    for a in fam.args:
+        if not a.notation.domain.integer:
+            continue
+        value = var.fixed_map.get(a.name)
+        if value == DEFAULT:
+            continue
+        if value is None:
+            if a.name != "n":
+                continue
+            value = GENERAL_N
+        out[a.name] = value
+    return out
 
 
 def _points(fam, var, sides):
     rng = random.Random(12345)
-    names = [a.name for a in fam.free_args(var) if a.name != "n"]
+    names = [a.name for a in fam.free_args(var) if not a.notation.domain.integer]
     pts = [{k: rng.uniform(*TYPICAL[k]) for k in names} for _ in range(24)]
     for k in names:
         for value in EXTREME[k]:
@@ -69,12 +84,12 @@ def _points(fam, var, sides):
     return names, pts
 
 
-def _call(fam, var, point, sides):
+def _call(fam, var, point, integers):
     kwargs = dict(point)
-    if sides is not None:
-        kwargs["n"] = sides
-    if var.fixed_map.get("phi") == DEFAULT:
-        kwargs.pop("phi", None)
+    kwargs.update(integers)
+    for k, v in var.fixed:
+        if v == DEFAULT:
+            kwargs.pop(k, None)
     return getattr(vm, fam.name)(**kwargs)
 
 
@@ -100,17 +115,19 @@ def _condition(f, args):
 def test_generated_kernel_matches_50_digit_reference(fam, var):
     if var.expr.atoms(ConvexRoot):
         pytest.skip("an iterative root: checked against vertex geometry in test_elasticity.py")
-    sides = _sides(fam, var)
+    integers = _integer_args(fam, var)
+    sides = integers.get("n")
     names, points = _points(fam, var, sides)
-    symbols = [a.symbol for a in fam.free_args(var) if a.name != "n"]
+    symbols = [a.symbol for a in fam.free_args(var) if not a.notation.domain.integer]
     expr = var.expr
-    if sides is not None and not var.fixed_map.get("n"):
-        expr = expr.subs(sp.Symbol("n", integer=True, positive=True), sides)
+    for a in fam.free_args(var):
+        if a.notation.domain.integer and a.name in integers:
+            expr = expr.subs(a.symbol, integers[a.name])
     f = sp.lambdify(symbols, expr, modules=[MPMATH_FORMS, "mpmath"])
     worst = (0.0, 0.0)
     with mpmath.workdps(50):
         for pt in points:
-            got = _call(fam, var, pt, sides)
+            got = _call(fam, var, pt, integers)
             args = [mpmath.mpf(pt[k]) for k in names]
             ref = f(*args)
             if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)

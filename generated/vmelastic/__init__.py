@@ -5,10 +5,21 @@ checked against a 50-digit mpmath evaluation; none imports SymPy.
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/init.py.jinja
-Derived in: derive.elasticity, derive.energy, derive.geometry
+Derived in: derive.curvature, derive.elasticity, derive.energy, derive.geometry, derive.printed
 SymPy 1.14.0
 """
 
+from .curvature import area_element
+from .curvature import curvature_shape_factor
+from .curvature import curved_area_ratio
+from .curvature import curved_critical_shape_index
+from .curvature import geodesic_area_ratio
+from .curvature import geodesic_shape_index
+from .curvature import induced_strain
+from .curvature import metric_determinant
+from .curvature import polygon_moment
+from .curvature import sphere_critical_shape_index
+from .curvature import sphere_geodesic_shape_index
 from .elasticity import bulk_modulus
 from .elasticity import bulk_modulus_asymmetry
 from .elasticity import bulk_modulus_jump
@@ -30,8 +41,20 @@ from .geometry import area
 from .geometry import isoperimetric_quotient
 from .geometry import perimeter
 from .geometry import polygon_area
+from .printed import printed_pentagon_shift
 
 __all__ = [
+    "area_element",
+    "curvature_shape_factor",
+    "curved_area_ratio",
+    "curved_critical_shape_index",
+    "geodesic_area_ratio",
+    "geodesic_shape_index",
+    "induced_strain",
+    "metric_determinant",
+    "polygon_moment",
+    "sphere_critical_shape_index",
+    "sphere_geodesic_shape_index",
     "bulk_modulus",
     "bulk_modulus_asymmetry",
     "bulk_modulus_jump",
@@ -53,6 +76,7 @@ __all__ = [
     "isoperimetric_quotient",
     "perimeter",
     "polygon_area",
+    "printed_pentagon_shift",
 ]
 
 #: The SymPy version the functions were derived with.

@@ -4229,7 +4229,7 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
         return _rt.finish(_minimising_tilt__n7(eps, s0, r, phi), eps, s0, r, phi)
     if n == 8:
         return _rt.finish(_minimising_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
-    raise ValueError(f"n = {n} has no closed form emitted; emitted: [3, 4, 5, 6, 7, 8, 10, 12]")
+    raise ValueError(f"minimising_tilt: no closed form emitted for n = {n!r}, phi = {phi!r}; emitted: n=10; n=10, phi=omitted; n=12; n=12, phi=omitted; n=3; n=3, phi=omitted; n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, phi=omitted; n=7; n=7, phi=omitted; n=8; n=8, phi=omitted")
 
 
 def _minimising_tilt__n3(eps, s0, r, phi):

@@ -116,7 +116,8 @@ def _bound_literal(bound: sp.Expr, is_open: bool, upper: bool) -> tuple[str, boo
 def _check_line(arg: Argument, optional: bool) -> str:
     dom: Domain = arg.notation.domain
     if dom.integer:
-        return f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, lower={int(dom.lower)})'
+        line = f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, lower={int(dom.lower)})'
+        return f"if {arg.name} is not None:\n        {line}" if optional else line
     parts = [f'"{arg.name}"', arg.name]
     if dom.lower is not None:
         lit, is_open = _bound_literal(dom.lower, dom.lower_open, upper=False)
@@ -187,9 +188,12 @@ def _dispatch_lines(family: Family) -> list[str]:
     if general:
         lines.append(call(general[0]))
     else:
-        closed = sorted({val for v in family.variants for k, val in v.fixed if k == "n"})
-        lines.append(f"raise ValueError(f\"n = {{n}} has no closed form emitted; emitted: "
-                     f"{closed}\")")
+        keys = sorted({k for v in family.variants for k, _ in v.fixed})
+        shown = ", ".join(f"{k} = {{{k}!r}}" for k in keys)
+        combos = sorted({", ".join(f"{k}={'omitted' if val == DEFAULT else val}"
+                                   for k, val in v.fixed) for v in family.variants})
+        lines.append(f"raise ValueError(f\"{family.name}: no closed form emitted for {shown}; "
+                     f"emitted: {'; '.join(combos)}\")")
     return lines
 
 

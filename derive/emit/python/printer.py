@@ -3,6 +3,7 @@
 The rewrites change *how* an expression is evaluated, never *what* it is:
 
 * ``sqrt(a**2 + b**2)`` becomes ``hypot(a, b)`` (no overflow, no cancellation, one rounding);
+* ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
   ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits and printed with 17
   significant digits;
@@ -95,9 +96,26 @@ def freeze_constants(expr: sp.Expr) -> sp.Expr:
     return fold(expr)
 
 
+def root_minus_one(expr: sp.Expr) -> sp.Expr:
+    """sqrt(Z) - 1 becomes (Z - 1)/(sqrt(Z) + 1), with Z - 1 formed symbolically: where
+    Z = 1 + y the 1 cancels exactly and nothing is subtracted at run time."""
+
+    def is_candidate(e):
+        if not e.is_Add or len(e.args) != 2 or sp.Integer(-1) not in e.args:
+            return False
+        other = e.args[0] if e.args[1] == -1 else e.args[1]
+        return other.is_Pow and other.exp == sp.Rational(1, 2)
+
+    def replace(e):
+        root = e.args[0] if e.args[1] == -1 else e.args[1]
+        return (root.base - 1) / (root + 1)
+
+    return expr.replace(is_candidate, replace)
+
+
 def numerical_form(expr: sp.Expr) -> sp.Expr:
     """The rewrites above, in order."""
-    return freeze_constants(to_hypot(expr))
+    return freeze_constants(to_hypot(root_minus_one(expr)))
 
 
 def float_literal(value: sp.Expr) -> str:
