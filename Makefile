@@ -12,6 +12,7 @@ SCENE  ?=
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
+	@echo "make derive SCENE=x   derive only scene x (derive/scenes/x.toml) into build/scenes/x"
 	@echo "make test             run the test suite (the README's test command)"
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
 	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
@@ -24,7 +25,7 @@ $(STAMP): pyproject.toml
 	touch $@
 
 derive: $(STAMP)
-	$(BIN)/python -m derive
+	$(BIN)/python -m derive $(if $(SCENE),--scene $(SCENE))
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -1,4 +1,4 @@
-"""python -m derive: derive the paper's quantities and emit generated/, tex/ and ERRATA.md."""
+"""python -m derive: derive a scene's quantities and emit its package, equations and errata."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 from . import pipeline, registry
+from . import scene as scenes
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -16,19 +17,37 @@ def main(argv: list[str] | None = None) -> int:
         "(generated/vmelastic), the LaTeX equations (tex/) and the errata report (ERRATA.md). "
         "Files are written only when every step succeeded; unchanged files are not touched.",
     )
-    parser.add_argument("--out", type=Path, default=pipeline.REPO,
-                        help="output root (default: the repository); generated/, tex/ and "
-                        "ERRATA.md are written below it")
+    parser.add_argument("--scene", default="paper",
+                        help="scene name (derive/scenes/NAME.toml) or path to a scene file; "
+                        "default: paper, everything, written into the repository")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="output root; generated/, tex/ and ERRATA.md are written below "
+                        "it (default: the repository for 'paper', build/scenes/NAME otherwise)")
     parser.add_argument("--list", action="store_true",
-                        help="list the registered quantities and exit")
+                        help="list the scenes and the registered quantities, and exit")
+    parser.add_argument("--no-cache", action="store_true",
+                        help="derive everything afresh, reading and writing no cache")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
     if args.list:
+        print("scenes:")
+        for name, path in scenes.available().items():
+            try:
+                desc = scenes.load(str(path)).description
+            except scenes.SceneError as err:
+                desc = f"(invalid: {err})"
+            print(f"  {name:<16} {desc}")
+        print("quantities:")
         for name, entry in sorted(registry.entries().items()):
             deps = ", ".join(entry.depends) or "-"
-            print(f"{name:<26} topic={entry.topic:<9} depends on: {deps}")
+            print(f"  {name:<28} topic={entry.topic:<10} depends on: {deps}")
         return 0
-    pipeline.run(args.out, quiet=args.quiet)
+    try:
+        chosen = scenes.load(args.scene)
+    except scenes.SceneError as err:
+        print(f"python -m derive: {err}", file=sys.stderr)
+        return 2
+    pipeline.run(chosen, args.out, quiet=args.quiet, use_cache=not args.no_cache)
     return 0
 
 

@@ -31,7 +31,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import geometry
+from . import geometry, scene
 from .decide import vanishes
 from .registry import DEFAULT, Family, Variant, argument, quantity
 from .symbols import cells, curvature, curvature_area, kappa, n, radius, x, y
@@ -188,7 +188,7 @@ def geodesic_area_ratio_expr(sides: int | None) -> sp.Expr:
 
 
 @cache
-def _geodesic_series_coefficients() -> tuple[sp.Expr, ...]:
+def _geodesic_series_coefficients(top: int) -> tuple[sp.Expr, ...]:
     """Coefficients of the sphere formula's series in kappa, through kappa^max(SERIES_ORDERS),
     in terms of P = pi/n (kept a symbol while expanding), nn = n and F = A_flat/R^2. The same
     series holds on the hyperbolic plane (kappa < 0): the closed form is analytic in kappa."""
@@ -196,7 +196,6 @@ def _geodesic_series_coefficients() -> tuple[sp.Expr, ...]:
     c, T = forms["c"], forms["T"]
     k = sp.Symbol("k", positive=True)
     flat, nn = sp.Symbol("F", positive=True), sp.Symbol("nn", positive=True)
-    top = max(SERIES_ORDERS)
     expr = 2 * nn * forms["sphere"].subs(T, sp.tan(_P)).subs(c, sp.sqrt(k)) / (k * flat)
     ser = sp.expand(sp.series(expr, k, 0, top + 1).removeO())
     return tuple(sp.factor(ser.coeff(k, j)) for j in range(top + 1)), flat, nn
@@ -205,7 +204,7 @@ def _geodesic_series_coefficients() -> tuple[sp.Expr, ...]:
 @cache
 def geodesic_area_ratio_series(order: int, sides: int | None) -> sp.Expr:
     """The series of the geodesic area ratio in kappa through kappa^order."""
-    coeffs, flat, nn = _geodesic_series_coefficients()
+    coeffs, flat, nn = _geodesic_series_coefficients(max(4, order))
     nval = n if sides is None else sp.Integer(sides)
     sub = {flat: _flat_area_over_r2(nval), nn: nval}
     terms = []
@@ -259,8 +258,21 @@ def _sphere_kappa(sides: sp.Expr) -> sp.Expr:
 
 # --- registry --------------------------------------------------------------------------------
 
-ORDER_ARG = argument("order", 1)
-SIDES_ARG = argument("n", 5)
+def _order_arg():
+    orders = scene.orders(SERIES_ORDERS)
+    return argument("order", 1 if 1 in orders else orders[0])
+
+
+def _sides_arg():
+    return argument("n", scene.default_side(5))
+
+
+def _orders() -> tuple[int, ...]:
+    return scene.orders(SERIES_ORDERS)
+
+
+def _sides() -> tuple[int, ...]:
+    return scene.sides(CURVED_SIDES)
 MODEL_NOTE_STRAIGHT = (
     "Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates "
     "about its centre (the paper's appendix B); its area is the integral of sqrt(det g)."
@@ -275,9 +287,10 @@ MODEL_NOTE_GEODESIC = (
 
 def _per_order(build) -> tuple[Variant, ...]:
     out = []
-    for order in SERIES_ORDERS:
-        out.append(Variant(build(order, None), (("order", order),)))
-        for k in CURVED_SIDES:
+    for order in _orders():
+        if scene.symbolic():
+            out.append(Variant(build(order, None), (("order", order),)))
+        for k in _sides():
             out.append(Variant(build(order, k), (("order", order), ("n", k))))
     return tuple(out)
 
@@ -288,9 +301,9 @@ def metric_determinant() -> Family:
     rho2 = curvature * (x**2 + y**2)
     return Family(
         name="metric_determinant", topic="curvature",
-        args=(argument("x"), argument("y"), argument("curvature"), ORDER_ARG),
+        args=(argument("x"), argument("y"), argument("curvature"), _order_arg()),
         variants=tuple(Variant(metric_determinant_series(m, rho2), (("order", m),))
-                       for m in SERIES_ORDERS),
+                       for m in _orders()),
         description="det g of the metric in Riemann normal coordinates, constant curvature, "
         "series in K_G |x|^2",
         paper_ref="appendix A, det(g) = 1 - R|x|^2/3 (see ERRATA.md); section V",
@@ -306,9 +319,9 @@ def area_element() -> Family:
     rho2 = curvature * (x**2 + y**2)
     return Family(
         name="area_element", topic="curvature",
-        args=(argument("x"), argument("y"), argument("curvature"), ORDER_ARG),
+        args=(argument("x"), argument("y"), argument("curvature"), _order_arg()),
         variants=tuple(Variant(area_element_series(m, rho2), (("order", m),))
-                       for m in SERIES_ORDERS),
+                       for m in _orders()),
         description="Area element sqrt(det g) in Riemann normal coordinates, series in "
         "K_G |x|^2",
         paper_ref="section V, A = int sqrt(det g) d^2x",
@@ -346,7 +359,7 @@ def curvature_shape_factor() -> Family:
 def curved_area_ratio() -> Family:
     return Family(
         name="curved_area_ratio", topic="curvature",
-        args=(argument("kappa"), SIDES_ARG, ORDER_ARG),
+        args=(argument("kappa"), _sides_arg(), _order_arg()),
         variants=_per_order(straight_area_ratio),
         description="Area of the straight-edged n-gon in normal coordinates over its flat "
         "area, series in kappa = K_G R^2",
@@ -360,7 +373,7 @@ def curved_area_ratio() -> Family:
 def induced_strain() -> Family:
     return Family(
         name="induced_strain", topic="curvature",
-        args=(argument("kappa"), SIDES_ARG, ORDER_ARG),
+        args=(argument("kappa"), _sides_arg(), _order_arg()),
         variants=_per_order(lambda m, k: sp.sqrt(straight_area_ratio(m, k)) - 1),
         description="Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R",
         paper_ref="eq. (21)",
@@ -379,7 +392,7 @@ def curved_critical_shape_index() -> Family:
 
     return Family(
         name="curved_critical_shape_index", topic="curvature",
-        args=(argument("kappa"), SIDES_ARG, ORDER_ARG),
+        args=(argument("kappa"), _sides_arg(), _order_arg()),
         variants=_per_order(build),
         description="Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1",
         paper_ref="eq. (22)",
@@ -390,13 +403,14 @@ def curved_critical_shape_index() -> Family:
 
 @quantity("geodesic_area_ratio", topic="curvature")
 def geodesic_area_ratio() -> Family:
-    variants = [Variant(geodesic_area_ratio_expr(None), (("order", DEFAULT),))]
+    variants = [Variant(geodesic_area_ratio_expr(None), (("order", DEFAULT),))
+                ] if scene.symbolic() else []
     variants += [Variant(geodesic_area_ratio_expr(k), (("order", DEFAULT), ("n", k)))
-                 for k in CURVED_SIDES]
+                 for k in _sides()]
     variants += list(_per_order(geodesic_area_ratio_series))
     return Family(
         name="geodesic_area_ratio", topic="curvature",
-        args=(argument("kappa"), SIDES_ARG,
+        args=(argument("kappa"), _sides_arg(),
               argument("order", sp.Integer(0), "exact (closed form)")),
         variants=tuple(variants),
         description="Area of the regular geodesic n-gon over the flat one at equal "
@@ -410,11 +424,11 @@ def geodesic_area_ratio() -> Family:
 
 @quantity("geodesic_shape_index", topic="curvature", depends=("isoperimetric_quotient",))
 def geodesic_shape_index() -> Family:
-    variants = [Variant(geodesic_shape_index_expr(None))]
-    variants += [Variant(geodesic_shape_index_expr(k), (("n", k),)) for k in CURVED_SIDES]
+    variants = [Variant(geodesic_shape_index_expr(None))] if scene.symbolic() else []
+    variants += [Variant(geodesic_shape_index_expr(k), (("n", k),)) for k in _sides()]
     return Family(
         name="geodesic_shape_index", topic="curvature",
-        args=(argument("curvature_area"), SIDES_ARG), variants=tuple(variants),
+        args=(argument("curvature_area"), _sides_arg()), variants=tuple(variants),
         description="Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon "
         "with K_G A given",
         paper_ref="section V (the geodesic polygon's own isoperimetric quotient)",
@@ -434,7 +448,7 @@ def sphere_critical_shape_index() -> Family:
 
     return Family(
         name="sphere_critical_shape_index", topic="curvature",
-        args=(argument("cells"), SIDES_ARG, ORDER_ARG),
+        args=(argument("cells"), _sides_arg(), _order_arg()),
         variants=_per_order(build),
         description="Critical shape index of cells of unit mean area on a sphere of radius "
         "sqrt(N/(4 pi)), straight-edged model",
@@ -452,10 +466,11 @@ def sphere_geodesic_shape_index() -> Family:
         return geodesic_shape_index_expr(k).subs(curvature_area, 4 * sp.pi / cells).subs(
             n, sides)
 
-    variants = [Variant(build(None))] + [Variant(build(k), (("n", k),)) for k in CURVED_SIDES]
+    variants = [Variant(build(None))] if scene.symbolic() else []
+    variants += [Variant(build(k), (("n", k),)) for k in _sides()]
     return Family(
         name="sphere_geodesic_shape_index", topic="curvature",
-        args=(argument("cells"), SIDES_ARG), variants=tuple(variants),
+        args=(argument("cells"), _sides_arg()), variants=tuple(variants),
         description="Shape index of the regular geodesic n-gon of unit area on the sphere of "
         "N unit cells",
         paper_ref="section V, comparison with simulation (exact geodesic counterpart)",

@@ -22,7 +22,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import geometry, landau
+from . import geometry, landau, scene
 from .decide import vanishes
 from .energy import SSTAR, energy_from, ground_state_cubic, ground_state_expr
 from .forms import ConvexRoot, PositiveCubicRoot
@@ -122,10 +122,26 @@ LANDAU_NAMES = {2: "landau_alpha", 4: "landau_beta", 6: "landau_gamma", 3: "land
                 5: "landau_quintic_term"}
 
 
+def _landau_specs() -> list[tuple[tuple, int | None]]:
+    """(fixed, sides) of the variants the scene asks for, general form first."""
+    specs: list[tuple[tuple, int | None]] = [((), None)] if scene.symbolic() else []
+    for k in scene.sides(LANDAU_SIDES):
+        if scene.orientation_wanted("free"):
+            specs.append(((("n", k),), k))
+        if scene.orientation_wanted("default"):
+            specs.append(((("n", k), ("phi", DEFAULT)), k))
+    return specs
+
+
+def _general_excludes(max_order: int) -> tuple[int, ...]:
+    """n for which the symbolic-n form is wrong (orientation harmonics through max_order)
+    and no closed form is emitted: the general kernel must refuse them."""
+    special = {k for m, ks in landau.exceptional_sides().items() if m <= max_order for k in ks}
+    return tuple(sorted(special - set(scene.sides(LANDAU_SIDES))))
+
+
 def _landau_variants(order: int) -> tuple[Variant, ...]:
-    specs: list[tuple[tuple, int | None]] = [((), None)]
-    for k in LANDAU_SIDES:
-        specs += [((("n", k),), k), ((("n", k), ("phi", DEFAULT)), k)]
+    specs = _landau_specs()
     out = []
     for fixed, sides in specs:
         coeff = LANDAU_SCALE[order] * energy_coefficients(sides, _orientation(dict(fixed)))[order]
@@ -149,14 +165,16 @@ def _orientation_report(order: int) -> str:
             "phi as an argument.")
 
 
-LANDAU_ARGS = (argument("eps"), argument("s0"), argument("r"), argument("n", 6),
-               argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
+def landau_args() -> tuple:
+    return (argument("eps"), argument("s0"), argument("r"), argument("n", scene.default_side(6)),
+            argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
 
 
 def _landau_family(order: int, description: str, paper_ref: str) -> Family:
     return Family(
-        name=LANDAU_NAMES[order], topic="elasticity", args=LANDAU_ARGS,
+        name=LANDAU_NAMES[order], topic="elasticity", args=landau_args(),
         variants=_landau_variants(order), description=description, paper_ref=paper_ref,
+        general_excludes=_general_excludes(order),
         depends=("perimeter", "ground_state_size", "critical_strain"),
         notes=("Coefficient of the energy's expansion in theta itself (not tan theta), at "
                "the ground-state size ell(s0, r; n). " + _orientation_report(order)
@@ -169,12 +187,14 @@ def _landau_family(order: int, description: str, paper_ref: str) -> Family:
 @quantity("critical_strain", topic="elasticity", depends=("ground_state_size",))
 def critical_strain() -> Family:
     variants = [Variant(critical_strain_expr(None),
-                        display=s0 / (_call("isoperimetric_quotient", n) * ell) - 1)]
+                        display=s0 / (_call("isoperimetric_quotient", n) * ell) - 1)
+                ] if scene.symbolic() else []
     variants += [Variant(critical_strain_expr(k), (("n", k),),
-                         display=s0 / (_sstar(k) * ell) - 1) for k in LANDAU_SIDES]
+                         display=s0 / (_sstar(k) * ell) - 1) for k in scene.sides(LANDAU_SIDES)]
     return Family(
         name="critical_strain", topic="elasticity",
-        args=(argument("s0"), argument("r"), argument("n", 6)), variants=tuple(variants),
+        args=(argument("s0"), argument("r"), argument("n", scene.default_side(6))),
+        variants=tuple(variants),
         description="Critical strain eps*(s0, r; n) where alpha changes sign",
         paper_ref="eq. (11), eq:criticalstrain (for the hexagon; general n here)",
         depends=("ground_state_size",),
@@ -251,7 +271,8 @@ def landau_tilt() -> Family:
                                (sp.sqrt(-sp.Symbol("alpha") / sp.Symbol("beta")), True))
         variants.append(Variant(expr, va.fixed, display))
     return Family(
-        name="landau_tilt", topic="elasticity", args=LANDAU_ARGS, variants=tuple(variants),
+        name="landau_tilt", topic="elasticity", args=landau_args(), variants=tuple(variants),
+        general_excludes=_general_excludes(4),
         description="Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta)",
         paper_ref="section IV, theta_min = +-sqrt(-alpha/beta)",
         depends=("landau_alpha", "landau_beta"),
@@ -304,14 +325,14 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None) -> sp.Expr:
 @quantity("minimising_tilt", topic="elasticity", depends=("perimeter", "critical_strain"))
 def minimising_tilt() -> Family:
     variants = []
-    for k in LANDAU_SIDES:
-        shown = sp.Piecewise((0, eps >= _call("critical_strain", s0, r)),
-                             (sp.Symbol(r"\theta_{p = s_0}"), True))
-        variants.append(Variant(minimising_tilt_expr(k, None), (("n", k),), shown))
-        variants.append(Variant(minimising_tilt_expr(k, geometry.MAIN_TEXT_PHI),
-                                (("n", k), ("phi", DEFAULT)), shown))
+    shown = sp.Piecewise((0, eps >= _call("critical_strain", s0, r)),
+                         (sp.Symbol(r"\theta_{p = s_0}"), True))
+    for fixed, k in _landau_specs():
+        if k is not None:
+            orient = _orientation(dict(fixed))
+            variants.append(Variant(minimising_tilt_expr(k, orient), fixed, shown))
     return Family(
-        name="minimising_tilt", topic="elasticity", args=LANDAU_ARGS, variants=tuple(variants),
+        name="minimising_tilt", topic="elasticity", args=landau_args(), variants=tuple(variants),
         description="Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0",
         paper_ref="eq. (6), eq:analyticalminimization",
         depends=("perimeter", "critical_strain"),
@@ -364,20 +385,22 @@ def bulk_modulus_expr(sides: int | None, at: sp.Expr = eps) -> sp.Expr:
 def _per_sides(build) -> list[Variant]:
     """General and explicit-n variants of a form built with eps* and ell as symbols."""
     out = []
-    for fixed, sides in [((), None)] + [((("n", k),), k) for k in LANDAU_SIDES]:
+    general = [((), None)] if scene.symbolic() else []
+    for fixed, sides in general + [((("n", k),), k) for k in scene.sides(LANDAU_SIDES)]:
         pre = build(sides)
         out.append(Variant(_emit(pre, sides), fixed, display=_show(pre, sides)))
     return out
 
 
-ELASTIC_ARGS = (argument("eps"), argument("s0"), argument("r"), argument("n", 6))
+def elastic_args() -> tuple:
+    return (argument("eps"), argument("s0"), argument("r"), argument("n", scene.default_side(6)))
 
 
 @quantity("minimised_energy", topic="elasticity",
           depends=("energy", "ground_state_size", "critical_strain"))
 def minimised_energy() -> Family:
     return Family(
-        name="minimised_energy", topic="elasticity", args=ELASTIC_ARGS,
+        name="minimised_energy", topic="elasticity", args=elastic_args(),
         variants=tuple(_per_sides(minimised_energy_expr)),
         description="Energy minimised over the tilt, E(eps) = min_theta E(eps, theta)",
         paper_ref="eq. (5)",
@@ -393,7 +416,7 @@ def minimised_energy() -> Family:
 def bulk_modulus() -> Family:
     rigid, floppy = bulk_modulus_branches(None)
     return Family(
-        name="bulk_modulus", topic="elasticity", args=ELASTIC_ARGS,
+        name="bulk_modulus", topic="elasticity", args=elastic_args(),
         variants=tuple(_per_sides(bulk_modulus_expr)),
         description="Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2",
         paper_ref="eq. (8), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md)",
@@ -413,7 +436,7 @@ def bulk_modulus_jump() -> Family:
 
     return Family(
         name="bulk_modulus_jump", topic="elasticity",
-        args=(argument("r"), argument("n", 6)),
+        args=(argument("r"), argument("n", scene.default_side(6))),
         variants=tuple(_per_sides(build)),
         description="Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-)",
         paper_ref="section III (the discontinuity of K)",
@@ -438,7 +461,8 @@ def bulk_modulus_asymmetry() -> Family:
 
     return Family(
         name="bulk_modulus_asymmetry", topic="elasticity",
-        args=(argument("strain"), argument("s0"), argument("r"), argument("n", 6)),
+        args=(argument("strain"), argument("s0"), argument("r"),
+              argument("n", scene.default_side(6))),
         variants=tuple(_per_sides(build)),
         description="Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|)",
         paper_ref="section III, Fig. 2 C",
@@ -474,15 +498,13 @@ def landau_bulk_modulus() -> Family:
     display = sp.Piecewise(
         (sp.Derivative(e0, eps, 2) / (2 * ell**2), eps >= _call("critical_strain", s0, r)),
         (sp.Derivative(e0 - a**2 / (4 * b), eps, 2) / (2 * ell**2), True))
-    variants = [Variant(landau_bulk_modulus_expr(None, None), display=display)]
-    for k in LANDAU_SIDES:
-        variants.append(Variant(landau_bulk_modulus_expr(k, None), (("n", k),), display))
-        variants.append(Variant(landau_bulk_modulus_expr(k, geometry.MAIN_TEXT_PHI),
-                                (("n", k), ("phi", DEFAULT)), display))
+    variants = [Variant(landau_bulk_modulus_expr(sides, _orientation(dict(fixed))), fixed,
+                        display) for fixed, sides in _landau_specs()]
     return Family(
-        name="landau_bulk_modulus", topic="elasticity", args=LANDAU_ARGS,
+        name="landau_bulk_modulus", topic="elasticity", args=landau_args(),
         variants=tuple(variants),
         description="Bulk modulus of the quartic Landau energy (the approximation to K)",
+        general_excludes=_general_excludes(4),
         paper_ref="section IV, the Landau route to K",
         depends=("landau_alpha", "landau_beta", "bulk_modulus"),
         notes="(1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; "

@@ -20,7 +20,7 @@ from functools import cache
 
 import sympy as sp
 
-from . import geometry
+from . import geometry, scene
 from .forms import PositiveCubicRoot
 from .registry import Family, Variant, argument, quantity
 from .symbols import ell, eps, n, r, s0, theta
@@ -89,9 +89,10 @@ def ground_state_expr(sides: int | None = None, deficit: bool = False) -> sp.Exp
 
 
 def _per_sides(build) -> list[Variant]:
-    """The general (symbolic n) variant and one per explicit n."""
-    return [Variant(build(None))] + [Variant(build(k), fixed=(("n", k),))
-                                     for k in geometry.EXPLICIT_SIDES]
+    """The general (symbolic n) variant, if the scene wants it, and one per explicit n."""
+    general = [Variant(build(None))] if scene.symbolic() else []
+    return general + [Variant(build(k), fixed=(("n", k),))
+                      for k in scene.sides(geometry.EXPLICIT_SIDES)]
 
 
 @quantity("energy", topic="energy", depends=("area", "perimeter"))
@@ -107,7 +108,7 @@ def energy() -> Family:
         name="energy",
         topic="energy",
         args=(argument("eps"), argument("theta"), argument("s0"), argument("r"),
-              argument("ell"), argument("n", 6),
+              argument("ell"), argument("n", scene.default_side(6)),
               argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation")),
         variants=variants,
         description="Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell)",
@@ -130,7 +131,7 @@ def ground_state_size() -> Family:
     return Family(
         name="ground_state_size",
         topic="energy",
-        args=(argument("s0"), argument("r"), argument("n", 6)),
+        args=(argument("s0"), argument("r"), argument("n", scene.default_side(6))),
         variants=tuple(variants),
         description="Ground-state size ell(s0, r; n) of the regular n-gon",
         paper_ref="appendix C, dE/d ell = 0 (cubic); section II",
@@ -153,7 +154,7 @@ def ground_state_deficit() -> Family:
     return Family(
         name="ground_state_deficit",
         topic="energy",
-        args=(argument("s0"), argument("r"), argument("n", 6)),
+        args=(argument("s0"), argument("r"), argument("n", scene.default_side(6))),
         variants=tuple(variants),
         description="Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative "
         "accuracy",

@@ -23,6 +23,7 @@ from functools import cache
 
 import sympy as sp
 
+from . import scene
 from .decide import vanishes
 from .registry import DEFAULT, Family, Variant, argument, quantity
 from .symbols import ALPHA, STRETCH, T, ell, ell0, eps, n, phi, theta
@@ -144,11 +145,15 @@ def isoperimetric_quotient_expr() -> sp.Expr:
     return tidy
 
 
-def _sides_variants(build, with_default_orientation: bool = True) -> tuple[Variant, ...]:
-    variants = [Variant(build(None, None))]
-    for k in EXPLICIT_SIDES:
-        variants.append(Variant(build(k, None), fixed=(("n", k),)))
-        if with_default_orientation:
+def sides_variants(build, paper_sides: tuple[int, ...] = EXPLICIT_SIDES,
+                   with_default_orientation: bool = True) -> tuple[Variant, ...]:
+    """The general form (if the scene wants symbolic n) and, for each explicit n of the
+    scene, the phi-free form and the main-text-orientation form it asks for."""
+    variants = [Variant(build(None, None))] if scene.symbolic() else []
+    for k in scene.sides(paper_sides):
+        if scene.orientation_wanted("free"):
+            variants.append(Variant(build(k, None), fixed=(("n", k),)))
+        if with_default_orientation and scene.orientation_wanted("default"):
             variants.append(Variant(build(k, MAIN_TEXT_PHI), fixed=(("n", k), ("phi", DEFAULT))))
     return tuple(variants)
 
@@ -215,8 +220,9 @@ def perimeter() -> Family:
         name="perimeter",
         topic="geometry",
         args=(argument("eps"), argument("theta"), argument("ell", 1),
-              argument("n", 6), argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
-        variants=_sides_variants(perimeter_expr),
+              argument("n", scene.default_side(6)),
+              argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
+        variants=sides_variants(perimeter_expr),
         description="Rescaled perimeter p of the regular n-gon under dilation eps and "
         "self-shear theta",
         paper_ref="eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n)",

@@ -87,6 +87,8 @@ class Family:
     python: bool = True  # False for relations that only make sense as equations
     lhs: sp.Expr | None = None  # LaTeX left-hand side; defaults to q(args)
     source: str = ""  # the physics module that derived it (filled in by the registry)
+    #: n for which the general (symbolic-n) form is not valid and no closed form is emitted
+    general_excludes: tuple[int, ...] = ()
 
     @property
     def notation(self) -> tuple[str, str]:
@@ -170,21 +172,49 @@ class Registry:
 
     @classmethod
     def derive(cls, names: Iterable[str] | None = None,
-               report: Callable[[str], None] | None = None) -> Registry:
+               report: Callable[[str], None] | None = None,
+               keys: dict[str, str] | None = None) -> Registry:
+        """Build the named families and their dependencies, in dependency order.
+
+        With ``keys`` (family name -> content key, see :mod:`derive.cache`) a family whose
+        key is cached is loaded instead of derived, and a derived one is stored.
+        """
+        from . import cache
+
         known = entries()
         order = closure(sorted(known) if names is None else names)
         reg = cls()
         for name in order:
             start = time.perf_counter()
-            family = known[name].build()
+            family = cache.load("family", keys[name]) if keys else None
+            how = "cached "
+            if family is None:
+                family = known[name].build()
+                if family.name != name:
+                    raise ValueError(f"builder for {name!r} returned family {family.name!r}")
+                family = dataclasses.replace(family, source=known[name].module)
+                if keys:
+                    cache.store("family", keys[name], family)
+                how = "derived"
             reg.seconds[name] = time.perf_counter() - start
-            if family.name != name:
-                raise ValueError(f"builder for {name!r} returned family {family.name!r}")
-            reg.families[name] = dataclasses.replace(family, source=known[name].module)
+            reg.families[name] = family
             if report:
                 nv = len(family.variants)
-                report(f"derived {name:<26} {nv:2d} variant(s) {reg.seconds[name]:7.2f} s")
+                report(f"{how} {name:<28} {nv:2d} variant(s) {reg.seconds[name]:7.2f} s")
         return reg
+
+    @staticmethod
+    def keys_for(names: Iterable[str] | None, fingerprint: dict) -> dict[str, str]:
+        """Content keys of the named families and their dependencies."""
+        from . import cache
+
+        known = entries()
+        out: dict[str, str] = {}
+        for name in closure(sorted(known) if names is None else names):
+            entry = known[name]
+            out[name] = cache.family_key(name, entry.module, fingerprint,
+                                         [out[d] for d in entry.depends])
+        return out
 
     def by_topic(self) -> dict[str, list[Family]]:
         out: dict[str, list[Family]] = {}

@@ -14,3 +14,18 @@ def registry():
     from derive.registry import Registry
 
     return Registry.derive()
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _private_cache(tmp_path_factory):
+    """Tests never read or write the developer's derivation cache."""
+    import os
+
+    folder = tmp_path_factory.mktemp("derive-cache")
+    old = os.environ.get("VMELASTIC_CACHE")
+    os.environ["VMELASTIC_CACHE"] = str(folder)
+    yield folder
+    if old is None:
+        os.environ.pop("VMELASTIC_CACHE", None)
+    else:
+        os.environ["VMELASTIC_CACHE"] = old

@@ -39,7 +39,8 @@ def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
         out = tmp_path_factory.mktemp(f"derive_seed{seed}")
         env = {**os.environ, "PYTHONHASHSEED": seed}
         procs[seed] = (out, subprocess.Popen(
-            [sys.executable, "-m", "derive", "--out", str(out), "--quiet"], cwd=REPO, env=env,
+            [sys.executable, "-m", "derive", "--out", str(out), "--quiet", "--no-cache"],
+            cwd=REPO, env=env,
             stdout=subprocess.PIPE, stderr=subprocess.PIPE))
     for seed, (out, proc) in procs.items():
         _, err = proc.communicate(timeout=600)
@@ -95,7 +96,7 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
 
     monkeypatch.setattr(latex_emitter, "emit", broken)
     with pytest.raises(RuntimeError, match="half-way"):
-        pipeline.run(tmp_path, quiet=True)
+        pipeline.run(out=tmp_path, quiet=True, use_cache=False)
     assert _tree(tmp_path) == before
 
 

@@ -186,6 +186,12 @@ def _dispatch_lines(family: Family) -> list[str]:
     for v in without:
         lines += [f"if {cond(v)}:", f"    {call(v)}"]
     if general:
+        if family.general_excludes:
+            excluded = ", ".join(map(str, family.general_excludes))
+            lines += [f"if n in ({excluded},):",
+                      f"    raise ValueError(f\"n = {{n}}: {family.name} depends on the "
+                      "orientation for this n and its closed form was not emitted in this "
+                      "scene; derive a scene whose sides include it\")"]
         lines.append(call(general[0]))
     else:
         keys = sorted({k for v in family.variants for k, _ in v.fixed})
@@ -253,10 +259,11 @@ def _wrap(text: str, width: int = 88) -> list[str]:
     return textwrap.wrap(text, width) or [""]
 
 
-def emit(registry: Registry, staging: Staging, root: str = "generated") -> None:
+def emit(registry: Registry, staging: Staging, root: str = "generated",
+         package: str = PACKAGE) -> None:
     env = environment(TEMPLATES)
     printer = KernelPrinter()
-    pkg = f"{root}/{PACKAGE}"
+    pkg = f"{root}/{package}"
     staging.owned_dirs.add(pkg)
     exported: list[tuple[str, str]] = []
     for topic, families in registry.by_topic().items():
@@ -279,12 +286,12 @@ def emit(registry: Registry, staging: Staging, root: str = "generated") -> None:
         sources = [f.source for f in families]
         text = env.get_template("module.py.jinja").render(
             header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
-            topic=topic, functions=functions)
+            topic=topic, functions=functions, package=package)
         staging.add(f"{pkg}/{topic}.py", text)
     staging.add(f"{pkg}/_runtime.py", env.get_template("runtime.py.jinja").render(
         header=header_lines("derive/emit/python/templates/runtime.py.jinja",
-                            ["derive/forms.py"])))
+                            ["derive/forms.py"]), package=package))
     staging.add(f"{pkg}/__init__.py", env.get_template("init.py.jinja").render(
         header=header_lines("derive/emit/python/templates/init.py.jinja",
                             [f.source for f in registry.families.values() if f.python]),
-        exported=sorted(exported), sympy_version=sp.__version__))
+        exported=sorted(exported), sympy_version=sp.__version__, package=package))

@@ -1,0 +1,194 @@
+"""Scenes: what one figure or one use needs, and nothing else.
+
+A scene is a small TOML file in ``derive/scenes/``::
+
+    description = "Fig. 2 A: bulk modulus against compression, hexagons"
+    quantities = ["bulk_modulus", "critical_strain"]   # or "all"
+    sides = [6]                    # explicit n to emit closed forms for; or "paper"
+    symbolic = false               # also emit the symbolic-n (general) forms
+    orientations = ["default"]     # "default" (main-text phi = pi/2) and/or "free" (phi argument)
+    series_orders = [1]            # curvature series orders; or "paper"
+    outputs = ["python", "latex"]  # any of "python", "latex", "errata"
+    package = "vmelastic"          # name of the generated Python package
+
+The registry's dependency graph pulls in what the quantities need. The physics modules ask
+the active scene which variants to build (:func:`sides`, :func:`orders`, ...), so a scene
+derives only what it emits.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import contextvars
+import keyword
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+SCENES_DIR = Path(__file__).resolve().parent / "scenes"
+OUTPUTS = ("python", "latex", "errata")
+ORIENTATIONS = ("default", "free")
+
+
+class SceneError(ValueError):
+    """A scene that cannot be derived: names the file, the key and the problem."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    description: str = ""
+    quantities: tuple[str, ...] | None = None  # None: every registered quantity
+    sides: tuple[int, ...] | None = None  # None: each topic's paper set
+    symbolic: bool = True
+    orientations: tuple[str, ...] = ORIENTATIONS
+    series_orders: tuple[int, ...] | None = None
+    outputs: tuple[str, ...] = OUTPUTS
+    package: str = "vmelastic"
+    path: str = ""
+
+    def fingerprint(self) -> dict:
+        """What a derivation depends on (not the description or the file's location)."""
+        out = asdict(self)
+        for key in ("name", "description", "path", "outputs", "package", "quantities"):
+            out.pop(key)
+        return out
+
+
+PAPER = Scene(name="paper", description="everything, as committed in generated/ and tex/")
+_CURRENT: contextvars.ContextVar[Scene] = contextvars.ContextVar("scene", default=PAPER)
+
+
+def current() -> Scene:
+    return _CURRENT.get()
+
+
+@contextlib.contextmanager
+def active(scene: Scene):
+    token = _CURRENT.set(scene)
+    try:
+        yield scene
+    finally:
+        _CURRENT.reset(token)
+
+
+def sides(paper_default: tuple[int, ...]) -> tuple[int, ...]:
+    chosen = current().sides
+    return tuple(paper_default) if chosen is None else chosen
+
+
+def orders(paper_default: tuple[int, ...]) -> tuple[int, ...]:
+    chosen = current().series_orders
+    return tuple(paper_default) if chosen is None else chosen
+
+
+def symbolic() -> bool:
+    return current().symbolic
+
+
+def orientation_wanted(kind: str) -> bool:
+    return kind in current().orientations
+
+
+# --- loading -----------------------------------------------------------------------------
+
+_KEYS = {"description", "quantities", "sides", "symbolic", "orientations", "series_orders",
+         "outputs", "package"}
+
+
+def available() -> dict[str, Path]:
+    return {p.stem: p for p in sorted(SCENES_DIR.glob("*.toml"))}
+
+
+def load(name_or_path: str) -> Scene:
+    """A scene by name (from derive/scenes/) or by path to a TOML file."""
+    path = Path(name_or_path)
+    if path.suffix != ".toml":
+        known = available()
+        if name_or_path not in known:
+            raise SceneError(f"unknown scene {name_or_path!r}; available scenes: "
+                             f"{', '.join(known)}")
+        path = known[name_or_path]
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such scene file") from None
+    except tomllib.TOMLDecodeError as err:
+        raise SceneError(f"{path}: not valid TOML: {err}") from None
+    return parse(data, path)
+
+
+def _fail(path: Path, key: str, problem: str) -> SceneError:
+    return SceneError(f"{path}: key {key!r}: {problem}")
+
+
+def _list_of(path, data, key, kind, check=None, allow_paper=False, allow_all=False):
+    if key not in data:
+        return None
+    value = data[key]
+    if (allow_paper and value == "paper") or (allow_all and value == "all"):
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, kind) and not isinstance(v, bool)
+                                              for v in value):
+        also = ' or "paper"' if allow_paper else (' or "all"' if allow_all else "")
+        raise _fail(path, key, f"must be a list of {kind.__name__}{also}; got {value!r}")
+    for v in value:
+        if check is not None:
+            problem = check(v)
+            if problem:
+                raise _fail(path, key, problem)
+    return tuple(sorted(set(value))) if kind is int else tuple(dict.fromkeys(value))
+
+
+def parse(data: dict, path: Path) -> Scene:
+    unknown = sorted(set(data) - _KEYS)
+    if unknown:
+        raise _fail(path, unknown[0], f"unknown key; allowed keys: {', '.join(sorted(_KEYS))}")
+    from . import registry
+
+    names = registry.entries()
+    quantities = _list_of(path, data, "quantities", str, allow_all=True,
+                          check=lambda q: None if q in names else
+                          f"unknown quantity {q!r}; known: {', '.join(sorted(names))}")
+    if quantities is not None:
+        try:
+            registry.closure(quantities)
+        except (KeyError, ValueError) as err:
+            raise _fail(path, "quantities", str(err).strip("'\"")) from None
+    sides_ = _list_of(path, data, "sides", int, allow_paper=True,
+                      check=lambda k: None if k >= 3 else f"n = {k} < 3: a polygon has n >= 3")
+    orders_ = _list_of(path, data, "series_orders", int, allow_paper=True,
+                       check=lambda k: None if k >= 1 else f"order {k} < 1")
+    orientations = _list_of(path, data, "orientations", str,
+                            check=lambda o: None if o in ORIENTATIONS else
+                            f"unknown orientation {o!r}; allowed: {', '.join(ORIENTATIONS)}")
+    outputs = _list_of(path, data, "outputs", str,
+                       check=lambda o: None if o in OUTPUTS else
+                       f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
+    for key, kind in (("symbolic", bool), ("description", str), ("package", str)):
+        if key in data and not isinstance(data[key], kind):
+            raise _fail(path, key, f"must be a {kind.__name__}; got {data[key]!r}")
+    package = data.get("package", "vmelastic")
+    if not package.isidentifier() or keyword.iskeyword(package):
+        raise _fail(path, "package", f"{package!r} is not a valid Python package name")
+    if orientations is not None and not orientations:
+        raise _fail(path, "orientations", "must name at least one orientation")
+    return Scene(
+        name=path.stem, description=data.get("description", ""), quantities=quantities,
+        sides=sides_, symbolic=data.get("symbolic", True),
+        orientations=orientations if orientations is not None else ORIENTATIONS,
+        series_orders=orders_, outputs=outputs if outputs is not None else OUTPUTS,
+        package=package, path=str(path))
+
+
+def default_side(preferred: int) -> int:
+    """The default n of a function: the preferred one if the scene emits it, else its first."""
+    chosen = current().sides
+    if chosen is None or preferred in chosen or current().symbolic:
+        return preferred
+    return chosen[0]

@@ -1,0 +1,183 @@
+"""Scenes: derive and emit only what a figure or a use needs."""
+
+from __future__ import annotations
+
+import ast
+import re
+import subprocess
+import sys
+
+import pytest
+
+from derive import cache, pipeline, registry
+from derive import scene as scenes
+from derive.registry import Registry
+
+from .conftest import REPO
+
+SMALL = ["fig2a", "fig2b", "fig2c", "fig2d", "flat_hexagon", "curvature"]
+
+
+@pytest.fixture(scope="module")
+def rendered():
+    out = {}
+    for name in SMALL:
+        out[name] = pipeline.render(scenes.load(name), use_cache=True)
+    return out
+
+
+def _exported(text: str) -> set[str]:
+    tree = ast.parse(text)
+    for node in tree.body:
+        if isinstance(node, ast.Assign) and node.targets[0].id == "__all__":
+            return {elt.value for elt in node.value.elts}
+    return set()
+
+
+def _functions(text: str) -> dict[str, str]:
+    tree = ast.parse(text)
+    lines = text.splitlines()
+    return {node.name: "\n".join(lines[node.lineno - 1:node.end_lineno])
+            for node in tree.body if isinstance(node, ast.FunctionDef)}
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_each_shipped_scene_exports_exactly_its_dependency_closure(rendered, name):
+    scene = scenes.load(name)
+    files = rendered[name].files
+    init = files[f"generated/{scene.package}/__init__.py"]
+    wanted = {q for q in registry.closure(scene.quantities)
+              if registry.entries()[q].build().python}
+    assert _exported(init) == wanted
+
+
+def test_a_flat_scene_has_no_curvature_code_and_no_unrequested_n(rendered):
+    files = rendered["flat_hexagon"].files
+    assert not any("curvature" in rel for rel in files)
+    code = "\n".join(text for rel, text in files.items() if rel.endswith(".py"))
+    kernels = set(re.findall(r"def (_\w+__\w+)\(", code))
+    emitted_n = {int(k) for k in re.findall(r"__n(\d+)", " ".join(kernels))}
+    assert emitted_n == {6}
+    # general kernels only for quantities that are closed forms in symbolic n already
+    general = {k.split("__")[0].lstrip("_") for k in kernels if "__general" in k}
+    assert general == {"area", "polygon_area", "isoperimetric_quotient"}, general
+
+
+def test_bulk_modulus_pulls_in_ground_state_and_perimeter_and_nothing_from_curvature():
+    closure = registry.closure(["bulk_modulus"])
+    assert {"ground_state_size", "perimeter", "critical_strain"} <= set(closure)
+    assert not any(registry.entries()[q].topic == "curvature" for q in closure)
+
+
+@pytest.mark.parametrize("name", SMALL)
+def test_pruned_kernels_and_equations_equal_those_of_the_paper_scene(rendered, name):
+    scene = scenes.load(name)
+    files = rendered[name].files
+    for rel, text in files.items():
+        if rel.endswith(".py") and not rel.endswith(("__init__.py", "_runtime.py")):
+            full = _functions((REPO / rel.replace(f"/{scene.package}/", "/vmelastic/"))
+                              .read_text())
+            for fname, body in _functions(text).items():
+                if fname.startswith("_"):  # kernels: identical code
+                    assert body == full[fname], (rel, fname)
+        elif rel.startswith("tex/") and rel not in ("tex/index.tex", "tex/macros.tex"):
+            assert text == (REPO / rel).read_text(), rel
+
+
+def test_scene_runs_are_cached_by_content(tmp_path, monkeypatch):
+    monkeypatch.setenv("VMELASTIC_CACHE", str(tmp_path / "cache"))
+    scene = scenes.load("fig2b")
+    first, second = [], []
+    pipeline.render(scene, True, first.append)
+    pipeline.render(scene, True, second.append)
+    assert any(line.startswith("derived") for line in first)
+    assert not any(line.startswith("derived") for line in second)
+    assert "nothing changed" in second[0]
+
+
+def test_a_change_to_one_topic_invalidates_only_what_depends_on_it(monkeypatch):
+    fingerprint = scenes.PAPER.fingerprint()
+    before = Registry.keys_for(None, fingerprint)
+    real = cache.source_digest
+
+    def edited(modules):
+        return real(modules) + ("edited" if "derive.curvature" in modules else "")
+
+    cache.module_closure.cache_clear()
+    monkeypatch.setattr(cache, "source_digest", edited)
+    after = Registry.keys_for(None, fingerprint)
+    changed = {q for q in before if before[q] != after[q]}
+    topics = registry.entries()
+    assert changed and all(topics[q].topic in ("curvature", "printed") or
+                           "curvature" in topics[q].module for q in changed)
+    assert before["bulk_modulus"] == after["bulk_modulus"]
+    assert before["perimeter"] == after["perimeter"]
+
+
+def _write(tmp_path, text: str):
+    path = tmp_path / "bad.toml"
+    path.write_text(text)
+    return str(path)
+
+
+@pytest.mark.parametrize("text,pieces", [
+    ('quantities = ["bulk_modulus"]\ncolour = "red"\n', ["bad.toml", "'colour'", "unknown key"]),
+    ('quantities = ["bulk_modulus", "shear_modulus"]\n',
+     ["bad.toml", "'quantities'", "unknown quantity 'shear_modulus'", "bulk_modulus"]),
+    ('quantities = "bulk_modulus"\n', ["bad.toml", "'quantities'", "list of str"]),
+    ('sides = [6, 2]\n', ["bad.toml", "'sides'", "n = 2 < 3"]),
+    ('sides = [6.5]\n', ["bad.toml", "'sides'", "list of int"]),
+    ('symbolic = "yes"\n', ["bad.toml", "'symbolic'", "must be a bool"]),
+    ('outputs = ["pdf"]\n', ["bad.toml", "'outputs'", "unknown output 'pdf'"]),
+    ('package = "not a name"\n', ["bad.toml", "'package'", "not a valid Python package"]),
+    ('quantities = [\n', ["bad.toml", "not valid TOML"]),
+])
+def test_bad_scene_files_name_file_key_and_problem(tmp_path, text, pieces):
+    with pytest.raises(scenes.SceneError) as info:
+        scenes.load(_write(tmp_path, text))
+    for piece in pieces:
+        assert piece in str(info.value), str(info.value)
+
+
+def test_unknown_scene_lists_the_valid_names():
+    with pytest.raises(scenes.SceneError, match="available scenes: .*fig2a.*paper"):
+        scenes.load("fig9")
+
+
+def test_dependency_cycle_and_missing_dependency_are_named(tmp_path, monkeypatch):
+    entries = registry.entries()
+    cyc = dict(entries)
+    cyc["area"] = registry.Entry("area", "geometry", ("perimeter",), entries["area"].build,
+                                 entries["area"].module)
+    cyc["perimeter"] = registry.Entry("perimeter", "geometry", ("area",),
+                                      entries["perimeter"].build, entries["perimeter"].module)
+    monkeypatch.setattr(registry, "entries", lambda: cyc)
+    with pytest.raises(scenes.SceneError, match=r"bad.toml: key 'quantities': dependency cycle"):
+        scenes.load(_write(tmp_path, 'quantities = ["perimeter"]\n'))
+    missing = dict(entries)
+    missing["area"] = registry.Entry("area", "geometry", ("pressure",), entries["area"].build,
+                                     entries["area"].module)
+    monkeypatch.setattr(registry, "entries", lambda: missing)
+    with pytest.raises(scenes.SceneError, match="unknown quantity 'pressure' .needed by 'area'"):
+        scenes.load(_write(tmp_path, 'quantities = ["area"]\n'))
+
+
+def test_cli_refuses_a_bad_scene_and_leaves_the_output_folder_untouched(tmp_path):
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "keep.txt").write_text("mine")
+    bad = _write(tmp_path, 'sides = [1]\n')
+    proc = subprocess.run([sys.executable, "-m", "derive", "--scene", bad, "--out", str(out)],
+                          cwd=REPO, capture_output=True, text=True)
+    assert proc.returncode == 2 and "n = 1 < 3" in proc.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["keep.txt"]
+
+
+def test_a_pruned_package_imports_on_its_own(tmp_path):
+    pipeline.run(scenes.load("fig2b"), tmp_path, quiet=True)
+    code = ("import vmelastic as vm; print(vm.bulk_modulus(0.06, 3.9, 10.0)); "
+            "print(sorted(vm.__all__))")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path / "generated",
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert "bulk_modulus" in proc.stdout and "landau_alpha" not in proc.stdout
