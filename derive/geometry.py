@@ -229,3 +229,120 @@ def perimeter() -> Family:
         depends=("polygon_area",),
         notes=ORIENTATION_NOTE,
     )
+
+
+# --- derivatives of the perimeter, in forms free of cancellation -------------------------
+
+
+def edge_excess_form(s: sp.Expr, c: sp.Expr, t: sp.Expr, g: sp.Expr) -> sp.Expr:
+    """g - 1 - t s c (g = |F_theta nu| of a unit edge along (c, s)), non-negative:
+    (g - 1 - tsc)(1 + tsc + g) = g^2 - (1 + tsc)^2 = t^2 s^4."""
+    return sp.Piecewise((t**2 * s**4 / (1 + t * s * c + g), 1 + t * s * c >= 0),
+                        (g - 1 - t * s * c, True))
+
+
+def _edge_terms(sides: int | None, orientation: sp.Expr | None):
+    """(s, c, g) per edge, or one symbolic summand with the edge index, for the edge sums."""
+    orient = phi if orientation is None else orientation
+    if sides is None:
+        psi = edge_angle(ALPHA, n, orient)
+        return [(sp.sin(psi), sp.cos(psi))], True
+    psis = [sp.simplify(edge_angle(a, sides, orient)) for a in range(sides)]
+    return [(sp.sin(p), sp.cos(p)) for p in psis], False
+
+
+@cache
+def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
+    """(dp/dtheta, d^2p/dtheta^2), each a sum of non-negative edge terms times t or 1.
+
+    With g the sheared edge length, dg/dt = (c + ts) s/g and d^2g/dt^2 = s^4/g^3. Near t = 0
+    the edge sum of dg/dt is a sum of O(1) terms adding up to O(t); subtracting the zero sum
+    sum cs (n >= 3) edge by edge, dg/dt - cs = t s^2 (R + 2 s^2)/(g (g + 1)) with
+    R = g - 1 - tsc >= 0 (checked below): non-negative terms times t.
+    Then d/dtheta = (1 + t^2) d/dt.
+    """
+    terms, symbolic_n = _edge_terms(sides, orientation)
+    first, second = [], []
+    for s, c in terms:
+        g = sp.sqrt((c + T * s) ** 2 + s**2)
+        if s.is_number and s == 0:
+            continue
+        rr = edge_excess_form(s, c, T, g)
+        first.append(s**2 * (rr + 2 * s**2) / (g * (g + 1)))
+        second.append(s**4 / g**3)
+    # check the identities on a generic edge at 40 digits
+    psi_v, t_v = sp.Float("0.7", 40), sp.Float("-1.3", 40)
+    sv, cv = sp.sin(psi_v), sp.cos(psi_v)
+    gv = sp.sqrt((cv + t_v * sv) ** 2 + sv**2)
+    gt = sp.sqrt((cv + T * sv) ** 2 + sv**2)
+    d1 = sp.diff(gt, T).subs(T, t_v)
+    d2 = sp.diff(gt, T, 2).subs(T, t_v)
+    assert abs(sp.N(d2 - sv**4 / gv**3, 40)) < 1e-35
+    r_v = gv - 1 - t_v * sv * cv
+    # the summand of the first derivative equals dg/dt minus the zero-sum part cs
+    assert abs(sp.N(d1 - sv * cv - t_v * sv**2 * (r_v + 2 * sv**2) / (gv * (gv + 1)), 40)
+               ) < 1e-35
+    if symbolic_n:
+        sum1 = sp.Sum(first[0], (ALPHA, 0, n - 1))
+        sum2 = sp.Sum(second[0], (ALPHA, 0, n - 1))
+        scale = _edge_scale(n)
+    else:
+        sum1, sum2 = sp.Add(*first), sp.Add(*second)
+        scale = _edge_scale(sp.Integer(sides))
+    sec2 = 1 + T**2
+    pref = ell * STRETCH * scale
+    d_theta = pref * sec2 * T * sum1
+    d2_theta = pref * (sec2**2 * sum2 + 2 * T * sec2 * T * sum1)
+    return _to_paper_variables(d_theta), _to_paper_variables(d2_theta)
+
+
+def _derivative_family(name, description, pick, paper_ref, notes):
+    def build(sides, orientation):
+        return pick(sides, orientation)
+
+    return Family(
+        name=name, topic="geometry",
+        args=(argument("eps"), argument("theta"), argument("ell", 1),
+              argument("n", scene.default_side(6)),
+              argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
+        variants=sides_variants(build),
+        description=description, paper_ref=paper_ref, depends=("perimeter",),
+        notes=notes + " " + ORIENTATION_NOTE)
+
+
+@quantity("perimeter_d_eps", topic="geometry", depends=("perimeter",))
+def perimeter_d_eps() -> Family:
+    return _derivative_family(
+        "perimeter_d_eps", "Strain derivative of the perimeter, dp/d eps = p/(1 + eps)",
+        lambda k, o: sp.simplify(sp.diff(perimeter_expr(k, o), eps)),
+        "section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0)",
+        "Exact; d^2p/d eps^2 vanishes identically and is not emitted.")
+
+
+@quantity("perimeter_d_theta", topic="geometry", depends=("perimeter",))
+def perimeter_d_theta() -> Family:
+    return _derivative_family(
+        "perimeter_d_theta", "Tilt derivative of the perimeter, dp/d theta",
+        lambda k, o: perimeter_tilt_derivatives(k, o)[0],
+        "eq. (6), eq:analyticalminimization",
+        "A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts "
+        "(which add up to zero) are removed, so small theta keeps full relative accuracy.")
+
+
+@quantity("perimeter_d2_theta", topic="geometry", depends=("perimeter",))
+def perimeter_d2_theta() -> Family:
+    return _derivative_family(
+        "perimeter_d2_theta", "Second tilt derivative of the perimeter, d^2p/d theta^2",
+        lambda k, o: perimeter_tilt_derivatives(k, o)[1],
+        "section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0)",
+        "Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and "
+        "1/sqrt(1+u^2)) plus 2 tan^2(theta) sec^2 times the first-derivative sum: every term "
+        "non-negative. Ill-conditioned by nature only as |theta| -> pi/2, through tan.")
+
+
+@quantity("perimeter_d2_eps_theta", topic="geometry", depends=("perimeter",))
+def perimeter_d2_eps_theta() -> Family:
+    return _derivative_family(
+        "perimeter_d2_eps_theta", "Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps)",
+        lambda k, o: perimeter_tilt_derivatives(k, o)[0] / (1 + eps),
+        "section III (the coupling of strain and tilt)", "Same form as dp/d theta.")

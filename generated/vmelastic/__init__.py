@@ -40,6 +40,10 @@ from .energy import ground_state_size
 from .geometry import area
 from .geometry import isoperimetric_quotient
 from .geometry import perimeter
+from .geometry import perimeter_d2_eps_theta
+from .geometry import perimeter_d2_theta
+from .geometry import perimeter_d_eps
+from .geometry import perimeter_d_theta
 from .geometry import polygon_area
 from .printed import printed_pentagon_shift
 
@@ -75,6 +79,10 @@ __all__ = [
     "area",
     "isoperimetric_quotient",
     "perimeter",
+    "perimeter_d2_eps_theta",
+    "perimeter_d2_theta",
+    "perimeter_d_eps",
+    "perimeter_d_theta",
     "polygon_area",
     "printed_pentagon_shift",
 ]

@@ -4233,7 +4233,7 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
 
 
 def _minimising_tilt__n3(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 3; 49 operations, 4 intermediates
+    # minimising_tilt, fixed: n = 3; 51 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n3_body(eps, s0, r, phi)
 
@@ -4247,20 +4247,21 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
         y4 = np.hypot(y2 + y3, y1)
         y5 = y2*y3
         y6 = y5 + 1
-        y7 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y8 = np.sin(y7)
-        y9 = np.cos(y7)
-        y10 = t*y8
-        y11 = np.hypot(y10 + y9, y8)
-        y12 = y10*y9
-        y13 = y12 + 1
-        y14 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y15 = np.cos(y14)
-        y16 = np.sin(y14)
-        y17 = t*y15
-        y18 = y16*y17
-        y19 = np.hypot(y16 - y17, y15)
-        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.less_equal(y18, 1), y0*y15**4/(-y18 + y19 + 1), y18 + y19 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+        y7 = ((1/2))*y1
+        y8 = 0.8660254037844386*y2 + y7
+        y9 = 0.8660254037844386*y1
+        y10 = ((1/2))*y2
+        y11 = t*y8
+        y12 = np.hypot(y8, y10 + y11 - y9)
+        y13 = y11*(((1/2))*y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386*y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t*y16
+        y19 = y17*y18
+        y20 = np.hypot(y15, y17 - y18)
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.less_equal(y19, 1), y0*y16**4/(-y19 + y20 + 1), y19 + y20 - 1) + np.where(np.greater_equal(y13, -1), y0*y8**4/(y12 + y14), y12 - y14)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -4275,34 +4276,40 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
         y9 = t**2
         y10 = y0*y1
         y11 = y1*y4/y5
-        y12 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y13 = np.cos(y12)
-        y14 = np.sin(y12)
-        y15 = t*y14
-        y16 = y13*y15
-        y17 = y13 + y15
-        y18 = np.hypot(y17, y14)
-        y19 = y16 + y18 + 1
-        y20 = y14**4
-        y21 = y13*y14
-        y22 = y14*y17/y18
-        y23 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y24 = np.sin(y23)
-        y25 = np.cos(y23)
-        y26 = t*y25
-        y27 = y24*y26
-        y28 = -y24 + y26
-        y29 = np.hypot(y28, y25)
-        y30 = -y27 + y29 + 1
-        y31 = y25**4
-        y32 = y25*y28/y29
-        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.less_equal(y27, 1), y31*y8/y30 + y31*y9*(y24*y25 - y32)/y30**2, y24*y25 + y32) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+        y12 = ((1/2))*y1
+        y13 = 0.8660254037844386*y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386*y1
+        y16 = ((1/2))*y0 - y15
+        y17 = t*y13
+        y18 = y16*y17
+        y19 = ((1/2))*y0
+        y20 = -y15 + y17 + y19
+        y21 = np.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13*y16
+        y24 = y13*y20/y21
+        y25 = -0.8660254037844386*y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t*y26
+        y30 = y28*y29
+        y31 = y28 - y29
+        y32 = np.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26*y28
+        y35 = y25*y31/y32
+        return np.where(np.greater_equal(y18, -1), y14*y8/y22 + y14*y9*(-y23 - y24)/y22**2, -y23 + y24) + np.where(np.less_equal(y30, 1), y27*y8/y33 + y27*y9*(y34 - y35)/y33**2, y34 + y35) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
 
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x1 = 2.2795070569547775*r
     x2 = _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 3*(-eps + np.where(np.greater_equal(s0, 4.559014113909555), 0.2193456688254154*x0, -0.43869133765083079*x0*(x2 - 2)/(20.784609690826528*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 1.0471975511965979) - 1.072081766451091e-16)**4 + ((1/2))*np.cos((phi + 0.52359877559829893) - 5.3604088322554549e-17)**4)))
+    x4 = np.sin(phi)
+    x5 = np.cos(phi)
+    x6 = ((1/2))*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*x4**4 + ((1/2))*(0.8660254037844386*x5 - x6)**4 + ((1/2))*(0.8660254037844386*x5 + x6)**4)))
 
 
 def _minimising_tilt__n3_phidefault(eps, s0, r):
@@ -4417,7 +4424,7 @@ def _minimising_tilt__n4_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n5(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 5; 59 operations, 4 intermediates
+    # minimising_tilt, fixed: n = 5; 62 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n5_body(eps, s0, r, phi)
 
@@ -4431,33 +4438,35 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
         y4 = np.hypot(y2 + y3, y1)
         y5 = y2*y3
         y6 = y5 + 1
-        y7 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
-        y8 = np.sin(y7)
-        y9 = np.cos(y7)
-        y10 = t*y8
-        y11 = np.hypot(y10 + y9, y8)
-        y12 = y10*y9
-        y13 = y12 + 1
-        y14 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
-        y15 = np.sin(y14)
-        y16 = np.cos(y14)
-        y17 = t*y15
-        y18 = np.hypot(y16 + y17, y15)
-        y19 = y16*y17
-        y20 = y19 + 1
-        y21 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
-        y22 = np.cos(y21)
-        y23 = np.sin(y21)
-        y24 = t*y22
-        y25 = y23*y24
-        y26 = np.hypot(y23 - y24, y22)
-        y27 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
-        y28 = np.cos(y27)
-        y29 = np.sin(y27)
-        y30 = t*y28
-        y31 = y29*y30
-        y32 = np.hypot(y29 - y30, y28)
-        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + np.where(np.less_equal(y25, 1), y0*y22**4/(-y25 + y26 + 1), y25 + y26 - 1) + np.where(np.less_equal(y31, 1), y0*y28**4/(-y31 + y32 + 1), y31 + y32 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+        y7 = 0.30901699437494745*y1
+        y8 = 0.95105651629515353*y2 + y7
+        y9 = 0.95105651629515353*y1
+        y10 = 0.30901699437494745*y2 - y9
+        y11 = t*y8
+        y12 = y10*y11
+        y13 = 0.30901699437494745*y2
+        y14 = np.hypot(y8, y11 + y13 - y9)
+        y15 = 0.80901699437494745*y1
+        y16 = y15 + 0.58778525229247314*y2
+        y17 = 0.58778525229247314*y1
+        y18 = -y17 + 0.80901699437494745*y2
+        y19 = t*y16
+        y20 = y18*y19
+        y21 = 0.80901699437494745*y2
+        y22 = np.hypot(y16, -y17 + y19 + y21)
+        y23 = y15 - 0.58778525229247314*y2
+        y24 = -y23
+        y25 = y17 + y21
+        y26 = t*y24
+        y27 = np.hypot(y23, y25 - y26)
+        y28 = y25*y26
+        y29 = -0.95105651629515353*y2 + y7
+        y30 = -y29
+        y31 = y13 + y9
+        y32 = t*y30
+        y33 = np.hypot(y29, y31 - y32)
+        y34 = y31*y32
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y20, -1), y0*y16**4/(y20 + y22 + 1), -t*y16*y18 + y22 - 1) + np.where(np.less_equal(y28, 1), y0*y24**4/(-t*y24*y25 + y27 + 1), y27 + y28 - 1) + np.where(np.less_equal(y34, 1), y0*y30**4/(-t*y30*y31 + y33 + 1), y33 + y34 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y12 + y14 + 1), -t*y10*y8 + y14 - 1)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -4472,55 +4481,63 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
         y9 = t**2
         y10 = y0*y1
         y11 = y1*y4/y5
-        y12 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
-        y13 = np.cos(y12)
-        y14 = np.sin(y12)
-        y15 = t*y14
-        y16 = y13*y15
-        y17 = y13 + y15
-        y18 = np.hypot(y17, y14)
-        y19 = y16 + y18 + 1
-        y20 = y14**4
-        y21 = y13*y14
-        y22 = y14*y17/y18
-        y23 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
-        y24 = np.cos(y23)
-        y25 = np.sin(y23)
-        y26 = t*y25
-        y27 = y24*y26
-        y28 = y24 + y26
-        y29 = np.hypot(y28, y25)
-        y30 = y27 + y29 + 1
-        y31 = y25**4
-        y32 = y24*y25
-        y33 = y25*y28/y29
-        y34 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
-        y35 = np.sin(y34)
-        y36 = np.cos(y34)
-        y37 = t*y36
-        y38 = y35*y37
-        y39 = -y35 + y37
-        y40 = np.hypot(y39, y36)
-        y41 = -y38 + y40 + 1
-        y42 = y36**4
-        y43 = y36*y39/y40
-        y44 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
-        y45 = np.sin(y44)
-        y46 = np.cos(y44)
-        y47 = t*y46
-        y48 = y45*y47
-        y49 = -y45 + y47
-        y50 = np.hypot(y49, y46)
-        y51 = -y48 + y50 + 1
-        y52 = y46**4
-        y53 = y46*y49/y50
-        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + np.where(np.less_equal(y38, 1), y42*y8/y41 + y42*y9*(y35*y36 - y43)/y41**2, y35*y36 + y43) + np.where(np.less_equal(y48, 1), y52*y8/y51 + y52*y9*(y45*y46 - y53)/y51**2, y45*y46 + y53) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+        y12 = 0.30901699437494745*y1
+        y13 = 0.95105651629515353*y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353*y1
+        y16 = 0.30901699437494745*y0 - y15
+        y17 = t*y13
+        y18 = y16*y17
+        y19 = 0.30901699437494745*y0
+        y20 = -y15 + y17 + y19
+        y21 = np.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13*y16
+        y24 = y13*y20/y21
+        y25 = 0.80901699437494745*y1
+        y26 = 0.58778525229247314*y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314*y1
+        y29 = 0.80901699437494745*y0 - y28
+        y30 = t*y26
+        y31 = y29*y30
+        y32 = 0.80901699437494745*y0
+        y33 = -y28 + y30 + y32
+        y34 = np.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26*y29
+        y37 = y26*y33/y34
+        y38 = -0.58778525229247314*y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t*y39
+        y43 = y41 - y42
+        y44 = np.hypot(y38, y43)
+        y45 = -t*y39*y41 + y44 + 1
+        y46 = y39*y41
+        y47 = y38*y43/y44
+        y48 = -0.95105651629515353*y0 + y12
+        y49 = -y48
+        y50 = y49**4
+        y51 = y15 + y19
+        y52 = t*y49
+        y53 = y51 - y52
+        y54 = np.hypot(y48, y53)
+        y55 = -t*y49*y51 + y54 + 1
+        y56 = y49*y51
+        y57 = y48*y53/y54
+        return np.where(np.greater_equal(y18, -1), y14*y8/y22 + y14*y9*(-y23 - y24)/y22**2, -y23 + y24) + np.where(np.greater_equal(y31, -1), y27*y8/y35 + y27*y9*(-y36 - y37)/y35**2, -y36 + y37) + np.where(np.less_equal(y41*y42, 1), y40*y8/y45 + y40*y9*(y46 - y47)/y45**2, y46 + y47) + np.where(np.less_equal(y51*y52, 1), y50*y8/y55 + y50*y9*(y56 - y57)/y55**2, y56 + y57) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
 
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x1 = 1.9059676387669346*r
     x2 = _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 5*(-eps + np.where(np.greater_equal(s0, 3.8119352775338693), 0.26233393990019416*x0, -0.52466787980038831*x0*(x2 - 2)/(14.530850560107218*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 0.62831853071795862) + 2.4492935982947062e-17)**4 + ((1/2))*np.sin((phi + 1.2566370614359172) + 4.8985871965894125e-17)**4 + ((1/2))*np.cos((phi + 0.31415926535897931) + 1.2246467991473531e-17)**4 + ((1/2))*np.cos((phi + 0.94247779607693793) + 3.6739403974420595e-17)**4)))
+    x4 = np.sin(phi)
+    x5 = 0.80901699437494745*x4
+    x6 = np.cos(phi)
+    x7 = 0.30901699437494745*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*x4**4 + ((1/2))*(-x5 + 0.58778525229247314*x6)**4 + ((1/2))*(x5 + 0.58778525229247314*x6)**4 + ((1/2))*(0.95105651629515353*x6 - x7)**4 + ((1/2))*(0.95105651629515353*x6 + x7)**4)))
 
 
 def _minimising_tilt__n5_phidefault(eps, s0, r):
@@ -4584,7 +4601,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n6(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 6; 46 operations, 4 intermediates
+    # minimising_tilt, fixed: n = 6; 48 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n6_body(eps, s0, r, phi)
 
@@ -4598,20 +4615,21 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
         y4 = np.hypot(y2 + y3, y1)
         y5 = y2*y3
         y6 = y5 + 1
-        y7 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y8 = np.sin(y7)
-        y9 = np.cos(y7)
-        y10 = t*y8
-        y11 = np.hypot(y10 + y9, y8)
-        y12 = y10*y9
-        y13 = y12 + 1
-        y14 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y15 = np.cos(y14)
-        y16 = np.sin(y14)
-        y17 = t*y15
-        y18 = y16*y17
-        y19 = np.hypot(y16 - y17, y15)
-        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y18, 1), y0*y15**4/(-y18 + y19 + 1), y18 + y19 - 1) + 2*np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+        y7 = ((1/2))*y1
+        y8 = 0.8660254037844386*y2 + y7
+        y9 = 0.8660254037844386*y1
+        y10 = ((1/2))*y2
+        y11 = t*y8
+        y12 = np.hypot(y8, y10 + y11 - y9)
+        y13 = y11*(((1/2))*y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386*y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t*y16
+        y19 = y17*y18
+        y20 = np.hypot(y15, y17 - y18)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y19, 1), y0*y16**4/(-y19 + y20 + 1), y19 + y20 - 1) + 2*np.where(np.greater_equal(y13, -1), y0*y8**4/(y12 + y14), y12 - y14)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -4626,34 +4644,40 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
         y9 = t**2
         y10 = y0*y1
         y11 = y1*y4/y5
-        y12 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y13 = np.cos(y12)
-        y14 = np.sin(y12)
-        y15 = t*y14
-        y16 = y13*y15
-        y17 = y13 + y15
-        y18 = np.hypot(y17, y14)
-        y19 = y16 + y18 + 1
-        y20 = y14**4
-        y21 = y13*y14
-        y22 = y14*y17/y18
-        y23 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y24 = np.sin(y23)
-        y25 = np.cos(y23)
-        y26 = t*y25
-        y27 = y24*y26
-        y28 = -y24 + y26
-        y29 = np.hypot(y28, y25)
-        y30 = -y27 + y29 + 1
-        y31 = y25**4
-        y32 = y25*y28/y29
-        return 2*np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + 2*np.where(np.less_equal(y27, 1), y31*y8/y30 + y31*y9*(y24*y25 - y32)/y30**2, y24*y25 + y32) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+        y12 = ((1/2))*y1
+        y13 = 0.8660254037844386*y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386*y1
+        y16 = ((1/2))*y0 - y15
+        y17 = t*y13
+        y18 = y16*y17
+        y19 = ((1/2))*y0
+        y20 = -y15 + y17 + y19
+        y21 = np.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13*y16
+        y24 = y13*y20/y21
+        y25 = -0.8660254037844386*y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t*y26
+        y30 = y28*y29
+        y31 = y28 - y29
+        y32 = np.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26*y28
+        y35 = y25*y31/y32
+        return 2*np.where(np.greater_equal(y18, -1), y14*y8/y22 + y14*y9*(-y23 - y24)/y22**2, -y23 + y24) + 2*np.where(np.less_equal(y30, 1), y27*y8/y33 + y27*y9*(y34 - y35)/y33**2, y34 + y35) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
 
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 1.8612097182041991*r
     x2 = _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 6*(-eps + np.where(np.greater_equal(s0, 3.7224194364083982), 0.2686424829558855*x0, -0.537284965911771*x0*(x2 - 2)/(13.856406460551018*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin((phi + 1.0471975511965979) - 1.072081766451091e-16)**4 + np.cos((phi + 0.52359877559829893) - 5.3604088322554549e-17)**4)))
+    x4 = np.sin(phi)
+    x5 = np.cos(phi)
+    x6 = ((1/2))*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(x4**4 + (0.8660254037844386*x5 - x6)**4 + (0.8660254037844386*x5 + x6)**4)))
 
 
 def _minimising_tilt__n6_phidefault(eps, s0, r):
@@ -4700,7 +4724,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n7(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 7; 69 operations, 4 intermediates
+    # minimising_tilt, fixed: n = 7; 73 operations, 9 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n7_body(eps, s0, r, phi)
 
@@ -4714,46 +4738,49 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
         y4 = np.hypot(y2 + y3, y1)
         y5 = y2*y3
         y6 = y5 + 1
-        y7 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
-        y8 = np.sin(y7)
-        y9 = np.cos(y7)
-        y10 = t*y8
-        y11 = np.hypot(y10 + y9, y8)
-        y12 = y10*y9
-        y13 = y12 + 1
-        y14 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
-        y15 = np.sin(y14)
-        y16 = np.cos(y14)
-        y17 = t*y15
-        y18 = np.hypot(y16 + y17, y15)
-        y19 = y16*y17
-        y20 = y19 + 1
-        y21 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
-        y22 = np.sin(y21)
-        y23 = np.cos(y21)
-        y24 = t*y22
-        y25 = np.hypot(y23 + y24, y22)
-        y26 = y23*y24
-        y27 = y26 + 1
-        y28 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
-        y29 = np.cos(y28)
-        y30 = np.sin(y28)
-        y31 = t*y29
-        y32 = y30*y31
-        y33 = np.hypot(y30 - y31, y29)
-        y34 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
-        y35 = np.cos(y34)
-        y36 = np.sin(y34)
-        y37 = t*y35
-        y38 = y36*y37
-        y39 = np.hypot(y36 - y37, y35)
-        y40 = (phi + 1.121997376282069) + 4.373738568383404e-17
-        y41 = np.cos(y40)
-        y42 = np.sin(y40)
-        y43 = t*y41
-        y44 = y42*y43
-        y45 = np.hypot(y42 - y43, y41)
-        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + np.where(np.greater_equal(y26, -1), y0*y22**4/(y25 + y27), y25 - y27) + np.where(np.less_equal(y32, 1), y0*y29**4/(-y32 + y33 + 1), y32 + y33 - 1) + np.where(np.less_equal(y38, 1), y0*y35**4/(-y38 + y39 + 1), y38 + y39 - 1) + np.where(np.less_equal(y44, 1), y0*y41**4/(-y44 + y45 + 1), y44 + y45 - 1) + np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+        y7 = 0.22252093395631439*y1
+        y8 = 0.97492791218182362*y2 + y7
+        y9 = 0.97492791218182362*y1
+        y10 = 0.22252093395631439*y2
+        y11 = t*y8
+        y12 = np.hypot(y8, y10 + y11 - y9)
+        y13 = y11*(0.22252093395631439*y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.62348980185873348*y1
+        y16 = y15 + 0.7818314824680298*y2
+        y17 = 0.7818314824680298*y1
+        y18 = 0.62348980185873348*y2
+        y19 = t*y16
+        y20 = np.hypot(y16, -y17 + y18 + y19)
+        y21 = y19*(-y17 + 0.62348980185873348*y2)
+        y22 = y21 + 1
+        y23 = 0.90096886790241915*y1
+        y24 = 0.43388373911755812*y2 + y23
+        y25 = 0.43388373911755812*y1
+        y26 = 0.90096886790241915*y2
+        y27 = t*y24
+        y28 = np.hypot(y24, -y25 + y26 + y27)
+        y29 = y27*(0.90096886790241915*y2 - y25)
+        y30 = y29 + 1
+        y31 = -0.43388373911755812*y2 + y23
+        y32 = -y31
+        y33 = y25 + y26
+        y34 = t*y32
+        y35 = np.hypot(y31, y33 - y34)
+        y36 = y33*y34
+        y37 = y15 - 0.7818314824680298*y2
+        y38 = -y37
+        y39 = y17 + y18
+        y40 = t*y38
+        y41 = np.hypot(y37, y39 - y40)
+        y42 = y39*y40
+        y43 = -0.97492791218182362*y2 + y7
+        y44 = -y43
+        y45 = y10 + y9
+        y46 = t*y44
+        y47 = np.hypot(y43, y45 - y46)
+        y48 = y45*y46
+        return np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + np.where(np.greater_equal(y21, -1), y0*y16**4/(y20 + y22), y20 - y22) + np.where(np.greater_equal(y29, -1), y0*y24**4/(y28 + y30), y28 - y30) + np.where(np.less_equal(y36, 1), y0*y32**4/(-t*y32*y33 + y35 + 1), y35 + y36 - 1) + np.where(np.less_equal(y42, 1), y0*y38**4/(-t*y38*y39 + y41 + 1), y41 + y42 - 1) + np.where(np.less_equal(y48, 1), y0*y44**4/(-t*y44*y45 + y47 + 1), y47 + y48 - 1) + np.where(np.greater_equal(y13, -1), y0*y8**4/(y12 + y14), y12 - y14)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -4768,76 +4795,87 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
         y9 = t**2
         y10 = y0*y1
         y11 = y1*y4/y5
-        y12 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
-        y13 = np.cos(y12)
-        y14 = np.sin(y12)
-        y15 = t*y14
-        y16 = y13*y15
-        y17 = y13 + y15
-        y18 = np.hypot(y17, y14)
-        y19 = y16 + y18 + 1
-        y20 = y14**4
-        y21 = y13*y14
-        y22 = y14*y17/y18
-        y23 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
-        y24 = np.cos(y23)
-        y25 = np.sin(y23)
-        y26 = t*y25
-        y27 = y24*y26
-        y28 = y24 + y26
-        y29 = np.hypot(y28, y25)
-        y30 = y27 + y29 + 1
-        y31 = y25**4
-        y32 = y24*y25
-        y33 = y25*y28/y29
-        y34 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
-        y35 = np.cos(y34)
-        y36 = np.sin(y34)
-        y37 = t*y36
-        y38 = y35*y37
-        y39 = y35 + y37
-        y40 = np.hypot(y39, y36)
-        y41 = y38 + y40 + 1
-        y42 = y36**4
-        y43 = y35*y36
-        y44 = y36*y39/y40
-        y45 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
-        y46 = np.sin(y45)
-        y47 = np.cos(y45)
-        y48 = t*y47
-        y49 = y46*y48
-        y50 = -y46 + y48
-        y51 = np.hypot(y50, y47)
-        y52 = -y49 + y51 + 1
-        y53 = y47**4
-        y54 = y47*y50/y51
-        y55 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
-        y56 = np.sin(y55)
-        y57 = np.cos(y55)
-        y58 = t*y57
-        y59 = y56*y58
-        y60 = -y56 + y58
-        y61 = np.hypot(y60, y57)
-        y62 = -y59 + y61 + 1
-        y63 = y57**4
-        y64 = y57*y60/y61
-        y65 = (phi + 1.121997376282069) + 4.373738568383404e-17
-        y66 = np.sin(y65)
-        y67 = np.cos(y65)
-        y68 = t*y67
-        y69 = y66*y68
-        y70 = -y66 + y68
-        y71 = np.hypot(y70, y67)
-        y72 = -y69 + y71 + 1
-        y73 = y67**4
-        y74 = y67*y70/y71
-        return np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + np.where(np.greater_equal(y38, -1), y42*y8/y41 + y42*y9*(-y43 - y44)/y41**2, -y43 + y44) + np.where(np.less_equal(y49, 1), y53*y8/y52 + y53*y9*(y46*y47 - y54)/y52**2, y46*y47 + y54) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11) + np.where(np.less_equal(y59, 1), y63*y8/y62 + y63*y9*(y56*y57 - y64)/y62**2, y56*y57 + y64) + np.where(np.less_equal(y69, 1), y73*y8/y72 + y73*y9*(y66*y67 - y74)/y72**2, y66*y67 + y74)
+        y12 = 0.22252093395631439*y1
+        y13 = 0.97492791218182362*y0 + y12
+        y14 = y13**4
+        y15 = 0.97492791218182362*y1
+        y16 = 0.22252093395631439*y0 - y15
+        y17 = t*y13
+        y18 = y16*y17
+        y19 = 0.22252093395631439*y0
+        y20 = -y15 + y17 + y19
+        y21 = np.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13*y16
+        y24 = y13*y20/y21
+        y25 = 0.62348980185873348*y1
+        y26 = 0.7818314824680298*y0 + y25
+        y27 = y26**4
+        y28 = 0.7818314824680298*y1
+        y29 = 0.62348980185873348*y0 - y28
+        y30 = t*y26
+        y31 = y29*y30
+        y32 = 0.62348980185873348*y0
+        y33 = -y28 + y30 + y32
+        y34 = np.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26*y29
+        y37 = y26*y33/y34
+        y38 = 0.90096886790241915*y1
+        y39 = 0.43388373911755812*y0 + y38
+        y40 = y39**4
+        y41 = 0.43388373911755812*y1
+        y42 = 0.90096886790241915*y0 - y41
+        y43 = t*y39
+        y44 = y42*y43
+        y45 = 0.90096886790241915*y0
+        y46 = -y41 + y43 + y45
+        y47 = np.hypot(y39, y46)
+        y48 = y44 + y47 + 1
+        y49 = y39*y42
+        y50 = y39*y46/y47
+        y51 = -0.43388373911755812*y0 + y38
+        y52 = -y51
+        y53 = y52**4
+        y54 = y41 + y45
+        y55 = t*y52
+        y56 = y54 - y55
+        y57 = np.hypot(y51, y56)
+        y58 = -t*y52*y54 + y57 + 1
+        y59 = y52*y54
+        y60 = y51*y56/y57
+        y61 = -0.7818314824680298*y0 + y25
+        y62 = -y61
+        y63 = y62**4
+        y64 = y28 + y32
+        y65 = t*y62
+        y66 = y64 - y65
+        y67 = np.hypot(y61, y66)
+        y68 = -t*y62*y64 + y67 + 1
+        y69 = y62*y64
+        y70 = y61*y66/y67
+        y71 = -0.97492791218182362*y0 + y12
+        y72 = -y71
+        y73 = y72**4
+        y74 = y15 + y19
+        y75 = t*y72
+        y76 = y74 - y75
+        y77 = np.hypot(y71, y76)
+        y78 = -t*y72*y74 + y77 + 1
+        y79 = y72*y74
+        y80 = y71*y76/y77
+        return np.where(np.greater_equal(y18, -1), y14*y8/y22 + y14*y9*(-y23 - y24)/y22**2, -y23 + y24) + np.where(np.greater_equal(y31, -1), y27*y8/y35 + y27*y9*(-y36 - y37)/y35**2, -y36 + y37) + np.where(np.greater_equal(y44, -1), y40*y8/y48 + y40*y9*(-y49 - y50)/y48**2, -y49 + y50) + np.where(np.less_equal(y54*y55, 1), y53*y8/y58 + y53*y9*(y59 - y60)/y58**2, y59 + y60) + np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11) + np.where(np.less_equal(y64*y65, 1), y63*y8/y68 + y63*y9*(y69 - y70)/y68**2, y69 + y70) + np.where(np.less_equal(y74*y75, 1), y73*y8/y78 + y73*y9*(y79 - y80)/y78**2, y79 + y80)
 
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x1 = 1.8360344037225176*r
     x2 = _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 7*(-eps + np.where(np.greater_equal(s0, 3.6720688074450352), 0.27232605172662422*x0, -0.54465210345324844*x0*(x2 - 2)/(13.484089326610802*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*np.sin(phi)**4 + ((1/2))*np.sin((phi + 0.44879895051282759) + 1.7494954273533617e-17)**4 + ((1/2))*np.sin((phi + 0.89759790102565518) + 3.4989908547067234e-17)**4 + ((1/2))*np.sin((phi + 1.3463968515384828) + 5.2484862820600853e-17)**4 + ((1/2))*np.cos((phi + 0.22439947525641379) + 8.7474771367668084e-18)**4 + ((1/2))*np.cos((phi + 0.67319842576924138) + 2.6242431410300427e-17)**4 + ((1/2))*np.cos((phi + 1.121997376282069) + 4.373738568383404e-17)**4)))
+    x4 = np.sin(phi)
+    x5 = 0.90096886790241915*x4
+    x6 = np.cos(phi)
+    x7 = 0.62348980185873348*x4
+    x8 = 0.22252093395631439*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(((1/2))*x4**4 + ((1/2))*(-x5 + 0.43388373911755812*x6)**4 + ((1/2))*(x5 + 0.43388373911755812*x6)**4 + ((1/2))*(0.7818314824680298*x6 - x7)**4 + ((1/2))*(0.7818314824680298*x6 + x7)**4 + ((1/2))*(0.97492791218182362*x6 - x8)**4 + ((1/2))*(0.97492791218182362*x6 + x8)**4)))
 
 
 def _minimising_tilt__n7_phidefault(eps, s0, r):
@@ -4919,7 +4957,7 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n8(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 8; 48 operations, 5 intermediates
+    # minimising_tilt, fixed: n = 8; 50 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n8_body(eps, s0, r, phi)
 
@@ -4934,15 +4972,17 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
         y5 = y2*y3
         y6 = y5 + 1
         y7 = np.hypot(t*y2 - y1, y2)
-        y8 = (phi + 0.78539816339744828) + 3.061616997868383e-17
-        y9 = np.sin(y8)
-        y10 = np.cos(y8)
-        y11 = t*y9
-        y12 = np.hypot(y10 + y11, y9)
-        y13 = y10*y11
-        y14 = y13 + 1
-        y15 = np.hypot(t*y10 - y9, y10)
-        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y13, 1), y0*y10**4/(-y13 + y15 + 1), y13 + y15 - 1) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1) + 2*np.where(np.greater_equal(y13, -1), y0*y9**4/(y12 + y14), y12 - y14)
+        y8 = 0.70710678118654757*y1
+        y9 = 0.70710678118654757*y2
+        y10 = y8 + y9
+        y11 = t*y10
+        y12 = np.hypot(y10, y11 - y8 + y9)
+        y13 = -0.70710678118654757*y2 + y8
+        y14 = -y13
+        y15 = y11*y14
+        y16 = y15 + 1
+        y17 = np.hypot(y13, t*y14 - y10)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.greater_equal(y15, -1), y0*y10**4/(y12 + y16), y12 - y16) + 2*np.where(np.less_equal(y15, 1), y0*y14**4/(-y15 + y17 + 1), y15 + y17 - 1) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -4963,31 +5003,34 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
         y15 = y14 - y3 + 1
         y16 = y0**4
         y17 = y0*y13/y14
-        y18 = (phi + 0.78539816339744828) + 3.061616997868383e-17
-        y19 = np.cos(y18)
-        y20 = np.sin(y18)
-        y21 = t*y20
-        y22 = y19*y21
-        y23 = y19 + y21
-        y24 = np.hypot(y23, y20)
-        y25 = y22 + y24 + 1
-        y26 = y20**4
-        y27 = y19*y20
-        y28 = y20*y23/y24
-        y29 = -y27
-        y30 = t*y19 - y20
-        y31 = np.hypot(y30, y19)
-        y32 = -y22 + y31 + 1
-        y33 = y19**4
-        y34 = y19*y30/y31
-        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y22, -1), y26*y8/y25 + y26*y9*(-y27 - y28)/y25**2, y28 + y29) + 2*np.where(np.less_equal(y22, 1), y33*y8/y32 + y33*y9*(-y29 - y34)/y32**2, y27 + y34) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
+        y18 = 0.70710678118654757*y1
+        y19 = 0.70710678118654757*y0
+        y20 = y18 + y19
+        y21 = y20**4
+        y22 = -0.70710678118654757*y0 + y18
+        y23 = -y22
+        y24 = t*y20
+        y25 = y23*y24
+        y26 = -y18 + y19 + y24
+        y27 = np.hypot(y20, y26)
+        y28 = y25 + y27 + 1
+        y29 = y20*y23
+        y30 = y20*y26/y27
+        y31 = y23**4
+        y32 = -t*y23 + y20
+        y33 = np.hypot(y22, y32)
+        y34 = -y25 + y33 + 1
+        y35 = y22*y32/y33
+        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y25, -1), y21*y8/y28 + y21*y9*(-y29 - y30)/y28**2, -y29 + y30) + 2*np.where(np.less_equal(y25, 1), y31*y8/y34 + y31*y9*(y29 - y35)/y34**2, y29 + y35) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
 
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x1 = 1.8203594422489093*r
     x2 = _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 8*(-eps + np.where(np.greater_equal(s0, 3.6407188844978187), 0.27467102836695251*x0, -0.54934205673390502*x0*(x2 - 2)/(13.254833995939041*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    x4 = (phi + 0.78539816339744828) + 3.061616997868383e-17
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin(x4)**4 + np.cos(phi)**4 + np.cos(x4)**4)))
+    x4 = np.sin(phi)
+    x5 = np.cos(phi)
+    x6 = 0.70710678118654757*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(x4**4 + x5**4 + (0.70710678118654757*x5 - x6)**4 + (0.70710678118654757*x5 + x6)**4)))
 
 
 def _minimising_tilt__n8_phidefault(eps, s0, r):
@@ -5031,7 +5074,7 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n10(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 10; 54 operations, 4 intermediates
+    # minimising_tilt, fixed: n = 10; 57 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n10_body(eps, s0, r, phi)
 
@@ -5045,33 +5088,35 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
         y4 = np.hypot(y2 + y3, y1)
         y5 = y2*y3
         y6 = y5 + 1
-        y7 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
-        y8 = np.sin(y7)
-        y9 = np.cos(y7)
-        y10 = t*y8
-        y11 = np.hypot(y10 + y9, y8)
-        y12 = y10*y9
-        y13 = y12 + 1
-        y14 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
-        y15 = np.sin(y14)
-        y16 = np.cos(y14)
-        y17 = t*y15
-        y18 = np.hypot(y16 + y17, y15)
-        y19 = y16*y17
-        y20 = y19 + 1
-        y21 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
-        y22 = np.cos(y21)
-        y23 = np.sin(y21)
-        y24 = t*y22
-        y25 = y23*y24
-        y26 = np.hypot(y23 - y24, y22)
-        y27 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
-        y28 = np.cos(y27)
-        y29 = np.sin(y27)
-        y30 = t*y28
-        y31 = y29*y30
-        y32 = np.hypot(y29 - y30, y28)
-        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.greater_equal(y19, -1), y0*y15**4/(y18 + y20), y18 - y20) + 2*np.where(np.less_equal(y25, 1), y0*y22**4/(-y25 + y26 + 1), y25 + y26 - 1) + 2*np.where(np.less_equal(y31, 1), y0*y28**4/(-y31 + y32 + 1), y31 + y32 - 1) + 2*np.where(np.greater_equal(y12, -1), y0*y8**4/(y11 + y13), y11 - y13)
+        y7 = 0.30901699437494745*y1
+        y8 = 0.95105651629515353*y2 + y7
+        y9 = 0.95105651629515353*y1
+        y10 = 0.30901699437494745*y2 - y9
+        y11 = t*y8
+        y12 = y10*y11
+        y13 = 0.30901699437494745*y2
+        y14 = np.hypot(y8, y11 + y13 - y9)
+        y15 = 0.80901699437494745*y1
+        y16 = y15 + 0.58778525229247314*y2
+        y17 = 0.58778525229247314*y1
+        y18 = -y17 + 0.80901699437494745*y2
+        y19 = t*y16
+        y20 = y18*y19
+        y21 = 0.80901699437494745*y2
+        y22 = np.hypot(y16, -y17 + y19 + y21)
+        y23 = y15 - 0.58778525229247314*y2
+        y24 = -y23
+        y25 = y17 + y21
+        y26 = t*y24
+        y27 = np.hypot(y23, y25 - y26)
+        y28 = y25*y26
+        y29 = -0.95105651629515353*y2 + y7
+        y30 = -y29
+        y31 = y13 + y9
+        y32 = t*y30
+        y33 = np.hypot(y29, y31 - y32)
+        y34 = y31*y32
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.greater_equal(y20, -1), y0*y16**4/(y20 + y22 + 1), -t*y16*y18 + y22 - 1) + 2*np.where(np.less_equal(y28, 1), y0*y24**4/(-t*y24*y25 + y27 + 1), y27 + y28 - 1) + 2*np.where(np.less_equal(y34, 1), y0*y30**4/(-t*y30*y31 + y33 + 1), y33 + y34 - 1) + 2*np.where(np.greater_equal(y12, -1), y0*y8**4/(y12 + y14 + 1), -t*y10*y8 + y14 - 1)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -5086,55 +5131,63 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
         y9 = t**2
         y10 = y0*y1
         y11 = y1*y4/y5
-        y12 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
-        y13 = np.cos(y12)
-        y14 = np.sin(y12)
-        y15 = t*y14
-        y16 = y13*y15
-        y17 = y13 + y15
-        y18 = np.hypot(y17, y14)
-        y19 = y16 + y18 + 1
-        y20 = y14**4
-        y21 = y13*y14
-        y22 = y14*y17/y18
-        y23 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
-        y24 = np.cos(y23)
-        y25 = np.sin(y23)
-        y26 = t*y25
-        y27 = y24*y26
-        y28 = y24 + y26
-        y29 = np.hypot(y28, y25)
-        y30 = y27 + y29 + 1
-        y31 = y25**4
-        y32 = y24*y25
-        y33 = y25*y28/y29
-        y34 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
-        y35 = np.sin(y34)
-        y36 = np.cos(y34)
-        y37 = t*y36
-        y38 = y35*y37
-        y39 = -y35 + y37
-        y40 = np.hypot(y39, y36)
-        y41 = -y38 + y40 + 1
-        y42 = y36**4
-        y43 = y36*y39/y40
-        y44 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
-        y45 = np.sin(y44)
-        y46 = np.cos(y44)
-        y47 = t*y46
-        y48 = y45*y47
-        y49 = -y45 + y47
-        y50 = np.hypot(y49, y46)
-        y51 = -y48 + y50 + 1
-        y52 = y46**4
-        y53 = y46*y49/y50
-        return 2*np.where(np.greater_equal(y16, -1), y20*y8/y19 + y20*y9*(-y21 - y22)/y19**2, -y21 + y22) + 2*np.where(np.greater_equal(y27, -1), y31*y8/y30 + y31*y9*(-y32 - y33)/y30**2, -y32 + y33) + 2*np.where(np.less_equal(y38, 1), y42*y8/y41 + y42*y9*(y35*y36 - y43)/y41**2, y35*y36 + y43) + 2*np.where(np.less_equal(y48, 1), y52*y8/y51 + y52*y9*(y45*y46 - y53)/y51**2, y45*y46 + y53) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
+        y12 = 0.30901699437494745*y1
+        y13 = 0.95105651629515353*y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353*y1
+        y16 = 0.30901699437494745*y0 - y15
+        y17 = t*y13
+        y18 = y16*y17
+        y19 = 0.30901699437494745*y0
+        y20 = -y15 + y17 + y19
+        y21 = np.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13*y16
+        y24 = y13*y20/y21
+        y25 = 0.80901699437494745*y1
+        y26 = 0.58778525229247314*y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314*y1
+        y29 = 0.80901699437494745*y0 - y28
+        y30 = t*y26
+        y31 = y29*y30
+        y32 = 0.80901699437494745*y0
+        y33 = -y28 + y30 + y32
+        y34 = np.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26*y29
+        y37 = y26*y33/y34
+        y38 = -0.58778525229247314*y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t*y39
+        y43 = y41 - y42
+        y44 = np.hypot(y38, y43)
+        y45 = -t*y39*y41 + y44 + 1
+        y46 = y39*y41
+        y47 = y38*y43/y44
+        y48 = -0.95105651629515353*y0 + y12
+        y49 = -y48
+        y50 = y49**4
+        y51 = y15 + y19
+        y52 = t*y49
+        y53 = y51 - y52
+        y54 = np.hypot(y48, y53)
+        y55 = -t*y49*y51 + y54 + 1
+        y56 = y49*y51
+        y57 = y48*y53/y54
+        return 2*np.where(np.greater_equal(y18, -1), y14*y8/y22 + y14*y9*(-y23 - y24)/y22**2, -y23 + y24) + 2*np.where(np.greater_equal(y31, -1), y27*y8/y35 + y27*y9*(-y36 - y37)/y35**2, -y36 + y37) + 2*np.where(np.less_equal(y41*y42, 1), y40*y8/y45 + y40*y9*(y46 - y47)/y45**2, y46 + y47) + 2*np.where(np.less_equal(y51*y52, 1), y50*y8/y55 + y50*y9*(y56 - y57)/y55**2, y56 + y57) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, -y10 + y11)
 
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x1 = 1.8025529013954247*r
     x2 = _rt.positive_cubic_root(6.4983939246581262*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 10*(-eps + np.where(np.greater_equal(s0, 3.6051058027908494), 0.27738436947560929*x0, -0.55476873895121859*x0*(x2 - 2)/(12.996787849316252*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin((phi + 0.62831853071795862) + 2.4492935982947062e-17)**4 + np.sin((phi + 1.2566370614359172) + 4.8985871965894125e-17)**4 + np.cos((phi + 0.31415926535897931) + 1.2246467991473531e-17)**4 + np.cos((phi + 0.94247779607693793) + 3.6739403974420595e-17)**4)))
+    x4 = np.sin(phi)
+    x5 = 0.80901699437494745*x4
+    x6 = np.cos(phi)
+    x7 = 0.30901699437494745*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(x4**4 + (-x5 + 0.58778525229247314*x6)**4 + (x5 + 0.58778525229247314*x6)**4 + (0.95105651629515353*x6 - x7)**4 + (0.95105651629515353*x6 + x7)**4)))
 
 
 def _minimising_tilt__n10_phidefault(eps, s0, r):
@@ -5198,7 +5251,7 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
 
 
 def _minimising_tilt__n12(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 12; 55 operations, 6 intermediates
+    # minimising_tilt, fixed: n = 12; 59 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _minimising_tilt__n12_body(eps, s0, r, phi)
 
@@ -5213,23 +5266,27 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
         y5 = y2*y3
         y6 = y5 + 1
         y7 = np.hypot(t*y2 - y1, y2)
-        y8 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y9 = np.sin(y8)
-        y10 = np.cos(y8)
-        y11 = t*y9
-        y12 = np.hypot(y10 + y11, y9)
-        y13 = y10*y11
-        y14 = y13 + 1
-        y15 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y16 = np.sin(y15)
-        y17 = np.cos(y15)
-        y18 = t*y16
-        y19 = np.hypot(y17 + y18, y16)
-        y20 = y17*y18
-        y21 = y20 + 1
-        y22 = np.hypot(t*y10 - y9, y10)
-        y23 = np.hypot(t*y17 - y16, y17)
-        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.less_equal(y13, 1), y0*y10**4/(-y13 + y22 + 1), y13 + y22 - 1) + 2*np.where(np.greater_equal(y20, -1), y0*y16**4/(y19 + y21), y19 - y21) + 2*np.where(np.less_equal(y20, 1), y0*y17**4/(-y20 + y23 + 1), y20 + y23 - 1) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1) + 2*np.where(np.greater_equal(y13, -1), y0*y9**4/(y12 + y14), y12 - y14)
+        y8 = 0.8660254037844386*y2
+        y9 = ((1/2))*y1
+        y10 = y8 + y9
+        y11 = 0.8660254037844386*y1
+        y12 = ((1/2))*y2
+        y13 = np.hypot(y10, t*y10 - y11 + y12)
+        y14 = y11 - (1/2)*y2
+        y15 = -y14
+        y16 = t*y15
+        y17 = y10*y16
+        y18 = y17 + 1
+        y19 = y11 + y12
+        y20 = t*y19
+        y21 = np.hypot(y19, y20 + y8 - y9)
+        y22 = -0.8660254037844386*y2 + y9
+        y23 = -y22
+        y24 = y20*y23
+        y25 = y24 + 1
+        y26 = np.hypot(y14, y10 - y16)
+        y27 = np.hypot(y22, t*y23 - y19)
+        return 2*np.where(np.greater_equal(y5, -1), y0*y1**4/(y4 + y6), y4 - y6) + 2*np.where(np.greater_equal(y17, -1), y0*y10**4/(y13 + y18), y13 - y18) + 2*np.where(np.less_equal(y17, 1), y0*y15**4/(-y17 + y26 + 1), y17 + y26 - 1) + 2*np.where(np.greater_equal(y24, -1), y0*y19**4/(y21 + y25), y21 - y25) + 2*np.where(np.less_equal(y5, 1), y0*y2**4/(-y5 + y7 + 1), y5 + y7 - 1) + 2*np.where(np.less_equal(y24, 1), y0*y23**4/(-y24 + y27 + 1), y24 + y27 - 1)
 
     def _df0(t):
         y0 = np.cos(phi)
@@ -5250,49 +5307,53 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
         y15 = y14 - y3 + 1
         y16 = y0**4
         y17 = y0*y13/y14
-        y18 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-        y19 = np.cos(y18)
-        y20 = np.sin(y18)
-        y21 = t*y20
-        y22 = y19*y21
-        y23 = y19 + y21
-        y24 = np.hypot(y23, y20)
-        y25 = y22 + y24 + 1
-        y26 = y20**4
-        y27 = y19*y20
-        y28 = y20*y23/y24
-        y29 = -y27
-        y30 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-        y31 = np.cos(y30)
-        y32 = np.sin(y30)
-        y33 = t*y32
-        y34 = y31*y33
-        y35 = y31 + y33
-        y36 = np.hypot(y35, y32)
-        y37 = y34 + y36 + 1
-        y38 = y32**4
-        y39 = y31*y32
-        y40 = y32*y35/y36
-        y41 = -y39
-        y42 = t*y19 - y20
-        y43 = np.hypot(y42, y19)
-        y44 = -y22 + y43 + 1
-        y45 = y19**4
-        y46 = y19*y42/y43
-        y47 = t*y31 - y32
-        y48 = np.hypot(y47, y31)
-        y49 = -y34 + y48 + 1
-        y50 = y31**4
-        y51 = y31*y47/y48
-        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y22, -1), y26*y8/y25 + y26*y9*(-y27 - y28)/y25**2, y28 + y29) + 2*np.where(np.greater_equal(y34, -1), y38*y8/y37 + y38*y9*(-y39 - y40)/y37**2, y40 + y41) + 2*np.where(np.less_equal(y22, 1), y45*y8/y44 + y45*y9*(-y29 - y46)/y44**2, y27 + y46) + 2*np.where(np.less_equal(y34, 1), y50*y8/y49 + y50*y9*(-y41 - y51)/y49**2, y39 + y51) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
+        y18 = 0.8660254037844386*y0
+        y19 = ((1/2))*y1
+        y20 = y18 + y19
+        y21 = y20**4
+        y22 = 0.8660254037844386*y1
+        y23 = -(1/2)*y0 + y22
+        y24 = -y23
+        y25 = t*y24
+        y26 = y20*y25
+        y27 = ((1/2))*y0
+        y28 = t*y20 - y22 + y27
+        y29 = np.hypot(y20, y28)
+        y30 = y26 + y29 + 1
+        y31 = y20*y24
+        y32 = y20*y28/y29
+        y33 = y22 + y27
+        y34 = y33**4
+        y35 = -0.8660254037844386*y0 + y19
+        y36 = -y35
+        y37 = t*y33
+        y38 = y36*y37
+        y39 = y18 - y19 + y37
+        y40 = np.hypot(y33, y39)
+        y41 = y38 + y40 + 1
+        y42 = y33*y36
+        y43 = y33*y39/y40
+        y44 = y24**4
+        y45 = y20 - y25
+        y46 = np.hypot(y23, y45)
+        y47 = -y26 + y46 + 1
+        y48 = y23*y45/y46
+        y49 = y36**4
+        y50 = -t*y36 + y33
+        y51 = np.hypot(y35, y50)
+        y52 = -y38 + y51 + 1
+        y53 = y35*y50/y51
+        return 2*np.where(np.less_equal(y3, 1), y16*y8/y15 + y16*y9*(-y12 - y17)/y15**2, y10 + y17) + 2*np.where(np.greater_equal(y26, -1), y21*y8/y30 + y21*y9*(-y31 - y32)/y30**2, -y31 + y32) + 2*np.where(np.greater_equal(y38, -1), y34*y8/y41 + y34*y9*(-y42 - y43)/y41**2, -y42 + y43) + 2*np.where(np.less_equal(y26, 1), y44*y8/y47 + y44*y9*(y31 - y48)/y47**2, y31 + y48) + 2*np.where(np.less_equal(y38, 1), y49*y8/y52 + y49*y9*(y42 - y53)/y52**2, y42 + y53) + 2*np.where(np.greater_equal(y3, -1), y7*y8/y6 + y7*y9*(-y10 - y11)/y6**2, y11 + y12)
 
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x1 = 1.7931509443361071*r
     x2 = _rt.positive_cubic_root(6.4307806183469447*r - 1, -s0*x1, -x0*x1, deficit=True)
     x3 = 12*(-eps + np.where(np.greater_equal(s0, 3.5863018886722142), 0.27883876791260265*x0, -0.55767753582520529*x0*(x2 - 2)/(12.861561236693889*r + 2*x2**2 - 6*x2 + 4)))/(eps + 1)
-    x4 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-    x5 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(np.sin(phi)**4 + np.sin(x4)**4 + np.sin(x5)**4 + np.cos(phi)**4 + np.cos(x4)**4 + np.cos(x5)**4)))
+    x4 = np.sin(phi)
+    x5 = np.cos(phi)
+    x6 = 0.8660254037844386*x4
+    x7 = ((1/2))*x4
+    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))/np.sqrt(x4**4 + x5**4 + (((1/2))*x5 - x6)**4 + (((1/2))*x5 + x6)**4 + (0.8660254037844386*x5 - x7)**4 + (0.8660254037844386*x5 + x7)**4)))
 
 
 def _minimising_tilt__n12_phidefault(eps, s0, r):

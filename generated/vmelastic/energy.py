@@ -106,11 +106,15 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
 
 
 def _energy__general(eps, theta, s0, r, ell, n, phi):
-    # energy, fixed: none (general form); 39 operations, 1 intermediates
+    # energy, fixed: none (general form); 60 operations, 1 intermediates
     def _term0(alpha):
-        y0 = 6.2831853071795862*alpha/n + phi
-        y1 = np.sin(y0)
-        return np.hypot(y1*np.tan(theta) + np.cos(y0), y1)
+        y0 = np.sin(phi)
+        y1 = 6.2831853071795862*alpha/n
+        y2 = np.cos(y1)
+        y3 = np.cos(phi)
+        y4 = np.sin(y1)
+        y5 = y0*y2 + y3*y4
+        return np.hypot(y5, -y0*y4 + y2*y3 + y5*np.tan(theta))
 
     edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
     x0 = eps + 1
@@ -118,15 +122,18 @@ def _energy__general(eps, theta, s0, r, ell, n, phi):
 
 
 def _energy__n3(eps, theta, s0, r, ell, phi):
-    # energy, fixed: n = 3; 35 operations, 7 intermediates
+    # energy, fixed: n = 3; 37 operations, 10 intermediates
     x0 = eps + 1
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-    x4 = np.sin(x3)
-    x5 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-    x6 = np.cos(x5)
-    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 - np.sin(x5), x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.8660254037844386*x1
+    x5 = ((1/2))*x2
+    x6 = x4 + x5
+    x7 = 0.8660254037844386*x2
+    x8 = ((1/2))*x1
+    x9 = -x4 + x5
+    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.hypot(x6, x3*x6 - x7 + x8) + np.hypot(x9, x3*x9 + x7 + x8) + np.hypot(x1 + x2*x3, x2)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
 
 
 def _energy__n3_phidefault(eps, theta, s0, r, ell):
@@ -152,19 +159,24 @@ def _energy__n4_phidefault(eps, theta, s0, r, ell):
 
 
 def _energy__n5(eps, theta, s0, r, ell, phi):
-    # energy, fixed: n = 5; 49 operations, 11 intermediates
+    # energy, fixed: n = 5; 53 operations, 16 intermediates
     x0 = eps + 1
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = (phi + 0.62831853071795862) + 2.4492935982947062e-17
-    x4 = np.sin(x3)
-    x5 = (phi + 1.2566370614359172) + 4.8985871965894125e-17
-    x6 = np.sin(x5)
-    x7 = (phi + 0.31415926535897931) + 1.2246467991473531e-17
-    x8 = np.cos(x7)
-    x9 = (phi + 0.94247779607693793) + 3.6739403974420595e-17
-    x10 = np.cos(x9)
-    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x10*x2 - np.sin(x9), x10) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 + np.cos(x5), x6) + np.hypot(x2*x8 - np.sin(x7), x8)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.30901699437494745*x2
+    x5 = 0.95105651629515353*x1
+    x6 = x4 + x5
+    x7 = 0.95105651629515353*x2
+    x8 = 0.30901699437494745*x1
+    x9 = 0.80901699437494745*x2
+    x10 = 0.58778525229247314*x1
+    x11 = x10 + x9
+    x12 = 0.58778525229247314*x2
+    x13 = 0.80901699437494745*x1
+    x14 = x4 - x5
+    x15 = -x10 + x9
+    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.hypot(x11, x11*x3 - x12 + x13) + np.hypot(x14, x14*x3 + x7 + x8) + np.hypot(x15, x12 + x13 + x15*x3) + np.hypot(x6, x3*x6 - x7 + x8) + np.hypot(x1 + x2*x3, x2)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
 
 
 def _energy__n5_phidefault(eps, theta, s0, r, ell):
@@ -175,15 +187,18 @@ def _energy__n5_phidefault(eps, theta, s0, r, ell):
 
 
 def _energy__n6(eps, theta, s0, r, ell, phi):
-    # energy, fixed: n = 6; 38 operations, 7 intermediates
+    # energy, fixed: n = 6; 40 operations, 10 intermediates
     x0 = eps + 1
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = (phi + 1.0471975511965979) - 1.072081766451091e-16
-    x4 = np.sin(x3)
-    x5 = (phi + 0.52359877559829893) - 5.3604088322554549e-17
-    x6 = np.cos(x5)
-    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.hypot(x1*x2 + np.cos(phi), x1) + 2*np.hypot(x2*x4 + np.cos(x3), x4) + 2*np.hypot(x2*x6 - np.sin(x5), x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.8660254037844386*x1
+    x5 = ((1/2))*x2
+    x6 = x4 + x5
+    x7 = 0.8660254037844386*x2
+    x8 = ((1/2))*x1
+    x9 = -x4 + x5
+    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.hypot(x6, x3*x6 - x7 + x8) + 2*np.hypot(x9, x3*x9 + x7 + x8) + 2*np.hypot(x1 + x2*x3, x2)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
 
 
 def _energy__n6_phidefault(eps, theta, s0, r, ell):
@@ -194,23 +209,30 @@ def _energy__n6_phidefault(eps, theta, s0, r, ell):
 
 
 def _energy__n7(eps, theta, s0, r, ell, phi):
-    # energy, fixed: n = 7; 63 operations, 15 intermediates
+    # energy, fixed: n = 7; 69 operations, 22 intermediates
     x0 = eps + 1
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = (phi + 0.44879895051282759) + 1.7494954273533617e-17
-    x4 = np.sin(x3)
-    x5 = (phi + 0.89759790102565518) + 3.4989908547067234e-17
-    x6 = np.sin(x5)
-    x7 = (phi + 1.3463968515384828) + 5.2484862820600853e-17
-    x8 = np.sin(x7)
-    x9 = (phi + 0.22439947525641379) + 8.7474771367668084e-18
-    x10 = np.cos(x9)
-    x11 = (phi + 0.67319842576924138) + 2.6242431410300427e-17
-    x12 = np.cos(x11)
-    x13 = (phi + 1.121997376282069) + 4.373738568383404e-17
-    x14 = np.cos(x13)
-    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.hypot(x1*x2 + np.cos(phi), x1) + np.hypot(x10*x2 - np.sin(x9), x10) + np.hypot(x12*x2 - np.sin(x11), x12) + np.hypot(x14*x2 - np.sin(x13), x14) + np.hypot(x2*x4 + np.cos(x3), x4) + np.hypot(x2*x6 + np.cos(x5), x6) + np.hypot(x2*x8 + np.cos(x7), x8)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.22252093395631439*x2
+    x5 = 0.97492791218182362*x1
+    x6 = x4 + x5
+    x7 = 0.97492791218182362*x2
+    x8 = 0.22252093395631439*x1
+    x9 = 0.62348980185873348*x2
+    x10 = 0.7818314824680298*x1
+    x11 = x10 + x9
+    x12 = 0.7818314824680298*x2
+    x13 = 0.62348980185873348*x1
+    x14 = 0.90096886790241915*x2
+    x15 = 0.43388373911755812*x1
+    x16 = x14 + x15
+    x17 = 0.43388373911755812*x2
+    x18 = 0.90096886790241915*x1
+    x19 = x4 - x5
+    x20 = -x10 + x9
+    x21 = x14 - x15
+    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.hypot(x11, x11*x3 - x12 + x13) + np.hypot(x16, x16*x3 - x17 + x18) + np.hypot(x19, x19*x3 + x7 + x8) + np.hypot(x20, x12 + x13 + x20*x3) + np.hypot(x21, x17 + x18 + x21*x3) + np.hypot(x6, x3*x6 - x7 + x8) + np.hypot(x1 + x2*x3, x2)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
 
 
 def _energy__n7_phidefault(eps, theta, s0, r, ell):
@@ -221,15 +243,16 @@ def _energy__n7_phidefault(eps, theta, s0, r, ell):
 
 
 def _energy__n8(eps, theta, s0, r, ell, phi):
-    # energy, fixed: n = 8; 40 operations, 7 intermediates
+    # energy, fixed: n = 8; 42 operations, 8 intermediates
     x0 = eps + 1
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = (phi + 0.78539816339744828) + 3.061616997868383e-17
-    x5 = np.cos(x4)
-    x6 = np.sin(x4)
-    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.hypot(x1 + x2*x3, x2) + 2*np.hypot(x1*x3 - x2, x1) + 2*np.hypot(x3*x5 - x6, x5) + 2*np.hypot(x3*x6 + x5, x6)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    x4 = 0.70710678118654757*x2
+    x5 = 0.70710678118654757*x1
+    x6 = x4 + x5
+    x7 = x4 - x5
+    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.hypot(x6, x3*x6 - x4 + x5) + 2*np.hypot(x7, x3*x7 + x6) + 2*np.hypot(x1 + x2*x3, x2) + 2*np.hypot(x1*x3 - x2, x1)) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
 
 
 def _energy__n8_phidefault(eps, theta, s0, r, ell):

@@ -47,7 +47,10 @@ def _cse(expr: sp.Expr, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], s
 
 
 def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Kernel:
-    expr = numerical_form(variant.expr)
+    integers = frozenset(a.symbol for a in family.free_args(variant)
+                         if a.notation.domain.integer)
+    integers |= frozenset(b for s in variant.expr.atoms(sp.Sum) for b, *_ in s.limits)
+    expr = numerical_form(variant.expr, integers)
     helpers: list[dict] = []
     sums = sorted(expr.atoms(sp.Sum), key=sp.default_sort_key)
     placeholders = {}

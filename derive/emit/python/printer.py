@@ -4,6 +4,7 @@ The rewrites change *how* an expression is evaluated, never *what* it is:
 
 * ``sqrt(a**2 + b**2)`` becomes ``hypot(a, b)`` (no overflow, no cancellation, one rounding);
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
+* ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
   ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits and printed with 17
   significant digits;
@@ -113,9 +114,34 @@ def root_minus_one(expr: sp.Expr) -> sp.Expr:
     return expr.replace(is_candidate, replace)
 
 
-def numerical_form(expr: sp.Expr) -> sp.Expr:
+def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
+    """cos(x + c), sin(x + c) with a numeric shift c become cos x cos c - sin x sin c and
+    sin x cos c + cos x sin c: x is rounded and reduced once, so every edge of a polygon sees
+    the same perturbed angle, instead of each x + c being rounded on its own. Symbols in
+    ``exact`` (integer arguments, summation indices) count as part of the shift."""
+
+    def constant(a):
+        return a.is_number or (a.free_symbols and a.free_symbols <= exact)
+
+    def is_candidate(e):
+        return (isinstance(e, (sp.sin, sp.cos)) and e.args[0].is_Add
+                and any(constant(a) for a in e.args[0].args)
+                and not all(constant(a) for a in e.args[0].args))
+
+    def replace(e):
+        arg = e.args[0]
+        c = sp.Add(*[a for a in arg.args if constant(a)])
+        x_ = sp.Add(*[a for a in arg.args if not constant(a)])
+        if isinstance(e, sp.cos):
+            return sp.cos(x_) * sp.cos(c) - sp.sin(x_) * sp.sin(c)
+        return sp.sin(x_) * sp.cos(c) + sp.cos(x_) * sp.sin(c)
+
+    return expr.replace(is_candidate, replace)
+
+
+def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """The rewrites above, in order."""
-    return freeze_constants(to_hypot(root_minus_one(expr)))
+    return freeze_constants(to_hypot(root_minus_one(shifted_angles(expr, exact))))
 
 
 def float_literal(value: sp.Expr) -> str:
@@ -178,9 +204,11 @@ class KernelPrinter(NumPyPrinter):
         if exp.is_Rational and exp.q == 2:
             k = exp.p
             root = f"{self._module_format('numpy.sqrt')}({self._print(base)})"
-            if k > 0:
-                return f"{root}*{self.parenthesize(base, 1000)}**{(k - 1) // 2}" if k > 3 \
-                    else f"{root}*{self.parenthesize(base, 1000)}"
+            # parenthesised: the caller may place this after a "/" as if it were one power
+            if k > 3:
+                return f"({root}*{self.parenthesize(base, 1000)}**{(k - 1) // 2})"
+            if k == 3:
+                return f"({root}*{self.parenthesize(base, 1000)})"
         if exp.is_Rational and exp.q == 3 and exp.p == 1:
             return f"{self._module_format('numpy.cbrt')}({self._print(base)})"
         return super()._print_Pow(expr, rational=rational)
