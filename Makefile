@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures check-generated lint clean help
+.PHONY: derive test figures bench check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -16,6 +16,7 @@ help:
 	@echo "make test             run the test suite (the README's test command)"
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
 	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
+	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make lint             ruff on derive/ and tests/"
 
 $(STAMP): pyproject.toml
@@ -33,6 +34,10 @@ test: $(STAMP)
 figures: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python figures/fig2.py
+
+bench: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
+	$(BIN)/python bench/run.py
 
 check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed

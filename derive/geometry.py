@@ -258,7 +258,8 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
     With g the sheared edge length, dg/dt = (c + ts) s/g and d^2g/dt^2 = s^4/g^3. Near t = 0
     the edge sum of dg/dt is a sum of O(1) terms adding up to O(t); subtracting the zero sum
     sum cs (n >= 3) edge by edge, dg/dt - cs = t s^2 (R + 2 s^2)/(g (g + 1)) with
-    R = g - 1 - tsc >= 0 (checked below): non-negative terms times t.
+    R = g - 1 - tsc >= 0 (checked below): non-negative terms times t. R + 2s^2 is formed
+    directly as g + 1 - 2c^2 - tsc, which is O(1) where the terms matter.
     Then d/dtheta = (1 + t^2) d/dt.
     """
     terms, symbolic_n = _edge_terms(sides, orientation)
@@ -267,8 +268,9 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
         g = sp.sqrt((c + T * s) ** 2 + s**2)
         if s.is_number and s == 0:
             continue
-        rr = edge_excess_form(s, c, T, g)
-        first.append(s**2 * (rr + 2 * s**2) / (g * (g + 1)))
+        # R + 2 s^2 = g + 1 - 2c^2 - tsc: O(1) near t = 0 (2 s^2), so forming it directly
+        # costs an absolute error of a few ulps only, and each edge term stays >= 0
+        first.append(s**2 * (g + 1 - 2 * c**2 - T * s * c) / (g * (g + 1)))
         second.append(s**4 / g**3)
     # check the identities on a generic edge at 40 digits
     psi_v, t_v = sp.Float("0.7", 40), sp.Float("-1.3", 40)
@@ -346,3 +348,24 @@ def perimeter_d2_eps_theta() -> Family:
         "perimeter_d2_eps_theta", "Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps)",
         lambda k, o: perimeter_tilt_derivatives(k, o)[0] / (1 + eps),
         "section III (the coupling of strain and tilt)", "Same form as dp/d theta.")
+
+
+@quantity("perimeter_with_derivatives", topic="geometry", depends=("perimeter_d_theta",))
+def perimeter_with_derivatives() -> Family:
+    def build(sides, orientation):
+        p = perimeter_expr(sides, orientation)
+        d1, d2 = perimeter_tilt_derivatives(sides, orientation)
+        return sp.Tuple(p, sp.simplify(sp.diff(p, eps)), d1, d2, d1 / (1 + eps))
+
+    return Family(
+        name="perimeter_with_derivatives", topic="geometry",
+        args=(argument("eps"), argument("theta"), argument("ell", 1),
+              argument("n", scene.default_side(6)),
+              argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
+        variants=sides_variants(build),
+        description="p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one "
+        "call (shared subexpressions), as a tuple",
+        paper_ref="sections III-IV", depends=("perimeter_d_theta",), python=True,
+        notes="The same forms as perimeter, perimeter_d_eps, perimeter_d_theta, "
+        "perimeter_d2_theta and perimeter_d2_eps_theta, evaluated together. "
+        + ORIENTATION_NOTE)

@@ -129,16 +129,23 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
         for pt in points:
             got = _call(fam, var, pt, integers)
             args = [mpmath.mpf(pt[k]) for k in names]
-            ref = f(*args)
-            if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)
-                assert np.isnan(got), (fam.name, pt)
-                continue
-            err = abs(mpmath.mpf(got) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
-            kappa = _condition(f, args) if err > ULP_BOUND else mpmath.mpf(0)
-            assert err <= ULP_BOUND * (1 + kappa), (
-                f"{fam.name}[{var.suffix()}] at {pt}: error {float(err):.3g} eps, "
-                f"condition {float(kappa):.3g}")
-            worst = max(worst, (float(err), float(kappa)))
+            refs = f(*args)
+            many = isinstance(refs, (tuple, list))
+            for k, (g, ref) in enumerate(zip(got if many else (got,),
+                                             refs if many else (refs,), strict=True)):
+                if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)
+                    assert np.isnan(g), (fam.name, pt)
+                    continue
+                err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+                if err > ULP_BOUND:
+                    one = (lambda *a, k=k: f(*a)[k]) if many else f
+                    kappa = _condition(one, args)
+                else:
+                    kappa = mpmath.mpf(0)
+                assert err <= ULP_BOUND * (1 + kappa), (
+                    f"{fam.name}[{var.suffix()}] output {k} at {pt}: error {float(err):.3g} "
+                    f"eps, condition {float(kappa):.3g}")
+                worst = max(worst, (float(err), float(kappa)))
     ROWS.append((fam.name, var.suffix(), worst[0], worst[1]))
 
 

@@ -44,6 +44,7 @@ from .geometry import perimeter_d2_eps_theta
 from .geometry import perimeter_d2_theta
 from .geometry import perimeter_d_eps
 from .geometry import perimeter_d_theta
+from .geometry import perimeter_with_derivatives
 from .geometry import polygon_area
 from .printed import printed_pentagon_shift
 
@@ -83,6 +84,7 @@ __all__ = [
     "perimeter_d2_theta",
     "perimeter_d_eps",
     "perimeter_d_theta",
+    "perimeter_with_derivatives",
     "polygon_area",
     "printed_pentagon_shift",
 ]

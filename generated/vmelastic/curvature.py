@@ -1472,7 +1472,7 @@ def _geodesic_shape_index__general_body(curvature_area, n):
     x3 = np.tan(((1/2))*curvature_area*x0)
     x4 = x3/(x2*(x2*x3 + 1))
     x5 = x4*(-(1/2)*x4*(x2**2 + 1) + 1)
-    x6 = 1.4142135623730951*np.sin(x1)*np.hypot(1, x2)
+    x6 = 1.4142135623730951*np.sin(x1)*np.sqrt((1)*(1) + (x2)*(x2))
     x7 = 2*n
     return np.where(np.equal(curvature_area, 0), 2*np.sqrt(n)*np.sqrt(x2), np.where(np.greater(curvature_area, 0), x7*np.arcsin(np.sqrt(x5)*x6)/np.sqrt(curvature_area), x7*np.arcsinh(x6*np.sqrt(-x5))/np.sqrt(-curvature_area)))
 
@@ -1965,7 +1965,7 @@ def _sphere_geodesic_shape_index__general(cells, n):
     x2 = np.tan(x1)
     x3 = np.tan(6.2831853071795862*x0/cells)
     x4 = x3/(x2*(x2*x3 + 1))
-    return 0.56418958354775628*np.sqrt(cells)*n*np.arcsin(1.4142135623730951*np.sqrt(x4*(-(1/2)*x4*(x2**2 + 1) + 1))*np.sin(x1)*np.hypot(1, x2))
+    return 0.56418958354775628*np.sqrt(cells)*n*np.arcsin(1.4142135623730951*np.sqrt(x4*(-(1/2)*x4*(x2**2 + 1) + 1))*np.sin(x1)*np.sqrt((1)*(1) + (x2)*(x2)))
 
 
 def _sphere_geodesic_shape_index__n3(cells):

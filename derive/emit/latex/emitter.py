@@ -71,6 +71,8 @@ def emit(registry: Registry, staging: Staging, root: str = "tex") -> None:
     template = env.get_template("equation.tex.jinja")
     index = []
     for family in registry.families.values():
+        if any(isinstance(v.expr, sp.Tuple) for v in family.variants):
+            continue  # several outputs bundled for speed: their equations are emitted singly
         for variant in family.variants:
             eq = equation(family, variant)
             name = filename(family, variant)

@@ -83,7 +83,11 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
         # so that they share the kernel's common subexpressions
         placeholders[node] = ConvexRoot(sp.Symbol(f"fn{k}"), target, start)
     expr = expr.xreplace(placeholders)
-    reps, reduced = _cse(expr, "x")
+    if isinstance(expr, sp.Tuple):  # several outputs: one CSE across all of them
+        reps, outs = sp.cse(list(expr), symbols=sp.numbered_symbols("x"), order="canonical")
+        reduced = sp.Tuple(*outs)
+    else:
+        reps, reduced = _cse(expr, "x")
     ops = int(sp.count_ops([b for _, b in reps] + [reduced]))
     ops += sum(int(sp.count_ops(s.function)) for s in sums)
     args = [a.name for a in family.free_args(variant)]
@@ -92,7 +96,8 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
         name=_kernel_name(family, variant),
         args=args,
         statements=[(printer.doprint(a), printer.doprint(b)) for a, b in reps],
-        result=printer.doprint(reduced),
+        result=(", ".join(printer.doprint(x) for x in reduced)
+                if isinstance(reduced, sp.Tuple) else printer.doprint(reduced)),
         helpers=helpers,
         ops=ops,
         guarded=bool(variant.expr.atoms(sp.Piecewise)),
@@ -166,9 +171,14 @@ def _dispatch_lines(family: Family) -> list[str]:
     arrays = [a.name for a in family.args if not a.notation.domain.integer]
     lines: list[str] = []
 
+    multi = any(isinstance(v.expr, sp.Tuple) for v in family.variants)
+
     def call(variant: Variant) -> str:
         args = ", ".join(a.name for a in family.free_args(variant))
         shape_args = ", ".join(arrays)
+        if multi:
+            return (f"return tuple(_rt.finish(out, {shape_args}) for out in "
+                    f"{_kernel_name(family, variant)}({args}))")
         return f"return _rt.finish({_kernel_name(family, variant)}({args}), {shape_args})"
 
     def cond(variant: Variant) -> str:
@@ -240,8 +250,10 @@ def _arg_doc(family: Family, arg: Argument) -> list[str]:
 def _docstring(family: Family) -> str:
     general = next((v for v in family.variants if not v.fixed), family.variants[0])
     lhs = f"{family.notation[0]}"
-    lines = [f"{family.description}.", "", ".. math::", "",
-             f"    {lhs} = {_latex(general.expr)}", "", "Parameters", "----------"]
+    lines = [f"{family.description}.", ""]
+    if not isinstance(general.expr, sp.Tuple):
+        lines += [".. math::", "", f"    {lhs} = {_latex(general.expr)}", ""]
+    lines += ["Parameters", "----------"]
     for a in family.args:
         lines += _arg_doc(family, a)
     lines += ["", "Returns", "-------", "float or ndarray",

@@ -2,7 +2,8 @@
 
 The rewrites change *how* an expression is evaluated, never *what* it is:
 
-* ``sqrt(a**2 + b**2)`` becomes ``hypot(a, b)`` (no overflow, no cancellation, one rounding);
+* ``sqrt(a**2 + b**2)`` is kept as a sum of two squares (``Hypot``), never expanded into
+  terms that cancel; it prints as ``sqrt(a*a + b*b)``;
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
 * ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
@@ -214,8 +215,11 @@ class KernelPrinter(NumPyPrinter):
         return super()._print_Pow(expr, rational=rational)
 
     def _print_Hypot(self, expr):
-        a, b = expr.args
-        return f"{self._module_format('numpy.hypot')}({self._print(a)}, {self._print(b)})"
+        # a sum of two squares, never expanded: no cancellation. Evaluated as sqrt(a*a + b*b),
+        # several times cheaper than numpy.hypot; the domains keep |a|, |b| below ~1e17
+        # (|tan theta| <= 1.6e16), far from overflow
+        a, b = (self.parenthesize(x, 1000) for x in expr.args)
+        return f"{self._module_format('numpy.sqrt')}({a}*{a} + {b}*{b})"
 
     def _print_PositiveCubicRoot(self, expr: PositiveCubicRoot):
         args = ", ".join(self._print(a) for a in expr.args[:3])

@@ -1,0 +1,329 @@
+"""make bench: error against run time for the emitted kernels, side by side with plain lambdify.
+
+For each kernel, in one run: the generated NumPy function(s); ``sympy.lambdify(..., "numpy")``
+on the same SymPy expressions from the registry (the baseline a user would write; for
+derivatives, SymPy's own ``diff`` of the perimeter); and a trivial NumPy kernel with the same
+inputs and outputs (the memory floor of a NumPy evaluation). Throughput: ns per point on 10^6
+points, median of repeats with the spread. Accuracy: maximum relative error against mpmath at
+50 digits on 10^3 points of a typical and of a wide domain, next to the median condition
+number of the problem there. Then the approximation ladder: Landau against the exact tilt and
+bulk modulus as eps* - eps shrinks, and curvature series orders against exact geodesic
+geometry as R_cell/L grows. Writes bench/results.json, bench/results.md and
+bench/work_precision.png.
+"""
+
+from __future__ import annotations
+
+import json
+import platform
+import sys
+import time
+from pathlib import Path
+
+import mpmath
+import numpy as np
+import sympy as sp
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path[:0] = [str(ROOT), str(ROOT / "generated")]
+
+import vmelastic as vm  # noqa: E402
+from derive import geometry  # noqa: E402
+from derive.forms import MPMATH_FORMS  # noqa: E402
+from derive.registry import Registry  # noqa: E402
+from derive.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
+from vmelastic import _runtime  # noqa: E402
+
+OUT = Path(__file__).resolve().parent
+N_TIME = 10**6
+N_ERR = 1000
+REPEATS = 5
+rng = np.random.default_rng(7)
+
+
+def timed(fn, *args) -> tuple[float, float, float]:
+    """(median, min, max) ns per point over REPEATS calls."""
+    times = []
+    for _ in range(REPEATS):
+        t0 = time.perf_counter()
+        fn(*args)
+        times.append((time.perf_counter() - t0) / len(args[0]) * 1e9)
+    times.sort()
+    return times[len(times) // 2], times[0], times[-1]
+
+
+def max_rel_error(fn_outputs, ref_fn, points) -> float:
+    worst = 0.0
+    got = [np.atleast_1d(np.asarray(g, dtype=float)) for g in fn_outputs(*points)]
+    with mpmath.workdps(50):
+        for i in range(len(points[0])):
+            refs = ref_fn(*[mpmath.mpf(float(p[i])) for p in points])
+            for g, ref in zip(got, refs, strict=True):
+                if ref == 0 or not np.isfinite(g[i]):
+                    err = float("inf") if not np.isfinite(g[i]) else abs(g[i])
+                else:
+                    err = float(abs(mpmath.mpf(float(g[i])) - ref) / abs(ref))
+                worst = max(worst, err)
+    return worst
+
+
+def condition(ref_fn, points, count=40) -> float:
+    """Median componentwise condition number of the first output (50 digits)."""
+    vals = []
+    with mpmath.workdps(50):
+        for i in range(min(count, len(points[0]))):
+            x = [mpmath.mpf(float(p[i])) for p in points]
+            f0 = ref_fn(*x)[0]
+            if f0 == 0:
+                continue
+            tot = 0
+            for j in range(len(x)):
+                def g(y, j=j, x=x):
+                    z = list(x)
+                    z[j] = y
+                    return ref_fn(*z)[0]
+                tot += abs(x[j] * mpmath.diff(g, x[j])) / abs(f0)
+            vals.append(float(tot))
+    return float(np.median(vals)) if vals else float("nan")
+
+
+def kernels(reg: Registry) -> list[dict]:
+    fam = reg.families
+    p6 = geometry.perimeter_expr(6, geometry.MAIN_TEXT_PHI)
+    naive = [p6, sp.diff(p6, eps), sp.diff(p6, theta), sp.diff(p6, theta, 2),
+             sp.diff(p6, eps, theta)]
+
+    def pick(name, **fixed):
+        for v in fam[name].variants:
+            if v.fixed_map == fixed:
+                return v.expr
+        raise KeyError(name)
+
+    from derive.registry import DEFAULT
+
+    out = []
+    out.append({
+        "name": "perimeter with derivatives (hexagon)", "args": (eps, theta, ell),
+        "exprs": naive,
+        "generated": vm.perimeter_with_derivatives,
+        "typical": [(-0.3, 0.3), (-1.2, 1.2), (0.5, 1.5)],
+        "wide": [(-0.999, 10.0), "tan:1e8", (1e-3, 1e3)],
+    })
+    for name, args, fixed, typical, wide in [
+        ("energy", (eps, theta, s0, r, ell), {"n": 6, "phi": DEFAULT},
+         [(-0.3, 0.3), (-1.2, 1.2), (3.0, 4.5), (0.1, 10), (0.8, 1.1)],
+         [(-0.999, 10.0), "tan:1e8", (1e-3, 100), (1e-6, 1e6), (1e-3, 1e3)]),
+        ("bulk_modulus", (eps, s0, r), {"n": 6},
+         [(-0.3, 0.3), (3.0, 4.5), (0.1, 10)],
+         [(-0.999, 10.0), (1e-3, 100), "log:1e-6:1e8"]),
+        ("landau_alpha", (eps, s0, r), {"n": 6, "phi": DEFAULT},
+         [(-0.3, 0.3), (3.0, 4.5), (0.1, 10)],
+         [(-0.999, 10.0), (1e-3, 100), "log:1e-6:1e8"]),
+        ("landau_beta", (eps, s0, r), {"n": 6, "phi": DEFAULT},
+         [(-0.3, 0.3), (3.0, 4.5), (0.1, 10)],
+         [(-0.999, 10.0), (1e-3, 100), "log:1e-6:1e8"]),
+        ("curved_critical_shape_index", (kappa,), {"order": 1, "n": 5},
+         [(-1.0, 1.0)], ["log:1e-12:2.4"]),
+    ]:
+        kw = {k: v for k, v in fixed.items() if v != DEFAULT}
+        out.append({"name": name, "args": args, "exprs": [pick(name, **fixed)],
+                    "generated": _bound(getattr(vm, name), kw),
+                    "typical": typical, "wide": wide})
+    return out
+
+
+def _bound(fn, extra):
+    def call(*a):
+        return (fn(*a, **extra),)
+
+    return call
+
+
+def sample(spec, size):
+    if spec == "tan:1e8":  # |tan(theta)| up to 1e8
+        return np.arctan(np.sign(rng.uniform(-1, 1, size)) * 10 ** rng.uniform(-2, 8, size))
+    if isinstance(spec, str) and spec.startswith("log:"):
+        lo, hi = (float(x) for x in spec.split(":")[1:])
+        return 10 ** rng.uniform(np.log10(lo), np.log10(hi), size)
+    return rng.uniform(*spec, size)
+
+
+def run_kernels(reg: Registry) -> list[dict]:
+    rows = []
+    for k in kernels(reg):
+        lam = sp.lambdify(k["args"], k["exprs"], modules=[
+            {"PositiveCubicRoot": _runtime.positive_cubic_root}, "numpy"])
+        ref = sp.lambdify(k["args"], k["exprs"], modules=[MPMATH_FORMS, "mpmath"])
+        big = [sample(s, N_TIME) for s in k["typical"]]
+        outputs = len(k["exprs"])
+        floor = timed(lambda *a, m=outputs: tuple(a[0] + a[-1] for _ in range(m)), *big)
+        gen_t = timed(k["generated"], *big)
+        lam_t = timed(lam, *big)
+        row = {"kernel": k["name"], "outputs": len(k["exprs"]),
+               "generated_ns": gen_t, "lambdify_ns": lam_t, "numpy_floor_ns": floor,
+               "speedup_vs_lambdify": lam_t[0] / gen_t[0]}
+        for domain in ("typical", "wide"):
+            pts = [sample(s, N_ERR) for s in k[domain]]
+            row[f"{domain}_error_generated"] = max_rel_error(k["generated"], ref, pts)
+            with np.errstate(all="ignore"):
+                row[f"{domain}_error_lambdify"] = max_rel_error(
+                    lambda *a, lam=lam: [np.broadcast_to(v, a[0].shape) for v in lam(*a)],
+                    ref, pts)
+            row[f"{domain}_condition"] = condition(ref, pts)
+        rows.append(row)
+        print(f"{row['kernel']:<40} gen {gen_t[0]:8.1f} ns  lambdify {lam_t[0]:8.1f} ns  "
+              f"x{row['speedup_vs_lambdify']:.2f}  wide err {row['wide_error_generated']:.2e}"
+              f" vs {row['wide_error_lambdify']:.2e}", flush=True)
+    return rows
+
+
+def ladder() -> dict:
+    s0v, rv = 3.6, 10.0
+    estar = vm.critical_strain(s0v, rv)
+    gaps = np.logspace(-8, np.log10(0.15), 30)
+    e = estar - gaps
+    exact_tilt, landau_tilt = vm.minimising_tilt(e, s0v, rv), vm.landau_tilt(e, s0v, rv)
+    exact_k, landau_k = vm.bulk_modulus(e, s0v, rv), vm.landau_bulk_modulus(e, s0v, rv)
+    big = estar - 10 ** rng.uniform(-8, -1, N_TIME)
+    cost = {"minimising_tilt": timed(vm.minimising_tilt, big, np.full_like(big, s0v),
+                                     np.full_like(big, rv))[0],
+            "landau_tilt": timed(vm.landau_tilt, big, np.full_like(big, s0v),
+                                 np.full_like(big, rv))[0],
+            "bulk_modulus": timed(vm.bulk_modulus, big, np.full_like(big, s0v),
+                                  np.full_like(big, rv))[0],
+            "landau_bulk_modulus": timed(vm.landau_bulk_modulus, big, np.full_like(big, s0v),
+                                         np.full_like(big, rv))[0]}
+    kap = np.logspace(-4, np.log10(2.4), 25)
+    curv = {"kappa": kap.tolist()}
+    for sign, label in ((1, "sphere"), (-1, "hyperbolic")):
+        ex = vm.geodesic_area_ratio(sign * kap, n=5)
+        for order in (1, 2, 3, 4):
+            ser = vm.geodesic_area_ratio(sign * kap, n=5, order=order)
+            curv[f"{label}_order{order}"] = (np.abs(ser - ex) / ex).tolist()
+    kbig = 10 ** rng.uniform(-4, 0.3, N_TIME)
+    curv["cost_exact_ns"] = timed(lambda k: vm.geodesic_area_ratio(k, n=5), kbig)[0]
+    curv["cost_order1_ns"] = timed(lambda k: vm.geodesic_area_ratio(k, n=5, order=1), kbig)[0]
+    return {"landau": {"gap": gaps.tolist(),
+                       "tilt_rel_error": (np.abs(landau_tilt - exact_tilt) / exact_tilt).tolist(),
+                       "bulk_rel_error": (np.abs(landau_k - exact_k) / exact_k).tolist(),
+                       "cost_ns": cost},
+            "curvature": curv}
+
+
+def markdown(rows, lad) -> str:
+    lines = ["| kernel | outputs | generated ns/pt (min-max) | lambdify ns/pt | NumPy floor "
+             "ns/pt | speed-up | typical max rel. error gen / lambdify (cond.) | wide max rel. "
+             "error gen / lambdify (cond.) |", "|---|---|---|---|---|---|---|---|"]
+    for r_ in rows:
+        g, lmb, fl = r_["generated_ns"], r_["lambdify_ns"], r_["numpy_floor_ns"]
+        lines.append(
+            f"| {r_['kernel']} | {r_['outputs']} | {g[0]:.0f} ({g[1]:.0f}-{g[2]:.0f}) | "
+            f"{lmb[0]:.0f} | {fl[0]:.1f} | {r_['speedup_vs_lambdify']:.2f}x | "
+            f"{r_['typical_error_generated']:.1e} / {r_['typical_error_lambdify']:.1e} "
+            f"({r_['typical_condition']:.1f}) | {r_['wide_error_generated']:.1e} / "
+            f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) |")
+    c = lad["landau"]["cost_ns"]
+    lines += ["", "Approximation ladder (hexagon, s0 = 3.6, r = 10): relative error of the "
+              "Landau quartic against the exact minimisation",
+              "", "| eps* - eps | tilt | bulk modulus |", "|---|---|---|"]
+    for gap, et, ek in zip(lad["landau"]["gap"][::6], lad["landau"]["tilt_rel_error"][::6],
+                           lad["landau"]["bulk_rel_error"][::6], strict=True):
+        lines.append(f"| {gap:.1e} | {et:.1e} | {ek:.1e} |")
+    lines += ["", f"Cost (ns/pt): exact tilt {c['minimising_tilt']:.0f}, Landau tilt "
+              f"{c['landau_tilt']:.0f}; exact K {c['bulk_modulus']:.0f}, Landau K "
+              f"{c['landau_bulk_modulus']:.0f}.", "",
+              "Curvature ladder (pentagon): relative error of the series in kappa = K R^2 "
+              "against the exact geodesic polygon", "",
+              "| kappa | sphere m=1 | m=2 | m=4 | hyperbolic m=1 | m=2 | m=4 |",
+              "|---|---|---|---|---|---|---|"]
+    cv = lad["curvature"]
+    for i in range(0, len(cv["kappa"]), 6):
+        lines.append(f"| {cv['kappa'][i]:.1e} | " + " | ".join(
+            f"{cv[f'{s}_order{o}'][i]:.1e}" for s in ("sphere", "hyperbolic")
+            for o in (1, 2, 4)) + " |")
+    lines += ["", f"Cost (ns/pt): exact {cv['cost_exact_ns']:.0f}, first order "
+              f"{cv['cost_order1_ns']:.0f}."]
+    return "\n".join(lines) + "\n"
+
+
+def plot(rows, lad) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(9, 3.6))
+    for r_ in rows:
+        for who, marker in (("generated", "o"), ("lambdify", "x")):
+            t = r_[f"{who}_ns"][0]
+            err = max(r_[f"wide_error_{who}"], 1e-17)
+            ax.scatter(t, err, marker=marker)
+            if who == "generated":
+                ax.annotate(r_["kernel"].split(" (")[0], (t, err), fontsize=6)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("ns per point (10^6 points)")
+    ax.set_ylabel("max relative error, wide domain")
+    ax.set_title("work-precision: o generated, x lambdify", fontsize=9)
+    lan = lad["landau"]
+    bx.loglog(lan["gap"], lan["tilt_rel_error"], label="Landau tilt")
+    bx.loglog(lan["gap"], lan["bulk_rel_error"], label="Landau K")
+    cv = lad["curvature"]
+    for o in (1, 2, 4):
+        bx.loglog(cv["kappa"], np.maximum(cv[f"sphere_order{o}"], 1e-17), ls="--",
+                  label=f"geodesic series m={o} (x = kappa)")
+    bx.set_xlabel("eps* - eps   or   kappa = K R^2")
+    bx.set_ylabel("relative error")
+    bx.set_title("approximation ladder", fontsize=9)
+    bx.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(OUT / "work_precision.png", dpi=130)
+
+
+def stability(reg: Registry) -> list[dict]:
+    """The named extreme cases of tests/stability_cases.py, reported per function."""
+    sys.path.insert(0, str(ROOT / "tests"))
+    from stability_cases import CASES, applicable, evaluate
+
+    from derive.forms import ConvexRoot
+
+    rows = []
+    for case in CASES:
+        for fam in reg.families.values():
+            if not fam.python or not applicable(fam, case):
+                continue
+            if any(v.expr.atoms(ConvexRoot) for v in fam.variants):
+                continue
+            err, kap = evaluate(vm, fam, case)
+            rows.append({"case": case, "function": fam.name, "error_eps": err,
+                         "condition": kap})
+    return rows
+
+
+def main() -> None:
+    reg = Registry.derive()
+    rows = run_kernels(reg)
+    lad = ladder()
+    stab = stability(reg)
+    meta = {"python": platform.python_version(), "numpy": np.__version__,
+            "sympy": sp.__version__, "machine": platform.machine(), "points": N_TIME,
+            "repeats": REPEATS}
+    (OUT / "results.json").write_text(json.dumps({"meta": meta, "kernels": rows,
+                                                  "ladder": lad, "stability": stab}, indent=1))
+    text = markdown(rows, lad)
+    text += ("\nStability catalogue (tests/stability_cases.py): worst error per case over "
+             "the functions it applies to, in double epsilons, with the condition number "
+             "where the error exceeded 16 eps\n\n| case | functions | worst error (eps) | "
+             "function | condition |\n|---|---|---|---|---|\n")
+    for case in dict.fromkeys(r_["case"] for r_ in stab):
+        mine = [r_ for r_ in stab if r_["case"] == case]
+        top = max(mine, key=lambda r_: r_["error_eps"])
+        text += (f"| {case} | {len(mine)} | {top['error_eps']:.1f} | {top['function']} | "
+                 f"{top['condition']:.3g} |\n")
+    (OUT / "results.md").write_text(text)
+    plot(rows, lad)
+    print((OUT / "results.md").read_text())
+
+
+if __name__ == "__main__":
+    main()
