@@ -34,6 +34,11 @@ from derive.registry import Registry  # noqa: E402
 from derive.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
 from vmelastic import _runtime  # noqa: E402
 
+try:
+    from vmelastic import compiled  # needs numba (the "compiled" extra)
+except ImportError:  # pragma: no cover
+    compiled = None
+
 OUT = Path(__file__).resolve().parent
 N_TIME = 10**6
 N_ERR = 1000
@@ -106,6 +111,7 @@ def kernels(reg: Registry) -> list[dict]:
         "name": "perimeter with derivatives (hexagon)", "args": (eps, theta, ell),
         "exprs": naive,
         "generated": vm.perimeter_with_derivatives,
+        "compiled": "perimeter_with_derivatives__n6_phidefault",
         "typical": [(-0.3, 0.3), (-1.2, 1.2), (0.5, 1.5)],
         "wide": [(-0.999, 10.0), "tan:1e8", (1e-3, 1e3)],
     })
@@ -126,9 +132,10 @@ def kernels(reg: Registry) -> list[dict]:
          [(-1.0, 1.0)], ["log:1e-12:2.4"]),
     ]:
         kw = {k: v for k, v in fixed.items() if v != DEFAULT}
+        suffix = "_".join(f"{k}{v}" for k, v in fixed.items())
         out.append({"name": name, "args": args, "exprs": [pick(name, **fixed)],
                     "generated": _bound(getattr(vm, name), kw),
-                    "typical": typical, "wide": wide})
+                    "compiled": f"{name}__{suffix}", "typical": typical, "wide": wide})
     return out
 
 
@@ -162,6 +169,14 @@ def run_kernels(reg: Registry) -> list[dict]:
         row = {"kernel": k["name"], "outputs": len(k["exprs"]),
                "generated_ns": gen_t, "lambdify_ns": lam_t, "numpy_floor_ns": floor,
                "speedup_vs_lambdify": lam_t[0] / gen_t[0]}
+        if k.get("compiled") and compiled is not None:
+            fn = getattr(compiled, k["compiled"])
+            fl = getattr(compiled, k["compiled"] + "_floor")
+            fn(*[a[:10] for a in big])
+            fl(*[a[:10] for a in big])  # compile before timing
+            row["compiled_ns"] = timed(fn, *big)
+            row["compiled_floor_ns"] = timed(fl, *big)
+            row["compiled_over_floor"] = row["compiled_ns"][0] / row["compiled_floor_ns"][0]
         for domain in ("typical", "wide"):
             pts = [sample(s, N_ERR) for s in k[domain]]
             row[f"{domain}_error_generated"] = max_rel_error(k["generated"], ref, pts)
@@ -212,13 +227,16 @@ def ladder() -> dict:
 
 def markdown(rows, lad) -> str:
     lines = ["| kernel | outputs | generated ns/pt (min-max) | lambdify ns/pt | NumPy floor "
-             "ns/pt | speed-up | typical max rel. error gen / lambdify (cond.) | wide max rel. "
-             "error gen / lambdify (cond.) |", "|---|---|---|---|---|---|---|---|"]
+             "ns/pt | speed-up | compiled ns/pt (over its floor) | typical max rel. error gen "
+             "/ lambdify (cond.) | wide max rel. error gen / lambdify (cond.) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for r_ in rows:
         g, lmb, fl = r_["generated_ns"], r_["lambdify_ns"], r_["numpy_floor_ns"]
         lines.append(
             f"| {r_['kernel']} | {r_['outputs']} | {g[0]:.0f} ({g[1]:.0f}-{g[2]:.0f}) | "
             f"{lmb[0]:.0f} | {fl[0]:.1f} | {r_['speedup_vs_lambdify']:.2f}x | "
+            + (f"{r_['compiled_ns'][0]:.1f} ({r_['compiled_over_floor']:.1f}x) | "
+               if "compiled_ns" in r_ else "- | ") +
             f"{r_['typical_error_generated']:.1e} / {r_['typical_error_lambdify']:.1e} "
             f"({r_['typical_condition']:.1f}) | {r_['wide_error_generated']:.1e} / "
             f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) |")

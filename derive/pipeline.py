@@ -40,7 +40,7 @@ def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
         errata_key = cache.key("errata", cache.source_digest(
             cache.module_closure("derive.errata"))) if "errata" in scene.outputs else ""
         out_key = cache.key("outputs", keys, cache.tree_digest(EMIT_DIR), scene.outputs,
-                            scene.package, errata_key)
+                            scene.package, scene.compiled, errata_key)
         if use_cache:
             staged = cache.load("outputs", out_key)
             if staged is not None:
@@ -51,6 +51,10 @@ def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
         staging = Staging()
         if "python" in scene.outputs:
             python_emitter.emit(registry, staging, package=scene.package)
+            if scene.compiled:
+                from .emit.numba import emitter as numba_emitter
+
+                numba_emitter.emit(registry, staging, scene.compiled, package=scene.package)
             report(f"emitted Python      {time.perf_counter() - start:7.2f} s (cumulative)")
         if "latex" in scene.outputs:
             latex_emitter.emit(registry, staging)

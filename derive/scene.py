@@ -10,6 +10,7 @@ A scene is a small TOML file in ``derive/scenes/``::
     series_orders = [1]            # curvature series orders; or "paper"
     outputs = ["python", "latex"]  # any of "python", "latex", "errata"
     package = "vmelastic"          # name of the generated Python package
+    compiled = ["bulk_modulus"]    # also emit numba loops for these (vmelastic.compiled)
 
 The registry's dependency graph pulls in what the quantities need. The physics modules ask
 the active scene which variants to build (:func:`sides`, :func:`orders`, ...), so a scene
@@ -50,12 +51,15 @@ class Scene:
     series_orders: tuple[int, ...] | None = None
     outputs: tuple[str, ...] = OUTPUTS
     package: str = "vmelastic"
+    #: families that also get a compiled (numba) kernel, in vmelastic.compiled
+    compiled: tuple[str, ...] = ()
     path: str = ""
 
     def fingerprint(self) -> dict:
         """What a derivation depends on (not the description or the file's location)."""
         out = asdict(self)
-        for key in ("name", "description", "path", "outputs", "package", "quantities"):
+        for key in ("name", "description", "path", "outputs", "package", "quantities",
+                    "compiled"):
             out.pop(key)
         return out
 
@@ -98,7 +102,7 @@ def orientation_wanted(kind: str) -> bool:
 # --- loading -----------------------------------------------------------------------------
 
 _KEYS = {"description", "quantities", "sides", "symbolic", "orientations", "series_orders",
-         "outputs", "package"}
+         "outputs", "package", "compiled"}
 
 
 def available() -> dict[str, Path]:
@@ -160,6 +164,13 @@ def parse(data: dict, path: Path) -> Scene:
             registry.closure(quantities)
         except (KeyError, ValueError) as err:
             raise _fail(path, "quantities", str(err).strip("'\"")) from None
+    compiled = _list_of(path, data, "compiled", str,
+                        check=lambda q: None if q in names else
+                        f"unknown quantity {q!r}; known: {', '.join(sorted(names))}") or ()
+    wanted = set(registry.closure(quantities)) if quantities is not None else set(names)
+    missing = [q for q in compiled if q not in wanted]
+    if missing:
+        raise _fail(path, "compiled", f"{missing[0]!r} is not among the scene's quantities")
     sides_ = _list_of(path, data, "sides", int, allow_paper=True,
                       check=lambda k: None if k >= 3 else f"n = {k} < 3: a polygon has n >= 3")
     orders_ = _list_of(path, data, "series_orders", int, allow_paper=True,
@@ -183,7 +194,7 @@ def parse(data: dict, path: Path) -> Scene:
         sides=sides_, symbolic=data.get("symbolic", True),
         orientations=orientations if orientations is not None else ORIENTATIONS,
         series_orders=orders_, outputs=outputs if outputs is not None else OUTPUTS,
-        package=package, path=str(path))
+        package=package, compiled=compiled, path=str(path))
 
 
 def default_side(preferred: int) -> int:

@@ -1,0 +1,60 @@
+"""The compiled (numba) backend computes what the NumPy kernels compute, to rounding."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import vmelastic as vm
+
+numba = pytest.importorskip("numba")
+from vmelastic import compiled  # noqa: E402
+
+EPS = 2.0**-53
+rng = np.random.default_rng(3)
+
+POINTS = {
+    "eps": np.concatenate([rng.uniform(-0.5, 0.5, 200), [-1 + 1e-12, 1e3]]),
+    "theta": np.concatenate([rng.uniform(-1.4, 1.4, 200), [np.pi / 2, -1.5707963]]),
+    "ell": np.concatenate([rng.uniform(0.3, 1.5, 200), [1e-8, 1e8]]),
+    "s0": np.concatenate([rng.uniform(2.0, 5.0, 200), [3.7224194364083982, 1e-3]]),
+    "r": np.concatenate([10 ** rng.uniform(-3, 3, 200), [0.0, 1e8]]),
+    "kappa": np.concatenate([rng.uniform(-1.0, 1.0, 200), [1e-12, -20.0]]),
+    "phi": np.concatenate([rng.uniform(-3.0, 3.0, 200), [0.0, 1e3]]),
+}
+
+
+def _public(name: str):
+    family, suffix = name.split("__")
+    kwargs = {}
+    for part in suffix.split("_"):
+        if part.startswith("n") and part[1:].isdigit():
+            kwargs["n"] = int(part[1:])
+        elif part.startswith("order") and part[5:].isdigit():
+            kwargs["order"] = int(part[5:])
+    return getattr(vm, family), kwargs
+
+
+@pytest.mark.parametrize("name", compiled.__all__)
+def test_compiled_kernel_equals_numpy_kernel(name):
+    fn = getattr(compiled, name)
+    public, kwargs = _public(name)
+    import inspect
+
+    args = [p for p in inspect.signature(fn).parameters]
+    values = [POINTS[a] for a in args]
+    got = fn(*values)
+    call = dict(zip(args, values, strict=True))
+    want = public(**call, **kwargs)
+    got = got if isinstance(got, tuple) else (got,)
+    want = want if isinstance(want, tuple) else (want,)
+    for g, w in zip(got, want, strict=True):
+        scale = np.maximum(np.abs(w), 1e-300)
+        assert np.all(np.abs(g - w) <= 64 * EPS * scale + 1e-300), name
+
+
+def test_floor_kernels_move_the_same_data():
+    name = "perimeter_with_derivatives__n6_phidefault"
+    e, t, l_ = (POINTS[k] for k in ("eps", "theta", "ell"))
+    outs = getattr(compiled, name + "_floor")(e, t, l_)
+    assert len(outs) == 5 and all(o.shape == e.shape for o in outs)
