@@ -246,6 +246,30 @@ def geodesic_shape_index_expr(sides: int | None) -> sp.Expr:
                         (hyper, True))
 
 
+@cache
+def _geodesic_shape_series_coefficients(top: int):
+    """Coefficients of P/sqrt(A) of the geodesic n-gon in powers of K A (sphere form; the
+    same analytic series holds for K A < 0), with P = pi/n and nn = n kept as symbols."""
+    y, P, nn = sp.Symbol("y", positive=True), _P, sp.Symbol("nn", positive=True)
+    T = sp.tan(P)
+    delta = y**2 / (2 * nn)
+    w = (1 + T**2) * sp.tan(delta) / (2 * T * (1 + T * sp.tan(delta)))
+    expr = 2 * nn * sp.asin(2 * sp.sqrt(w * (1 - w)) * sp.sin(P)) / y
+    ser = sp.expand(sp.series(expr, y, 0, 2 * top + 1).removeO())
+    assert all(ser.coeff(y, 2 * j + 1) == 0 for j in range(top))
+    return tuple(ser.coeff(y, 2 * j) for j in range(top + 1)), nn
+
+
+@cache
+def geodesic_shape_index_series(order: int, sides: int | None) -> sp.Expr:
+    """The series of geodesic_shape_index in K A through (K A)^order."""
+    coeffs, nn = _geodesic_shape_series_coefficients(max(4, order))
+    nval = n if sides is None else sp.Integer(sides)
+    terms = [sp.simplify(coeffs[j].subs({nn: nval, _P: sp.pi / nval}).rewrite(sp.cos))
+             * curvature_area**j for j in range(1, order + 1)]
+    return geometry.isoperimetric_quotient_expr().subs(n, nval) + sp.Add(*terms)
+
+
 def _unit_area_radius2(sides: sp.Expr) -> sp.Expr:
     """R^2 of the flat regular n-gon of unit area."""
     return sp.simplify(1 / _flat_area_over_r2(sides))
@@ -424,17 +448,23 @@ def geodesic_area_ratio() -> Family:
 
 @quantity("geodesic_shape_index", topic="curvature", depends=("isoperimetric_quotient",))
 def geodesic_shape_index() -> Family:
-    variants = [Variant(geodesic_shape_index_expr(None))] if scene.symbolic() else []
-    variants += [Variant(geodesic_shape_index_expr(k), (("n", k),)) for k in _sides()]
+    variants = [Variant(geodesic_shape_index_expr(None), (("order", DEFAULT),))
+                ] if scene.symbolic() else []
+    variants += [Variant(geodesic_shape_index_expr(k), (("order", DEFAULT), ("n", k)))
+                 for k in _sides()]
+    variants += list(_per_order(geodesic_shape_index_series))
     return Family(
         name="geodesic_shape_index", topic="curvature",
-        args=(argument("curvature_area"), _sides_arg()), variants=tuple(variants),
+        args=(argument("curvature_area"), _sides_arg(),
+              argument("order", sp.Integer(0), "exact (closed form)")),
+        variants=tuple(variants),
         description="Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon "
         "with K_G A given",
         paper_ref="section V (the geodesic polygon's own isoperimetric quotient)",
         depends=("isoperimetric_quotient",),
         notes=MODEL_NOTE_GEODESIC + " s0*(n) at K_G A = 0; below it on the sphere, above it "
-        "on the hyperbolic plane. Closed form without cancellation for tiny K_G A.",
+        "on the hyperbolic plane. Closed form without cancellation for tiny K_G A (omit "
+        "order); order = m gives its series through (K_G A)^m.",
     )
 
 

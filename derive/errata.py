@@ -673,13 +673,52 @@ def _second_moment() -> Comparison:
                    "'Area of the curved cell to first order').")
 
 
+def _metric_second_derivative() -> Comparison:
+    """appendix A: d_kl g_ij = -(1/3)(R_klij + R_jlik), against the exact normal-coordinate
+    metric of constant curvature (derive.curvature), all index combinations."""
+    from . import curvature as curv
+
+    K = curv._K
+    g = curv.normal_metric(2)
+    X = (curv.x, curv.y)
+    d = sp.eye(2)
+
+    def riem(a, b, c, e):  # R_abce = K (d_ac d_be - d_ae d_bc)
+        return K * (d[a, c] * d[b, e] - d[a, e] * d[b, c])
+
+    rows, bad, bad_std = [], 0, 0
+    for i in range(2):
+        for j in range(2):
+            for k in range(2):
+                for l in range(2):  # noqa: E741
+                    exact = sp.simplify(sp.diff(g[i, j], X[k], X[l]).subs({curv.x: 0,
+                                                                          curv.y: 0}))
+                    printed = -(riem(k, l, i, j) + riem(j, l, i, k)) / 3
+                    standard = -(riem(i, k, j, l) + riem(i, l, j, k)) / 3
+                    bad += sp.simplify(printed - exact) != 0
+                    bad_std += sp.simplify(standard - exact) != 0
+                    if i <= j and k <= l:
+                        rows.append({"ij kl": f"{i + 1}{j + 1} {k + 1}{l + 1}",
+                                     "exact": sp.sstr(exact), "printed": sp.sstr(printed),
+                                     "-(R_ikjl + R_iljk)/3": sp.sstr(standard)})
+    return Comparison(
+        "Second derivatives of the metric at the origin of normal coordinates", "appendix A",
+        "appendix A: d^2_kl g_ij = -(1/3)(R_klij + R_jlik)", sp.Integer(0), sp.Integer(0),
+        agrees=bad == 0, method="symbolic, exact constant-curvature metric", evidence=rows,
+        columns=("ij kl", "exact", "printed", "-(R_ikjl + R_iljk)/3"),
+        verdict=f"The printed index pattern is wrong for {bad} of the 16 components; "
+        f"d_k d_l g_ij = -(1/3)(R_ikjl + R_iljk) differs from the exact metric in {bad_std}.",
+        kind="expression")
+
+
 COMPARISONS = (_hexagon_perimeter, _isoperimetric, _polygon_area, _energy_main_text,
                _energy_appendix, _rotation_statement,
                lambda: _landau_hexagon(2, paper.LANDAU_ALPHA),
                lambda: _landau_hexagon(4, paper.LANDAU_BETA),
                _critical_strain, _a_cell, _bulk_modulus_formula, _statement_r_shift,
                _statement_fig2b, _statement_r_insensitive,
-               _riemann_definition, _metric_expansion, _riemann_2d_and_ricci, _metric_determinant,
+               _riemann_definition, _metric_expansion, _metric_second_derivative,
+               _riemann_2d_and_ricci, _metric_determinant,
                _gauss_from_scalar, _curved_area, _bdp_claim, _induced_strain, _pentagon_shift,
                _shape_factor_and_moments, _flat_area, _second_moment)
 

@@ -134,3 +134,12 @@ def test_first_order_pentagon_formula_on_the_sphere():
 def test_outside_the_domain_of_the_geometry_is_a_clear_error(call, arg):
     with pytest.raises(ValueError, match=f"^{arg}"):
         call()
+
+
+@pytest.mark.parametrize("sides", [3, 5, 6, 9])
+def test_geodesic_shape_index_series_converges_with_the_next_power(sides):
+    for order in (1, 2, 3):
+        for sign in (1, -1):
+            errs = [abs(vm.geodesic_shape_index(sign * ka, n=sides, order=order)
+                        - vm.geodesic_shape_index(sign * ka, n=sides)) for ka in (0.08, 0.04)]
+            assert errs[0] / errs[1] == pytest.approx(2 ** (order + 1), rel=0.2), (order, errs)

@@ -1403,7 +1403,7 @@ def _geodesic_area_ratio__order4_n8(kappa):
     return 0.00033278266735756049*kappa**4 + 0.00023381134481572597*kappa**3 - 0.014481120654434515*kappa**2 - 0.010110028629970215*kappa + 1
 
 
-def geodesic_shape_index(curvature_area, *, n=5):
+def geodesic_shape_index(curvature_area, *, n=5, order=None):
     r"""Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon with K_G A given.
     
     .. math::
@@ -1418,7 +1418,13 @@ def geodesic_shape_index(curvature_area, *, n=5):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers >= 3.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        Emitted for n in [3, 4, 5, 6, 7, 8].
+        A scalar integer (not an array).
+    order : int, default omitted
+        order of the series in the curvature (number of correction terms).
+        Domain: integers >= 1.
+        Omitted: 0 (exact (closed form)), evaluated in closed form.
+        Emitted for order in [1, 2, 3, 4].
         A scalar integer (not an array).
     
     Returns
@@ -1438,34 +1444,97 @@ def geodesic_shape_index(curvature_area, *, n=5):
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
     coordinates. s0*(n) at K_G A = 0; below it on the sphere, above it on the hyperbolic
-    plane. Closed form without cancellation for tiny K_G A.
+    plane. Closed form without cancellation for tiny K_G A (omit order); order = m gives its
+    series through (K_G A)^m.
     Paper: section V (the geodesic polygon's own isoperimetric quotient).
     Derived in: derive.curvature.
     """
     curvature_area = _rt.real("curvature_area", curvature_area, lower=-3.1415926535897931, lower_open=False, upper=6.2831853071795862, upper_open=False, allowed="(-pi = -3.1415926535897931, 2*pi = 6.2831853071795862)")
     n = _rt.integer("n", n, lower=3)
-    if n == 3:
-        return _rt.finish(_geodesic_shape_index__n3(curvature_area), curvature_area)
-    if n == 4:
-        return _rt.finish(_geodesic_shape_index__n4(curvature_area), curvature_area)
-    if n == 5:
-        return _rt.finish(_geodesic_shape_index__n5(curvature_area), curvature_area)
-    if n == 6:
-        return _rt.finish(_geodesic_shape_index__n6(curvature_area), curvature_area)
-    if n == 7:
-        return _rt.finish(_geodesic_shape_index__n7(curvature_area), curvature_area)
-    if n == 8:
-        return _rt.finish(_geodesic_shape_index__n8(curvature_area), curvature_area)
-    return _rt.finish(_geodesic_shape_index__general(curvature_area, n), curvature_area)
+    if order is not None:
+        order = _rt.integer("order", order, lower=1)
+    if order is None and n == 3:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n3(curvature_area), curvature_area)
+    if order is None and n == 4:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n4(curvature_area), curvature_area)
+    if order is None and n == 5:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n5(curvature_area), curvature_area)
+    if order is None and n == 6:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n6(curvature_area), curvature_area)
+    if order is None and n == 7:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n7(curvature_area), curvature_area)
+    if order is None and n == 8:
+        return _rt.finish(_geodesic_shape_index__orderdefault_n8(curvature_area), curvature_area)
+    if order is None:
+        return _rt.finish(_geodesic_shape_index__orderdefault(curvature_area, n), curvature_area)
+    if order is None:
+        order = 0.0
+    if order == 1 and n == 3:
+        return _rt.finish(_geodesic_shape_index__order1_n3(curvature_area), curvature_area)
+    if order == 1 and n == 4:
+        return _rt.finish(_geodesic_shape_index__order1_n4(curvature_area), curvature_area)
+    if order == 1 and n == 5:
+        return _rt.finish(_geodesic_shape_index__order1_n5(curvature_area), curvature_area)
+    if order == 1 and n == 6:
+        return _rt.finish(_geodesic_shape_index__order1_n6(curvature_area), curvature_area)
+    if order == 1 and n == 7:
+        return _rt.finish(_geodesic_shape_index__order1_n7(curvature_area), curvature_area)
+    if order == 1 and n == 8:
+        return _rt.finish(_geodesic_shape_index__order1_n8(curvature_area), curvature_area)
+    if order == 2 and n == 3:
+        return _rt.finish(_geodesic_shape_index__order2_n3(curvature_area), curvature_area)
+    if order == 2 and n == 4:
+        return _rt.finish(_geodesic_shape_index__order2_n4(curvature_area), curvature_area)
+    if order == 2 and n == 5:
+        return _rt.finish(_geodesic_shape_index__order2_n5(curvature_area), curvature_area)
+    if order == 2 and n == 6:
+        return _rt.finish(_geodesic_shape_index__order2_n6(curvature_area), curvature_area)
+    if order == 2 and n == 7:
+        return _rt.finish(_geodesic_shape_index__order2_n7(curvature_area), curvature_area)
+    if order == 2 and n == 8:
+        return _rt.finish(_geodesic_shape_index__order2_n8(curvature_area), curvature_area)
+    if order == 3 and n == 3:
+        return _rt.finish(_geodesic_shape_index__order3_n3(curvature_area), curvature_area)
+    if order == 3 and n == 4:
+        return _rt.finish(_geodesic_shape_index__order3_n4(curvature_area), curvature_area)
+    if order == 3 and n == 5:
+        return _rt.finish(_geodesic_shape_index__order3_n5(curvature_area), curvature_area)
+    if order == 3 and n == 6:
+        return _rt.finish(_geodesic_shape_index__order3_n6(curvature_area), curvature_area)
+    if order == 3 and n == 7:
+        return _rt.finish(_geodesic_shape_index__order3_n7(curvature_area), curvature_area)
+    if order == 3 and n == 8:
+        return _rt.finish(_geodesic_shape_index__order3_n8(curvature_area), curvature_area)
+    if order == 4 and n == 3:
+        return _rt.finish(_geodesic_shape_index__order4_n3(curvature_area), curvature_area)
+    if order == 4 and n == 4:
+        return _rt.finish(_geodesic_shape_index__order4_n4(curvature_area), curvature_area)
+    if order == 4 and n == 5:
+        return _rt.finish(_geodesic_shape_index__order4_n5(curvature_area), curvature_area)
+    if order == 4 and n == 6:
+        return _rt.finish(_geodesic_shape_index__order4_n6(curvature_area), curvature_area)
+    if order == 4 and n == 7:
+        return _rt.finish(_geodesic_shape_index__order4_n7(curvature_area), curvature_area)
+    if order == 4 and n == 8:
+        return _rt.finish(_geodesic_shape_index__order4_n8(curvature_area), curvature_area)
+    if order == 1:
+        return _rt.finish(_geodesic_shape_index__order1(curvature_area, n), curvature_area)
+    if order == 2:
+        return _rt.finish(_geodesic_shape_index__order2(curvature_area, n), curvature_area)
+    if order == 3:
+        return _rt.finish(_geodesic_shape_index__order3(curvature_area, n), curvature_area)
+    if order == 4:
+        return _rt.finish(_geodesic_shape_index__order4(curvature_area, n), curvature_area)
+    raise ValueError(f"geodesic_shape_index: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; order=omitted, n=6; order=omitted, n=7; order=omitted, n=8")
 
 
-def _geodesic_shape_index__general(curvature_area, n):
-    # geodesic_shape_index, fixed: none (general form); 46 operations, 8 intermediates
+def _geodesic_shape_index__orderdefault(curvature_area, n):
+    # geodesic_shape_index, fixed: order = default; 46 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__general_body(curvature_area, n)
+        return _geodesic_shape_index__orderdefault_body(curvature_area, n)
 
 
-def _geodesic_shape_index__general_body(curvature_area, n):
+def _geodesic_shape_index__orderdefault_body(curvature_area, n):
     x0 = 1/(n)
     x1 = 3.1415926535897931*x0
     x2 = np.tan(x1)
@@ -1477,26 +1546,26 @@ def _geodesic_shape_index__general_body(curvature_area, n):
     return np.where(np.equal(curvature_area, 0), 2*np.sqrt(n)*np.sqrt(x2), np.where(np.greater(curvature_area, 0), x7*np.arcsin(np.sqrt(x5)*x6)/np.sqrt(curvature_area), x7*np.arcsinh(x6*np.sqrt(-x5))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n3(curvature_area):
-    # geodesic_shape_index, fixed: n = 3; 27 operations, 3 intermediates
+def _geodesic_shape_index__orderdefault_n3(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 3; 27 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n3_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n3_body(curvature_area)
 
 
-def _geodesic_shape_index__n3_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n3_body(curvature_area):
     x0 = np.tan(((1/6))*curvature_area)
     x1 = x0/(1.7320508075688772*x0 + 1)
     x2 = x1*(1 - 1.1547005383792515*x1)
     return np.where(np.equal(curvature_area, 0), 4.559014113909555, np.where(np.greater(curvature_area, 0), 6*np.arcsin(1.8612097182041991*np.sqrt(x2))/np.sqrt(curvature_area), 6*np.arcsinh(1.8612097182041991*np.sqrt(-x2))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n4(curvature_area):
-    # geodesic_shape_index, fixed: n = 4; 28 operations, 4 intermediates
+def _geodesic_shape_index__orderdefault_n4(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 4; 28 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n4_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n4_body(curvature_area)
 
 
-def _geodesic_shape_index__n4_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n4_body(curvature_area):
     x0 = np.tan(((1/8))*curvature_area)
     x1 = 2*x0
     x2 = 1/(x1 + 2)
@@ -1504,56 +1573,233 @@ def _geodesic_shape_index__n4_body(curvature_area):
     return np.where(np.equal(curvature_area, 0), 4, np.where(np.greater(curvature_area, 0), 8*np.arcsin(2*np.sqrt(x3))/np.sqrt(curvature_area), 8*np.arcsinh(2*np.sqrt(-x3))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n5(curvature_area):
-    # geodesic_shape_index, fixed: n = 5; 27 operations, 3 intermediates
+def _geodesic_shape_index__orderdefault_n5(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 5; 27 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n5_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n5_body(curvature_area)
 
 
-def _geodesic_shape_index__n5_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n5_body(curvature_area):
     x0 = np.tan(((1/10))*curvature_area)
     x1 = x0/(0.7265425280053609*x0 + 1)
     x2 = x1*(1 - 1.0514622242382672*x1)
     return np.where(np.equal(curvature_area, 0), 3.8119352775338693, np.where(np.greater(curvature_area, 0), 10*np.arcsin(1.2054397770153107*np.sqrt(x2))/np.sqrt(curvature_area), 10*np.arcsinh(1.2054397770153107*np.sqrt(-x2))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n6(curvature_area):
-    # geodesic_shape_index, fixed: n = 6; 27 operations, 3 intermediates
+def _geodesic_shape_index__orderdefault_n6(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 6; 27 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n6_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n6_body(curvature_area)
 
 
-def _geodesic_shape_index__n6_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n6_body(curvature_area):
     x0 = np.tan(((1/12))*curvature_area)
     x1 = x0/(0.57735026918962573*x0 + 1)
     x2 = x1*(1 - 1.1547005383792515*x1)
     return np.where(np.equal(curvature_area, 0), 3.7224194364083982, np.where(np.greater(curvature_area, 0), 12*np.arcsin(1.074569931823542*np.sqrt(x2))/np.sqrt(curvature_area), 12*np.arcsinh(1.074569931823542*np.sqrt(-x2))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n7(curvature_area):
-    # geodesic_shape_index, fixed: n = 7; 27 operations, 3 intermediates
+def _geodesic_shape_index__orderdefault_n7(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 7; 27 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n7_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n7_body(curvature_area)
 
 
-def _geodesic_shape_index__n7_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n7_body(curvature_area):
     x0 = np.tan(((1/14))*curvature_area)
     x1 = x0/(0.48157461880752866*x0 + 1)
     x2 = x1*(1 - 1.2790480076899327*x1)
     return np.where(np.equal(curvature_area, 0), 3.6720688074450352, np.where(np.greater(curvature_area, 0), 14*np.arcsin(0.98140166986563526*np.sqrt(x2))/np.sqrt(curvature_area), 14*np.arcsinh(0.98140166986563526*np.sqrt(-x2))/np.sqrt(-curvature_area)))
 
 
-def _geodesic_shape_index__n8(curvature_area):
-    # geodesic_shape_index, fixed: n = 8; 27 operations, 3 intermediates
+def _geodesic_shape_index__orderdefault_n8(curvature_area):
+    # geodesic_shape_index, fixed: order = default, n = 8; 27 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _geodesic_shape_index__n8_body(curvature_area)
+        return _geodesic_shape_index__orderdefault_n8_body(curvature_area)
 
 
-def _geodesic_shape_index__n8_body(curvature_area):
+def _geodesic_shape_index__orderdefault_n8_body(curvature_area):
     x0 = np.tan(((1/16))*curvature_area)
     x1 = x0/(0.41421356237309503*x0 + 1)
     x2 = x1*(1 - 1.4142135623730951*x1)
     return np.where(np.equal(curvature_area, 0), 3.6407188844978187, np.where(np.greater(curvature_area, 0), 16*np.arcsin(0.91017972112445467*np.sqrt(x2))/np.sqrt(curvature_area), 16*np.arcsinh(0.91017972112445467*np.sqrt(-x2))/np.sqrt(-curvature_area)))
+
+
+def _geodesic_shape_index__order1(curvature_area, n):
+    # geodesic_shape_index, fixed: order = 1; 27 operations, 4 intermediates
+    x0 = np.sqrt(n)
+    x1 = 3.1415926535897931/n
+    x2 = np.tan(x1)
+    x3 = np.cos(x1)
+    return ((1/12))*curvature_area*x3**3*(2*x3**2 - 5)/(x0*(np.sqrt(1/(x2))*(1/(x2))**3)*np.sin(x1)**4*abs(x3)) + 2*x0*np.sqrt(x2)
+
+
+def _geodesic_shape_index__order1_n3(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 3; 2 operations, 0 intermediates
+    return (-0.65803700647624619*curvature_area + 4.559014113909555) + 2.6242282493491248e-16
+
+
+def _geodesic_shape_index__order1_n4(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 4; 2 operations, 0 intermediates
+    return 4 - (1/3)*curvature_area
+
+
+def _geodesic_shape_index__order1_n5(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 5; 2 operations, 0 intermediates
+    return (-0.24656418216394185*curvature_area + 3.8119352775338693) + 7.9582328310481897e-17
+
+
+def _geodesic_shape_index__order1_n6(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 6; 2 operations, 0 intermediates
+    return (-0.20894415341013314*curvature_area + 3.7224194364083982) + 1.6572202617912562e-16
+
+
+def _geodesic_shape_index__order1_n7(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 7; 2 operations, 0 intermediates
+    return (-0.18879323824963232*curvature_area + 3.6720688074450352) - 9.6356182788849407e-17
+
+
+def _geodesic_shape_index__order1_n8(curvature_area):
+    # geodesic_shape_index, fixed: order = 1, n = 8; 2 operations, 0 intermediates
+    return (-0.17660726258834192*curvature_area + 3.6407188844978187) + 6.6731278765260039e-17
+
+
+def _geodesic_shape_index__order2(curvature_area, n):
+    # geodesic_shape_index, fixed: order = 2; 47 operations, 8 intermediates
+    x0 = np.sqrt(n)
+    x1 = 3.1415926535897931/n
+    x2 = np.tan(x1)
+    x3 = np.sin(x1)
+    x4 = x3**4
+    x5 = np.cos(x1)
+    x6 = abs(x5)
+    x7 = 1/(x2)
+    return ((1/960))*curvature_area**2*x5**4*x6*(140*x3**2 + 4*x4 - 15)/((np.sqrt(n)*(n))*x3**9*(np.sqrt(x7)*(x7)**7)) + ((1/12))*curvature_area*x5**3*(2*x5**2 - 5)/(x0*x4*x6*(np.sqrt(x7)*(x7)**3)) + 2*x0*np.sqrt(x2)
+
+
+def _geodesic_shape_index__order2_n3(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 3; 5 operations, 0 intermediates
+    return (0.12980526296548039*curvature_area**2 - 0.65803700647624619*curvature_area + 4.559014113909555) + 2.6242282493491248e-16
+
+
+def _geodesic_shape_index__order2_n4(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 4; 6 operations, 0 intermediates
+    return ((7/240))*curvature_area**2 - (1/3)*curvature_area + 4
+
+
+def _geodesic_shape_index__order2_n5(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 5; 5 operations, 0 intermediates
+    return (0.01188673029347323*curvature_area**2 - 0.24656418216394185*curvature_area + 3.8119352775338693) + 7.9582328310481897e-17
+
+
+def _geodesic_shape_index__order2_n6(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 6; 5 operations, 0 intermediates
+    return (0.0058162803693881226*curvature_area**2 - 0.20894415341013314*curvature_area + 3.7224194364083982) + 1.6572202617912562e-16
+
+
+def _geodesic_shape_index__order2_n7(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 7; 5 operations, 0 intermediates
+    return (0.0029366325801967567*curvature_area**2 - 0.18879323824963232*curvature_area + 3.6720688074450352) - 9.6356182788849407e-17
+
+
+def _geodesic_shape_index__order2_n8(curvature_area):
+    # geodesic_shape_index, fixed: order = 2, n = 8; 5 operations, 0 intermediates
+    return (0.0013245750089400366*curvature_area**2 - 0.17660726258834192*curvature_area + 3.6407188844978187) + 6.6731278765260039e-17
+
+
+def _geodesic_shape_index__order3(curvature_area, n):
+    # geodesic_shape_index, fixed: order = 3; 82 operations, 10 intermediates
+    x0 = np.sqrt(n)
+    x1 = 3.1415926535897931/n
+    x2 = np.tan(x1)
+    x3 = np.sin(x1)
+    x4 = x3**4
+    x5 = np.cos(x1)
+    x6 = abs(x5)
+    x7 = 1/(x2)
+    x8 = x3**2
+    x9 = x3**6
+    return ((1/10752))*curvature_area**3*x5**7*x6*(960*x3**12 - 2880*x3**10 + 2880*x3**8 - 476*x4 + 960*x5**6*x9 - 42*x8 - 952*x9 - 21)/((np.sqrt(n)*(n)**2)*x3**14*(np.sqrt(x7)*(x7)**11)) + ((1/960))*curvature_area**2*x5**4*x6*(4*x4 + 140*x8 - 15)/((np.sqrt(n)*(n))*x3**9*(np.sqrt(x7)*(x7)**7)) + ((1/12))*curvature_area*x5**3*(2*x5**2 - 5)/(x0*x4*x6*(np.sqrt(x7)*(x7)**3)) + 2*x0*np.sqrt(x2)
+
+
+def _geodesic_shape_index__order3_n3(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 3; 8 operations, 0 intermediates
+    return (-0.030646013584238761*curvature_area**3 + 0.12980526296548039*curvature_area**2 - 0.65803700647624619*curvature_area + 4.559014113909555) + 2.6242282493491248e-16
+
+
+def _geodesic_shape_index__order3_n4(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 4; 10 operations, 0 intermediates
+    return -(5/1344)*curvature_area**3 + ((7/240))*curvature_area**2 - (1/3)*curvature_area + 4
+
+
+def _geodesic_shape_index__order3_n5(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 5; 8 operations, 0 intermediates
+    return (-0.0012132951551967596*curvature_area**3 + 0.01188673029347323*curvature_area**2 - 0.24656418216394185*curvature_area + 3.8119352775338693) + 7.9582328310481897e-17
+
+
+def _geodesic_shape_index__order3_n6(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 6; 8 operations, 0 intermediates
+    return (-0.00060334993278507128*curvature_area**3 + 0.0058162803693881226*curvature_area**2 - 0.20894415341013314*curvature_area + 3.7224194364083982) + 1.6572202617912562e-16
+
+
+def _geodesic_shape_index__order3_n7(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 7; 8 operations, 0 intermediates
+    return (-0.0003810487242166228*curvature_area**3 + 0.0029366325801967567*curvature_area**2 - 0.18879323824963232*curvature_area + 3.6720688074450352) - 9.6356182788849407e-17
+
+
+def _geodesic_shape_index__order3_n8(curvature_area):
+    # geodesic_shape_index, fixed: order = 3, n = 8; 8 operations, 0 intermediates
+    return (-0.00027934439824879007*curvature_area**3 + 0.0013245750089400366*curvature_area**2 - 0.17660726258834192*curvature_area + 3.6407188844978187) + 6.6731278765260039e-17
+
+
+def _geodesic_shape_index__order4(curvature_area, n):
+    # geodesic_shape_index, fixed: order = 4; 127 operations, 15 intermediates
+    x0 = np.sqrt(n)
+    x1 = 3.1415926535897931/n
+    x2 = np.tan(x1)
+    x3 = np.sin(x1)
+    x4 = x3**4
+    x5 = np.cos(x1)
+    x6 = abs(x5)
+    x7 = 1/(x2)
+    x8 = x3**2
+    x9 = x3**14
+    x10 = x3**6
+    x11 = x3**8
+    x12 = x3**10
+    x13 = x3**12
+    x14 = x5**6
+    return ((1/737280))*curvature_area**4*x5**17*x6*(-34560*x10*x14 + 41632*x10 - 115200*x11*x14 + 44800*x11*x5**8 - 33296*x11 + 179200*x12*x14 - 241920*x12 + 579840*x13 + 134400*x3**16 + 7144*x4 + 360*x8 - 473600*x9 - 225)/((np.sqrt(n)*(n)**3)*x3**26*(np.sqrt(x7)*(x7)**22)) + ((1/10752))*curvature_area**3*x5**7*x6*(960*x10*x14 - 952*x10 + 2880*x11 - 2880*x12 + 960*x13 - 476*x4 - 42*x8 - 21)/((np.sqrt(n)*(n)**2)*(np.sqrt(x7)*(x7)**11)*x9) + ((1/960))*curvature_area**2*x5**4*x6*(4*x4 + 140*x8 - 15)/((np.sqrt(n)*(n))*x3**9*(np.sqrt(x7)*(x7)**7)) + ((1/12))*curvature_area*x5**3*(2*x5**2 - 5)/(x0*x4*x6*(np.sqrt(x7)*(x7)**3)) + 2*x0*np.sqrt(x2)
+
+
+def _geodesic_shape_index__order4_n3(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 3; 11 operations, 0 intermediates
+    return (0.0076456267270064038*curvature_area**4 - 0.030646013584238761*curvature_area**3 + 0.12980526296548039*curvature_area**2 - 0.65803700647624619*curvature_area + 4.559014113909555) + 2.6242282493491248e-16
+
+
+def _geodesic_shape_index__order4_n4(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 4; 14 operations, 0 intermediates
+    return ((41/92160))*curvature_area**4 - (5/1344)*curvature_area**3 + ((7/240))*curvature_area**2 - (1/3)*curvature_area + 4
+
+
+def _geodesic_shape_index__order4_n5(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 5; 11 operations, 0 intermediates
+    return (8.4411945885520681e-05*curvature_area**4 - 0.0012132951551967596*curvature_area**3 + 0.01188673029347323*curvature_area**2 - 0.24656418216394185*curvature_area + 3.8119352775338693) + 7.9582328310481897e-17
+
+
+def _geodesic_shape_index__order4_n6(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 6; 11 operations, 0 intermediates
+    return (2.3377789193327056e-05*curvature_area**4 - 0.00060334993278507128*curvature_area**3 + 0.0058162803693881226*curvature_area**2 - 0.20894415341013314*curvature_area + 3.7224194364083982) + 1.6572202617912562e-16
+
+
+def _geodesic_shape_index__order4_n7(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 7; 11 operations, 0 intermediates
+    return (6.3564807772689593e-06*curvature_area**4 - 0.0003810487242166228*curvature_area**3 + 0.0029366325801967567*curvature_area**2 - 0.18879323824963232*curvature_area + 3.6720688074450352) - 9.6356182788849407e-17
+
+
+def _geodesic_shape_index__order4_n8(curvature_area):
+    # geodesic_shape_index, fixed: order = 4, n = 8; 11 operations, 0 intermediates
+    return (1.2112153107937269e-07*curvature_area**4 - 0.00027934439824879007*curvature_area**3 + 0.0013245750089400366*curvature_area**2 - 0.17660726258834192*curvature_area + 3.6407188844978187) + 6.6731278765260039e-17
 
 
 def metric_determinant(x, y, curvature, *, order=1):
