@@ -425,18 +425,21 @@ def curved_critical_shape_index() -> Family:
     )
 
 
+def _exact_and_series(exact, series) -> tuple[Variant, ...]:
+    """The exact closed form (order omitted) for symbolic and explicit n, then the series."""
+    out = [Variant(exact(None), (("order", DEFAULT),))] if scene.symbolic() else []
+    out += [Variant(exact(k), (("order", DEFAULT), ("n", k))) for k in _sides()]
+    return tuple(out) + _per_order(series)
+
+
 @quantity("geodesic_area_ratio", topic="curvature")
 def geodesic_area_ratio() -> Family:
-    variants = [Variant(geodesic_area_ratio_expr(None), (("order", DEFAULT),))
-                ] if scene.symbolic() else []
-    variants += [Variant(geodesic_area_ratio_expr(k), (("order", DEFAULT), ("n", k)))
-                 for k in _sides()]
-    variants += list(_per_order(geodesic_area_ratio_series))
+    variants = _exact_and_series(geodesic_area_ratio_expr, geodesic_area_ratio_series)
     return Family(
         name="geodesic_area_ratio", topic="curvature",
         args=(argument("kappa"), _sides_arg(),
               argument("order", sp.Integer(0), "exact (closed form)")),
-        variants=tuple(variants),
+        variants=variants,
         description="Area of the regular geodesic n-gon over the flat one at equal "
         "circumradius, kappa = K_G R^2: exact, or its series",
         paper_ref="section V (the exact geometry the expansion approximates)",
@@ -448,16 +451,12 @@ def geodesic_area_ratio() -> Family:
 
 @quantity("geodesic_shape_index", topic="curvature", depends=("isoperimetric_quotient",))
 def geodesic_shape_index() -> Family:
-    variants = [Variant(geodesic_shape_index_expr(None), (("order", DEFAULT),))
-                ] if scene.symbolic() else []
-    variants += [Variant(geodesic_shape_index_expr(k), (("order", DEFAULT), ("n", k)))
-                 for k in _sides()]
-    variants += list(_per_order(geodesic_shape_index_series))
+    variants = _exact_and_series(geodesic_shape_index_expr, geodesic_shape_index_series)
     return Family(
         name="geodesic_shape_index", topic="curvature",
         args=(argument("curvature_area"), _sides_arg(),
               argument("order", sp.Integer(0), "exact (closed form)")),
-        variants=tuple(variants),
+        variants=variants,
         description="Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon "
         "with K_G A given",
         paper_ref="section V (the geodesic polygon's own isoperimetric quotient)",
