@@ -234,13 +234,6 @@ def perimeter() -> Family:
 # --- derivatives of the perimeter, in forms free of cancellation -------------------------
 
 
-def edge_excess_form(s: sp.Expr, c: sp.Expr, t: sp.Expr, g: sp.Expr) -> sp.Expr:
-    """g - 1 - t s c (g = |F_theta nu| of a unit edge along (c, s)), non-negative:
-    (g - 1 - tsc)(1 + tsc + g) = g^2 - (1 + tsc)^2 = t^2 s^4."""
-    return sp.Piecewise((t**2 * s**4 / (1 + t * s * c + g), 1 + t * s * c >= 0),
-                        (g - 1 - t * s * c, True))
-
-
 def _edge_terms(sides: int | None, orientation: sp.Expr | None):
     """(s, c, g) per edge, or one symbolic summand with the edge index, for the edge sums."""
     orient = phi if orientation is None else orientation

@@ -15,7 +15,7 @@ for the k that n divides. That one rule gives, by derivation rather than inspect
 * the odd orders, which have no k = 0 harmonic: they vanish for generic n, and for the
   exceptional n exactly where the sin(k phi) harmonics vanish.
 
-The energy E = 1/2 (a - 1)^2 + r/2 (p - s0)^2 then expands as
+The energy E = 1/2 (a - 1)^2 + r/2 (p - s0)^2 then expands (derive.elasticity) as
 E = E0 + alpha/2 theta^2 + beta/4 theta^4 + gamma/6 theta^6 + odd terms.
 """
 
@@ -26,7 +26,7 @@ from functools import cache
 import sympy as sp
 
 from . import geometry
-from .symbols import STRETCH, ell, eps, n, phi, r, s0, theta
+from .symbols import STRETCH, ell, n, phi, theta
 
 ORDER = 6  # through theta^6 (gamma), so the truncation error of the quartic can be judged
 
@@ -84,16 +84,3 @@ def perimeter_series(sides: int | None, orientation: sp.Expr | None = None,
     in_theta = sp.expand(sp.series(in_t.subs(_t, tan_series), theta, 0, order + 1).removeO())
     pref = ell * STRETCH * scale
     return {m: sp.simplify(pref * in_theta.coeff(theta, m)) for m in range(order + 1)}
-
-
-@cache
-def energy_series(sides: int | None, orientation: sp.Expr | None = None) -> dict[int, sp.Expr]:
-    """E(theta) - E(0) = sum_m e_m theta^m, from E = 1/2 (a-1)^2 + r/2 (p - s0)^2."""
-    P = perimeter_series(sides, orientation)
-    dp = sum(P[m] * theta**m for m in range(1, ORDER + 1))
-    e = sp.expand(r * (P[0] - s0) * dp + r / 2 * dp**2)
-    return {m: sp.factor(e.coeff(theta, m)) for m in range(1, ORDER + 1)}
-
-
-def to_paper(expr: sp.Expr) -> sp.Expr:
-    return expr.subs(STRETCH, 1 + eps)
