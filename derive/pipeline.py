@@ -40,7 +40,7 @@ def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
         errata_key = cache.key("errata", cache.source_digest(
             cache.module_closure("derive.errata"))) if "errata" in scene.outputs else ""
         out_key = cache.key("outputs", keys, cache.tree_digest(EMIT_DIR), scene.outputs,
-                            scene.package, scene.compiled, errata_key)
+                            scene.package, scene.compiled, scene.figures, errata_key)
         if use_cache:
             staged = cache.load("outputs", out_key)
             if staged is not None:
@@ -57,7 +57,7 @@ def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
                 numba_emitter.emit(registry, staging, scene.compiled, package=scene.package)
             report(f"emitted Python      {time.perf_counter() - start:7.2f} s (cumulative)")
         if "latex" in scene.outputs:
-            latex_emitter.emit(registry, staging)
+            latex_emitter.emit(registry, staging, scene=scene)
             report(f"emitted LaTeX       {time.perf_counter() - start:7.2f} s (cumulative)")
         if "errata" in scene.outputs:
             from . import errata

@@ -11,6 +11,7 @@ A scene is a small TOML file in ``derive/scenes/``::
     outputs = ["python", "latex"]  # any of "python", "latex", "errata"
     package = "vmelastic"          # name of the generated Python package
     compiled = ["bulk_modulus"]    # also emit numba loops for these (vmelastic.compiled)
+    figures = ["figures/fig2A.pdf"]  # figures (repository paths) the demo manuscript shows
 
 The registry's dependency graph pulls in what the quantities need. The physics modules ask
 the active scene which variants to build (:func:`sides`, :func:`orders`, ...), so a scene
@@ -53,13 +54,15 @@ class Scene:
     package: str = "vmelastic"
     #: families that also get a compiled (numba) kernel, in vmelastic.compiled
     compiled: tuple[str, ...] = ()
+    #: figures shown in the demo manuscript tex/demo.tex, as paths in the repository
+    figures: tuple[str, ...] = ()
     path: str = ""
 
     def fingerprint(self) -> dict:
         """What a derivation depends on (not the description or the file's location)."""
         out = asdict(self)
         for key in ("name", "description", "path", "outputs", "package", "quantities",
-                    "compiled"):
+                    "compiled", "figures"):
             out.pop(key)
         return out
 
@@ -102,7 +105,7 @@ def orientation_wanted(kind: str) -> bool:
 # --- loading -----------------------------------------------------------------------------
 
 _KEYS = {"description", "quantities", "sides", "symbolic", "orientations", "series_orders",
-         "outputs", "package", "compiled"}
+         "outputs", "package", "compiled", "figures"}
 
 
 def available() -> dict[str, Path]:
@@ -181,6 +184,10 @@ def parse(data: dict, path: Path) -> Scene:
     outputs = _list_of(path, data, "outputs", str,
                        check=lambda o: None if o in OUTPUTS else
                        f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
+    repo = Path(__file__).resolve().parent.parent
+    figures = _list_of(path, data, "figures", str,
+                       check=lambda f: None if (repo / f).is_file() else
+                       f"no figure {f!r} in the repository (draw it with `make figures`)") or ()
     for key, kind in (("symbolic", bool), ("description", str), ("package", str)):
         if key in data and not isinstance(data[key], kind):
             raise _fail(path, key, f"must be a {kind.__name__}; got {data[key]!r}")
@@ -194,7 +201,7 @@ def parse(data: dict, path: Path) -> Scene:
         sides=sides_, symbolic=data.get("symbolic", True),
         orientations=orientations if orientations is not None else ORIENTATIONS,
         series_orders=orders_, outputs=outputs if outputs is not None else OUTPUTS,
-        package=package, compiled=compiled, path=str(path))
+        package=package, compiled=compiled, figures=figures, path=str(path))
 
 
 def default_side(preferred: int) -> int:

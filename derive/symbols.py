@@ -149,6 +149,10 @@ x, y, curvature, kappa, curvature_area, radius, cells = (
 # argument table into tex/macros.tex.
 QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "perimeter": ("p", "vmperimeter"),
+    "perimeter_d_eps": (r"\partial_{\epsilon} p", "vmperimeterdeps"),
+    "perimeter_d_theta": (r"\partial_{\theta} p", "vmperimeterdtheta"),
+    "perimeter_d2_theta": (r"\partial_{\theta}^{2} p", "vmperimeterdthetatheta"),
+    "perimeter_d2_eps_theta": (r"\partial_{\epsilon}\partial_{\theta} p", "vmperimeterdepstheta"),
     "area": ("a", "vmarea"),
     "polygon_area": ("A", "vmpolygonarea"),
     "energy": ("E", "vmenergy"),
@@ -177,8 +181,9 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "curved_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
     "geodesic_area_ratio": (r"A_{\mathrm{geo}}/\bar{A}", "vmgeoarearatio"),
     "geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmgeoshape"),
-    "sphere_critical_shape_index": (r"s_0^{\mathrm{critical}}(N)", "vmspherecrit"),
-    "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}(N)", "vmprintedshift"),
+    "sphere_geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmspheregeoshape"),
+    "sphere_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmspherecrit"),
+    "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}", "vmprintedshift"),
     "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
     "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
 }

@@ -1889,7 +1889,7 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     
     .. math::
     
-        s_0^{\mathrm{critical}}(N) = 2 \sqrt{n} \sqrt{1 - \frac{4 \pi \left(\frac{\cos{\left(\frac{2 \pi}{n} \right)}}{6} + \frac{1}{3}\right)}{3 N n \sin{\left(\frac{2 \pi}{n} \right)}}} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+        s_0^{\mathrm{critical}} = 2 \sqrt{n} \sqrt{1 - \frac{4 \pi \left(\frac{\cos{\left(\frac{2 \pi}{n} \right)}}{6} + \frac{1}{3}\right)}{3 N n \sin{\left(\frac{2 \pi}{n} \right)}}} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
     
     Parameters
     ----------
@@ -2154,7 +2154,7 @@ def sphere_geodesic_shape_index(cells, *, n=5):
     
     .. math::
     
-        sphere_{geodesic shape index} = \frac{\sqrt{N} n \operatorname{asin}{\left(\sqrt{2} \sqrt{\frac{\left(1 - \frac{\left(\tan^{2}{\left(\frac{\pi}{n} \right)} + 1\right) \tan{\left(\frac{2 \pi}{N n} \right)}}{2 \left(\tan{\left(\frac{\pi}{n} \right)} \tan{\left(\frac{2 \pi}{N n} \right)} + 1\right) \tan{\left(\frac{\pi}{n} \right)}}\right) \tan{\left(\frac{2 \pi}{N n} \right)}}{\left(\tan{\left(\frac{\pi}{n} \right)} \tan{\left(\frac{2 \pi}{N n} \right)} + 1\right) \tan{\left(\frac{\pi}{n} \right)}}} \sqrt{\tan^{2}{\left(\frac{\pi}{n} \right)} + 1} \sin{\left(\frac{\pi}{n} \right)} \right)}}{\sqrt{\pi}}
+        s_{\mathrm{geo}} = \frac{\sqrt{N} n \operatorname{asin}{\left(\sqrt{2} \sqrt{\frac{\left(1 - \frac{\left(\tan^{2}{\left(\frac{\pi}{n} \right)} + 1\right) \tan{\left(\frac{2 \pi}{N n} \right)}}{2 \left(\tan{\left(\frac{\pi}{n} \right)} \tan{\left(\frac{2 \pi}{N n} \right)} + 1\right) \tan{\left(\frac{\pi}{n} \right)}}\right) \tan{\left(\frac{2 \pi}{N n} \right)}}{\left(\tan{\left(\frac{\pi}{n} \right)} \tan{\left(\frac{2 \pi}{N n} \right)} + 1\right) \tan{\left(\frac{\pi}{n} \right)}}} \sqrt{\tan^{2}{\left(\frac{\pi}{n} \right)} + 1} \sin{\left(\frac{\pi}{n} \right)} \right)}}{\sqrt{\pi}}
     
     Parameters
     ----------

@@ -18,7 +18,7 @@ def printed_pentagon_shift(cells):
     
     .. math::
     
-        s_0^{\mathrm{printed}}(N) = 3.812 \sqrt{1 - \frac{0.420698359276399 \pi \left(\frac{\sqrt{5}}{9} + \frac{7}{9}\right)}{N}}
+        s_0^{\mathrm{printed}} = 3.812 \sqrt{1 - \frac{0.420698359276399 \pi \left(\frac{\sqrt{5}}{9} + \frac{7}{9}\right)}{N}}
     
     Parameters
     ----------

@@ -8,16 +8,29 @@ manuscript can ``\\input`` any single equation. ``tex/macros.tex`` defines the n
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import sympy as sp
 
 from ...registry import DEFAULT, Family, Registry, Variant
+from ...scene import Scene
 from ...symbols import ARGUMENTS, QUANTITY_NOTATION
 from ..staging import Staging, environment, header_lines
-from .printer import latex
+from .layout import Layout
+from .printer import NotationPrinter, latex, macro_definitions
+from .text import escape
 
 TEMPLATES = Path(__file__).parent / "templates"
+REPO = Path(__file__).resolve().parents[3]
+TOPIC_TITLES = {"geometry": "Geometry of the deformed polygon",
+                "energy": "Energy and ground state",
+                "elasticity": "Nonlinear elasticity and the rigidity transition",
+                "curvature": "Curvature",
+                "printed": "Expressions as printed in the paper"}
+TOPIC_ORDER = ("geometry", "energy", "elasticity", "curvature", "printed")
+# the equation of the minimal example, if the scene has it (else its first equation)
+MINIMAL = ("bulk_modulus", "n6")
 
 
 def label(family: Family, variant: Variant) -> str:
@@ -52,44 +65,90 @@ def _condition(family: Family, variant: Variant) -> str:
     return r",\ ".join(parts)
 
 
-def equation(family: Family, variant: Variant) -> dict:
-    expr = variant.expr
+def shown(variant: Variant) -> sp.Expr:
+    """The expression an equation file typesets: the compact display if there is one."""
+    return variant.display if variant.display is not None else variant.expr
+
+
+def equation(family: Family, variant: Variant, layout: Layout | None = None) -> dict:
+    layout = layout or Layout(NotationPrinter(macros=True), macro_definitions())
+    expr = shown(variant)
     if isinstance(expr, sp.Equality):
-        body = rf"{latex(expr.lhs)} = {latex(expr.rhs)}"
+        lhs, rhs = latex(expr.lhs), expr.rhs
     else:
-        shown = variant.display if variant.display is not None else variant.expr
-        rhs = latex(shown)
-        body = rf"{_lhs(family, variant)} = {rhs}"
-    return {"label": label(family, variant), "body": body,
-            "condition": _condition(family, variant), "description": family.description,
+        lhs, rhs = _lhs(family, variant), expr
+    body = layout.equation(lhs, rhs, _condition(family, variant))
+    return {"label": label(family, variant), "body": body, "description": family.description,
             "paper_ref": family.paper_ref}
 
 
-def emit(registry: Registry, staging: Staging, root: str = "tex") -> None:
+def emit(registry: Registry, staging: Staging, root: str = "tex",
+         scene: Scene | None = None) -> None:
     env = environment(TEMPLATES)
+    env.filters["tex"] = escape
     staging.owned_dirs.add(root)
     template = env.get_template("equation.tex.jinja")
     index = []
+    topics: dict[str, list[dict]] = {}
+    layout = Layout(NotationPrinter(macros=True), macro_definitions())
     for family in registry.families.values():
         if any(isinstance(v.expr, sp.Tuple) for v in family.variants):
             continue  # several outputs bundled for speed: their equations are emitted singly
+        entry = {"description": family.description, "paper_ref": family.paper_ref,
+                 "files": [], "labels": [], "variants": []}
         for variant in family.variants:
-            eq = equation(family, variant)
+            eq = equation(family, variant, layout)
             name = filename(family, variant)
             staging.add(f"{root}/{name}", template.render(
                 header=header_lines("derive/emit/latex/templates/equation.tex.jinja",
                                     [family.source]), eq=eq))
             index.append((name, eq["label"], eq["description"]))
+            entry["files"].append(name[:-4])
+            entry["labels"].append(eq["label"])
+            entry["variants"].append(variant.suffix() if variant.fixed else "")
+        topics.setdefault(family.topic, []).append(entry)
     macros = [(x.macro, x.latex, x.description) for x in ARGUMENTS.values()]
     seen = {m for m, _, _ in macros}
     for name, (tex, macro) in QUANTITY_NOTATION.items():
         if macro and macro not in seen:
             macros.append((macro, tex, name.replace("_", " ")))
             seen.add(macro)
+    sources = sorted({f.source for f in registry.families.values()})
     staging.add(f"{root}/macros.tex", env.get_template("macros.tex.jinja").render(
         header=header_lines("derive/emit/latex/templates/macros.tex.jinja", ["derive.symbols"]),
         macros=macros))
     staging.add(f"{root}/index.tex", env.get_template("index.tex.jinja").render(
-        header=header_lines("derive/emit/latex/templates/index.tex.jinja",
-                            [f.source for f in registry.families.values()]),
+        header=header_lines("derive/emit/latex/templates/index.tex.jinja", sources),
         files=sorted(index)))
+    _emit_manuscripts(env, staging, root, scene, topics, index, sources)
+
+
+def _emit_manuscripts(env, staging: Staging, root: str, scene: Scene | None,
+                      topics: dict[str, list[dict]], index: list, sources: list[str]) -> None:
+    """tex/demo.tex (revtex4-2, everything) and tex/minimal.tex (article, one equation)."""
+    if not index:
+        return
+    scene_name = scene.name if scene is not None else "paper"
+    out_tex = (REPO if scene_name == "paper" else REPO / "build" / "scenes" / scene_name) / root
+    figures = []
+    for path in scene.figures if scene is not None else ():
+        stem = Path(path).stem
+        figures.append({"path": Path(os.path.relpath(REPO / path, out_tex)).as_posix(),
+                        "stem": stem})
+    ordered = [{"name": t, "title": TOPIC_TITLES.get(t, t.capitalize()),
+                "quantities": topics[t]} for t in TOPIC_ORDER if t in topics]
+    ordered += [{"name": t, "title": t.capitalize(), "quantities": q}
+                for t, q in sorted(topics.items()) if t not in TOPIC_ORDER]
+    errata = scene is None or "errata" in scene.outputs
+    staging.add(f"{root}/demo.tex", env.get_template("demo.tex.jinja").render(
+        header=header_lines("derive/emit/latex/templates/demo.tex.jinja", sources),
+        scene=scene_name, package=scene.package if scene is not None else "vmelastic",
+        count=len(index), topics=ordered, errata=errata, figures=figures))
+    by_label = {label: name for name, label, _ in index}
+    want = f"eq:vm:{MINIMAL[0]}:{MINIMAL[1]}"
+    name, label, description = next(((by_label[want][:-4], want, d) for n, lab, d in index
+                                      if lab == want), (index[0][0][:-4], index[0][1],
+                                                        index[0][2]))
+    staging.add(f"{root}/minimal.tex", env.get_template("minimal.tex.jinja").render(
+        header=header_lines("derive/emit/latex/templates/minimal.tex.jinja", sources),
+        sentence=description, label=label, name=name))

@@ -15,6 +15,18 @@ from ...forms import PositiveCubicRoot
 from ...symbols import ARGUMENTS, QUANTITY_NOTATION
 
 EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}"}
+# Symbols that stand for a derived quantity in compact displays (theta = sqrt(-alpha/beta)):
+# printed with the quantity's macro. The edge index alpha is an integer symbol and stays alpha.
+STANDING_FOR = {"alpha": "landau_alpha", "beta": "landau_beta"}
+
+
+def macro_definitions() -> dict[str, str]:
+    """Macro name -> definition, as tex/macros.tex defines them."""
+    out = {x.macro: x.latex for x in ARGUMENTS.values()}
+    for tex, macro in QUANTITY_NOTATION.values():
+        if macro:
+            out.setdefault(macro, tex)
+    return out
 
 
 class NotationPrinter(LatexPrinter):
@@ -29,6 +41,9 @@ class NotationPrinter(LatexPrinter):
         note = self.by_name.get(expr.name)
         if note is not None:
             return "\\" + note.macro if self.macros else note.latex
+        if expr.name in STANDING_FOR and not expr.is_integer:
+            latex, macro = QUANTITY_NOTATION[STANDING_FOR[expr.name]]
+            return "\\" + macro if self.macros else latex
         if expr.name in EXTRA_SYMBOLS:
             return EXTRA_SYMBOLS[expr.name]
         return super()._print_Symbol(expr, style=style)
