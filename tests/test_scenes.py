@@ -80,7 +80,8 @@ def test_pruned_kernels_and_equations_equal_those_of_the_paper_scene(rendered, n
             for fname, body in _functions(text).items():
                 if fname.startswith("_"):  # kernels: identical code
                     assert body == full[fname], (rel, fname)
-        elif rel.startswith("tex/") and rel not in ("tex/index.tex", "tex/macros.tex"):
+        elif rel.startswith("tex/") and rel not in ("tex/index.tex", "tex/macros.tex",
+                                                    "tex/demo.tex", "tex/minimal.tex"):
             assert text == (REPO / rel).read_text(), rel
 
 

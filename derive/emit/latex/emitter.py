@@ -146,9 +146,7 @@ def _emit_manuscripts(env, staging: Staging, root: str, scene: Scene | None,
         count=len(index), topics=ordered, errata=errata, figures=figures))
     by_label = {label: name for name, label, _ in index}
     want = f"eq:vm:{MINIMAL[0]}:{MINIMAL[1]}"
-    name, label, description = next(((by_label[want][:-4], want, d) for n, lab, d in index
-                                      if lab == want), (index[0][0][:-4], index[0][1],
-                                                        index[0][2]))
+    label = want if want in by_label else index[0][1]
     staging.add(f"{root}/minimal.tex", env.get_template("minimal.tex.jinja").render(
         header=header_lines("derive/emit/latex/templates/minimal.tex.jinja", sources),
-        sentence=description, label=label, name=name))
+        label=label, name=by_label[label][:-4]))
