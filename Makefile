@@ -8,7 +8,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures bench check-generated lint clean help
+.PHONY: derive test figures bench tex check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -17,6 +17,7 @@ help:
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
 	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
+	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
 	@echo "make lint             ruff on derive/ and tests/"
 
 $(STAMP): pyproject.toml
@@ -38,6 +39,13 @@ figures: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python bench/run.py
+
+# The demo manuscript (revtex4-2) and the minimal article, with TeX Live's latexmk; the PNG of
+# the demo's first page is the README's picture. max_print_line: unwrapped log lines.
+tex:
+	cd tex && max_print_line=100000 latexmk -pdf -interaction=nonstopmode -halt-on-error \
+	  -outdir=../build/tex demo.tex minimal.tex
+	pdftoppm -r 80 -f 1 -l 1 -png -singlefile build/tex/demo.pdf figures/demo_page
 
 check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
