@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import pytest
@@ -9,11 +10,18 @@ import pytest
 REPO = Path(__file__).resolve().parent.parent
 
 
-@pytest.fixture(scope="session")
-def registry():
+@functools.cache
+def shared_registry():
+    """Every quantity, derived once per test session without the cache (about 90 s): the
+    parametrised modules need it at collection time, the fixture after."""
     from derive.registry import Registry
 
     return Registry.derive()
+
+
+@pytest.fixture(scope="session")
+def registry():
+    return shared_registry()
 
 
 @pytest.fixture(autouse=True, scope="session")

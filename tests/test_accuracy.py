@@ -20,6 +20,8 @@ import vmelastic as vm
 from derive.forms import MPMATH_FORMS, ConvexRoot
 from derive.registry import DEFAULT
 
+from .conftest import shared_registry
+
 EPS = 2.0**-53
 ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
 GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
@@ -40,9 +42,7 @@ ROWS: list[tuple] = []
 
 
 def _variants():
-    from derive.registry import Registry
-
-    reg = Registry.derive()
+    reg = shared_registry()
     for fam in reg.families.values():
         if fam.python:
             for var in fam.variants:

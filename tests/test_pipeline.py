@@ -13,7 +13,7 @@ import pytest
 
 from derive.emit.staging import MARKER
 
-from .conftest import REPO
+from .conftest import REPO, shared_registry
 
 OUTPUTS = ("generated/vmelastic", "tex", "ERRATA.md")
 
@@ -95,6 +95,10 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
         raise RuntimeError("emitter failed half-way")
 
     monkeypatch.setattr(latex_emitter, "emit", broken)
+    # the derivation is not what fails here: reuse the session's instead of deriving again
+    from derive.registry import Registry
+
+    monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: shared_registry()))
     with pytest.raises(RuntimeError, match="half-way"):
         pipeline.run(out=tmp_path, quiet=True, use_cache=False)
     assert _tree(tmp_path) == before

@@ -7,13 +7,13 @@ from __future__ import annotations
 import pytest
 
 import vmelastic as vm
-from derive.registry import Registry
 
+from .conftest import shared_registry
 from .stability_cases import CASES, applicable, evaluate
 
 
 def _pairs():
-    reg = Registry.derive()
+    reg = shared_registry()
     for case in CASES:
         for fam in reg.families.values():
             if fam.python and applicable(fam, case):
