@@ -172,11 +172,17 @@ def run_kernels(reg: Registry) -> list[dict]:
         if k.get("compiled") and compiled is not None:
             fn = getattr(compiled, k["compiled"])
             fl = getattr(compiled, k["compiled"] + "_floor")
-            fn(*[a[:10] for a in big])
-            fl(*[a[:10] for a in big])  # compile before timing
+            fc = getattr(compiled, k["compiled"] + "_calls_floor")
+            for f in (fn, fl, fc):
+                f(*[a[:10] for a in big])  # compile before timing
             row["compiled_ns"] = timed(fn, *big)
             row["compiled_floor_ns"] = timed(fl, *big)
+            row["compiled_calls_floor_ns"] = timed(fc, *big)
             row["compiled_over_floor"] = row["compiled_ns"][0] / row["compiled_floor_ns"][0]
+            row["calls_floor_over_floor"] = (row["compiled_calls_floor_ns"][0]
+                                             / row["compiled_floor_ns"][0])
+            row["compiled_over_calls_floor"] = (row["compiled_ns"][0]
+                                                / row["compiled_calls_floor_ns"][0])
         for domain in ("typical", "wide"):
             pts = [sample(s, N_ERR) for s in k[domain]]
             row[f"{domain}_error_generated"] = max_rel_error(k["generated"], ref, pts)
@@ -227,16 +233,19 @@ def ladder() -> dict:
 
 def markdown(rows, lad) -> str:
     lines = ["| kernel | outputs | generated ns/pt (min-max) | lambdify ns/pt | NumPy floor "
-             "ns/pt | speed-up | compiled ns/pt (over its floor) | typical max rel. error gen "
+             "ns/pt | speed-up | compiled ns/pt (over memory floor) | compiled: library-call "
+             "floor ns/pt (over memory floor; compiled over it) | typical max rel. error gen "
              "/ lambdify (cond.) | wide max rel. error gen / lambdify (cond.) |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for r_ in rows:
         g, lmb, fl = r_["generated_ns"], r_["lambdify_ns"], r_["numpy_floor_ns"]
         lines.append(
             f"| {r_['kernel']} | {r_['outputs']} | {g[0]:.0f} ({g[1]:.0f}-{g[2]:.0f}) | "
             f"{lmb[0]:.0f} | {fl[0]:.1f} | {r_['speedup_vs_lambdify']:.2f}x | "
             + (f"{r_['compiled_ns'][0]:.1f} ({r_['compiled_over_floor']:.1f}x) | "
-               if "compiled_ns" in r_ else "- | ") +
+               f"{r_['compiled_calls_floor_ns'][0]:.1f} ({r_['calls_floor_over_floor']:.1f}x; "
+               f"{r_['compiled_over_calls_floor']:.1f}x) | "
+               if "compiled_ns" in r_ else "- | - | ") +
             f"{r_['typical_error_generated']:.1e} / {r_['typical_error_lambdify']:.1e} "
             f"({r_['typical_condition']:.1f}) | {r_['wide_error_generated']:.1e} / "
             f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) |")

@@ -116,6 +116,21 @@ def _perimeter_with_derivatives__n3_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n3_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n3(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -130,6 +145,15 @@ def perimeter_with_derivatives__n3_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n3_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n3_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n3, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n3_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -173,6 +197,20 @@ def _perimeter_with_derivatives__n3_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n3_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -187,6 +225,15 @@ def perimeter_with_derivatives__n3_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n3_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n3_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n3_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n3_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -239,6 +286,21 @@ def _perimeter_with_derivatives__n4_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n4_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n4(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -253,6 +315,15 @@ def perimeter_with_derivatives__n4_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n4_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n4_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n4, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n4_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -284,6 +355,20 @@ def _perimeter_with_derivatives__n4_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n4_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -298,6 +383,15 @@ def perimeter_with_derivatives__n4_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n4_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n4_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n4_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n4_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -379,6 +473,21 @@ def _perimeter_with_derivatives__n5_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n5_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n5(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -393,6 +502,15 @@ def perimeter_with_derivatives__n5_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n5_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n5_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n5, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n5_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -446,6 +564,20 @@ def _perimeter_with_derivatives__n5_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n5_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -460,6 +592,15 @@ def perimeter_with_derivatives__n5_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n5_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n5_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n5_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n5_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -530,6 +671,21 @@ def _perimeter_with_derivatives__n6_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n6_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n6(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -544,6 +700,15 @@ def perimeter_with_derivatives__n6_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n6_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n6_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n6, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n6_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -590,6 +755,20 @@ def _perimeter_with_derivatives__n6_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n6_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -604,6 +783,15 @@ def perimeter_with_derivatives__n6_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n6_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n6_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n6_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n6_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -707,6 +895,21 @@ def _perimeter_with_derivatives__n7_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n7_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n7(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -721,6 +924,15 @@ def perimeter_with_derivatives__n7_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n7_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n7_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n7, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n7_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -779,6 +991,20 @@ def _perimeter_with_derivatives__n7_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n7_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -793,6 +1019,15 @@ def perimeter_with_derivatives__n7_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n7_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n7_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n7_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n7_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -868,6 +1103,21 @@ def _perimeter_with_derivatives__n8_floor_loop(eps, theta, ell, phi, out0, out1,
         out4[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n8_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n8(eps, theta, ell, phi):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8), compiled."""
     shape, flat = _prepare(eps, theta, ell, phi)
@@ -882,6 +1132,15 @@ def perimeter_with_derivatives__n8_floor(eps, theta, ell, phi):
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n8_calls_floor(eps, theta, ell, phi):
+    """Same inputs and outputs as perimeter_with_derivatives__n8, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n8_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -929,6 +1188,20 @@ def _perimeter_with_derivatives__n8_phidefault_floor_loop(eps, theta, ell, out0,
         out4[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _perimeter_with_derivatives__n8_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        s = np.cos(theta) + np.tan(theta)
+        out0[i] = s
+        out1[i] = s
+        out2[i] = s
+        out3[i] = s
+        out4[i] = s
+
+
 def perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
     """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, ell)
@@ -943,6 +1216,15 @@ def perimeter_with_derivatives__n8_phidefault_floor(eps, theta, ell):
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n8_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def perimeter_with_derivatives__n8_phidefault_calls_floor(eps, theta, ell):
+    """Same inputs and outputs as perimeter_with_derivatives__n8_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n8_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -974,6 +1256,19 @@ def _energy__n3_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n3_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n3(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n3), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -988,6 +1283,15 @@ def energy__n3_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n3_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n3_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n3, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n3_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1010,6 +1314,18 @@ def _energy__n3_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n3_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n3_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n3_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1024,6 +1340,15 @@ def energy__n3_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n3_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n3_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n3_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n3_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1049,6 +1374,19 @@ def _energy__n4_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n4_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n4(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n4), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -1063,6 +1401,15 @@ def energy__n4_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n4_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n4_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n4, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n4_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1084,6 +1431,18 @@ def _energy__n4_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n4_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n4_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n4_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1098,6 +1457,15 @@ def energy__n4_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n4_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n4_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n4_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n4_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1135,6 +1503,19 @@ def _energy__n5_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n5_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n5(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n5), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -1149,6 +1530,15 @@ def energy__n5_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n5_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n5_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n5, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n5_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1171,6 +1561,18 @@ def _energy__n5_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n5_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n5_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n5_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1185,6 +1587,15 @@ def energy__n5_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n5_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n5_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n5_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n5_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1216,6 +1627,19 @@ def _energy__n6_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n6_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n6(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n6), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -1230,6 +1654,15 @@ def energy__n6_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n6_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n6_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n6, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n6_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1252,6 +1685,18 @@ def _energy__n6_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n6_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n6_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n6_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1266,6 +1711,15 @@ def energy__n6_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n6_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n6_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n6_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n6_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1309,6 +1763,19 @@ def _energy__n7_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n7_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n7(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n7), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -1323,6 +1790,15 @@ def energy__n7_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n7_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n7_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n7, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n7_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1345,6 +1821,18 @@ def _energy__n7_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n7_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n7_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n7_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1359,6 +1847,15 @@ def energy__n7_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n7_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n7_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n7_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n7_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1388,6 +1885,19 @@ def _energy__n8_floor_loop(eps, theta, s0, r, ell, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _energy__n8_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
+        out0[i] = s
+
+
 def energy__n8(eps, theta, s0, r, ell, phi):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n8), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
@@ -1402,6 +1912,15 @@ def energy__n8_floor(eps, theta, s0, r, ell, phi):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n8_calls_floor(eps, theta, s0, r, ell, phi):
+    """Same inputs and outputs as energy__n8, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n8_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1424,6 +1943,18 @@ def _energy__n8_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
         out0[i] = eps[i] + ell[i]
 
 
+@_JIT
+def _energy__n8_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        ell = ell_in[i]
+        s = np.tan(theta)
+        out0[i] = s
+
+
 def energy__n8_phidefault(eps, theta, s0, r, ell):
     """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n8_phidefault), compiled."""
     shape, flat = _prepare(eps, theta, s0, r, ell)
@@ -1438,6 +1969,15 @@ def energy__n8_phidefault_floor(eps, theta, s0, r, ell):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n8_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def energy__n8_phidefault_calls_floor(eps, theta, s0, r, ell):
+    """Same inputs and outputs as energy__n8_phidefault, only its library calls (1): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, theta, s0, r, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _energy__n8_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1464,6 +2004,16 @@ def _bulk_modulus__n3_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n3_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
+        out0[i] = s
+
+
 def bulk_modulus__n3(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n3), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1478,6 +2028,15 @@ def bulk_modulus__n3_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n3_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n3_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n3, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n3_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1504,6 +2063,16 @@ def _bulk_modulus__n4_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n4_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
+        out0[i] = s
+
+
 def bulk_modulus__n4(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n4), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1518,6 +2087,15 @@ def bulk_modulus__n4_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n4_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n4_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n4, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n4_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1544,6 +2122,16 @@ def _bulk_modulus__n5_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n5_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
+        out0[i] = s
+
+
 def bulk_modulus__n5(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n5), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1558,6 +2146,15 @@ def bulk_modulus__n5_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n5_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n5_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n5, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n5_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1584,6 +2181,16 @@ def _bulk_modulus__n6_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n6_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
+        out0[i] = s
+
+
 def bulk_modulus__n6(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n6), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1598,6 +2205,15 @@ def bulk_modulus__n6_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n6_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n6_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n6, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n6_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1624,6 +2240,16 @@ def _bulk_modulus__n7_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n7_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
+        out0[i] = s
+
+
 def bulk_modulus__n7(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n7), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1638,6 +2264,15 @@ def bulk_modulus__n7_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n7_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n7_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n7, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n7_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1664,6 +2299,16 @@ def _bulk_modulus__n8_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n8_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
+        out0[i] = s
+
+
 def bulk_modulus__n8(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n8), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1678,6 +2323,15 @@ def bulk_modulus__n8_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n8_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n8, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n8_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1704,6 +2358,16 @@ def _bulk_modulus__n10_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n10_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
+        out0[i] = s
+
+
 def bulk_modulus__n10(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n10), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1718,6 +2382,15 @@ def bulk_modulus__n10_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n10_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n10_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n10, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n10_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1744,6 +2417,16 @@ def _bulk_modulus__n12_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _bulk_modulus__n12_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
+        out0[i] = s
+
+
 def bulk_modulus__n12(eps, s0, r):
     """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n12), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1758,6 +2441,15 @@ def bulk_modulus__n12_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n12_floor_loop(*flat, *outs)
+    return outs
+
+
+def bulk_modulus__n12_calls_floor(eps, s0, r):
+    """Same inputs and outputs as bulk_modulus__n12, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n12_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1784,6 +2476,17 @@ def _landau_alpha__n3_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n3_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n3(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n3), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -1798,6 +2501,15 @@ def landau_alpha__n3_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n3_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n3_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n3, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n3_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1823,6 +2535,16 @@ def _landau_alpha__n3_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n3_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n3_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n3_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1837,6 +2559,15 @@ def landau_alpha__n3_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n3_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n3_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n3_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n3_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1863,6 +2594,17 @@ def _landau_alpha__n4_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n4_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = np.cos(4*phi) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
+        out0[i] = s
+
+
 def landau_alpha__n4(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n4), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -1877,6 +2619,15 @@ def landau_alpha__n4_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n4_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n4_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n4, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n4_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1903,6 +2654,16 @@ def _landau_alpha__n4_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n4_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
+        out0[i] = s
+
+
 def landau_alpha__n4_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n4_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1917,6 +2678,15 @@ def landau_alpha__n4_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n4_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n4_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n4_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n4_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1943,6 +2713,17 @@ def _landau_alpha__n5_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n5_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n5(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n5), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -1957,6 +2738,15 @@ def landau_alpha__n5_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n5_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n5_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n5, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n5_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -1982,6 +2772,16 @@ def _landau_alpha__n5_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n5_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n5_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n5_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -1996,6 +2796,15 @@ def landau_alpha__n5_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n5_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n5_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n5_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n5_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2022,6 +2831,17 @@ def _landau_alpha__n6_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n6_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n6(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n6), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2036,6 +2856,15 @@ def landau_alpha__n6_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n6_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n6_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n6, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n6_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2061,6 +2890,16 @@ def _landau_alpha__n6_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n6_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n6_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n6_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2075,6 +2914,15 @@ def landau_alpha__n6_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n6_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n6_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n6_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n6_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2101,6 +2949,17 @@ def _landau_alpha__n7_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n7_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n7(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n7), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2115,6 +2974,15 @@ def landau_alpha__n7_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n7_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n7_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n7, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n7_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2140,6 +3008,16 @@ def _landau_alpha__n7_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n7_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n7_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n7_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2154,6 +3032,15 @@ def landau_alpha__n7_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n7_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n7_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n7_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n7_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2180,6 +3067,17 @@ def _landau_alpha__n8_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n8_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n8(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n8), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2194,6 +3092,15 @@ def landau_alpha__n8_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n8_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n8, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n8_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2219,6 +3126,16 @@ def _landau_alpha__n8_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n8_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
+        out0[i] = s
+
+
 def landau_alpha__n8_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n8_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2233,6 +3150,15 @@ def landau_alpha__n8_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n8_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n8_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n8_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n8_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2259,6 +3185,17 @@ def _landau_alpha__n10_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n10_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n10(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n10), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2273,6 +3210,15 @@ def landau_alpha__n10_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n10_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n10_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n10, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n10_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2298,6 +3244,16 @@ def _landau_alpha__n10_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n10_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n10_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n10_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2312,6 +3268,15 @@ def landau_alpha__n10_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n10_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n10_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n10_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n10_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2338,6 +3303,17 @@ def _landau_alpha__n12_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_alpha__n12_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n12(eps, s0, r, phi):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n12), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2352,6 +3328,15 @@ def landau_alpha__n12_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n12_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n12_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_alpha__n12, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n12_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2377,6 +3362,16 @@ def _landau_alpha__n12_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_alpha__n12_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
+        out0[i] = s
+
+
 def landau_alpha__n12_phidefault(eps, s0, r):
     """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n12_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2391,6 +3386,15 @@ def landau_alpha__n12_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n12_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_alpha__n12_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_alpha__n12_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_alpha__n12_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2420,6 +3424,17 @@ def _landau_beta__n3_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n3_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = np.cos(6*phi) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n3(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n3), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2434,6 +3449,15 @@ def landau_beta__n3_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n3_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n3_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n3, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n3_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2461,6 +3485,16 @@ def _landau_beta__n3_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n3_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n3_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n3_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2475,6 +3509,15 @@ def landau_beta__n3_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n3_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n3_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n3_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n3_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2505,6 +3548,17 @@ def _landau_beta__n4_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n4_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = np.cos(4*phi) + np.cos(8*phi) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
+        out0[i] = s
+
+
 def landau_beta__n4(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n4), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2519,6 +3573,15 @@ def landau_beta__n4_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n4_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n4_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n4, only its library calls (4): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n4_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2546,6 +3609,16 @@ def _landau_beta__n4_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n4_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
+        out0[i] = s
+
+
 def landau_beta__n4_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n4_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2560,6 +3633,15 @@ def landau_beta__n4_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n4_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n4_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n4_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n4_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2588,6 +3670,17 @@ def _landau_beta__n5_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n5_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n5(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n5), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2602,6 +3695,15 @@ def landau_beta__n5_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n5_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n5_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n5, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n5_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2629,6 +3731,16 @@ def _landau_beta__n5_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n5_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n5_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n5_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2643,6 +3755,15 @@ def landau_beta__n5_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n5_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n5_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n5_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n5_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2672,6 +3793,17 @@ def _landau_beta__n6_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n6_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = np.cos(6*phi) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n6(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n6), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2686,6 +3818,15 @@ def landau_beta__n6_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n6_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n6_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n6, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n6_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2713,6 +3854,16 @@ def _landau_beta__n6_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n6_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n6_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n6_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2727,6 +3878,15 @@ def landau_beta__n6_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n6_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n6_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n6_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n6_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2755,6 +3915,17 @@ def _landau_beta__n7_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n7_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n7(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n7), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2769,6 +3940,15 @@ def landau_beta__n7_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n7_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n7_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n7, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n7_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2796,6 +3976,16 @@ def _landau_beta__n7_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n7_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n7_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n7_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2810,6 +4000,15 @@ def landau_beta__n7_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n7_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n7_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n7_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n7_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2839,6 +4038,17 @@ def _landau_beta__n8_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n8_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = np.cos(8*phi) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n8(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n8), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2853,6 +4063,15 @@ def landau_beta__n8_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n8_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n8, only its library calls (3): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n8_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2880,6 +4099,16 @@ def _landau_beta__n8_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n8_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
+        out0[i] = s
+
+
 def landau_beta__n8_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n8_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2894,6 +4123,15 @@ def landau_beta__n8_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n8_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n8_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n8_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n8_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2922,6 +4160,17 @@ def _landau_beta__n10_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n10_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n10(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n10), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -2936,6 +4185,15 @@ def landau_beta__n10_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n10_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n10_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n10, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n10_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -2963,6 +4221,16 @@ def _landau_beta__n10_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n10_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n10_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n10_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -2977,6 +4245,15 @@ def landau_beta__n10_phidefault_floor(eps, s0, r):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n10_phidefault_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n10_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n10_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n10_phidefault_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -3005,6 +4282,17 @@ def _landau_beta__n12_floor_loop(eps, s0, r, phi, out0):
         out0[i] = eps[i] + phi[i]
 
 
+@_JIT
+def _landau_beta__n12_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        phi = phi_in[i]
+        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n12(eps, s0, r, phi):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n12), compiled."""
     shape, flat = _prepare(eps, s0, r, phi)
@@ -3019,6 +4307,15 @@ def landau_beta__n12_floor(eps, s0, r, phi):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n12_floor_loop(*flat, *outs)
+    return outs
+
+
+def landau_beta__n12_calls_floor(eps, s0, r, phi):
+    """Same inputs and outputs as landau_beta__n12, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n12_calls_floor_loop(*flat, *outs)
     return outs
 
 
@@ -3046,6 +4343,16 @@ def _landau_beta__n12_phidefault_floor_loop(eps, s0, r, out0):
         out0[i] = eps[i] + r[i]
 
 
+@_JIT
+def _landau_beta__n12_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        s0 = s0_in[i]
+        r = r_in[i]
+        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
+        out0[i] = s
+
+
 def landau_beta__n12_phidefault(eps, s0, r):
     """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n12_phidefault), compiled."""
     shape, flat = _prepare(eps, s0, r)
@@ -3063,6 +4370,15 @@ def landau_beta__n12_phidefault_floor(eps, s0, r):
     return outs
 
 
+def landau_beta__n12_phidefault_calls_floor(eps, s0, r):
+    """Same inputs and outputs as landau_beta__n12_phidefault, only its library calls (2): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _landau_beta__n12_phidefault_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3074,6 +4390,14 @@ def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n3_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n3_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n3(kappa):
@@ -3093,6 +4417,15 @@ def curved_critical_shape_index__order1_n3_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n3_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n3, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n3_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3104,6 +4437,14 @@ def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n4_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n4_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n4(kappa):
@@ -3123,6 +4464,15 @@ def curved_critical_shape_index__order1_n4_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n4_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n4, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n4_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3134,6 +4484,14 @@ def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n5_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n5_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n5(kappa):
@@ -3153,6 +4511,15 @@ def curved_critical_shape_index__order1_n5_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n5_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n5, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n5_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3164,6 +4531,14 @@ def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n6_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n6_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n6(kappa):
@@ -3183,6 +4558,15 @@ def curved_critical_shape_index__order1_n6_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n6_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n6, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n6_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3194,6 +4578,14 @@ def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n7_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n7_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n7(kappa):
@@ -3213,6 +4605,15 @@ def curved_critical_shape_index__order1_n7_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n7_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n7, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n7_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3224,6 +4625,14 @@ def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
 def _curved_critical_shape_index__order1_n8_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n8_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order1_n8(kappa):
@@ -3243,6 +4652,15 @@ def curved_critical_shape_index__order1_n8_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order1_n8_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order1_n8, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n8_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3254,6 +4672,14 @@ def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n3_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n3_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n3(kappa):
@@ -3273,6 +4699,15 @@ def curved_critical_shape_index__order2_n3_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n3_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n3, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n3_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3284,6 +4719,14 @@ def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n4_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n4_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n4(kappa):
@@ -3303,6 +4746,15 @@ def curved_critical_shape_index__order2_n4_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n4_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n4, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n4_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3314,6 +4766,14 @@ def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n5_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n5_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n5(kappa):
@@ -3333,6 +4793,15 @@ def curved_critical_shape_index__order2_n5_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n5_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n5, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n5_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3344,6 +4813,14 @@ def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n6_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n6_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n6(kappa):
@@ -3363,6 +4840,15 @@ def curved_critical_shape_index__order2_n6_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n6_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n6, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n6_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3374,6 +4860,14 @@ def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n7_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n7_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n7(kappa):
@@ -3393,6 +4887,15 @@ def curved_critical_shape_index__order2_n7_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n7_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n7, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n7_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3404,6 +4907,14 @@ def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
 def _curved_critical_shape_index__order2_n8_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n8_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order2_n8(kappa):
@@ -3423,6 +4934,15 @@ def curved_critical_shape_index__order2_n8_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order2_n8_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order2_n8, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n8_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3434,6 +4954,14 @@ def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n3_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n3_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n3(kappa):
@@ -3453,6 +4981,15 @@ def curved_critical_shape_index__order3_n3_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n3_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n3, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n3_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3464,6 +5001,14 @@ def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n4_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n4_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n4(kappa):
@@ -3483,6 +5028,15 @@ def curved_critical_shape_index__order3_n4_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n4_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n4, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n4_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3494,6 +5048,14 @@ def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n5_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n5_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n5(kappa):
@@ -3513,6 +5075,15 @@ def curved_critical_shape_index__order3_n5_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n5_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n5, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n5_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3524,6 +5095,14 @@ def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n6_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n6_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n6(kappa):
@@ -3543,6 +5122,15 @@ def curved_critical_shape_index__order3_n6_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n6_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n6, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n6_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3554,6 +5142,14 @@ def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n7_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n7_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n7(kappa):
@@ -3573,6 +5169,15 @@ def curved_critical_shape_index__order3_n7_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n7_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n7, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n7_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3584,6 +5189,14 @@ def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
 def _curved_critical_shape_index__order3_n8_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n8_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order3_n8(kappa):
@@ -3603,6 +5216,15 @@ def curved_critical_shape_index__order3_n8_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order3_n8_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order3_n8, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n8_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3614,6 +5236,14 @@ def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n3_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n3_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n3(kappa):
@@ -3633,6 +5263,15 @@ def curved_critical_shape_index__order4_n3_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order4_n3_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n3, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n3_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3644,6 +5283,14 @@ def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n4_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n4_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n4(kappa):
@@ -3663,6 +5310,15 @@ def curved_critical_shape_index__order4_n4_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order4_n4_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n4, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n4_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3674,6 +5330,14 @@ def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n5_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n5_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n5(kappa):
@@ -3693,6 +5357,15 @@ def curved_critical_shape_index__order4_n5_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order4_n5_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n5, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n5_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3704,6 +5377,14 @@ def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n6_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n6_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n6(kappa):
@@ -3723,6 +5404,15 @@ def curved_critical_shape_index__order4_n6_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order4_n6_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n6, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n6_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3734,6 +5424,14 @@ def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n7_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n7_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n7(kappa):
@@ -3753,6 +5451,15 @@ def curved_critical_shape_index__order4_n7_floor(kappa):
     return outs
 
 
+def curved_critical_shape_index__order4_n7_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n7, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n7_calls_floor_loop(*flat, *outs)
+    return outs
+
+
 @_JIT
 def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
     for i in range(kappa_in.shape[0]):
@@ -3764,6 +5471,14 @@ def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
 def _curved_critical_shape_index__order4_n8_floor_loop(kappa, out0):
     for i in range(kappa.shape[0]):
         out0[i] = kappa[i] + kappa[i]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n8_calls_floor_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        s = kappa + kappa
+        out0[i] = s
 
 
 def curved_critical_shape_index__order4_n8(kappa):
@@ -3780,4 +5495,13 @@ def curved_critical_shape_index__order4_n8_floor(kappa):
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n8_floor_loop(*flat, *outs)
+    return outs
+
+
+def curved_critical_shape_index__order4_n8_calls_floor(kappa):
+    """Same inputs and outputs as curved_critical_shape_index__order4_n8, only its library calls (0): the
+    floor of any compiled evaluation that calls libm."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n8_calls_floor_loop(*flat, *outs)
     return outs

@@ -5,7 +5,9 @@ edge sums, no iterative roots), a ``@numba.njit(error_model="numpy")`` loop eval
 same common subexpressions per point in scalar code; fastmath is off, so results match the
 NumPy kernels to rounding. The module is ``vmelastic.compiled``; importing it needs numba,
 importing ``vmelastic`` does not. A floor kernel with the same inputs and outputs that does
-trivial arithmetic is emitted beside each, for the benchmark.
+trivial arithmetic is emitted beside each, for the benchmark, and a second one that makes only
+the kernel's library calls (tan, cos, the cubic root: no compiled kernel can skip them, and
+numba has no vectorised versions of them without an SVML-patched LLVM).
 """
 
 from __future__ import annotations
@@ -13,13 +15,20 @@ from __future__ import annotations
 from pathlib import Path
 
 import sympy as sp
+from sympy.functions.elementary.hyperbolic import HyperbolicFunction
+from sympy.functions.elementary.trigonometric import (
+    InverseTrigonometricFunction,
+    TrigonometricFunction,
+)
 
-from ...forms import ConvexRoot
+from ...forms import ConvexRoot, PositiveCubicRoot
 from ...registry import Registry
 from ..python.printer import KernelPrinter, numerical_form
 from ..staging import Staging, environment, header_lines
 
 TEMPLATES = Path(__file__).parent / "templates"
+LIBRARY = (TrigonometricFunction, InverseTrigonometricFunction, HyperbolicFunction, sp.log,
+           sp.exp, PositiveCubicRoot)
 
 
 class ScalarPrinter(KernelPrinter):
@@ -38,6 +47,18 @@ class ScalarPrinter(KernelPrinter):
     def _print_PositiveCubicRoot(self, expr):
         args = ", ".join(self._print(a) for a in expr.args[:3])
         return f"_cubic_root({args}, {expr.is_deficit})"
+
+
+def library_calls(exprs: list[sp.Expr]) -> list[sp.Expr]:
+    """The outermost calls of library functions (tan, cos, acos, the cubic root...) in
+    ``exprs``: work no evaluation of the kernel can skip. sqrt and abs compile to single
+    instructions and are not counted."""
+    calls = set()
+    for e in exprs:
+        calls |= {a for a in e.atoms(sp.Function) if isinstance(a, LIBRARY)}
+    inner = {b for a in calls for arg in a.args for b in arg.atoms(sp.Function)
+             if isinstance(b, LIBRARY)}
+    return sorted(calls - inner, key=sp.default_sort_key)
 
 
 def eligible(variant) -> bool:
@@ -63,7 +84,9 @@ def emit(registry: Registry, staging: Staging, names: tuple[str, ...],
             outs = list(expr) if isinstance(expr, sp.Tuple) else [expr]
             reps, reduced = sp.cse(outs, symbols=sp.numbered_symbols("x"), order="canonical")
             args = [a.name for a in fam.free_args(var)]
+            calls = [printer.doprint(c) for c in library_calls(outs)]
             kernels.append({
+                "calls": calls,
                 "name": f"{fam.name}__{var.suffix()}",
                 "family": fam.name, "fixed": var.suffix(), "args": args,
                 "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
