@@ -19,12 +19,12 @@ from . import scene as scenes
 from .emit.staging import Staging
 from .registry import Registry
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = scenes.REPO
 EMIT_DIR = Path(__file__).resolve().parent / "emit"
 
 
 def default_out(scene: scenes.Scene) -> Path:
-    return REPO if scene.name == "paper" else REPO / "build" / "scenes" / scene.name
+    return scene.default_out()
 
 
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,

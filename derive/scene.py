@@ -32,6 +32,7 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - Python 3.10
     import tomli as tomllib
 
+REPO = Path(__file__).resolve().parent.parent
 SCENES_DIR = Path(__file__).resolve().parent / "scenes"
 OUTPUTS = ("python", "latex", "errata")
 ORIENTATIONS = ("default", "free")
@@ -57,6 +58,11 @@ class Scene:
     #: figures shown in the demo manuscript tex/demo.tex, as paths in the repository
     figures: tuple[str, ...] = ()
     path: str = ""
+
+    def default_out(self) -> Path:
+        """Where the scene's outputs go unless told: the repository for the paper scene,
+        build/scenes/<name> for the others."""
+        return REPO if self.name == "paper" else REPO / "build" / "scenes" / self.name
 
     def fingerprint(self) -> dict:
         """What a derivation depends on (not the description or the file's location)."""
@@ -184,9 +190,8 @@ def parse(data: dict, path: Path) -> Scene:
     outputs = _list_of(path, data, "outputs", str,
                        check=lambda o: None if o in OUTPUTS else
                        f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
-    repo = Path(__file__).resolve().parent.parent
     figures = _list_of(path, data, "figures", str,
-                       check=lambda f: None if (repo / f).is_file() else
+                       check=lambda f: None if (REPO / f).is_file() else
                        f"no figure {f!r} in the repository (draw it with `make figures`)") or ()
     for key, kind in (("symbolic", bool), ("description", str), ("package", str)):
         if key in data and not isinstance(data[key], kind):

@@ -14,15 +14,14 @@ from pathlib import Path
 import sympy as sp
 
 from ...registry import DEFAULT, Family, Registry, Variant
-from ...scene import Scene
+from ...scene import PAPER, REPO, Scene
 from ...symbols import ARGUMENTS, QUANTITY_NOTATION
 from ..staging import Staging, environment, header_lines
 from .layout import Layout
-from .printer import NotationPrinter, latex, macro_definitions
+from .printer import latex, notation_macros
 from .text import escape
 
 TEMPLATES = Path(__file__).parent / "templates"
-REPO = Path(__file__).resolve().parents[3]
 TOPIC_TITLES = {"geometry": "Geometry of the deformed polygon",
                 "energy": "Energy and ground state",
                 "elasticity": "Nonlinear elasticity and the rigidity transition",
@@ -71,7 +70,7 @@ def shown(variant: Variant) -> sp.Expr:
 
 
 def equation(family: Family, variant: Variant, layout: Layout | None = None) -> dict:
-    layout = layout or Layout(NotationPrinter(macros=True), macro_definitions())
+    layout = layout or Layout()
     expr = shown(variant)
     if isinstance(expr, sp.Equality):
         lhs, rhs = latex(expr.lhs), expr.rhs
@@ -82,6 +81,15 @@ def equation(family: Family, variant: Variant, layout: Layout | None = None) -> 
             "paper_ref": family.paper_ref}
 
 
+def equation_families(registry: Registry):
+    """The families with equation files (one per variant), in registry order. Families that
+    bundle several outputs for speed (perimeter_with_derivatives) have none: their members
+    have their own."""
+    for family in registry.families.values():
+        if not any(isinstance(v.expr, sp.Tuple) for v in family.variants):
+            yield family
+
+
 def emit(registry: Registry, staging: Staging, root: str = "tex",
          scene: Scene | None = None) -> None:
     env = environment(TEMPLATES)
@@ -90,12 +98,10 @@ def emit(registry: Registry, staging: Staging, root: str = "tex",
     template = env.get_template("equation.tex.jinja")
     index = []
     topics: dict[str, list[dict]] = {}
-    layout = Layout(NotationPrinter(macros=True), macro_definitions())
-    for family in registry.families.values():
-        if any(isinstance(v.expr, sp.Tuple) for v in family.variants):
-            continue  # several outputs bundled for speed: their equations are emitted singly
+    layout = Layout()
+    for family in equation_families(registry):
         entry = {"description": family.description, "paper_ref": family.paper_ref,
-                 "files": [], "labels": [], "variants": []}
+                 "files": [], "labels": []}
         for variant in family.variants:
             eq = equation(family, variant, layout)
             name = filename(family, variant)
@@ -105,18 +111,11 @@ def emit(registry: Registry, staging: Staging, root: str = "tex",
             index.append((name, eq["label"], eq["description"]))
             entry["files"].append(name[:-4])
             entry["labels"].append(eq["label"])
-            entry["variants"].append(variant.suffix() if variant.fixed else "")
         topics.setdefault(family.topic, []).append(entry)
-    macros = [(x.macro, x.latex, x.description) for x in ARGUMENTS.values()]
-    seen = {m for m, _, _ in macros}
-    for name, (tex, macro) in QUANTITY_NOTATION.items():
-        if macro and macro not in seen:
-            macros.append((macro, tex, name.replace("_", " ")))
-            seen.add(macro)
     sources = sorted({f.source for f in registry.families.values()})
     staging.add(f"{root}/macros.tex", env.get_template("macros.tex.jinja").render(
         header=header_lines("derive/emit/latex/templates/macros.tex.jinja", ["derive.symbols"]),
-        macros=macros))
+        macros=notation_macros()))
     staging.add(f"{root}/index.tex", env.get_template("index.tex.jinja").render(
         header=header_lines("derive/emit/latex/templates/index.tex.jinja", sources),
         files=sorted(index)))
@@ -128,10 +127,10 @@ def _emit_manuscripts(env, staging: Staging, root: str, scene: Scene | None,
     """tex/demo.tex (revtex4-2, everything) and tex/minimal.tex (article, one equation)."""
     if not index:
         return
-    scene_name = scene.name if scene is not None else "paper"
-    out_tex = (REPO if scene_name == "paper" else REPO / "build" / "scenes" / scene_name) / root
+    scene = scene if scene is not None else PAPER
+    out_tex = scene.default_out() / root
     figures = []
-    for path in scene.figures if scene is not None else ():
+    for path in scene.figures:
         stem = Path(path).stem
         figures.append({"path": Path(os.path.relpath(REPO / path, out_tex)).as_posix(),
                         "stem": stem})
@@ -139,10 +138,10 @@ def _emit_manuscripts(env, staging: Staging, root: str, scene: Scene | None,
                 "quantities": topics[t]} for t in TOPIC_ORDER if t in topics]
     ordered += [{"name": t, "title": t.capitalize(), "quantities": q}
                 for t, q in sorted(topics.items()) if t not in TOPIC_ORDER]
-    errata = scene is None or "errata" in scene.outputs
+    errata = "errata" in scene.outputs
     staging.add(f"{root}/demo.tex", env.get_template("demo.tex.jinja").render(
         header=header_lines("derive/emit/latex/templates/demo.tex.jinja", sources),
-        scene=scene_name, package=scene.package if scene is not None else "vmelastic",
+        scene=scene.name, package=scene.package,
         count=len(index), topics=ordered, errata=errata, figures=figures))
     by_label = {label: name for name, label, _ in index}
     want = f"eq:vm:{MINIMAL[0]}:{MINIMAL[1]}"

@@ -26,6 +26,7 @@ from sympy.printing.precedence import PRECEDENCE
 
 from ...forms import PositiveCubicRoot
 from .measure import BINARY, NULL_DELIMITER, RELATION, width
+from .printer import NotationPrinter, macro_definitions
 
 # A break between two factors of a product: invisible (or the \cdot between two numbers) unless
 # the line breaks there, and then the continuation line starts with \times.
@@ -51,11 +52,15 @@ class Piece:
 
 
 class Layout:
-    """Break the printer's output of an expression into lines of at most ``column`` pt."""
+    """Break the printer's output of an expression into lines of at most ``column`` pt.
 
-    def __init__(self, printer, macros: dict[str, str], column: float = COLUMN):
-        self.printer = printer
-        self.macros = macros
+    By default the printer is the notation printer with macros, and widths expand those
+    macros as tex/macros.tex defines them."""
+
+    def __init__(self, printer=None, macros: dict[str, str] | None = None,
+                 column: float = COLUMN):
+        self.printer = printer if printer is not None else NotationPrinter(macros=True)
+        self.macros = macros if macros is not None else macro_definitions()
         self.column = column
 
     def width(self, tex: str) -> float:

@@ -20,13 +20,21 @@ EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}"}
 STANDING_FOR = {"alpha": "landau_alpha", "beta": "landau_beta"}
 
 
+def notation_macros() -> list[tuple[str, str, str]]:
+    """(macro, definition, description) of every macro tex/macros.tex defines: the arguments'
+    notation, then the quantities' (a macro two quantities share is defined once)."""
+    out = [(x.macro, x.latex, x.description) for x in ARGUMENTS.values()]
+    seen = {macro for macro, _, _ in out}
+    for name, (tex, macro) in QUANTITY_NOTATION.items():
+        if macro and macro not in seen:
+            out.append((macro, tex, name.replace("_", " ")))
+            seen.add(macro)
+    return out
+
+
 def macro_definitions() -> dict[str, str]:
     """Macro name -> definition, as tex/macros.tex defines them."""
-    out = {x.macro: x.latex for x in ARGUMENTS.values()}
-    for tex, macro in QUANTITY_NOTATION.values():
-        if macro:
-            out.setdefault(macro, tex)
-    return out
+    return {macro: tex for macro, tex, _ in notation_macros()}
 
 
 class NotationPrinter(LatexPrinter):
