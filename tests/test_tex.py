@@ -24,9 +24,9 @@ import pytest
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
-from derive.emit.latex.emitter import filename, shown
+from derive.emit.latex.emitter import equation_families, filename, shown
 from derive.emit.latex.layout import COLUMN, Layout
-from derive.emit.latex.printer import NotationPrinter, macro_definitions
+from derive.emit.latex.printer import NotationPrinter
 from derive.forms import PositiveCubicRoot
 from derive.symbols import QUANTITY_NOTATION, eps, theta
 
@@ -51,13 +51,8 @@ INTEGERS = {"n": (3, 9), "m": (0, 4), "order": (1, 4)}
 @pytest.fixture(scope="module")
 def sources(registry):
     """tex file name -> the expression it was printed from."""
-    out = {}
-    for family in registry.families.values():
-        if any(isinstance(v.expr, sp.Tuple) for v in family.variants):
-            continue
-        for variant in family.variants:
-            out[filename(family, variant)] = shown(variant)
-    return out
+    return {filename(family, variant): shown(variant)
+            for family in equation_families(registry) for variant in family.variants}
 
 
 def test_every_equation_of_the_registry_has_its_file(sources):
@@ -91,22 +86,8 @@ def _point(names: set[str], rng: random.Random) -> dict[str, sp.Float]:
     return out
 
 
-def _positive_root(p, q, deficit: bool) -> sp.Float:
-    """The positive root of x^3 + p x + q (q < 0: exactly one), or 1 minus it."""
-    mpmath.mp.dps = DIGITS
-    roots = [z for z in mpmath.polyroots([1, 0, p, q], maxsteps=200, extraprec=200)
-             if abs(mpmath.im(z)) < mpmath.mpf(10) ** (10 - DIGITS) and mpmath.re(z) > 0]
-    assert len(roots) == 1, (p, q, roots)
-    x = mpmath.re(roots[0])
-    return sp.Float(1 - x if deficit else x, DIGITS)
-
-
 def _value(expr: sp.Basic, point: dict[str, sp.Basic]) -> sp.Basic:
-    def root(e: PositiveCubicRoot):
-        p, q = (_value(a, point) for a in e.args[:2])  # already renamed
-        return _positive_root(p, q, e.is_deficit)
-
-    expr = expr.replace(lambda e: isinstance(e, PositiveCubicRoot), root)
+    """``expr`` at ``point`` to DIGITS digits (a PositiveCubicRoot by its own mpmath value)."""
     expr = expr.xreplace({sp.Symbol(k): v for k, v in point.items()})
     expr = expr.doit() if expr.has(sp.Sum) else expr
     if isinstance(expr, sp.logic.boolalg.Boolean):
@@ -118,13 +99,16 @@ def _parsed_value(reading, expr: sp.Basic, point: dict[str, sp.Basic]) -> sp.Bas
     rename = {sp.Symbol(k): sp.Symbol(v) for k, v in reading.names.items()}
     expr = expr.xreplace({sp.Symbol(k): pw for k, pw in reading.piecewise.items()})
     local = dict(point)
-    for key, (poly, deficit) in reading.roots.items():
+    for key, poly in reading.roots.items():
         poly = poly.xreplace(rename)
         x = sp.Symbol("symbol x")
         coeffs = sp.Poly(poly, x).all_coeffs()
         assert len(coeffs) == 4 and coeffs[0] == 1 and coeffs[1] == 0, poly
         p, q = (_value(c, local) for c in coeffs[2:])
-        local[reading.names[key]] = _positive_root(p, q, deficit)
+        # the printed root_+[x^3 + p x + q]; c = 1 + p + q is its deficit cubic's constant
+        with mpmath.workdps(DIGITS):
+            root = PositiveCubicRoot.mpmath_value(p, q, 1 + p + q)
+        local[reading.names[key]] = sp.Float(root, DIGITS)
     return _value(expr.xreplace(rename), local)
 
 
@@ -174,7 +158,7 @@ def test_equation_reads_back_to_its_expression(name, sources):
 
 def test_layout_breaks_a_long_sum_into_lines_within_the_column():
     expr = sum(sp.sqrt(1 + (theta + k) ** 2) * sp.cos(k * eps) for k in range(1, 12))
-    layout = Layout(NotationPrinter(macros=True), macro_definitions())
+    layout = Layout()
     body = layout.equation(r"\vmperimeter", expr)
     assert body.startswith(r"\begin{split}")
     lines = body.split("\\\\\n")
@@ -187,7 +171,7 @@ def test_layout_breaks_a_long_sum_into_lines_within_the_column():
 
 
 def test_layout_keeps_an_equation_that_fits_on_one_line():
-    layout = Layout(NotationPrinter(macros=True), macro_definitions())
+    layout = Layout()
     body = layout.equation(r"\vmarea", (1 + eps) ** 2, r"\vmsides = 6")
     assert "split" not in body and "\\\\" not in body
     assert body.endswith(r"\qquad (\vmsides = 6)")

@@ -53,7 +53,7 @@ class Reading:
     names: dict[str, str] = field(default_factory=dict)  # what a parser name stands for
     symbols: dict[str, str] = field(default_factory=dict)  # parser name -> our symbol name
     calls: dict[str, str] = field(default_factory=dict)  # parser name -> quantity name
-    roots: dict[str, tuple[sp.Expr, bool]] = field(default_factory=dict)  # name -> (poly, 1-x)
+    roots: dict[str, sp.Expr] = field(default_factory=dict)  # name -> its cubic in x
     derivatives: dict[str, tuple[str, int]] = field(default_factory=dict)
     piecewise: dict[str, sp.Piecewise] = field(default_factory=dict)  # cases inside an expr
     lhs: str = ""  # the left-hand side as written (a quantity's name, or an equation's side)
@@ -216,7 +216,7 @@ class Reader:
             end = _matching(tex, open_at, "[", "]")
             poly_tex = tex[open_at + len(r"\left["):end - len(r"\right]")]
             key = self.key(f"root {len(self.reading.roots)}")
-            self.reading.roots[key] = (self.parse(poly_tex), False)
+            self.reading.roots[key] = self.parse(poly_tex)
             tex = tex[:start] + rf" \mathit{{{key}}} " + tex[end:]
         return tex
 
