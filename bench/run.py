@@ -28,10 +28,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path[:0] = [str(ROOT), str(ROOT / "generated")]
 
 import vmelastic as vm  # noqa: E402
-from derive import geometry  # noqa: E402
-from derive.forms import MPMATH_FORMS  # noqa: E402
-from derive.registry import Registry  # noqa: E402
-from derive.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
+from derive.core.forms import MPMATH_FORMS  # noqa: E402
+from derive.core.registry import Registry  # noqa: E402
+from derive.core.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
+from derive.physics import geometry  # noqa: E402
 from vmelastic import _runtime  # noqa: E402
 
 try:
@@ -104,7 +104,7 @@ def kernels(reg: Registry) -> list[dict]:
                 return v.expr
         raise KeyError(name)
 
-    from derive.registry import DEFAULT
+    from derive.core.ir import DEFAULT
 
     out = []
     out.append({
@@ -157,6 +157,12 @@ def sample(spec, size):
 
 def run_kernels(reg: Registry) -> list[dict]:
     rows = []
+    floors = None
+    if compiled is not None:
+        from bench import floors as floor_module
+
+        floors = floor_module.load(reg, tuple(sorted({k.split("__")[0]
+                                                      for k in compiled.__all__})))
     for k in kernels(reg):
         lam = sp.lambdify(k["args"], k["exprs"], modules=[
             {"PositiveCubicRoot": _runtime.positive_cubic_root}, "numpy"])
@@ -171,8 +177,8 @@ def run_kernels(reg: Registry) -> list[dict]:
                "speedup_vs_lambdify": lam_t[0] / gen_t[0]}
         if k.get("compiled") and compiled is not None:
             fn = getattr(compiled, k["compiled"])
-            fl = getattr(compiled, k["compiled"] + "_floor")
-            fc = getattr(compiled, k["compiled"] + "_calls_floor")
+            fl = getattr(floors, k["compiled"] + "_floor")
+            fc = getattr(floors, k["compiled"] + "_calls_floor")
             for f in (fn, fl, fc):
                 f(*[a[:10] for a in big])  # compile before timing
             row["compiled_ns"] = timed(fn, *big)
@@ -312,7 +318,7 @@ def stability(reg: Registry) -> list[dict]:
     sys.path.insert(0, str(ROOT / "tests"))
     from stability_cases import CASES, applicable, evaluate
 
-    from derive.forms import ConvexRoot
+    from derive.core.forms import ConvexRoot
 
     rows = []
     for case in CASES:
@@ -328,7 +334,9 @@ def stability(reg: Registry) -> list[dict]:
 
 
 def main() -> None:
-    reg = Registry.derive()
+    from derive.pipeline import cache
+
+    reg = Registry.derive(store=cache.Store())  # variants from the content cache
     rows = run_kernels(reg)
     lad = ladder()
     stab = stability(reg)

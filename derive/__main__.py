@@ -6,8 +6,9 @@ import argparse
 import sys
 from pathlib import Path
 
-from . import pipeline, registry
-from . import scene as scenes
+from .core import registry
+from .pipeline import run as pipeline
+from .pipeline import scene as scenes
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -38,9 +39,9 @@ def main(argv: list[str] | None = None) -> int:
                 desc = f"(invalid: {err})"
             print(f"  {name:<16} {desc}")
         print("quantities:")
-        for name, entry in sorted(registry.entries().items()):
-            deps = ", ".join(entry.depends) or "-"
-            print(f"  {name:<28} topic={entry.topic:<10} depends on: {deps}")
+        for name, decl in sorted(registry.declarations().items()):
+            deps = ", ".join(decl.depends) or "-"
+            print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
         return 0
     try:
         chosen = scenes.load(args.scene)

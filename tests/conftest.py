@@ -12,11 +12,14 @@ REPO = Path(__file__).resolve().parent.parent
 
 @functools.cache
 def shared_registry():
-    """Every quantity, derived once per test session without the cache (about 90 s): the
-    parametrised modules need it at collection time, the fixture after."""
-    from derive.registry import Registry
+    """Every quantity, built once per test session: the parametrised modules need it at
+    collection time, the fixture after. Variants come from the derivation cache, which is
+    keyed by the content of every source a builder reads (safe to share); a cold cache
+    derives them (about 100 s) and fills it."""
+    from derive.core.registry import Registry
+    from derive.pipeline import cache
 
-    return Registry.derive()
+    return Registry.derive(store=cache.Store(cache.DEFAULT_DIR))
 
 
 @pytest.fixture(scope="session")

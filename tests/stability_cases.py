@@ -63,8 +63,8 @@ def applicable(fam, case_name):
 
 def evaluate(vm, fam, case_name):
     """(worst error in double epsilons, its condition number) over the family's variants."""
-    from derive.forms import MPMATH_FORMS
-    from derive.registry import DEFAULT
+    from derive.core.forms import MPMATH_FORMS
+    from derive.core.ir import DEFAULT
 
     case = CASES[case_name]
     overrides = case(vm) if callable(case) else dict(case)

@@ -17,8 +17,8 @@ import pytest
 import sympy as sp
 
 import vmelastic as vm
-from derive.forms import MPMATH_FORMS, ConvexRoot
-from derive.registry import DEFAULT
+from derive.core.forms import MPMATH_FORMS, ConvexRoot
+from derive.core.ir import DEFAULT
 
 from .conftest import shared_registry
 

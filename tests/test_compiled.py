@@ -53,19 +53,33 @@ def test_compiled_kernel_equals_numpy_kernel(name):
         assert np.all(np.abs(g - w) <= 64 * EPS * scale + 1e-300), name
 
 
-def test_floor_kernels_move_the_same_data():
+@pytest.fixture(scope="module")
+def floors():
+    """The benchmark's floor kernels (bench/floors.py), built from the compiled kernels."""
+    from bench import floors as floor_module
+
+    from .conftest import shared_registry
+
+    return floor_module.load(shared_registry(), ("perimeter_with_derivatives",))
+
+
+def test_floor_kernels_move_the_same_data(floors):
     name = "perimeter_with_derivatives__n6_phidefault"
     e, t, l_ = (POINTS[k] for k in ("eps", "theta", "ell"))
-    outs = getattr(compiled, name + "_floor")(e, t, l_)
+    outs = getattr(floors, name + "_floor")(e, t, l_)
     assert len(outs) == 5 and all(o.shape == e.shape for o in outs)
 
 
-def test_library_call_floor_makes_the_kernels_library_calls():
+def test_library_call_floor_makes_the_kernels_library_calls(floors):
     """The second floor evaluates exactly the libm calls of the kernel (tan and cos for the
     hexagon's perimeter), so its value is their sum."""
     name = "perimeter_with_derivatives__n6_phidefault"
     e, t, l_ = (POINTS[k] for k in ("eps", "theta", "ell"))
-    outs = getattr(compiled, name + "_calls_floor")(e, t, l_)
+    outs = getattr(floors, name + "_calls_floor")(e, t, l_)
     assert len(outs) == 5
     want = np.cos(t) + np.tan(t)
     assert np.all(np.abs(outs[0] - want) <= 4 * EPS * np.abs(want))
+
+
+def test_floor_kernels_are_not_shipped():
+    assert not [name for name in dir(compiled) if name.endswith("floor")]

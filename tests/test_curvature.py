@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import vmelastic as vm
-from derive import exact
+from reference import polygon as exact
 
 EPS = 2.0**-53
 

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 import vmelastic as vm
-from derive import exact
-from derive.elasticity import LANDAU_SIDES
+from derive.physics.transition import LANDAU_SIDES
+from reference import polygon as exact
 
 EPS = 2.0**-53
 HALF_PI = mpmath.pi / 2

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import vmelastic as vm
-from derive import exact
+from reference import polygon as exact
 
 EPS = 2.0**-53
 
@@ -75,3 +75,13 @@ def test_deformed_area_is_ell_squared_stretch_squared_and_ignores_shear():
         for eps, theta, ell in [(0.3, 1.2, 0.7), (-0.5, -0.4, 1.3)]:
             ref = exact.area(eps, theta, ell, 5, mpmath.mpf("0.3"))
             assert abs(vm.area(eps, ell) - ref) / ref < 8 * EPS
+
+
+@pytest.mark.parametrize("sides", [3, 4, 5, 6, 9, 40])
+def test_edge_length_is_that_of_the_polygon_of_area_ell_squared(sides):
+    # reference: the unit-area polygon built vertex by vertex and measured at 50 digits
+    ell = np.array([1e-3, 0.7, 1.0, 2.5])
+    got = vm.edge_length(ell, sides)
+    with mpmath.workdps(50):
+        want = [exact.unit_area_edge(sides) * mpmath.mpf(float(x)) for x in ell]
+    assert all(abs(g - w) <= 4 * EPS * w for g, w in zip(got, want, strict=True))

@@ -4,18 +4,18 @@ from __future__ import annotations
 
 import pytest
 
-from derive import errata
+from derive.paper import compare_all
 
 from .conftest import REPO
 
 
 @pytest.fixture(scope="module")
 def comparisons():
-    return {c.name: c for c in errata.compare_all()}
+    return compare_all()
 
 
 def test_printed_hexagon_perimeter_is_refuted_by_vertex_geometry(comparisons):
-    c = comparisons["Deformed hexagon perimeter (main text)"]
+    c = comparisons["hexagon_perimeter"]
     assert not c.agrees
     assert "supports the derived form" in c.verdict
     for row in c.evidence:
@@ -24,15 +24,14 @@ def test_printed_hexagon_perimeter_is_refuted_by_vertex_geometry(comparisons):
             or abs(float(row["theta"])) < 0.05
 
 
-@pytest.mark.parametrize("name", ["Isoperimetric quotient s0*(n)", "Area of the regular n-gon",
-                                  "Rescaled energy (main text), with the corrected perimeter"])
+@pytest.mark.parametrize("name", ["isoperimetric_quotient", "polygon_area", "energy_main_text"])
 def test_printed_forms_confirmed_symbolically(comparisons, name):
     c = comparisons[name]
     assert c.agrees and c.method.startswith("symbolic")
 
 
 def test_appendix_energy_is_consistent_only_for_squares(comparisons):
-    c = comparisons["Rescaled energy of appendix C (normalisation)"]
+    c = comparisons["energy_appendix"]
     assert not c.agrees
     unit = "unit edges (nu_alpha without ell0)"
     agreeing = [row["n"] for row in c.evidence if abs(row[unit] - row["independent"]) < 1e-40]
@@ -41,7 +40,7 @@ def test_appendix_energy_is_consistent_only_for_squares(comparisons):
 
 
 def test_perimeter_depends_on_orientation_relative_to_shear_axis(comparisons):
-    c = comparisons["Orientation invariance of the mean-field model"]
+    c = comparisons["orientation_invariance"]
     hexagon = [row for row in c.evidence if row["n"] == "6"]
     assert all(abs(row["p(phi = 0)"] - row["p(phi = pi/2)"]) > 1e-6 for row in hexagon)
 

@@ -80,8 +80,8 @@ def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
 
 
 def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
-    from derive import pipeline
     from derive.emit.latex import emitter as latex_emitter
+    from derive.pipeline import run as pipeline
 
     for item in OUTPUTS:
         src = REPO / item
@@ -94,9 +94,9 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
     def broken(*args, **kwargs):
         raise RuntimeError("emitter failed half-way")
 
-    monkeypatch.setattr(latex_emitter, "emit", broken)
+    monkeypatch.setattr(latex_emitter.EMITTER, "emit", broken)
     # the derivation is not what fails here: reuse the session's instead of deriving again
-    from derive.registry import Registry
+    from derive.core.registry import Registry
 
     monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: shared_registry()))
     with pytest.raises(RuntimeError, match="half-way"):

@@ -9,9 +9,10 @@ import sys
 
 import pytest
 
-from derive import cache, pipeline, registry
-from derive import scene as scenes
-from derive.registry import Registry
+from derive.core import registry
+from derive.pipeline import cache
+from derive.pipeline import run as pipeline
+from derive.pipeline import scene as scenes
 
 from .conftest import REPO
 
@@ -47,7 +48,7 @@ def test_each_shipped_scene_exports_exactly_its_dependency_closure(rendered, nam
     files = rendered[name].files
     init = files[f"generated/{scene.package}/__init__.py"]
     wanted = {q for q in registry.closure(scene.quantities)
-              if registry.entries()[q].build().python}
+              if registry.declarations()[q].python}
     assert _exported(init) == wanted
 
 
@@ -66,7 +67,7 @@ def test_a_flat_scene_has_no_curvature_code_and_no_unrequested_n(rendered):
 def test_bulk_modulus_pulls_in_ground_state_and_perimeter_and_nothing_from_curvature():
     closure = registry.closure(["bulk_modulus"])
     assert {"ground_state_size", "perimeter", "critical_strain"} <= set(closure)
-    assert not any(registry.entries()[q].topic == "curvature" for q in closure)
+    assert not any(registry.declarations()[q].topic == "curvature" for q in closure)
 
 
 @pytest.mark.parametrize("name", SMALL)
@@ -80,8 +81,7 @@ def test_pruned_kernels_and_equations_equal_those_of_the_paper_scene(rendered, n
             for fname, body in _functions(text).items():
                 if fname.startswith("_"):  # kernels: identical code
                     assert body == full[fname], (rel, fname)
-        elif rel.startswith("tex/") and rel not in ("tex/index.tex", "tex/macros.tex",
-                                                    "tex/demo.tex", "tex/minimal.tex"):
+        elif rel.startswith("tex/equations/"):
             assert text == (REPO / rel).read_text(), rel
 
 
@@ -96,23 +96,41 @@ def test_scene_runs_are_cached_by_content(tmp_path, monkeypatch):
     assert "nothing changed" in second[0]
 
 
+def _variant_keys() -> dict[str, set[str]]:
+    out: dict[str, set[str]] = {}
+    for decl, kwargs, _ in registry.variant_specs(None, registry.Selection()):
+        out.setdefault(decl.name, set()).add(cache.variant_key(decl, kwargs))
+    return out
+
+
 def test_a_change_to_one_topic_invalidates_only_what_depends_on_it(monkeypatch):
-    fingerprint = scenes.PAPER.fingerprint()
-    before = Registry.keys_for(None, fingerprint)
+    before = _variant_keys()
     real = cache.source_digest
 
     def edited(modules):
-        return real(modules) + ("edited" if "derive.curvature" in modules else "")
+        return real(modules) + ("edited" if "derive.physics.curvature" in modules else "")
 
-    cache.module_closure.cache_clear()
+    cache.declaration_digest.cache_clear()
     monkeypatch.setattr(cache, "source_digest", edited)
-    after = Registry.keys_for(None, fingerprint)
+    try:
+        after = _variant_keys()
+    finally:
+        cache.declaration_digest.cache_clear()
     changed = {q for q in before if before[q] != after[q]}
-    topics = registry.entries()
-    assert changed and all(topics[q].topic in ("curvature", "printed") or
-                           "curvature" in topics[q].module for q in changed)
+    known = registry.declarations()
+    assert changed and all(known[q].topic == "curvature" for q in changed), changed
     assert before["bulk_modulus"] == after["bulk_modulus"]
     assert before["perimeter"] == after["perimeter"]
+
+
+def test_a_variant_is_shared_by_every_scene_that_asks_for_it():
+    # builders are pure: the key of perimeter at n = 6, phi = pi/2 does not depend on the scene
+    decl = registry.declarations()["perimeter"]
+    keys = {cache.variant_key(decl, kwargs) for scene in ("fig2a", "flat_hexagon", "paper")
+            for d, kwargs, fixed in registry.variant_specs(["perimeter"],
+                                                           scenes.load(scene).selection())
+            if d.name == "perimeter" and fixed == (("n", 6), ("phi", "default"))}
+    assert len(keys) == 1
 
 
 def _write(tmp_path, text: str):
@@ -146,19 +164,18 @@ def test_unknown_scene_lists_the_valid_names():
 
 
 def test_dependency_cycle_and_missing_dependency_are_named(tmp_path, monkeypatch):
-    entries = registry.entries()
-    cyc = dict(entries)
-    cyc["area"] = registry.Entry("area", "geometry", ("perimeter",), entries["area"].build,
-                                 entries["area"].module)
-    cyc["perimeter"] = registry.Entry("perimeter", "geometry", ("area",),
-                                      entries["perimeter"].build, entries["perimeter"].module)
-    monkeypatch.setattr(registry, "entries", lambda: cyc)
+    from dataclasses import replace
+
+    known = registry.declarations()
+    cyc = dict(known)
+    cyc["area"] = replace(known["area"], depends=("perimeter",))
+    cyc["perimeter"] = replace(known["perimeter"], depends=("area",))
+    monkeypatch.setattr(registry, "declarations", lambda: cyc)
     with pytest.raises(scenes.SceneError, match=r"bad.toml: key 'quantities': dependency cycle"):
         scenes.load(_write(tmp_path, 'quantities = ["perimeter"]\n'))
-    missing = dict(entries)
-    missing["area"] = registry.Entry("area", "geometry", ("pressure",), entries["area"].build,
-                                     entries["area"].module)
-    monkeypatch.setattr(registry, "entries", lambda: missing)
+    missing = dict(known)
+    missing["area"] = replace(known["area"], depends=("pressure",))
+    monkeypatch.setattr(registry, "declarations", lambda: missing)
     with pytest.raises(scenes.SceneError, match="unknown quantity 'pressure' .needed by 'area'"):
         scenes.load(_write(tmp_path, 'quantities = ["area"]\n'))
 

@@ -22,7 +22,7 @@ def _pairs():
 
 @pytest.mark.parametrize("fam,case", list(_pairs()))
 def test_extreme_case_error_is_bounded_by_the_condition_number(fam, case):
-    from derive.forms import ConvexRoot
+    from derive.core.forms import ConvexRoot
 
     if any(v.expr.atoms(ConvexRoot) for v in fam.variants):
         pytest.skip("iterative root: its extreme cases are in test_elasticity.py")

@@ -24,18 +24,18 @@ import pytest
 import sympy as sp
 from sympy.core.function import AppliedUndef
 
+from derive.core.forms import PositiveCubicRoot
+from derive.core.symbols import QUANTITY_NOTATION, eps, theta
 from derive.emit.latex.emitter import equation_families, filename, shown
 from derive.emit.latex.layout import COLUMN, Layout
 from derive.emit.latex.printer import NotationPrinter
-from derive.forms import PositiveCubicRoot
-from derive.symbols import QUANTITY_NOTATION, eps, theta
 
 from .tex_reader import Reader, read
 
 REPO = Path(__file__).resolve().parent.parent
 TEX = REPO / "tex"
 NOT_EQUATIONS = {"macros.tex", "index.tex", "demo.tex", "minimal.tex", "errata.tex"}
-EQUATION_FILES = sorted(p.name for p in TEX.glob("*.tex") if p.name not in NOT_EQUATIONS)
+EQUATION_FILES = sorted(p.relative_to(TEX).as_posix() for p in (TEX / "equations").rglob("*.tex"))
 DIGITS = 40
 POINTS = 2
 
@@ -44,7 +44,7 @@ TYPICAL = {"eps": (-0.3, 0.4), "theta": (-1.2, 1.2), "ell": (0.6, 1.2), "ell0": 
            "s0": (3.0, 4.5), "r": (0.1, 2.0), "phi": (0.0, 6.28), "strain": (0.05, 0.5),
            "x": (-0.4, 0.4), "y": (-0.4, 0.4), "curvature": (-0.8, 0.8),
            "kappa": (-1.5, 1.5), "curvature_area": (-1.5, 1.5), "radius": (0.5, 1.5),
-           "cells": (20.0, 200.0), "alpha": (-1.0, 1.0), "beta": (0.5, 2.0)}
+           "cells": (20.0, 200.0), "landau_alpha": (-1.0, 1.0), "landau_beta": (0.5, 2.0)}
 INTEGERS = {"n": (3, 9), "m": (0, 4), "order": (1, 4)}
 
 
@@ -202,7 +202,7 @@ def _compile(document: str, outdir: Path, folder: Path = TEX) -> str:
 def _problems(log: str) -> list[str]:
     """LaTeX errors, undefined references and overfull boxes, each with its file."""
     out, current = [], None
-    for m in re.finditer(r"\(\./([\w\-]+\.tex)|^(!.*|.*:\d+: .*)$|LaTeX Warning: (Reference|"
+    for m in re.finditer(r"\(\.{1,2}/([\w\-/.]+\.tex)|^(!.*|.*:\d+: .*)$|LaTeX Warning: (Reference|"
                          r"Citation) `([^']*)' on page \d+ undefined|Overfull \\hbox \(([\d.]+)"
                          r"pt too wide\)", log, flags=re.M):
         if m.group(1):
@@ -223,7 +223,7 @@ def test_demo_manuscript_compiles_with_no_error_undefined_reference_or_overfull_
     assert _problems(log) == []
     pages = int(re.search(r"Output written on .*?\((\d+) pages", log, flags=re.S).group(1))
     assert pages > 10  # every equation, not an empty shell
-    inputs = set(re.findall(r"\(\./([\w\-]+)\.tex", log))
+    inputs = set(re.findall(r"\(\./([\w\-/]+)\.tex", log))
     assert {name[:-4] for name in EQUATION_FILES} <= inputs  # every equation was set
 
 
@@ -235,13 +235,55 @@ def test_minimal_article_compiles(tmp_path):
 
 @pytest.mark.parametrize("scene", ["curvature", "fig2d"])
 def test_a_scene_demo_compiles_with_only_its_equations(tmp_path, scene):
-    from derive import pipeline
-    from derive import scene as scenes
+    from derive.pipeline import run as pipeline
+    from derive.pipeline import scene as scenes
 
     _latexmk()
     pipeline.run(scenes.load(scene), tmp_path / "out", quiet=True)
     folder = tmp_path / "out" / "tex"
     log = _compile("demo.tex", tmp_path / "build", folder)
     assert _problems(log) == []
-    equations = {p.stem for p in folder.glob("*.tex")} - {n[:-4] for n in NOT_EQUATIONS}
-    assert equations and equations <= set(re.findall(r"\(\./([\w\-]+)\.tex", log))
+    equations = {p.relative_to(folder).as_posix()[:-4] for p in folder.rglob("equations/*/*.tex")}
+    assert equations and equations <= set(re.findall(r"\(\./([\w\-/]+)\.tex", log))
+
+
+def _manuscript(folder: Path, tex_path: str) -> str:
+    """A plain article that inputs the macros and the whole index by paths from ``folder``."""
+    return (
+        "\\documentclass{article}\n\\usepackage{amsmath}\n"
+        f"\\input{{{tex_path}/macros}}\n"
+        "\\begin{document}\n"
+        f"\\input{{{tex_path}/index}}\n"
+        "See Eq.~\\eqref{eq:vm:bulk_modulus:n6}.\n"
+        "\\end{document}\n")
+
+
+@pytest.mark.parametrize("where", ["repository root", "another folder"])
+def test_index_is_usable_from_a_manuscript_in_any_folder(tmp_path, where):
+    # every equation, by the path of index.tex alone: \vmtexdir defaults to its folder
+    _latexmk()
+    tree = tmp_path / "tree"
+    shutil.copytree(TEX, tree / "tex")
+    if where == "repository root":
+        folder, tex_path = tree, "tex"
+    else:
+        folder, tex_path = tree / "papers" / "draft", "../../tex"
+        folder.mkdir(parents=True)
+    (folder / "manuscript.tex").write_text(_manuscript(folder, tex_path))
+    log = _compile("manuscript.tex", tmp_path / "build", folder)
+    problems = [p for p in _problems(log) if "overfull" not in p]  # article margins, not ours
+    assert problems == []
+    read = set(re.findall(r"equations/([\w\-]+/[\w\-]+)\.tex", log))
+    assert {name[len("equations/"):-4] for name in EQUATION_FILES} <= read
+
+
+def test_index_lists_general_forms_first_and_n_in_natural_order():
+    lines = [line.split("%")[0] for line in (TEX / "index.tex").read_text().splitlines()
+             if line.startswith("\\input")]
+    perimeter = [line.split("/")[-1].rstrip("} ") for line in lines if "/perimeter/" in line]
+    assert perimeter[0] == "perimeter"
+    sides = [int(m.group(1)) for m in map(re.compile(r"-n(\d+)").search, perimeter) if m]
+    assert sides == sorted(sides)
+    bulk = [line for line in lines if "/bulk_modulus/" in line]
+    assert bulk.index(next(x for x in bulk if "-n3}" in x)) < bulk.index(
+        next(x for x in bulk if "-n10}" in x))

@@ -24,7 +24,7 @@ from sympy.parsing.latex._parse_latex_antlr import (
     convert_relation,
 )
 
-from derive.symbols import ARGUMENTS, QUANTITY_NOTATION
+from derive.core.symbols import ARGUMENTS, QUANTITY_NOTATION
 
 ARGUMENT_MACROS = {x.macro: x.name for x in ARGUMENTS.values()}
 QUANTITY_MACROS = {macro: name for name, (_, macro) in QUANTITY_NOTATION.items() if macro}
@@ -171,8 +171,7 @@ class Reader:
         if macro in ARGUMENT_MACROS:
             name = ARGUMENT_MACROS[macro]
         elif macro in QUANTITY_MACROS:  # a quantity standing alone (alpha in a display)
-            name = {"landau_alpha": "alpha", "landau_beta": "beta"}.get(
-                QUANTITY_MACROS[macro], QUANTITY_MACROS[macro])
+            name = QUANTITY_MACROS[macro]
         else:
             raise ValueError(f"unknown macro \\{macro}")
         key = self.key(f"symbol {name}")

@@ -5,7 +5,7 @@ checked against a 50-digit mpmath evaluation; none imports SymPy.
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/init.py.jinja
-Derived in: derive.curvature, derive.elasticity, derive.energy, derive.geometry, derive.printed
+Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy, derive.physics.geometry, derive.physics.landau, derive.physics.minimisation, derive.physics.printed, derive.physics.transition
 SymPy 1.14.0
 """
 
@@ -38,6 +38,7 @@ from .energy import energy
 from .energy import ground_state_deficit
 from .energy import ground_state_size
 from .geometry import area
+from .geometry import edge_length
 from .geometry import isoperimetric_quotient
 from .geometry import perimeter
 from .geometry import perimeter_d2_eps_theta
@@ -78,6 +79,7 @@ __all__ = [
     "ground_state_deficit",
     "ground_state_size",
     "area",
+    "edge_length",
     "isoperimetric_quotient",
     "perimeter",
     "perimeter_d2_eps_theta",

@@ -2,10 +2,10 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/runtime.py.jinja
-Derived in: derive/forms.py
+Derived in: derive/core/forms.py
 SymPy 1.14.0
 
-The primitives know nothing of vertex models: an edge sum, a polynomial root.
+The primitives know nothing of the physics: a finite sum, a polynomial root.
 """
 
 import operator
@@ -18,14 +18,16 @@ def _first_bad(mask):
     return tuple(int(i) for i in index)
 
 
-def real(name, value, lower=None, upper=None, lower_open=False, upper_open=False,
-         allowed="(-inf, inf)"):
+def real(
+    name, value, lower=None, upper=None, lower_open=False, upper_open=False, allowed="(-inf, inf)"
+):
     """``value`` as a float array, or ValueError naming the argument, value and range."""
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number or array of them; got {value!r}; "
-                         f"allowed range {allowed}") from None
+        raise ValueError(
+            f"{name} must be a real number or array of them; got {value!r}; allowed range {allowed}"
+        ) from None
     bad = ~np.isfinite(arr)
     if lower is not None:
         bad |= (arr <= lower) if lower_open else (arr < lower)
@@ -40,8 +42,10 @@ def real(name, value, lower=None, upper=None, lower_open=False, upper_open=False
             where = f" at index {index}"
             offending = float(arr[index])
         kind = "is not finite" if not np.isfinite(offending) else "is out of range"
-        raise ValueError(f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
-                         "(NaN and infinities are rejected)")
+        raise ValueError(
+            f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
+            "(NaN and infinities are rejected)"
+        )
     return arr
 
 
@@ -67,6 +71,13 @@ def finish(result, *arrays):
     return float(out) if out.ndim == 0 else out
 
 
+def hypot(a, b):
+    """sqrt(a*a + b*b): a sum of two squares kept as such (no cancellation), each argument
+    evaluated once. Several times cheaper than numpy.hypot, which also guards overflow; the
+    functions' domains keep |a| and |b| below about 1e17, far from it."""
+    return np.sqrt(a * a + b * b)
+
+
 def edge_sum(term, lower, upper):
     """sum(term(a) for a in lower..upper), vectorised over the arrays term returns."""
     total = term(lower)
@@ -75,8 +86,9 @@ def edge_sum(term, lower, upper):
     return total
 
 
-def positive_cubic_root(p, q, c, deficit=False):
-    """The positive root x of x**3 + p*x + q = 0 (q < 0; or q = 0 < -p), or 1 - x.
+def positive_cubic_root(p, q, c, deficit=False, both=False):
+    """The positive root x of x**3 + p*x + q = 0 (q < 0; or q = 0 < -p), or 1 - x, or with
+    ``both`` the pair (x, 1 - x) from one solve.
 
     ``c`` is the cubic's value at x = 1, 1 + p + q, supplied without cancellation. Start:
     Cardano's formula written as x = -q/(A**2 + p/3 + (p/(3A))**2), which has no difference
@@ -108,6 +120,8 @@ def positive_cubic_root(p, q, c, deficit=False):
             h = c + u * (-(3.0 + p) + u * (3.0 - u))
             dh = -3.0 * u * u + 6.0 * u - (3.0 + p)
             u = np.where(dh != 0.0, u - h / dh, u)
+        if both:
+            return np.where(small, xs, 1.0 - u), np.where(small, 1.0 - xs, u)
         if deficit:
             return np.where(small, 1.0 - xs, u)
         return np.where(small, xs, 1.0 - u)
@@ -120,8 +134,9 @@ def convex_root(f, df, target, start, max_steps=200):
     monotonically to the root, so the iteration stops when every step is below four ulps of
     t. Where target <= 0 the result is 0.
     """
-    target, start = np.broadcast_arrays(np.asarray(target, dtype=float),
-                                        np.asarray(start, dtype=float))
+    target, start = np.broadcast_arrays(
+        np.asarray(target, dtype=float), np.asarray(start, dtype=float)
+    )
     active = target > 0.0
     t = np.where(active, start, 0.0)
     with np.errstate(all="ignore"):

@@ -2,14 +2,13 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/numba/templates/compiled.py.jinja
-Derived in: derive.curvature, derive.elasticity, derive.energy, derive.geometry
+Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy, derive.physics.geometry, derive.physics.landau
 SymPy 1.14.0
 
 Each public function takes float arrays (or scalars) that broadcast together, and returns
 what the NumPy function of the same name returns for that variant, to rounding: the same
 common subexpressions, evaluated per point with error_model="numpy" and no fastmath. No
-domain checks are made here: validate with the NumPy functions first. ``*_floor`` kernels
-move the same data doing trivial arithmetic: the memory floor for the benchmark.
+domain checks are made here: validate with the NumPy functions first.
 """
 
 import math
@@ -17,7 +16,96 @@ import math
 import numba
 import numpy as np
 
-__all__ = ["perimeter_with_derivatives__n3", "perimeter_with_derivatives__n3_phidefault", "perimeter_with_derivatives__n4", "perimeter_with_derivatives__n4_phidefault", "perimeter_with_derivatives__n5", "perimeter_with_derivatives__n5_phidefault", "perimeter_with_derivatives__n6", "perimeter_with_derivatives__n6_phidefault", "perimeter_with_derivatives__n7", "perimeter_with_derivatives__n7_phidefault", "perimeter_with_derivatives__n8", "perimeter_with_derivatives__n8_phidefault", "energy__n3", "energy__n3_phidefault", "energy__n4", "energy__n4_phidefault", "energy__n5", "energy__n5_phidefault", "energy__n6", "energy__n6_phidefault", "energy__n7", "energy__n7_phidefault", "energy__n8", "energy__n8_phidefault", "bulk_modulus__n3", "bulk_modulus__n4", "bulk_modulus__n5", "bulk_modulus__n6", "bulk_modulus__n7", "bulk_modulus__n8", "bulk_modulus__n10", "bulk_modulus__n12", "landau_alpha__n3", "landau_alpha__n3_phidefault", "landau_alpha__n4", "landau_alpha__n4_phidefault", "landau_alpha__n5", "landau_alpha__n5_phidefault", "landau_alpha__n6", "landau_alpha__n6_phidefault", "landau_alpha__n7", "landau_alpha__n7_phidefault", "landau_alpha__n8", "landau_alpha__n8_phidefault", "landau_alpha__n10", "landau_alpha__n10_phidefault", "landau_alpha__n12", "landau_alpha__n12_phidefault", "landau_beta__n3", "landau_beta__n3_phidefault", "landau_beta__n4", "landau_beta__n4_phidefault", "landau_beta__n5", "landau_beta__n5_phidefault", "landau_beta__n6", "landau_beta__n6_phidefault", "landau_beta__n7", "landau_beta__n7_phidefault", "landau_beta__n8", "landau_beta__n8_phidefault", "landau_beta__n10", "landau_beta__n10_phidefault", "landau_beta__n12", "landau_beta__n12_phidefault", "curved_critical_shape_index__order1_n3", "curved_critical_shape_index__order1_n4", "curved_critical_shape_index__order1_n5", "curved_critical_shape_index__order1_n6", "curved_critical_shape_index__order1_n7", "curved_critical_shape_index__order1_n8", "curved_critical_shape_index__order2_n3", "curved_critical_shape_index__order2_n4", "curved_critical_shape_index__order2_n5", "curved_critical_shape_index__order2_n6", "curved_critical_shape_index__order2_n7", "curved_critical_shape_index__order2_n8", "curved_critical_shape_index__order3_n3", "curved_critical_shape_index__order3_n4", "curved_critical_shape_index__order3_n5", "curved_critical_shape_index__order3_n6", "curved_critical_shape_index__order3_n7", "curved_critical_shape_index__order3_n8", "curved_critical_shape_index__order4_n3", "curved_critical_shape_index__order4_n4", "curved_critical_shape_index__order4_n5", "curved_critical_shape_index__order4_n6", "curved_critical_shape_index__order4_n7", "curved_critical_shape_index__order4_n8"]
+__all__ = [
+    "bulk_modulus__n3",
+    "bulk_modulus__n4",
+    "bulk_modulus__n5",
+    "bulk_modulus__n6",
+    "bulk_modulus__n7",
+    "bulk_modulus__n8",
+    "bulk_modulus__n10",
+    "bulk_modulus__n12",
+    "curved_critical_shape_index__order1_n3",
+    "curved_critical_shape_index__order1_n4",
+    "curved_critical_shape_index__order1_n5",
+    "curved_critical_shape_index__order1_n6",
+    "curved_critical_shape_index__order1_n7",
+    "curved_critical_shape_index__order1_n8",
+    "curved_critical_shape_index__order2_n3",
+    "curved_critical_shape_index__order2_n4",
+    "curved_critical_shape_index__order2_n5",
+    "curved_critical_shape_index__order2_n6",
+    "curved_critical_shape_index__order2_n7",
+    "curved_critical_shape_index__order2_n8",
+    "curved_critical_shape_index__order3_n3",
+    "curved_critical_shape_index__order3_n4",
+    "curved_critical_shape_index__order3_n5",
+    "curved_critical_shape_index__order3_n6",
+    "curved_critical_shape_index__order3_n7",
+    "curved_critical_shape_index__order3_n8",
+    "curved_critical_shape_index__order4_n3",
+    "curved_critical_shape_index__order4_n4",
+    "curved_critical_shape_index__order4_n5",
+    "curved_critical_shape_index__order4_n6",
+    "curved_critical_shape_index__order4_n7",
+    "curved_critical_shape_index__order4_n8",
+    "energy__n3",
+    "energy__n3_phidefault",
+    "energy__n4",
+    "energy__n4_phidefault",
+    "energy__n5",
+    "energy__n5_phidefault",
+    "energy__n6",
+    "energy__n6_phidefault",
+    "energy__n7",
+    "energy__n7_phidefault",
+    "energy__n8",
+    "energy__n8_phidefault",
+    "landau_alpha__n3",
+    "landau_alpha__n3_phidefault",
+    "landau_alpha__n4",
+    "landau_alpha__n4_phidefault",
+    "landau_alpha__n5",
+    "landau_alpha__n5_phidefault",
+    "landau_alpha__n6",
+    "landau_alpha__n6_phidefault",
+    "landau_alpha__n7",
+    "landau_alpha__n7_phidefault",
+    "landau_alpha__n8",
+    "landau_alpha__n8_phidefault",
+    "landau_alpha__n10",
+    "landau_alpha__n10_phidefault",
+    "landau_alpha__n12",
+    "landau_alpha__n12_phidefault",
+    "landau_beta__n3",
+    "landau_beta__n3_phidefault",
+    "landau_beta__n4",
+    "landau_beta__n4_phidefault",
+    "landau_beta__n5",
+    "landau_beta__n5_phidefault",
+    "landau_beta__n6",
+    "landau_beta__n6_phidefault",
+    "landau_beta__n7",
+    "landau_beta__n7_phidefault",
+    "landau_beta__n8",
+    "landau_beta__n8_phidefault",
+    "landau_beta__n10",
+    "landau_beta__n10_phidefault",
+    "landau_beta__n12",
+    "landau_beta__n12_phidefault",
+    "perimeter_with_derivatives__n3",
+    "perimeter_with_derivatives__n3_phidefault",
+    "perimeter_with_derivatives__n4",
+    "perimeter_with_derivatives__n4_phidefault",
+    "perimeter_with_derivatives__n5",
+    "perimeter_with_derivatives__n5_phidefault",
+    "perimeter_with_derivatives__n6",
+    "perimeter_with_derivatives__n6_phidefault",
+    "perimeter_with_derivatives__n7",
+    "perimeter_with_derivatives__n7_phidefault",
+    "perimeter_with_derivatives__n8",
+    "perimeter_with_derivatives__n8_phidefault",
+]
 
 _JIT = numba.njit(error_model="numpy", fastmath=False, cache=False)
 
@@ -57,1175 +145,769 @@ def _prepare(*args):
 
 
 @_JIT
-def _perimeter_with_derivatives__n3_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2*x3
-        x5 = x1 + x4
-        x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-        x7 = 0.8660254037844386*x1
-        x8 = ((1/2))*x2
-        x9 = x7 + x8
-        x10 = 0.8660254037844386*x2
-        x11 = ((1/2))*x1
-        x12 = x3*x9
-        x13 = -x10 + x11 + x12
-        x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
-        x15 = -x7 + x8
-        x16 = -x15
-        x17 = x16*x3
-        x18 = x10 + x11
-        x19 = -x17 + x18
-        x20 = np.sqrt((x15)*(x15) + (x19)*(x19))
-        x21 = 1.5196713713031851*ell
-        x22 = x21*(x14 + x20 + x6)
-        x23 = x0*x21
-        x24 = x3**2
-        x25 = x24 + 1
-        x26 = x2**2
-        x27 = x26 + x5**2
-        x28 = x16**2
-        x29 = x20 + 1
-        x30 = x19**2 + x28
-        x31 = x9**2
-        x32 = x13**2 + x31
-        x33 = -x10 + x11
-        x34 = x25*(x26*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x27)*(x6 + 1)) + x28*(x17*x18 - 2*x18**2 + x29)/(x29*np.sqrt(x30)) + x31*(-x12*x33 + x14 - 2*x33**2 + 1)/(np.sqrt(x32)*(x14 + 1)))
-        x35 = x3*x34
-        out0[i] = x0*x22
-        out1[i] = x22
-        out2[i] = x23*x35
-        out3[i] = x23*(2*x24*x34 + x25**2*(x16**4/(np.sqrt(x30)*(x30)) + x2**4/(np.sqrt(x27)*(x27)) + x9**4/(np.sqrt(x32)*(x32))))
-        out4[i] = x21*x35
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 4.559014113909555
+        x1 = 10.392304845413264 * r - 1
+        x2 = 2.2795070569547775 * r
+        x3 = -s0 * x2
+        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.2193456688254154 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.43869133765083079
+                    * x4
+                    * (x7 - 2)
+                    / (20.784609690826528 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n3_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n3_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n3(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_loop(*flat, *outs)
+def bulk_modulus__n3(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n3), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n3_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n3_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n3_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n3, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n3_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n4_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16))
-        x2 = np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16))
-        x3 = 1.5196713713031851*ell
-        x4 = x3*(eps + 1)
-        x5 = x0**2
-        x6 = x5 + 1
-        x7 = ((1/2))*x0
-        x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
-        x9 = x8**2 + (1/4)
-        x10 = np.sqrt(((1/2))*((1/2)) + (x8)*(x8))
-        x11 = 0.10825317547305482*x0
-        x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
-        x13 = x12**2 + (1/4)
-        x14 = np.sqrt(((1/2))*((1/2)) + (x12)*(x12))
-        x15 = x6*((((1/4))*x10 + x11 + (-1/8))/(np.sqrt(x9)*(x10 + 1)) + 1/np.sqrt(x6) + (-x11 + ((1/4))*x14 + (-1/8))/(np.sqrt(x13)*(x14 + 1)))
-        x16 = x0*x15
-        out0[i] = x4*(((1/2))*x1 + ((1/2))*x2 + np.sqrt((1)*(1) + (x0)*(x0)))
-        out1[i] = 0.75983568565159254*ell*(x1 + x2 + 2/abs(np.cos(theta)))
-        out2[i] = x16*x4
-        out3[i] = x4*(2*x15*x5 + x6**2*(((1/16))/(np.sqrt(x9)*(x9)) + x6**((-3/2)) + ((1/16))/(np.sqrt(x13)*(x13))))
-        out4[i] = x16*x3
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 4
+        x1 = 8 * r - 1
+        x2 = 2 * r
+        x3 = -s0 * x2
+        x4 = s0 - 4
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > (1 / 4) * s0 - 1)
+                if x0
+                else (eps > -1 / 2 * x4 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4))
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n3_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n3_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_phidefault_loop(*flat, *outs)
+def bulk_modulus__n4(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n4), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n4_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n3_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n3_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n3_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n3_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n4_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1*x2
-        x4 = x0 + x3
-        x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-        x6 = -x0*x2 + x1
-        x7 = np.sqrt((x6)*(x6) + (x0)*(x0))
-        x8 = ell*(eps + 1)
-        x9 = x2**2
-        x10 = x9 + 1
-        x11 = x1**2
-        x12 = x11 + x4**2
-        x13 = x0**2
-        x14 = x0*x3
-        x15 = x11*(-2*x13 - x14 + x5 + 1)/(x5 + 1)
-        x16 = x13 + x6**2
-        x17 = x7 + 1
-        x18 = x13*(-2*x11 + x14 + x17)/x17
-        x19 = x11 + x4**2
-        x20 = x13 + x6**2
-        x21 = x10*(x15/np.sqrt(x19) + x18/np.sqrt(x20) + x18/np.sqrt(x16) + x15/np.sqrt(x12))
-        x22 = x2*x21
-        x23 = x1**4
-        x24 = x0**4
-        out0[i] = x8*(2*x5 + 2*x7)
-        out1[i] = 2*ell*(x5 + x7)
-        out2[i] = x22*x8
-        out3[i] = x8*(x10**2*(x24/(np.sqrt(x20)*(x20)) + x23/(np.sqrt(x19)*(x19)) + x24/(np.sqrt(x16)*(x16)) + x23/(np.sqrt(x12)*(x12))) + 2*x21*x9)
-        out4[i] = ell*x22
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.8119352775338693
+        x1 = 7.2654252800536092 * r - 1
+        x2 = 1.9059676387669346 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.26233393990019416 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.52466787980038831
+                    * x4
+                    * (x7 - 2)
+                    / (14.530850560107218 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n4_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n4_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n4(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_loop(*flat, *outs)
+def bulk_modulus__n5(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n5), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n5_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n4_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n4_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n4, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n4_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = np.sqrt((1)*(1) + (x0)*(x0))
-        x2 = 2*x1
-        x3 = ell*(eps + 1)
-        x4 = x0*x2
-        out0[i] = x3*(x2 + 2)
-        out1[i] = 2*ell*(1 + 1/(abs(np.cos(theta))))
-        out2[i] = x3*x4
-        out3[i] = x3*(4*x0**2*x1 + x2)
-        out4[i] = ell*x4
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.7224194364083982
+        x1 = 6.9282032302755088 * r - 1
+        x2 = 1.8612097182041991 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.2686424829558855 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.537284965911771
+                    * x4
+                    * (x7 - 2)
+                    / (13.856406460551018 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n4_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n4_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_phidefault_loop(*flat, *outs)
+def bulk_modulus__n6(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n6), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n6_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n4_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n4_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n4_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n4_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n5_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2*x3
-        x5 = x1 + x4
-        x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-        x7 = 0.30901699437494745*x2
-        x8 = 0.95105651629515353*x1
-        x9 = x7 + x8
-        x10 = 0.95105651629515353*x2
-        x11 = 0.30901699437494745*x1
-        x12 = -x10 + x11 + x3*x9
-        x13 = np.sqrt((x9)*(x9) + (x12)*(x12))
-        x14 = 0.80901699437494745*x2
-        x15 = 0.58778525229247314*x1
-        x16 = x14 + x15
-        x17 = 0.58778525229247314*x2
-        x18 = 0.80901699437494745*x1
-        x19 = x16*x3 - x17 + x18
-        x20 = np.sqrt((x16)*(x16) + (x19)*(x19))
-        x21 = x7 - x8
-        x22 = -x21
-        x23 = x22*x3
-        x24 = x10 + x11
-        x25 = -x23 + x24
-        x26 = np.sqrt((x21)*(x21) + (x25)*(x25))
-        x27 = x14 - x15
-        x28 = -x27
-        x29 = x28*x3
-        x30 = x17 + x18
-        x31 = -x29 + x30
-        x32 = np.sqrt((x27)*(x27) + (x31)*(x31))
-        x33 = 0.76238705550677388*ell
-        x34 = x33*(x13 + x20 + x26 + x32 + x6)
-        x35 = x0*x33
-        x36 = x3**2
-        x37 = x36 + 1
-        x38 = x2**2
-        x39 = x38 + x5**2
-        x40 = x9**2
-        x41 = x12**2 + x40
-        x42 = 0.30901699437494745*x1 - x10
-        x43 = x28**2
-        x44 = x32 + 1
-        x45 = x31**2 + x43
-        x46 = x16**2
-        x47 = x19**2 + x46
-        x48 = -x17 + x18
-        x49 = x22**2
-        x50 = x26 + 1
-        x51 = x25**2 + x49
-        x52 = x37*(x38*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x39)*(x6 + 1)) + x40*(x13 - x3*x42*x9 - 2*x42**2 + 1)/(np.sqrt(x41)*(x13 + 1)) + x43*(x29*x30 - 2*x30**2 + x44)/(x44*np.sqrt(x45)) + x46*(-x16*x3*x48 + x20 - 2*x48**2 + 1)/(np.sqrt(x47)*(x20 + 1)) + x49*(x23*x24 - 2*x24**2 + x50)/(x50*np.sqrt(x51)))
-        x53 = x3*x52
-        out0[i] = x0*x34
-        out1[i] = x34
-        out2[i] = x35*x53
-        out3[i] = x35*(2*x36*x52 + x37**2*(x16**4/(np.sqrt(x47)*(x47)) + x2**4/(np.sqrt(x39)*(x39)) + x22**4/(np.sqrt(x51)*(x51)) + x28**4/(np.sqrt(x45)*(x45)) + x9**4/(np.sqrt(x41)*(x41))))
-        out4[i] = x33*x53
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.6720688074450352
+        x1 = 6.7420446633054008 * r - 1
+        x2 = 1.8360344037225176 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.27232605172662422 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.54465210345324844
+                    * x4
+                    * (x7 - 2)
+                    / (13.484089326610802 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n5_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n5_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n5(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_loop(*flat, *outs)
+def bulk_modulus__n7(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n7), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n7_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n5_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n5_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n5, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n5_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = np.sqrt((1)*(1) + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)*((x0 - 3.0776835371752536) + 1.5604510480123677e-16))
-        x2 = np.sqrt((1)*(1) + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)*((x0 - 0.7265425280053609) + 1.3283798985961028e-17))
-        x3 = np.sqrt((1)*(1) + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)*((x0 + 0.7265425280053609) - 1.3283798985961028e-17))
-        x4 = np.sqrt((1)*(1) + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)*((x0 + 3.0776835371752536) - 1.5604510480123677e-16))
-        x5 = 0.76238705550677388*ell
-        x6 = x5*(eps + 1)
-        x7 = x0**2
-        x8 = x7 + 1
-        x9 = 0.80901699437494745*x0
-        x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
-        x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-        x12 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x10)*(x10))
-        x13 = 0.47552825814757677*x0
-        x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
-        x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-        x16 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x14)*(x14))
-        x17 = 0.30901699437494745*x0
-        x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
-        x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-        x20 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x18)*(x18))
-        x21 = 0.29389262614623657*x0
-        x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
-        x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-        x24 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x22)*(x22))
-        x25 = x8*(1/np.sqrt(x8) + 0.095491502812526288*((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x23)*(x24 + 1)) + 0.095491502812526288*((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x19)*(x20 + 1)) + 0.65450849718747373*((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x15)*(x16 + 1)) + 0.65450849718747373*((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x11)*(x12 + 1)))
-        x26 = x0*x25
-        out0[i] = x6*(0.30901699437494745*x1 + 0.80901699437494745*x2 + 0.80901699437494745*x3 + 0.30901699437494745*x4 + np.sqrt((1)*(1) + (x0)*(x0)))
-        out1[i] = 0.19059676387669347*ell*(1.2360679774997898*x1 + 3.2360679774997898*x2 + 3.2360679774997898*x3 + 1.2360679774997898*x4 + 4/abs(np.cos(theta)))
-        out2[i] = x26*x6
-        out3[i] = x6*(2*x25*x7 + x8**2*(x8**((-3/2)) + 0.0091186271093947162/(np.sqrt(x23)*(x23)) + 0.0091186271093947162/(np.sqrt(x19)*(x19)) + 0.42838137289060529/(np.sqrt(x15)*(x15)) + 0.42838137289060529/(np.sqrt(x11)*(x11))))
-        out4[i] = x26*x5
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.6407188844978187
+        x1 = 6.6274169979695206 * r - 1
+        x2 = 1.8203594422489093 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.27467102836695251 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.54934205673390502
+                    * x4
+                    * (x7 - 2)
+                    / (13.254833995939041 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n5_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n5_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_phidefault_loop(*flat, *outs)
+def bulk_modulus__n8(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n8), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n8_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n5_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n5_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n5_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n5_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n6_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1*x2
-        x4 = x0 + x3
-        x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-        x6 = 0.8660254037844386*x0
-        x7 = ((1/2))*x1
-        x8 = x6 + x7
-        x9 = 0.8660254037844386*x1
-        x10 = ((1/2))*x0
-        x11 = x2*x8
-        x12 = x10 + x11 - x9
-        x13 = np.sqrt((x8)*(x8) + (x12)*(x12))
-        x14 = -x6 + x7
-        x15 = -x14
-        x16 = x15*x2
-        x17 = x10 + x9
-        x18 = -x16 + x17
-        x19 = np.sqrt((x14)*(x14) + (x18)*(x18))
-        x20 = 0.62040323940139974*ell
-        x21 = x20*(eps + 1)
-        x22 = x2**2
-        x23 = x22 + 1
-        x24 = x1**2
-        x25 = x24 + x4**2
-        x26 = x24*(-2*x0**2 - x0*x3 + x5 + 1)/(x5 + 1)
-        x27 = x24 + x4**2
-        x28 = x8**2
-        x29 = x12**2 + x28
-        x30 = x10 - x9
-        x31 = x28*(-x11*x30 + x13 - 2*x30**2 + 1)/(x13 + 1)
-        x32 = x15**2
-        x33 = x18**2 + x32
-        x34 = x19 + 1
-        x35 = x32*(x16*x17 - 2*x17**2 + x34)/x34
-        x36 = x12**2 + x28
-        x37 = x18**2 + x32
-        x38 = x23*(x26/np.sqrt(x27) + x31/np.sqrt(x36) + x35/np.sqrt(x37) + x35/np.sqrt(x33) + x31/np.sqrt(x29) + x26/np.sqrt(x25))
-        x39 = x2*x38
-        x40 = x1**4
-        x41 = x15**4
-        x42 = x8**4
-        out0[i] = x21*(2*x13 + 2*x19 + 2*x5)
-        out1[i] = 1.2408064788027995*ell*(x13 + x19 + x5)
-        out2[i] = x21*x39
-        out3[i] = x21*(2*x22*x38 + x23**2*(x41/(np.sqrt(x37)*(x37)) + x42/(np.sqrt(x36)*(x36)) + x41/(np.sqrt(x33)*(x33)) + x42/(np.sqrt(x29)*(x29)) + x40/(np.sqrt(x27)*(x27)) + x40/(np.sqrt(x25)*(x25))))
-        out4[i] = x20*x39
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.6051058027908494
+        x1 = 6.4983939246581262 * r - 1
+        x2 = 1.8025529013954247 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.27738436947560929 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.55476873895121859
+                    * x4
+                    * (x7 - 2)
+                    / (12.996787849316252 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n6_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n6_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n6(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_loop(*flat, *outs)
+def bulk_modulus__n10(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n10), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n10_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n6_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n6_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n6, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n6_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16))
-        x2 = 0.62040323940139974*ell
-        x3 = x2*(eps + 1)
-        x4 = x0**2
-        x5 = x4 + 1
-        x6 = ((1/2))*x0
-        x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-        x8 = x7**2 + (1/4)
-        x9 = np.sqrt(((1/2))*((1/2)) + (x7)*(x7))
-        x10 = 0.10825317547305482*x0
-        x11 = (x10 + ((1/4))*x9 + (-1/8))/(x9 + 1)
-        x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-        x13 = x12**2 + (1/4)
-        x14 = np.sqrt(((1/2))*((1/2)) + (x12)*(x12))
-        x15 = (-x10 + ((1/4))*x14 + (-1/8))/(x14 + 1)
-        x16 = x7**2 + (1/4)
-        x17 = x12**2 + (1/4)
-        x18 = x5*(x11/np.sqrt(x8) + x11/np.sqrt(x16) + x15/np.sqrt(x17) + 2/np.sqrt(x5) + x15/np.sqrt(x13))
-        x19 = x0*x18
-        out0[i] = x3*(x1 + 2*np.sqrt((1)*(1) + (x0)*(x0)))
-        out1[i] = x2*(x1 + 2/abs(np.cos(theta)))
-        out2[i] = x19*x3
-        out3[i] = x3*(2*x18*x4 + x5**2*(((1/16))/(np.sqrt(x8)*(x8)) + 2/(np.sqrt(x5)*(x5)) + ((1/16))/(np.sqrt(x17)*(x17)) + ((1/16))/(np.sqrt(x16)*(x16)) + ((1/16))/(np.sqrt(x13)*(x13))))
-        out4[i] = x19*x2
+        s0 = s0_in[i]
+        r = r_in[i]
+        x0 = s0 >= 3.5863018886722142
+        x1 = 6.4307806183469447 * r - 1
+        x2 = 1.7931509443361071 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+        x5 = -x2 * x4
+        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        x7 = _cubic_root(x1, x3, x5, True)
+        out0[i] = (
+            x1 + x6
+            if (
+                (eps > 0.27883876791260265 * x4)
+                if x0
+                else (
+                    eps
+                    > -0.55767753582520529
+                    * x4
+                    * (x7 - 2)
+                    / (12.861561236693889 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            else x6 - 1
+        )
 
 
-@_JIT
-def _perimeter_with_derivatives__n6_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n6_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_phidefault_loop(*flat, *outs)
+def bulk_modulus__n12(eps, s0, r):
+    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n12), compiled."""
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _bulk_modulus__n12_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n6_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n6_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n6_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n6_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n7_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2*x3
-        x5 = x1 + x4
-        x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-        x7 = 0.22252093395631439*x2
-        x8 = 0.97492791218182362*x1
-        x9 = x7 + x8
-        x10 = 0.97492791218182362*x2
-        x11 = 0.22252093395631439*x1
-        x12 = x3*x9
-        x13 = -x10 + x11 + x12
-        x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
-        x15 = 0.62348980185873348*x2
-        x16 = 0.7818314824680298*x1
-        x17 = x15 + x16
-        x18 = 0.7818314824680298*x2
-        x19 = 0.62348980185873348*x1
-        x20 = x17*x3
-        x21 = -x18 + x19 + x20
-        x22 = np.sqrt((x17)*(x17) + (x21)*(x21))
-        x23 = 0.90096886790241915*x2
-        x24 = 0.43388373911755812*x1
-        x25 = x23 + x24
-        x26 = 0.43388373911755812*x2
-        x27 = 0.90096886790241915*x1
-        x28 = x25*x3
-        x29 = -x26 + x27 + x28
-        x30 = np.sqrt((x25)*(x25) + (x29)*(x29))
-        x31 = x7 - x8
-        x32 = -x31
-        x33 = x3*x32
-        x34 = x10 + x11
-        x35 = -x33 + x34
-        x36 = np.sqrt((x31)*(x31) + (x35)*(x35))
-        x37 = x15 - x16
-        x38 = -x37
-        x39 = x3*x38
-        x40 = x18 + x19
-        x41 = -x39 + x40
-        x42 = np.sqrt((x37)*(x37) + (x41)*(x41))
-        x43 = x23 - x24
-        x44 = -x43
-        x45 = x3*x44
-        x46 = x26 + x27
-        x47 = -x45 + x46
-        x48 = np.sqrt((x43)*(x43) + (x47)*(x47))
-        x49 = 0.52458125820643353*ell
-        x50 = x49*(x14 + x22 + x30 + x36 + x42 + x48 + x6)
-        x51 = x0*x49
-        x52 = x3**2
-        x53 = x52 + 1
-        x54 = x2**2
-        x55 = x5**2 + x54
-        x56 = x17**2
-        x57 = x21**2 + x56
-        x58 = 0.62348980185873348*x1 - x18
-        x59 = x44**2
-        x60 = x48 + 1
-        x61 = x47**2 + x59
-        x62 = x32**2
-        x63 = x36 + 1
-        x64 = x35**2 + x62
-        x65 = x9**2
-        x66 = x13**2 + x65
-        x67 = -x10 + x11
-        x68 = x25**2
-        x69 = x29**2 + x68
-        x70 = -x26 + x27
-        x71 = x38**2
-        x72 = x42 + 1
-        x73 = x41**2 + x71
-        x74 = x53*(x54*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x55)*(x6 + 1)) + x56*(-x20*x58 + x22 - 2*x58**2 + 1)/(np.sqrt(x57)*(x22 + 1)) + x59*(x45*x46 - 2*x46**2 + x60)/(x60*np.sqrt(x61)) + x62*(x33*x34 - 2*x34**2 + x63)/(x63*np.sqrt(x64)) + x65*(-x12*x67 + x14 - 2*x67**2 + 1)/(np.sqrt(x66)*(x14 + 1)) + x68*(-x28*x70 + x30 - 2*x70**2 + 1)/(np.sqrt(x69)*(x30 + 1)) + x71*(x39*x40 - 2*x40**2 + x72)/(x72*np.sqrt(x73)))
-        x75 = x3*x74
-        out0[i] = x0*x50
-        out1[i] = x50
-        out2[i] = x51*x75
-        out3[i] = x51*(2*x52*x74 + x53**2*(x17**4/(np.sqrt(x57)*(x57)) + x2**4/(np.sqrt(x55)*(x55)) + x25**4/(np.sqrt(x69)*(x69)) + x32**4/(np.sqrt(x64)*(x64)) + x38**4/(np.sqrt(x73)*(x73)) + x44**4/(np.sqrt(x61)*(x61)) + x9**4/(np.sqrt(x66)*(x66))))
-        out4[i] = x49*x75
+def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4.559014113909555 * np.sqrt(1 - 1 / 24 * kappa)
 
 
-@_JIT
-def _perimeter_with_derivatives__n7_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n7_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n7(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_loop(*flat, *outs)
+def curved_critical_shape_index__order1_n3(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n3), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n3_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n7_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n7_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n7, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n7_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = 0.22252093395631439*np.sqrt((1)*(1) + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)*((x0 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)*((x0 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)*((x0 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)*((x0 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)*((x0 + 4.381286267534823) + 9.6671411668011828e-17))
-        x2 = 0.52458125820643353*ell
-        x3 = x2*(eps + 1)
-        x4 = x0**2
-        x5 = x4 + 1
-        x6 = 0.90096886790241915*x0
-        x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
-        x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-        x9 = np.sqrt((x7)*(x7) + (0.90096886790241915)*(0.90096886790241915))
-        x10 = 0.3909157412340149*x0
-        x11 = 0.22252093395631439*x0
-        x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
-        x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-        x14 = np.sqrt((x12)*(x12) + (0.22252093395631439)*(0.22252093395631439))
-        x15 = 0.21694186955877906*x0
-        x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
-        x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-        x18 = np.sqrt((x16)*(x16) + (0.90096886790241915)*(0.90096886790241915))
-        x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
-        x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-        x21 = np.sqrt((x19)*(x19) + (0.22252093395631439)*(0.22252093395631439))
-        x22 = 0.62348980185873348*x0
-        x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
-        x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-        x25 = np.sqrt((x23)*(x23) + (0.62348980185873348)*(0.62348980185873348))
-        x26 = 0.48746395609091181*x0
-        x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
-        x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-        x29 = np.sqrt((x27)*(x27) + (0.62348980185873348)*(0.62348980185873348))
-        x30 = x5*(0.8117449009293668*((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x8)*(x9 + 1)) + 1/np.sqrt(x5) + 0.38873953302184278*((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x28)*(x29 + 1)) + 0.38873953302184278*((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x24)*(x25 + 1)) + 0.049515566048790434*((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x20)*(x21 + 1)) + 0.8117449009293668*((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x17)*(x18 + 1)) + 0.049515566048790434*((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x13)*(x14 + 1)))
-        x31 = x0*x30
-        out0[i] = x3*(x1 + np.sqrt((1)*(1) + (x0)*(x0)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)*((x0 - 0.48157461880752866) + 2.0566691423264659e-17)))
-        out1[i] = 0.670964613180417*ell*(0.7818314824680298*x1 + 0.90096886790241915*np.sqrt(((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18)*((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18) + (0.7818314824680298)*(0.7818314824680298)) + 0.7818314824680298/abs(np.cos(theta)))
-        out2[i] = x3*x31
-        out3[i] = x3*(2*x30*x4 + x5**2*(0.65892978418482751/(np.sqrt(x8)*(x8)) + x5**((-3/2)) + 0.1511184245340404/(np.sqrt(x28)*(x28)) + 0.1511184245340404/(np.sqrt(x24)*(x24)) + 0.002451791281132128/(np.sqrt(x20)*(x20)) + 0.65892978418482751/(np.sqrt(x17)*(x17)) + 0.002451791281132128/(np.sqrt(x13)*(x13))))
-        out4[i] = x2*x31
+def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4 * np.sqrt(1 - 1 / 18 * kappa)
 
 
-@_JIT
-def _perimeter_with_derivatives__n7_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n7_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_phidefault_loop(*flat, *outs)
+def curved_critical_shape_index__order1_n4(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n4), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n4_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n7_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n7_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n7_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n7_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n8_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1*x2
-        x4 = x0 + x3
-        x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-        x6 = -x0*x2 + x1
-        x7 = np.sqrt((x6)*(x6) + (x0)*(x0))
-        x8 = 0.70710678118654757*x1
-        x9 = 0.70710678118654757*x0
-        x10 = x8 + x9
-        x11 = x10*x2
-        x12 = x11 - x8 + x9
-        x13 = np.sqrt((x10)*(x10) + (x12)*(x12))
-        x14 = x8 - x9
-        x15 = -x14
-        x16 = x10 - x15*x2
-        x17 = np.sqrt((x14)*(x14) + (x16)*(x16))
-        x18 = 0.45508986056222733*ell
-        x19 = x18*(eps + 1)
-        x20 = x2**2
-        x21 = x20 + 1
-        x22 = x1**2
-        x23 = x22 + x4**2
-        x24 = x0**2
-        x25 = x0*x3
-        x26 = x22*(-2*x24 - x25 + x5 + 1)/(x5 + 1)
-        x27 = x24 + x6**2
-        x28 = x7 + 1
-        x29 = x24*(-2*x22 + x25 + x28)/x28
-        x30 = x22 + x4**2
-        x31 = x24 + x6**2
-        x32 = x10**2
-        x33 = x12**2 + x32
-        x34 = x15**2
-        x35 = x11*x15
-        x36 = x32*(x13 - 2*x34 - x35 + 1)/(x13 + 1)
-        x37 = x16**2 + x34
-        x38 = x17 + 1
-        x39 = x34*(-2*x32 + x35 + x38)/x38
-        x40 = x12**2 + x32
-        x41 = x16**2 + x34
-        x42 = x21*(x26/np.sqrt(x30) + x29/np.sqrt(x31) + x36/np.sqrt(x40) + x39/np.sqrt(x41) + x39/np.sqrt(x37) + x36/np.sqrt(x33) + x29/np.sqrt(x27) + x26/np.sqrt(x23))
-        x43 = x2*x42
-        x44 = x1**4
-        x45 = x0**4
-        x46 = x15**4
-        x47 = x10**4
-        out0[i] = x19*(2*x13 + 2*x17 + 2*x5 + 2*x7)
-        out1[i] = 0.91017972112445467*ell*(x13 + x17 + x5 + x7)
-        out2[i] = x19*x43
-        out3[i] = x19*(2*x20*x42 + x21**2*(x46/(np.sqrt(x41)*(x41)) + x47/(np.sqrt(x40)*(x40)) + x46/(np.sqrt(x37)*(x37)) + x47/(np.sqrt(x33)*(x33)) + x45/(np.sqrt(x31)*(x31)) + x44/(np.sqrt(x30)*(x30)) + x45/(np.sqrt(x27)*(x27)) + x44/(np.sqrt(x23)*(x23))))
-        out4[i] = x18*x43
+def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.8119352775338693 * np.sqrt(1 - 0.064139360954859656 * kappa)
 
 
-@_JIT
-def _perimeter_with_derivatives__n8_floor_loop(eps, theta, ell, phi, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-        out1[i] = eps[i] + phi[i]
-        out2[i] = eps[i] + phi[i]
-        out3[i] = eps[i] + phi[i]
-        out4[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n8_calls_floor_loop(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n8(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8), compiled."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_loop(*flat, *outs)
+def curved_critical_shape_index__order1_n5(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n5), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n5_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
-
-
-def perimeter_with_derivatives__n8_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def perimeter_with_derivatives__n8_calls_floor(eps, theta, ell, phi):
-    """Same inputs and outputs as perimeter_with_derivatives__n8, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_calls_floor_loop(*flat, *outs)
-    return outs
+    return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n8_phidefault_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = 0.45508986056222733*ell
-        x2 = x1*(eps + 1)
-        x3 = 2*x0
-        x4 = x0**2
-        x5 = x4 + 2
-        x6 = x4 + 1
-        x7 = 0.70710678118654757*x0
-        x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
-        x9 = x8**2 + (1/2)
-        x10 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x8)*(x8))
-        x11 = ((1/4))*x0
-        x12 = (((1/2))*x10 + x11)/(x10 + 1)
-        x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
-        x14 = x13**2 + (1/2)
-        x15 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x13)*(x13))
-        x16 = (-x11 + ((1/2))*x15)/(x15 + 1)
-        x17 = x8**2 + (1/2)
-        x18 = x13**2 + (1/2)
-        x19 = x6*(x12/np.sqrt(x9) + x12/np.sqrt(x17) + x16/np.sqrt(x18) + 2/np.sqrt(x6) + x16/np.sqrt(x14))
-        x20 = x0*x19
-        out0[i] = x2*(2*np.sqrt((1)*(1) + (x0)*(x0)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 - 1)*(x0 - 1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 + 1)*(x0 + 1)) + 2)
-        out1[i] = 0.64359425290558259*ell*((np.sqrt(-x3 + x5) + np.sqrt(x3 + x5) + 1.4142135623730951/abs(np.cos(theta)) + 1.4142135623730951) - 9.6672933134529135e-17)
-        out2[i] = x2*x20
-        out3[i] = x2*(2*x19*x4 + x6**2*(((1/4))/(np.sqrt(x9)*(x9)) + 2/(np.sqrt(x6)*(x6)) + ((1/4))/(np.sqrt(x18)*(x18)) + ((1/4))/(np.sqrt(x17)*(x17)) + ((1/4))/(np.sqrt(x14)*(x14))))
-        out4[i] = x1*x20
+def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.7224194364083982 * np.sqrt(1 - 5 / 72 * kappa)
 
 
-@_JIT
-def _perimeter_with_derivatives__n8_phidefault_floor_loop(eps, theta, ell, out0, out1, out2, out3, out4):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-        out1[i] = eps[i] + ell[i]
-        out2[i] = eps[i] + ell[i]
-        out3[i] = eps[i] + ell[i]
-        out4[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _perimeter_with_derivatives__n8_phidefault_calls_floor_loop(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        s = np.cos(theta) + np.tan(theta)
-        out0[i] = s
-        out1[i] = s
-        out2[i] = s
-        out3[i] = s
-        out4[i] = s
-
-
-def perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8_phidefault), compiled."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_phidefault_loop(*flat, *outs)
+def curved_critical_shape_index__order1_n6(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n6), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n6_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return tuple(outs)
+    return outs[0]
 
 
-def perimeter_with_derivatives__n8_phidefault_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n8_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_phidefault_floor_loop(*flat, *outs)
-    return outs
+@_JIT
+def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6720688074450352 * np.sqrt(1 - 0.072874716718298149 * kappa)
 
 
-def perimeter_with_derivatives__n8_phidefault_calls_floor(eps, theta, ell):
-    """Same inputs and outputs as perimeter_with_derivatives__n8_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
+def curved_critical_shape_index__order1_n7(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n7), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n7_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6407188844978187 * np.sqrt(1 - 0.075197410588515215 * kappa)
+
+
+def curved_critical_shape_index__order1_n8(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n8), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order1_n8_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4.559014113909555 * np.sqrt((1 / 1200) * kappa**2 - 1 / 24 * kappa + 1)
+
+
+def curved_critical_shape_index__order2_n3(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n3), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n3_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4 * np.sqrt((7 / 5400) * kappa**2 - 1 / 18 * kappa + 1)
+
+
+def curved_critical_shape_index__order2_n4(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n4), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n4_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.8119352775338693 * np.sqrt(
+            0.0016750157355323587 * kappa**2 - 0.064139360954859656 * kappa + 1
+        )
+
+
+def curved_critical_shape_index__order2_n5(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n5), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n5_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.7224194364083982 * np.sqrt((7 / 3600) * kappa**2 - 5 / 72 * kappa + 1)
+
+
+def curved_critical_shape_index__order2_n6(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n6), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n6_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6720688074450352 * np.sqrt(
+            0.0021330403476289049 * kappa**2 - 0.072874716718298149 * kappa + 1
+        )
+
+
+def curved_critical_shape_index__order2_n7(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n7), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n7_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6407188844978187 * np.sqrt(
+            0.0022671556827998677 * kappa**2 - 0.075197410588515215 * kappa + 1
+        )
+
+
+def curved_critical_shape_index__order2_n8(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n8), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order2_n8_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4.559014113909555 * np.sqrt(
+            -29 / 2822400 * kappa**3 + (1 / 1200) * kappa**2 - 1 / 24 * kappa + 1
+        )
+
+
+def curved_critical_shape_index__order3_n3(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n3), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n3_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4 * np.sqrt(-1 / 58800 * kappa**3 + (7 / 5400) * kappa**2 - 1 / 18 * kappa + 1)
+
+
+def curved_critical_shape_index__order3_n4(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n4), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n4_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.8119352775338693 * np.sqrt(
+            -2.3866454001912519e-05 * kappa**3
+            + 0.0016750157355323587 * kappa**2
+            - 0.064139360954859656 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order3_n5(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n5), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n5_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.7224194364083982 * np.sqrt(
+            -83 / 2822400 * kappa**3 + (7 / 3600) * kappa**2 - 5 / 72 * kappa + 1
+        )
+
+
+def curved_critical_shape_index__order3_n6(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n6), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n6_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6720688074450352 * np.sqrt(
+            -3.3588483499397912e-05 * kappa**3
+            + 0.0021330403476289049 * kappa**2
+            - 0.072874716718298149 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order3_n7(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n7), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n7_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6407188844978187 * np.sqrt(
+            -3.6705633413565287e-05 * kappa**3
+            + 0.0022671556827998677 * kappa**2
+            - 0.075197410588515215 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order3_n8(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n8), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order3_n8_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4.559014113909555 * np.sqrt(
+            (11 / 127008000) * kappa**4
+            - 29 / 2822400 * kappa**3
+            + (1 / 1200) * kappa**2
+            - 1 / 24 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n3(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n3), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n3_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 4 * np.sqrt(
+            (83 / 571536000) * kappa**4
+            - 1 / 58800 * kappa**3
+            + (7 / 5400) * kappa**2
+            - 1 / 18 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n4(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n4), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n4_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.8119352775338693 * np.sqrt(
+            2.1551796313464254e-07 * kappa**4
+            - 2.3866454001912519e-05 * kappa**3
+            + 0.0016750157355323587 * kappa**2
+            - 0.064139360954859656 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n5(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n5), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n5_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.7224194364083982 * np.sqrt(
+            (319 / 1143072000) * kappa**4
+            - 83 / 2822400 * kappa**3
+            + (7 / 3600) * kappa**2
+            - 5 / 72 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n6(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n6), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n6_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6720688074450352 * np.sqrt(
+            3.3052520529366178e-07 * kappa**4
+            - 3.3588483499397912e-05 * kappa**3
+            + 0.0021330403476289049 * kappa**2
+            - 0.072874716718298149 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n7(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n7), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n7_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
+    for i in range(kappa_in.shape[0]):
+        kappa = kappa_in[i]
+        out0[i] = 3.6407188844978187 * np.sqrt(
+            3.7067273757451095e-07 * kappa**4
+            - 3.6705633413565287e-05 * kappa**3
+            + 0.0022671556827998677 * kappa**2
+            - 0.075197410588515215 * kappa
+            + 1
+        )
+
+
+def curved_critical_shape_index__order4_n8(kappa):
+    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n8), compiled."""
+    shape, flat = _prepare(kappa)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    _curved_critical_shape_index__order4_n8_loop(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
 
 
 @_JIT
@@ -1241,32 +923,23 @@ def _energy__n3_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        x4 = 0.8660254037844386*x1
-        x5 = ((1/2))*x2
+        x4 = 0.8660254037844386 * x1
+        x5 = (1 / 2) * x2
         x6 = x4 + x5
-        x7 = 0.8660254037844386*x2
-        x8 = ((1/2))*x1
+        x7 = 0.8660254037844386 * x2
+        x8 = (1 / 2) * x1
         x9 = -x4 + x5
-        out0[i] = ((1/2))*r*(1.5196713713031851*ell*x0*(np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x9)*(x9) + (x3*x9 + x7 + x8)*(x3*x9 + x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n3_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n3_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            1.5196713713031851
+            * ell
+            * x0
+            * (
+                math.sqrt((x6) * (x6) + (x3 * x6 - x7 + x8) * (x3 * x6 - x7 + x8))
+                + math.sqrt((x9) * (x9) + (x3 * x9 + x7 + x8) * (x3 * x9 + x7 + x8))
+                + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n3(eps, theta, s0, r, ell, phi):
@@ -1276,23 +949,6 @@ def energy__n3(eps, theta, s0, r, ell, phi):
     _energy__n3_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n3_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n3_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n3, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1305,25 +961,27 @@ def _energy__n3_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
-        out0[i] = ((1/2))*r*(1.5196713713031851*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + ((1/2))*np.sqrt((1)*(1) + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)*((x1 - 1.7320508075688772) - 1.0035084221806903e-16)) + ((1/2))*np.sqrt((1)*(1) + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)*((x1 + 1.7320508075688772) + 1.0035084221806903e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n3_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n3_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            1.5196713713031851
+            * ell
+            * x0
+            * (
+                math.sqrt((1) * (1) + (x1) * (x1))
+                + (1 / 2)
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+                    * ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+                )
+                + (1 / 2)
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+                    * ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+                )
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n3_phidefault(eps, theta, s0, r, ell):
@@ -1333,23 +991,6 @@ def energy__n3_phidefault(eps, theta, s0, r, ell):
     _energy__n3_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n3_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n3_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n3_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n3_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1365,26 +1006,15 @@ def _energy__n4_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        out0[i] = ((1/2))*r*(ell*x0*(2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2)) + 2*np.sqrt((x1*x3 - x2)*(x1*x3 - x2) + (x1)*(x1))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n4_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n4_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            ell
+            * x0
+            * (
+                2 * math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+                + 2 * math.sqrt((x1 * x3 - x2) * (x1 * x3 - x2) + (x1) * (x1))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n4(eps, theta, s0, r, ell, phi):
@@ -1396,23 +1026,6 @@ def energy__n4(eps, theta, s0, r, ell, phi):
     return outs[0]
 
 
-def energy__n4_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n4_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n4, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _energy__n4_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
     for i in range(eps_in.shape[0]):
@@ -1422,25 +1035,9 @@ def _energy__n4_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         r = r_in[i]
         ell = ell_in[i]
         x0 = eps + 1
-        out0[i] = ((1/2))*r*(ell*x0*(2*np.sqrt((1)*(1) + (np.tan(theta))*(np.tan(theta))) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n4_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n4_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            ell * x0 * (2 * math.sqrt((1) * (1) + (np.tan(theta)) * (np.tan(theta))) + 2) - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n4_phidefault(eps, theta, s0, r, ell):
@@ -1450,23 +1047,6 @@ def energy__n4_phidefault(eps, theta, s0, r, ell):
     _energy__n4_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n4_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n4_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n4_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n4_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1482,38 +1062,31 @@ def _energy__n5_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        x4 = 0.30901699437494745*x2
-        x5 = 0.95105651629515353*x1
+        x4 = 0.30901699437494745 * x2
+        x5 = 0.95105651629515353 * x1
         x6 = x4 + x5
-        x7 = 0.95105651629515353*x2
-        x8 = 0.30901699437494745*x1
-        x9 = 0.80901699437494745*x2
-        x10 = 0.58778525229247314*x1
+        x7 = 0.95105651629515353 * x2
+        x8 = 0.30901699437494745 * x1
+        x9 = 0.80901699437494745 * x2
+        x10 = 0.58778525229247314 * x1
         x11 = x10 + x9
-        x12 = 0.58778525229247314*x2
-        x13 = 0.80901699437494745*x1
+        x12 = 0.58778525229247314 * x2
+        x13 = 0.80901699437494745 * x1
         x14 = x4 - x5
         x15 = -x10 + x9
-        out0[i] = ((1/2))*r*(0.76238705550677388*ell*x0*(np.sqrt((x11)*(x11) + (x11*x3 - x12 + x13)*(x11*x3 - x12 + x13)) + np.sqrt((x14)*(x14) + (x14*x3 + x7 + x8)*(x14*x3 + x7 + x8)) + np.sqrt((x15)*(x15) + (x12 + x13 + x15*x3)*(x12 + x13 + x15*x3)) + np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n5_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n5_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.76238705550677388
+            * ell
+            * x0
+            * (
+                math.sqrt((x11) * (x11) + (x11 * x3 - x12 + x13) * (x11 * x3 - x12 + x13))
+                + math.sqrt((x14) * (x14) + (x14 * x3 + x7 + x8) * (x14 * x3 + x7 + x8))
+                + math.sqrt((x15) * (x15) + (x12 + x13 + x15 * x3) * (x12 + x13 + x15 * x3))
+                + math.sqrt((x6) * (x6) + (x3 * x6 - x7 + x8) * (x3 * x6 - x7 + x8))
+                + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n5(eps, theta, s0, r, ell, phi):
@@ -1523,23 +1096,6 @@ def energy__n5(eps, theta, s0, r, ell, phi):
     _energy__n5_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n5_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n5_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n5, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1552,25 +1108,39 @@ def _energy__n5_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
-        out0[i] = ((1/2))*r*(0.76238705550677388*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x1 - 3.0776835371752536) + 1.5604510480123677e-16)*((x1 - 3.0776835371752536) + 1.5604510480123677e-16)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x1 - 0.7265425280053609) + 1.3283798985961028e-17)*((x1 - 0.7265425280053609) + 1.3283798985961028e-17)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x1 + 0.7265425280053609) - 1.3283798985961028e-17)*((x1 + 0.7265425280053609) - 1.3283798985961028e-17)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x1 + 3.0776835371752536) - 1.5604510480123677e-16)*((x1 + 3.0776835371752536) - 1.5604510480123677e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n5_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n5_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.76238705550677388
+            * ell
+            * x0
+            * (
+                math.sqrt((1) * (1) + (x1) * (x1))
+                + 0.30901699437494745
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+                    * ((x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+                )
+                + 0.80901699437494745
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+                    * ((x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+                )
+                + 0.80901699437494745
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+                    * ((x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+                )
+                + 0.30901699437494745
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 3.0776835371752536) - 1.5604510480123677e-16)
+                    * ((x1 + 3.0776835371752536) - 1.5604510480123677e-16)
+                )
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n5_phidefault(eps, theta, s0, r, ell):
@@ -1580,23 +1150,6 @@ def energy__n5_phidefault(eps, theta, s0, r, ell):
     _energy__n5_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n5_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n5_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n5_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n5_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1612,32 +1165,23 @@ def _energy__n6_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        x4 = 0.8660254037844386*x1
-        x5 = ((1/2))*x2
+        x4 = 0.8660254037844386 * x1
+        x5 = (1 / 2) * x2
         x6 = x4 + x5
-        x7 = 0.8660254037844386*x2
-        x8 = ((1/2))*x1
+        x7 = 0.8660254037844386 * x2
+        x8 = (1 / 2) * x1
         x9 = -x4 + x5
-        out0[i] = ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + 2*np.sqrt((x9)*(x9) + (x3*x9 + x7 + x8)*(x3*x9 + x7 + x8)) + 2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n6_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n6_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.62040323940139974
+            * ell
+            * x0
+            * (
+                2 * math.sqrt((x6) * (x6) + (x3 * x6 - x7 + x8) * (x3 * x6 - x7 + x8))
+                + 2 * math.sqrt((x9) * (x9) + (x3 * x9 + x7 + x8) * (x3 * x9 + x7 + x8))
+                + 2 * math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n6(eps, theta, s0, r, ell, phi):
@@ -1647,23 +1191,6 @@ def energy__n6(eps, theta, s0, r, ell, phi):
     _energy__n6_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n6_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n6_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n6, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1676,25 +1203,25 @@ def _energy__n6_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
-        out0[i] = ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.sqrt((1)*(1) + (x1)*(x1)) + np.sqrt((1)*(1) + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)*((x1 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)*((x1 + 1.7320508075688772) + 1.0035084221806903e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n6_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n6_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.62040323940139974
+            * ell
+            * x0
+            * (
+                2 * math.sqrt((1) * (1) + (x1) * (x1))
+                + math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+                    * ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+                )
+                + math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+                    * ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+                )
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n6_phidefault(eps, theta, s0, r, ell):
@@ -1704,23 +1231,6 @@ def energy__n6_phidefault(eps, theta, s0, r, ell):
     _energy__n6_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n6_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n6_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n6_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n6_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1736,44 +1246,39 @@ def _energy__n7_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        x4 = 0.22252093395631439*x2
-        x5 = 0.97492791218182362*x1
+        x4 = 0.22252093395631439 * x2
+        x5 = 0.97492791218182362 * x1
         x6 = x4 + x5
-        x7 = 0.97492791218182362*x2
-        x8 = 0.22252093395631439*x1
-        x9 = 0.62348980185873348*x2
-        x10 = 0.7818314824680298*x1
+        x7 = 0.97492791218182362 * x2
+        x8 = 0.22252093395631439 * x1
+        x9 = 0.62348980185873348 * x2
+        x10 = 0.7818314824680298 * x1
         x11 = x10 + x9
-        x12 = 0.7818314824680298*x2
-        x13 = 0.62348980185873348*x1
-        x14 = 0.90096886790241915*x2
-        x15 = 0.43388373911755812*x1
+        x12 = 0.7818314824680298 * x2
+        x13 = 0.62348980185873348 * x1
+        x14 = 0.90096886790241915 * x2
+        x15 = 0.43388373911755812 * x1
         x16 = x14 + x15
-        x17 = 0.43388373911755812*x2
-        x18 = 0.90096886790241915*x1
+        x17 = 0.43388373911755812 * x2
+        x18 = 0.90096886790241915 * x1
         x19 = x4 - x5
         x20 = -x10 + x9
         x21 = x14 - x15
-        out0[i] = ((1/2))*r*(0.52458125820643353*ell*x0*(np.sqrt((x11)*(x11) + (x11*x3 - x12 + x13)*(x11*x3 - x12 + x13)) + np.sqrt((x16)*(x16) + (x16*x3 - x17 + x18)*(x16*x3 - x17 + x18)) + np.sqrt((x19)*(x19) + (x19*x3 + x7 + x8)*(x19*x3 + x7 + x8)) + np.sqrt((x20)*(x20) + (x12 + x13 + x20*x3)*(x12 + x13 + x20*x3)) + np.sqrt((x21)*(x21) + (x17 + x18 + x21*x3)*(x17 + x18 + x21*x3)) + np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n7_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n7_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.52458125820643353
+            * ell
+            * x0
+            * (
+                math.sqrt((x11) * (x11) + (x11 * x3 - x12 + x13) * (x11 * x3 - x12 + x13))
+                + math.sqrt((x16) * (x16) + (x16 * x3 - x17 + x18) * (x16 * x3 - x17 + x18))
+                + math.sqrt((x19) * (x19) + (x19 * x3 + x7 + x8) * (x19 * x3 + x7 + x8))
+                + math.sqrt((x20) * (x20) + (x12 + x13 + x20 * x3) * (x12 + x13 + x20 * x3))
+                + math.sqrt((x21) * (x21) + (x17 + x18 + x21 * x3) * (x17 + x18 + x21 * x3))
+                + math.sqrt((x6) * (x6) + (x3 * x6 - x7 + x8) * (x3 * x6 - x7 + x8))
+                + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n7(eps, theta, s0, r, ell, phi):
@@ -1783,23 +1288,6 @@ def energy__n7(eps, theta, s0, r, ell, phi):
     _energy__n7_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n7_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n7_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n7, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1812,25 +1300,51 @@ def _energy__n7_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
-        out0[i] = ((1/2))*r*(0.52458125820643353*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x1 - 4.381286267534823) - 9.6671411668011828e-17)*((x1 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x1 - 1.2539603376627038) - 7.6374130217680354e-17)*((x1 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x1 - 0.48157461880752866) + 2.0566691423264659e-17)*((x1 - 0.48157461880752866) + 2.0566691423264659e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x1 + 0.48157461880752866) - 2.0566691423264659e-17)*((x1 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x1 + 1.2539603376627038) + 7.6374130217680354e-17)*((x1 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x1 + 4.381286267534823) + 9.6671411668011828e-17)*((x1 + 4.381286267534823) + 9.6671411668011828e-17))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n7_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n7_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.52458125820643353
+            * ell
+            * x0
+            * (
+                math.sqrt((1) * (1) + (x1) * (x1))
+                + 0.22252093395631439
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 4.381286267534823) - 9.6671411668011828e-17)
+                    * ((x1 - 4.381286267534823) - 9.6671411668011828e-17)
+                )
+                + 0.62348980185873348
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+                    * ((x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+                )
+                + 0.90096886790241915
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+                    * ((x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+                )
+                + 0.90096886790241915
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+                    * ((x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+                )
+                + 0.62348980185873348
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+                    * ((x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+                )
+                + 0.22252093395631439
+                * math.sqrt(
+                    (1) * (1)
+                    + ((x1 + 4.381286267534823) + 9.6671411668011828e-17)
+                    * ((x1 + 4.381286267534823) + 9.6671411668011828e-17)
+                )
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n7_phidefault(eps, theta, s0, r, ell):
@@ -1840,23 +1354,6 @@ def energy__n7_phidefault(eps, theta, s0, r, ell):
     _energy__n7_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n7_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n7_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n7_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n7_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1872,30 +1369,22 @@ def _energy__n8_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
         x1 = np.cos(phi)
         x2 = np.sin(phi)
         x3 = np.tan(theta)
-        x4 = 0.70710678118654757*x2
-        x5 = 0.70710678118654757*x1
+        x4 = 0.70710678118654757 * x2
+        x5 = 0.70710678118654757 * x1
         x6 = x4 + x5
         x7 = x4 - x5
-        out0[i] = ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.sqrt((x6)*(x6) + (x3*x6 - x4 + x5)*(x3*x6 - x4 + x5)) + 2*np.sqrt((x7)*(x7) + (x3*x7 + x6)*(x3*x7 + x6)) + 2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2)) + 2*np.sqrt((x1*x3 - x2)*(x1*x3 - x2) + (x1)*(x1))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n8_floor_loop(eps, theta, s0, r, ell, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _energy__n8_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        s = np.sin(phi) + np.cos(phi) + np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.45508986056222733
+            * ell
+            * x0
+            * (
+                2 * math.sqrt((x6) * (x6) + (x3 * x6 - x4 + x5) * (x3 * x6 - x4 + x5))
+                + 2 * math.sqrt((x7) * (x7) + (x3 * x7 + x6) * (x3 * x7 + x6))
+                + 2 * math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
+                + 2 * math.sqrt((x1 * x3 - x2) * (x1 * x3 - x2) + (x1) * (x1))
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n8(eps, theta, s0, r, ell, phi):
@@ -1905,23 +1394,6 @@ def energy__n8(eps, theta, s0, r, ell, phi):
     _energy__n8_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
-
-
-def energy__n8_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n8_calls_floor(eps, theta, s0, r, ell, phi):
-    """Same inputs and outputs as energy__n8, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_calls_floor_loop(*flat, *outs)
-    return outs
 
 
 @_JIT
@@ -1934,25 +1406,18 @@ def _energy__n8_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
-        out0[i] = ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.sqrt((1)*(1) + (x1)*(x1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x1 - 1)*(x1 - 1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x1 + 1)*(x1 + 1)) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
-
-
-@_JIT
-def _energy__n8_phidefault_floor_loop(eps, theta, s0, r, ell, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + ell[i]
-
-
-@_JIT
-def _energy__n8_phidefault_calls_floor_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        s = np.tan(theta)
-        out0[i] = s
+        out0[i] = (1 / 2) * r * (
+            0.45508986056222733
+            * ell
+            * x0
+            * (
+                2 * math.sqrt((1) * (1) + (x1) * (x1))
+                + 1.4142135623730951 * math.sqrt((1) * (1) + (x1 - 1) * (x1 - 1))
+                + 1.4142135623730951 * math.sqrt((1) * (1) + (x1 + 1) * (x1 + 1))
+                + 2
+            )
+            - s0
+        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def energy__n8_phidefault(eps, theta, s0, r, ell):
@@ -1964,495 +1429,6 @@ def energy__n8_phidefault(eps, theta, s0, r, ell):
     return outs[0]
 
 
-def energy__n8_phidefault_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n8_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def energy__n8_phidefault_calls_floor(eps, theta, s0, r, ell):
-    """Same inputs and outputs as energy__n8_phidefault, only its library calls (1): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, theta, s0, r, ell)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 4.559014113909555)
-        x1 = 10.392304845413264*r - 1
-        x2 = 2.2795070569547775*r
-        x3 = -s0*x2
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.2193456688254154*x4) if x0 else (eps > -0.43869133765083079*x4*(x7 - 2)/(20.784609690826528*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n3_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n3_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
-        out0[i] = s
-
-
-def bulk_modulus__n3(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n3), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n3_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n3_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n3_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n3, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n3_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n4_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 4)
-        x1 = 8*r - 1
-        x2 = 2*r
-        x3 = -s0*x2
-        x4 = s0 - 4
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > ((1/4))*s0 - 1) if x0 else (eps > -(1/2)*x4*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n4_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n4_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
-        out0[i] = s
-
-
-def bulk_modulus__n4(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n4), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n4_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n4_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n4_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n4, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.8119352775338693)
-        x1 = 7.2654252800536092*r - 1
-        x2 = 1.9059676387669346*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.26233393990019416*x4) if x0 else (eps > -0.52466787980038831*x4*(x7 - 2)/(14.530850560107218*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n5_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n5_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
-        out0[i] = s
-
-
-def bulk_modulus__n5(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n5), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n5_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n5_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n5_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n5, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n5_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.7224194364083982)
-        x1 = 6.9282032302755088*r - 1
-        x2 = 1.8612097182041991*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.2686424829558855*x4) if x0 else (eps > -0.537284965911771*x4*(x7 - 2)/(13.856406460551018*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n6_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n6_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
-        out0[i] = s
-
-
-def bulk_modulus__n6(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n6), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n6_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n6_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n6_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n6, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n6_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.6720688074450352)
-        x1 = 6.7420446633054008*r - 1
-        x2 = 1.8360344037225176*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.27232605172662422*x4) if x0 else (eps > -0.54465210345324844*x4*(x7 - 2)/(13.484089326610802*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n7_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n7_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
-        out0[i] = s
-
-
-def bulk_modulus__n7(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n7), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n7_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n7_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n7_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n7, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n7_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.6407188844978187)
-        x1 = 6.6274169979695206*r - 1
-        x2 = 1.8203594422489093*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.27467102836695251*x4) if x0 else (eps > -0.54934205673390502*x4*(x7 - 2)/(13.254833995939041*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n8_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n8_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
-        out0[i] = s
-
-
-def bulk_modulus__n8(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n8), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n8_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n8_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n8_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n8, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n8_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.6051058027908494)
-        x1 = 6.4983939246581262*r - 1
-        x2 = 1.8025529013954247*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.27738436947560929*x4) if x0 else (eps > -0.55476873895121859*x4*(x7 - 2)/(12.996787849316252*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n10_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n10_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
-        out0[i] = s
-
-
-def bulk_modulus__n10(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n10), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n10_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n10_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n10, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n10_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n10_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n10, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n10_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = (s0 >= 3.5863018886722142)
-        x1 = 6.4307806183469447*r - 1
-        x2 = 1.7931509443361071*r
-        x3 = -s0*x2
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2*x4
-        x6 = 3*(eps + 1)**2*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (x1 + x6 if ((eps > 0.27883876791260265*x4) if x0 else (eps > -0.55767753582520529*x4*(x7 - 2)/(12.861561236693889*r + 2*x7**2 - 6*x7 + 4))) else x6 - 1)
-
-
-@_JIT
-def _bulk_modulus__n12_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _bulk_modulus__n12_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
-        out0[i] = s
-
-
-def bulk_modulus__n12(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n12), compiled."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n12_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def bulk_modulus__n12_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n12, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n12_floor_loop(*flat, *outs)
-    return outs
-
-
-def bulk_modulus__n12_calls_floor(eps, s0, r):
-    """Same inputs and outputs as bulk_modulus__n12, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n12_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -2460,31 +1436,31 @@ def _landau_alpha__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 4.559014113909555)
-        x1 = 10.392304845413264*r - 1
-        x2 = 2.2795070569547775*r
-        x3 = -s0*x2
+        x0 = s0 >= 4.559014113909555
+        x1 = 10.392304845413264 * r - 1
+        x2 = 2.2795070569547775 * r
+        x3 = -s0 * x2
+        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 7.794228634059948*r*(eps + 1)*(eps - (0.2193456688254154*x4 if x0 else -0.43869133765083079*x4*(x6 - 2)/(20.784609690826528*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n3_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n3_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
-        out0[i] = s
+        out0[i] = (
+            7.794228634059948
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.2193456688254154 * x4
+                    if x0
+                    else -0.43869133765083079
+                    * x4
+                    * (x6 - 2)
+                    / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n3(eps, s0, r, phi):
@@ -2496,53 +1472,37 @@ def landau_alpha__n3(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n3_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n3_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n3, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 4.559014113909555)
-        x1 = 10.392304845413264*r - 1
-        x2 = 2.2795070569547775*r
-        x3 = -s0*x2
+        x0 = s0 >= 4.559014113909555
+        x1 = 10.392304845413264 * r - 1
+        x2 = 2.2795070569547775 * r
+        x3 = -s0 * x2
+        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 7.794228634059948*r*(eps + 1)*(eps - (0.2193456688254154*x4 if x0 else -0.43869133765083079*x4*(x6 - 2)/(20.784609690826528*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n3_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n3_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
-        out0[i] = s
+        out0[i] = (
+            7.794228634059948
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.2193456688254154 * x4
+                    if x0
+                    else -0.43869133765083079
+                    * x4
+                    * (x6 - 2)
+                    / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n3_phidefault(eps, s0, r):
@@ -2554,23 +1514,6 @@ def landau_alpha__n3_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n3_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n3_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n3_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n3_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -2578,31 +1521,27 @@ def _landau_alpha__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 4)
+        x0 = s0 >= 4
         x1 = s0 - 4
-        x2 = 8*r - 1
-        x3 = 2*r
-        x4 = -s0*x3
-        x5 = -x1*x3
+        x2 = 8 * r - 1
+        x3 = 2 * r
+        x4 = -s0 * x3
+        x5 = -x1 * x3
         x6 = _cubic_root(x2, x4, x5, True)
-        out0[i] = x3*(eps + 1)*(eps - (((1/4))*s0 - 1 if x0 else -(1/2)*x1*(x6 - 2)/(16*r + 2*x6**2 - 6*x6 + 4)))*(np.cos(4*phi) + 3)*(1 if x0 else _cubic_root(x2, x4, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n4_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n4_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = np.cos(4*phi) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
-        out0[i] = s
+        out0[i] = (
+            x3
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    (1 / 4) * s0 - 1
+                    if x0
+                    else -1 / 2 * x1 * (x6 - 2) / (16 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (np.cos(4 * phi) + 3)
+            * (1 if x0 else _cubic_root(x2, x4, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n4(eps, s0, r, phi):
@@ -2614,54 +1553,33 @@ def landau_alpha__n4(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n4_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n4_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n4, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 4)
+        x0 = s0 >= 4
         x1 = s0 - 4
-        x2 = 8*r
+        x2 = 8 * r
         x3 = x2 - 1
-        x4 = 2*r
-        x5 = -s0*x4
-        x6 = -x1*x4
+        x4 = 2 * r
+        x5 = -s0 * x4
+        x6 = -x1 * x4
         x7 = _cubic_root(x3, x5, x6, True)
-        out0[i] = x2*(eps + 1)*(eps - (((1/4))*s0 - 1 if x0 else -(1/2)*x1*(x7 - 2)/(16*r + 2*x7**2 - 6*x7 + 4)))*(1 if x0 else _cubic_root(x3, x5, x6, False)**2)
-
-
-@_JIT
-def _landau_alpha__n4_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n4_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
-        out0[i] = s
+        out0[i] = (
+            x2
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    (1 / 4) * s0 - 1
+                    if x0
+                    else -1 / 2 * x1 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x3, x5, x6, False) ** 2)
+        )
 
 
 def landau_alpha__n4_phidefault(eps, s0, r):
@@ -2673,23 +1591,6 @@ def landau_alpha__n4_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n4_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n4_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n4_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n4_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -2697,31 +1598,31 @@ def _landau_alpha__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.8119352775338693)
-        x1 = 7.2654252800536092*r - 1
-        x2 = 1.9059676387669346*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.8119352775338693
+        x1 = 7.2654252800536092 * r - 1
+        x2 = 1.9059676387669346 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.4490689600402069*r*(eps + 1)*(eps - (0.26233393990019416*x4 if x0 else -0.52466787980038831*x4*(x6 - 2)/(14.530850560107218*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n5_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n5_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
-        out0[i] = s
+        out0[i] = (
+            5.4490689600402069
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.26233393990019416 * x4
+                    if x0
+                    else -0.52466787980038831
+                    * x4
+                    * (x6 - 2)
+                    / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n5(eps, s0, r, phi):
@@ -2733,53 +1634,37 @@ def landau_alpha__n5(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n5_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n5_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n5, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.8119352775338693)
-        x1 = 7.2654252800536092*r - 1
-        x2 = 1.9059676387669346*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.8119352775338693
+        x1 = 7.2654252800536092 * r - 1
+        x2 = 1.9059676387669346 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.4490689600402069*r*(eps + 1)*(eps - (0.26233393990019416*x4 if x0 else -0.52466787980038831*x4*(x6 - 2)/(14.530850560107218*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n5_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n5_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
-        out0[i] = s
+        out0[i] = (
+            5.4490689600402069
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.26233393990019416 * x4
+                    if x0
+                    else -0.52466787980038831
+                    * x4
+                    * (x6 - 2)
+                    / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n5_phidefault(eps, s0, r):
@@ -2791,23 +1676,6 @@ def landau_alpha__n5_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n5_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n5_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n5_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n5_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -2815,31 +1683,31 @@ def _landau_alpha__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.7224194364083982)
-        x1 = 6.9282032302755088*r - 1
-        x2 = 1.8612097182041991*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.7224194364083982
+        x1 = 6.9282032302755088 * r - 1
+        x2 = 1.8612097182041991 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.196152422706632*r*(eps + 1)*(eps - (0.2686424829558855*x4 if x0 else -0.537284965911771*x4*(x6 - 2)/(13.856406460551018*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n6_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n6_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
-        out0[i] = s
+        out0[i] = (
+            5.196152422706632
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.2686424829558855 * x4
+                    if x0
+                    else -0.537284965911771
+                    * x4
+                    * (x6 - 2)
+                    / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n6(eps, s0, r, phi):
@@ -2851,53 +1719,37 @@ def landau_alpha__n6(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n6_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n6_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n6, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.7224194364083982)
-        x1 = 6.9282032302755088*r - 1
-        x2 = 1.8612097182041991*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.7224194364083982
+        x1 = 6.9282032302755088 * r - 1
+        x2 = 1.8612097182041991 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.196152422706632*r*(eps + 1)*(eps - (0.2686424829558855*x4 if x0 else -0.537284965911771*x4*(x6 - 2)/(13.856406460551018*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n6_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n6_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
-        out0[i] = s
+        out0[i] = (
+            5.196152422706632
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.2686424829558855 * x4
+                    if x0
+                    else -0.537284965911771
+                    * x4
+                    * (x6 - 2)
+                    / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n6_phidefault(eps, s0, r):
@@ -2909,23 +1761,6 @@ def landau_alpha__n6_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n6_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n6_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n6_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n6_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -2933,31 +1768,31 @@ def _landau_alpha__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6720688074450352)
-        x1 = 6.7420446633054008*r - 1
-        x2 = 1.8360344037225176*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6720688074450352
+        x1 = 6.7420446633054008 * r - 1
+        x2 = 1.8360344037225176 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.0565334974790508*r*(eps + 1)*(eps - (0.27232605172662422*x4 if x0 else -0.54465210345324844*x4*(x6 - 2)/(13.484089326610802*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n7_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n7_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
-        out0[i] = s
+        out0[i] = (
+            5.0565334974790508
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27232605172662422 * x4
+                    if x0
+                    else -0.54465210345324844
+                    * x4
+                    * (x6 - 2)
+                    / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n7(eps, s0, r, phi):
@@ -2969,53 +1804,37 @@ def landau_alpha__n7(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n7_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n7_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n7, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6720688074450352)
-        x1 = 6.7420446633054008*r - 1
-        x2 = 1.8360344037225176*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6720688074450352
+        x1 = 6.7420446633054008 * r - 1
+        x2 = 1.8360344037225176 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 5.0565334974790508*r*(eps + 1)*(eps - (0.27232605172662422*x4 if x0 else -0.54465210345324844*x4*(x6 - 2)/(13.484089326610802*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n7_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n7_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
-        out0[i] = s
+        out0[i] = (
+            5.0565334974790508
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27232605172662422 * x4
+                    if x0
+                    else -0.54465210345324844
+                    * x4
+                    * (x6 - 2)
+                    / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n7_phidefault(eps, s0, r):
@@ -3027,23 +1846,6 @@ def landau_alpha__n7_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n7_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n7_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n7_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n7_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3051,31 +1853,31 @@ def _landau_alpha__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6407188844978187)
-        x1 = 6.6274169979695206*r - 1
-        x2 = 1.8203594422489093*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6407188844978187
+        x1 = 6.6274169979695206 * r - 1
+        x2 = 1.8203594422489093 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.9705627484771409*r*(eps + 1)*(eps - (0.27467102836695251*x4 if x0 else -0.54934205673390502*x4*(x6 - 2)/(13.254833995939041*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n8_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n8_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
-        out0[i] = s
+        out0[i] = (
+            4.9705627484771409
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27467102836695251 * x4
+                    if x0
+                    else -0.54934205673390502
+                    * x4
+                    * (x6 - 2)
+                    / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n8(eps, s0, r, phi):
@@ -3087,53 +1889,37 @@ def landau_alpha__n8(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n8_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n8_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n8, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6407188844978187)
-        x1 = 6.6274169979695206*r - 1
-        x2 = 1.8203594422489093*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6407188844978187
+        x1 = 6.6274169979695206 * r - 1
+        x2 = 1.8203594422489093 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.9705627484771409*r*(eps + 1)*(eps - (0.27467102836695251*x4 if x0 else -0.54934205673390502*x4*(x6 - 2)/(13.254833995939041*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n8_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n8_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
-        out0[i] = s
+        out0[i] = (
+            4.9705627484771409
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27467102836695251 * x4
+                    if x0
+                    else -0.54934205673390502
+                    * x4
+                    * (x6 - 2)
+                    / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n8_phidefault(eps, s0, r):
@@ -3145,23 +1931,6 @@ def landau_alpha__n8_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n8_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n8_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n8_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n8_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3169,31 +1938,31 @@ def _landau_alpha__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6051058027908494)
-        x1 = 6.4983939246581262*r - 1
-        x2 = 1.8025529013954247*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6051058027908494
+        x1 = 6.4983939246581262 * r - 1
+        x2 = 1.8025529013954247 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.8737954434935951*r*(eps + 1)*(eps - (0.27738436947560929*x4 if x0 else -0.55476873895121859*x4*(x6 - 2)/(12.996787849316252*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n10_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n10_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
-        out0[i] = s
+        out0[i] = (
+            4.8737954434935951
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27738436947560929 * x4
+                    if x0
+                    else -0.55476873895121859
+                    * x4
+                    * (x6 - 2)
+                    / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n10(eps, s0, r, phi):
@@ -3205,53 +1974,37 @@ def landau_alpha__n10(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n10_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n10, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n10_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n10, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6051058027908494)
-        x1 = 6.4983939246581262*r - 1
-        x2 = 1.8025529013954247*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6051058027908494
+        x1 = 6.4983939246581262 * r - 1
+        x2 = 1.8025529013954247 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.8737954434935951*r*(eps + 1)*(eps - (0.27738436947560929*x4 if x0 else -0.55476873895121859*x4*(x6 - 2)/(12.996787849316252*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n10_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n10_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
-        out0[i] = s
+        out0[i] = (
+            4.8737954434935951
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27738436947560929 * x4
+                    if x0
+                    else -0.55476873895121859
+                    * x4
+                    * (x6 - 2)
+                    / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n10_phidefault(eps, s0, r):
@@ -3263,23 +2016,6 @@ def landau_alpha__n10_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n10_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n10_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n10_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n10_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3287,31 +2023,31 @@ def _landau_alpha__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.5863018886722142)
-        x1 = 6.4307806183469447*r - 1
-        x2 = 1.7931509443361071*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.5863018886722142
+        x1 = 6.4307806183469447 * r - 1
+        x2 = 1.7931509443361071 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.8230854637602087*r*(eps + 1)*(eps - (0.27883876791260265*x4 if x0 else -0.55767753582520529*x4*(x6 - 2)/(12.861561236693889*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n12_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_alpha__n12_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
-        out0[i] = s
+        out0[i] = (
+            4.8230854637602087
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27883876791260265 * x4
+                    if x0
+                    else -0.55767753582520529
+                    * x4
+                    * (x6 - 2)
+                    / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n12(eps, s0, r, phi):
@@ -3323,53 +2059,37 @@ def landau_alpha__n12(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_alpha__n12_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n12, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n12_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_alpha__n12, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_alpha__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.5863018886722142)
-        x1 = 6.4307806183469447*r - 1
-        x2 = 1.7931509443361071*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.5863018886722142
+        x1 = 6.4307806183469447 * r - 1
+        x2 = 1.7931509443361071 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2*x4
+        x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = 4.8230854637602087*r*(eps + 1)*(eps - (0.27883876791260265*x4 if x0 else -0.55767753582520529*x4*(x6 - 2)/(12.861561236693889*r + 2*x6**2 - 6*x6 + 4)))*(1 if x0 else _cubic_root(x1, x3, x5, False)**2)
-
-
-@_JIT
-def _landau_alpha__n12_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_alpha__n12_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
-        out0[i] = s
+        out0[i] = (
+            4.8230854637602087
+            * r
+            * (eps + 1)
+            * (
+                eps
+                - (
+                    0.27883876791260265 * x4
+                    if x0
+                    else -0.55767753582520529
+                    * x4
+                    * (x6 - 2)
+                    / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
+                )
+            )
+            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+        )
 
 
 def landau_alpha__n12_phidefault(eps, s0, r):
@@ -3381,23 +2101,6 @@ def landau_alpha__n12_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_alpha__n12_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n12_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_alpha__n12_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_alpha__n12_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3405,34 +2108,37 @@ def _landau_beta__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 4.559014113909555)
-        x1 = 10.392304845413264*r - 1
-        x2 = 2.2795070569547775*r
-        x3 = -s0*x2
+        x0 = s0 >= 4.559014113909555
+        x1 = 10.392304845413264 * r - 1
+        x2 = 2.2795070569547775 * r
+        x3 = -s0 * x2
+        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        x9 = x6*(eps - (0.2193456688254154*x4 if x0 else -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4)))
-        out0[i] = ((1/128))*r*x7*(187.06148721743875*x7 + 249.41531628991834*x9*np.cos(6*phi) + 1174.3304475316988*x9)
-
-
-@_JIT
-def _landau_beta__n3_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n3_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = np.cos(6*phi) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
-        out0[i] = s
+        x9 = x6 * (
+            eps
+            - (
+                0.2193456688254154 * x4
+                if x0
+                else -0.43869133765083079
+                * x4
+                * (x8 - 2)
+                / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
+            )
+        )
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                187.06148721743875 * x7
+                + 249.41531628991834 * x9 * np.cos(6 * phi)
+                + 1174.3304475316988 * x9
+            )
+        )
 
 
 def landau_beta__n3(eps, s0, r, phi):
@@ -3444,55 +2150,43 @@ def landau_beta__n3(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n3_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n3_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n3, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 4.559014113909555)
-        x1 = 10.392304845413264*r - 1
-        x2 = 2.2795070569547775*r
-        x3 = -s0*x2
+        x0 = s0 >= 4.559014113909555
+        x1 = 10.392304845413264 * r - 1
+        x2 = 2.2795070569547775 * r
+        x3 = -s0 * x2
+        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(924.9151312417805*x6*(eps - (0.2193456688254154*x4 if x0 else -0.43869133765083079*x4*(x8 - 2)/(20.784609690826528*r + 2*x8**2 - 6*x8 + 4))) + 187.06148721743875*x7)
-
-
-@_JIT
-def _landau_beta__n3_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n3_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), False) + _cubic_root(10.392304845413264*r - 1, -2.2795070569547775*r*s0, -2.2795070569547775*r*((s0 - 4.559014113909555) - 2.6242282493491248e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                924.9151312417805
+                * x6
+                * (
+                    eps
+                    - (
+                        0.2193456688254154 * x4
+                        if x0
+                        else -0.43869133765083079
+                        * x4
+                        * (x8 - 2)
+                        / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 187.06148721743875 * x7
+            )
+        )
 
 
 def landau_beta__n3_phidefault(eps, s0, r):
@@ -3504,23 +2198,6 @@ def landau_beta__n3_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n3_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n3_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n3_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n3_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3528,35 +2205,33 @@ def _landau_beta__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 4)
-        x1 = 8*r - 1
-        x2 = 2*r
-        x3 = -s0*x2
+        x0 = s0 >= 4
+        x1 = 8 * r - 1
+        x2 = 2 * r
+        x3 = -s0 * x2
         x4 = s0 - 4
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
-        x8 = np.cos(4*phi)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
+        x8 = np.cos(4 * phi)
         x9 = _cubic_root(x1, x3, x5, True)
-        x10 = eps - (((1/4))*s0 - 1 if x0 else -(1/2)*x4*(x9 - 2)/(16*r + 2*x9**2 - 6*x9 + 4))
-        out0[i] = -(1/192)*r*x7*(16*x10*x6*x8 + 60*x10*x6*np.cos(8*phi) - 1356*x10*x6 - 24*x7*x8**2 - 144*x7*x8 - 216*x7)
-
-
-@_JIT
-def _landau_beta__n4_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n4_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = np.cos(4*phi) + np.cos(8*phi) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
-        out0[i] = s
+        x10 = eps - (
+            (1 / 4) * s0 - 1 if x0 else -1 / 2 * x4 * (x9 - 2) / (16 * r + 2 * x9**2 - 6 * x9 + 4)
+        )
+        out0[i] = (
+            -1
+            / 192
+            * r
+            * x7
+            * (
+                16 * x10 * x6 * x8
+                + 60 * x10 * x6 * np.cos(8 * phi)
+                - 1356 * x10 * x6
+                - 24 * x7 * x8**2
+                - 144 * x7 * x8
+                - 216 * x7
+            )
+        )
 
 
 def landau_beta__n4(eps, s0, r, phi):
@@ -3568,55 +2243,39 @@ def landau_beta__n4(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n4_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n4_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n4, only its library calls (4): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 4)
-        x1 = 8*r - 1
-        x2 = 2*r
-        x3 = -s0*x2
+        x0 = s0 >= 4
+        x1 = 8 * r - 1
+        x2 = 2 * r
+        x3 = -s0 * x2
         x4 = s0 - 4
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/3))*r*x7*(20*x6*(eps - (((1/4))*s0 - 1 if x0 else -(1/2)*x4*(x8 - 2)/(16*r + 2*x8**2 - 6*x8 + 4))) + 6*x7)
-
-
-@_JIT
-def _landau_beta__n4_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n4_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), False) + _cubic_root(8*r - 1, -2*r*s0, -2*r*(s0 - 4), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 3)
+            * r
+            * x7
+            * (
+                20
+                * x6
+                * (
+                    eps
+                    - (
+                        (1 / 4) * s0 - 1
+                        if x0
+                        else -1 / 2 * x4 * (x8 - 2) / (16 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 6 * x7
+            )
+        )
 
 
 def landau_beta__n4_phidefault(eps, s0, r):
@@ -3628,23 +2287,6 @@ def landau_beta__n4_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n4_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n4_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n4_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n4_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3652,33 +2294,37 @@ def _landau_beta__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.8119352775338693)
-        x1 = 7.2654252800536092*r - 1
-        x2 = 1.9059676387669346*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.8119352775338693
+        x1 = 7.2654252800536092 * r - 1
+        x2 = 1.9059676387669346 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(820.99305664605777*x6*(eps - (0.26233393990019416*x4 if x0 else -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))) + 130.77765504096496*x7)
-
-
-@_JIT
-def _landau_beta__n5_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n5_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                820.99305664605777
+                * x6
+                * (
+                    eps
+                    - (
+                        0.26233393990019416 * x4
+                        if x0
+                        else -0.52466787980038831
+                        * x4
+                        * (x8 - 2)
+                        / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 130.77765504096496 * x7
+            )
+        )
 
 
 def landau_beta__n5(eps, s0, r, phi):
@@ -3690,55 +2336,43 @@ def landau_beta__n5(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n5_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n5_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n5, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.8119352775338693)
-        x1 = 7.2654252800536092*r - 1
-        x2 = 1.9059676387669346*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.8119352775338693
+        x1 = 7.2654252800536092 * r - 1
+        x2 = 1.9059676387669346 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(820.99305664605777*x6*(eps - (0.26233393990019416*x4 if x0 else -0.52466787980038831*x4*(x8 - 2)/(14.530850560107218*r + 2*x8**2 - 6*x8 + 4))) + 130.77765504096496*x7)
-
-
-@_JIT
-def _landau_beta__n5_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n5_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), False) + _cubic_root(7.2654252800536092*r - 1, -1.9059676387669346*r*s0, -1.9059676387669346*r*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                820.99305664605777
+                * x6
+                * (
+                    eps
+                    - (
+                        0.26233393990019416 * x4
+                        if x0
+                        else -0.52466787980038831
+                        * x4
+                        * (x8 - 2)
+                        / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 130.77765504096496 * x7
+            )
+        )
 
 
 def landau_beta__n5_phidefault(eps, s0, r):
@@ -3750,23 +2384,6 @@ def landau_beta__n5_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n5_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n5_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n5_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n5_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3774,34 +2391,37 @@ def _landau_beta__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.7224194364083982)
-        x1 = 6.9282032302755088*r - 1
-        x2 = 1.8612097182041991*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.7224194364083982
+        x1 = 6.9282032302755088 * r - 1
+        x2 = 1.8612097182041991 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        x9 = x6*(eps - (0.2686424829558855*x4 if x0 else -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4)))
-        out0[i] = ((1/128))*r*x7*(124.70765814495917*x7 + 166.27687752661222*x9*np.cos(6*phi) + 782.88696502113248*x9)
-
-
-@_JIT
-def _landau_beta__n6_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n6_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = np.cos(6*phi) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
-        out0[i] = s
+        x9 = x6 * (
+            eps
+            - (
+                0.2686424829558855 * x4
+                if x0
+                else -0.537284965911771
+                * x4
+                * (x8 - 2)
+                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
+            )
+        )
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                124.70765814495917 * x7
+                + 166.27687752661222 * x9 * np.cos(6 * phi)
+                + 782.88696502113248 * x9
+            )
+        )
 
 
 def landau_beta__n6(eps, s0, r, phi):
@@ -3813,55 +2433,43 @@ def landau_beta__n6(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n6_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n6_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n6, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.7224194364083982)
-        x1 = 6.9282032302755088*r - 1
-        x2 = 1.8612097182041991*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.7224194364083982
+        x1 = 6.9282032302755088 * r - 1
+        x2 = 1.8612097182041991 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(616.61008749452037*x6*(eps - (0.2686424829558855*x4 if x0 else -0.537284965911771*x4*(x8 - 2)/(13.856406460551018*r + 2*x8**2 - 6*x8 + 4))) + 124.70765814495917*x7)
-
-
-@_JIT
-def _landau_beta__n6_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n6_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), False) + _cubic_root(6.9282032302755088*r - 1, -1.8612097182041991*r*s0, -1.8612097182041991*r*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                616.61008749452037
+                * x6
+                * (
+                    eps
+                    - (
+                        0.2686424829558855 * x4
+                        if x0
+                        else -0.537284965911771
+                        * x4
+                        * (x8 - 2)
+                        / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 124.70765814495917 * x7
+            )
+        )
 
 
 def landau_beta__n6_phidefault(eps, s0, r):
@@ -3873,23 +2481,6 @@ def landau_beta__n6_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n6_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n6_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n6_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n6_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -3897,33 +2488,37 @@ def _landau_beta__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6720688074450352)
-        x1 = 6.7420446633054008*r - 1
-        x2 = 1.8360344037225176*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6720688074450352
+        x1 = 6.7420446633054008 * r - 1
+        x2 = 1.8360344037225176 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(761.85104695351026*x6*(eps - (0.27232605172662422*x4 if x0 else -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 121.35680393949721*x7)
-
-
-@_JIT
-def _landau_beta__n7_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n7_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                761.85104695351026
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27232605172662422 * x4
+                        if x0
+                        else -0.54465210345324844
+                        * x4
+                        * (x8 - 2)
+                        / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 121.35680393949721 * x7
+            )
+        )
 
 
 def landau_beta__n7(eps, s0, r, phi):
@@ -3935,55 +2530,43 @@ def landau_beta__n7(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n7_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n7_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n7, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6720688074450352)
-        x1 = 6.7420446633054008*r - 1
-        x2 = 1.8360344037225176*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6720688074450352
+        x1 = 6.7420446633054008 * r - 1
+        x2 = 1.8360344037225176 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(761.85104695351026*x6*(eps - (0.27232605172662422*x4 if x0 else -0.54465210345324844*x4*(x8 - 2)/(13.484089326610802*r + 2*x8**2 - 6*x8 + 4))) + 121.35680393949721*x7)
-
-
-@_JIT
-def _landau_beta__n7_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n7_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), False) + _cubic_root(6.7420446633054008*r - 1, -1.8360344037225176*r*s0, -1.8360344037225176*r*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                761.85104695351026
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27232605172662422 * x4
+                        if x0
+                        else -0.54465210345324844
+                        * x4
+                        * (x8 - 2)
+                        / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 121.35680393949721 * x7
+            )
+        )
 
 
 def landau_beta__n7_phidefault(eps, s0, r):
@@ -3995,23 +2578,6 @@ def landau_beta__n7_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n7_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n7_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n7_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n7_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -4019,34 +2585,35 @@ def _landau_beta__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6407188844978187)
-        x1 = 6.6274169979695206*r - 1
-        x2 = 1.8203594422489093*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6407188844978187
+        x1 = 6.6274169979695206 * r - 1
+        x2 = 1.8203594422489093 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        x9 = eps - (0.27467102836695251*x4 if x0 else -0.54934205673390502*x4*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4))
-        out0[i] = -(1/64)*r*x7*(16.5685424949238*x6*x9*np.cos(8*phi) - 374.4490603852779*x6*x9 - 59.64675298172569*x7)
-
-
-@_JIT
-def _landau_beta__n8_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n8_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = np.cos(8*phi) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
-        out0[i] = s
+        x9 = eps - (
+            0.27467102836695251 * x4
+            if x0
+            else -0.54934205673390502
+            * x4
+            * (x8 - 2)
+            / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
+        )
+        out0[i] = (
+            -1
+            / 64
+            * r
+            * x7
+            * (
+                16.5685424949238 * x6 * x9 * np.cos(8 * phi)
+                - 374.4490603852779 * x6 * x9
+                - 59.64675298172569 * x7
+            )
+        )
 
 
 def landau_beta__n8(eps, s0, r, phi):
@@ -4058,55 +2625,43 @@ def landau_beta__n8(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n8_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n8_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n8, only its library calls (3): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6407188844978187)
-        x1 = 6.6274169979695206*r - 1
-        x2 = 1.8203594422489093*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6407188844978187
+        x1 = 6.6274169979695206 * r - 1
+        x2 = 1.8203594422489093 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((9/16))*r*x7*(9.9411254969542817*x6*(eps - (0.27467102836695251*x4 if x0 else -0.54934205673390502*x4*(x8 - 2)/(13.254833995939041*r + 2*x8**2 - 6*x8 + 4))) + 1.6568542494923801*x7)
-
-
-@_JIT
-def _landau_beta__n8_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n8_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), False) + _cubic_root(6.6274169979695206*r - 1, -1.8203594422489093*r*s0, -1.8203594422489093*r*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), True)
-        out0[i] = s
+        out0[i] = (
+            (9 / 16)
+            * r
+            * x7
+            * (
+                9.9411254969542817
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27467102836695251 * x4
+                        if x0
+                        else -0.54934205673390502
+                        * x4
+                        * (x8 - 2)
+                        / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 1.6568542494923801 * x7
+            )
+        )
 
 
 def landau_beta__n8_phidefault(eps, s0, r):
@@ -4118,23 +2673,6 @@ def landau_beta__n8_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n8_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n8_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n8_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n8_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -4142,33 +2680,37 @@ def _landau_beta__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.6051058027908494)
-        x1 = 6.4983939246581262*r - 1
-        x2 = 1.8025529013954247*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6051058027908494
+        x1 = 6.4983939246581262 * r - 1
+        x2 = 1.8025529013954247 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(734.31851348636826*x6*(eps - (0.27738436947560929*x4 if x0 else -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))) + 116.97109064384628*x7)
-
-
-@_JIT
-def _landau_beta__n10_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n10_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                734.31851348636826
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27738436947560929 * x4
+                        if x0
+                        else -0.55476873895121859
+                        * x4
+                        * (x8 - 2)
+                        / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 116.97109064384628 * x7
+            )
+        )
 
 
 def landau_beta__n10(eps, s0, r, phi):
@@ -4180,55 +2722,43 @@ def landau_beta__n10(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n10_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n10, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n10_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n10, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.6051058027908494)
-        x1 = 6.4983939246581262*r - 1
-        x2 = 1.8025529013954247*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.6051058027908494
+        x1 = 6.4983939246581262 * r - 1
+        x2 = 1.8025529013954247 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/128))*r*x7*(734.31851348636826*x6*(eps - (0.27738436947560929*x4 if x0 else -0.55476873895121859*x4*(x8 - 2)/(12.996787849316252*r + 2*x8**2 - 6*x8 + 4))) + 116.97109064384628*x7)
-
-
-@_JIT
-def _landau_beta__n10_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n10_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), False) + _cubic_root(6.4983939246581262*r - 1, -1.8025529013954247*r*s0, -1.8025529013954247*r*((s0 - 3.6051058027908494) + 1.8930242548484907e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 128)
+            * r
+            * x7
+            * (
+                734.31851348636826
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27738436947560929 * x4
+                        if x0
+                        else -0.55476873895121859
+                        * x4
+                        * (x8 - 2)
+                        / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 116.97109064384628 * x7
+            )
+        )
 
 
 def landau_beta__n10_phidefault(eps, s0, r):
@@ -4240,23 +2770,6 @@ def landau_beta__n10_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n10_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n10_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n10_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n10_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
     for i in range(eps_in.shape[0]):
@@ -4264,33 +2777,37 @@ def _landau_beta__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
         s0 = s0_in[i]
         r = r_in[i]
         phi = phi_in[i]
-        x0 = (s0 >= 3.5863018886722142)
-        x1 = 6.4307806183469447*r - 1
-        x2 = 1.7931509443361071*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.5863018886722142
+        x1 = 6.4307806183469447 * r - 1
+        x2 = 1.7931509443361071 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/64))*r*x7*(363.33910493660238*x6*(eps - (0.27883876791260265*x4 if x0 else -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 57.877025565122501*x7)
-
-
-@_JIT
-def _landau_beta__n12_floor_loop(eps, s0, r, phi, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + phi[i]
-
-
-@_JIT
-def _landau_beta__n12_calls_floor_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 64)
+            * r
+            * x7
+            * (
+                363.33910493660238
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27883876791260265 * x4
+                        if x0
+                        else -0.55767753582520529
+                        * x4
+                        * (x8 - 2)
+                        / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 57.877025565122501 * x7
+            )
+        )
 
 
 def landau_beta__n12(eps, s0, r, phi):
@@ -4302,55 +2819,43 @@ def landau_beta__n12(eps, s0, r, phi):
     return outs[0]
 
 
-def landau_beta__n12_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n12, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n12_calls_floor(eps, s0, r, phi):
-    """Same inputs and outputs as landau_beta__n12, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
 def _landau_beta__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
     for i in range(eps_in.shape[0]):
         eps = eps_in[i]
         s0 = s0_in[i]
         r = r_in[i]
-        x0 = (s0 >= 3.5863018886722142)
-        x1 = 6.4307806183469447*r - 1
-        x2 = 1.7931509443361071*r
-        x3 = -s0*x2
+        x0 = s0 >= 3.5863018886722142
+        x1 = 6.4307806183469447 * r - 1
+        x2 = 1.7931509443361071 * r
+        x3 = -s0 * x2
+        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2*x4
-        x6 = (1 if x0 else _cubic_root(x1, x3, x5, False))
-        x7 = x6*(eps + 1)
+        x5 = -x2 * x4
+        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+        x7 = x6 * (eps + 1)
         x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = ((1/64))*r*x7*(363.33910493660238*x6*(eps - (0.27883876791260265*x4 if x0 else -0.55767753582520529*x4*(x8 - 2)/(12.861561236693889*r + 2*x8**2 - 6*x8 + 4))) + 57.877025565122501*x7)
-
-
-@_JIT
-def _landau_beta__n12_phidefault_floor_loop(eps, s0, r, out0):
-    for i in range(eps.shape[0]):
-        out0[i] = eps[i] + r[i]
-
-
-@_JIT
-def _landau_beta__n12_phidefault_calls_floor_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        s = _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), False) + _cubic_root(6.4307806183469447*r - 1, -1.7931509443361071*r*s0, -1.7931509443361071*r*((s0 - 3.5863018886722142) + 1.2558248272769879e-16), True)
-        out0[i] = s
+        out0[i] = (
+            (1 / 64)
+            * r
+            * x7
+            * (
+                363.33910493660238
+                * x6
+                * (
+                    eps
+                    - (
+                        0.27883876791260265 * x4
+                        if x0
+                        else -0.55767753582520529
+                        * x4
+                        * (x8 - 2)
+                        / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
+                    )
+                )
+                + 57.877025565122501 * x7
+            )
+        )
 
 
 def landau_beta__n12_phidefault(eps, s0, r):
@@ -4362,1146 +2867,1048 @@ def landau_beta__n12_phidefault(eps, s0, r):
     return outs[0]
 
 
-def landau_beta__n12_phidefault_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n12_phidefault, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_phidefault_floor_loop(*flat, *outs)
-    return outs
-
-
-def landau_beta__n12_phidefault_calls_floor(eps, s0, r):
-    """Same inputs and outputs as landau_beta__n12_phidefault, only its library calls (2): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_phidefault_calls_floor_loop(*flat, *outs)
-    return outs
-
-
 @_JIT
-def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555*np.sqrt(1 - (1/24)*kappa)
+def _perimeter_with_derivatives__n3_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = eps + 1
+        x1 = np.cos(phi)
+        x2 = np.sin(phi)
+        x3 = np.tan(theta)
+        x4 = x2 * x3
+        x5 = x1 + x4
+        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+        x7 = 0.8660254037844386 * x1
+        x8 = (1 / 2) * x2
+        x9 = x7 + x8
+        x10 = 0.8660254037844386 * x2
+        x11 = (1 / 2) * x1
+        x12 = x3 * x9
+        x13 = -x10 + x11 + x12
+        x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
+        x15 = -x7 + x8
+        x16 = -x15
+        x17 = x16 * x3
+        x18 = x10 + x11
+        x19 = -x17 + x18
+        x20 = math.sqrt((x15) * (x15) + (x19) * (x19))
+        x21 = 1.5196713713031851 * ell
+        x22 = x21 * (x14 + x20 + x6)
+        x23 = x0 * x21
+        x24 = x3**2
+        x25 = x24 + 1
+        x26 = x2**2
+        x27 = x26 + x5**2
+        x28 = x16**2
+        x29 = x20 + 1
+        x30 = x19**2 + x28
+        x31 = x9**2
+        x32 = x13**2 + x31
+        x33 = -x10 + x11
+        x34 = x25 * (
+            x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+            + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+            + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
+        )
+        x35 = x3 * x34
+        out0[i] = x0 * x22
+        out1[i] = x22
+        out2[i] = x23 * x35
+        out3[i] = x23 * (
+            2 * x24 * x34
+            + x25**2
+            * (
+                x16**4 / (np.sqrt(x30) * (x30))
+                + x2**4 / (np.sqrt(x27) * (x27))
+                + x9**4 / (np.sqrt(x32) * (x32))
+            )
+        )
+        out4[i] = x21 * x35
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n3_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n3_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n3), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n3_loop(*flat, *outs)
+def perimeter_with_derivatives__n3(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n3_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n3_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n3_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n3, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n3_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4*np.sqrt(1 - (1/18)*kappa)
+def _perimeter_with_derivatives__n3_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back
+        x1 = math.sqrt(
+            (1) * (1)
+            + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+        )
+        # hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+        x2 = math.sqrt(
+            (1) * (1)
+            + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+            * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+        x3 = 1.5196713713031851 * ell
+        x4 = x3 * (eps + 1)
+        x5 = x0**2
+        x6 = x5 + 1
+        x7 = (1 / 2) * x0
+        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+        x9 = x8**2 + 1 / 4
+        x10 = math.sqrt((1 / 2) * (1 / 2) + (x8) * (x8))
+        x11 = 0.10825317547305482 * x0
+        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+        x13 = x12**2 + 1 / 4
+        x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
+        x15 = x6 * (
+            ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+            + 1 / np.sqrt(x6)
+            + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
+        )
+        x16 = x0 * x15
+        out0[i] = x4 * ((1 / 2) * x1 + (1 / 2) * x2 + math.sqrt((1) * (1) + (x0) * (x0)))
+        out1[i] = 0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta)))
+        out2[i] = x16 * x4
+        out3[i] = x4 * (
+            2 * x15 * x5
+            + x6**2
+            * ((1 / 16) / (np.sqrt(x9) * (x9)) + x6 ** (-3 / 2) + (1 / 16) / (np.sqrt(x13) * (x13)))
+        )
+        out4[i] = x16 * x3
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n4_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n4_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n4), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n4_loop(*flat, *outs)
+def perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n3_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n4_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n4_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n4, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n4_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693*np.sqrt(1 - 0.064139360954859656*kappa)
+def _perimeter_with_derivatives__n4_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = np.cos(phi)
+        x1 = np.sin(phi)
+        x2 = np.tan(theta)
+        x3 = x1 * x2
+        x4 = x0 + x3
+        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+        x6 = -x0 * x2 + x1
+        x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
+        x8 = ell * (eps + 1)
+        x9 = x2**2
+        x10 = x9 + 1
+        x11 = x1**2
+        x12 = x11 + x4**2
+        x13 = x0**2
+        x14 = x0 * x3
+        x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
+        x16 = x13 + x6**2
+        x17 = x7 + 1
+        x18 = x13 * (-2 * x11 + x14 + x17) / x17
+        x19 = x11 + x4**2
+        x20 = x13 + x6**2
+        x21 = x10 * (
+            x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12)
+        )
+        x22 = x2 * x21
+        x23 = x1**4
+        x24 = x0**4
+        out0[i] = x8 * (2 * x5 + 2 * x7)
+        out1[i] = 2 * ell * (x5 + x7)
+        out2[i] = x22 * x8
+        out3[i] = x8 * (
+            x10**2
+            * (
+                x24 / (np.sqrt(x20) * (x20))
+                + x23 / (np.sqrt(x19) * (x19))
+                + x24 / (np.sqrt(x16) * (x16))
+                + x23 / (np.sqrt(x12) * (x12))
+            )
+            + 2 * x21 * x9
+        )
+        out4[i] = ell * x22
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n5_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n5_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n5), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n5_loop(*flat, *outs)
+def perimeter_with_derivatives__n4(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n4_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n5_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n5_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n5, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n5_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982*np.sqrt(1 - (5/72)*kappa)
+def _perimeter_with_derivatives__n4_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        x1 = math.sqrt((1) * (1) + (x0) * (x0))
+        x2 = 2 * x1
+        x3 = ell * (eps + 1)
+        x4 = x0 * x2
+        out0[i] = x3 * (x2 + 2)
+        out1[i] = 2 * ell * (1 + 1 / (abs(np.cos(theta))))
+        out2[i] = x3 * x4
+        out3[i] = x3 * (4 * x0**2 * x1 + x2)
+        out4[i] = ell * x4
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n6_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n6_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n6), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n6_loop(*flat, *outs)
+def perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n4_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n6_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n6_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n6, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n6_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352*np.sqrt(1 - 0.072874716718298149*kappa)
+def _perimeter_with_derivatives__n5_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = eps + 1
+        x1 = np.cos(phi)
+        x2 = np.sin(phi)
+        x3 = np.tan(theta)
+        x4 = x2 * x3
+        x5 = x1 + x4
+        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+        x7 = 0.30901699437494745 * x2
+        x8 = 0.95105651629515353 * x1
+        x9 = x7 + x8
+        x10 = 0.95105651629515353 * x2
+        x11 = 0.30901699437494745 * x1
+        x12 = -x10 + x11 + x3 * x9
+        x13 = math.sqrt((x9) * (x9) + (x12) * (x12))
+        x14 = 0.80901699437494745 * x2
+        x15 = 0.58778525229247314 * x1
+        x16 = x14 + x15
+        x17 = 0.58778525229247314 * x2
+        x18 = 0.80901699437494745 * x1
+        x19 = x16 * x3 - x17 + x18
+        x20 = math.sqrt((x16) * (x16) + (x19) * (x19))
+        x21 = x7 - x8
+        x22 = -x21
+        x23 = x22 * x3
+        x24 = x10 + x11
+        x25 = -x23 + x24
+        x26 = math.sqrt((x21) * (x21) + (x25) * (x25))
+        x27 = x14 - x15
+        x28 = -x27
+        x29 = x28 * x3
+        x30 = x17 + x18
+        x31 = -x29 + x30
+        x32 = math.sqrt((x27) * (x27) + (x31) * (x31))
+        x33 = 0.76238705550677388 * ell
+        x34 = x33 * (x13 + x20 + x26 + x32 + x6)
+        x35 = x0 * x33
+        x36 = x3**2
+        x37 = x36 + 1
+        x38 = x2**2
+        x39 = x38 + x5**2
+        x40 = x9**2
+        x41 = x12**2 + x40
+        x42 = 0.30901699437494745 * x1 - x10
+        x43 = x28**2
+        x44 = x32 + 1
+        x45 = x31**2 + x43
+        x46 = x16**2
+        x47 = x19**2 + x46
+        x48 = -x17 + x18
+        x49 = x22**2
+        x50 = x26 + 1
+        x51 = x25**2 + x49
+        x52 = x37 * (
+            x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+            + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+            + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+            + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+            + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+        )
+        x53 = x3 * x52
+        out0[i] = x0 * x34
+        out1[i] = x34
+        out2[i] = x35 * x53
+        out3[i] = x35 * (
+            2 * x36 * x52
+            + x37**2
+            * (
+                x16**4 / (np.sqrt(x47) * (x47))
+                + x2**4 / (np.sqrt(x39) * (x39))
+                + x22**4 / (np.sqrt(x51) * (x51))
+                + x28**4 / (np.sqrt(x45) * (x45))
+                + x9**4 / (np.sqrt(x41) * (x41))
+            )
+        )
+        out4[i] = x33 * x53
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n7_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n7_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n7), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n7_loop(*flat, *outs)
+def perimeter_with_derivatives__n5(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n5_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n7_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n7_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n7, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n7_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187*np.sqrt(1 - 0.075197410588515215*kappa)
+def _perimeter_with_derivatives__n5_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back
+        x1 = math.sqrt(
+            (1) * (1)
+            + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+            * ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+        )
+        # hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back
+        x2 = math.sqrt(
+            (1) * (1)
+            + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+            * ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+        )
+        # hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back
+        x3 = math.sqrt(
+            (1) * (1)
+            + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+            * ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+        )
+        # hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+        x4 = math.sqrt(
+            (1) * (1)
+            + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+            * ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+        )
+        x5 = 0.76238705550677388 * ell
+        x6 = x5 * (eps + 1)
+        x7 = x0**2
+        x8 = x7 + 1
+        x9 = 0.80901699437494745 * x0
+        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+        # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+        x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
+        x12 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x10) * (x10))
+        x13 = 0.47552825814757677 * x0
+        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+        # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+        x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
+        x16 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x14) * (x14))
+        x17 = 0.30901699437494745 * x0
+        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+        # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+        x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
+        x20 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x18) * (x18))
+        x21 = 0.29389262614623657 * x0
+        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+        # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+        x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
+        x24 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x22) * (x22))
+        # hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back
+        x25 = x8 * (
+            1 / np.sqrt(x8)
+            + 0.095491502812526288
+            * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / (np.sqrt(x23) * (x24 + 1))
+            + 0.095491502812526288
+            * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / (np.sqrt(x19) * (x20 + 1))
+            + 0.65450849718747373
+            * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt(x15) * (x16 + 1))
+            + 0.65450849718747373
+            * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt(x11) * (x12 + 1))
+        )
+        x26 = x0 * x25
+        out0[i] = x6 * (
+            0.30901699437494745 * x1
+            + 0.80901699437494745 * x2
+            + 0.80901699437494745 * x3
+            + 0.30901699437494745 * x4
+            + math.sqrt((1) * (1) + (x0) * (x0))
+        )
+        out1[i] = (
+            0.19059676387669347
+            * ell
+            * (
+                1.2360679774997898 * x1
+                + 3.2360679774997898 * x2
+                + 3.2360679774997898 * x3
+                + 1.2360679774997898 * x4
+                + 4 / abs(np.cos(theta))
+            )
+        )
+        out2[i] = x26 * x6
+        out3[i] = x6 * (
+            2 * x25 * x7
+            + x8**2
+            * (
+                x8 ** (-3 / 2)
+                + 0.0091186271093947162 / (np.sqrt(x23) * (x23))
+                + 0.0091186271093947162 / (np.sqrt(x19) * (x19))
+                + 0.42838137289060529 / (np.sqrt(x15) * (x15))
+                + 0.42838137289060529 / (np.sqrt(x11) * (x11))
+            )
+        )
+        out4[i] = x26 * x5
 
 
-@_JIT
-def _curved_critical_shape_index__order1_n8_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order1_n8_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order1_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n8), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n8_loop(*flat, *outs)
+def perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n5_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order1_n8_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order1_n8_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order1_n8, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n8_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555*np.sqrt(((1/1200))*kappa**2 - (1/24)*kappa + 1)
+def _perimeter_with_derivatives__n6_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = np.cos(phi)
+        x1 = np.sin(phi)
+        x2 = np.tan(theta)
+        x3 = x1 * x2
+        x4 = x0 + x3
+        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+        x6 = 0.8660254037844386 * x0
+        x7 = (1 / 2) * x1
+        x8 = x6 + x7
+        x9 = 0.8660254037844386 * x1
+        x10 = (1 / 2) * x0
+        x11 = x2 * x8
+        x12 = x10 + x11 - x9
+        x13 = math.sqrt((x8) * (x8) + (x12) * (x12))
+        x14 = -x6 + x7
+        x15 = -x14
+        x16 = x15 * x2
+        x17 = x10 + x9
+        x18 = -x16 + x17
+        x19 = math.sqrt((x14) * (x14) + (x18) * (x18))
+        x20 = 0.62040323940139974 * ell
+        x21 = x20 * (eps + 1)
+        x22 = x2**2
+        x23 = x22 + 1
+        x24 = x1**2
+        x25 = x24 + x4**2
+        x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
+        x27 = x24 + x4**2
+        x28 = x8**2
+        x29 = x12**2 + x28
+        x30 = x10 - x9
+        x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
+        x32 = x15**2
+        x33 = x18**2 + x32
+        x34 = x19 + 1
+        x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
+        x36 = x12**2 + x28
+        x37 = x18**2 + x32
+        x38 = x23 * (
+            x26 / np.sqrt(x27)
+            + x31 / np.sqrt(x36)
+            + x35 / np.sqrt(x37)
+            + x35 / np.sqrt(x33)
+            + x31 / np.sqrt(x29)
+            + x26 / np.sqrt(x25)
+        )
+        x39 = x2 * x38
+        x40 = x1**4
+        x41 = x15**4
+        x42 = x8**4
+        out0[i] = x21 * (2 * x13 + 2 * x19 + 2 * x5)
+        out1[i] = 1.2408064788027995 * ell * (x13 + x19 + x5)
+        out2[i] = x21 * x39
+        out3[i] = x21 * (
+            2 * x22 * x38
+            + x23**2
+            * (
+                x41 / (np.sqrt(x37) * (x37))
+                + x42 / (np.sqrt(x36) * (x36))
+                + x41 / (np.sqrt(x33) * (x33))
+                + x42 / (np.sqrt(x29) * (x29))
+                + x40 / (np.sqrt(x27) * (x27))
+                + x40 / (np.sqrt(x25) * (x25))
+            )
+        )
+        out4[i] = x20 * x39
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n3_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n3_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n3), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n3_loop(*flat, *outs)
+def perimeter_with_derivatives__n6(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n6_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n3_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n3_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n3, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n3_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4*np.sqrt(((7/5400))*kappa**2 - (1/18)*kappa + 1)
+def _perimeter_with_derivatives__n6_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+        x1 = math.sqrt(
+            (1) * (1)
+            + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+        ) + math.sqrt(
+            (1) * (1)
+            + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+            * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+        x2 = 0.62040323940139974 * ell
+        x3 = x2 * (eps + 1)
+        x4 = x0**2
+        x5 = x4 + 1
+        x6 = (1 / 2) * x0
+        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
+        x8 = x7**2 + 1 / 4
+        x9 = math.sqrt((1 / 2) * (1 / 2) + (x7) * (x7))
+        x10 = 0.10825317547305482 * x0
+        x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
+        x13 = x12**2 + 1 / 4
+        x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
+        x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+        x16 = x7**2 + 1 / 4
+        x17 = x12**2 + 1 / 4
+        x18 = x5 * (
+            x11 / np.sqrt(x8)
+            + x11 / np.sqrt(x16)
+            + x15 / np.sqrt(x17)
+            + 2 / np.sqrt(x5)
+            + x15 / np.sqrt(x13)
+        )
+        x19 = x0 * x18
+        out0[i] = x3 * (x1 + 2 * math.sqrt((1) * (1) + (x0) * (x0)))
+        out1[i] = x2 * (x1 + 2 / abs(np.cos(theta)))
+        out2[i] = x19 * x3
+        out3[i] = x3 * (
+            2 * x18 * x4
+            + x5**2
+            * (
+                (1 / 16) / (np.sqrt(x8) * (x8))
+                + 2 / (np.sqrt(x5) * (x5))
+                + (1 / 16) / (np.sqrt(x17) * (x17))
+                + (1 / 16) / (np.sqrt(x16) * (x16))
+                + (1 / 16) / (np.sqrt(x13) * (x13))
+            )
+        )
+        out4[i] = x19 * x2
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n4_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n4_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n4), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n4_loop(*flat, *outs)
+def perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n6_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n4_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n4_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n4, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n4_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693*np.sqrt(0.0016750157355323587*kappa**2 - 0.064139360954859656*kappa + 1)
+def _perimeter_with_derivatives__n7_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = eps + 1
+        x1 = np.cos(phi)
+        x2 = np.sin(phi)
+        x3 = np.tan(theta)
+        x4 = x2 * x3
+        x5 = x1 + x4
+        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+        x7 = 0.22252093395631439 * x2
+        x8 = 0.97492791218182362 * x1
+        x9 = x7 + x8
+        x10 = 0.97492791218182362 * x2
+        x11 = 0.22252093395631439 * x1
+        x12 = x3 * x9
+        x13 = -x10 + x11 + x12
+        x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
+        x15 = 0.62348980185873348 * x2
+        x16 = 0.7818314824680298 * x1
+        x17 = x15 + x16
+        x18 = 0.7818314824680298 * x2
+        x19 = 0.62348980185873348 * x1
+        x20 = x17 * x3
+        x21 = -x18 + x19 + x20
+        x22 = math.sqrt((x17) * (x17) + (x21) * (x21))
+        x23 = 0.90096886790241915 * x2
+        x24 = 0.43388373911755812 * x1
+        x25 = x23 + x24
+        x26 = 0.43388373911755812 * x2
+        x27 = 0.90096886790241915 * x1
+        x28 = x25 * x3
+        x29 = -x26 + x27 + x28
+        x30 = math.sqrt((x25) * (x25) + (x29) * (x29))
+        x31 = x7 - x8
+        x32 = -x31
+        x33 = x3 * x32
+        x34 = x10 + x11
+        x35 = -x33 + x34
+        x36 = math.sqrt((x31) * (x31) + (x35) * (x35))
+        x37 = x15 - x16
+        x38 = -x37
+        x39 = x3 * x38
+        x40 = x18 + x19
+        x41 = -x39 + x40
+        x42 = math.sqrt((x37) * (x37) + (x41) * (x41))
+        x43 = x23 - x24
+        x44 = -x43
+        x45 = x3 * x44
+        x46 = x26 + x27
+        x47 = -x45 + x46
+        x48 = math.sqrt((x43) * (x43) + (x47) * (x47))
+        x49 = 0.52458125820643353 * ell
+        x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
+        x51 = x0 * x49
+        x52 = x3**2
+        x53 = x52 + 1
+        x54 = x2**2
+        x55 = x5**2 + x54
+        x56 = x17**2
+        x57 = x21**2 + x56
+        x58 = 0.62348980185873348 * x1 - x18
+        x59 = x44**2
+        x60 = x48 + 1
+        x61 = x47**2 + x59
+        x62 = x32**2
+        x63 = x36 + 1
+        x64 = x35**2 + x62
+        x65 = x9**2
+        x66 = x13**2 + x65
+        x67 = -x10 + x11
+        x68 = x25**2
+        x69 = x29**2 + x68
+        x70 = -x26 + x27
+        x71 = x38**2
+        x72 = x42 + 1
+        x73 = x41**2 + x71
+        x74 = x53 * (
+            x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+            + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+            + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+            + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+            + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+            + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+            + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
+        )
+        x75 = x3 * x74
+        out0[i] = x0 * x50
+        out1[i] = x50
+        out2[i] = x51 * x75
+        out3[i] = x51 * (
+            2 * x52 * x74
+            + x53**2
+            * (
+                x17**4 / (np.sqrt(x57) * (x57))
+                + x2**4 / (np.sqrt(x55) * (x55))
+                + x25**4 / (np.sqrt(x69) * (x69))
+                + x32**4 / (np.sqrt(x64) * (x64))
+                + x38**4 / (np.sqrt(x73) * (x73))
+                + x44**4 / (np.sqrt(x61) * (x61))
+                + x9**4 / (np.sqrt(x66) * (x66))
+            )
+        )
+        out4[i] = x49 * x75
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n5_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n5_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n5), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n5_loop(*flat, *outs)
+def perimeter_with_derivatives__n7(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n7_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n5_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n5_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n5, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n5_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982*np.sqrt(((7/3600))*kappa**2 - (5/72)*kappa + 1)
+def _perimeter_with_derivatives__n7_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+        x1 = (
+            0.22252093395631439
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
+                * ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
+            )
+            + 0.62348980185873348
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+                * ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+            )
+            + 0.90096886790241915
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+                * ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+            )
+            + 0.62348980185873348
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+                * ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+            )
+            + 0.22252093395631439
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
+                * ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
+            )
+        )
+        x2 = 0.52458125820643353 * ell
+        x3 = x2 * (eps + 1)
+        x4 = x0**2
+        x5 = x4 + 1
+        x6 = 0.90096886790241915 * x0
+        # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+        x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+        # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+        x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
+        x9 = math.sqrt((x7) * (x7) + (0.90096886790241915) * (0.90096886790241915))
+        x10 = 0.3909157412340149 * x0
+        x11 = 0.22252093395631439 * x0
+        # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+        x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+        # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+        x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
+        x14 = math.sqrt((x12) * (x12) + (0.22252093395631439) * (0.22252093395631439))
+        x15 = 0.21694186955877906 * x0
+        # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+        x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+        # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+        x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
+        x18 = math.sqrt((x16) * (x16) + (0.90096886790241915) * (0.90096886790241915))
+        # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+        x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+        # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+        x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
+        x21 = math.sqrt((x19) * (x19) + (0.22252093395631439) * (0.22252093395631439))
+        x22 = 0.62348980185873348 * x0
+        # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+        x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+        # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+        x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
+        x25 = math.sqrt((x23) * (x23) + (0.62348980185873348) * (0.62348980185873348))
+        x26 = 0.48746395609091181 * x0
+        # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+        x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+        # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+        x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
+        x29 = math.sqrt((x27) * (x27) + (0.62348980185873348) * (0.62348980185873348))
+        # hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back
+        x30 = x5 * (
+            0.8117449009293668
+            * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt(x8) * (x9 + 1))
+            + 1 / np.sqrt(x5)
+            + 0.38873953302184278
+            * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt(x28) * (x29 + 1))
+            + 0.38873953302184278
+            * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt(x24) * (x25 + 1))
+            + 0.049515566048790434
+            * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt(x20) * (x21 + 1))
+            + 0.8117449009293668
+            * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt(x17) * (x18 + 1))
+            + 0.049515566048790434
+            * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt(x13) * (x14 + 1))
+        )
+        x31 = x0 * x30
+        out0[i] = x3 * (
+            x1
+            + math.sqrt((1) * (1) + (x0) * (x0))
+            + 0.90096886790241915
+            * math.sqrt(
+                (1) * (1)
+                + ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)
+                * ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)
+            )
+        )
+        out1[i] = (
+            0.670964613180417
+            * ell
+            * (
+                0.7818314824680298 * x1
+                + 0.90096886790241915
+                * math.sqrt(
+                    ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
+                    * ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
+                    + (0.7818314824680298) * (0.7818314824680298)
+                )
+                + 0.7818314824680298 / abs(np.cos(theta))
+            )
+        )
+        out2[i] = x3 * x31
+        out3[i] = x3 * (
+            2 * x30 * x4
+            + x5**2
+            * (
+                0.65892978418482751 / (np.sqrt(x8) * (x8))
+                + x5 ** (-3 / 2)
+                + 0.1511184245340404 / (np.sqrt(x28) * (x28))
+                + 0.1511184245340404 / (np.sqrt(x24) * (x24))
+                + 0.002451791281132128 / (np.sqrt(x20) * (x20))
+                + 0.65892978418482751 / (np.sqrt(x17) * (x17))
+                + 0.002451791281132128 / (np.sqrt(x13) * (x13))
+            )
+        )
+        out4[i] = x2 * x31
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n6_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n6_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n6), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n6_loop(*flat, *outs)
+def perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n7_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n6_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n6_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n6, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n6_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352*np.sqrt(0.0021330403476289049*kappa**2 - 0.072874716718298149*kappa + 1)
+def _perimeter_with_derivatives__n8_loop(
+    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        phi = phi_in[i]
+        x0 = np.cos(phi)
+        x1 = np.sin(phi)
+        x2 = np.tan(theta)
+        x3 = x1 * x2
+        x4 = x0 + x3
+        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+        x6 = -x0 * x2 + x1
+        x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
+        x8 = 0.70710678118654757 * x1
+        x9 = 0.70710678118654757 * x0
+        x10 = x8 + x9
+        x11 = x10 * x2
+        x12 = x11 - x8 + x9
+        x13 = math.sqrt((x10) * (x10) + (x12) * (x12))
+        x14 = x8 - x9
+        x15 = -x14
+        x16 = x10 - x15 * x2
+        x17 = math.sqrt((x14) * (x14) + (x16) * (x16))
+        x18 = 0.45508986056222733 * ell
+        x19 = x18 * (eps + 1)
+        x20 = x2**2
+        x21 = x20 + 1
+        x22 = x1**2
+        x23 = x22 + x4**2
+        x24 = x0**2
+        x25 = x0 * x3
+        x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
+        x27 = x24 + x6**2
+        x28 = x7 + 1
+        x29 = x24 * (-2 * x22 + x25 + x28) / x28
+        x30 = x22 + x4**2
+        x31 = x24 + x6**2
+        x32 = x10**2
+        x33 = x12**2 + x32
+        x34 = x15**2
+        x35 = x11 * x15
+        x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
+        x37 = x16**2 + x34
+        x38 = x17 + 1
+        x39 = x34 * (-2 * x32 + x35 + x38) / x38
+        x40 = x12**2 + x32
+        x41 = x16**2 + x34
+        x42 = x21 * (
+            x26 / np.sqrt(x30)
+            + x29 / np.sqrt(x31)
+            + x36 / np.sqrt(x40)
+            + x39 / np.sqrt(x41)
+            + x39 / np.sqrt(x37)
+            + x36 / np.sqrt(x33)
+            + x29 / np.sqrt(x27)
+            + x26 / np.sqrt(x23)
+        )
+        x43 = x2 * x42
+        x44 = x1**4
+        x45 = x0**4
+        x46 = x15**4
+        x47 = x10**4
+        out0[i] = x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7)
+        out1[i] = 0.91017972112445467 * ell * (x13 + x17 + x5 + x7)
+        out2[i] = x19 * x43
+        out3[i] = x19 * (
+            2 * x20 * x42
+            + x21**2
+            * (
+                x46 / (np.sqrt(x41) * (x41))
+                + x47 / (np.sqrt(x40) * (x40))
+                + x46 / (np.sqrt(x37) * (x37))
+                + x47 / (np.sqrt(x33) * (x33))
+                + x45 / (np.sqrt(x31) * (x31))
+                + x44 / (np.sqrt(x30) * (x30))
+                + x45 / (np.sqrt(x27) * (x27))
+                + x44 / (np.sqrt(x23) * (x23))
+            )
+        )
+        out4[i] = x18 * x43
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n7_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n7_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n7), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n7_loop(*flat, *outs)
+def perimeter_with_derivatives__n8(eps, theta, ell, phi):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8), compiled."""
+    shape, flat = _prepare(eps, theta, ell, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n8_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n7_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n7_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n7, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n7_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187*np.sqrt(0.0022671556827998677*kappa**2 - 0.075197410588515215*kappa + 1)
+def _perimeter_with_derivatives__n8_phidefault_loop(
+    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
+):
+    for i in range(eps_in.shape[0]):
+        eps = eps_in[i]
+        theta = theta_in[i]
+        ell = ell_in[i]
+        x0 = np.tan(theta)
+        x1 = 0.45508986056222733 * ell
+        x2 = x1 * (eps + 1)
+        x3 = 2 * x0
+        x4 = x0**2
+        x5 = x4 + 2
+        x6 = x4 + 1
+        x7 = 0.70710678118654757 * x0
+        # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+        x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
+        x9 = x8**2 + 1 / 2
+        x10 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x8) * (x8))
+        x11 = (1 / 4) * x0
+        x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
+        # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+        x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
+        x14 = x13**2 + 1 / 2
+        x15 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x13) * (x13))
+        x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+        x17 = x8**2 + 1 / 2
+        x18 = x13**2 + 1 / 2
+        x19 = x6 * (
+            x12 / np.sqrt(x9)
+            + x12 / np.sqrt(x17)
+            + x16 / np.sqrt(x18)
+            + 2 / np.sqrt(x6)
+            + x16 / np.sqrt(x14)
+        )
+        x20 = x0 * x19
+        out0[i] = x2 * (
+            2 * math.sqrt((1) * (1) + (x0) * (x0))
+            + 1.4142135623730951 * math.sqrt((1) * (1) + (x0 - 1) * (x0 - 1))
+            + 1.4142135623730951 * math.sqrt((1) * (1) + (x0 + 1) * (x0 + 1))
+            + 2
+        )
+        out1[i] = (
+            0.64359425290558259
+            * ell
+            * (
+                (
+                    np.sqrt(-x3 + x5)
+                    + np.sqrt(x3 + x5)
+                    + 1.4142135623730951 / abs(np.cos(theta))
+                    + 1.4142135623730951
+                )
+                - 9.6672933134529135e-17
+            )
+        )
+        out2[i] = x2 * x20
+        out3[i] = x2 * (
+            2 * x19 * x4
+            + x6**2
+            * (
+                (1 / 4) / (np.sqrt(x9) * (x9))
+                + 2 / (np.sqrt(x6) * (x6))
+                + (1 / 4) / (np.sqrt(x18) * (x18))
+                + (1 / 4) / (np.sqrt(x17) * (x17))
+                + (1 / 4) / (np.sqrt(x14) * (x14))
+            )
+        )
+        out4[i] = x1 * x20
 
 
-@_JIT
-def _curved_critical_shape_index__order2_n8_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order2_n8_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order2_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n8), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n8_loop(*flat, *outs)
+def perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
+    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8_phidefault), compiled."""
+    shape, flat = _prepare(eps, theta, ell)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    _perimeter_with_derivatives__n8_phidefault_loop(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order2_n8_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order2_n8_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order2_n8, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n8_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555*np.sqrt(-(29/2822400)*kappa**3 + ((1/1200))*kappa**2 - (1/24)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n3_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n3_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n3), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n3_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n3_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n3_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n3, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n3_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4*np.sqrt(-(1/58800)*kappa**3 + ((7/5400))*kappa**2 - (1/18)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n4_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n4_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n4), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n4_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n4_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n4_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n4, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693*np.sqrt(-2.3866454001912519e-05*kappa**3 + 0.0016750157355323587*kappa**2 - 0.064139360954859656*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n5_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n5_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n5), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n5_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n5_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n5_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n5, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n5_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982*np.sqrt(-(83/2822400)*kappa**3 + ((7/3600))*kappa**2 - (5/72)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n6_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n6_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n6), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n6_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n6_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n6_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n6, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n6_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352*np.sqrt(-3.3588483499397912e-05*kappa**3 + 0.0021330403476289049*kappa**2 - 0.072874716718298149*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n7_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n7_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n7), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n7_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n7_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n7_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n7, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n7_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187*np.sqrt(-3.6705633413565287e-05*kappa**3 + 0.0022671556827998677*kappa**2 - 0.075197410588515215*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n8_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order3_n8_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order3_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n8), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n8_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order3_n8_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order3_n8_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order3_n8, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n8_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555*np.sqrt(((11/127008000))*kappa**4 - (29/2822400)*kappa**3 + ((1/1200))*kappa**2 - (1/24)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n3_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n3_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n3), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n3_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n3_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n3, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n3_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n3_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n3, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n3_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4*np.sqrt(((83/571536000))*kappa**4 - (1/58800)*kappa**3 + ((7/5400))*kappa**2 - (1/18)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n4_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n4_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n4), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n4_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n4_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n4, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n4_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n4_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n4, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n4_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693*np.sqrt(2.1551796313464254e-07*kappa**4 - 2.3866454001912519e-05*kappa**3 + 0.0016750157355323587*kappa**2 - 0.064139360954859656*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n5_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n5_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n5), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n5_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n5_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n5, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n5_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n5_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n5, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n5_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982*np.sqrt(((319/1143072000))*kappa**4 - (83/2822400)*kappa**3 + ((7/3600))*kappa**2 - (5/72)*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n6_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n6_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n6), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n6_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n6_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n6, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n6_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n6_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n6, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n6_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352*np.sqrt(3.3052520529366178e-07*kappa**4 - 3.3588483499397912e-05*kappa**3 + 0.0021330403476289049*kappa**2 - 0.072874716718298149*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n7_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n7_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n7), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n7_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n7_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n7, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n7_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n7_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n7, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n7_calls_floor_loop(*flat, *outs)
-    return outs
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187*np.sqrt(3.7067273757451095e-07*kappa**4 - 3.6705633413565287e-05*kappa**3 + 0.0022671556827998677*kappa**2 - 0.075197410588515215*kappa + 1)
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n8_floor_loop(kappa, out0):
-    for i in range(kappa.shape[0]):
-        out0[i] = kappa[i] + kappa[i]
-
-
-@_JIT
-def _curved_critical_shape_index__order4_n8_calls_floor_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        s = kappa + kappa
-        out0[i] = s
-
-
-def curved_critical_shape_index__order4_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n8), compiled."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n8_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-def curved_critical_shape_index__order4_n8_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n8, trivial arithmetic: the memory floor."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n8_floor_loop(*flat, *outs)
-    return outs
-
-
-def curved_critical_shape_index__order4_n8_calls_floor(kappa):
-    """Same inputs and outputs as curved_critical_shape_index__order4_n8, only its library calls (0): the
-    floor of any compiled evaluation that calls libm."""
-    shape, flat = _prepare(kappa)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n8_calls_floor_loop(*flat, *outs)
-    return outs
+    return tuple(outs)

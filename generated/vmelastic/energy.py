@@ -2,7 +2,7 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/module.py.jinja
-Derived in: derive.energy
+Derived in: derive.physics.energy
 SymPy 1.14.0
 """
 
@@ -13,13 +13,88 @@ from . import _runtime as _rt
 __all__ = ["energy", "ground_state_size", "ground_state_deficit"]
 
 
+def _positive_cubic_root__general(s0, r, n):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = np.tan(3.1415926535897931 / n)
+    x1 = np.sqrt(n) * np.sqrt(x0)
+    x2 = r * x1
+    return _rt.positive_cubic_root(2 * n * r * x0 - 1, -s0 * x2, -x2 * (s0 - 2 * x1), both=True)
+
+
+def _positive_cubic_root__n3(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 2.2795070569547775 * r
+    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    return _rt.positive_cubic_root(
+        10.392304845413264 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 4.559014113909555) - 2.6242282493491248e-16),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n4(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 2 * r
+    return _rt.positive_cubic_root(8 * r - 1, -s0 * x0, -x0 * (s0 - 4), both=True)
+
+
+def _positive_cubic_root__n5(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.9059676387669346 * r
+    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    return _rt.positive_cubic_root(
+        7.2654252800536092 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.8119352775338693) - 7.9582328310481897e-17),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n6(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8612097182041991 * r
+    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    return _rt.positive_cubic_root(
+        6.9282032302755088 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.7224194364083982) - 1.6572202617912562e-16),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n7(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8360344037225176 * r
+    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    return _rt.positive_cubic_root(
+        6.7420446633054008 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.6720688074450352) + 9.6356182788849407e-17),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n8(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8203594422489093 * r
+    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    return _rt.positive_cubic_root(
+        6.6274169979695206 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.6407188844978187) - 6.6731278765260039e-17),
+        both=True,
+    )
+
+
 def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     r"""Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell).
-    
+
     .. math::
-    
-        E = \frac{r \left(\frac{2 \ell \left(\epsilon + 1\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}} - s_0\right)^{2}}{2} + \frac{\left(\ell^{2} \left(\epsilon + 1\right)^{2} - 1\right)^{2}}{2}
-    
+
+        E = \frac{r \left(- s_0 + p\left(\epsilon,\theta,\ell\right)\right)^{2}}{2} +
+        \frac{\left(a\left(\epsilon,\ell\right) - 1\right)^{2}}{2}
+
     Parameters
     ----------
     eps : float or array_like
@@ -46,18 +121,18 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
         orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
         Domain: (-inf, inf).
         Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     phi is the polygon's orientation relative to the shear axis: edge alpha points along 2
@@ -65,11 +140,36 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
     the perimeter is invariant under rotating the whole configuration, not under rotating
     the polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:energy``
+    - n = 3: ``eq:vm:energy:n3``
+    - n = 3, phi omitted: ``eq:vm:energy:n3_phidefault``
+    - n = 4: ``eq:vm:energy:n4``
+    - n = 4, phi omitted: ``eq:vm:energy:n4_phidefault``
+    - n = 5: ``eq:vm:energy:n5``
+    - n = 5, phi omitted: ``eq:vm:energy:n5_phidefault``
+    - n = 6: ``eq:vm:energy:n6``
+    - n = 6, phi omitted: ``eq:vm:energy:n6_phidefault``
+    - n = 7: ``eq:vm:energy:n7``
+    - n = 7, phi omitted: ``eq:vm:energy:n7_phidefault``
+    - n = 8: ``eq:vm:energy:n8``
+    - n = 8, phi omitted: ``eq:vm:energy:n8_phidefault``
+
     Paper: eq. (2) and eq. (4); appendix C, last energy (normalisation: see ERRATA.md).
-    Derived in: derive.energy.
+    Derived in: derive.physics.energy.
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
@@ -77,17 +177,29 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
-        return _rt.finish(_energy__n3_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n3_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_energy__n4_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n4_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_energy__n5_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n5_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_energy__n6_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n6_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_energy__n7_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n7_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_energy__n8_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi)
+        return _rt.finish(
+            _energy__n8_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
@@ -109,16 +221,18 @@ def _energy__general(eps, theta, s0, r, ell, n, phi):
     # energy, fixed: none (general form); 60 operations, 1 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        return np.sqrt((y5)*(y5) + (-y0*y4 + y2*y3 + y5*np.tan(theta))*(-y0*y4 + y2*y3 + y5*np.tan(theta)))
+        y5 = y0 * y2 + y3 * y4
+        return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
     edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
     x0 = eps + 1
-    return ((1/2))*r*(2*edge_sum0*ell*x0*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        2 * edge_sum0 * ell * x0 * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n) - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n3(eps, theta, s0, r, ell, phi):
@@ -127,20 +241,41 @@ def _energy__n3(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = 0.8660254037844386*x1
-    x5 = ((1/2))*x2
+    x4 = 0.8660254037844386 * x1
+    x5 = (1 / 2) * x2
     x6 = x4 + x5
-    x7 = 0.8660254037844386*x2
-    x8 = ((1/2))*x1
+    x7 = 0.8660254037844386 * x2
+    x8 = (1 / 2) * x1
     x9 = -x4 + x5
-    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x9)*(x9) + (x3*x9 + x7 + x8)*(x3*x9 + x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        1.5196713713031851
+        * ell
+        * x0
+        * (
+            _rt.hypot(x6, x3 * x6 - x7 + x8)
+            + _rt.hypot(x9, x3 * x9 + x7 + x8)
+            + _rt.hypot(x1 + x2 * x3, x2)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n3_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 3, phi = default; 25 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    return ((1/2))*r*(1.5196713713031851*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + ((1/2))*np.sqrt((1)*(1) + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)*((x1 - 1.7320508075688772) - 1.0035084221806903e-16)) + ((1/2))*np.sqrt((1)*(1) + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)*((x1 + 1.7320508075688772) + 1.0035084221806903e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (1 / 2) * r * (
+        1.5196713713031851
+        * ell
+        * x0
+        * (
+            _rt.hypot(1, x1)
+            + (1 / 2) * _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + (1 / 2) * _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n4(eps, theta, s0, r, ell, phi):
@@ -149,13 +284,17 @@ def _energy__n4(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    return ((1/2))*r*(ell*x0*(2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2)) + 2*np.sqrt((x1*x3 - x2)*(x1*x3 - x2) + (x1)*(x1))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        ell * x0 * (2 * _rt.hypot(x1 + x2 * x3, x2) + 2 * _rt.hypot(x1 * x3 - x2, x1)) - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n4_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 4, phi = default; 18 operations, 1 intermediates
     x0 = eps + 1
-    return ((1/2))*r*(ell*x0*(2*np.sqrt((1)*(1) + (np.tan(theta))*(np.tan(theta))) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (ell * x0 * (2 * _rt.hypot(1, np.tan(theta)) + 2) - s0) ** 2 + (1 / 2) * (
+        ell**2 * x0**2 - 1
+    ) ** 2
 
 
 def _energy__n5(eps, theta, s0, r, ell, phi):
@@ -164,26 +303,51 @@ def _energy__n5(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = 0.30901699437494745*x2
-    x5 = 0.95105651629515353*x1
+    x4 = 0.30901699437494745 * x2
+    x5 = 0.95105651629515353 * x1
     x6 = x4 + x5
-    x7 = 0.95105651629515353*x2
-    x8 = 0.30901699437494745*x1
-    x9 = 0.80901699437494745*x2
-    x10 = 0.58778525229247314*x1
+    x7 = 0.95105651629515353 * x2
+    x8 = 0.30901699437494745 * x1
+    x9 = 0.80901699437494745 * x2
+    x10 = 0.58778525229247314 * x1
     x11 = x10 + x9
-    x12 = 0.58778525229247314*x2
-    x13 = 0.80901699437494745*x1
+    x12 = 0.58778525229247314 * x2
+    x13 = 0.80901699437494745 * x1
     x14 = x4 - x5
     x15 = -x10 + x9
-    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.sqrt((x11)*(x11) + (x11*x3 - x12 + x13)*(x11*x3 - x12 + x13)) + np.sqrt((x14)*(x14) + (x14*x3 + x7 + x8)*(x14*x3 + x7 + x8)) + np.sqrt((x15)*(x15) + (x12 + x13 + x15*x3)*(x12 + x13 + x15*x3)) + np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        0.76238705550677388
+        * ell
+        * x0
+        * (
+            _rt.hypot(x11, x11 * x3 - x12 + x13)
+            + _rt.hypot(x14, x14 * x3 + x7 + x8)
+            + _rt.hypot(x15, x12 + x13 + x15 * x3)
+            + _rt.hypot(x6, x3 * x6 - x7 + x8)
+            + _rt.hypot(x1 + x2 * x3, x2)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n5_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 5, phi = default; 33 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    return ((1/2))*r*(0.76238705550677388*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x1 - 3.0776835371752536) + 1.5604510480123677e-16)*((x1 - 3.0776835371752536) + 1.5604510480123677e-16)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x1 - 0.7265425280053609) + 1.3283798985961028e-17)*((x1 - 0.7265425280053609) + 1.3283798985961028e-17)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x1 + 0.7265425280053609) - 1.3283798985961028e-17)*((x1 + 0.7265425280053609) - 1.3283798985961028e-17)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x1 + 3.0776835371752536) - 1.5604510480123677e-16)*((x1 + 3.0776835371752536) - 1.5604510480123677e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    return (1 / 2) * r * (
+        0.76238705550677388
+        * ell
+        * x0
+        * (
+            _rt.hypot(1, x1)
+            + 0.30901699437494745 * _rt.hypot(1, (x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+            + 0.80901699437494745 * _rt.hypot(1, (x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+            + 0.80901699437494745 * _rt.hypot(1, (x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+            + 0.30901699437494745 * _rt.hypot(1, (x1 + 3.0776835371752536) - 1.5604510480123677e-16)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n6(eps, theta, s0, r, ell, phi):
@@ -192,20 +356,41 @@ def _energy__n6(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = 0.8660254037844386*x1
-    x5 = ((1/2))*x2
+    x4 = 0.8660254037844386 * x1
+    x5 = (1 / 2) * x2
     x6 = x4 + x5
-    x7 = 0.8660254037844386*x2
-    x8 = ((1/2))*x1
+    x7 = 0.8660254037844386 * x2
+    x8 = (1 / 2) * x1
     x9 = -x4 + x5
-    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + 2*np.sqrt((x9)*(x9) + (x3*x9 + x7 + x8)*(x3*x9 + x7 + x8)) + 2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        0.62040323940139974
+        * ell
+        * x0
+        * (
+            2 * _rt.hypot(x6, x3 * x6 - x7 + x8)
+            + 2 * _rt.hypot(x9, x3 * x9 + x7 + x8)
+            + 2 * _rt.hypot(x1 + x2 * x3, x2)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n6_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 6, phi = default; 24 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    return ((1/2))*r*(0.62040323940139974*ell*x0*(2*np.sqrt((1)*(1) + (x1)*(x1)) + np.sqrt((1)*(1) + ((x1 - 1.7320508075688772) - 1.0035084221806903e-16)*((x1 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x1 + 1.7320508075688772) + 1.0035084221806903e-16)*((x1 + 1.7320508075688772) + 1.0035084221806903e-16))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (1 / 2) * r * (
+        0.62040323940139974
+        * ell
+        * x0
+        * (
+            2 * _rt.hypot(1, x1)
+            + _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n7(eps, theta, s0, r, ell, phi):
@@ -214,32 +399,63 @@ def _energy__n7(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = 0.22252093395631439*x2
-    x5 = 0.97492791218182362*x1
+    x4 = 0.22252093395631439 * x2
+    x5 = 0.97492791218182362 * x1
     x6 = x4 + x5
-    x7 = 0.97492791218182362*x2
-    x8 = 0.22252093395631439*x1
-    x9 = 0.62348980185873348*x2
-    x10 = 0.7818314824680298*x1
+    x7 = 0.97492791218182362 * x2
+    x8 = 0.22252093395631439 * x1
+    x9 = 0.62348980185873348 * x2
+    x10 = 0.7818314824680298 * x1
     x11 = x10 + x9
-    x12 = 0.7818314824680298*x2
-    x13 = 0.62348980185873348*x1
-    x14 = 0.90096886790241915*x2
-    x15 = 0.43388373911755812*x1
+    x12 = 0.7818314824680298 * x2
+    x13 = 0.62348980185873348 * x1
+    x14 = 0.90096886790241915 * x2
+    x15 = 0.43388373911755812 * x1
     x16 = x14 + x15
-    x17 = 0.43388373911755812*x2
-    x18 = 0.90096886790241915*x1
+    x17 = 0.43388373911755812 * x2
+    x18 = 0.90096886790241915 * x1
     x19 = x4 - x5
     x20 = -x10 + x9
     x21 = x14 - x15
-    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.sqrt((x11)*(x11) + (x11*x3 - x12 + x13)*(x11*x3 - x12 + x13)) + np.sqrt((x16)*(x16) + (x16*x3 - x17 + x18)*(x16*x3 - x17 + x18)) + np.sqrt((x19)*(x19) + (x19*x3 + x7 + x8)*(x19*x3 + x7 + x8)) + np.sqrt((x20)*(x20) + (x12 + x13 + x20*x3)*(x12 + x13 + x20*x3)) + np.sqrt((x21)*(x21) + (x17 + x18 + x21*x3)*(x17 + x18 + x21*x3)) + np.sqrt((x6)*(x6) + (x3*x6 - x7 + x8)*(x3*x6 - x7 + x8)) + np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        0.52458125820643353
+        * ell
+        * x0
+        * (
+            _rt.hypot(x11, x11 * x3 - x12 + x13)
+            + _rt.hypot(x16, x16 * x3 - x17 + x18)
+            + _rt.hypot(x19, x19 * x3 + x7 + x8)
+            + _rt.hypot(x20, x12 + x13 + x20 * x3)
+            + _rt.hypot(x21, x17 + x18 + x21 * x3)
+            + _rt.hypot(x6, x3 * x6 - x7 + x8)
+            + _rt.hypot(x1 + x2 * x3, x2)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n7_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 7, phi = default; 41 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    return ((1/2))*r*(0.52458125820643353*ell*x0*(np.sqrt((1)*(1) + (x1)*(x1)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x1 - 4.381286267534823) - 9.6671411668011828e-17)*((x1 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x1 - 1.2539603376627038) - 7.6374130217680354e-17)*((x1 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x1 - 0.48157461880752866) + 2.0566691423264659e-17)*((x1 - 0.48157461880752866) + 2.0566691423264659e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x1 + 0.48157461880752866) - 2.0566691423264659e-17)*((x1 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x1 + 1.2539603376627038) + 7.6374130217680354e-17)*((x1 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x1 + 4.381286267534823) + 9.6671411668011828e-17)*((x1 + 4.381286267534823) + 9.6671411668011828e-17))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    return (1 / 2) * r * (
+        0.52458125820643353
+        * ell
+        * x0
+        * (
+            _rt.hypot(1, x1)
+            + 0.22252093395631439 * _rt.hypot(1, (x1 - 4.381286267534823) - 9.6671411668011828e-17)
+            + 0.62348980185873348 * _rt.hypot(1, (x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+            + 0.90096886790241915
+            * _rt.hypot(1, (x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+            + 0.90096886790241915
+            * _rt.hypot(1, (x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+            + 0.62348980185873348 * _rt.hypot(1, (x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+            + 0.22252093395631439 * _rt.hypot(1, (x1 + 4.381286267534823) + 9.6671411668011828e-17)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n8(eps, theta, s0, r, ell, phi):
@@ -248,27 +464,52 @@ def _energy__n8(eps, theta, s0, r, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = 0.70710678118654757*x2
-    x5 = 0.70710678118654757*x1
+    x4 = 0.70710678118654757 * x2
+    x5 = 0.70710678118654757 * x1
     x6 = x4 + x5
     x7 = x4 - x5
-    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.sqrt((x6)*(x6) + (x3*x6 - x4 + x5)*(x3*x6 - x4 + x5)) + 2*np.sqrt((x7)*(x7) + (x3*x7 + x6)*(x3*x7 + x6)) + 2*np.sqrt((x1 + x2*x3)*(x1 + x2*x3) + (x2)*(x2)) + 2*np.sqrt((x1*x3 - x2)*(x1*x3 - x2) + (x1)*(x1))) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        0.45508986056222733
+        * ell
+        * x0
+        * (
+            2 * _rt.hypot(x6, x3 * x6 - x4 + x5)
+            + 2 * _rt.hypot(x7, x3 * x7 + x6)
+            + 2 * _rt.hypot(x1 + x2 * x3, x2)
+            + 2 * _rt.hypot(x1 * x3 - x2, x1)
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def _energy__n8_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 8, phi = default; 27 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    return ((1/2))*r*(0.45508986056222733*ell*x0*(2*np.sqrt((1)*(1) + (x1)*(x1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x1 - 1)*(x1 - 1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x1 + 1)*(x1 + 1)) + 2) - s0)**2 + ((1/2))*(ell**2*x0**2 - 1)**2
+    return (1 / 2) * r * (
+        0.45508986056222733
+        * ell
+        * x0
+        * (
+            2 * _rt.hypot(1, x1)
+            + 1.4142135623730951 * _rt.hypot(1, x1 - 1)
+            + 1.4142135623730951 * _rt.hypot(1, x1 + 1)
+            + 2
+        )
+        - s0
+    ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
 def ground_state_size(s0, r, *, n=6):
     r"""Ground-state size ell(s0, r; n) of the regular n-gon.
-    
+
     .. math::
-    
-        \ell = \begin{cases} 1 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \right)} & \text{otherwise} \end{cases}
-    
+
+        \ell = \begin{cases} 1 & \text{for}\: s_0 \geq s_0^{*}\left(n\right)
+        \\\operatorname{root}_{+}\left[- \frac{r s_0 s_0^{*}\left(n\right)}{2} + x^{3} + x
+        \left(\frac{r s_0^{*}\left(n\right)^{2}}{2} - 1\right)\right] & \text{otherwise}
+        \end{cases}
+
     Parameters
     ----------
     s0 : float or array_like
@@ -282,18 +523,18 @@ def ground_state_size(s0, r, *, n=6):
         Domain: integers >= 3.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     Incompatible regime s0 < s0*(n): the unique positive root ell_+ of the cubic 2*ell**3 +
@@ -303,8 +544,19 @@ def ground_state_size(s0, r, *, n=6):
     from the factored value of the cubic at ell = 1, so it keeps full relative accuracy. The
     size is well conditioned except for small ell with r s0*^2 close to 2, where its
     sensitivity to r is about 1/(3 ell^2).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:ground_state_size``
+    - n = 3: ``eq:vm:ground_state_size:n3``
+    - n = 4: ``eq:vm:ground_state_size:n4``
+    - n = 5: ``eq:vm:ground_state_size:n5``
+    - n = 6: ``eq:vm:ground_state_size:n6``
+    - n = 7: ``eq:vm:ground_state_size:n7``
+    - n = 8: ``eq:vm:ground_state_size:n8``
+
     Paper: appendix C, dE/d ell = 0 (cubic); section II.
-    Derived in: derive.energy.
+    Derived in: derive.physics.energy.
     """
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
@@ -325,92 +577,96 @@ def ground_state_size(s0, r, *, n=6):
 
 
 def _ground_state_size__general(s0, r, n):
-    # ground_state_size, fixed: none (general form); 20 operations, 4 intermediates
+    # ground_state_size, fixed: none (general form); 9 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__general_body(s0, r, n)
 
 
 def _ground_state_size__general_body(s0, r, n):
-    x0 = np.tan(3.1415926535897931/n)
-    x1 = np.sqrt(n)*np.sqrt(x0)
-    x2 = 2*x1
-    x3 = r*x1
-    return np.where(np.greater_equal(s0, x2), 1, _rt.positive_cubic_root(2*n*r*x0 - 1, -s0*x3, -x3*(s0 - x2)))
+    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
+    x0 = np.tan(3.1415926535897931 / n)
+    x1 = np.sqrt(n) * np.sqrt(x0)
+    x2 = 2 * x1
+    return np.where(np.greater_equal(s0, x2), 1, root0)
 
 
 def _ground_state_size__n3(s0, r):
-    # ground_state_size, fixed: n = 3; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 3; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n3_body(s0, r)
 
 
 def _ground_state_size__n3_body(s0, r):
-    x0 = 2.2795070569547775*r
-    return np.where(np.greater_equal(s0, 4.559014113909555), 1, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16)))
+    root0, deficit0 = _positive_cubic_root__n3(s0, r)
+    return np.where(np.greater_equal(s0, 4.559014113909555), 1, root0)
 
 
 def _ground_state_size__n4(s0, r):
-    # ground_state_size, fixed: n = 4; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 4; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n4_body(s0, r)
 
 
 def _ground_state_size__n4_body(s0, r):
-    x0 = 2*r
-    return np.where(np.greater_equal(s0, 4), 1, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4)))
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    return np.where(np.greater_equal(s0, 4), 1, root0)
 
 
 def _ground_state_size__n5(s0, r):
-    # ground_state_size, fixed: n = 5; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 5; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n5_body(s0, r)
 
 
 def _ground_state_size__n5_body(s0, r):
-    x0 = 1.9059676387669346*r
-    return np.where(np.greater_equal(s0, 3.8119352775338693), 1, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17)))
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    return np.where(np.greater_equal(s0, 3.8119352775338693), 1, root0)
 
 
 def _ground_state_size__n6(s0, r):
-    # ground_state_size, fixed: n = 6; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 6; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n6_body(s0, r)
 
 
 def _ground_state_size__n6_body(s0, r):
-    x0 = 1.8612097182041991*r
-    return np.where(np.greater_equal(s0, 3.7224194364083982), 1, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16)))
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    return np.where(np.greater_equal(s0, 3.7224194364083982), 1, root0)
 
 
 def _ground_state_size__n7(s0, r):
-    # ground_state_size, fixed: n = 7; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 7; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n7_body(s0, r)
 
 
 def _ground_state_size__n7_body(s0, r):
-    x0 = 1.8360344037225176*r
-    return np.where(np.greater_equal(s0, 3.6720688074450352), 1, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17)))
+    root0, deficit0 = _positive_cubic_root__n7(s0, r)
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 1, root0)
 
 
 def _ground_state_size__n8(s0, r):
-    # ground_state_size, fixed: n = 8; 10 operations, 1 intermediates
+    # ground_state_size, fixed: n = 8; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_size__n8_body(s0, r)
 
 
 def _ground_state_size__n8_body(s0, r):
-    x0 = 1.8203594422489093*r
-    return np.where(np.greater_equal(s0, 3.6407188844978187), 1, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17)))
+    root0, deficit0 = _positive_cubic_root__n8(s0, r)
+    return np.where(np.greater_equal(s0, 3.6407188844978187), 1, root0)
 
 
 def ground_state_deficit(s0, r, *, n=6):
     r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
-    
+
     .. math::
-    
-        1 - \ell = \begin{cases} 0 & \text{for}\: s_0 \geq 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\operatorname{PositiveCubicRoot}{\left(2 n r \tan{\left(\frac{\pi}{n} \right)} - 1,- \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}},- \sqrt{n} r \left(- 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + s_0\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}},1 \right)} & \text{otherwise} \end{cases}
-    
+
+        1 - \ell = \begin{cases} 0 & \text{for}\: s_0 \geq 2 \sqrt{n}
+        \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\left(1 - \operatorname{root}_{+}\left[-
+        \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + x^{3} + x \left(2 n r
+        \tan{\left(\frac{\pi}{n} \right)} - 1\right)\right]\right) & \text{otherwise}
+        \end{cases}
+
     Parameters
     ----------
     s0 : float or array_like
@@ -424,18 +680,18 @@ def ground_state_deficit(s0, r, *, n=6):
         Domain: integers >= 3.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     1 - ell vanishes as s0 -> s0*(n) from below (linearly, about r s0* (s0* - s0)/(r s0*^2 +
@@ -444,8 +700,19 @@ def ground_state_deficit(s0, r, *, n=6):
     carried as a two-term constant; for other n, s0*(n) is computed at run time and its
     rounding limits the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the
     compatible regime.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:ground_state_deficit``
+    - n = 3: ``eq:vm:ground_state_deficit:n3``
+    - n = 4: ``eq:vm:ground_state_deficit:n4``
+    - n = 5: ``eq:vm:ground_state_deficit:n5``
+    - n = 6: ``eq:vm:ground_state_deficit:n6``
+    - n = 7: ``eq:vm:ground_state_deficit:n7``
+    - n = 8: ``eq:vm:ground_state_deficit:n8``
+
     Paper: appendix C (the same root as ground_state_size).
-    Derived in: derive.energy.
+    Derived in: derive.physics.energy.
     """
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
@@ -466,80 +733,80 @@ def ground_state_deficit(s0, r, *, n=6):
 
 
 def _ground_state_deficit__general(s0, r, n):
-    # ground_state_deficit, fixed: none (general form); 20 operations, 4 intermediates
+    # ground_state_deficit, fixed: none (general form); 9 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__general_body(s0, r, n)
 
 
 def _ground_state_deficit__general_body(s0, r, n):
-    x0 = np.tan(3.1415926535897931/n)
-    x1 = np.sqrt(n)*np.sqrt(x0)
-    x2 = 2*x1
-    x3 = r*x1
-    return np.where(np.greater_equal(s0, x2), 0, _rt.positive_cubic_root(2*n*r*x0 - 1, -s0*x3, -x3*(s0 - x2), deficit=True))
+    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
+    x0 = np.tan(3.1415926535897931 / n)
+    x1 = np.sqrt(n) * np.sqrt(x0)
+    x2 = 2 * x1
+    return np.where(np.greater_equal(s0, x2), 0, deficit0)
 
 
 def _ground_state_deficit__n3(s0, r):
-    # ground_state_deficit, fixed: n = 3; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 3; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n3_body(s0, r)
 
 
 def _ground_state_deficit__n3_body(s0, r):
-    x0 = 2.2795070569547775*r
-    return np.where(np.greater_equal(s0, 4.559014113909555), 0, _rt.positive_cubic_root(10.392304845413264*r - 1, -s0*x0, -x0*((s0 - 4.559014113909555) - 2.6242282493491248e-16), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n3(s0, r)
+    return np.where(np.greater_equal(s0, 4.559014113909555), 0, deficit0)
 
 
 def _ground_state_deficit__n4(s0, r):
-    # ground_state_deficit, fixed: n = 4; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 4; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n4_body(s0, r)
 
 
 def _ground_state_deficit__n4_body(s0, r):
-    x0 = 2*r
-    return np.where(np.greater_equal(s0, 4), 0, _rt.positive_cubic_root(8*r - 1, -s0*x0, -x0*(s0 - 4), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    return np.where(np.greater_equal(s0, 4), 0, deficit0)
 
 
 def _ground_state_deficit__n5(s0, r):
-    # ground_state_deficit, fixed: n = 5; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 5; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n5_body(s0, r)
 
 
 def _ground_state_deficit__n5_body(s0, r):
-    x0 = 1.9059676387669346*r
-    return np.where(np.greater_equal(s0, 3.8119352775338693), 0, _rt.positive_cubic_root(7.2654252800536092*r - 1, -s0*x0, -x0*((s0 - 3.8119352775338693) - 7.9582328310481897e-17), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    return np.where(np.greater_equal(s0, 3.8119352775338693), 0, deficit0)
 
 
 def _ground_state_deficit__n6(s0, r):
-    # ground_state_deficit, fixed: n = 6; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 6; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n6_body(s0, r)
 
 
 def _ground_state_deficit__n6_body(s0, r):
-    x0 = 1.8612097182041991*r
-    return np.where(np.greater_equal(s0, 3.7224194364083982), 0, _rt.positive_cubic_root(6.9282032302755088*r - 1, -s0*x0, -x0*((s0 - 3.7224194364083982) - 1.6572202617912562e-16), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    return np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
 
 
 def _ground_state_deficit__n7(s0, r):
-    # ground_state_deficit, fixed: n = 7; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 7; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n7_body(s0, r)
 
 
 def _ground_state_deficit__n7_body(s0, r):
-    x0 = 1.8360344037225176*r
-    return np.where(np.greater_equal(s0, 3.6720688074450352), 0, _rt.positive_cubic_root(6.7420446633054008*r - 1, -s0*x0, -x0*((s0 - 3.6720688074450352) + 9.6356182788849407e-17), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n7(s0, r)
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 0, deficit0)
 
 
 def _ground_state_deficit__n8(s0, r):
-    # ground_state_deficit, fixed: n = 8; 10 operations, 1 intermediates
+    # ground_state_deficit, fixed: n = 8; 1 operations, 0 intermediates
     with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
         return _ground_state_deficit__n8_body(s0, r)
 
 
 def _ground_state_deficit__n8_body(s0, r):
-    x0 = 1.8203594422489093*r
-    return np.where(np.greater_equal(s0, 3.6407188844978187), 0, _rt.positive_cubic_root(6.6274169979695206*r - 1, -s0*x0, -x0*((s0 - 3.6407188844978187) - 6.6731278765260039e-17), deficit=True))
+    root0, deficit0 = _positive_cubic_root__n8(s0, r)
+    return np.where(np.greater_equal(s0, 3.6407188844978187), 0, deficit0)

@@ -2,7 +2,7 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/module.py.jinja
-Derived in: derive.geometry
+Derived in: derive.physics.geometry
 SymPy 1.14.0
 """
 
@@ -10,16 +10,27 @@ import numpy as np
 
 from . import _runtime as _rt
 
-__all__ = ["polygon_area", "area", "perimeter", "isoperimetric_quotient", "perimeter_d2_eps_theta", "perimeter_d2_theta", "perimeter_d_eps", "perimeter_d_theta", "perimeter_with_derivatives"]
+__all__ = [
+    "polygon_area",
+    "area",
+    "perimeter",
+    "isoperimetric_quotient",
+    "edge_length",
+    "perimeter_d_theta",
+    "perimeter_d2_eps_theta",
+    "perimeter_d2_theta",
+    "perimeter_d_eps",
+    "perimeter_with_derivatives",
+]
 
 
 def polygon_area(ell0, n):
     r"""Area of the regular n-gon of edge length ell0.
-    
+
     .. math::
-    
+
         A = \frac{\ell_0^{2} n \cot{\left(\frac{\pi}{n} \right)}}{4}
-    
+
     Parameters
     ----------
     ell0 : float or array_like
@@ -29,24 +40,29 @@ def polygon_area(ell0, n):
         number of sides of the regular polygon.
         Domain: integers >= 3.
         A scalar integer (not an array).
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     Derived from n triangles about the centre; equal to the shoelace area of the vertices
     built from the edges nu_alpha for every explicit n the pipeline derives.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:polygon_area``
+
     Paper: appendix C, A = (n/4) ell0^2 cot(pi/n).
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     ell0 = _rt.real("ell0", ell0, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3)
@@ -55,16 +71,16 @@ def polygon_area(ell0, n):
 
 def _polygon_area__general(ell0, n):
     # polygon_area, fixed: none (general form); 6 operations, 0 intermediates
-    return ((1/4))*ell0**2*n*(1/(np.tan(3.1415926535897931/n)))
+    return (1 / 4) * ell0**2 * n * (1 / (np.tan(3.1415926535897931 / n)))
 
 
 def area(eps, ell):
     r"""Rescaled area a of the deformed cell (units of A0).
-    
+
     .. math::
-    
+
         a = \ell^{2} \left(\epsilon + 1\right)^{2}
-    
+
     Parameters
     ----------
     eps : float or array_like
@@ -73,23 +89,28 @@ def area(eps, ell):
     ell : float or array_like
         rescaled cell size: the undeformed cell has area ell**2 (units of A0).
         Domain: (0, inf).
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     Independent of theta (det F_theta = 1) and of n.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:area``
+
     Paper: section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular.
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
@@ -98,16 +119,20 @@ def area(eps, ell):
 
 def _area__general(eps, ell):
     # area, fixed: none (general form); 4 operations, 0 intermediates
-    return ell**2*(eps + 1)**2
+    return ell**2 * (eps + 1) ** 2
 
 
 def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
     r"""Rescaled perimeter p of the regular n-gon under dilation eps and self-shear theta.
-    
+
     .. math::
-    
-        p = \frac{2 \ell \left(\epsilon + 1\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}}
-    
+
+        p = \frac{2 \ell \left(\epsilon + 1\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+        \sum_{\alpha=0}^{n - 1} \sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}}}{\sqrt{n}}
+
     Parameters
     ----------
     eps : float or array_like
@@ -128,18 +153,18 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
         orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
         Domain: (-inf, inf).
         Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     phi is the polygon's orientation relative to the shear axis: edge alpha points along 2
@@ -147,11 +172,36 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
     the perimeter is invariant under rotating the whole configuration, not under rotating
     the polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter``
+    - n = 3: ``eq:vm:perimeter:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter:n8_phidefault``
+
     Paper: eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n).
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3)
     if phi is not None:
@@ -189,15 +239,15 @@ def _perimeter__general(eps, theta, ell, n, phi):
     # perimeter, fixed: none (general form); 49 operations, 0 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        return np.sqrt((y5)*(y5) + (-y0*y4 + y2*y3 + y5*np.tan(theta))*(-y0*y4 + y2*y3 + y5*np.tan(theta)))
+        y5 = y0 * y2 + y3 * y4
+        return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
     edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    return 2*edge_sum0*ell*(eps + 1)*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
+    return 2 * edge_sum0 * ell * (eps + 1) * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def _perimeter__n3(eps, theta, ell, phi):
@@ -205,19 +255,38 @@ def _perimeter__n3(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.8660254037844386*x0
-    x4 = ((1/2))*x1
+    x3 = 0.8660254037844386 * x0
+    x4 = (1 / 2) * x1
     x5 = x3 + x4
-    x6 = 0.8660254037844386*x1
-    x7 = ((1/2))*x0
+    x6 = 0.8660254037844386 * x1
+    x7 = (1 / 2) * x0
     x8 = -x3 + x4
-    return 1.5196713713031851*ell*(eps + 1)*(np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x8)*(x8) + (x2*x8 + x6 + x7)*(x2*x8 + x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
+    return (
+        1.5196713713031851
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x8, x2 * x8 + x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
 
 
 def _perimeter__n3_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 3, phi = default; 14 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 1.5196713713031851*ell*(eps + 1)*(np.sqrt((1)*(1) + (x0)*(x0)) + ((1/2))*np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + ((1/2))*np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16)))
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (
+        1.5196713713031851
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(1, x0)
+            + (1 / 2) * _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + (1 / 2) * _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+    )
 
 
 def _perimeter__n4(eps, theta, ell, phi):
@@ -225,12 +294,12 @@ def _perimeter__n4(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    return ell*(eps + 1)*(2*np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)) + 2*np.sqrt((x0*x2 - x1)*(x0*x2 - x1) + (x0)*(x0)))
+    return ell * (eps + 1) * (2 * _rt.hypot(x0 + x1 * x2, x1) + 2 * _rt.hypot(x0 * x2 - x1, x0))
 
 
 def _perimeter__n4_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 4, phi = default; 7 operations, 0 intermediates
-    return ell*(eps + 1)*(2*np.sqrt((1)*(1) + (np.tan(theta))*(np.tan(theta))) + 2)
+    return ell * (eps + 1) * (2 * _rt.hypot(1, np.tan(theta)) + 2)
 
 
 def _perimeter__n5(eps, theta, ell, phi):
@@ -238,25 +307,48 @@ def _perimeter__n5(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.30901699437494745*x1
-    x4 = 0.95105651629515353*x0
+    x3 = 0.30901699437494745 * x1
+    x4 = 0.95105651629515353 * x0
     x5 = x3 + x4
-    x6 = 0.95105651629515353*x1
-    x7 = 0.30901699437494745*x0
-    x8 = 0.80901699437494745*x1
-    x9 = 0.58778525229247314*x0
+    x6 = 0.95105651629515353 * x1
+    x7 = 0.30901699437494745 * x0
+    x8 = 0.80901699437494745 * x1
+    x9 = 0.58778525229247314 * x0
     x10 = x8 + x9
-    x11 = 0.58778525229247314*x1
-    x12 = 0.80901699437494745*x0
+    x11 = 0.58778525229247314 * x1
+    x12 = 0.80901699437494745 * x0
     x13 = x3 - x4
     x14 = x8 - x9
-    return 0.76238705550677388*ell*(eps + 1)*(np.sqrt((x10)*(x10) + (x10*x2 - x11 + x12)*(x10*x2 - x11 + x12)) + np.sqrt((x13)*(x13) + (x13*x2 + x6 + x7)*(x13*x2 + x6 + x7)) + np.sqrt((x14)*(x14) + (x11 + x12 + x14*x2)*(x11 + x12 + x14*x2)) + np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
+    return (
+        0.76238705550677388
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(x10, x10 * x2 - x11 + x12)
+            + _rt.hypot(x13, x13 * x2 + x6 + x7)
+            + _rt.hypot(x14, x11 + x12 + x14 * x2)
+            + _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
 
 
 def _perimeter__n5_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 5, phi = default; 22 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 0.76238705550677388*ell*(eps + 1)*(np.sqrt((1)*(1) + (x0)*(x0)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)*((x0 - 3.0776835371752536) + 1.5604510480123677e-16)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)*((x0 - 0.7265425280053609) + 1.3283798985961028e-17)) + 0.80901699437494745*np.sqrt((1)*(1) + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)*((x0 + 0.7265425280053609) - 1.3283798985961028e-17)) + 0.30901699437494745*np.sqrt((1)*(1) + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)*((x0 + 3.0776835371752536) - 1.5604510480123677e-16)))
+    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    return (
+        0.76238705550677388
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(1, x0)
+            + 0.30901699437494745 * _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+            + 0.80901699437494745 * _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+            + 0.80901699437494745 * _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+            + 0.30901699437494745 * _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+        )
+    )
 
 
 def _perimeter__n6(eps, theta, ell, phi):
@@ -264,19 +356,38 @@ def _perimeter__n6(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.8660254037844386*x0
-    x4 = ((1/2))*x1
+    x3 = 0.8660254037844386 * x0
+    x4 = (1 / 2) * x1
     x5 = x3 + x4
-    x6 = 0.8660254037844386*x1
-    x7 = ((1/2))*x0
+    x6 = 0.8660254037844386 * x1
+    x7 = (1 / 2) * x0
     x8 = -x3 + x4
-    return 0.62040323940139974*ell*(eps + 1)*(2*np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + 2*np.sqrt((x8)*(x8) + (x2*x8 + x6 + x7)*(x2*x8 + x6 + x7)) + 2*np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
+    return (
+        0.62040323940139974
+        * ell
+        * (eps + 1)
+        * (
+            2 * _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + 2 * _rt.hypot(x8, x2 * x8 + x6 + x7)
+            + 2 * _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
 
 
 def _perimeter__n6_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 6, phi = default; 13 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 0.62040323940139974*ell*(eps + 1)*(2*np.sqrt((1)*(1) + (x0)*(x0)) + np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16)))
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (
+        0.62040323940139974
+        * ell
+        * (eps + 1)
+        * (
+            2 * _rt.hypot(1, x0)
+            + _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        )
+    )
 
 
 def _perimeter__n7(eps, theta, ell, phi):
@@ -284,31 +395,60 @@ def _perimeter__n7(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.22252093395631439*x1
-    x4 = 0.97492791218182362*x0
+    x3 = 0.22252093395631439 * x1
+    x4 = 0.97492791218182362 * x0
     x5 = x3 + x4
-    x6 = 0.97492791218182362*x1
-    x7 = 0.22252093395631439*x0
-    x8 = 0.62348980185873348*x1
-    x9 = 0.7818314824680298*x0
+    x6 = 0.97492791218182362 * x1
+    x7 = 0.22252093395631439 * x0
+    x8 = 0.62348980185873348 * x1
+    x9 = 0.7818314824680298 * x0
     x10 = x8 + x9
-    x11 = 0.7818314824680298*x1
-    x12 = 0.62348980185873348*x0
-    x13 = 0.90096886790241915*x1
-    x14 = 0.43388373911755812*x0
+    x11 = 0.7818314824680298 * x1
+    x12 = 0.62348980185873348 * x0
+    x13 = 0.90096886790241915 * x1
+    x14 = 0.43388373911755812 * x0
     x15 = x13 + x14
-    x16 = 0.43388373911755812*x1
-    x17 = 0.90096886790241915*x0
+    x16 = 0.43388373911755812 * x1
+    x17 = 0.90096886790241915 * x0
     x18 = x3 - x4
     x19 = x8 - x9
     x20 = x13 - x14
-    return 0.52458125820643353*ell*(eps + 1)*(np.sqrt((x10)*(x10) + (x10*x2 - x11 + x12)*(x10*x2 - x11 + x12)) + np.sqrt((x15)*(x15) + (x15*x2 - x16 + x17)*(x15*x2 - x16 + x17)) + np.sqrt((x18)*(x18) + (x18*x2 + x6 + x7)*(x18*x2 + x6 + x7)) + np.sqrt((x19)*(x19) + (x11 + x12 + x19*x2)*(x11 + x12 + x19*x2)) + np.sqrt((x20)*(x20) + (x16 + x17 + x2*x20)*(x16 + x17 + x2*x20)) + np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
+    return (
+        0.52458125820643353
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(x10, x10 * x2 - x11 + x12)
+            + _rt.hypot(x15, x15 * x2 - x16 + x17)
+            + _rt.hypot(x18, x18 * x2 + x6 + x7)
+            + _rt.hypot(x19, x11 + x12 + x19 * x2)
+            + _rt.hypot(x20, x16 + x17 + x2 * x20)
+            + _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
 
 
 def _perimeter__n7_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 7, phi = default; 30 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 0.52458125820643353*ell*(eps + 1)*(np.sqrt((1)*(1) + (x0)*(x0)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)*((x0 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)*((x0 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)*((x0 - 0.48157461880752866) + 2.0566691423264659e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)*((x0 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)*((x0 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)*((x0 + 4.381286267534823) + 9.6671411668011828e-17)))
+    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    return (
+        0.52458125820643353
+        * ell
+        * (eps + 1)
+        * (
+            _rt.hypot(1, x0)
+            + 0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
+            + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+            + 0.90096886790241915
+            * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
+            + 0.90096886790241915
+            * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+            + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+            + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+        )
+    )
 
 
 def _perimeter__n8(eps, theta, ell, phi):
@@ -316,1219 +456,157 @@ def _perimeter__n8(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.70710678118654757*x1
-    x4 = 0.70710678118654757*x0
+    x3 = 0.70710678118654757 * x1
+    x4 = 0.70710678118654757 * x0
     x5 = x3 + x4
     x6 = x3 - x4
-    return 0.45508986056222733*ell*(eps + 1)*(2*np.sqrt((x5)*(x5) + (x2*x5 - x3 + x4)*(x2*x5 - x3 + x4)) + 2*np.sqrt((x6)*(x6) + (x2*x6 + x5)*(x2*x6 + x5)) + 2*np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)) + 2*np.sqrt((x0*x2 - x1)*(x0*x2 - x1) + (x0)*(x0)))
+    return (
+        0.45508986056222733
+        * ell
+        * (eps + 1)
+        * (
+            2 * _rt.hypot(x5, x2 * x5 - x3 + x4)
+            + 2 * _rt.hypot(x6, x2 * x6 + x5)
+            + 2 * _rt.hypot(x0 + x1 * x2, x1)
+            + 2 * _rt.hypot(x0 * x2 - x1, x0)
+        )
+    )
 
 
 def _perimeter__n8_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 8, phi = default; 16 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 0.45508986056222733*ell*(eps + 1)*(2*np.sqrt((1)*(1) + (x0)*(x0)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 - 1)*(x0 - 1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 + 1)*(x0 + 1)) + 2)
+    return (
+        0.45508986056222733
+        * ell
+        * (eps + 1)
+        * (
+            2 * _rt.hypot(1, x0)
+            + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
+            + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
+            + 2
+        )
+    )
 
 
 def isoperimetric_quotient(n):
     r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
-    
+
     .. math::
-    
+
         s_0^{*} = 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
-    
+
     Parameters
     ----------
     n : int
         number of sides of the regular polygon.
         Domain: integers >= 3.
         A scalar integer (not an array).
-    
+
     Returns
     -------
     float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-    
+        A float.
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     Tends to 2 sqrt(pi) as n -> infinity (the disc).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:isoperimetric_quotient``
+
     Paper: eq. (1), eq:isoperimetric.
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     n = _rt.integer("n", n, lower=3)
-    return _rt.finish(_isoperimetric_quotient__general(n), )
+    return _rt.finish(
+        _isoperimetric_quotient__general(n),
+    )
 
 
 def _isoperimetric_quotient__general(n):
     # isoperimetric_quotient, fixed: none (general form); 8 operations, 0 intermediates
-    return 2*np.sqrt(n)*np.sqrt(np.tan(3.1415926535897931/n))
+    return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
 
 
-def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
-    r"""Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps).
-    
+def edge_length(ell, n):
+    r"""Edge length ell0 of the regular n-gon of area ell^2.
+
     .. math::
-    
-        \partial_{\epsilon}\partial_{\theta} p = \frac{2 \ell \left(\tan^{2}{\left(\theta \right)} + 1\right) \tan{\left(\theta \right)} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} - \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2 \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} + 1\right) \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} + 1\right)}}{\sqrt{n}}
-    
+
+        \ell_0 = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
+
     Parameters
     ----------
-    eps : float or array_like
-        imposed isotropic strain (dilation > 0, compression < 0).
-        Domain: (-1, inf).
-    theta : float or array_like
-        self-shear (tilt) angle of the cell, t = tan(theta).
-        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
-    ell : float or array_like, default 1.0
+    ell : float or array_like
         rescaled cell size: the undeformed cell has area ell**2 (units of A0).
         Domain: (0, inf).
-    n : int, default 6
+    n : int
         number of sides of the regular polygon.
         Domain: integers >= 3.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
-    phi : float or array_like, default omitted
-        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
-        Domain: (-inf, inf).
-        Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
-    Same form as dp/d theta. phi is the polygon's orientation relative to the shear axis:
-    edge alpha points along 2 pi alpha/n + phi. The default phi = pi/2 (one edge
-    perpendicular to the shear axis) is the main text's hexagon; appendix C's edges have phi
-    = 0. For theta != 0 the two differ: the perimeter is invariant under rotating the whole
-    configuration, not under rotating the polygon relative to the shear axis.
-    Paper: section III (the coupling of strain and tilt).
-    Derived in: derive.geometry.
+    ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:edge_length``
+
+    Paper: section II, the prefactor of eq. (3); appendix C, ell = ell0/sqrt(A0).
+    Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3)
-    if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
-    if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if phi is None:
-        phi = 1.5707963267948966
-    if n == 3:
-        return _rt.finish(_perimeter_d2_eps_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 4:
-        return _rt.finish(_perimeter_d2_eps_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 5:
-        return _rt.finish(_perimeter_d2_eps_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 6:
-        return _rt.finish(_perimeter_d2_eps_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 7:
-        return _rt.finish(_perimeter_d2_eps_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 8:
-        return _rt.finish(_perimeter_d2_eps_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d2_eps_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+    return _rt.finish(_edge_length__general(ell, n), ell)
 
 
-def _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi):
-    # perimeter_d2_eps_theta, fixed: none (general form); 187 operations, 1 intermediates
-    def _term0(alpha):
-        y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
-        y2 = np.cos(y1)
-        y3 = np.cos(phi)
-        y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        y6 = y5**2
-        y7 = y0*y4
-        y8 = y5*np.tan(theta)
-        y9 = y2*y3 - y7 + y8
-        y10 = np.sqrt((y5)*(y5) + (y9)*(y9))
-        y11 = y2*y3 - y7
-        return y6*(y10 - 2*y11**2 - y11*y8 + 1)/((y10 + 1)*np.sqrt(y6 + y9**2))
-
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    x0 = np.tan(theta)
-    return 2*edge_sum0*ell*x0*(x0**2 + 1)*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
-
-
-def _perimeter_d2_eps_theta__n3(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 3; 74 operations, 24 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.8660254037844386*x3
-    x8 = ((1/2))*x1
-    x9 = -x7 + x8
-    x10 = -x9
-    x11 = x10**2
-    x12 = x0*x10
-    x13 = 0.8660254037844386*x1
-    x14 = ((1/2))*x3
-    x15 = x13 + x14
-    x16 = -x12 + x15
-    x17 = np.sqrt((x9)*(x9) + (x16)*(x16)) + 1
-    x18 = x7 + x8
-    x19 = x18**2
-    x20 = x0*x18
-    x21 = -x13 + x14 + x20
-    x22 = np.sqrt((x18)*(x18) + (x21)*(x21))
-    x23 = -x13 + x14
-    return 1.5196713713031851*ell*x0*(x0**2 + 1)*(x11*(x12*x15 - 2*x15**2 + x17)/(x17*np.sqrt(x11 + x16**2)) + x19*(-x20*x23 + x22 - 2*x23**2 + 1)/(np.sqrt(x19 + x21**2)*(x22 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)))
-
-
-def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 3, phi = default; 44 operations, 8 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = ((1/2))*x0
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = np.sqrt(((1/2))*((1/2)) + (x3)*(x3))
-    x5 = 0.10825317547305482*x0
-    x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = np.sqrt(((1/2))*((1/2)) + (x6)*(x6))
-    return 1.5196713713031851*ell*x0*x1*((-x5 + ((1/4))*x7 + (-1/8))/(np.sqrt(x6**2 + (1/4))*(x7 + 1)) + (((1/4))*x4 + x5 + (-1/8))/(np.sqrt(x3**2 + (1/4))*(x4 + 1)) + 1/np.sqrt(x1))
-
-
-def _perimeter_d2_eps_theta__n4(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 4; 43 operations, 13 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = x3**2
-    x8 = x3*x4
-    x9 = x2*(x6 - 2*x7 - x8 + 1)/(x6 + 1)
-    x10 = -x0*x3 + x1
-    x11 = np.sqrt((x10)*(x10) + (x3)*(x3)) + 1
-    x12 = x7*(x11 - 2*x2 + x8)/x11
-    return ell*x0*(x0**2 + 1)*(2*x12/np.sqrt(x10**2 + x7) + 2*x9/np.sqrt(x2 + x5**2))
-
-
-def _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 4, phi = default; 5 operations, 1 intermediates
-    x0 = np.tan(theta)
-    return 2*ell*x0*np.sqrt((1)*(1) + (x0)*(x0))
-
-
-def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 5; 124 operations, 39 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.30901699437494745*x1
-    x8 = 0.95105651629515353*x3
-    x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.95105651629515353*x1
-    x12 = 0.30901699437494745*x3
-    x13 = x0*x9 - x11 + x12
-    x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
-    x15 = -x11 + 0.30901699437494745*x3
-    x16 = 0.80901699437494745*x1
-    x17 = 0.58778525229247314*x3
-    x18 = x16 - x17
-    x19 = -x18
-    x20 = x19**2
-    x21 = x0*x19
-    x22 = 0.58778525229247314*x1
-    x23 = 0.80901699437494745*x3
-    x24 = x22 + x23
-    x25 = -x21 + x24
-    x26 = np.sqrt((x18)*(x18) + (x25)*(x25)) + 1
-    x27 = x16 + x17
-    x28 = x27**2
-    x29 = x0*x27 - x22 + x23
-    x30 = np.sqrt((x27)*(x27) + (x29)*(x29))
-    x31 = -x22 + x23
-    x32 = x7 - x8
-    x33 = -x32
-    x34 = x33**2
-    x35 = x0*x33
-    x36 = x11 + x12
-    x37 = -x35 + x36
-    x38 = np.sqrt((x32)*(x32) + (x37)*(x37)) + 1
-    return 0.76238705550677388*ell*x0*(x0**2 + 1)*(x10*(-x0*x15*x9 + x14 - 2*x15**2 + 1)/(np.sqrt(x10 + x13**2)*(x14 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)) + x20*(x21*x24 - 2*x24**2 + x26)/(x26*np.sqrt(x20 + x25**2)) + x28*(-x0*x27*x31 + x30 - 2*x31**2 + 1)/(np.sqrt(x28 + x29**2)*(x30 + 1)) + x34*(x35*x36 - 2*x36**2 + x38)/(x38*np.sqrt(x34 + x37**2)))
-
-
-def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 5, phi = default; 70 operations, 14 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.80901699437494745*x0
-    x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
-    x4 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x3)*(x3))
-    x5 = 0.47552825814757677*x0
-    x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
-    x7 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x6)*(x6))
-    x8 = 0.30901699437494745*x0
-    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    x10 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x9)*(x9))
-    x11 = 0.29389262614623657*x0
-    x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    x13 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x12)*(x12))
-    return 0.76238705550677388*ell*x0*x1*(0.65450849718747373*((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17)*(x7 + 1)) + 0.65450849718747373*((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17)*(x4 + 1)) + 0.095491502812526288*((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19)*(x13 + 1)) + 0.095491502812526288*((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)/((x10 + 1)*np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19)) + 1/np.sqrt(x1))
-
-
-def _perimeter_d2_eps_theta__n6(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 6; 77 operations, 27 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = x2*(-2*x3**2 - x3*x4 + x6 + 1)/(x6 + 1)
-    x8 = 0.8660254037844386*x3
-    x9 = ((1/2))*x1
-    x10 = x8 + x9
-    x11 = x10**2
-    x12 = 0.8660254037844386*x1
-    x13 = ((1/2))*x3
-    x14 = x0*x10
-    x15 = -x12 + x13 + x14
-    x16 = np.sqrt((x10)*(x10) + (x15)*(x15))
-    x17 = -x12 + x13
-    x18 = x11*(-x14*x17 + x16 - 2*x17**2 + 1)/(x16 + 1)
-    x19 = -x8 + x9
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0*x20
-    x23 = x12 + x13
-    x24 = -x22 + x23
-    x25 = np.sqrt((x19)*(x19) + (x24)*(x24)) + 1
-    x26 = x21*(x22*x23 - 2*x23**2 + x25)/x25
-    return 0.62040323940139974*ell*x0*(x0**2 + 1)*(2*x18/np.sqrt(x11 + x15**2) + 2*x26/np.sqrt(x21 + x24**2) + 2*x7/np.sqrt(x2 + x5**2))
-
-
-def _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 6, phi = default; 46 operations, 10 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = ((1/2))*x0
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = np.sqrt(((1/2))*((1/2)) + (x3)*(x3))
-    x5 = 0.10825317547305482*x0
-    x6 = (((1/4))*x4 + x5 + (-1/8))/(x4 + 1)
-    x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x8 = np.sqrt(((1/2))*((1/2)) + (x7)*(x7))
-    x9 = (-x5 + ((1/4))*x8 + (-1/8))/(x8 + 1)
-    return 0.62040323940139974*ell*x0*x1*(2*x6/np.sqrt(x3**2 + (1/4)) + 2*x9/np.sqrt(x7**2 + (1/4)) + 2/np.sqrt(x1))
-
-
-def _perimeter_d2_eps_theta__n7(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 7; 169 operations, 58 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.62348980185873348*x1
-    x8 = 0.7818314824680298*x3
-    x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.7818314824680298*x1
-    x12 = 0.62348980185873348*x3
-    x13 = x0*x9
-    x14 = -x11 + x12 + x13
-    x15 = np.sqrt((x9)*(x9) + (x14)*(x14))
-    x16 = -x11 + 0.62348980185873348*x3
-    x17 = 0.90096886790241915*x1
-    x18 = 0.43388373911755812*x3
-    x19 = x17 - x18
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0*x20
-    x23 = 0.43388373911755812*x1
-    x24 = 0.90096886790241915*x3
-    x25 = x23 + x24
-    x26 = -x22 + x25
-    x27 = np.sqrt((x19)*(x19) + (x26)*(x26)) + 1
-    x28 = 0.22252093395631439*x1
-    x29 = 0.97492791218182362*x3
-    x30 = x28 - x29
-    x31 = -x30
-    x32 = x31**2
-    x33 = x0*x31
-    x34 = 0.97492791218182362*x1
-    x35 = 0.22252093395631439*x3
-    x36 = x34 + x35
-    x37 = -x33 + x36
-    x38 = np.sqrt((x30)*(x30) + (x37)*(x37)) + 1
-    x39 = x28 + x29
-    x40 = x39**2
-    x41 = x0*x39
-    x42 = -x34 + x35 + x41
-    x43 = np.sqrt((x39)*(x39) + (x42)*(x42))
-    x44 = -x34 + x35
-    x45 = x17 + x18
-    x46 = x45**2
-    x47 = x0*x45
-    x48 = -x23 + x24 + x47
-    x49 = np.sqrt((x45)*(x45) + (x48)*(x48))
-    x50 = -x23 + x24
-    x51 = x7 - x8
-    x52 = -x51
-    x53 = x52**2
-    x54 = x0*x52
-    x55 = x11 + x12
-    x56 = -x54 + x55
-    x57 = np.sqrt((x51)*(x51) + (x56)*(x56)) + 1
-    return 0.52458125820643353*ell*x0*(x0**2 + 1)*(x10*(-x13*x16 + x15 - 2*x16**2 + 1)/(np.sqrt(x10 + x14**2)*(x15 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)) + x21*(x22*x25 - 2*x25**2 + x27)/(x27*np.sqrt(x21 + x26**2)) + x32*(x33*x36 - 2*x36**2 + x38)/(x38*np.sqrt(x32 + x37**2)) + x40*(-x41*x44 + x43 - 2*x44**2 + 1)/(np.sqrt(x40 + x42**2)*(x43 + 1)) + x46*(-x47*x50 + x49 - 2*x50**2 + 1)/(np.sqrt(x46 + x48**2)*(x49 + 1)) + x53*(x54*x55 - 2*x55**2 + x57)/(x57*np.sqrt(x53 + x56**2)))
-
-
-def _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 7, phi = default; 100 operations, 20 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.90096886790241915*x0
-    x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
-    x4 = np.sqrt((x3)*(x3) + (0.90096886790241915)*(0.90096886790241915))
-    x5 = 0.3909157412340149*x0
-    x6 = 0.22252093395631439*x0
-    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    x8 = np.sqrt((x7)*(x7) + (0.22252093395631439)*(0.22252093395631439))
-    x9 = 0.21694186955877906*x0
-    x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
-    x11 = np.sqrt((x10)*(x10) + (0.90096886790241915)*(0.90096886790241915))
-    x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    x13 = np.sqrt((x12)*(x12) + (0.22252093395631439)*(0.22252093395631439))
-    x14 = 0.62348980185873348*x0
-    x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
-    x16 = np.sqrt((x15)*(x15) + (0.62348980185873348)*(0.62348980185873348))
-    x17 = 0.48746395609091181*x0
-    x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
-    x19 = np.sqrt((x18)*(x18) + (0.62348980185873348)*(0.62348980185873348))
-    return 0.52458125820643353*ell*x0*x1*(0.049515566048790434*((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18)*(x8 + 1)) + 0.8117449009293668*((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17)*(x4 + 1)) + 0.38873953302184278*((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17)*(x19 + 1)) + 0.38873953302184278*((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17)*(x16 + 1)) + 0.049515566048790434*((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18)*(x13 + 1)) + 0.8117449009293668*((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17)*(x11 + 1)) + 1/np.sqrt(x1))
-
-
-def _perimeter_d2_eps_theta__n8(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 8; 86 operations, 28 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0*x1
-    x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = x3**2
-    x8 = x3*x4
-    x9 = x2*(x6 - 2*x7 - x8 + 1)/(x6 + 1)
-    x10 = -x0*x3 + x1
-    x11 = np.sqrt((x10)*(x10) + (x3)*(x3)) + 1
-    x12 = x7*(x11 - 2*x2 + x8)/x11
-    x13 = 0.70710678118654757*x1
-    x14 = 0.70710678118654757*x3
-    x15 = x13 + x14
-    x16 = x15**2
-    x17 = x0*x15
-    x18 = -x13 + x14 + x17
-    x19 = np.sqrt((x15)*(x15) + (x18)*(x18))
-    x20 = x13 - x14
-    x21 = -x20
-    x22 = x21**2
-    x23 = x17*x21
-    x24 = x16*(x19 - 2*x22 - x23 + 1)/(x19 + 1)
-    x25 = -x0*x21 + x15
-    x26 = np.sqrt((x20)*(x20) + (x25)*(x25)) + 1
-    x27 = x22*(-2*x16 + x23 + x26)/x26
-    return 0.45508986056222733*ell*x0*(x0**2 + 1)*(2*x12/np.sqrt(x10**2 + x7) + 2*x24/np.sqrt(x16 + x18**2) + 2*x27/np.sqrt(x22 + x25**2) + 2*x9/np.sqrt(x2 + x5**2))
-
-
-def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 8, phi = default; 40 operations, 10 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.70710678118654757*x0
-    x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
-    x4 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x3)*(x3))
-    x5 = ((1/4))*x0
-    x6 = (((1/2))*x4 + x5)/(x4 + 1)
-    x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
-    x8 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x7)*(x7))
-    x9 = (-x5 + ((1/2))*x8)/(x8 + 1)
-    return 0.45508986056222733*ell*x0*x1*(2*x6/np.sqrt(x3**2 + (1/2)) + 2*x9/np.sqrt(x7**2 + (1/2)) + 2/np.sqrt(x1))
-
-
-def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
-    r"""Second tilt derivative of the perimeter, d^2p/d theta^2.
-    
-    .. math::
-    
-        \partial_{\theta}^{2} p = \frac{2 \ell \left(\epsilon + 1\right) \left(\left(\tan^{2}{\left(\theta \right)} + 1\right)^{2} \sum_{\alpha=0}^{n - 1} \frac{\sin^{4}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}{\left(\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{\frac{3}{2}}} + 2 \left(\tan^{2}{\left(\theta \right)} + 1\right) \tan^{2}{\left(\theta \right)} \sum_{\alpha=0}^{n - 1} \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} - \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2 \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} + 1\right) \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} + 1\right)}\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
-    
-    Parameters
-    ----------
-    eps : float or array_like
-        imposed isotropic strain (dilation > 0, compression < 0).
-        Domain: (-1, inf).
-    theta : float or array_like
-        self-shear (tilt) angle of the cell, t = tan(theta).
-        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
-    ell : float or array_like, default 1.0
-        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
-        Domain: (0, inf).
-    n : int, default 6
-        number of sides of the regular polygon.
-        Domain: integers >= 3.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
-        A scalar integer (not an array).
-    phi : float or array_like, default omitted
-        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
-        Domain: (-inf, inf).
-        Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-    
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
-    
-    Notes
-    -----
-    Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and
-    1/sqrt(1+u^2)) plus 2 tan^2(theta) sec^2 times the first-derivative sum: every term non-
-    negative. Ill-conditioned by nature only as |theta| -> pi/2, through tan. phi is the
-    polygon's orientation relative to the shear axis: edge alpha points along 2 pi alpha/n +
-    phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is the main
-    text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the
-    perimeter is invariant under rotating the whole configuration, not under rotating the
-    polygon relative to the shear axis.
-    Paper: section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0).
-    Derived in: derive.geometry.
-    """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
-    if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
-    if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if phi is None:
-        phi = 1.5707963267948966
-    if n == 3:
-        return _rt.finish(_perimeter_d2_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 4:
-        return _rt.finish(_perimeter_d2_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 5:
-        return _rt.finish(_perimeter_d2_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 6:
-        return _rt.finish(_perimeter_d2_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 7:
-        return _rt.finish(_perimeter_d2_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 8:
-        return _rt.finish(_perimeter_d2_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d2_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
-
-
-def _perimeter_d2_theta__general(eps, theta, ell, n, phi):
-    # perimeter_d2_theta, fixed: none (general form); 247 operations, 2 intermediates
-    def _term0(alpha):
-        y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
-        y2 = np.cos(y1)
-        y3 = np.cos(phi)
-        y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        return y5**4/(np.sqrt(y5**2 + (-y0*y4 + y2*y3 + y5*np.tan(theta))**2)*(y5**2 + (-y0*y4 + y2*y3 + y5*np.tan(theta))**2))
-
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    def _term1(alpha):
-        y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
-        y2 = np.cos(y1)
-        y3 = np.cos(phi)
-        y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        y6 = y5**2
-        y7 = y0*y4
-        y8 = y5*np.tan(theta)
-        y9 = y2*y3 - y7 + y8
-        y10 = np.sqrt((y5)*(y5) + (y9)*(y9))
-        y11 = y2*y3 - y7
-        return y6*(y10 - 2*y11**2 - y11*y8 + 1)/((y10 + 1)*np.sqrt(y6 + y9**2))
-
-    edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
-    x0 = np.tan(theta)**2
-    x1 = x0 + 1
-    return 2*ell*(eps + 1)*(edge_sum0*x1**2 + 2*edge_sum1*x0*x1)*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
-
-
-def _perimeter_d2_theta__n3(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 3; 96 operations, 27 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0*x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = ((1/2))*x3
-    x10 = -0.8660254037844386*x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.8660254037844386*x3
-    x14 = ((1/2))*x5
-    x15 = x13 + x14
-    x16 = -x0*x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.8660254037844386*x5 + x9
-    x19 = x18**2
-    x20 = x0*x18
-    x21 = -x13 + x14 + x20
-    x22 = x19 + x21**2
-    x23 = np.sqrt((x7)*(x7) + (x3)*(x3))
-    x24 = np.sqrt((x10)*(x10) + (x16)*(x16)) + 1
-    x25 = np.sqrt((x18)*(x18) + (x21)*(x21))
-    x26 = -x13 + x14
-    return 1.5196713713031851*ell*(eps + 1)*(2*x1*x2*(x12*(x0*x11*x15 - 2*x15**2 + x24)/(np.sqrt(x17)*x24) + x19*(-x20*x26 + x25 - 2*x26**2 + 1)/(np.sqrt(x22)*(x25 + 1)) + x4*(x23 - 2*x5**2 - x5*x6 + 1)/(np.sqrt(x8)*(x23 + 1))) + x2**2*(x11**4/(np.sqrt(x17)*(x17)) + x18**4/(np.sqrt(x22)*(x22)) + x3**4/(np.sqrt(x8)*(x8))))
-
-
-def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 11 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = ((1/2))*x0
-    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
-    x5 = x4**2 + (1/4)
-    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = x6**2 + (1/4)
-    x8 = np.sqrt(((1/2))*((1/2)) + (x4)*(x4))
-    x9 = 0.10825317547305482*x0
-    x10 = np.sqrt(((1/2))*((1/2)) + (x6)*(x6))
-    return 1.5196713713031851*ell*(eps + 1)*(2*x1*x2*((((1/4))*x10 - x9 + (-1/8))/(np.sqrt(x7)*(x10 + 1)) + (((1/4))*x8 + x9 + (-1/8))/(np.sqrt(x5)*(x8 + 1)) + 1/np.sqrt(x2)) + x2**2*(((1/16))/(np.sqrt(x7)*(x7)) + ((1/16))/(np.sqrt(x5)*(x5)) + x2**((-3/2))))
-
-
-def _perimeter_d2_theta__n4(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 4; 76 operations, 21 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0*x3
-    x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x6**4
-    x11 = x6**2
-    x12 = -x0*x6 + x3
-    x13 = x11 + x12**2
-    x14 = x11 + x12**2
-    x15 = x5 + x8**2
-    x16 = np.sqrt((x8)*(x8) + (x3)*(x3))
-    x17 = x6*x7
-    x18 = x5*(-2*x11 + x16 - x17 + 1)/(x16 + 1)
-    x19 = np.sqrt((x12)*(x12) + (x6)*(x6)) + 1
-    x20 = x11*(x17 + x19 - 2*x5)/x19
-    return ell*(eps + 1)*(2*x1*x2*(x18/np.sqrt(x9) + x18/np.sqrt(x15) + x20/np.sqrt(x14) + x20/np.sqrt(x13)) + x2**2*(x10/(np.sqrt(x14)*(x14)) + x10/(np.sqrt(x13)*(x13)) + x4/(np.sqrt(x9)*(x9)) + x4/(np.sqrt(x15)*(x15))))
-
-
-def _perimeter_d2_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 2 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sqrt((1)*(1) + (x0)*(x0))
-    return ell*(eps + 1)*(4*x0**2*x1 + 2*x1)
-
-
-def _perimeter_d2_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 5; 157 operations, 43 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0*x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = 0.80901699437494745*x3
-    x10 = -0.58778525229247314*x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.58778525229247314*x3
-    x14 = 0.80901699437494745*x5
-    x15 = x13 + x14
-    x16 = -x0*x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.30901699437494745*x3
-    x19 = x18 + 0.95105651629515353*x5
-    x20 = x19**2
-    x21 = 0.95105651629515353*x3
-    x22 = 0.30901699437494745*x5
-    x23 = x0*x19 - x21 + x22
-    x24 = x20 + x23**2
-    x25 = x18 - 0.95105651629515353*x5
-    x26 = -x25
-    x27 = x26**2
-    x28 = x0*x26
-    x29 = x21 + x22
-    x30 = -x28 + x29
-    x31 = x27 + x30**2
-    x32 = 0.58778525229247314*x5 + x9
-    x33 = x32**2
-    x34 = x0*x32 - x13 + x14
-    x35 = x33 + x34**2
-    x36 = np.sqrt((x7)*(x7) + (x3)*(x3))
-    x37 = np.sqrt((x19)*(x19) + (x23)*(x23))
-    x38 = -x21 + 0.30901699437494745*x5
-    x39 = np.sqrt((x10)*(x10) + (x16)*(x16)) + 1
-    x40 = np.sqrt((x32)*(x32) + (x34)*(x34))
-    x41 = -x13 + x14
-    x42 = np.sqrt((x25)*(x25) + (x30)*(x30)) + 1
-    return 0.76238705550677388*ell*(eps + 1)*(2*x1*x2*(x12*(x0*x11*x15 - 2*x15**2 + x39)/(np.sqrt(x17)*x39) + x20*(-x0*x19*x38 + x37 - 2*x38**2 + 1)/(np.sqrt(x24)*(x37 + 1)) + x27*(x28*x29 - 2*x29**2 + x42)/(np.sqrt(x31)*x42) + x33*(-x0*x32*x41 + x40 - 2*x41**2 + 1)/(np.sqrt(x35)*(x40 + 1)) + x4*(x36 - 2*x5**2 - x5*x6 + 1)/(np.sqrt(x8)*(x36 + 1))) + x2**2*(x11**4/(np.sqrt(x17)*(x17)) + x19**4/(np.sqrt(x24)*(x24)) + x26**4/(np.sqrt(x31)*(x31)) + x3**4/(np.sqrt(x8)*(x8)) + x32**4/(np.sqrt(x35)*(x35))))
-
-
-def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 19 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.80901699437494745*x0
-    x4 = (x3 - 0.58778525229247314) + 7.9347508381900201e-18
-    x5 = (x4**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x6 = (x3 + 0.58778525229247314) - 7.9347508381900201e-18
-    x7 = (x6**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x8 = 0.30901699437494745*x0
-    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    x10 = (x9**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x11 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    x12 = (x11**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x13 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x4)*(x4))
-    x14 = 0.47552825814757677*x0
-    x15 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x6)*(x6))
-    x16 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x9)*(x9))
-    x17 = 0.29389262614623657*x0
-    x18 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x11)*(x11))
-    return 0.76238705550677388*ell*(eps + 1)*(2*x1*x2*(0.65450849718747373*((-x14 + x15 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x7)*(x15 + 1)) + 0.65450849718747373*((x13 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x5)*(x13 + 1)) + 1/np.sqrt(x2) + 0.095491502812526288*((-x17 + x18 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x12)*(x18 + 1)) + 0.095491502812526288*((x16 + x17 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x10)*(x16 + 1))) + x2**2*(0.42838137289060529/(np.sqrt(x7)*(x7)) + 0.42838137289060529/(np.sqrt(x5)*(x5)) + x2**((-3/2)) + 0.0091186271093947162/(np.sqrt(x12)*(x12)) + 0.0091186271093947162/(np.sqrt(x10)*(x10))))
-
-
-def _perimeter_d2_theta__n6(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 6; 125 operations, 37 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0*x3
-    x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x5 + x8**2
-    x11 = ((1/2))*x3
-    x12 = x11 - 0.8660254037844386*x6
-    x13 = -x12
-    x14 = x13**4
-    x15 = x13**2
-    x16 = x0*x13
-    x17 = 0.8660254037844386*x3
-    x18 = ((1/2))*x6
-    x19 = x17 + x18
-    x20 = -x16 + x19
-    x21 = x15 + x20**2
-    x22 = x11 + 0.8660254037844386*x6
-    x23 = x22**4
-    x24 = x22**2
-    x25 = x0*x22
-    x26 = -x17 + x18 + x25
-    x27 = x24 + x26**2
-    x28 = x15 + x20**2
-    x29 = x24 + x26**2
-    x30 = np.sqrt((x8)*(x8) + (x3)*(x3))
-    x31 = x5*(x30 - 2*x6**2 - x6*x7 + 1)/(x30 + 1)
-    x32 = np.sqrt((x22)*(x22) + (x26)*(x26))
-    x33 = -x17 + x18
-    x34 = x24*(-x25*x33 + x32 - 2*x33**2 + 1)/(x32 + 1)
-    x35 = np.sqrt((x12)*(x12) + (x20)*(x20)) + 1
-    x36 = x15*(x16*x19 - 2*x19**2 + x35)/x35
-    return 0.62040323940139974*ell*(eps + 1)*(2*x1*x2*(x31/np.sqrt(x9) + x34/np.sqrt(x29) + x36/np.sqrt(x28) + x34/np.sqrt(x27) + x36/np.sqrt(x21) + x31/np.sqrt(x10)) + x2**2*(x14/(np.sqrt(x28)*(x28)) + x14/(np.sqrt(x21)*(x21)) + x23/(np.sqrt(x29)*(x29)) + x23/(np.sqrt(x27)*(x27)) + x4/(np.sqrt(x9)*(x9)) + x4/(np.sqrt(x10)*(x10))))
-
-
-def _perimeter_d2_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 15 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = ((1/2))*x0
-    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
-    x5 = x4**2 + (1/4)
-    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = x6**2 + (1/4)
-    x8 = x4**2 + (1/4)
-    x9 = x6**2 + (1/4)
-    x10 = np.sqrt(((1/2))*((1/2)) + (x4)*(x4))
-    x11 = 0.10825317547305482*x0
-    x12 = (((1/4))*x10 + x11 + (-1/8))/(x10 + 1)
-    x13 = np.sqrt(((1/2))*((1/2)) + (x6)*(x6))
-    x14 = (-x11 + ((1/4))*x13 + (-1/8))/(x13 + 1)
-    return 0.62040323940139974*ell*(eps + 1)*(2*x1*x2*(x12/np.sqrt(x8) + x12/np.sqrt(x5) + x14/np.sqrt(x9) + x14/np.sqrt(x7) + 2/np.sqrt(x2)) + x2**2*(((1/16))/(np.sqrt(x9)*(x9)) + ((1/16))/(np.sqrt(x8)*(x8)) + ((1/16))/(np.sqrt(x7)*(x7)) + ((1/16))/(np.sqrt(x5)*(x5)) + 2/(np.sqrt(x2)*(x2))))
-
-
-def _perimeter_d2_theta__n7(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 7; 214 operations, 62 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0*x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = 0.90096886790241915*x3
-    x10 = -0.43388373911755812*x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.43388373911755812*x3
-    x14 = 0.90096886790241915*x5
-    x15 = x13 + x14
-    x16 = -x0*x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.22252093395631439*x3
-    x19 = x18 - 0.97492791218182362*x5
-    x20 = -x19
-    x21 = x20**2
-    x22 = 0.97492791218182362*x3
-    x23 = 0.22252093395631439*x5
-    x24 = x22 + x23
-    x25 = -x0*x20 + x24
-    x26 = x21 + x25**2
-    x27 = 0.62348980185873348*x3
-    x28 = x27 + 0.7818314824680298*x5
-    x29 = x28**2
-    x30 = 0.7818314824680298*x3
-    x31 = 0.62348980185873348*x5
-    x32 = x0*x28
-    x33 = -x30 + x31 + x32
-    x34 = x29 + x33**2
-    x35 = x27 - 0.7818314824680298*x5
-    x36 = -x35
-    x37 = x36**2
-    x38 = x0*x36
-    x39 = x30 + x31
-    x40 = -x38 + x39
-    x41 = x37 + x40**2
-    x42 = x18 + 0.97492791218182362*x5
-    x43 = x42**2
-    x44 = x0*x42
-    x45 = -x22 + x23 + x44
-    x46 = x43 + x45**2
-    x47 = 0.43388373911755812*x5 + x9
-    x48 = x47**2
-    x49 = x0*x47
-    x50 = -x13 + x14 + x49
-    x51 = x48 + x50**2
-    x52 = np.sqrt((x7)*(x7) + (x3)*(x3))
-    x53 = np.sqrt((x28)*(x28) + (x33)*(x33))
-    x54 = -x30 + 0.62348980185873348*x5
-    x55 = np.sqrt((x10)*(x10) + (x16)*(x16)) + 1
-    x56 = np.sqrt((x19)*(x19) + (x25)*(x25)) + 1
-    x57 = np.sqrt((x42)*(x42) + (x45)*(x45))
-    x58 = -x22 + x23
-    x59 = np.sqrt((x47)*(x47) + (x50)*(x50))
-    x60 = -x13 + x14
-    x61 = np.sqrt((x35)*(x35) + (x40)*(x40)) + 1
-    return 0.52458125820643353*ell*(eps + 1)*(2*x1*x2*(x12*(x0*x11*x15 - 2*x15**2 + x55)/(np.sqrt(x17)*x55) + x21*(x0*x20*x24 - 2*x24**2 + x56)/(np.sqrt(x26)*x56) + x29*(-x32*x54 + x53 - 2*x54**2 + 1)/(np.sqrt(x34)*(x53 + 1)) + x37*(x38*x39 - 2*x39**2 + x61)/(np.sqrt(x41)*x61) + x4*(-2*x5**2 - x5*x6 + x52 + 1)/(np.sqrt(x8)*(x52 + 1)) + x43*(-x44*x58 + x57 - 2*x58**2 + 1)/(np.sqrt(x46)*(x57 + 1)) + x48*(-x49*x60 + x59 - 2*x60**2 + 1)/(np.sqrt(x51)*(x59 + 1))) + x2**2*(x11**4/(np.sqrt(x17)*(x17)) + x20**4/(np.sqrt(x26)*(x26)) + x28**4/(np.sqrt(x34)*(x34)) + x3**4/(np.sqrt(x8)*(x8)) + x36**4/(np.sqrt(x41)*(x41)) + x42**4/(np.sqrt(x46)*(x46)) + x47**4/(np.sqrt(x51)*(x51))))
-
-
-def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 27 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.90096886790241915*x0
-    x4 = (x3 - 0.43388373911755812) - 7.4071890789466767e-20
-    x5 = (x4**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x6 = 0.22252093395631439*x0
-    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    x8 = (x7**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x9 = (x3 + 0.43388373911755812) + 7.4071890789466767e-20
-    x10 = (x9**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x11 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    x12 = (x11**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x13 = 0.62348980185873348*x0
-    x14 = (x13 - 0.7818314824680298) - 5.0743203625828678e-18
-    x15 = (x14**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x16 = (x13 + 0.7818314824680298) + 5.0743203625828678e-18
-    x17 = (x16**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x18 = np.sqrt((x4)*(x4) + (0.90096886790241915)*(0.90096886790241915))
-    x19 = 0.3909157412340149*x0
-    x20 = np.sqrt((x7)*(x7) + (0.22252093395631439)*(0.22252093395631439))
-    x21 = 0.21694186955877906*x0
-    x22 = np.sqrt((x9)*(x9) + (0.90096886790241915)*(0.90096886790241915))
-    x23 = np.sqrt((x11)*(x11) + (0.22252093395631439)*(0.22252093395631439))
-    x24 = np.sqrt((x14)*(x14) + (0.62348980185873348)*(0.62348980185873348))
-    x25 = 0.48746395609091181*x0
-    x26 = np.sqrt((x16)*(x16) + (0.62348980185873348)*(0.62348980185873348))
-    return 0.52458125820643353*ell*(eps + 1)*(2*x1*x2*(0.049515566048790434*((x20 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x8)*(x20 + 1)) + 0.8117449009293668*((x18 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x5)*(x18 + 1)) + 1/np.sqrt(x2) + 0.38873953302184278*((-x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x17)*(x26 + 1)) + 0.38873953302184278*((x24 + x25 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x15)*(x24 + 1)) + 0.049515566048790434*((-x21 + x23 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x12)*(x23 + 1)) + 0.8117449009293668*((-x19 + x22 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x10)*(x22 + 1))) + x2**2*(0.002451791281132128/(np.sqrt(x8)*(x8)) + 0.65892978418482751/(np.sqrt(x5)*(x5)) + x2**((-3/2)) + 0.1511184245340404/(np.sqrt(x17)*(x17)) + 0.1511184245340404/(np.sqrt(x15)*(x15)) + 0.002451791281132128/(np.sqrt(x12)*(x12)) + 0.65892978418482751/(np.sqrt(x10)*(x10))))
-
-
-def _perimeter_d2_theta__n8(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 8; 147 operations, 42 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0*x3
-    x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x6**4
-    x11 = x6**2
-    x12 = -x0*x6 + x3
-    x13 = x11 + x12**2
-    x14 = x11 + x12**2
-    x15 = x5 + x8**2
-    x16 = 0.70710678118654757*x3
-    x17 = 0.70710678118654757*x6
-    x18 = x16 - x17
-    x19 = -x18
-    x20 = x19**4
-    x21 = x19**2
-    x22 = x16 + x17
-    x23 = -x0*x19 + x22
-    x24 = x21 + x23**2
-    x25 = x22**4
-    x26 = x22**2
-    x27 = x0*x22
-    x28 = -x16 + x17 + x27
-    x29 = x26 + x28**2
-    x30 = x21 + x23**2
-    x31 = x26 + x28**2
-    x32 = np.sqrt((x8)*(x8) + (x3)*(x3))
-    x33 = x6*x7
-    x34 = x5*(-2*x11 + x32 - x33 + 1)/(x32 + 1)
-    x35 = np.sqrt((x12)*(x12) + (x6)*(x6)) + 1
-    x36 = x11*(x33 + x35 - 2*x5)/x35
-    x37 = np.sqrt((x22)*(x22) + (x28)*(x28))
-    x38 = x19*x27
-    x39 = x26*(-2*x21 + x37 - x38 + 1)/(x37 + 1)
-    x40 = np.sqrt((x18)*(x18) + (x23)*(x23)) + 1
-    x41 = x21*(-2*x26 + x38 + x40)/x40
-    return 0.45508986056222733*ell*(eps + 1)*(2*x1*x2*(x34/np.sqrt(x9) + x39/np.sqrt(x31) + x41/np.sqrt(x30) + x39/np.sqrt(x29) + x41/np.sqrt(x24) + x34/np.sqrt(x15) + x36/np.sqrt(x14) + x36/np.sqrt(x13)) + x2**2*(x10/(np.sqrt(x14)*(x14)) + x10/(np.sqrt(x13)*(x13)) + x20/(np.sqrt(x30)*(x30)) + x20/(np.sqrt(x24)*(x24)) + x25/(np.sqrt(x31)*(x31)) + x25/(np.sqrt(x29)*(x29)) + x4/(np.sqrt(x9)*(x9)) + x4/(np.sqrt(x15)*(x15))))
-
-
-def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 15 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.70710678118654757*x0
-    x4 = (x3 - 0.70710678118654757) + 4.8336466567264567e-17
-    x5 = x4**2 + (1/2)
-    x6 = (x3 + 0.70710678118654757) - 4.8336466567264567e-17
-    x7 = x6**2 + (1/2)
-    x8 = x4**2 + (1/2)
-    x9 = x6**2 + (1/2)
-    x10 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x4)*(x4))
-    x11 = ((1/4))*x0
-    x12 = (((1/2))*x10 + x11)/(x10 + 1)
-    x13 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x6)*(x6))
-    x14 = (-x11 + ((1/2))*x13)/(x13 + 1)
-    return 0.45508986056222733*ell*(eps + 1)*(2*x1*x2*(x12/np.sqrt(x8) + x12/np.sqrt(x5) + x14/np.sqrt(x9) + x14/np.sqrt(x7) + 2/np.sqrt(x2)) + x2**2*(((1/4))/(np.sqrt(x9)*(x9)) + ((1/4))/(np.sqrt(x8)*(x8)) + ((1/4))/(np.sqrt(x7)*(x7)) + ((1/4))/(np.sqrt(x5)*(x5)) + 2/(np.sqrt(x2)*(x2))))
-
-
-def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
-    r"""Strain derivative of the perimeter, dp/d eps = p/(1 + eps).
-    
-    .. math::
-    
-        \partial_{\epsilon} p = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \sqrt{\sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan^{2}{\left(\theta \right)} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} + 2 \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}}
-    
-    Parameters
-    ----------
-    eps : float or array_like
-        imposed isotropic strain (dilation > 0, compression < 0).
-        Domain: (-1, inf).
-    theta : float or array_like
-        self-shear (tilt) angle of the cell, t = tan(theta).
-        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
-    ell : float or array_like, default 1.0
-        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
-        Domain: (0, inf).
-    n : int, default 6
-        number of sides of the regular polygon.
-        Domain: integers >= 3.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
-        A scalar integer (not an array).
-    phi : float or array_like, default omitted
-        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
-        Domain: (-inf, inf).
-        Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-    
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
-    
-    Notes
-    -----
-    Exact; d^2p/d eps^2 vanishes identically and is not emitted. phi is the polygon's
-    orientation relative to the shear axis: edge alpha points along 2 pi alpha/n + phi. The
-    default phi = pi/2 (one edge perpendicular to the shear axis) is the main text's
-    hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the perimeter
-    is invariant under rotating the whole configuration, not under rotating the polygon
-    relative to the shear axis.
-    Paper: section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0).
-    Derived in: derive.geometry.
-    """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
-    if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
-    if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
-    if phi is None:
-        phi = 1.5707963267948966
-    if n == 3:
-        return _rt.finish(_perimeter_d_eps__n3(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 4:
-        return _rt.finish(_perimeter_d_eps__n4(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 5:
-        return _rt.finish(_perimeter_d_eps__n5(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 6:
-        return _rt.finish(_perimeter_d_eps__n6(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 7:
-        return _rt.finish(_perimeter_d_eps__n7(eps, theta, ell, phi), eps, theta, ell, phi)
-    if n == 8:
-        return _rt.finish(_perimeter_d_eps__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d_eps__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
-
-
-def _perimeter_d_eps__general(eps, theta, ell, n, phi):
-    # perimeter_d_eps, fixed: none (general form); 80 operations, 0 intermediates
-    def _term0(alpha):
-        y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
-        y2 = np.cos(y1)
-        y3 = np.cos(phi)
-        y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        y6 = y5**2
-        y7 = -y0*y4 + y2*y3
-        y8 = np.tan(theta)
-        return np.sqrt(2*y5*y7*y8 + y6*y8**2 + y6 + y7**2)
-
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    return 2*edge_sum0*ell*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
-
-
-def _perimeter_d_eps__n3(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 3; 24 operations, 9 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.8660254037844386*x0
-    x4 = ((1/2))*x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386*x1
-    x7 = ((1/2))*x0
-    x8 = -x3 + x4
-    return 1.5196713713031851*ell*(np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x8)*(x8) + (x2*x8 + x6 + x7)*(x2*x8 + x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
-
-
-def _perimeter_d_eps__n3_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 1 intermediates
-    x0 = np.tan(theta)
-    return 0.75983568565159254*ell*(np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16)) + 2/abs(np.cos(theta)))
-
-
-def _perimeter_d_eps__n4(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 4; 12 operations, 3 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    return 2*ell*(np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)) + np.sqrt((x0*x2 - x1)*(x0*x2 - x1) + (x0)*(x0)))
-
-
-def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 4, phi = default; 6 operations, 0 intermediates
-    return 2*ell*(1 + 1/(abs(np.cos(theta))))
-
-
-def _perimeter_d_eps__n5(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 5; 40 operations, 15 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.30901699437494745*x1
-    x4 = 0.95105651629515353*x0
-    x5 = x3 + x4
-    x6 = 0.95105651629515353*x1
-    x7 = 0.30901699437494745*x0
-    x8 = 0.80901699437494745*x1
-    x9 = 0.58778525229247314*x0
-    x10 = x8 + x9
-    x11 = 0.58778525229247314*x1
-    x12 = 0.80901699437494745*x0
-    x13 = x3 - x4
-    x14 = x8 - x9
-    return 0.76238705550677388*ell*(np.sqrt((x10)*(x10) + (x10*x2 - x11 + x12)*(x10*x2 - x11 + x12)) + np.sqrt((x13)*(x13) + (x13*x2 + x6 + x7)*(x13*x2 + x6 + x7)) + np.sqrt((x14)*(x14) + (x11 + x12 + x14*x2)*(x11 + x12 + x14*x2)) + np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
-
-
-def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 1 intermediates
-    x0 = np.tan(theta)
-    return 0.19059676387669347*ell*(1.2360679774997898*np.sqrt((1)*(1) + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)*((x0 - 3.0776835371752536) + 1.5604510480123677e-16)) + 3.2360679774997898*np.sqrt((1)*(1) + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)*((x0 - 0.7265425280053609) + 1.3283798985961028e-17)) + 3.2360679774997898*np.sqrt((1)*(1) + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)*((x0 + 0.7265425280053609) - 1.3283798985961028e-17)) + 1.2360679774997898*np.sqrt((1)*(1) + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)*((x0 + 3.0776835371752536) - 1.5604510480123677e-16)) + 4/abs(np.cos(theta)))
-
-
-def _perimeter_d_eps__n6(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 6; 24 operations, 9 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.8660254037844386*x0
-    x4 = ((1/2))*x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386*x1
-    x7 = ((1/2))*x0
-    x8 = -x3 + x4
-    return 1.2408064788027995*ell*(np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x8)*(x8) + (x2*x8 + x6 + x7)*(x2*x8 + x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
-
-
-def _perimeter_d_eps__n6_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 1 intermediates
-    x0 = np.tan(theta)
-    return 0.62040323940139974*ell*(np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16)) + 2/abs(np.cos(theta)))
-
-
-def _perimeter_d_eps__n7(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 7; 56 operations, 21 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.22252093395631439*x1
-    x4 = 0.97492791218182362*x0
-    x5 = x3 + x4
-    x6 = 0.97492791218182362*x1
-    x7 = 0.22252093395631439*x0
-    x8 = 0.62348980185873348*x1
-    x9 = 0.7818314824680298*x0
-    x10 = x8 + x9
-    x11 = 0.7818314824680298*x1
-    x12 = 0.62348980185873348*x0
-    x13 = 0.90096886790241915*x1
-    x14 = 0.43388373911755812*x0
-    x15 = x13 + x14
-    x16 = 0.43388373911755812*x1
-    x17 = 0.90096886790241915*x0
-    x18 = x3 - x4
-    x19 = x8 - x9
-    x20 = x13 - x14
-    return 0.52458125820643353*ell*(np.sqrt((x10)*(x10) + (x10*x2 - x11 + x12)*(x10*x2 - x11 + x12)) + np.sqrt((x15)*(x15) + (x15*x2 - x16 + x17)*(x15*x2 - x16 + x17)) + np.sqrt((x18)*(x18) + (x18*x2 + x6 + x7)*(x18*x2 + x6 + x7)) + np.sqrt((x19)*(x19) + (x11 + x12 + x19*x2)*(x11 + x12 + x19*x2)) + np.sqrt((x20)*(x20) + (x16 + x17 + x2*x20)*(x16 + x17 + x2*x20)) + np.sqrt((x5)*(x5) + (x2*x5 - x6 + x7)*(x2*x5 - x6 + x7)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)))
-
-
-def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 7, phi = default; 31 operations, 1 intermediates
-    x0 = np.tan(theta)
-    return 0.670964613180417*ell*(0.17397387167523584*np.sqrt((1)*(1) + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)*((x0 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.48746395609091181*np.sqrt((1)*(1) + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)*((x0 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.7044058256496909*np.sqrt((1)*(1) + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)*((x0 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.48746395609091181*np.sqrt((1)*(1) + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)*((x0 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.17397387167523584*np.sqrt((1)*(1) + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)*((x0 + 4.381286267534823) + 9.6671411668011828e-17)) + 0.90096886790241915*np.sqrt(((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18)*((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18) + (0.7818314824680298)*(0.7818314824680298)) + 0.7818314824680298/abs(np.cos(theta)))
-
-
-def _perimeter_d_eps__n8(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 8; 25 operations, 7 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.70710678118654757*x1
-    x4 = 0.70710678118654757*x0
-    x5 = x3 + x4
-    x6 = x3 - x4
-    return 0.91017972112445467*ell*(np.sqrt((x5)*(x5) + (x2*x5 - x3 + x4)*(x2*x5 - x3 + x4)) + np.sqrt((x6)*(x6) + (x2*x6 + x5)*(x2*x6 + x5)) + np.sqrt((x0 + x1*x2)*(x0 + x1*x2) + (x1)*(x1)) + np.sqrt((x0*x2 - x1)*(x0*x2 - x1) + (x0)*(x0)))
-
-
-def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 8, phi = default; 18 operations, 3 intermediates
-    x0 = np.tan(theta)
-    x1 = 2*x0
-    x2 = x0**2 + 2
-    return 0.64359425290558259*ell*((np.sqrt(-x1 + x2) + np.sqrt(x1 + x2) + 1.4142135623730951/abs(np.cos(theta)) + 1.4142135623730951) - 9.6672933134529135e-17)
+def _edge_length__general(ell, n):
+    # edge_length, fixed: none (general form); 9 operations, 0 intermediates
+    return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     r"""Tilt derivative of the perimeter, dp/d theta.
-    
+
     .. math::
-    
-        \partial_{\theta} p = \frac{2 \ell \left(\epsilon + 1\right) \left(\tan^{2}{\left(\theta \right)} + 1\right) \tan{\left(\theta \right)} \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1} \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} - \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2 \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} + 1\right) \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} + 1\right)}}{\sqrt{n}}
-    
+
+        \partial_{\theta} p = \frac{2 \ell \left(\epsilon + 1\right)
+        \left(\tan^{2}{\left(\theta \right)} + 1\right) \tan{\left(\theta \right)}
+        \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \sum_{\alpha=0}^{n - 1}
+        \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} -
+        \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi
+        \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2 \cos^{2}{\left(\frac{2
+        \pi \alpha}{n} + \varphi \right)} + 1\right) \sin^{2}{\left(\frac{2 \pi \alpha}{n} +
+        \varphi \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}
+        \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} +
+        1\right)}}{\sqrt{n}}
+
     Parameters
     ----------
     eps : float or array_like
@@ -1549,18 +627,18 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
         Domain: (-inf, inf).
         Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts (which
@@ -1570,11 +648,36 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the
     perimeter is invariant under rotating the whole configuration, not under rotating the
     polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter_d_theta``
+    - n = 3: ``eq:vm:perimeter_d_theta:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter_d_theta:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter_d_theta:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter_d_theta:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter_d_theta:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter_d_theta:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter_d_theta:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter_d_theta:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter_d_theta:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter_d_theta:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter_d_theta:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter_d_theta:n8_phidefault``
+
     Paper: eq. (6), eq:analyticalminimization.
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3)
     if phi is not None:
@@ -1612,22 +715,31 @@ def _perimeter_d_theta__general(eps, theta, ell, n, phi):
     # perimeter_d_theta, fixed: none (general form); 189 operations, 1 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
+        y5 = y0 * y2 + y3 * y4
         y6 = y5**2
-        y7 = y0*y4
-        y8 = y5*np.tan(theta)
-        y9 = y2*y3 - y7 + y8
-        y10 = np.sqrt((y5)*(y5) + (y9)*(y9))
-        y11 = y2*y3 - y7
-        return y6*(y10 - 2*y11**2 - y11*y8 + 1)/((y10 + 1)*np.sqrt(y6 + y9**2))
+        y7 = y0 * y4
+        y8 = y5 * np.tan(theta)
+        y9 = y2 * y3 - y7 + y8
+        y10 = _rt.hypot(y5, y9)
+        y11 = y2 * y3 - y7
+        return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
 
     edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
     x0 = np.tan(theta)
-    return 2*edge_sum0*ell*x0*(eps + 1)*(x0**2 + 1)*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
+    return (
+        2
+        * edge_sum0
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * np.sqrt(np.tan(3.1415926535897931 / n))
+        / np.sqrt(n)
+    )
 
 
 def _perimeter_d_theta__n3(eps, theta, ell, phi):
@@ -1636,40 +748,64 @@ def _perimeter_d_theta__n3(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.8660254037844386*x3
-    x8 = ((1/2))*x1
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.8660254037844386 * x3
+    x8 = (1 / 2) * x1
     x9 = -x7 + x8
     x10 = -x9
     x11 = x10**2
-    x12 = x0*x10
-    x13 = 0.8660254037844386*x1
-    x14 = ((1/2))*x3
+    x12 = x0 * x10
+    x13 = 0.8660254037844386 * x1
+    x14 = (1 / 2) * x3
     x15 = x13 + x14
     x16 = -x12 + x15
-    x17 = np.sqrt((x9)*(x9) + (x16)*(x16)) + 1
+    x17 = _rt.hypot(x9, x16) + 1
     x18 = x7 + x8
     x19 = x18**2
-    x20 = x0*x18
+    x20 = x0 * x18
     x21 = -x13 + x14 + x20
-    x22 = np.sqrt((x18)*(x18) + (x21)*(x21))
+    x22 = _rt.hypot(x18, x21)
     x23 = -x13 + x14
-    return 1.5196713713031851*ell*x0*(eps + 1)*(x0**2 + 1)*(x11*(x12*x15 - 2*x15**2 + x17)/(x17*np.sqrt(x11 + x16**2)) + x19*(-x20*x23 + x22 - 2*x23**2 + 1)/(np.sqrt(x19 + x21**2)*(x22 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)))
+    return (
+        1.5196713713031851
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (
+            x11 * (x12 * x15 - 2 * x15**2 + x17) / (x17 * np.sqrt(x11 + x16**2))
+            + x19 * (-x20 * x23 + x22 - 2 * x23**2 + 1) / (np.sqrt(x19 + x21**2) * (x22 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+        )
+    )
 
 
 def _perimeter_d_theta__n3_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 3, phi = default; 46 operations, 8 intermediates
     x0 = np.tan(theta)
     x1 = x0**2 + 1
-    x2 = ((1/2))*x0
+    x2 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = np.sqrt(((1/2))*((1/2)) + (x3)*(x3))
-    x5 = 0.10825317547305482*x0
+    x4 = _rt.hypot(1 / 2, x3)
+    x5 = 0.10825317547305482 * x0
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
     x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = np.sqrt(((1/2))*((1/2)) + (x6)*(x6))
-    return 1.5196713713031851*ell*x0*x1*(eps + 1)*((-x5 + ((1/4))*x7 + (-1/8))/(np.sqrt(x6**2 + (1/4))*(x7 + 1)) + (((1/4))*x4 + x5 + (-1/8))/(np.sqrt(x3**2 + (1/4))*(x4 + 1)) + 1/np.sqrt(x1))
+    x7 = _rt.hypot(1 / 2, x6)
+    return (
+        1.5196713713031851
+        * ell
+        * x0
+        * x1
+        * (eps + 1)
+        * (
+            (-x5 + (1 / 4) * x7 - 1 / 8) / (np.sqrt(x6**2 + 1 / 4) * (x7 + 1))
+            + ((1 / 4) * x4 + x5 - 1 / 8) / (np.sqrt(x3**2 + 1 / 4) * (x4 + 1))
+            + 1 / np.sqrt(x1)
+        )
+    )
 
 
 def _perimeter_d_theta__n4(eps, theta, ell, phi):
@@ -1678,22 +814,28 @@ def _perimeter_d_theta__n4(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
+    x6 = _rt.hypot(x5, x1)
     x7 = x3**2
-    x8 = x3*x4
-    x9 = x2*(x6 - 2*x7 - x8 + 1)/(x6 + 1)
-    x10 = -x0*x3 + x1
-    x11 = np.sqrt((x10)*(x10) + (x3)*(x3)) + 1
-    x12 = x7*(x11 - 2*x2 + x8)/x11
-    return ell*x0*(eps + 1)*(x0**2 + 1)*(2*x12/np.sqrt(x10**2 + x7) + 2*x9/np.sqrt(x2 + x5**2))
+    x8 = x3 * x4
+    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
+    x10 = -x0 * x3 + x1
+    x11 = _rt.hypot(x10, x3) + 1
+    x12 = x7 * (x11 - 2 * x2 + x8) / x11
+    return (
+        ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (2 * x12 / np.sqrt(x10**2 + x7) + 2 * x9 / np.sqrt(x2 + x5**2))
+    )
 
 
 def _perimeter_d_theta__n4_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 4, phi = default; 7 operations, 1 intermediates
     x0 = np.tan(theta)
-    return 2*ell*x0*(eps + 1)*np.sqrt((1)*(1) + (x0)*(x0))
+    return 2 * ell * x0 * (eps + 1) * _rt.hypot(1, x0)
 
 
 def _perimeter_d_theta__n5(eps, theta, ell, phi):
@@ -1702,61 +844,100 @@ def _perimeter_d_theta__n5(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.30901699437494745*x1
-    x8 = 0.95105651629515353*x3
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.30901699437494745 * x1
+    x8 = 0.95105651629515353 * x3
     x9 = x7 + x8
     x10 = x9**2
-    x11 = 0.95105651629515353*x1
-    x12 = 0.30901699437494745*x3
-    x13 = x0*x9 - x11 + x12
-    x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
-    x15 = -x11 + 0.30901699437494745*x3
-    x16 = 0.80901699437494745*x1
-    x17 = 0.58778525229247314*x3
+    x11 = 0.95105651629515353 * x1
+    x12 = 0.30901699437494745 * x3
+    x13 = x0 * x9 - x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x11 + 0.30901699437494745 * x3
+    x16 = 0.80901699437494745 * x1
+    x17 = 0.58778525229247314 * x3
     x18 = x16 - x17
     x19 = -x18
     x20 = x19**2
-    x21 = x0*x19
-    x22 = 0.58778525229247314*x1
-    x23 = 0.80901699437494745*x3
+    x21 = x0 * x19
+    x22 = 0.58778525229247314 * x1
+    x23 = 0.80901699437494745 * x3
     x24 = x22 + x23
     x25 = -x21 + x24
-    x26 = np.sqrt((x18)*(x18) + (x25)*(x25)) + 1
+    x26 = _rt.hypot(x18, x25) + 1
     x27 = x16 + x17
     x28 = x27**2
-    x29 = x0*x27 - x22 + x23
-    x30 = np.sqrt((x27)*(x27) + (x29)*(x29))
+    x29 = x0 * x27 - x22 + x23
+    x30 = _rt.hypot(x27, x29)
     x31 = -x22 + x23
     x32 = x7 - x8
     x33 = -x32
     x34 = x33**2
-    x35 = x0*x33
+    x35 = x0 * x33
     x36 = x11 + x12
     x37 = -x35 + x36
-    x38 = np.sqrt((x32)*(x32) + (x37)*(x37)) + 1
-    return 0.76238705550677388*ell*x0*(eps + 1)*(x0**2 + 1)*(x10*(-x0*x15*x9 + x14 - 2*x15**2 + 1)/(np.sqrt(x10 + x13**2)*(x14 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)) + x20*(x21*x24 - 2*x24**2 + x26)/(x26*np.sqrt(x20 + x25**2)) + x28*(-x0*x27*x31 + x30 - 2*x31**2 + 1)/(np.sqrt(x28 + x29**2)*(x30 + 1)) + x34*(x35*x36 - 2*x36**2 + x38)/(x38*np.sqrt(x34 + x37**2)))
+    x38 = _rt.hypot(x32, x37) + 1
+    return (
+        0.76238705550677388
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (
+            x10 * (-x0 * x15 * x9 + x14 - 2 * x15**2 + 1) / (np.sqrt(x10 + x13**2) * (x14 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+            + x20 * (x21 * x24 - 2 * x24**2 + x26) / (x26 * np.sqrt(x20 + x25**2))
+            + x28 * (-x0 * x27 * x31 + x30 - 2 * x31**2 + 1) / (np.sqrt(x28 + x29**2) * (x30 + 1))
+            + x34 * (x35 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x34 + x37**2))
+        )
+    )
 
 
 def _perimeter_d_theta__n5_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 5, phi = default; 72 operations, 14 intermediates
     x0 = np.tan(theta)
     x1 = x0**2 + 1
-    x2 = 0.80901699437494745*x0
+    x2 = 0.80901699437494745 * x0
+    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
     x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
-    x4 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x3)*(x3))
-    x5 = 0.47552825814757677*x0
+    x4 = _rt.hypot(0.80901699437494745, x3)
+    x5 = 0.47552825814757677 * x0
+    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
     x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
-    x7 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x6)*(x6))
-    x8 = 0.30901699437494745*x0
+    x7 = _rt.hypot(0.80901699437494745, x6)
+    x8 = 0.30901699437494745 * x0
+    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
     x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    x10 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x9)*(x9))
-    x11 = 0.29389262614623657*x0
+    x10 = _rt.hypot(0.30901699437494745, x9)
+    x11 = 0.29389262614623657 * x0
+    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
     x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    x13 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x12)*(x12))
-    return 0.76238705550677388*ell*x0*x1*(eps + 1)*(0.65450849718747373*((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17)*(x7 + 1)) + 0.65450849718747373*((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17)*(x4 + 1)) + 0.095491502812526288*((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19)*(x13 + 1)) + 0.095491502812526288*((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)/((x10 + 1)*np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19)) + 1/np.sqrt(x1))
+    x13 = _rt.hypot(0.30901699437494745, x12)
+    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    return (
+        0.76238705550677388
+        * ell
+        * x0
+        * x1
+        * (eps + 1)
+        * (
+            0.65450849718747373
+            * ((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x7 + 1))
+            + 0.65450849718747373
+            * ((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x4 + 1))
+            + 0.095491502812526288
+            * ((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / (np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19) * (x13 + 1))
+            + 0.095491502812526288
+            * ((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / ((x10 + 1) * np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19))
+            + 1 / np.sqrt(x1)
+        )
+    )
 
 
 def _perimeter_d_theta__n6(eps, theta, ell, phi):
@@ -1765,45 +946,65 @@ def _perimeter_d_theta__n6(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = x2*(-2*x3**2 - x3*x4 + x6 + 1)/(x6 + 1)
-    x8 = 0.8660254037844386*x3
-    x9 = ((1/2))*x1
+    x6 = _rt.hypot(x5, x1)
+    x7 = x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (x6 + 1)
+    x8 = 0.8660254037844386 * x3
+    x9 = (1 / 2) * x1
     x10 = x8 + x9
     x11 = x10**2
-    x12 = 0.8660254037844386*x1
-    x13 = ((1/2))*x3
-    x14 = x0*x10
+    x12 = 0.8660254037844386 * x1
+    x13 = (1 / 2) * x3
+    x14 = x0 * x10
     x15 = -x12 + x13 + x14
-    x16 = np.sqrt((x10)*(x10) + (x15)*(x15))
+    x16 = _rt.hypot(x10, x15)
     x17 = -x12 + x13
-    x18 = x11*(-x14*x17 + x16 - 2*x17**2 + 1)/(x16 + 1)
+    x18 = x11 * (-x14 * x17 + x16 - 2 * x17**2 + 1) / (x16 + 1)
     x19 = -x8 + x9
     x20 = -x19
     x21 = x20**2
-    x22 = x0*x20
+    x22 = x0 * x20
     x23 = x12 + x13
     x24 = -x22 + x23
-    x25 = np.sqrt((x19)*(x19) + (x24)*(x24)) + 1
-    x26 = x21*(x22*x23 - 2*x23**2 + x25)/x25
-    return 0.62040323940139974*ell*x0*(eps + 1)*(x0**2 + 1)*(2*x18/np.sqrt(x11 + x15**2) + 2*x26/np.sqrt(x21 + x24**2) + 2*x7/np.sqrt(x2 + x5**2))
+    x25 = _rt.hypot(x19, x24) + 1
+    x26 = x21 * (x22 * x23 - 2 * x23**2 + x25) / x25
+    return (
+        0.62040323940139974
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (
+            2 * x18 / np.sqrt(x11 + x15**2)
+            + 2 * x26 / np.sqrt(x21 + x24**2)
+            + 2 * x7 / np.sqrt(x2 + x5**2)
+        )
+    )
 
 
 def _perimeter_d_theta__n6_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 6, phi = default; 48 operations, 10 intermediates
     x0 = np.tan(theta)
     x1 = x0**2 + 1
-    x2 = ((1/2))*x0
+    x2 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = np.sqrt(((1/2))*((1/2)) + (x3)*(x3))
-    x5 = 0.10825317547305482*x0
-    x6 = (((1/4))*x4 + x5 + (-1/8))/(x4 + 1)
+    x4 = _rt.hypot(1 / 2, x3)
+    x5 = 0.10825317547305482 * x0
+    x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
     x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x8 = np.sqrt(((1/2))*((1/2)) + (x7)*(x7))
-    x9 = (-x5 + ((1/4))*x8 + (-1/8))/(x8 + 1)
-    return 0.62040323940139974*ell*x0*x1*(eps + 1)*(2*x6/np.sqrt(x3**2 + (1/4)) + 2*x9/np.sqrt(x7**2 + (1/4)) + 2/np.sqrt(x1))
+    x8 = _rt.hypot(1 / 2, x7)
+    x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
+    return (
+        0.62040323940139974
+        * ell
+        * x0
+        * x1
+        * (eps + 1)
+        * (2 * x6 / np.sqrt(x3**2 + 1 / 4) + 2 * x9 / np.sqrt(x7**2 + 1 / 4) + 2 / np.sqrt(x1))
+    )
 
 
 def _perimeter_d_theta__n7(eps, theta, ell, phi):
@@ -1812,86 +1013,135 @@ def _perimeter_d_theta__n7(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
-    x7 = 0.62348980185873348*x1
-    x8 = 0.7818314824680298*x3
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.62348980185873348 * x1
+    x8 = 0.7818314824680298 * x3
     x9 = x7 + x8
     x10 = x9**2
-    x11 = 0.7818314824680298*x1
-    x12 = 0.62348980185873348*x3
-    x13 = x0*x9
+    x11 = 0.7818314824680298 * x1
+    x12 = 0.62348980185873348 * x3
+    x13 = x0 * x9
     x14 = -x11 + x12 + x13
-    x15 = np.sqrt((x9)*(x9) + (x14)*(x14))
-    x16 = -x11 + 0.62348980185873348*x3
-    x17 = 0.90096886790241915*x1
-    x18 = 0.43388373911755812*x3
+    x15 = _rt.hypot(x9, x14)
+    x16 = -x11 + 0.62348980185873348 * x3
+    x17 = 0.90096886790241915 * x1
+    x18 = 0.43388373911755812 * x3
     x19 = x17 - x18
     x20 = -x19
     x21 = x20**2
-    x22 = x0*x20
-    x23 = 0.43388373911755812*x1
-    x24 = 0.90096886790241915*x3
+    x22 = x0 * x20
+    x23 = 0.43388373911755812 * x1
+    x24 = 0.90096886790241915 * x3
     x25 = x23 + x24
     x26 = -x22 + x25
-    x27 = np.sqrt((x19)*(x19) + (x26)*(x26)) + 1
-    x28 = 0.22252093395631439*x1
-    x29 = 0.97492791218182362*x3
+    x27 = _rt.hypot(x19, x26) + 1
+    x28 = 0.22252093395631439 * x1
+    x29 = 0.97492791218182362 * x3
     x30 = x28 - x29
     x31 = -x30
     x32 = x31**2
-    x33 = x0*x31
-    x34 = 0.97492791218182362*x1
-    x35 = 0.22252093395631439*x3
+    x33 = x0 * x31
+    x34 = 0.97492791218182362 * x1
+    x35 = 0.22252093395631439 * x3
     x36 = x34 + x35
     x37 = -x33 + x36
-    x38 = np.sqrt((x30)*(x30) + (x37)*(x37)) + 1
+    x38 = _rt.hypot(x30, x37) + 1
     x39 = x28 + x29
     x40 = x39**2
-    x41 = x0*x39
+    x41 = x0 * x39
     x42 = -x34 + x35 + x41
-    x43 = np.sqrt((x39)*(x39) + (x42)*(x42))
+    x43 = _rt.hypot(x39, x42)
     x44 = -x34 + x35
     x45 = x17 + x18
     x46 = x45**2
-    x47 = x0*x45
+    x47 = x0 * x45
     x48 = -x23 + x24 + x47
-    x49 = np.sqrt((x45)*(x45) + (x48)*(x48))
+    x49 = _rt.hypot(x45, x48)
     x50 = -x23 + x24
     x51 = x7 - x8
     x52 = -x51
     x53 = x52**2
-    x54 = x0*x52
+    x54 = x0 * x52
     x55 = x11 + x12
     x56 = -x54 + x55
-    x57 = np.sqrt((x51)*(x51) + (x56)*(x56)) + 1
-    return 0.52458125820643353*ell*x0*(eps + 1)*(x0**2 + 1)*(x10*(-x13*x16 + x15 - 2*x16**2 + 1)/(np.sqrt(x10 + x14**2)*(x15 + 1)) + x2*(-2*x3**2 - x3*x4 + x6 + 1)/(np.sqrt(x2 + x5**2)*(x6 + 1)) + x21*(x22*x25 - 2*x25**2 + x27)/(x27*np.sqrt(x21 + x26**2)) + x32*(x33*x36 - 2*x36**2 + x38)/(x38*np.sqrt(x32 + x37**2)) + x40*(-x41*x44 + x43 - 2*x44**2 + 1)/(np.sqrt(x40 + x42**2)*(x43 + 1)) + x46*(-x47*x50 + x49 - 2*x50**2 + 1)/(np.sqrt(x46 + x48**2)*(x49 + 1)) + x53*(x54*x55 - 2*x55**2 + x57)/(x57*np.sqrt(x53 + x56**2)))
+    x57 = _rt.hypot(x51, x56) + 1
+    return (
+        0.52458125820643353
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (
+            x10 * (-x13 * x16 + x15 - 2 * x16**2 + 1) / (np.sqrt(x10 + x14**2) * (x15 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+            + x21 * (x22 * x25 - 2 * x25**2 + x27) / (x27 * np.sqrt(x21 + x26**2))
+            + x32 * (x33 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x32 + x37**2))
+            + x40 * (-x41 * x44 + x43 - 2 * x44**2 + 1) / (np.sqrt(x40 + x42**2) * (x43 + 1))
+            + x46 * (-x47 * x50 + x49 - 2 * x50**2 + 1) / (np.sqrt(x46 + x48**2) * (x49 + 1))
+            + x53 * (x54 * x55 - 2 * x55**2 + x57) / (x57 * np.sqrt(x53 + x56**2))
+        )
+    )
 
 
 def _perimeter_d_theta__n7_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 7, phi = default; 102 operations, 20 intermediates
     x0 = np.tan(theta)
     x1 = x0**2 + 1
-    x2 = 0.90096886790241915*x0
+    x2 = 0.90096886790241915 * x0
+    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
     x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
-    x4 = np.sqrt((x3)*(x3) + (0.90096886790241915)*(0.90096886790241915))
-    x5 = 0.3909157412340149*x0
-    x6 = 0.22252093395631439*x0
+    x4 = _rt.hypot(x3, 0.90096886790241915)
+    x5 = 0.3909157412340149 * x0
+    x6 = 0.22252093395631439 * x0
+    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
     x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    x8 = np.sqrt((x7)*(x7) + (0.22252093395631439)*(0.22252093395631439))
-    x9 = 0.21694186955877906*x0
+    x8 = _rt.hypot(x7, 0.22252093395631439)
+    x9 = 0.21694186955877906 * x0
+    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
     x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
-    x11 = np.sqrt((x10)*(x10) + (0.90096886790241915)*(0.90096886790241915))
+    x11 = _rt.hypot(x10, 0.90096886790241915)
+    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
     x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    x13 = np.sqrt((x12)*(x12) + (0.22252093395631439)*(0.22252093395631439))
-    x14 = 0.62348980185873348*x0
+    x13 = _rt.hypot(x12, 0.22252093395631439)
+    x14 = 0.62348980185873348 * x0
+    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
     x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
-    x16 = np.sqrt((x15)*(x15) + (0.62348980185873348)*(0.62348980185873348))
-    x17 = 0.48746395609091181*x0
+    x16 = _rt.hypot(x15, 0.62348980185873348)
+    x17 = 0.48746395609091181 * x0
+    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
     x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
-    x19 = np.sqrt((x18)*(x18) + (0.62348980185873348)*(0.62348980185873348))
-    return 0.52458125820643353*ell*x0*x1*(eps + 1)*(0.049515566048790434*((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18)*(x8 + 1)) + 0.8117449009293668*((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17)*(x4 + 1)) + 0.38873953302184278*((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17)*(x19 + 1)) + 0.38873953302184278*((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17)*(x16 + 1)) + 0.049515566048790434*((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18)*(x13 + 1)) + 0.8117449009293668*((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17)*(x11 + 1)) + 1/np.sqrt(x1))
+    x19 = _rt.hypot(x18, 0.62348980185873348)
+    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    return (
+        0.52458125820643353
+        * ell
+        * x0
+        * x1
+        * (eps + 1)
+        * (
+            0.049515566048790434
+            * ((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x8 + 1))
+            + 0.8117449009293668
+            * ((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x4 + 1))
+            + 0.38873953302184278
+            * ((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x19 + 1))
+            + 0.38873953302184278
+            * ((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x16 + 1))
+            + 0.049515566048790434
+            * ((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x13 + 1))
+            + 0.8117449009293668
+            * ((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x11 + 1))
+            + 1 / np.sqrt(x1)
+        )
+    )
 
 
 def _perimeter_d_theta__n8(eps, theta, ell, phi):
@@ -1900,51 +1150,91 @@ def _perimeter_d_theta__n8(eps, theta, ell, phi):
     x1 = np.sin(phi)
     x2 = x1**2
     x3 = np.cos(phi)
-    x4 = x0*x1
+    x4 = x0 * x1
     x5 = x3 + x4
-    x6 = np.sqrt((x5)*(x5) + (x1)*(x1))
+    x6 = _rt.hypot(x5, x1)
     x7 = x3**2
-    x8 = x3*x4
-    x9 = x2*(x6 - 2*x7 - x8 + 1)/(x6 + 1)
-    x10 = -x0*x3 + x1
-    x11 = np.sqrt((x10)*(x10) + (x3)*(x3)) + 1
-    x12 = x7*(x11 - 2*x2 + x8)/x11
-    x13 = 0.70710678118654757*x1
-    x14 = 0.70710678118654757*x3
+    x8 = x3 * x4
+    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
+    x10 = -x0 * x3 + x1
+    x11 = _rt.hypot(x10, x3) + 1
+    x12 = x7 * (x11 - 2 * x2 + x8) / x11
+    x13 = 0.70710678118654757 * x1
+    x14 = 0.70710678118654757 * x3
     x15 = x13 + x14
     x16 = x15**2
-    x17 = x0*x15
+    x17 = x0 * x15
     x18 = -x13 + x14 + x17
-    x19 = np.sqrt((x15)*(x15) + (x18)*(x18))
+    x19 = _rt.hypot(x15, x18)
     x20 = x13 - x14
     x21 = -x20
     x22 = x21**2
-    x23 = x17*x21
-    x24 = x16*(x19 - 2*x22 - x23 + 1)/(x19 + 1)
-    x25 = -x0*x21 + x15
-    x26 = np.sqrt((x20)*(x20) + (x25)*(x25)) + 1
-    x27 = x22*(-2*x16 + x23 + x26)/x26
-    return 0.45508986056222733*ell*x0*(eps + 1)*(x0**2 + 1)*(2*x12/np.sqrt(x10**2 + x7) + 2*x24/np.sqrt(x16 + x18**2) + 2*x27/np.sqrt(x22 + x25**2) + 2*x9/np.sqrt(x2 + x5**2))
+    x23 = x17 * x21
+    x24 = x16 * (x19 - 2 * x22 - x23 + 1) / (x19 + 1)
+    x25 = -x0 * x21 + x15
+    x26 = _rt.hypot(x20, x25) + 1
+    x27 = x22 * (-2 * x16 + x23 + x26) / x26
+    return (
+        0.45508986056222733
+        * ell
+        * x0
+        * (eps + 1)
+        * (x0**2 + 1)
+        * (
+            2 * x12 / np.sqrt(x10**2 + x7)
+            + 2 * x24 / np.sqrt(x16 + x18**2)
+            + 2 * x27 / np.sqrt(x22 + x25**2)
+            + 2 * x9 / np.sqrt(x2 + x5**2)
+        )
+    )
 
 
 def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
     # perimeter_d_theta, fixed: n = 8, phi = default; 42 operations, 10 intermediates
     x0 = np.tan(theta)
     x1 = x0**2 + 1
-    x2 = 0.70710678118654757*x0
+    x2 = 0.70710678118654757 * x0
+    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
     x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
-    x4 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x3)*(x3))
-    x5 = ((1/4))*x0
-    x6 = (((1/2))*x4 + x5)/(x4 + 1)
+    x4 = _rt.hypot(0.70710678118654757, x3)
+    x5 = (1 / 4) * x0
+    x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
+    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
     x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
-    x8 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x7)*(x7))
-    x9 = (-x5 + ((1/2))*x8)/(x8 + 1)
-    return 0.45508986056222733*ell*x0*x1*(eps + 1)*(2*x6/np.sqrt(x3**2 + (1/2)) + 2*x9/np.sqrt(x7**2 + (1/2)) + 2/np.sqrt(x1))
+    x8 = _rt.hypot(0.70710678118654757, x7)
+    x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
+    return (
+        0.45508986056222733
+        * ell
+        * x0
+        * x1
+        * (eps + 1)
+        * (2 * x6 / np.sqrt(x3**2 + 1 / 2) + 2 * x9 / np.sqrt(x7**2 + 1 / 2) + 2 / np.sqrt(x1))
+    )
 
 
-def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
-    r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
-    
+def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
+    r"""Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps).
+
+    .. math::
+
+        \partial_{\epsilon}\partial_{\theta} p = \frac{2 \ell \left(\tan^{2}{\left(\theta
+        \right)} + 1\right) \tan{\left(\theta \right)} \sqrt{\tan{\left(\frac{\pi}{n}
+        \right)}} \sum_{\alpha=0}^{n - 1} \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi
+        \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi
+        \alpha}{n} + \varphi \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} +
+        \varphi \right)}} - \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2
+        \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} + 1\right)
+        \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}
+        \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} +
+        1\right)}}{\sqrt{n}}
+
     Parameters
     ----------
     eps : float or array_like
@@ -1965,18 +1255,1859 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
         orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
         Domain: (-inf, inf).
         Omitted: pi/2 (main-text orientation), evaluated in closed form.
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
+    Notes
+    -----
+    Same form as dp/d theta. phi is the polygon's orientation relative to the shear axis:
+    edge alpha points along 2 pi alpha/n + phi. The default phi = pi/2 (one edge
+    perpendicular to the shear axis) is the main text's hexagon; appendix C's edges have phi
+    = 0. For theta != 0 the two differ: the perimeter is invariant under rotating the whole
+    configuration, not under rotating the polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter_d2_eps_theta``
+    - n = 3: ``eq:vm:perimeter_d2_eps_theta:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter_d2_eps_theta:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter_d2_eps_theta:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter_d2_eps_theta:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter_d2_eps_theta:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter_d2_eps_theta:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter_d2_eps_theta:n8_phidefault``
+
+    Paper: section III (the coupling of strain and tilt).
+    Derived in: derive.physics.geometry.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
+    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 3 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if n == 4 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if n == 5 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if n == 6 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if n == 7 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if n == 8 and phi is None:
+        return _rt.finish(
+            _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 3:
+        return _rt.finish(_perimeter_d2_eps_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 4:
+        return _rt.finish(_perimeter_d2_eps_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 5:
+        return _rt.finish(_perimeter_d2_eps_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 6:
+        return _rt.finish(_perimeter_d2_eps_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 7:
+        return _rt.finish(_perimeter_d2_eps_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 8:
+        return _rt.finish(_perimeter_d2_eps_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
+    return _rt.finish(
+        _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi
+    )
+
+
+def _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi):
+    # perimeter_d2_eps_theta, fixed: none (general form); 187 operations, 1 intermediates
+    def _term0(alpha):
+        y0 = np.sin(phi)
+        y1 = 6.2831853071795862 * alpha / n
+        y2 = np.cos(y1)
+        y3 = np.cos(phi)
+        y4 = np.sin(y1)
+        y5 = y0 * y2 + y3 * y4
+        y6 = y5**2
+        y7 = y0 * y4
+        y8 = y5 * np.tan(theta)
+        y9 = y2 * y3 - y7 + y8
+        y10 = _rt.hypot(y5, y9)
+        y11 = y2 * y3 - y7
+        return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
+
+    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
+    x0 = np.tan(theta)
+    return (
+        2
+        * edge_sum0
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * np.sqrt(np.tan(3.1415926535897931 / n))
+        / np.sqrt(n)
+    )
+
+
+def _perimeter_d2_eps_theta__n3(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 3; 74 operations, 24 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.8660254037844386 * x3
+    x8 = (1 / 2) * x1
+    x9 = -x7 + x8
+    x10 = -x9
+    x11 = x10**2
+    x12 = x0 * x10
+    x13 = 0.8660254037844386 * x1
+    x14 = (1 / 2) * x3
+    x15 = x13 + x14
+    x16 = -x12 + x15
+    x17 = _rt.hypot(x9, x16) + 1
+    x18 = x7 + x8
+    x19 = x18**2
+    x20 = x0 * x18
+    x21 = -x13 + x14 + x20
+    x22 = _rt.hypot(x18, x21)
+    x23 = -x13 + x14
+    return (
+        1.5196713713031851
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * (
+            x11 * (x12 * x15 - 2 * x15**2 + x17) / (x17 * np.sqrt(x11 + x16**2))
+            + x19 * (-x20 * x23 + x22 - 2 * x23**2 + 1) / (np.sqrt(x19 + x21**2) * (x22 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 3, phi = default; 44 operations, 8 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2 + 1
+    x2 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
+    x4 = _rt.hypot(1 / 2, x3)
+    x5 = 0.10825317547305482 * x0
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
+    x7 = _rt.hypot(1 / 2, x6)
+    return (
+        1.5196713713031851
+        * ell
+        * x0
+        * x1
+        * (
+            (-x5 + (1 / 4) * x7 - 1 / 8) / (np.sqrt(x6**2 + 1 / 4) * (x7 + 1))
+            + ((1 / 4) * x4 + x5 - 1 / 8) / (np.sqrt(x3**2 + 1 / 4) * (x4 + 1))
+            + 1 / np.sqrt(x1)
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n4(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 4; 43 operations, 13 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = x3**2
+    x8 = x3 * x4
+    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
+    x10 = -x0 * x3 + x1
+    x11 = _rt.hypot(x10, x3) + 1
+    x12 = x7 * (x11 - 2 * x2 + x8) / x11
+    return ell * x0 * (x0**2 + 1) * (2 * x12 / np.sqrt(x10**2 + x7) + 2 * x9 / np.sqrt(x2 + x5**2))
+
+
+def _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 4, phi = default; 5 operations, 1 intermediates
+    x0 = np.tan(theta)
+    return 2 * ell * x0 * _rt.hypot(1, x0)
+
+
+def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 5; 124 operations, 39 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.30901699437494745 * x1
+    x8 = 0.95105651629515353 * x3
+    x9 = x7 + x8
+    x10 = x9**2
+    x11 = 0.95105651629515353 * x1
+    x12 = 0.30901699437494745 * x3
+    x13 = x0 * x9 - x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x11 + 0.30901699437494745 * x3
+    x16 = 0.80901699437494745 * x1
+    x17 = 0.58778525229247314 * x3
+    x18 = x16 - x17
+    x19 = -x18
+    x20 = x19**2
+    x21 = x0 * x19
+    x22 = 0.58778525229247314 * x1
+    x23 = 0.80901699437494745 * x3
+    x24 = x22 + x23
+    x25 = -x21 + x24
+    x26 = _rt.hypot(x18, x25) + 1
+    x27 = x16 + x17
+    x28 = x27**2
+    x29 = x0 * x27 - x22 + x23
+    x30 = _rt.hypot(x27, x29)
+    x31 = -x22 + x23
+    x32 = x7 - x8
+    x33 = -x32
+    x34 = x33**2
+    x35 = x0 * x33
+    x36 = x11 + x12
+    x37 = -x35 + x36
+    x38 = _rt.hypot(x32, x37) + 1
+    return (
+        0.76238705550677388
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * (
+            x10 * (-x0 * x15 * x9 + x14 - 2 * x15**2 + 1) / (np.sqrt(x10 + x13**2) * (x14 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+            + x20 * (x21 * x24 - 2 * x24**2 + x26) / (x26 * np.sqrt(x20 + x25**2))
+            + x28 * (-x0 * x27 * x31 + x30 - 2 * x31**2 + 1) / (np.sqrt(x28 + x29**2) * (x30 + 1))
+            + x34 * (x35 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x34 + x37**2))
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 5, phi = default; 70 operations, 14 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2 + 1
+    x2 = 0.80901699437494745 * x0
+    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
+    x4 = _rt.hypot(0.80901699437494745, x3)
+    x5 = 0.47552825814757677 * x0
+    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
+    x7 = _rt.hypot(0.80901699437494745, x6)
+    x8 = 0.30901699437494745 * x0
+    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
+    x10 = _rt.hypot(0.30901699437494745, x9)
+    x11 = 0.29389262614623657 * x0
+    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
+    x13 = _rt.hypot(0.30901699437494745, x12)
+    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    return (
+        0.76238705550677388
+        * ell
+        * x0
+        * x1
+        * (
+            0.65450849718747373
+            * ((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x7 + 1))
+            + 0.65450849718747373
+            * ((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)
+            / (np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x4 + 1))
+            + 0.095491502812526288
+            * ((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / (np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19) * (x13 + 1))
+            + 0.095491502812526288
+            * ((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)
+            / ((x10 + 1) * np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19))
+            + 1 / np.sqrt(x1)
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n6(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 6; 77 operations, 27 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (x6 + 1)
+    x8 = 0.8660254037844386 * x3
+    x9 = (1 / 2) * x1
+    x10 = x8 + x9
+    x11 = x10**2
+    x12 = 0.8660254037844386 * x1
+    x13 = (1 / 2) * x3
+    x14 = x0 * x10
+    x15 = -x12 + x13 + x14
+    x16 = _rt.hypot(x10, x15)
+    x17 = -x12 + x13
+    x18 = x11 * (-x14 * x17 + x16 - 2 * x17**2 + 1) / (x16 + 1)
+    x19 = -x8 + x9
+    x20 = -x19
+    x21 = x20**2
+    x22 = x0 * x20
+    x23 = x12 + x13
+    x24 = -x22 + x23
+    x25 = _rt.hypot(x19, x24) + 1
+    x26 = x21 * (x22 * x23 - 2 * x23**2 + x25) / x25
+    return (
+        0.62040323940139974
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * (
+            2 * x18 / np.sqrt(x11 + x15**2)
+            + 2 * x26 / np.sqrt(x21 + x24**2)
+            + 2 * x7 / np.sqrt(x2 + x5**2)
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 6, phi = default; 46 operations, 10 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2 + 1
+    x2 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
+    x4 = _rt.hypot(1 / 2, x3)
+    x5 = 0.10825317547305482 * x0
+    x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
+    x8 = _rt.hypot(1 / 2, x7)
+    x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
+    return (
+        0.62040323940139974
+        * ell
+        * x0
+        * x1
+        * (2 * x6 / np.sqrt(x3**2 + 1 / 4) + 2 * x9 / np.sqrt(x7**2 + 1 / 4) + 2 / np.sqrt(x1))
+    )
+
+
+def _perimeter_d2_eps_theta__n7(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 7; 169 operations, 58 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = 0.62348980185873348 * x1
+    x8 = 0.7818314824680298 * x3
+    x9 = x7 + x8
+    x10 = x9**2
+    x11 = 0.7818314824680298 * x1
+    x12 = 0.62348980185873348 * x3
+    x13 = x0 * x9
+    x14 = -x11 + x12 + x13
+    x15 = _rt.hypot(x9, x14)
+    x16 = -x11 + 0.62348980185873348 * x3
+    x17 = 0.90096886790241915 * x1
+    x18 = 0.43388373911755812 * x3
+    x19 = x17 - x18
+    x20 = -x19
+    x21 = x20**2
+    x22 = x0 * x20
+    x23 = 0.43388373911755812 * x1
+    x24 = 0.90096886790241915 * x3
+    x25 = x23 + x24
+    x26 = -x22 + x25
+    x27 = _rt.hypot(x19, x26) + 1
+    x28 = 0.22252093395631439 * x1
+    x29 = 0.97492791218182362 * x3
+    x30 = x28 - x29
+    x31 = -x30
+    x32 = x31**2
+    x33 = x0 * x31
+    x34 = 0.97492791218182362 * x1
+    x35 = 0.22252093395631439 * x3
+    x36 = x34 + x35
+    x37 = -x33 + x36
+    x38 = _rt.hypot(x30, x37) + 1
+    x39 = x28 + x29
+    x40 = x39**2
+    x41 = x0 * x39
+    x42 = -x34 + x35 + x41
+    x43 = _rt.hypot(x39, x42)
+    x44 = -x34 + x35
+    x45 = x17 + x18
+    x46 = x45**2
+    x47 = x0 * x45
+    x48 = -x23 + x24 + x47
+    x49 = _rt.hypot(x45, x48)
+    x50 = -x23 + x24
+    x51 = x7 - x8
+    x52 = -x51
+    x53 = x52**2
+    x54 = x0 * x52
+    x55 = x11 + x12
+    x56 = -x54 + x55
+    x57 = _rt.hypot(x51, x56) + 1
+    return (
+        0.52458125820643353
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * (
+            x10 * (-x13 * x16 + x15 - 2 * x16**2 + 1) / (np.sqrt(x10 + x14**2) * (x15 + 1))
+            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
+            + x21 * (x22 * x25 - 2 * x25**2 + x27) / (x27 * np.sqrt(x21 + x26**2))
+            + x32 * (x33 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x32 + x37**2))
+            + x40 * (-x41 * x44 + x43 - 2 * x44**2 + 1) / (np.sqrt(x40 + x42**2) * (x43 + 1))
+            + x46 * (-x47 * x50 + x49 - 2 * x50**2 + 1) / (np.sqrt(x46 + x48**2) * (x49 + 1))
+            + x53 * (x54 * x55 - 2 * x55**2 + x57) / (x57 * np.sqrt(x53 + x56**2))
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 7, phi = default; 100 operations, 20 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2 + 1
+    x2 = 0.90096886790241915 * x0
+    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
+    x4 = _rt.hypot(x3, 0.90096886790241915)
+    x5 = 0.3909157412340149 * x0
+    x6 = 0.22252093395631439 * x0
+    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
+    x8 = _rt.hypot(x7, 0.22252093395631439)
+    x9 = 0.21694186955877906 * x0
+    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
+    x11 = _rt.hypot(x10, 0.90096886790241915)
+    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
+    x13 = _rt.hypot(x12, 0.22252093395631439)
+    x14 = 0.62348980185873348 * x0
+    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
+    x16 = _rt.hypot(x15, 0.62348980185873348)
+    x17 = 0.48746395609091181 * x0
+    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
+    x19 = _rt.hypot(x18, 0.62348980185873348)
+    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    return (
+        0.52458125820643353
+        * ell
+        * x0
+        * x1
+        * (
+            0.049515566048790434
+            * ((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x8 + 1))
+            + 0.8117449009293668
+            * ((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x4 + 1))
+            + 0.38873953302184278
+            * ((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x19 + 1))
+            + 0.38873953302184278
+            * ((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)
+            / (np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x16 + 1))
+            + 0.049515566048790434
+            * ((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)
+            / (np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x13 + 1))
+            + 0.8117449009293668
+            * ((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)
+            / (np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x11 + 1))
+            + 1 / np.sqrt(x1)
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n8(eps, theta, ell, phi):
+    # perimeter_d2_eps_theta, fixed: n = 8; 86 operations, 28 intermediates
+    x0 = np.tan(theta)
+    x1 = np.sin(phi)
+    x2 = x1**2
+    x3 = np.cos(phi)
+    x4 = x0 * x1
+    x5 = x3 + x4
+    x6 = _rt.hypot(x5, x1)
+    x7 = x3**2
+    x8 = x3 * x4
+    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
+    x10 = -x0 * x3 + x1
+    x11 = _rt.hypot(x10, x3) + 1
+    x12 = x7 * (x11 - 2 * x2 + x8) / x11
+    x13 = 0.70710678118654757 * x1
+    x14 = 0.70710678118654757 * x3
+    x15 = x13 + x14
+    x16 = x15**2
+    x17 = x0 * x15
+    x18 = -x13 + x14 + x17
+    x19 = _rt.hypot(x15, x18)
+    x20 = x13 - x14
+    x21 = -x20
+    x22 = x21**2
+    x23 = x17 * x21
+    x24 = x16 * (x19 - 2 * x22 - x23 + 1) / (x19 + 1)
+    x25 = -x0 * x21 + x15
+    x26 = _rt.hypot(x20, x25) + 1
+    x27 = x22 * (-2 * x16 + x23 + x26) / x26
+    return (
+        0.45508986056222733
+        * ell
+        * x0
+        * (x0**2 + 1)
+        * (
+            2 * x12 / np.sqrt(x10**2 + x7)
+            + 2 * x24 / np.sqrt(x16 + x18**2)
+            + 2 * x27 / np.sqrt(x22 + x25**2)
+            + 2 * x9 / np.sqrt(x2 + x5**2)
+        )
+    )
+
+
+def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
+    # perimeter_d2_eps_theta, fixed: n = 8, phi = default; 40 operations, 10 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2 + 1
+    x2 = 0.70710678118654757 * x0
+    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
+    x4 = _rt.hypot(0.70710678118654757, x3)
+    x5 = (1 / 4) * x0
+    x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
+    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
+    x8 = _rt.hypot(0.70710678118654757, x7)
+    x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
+    return (
+        0.45508986056222733
+        * ell
+        * x0
+        * x1
+        * (2 * x6 / np.sqrt(x3**2 + 1 / 2) + 2 * x9 / np.sqrt(x7**2 + 1 / 2) + 2 / np.sqrt(x1))
+    )
+
+
+def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
+    r"""Second tilt derivative of the perimeter, d^2p/d theta^2.
+
+    .. math::
+
+        \partial_{\theta}^{2} p = \frac{2 \ell \left(\epsilon + 1\right)
+        \left(\left(\tan^{2}{\left(\theta \right)} + 1\right)^{2} \sum_{\alpha=0}^{n - 1}
+        \frac{\sin^{4}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}}{\left(\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{\frac{3}{2}}} + 2 \left(\tan^{2}{\left(\theta \right)} + 1\right)
+        \tan^{2}{\left(\theta \right)} \sum_{\alpha=0}^{n - 1}
+        \frac{\left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} -
+        \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \cos{\left(\frac{2 \pi
+        \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} - 2 \cos^{2}{\left(\frac{2
+        \pi \alpha}{n} + \varphi \right)} + 1\right) \sin^{2}{\left(\frac{2 \pi \alpha}{n} +
+        \varphi \right)}}{\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}
+        \left(\sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}} +
+        1\right)}\right) \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    theta : float or array_like
+        self-shear (tilt) angle of the cell, t = tan(theta).
+        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
+    ell : float or array_like, default 1.0
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+
+    Notes
+    -----
+    Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and
+    1/sqrt(1+u^2)) plus 2 tan^2(theta) sec^2 times the first-derivative sum: every term non-
+    negative. Ill-conditioned by nature only as |theta| -> pi/2, through tan. phi is the
+    polygon's orientation relative to the shear axis: edge alpha points along 2 pi alpha/n +
+    phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is the main
+    text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the
+    perimeter is invariant under rotating the whole configuration, not under rotating the
+    polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter_d2_theta``
+    - n = 3: ``eq:vm:perimeter_d2_theta:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter_d2_theta:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter_d2_theta:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter_d2_theta:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter_d2_theta:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter_d2_theta:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter_d2_theta:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter_d2_theta:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter_d2_theta:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter_d2_theta:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter_d2_theta:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter_d2_theta:n8_phidefault``
+
+    Paper: section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0).
+    Derived in: derive.physics.geometry.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
+    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 3 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_perimeter_d2_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 3:
+        return _rt.finish(_perimeter_d2_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 4:
+        return _rt.finish(_perimeter_d2_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 5:
+        return _rt.finish(_perimeter_d2_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 6:
+        return _rt.finish(_perimeter_d2_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 7:
+        return _rt.finish(_perimeter_d2_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 8:
+        return _rt.finish(_perimeter_d2_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
+    return _rt.finish(_perimeter_d2_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+
+
+def _perimeter_d2_theta__general(eps, theta, ell, n, phi):
+    # perimeter_d2_theta, fixed: none (general form); 247 operations, 2 intermediates
+    def _term0(alpha):
+        y0 = np.sin(phi)
+        y1 = 6.2831853071795862 * alpha / n
+        y2 = np.cos(y1)
+        y3 = np.cos(phi)
+        y4 = np.sin(y1)
+        y5 = y0 * y2 + y3 * y4
+        return y5**4 / (
+            np.sqrt(y5**2 + (-y0 * y4 + y2 * y3 + y5 * np.tan(theta)) ** 2)
+            * (y5**2 + (-y0 * y4 + y2 * y3 + y5 * np.tan(theta)) ** 2)
+        )
+
+    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
+
+    def _term1(alpha):
+        y0 = np.sin(phi)
+        y1 = 6.2831853071795862 * alpha / n
+        y2 = np.cos(y1)
+        y3 = np.cos(phi)
+        y4 = np.sin(y1)
+        y5 = y0 * y2 + y3 * y4
+        y6 = y5**2
+        y7 = y0 * y4
+        y8 = y5 * np.tan(theta)
+        y9 = y2 * y3 - y7 + y8
+        y10 = _rt.hypot(y5, y9)
+        y11 = y2 * y3 - y7
+        return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
+
+    edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
+    x0 = np.tan(theta) ** 2
+    x1 = x0 + 1
+    return (
+        2
+        * ell
+        * (eps + 1)
+        * (edge_sum0 * x1**2 + 2 * edge_sum1 * x0 * x1)
+        * np.sqrt(np.tan(3.1415926535897931 / n))
+        / np.sqrt(n)
+    )
+
+
+def _perimeter_d2_theta__n3(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 3; 96 operations, 27 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**2
+    x5 = np.cos(phi)
+    x6 = x0 * x3
+    x7 = x5 + x6
+    x8 = x4 + x7**2
+    x9 = (1 / 2) * x3
+    x10 = -0.8660254037844386 * x5 + x9
+    x11 = -x10
+    x12 = x11**2
+    x13 = 0.8660254037844386 * x3
+    x14 = (1 / 2) * x5
+    x15 = x13 + x14
+    x16 = -x0 * x11 + x15
+    x17 = x12 + x16**2
+    x18 = 0.8660254037844386 * x5 + x9
+    x19 = x18**2
+    x20 = x0 * x18
+    x21 = -x13 + x14 + x20
+    x22 = x19 + x21**2
+    x23 = _rt.hypot(x7, x3)
+    x24 = _rt.hypot(x10, x16) + 1
+    x25 = _rt.hypot(x18, x21)
+    x26 = -x13 + x14
+    return (
+        1.5196713713031851
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x12 * (x0 * x11 * x15 - 2 * x15**2 + x24) / (np.sqrt(x17) * x24)
+                + x19 * (-x20 * x26 + x25 - 2 * x26**2 + 1) / (np.sqrt(x22) * (x25 + 1))
+                + x4 * (x23 - 2 * x5**2 - x5 * x6 + 1) / (np.sqrt(x8) * (x23 + 1))
+            )
+            + x2**2
+            * (
+                x11**4 / (np.sqrt(x17) * (x17))
+                + x18**4 / (np.sqrt(x22) * (x22))
+                + x3**4 / (np.sqrt(x8) * (x8))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 11 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
+    x5 = x4**2 + 1 / 4
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
+    x7 = x6**2 + 1 / 4
+    x8 = _rt.hypot(1 / 2, x4)
+    x9 = 0.10825317547305482 * x0
+    x10 = _rt.hypot(1 / 2, x6)
+    return (
+        1.5196713713031851
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                ((1 / 4) * x10 - x9 - 1 / 8) / (np.sqrt(x7) * (x10 + 1))
+                + ((1 / 4) * x8 + x9 - 1 / 8) / (np.sqrt(x5) * (x8 + 1))
+                + 1 / np.sqrt(x2)
+            )
+            + x2**2
+            * ((1 / 16) / (np.sqrt(x7) * (x7)) + (1 / 16) / (np.sqrt(x5) * (x5)) + x2 ** (-3 / 2))
+        )
+    )
+
+
+def _perimeter_d2_theta__n4(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 4; 76 operations, 21 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**4
+    x5 = x3**2
+    x6 = np.cos(phi)
+    x7 = x0 * x3
+    x8 = x6 + x7
+    x9 = x5 + x8**2
+    x10 = x6**4
+    x11 = x6**2
+    x12 = -x0 * x6 + x3
+    x13 = x11 + x12**2
+    x14 = x11 + x12**2
+    x15 = x5 + x8**2
+    x16 = _rt.hypot(x8, x3)
+    x17 = x6 * x7
+    x18 = x5 * (-2 * x11 + x16 - x17 + 1) / (x16 + 1)
+    x19 = _rt.hypot(x12, x6) + 1
+    x20 = x11 * (x17 + x19 - 2 * x5) / x19
+    return (
+        ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (x18 / np.sqrt(x9) + x18 / np.sqrt(x15) + x20 / np.sqrt(x14) + x20 / np.sqrt(x13))
+            + x2**2
+            * (
+                x10 / (np.sqrt(x14) * (x14))
+                + x10 / (np.sqrt(x13) * (x13))
+                + x4 / (np.sqrt(x9) * (x9))
+                + x4 / (np.sqrt(x15) * (x15))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n4_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 2 intermediates
+    x0 = np.tan(theta)
+    x1 = _rt.hypot(1, x0)
+    return ell * (eps + 1) * (4 * x0**2 * x1 + 2 * x1)
+
+
+def _perimeter_d2_theta__n5(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 5; 157 operations, 43 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**2
+    x5 = np.cos(phi)
+    x6 = x0 * x3
+    x7 = x5 + x6
+    x8 = x4 + x7**2
+    x9 = 0.80901699437494745 * x3
+    x10 = -0.58778525229247314 * x5 + x9
+    x11 = -x10
+    x12 = x11**2
+    x13 = 0.58778525229247314 * x3
+    x14 = 0.80901699437494745 * x5
+    x15 = x13 + x14
+    x16 = -x0 * x11 + x15
+    x17 = x12 + x16**2
+    x18 = 0.30901699437494745 * x3
+    x19 = x18 + 0.95105651629515353 * x5
+    x20 = x19**2
+    x21 = 0.95105651629515353 * x3
+    x22 = 0.30901699437494745 * x5
+    x23 = x0 * x19 - x21 + x22
+    x24 = x20 + x23**2
+    x25 = x18 - 0.95105651629515353 * x5
+    x26 = -x25
+    x27 = x26**2
+    x28 = x0 * x26
+    x29 = x21 + x22
+    x30 = -x28 + x29
+    x31 = x27 + x30**2
+    x32 = 0.58778525229247314 * x5 + x9
+    x33 = x32**2
+    x34 = x0 * x32 - x13 + x14
+    x35 = x33 + x34**2
+    x36 = _rt.hypot(x7, x3)
+    x37 = _rt.hypot(x19, x23)
+    x38 = -x21 + 0.30901699437494745 * x5
+    x39 = _rt.hypot(x10, x16) + 1
+    x40 = _rt.hypot(x32, x34)
+    x41 = -x13 + x14
+    x42 = _rt.hypot(x25, x30) + 1
+    return (
+        0.76238705550677388
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x12 * (x0 * x11 * x15 - 2 * x15**2 + x39) / (np.sqrt(x17) * x39)
+                + x20 * (-x0 * x19 * x38 + x37 - 2 * x38**2 + 1) / (np.sqrt(x24) * (x37 + 1))
+                + x27 * (x28 * x29 - 2 * x29**2 + x42) / (np.sqrt(x31) * x42)
+                + x33 * (-x0 * x32 * x41 + x40 - 2 * x41**2 + 1) / (np.sqrt(x35) * (x40 + 1))
+                + x4 * (x36 - 2 * x5**2 - x5 * x6 + 1) / (np.sqrt(x8) * (x36 + 1))
+            )
+            + x2**2
+            * (
+                x11**4 / (np.sqrt(x17) * (x17))
+                + x19**4 / (np.sqrt(x24) * (x24))
+                + x26**4 / (np.sqrt(x31) * (x31))
+                + x3**4 / (np.sqrt(x8) * (x8))
+                + x32**4 / (np.sqrt(x35) * (x35))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 19 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = 0.80901699437494745 * x0
+    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    x4 = (x3 - 0.58778525229247314) + 7.9347508381900201e-18
+    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    x5 = (x4**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    x6 = (x3 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    x7 = (x6**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x8 = 0.30901699437494745 * x0
+    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
+    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    x10 = (x9**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    x11 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    x12 = (x11**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x13 = _rt.hypot(0.80901699437494745, x4)
+    x14 = 0.47552825814757677 * x0
+    x15 = _rt.hypot(0.80901699437494745, x6)
+    x16 = _rt.hypot(0.30901699437494745, x9)
+    x17 = 0.29389262614623657 * x0
+    x18 = _rt.hypot(0.30901699437494745, x11)
+    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back
+    return (
+        0.76238705550677388
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                0.65450849718747373
+                * ((-x14 + x15 + 0.30901699437494745) - 2.7160576018412531e-17)
+                / (np.sqrt(x7) * (x15 + 1))
+                + 0.65450849718747373
+                * ((x13 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
+                / (np.sqrt(x5) * (x13 + 1))
+                + 1 / np.sqrt(x2)
+                + 0.095491502812526288
+                * ((-x17 + x18 - 0.80901699437494745) + 2.7160576018412531e-17)
+                / (np.sqrt(x12) * (x18 + 1))
+                + 0.095491502812526288
+                * ((x16 + x17 - 0.80901699437494745) + 2.7160576018412531e-17)
+                / (np.sqrt(x10) * (x16 + 1))
+            )
+            + x2**2
+            * (
+                0.42838137289060529 / (np.sqrt(x7) * (x7))
+                + 0.42838137289060529 / (np.sqrt(x5) * (x5))
+                + x2 ** (-3 / 2)
+                + 0.0091186271093947162 / (np.sqrt(x12) * (x12))
+                + 0.0091186271093947162 / (np.sqrt(x10) * (x10))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n6(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 6; 125 operations, 37 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**4
+    x5 = x3**2
+    x6 = np.cos(phi)
+    x7 = x0 * x3
+    x8 = x6 + x7
+    x9 = x5 + x8**2
+    x10 = x5 + x8**2
+    x11 = (1 / 2) * x3
+    x12 = x11 - 0.8660254037844386 * x6
+    x13 = -x12
+    x14 = x13**4
+    x15 = x13**2
+    x16 = x0 * x13
+    x17 = 0.8660254037844386 * x3
+    x18 = (1 / 2) * x6
+    x19 = x17 + x18
+    x20 = -x16 + x19
+    x21 = x15 + x20**2
+    x22 = x11 + 0.8660254037844386 * x6
+    x23 = x22**4
+    x24 = x22**2
+    x25 = x0 * x22
+    x26 = -x17 + x18 + x25
+    x27 = x24 + x26**2
+    x28 = x15 + x20**2
+    x29 = x24 + x26**2
+    x30 = _rt.hypot(x8, x3)
+    x31 = x5 * (x30 - 2 * x6**2 - x6 * x7 + 1) / (x30 + 1)
+    x32 = _rt.hypot(x22, x26)
+    x33 = -x17 + x18
+    x34 = x24 * (-x25 * x33 + x32 - 2 * x33**2 + 1) / (x32 + 1)
+    x35 = _rt.hypot(x12, x20) + 1
+    x36 = x15 * (x16 * x19 - 2 * x19**2 + x35) / x35
+    return (
+        0.62040323940139974
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x31 / np.sqrt(x9)
+                + x34 / np.sqrt(x29)
+                + x36 / np.sqrt(x28)
+                + x34 / np.sqrt(x27)
+                + x36 / np.sqrt(x21)
+                + x31 / np.sqrt(x10)
+            )
+            + x2**2
+            * (
+                x14 / (np.sqrt(x28) * (x28))
+                + x14 / (np.sqrt(x21) * (x21))
+                + x23 / (np.sqrt(x29) * (x29))
+                + x23 / (np.sqrt(x27) * (x27))
+                + x4 / (np.sqrt(x9) * (x9))
+                + x4 / (np.sqrt(x10) * (x10))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n6_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 15 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
+    x5 = x4**2 + 1 / 4
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
+    x7 = x6**2 + 1 / 4
+    x8 = x4**2 + 1 / 4
+    x9 = x6**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x4)
+    x11 = 0.10825317547305482 * x0
+    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
+    x13 = _rt.hypot(1 / 2, x6)
+    x14 = (-x11 + (1 / 4) * x13 - 1 / 8) / (x13 + 1)
+    return (
+        0.62040323940139974
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x12 / np.sqrt(x8)
+                + x12 / np.sqrt(x5)
+                + x14 / np.sqrt(x9)
+                + x14 / np.sqrt(x7)
+                + 2 / np.sqrt(x2)
+            )
+            + x2**2
+            * (
+                (1 / 16) / (np.sqrt(x9) * (x9))
+                + (1 / 16) / (np.sqrt(x8) * (x8))
+                + (1 / 16) / (np.sqrt(x7) * (x7))
+                + (1 / 16) / (np.sqrt(x5) * (x5))
+                + 2 / (np.sqrt(x2) * (x2))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n7(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 7; 214 operations, 62 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**2
+    x5 = np.cos(phi)
+    x6 = x0 * x3
+    x7 = x5 + x6
+    x8 = x4 + x7**2
+    x9 = 0.90096886790241915 * x3
+    x10 = -0.43388373911755812 * x5 + x9
+    x11 = -x10
+    x12 = x11**2
+    x13 = 0.43388373911755812 * x3
+    x14 = 0.90096886790241915 * x5
+    x15 = x13 + x14
+    x16 = -x0 * x11 + x15
+    x17 = x12 + x16**2
+    x18 = 0.22252093395631439 * x3
+    x19 = x18 - 0.97492791218182362 * x5
+    x20 = -x19
+    x21 = x20**2
+    x22 = 0.97492791218182362 * x3
+    x23 = 0.22252093395631439 * x5
+    x24 = x22 + x23
+    x25 = -x0 * x20 + x24
+    x26 = x21 + x25**2
+    x27 = 0.62348980185873348 * x3
+    x28 = x27 + 0.7818314824680298 * x5
+    x29 = x28**2
+    x30 = 0.7818314824680298 * x3
+    x31 = 0.62348980185873348 * x5
+    x32 = x0 * x28
+    x33 = -x30 + x31 + x32
+    x34 = x29 + x33**2
+    x35 = x27 - 0.7818314824680298 * x5
+    x36 = -x35
+    x37 = x36**2
+    x38 = x0 * x36
+    x39 = x30 + x31
+    x40 = -x38 + x39
+    x41 = x37 + x40**2
+    x42 = x18 + 0.97492791218182362 * x5
+    x43 = x42**2
+    x44 = x0 * x42
+    x45 = -x22 + x23 + x44
+    x46 = x43 + x45**2
+    x47 = 0.43388373911755812 * x5 + x9
+    x48 = x47**2
+    x49 = x0 * x47
+    x50 = -x13 + x14 + x49
+    x51 = x48 + x50**2
+    x52 = _rt.hypot(x7, x3)
+    x53 = _rt.hypot(x28, x33)
+    x54 = -x30 + 0.62348980185873348 * x5
+    x55 = _rt.hypot(x10, x16) + 1
+    x56 = _rt.hypot(x19, x25) + 1
+    x57 = _rt.hypot(x42, x45)
+    x58 = -x22 + x23
+    x59 = _rt.hypot(x47, x50)
+    x60 = -x13 + x14
+    x61 = _rt.hypot(x35, x40) + 1
+    return (
+        0.52458125820643353
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x12 * (x0 * x11 * x15 - 2 * x15**2 + x55) / (np.sqrt(x17) * x55)
+                + x21 * (x0 * x20 * x24 - 2 * x24**2 + x56) / (np.sqrt(x26) * x56)
+                + x29 * (-x32 * x54 + x53 - 2 * x54**2 + 1) / (np.sqrt(x34) * (x53 + 1))
+                + x37 * (x38 * x39 - 2 * x39**2 + x61) / (np.sqrt(x41) * x61)
+                + x4 * (-2 * x5**2 - x5 * x6 + x52 + 1) / (np.sqrt(x8) * (x52 + 1))
+                + x43 * (-x44 * x58 + x57 - 2 * x58**2 + 1) / (np.sqrt(x46) * (x57 + 1))
+                + x48 * (-x49 * x60 + x59 - 2 * x60**2 + 1) / (np.sqrt(x51) * (x59 + 1))
+            )
+            + x2**2
+            * (
+                x11**4 / (np.sqrt(x17) * (x17))
+                + x20**4 / (np.sqrt(x26) * (x26))
+                + x28**4 / (np.sqrt(x34) * (x34))
+                + x3**4 / (np.sqrt(x8) * (x8))
+                + x36**4 / (np.sqrt(x41) * (x41))
+                + x42**4 / (np.sqrt(x46) * (x46))
+                + x47**4 / (np.sqrt(x51) * (x51))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 27 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = 0.90096886790241915 * x0
+    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    x4 = (x3 - 0.43388373911755812) - 7.4071890789466767e-20
+    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    x5 = (x4**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x6 = 0.22252093395631439 * x0
+    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
+    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    x8 = (x7**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    x9 = (x3 + 0.43388373911755812) + 7.4071890789466767e-20
+    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    x10 = (x9**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    x11 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
+    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    x12 = (x11**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x13 = 0.62348980185873348 * x0
+    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    x14 = (x13 - 0.7818314824680298) - 5.0743203625828678e-18
+    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    x15 = (x14**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    x16 = (x13 + 0.7818314824680298) + 5.0743203625828678e-18
+    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    x17 = (x16**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x18 = _rt.hypot(x4, 0.90096886790241915)
+    x19 = 0.3909157412340149 * x0
+    x20 = _rt.hypot(x7, 0.22252093395631439)
+    x21 = 0.21694186955877906 * x0
+    x22 = _rt.hypot(x9, 0.90096886790241915)
+    x23 = _rt.hypot(x11, 0.22252093395631439)
+    x24 = _rt.hypot(x14, 0.62348980185873348)
+    x25 = 0.48746395609091181 * x0
+    x26 = _rt.hypot(x16, 0.62348980185873348)
+    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back
+    return (
+        0.52458125820643353
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                0.049515566048790434
+                * ((x20 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+                / (np.sqrt(x8) * (x20 + 1))
+                + 0.8117449009293668
+                * ((x18 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
+                / (np.sqrt(x5) * (x18 + 1))
+                + 1 / np.sqrt(x2)
+                + 0.38873953302184278
+                * ((-x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+                / (np.sqrt(x17) * (x26 + 1))
+                + 0.38873953302184278
+                * ((x24 + x25 - 0.22252093395631439) - 1.1412494827220627e-17)
+                / (np.sqrt(x15) * (x24 + 1))
+                + 0.049515566048790434
+                * ((-x21 + x23 - 0.90096886790241915) + 1.9762646853069492e-17)
+                / (np.sqrt(x12) * (x23 + 1))
+                + 0.8117449009293668
+                * ((-x19 + x22 + 0.62348980185873348) + 4.7160999205408961e-17)
+                / (np.sqrt(x10) * (x22 + 1))
+            )
+            + x2**2
+            * (
+                0.002451791281132128 / (np.sqrt(x8) * (x8))
+                + 0.65892978418482751 / (np.sqrt(x5) * (x5))
+                + x2 ** (-3 / 2)
+                + 0.1511184245340404 / (np.sqrt(x17) * (x17))
+                + 0.1511184245340404 / (np.sqrt(x15) * (x15))
+                + 0.002451791281132128 / (np.sqrt(x12) * (x12))
+                + 0.65892978418482751 / (np.sqrt(x10) * (x10))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n8(eps, theta, ell, phi):
+    # perimeter_d2_theta, fixed: n = 8; 147 operations, 42 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = np.sin(phi)
+    x4 = x3**4
+    x5 = x3**2
+    x6 = np.cos(phi)
+    x7 = x0 * x3
+    x8 = x6 + x7
+    x9 = x5 + x8**2
+    x10 = x6**4
+    x11 = x6**2
+    x12 = -x0 * x6 + x3
+    x13 = x11 + x12**2
+    x14 = x11 + x12**2
+    x15 = x5 + x8**2
+    x16 = 0.70710678118654757 * x3
+    x17 = 0.70710678118654757 * x6
+    x18 = x16 - x17
+    x19 = -x18
+    x20 = x19**4
+    x21 = x19**2
+    x22 = x16 + x17
+    x23 = -x0 * x19 + x22
+    x24 = x21 + x23**2
+    x25 = x22**4
+    x26 = x22**2
+    x27 = x0 * x22
+    x28 = -x16 + x17 + x27
+    x29 = x26 + x28**2
+    x30 = x21 + x23**2
+    x31 = x26 + x28**2
+    x32 = _rt.hypot(x8, x3)
+    x33 = x6 * x7
+    x34 = x5 * (-2 * x11 + x32 - x33 + 1) / (x32 + 1)
+    x35 = _rt.hypot(x12, x6) + 1
+    x36 = x11 * (x33 + x35 - 2 * x5) / x35
+    x37 = _rt.hypot(x22, x28)
+    x38 = x19 * x27
+    x39 = x26 * (-2 * x21 + x37 - x38 + 1) / (x37 + 1)
+    x40 = _rt.hypot(x18, x23) + 1
+    x41 = x21 * (-2 * x26 + x38 + x40) / x40
+    return (
+        0.45508986056222733
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x34 / np.sqrt(x9)
+                + x39 / np.sqrt(x31)
+                + x41 / np.sqrt(x30)
+                + x39 / np.sqrt(x29)
+                + x41 / np.sqrt(x24)
+                + x34 / np.sqrt(x15)
+                + x36 / np.sqrt(x14)
+                + x36 / np.sqrt(x13)
+            )
+            + x2**2
+            * (
+                x10 / (np.sqrt(x14) * (x14))
+                + x10 / (np.sqrt(x13) * (x13))
+                + x20 / (np.sqrt(x30) * (x30))
+                + x20 / (np.sqrt(x24) * (x24))
+                + x25 / (np.sqrt(x31) * (x31))
+                + x25 / (np.sqrt(x29) * (x29))
+                + x4 / (np.sqrt(x9) * (x9))
+                + x4 / (np.sqrt(x15) * (x15))
+            )
+        )
+    )
+
+
+def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
+    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 15 intermediates
+    x0 = np.tan(theta)
+    x1 = x0**2
+    x2 = x1 + 1
+    x3 = 0.70710678118654757 * x0
+    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    x4 = (x3 - 0.70710678118654757) + 4.8336466567264567e-17
+    x5 = x4**2 + 1 / 2
+    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    x6 = (x3 + 0.70710678118654757) - 4.8336466567264567e-17
+    x7 = x6**2 + 1 / 2
+    x8 = x4**2 + 1 / 2
+    x9 = x6**2 + 1 / 2
+    x10 = _rt.hypot(0.70710678118654757, x4)
+    x11 = (1 / 4) * x0
+    x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
+    x13 = _rt.hypot(0.70710678118654757, x6)
+    x14 = (-x11 + (1 / 2) * x13) / (x13 + 1)
+    return (
+        0.45508986056222733
+        * ell
+        * (eps + 1)
+        * (
+            2
+            * x1
+            * x2
+            * (
+                x12 / np.sqrt(x8)
+                + x12 / np.sqrt(x5)
+                + x14 / np.sqrt(x9)
+                + x14 / np.sqrt(x7)
+                + 2 / np.sqrt(x2)
+            )
+            + x2**2
+            * (
+                (1 / 4) / (np.sqrt(x9) * (x9))
+                + (1 / 4) / (np.sqrt(x8) * (x8))
+                + (1 / 4) / (np.sqrt(x7) * (x7))
+                + (1 / 4) / (np.sqrt(x5) * (x5))
+                + 2 / (np.sqrt(x2) * (x2))
+            )
+        )
+    )
+
+
+def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
+    r"""Strain derivative of the perimeter, dp/d eps = p/(1 + eps).
+
+    .. math::
+
+        \partial_{\epsilon} p = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+        \sum_{\alpha=0}^{n - 1} \sqrt{\sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)} \tan^{2}{\left(\theta \right)} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} +
+        \varphi \right)} + 2 \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
+        \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} +
+        \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}}
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    theta : float or array_like
+        self-shear (tilt) angle of the cell, t = tan(theta).
+        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
+    ell : float or array_like, default 1.0
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+
+    Notes
+    -----
+    Exact; d^2p/d eps^2 vanishes identically and is not emitted. phi is the polygon's
+    orientation relative to the shear axis: edge alpha points along 2 pi alpha/n + phi. The
+    default phi = pi/2 (one edge perpendicular to the shear axis) is the main text's
+    hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the perimeter
+    is invariant under rotating the whole configuration, not under rotating the polygon
+    relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter_d_eps``
+    - n = 3: ``eq:vm:perimeter_d_eps:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter_d_eps:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter_d_eps:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter_d_eps:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter_d_eps:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter_d_eps:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter_d_eps:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter_d_eps:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter_d_eps:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter_d_eps:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter_d_eps:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter_d_eps:n8_phidefault``
+
+    Paper: section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0).
+    Derived in: derive.physics.geometry.
+    """
+    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
+    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
+    n = _rt.integer("n", n, lower=3)
+    if phi is not None:
+        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+    if n == 3 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 4 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 5 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 6 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 7 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if n == 8 and phi is None:
+        return _rt.finish(_perimeter_d_eps__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 3:
+        return _rt.finish(_perimeter_d_eps__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 4:
+        return _rt.finish(_perimeter_d_eps__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 5:
+        return _rt.finish(_perimeter_d_eps__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 6:
+        return _rt.finish(_perimeter_d_eps__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 7:
+        return _rt.finish(_perimeter_d_eps__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+    if n == 8:
+        return _rt.finish(_perimeter_d_eps__n8(eps, theta, ell, phi), eps, theta, ell, phi)
+    return _rt.finish(_perimeter_d_eps__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+
+
+def _perimeter_d_eps__general(eps, theta, ell, n, phi):
+    # perimeter_d_eps, fixed: none (general form); 80 operations, 0 intermediates
+    def _term0(alpha):
+        y0 = np.sin(phi)
+        y1 = 6.2831853071795862 * alpha / n
+        y2 = np.cos(y1)
+        y3 = np.cos(phi)
+        y4 = np.sin(y1)
+        y5 = y0 * y2 + y3 * y4
+        y6 = y5**2
+        y7 = -y0 * y4 + y2 * y3
+        y8 = np.tan(theta)
+        return np.sqrt(2 * y5 * y7 * y8 + y6 * y8**2 + y6 + y7**2)
+
+    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
+    return 2 * edge_sum0 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+
+
+def _perimeter_d_eps__n3(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 3; 24 operations, 9 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = 0.8660254037844386 * x0
+    x4 = (1 / 2) * x1
+    x5 = x3 + x4
+    x6 = 0.8660254037844386 * x1
+    x7 = (1 / 2) * x0
+    x8 = -x3 + x4
+    return (
+        1.5196713713031851
+        * ell
+        * (
+            _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x8, x2 * x8 + x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
+
+
+def _perimeter_d_eps__n3_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 1 intermediates
+    x0 = np.tan(theta)
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (
+        0.75983568565159254
+        * ell
+        * (
+            _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+            + 2 / abs(np.cos(theta))
+        )
+    )
+
+
+def _perimeter_d_eps__n4(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 4; 12 operations, 3 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    return 2 * ell * (_rt.hypot(x0 + x1 * x2, x1) + _rt.hypot(x0 * x2 - x1, x0))
+
+
+def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 4, phi = default; 6 operations, 0 intermediates
+    return 2 * ell * (1 + 1 / (abs(np.cos(theta))))
+
+
+def _perimeter_d_eps__n5(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 5; 40 operations, 15 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = 0.30901699437494745 * x1
+    x4 = 0.95105651629515353 * x0
+    x5 = x3 + x4
+    x6 = 0.95105651629515353 * x1
+    x7 = 0.30901699437494745 * x0
+    x8 = 0.80901699437494745 * x1
+    x9 = 0.58778525229247314 * x0
+    x10 = x8 + x9
+    x11 = 0.58778525229247314 * x1
+    x12 = 0.80901699437494745 * x0
+    x13 = x3 - x4
+    x14 = x8 - x9
+    return (
+        0.76238705550677388
+        * ell
+        * (
+            _rt.hypot(x10, x10 * x2 - x11 + x12)
+            + _rt.hypot(x13, x13 * x2 + x6 + x7)
+            + _rt.hypot(x14, x11 + x12 + x14 * x2)
+            + _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
+
+
+def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 1 intermediates
+    x0 = np.tan(theta)
+    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    return (
+        0.19059676387669347
+        * ell
+        * (
+            1.2360679774997898 * _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+            + 3.2360679774997898 * _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+            + 3.2360679774997898 * _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+            + 1.2360679774997898 * _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+            + 4 / abs(np.cos(theta))
+        )
+    )
+
+
+def _perimeter_d_eps__n6(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 6; 24 operations, 9 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = 0.8660254037844386 * x0
+    x4 = (1 / 2) * x1
+    x5 = x3 + x4
+    x6 = 0.8660254037844386 * x1
+    x7 = (1 / 2) * x0
+    x8 = -x3 + x4
+    return (
+        1.2408064788027995
+        * ell
+        * (
+            _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x8, x2 * x8 + x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
+
+
+def _perimeter_d_eps__n6_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 1 intermediates
+    x0 = np.tan(theta)
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    return (
+        0.62040323940139974
+        * ell
+        * (
+            _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+            + 2 / abs(np.cos(theta))
+        )
+    )
+
+
+def _perimeter_d_eps__n7(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 7; 56 operations, 21 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = 0.22252093395631439 * x1
+    x4 = 0.97492791218182362 * x0
+    x5 = x3 + x4
+    x6 = 0.97492791218182362 * x1
+    x7 = 0.22252093395631439 * x0
+    x8 = 0.62348980185873348 * x1
+    x9 = 0.7818314824680298 * x0
+    x10 = x8 + x9
+    x11 = 0.7818314824680298 * x1
+    x12 = 0.62348980185873348 * x0
+    x13 = 0.90096886790241915 * x1
+    x14 = 0.43388373911755812 * x0
+    x15 = x13 + x14
+    x16 = 0.43388373911755812 * x1
+    x17 = 0.90096886790241915 * x0
+    x18 = x3 - x4
+    x19 = x8 - x9
+    x20 = x13 - x14
+    return (
+        0.52458125820643353
+        * ell
+        * (
+            _rt.hypot(x10, x10 * x2 - x11 + x12)
+            + _rt.hypot(x15, x15 * x2 - x16 + x17)
+            + _rt.hypot(x18, x18 * x2 + x6 + x7)
+            + _rt.hypot(x19, x11 + x12 + x19 * x2)
+            + _rt.hypot(x20, x16 + x17 + x2 * x20)
+            + _rt.hypot(x5, x2 * x5 - x6 + x7)
+            + _rt.hypot(x0 + x1 * x2, x1)
+        )
+    )
+
+
+def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 7, phi = default; 31 operations, 1 intermediates
+    x0 = np.tan(theta)
+    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back; hi + lo: -0.37651019814126646947 = -0.37651019814126646 - 8.35e-18, the rounding added back
+    return (
+        0.670964613180417
+        * ell
+        * (
+            0.17397387167523584 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
+            + 0.48746395609091181 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+            + 0.7044058256496909 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+            + 0.48746395609091181 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+            + 0.17397387167523584 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+            + 0.90096886790241915
+            * _rt.hypot(
+                (0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18,
+                0.7818314824680298,
+            )
+            + 0.7818314824680298 / abs(np.cos(theta))
+        )
+    )
+
+
+def _perimeter_d_eps__n8(eps, theta, ell, phi):
+    # perimeter_d_eps, fixed: n = 8; 25 operations, 7 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = 0.70710678118654757 * x1
+    x4 = 0.70710678118654757 * x0
+    x5 = x3 + x4
+    x6 = x3 - x4
+    return (
+        0.91017972112445467
+        * ell
+        * (
+            _rt.hypot(x5, x2 * x5 - x3 + x4)
+            + _rt.hypot(x6, x2 * x6 + x5)
+            + _rt.hypot(x0 + x1 * x2, x1)
+            + _rt.hypot(x0 * x2 - x1, x0)
+        )
+    )
+
+
+def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
+    # perimeter_d_eps, fixed: n = 8, phi = default; 18 operations, 3 intermediates
+    x0 = np.tan(theta)
+    x1 = 2 * x0
+    x2 = x0**2 + 2
+    # hi + lo: 1.4142135623730950488 = 1.4142135623730951 - 9.67e-17, the rounding added back
+    return (
+        0.64359425290558259
+        * ell
+        * (
+            (
+                np.sqrt(-x1 + x2)
+                + np.sqrt(x1 + x2)
+                + 1.4142135623730951 / abs(np.cos(theta))
+                + 1.4142135623730951
+            )
+            - 9.6672933134529135e-17
+        )
+    )
+
+
+def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
+    r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    theta : float or array_like
+        self-shear (tilt) angle of the cell, t = tan(theta).
+        Domain: (-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966).
+    ell : float or array_like, default 1.0
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers >= 3.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    tuple of float or ndarray
+        The values of perimeter, perimeter_d_eps, perimeter_d_theta, perimeter_d2_theta,
+        perimeter_d2_eps_theta, in that order, from one evaluation.
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite. NaN and infinities
+        are rejected, not propagated: mask them before calling.
+
     Notes
     -----
     The same forms as perimeter, perimeter_d_eps, perimeter_d_theta, perimeter_d2_theta and
@@ -1985,105 +3116,175 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
     edge perpendicular to the shear axis) is the main text's hexagon; appendix C's edges
     have phi = 0. For theta != 0 the two differ: the perimeter is invariant under rotating
     the whole configuration, not under rotating the polygon relative to the shear axis.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:perimeter_with_derivatives``
+    - n = 3: ``eq:vm:perimeter_with_derivatives:n3``
+    - n = 3, phi omitted: ``eq:vm:perimeter_with_derivatives:n3_phidefault``
+    - n = 4: ``eq:vm:perimeter_with_derivatives:n4``
+    - n = 4, phi omitted: ``eq:vm:perimeter_with_derivatives:n4_phidefault``
+    - n = 5: ``eq:vm:perimeter_with_derivatives:n5``
+    - n = 5, phi omitted: ``eq:vm:perimeter_with_derivatives:n5_phidefault``
+    - n = 6: ``eq:vm:perimeter_with_derivatives:n6``
+    - n = 6, phi omitted: ``eq:vm:perimeter_with_derivatives:n6_phidefault``
+    - n = 7: ``eq:vm:perimeter_with_derivatives:n7``
+    - n = 7, phi omitted: ``eq:vm:perimeter_with_derivatives:n7_phidefault``
+    - n = 8: ``eq:vm:perimeter_with_derivatives:n8``
+    - n = 8, phi omitted: ``eq:vm:perimeter_with_derivatives:n8_phidefault``
+
     Paper: sections III-IV.
-    Derived in: derive.geometry.
+    Derived in: derive.physics.geometry.
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real("theta", theta, lower=-1.5707963267948966, lower_open=False, upper=1.5707963267948966, upper_open=False, allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)")
+    theta = _rt.real(
+        "theta",
+        theta,
+        lower=-1.5707963267948966,
+        lower_open=False,
+        upper=1.5707963267948966,
+        upper_open=False,
+        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+    )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n3_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n3_phidefault(eps, theta, ell)
+        )
     if n == 4 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n4_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n4_phidefault(eps, theta, ell)
+        )
     if n == 5 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n5_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n5_phidefault(eps, theta, ell)
+        )
     if n == 6 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n6_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n6_phidefault(eps, theta, ell)
+        )
     if n == 7 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n7_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n7_phidefault(eps, theta, ell)
+        )
     if n == 8 and phi is None:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n8_phidefault(eps, theta, ell))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n8_phidefault(eps, theta, ell)
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n3(eps, theta, ell, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n3(eps, theta, ell, phi)
+        )
     if n == 4:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n4(eps, theta, ell, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n4(eps, theta, ell, phi)
+        )
     if n == 5:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n5(eps, theta, ell, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n5(eps, theta, ell, phi)
+        )
     if n == 6:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n6(eps, theta, ell, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n6(eps, theta, ell, phi)
+        )
     if n == 7:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n7(eps, theta, ell, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n7(eps, theta, ell, phi)
+        )
     if n == 8:
-        return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__n8(eps, theta, ell, phi))
-    return tuple(_rt.finish(out, eps, theta, ell, phi) for out in _perimeter_with_derivatives__general(eps, theta, ell, n, phi))
+        return tuple(
+            _rt.finish(out, eps, theta, ell, phi)
+            for out in _perimeter_with_derivatives__n8(eps, theta, ell, phi)
+        )
+    return tuple(
+        _rt.finish(out, eps, theta, ell, phi)
+        for out in _perimeter_with_derivatives__general(eps, theta, ell, n, phi)
+    )
 
 
 def _perimeter_with_derivatives__general(eps, theta, ell, n, phi):
     # perimeter_with_derivatives, fixed: none (general form); 359 operations, 9 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        return y5**4/(np.sqrt(y5**2 + (-y0*y4 + y2*y3 + y5*np.tan(theta))**2)*(y5**2 + (-y0*y4 + y2*y3 + y5*np.tan(theta))**2))
+        y5 = y0 * y2 + y3 * y4
+        return y5**4 / (
+            np.sqrt(y5**2 + (-y0 * y4 + y2 * y3 + y5 * np.tan(theta)) ** 2)
+            * (y5**2 + (-y0 * y4 + y2 * y3 + y5 * np.tan(theta)) ** 2)
+        )
 
     edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
+
     def _term1(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
+        y5 = y0 * y2 + y3 * y4
         y6 = y5**2
-        y7 = y0*y4
-        y8 = y5*np.tan(theta)
-        y9 = y2*y3 - y7 + y8
-        y10 = np.sqrt((y5)*(y5) + (y9)*(y9))
-        y11 = y2*y3 - y7
-        return y6*(y10 - 2*y11**2 - y11*y8 + 1)/((y10 + 1)*np.sqrt(y6 + y9**2))
+        y7 = y0 * y4
+        y8 = y5 * np.tan(theta)
+        y9 = y2 * y3 - y7 + y8
+        y10 = _rt.hypot(y5, y9)
+        y11 = y2 * y3 - y7
+        return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
 
     edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
+
     def _term2(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
+        y5 = y0 * y2 + y3 * y4
         y6 = y5**2
-        y7 = -y0*y4 + y2*y3
+        y7 = -y0 * y4 + y2 * y3
         y8 = np.tan(theta)
-        return np.sqrt(2*y5*y7*y8 + y6*y8**2 + y6 + y7**2)
+        return np.sqrt(2 * y5 * y7 * y8 + y6 * y8**2 + y6 + y7**2)
 
     edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
+
     def _term3(alpha):
         y0 = np.sin(phi)
-        y1 = 6.2831853071795862*alpha/n
+        y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
         y3 = np.cos(phi)
         y4 = np.sin(y1)
-        y5 = y0*y2 + y3*y4
-        return np.sqrt((y5)*(y5) + (-y0*y4 + y2*y3 + y5*np.tan(theta))*(-y0*y4 + y2*y3 + y5*np.tan(theta)))
+        y5 = y0 * y2 + y3 * y4
+        return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
     edge_sum3 = _rt.edge_sum(_term3, 0, n - 1)
     x0 = eps + 1
-    x1 = ell*np.sqrt(np.tan(3.1415926535897931/n))/np.sqrt(n)
-    x2 = 2*x1
-    x3 = x0*x2
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x2 = 2 * x1
+    x3 = x0 * x2
     x4 = np.tan(theta)
     x5 = x4**2
     x6 = x5 + 1
-    x7 = 2*edge_sum1*x6
-    x8 = x1*x4*x7
-    return edge_sum3*x3, edge_sum2*x2, x0*x8, x3*(edge_sum0*x6**2 + x5*x7), x8
+    x7 = 2 * edge_sum1 * x6
+    x8 = x1 * x4 * x7
+    return edge_sum3 * x3, edge_sum2 * x2, x0 * x8, x3 * (edge_sum0 * x6**2 + x5 * x7), x8
 
 
 def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
@@ -2092,26 +3293,26 @@ def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = x2*x3
+    x4 = x2 * x3
     x5 = x1 + x4
-    x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-    x7 = 0.8660254037844386*x1
-    x8 = ((1/2))*x2
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
     x9 = x7 + x8
-    x10 = 0.8660254037844386*x2
-    x11 = ((1/2))*x1
-    x12 = x3*x9
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
     x13 = -x10 + x11 + x12
-    x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
+    x14 = _rt.hypot(x9, x13)
     x15 = -x7 + x8
     x16 = -x15
-    x17 = x16*x3
+    x17 = x16 * x3
     x18 = x10 + x11
     x19 = -x17 + x18
-    x20 = np.sqrt((x15)*(x15) + (x19)*(x19))
-    x21 = 1.5196713713031851*ell
-    x22 = x21*(x14 + x20 + x6)
-    x23 = x0*x21
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x22 = x21 * (x14 + x20 + x6)
+    x23 = x0 * x21
     x24 = x3**2
     x25 = x24 + 1
     x26 = x2**2
@@ -2122,31 +3323,69 @@ def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
     x31 = x9**2
     x32 = x13**2 + x31
     x33 = -x10 + x11
-    x34 = x25*(x26*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x27)*(x6 + 1)) + x28*(x17*x18 - 2*x18**2 + x29)/(x29*np.sqrt(x30)) + x31*(-x12*x33 + x14 - 2*x33**2 + 1)/(np.sqrt(x32)*(x14 + 1)))
-    x35 = x3*x34
-    return x0*x22, x22, x23*x35, x23*(2*x24*x34 + x25**2*(x16**4/(np.sqrt(x30)*(x30)) + x2**4/(np.sqrt(x27)*(x27)) + x9**4/(np.sqrt(x32)*(x32)))), x21*x35
+    x34 = x25 * (
+        x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+        + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+        + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
+    )
+    x35 = x3 * x34
+    return (
+        x0 * x22,
+        x22,
+        x23 * x35,
+        x23
+        * (
+            2 * x24 * x34
+            + x25**2
+            * (
+                x16**4 / (np.sqrt(x30) * (x30))
+                + x2**4 / (np.sqrt(x27) * (x27))
+                + x9**4 / (np.sqrt(x32) * (x32))
+            )
+        ),
+        x21 * x35,
+    )
 
 
 def _perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 3, phi = default; 83 operations, 17 intermediates
     x0 = np.tan(theta)
-    x1 = np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16))
-    x2 = np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16))
-    x3 = 1.5196713713031851*ell
-    x4 = x3*(eps + 1)
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+    # hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+    x3 = 1.5196713713031851 * ell
+    x4 = x3 * (eps + 1)
     x5 = x0**2
     x6 = x5 + 1
-    x7 = ((1/2))*x0
+    x7 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
-    x9 = x8**2 + (1/4)
-    x10 = np.sqrt(((1/2))*((1/2)) + (x8)*(x8))
-    x11 = 0.10825317547305482*x0
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x0
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + (1/4)
-    x14 = np.sqrt(((1/2))*((1/2)) + (x12)*(x12))
-    x15 = x6*((((1/4))*x10 + x11 + (-1/8))/(np.sqrt(x9)*(x10 + 1)) + 1/np.sqrt(x6) + (-x11 + ((1/4))*x14 + (-1/8))/(np.sqrt(x13)*(x14 + 1)))
-    x16 = x0*x15
-    return x4*(((1/2))*x1 + ((1/2))*x2 + np.sqrt((1)*(1) + (x0)*(x0))), 0.75983568565159254*ell*(x1 + x2 + 2/abs(np.cos(theta))), x16*x4, x4*(2*x15*x5 + x6**2*(((1/16))/(np.sqrt(x9)*(x9)) + x6**((-3/2)) + ((1/16))/(np.sqrt(x13)*(x13)))), x16*x3
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = x6 * (
+        ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
+    )
+    x16 = x0 * x15
+    return (
+        x4 * ((1 / 2) * x1 + (1 / 2) * x2 + _rt.hypot(1, x0)),
+        0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta))),
+        x16 * x4,
+        x4
+        * (
+            2 * x15 * x5
+            + x6**2
+            * ((1 / 16) / (np.sqrt(x9) * (x9)) + x6 ** (-3 / 2) + (1 / 16) / (np.sqrt(x13) * (x13)))
+        ),
+        x16 * x3,
+    )
 
 
 def _perimeter_with_derivatives__n4(eps, theta, ell, phi):
@@ -2154,39 +3393,61 @@ def _perimeter_with_derivatives__n4(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = x1*x2
+    x3 = x1 * x2
     x4 = x0 + x3
-    x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-    x6 = -x0*x2 + x1
-    x7 = np.sqrt((x6)*(x6) + (x0)*(x0))
-    x8 = ell*(eps + 1)
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = ell * (eps + 1)
     x9 = x2**2
     x10 = x9 + 1
     x11 = x1**2
     x12 = x11 + x4**2
     x13 = x0**2
-    x14 = x0*x3
-    x15 = x11*(-2*x13 - x14 + x5 + 1)/(x5 + 1)
+    x14 = x0 * x3
+    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
     x16 = x13 + x6**2
     x17 = x7 + 1
-    x18 = x13*(-2*x11 + x14 + x17)/x17
+    x18 = x13 * (-2 * x11 + x14 + x17) / x17
     x19 = x11 + x4**2
     x20 = x13 + x6**2
-    x21 = x10*(x15/np.sqrt(x19) + x18/np.sqrt(x20) + x18/np.sqrt(x16) + x15/np.sqrt(x12))
-    x22 = x2*x21
+    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
+    x22 = x2 * x21
     x23 = x1**4
     x24 = x0**4
-    return x8*(2*x5 + 2*x7), 2*ell*(x5 + x7), x22*x8, x8*(x10**2*(x24/(np.sqrt(x20)*(x20)) + x23/(np.sqrt(x19)*(x19)) + x24/(np.sqrt(x16)*(x16)) + x23/(np.sqrt(x12)*(x12))) + 2*x21*x9), ell*x22
+    return (
+        x8 * (2 * x5 + 2 * x7),
+        2 * ell * (x5 + x7),
+        x22 * x8,
+        x8
+        * (
+            x10**2
+            * (
+                x24 / (np.sqrt(x20) * (x20))
+                + x23 / (np.sqrt(x19) * (x19))
+                + x24 / (np.sqrt(x16) * (x16))
+                + x23 / (np.sqrt(x12) * (x12))
+            )
+            + 2 * x21 * x9
+        ),
+        ell * x22,
+    )
 
 
 def _perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 4, phi = default; 21 operations, 5 intermediates
     x0 = np.tan(theta)
-    x1 = np.sqrt((1)*(1) + (x0)*(x0))
-    x2 = 2*x1
-    x3 = ell*(eps + 1)
-    x4 = x0*x2
-    return x3*(x2 + 2), 2*ell*(1 + 1/(abs(np.cos(theta)))), x3*x4, x3*(4*x0**2*x1 + x2), ell*x4
+    x1 = _rt.hypot(1, x0)
+    x2 = 2 * x1
+    x3 = ell * (eps + 1)
+    x4 = x0 * x2
+    return (
+        x3 * (x2 + 2),
+        2 * ell * (1 + 1 / (abs(np.cos(theta)))),
+        x3 * x4,
+        x3 * (4 * x0**2 * x1 + x2),
+        ell * x4,
+    )
 
 
 def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
@@ -2195,45 +3456,45 @@ def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = x2*x3
+    x4 = x2 * x3
     x5 = x1 + x4
-    x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-    x7 = 0.30901699437494745*x2
-    x8 = 0.95105651629515353*x1
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
     x9 = x7 + x8
-    x10 = 0.95105651629515353*x2
-    x11 = 0.30901699437494745*x1
-    x12 = -x10 + x11 + x3*x9
-    x13 = np.sqrt((x9)*(x9) + (x12)*(x12))
-    x14 = 0.80901699437494745*x2
-    x15 = 0.58778525229247314*x1
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
     x16 = x14 + x15
-    x17 = 0.58778525229247314*x2
-    x18 = 0.80901699437494745*x1
-    x19 = x16*x3 - x17 + x18
-    x20 = np.sqrt((x16)*(x16) + (x19)*(x19))
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
     x21 = x7 - x8
     x22 = -x21
-    x23 = x22*x3
+    x23 = x22 * x3
     x24 = x10 + x11
     x25 = -x23 + x24
-    x26 = np.sqrt((x21)*(x21) + (x25)*(x25))
+    x26 = _rt.hypot(x21, x25)
     x27 = x14 - x15
     x28 = -x27
-    x29 = x28*x3
+    x29 = x28 * x3
     x30 = x17 + x18
     x31 = -x29 + x30
-    x32 = np.sqrt((x27)*(x27) + (x31)*(x31))
-    x33 = 0.76238705550677388*ell
-    x34 = x33*(x13 + x20 + x26 + x32 + x6)
-    x35 = x0*x33
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
+    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
+    x35 = x0 * x33
     x36 = x3**2
     x37 = x36 + 1
     x38 = x2**2
     x39 = x38 + x5**2
     x40 = x9**2
     x41 = x12**2 + x40
-    x42 = 0.30901699437494745*x1 - x10
+    x42 = 0.30901699437494745 * x1 - x10
     x43 = x28**2
     x44 = x32 + 1
     x45 = x31**2 + x43
@@ -2243,41 +3504,123 @@ def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
     x49 = x22**2
     x50 = x26 + 1
     x51 = x25**2 + x49
-    x52 = x37*(x38*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x39)*(x6 + 1)) + x40*(x13 - x3*x42*x9 - 2*x42**2 + 1)/(np.sqrt(x41)*(x13 + 1)) + x43*(x29*x30 - 2*x30**2 + x44)/(x44*np.sqrt(x45)) + x46*(-x16*x3*x48 + x20 - 2*x48**2 + 1)/(np.sqrt(x47)*(x20 + 1)) + x49*(x23*x24 - 2*x24**2 + x50)/(x50*np.sqrt(x51)))
-    x53 = x3*x52
-    return x0*x34, x34, x35*x53, x35*(2*x36*x52 + x37**2*(x16**4/(np.sqrt(x47)*(x47)) + x2**4/(np.sqrt(x39)*(x39)) + x22**4/(np.sqrt(x51)*(x51)) + x28**4/(np.sqrt(x45)*(x45)) + x9**4/(np.sqrt(x41)*(x41)))), x33*x53
+    x52 = x37 * (
+        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    )
+    x53 = x3 * x52
+    return (
+        x0 * x34,
+        x34,
+        x35 * x53,
+        x35
+        * (
+            2 * x36 * x52
+            + x37**2
+            * (
+                x16**4 / (np.sqrt(x47) * (x47))
+                + x2**4 / (np.sqrt(x39) * (x39))
+                + x22**4 / (np.sqrt(x51) * (x51))
+                + x28**4 / (np.sqrt(x45) * (x45))
+                + x9**4 / (np.sqrt(x41) * (x41))
+            )
+        ),
+        x33 * x53,
+    )
 
 
 def _perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 5, phi = default; 129 operations, 27 intermediates
     x0 = np.tan(theta)
-    x1 = np.sqrt((1)*(1) + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)*((x0 - 3.0776835371752536) + 1.5604510480123677e-16))
-    x2 = np.sqrt((1)*(1) + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)*((x0 - 0.7265425280053609) + 1.3283798985961028e-17))
-    x3 = np.sqrt((1)*(1) + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)*((x0 + 0.7265425280053609) - 1.3283798985961028e-17))
-    x4 = np.sqrt((1)*(1) + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)*((x0 + 3.0776835371752536) - 1.5604510480123677e-16))
-    x5 = 0.76238705550677388*ell
-    x6 = x5*(eps + 1)
+    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back
+    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+    # hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back
+    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+    # hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back
+    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+    # hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+    x5 = 0.76238705550677388 * ell
+    x6 = x5 * (eps + 1)
     x7 = x0**2
     x8 = x7 + 1
-    x9 = 0.80901699437494745*x0
+    x9 = 0.80901699437494745 * x0
+    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
     x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
     x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x12 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x10)*(x10))
-    x13 = 0.47552825814757677*x0
+    x12 = _rt.hypot(0.80901699437494745, x10)
+    x13 = 0.47552825814757677 * x0
+    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
     x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
     x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x16 = np.sqrt((0.80901699437494745)*(0.80901699437494745) + (x14)*(x14))
-    x17 = 0.30901699437494745*x0
+    x16 = _rt.hypot(0.80901699437494745, x14)
+    x17 = 0.30901699437494745 * x0
+    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
     x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
     x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x20 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x18)*(x18))
-    x21 = 0.29389262614623657*x0
+    x20 = _rt.hypot(0.30901699437494745, x18)
+    x21 = 0.29389262614623657 * x0
+    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
     x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
     x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x24 = np.sqrt((0.30901699437494745)*(0.30901699437494745) + (x22)*(x22))
-    x25 = x8*(1/np.sqrt(x8) + 0.095491502812526288*((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x23)*(x24 + 1)) + 0.095491502812526288*((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)/(np.sqrt(x19)*(x20 + 1)) + 0.65450849718747373*((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x15)*(x16 + 1)) + 0.65450849718747373*((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)/(np.sqrt(x11)*(x12 + 1)))
-    x26 = x0*x25
-    return x6*(0.30901699437494745*x1 + 0.80901699437494745*x2 + 0.80901699437494745*x3 + 0.30901699437494745*x4 + np.sqrt((1)*(1) + (x0)*(x0))), 0.19059676387669347*ell*(1.2360679774997898*x1 + 3.2360679774997898*x2 + 3.2360679774997898*x3 + 1.2360679774997898*x4 + 4/abs(np.cos(theta))), x26*x6, x6*(2*x25*x7 + x8**2*(x8**((-3/2)) + 0.0091186271093947162/(np.sqrt(x23)*(x23)) + 0.0091186271093947162/(np.sqrt(x19)*(x19)) + 0.42838137289060529/(np.sqrt(x15)*(x15)) + 0.42838137289060529/(np.sqrt(x11)*(x11)))), x26*x5
+    x24 = _rt.hypot(0.30901699437494745, x22)
+    # hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back
+    x25 = x8 * (
+        1 / np.sqrt(x8)
+        + 0.095491502812526288
+        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x23) * (x24 + 1))
+        + 0.095491502812526288
+        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x19) * (x20 + 1))
+        + 0.65450849718747373
+        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x15) * (x16 + 1))
+        + 0.65450849718747373
+        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x11) * (x12 + 1))
+    )
+    x26 = x0 * x25
+    return (
+        x6
+        * (
+            0.30901699437494745 * x1
+            + 0.80901699437494745 * x2
+            + 0.80901699437494745 * x3
+            + 0.30901699437494745 * x4
+            + _rt.hypot(1, x0)
+        ),
+        0.19059676387669347
+        * ell
+        * (
+            1.2360679774997898 * x1
+            + 3.2360679774997898 * x2
+            + 3.2360679774997898 * x3
+            + 1.2360679774997898 * x4
+            + 4 / abs(np.cos(theta))
+        ),
+        x26 * x6,
+        x6
+        * (
+            2 * x25 * x7
+            + x8**2
+            * (
+                x8 ** (-3 / 2)
+                + 0.0091186271093947162 / (np.sqrt(x23) * (x23))
+                + 0.0091186271093947162 / (np.sqrt(x19) * (x19))
+                + 0.42838137289060529 / (np.sqrt(x15) * (x15))
+                + 0.42838137289060529 / (np.sqrt(x11) * (x11))
+            )
+        ),
+        x26 * x5,
+    )
 
 
 def _perimeter_with_derivatives__n6(eps, theta, ell, phi):
@@ -2285,72 +3628,125 @@ def _perimeter_with_derivatives__n6(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = x1*x2
+    x3 = x1 * x2
     x4 = x0 + x3
-    x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-    x6 = 0.8660254037844386*x0
-    x7 = ((1/2))*x1
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
     x8 = x6 + x7
-    x9 = 0.8660254037844386*x1
-    x10 = ((1/2))*x0
-    x11 = x2*x8
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
     x12 = x10 + x11 - x9
-    x13 = np.sqrt((x8)*(x8) + (x12)*(x12))
+    x13 = _rt.hypot(x8, x12)
     x14 = -x6 + x7
     x15 = -x14
-    x16 = x15*x2
+    x16 = x15 * x2
     x17 = x10 + x9
     x18 = -x16 + x17
-    x19 = np.sqrt((x14)*(x14) + (x18)*(x18))
-    x20 = 0.62040323940139974*ell
-    x21 = x20*(eps + 1)
+    x19 = _rt.hypot(x14, x18)
+    x20 = 0.62040323940139974 * ell
+    x21 = x20 * (eps + 1)
     x22 = x2**2
     x23 = x22 + 1
     x24 = x1**2
     x25 = x24 + x4**2
-    x26 = x24*(-2*x0**2 - x0*x3 + x5 + 1)/(x5 + 1)
+    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
     x27 = x24 + x4**2
     x28 = x8**2
     x29 = x12**2 + x28
     x30 = x10 - x9
-    x31 = x28*(-x11*x30 + x13 - 2*x30**2 + 1)/(x13 + 1)
+    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
     x32 = x15**2
     x33 = x18**2 + x32
     x34 = x19 + 1
-    x35 = x32*(x16*x17 - 2*x17**2 + x34)/x34
+    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
     x36 = x12**2 + x28
     x37 = x18**2 + x32
-    x38 = x23*(x26/np.sqrt(x27) + x31/np.sqrt(x36) + x35/np.sqrt(x37) + x35/np.sqrt(x33) + x31/np.sqrt(x29) + x26/np.sqrt(x25))
-    x39 = x2*x38
+    x38 = x23 * (
+        x26 / np.sqrt(x27)
+        + x31 / np.sqrt(x36)
+        + x35 / np.sqrt(x37)
+        + x35 / np.sqrt(x33)
+        + x31 / np.sqrt(x29)
+        + x26 / np.sqrt(x25)
+    )
+    x39 = x2 * x38
     x40 = x1**4
     x41 = x15**4
     x42 = x8**4
-    return x21*(2*x13 + 2*x19 + 2*x5), 1.2408064788027995*ell*(x13 + x19 + x5), x21*x39, x21*(2*x22*x38 + x23**2*(x41/(np.sqrt(x37)*(x37)) + x42/(np.sqrt(x36)*(x36)) + x41/(np.sqrt(x33)*(x33)) + x42/(np.sqrt(x29)*(x29)) + x40/(np.sqrt(x27)*(x27)) + x40/(np.sqrt(x25)*(x25)))), x20*x39
+    return (
+        x21 * (2 * x13 + 2 * x19 + 2 * x5),
+        1.2408064788027995 * ell * (x13 + x19 + x5),
+        x21 * x39,
+        x21
+        * (
+            2 * x22 * x38
+            + x23**2
+            * (
+                x41 / (np.sqrt(x37) * (x37))
+                + x42 / (np.sqrt(x36) * (x36))
+                + x41 / (np.sqrt(x33) * (x33))
+                + x42 / (np.sqrt(x29) * (x29))
+                + x40 / (np.sqrt(x27) * (x27))
+                + x40 / (np.sqrt(x25) * (x25))
+            )
+        ),
+        x20 * x39,
+    )
 
 
 def _perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 6, phi = default; 104 operations, 20 intermediates
     x0 = np.tan(theta)
-    x1 = np.sqrt((1)*(1) + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)*((x0 - 1.7320508075688772) - 1.0035084221806903e-16)) + np.sqrt((1)*(1) + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)*((x0 + 1.7320508075688772) + 1.0035084221806903e-16))
-    x2 = 0.62040323940139974*ell
-    x3 = x2*(eps + 1)
+    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
+        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
+    )
+    x2 = 0.62040323940139974 * ell
+    x3 = x2 * (eps + 1)
     x4 = x0**2
     x5 = x4 + 1
-    x6 = ((1/2))*x0
+    x6 = (1 / 2) * x0
+    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
     x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-    x8 = x7**2 + (1/4)
-    x9 = np.sqrt(((1/2))*((1/2)) + (x7)*(x7))
-    x10 = 0.10825317547305482*x0
-    x11 = (x10 + ((1/4))*x9 + (-1/8))/(x9 + 1)
+    x8 = x7**2 + 1 / 4
+    x9 = _rt.hypot(1 / 2, x7)
+    x10 = 0.10825317547305482 * x0
+    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
     x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + (1/4)
-    x14 = np.sqrt(((1/2))*((1/2)) + (x12)*(x12))
-    x15 = (-x10 + ((1/4))*x14 + (-1/8))/(x14 + 1)
-    x16 = x7**2 + (1/4)
-    x17 = x12**2 + (1/4)
-    x18 = x5*(x11/np.sqrt(x8) + x11/np.sqrt(x16) + x15/np.sqrt(x17) + 2/np.sqrt(x5) + x15/np.sqrt(x13))
-    x19 = x0*x18
-    return x3*(x1 + 2*np.sqrt((1)*(1) + (x0)*(x0))), x2*(x1 + 2/abs(np.cos(theta))), x19*x3, x3*(2*x18*x4 + x5**2*(((1/16))/(np.sqrt(x8)*(x8)) + 2/(np.sqrt(x5)*(x5)) + ((1/16))/(np.sqrt(x17)*(x17)) + ((1/16))/(np.sqrt(x16)*(x16)) + ((1/16))/(np.sqrt(x13)*(x13)))), x19*x2
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+    x16 = x7**2 + 1 / 4
+    x17 = x12**2 + 1 / 4
+    x18 = x5 * (
+        x11 / np.sqrt(x8)
+        + x11 / np.sqrt(x16)
+        + x15 / np.sqrt(x17)
+        + 2 / np.sqrt(x5)
+        + x15 / np.sqrt(x13)
+    )
+    x19 = x0 * x18
+    return (
+        x3 * (x1 + 2 * _rt.hypot(1, x0)),
+        x2 * (x1 + 2 / abs(np.cos(theta))),
+        x19 * x3,
+        x3
+        * (
+            2 * x18 * x4
+            + x5**2
+            * (
+                (1 / 16) / (np.sqrt(x8) * (x8))
+                + 2 / (np.sqrt(x5) * (x5))
+                + (1 / 16) / (np.sqrt(x17) * (x17))
+                + (1 / 16) / (np.sqrt(x16) * (x16))
+                + (1 / 16) / (np.sqrt(x13) * (x13))
+            )
+        ),
+        x19 * x2,
+    )
 
 
 def _perimeter_with_derivatives__n7(eps, theta, ell, phi):
@@ -2359,61 +3755,61 @@ def _perimeter_with_derivatives__n7(eps, theta, ell, phi):
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
-    x4 = x2*x3
+    x4 = x2 * x3
     x5 = x1 + x4
-    x6 = np.sqrt((x5)*(x5) + (x2)*(x2))
-    x7 = 0.22252093395631439*x2
-    x8 = 0.97492791218182362*x1
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
     x9 = x7 + x8
-    x10 = 0.97492791218182362*x2
-    x11 = 0.22252093395631439*x1
-    x12 = x3*x9
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
     x13 = -x10 + x11 + x12
-    x14 = np.sqrt((x9)*(x9) + (x13)*(x13))
-    x15 = 0.62348980185873348*x2
-    x16 = 0.7818314824680298*x1
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
     x17 = x15 + x16
-    x18 = 0.7818314824680298*x2
-    x19 = 0.62348980185873348*x1
-    x20 = x17*x3
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
     x21 = -x18 + x19 + x20
-    x22 = np.sqrt((x17)*(x17) + (x21)*(x21))
-    x23 = 0.90096886790241915*x2
-    x24 = 0.43388373911755812*x1
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
     x25 = x23 + x24
-    x26 = 0.43388373911755812*x2
-    x27 = 0.90096886790241915*x1
-    x28 = x25*x3
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
     x29 = -x26 + x27 + x28
-    x30 = np.sqrt((x25)*(x25) + (x29)*(x29))
+    x30 = _rt.hypot(x25, x29)
     x31 = x7 - x8
     x32 = -x31
-    x33 = x3*x32
+    x33 = x3 * x32
     x34 = x10 + x11
     x35 = -x33 + x34
-    x36 = np.sqrt((x31)*(x31) + (x35)*(x35))
+    x36 = _rt.hypot(x31, x35)
     x37 = x15 - x16
     x38 = -x37
-    x39 = x3*x38
+    x39 = x3 * x38
     x40 = x18 + x19
     x41 = -x39 + x40
-    x42 = np.sqrt((x37)*(x37) + (x41)*(x41))
+    x42 = _rt.hypot(x37, x41)
     x43 = x23 - x24
     x44 = -x43
-    x45 = x3*x44
+    x45 = x3 * x44
     x46 = x26 + x27
     x47 = -x45 + x46
-    x48 = np.sqrt((x43)*(x43) + (x47)*(x47))
-    x49 = 0.52458125820643353*ell
-    x50 = x49*(x14 + x22 + x30 + x36 + x42 + x48 + x6)
-    x51 = x0*x49
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
+    x51 = x0 * x49
     x52 = x3**2
     x53 = x52 + 1
     x54 = x2**2
     x55 = x5**2 + x54
     x56 = x17**2
     x57 = x21**2 + x56
-    x58 = 0.62348980185873348*x1 - x18
+    x58 = 0.62348980185873348 * x1 - x18
     x59 = x44**2
     x60 = x48 + 1
     x61 = x47**2 + x59
@@ -2429,46 +3825,149 @@ def _perimeter_with_derivatives__n7(eps, theta, ell, phi):
     x71 = x38**2
     x72 = x42 + 1
     x73 = x41**2 + x71
-    x74 = x53*(x54*(-2*x1**2 - x1*x4 + x6 + 1)/(np.sqrt(x55)*(x6 + 1)) + x56*(-x20*x58 + x22 - 2*x58**2 + 1)/(np.sqrt(x57)*(x22 + 1)) + x59*(x45*x46 - 2*x46**2 + x60)/(x60*np.sqrt(x61)) + x62*(x33*x34 - 2*x34**2 + x63)/(x63*np.sqrt(x64)) + x65*(-x12*x67 + x14 - 2*x67**2 + 1)/(np.sqrt(x66)*(x14 + 1)) + x68*(-x28*x70 + x30 - 2*x70**2 + 1)/(np.sqrt(x69)*(x30 + 1)) + x71*(x39*x40 - 2*x40**2 + x72)/(x72*np.sqrt(x73)))
-    x75 = x3*x74
-    return x0*x50, x50, x51*x75, x51*(2*x52*x74 + x53**2*(x17**4/(np.sqrt(x57)*(x57)) + x2**4/(np.sqrt(x55)*(x55)) + x25**4/(np.sqrt(x69)*(x69)) + x32**4/(np.sqrt(x64)*(x64)) + x38**4/(np.sqrt(x73)*(x73)) + x44**4/(np.sqrt(x61)*(x61)) + x9**4/(np.sqrt(x66)*(x66)))), x49*x75
+    x74 = x53 * (
+        x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+        + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+        + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+        + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+        + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+        + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+        + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
+    )
+    x75 = x3 * x74
+    return (
+        x0 * x50,
+        x50,
+        x51 * x75,
+        x51
+        * (
+            2 * x52 * x74
+            + x53**2
+            * (
+                x17**4 / (np.sqrt(x57) * (x57))
+                + x2**4 / (np.sqrt(x55) * (x55))
+                + x25**4 / (np.sqrt(x69) * (x69))
+                + x32**4 / (np.sqrt(x64) * (x64))
+                + x38**4 / (np.sqrt(x73) * (x73))
+                + x44**4 / (np.sqrt(x61) * (x61))
+                + x9**4 / (np.sqrt(x66) * (x66))
+            )
+        ),
+        x49 * x75,
+    )
 
 
 def _perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 7, phi = default; 174 operations, 32 intermediates
     x0 = np.tan(theta)
-    x1 = 0.22252093395631439*np.sqrt((1)*(1) + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)*((x0 - 4.381286267534823) - 9.6671411668011828e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)*((x0 - 1.2539603376627038) - 7.6374130217680354e-17)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)*((x0 + 0.48157461880752866) - 2.0566691423264659e-17)) + 0.62348980185873348*np.sqrt((1)*(1) + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)*((x0 + 1.2539603376627038) + 7.6374130217680354e-17)) + 0.22252093395631439*np.sqrt((1)*(1) + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)*((x0 + 4.381286267534823) + 9.6671411668011828e-17))
-    x2 = 0.52458125820643353*ell
-    x3 = x2*(eps + 1)
+    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    x1 = (
+        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    )
+    x2 = 0.52458125820643353 * ell
+    x3 = x2 * (eps + 1)
     x4 = x0**2
     x5 = x4 + 1
-    x6 = 0.90096886790241915*x0
+    x6 = 0.90096886790241915 * x0
+    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
     x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
     x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x9 = np.sqrt((x7)*(x7) + (0.90096886790241915)*(0.90096886790241915))
-    x10 = 0.3909157412340149*x0
-    x11 = 0.22252093395631439*x0
+    x9 = _rt.hypot(x7, 0.90096886790241915)
+    x10 = 0.3909157412340149 * x0
+    x11 = 0.22252093395631439 * x0
+    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
     x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
     x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x14 = np.sqrt((x12)*(x12) + (0.22252093395631439)*(0.22252093395631439))
-    x15 = 0.21694186955877906*x0
+    x14 = _rt.hypot(x12, 0.22252093395631439)
+    x15 = 0.21694186955877906 * x0
+    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
     x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
     x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x18 = np.sqrt((x16)*(x16) + (0.90096886790241915)*(0.90096886790241915))
+    x18 = _rt.hypot(x16, 0.90096886790241915)
+    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
     x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
     x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x21 = np.sqrt((x19)*(x19) + (0.22252093395631439)*(0.22252093395631439))
-    x22 = 0.62348980185873348*x0
+    x21 = _rt.hypot(x19, 0.22252093395631439)
+    x22 = 0.62348980185873348 * x0
+    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
     x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
     x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x25 = np.sqrt((x23)*(x23) + (0.62348980185873348)*(0.62348980185873348))
-    x26 = 0.48746395609091181*x0
+    x25 = _rt.hypot(x23, 0.62348980185873348)
+    x26 = 0.48746395609091181 * x0
+    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
     x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
     x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x29 = np.sqrt((x27)*(x27) + (0.62348980185873348)*(0.62348980185873348))
-    x30 = x5*(0.8117449009293668*((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x8)*(x9 + 1)) + 1/np.sqrt(x5) + 0.38873953302184278*((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x28)*(x29 + 1)) + 0.38873953302184278*((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)/(np.sqrt(x24)*(x25 + 1)) + 0.049515566048790434*((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x20)*(x21 + 1)) + 0.8117449009293668*((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)/(np.sqrt(x17)*(x18 + 1)) + 0.049515566048790434*((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)/(np.sqrt(x13)*(x14 + 1)))
-    x31 = x0*x30
-    return x3*(x1 + np.sqrt((1)*(1) + (x0)*(x0)) + 0.90096886790241915*np.sqrt((1)*(1) + ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)*((x0 - 0.48157461880752866) + 2.0566691423264659e-17))), 0.670964613180417*ell*(0.7818314824680298*x1 + 0.90096886790241915*np.sqrt(((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18)*((0.7818314824680298*x0 - 0.37651019814126646) - 8.3501520258488634e-18) + (0.7818314824680298)*(0.7818314824680298)) + 0.7818314824680298/abs(np.cos(theta))), x3*x31, x3*(2*x30*x4 + x5**2*(0.65892978418482751/(np.sqrt(x8)*(x8)) + x5**((-3/2)) + 0.1511184245340404/(np.sqrt(x28)*(x28)) + 0.1511184245340404/(np.sqrt(x24)*(x24)) + 0.002451791281132128/(np.sqrt(x20)*(x20)) + 0.65892978418482751/(np.sqrt(x17)*(x17)) + 0.002451791281132128/(np.sqrt(x13)*(x13)))), x2*x31
+    x29 = _rt.hypot(x27, 0.62348980185873348)
+    # hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back
+    x30 = x5 * (
+        0.8117449009293668
+        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x8) * (x9 + 1))
+        + 1 / np.sqrt(x5)
+        + 0.38873953302184278
+        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x28) * (x29 + 1))
+        + 0.38873953302184278
+        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x24) * (x25 + 1))
+        + 0.049515566048790434
+        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x20) * (x21 + 1))
+        + 0.8117449009293668
+        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.049515566048790434
+        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x13) * (x14 + 1))
+    )
+    x31 = x0 * x30
+    # hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: -0.37651019814126646947 = -0.37651019814126646 - 8.35e-18, the rounding added back
+    return (
+        x3
+        * (
+            x1
+            + _rt.hypot(1, x0)
+            + 0.90096886790241915
+            * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
+        ),
+        0.670964613180417
+        * ell
+        * (
+            0.7818314824680298 * x1
+            + 0.90096886790241915
+            * _rt.hypot(
+                (0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18,
+                0.7818314824680298,
+            )
+            + 0.7818314824680298 / abs(np.cos(theta))
+        ),
+        x3 * x31,
+        x3
+        * (
+            2 * x30 * x4
+            + x5**2
+            * (
+                0.65892978418482751 / (np.sqrt(x8) * (x8))
+                + x5 ** (-3 / 2)
+                + 0.1511184245340404 / (np.sqrt(x28) * (x28))
+                + 0.1511184245340404 / (np.sqrt(x24) * (x24))
+                + 0.002451791281132128 / (np.sqrt(x20) * (x20))
+                + 0.65892978418482751 / (np.sqrt(x17) * (x17))
+                + 0.002451791281132128 / (np.sqrt(x13) * (x13))
+            )
+        ),
+        x2 * x31,
+    )
 
 
 def _perimeter_with_derivatives__n8(eps, theta, ell, phi):
@@ -2476,75 +3975,146 @@ def _perimeter_with_derivatives__n8(eps, theta, ell, phi):
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = x1*x2
+    x3 = x1 * x2
     x4 = x0 + x3
-    x5 = np.sqrt((x4)*(x4) + (x1)*(x1))
-    x6 = -x0*x2 + x1
-    x7 = np.sqrt((x6)*(x6) + (x0)*(x0))
-    x8 = 0.70710678118654757*x1
-    x9 = 0.70710678118654757*x0
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
     x10 = x8 + x9
-    x11 = x10*x2
+    x11 = x10 * x2
     x12 = x11 - x8 + x9
-    x13 = np.sqrt((x10)*(x10) + (x12)*(x12))
+    x13 = _rt.hypot(x10, x12)
     x14 = x8 - x9
     x15 = -x14
-    x16 = x10 - x15*x2
-    x17 = np.sqrt((x14)*(x14) + (x16)*(x16))
-    x18 = 0.45508986056222733*ell
-    x19 = x18*(eps + 1)
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    x18 = 0.45508986056222733 * ell
+    x19 = x18 * (eps + 1)
     x20 = x2**2
     x21 = x20 + 1
     x22 = x1**2
     x23 = x22 + x4**2
     x24 = x0**2
-    x25 = x0*x3
-    x26 = x22*(-2*x24 - x25 + x5 + 1)/(x5 + 1)
+    x25 = x0 * x3
+    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
     x27 = x24 + x6**2
     x28 = x7 + 1
-    x29 = x24*(-2*x22 + x25 + x28)/x28
+    x29 = x24 * (-2 * x22 + x25 + x28) / x28
     x30 = x22 + x4**2
     x31 = x24 + x6**2
     x32 = x10**2
     x33 = x12**2 + x32
     x34 = x15**2
-    x35 = x11*x15
-    x36 = x32*(x13 - 2*x34 - x35 + 1)/(x13 + 1)
+    x35 = x11 * x15
+    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
     x37 = x16**2 + x34
     x38 = x17 + 1
-    x39 = x34*(-2*x32 + x35 + x38)/x38
+    x39 = x34 * (-2 * x32 + x35 + x38) / x38
     x40 = x12**2 + x32
     x41 = x16**2 + x34
-    x42 = x21*(x26/np.sqrt(x30) + x29/np.sqrt(x31) + x36/np.sqrt(x40) + x39/np.sqrt(x41) + x39/np.sqrt(x37) + x36/np.sqrt(x33) + x29/np.sqrt(x27) + x26/np.sqrt(x23))
-    x43 = x2*x42
+    x42 = x21 * (
+        x26 / np.sqrt(x30)
+        + x29 / np.sqrt(x31)
+        + x36 / np.sqrt(x40)
+        + x39 / np.sqrt(x41)
+        + x39 / np.sqrt(x37)
+        + x36 / np.sqrt(x33)
+        + x29 / np.sqrt(x27)
+        + x26 / np.sqrt(x23)
+    )
+    x43 = x2 * x42
     x44 = x1**4
     x45 = x0**4
     x46 = x15**4
     x47 = x10**4
-    return x19*(2*x13 + 2*x17 + 2*x5 + 2*x7), 0.91017972112445467*ell*(x13 + x17 + x5 + x7), x19*x43, x19*(2*x20*x42 + x21**2*(x46/(np.sqrt(x41)*(x41)) + x47/(np.sqrt(x40)*(x40)) + x46/(np.sqrt(x37)*(x37)) + x47/(np.sqrt(x33)*(x33)) + x45/(np.sqrt(x31)*(x31)) + x44/(np.sqrt(x30)*(x30)) + x45/(np.sqrt(x27)*(x27)) + x44/(np.sqrt(x23)*(x23)))), x18*x43
+    return (
+        x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7),
+        0.91017972112445467 * ell * (x13 + x17 + x5 + x7),
+        x19 * x43,
+        x19
+        * (
+            2 * x20 * x42
+            + x21**2
+            * (
+                x46 / (np.sqrt(x41) * (x41))
+                + x47 / (np.sqrt(x40) * (x40))
+                + x46 / (np.sqrt(x37) * (x37))
+                + x47 / (np.sqrt(x33) * (x33))
+                + x45 / (np.sqrt(x31) * (x31))
+                + x44 / (np.sqrt(x30) * (x30))
+                + x45 / (np.sqrt(x27) * (x27))
+                + x44 / (np.sqrt(x23) * (x23))
+            )
+        ),
+        x18 * x43,
+    )
 
 
 def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 8, phi = default; 112 operations, 21 intermediates
     x0 = np.tan(theta)
-    x1 = 0.45508986056222733*ell
-    x2 = x1*(eps + 1)
-    x3 = 2*x0
+    x1 = 0.45508986056222733 * ell
+    x2 = x1 * (eps + 1)
+    x3 = 2 * x0
     x4 = x0**2
     x5 = x4 + 2
     x6 = x4 + 1
-    x7 = 0.70710678118654757*x0
+    x7 = 0.70710678118654757 * x0
+    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
-    x9 = x8**2 + (1/2)
-    x10 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x8)*(x8))
-    x11 = ((1/4))*x0
-    x12 = (((1/2))*x10 + x11)/(x10 + 1)
+    x9 = x8**2 + 1 / 2
+    x10 = _rt.hypot(0.70710678118654757, x8)
+    x11 = (1 / 4) * x0
+    x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
+    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
-    x14 = x13**2 + (1/2)
-    x15 = np.sqrt((0.70710678118654757)*(0.70710678118654757) + (x13)*(x13))
-    x16 = (-x11 + ((1/2))*x15)/(x15 + 1)
-    x17 = x8**2 + (1/2)
-    x18 = x13**2 + (1/2)
-    x19 = x6*(x12/np.sqrt(x9) + x12/np.sqrt(x17) + x16/np.sqrt(x18) + 2/np.sqrt(x6) + x16/np.sqrt(x14))
-    x20 = x0*x19
-    return x2*(2*np.sqrt((1)*(1) + (x0)*(x0)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 - 1)*(x0 - 1)) + 1.4142135623730951*np.sqrt((1)*(1) + (x0 + 1)*(x0 + 1)) + 2), 0.64359425290558259*ell*((np.sqrt(-x3 + x5) + np.sqrt(x3 + x5) + 1.4142135623730951/abs(np.cos(theta)) + 1.4142135623730951) - 9.6672933134529135e-17), x2*x20, x2*(2*x19*x4 + x6**2*(((1/4))/(np.sqrt(x9)*(x9)) + 2/(np.sqrt(x6)*(x6)) + ((1/4))/(np.sqrt(x18)*(x18)) + ((1/4))/(np.sqrt(x17)*(x17)) + ((1/4))/(np.sqrt(x14)*(x14)))), x1*x20
+    x14 = x13**2 + 1 / 2
+    x15 = _rt.hypot(0.70710678118654757, x13)
+    x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+    x17 = x8**2 + 1 / 2
+    x18 = x13**2 + 1 / 2
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
+    )
+    x20 = x0 * x19
+    # hi + lo: 1.4142135623730950488 = 1.4142135623730951 - 9.67e-17, the rounding added back
+    return (
+        x2
+        * (
+            2 * _rt.hypot(1, x0)
+            + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
+            + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
+            + 2
+        ),
+        0.64359425290558259
+        * ell
+        * (
+            (
+                np.sqrt(-x3 + x5)
+                + np.sqrt(x3 + x5)
+                + 1.4142135623730951 / abs(np.cos(theta))
+                + 1.4142135623730951
+            )
+            - 9.6672933134529135e-17
+        ),
+        x2 * x20,
+        x2
+        * (
+            2 * x19 * x4
+            + x6**2
+            * (
+                (1 / 4) / (np.sqrt(x9) * (x9))
+                + 2 / (np.sqrt(x6) * (x6))
+                + (1 / 4) / (np.sqrt(x18) * (x18))
+                + (1 / 4) / (np.sqrt(x17) * (x17))
+                + (1 / 4) / (np.sqrt(x14) * (x14))
+            )
+        ),
+        x1 * x20,
+    )

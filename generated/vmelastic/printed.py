@@ -2,7 +2,7 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/module.py.jinja
-Derived in: derive.printed
+Derived in: derive.physics.printed
 SymPy 1.14.0
 """
 
@@ -15,33 +15,39 @@ __all__ = ["printed_pentagon_shift"]
 
 def printed_pentagon_shift(cells):
     r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four times the first-order result: see ERRATA.md).
-    
+
     .. math::
-    
-        s_0^{\mathrm{printed}} = 3.812 \sqrt{1 - \frac{0.420698359276399 \pi \left(\frac{\sqrt{5}}{9} + \frac{7}{9}\right)}{N}}
-    
+
+        s_0^{\mathrm{printed}} = 3.812 \sqrt{1 - \frac{0.420698359276399 \pi
+        \left(\frac{\sqrt{5}}{9} + \frac{7}{9}\right)}{N}}
+
     Parameters
     ----------
     cells : float or array_like
         number of cells of unit mean area on the sphere of radius sqrt(N/(4 pi)).
         Domain: [3, inf).
-    
+
     Returns
     -------
     float or ndarray
         Broadcast over the array arguments; a float for scalar arguments.
-    
+
     Raises
     ------
     ValueError
         If an argument is outside its domain or is not finite. NaN and infinities
         are rejected, not propagated: mask them before calling.
-    
+
     Notes
     -----
     For comparison only; use sphere_critical_shape_index for the derived value.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:printed_pentagon_shift``
+
     Paper: section V, eq. (24) (eq:pentagonshift).
-    Derived in: derive.printed.
+    Derived in: derive.physics.printed.
     """
     cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
     return _rt.finish(_printed_pentagon_shift__general(cells), cells)
@@ -49,4 +55,4 @@ def printed_pentagon_shift(cells):
 
 def _printed_pentagon_shift__general(cells):
     # printed_pentagon_shift, fixed: none (general form); 5 operations, 0 intermediates
-    return 3.8119999999999998*np.sqrt(1 - 1.3563297950810678/cells)
+    return 3.8119999999999998 * np.sqrt(1 - 1.3563297950810678 / cells)

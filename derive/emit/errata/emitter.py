@@ -6,6 +6,7 @@ from pathlib import Path
 
 import mpmath
 
+from .. import EmitInputs
 from ..latex.printer import latex
 from ..latex.text import escape
 from ..staging import Staging, environment, header_lines
@@ -19,14 +20,31 @@ def _cell(value) -> str:
     return mpmath.nstr(value, 15)
 
 
-def emit(comparisons, staging: Staging, path: str = "ERRATA.md",
-         table: str | None = "tex/errata.tex") -> None:
+class ErrataEmitter:
+    """ERRATA.md and the tables of tex/errata.tex, from the comparisons."""
+
+    name = "errata"
+
+    def emit(self, inputs: EmitInputs, staging: Staging) -> None:
+        if inputs.comparisons is None:
+            raise ValueError("the errata emitter needs the comparisons (scene output 'errata')")
+        emit_errata(list(inputs.comparisons.values()), staging, about=inputs.about_errata,
+                    sources=list(inputs.errata_sources))
+
+
+EMITTER = ErrataEmitter()
+
+
+def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
+                table: str | None = "tex/errata.tex", about: str = "",
+                sources: list[str] | None = None) -> None:
+    sources = sources or ["derive.paper"]
     env = environment(TEMPLATES)
     env.filters["tex"] = escape
     errata, agreements = [], []
     for c in comparisons:
         entry = {
-            "name": c.name, "where": c.where, "printed_latex": c.printed_latex,
+            "key": c.key, "name": c.name, "where": c.where, "printed_latex": c.printed_latex,
             "method": c.method, "verdict": c.verdict, "notes": c.notes, "kind": c.kind,
             "columns": list(c.columns),
             "rows": [[_cell(row.get(col, "")) for col in c.columns] for row in c.evidence],
@@ -37,10 +55,10 @@ def emit(comparisons, staging: Staging, path: str = "ERRATA.md",
         (agreements if c.agrees else errata).append(entry)
     staging.add(path, env.get_template("ERRATA.md.jinja").render(
         header=header_lines("derive/emit/errata/templates/ERRATA.md.jinja",
-                            ["derive.errata", "derive.paper", "derive.exact"]),
-        errata=errata, agreements=agreements))
+                            sources),
+        errata=errata, agreements=agreements, about=about))
     if table is not None:
         staging.add(table, env.get_template("errata.tex.jinja").render(
             header=header_lines("derive/emit/errata/templates/errata.tex.jinja",
-                                ["derive.errata", "derive.paper", "derive.exact"]),
+                                sources),
             errata=errata, agreements=agreements))

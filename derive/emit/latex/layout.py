@@ -24,7 +24,7 @@ import sympy as sp
 from sympy.core.function import _coeff_isneg
 from sympy.printing.precedence import PRECEDENCE
 
-from ...forms import PositiveCubicRoot
+from ...core.forms import PositiveCubicRoot
 from .measure import BINARY, NULL_DELIMITER, RELATION, width
 from .printer import NotationPrinter, macro_definitions
 

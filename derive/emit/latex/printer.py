@@ -1,9 +1,10 @@
 """LaTeX printer in the paper's notation.
 
 With ``macros=True`` every symbol and quantity prints as its macro from tex/macros.tex
-(``\\vmstrain``, ``\\vmperimeter``), so a manuscript can restyle the notation in one place;
+(``\\vmx``, ``\\vmy``), so a manuscript can restyle the notation in one place;
 with ``macros=False`` it prints the notation itself (for docstrings and ERRATA.md).
-Quantities referenced in compact displays are undefined functions named after the quantity.
+Quantities referenced in compact displays are undefined functions named after the quantity
+(``q(x, y)``), or symbols so named where they stand alone (``q``).
 """
 
 from __future__ import annotations
@@ -11,13 +12,10 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
-from ...forms import PositiveCubicRoot
-from ...symbols import ARGUMENTS, QUANTITY_NOTATION
+from ...core.forms import PositiveCubicRoot
+from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION
 
 EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}"}
-# Symbols that stand for a derived quantity in compact displays (theta = sqrt(-alpha/beta)):
-# printed with the quantity's macro. The edge index alpha is an integer symbol and stays alpha.
-STANDING_FOR = {"alpha": "landau_alpha", "beta": "landau_beta"}
 
 
 def notation_macros() -> list[tuple[str, str, str]]:
@@ -49,9 +47,9 @@ class NotationPrinter(LatexPrinter):
         note = self.by_name.get(expr.name)
         if note is not None:
             return "\\" + note.macro if self.macros else note.latex
-        if expr.name in STANDING_FOR and not expr.is_integer:
-            latex, macro = QUANTITY_NOTATION[STANDING_FOR[expr.name]]
-            return "\\" + macro if self.macros else latex
+        if expr.name in QUANTITY_NOTATION:  # a quantity standing alone in a display
+            latex, macro = QUANTITY_NOTATION[expr.name]
+            return "\\" + macro if self.macros and macro else latex
         if expr.name in EXTRA_SYMBOLS:
             return EXTRA_SYMBOLS[expr.name]
         return super()._print_Symbol(expr, style=style)

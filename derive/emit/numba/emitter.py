@@ -4,10 +4,10 @@ For each variant of the families a scene lists under ``compiled`` (closed forms 
 edge sums, no iterative roots), a ``@numba.njit(error_model="numpy")`` loop evaluates the
 same common subexpressions per point in scalar code; fastmath is off, so results match the
 NumPy kernels to rounding. The module is ``vmelastic.compiled``; importing it needs numba,
-importing ``vmelastic`` does not. A floor kernel with the same inputs and outputs that does
-trivial arithmetic is emitted beside each, for the benchmark, and a second one that makes only
-the kernel's library calls (tan, cos, the cubic root: no compiled kernel can skip them, and
-numba has no vectorised versions of them without an SVML-patched LLVM).
+importing ``vmelastic`` does not. The kernels come from the NumPy backend's kernel builder
+(the same rewrites and common subexpressions), printed as scalar code. The benchmark's floor
+kernels (``bench/floors.py``) are built from :func:`compiled_kernels` too, and are not
+shipped.
 """
 
 from __future__ import annotations
@@ -21,8 +21,10 @@ from sympy.functions.elementary.trigonometric import (
     TrigonometricFunction,
 )
 
-from ...forms import ConvexRoot, PositiveCubicRoot
-from ...registry import Registry
+from ...core.forms import ConvexRoot, PositiveCubicRoot
+from .. import EmitInputs
+from ..python.emitter import build_kernel
+from ..python.formatting import format_python
 from ..python.printer import KernelPrinter, numerical_form
 from ..staging import Staging, environment, header_lines
 
@@ -48,6 +50,11 @@ class ScalarPrinter(KernelPrinter):
         args = ", ".join(self._print(a) for a in expr.args[:3])
         return f"_cubic_root({args}, {expr.is_deficit})"
 
+    def _print_Hypot(self, expr):
+        # scalar code: the compiler evaluates a repeated argument once
+        a, b = (self.parenthesize(x, 1000) for x in expr.args)
+        return f"math.sqrt({a}*{a} + {b}*{b})"
+
 
 def library_calls(exprs: list[sp.Expr]) -> list[sp.Expr]:
     """The outermost calls of library functions (tan, cos, acos, the cubic root...) in
@@ -65,8 +72,22 @@ def eligible(variant) -> bool:
     return not variant.expr.atoms(sp.Sum) and not variant.expr.atoms(ConvexRoot)
 
 
-def emit(registry: Registry, staging: Staging, names: tuple[str, ...],
-         root: str = "generated", package: str = "vmelastic") -> None:
+class NumbaEmitter:
+    """vmelastic.compiled: numba loops for the families the scene lists as compiled."""
+
+    name = "numba"
+    root = "generated"
+
+    def emit(self, inputs: EmitInputs, staging: Staging) -> None:
+        emit_compiled(inputs.registry, staging, inputs.compiled, self.root, inputs.package)
+
+
+EMITTER = NumbaEmitter()
+
+
+def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
+    """The per-point kernels of the named families: the NumPy backend's kernel builder (same
+    rewrites, same CSE), printed as scalar code. Closed forms over float arguments only."""
     printer = ScalarPrinter()
     kernels = []
     for name in names:
@@ -74,29 +95,29 @@ def emit(registry: Registry, staging: Staging, names: tuple[str, ...],
         if fam is None or not fam.python:
             continue
         for var in fam.variants:
-            if not eligible(var):
-                continue
-            integers = frozenset(a.symbol for a in fam.free_args(var)
-                                 if a.notation.domain.integer)
-            if integers:
+            if not eligible(var) or any(a.notation.domain.integer for a in fam.free_args(var)):
                 continue  # per-point loops over float arrays only
-            expr = numerical_form(var.expr)
-            outs = list(expr) if isinstance(expr, sp.Tuple) else [expr]
-            reps, reduced = sp.cse(outs, symbols=sp.numbered_symbols("x"), order="canonical")
-            args = [a.name for a in fam.free_args(var)]
-            calls = [printer.doprint(c) for c in library_calls(outs)]
+            kernel = build_kernel(fam, var, printer)
+            outs = numerical_form(var.expr)
             kernels.append({
-                "calls": calls,
                 "name": f"{fam.name}__{var.suffix()}",
-                "family": fam.name, "fixed": var.suffix(), "args": args,
-                "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
-                "outputs": [printer.doprint(o) for o in reduced],
-                "description": fam.description,
+                "family": fam.name, "fixed": var.suffix(), "args": kernel.args,
+                "statements": kernel.statements, "comments": kernel.comments,
+                "outputs": kernel.outputs, "description": fam.description,
+                "calls": [printer.doprint(c) for c in library_calls(
+                    list(outs) if isinstance(outs, sp.Tuple) else [outs])],
             })
+    return kernels
+
+
+def emit_compiled(registry, staging: Staging, names: tuple[str, ...],
+                  root: str = "generated", package: str = "vmelastic") -> None:
+    kernels = compiled_kernels(registry, names)
     if not kernels:
         return
     env = environment(TEMPLATES)
-    staging.add(f"{root}/{package}/compiled.py", env.get_template("compiled.py.jinja").render(
+    staging.add(f"{root}/{package}/compiled.py", format_python(env.get_template(
+        "compiled.py.jinja").render(
         header=header_lines("derive/emit/numba/templates/compiled.py.jinja",
                             sorted({registry.families[k["family"]].source for k in kernels})),
-        kernels=kernels, package=package))
+        kernels=kernels, package=package), "compiled.py"))

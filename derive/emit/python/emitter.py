@@ -3,21 +3,25 @@
 For every variant of a family it writes a private *kernel* (common subexpressions named
 ``x0, x1, ...``, one statement a line, constants with 17 significant digits); for every family
 one public function that checks its arguments' domains, dispatches to the most specialised
-kernel for the fixed arguments (``n``, an omitted ``phi``) and broadcasts the result.
-It knows quantities, domains and variants; nothing of vertex models.
+kernel for the fixed arguments (an integer, an omitted argument) and broadcasts the
+result. It knows quantities, domains and variants; nothing of the physics.
 """
 
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import sympy as sp
 
-from ...forms import ConvexRoot
-from ...registry import DEFAULT, Argument, Family, Registry, Variant
-from ...symbols import ARGUMENTS, Domain
+from ...core.forms import ConvexRoot, PositiveCubicRoot
+from ...core.ir import DEFAULT, Argument, Family, Variant
+from ...core.symbols import ARGUMENTS, Domain
+from .. import EmitInputs
+from ..latex.printer import latex
 from ..staging import Staging, environment, header_lines
+from .formatting import format_python
 from .printer import KernelPrinter, float_literal, numerical_form
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -34,6 +38,56 @@ class Kernel:
     ops: int = 0
     summary: str = ""
     guarded: bool = False  # evaluates np.where branches that may be invalid where unused
+    #: one-line comments to place before statements, by statement index
+    comments: dict[int, str] = field(default_factory=dict)
+    outputs: list[str] = field(default_factory=list)  # the result, one entry per output
+
+
+@dataclass
+class SharedRoot:
+    """A polynomial root that several kernels of a module need, solved once per call by a
+    module-level helper that returns the root and its deficit 1 - root together."""
+
+    name: str
+    args: list[str]
+    statements: list[tuple[str, str]]
+    call: str  # the runtime call the helper returns
+    comments: dict[int, str] = field(default_factory=dict)
+
+
+class SharedRoots:
+    """The module's shared roots, by their coefficients."""
+
+    def __init__(self, printer: KernelPrinter):
+        self.printer = printer
+        self.by_key: dict[str, SharedRoot] = {}
+        self.names: set[str] = set()
+
+    def helper(self, coeffs: tuple[sp.Expr, ...], hint: str) -> SharedRoot:
+        key = sp.srepr(coeffs)
+        found = self.by_key.get(key)
+        if found is not None:
+            return found
+        name, k = f"_positive_cubic_root__{hint}", 1
+        while name in self.names:
+            k += 1
+            name = f"_positive_cubic_root__{hint}_{k}"
+        order = {a: i for i, a in enumerate(ARGUMENTS)}
+        free = sorted({s.name for c in coeffs for s in c.free_symbols},
+                      key=lambda a: (order.get(a, len(order)), a))
+        reps, reduced = sp.cse(list(coeffs), symbols=sp.numbered_symbols("x"),
+                               order="canonical")
+        statements, comments = _print_statements(self.printer, reps)
+        call = (f"_rt.positive_cubic_root({', '.join(self.printer.doprint(c) for c in reduced)},"
+                " both=True)")
+        comments.update({len(statements): c for c in self.printer.take_notes()})
+        found = SharedRoot(name, free, statements, call, comments)
+        self.by_key[key] = found
+        self.names.add(name)
+        return found
+
+    def all(self) -> list[SharedRoot]:
+        return list(self.by_key.values())
 
 
 def _kernel_name(family: Family, variant: Variant) -> str:
@@ -46,7 +100,65 @@ def _cse(expr: sp.Expr, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], s
     return replacements, reduced
 
 
-def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Kernel:
+def _print_statements(printer: KernelPrinter, reps) -> tuple[list[tuple[str, str]],
+                                                             dict[int, str]]:
+    """Printed (lhs, rhs) pairs, and the printer's notes (hi + lo constants) by index."""
+    statements, comments = [], {}
+    printer.take_notes()
+    for k, (a, b) in enumerate(reps):
+        statements.append((printer.doprint(a), printer.doprint(b)))
+        notes = printer.take_notes()
+        if notes:
+            comments[k] = "; ".join(notes)
+    return statements, comments
+
+
+def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
+    """Polynomial roots solved once per call by a module-level helper, shared by the kernels.
+
+    Runs after CSE, so that the kernel's other statements are exactly those it would have
+    without sharing (same operations, same rounding); each root node is replaced by the
+    helper's result, and the intermediates only the root's coefficients used are dropped."""
+    full: dict[sp.Symbol, sp.Expr] = {}
+    for sym, e in reps:
+        full[sym] = e.xreplace(full)
+    swap: dict[sp.Expr, sp.Symbol] = {}
+    calls: list[str] = []
+    helpers: dict[str, int] = {}
+    for e in [e for _, e in reps] + outs:
+        for node in sorted(e.atoms(PositiveCubicRoot), key=sp.default_sort_key):
+            if node in swap:
+                continue
+            coeffs = tuple(a.xreplace(full) for a in node.args[:3])
+            helper = roots.helper(coeffs, hint)
+            if helper.name not in helpers:
+                k = helpers[helper.name] = len(helpers)
+                calls.append(f"root{k}, deficit{k} = {helper.name}({', '.join(helper.args)})")
+            k = helpers[helper.name]
+            swap[node] = sp.Symbol(f"deficit{k}" if node.is_deficit else f"root{k}", real=True)
+    if not swap:
+        return reps, outs, []
+    reps = [(sym, e.xreplace(swap)) for sym, e in reps]
+    outs = [e.xreplace(swap) for e in outs]
+    # drop what nothing uses any more (the roots' coefficients), last to first
+    used = set().union(*(e.free_symbols for e in outs))
+    kept = []
+    for sym, e in reversed(reps):
+        if sym in used:
+            kept.append((sym, e))
+            used |= e.free_symbols
+    return list(reversed(kept)), outs, calls
+
+
+def _integer_hint(family: Family, variant: Variant) -> str:
+    """The variant's integer arguments as a name fragment (n6), or "general"."""
+    integers = {a.name for a in family.args if a.notation.domain.integer}
+    parts = [f"{k}{v}" for k, v in variant.fixed if k in integers and v != DEFAULT]
+    return "_".join(parts) or "general"
+
+
+def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
+                 roots: SharedRoots | None = None) -> Kernel:
     integers = frozenset(a.symbol for a in family.free_args(variant)
                          if a.notation.domain.integer)
     integers |= frozenset(b for s in variant.expr.atoms(sp.Sum) for b, *_ in s.limits)
@@ -58,25 +170,27 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
         (bound, lower, upper), = s.limits
         reps, reduced = _cse(s.function, "y")
         name = f"_term{k}"
+        statements, comments = _print_statements(printer, reps)
         helpers.append({
             "name": name,
             "var": printer.doprint(bound),
-            "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
+            "statements": statements, "comments": comments,
             "result": printer.doprint(reduced),
         })
         helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
                                  f"{printer.doprint(upper)})")})
         placeholders[s] = sp.Symbol(f"edge_sum{k}", real=True)
-    roots = sorted(expr.atoms(ConvexRoot), key=sp.default_sort_key)
-    for k, node in enumerate(roots):
+    nodes = sorted(expr.atoms(ConvexRoot), key=sp.default_sort_key)
+    for k, node in enumerate(nodes):
         fn, target, start = node.args
         (var,), body = fn.args[0], fn.args[1]
         for tag, part in (("f", body), ("df", sp.diff(body, var))):
             reps, reduced = _cse(numerical_form(part), "y")
+            statements, comments = _print_statements(printer, reps)
             helpers.append({
                 "name": f"_{tag}{k}",
                 "var": printer.doprint(var),
-                "statements": [(printer.doprint(a), printer.doprint(b)) for a, b in reps],
+                "statements": statements, "comments": comments,
                 "result": printer.doprint(reduced),
             })
         # the Lambda becomes a name for the helper pair; target and start stay in the tree
@@ -85,23 +199,38 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter) -> Ke
     expr = expr.xreplace(placeholders)
     if isinstance(expr, sp.Tuple):  # several outputs: one CSE across all of them
         reps, outs = sp.cse(list(expr), symbols=sp.numbered_symbols("x"), order="canonical")
-        reduced = sp.Tuple(*outs)
     else:
-        reps, reduced = _cse(expr, "x")
+        reps, outs = _cse(expr, "x")
+        outs = [outs]
+    shared_calls: list[str] = []
+    if roots is not None:
+        reps, outs, shared_calls = _share_roots(reps, list(outs), roots,
+                                                _integer_hint(family, variant))
+    reduced = sp.Tuple(*outs) if isinstance(expr, sp.Tuple) else outs[0]
     ops = int(sp.count_ops([b for _, b in reps] + [reduced]))
     ops += sum(int(sp.count_ops(s.function)) for s in sums)
     args = [a.name for a in family.free_args(variant)]
     fixed = ", ".join(f"{k} = {v}" for k, v in variant.fixed) or "none (general form)"
+    statements, comments = _print_statements(printer, reps)
+    outputs = [printer.doprint(x) for x in (reduced if isinstance(reduced, sp.Tuple)
+                                            else (reduced,))]
+    result = ", ".join(outputs)
+    notes = printer.take_notes()
+    if notes:
+        comments[len(statements)] = "; ".join(notes)
+    if shared_calls:
+        helpers += [{"call": c} for c in shared_calls]
     return Kernel(
         name=_kernel_name(family, variant),
         args=args,
-        statements=[(printer.doprint(a), printer.doprint(b)) for a, b in reps],
-        result=(", ".join(printer.doprint(x) for x in reduced)
-                if isinstance(reduced, sp.Tuple) else printer.doprint(reduced)),
+        statements=statements,
+        result=result,
         helpers=helpers,
         ops=ops,
         guarded=bool(variant.expr.atoms(sp.Piecewise)),
         summary=f"{family.name}, fixed: {fixed}; {ops} operations, {len(reps)} intermediates",
+        comments=comments,
+        outputs=outputs,
     )
 
 
@@ -155,11 +284,11 @@ def _signature(family: Family) -> str:
             keyword.append(f"{a.name}={int(a.default)}")
         else:
             keyword.append(f"{a.name}={float_literal(a.default)}")
-    # optional arguments after the first defaulted one are keyword-only, except a leading
-    # optional float (ell=1.0) which stays positional for convenience
+    # optional arguments are keyword-only, except those declared positional
     sig = list(positional)
-    kw_only = [k for k in keyword if not k.startswith(("ell=",))]
-    sig += [k for k in keyword if k.startswith(("ell=",))]
+    optional = [a for a in family.args if a.default is not None]
+    sig += [k for a, k in zip(optional, keyword, strict=True) if a.positional]
+    kw_only = [k for a, k in zip(optional, keyword, strict=True) if not a.positional]
     if kw_only:
         sig += ["*"] + kw_only
     return ", ".join(sig)
@@ -217,8 +346,8 @@ def _dispatch_lines(family: Family) -> list[str]:
 
 
 def _latex(expr: sp.Expr) -> str:
-    names = {x.symbol: x.latex for x in ARGUMENTS.values()}
-    return sp.latex(expr, symbol_names=names)
+    """The paper's notation (no macros), as the equation files show it."""
+    return latex(expr, macros=False)
 
 
 def _arg_doc(family: Family, arg: Argument) -> list[str]:
@@ -247,35 +376,80 @@ def _arg_doc(family: Family, arg: Argument) -> list[str]:
     return lines
 
 
+MATH_WIDTH = 84  # columns of a docstring's math line (LaTeX broken at spaces)
+
+
+def _variant_label_lines(family: Family) -> list[str]:
+    """One line per variant: what it fixes and the label of its equation in tex/."""
+    lines = []
+    for v in family.variants:
+        if not v.fixed:
+            what = "general form"
+        else:
+            what = ", ".join(f"{k} omitted" if val == DEFAULT else f"{k} = {val}"
+                             for k, val in v.fixed)
+        lines.append(f"- {what}: ``{family.label(v)}``")
+    return lines
+
+
 def _docstring(family: Family) -> str:
     general = next((v for v in family.variants if not v.fixed), family.variants[0])
-    lhs = f"{family.notation[0]}"
     lines = [f"{family.description}.", ""]
-    if not isinstance(general.expr, sp.Tuple):
-        lines += [".. math::", "", f"    {lhs} = {_latex(general.expr)}", ""]
+    if not family.bundle:
+        shown = textwrap.wrap(f"{family.notation[0]} = {_latex(general.shown)}", MATH_WIDTH,
+                              break_long_words=False, break_on_hyphens=False)
+        where = "" if not general.fixed else " (" + ", ".join(
+            f"{k} omitted" if val == DEFAULT else f"{k} = {val}"
+            for k, val in general.fixed) + ")"
+        lines += [".. math::", ""] + [f"    {x}" for x in shown] + [""]
+        if where:
+            lines += [f"Shown{where}; every variant's equation is listed in the notes.", ""]
     lines += ["Parameters", "----------"]
     for a in family.args:
         lines += _arg_doc(family, a)
-    lines += ["", "Returns", "-------", "float or ndarray",
-              "    Broadcast over the array arguments; a float for scalar arguments.", "",
-              "Raises", "------", "ValueError",
+    arrays = [a.name for a in family.args if not a.notation.domain.integer]
+    if family.bundle:
+        members = ", ".join(family.depends)
+        lines += ["", "Returns", "-------", "tuple of float or ndarray",
+                  *_wrap(f"The values of {members}, in that order, from one evaluation.",
+                         indent="    ")]
+    else:
+        lines += ["", "Returns", "-------", "float or ndarray"]
+    if arrays:
+        lines.append("    Broadcast over the array arguments; a float for scalar arguments.")
+    else:
+        lines.append("    A float.")
+    lines += ["", "Raises", "------", "ValueError",
               "    If an argument is outside its domain or is not finite. NaN and infinities",
               "    are rejected, not propagated: mask them before calling.", "",
               "Notes", "-----"]
     if family.notes:
-        lines += _wrap(family.notes)
+        lines += _wrap(family.notes) + [""]
+    lines += ["Equations in tex/ (labels):", ""] + _variant_label_lines(family) + [""]
     lines += [f"Paper: {family.paper_ref}.", f"Derived in: {family.source}."]
-    return "\n    ".join(lines)
+    first, *rest = (line.rstrip() for line in lines)
+    return "\n".join([first] + [f"    {line}" if line else "" for line in rest])
 
 
-def _wrap(text: str, width: int = 88) -> list[str]:
-    import textwrap
-
-    return textwrap.wrap(text, width) or [""]
+def _wrap(text: str, width: int = 88, indent: str = "") -> list[str]:
+    return textwrap.wrap(text, width, initial_indent=indent, subsequent_indent=indent) or [""]
 
 
-def emit(registry: Registry, staging: Staging, root: str = "generated",
-         package: str = PACKAGE) -> None:
+class PythonEmitter:
+    """One NumPy module per topic, the runtime module and the package ``__init__``."""
+
+    name = "python"
+    root = "generated"
+
+    def emit(self, inputs: EmitInputs, staging: Staging) -> None:
+        emit_package(inputs.registry, staging, self.root, inputs.package, inputs.title)
+
+
+EMITTER = PythonEmitter()
+
+
+def emit_package(registry, staging: Staging, root: str = "generated",
+                 package: str = PACKAGE, title: str = "") -> None:
     env = environment(TEMPLATES)
     printer = KernelPrinter()
     pkg = f"{root}/{package}"
@@ -286,8 +460,9 @@ def emit(registry: Registry, staging: Staging, root: str = "generated",
         if not families:
             continue
         functions = []
+        roots = SharedRoots(printer)
         for fam in families:
-            kernels = [build_kernel(fam, v, printer) for v in fam.variants]
+            kernels = [build_kernel(fam, v, printer, roots) for v in fam.variants]
             checks = [_check_line(a, a.name in _defaulted(fam)) for a in fam.args]
             functions.append({
                 "name": fam.name,
@@ -301,12 +476,14 @@ def emit(registry: Registry, staging: Staging, root: str = "generated",
         sources = [f.source for f in families]
         text = env.get_template("module.py.jinja").render(
             header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
-            topic=topic, functions=functions, package=package)
-        staging.add(f"{pkg}/{topic}.py", text)
-    staging.add(f"{pkg}/_runtime.py", env.get_template("runtime.py.jinja").render(
+            topic=topic, functions=functions, roots=roots.all(), package=package)
+        staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
+    staging.add(f"{pkg}/_runtime.py", format_python(env.get_template("runtime.py.jinja").render(
         header=header_lines("derive/emit/python/templates/runtime.py.jinja",
-                            ["derive/forms.py"]), package=package))
-    staging.add(f"{pkg}/__init__.py", env.get_template("init.py.jinja").render(
+                            ["derive/core/forms.py"]), package=package), "_runtime.py"))
+    staging.add(f"{pkg}/__init__.py", format_python(env.get_template("init.py.jinja").render(
         header=header_lines("derive/emit/python/templates/init.py.jinja",
                             [f.source for f in registry.families.values() if f.python]),
-        exported=sorted(exported), sympy_version=sp.__version__, package=package))
+        exported=sorted(exported), sympy_version=sp.__version__, package=package,
+        title=title or "derived functions"),
+        "__init__.py"))

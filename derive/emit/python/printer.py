@@ -21,7 +21,7 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
-from ...forms import PositiveCubicRoot
+from ...core.forms import PositiveCubicRoot
 
 CONSTANT_DIGITS = 40
 
@@ -117,8 +117,8 @@ def root_minus_one(expr: sp.Expr) -> sp.Expr:
 
 def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """cos(x + c), sin(x + c) with a numeric shift c become cos x cos c - sin x sin c and
-    sin x cos c + cos x sin c: x is rounded and reduced once, so every edge of a polygon sees
-    the same perturbed angle, instead of each x + c being rounded on its own. Symbols in
+    sin x cos c + cos x sin c: x is rounded and reduced once, so every term that shifts it
+    sees the same perturbed angle, instead of each x + c being rounded on its own. Symbols in
     ``exact`` (integer arguments, summation indices) count as part of the shift."""
 
     def constant(a):
@@ -159,6 +159,12 @@ class KernelPrinter(NumPyPrinter):
 
     def __init__(self, settings=None):
         super().__init__({"fully_qualified_modules": True, **(settings or {})})
+        self._notes: list[str] = []
+
+    def take_notes(self) -> list[str]:
+        """What the printer noted since the last call (hi + lo constants), for comments."""
+        notes, self._notes = self._notes, []
+        return notes
 
     def _module_format(self, fqn, register=True):
         if fqn.startswith("numpy."):
@@ -169,7 +175,9 @@ class KernelPrinter(NumPyPrinter):
         return float_literal(expr)
 
     def _print_Rational(self, expr):
-        return f"({expr.p}/{expr.q})"
+        # SymPy's precedence for a Rational is that of a quotient: it adds parentheses
+        # where a context needs them
+        return f"{expr.p}/{expr.q}"
 
     def _print_Integer(self, expr):
         return str(expr.p)
@@ -190,6 +198,10 @@ class KernelPrinter(NumPyPrinter):
             if lo == 0 or abs(float(lo)) == 0.0:
                 return head
             sign = "+" if lo > 0 else "-"
+            note = (f"hi + lo: {sp.Float(const, 20)} = {float_literal(hi)} {sign} "
+                    f"{float(abs(lo)):.3g}, the rounding added back")
+            if note not in self._notes:
+                self._notes.append(note)
             return f"({head}) {sign} {float_literal(abs(lo))}"
         return super()._print_Add(expr, order=order)
 
@@ -215,11 +227,11 @@ class KernelPrinter(NumPyPrinter):
         return super()._print_Pow(expr, rational=rational)
 
     def _print_Hypot(self, expr):
-        # a sum of two squares, never expanded: no cancellation. Evaluated as sqrt(a*a + b*b),
-        # several times cheaper than numpy.hypot; the domains keep |a|, |b| below ~1e17
-        # (|tan theta| <= 1.6e16), far from overflow
-        a, b = (self.parenthesize(x, 1000) for x in expr.args)
-        return f"{self._module_format('numpy.sqrt')}({a}*{a} + {b}*{b})"
+        # a sum of two squares, never expanded: no cancellation. A runtime call evaluates
+        # each argument once (sqrt(a*a + b*b), several times cheaper than numpy.hypot; the
+        # domains keep |a|, |b| below ~1e17, far from overflow)
+        a, b = (self._print(x) for x in expr.args)
+        return f"_rt.hypot({a}, {b})"
 
     def _print_PositiveCubicRoot(self, expr: PositiveCubicRoot):
         args = ", ".join(self._print(a) for a in expr.args[:3])

@@ -1,0 +1,125 @@
+"""The intermediate representation between physics and emitters: immutable typed records.
+
+A :class:`Family` is one public quantity (``perimeter``) as the emitters see it: its arguments
+with domains, notation, description, paper reference and dependencies, and one or more
+:class:`Variant` s. A variant is the same quantity with some arguments fixed (``n = 6``;
+``phi`` left at its default orientation) so that SymPy can simplify it. The general variant
+(nothing fixed) may contain symbolic sums over edges; specialised variants are closed forms.
+
+Families are assembled by the registry (:mod:`derive.core.registry`) from one declaration
+each; physics modules never build them, and emitters never see a declaration.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .symbols import ARGUMENTS, QUANTITY_NOTATION, Notation
+
+#: Marker in ``Variant.fixed``: the argument is fixed at the family's default value, and the
+#: dispatcher selects this variant when the caller omits it.
+DEFAULT = "default"
+
+
+@dataclass(frozen=True)
+class Argument:
+    """An argument of a public function."""
+
+    notation: Notation
+    default: sp.Expr | None = None  # a value the caller may omit (also keyword-only then)
+    default_note: str = ""  # what the default means, for the docstring
+    #: an optional argument that stays positional (``perimeter(eps, theta, ell)``); other
+    #: optional arguments are keyword-only
+    positional: bool = False
+
+    @property
+    def name(self) -> str:
+        return self.notation.name
+
+    @property
+    def symbol(self) -> sp.Symbol:
+        return self.notation.symbol
+
+
+def argument(name: str, default: sp.Expr | None = None, note: str = "",
+             positional: bool = False) -> Argument:
+    """The argument ``name`` of the symbol table, optionally with a default value."""
+    if name not in ARGUMENTS:
+        raise KeyError(f"unknown argument {name!r}; known: {', '.join(sorted(ARGUMENTS))}")
+    return Argument(ARGUMENTS[name], None if default is None else sp.sympify(default), note,
+                    positional)
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One closed form of a family, with some arguments fixed.
+
+    ``fixed`` maps argument names to an explicit value (an ``int`` for ``n``) or to
+    :data:`DEFAULT`. ``expr`` is in terms of the remaining arguments. ``display`` is an optional
+    compact form for LaTeX and docstrings (it may contain undefined functions naming other
+    quantities).
+    """
+
+    expr: sp.Expr
+    fixed: tuple[tuple[str, object], ...] = ()
+    display: sp.Expr | None = None
+
+    @property
+    def fixed_map(self) -> dict[str, object]:
+        return dict(self.fixed)
+
+    def suffix(self) -> str:
+        """A stable identifier fragment: ``n6``, ``n6_phidefault``, or ``general``."""
+        if not self.fixed:
+            return "general"
+        return "_".join(f"{k}{v}" for k, v in self.fixed)
+
+    @property
+    def shown(self) -> sp.Expr:
+        """What a reader is shown: the compact display if there is one, else the expression."""
+        return self.display if self.display is not None else self.expr
+
+
+@dataclass(frozen=True)
+class Topic:
+    """A group of families: one generated module, one section of the demo manuscript."""
+
+    name: str
+    title: str
+    rank: int  # order of the sections
+
+
+@dataclass(frozen=True)
+class Family:
+    name: str
+    topic: str  # the generated module it lives in ("geometry", "energy")
+    args: tuple[Argument, ...]
+    variants: tuple[Variant, ...]
+    description: str
+    paper_ref: str
+    depends: tuple[str, ...] = ()
+    notes: str = ""  # domain remarks, conditioning, NaN policy: goes into docstrings
+    python: bool = True  # False for relations that only make sense as equations
+    lhs: sp.Expr | None = None  # LaTeX left-hand side; defaults to q(args)
+    source: str = ""  # the physics module that derived it
+    #: n for which the general (symbolic-n) form is not valid and no closed form is emitted
+    general_excludes: tuple[int, ...] = ()
+    #: several outputs in one call (a tuple); its members have equation files of their own
+    bundle: bool = False
+    compiled: bool = False  # a compiled (numba) kernel is wanted where the scene asks
+
+    @property
+    def notation(self) -> tuple[str, str]:
+        return QUANTITY_NOTATION.get(self.name, (sp.latex(sp.Symbol(self.name)), ""))
+
+    def free_args(self, variant: Variant) -> tuple[Argument, ...]:
+        fixed = variant.fixed_map
+        return tuple(a for a in self.args if a.name not in fixed)
+
+    def label(self, variant: Variant) -> str:
+        """The stable equation label of a variant: ``eq:vm:<family>[:<suffix>]``."""
+        if not variant.fixed:
+            return f"eq:vm:{self.name}"
+        return f"eq:vm:{self.name}:{variant.suffix()}"

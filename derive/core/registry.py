@@ -1,0 +1,416 @@
+"""The registry: one declaration per quantity, and the families built from them.
+
+A quantity is declared once, by decorating a pure builder::
+
+    @quantity("perimeter", topic="geometry",
+              args=(argument("eps"), argument("theta"), argument("ell", 1, positional=True),
+                    argument("n", 6), argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
+              variants=(Sides(EXPLICIT_SIDES, general=True), Orientation()),
+              description="...", paper_ref="...", depends=("polygon_area",))
+    def perimeter(n, phi):
+        return perimeter_expr(n, phi)
+
+The declaration states the name, topic, arguments with their domains, description, paper
+reference, dependencies and the *variant axes*: which explicit ``n`` have closed forms and
+whether a symbolic-n form exists (:class:`Sides`), whether the orientation is specialised
+(:class:`Orientation`), which series orders (:class:`Orders`), fixed enumerations
+(:class:`Values`). The builder receives one value per axis (``n=6`` or ``n=None`` for the
+general form; ``phi=None`` for phi left free, or the default orientation) and returns a SymPy
+expression, or a :class:`Form` with a compact display beside it. A builder that needs another
+quantity asks for it with the ``need`` argument (``need("perimeter", n=n, phi=phi)``), which
+the registry supplies; it never calls another builder.
+
+The registry intersects the axes with a :class:`Selection` (what a scene asks for), builds
+only those variants, memoises each one, and assembles the :class:`~derive.core.ir.Family`
+records the emitters read. Physics modules never see the selection.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+import time
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field, replace
+
+import sympy as sp
+
+from .ir import DEFAULT, Argument, Family, Topic, Variant
+
+# --- what a scene may select -----------------------------------------------------------------
+
+ORIENTATIONS = ("default", "free")
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The variant choices of a scene; ``None`` keeps each quantity's declared values."""
+
+    sides: tuple[int, ...] | None = None
+    symbolic: bool = True
+    orientations: tuple[str, ...] = ORIENTATIONS
+    series_orders: tuple[int, ...] | None = None
+
+
+# --- variant axes ---------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Choice:
+    """One value of an axis: what the builder receives and what ``Variant.fixed`` records."""
+
+    value: object  # passed to the builder
+    fixed: object | None  # recorded in Variant.fixed (None: the argument stays free)
+
+
+class Axis:
+    key: str
+
+    def choices(self, selection: Selection, chosen: dict[str, object],
+                args: dict[str, Argument]) -> list[Choice]:
+        raise NotImplementedError
+
+
+@dataclass(frozen=True)
+class Sides(Axis):
+    """The number of sides: closed forms for explicit n (a scene may choose others), and a
+    symbolic-n form where ``general`` (valid for every n the family does not exclude)."""
+
+    defaults: tuple[int, ...]
+    general: bool = False
+    key: str = "n"
+
+    def choices(self, selection, chosen, args):
+        out = [Choice(None, None)] if self.general and selection.symbolic else []
+        sides = self.defaults if selection.sides is None else selection.sides
+        return out + [Choice(k, k) for k in sides]
+
+
+@dataclass(frozen=True)
+class Orientation(Axis):
+    """For explicit n: phi left as an argument ("free") and phi at its default ("default")."""
+
+    key: str = "phi"
+
+    def choices(self, selection, chosen, args):
+        if chosen.get("n") is None:
+            return [Choice(None, None)]
+        out = []
+        if "free" in selection.orientations:
+            out.append(Choice(None, None))
+        if "default" in selection.orientations:
+            out.append(Choice(args[self.key].default, DEFAULT))
+        return out
+
+
+@dataclass(frozen=True)
+class Orders(Axis):
+    """Series orders (a scene may choose others); ``exact``: also the closed form, selected when
+    the order is omitted (the builder receives ``order=None``)."""
+
+    defaults: tuple[int, ...]
+    exact: bool = False
+    key: str = "order"
+
+    def choices(self, selection, chosen, args):
+        out = [Choice(None, DEFAULT)] if self.exact else []
+        orders = self.defaults if selection.series_orders is None else selection.series_orders
+        return out + [Choice(k, k) for k in orders]
+
+
+@dataclass(frozen=True)
+class Values(Axis):
+    """A fixed enumeration of an integer argument, the same in every scene."""
+
+    key: str
+    values: tuple[int, ...]
+
+    def choices(self, selection, chosen, args):
+        return [Choice(k, k) for k in self.values]
+
+
+# --- declarations -----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Form:
+    """What a builder may return: the expression and a compact display of it."""
+
+    expr: sp.Expr
+    display: sp.Expr | None = None
+
+
+Text = str | Callable[[], str]
+
+
+@dataclass(frozen=True)
+class Declaration:
+    name: str
+    topic: str
+    args: tuple[Argument, ...]
+    axes: tuple[Axis, ...]
+    description: str
+    paper_ref: str
+    build: Callable
+    module: str
+    depends: tuple[str, ...] = ()
+    notes: Text = ""
+    python: bool = True
+    lhs: sp.Expr | None = None
+    #: n for which a general form is invalid (a tuple, or a function returning one)
+    general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = ()
+    bundle: bool = False
+    compiled: bool = False
+
+    @property
+    def wants_need(self) -> bool:
+        return "need" in inspect.signature(self.build).parameters
+
+    def specs(self, selection: Selection) -> list[tuple[dict, tuple]]:
+        """(builder arguments, Variant.fixed) of every variant the selection asks for."""
+        args = {a.name: a for a in self.args}
+        out: list[tuple[dict, tuple]] = []
+
+        def walk(k: int, chosen: dict, fixed: tuple) -> None:
+            if k == len(self.axes):
+                out.append((dict(chosen), fixed))
+                return
+            axis = self.axes[k]
+            for choice in axis.choices(selection, chosen, args):
+                more = fixed if choice.fixed is None else fixed + ((axis.key, choice.fixed),)
+                walk(k + 1, {**chosen, axis.key: choice.value}, more)
+
+        walk(0, {}, ())
+        return out
+
+
+_DECLARATIONS: dict[str, Declaration] = {}
+_TOPICS: dict[str, Topic] = {}
+
+
+def topic(name: str, title: str, rank: int) -> Topic:
+    """Declare a topic (a generated module and a section of the demo manuscript)."""
+    found = _TOPICS.setdefault(name, Topic(name, title, rank))
+    if found != Topic(name, title, rank):
+        raise ValueError(f"topic {name!r} declared twice, differently")
+    return found
+
+
+def quantity(name: str, *, topic: str, args: Iterable[Argument], description: str,
+             paper_ref: str, variants: Iterable[Axis] = (), depends: Iterable[str] = (),
+             notes: Text = "", python: bool = True, lhs: sp.Expr | None = None,
+             general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
+             bundle: bool = False, compiled: bool = False):
+    """Declare a quantity: decorate its pure builder (see the module docstring)."""
+
+    def wrap(build: Callable) -> Callable:
+        if name in _DECLARATIONS:
+            raise ValueError(f"quantity {name!r} declared twice")
+        axes = tuple(variants)
+        params = [p for p in inspect.signature(build).parameters if p != "need"]
+        if params != [a.key for a in axes]:
+            raise TypeError(f"builder of {name!r} takes {params}; its axes are "
+                            f"{[a.key for a in axes]}")
+        names = [a.name for a in args]
+        missing = [a.key for a in axes if a.key not in names]
+        if missing:
+            raise TypeError(f"{name!r}: axis {missing[0]!r} is not one of its arguments")
+        _DECLARATIONS[name] = Declaration(
+            name=name, topic=topic, args=tuple(args), axes=axes, description=description,
+            paper_ref=paper_ref, build=build, module=build.__module__,
+            depends=tuple(depends), notes=notes, python=python, lhs=lhs,
+            general_invalid=general_invalid, bundle=bundle, compiled=compiled)
+        return build
+
+    return wrap
+
+
+#: The package whose ``MODULES`` lists the physics modules that declare quantities.
+PHYSICS = "derive.physics"
+
+
+def declarations() -> dict[str, Declaration]:
+    """Every declared quantity (importing the physics modules declares them)."""
+    package = importlib.import_module(PHYSICS)
+    for module in package.MODULES:
+        importlib.import_module(f"{PHYSICS}.{module}")
+    return dict(_DECLARATIONS)
+
+
+def topics() -> dict[str, Topic]:
+    declarations()
+    return dict(_TOPICS)
+
+
+def closure(names: Iterable[str]) -> list[str]:
+    """The named quantities and everything they depend on, dependencies first.
+
+    Raises ``KeyError`` naming unknown quantities and ``ValueError`` on a cycle.
+    """
+    known = declarations()
+    order: list[str] = []
+    state: dict[str, str] = {}
+
+    def visit(name: str, path: tuple[str, ...]) -> None:
+        if name not in known:
+            where = f" (needed by {path[-1]!r})" if path else ""
+            raise KeyError(f"unknown quantity {name!r}{where}; known: {', '.join(sorted(known))}")
+        if state.get(name) == "done":
+            return
+        if state.get(name) == "visiting":
+            raise ValueError("dependency cycle: " + " -> ".join(path + (name,)))
+        state[name] = "visiting"
+        for dep in known[name].depends:
+            visit(dep, path + (name,))
+        state[name] = "done"
+        order.append(name)
+
+    for name in names:
+        visit(name, ())
+    return order
+
+
+def _text(value: Text) -> str:
+    return value() if callable(value) else value
+
+
+def _frozen(kwargs: dict) -> tuple:
+    return tuple(sorted(kwargs.items()))
+
+
+class VariantStore:
+    """Where built variants may be kept between runs (see :mod:`derive.pipeline.cache`)."""
+
+    def load(self, decl: Declaration, kwargs: dict) -> Variant | None:  # pragma: no cover
+        return None
+
+    def store(self, decl: Declaration, kwargs: dict, variant: Variant) -> None:
+        pass  # pragma: no cover
+
+
+class Builder:
+    """Builds variants on demand, each once; supplies ``need`` to the builders."""
+
+    def __init__(self, store: VariantStore | None = None):
+        self.known = declarations()
+        self.store = store
+        self.memo: dict[tuple[str, tuple], Variant] = {}
+        self.hits = 0
+
+    def variant(self, name: str, kwargs: dict, fixed: tuple = ()) -> Variant:
+        key = (name, _frozen(kwargs))
+        found = self.memo.get(key)
+        if found is None:
+            decl = self.known[name]
+            found = self.store.load(decl, kwargs) if self.store is not None else None
+            if found is None:
+                found = self._build(decl, kwargs)
+                if self.store is not None:
+                    self.store.store(decl, kwargs, found)
+            else:
+                self.hits += 1
+            self.memo[key] = found
+        return found if found.fixed == fixed else replace(found, fixed=fixed)
+
+    def _build(self, decl: Declaration, kwargs: dict) -> Variant:
+        call = dict(kwargs)
+        if decl.wants_need:
+            def need(dep: str, **dep_kwargs) -> Variant:
+                if dep not in decl.depends:
+                    raise KeyError(f"{decl.name!r} needs {dep!r} but does not declare it in "
+                                   f"depends={decl.depends}")
+                return self.variant(dep, dep_kwargs)
+
+            call["need"] = need
+        out = decl.build(**call)
+        form = out if isinstance(out, Form) else Form(sp.sympify(out))
+        return Variant(form.expr, (), form.display)
+
+
+@dataclass
+class Registry:
+    """Families built for one selection, in dependency order, with the time each took."""
+
+    families: dict[str, Family] = field(default_factory=dict)
+    seconds: dict[str, float] = field(default_factory=dict)
+    topics: dict[str, Topic] = field(default_factory=dict)
+
+    @classmethod
+    def derive(cls, names: Iterable[str] | None = None, selection: Selection | None = None,
+               report: Callable[[str], None] | None = None,
+               store: VariantStore | None = None) -> Registry:
+        """Build the named quantities and their dependencies for ``selection`` (default:
+        every declared variant), reusing variants that ``store`` holds."""
+        selection = selection or Selection()
+        builder = Builder(store)
+        known = builder.known
+        reg = cls(topics=topics())
+        for name in closure(sorted(known) if names is None else names):
+            start = time.perf_counter()
+            hits = builder.hits
+            family = assemble(known[name], selection, builder)
+            reg.seconds[name] = time.perf_counter() - start
+            reg.families[name] = family
+            if report:
+                how = "cached " if builder.hits - hits == len(family.variants) else "derived"
+                report(f"{how} {name:<28} {len(family.variants):2d} variant(s) "
+                       f"{reg.seconds[name]:7.2f} s")
+        return reg
+
+    def by_topic(self) -> dict[str, list[Family]]:
+        out: dict[str, list[Family]] = {}
+        for fam in self.families.values():
+            out.setdefault(fam.topic, []).append(fam)
+        rank = {t.name: (t.rank, t.name) for t in self.topics.values()}
+        return dict(sorted(out.items(), key=lambda kv: rank.get(kv[0], (10**6, kv[0]))))
+
+
+def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Family:
+    """The family of ``decl`` for ``selection``: its variants, and defaults that exist."""
+    specs = decl.specs(selection)
+    variants = tuple(builder.variant(decl.name, kwargs, fixed) for kwargs, fixed in specs)
+    if not variants:
+        raise ValueError(f"{decl.name}: the selection leaves no variant ({selection})")
+    emitted: dict[str, set] = {}
+    general: set[str] = set()
+    for _, fixed in specs:
+        fixed_keys = dict(fixed)
+        for axis in decl.axes:
+            if axis.key in fixed_keys:
+                emitted.setdefault(axis.key, set()).add(fixed_keys[axis.key])
+            elif isinstance(axis, (Sides, Orders)):
+                general.add(axis.key)
+    args = tuple(_default_that_exists(a, emitted, general) for a in decl.args)
+    sides = {v for v in emitted.get("n", ()) if v != DEFAULT}
+    invalid = _text_tuple(decl.general_invalid)
+    return Family(
+        name=decl.name, topic=decl.topic, args=args, variants=variants,
+        description=decl.description, paper_ref=decl.paper_ref, depends=decl.depends,
+        notes=_text(decl.notes), python=decl.python, lhs=decl.lhs, source=decl.module,
+        general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
+        bundle=decl.bundle, compiled=decl.compiled)
+
+
+def _text_tuple(value) -> tuple[int, ...]:
+    return tuple(value()) if callable(value) else tuple(value)
+
+
+def _default_that_exists(arg: Argument, emitted: dict[str, set], general: set[str]) -> Argument:
+    """An axis argument's default, moved to the first emitted value when the selection emits
+    neither it nor a general form (a hexagon-free scene defaults to its first n)."""
+    values = emitted.get(arg.name)
+    if arg.default is None or not values or arg.name in general or DEFAULT in values:
+        return arg
+    numbers = sorted(v for v in values if v != DEFAULT)
+    if not numbers or arg.default in numbers:
+        return arg
+    return replace(arg, default=sp.Integer(numbers[0]))
+
+
+def variant_specs(names: Iterable[str] | None, selection: Selection
+                  ) -> Iterator[tuple[Declaration, dict, tuple]]:
+    """Every (declaration, builder arguments, fixed) the selection asks for."""
+    known = declarations()
+    for name in closure(sorted(known) if names is None else names):
+        for kwargs, fixed in known[name].specs(selection):
+            yield known[name], kwargs, fixed

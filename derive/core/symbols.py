@@ -1,0 +1,195 @@
+"""The paper's symbols: one table of name, SymPy symbol, domain, notation.
+
+Each domain is used twice: as SymPy assumptions on the symbol (so that, for example,
+``sqrt(ell**2)`` simplifies to ``ell``), and by the emitters for the domain checks of the
+generated functions. The LaTeX notation and the macro that carries it into ``tex/macros.tex``
+are stated here once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+
+@dataclass(frozen=True)
+class Domain:
+    """A real interval, optionally restricted to integers.
+
+    Bounds are exact SymPy numbers (or ``None`` for unbounded); ``lower_open``/``upper_open`` say
+    whether the bound itself is excluded.
+    """
+
+    lower: sp.Expr | None = None
+    upper: sp.Expr | None = None
+    lower_open: bool = False
+    upper_open: bool = False
+    integer: bool = False
+
+    def assumptions(self) -> dict[str, bool]:
+        """SymPy assumptions implied by the domain (the strongest ones SymPy can state)."""
+        out: dict[str, bool] = {"real": True}
+        if self.integer:
+            out["integer"] = True
+        if self.lower is not None:
+            lo = sp.sympify(self.lower)
+            if lo > 0 or (lo == 0 and self.lower_open):
+                out["positive"] = True
+            elif lo == 0:
+                out["nonnegative"] = True
+        return out
+
+    def describe(self) -> str:
+        """The interval in plain text, as the error messages print it."""
+        if self.integer and self.upper is None and self.lower is not None:
+            lo = int(self.lower) + (1 if self.lower_open else 0)
+            return f"integers >= {lo}"
+        lo = "-inf" if self.lower is None else _plain(self.lower)
+        hi = "inf" if self.upper is None else _plain(self.upper)
+        left = "(" if (self.lower is None or self.lower_open) else "["
+        right = ")" if (self.upper is None or self.upper_open) else "]"
+        return f"{left}{lo}, {hi}{right}"
+
+    def latex(self, var: str) -> str:
+        """The domain as a LaTeX condition on ``var``."""
+        if self.integer and self.lower is not None:
+            return rf"{var} \in \mathbb{{Z}},\ {var} \geq {sp.latex(self.lower)}"
+        lt, le = "<", r"\leq"
+        parts = []
+        if self.lower is not None:
+            parts.append(f"{sp.latex(self.lower)} {lt if self.lower_open else le} ")
+        parts.append(var)
+        if self.upper is not None:
+            parts.append(f" {lt if self.upper_open else le} {sp.latex(self.upper)}")
+        return "".join(parts) if len(parts) > 1 else rf"{var} \in \mathbb{{R}}"
+
+
+def _plain(value: sp.Expr) -> str:
+    value = sp.sympify(value)
+    return str(int(value)) if value.is_Integer else f"{str(value)} = {float(value):.17g}"
+
+
+@dataclass(frozen=True)
+class Notation:
+    """A symbol of the paper: its Python name, SymPy symbol, domain and LaTeX notation."""
+
+    name: str
+    symbol: sp.Symbol
+    domain: Domain
+    latex: str
+    macro: str
+    description: str
+    #: a parameter that selects a closed form (n, phi): equations show it as a condition, not
+    #: as an argument on the left-hand side
+    parameter: bool = False
+
+
+def _notation(name: str, domain: Domain, latex: str, macro: str, description: str,
+              parameter: bool = False) -> Notation:
+    return Notation(name, sp.Symbol(name, **domain.assumptions()), domain, latex, macro,
+                    description, parameter)
+
+
+REALS = Domain()
+
+EPS = _notation("eps", Domain(lower=sp.Integer(-1), lower_open=True), r"\epsilon", "vmstrain",
+                "imposed isotropic strain (dilation > 0, compression < 0)")
+THETA = _notation("theta", Domain(lower=-sp.pi / 2, upper=sp.pi / 2, lower_open=True,
+                                  upper_open=True), r"\theta", "vmtilt",
+                  "self-shear (tilt) angle of the cell, t = tan(theta)")
+ELL = _notation("ell", Domain(lower=sp.Integer(0), lower_open=True), r"\ell", "vmsize",
+                "rescaled cell size: the undeformed cell has area ell**2 (units of A0)")
+ELL0 = _notation("ell0", Domain(lower=sp.Integer(0), lower_open=True), r"\ell_0", "vmedge",
+                 "edge length of the regular polygon")
+S0 = _notation("s0", Domain(lower=sp.Integer(0), lower_open=True), r"s_0", "vmshape",
+               "target shape index P0/sqrt(A0)")
+R = _notation("r", Domain(lower=sp.Integer(0)), r"r", "vmrigidity",
+              "rigidity ratio kappa_P/(kappa_A A0)")
+N = _notation("n", Domain(lower=sp.Integer(3), integer=True), r"n", "vmsides",
+              "number of sides of the regular polygon", parameter=True)
+PHI = _notation("phi", REALS, r"\varphi", "vmorient",
+                "orientation of the polygon: edge alpha points along 2 pi alpha/n + phi",
+                parameter=True)
+
+# Internal symbols of the derivations (not arguments of generated functions).
+T = sp.Symbol("t", real=True)  # tan(theta)
+STRETCH = sp.Symbol("lambda", positive=True)  # 1 + eps
+ALPHA = sp.Symbol("alpha", integer=True, nonnegative=True)  # edge index
+U = sp.Symbol("u", real=True)  # deficit 1 - ell of the ground state
+
+STRAIN = _notation("strain", Domain(lower=sp.Integer(0), upper=sp.Integer(1), lower_open=True,
+                                    upper_open=True), r"|\epsilon|", "vmstrainmag",
+                   "strain magnitude: dilation +strain against compression -strain")
+
+X = _notation("x", REALS, "x", "vmx", "first normal coordinate")
+Y = _notation("y", REALS, "y", "vmy", "second normal coordinate")
+GAUSS = _notation("curvature", REALS, "K_G", "vmgauss", "Gaussian curvature K_G (1/length^2)")
+KAPPA = _notation("kappa", Domain(upper=sp.pi**2 / 4, upper_open=True), r"\kappa", "vmkappa",
+                  "dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, "
+                  "< 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits")
+KAPPA_AREA = _notation("curvature_area", Domain(lower=-sp.pi, upper=2 * sp.pi, lower_open=True,
+                                                upper_open=True), r"K_G A", "vmkarea",
+                       "Gaussian curvature times the cell area; a regular geodesic polygon of "
+                       "that area exists for -(n-2) pi < K_G A < 2 pi")
+RADIUS = _notation("radius", Domain(lower=sp.Integer(0), lower_open=True), r"R_{\mathrm{cell}}",
+                   "vmradius", "circumradius of the cell")
+CELLS = _notation("cells", Domain(lower=sp.Integer(3)), "N", "vmcells",
+                  "number of cells of unit mean area on the sphere of radius sqrt(N/(4 pi))")
+ORDER = _notation("order", Domain(lower=sp.Integer(1), integer=True), "m", "vmorder",
+                  "order of the series in the curvature (number of correction terms)")
+MOMENT = _notation("m", Domain(lower=sp.Integer(0), integer=True), "m", "vmmoment",
+                   "order of the polygon moment: the integral of |x|^(2m)")
+
+ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
+                                                      STRAIN, X, Y, GAUSS, KAPPA, KAPPA_AREA,
+                                                      RADIUS, CELLS, ORDER, MOMENT)}
+
+eps, theta, ell, ell0, s0, r, n, phi, strain = (
+    x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
+x, y, curvature, kappa, curvature_area, radius, cells = (
+    v.symbol for v in (X, Y, GAUSS, KAPPA, KAPPA_AREA, RADIUS, CELLS))
+
+# Notation of derived quantities: name -> (LaTeX, macro). The emitters turn this and the
+# argument table into tex/macros.tex.
+QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
+    "perimeter": ("p", "vmperimeter"),
+    "perimeter_d_eps": (r"\partial_{\epsilon} p", "vmperimeterdeps"),
+    "perimeter_d_theta": (r"\partial_{\theta} p", "vmperimeterdtheta"),
+    "perimeter_d2_theta": (r"\partial_{\theta}^{2} p", "vmperimeterdthetatheta"),
+    "perimeter_d2_eps_theta": (r"\partial_{\epsilon}\partial_{\theta} p", "vmperimeterdepstheta"),
+    "area": ("a", "vmarea"),
+    "polygon_area": ("A", "vmpolygonarea"),
+    "edge_length": (r"\ell_0", "vmedge"),
+    "energy": ("E", "vmenergy"),
+    "isoperimetric_quotient": ("s_0^{*}", "vmsstar"),
+    "ground_state_size": (r"\ell", "vmsize"),
+    "ground_state_deficit": (r"1 - \ell", ""),
+    "shape_index": ("s", "vmshapeindex"),
+    "critical_strain": (r"\epsilon_{*}", "vmcritstrain"),
+    "critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcritshape"),
+    "landau_alpha": (r"\alpha", "vmalpha"),
+    "landau_beta": (r"\beta", "vmbeta"),
+    "landau_gamma": (r"\gamma", "vmgamma"),
+    "landau_cubic_term": (r"e_{3}", "vmethree"),
+    "landau_quintic_term": (r"e_{5}", "vmefive"),
+    "landau_tilt": (r"\theta_{\min}^{\mathrm{L}}", "vmtiltlandau"),
+    "minimising_tilt": (r"\theta_{\min}", "vmtiltmin"),
+    "minimised_energy": (r"E_{\min}", "vmenergymin"),
+    "bulk_modulus": ("K", "vmbulk"),
+    "landau_bulk_modulus": (r"K^{\mathrm{L}}", "vmbulklandau"),
+    "metric_determinant": (r"\det g", "vmdetg"),
+    "area_element": (r"\sqrt{\det g}", "vmareaelement"),
+    "polygon_moment": (r"M_m", "vmpolymoment"),
+    "curvature_shape_factor": ("f", "vmshapefactor"),
+    "curved_area_ratio": (r"A/\bar{A}", "vmarearatio"),
+    "induced_strain": (r"\epsilon_{\mathcal{R}}", "vminducedstrain"),
+    "curved_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
+    "geodesic_area_ratio": (r"A_{\mathrm{geo}}/\bar{A}", "vmgeoarearatio"),
+    "geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmgeoshape"),
+    "sphere_geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmspheregeoshape"),
+    "sphere_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmspherecrit"),
+    "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}", "vmprintedshift"),
+    "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
+    "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
+}

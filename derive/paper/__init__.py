@@ -1,0 +1,32 @@
+"""The paper's side: its expressions as printed (``printed``), and the comparisons that decide
+them against the derivation and the independent references in ``reference/`` (``flat``: the
+flat cell, ``curved``: curvature). Each comparison is declared under a stable key."""
+
+from __future__ import annotations
+
+#: The modules the comparisons are made in (the provenance of the errata).
+SOURCES = ("derive.paper", "reference.polygon")
+
+#: What the comparisons compare, and what decides a disagreement (the errata's preamble).
+ABOUT = (
+    'Each entry compares an expression of "Finite Elasticity of the Vertex Model and its Role '
+    'in Rigidity of Curved Cellular Tissues" (Hernandez, Staddon, Moshe, Marchetti), '
+    "transcribed as printed in `derive/paper/printed.py`, with the same quantity derived from "
+    "first definitions in `derive/physics/`. Disagreements are decided by an independent "
+    "reference that shares no code with the derivation: the polygon built vertex by vertex "
+    "and measured at 50 digits, and the geodesic polygon by spherical trigonometry "
+    "(`reference/polygon.py`)."
+)
+
+
+def compare_all() -> dict:
+    """Every comparison, by key, in declaration order (flat cell, then curvature)."""
+    from dataclasses import replace
+
+    from . import (
+        curved,  # noqa: F401
+        flat,  # noqa: F401, I001 - importing declares them, flat cell first
+    )
+    from .compare import COMPARISONS
+
+    return {key: replace(make(), key=key) for key, make in COMPARISONS.items()}

@@ -1,0 +1,1 @@
+"""The run: scenes (what a figure needs), the content cache, derive -> emit -> commit."""

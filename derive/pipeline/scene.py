@@ -1,0 +1,189 @@
+"""Scenes: what one figure or one use needs, and nothing else.
+
+A scene is a small TOML file in ``derive/scenes/``::
+
+    description = "Fig. 2 A: bulk modulus against compression, hexagons"
+    quantities = ["bulk_modulus", "critical_strain"]   # or "all"
+    sides = [6]                    # explicit n to emit closed forms for; or "paper"
+    symbolic = false               # also emit the symbolic-n (general) forms
+    orientations = ["default"]     # "default" (main-text phi = pi/2) and/or "free" (phi argument)
+    series_orders = [1]            # curvature series orders; or "paper"
+    outputs = ["python", "latex"]  # any of "python", "latex", "errata"
+    package = "vmelastic"          # name of the generated Python package
+    compiled = ["bulk_modulus"]    # numba loops for these (vmelastic.compiled); or true: all
+                                   # the scene's quantities declared compiled
+    figures = ["figures/fig2A.pdf"]  # figures (repository paths) the demo manuscript shows
+    example = "bulk_modulus-n6"    # the equation file tex/minimal.tex shows (default: first)
+
+The registry's dependency graph pulls in what the quantities need; the scene's choices become
+a :class:`~derive.core.registry.Selection` that the registry intersects with each quantity's
+declared variant axes, so a scene derives only what it emits. Physics never sees the scene.
+"""
+
+from __future__ import annotations
+
+import keyword
+import sys
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - Python 3.10
+    import tomli as tomllib
+
+from ..core import registry
+from ..core.registry import ORIENTATIONS, Selection
+
+REPO = Path(__file__).resolve().parent.parent.parent
+SCENES_DIR = REPO / "derive" / "scenes"
+OUTPUTS = ("python", "latex", "errata")
+
+
+class SceneError(ValueError):
+    """A scene that cannot be derived: names the file, the key and the problem."""
+
+
+@dataclass(frozen=True)
+class Scene:
+    name: str
+    description: str = ""
+    quantities: tuple[str, ...] | None = None  # None: every registered quantity
+    sides: tuple[int, ...] | None = None  # None: each topic's paper set
+    symbolic: bool = True
+    orientations: tuple[str, ...] = ORIENTATIONS
+    series_orders: tuple[int, ...] | None = None
+    outputs: tuple[str, ...] = OUTPUTS
+    package: str = "vmelastic"
+    #: families that also get a compiled (numba) kernel, in vmelastic.compiled
+    compiled: tuple[str, ...] = ()
+    #: figures shown in the demo manuscript tex/demo.tex, as paths in the repository
+    figures: tuple[str, ...] = ()
+    #: the equation file (stem) the minimal manuscript shows; "" for the first one
+    example: str = ""
+    path: str = ""
+
+    def selection(self) -> Selection:
+        """What the registry builds: the scene's variant choices."""
+        return Selection(sides=self.sides, symbolic=self.symbolic,
+                         orientations=self.orientations, series_orders=self.series_orders)
+
+    def default_out(self) -> Path:
+        """Where the scene's outputs go unless told: the repository for the paper scene,
+        build/scenes/<name> for the others."""
+        return REPO if self.name == "paper" else REPO / "build" / "scenes" / self.name
+
+    def fingerprint(self) -> dict:
+        """What a derivation depends on (not the description or the file's location)."""
+        out = asdict(self)
+        for key in ("name", "description", "path", "outputs", "package", "quantities",
+                    "compiled", "figures", "example"):
+            out.pop(key)
+        return out
+
+
+PAPER = Scene(name="paper", description="everything, as committed in generated/ and tex/")
+# --- loading -----------------------------------------------------------------------------
+
+_KEYS = {"description", "quantities", "sides", "symbolic", "orientations", "series_orders",
+         "outputs", "package", "compiled", "figures", "example"}
+
+
+def available() -> dict[str, Path]:
+    return {p.stem: p for p in sorted(SCENES_DIR.glob("*.toml"))}
+
+
+def load(name_or_path: str) -> Scene:
+    """A scene by name (from derive/scenes/) or by path to a TOML file."""
+    path = Path(name_or_path)
+    if path.suffix != ".toml":
+        known = available()
+        if name_or_path not in known:
+            raise SceneError(f"unknown scene {name_or_path!r}; available scenes: "
+                             f"{', '.join(known)}")
+        path = known[name_or_path]
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise SceneError(f"{path}: no such scene file") from None
+    except tomllib.TOMLDecodeError as err:
+        raise SceneError(f"{path}: not valid TOML: {err}") from None
+    return parse(data, path)
+
+
+def _fail(path: Path, key: str, problem: str) -> SceneError:
+    return SceneError(f"{path}: key {key!r}: {problem}")
+
+
+def _list_of(path, data, key, kind, check=None, allow_paper=False, allow_all=False):
+    if key not in data:
+        return None
+    value = data[key]
+    if (allow_paper and value == "paper") or (allow_all and value == "all"):
+        return None
+    if not isinstance(value, list) or not all(isinstance(v, kind) and not isinstance(v, bool)
+                                              for v in value):
+        also = ' or "paper"' if allow_paper else (' or "all"' if allow_all else "")
+        raise _fail(path, key, f"must be a list of {kind.__name__}{also}; got {value!r}")
+    for v in value:
+        if check is not None:
+            problem = check(v)
+            if problem:
+                raise _fail(path, key, problem)
+    return tuple(sorted(set(value))) if kind is int else tuple(dict.fromkeys(value))
+
+
+def parse(data: dict, path: Path) -> Scene:
+    unknown = sorted(set(data) - _KEYS)
+    if unknown:
+        raise _fail(path, unknown[0], f"unknown key; allowed keys: {', '.join(sorted(_KEYS))}")
+    names = registry.declarations()
+    quantities = _list_of(path, data, "quantities", str, allow_all=True,
+                          check=lambda q: None if q in names else
+                          f"unknown quantity {q!r}; known: {', '.join(sorted(names))}")
+    if quantities is not None:
+        try:
+            registry.closure(quantities)
+        except (KeyError, ValueError) as err:
+            raise _fail(path, "quantities", str(err).strip("'\"")) from None
+    wanted = set(registry.closure(quantities)) if quantities is not None else set(names)
+    if data.get("compiled") is True:
+        compiled = tuple(q for q in sorted(wanted) if names[q].compiled)
+    elif data.get("compiled") is False:
+        compiled = ()
+    else:
+        compiled = _list_of(path, data, "compiled", str,
+                            check=lambda q: None if q in names else
+                            f"unknown quantity {q!r}; known: {', '.join(sorted(names))}") or ()
+    missing = [q for q in compiled if q not in wanted]
+    if missing:
+        raise _fail(path, "compiled", f"{missing[0]!r} is not among the scene's quantities")
+    sides_ = _list_of(path, data, "sides", int, allow_paper=True,
+                      check=lambda k: None if k >= 3 else f"n = {k} < 3: a polygon has n >= 3")
+    orders_ = _list_of(path, data, "series_orders", int, allow_paper=True,
+                       check=lambda k: None if k >= 1 else f"order {k} < 1")
+    orientations = _list_of(path, data, "orientations", str,
+                            check=lambda o: None if o in ORIENTATIONS else
+                            f"unknown orientation {o!r}; allowed: {', '.join(ORIENTATIONS)}")
+    outputs = _list_of(path, data, "outputs", str,
+                       check=lambda o: None if o in OUTPUTS else
+                       f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
+    figures = _list_of(path, data, "figures", str,
+                       check=lambda f: None if (REPO / f).is_file() else
+                       f"no figure {f!r} in the repository (draw it with `make figures`)") or ()
+    for key, kind in (("symbolic", bool), ("description", str), ("package", str),
+                      ("example", str)):
+        if key in data and not isinstance(data[key], kind):
+            raise _fail(path, key, f"must be a {kind.__name__}; got {data[key]!r}")
+    package = data.get("package", "vmelastic")
+    if not package.isidentifier() or keyword.iskeyword(package):
+        raise _fail(path, "package", f"{package!r} is not a valid Python package name")
+    if orientations is not None and not orientations:
+        raise _fail(path, "orientations", "must name at least one orientation")
+    return Scene(
+        name=path.stem, description=data.get("description", ""), quantities=quantities,
+        sides=sides_, symbolic=data.get("symbolic", True),
+        orientations=orientations if orientations is not None else ORIENTATIONS,
+        series_orders=orders_, outputs=outputs if outputs is not None else OUTPUTS,
+        package=package, compiled=compiled, figures=figures,
+        example=data.get("example", ""), path=str(path))
