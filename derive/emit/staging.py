@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import os
 import tempfile
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -25,10 +26,12 @@ MARKER = "written by `make derive`"
 
 def header_lines(template: str, sources: list[str]) -> list[str]:
     """Provenance, without timestamps (the outputs must be byte-for-byte reproducible)."""
+    derived = textwrap.wrap(f"Derived in: {', '.join(sorted(set(sources)))}", 92,
+                            subsequent_indent="  ", break_on_hyphens=False)
     return [
         f"This file was {MARKER} (python -m derive); do not edit it by hand.",
         f"Template: {template}",
-        f"Derived in: {', '.join(sorted(set(sources)))}",
+        *derived,
         f"SymPy {sympy.__version__}",
     ]
 

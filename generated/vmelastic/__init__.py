@@ -5,7 +5,9 @@ checked against a 50-digit mpmath evaluation; none imports SymPy.
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/init.py.jinja
-Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy, derive.physics.geometry, derive.physics.landau, derive.physics.minimisation, derive.physics.printed, derive.physics.transition
+Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
+  derive.physics.geometry, derive.physics.landau, derive.physics.minimisation,
+  derive.physics.printed, derive.physics.transition
 SymPy 1.14.0
 """
 

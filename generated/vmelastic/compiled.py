@@ -2,7 +2,8 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/numba/templates/compiled.py.jinja
-Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy, derive.physics.geometry, derive.physics.landau
+Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
+  derive.physics.geometry, derive.physics.landau
 SymPy 1.14.0
 
 Each public function takes float arrays (or scalars) that broadcast together, and returns
@@ -154,7 +155,7 @@ def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
         x1 = 10.392304845413264 * r - 1
         x2 = 2.2795070569547775 * r
         x3 = -s0 * x2
-        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -177,7 +178,11 @@ def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n3(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n3), compiled."""
+    """bulk_modulus, n3, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n3_loop(*flat, *outs)
@@ -211,7 +216,11 @@ def _bulk_modulus__n4_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n4(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n4), compiled."""
+    """bulk_modulus, n4, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n4_loop(*flat, *outs)
@@ -229,7 +238,7 @@ def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
         x1 = 7.2654252800536092 * r - 1
         x2 = 1.9059676387669346 * r
         x3 = -s0 * x2
-        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -252,7 +261,11 @@ def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n5(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n5), compiled."""
+    """bulk_modulus, n5, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n5_loop(*flat, *outs)
@@ -270,7 +283,7 @@ def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.9282032302755088 * r - 1
         x2 = 1.8612097182041991 * r
         x3 = -s0 * x2
-        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -293,7 +306,11 @@ def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n6(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n6), compiled."""
+    """bulk_modulus, n6, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n6_loop(*flat, *outs)
@@ -311,7 +328,7 @@ def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.7420446633054008 * r - 1
         x2 = 1.8360344037225176 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -334,7 +351,11 @@ def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n7(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n7), compiled."""
+    """bulk_modulus, n7, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n7_loop(*flat, *outs)
@@ -352,7 +373,7 @@ def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.6274169979695206 * r - 1
         x2 = 1.8203594422489093 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -375,7 +396,11 @@ def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n8(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n8), compiled."""
+    """bulk_modulus, n8, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n8_loop(*flat, *outs)
@@ -393,7 +418,7 @@ def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4983939246581262 * r - 1
         x2 = 1.8025529013954247 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -416,7 +441,11 @@ def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n10(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n10), compiled."""
+    """bulk_modulus, n10, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n10_loop(*flat, *outs)
@@ -434,7 +463,7 @@ def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4307806183469447 * r - 1
         x2 = 1.7931509443361071 * r
         x3 = -s0 * x2
-        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
         x5 = -x2 * x4
         x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
@@ -457,7 +486,11 @@ def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
 
 
 def bulk_modulus__n12(eps, s0, r):
-    """Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 (bulk_modulus, n12), compiled."""
+    """bulk_modulus, n12, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
+    a_cell = ell^2.
+
+    No domain checks: validate with vmelastic.bulk_modulus first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _bulk_modulus__n12_loop(*flat, *outs)
@@ -473,7 +506,11 @@ def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n3), compiled."""
+    """curved_critical_shape_index, order1_n3, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n3_loop(*flat, *outs)
@@ -489,7 +526,11 @@ def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n4), compiled."""
+    """curved_critical_shape_index, order1_n4, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n4_loop(*flat, *outs)
@@ -505,7 +546,11 @@ def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n5), compiled."""
+    """curved_critical_shape_index, order1_n5, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n5_loop(*flat, *outs)
@@ -521,7 +566,11 @@ def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n6), compiled."""
+    """curved_critical_shape_index, order1_n6, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n6_loop(*flat, *outs)
@@ -537,7 +586,11 @@ def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n7), compiled."""
+    """curved_critical_shape_index, order1_n7, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n7_loop(*flat, *outs)
@@ -553,7 +606,11 @@ def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order1_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order1_n8), compiled."""
+    """curved_critical_shape_index, order1_n8, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order1_n8_loop(*flat, *outs)
@@ -569,7 +626,11 @@ def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n3), compiled."""
+    """curved_critical_shape_index, order2_n3, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n3_loop(*flat, *outs)
@@ -585,7 +646,11 @@ def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n4), compiled."""
+    """curved_critical_shape_index, order2_n4, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n4_loop(*flat, *outs)
@@ -603,7 +668,11 @@ def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n5), compiled."""
+    """curved_critical_shape_index, order2_n5, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n5_loop(*flat, *outs)
@@ -619,7 +688,11 @@ def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n6), compiled."""
+    """curved_critical_shape_index, order2_n6, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n6_loop(*flat, *outs)
@@ -637,7 +710,11 @@ def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n7), compiled."""
+    """curved_critical_shape_index, order2_n7, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n7_loop(*flat, *outs)
@@ -655,7 +732,11 @@ def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order2_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order2_n8), compiled."""
+    """curved_critical_shape_index, order2_n8, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order2_n8_loop(*flat, *outs)
@@ -673,7 +754,11 @@ def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n3), compiled."""
+    """curved_critical_shape_index, order3_n3, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n3_loop(*flat, *outs)
@@ -689,7 +774,11 @@ def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n4), compiled."""
+    """curved_critical_shape_index, order3_n4, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n4_loop(*flat, *outs)
@@ -710,7 +799,11 @@ def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n5), compiled."""
+    """curved_critical_shape_index, order3_n5, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n5_loop(*flat, *outs)
@@ -728,7 +821,11 @@ def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n6), compiled."""
+    """curved_critical_shape_index, order3_n6, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n6_loop(*flat, *outs)
@@ -749,7 +846,11 @@ def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n7), compiled."""
+    """curved_critical_shape_index, order3_n7, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n7_loop(*flat, *outs)
@@ -770,7 +871,11 @@ def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order3_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order3_n8), compiled."""
+    """curved_critical_shape_index, order3_n8, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order3_n8_loop(*flat, *outs)
@@ -792,7 +897,11 @@ def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n3(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n3), compiled."""
+    """curved_critical_shape_index, order4_n3, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n3_loop(*flat, *outs)
@@ -814,7 +923,11 @@ def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n4(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n4), compiled."""
+    """curved_critical_shape_index, order4_n4, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n4_loop(*flat, *outs)
@@ -836,7 +949,11 @@ def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n5(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n5), compiled."""
+    """curved_critical_shape_index, order4_n5, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n5_loop(*flat, *outs)
@@ -858,7 +975,11 @@ def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n6(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n6), compiled."""
+    """curved_critical_shape_index, order4_n6, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n6_loop(*flat, *outs)
@@ -880,7 +1001,11 @@ def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n7(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n7), compiled."""
+    """curved_critical_shape_index, order4_n7, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n7_loop(*flat, *outs)
@@ -902,7 +1027,11 @@ def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
 
 
 def curved_critical_shape_index__order4_n8(kappa):
-    """Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1 (curved_critical_shape_index, order4_n8), compiled."""
+    """curved_critical_shape_index, order4_n8, compiled: critical shape index shifted by
+    curvature, s0*(n) (1 + eps_R), ell = 1.
+
+    No domain checks: validate with vmelastic.curved_critical_shape_index first.
+    """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _curved_critical_shape_index__order4_n8_loop(*flat, *outs)
@@ -943,7 +1072,11 @@ def _energy__n3_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n3(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n3), compiled."""
+    """energy, n3, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n3_loop(*flat, *outs)
@@ -961,6 +1094,8 @@ def _energy__n3_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
+        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
         out0[i] = (1 / 2) * r * (
             1.5196713713031851
             * ell
@@ -985,7 +1120,11 @@ def _energy__n3_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n3_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n3_phidefault), compiled."""
+    """energy, n3_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n3_phidefault_loop(*flat, *outs)
@@ -1018,7 +1157,11 @@ def _energy__n4_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n4(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n4), compiled."""
+    """energy, n4, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n4_loop(*flat, *outs)
@@ -1041,7 +1184,11 @@ def _energy__n4_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n4_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n4_phidefault), compiled."""
+    """energy, n4_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n4_phidefault_loop(*flat, *outs)
@@ -1090,7 +1237,11 @@ def _energy__n5_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n5(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n5), compiled."""
+    """energy, n5, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n5_loop(*flat, *outs)
@@ -1108,6 +1259,10 @@ def _energy__n5_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
+        # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+        # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+        # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+        # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
         out0[i] = (1 / 2) * r * (
             0.76238705550677388
             * ell
@@ -1144,7 +1299,11 @@ def _energy__n5_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n5_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n5_phidefault), compiled."""
+    """energy, n5_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n5_phidefault_loop(*flat, *outs)
@@ -1185,7 +1344,11 @@ def _energy__n6_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n6(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n6), compiled."""
+    """energy, n6, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n6_loop(*flat, *outs)
@@ -1203,6 +1366,8 @@ def _energy__n6_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
+        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
         out0[i] = (1 / 2) * r * (
             0.62040323940139974
             * ell
@@ -1225,7 +1390,11 @@ def _energy__n6_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n6_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n6_phidefault), compiled."""
+    """energy, n6_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n6_phidefault_loop(*flat, *outs)
@@ -1282,7 +1451,11 @@ def _energy__n7_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n7(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n7), compiled."""
+    """energy, n7, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n7_loop(*flat, *outs)
@@ -1300,6 +1473,12 @@ def _energy__n7_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
         ell = ell_in[i]
         x0 = eps + 1
         x1 = np.tan(theta)
+        # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+        # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+        # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+        # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+        # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+        # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
         out0[i] = (1 / 2) * r * (
             0.52458125820643353
             * ell
@@ -1348,7 +1527,11 @@ def _energy__n7_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n7_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n7_phidefault), compiled."""
+    """energy, n7_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n7_phidefault_loop(*flat, *outs)
@@ -1388,7 +1571,11 @@ def _energy__n8_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
 
 
 def energy__n8(eps, theta, s0, r, ell, phi):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n8), compiled."""
+    """energy, n8, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
+    s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n8_loop(*flat, *outs)
@@ -1421,7 +1608,11 @@ def _energy__n8_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
 
 
 def energy__n8_phidefault(eps, theta, s0, r, ell):
-    """Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell) (energy, n8_phidefault), compiled."""
+    """energy, n8_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
+    E(eps, theta; s0, r, ell).
+
+    No domain checks: validate with vmelastic.energy first.
+    """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _energy__n8_phidefault_loop(*flat, *outs)
@@ -1440,7 +1631,7 @@ def _landau_alpha__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 10.392304845413264 * r - 1
         x2 = 2.2795070569547775 * r
         x3 = -s0 * x2
-        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1464,7 +1655,10 @@ def _landau_alpha__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n3(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n3), compiled."""
+    """landau_alpha, n3, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n3_loop(*flat, *outs)
@@ -1482,7 +1676,7 @@ def _landau_alpha__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 10.392304845413264 * r - 1
         x2 = 2.2795070569547775 * r
         x3 = -s0 * x2
-        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1506,7 +1700,11 @@ def _landau_alpha__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n3_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n3_phidefault), compiled."""
+    """landau_alpha, n3_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n3_phidefault_loop(*flat, *outs)
@@ -1545,7 +1743,10 @@ def _landau_alpha__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n4(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n4), compiled."""
+    """landau_alpha, n4, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n4_loop(*flat, *outs)
@@ -1583,7 +1784,11 @@ def _landau_alpha__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n4_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n4_phidefault), compiled."""
+    """landau_alpha, n4_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n4_phidefault_loop(*flat, *outs)
@@ -1602,7 +1807,7 @@ def _landau_alpha__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 7.2654252800536092 * r - 1
         x2 = 1.9059676387669346 * r
         x3 = -s0 * x2
-        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1626,7 +1831,10 @@ def _landau_alpha__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n5(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n5), compiled."""
+    """landau_alpha, n5, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n5_loop(*flat, *outs)
@@ -1644,7 +1852,7 @@ def _landau_alpha__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 7.2654252800536092 * r - 1
         x2 = 1.9059676387669346 * r
         x3 = -s0 * x2
-        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1668,7 +1876,11 @@ def _landau_alpha__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n5_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n5_phidefault), compiled."""
+    """landau_alpha, n5_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n5_phidefault_loop(*flat, *outs)
@@ -1687,7 +1899,7 @@ def _landau_alpha__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.9282032302755088 * r - 1
         x2 = 1.8612097182041991 * r
         x3 = -s0 * x2
-        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1711,7 +1923,10 @@ def _landau_alpha__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n6(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n6), compiled."""
+    """landau_alpha, n6, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n6_loop(*flat, *outs)
@@ -1729,7 +1944,7 @@ def _landau_alpha__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.9282032302755088 * r - 1
         x2 = 1.8612097182041991 * r
         x3 = -s0 * x2
-        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1753,7 +1968,11 @@ def _landau_alpha__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n6_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n6_phidefault), compiled."""
+    """landau_alpha, n6_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n6_phidefault_loop(*flat, *outs)
@@ -1772,7 +1991,7 @@ def _landau_alpha__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.7420446633054008 * r - 1
         x2 = 1.8360344037225176 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1796,7 +2015,10 @@ def _landau_alpha__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n7(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n7), compiled."""
+    """landau_alpha, n7, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n7_loop(*flat, *outs)
@@ -1814,7 +2036,7 @@ def _landau_alpha__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.7420446633054008 * r - 1
         x2 = 1.8360344037225176 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1838,7 +2060,11 @@ def _landau_alpha__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n7_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n7_phidefault), compiled."""
+    """landau_alpha, n7_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n7_phidefault_loop(*flat, *outs)
@@ -1857,7 +2083,7 @@ def _landau_alpha__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.6274169979695206 * r - 1
         x2 = 1.8203594422489093 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1881,7 +2107,10 @@ def _landau_alpha__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n8(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n8), compiled."""
+    """landau_alpha, n8, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n8_loop(*flat, *outs)
@@ -1899,7 +2128,7 @@ def _landau_alpha__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.6274169979695206 * r - 1
         x2 = 1.8203594422489093 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1923,7 +2152,11 @@ def _landau_alpha__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n8_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n8_phidefault), compiled."""
+    """landau_alpha, n8_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n8_phidefault_loop(*flat, *outs)
@@ -1942,7 +2175,7 @@ def _landau_alpha__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.4983939246581262 * r - 1
         x2 = 1.8025529013954247 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -1966,7 +2199,10 @@ def _landau_alpha__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n10(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n10), compiled."""
+    """landau_alpha, n10, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n10_loop(*flat, *outs)
@@ -1984,7 +2220,7 @@ def _landau_alpha__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4983939246581262 * r - 1
         x2 = 1.8025529013954247 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -2008,7 +2244,11 @@ def _landau_alpha__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n10_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n10_phidefault), compiled."""
+    """landau_alpha, n10_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n10_phidefault_loop(*flat, *outs)
@@ -2027,7 +2267,7 @@ def _landau_alpha__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.4307806183469447 * r - 1
         x2 = 1.7931509443361071 * r
         x3 = -s0 * x2
-        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -2051,7 +2291,10 @@ def _landau_alpha__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_alpha__n12(eps, s0, r, phi):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n12), compiled."""
+    """landau_alpha, n12, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n12_loop(*flat, *outs)
@@ -2069,7 +2312,7 @@ def _landau_alpha__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4307806183469447 * r - 1
         x2 = 1.7931509443361071 * r
         x3 = -s0 * x2
-        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
         x5 = -x2 * x4
         x6 = _cubic_root(x1, x3, x5, True)
@@ -2093,7 +2336,11 @@ def _landau_alpha__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_alpha__n12_phidefault(eps, s0, r):
-    """Landau coefficient alpha (theta^2 term alpha/2 theta^2) (landau_alpha, n12_phidefault), compiled."""
+    """landau_alpha, n12_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_alpha__n12_phidefault_loop(*flat, *outs)
@@ -2112,7 +2359,7 @@ def _landau_beta__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 10.392304845413264 * r - 1
         x2 = 2.2795070569547775 * r
         x3 = -s0 * x2
-        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2142,7 +2389,10 @@ def _landau_beta__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n3(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n3), compiled."""
+    """landau_beta, n3, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n3_loop(*flat, *outs)
@@ -2160,7 +2410,7 @@ def _landau_beta__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 10.392304845413264 * r - 1
         x2 = 2.2795070569547775 * r
         x3 = -s0 * x2
-        # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
         x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2190,7 +2440,11 @@ def _landau_beta__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n3_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n3_phidefault), compiled."""
+    """landau_beta, n3_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n3_phidefault_loop(*flat, *outs)
@@ -2235,7 +2489,10 @@ def _landau_beta__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n4(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n4), compiled."""
+    """landau_beta, n4, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n4_loop(*flat, *outs)
@@ -2279,7 +2536,11 @@ def _landau_beta__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n4_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n4_phidefault), compiled."""
+    """landau_beta, n4_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n4_phidefault_loop(*flat, *outs)
@@ -2298,7 +2559,7 @@ def _landau_beta__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 7.2654252800536092 * r - 1
         x2 = 1.9059676387669346 * r
         x3 = -s0 * x2
-        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2328,7 +2589,10 @@ def _landau_beta__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n5(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n5), compiled."""
+    """landau_beta, n5, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n5_loop(*flat, *outs)
@@ -2346,7 +2610,7 @@ def _landau_beta__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 7.2654252800536092 * r - 1
         x2 = 1.9059676387669346 * r
         x3 = -s0 * x2
-        # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
         x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2376,7 +2640,11 @@ def _landau_beta__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n5_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n5_phidefault), compiled."""
+    """landau_beta, n5_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n5_phidefault_loop(*flat, *outs)
@@ -2395,7 +2663,7 @@ def _landau_beta__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.9282032302755088 * r - 1
         x2 = 1.8612097182041991 * r
         x3 = -s0 * x2
-        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2425,7 +2693,10 @@ def _landau_beta__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n6(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n6), compiled."""
+    """landau_beta, n6, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n6_loop(*flat, *outs)
@@ -2443,7 +2714,7 @@ def _landau_beta__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.9282032302755088 * r - 1
         x2 = 1.8612097182041991 * r
         x3 = -s0 * x2
-        # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
         x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2473,7 +2744,11 @@ def _landau_beta__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n6_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n6_phidefault), compiled."""
+    """landau_beta, n6_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n6_phidefault_loop(*flat, *outs)
@@ -2492,7 +2767,7 @@ def _landau_beta__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.7420446633054008 * r - 1
         x2 = 1.8360344037225176 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2522,7 +2797,10 @@ def _landau_beta__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n7(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n7), compiled."""
+    """landau_beta, n7, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n7_loop(*flat, *outs)
@@ -2540,7 +2818,7 @@ def _landau_beta__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.7420446633054008 * r - 1
         x2 = 1.8360344037225176 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
         x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2570,7 +2848,11 @@ def _landau_beta__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n7_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n7_phidefault), compiled."""
+    """landau_beta, n7_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n7_phidefault_loop(*flat, *outs)
@@ -2589,7 +2871,7 @@ def _landau_beta__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.6274169979695206 * r - 1
         x2 = 1.8203594422489093 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2617,7 +2899,10 @@ def _landau_beta__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n8(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n8), compiled."""
+    """landau_beta, n8, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n8_loop(*flat, *outs)
@@ -2635,7 +2920,7 @@ def _landau_beta__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.6274169979695206 * r - 1
         x2 = 1.8203594422489093 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
         x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2665,7 +2950,11 @@ def _landau_beta__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n8_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n8_phidefault), compiled."""
+    """landau_beta, n8_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n8_phidefault_loop(*flat, *outs)
@@ -2684,7 +2973,7 @@ def _landau_beta__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.4983939246581262 * r - 1
         x2 = 1.8025529013954247 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2714,7 +3003,10 @@ def _landau_beta__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n10(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n10), compiled."""
+    """landau_beta, n10, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n10_loop(*flat, *outs)
@@ -2732,7 +3024,7 @@ def _landau_beta__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4983939246581262 * r - 1
         x2 = 1.8025529013954247 * r
         x3 = -s0 * x2
-        # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
         x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2762,7 +3054,11 @@ def _landau_beta__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n10_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n10_phidefault), compiled."""
+    """landau_beta, n10_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n10_phidefault_loop(*flat, *outs)
@@ -2781,7 +3077,7 @@ def _landau_beta__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
         x1 = 6.4307806183469447 * r - 1
         x2 = 1.7931509443361071 * r
         x3 = -s0 * x2
-        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2811,7 +3107,10 @@ def _landau_beta__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
 
 
 def landau_beta__n12(eps, s0, r, phi):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n12), compiled."""
+    """landau_beta, n12, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n12_loop(*flat, *outs)
@@ -2829,7 +3128,7 @@ def _landau_beta__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
         x1 = 6.4307806183469447 * r - 1
         x2 = 1.7931509443361071 * r
         x3 = -s0 * x2
-        # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
         x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
         x5 = -x2 * x4
         x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
@@ -2859,7 +3158,11 @@ def _landau_beta__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
 
 
 def landau_beta__n12_phidefault(eps, s0, r):
-    """Landau coefficient beta (theta^4 term beta/4 theta^4) (landau_beta, n12_phidefault), compiled."""
+    """landau_beta, n12_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     _landau_beta__n12_phidefault_loop(*flat, *outs)
@@ -2932,7 +3235,11 @@ def _perimeter_with_derivatives__n3_loop(
 
 
 def perimeter_with_derivatives__n3(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3), compiled."""
+    """perimeter_with_derivatives, n3, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n3_loop(*flat, *outs)
@@ -2949,13 +3256,13 @@ def _perimeter_with_derivatives__n3_phidefault_loop(
         theta = theta_in[i]
         ell = ell_in[i]
         x0 = np.tan(theta)
-        # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back
+        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
         x1 = math.sqrt(
             (1) * (1)
             + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
             * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
         )
-        # hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
         x2 = math.sqrt(
             (1) * (1)
             + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
@@ -2966,12 +3273,12 @@ def _perimeter_with_derivatives__n3_phidefault_loop(
         x5 = x0**2
         x6 = x5 + 1
         x7 = (1 / 2) * x0
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
         x9 = x8**2 + 1 / 4
         x10 = math.sqrt((1 / 2) * (1 / 2) + (x8) * (x8))
         x11 = 0.10825317547305482 * x0
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
         x13 = x12**2 + 1 / 4
         x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
@@ -2993,7 +3300,11 @@ def _perimeter_with_derivatives__n3_phidefault_loop(
 
 
 def perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n3_phidefault), compiled."""
+    """perimeter_with_derivatives, n3_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n3_phidefault_loop(*flat, *outs)
@@ -3054,7 +3365,11 @@ def _perimeter_with_derivatives__n4_loop(
 
 
 def perimeter_with_derivatives__n4(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4), compiled."""
+    """perimeter_with_derivatives, n4, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n4_loop(*flat, *outs)
@@ -3083,7 +3398,11 @@ def _perimeter_with_derivatives__n4_phidefault_loop(
 
 
 def perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n4_phidefault), compiled."""
+    """perimeter_with_derivatives, n4_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n4_phidefault_loop(*flat, *outs)
@@ -3178,7 +3497,11 @@ def _perimeter_with_derivatives__n5_loop(
 
 
 def perimeter_with_derivatives__n5(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5), compiled."""
+    """perimeter_with_derivatives, n5, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n5_loop(*flat, *outs)
@@ -3195,25 +3518,25 @@ def _perimeter_with_derivatives__n5_phidefault_loop(
         theta = theta_in[i]
         ell = ell_in[i]
         x0 = np.tan(theta)
-        # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back
+        # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
         x1 = math.sqrt(
             (1) * (1)
             + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
             * ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
         )
-        # hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back
+        # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
         x2 = math.sqrt(
             (1) * (1)
             + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
             * ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
         )
-        # hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back
+        # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
         x3 = math.sqrt(
             (1) * (1)
             + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
             * ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
         )
-        # hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+        # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
         x4 = math.sqrt(
             (1) * (1)
             + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
@@ -3224,30 +3547,31 @@ def _perimeter_with_derivatives__n5_phidefault_loop(
         x7 = x0**2
         x8 = x7 + 1
         x9 = 0.80901699437494745 * x0
-        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
         x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
-        # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+        # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
         x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
         x12 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x10) * (x10))
         x13 = 0.47552825814757677 * x0
-        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
         x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
-        # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+        # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
         x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
         x16 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x14) * (x14))
         x17 = 0.30901699437494745 * x0
-        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
         x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
-        # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+        # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
         x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
         x20 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x18) * (x18))
         x21 = 0.29389262614623657 * x0
-        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
         x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
-        # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+        # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
         x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
         x24 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x22) * (x22))
-        # hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back
+        # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+        # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
         x25 = x8 * (
             1 / np.sqrt(x8)
             + 0.095491502812526288
@@ -3298,7 +3622,11 @@ def _perimeter_with_derivatives__n5_phidefault_loop(
 
 
 def perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n5_phidefault), compiled."""
+    """perimeter_with_derivatives, n5_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n5_phidefault_loop(*flat, *outs)
@@ -3384,7 +3712,11 @@ def _perimeter_with_derivatives__n6_loop(
 
 
 def perimeter_with_derivatives__n6(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6), compiled."""
+    """perimeter_with_derivatives, n6, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n6_loop(*flat, *outs)
@@ -3401,7 +3733,8 @@ def _perimeter_with_derivatives__n6_phidefault_loop(
         theta = theta_in[i]
         ell = ell_in[i]
         x0 = np.tan(theta)
-        # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
         x1 = math.sqrt(
             (1) * (1)
             + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
@@ -3416,13 +3749,13 @@ def _perimeter_with_derivatives__n6_phidefault_loop(
         x4 = x0**2
         x5 = x4 + 1
         x6 = (1 / 2) * x0
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
         x8 = x7**2 + 1 / 4
         x9 = math.sqrt((1 / 2) * (1 / 2) + (x7) * (x7))
         x10 = 0.10825317547305482 * x0
         x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
         x13 = x12**2 + 1 / 4
         x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
@@ -3455,7 +3788,11 @@ def _perimeter_with_derivatives__n6_phidefault_loop(
 
 
 def perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n6_phidefault), compiled."""
+    """perimeter_with_derivatives, n6_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n6_phidefault_loop(*flat, *outs)
@@ -3576,7 +3913,11 @@ def _perimeter_with_derivatives__n7_loop(
 
 
 def perimeter_with_derivatives__n7(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7), compiled."""
+    """perimeter_with_derivatives, n7, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n7_loop(*flat, *outs)
@@ -3593,7 +3934,11 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
         theta = theta_in[i]
         ell = ell_in[i]
         x0 = np.tan(theta)
-        # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+        # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+        # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+        # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+        # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+        # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
         x1 = (
             0.22252093395631439
             * math.sqrt(
@@ -3631,42 +3976,44 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
         x4 = x0**2
         x5 = x4 + 1
         x6 = 0.90096886790241915 * x0
-        # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
         x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
-        # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+        # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
         x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
         x9 = math.sqrt((x7) * (x7) + (0.90096886790241915) * (0.90096886790241915))
         x10 = 0.3909157412340149 * x0
         x11 = 0.22252093395631439 * x0
-        # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
         x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
-        # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+        # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
         x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
         x14 = math.sqrt((x12) * (x12) + (0.22252093395631439) * (0.22252093395631439))
         x15 = 0.21694186955877906 * x0
-        # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
         x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
-        # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+        # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
         x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
         x18 = math.sqrt((x16) * (x16) + (0.90096886790241915) * (0.90096886790241915))
-        # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
         x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
-        # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+        # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
         x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
         x21 = math.sqrt((x19) * (x19) + (0.22252093395631439) * (0.22252093395631439))
         x22 = 0.62348980185873348 * x0
-        # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
         x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
-        # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+        # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
         x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
         x25 = math.sqrt((x23) * (x23) + (0.62348980185873348) * (0.62348980185873348))
         x26 = 0.48746395609091181 * x0
-        # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
         x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
-        # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+        # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
         x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
         x29 = math.sqrt((x27) * (x27) + (0.62348980185873348) * (0.62348980185873348))
-        # hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back
+        # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+        # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+        # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
         x30 = x5 * (
             0.8117449009293668
             * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
@@ -3689,6 +4036,7 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
             / (np.sqrt(x13) * (x14 + 1))
         )
         x31 = x0 * x30
+        # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
         out0[i] = x3 * (
             x1
             + math.sqrt((1) * (1) + (x0) * (x0))
@@ -3699,6 +4047,7 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
                 * ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)
             )
         )
+        # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
         out1[i] = (
             0.670964613180417
             * ell
@@ -3731,7 +4080,11 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
 
 
 def perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n7_phidefault), compiled."""
+    """perimeter_with_derivatives, n7_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n7_phidefault_loop(*flat, *outs)
@@ -3826,7 +4179,11 @@ def _perimeter_with_derivatives__n8_loop(
 
 
 def perimeter_with_derivatives__n8(eps, theta, ell, phi):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8), compiled."""
+    """perimeter_with_derivatives, n8, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
+    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n8_loop(*flat, *outs)
@@ -3850,13 +4207,13 @@ def _perimeter_with_derivatives__n8_phidefault_loop(
         x5 = x4 + 2
         x6 = x4 + 1
         x7 = 0.70710678118654757 * x0
-        # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
         x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
         x9 = x8**2 + 1 / 2
         x10 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x8) * (x8))
         x11 = (1 / 4) * x0
         x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
-        # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
         x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
         x14 = x13**2 + 1 / 2
         x15 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x13) * (x13))
@@ -3877,6 +4234,7 @@ def _perimeter_with_derivatives__n8_phidefault_loop(
             + 1.4142135623730951 * math.sqrt((1) * (1) + (x0 + 1) * (x0 + 1))
             + 2
         )
+        # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
         out1[i] = (
             0.64359425290558259
             * ell
@@ -3906,7 +4264,11 @@ def _perimeter_with_derivatives__n8_phidefault_loop(
 
 
 def perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
-    """p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple (perimeter_with_derivatives, n8_phidefault), compiled."""
+    """perimeter_with_derivatives, n8_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
+    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+
+    No domain checks: validate with vmelastic.perimeter_with_derivatives first.
+    """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
     _perimeter_with_derivatives__n8_phidefault_loop(*flat, *outs)

@@ -90,7 +90,8 @@ def area_element(x, y, curvature, *, order=1):
     if order == 4:
         return _rt.finish(_area_element__order4(x, y, curvature), x, y, curvature)
     raise ValueError(
-        f"area_element: no closed form emitted for order = {order!r}; emitted: order=1; order=2; order=3; order=4"
+        f"area_element: no closed form emitted for order = {order!r}; emitted: "
+        f"order=1; order=2; order=3; order=4"
     )
 
 
@@ -296,7 +297,8 @@ def _polygon_moment__m4(radius, n):
 
 
 def curved_area_ratio(kappa, *, n=5, order=1):
-    r"""Area of the straight-edged n-gon in normal coordinates over its flat area, series in kappa = K_G R^2.
+    r"""Area of the straight-edged n-gon in normal coordinates over its flat area, series in
+    kappa = K_G R^2.
 
     .. math::
 
@@ -308,7 +310,8 @@ def curved_area_ratio(kappa, *, n=5, order=1):
     Parameters
     ----------
     kappa : float or array_like
-        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
+        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
+        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
@@ -438,7 +441,13 @@ def curved_area_ratio(kappa, *, n=5, order=1):
     if order == 4:
         return _rt.finish(_curved_area_ratio__order4(kappa, n), kappa)
     raise ValueError(
-        f"curved_area_ratio: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
+        f"curved_area_ratio: no closed form emitted for n = {n!r}, order = "
+        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
+        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
     )
 
 
@@ -684,7 +693,8 @@ def induced_strain(kappa, *, n=5, order=1):
     Parameters
     ----------
     kappa : float or array_like
-        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
+        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
+        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
@@ -815,7 +825,13 @@ def induced_strain(kappa, *, n=5, order=1):
     if order == 4:
         return _rt.finish(_induced_strain__order4(kappa, n), kappa)
     raise ValueError(
-        f"induced_strain: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
+        f"induced_strain: no closed form emitted for n = {n!r}, order = {order!r};"
+        f" emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, "
+        f"n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; "
+        f"order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; "
+        f"order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; "
+        f"order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; "
+        f"order=4, n=6; order=4, n=7; order=4, n=8"
     )
 
 
@@ -1071,7 +1087,8 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
     Parameters
     ----------
     kappa : float or array_like
-        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
+        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
+        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
@@ -1200,7 +1217,13 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
     if order == 4:
         return _rt.finish(_curved_critical_shape_index__order4(kappa, n), kappa)
     raise ValueError(
-        f"curved_critical_shape_index: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
+        f"curved_critical_shape_index: no closed form emitted for n = {n!r}, order"
+        f" = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, "
+        f"n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
     )
 
 
@@ -1466,7 +1489,8 @@ def _curved_critical_shape_index__order4_n8(kappa):
 
 
 def geodesic_area_ratio(kappa, *, n=5, order=None):
-    r"""Area of the regular geodesic n-gon over the flat one at equal circumradius, kappa = K_G R^2: exact, or its series.
+    r"""Area of the regular geodesic n-gon over the flat one at equal circumradius, kappa = K_G
+    R^2: exact, or its series.
 
     .. math::
 
@@ -1485,7 +1509,8 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     Parameters
     ----------
     kappa : float or array_like
-        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
+        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
+        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
@@ -1643,7 +1668,15 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     if order == 4:
         return _rt.finish(_geodesic_area_ratio__order4(kappa, n), kappa)
     raise ValueError(
-        f"geodesic_area_ratio: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
+        f"geodesic_area_ratio: no closed form emitted for n = {n!r}, order = "
+        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
+        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; "
+        f"order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; "
+        f"order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
     )
 
 
@@ -2103,7 +2136,8 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     Parameters
     ----------
     curvature_area : float or array_like
-        Gaussian curvature times the cell area; a regular geodesic polygon of that area exists for -(n-2) pi < K_G A < 2 pi.
+        Gaussian curvature times the cell area; a regular geodesic polygon of that area
+        exists for -(n-2) pi < K_G A < 2 pi.
         Domain: (-pi = -3.1415926535897931, 2*pi = 6.2831853071795862).
     n : int, default 5
         number of sides of the regular polygon.
@@ -2263,7 +2297,15 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     if order == 4:
         return _rt.finish(_geodesic_shape_index__order4(curvature_area, n), curvature_area)
     raise ValueError(
-        f"geodesic_shape_index: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
+        f"geodesic_shape_index: no closed form emitted for n = {n!r}, order = "
+        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
+        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; "
+        f"order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; "
+        f"order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
     )
 
 
@@ -2433,7 +2475,7 @@ def _geodesic_shape_index__order1(curvature_area, n):
 
 def _geodesic_shape_index__order1_n3(curvature_area):
     # geodesic_shape_index, fixed: order = 1, n = 3; 2 operations, 0 intermediates
-    # hi + lo: 4.5590141139095552840 = 4.559014113909555 + 2.62e-16, the rounding added back
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
     return (-0.65803700647624619 * curvature_area + 4.559014113909555) + 2.6242282493491248e-16
 
 
@@ -2444,25 +2486,25 @@ def _geodesic_shape_index__order1_n4(curvature_area):
 
 def _geodesic_shape_index__order1_n5(curvature_area):
     # geodesic_shape_index, fixed: order = 1, n = 5; 2 operations, 0 intermediates
-    # hi + lo: 3.8119352775338693725 = 3.8119352775338693 + 7.96e-17, the rounding added back
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
     return (-0.24656418216394185 * curvature_area + 3.8119352775338693) + 7.9582328310481897e-17
 
 
 def _geodesic_shape_index__order1_n6(curvature_area):
     # geodesic_shape_index, fixed: order = 1, n = 6; 2 operations, 0 intermediates
-    # hi + lo: 3.7224194364083983958 = 3.7224194364083982 + 1.66e-16, the rounding added back
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
     return (-0.20894415341013314 * curvature_area + 3.7224194364083982) + 1.6572202617912562e-16
 
 
 def _geodesic_shape_index__order1_n7(curvature_area):
     # geodesic_shape_index, fixed: order = 1, n = 7; 2 operations, 0 intermediates
-    # hi + lo: 3.6720688074450350693 = 3.6720688074450352 - 9.64e-17, the rounding added back
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
     return (-0.18879323824963232 * curvature_area + 3.6720688074450352) - 9.6356182788849407e-17
 
 
 def _geodesic_shape_index__order1_n8(curvature_area):
     # geodesic_shape_index, fixed: order = 1, n = 8; 2 operations, 0 intermediates
-    # hi + lo: 3.6407188844978187304 = 3.6407188844978187 + 6.67e-17, the rounding added back
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
     return (-0.17660726258834192 * curvature_area + 3.6407188844978187) + 6.6731278765260039e-17
 
 
@@ -2494,7 +2536,7 @@ def _geodesic_shape_index__order2(curvature_area, n):
 
 def _geodesic_shape_index__order2_n3(curvature_area):
     # geodesic_shape_index, fixed: order = 2, n = 3; 5 operations, 0 intermediates
-    # hi + lo: 4.5590141139095552840 = 4.559014113909555 + 2.62e-16, the rounding added back
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
     return (
         0.12980526296548039 * curvature_area**2
         - 0.65803700647624619 * curvature_area
@@ -2509,7 +2551,7 @@ def _geodesic_shape_index__order2_n4(curvature_area):
 
 def _geodesic_shape_index__order2_n5(curvature_area):
     # geodesic_shape_index, fixed: order = 2, n = 5; 5 operations, 0 intermediates
-    # hi + lo: 3.8119352775338693725 = 3.8119352775338693 + 7.96e-17, the rounding added back
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
     return (
         0.01188673029347323 * curvature_area**2
         - 0.24656418216394185 * curvature_area
@@ -2519,7 +2561,7 @@ def _geodesic_shape_index__order2_n5(curvature_area):
 
 def _geodesic_shape_index__order2_n6(curvature_area):
     # geodesic_shape_index, fixed: order = 2, n = 6; 5 operations, 0 intermediates
-    # hi + lo: 3.7224194364083983958 = 3.7224194364083982 + 1.66e-16, the rounding added back
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
     return (
         0.0058162803693881226 * curvature_area**2
         - 0.20894415341013314 * curvature_area
@@ -2529,7 +2571,7 @@ def _geodesic_shape_index__order2_n6(curvature_area):
 
 def _geodesic_shape_index__order2_n7(curvature_area):
     # geodesic_shape_index, fixed: order = 2, n = 7; 5 operations, 0 intermediates
-    # hi + lo: 3.6720688074450350693 = 3.6720688074450352 - 9.64e-17, the rounding added back
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
     return (
         0.0029366325801967567 * curvature_area**2
         - 0.18879323824963232 * curvature_area
@@ -2539,7 +2581,7 @@ def _geodesic_shape_index__order2_n7(curvature_area):
 
 def _geodesic_shape_index__order2_n8(curvature_area):
     # geodesic_shape_index, fixed: order = 2, n = 8; 5 operations, 0 intermediates
-    # hi + lo: 3.6407188844978187304 = 3.6407188844978187 + 6.67e-17, the rounding added back
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
     return (
         0.0013245750089400366 * curvature_area**2
         - 0.17660726258834192 * curvature_area
@@ -2592,7 +2634,7 @@ def _geodesic_shape_index__order3(curvature_area, n):
 
 def _geodesic_shape_index__order3_n3(curvature_area):
     # geodesic_shape_index, fixed: order = 3, n = 3; 8 operations, 0 intermediates
-    # hi + lo: 4.5590141139095552840 = 4.559014113909555 + 2.62e-16, the rounding added back
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
     return (
         -0.030646013584238761 * curvature_area**3
         + 0.12980526296548039 * curvature_area**2
@@ -2610,7 +2652,7 @@ def _geodesic_shape_index__order3_n4(curvature_area):
 
 def _geodesic_shape_index__order3_n5(curvature_area):
     # geodesic_shape_index, fixed: order = 3, n = 5; 8 operations, 0 intermediates
-    # hi + lo: 3.8119352775338693725 = 3.8119352775338693 + 7.96e-17, the rounding added back
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
     return (
         -0.0012132951551967596 * curvature_area**3
         + 0.01188673029347323 * curvature_area**2
@@ -2621,7 +2663,7 @@ def _geodesic_shape_index__order3_n5(curvature_area):
 
 def _geodesic_shape_index__order3_n6(curvature_area):
     # geodesic_shape_index, fixed: order = 3, n = 6; 8 operations, 0 intermediates
-    # hi + lo: 3.7224194364083983958 = 3.7224194364083982 + 1.66e-16, the rounding added back
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
     return (
         -0.00060334993278507128 * curvature_area**3
         + 0.0058162803693881226 * curvature_area**2
@@ -2632,7 +2674,7 @@ def _geodesic_shape_index__order3_n6(curvature_area):
 
 def _geodesic_shape_index__order3_n7(curvature_area):
     # geodesic_shape_index, fixed: order = 3, n = 7; 8 operations, 0 intermediates
-    # hi + lo: 3.6720688074450350693 = 3.6720688074450352 - 9.64e-17, the rounding added back
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
     return (
         -0.0003810487242166228 * curvature_area**3
         + 0.0029366325801967567 * curvature_area**2
@@ -2643,7 +2685,7 @@ def _geodesic_shape_index__order3_n7(curvature_area):
 
 def _geodesic_shape_index__order3_n8(curvature_area):
     # geodesic_shape_index, fixed: order = 3, n = 8; 8 operations, 0 intermediates
-    # hi + lo: 3.6407188844978187304 = 3.6407188844978187 + 6.67e-17, the rounding added back
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
     return (
         -0.00027934439824879007 * curvature_area**3
         + 0.0013245750089400366 * curvature_area**2
@@ -2722,7 +2764,7 @@ def _geodesic_shape_index__order4(curvature_area, n):
 
 def _geodesic_shape_index__order4_n3(curvature_area):
     # geodesic_shape_index, fixed: order = 4, n = 3; 11 operations, 0 intermediates
-    # hi + lo: 4.5590141139095552840 = 4.559014113909555 + 2.62e-16, the rounding added back
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
     return (
         0.0076456267270064038 * curvature_area**4
         - 0.030646013584238761 * curvature_area**3
@@ -2745,7 +2787,7 @@ def _geodesic_shape_index__order4_n4(curvature_area):
 
 def _geodesic_shape_index__order4_n5(curvature_area):
     # geodesic_shape_index, fixed: order = 4, n = 5; 11 operations, 0 intermediates
-    # hi + lo: 3.8119352775338693725 = 3.8119352775338693 + 7.96e-17, the rounding added back
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
     return (
         8.4411945885520681e-05 * curvature_area**4
         - 0.0012132951551967596 * curvature_area**3
@@ -2757,7 +2799,7 @@ def _geodesic_shape_index__order4_n5(curvature_area):
 
 def _geodesic_shape_index__order4_n6(curvature_area):
     # geodesic_shape_index, fixed: order = 4, n = 6; 11 operations, 0 intermediates
-    # hi + lo: 3.7224194364083983958 = 3.7224194364083982 + 1.66e-16, the rounding added back
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
     return (
         2.3377789193327056e-05 * curvature_area**4
         - 0.00060334993278507128 * curvature_area**3
@@ -2769,7 +2811,7 @@ def _geodesic_shape_index__order4_n6(curvature_area):
 
 def _geodesic_shape_index__order4_n7(curvature_area):
     # geodesic_shape_index, fixed: order = 4, n = 7; 11 operations, 0 intermediates
-    # hi + lo: 3.6720688074450350693 = 3.6720688074450352 - 9.64e-17, the rounding added back
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
     return (
         6.3564807772689593e-06 * curvature_area**4
         - 0.0003810487242166228 * curvature_area**3
@@ -2781,7 +2823,7 @@ def _geodesic_shape_index__order4_n7(curvature_area):
 
 def _geodesic_shape_index__order4_n8(curvature_area):
     # geodesic_shape_index, fixed: order = 4, n = 8; 11 operations, 0 intermediates
-    # hi + lo: 3.6407188844978187304 = 3.6407188844978187 + 6.67e-17, the rounding added back
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
     return (
         1.2112153107937269e-07 * curvature_area**4
         - 0.00027934439824879007 * curvature_area**3
@@ -2792,7 +2834,8 @@ def _geodesic_shape_index__order4_n8(curvature_area):
 
 
 def metric_determinant(x, y, curvature, *, order=1):
-    r"""det g of the metric in Riemann normal coordinates, constant curvature, series in K_G |x|^2.
+    r"""det g of the metric in Riemann normal coordinates, constant curvature, series in K_G
+    |x|^2.
 
     .. math::
 
@@ -2858,7 +2901,8 @@ def metric_determinant(x, y, curvature, *, order=1):
     if order == 4:
         return _rt.finish(_metric_determinant__order4(x, y, curvature), x, y, curvature)
     raise ValueError(
-        f"metric_determinant: no closed form emitted for order = {order!r}; emitted: order=1; order=2; order=3; order=4"
+        f"metric_determinant: no closed form emitted for order = {order!r}; "
+        f"emitted: order=1; order=2; order=3; order=4"
     )
 
 
@@ -2897,7 +2941,8 @@ def _metric_determinant__order4(x, y, curvature):
 
 
 def sphere_critical_shape_index(cells, *, n=5, order=1):
-    r"""Critical shape index of cells of unit mean area on a sphere of radius sqrt(N/(4 pi)), straight-edged model.
+    r"""Critical shape index of cells of unit mean area on a sphere of radius sqrt(N/(4 pi)),
+    straight-edged model.
 
     .. math::
 
@@ -3035,7 +3080,13 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     if order == 4:
         return _rt.finish(_sphere_critical_shape_index__order4(cells, n), cells)
     raise ValueError(
-        f"sphere_critical_shape_index: no closed form emitted for n = {n!r}, order = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
+        f"sphere_critical_shape_index: no closed form emitted for n = {n!r}, order"
+        f" = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, "
+        f"n=5; order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
     )
 
 

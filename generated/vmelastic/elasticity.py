@@ -2,7 +2,8 @@
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/python/templates/module.py.jinja
-Derived in: derive.physics.bulk, derive.physics.landau, derive.physics.minimisation, derive.physics.transition
+Derived in: derive.physics.bulk, derive.physics.landau, derive.physics.minimisation,
+  derive.physics.transition
 SymPy 1.14.0
 """
 
@@ -39,7 +40,7 @@ def _positive_cubic_root__general(s0, r, n):
 def _positive_cubic_root__n3(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 2.2795070569547775 * r
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         10.392304845413264 * r - 1,
         -s0 * x0,
@@ -57,7 +58,7 @@ def _positive_cubic_root__n4(s0, r):
 def _positive_cubic_root__n5(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.9059676387669346 * r
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         7.2654252800536092 * r - 1,
         -s0 * x0,
@@ -69,7 +70,7 @@ def _positive_cubic_root__n5(s0, r):
 def _positive_cubic_root__n6(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8612097182041991 * r
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.9282032302755088 * r - 1,
         -s0 * x0,
@@ -81,7 +82,7 @@ def _positive_cubic_root__n6(s0, r):
 def _positive_cubic_root__n7(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8360344037225176 * r
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.7420446633054008 * r - 1,
         -s0 * x0,
@@ -93,7 +94,7 @@ def _positive_cubic_root__n7(s0, r):
 def _positive_cubic_root__n8(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8203594422489093 * r
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.6274169979695206 * r - 1,
         -s0 * x0,
@@ -105,7 +106,7 @@ def _positive_cubic_root__n8(s0, r):
 def _positive_cubic_root__n10(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8025529013954247 * r
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.4983939246581262 * r - 1,
         -s0 * x0,
@@ -117,7 +118,7 @@ def _positive_cubic_root__n10(s0, r):
 def _positive_cubic_root__n12(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.7931509443361071 * r
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.4307806183469447 * r - 1,
         -s0 * x0,
@@ -237,7 +238,7 @@ def _critical_strain__n3(s0, r):
 
 def _critical_strain__n3_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = deficit0
     return np.where(
@@ -272,7 +273,7 @@ def _critical_strain__n5(s0, r):
 
 def _critical_strain__n5_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = deficit0
     return np.where(
@@ -290,7 +291,7 @@ def _critical_strain__n6(s0, r):
 
 def _critical_strain__n6_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = deficit0
     return np.where(
@@ -308,7 +309,7 @@ def _critical_strain__n7(s0, r):
 
 def _critical_strain__n7_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x2 = deficit0
     return np.where(
@@ -326,7 +327,7 @@ def _critical_strain__n8(s0, r):
 
 def _critical_strain__n8_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = deficit0
     return np.where(
@@ -344,7 +345,7 @@ def _critical_strain__n10(s0, r):
 
 def _critical_strain__n10_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x2 = deficit0
     return np.where(
@@ -362,7 +363,7 @@ def _critical_strain__n12(s0, r):
 
 def _critical_strain__n12_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x2 = deficit0
     return np.where(
@@ -496,7 +497,7 @@ def _minimised_energy__n3_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -545,7 +546,7 @@ def _minimised_energy__n5_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -571,7 +572,7 @@ def _minimised_energy__n6_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -595,7 +596,7 @@ def _minimised_energy__n7_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
     x1 = 6.7420446633054008 * r
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -621,7 +622,7 @@ def _minimised_energy__n8_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -647,7 +648,7 @@ def _minimised_energy__n10_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
     x1 = 6.4983939246581262 * r
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -673,7 +674,7 @@ def _minimised_energy__n12_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
     x1 = 6.4307806183469447 * r
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x7 = np.where(x0, 1, root0**2)
     x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
@@ -813,7 +814,7 @@ def _bulk_modulus__n3_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r - 1
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -868,7 +869,7 @@ def _bulk_modulus__n5_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r - 1
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -899,7 +900,7 @@ def _bulk_modulus__n6_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r - 1
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -930,7 +931,7 @@ def _bulk_modulus__n7_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
     x1 = 6.7420446633054008 * r - 1
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -961,7 +962,7 @@ def _bulk_modulus__n8_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r - 1
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -992,7 +993,7 @@ def _bulk_modulus__n10_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
     x1 = 6.4983939246581262 * r - 1
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -1023,7 +1024,7 @@ def _bulk_modulus__n12_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
     x1 = 6.4307806183469447 * r - 1
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = 3 * (eps + 1) ** 2 * np.where(x0, 1, root0**2)
     x7 = deficit0
@@ -1165,7 +1166,7 @@ def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x7 = 0.2193456688254154 * x5
     x8 = deficit0
@@ -1206,7 +1207,7 @@ def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = 0.26233393990019416 * x5
     x8 = deficit0
@@ -1227,7 +1228,7 @@ def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = 0.2686424829558855 * x5
     x8 = deficit0
@@ -1248,7 +1249,7 @@ def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
     x1 = 6.7420446633054008 * r
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x7 = 0.27232605172662422 * x5
     x8 = deficit0
@@ -1269,7 +1270,7 @@ def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x7 = 0.27467102836695251 * x5
     x8 = deficit0
@@ -1290,7 +1291,7 @@ def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
     x1 = 6.4983939246581262 * r
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x7 = 0.27738436947560929 * x5
     x8 = deficit0
@@ -1311,7 +1312,7 @@ def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
     x1 = 6.4307806183469447 * r
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x7 = 0.27883876791260265 * x5
     x8 = deficit0
@@ -1650,7 +1651,7 @@ def _landau_alpha__n3(eps, s0, r, phi):
 def _landau_alpha__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
     return (
@@ -1681,7 +1682,7 @@ def _landau_alpha__n3_phidefault(eps, s0, r):
 def _landau_alpha__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
     return (
@@ -1763,7 +1764,7 @@ def _landau_alpha__n5(eps, s0, r, phi):
 def _landau_alpha__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
     return (
@@ -1794,7 +1795,7 @@ def _landau_alpha__n5_phidefault(eps, s0, r):
 def _landau_alpha__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
     return (
@@ -1825,7 +1826,7 @@ def _landau_alpha__n6(eps, s0, r, phi):
 def _landau_alpha__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
     return (
@@ -1856,7 +1857,7 @@ def _landau_alpha__n6_phidefault(eps, s0, r):
 def _landau_alpha__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
     return (
@@ -1887,7 +1888,7 @@ def _landau_alpha__n7(eps, s0, r, phi):
 def _landau_alpha__n7_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = deficit0
     return (
@@ -1918,7 +1919,7 @@ def _landau_alpha__n7_phidefault(eps, s0, r):
 def _landau_alpha__n7_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = deficit0
     return (
@@ -1949,7 +1950,7 @@ def _landau_alpha__n8(eps, s0, r, phi):
 def _landau_alpha__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
     return (
@@ -1980,7 +1981,7 @@ def _landau_alpha__n8_phidefault(eps, s0, r):
 def _landau_alpha__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
     return (
@@ -2011,7 +2012,7 @@ def _landau_alpha__n10(eps, s0, r, phi):
 def _landau_alpha__n10_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = deficit0
     return (
@@ -2042,7 +2043,7 @@ def _landau_alpha__n10_phidefault(eps, s0, r):
 def _landau_alpha__n10_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = deficit0
     return (
@@ -2073,7 +2074,7 @@ def _landau_alpha__n12(eps, s0, r, phi):
 def _landau_alpha__n12_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = deficit0
     return (
@@ -2104,7 +2105,7 @@ def _landau_alpha__n12_phidefault(eps, s0, r):
 def _landau_alpha__n12_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = deficit0
     return (
@@ -2296,7 +2297,7 @@ def _landau_beta__n3(eps, s0, r, phi):
 def _landau_beta__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2333,7 +2334,7 @@ def _landau_beta__n3_phidefault(eps, s0, r):
 def _landau_beta__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2434,7 +2435,7 @@ def _landau_beta__n5(eps, s0, r, phi):
 def _landau_beta__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2471,7 +2472,7 @@ def _landau_beta__n5_phidefault(eps, s0, r):
 def _landau_beta__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2508,7 +2509,7 @@ def _landau_beta__n6(eps, s0, r, phi):
 def _landau_beta__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2542,7 +2543,7 @@ def _landau_beta__n6_phidefault(eps, s0, r):
 def _landau_beta__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2579,7 +2580,7 @@ def _landau_beta__n7(eps, s0, r, phi):
 def _landau_beta__n7_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2616,7 +2617,7 @@ def _landau_beta__n7_phidefault(eps, s0, r):
 def _landau_beta__n7_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2653,7 +2654,7 @@ def _landau_beta__n8(eps, s0, r, phi):
 def _landau_beta__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2685,7 +2686,7 @@ def _landau_beta__n8_phidefault(eps, s0, r):
 def _landau_beta__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2722,7 +2723,7 @@ def _landau_beta__n10(eps, s0, r, phi):
 def _landau_beta__n10_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2759,7 +2760,7 @@ def _landau_beta__n10_phidefault(eps, s0, r):
 def _landau_beta__n10_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2796,7 +2797,7 @@ def _landau_beta__n12(eps, s0, r, phi):
 def _landau_beta__n12_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -2833,7 +2834,7 @@ def _landau_beta__n12_phidefault(eps, s0, r):
 def _landau_beta__n12_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -3038,7 +3039,7 @@ def _landau_bulk_modulus__n3_body(eps, s0, r, phi):
     x1 = x0**2
     x2 = np.greater_equal(s0, 4.559014113909555)
     x3 = 10.392304845413264 * r - 1
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3083,7 +3084,7 @@ def _landau_bulk_modulus__n3_phidefault_body(eps, s0, r):
     x1 = x0**2
     x2 = np.greater_equal(s0, 4.559014113909555)
     x3 = 10.392304845413264 * r - 1
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3214,7 +3215,7 @@ def _landau_bulk_modulus__n5_body(eps, s0, r, phi):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.8119352775338693)
     x3 = 7.2654252800536092 * r - 1
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3257,7 +3258,7 @@ def _landau_bulk_modulus__n5_phidefault_body(eps, s0, r):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.8119352775338693)
     x3 = 7.2654252800536092 * r - 1
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3300,7 +3301,7 @@ def _landau_bulk_modulus__n6_body(eps, s0, r, phi):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.7224194364083982)
     x3 = 6.9282032302755088 * r - 1
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3343,7 +3344,7 @@ def _landau_bulk_modulus__n6_phidefault_body(eps, s0, r):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.7224194364083982)
     x3 = 6.9282032302755088 * r - 1
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3384,7 +3385,7 @@ def _landau_bulk_modulus__n7_body(eps, s0, r, phi):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.6720688074450352)
     x3 = 6.7420446633054008 * r - 1
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x6 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3427,7 +3428,7 @@ def _landau_bulk_modulus__n7_phidefault_body(eps, s0, r):
     x1 = x0**2
     x2 = np.greater_equal(s0, 3.6720688074450352)
     x3 = 6.7420446633054008 * r - 1
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x6 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x8 = root0
     x9 = np.where(x2, 1, x8**2)
@@ -3469,7 +3470,7 @@ def _landau_bulk_modulus__n8_body(eps, s0, r, phi):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.6407188844978187)
     x2 = 6.6274169979695206 * r - 1
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3480,7 +3481,7 @@ def _landau_bulk_modulus__n8_body(eps, s0, r, phi):
         -0.54934205673390502 * x5 * (x11 - 2) / (13.254833995939041 * r + 2 * x11**2 - 6 * x11 + 4)
     )
     x13 = np.cos(8 * phi)
-    # hi + lo: -54.261976670875451393 = -54.261976670875448 - 3.1e-15, the rounding added back
+    # hi + lo = -54.261976670875451393 (the rounding of hi added back)
     x14 = (2.0710678118654751 * x13 - 54.261976670875448) - 3.1010127090539067e-15
     x15 = eps - np.where(x1, x10, x12)
     x16 = 13.254833995939041 * x15**2 * x8
@@ -3513,7 +3514,7 @@ def _landau_bulk_modulus__n8_phidefault_body(eps, s0, r):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.6407188844978187)
     x2 = 6.6274169979695206 * r - 1
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3554,7 +3555,7 @@ def _landau_bulk_modulus__n10_body(eps, s0, r, phi):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.6051058027908494)
     x2 = 6.4983939246581262 * r - 1
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3595,7 +3596,7 @@ def _landau_bulk_modulus__n10_phidefault_body(eps, s0, r):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.6051058027908494)
     x2 = 6.4983939246581262 * r - 1
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3636,7 +3637,7 @@ def _landau_bulk_modulus__n12_body(eps, s0, r, phi):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.5863018886722142)
     x2 = 6.4307806183469447 * r - 1
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3677,7 +3678,7 @@ def _landau_bulk_modulus__n12_phidefault_body(eps, s0, r):
     x0 = eps + 1
     x1 = np.greater_equal(s0, 3.5863018886722142)
     x2 = 6.4307806183469447 * r - 1
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x7 = root0
     x8 = np.where(x1, 1, x7**2)
@@ -3837,7 +3838,7 @@ def _landau_cubic_term__n3(eps, s0, r, phi):
 def _landau_cubic_term__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
     return (
@@ -3914,7 +3915,7 @@ def _landau_cubic_term__n6(eps, s0, r, phi):
 def _landau_cubic_term__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
     return (
@@ -4152,7 +4153,7 @@ def _landau_gamma__n3(eps, s0, r, phi):
 def _landau_gamma__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4194,7 +4195,7 @@ def _landau_gamma__n3_phidefault(eps, s0, r):
 def _landau_gamma__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4304,7 +4305,7 @@ def _landau_gamma__n5(eps, s0, r, phi):
 def _landau_gamma__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4336,7 +4337,7 @@ def _landau_gamma__n5_phidefault(eps, s0, r):
 def _landau_gamma__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4373,7 +4374,7 @@ def _landau_gamma__n6(eps, s0, r, phi):
 def _landau_gamma__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4415,7 +4416,7 @@ def _landau_gamma__n6_phidefault(eps, s0, r):
 def _landau_gamma__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4452,7 +4453,7 @@ def _landau_gamma__n7(eps, s0, r, phi):
 def _landau_gamma__n7_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4489,7 +4490,7 @@ def _landau_gamma__n7_phidefault(eps, s0, r):
 def _landau_gamma__n7_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4526,7 +4527,7 @@ def _landau_gamma__n8(eps, s0, r, phi):
 def _landau_gamma__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4565,7 +4566,7 @@ def _landau_gamma__n8_phidefault(eps, s0, r):
 def _landau_gamma__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4602,7 +4603,7 @@ def _landau_gamma__n10(eps, s0, r, phi):
 def _landau_gamma__n10_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4634,7 +4635,7 @@ def _landau_gamma__n10_phidefault(eps, s0, r):
 def _landau_gamma__n10_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4671,7 +4672,7 @@ def _landau_gamma__n12(eps, s0, r, phi):
 def _landau_gamma__n12_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4708,7 +4709,7 @@ def _landau_gamma__n12_phidefault(eps, s0, r):
 def _landau_gamma__n12_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4866,7 +4867,7 @@ def _landau_quintic_term__n3(eps, s0, r, phi):
 def _landau_quintic_term__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -4944,7 +4945,7 @@ def _landau_quintic_term__n5(eps, s0, r, phi):
 def _landau_quintic_term__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
     return (
@@ -4981,7 +4982,7 @@ def _landau_quintic_term__n6(eps, s0, r, phi):
 def _landau_quintic_term__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
     x7 = x6 * (eps + 1)
@@ -5034,7 +5035,7 @@ def _landau_quintic_term__n8(eps, s0, r, phi):
 def _landau_quintic_term__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
     return (
@@ -5071,7 +5072,7 @@ def _landau_quintic_term__n10(eps, s0, r, phi):
 def _landau_quintic_term__n10_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x6 = deficit0
     return (
@@ -5285,7 +5286,7 @@ def _landau_tilt__n3(eps, s0, r, phi):
 def _landau_tilt__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = 0.2193456688254154 * x1
     x7 = deficit0
@@ -5336,7 +5337,7 @@ def _landau_tilt__n3_phidefault(eps, s0, r):
 def _landau_tilt__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater_equal(s0, 4.559014113909555)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = 0.2193456688254154 * x1
     x7 = deficit0
@@ -5498,7 +5499,7 @@ def _landau_tilt__n5(eps, s0, r, phi):
 def _landau_tilt__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
     x7 = deficit0
@@ -5545,7 +5546,7 @@ def _landau_tilt__n5_phidefault(eps, s0, r):
 def _landau_tilt__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater_equal(s0, 3.8119352775338693)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
     x7 = deficit0
@@ -5592,7 +5593,7 @@ def _landau_tilt__n6(eps, s0, r, phi):
 def _landau_tilt__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
     x7 = deficit0
@@ -5643,7 +5644,7 @@ def _landau_tilt__n6_phidefault(eps, s0, r):
 def _landau_tilt__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
     x7 = deficit0
@@ -5690,7 +5691,7 @@ def _landau_tilt__n7(eps, s0, r, phi):
 def _landau_tilt__n7_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x1 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x2 = 0.27232605172662422 * x1
     x7 = deficit0
@@ -5737,7 +5738,7 @@ def _landau_tilt__n7_phidefault(eps, s0, r):
 def _landau_tilt__n7_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x1 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x2 = 0.27232605172662422 * x1
     x7 = deficit0
@@ -5784,7 +5785,7 @@ def _landau_tilt__n8(eps, s0, r, phi):
 def _landau_tilt__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = 0.27467102836695251 * x1
     x7 = deficit0
@@ -5836,7 +5837,7 @@ def _landau_tilt__n8_phidefault(eps, s0, r):
 def _landau_tilt__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater_equal(s0, 3.6407188844978187)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = 0.27467102836695251 * x1
     x7 = deficit0
@@ -5883,7 +5884,7 @@ def _landau_tilt__n10(eps, s0, r, phi):
 def _landau_tilt__n10_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x1 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x2 = 0.27738436947560929 * x1
     x7 = deficit0
@@ -5930,7 +5931,7 @@ def _landau_tilt__n10_phidefault(eps, s0, r):
 def _landau_tilt__n10_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x1 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x2 = 0.27738436947560929 * x1
     x7 = deficit0
@@ -5977,7 +5978,7 @@ def _landau_tilt__n12(eps, s0, r, phi):
 def _landau_tilt__n12_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x1 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x2 = 0.27883876791260265 * x1
     x7 = deficit0
@@ -6024,7 +6025,7 @@ def _landau_tilt__n12_phidefault(eps, s0, r):
 def _landau_tilt__n12_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x1 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x2 = 0.27883876791260265 * x1
     x7 = deficit0
@@ -6175,7 +6176,10 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
     if n == 8:
         return _rt.finish(_minimising_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
     raise ValueError(
-        f"minimising_tilt: no closed form emitted for n = {n!r}, phi = {phi!r}; emitted: n=10; n=10, phi=omitted; n=12; n=12, phi=omitted; n=3; n=3, phi=omitted; n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, phi=omitted; n=7; n=7, phi=omitted; n=8; n=8, phi=omitted"
+        f"minimising_tilt: no closed form emitted for n = {n!r}, phi = {phi!r}; "
+        f"emitted: n=10; n=10, phi=omitted; n=12; n=12, phi=omitted; n=3; n=3, "
+        f"phi=omitted; n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, "
+        f"phi=omitted; n=7; n=7, phi=omitted; n=8; n=8, phi=omitted"
     )
 
 
@@ -6266,7 +6270,7 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = deficit0
     x3 = (
@@ -6313,11 +6317,11 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = 0.4330127018922193 * t
         y2 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
         y4 = (1 / 16) * y0
         y5 = 1.7320508075688772 * t
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
         y7 = y1 + 1
         return (
@@ -6331,7 +6335,7 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = 0.4330127018922193 * t
         y3 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
         y5 = _rt.hypot(1 / 2, y4)
         y6 = -y2 + y5 + 1
@@ -6339,11 +6343,13 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         y8 = (1 / 2) * y4 / y5
         y9 = (1 / 16) * t**2
         y10 = 1.7320508075688772 * t
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
         y12 = _rt.hypot(1 / 2, y11)
         y13 = y12 + y2 + 1
         y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
         return (
             -(t**3) / (y0 * y1**2)
             + 2 * t / y1
@@ -6360,7 +6366,7 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = deficit0
     x3 = (
@@ -6626,7 +6632,7 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = deficit0
     x3 = (
@@ -6676,18 +6682,18 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = 0.47552825814757677 * t
         y2 = 0.80901699437494745 * t
-        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
         y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
         y4 = 0.42838137289060529 * y0
         y5 = 0.29389262614623657 * t
         y6 = 0.30901699437494745 * t
-        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
         y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
         y8 = 0.0091186271093947162 * y0
-        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
         y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
         y10 = y5 + 1
-        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
         y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
         y12 = y1 + 1
         return (
@@ -6703,7 +6709,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = 0.29389262614623657 * t
         y3 = 0.30901699437494745 * t
-        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
         y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
         y5 = _rt.hypot(0.30901699437494745, y4)
         y6 = -y2 + y5 + 1
@@ -6711,25 +6717,29 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         y8 = 0.30901699437494745 * y4 / y5
         y9 = t**2
         y10 = 0.0091186271093947162 * y9
-        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
         y11 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
         y12 = _rt.hypot(0.30901699437494745, y11)
         y13 = y12 + y2 + 1
         y14 = 0.30901699437494745 * y11 / y12
         y15 = 0.47552825814757677 * t
         y16 = 0.80901699437494745 * t
-        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
         y17 = (y16 - 0.58778525229247314) + 7.9347508381900201e-18
         y18 = _rt.hypot(0.80901699437494745, y17)
         y19 = -y15 + y18 + 1
         y20 = 0.85676274578121059 * t
         y21 = 0.80901699437494745 * y17 / y18
         y22 = 0.42838137289060529 * y9
-        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
         y23 = (y16 + 0.58778525229247314) - 7.9347508381900201e-18
         y24 = _rt.hypot(0.80901699437494745, y23)
         y25 = y15 + y24 + 1
         y26 = 0.80901699437494745 * y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
         return (
             -(t**3) / (y0 * y1**2)
             + 2 * t / y1
@@ -6756,7 +6766,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = deficit0
     x3 = (
@@ -6869,7 +6879,7 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = deficit0
     x3 = (
@@ -6914,11 +6924,11 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = 0.4330127018922193 * t
         y2 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
         y4 = (1 / 16) * y0
         y5 = 1.7320508075688772 * t
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
         y7 = y1 + 1
         return (
@@ -6932,7 +6942,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = 0.4330127018922193 * t
         y3 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
         y5 = _rt.hypot(1 / 2, y4)
         y6 = -y2 + y5 + 1
@@ -6940,11 +6950,13 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         y8 = (1 / 2) * y4 / y5
         y9 = (1 / 16) * t**2
         y10 = 1.7320508075688772 * t
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
         y12 = _rt.hypot(1 / 2, y11)
         y13 = y12 + y2 + 1
         y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
         return (
             -2 * t**3 / (y0 * y1**2)
             + 4 * t / y1
@@ -6963,7 +6975,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = deficit0
     x3 = (
@@ -7178,7 +7190,7 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x2 = deficit0
     x3 = (
@@ -7231,26 +7243,26 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = 0.48746395609091181 * t
         y2 = 0.62348980185873348 * t
-        # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
         y3 = _rt.hypot((y2 - 0.7818314824680298) - 5.0743203625828678e-18, 0.62348980185873348)
         y4 = 0.1511184245340404 * y0
         y5 = 0.3909157412340149 * t
         y6 = 0.90096886790241915 * t
-        # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
         y7 = _rt.hypot((y6 - 0.43388373911755812) - 7.4071890789466767e-20, 0.90096886790241915)
         y8 = 0.65892978418482751 * y0
         y9 = 0.21694186955877906 * t
         y10 = 0.22252093395631439 * t
-        # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
         y11 = _rt.hypot((y10 - 0.97492791218182362) + 1.2323837650624249e-17, 0.22252093395631439)
         y12 = 0.002451791281132128 * y0
-        # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
         y13 = _rt.hypot((y10 + 0.97492791218182362) - 1.2323837650624249e-17, 0.22252093395631439)
         y14 = y9 + 1
-        # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
         y15 = _rt.hypot((y6 + 0.43388373911755812) + 7.4071890789466767e-20, 0.90096886790241915)
         y16 = y5 + 1
-        # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
         y17 = _rt.hypot((y2 + 0.7818314824680298) + 5.0743203625828678e-18, 0.62348980185873348)
         y18 = y1 + 1
         return (
@@ -7268,7 +7280,7 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = 0.21694186955877906 * t
         y3 = 0.22252093395631439 * t
-        # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
         y4 = (y3 - 0.97492791218182362) + 1.2323837650624249e-17
         y5 = _rt.hypot(y4, 0.22252093395631439)
         y6 = -y2 + y5 + 1
@@ -7276,39 +7288,45 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         y8 = 0.22252093395631439 * y4 / y5
         y9 = t**2
         y10 = 0.002451791281132128 * y9
-        # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
         y11 = (y3 + 0.97492791218182362) - 1.2323837650624249e-17
         y12 = _rt.hypot(y11, 0.22252093395631439)
         y13 = y12 + y2 + 1
         y14 = 0.22252093395631439 * y11 / y12
         y15 = 0.48746395609091181 * t
         y16 = 0.62348980185873348 * t
-        # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
         y17 = (y16 - 0.7818314824680298) - 5.0743203625828678e-18
         y18 = _rt.hypot(y17, 0.62348980185873348)
         y19 = -y15 + y18 + 1
         y20 = 0.30223684906808079 * t
         y21 = 0.62348980185873348 * y17 / y18
         y22 = 0.1511184245340404 * y9
-        # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
         y23 = (y16 + 0.7818314824680298) + 5.0743203625828678e-18
         y24 = _rt.hypot(y23, 0.62348980185873348)
         y25 = y15 + y24 + 1
         y26 = 0.62348980185873348 * y23 / y24
         y27 = 0.3909157412340149 * t
         y28 = 0.90096886790241915 * t
-        # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
         y29 = (y28 - 0.43388373911755812) - 7.4071890789466767e-20
         y30 = _rt.hypot(y29, 0.90096886790241915)
         y31 = -y27 + y30 + 1
         y32 = 1.317859568369655 * t
         y33 = 0.90096886790241915 * y29 / y30
         y34 = 0.65892978418482751 * y9
-        # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
         y35 = (y28 + 0.43388373911755812) + 7.4071890789466767e-20
         y36 = _rt.hypot(y35, 0.90096886790241915)
         y37 = y27 + y36 + 1
         y38 = 0.90096886790241915 * y35 / y36
+        # hi + lo = 0.48746395609091180351 (the rounding of hi added back)
+        # hi + lo = -0.48746395609091180351 (the rounding of hi added back)
+        # hi + lo = 0.39091574123401490435 (the rounding of hi added back)
+        # hi + lo = -0.39091574123401490435 (the rounding of hi added back)
+        # hi + lo = -0.21694186955877906024 (the rounding of hi added back)
+        # hi + lo = 0.21694186955877906024 (the rounding of hi added back)
         return (
             -(t**3) / (y0 * y1**2)
             + 2 * t / y1
@@ -7345,7 +7363,7 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
     x2 = deficit0
     x3 = (
@@ -7460,7 +7478,7 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = deficit0
     x3 = (
@@ -7508,10 +7526,10 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = (1 / 2) * t
         y2 = 0.70710678118654757 * t
-        # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
         y3 = _rt.hypot(0.70710678118654757, (y2 - 0.70710678118654757) + 4.8336466567264567e-17)
         y4 = (1 / 4) * y0
-        # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
         y5 = _rt.hypot(0.70710678118654757, (y2 + 0.70710678118654757) - 4.8336466567264567e-17)
         y6 = y1 + 1
         return (
@@ -7525,13 +7543,13 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = (1 / 2) * t
         y3 = 0.70710678118654757 * t
-        # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
         y4 = (y3 - 0.70710678118654757) + 4.8336466567264567e-17
         y5 = _rt.hypot(0.70710678118654757, y4)
         y6 = -y2 + y5 + 1
         y7 = 0.70710678118654757 * y4 / y5
         y8 = (1 / 4) * t**2
-        # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
         y9 = (y3 + 0.70710678118654757) - 4.8336466567264567e-17
         y10 = _rt.hypot(0.70710678118654757, y9)
         y11 = y10 + y2 + 1
@@ -7547,7 +7565,7 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = deficit0
     x3 = (
@@ -7724,7 +7742,7 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x2 = deficit0
     x3 = (
@@ -7774,18 +7792,18 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         y0 = t**2
         y1 = 0.47552825814757677 * t
         y2 = 0.80901699437494745 * t
-        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
         y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
         y4 = 0.42838137289060529 * y0
         y5 = 0.29389262614623657 * t
         y6 = 0.30901699437494745 * t
-        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
         y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
         y8 = 0.0091186271093947162 * y0
-        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
         y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
         y10 = y5 + 1
-        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
         y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
         y12 = y1 + 1
         return (
@@ -7801,7 +7819,7 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         y1 = y0 + 1
         y2 = 0.29389262614623657 * t
         y3 = 0.30901699437494745 * t
-        # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
         y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
         y5 = _rt.hypot(0.30901699437494745, y4)
         y6 = -y2 + y5 + 1
@@ -7809,25 +7827,29 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         y8 = 0.30901699437494745 * y4 / y5
         y9 = t**2
         y10 = 0.0091186271093947162 * y9
-        # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
         y11 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
         y12 = _rt.hypot(0.30901699437494745, y11)
         y13 = y12 + y2 + 1
         y14 = 0.30901699437494745 * y11 / y12
         y15 = 0.47552825814757677 * t
         y16 = 0.80901699437494745 * t
-        # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
         y17 = (y16 - 0.58778525229247314) + 7.9347508381900201e-18
         y18 = _rt.hypot(0.80901699437494745, y17)
         y19 = -y15 + y18 + 1
         y20 = 0.85676274578121059 * t
         y21 = 0.80901699437494745 * y17 / y18
         y22 = 0.42838137289060529 * y9
-        # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
         y23 = (y16 + 0.58778525229247314) - 7.9347508381900201e-18
         y24 = _rt.hypot(0.80901699437494745, y23)
         y25 = y15 + y24 + 1
         y26 = 0.80901699437494745 * y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
         return (
             -2 * t**3 / (y0 * y1**2)
             + 4 * t / y1
@@ -7858,7 +7880,7 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
-    # hi + lo: -3.6051058027908491671 = -3.6051058027908494 + 1.89e-16, the rounding added back
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
     x2 = deficit0
     x3 = (
@@ -8013,7 +8035,7 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x2 = deficit0
     x3 = (
@@ -8074,10 +8096,10 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
         y10 = y3 + 1
         y11 = np.greater_equal(y6, -4)
         y12 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y13 = _rt.hypot(1 / 2, (y12 - 0.8660254037844386) - 5.0175421109034514e-17)
         y14 = (1 / 16) * y0
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y15 = _rt.hypot(1 / 2, (y12 + 0.8660254037844386) + 5.0175421109034514e-17)
         return (
             2 * y0 / (_rt.hypot(1, t) + 1)
@@ -8109,18 +8131,20 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
         y18 = 0.8660254037844386 * y14 / y15
         y19 = np.greater_equal(y12, -4)
         y20 = (1 / 2) * t
-        # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
         y21 = (y20 - 0.8660254037844386) - 5.0175421109034514e-17
         y22 = _rt.hypot(1 / 2, y21)
         y23 = y22 + y6
         y24 = (1 / 8) * t
         y25 = (1 / 2) * y21 / y22
         y26 = (1 / 16) * y10
-        # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
         y27 = (y20 + 0.8660254037844386) + 5.0175421109034514e-17
         y28 = _rt.hypot(1 / 2, y27)
         y29 = y16 + y28
         y30 = (1 / 2) * y27 / y28
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
         return (
             -2 * t**3 / (y0 * y1**2)
             + 4 * t / y1
@@ -8151,7 +8175,7 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
-    # hi + lo: -3.5863018886722140964 = -3.5863018886722142 + 1.26e-16, the rounding added back
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
     x2 = deficit0
     x3 = (

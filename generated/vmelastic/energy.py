@@ -24,7 +24,7 @@ def _positive_cubic_root__general(s0, r, n):
 def _positive_cubic_root__n3(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 2.2795070569547775 * r
-    # hi + lo: -4.5590141139095552840 = -4.559014113909555 - 2.62e-16, the rounding added back
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         10.392304845413264 * r - 1,
         -s0 * x0,
@@ -42,7 +42,7 @@ def _positive_cubic_root__n4(s0, r):
 def _positive_cubic_root__n5(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.9059676387669346 * r
-    # hi + lo: -3.8119352775338693725 = -3.8119352775338693 - 7.96e-17, the rounding added back
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         7.2654252800536092 * r - 1,
         -s0 * x0,
@@ -54,7 +54,7 @@ def _positive_cubic_root__n5(s0, r):
 def _positive_cubic_root__n6(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8612097182041991 * r
-    # hi + lo: -3.7224194364083983958 = -3.7224194364083982 - 1.66e-16, the rounding added back
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.9282032302755088 * r - 1,
         -s0 * x0,
@@ -66,7 +66,7 @@ def _positive_cubic_root__n6(s0, r):
 def _positive_cubic_root__n7(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8360344037225176 * r
-    # hi + lo: -3.6720688074450350693 = -3.6720688074450352 + 9.64e-17, the rounding added back
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.7420446633054008 * r - 1,
         -s0 * x0,
@@ -78,7 +78,7 @@ def _positive_cubic_root__n7(s0, r):
 def _positive_cubic_root__n8(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8203594422489093 * r
-    # hi + lo: -3.6407188844978187304 = -3.6407188844978187 - 6.67e-17, the rounding added back
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     return _rt.positive_cubic_root(
         6.6274169979695206 * r - 1,
         -s0 * x0,
@@ -264,7 +264,8 @@ def _energy__n3_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 3, phi = default; 25 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (1 / 2) * r * (
         1.5196713713031851
         * ell
@@ -334,7 +335,10 @@ def _energy__n5_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 5, phi = default; 33 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
     return (1 / 2) * r * (
         0.76238705550677388
         * ell
@@ -379,7 +383,8 @@ def _energy__n6_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 6, phi = default; 24 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (1 / 2) * r * (
         0.62040323940139974
         * ell
@@ -438,7 +443,12 @@ def _energy__n7_phidefault(eps, theta, s0, r, ell):
     # energy, fixed: n = 7, phi = default; 41 operations, 2 intermediates
     x0 = eps + 1
     x1 = np.tan(theta)
-    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
     return (1 / 2) * r * (
         0.52458125820643353
         * ell

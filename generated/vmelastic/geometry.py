@@ -276,7 +276,8 @@ def _perimeter__n3(eps, theta, ell, phi):
 def _perimeter__n3_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 3, phi = default; 14 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (
         1.5196713713031851
         * ell
@@ -336,7 +337,10 @@ def _perimeter__n5(eps, theta, ell, phi):
 def _perimeter__n5_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 5, phi = default; 22 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
     return (
         0.76238705550677388
         * ell
@@ -377,7 +381,8 @@ def _perimeter__n6(eps, theta, ell, phi):
 def _perimeter__n6_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 6, phi = default; 13 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (
         0.62040323940139974
         * ell
@@ -432,7 +437,12 @@ def _perimeter__n7(eps, theta, ell, phi):
 def _perimeter__n7_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 7, phi = default; 30 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
     return (
         0.52458125820643353
         * ell
@@ -787,11 +797,11 @@ def _perimeter_d_theta__n3_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
     x4 = _rt.hypot(1 / 2, x3)
     x5 = 0.10825317547305482 * x0
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
     x7 = _rt.hypot(1 / 2, x6)
     return (
@@ -900,22 +910,25 @@ def _perimeter_d_theta__n5_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.80901699437494745 * x0
-    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
     x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
     x4 = _rt.hypot(0.80901699437494745, x3)
     x5 = 0.47552825814757677 * x0
-    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
     x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
     x7 = _rt.hypot(0.80901699437494745, x6)
     x8 = 0.30901699437494745 * x0
-    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
     x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
     x10 = _rt.hypot(0.30901699437494745, x9)
     x11 = 0.29389262614623657 * x0
-    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
     x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
     x13 = _rt.hypot(0.30901699437494745, x12)
-    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     return (
         0.76238705550677388
         * ell
@@ -988,12 +1001,12 @@ def _perimeter_d_theta__n6_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
     x4 = _rt.hypot(1 / 2, x3)
     x5 = 0.10825317547305482 * x0
     x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
     x8 = _rt.hypot(1 / 2, x7)
     x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
@@ -1090,30 +1103,35 @@ def _perimeter_d_theta__n7_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.90096886790241915 * x0
-    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
     x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
     x4 = _rt.hypot(x3, 0.90096886790241915)
     x5 = 0.3909157412340149 * x0
     x6 = 0.22252093395631439 * x0
-    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
     x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
     x8 = _rt.hypot(x7, 0.22252093395631439)
     x9 = 0.21694186955877906 * x0
-    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
     x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
     x11 = _rt.hypot(x10, 0.90096886790241915)
-    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
     x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
     x13 = _rt.hypot(x12, 0.22252093395631439)
     x14 = 0.62348980185873348 * x0
-    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
     x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
     x16 = _rt.hypot(x15, 0.62348980185873348)
     x17 = 0.48746395609091181 * x0
-    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
     x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
     x19 = _rt.hypot(x18, 0.62348980185873348)
-    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     return (
         0.52458125820643353
         * ell
@@ -1194,12 +1212,12 @@ def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.70710678118654757 * x0
-    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
     x4 = _rt.hypot(0.70710678118654757, x3)
     x5 = (1 / 4) * x0
     x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
-    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
     x8 = _rt.hypot(0.70710678118654757, x7)
     x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
@@ -1425,11 +1443,11 @@ def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
     x4 = _rt.hypot(1 / 2, x3)
     x5 = 0.10825317547305482 * x0
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
     x7 = _rt.hypot(1 / 2, x6)
     return (
@@ -1530,22 +1548,25 @@ def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.80901699437494745 * x0
-    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
     x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
     x4 = _rt.hypot(0.80901699437494745, x3)
     x5 = 0.47552825814757677 * x0
-    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
     x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
     x7 = _rt.hypot(0.80901699437494745, x6)
     x8 = 0.30901699437494745 * x0
-    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
     x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
     x10 = _rt.hypot(0.30901699437494745, x9)
     x11 = 0.29389262614623657 * x0
-    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
     x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
     x13 = _rt.hypot(0.30901699437494745, x12)
-    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     return (
         0.76238705550677388
         * ell
@@ -1616,12 +1637,12 @@ def _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
     x4 = _rt.hypot(1 / 2, x3)
     x5 = 0.10825317547305482 * x0
     x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
     x8 = _rt.hypot(1 / 2, x7)
     x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
@@ -1716,30 +1737,35 @@ def _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.90096886790241915 * x0
-    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
     x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
     x4 = _rt.hypot(x3, 0.90096886790241915)
     x5 = 0.3909157412340149 * x0
     x6 = 0.22252093395631439 * x0
-    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
     x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
     x8 = _rt.hypot(x7, 0.22252093395631439)
     x9 = 0.21694186955877906 * x0
-    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
     x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
     x11 = _rt.hypot(x10, 0.90096886790241915)
-    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
     x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
     x13 = _rt.hypot(x12, 0.22252093395631439)
     x14 = 0.62348980185873348 * x0
-    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
     x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
     x16 = _rt.hypot(x15, 0.62348980185873348)
     x17 = 0.48746395609091181 * x0
-    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
     x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
     x19 = _rt.hypot(x18, 0.62348980185873348)
-    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     return (
         0.52458125820643353
         * ell
@@ -1818,12 +1844,12 @@ def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = x0**2 + 1
     x2 = 0.70710678118654757 * x0
-    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
     x4 = _rt.hypot(0.70710678118654757, x3)
     x5 = (1 / 4) * x0
     x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
-    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
     x8 = _rt.hypot(0.70710678118654757, x7)
     x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
@@ -2070,10 +2096,10 @@ def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
     x1 = x0**2
     x2 = x1 + 1
     x3 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
     x5 = x4**2 + 1 / 4
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
     x7 = x6**2 + 1 / 4
     x8 = _rt.hypot(1 / 2, x4)
@@ -2225,22 +2251,22 @@ def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
     x1 = x0**2
     x2 = x1 + 1
     x3 = 0.80901699437494745 * x0
-    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
     x4 = (x3 - 0.58778525229247314) + 7.9347508381900201e-18
-    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
     x5 = (x4**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
     x6 = (x3 + 0.58778525229247314) - 7.9347508381900201e-18
-    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
     x7 = (x6**2 + 0.65450849718747373) - 1.3580288009206265e-17
     x8 = 0.30901699437494745 * x0
-    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
     x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     x10 = (x9**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
     x11 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     x12 = (x11**2 + 0.095491502812526288) - 2.9749979860819206e-19
     x13 = _rt.hypot(0.80901699437494745, x4)
     x14 = 0.47552825814757677 * x0
@@ -2248,7 +2274,8 @@ def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
     x16 = _rt.hypot(0.30901699437494745, x9)
     x17 = 0.29389262614623657 * x0
     x18 = _rt.hypot(0.30901699437494745, x11)
-    # hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back; hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
     return (
         0.76238705550677388
         * ell
@@ -2358,10 +2385,10 @@ def _perimeter_d2_theta__n6_phidefault(eps, theta, ell):
     x1 = x0**2
     x2 = x1 + 1
     x3 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
     x5 = x4**2 + 1 / 4
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
     x7 = x6**2 + 1 / 4
     x8 = x4**2 + 1 / 4
@@ -2499,31 +2526,31 @@ def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
     x1 = x0**2
     x2 = x1 + 1
     x3 = 0.90096886790241915 * x0
-    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
     x4 = (x3 - 0.43388373911755812) - 7.4071890789466767e-20
-    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
     x5 = (x4**2 + 0.8117449009293668) - 3.1930651628553347e-17
     x6 = 0.22252093395631439 * x0
-    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
     x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
     x8 = (x7**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
     x9 = (x3 + 0.43388373911755812) + 7.4071890789466767e-20
-    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
     x10 = (x9**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
     x11 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
     x12 = (x11**2 + 0.049515566048790434) + 2.9424295226275172e-18
     x13 = 0.62348980185873348 * x0
-    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
     x14 = (x13 - 0.7818314824680298) - 5.0743203625828678e-18
-    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     x15 = (x14**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
     x16 = (x13 + 0.7818314824680298) + 5.0743203625828678e-18
-    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     x17 = (x16**2 + 0.38873953302184278) + 2.2049328202018601e-17
     x18 = _rt.hypot(x4, 0.90096886790241915)
     x19 = 0.3909157412340149 * x0
@@ -2534,7 +2561,9 @@ def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
     x24 = _rt.hypot(x14, 0.62348980185873348)
     x25 = 0.48746395609091181 * x0
     x26 = _rt.hypot(x16, 0.62348980185873348)
-    # hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back; hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
     return (
         0.52458125820643353
         * ell
@@ -2661,10 +2690,10 @@ def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
     x1 = x0**2
     x2 = x1 + 1
     x3 = 0.70710678118654757 * x0
-    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x4 = (x3 - 0.70710678118654757) + 4.8336466567264567e-17
     x5 = x4**2 + 1 / 2
-    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x6 = (x3 + 0.70710678118654757) - 4.8336466567264567e-17
     x7 = x6**2 + 1 / 2
     x8 = x4**2 + 1 / 2
@@ -2859,7 +2888,8 @@ def _perimeter_d_eps__n3(eps, theta, ell, phi):
 def _perimeter_d_eps__n3_phidefault(eps, theta, ell):
     # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (
         0.75983568565159254
         * ell
@@ -2917,7 +2947,10 @@ def _perimeter_d_eps__n5(eps, theta, ell, phi):
 def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
     # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back; hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back; hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back; hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
     return (
         0.19059676387669347
         * ell
@@ -2956,7 +2989,8 @@ def _perimeter_d_eps__n6(eps, theta, ell, phi):
 def _perimeter_d_eps__n6_phidefault(eps, theta, ell):
     # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     return (
         0.62040323940139974
         * ell
@@ -3009,7 +3043,12 @@ def _perimeter_d_eps__n7(eps, theta, ell, phi):
 def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
     # perimeter_d_eps, fixed: n = 7, phi = default; 31 operations, 1 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back; hi + lo: -0.37651019814126646947 = -0.37651019814126646 - 8.35e-18, the rounding added back
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
     return (
         0.670964613180417
         * ell
@@ -3055,7 +3094,7 @@ def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
     x0 = np.tan(theta)
     x1 = 2 * x0
     x2 = x0**2 + 2
-    # hi + lo: 1.4142135623730950488 = 1.4142135623730951 - 9.67e-17, the rounding added back
+    # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
     return (
         0.64359425290558259
         * ell
@@ -3072,7 +3111,8 @@ def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
 
 
 def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
-    r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared
+    subexpressions), as a tuple.
 
     Parameters
     ----------
@@ -3350,21 +3390,21 @@ def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
 def _perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 3, phi = default; 83 operations, 17 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-    # hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
     x3 = 1.5196713713031851 * ell
     x4 = x3 * (eps + 1)
     x5 = x0**2
     x6 = x5 + 1
     x7 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
     x9 = x8**2 + 1 / 4
     x10 = _rt.hypot(1 / 2, x8)
     x11 = 0.10825317547305482 * x0
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
     x14 = _rt.hypot(1 / 2, x12)
@@ -3535,43 +3575,44 @@ def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
 def _perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 5, phi = default; 129 operations, 27 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -3.0776835371752534026 = -3.0776835371752536 + 1.56e-16, the rounding added back
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
     x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
-    # hi + lo: -0.72654252800536088590 = -0.7265425280053609 + 1.33e-17, the rounding added back
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
     x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
-    # hi + lo: 0.72654252800536088590 = 0.7265425280053609 - 1.33e-17, the rounding added back
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
     x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
-    # hi + lo: 3.0776835371752534026 = 3.0776835371752536 - 1.56e-16, the rounding added back
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
     x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
     x5 = 0.76238705550677388 * ell
     x6 = x5 * (eps + 1)
     x7 = x0**2
     x8 = x7 + 1
     x9 = 0.80901699437494745 * x0
-    # hi + lo: -0.58778525229247312917 = -0.58778525229247314 + 7.93e-18, the rounding added back
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
     x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
-    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
     x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
     x12 = _rt.hypot(0.80901699437494745, x10)
     x13 = 0.47552825814757677 * x0
-    # hi + lo: 0.58778525229247312917 = 0.58778525229247314 - 7.93e-18, the rounding added back
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
     x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
-    # hi + lo: 0.65450849718747371205 = 0.65450849718747373 - 1.36e-17, the rounding added back
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
     x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
     x16 = _rt.hypot(0.80901699437494745, x14)
     x17 = 0.30901699437494745 * x0
-    # hi + lo: -0.95105651629515357212 = -0.95105651629515353 - 4.09e-17, the rounding added back
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
     x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
-    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
     x20 = _rt.hypot(0.30901699437494745, x18)
     x21 = 0.29389262614623657 * x0
-    # hi + lo: 0.95105651629515357212 = 0.95105651629515353 + 4.09e-17, the rounding added back
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
     x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
-    # hi + lo: 0.095491502812526287949 = 0.095491502812526288 - 2.97e-19, the rounding added back
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
     x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
     x24 = _rt.hypot(0.30901699437494745, x22)
-    # hi + lo: -0.80901699437494742410 = -0.80901699437494745 + 2.72e-17, the rounding added back; hi + lo: 0.30901699437494742410 = 0.30901699437494745 - 2.72e-17, the rounding added back
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
     x25 = x8 * (
         1 / np.sqrt(x8)
         + 0.095491502812526288
@@ -3699,7 +3740,8 @@ def _perimeter_with_derivatives__n6(eps, theta, ell, phi):
 def _perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 6, phi = default; 104 operations, 20 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -1.7320508075688772935 = -1.7320508075688772 - 1e-16, the rounding added back; hi + lo: 1.7320508075688772935 = 1.7320508075688772 + 1e-16, the rounding added back
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
     x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
         1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
     )
@@ -3708,13 +3750,13 @@ def _perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
     x4 = x0**2
     x5 = x4 + 1
     x6 = (1 / 2) * x0
-    # hi + lo: -0.86602540378443864676 = -0.8660254037844386 - 5.02e-17, the rounding added back
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
     x8 = x7**2 + 1 / 4
     x9 = _rt.hypot(1 / 2, x7)
     x10 = 0.10825317547305482 * x0
     x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
-    # hi + lo: 0.86602540378443864676 = 0.8660254037844386 + 5.02e-17, the rounding added back
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
     x14 = _rt.hypot(1 / 2, x12)
@@ -3860,7 +3902,11 @@ def _perimeter_with_derivatives__n7(eps, theta, ell, phi):
 def _perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
     # perimeter_with_derivatives, fixed: n = 7, phi = default; 174 operations, 32 intermediates
     x0 = np.tan(theta)
-    # hi + lo: -4.3812862675348230724 = -4.381286267534823 - 9.67e-17, the rounding added back; hi + lo: -1.2539603376627038376 = -1.2539603376627038 - 7.64e-17, the rounding added back; hi + lo: 0.48157461880752864433 = 0.48157461880752866 - 2.06e-17, the rounding added back; hi + lo: 1.2539603376627038376 = 1.2539603376627038 + 7.64e-17, the rounding added back; hi + lo: 4.3812862675348230724 = 4.381286267534823 + 9.67e-17, the rounding added back
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
     x1 = (
         0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
         + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
@@ -3873,42 +3919,44 @@ def _perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
     x4 = x0**2
     x5 = x4 + 1
     x6 = 0.90096886790241915 * x0
-    # hi + lo: -0.43388373911755812048 = -0.43388373911755812 - 7.41e-20, the rounding added back
+    # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
     x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
-    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
     x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
     x9 = _rt.hypot(x7, 0.90096886790241915)
     x10 = 0.3909157412340149 * x0
     x11 = 0.22252093395631439 * x0
-    # hi + lo: -0.97492791218182360702 = -0.97492791218182362 + 1.23e-17, the rounding added back
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
     x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
-    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
     x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
     x14 = _rt.hypot(x12, 0.22252093395631439)
     x15 = 0.21694186955877906 * x0
-    # hi + lo: 0.43388373911755812048 = 0.43388373911755812 + 7.41e-20, the rounding added back
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
     x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
-    # hi + lo: 0.81174490092936676526 = 0.8117449009293668 - 3.19e-17, the rounding added back
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
     x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
     x18 = _rt.hypot(x16, 0.90096886790241915)
-    # hi + lo: 0.97492791218182360702 = 0.97492791218182362 - 1.23e-17, the rounding added back
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
     x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
-    # hi + lo: 0.049515566048790436882 = 0.049515566048790434 + 2.94e-18, the rounding added back
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
     x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
     x21 = _rt.hypot(x19, 0.22252093395631439)
     x22 = 0.62348980185873348 * x0
-    # hi + lo: -0.78183148246802980871 = -0.7818314824680298 - 5.07e-18, the rounding added back
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
     x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
-    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
     x25 = _rt.hypot(x23, 0.62348980185873348)
     x26 = 0.48746395609091181 * x0
-    # hi + lo: 0.78183148246802980871 = 0.7818314824680298 + 5.07e-18, the rounding added back
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
     x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
-    # hi + lo: 0.38873953302184279786 = 0.38873953302184278 + 2.2e-17, the rounding added back
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
     x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
     x29 = _rt.hypot(x27, 0.62348980185873348)
-    # hi + lo: 0.62348980185873353053 = 0.62348980185873348 + 4.72e-17, the rounding added back; hi + lo: -0.22252093395631440429 = -0.22252093395631439 - 1.14e-17, the rounding added back; hi + lo: -0.90096886790241912624 = -0.90096886790241915 + 1.98e-17, the rounding added back
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
     x30 = x5 * (
         0.8117449009293668
         * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
@@ -3931,7 +3979,8 @@ def _perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
         / (np.sqrt(x13) * (x14 + 1))
     )
     x31 = x0 * x30
-    # hi + lo: -0.48157461880752864433 = -0.48157461880752866 + 2.06e-17, the rounding added back; hi + lo: -0.37651019814126646947 = -0.37651019814126646 - 8.35e-18, the rounding added back
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
     return (
         x3
         * (
@@ -4062,13 +4111,13 @@ def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
     x5 = x4 + 2
     x6 = x4 + 1
     x7 = 0.70710678118654757 * x0
-    # hi + lo: -0.70710678118654752440 = -0.70710678118654757 + 4.83e-17, the rounding added back
+    # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
     x9 = x8**2 + 1 / 2
     x10 = _rt.hypot(0.70710678118654757, x8)
     x11 = (1 / 4) * x0
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
-    # hi + lo: 0.70710678118654752440 = 0.70710678118654757 - 4.83e-17, the rounding added back
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
     x14 = x13**2 + 1 / 2
     x15 = _rt.hypot(0.70710678118654757, x13)
@@ -4083,7 +4132,7 @@ def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
         + x16 / np.sqrt(x14)
     )
     x20 = x0 * x19
-    # hi + lo: 1.4142135623730950488 = 1.4142135623730951 - 9.67e-17, the rounding added back
+    # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
     return (
         x2
         * (

@@ -14,7 +14,8 @@ __all__ = ["printed_pentagon_shift"]
 
 
 def printed_pentagon_shift(cells):
-    r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four times the first-order result: see ERRATA.md).
+    r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
+    times the first-order result: see ERRATA.md).
 
     .. math::
 

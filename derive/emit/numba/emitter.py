@@ -12,6 +12,7 @@ shipped.
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import sympy as sp
@@ -104,6 +105,9 @@ def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
                 "family": fam.name, "fixed": var.suffix(), "args": kernel.args,
                 "statements": kernel.statements, "comments": kernel.comments,
                 "outputs": kernel.outputs, "description": fam.description,
+                "doc": textwrap.wrap(f"{fam.name}, {var.suffix()}, compiled: "
+                                     f"{fam.description[:1].lower()}{fam.description[1:]}.",
+                                     88),
                 "calls": [printer.doprint(c) for c in library_calls(
                     list(outs) if isinstance(outs, sp.Tuple) else [outs])],
             })

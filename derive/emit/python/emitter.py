@@ -39,8 +39,16 @@ class Kernel:
     summary: str = ""
     guarded: bool = False  # evaluates np.where branches that may be invalid where unused
     #: one-line comments to place before statements, by statement index
-    comments: dict[int, str] = field(default_factory=dict)
+    comments: dict[int, list[str]] = field(default_factory=dict)
     outputs: list[str] = field(default_factory=list)  # the result, one entry per output
+
+    @property
+    def result_notes(self) -> list[str]:
+        """The notes of every output, once each (for a single return statement)."""
+        out: list[str] = []
+        for j in range(len(self.outputs)):
+            out += [c for c in self.comments.get(len(self.statements) + j, []) if c not in out]
+        return out
 
 
 @dataclass
@@ -52,7 +60,14 @@ class SharedRoot:
     args: list[str]
     statements: list[tuple[str, str]]
     call: str  # the runtime call the helper returns
-    comments: dict[int, str] = field(default_factory=dict)
+    comments: dict[int, list[str]] = field(default_factory=dict)
+
+    @property
+    def result_notes(self) -> list[str]:
+        out: list[str] = []
+        for k in sorted(k for k in self.comments if k >= len(self.statements)):
+            out += [c for c in self.comments[k] if c not in out]
+        return out
 
 
 class SharedRoots:
@@ -77,10 +92,8 @@ class SharedRoots:
                       key=lambda a: (order.get(a, len(order)), a))
         reps, reduced = sp.cse(list(coeffs), symbols=sp.numbered_symbols("x"),
                                order="canonical")
-        statements, comments = _print_statements(self.printer, reps)
-        call = (f"_rt.positive_cubic_root({', '.join(self.printer.doprint(c) for c in reduced)},"
-                " both=True)")
-        comments.update({len(statements): c for c in self.printer.take_notes()})
+        statements, comments, printed = _print_block(self.printer, reps, reduced)
+        call = f"_rt.positive_cubic_root({', '.join(printed)}, both=True)"
         found = SharedRoot(name, free, statements, call, comments)
         self.by_key[key] = found
         self.names.add(name)
@@ -100,17 +113,24 @@ def _cse(expr: sp.Expr, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], s
     return replacements, reduced
 
 
-def _print_statements(printer: KernelPrinter, reps) -> tuple[list[tuple[str, str]],
-                                                             dict[int, str]]:
-    """Printed (lhs, rhs) pairs, and the printer's notes (hi + lo constants) by index."""
+def _print_block(printer: KernelPrinter, reps, results) -> tuple[
+        list[tuple[str, str]], dict[int, list[str]], list[str]]:
+    """Printed (lhs, rhs) pairs and results, and the printer's notes (hi + lo constants) by
+    statement index; result j's notes are at index len(statements) + j."""
     statements, comments = [], {}
     printer.take_notes()
     for k, (a, b) in enumerate(reps):
         statements.append((printer.doprint(a), printer.doprint(b)))
         notes = printer.take_notes()
         if notes:
-            comments[k] = "; ".join(notes)
-    return statements, comments
+            comments[k] = notes
+    printed = []
+    for j, x in enumerate(results):  # result j's notes at index len(statements) + j
+        printed.append(printer.doprint(x))
+        notes = printer.take_notes()
+        if notes:
+            comments[len(statements) + j] = notes
+    return statements, comments, printed
 
 
 def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
@@ -170,12 +190,12 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
         (bound, lower, upper), = s.limits
         reps, reduced = _cse(s.function, "y")
         name = f"_term{k}"
-        statements, comments = _print_statements(printer, reps)
+        statements, comments, (result,) = _print_block(printer, reps, [reduced])
         helpers.append({
             "name": name,
             "var": printer.doprint(bound),
             "statements": statements, "comments": comments,
-            "result": printer.doprint(reduced),
+            "result": result,
         })
         helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
                                  f"{printer.doprint(upper)})")})
@@ -186,12 +206,12 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
         (var,), body = fn.args[0], fn.args[1]
         for tag, part in (("f", body), ("df", sp.diff(body, var))):
             reps, reduced = _cse(numerical_form(part), "y")
-            statements, comments = _print_statements(printer, reps)
+            statements, comments, (result,) = _print_block(printer, reps, [reduced])
             helpers.append({
                 "name": f"_{tag}{k}",
                 "var": printer.doprint(var),
                 "statements": statements, "comments": comments,
-                "result": printer.doprint(reduced),
+                "result": result,
             })
         # the Lambda becomes a name for the helper pair; target and start stay in the tree
         # so that they share the kernel's common subexpressions
@@ -211,13 +231,9 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
     ops += sum(int(sp.count_ops(s.function)) for s in sums)
     args = [a.name for a in family.free_args(variant)]
     fixed = ", ".join(f"{k} = {v}" for k, v in variant.fixed) or "none (general form)"
-    statements, comments = _print_statements(printer, reps)
-    outputs = [printer.doprint(x) for x in (reduced if isinstance(reduced, sp.Tuple)
-                                            else (reduced,))]
+    statements, comments, outputs = _print_block(
+        printer, reps, list(reduced) if isinstance(reduced, sp.Tuple) else [reduced])
     result = ", ".join(outputs)
-    notes = printer.take_notes()
-    if notes:
-        comments[len(statements)] = "; ".join(notes)
     if shared_calls:
         helpers += [{"call": c} for c in shared_calls]
     return Kernel(
@@ -331,18 +347,27 @@ def _dispatch_lines(family: Family) -> list[str]:
         if family.general_excludes:
             excluded = ", ".join(map(str, family.general_excludes))
             lines += [f"if n in ({excluded},):",
-                      f"    raise ValueError(f\"n = {{n}}: {family.name} depends on the "
-                      "orientation for this n and its closed form was not emitted in this "
-                      "scene; derive a scene whose sides include it\")"]
+                      *_raise(f"n = {{n}}: {family.name} depends on the orientation for this "
+                              "n and its closed form was not emitted in this scene; derive a "
+                              "scene whose sides include it", indent="    ")]
         lines.append(call(general[0]))
     else:
         keys = sorted({k for v in family.variants for k, _ in v.fixed})
         shown = ", ".join(f"{k} = {{{k}!r}}" for k in keys)
         combos = sorted({", ".join(f"{k}={'omitted' if val == DEFAULT else val}"
                                    for k, val in v.fixed) for v in family.variants})
-        lines.append(f"raise ValueError(f\"{family.name}: no closed form emitted for {shown}; "
-                     f"emitted: {'; '.join(combos)}\")")
+        lines += _raise(f"{family.name}: no closed form emitted for {shown}; emitted: "
+                        f"{'; '.join(combos)}")
     return lines
+
+
+def _raise(message: str, indent: str = "") -> list[str]:
+    """``raise ValueError(f"...")`` with the message as short f-string pieces (no source line
+    over the limit; placeholders are never split)."""
+    pieces = textwrap.wrap(message, 72, drop_whitespace=False, break_long_words=False,
+                           break_on_hyphens=False)
+    body = [f"{indent}    f{piece!r}" for piece in pieces]
+    return [f"{indent}raise ValueError(", *body, f"{indent})"]
 
 
 def _latex(expr: sp.Expr) -> str:
@@ -362,7 +387,7 @@ def _arg_doc(family: Family, arg: Argument) -> list[str]:
         shown = ("omitted" if arg.name in _defaulted(family) else
                  (str(int(arg.default)) if dom.integer else float_literal(arg.default)))
         kind += f", default {shown}"
-    lines = [f"{arg.name} : {kind}", f"    {arg.notation.description}.",
+    lines = [f"{arg.name} : {kind}", *_wrap(f"{arg.notation.description}.", indent="    "),
              f"    Domain: {dom.describe()}."]
     if arg.default is not None and arg.name in _defaulted(family):
         lines.append(f"    Omitted: {sp.sstr(arg.default)} ({arg.default_note}), evaluated in "
@@ -394,7 +419,7 @@ def _variant_label_lines(family: Family) -> list[str]:
 
 def _docstring(family: Family) -> str:
     general = next((v for v in family.variants if not v.fixed), family.variants[0])
-    lines = [f"{family.description}.", ""]
+    lines = [*_wrap(f"{family.description}."), ""]
     if not family.bundle:
         shown = textwrap.wrap(f"{family.notation[0]} = {_latex(general.shown)}", MATH_WIDTH,
                               break_long_words=False, break_on_hyphens=False)

@@ -198,8 +198,7 @@ class KernelPrinter(NumPyPrinter):
             if lo == 0 or abs(float(lo)) == 0.0:
                 return head
             sign = "+" if lo > 0 else "-"
-            note = (f"hi + lo: {sp.Float(const, 20)} = {float_literal(hi)} {sign} "
-                    f"{float(abs(lo)):.3g}, the rounding added back")
+            note = f"hi + lo = {sp.Float(const, 20)} (the rounding of hi added back)"
             if note not in self._notes:
                 self._notes.append(note)
             return f"({head}) {sign} {float_literal(abs(lo))}"
