@@ -29,8 +29,9 @@ $(STAMP): pyproject.toml
 derive: $(STAMP)
 	$(BIN)/python -m derive $(if $(SCENE),--scene $(SCENE))
 
+# every core (pytest-xdist); tests that share a costly fixture run in one worker (loadgroup)
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup
 
 figures: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'

@@ -28,6 +28,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="list the scenes and the registered quantities, and exit")
     parser.add_argument("--no-cache", action="store_true",
                         help="derive everything afresh, reading and writing no cache")
+    parser.add_argument("--jobs", type=int, default=None, metavar="N",
+                        help="processes for the derivations and the emitters (default: the "
+                        "cores, at most 8); the output is the same for every N")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
     if args.list:
@@ -48,7 +51,10 @@ def main(argv: list[str] | None = None) -> int:
     except scenes.SceneError as err:
         print(f"python -m derive: {err}", file=sys.stderr)
         return 2
-    pipeline.run(chosen, args.out, quiet=args.quiet, use_cache=not args.no_cache)
+    if args.jobs is not None and args.jobs < 1:
+        parser.error(f"--jobs must be at least 1; got {args.jobs}")
+    pipeline.run(chosen, args.out, quiet=args.quiet, use_cache=not args.no_cache,
+                 jobs=args.jobs)
     return 0
 
 

@@ -32,26 +32,34 @@ def _tree(root: Path) -> dict[str, bytes]:
 
 @pytest.fixture(scope="module")
 def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
-    """Two derivations into empty folders, with different hash seeds, run side by side."""
-    runs = {}
-    procs = {}
-    for seed in ("0", "4242"):
+    """Two derivations into empty folders, side by side, under different hash seeds and
+    worker counts: one with no cache at all (every variant derived afresh, two processes),
+    one from the cached variants with every emitter run afresh (one process). The committed
+    files were written under yet another (random) seed."""
+    from derive.pipeline import cache
+
+    runs, procs = {}, {}
+    emit_cache = tmp_path_factory.mktemp("emit-afresh-cache")
+    if (cache.DEFAULT_DIR / "variant").is_dir():  # variants only: the emitters run again
+        shutil.copytree(cache.DEFAULT_DIR / "variant", emit_cache / "variant")
+    for seed, flags, env in (("4242", ["--no-cache", "--jobs", "2"], {}),
+                             ("0", ["--jobs", "1"], {"VMELASTIC_CACHE": str(emit_cache)})):
         out = tmp_path_factory.mktemp(f"derive_seed{seed}")
-        env = {**os.environ, "PYTHONHASHSEED": seed}
         procs[seed] = (out, subprocess.Popen(
-            [sys.executable, "-m", "derive", "--out", str(out), "--quiet", "--no-cache"],
-            cwd=REPO, env=env,
+            [sys.executable, "-m", "derive", "--out", str(out), "--quiet", *flags],
+            cwd=REPO, env={**os.environ, "PYTHONHASHSEED": seed, **env},
             stdout=subprocess.PIPE, stderr=subprocess.PIPE))
     for seed, (out, proc) in procs.items():
-        _, err = proc.communicate(timeout=600)
+        _, err = proc.communicate(timeout=900)
         assert proc.returncode == 0, err.decode()
         runs[seed] = _tree(out)
     return runs
 
 
+@pytest.mark.xdist_group("fresh_trees")
 def test_committed_outputs_match_a_fresh_derive(fresh_trees):
     committed = _tree(REPO)
-    fresh = fresh_trees["0"]
+    fresh = fresh_trees["4242"]
     problems = []
     for rel in sorted(set(committed) | set(fresh)):
         if rel not in fresh:
@@ -66,12 +74,14 @@ def test_committed_outputs_match_a_fresh_derive(fresh_trees):
     assert not problems, "stale outputs; run `make derive`:\n" + "\n".join(problems)
 
 
+@pytest.mark.xdist_group("fresh_trees")
 def test_derive_is_byte_identical_whatever_the_hash_seed(fresh_trees):
     a, b = fresh_trees["0"], fresh_trees["4242"]
     assert a.keys() == b.keys()
     assert [k for k in a if a[k] != b[k]] == []
 
 
+@pytest.mark.xdist_group("fresh_trees")
 def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
     for rel, data in fresh_trees["0"].items():
         head = "\n".join(data.decode().splitlines()[:8])
@@ -97,8 +107,12 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
     monkeypatch.setattr(latex_emitter.EMITTER, "emit", broken)
     # the derivation is not what fails here: reuse the session's instead of deriving again
     from derive.core.registry import Registry
+    from derive.pipeline import parallel
 
-    monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: shared_registry()))
+    registry = shared_registry()
+    monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: registry))
+    monkeypatch.setattr(parallel, "prebuild",
+                        lambda *a, side=None, **k: side() if side is not None else None)
     with pytest.raises(RuntimeError, match="half-way"):
         pipeline.run(out=tmp_path, quiet=True, use_cache=False)
     assert _tree(tmp_path) == before

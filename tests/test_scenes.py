@@ -16,6 +16,8 @@ from derive.pipeline import scene as scenes
 
 from .conftest import REPO
 
+pytestmark = pytest.mark.xdist_group("scenes")  # one worker renders the scenes once
+
 SMALL = ["fig2a", "fig2b", "fig2c", "fig2d", "flat_hexagon", "curvature"]
 
 
@@ -199,3 +201,11 @@ def test_a_pruned_package_imports_on_its_own(tmp_path):
                           capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
     assert "bulk_modulus" in proc.stdout and "landau_alpha" not in proc.stdout
+
+
+def test_a_derive_writes_the_same_bytes_whatever_the_number_of_processes():
+    # no cache at all: every variant derived afresh, by one process or by two workers
+    scene = scenes.load("fig2c")
+    one = pipeline.render(scene, use_cache=False, jobs=1).files
+    two = pipeline.render(scene, use_cache=False, jobs=2).files
+    assert one.keys() == two.keys() and one == two

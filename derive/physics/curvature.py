@@ -208,18 +208,27 @@ def _geodesic_series_coefficients(top: int) -> tuple[sp.Expr, ...]:
 
 
 @cache
+def _geodesic_area_series_term(j: int, sides: int | None, top: int) -> sp.Expr:
+    """The coefficient of kappa^j, simplified once for every order that includes it; the
+    constant term is checked to be 1 (the flat limit), proved where SymPy can, else at 50
+    digits."""
+    coeffs, flat, nn = _geodesic_series_coefficients(top)
+    nval = n if sides is None else sp.Integer(sides)
+    cj = sp.simplify(coeffs[j].subs({flat: _flat_area_over_r2(nval), nn: nval})
+                     .subs(_P, sp.pi / nval))
+    if j == 0:
+        assert vanishes(cj - 1) is not False and abs(sp.N(cj - 1, 50)) < 1e-45
+    return cj
+
+
+@cache
 def geodesic_area_ratio_series(order: int, sides: int | None) -> sp.Expr:
     """The series of the geodesic area ratio in kappa through kappa^order."""
-    coeffs, flat, nn = _geodesic_series_coefficients(max(4, order))
-    nval = n if sides is None else sp.Integer(sides)
-    sub = {flat: _flat_area_over_r2(nval), nn: nval}
-    terms = []
-    for j in range(order + 1):
-        cj = sp.simplify(coeffs[j].subs(sub).subs(_P, sp.pi / nval))
-        terms.append(cj * kappa**j)
-    # the constant term is 1 (flat limit): proved where SymPy can, else at 50 digits
-    assert vanishes(terms[0] - 1) is not False and abs(sp.N(terms[0] - 1, 50)) < 1e-45
-    return sp.Add(sp.Integer(1), *terms[1:])
+    top = max(4, order)
+    _geodesic_area_series_term(0, sides, top)  # the flat limit, checked
+    terms = [_geodesic_area_series_term(j, sides, top) * kappa**j
+             for j in range(1, order + 1)]
+    return sp.Add(sp.Integer(1), *terms)
 
 
 @cache
@@ -267,12 +276,19 @@ def _geodesic_shape_series_coefficients(top: int):
 
 
 @cache
+def _geodesic_shape_series_term(j: int, sides: int | None, top: int) -> sp.Expr:
+    """The coefficient of (K A)^j, simplified once for every order that includes it."""
+    coeffs, nn = _geodesic_shape_series_coefficients(top)
+    nval = n if sides is None else sp.Integer(sides)
+    return sp.simplify(coeffs[j].subs({nn: nval, _P: sp.pi / nval}).rewrite(sp.cos))
+
+
+@cache
 def geodesic_shape_index_series(order: int, sides: int | None) -> sp.Expr:
     """The series of geodesic_shape_index in K A through (K A)^order."""
-    coeffs, nn = _geodesic_shape_series_coefficients(max(4, order))
     nval = n if sides is None else sp.Integer(sides)
-    terms = [sp.simplify(coeffs[j].subs({nn: nval, _P: sp.pi / nval}).rewrite(sp.cos))
-             * curvature_area**j for j in range(1, order + 1)]
+    terms = [_geodesic_shape_series_term(j, sides, max(4, order)) * curvature_area**j
+             for j in range(1, order + 1)]
     return geometry.isoperimetric_quotient_expr().subs(n, nval) + sp.Add(*terms)
 
 

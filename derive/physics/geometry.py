@@ -286,6 +286,7 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
           depends=("perimeter",),
           notes="Exact; d^2p/d eps^2 vanishes identically and is not emitted. " + ORIENTATION_NOTE)
 def perimeter_d_eps(n, phi, need):
+    # simplify puts the edge terms in the form the perimeter's other derivatives share
     return sp.simplify(sp.diff(need("perimeter", n=n, phi=phi).expr, eps))
 
 

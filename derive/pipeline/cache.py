@@ -122,6 +122,10 @@ def variant_key(decl, kwargs: dict) -> str:
                declaration_digest(decl.name))
 
 
+def has(kind: str, digest: str, folder: Path | None = None) -> bool:
+    return ((folder or cache_dir()) / kind / f"{digest}.pickle").is_file()
+
+
 def load(kind: str, digest: str, folder: Path | None = None):
     path = (folder or cache_dir()) / kind / f"{digest}.pickle"
     try:

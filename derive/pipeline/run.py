@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import os
 import sys
+import tempfile
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -19,7 +20,7 @@ from pathlib import Path
 from ..core.registry import Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
 from ..emit.staging import Staging
-from . import cache
+from . import cache, parallel
 from . import scene as scenes
 
 REPO = scenes.REPO
@@ -59,8 +60,19 @@ def _errata_sources() -> tuple[str, ...]:
 
 
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
-           report: Callable[[str], None] | None = None) -> Staging:
+           report: Callable[[str], None] | None = None, jobs: int | None = None) -> Staging:
+    """The scene's files, staged. ``jobs`` processes (default: the cores) derive the families
+    the cache lacks and run the emitters; without the cache, a temporary one serves the run."""
     report = report or (lambda _msg: None)
+    jobs = parallel.default_jobs() if jobs is None else jobs
+    if use_cache:
+        return _render(scene, True, report, jobs, cache.cache_dir())
+    with tempfile.TemporaryDirectory(prefix="vmelastic-derive-") as folder:
+        return _render(scene, False, report, jobs, Path(folder))
+
+
+def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None], jobs: int,
+            folder: Path) -> Staging:
     start = time.perf_counter()
     selection = scene.selection()
     emitters = emitters_for(scene.outputs, bool(scene.compiled))
@@ -77,45 +89,45 @@ def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
             report(f"scene {scene.name}: nothing changed, {len(staged.files)} cached "
                    f"file(s), {time.perf_counter() - start:.2f} s")
             return staged
-    registry = Registry.derive(scene.quantities, selection, report,
-                               cache.Store() if use_cache else None)
     comparisons = None
-    if "errata" in scene.outputs:
-        from ..paper import compare_all
-
-        t0 = time.perf_counter()
-        comparisons = cache.load("errata", errata_key) if use_cache else None
-        if not isinstance(comparisons, dict):
-            comparisons = compare_all()
-            if use_cache:
-                cache.store("errata", errata_key, comparisons)
+    if "errata" in scene.outputs and use_cache:
+        comparisons = cache.load("errata", errata_key)
+    side = None
+    if "errata" in scene.outputs and not isinstance(comparisons, dict):
+        from ..paper import compare_all as side
+    t0 = time.perf_counter()
+    compared = parallel.prebuild(scene.quantities, selection, folder, jobs, report, side=side)
+    if side is not None:
+        comparisons = compared
+        if use_cache:
+            cache.store("errata", errata_key, comparisons)
         found = list(comparisons.values())
         report(f"compared with paper {time.perf_counter() - t0:7.2f} s "
-               f"({sum(not c.agrees for c in found)} disagreement(s) of {len(found)})")
+               f"({sum(not c.agrees for c in found)} disagreement(s) of {len(found)}; "
+               "alongside the derivations)")
+    registry = Registry.derive(scene.quantities, selection, report, cache.Store(folder))
     inputs = EmitInputs(registry=registry, comparisons=comparisons, scene=scene.name,
                         package=scene.package, compiled=scene.compiled,
                         figures=_figures(scene), example=scene.example,
                         errata="errata" in scene.outputs, title=_physics_title(),
                         about_errata=_errata_about() if "errata" in scene.outputs else "",
                         errata_sources=_errata_sources())
-    staging = Staging()
-    for emitter in emitters:
-        emitter.emit(inputs, staging)
-        report(f"emitted {emitter.name:<12}{time.perf_counter() - start:7.2f} s (cumulative)")
+    staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
+    report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")
     if use_cache:
         cache.store("outputs", out_key, staging)
     return staging
 
 
 def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool = False,
-        use_cache: bool = True) -> list[str]:
+        use_cache: bool = True, jobs: int | None = None) -> list[str]:
     def report(msg: str) -> None:
         if not quiet:
             print(msg, file=sys.stderr, flush=True)
 
     out = default_out(scene) if out is None else Path(out)
-    staging = render(scene, use_cache, report)
+    staging = render(scene, use_cache, report, jobs)
     changed = staging.commit(out)
     report(f"wrote {len(changed)} changed file(s) of {len(staging.files)} into {out}")
     for rel in changed:

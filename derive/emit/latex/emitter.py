@@ -103,39 +103,59 @@ def equation_families(registry: Registry):
 
 
 class LatexEmitter:
-    """tex/: equations, macros, index, the demo and minimal manuscripts."""
+    """tex/: equations, macros, index, the demo and minimal manuscripts.
+
+    Its parts (the equations of each topic, and the documents) can be emitted separately, in
+    any order or process: each part's files depend on the IR alone."""
 
     name = "latex"
     root = "tex"
 
-    def emit(self, inputs: EmitInputs, staging: Staging) -> None:
-        emit_tex(inputs, staging, self.root)
+    def parts(self, inputs: EmitInputs) -> list[str]:
+        topics = {f.topic: None for f in equation_families(inputs.registry)}
+        return [f"equations:{t}" for t in topics] + ["documents"]
+
+    def emit(self, inputs: EmitInputs, staging: Staging, part: str | None = None) -> None:
+        staging.owned_dirs.add(self.root)
+        for name in [part] if part is not None else self.parts(inputs):
+            if name == "documents":
+                emit_documents(inputs, staging, self.root)
+            else:
+                emit_equations(inputs.registry, name.split(":", 1)[1], staging, self.root)
 
 
 EMITTER = LatexEmitter()
 
 
-def emit_tex(inputs: EmitInputs, staging: Staging, root: str = "tex") -> None:
-    registry = inputs.registry
-    env = environment(TEMPLATES)
-    env.filters["tex"] = escape
-    staging.owned_dirs.add(root)
+def emit_equations(registry: Registry, topic: str, staging: Staging, root: str = "tex") -> None:
+    """One file per variant of the topic's families."""
+    env = _environment()
     template = env.get_template("equation.tex.jinja")
+    layout = Layout()
+    for family in equation_families(registry):
+        if family.topic != topic:
+            continue
+        for variant in ordered_variants(family):
+            eq = equation(family, variant, layout)
+            staging.add(f"{root}/{filename(family, variant)}", template.render(
+                header=header_lines("derive/emit/latex/templates/equation.tex.jinja",
+                                    [family.source]), eq=eq))
+
+
+def emit_documents(inputs: EmitInputs, staging: Staging, root: str = "tex") -> None:
+    """macros.tex, index.tex and the manuscripts: what lists the equations, not the equations."""
+    registry = inputs.registry
+    env = _environment()
     index = []
     topics: dict[str, list[dict]] = {}
-    layout = Layout()
     for family in equation_families(registry):
         entry = {"description": family.description, "paper_ref": family.paper_ref,
                  "files": [], "labels": []}
         for variant in ordered_variants(family):
-            eq = equation(family, variant, layout)
-            name = filename(family, variant)
-            staging.add(f"{root}/{name}", template.render(
-                header=header_lines("derive/emit/latex/templates/equation.tex.jinja",
-                                    [family.source]), eq=eq))
-            index.append((name[:-4], eq["label"], eq["description"]))
-            entry["files"].append(name[:-4])
-            entry["labels"].append(eq["label"])
+            name = filename(family, variant)[:-4]
+            index.append((name, label(family, variant), family.description))
+            entry["files"].append(name)
+            entry["labels"].append(label(family, variant))
         topics.setdefault(family.topic, []).append(entry)
     sources = sorted({f.source for f in registry.families.values()})
     staging.add(f"{root}/macros.tex", env.get_template("macros.tex.jinja").render(
@@ -146,6 +166,12 @@ def emit_tex(inputs: EmitInputs, staging: Staging, root: str = "tex") -> None:
         header=header_lines("derive/emit/latex/templates/index.tex.jinja", sources),
         files=index))
     _emit_manuscripts(env, staging, root, inputs, topics, index, sources)
+
+
+def _environment():
+    env = environment(TEMPLATES)
+    env.filters["tex"] = escape
+    return env
 
 
 def _emit_manuscripts(env, staging: Staging, root: str, inputs: EmitInputs,

@@ -62,16 +62,36 @@ class Layout:
         self.printer = printer if printer is not None else NotationPrinter(macros=True)
         self.macros = macros if macros is not None else macro_definitions()
         self.column = column
+        self._widths: dict[str, float] = {}
+        self._printed: dict[sp.Expr, str] = {}
+        self._factors: dict[sp.Expr, str] = {}
 
     def width(self, tex: str) -> float:
-        return width(tex, self.macros)
+        found = self._widths.get(tex)
+        if found is None:
+            found = self._widths[tex] = width(tex, self.macros)
+        return found
+
+    def _tex(self, expr: sp.Expr) -> str:
+        """The printer's output for ``expr``, once per expression: the breaker asks for the
+        same sub-expressions at every level of nesting."""
+        found = self._printed.get(expr)
+        if found is None:
+            found = self._printed[expr] = self.printer._print(expr)
+        return found
+
+    def _parenthesized(self, expr: sp.Expr) -> str:
+        found = self._factors.get(expr)
+        if found is None:
+            found = self._factors[expr] = self.printer.parenthesize(expr, PRECEDENCE["Mul"])
+        return found
 
     def _atom(self, tex: str) -> Piece:
         return Piece(tex, "atom", self.width(tex))
 
     # -- pieces --------------------------------------------------------------------------
     def pieces(self, expr: sp.Expr, cap: float) -> list[Piece]:
-        tex = self.printer._print(expr)
+        tex = self._tex(expr)
         if self.width(tex) <= cap:
             return [Piece(tex, "atom", self.width(tex))]
         if expr.is_Add:
@@ -126,26 +146,26 @@ class Layout:
         groups: list[list[Piece]] = []  # one per factor; a line may break between them
         den_groups: list[list[Piece]] = []
         if den != 1:
-            den_tex = self.printer._print(den)
+            den_tex = self._tex(den)
             if self.width(den_tex) <= 0.8 * cap:
                 groups.append([self._atom(
-                    rf"\frac{{{self.printer._print(coeff)}}}{{{den_tex}}}")])
+                    rf"\frac{{{self._tex(coeff)}}}{{{den_tex}}}")])
             else:  # the narrow factors of the denominator stay under the fraction bar
                 small, big = [], []
                 for f in sp.Mul.make_args(den):
-                    narrow = self.width(self.printer._print(f)) <= 0.4 * cap
+                    narrow = self.width(self._tex(f)) <= 0.4 * cap
                     (small if narrow else big).append(f)
                 if small:
-                    under = self.printer._print(sp.Mul(*small))
+                    under = self._tex(sp.Mul(*small))
                     groups.append([self._atom(
-                        rf"\frac{{{self.printer._print(coeff)}}}{{{under}}}")])
+                        rf"\frac{{{self._tex(coeff)}}}{{{under}}}")])
                 elif coeff != 1:
-                    groups.append([self._atom(self.printer._print(coeff))])
+                    groups.append([self._atom(self._tex(coeff))])
                 for f in big:
                     base, e = f.as_base_exp()
                     den_groups.append(self._factor(sp.Pow(base, -e, evaluate=False), cap))
         elif coeff != 1:
-            groups.append([self._atom(self.printer._print(coeff))])
+            groups.append([self._atom(self._tex(coeff))])
         groups += [self._factor(f, cap) for f in factors] + den_groups
         out: list[Piece] = []
         for group in groups:
@@ -160,7 +180,7 @@ class Layout:
 
     def _factor(self, f: sp.Expr, cap: float) -> list[Piece]:
         """A factor of a product: whole if it fits, else its brackets opened up."""
-        tex = self.printer.parenthesize(f, PRECEDENCE["Mul"])
+        tex = self._parenthesized(f)
         if self.width(tex) <= cap:
             return [self._atom(tex)]
         if f.is_Add:
@@ -170,10 +190,10 @@ class Layout:
         if f.is_Pow:
             base, e = f.as_base_exp()
             if base.is_Add or base.is_Mul or isinstance(base, (sp.Sum, sp.Function)):
-                return self._bracketed(base, cap, rf"^{{{self.printer._print(e)}}}")
+                return self._bracketed(base, cap, rf"^{{{self._tex(e)}}}")
         if isinstance(f, sp.Sum) and len(f.limits) == 1:
             var, lo, hi = f.limits[0]
-            head = rf"\sum_{{{self.printer._print(sp.Eq(var, lo))}}}^{{{self.printer._print(hi)}}}"
+            head = rf"\sum_{{{self._tex(sp.Eq(var, lo))}}}^{{{self._tex(hi)}}}"
             return [Piece(head, "head", self.width(head))] + self._bracketed(f.function, cap)
         if isinstance(f, sp.Function) and len(f.args) == 1:
             head = self._function_head(f)
@@ -185,7 +205,7 @@ class Layout:
         """How the printer names ``f`` (``\\sin``, ``\\operatorname{asin}``), if it prints
         as name-then-argument."""
         dummy = sp.Symbol("vmelasticdummy")
-        tex = self.printer._print(f.func(dummy))
+        tex = self._tex(f.func(dummy))
         for tail in (r"{\left(vmelasticdummy \right)}", r"\left(vmelasticdummy \right)"):
             if tex.endswith(tail) and "vmelasticdummy" not in tex[:-len(tail)]:
                 return tex[:-len(tail)]
@@ -236,8 +256,8 @@ class Layout:
         """``cases``: each branch beside its condition if all fit, else each condition on a
         row of its own above its branch, the branch broken to the full width."""
         conds = [r"\text{otherwise}" if ec.cond == sp.true
-                 else rf"\text{{for}}\: {self.printer._print(ec.cond)}" for ec in pw.args]
-        texs = [self.printer._print(ec.expr) for ec in pw.args]
+                 else rf"\text{{for}}\: {self._tex(ec.cond)}" for ec in pw.args]
+        texs = [self._tex(ec.expr) for ec in pw.args]
         room = cap - max(self.width(c) for c in conds) - 2 * INDENT
         if all(self.width(t) <= room for t in texs):
             rows = [f"{t} & {c}" for t, c in zip(texs, conds, strict=True)]
@@ -256,7 +276,7 @@ class Layout:
     def equation(self, lhs: str, rhs: sp.Expr, condition: str = "") -> str:
         """The body of an equation environment: one line, or a ``split`` of several."""
         cond = rf"\qquad ({condition})" if condition else ""
-        one = f"{lhs} = {self.printer._print(rhs)}"
+        one = f"{lhs} = {self._tex(rhs)}"
         if self.width(one + cond) <= self.column:
             return one + cond
         lhs_width = self.width(lhs) + RELATION

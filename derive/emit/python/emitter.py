@@ -461,48 +461,66 @@ def _wrap(text: str, width: int = 88, indent: str = "") -> list[str]:
 
 
 class PythonEmitter:
-    """One NumPy module per topic, the runtime module and the package ``__init__``."""
+    """One NumPy module per topic, the runtime module and the package ``__init__``.
+
+    Its parts (one per topic, and the package files) can be emitted separately, in any
+    order or process: each part's files depend on the IR alone."""
 
     name = "python"
     root = "generated"
 
-    def emit(self, inputs: EmitInputs, staging: Staging) -> None:
-        emit_package(inputs.registry, staging, self.root, inputs.package, inputs.title)
+    def parts(self, inputs: EmitInputs) -> list[str]:
+        return [t for t, fams in inputs.registry.by_topic().items()
+                if any(f.python for f in fams)] + ["__package__"]
+
+    def emit(self, inputs: EmitInputs, staging: Staging, part: str | None = None) -> None:
+        for name in [part] if part is not None else self.parts(inputs):
+            if name == "__package__":
+                emit_package_files(inputs.registry, staging, self.root, inputs.package,
+                                   inputs.title)
+            else:
+                emit_topic(inputs.registry, name, staging, self.root, inputs.package)
 
 
 EMITTER = PythonEmitter()
 
 
-def emit_package(registry, staging: Staging, root: str = "generated",
-                 package: str = PACKAGE, title: str = "") -> None:
+def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
+               package: str = PACKAGE) -> None:
+    """The module of one topic: a public function per family, a kernel per variant."""
     env = environment(TEMPLATES)
     printer = KernelPrinter()
     pkg = f"{root}/{package}"
     staging.owned_dirs.add(pkg)
-    exported: list[tuple[str, str]] = []
-    for topic, families in registry.by_topic().items():
-        families = [f for f in families if f.python]
-        if not families:
-            continue
-        functions = []
-        roots = SharedRoots(printer)
-        for fam in families:
-            kernels = [build_kernel(fam, v, printer, roots) for v in fam.variants]
-            checks = [_check_line(a, a.name in _defaulted(fam)) for a in fam.args]
-            functions.append({
-                "name": fam.name,
-                "signature": _signature(fam),
-                "doc": _docstring(fam),
-                "checks": checks,
-                "dispatch": _dispatch_lines(fam),
-                "kernels": kernels,
-            })
-            exported.append((topic, fam.name))
-        sources = [f.source for f in families]
-        text = env.get_template("module.py.jinja").render(
-            header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
-            topic=topic, functions=functions, roots=roots.all(), package=package)
-        staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
+    families = [f for f in registry.by_topic()[topic] if f.python]
+    functions = []
+    roots = SharedRoots(printer)
+    for fam in families:
+        kernels = [build_kernel(fam, v, printer, roots) for v in fam.variants]
+        checks = [_check_line(a, a.name in _defaulted(fam)) for a in fam.args]
+        functions.append({
+            "name": fam.name,
+            "signature": _signature(fam),
+            "doc": _docstring(fam),
+            "checks": checks,
+            "dispatch": _dispatch_lines(fam),
+            "kernels": kernels,
+        })
+    sources = [f.source for f in families]
+    text = env.get_template("module.py.jinja").render(
+        header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
+        topic=topic, functions=functions, roots=roots.all(), package=package)
+    staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
+
+
+def emit_package_files(registry, staging: Staging, root: str = "generated",
+                       package: str = PACKAGE, title: str = "") -> None:
+    """The runtime module and the package ``__init__`` exporting every public function."""
+    env = environment(TEMPLATES)
+    pkg = f"{root}/{package}"
+    staging.owned_dirs.add(pkg)
+    exported = [(topic, f.name) for topic, fams in registry.by_topic().items()
+                for f in fams if f.python]
     staging.add(f"{pkg}/_runtime.py", format_python(env.get_template("runtime.py.jinja").render(
         header=header_lines("derive/emit/python/templates/runtime.py.jinja",
                             ["derive/core/forms.py"]), package=package), "_runtime.py"))

@@ -18,6 +18,8 @@ The printer subclasses SymPy's NumPy printer and overrides ``_print_X`` methods.
 
 from __future__ import annotations
 
+from functools import cache, lru_cache
+
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 
@@ -74,24 +76,45 @@ def to_hypot(expr: sp.Expr) -> sp.Expr:
     return expr.replace(is_candidate, replace)
 
 
+@cache
+def _constant(e: sp.Expr) -> sp.Float:
+    """A numeric expression at 40 digits (the same constants recur across kernels)."""
+    return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+
+
+@lru_cache(maxsize=4096)
 def freeze_constants(expr: sp.Expr) -> sp.Expr:
     """Fold numeric, non-rational subexpressions into 40-digit Floats (bottom-up)."""
+    memo: dict[sp.Expr, sp.Expr] = {}
+    numbers: dict[sp.Expr, bool] = {}
+
+    def is_number(e) -> bool:  # Expr.is_number walks the whole subtree on every call
+        found = numbers.get(e)
+        if found is None:
+            found = numbers[e] = (e.is_number if e.is_Atom or isinstance(e, sp.Sum)
+                                  else all(is_number(a) for a in e.args))
+        return found
 
     def fold(e):
+        found = memo.get(e)
+        if found is None:
+            found = memo[e] = _fold(e)
+        return found
+
+    def _fold(e):
         if e.is_Atom:
             if e.is_number and not e.is_Rational:
-                return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+                return _constant(e)
             return e
-        if e.is_number and not e.is_Rational and not isinstance(e, sp.Sum):
-            return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+        if is_number(e) and not e.is_Rational and not isinstance(e, sp.Sum):
+            return _constant(e)
         if isinstance(e, sp.Sum):
             return e.func(fold(e.function), *e.limits)
         if e.is_Mul or e.is_Add:
-            numeric = [a for a in e.args if a.is_number]
-            rest = [fold(a) for a in e.args if not a.is_number]
+            numeric = [a for a in e.args if is_number(a)]
+            rest = [fold(a) for a in e.args if not is_number(a)]
             if len(numeric) and not all(a.is_Rational for a in numeric):
-                folded = e.func(*numeric)
-                numeric = [sp.Float(sp.N(folded, CONSTANT_DIGITS), CONSTANT_DIGITS)]
+                numeric = [_constant(e.func(*numeric))]
             return e.func(*numeric, *rest, evaluate=False) if numeric else e.func(*rest)
         return e.func(*[fold(a) for a in e.args])
 

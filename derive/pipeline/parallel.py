@@ -1,0 +1,180 @@
+"""Work spread over processes: cold derivations by family, and the emitters side by side.
+
+Builders are pure functions of their explicit arguments, and emitters pure functions of the
+IR, so neither result depends on which process computed it or on how many there are:
+``--jobs 1`` and ``--jobs 8`` write the same bytes (a test checks it).
+
+* :func:`prebuild` builds every variant the cache does not hold yet, one family a task (the
+  family's variants then share the module-level caches of one worker), largest families
+  first, and stores them in the content cache; the registry is then assembled from the
+  cache in the main process.
+* :func:`emit_all` runs each emitter in its own process and merges their staged files in the
+  emitters' order.
+
+Workers are forked (Linux): they inherit the imported modules and the hash seed.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import sys
+import time
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from pathlib import Path
+
+from ..core.registry import Builder, Selection, variant_specs
+from ..emit.staging import Staging
+from . import cache
+
+
+def default_jobs() -> int:
+    """The processes a run uses unless told: the cores this process may run on, at most 8."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        cores = os.cpu_count() or 1
+    return max(1, min(8, cores))
+
+
+def _context():
+    return multiprocessing.get_context("fork")
+
+
+_BUILDER: Builder | None = None
+
+
+#: Pickling a deep expression recurses once per level of nesting; a worker forked from a deep
+#: call stack (a test runner's) has less of Python's default limit left.
+RECURSION_LIMIT = 4000
+
+
+def _start_worker(folder: str | None = None) -> None:
+    global _BUILDER
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
+    if folder is not None:
+        _BUILDER = Builder(cache.Store(Path(folder)))
+
+
+def _build_family(task: tuple[str, list[dict]]) -> float:
+    name, specs = task
+    start = time.perf_counter()
+    for kwargs in specs:
+        _BUILDER.variant(name, kwargs)
+    return time.perf_counter() - start
+
+
+def prebuild(names, selection: Selection, folder: Path, jobs: int,
+             report: Callable[[str], None], side: Callable[[], object] | None = None):
+    """Build, in ``jobs`` processes, the variants the cache in ``folder`` lacks, and return
+    ``side()`` computed in a worker alongside them (the comparisons with the paper).
+
+    A family starts once the families it depends on are built, so that a builder's ``need``
+    finds them in the cache instead of deriving them again; ready families start largest
+    first."""
+    missing: dict[str, list[dict]] = {}
+    depends: dict[str, tuple[str, ...]] = {}
+    for decl, kwargs, _ in variant_specs(names, selection):
+        depends[decl.name] = decl.depends
+        if not cache.has("variant", cache.variant_key(decl, kwargs), folder):
+            missing.setdefault(decl.name, []).append(kwargs)
+    if jobs <= 1 or len(missing) + (side is not None) < 2:
+        return side() if side is not None else None
+    start = time.perf_counter()
+    waiting = set(missing)
+    done: set[str] = set()
+    running: dict = {}
+    side_result = None
+    with ProcessPoolExecutor(min(jobs, len(missing) + 1), mp_context=_context(),
+                             initializer=_start_worker, initargs=(str(folder),)) as pool:
+        side_future = pool.submit(side) if side is not None else None
+
+        def submit_ready() -> None:
+            ready = [n for n in waiting
+                     if all(d in done or d not in missing for d in _closure(n, depends))]
+            for name in sorted(ready, key=lambda n: (-len(missing[n]), n)):
+                waiting.discard(name)
+                running[pool.submit(_build_family, (name, missing[name]))] = name
+
+        submit_ready()
+        while running:
+            finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            for future in finished:
+                name = running.pop(future)
+                report(f"derived {name:<28} {len(missing[name]):2d} variant(s) "
+                       f"{future.result():7.2f} s (worker)")
+                done.add(name)
+            submit_ready()
+        if side_future is not None:
+            side_result = side_future.result()
+    report(f"derived {len(missing)} families in {jobs} processes "
+           f"{time.perf_counter() - start:7.2f} s")
+    return side_result
+
+
+def _closure(name: str, depends: dict[str, tuple[str, ...]]) -> set[str]:
+    """Everything ``name`` depends on, directly or not."""
+    out: set[str] = set()
+    stack = list(depends.get(name, ()))
+    while stack:
+        dep = stack.pop()
+        if dep not in out:
+            out.add(dep)
+            stack.extend(depends.get(dep, ()))
+    return out
+
+
+_EMIT: tuple | None = None
+
+
+def _tasks(emitters: list, inputs) -> list[tuple[int, str | None]]:
+    """(emitter, part) pairs: an emitter with ``parts`` is split into them."""
+    out = []
+    for k, emitter in enumerate(emitters):
+        parts = emitter.parts(inputs) if hasattr(emitter, "parts") else [None]
+        out += [(k, part) for part in parts]
+    return out
+
+
+def _emit_one(task: tuple[int, str | None]) -> tuple[dict[str, str], set[str], float]:
+    emitters, inputs = _EMIT
+    k, part = task
+    staging = Staging()
+    start = time.perf_counter()
+    if part is None:
+        emitters[k].emit(inputs, staging)
+    else:
+        emitters[k].emit(inputs, staging, part)
+    return staging.files, staging.owned_dirs, time.perf_counter() - start
+
+
+def emit_all(emitters: list, inputs, jobs: int,
+             report: Callable[[str], None]) -> Staging:
+    """Every emitter's files in one staging, the emitters (and their parts) run side by side;
+    the files are merged in the emitters' and parts' order, whatever finished first."""
+    global _EMIT
+    staging = Staging()
+    if jobs <= 1:
+        for emitter in emitters:
+            start = time.perf_counter()
+            emitter.emit(inputs, staging)
+            report(f"emitted {emitter.name:<12}{time.perf_counter() - start:7.2f} s")
+        return staging
+    tasks = _tasks(emitters, inputs)
+    _EMIT = (emitters, inputs)
+    try:
+        with ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=_context(),
+                                 initializer=_start_worker) as pool:
+            results = list(pool.map(_emit_one, tasks))
+    finally:
+        _EMIT = None
+    seconds: dict[str, float] = {}
+    for (k, _), (files, owned, spent) in zip(tasks, results, strict=True):
+        for rel, text in files.items():
+            staging.add(rel, text)
+        staging.owned_dirs |= owned
+        seconds[emitters[k].name] = seconds.get(emitters[k].name, 0.0) + spent
+    for name, spent in seconds.items():
+        report(f"emitted {name:<12}{spent:7.2f} s (in {jobs} processes)")
+    return staging
