@@ -9,6 +9,8 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
+#: set by pytest_configure: "1" when this session derived every variant from an empty cache
+FRESH_THIS_SESSION = "VMELASTIC_TEST_DERIVED_AFRESH"
 
 
 def pytest_configure(config):
@@ -17,11 +19,16 @@ def pytest_configure(config):
     collection loads the registry from the cache instead of deriving it."""
     if os.environ.get("PYTEST_XDIST_WORKER"):
         return
-    from derive.core.registry import Selection
+    from derive.core.registry import Selection, variant_specs
     from derive.pipeline import cache, parallel
 
+    keys = [cache.variant_key(d, k) for d, k, _ in variant_specs(None, Selection())]
+    cold = not any(cache.has("variant", key, cache.DEFAULT_DIR) for key in keys)
     parallel.prebuild(None, Selection(), cache.DEFAULT_DIR, parallel.default_jobs(),
                       lambda _msg: None)
+    # every variant was derived afresh just now (a fresh clone): the freshness test may use
+    # them instead of deriving everything a second time (tests/test_pipeline.py)
+    os.environ[FRESH_THIS_SESSION] = "1" if cold else "0"
 
 
 @functools.cache

@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 
 import mpmath
-import sympy as sp
 
 EPS = 2.0**-53
 SSTAR6 = 2 * math.sqrt(6 * math.tan(math.pi / 6))
@@ -63,8 +62,8 @@ def applicable(fam, case_name):
 
 def evaluate(vm, fam, case_name):
     """(worst error in double epsilons, its condition number) over the family's variants."""
-    from derive.core.forms import MPMATH_FORMS
     from derive.core.ir import DEFAULT
+    from tests import numerics
 
     case = CASES[case_name]
     overrides = case(vm) if callable(case) else dict(case)
@@ -95,24 +94,17 @@ def evaluate(vm, fam, case_name):
         for a in fam.args:
             if a.notation.domain.integer and a.name in kwargs and a.name not in fixed:
                 expr = expr.subs(a.symbol, kwargs[a.name])
-        symbols = [a.symbol for a in free]
-        f = sp.lambdify(symbols, expr, modules=[MPMATH_FORMS, "mpmath"])
+        symbols = tuple(a.symbol for a in free)
         with mpmath.workdps(50):
             args = [mpmath.mpf(point[a.name]) for a in free]
-            refs = f(*args)
-            many = isinstance(refs, (tuple, list))
-            for k, (g, ref) in enumerate(zip(got if many else (got,), refs if many else (refs,),
-                                             strict=True)):
+            refs = [f(*args) for f in numerics.reference(expr, symbols)]
+            many = isinstance(got, tuple)
+            for k, (g, ref) in enumerate(zip(got if many else (got,), refs, strict=True)):
                 if mpmath.isnan(ref):
                     continue
                 err = float(abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS)
                 kappa = 0.0
                 if err > 16:
-                    one = (lambda *a, k=k, f=f: f(*a)[k]) if many else f
-                    value = one(*args)
-                    kappa = float(sum(abs(x * mpmath.diff(
-                        lambda y, i=i, one=one, args=args: one(*(args[:i] + [y] + args[i + 1:])),
-                        x))
-                        for i, x in enumerate(args) if x != 0) / abs(value))
+                    kappa = float(numerics.condition(expr, symbols, args, k, ref))
                 worst = max(worst, (err, kappa))
     return worst

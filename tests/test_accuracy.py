@@ -14,12 +14,12 @@ import random
 import mpmath
 import numpy as np
 import pytest
-import sympy as sp
 
 import vmelastic as vm
-from derive.core.forms import MPMATH_FORMS, ConvexRoot
+from derive.core.forms import ConvexRoot
 from derive.core.ir import DEFAULT
 
+from . import numerics
 from .conftest import shared_registry
 
 EPS = 2.0**-53
@@ -93,24 +93,6 @@ def _call(fam, var, point, integers):
     return getattr(vm, fam.name)(**kwargs)
 
 
-def _condition(f, args):
-    value = f(*args)
-    if value == 0:
-        return mpmath.inf
-    total = mpmath.mpf(0)
-    for i, x in enumerate(args):
-        if x == 0:
-            continue
-
-        def g(y, i=i):
-            shifted = list(args)
-            shifted[i] = y
-            return f(*shifted)
-
-        total += abs(x * mpmath.diff(g, x)) / abs(value)
-    return total
-
-
 @pytest.mark.parametrize("fam,var", list(_variants()))
 def test_generated_kernel_matches_50_digit_reference(fam, var):
     if var.expr.atoms(ConvexRoot):
@@ -123,23 +105,22 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
     for a in fam.free_args(var):
         if a.notation.domain.integer and a.name in integers:
             expr = expr.subs(a.symbol, integers[a.name])
-    f = sp.lambdify(symbols, expr, modules=[MPMATH_FORMS, "mpmath"])
+    symbols = tuple(symbols)
+    refs_of = numerics.reference(expr, symbols)
     worst = (0.0, 0.0)
     with mpmath.workdps(50):
         for pt in points:
             got = _call(fam, var, pt, integers)
             args = [mpmath.mpf(pt[k]) for k in names]
-            refs = f(*args)
-            many = isinstance(refs, (tuple, list))
-            for k, (g, ref) in enumerate(zip(got if many else (got,),
-                                             refs if many else (refs,), strict=True)):
+            refs = [f(*args) for f in refs_of]
+            many = isinstance(got, tuple)
+            for k, (g, ref) in enumerate(zip(got if many else (got,), refs, strict=True)):
                 if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)
                     assert np.isnan(g), (fam.name, pt)
                     continue
                 err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
                 if err > ULP_BOUND:
-                    one = (lambda *a, k=k: f(*a)[k]) if many else f
-                    kappa = _condition(one, args)
+                    kappa = numerics.condition(expr, symbols, args, k, ref)
                 else:
                     kappa = mpmath.mpf(0)
                 assert err <= ULP_BOUND * (1 + kappa), (

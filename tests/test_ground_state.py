@@ -77,3 +77,23 @@ def test_size_is_continuous_across_the_transition():
     assert 0 < 1 - below < 1e-14
     assert vm.ground_state_size(sstar, 10.0) == 1.0
     assert vm.ground_state_deficit(sstar * 1.01, 10.0) == 0.0
+
+
+def test_cubic_root_differentiates_implicitly():
+    # d/dp and d/dq of the root and of its deficit, against numerical differentiation
+    import sympy as sp
+
+    from derive.core.forms import MPMATH_FORMS
+
+    p, q = sp.symbols("p q")
+    for deficit in (False, True):
+        node = PositiveCubicRoot(p, q, 1 + p + q, *([1] if deficit else []))
+        f = sp.lambdify([p, q], node, modules=[MPMATH_FORMS, "mpmath"])
+        grad = [sp.lambdify([p, q], sp.diff(node, v), modules=[MPMATH_FORMS, "mpmath"])
+                for v in (p, q)]
+        with mpmath.workdps(40):
+            for pv, qv in (("0.7", "-1.3"), ("-2.5", "-0.4"), ("3.0", "-1e-3")):
+                P, Q = mpmath.mpf(pv), mpmath.mpf(qv)
+                d_p = mpmath.diff(lambda t, f=f, Q=Q: f(t, Q), P)
+                d_q = mpmath.diff(lambda t, f=f, P=P: f(P, t), Q)
+                assert abs(grad[0](P, Q) - d_p) < 1e-30 and abs(grad[1](P, Q) - d_q) < 1e-30

@@ -13,7 +13,7 @@ import pytest
 
 from derive.emit.staging import MARKER
 
-from .conftest import REPO, shared_registry
+from .conftest import FRESH_THIS_SESSION, REPO, shared_registry
 
 OUTPUTS = ("generated/vmelastic", "tex", "ERRATA.md")
 
@@ -33,16 +33,22 @@ def _tree(root: Path) -> dict[str, bytes]:
 @pytest.fixture(scope="module")
 def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
     """Two derivations into empty folders, side by side, under different hash seeds and
-    worker counts: one with no cache at all (every variant derived afresh, two processes),
-    one from the cached variants with every emitter run afresh (one process). The committed
-    files were written under yet another (random) seed."""
+    worker counts: one with every variant derived afresh (two processes), one from the cached
+    variants with every emitter run afresh (one process). The committed files were written
+    under yet another (random) seed.
+
+    On a fresh clone this session has just derived every variant from an empty cache (see
+    conftest.pytest_configure); the first run then emits afresh from those instead of
+    deriving them all a second time."""
     from derive.pipeline import cache
 
     runs, procs = {}, {}
     emit_cache = tmp_path_factory.mktemp("emit-afresh-cache")
     if (cache.DEFAULT_DIR / "variant").is_dir():  # variants only: the emitters run again
         shutil.copytree(cache.DEFAULT_DIR / "variant", emit_cache / "variant")
-    for seed, flags, env in (("4242", ["--no-cache", "--jobs", "2"], {}),
+    fresh = ((["--jobs", "2"], {"VMELASTIC_CACHE": str(emit_cache)})
+             if os.environ.get(FRESH_THIS_SESSION) == "1" else (["--no-cache", "--jobs", "2"], {}))
+    for seed, flags, env in (("4242", *fresh),
                              ("0", ["--jobs", "1"], {"VMELASTIC_CACHE": str(emit_cache)})):
         out = tmp_path_factory.mktemp(f"derive_seed{seed}")
         procs[seed] = (out, subprocess.Popen(

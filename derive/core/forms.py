@@ -9,6 +9,8 @@ emitter as notation). They know nothing of vertex models.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import mpmath
 import sympy as sp
 
@@ -36,10 +38,43 @@ class PositiveCubicRoot(sp.Function):
     def is_deficit(self) -> bool:
         return len(self.args) == 4 and bool(self.args[3])
 
+    def fdiff(self, argindex=1):
+        """Implicit differentiation of x^3 + p x + q = 0: dx/dp = -x/(3x^2 + p),
+        dx/dq = -1/(3x^2 + p); c only fixes the evaluation, not the value (d/dc = 0), and
+        the deficit 1 - x has the opposite signs."""
+        p, q, c = self.args[:3]
+        x = PositiveCubicRoot(p, q, c)
+        sign = 1 if self.is_deficit else -1
+        slope = 3 * x**2 + p
+        if argindex == 1:
+            return sign * x / slope
+        if argindex == 2:
+            return sign / slope
+        return sp.Integer(0)
+
     @staticmethod
     def mpmath_value(p, q, c, deficit=0):
-        """Reference value at the current mpmath precision (polynomial roots, then a polish)."""
+        """Reference value at the current mpmath precision (polynomial roots, then a polish).
+
+        Memoised by value and precision: an expression evaluates the same root (and its
+        deficit) in many places."""
         p, q, c = mpmath.mpf(p), mpmath.mpf(q), mpmath.mpf(c)
+        return _cubic_reference(p, q, c, bool(deficit), mpmath.mp.prec)
+
+    def _eval_evalf(self, prec):
+        with mpmath.workprec(prec + 20):
+            vals = [sp.Float(a._eval_evalf(prec + 20) if not a.is_Number else a, prec + 20)
+                    for a in self.args]
+            if any(not v.is_Number for v in vals):
+                return None
+            out = self.mpmath_value(*[mpmath.mpf(v) for v in vals[:3]],
+                                    deficit=int(vals[3]) if len(vals) == 4 else 0)
+        return sp.Float(out, mpmath.libmp.prec_to_dps(prec))
+
+
+@lru_cache(maxsize=8192)
+def _cubic_reference(p, q, c, deficit: bool, prec: int):
+    with mpmath.workprec(prec):
         roots = mpmath.polyroots([1, 0, p, q], maxsteps=200, extraprec=4 * mpmath.mp.prec)
         real = [mpmath.re(z) for z in roots if abs(mpmath.im(z)) <= mpmath.mpf(10) ** (
             -mpmath.mp.dps // 2) * (1 + abs(z))]
@@ -51,16 +86,6 @@ class PositiveCubicRoot(sp.Function):
             dh = -3 * u * u + 6 * u - (3 + p)
             u = u - h / dh
         return u if deficit else 1 - u
-
-    def _eval_evalf(self, prec):
-        with mpmath.workprec(prec + 20):
-            vals = [sp.Float(a._eval_evalf(prec + 20) if not a.is_Number else a, prec + 20)
-                    for a in self.args]
-            if any(not v.is_Number for v in vals):
-                return None
-            out = self.mpmath_value(*[mpmath.mpf(v) for v in vals[:3]],
-                                    deficit=int(vals[3]) if len(vals) == 4 else 0)
-        return sp.Float(out, mpmath.libmp.prec_to_dps(prec))
 
 
 #: Implementations of the forms for ``sympy.lambdify(..., modules=[MPMATH_FORMS, "mpmath"])``.
