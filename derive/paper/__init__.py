@@ -20,13 +20,13 @@ ABOUT = (
 
 
 def compare_all() -> dict:
-    """Every comparison, by key, in declaration order (flat cell, then curvature)."""
+    """Every comparison, by key: the modules in MODULES order (flat cell, then curvature),
+    each in declaration order (whatever imported them first)."""
     from dataclasses import replace
 
-    from . import (
-        curved,  # noqa: F401
-        flat,  # noqa: F401, I001 - importing declares them, flat cell first
-    )
-    from .compare import COMPARISONS
+    # imported by name, so that the cache's source digest of this package covers them
+    from . import curved, flat  # noqa: F401 - importing declares the comparisons
+    from .compare import COMPARISONS, MODULES
 
-    return {key: replace(make(), key=key) for key, make in COMPARISONS.items()}
+    ordered = sorted(COMPARISONS.items(), key=lambda kv: MODULES.index(kv[1].__module__))
+    return {key: replace(make(), key=key) for key, make in ordered}

@@ -106,8 +106,11 @@ def compare(name: str, item: paper.Printed, derived: sp.Expr,
 
 
 
-#: Comparisons by stable key, in the order they are declared (flat cell, then curvature).
+#: Comparisons by stable key, in the order they are declared within their module.
 COMPARISONS: dict[str, Callable[[], Comparison]] = {}
+
+#: The modules that declare comparisons, in the order the errata list them.
+MODULES = ("derive.paper.flat", "derive.paper.curved")
 
 
 def comparison(key: str):

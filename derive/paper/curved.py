@@ -96,6 +96,42 @@ def _metric_expansion() -> Comparison:
         notes="", kind="expression")
 
 
+@comparison("metric_second_derivative")
+def _metric_second_derivative() -> Comparison:
+    """appendix A: d_kl g_ij = -(1/3)(R_klij + R_jlik), against the exact normal-coordinate
+    metric of constant curvature (derive.curvature), all index combinations."""
+    K = curv.K
+    g = curv.normal_metric(2)
+    X = (curv.x, curv.y)
+
+    def riem(a, b, c, e):  # R_abce = K (d_ac d_be - d_ae d_bc)
+        return riemann(K, a, b, c, e)
+
+    rows, bad, bad_std = [], 0, 0
+    for i in range(2):
+        for j in range(2):
+            for k in range(2):
+                for l in range(2):  # noqa: E741
+                    exact = sp.simplify(sp.diff(g[i, j], X[k], X[l]).subs({curv.x: 0,
+                                                                          curv.y: 0}))
+                    printed = -(riem(k, l, i, j) + riem(j, l, i, k)) / 3
+                    standard = -(riem(i, k, j, l) + riem(i, l, j, k)) / 3
+                    bad += sp.simplify(printed - exact) != 0
+                    bad_std += sp.simplify(standard - exact) != 0
+                    if i <= j and k <= l:
+                        rows.append({"ij kl": f"{i + 1}{j + 1} {k + 1}{l + 1}",
+                                     "exact": sp.sstr(exact), "printed": sp.sstr(printed),
+                                     "-(R_ikjl + R_iljk)/3": sp.sstr(standard)})
+    return Comparison(
+        "Second derivatives of the metric at the origin of normal coordinates", "appendix A",
+        "appendix A: d^2_kl g_ij = -(1/3)(R_klij + R_jlik)", sp.Integer(0), sp.Integer(0),
+        agrees=bad == 0, method="symbolic, exact constant-curvature metric", evidence=rows,
+        columns=("ij kl", "exact", "printed", "-(R_ikjl + R_iljk)/3"),
+        verdict=f"The printed index pattern is wrong for {bad} of the 16 components; "
+        f"d_k d_l g_ij = -(1/3)(R_ikjl + R_iljk) differs from the exact metric in {bad_std}.",
+        kind="expression")
+
+
 @comparison("riemann_2d_and_ricci")
 def _riemann_2d_and_ricci() -> Comparison:
     th, g, standard, _ = _sphere_polar_tensors()
@@ -297,41 +333,3 @@ def _second_moment() -> Comparison:
                              paper.SCALAR_CURVATURE: (-1, 1)}, count=6,
                    notes="The integral is right; the prefactor R/3 in front of it is not (see "
                    "'Area of the curved cell to first order').")
-
-
-@comparison("metric_second_derivative")
-def _metric_second_derivative() -> Comparison:
-    """appendix A: d_kl g_ij = -(1/3)(R_klij + R_jlik), against the exact normal-coordinate
-    metric of constant curvature (derive.curvature), all index combinations."""
-    K = curv.K
-    g = curv.normal_metric(2)
-    X = (curv.x, curv.y)
-
-    def riem(a, b, c, e):  # R_abce = K (d_ac d_be - d_ae d_bc)
-        return riemann(K, a, b, c, e)
-
-    rows, bad, bad_std = [], 0, 0
-    for i in range(2):
-        for j in range(2):
-            for k in range(2):
-                for l in range(2):  # noqa: E741
-                    exact = sp.simplify(sp.diff(g[i, j], X[k], X[l]).subs({curv.x: 0,
-                                                                          curv.y: 0}))
-                    printed = -(riem(k, l, i, j) + riem(j, l, i, k)) / 3
-                    standard = -(riem(i, k, j, l) + riem(i, l, j, k)) / 3
-                    bad += sp.simplify(printed - exact) != 0
-                    bad_std += sp.simplify(standard - exact) != 0
-                    if i <= j and k <= l:
-                        rows.append({"ij kl": f"{i + 1}{j + 1} {k + 1}{l + 1}",
-                                     "exact": sp.sstr(exact), "printed": sp.sstr(printed),
-                                     "-(R_ikjl + R_iljk)/3": sp.sstr(standard)})
-    return Comparison(
-        "Second derivatives of the metric at the origin of normal coordinates", "appendix A",
-        "appendix A: d^2_kl g_ij = -(1/3)(R_klij + R_jlik)", sp.Integer(0), sp.Integer(0),
-        agrees=bad == 0, method="symbolic, exact constant-curvature metric", evidence=rows,
-        columns=("ij kl", "exact", "printed", "-(R_ikjl + R_iljk)/3"),
-        verdict=f"The printed index pattern is wrong for {bad} of the 16 components; "
-        f"d_k d_l g_ij = -(1/3)(R_ikjl + R_iljk) differs from the exact metric in {bad_std}.",
-        kind="expression")
-
-

@@ -171,6 +171,16 @@ def _landau_hexagon(order: int, item: paper.Printed) -> Comparison:
                    independent=independent, count=16, notes=notes)
 
 
+@comparison("landau_alpha")
+def _landau_alpha() -> Comparison:
+    return _landau_hexagon(2, paper.LANDAU_ALPHA)
+
+
+@comparison("landau_beta")
+def _landau_beta() -> Comparison:
+    return _landau_hexagon(4, paper.LANDAU_BETA)
+
+
 @comparison("critical_strain")
 def _critical_strain() -> Comparison:
     derived = s0 / (geometry.isoperimetric_quotient_expr().subs(n, 6) * ell) - 1
@@ -302,13 +312,3 @@ def _statement_r_insensitive() -> Comparison:
         paper.STATEMENT_R_INSENSITIVE, sp.Integer(0), sp.Integer(0), agrees=same,
         method="exact ground state at 50 digits (ell = 1 for every r)", evidence=rows,
         columns=("s0", "r", "ell", "eps*"), kind="statement")
-
-
-@comparison("landau_alpha")
-def _landau_alpha() -> Comparison:
-    return _landau_hexagon(2, paper.LANDAU_ALPHA)
-
-
-@comparison("landau_beta")
-def _landau_beta() -> Comparison:
-    return _landau_hexagon(4, paper.LANDAU_BETA)

@@ -10,7 +10,9 @@ by all its variant keys plus the emitters' sources and templates, so a re-run wi
 changed does no SymPy work at all.
 
 The cache lives in ``.cache/derive`` (override with ``VMELASTIC_CACHE``); ``--no-cache``
-bypasses it. Entries are pickles written atomically; a corrupt entry is ignored.
+bypasses it. Entries are JSON decoded against a whitelist, with a digest of their payload
+(:mod:`derive.pipeline.entries`): loading one cannot run code, and a corrupt, foreign or
+tampered entry is a miss. Entries are written atomically.
 """
 
 from __future__ import annotations
@@ -19,7 +21,6 @@ import ast
 import hashlib
 import json
 import os
-import pickle
 import tempfile
 from functools import cache
 from pathlib import Path
@@ -28,6 +29,7 @@ import sympy
 
 from ..core.ir import Variant
 from ..core.registry import VariantStore
+from . import entries
 
 ROOT = Path(__file__).resolve().parent.parent.parent  # the repository
 DEFAULT_DIR = ROOT / ".cache" / "derive"
@@ -122,27 +124,31 @@ def variant_key(decl, kwargs: dict) -> str:
                declaration_digest(decl.name))
 
 
+SUFFIX = ".json"
+
+
 def has(kind: str, digest: str, folder: Path | None = None) -> bool:
-    return ((folder or cache_dir()) / kind / f"{digest}.pickle").is_file()
+    return ((folder or cache_dir()) / kind / f"{digest}{SUFFIX}").is_file()
 
 
 def load(kind: str, digest: str, folder: Path | None = None):
-    path = (folder or cache_dir()) / kind / f"{digest}.pickle"
+    """The entry, or None when it is missing or is not a well-formed entry (never raises)."""
+    path = (folder or cache_dir()) / kind / f"{digest}{SUFFIX}"
     try:
-        with path.open("rb") as fh:
-            return pickle.load(fh)
-    except (OSError, pickle.PickleError, EOFError, AttributeError, ImportError):
+        return entries.loads(path.read_bytes())
+    except (OSError, entries.EntryError):
         return None
 
 
 def store(kind: str, digest: str, value, folder: Path | None = None) -> None:
     folder = (folder or cache_dir()) / kind
     folder.mkdir(parents=True, exist_ok=True)
+    data = entries.dumps(value)
     fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
     try:
         with os.fdopen(fd, "wb") as fh:
-            pickle.dump(value, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        os.replace(tmp, folder / f"{digest}.pickle")
+            fh.write(data)
+        os.replace(tmp, folder / f"{digest}{SUFFIX}")
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise

@@ -1,0 +1,202 @@
+"""Cache entries as data that cannot run code: JSON, decoded against a whitelist.
+
+Unpickling a file executes whatever its author chose; the cache folder can be set by an
+environment variable, so its entries are untrusted input. An entry here is JSON with a
+SHA-256 of its payload; decoding rebuilds only:
+
+* JSON's own values, tuples, dicts and ``mpmath.mpf`` numbers;
+* SymPy expressions, node by node, from classes that SymPy itself exports (and this
+  package's numerical forms), with ``cls(*args)`` (SymPy's invariant
+  ``expr.func(*expr.args) == expr``); symbols with their assumptions, numbers exactly
+  (Float by its binary mantissa and exponent), undefined functions by name;
+* the dataclass records the cache holds (variants, staged files, comparisons), by a fixed map.
+
+Anything else (an unknown class, a malformed tree, a digest that does not match) raises
+:class:`EntryError`, which the cache treats as a miss.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from functools import cache
+
+import mpmath
+import sympy as sp
+from sympy.core.function import AppliedUndef
+
+from ..core import forms
+from ..core.ir import Variant
+from ..emit.staging import Staging
+
+FORMAT = "vmelastic-cache-1"
+
+
+class EntryError(ValueError):
+    """A cache entry that is not a well-formed, untampered entry of this format."""
+
+
+@cache
+def _sympy_classes() -> dict[str, type]:
+    out = {}
+    for name in dir(sp):
+        obj = getattr(sp, name)
+        if isinstance(obj, type) and issubclass(obj, sp.Basic):
+            out[obj.__name__] = obj
+    from sympy.core import numbers, relational
+    from sympy.functions.elementary import piecewise
+    from sympy.logic import boolalg
+
+    for module in (numbers, relational, piecewise, boolalg):
+        for name in dir(module):
+            obj = getattr(module, name)
+            if isinstance(obj, type) and issubclass(obj, sp.Basic):
+                out.setdefault(obj.__name__, obj)
+    for form in (forms.PositiveCubicRoot, forms.ConvexRoot):
+        out[form.__name__] = form
+    return out
+
+
+def _records() -> dict[str, type]:
+    from ..paper.compare import Comparison
+
+    return {"Variant": Variant, "Staging": Staging, "Comparison": Comparison}
+
+
+def encode(obj):
+    """A JSON-able tree for ``obj`` (see the module docstring for what may be encoded)."""
+    if obj is None or isinstance(obj, (bool, str)):
+        return obj
+    if isinstance(obj, int):
+        return {"int": str(obj)}
+    if isinstance(obj, float):
+        return {"float": obj.hex()}
+    if isinstance(obj, mpmath.mpf):
+        sign, man, exp, bc = obj._mpf_
+        return {"mpf": [sign, str(man), exp, bc]}
+    if isinstance(obj, (list, tuple)):
+        return {"tuple" if isinstance(obj, tuple) else "list": [encode(x) for x in obj]}
+    if isinstance(obj, set):
+        return {"set": sorted((encode(x) for x in obj), key=json.dumps)}
+    if isinstance(obj, dict):
+        return {"dict": [[encode(k), encode(v)] for k, v in obj.items()]}
+    if isinstance(obj, sp.Basic):
+        return {"sympy": _encode_sympy(obj)}
+    if dataclasses.is_dataclass(obj) and type(obj).__name__ in _records():
+        fields = {f.name: encode(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+        return {"record": type(obj).__name__, "fields": fields}
+    raise TypeError(f"cannot store a {type(obj).__name__} in the cache")
+
+
+def _encode_sympy(e: sp.Basic):
+    if isinstance(e, sp.Symbol):
+        assumptions = {k: v for k, v in e._assumptions_orig.items() if v is not None}
+        return ["Symbol", e.name, list(assumptions.items())]  # in their original order
+    if isinstance(e, sp.Integer):
+        return ["Integer", str(e.p)]
+    if isinstance(e, sp.Rational):
+        return ["Rational", str(e.p), str(e.q)]
+    if isinstance(e, sp.Float):
+        sign, man, exp, bc = e._mpf_
+        return ["Float", sign, str(man), exp, bc, e._prec]
+    if isinstance(e, AppliedUndef):
+        return ["Undefined", type(e).__name__, [_encode_sympy(a) for a in e.args]]
+    name = type(e).__name__
+    if _sympy_classes().get(name) is not type(e):
+        raise TypeError(f"cannot store the SymPy class {name} in the cache")
+    if not e.args:
+        return ["Singleton", name]
+    return [name, [_encode_sympy(a) for a in e.args]]
+
+
+def decode(tree):
+    """The object ``encode`` made; EntryError for anything it would not have made."""
+    try:
+        return _decode(tree)
+    except EntryError:
+        raise
+    except (TypeError, ValueError, KeyError, IndexError, AttributeError, RecursionError) as err:
+        raise EntryError(f"malformed cache entry: {err}") from None
+
+
+def _decode(tree):
+    if tree is None or isinstance(tree, (bool, str)):
+        return tree
+    if not isinstance(tree, dict) or len(tree) not in (1, 2):
+        raise EntryError(f"unexpected node {str(tree)[:60]!r}")
+    (kind, value), *rest = tree.items()
+    if kind == "int":
+        return int(value)
+    if kind == "float":
+        return float.fromhex(value)
+    if kind == "mpf":
+        sign, man, exp, bc = value
+        return mpmath.mp.make_mpf((int(sign), int(man), int(exp), int(bc)))  # exact
+    if kind in ("tuple", "list"):
+        items = [_decode(x) for x in value]
+        return tuple(items) if kind == "tuple" else items
+    if kind == "set":
+        return {_decode(x) for x in value}
+    if kind == "dict":
+        return {_decode(k): _decode(v) for k, v in value}
+    if kind == "sympy":
+        return _decode_sympy(value)
+    if kind == "record":
+        cls = _records()[value]
+        fields = {f.name for f in dataclasses.fields(cls)}
+        given = rest[0][1] if rest and rest[0][0] == "fields" else None
+        if not isinstance(given, dict) or set(given) - fields:
+            raise EntryError(f"malformed {value} record")
+        return cls(**{k: _decode(v) for k, v in given.items()})
+    raise EntryError(f"unknown node kind {kind!r}")
+
+
+def _decode_sympy(node):
+    head = node[0]
+    if head == "Symbol":
+        _, name, assumptions = node
+        return sp.Symbol(str(name), **{str(k): bool(v) for k, v in assumptions})
+    if head == "Integer":
+        return sp.Integer(int(node[1]))
+    if head == "Rational":
+        return sp.Rational(int(node[1]), int(node[2]))
+    if head == "Float":
+        _, sign, man, exp, bc, prec = node
+        return sp.Float._new((int(sign), int(man), int(exp), int(bc)), int(prec))
+    if head == "Undefined":
+        return sp.Function(str(node[1]))(*[_decode_sympy(a) for a in node[2]])
+    if head == "Singleton":
+        if node[1] not in _sympy_classes():
+            raise EntryError(f"unknown SymPy class {node[1]!r}")
+        return getattr(sp.S, node[1])
+    cls = _sympy_classes().get(head)
+    if cls is None:
+        raise EntryError(f"unknown SymPy class {head!r}")
+    return cls(*[_decode_sympy(a) for a in node[1]])
+
+
+def dumps(obj) -> bytes:
+    """The entry's bytes: format, digest of the payload, payload."""
+    payload = json.dumps(encode(obj), separators=(",", ":"), sort_keys=False)
+    digest = hashlib.sha256(payload.encode()).hexdigest()
+    return json.dumps({"format": FORMAT, "sha256": digest, "payload": payload}).encode()
+
+
+def loads(data: bytes):
+    """The object of an entry; EntryError if it is malformed or its digest does not match."""
+    try:
+        outer = json.loads(data.decode("utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as err:
+        raise EntryError(f"not a cache entry: {err}") from None
+    if not isinstance(outer, dict) or outer.get("format") != FORMAT:
+        raise EntryError("not a cache entry of this format")
+    payload = outer.get("payload")
+    if not isinstance(payload, str) or \
+            hashlib.sha256(payload.encode()).hexdigest() != outer.get("sha256"):
+        raise EntryError("cache entry digest does not match its payload")
+    try:
+        tree = json.loads(payload)
+    except json.JSONDecodeError as err:
+        raise EntryError(f"malformed cache entry: {err}") from None
+    return decode(tree)

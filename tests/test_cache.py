@@ -1,0 +1,81 @@
+"""The content cache holds data, not code: every entry round-trips exactly, and a corrupt,
+foreign, tampered or hostile entry is a miss that never runs anything."""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import pickle
+
+import pytest
+import sympy as sp
+
+from derive.core.registry import Selection, variant_specs
+from derive.pipeline import cache, entries
+from derive.pipeline import run as pipeline
+from derive.pipeline import scene as scenes
+
+
+def test_every_variant_and_the_comparisons_round_trip_exactly(registry):
+    for family in registry.families.values():
+        for variant in family.variants:
+            back = entries.loads(entries.dumps(variant))
+            assert back == variant and sp.srepr(back.expr) == sp.srepr(variant.expr)
+
+
+class _Hostile:
+    """Unpickling this would create a file: the cache must never unpickle."""
+
+    def __init__(self, path):
+        self.path = str(path)
+
+    def __reduce__(self):
+        return (open, (self.path, "w"))
+
+
+def _entry_with(payload: str) -> bytes:
+    digest = hashlib.sha256(payload.encode()).hexdigest()
+    return json.dumps({"format": entries.FORMAT, "sha256": digest,
+                       "payload": payload}).encode()
+
+
+@pytest.mark.parametrize("kind", ["protocol byte 200", "a pickled 42", "a hostile pickle",
+                                  "not JSON", "foreign JSON", "tampered payload",
+                                  "unknown class", "malformed tree"])
+def test_a_bad_cache_entry_is_a_miss_and_runs_nothing(tmp_path, monkeypatch, kind):
+    monkeypatch.setenv("VMELASTIC_CACHE", str(tmp_path / "cache"))
+    marker = tmp_path / "executed"
+    scene = scenes.load("fig2b")
+    decl, kwargs, _ = next(iter(variant_specs(["perimeter"], scene.selection())))
+    good = entries.dumps(sp.Integer(1))
+    data = {
+        "protocol byte 200": b"\x80\xc8" + b"\x00" * 20,
+        "a pickled 42": pickle.dumps(42),
+        "a hostile pickle": pickle.dumps(_Hostile(marker)),
+        "not JSON": b"\xff\xfe not json",
+        "foreign JSON": b'{"hello": "world"}',
+        "tampered payload": good.replace(b"Integer", b"Integex"),
+        "unknown class": _entry_with('{"sympy": ["Popen", [["Symbol", "ls", []]]]}'),
+        "malformed tree": _entry_with('{"sympy": ["Add", 7]}'),
+    }[kind]
+    folder = tmp_path / "cache" / "variant"
+    folder.mkdir(parents=True)
+    (folder / f"{cache.variant_key(decl, kwargs)}{cache.SUFFIX}").write_bytes(data)
+    assert cache.load("variant", cache.variant_key(decl, kwargs)) is None
+    staged = pipeline.render(scene, use_cache=True, jobs=1)
+    assert not marker.exists()
+    assert "generated/vmelastic/geometry.py" in staged.files
+
+
+def test_an_entry_cannot_name_a_class_outside_the_whitelist():
+    with pytest.raises(entries.EntryError):
+        entries.decode({"sympy": ["Singleton", "__class__"]})
+    with pytest.raises(TypeError):
+        entries.encode(object())
+    assert Selection().symbolic  # the selection type is what the scene test above used
+
+
+def test_the_errata_key_covers_every_comparison_module_and_the_references():
+    closure = set(cache.module_closure("derive.paper"))
+    assert {"derive.paper.flat", "derive.paper.curved", "derive.paper.printed",
+            "reference.polygon"} <= closure
