@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
-from pathlib import Path
 
 from .core import registry
+from .pipeline import destination
 from .pipeline import run as pipeline
 from .pipeline import scene as scenes
 
@@ -21,7 +22,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--scene", default="paper",
                         help="scene name (derive/scenes/NAME.toml) or path to a scene file; "
                         "default: paper, everything, written into the repository")
-    parser.add_argument("--out", type=Path, default=None,
+    parser.add_argument("--out", default=None,
                         help="output root; generated/, tex/ and ERRATA.md are written below "
                         "it (default: the repository for 'paper', build/scenes/NAME otherwise)")
     parser.add_argument("--list", action="store_true",
@@ -53,9 +54,30 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.jobs is not None and args.jobs < 1:
         parser.error(f"--jobs must be at least 1; got {args.jobs}")
-    pipeline.run(chosen, args.out, quiet=args.quiet, use_cache=not args.no_cache,
-                 jobs=args.jobs)
+    try:
+        out = destination.check(chosen, args.out)
+    except destination.DestinationError as err:
+        print(f"python -m derive: {err}", file=sys.stderr)
+        return 2
+    signal.signal(signal.SIGTERM, _terminated)
+    try:
+        pipeline.run(chosen, out, quiet=args.quiet, use_cache=not args.no_cache,
+                     jobs=args.jobs)
+    except KeyboardInterrupt:
+        print("python -m derive: interrupted", file=sys.stderr)
+        return 130
+    except _Terminated:
+        print("python -m derive: terminated", file=sys.stderr)
+        return 143
     return 0
+
+
+class _Terminated(BaseException):
+    """SIGTERM, raised where the run is, so that it unwinds like an interrupt."""
+
+
+def _terminated(signum, frame):
+    raise _Terminated()
 
 
 if __name__ == "__main__":

@@ -140,6 +140,21 @@ def test_commit_removes_only_stale_files_it_wrote(tmp_path):
     assert stage.commit(tmp_path) == []  # nothing changes the second time
 
 
+def test_commit_sweeps_the_temporaries_an_interrupted_commit_left(tmp_path):
+    from derive.emit.staging import Staging, header_lines
+
+    stage = Staging(owned_dirs={"tex"})
+    stage.add("tex/a.tex", "\n".join("% " + x for x in header_lines("t", ["m"])) + "\nA\n")
+    (tmp_path / "tex" / "equations").mkdir(parents=True)
+    empty = tmp_path / "tex" / "equations" / ".b.tex.k2j3.tmp"  # killed before writing
+    empty.write_bytes(b"")
+    half = tmp_path / "tex" / ".a.tex.x9.tmp"
+    half.write_text("half a file")
+    stage.commit(tmp_path)
+    assert not empty.exists() and not half.exists()
+    assert (tmp_path / "tex" / "a.tex").is_file()
+
+
 def test_staging_refuses_files_without_header_and_invalid_python():
     from derive.emit.staging import Staging, header_lines
 

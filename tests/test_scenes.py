@@ -152,6 +152,10 @@ def _write(tmp_path, text: str):
     ('outputs = ["pdf"]\n', ["bad.toml", "'outputs'", "unknown output 'pdf'"]),
     ('package = "not a name"\n', ["bad.toml", "'package'", "not a valid Python package"]),
     ('quantities = [\n', ["bad.toml", "not valid TOML"]),
+    ('quantities = []\n', ["bad.toml", "'quantities'", "is empty"]),
+    ('outputs = []\n', ["bad.toml", "'outputs'", "is empty"]),
+    ('figures = ["../../../etc/passwd"]\n', ["bad.toml", "'figures'", "outside the repository"]),
+    ('figures = ["/etc/passwd"]\n', ["bad.toml", "'figures'", "outside the repository"]),
 ])
 def test_bad_scene_files_name_file_key_and_problem(tmp_path, text, pieces):
     with pytest.raises(scenes.SceneError) as info:
@@ -209,3 +213,18 @@ def test_a_derive_writes_the_same_bytes_whatever_the_number_of_processes():
     one = pipeline.render(scene, use_cache=False, jobs=1).files
     two = pipeline.render(scene, use_cache=False, jobs=2).files
     assert one.keys() == two.keys() and one == two
+
+
+def test_a_file_that_is_not_a_scene_gets_one_line_naming_it(tmp_path):
+    binary = tmp_path / "binary.toml"
+    binary.write_bytes(b"quantities = [\xff\xfe]\n")
+    folder = tmp_path / "folder.toml"
+    folder.mkdir()
+    for path, piece in ((binary, "not UTF-8"), (folder, "is a directory")):
+        with pytest.raises(scenes.SceneError) as info:
+            scenes.load(str(path))
+        assert str(path) in str(info.value) and piece in str(info.value)
+        proc = subprocess.run([sys.executable, "-m", "derive", "--scene", str(path)],
+                              cwd=REPO, capture_output=True, text=True)
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+        assert piece in proc.stderr

@@ -70,11 +70,25 @@ class Staging:
             if rel.endswith(".py"):
                 compile(text, rel, "exec")
 
+    def sweep_temporaries(self, root: Path) -> list[Path]:
+        """Remove the temporary files an interrupted commit left in the owned folders (the
+        caller holds the output root's lock, so no other run is writing them)."""
+        swept = []
+        for owned in sorted(self.owned_dirs):
+            folder = Path(root) / owned
+            if folder.is_dir():
+                for path in sorted(folder.rglob(".*.tmp")):
+                    if path.is_file():
+                        path.unlink()
+                        swept.append(path)
+        return swept
+
     def commit(self, root: Path) -> list[str]:
         """Write into ``root``; return the relative paths that changed (written or removed)."""
         self.validate()
         root = Path(root)
         changed: list[str] = []
+        self.sweep_temporaries(root)
         for rel in sorted(self.files):
             dest = root / rel
             data = self.files[rel].encode("utf-8")

@@ -16,8 +16,10 @@ Workers are forked (Linux): they inherit the imported modules and the hash seed.
 
 from __future__ import annotations
 
+import contextlib
 import multiprocessing
 import os
+import signal
 import sys
 import time
 from collections.abc import Callable
@@ -42,6 +44,20 @@ def _context():
     return multiprocessing.get_context("fork")
 
 
+@contextlib.contextmanager
+def _pool(workers: int, **kwargs):
+    """A process pool whose workers are stopped at once if the run is interrupted."""
+    pool = ProcessPoolExecutor(workers, mp_context=_context(), **kwargs)
+    try:
+        yield pool
+    except BaseException:
+        for process in list(getattr(pool, "_processes", {}).values()):
+            process.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+
+
 _BUILDER: Builder | None = None
 
 
@@ -52,6 +68,9 @@ RECURSION_LIMIT = 4000
 
 def _start_worker(folder: str | None = None) -> None:
     global _BUILDER
+    # an interrupt or a termination is the parent's to handle: it stops the workers
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
     sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
     if folder is not None:
         _BUILDER = Builder(cache.Store(Path(folder)))
@@ -86,8 +105,8 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     done: set[str] = set()
     running: dict = {}
     side_result = None
-    with ProcessPoolExecutor(min(jobs, len(missing) + 1), mp_context=_context(),
-                             initializer=_start_worker, initargs=(str(folder),)) as pool:
+    with _pool(min(jobs, len(missing) + 1), initializer=_start_worker,
+               initargs=(str(folder),)) as pool:
         side_future = pool.submit(side) if side is not None else None
 
         def submit_ready() -> None:
@@ -164,8 +183,7 @@ def emit_all(emitters: list, inputs, jobs: int,
     tasks = _tasks(emitters, inputs)
     _EMIT = (emitters, inputs)
     try:
-        with ProcessPoolExecutor(min(jobs, len(tasks)), mp_context=_context(),
-                                 initializer=_start_worker) as pool:
+        with _pool(min(jobs, len(tasks)), initializer=_start_worker) as pool:
             results = list(pool.map(_emit_one, tasks))
     finally:
         _EMIT = None

@@ -20,7 +20,7 @@ from pathlib import Path
 from ..core.registry import Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
 from ..emit.staging import Staging
-from . import cache, parallel
+from . import cache, destination, parallel
 from . import scene as scenes
 
 REPO = scenes.REPO
@@ -126,9 +126,10 @@ def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool
         if not quiet:
             print(msg, file=sys.stderr, flush=True)
 
-    out = default_out(scene) if out is None else Path(out)
-    staging = render(scene, use_cache, report, jobs)
-    changed = staging.commit(out)
+    out = destination.check(scene, out)
+    with destination.locked(out):
+        staging = render(scene, use_cache, report, jobs)
+        changed = staging.commit(out)
     report(f"wrote {len(changed)} changed file(s) of {len(staging.files)} into {out}")
     for rel in changed:
         report(f"  {rel}")

@@ -102,10 +102,17 @@ def load(name_or_path: str) -> Scene:
             raise SceneError(f"unknown scene {name_or_path!r}; available scenes: "
                              f"{', '.join(known)}")
         path = known[name_or_path]
+    if path.is_dir():
+        raise SceneError(f"{path}: is a directory, not a scene file")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
         raise SceneError(f"{path}: no such scene file") from None
+    except UnicodeDecodeError as err:
+        raise SceneError(f"{path}: not UTF-8 text (byte {err.start}): not a scene file") \
+            from None
+    except OSError as err:
+        raise SceneError(f"{path}: cannot be read: {err.strerror}") from None
     except tomllib.TOMLDecodeError as err:
         raise SceneError(f"{path}: not valid TOML: {err}") from None
     return parse(data, path)
@@ -131,6 +138,16 @@ def _list_of(path, data, key, kind, check=None, allow_paper=False, allow_all=Fal
             if problem:
                 raise _fail(path, key, problem)
     return tuple(sorted(set(value))) if kind is int else tuple(dict.fromkeys(value))
+
+
+def _figure_problem(figure: str) -> str | None:
+    """Why a figure path cannot be used (outside the repository, or not drawn), or None."""
+    target = (REPO / figure).resolve()
+    if not target.is_relative_to(REPO) or Path(figure).is_absolute():
+        return f"figure {figure!r} lies outside the repository; figures are repository paths"
+    if not target.is_file():
+        return f"no figure {figure!r} in the repository (draw it with `make figures`)"
+    return None
 
 
 def parse(data: dict, path: Path) -> Scene:
@@ -168,9 +185,7 @@ def parse(data: dict, path: Path) -> Scene:
     outputs = _list_of(path, data, "outputs", str,
                        check=lambda o: None if o in OUTPUTS else
                        f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
-    figures = _list_of(path, data, "figures", str,
-                       check=lambda f: None if (REPO / f).is_file() else
-                       f"no figure {f!r} in the repository (draw it with `make figures`)") or ()
+    figures = _list_of(path, data, "figures", str, check=_figure_problem) or ()
     for key, kind in (("symbolic", bool), ("description", str), ("package", str),
                       ("example", str)):
         if key in data and not isinstance(data[key], kind):
@@ -180,6 +195,10 @@ def parse(data: dict, path: Path) -> Scene:
         raise _fail(path, "package", f"{package!r} is not a valid Python package name")
     if orientations is not None and not orientations:
         raise _fail(path, "orientations", "must name at least one orientation")
+    for key, value in (("quantities", quantities), ("outputs", outputs), ("sides", sides_),
+                       ("series_orders", orders_)):
+        if value is not None and not value:
+            raise _fail(path, key, "is empty: name at least one (or leave the key out)")
     return Scene(
         name=path.stem, description=data.get("description", ""), quantities=quantities,
         sides=sides_, symbolic=data.get("symbolic", True),
