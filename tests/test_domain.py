@@ -27,6 +27,7 @@ import vmelastic as vm
      "not finite"),
     (lambda: vm.energy(0.0, 0.0, 3.0, 1.0, 1.0, phi=np.inf), "phi", "inf", "not finite"),
     (lambda: vm.perimeter("a", 0.1), "eps", "'a'", "real number"),
+    (lambda: vm.perimeter(10**400, 0.1), "eps", "too large for a float", "(-1, inf)"),
 ])
 def test_bad_input_names_argument_value_and_range(call, arg, value, allowed):
     with pytest.raises(ValueError) as info:
@@ -49,3 +50,41 @@ def test_the_offending_element_of_an_array_is_located():
     eps[1, 2] = -2.0
     with pytest.raises(ValueError, match=r"index \(1, 2\)"):
         vm.area(eps, 1.0)
+
+
+@pytest.mark.parametrize("value,piece", [
+    ("0.1", "a str '0.1'"), (b"0.1", "a bytes"), (True, "a bool"), (np.bool_(False), "a bool"),
+    (1 + 1j, "a complex"), (np.complex128(0.1), "a complex128"), (None, "None"),
+    (np.ma.array([0.1, 0.2], mask=[0, 1]), "a masked array"),
+    (np.array(["0.1"]), "an array of strings"), (np.array([True]), "an array of bools"),
+    (np.array([0.1 + 0j]), "an array of complex numbers"), ([0.1, "x"], "an array of strings"),
+    (np.array([0.1, None], dtype=object), "an array holding None"),
+])
+def test_what_is_not_a_real_number_is_a_type_error_naming_the_argument(value, piece):
+    # an ArgumentTypeError: a TypeError (the wrong kind), and a ValueError for old callers
+    with pytest.raises(TypeError) as info:
+        vm.perimeter(value, 0.1)
+    assert isinstance(info.value, ValueError)
+    message = str(info.value)
+    assert message.startswith("eps must be a real number") and piece in message, message
+
+
+@pytest.mark.parametrize("value", [True, None, 6.0, "6", np.array([6])])
+def test_an_integer_argument_of_the_wrong_kind_is_a_type_error(value):
+    with pytest.raises(TypeError, match=r"^n must be"):
+        vm.perimeter(0.1, 0.1, n=value)
+
+
+def test_a_long_bad_argument_gives_a_short_message():
+    values = [0.1] * 10**6 + ["x"]
+    with pytest.raises(TypeError) as info:
+        vm.perimeter(values, 0.1)
+    assert len(str(info.value)) < 400
+
+
+def test_the_domain_check_accepts_what_it_must():
+    # integers and integer arrays are real numbers; empty arrays are empty results
+    assert vm.perimeter(0, 0) == vm.perimeter(0.0, 0.0)
+    assert vm.perimeter(np.arange(3), 0.0).shape == (3,)
+    assert vm.perimeter(np.array([], dtype=float), 0.0).shape == (0,)
+    assert vm.perimeter(np.array([0.1, 0.2], dtype=object), 0.0).shape == (2,)

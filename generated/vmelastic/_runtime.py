@@ -13,50 +13,138 @@ import operator
 import numpy as np
 
 
+class ArgumentTypeError(TypeError, ValueError):
+    """An argument of the wrong kind (a string, a bool, a complex number, None, a masked
+    array). A TypeError, and a ValueError too, so that code catching ValueError for bad input
+    keeps working."""
+
+
 def _first_bad(mask):
     index = np.argwhere(mask)[0]
     return tuple(int(i) for i in index)
 
 
+def _short(value, limit=80):
+    """repr(value), cut to ``limit`` characters (an argument may be a list of 10**6 items)."""
+    text = np.array2string(value, threshold=6) if isinstance(value, np.ndarray) else repr(value)
+    return text if len(text) <= limit else text[: limit - 4] + " ..."
+
+
+def _kind_error(name, allowed, got):
+    return ArgumentTypeError(
+        f"{name} must be a real number or an array of real numbers; got "
+        f"{got}; allowed range {allowed}"
+    )
+
+
+def _as_reals(name, value, allowed):
+    """``value`` as a float64 array, refusing what is not a real number (never converting
+    a string, a bool, a complex number or None silently)."""
+    if value is None:
+        raise _kind_error(name, allowed, "None")
+    if isinstance(value, np.ma.MaskedArray):
+        raise _kind_error(
+            name,
+            allowed,
+            f"a masked array of shape {value.shape} (fill or "
+            "compress it first: the functions would not keep its mask)",
+        )
+    if isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating)):
+        raise _kind_error(name, allowed, f"a {type(value).__name__} {_short(value)}")
+    if isinstance(value, np.ndarray) and value.dtype.kind in "fiu":
+        return value.astype(float, copy=False)
+    if isinstance(value, (float, int, np.floating, np.integer)):
+        try:
+            return np.asarray(float(value))
+        except OverflowError:
+            raise ValueError(
+                f"{name} = {_short(value)} is too large for a float: {name} must lie in {allowed}"
+            ) from None
+    try:
+        arr = np.asarray(value)
+    except (TypeError, ValueError) as err:
+        raise _kind_error(name, allowed, f"{_short(value)}, not an array ({err})") from None
+    if arr.dtype.kind not in "fiu":
+        if arr.dtype.kind == "O":
+            none = object()
+            bad = next(
+                (
+                    v
+                    for v in arr.flat
+                    if isinstance(v, (bool, np.bool_, str, bytes))
+                    or not isinstance(v, (float, int, np.floating, np.integer))
+                ),
+                none,
+            )
+            if bad is none:
+                try:
+                    return arr.astype(float)
+                except OverflowError:
+                    raise ValueError(
+                        f"{name} holds an integer too large for a float: {name} "
+                        f"must lie in {allowed}"
+                    ) from None
+            raise _kind_error(name, allowed, f"an array holding {_short(bad)}: {_short(value)}")
+        kind = {"b": "bools", "U": "strings", "S": "bytes", "c": "complex numbers"}.get(
+            arr.dtype.kind, f"dtype {arr.dtype}"
+        )
+        raise _kind_error(name, allowed, f"an array of {kind}: {_short(value)}")
+    return arr.astype(float, copy=False)
+
+
 def real(
     name, value, lower=None, upper=None, lower_open=False, upper_open=False, allowed="(-inf, inf)"
 ):
-    """``value`` as a float array, or ValueError naming the argument, value and range."""
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(
-            f"{name} must be a real number or array of them; got {value!r}; allowed range {allowed}"
-        ) from None
+    """``value`` as a float array, or an error naming the argument, value and range.
+
+    The domain check is two reductions (min and max; NaN propagates through both and fails
+    every comparison), with no temporary array; only a failure pays for locating the
+    offending element."""
+    arr = _as_reals(name, value, allowed)
+    if arr.size == 0:
+        return arr
+    lo, hi = (arr.min(), arr.max()) if arr.ndim else (arr[()], arr[()])
+    if lower is None:
+        ok = lo > -np.inf
+    else:
+        ok = lo > lower if lower_open else lo >= lower
+    if upper is None:
+        ok = ok and hi < np.inf
+    else:
+        ok = ok and (hi < upper if upper_open else hi <= upper)
+    if not ok:
+        _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed)
+    return arr
+
+
+def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
     bad = ~np.isfinite(arr)
     if lower is not None:
         bad |= (arr <= lower) if lower_open else (arr < lower)
     if upper is not None:
         bad |= (arr >= upper) if upper_open else (arr > upper)
-    if bad.any():
-        if arr.ndim == 0:
-            where = ""
-            offending = float(arr)
-        else:
-            index = _first_bad(bad)
-            where = f" at index {index}"
-            offending = float(arr[index])
-        kind = "is not finite" if not np.isfinite(offending) else "is out of range"
-        raise ValueError(
-            f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
-            "(NaN and infinities are rejected)"
-        )
-    return arr
+    if arr.ndim == 0:
+        where, offending = "", float(arr)
+    else:
+        index = _first_bad(bad)
+        where, offending = f" at index {index}", float(arr[index])
+    kind = "is not finite" if not np.isfinite(offending) else "is out of range"
+    raise ValueError(
+        f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
+        "(NaN and infinities are rejected)"
+    )
 
 
 def integer(name, value, lower):
-    """A scalar integer >= lower, or ValueError naming the argument and value."""
-    if isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be an integer >= {lower}; got {value!r}")
+    """A scalar integer >= lower; ArgumentTypeError for another kind, ValueError below it."""
+    if isinstance(value, (bool, np.bool_)) or value is None:
+        raise ArgumentTypeError(f"{name} must be an integer >= {lower}; got {_short(value)}")
     try:
         out = operator.index(value)
     except TypeError:
-        raise ValueError(f"{name} must be a scalar integer >= {lower}; got {value!r}") from None
+        raise ArgumentTypeError(
+            f"{name} must be a scalar integer >= {lower}; got {_short(value)}"
+        ) from None
     if out < lower:
         raise ValueError(f"{name} = {out} is out of range: {name} must be an integer >= {lower}")
     return out
