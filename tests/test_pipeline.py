@@ -7,6 +7,7 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
@@ -174,3 +175,94 @@ def test_cli_help_and_list_describe_the_pipeline():
                              capture_output=True, text=True, check=True).stdout
     for name in ("perimeter", "energy", "ground_state_size", "isoperimetric_quotient"):
         assert name in listing
+
+
+def _stage(n: int, text: str):
+    from derive.emit.staging import Staging, header_lines
+
+    stage = Staging(owned_dirs={"tex"})
+    head = "\n".join("% " + x for x in header_lines("t", ["m"]))
+    for k in range(n):
+        stage.add(f"tex/f{k}.tex", f"{head}\n{text} {k}\n")
+    return stage
+
+
+def _snapshot(root):
+    return {p.relative_to(root).as_posix(): p.read_bytes()
+            for p in sorted(root.rglob("*")) if p.is_file()}
+
+
+@pytest.mark.parametrize("after", [0, 1, 7, 15])
+def test_a_commit_killed_mid_switch_is_finished_by_the_next_run(tmp_path, monkeypatch, after):
+    import derive.emit.staging as staging_module
+
+    old, new = _stage(16, "old"), _stage(16, "new")
+    old.commit(tmp_path)
+    before = _snapshot(tmp_path)
+    real_replace, calls = os.replace, []
+
+    def dying(src, dst):
+        if str(src).endswith(".tex"):  # moving a file into place
+            if len(calls) == after:
+                raise KeyboardInterrupt  # the process dies here: nothing after it runs
+            calls.append(dst)
+        real_replace(src, dst)
+
+    monkeypatch.setattr(staging_module.os, "replace", dying)
+    with pytest.raises(KeyboardInterrupt):
+        new.commit(tmp_path)
+    monkeypatch.setattr(staging_module.os, "replace", real_replace)
+    assert staging_module.recover(tmp_path) == "finished"
+    assert _snapshot(tmp_path) == _snapshot_of(new, tmp_path) != before
+    assert not (tmp_path / staging_module.SWITCH).exists()
+
+
+def _snapshot_of(stage, root):
+    return {rel: text.encode() for rel, text in stage.files.items()}
+
+
+def test_a_commit_killed_before_its_journal_leaves_the_old_tree(tmp_path, monkeypatch):
+    import derive.emit.staging as staging_module
+
+    old, new = _stage(4, "old"), _stage(4, "new")
+    old.commit(tmp_path)
+    before = _snapshot(tmp_path)
+
+    def dying(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(staging_module, "_fsync", dying)  # while staging the journal
+    with pytest.raises(KeyboardInterrupt):
+        new.commit(tmp_path)
+    monkeypatch.undo()
+    tree = {k: v for k, v in _snapshot(tmp_path).items()
+            if not k.startswith(staging_module.SWITCH)}
+    assert tree == before
+    assert staging_module.recover(tmp_path) == "swept"
+    assert _snapshot(tmp_path) == before
+
+
+def test_a_killed_derive_leaves_the_old_or_the_new_tree(tmp_path):
+    # real SIGKILLs at several moments of a run; after each, the next run's recovery (it runs
+    # first, under the lock) leaves a complete tree, and a last run completes the new one
+    import random
+
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "derive", "--scene", "fig2b", "--out", str(out),
+           "--jobs", "1", "--quiet"]
+    env = {**os.environ, "VMELASTIC_CACHE": str(tmp_path / "cache")}
+    subprocess.run(cmd, cwd=REPO, env=env, check=True, timeout=300)
+    complete = _tree(out)
+    rng = random.Random(5)
+    for _ in range(5):
+        proc = subprocess.Popen(cmd + ["--no-cache"], cwd=REPO, env=env)
+        time.sleep(rng.uniform(0.5, 6.0))
+        proc.kill()
+        proc.wait()
+        from derive.emit.staging import recover
+
+        recover(out)
+        assert _tree(out) == complete  # the same scene: old and new trees are equal
+        assert not list(out.rglob("*.tmp")) and not (out / ".derive-switch").exists()
+    subprocess.run(cmd, cwd=REPO, env=env, check=True, timeout=300)
+    assert _tree(out) == complete

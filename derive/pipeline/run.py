@@ -19,7 +19,7 @@ from pathlib import Path
 
 from ..core.registry import Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
-from ..emit.staging import Staging
+from ..emit.staging import Staging, recover
 from . import cache, destination, parallel
 from . import scene as scenes
 
@@ -128,6 +128,8 @@ def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool
 
     out = destination.check(scene, out)
     with destination.locked(out):
+        if recover(out) == "finished":
+            report(f"finished the switch an interrupted run had begun in {out}")
         staging = render(scene, use_cache, report, jobs)
         changed = staging.commit(out)
     report(f"wrote {len(changed)} changed file(s) of {len(staging.files)} into {out}")
