@@ -9,9 +9,9 @@ import vmelastic as vm
 
 
 @pytest.mark.parametrize("call,arg,value,allowed", [
-    (lambda: vm.perimeter(0.1, 0.2, n=2), "n", "2", "integer >= 3"),
-    (lambda: vm.perimeter(0.1, 0.2, n=6.0), "n", "6.0", "integer >= 3"),
-    (lambda: vm.perimeter(0.1, 0.2, n=True), "n", "True", "integer >= 3"),
+    (lambda: vm.perimeter(0.1, 0.2, n=2), "n", "2", "integer from 3 to 1000000"),
+    (lambda: vm.perimeter(0.1, 0.2, n=6.0), "n", "6.0", "integer from 3 to 1000000"),
+    (lambda: vm.perimeter(0.1, 0.2, n=True), "n", "True", "integer from 3 to 1000000"),
     (lambda: vm.perimeter(-1.0, 0.2), "eps", "-1.0", "(-1, inf)"),
     (lambda: vm.energy(-1.5, 0.0, 3.0, 1.0, 1.0), "eps", "-1.5", "(-1, inf)"),
     (lambda: vm.ground_state_size(3.0, -0.1), "r", "-0.1", "[0, inf)"),
@@ -88,3 +88,11 @@ def test_the_domain_check_accepts_what_it_must():
     assert vm.perimeter(np.arange(3), 0.0).shape == (3,)
     assert vm.perimeter(np.array([], dtype=float), 0.0).shape == (0,)
     assert vm.perimeter(np.array([0.1, 0.2], dtype=object), 0.0).shape == (2,)
+
+
+@pytest.mark.parametrize("n", [1_000_001, 10**7, 10**100])
+def test_the_cost_of_a_call_is_bounded_by_refusing_huge_n(n):
+    # the general form sums over n edges: above the documented limit n is refused at once
+    with pytest.raises(ValueError, match=r"^n = .* must be an integer from 3 to 1000000"):
+        vm.perimeter(0.1, 0.1, n=n)
+    assert np.isfinite(vm.perimeter(0.1, 0.1, n=10_000))

@@ -42,9 +42,11 @@ class Domain:
 
     def describe(self) -> str:
         """The interval in plain text, as the error messages print it."""
-        if self.integer and self.upper is None and self.lower is not None:
+        if self.integer and self.lower is not None:
             lo = int(self.lower) + (1 if self.lower_open else 0)
-            return f"integers >= {lo}"
+            if self.upper is None:
+                return f"integers >= {lo}"
+            return f"integers from {lo} to {int(self.upper) - (1 if self.upper_open else 0)}"
         lo = "-inf" if self.lower is None else _plain(self.lower)
         hi = "inf" if self.upper is None else _plain(self.upper)
         left = "(" if (self.lower is None or self.lower_open) else "["
@@ -106,8 +108,12 @@ S0 = _notation("s0", Domain(lower=sp.Integer(0), lower_open=True), r"s_0", "vmsh
                "target shape index P0/sqrt(A0)")
 R = _notation("r", Domain(lower=sp.Integer(0)), r"r", "vmrigidity",
               "rigidity ratio kappa_P/(kappa_A A0)")
-N = _notation("n", Domain(lower=sp.Integer(3), integer=True), r"n", "vmsides",
-              "number of sides of the regular polygon", parameter=True)
+#: the largest n a function accepts: a general-n function sums over the n edges (about 3 s
+#: at this n), and beyond it the regular polygon differs from the disc by less than 1e-11
+#: (s0*(n) - 2 sqrt(pi) ~ 2 pi^(5/2)/(3 n^2))
+MAX_SIDES = 1_000_000
+N = _notation("n", Domain(lower=sp.Integer(3), upper=sp.Integer(MAX_SIDES), integer=True),
+              r"n", "vmsides", "number of sides of the regular polygon", parameter=True)
 PHI = _notation("phi", REALS, r"\varphi", "vmorient",
                 "orientation of the polygon: edge alpha points along 2 pi alpha/n + phi",
                 parameter=True)

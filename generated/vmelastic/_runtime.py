@@ -135,18 +135,22 @@ def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
     )
 
 
-def integer(name, value, lower):
-    """A scalar integer >= lower; ArgumentTypeError for another kind, ValueError below it."""
+def integer(name, value, lower, upper=None):
+    """A scalar integer in [lower, upper]; ArgumentTypeError for another kind, ValueError
+    outside the range."""
+    allowed = f">= {lower}" if upper is None else f"from {lower} to {upper}"
     if isinstance(value, (bool, np.bool_)) or value is None:
-        raise ArgumentTypeError(f"{name} must be an integer >= {lower}; got {_short(value)}")
+        raise ArgumentTypeError(f"{name} must be an integer {allowed}; got {_short(value)}")
     try:
         out = operator.index(value)
     except TypeError:
         raise ArgumentTypeError(
-            f"{name} must be a scalar integer >= {lower}; got {_short(value)}"
+            f"{name} must be a scalar integer {allowed}; got {_short(value)}"
         ) from None
-    if out < lower:
-        raise ValueError(f"{name} = {out} is out of range: {name} must be an integer >= {lower}")
+    if out < lower or (upper is not None and out > upper):
+        raise ValueError(
+            f"{name} = {_short(out)} is out of range: {name} must be an integer {allowed}"
+        )
     return out
 
 

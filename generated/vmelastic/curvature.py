@@ -140,7 +140,7 @@ def curvature_shape_factor(n):
     ----------
     n : int
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
 
     Returns
@@ -165,7 +165,7 @@ def curvature_shape_factor(n):
     Paper: eq. (20), eq:curvedarea, f(n).
     Derived in: derive.physics.curvature.
     """
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     return _rt.finish(
         _curvature_shape_factor__general(n),
     )
@@ -192,7 +192,7 @@ def polygon_moment(radius, n, *, m=1):
         Domain: (0, inf).
     n : int
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
     m : int, default 1
         order of the polygon moment: the integral of |x|^(2m).
@@ -228,7 +228,7 @@ def polygon_moment(radius, n, *, m=1):
     Derived in: derive.physics.curvature.
     """
     radius = _rt.real("radius", radius, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     m = _rt.integer("m", m, lower=0)
     if m == 0:
         return _rt.finish(_polygon_moment__m0(radius, n), radius)
@@ -315,7 +315,7 @@ def curved_area_ratio(kappa, *, n=5, order=1):
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default 1
@@ -382,7 +382,7 @@ def curved_area_ratio(kappa, *, n=5, order=1):
         upper_open=False,
         allowed="(-inf, pi**2/4 = 2.4674011002723395)",
     )
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
     if order == 1 and n == 3:
         return _rt.finish(_curved_area_ratio__order1_n3(kappa), kappa)
@@ -698,7 +698,7 @@ def induced_strain(kappa, *, n=5, order=1):
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default 1
@@ -766,7 +766,7 @@ def induced_strain(kappa, *, n=5, order=1):
         upper_open=False,
         allowed="(-inf, pi**2/4 = 2.4674011002723395)",
     )
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
     if order == 1 and n == 3:
         return _rt.finish(_induced_strain__order1_n3(kappa), kappa)
@@ -1092,7 +1092,7 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default 1
@@ -1158,7 +1158,7 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
         upper_open=False,
         allowed="(-inf, pi**2/4 = 2.4674011002723395)",
     )
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
     if order == 1 and n == 3:
         return _rt.finish(_curved_critical_shape_index__order1_n3(kappa), kappa)
@@ -1514,7 +1514,7 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
         Domain: (-inf, pi**2/4 = 2.4674011002723395).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default omitted
@@ -1592,7 +1592,7 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
         upper_open=False,
         allowed="(-inf, pi**2/4 = 2.4674011002723395)",
     )
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if order is not None:
         order = _rt.integer("order", order, lower=1)
     if order is None and n == 3:
@@ -2141,7 +2141,7 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
         Domain: (-pi = -3.1415926535897931, 2*pi = 6.2831853071795862).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default omitted
@@ -2221,7 +2221,7 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
         upper_open=False,
         allowed="(-pi = -3.1415926535897931, 2*pi = 6.2831853071795862)",
     )
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if order is not None:
         order = _rt.integer("order", order, lower=1)
     if order is None and n == 3:
@@ -2959,7 +2959,7 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
         Domain: [3, inf).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8].
         A scalar integer (not an array).
     order : int, default 1
@@ -3021,7 +3021,7 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     Derived in: derive.physics.curvature.
     """
     cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
     if order == 1 and n == 3:
         return _rt.finish(_sphere_critical_shape_index__order1_n3(cells), cells)
@@ -3399,7 +3399,7 @@ def sphere_geodesic_shape_index(cells, *, n=5):
         Domain: [3, inf).
     n : int, default 5
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
 
@@ -3435,7 +3435,7 @@ def sphere_geodesic_shape_index(cells, *, n=5):
     Derived in: derive.physics.curvature.
     """
     cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 3:
         return _rt.finish(_sphere_geodesic_shape_index__n3(cells), cells)
     if n == 4:

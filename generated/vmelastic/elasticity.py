@@ -144,7 +144,7 @@ def critical_strain(s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
 
@@ -185,7 +185,7 @@ def critical_strain(s0, r, *, n=6):
     """
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 10:
         return _rt.finish(_critical_strain__n10(s0, r), s0, r)
     if n == 12:
@@ -397,7 +397,7 @@ def minimised_energy(eps, s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
 
@@ -436,7 +436,7 @@ def minimised_energy(eps, s0, r, *, n=6):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 10:
         return _rt.finish(_minimised_energy__n10(eps, s0, r), eps, s0, r)
     if n == 12:
@@ -713,7 +713,7 @@ def bulk_modulus(eps, s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
 
@@ -752,7 +752,7 @@ def bulk_modulus(eps, s0, r, *, n=6):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 10:
         return _rt.finish(_bulk_modulus__n10(eps, s0, r), eps, s0, r)
     if n == 12:
@@ -1068,7 +1068,7 @@ def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
 
@@ -1108,7 +1108,7 @@ def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
     )
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 10:
         return _rt.finish(_bulk_modulus_asymmetry__n10(strain, s0, r), strain, s0, r)
     if n == 12:
@@ -1337,7 +1337,7 @@ def bulk_modulus_jump(r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
 
@@ -1373,7 +1373,7 @@ def bulk_modulus_jump(r, *, n=6):
     Derived in: derive.physics.bulk.
     """
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 10:
         return _rt.finish(_bulk_modulus_jump__n10(r), r)
     if n == 12:
@@ -1456,7 +1456,7 @@ def critical_shape_index(eps, ell=1.0, *, n=6):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
 
     Returns
@@ -1484,7 +1484,7 @@ def critical_shape_index(eps, ell=1.0, *, n=6):
     """
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     return _rt.finish(_critical_shape_index__general(eps, ell, n), eps, ell)
 
 
@@ -1515,7 +1515,7 @@ def landau_alpha(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -1569,7 +1569,7 @@ def landau_alpha(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -2150,7 +2150,7 @@ def landau_beta(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -2204,7 +2204,7 @@ def landau_beta(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -2885,7 +2885,7 @@ def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -2936,7 +2936,7 @@ def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -3728,7 +3728,7 @@ def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -3784,7 +3784,7 @@ def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -4006,7 +4006,7 @@ def landau_gamma(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -4060,7 +4060,7 @@ def landau_gamma(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -4757,7 +4757,7 @@ def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -4813,7 +4813,7 @@ def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -5131,7 +5131,7 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -5182,7 +5182,7 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:
@@ -6086,7 +6086,7 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Emitted for n in [3, 4, 5, 6, 7, 8, 10, 12].
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -6138,7 +6138,7 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
     eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 10 and phi is None:

@@ -114,7 +114,7 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -173,7 +173,7 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -530,7 +530,7 @@ def ground_state_size(s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
 
@@ -570,7 +570,7 @@ def ground_state_size(s0, r, *, n=6):
     """
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 3:
         return _rt.finish(_ground_state_size__n3(s0, r), s0, r)
     if n == 4:
@@ -687,7 +687,7 @@ def ground_state_deficit(s0, r, *, n=6):
         Domain: [0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
 
@@ -726,7 +726,7 @@ def ground_state_deficit(s0, r, *, n=6):
     """
     s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
     r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if n == 3:
         return _rt.finish(_ground_state_deficit__n3(s0, r), s0, r)
     if n == 4:

@@ -38,7 +38,7 @@ def polygon_area(ell0, n):
         Domain: (0, inf).
     n : int
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
 
     Returns
@@ -65,7 +65,7 @@ def polygon_area(ell0, n):
     Derived in: derive.physics.geometry.
     """
     ell0 = _rt.real("ell0", ell0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     return _rt.finish(_polygon_area__general(ell0, n), ell0)
 
 
@@ -146,7 +146,7 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -203,7 +203,7 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -510,7 +510,7 @@ def isoperimetric_quotient(n):
     ----------
     n : int
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
 
     Returns
@@ -535,7 +535,7 @@ def isoperimetric_quotient(n):
     Paper: eq. (1), eq:isoperimetric.
     Derived in: derive.physics.geometry.
     """
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     return _rt.finish(
         _isoperimetric_quotient__general(n),
     )
@@ -560,7 +560,7 @@ def edge_length(ell, n):
         Domain: (0, inf).
     n : int
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         A scalar integer (not an array).
 
     Returns
@@ -586,7 +586,7 @@ def edge_length(ell, n):
     Derived in: derive.physics.geometry.
     """
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     return _rt.finish(_edge_length__general(ell, n), ell)
 
 
@@ -630,7 +630,7 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -689,7 +689,7 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -1266,7 +1266,7 @@ def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -1323,7 +1323,7 @@ def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -1902,7 +1902,7 @@ def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -1962,7 +1962,7 @@ def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -2755,7 +2755,7 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -2813,7 +2813,7 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:
@@ -3127,7 +3127,7 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
         Domain: (0, inf).
     n : int, default 6
         number of sides of the regular polygon.
-        Domain: integers >= 3.
+        Domain: integers from 3 to 1000000.
         Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     phi : float or array_like, default omitted
@@ -3187,7 +3187,7 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
         allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
     )
     ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    n = _rt.integer("n", n, lower=3)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     if phi is not None:
         phi = _rt.real("phi", phi, allowed="(-inf, inf)")
     if n == 3 and phi is None:

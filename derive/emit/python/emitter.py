@@ -269,7 +269,9 @@ def _bound_literal(bound: sp.Expr, is_open: bool, upper: bool) -> tuple[str, boo
 def _check_line(arg: Argument, optional: bool) -> str:
     dom: Domain = arg.notation.domain
     if dom.integer:
-        line = f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, lower={int(dom.lower)})'
+        upper = "" if dom.upper is None else f", upper={int(dom.upper)}"
+        line = (f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, '
+                f'lower={int(dom.lower)}{upper})')
         return f"if {arg.name} is not None:\n        {line}" if optional else line
     parts = [f'"{arg.name}"', arg.name]
     if dom.lower is not None:
