@@ -28,10 +28,6 @@ EMIT_DIR = REPO / "derive" / "emit"
 TEX_ROOT = "tex"
 
 
-def default_out(scene: scenes.Scene) -> Path:
-    return scene.default_out()
-
-
 def _figures(scene: scenes.Scene) -> tuple[Figure, ...]:
     """The scene's figures as the demo manuscript in its default output folder sees them."""
     tex_dir = scene.default_out() / TEX_ROOT
