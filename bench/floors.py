@@ -9,7 +9,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
-from derive.emit.numba.emitter import compiled_kernels
+from derive.emit.numba.emitter import compiled_kernels, printed_library_calls
 from derive.emit.staging import environment
 
 HERE = Path(__file__).resolve().parent
@@ -18,7 +18,8 @@ BUILD = HERE.parent / "build" / "bench"
 
 def load(registry, names: tuple[str, ...]):
     """The floors module for the named families' compiled kernels."""
-    kernels = compiled_kernels(registry, names)
+    kernels = [{**k, "calls": printed_library_calls(k["variant"])}
+               for k in compiled_kernels(registry, names)]
     text = environment(HERE / "templates").get_template("floors.py.jinja").render(
         kernels=kernels)
     BUILD.mkdir(parents=True, exist_ok=True)

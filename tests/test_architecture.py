@@ -12,7 +12,7 @@ import sympy as sp
 
 from derive.core import registry
 from derive.core.ir import DEFAULT
-from derive.core.registry import Form, Orientation, Selection, Sides, quantity
+from derive.core.registry import Selection, Sides, quantity
 
 from .conftest import REPO
 
@@ -95,8 +95,6 @@ def test_selection_prunes_variants_and_moves_defaults_that_do_not_exist():
 
 
 def test_need_refuses_a_dependency_that_is_not_declared(monkeypatch):
-    from derive.core.ir import argument
-
     def sneaky(n, phi, need):
         return need("energy", n=n, phi=phi).expr
 
@@ -105,7 +103,6 @@ def test_need_refuses_a_dependency_that_is_not_declared(monkeypatch):
     builder = registry.Builder()
     with pytest.raises(KeyError, match="does not declare it"):
         builder.variant("sneaky", {"n": 6, "phi": None})
-    assert argument("n").name == "n"
 
 
 def test_a_variant_is_built_once_however_many_quantities_need_it(monkeypatch):
@@ -126,4 +123,3 @@ def test_builders_return_forms_with_displays_where_declared():
     reg = registry.Registry.derive(["critical_strain"], Selection(sides=(6,), symbolic=False))
     variant = reg.families["critical_strain"].variants[0]
     assert variant.display is not None and variant.display != variant.expr
-    assert isinstance(Form(sp.Integer(1)), Form) and Orientation().key == "phi"

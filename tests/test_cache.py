@@ -10,7 +10,7 @@ import pickle
 import pytest
 import sympy as sp
 
-from derive.core.registry import Selection, variant_specs
+from derive.core.registry import variant_specs
 from derive.pipeline import cache, entries
 from derive.pipeline import run as pipeline
 from derive.pipeline import scene as scenes
@@ -72,7 +72,6 @@ def test_an_entry_cannot_name_a_class_outside_the_whitelist():
         entries.decode({"sympy": ["Singleton", "__class__"]})
     with pytest.raises(TypeError):
         entries.encode(object())
-    assert Selection().symbolic  # the selection type is what the scene test above used
 
 
 def test_the_errata_key_covers_every_comparison_module_and_the_references():

@@ -26,7 +26,7 @@ from sympy.core.function import AppliedUndef
 
 from derive.core.forms import PositiveCubicRoot
 from derive.core.symbols import QUANTITY_NOTATION, eps, theta
-from derive.emit.latex.emitter import equation_families, filename, shown
+from derive.emit.latex.emitter import equation_families, filename
 from derive.emit.latex.layout import COLUMN, Layout
 from derive.emit.latex.printer import NotationPrinter
 
@@ -51,7 +51,7 @@ INTEGERS = {"n": (3, 9), "m": (0, 4), "order": (1, 4)}
 @pytest.fixture(scope="module")
 def sources(registry):
     """tex file name -> the expression it was printed from."""
-    return {filename(family, variant): shown(variant)
+    return {filename(family, variant): variant.shown
             for family in equation_families(registry) for variant in family.variants}
 
 

@@ -378,7 +378,7 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         for axis in decl.axes:
             if axis.key in fixed_keys:
                 emitted.setdefault(axis.key, set()).add(fixed_keys[axis.key])
-            elif isinstance(axis, (Sides, Orders)):
+            elif isinstance(axis, Sides):  # n left free: the symbolic-n form
                 general.add(axis.key)
     args = tuple(_default_that_exists(a, emitted, general) for a in decl.args)
     sides = {v for v in emitted.get("n", ()) if v != DEFAULT}

@@ -30,10 +30,6 @@ TEMPLATES = Path(__file__).parent / "templates"
 EQUATIONS = "equations"  # the sub-folder of tex/ that holds the equation files
 
 
-def label(family: Family, variant: Variant) -> str:
-    return family.label(variant)
-
-
 def stem(family: Family, variant: Variant) -> str:
     """The equation file's name without folder or extension."""
     if not variant.fixed:
@@ -76,20 +72,15 @@ def _condition(family: Family, variant: Variant) -> str:
     return r",\ ".join(parts)
 
 
-def shown(variant: Variant) -> sp.Expr:
-    """The expression an equation file typesets: the compact display if there is one."""
-    return variant.shown
-
-
 def equation(family: Family, variant: Variant, layout: Layout | None = None) -> dict:
     layout = layout or Layout()
-    expr = shown(variant)
+    expr = variant.shown  # the compact display if there is one
     if isinstance(expr, sp.Equality):
         lhs, rhs = latex(expr.lhs), expr.rhs
     else:
         lhs, rhs = _lhs(family, variant), expr
     body = layout.equation(lhs, rhs, _condition(family, variant))
-    return {"label": label(family, variant), "body": body, "description": family.description,
+    return {"label": family.label(variant), "body": body, "description": family.description,
             "paper_ref": family.paper_ref}
 
 
@@ -153,9 +144,9 @@ def emit_documents(inputs: EmitInputs, staging: Staging, root: str = "tex") -> N
                  "files": [], "labels": []}
         for variant in ordered_variants(family):
             name = filename(family, variant)[:-4]
-            index.append((name, label(family, variant), family.description))
+            index.append((name, family.label(variant), family.description))
             entry["files"].append(name)
-            entry["labels"].append(label(family, variant))
+            entry["labels"].append(family.label(variant))
         topics.setdefault(family.topic, []).append(entry)
     sources = sorted({f.source for f in registry.families.values()})
     staging.add(f"{root}/macros.tex", env.get_template("macros.tex.jinja").render(

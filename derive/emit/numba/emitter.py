@@ -57,6 +57,14 @@ class ScalarPrinter(KernelPrinter):
         return f"math.sqrt({a}*{a} + {b}*{b})"
 
 
+def printed_library_calls(variant) -> list[str]:
+    """The library calls of a variant's kernel, printed as the compiled code prints them
+    (for the benchmark's call floors)."""
+    outs = numerical_form(variant.expr)
+    return [ScalarPrinter().doprint(c) for c in library_calls(
+        list(outs) if isinstance(outs, sp.Tuple) else [outs])]
+
+
 def library_calls(exprs: list[sp.Expr]) -> list[sp.Expr]:
     """The outermost calls of library functions (tan, cos, acos, the cubic root...) in
     ``exprs``: work no evaluation of the kernel can skip. sqrt and abs compile to single
@@ -99,7 +107,6 @@ def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
             if not eligible(var) or any(a.notation.domain.integer for a in fam.free_args(var)):
                 continue  # per-point loops over float arrays only
             kernel = build_kernel(fam, var, printer)
-            outs = numerical_form(var.expr)
             kernels.append({
                 "name": f"{fam.name}__{var.suffix()}",
                 "family": fam.name, "fixed": var.suffix(), "args": kernel.args,
@@ -108,8 +115,7 @@ def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
                 "doc": textwrap.wrap(f"{fam.name}, {var.suffix()}, compiled: "
                                      f"{fam.description[:1].lower()}{fam.description[1:]}.",
                                      88),
-                "calls": [printer.doprint(c) for c in library_calls(
-                    list(outs) if isinstance(outs, sp.Tuple) else [outs])],
+                "variant": var,
             })
     return kernels
 
