@@ -191,6 +191,15 @@ def geodesic_polygon_measures(c, sides: int, sign: int):
     edges from the inner products of the vertices, interior angles from the tangent vectors
     of the edges at each vertex, area from the angle excess (Gauss-Bonnet)."""
     c = mpmath.mpf(c)
+    if sign < 0:  # coordinates grow as e^c, inner products cancel, angles are ~e^-c: carry
+        # 4c/ln 10 more digits (the caller's precision is what the result keeps)
+        with mpmath.workdps(mpmath.mp.dps + int(4 * c / mpmath.log(10)) + 10):
+            area, perimeter = _measures(c, sides, sign)
+        return +area, +perimeter
+    return _measures(c, sides, sign)
+
+
+def _measures(c, sides: int, sign: int):
     verts = _geodesic_polygon(c, sides, sign)
     perimeter = mpmath.mpf(0)
     angles = mpmath.mpf(0)

@@ -8,12 +8,15 @@ a condition number, so the numerical derivative stays."""
 
 from __future__ import annotations
 
+import math
 from functools import cache
 
 import mpmath
 import sympy as sp
 
 from derive.core.forms import MPMATH_FORMS
+from derive.core.ir import DEFAULT
+from derive.core.symbols import ARGUMENTS
 
 EPS = 2.0**-53
 MODULES = [MPMATH_FORMS, "mpmath"]
@@ -42,3 +45,38 @@ def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int 
             total += abs(x * mpmath.diff(
                 lambda y, i=i: f(*(args[:i] + [y] + args[i + 1:])), x))
     return total / abs(value)
+
+
+def _float_bound(bound, integers):
+    value = sp.sympify(bound).subs({ARGUMENTS[k].symbol: v for k, v in integers.items()})
+    return float(value)
+
+
+def admissible(fam, var, point: dict, integers: dict) -> dict | None:
+    """``point`` as a valid call of ``var``, or None.
+
+    A value on an open bound's float (theta = fl(pi/2), which the functions refuse as the
+    documented open interval says) moves to the next double inside. A point outside the
+    range where a truncated series holds (variants with an explicit order) is None: the
+    functions refuse it, so there is nothing to compare."""
+    out = dict(point)
+    for name, value in point.items():
+        dom = ARGUMENTS[name].domain
+        if dom.upper is not None and dom.upper_open:
+            hi = _float_bound(dom.upper, integers)
+            if value >= hi:
+                out[name] = math.nextafter(hi, -math.inf)
+        if dom.lower is not None and dom.lower_open:
+            lo = _float_bound(dom.lower, integers)
+            if value <= lo:
+                out[name] = math.nextafter(lo, math.inf)
+    valid = fam.series_valid
+    order = var.fixed_map.get("order")
+    if valid is None or order is None or order == DEFAULT:
+        return out
+    values = {**out, **integers}
+    subs = {ARGUMENTS[k].symbol: v for k, v in values.items() if k in ARGUMENTS}
+    parameter = sp.sympify(valid.parameter).subs(subs)
+    if parameter.free_symbols or abs(float(parameter)) > float(valid.bound):
+        return None
+    return out

@@ -33,15 +33,24 @@ CASES = {
     "eps = eps* + 1e-14": _near_critical(+1),
     "eps = -1 + 1e-12": {"eps": -1 + 1e-12},
     "theta = pi/2 - 1e-9": {"theta": math.pi / 2 - 1e-9},
-    "theta = fl(pi/2)": {"theta": math.pi / 2},
+    "theta = pi/2 - 1 ulp": {"theta": math.nextafter(math.pi / 2, 0.0)},
     "n = 10^6": {"n": 10**6},
     "kappa = 1e-12": {"kappa": 1e-12, "curvature_area": 1e-12, "curvature": 1e-12},
     "kappa = -1e-12": {"kappa": -1e-12, "curvature_area": -1e-12, "curvature": -1e-12},
     "kappa near breakdown": {"kappa": 2.4, "curvature_area": 6.2},
     "hyperbolic, large": {"kappa": -30.0, "curvature_area": -3.1},
+    # cosh and sinh of sqrt(-kappa) overflow beyond kappa = -5e5; the forms used do not
+    "kappa = -1e300 (overflow edge)": {"kappa": -1e300},
+    "kappa = 1e-300 (underflow edge)": {"kappa": 1e-300, "curvature_area": 1e-300,
+                                        "curvature": 1e-300},
+    "cells = 1e300": {"cells": 1e300},
+    # the double nearest the critical shape index of each closed form, and of the general
+    # form (n = 9): the ground state's cubic is at its double root there
+    **{f"s0 = fl(s0*({k}))": {"s0": 2 * math.sqrt(k * math.tan(math.pi / k)), "n": k}
+       for k in (3, 4, 5, 6, 7, 8, 9)},
 }
 
-#: functions too slow to evaluate at n = 10^6 (a Python loop over the edges, per point)
+#: functions whose 50-digit reference is too slow at n = 10^6 (a sum over the edges)
 EDGE_LOOPS = {"perimeter", "energy", "perimeter_d_eps", "perimeter_d_theta",
               "perimeter_d2_theta", "perimeter_d2_eps_theta", "perimeter_with_derivatives"}
 
@@ -52,9 +61,11 @@ def applicable(fam, case_name):
     names = {a.name for a in fam.args}
     if not keys & names:
         return False
-    if "n" in keys and (fam.name in EDGE_LOOPS or fam.name.startswith("landau")
-                        or "n" not in names):
+    if "n" in keys and "n" not in names:
         return False
+    if "n" in keys and case["n"] > 1000 and (fam.name in EDGE_LOOPS
+                                             or fam.name.startswith("landau")):
+        return False  # the 50-digit reference sums 10^6 edges in mpmath
     if "kappa" in keys and not ({"kappa", "curvature_area", "curvature"} & names):
         return False
     return True
@@ -73,13 +84,19 @@ def evaluate(vm, fam, case_name):
         fixed = var.fixed_map
         if "n" in fixed and fixed["n"] != sides:
             continue
-        if "n" not in fixed and sides is not None and sides <= 12 and any(
-                "n" in v.fixed_map for v in fam.variants):
+        if "n" not in fixed and sides is not None and any(
+                v.fixed_map.get("n") == sides for v in fam.variants):
             continue  # the general form is not what a call with this n dispatches to
         if "order" in fixed and fixed["order"] not in (1, DEFAULT):
             continue
         free = [a for a in fam.free_args(var) if not a.notation.domain.integer]
         point = {a.name: overrides.get(a.name, BASE[a.name]) for a in free}
+        integers = {a.name: (fixed[a.name] if a.name in fixed else sides) for a in fam.args
+                    if a.notation.domain.integer and a.name == "n" and sides is not None
+                    and fixed.get(a.name) != DEFAULT}
+        point = numerics.admissible(fam, var, point, integers)
+        if point is None:
+            continue  # outside the range of this truncated series: refused, by design
         kwargs = dict(point)
         for a in fam.args:
             if a.notation.domain.integer and a.name in fixed and fixed[a.name] != DEFAULT:

@@ -100,6 +100,9 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
     integers = _integer_args(fam, var)
     sides = integers.get("n")
     names, points = _points(fam, var, sides)
+    points = [q for q in (numerics.admissible(fam, var, p, integers) for p in points)
+              if q is not None]
+    assert len(points) >= 12, f"{fam.name}[{var.suffix()}]: too few valid points"
     symbols = [a.symbol for a in fam.free_args(var) if not a.notation.domain.integer]
     expr = var.expr
     for a in fam.free_args(var):

@@ -15,11 +15,11 @@ rng = np.random.default_rng(3)
 
 POINTS = {
     "eps": np.concatenate([rng.uniform(-0.5, 0.5, 200), [-1 + 1e-12, 1e3]]),
-    "theta": np.concatenate([rng.uniform(-1.4, 1.4, 200), [np.pi / 2, -1.5707963]]),
+    "theta": np.concatenate([rng.uniform(-1.4, 1.4, 200), [np.nextafter(np.pi / 2, 0), -1.5707963]]),
     "ell": np.concatenate([rng.uniform(0.3, 1.5, 200), [1e-8, 1e8]]),
     "s0": np.concatenate([rng.uniform(2.0, 5.0, 200), [3.7224194364083982, 1e-3]]),
     "r": np.concatenate([10 ** rng.uniform(-3, 3, 200), [0.0, 1e8]]),
-    "kappa": np.concatenate([rng.uniform(-1.0, 1.0, 200), [1e-12, -20.0]]),
+    "kappa": np.concatenate([rng.uniform(-1.0, 1.0, 200), [1e-12, -1.0]]),
     "phi": np.concatenate([rng.uniform(-3.0, 3.0, 200), [0.0, 1e3]]),
 }
 
@@ -41,7 +41,8 @@ def test_compiled_kernel_equals_numpy_kernel(name):
     public, kwargs = _public(name)
     import inspect
 
-    args = [p for p in inspect.signature(fn).parameters]
+    args = [name for name, p in inspect.signature(fn).parameters.items()
+            if p.kind is not p.KEYWORD_ONLY]
     values = [POINTS[a] for a in args]
     got = fn(*values)
     call = dict(zip(args, values, strict=True))
@@ -51,6 +52,31 @@ def test_compiled_kernel_equals_numpy_kernel(name):
     for g, w in zip(got, want, strict=True):
         scale = np.maximum(np.abs(w), 1e-300)
         assert np.all(np.abs(g - w) <= 64 * EPS * scale + 1e-300), name
+
+
+@pytest.mark.parametrize("name", ["perimeter_with_derivatives__n6_phidefault",
+                                  "bulk_modulus__n6"])
+def test_the_parallel_loop_gives_the_serial_bits_on_every_thread_count(name):
+    import numba
+
+    fn = getattr(compiled, name)
+    import inspect
+
+    args = [a for a, p in inspect.signature(fn).parameters.items()
+            if p.kind is not p.KEYWORD_ONLY]
+    values = [np.resize(POINTS[a], 20_001) for a in args]  # more points than threads
+    serial = fn(*values)
+    serial = serial if isinstance(serial, tuple) else (serial,)
+    before = numba.get_num_threads()
+    try:
+        for threads in sorted({1, numba.config.NUMBA_NUM_THREADS}):
+            numba.set_num_threads(threads)
+            par = fn(*values, parallel=True)
+            par = par if isinstance(par, tuple) else (par,)
+            for a, b in zip(serial, par, strict=True):
+                assert a.tobytes() == b.tobytes(), (name, threads)
+    finally:
+        numba.set_num_threads(before)
 
 
 @pytest.fixture(scope="module")

@@ -143,3 +143,83 @@ def test_geodesic_shape_index_series_converges_with_the_next_power(sides):
             errs = [abs(vm.geodesic_shape_index(sign * ka, n=sides, order=order)
                         - vm.geodesic_shape_index(sign * ka, n=sides)) for ka in (0.08, 0.04)]
             assert errs[0] / errs[1] == pytest.approx(2 ** (order + 1), rel=0.2), (order, errs)
+
+
+SERIES = [("curved_area_ratio", "kappa"), ("induced_strain", "kappa"),
+          ("curved_critical_shape_index", "kappa"), ("geodesic_area_ratio", "kappa"),
+          ("geodesic_shape_index", "curvature_area")]
+
+
+@pytest.mark.parametrize("name,arg", SERIES)
+@pytest.mark.parametrize("value", [-10.0, 6.0, -1.0000001])
+def test_a_truncated_series_is_refused_beyond_its_declared_range(name, arg, value):
+    # geodesic_area_ratio(-10, n=4, order=2) was -0.389 and geodesic_shape_index(6, n=3,
+    # order=3) -1.336: a negative area and shape index from series used far outside
+    bound = 2.0 if arg == "curvature_area" else 1.0
+    value = value * bound if abs(value) < 2 else value
+    if value >= 2 * np.pi or (arg == "kappa" and value >= np.pi**2 / 4):
+        value = -10.0
+    for order in (1, 2, 3, 4):
+        with pytest.raises(ValueError, match=rf"^{arg} = .*truncated series holds"):
+            getattr(vm, name)(value, n=4, order=order)
+
+
+def test_the_series_range_holds_what_it_declares():
+    """Within |kappa| <= 1 (|K_G A| <= 2) every emitted order stays positive and within the
+    stated error of the exact form it truncates: 8 % (15 %) for n = 3, 2 % (3.5 %) for
+    n >= 4, 0.3 % for the straight-edged area (derive/physics/curvature.py)."""
+    kappas = np.linspace(-1.0, 1.0, 41)
+    areas = np.linspace(-2.0, 2.0, 41)
+    for sides in (3, 4, 5, 6, 7, 8, 9):
+        exact_area = vm.geodesic_area_ratio(kappas, n=sides)
+        exact_shape = vm.geodesic_shape_index(areas, n=sides)
+        for order in (1, 2, 3, 4):
+            area = vm.geodesic_area_ratio(kappas, n=sides, order=order)
+            shape = vm.geodesic_shape_index(areas, n=sides, order=order)
+            assert np.all(area > 0) and np.all(shape > 0)
+            assert np.max(np.abs(area / exact_area - 1)) <= (0.08 if sides == 3 else 0.02)
+            assert np.max(np.abs(shape / exact_shape - 1)) <= (0.15 if sides == 3 else 0.035)
+            with mpmath.workdps(30):
+                for kappa in (-1.0, 1.0):
+                    ref = exact.straight_polygon_area_ratio(kappa, sides)
+                    got = vm.curved_area_ratio(kappa, n=sides, order=order)
+                    assert abs(got / ref - 1) <= 3e-3
+
+
+def test_a_series_range_of_several_arguments_is_checked_after_their_domains():
+    with pytest.raises(ValueError, match=r"^curvature\*\(x\*\*2 \+ y\*\*2\) = 2\.0 .* <= 1"):
+        vm.metric_determinant(1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match=r"^cells = 1\.0 is out of range"):
+        vm.sphere_critical_shape_index(1.0)  # the domain's error, not the series'
+    with pytest.raises(ValueError, match=r"^kappa = 4\*pi\*R_cell\*\*2/cells"):
+        vm.sphere_critical_shape_index(4.0)  # in the domain, outside the series' range
+    assert vm.sphere_critical_shape_index(12.0) > 0
+
+
+@pytest.mark.parametrize("sides", [4, 5, 6, 8, 9])
+def test_the_hyperbolic_geodesic_polygon_exists_down_to_minus_n_minus_2_pi(sides):
+    # the docstring's range -(n - 2) pi < K_G A: -4 at n = 5 was refused (bound -pi for all n)
+    low = -(sides - 2) * np.pi
+    with mpmath.workdps(40):
+        for ka in (-4.0, 0.999 * low):
+            ref = exact.geodesic_shape_index(ka, sides)
+            # near the ideal polygon the shape index is ill-conditioned in K_G A
+            cond = abs(ka * mpmath.diff(lambda x: exact.geodesic_shape_index(x, sides),
+                                        mpmath.mpf(ka)) / ref)
+            got = vm.geodesic_shape_index(ka, n=sides)
+            assert abs(got - ref) <= 16 * EPS * (1 + cond) * ref, (ka, float(cond))
+    with pytest.raises(ValueError, match=r"^curvature_area = .* must lie in \(pi\*\(2 - n\) = "):
+        vm.geodesic_shape_index(low * 1.0001, n=sides)
+
+
+def test_the_hyperbolic_area_ratio_does_not_overflow_for_large_negative_kappa():
+    # cosh and sinh of sqrt(-kappa) overflowed beyond kappa = -5e5 (NaN at -6e5)
+    with mpmath.workdps(50):
+        for kappa in (-6e5, -4e6):
+            ref = exact.geodesic_area_ratio(kappa, 5)
+            got = vm.geodesic_area_ratio(kappa, n=5)
+            assert abs(got - ref) <= 16 * EPS * ref, (kappa, got, float(ref))
+    # far beyond: the ideal polygon, area (n - 2) pi, up to a relative e^-sqrt(-kappa)
+    for kappa in (-1e12, -1e300):
+        ideal = 2 * 3 * np.pi / (5 * -kappa * np.sin(2 * np.pi / 5))
+        assert vm.geodesic_area_ratio(kappa, n=5) == pytest.approx(ideal, rel=8 * EPS)

@@ -37,9 +37,16 @@ def test_bad_input_names_argument_value_and_range(call, arg, value, allowed):
     assert value in message and allowed in message, message
 
 
+def test_open_bounds_are_open_at_their_float_as_documented():
+    # fl(pi/2) < pi/2, but theta in (-pi/2, pi/2) is checked at the float: refused, as the
+    # docstring says; the next double inside is accepted and finite
+    for bound in (np.pi / 2, -np.pi / 2):
+        with pytest.raises(ValueError, match=r"^theta = .* is out of range"):
+            vm.perimeter(0.0, bound)
+        assert np.isfinite(vm.perimeter(0.0, np.nextafter(bound, 0.0)))
+
+
 def test_boundary_values_inside_the_domain_are_accepted():
-    # fl(pi/2) < pi/2: a valid angle with a finite tangent
-    assert np.isfinite(vm.perimeter(0.0, np.pi / 2))
     assert np.isfinite(vm.perimeter(-1 + 1e-15, 0.0))
     assert vm.ground_state_size(3.0, 0.0) == 1.0  # r = 0: no perimeter stiffness
     assert vm.perimeter(0.0, 0.0, n=3) == pytest.approx(vm.isoperimetric_quotient(3), rel=1e-15)

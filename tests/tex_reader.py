@@ -251,9 +251,10 @@ class Reader:
             i = end
 
     def parse(self, tex: str) -> sp.Expr:
-        # the parser reads \pi as a symbol named pi; no notation of ours is named so
+        # the parser reads \pi as a symbol named pi, and e (SymPy prints exp(x) as e^{x}) as
+        # a symbol named e; no notation of ours is named either way
         plain = self._group_functions(self._plain(tex))
-        return parse(plain).xreplace({sp.Symbol("pi"): sp.pi})
+        return parse(plain).xreplace({sp.Symbol("pi"): sp.pi, sp.Symbol("e"): sp.E})
 
     # -- the file --------------------------------------------------------------------------
     def read(self, source: str) -> Reading:

@@ -92,6 +92,18 @@ class Topic:
 
 
 @dataclass(frozen=True)
+class SeriesRange:
+    """The range in which a family's truncated series are valid: |parameter| <= bound, with
+    ``parameter`` an expression in the family's arguments (``n`` may appear), ``text`` how
+    messages and docstrings name it, and ``why`` the evidence for the bound."""
+
+    parameter: sp.Expr
+    bound: sp.Expr
+    text: str
+    why: str = ""
+
+
+@dataclass(frozen=True)
 class Family:
     name: str
     topic: str  # the generated module it lives in ("geometry", "energy")
@@ -109,6 +121,8 @@ class Family:
     #: several outputs in one call (a tuple); its members have equation files of their own
     bundle: bool = False
     compiled: bool = False  # a compiled (numba) kernel is wanted where the scene asks
+    #: where the truncated series (variants with an explicit order) hold: |parameter| <= bound
+    series_valid: SeriesRange | None = None
 
     @property
     def notation(self) -> tuple[str, str]:

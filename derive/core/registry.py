@@ -35,7 +35,7 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from .ir import DEFAULT, Argument, Family, Topic, Variant
+from .ir import DEFAULT, Argument, Family, SeriesRange, Topic, Variant
 
 # --- what a scene may select -----------------------------------------------------------------
 
@@ -111,6 +111,8 @@ class Orders(Axis):
     defaults: tuple[int, ...]
     exact: bool = False
     key: str = "order"
+    #: where the truncated series hold (checked by the generated functions)
+    valid: SeriesRange | None = None
 
     def choices(self, selection, chosen, args):
         out = [Choice(None, DEFAULT)] if self.exact else []
@@ -267,7 +269,15 @@ def closure(names: Iterable[str]) -> list[str]:
 
     for name in names:
         visit(name, ())
-    return order
+    # a bundle comes with any of its members: a member's kernel is cut from the bundle's
+    # program (one CSE over all outputs), so that it gives the bundle's bits in every scene
+    while True:
+        bundles = [b for b, d in sorted(known.items()) if d.bundle and b not in state
+                   and any(m in state for m in d.depends)]
+        if not bundles:
+            return order
+        for name in bundles:
+            visit(name, ())
 
 
 def _text(value: Text) -> str:
@@ -388,7 +398,8 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         description=decl.description, paper_ref=decl.paper_ref, depends=decl.depends,
         notes=_text(decl.notes), python=decl.python, lhs=decl.lhs, source=decl.module,
         general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
-        bundle=decl.bundle, compiled=decl.compiled)
+        bundle=decl.bundle, compiled=decl.compiled,
+        series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None))
 
 
 def _text_tuple(value) -> tuple[int, ...]:

@@ -17,8 +17,9 @@ import sympy as sp
 class Domain:
     """A real interval, optionally restricted to integers.
 
-    Bounds are exact SymPy numbers (or ``None`` for unbounded); ``lower_open``/``upper_open`` say
-    whether the bound itself is excluded.
+    Bounds are exact SymPy numbers (or ``None`` for unbounded), or expressions in an integer
+    argument (the generated function evaluates them once that argument is checked);
+    ``lower_open``/``upper_open`` say whether the bound itself is excluded.
     """
 
     lower: sp.Expr | None = None
@@ -32,7 +33,7 @@ class Domain:
         out: dict[str, bool] = {"real": True}
         if self.integer:
             out["integer"] = True
-        if self.lower is not None:
+        if self.lower is not None and not sp.sympify(self.lower).free_symbols:
             lo = sp.sympify(self.lower)
             if lo > 0 or (lo == 0 and self.lower_open):
                 out["positive"] = True
@@ -69,6 +70,8 @@ class Domain:
 
 def _plain(value: sp.Expr) -> str:
     value = sp.sympify(value)
+    if value.free_symbols:  # a bound that depends on an integer argument (n)
+        return sp.sstr(value)
     return str(int(value)) if value.is_Integer else f"{str(value)} = {float(value):.17g}"
 
 
@@ -134,8 +137,9 @@ GAUSS = _notation("curvature", REALS, "K_G", "vmgauss", "Gaussian curvature K_G 
 KAPPA = _notation("kappa", Domain(upper=sp.pi**2 / 4, upper_open=True), r"\kappa", "vmkappa",
                   "dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, "
                   "< 0 hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits")
-KAPPA_AREA = _notation("curvature_area", Domain(lower=-sp.pi, upper=2 * sp.pi, lower_open=True,
-                                                upper_open=True), r"K_G A", "vmkarea",
+KAPPA_AREA = _notation("curvature_area", Domain(lower=-(N.symbol - 2) * sp.pi, upper=2 * sp.pi,
+                                                lower_open=True, upper_open=True),
+                       r"K_G A", "vmkarea",
                        "Gaussian curvature times the cell area; a regular geodesic polygon of "
                        "that area exists for -(n-2) pi < K_G A < 2 pi")
 RADIUS = _notation("radius", Domain(lower=sp.Integer(0), lower_open=True), r"R_{\mathrm{cell}}",

@@ -32,7 +32,7 @@ from functools import cache
 import sympy as sp
 
 from ..core.decide import vanishes
-from ..core.ir import argument
+from ..core.ir import SeriesRange, argument
 from ..core.registry import Orders, Sides, Values, quantity
 from ..core.symbols import cells, curvature, curvature_area, kappa, n, radius, x, y
 from ..core.symbols import n as symbols_n
@@ -165,7 +165,14 @@ def geodesic_excess_half_angle() -> dict[str, sp.Expr]:
     """
     c, T = sp.symbols("c T", positive=True)
     sphere = sp.atan(2 * T * sp.sin(c / 2) ** 2 / (1 + T**2 * sp.cos(c)))
-    hyperbolic = -sp.atan(2 * T * sp.sinh(c / 2) ** 2 / (1 + T**2 * sp.cosh(c)))
+    # On the hyperbolic plane sinh and cosh overflow for c > 710 (kappa < -5e5) although the
+    # ratio tends to 1/T. In q = exp(-c), m = 1 - q (sinh(c/2) = m/(2 sqrt q), cosh c =
+    # (1 + q^2)/(2 q)) it is T m^2/(2 q + T^2 (1 + q^2)): bounded, a sum of positive terms
+    # below, and m evaluated as -expm1(-c) by the printer (no cancellation for small c).
+    q, m = sp.symbols("q m", positive=True)
+    ratio = sp.cancel((2 * T * sp.sinh(c / 2) ** 2 / (1 + T**2 * sp.cosh(c))).subs(
+        {sp.sinh(c / 2): m / (2 * sp.sqrt(q)), sp.cosh(c): (1 + q**2) / (2 * q)}))
+    hyperbolic = -sp.atan(ratio.subs({m: 1 - sp.exp(-c), q: sp.exp(-c)}))
     for value in ("0.3", "1.1"):
         for tv in ("0.4", "1.7"):
             pt = {c: sp.Float(value, 40), T: sp.Float(tv, 40)}
@@ -304,10 +311,25 @@ def _sphere_kappa(sides: sp.Expr) -> sp.Expr:
 
 # --- declarations ------------------------------------------------------------------------
 
+#: Where the truncated series are valid. The expansions are in K_G R^2 (K_G |x|^2, K_G A):
+#: small against 1 means the cell is small against the radius of curvature. At |kappa| = 1
+#: every emitted order is within 8 % of the exact geodesic polygon (n = 3; 2 % for n >= 4)
+#: and within 0.3 % of the exact straight-edged area; at |K_G A| = 2 within 15 % (n = 3;
+#: 3.5 % for n >= 4). Beyond, a truncated series can turn negative (an area ratio at
+#: kappa = -10). tests/test_curvature.py measures these claims.
+KAPPA_SERIES = SeriesRange(kappa, sp.Integer(1), "kappa",
+                           "K_G R^2 at most 1: the cell no larger than the radius of curvature")
+AREA_SERIES = SeriesRange(curvature_area, sp.Integer(2), "curvature_area",
+                          "K_G A at most 2 in magnitude: the cell small against the radius of "
+                          "curvature")
+POINT_SERIES = SeriesRange(curvature * (x**2 + y**2), sp.Integer(1), "curvature*(x**2 + y**2)",
+                           "K_G |x|^2 at most 1: the point within a radius of curvature")
+
 #: the series variants: per order, the general (symbolic-n) form and one per explicit n
-SERIES_VARIANTS = (Orders(SERIES_ORDERS), Sides(CURVED_SIDES, general=True))
+SERIES_VARIANTS = (Orders(SERIES_ORDERS, valid=KAPPA_SERIES), Sides(CURVED_SIDES, general=True))
 #: the exact closed form (order omitted) and the series
-EXACT_AND_SERIES = (Orders(SERIES_ORDERS, exact=True), Sides(CURVED_SIDES, general=True))
+EXACT_AND_SERIES = (Orders(SERIES_ORDERS, exact=True, valid=KAPPA_SERIES),
+                    Sides(CURVED_SIDES, general=True))
 
 
 def curved_cell_args() -> tuple:
@@ -328,7 +350,7 @@ MODEL_NOTE_GEODESIC = (
 
 @quantity("metric_determinant", topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
-          variants=(Orders(SERIES_ORDERS),),
+          variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
           description="det g of the metric in Riemann normal coordinates, constant curvature, "
           "series in K_G |x|^2",
           paper_ref="appendix A, det(g) = 1 - R|x|^2/3 (see ERRATA.md); section V",
@@ -343,7 +365,7 @@ def metric_determinant(order):
 
 @quantity("area_element", topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
-          variants=(Orders(SERIES_ORDERS),),
+          variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
           description="Area element sqrt(det g) in Riemann normal coordinates, series in "
           "K_G |x|^2",
           paper_ref="section V, A = int sqrt(det g) d^2x",
@@ -426,7 +448,8 @@ def geodesic_area_ratio(order, n):
 @quantity("geodesic_shape_index", topic="curvature",
           args=(argument("curvature_area"), argument("n", 5),
                 argument("order", sp.Integer(0), "exact (closed form)")),
-          variants=EXACT_AND_SERIES,
+          variants=(Orders(SERIES_ORDERS, exact=True, valid=AREA_SERIES),
+                    Sides(CURVED_SIDES, general=True)),
           description="Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon "
           "with K_G A given",
           paper_ref="section V (the geodesic polygon's own isoperimetric quotient)",
@@ -442,7 +465,9 @@ def geodesic_shape_index(order, n):
 
 @quantity("sphere_critical_shape_index", topic="curvature",
           args=(argument("cells"), argument("n", 5), argument("order", 1)),
-          variants=SERIES_VARIANTS,
+          variants=(Orders(SERIES_ORDERS, valid=SeriesRange(
+              _sphere_kappa(symbols_n), sp.Integer(1), "kappa = 4*pi*R_cell**2/cells",
+              KAPPA_SERIES.why)), Sides(CURVED_SIDES, general=True)),
           description="Critical shape index of cells of unit mean area on a sphere of radius "
           "sqrt(N/(4 pi)), straight-edged model",
           paper_ref="eq. (24), eq:pentagonshift (see ERRATA.md)",

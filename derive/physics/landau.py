@@ -146,16 +146,28 @@ def landau_quintic_term(n, phi):
 ALPHA, BETA = sp.Symbol("landau_alpha"), sp.Symbol("landau_beta")
 
 
+def _without_factor(expr: sp.Expr, factor: sp.Symbol) -> sp.Expr:
+    """expr/factor for a product that has ``factor`` as a factor (no other change of form)."""
+    if not (expr.is_Mul and factor in expr.args):
+        raise ValueError(f"{factor} is not a factor of {expr}")
+    rest = sp.Mul(*[f for f in expr.args if f != factor])
+    assert not rest.has(factor)
+    return rest
+
+
 @quantity("landau_tilt", topic="elasticity", args=landau_args(), variants=LANDAU_VARIANTS,
           description="Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta)",
           paper_ref="section IV, theta_min = +-sqrt(-alpha/beta)",
           depends=("landau_alpha", "landau_beta"), general_invalid=invalid_through(4),
           notes="The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). "
           "NaN where alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for "
-          "the hexagon beta changes sign at (1 + eps) s0* ell = (356/428) s0).")
+          "the hexagon beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r "
+          "as a factor, which cancels from the tilt: at r = 0 it is the limit r -> 0+.")
 def landau_tilt(n, phi):
     coeffs = energy_coefficients(n, phi)
-    a, b = (tension_form(k * coeffs[m], n) for k, m in ((2, 2), (4, 4)))
+    # alpha and beta carry the perimeter stiffness r as a factor (shear keeps the area): r
+    # cancels from their ratio, which then holds at r = 0 too (its limit r -> 0+)
+    a, b = (_without_factor(tension_form(k * coeffs[m], n), r) for k, m in ((2, 2), (4, 4)))
     pre = sp.Piecewise((0, eps >= EPS_STAR), (sp.sqrt(-a / b), b > 0), (sp.nan, True))
     display = sp.Piecewise((0, ALPHA >= 0), (sp.sqrt(-ALPHA / BETA), True))
     return Form(at_ground_state(pre, n), display)

@@ -8,6 +8,7 @@ SymPy 1.14.0
 The primitives know nothing of the physics: a finite sum, a polynomial root.
 """
 
+import math
 import operator
 
 import numpy as np
@@ -37,11 +38,21 @@ def _kind_error(name, allowed, got):
     )
 
 
+def _is_dask(value):
+    """A dask array (duck-typed: dask is an optional extra and is never imported here unless
+    one is passed)."""
+    return hasattr(value, "__dask_graph__") and hasattr(value, "map_blocks")
+
+
 def _as_reals(name, value, allowed):
     """``value`` as a float64 array, refusing what is not a real number (never converting
     a string, a bool, a complex number or None silently)."""
     if value is None:
         raise _kind_error(name, allowed, "None")
+    if _is_dask(value):  # stays lazy: checked block by block when computed
+        if value.dtype.kind not in "fiu":
+            raise _kind_error(name, allowed, f"a dask array of dtype {value.dtype}")
+        return value.astype(float) if value.dtype != np.float64 else value
     if isinstance(value, np.ma.MaskedArray):
         raise _kind_error(
             name,
@@ -92,28 +103,81 @@ def _as_reals(name, value, allowed):
     return arr.astype(float, copy=False)
 
 
+#: points per block: the temporaries of one block stay in a core's cache, so that a long
+#: kernel costs its arithmetic rather than one pass over memory per operation, and the peak
+#: memory of a call is its inputs and outputs plus a few blocks
+BLOCK = 16384
+
+
+class Domain:
+    """An array argument's name and interval, as a function checks it.
+
+    ``convert`` refuses what is not a real number (ArgumentTypeError); ``holds`` tests a block
+    with two reductions (min and max; NaN fails both comparisons) and no temporary array;
+    ``check`` raises the ValueError that names the argument, the offending value and where it
+    is, and the allowed range. ``at`` gives the same argument with bounds known only at call
+    time (they depend on an integer argument)."""
+
+    __slots__ = ("name", "lower", "upper", "lower_open", "upper_open", "allowed")
+
+    def __init__(
+        self,
+        name,
+        lower=None,
+        upper=None,
+        lower_open=False,
+        upper_open=False,
+        allowed="(-inf, inf)",
+    ):
+        self.name, self.allowed = name, allowed
+        self.lower, self.upper = lower, upper
+        self.lower_open, self.upper_open = lower_open, upper_open
+
+    def at(self, lower=None, upper=None, allowed=None):
+        return Domain(
+            self.name,
+            self.lower if lower is None else lower,
+            self.upper if upper is None else upper,
+            self.lower_open,
+            self.upper_open,
+            self.allowed if allowed is None else allowed,
+        )
+
+    def convert(self, value):
+        return _as_reals(self.name, value, self.allowed)
+
+    def holds(self, arr):
+        if arr.size == 0:
+            return True
+        lo, hi = (arr.min(), arr.max()) if arr.ndim else (arr[()], arr[()])
+        if self.lower is None:
+            ok = lo > -np.inf
+        else:
+            ok = lo > self.lower if self.lower_open else lo >= self.lower
+        if self.upper is None:
+            return bool(ok and hi < np.inf)
+        return bool(ok and (hi < self.upper if self.upper_open else hi <= self.upper))
+
+    def check(self, arr):
+        if not self.holds(arr):
+            _domain_error(
+                self.name,
+                arr,
+                self.lower,
+                self.upper,
+                self.lower_open,
+                self.upper_open,
+                self.allowed,
+            )
+
+
 def real(
     name, value, lower=None, upper=None, lower_open=False, upper_open=False, allowed="(-inf, inf)"
 ):
-    """``value`` as a float array, or an error naming the argument, value and range.
-
-    The domain check is two reductions (min and max; NaN propagates through both and fails
-    every comparison), with no temporary array; only a failure pays for locating the
-    offending element."""
-    arr = _as_reals(name, value, allowed)
-    if arr.size == 0:
-        return arr
-    lo, hi = (arr.min(), arr.max()) if arr.ndim else (arr[()], arr[()])
-    if lower is None:
-        ok = lo > -np.inf
-    else:
-        ok = lo > lower if lower_open else lo >= lower
-    if upper is None:
-        ok = ok and hi < np.inf
-    else:
-        ok = ok and (hi < upper if upper_open else hi <= upper)
-    if not ok:
-        _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed)
+    """``value`` as a float array, or an error naming the argument, value and range."""
+    domain = Domain(name, lower, upper, lower_open, upper_open, allowed)
+    arr = domain.convert(value)
+    domain.check(arr)
     return arr
 
 
@@ -135,6 +199,134 @@ def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
     )
 
 
+def within_series(value, bound, text, why):
+    """A ValueError where a truncated series' parameter exceeds ``bound`` in magnitude
+    (non-finite values are the domain checks' to report)."""
+    with np.errstate(all="ignore"):
+        value = np.asarray(value, dtype=float)
+        bad = np.isfinite(value) & (np.abs(value) > bound)
+    if bad.any():
+        if value.ndim == 0:
+            where, offending = "", float(value)
+        else:
+            index = _first_bad(bad)
+            where, offending = f" at index {index}", float(value[index])
+        raise ValueError(
+            f"{text} = {offending!r}{where} is outside the range of the "
+            f"truncated series: |{text}| <= {bound!r} ({why})"
+        )
+
+
+def _lazy(kernel, args, domains, extra, outputs):
+    """The dask route of ``evaluate``: one task per block (dask.array.map_blocks), each
+    evaluated and checked by ``evaluate`` when computed, so a bad value raises the same
+    ValueError at compute time. A bundle gives one lazy array per output."""
+    import dask.array as da
+
+    _broadcast_shape(
+        [
+            np.empty(a.shape, dtype=bool)
+            if not _is_dask(a)
+            else np.broadcast_to(np.empty((), dtype=bool), a.shape)
+            for a in args
+        ],
+        domains,
+    )
+    arrays = da.broadcast_arrays(
+        *(a if _is_dask(a) else da.asarray(np.asarray(a, dtype=float)) for a in args)
+    )
+    meta = np.empty((0,) * arrays[0].ndim, dtype=float)
+
+    def block(*blocks, j=None, block_info=None):
+        try:
+            out = evaluate(
+                kernel, [np.asarray(b, dtype=float) for b in blocks], domains, extra, outputs
+            )
+        except ValueError as err:  # say where the block is in the whole array
+            where = (
+                tuple(lo for lo, _ in block_info[None]["array-location"])
+                if (block_info and None in block_info)
+                else "?"
+            )
+            raise ValueError(f"{err}, in the dask block that starts at index {where}") from None
+        out = out if j is None else out[j]
+        return np.asarray(out, dtype=float).reshape(
+            np.broadcast_shapes(*(np.shape(b) for b in blocks))
+        )
+
+    if outputs == 1:
+        return da.map_blocks(block, *arrays, dtype=float, meta=meta)
+    return tuple(da.map_blocks(block, *arrays, j=j, dtype=float, meta=meta) for j in range(outputs))
+
+
+def _broadcast_shape(args, domains):
+    try:
+        return np.broadcast_shapes(*(a.shape for a in args))
+    except ValueError:
+        pass
+    for i in range(len(args)):
+        for j in range(i):
+            try:
+                np.broadcast_shapes(args[j].shape, args[i].shape)
+            except ValueError:
+                raise ValueError(
+                    f"{domains[j].name} (shape {args[j].shape}) and {domains[i].name} (shape "
+                    f"{args[i].shape}) do not broadcast together: the array arguments must "
+                    "have shapes that broadcast (NumPy's rules)"
+                ) from None
+    shapes = ", ".join(f"{d.name} {a.shape}" for a, d in zip(args, domains))
+    raise ValueError(f"the array arguments do not broadcast together: {shapes}")
+
+
+def evaluate(kernel, args, domains, extra=(), outputs=1):
+    """``kernel(*blocks, *extra)`` over the broadcast ``args``, checked against ``domains``.
+
+    Arguments of at most BLOCK points are checked whole and evaluated as one flat block;
+    larger ones block by block (numpy.nditer: broadcasting without copies), each block
+    checked as it is read. On a failed block the whole arguments are checked in order, so
+    that the error is the one an unblocked check gives. Scalars are evaluated as 1-element
+    arrays, by the same NumPy loops as arrays: a value does not depend on how it was passed.
+    Returns a float for scalar arguments, else an array of the broadcast shape (a tuple of
+    them for ``outputs`` > 1)."""
+    if any(_is_dask(a) for a in args):
+        return _lazy(kernel, args, domains, extra, outputs)
+    args = [a if isinstance(a, np.ndarray) else np.asarray(a, dtype=float) for a in args]
+    shape = _broadcast_shape(args, domains)
+    size = math.prod(shape)
+    if size <= BLOCK:
+        for a, d in zip(args, domains):
+            d.check(a)
+        flat = [
+            a.reshape(-1) if a.shape == shape else np.broadcast_to(a, shape).reshape(-1)
+            for a in args
+        ]
+        res = kernel(*flat, *extra)
+        res = (res,) if outputs == 1 else res
+        outs = [np.broadcast_to(np.asarray(x, dtype=float), (size,)).reshape(shape) for x in res]
+        outs = [float(o) if o.ndim == 0 else o for o in outs]
+    else:
+        k = len(args)
+        it = np.nditer(
+            [*args, *([None] * outputs)],
+            flags=["external_loop", "buffered"],
+            op_flags=[["readonly"]] * k + [["writeonly", "allocate"]] * outputs,
+            op_dtypes=["float64"] * (k + outputs),
+            order="C",
+            buffersize=BLOCK,
+        )
+        with it:
+            for ops in it:
+                blocks = ops[:k]
+                if not all(d.holds(b) for b, d in zip(blocks, domains)):
+                    for a, d in zip(args, domains):
+                        d.check(a)
+                res = kernel(*blocks, *extra)
+                for o, x in zip(ops[k:], (res,) if outputs == 1 else res):
+                    o[...] = x
+            outs = list(it.operands[k:])
+    return outs[0] if outputs == 1 else tuple(outs)
+
+
 def integer(name, value, lower, upper=None):
     """A scalar integer in [lower, upper]; ArgumentTypeError for another kind, ValueError
     outside the range."""
@@ -154,15 +346,6 @@ def integer(name, value, lower, upper=None):
     return out
 
 
-def finish(result, *arrays):
-    """Broadcast ``result`` to the arguments' shape; a Python float for scalar arguments."""
-    shape = np.broadcast_shapes(*(np.shape(a) for a in arrays)) if arrays else ()
-    out = np.asarray(result, dtype=float)
-    if out.shape != shape:
-        out = np.broadcast_to(out, shape).copy()
-    return float(out) if out.ndim == 0 else out
-
-
 def hypot(a, b):
     """sqrt(a*a + b*b): a sum of two squares kept as such (no cancellation), each argument
     evaluated once. Several times cheaper than numpy.hypot, which also guards overflow; the
@@ -170,11 +353,24 @@ def hypot(a, b):
     return np.sqrt(a * a + b * b)
 
 
+#: edges per chunk of an edge sum: fixed, so that each point's sum is formed in the same
+#: order whatever the number of points evaluated with it
+EDGE_CHUNK = 64
+
+
 def edge_sum(term, lower, upper):
-    """sum(term(a) for a in lower..upper), vectorised over the arrays term returns."""
-    total = term(lower)
-    for a in range(lower + 1, upper + 1):
-        total = total + term(a)
+    """sum(term(a) for a in lower..upper), vectorised over the edges as well as over the
+    points: EDGE_CHUNK edges at a time along a new leading axis, each chunk summed pairwise
+    per point (a contiguous row each), the chunks in order. The result of a point does not
+    depend on the other points of the call."""
+    ndim = np.ndim(term(lower))
+    total = None
+    for start in range(lower, upper + 1, EDGE_CHUNK):
+        alpha = np.arange(start, min(start + EDGE_CHUNK, upper + 1), dtype=float)
+        values = np.asarray(term(alpha.reshape((-1,) + (1,) * ndim)), dtype=float)
+        values = np.broadcast_to(values, (len(alpha),) + values.shape[1:])
+        part = np.moveaxis(values, 0, -1).copy().sum(axis=-1)
+        total = part if total is None else total + part
     return total
 
 

@@ -14,8 +14,16 @@ domain checks are made here: validate with the NumPy functions first.
 
 import math
 
-import numba
 import numpy as np
+
+try:
+    import numba
+except ModuleNotFoundError as err:  # the extra is optional; say which one provides it
+    raise ModuleNotFoundError(
+        "vmelastic.compiled needs numba, which is not installed: install the 'compiled' "
+        "extra (pip install 'vmelastic[compiled]', or pip install numba)",
+        name="numba",
+    ) from err
 
 __all__ = [
     "bulk_modulus__n3",
@@ -109,6 +117,7 @@ __all__ = [
 ]
 
 _JIT = numba.njit(error_model="numpy", fastmath=False, cache=False)
+_PARALLEL = numba.njit(error_model="numpy", fastmath=False, cache=False, parallel=True)
 
 
 @_JIT
@@ -146,21 +155,18 @@ def _prepare(*args):
 
 
 @_JIT
-def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4.559014113909555
-        x1 = 10.392304845413264 * r - 1
-        x2 = 2.2795070569547775 * r
-        x3 = -s0 * x2
-        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n3_point(eps, s0, r):
+    x0 = s0 >= 4.559014113909555
+    x1 = 10.392304845413264 * r - 1
+    x2 = 2.2795070569547775 * r
+    x3 = -s0 * x2
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.2193456688254154 * x4)
@@ -174,37 +180,50 @@ def _bulk_modulus__n3_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n3(eps, s0, r):
+def _bulk_modulus__n3_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n3_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n3_serial = _JIT(_bulk_modulus__n3_loop(range))
+_bulk_modulus__n3_parallel = _PARALLEL(_bulk_modulus__n3_loop(numba.prange))
+
+
+def bulk_modulus__n3(eps, s0, r, *, parallel=False):
     """bulk_modulus, n3, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n3_loop(*flat, *outs)
+    (_bulk_modulus__n3_parallel if parallel else _bulk_modulus__n3_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n4_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4
-        x1 = 8 * r - 1
-        x2 = 2 * r
-        x3 = -s0 * x2
-        x4 = s0 - 4
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n4_point(eps, s0, r):
+    x0 = s0 >= 4
+    x1 = 8 * r - 1
+    x2 = 2 * r
+    x3 = -s0 * x2
+    x4 = s0 - 4
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > (1 / 4) * s0 - 1)
@@ -212,38 +231,51 @@ def _bulk_modulus__n4_loop(eps_in, s0_in, r_in, out0):
                 else (eps > -1 / 2 * x4 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4))
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n4(eps, s0, r):
+def _bulk_modulus__n4_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n4_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n4_serial = _JIT(_bulk_modulus__n4_loop(range))
+_bulk_modulus__n4_parallel = _PARALLEL(_bulk_modulus__n4_loop(numba.prange))
+
+
+def bulk_modulus__n4(eps, s0, r, *, parallel=False):
     """bulk_modulus, n4, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n4_loop(*flat, *outs)
+    (_bulk_modulus__n4_parallel if parallel else _bulk_modulus__n4_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.8119352775338693
-        x1 = 7.2654252800536092 * r - 1
-        x2 = 1.9059676387669346 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n5_point(eps, s0, r):
+    x0 = s0 >= 3.8119352775338693
+    x1 = 7.2654252800536092 * r - 1
+    x2 = 1.9059676387669346 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.26233393990019416 * x4)
@@ -257,38 +289,51 @@ def _bulk_modulus__n5_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n5(eps, s0, r):
+def _bulk_modulus__n5_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n5_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n5_serial = _JIT(_bulk_modulus__n5_loop(range))
+_bulk_modulus__n5_parallel = _PARALLEL(_bulk_modulus__n5_loop(numba.prange))
+
+
+def bulk_modulus__n5(eps, s0, r, *, parallel=False):
     """bulk_modulus, n5, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n5_loop(*flat, *outs)
+    (_bulk_modulus__n5_parallel if parallel else _bulk_modulus__n5_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.7224194364083982
-        x1 = 6.9282032302755088 * r - 1
-        x2 = 1.8612097182041991 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n6_point(eps, s0, r):
+    x0 = s0 >= 3.7224194364083982
+    x1 = 6.9282032302755088 * r - 1
+    x2 = 1.8612097182041991 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.2686424829558855 * x4)
@@ -302,38 +347,51 @@ def _bulk_modulus__n6_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n6(eps, s0, r):
+def _bulk_modulus__n6_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n6_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n6_serial = _JIT(_bulk_modulus__n6_loop(range))
+_bulk_modulus__n6_parallel = _PARALLEL(_bulk_modulus__n6_loop(numba.prange))
+
+
+def bulk_modulus__n6(eps, s0, r, *, parallel=False):
     """bulk_modulus, n6, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n6_loop(*flat, *outs)
+    (_bulk_modulus__n6_parallel if parallel else _bulk_modulus__n6_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6720688074450352
-        x1 = 6.7420446633054008 * r - 1
-        x2 = 1.8360344037225176 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n7_point(eps, s0, r):
+    x0 = s0 >= 3.6720688074450352
+    x1 = 6.7420446633054008 * r - 1
+    x2 = 1.8360344037225176 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.27232605172662422 * x4)
@@ -347,38 +405,51 @@ def _bulk_modulus__n7_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n7(eps, s0, r):
+def _bulk_modulus__n7_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n7_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n7_serial = _JIT(_bulk_modulus__n7_loop(range))
+_bulk_modulus__n7_parallel = _PARALLEL(_bulk_modulus__n7_loop(numba.prange))
+
+
+def bulk_modulus__n7(eps, s0, r, *, parallel=False):
     """bulk_modulus, n7, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n7_loop(*flat, *outs)
+    (_bulk_modulus__n7_parallel if parallel else _bulk_modulus__n7_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6407188844978187
-        x1 = 6.6274169979695206 * r - 1
-        x2 = 1.8203594422489093 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n8_point(eps, s0, r):
+    x0 = s0 >= 3.6407188844978187
+    x1 = 6.6274169979695206 * r - 1
+    x2 = 1.8203594422489093 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.27467102836695251 * x4)
@@ -392,38 +463,51 @@ def _bulk_modulus__n8_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n8(eps, s0, r):
+def _bulk_modulus__n8_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n8_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n8_serial = _JIT(_bulk_modulus__n8_loop(range))
+_bulk_modulus__n8_parallel = _PARALLEL(_bulk_modulus__n8_loop(numba.prange))
+
+
+def bulk_modulus__n8(eps, s0, r, *, parallel=False):
     """bulk_modulus, n8, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n8_loop(*flat, *outs)
+    (_bulk_modulus__n8_parallel if parallel else _bulk_modulus__n8_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6051058027908494
-        x1 = 6.4983939246581262 * r - 1
-        x2 = 1.8025529013954247 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n10_point(eps, s0, r):
+    x0 = s0 >= 3.6051058027908494
+    x1 = 6.4983939246581262 * r - 1
+    x2 = 1.8025529013954247 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.27738436947560929 * x4)
@@ -437,38 +521,51 @@ def _bulk_modulus__n10_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n10(eps, s0, r):
+def _bulk_modulus__n10_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n10_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n10_serial = _JIT(_bulk_modulus__n10_loop(range))
+_bulk_modulus__n10_parallel = _PARALLEL(_bulk_modulus__n10_loop(numba.prange))
+
+
+def bulk_modulus__n10(eps, s0, r, *, parallel=False):
     """bulk_modulus, n10, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n10_loop(*flat, *outs)
+    (_bulk_modulus__n10_parallel if parallel else _bulk_modulus__n10_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.5863018886722142
-        x1 = 6.4307806183469447 * r - 1
-        x2 = 1.7931509443361071 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2 * x4
-        x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        x7 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
+def _bulk_modulus__n12_point(eps, s0, r):
+    x0 = s0 >= 3.5863018886722142
+    x1 = 6.4307806183469447 * r - 1
+    x2 = 1.7931509443361071 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2 * x4
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
+    x7 = _cubic_root(x1, x3, x5, True)
+    return (
+        (
             x1 + x6
             if (
                 (eps > 0.27883876791260265 * x4)
@@ -482,583 +579,1131 @@ def _bulk_modulus__n12_loop(eps_in, s0_in, r_in, out0):
                 )
             )
             else x6 - 1
-        )
+        ),
+    )
 
 
-def bulk_modulus__n12(eps, s0, r):
+def _bulk_modulus__n12_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _bulk_modulus__n12_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_bulk_modulus__n12_serial = _JIT(_bulk_modulus__n12_loop(range))
+_bulk_modulus__n12_parallel = _PARALLEL(_bulk_modulus__n12_loop(numba.prange))
+
+
+def bulk_modulus__n12(eps, s0, r, *, parallel=False):
     """bulk_modulus, n12, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
     a_cell = ell^2.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _bulk_modulus__n12_loop(*flat, *outs)
+    (_bulk_modulus__n12_parallel if parallel else _bulk_modulus__n12_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555 * np.sqrt(1 - 1 / 24 * kappa)
+def _curved_critical_shape_index__order1_n3_point(kappa):
+    return (4.559014113909555 * np.sqrt(1 - 1 / 24 * kappa),)
 
 
-def curved_critical_shape_index__order1_n3(kappa):
+def _curved_critical_shape_index__order1_n3_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n3_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n3_serial = _JIT(
+    _curved_critical_shape_index__order1_n3_loop(range)
+)
+_curved_critical_shape_index__order1_n3_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n3_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n3, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n3_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n3_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n3_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4 * np.sqrt(1 - 1 / 18 * kappa)
+def _curved_critical_shape_index__order1_n4_point(kappa):
+    return (4 * np.sqrt(1 - 1 / 18 * kappa),)
 
 
-def curved_critical_shape_index__order1_n4(kappa):
+def _curved_critical_shape_index__order1_n4_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n4_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n4_serial = _JIT(
+    _curved_critical_shape_index__order1_n4_loop(range)
+)
+_curved_critical_shape_index__order1_n4_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n4_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n4, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n4_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n4_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n4_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693 * np.sqrt(1 - 0.064139360954859656 * kappa)
+def _curved_critical_shape_index__order1_n5_point(kappa):
+    return (3.8119352775338693 * np.sqrt(1 - 0.064139360954859656 * kappa),)
 
 
-def curved_critical_shape_index__order1_n5(kappa):
+def _curved_critical_shape_index__order1_n5_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n5_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n5_serial = _JIT(
+    _curved_critical_shape_index__order1_n5_loop(range)
+)
+_curved_critical_shape_index__order1_n5_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n5_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n5, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n5_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n5_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n5_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982 * np.sqrt(1 - 5 / 72 * kappa)
+def _curved_critical_shape_index__order1_n6_point(kappa):
+    return (3.7224194364083982 * np.sqrt(1 - 5 / 72 * kappa),)
 
 
-def curved_critical_shape_index__order1_n6(kappa):
+def _curved_critical_shape_index__order1_n6_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n6_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n6_serial = _JIT(
+    _curved_critical_shape_index__order1_n6_loop(range)
+)
+_curved_critical_shape_index__order1_n6_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n6_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n6, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n6_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n6_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n6_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352 * np.sqrt(1 - 0.072874716718298149 * kappa)
+def _curved_critical_shape_index__order1_n7_point(kappa):
+    return (3.6720688074450352 * np.sqrt(1 - 0.072874716718298149 * kappa),)
 
 
-def curved_critical_shape_index__order1_n7(kappa):
+def _curved_critical_shape_index__order1_n7_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n7_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n7_serial = _JIT(
+    _curved_critical_shape_index__order1_n7_loop(range)
+)
+_curved_critical_shape_index__order1_n7_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n7_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n7, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n7_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n7_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n7_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order1_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187 * np.sqrt(1 - 0.075197410588515215 * kappa)
+def _curved_critical_shape_index__order1_n8_point(kappa):
+    return (3.6407188844978187 * np.sqrt(1 - 0.075197410588515215 * kappa),)
 
 
-def curved_critical_shape_index__order1_n8(kappa):
+def _curved_critical_shape_index__order1_n8_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order1_n8_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order1_n8_serial = _JIT(
+    _curved_critical_shape_index__order1_n8_loop(range)
+)
+_curved_critical_shape_index__order1_n8_parallel = _PARALLEL(
+    _curved_critical_shape_index__order1_n8_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order1_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n8, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order1_n8_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order1_n8_parallel
+        if parallel
+        else _curved_critical_shape_index__order1_n8_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555 * np.sqrt((1 / 1200) * kappa**2 - 1 / 24 * kappa + 1)
+def _curved_critical_shape_index__order2_n3_point(kappa):
+    return (4.559014113909555 * np.sqrt((1 / 1200) * kappa**2 - 1 / 24 * kappa + 1),)
 
 
-def curved_critical_shape_index__order2_n3(kappa):
+def _curved_critical_shape_index__order2_n3_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n3_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n3_serial = _JIT(
+    _curved_critical_shape_index__order2_n3_loop(range)
+)
+_curved_critical_shape_index__order2_n3_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n3_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n3, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n3_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n3_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n3_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4 * np.sqrt((7 / 5400) * kappa**2 - 1 / 18 * kappa + 1)
+def _curved_critical_shape_index__order2_n4_point(kappa):
+    return (4 * np.sqrt((7 / 5400) * kappa**2 - 1 / 18 * kappa + 1),)
 
 
-def curved_critical_shape_index__order2_n4(kappa):
+def _curved_critical_shape_index__order2_n4_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n4_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n4_serial = _JIT(
+    _curved_critical_shape_index__order2_n4_loop(range)
+)
+_curved_critical_shape_index__order2_n4_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n4_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n4, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n4_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n4_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n4_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693 * np.sqrt(
-            0.0016750157355323587 * kappa**2 - 0.064139360954859656 * kappa + 1
-        )
+def _curved_critical_shape_index__order2_n5_point(kappa):
+    return (
+        3.8119352775338693
+        * np.sqrt(0.0016750157355323587 * kappa**2 - 0.064139360954859656 * kappa + 1),
+    )
 
 
-def curved_critical_shape_index__order2_n5(kappa):
+def _curved_critical_shape_index__order2_n5_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n5_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n5_serial = _JIT(
+    _curved_critical_shape_index__order2_n5_loop(range)
+)
+_curved_critical_shape_index__order2_n5_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n5_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n5, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n5_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n5_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n5_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982 * np.sqrt((7 / 3600) * kappa**2 - 5 / 72 * kappa + 1)
+def _curved_critical_shape_index__order2_n6_point(kappa):
+    return (3.7224194364083982 * np.sqrt((7 / 3600) * kappa**2 - 5 / 72 * kappa + 1),)
 
 
-def curved_critical_shape_index__order2_n6(kappa):
+def _curved_critical_shape_index__order2_n6_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n6_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n6_serial = _JIT(
+    _curved_critical_shape_index__order2_n6_loop(range)
+)
+_curved_critical_shape_index__order2_n6_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n6_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n6, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n6_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n6_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n6_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352 * np.sqrt(
-            0.0021330403476289049 * kappa**2 - 0.072874716718298149 * kappa + 1
-        )
+def _curved_critical_shape_index__order2_n7_point(kappa):
+    return (
+        3.6720688074450352
+        * np.sqrt(0.0021330403476289049 * kappa**2 - 0.072874716718298149 * kappa + 1),
+    )
 
 
-def curved_critical_shape_index__order2_n7(kappa):
+def _curved_critical_shape_index__order2_n7_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n7_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n7_serial = _JIT(
+    _curved_critical_shape_index__order2_n7_loop(range)
+)
+_curved_critical_shape_index__order2_n7_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n7_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n7, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n7_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n7_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n7_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order2_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187 * np.sqrt(
-            0.0022671556827998677 * kappa**2 - 0.075197410588515215 * kappa + 1
-        )
+def _curved_critical_shape_index__order2_n8_point(kappa):
+    return (
+        3.6407188844978187
+        * np.sqrt(0.0022671556827998677 * kappa**2 - 0.075197410588515215 * kappa + 1),
+    )
 
 
-def curved_critical_shape_index__order2_n8(kappa):
+def _curved_critical_shape_index__order2_n8_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order2_n8_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order2_n8_serial = _JIT(
+    _curved_critical_shape_index__order2_n8_loop(range)
+)
+_curved_critical_shape_index__order2_n8_parallel = _PARALLEL(
+    _curved_critical_shape_index__order2_n8_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order2_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n8, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order2_n8_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order2_n8_parallel
+        if parallel
+        else _curved_critical_shape_index__order2_n8_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555 * np.sqrt(
-            -29 / 2822400 * kappa**3 + (1 / 1200) * kappa**2 - 1 / 24 * kappa + 1
-        )
+def _curved_critical_shape_index__order3_n3_point(kappa):
+    return (
+        4.559014113909555
+        * np.sqrt(-29 / 2822400 * kappa**3 + (1 / 1200) * kappa**2 - 1 / 24 * kappa + 1),
+    )
 
 
-def curved_critical_shape_index__order3_n3(kappa):
+def _curved_critical_shape_index__order3_n3_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n3_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n3_serial = _JIT(
+    _curved_critical_shape_index__order3_n3_loop(range)
+)
+_curved_critical_shape_index__order3_n3_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n3_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n3, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n3_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n3_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n3_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4 * np.sqrt(-1 / 58800 * kappa**3 + (7 / 5400) * kappa**2 - 1 / 18 * kappa + 1)
+def _curved_critical_shape_index__order3_n4_point(kappa):
+    return (4 * np.sqrt(-1 / 58800 * kappa**3 + (7 / 5400) * kappa**2 - 1 / 18 * kappa + 1),)
 
 
-def curved_critical_shape_index__order3_n4(kappa):
+def _curved_critical_shape_index__order3_n4_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n4_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n4_serial = _JIT(
+    _curved_critical_shape_index__order3_n4_loop(range)
+)
+_curved_critical_shape_index__order3_n4_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n4_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n4, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n4_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n4_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n4_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693 * np.sqrt(
+def _curved_critical_shape_index__order3_n5_point(kappa):
+    return (
+        3.8119352775338693
+        * np.sqrt(
             -2.3866454001912519e-05 * kappa**3
             + 0.0016750157355323587 * kappa**2
             - 0.064139360954859656 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order3_n5(kappa):
+def _curved_critical_shape_index__order3_n5_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n5_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n5_serial = _JIT(
+    _curved_critical_shape_index__order3_n5_loop(range)
+)
+_curved_critical_shape_index__order3_n5_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n5_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n5, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n5_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n5_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n5_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982 * np.sqrt(
-            -83 / 2822400 * kappa**3 + (7 / 3600) * kappa**2 - 5 / 72 * kappa + 1
-        )
+def _curved_critical_shape_index__order3_n6_point(kappa):
+    return (
+        3.7224194364083982
+        * np.sqrt(-83 / 2822400 * kappa**3 + (7 / 3600) * kappa**2 - 5 / 72 * kappa + 1),
+    )
 
 
-def curved_critical_shape_index__order3_n6(kappa):
+def _curved_critical_shape_index__order3_n6_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n6_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n6_serial = _JIT(
+    _curved_critical_shape_index__order3_n6_loop(range)
+)
+_curved_critical_shape_index__order3_n6_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n6_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n6, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n6_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n6_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n6_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352 * np.sqrt(
+def _curved_critical_shape_index__order3_n7_point(kappa):
+    return (
+        3.6720688074450352
+        * np.sqrt(
             -3.3588483499397912e-05 * kappa**3
             + 0.0021330403476289049 * kappa**2
             - 0.072874716718298149 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order3_n7(kappa):
+def _curved_critical_shape_index__order3_n7_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n7_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n7_serial = _JIT(
+    _curved_critical_shape_index__order3_n7_loop(range)
+)
+_curved_critical_shape_index__order3_n7_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n7_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n7, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n7_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n7_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n7_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order3_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187 * np.sqrt(
+def _curved_critical_shape_index__order3_n8_point(kappa):
+    return (
+        3.6407188844978187
+        * np.sqrt(
             -3.6705633413565287e-05 * kappa**3
             + 0.0022671556827998677 * kappa**2
             - 0.075197410588515215 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order3_n8(kappa):
+def _curved_critical_shape_index__order3_n8_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order3_n8_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order3_n8_serial = _JIT(
+    _curved_critical_shape_index__order3_n8_loop(range)
+)
+_curved_critical_shape_index__order3_n8_parallel = _PARALLEL(
+    _curved_critical_shape_index__order3_n8_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order3_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n8, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order3_n8_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order3_n8_parallel
+        if parallel
+        else _curved_critical_shape_index__order3_n8_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n3_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4.559014113909555 * np.sqrt(
+def _curved_critical_shape_index__order4_n3_point(kappa):
+    return (
+        4.559014113909555
+        * np.sqrt(
             (11 / 127008000) * kappa**4
             - 29 / 2822400 * kappa**3
             + (1 / 1200) * kappa**2
             - 1 / 24 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n3(kappa):
+def _curved_critical_shape_index__order4_n3_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n3_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n3_serial = _JIT(
+    _curved_critical_shape_index__order4_n3_loop(range)
+)
+_curved_critical_shape_index__order4_n3_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n3_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n3, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n3_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n3_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n3_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n4_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 4 * np.sqrt(
+def _curved_critical_shape_index__order4_n4_point(kappa):
+    return (
+        4
+        * np.sqrt(
             (83 / 571536000) * kappa**4
             - 1 / 58800 * kappa**3
             + (7 / 5400) * kappa**2
             - 1 / 18 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n4(kappa):
+def _curved_critical_shape_index__order4_n4_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n4_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n4_serial = _JIT(
+    _curved_critical_shape_index__order4_n4_loop(range)
+)
+_curved_critical_shape_index__order4_n4_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n4_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n4, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n4_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n4_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n4_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n5_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.8119352775338693 * np.sqrt(
+def _curved_critical_shape_index__order4_n5_point(kappa):
+    return (
+        3.8119352775338693
+        * np.sqrt(
             2.1551796313464254e-07 * kappa**4
             - 2.3866454001912519e-05 * kappa**3
             + 0.0016750157355323587 * kappa**2
             - 0.064139360954859656 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n5(kappa):
+def _curved_critical_shape_index__order4_n5_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n5_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n5_serial = _JIT(
+    _curved_critical_shape_index__order4_n5_loop(range)
+)
+_curved_critical_shape_index__order4_n5_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n5_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n5, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n5_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n5_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n5_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n6_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.7224194364083982 * np.sqrt(
+def _curved_critical_shape_index__order4_n6_point(kappa):
+    return (
+        3.7224194364083982
+        * np.sqrt(
             (319 / 1143072000) * kappa**4
             - 83 / 2822400 * kappa**3
             + (7 / 3600) * kappa**2
             - 5 / 72 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n6(kappa):
+def _curved_critical_shape_index__order4_n6_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n6_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n6_serial = _JIT(
+    _curved_critical_shape_index__order4_n6_loop(range)
+)
+_curved_critical_shape_index__order4_n6_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n6_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n6, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n6_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n6_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n6_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n7_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6720688074450352 * np.sqrt(
+def _curved_critical_shape_index__order4_n7_point(kappa):
+    return (
+        3.6720688074450352
+        * np.sqrt(
             3.3052520529366178e-07 * kappa**4
             - 3.3588483499397912e-05 * kappa**3
             + 0.0021330403476289049 * kappa**2
             - 0.072874716718298149 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n7(kappa):
+def _curved_critical_shape_index__order4_n7_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n7_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n7_serial = _JIT(
+    _curved_critical_shape_index__order4_n7_loop(range)
+)
+_curved_critical_shape_index__order4_n7_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n7_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n7, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n7_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n7_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n7_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _curved_critical_shape_index__order4_n8_loop(kappa_in, out0):
-    for i in range(kappa_in.shape[0]):
-        kappa = kappa_in[i]
-        out0[i] = 3.6407188844978187 * np.sqrt(
+def _curved_critical_shape_index__order4_n8_point(kappa):
+    return (
+        3.6407188844978187
+        * np.sqrt(
             3.7067273757451095e-07 * kappa**4
             - 3.6705633413565287e-05 * kappa**3
             + 0.0022671556827998677 * kappa**2
             - 0.075197410588515215 * kappa
             + 1
-        )
+        ),
+    )
 
 
-def curved_critical_shape_index__order4_n8(kappa):
+def _curved_critical_shape_index__order4_n8_loop(loop):
+    def run(kappa_in, out0):
+        for i in loop(kappa_in.shape[0]):
+            res = _curved_critical_shape_index__order4_n8_point(kappa_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_curved_critical_shape_index__order4_n8_serial = _JIT(
+    _curved_critical_shape_index__order4_n8_loop(range)
+)
+_curved_critical_shape_index__order4_n8_parallel = _PARALLEL(
+    _curved_critical_shape_index__order4_n8_loop(numba.prange)
+)
+
+
+def curved_critical_shape_index__order4_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n8, compiled: critical shape index shifted by
     curvature, s0*(n) (1 + eps_R), ell = 1.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.curved_critical_shape_index first.
     """
     shape, flat = _prepare(kappa)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _curved_critical_shape_index__order4_n8_loop(*flat, *outs)
+    (
+        _curved_critical_shape_index__order4_n8_parallel
+        if parallel
+        else _curved_critical_shape_index__order4_n8_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n3_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = 0.8660254037844386 * x1
-        x5 = (1 / 2) * x2
-        x6 = x4 + x5
-        x7 = 0.8660254037844386 * x2
-        x8 = (1 / 2) * x1
-        x9 = -x4 + x5
-        out0[i] = (1 / 2) * r * (
+def _energy__n3_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.8660254037844386 * x1
+    x5 = (1 / 2) * x2
+    x6 = x4 + x5
+    x7 = 0.8660254037844386 * x2
+    x8 = (1 / 2) * x1
+    x9 = -x4 + x5
+    return (
+        (1 / 2)
+        * r
+        * (
             1.5196713713031851
             * ell
             * x0
@@ -1068,35 +1713,50 @@ def _energy__n3_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n3(eps, theta, s0, r, ell, phi):
+def _energy__n3_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n3_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n3_serial = _JIT(_energy__n3_loop(range))
+_energy__n3_parallel = _PARALLEL(_energy__n3_loop(numba.prange))
+
+
+def energy__n3(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n3, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_loop(*flat, *outs)
+    (_energy__n3_parallel if parallel else _energy__n3_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n3_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        x1 = np.tan(theta)
-        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-        out0[i] = (1 / 2) * r * (
+def _energy__n3_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    return (
+        (1 / 2)
+        * r
+        * (
             1.5196713713031851
             * ell
             * x0
@@ -1116,36 +1776,50 @@ def _energy__n3_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
                 )
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n3_phidefault(eps, theta, s0, r, ell):
+def _energy__n3_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n3_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n3_phidefault_serial = _JIT(_energy__n3_phidefault_loop(range))
+_energy__n3_phidefault_parallel = _PARALLEL(_energy__n3_phidefault_loop(numba.prange))
+
+
+def energy__n3_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n3_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n3_phidefault_loop(*flat, *outs)
+    (_energy__n3_phidefault_parallel if parallel else _energy__n3_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n4_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        out0[i] = (1 / 2) * r * (
+def _energy__n4_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    return (
+        (1 / 2)
+        * r
+        * (
             ell
             * x0
             * (
@@ -1153,75 +1827,101 @@ def _energy__n4_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + 2 * math.sqrt((x1 * x3 - x2) * (x1 * x3 - x2) + (x1) * (x1))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n4(eps, theta, s0, r, ell, phi):
+def _energy__n4_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n4_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n4_serial = _JIT(_energy__n4_loop(range))
+_energy__n4_parallel = _PARALLEL(_energy__n4_loop(numba.prange))
+
+
+def energy__n4(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n4, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_loop(*flat, *outs)
+    (_energy__n4_parallel if parallel else _energy__n4_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n4_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        out0[i] = (1 / 2) * r * (
-            ell * x0 * (2 * math.sqrt((1) * (1) + (np.tan(theta)) * (np.tan(theta))) + 2) - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+def _energy__n4_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    return (
+        (1 / 2)
+        * r
+        * (ell * x0 * (2 * math.sqrt((1) * (1) + (np.tan(theta)) * (np.tan(theta))) + 2) - s0) ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n4_phidefault(eps, theta, s0, r, ell):
+def _energy__n4_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n4_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n4_phidefault_serial = _JIT(_energy__n4_phidefault_loop(range))
+_energy__n4_phidefault_parallel = _PARALLEL(_energy__n4_phidefault_loop(numba.prange))
+
+
+def energy__n4_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n4_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n4_phidefault_loop(*flat, *outs)
+    (_energy__n4_phidefault_parallel if parallel else _energy__n4_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n5_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = 0.30901699437494745 * x2
-        x5 = 0.95105651629515353 * x1
-        x6 = x4 + x5
-        x7 = 0.95105651629515353 * x2
-        x8 = 0.30901699437494745 * x1
-        x9 = 0.80901699437494745 * x2
-        x10 = 0.58778525229247314 * x1
-        x11 = x10 + x9
-        x12 = 0.58778525229247314 * x2
-        x13 = 0.80901699437494745 * x1
-        x14 = x4 - x5
-        x15 = -x10 + x9
-        out0[i] = (1 / 2) * r * (
+def _energy__n5_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.30901699437494745 * x2
+    x5 = 0.95105651629515353 * x1
+    x6 = x4 + x5
+    x7 = 0.95105651629515353 * x2
+    x8 = 0.30901699437494745 * x1
+    x9 = 0.80901699437494745 * x2
+    x10 = 0.58778525229247314 * x1
+    x11 = x10 + x9
+    x12 = 0.58778525229247314 * x2
+    x13 = 0.80901699437494745 * x1
+    x14 = x4 - x5
+    x15 = -x10 + x9
+    return (
+        (1 / 2)
+        * r
+        * (
             0.76238705550677388
             * ell
             * x0
@@ -1233,37 +1933,52 @@ def _energy__n5_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n5(eps, theta, s0, r, ell, phi):
+def _energy__n5_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n5_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n5_serial = _JIT(_energy__n5_loop(range))
+_energy__n5_parallel = _PARALLEL(_energy__n5_loop(numba.prange))
+
+
+def energy__n5(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n5, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_loop(*flat, *outs)
+    (_energy__n5_parallel if parallel else _energy__n5_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n5_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        x1 = np.tan(theta)
-        # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
-        # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
-        # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
-        # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-        out0[i] = (1 / 2) * r * (
+def _energy__n5_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
+    return (
+        (1 / 2)
+        * r
+        * (
             0.76238705550677388
             * ell
             * x0
@@ -1295,42 +2010,56 @@ def _energy__n5_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
                 )
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n5_phidefault(eps, theta, s0, r, ell):
+def _energy__n5_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n5_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n5_phidefault_serial = _JIT(_energy__n5_phidefault_loop(range))
+_energy__n5_phidefault_parallel = _PARALLEL(_energy__n5_phidefault_loop(numba.prange))
+
+
+def energy__n5_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n5_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n5_phidefault_loop(*flat, *outs)
+    (_energy__n5_phidefault_parallel if parallel else _energy__n5_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n6_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = 0.8660254037844386 * x1
-        x5 = (1 / 2) * x2
-        x6 = x4 + x5
-        x7 = 0.8660254037844386 * x2
-        x8 = (1 / 2) * x1
-        x9 = -x4 + x5
-        out0[i] = (1 / 2) * r * (
+def _energy__n6_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.8660254037844386 * x1
+    x5 = (1 / 2) * x2
+    x6 = x4 + x5
+    x7 = 0.8660254037844386 * x2
+    x8 = (1 / 2) * x1
+    x9 = -x4 + x5
+    return (
+        (1 / 2)
+        * r
+        * (
             0.62040323940139974
             * ell
             * x0
@@ -1340,35 +2069,50 @@ def _energy__n6_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + 2 * math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n6(eps, theta, s0, r, ell, phi):
+def _energy__n6_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n6_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n6_serial = _JIT(_energy__n6_loop(range))
+_energy__n6_parallel = _PARALLEL(_energy__n6_loop(numba.prange))
+
+
+def energy__n6(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n6, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_loop(*flat, *outs)
+    (_energy__n6_parallel if parallel else _energy__n6_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n6_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        x1 = np.tan(theta)
-        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-        out0[i] = (1 / 2) * r * (
+def _energy__n6_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    return (
+        (1 / 2)
+        * r
+        * (
             0.62040323940139974
             * ell
             * x0
@@ -1386,54 +2130,68 @@ def _energy__n6_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
                 )
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n6_phidefault(eps, theta, s0, r, ell):
+def _energy__n6_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n6_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n6_phidefault_serial = _JIT(_energy__n6_phidefault_loop(range))
+_energy__n6_phidefault_parallel = _PARALLEL(_energy__n6_phidefault_loop(numba.prange))
+
+
+def energy__n6_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n6_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n6_phidefault_loop(*flat, *outs)
+    (_energy__n6_phidefault_parallel if parallel else _energy__n6_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n7_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = 0.22252093395631439 * x2
-        x5 = 0.97492791218182362 * x1
-        x6 = x4 + x5
-        x7 = 0.97492791218182362 * x2
-        x8 = 0.22252093395631439 * x1
-        x9 = 0.62348980185873348 * x2
-        x10 = 0.7818314824680298 * x1
-        x11 = x10 + x9
-        x12 = 0.7818314824680298 * x2
-        x13 = 0.62348980185873348 * x1
-        x14 = 0.90096886790241915 * x2
-        x15 = 0.43388373911755812 * x1
-        x16 = x14 + x15
-        x17 = 0.43388373911755812 * x2
-        x18 = 0.90096886790241915 * x1
-        x19 = x4 - x5
-        x20 = -x10 + x9
-        x21 = x14 - x15
-        out0[i] = (1 / 2) * r * (
+def _energy__n7_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.22252093395631439 * x2
+    x5 = 0.97492791218182362 * x1
+    x6 = x4 + x5
+    x7 = 0.97492791218182362 * x2
+    x8 = 0.22252093395631439 * x1
+    x9 = 0.62348980185873348 * x2
+    x10 = 0.7818314824680298 * x1
+    x11 = x10 + x9
+    x12 = 0.7818314824680298 * x2
+    x13 = 0.62348980185873348 * x1
+    x14 = 0.90096886790241915 * x2
+    x15 = 0.43388373911755812 * x1
+    x16 = x14 + x15
+    x17 = 0.43388373911755812 * x2
+    x18 = 0.90096886790241915 * x1
+    x19 = x4 - x5
+    x20 = -x10 + x9
+    x21 = x14 - x15
+    return (
+        (1 / 2)
+        * r
+        * (
             0.52458125820643353
             * ell
             * x0
@@ -1447,39 +2205,54 @@ def _energy__n7_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + math.sqrt((x1 + x2 * x3) * (x1 + x2 * x3) + (x2) * (x2))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n7(eps, theta, s0, r, ell, phi):
+def _energy__n7_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n7_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n7_serial = _JIT(_energy__n7_loop(range))
+_energy__n7_parallel = _PARALLEL(_energy__n7_loop(numba.prange))
+
+
+def energy__n7(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n7, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_loop(*flat, *outs)
+    (_energy__n7_parallel if parallel else _energy__n7_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n7_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        x1 = np.tan(theta)
-        # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
-        # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
-        # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
-        # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
-        # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
-        # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-        out0[i] = (1 / 2) * r * (
+def _energy__n7_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
+    return (
+        (1 / 2)
+        * r
+        * (
             0.52458125820643353
             * ell
             * x0
@@ -1523,40 +2296,54 @@ def _energy__n7_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
                 )
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n7_phidefault(eps, theta, s0, r, ell):
+def _energy__n7_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n7_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n7_phidefault_serial = _JIT(_energy__n7_phidefault_loop(range))
+_energy__n7_phidefault_parallel = _PARALLEL(_energy__n7_phidefault_loop(numba.prange))
+
+
+def energy__n7_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n7_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n7_phidefault_loop(*flat, *outs)
+    (_energy__n7_phidefault_parallel if parallel else _energy__n7_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n8_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = 0.70710678118654757 * x2
-        x5 = 0.70710678118654757 * x1
-        x6 = x4 + x5
-        x7 = x4 - x5
-        out0[i] = (1 / 2) * r * (
+def _energy__n8_point(eps, theta, s0, r, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = 0.70710678118654757 * x2
+    x5 = 0.70710678118654757 * x1
+    x6 = x4 + x5
+    x7 = x4 - x5
+    return (
+        (1 / 2)
+        * r
+        * (
             0.45508986056222733
             * ell
             * x0
@@ -1567,33 +2354,48 @@ def _energy__n8_loop(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
                 + 2 * math.sqrt((x1 * x3 - x2) * (x1 * x3 - x2) + (x1) * (x1))
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n8(eps, theta, s0, r, ell, phi):
+def _energy__n8_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n8_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n8_serial = _JIT(_energy__n8_loop(range))
+_energy__n8_parallel = _PARALLEL(_energy__n8_loop(numba.prange))
+
+
+def energy__n8(eps, theta, s0, r, ell, phi, *, parallel=False):
     """energy, n8, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
     s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_loop(*flat, *outs)
+    (_energy__n8_parallel if parallel else _energy__n8_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _energy__n8_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        ell = ell_in[i]
-        x0 = eps + 1
-        x1 = np.tan(theta)
-        out0[i] = (1 / 2) * r * (
+def _energy__n8_phidefault_point(eps, theta, s0, r, ell):
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    return (
+        (1 / 2)
+        * r
+        * (
             0.45508986056222733
             * ell
             * x0
@@ -1604,1625 +2406,2006 @@ def _energy__n8_phidefault_loop(eps_in, theta_in, s0_in, r_in, ell_in, out0):
                 + 2
             )
             - s0
-        ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
+        )
+        ** 2
+        + (1 / 2) * (ell**2 * x0**2 - 1) ** 2,
+    )
 
 
-def energy__n8_phidefault(eps, theta, s0, r, ell):
+def _energy__n8_phidefault_loop(loop):
+    def run(eps_in, theta_in, s0_in, r_in, ell_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _energy__n8_phidefault_point(eps_in[i], theta_in[i], s0_in[i], r_in[i], ell_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_energy__n8_phidefault_serial = _JIT(_energy__n8_phidefault_loop(range))
+_energy__n8_phidefault_parallel = _PARALLEL(_energy__n8_phidefault_loop(numba.prange))
+
+
+def energy__n8_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     """energy, n8_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
     E(eps, theta; s0, r, ell).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.energy first.
     """
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _energy__n8_phidefault_loop(*flat, *outs)
+    (_energy__n8_phidefault_parallel if parallel else _energy__n8_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 4.559014113909555
-        x1 = 10.392304845413264 * r - 1
-        x2 = 2.2795070569547775 * r
-        x3 = -s0 * x2
-        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            7.794228634059948
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.2193456688254154 * x4
-                    if x0
-                    else -0.43869133765083079
-                    * x4
-                    * (x6 - 2)
-                    / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n3(eps, s0, r, phi):
-    """landau_alpha, n3, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4.559014113909555
-        x1 = 10.392304845413264 * r - 1
-        x2 = 2.2795070569547775 * r
-        x3 = -s0 * x2
-        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            7.794228634059948
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.2193456688254154 * x4
-                    if x0
-                    else -0.43869133765083079
-                    * x4
-                    * (x6 - 2)
-                    / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n3_phidefault(eps, s0, r):
-    """landau_alpha, n3_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n3_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 4
-        x1 = s0 - 4
-        x2 = 8 * r - 1
-        x3 = 2 * r
-        x4 = -s0 * x3
-        x5 = -x1 * x3
-        x6 = _cubic_root(x2, x4, x5, True)
-        out0[i] = (
-            x3
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    (1 / 4) * s0 - 1
-                    if x0
-                    else -1 / 2 * x1 * (x6 - 2) / (16 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (np.cos(4 * phi) + 3)
-            * (1 if x0 else _cubic_root(x2, x4, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n4(eps, s0, r, phi):
-    """landau_alpha, n4, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4
-        x1 = s0 - 4
-        x2 = 8 * r
-        x3 = x2 - 1
-        x4 = 2 * r
-        x5 = -s0 * x4
-        x6 = -x1 * x4
-        x7 = _cubic_root(x3, x5, x6, True)
-        out0[i] = (
-            x2
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    (1 / 4) * s0 - 1
-                    if x0
-                    else -1 / 2 * x1 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x3, x5, x6, False) ** 2)
-        )
-
-
-def landau_alpha__n4_phidefault(eps, s0, r):
-    """landau_alpha, n4_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n4_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.8119352775338693
-        x1 = 7.2654252800536092 * r - 1
-        x2 = 1.9059676387669346 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.4490689600402069
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.26233393990019416 * x4
-                    if x0
-                    else -0.52466787980038831
-                    * x4
-                    * (x6 - 2)
-                    / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n5(eps, s0, r, phi):
-    """landau_alpha, n5, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.8119352775338693
-        x1 = 7.2654252800536092 * r - 1
-        x2 = 1.9059676387669346 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.4490689600402069
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.26233393990019416 * x4
-                    if x0
-                    else -0.52466787980038831
-                    * x4
-                    * (x6 - 2)
-                    / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n5_phidefault(eps, s0, r):
-    """landau_alpha, n5_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n5_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.7224194364083982
-        x1 = 6.9282032302755088 * r - 1
-        x2 = 1.8612097182041991 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.196152422706632
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.2686424829558855 * x4
-                    if x0
-                    else -0.537284965911771
-                    * x4
-                    * (x6 - 2)
-                    / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n6(eps, s0, r, phi):
-    """landau_alpha, n6, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.7224194364083982
-        x1 = 6.9282032302755088 * r - 1
-        x2 = 1.8612097182041991 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.196152422706632
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.2686424829558855 * x4
-                    if x0
-                    else -0.537284965911771
-                    * x4
-                    * (x6 - 2)
-                    / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n6_phidefault(eps, s0, r):
-    """landau_alpha, n6_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n6_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6720688074450352
-        x1 = 6.7420446633054008 * r - 1
-        x2 = 1.8360344037225176 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.0565334974790508
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27232605172662422 * x4
-                    if x0
-                    else -0.54465210345324844
-                    * x4
-                    * (x6 - 2)
-                    / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n7(eps, s0, r, phi):
-    """landau_alpha, n7, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6720688074450352
-        x1 = 6.7420446633054008 * r - 1
-        x2 = 1.8360344037225176 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            5.0565334974790508
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27232605172662422 * x4
-                    if x0
-                    else -0.54465210345324844
-                    * x4
-                    * (x6 - 2)
-                    / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n7_phidefault(eps, s0, r):
-    """landau_alpha, n7_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n7_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6407188844978187
-        x1 = 6.6274169979695206 * r - 1
-        x2 = 1.8203594422489093 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.9705627484771409
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27467102836695251 * x4
-                    if x0
-                    else -0.54934205673390502
-                    * x4
-                    * (x6 - 2)
-                    / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n8(eps, s0, r, phi):
-    """landau_alpha, n8, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6407188844978187
-        x1 = 6.6274169979695206 * r - 1
-        x2 = 1.8203594422489093 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.9705627484771409
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27467102836695251 * x4
-                    if x0
-                    else -0.54934205673390502
-                    * x4
-                    * (x6 - 2)
-                    / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n8_phidefault(eps, s0, r):
-    """landau_alpha, n8_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n8_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6051058027908494
-        x1 = 6.4983939246581262 * r - 1
-        x2 = 1.8025529013954247 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.8737954434935951
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27738436947560929 * x4
-                    if x0
-                    else -0.55476873895121859
-                    * x4
-                    * (x6 - 2)
-                    / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n10(eps, s0, r, phi):
-    """landau_alpha, n10, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6051058027908494
-        x1 = 6.4983939246581262 * r - 1
-        x2 = 1.8025529013954247 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.8737954434935951
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27738436947560929 * x4
-                    if x0
-                    else -0.55476873895121859
-                    * x4
-                    * (x6 - 2)
-                    / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n10_phidefault(eps, s0, r):
-    """landau_alpha, n10_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n10_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.5863018886722142
-        x1 = 6.4307806183469447 * r - 1
-        x2 = 1.7931509443361071 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.8230854637602087
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27883876791260265 * x4
-                    if x0
-                    else -0.55767753582520529
-                    * x4
-                    * (x6 - 2)
-                    / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n12(eps, s0, r, phi):
-    """landau_alpha, n12, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r, phi)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_alpha__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.5863018886722142
-        x1 = 6.4307806183469447 * r - 1
-        x2 = 1.7931509443361071 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2 * x4
-        x6 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            4.8230854637602087
-            * r
-            * (eps + 1)
-            * (
-                eps
-                - (
-                    0.27883876791260265 * x4
-                    if x0
-                    else -0.55767753582520529
-                    * x4
-                    * (x6 - 2)
-                    / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
-                )
-            )
-            * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-        )
-
-
-def landau_alpha__n12_phidefault(eps, s0, r):
-    """landau_alpha, n12_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
-
-    No domain checks: validate with vmelastic.landau_alpha first.
-    """
-    shape, flat = _prepare(eps, s0, r)
-    outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_alpha__n12_phidefault_loop(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
-    return outs[0]
-
-
-@_JIT
-def _landau_beta__n3_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 4.559014113909555
-        x1 = 10.392304845413264 * r - 1
-        x2 = 2.2795070569547775 * r
-        x3 = -s0 * x2
-        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        x9 = x6 * (
+def _landau_alpha__n3_point(eps, s0, r, phi):
+    x0 = s0 >= 4.559014113909555
+    x1 = 10.392304845413264 * r - 1
+    x2 = 2.2795070569547775 * r
+    x3 = -s0 * x2
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        7.794228634059948
+        * r
+        * (eps + 1)
+        * (
             eps
             - (
                 0.2193456688254154 * x4
                 if x0
                 else -0.43869133765083079
                 * x4
-                * (x8 - 2)
-                / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
+                * (x6 - 2)
+                / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                187.06148721743875 * x7
-                + 249.41531628991834 * x9 * np.cos(6 * phi)
-                + 1174.3304475316988 * x9
-            )
-        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n3(eps, s0, r, phi):
-    """landau_beta, n3, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+def _landau_alpha__n3_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n3_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n3_serial = _JIT(_landau_alpha__n3_loop(range))
+_landau_alpha__n3_parallel = _PARALLEL(_landau_alpha__n3_loop(numba.prange))
+
+
+def landau_alpha__n3(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n3, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_loop(*flat, *outs)
+    (_landau_alpha__n3_parallel if parallel else _landau_alpha__n3_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n3_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4.559014113909555
-        x1 = 10.392304845413264 * r - 1
-        x2 = 2.2795070569547775 * r
-        x3 = -s0 * x2
-        # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-        x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                924.9151312417805
-                * x6
-                * (
-                    eps
-                    - (
-                        0.2193456688254154 * x4
-                        if x0
-                        else -0.43869133765083079
-                        * x4
-                        * (x8 - 2)
-                        / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
-                )
-                + 187.06148721743875 * x7
+def _landau_alpha__n3_phidefault_point(eps, s0, r):
+    x0 = s0 >= 4.559014113909555
+    x1 = 10.392304845413264 * r - 1
+    x2 = 2.2795070569547775 * r
+    x3 = -s0 * x2
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        7.794228634059948
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.2193456688254154 * x4
+                if x0
+                else -0.43869133765083079
+                * x4
+                * (x6 - 2)
+                / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n3_phidefault(eps, s0, r):
-    """landau_beta, n3_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+def _landau_alpha__n3_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n3_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n3_phidefault_serial = _JIT(_landau_alpha__n3_phidefault_loop(range))
+_landau_alpha__n3_phidefault_parallel = _PARALLEL(_landau_alpha__n3_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n3_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n3_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n3_phidefault_loop(*flat, *outs)
+    (_landau_alpha__n3_phidefault_parallel if parallel else _landau_alpha__n3_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n4_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 4
-        x1 = 8 * r - 1
-        x2 = 2 * r
-        x3 = -s0 * x2
-        x4 = s0 - 4
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = np.cos(4 * phi)
-        x9 = _cubic_root(x1, x3, x5, True)
-        x10 = eps - (
-            (1 / 4) * s0 - 1 if x0 else -1 / 2 * x4 * (x9 - 2) / (16 * r + 2 * x9**2 - 6 * x9 + 4)
-        )
-        out0[i] = (
-            -1
-            / 192
-            * r
-            * x7
-            * (
-                16 * x10 * x6 * x8
-                + 60 * x10 * x6 * np.cos(8 * phi)
-                - 1356 * x10 * x6
-                - 24 * x7 * x8**2
-                - 144 * x7 * x8
-                - 216 * x7
+def _landau_alpha__n4_point(eps, s0, r, phi):
+    x0 = s0 >= 4
+    x1 = s0 - 4
+    x2 = 8 * r - 1
+    x3 = 2 * r
+    x4 = -s0 * x3
+    x5 = -x1 * x3
+    x6 = _cubic_root(x2, x4, x5, True)
+    return (
+        x3
+        * (eps + 1)
+        * (
+            eps
+            - (
+                (1 / 4) * s0 - 1
+                if x0
+                else -1 / 2 * x1 * (x6 - 2) / (16 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
+        * (np.cos(4 * phi) + 3)
+        * (1 if x0 else _cubic_root(x2, x4, x5, False) ** 2),
+    )
 
 
-def landau_beta__n4(eps, s0, r, phi):
-    """landau_beta, n4, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+def _landau_alpha__n4_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n4_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n4_serial = _JIT(_landau_alpha__n4_loop(range))
+_landau_alpha__n4_parallel = _PARALLEL(_landau_alpha__n4_loop(numba.prange))
+
+
+def landau_alpha__n4(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n4, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_loop(*flat, *outs)
+    (_landau_alpha__n4_parallel if parallel else _landau_alpha__n4_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n4_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 4
-        x1 = 8 * r - 1
-        x2 = 2 * r
-        x3 = -s0 * x2
-        x4 = s0 - 4
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 3)
-            * r
-            * x7
-            * (
-                20
-                * x6
-                * (
-                    eps
-                    - (
-                        (1 / 4) * s0 - 1
-                        if x0
-                        else -1 / 2 * x4 * (x8 - 2) / (16 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
-                )
-                + 6 * x7
+def _landau_alpha__n4_phidefault_point(eps, s0, r):
+    x0 = s0 >= 4
+    x1 = s0 - 4
+    x2 = 8 * r
+    x3 = x2 - 1
+    x4 = 2 * r
+    x5 = -s0 * x4
+    x6 = -x1 * x4
+    x7 = _cubic_root(x3, x5, x6, True)
+    return (
+        x2
+        * (eps + 1)
+        * (
+            eps
+            - (
+                (1 / 4) * s0 - 1
+                if x0
+                else -1 / 2 * x1 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)
             )
         )
+        * (1 if x0 else _cubic_root(x3, x5, x6, False) ** 2),
+    )
 
 
-def landau_beta__n4_phidefault(eps, s0, r):
-    """landau_beta, n4_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+def _landau_alpha__n4_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n4_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n4_phidefault_serial = _JIT(_landau_alpha__n4_phidefault_loop(range))
+_landau_alpha__n4_phidefault_parallel = _PARALLEL(_landau_alpha__n4_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n4_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n4_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n4_phidefault_loop(*flat, *outs)
+    (_landau_alpha__n4_phidefault_parallel if parallel else _landau_alpha__n4_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n5_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.8119352775338693
-        x1 = 7.2654252800536092 * r - 1
-        x2 = 1.9059676387669346 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                820.99305664605777
-                * x6
-                * (
-                    eps
-                    - (
-                        0.26233393990019416 * x4
-                        if x0
-                        else -0.52466787980038831
-                        * x4
-                        * (x8 - 2)
-                        / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
-                )
-                + 130.77765504096496 * x7
+def _landau_alpha__n5_point(eps, s0, r, phi):
+    x0 = s0 >= 3.8119352775338693
+    x1 = 7.2654252800536092 * r - 1
+    x2 = 1.9059676387669346 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.4490689600402069
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.26233393990019416 * x4
+                if x0
+                else -0.52466787980038831
+                * x4
+                * (x6 - 2)
+                / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n5(eps, s0, r, phi):
-    """landau_beta, n5, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+def _landau_alpha__n5_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n5_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n5_serial = _JIT(_landau_alpha__n5_loop(range))
+_landau_alpha__n5_parallel = _PARALLEL(_landau_alpha__n5_loop(numba.prange))
+
+
+def landau_alpha__n5(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n5, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_loop(*flat, *outs)
+    (_landau_alpha__n5_parallel if parallel else _landau_alpha__n5_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n5_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.8119352775338693
-        x1 = 7.2654252800536092 * r - 1
-        x2 = 1.9059676387669346 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-        x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                820.99305664605777
-                * x6
-                * (
-                    eps
-                    - (
-                        0.26233393990019416 * x4
-                        if x0
-                        else -0.52466787980038831
-                        * x4
-                        * (x8 - 2)
-                        / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
-                )
-                + 130.77765504096496 * x7
+def _landau_alpha__n5_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.8119352775338693
+    x1 = 7.2654252800536092 * r - 1
+    x2 = 1.9059676387669346 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.4490689600402069
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.26233393990019416 * x4
+                if x0
+                else -0.52466787980038831
+                * x4
+                * (x6 - 2)
+                / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n5_phidefault(eps, s0, r):
-    """landau_beta, n5_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+def _landau_alpha__n5_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n5_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n5_phidefault_serial = _JIT(_landau_alpha__n5_phidefault_loop(range))
+_landau_alpha__n5_phidefault_parallel = _PARALLEL(_landau_alpha__n5_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n5_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n5_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n5_phidefault_loop(*flat, *outs)
+    (_landau_alpha__n5_phidefault_parallel if parallel else _landau_alpha__n5_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n6_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.7224194364083982
-        x1 = 6.9282032302755088 * r - 1
-        x2 = 1.8612097182041991 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        x9 = x6 * (
+def _landau_alpha__n6_point(eps, s0, r, phi):
+    x0 = s0 >= 3.7224194364083982
+    x1 = 6.9282032302755088 * r - 1
+    x2 = 1.8612097182041991 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.196152422706632
+        * r
+        * (eps + 1)
+        * (
             eps
             - (
                 0.2686424829558855 * x4
                 if x0
                 else -0.537284965911771
                 * x4
-                * (x8 - 2)
-                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
+                * (x6 - 2)
+                / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                124.70765814495917 * x7
-                + 166.27687752661222 * x9 * np.cos(6 * phi)
-                + 782.88696502113248 * x9
-            )
-        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n6(eps, s0, r, phi):
-    """landau_beta, n6, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+def _landau_alpha__n6_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n6_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
 
-    No domain checks: validate with vmelastic.landau_beta first.
+    return run
+
+
+_landau_alpha__n6_serial = _JIT(_landau_alpha__n6_loop(range))
+_landau_alpha__n6_parallel = _PARALLEL(_landau_alpha__n6_loop(numba.prange))
+
+
+def landau_alpha__n6(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n6, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_loop(*flat, *outs)
+    (_landau_alpha__n6_parallel if parallel else _landau_alpha__n6_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n6_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.7224194364083982
-        x1 = 6.9282032302755088 * r - 1
-        x2 = 1.8612097182041991 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-        x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
-            * (
-                616.61008749452037
-                * x6
-                * (
-                    eps
-                    - (
-                        0.2686424829558855 * x4
-                        if x0
-                        else -0.537284965911771
-                        * x4
-                        * (x8 - 2)
-                        / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
-                )
-                + 124.70765814495917 * x7
+def _landau_alpha__n6_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.7224194364083982
+    x1 = 6.9282032302755088 * r - 1
+    x2 = 1.8612097182041991 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.196152422706632
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.2686424829558855 * x4
+                if x0
+                else -0.537284965911771
+                * x4
+                * (x6 - 2)
+                / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
 
 
-def landau_beta__n6_phidefault(eps, s0, r):
+def _landau_alpha__n6_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n6_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n6_phidefault_serial = _JIT(_landau_alpha__n6_phidefault_loop(range))
+_landau_alpha__n6_phidefault_parallel = _PARALLEL(_landau_alpha__n6_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n6_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n6_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n6_phidefault_parallel if parallel else _landau_alpha__n6_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n7_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6720688074450352
+    x1 = 6.7420446633054008 * r - 1
+    x2 = 1.8360344037225176 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.0565334974790508
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27232605172662422 * x4
+                if x0
+                else -0.54465210345324844
+                * x4
+                * (x6 - 2)
+                / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n7_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n7_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n7_serial = _JIT(_landau_alpha__n7_loop(range))
+_landau_alpha__n7_parallel = _PARALLEL(_landau_alpha__n7_loop(numba.prange))
+
+
+def landau_alpha__n7(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n7, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n7_parallel if parallel else _landau_alpha__n7_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n7_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6720688074450352
+    x1 = 6.7420446633054008 * r - 1
+    x2 = 1.8360344037225176 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        5.0565334974790508
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27232605172662422 * x4
+                if x0
+                else -0.54465210345324844
+                * x4
+                * (x6 - 2)
+                / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n7_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n7_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n7_phidefault_serial = _JIT(_landau_alpha__n7_phidefault_loop(range))
+_landau_alpha__n7_phidefault_parallel = _PARALLEL(_landau_alpha__n7_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n7_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n7_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n7_phidefault_parallel if parallel else _landau_alpha__n7_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n8_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6407188844978187
+    x1 = 6.6274169979695206 * r - 1
+    x2 = 1.8203594422489093 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.9705627484771409
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27467102836695251 * x4
+                if x0
+                else -0.54934205673390502
+                * x4
+                * (x6 - 2)
+                / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n8_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n8_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n8_serial = _JIT(_landau_alpha__n8_loop(range))
+_landau_alpha__n8_parallel = _PARALLEL(_landau_alpha__n8_loop(numba.prange))
+
+
+def landau_alpha__n8(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n8, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n8_parallel if parallel else _landau_alpha__n8_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n8_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6407188844978187
+    x1 = 6.6274169979695206 * r - 1
+    x2 = 1.8203594422489093 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.9705627484771409
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27467102836695251 * x4
+                if x0
+                else -0.54934205673390502
+                * x4
+                * (x6 - 2)
+                / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n8_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n8_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n8_phidefault_serial = _JIT(_landau_alpha__n8_phidefault_loop(range))
+_landau_alpha__n8_phidefault_parallel = _PARALLEL(_landau_alpha__n8_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n8_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n8_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n8_phidefault_parallel if parallel else _landau_alpha__n8_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n10_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6051058027908494
+    x1 = 6.4983939246581262 * r - 1
+    x2 = 1.8025529013954247 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.8737954434935951
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27738436947560929 * x4
+                if x0
+                else -0.55476873895121859
+                * x4
+                * (x6 - 2)
+                / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n10_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n10_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n10_serial = _JIT(_landau_alpha__n10_loop(range))
+_landau_alpha__n10_parallel = _PARALLEL(_landau_alpha__n10_loop(numba.prange))
+
+
+def landau_alpha__n10(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n10, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n10_parallel if parallel else _landau_alpha__n10_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n10_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6051058027908494
+    x1 = 6.4983939246581262 * r - 1
+    x2 = 1.8025529013954247 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.8737954434935951
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27738436947560929 * x4
+                if x0
+                else -0.55476873895121859
+                * x4
+                * (x6 - 2)
+                / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n10_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n10_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n10_phidefault_serial = _JIT(_landau_alpha__n10_phidefault_loop(range))
+_landau_alpha__n10_phidefault_parallel = _PARALLEL(_landau_alpha__n10_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n10_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n10_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n10_phidefault_parallel if parallel else _landau_alpha__n10_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n12_point(eps, s0, r, phi):
+    x0 = s0 >= 3.5863018886722142
+    x1 = 6.4307806183469447 * r - 1
+    x2 = 1.7931509443361071 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.8230854637602087
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27883876791260265 * x4
+                if x0
+                else -0.55767753582520529
+                * x4
+                * (x6 - 2)
+                / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n12_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n12_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n12_serial = _JIT(_landau_alpha__n12_loop(range))
+_landau_alpha__n12_parallel = _PARALLEL(_landau_alpha__n12_loop(numba.prange))
+
+
+def landau_alpha__n12(eps, s0, r, phi, *, parallel=False):
+    """landau_alpha, n12, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n12_parallel if parallel else _landau_alpha__n12_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_alpha__n12_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.5863018886722142
+    x1 = 6.4307806183469447 * r - 1
+    x2 = 1.7931509443361071 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2 * x4
+    x6 = _cubic_root(x1, x3, x5, True)
+    return (
+        4.8230854637602087
+        * r
+        * (eps + 1)
+        * (
+            eps
+            - (
+                0.27883876791260265 * x4
+                if x0
+                else -0.55767753582520529
+                * x4
+                * (x6 - 2)
+                / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
+            )
+        )
+        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+    )
+
+
+def _landau_alpha__n12_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_alpha__n12_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_alpha__n12_phidefault_serial = _JIT(_landau_alpha__n12_phidefault_loop(range))
+_landau_alpha__n12_phidefault_parallel = _PARALLEL(_landau_alpha__n12_phidefault_loop(numba.prange))
+
+
+def landau_alpha__n12_phidefault(eps, s0, r, *, parallel=False):
+    """landau_alpha, n12_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
+    theta^2).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_alpha first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_alpha__n12_phidefault_parallel if parallel else _landau_alpha__n12_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n3_point(eps, s0, r, phi):
+    x0 = s0 >= 4.559014113909555
+    x1 = 10.392304845413264 * r - 1
+    x2 = 2.2795070569547775 * r
+    x3 = -s0 * x2
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    x9 = x6 * (
+        eps
+        - (
+            0.2193456688254154 * x4
+            if x0
+            else -0.43869133765083079
+            * x4
+            * (x8 - 2)
+            / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
+        )
+    )
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            187.06148721743875 * x7
+            + 249.41531628991834 * x9 * np.cos(6 * phi)
+            + 1174.3304475316988 * x9
+        ),
+    )
+
+
+def _landau_beta__n3_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n3_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n3_serial = _JIT(_landau_beta__n3_loop(range))
+_landau_beta__n3_parallel = _PARALLEL(_landau_beta__n3_loop(numba.prange))
+
+
+def landau_beta__n3(eps, s0, r, phi, *, parallel=False):
+    """landau_beta, n3, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n3_parallel if parallel else _landau_beta__n3_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n3_phidefault_point(eps, s0, r):
+    x0 = s0 >= 4.559014113909555
+    x1 = 10.392304845413264 * r - 1
+    x2 = 2.2795070569547775 * r
+    x3 = -s0 * x2
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            924.9151312417805
+            * x6
+            * (
+                eps
+                - (
+                    0.2193456688254154 * x4
+                    if x0
+                    else -0.43869133765083079
+                    * x4
+                    * (x8 - 2)
+                    / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
+                )
+            )
+            + 187.06148721743875 * x7
+        ),
+    )
+
+
+def _landau_beta__n3_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n3_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n3_phidefault_serial = _JIT(_landau_beta__n3_phidefault_loop(range))
+_landau_beta__n3_phidefault_parallel = _PARALLEL(_landau_beta__n3_phidefault_loop(numba.prange))
+
+
+def landau_beta__n3_phidefault(eps, s0, r, *, parallel=False):
+    """landau_beta, n3_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n3_phidefault_parallel if parallel else _landau_beta__n3_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n4_point(eps, s0, r, phi):
+    x0 = s0 >= 4
+    x1 = 8 * r - 1
+    x2 = 2 * r
+    x3 = -s0 * x2
+    x4 = s0 - 4
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = np.cos(4 * phi)
+    x9 = _cubic_root(x1, x3, x5, True)
+    x10 = eps - (
+        (1 / 4) * s0 - 1 if x0 else -1 / 2 * x4 * (x9 - 2) / (16 * r + 2 * x9**2 - 6 * x9 + 4)
+    )
+    return (
+        -1
+        / 192
+        * r
+        * x7
+        * (
+            16 * x10 * x6 * x8
+            + 60 * x10 * x6 * np.cos(8 * phi)
+            - 1356 * x10 * x6
+            - 24 * x7 * x8**2
+            - 144 * x7 * x8
+            - 216 * x7
+        ),
+    )
+
+
+def _landau_beta__n4_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n4_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n4_serial = _JIT(_landau_beta__n4_loop(range))
+_landau_beta__n4_parallel = _PARALLEL(_landau_beta__n4_loop(numba.prange))
+
+
+def landau_beta__n4(eps, s0, r, phi, *, parallel=False):
+    """landau_beta, n4, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n4_parallel if parallel else _landau_beta__n4_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n4_phidefault_point(eps, s0, r):
+    x0 = s0 >= 4
+    x1 = 8 * r - 1
+    x2 = 2 * r
+    x3 = -s0 * x2
+    x4 = s0 - 4
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 3)
+        * r
+        * x7
+        * (
+            20
+            * x6
+            * (
+                eps
+                - (
+                    (1 / 4) * s0 - 1
+                    if x0
+                    else -1 / 2 * x4 * (x8 - 2) / (16 * r + 2 * x8**2 - 6 * x8 + 4)
+                )
+            )
+            + 6 * x7
+        ),
+    )
+
+
+def _landau_beta__n4_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n4_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n4_phidefault_serial = _JIT(_landau_beta__n4_phidefault_loop(range))
+_landau_beta__n4_phidefault_parallel = _PARALLEL(_landau_beta__n4_phidefault_loop(numba.prange))
+
+
+def landau_beta__n4_phidefault(eps, s0, r, *, parallel=False):
+    """landau_beta, n4_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n4_phidefault_parallel if parallel else _landau_beta__n4_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n5_point(eps, s0, r, phi):
+    x0 = s0 >= 3.8119352775338693
+    x1 = 7.2654252800536092 * r - 1
+    x2 = 1.9059676387669346 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            820.99305664605777
+            * x6
+            * (
+                eps
+                - (
+                    0.26233393990019416 * x4
+                    if x0
+                    else -0.52466787980038831
+                    * x4
+                    * (x8 - 2)
+                    / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
+                )
+            )
+            + 130.77765504096496 * x7
+        ),
+    )
+
+
+def _landau_beta__n5_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n5_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n5_serial = _JIT(_landau_beta__n5_loop(range))
+_landau_beta__n5_parallel = _PARALLEL(_landau_beta__n5_loop(numba.prange))
+
+
+def landau_beta__n5(eps, s0, r, phi, *, parallel=False):
+    """landau_beta, n5, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n5_parallel if parallel else _landau_beta__n5_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n5_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.8119352775338693
+    x1 = 7.2654252800536092 * r - 1
+    x2 = 1.9059676387669346 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            820.99305664605777
+            * x6
+            * (
+                eps
+                - (
+                    0.26233393990019416 * x4
+                    if x0
+                    else -0.52466787980038831
+                    * x4
+                    * (x8 - 2)
+                    / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
+                )
+            )
+            + 130.77765504096496 * x7
+        ),
+    )
+
+
+def _landau_beta__n5_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n5_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n5_phidefault_serial = _JIT(_landau_beta__n5_phidefault_loop(range))
+_landau_beta__n5_phidefault_parallel = _PARALLEL(_landau_beta__n5_phidefault_loop(numba.prange))
+
+
+def landau_beta__n5_phidefault(eps, s0, r, *, parallel=False):
+    """landau_beta, n5_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
+    theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n5_phidefault_parallel if parallel else _landau_beta__n5_phidefault_serial)(
+        *flat, *outs
+    )
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n6_point(eps, s0, r, phi):
+    x0 = s0 >= 3.7224194364083982
+    x1 = 6.9282032302755088 * r - 1
+    x2 = 1.8612097182041991 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    x9 = x6 * (
+        eps
+        - (
+            0.2686424829558855 * x4
+            if x0
+            else -0.537284965911771
+            * x4
+            * (x8 - 2)
+            / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
+        )
+    )
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            124.70765814495917 * x7
+            + 166.27687752661222 * x9 * np.cos(6 * phi)
+            + 782.88696502113248 * x9
+        ),
+    )
+
+
+def _landau_beta__n6_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n6_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n6_serial = _JIT(_landau_beta__n6_loop(range))
+_landau_beta__n6_parallel = _PARALLEL(_landau_beta__n6_loop(numba.prange))
+
+
+def landau_beta__n6(eps, s0, r, phi, *, parallel=False):
+    """landau_beta, n6, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.landau_beta first.
+    """
+    shape, flat = _prepare(eps, s0, r, phi)
+    outs = [np.empty(flat[0].shape) for _ in range(1)]
+    (_landau_beta__n6_parallel if parallel else _landau_beta__n6_serial)(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return outs[0]
+
+
+@_JIT
+def _landau_beta__n6_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.7224194364083982
+    x1 = 6.9282032302755088 * r - 1
+    x2 = 1.8612097182041991 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            616.61008749452037
+            * x6
+            * (
+                eps
+                - (
+                    0.2686424829558855 * x4
+                    if x0
+                    else -0.537284965911771
+                    * x4
+                    * (x8 - 2)
+                    / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
+                )
+            )
+            + 124.70765814495917 * x7
+        ),
+    )
+
+
+def _landau_beta__n6_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n6_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n6_phidefault_serial = _JIT(_landau_beta__n6_phidefault_loop(range))
+_landau_beta__n6_phidefault_parallel = _PARALLEL(_landau_beta__n6_phidefault_loop(numba.prange))
+
+
+def landau_beta__n6_phidefault(eps, s0, r, *, parallel=False):
     """landau_beta, n6_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
     theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n6_phidefault_loop(*flat, *outs)
+    (_landau_beta__n6_phidefault_parallel if parallel else _landau_beta__n6_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n7_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6720688074450352
-        x1 = 6.7420446633054008 * r - 1
-        x2 = 1.8360344037225176 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
+def _landau_beta__n7_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6720688074450352
+    x1 = 6.7420446633054008 * r - 1
+    x2 = 1.8360344037225176 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            761.85104695351026
+            * x6
             * (
-                761.85104695351026
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27232605172662422 * x4
-                        if x0
-                        else -0.54465210345324844
-                        * x4
-                        * (x8 - 2)
-                        / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27232605172662422 * x4
+                    if x0
+                    else -0.54465210345324844
+                    * x4
+                    * (x8 - 2)
+                    / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 121.35680393949721 * x7
             )
-        )
+            + 121.35680393949721 * x7
+        ),
+    )
 
 
-def landau_beta__n7(eps, s0, r, phi):
+def _landau_beta__n7_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n7_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n7_serial = _JIT(_landau_beta__n7_loop(range))
+_landau_beta__n7_parallel = _PARALLEL(_landau_beta__n7_loop(numba.prange))
+
+
+def landau_beta__n7(eps, s0, r, phi, *, parallel=False):
     """landau_beta, n7, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_loop(*flat, *outs)
+    (_landau_beta__n7_parallel if parallel else _landau_beta__n7_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n7_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6720688074450352
-        x1 = 6.7420446633054008 * r - 1
-        x2 = 1.8360344037225176 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-        x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
+def _landau_beta__n7_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6720688074450352
+    x1 = 6.7420446633054008 * r - 1
+    x2 = 1.8360344037225176 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            761.85104695351026
+            * x6
             * (
-                761.85104695351026
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27232605172662422 * x4
-                        if x0
-                        else -0.54465210345324844
-                        * x4
-                        * (x8 - 2)
-                        / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27232605172662422 * x4
+                    if x0
+                    else -0.54465210345324844
+                    * x4
+                    * (x8 - 2)
+                    / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 121.35680393949721 * x7
             )
-        )
+            + 121.35680393949721 * x7
+        ),
+    )
 
 
-def landau_beta__n7_phidefault(eps, s0, r):
+def _landau_beta__n7_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n7_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n7_phidefault_serial = _JIT(_landau_beta__n7_phidefault_loop(range))
+_landau_beta__n7_phidefault_parallel = _PARALLEL(_landau_beta__n7_phidefault_loop(numba.prange))
+
+
+def landau_beta__n7_phidefault(eps, s0, r, *, parallel=False):
     """landau_beta, n7_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
     theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n7_phidefault_loop(*flat, *outs)
+    (_landau_beta__n7_phidefault_parallel if parallel else _landau_beta__n7_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n8_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6407188844978187
-        x1 = 6.6274169979695206 * r - 1
-        x2 = 1.8203594422489093 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        x9 = eps - (
-            0.27467102836695251 * x4
-            if x0
-            else -0.54934205673390502
-            * x4
-            * (x8 - 2)
-            / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
-        )
-        out0[i] = (
-            -1
-            / 64
-            * r
-            * x7
-            * (
-                16.5685424949238 * x6 * x9 * np.cos(8 * phi)
-                - 374.4490603852779 * x6 * x9
-                - 59.64675298172569 * x7
-            )
-        )
+def _landau_beta__n8_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6407188844978187
+    x1 = 6.6274169979695206 * r - 1
+    x2 = 1.8203594422489093 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    x9 = eps - (
+        0.27467102836695251 * x4
+        if x0
+        else -0.54934205673390502
+        * x4
+        * (x8 - 2)
+        / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
+    )
+    return (
+        -1
+        / 64
+        * r
+        * x7
+        * (
+            16.5685424949238 * x6 * x9 * np.cos(8 * phi)
+            - 374.4490603852779 * x6 * x9
+            - 59.64675298172569 * x7
+        ),
+    )
 
 
-def landau_beta__n8(eps, s0, r, phi):
+def _landau_beta__n8_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n8_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n8_serial = _JIT(_landau_beta__n8_loop(range))
+_landau_beta__n8_parallel = _PARALLEL(_landau_beta__n8_loop(numba.prange))
+
+
+def landau_beta__n8(eps, s0, r, phi, *, parallel=False):
     """landau_beta, n8, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_loop(*flat, *outs)
+    (_landau_beta__n8_parallel if parallel else _landau_beta__n8_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n8_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6407188844978187
-        x1 = 6.6274169979695206 * r - 1
-        x2 = 1.8203594422489093 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-        x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (9 / 16)
-            * r
-            * x7
+def _landau_beta__n8_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6407188844978187
+    x1 = 6.6274169979695206 * r - 1
+    x2 = 1.8203594422489093 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (9 / 16)
+        * r
+        * x7
+        * (
+            9.9411254969542817
+            * x6
             * (
-                9.9411254969542817
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27467102836695251 * x4
-                        if x0
-                        else -0.54934205673390502
-                        * x4
-                        * (x8 - 2)
-                        / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27467102836695251 * x4
+                    if x0
+                    else -0.54934205673390502
+                    * x4
+                    * (x8 - 2)
+                    / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 1.6568542494923801 * x7
             )
-        )
+            + 1.6568542494923801 * x7
+        ),
+    )
 
 
-def landau_beta__n8_phidefault(eps, s0, r):
+def _landau_beta__n8_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n8_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n8_phidefault_serial = _JIT(_landau_beta__n8_phidefault_loop(range))
+_landau_beta__n8_phidefault_parallel = _PARALLEL(_landau_beta__n8_phidefault_loop(numba.prange))
+
+
+def landau_beta__n8_phidefault(eps, s0, r, *, parallel=False):
     """landau_beta, n8_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
     theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n8_phidefault_loop(*flat, *outs)
+    (_landau_beta__n8_phidefault_parallel if parallel else _landau_beta__n8_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n10_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.6051058027908494
-        x1 = 6.4983939246581262 * r - 1
-        x2 = 1.8025529013954247 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
+def _landau_beta__n10_point(eps, s0, r, phi):
+    x0 = s0 >= 3.6051058027908494
+    x1 = 6.4983939246581262 * r - 1
+    x2 = 1.8025529013954247 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            734.31851348636826
+            * x6
             * (
-                734.31851348636826
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27738436947560929 * x4
-                        if x0
-                        else -0.55476873895121859
-                        * x4
-                        * (x8 - 2)
-                        / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27738436947560929 * x4
+                    if x0
+                    else -0.55476873895121859
+                    * x4
+                    * (x8 - 2)
+                    / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 116.97109064384628 * x7
             )
-        )
+            + 116.97109064384628 * x7
+        ),
+    )
 
 
-def landau_beta__n10(eps, s0, r, phi):
+def _landau_beta__n10_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n10_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n10_serial = _JIT(_landau_beta__n10_loop(range))
+_landau_beta__n10_parallel = _PARALLEL(_landau_beta__n10_loop(numba.prange))
+
+
+def landau_beta__n10(eps, s0, r, phi, *, parallel=False):
     """landau_beta, n10, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_loop(*flat, *outs)
+    (_landau_beta__n10_parallel if parallel else _landau_beta__n10_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n10_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.6051058027908494
-        x1 = 6.4983939246581262 * r - 1
-        x2 = 1.8025529013954247 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-        x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 128)
-            * r
-            * x7
+def _landau_beta__n10_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.6051058027908494
+    x1 = 6.4983939246581262 * r - 1
+    x2 = 1.8025529013954247 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 128)
+        * r
+        * x7
+        * (
+            734.31851348636826
+            * x6
             * (
-                734.31851348636826
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27738436947560929 * x4
-                        if x0
-                        else -0.55476873895121859
-                        * x4
-                        * (x8 - 2)
-                        / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27738436947560929 * x4
+                    if x0
+                    else -0.55476873895121859
+                    * x4
+                    * (x8 - 2)
+                    / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 116.97109064384628 * x7
             )
-        )
+            + 116.97109064384628 * x7
+        ),
+    )
 
 
-def landau_beta__n10_phidefault(eps, s0, r):
+def _landau_beta__n10_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n10_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n10_phidefault_serial = _JIT(_landau_beta__n10_phidefault_loop(range))
+_landau_beta__n10_phidefault_parallel = _PARALLEL(_landau_beta__n10_phidefault_loop(numba.prange))
+
+
+def landau_beta__n10_phidefault(eps, s0, r, *, parallel=False):
     """landau_beta, n10_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
     theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n10_phidefault_loop(*flat, *outs)
+    (_landau_beta__n10_phidefault_parallel if parallel else _landau_beta__n10_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n12_loop(eps_in, s0_in, r_in, phi_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        phi = phi_in[i]
-        x0 = s0 >= 3.5863018886722142
-        x1 = 6.4307806183469447 * r - 1
-        x2 = 1.7931509443361071 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 64)
-            * r
-            * x7
+def _landau_beta__n12_point(eps, s0, r, phi):
+    x0 = s0 >= 3.5863018886722142
+    x1 = 6.4307806183469447 * r - 1
+    x2 = 1.7931509443361071 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 64)
+        * r
+        * x7
+        * (
+            363.33910493660238
+            * x6
             * (
-                363.33910493660238
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27883876791260265 * x4
-                        if x0
-                        else -0.55767753582520529
-                        * x4
-                        * (x8 - 2)
-                        / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27883876791260265 * x4
+                    if x0
+                    else -0.55767753582520529
+                    * x4
+                    * (x8 - 2)
+                    / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 57.877025565122501 * x7
             )
-        )
+            + 57.877025565122501 * x7
+        ),
+    )
 
 
-def landau_beta__n12(eps, s0, r, phi):
+def _landau_beta__n12_loop(loop):
+    def run(eps_in, s0_in, r_in, phi_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n12_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n12_serial = _JIT(_landau_beta__n12_loop(range))
+_landau_beta__n12_parallel = _PARALLEL(_landau_beta__n12_loop(numba.prange))
+
+
+def landau_beta__n12(eps, s0, r, phi, *, parallel=False):
     """landau_beta, n12, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_loop(*flat, *outs)
+    (_landau_beta__n12_parallel if parallel else _landau_beta__n12_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n12_phidefault_loop(eps_in, s0_in, r_in, out0):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        s0 = s0_in[i]
-        r = r_in[i]
-        x0 = s0 >= 3.5863018886722142
-        x1 = 6.4307806183469447 * r - 1
-        x2 = 1.7931509443361071 * r
-        x3 = -s0 * x2
-        # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-        x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-        x5 = -x2 * x4
-        x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
-        x7 = x6 * (eps + 1)
-        x8 = _cubic_root(x1, x3, x5, True)
-        out0[i] = (
-            (1 / 64)
-            * r
-            * x7
+def _landau_beta__n12_phidefault_point(eps, s0, r):
+    x0 = s0 >= 3.5863018886722142
+    x1 = 6.4307806183469447 * r - 1
+    x2 = 1.7931509443361071 * r
+    x3 = -s0 * x2
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x5 = -x2 * x4
+    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x7 = x6 * (eps + 1)
+    x8 = _cubic_root(x1, x3, x5, True)
+    return (
+        (1 / 64)
+        * r
+        * x7
+        * (
+            363.33910493660238
+            * x6
             * (
-                363.33910493660238
-                * x6
-                * (
-                    eps
-                    - (
-                        0.27883876791260265 * x4
-                        if x0
-                        else -0.55767753582520529
-                        * x4
-                        * (x8 - 2)
-                        / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
-                    )
+                eps
+                - (
+                    0.27883876791260265 * x4
+                    if x0
+                    else -0.55767753582520529
+                    * x4
+                    * (x8 - 2)
+                    / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
                 )
-                + 57.877025565122501 * x7
             )
-        )
+            + 57.877025565122501 * x7
+        ),
+    )
 
 
-def landau_beta__n12_phidefault(eps, s0, r):
+def _landau_beta__n12_phidefault_loop(loop):
+    def run(eps_in, s0_in, r_in, out0):
+        for i in loop(eps_in.shape[0]):
+            res = _landau_beta__n12_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            out0[i] = res[0]
+
+    return run
+
+
+_landau_beta__n12_phidefault_serial = _JIT(_landau_beta__n12_phidefault_loop(range))
+_landau_beta__n12_phidefault_parallel = _PARALLEL(_landau_beta__n12_phidefault_loop(numba.prange))
+
+
+def landau_beta__n12_phidefault(eps, s0, r, *, parallel=False):
     """landau_beta, n12_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
     theta^4).
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    _landau_beta__n12_phidefault_loop(*flat, *outs)
+    (_landau_beta__n12_phidefault_parallel if parallel else _landau_beta__n12_phidefault_serial)(
+        *flat, *outs
+    )
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
 
 
 @_JIT
-def _perimeter_with_derivatives__n3_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2 * x3
-        x5 = x1 + x4
-        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
-        x7 = 0.8660254037844386 * x1
-        x8 = (1 / 2) * x2
-        x9 = x7 + x8
-        x10 = 0.8660254037844386 * x2
-        x11 = (1 / 2) * x1
-        x12 = x3 * x9
-        x13 = -x10 + x11 + x12
-        x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
-        x15 = -x7 + x8
-        x16 = -x15
-        x17 = x16 * x3
-        x18 = x10 + x11
-        x19 = -x17 + x18
-        x20 = math.sqrt((x15) * (x15) + (x19) * (x19))
-        x21 = 1.5196713713031851 * ell
-        x22 = x21 * (x14 + x20 + x6)
-        x23 = x0 * x21
-        x24 = x3**2
-        x25 = x24 + 1
-        x26 = x2**2
-        x27 = x26 + x5**2
-        x28 = x16**2
-        x29 = x20 + 1
-        x30 = x19**2 + x28
-        x31 = x9**2
-        x32 = x13**2 + x31
-        x33 = -x10 + x11
-        x34 = x25 * (
-            x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
-            + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
-            + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
-        )
-        x35 = x3 * x34
-        out0[i] = x0 * x22
-        out1[i] = x22
-        out2[i] = x23 * x35
-        out3[i] = x23 * (
+def _perimeter_with_derivatives__n3_point(eps, theta, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = math.sqrt((x15) * (x15) + (x19) * (x19))
+    x21 = 1.5196713713031851 * ell
+    x22 = x21 * (x14 + x20 + x6)
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x16**2
+    x29 = x20 + 1
+    x30 = x19**2 + x28
+    x31 = x9**2
+    x32 = x13**2 + x31
+    x33 = -x10 + x11
+    x34 = x25 * (
+        x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+        + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+        + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
+    )
+    x35 = x3 * x34
+    return (
+        x0 * x22,
+        x22,
+        x23 * x35,
+        x23
+        * (
             2 * x24 * x34
             + x25**2
             * (
@@ -3230,128 +4413,175 @@ def _perimeter_with_derivatives__n3_loop(
                 + x2**4 / (np.sqrt(x27) * (x27))
                 + x9**4 / (np.sqrt(x32) * (x32))
             )
-        )
-        out4[i] = x21 * x35
+        ),
+        x21 * x35,
+    )
 
 
-def perimeter_with_derivatives__n3(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n3_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n3_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n3_serial = _JIT(_perimeter_with_derivatives__n3_loop(range))
+_perimeter_with_derivatives__n3_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n3_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n3(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n3, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n3_parallel
+        if parallel
+        else _perimeter_with_derivatives__n3_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n3_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-        x1 = math.sqrt(
-            (1) * (1)
-            + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-        )
-        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-        x2 = math.sqrt(
-            (1) * (1)
-            + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-            * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-        )
-        x3 = 1.5196713713031851 * ell
-        x4 = x3 * (eps + 1)
-        x5 = x0**2
-        x6 = x5 + 1
-        x7 = (1 / 2) * x0
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
-        x9 = x8**2 + 1 / 4
-        x10 = math.sqrt((1 / 2) * (1 / 2) + (x8) * (x8))
-        x11 = 0.10825317547305482 * x0
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
-        x13 = x12**2 + 1 / 4
-        x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
-        x15 = x6 * (
-            ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
-            + 1 / np.sqrt(x6)
-            + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
-        )
-        x16 = x0 * x15
-        out0[i] = x4 * ((1 / 2) * x1 + (1 / 2) * x2 + math.sqrt((1) * (1) + (x0) * (x0)))
-        out1[i] = 0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta)))
-        out2[i] = x16 * x4
-        out3[i] = x4 * (
+def _perimeter_with_derivatives__n3_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    x1 = math.sqrt(
+        (1) * (1)
+        + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+        * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+    )
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    x2 = math.sqrt(
+        (1) * (1)
+        + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+    )
+    x3 = 1.5196713713031851 * ell
+    x4 = x3 * (eps + 1)
+    x5 = x0**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x0
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = math.sqrt((1 / 2) * (1 / 2) + (x8) * (x8))
+    x11 = 0.10825317547305482 * x0
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+    x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
+    x15 = x6 * (
+        ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
+    )
+    x16 = x0 * x15
+    return (
+        x4 * ((1 / 2) * x1 + (1 / 2) * x2 + math.sqrt((1) * (1) + (x0) * (x0))),
+        0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta))),
+        x16 * x4,
+        x4
+        * (
             2 * x15 * x5
             + x6**2
             * ((1 / 16) / (np.sqrt(x9) * (x9)) + x6 ** (-3 / 2) + (1 / 16) / (np.sqrt(x13) * (x13)))
-        )
-        out4[i] = x16 * x3
+        ),
+        x16 * x3,
+    )
 
 
-def perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n3_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n3_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n3_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n3_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n3_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n3_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n3_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n3_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n3_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n3_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n3_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n4_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1 * x2
-        x4 = x0 + x3
-        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
-        x6 = -x0 * x2 + x1
-        x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
-        x8 = ell * (eps + 1)
-        x9 = x2**2
-        x10 = x9 + 1
-        x11 = x1**2
-        x12 = x11 + x4**2
-        x13 = x0**2
-        x14 = x0 * x3
-        x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
-        x16 = x13 + x6**2
-        x17 = x7 + 1
-        x18 = x13 * (-2 * x11 + x14 + x17) / x17
-        x19 = x11 + x4**2
-        x20 = x13 + x6**2
-        x21 = x10 * (
-            x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12)
-        )
-        x22 = x2 * x21
-        x23 = x1**4
-        x24 = x0**4
-        out0[i] = x8 * (2 * x5 + 2 * x7)
-        out1[i] = 2 * ell * (x5 + x7)
-        out2[i] = x22 * x8
-        out3[i] = x8 * (
+def _perimeter_with_derivatives__n4_point(eps, theta, ell, phi):
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+    x6 = -x0 * x2 + x1
+    x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
+    x8 = ell * (eps + 1)
+    x9 = x2**2
+    x10 = x9 + 1
+    x11 = x1**2
+    x12 = x11 + x4**2
+    x13 = x0**2
+    x14 = x0 * x3
+    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
+    x16 = x13 + x6**2
+    x17 = x7 + 1
+    x18 = x13 * (-2 * x11 + x14 + x17) / x17
+    x19 = x11 + x4**2
+    x20 = x13 + x6**2
+    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
+    x22 = x2 * x21
+    x23 = x1**4
+    x24 = x0**4
+    return (
+        x8 * (2 * x5 + 2 * x7),
+        2 * ell * (x5 + x7),
+        x22 * x8,
+        x8
+        * (
             x10**2
             * (
                 x24 / (np.sqrt(x20) * (x20))
@@ -3360,129 +4590,177 @@ def _perimeter_with_derivatives__n4_loop(
                 + x23 / (np.sqrt(x12) * (x12))
             )
             + 2 * x21 * x9
-        )
-        out4[i] = ell * x22
+        ),
+        ell * x22,
+    )
 
 
-def perimeter_with_derivatives__n4(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n4_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n4_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n4_serial = _JIT(_perimeter_with_derivatives__n4_loop(range))
+_perimeter_with_derivatives__n4_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n4_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n4(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n4, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n4_parallel
+        if parallel
+        else _perimeter_with_derivatives__n4_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n4_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = math.sqrt((1) * (1) + (x0) * (x0))
-        x2 = 2 * x1
-        x3 = ell * (eps + 1)
-        x4 = x0 * x2
-        out0[i] = x3 * (x2 + 2)
-        out1[i] = 2 * ell * (1 + 1 / (abs(np.cos(theta))))
-        out2[i] = x3 * x4
-        out3[i] = x3 * (4 * x0**2 * x1 + x2)
-        out4[i] = ell * x4
+def _perimeter_with_derivatives__n4_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    x1 = math.sqrt((1) * (1) + (x0) * (x0))
+    x2 = 2 * x1
+    x3 = ell * (eps + 1)
+    x4 = x0 * x2
+    return (
+        x3 * (x2 + 2),
+        2 * ell * (1 + 1 / (abs(np.cos(theta)))),
+        x3 * x4,
+        x3 * (4 * x0**2 * x1 + x2),
+        ell * x4,
+    )
 
 
-def perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n4_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n4_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n4_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n4_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n4_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n4_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n4_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n4_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n4_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n4_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n4_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n5_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2 * x3
-        x5 = x1 + x4
-        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
-        x7 = 0.30901699437494745 * x2
-        x8 = 0.95105651629515353 * x1
-        x9 = x7 + x8
-        x10 = 0.95105651629515353 * x2
-        x11 = 0.30901699437494745 * x1
-        x12 = -x10 + x11 + x3 * x9
-        x13 = math.sqrt((x9) * (x9) + (x12) * (x12))
-        x14 = 0.80901699437494745 * x2
-        x15 = 0.58778525229247314 * x1
-        x16 = x14 + x15
-        x17 = 0.58778525229247314 * x2
-        x18 = 0.80901699437494745 * x1
-        x19 = x16 * x3 - x17 + x18
-        x20 = math.sqrt((x16) * (x16) + (x19) * (x19))
-        x21 = x7 - x8
-        x22 = -x21
-        x23 = x22 * x3
-        x24 = x10 + x11
-        x25 = -x23 + x24
-        x26 = math.sqrt((x21) * (x21) + (x25) * (x25))
-        x27 = x14 - x15
-        x28 = -x27
-        x29 = x28 * x3
-        x30 = x17 + x18
-        x31 = -x29 + x30
-        x32 = math.sqrt((x27) * (x27) + (x31) * (x31))
-        x33 = 0.76238705550677388 * ell
-        x34 = x33 * (x13 + x20 + x26 + x32 + x6)
-        x35 = x0 * x33
-        x36 = x3**2
-        x37 = x36 + 1
-        x38 = x2**2
-        x39 = x38 + x5**2
-        x40 = x9**2
-        x41 = x12**2 + x40
-        x42 = 0.30901699437494745 * x1 - x10
-        x43 = x28**2
-        x44 = x32 + 1
-        x45 = x31**2 + x43
-        x46 = x16**2
-        x47 = x19**2 + x46
-        x48 = -x17 + x18
-        x49 = x22**2
-        x50 = x26 + 1
-        x51 = x25**2 + x49
-        x52 = x37 * (
-            x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
-            + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
-            + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
-            + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
-            + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
-        )
-        x53 = x3 * x52
-        out0[i] = x0 * x34
-        out1[i] = x34
-        out2[i] = x35 * x53
-        out3[i] = x35 * (
+def _perimeter_with_derivatives__n5_point(eps, theta, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
+    x9 = x7 + x8
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = math.sqrt((x9) * (x9) + (x12) * (x12))
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = math.sqrt((x16) * (x16) + (x19) * (x19))
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = math.sqrt((x21) * (x21) + (x25) * (x25))
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = math.sqrt((x27) * (x27) + (x31) * (x31))
+    x33 = 0.76238705550677388 * ell
+    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
+    x35 = x0 * x33
+    x36 = x3**2
+    x37 = x36 + 1
+    x38 = x2**2
+    x39 = x38 + x5**2
+    x40 = x9**2
+    x41 = x12**2 + x40
+    x42 = 0.30901699437494745 * x1 - x10
+    x43 = x28**2
+    x44 = x32 + 1
+    x45 = x31**2 + x43
+    x46 = x16**2
+    x47 = x19**2 + x46
+    x48 = -x17 + x18
+    x49 = x22**2
+    x50 = x26 + 1
+    x51 = x25**2 + x49
+    x52 = x37 * (
+        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    )
+    x53 = x3 * x52
+    return (
+        x0 * x34,
+        x34,
+        x35 * x53,
+        x35
+        * (
             2 * x36 * x52
             + x37**2
             * (
@@ -3492,122 +4770,145 @@ def _perimeter_with_derivatives__n5_loop(
                 + x28**4 / (np.sqrt(x45) * (x45))
                 + x9**4 / (np.sqrt(x41) * (x41))
             )
-        )
-        out4[i] = x33 * x53
+        ),
+        x33 * x53,
+    )
 
 
-def perimeter_with_derivatives__n5(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n5_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n5_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n5_serial = _JIT(_perimeter_with_derivatives__n5_loop(range))
+_perimeter_with_derivatives__n5_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n5_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n5(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n5, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n5_parallel
+        if parallel
+        else _perimeter_with_derivatives__n5_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n5_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
-        x1 = math.sqrt(
-            (1) * (1)
-            + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
-            * ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
-        )
-        # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
-        x2 = math.sqrt(
-            (1) * (1)
-            + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
-            * ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
-        )
-        # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
-        x3 = math.sqrt(
-            (1) * (1)
-            + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
-            * ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
-        )
-        # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-        x4 = math.sqrt(
-            (1) * (1)
-            + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-            * ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-        )
-        x5 = 0.76238705550677388 * ell
-        x6 = x5 * (eps + 1)
-        x7 = x0**2
-        x8 = x7 + 1
-        x9 = 0.80901699437494745 * x0
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
-        # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-        x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-        x12 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x10) * (x10))
-        x13 = 0.47552825814757677 * x0
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
-        # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-        x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-        x16 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x14) * (x14))
-        x17 = 0.30901699437494745 * x0
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
-        # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-        x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-        x20 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x18) * (x18))
-        x21 = 0.29389262614623657 * x0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
-        # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-        x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-        x24 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x22) * (x22))
-        # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
-        # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
-        x25 = x8 * (
-            1 / np.sqrt(x8)
-            + 0.095491502812526288
-            * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / (np.sqrt(x23) * (x24 + 1))
-            + 0.095491502812526288
-            * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / (np.sqrt(x19) * (x20 + 1))
-            + 0.65450849718747373
-            * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt(x15) * (x16 + 1))
-            + 0.65450849718747373
-            * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt(x11) * (x12 + 1))
-        )
-        x26 = x0 * x25
-        out0[i] = x6 * (
+def _perimeter_with_derivatives__n5_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    x1 = math.sqrt(
+        (1) * (1)
+        + ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+        * ((x0 - 3.0776835371752536) + 1.5604510480123677e-16)
+    )
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    x2 = math.sqrt(
+        (1) * (1)
+        + ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+        * ((x0 - 0.7265425280053609) + 1.3283798985961028e-17)
+    )
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    x3 = math.sqrt(
+        (1) * (1)
+        + ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+        * ((x0 + 0.7265425280053609) - 1.3283798985961028e-17)
+    )
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
+    x4 = math.sqrt(
+        (1) * (1)
+        + ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+        * ((x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+    )
+    x5 = 0.76238705550677388 * ell
+    x6 = x5 * (eps + 1)
+    x7 = x0**2
+    x8 = x7 + 1
+    x9 = 0.80901699437494745 * x0
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x12 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x10) * (x10))
+    x13 = 0.47552825814757677 * x0
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x16 = math.sqrt((0.80901699437494745) * (0.80901699437494745) + (x14) * (x14))
+    x17 = 0.30901699437494745 * x0
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x20 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x18) * (x18))
+    x21 = 0.29389262614623657 * x0
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x24 = math.sqrt((0.30901699437494745) * (0.30901699437494745) + (x22) * (x22))
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x25 = x8 * (
+        1 / np.sqrt(x8)
+        + 0.095491502812526288
+        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x23) * (x24 + 1))
+        + 0.095491502812526288
+        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x19) * (x20 + 1))
+        + 0.65450849718747373
+        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x15) * (x16 + 1))
+        + 0.65450849718747373
+        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x11) * (x12 + 1))
+    )
+    x26 = x0 * x25
+    return (
+        x6
+        * (
             0.30901699437494745 * x1
             + 0.80901699437494745 * x2
             + 0.80901699437494745 * x3
             + 0.30901699437494745 * x4
             + math.sqrt((1) * (1) + (x0) * (x0))
-        )
-        out1[i] = (
-            0.19059676387669347
-            * ell
-            * (
-                1.2360679774997898 * x1
-                + 3.2360679774997898 * x2
-                + 3.2360679774997898 * x3
-                + 1.2360679774997898 * x4
-                + 4 / abs(np.cos(theta))
-            )
-        )
-        out2[i] = x26 * x6
-        out3[i] = x6 * (
+        ),
+        0.19059676387669347
+        * ell
+        * (
+            1.2360679774997898 * x1
+            + 3.2360679774997898 * x2
+            + 3.2360679774997898 * x3
+            + 1.2360679774997898 * x4
+            + 4 / abs(np.cos(theta))
+        ),
+        x26 * x6,
+        x6
+        * (
             2 * x25 * x7
             + x8**2
             * (
@@ -3617,86 +4918,111 @@ def _perimeter_with_derivatives__n5_phidefault_loop(
                 + 0.42838137289060529 / (np.sqrt(x15) * (x15))
                 + 0.42838137289060529 / (np.sqrt(x11) * (x11))
             )
-        )
-        out4[i] = x26 * x5
+        ),
+        x26 * x5,
+    )
 
 
-def perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n5_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n5_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n5_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n5_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n5_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n5_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n5_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n5_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n5_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n5_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n5_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n6_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1 * x2
-        x4 = x0 + x3
-        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
-        x6 = 0.8660254037844386 * x0
-        x7 = (1 / 2) * x1
-        x8 = x6 + x7
-        x9 = 0.8660254037844386 * x1
-        x10 = (1 / 2) * x0
-        x11 = x2 * x8
-        x12 = x10 + x11 - x9
-        x13 = math.sqrt((x8) * (x8) + (x12) * (x12))
-        x14 = -x6 + x7
-        x15 = -x14
-        x16 = x15 * x2
-        x17 = x10 + x9
-        x18 = -x16 + x17
-        x19 = math.sqrt((x14) * (x14) + (x18) * (x18))
-        x20 = 0.62040323940139974 * ell
-        x21 = x20 * (eps + 1)
-        x22 = x2**2
-        x23 = x22 + 1
-        x24 = x1**2
-        x25 = x24 + x4**2
-        x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
-        x27 = x24 + x4**2
-        x28 = x8**2
-        x29 = x12**2 + x28
-        x30 = x10 - x9
-        x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
-        x32 = x15**2
-        x33 = x18**2 + x32
-        x34 = x19 + 1
-        x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
-        x36 = x12**2 + x28
-        x37 = x18**2 + x32
-        x38 = x23 * (
-            x26 / np.sqrt(x27)
-            + x31 / np.sqrt(x36)
-            + x35 / np.sqrt(x37)
-            + x35 / np.sqrt(x33)
-            + x31 / np.sqrt(x29)
-            + x26 / np.sqrt(x25)
-        )
-        x39 = x2 * x38
-        x40 = x1**4
-        x41 = x15**4
-        x42 = x8**4
-        out0[i] = x21 * (2 * x13 + 2 * x19 + 2 * x5)
-        out1[i] = 1.2408064788027995 * ell * (x13 + x19 + x5)
-        out2[i] = x21 * x39
-        out3[i] = x21 * (
+def _perimeter_with_derivatives__n6_point(eps, theta, ell, phi):
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
+    x8 = x6 + x7
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = math.sqrt((x8) * (x8) + (x12) * (x12))
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = math.sqrt((x14) * (x14) + (x18) * (x18))
+    x20 = 0.62040323940139974 * ell
+    x21 = x20 * (eps + 1)
+    x22 = x2**2
+    x23 = x22 + 1
+    x24 = x1**2
+    x25 = x24 + x4**2
+    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x4**2
+    x28 = x8**2
+    x29 = x12**2 + x28
+    x30 = x10 - x9
+    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
+    x32 = x15**2
+    x33 = x18**2 + x32
+    x34 = x19 + 1
+    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
+    x36 = x12**2 + x28
+    x37 = x18**2 + x32
+    x38 = x23 * (
+        x26 / np.sqrt(x27)
+        + x31 / np.sqrt(x36)
+        + x35 / np.sqrt(x37)
+        + x35 / np.sqrt(x33)
+        + x31 / np.sqrt(x29)
+        + x26 / np.sqrt(x25)
+    )
+    x39 = x2 * x38
+    x40 = x1**4
+    x41 = x15**4
+    x42 = x8**4
+    return (
+        x21 * (2 * x13 + 2 * x19 + 2 * x5),
+        1.2408064788027995 * ell * (x13 + x19 + x5),
+        x21 * x39,
+        x21
+        * (
             2 * x22 * x38
             + x23**2
             * (
@@ -3707,73 +5033,97 @@ def _perimeter_with_derivatives__n6_loop(
                 + x40 / (np.sqrt(x27) * (x27))
                 + x40 / (np.sqrt(x25) * (x25))
             )
-        )
-        out4[i] = x20 * x39
+        ),
+        x20 * x39,
+    )
 
 
-def perimeter_with_derivatives__n6(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n6_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n6_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n6_serial = _JIT(_perimeter_with_derivatives__n6_loop(range))
+_perimeter_with_derivatives__n6_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n6_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n6(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n6, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n6_parallel
+        if parallel
+        else _perimeter_with_derivatives__n6_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n6_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-        # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-        x1 = math.sqrt(
-            (1) * (1)
-            + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-        ) + math.sqrt(
-            (1) * (1)
-            + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-            * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-        )
-        x2 = 0.62040323940139974 * ell
-        x3 = x2 * (eps + 1)
-        x4 = x0**2
-        x5 = x4 + 1
-        x6 = (1 / 2) * x0
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-        x8 = x7**2 + 1 / 4
-        x9 = math.sqrt((1 / 2) * (1 / 2) + (x7) * (x7))
-        x10 = 0.10825317547305482 * x0
-        x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-        x13 = x12**2 + 1 / 4
-        x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
-        x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
-        x16 = x7**2 + 1 / 4
-        x17 = x12**2 + 1 / 4
-        x18 = x5 * (
-            x11 / np.sqrt(x8)
-            + x11 / np.sqrt(x16)
-            + x15 / np.sqrt(x17)
-            + 2 / np.sqrt(x5)
-            + x15 / np.sqrt(x13)
-        )
-        x19 = x0 * x18
-        out0[i] = x3 * (x1 + 2 * math.sqrt((1) * (1) + (x0) * (x0)))
-        out1[i] = x2 * (x1 + 2 / abs(np.cos(theta)))
-        out2[i] = x19 * x3
-        out3[i] = x3 * (
+def _perimeter_with_derivatives__n6_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    x1 = math.sqrt(
+        (1) * (1)
+        + ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+        * ((x0 - 1.7320508075688772) - 1.0035084221806903e-16)
+    ) + math.sqrt(
+        (1) * (1)
+        + ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+        * ((x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+    )
+    x2 = 0.62040323940139974 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = (1 / 2) * x0
+    # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
+    x8 = x7**2 + 1 / 4
+    x9 = math.sqrt((1 / 2) * (1 / 2) + (x7) * (x7))
+    x10 = 0.10825317547305482 * x0
+    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = math.sqrt((1 / 2) * (1 / 2) + (x12) * (x12))
+    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+    x16 = x7**2 + 1 / 4
+    x17 = x12**2 + 1 / 4
+    x18 = x5 * (
+        x11 / np.sqrt(x8)
+        + x11 / np.sqrt(x16)
+        + x15 / np.sqrt(x17)
+        + 2 / np.sqrt(x5)
+        + x15 / np.sqrt(x13)
+    )
+    x19 = x0 * x18
+    return (
+        x3 * (x1 + 2 * math.sqrt((1) * (1) + (x0) * (x0))),
+        x2 * (x1 + 2 / abs(np.cos(theta))),
+        x19 * x3,
+        x3
+        * (
             2 * x18 * x4
             + x5**2
             * (
@@ -3783,120 +5133,145 @@ def _perimeter_with_derivatives__n6_phidefault_loop(
                 + (1 / 16) / (np.sqrt(x16) * (x16))
                 + (1 / 16) / (np.sqrt(x13) * (x13))
             )
-        )
-        out4[i] = x19 * x2
+        ),
+        x19 * x2,
+    )
 
 
-def perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n6_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n6_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n6_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n6_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n6_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n6_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n6_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n6_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n6_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n6_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n6_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n7_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = eps + 1
-        x1 = np.cos(phi)
-        x2 = np.sin(phi)
-        x3 = np.tan(theta)
-        x4 = x2 * x3
-        x5 = x1 + x4
-        x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
-        x7 = 0.22252093395631439 * x2
-        x8 = 0.97492791218182362 * x1
-        x9 = x7 + x8
-        x10 = 0.97492791218182362 * x2
-        x11 = 0.22252093395631439 * x1
-        x12 = x3 * x9
-        x13 = -x10 + x11 + x12
-        x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
-        x15 = 0.62348980185873348 * x2
-        x16 = 0.7818314824680298 * x1
-        x17 = x15 + x16
-        x18 = 0.7818314824680298 * x2
-        x19 = 0.62348980185873348 * x1
-        x20 = x17 * x3
-        x21 = -x18 + x19 + x20
-        x22 = math.sqrt((x17) * (x17) + (x21) * (x21))
-        x23 = 0.90096886790241915 * x2
-        x24 = 0.43388373911755812 * x1
-        x25 = x23 + x24
-        x26 = 0.43388373911755812 * x2
-        x27 = 0.90096886790241915 * x1
-        x28 = x25 * x3
-        x29 = -x26 + x27 + x28
-        x30 = math.sqrt((x25) * (x25) + (x29) * (x29))
-        x31 = x7 - x8
-        x32 = -x31
-        x33 = x3 * x32
-        x34 = x10 + x11
-        x35 = -x33 + x34
-        x36 = math.sqrt((x31) * (x31) + (x35) * (x35))
-        x37 = x15 - x16
-        x38 = -x37
-        x39 = x3 * x38
-        x40 = x18 + x19
-        x41 = -x39 + x40
-        x42 = math.sqrt((x37) * (x37) + (x41) * (x41))
-        x43 = x23 - x24
-        x44 = -x43
-        x45 = x3 * x44
-        x46 = x26 + x27
-        x47 = -x45 + x46
-        x48 = math.sqrt((x43) * (x43) + (x47) * (x47))
-        x49 = 0.52458125820643353 * ell
-        x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
-        x51 = x0 * x49
-        x52 = x3**2
-        x53 = x52 + 1
-        x54 = x2**2
-        x55 = x5**2 + x54
-        x56 = x17**2
-        x57 = x21**2 + x56
-        x58 = 0.62348980185873348 * x1 - x18
-        x59 = x44**2
-        x60 = x48 + 1
-        x61 = x47**2 + x59
-        x62 = x32**2
-        x63 = x36 + 1
-        x64 = x35**2 + x62
-        x65 = x9**2
-        x66 = x13**2 + x65
-        x67 = -x10 + x11
-        x68 = x25**2
-        x69 = x29**2 + x68
-        x70 = -x26 + x27
-        x71 = x38**2
-        x72 = x42 + 1
-        x73 = x41**2 + x71
-        x74 = x53 * (
-            x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
-            + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
-            + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
-            + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
-            + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
-            + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
-            + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
-        )
-        x75 = x3 * x74
-        out0[i] = x0 * x50
-        out1[i] = x50
-        out2[i] = x51 * x75
-        out3[i] = x51 * (
+def _perimeter_with_derivatives__n7_point(eps, theta, ell, phi):
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = math.sqrt((x5) * (x5) + (x2) * (x2))
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
+    x9 = x7 + x8
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = math.sqrt((x9) * (x9) + (x13) * (x13))
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = math.sqrt((x17) * (x17) + (x21) * (x21))
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
+    x25 = x23 + x24
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = math.sqrt((x25) * (x25) + (x29) * (x29))
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = math.sqrt((x31) * (x31) + (x35) * (x35))
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = math.sqrt((x37) * (x37) + (x41) * (x41))
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = math.sqrt((x43) * (x43) + (x47) * (x47))
+    x49 = 0.52458125820643353 * ell
+    x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
+    x51 = x0 * x49
+    x52 = x3**2
+    x53 = x52 + 1
+    x54 = x2**2
+    x55 = x5**2 + x54
+    x56 = x17**2
+    x57 = x21**2 + x56
+    x58 = 0.62348980185873348 * x1 - x18
+    x59 = x44**2
+    x60 = x48 + 1
+    x61 = x47**2 + x59
+    x62 = x32**2
+    x63 = x36 + 1
+    x64 = x35**2 + x62
+    x65 = x9**2
+    x66 = x13**2 + x65
+    x67 = -x10 + x11
+    x68 = x25**2
+    x69 = x29**2 + x68
+    x70 = -x26 + x27
+    x71 = x38**2
+    x72 = x42 + 1
+    x73 = x41**2 + x71
+    x74 = x53 * (
+        x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+        + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+        + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+        + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+        + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+        + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+        + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
+    )
+    x75 = x3 * x74
+    return (
+        x0 * x50,
+        x50,
+        x51 * x75,
+        x51
+        * (
             2 * x52 * x74
             + x53**2
             * (
@@ -3908,136 +5283,161 @@ def _perimeter_with_derivatives__n7_loop(
                 + x44**4 / (np.sqrt(x61) * (x61))
                 + x9**4 / (np.sqrt(x66) * (x66))
             )
-        )
-        out4[i] = x49 * x75
+        ),
+        x49 * x75,
+    )
 
 
-def perimeter_with_derivatives__n7(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n7_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n7_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n7_serial = _JIT(_perimeter_with_derivatives__n7_loop(range))
+_perimeter_with_derivatives__n7_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n7_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n7(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n7, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n7_parallel
+        if parallel
+        else _perimeter_with_derivatives__n7_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n7_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
-        # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
-        # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
-        # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
-        # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-        x1 = (
-            0.22252093395631439
-            * math.sqrt(
-                (1) * (1)
-                + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
-                * ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
-            )
-            + 0.62348980185873348
-            * math.sqrt(
-                (1) * (1)
-                + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-                * ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-            )
-            + 0.90096886790241915
-            * math.sqrt(
-                (1) * (1)
-                + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-                * ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-            )
-            + 0.62348980185873348
-            * math.sqrt(
-                (1) * (1)
-                + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-                * ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-            )
-            + 0.22252093395631439
-            * math.sqrt(
-                (1) * (1)
-                + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
-                * ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
-            )
+def _perimeter_with_derivatives__n7_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
+    # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
+    x1 = (
+        0.22252093395631439
+        * math.sqrt(
+            (1) * (1)
+            + ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
+            * ((x0 - 4.381286267534823) - 9.6671411668011828e-17)
         )
-        x2 = 0.52458125820643353 * ell
-        x3 = x2 * (eps + 1)
-        x4 = x0**2
-        x5 = x4 + 1
-        x6 = 0.90096886790241915 * x0
-        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-        x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
-        # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-        x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-        x9 = math.sqrt((x7) * (x7) + (0.90096886790241915) * (0.90096886790241915))
-        x10 = 0.3909157412340149 * x0
-        x11 = 0.22252093395631439 * x0
-        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-        x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
-        # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-        x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-        x14 = math.sqrt((x12) * (x12) + (0.22252093395631439) * (0.22252093395631439))
-        x15 = 0.21694186955877906 * x0
-        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-        x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
-        # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-        x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-        x18 = math.sqrt((x16) * (x16) + (0.90096886790241915) * (0.90096886790241915))
-        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-        x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
-        # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-        x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-        x21 = math.sqrt((x19) * (x19) + (0.22252093395631439) * (0.22252093395631439))
-        x22 = 0.62348980185873348 * x0
-        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-        x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
-        # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-        x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-        x25 = math.sqrt((x23) * (x23) + (0.62348980185873348) * (0.62348980185873348))
-        x26 = 0.48746395609091181 * x0
-        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-        x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
-        # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-        x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-        x29 = math.sqrt((x27) * (x27) + (0.62348980185873348) * (0.62348980185873348))
-        # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
-        # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
-        # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-        x30 = x5 * (
-            0.8117449009293668
-            * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt(x8) * (x9 + 1))
-            + 1 / np.sqrt(x5)
-            + 0.38873953302184278
-            * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt(x28) * (x29 + 1))
-            + 0.38873953302184278
-            * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt(x24) * (x25 + 1))
-            + 0.049515566048790434
-            * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt(x20) * (x21 + 1))
-            + 0.8117449009293668
-            * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt(x17) * (x18 + 1))
-            + 0.049515566048790434
-            * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt(x13) * (x14 + 1))
+        + 0.62348980185873348
+        * math.sqrt(
+            (1) * (1)
+            + ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+            * ((x0 - 1.2539603376627038) - 7.6374130217680354e-17)
         )
-        x31 = x0 * x30
-        # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
-        out0[i] = x3 * (
+        + 0.90096886790241915
+        * math.sqrt(
+            (1) * (1)
+            + ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+            * ((x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+        )
+        + 0.62348980185873348
+        * math.sqrt(
+            (1) * (1)
+            + ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+            * ((x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+        )
+        + 0.22252093395631439
+        * math.sqrt(
+            (1) * (1)
+            + ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
+            * ((x0 + 4.381286267534823) + 9.6671411668011828e-17)
+        )
+    )
+    x2 = 0.52458125820643353 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = 0.90096886790241915 * x0
+    # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
+    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x9 = math.sqrt((x7) * (x7) + (0.90096886790241915) * (0.90096886790241915))
+    x10 = 0.3909157412340149 * x0
+    x11 = 0.22252093395631439 * x0
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
+    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x14 = math.sqrt((x12) * (x12) + (0.22252093395631439) * (0.22252093395631439))
+    x15 = 0.21694186955877906 * x0
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
+    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x18 = math.sqrt((x16) * (x16) + (0.90096886790241915) * (0.90096886790241915))
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
+    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x21 = math.sqrt((x19) * (x19) + (0.22252093395631439) * (0.22252093395631439))
+    x22 = 0.62348980185873348 * x0
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
+    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
+    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x25 = math.sqrt((x23) * (x23) + (0.62348980185873348) * (0.62348980185873348))
+    x26 = 0.48746395609091181 * x0
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
+    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
+    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x29 = math.sqrt((x27) * (x27) + (0.62348980185873348) * (0.62348980185873348))
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    x30 = x5 * (
+        0.8117449009293668
+        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x8) * (x9 + 1))
+        + 1 / np.sqrt(x5)
+        + 0.38873953302184278
+        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x28) * (x29 + 1))
+        + 0.38873953302184278
+        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x24) * (x25 + 1))
+        + 0.049515566048790434
+        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x20) * (x21 + 1))
+        + 0.8117449009293668
+        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.049515566048790434
+        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x13) * (x14 + 1))
+    )
+    x31 = x0 * x30
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
+    return (
+        x3
+        * (
             x1
             + math.sqrt((1) * (1) + (x0) * (x0))
             + 0.90096886790241915
@@ -4046,24 +5446,22 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
                 + ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)
                 * ((x0 - 0.48157461880752866) + 2.0566691423264659e-17)
             )
-        )
-        # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
-        out1[i] = (
-            0.670964613180417
-            * ell
-            * (
-                0.7818314824680298 * x1
-                + 0.90096886790241915
-                * math.sqrt(
-                    ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
-                    * ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
-                    + (0.7818314824680298) * (0.7818314824680298)
-                )
-                + 0.7818314824680298 / abs(np.cos(theta))
+        ),
+        0.670964613180417
+        * ell
+        * (
+            0.7818314824680298 * x1
+            + 0.90096886790241915
+            * math.sqrt(
+                ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
+                * ((0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18)
+                + (0.7818314824680298) * (0.7818314824680298)
             )
-        )
-        out2[i] = x3 * x31
-        out3[i] = x3 * (
+            + 0.7818314824680298 / abs(np.cos(theta))
+        ),
+        x3 * x31,
+        x3
+        * (
             2 * x30 * x4
             + x5**2
             * (
@@ -4075,93 +5473,118 @@ def _perimeter_with_derivatives__n7_phidefault_loop(
                 + 0.65892978418482751 / (np.sqrt(x17) * (x17))
                 + 0.002451791281132128 / (np.sqrt(x13) * (x13))
             )
-        )
-        out4[i] = x2 * x31
+        ),
+        x2 * x31,
+    )
 
 
-def perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n7_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n7_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n7_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n7_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n7_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n7_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n7_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n7_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n7_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n7_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n7_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n8_loop(
-    eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        phi = phi_in[i]
-        x0 = np.cos(phi)
-        x1 = np.sin(phi)
-        x2 = np.tan(theta)
-        x3 = x1 * x2
-        x4 = x0 + x3
-        x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
-        x6 = -x0 * x2 + x1
-        x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
-        x8 = 0.70710678118654757 * x1
-        x9 = 0.70710678118654757 * x0
-        x10 = x8 + x9
-        x11 = x10 * x2
-        x12 = x11 - x8 + x9
-        x13 = math.sqrt((x10) * (x10) + (x12) * (x12))
-        x14 = x8 - x9
-        x15 = -x14
-        x16 = x10 - x15 * x2
-        x17 = math.sqrt((x14) * (x14) + (x16) * (x16))
-        x18 = 0.45508986056222733 * ell
-        x19 = x18 * (eps + 1)
-        x20 = x2**2
-        x21 = x20 + 1
-        x22 = x1**2
-        x23 = x22 + x4**2
-        x24 = x0**2
-        x25 = x0 * x3
-        x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
-        x27 = x24 + x6**2
-        x28 = x7 + 1
-        x29 = x24 * (-2 * x22 + x25 + x28) / x28
-        x30 = x22 + x4**2
-        x31 = x24 + x6**2
-        x32 = x10**2
-        x33 = x12**2 + x32
-        x34 = x15**2
-        x35 = x11 * x15
-        x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
-        x37 = x16**2 + x34
-        x38 = x17 + 1
-        x39 = x34 * (-2 * x32 + x35 + x38) / x38
-        x40 = x12**2 + x32
-        x41 = x16**2 + x34
-        x42 = x21 * (
-            x26 / np.sqrt(x30)
-            + x29 / np.sqrt(x31)
-            + x36 / np.sqrt(x40)
-            + x39 / np.sqrt(x41)
-            + x39 / np.sqrt(x37)
-            + x36 / np.sqrt(x33)
-            + x29 / np.sqrt(x27)
-            + x26 / np.sqrt(x23)
-        )
-        x43 = x2 * x42
-        x44 = x1**4
-        x45 = x0**4
-        x46 = x15**4
-        x47 = x10**4
-        out0[i] = x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7)
-        out1[i] = 0.91017972112445467 * ell * (x13 + x17 + x5 + x7)
-        out2[i] = x19 * x43
-        out3[i] = x19 * (
+def _perimeter_with_derivatives__n8_point(eps, theta, ell, phi):
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = math.sqrt((x4) * (x4) + (x1) * (x1))
+    x6 = -x0 * x2 + x1
+    x7 = math.sqrt((x6) * (x6) + (x0) * (x0))
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = math.sqrt((x10) * (x10) + (x12) * (x12))
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = math.sqrt((x14) * (x14) + (x16) * (x16))
+    x18 = 0.45508986056222733 * ell
+    x19 = x18 * (eps + 1)
+    x20 = x2**2
+    x21 = x20 + 1
+    x22 = x1**2
+    x23 = x22 + x4**2
+    x24 = x0**2
+    x25 = x0 * x3
+    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x6**2
+    x28 = x7 + 1
+    x29 = x24 * (-2 * x22 + x25 + x28) / x28
+    x30 = x22 + x4**2
+    x31 = x24 + x6**2
+    x32 = x10**2
+    x33 = x12**2 + x32
+    x34 = x15**2
+    x35 = x11 * x15
+    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
+    x37 = x16**2 + x34
+    x38 = x17 + 1
+    x39 = x34 * (-2 * x32 + x35 + x38) / x38
+    x40 = x12**2 + x32
+    x41 = x16**2 + x34
+    x42 = x21 * (
+        x26 / np.sqrt(x30)
+        + x29 / np.sqrt(x31)
+        + x36 / np.sqrt(x40)
+        + x39 / np.sqrt(x41)
+        + x39 / np.sqrt(x37)
+        + x36 / np.sqrt(x33)
+        + x29 / np.sqrt(x27)
+        + x26 / np.sqrt(x23)
+    )
+    x43 = x2 * x42
+    x44 = x1**4
+    x45 = x0**4
+    x46 = x15**4
+    x47 = x10**4
+    return (
+        x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7),
+        0.91017972112445467 * ell * (x13 + x17 + x5 + x7),
+        x19 * x43,
+        x19
+        * (
             2 * x20 * x42
             + x21**2
             * (
@@ -4174,82 +5597,105 @@ def _perimeter_with_derivatives__n8_loop(
                 + x45 / (np.sqrt(x27) * (x27))
                 + x44 / (np.sqrt(x23) * (x23))
             )
-        )
-        out4[i] = x18 * x43
+        ),
+        x18 * x43,
+    )
 
 
-def perimeter_with_derivatives__n8(eps, theta, ell, phi):
+def _perimeter_with_derivatives__n8_loop(loop):
+    def run(eps_in, theta_in, ell_in, phi_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n8_point(
+                eps_in[i], theta_in[i], ell_in[i], phi_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n8_serial = _JIT(_perimeter_with_derivatives__n8_loop(range))
+_perimeter_with_derivatives__n8_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n8_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n8(eps, theta, ell, phi, *, parallel=False):
     """perimeter_with_derivatives, n8, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
     d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n8_parallel
+        if parallel
+        else _perimeter_with_derivatives__n8_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
 
 
 @_JIT
-def _perimeter_with_derivatives__n8_phidefault_loop(
-    eps_in, theta_in, ell_in, out0, out1, out2, out3, out4
-):
-    for i in range(eps_in.shape[0]):
-        eps = eps_in[i]
-        theta = theta_in[i]
-        ell = ell_in[i]
-        x0 = np.tan(theta)
-        x1 = 0.45508986056222733 * ell
-        x2 = x1 * (eps + 1)
-        x3 = 2 * x0
-        x4 = x0**2
-        x5 = x4 + 2
-        x6 = x4 + 1
-        x7 = 0.70710678118654757 * x0
-        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-        x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
-        x9 = x8**2 + 1 / 2
-        x10 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x8) * (x8))
-        x11 = (1 / 4) * x0
-        x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
-        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-        x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
-        x14 = x13**2 + 1 / 2
-        x15 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x13) * (x13))
-        x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
-        x17 = x8**2 + 1 / 2
-        x18 = x13**2 + 1 / 2
-        x19 = x6 * (
-            x12 / np.sqrt(x9)
-            + x12 / np.sqrt(x17)
-            + x16 / np.sqrt(x18)
-            + 2 / np.sqrt(x6)
-            + x16 / np.sqrt(x14)
-        )
-        x20 = x0 * x19
-        out0[i] = x2 * (
+def _perimeter_with_derivatives__n8_phidefault_point(eps, theta, ell):
+    x0 = np.tan(theta)
+    x1 = 0.45508986056222733 * ell
+    x2 = x1 * (eps + 1)
+    x3 = 2 * x0
+    x4 = x0**2
+    x5 = x4 + 2
+    x6 = x4 + 1
+    x7 = 0.70710678118654757 * x0
+    # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
+    x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
+    x9 = x8**2 + 1 / 2
+    x10 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x8) * (x8))
+    x11 = (1 / 4) * x0
+    x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
+    x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
+    x14 = x13**2 + 1 / 2
+    x15 = math.sqrt((0.70710678118654757) * (0.70710678118654757) + (x13) * (x13))
+    x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+    x17 = x8**2 + 1 / 2
+    x18 = x13**2 + 1 / 2
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
+    )
+    x20 = x0 * x19
+    # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
+    return (
+        x2
+        * (
             2 * math.sqrt((1) * (1) + (x0) * (x0))
             + 1.4142135623730951 * math.sqrt((1) * (1) + (x0 - 1) * (x0 - 1))
             + 1.4142135623730951 * math.sqrt((1) * (1) + (x0 + 1) * (x0 + 1))
             + 2
-        )
-        # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
-        out1[i] = (
-            0.64359425290558259
-            * ell
-            * (
-                (
-                    np.sqrt(-x3 + x5)
-                    + np.sqrt(x3 + x5)
-                    + 1.4142135623730951 / abs(np.cos(theta))
-                    + 1.4142135623730951
-                )
-                - 9.6672933134529135e-17
+        ),
+        0.64359425290558259
+        * ell
+        * (
+            (
+                np.sqrt(-x3 + x5)
+                + np.sqrt(x3 + x5)
+                + 1.4142135623730951 / abs(np.cos(theta))
+                + 1.4142135623730951
             )
-        )
-        out2[i] = x2 * x20
-        out3[i] = x2 * (
+            - 9.6672933134529135e-17
+        ),
+        x2 * x20,
+        x2
+        * (
             2 * x19 * x4
             + x6**2
             * (
@@ -4259,18 +5705,48 @@ def _perimeter_with_derivatives__n8_phidefault_loop(
                 + (1 / 4) / (np.sqrt(x17) * (x17))
                 + (1 / 4) / (np.sqrt(x14) * (x14))
             )
-        )
-        out4[i] = x1 * x20
+        ),
+        x1 * x20,
+    )
 
 
-def perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
+def _perimeter_with_derivatives__n8_phidefault_loop(loop):
+    def run(eps_in, theta_in, ell_in, out0, out1, out2, out3, out4):
+        for i in loop(eps_in.shape[0]):
+            res = _perimeter_with_derivatives__n8_phidefault_point(
+                eps_in[i], theta_in[i], ell_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_perimeter_with_derivatives__n8_phidefault_serial = _JIT(
+    _perimeter_with_derivatives__n8_phidefault_loop(range)
+)
+_perimeter_with_derivatives__n8_phidefault_parallel = _PARALLEL(
+    _perimeter_with_derivatives__n8_phidefault_loop(numba.prange)
+)
+
+
+def perimeter_with_derivatives__n8_phidefault(eps, theta, ell, *, parallel=False):
     """perimeter_with_derivatives, n8_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
     theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
 
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
     No domain checks: validate with vmelastic.perimeter_with_derivatives first.
     """
     shape, flat = _prepare(eps, theta, ell)
     outs = [np.empty(flat[0].shape) for _ in range(5)]
-    _perimeter_with_derivatives__n8_phidefault_loop(*flat, *outs)
+    (
+        _perimeter_with_derivatives__n8_phidefault_parallel
+        if parallel
+        else _perimeter_with_derivatives__n8_phidefault_serial
+    )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)

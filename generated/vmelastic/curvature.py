@@ -24,6 +24,56 @@ __all__ = [
     "sphere_geodesic_shape_index",
 ]
 
+# the real arguments' intervals, as the functions below check them
+_CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
+_CURVATURE = _rt.Domain("curvature", allowed="(-inf, inf)")
+_CURVATURE_AREA = _rt.Domain(
+    "curvature_area",
+    lower_open=True,
+    upper=6.2831853071795862,
+    upper_open=True,
+    allowed="(pi*(2 - n), 2*pi = 6.2831853071795862)",
+)
+_CURVED_AREA_RATIO_SERIES = _rt.Domain(
+    "kappa",
+    lower=-1.0,
+    upper=1.0,
+    allowed="[-1, 1], where the truncated series holds (K_G R^2 at most 1: the cell no larger than the radius of curvature)",
+)
+_CURVED_CRITICAL_SHAPE_INDEX_SERIES = _rt.Domain(
+    "kappa",
+    lower=-1.0,
+    upper=1.0,
+    allowed="[-1, 1], where the truncated series holds (K_G R^2 at most 1: the cell no larger than the radius of curvature)",
+)
+_GEODESIC_AREA_RATIO_SERIES = _rt.Domain(
+    "kappa",
+    lower=-1.0,
+    upper=1.0,
+    allowed="[-1, 1], where the truncated series holds (K_G R^2 at most 1: the cell no larger than the radius of curvature; omit order for the exact form)",
+)
+_GEODESIC_SHAPE_INDEX_SERIES = _rt.Domain(
+    "curvature_area",
+    lower=-2.0,
+    upper=2.0,
+    allowed="[-2, 2], where the truncated series holds (K_G A at most 2 in magnitude: the cell small against the radius of curvature; omit order for the exact form)",
+)
+_INDUCED_STRAIN_SERIES = _rt.Domain(
+    "kappa",
+    lower=-1.0,
+    upper=1.0,
+    allowed="[-1, 1], where the truncated series holds (K_G R^2 at most 1: the cell no larger than the radius of curvature)",
+)
+_KAPPA = _rt.Domain(
+    "kappa",
+    upper=2.4674011002723395,
+    upper_open=True,
+    allowed="(-inf, pi**2/4 = 2.4674011002723395)",
+)
+_RADIUS = _rt.Domain("radius", lower=0.0, lower_open=True, allowed="(0, inf)")
+_X = _rt.Domain("x", allowed="(-inf, inf)")
+_Y = _rt.Domain("y", allowed="(-inf, inf)")
+
 
 def area_element(x, y, curvature, *, order=1):
     r"""Area element sqrt(det g) in Riemann normal coordinates, series in K_G |x|^2.
@@ -59,8 +109,12 @@ def area_element(x, y, curvature, *, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -77,18 +131,75 @@ def area_element(x, y, curvature, *, order=1):
     Paper: section V, A = int sqrt(det g) d^2x.
     Derived in: derive.physics.curvature.
     """
-    x = _rt.real("x", x, allowed="(-inf, inf)")
-    y = _rt.real("y", y, allowed="(-inf, inf)")
-    curvature = _rt.real("curvature", curvature, allowed="(-inf, inf)")
     order = _rt.integer("order", order, lower=1)
+    x = _X.convert(x)
+    y = _Y.convert(y)
+    curvature = _CURVATURE.convert(curvature)
+    _X.check(x)
+    _Y.check(y)
+    _CURVATURE.check(curvature)
+    _rt.within_series(
+        curvature * (x**2 + y**2),
+        1.0,
+        "curvature*(x**2 + y**2)",
+        "K_G |x|^2 at most 1: the point within a radius of curvature",
+    )
     if order == 1:
-        return _rt.finish(_area_element__order1(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _area_element__order1,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 2:
-        return _rt.finish(_area_element__order2(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _area_element__order2,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 3:
-        return _rt.finish(_area_element__order3(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _area_element__order3,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 4:
-        return _rt.finish(_area_element__order4(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _area_element__order4,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     raise ValueError(
         f"area_element: no closed form emitted for order = {order!r}; emitted: "
         f"order=1; order=2; order=3; order=4"
@@ -151,8 +262,12 @@ def curvature_shape_factor(n):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -166,9 +281,7 @@ def curvature_shape_factor(n):
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.finish(
-        _curvature_shape_factor__general(n),
-    )
+    return _rt.evaluate(_curvature_shape_factor__general, (), (), extra=(n,))
 
 
 def _curvature_shape_factor__general(n):
@@ -208,8 +321,12 @@ def polygon_moment(radius, n, *, m=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -227,19 +344,19 @@ def polygon_moment(radius, n, *, m=1):
     Paper: appendix B (m = 0, 1).
     Derived in: derive.physics.curvature.
     """
-    radius = _rt.real("radius", radius, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
     m = _rt.integer("m", m, lower=0)
+    radius = _RADIUS.convert(radius)
     if m == 0:
-        return _rt.finish(_polygon_moment__m0(radius, n), radius)
+        return _rt.evaluate(_polygon_moment__m0, (radius,), (_RADIUS,), extra=(n,))
     if m == 1:
-        return _rt.finish(_polygon_moment__m1(radius, n), radius)
+        return _rt.evaluate(_polygon_moment__m1, (radius,), (_RADIUS,), extra=(n,))
     if m == 2:
-        return _rt.finish(_polygon_moment__m2(radius, n), radius)
+        return _rt.evaluate(_polygon_moment__m2, (radius,), (_RADIUS,), extra=(n,))
     if m == 3:
-        return _rt.finish(_polygon_moment__m3(radius, n), radius)
+        return _rt.evaluate(_polygon_moment__m3, (radius,), (_RADIUS,), extra=(n,))
     if m == 4:
-        return _rt.finish(_polygon_moment__m4(radius, n), radius)
+        return _rt.evaluate(_polygon_moment__m4, (radius,), (_RADIUS,), extra=(n,))
     raise ValueError(
         f"polygon_moment: no closed form emitted for m = {m!r}; emitted: m=0; m=1; m=2; m=3; m=4"
     )
@@ -316,7 +433,7 @@ def curved_area_ratio(kappa, *, n=5, order=1):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default 1
         order of the series in the curvature (number of correction terms).
@@ -332,8 +449,12 @@ def curved_area_ratio(kappa, *, n=5, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -375,71 +496,73 @@ def curved_area_ratio(kappa, *, n=5, order=1):
     Paper: eq. (20), eq:curvedarea (see ERRATA.md).
     Derived in: derive.physics.curvature.
     """
-    kappa = _rt.real(
-        "kappa",
-        kappa,
-        upper=2.4674011002723395,
-        upper_open=False,
-        allowed="(-inf, pi**2/4 = 2.4674011002723395)",
-    )
     n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
+    kappa = _KAPPA.convert(kappa)
     if order == 1 and n == 3:
-        return _rt.finish(_curved_area_ratio__order1_n3(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n3, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1 and n == 4:
-        return _rt.finish(_curved_area_ratio__order1_n4(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n4, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1 and n == 5:
-        return _rt.finish(_curved_area_ratio__order1_n5(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n5, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1 and n == 6:
-        return _rt.finish(_curved_area_ratio__order1_n6(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n6, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1 and n == 7:
-        return _rt.finish(_curved_area_ratio__order1_n7(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n7, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1 and n == 8:
-        return _rt.finish(_curved_area_ratio__order1_n8(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order1_n8, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 3:
-        return _rt.finish(_curved_area_ratio__order2_n3(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n3, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 4:
-        return _rt.finish(_curved_area_ratio__order2_n4(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n4, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 5:
-        return _rt.finish(_curved_area_ratio__order2_n5(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n5, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 6:
-        return _rt.finish(_curved_area_ratio__order2_n6(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n6, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 7:
-        return _rt.finish(_curved_area_ratio__order2_n7(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n7, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 2 and n == 8:
-        return _rt.finish(_curved_area_ratio__order2_n8(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order2_n8, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 3:
-        return _rt.finish(_curved_area_ratio__order3_n3(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n3, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 4:
-        return _rt.finish(_curved_area_ratio__order3_n4(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n4, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 5:
-        return _rt.finish(_curved_area_ratio__order3_n5(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n5, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 6:
-        return _rt.finish(_curved_area_ratio__order3_n6(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n6, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 7:
-        return _rt.finish(_curved_area_ratio__order3_n7(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n7, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 3 and n == 8:
-        return _rt.finish(_curved_area_ratio__order3_n8(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order3_n8, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 3:
-        return _rt.finish(_curved_area_ratio__order4_n3(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n3, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 4:
-        return _rt.finish(_curved_area_ratio__order4_n4(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n4, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 5:
-        return _rt.finish(_curved_area_ratio__order4_n5(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n5, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 6:
-        return _rt.finish(_curved_area_ratio__order4_n6(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n6, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 7:
-        return _rt.finish(_curved_area_ratio__order4_n7(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n7, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 4 and n == 8:
-        return _rt.finish(_curved_area_ratio__order4_n8(kappa), kappa)
+        return _rt.evaluate(_curved_area_ratio__order4_n8, (kappa,), (_CURVED_AREA_RATIO_SERIES,))
     if order == 1:
-        return _rt.finish(_curved_area_ratio__order1(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_area_ratio__order1, (kappa,), (_CURVED_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 2:
-        return _rt.finish(_curved_area_ratio__order2(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_area_ratio__order2, (kappa,), (_CURVED_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 3:
-        return _rt.finish(_curved_area_ratio__order3(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_area_ratio__order3, (kappa,), (_CURVED_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 4:
-        return _rt.finish(_curved_area_ratio__order4(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_area_ratio__order4, (kappa,), (_CURVED_AREA_RATIO_SERIES,), extra=(n,)
+        )
     raise ValueError(
         f"curved_area_ratio: no closed form emitted for n = {n!r}, order = "
         f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
@@ -699,7 +822,7 @@ def induced_strain(kappa, *, n=5, order=1):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default 1
         order of the series in the curvature (number of correction terms).
@@ -715,8 +838,12 @@ def induced_strain(kappa, *, n=5, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -759,71 +886,73 @@ def induced_strain(kappa, *, n=5, order=1):
     Paper: eq. (21).
     Derived in: derive.physics.curvature.
     """
-    kappa = _rt.real(
-        "kappa",
-        kappa,
-        upper=2.4674011002723395,
-        upper_open=False,
-        allowed="(-inf, pi**2/4 = 2.4674011002723395)",
-    )
     n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
+    kappa = _KAPPA.convert(kappa)
     if order == 1 and n == 3:
-        return _rt.finish(_induced_strain__order1_n3(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1 and n == 4:
-        return _rt.finish(_induced_strain__order1_n4(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1 and n == 5:
-        return _rt.finish(_induced_strain__order1_n5(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1 and n == 6:
-        return _rt.finish(_induced_strain__order1_n6(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1 and n == 7:
-        return _rt.finish(_induced_strain__order1_n7(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1 and n == 8:
-        return _rt.finish(_induced_strain__order1_n8(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order1_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 3:
-        return _rt.finish(_induced_strain__order2_n3(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 4:
-        return _rt.finish(_induced_strain__order2_n4(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 5:
-        return _rt.finish(_induced_strain__order2_n5(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 6:
-        return _rt.finish(_induced_strain__order2_n6(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 7:
-        return _rt.finish(_induced_strain__order2_n7(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 2 and n == 8:
-        return _rt.finish(_induced_strain__order2_n8(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order2_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 3:
-        return _rt.finish(_induced_strain__order3_n3(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 4:
-        return _rt.finish(_induced_strain__order3_n4(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 5:
-        return _rt.finish(_induced_strain__order3_n5(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 6:
-        return _rt.finish(_induced_strain__order3_n6(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 7:
-        return _rt.finish(_induced_strain__order3_n7(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 3 and n == 8:
-        return _rt.finish(_induced_strain__order3_n8(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order3_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 3:
-        return _rt.finish(_induced_strain__order4_n3(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 4:
-        return _rt.finish(_induced_strain__order4_n4(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 5:
-        return _rt.finish(_induced_strain__order4_n5(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 6:
-        return _rt.finish(_induced_strain__order4_n6(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 7:
-        return _rt.finish(_induced_strain__order4_n7(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 4 and n == 8:
-        return _rt.finish(_induced_strain__order4_n8(kappa), kappa)
+        return _rt.evaluate(_induced_strain__order4_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
     if order == 1:
-        return _rt.finish(_induced_strain__order1(kappa, n), kappa)
+        return _rt.evaluate(
+            _induced_strain__order1, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
     if order == 2:
-        return _rt.finish(_induced_strain__order2(kappa, n), kappa)
+        return _rt.evaluate(
+            _induced_strain__order2, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
     if order == 3:
-        return _rt.finish(_induced_strain__order3(kappa, n), kappa)
+        return _rt.evaluate(
+            _induced_strain__order3, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
     if order == 4:
-        return _rt.finish(_induced_strain__order4(kappa, n), kappa)
+        return _rt.evaluate(
+            _induced_strain__order4, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
     raise ValueError(
         f"induced_strain: no closed form emitted for n = {n!r}, order = {order!r};"
         f" emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, "
@@ -1093,7 +1222,7 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default 1
         order of the series in the curvature (number of correction terms).
@@ -1109,8 +1238,12 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1151,71 +1284,181 @@ def curved_critical_shape_index(kappa, *, n=5, order=1):
     Paper: eq. (22).
     Derived in: derive.physics.curvature.
     """
-    kappa = _rt.real(
-        "kappa",
-        kappa,
-        upper=2.4674011002723395,
-        upper_open=False,
-        allowed="(-inf, pi**2/4 = 2.4674011002723395)",
-    )
     n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
+    kappa = _KAPPA.convert(kappa)
     if order == 1 and n == 3:
-        return _rt.finish(_curved_critical_shape_index__order1_n3(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n3,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1 and n == 4:
-        return _rt.finish(_curved_critical_shape_index__order1_n4(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n4,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1 and n == 5:
-        return _rt.finish(_curved_critical_shape_index__order1_n5(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n5,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1 and n == 6:
-        return _rt.finish(_curved_critical_shape_index__order1_n6(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n6,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1 and n == 7:
-        return _rt.finish(_curved_critical_shape_index__order1_n7(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n7,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1 and n == 8:
-        return _rt.finish(_curved_critical_shape_index__order1_n8(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1_n8,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 3:
-        return _rt.finish(_curved_critical_shape_index__order2_n3(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n3,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 4:
-        return _rt.finish(_curved_critical_shape_index__order2_n4(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n4,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 5:
-        return _rt.finish(_curved_critical_shape_index__order2_n5(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n5,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 6:
-        return _rt.finish(_curved_critical_shape_index__order2_n6(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n6,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 7:
-        return _rt.finish(_curved_critical_shape_index__order2_n7(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n7,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 2 and n == 8:
-        return _rt.finish(_curved_critical_shape_index__order2_n8(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2_n8,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 3:
-        return _rt.finish(_curved_critical_shape_index__order3_n3(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n3,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 4:
-        return _rt.finish(_curved_critical_shape_index__order3_n4(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n4,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 5:
-        return _rt.finish(_curved_critical_shape_index__order3_n5(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n5,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 6:
-        return _rt.finish(_curved_critical_shape_index__order3_n6(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n6,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 7:
-        return _rt.finish(_curved_critical_shape_index__order3_n7(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n7,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 3 and n == 8:
-        return _rt.finish(_curved_critical_shape_index__order3_n8(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3_n8,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 3:
-        return _rt.finish(_curved_critical_shape_index__order4_n3(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n3,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 4:
-        return _rt.finish(_curved_critical_shape_index__order4_n4(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n4,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 5:
-        return _rt.finish(_curved_critical_shape_index__order4_n5(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n5,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 6:
-        return _rt.finish(_curved_critical_shape_index__order4_n6(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n6,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 7:
-        return _rt.finish(_curved_critical_shape_index__order4_n7(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n7,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 4 and n == 8:
-        return _rt.finish(_curved_critical_shape_index__order4_n8(kappa), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4_n8,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+        )
     if order == 1:
-        return _rt.finish(_curved_critical_shape_index__order1(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order1,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 2:
-        return _rt.finish(_curved_critical_shape_index__order2(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order2,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 3:
-        return _rt.finish(_curved_critical_shape_index__order3(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order3,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 4:
-        return _rt.finish(_curved_critical_shape_index__order4(kappa, n), kappa)
+        return _rt.evaluate(
+            _curved_critical_shape_index__order4,
+            (kappa,),
+            (_CURVED_CRITICAL_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     raise ValueError(
         f"curved_critical_shape_index: no closed form emitted for n = {n!r}, order"
         f" = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, "
@@ -1499,10 +1742,10 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
         \tan{\left(\frac{\pi}{n} \right)}}{\cos{\left(\sqrt{\kappa} \right)}
         \tan^{2}{\left(\frac{\pi}{n} \right)} + 1} \right)}}{\kappa \sin{\left(\frac{2
         \pi}{n} \right)}} & \text{for}\: \kappa > 0 \\- \frac{4
-        \operatorname{atan}{\left(\frac{2 \tan{\left(\frac{\pi}{n} \right)}
-        \sinh^{2}{\left(\frac{\sqrt{- \kappa}}{2} \right)}}{\tan^{2}{\left(\frac{\pi}{n}
-        \right)} \cosh{\left(\sqrt{- \kappa} \right)} + 1} \right)}}{\kappa
-        \sin{\left(\frac{2 \pi}{n} \right)}} & \text{otherwise} \end{cases}
+        \operatorname{atan}{\left(\frac{\left(1 - e^{- \sqrt{- \kappa}}\right)^{2}
+        \tan{\left(\frac{\pi}{n} \right)}}{\tan^{2}{\left(\frac{\pi}{n} \right)} + 2 e^{-
+        \sqrt{- \kappa}} + e^{- 2 \sqrt{- \kappa}} \tan^{2}{\left(\frac{\pi}{n} \right)}}
+        \right)}}{\kappa \sin{\left(\frac{2 \pi}{n} \right)}} & \text{otherwise} \end{cases}
 
     Shown (order omitted); every variant's equation is listed in the notes.
 
@@ -1515,7 +1758,7 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default omitted
         order of the series in the curvature (number of correction terms).
@@ -1532,8 +1775,12 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1585,88 +1832,138 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     Paper: section V (the exact geometry the expansion approximates).
     Derived in: derive.physics.curvature.
     """
-    kappa = _rt.real(
-        "kappa",
-        kappa,
-        upper=2.4674011002723395,
-        upper_open=False,
-        allowed="(-inf, pi**2/4 = 2.4674011002723395)",
-    )
     n = _rt.integer("n", n, lower=3, upper=1000000)
     if order is not None:
         order = _rt.integer("order", order, lower=1)
+    kappa = _KAPPA.convert(kappa)
     if order is None and n == 3:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n3(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n3, (kappa,), (_KAPPA,))
     if order is None and n == 4:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n4(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n4, (kappa,), (_KAPPA,))
     if order is None and n == 5:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n5(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n5, (kappa,), (_KAPPA,))
     if order is None and n == 6:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n6(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n6, (kappa,), (_KAPPA,))
     if order is None and n == 7:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n7(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n7, (kappa,), (_KAPPA,))
     if order is None and n == 8:
-        return _rt.finish(_geodesic_area_ratio__orderdefault_n8(kappa), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault_n8, (kappa,), (_KAPPA,))
     if order is None:
-        return _rt.finish(_geodesic_area_ratio__orderdefault(kappa, n), kappa)
+        return _rt.evaluate(_geodesic_area_ratio__orderdefault, (kappa,), (_KAPPA,), extra=(n,))
     if order is None:
         order = 0.0
     if order == 1 and n == 3:
-        return _rt.finish(_geodesic_area_ratio__order1_n3(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n3, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1 and n == 4:
-        return _rt.finish(_geodesic_area_ratio__order1_n4(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n4, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1 and n == 5:
-        return _rt.finish(_geodesic_area_ratio__order1_n5(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n5, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1 and n == 6:
-        return _rt.finish(_geodesic_area_ratio__order1_n6(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n6, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1 and n == 7:
-        return _rt.finish(_geodesic_area_ratio__order1_n7(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n7, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1 and n == 8:
-        return _rt.finish(_geodesic_area_ratio__order1_n8(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1_n8, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 3:
-        return _rt.finish(_geodesic_area_ratio__order2_n3(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n3, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 4:
-        return _rt.finish(_geodesic_area_ratio__order2_n4(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n4, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 5:
-        return _rt.finish(_geodesic_area_ratio__order2_n5(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n5, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 6:
-        return _rt.finish(_geodesic_area_ratio__order2_n6(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n6, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 7:
-        return _rt.finish(_geodesic_area_ratio__order2_n7(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n7, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 2 and n == 8:
-        return _rt.finish(_geodesic_area_ratio__order2_n8(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2_n8, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 3:
-        return _rt.finish(_geodesic_area_ratio__order3_n3(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n3, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 4:
-        return _rt.finish(_geodesic_area_ratio__order3_n4(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n4, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 5:
-        return _rt.finish(_geodesic_area_ratio__order3_n5(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n5, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 6:
-        return _rt.finish(_geodesic_area_ratio__order3_n6(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n6, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 7:
-        return _rt.finish(_geodesic_area_ratio__order3_n7(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n7, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 3 and n == 8:
-        return _rt.finish(_geodesic_area_ratio__order3_n8(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3_n8, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 3:
-        return _rt.finish(_geodesic_area_ratio__order4_n3(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n3, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 4:
-        return _rt.finish(_geodesic_area_ratio__order4_n4(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n4, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 5:
-        return _rt.finish(_geodesic_area_ratio__order4_n5(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n5, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 6:
-        return _rt.finish(_geodesic_area_ratio__order4_n6(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n6, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 7:
-        return _rt.finish(_geodesic_area_ratio__order4_n7(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n7, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 4 and n == 8:
-        return _rt.finish(_geodesic_area_ratio__order4_n8(kappa), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4_n8, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,)
+        )
     if order == 1:
-        return _rt.finish(_geodesic_area_ratio__order1(kappa, n), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order1, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 2:
-        return _rt.finish(_geodesic_area_ratio__order2(kappa, n), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order2, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 3:
-        return _rt.finish(_geodesic_area_ratio__order3(kappa, n), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order3, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,), extra=(n,)
+        )
     if order == 4:
-        return _rt.finish(_geodesic_area_ratio__order4(kappa, n), kappa)
+        return _rt.evaluate(
+            _geodesic_area_ratio__order4, (kappa,), (_GEODESIC_AREA_RATIO_SERIES,), extra=(n,)
+        )
     raise ValueError(
         f"geodesic_area_ratio: no closed form emitted for n = {n!r}, order = "
         f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
@@ -1681,33 +1978,33 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
 
 
 def _geodesic_area_ratio__orderdefault(kappa, n):
-    # geodesic_area_ratio, fixed: order = default; 36 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default; 40 operations, 7 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_body(kappa, n)
 
 
 def _geodesic_area_ratio__orderdefault_body(kappa, n):
-    x0 = np.sqrt(kappa)
-    x1 = 1 / (n)
-    x2 = np.tan(3.1415926535897931 * x1)
-    x3 = x2**2
-    x4 = 2 * x2
-    x5 = 4 / (kappa * np.sin(6.2831853071795862 * x1))
-    x6 = np.sqrt(-kappa)
+    x0 = 1 / (n)
+    x1 = np.tan(3.1415926535897931 * x0)
+    x2 = np.sqrt(kappa)
+    x3 = x1**2
+    x4 = 4 / (kappa * np.sin(6.2831853071795862 * x0))
+    x5 = np.sqrt(-kappa)
+    x6 = -x5
     return np.where(
         np.equal(kappa, 0),
         1,
         np.where(
             np.greater(kappa, 0),
-            x5 * np.arctan(x4 * np.sin((1 / 2) * x0) ** 2 / (x3 * np.cos(x0) + 1)),
-            -x5 * np.arctan(x4 * np.sinh((1 / 2) * x6) ** 2 / (x3 * np.cosh(x6) + 1)),
+            x4 * np.arctan(2 * x1 * np.sin((1 / 2) * x2) ** 2 / (x3 * np.cos(x2) + 1)),
+            -x4 * np.arctan(x1 * np.expm1(x6) ** 2 / (x3 + x3 * np.exp(-2 * x5) + 2 * np.exp(x6))),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n3(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 3; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 3; 32 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n3_body(kappa)
 
 
@@ -1715,6 +2012,7 @@ def _geodesic_area_ratio__orderdefault_n3_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 4.6188021535170058 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
     return np.where(
         np.equal(kappa, 0),
         1,
@@ -1722,14 +2020,16 @@ def _geodesic_area_ratio__orderdefault_n3_body(kappa):
             np.greater(kappa, 0),
             x1 * np.arctan(3.4641016151377544 * np.sin((1 / 2) * x0) ** 2 / (3 * np.cos(x0) + 1)),
             -x1
-            * np.arctan(3.4641016151377544 * np.sinh((1 / 2) * x2) ** 2 / (3 * np.cosh(x2) + 1)),
+            * np.arctan(
+                1.7320508075688772 * np.expm1(x3) ** 2 / (2 * np.exp(x3) + 3 + 3 * np.exp(-2 * x2))
+            ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n4(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 4; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 4; 30 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n4_body(kappa)
 
 
@@ -1737,20 +2037,21 @@ def _geodesic_area_ratio__orderdefault_n4_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 4 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
     return np.where(
         np.equal(kappa, 0),
         1,
         np.where(
             np.greater(kappa, 0),
             x1 * np.arctan(2 * np.sin((1 / 2) * x0) ** 2 / (np.cos(x0) + 1)),
-            -x1 * np.arctan(2 * np.sinh((1 / 2) * x2) ** 2 / (np.cosh(x2) + 1)),
+            -x1 * np.arctan(np.expm1(x3) ** 2 / (2 * np.exp(x3) + 1 + np.exp(-2 * x2))),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n5(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 5; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 5; 32 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n5_body(kappa)
 
 
@@ -1758,6 +2059,8 @@ def _geodesic_area_ratio__orderdefault_n5_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 4.2058488969530687 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
+    # hi + lo = 0.52786404500042060718 (the rounding of hi added back)
     return np.where(
         np.equal(kappa, 0),
         1,
@@ -1771,17 +2074,20 @@ def _geodesic_area_ratio__orderdefault_n5_body(kappa):
             ),
             -x1
             * np.arctan(
-                1.4530850560107218
-                * np.sinh((1 / 2) * x2) ** 2
-                / (0.52786404500042061 * np.cosh(x2) + 1)
+                0.7265425280053609
+                * np.expm1(x3) ** 2
+                / (
+                    (2 * np.exp(x3) + 0.52786404500042061 * np.exp(-2 * x2) + 0.52786404500042061)
+                    - 4.7599967777310729e-18
+                )
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n6(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 6; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 6; 34 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n6_body(kappa)
 
 
@@ -1789,6 +2095,7 @@ def _geodesic_area_ratio__orderdefault_n6_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 4.6188021535170058 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
     return np.where(
         np.equal(kappa, 0),
         1,
@@ -1800,15 +2107,17 @@ def _geodesic_area_ratio__orderdefault_n6_body(kappa):
             ),
             -x1
             * np.arctan(
-                1.1547005383792515 * np.sinh((1 / 2) * x2) ** 2 / ((1 / 3) * np.cosh(x2) + 1)
+                0.57735026918962573
+                * np.expm1(x3) ** 2
+                / (2 * np.exp(x3) + 1 / 3 + (1 / 3) * np.exp(-2 * x2))
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n7(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 7; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 7; 32 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n7_body(kappa)
 
 
@@ -1816,6 +2125,8 @@ def _geodesic_area_ratio__orderdefault_n7_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 5.1161920307597306 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
+    # hi + lo = 0.23191411347961652149 (the rounding of hi added back)
     return np.where(
         np.equal(kappa, 0),
         1,
@@ -1829,17 +2140,20 @@ def _geodesic_area_ratio__orderdefault_n7_body(kappa):
             ),
             -x1
             * np.arctan(
-                0.96314923761505733
-                * np.sinh((1 / 2) * x2) ** 2
-                / (0.23191411347961652 * np.cosh(x2) + 1)
+                0.48157461880752866
+                * np.expm1(x3) ** 2
+                / (
+                    (2 * np.exp(x3) + 0.23191411347961652 * np.exp(-2 * x2) + 0.23191411347961652)
+                    + 3.2568332046548063e-18
+                )
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n8(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 8; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # geodesic_area_ratio, fixed: order = default, n = 8; 32 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n8_body(kappa)
 
 
@@ -1847,6 +2161,8 @@ def _geodesic_area_ratio__orderdefault_n8_body(kappa):
     x0 = np.sqrt(kappa)
     x1 = 5.6568542494923806 / kappa
     x2 = np.sqrt(-kappa)
+    x3 = -x2
+    # hi + lo = 0.17157287525380990240 (the rounding of hi added back)
     return np.where(
         np.equal(kappa, 0),
         1,
@@ -1860,9 +2176,12 @@ def _geodesic_area_ratio__orderdefault_n8_body(kappa):
             ),
             -x1
             * np.arctan(
-                0.82842712474619007
-                * np.sinh((1 / 2) * x2) ** 2
-                / (0.1715728752538099 * np.cosh(x2) + 1)
+                0.41421356237309503
+                * np.expm1(x3) ** 2
+                / (
+                    (2 * np.exp(x3) + 0.1715728752538099 * np.exp(-2 * x2) + 0.1715728752538099)
+                    - 9.4316304034413383e-19
+                )
             ),
         ),
     )
@@ -2138,11 +2457,11 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     curvature_area : float or array_like
         Gaussian curvature times the cell area; a regular geodesic polygon of that area
         exists for -(n-2) pi < K_G A < 2 pi.
-        Domain: (-pi = -3.1415926535897931, 2*pi = 6.2831853071795862).
+        Domain: (pi*(2 - n), 2*pi = 6.2831853071795862).
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default omitted
         order of the series in the curvature (number of correction terms).
@@ -2159,8 +2478,12 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -2212,90 +2535,169 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     Paper: section V (the geodesic polygon's own isoperimetric quotient).
     Derived in: derive.physics.curvature.
     """
-    curvature_area = _rt.real(
-        "curvature_area",
-        curvature_area,
-        lower=-3.1415926535897931,
-        lower_open=False,
-        upper=6.2831853071795862,
-        upper_open=False,
-        allowed="(-pi = -3.1415926535897931, 2*pi = 6.2831853071795862)",
-    )
     n = _rt.integer("n", n, lower=3, upper=1000000)
     if order is not None:
         order = _rt.integer("order", order, lower=1)
+    curvature_area = _CURVATURE_AREA.convert(curvature_area)
+    _curvature_area_lower = np.pi * (2 - n)
+    _curvature_area = _CURVATURE_AREA.at(
+        lower=_curvature_area_lower,
+        allowed=f"(pi*(2 - n) = {_curvature_area_lower!r}, 2*pi = 6.2831853071795862)",
+    )
     if order is None and n == 3:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n3(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n3, (curvature_area,), (_curvature_area,)
+        )
     if order is None and n == 4:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n4(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n4, (curvature_area,), (_curvature_area,)
+        )
     if order is None and n == 5:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n5(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n5, (curvature_area,), (_curvature_area,)
+        )
     if order is None and n == 6:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n6(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n6, (curvature_area,), (_curvature_area,)
+        )
     if order is None and n == 7:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n7(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n7, (curvature_area,), (_curvature_area,)
+        )
     if order is None and n == 8:
-        return _rt.finish(_geodesic_shape_index__orderdefault_n8(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault_n8, (curvature_area,), (_curvature_area,)
+        )
     if order is None:
-        return _rt.finish(_geodesic_shape_index__orderdefault(curvature_area, n), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__orderdefault, (curvature_area,), (_curvature_area,), extra=(n,)
+        )
     if order is None:
         order = 0.0
     if order == 1 and n == 3:
-        return _rt.finish(_geodesic_shape_index__order1_n3(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n3, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1 and n == 4:
-        return _rt.finish(_geodesic_shape_index__order1_n4(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n4, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1 and n == 5:
-        return _rt.finish(_geodesic_shape_index__order1_n5(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n5, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1 and n == 6:
-        return _rt.finish(_geodesic_shape_index__order1_n6(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n6, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1 and n == 7:
-        return _rt.finish(_geodesic_shape_index__order1_n7(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n7, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1 and n == 8:
-        return _rt.finish(_geodesic_shape_index__order1_n8(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1_n8, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 3:
-        return _rt.finish(_geodesic_shape_index__order2_n3(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n3, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 4:
-        return _rt.finish(_geodesic_shape_index__order2_n4(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n4, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 5:
-        return _rt.finish(_geodesic_shape_index__order2_n5(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n5, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 6:
-        return _rt.finish(_geodesic_shape_index__order2_n6(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n6, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 7:
-        return _rt.finish(_geodesic_shape_index__order2_n7(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n7, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 2 and n == 8:
-        return _rt.finish(_geodesic_shape_index__order2_n8(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2_n8, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 3:
-        return _rt.finish(_geodesic_shape_index__order3_n3(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n3, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 4:
-        return _rt.finish(_geodesic_shape_index__order3_n4(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n4, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 5:
-        return _rt.finish(_geodesic_shape_index__order3_n5(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n5, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 6:
-        return _rt.finish(_geodesic_shape_index__order3_n6(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n6, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 7:
-        return _rt.finish(_geodesic_shape_index__order3_n7(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n7, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 3 and n == 8:
-        return _rt.finish(_geodesic_shape_index__order3_n8(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3_n8, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 3:
-        return _rt.finish(_geodesic_shape_index__order4_n3(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n3, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 4:
-        return _rt.finish(_geodesic_shape_index__order4_n4(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n4, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 5:
-        return _rt.finish(_geodesic_shape_index__order4_n5(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n5, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 6:
-        return _rt.finish(_geodesic_shape_index__order4_n6(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n6, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 7:
-        return _rt.finish(_geodesic_shape_index__order4_n7(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n7, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 4 and n == 8:
-        return _rt.finish(_geodesic_shape_index__order4_n8(curvature_area), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4_n8, (curvature_area,), (_GEODESIC_SHAPE_INDEX_SERIES,)
+        )
     if order == 1:
-        return _rt.finish(_geodesic_shape_index__order1(curvature_area, n), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order1,
+            (curvature_area,),
+            (_GEODESIC_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 2:
-        return _rt.finish(_geodesic_shape_index__order2(curvature_area, n), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order2,
+            (curvature_area,),
+            (_GEODESIC_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 3:
-        return _rt.finish(_geodesic_shape_index__order3(curvature_area, n), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order3,
+            (curvature_area,),
+            (_GEODESIC_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     if order == 4:
-        return _rt.finish(_geodesic_shape_index__order4(curvature_area, n), curvature_area)
+        return _rt.evaluate(
+            _geodesic_shape_index__order4,
+            (curvature_area,),
+            (_GEODESIC_SHAPE_INDEX_SERIES,),
+            extra=(n,),
+        )
     raise ValueError(
         f"geodesic_shape_index: no closed form emitted for n = {n!r}, order = "
         f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
@@ -2311,7 +2713,7 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
 
 def _geodesic_shape_index__orderdefault(curvature_area, n):
     # geodesic_shape_index, fixed: order = default; 46 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_body(curvature_area, n)
 
 
@@ -2337,7 +2739,7 @@ def _geodesic_shape_index__orderdefault_body(curvature_area, n):
 
 def _geodesic_shape_index__orderdefault_n3(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 3; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n3_body(curvature_area)
 
 
@@ -2358,7 +2760,7 @@ def _geodesic_shape_index__orderdefault_n3_body(curvature_area):
 
 def _geodesic_shape_index__orderdefault_n4(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 4; 28 operations, 4 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n4_body(curvature_area)
 
 
@@ -2380,7 +2782,7 @@ def _geodesic_shape_index__orderdefault_n4_body(curvature_area):
 
 def _geodesic_shape_index__orderdefault_n5(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 5; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n5_body(curvature_area)
 
 
@@ -2401,7 +2803,7 @@ def _geodesic_shape_index__orderdefault_n5_body(curvature_area):
 
 def _geodesic_shape_index__orderdefault_n6(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 6; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n6_body(curvature_area)
 
 
@@ -2422,7 +2824,7 @@ def _geodesic_shape_index__orderdefault_n6_body(curvature_area):
 
 def _geodesic_shape_index__orderdefault_n7(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 7; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n7_body(curvature_area)
 
 
@@ -2443,7 +2845,7 @@ def _geodesic_shape_index__orderdefault_n7_body(curvature_area):
 
 def _geodesic_shape_index__orderdefault_n8(curvature_area):
     # geodesic_shape_index, fixed: order = default, n = 8; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n8_body(curvature_area)
 
 
@@ -2868,8 +3270,12 @@ def metric_determinant(x, y, curvature, *, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -2888,18 +3294,75 @@ def metric_determinant(x, y, curvature, *, order=1):
     Paper: appendix A, det(g) = 1 - R|x|^2/3 (see ERRATA.md); section V.
     Derived in: derive.physics.curvature.
     """
-    x = _rt.real("x", x, allowed="(-inf, inf)")
-    y = _rt.real("y", y, allowed="(-inf, inf)")
-    curvature = _rt.real("curvature", curvature, allowed="(-inf, inf)")
     order = _rt.integer("order", order, lower=1)
+    x = _X.convert(x)
+    y = _Y.convert(y)
+    curvature = _CURVATURE.convert(curvature)
+    _X.check(x)
+    _Y.check(y)
+    _CURVATURE.check(curvature)
+    _rt.within_series(
+        curvature * (x**2 + y**2),
+        1.0,
+        "curvature*(x**2 + y**2)",
+        "K_G |x|^2 at most 1: the point within a radius of curvature",
+    )
     if order == 1:
-        return _rt.finish(_metric_determinant__order1(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _metric_determinant__order1,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 2:
-        return _rt.finish(_metric_determinant__order2(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _metric_determinant__order2,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 3:
-        return _rt.finish(_metric_determinant__order3(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _metric_determinant__order3,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     if order == 4:
-        return _rt.finish(_metric_determinant__order4(x, y, curvature), x, y, curvature)
+        return _rt.evaluate(
+            _metric_determinant__order4,
+            (
+                x,
+                y,
+                curvature,
+            ),
+            (
+                _X,
+                _Y,
+                _CURVATURE,
+            ),
+        )
     raise ValueError(
         f"metric_determinant: no closed form emitted for order = {order!r}; "
         f"emitted: order=1; order=2; order=3; order=4"
@@ -2960,7 +3423,7 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     n : int, default 5
         number of sides of the regular polygon.
         Domain: integers from 3 to 1000000.
-        Emitted for n in [3, 4, 5, 6, 7, 8].
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
         A scalar integer (not an array).
     order : int, default 1
         order of the series in the curvature (number of correction terms).
@@ -2976,8 +3439,12 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -3020,65 +3487,72 @@ def sphere_critical_shape_index(cells, *, n=5, order=1):
     Paper: eq. (24), eq:pentagonshift (see ERRATA.md).
     Derived in: derive.physics.curvature.
     """
-    cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
+    cells = _CELLS.convert(cells)
+    _CELLS.check(cells)
+    _rt.within_series(
+        25.132741228718345 / (cells * n * np.sin(6.2831853071795862 / n)),
+        1.0,
+        "kappa = 4*pi*R_cell**2/cells",
+        "K_G R^2 at most 1: the cell no larger than the radius of curvature",
+    )
     if order == 1 and n == 3:
-        return _rt.finish(_sphere_critical_shape_index__order1_n3(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n3, (cells,), (_CELLS,))
     if order == 1 and n == 4:
-        return _rt.finish(_sphere_critical_shape_index__order1_n4(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n4, (cells,), (_CELLS,))
     if order == 1 and n == 5:
-        return _rt.finish(_sphere_critical_shape_index__order1_n5(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n5, (cells,), (_CELLS,))
     if order == 1 and n == 6:
-        return _rt.finish(_sphere_critical_shape_index__order1_n6(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n6, (cells,), (_CELLS,))
     if order == 1 and n == 7:
-        return _rt.finish(_sphere_critical_shape_index__order1_n7(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n7, (cells,), (_CELLS,))
     if order == 1 and n == 8:
-        return _rt.finish(_sphere_critical_shape_index__order1_n8(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1_n8, (cells,), (_CELLS,))
     if order == 2 and n == 3:
-        return _rt.finish(_sphere_critical_shape_index__order2_n3(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n3, (cells,), (_CELLS,))
     if order == 2 and n == 4:
-        return _rt.finish(_sphere_critical_shape_index__order2_n4(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n4, (cells,), (_CELLS,))
     if order == 2 and n == 5:
-        return _rt.finish(_sphere_critical_shape_index__order2_n5(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n5, (cells,), (_CELLS,))
     if order == 2 and n == 6:
-        return _rt.finish(_sphere_critical_shape_index__order2_n6(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n6, (cells,), (_CELLS,))
     if order == 2 and n == 7:
-        return _rt.finish(_sphere_critical_shape_index__order2_n7(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n7, (cells,), (_CELLS,))
     if order == 2 and n == 8:
-        return _rt.finish(_sphere_critical_shape_index__order2_n8(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2_n8, (cells,), (_CELLS,))
     if order == 3 and n == 3:
-        return _rt.finish(_sphere_critical_shape_index__order3_n3(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n3, (cells,), (_CELLS,))
     if order == 3 and n == 4:
-        return _rt.finish(_sphere_critical_shape_index__order3_n4(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n4, (cells,), (_CELLS,))
     if order == 3 and n == 5:
-        return _rt.finish(_sphere_critical_shape_index__order3_n5(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n5, (cells,), (_CELLS,))
     if order == 3 and n == 6:
-        return _rt.finish(_sphere_critical_shape_index__order3_n6(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n6, (cells,), (_CELLS,))
     if order == 3 and n == 7:
-        return _rt.finish(_sphere_critical_shape_index__order3_n7(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n7, (cells,), (_CELLS,))
     if order == 3 and n == 8:
-        return _rt.finish(_sphere_critical_shape_index__order3_n8(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3_n8, (cells,), (_CELLS,))
     if order == 4 and n == 3:
-        return _rt.finish(_sphere_critical_shape_index__order4_n3(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n3, (cells,), (_CELLS,))
     if order == 4 and n == 4:
-        return _rt.finish(_sphere_critical_shape_index__order4_n4(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n4, (cells,), (_CELLS,))
     if order == 4 and n == 5:
-        return _rt.finish(_sphere_critical_shape_index__order4_n5(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n5, (cells,), (_CELLS,))
     if order == 4 and n == 6:
-        return _rt.finish(_sphere_critical_shape_index__order4_n6(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n6, (cells,), (_CELLS,))
     if order == 4 and n == 7:
-        return _rt.finish(_sphere_critical_shape_index__order4_n7(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n7, (cells,), (_CELLS,))
     if order == 4 and n == 8:
-        return _rt.finish(_sphere_critical_shape_index__order4_n8(cells), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4_n8, (cells,), (_CELLS,))
     if order == 1:
-        return _rt.finish(_sphere_critical_shape_index__order1(cells, n), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order1, (cells,), (_CELLS,), extra=(n,))
     if order == 2:
-        return _rt.finish(_sphere_critical_shape_index__order2(cells, n), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order2, (cells,), (_CELLS,), extra=(n,))
     if order == 3:
-        return _rt.finish(_sphere_critical_shape_index__order3(cells, n), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order3, (cells,), (_CELLS,), extra=(n,))
     if order == 4:
-        return _rt.finish(_sphere_critical_shape_index__order4(cells, n), cells)
+        return _rt.evaluate(_sphere_critical_shape_index__order4, (cells,), (_CELLS,), extra=(n,))
     raise ValueError(
         f"sphere_critical_shape_index: no closed form emitted for n = {n!r}, order"
         f" = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, "
@@ -3411,8 +3885,12 @@ def sphere_geodesic_shape_index(cells, *, n=5):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -3434,21 +3912,21 @@ def sphere_geodesic_shape_index(cells, *, n=5):
     Paper: section V, comparison with simulation (exact geodesic counterpart).
     Derived in: derive.physics.curvature.
     """
-    cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    cells = _CELLS.convert(cells)
     if n == 3:
-        return _rt.finish(_sphere_geodesic_shape_index__n3(cells), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n3, (cells,), (_CELLS,))
     if n == 4:
-        return _rt.finish(_sphere_geodesic_shape_index__n4(cells), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n4, (cells,), (_CELLS,))
     if n == 5:
-        return _rt.finish(_sphere_geodesic_shape_index__n5(cells), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n5, (cells,), (_CELLS,))
     if n == 6:
-        return _rt.finish(_sphere_geodesic_shape_index__n6(cells), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n6, (cells,), (_CELLS,))
     if n == 7:
-        return _rt.finish(_sphere_geodesic_shape_index__n7(cells), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n7, (cells,), (_CELLS,))
     if n == 8:
-        return _rt.finish(_sphere_geodesic_shape_index__n8(cells), cells)
-    return _rt.finish(_sphere_geodesic_shape_index__general(cells, n), cells)
+        return _rt.evaluate(_sphere_geodesic_shape_index__n8, (cells,), (_CELLS,))
+    return _rt.evaluate(_sphere_geodesic_shape_index__general, (cells,), (_CELLS,), extra=(n,))
 
 
 def _sphere_geodesic_shape_index__general(cells, n):

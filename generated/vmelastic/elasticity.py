@@ -28,6 +28,16 @@ __all__ = [
     "minimising_tilt",
 ]
 
+# the real arguments' intervals, as the functions below check them
+_ELL = _rt.Domain("ell", lower=0.0, lower_open=True, allowed="(0, inf)")
+_EPS = _rt.Domain("eps", lower=-1.0, lower_open=True, allowed="(-1, inf)")
+_PHI = _rt.Domain("phi", allowed="(-inf, inf)")
+_R = _rt.Domain("r", lower=0.0, lower_open=False, allowed="[0, inf)")
+_S0 = _rt.Domain("s0", lower=0.0, lower_open=True, allowed="(0, inf)")
+_STRAIN = _rt.Domain(
+    "strain", lower=0.0, lower_open=True, upper=1.0, upper_open=True, allowed="(0, 1)"
+)
+
 
 def _positive_cubic_root__general(s0, r, n):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
@@ -156,8 +166,12 @@ def critical_strain(s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -183,31 +197,122 @@ def critical_strain(s0, r, *, n=6):
     Paper: eq. (11), eq:criticalstrain (for the hexagon; general n here).
     Derived in: derive.physics.transition.
     """
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 10:
-        return _rt.finish(_critical_strain__n10(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n10,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_critical_strain__n12(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n12,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_critical_strain__n3(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n3,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_critical_strain__n4(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n4,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_critical_strain__n5(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n5,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_critical_strain__n6(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n6,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_critical_strain__n7(s0, r), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n7,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_critical_strain__n8(s0, r), s0, r)
-    return _rt.finish(_critical_strain__general(s0, r, n), s0, r)
+        return _rt.evaluate(
+            _critical_strain__n8,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _critical_strain__general,
+        (
+            s0,
+            r,
+        ),
+        (
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _critical_strain__general(s0, r, n):
     # critical_strain, fixed: none (general form); 28 operations, 10 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__general_body(s0, r, n)
 
 
@@ -232,7 +337,7 @@ def _critical_strain__general_body(s0, r, n):
 
 def _critical_strain__n3(s0, r):
     # critical_strain, fixed: n = 3; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n3_body(s0, r)
 
 
@@ -250,7 +355,7 @@ def _critical_strain__n3_body(s0, r):
 
 def _critical_strain__n4(s0, r):
     # critical_strain, fixed: n = 4; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n4_body(s0, r)
 
 
@@ -267,7 +372,7 @@ def _critical_strain__n4_body(s0, r):
 
 def _critical_strain__n5(s0, r):
     # critical_strain, fixed: n = 5; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n5_body(s0, r)
 
 
@@ -285,7 +390,7 @@ def _critical_strain__n5_body(s0, r):
 
 def _critical_strain__n6(s0, r):
     # critical_strain, fixed: n = 6; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n6_body(s0, r)
 
 
@@ -303,7 +408,7 @@ def _critical_strain__n6_body(s0, r):
 
 def _critical_strain__n7(s0, r):
     # critical_strain, fixed: n = 7; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n7_body(s0, r)
 
 
@@ -321,7 +426,7 @@ def _critical_strain__n7_body(s0, r):
 
 def _critical_strain__n8(s0, r):
     # critical_strain, fixed: n = 8; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n8_body(s0, r)
 
 
@@ -339,7 +444,7 @@ def _critical_strain__n8_body(s0, r):
 
 def _critical_strain__n10(s0, r):
     # critical_strain, fixed: n = 10; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n10_body(s0, r)
 
 
@@ -357,7 +462,7 @@ def _critical_strain__n10_body(s0, r):
 
 def _critical_strain__n12(s0, r):
     # critical_strain, fixed: n = 12; 15 operations, 2 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _critical_strain__n12_body(s0, r)
 
 
@@ -409,8 +514,12 @@ def minimised_energy(eps, s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -433,32 +542,141 @@ def minimised_energy(eps, s0, r, *, n=6):
     Paper: eq. (5).
     Derived in: derive.physics.minimisation.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 10:
-        return _rt.finish(_minimised_energy__n10(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n10,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_minimised_energy__n12(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n12,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_minimised_energy__n3(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n3,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_minimised_energy__n4(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n4,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_minimised_energy__n5(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n5,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_minimised_energy__n6(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n6,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_minimised_energy__n7(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n7,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_minimised_energy__n8(eps, s0, r), eps, s0, r)
-    return _rt.finish(_minimised_energy__general(eps, s0, r, n), eps, s0, r)
+        return _rt.evaluate(
+            _minimised_energy__n8,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _minimised_energy__general,
+        (
+            eps,
+            s0,
+            r,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _minimised_energy__general(eps, s0, r, n):
     # minimised_energy, fixed: none (general form); 45 operations, 16 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__general_body(eps, s0, r, n)
 
 
@@ -489,7 +707,7 @@ def _minimised_energy__general_body(eps, s0, r, n):
 
 def _minimised_energy__n3(eps, s0, r):
     # minimised_energy, fixed: n = 3; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n3_body(eps, s0, r)
 
 
@@ -515,7 +733,7 @@ def _minimised_energy__n3_body(eps, s0, r):
 
 def _minimised_energy__n4(eps, s0, r):
     # minimised_energy, fixed: n = 4; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n4_body(eps, s0, r)
 
 
@@ -538,7 +756,7 @@ def _minimised_energy__n4_body(eps, s0, r):
 
 def _minimised_energy__n5(eps, s0, r):
     # minimised_energy, fixed: n = 5; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n5_body(eps, s0, r)
 
 
@@ -564,7 +782,7 @@ def _minimised_energy__n5_body(eps, s0, r):
 
 def _minimised_energy__n6(eps, s0, r):
     # minimised_energy, fixed: n = 6; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n6_body(eps, s0, r)
 
 
@@ -588,7 +806,7 @@ def _minimised_energy__n6_body(eps, s0, r):
 
 def _minimised_energy__n7(eps, s0, r):
     # minimised_energy, fixed: n = 7; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n7_body(eps, s0, r)
 
 
@@ -614,7 +832,7 @@ def _minimised_energy__n7_body(eps, s0, r):
 
 def _minimised_energy__n8(eps, s0, r):
     # minimised_energy, fixed: n = 8; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n8_body(eps, s0, r)
 
 
@@ -640,7 +858,7 @@ def _minimised_energy__n8_body(eps, s0, r):
 
 def _minimised_energy__n10(eps, s0, r):
     # minimised_energy, fixed: n = 10; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n10_body(eps, s0, r)
 
 
@@ -666,7 +884,7 @@ def _minimised_energy__n10_body(eps, s0, r):
 
 def _minimised_energy__n12(eps, s0, r):
     # minimised_energy, fixed: n = 12; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimised_energy__n12_body(eps, s0, r)
 
 
@@ -725,8 +943,12 @@ def bulk_modulus(eps, s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -749,32 +971,141 @@ def bulk_modulus(eps, s0, r, *, n=6):
     Paper: eq. (8), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md).
     Derived in: derive.physics.bulk.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 10:
-        return _rt.finish(_bulk_modulus__n10(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n10,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_bulk_modulus__n12(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n12,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_bulk_modulus__n3(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n3,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_bulk_modulus__n4(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n4,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_bulk_modulus__n5(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n5,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_bulk_modulus__n6(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_bulk_modulus__n7(eps, s0, r), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n7,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_bulk_modulus__n8(eps, s0, r), eps, s0, r)
-    return _rt.finish(_bulk_modulus__general(eps, s0, r, n), eps, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus__n8,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _bulk_modulus__general,
+        (
+            eps,
+            s0,
+            r,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _bulk_modulus__general(eps, s0, r, n):
     # bulk_modulus, fixed: none (general form); 40 operations, 13 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__general_body(eps, s0, r, n)
 
 
@@ -806,7 +1137,7 @@ def _bulk_modulus__general_body(eps, s0, r, n):
 
 def _bulk_modulus__n3(eps, s0, r):
     # bulk_modulus, fixed: n = 3; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n3_body(eps, s0, r)
 
 
@@ -837,7 +1168,7 @@ def _bulk_modulus__n3_body(eps, s0, r):
 
 def _bulk_modulus__n4(eps, s0, r):
     # bulk_modulus, fixed: n = 4; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n4_body(eps, s0, r)
 
 
@@ -861,7 +1192,7 @@ def _bulk_modulus__n4_body(eps, s0, r):
 
 def _bulk_modulus__n5(eps, s0, r):
     # bulk_modulus, fixed: n = 5; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n5_body(eps, s0, r)
 
 
@@ -892,7 +1223,7 @@ def _bulk_modulus__n5_body(eps, s0, r):
 
 def _bulk_modulus__n6(eps, s0, r):
     # bulk_modulus, fixed: n = 6; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n6_body(eps, s0, r)
 
 
@@ -923,7 +1254,7 @@ def _bulk_modulus__n6_body(eps, s0, r):
 
 def _bulk_modulus__n7(eps, s0, r):
     # bulk_modulus, fixed: n = 7; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n7_body(eps, s0, r)
 
 
@@ -954,7 +1285,7 @@ def _bulk_modulus__n7_body(eps, s0, r):
 
 def _bulk_modulus__n8(eps, s0, r):
     # bulk_modulus, fixed: n = 8; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n8_body(eps, s0, r)
 
 
@@ -985,7 +1316,7 @@ def _bulk_modulus__n8_body(eps, s0, r):
 
 def _bulk_modulus__n10(eps, s0, r):
     # bulk_modulus, fixed: n = 10; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n10_body(eps, s0, r)
 
 
@@ -1016,7 +1347,7 @@ def _bulk_modulus__n10_body(eps, s0, r):
 
 def _bulk_modulus__n12(eps, s0, r):
     # bulk_modulus, fixed: n = 12; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus__n12_body(eps, s0, r)
 
 
@@ -1080,8 +1411,12 @@ def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1103,34 +1438,141 @@ def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
     Paper: section III, Fig. 2 C.
     Derived in: derive.physics.bulk.
     """
-    strain = _rt.real(
-        "strain", strain, lower=0.0, lower_open=True, upper=1.0, upper_open=True, allowed="(0, 1)"
-    )
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    strain = _STRAIN.convert(strain)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 10:
-        return _rt.finish(_bulk_modulus_asymmetry__n10(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n10,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_bulk_modulus_asymmetry__n12(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n12,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_bulk_modulus_asymmetry__n3(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n3,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_bulk_modulus_asymmetry__n4(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n4,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_bulk_modulus_asymmetry__n5(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n5,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_bulk_modulus_asymmetry__n6(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n6,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_bulk_modulus_asymmetry__n7(strain, s0, r), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n7,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_bulk_modulus_asymmetry__n8(strain, s0, r), strain, s0, r)
-    return _rt.finish(_bulk_modulus_asymmetry__general(strain, s0, r, n), strain, s0, r)
+        return _rt.evaluate(
+            _bulk_modulus_asymmetry__n8,
+            (
+                strain,
+                s0,
+                r,
+            ),
+            (
+                _STRAIN,
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _bulk_modulus_asymmetry__general,
+        (
+            strain,
+            s0,
+            r,
+        ),
+        (
+            _STRAIN,
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _bulk_modulus_asymmetry__general(strain, s0, r, n):
     # bulk_modulus_asymmetry, fixed: none (general form); 42 operations, 14 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__general_body(strain, s0, r, n)
 
 
@@ -1158,7 +1600,7 @@ def _bulk_modulus_asymmetry__general_body(strain, s0, r, n):
 
 def _bulk_modulus_asymmetry__n3(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 3; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n3_body(strain, s0, r)
 
 
@@ -1179,7 +1621,7 @@ def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n4(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 4; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n4_body(strain, s0, r)
 
 
@@ -1199,7 +1641,7 @@ def _bulk_modulus_asymmetry__n4_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n5(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 5; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n5_body(strain, s0, r)
 
 
@@ -1220,7 +1662,7 @@ def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n6(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 6; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n6_body(strain, s0, r)
 
 
@@ -1241,7 +1683,7 @@ def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n7(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 7; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n7_body(strain, s0, r)
 
 
@@ -1262,7 +1704,7 @@ def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n8(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 8; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n8_body(strain, s0, r)
 
 
@@ -1283,7 +1725,7 @@ def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n10(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 10; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n10_body(strain, s0, r)
 
 
@@ -1304,7 +1746,7 @@ def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n12(strain, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 12; 29 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _bulk_modulus_asymmetry__n12_body(strain, s0, r)
 
 
@@ -1349,8 +1791,12 @@ def bulk_modulus_jump(r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1372,25 +1818,25 @@ def bulk_modulus_jump(r, *, n=6):
     Paper: section III (the discontinuity of K).
     Derived in: derive.physics.bulk.
     """
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    r = _R.convert(r)
     if n == 10:
-        return _rt.finish(_bulk_modulus_jump__n10(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n10, (r,), (_R,))
     if n == 12:
-        return _rt.finish(_bulk_modulus_jump__n12(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n12, (r,), (_R,))
     if n == 3:
-        return _rt.finish(_bulk_modulus_jump__n3(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n3, (r,), (_R,))
     if n == 4:
-        return _rt.finish(_bulk_modulus_jump__n4(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n4, (r,), (_R,))
     if n == 5:
-        return _rt.finish(_bulk_modulus_jump__n5(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n5, (r,), (_R,))
     if n == 6:
-        return _rt.finish(_bulk_modulus_jump__n6(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n6, (r,), (_R,))
     if n == 7:
-        return _rt.finish(_bulk_modulus_jump__n7(r), r)
+        return _rt.evaluate(_bulk_modulus_jump__n7, (r,), (_R,))
     if n == 8:
-        return _rt.finish(_bulk_modulus_jump__n8(r), r)
-    return _rt.finish(_bulk_modulus_jump__general(r, n), r)
+        return _rt.evaluate(_bulk_modulus_jump__n8, (r,), (_R,))
+    return _rt.evaluate(_bulk_modulus_jump__general, (r,), (_R,), extra=(n,))
 
 
 def _bulk_modulus_jump__general(r, n):
@@ -1467,8 +1913,12 @@ def critical_shape_index(eps, ell=1.0, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1482,10 +1932,21 @@ def critical_shape_index(eps, ell=1.0, *, n=6):
     Paper: eq. (14), eq:curvedcriticalshape.
     Derived in: derive.physics.transition.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.finish(_critical_shape_index__general(eps, ell, n), eps, ell)
+    eps = _EPS.convert(eps)
+    ell = _ELL.convert(ell)
+    return _rt.evaluate(
+        _critical_shape_index__general,
+        (
+            eps,
+            ell,
+        ),
+        (
+            _EPS,
+            _ELL,
+        ),
+        extra=(n,),
+    )
 
 
 def _critical_shape_index__general(eps, ell, n):
@@ -1531,8 +1992,12 @@ def landau_alpha(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1566,56 +2031,279 @@ def landau_alpha(eps, s0, r, *, n=6, phi=None):
     Paper: eq. (10), eq:landauparameter.
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_alpha__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_alpha__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_alpha__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_alpha__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_alpha__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_alpha__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_alpha__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_alpha__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_alpha__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_alpha__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_alpha__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_alpha__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_alpha__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_alpha__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_alpha__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_alpha__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_alpha__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_alpha__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_alpha__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_alpha__general(eps, s0, r, n, phi):
+def _landau_alpha__general(eps, s0, r, phi, n):
     # landau_alpha, fixed: none (general form); 38 operations, 11 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _landau_alpha__general_body(eps, s0, r, n, phi)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _landau_alpha__general_body(eps, s0, r, phi, n)
 
 
-def _landau_alpha__general_body(eps, s0, r, n, phi):
+def _landau_alpha__general_body(eps, s0, r, phi, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = np.sqrt(n)
     x1 = np.tan(3.1415926535897931 / n)
@@ -1644,7 +2332,7 @@ def _landau_alpha__general_body(eps, s0, r, n, phi):
 
 def _landau_alpha__n3(eps, s0, r, phi):
     # landau_alpha, fixed: n = 3; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n3_body(eps, s0, r, phi)
 
 
@@ -1675,7 +2363,7 @@ def _landau_alpha__n3_body(eps, s0, r, phi):
 
 def _landau_alpha__n3_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 3, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n3_phidefault_body(eps, s0, r)
 
 
@@ -1706,7 +2394,7 @@ def _landau_alpha__n3_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n4(eps, s0, r, phi):
     # landau_alpha, fixed: n = 4; 28 operations, 4 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n4_body(eps, s0, r, phi)
 
 
@@ -1732,7 +2420,7 @@ def _landau_alpha__n4_body(eps, s0, r, phi):
 
 def _landau_alpha__n4_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 4, phi = default; 24 operations, 4 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n4_phidefault_body(eps, s0, r)
 
 
@@ -1757,7 +2445,7 @@ def _landau_alpha__n4_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n5(eps, s0, r, phi):
     # landau_alpha, fixed: n = 5; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n5_body(eps, s0, r, phi)
 
 
@@ -1788,7 +2476,7 @@ def _landau_alpha__n5_body(eps, s0, r, phi):
 
 def _landau_alpha__n5_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 5, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n5_phidefault_body(eps, s0, r)
 
 
@@ -1819,7 +2507,7 @@ def _landau_alpha__n5_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n6(eps, s0, r, phi):
     # landau_alpha, fixed: n = 6; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n6_body(eps, s0, r, phi)
 
 
@@ -1850,7 +2538,7 @@ def _landau_alpha__n6_body(eps, s0, r, phi):
 
 def _landau_alpha__n6_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 6, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n6_phidefault_body(eps, s0, r)
 
 
@@ -1881,7 +2569,7 @@ def _landau_alpha__n6_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n7(eps, s0, r, phi):
     # landau_alpha, fixed: n = 7; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n7_body(eps, s0, r, phi)
 
 
@@ -1912,7 +2600,7 @@ def _landau_alpha__n7_body(eps, s0, r, phi):
 
 def _landau_alpha__n7_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 7, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n7_phidefault_body(eps, s0, r)
 
 
@@ -1943,7 +2631,7 @@ def _landau_alpha__n7_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n8(eps, s0, r, phi):
     # landau_alpha, fixed: n = 8; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n8_body(eps, s0, r, phi)
 
 
@@ -1974,7 +2662,7 @@ def _landau_alpha__n8_body(eps, s0, r, phi):
 
 def _landau_alpha__n8_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 8, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n8_phidefault_body(eps, s0, r)
 
 
@@ -2005,7 +2693,7 @@ def _landau_alpha__n8_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n10(eps, s0, r, phi):
     # landau_alpha, fixed: n = 10; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n10_body(eps, s0, r, phi)
 
 
@@ -2036,7 +2724,7 @@ def _landau_alpha__n10_body(eps, s0, r, phi):
 
 def _landau_alpha__n10_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 10, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n10_phidefault_body(eps, s0, r)
 
 
@@ -2067,7 +2755,7 @@ def _landau_alpha__n10_phidefault_body(eps, s0, r):
 
 def _landau_alpha__n12(eps, s0, r, phi):
     # landau_alpha, fixed: n = 12; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n12_body(eps, s0, r, phi)
 
 
@@ -2098,7 +2786,7 @@ def _landau_alpha__n12_body(eps, s0, r, phi):
 
 def _landau_alpha__n12_phidefault(eps, s0, r):
     # landau_alpha, fixed: n = 12, phi = default; 24 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_alpha__n12_phidefault_body(eps, s0, r)
 
 
@@ -2166,8 +2854,12 @@ def landau_beta(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -2201,56 +2893,279 @@ def landau_beta(eps, s0, r, *, n=6, phi=None):
     Paper: section IV, beta (see ERRATA.md).
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_beta__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_beta__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_beta__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_beta__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_beta__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_beta__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_beta__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_beta__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_beta__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_beta__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_beta__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_beta__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_beta__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_beta__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_beta__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_beta__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_beta__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_beta__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_beta__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_beta__general(eps, s0, r, n, phi):
+def _landau_beta__general(eps, s0, r, phi, n):
     # landau_beta, fixed: none (general form); 42 operations, 15 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _landau_beta__general_body(eps, s0, r, n, phi)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _landau_beta__general_body(eps, s0, r, phi, n)
 
 
-def _landau_beta__general_body(eps, s0, r, n, phi):
+def _landau_beta__general_body(eps, s0, r, phi, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = eps + 1
     x1 = np.sqrt(n)
@@ -2290,7 +3205,7 @@ def _landau_beta__general_body(eps, s0, r, n, phi):
 
 def _landau_beta__n3(eps, s0, r, phi):
     # landau_beta, fixed: n = 3; 32 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n3_body(eps, s0, r, phi)
 
 
@@ -2327,7 +3242,7 @@ def _landau_beta__n3_body(eps, s0, r, phi):
 
 def _landau_beta__n3_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 3, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n3_phidefault_body(eps, s0, r)
 
 
@@ -2364,7 +3279,7 @@ def _landau_beta__n3_phidefault_body(eps, s0, r):
 
 def _landau_beta__n4(eps, s0, r, phi):
     # landau_beta, fixed: n = 4; 47 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n4_body(eps, s0, r, phi)
 
 
@@ -2397,7 +3312,7 @@ def _landau_beta__n4_body(eps, s0, r, phi):
 
 def _landau_beta__n4_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 4, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n4_phidefault_body(eps, s0, r)
 
 
@@ -2428,7 +3343,7 @@ def _landau_beta__n4_phidefault_body(eps, s0, r):
 
 def _landau_beta__n5(eps, s0, r, phi):
     # landau_beta, fixed: n = 5; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n5_body(eps, s0, r, phi)
 
 
@@ -2465,7 +3380,7 @@ def _landau_beta__n5_body(eps, s0, r, phi):
 
 def _landau_beta__n5_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 5, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n5_phidefault_body(eps, s0, r)
 
 
@@ -2502,7 +3417,7 @@ def _landau_beta__n5_phidefault_body(eps, s0, r):
 
 def _landau_beta__n6(eps, s0, r, phi):
     # landau_beta, fixed: n = 6; 32 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n6_body(eps, s0, r, phi)
 
 
@@ -2536,7 +3451,7 @@ def _landau_beta__n6_body(eps, s0, r, phi):
 
 def _landau_beta__n6_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 6, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n6_phidefault_body(eps, s0, r)
 
 
@@ -2573,7 +3488,7 @@ def _landau_beta__n6_phidefault_body(eps, s0, r):
 
 def _landau_beta__n7(eps, s0, r, phi):
     # landau_beta, fixed: n = 7; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n7_body(eps, s0, r, phi)
 
 
@@ -2610,7 +3525,7 @@ def _landau_beta__n7_body(eps, s0, r, phi):
 
 def _landau_beta__n7_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 7, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n7_phidefault_body(eps, s0, r)
 
 
@@ -2647,7 +3562,7 @@ def _landau_beta__n7_phidefault_body(eps, s0, r):
 
 def _landau_beta__n8(eps, s0, r, phi):
     # landau_beta, fixed: n = 8; 34 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n8_body(eps, s0, r, phi)
 
 
@@ -2679,7 +3594,7 @@ def _landau_beta__n8_body(eps, s0, r, phi):
 
 def _landau_beta__n8_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 8, phi = default; 28 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n8_phidefault_body(eps, s0, r)
 
 
@@ -2716,7 +3631,7 @@ def _landau_beta__n8_phidefault_body(eps, s0, r):
 
 def _landau_beta__n10(eps, s0, r, phi):
     # landau_beta, fixed: n = 10; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n10_body(eps, s0, r, phi)
 
 
@@ -2753,7 +3668,7 @@ def _landau_beta__n10_body(eps, s0, r, phi):
 
 def _landau_beta__n10_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 10, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n10_phidefault_body(eps, s0, r)
 
 
@@ -2790,7 +3705,7 @@ def _landau_beta__n10_phidefault_body(eps, s0, r):
 
 def _landau_beta__n12(eps, s0, r, phi):
     # landau_beta, fixed: n = 12; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n12_body(eps, s0, r, phi)
 
 
@@ -2827,7 +3742,7 @@ def _landau_beta__n12_body(eps, s0, r, phi):
 
 def _landau_beta__n12_phidefault(eps, s0, r):
     # landau_beta, fixed: n = 12, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_beta__n12_phidefault_body(eps, s0, r)
 
 
@@ -2901,8 +3816,12 @@ def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -2933,56 +3852,279 @@ def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
     Paper: section IV, the Landau route to K.
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_bulk_modulus__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_bulk_modulus__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_bulk_modulus__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_bulk_modulus__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_bulk_modulus__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_bulk_modulus__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_bulk_modulus__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_bulk_modulus__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_bulk_modulus__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_bulk_modulus__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_bulk_modulus__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_bulk_modulus__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_bulk_modulus__general(eps, s0, r, n, phi):
+def _landau_bulk_modulus__general(eps, s0, r, phi, n):
     # landau_bulk_modulus, fixed: none (general form); 100 operations, 29 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _landau_bulk_modulus__general_body(eps, s0, r, n, phi)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _landau_bulk_modulus__general_body(eps, s0, r, phi, n)
 
 
-def _landau_bulk_modulus__general_body(eps, s0, r, n, phi):
+def _landau_bulk_modulus__general_body(eps, s0, r, phi, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = eps + 1
     x1 = x0**2
@@ -3029,7 +4171,7 @@ def _landau_bulk_modulus__general_body(eps, s0, r, n, phi):
 
 def _landau_bulk_modulus__n3(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 3; 80 operations, 20 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n3_body(eps, s0, r, phi)
 
 
@@ -3074,7 +4216,7 @@ def _landau_bulk_modulus__n3_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n3_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 3, phi = default; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n3_phidefault_body(eps, s0, r)
 
 
@@ -3117,7 +4259,7 @@ def _landau_bulk_modulus__n3_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n4(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 4; 101 operations, 24 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n4_body(eps, s0, r, phi)
 
 
@@ -3165,7 +4307,7 @@ def _landau_bulk_modulus__n4_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n4_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 4, phi = default; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n4_phidefault_body(eps, s0, r)
 
 
@@ -3205,7 +4347,7 @@ def _landau_bulk_modulus__n4_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n5(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 5; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n5_body(eps, s0, r, phi)
 
 
@@ -3248,7 +4390,7 @@ def _landau_bulk_modulus__n5_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n5_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 5, phi = default; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n5_phidefault_body(eps, s0, r)
 
 
@@ -3291,7 +4433,7 @@ def _landau_bulk_modulus__n5_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n6(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 6; 80 operations, 20 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n6_body(eps, s0, r, phi)
 
 
@@ -3334,7 +4476,7 @@ def _landau_bulk_modulus__n6_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n6_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 6, phi = default; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n6_phidefault_body(eps, s0, r)
 
 
@@ -3375,7 +4517,7 @@ def _landau_bulk_modulus__n6_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n7(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 7; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n7_body(eps, s0, r, phi)
 
 
@@ -3418,7 +4560,7 @@ def _landau_bulk_modulus__n7_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n7_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 7, phi = default; 69 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n7_phidefault_body(eps, s0, r)
 
 
@@ -3461,7 +4603,7 @@ def _landau_bulk_modulus__n7_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n8(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 8; 78 operations, 20 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n8_body(eps, s0, r, phi)
 
 
@@ -3505,7 +4647,7 @@ def _landau_bulk_modulus__n8_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n8_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 8, phi = default; 67 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n8_phidefault_body(eps, s0, r)
 
 
@@ -3546,7 +4688,7 @@ def _landau_bulk_modulus__n8_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n10(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 10; 67 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n10_body(eps, s0, r, phi)
 
 
@@ -3587,7 +4729,7 @@ def _landau_bulk_modulus__n10_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n10_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 10, phi = default; 67 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n10_phidefault_body(eps, s0, r)
 
 
@@ -3628,7 +4770,7 @@ def _landau_bulk_modulus__n10_phidefault_body(eps, s0, r):
 
 def _landau_bulk_modulus__n12(eps, s0, r, phi):
     # landau_bulk_modulus, fixed: n = 12; 67 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n12_body(eps, s0, r, phi)
 
 
@@ -3669,7 +4811,7 @@ def _landau_bulk_modulus__n12_body(eps, s0, r, phi):
 
 def _landau_bulk_modulus__n12_phidefault(eps, s0, r):
     # landau_bulk_modulus, fixed: n = 12, phi = default; 67 operations, 18 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_bulk_modulus__n12_phidefault_body(eps, s0, r)
 
 
@@ -3744,8 +4886,12 @@ def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -3781,57 +4927,280 @@ def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
     Paper: section IV (the paper's expansion has no odd terms).
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_cubic_term__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_cubic_term__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_cubic_term__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_cubic_term__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_cubic_term__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_cubic_term__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_cubic_term__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_cubic_term__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_cubic_term__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_cubic_term__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_cubic_term__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_cubic_term__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_cubic_term__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_cubic_term__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_cubic_term__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_cubic_term__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_cubic_term__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_cubic_term__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_cubic_term__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_cubic_term__general(eps, s0, r, n, phi):
+def _landau_cubic_term__general(eps, s0, r, phi, n):
     # landau_cubic_term, fixed: none (general form); 0 operations, 0 intermediates
     return 0
 
 
 def _landau_cubic_term__n3(eps, s0, r, phi):
     # landau_cubic_term, fixed: n = 3; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_cubic_term__n3_body(eps, s0, r, phi)
 
 
@@ -3868,7 +5237,7 @@ def _landau_cubic_term__n3_phidefault(eps, s0, r):
 
 def _landau_cubic_term__n4(eps, s0, r, phi):
     # landau_cubic_term, fixed: n = 4; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_cubic_term__n4_body(eps, s0, r, phi)
 
 
@@ -3908,7 +5277,7 @@ def _landau_cubic_term__n5_phidefault(eps, s0, r):
 
 def _landau_cubic_term__n6(eps, s0, r, phi):
     # landau_cubic_term, fixed: n = 6; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_cubic_term__n6_body(eps, s0, r, phi)
 
 
@@ -4022,8 +5391,12 @@ def landau_gamma(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -4057,56 +5430,279 @@ def landau_gamma(eps, s0, r, *, n=6, phi=None):
     Paper: section IV, the O(theta^6) remainder.
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_gamma__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_gamma__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_gamma__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_gamma__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_gamma__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_gamma__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_gamma__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_gamma__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_gamma__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_gamma__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_gamma__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_gamma__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_gamma__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_gamma__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_gamma__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_gamma__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_gamma__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_gamma__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_gamma__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_gamma__general(eps, s0, r, n, phi):
+def _landau_gamma__general(eps, s0, r, phi, n):
     # landau_gamma, fixed: none (general form); 42 operations, 15 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _landau_gamma__general_body(eps, s0, r, n, phi)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _landau_gamma__general_body(eps, s0, r, phi, n)
 
 
-def _landau_gamma__general_body(eps, s0, r, n, phi):
+def _landau_gamma__general_body(eps, s0, r, phi, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = eps + 1
     x1 = np.sqrt(n)
@@ -4146,7 +5742,7 @@ def _landau_gamma__general_body(eps, s0, r, n, phi):
 
 def _landau_gamma__n3(eps, s0, r, phi):
     # landau_gamma, fixed: n = 3; 45 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n3_body(eps, s0, r, phi)
 
 
@@ -4188,7 +5784,7 @@ def _landau_gamma__n3_body(eps, s0, r, phi):
 
 def _landau_gamma__n3_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 3, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n3_phidefault_body(eps, s0, r)
 
 
@@ -4225,7 +5821,7 @@ def _landau_gamma__n3_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n4(eps, s0, r, phi):
     # landau_gamma, fixed: n = 4; 60 operations, 10 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n4_body(eps, s0, r, phi)
 
 
@@ -4267,7 +5863,7 @@ def _landau_gamma__n4_body(eps, s0, r, phi):
 
 def _landau_gamma__n4_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 4, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n4_phidefault_body(eps, s0, r)
 
 
@@ -4298,7 +5894,7 @@ def _landau_gamma__n4_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n5(eps, s0, r, phi):
     # landau_gamma, fixed: n = 5; 34 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n5_body(eps, s0, r, phi)
 
 
@@ -4330,7 +5926,7 @@ def _landau_gamma__n5_body(eps, s0, r, phi):
 
 def _landau_gamma__n5_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 5, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n5_phidefault_body(eps, s0, r)
 
 
@@ -4367,7 +5963,7 @@ def _landau_gamma__n5_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n6(eps, s0, r, phi):
     # landau_gamma, fixed: n = 6; 45 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n6_body(eps, s0, r, phi)
 
 
@@ -4409,7 +6005,7 @@ def _landau_gamma__n6_body(eps, s0, r, phi):
 
 def _landau_gamma__n6_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 6, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n6_phidefault_body(eps, s0, r)
 
 
@@ -4446,7 +6042,7 @@ def _landau_gamma__n6_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n7(eps, s0, r, phi):
     # landau_gamma, fixed: n = 7; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n7_body(eps, s0, r, phi)
 
 
@@ -4483,7 +6079,7 @@ def _landau_gamma__n7_body(eps, s0, r, phi):
 
 def _landau_gamma__n7_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 7, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n7_phidefault_body(eps, s0, r)
 
 
@@ -4520,7 +6116,7 @@ def _landau_gamma__n7_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n8(eps, s0, r, phi):
     # landau_gamma, fixed: n = 8; 35 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n8_body(eps, s0, r, phi)
 
 
@@ -4559,7 +6155,7 @@ def _landau_gamma__n8_body(eps, s0, r, phi):
 
 def _landau_gamma__n8_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 8, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n8_phidefault_body(eps, s0, r)
 
 
@@ -4596,7 +6192,7 @@ def _landau_gamma__n8_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n10(eps, s0, r, phi):
     # landau_gamma, fixed: n = 10; 34 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n10_body(eps, s0, r, phi)
 
 
@@ -4628,7 +6224,7 @@ def _landau_gamma__n10_body(eps, s0, r, phi):
 
 def _landau_gamma__n10_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 10, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n10_phidefault_body(eps, s0, r)
 
 
@@ -4665,7 +6261,7 @@ def _landau_gamma__n10_phidefault_body(eps, s0, r):
 
 def _landau_gamma__n12(eps, s0, r, phi):
     # landau_gamma, fixed: n = 12; 32 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n12_body(eps, s0, r, phi)
 
 
@@ -4702,7 +6298,7 @@ def _landau_gamma__n12_body(eps, s0, r, phi):
 
 def _landau_gamma__n12_phidefault(eps, s0, r):
     # landau_gamma, fixed: n = 12, phi = default; 27 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_gamma__n12_phidefault_body(eps, s0, r)
 
 
@@ -4773,8 +6369,12 @@ def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -4810,57 +6410,280 @@ def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
     Paper: section IV (the paper's expansion has no odd terms).
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_quintic_term__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_quintic_term__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_quintic_term__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_quintic_term__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_quintic_term__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_quintic_term__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_quintic_term__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_quintic_term__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_quintic_term__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_quintic_term__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_quintic_term__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_quintic_term__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_quintic_term__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_quintic_term__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_quintic_term__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_quintic_term__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_quintic_term__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_quintic_term__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_quintic_term__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_quintic_term__general(eps, s0, r, n, phi):
+def _landau_quintic_term__general(eps, s0, r, phi, n):
     # landau_quintic_term, fixed: none (general form); 0 operations, 0 intermediates
     return 0
 
 
 def _landau_quintic_term__n3(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 3; 30 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n3_body(eps, s0, r, phi)
 
 
@@ -4903,7 +6726,7 @@ def _landau_quintic_term__n3_phidefault(eps, s0, r):
 
 def _landau_quintic_term__n4(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 4; 40 operations, 9 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n4_body(eps, s0, r, phi)
 
 
@@ -4938,7 +6761,7 @@ def _landau_quintic_term__n4_phidefault(eps, s0, r):
 
 def _landau_quintic_term__n5(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 5; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n5_body(eps, s0, r, phi)
 
 
@@ -4975,7 +6798,7 @@ def _landau_quintic_term__n5_phidefault(eps, s0, r):
 
 def _landau_quintic_term__n6(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 6; 30 operations, 5 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n6_body(eps, s0, r, phi)
 
 
@@ -5028,7 +6851,7 @@ def _landau_quintic_term__n7_phidefault(eps, s0, r):
 
 def _landau_quintic_term__n8(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 8; 28 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n8_body(eps, s0, r, phi)
 
 
@@ -5065,7 +6888,7 @@ def _landau_quintic_term__n8_phidefault(eps, s0, r):
 
 def _landau_quintic_term__n10(eps, s0, r, phi):
     # landau_quintic_term, fixed: n = 10; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_quintic_term__n10_body(eps, s0, r, phi)
 
 
@@ -5147,14 +6970,19 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
     The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). NaN where
     alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for the hexagon
-    beta changes sign at (1 + eps) s0* ell = (356/428) s0).
+    beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r as a factor, which
+    cancels from the tilt: at r = 0 it is the limit r -> 0+.
 
     Equations in tex/ (labels):
 
@@ -5179,56 +7007,279 @@ def landau_tilt(eps, s0, r, *, n=6, phi=None):
     Paper: section IV, theta_min = +-sqrt(-alpha/beta).
     Derived in: derive.physics.landau.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_landau_tilt__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_landau_tilt__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_landau_tilt__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_landau_tilt__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_landau_tilt__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_landau_tilt__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_landau_tilt__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_landau_tilt__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_landau_tilt__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_landau_tilt__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_landau_tilt__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_landau_tilt__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_landau_tilt__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_landau_tilt__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_landau_tilt__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_landau_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
-    return _rt.finish(_landau_tilt__general(eps, s0, r, n, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _landau_tilt__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _landau_tilt__general,
+        (
+            eps,
+            s0,
+            r,
+            phi,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _landau_tilt__general(eps, s0, r, n, phi):
-    # landau_tilt, fixed: none (general form); 73 operations, 25 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
-        return _landau_tilt__general_body(eps, s0, r, n, phi)
+def _landau_tilt__general(eps, s0, r, phi, n):
+    # landau_tilt, fixed: none (general form); 72 operations, 25 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _landau_tilt__general_body(eps, s0, r, phi, n)
 
 
-def _landau_tilt__general_body(eps, s0, r, n, phi):
+def _landau_tilt__general_body(eps, s0, r, phi, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = np.sqrt(n)
     x1 = np.tan(3.1415926535897931 / n)
@@ -5247,30 +7298,30 @@ def _landau_tilt__general_body(eps, s0, r, n, phi):
     x18 = root0
     x19 = np.where(x5, 1, x18)
     x20 = eps + 1
-    x21 = 36 * x10 * x20
-    x22 = x1 * (eps - np.where(x5, x9, x17))
-    x23 = 226 * x10
-    x24 = x23 * (eps - x9)
-    x25 = r * x20
-    x26 = x23 * (eps - x17)
-    x27 = x18 * x21
-    x28 = x18 * x25
+    x21 = 36 * x10
+    x22 = x20 * x21
+    x23 = x1 * (eps - np.where(x5, x9, x17))
+    x24 = 226 * x10
+    x25 = x24 * (eps - x9)
+    x26 = x24 * (eps - x17)
+    x27 = x18 * x20
+    x28 = x21 * x27
     return np.where(
         np.where(x5, np.greater_equal(eps, x9), np.greater_equal(eps, x17)),
         0,
         np.where(
             np.where(
                 x5,
-                np.greater(x25 * (x21 + x24), 0),
+                np.greater(x20 * (x22 + x25), 0),
                 np.where(
                     x5,
-                    np.greater(x28 * (x18 * x24 + x27), 0),
-                    np.greater(x28 * (x18 * x26 + x27), 0),
+                    np.greater(x27 * (x18 * x25 + x28), 0),
+                    np.greater(x27 * (x18 * x26 + x28), 0),
                 ),
             ),
             13.856406460551018
             * x0
-            * np.sqrt(-x22 / (226 * n * x19 * x22 + x19 * x21))
+            * np.sqrt(-x23 / (226 * n * x19 * x23 + x19 * x22))
             * np.where(x5, 1, np.sqrt(x18)),
             np.nan,
         ),
@@ -5278,8 +7329,8 @@ def _landau_tilt__general_body(eps, s0, r, n, phi):
 
 
 def _landau_tilt__n3(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 3; 70 operations, 21 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 3; 69 operations, 20 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n3_body(eps, s0, r, phi)
 
 
@@ -5301,23 +7352,22 @@ def _landau_tilt__n3_body(eps, s0, r, phi):
     x16 = 187.06148721743875 * x12
     x17 = eps - x2
     x18 = x15 * x17
-    x19 = r * x12
-    x20 = eps - x8
-    x21 = x15 * x20
-    x22 = x13 * x9
-    x23 = 1174.3304475316988 * x9
-    x24 = x19 * x9
+    x19 = eps - x8
+    x20 = x15 * x19
+    x21 = x13 * x9
+    x22 = 1174.3304475316988 * x9
+    x23 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x19 * (x16 + 1174.3304475316988 * x17 + x18), 0),
+                np.greater(x12 * (x16 + 1174.3304475316988 * x17 + x18), 0),
                 np.where(
                     x0,
-                    np.greater(x24 * (x17 * x23 + x18 * x9 + x22), 0),
-                    np.greater(x24 * (x20 * x23 + x21 * x9 + x22), 0),
+                    np.greater(x23 * (x17 * x22 + x18 * x9 + x21), 0),
+                    np.greater(x23 * (x19 * x22 + x20 * x9 + x21), 0),
                 ),
             ),
             31.585776310859821
@@ -5329,8 +7379,8 @@ def _landau_tilt__n3_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n3_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 3, phi = default; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 3, phi = default; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n3_phidefault_body(eps, s0, r)
 
 
@@ -5349,22 +7399,21 @@ def _landau_tilt__n3_phidefault_body(eps, s0, r):
     x13 = 187.06148721743875 * x12
     x14 = 187.06148721743875 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 924.9151312417805 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 924.9151312417805 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 924.9151312417805 * x15), 0),
+                np.greater(x12 * (x14 + 924.9151312417805 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             31.585776310859821
@@ -5376,8 +7425,8 @@ def _landau_tilt__n3_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n4(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 4; 119 operations, 25 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 4; 118 operations, 24 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n4_body(eps, s0, r, phi)
 
 
@@ -5403,25 +7452,24 @@ def _landau_tilt__n4_body(eps, s0, r, phi):
     x21 = np.cos(8 * phi)
     x22 = -x1 + x17
     x23 = 1572 * eps + x19 + x20
-    x24 = r * x17
-    x25 = eps - x12
-    x26 = 1356 * x13
-    x27 = x13 * x18 + x13 * x19 + x13 * x20
-    x28 = x13 * x24
+    x24 = eps - x12
+    x25 = 1356 * x13
+    x26 = x13 * x18 + x13 * x19 + x13 * x20
+    x27 = x13 * x17
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x12)),
         0,
         np.where(
             np.where(
                 x0,
-                np.less(x24 * (339 * s0 + 16 * x14 * x22 + 60 * x21 * x22 - x23 - 1572), 0),
+                np.less(x17 * (339 * s0 + 16 * x14 * x22 + 60 * x21 * x22 - x23 - 1572), 0),
                 np.where(
                     x0,
                     np.less(
-                        x28 * (16 * x13 * x14 * x22 + 60 * x13 * x21 * x22 - x22 * x26 - x27), 0
+                        x27 * (16 * x13 * x14 * x22 + 60 * x13 * x21 * x22 - x22 * x25 - x26), 0
                     ),
                     np.less(
-                        x28 * (16 * x13 * x14 * x25 + 60 * x13 * x21 * x25 - x25 * x26 - x27), 0
+                        x27 * (16 * x13 * x14 * x24 + 60 * x13 * x21 * x24 - x24 * x25 - x26), 0
                     ),
                 ),
             ),
@@ -5445,8 +7493,8 @@ def _landau_tilt__n4_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n4_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 4, phi = default; 60 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 4, phi = default; 59 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n4_phidefault_body(eps, s0, r)
 
 
@@ -5465,21 +7513,20 @@ def _landau_tilt__n4_phidefault_body(eps, s0, r):
     x14 = eps + 1
     x15 = 6 * x14
     x16 = 26 * eps
-    x17 = r * x14
-    x18 = x11 * x15
-    x19 = 20 * x11
-    x20 = x11 * x17
+    x17 = x11 * x15
+    x18 = 20 * x11
+    x19 = x11 * x14
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x10)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x17 * (-5 * s0 + x16 + 26), 0),
+                np.greater(x14 * (-5 * s0 + x16 + 26), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x18 + x19 * (-x1 + x14)), 0),
-                    np.greater(x20 * (x18 + x19 * (eps - x10)), 0),
+                    np.greater(x19 * (x17 + x18 * (-x1 + x14)), 0),
+                    np.greater(x19 * (x17 + x18 * (eps - x10)), 0),
                 ),
             ),
             4.8989794855663558
@@ -5491,8 +7538,8 @@ def _landau_tilt__n4_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n5(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 5; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 5; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n5_body(eps, s0, r, phi)
 
 
@@ -5511,22 +7558,21 @@ def _landau_tilt__n5_body(eps, s0, r, phi):
     x13 = 130.77765504096496 * x12
     x14 = 130.77765504096496 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 820.99305664605777 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 820.99305664605777 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 820.99305664605777 * x15), 0),
+                np.greater(x12 * (x14 + 820.99305664605777 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             26.409862303411323
@@ -5538,8 +7584,8 @@ def _landau_tilt__n5_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n5_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 5, phi = default; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 5, phi = default; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n5_phidefault_body(eps, s0, r)
 
 
@@ -5558,22 +7604,21 @@ def _landau_tilt__n5_phidefault_body(eps, s0, r):
     x13 = 130.77765504096496 * x12
     x14 = 130.77765504096496 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 820.99305664605777 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 820.99305664605777 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 820.99305664605777 * x15), 0),
+                np.greater(x12 * (x14 + 820.99305664605777 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             26.409862303411323
@@ -5585,8 +7630,8 @@ def _landau_tilt__n5_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n6(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 6; 70 operations, 21 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 6; 69 operations, 20 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n6_body(eps, s0, r, phi)
 
 
@@ -5608,23 +7653,22 @@ def _landau_tilt__n6_body(eps, s0, r, phi):
     x16 = 124.70765814495917 * x12
     x17 = eps - x2
     x18 = x15 * x17
-    x19 = r * x12
-    x20 = eps - x8
-    x21 = x15 * x20
-    x22 = x13 * x9
-    x23 = 782.88696502113248 * x9
-    x24 = x19 * x9
+    x19 = eps - x8
+    x20 = x15 * x19
+    x21 = x13 * x9
+    x22 = 782.88696502113248 * x9
+    x23 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x19 * (x16 + 782.88696502113248 * x17 + x18), 0),
+                np.greater(x12 * (x16 + 782.88696502113248 * x17 + x18), 0),
                 np.where(
                     x0,
-                    np.greater(x24 * (x17 * x23 + x18 * x9 + x22), 0),
-                    np.greater(x24 * (x20 * x23 + x21 * x9 + x22), 0),
+                    np.greater(x23 * (x17 * x22 + x18 * x9 + x21), 0),
+                    np.greater(x23 * (x19 * x22 + x20 * x9 + x21), 0),
                 ),
             ),
             25.789678363765006
@@ -5636,8 +7680,8 @@ def _landau_tilt__n6_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n6_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 6, phi = default; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 6, phi = default; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n6_phidefault_body(eps, s0, r)
 
 
@@ -5656,22 +7700,21 @@ def _landau_tilt__n6_phidefault_body(eps, s0, r):
     x13 = 124.70765814495917 * x12
     x14 = 124.70765814495917 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 616.61008749452037 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 616.61008749452037 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 616.61008749452037 * x15), 0),
+                np.greater(x12 * (x14 + 616.61008749452037 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             25.789678363765006
@@ -5683,8 +7726,8 @@ def _landau_tilt__n6_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n7(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 7; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 7; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n7_body(eps, s0, r, phi)
 
 
@@ -5703,22 +7746,21 @@ def _landau_tilt__n7_body(eps, s0, r, phi):
     x13 = 121.35680393949721 * x12
     x14 = 121.35680393949721 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 761.85104695351026 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 761.85104695351026 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 761.85104695351026 * x15), 0),
+                np.greater(x12 * (x14 + 761.85104695351026 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             25.440838973534628
@@ -5730,8 +7772,8 @@ def _landau_tilt__n7_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n7_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 7, phi = default; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 7, phi = default; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n7_phidefault_body(eps, s0, r)
 
 
@@ -5750,22 +7792,21 @@ def _landau_tilt__n7_phidefault_body(eps, s0, r):
     x13 = 121.35680393949721 * x12
     x14 = 121.35680393949721 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 761.85104695351026 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 761.85104695351026 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 761.85104695351026 * x15), 0),
+                np.greater(x12 * (x14 + 761.85104695351026 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             25.440838973534628
@@ -5777,8 +7818,8 @@ def _landau_tilt__n7_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n8(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 8; 78 operations, 19 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 8; 77 operations, 18 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n8_body(eps, s0, r, phi)
 
 
@@ -5799,22 +7840,21 @@ def _landau_tilt__n8_body(eps, s0, r, phi):
     x15 = eps - x2
     x16 = 16.5685424949238 * x14
     x17 = 144 * eps - 203.64675298172568 * x12 + 144
-    x18 = r * x12
-    x19 = eps - x8
-    x20 = x13 * x9
-    x21 = 374.4490603852779 * x9
-    x22 = x18 * x9
+    x18 = eps - x8
+    x19 = x13 * x9
+    x20 = 374.4490603852779 * x9
+    x21 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.less(x18 * (x15 * x16 - 374.4490603852779 * x15 + x17), 0),
+                np.less(x12 * (x15 * x16 - 374.4490603852779 * x15 + x17), 0),
                 np.where(
                     x0,
-                    np.less(x22 * (16.5685424949238 * x14 * x15 * x9 - x15 * x21 - x20), 0),
-                    np.less(x22 * (16.5685424949238 * x14 * x19 * x9 - x19 * x21 - x20), 0),
+                    np.less(x21 * (16.5685424949238 * x14 * x15 * x9 - x15 * x20 - x19), 0),
+                    np.less(x21 * (16.5685424949238 * x14 * x18 * x9 - x18 * x20 - x19), 0),
                 ),
             ),
             17.835807127868843
@@ -5829,8 +7869,8 @@ def _landau_tilt__n8_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n8_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 8, phi = default; 60 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 8, phi = default; 59 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n8_phidefault_body(eps, s0, r)
 
 
@@ -5849,22 +7889,21 @@ def _landau_tilt__n8_phidefault_body(eps, s0, r):
     x13 = 1.6568542494923801 * x12
     x14 = eps - x2
     x15 = 4 * eps - 5.6568542494923806 * x12 + 4
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 9.9411254969542817 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 9.9411254969542817 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (9.9411254969542817 * x14 - x15), 0),
+                np.greater(x12 * (9.9411254969542817 * x14 - x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x14 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x14 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             2.9726345213114738
@@ -5876,8 +7915,8 @@ def _landau_tilt__n8_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n10(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 10; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 10; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n10_body(eps, s0, r, phi)
 
 
@@ -5896,22 +7935,21 @@ def _landau_tilt__n10_body(eps, s0, r, phi):
     x13 = 116.97109064384628 * x12
     x14 = 116.97109064384628 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 734.31851348636826 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 734.31851348636826 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 734.31851348636826 * x15), 0),
+                np.greater(x12 * (x14 + 734.31851348636826 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             24.976905668380542
@@ -5923,8 +7961,8 @@ def _landau_tilt__n10_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n10_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 10, phi = default; 57 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 10, phi = default; 56 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n10_phidefault_body(eps, s0, r)
 
 
@@ -5943,22 +7981,21 @@ def _landau_tilt__n10_phidefault_body(eps, s0, r):
     x13 = 116.97109064384628 * x12
     x14 = 116.97109064384628 * x12
     x15 = eps - x2
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 734.31851348636826 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 734.31851348636826 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (x14 + 734.31851348636826 * x15), 0),
+                np.greater(x12 * (x14 + 734.31851348636826 * x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x15 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x15 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             24.976905668380542
@@ -5970,8 +8007,8 @@ def _landau_tilt__n10_phidefault_body(eps, s0, r):
 
 
 def _landau_tilt__n12(eps, s0, r, phi):
-    # landau_tilt, fixed: n = 12; 60 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 12; 59 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n12_body(eps, s0, r, phi)
 
 
@@ -5990,22 +8027,21 @@ def _landau_tilt__n12_body(eps, s0, r, phi):
     x13 = 57.877025565122501 * x12
     x14 = eps - x2
     x15 = 432 * eps - 374.12297443487751 * x12 + 432
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 363.33910493660238 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 363.33910493660238 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (363.33910493660238 * x14 + x15), 0),
+                np.greater(x12 * (363.33910493660238 * x14 + x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x14 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x14 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             17.569219381653056
@@ -6017,8 +8053,8 @@ def _landau_tilt__n12_body(eps, s0, r, phi):
 
 
 def _landau_tilt__n12_phidefault(eps, s0, r):
-    # landau_tilt, fixed: n = 12, phi = default; 60 operations, 17 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    # landau_tilt, fixed: n = 12, phi = default; 59 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _landau_tilt__n12_phidefault_body(eps, s0, r)
 
 
@@ -6037,22 +8073,21 @@ def _landau_tilt__n12_phidefault_body(eps, s0, r):
     x13 = 57.877025565122501 * x12
     x14 = eps - x2
     x15 = 432 * eps - 374.12297443487751 * x12 + 432
-    x16 = r * x12
-    x17 = eps - x8
-    x18 = x13 * x9
-    x19 = 363.33910493660238 * x9
-    x20 = x16 * x9
+    x16 = eps - x8
+    x17 = x13 * x9
+    x18 = 363.33910493660238 * x9
+    x19 = x12 * x9
     return np.where(
         np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x8)),
         0,
         np.where(
             np.where(
                 x0,
-                np.greater(x16 * (363.33910493660238 * x14 + x15), 0),
+                np.greater(x12 * (363.33910493660238 * x14 + x15), 0),
                 np.where(
                     x0,
-                    np.greater(x20 * (x14 * x19 + x18), 0),
-                    np.greater(x20 * (x17 * x19 + x18), 0),
+                    np.greater(x19 * (x14 * x18 + x17), 0),
+                    np.greater(x19 * (x16 * x18 + x17), 0),
                 ),
             ),
             17.569219381653056
@@ -6102,8 +8137,12 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -6135,46 +8174,254 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
     Paper: eq. (6), eq:analyticalminimization.
     Derived in: derive.physics.minimisation.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 10 and phi is None:
-        return _rt.finish(_minimising_tilt__n10_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n10_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 12 and phi is None:
-        return _rt.finish(_minimising_tilt__n12_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n12_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 3 and phi is None:
-        return _rt.finish(_minimising_tilt__n3_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n3_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_minimising_tilt__n4_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_minimising_tilt__n5_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_minimising_tilt__n6_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_minimising_tilt__n7_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n7_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_minimising_tilt__n8_phidefault(eps, s0, r), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n8_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 10:
-        return _rt.finish(_minimising_tilt__n10(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n10,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 12:
-        return _rt.finish(_minimising_tilt__n12(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n12,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 3:
-        return _rt.finish(_minimising_tilt__n3(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n3,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_minimising_tilt__n4(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_minimising_tilt__n5(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_minimising_tilt__n6(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_minimising_tilt__n7(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n7,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_minimising_tilt__n8(eps, s0, r, phi), eps, s0, r, phi)
+        return _rt.evaluate(
+            _minimising_tilt__n8,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
     raise ValueError(
         f"minimising_tilt: no closed form emitted for n = {n!r}, phi = {phi!r}; "
         f"emitted: n=10; n=10, phi=omitted; n=12; n=12, phi=omitted; n=3; n=3, "
@@ -6185,7 +8432,7 @@ def minimising_tilt(eps, s0, r, *, n=6, phi=None):
 
 def _minimising_tilt__n3(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 3; 43 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n3_body(eps, s0, r, phi)
 
 
@@ -6308,7 +8555,7 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
 
 def _minimising_tilt__n3_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 3, phi = default; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n3_phidefault_body(eps, s0, r)
 
 
@@ -6389,7 +8636,7 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n4(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 4; 33 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n4_body(eps, s0, r, phi)
 
 
@@ -6456,7 +8703,7 @@ def _minimising_tilt__n4_body(eps, s0, r, phi):
 
 def _minimising_tilt__n4_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 4, phi = default; 25 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n4_phidefault_body(eps, s0, r)
 
 
@@ -6489,7 +8736,7 @@ def _minimising_tilt__n4_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n5(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 5; 54 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n5_body(eps, s0, r, phi)
 
 
@@ -6673,7 +8920,7 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
 
 def _minimising_tilt__n5_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 5, phi = default; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n5_phidefault_body(eps, s0, r)
 
 
@@ -6791,7 +9038,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n6(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 6; 40 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n6_body(eps, s0, r, phi)
 
 
@@ -6915,7 +9162,7 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
 
 def _minimising_tilt__n6_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 6, phi = default; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n6_phidefault_body(eps, s0, r)
 
 
@@ -7000,7 +9247,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n7(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 7; 65 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n7_body(eps, s0, r, phi)
 
 
@@ -7234,7 +9481,7 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
 
 def _minimising_tilt__n7_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 7, phi = default; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n7_phidefault_body(eps, s0, r)
 
 
@@ -7388,7 +9635,7 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n8(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 8; 42 operations, 6 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n8_body(eps, s0, r, phi)
 
 
@@ -7517,7 +9764,7 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
 
 def _minimising_tilt__n8_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 8, phi = default; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n8_phidefault_body(eps, s0, r)
 
 
@@ -7590,7 +9837,7 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n10(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 10; 49 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n10_body(eps, s0, r, phi)
 
 
@@ -7783,7 +10030,7 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
 
 def _minimising_tilt__n10_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 10, phi = default; 26 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n10_phidefault_body(eps, s0, r)
 
 
@@ -7905,7 +10152,7 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
 
 def _minimising_tilt__n12(eps, s0, r, phi):
     # minimising_tilt, fixed: n = 12; 51 operations, 7 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n12_body(eps, s0, r, phi)
 
 
@@ -8077,7 +10324,7 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
 
 def _minimising_tilt__n12_phidefault(eps, s0, r):
     # minimising_tilt, fixed: n = 12, phi = default; 27 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n12_phidefault_body(eps, s0, r)
 
 

@@ -12,6 +12,21 @@ from . import _runtime as _rt
 
 __all__ = ["energy", "ground_state_size", "ground_state_deficit"]
 
+# the real arguments' intervals, as the functions below check them
+_ELL = _rt.Domain("ell", lower=0.0, lower_open=True, allowed="(0, inf)")
+_EPS = _rt.Domain("eps", lower=-1.0, lower_open=True, allowed="(-1, inf)")
+_PHI = _rt.Domain("phi", allowed="(-inf, inf)")
+_R = _rt.Domain("r", lower=0.0, lower_open=False, allowed="[0, inf)")
+_S0 = _rt.Domain("s0", lower=0.0, lower_open=True, allowed="(0, inf)")
+_THETA = _rt.Domain(
+    "theta",
+    lower=-1.5707963267948966,
+    lower_open=True,
+    upper=1.5707963267948966,
+    upper_open=True,
+    allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+)
+
 
 def _positive_cubic_root__general(s0, r, n):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
@@ -130,8 +145,12 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -160,64 +179,267 @@ def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
     Paper: eq. (2) and eq. (4); appendix C, last energy (normalisation: see ERRATA.md).
     Derived in: derive.physics.energy.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(
-            _energy__n3_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n3_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if n == 4 and phi is None:
-        return _rt.finish(
-            _energy__n4_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n4_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if n == 5 and phi is None:
-        return _rt.finish(
-            _energy__n5_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n5_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if n == 6 and phi is None:
-        return _rt.finish(
-            _energy__n6_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n6_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if n == 7 and phi is None:
-        return _rt.finish(
-            _energy__n7_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n7_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if n == 8 and phi is None:
-        return _rt.finish(
-            _energy__n8_phidefault(eps, theta, s0, r, ell), eps, theta, s0, r, ell, phi
+        return _rt.evaluate(
+            _energy__n8_phidefault,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+            ),
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_energy__n3(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n3,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_energy__n4(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n4,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_energy__n5(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n5,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_energy__n6(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n6,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_energy__n7(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n7,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_energy__n8(eps, theta, s0, r, ell, phi), eps, theta, s0, r, ell, phi)
-    return _rt.finish(_energy__general(eps, theta, s0, r, ell, n, phi), eps, theta, s0, r, ell, phi)
+        return _rt.evaluate(
+            _energy__n8,
+            (
+                eps,
+                theta,
+                s0,
+                r,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _S0,
+                _R,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _energy__general,
+        (
+            eps,
+            theta,
+            s0,
+            r,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _S0,
+            _R,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _energy__general(eps, theta, s0, r, ell, n, phi):
+def _energy__general(eps, theta, s0, r, ell, phi, n):
     # energy, fixed: none (general form); 60 operations, 1 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
@@ -542,8 +764,12 @@ def ground_state_size(s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -568,27 +794,98 @@ def ground_state_size(s0, r, *, n=6):
     Paper: appendix C, dE/d ell = 0 (cubic); section II.
     Derived in: derive.physics.energy.
     """
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 3:
-        return _rt.finish(_ground_state_size__n3(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n3,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_ground_state_size__n4(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n4,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_ground_state_size__n5(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n5,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_ground_state_size__n6(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n6,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_ground_state_size__n7(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n7,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_ground_state_size__n8(s0, r), s0, r)
-    return _rt.finish(_ground_state_size__general(s0, r, n), s0, r)
+        return _rt.evaluate(
+            _ground_state_size__n8,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _ground_state_size__general,
+        (
+            s0,
+            r,
+        ),
+        (
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _ground_state_size__general(s0, r, n):
     # ground_state_size, fixed: none (general form); 9 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__general_body(s0, r, n)
 
 
@@ -602,7 +899,7 @@ def _ground_state_size__general_body(s0, r, n):
 
 def _ground_state_size__n3(s0, r):
     # ground_state_size, fixed: n = 3; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n3_body(s0, r)
 
 
@@ -613,7 +910,7 @@ def _ground_state_size__n3_body(s0, r):
 
 def _ground_state_size__n4(s0, r):
     # ground_state_size, fixed: n = 4; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n4_body(s0, r)
 
 
@@ -624,7 +921,7 @@ def _ground_state_size__n4_body(s0, r):
 
 def _ground_state_size__n5(s0, r):
     # ground_state_size, fixed: n = 5; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n5_body(s0, r)
 
 
@@ -635,7 +932,7 @@ def _ground_state_size__n5_body(s0, r):
 
 def _ground_state_size__n6(s0, r):
     # ground_state_size, fixed: n = 6; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n6_body(s0, r)
 
 
@@ -646,7 +943,7 @@ def _ground_state_size__n6_body(s0, r):
 
 def _ground_state_size__n7(s0, r):
     # ground_state_size, fixed: n = 7; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n7_body(s0, r)
 
 
@@ -657,7 +954,7 @@ def _ground_state_size__n7_body(s0, r):
 
 def _ground_state_size__n8(s0, r):
     # ground_state_size, fixed: n = 8; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_size__n8_body(s0, r)
 
 
@@ -699,8 +996,12 @@ def ground_state_deficit(s0, r, *, n=6):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -724,27 +1025,98 @@ def ground_state_deficit(s0, r, *, n=6):
     Paper: appendix C (the same root as ground_state_size).
     Derived in: derive.physics.energy.
     """
-    s0 = _rt.real("s0", s0, lower=0.0, lower_open=True, allowed="(0, inf)")
-    r = _rt.real("r", r, lower=0.0, lower_open=False, allowed="[0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
     if n == 3:
-        return _rt.finish(_ground_state_deficit__n3(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n3,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_ground_state_deficit__n4(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n4,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_ground_state_deficit__n5(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n5,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_ground_state_deficit__n6(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n6,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_ground_state_deficit__n7(s0, r), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n7,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_ground_state_deficit__n8(s0, r), s0, r)
-    return _rt.finish(_ground_state_deficit__general(s0, r, n), s0, r)
+        return _rt.evaluate(
+            _ground_state_deficit__n8,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _ground_state_deficit__general,
+        (
+            s0,
+            r,
+        ),
+        (
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
 
 
 def _ground_state_deficit__general(s0, r, n):
     # ground_state_deficit, fixed: none (general form); 9 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__general_body(s0, r, n)
 
 
@@ -758,7 +1130,7 @@ def _ground_state_deficit__general_body(s0, r, n):
 
 def _ground_state_deficit__n3(s0, r):
     # ground_state_deficit, fixed: n = 3; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n3_body(s0, r)
 
 
@@ -769,7 +1141,7 @@ def _ground_state_deficit__n3_body(s0, r):
 
 def _ground_state_deficit__n4(s0, r):
     # ground_state_deficit, fixed: n = 4; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n4_body(s0, r)
 
 
@@ -780,7 +1152,7 @@ def _ground_state_deficit__n4_body(s0, r):
 
 def _ground_state_deficit__n5(s0, r):
     # ground_state_deficit, fixed: n = 5; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n5_body(s0, r)
 
 
@@ -791,7 +1163,7 @@ def _ground_state_deficit__n5_body(s0, r):
 
 def _ground_state_deficit__n6(s0, r):
     # ground_state_deficit, fixed: n = 6; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n6_body(s0, r)
 
 
@@ -802,7 +1174,7 @@ def _ground_state_deficit__n6_body(s0, r):
 
 def _ground_state_deficit__n7(s0, r):
     # ground_state_deficit, fixed: n = 7; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n7_body(s0, r)
 
 
@@ -813,7 +1185,7 @@ def _ground_state_deficit__n7_body(s0, r):
 
 def _ground_state_deficit__n8(s0, r):
     # ground_state_deficit, fixed: n = 8; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore"):  # branches np.where discards
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _ground_state_deficit__n8_body(s0, r)
 
 

@@ -23,6 +23,20 @@ __all__ = [
     "perimeter_with_derivatives",
 ]
 
+# the real arguments' intervals, as the functions below check them
+_ELL = _rt.Domain("ell", lower=0.0, lower_open=True, allowed="(0, inf)")
+_ELL0 = _rt.Domain("ell0", lower=0.0, lower_open=True, allowed="(0, inf)")
+_EPS = _rt.Domain("eps", lower=-1.0, lower_open=True, allowed="(-1, inf)")
+_PHI = _rt.Domain("phi", allowed="(-inf, inf)")
+_THETA = _rt.Domain(
+    "theta",
+    lower=-1.5707963267948966,
+    lower_open=True,
+    upper=1.5707963267948966,
+    upper_open=True,
+    allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
+)
+
 
 def polygon_area(ell0, n):
     r"""Area of the regular n-gon of edge length ell0.
@@ -49,8 +63,12 @@ def polygon_area(ell0, n):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -64,9 +82,9 @@ def polygon_area(ell0, n):
     Paper: appendix C, A = (n/4) ell0^2 cot(pi/n).
     Derived in: derive.physics.geometry.
     """
-    ell0 = _rt.real("ell0", ell0, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.finish(_polygon_area__general(ell0, n), ell0)
+    ell0 = _ELL0.convert(ell0)
+    return _rt.evaluate(_polygon_area__general, (ell0,), (_ELL0,), extra=(n,))
 
 
 def _polygon_area__general(ell0, n):
@@ -98,8 +116,12 @@ def area(eps, ell):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -112,9 +134,19 @@ def area(eps, ell):
     Paper: section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular.
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
-    return _rt.finish(_area__general(eps, ell), eps, ell)
+    eps = _EPS.convert(eps)
+    ell = _ELL.convert(ell)
+    return _rt.evaluate(
+        _area__general,
+        (
+            eps,
+            ell,
+        ),
+        (
+            _EPS,
+            _ELL,
+        ),
+    )
 
 
 def _area__general(eps, ell):
@@ -162,8 +194,12 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -192,52 +228,215 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n).
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(_perimeter__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_perimeter__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_perimeter__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_perimeter__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_perimeter__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_perimeter__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_perimeter__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_perimeter__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_perimeter__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_perimeter__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_perimeter__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_perimeter__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _perimeter__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _perimeter__general(eps, theta, ell, n, phi):
-    # perimeter, fixed: none (general form); 49 operations, 0 intermediates
-    def _term0(alpha):
+def _perimeter__general(eps, theta, ell, phi, n):
+    # perimeter, fixed: none (general form); 345 operations, 4 intermediates
+    def _term3(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
@@ -246,256 +445,295 @@ def _perimeter__general(eps, theta, ell, n, phi):
         y5 = y0 * y2 + y3 * y4
         return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    return 2 * edge_sum0 * ell * (eps + 1) * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    edge_sum3 = _rt.edge_sum(_term3, 0, n - 1)
+    x0 = eps + 1
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x2 = 2 * x1
+    x3 = x0 * x2
+    return edge_sum3 * x3
 
 
 def _perimeter__n3(eps, theta, ell, phi):
-    # perimeter, fixed: n = 3; 26 operations, 9 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.8660254037844386 * x0
-    x4 = (1 / 2) * x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386 * x1
-    x7 = (1 / 2) * x0
-    x8 = -x3 + x4
-    return (
-        1.5196713713031851
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x8, x2 * x8 + x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter, fixed: n = 3; 27 operations, 23 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x22 = x21 * (x14 + x20 + x6)
+    return x0 * x22
 
 
 def _perimeter__n3_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 3, phi = default; 14 operations, 1 intermediates
+    # perimeter, fixed: n = 3, phi = default; 14 operations, 5 intermediates
     x0 = np.tan(theta)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    return (
-        1.5196713713031851
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(1, x0)
-            + (1 / 2) * _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            + (1 / 2) * _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-        )
-    )
+    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+    x3 = 1.5196713713031851 * ell
+    x4 = x3 * (eps + 1)
+    return x4 * ((1 / 2) * x1 + (1 / 2) * x2 + _rt.hypot(1, x0))
 
 
 def _perimeter__n4(eps, theta, ell, phi):
-    # perimeter, fixed: n = 4; 15 operations, 3 intermediates
+    # perimeter, fixed: n = 4; 15 operations, 9 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    return ell * (eps + 1) * (2 * _rt.hypot(x0 + x1 * x2, x1) + 2 * _rt.hypot(x0 * x2 - x1, x0))
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = ell * (eps + 1)
+    return x8 * (2 * x5 + 2 * x7)
 
 
 def _perimeter__n4_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 4, phi = default; 7 operations, 0 intermediates
-    return ell * (eps + 1) * (2 * _rt.hypot(1, np.tan(theta)) + 2)
+    # perimeter, fixed: n = 4, phi = default; 7 operations, 4 intermediates
+    x0 = np.tan(theta)
+    x1 = _rt.hypot(1, x0)
+    x2 = 2 * x1
+    x3 = ell * (eps + 1)
+    return x3 * (x2 + 2)
 
 
 def _perimeter__n5(eps, theta, ell, phi):
-    # perimeter, fixed: n = 5; 42 operations, 15 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.30901699437494745 * x1
-    x4 = 0.95105651629515353 * x0
-    x5 = x3 + x4
-    x6 = 0.95105651629515353 * x1
-    x7 = 0.30901699437494745 * x0
-    x8 = 0.80901699437494745 * x1
-    x9 = 0.58778525229247314 * x0
-    x10 = x8 + x9
-    x11 = 0.58778525229247314 * x1
-    x12 = 0.80901699437494745 * x0
-    x13 = x3 - x4
-    x14 = x8 - x9
-    return (
-        0.76238705550677388
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(x10, x10 * x2 - x11 + x12)
-            + _rt.hypot(x13, x13 * x2 + x6 + x7)
-            + _rt.hypot(x14, x11 + x12 + x14 * x2)
-            + _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter, fixed: n = 5; 44 operations, 35 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
+    x9 = x7 + x8
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = _rt.hypot(x21, x25)
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
+    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
+    return x0 * x34
 
 
 def _perimeter__n5_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 5, phi = default; 22 operations, 1 intermediates
+    # perimeter, fixed: n = 5, phi = default; 22 operations, 7 intermediates
     x0 = np.tan(theta)
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
     # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
     # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
     # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-    return (
-        0.76238705550677388
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(1, x0)
-            + 0.30901699437494745 * _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
-            + 0.80901699437494745 * _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
-            + 0.80901699437494745 * _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
-            + 0.30901699437494745 * _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-        )
+    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+    x5 = 0.76238705550677388 * ell
+    x6 = x5 * (eps + 1)
+    return x6 * (
+        0.30901699437494745 * x1
+        + 0.80901699437494745 * x2
+        + 0.80901699437494745 * x3
+        + 0.30901699437494745 * x4
+        + _rt.hypot(1, x0)
     )
 
 
 def _perimeter__n6(eps, theta, ell, phi):
-    # perimeter, fixed: n = 6; 29 operations, 9 intermediates
+    # perimeter, fixed: n = 6; 30 operations, 22 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.8660254037844386 * x0
-    x4 = (1 / 2) * x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386 * x1
-    x7 = (1 / 2) * x0
-    x8 = -x3 + x4
-    return (
-        0.62040323940139974
-        * ell
-        * (eps + 1)
-        * (
-            2 * _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + 2 * _rt.hypot(x8, x2 * x8 + x6 + x7)
-            + 2 * _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
+    x8 = x6 + x7
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = _rt.hypot(x8, x12)
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = _rt.hypot(x14, x18)
+    x20 = 0.62040323940139974 * ell
+    x21 = x20 * (eps + 1)
+    return x21 * (2 * x13 + 2 * x19 + 2 * x5)
 
 
 def _perimeter__n6_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 6, phi = default; 13 operations, 1 intermediates
+    # perimeter, fixed: n = 6, phi = default; 13 operations, 4 intermediates
     x0 = np.tan(theta)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    return (
-        0.62040323940139974
-        * ell
-        * (eps + 1)
-        * (
-            2 * _rt.hypot(1, x0)
-            + _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-        )
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
+        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
     )
+    x2 = 0.62040323940139974 * ell
+    x3 = x2 * (eps + 1)
+    return x3 * (x1 + 2 * _rt.hypot(1, x0))
 
 
 def _perimeter__n7(eps, theta, ell, phi):
-    # perimeter, fixed: n = 7; 58 operations, 21 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.22252093395631439 * x1
-    x4 = 0.97492791218182362 * x0
-    x5 = x3 + x4
-    x6 = 0.97492791218182362 * x1
-    x7 = 0.22252093395631439 * x0
-    x8 = 0.62348980185873348 * x1
-    x9 = 0.7818314824680298 * x0
-    x10 = x8 + x9
-    x11 = 0.7818314824680298 * x1
-    x12 = 0.62348980185873348 * x0
-    x13 = 0.90096886790241915 * x1
-    x14 = 0.43388373911755812 * x0
-    x15 = x13 + x14
-    x16 = 0.43388373911755812 * x1
-    x17 = 0.90096886790241915 * x0
-    x18 = x3 - x4
-    x19 = x8 - x9
-    x20 = x13 - x14
-    return (
-        0.52458125820643353
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(x10, x10 * x2 - x11 + x12)
-            + _rt.hypot(x15, x15 * x2 - x16 + x17)
-            + _rt.hypot(x18, x18 * x2 + x6 + x7)
-            + _rt.hypot(x19, x11 + x12 + x19 * x2)
-            + _rt.hypot(x20, x16 + x17 + x2 * x20)
-            + _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter, fixed: n = 7; 61 operations, 51 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
+    x9 = x7 + x8
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
+    x25 = x23 + x24
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = _rt.hypot(x25, x29)
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = _rt.hypot(x31, x35)
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = _rt.hypot(x37, x41)
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
+    return x0 * x50
 
 
 def _perimeter__n7_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 7, phi = default; 30 operations, 1 intermediates
+    # perimeter, fixed: n = 7, phi = default; 30 operations, 4 intermediates
     x0 = np.tan(theta)
     # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
     # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
-    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-    return (
-        0.52458125820643353
-        * ell
-        * (eps + 1)
-        * (
-            _rt.hypot(1, x0)
-            + 0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
-            + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-            + 0.90096886790241915
-            * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
-            + 0.90096886790241915
-            * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-            + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-            + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
-        )
+    x1 = (
+        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    )
+    x2 = 0.52458125820643353 * ell
+    x3 = x2 * (eps + 1)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
+    return x3 * (
+        x1
+        + _rt.hypot(1, x0)
+        + 0.90096886790241915 * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
     )
 
 
 def _perimeter__n8(eps, theta, ell, phi):
-    # perimeter, fixed: n = 8; 31 operations, 7 intermediates
+    # perimeter, fixed: n = 8; 32 operations, 20 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.70710678118654757 * x1
-    x4 = 0.70710678118654757 * x0
-    x5 = x3 + x4
-    x6 = x3 - x4
-    return (
-        0.45508986056222733
-        * ell
-        * (eps + 1)
-        * (
-            2 * _rt.hypot(x5, x2 * x5 - x3 + x4)
-            + 2 * _rt.hypot(x6, x2 * x6 + x5)
-            + 2 * _rt.hypot(x0 + x1 * x2, x1)
-            + 2 * _rt.hypot(x0 * x2 - x1, x0)
-        )
-    )
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = _rt.hypot(x10, x12)
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    x18 = 0.45508986056222733 * ell
+    x19 = x18 * (eps + 1)
+    return x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7)
 
 
 def _perimeter__n8_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 8, phi = default; 16 operations, 1 intermediates
+    # perimeter, fixed: n = 8, phi = default; 16 operations, 3 intermediates
     x0 = np.tan(theta)
-    return (
-        0.45508986056222733
-        * ell
-        * (eps + 1)
-        * (
-            2 * _rt.hypot(1, x0)
-            + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
-            + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
-            + 2
-        )
+    x1 = 0.45508986056222733 * ell
+    x2 = x1 * (eps + 1)
+    return x2 * (
+        2 * _rt.hypot(1, x0)
+        + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
+        + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
+        + 2
     )
 
 
@@ -521,8 +759,12 @@ def isoperimetric_quotient(n):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -536,9 +778,7 @@ def isoperimetric_quotient(n):
     Derived in: derive.physics.geometry.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.finish(
-        _isoperimetric_quotient__general(n),
-    )
+    return _rt.evaluate(_isoperimetric_quotient__general, (), (), extra=(n,))
 
 
 def _isoperimetric_quotient__general(n):
@@ -571,8 +811,12 @@ def edge_length(ell, n):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -585,9 +829,9 @@ def edge_length(ell, n):
     Paper: section II, the prefactor of eq. (3); appendix C, ell = ell0/sqrt(A0).
     Derived in: derive.physics.geometry.
     """
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.finish(_edge_length__general(ell, n), ell)
+    ell = _ELL.convert(ell)
+    return _rt.evaluate(_edge_length__general, (ell,), (_ELL,), extra=(n,))
 
 
 def _edge_length__general(ell, n):
@@ -646,8 +890,12 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -678,52 +926,215 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: eq. (6), eq:analyticalminimization.
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_perimeter_d_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_perimeter_d_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_perimeter_d_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_perimeter_d_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_perimeter_d_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_perimeter_d_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_theta__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _perimeter_d_theta__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _perimeter_d_theta__general(eps, theta, ell, n, phi):
-    # perimeter_d_theta, fixed: none (general form); 189 operations, 1 intermediates
-    def _term0(alpha):
+def _perimeter_d_theta__general(eps, theta, ell, phi, n):
+    # perimeter_d_theta, fixed: none (general form); 350 operations, 7 intermediates
+    def _term1(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
@@ -738,497 +1149,572 @@ def _perimeter_d_theta__general(eps, theta, ell, n, phi):
         y11 = y2 * y3 - y7
         return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
 
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    x0 = np.tan(theta)
-    return (
-        2
-        * edge_sum0
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * np.sqrt(np.tan(3.1415926535897931 / n))
-        / np.sqrt(n)
-    )
+    edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
+    x0 = eps + 1
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x4 = np.tan(theta)
+    x5 = x4**2
+    x6 = x5 + 1
+    x7 = 2 * edge_sum1 * x6
+    x8 = x1 * x4 * x7
+    return x0 * x8
 
 
 def _perimeter_d_theta__n3(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 3; 76 operations, 24 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.8660254037844386 * x3
-    x8 = (1 / 2) * x1
-    x9 = -x7 + x8
-    x10 = -x9
-    x11 = x10**2
-    x12 = x0 * x10
-    x13 = 0.8660254037844386 * x1
-    x14 = (1 / 2) * x3
-    x15 = x13 + x14
-    x16 = -x12 + x15
-    x17 = _rt.hypot(x9, x16) + 1
-    x18 = x7 + x8
-    x19 = x18**2
-    x20 = x0 * x18
-    x21 = -x13 + x14 + x20
-    x22 = _rt.hypot(x18, x21)
-    x23 = -x13 + x14
-    return (
-        1.5196713713031851
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (
-            x11 * (x12 * x15 - 2 * x15**2 + x17) / (x17 * np.sqrt(x11 + x16**2))
-            + x19 * (-x20 * x23 + x22 - 2 * x23**2 + 1) / (np.sqrt(x19 + x21**2) * (x22 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-        )
+    # perimeter_d_theta, fixed: n = 3; 76 operations, 35 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x16**2
+    x29 = x20 + 1
+    x30 = x19**2 + x28
+    x31 = x9**2
+    x32 = x13**2 + x31
+    x33 = -x10 + x11
+    x34 = x25 * (
+        x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+        + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+        + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
     )
+    x35 = x3 * x34
+    return x23 * x35
 
 
 def _perimeter_d_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 3, phi = default; 46 operations, 8 intermediates
+    # perimeter_d_theta, fixed: n = 3, phi = default; 46 operations, 15 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = (1 / 2) * x0
+    x3 = 1.5196713713031851 * ell
+    x4 = x3 * (eps + 1)
+    x5 = x0**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = _rt.hypot(1 / 2, x3)
-    x5 = 0.10825317547305482 * x0
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x0
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = _rt.hypot(1 / 2, x6)
-    return (
-        1.5196713713031851
-        * ell
-        * x0
-        * x1
-        * (eps + 1)
-        * (
-            (-x5 + (1 / 4) * x7 - 1 / 8) / (np.sqrt(x6**2 + 1 / 4) * (x7 + 1))
-            + ((1 / 4) * x4 + x5 - 1 / 8) / (np.sqrt(x3**2 + 1 / 4) * (x4 + 1))
-            + 1 / np.sqrt(x1)
-        )
+    x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = x6 * (
+        ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
     )
+    x16 = x0 * x15
+    return x16 * x4
 
 
 def _perimeter_d_theta__n4(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 4; 45 operations, 13 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_theta, fixed: n = 4; 55 operations, 23 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x3**2
-    x8 = x3 * x4
-    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
-    x10 = -x0 * x3 + x1
-    x11 = _rt.hypot(x10, x3) + 1
-    x12 = x7 * (x11 - 2 * x2 + x8) / x11
-    return (
-        ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (2 * x12 / np.sqrt(x10**2 + x7) + 2 * x9 / np.sqrt(x2 + x5**2))
-    )
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = ell * (eps + 1)
+    x9 = x2**2
+    x10 = x9 + 1
+    x11 = x1**2
+    x12 = x11 + x4**2
+    x13 = x0**2
+    x14 = x0 * x3
+    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
+    x16 = x13 + x6**2
+    x17 = x7 + 1
+    x18 = x13 * (-2 * x11 + x14 + x17) / x17
+    x19 = x11 + x4**2
+    x20 = x13 + x6**2
+    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
+    x22 = x2 * x21
+    return x22 * x8
 
 
 def _perimeter_d_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 4, phi = default; 7 operations, 1 intermediates
+    # perimeter_d_theta, fixed: n = 4, phi = default; 7 operations, 5 intermediates
     x0 = np.tan(theta)
-    return 2 * ell * x0 * (eps + 1) * _rt.hypot(1, x0)
+    x1 = _rt.hypot(1, x0)
+    x2 = 2 * x1
+    x3 = ell * (eps + 1)
+    x4 = x0 * x2
+    return x3 * x4
 
 
 def _perimeter_d_theta__n5(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 5; 126 operations, 39 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.30901699437494745 * x1
-    x8 = 0.95105651629515353 * x3
+    # perimeter_d_theta, fixed: n = 5; 126 operations, 53 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
     x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.95105651629515353 * x1
-    x12 = 0.30901699437494745 * x3
-    x13 = x0 * x9 - x11 + x12
-    x14 = _rt.hypot(x9, x13)
-    x15 = -x11 + 0.30901699437494745 * x3
-    x16 = 0.80901699437494745 * x1
-    x17 = 0.58778525229247314 * x3
-    x18 = x16 - x17
-    x19 = -x18
-    x20 = x19**2
-    x21 = x0 * x19
-    x22 = 0.58778525229247314 * x1
-    x23 = 0.80901699437494745 * x3
-    x24 = x22 + x23
-    x25 = -x21 + x24
-    x26 = _rt.hypot(x18, x25) + 1
-    x27 = x16 + x17
-    x28 = x27**2
-    x29 = x0 * x27 - x22 + x23
-    x30 = _rt.hypot(x27, x29)
-    x31 = -x22 + x23
-    x32 = x7 - x8
-    x33 = -x32
-    x34 = x33**2
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = _rt.hypot(x21, x25)
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
     x35 = x0 * x33
-    x36 = x11 + x12
-    x37 = -x35 + x36
-    x38 = _rt.hypot(x32, x37) + 1
-    return (
-        0.76238705550677388
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (
-            x10 * (-x0 * x15 * x9 + x14 - 2 * x15**2 + 1) / (np.sqrt(x10 + x13**2) * (x14 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-            + x20 * (x21 * x24 - 2 * x24**2 + x26) / (x26 * np.sqrt(x20 + x25**2))
-            + x28 * (-x0 * x27 * x31 + x30 - 2 * x31**2 + 1) / (np.sqrt(x28 + x29**2) * (x30 + 1))
-            + x34 * (x35 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x34 + x37**2))
-        )
+    x36 = x3**2
+    x37 = x36 + 1
+    x38 = x2**2
+    x39 = x38 + x5**2
+    x40 = x9**2
+    x41 = x12**2 + x40
+    x42 = 0.30901699437494745 * x1 - x10
+    x43 = x28**2
+    x44 = x32 + 1
+    x45 = x31**2 + x43
+    x46 = x16**2
+    x47 = x19**2 + x46
+    x48 = -x17 + x18
+    x49 = x22**2
+    x50 = x26 + 1
+    x51 = x25**2 + x49
+    x52 = x37 * (
+        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
     )
+    x53 = x3 * x52
+    return x35 * x53
 
 
 def _perimeter_d_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 5, phi = default; 72 operations, 14 intermediates
+    # perimeter_d_theta, fixed: n = 5, phi = default; 72 operations, 23 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.80901699437494745 * x0
+    x5 = 0.76238705550677388 * ell
+    x6 = x5 * (eps + 1)
+    x7 = x0**2
+    x8 = x7 + 1
+    x9 = 0.80901699437494745 * x0
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
-    x4 = _rt.hypot(0.80901699437494745, x3)
-    x5 = 0.47552825814757677 * x0
-    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
-    x7 = _rt.hypot(0.80901699437494745, x6)
-    x8 = 0.30901699437494745 * x0
-    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    x10 = _rt.hypot(0.30901699437494745, x9)
-    x11 = 0.29389262614623657 * x0
-    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    x13 = _rt.hypot(0.30901699437494745, x12)
-    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x12 = _rt.hypot(0.80901699437494745, x10)
+    x13 = 0.47552825814757677 * x0
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x16 = _rt.hypot(0.80901699437494745, x14)
+    x17 = 0.30901699437494745 * x0
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    return (
-        0.76238705550677388
-        * ell
-        * x0
-        * x1
-        * (eps + 1)
-        * (
-            0.65450849718747373
-            * ((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x7 + 1))
-            + 0.65450849718747373
-            * ((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x4 + 1))
-            + 0.095491502812526288
-            * ((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / (np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19) * (x13 + 1))
-            + 0.095491502812526288
-            * ((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / ((x10 + 1) * np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19))
-            + 1 / np.sqrt(x1)
-        )
+    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x20 = _rt.hypot(0.30901699437494745, x18)
+    x21 = 0.29389262614623657 * x0
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x24 = _rt.hypot(0.30901699437494745, x22)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x25 = x8 * (
+        1 / np.sqrt(x8)
+        + 0.095491502812526288
+        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x23) * (x24 + 1))
+        + 0.095491502812526288
+        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x19) * (x20 + 1))
+        + 0.65450849718747373
+        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x15) * (x16 + 1))
+        + 0.65450849718747373
+        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x11) * (x12 + 1))
     )
+    x26 = x0 * x25
+    return x26 * x6
 
 
 def _perimeter_d_theta__n6(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 6; 79 operations, 27 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_theta, fixed: n = 6; 94 operations, 40 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (x6 + 1)
-    x8 = 0.8660254037844386 * x3
-    x9 = (1 / 2) * x1
-    x10 = x8 + x9
-    x11 = x10**2
-    x12 = 0.8660254037844386 * x1
-    x13 = (1 / 2) * x3
-    x14 = x0 * x10
-    x15 = -x12 + x13 + x14
-    x16 = _rt.hypot(x10, x15)
-    x17 = -x12 + x13
-    x18 = x11 * (-x14 * x17 + x16 - 2 * x17**2 + 1) / (x16 + 1)
-    x19 = -x8 + x9
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0 * x20
-    x23 = x12 + x13
-    x24 = -x22 + x23
-    x25 = _rt.hypot(x19, x24) + 1
-    x26 = x21 * (x22 * x23 - 2 * x23**2 + x25) / x25
-    return (
-        0.62040323940139974
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (
-            2 * x18 / np.sqrt(x11 + x15**2)
-            + 2 * x26 / np.sqrt(x21 + x24**2)
-            + 2 * x7 / np.sqrt(x2 + x5**2)
-        )
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
+    x8 = x6 + x7
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = _rt.hypot(x8, x12)
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = _rt.hypot(x14, x18)
+    x20 = 0.62040323940139974 * ell
+    x21 = x20 * (eps + 1)
+    x22 = x2**2
+    x23 = x22 + 1
+    x24 = x1**2
+    x25 = x24 + x4**2
+    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x4**2
+    x28 = x8**2
+    x29 = x12**2 + x28
+    x30 = x10 - x9
+    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
+    x32 = x15**2
+    x33 = x18**2 + x32
+    x34 = x19 + 1
+    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
+    x36 = x12**2 + x28
+    x37 = x18**2 + x32
+    x38 = x23 * (
+        x26 / np.sqrt(x27)
+        + x31 / np.sqrt(x36)
+        + x35 / np.sqrt(x37)
+        + x35 / np.sqrt(x33)
+        + x31 / np.sqrt(x29)
+        + x26 / np.sqrt(x25)
     )
+    x39 = x2 * x38
+    return x21 * x39
 
 
 def _perimeter_d_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 6, phi = default; 48 operations, 10 intermediates
+    # perimeter_d_theta, fixed: n = 6, phi = default; 60 operations, 19 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = (1 / 2) * x0
+    x2 = 0.62040323940139974 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = _rt.hypot(1 / 2, x3)
-    x5 = 0.10825317547305482 * x0
-    x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
+    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
+    x8 = x7**2 + 1 / 4
+    x9 = _rt.hypot(1 / 2, x7)
+    x10 = 0.10825317547305482 * x0
+    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x8 = _rt.hypot(1 / 2, x7)
-    x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
-    return (
-        0.62040323940139974
-        * ell
-        * x0
-        * x1
-        * (eps + 1)
-        * (2 * x6 / np.sqrt(x3**2 + 1 / 4) + 2 * x9 / np.sqrt(x7**2 + 1 / 4) + 2 / np.sqrt(x1))
+    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+    x16 = x7**2 + 1 / 4
+    x17 = x12**2 + 1 / 4
+    x18 = x5 * (
+        x11 / np.sqrt(x8)
+        + x11 / np.sqrt(x16)
+        + x15 / np.sqrt(x17)
+        + 2 / np.sqrt(x5)
+        + x15 / np.sqrt(x13)
     )
+    x19 = x0 * x18
+    return x19 * x3
 
 
 def _perimeter_d_theta__n7(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 7; 171 operations, 58 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.62348980185873348 * x1
-    x8 = 0.7818314824680298 * x3
+    # perimeter_d_theta, fixed: n = 7; 171 operations, 75 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
     x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.7818314824680298 * x1
-    x12 = 0.62348980185873348 * x3
-    x13 = x0 * x9
-    x14 = -x11 + x12 + x13
-    x15 = _rt.hypot(x9, x14)
-    x16 = -x11 + 0.62348980185873348 * x3
-    x17 = 0.90096886790241915 * x1
-    x18 = 0.43388373911755812 * x3
-    x19 = x17 - x18
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0 * x20
-    x23 = 0.43388373911755812 * x1
-    x24 = 0.90096886790241915 * x3
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
     x25 = x23 + x24
-    x26 = -x22 + x25
-    x27 = _rt.hypot(x19, x26) + 1
-    x28 = 0.22252093395631439 * x1
-    x29 = 0.97492791218182362 * x3
-    x30 = x28 - x29
-    x31 = -x30
-    x32 = x31**2
-    x33 = x0 * x31
-    x34 = 0.97492791218182362 * x1
-    x35 = 0.22252093395631439 * x3
-    x36 = x34 + x35
-    x37 = -x33 + x36
-    x38 = _rt.hypot(x30, x37) + 1
-    x39 = x28 + x29
-    x40 = x39**2
-    x41 = x0 * x39
-    x42 = -x34 + x35 + x41
-    x43 = _rt.hypot(x39, x42)
-    x44 = -x34 + x35
-    x45 = x17 + x18
-    x46 = x45**2
-    x47 = x0 * x45
-    x48 = -x23 + x24 + x47
-    x49 = _rt.hypot(x45, x48)
-    x50 = -x23 + x24
-    x51 = x7 - x8
-    x52 = -x51
-    x53 = x52**2
-    x54 = x0 * x52
-    x55 = x11 + x12
-    x56 = -x54 + x55
-    x57 = _rt.hypot(x51, x56) + 1
-    return (
-        0.52458125820643353
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (
-            x10 * (-x13 * x16 + x15 - 2 * x16**2 + 1) / (np.sqrt(x10 + x14**2) * (x15 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-            + x21 * (x22 * x25 - 2 * x25**2 + x27) / (x27 * np.sqrt(x21 + x26**2))
-            + x32 * (x33 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x32 + x37**2))
-            + x40 * (-x41 * x44 + x43 - 2 * x44**2 + 1) / (np.sqrt(x40 + x42**2) * (x43 + 1))
-            + x46 * (-x47 * x50 + x49 - 2 * x50**2 + 1) / (np.sqrt(x46 + x48**2) * (x49 + 1))
-            + x53 * (x54 * x55 - 2 * x55**2 + x57) / (x57 * np.sqrt(x53 + x56**2))
-        )
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = _rt.hypot(x25, x29)
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = _rt.hypot(x31, x35)
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = _rt.hypot(x37, x41)
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x51 = x0 * x49
+    x52 = x3**2
+    x53 = x52 + 1
+    x54 = x2**2
+    x55 = x5**2 + x54
+    x56 = x17**2
+    x57 = x21**2 + x56
+    x58 = 0.62348980185873348 * x1 - x18
+    x59 = x44**2
+    x60 = x48 + 1
+    x61 = x47**2 + x59
+    x62 = x32**2
+    x63 = x36 + 1
+    x64 = x35**2 + x62
+    x65 = x9**2
+    x66 = x13**2 + x65
+    x67 = -x10 + x11
+    x68 = x25**2
+    x69 = x29**2 + x68
+    x70 = -x26 + x27
+    x71 = x38**2
+    x72 = x42 + 1
+    x73 = x41**2 + x71
+    x74 = x53 * (
+        x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+        + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+        + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+        + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+        + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+        + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+        + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
     )
+    x75 = x3 * x74
+    return x51 * x75
 
 
 def _perimeter_d_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 7, phi = default; 102 operations, 20 intermediates
+    # perimeter_d_theta, fixed: n = 7, phi = default; 102 operations, 31 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.90096886790241915 * x0
+    x2 = 0.52458125820643353 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = 0.90096886790241915 * x0
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
-    x4 = _rt.hypot(x3, 0.90096886790241915)
-    x5 = 0.3909157412340149 * x0
-    x6 = 0.22252093395631439 * x0
-    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    x8 = _rt.hypot(x7, 0.22252093395631439)
-    x9 = 0.21694186955877906 * x0
-    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
-    x11 = _rt.hypot(x10, 0.90096886790241915)
-    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    x13 = _rt.hypot(x12, 0.22252093395631439)
-    x14 = 0.62348980185873348 * x0
-    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
-    x16 = _rt.hypot(x15, 0.62348980185873348)
-    x17 = 0.48746395609091181 * x0
-    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
-    x19 = _rt.hypot(x18, 0.62348980185873348)
-    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x9 = _rt.hypot(x7, 0.90096886790241915)
+    x10 = 0.3909157412340149 * x0
+    x11 = 0.22252093395631439 * x0
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
+    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x14 = _rt.hypot(x12, 0.22252093395631439)
+    x15 = 0.21694186955877906 * x0
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
+    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x18 = _rt.hypot(x16, 0.90096886790241915)
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
+    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x21 = _rt.hypot(x19, 0.22252093395631439)
+    x22 = 0.62348980185873348 * x0
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
+    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    return (
-        0.52458125820643353
-        * ell
-        * x0
-        * x1
-        * (eps + 1)
-        * (
-            0.049515566048790434
-            * ((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x8 + 1))
-            + 0.8117449009293668
-            * ((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x4 + 1))
-            + 0.38873953302184278
-            * ((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x19 + 1))
-            + 0.38873953302184278
-            * ((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x16 + 1))
-            + 0.049515566048790434
-            * ((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x13 + 1))
-            + 0.8117449009293668
-            * ((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x11 + 1))
-            + 1 / np.sqrt(x1)
-        )
+    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x25 = _rt.hypot(x23, 0.62348980185873348)
+    x26 = 0.48746395609091181 * x0
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
+    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
+    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x29 = _rt.hypot(x27, 0.62348980185873348)
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    x30 = x5 * (
+        0.8117449009293668
+        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x8) * (x9 + 1))
+        + 1 / np.sqrt(x5)
+        + 0.38873953302184278
+        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x28) * (x29 + 1))
+        + 0.38873953302184278
+        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x24) * (x25 + 1))
+        + 0.049515566048790434
+        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x20) * (x21 + 1))
+        + 0.8117449009293668
+        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.049515566048790434
+        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x13) * (x14 + 1))
     )
+    x31 = x0 * x30
+    return x3 * x31
 
 
 def _perimeter_d_theta__n8(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 8; 88 operations, 28 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_theta, fixed: n = 8; 108 operations, 44 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x3**2
-    x8 = x3 * x4
-    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
-    x10 = -x0 * x3 + x1
-    x11 = _rt.hypot(x10, x3) + 1
-    x12 = x7 * (x11 - 2 * x2 + x8) / x11
-    x13 = 0.70710678118654757 * x1
-    x14 = 0.70710678118654757 * x3
-    x15 = x13 + x14
-    x16 = x15**2
-    x17 = x0 * x15
-    x18 = -x13 + x14 + x17
-    x19 = _rt.hypot(x15, x18)
-    x20 = x13 - x14
-    x21 = -x20
-    x22 = x21**2
-    x23 = x17 * x21
-    x24 = x16 * (x19 - 2 * x22 - x23 + 1) / (x19 + 1)
-    x25 = -x0 * x21 + x15
-    x26 = _rt.hypot(x20, x25) + 1
-    x27 = x22 * (-2 * x16 + x23 + x26) / x26
-    return (
-        0.45508986056222733
-        * ell
-        * x0
-        * (eps + 1)
-        * (x0**2 + 1)
-        * (
-            2 * x12 / np.sqrt(x10**2 + x7)
-            + 2 * x24 / np.sqrt(x16 + x18**2)
-            + 2 * x27 / np.sqrt(x22 + x25**2)
-            + 2 * x9 / np.sqrt(x2 + x5**2)
-        )
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = _rt.hypot(x10, x12)
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    x18 = 0.45508986056222733 * ell
+    x19 = x18 * (eps + 1)
+    x20 = x2**2
+    x21 = x20 + 1
+    x22 = x1**2
+    x23 = x22 + x4**2
+    x24 = x0**2
+    x25 = x0 * x3
+    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x6**2
+    x28 = x7 + 1
+    x29 = x24 * (-2 * x22 + x25 + x28) / x28
+    x30 = x22 + x4**2
+    x31 = x24 + x6**2
+    x32 = x10**2
+    x33 = x12**2 + x32
+    x34 = x15**2
+    x35 = x11 * x15
+    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
+    x37 = x16**2 + x34
+    x38 = x17 + 1
+    x39 = x34 * (-2 * x32 + x35 + x38) / x38
+    x40 = x12**2 + x32
+    x41 = x16**2 + x34
+    x42 = x21 * (
+        x26 / np.sqrt(x30)
+        + x29 / np.sqrt(x31)
+        + x36 / np.sqrt(x40)
+        + x39 / np.sqrt(x41)
+        + x39 / np.sqrt(x37)
+        + x36 / np.sqrt(x33)
+        + x29 / np.sqrt(x27)
+        + x26 / np.sqrt(x23)
     )
+    x43 = x2 * x42
+    return x19 * x43
 
 
 def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 8, phi = default; 42 operations, 10 intermediates
+    # perimeter_d_theta, fixed: n = 8, phi = default; 54 operations, 19 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.70710678118654757 * x0
+    x1 = 0.45508986056222733 * ell
+    x2 = x1 * (eps + 1)
+    x4 = x0**2
+    x6 = x4 + 1
+    x7 = 0.70710678118654757 * x0
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-    x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
-    x4 = _rt.hypot(0.70710678118654757, x3)
-    x5 = (1 / 4) * x0
-    x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
+    x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
+    x9 = x8**2 + 1 / 2
+    x10 = _rt.hypot(0.70710678118654757, x8)
+    x11 = (1 / 4) * x0
+    x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-    x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
-    x8 = _rt.hypot(0.70710678118654757, x7)
-    x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
-    return (
-        0.45508986056222733
-        * ell
-        * x0
-        * x1
-        * (eps + 1)
-        * (2 * x6 / np.sqrt(x3**2 + 1 / 2) + 2 * x9 / np.sqrt(x7**2 + 1 / 2) + 2 / np.sqrt(x1))
+    x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
+    x14 = x13**2 + 1 / 2
+    x15 = _rt.hypot(0.70710678118654757, x13)
+    x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+    x17 = x8**2 + 1 / 2
+    x18 = x13**2 + 1 / 2
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
+    x20 = x0 * x19
+    return x2 * x20
 
 
 def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
@@ -1282,8 +1768,12 @@ def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1312,66 +1802,215 @@ def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: section III (the coupling of strain and tilt).
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if n == 4 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if n == 5 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if n == 6 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if n == 7 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if n == 8 and phi is None:
-        return _rt.finish(
-            _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_perimeter_d2_eps_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_perimeter_d2_eps_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_perimeter_d2_eps_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_perimeter_d2_eps_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_perimeter_d2_eps_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_perimeter_d2_eps_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(
-        _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi
+        return _rt.evaluate(
+            _perimeter_d2_eps_theta__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _perimeter_d2_eps_theta__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
     )
 
 
-def _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi):
-    # perimeter_d2_eps_theta, fixed: none (general form); 187 operations, 1 intermediates
-    def _term0(alpha):
+def _perimeter_d2_eps_theta__general(eps, theta, ell, phi, n):
+    # perimeter_d2_eps_theta, fixed: none (general form); 348 operations, 6 intermediates
+    def _term1(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
@@ -1386,480 +2025,556 @@ def _perimeter_d2_eps_theta__general(eps, theta, ell, n, phi):
         y11 = y2 * y3 - y7
         return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
 
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    x0 = np.tan(theta)
-    return (
-        2
-        * edge_sum0
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * np.sqrt(np.tan(3.1415926535897931 / n))
-        / np.sqrt(n)
-    )
+    edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x4 = np.tan(theta)
+    x5 = x4**2
+    x6 = x5 + 1
+    x7 = 2 * edge_sum1 * x6
+    x8 = x1 * x4 * x7
+    return x8
 
 
 def _perimeter_d2_eps_theta__n3(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 3; 74 operations, 24 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.8660254037844386 * x3
-    x8 = (1 / 2) * x1
-    x9 = -x7 + x8
-    x10 = -x9
-    x11 = x10**2
-    x12 = x0 * x10
-    x13 = 0.8660254037844386 * x1
-    x14 = (1 / 2) * x3
-    x15 = x13 + x14
-    x16 = -x12 + x15
-    x17 = _rt.hypot(x9, x16) + 1
-    x18 = x7 + x8
-    x19 = x18**2
-    x20 = x0 * x18
-    x21 = -x13 + x14 + x20
-    x22 = _rt.hypot(x18, x21)
-    x23 = -x13 + x14
-    return (
-        1.5196713713031851
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * (
-            x11 * (x12 * x15 - 2 * x15**2 + x17) / (x17 * np.sqrt(x11 + x16**2))
-            + x19 * (-x20 * x23 + x22 - 2 * x23**2 + 1) / (np.sqrt(x19 + x21**2) * (x22 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-        )
+    # perimeter_d2_eps_theta, fixed: n = 3; 74 operations, 33 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x16**2
+    x29 = x20 + 1
+    x30 = x19**2 + x28
+    x31 = x9**2
+    x32 = x13**2 + x31
+    x33 = -x10 + x11
+    x34 = x25 * (
+        x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+        + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+        + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
     )
+    x35 = x3 * x34
+    return x21 * x35
 
 
 def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 3, phi = default; 44 operations, 8 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 3, phi = default; 44 operations, 14 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = (1 / 2) * x0
+    x3 = 1.5196713713031851 * ell
+    x5 = x0**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = _rt.hypot(1 / 2, x3)
-    x5 = 0.10825317547305482 * x0
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x0
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x6 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = _rt.hypot(1 / 2, x6)
-    return (
-        1.5196713713031851
-        * ell
-        * x0
-        * x1
-        * (
-            (-x5 + (1 / 4) * x7 - 1 / 8) / (np.sqrt(x6**2 + 1 / 4) * (x7 + 1))
-            + ((1 / 4) * x4 + x5 - 1 / 8) / (np.sqrt(x3**2 + 1 / 4) * (x4 + 1))
-            + 1 / np.sqrt(x1)
-        )
+    x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = x6 * (
+        ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
     )
+    x16 = x0 * x15
+    return x16 * x3
 
 
 def _perimeter_d2_eps_theta__n4(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 4; 43 operations, 13 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d2_eps_theta, fixed: n = 4; 53 operations, 22 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x3**2
-    x8 = x3 * x4
-    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
-    x10 = -x0 * x3 + x1
-    x11 = _rt.hypot(x10, x3) + 1
-    x12 = x7 * (x11 - 2 * x2 + x8) / x11
-    return ell * x0 * (x0**2 + 1) * (2 * x12 / np.sqrt(x10**2 + x7) + 2 * x9 / np.sqrt(x2 + x5**2))
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x9 = x2**2
+    x10 = x9 + 1
+    x11 = x1**2
+    x12 = x11 + x4**2
+    x13 = x0**2
+    x14 = x0 * x3
+    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
+    x16 = x13 + x6**2
+    x17 = x7 + 1
+    x18 = x13 * (-2 * x11 + x14 + x17) / x17
+    x19 = x11 + x4**2
+    x20 = x13 + x6**2
+    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
+    x22 = x2 * x21
+    return ell * x22
 
 
 def _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 4, phi = default; 5 operations, 1 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 4, phi = default; 5 operations, 4 intermediates
     x0 = np.tan(theta)
-    return 2 * ell * x0 * _rt.hypot(1, x0)
+    x1 = _rt.hypot(1, x0)
+    x2 = 2 * x1
+    x4 = x0 * x2
+    return ell * x4
 
 
 def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 5; 124 operations, 39 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.30901699437494745 * x1
-    x8 = 0.95105651629515353 * x3
+    # perimeter_d2_eps_theta, fixed: n = 5; 124 operations, 51 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
     x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.95105651629515353 * x1
-    x12 = 0.30901699437494745 * x3
-    x13 = x0 * x9 - x11 + x12
-    x14 = _rt.hypot(x9, x13)
-    x15 = -x11 + 0.30901699437494745 * x3
-    x16 = 0.80901699437494745 * x1
-    x17 = 0.58778525229247314 * x3
-    x18 = x16 - x17
-    x19 = -x18
-    x20 = x19**2
-    x21 = x0 * x19
-    x22 = 0.58778525229247314 * x1
-    x23 = 0.80901699437494745 * x3
-    x24 = x22 + x23
-    x25 = -x21 + x24
-    x26 = _rt.hypot(x18, x25) + 1
-    x27 = x16 + x17
-    x28 = x27**2
-    x29 = x0 * x27 - x22 + x23
-    x30 = _rt.hypot(x27, x29)
-    x31 = -x22 + x23
-    x32 = x7 - x8
-    x33 = -x32
-    x34 = x33**2
-    x35 = x0 * x33
-    x36 = x11 + x12
-    x37 = -x35 + x36
-    x38 = _rt.hypot(x32, x37) + 1
-    return (
-        0.76238705550677388
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * (
-            x10 * (-x0 * x15 * x9 + x14 - 2 * x15**2 + 1) / (np.sqrt(x10 + x13**2) * (x14 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-            + x20 * (x21 * x24 - 2 * x24**2 + x26) / (x26 * np.sqrt(x20 + x25**2))
-            + x28 * (-x0 * x27 * x31 + x30 - 2 * x31**2 + 1) / (np.sqrt(x28 + x29**2) * (x30 + 1))
-            + x34 * (x35 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x34 + x37**2))
-        )
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = _rt.hypot(x21, x25)
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
+    x36 = x3**2
+    x37 = x36 + 1
+    x38 = x2**2
+    x39 = x38 + x5**2
+    x40 = x9**2
+    x41 = x12**2 + x40
+    x42 = 0.30901699437494745 * x1 - x10
+    x43 = x28**2
+    x44 = x32 + 1
+    x45 = x31**2 + x43
+    x46 = x16**2
+    x47 = x19**2 + x46
+    x48 = -x17 + x18
+    x49 = x22**2
+    x50 = x26 + 1
+    x51 = x25**2 + x49
+    x52 = x37 * (
+        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
     )
+    x53 = x3 * x52
+    return x33 * x53
 
 
 def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 5, phi = default; 70 operations, 14 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 5, phi = default; 70 operations, 22 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.80901699437494745 * x0
+    x5 = 0.76238705550677388 * ell
+    x7 = x0**2
+    x8 = x7 + 1
+    x9 = 0.80901699437494745 * x0
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x3 = (x2 - 0.58778525229247314) + 7.9347508381900201e-18
-    x4 = _rt.hypot(0.80901699437494745, x3)
-    x5 = 0.47552825814757677 * x0
-    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x6 = (x2 + 0.58778525229247314) - 7.9347508381900201e-18
-    x7 = _rt.hypot(0.80901699437494745, x6)
-    x8 = 0.30901699437494745 * x0
-    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
-    x10 = _rt.hypot(0.30901699437494745, x9)
-    x11 = 0.29389262614623657 * x0
-    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x12 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
-    x13 = _rt.hypot(0.30901699437494745, x12)
-    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x12 = _rt.hypot(0.80901699437494745, x10)
+    x13 = 0.47552825814757677 * x0
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x16 = _rt.hypot(0.80901699437494745, x14)
+    x17 = 0.30901699437494745 * x0
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    return (
-        0.76238705550677388
-        * ell
-        * x0
-        * x1
-        * (
-            0.65450849718747373
-            * ((-x5 + x7 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt((x6**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x7 + 1))
-            + 0.65450849718747373
-            * ((x4 + x5 + 0.30901699437494745) - 2.7160576018412531e-17)
-            / (np.sqrt((x3**2 + 0.65450849718747373) - 1.3580288009206265e-17) * (x4 + 1))
-            + 0.095491502812526288
-            * ((-x11 + x13 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / (np.sqrt((x12**2 + 0.095491502812526288) - 2.9749979860819206e-19) * (x13 + 1))
-            + 0.095491502812526288
-            * ((x10 + x11 - 0.80901699437494745) + 2.7160576018412531e-17)
-            / ((x10 + 1) * np.sqrt((x9**2 + 0.095491502812526288) - 2.9749979860819206e-19))
-            + 1 / np.sqrt(x1)
-        )
+    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x20 = _rt.hypot(0.30901699437494745, x18)
+    x21 = 0.29389262614623657 * x0
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x24 = _rt.hypot(0.30901699437494745, x22)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x25 = x8 * (
+        1 / np.sqrt(x8)
+        + 0.095491502812526288
+        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x23) * (x24 + 1))
+        + 0.095491502812526288
+        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x19) * (x20 + 1))
+        + 0.65450849718747373
+        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x15) * (x16 + 1))
+        + 0.65450849718747373
+        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x11) * (x12 + 1))
     )
+    x26 = x0 * x25
+    return x26 * x5
 
 
 def _perimeter_d2_eps_theta__n6(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 6; 77 operations, 27 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d2_eps_theta, fixed: n = 6; 92 operations, 39 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (x6 + 1)
-    x8 = 0.8660254037844386 * x3
-    x9 = (1 / 2) * x1
-    x10 = x8 + x9
-    x11 = x10**2
-    x12 = 0.8660254037844386 * x1
-    x13 = (1 / 2) * x3
-    x14 = x0 * x10
-    x15 = -x12 + x13 + x14
-    x16 = _rt.hypot(x10, x15)
-    x17 = -x12 + x13
-    x18 = x11 * (-x14 * x17 + x16 - 2 * x17**2 + 1) / (x16 + 1)
-    x19 = -x8 + x9
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0 * x20
-    x23 = x12 + x13
-    x24 = -x22 + x23
-    x25 = _rt.hypot(x19, x24) + 1
-    x26 = x21 * (x22 * x23 - 2 * x23**2 + x25) / x25
-    return (
-        0.62040323940139974
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * (
-            2 * x18 / np.sqrt(x11 + x15**2)
-            + 2 * x26 / np.sqrt(x21 + x24**2)
-            + 2 * x7 / np.sqrt(x2 + x5**2)
-        )
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
+    x8 = x6 + x7
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = _rt.hypot(x8, x12)
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = _rt.hypot(x14, x18)
+    x20 = 0.62040323940139974 * ell
+    x22 = x2**2
+    x23 = x22 + 1
+    x24 = x1**2
+    x25 = x24 + x4**2
+    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x4**2
+    x28 = x8**2
+    x29 = x12**2 + x28
+    x30 = x10 - x9
+    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
+    x32 = x15**2
+    x33 = x18**2 + x32
+    x34 = x19 + 1
+    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
+    x36 = x12**2 + x28
+    x37 = x18**2 + x32
+    x38 = x23 * (
+        x26 / np.sqrt(x27)
+        + x31 / np.sqrt(x36)
+        + x35 / np.sqrt(x37)
+        + x35 / np.sqrt(x33)
+        + x31 / np.sqrt(x29)
+        + x26 / np.sqrt(x25)
     )
+    x39 = x2 * x38
+    return x20 * x39
 
 
 def _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 6, phi = default; 46 operations, 10 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 6, phi = default; 58 operations, 18 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = (1 / 2) * x0
+    x2 = 0.62040323940139974 * ell
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x3 = (x2 - 0.8660254037844386) - 5.0175421109034514e-17
-    x4 = _rt.hypot(1 / 2, x3)
-    x5 = 0.10825317547305482 * x0
-    x6 = ((1 / 4) * x4 + x5 - 1 / 8) / (x4 + 1)
+    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
+    x8 = x7**2 + 1 / 4
+    x9 = _rt.hypot(1 / 2, x7)
+    x10 = 0.10825317547305482 * x0
+    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x2 + 0.8660254037844386) + 5.0175421109034514e-17
-    x8 = _rt.hypot(1 / 2, x7)
-    x9 = (-x5 + (1 / 4) * x8 - 1 / 8) / (x8 + 1)
-    return (
-        0.62040323940139974
-        * ell
-        * x0
-        * x1
-        * (2 * x6 / np.sqrt(x3**2 + 1 / 4) + 2 * x9 / np.sqrt(x7**2 + 1 / 4) + 2 / np.sqrt(x1))
+    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+    x16 = x7**2 + 1 / 4
+    x17 = x12**2 + 1 / 4
+    x18 = x5 * (
+        x11 / np.sqrt(x8)
+        + x11 / np.sqrt(x16)
+        + x15 / np.sqrt(x17)
+        + 2 / np.sqrt(x5)
+        + x15 / np.sqrt(x13)
     )
+    x19 = x0 * x18
+    return x19 * x2
 
 
 def _perimeter_d2_eps_theta__n7(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 7; 169 operations, 58 intermediates
-    x0 = np.tan(theta)
-    x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = 0.62348980185873348 * x1
-    x8 = 0.7818314824680298 * x3
+    # perimeter_d2_eps_theta, fixed: n = 7; 169 operations, 73 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
     x9 = x7 + x8
-    x10 = x9**2
-    x11 = 0.7818314824680298 * x1
-    x12 = 0.62348980185873348 * x3
-    x13 = x0 * x9
-    x14 = -x11 + x12 + x13
-    x15 = _rt.hypot(x9, x14)
-    x16 = -x11 + 0.62348980185873348 * x3
-    x17 = 0.90096886790241915 * x1
-    x18 = 0.43388373911755812 * x3
-    x19 = x17 - x18
-    x20 = -x19
-    x21 = x20**2
-    x22 = x0 * x20
-    x23 = 0.43388373911755812 * x1
-    x24 = 0.90096886790241915 * x3
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
     x25 = x23 + x24
-    x26 = -x22 + x25
-    x27 = _rt.hypot(x19, x26) + 1
-    x28 = 0.22252093395631439 * x1
-    x29 = 0.97492791218182362 * x3
-    x30 = x28 - x29
-    x31 = -x30
-    x32 = x31**2
-    x33 = x0 * x31
-    x34 = 0.97492791218182362 * x1
-    x35 = 0.22252093395631439 * x3
-    x36 = x34 + x35
-    x37 = -x33 + x36
-    x38 = _rt.hypot(x30, x37) + 1
-    x39 = x28 + x29
-    x40 = x39**2
-    x41 = x0 * x39
-    x42 = -x34 + x35 + x41
-    x43 = _rt.hypot(x39, x42)
-    x44 = -x34 + x35
-    x45 = x17 + x18
-    x46 = x45**2
-    x47 = x0 * x45
-    x48 = -x23 + x24 + x47
-    x49 = _rt.hypot(x45, x48)
-    x50 = -x23 + x24
-    x51 = x7 - x8
-    x52 = -x51
-    x53 = x52**2
-    x54 = x0 * x52
-    x55 = x11 + x12
-    x56 = -x54 + x55
-    x57 = _rt.hypot(x51, x56) + 1
-    return (
-        0.52458125820643353
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * (
-            x10 * (-x13 * x16 + x15 - 2 * x16**2 + 1) / (np.sqrt(x10 + x14**2) * (x15 + 1))
-            + x2 * (-2 * x3**2 - x3 * x4 + x6 + 1) / (np.sqrt(x2 + x5**2) * (x6 + 1))
-            + x21 * (x22 * x25 - 2 * x25**2 + x27) / (x27 * np.sqrt(x21 + x26**2))
-            + x32 * (x33 * x36 - 2 * x36**2 + x38) / (x38 * np.sqrt(x32 + x37**2))
-            + x40 * (-x41 * x44 + x43 - 2 * x44**2 + 1) / (np.sqrt(x40 + x42**2) * (x43 + 1))
-            + x46 * (-x47 * x50 + x49 - 2 * x50**2 + 1) / (np.sqrt(x46 + x48**2) * (x49 + 1))
-            + x53 * (x54 * x55 - 2 * x55**2 + x57) / (x57 * np.sqrt(x53 + x56**2))
-        )
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = _rt.hypot(x25, x29)
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = _rt.hypot(x31, x35)
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = _rt.hypot(x37, x41)
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x52 = x3**2
+    x53 = x52 + 1
+    x54 = x2**2
+    x55 = x5**2 + x54
+    x56 = x17**2
+    x57 = x21**2 + x56
+    x58 = 0.62348980185873348 * x1 - x18
+    x59 = x44**2
+    x60 = x48 + 1
+    x61 = x47**2 + x59
+    x62 = x32**2
+    x63 = x36 + 1
+    x64 = x35**2 + x62
+    x65 = x9**2
+    x66 = x13**2 + x65
+    x67 = -x10 + x11
+    x68 = x25**2
+    x69 = x29**2 + x68
+    x70 = -x26 + x27
+    x71 = x38**2
+    x72 = x42 + 1
+    x73 = x41**2 + x71
+    x74 = x53 * (
+        x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+        + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+        + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+        + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+        + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+        + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+        + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
     )
+    x75 = x3 * x74
+    return x49 * x75
 
 
 def _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 7, phi = default; 100 operations, 20 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 7, phi = default; 100 operations, 30 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.90096886790241915 * x0
+    x2 = 0.52458125820643353 * ell
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = 0.90096886790241915 * x0
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x3 = (x2 - 0.43388373911755812) - 7.4071890789466767e-20
-    x4 = _rt.hypot(x3, 0.90096886790241915)
-    x5 = 0.3909157412340149 * x0
-    x6 = 0.22252093395631439 * x0
-    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
-    x8 = _rt.hypot(x7, 0.22252093395631439)
-    x9 = 0.21694186955877906 * x0
-    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x10 = (x2 + 0.43388373911755812) + 7.4071890789466767e-20
-    x11 = _rt.hypot(x10, 0.90096886790241915)
-    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
-    x13 = _rt.hypot(x12, 0.22252093395631439)
-    x14 = 0.62348980185873348 * x0
-    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x15 = (x14 - 0.7818314824680298) - 5.0743203625828678e-18
-    x16 = _rt.hypot(x15, 0.62348980185873348)
-    x17 = 0.48746395609091181 * x0
-    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x18 = (x14 + 0.7818314824680298) + 5.0743203625828678e-18
-    x19 = _rt.hypot(x18, 0.62348980185873348)
-    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x9 = _rt.hypot(x7, 0.90096886790241915)
+    x10 = 0.3909157412340149 * x0
+    x11 = 0.22252093395631439 * x0
+    # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
+    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x14 = _rt.hypot(x12, 0.22252093395631439)
+    x15 = 0.21694186955877906 * x0
+    # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
+    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
+    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x18 = _rt.hypot(x16, 0.90096886790241915)
+    # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
+    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
+    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x21 = _rt.hypot(x19, 0.22252093395631439)
+    x22 = 0.62348980185873348 * x0
+    # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
+    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    return (
-        0.52458125820643353
-        * ell
-        * x0
-        * x1
-        * (
-            0.049515566048790434
-            * ((x8 + x9 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt((x7**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x8 + 1))
-            + 0.8117449009293668
-            * ((x4 + x5 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt((x3**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x4 + 1))
-            + 0.38873953302184278
-            * ((-x17 + x19 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt((x18**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x19 + 1))
-            + 0.38873953302184278
-            * ((x16 + x17 - 0.22252093395631439) - 1.1412494827220627e-17)
-            / (np.sqrt((x15**2 + 0.38873953302184278) + 2.2049328202018601e-17) * (x16 + 1))
-            + 0.049515566048790434
-            * ((x13 - x9 - 0.90096886790241915) + 1.9762646853069492e-17)
-            / (np.sqrt((x12**2 + 0.049515566048790434) + 2.9424295226275172e-18) * (x13 + 1))
-            + 0.8117449009293668
-            * ((x11 - x5 + 0.62348980185873348) + 4.7160999205408961e-17)
-            / (np.sqrt((x10**2 + 0.8117449009293668) - 3.1930651628553347e-17) * (x11 + 1))
-            + 1 / np.sqrt(x1)
-        )
+    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x25 = _rt.hypot(x23, 0.62348980185873348)
+    x26 = 0.48746395609091181 * x0
+    # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
+    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
+    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x29 = _rt.hypot(x27, 0.62348980185873348)
+    # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
+    # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    x30 = x5 * (
+        0.8117449009293668
+        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x8) * (x9 + 1))
+        + 1 / np.sqrt(x5)
+        + 0.38873953302184278
+        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x28) * (x29 + 1))
+        + 0.38873953302184278
+        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x24) * (x25 + 1))
+        + 0.049515566048790434
+        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x20) * (x21 + 1))
+        + 0.8117449009293668
+        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.049515566048790434
+        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x13) * (x14 + 1))
     )
+    x31 = x0 * x30
+    return x2 * x31
 
 
 def _perimeter_d2_eps_theta__n8(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 8; 86 operations, 28 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d2_eps_theta, fixed: n = 8; 106 operations, 43 intermediates
+    x0 = np.cos(phi)
     x1 = np.sin(phi)
-    x2 = x1**2
-    x3 = np.cos(phi)
-    x4 = x0 * x1
-    x5 = x3 + x4
-    x6 = _rt.hypot(x5, x1)
-    x7 = x3**2
-    x8 = x3 * x4
-    x9 = x2 * (x6 - 2 * x7 - x8 + 1) / (x6 + 1)
-    x10 = -x0 * x3 + x1
-    x11 = _rt.hypot(x10, x3) + 1
-    x12 = x7 * (x11 - 2 * x2 + x8) / x11
-    x13 = 0.70710678118654757 * x1
-    x14 = 0.70710678118654757 * x3
-    x15 = x13 + x14
-    x16 = x15**2
-    x17 = x0 * x15
-    x18 = -x13 + x14 + x17
-    x19 = _rt.hypot(x15, x18)
-    x20 = x13 - x14
-    x21 = -x20
-    x22 = x21**2
-    x23 = x17 * x21
-    x24 = x16 * (x19 - 2 * x22 - x23 + 1) / (x19 + 1)
-    x25 = -x0 * x21 + x15
-    x26 = _rt.hypot(x20, x25) + 1
-    x27 = x22 * (-2 * x16 + x23 + x26) / x26
-    return (
-        0.45508986056222733
-        * ell
-        * x0
-        * (x0**2 + 1)
-        * (
-            2 * x12 / np.sqrt(x10**2 + x7)
-            + 2 * x24 / np.sqrt(x16 + x18**2)
-            + 2 * x27 / np.sqrt(x22 + x25**2)
-            + 2 * x9 / np.sqrt(x2 + x5**2)
-        )
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = _rt.hypot(x10, x12)
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    x18 = 0.45508986056222733 * ell
+    x20 = x2**2
+    x21 = x20 + 1
+    x22 = x1**2
+    x23 = x22 + x4**2
+    x24 = x0**2
+    x25 = x0 * x3
+    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x6**2
+    x28 = x7 + 1
+    x29 = x24 * (-2 * x22 + x25 + x28) / x28
+    x30 = x22 + x4**2
+    x31 = x24 + x6**2
+    x32 = x10**2
+    x33 = x12**2 + x32
+    x34 = x15**2
+    x35 = x11 * x15
+    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
+    x37 = x16**2 + x34
+    x38 = x17 + 1
+    x39 = x34 * (-2 * x32 + x35 + x38) / x38
+    x40 = x12**2 + x32
+    x41 = x16**2 + x34
+    x42 = x21 * (
+        x26 / np.sqrt(x30)
+        + x29 / np.sqrt(x31)
+        + x36 / np.sqrt(x40)
+        + x39 / np.sqrt(x41)
+        + x39 / np.sqrt(x37)
+        + x36 / np.sqrt(x33)
+        + x29 / np.sqrt(x27)
+        + x26 / np.sqrt(x23)
     )
+    x43 = x2 * x42
+    return x18 * x43
 
 
 def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d2_eps_theta, fixed: n = 8, phi = default; 40 operations, 10 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 8, phi = default; 52 operations, 18 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2 + 1
-    x2 = 0.70710678118654757 * x0
+    x1 = 0.45508986056222733 * ell
+    x4 = x0**2
+    x6 = x4 + 1
+    x7 = 0.70710678118654757 * x0
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-    x3 = (x2 - 0.70710678118654757) + 4.8336466567264567e-17
-    x4 = _rt.hypot(0.70710678118654757, x3)
-    x5 = (1 / 4) * x0
-    x6 = ((1 / 2) * x4 + x5) / (x4 + 1)
+    x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
+    x9 = x8**2 + 1 / 2
+    x10 = _rt.hypot(0.70710678118654757, x8)
+    x11 = (1 / 4) * x0
+    x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-    x7 = (x2 + 0.70710678118654757) - 4.8336466567264567e-17
-    x8 = _rt.hypot(0.70710678118654757, x7)
-    x9 = (-x5 + (1 / 2) * x8) / (x8 + 1)
-    return (
-        0.45508986056222733
-        * ell
-        * x0
-        * x1
-        * (2 * x6 / np.sqrt(x3**2 + 1 / 2) + 2 * x9 / np.sqrt(x7**2 + 1 / 2) + 2 / np.sqrt(x1))
+    x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
+    x14 = x13**2 + 1 / 2
+    x15 = _rt.hypot(0.70710678118654757, x13)
+    x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+    x17 = x8**2 + 1 / 2
+    x18 = x13**2 + 1 / 2
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
+    x20 = x0 * x19
+    return x1 * x20
 
 
 def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
@@ -1918,8 +2633,12 @@ def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -1951,51 +2670,214 @@ def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0).
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d2_theta__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_perimeter_d2_theta__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_perimeter_d2_theta__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_perimeter_d2_theta__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_perimeter_d2_theta__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_perimeter_d2_theta__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_perimeter_d2_theta__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d2_theta__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d2_theta__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _perimeter_d2_theta__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _perimeter_d2_theta__general(eps, theta, ell, n, phi):
-    # perimeter_d2_theta, fixed: none (general form); 247 operations, 2 intermediates
+def _perimeter_d2_theta__general(eps, theta, ell, phi, n):
+    # perimeter_d2_theta, fixed: none (general form); 354 operations, 8 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -2026,706 +2908,676 @@ def _perimeter_d2_theta__general(eps, theta, ell, n, phi):
         return y6 * (y10 - 2 * y11**2 - y11 * y8 + 1) / ((y10 + 1) * np.sqrt(y6 + y9**2))
 
     edge_sum1 = _rt.edge_sum(_term1, 0, n - 1)
-    x0 = np.tan(theta) ** 2
-    x1 = x0 + 1
-    return (
-        2
-        * ell
-        * (eps + 1)
-        * (edge_sum0 * x1**2 + 2 * edge_sum1 * x0 * x1)
-        * np.sqrt(np.tan(3.1415926535897931 / n))
-        / np.sqrt(n)
-    )
+    x0 = eps + 1
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x2 = 2 * x1
+    x3 = x0 * x2
+    x4 = np.tan(theta)
+    x5 = x4**2
+    x6 = x5 + 1
+    x7 = 2 * edge_sum1 * x6
+    return x3 * (edge_sum0 * x6**2 + x5 * x7)
 
 
 def _perimeter_d2_theta__n3(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 3; 96 operations, 27 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0 * x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = (1 / 2) * x3
-    x10 = -0.8660254037844386 * x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.8660254037844386 * x3
-    x14 = (1 / 2) * x5
-    x15 = x13 + x14
-    x16 = -x0 * x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.8660254037844386 * x5 + x9
-    x19 = x18**2
-    x20 = x0 * x18
-    x21 = -x13 + x14 + x20
-    x22 = x19 + x21**2
-    x23 = _rt.hypot(x7, x3)
-    x24 = _rt.hypot(x10, x16) + 1
-    x25 = _rt.hypot(x18, x21)
-    x26 = -x13 + x14
-    return (
-        1.5196713713031851
-        * ell
-        * (eps + 1)
+    # perimeter_d2_theta, fixed: n = 3; 94 operations, 34 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x16**2
+    x29 = x20 + 1
+    x30 = x19**2 + x28
+    x31 = x9**2
+    x32 = x13**2 + x31
+    x33 = -x10 + x11
+    x34 = x25 * (
+        x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x27) * (x6 + 1))
+        + x28 * (x17 * x18 - 2 * x18**2 + x29) / (x29 * np.sqrt(x30))
+        + x31 * (-x12 * x33 + x14 - 2 * x33**2 + 1) / (np.sqrt(x32) * (x14 + 1))
+    )
+    return x23 * (
+        2 * x24 * x34
+        + x25**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x12 * (x0 * x11 * x15 - 2 * x15**2 + x24) / (np.sqrt(x17) * x24)
-                + x19 * (-x20 * x26 + x25 - 2 * x26**2 + 1) / (np.sqrt(x22) * (x25 + 1))
-                + x4 * (x23 - 2 * x5**2 - x5 * x6 + 1) / (np.sqrt(x8) * (x23 + 1))
-            )
-            + x2**2
-            * (
-                x11**4 / (np.sqrt(x17) * (x17))
-                + x18**4 / (np.sqrt(x22) * (x22))
-                + x3**4 / (np.sqrt(x8) * (x8))
-            )
+            x16**4 / (np.sqrt(x30) * (x30))
+            + x2**4 / (np.sqrt(x27) * (x27))
+            + x9**4 / (np.sqrt(x32) * (x32))
         )
     )
 
 
 def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 11 intermediates
+    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 14 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = (1 / 2) * x0
+    x3 = 1.5196713713031851 * ell
+    x4 = x3 * (eps + 1)
+    x5 = x0**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
-    x5 = x4**2 + 1 / 4
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x0
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = x6**2 + 1 / 4
-    x8 = _rt.hypot(1 / 2, x4)
-    x9 = 0.10825317547305482 * x0
-    x10 = _rt.hypot(1 / 2, x6)
-    return (
-        1.5196713713031851
-        * ell
-        * (eps + 1)
-        * (
-            2
-            * x1
-            * x2
-            * (
-                ((1 / 4) * x10 - x9 - 1 / 8) / (np.sqrt(x7) * (x10 + 1))
-                + ((1 / 4) * x8 + x9 - 1 / 8) / (np.sqrt(x5) * (x8 + 1))
-                + 1 / np.sqrt(x2)
-            )
-            + x2**2
-            * ((1 / 16) / (np.sqrt(x7) * (x7)) + (1 / 16) / (np.sqrt(x5) * (x5)) + x2 ** (-3 / 2))
-        )
+    x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = x6 * (
+        ((1 / 4) * x10 + x11 - 1 / 8) / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
+    )
+    return x4 * (
+        2 * x15 * x5
+        + x6**2
+        * ((1 / 16) / (np.sqrt(x9) * (x9)) + x6 ** (-3 / 2) + (1 / 16) / (np.sqrt(x13) * (x13)))
     )
 
 
 def _perimeter_d2_theta__n4(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 4; 76 operations, 21 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0 * x3
-    x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x6**4
-    x11 = x6**2
-    x12 = -x0 * x6 + x3
-    x13 = x11 + x12**2
-    x14 = x11 + x12**2
-    x15 = x5 + x8**2
-    x16 = _rt.hypot(x8, x3)
-    x17 = x6 * x7
-    x18 = x5 * (-2 * x11 + x16 - x17 + 1) / (x16 + 1)
-    x19 = _rt.hypot(x12, x6) + 1
-    x20 = x11 * (x17 + x19 - 2 * x5) / x19
-    return (
-        ell
-        * (eps + 1)
+    # perimeter_d2_theta, fixed: n = 4; 76 operations, 24 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = ell * (eps + 1)
+    x9 = x2**2
+    x10 = x9 + 1
+    x11 = x1**2
+    x12 = x11 + x4**2
+    x13 = x0**2
+    x14 = x0 * x3
+    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
+    x16 = x13 + x6**2
+    x17 = x7 + 1
+    x18 = x13 * (-2 * x11 + x14 + x17) / x17
+    x19 = x11 + x4**2
+    x20 = x13 + x6**2
+    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
+    x23 = x1**4
+    x24 = x0**4
+    return x8 * (
+        x10**2
         * (
-            2
-            * x1
-            * x2
-            * (x18 / np.sqrt(x9) + x18 / np.sqrt(x15) + x20 / np.sqrt(x14) + x20 / np.sqrt(x13))
-            + x2**2
-            * (
-                x10 / (np.sqrt(x14) * (x14))
-                + x10 / (np.sqrt(x13) * (x13))
-                + x4 / (np.sqrt(x9) * (x9))
-                + x4 / (np.sqrt(x15) * (x15))
-            )
+            x24 / (np.sqrt(x20) * (x20))
+            + x23 / (np.sqrt(x19) * (x19))
+            + x24 / (np.sqrt(x16) * (x16))
+            + x23 / (np.sqrt(x12) * (x12))
         )
+        + 2 * x21 * x9
     )
 
 
 def _perimeter_d2_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 2 intermediates
+    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 4 intermediates
     x0 = np.tan(theta)
     x1 = _rt.hypot(1, x0)
-    return ell * (eps + 1) * (4 * x0**2 * x1 + 2 * x1)
+    x2 = 2 * x1
+    x3 = ell * (eps + 1)
+    return x3 * (4 * x0**2 * x1 + x2)
 
 
 def _perimeter_d2_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 5; 157 operations, 43 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0 * x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = 0.80901699437494745 * x3
-    x10 = -0.58778525229247314 * x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.58778525229247314 * x3
-    x14 = 0.80901699437494745 * x5
-    x15 = x13 + x14
-    x16 = -x0 * x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.30901699437494745 * x3
-    x19 = x18 + 0.95105651629515353 * x5
-    x20 = x19**2
-    x21 = 0.95105651629515353 * x3
-    x22 = 0.30901699437494745 * x5
-    x23 = x0 * x19 - x21 + x22
-    x24 = x20 + x23**2
-    x25 = x18 - 0.95105651629515353 * x5
-    x26 = -x25
-    x27 = x26**2
-    x28 = x0 * x26
-    x29 = x21 + x22
-    x30 = -x28 + x29
-    x31 = x27 + x30**2
-    x32 = 0.58778525229247314 * x5 + x9
-    x33 = x32**2
-    x34 = x0 * x32 - x13 + x14
-    x35 = x33 + x34**2
-    x36 = _rt.hypot(x7, x3)
-    x37 = _rt.hypot(x19, x23)
-    x38 = -x21 + 0.30901699437494745 * x5
-    x39 = _rt.hypot(x10, x16) + 1
-    x40 = _rt.hypot(x32, x34)
-    x41 = -x13 + x14
-    x42 = _rt.hypot(x25, x30) + 1
-    return (
-        0.76238705550677388
-        * ell
-        * (eps + 1)
+    # perimeter_d2_theta, fixed: n = 5; 154 operations, 52 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
+    x9 = x7 + x8
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = _rt.hypot(x21, x25)
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
+    x35 = x0 * x33
+    x36 = x3**2
+    x37 = x36 + 1
+    x38 = x2**2
+    x39 = x38 + x5**2
+    x40 = x9**2
+    x41 = x12**2 + x40
+    x42 = 0.30901699437494745 * x1 - x10
+    x43 = x28**2
+    x44 = x32 + 1
+    x45 = x31**2 + x43
+    x46 = x16**2
+    x47 = x19**2 + x46
+    x48 = -x17 + x18
+    x49 = x22**2
+    x50 = x26 + 1
+    x51 = x25**2 + x49
+    x52 = x37 * (
+        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
+        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
+        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
+        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
+        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    )
+    return x35 * (
+        2 * x36 * x52
+        + x37**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x12 * (x0 * x11 * x15 - 2 * x15**2 + x39) / (np.sqrt(x17) * x39)
-                + x20 * (-x0 * x19 * x38 + x37 - 2 * x38**2 + 1) / (np.sqrt(x24) * (x37 + 1))
-                + x27 * (x28 * x29 - 2 * x29**2 + x42) / (np.sqrt(x31) * x42)
-                + x33 * (-x0 * x32 * x41 + x40 - 2 * x41**2 + 1) / (np.sqrt(x35) * (x40 + 1))
-                + x4 * (x36 - 2 * x5**2 - x5 * x6 + 1) / (np.sqrt(x8) * (x36 + 1))
-            )
-            + x2**2
-            * (
-                x11**4 / (np.sqrt(x17) * (x17))
-                + x19**4 / (np.sqrt(x24) * (x24))
-                + x26**4 / (np.sqrt(x31) * (x31))
-                + x3**4 / (np.sqrt(x8) * (x8))
-                + x32**4 / (np.sqrt(x35) * (x35))
-            )
+            x16**4 / (np.sqrt(x47) * (x47))
+            + x2**4 / (np.sqrt(x39) * (x39))
+            + x22**4 / (np.sqrt(x51) * (x51))
+            + x28**4 / (np.sqrt(x45) * (x45))
+            + x9**4 / (np.sqrt(x41) * (x41))
         )
     )
 
 
 def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 19 intermediates
+    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 22 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.80901699437494745 * x0
+    x5 = 0.76238705550677388 * ell
+    x6 = x5 * (eps + 1)
+    x7 = x0**2
+    x8 = x7 + 1
+    x9 = 0.80901699437494745 * x0
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x4 = (x3 - 0.58778525229247314) + 7.9347508381900201e-18
+    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x5 = (x4**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x12 = _rt.hypot(0.80901699437494745, x10)
+    x13 = 0.47552825814757677 * x0
     # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x6 = (x3 + 0.58778525229247314) - 7.9347508381900201e-18
+    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x7 = (x6**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x8 = 0.30901699437494745 * x0
+    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x16 = _rt.hypot(0.80901699437494745, x14)
+    x17 = 0.30901699437494745 * x0
     # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x9 = (x8 - 0.95105651629515353) - 4.0934500900087295e-17
+    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x10 = (x9**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x20 = _rt.hypot(0.30901699437494745, x18)
+    x21 = 0.29389262614623657 * x0
     # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x11 = (x8 + 0.95105651629515353) + 4.0934500900087295e-17
+    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x12 = (x11**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x13 = _rt.hypot(0.80901699437494745, x4)
-    x14 = 0.47552825814757677 * x0
-    x15 = _rt.hypot(0.80901699437494745, x6)
-    x16 = _rt.hypot(0.30901699437494745, x9)
-    x17 = 0.29389262614623657 * x0
-    x18 = _rt.hypot(0.30901699437494745, x11)
-    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x24 = _rt.hypot(0.30901699437494745, x22)
     # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
-    return (
-        0.76238705550677388
-        * ell
-        * (eps + 1)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    x25 = x8 * (
+        1 / np.sqrt(x8)
+        + 0.095491502812526288
+        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x23) * (x24 + 1))
+        + 0.095491502812526288
+        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x19) * (x20 + 1))
+        + 0.65450849718747373
+        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x15) * (x16 + 1))
+        + 0.65450849718747373
+        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x11) * (x12 + 1))
+    )
+    return x6 * (
+        2 * x25 * x7
+        + x8**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                0.65450849718747373
-                * ((-x14 + x15 + 0.30901699437494745) - 2.7160576018412531e-17)
-                / (np.sqrt(x7) * (x15 + 1))
-                + 0.65450849718747373
-                * ((x13 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
-                / (np.sqrt(x5) * (x13 + 1))
-                + 1 / np.sqrt(x2)
-                + 0.095491502812526288
-                * ((-x17 + x18 - 0.80901699437494745) + 2.7160576018412531e-17)
-                / (np.sqrt(x12) * (x18 + 1))
-                + 0.095491502812526288
-                * ((x16 + x17 - 0.80901699437494745) + 2.7160576018412531e-17)
-                / (np.sqrt(x10) * (x16 + 1))
-            )
-            + x2**2
-            * (
-                0.42838137289060529 / (np.sqrt(x7) * (x7))
-                + 0.42838137289060529 / (np.sqrt(x5) * (x5))
-                + x2 ** (-3 / 2)
-                + 0.0091186271093947162 / (np.sqrt(x12) * (x12))
-                + 0.0091186271093947162 / (np.sqrt(x10) * (x10))
-            )
+            x8 ** (-3 / 2)
+            + 0.0091186271093947162 / (np.sqrt(x23) * (x23))
+            + 0.0091186271093947162 / (np.sqrt(x19) * (x19))
+            + 0.42838137289060529 / (np.sqrt(x15) * (x15))
+            + 0.42838137289060529 / (np.sqrt(x11) * (x11))
         )
     )
 
 
 def _perimeter_d2_theta__n6(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 6; 125 operations, 37 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0 * x3
+    # perimeter_d2_theta, fixed: n = 6; 124 operations, 42 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
     x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x5 + x8**2
-    x11 = (1 / 2) * x3
-    x12 = x11 - 0.8660254037844386 * x6
-    x13 = -x12
-    x14 = x13**4
-    x15 = x13**2
-    x16 = x0 * x13
-    x17 = 0.8660254037844386 * x3
-    x18 = (1 / 2) * x6
-    x19 = x17 + x18
-    x20 = -x16 + x19
-    x21 = x15 + x20**2
-    x22 = x11 + 0.8660254037844386 * x6
-    x23 = x22**4
-    x24 = x22**2
-    x25 = x0 * x22
-    x26 = -x17 + x18 + x25
-    x27 = x24 + x26**2
-    x28 = x15 + x20**2
-    x29 = x24 + x26**2
-    x30 = _rt.hypot(x8, x3)
-    x31 = x5 * (x30 - 2 * x6**2 - x6 * x7 + 1) / (x30 + 1)
-    x32 = _rt.hypot(x22, x26)
-    x33 = -x17 + x18
-    x34 = x24 * (-x25 * x33 + x32 - 2 * x33**2 + 1) / (x32 + 1)
-    x35 = _rt.hypot(x12, x20) + 1
-    x36 = x15 * (x16 * x19 - 2 * x19**2 + x35) / x35
-    return (
-        0.62040323940139974
-        * ell
-        * (eps + 1)
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = _rt.hypot(x8, x12)
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = _rt.hypot(x14, x18)
+    x20 = 0.62040323940139974 * ell
+    x21 = x20 * (eps + 1)
+    x22 = x2**2
+    x23 = x22 + 1
+    x24 = x1**2
+    x25 = x24 + x4**2
+    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x4**2
+    x28 = x8**2
+    x29 = x12**2 + x28
+    x30 = x10 - x9
+    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
+    x32 = x15**2
+    x33 = x18**2 + x32
+    x34 = x19 + 1
+    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
+    x36 = x12**2 + x28
+    x37 = x18**2 + x32
+    x38 = x23 * (
+        x26 / np.sqrt(x27)
+        + x31 / np.sqrt(x36)
+        + x35 / np.sqrt(x37)
+        + x35 / np.sqrt(x33)
+        + x31 / np.sqrt(x29)
+        + x26 / np.sqrt(x25)
+    )
+    x40 = x1**4
+    x41 = x15**4
+    x42 = x8**4
+    return x21 * (
+        2 * x22 * x38
+        + x23**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x31 / np.sqrt(x9)
-                + x34 / np.sqrt(x29)
-                + x36 / np.sqrt(x28)
-                + x34 / np.sqrt(x27)
-                + x36 / np.sqrt(x21)
-                + x31 / np.sqrt(x10)
-            )
-            + x2**2
-            * (
-                x14 / (np.sqrt(x28) * (x28))
-                + x14 / (np.sqrt(x21) * (x21))
-                + x23 / (np.sqrt(x29) * (x29))
-                + x23 / (np.sqrt(x27) * (x27))
-                + x4 / (np.sqrt(x9) * (x9))
-                + x4 / (np.sqrt(x10) * (x10))
-            )
+            x41 / (np.sqrt(x37) * (x37))
+            + x42 / (np.sqrt(x36) * (x36))
+            + x41 / (np.sqrt(x33) * (x33))
+            + x42 / (np.sqrt(x29) * (x29))
+            + x40 / (np.sqrt(x27) * (x27))
+            + x40 / (np.sqrt(x25) * (x25))
         )
     )
 
 
 def _perimeter_d2_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 15 intermediates
+    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 18 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = (1 / 2) * x0
+    x2 = 0.62040323940139974 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = (1 / 2) * x0
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x4 = (x3 - 0.8660254037844386) - 5.0175421109034514e-17
-    x5 = x4**2 + 1 / 4
+    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
+    x8 = x7**2 + 1 / 4
+    x9 = _rt.hypot(1 / 2, x7)
+    x10 = 0.10825317547305482 * x0
+    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x6 = (x3 + 0.8660254037844386) + 5.0175421109034514e-17
-    x7 = x6**2 + 1 / 4
-    x8 = x4**2 + 1 / 4
-    x9 = x6**2 + 1 / 4
-    x10 = _rt.hypot(1 / 2, x4)
-    x11 = 0.10825317547305482 * x0
-    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
-    x13 = _rt.hypot(1 / 2, x6)
-    x14 = (-x11 + (1 / 4) * x13 - 1 / 8) / (x13 + 1)
-    return (
-        0.62040323940139974
-        * ell
-        * (eps + 1)
+    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
+    x13 = x12**2 + 1 / 4
+    x14 = _rt.hypot(1 / 2, x12)
+    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
+    x16 = x7**2 + 1 / 4
+    x17 = x12**2 + 1 / 4
+    x18 = x5 * (
+        x11 / np.sqrt(x8)
+        + x11 / np.sqrt(x16)
+        + x15 / np.sqrt(x17)
+        + 2 / np.sqrt(x5)
+        + x15 / np.sqrt(x13)
+    )
+    return x3 * (
+        2 * x18 * x4
+        + x5**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x12 / np.sqrt(x8)
-                + x12 / np.sqrt(x5)
-                + x14 / np.sqrt(x9)
-                + x14 / np.sqrt(x7)
-                + 2 / np.sqrt(x2)
-            )
-            + x2**2
-            * (
-                (1 / 16) / (np.sqrt(x9) * (x9))
-                + (1 / 16) / (np.sqrt(x8) * (x8))
-                + (1 / 16) / (np.sqrt(x7) * (x7))
-                + (1 / 16) / (np.sqrt(x5) * (x5))
-                + 2 / (np.sqrt(x2) * (x2))
-            )
+            (1 / 16) / (np.sqrt(x8) * (x8))
+            + 2 / (np.sqrt(x5) * (x5))
+            + (1 / 16) / (np.sqrt(x17) * (x17))
+            + (1 / 16) / (np.sqrt(x16) * (x16))
+            + (1 / 16) / (np.sqrt(x13) * (x13))
         )
     )
 
 
 def _perimeter_d2_theta__n7(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 7; 214 operations, 62 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**2
-    x5 = np.cos(phi)
-    x6 = x0 * x3
-    x7 = x5 + x6
-    x8 = x4 + x7**2
-    x9 = 0.90096886790241915 * x3
-    x10 = -0.43388373911755812 * x5 + x9
-    x11 = -x10
-    x12 = x11**2
-    x13 = 0.43388373911755812 * x3
-    x14 = 0.90096886790241915 * x5
-    x15 = x13 + x14
-    x16 = -x0 * x11 + x15
-    x17 = x12 + x16**2
-    x18 = 0.22252093395631439 * x3
-    x19 = x18 - 0.97492791218182362 * x5
-    x20 = -x19
-    x21 = x20**2
-    x22 = 0.97492791218182362 * x3
-    x23 = 0.22252093395631439 * x5
-    x24 = x22 + x23
-    x25 = -x0 * x20 + x24
-    x26 = x21 + x25**2
-    x27 = 0.62348980185873348 * x3
-    x28 = x27 + 0.7818314824680298 * x5
-    x29 = x28**2
-    x30 = 0.7818314824680298 * x3
-    x31 = 0.62348980185873348 * x5
-    x32 = x0 * x28
-    x33 = -x30 + x31 + x32
-    x34 = x29 + x33**2
-    x35 = x27 - 0.7818314824680298 * x5
-    x36 = -x35
-    x37 = x36**2
-    x38 = x0 * x36
-    x39 = x30 + x31
-    x40 = -x38 + x39
-    x41 = x37 + x40**2
-    x42 = x18 + 0.97492791218182362 * x5
-    x43 = x42**2
-    x44 = x0 * x42
-    x45 = -x22 + x23 + x44
-    x46 = x43 + x45**2
-    x47 = 0.43388373911755812 * x5 + x9
-    x48 = x47**2
-    x49 = x0 * x47
-    x50 = -x13 + x14 + x49
-    x51 = x48 + x50**2
-    x52 = _rt.hypot(x7, x3)
-    x53 = _rt.hypot(x28, x33)
-    x54 = -x30 + 0.62348980185873348 * x5
-    x55 = _rt.hypot(x10, x16) + 1
-    x56 = _rt.hypot(x19, x25) + 1
-    x57 = _rt.hypot(x42, x45)
-    x58 = -x22 + x23
-    x59 = _rt.hypot(x47, x50)
-    x60 = -x13 + x14
-    x61 = _rt.hypot(x35, x40) + 1
-    return (
-        0.52458125820643353
-        * ell
-        * (eps + 1)
+    # perimeter_d2_theta, fixed: n = 7; 209 operations, 74 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
+    x9 = x7 + x8
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
+    x25 = x23 + x24
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = _rt.hypot(x25, x29)
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = _rt.hypot(x31, x35)
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = _rt.hypot(x37, x41)
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x51 = x0 * x49
+    x52 = x3**2
+    x53 = x52 + 1
+    x54 = x2**2
+    x55 = x5**2 + x54
+    x56 = x17**2
+    x57 = x21**2 + x56
+    x58 = 0.62348980185873348 * x1 - x18
+    x59 = x44**2
+    x60 = x48 + 1
+    x61 = x47**2 + x59
+    x62 = x32**2
+    x63 = x36 + 1
+    x64 = x35**2 + x62
+    x65 = x9**2
+    x66 = x13**2 + x65
+    x67 = -x10 + x11
+    x68 = x25**2
+    x69 = x29**2 + x68
+    x70 = -x26 + x27
+    x71 = x38**2
+    x72 = x42 + 1
+    x73 = x41**2 + x71
+    x74 = x53 * (
+        x54 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x55) * (x6 + 1))
+        + x56 * (-x20 * x58 + x22 - 2 * x58**2 + 1) / (np.sqrt(x57) * (x22 + 1))
+        + x59 * (x45 * x46 - 2 * x46**2 + x60) / (x60 * np.sqrt(x61))
+        + x62 * (x33 * x34 - 2 * x34**2 + x63) / (x63 * np.sqrt(x64))
+        + x65 * (-x12 * x67 + x14 - 2 * x67**2 + 1) / (np.sqrt(x66) * (x14 + 1))
+        + x68 * (-x28 * x70 + x30 - 2 * x70**2 + 1) / (np.sqrt(x69) * (x30 + 1))
+        + x71 * (x39 * x40 - 2 * x40**2 + x72) / (x72 * np.sqrt(x73))
+    )
+    return x51 * (
+        2 * x52 * x74
+        + x53**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x12 * (x0 * x11 * x15 - 2 * x15**2 + x55) / (np.sqrt(x17) * x55)
-                + x21 * (x0 * x20 * x24 - 2 * x24**2 + x56) / (np.sqrt(x26) * x56)
-                + x29 * (-x32 * x54 + x53 - 2 * x54**2 + 1) / (np.sqrt(x34) * (x53 + 1))
-                + x37 * (x38 * x39 - 2 * x39**2 + x61) / (np.sqrt(x41) * x61)
-                + x4 * (-2 * x5**2 - x5 * x6 + x52 + 1) / (np.sqrt(x8) * (x52 + 1))
-                + x43 * (-x44 * x58 + x57 - 2 * x58**2 + 1) / (np.sqrt(x46) * (x57 + 1))
-                + x48 * (-x49 * x60 + x59 - 2 * x60**2 + 1) / (np.sqrt(x51) * (x59 + 1))
-            )
-            + x2**2
-            * (
-                x11**4 / (np.sqrt(x17) * (x17))
-                + x20**4 / (np.sqrt(x26) * (x26))
-                + x28**4 / (np.sqrt(x34) * (x34))
-                + x3**4 / (np.sqrt(x8) * (x8))
-                + x36**4 / (np.sqrt(x41) * (x41))
-                + x42**4 / (np.sqrt(x46) * (x46))
-                + x47**4 / (np.sqrt(x51) * (x51))
-            )
+            x17**4 / (np.sqrt(x57) * (x57))
+            + x2**4 / (np.sqrt(x55) * (x55))
+            + x25**4 / (np.sqrt(x69) * (x69))
+            + x32**4 / (np.sqrt(x64) * (x64))
+            + x38**4 / (np.sqrt(x73) * (x73))
+            + x44**4 / (np.sqrt(x61) * (x61))
+            + x9**4 / (np.sqrt(x66) * (x66))
         )
     )
 
 
 def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 27 intermediates
+    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 30 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.90096886790241915 * x0
+    x2 = 0.52458125820643353 * ell
+    x3 = x2 * (eps + 1)
+    x4 = x0**2
+    x5 = x4 + 1
+    x6 = 0.90096886790241915 * x0
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x4 = (x3 - 0.43388373911755812) - 7.4071890789466767e-20
+    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x5 = (x4**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x6 = 0.22252093395631439 * x0
+    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x9 = _rt.hypot(x7, 0.90096886790241915)
+    x10 = 0.3909157412340149 * x0
+    x11 = 0.22252093395631439 * x0
     # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x7 = (x6 - 0.97492791218182362) + 1.2323837650624249e-17
+    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x8 = (x7**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x14 = _rt.hypot(x12, 0.22252093395631439)
+    x15 = 0.21694186955877906 * x0
     # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x9 = (x3 + 0.43388373911755812) + 7.4071890789466767e-20
+    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x10 = (x9**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x18 = _rt.hypot(x16, 0.90096886790241915)
     # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x11 = (x6 + 0.97492791218182362) - 1.2323837650624249e-17
+    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x12 = (x11**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x13 = 0.62348980185873348 * x0
+    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x21 = _rt.hypot(x19, 0.22252093395631439)
+    x22 = 0.62348980185873348 * x0
     # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x14 = (x13 - 0.7818314824680298) - 5.0743203625828678e-18
+    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x15 = (x14**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x25 = _rt.hypot(x23, 0.62348980185873348)
+    x26 = 0.48746395609091181 * x0
     # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x16 = (x13 + 0.7818314824680298) + 5.0743203625828678e-18
+    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x17 = (x16**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x18 = _rt.hypot(x4, 0.90096886790241915)
-    x19 = 0.3909157412340149 * x0
-    x20 = _rt.hypot(x7, 0.22252093395631439)
-    x21 = 0.21694186955877906 * x0
-    x22 = _rt.hypot(x9, 0.90096886790241915)
-    x23 = _rt.hypot(x11, 0.22252093395631439)
-    x24 = _rt.hypot(x14, 0.62348980185873348)
-    x25 = 0.48746395609091181 * x0
-    x26 = _rt.hypot(x16, 0.62348980185873348)
-    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x29 = _rt.hypot(x27, 0.62348980185873348)
     # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
     # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
-    return (
-        0.52458125820643353
-        * ell
-        * (eps + 1)
+    # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
+    x30 = x5 * (
+        0.8117449009293668
+        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x8) * (x9 + 1))
+        + 1 / np.sqrt(x5)
+        + 0.38873953302184278
+        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x28) * (x29 + 1))
+        + 0.38873953302184278
+        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x24) * (x25 + 1))
+        + 0.049515566048790434
+        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x20) * (x21 + 1))
+        + 0.8117449009293668
+        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.049515566048790434
+        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x13) * (x14 + 1))
+    )
+    return x3 * (
+        2 * x30 * x4
+        + x5**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                0.049515566048790434
-                * ((x20 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-                / (np.sqrt(x8) * (x20 + 1))
-                + 0.8117449009293668
-                * ((x18 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
-                / (np.sqrt(x5) * (x18 + 1))
-                + 1 / np.sqrt(x2)
-                + 0.38873953302184278
-                * ((-x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-                / (np.sqrt(x17) * (x26 + 1))
-                + 0.38873953302184278
-                * ((x24 + x25 - 0.22252093395631439) - 1.1412494827220627e-17)
-                / (np.sqrt(x15) * (x24 + 1))
-                + 0.049515566048790434
-                * ((-x21 + x23 - 0.90096886790241915) + 1.9762646853069492e-17)
-                / (np.sqrt(x12) * (x23 + 1))
-                + 0.8117449009293668
-                * ((-x19 + x22 + 0.62348980185873348) + 4.7160999205408961e-17)
-                / (np.sqrt(x10) * (x22 + 1))
-            )
-            + x2**2
-            * (
-                0.002451791281132128 / (np.sqrt(x8) * (x8))
-                + 0.65892978418482751 / (np.sqrt(x5) * (x5))
-                + x2 ** (-3 / 2)
-                + 0.1511184245340404 / (np.sqrt(x17) * (x17))
-                + 0.1511184245340404 / (np.sqrt(x15) * (x15))
-                + 0.002451791281132128 / (np.sqrt(x12) * (x12))
-                + 0.65892978418482751 / (np.sqrt(x10) * (x10))
-            )
+            0.65892978418482751 / (np.sqrt(x8) * (x8))
+            + x5 ** (-3 / 2)
+            + 0.1511184245340404 / (np.sqrt(x28) * (x28))
+            + 0.1511184245340404 / (np.sqrt(x24) * (x24))
+            + 0.002451791281132128 / (np.sqrt(x20) * (x20))
+            + 0.65892978418482751 / (np.sqrt(x17) * (x17))
+            + 0.002451791281132128 / (np.sqrt(x13) * (x13))
         )
     )
 
 
 def _perimeter_d2_theta__n8(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 8; 147 operations, 42 intermediates
-    x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = np.sin(phi)
-    x4 = x3**4
-    x5 = x3**2
-    x6 = np.cos(phi)
-    x7 = x0 * x3
-    x8 = x6 + x7
-    x9 = x5 + x8**2
-    x10 = x6**4
-    x11 = x6**2
-    x12 = -x0 * x6 + x3
-    x13 = x11 + x12**2
-    x14 = x11 + x12**2
-    x15 = x5 + x8**2
-    x16 = 0.70710678118654757 * x3
-    x17 = 0.70710678118654757 * x6
-    x18 = x16 - x17
-    x19 = -x18
-    x20 = x19**4
-    x21 = x19**2
-    x22 = x16 + x17
-    x23 = -x0 * x19 + x22
-    x24 = x21 + x23**2
-    x25 = x22**4
-    x26 = x22**2
-    x27 = x0 * x22
-    x28 = -x16 + x17 + x27
-    x29 = x26 + x28**2
-    x30 = x21 + x23**2
-    x31 = x26 + x28**2
-    x32 = _rt.hypot(x8, x3)
-    x33 = x6 * x7
-    x34 = x5 * (-2 * x11 + x32 - x33 + 1) / (x32 + 1)
-    x35 = _rt.hypot(x12, x6) + 1
-    x36 = x11 * (x33 + x35 - 2 * x5) / x35
-    x37 = _rt.hypot(x22, x28)
-    x38 = x19 * x27
-    x39 = x26 * (-2 * x21 + x37 - x38 + 1) / (x37 + 1)
-    x40 = _rt.hypot(x18, x23) + 1
-    x41 = x21 * (-2 * x26 + x38 + x40) / x40
-    return (
-        0.45508986056222733
-        * ell
-        * (eps + 1)
+    # perimeter_d2_theta, fixed: n = 8; 147 operations, 47 intermediates
+    x0 = np.cos(phi)
+    x1 = np.sin(phi)
+    x2 = np.tan(theta)
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = _rt.hypot(x10, x12)
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    x18 = 0.45508986056222733 * ell
+    x19 = x18 * (eps + 1)
+    x20 = x2**2
+    x21 = x20 + 1
+    x22 = x1**2
+    x23 = x22 + x4**2
+    x24 = x0**2
+    x25 = x0 * x3
+    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
+    x27 = x24 + x6**2
+    x28 = x7 + 1
+    x29 = x24 * (-2 * x22 + x25 + x28) / x28
+    x30 = x22 + x4**2
+    x31 = x24 + x6**2
+    x32 = x10**2
+    x33 = x12**2 + x32
+    x34 = x15**2
+    x35 = x11 * x15
+    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
+    x37 = x16**2 + x34
+    x38 = x17 + 1
+    x39 = x34 * (-2 * x32 + x35 + x38) / x38
+    x40 = x12**2 + x32
+    x41 = x16**2 + x34
+    x42 = x21 * (
+        x26 / np.sqrt(x30)
+        + x29 / np.sqrt(x31)
+        + x36 / np.sqrt(x40)
+        + x39 / np.sqrt(x41)
+        + x39 / np.sqrt(x37)
+        + x36 / np.sqrt(x33)
+        + x29 / np.sqrt(x27)
+        + x26 / np.sqrt(x23)
+    )
+    x44 = x1**4
+    x45 = x0**4
+    x46 = x15**4
+    x47 = x10**4
+    return x19 * (
+        2 * x20 * x42
+        + x21**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x34 / np.sqrt(x9)
-                + x39 / np.sqrt(x31)
-                + x41 / np.sqrt(x30)
-                + x39 / np.sqrt(x29)
-                + x41 / np.sqrt(x24)
-                + x34 / np.sqrt(x15)
-                + x36 / np.sqrt(x14)
-                + x36 / np.sqrt(x13)
-            )
-            + x2**2
-            * (
-                x10 / (np.sqrt(x14) * (x14))
-                + x10 / (np.sqrt(x13) * (x13))
-                + x20 / (np.sqrt(x30) * (x30))
-                + x20 / (np.sqrt(x24) * (x24))
-                + x25 / (np.sqrt(x31) * (x31))
-                + x25 / (np.sqrt(x29) * (x29))
-                + x4 / (np.sqrt(x9) * (x9))
-                + x4 / (np.sqrt(x15) * (x15))
-            )
+            x46 / (np.sqrt(x41) * (x41))
+            + x47 / (np.sqrt(x40) * (x40))
+            + x46 / (np.sqrt(x37) * (x37))
+            + x47 / (np.sqrt(x33) * (x33))
+            + x45 / (np.sqrt(x31) * (x31))
+            + x44 / (np.sqrt(x30) * (x30))
+            + x45 / (np.sqrt(x27) * (x27))
+            + x44 / (np.sqrt(x23) * (x23))
         )
     )
 
 
 def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 15 intermediates
+    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 18 intermediates
     x0 = np.tan(theta)
-    x1 = x0**2
-    x2 = x1 + 1
-    x3 = 0.70710678118654757 * x0
+    x1 = 0.45508986056222733 * ell
+    x2 = x1 * (eps + 1)
+    x4 = x0**2
+    x6 = x4 + 1
+    x7 = 0.70710678118654757 * x0
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-    x4 = (x3 - 0.70710678118654757) + 4.8336466567264567e-17
-    x5 = x4**2 + 1 / 2
-    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-    x6 = (x3 + 0.70710678118654757) - 4.8336466567264567e-17
-    x7 = x6**2 + 1 / 2
-    x8 = x4**2 + 1 / 2
-    x9 = x6**2 + 1 / 2
-    x10 = _rt.hypot(0.70710678118654757, x4)
+    x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
+    x9 = x8**2 + 1 / 2
+    x10 = _rt.hypot(0.70710678118654757, x8)
     x11 = (1 / 4) * x0
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
-    x13 = _rt.hypot(0.70710678118654757, x6)
-    x14 = (-x11 + (1 / 2) * x13) / (x13 + 1)
-    return (
-        0.45508986056222733
-        * ell
-        * (eps + 1)
+    # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
+    x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
+    x14 = x13**2 + 1 / 2
+    x15 = _rt.hypot(0.70710678118654757, x13)
+    x16 = (-x11 + (1 / 2) * x15) / (x15 + 1)
+    x17 = x8**2 + 1 / 2
+    x18 = x13**2 + 1 / 2
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
+    )
+    return x2 * (
+        2 * x19 * x4
+        + x6**2
         * (
-            2
-            * x1
-            * x2
-            * (
-                x12 / np.sqrt(x8)
-                + x12 / np.sqrt(x5)
-                + x14 / np.sqrt(x9)
-                + x14 / np.sqrt(x7)
-                + 2 / np.sqrt(x2)
-            )
-            + x2**2
-            * (
-                (1 / 4) / (np.sqrt(x9) * (x9))
-                + (1 / 4) / (np.sqrt(x8) * (x8))
-                + (1 / 4) / (np.sqrt(x7) * (x7))
-                + (1 / 4) / (np.sqrt(x5) * (x5))
-                + 2 / (np.sqrt(x2) * (x2))
-            )
+            (1 / 4) / (np.sqrt(x9) * (x9))
+            + 2 / (np.sqrt(x6) * (x6))
+            + (1 / 4) / (np.sqrt(x18) * (x18))
+            + (1 / 4) / (np.sqrt(x17) * (x17))
+            + (1 / 4) / (np.sqrt(x14) * (x14))
         )
     )
 
@@ -2771,8 +3623,12 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -2802,52 +3658,215 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0).
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n3_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 4 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n4_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 5 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n5_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 6 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n6_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 7 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n7_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if n == 8 and phi is None:
-        return _rt.finish(_perimeter_d_eps__n8_phidefault(eps, theta, ell), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+        )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.finish(_perimeter_d_eps__n3(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 4:
-        return _rt.finish(_perimeter_d_eps__n4(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 5:
-        return _rt.finish(_perimeter_d_eps__n5(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 6:
-        return _rt.finish(_perimeter_d_eps__n6(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 7:
-        return _rt.finish(_perimeter_d_eps__n7(eps, theta, ell, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
     if n == 8:
-        return _rt.finish(_perimeter_d_eps__n8(eps, theta, ell, phi), eps, theta, ell, phi)
-    return _rt.finish(_perimeter_d_eps__general(eps, theta, ell, n, phi), eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_d_eps__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+        )
+    return _rt.evaluate(
+        _perimeter_d_eps__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+    )
 
 
-def _perimeter_d_eps__general(eps, theta, ell, n, phi):
-    # perimeter_d_eps, fixed: none (general form); 80 operations, 0 intermediates
-    def _term0(alpha):
+def _perimeter_d_eps__general(eps, theta, ell, phi, n):
+    # perimeter_d_eps, fixed: none (general form); 343 operations, 2 intermediates
+    def _term2(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
@@ -2859,54 +3878,60 @@ def _perimeter_d_eps__general(eps, theta, ell, n, phi):
         y8 = np.tan(theta)
         return np.sqrt(2 * y5 * y7 * y8 + y6 * y8**2 + y6 + y7**2)
 
-    edge_sum0 = _rt.edge_sum(_term0, 0, n - 1)
-    return 2 * edge_sum0 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
+    x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
+    x2 = 2 * x1
+    return edge_sum2 * x2
 
 
 def _perimeter_d_eps__n3(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 3; 24 operations, 9 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.8660254037844386 * x0
-    x4 = (1 / 2) * x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386 * x1
-    x7 = (1 / 2) * x0
-    x8 = -x3 + x4
-    return (
-        1.5196713713031851
-        * ell
-        * (
-            _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x8, x2 * x8 + x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter_d_eps, fixed: n = 3; 25 operations, 22 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 1.5196713713031851 * ell
+    x22 = x21 * (x14 + x20 + x6)
+    return x22
 
 
 def _perimeter_d_eps__n3_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 1 intermediates
+    # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 3 intermediates
     x0 = np.tan(theta)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    return (
-        0.75983568565159254
-        * ell
-        * (
-            _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-            + 2 / abs(np.cos(theta))
-        )
-    )
+    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
+    return 0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta)))
 
 
 def _perimeter_d_eps__n4(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 4; 12 operations, 3 intermediates
+    # perimeter_d_eps, fixed: n = 4; 12 operations, 8 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    return 2 * ell * (_rt.hypot(x0 + x1 * x2, x1) + _rt.hypot(x0 * x2 - x1, x0))
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    return 2 * ell * (x5 + x7)
 
 
 def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
@@ -2915,149 +3940,181 @@ def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_d_eps__n5(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 5; 40 operations, 15 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.30901699437494745 * x1
-    x4 = 0.95105651629515353 * x0
-    x5 = x3 + x4
-    x6 = 0.95105651629515353 * x1
-    x7 = 0.30901699437494745 * x0
-    x8 = 0.80901699437494745 * x1
-    x9 = 0.58778525229247314 * x0
-    x10 = x8 + x9
-    x11 = 0.58778525229247314 * x1
-    x12 = 0.80901699437494745 * x0
-    x13 = x3 - x4
-    x14 = x8 - x9
-    return (
-        0.76238705550677388
-        * ell
-        * (
-            _rt.hypot(x10, x10 * x2 - x11 + x12)
-            + _rt.hypot(x13, x13 * x2 + x6 + x7)
-            + _rt.hypot(x14, x11 + x12 + x14 * x2)
-            + _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter_d_eps, fixed: n = 5; 42 operations, 34 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.30901699437494745 * x2
+    x8 = 0.95105651629515353 * x1
+    x9 = x7 + x8
+    x10 = 0.95105651629515353 * x2
+    x11 = 0.30901699437494745 * x1
+    x12 = -x10 + x11 + x3 * x9
+    x13 = _rt.hypot(x9, x12)
+    x14 = 0.80901699437494745 * x2
+    x15 = 0.58778525229247314 * x1
+    x16 = x14 + x15
+    x17 = 0.58778525229247314 * x2
+    x18 = 0.80901699437494745 * x1
+    x19 = x16 * x3 - x17 + x18
+    x20 = _rt.hypot(x16, x19)
+    x21 = x7 - x8
+    x22 = -x21
+    x23 = x22 * x3
+    x24 = x10 + x11
+    x25 = -x23 + x24
+    x26 = _rt.hypot(x21, x25)
+    x27 = x14 - x15
+    x28 = -x27
+    x29 = x28 * x3
+    x30 = x17 + x18
+    x31 = -x29 + x30
+    x32 = _rt.hypot(x27, x31)
+    x33 = 0.76238705550677388 * ell
+    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
+    return x34
 
 
 def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 1 intermediates
+    # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 5 intermediates
     x0 = np.tan(theta)
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
     # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
     # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
     # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
+    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
     return (
         0.19059676387669347
         * ell
         * (
-            1.2360679774997898 * _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
-            + 3.2360679774997898 * _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
-            + 3.2360679774997898 * _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
-            + 1.2360679774997898 * _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
+            1.2360679774997898 * x1
+            + 3.2360679774997898 * x2
+            + 3.2360679774997898 * x3
+            + 1.2360679774997898 * x4
             + 4 / abs(np.cos(theta))
         )
     )
 
 
 def _perimeter_d_eps__n6(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 6; 24 operations, 9 intermediates
+    # perimeter_d_eps, fixed: n = 6; 25 operations, 20 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.8660254037844386 * x0
-    x4 = (1 / 2) * x1
-    x5 = x3 + x4
-    x6 = 0.8660254037844386 * x1
-    x7 = (1 / 2) * x0
-    x8 = -x3 + x4
-    return (
-        1.2408064788027995
-        * ell
-        * (
-            _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x8, x2 * x8 + x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = 0.8660254037844386 * x0
+    x7 = (1 / 2) * x1
+    x8 = x6 + x7
+    x9 = 0.8660254037844386 * x1
+    x10 = (1 / 2) * x0
+    x11 = x2 * x8
+    x12 = x10 + x11 - x9
+    x13 = _rt.hypot(x8, x12)
+    x14 = -x6 + x7
+    x15 = -x14
+    x16 = x15 * x2
+    x17 = x10 + x9
+    x18 = -x16 + x17
+    x19 = _rt.hypot(x14, x18)
+    return 1.2408064788027995 * ell * (x13 + x19 + x5)
 
 
 def _perimeter_d_eps__n6_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 1 intermediates
+    # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 3 intermediates
     x0 = np.tan(theta)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    return (
-        0.62040323940139974
-        * ell
-        * (
-            _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
-            + _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-            + 2 / abs(np.cos(theta))
-        )
+    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
+        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
     )
+    x2 = 0.62040323940139974 * ell
+    return x2 * (x1 + 2 / abs(np.cos(theta)))
 
 
 def _perimeter_d_eps__n7(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 7; 56 operations, 21 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = 0.22252093395631439 * x1
-    x4 = 0.97492791218182362 * x0
-    x5 = x3 + x4
-    x6 = 0.97492791218182362 * x1
-    x7 = 0.22252093395631439 * x0
-    x8 = 0.62348980185873348 * x1
-    x9 = 0.7818314824680298 * x0
-    x10 = x8 + x9
-    x11 = 0.7818314824680298 * x1
-    x12 = 0.62348980185873348 * x0
-    x13 = 0.90096886790241915 * x1
-    x14 = 0.43388373911755812 * x0
-    x15 = x13 + x14
-    x16 = 0.43388373911755812 * x1
-    x17 = 0.90096886790241915 * x0
-    x18 = x3 - x4
-    x19 = x8 - x9
-    x20 = x13 - x14
-    return (
-        0.52458125820643353
-        * ell
-        * (
-            _rt.hypot(x10, x10 * x2 - x11 + x12)
-            + _rt.hypot(x15, x15 * x2 - x16 + x17)
-            + _rt.hypot(x18, x18 * x2 + x6 + x7)
-            + _rt.hypot(x19, x11 + x12 + x19 * x2)
-            + _rt.hypot(x20, x16 + x17 + x2 * x20)
-            + _rt.hypot(x5, x2 * x5 - x6 + x7)
-            + _rt.hypot(x0 + x1 * x2, x1)
-        )
-    )
+    # perimeter_d_eps, fixed: n = 7; 59 operations, 50 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.22252093395631439 * x2
+    x8 = 0.97492791218182362 * x1
+    x9 = x7 + x8
+    x10 = 0.97492791218182362 * x2
+    x11 = 0.22252093395631439 * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.62348980185873348 * x2
+    x16 = 0.7818314824680298 * x1
+    x17 = x15 + x16
+    x18 = 0.7818314824680298 * x2
+    x19 = 0.62348980185873348 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = 0.90096886790241915 * x2
+    x24 = 0.43388373911755812 * x1
+    x25 = x23 + x24
+    x26 = 0.43388373911755812 * x2
+    x27 = 0.90096886790241915 * x1
+    x28 = x25 * x3
+    x29 = -x26 + x27 + x28
+    x30 = _rt.hypot(x25, x29)
+    x31 = x7 - x8
+    x32 = -x31
+    x33 = x3 * x32
+    x34 = x10 + x11
+    x35 = -x33 + x34
+    x36 = _rt.hypot(x31, x35)
+    x37 = x15 - x16
+    x38 = -x37
+    x39 = x3 * x38
+    x40 = x18 + x19
+    x41 = -x39 + x40
+    x42 = _rt.hypot(x37, x41)
+    x43 = x23 - x24
+    x44 = -x43
+    x45 = x3 * x44
+    x46 = x26 + x27
+    x47 = -x45 + x46
+    x48 = _rt.hypot(x43, x47)
+    x49 = 0.52458125820643353 * ell
+    x50 = x49 * (x14 + x22 + x30 + x36 + x42 + x48 + x6)
+    return x50
 
 
 def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 7, phi = default; 31 operations, 1 intermediates
+    # perimeter_d_eps, fixed: n = 7, phi = default; 32 operations, 2 intermediates
     x0 = np.tan(theta)
     # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
     # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
+    x1 = (
+        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    )
     # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
     return (
         0.670964613180417
         * ell
         * (
-            0.17397387167523584 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
-            + 0.48746395609091181 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-            + 0.7044058256496909 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-            + 0.48746395609091181 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-            + 0.17397387167523584 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+            0.7818314824680298 * x1
             + 0.90096886790241915
             * _rt.hypot(
                 (0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18,
@@ -3069,39 +4126,42 @@ def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
 
 
 def _perimeter_d_eps__n8(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 8; 25 operations, 7 intermediates
+    # perimeter_d_eps, fixed: n = 8; 26 operations, 18 intermediates
     x0 = np.cos(phi)
     x1 = np.sin(phi)
     x2 = np.tan(theta)
-    x3 = 0.70710678118654757 * x1
-    x4 = 0.70710678118654757 * x0
-    x5 = x3 + x4
-    x6 = x3 - x4
-    return (
-        0.91017972112445467
-        * ell
-        * (
-            _rt.hypot(x5, x2 * x5 - x3 + x4)
-            + _rt.hypot(x6, x2 * x6 + x5)
-            + _rt.hypot(x0 + x1 * x2, x1)
-            + _rt.hypot(x0 * x2 - x1, x0)
-        )
-    )
+    x3 = x1 * x2
+    x4 = x0 + x3
+    x5 = _rt.hypot(x4, x1)
+    x6 = -x0 * x2 + x1
+    x7 = _rt.hypot(x6, x0)
+    x8 = 0.70710678118654757 * x1
+    x9 = 0.70710678118654757 * x0
+    x10 = x8 + x9
+    x11 = x10 * x2
+    x12 = x11 - x8 + x9
+    x13 = _rt.hypot(x10, x12)
+    x14 = x8 - x9
+    x15 = -x14
+    x16 = x10 - x15 * x2
+    x17 = _rt.hypot(x14, x16)
+    return 0.91017972112445467 * ell * (x13 + x17 + x5 + x7)
 
 
 def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 8, phi = default; 18 operations, 3 intermediates
+    # perimeter_d_eps, fixed: n = 8, phi = default; 18 operations, 4 intermediates
     x0 = np.tan(theta)
-    x1 = 2 * x0
-    x2 = x0**2 + 2
+    x3 = 2 * x0
+    x4 = x0**2
+    x5 = x4 + 2
     # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
     return (
         0.64359425290558259
         * ell
         * (
             (
-                np.sqrt(-x1 + x2)
-                + np.sqrt(x1 + x2)
+                np.sqrt(-x3 + x5)
+                + np.sqrt(x3 + x5)
                 + 1.4142135623730951 / abs(np.cos(theta))
                 + 1.4142135623730951
             )
@@ -3145,8 +4205,12 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -3176,89 +4240,226 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
     Paper: sections III-IV.
     Derived in: derive.physics.geometry.
     """
-    eps = _rt.real("eps", eps, lower=-1.0, lower_open=True, allowed="(-1, inf)")
-    theta = _rt.real(
-        "theta",
-        theta,
-        lower=-1.5707963267948966,
-        lower_open=False,
-        upper=1.5707963267948966,
-        upper_open=False,
-        allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
-    )
-    ell = _rt.real("ell", ell, lower=0.0, lower_open=True, allowed="(0, inf)")
     n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    theta = _THETA.convert(theta)
+    ell = _ELL.convert(ell)
     if phi is not None:
-        phi = _rt.real("phi", phi, allowed="(-inf, inf)")
+        phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n3_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n3_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if n == 4 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n4_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n4_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if n == 5 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n5_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n5_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if n == 6 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n6_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n6_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if n == 7 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n7_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n7_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if n == 8 and phi is None:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n8_phidefault(eps, theta, ell)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n8_phidefault,
+            (
+                eps,
+                theta,
+                ell,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+            ),
+            outputs=5,
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n3(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n3,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
     if n == 4:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n4(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n4,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
     if n == 5:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n5(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n5,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
     if n == 6:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n6(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n6,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
     if n == 7:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n7(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n7,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
     if n == 8:
-        return tuple(
-            _rt.finish(out, eps, theta, ell, phi)
-            for out in _perimeter_with_derivatives__n8(eps, theta, ell, phi)
+        return _rt.evaluate(
+            _perimeter_with_derivatives__n8,
+            (
+                eps,
+                theta,
+                ell,
+                phi,
+            ),
+            (
+                _EPS,
+                _THETA,
+                _ELL,
+                _PHI,
+            ),
+            outputs=5,
         )
-    return tuple(
-        _rt.finish(out, eps, theta, ell, phi)
-        for out in _perimeter_with_derivatives__general(eps, theta, ell, n, phi)
+    return _rt.evaluate(
+        _perimeter_with_derivatives__general,
+        (
+            eps,
+            theta,
+            ell,
+            phi,
+        ),
+        (
+            _EPS,
+            _THETA,
+            _ELL,
+            _PHI,
+        ),
+        extra=(n,),
+        outputs=5,
     )
 
 
-def _perimeter_with_derivatives__general(eps, theta, ell, n, phi):
+def _perimeter_with_derivatives__general(eps, theta, ell, phi, n):
     # perimeter_with_derivatives, fixed: none (general form); 359 operations, 9 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)

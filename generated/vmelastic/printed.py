@@ -12,6 +12,9 @@ from . import _runtime as _rt
 
 __all__ = ["printed_pentagon_shift"]
 
+# the real arguments' intervals, as the functions below check them
+_CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
+
 
 def printed_pentagon_shift(cells):
     r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
@@ -36,8 +39,12 @@ def printed_pentagon_shift(cells):
     Raises
     ------
     ValueError
-        If an argument is outside its domain or is not finite. NaN and infinities
-        are rejected, not propagated: mask them before calling.
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
 
     Notes
     -----
@@ -50,8 +57,8 @@ def printed_pentagon_shift(cells):
     Paper: section V, eq. (24) (eq:pentagonshift).
     Derived in: derive.physics.printed.
     """
-    cells = _rt.real("cells", cells, lower=3.0, lower_open=False, allowed="[3, inf)")
-    return _rt.finish(_printed_pentagon_shift__general(cells), cells)
+    cells = _CELLS.convert(cells)
+    return _rt.evaluate(_printed_pentagon_shift__general, (cells,), (_CELLS,))
 
 
 def _printed_pentagon_shift__general(cells):

@@ -170,6 +170,27 @@ def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
     return list(reversed(kept)), outs, calls
 
 
+def _needed(reps: list, outs: list) -> list:
+    """The CSE statements the outputs depend on, in their order."""
+    used = set().union(*(e.free_symbols for e in outs))
+    kept = []
+    for sym, e in reversed(reps):
+        if sym in used:
+            kept.append((sym, e))
+            used |= e.free_symbols
+    return list(reversed(kept))
+
+
+def _helper_used(helper: dict, used: set) -> bool:
+    """Whether an edge-sum or root helper of a kernel is still referenced."""
+    names = {s.name for s in used}
+    if "call" in helper:
+        return helper["call"].split(" = ", 1)[0] in names
+    k = helper["name"].lstrip("_").lstrip("termdf")
+    tag = "edge_sum" if helper["name"].startswith("_term") else "fn"
+    return f"{tag}{k}" in names
+
+
 def _integer_hint(family: Family, variant: Variant) -> str:
     """The variant's integer arguments as a name fragment (n6), or "general"."""
     integers = {a.name for a in family.args if a.notation.domain.integer}
@@ -178,11 +199,16 @@ def _integer_hint(family: Family, variant: Variant) -> str:
 
 
 def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
-                 roots: SharedRoots | None = None) -> Kernel:
+                 roots: SharedRoots | None = None,
+                 within: tuple[Variant, int] | None = None) -> Kernel:
+    """The kernel of one variant. ``within = (bundle_variant, j)``: the variant is output j of
+    a bundle; its kernel is the bundle's program (one CSE over every output) cut down to what
+    output j needs, so that the single function and the bundle give the same bits."""
+    source = variant.expr if within is None else within[0].expr
     integers = frozenset(a.symbol for a in family.free_args(variant)
                          if a.notation.domain.integer)
-    integers |= frozenset(b for s in variant.expr.atoms(sp.Sum) for b, *_ in s.limits)
-    expr = numerical_form(variant.expr, integers)
+    integers |= frozenset(b for s in source.atoms(sp.Sum) for b, *_ in s.limits)
+    expr = numerical_form(source, integers)
     helpers: list[dict] = []
     sums = sorted(expr.atoms(sp.Sum), key=sp.default_sort_key)
     placeholders = {}
@@ -222,6 +248,12 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
     else:
         reps, outs = _cse(expr, "x")
         outs = [outs]
+    if within is not None:  # one output of the bundle: keep what it uses, nothing else
+        outs = [outs[within[1]]]
+        reps = _needed(reps, outs)
+        used = set().union(*(e.free_symbols for _, e in reps), *(e.free_symbols for e in outs))
+        helpers = [h for h in helpers if _helper_used(h, used)]
+        expr = outs[0]
     shared_calls: list[str] = []
     if roots is not None:
         reps, outs, shared_calls = _share_roots(reps, list(outs), roots,
@@ -229,7 +261,9 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
     reduced = sp.Tuple(*outs) if isinstance(expr, sp.Tuple) else outs[0]
     ops = int(sp.count_ops([b for _, b in reps] + [reduced]))
     ops += sum(int(sp.count_ops(s.function)) for s in sums)
-    args = [a.name for a in family.free_args(variant)]
+    free = family.free_args(variant)
+    args = ([a.name for a in free if not a.notation.domain.integer]
+            + [a.name for a in free if a.notation.domain.integer])
     fixed = ", ".join(f"{k} = {v}" for k, v in variant.fixed) or "none (general form)"
     statements, comments, outputs = _print_block(
         printer, reps, list(reduced) if isinstance(reduced, sp.Tuple) else [reduced])
@@ -251,38 +285,152 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
 
 
 def _bound_literal(bound: sp.Expr, is_open: bool, upper: bool) -> tuple[str, bool]:
-    """The float bound and openness that test the exact bound correctly.
-
-    An open bound whose float rounds *inside* the interval (fl(pi/2) < pi/2) becomes closed at
-    that float: fl(pi/2) itself is a valid, finite-tangent input.
-    """
-    value = float(bound)
-    exact = sp.nsimplify(bound)
-    if is_open and not exact.is_Rational:
-        inside = (sp.Float(value, 40) < sp.N(exact, 40)) if upper else \
-            (sp.Float(value, 40) > sp.N(exact, 40))
-        if inside:
-            return float_literal(value), False
-    return float_literal(value), is_open
+    """The float bound and whether it is excluded, as documented. An open bound stays open at
+    its float even where the float lies inside the exact interval (fl(pi/2) < pi/2): the
+    check enforces the documented interval, and a value that is the rounding of an excluded
+    bound carries no information about where inside the interval it lies."""
+    return float_literal(float(bound)), is_open
 
 
-def _check_line(arg: Argument, optional: bool) -> str:
+def _constant_name(arg: Argument) -> str:
+    return f"_{arg.name.upper()}"
+
+
+def _symbolic(bound) -> bool:
+    return bound is not None and bool(sp.sympify(bound).free_symbols)
+
+
+def domain_constant(arg: Argument) -> tuple[str, str]:
+    """The module-level ``_rt.Domain`` of a real argument: (name, statement). Bounds that
+    depend on an integer argument are left out here and set at call time (``_call_domain``)."""
     dom: Domain = arg.notation.domain
-    if dom.integer:
+    parts = [f'"{arg.name}"']
+    if dom.lower is not None and not _symbolic(dom.lower):
+        lit, is_open = _bound_literal(dom.lower, dom.lower_open, upper=False)
+        parts += [f"lower={lit}", f"lower_open={is_open}"]
+    elif dom.lower is not None:
+        parts.append(f"lower_open={dom.lower_open}")
+    if dom.upper is not None and not _symbolic(dom.upper):
+        lit, is_open = _bound_literal(dom.upper, dom.upper_open, upper=True)
+        parts += [f"upper={lit}", f"upper_open={is_open}"]
+    elif dom.upper is not None:
+        parts.append(f"upper_open={dom.upper_open}")
+    parts.append(f'allowed="{dom.describe()}"')
+    name = _constant_name(arg)
+    return name, f"{name} = _rt.Domain({', '.join(parts)})"
+
+
+def _call_domain(arg: Argument, printer: KernelPrinter) -> str | None:
+    """``_<arg> = _<ARG>.at(...)`` for an argument whose bounds depend on an integer argument
+    (checked before it), with the range the error message shows evaluated at its value."""
+    dom: Domain = arg.notation.domain
+    parts, allowed = [], dom.describe()
+    for side, bound in (("lower", dom.lower), ("upper", dom.upper)):
+        if _symbolic(bound):
+            parts.append(f"{side}={printer.doprint(sp.sympify(bound))}")
+            shown = sp.sstr(sp.sympify(bound))
+            allowed = allowed.replace(shown, f"{shown} = {{_{arg.name}_{side}!r}}", 1)
+    if not parts:
+        return None
+    values = [f"_{arg.name}_{p.split('=', 1)[0]} = {p.split('=', 1)[1]}" for p in parts]
+    keywords = ", ".join(f"{p.split('=', 1)[0]}=_{arg.name}_{p.split('=', 1)[0]}"
+                         for p in parts)
+    return "\n".join(values + [f'_{arg.name} = {_constant_name(arg)}.at({keywords}, '
+                                f'allowed=f"{allowed}")'])
+
+
+def _domain_ref(arg: Argument) -> str:
+    dom = arg.notation.domain
+    return f"_{arg.name}" if _symbolic(dom.lower) or _symbolic(dom.upper) else \
+        _constant_name(arg)
+
+
+def _is_series(variant: Variant) -> bool:
+    order = variant.fixed_map.get("order")
+    return order is not None and order != DEFAULT
+
+
+def _series_argument(family: Family) -> str | None:
+    """The argument that is the series' parameter, when it is one argument (kappa)."""
+    valid = family.series_valid
+    if valid is not None and isinstance(valid.parameter, sp.Symbol):
+        return valid.parameter.name
+    return None
+
+
+def _series_constant(family: Family) -> str:
+    return f"_{family.name.upper()}_SERIES"
+
+
+def series_domain(family: Family) -> tuple[str, str] | None:
+    """The module-level Domain of the series' parameter argument: its domain intersected with
+    |parameter| <= bound, with the range's reason in the message."""
+    name = _series_argument(family)
+    if name is None:
+        return None
+    valid = family.series_valid
+    arg = next(a for a in family.args if a.name == name)
+    dom: Domain = arg.notation.domain
+    bound = sp.sympify(valid.bound)
+    def tightest(b, side):  # a bound in n (-(n - 2) pi) is at its tightest for the least n
+        b = sp.sympify(b)
+        return sp.N(b.subs({s: ARGUMENTS[s.name].domain.lower for s in b.free_symbols}))
+
+    lower = -bound if dom.lower is None or tightest(dom.lower, "lower") <= -bound else dom.lower
+    upper = bound if dom.upper is None or tightest(dom.upper, "upper") >= bound else dom.upper
+    within = Domain(lower=lower, upper=upper)
+    allowed = (f"{within.describe()}, where the truncated series holds ({valid.why}; "
+               "omit order for the exact form)" if any(not _is_series(v) for v in family.variants)
+               else f"{within.describe()}, where the truncated series holds ({valid.why})")
+    parts = [f'"{name}"', f"lower={float_literal(lower)}", f"upper={float_literal(upper)}",
+             f'allowed="{allowed}"']
+    const = _series_constant(family)
+    return const, f"{const} = _rt.Domain({', '.join(parts)})"
+
+
+def _series_check_lines(family: Family, printer: KernelPrinter) -> list[str]:
+    """For a series parameter that is an expression of several arguments (K_G (x^2 + y^2)):
+    its values checked against the bound when an order is given (non-finite values are left
+    to the domain checks)."""
+    valid = family.series_valid
+    if valid is None or _series_argument(family) is not None:
+        return []
+    parameter = sp.sympify(valid.parameter)
+    value = printer.doprint(numerical_form(parameter))
+    # the arguments it is made of are checked first: their domain errors come first
+    names = {s.name for s in parameter.free_symbols}
+    lines = [f"{_domain_ref(a)}.check({a.name})" for a in family.args
+             if a.name in names and not a.notation.domain.integer]
+    lines.append(f"_rt.within_series({value}, {float_literal(valid.bound)}, "
+                 f'"{valid.text}", "{valid.why}")')
+    if any(not _is_series(v) for v in family.variants):
+        return ["if order is not None:", *(f"    {line}" for line in lines)]
+    return lines
+
+
+def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
+    """Integer arguments first (a real argument's bounds may depend on one), then each real
+    argument converted (its interval is checked as the kernel reads it, in _rt.evaluate)."""
+    defaulted = _defaulted(family)
+    lines: list[str] = []
+    ints = [a for a in family.args if a.notation.domain.integer]
+    reals = [a for a in family.args if not a.notation.domain.integer]
+    for arg in ints:
+        dom: Domain = arg.notation.domain
         upper = "" if dom.upper is None else f", upper={int(dom.upper)}"
         line = (f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, '
                 f'lower={int(dom.lower)}{upper})')
-        return f"if {arg.name} is not None:\n        {line}" if optional else line
-    parts = [f'"{arg.name}"', arg.name]
-    if dom.lower is not None:
-        lit, is_open = _bound_literal(dom.lower, dom.lower_open, upper=False)
-        parts += [f"lower={lit}", f"lower_open={is_open}"]
-    if dom.upper is not None:
-        lit, is_open = _bound_literal(dom.upper, dom.upper_open, upper=True)
-        parts += [f"upper={lit}", f"upper_open={is_open}"]
-    parts.append(f'allowed="{dom.describe()}"')
-    line = f"{arg.name} = _rt.real({', '.join(parts)})"
-    return f"if {arg.name} is not None:\n        {line}" if optional else line
+        lines += ([f"if {arg.name} is not None:", f"    {line}"] if arg.name in defaulted
+                  else [line])
+    for arg in reals:
+        line = f"{arg.name} = {_constant_name(arg)}.convert({arg.name})"
+        lines += ([f"if {arg.name} is not None:", f"    {line}"] if arg.name in defaulted
+                  else [line])
+    for arg in reals:
+        extra = _call_domain(arg, printer)
+        if extra:
+            lines += extra.split("\n")
+    return lines + _series_check_lines(family, printer)
 
 
 def _defaulted(family: Family) -> set[str]:
@@ -315,18 +463,26 @@ def _signature(family: Family) -> str:
 def _dispatch_lines(family: Family) -> list[str]:
     """if-chains from most to least specialised variant."""
     defaulted = _defaulted(family)
-    arrays = [a.name for a in family.args if not a.notation.domain.integer]
     lines: list[str] = []
 
     multi = any(isinstance(v.expr, sp.Tuple) for v in family.variants)
 
+    series_arg = _series_argument(family)
+
     def call(variant: Variant) -> str:
-        args = ", ".join(a.name for a in family.free_args(variant))
-        shape_args = ", ".join(arrays)
+        free = family.free_args(variant)
+        reals = [a for a in free if not a.notation.domain.integer]
+        ints = [a.name for a in free if a.notation.domain.integer]
+        values = "".join(f"{a.name}, " for a in reals)
+        series = _is_series(variant)
+        domains = "".join(
+            f"{_series_constant(family) if series and a.name == series_arg else _domain_ref(a)}, "
+            for a in reals)
+        tail = f", extra=({''.join(f'{i}, ' for i in ints)})" if ints else ""
         if multi:
-            return (f"return tuple(_rt.finish(out, {shape_args}) for out in "
-                    f"{_kernel_name(family, variant)}({args}))")
-        return f"return _rt.finish({_kernel_name(family, variant)}({args}), {shape_args})"
+            tail += f", outputs={len(variant.expr)}"
+        return (f"return _rt.evaluate({_kernel_name(family, variant)}, ({values.rstrip(' ')}), "
+                f"({domains.rstrip(' ')}){tail})")
 
     def cond(variant: Variant) -> str:
         parts = []
@@ -395,9 +551,9 @@ def _arg_doc(family: Family, arg: Argument) -> list[str]:
         lines.append(f"    Omitted: {sp.sstr(arg.default)} ({arg.default_note}), evaluated in "
                      "closed form.")
     if closed:
+        general = any(arg.name not in v.fixed_map for v in family.variants)
         lines.append(f"    Closed forms for {arg.name} in {closed}; other values use the "
-                     "general form." if any(not v.fixed for v in family.variants) else
-                     f"    Emitted for {arg.name} in {closed}.")
+                     "general form." if general else f"    Emitted for {arg.name} in {closed}.")
     if dom.integer:
         lines.append("    A scalar integer (not an array).")
     return lines
@@ -447,8 +603,12 @@ def _docstring(family: Family) -> str:
     else:
         lines.append("    A float.")
     lines += ["", "Raises", "------", "ValueError",
-              "    If an argument is outside its domain or is not finite. NaN and infinities",
-              "    are rejected, not propagated: mask them before calling.", "",
+              "    If an argument is outside its domain or is not finite (NaN and infinities",
+              "    are rejected, not propagated: mask them before calling), or if the array",
+              "    arguments do not broadcast together. The message names the argument.",
+              "TypeError",
+              "    If an argument is not a real number or an array of them (a string, a bool,",
+              "    None, a complex number). The exception is also a ValueError.", "",
               "Notes", "-----"]
     if family.notes:
         lines += _wrap(family.notes) + [""]
@@ -487,6 +647,17 @@ class PythonEmitter:
 EMITTER = PythonEmitter()
 
 
+def _bundle_source(family: Family, variant: Variant, members: dict):
+    """(bundle variant, j) when this variant is output j of a bundle emitted beside it."""
+    if family.name not in members:
+        return None
+    bundle, j = members[family.name]
+    match = next((b for b in bundle.variants if b.fixed == variant.fixed), None)
+    if match is None or match.expr[j] != variant.expr:
+        return None
+    return match, j
+
+
 def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
                package: str = PACKAGE) -> None:
     """The module of one topic: a public function per family, a kernel per variant."""
@@ -496,10 +667,20 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
     staging.owned_dirs.add(pkg)
     families = [f for f in registry.by_topic()[topic] if f.python]
     functions = []
+    domains: dict[str, str] = {}
     roots = SharedRoots(printer)
+    members = {m: (b, j) for b in families if b.bundle for j, m in enumerate(b.depends)}
     for fam in families:
-        kernels = [build_kernel(fam, v, printer, roots) for v in fam.variants]
-        checks = [_check_line(a, a.name in _defaulted(fam)) for a in fam.args]
+        kernels = [build_kernel(fam, v, printer, roots, _bundle_source(fam, v, members))
+                   for v in fam.variants]
+        checks = _check_lines(fam, printer)
+        for a in fam.args:
+            if not a.notation.domain.integer:
+                name, line = domain_constant(a)
+                domains.setdefault(name, line)
+        series = series_domain(fam)
+        if series:
+            domains.setdefault(*series)
         functions.append({
             "name": fam.name,
             "signature": _signature(fam),
@@ -511,7 +692,8 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
     sources = [f.source for f in families]
     text = env.get_template("module.py.jinja").render(
         header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
-        topic=topic, functions=functions, roots=roots.all(), package=package)
+        topic=topic, functions=functions, roots=roots.all(), package=package,
+        domains=[domains[k] for k in sorted(domains)])
     staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
 
 

@@ -5,6 +5,7 @@ The rewrites change *how* an expression is evaluated, never *what* it is:
 * ``sqrt(a**2 + b**2)`` is kept as a sum of two squares (``Hypot``), never expanded into
   terms that cancel; it prints as ``sqrt(a*a + b*b)``;
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
+* ``exp(x) - 1`` and ``1 - exp(x)`` become ``expm1(x)`` and ``-expm1(x)`` (the same);
 * ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
   ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits and printed with 17
@@ -21,6 +22,7 @@ from __future__ import annotations
 from functools import cache, lru_cache
 
 import sympy as sp
+from sympy.codegen.cfunctions import expm1
 from sympy.printing.numpy import NumPyPrinter
 
 from ...core.forms import PositiveCubicRoot
@@ -138,6 +140,25 @@ def root_minus_one(expr: sp.Expr) -> sp.Expr:
     return expr.replace(is_candidate, replace)
 
 
+def exp_minus_one(expr: sp.Expr) -> sp.Expr:
+    """exp(x) - 1 becomes expm1(x), and 1 - exp(x) becomes -expm1(x)."""
+    def parts(e):
+        if not e.is_Add or len(e.args) != 2:
+            return None
+        for one, other in ((e.args[0], e.args[1]), (e.args[1], e.args[0])):
+            if one == -1 and isinstance(other, sp.exp):
+                return 1, other.args[0]
+            if one == 1 and other.is_Mul and len(other.args) == 2 and other.args[0] == -1 \
+                    and isinstance(other.args[1], sp.exp):
+                return -1, other.args[1].args[0]
+        return None
+
+    def replace(e):
+        sign, arg = parts(e)
+        return sign * expm1(arg)
+    return expr.replace(lambda e: parts(e) is not None, replace)
+
+
 def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """cos(x + c), sin(x + c) with a numeric shift c become cos x cos c - sin x sin c and
     sin x cos c + cos x sin c: x is rounded and reduced once, so every term that shifts it
@@ -165,7 +186,8 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
 
 def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """The rewrites above, in order."""
-    return freeze_constants(to_hypot(root_minus_one(shifted_angles(expr, exact))))
+    return freeze_constants(to_hypot(exp_minus_one(root_minus_one(shifted_angles(expr,
+                                                                              exact)))))
 
 
 def float_literal(value: sp.Expr) -> str:
