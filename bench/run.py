@@ -129,7 +129,7 @@ def kernels(reg: Registry) -> list[dict]:
          [(-0.3, 0.3), (3.0, 4.5), (0.1, 10)],
          [(-0.999, 10.0), (1e-3, 100), "log:1e-6:1e8"]),
         ("curved_critical_shape_index", (kappa,), {"order": 1, "n": 5},
-         [(-1.0, 1.0)], ["log:1e-12:2.4"]),
+         [(-1.0, 1.0)], ["log:1e-12:1"]),
     ]:
         kw = {k: v for k, v in fixed.items() if v != DEFAULT}
         suffix = "_".join(f"{k}{v}" for k, v in fixed.items())
@@ -137,6 +137,91 @@ def kernels(reg: Registry) -> list[dict]:
                     "generated": _bound(getattr(vm, name), kw),
                     "compiled": f"{name}__{suffix}", "typical": typical, "wide": wide})
     return out
+
+
+def _unchecked(measure):
+    """``measure()`` with every domain check passing at no cost (Domain.holds returns True):
+    the difference to the checked call is the checks' share of its time."""
+    saved = _runtime.Domain.holds
+    _runtime.Domain.holds = lambda self, arr: True
+    try:
+        return measure()
+    finally:
+        _runtime.Domain.holds = saved
+
+
+#: typical values of each argument for the memory sweep (scalar integers keep defaults)
+TYPICAL = {"eps": (-0.3, 0.3), "theta": (-1.2, 1.2), "ell": (0.5, 1.5), "ell0": (0.5, 2.0),
+           "s0": (3.0, 4.5), "r": (0.1, 10.0), "phi": (-3.0, 3.0), "strain": (0.01, 0.5),
+           "x": (-0.5, 0.5), "y": (-0.5, 0.5), "curvature": (-1.0, 1.0),
+           "kappa": (-1.0, 1.0), "curvature_area": (-2.0, 2.0), "radius": (0.5, 2.0),
+           "cells": (50.0, 1000.0)}
+N_MEMORY = 10**7
+
+
+def memory(reg: Registry) -> list[dict]:
+    """Peak traced memory (tracemalloc: NumPy's buffers included) of every public function
+    on N_MEMORY points, against its inputs plus outputs."""
+    import tracemalloc
+
+    rows = []
+    for fam in reg.families.values():
+        if not fam.python:
+            continue
+        names = [a.name for a in fam.args if not a.notation.domain.integer
+                 and a.default is None]
+        if not names:
+            continue
+        inputs = [rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
+        outputs = len(fam.depends) if fam.bundle else 1
+        fn = getattr(vm, fam.name)
+        fn(*[a[:10] for a in inputs])
+        tracemalloc.start()
+        t0 = time.perf_counter()
+        fn(*inputs)
+        seconds = time.perf_counter() - t0
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+        base = (len(inputs) + outputs) * N_MEMORY * 8
+        # the outputs are allocated inside the call (and counted in its peak); the inputs are not
+        rows.append({"function": fam.name, "points": N_MEMORY, "arguments": len(inputs),
+                     "outputs": outputs, "peak_bytes": peak,
+                     "inputs_plus_outputs_bytes": base, "ratio": (peak + len(inputs)
+                                                                   * N_MEMORY * 8) / base,
+                     "ns_per_point": seconds / N_MEMORY * 1e9})
+        print(f"memory {fam.name:<30} peak {peak / 1e6:8.1f} MB  x{rows[-1]['ratio']:.2f} of "
+              f"inputs + outputs", flush=True)
+        del inputs
+    return rows
+
+
+def dask_sweep() -> dict | None:
+    """bulk_modulus over a 10^8-point (s0, r, eps) grid on a local dask cluster (bounded
+    memory), against the in-memory NumPy call on the largest grid that fits."""
+    try:
+        import dask
+        import dask.array as da
+    except ImportError:  # pragma: no cover - the optional extra
+        return None
+    side = 464  # 464^3 = 1.0e8 points
+    s0 = da.linspace(3.0, 4.5, side, chunks=side).reshape(side, 1, 1)
+    r = da.linspace(0.1, 10.0, side, chunks=side).reshape(1, side, 1)
+    e = da.linspace(-0.3, 0.3, side, chunks=58).reshape(1, 1, side)
+    lazy = vm.bulk_modulus(e, s0, r)
+    with dask.config.set(scheduler="threads"):
+        t0 = time.perf_counter()
+        total = float(lazy.sum().compute())
+        lazy_s = time.perf_counter() - t0
+    small = 215  # 215^3 = 1e7 points: in memory as NumPy arrays
+    grid = np.meshgrid(np.linspace(3.0, 4.5, small), np.linspace(0.1, 10.0, small),
+                       np.linspace(-0.3, 0.3, small), indexing="ij")
+    s0n, rn, en = (np.ascontiguousarray(g) for g in grid)
+    t0 = time.perf_counter()
+    vm.bulk_modulus(en, s0n, rn)
+    numpy_s = time.perf_counter() - t0
+    return {"points": side**3, "chunks": int(lazy.npartitions), "seconds": lazy_s,
+            "ns_per_point": lazy_s / side**3 * 1e9, "sum": total,
+            "numpy_points": small**3, "numpy_ns_per_point": numpy_s / small**3 * 1e9}
 
 
 def _bound(fn, extra):
@@ -172,9 +257,12 @@ def run_kernels(reg: Registry) -> list[dict]:
         floor = timed(lambda *a, m=outputs: tuple(a[0] + a[-1] for _ in range(m)), *big)
         gen_t = timed(k["generated"], *big)
         lam_t = timed(lam, *big)
+        unchecked_t = _unchecked(lambda: timed(k["generated"], *big))
         row = {"kernel": k["name"], "outputs": len(k["exprs"]),
                "generated_ns": gen_t, "lambdify_ns": lam_t, "numpy_floor_ns": floor,
-               "speedup_vs_lambdify": lam_t[0] / gen_t[0]}
+               "speedup_vs_lambdify": lam_t[0] / gen_t[0],
+               "unchecked_ns": unchecked_t,
+               "check_share": max(0.0, 1 - unchecked_t[0] / gen_t[0])}
         if k.get("compiled") and compiled is not None:
             fn = getattr(compiled, k["compiled"])
             fl = getattr(floors, k["compiled"] + "_floor")
@@ -182,6 +270,18 @@ def run_kernels(reg: Registry) -> list[dict]:
             for f in (fn, fl, fc):
                 f(*[a[:10] for a in big])  # compile before timing
             row["compiled_ns"] = timed(fn, *big)
+            import numba
+
+            fn(*[a[:10] for a in big], parallel=True)
+            before = numba.get_num_threads()
+            scaling = {}
+            for threads in sorted({1, numba.config.NUMBA_NUM_THREADS}):
+                numba.set_num_threads(threads)
+                scaling[threads] = timed(lambda *a, fn=fn: fn(*a, parallel=True), *big)[0]
+            numba.set_num_threads(before)
+            row["compiled_parallel_ns"] = scaling
+            row["compiled_parallel_per_core_over_calls_floor"] = {
+                t: v * t for t, v in scaling.items()}
             row["compiled_floor_ns"] = timed(fl, *big)
             row["compiled_calls_floor_ns"] = timed(fc, *big)
             row["compiled_over_floor"] = row["compiled_ns"][0] / row["compiled_floor_ns"][0]
@@ -189,6 +289,9 @@ def run_kernels(reg: Registry) -> list[dict]:
                                              / row["compiled_floor_ns"][0])
             row["compiled_over_calls_floor"] = (row["compiled_ns"][0]
                                                 / row["compiled_calls_floor_ns"][0])
+            row["compiled_parallel_per_core_over_calls_floor"] = {
+                t: v / row["compiled_calls_floor_ns"][0]
+                for t, v in row["compiled_parallel_per_core_over_calls_floor"].items()}
         for domain in ("typical", "wide"):
             pts = [sample(s, N_ERR) for s in k[domain]]
             row[f"{domain}_error_generated"] = max_rel_error(k["generated"], ref, pts)
@@ -220,14 +323,14 @@ def ladder() -> dict:
                                   np.full_like(big, rv))[0],
             "landau_bulk_modulus": timed(vm.landau_bulk_modulus, big, np.full_like(big, s0v),
                                          np.full_like(big, rv))[0]}
-    kap = np.logspace(-4, np.log10(2.4), 25)
+    kap = np.logspace(-4, 0, 25)  # the series' declared range: |kappa| <= 1
     curv = {"kappa": kap.tolist()}
     for sign, label in ((1, "sphere"), (-1, "hyperbolic")):
         ex = vm.geodesic_area_ratio(sign * kap, n=5)
         for order in (1, 2, 3, 4):
             ser = vm.geodesic_area_ratio(sign * kap, n=5, order=order)
             curv[f"{label}_order{order}"] = (np.abs(ser - ex) / ex).tolist()
-    kbig = 10 ** rng.uniform(-4, 0.3, N_TIME)
+    kbig = 10 ** rng.uniform(-4, 0, N_TIME)
     curv["cost_exact_ns"] = timed(lambda k: vm.geodesic_area_ratio(k, n=5), kbig)[0]
     curv["cost_order1_ns"] = timed(lambda k: vm.geodesic_area_ratio(k, n=5, order=1), kbig)[0]
     return {"landau": {"gap": gaps.tolist(),
@@ -338,14 +441,44 @@ def main() -> None:
 
     reg = Registry.derive(store=cache.Store())  # variants from the content cache
     rows = run_kernels(reg)
+    mem = memory(reg)
+    sweep = dask_sweep()
     lad = ladder()
     stab = stability(reg)
     meta = {"python": platform.python_version(), "numpy": np.__version__,
             "sympy": sp.__version__, "machine": platform.machine(), "points": N_TIME,
             "repeats": REPEATS}
     (OUT / "results.json").write_text(json.dumps({"meta": meta, "kernels": rows,
+                                                  "memory": mem, "dask": sweep,
                                                   "ladder": lad, "stability": stab}, indent=1))
     text = markdown(rows, lad)
+    text += ("\nCompiled backend on all cores (parallel=True): ns/pt by thread count, and "
+             "per core (ns/pt times threads) over the library-call floor\n\n| kernel | "
+             "threads: ns/pt | per core over call floor |\n|---|---|---|\n")
+    for r_ in rows:
+        if "compiled_parallel_ns" in r_:
+            text += (f"| {r_['kernel']} | " + ", ".join(
+                f"{t}: {v:.1f}" for t, v in r_["compiled_parallel_ns"].items()) + " | "
+                + ", ".join(f"{t}: {v:.2f}x" for t, v in
+                            r_["compiled_parallel_per_core_over_calls_floor"].items()) + " |\n")
+    text += ("\nDomain checks' share of a call (the same call with the checks made free), "
+             "10^6 points\n\n| kernel | checked ns/pt | unchecked ns/pt | check share |\n"
+             "|---|---|---|---|\n")
+    for r_ in rows:
+        text += (f"| {r_['kernel']} | {r_['generated_ns'][0]:.1f} | {r_['unchecked_ns'][0]:.1f}"
+                 f" | {100 * r_['check_share']:.0f} % |\n")
+    text += (f"\nPeak memory on {N_MEMORY:.0e} points (tracemalloc), over the inputs plus "
+             "outputs\n\n| function | arrays in | out | peak MB | ratio | ns/pt |\n"
+             "|---|---|---|---|---|---|\n")
+    for m in mem:
+        text += (f"| {m['function']} | {m['arguments']} | {m['outputs']} | "
+                 f"{m['peak_bytes'] / 1e6:.0f} | {m['ratio']:.2f} | {m['ns_per_point']:.1f} |\n")
+    if sweep:
+        text += (f"\nDask: bulk_modulus on a {sweep['points']:.1e}-point (s0, r, eps) grid, "
+                 f"{sweep['chunks']} blocks, threaded scheduler: {sweep['seconds']:.1f} s, "
+                 f"{sweep['ns_per_point']:.1f} ns/pt; in-memory NumPy on "
+                 f"{sweep['numpy_points']:.1e} points: {sweep['numpy_ns_per_point']:.1f} "
+                 f"ns/pt (ratio {sweep['ns_per_point'] / sweep['numpy_ns_per_point']:.2f}).\n")
     text += ("\nStability catalogue (tests/stability_cases.py): worst error per case over "
              "the functions it applies to, in double epsilons, with the condition number "
              "where the error exceeded 16 eps\n\n| case | functions | worst error (eps) | "

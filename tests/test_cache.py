@@ -41,7 +41,7 @@ def _entry_with(payload: str) -> bytes:
 
 @pytest.mark.parametrize("kind", ["protocol byte 200", "a pickled 42", "a hostile pickle",
                                   "not JSON", "foreign JSON", "tampered payload",
-                                  "unknown class", "malformed tree"])
+                                  "unknown class", "malformed tree", "a forward reference"])
 def test_a_bad_cache_entry_is_a_miss_and_runs_nothing(tmp_path, monkeypatch, kind):
     monkeypatch.setenv("VMELASTIC_CACHE", str(tmp_path / "cache"))
     marker = tmp_path / "executed"
@@ -55,8 +55,9 @@ def test_a_bad_cache_entry_is_a_miss_and_runs_nothing(tmp_path, monkeypatch, kin
         "not JSON": b"\xff\xfe not json",
         "foreign JSON": b'{"hello": "world"}',
         "tampered payload": good.replace(b"Integer", b"Integex"),
-        "unknown class": _entry_with('{"sympy": ["Popen", [["Symbol", "ls", []]]]}'),
-        "malformed tree": _entry_with('{"sympy": ["Add", 7]}'),
+        "unknown class": _entry_with('{"sympy": [["Symbol", "ls", []], ["Popen", [0]]]}'),
+        "malformed tree": _entry_with('{"sympy": [["Add", 7]]}'),
+        "a forward reference": _entry_with('{"sympy": [["Add", [1, 1]], ["Integer", "2"]]}'),
     }[kind]
     folder = tmp_path / "cache" / "variant"
     folder.mkdir(parents=True)
@@ -69,9 +70,22 @@ def test_a_bad_cache_entry_is_a_miss_and_runs_nothing(tmp_path, monkeypatch, kin
 
 def test_an_entry_cannot_name_a_class_outside_the_whitelist():
     with pytest.raises(entries.EntryError):
-        entries.decode({"sympy": ["Singleton", "__class__"]})
+        entries.decode({"sympy": [["Singleton", "__class__"]]})
     with pytest.raises(TypeError):
         entries.encode(object())
+
+
+def test_a_shared_subexpression_is_stored_once():
+    # derived expressions are DAGs (the ground-state size occurs many times in a modulus);
+    # the entry grows with the distinct subtrees, not with the tree written out
+    x = sp.Symbol("x", positive=True)
+    inner = sp.sqrt(x + 1) + sp.sin(x) ** 3
+    nested = inner
+    for k in range(1, 40):
+        nested = nested * inner + k
+    data = entries.dumps(nested)
+    assert len(data) < 20_000
+    assert entries.loads(data) == nested
 
 
 def test_the_errata_key_covers_every_comparison_module_and_the_references():

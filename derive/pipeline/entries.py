@@ -30,7 +30,7 @@ from ..core import forms
 from ..core.ir import Variant
 from ..emit.staging import Staging
 
-FORMAT = "vmelastic-cache-1"
+FORMAT = "vmelastic-cache-2"  # 2: expressions as node tables (DAGs)
 
 
 class EntryError(ValueError):
@@ -89,7 +89,39 @@ def encode(obj):
     raise TypeError(f"cannot store a {type(obj).__name__} in the cache")
 
 
-def _encode_sympy(e: sp.Basic):
+def _encode_sympy(e: sp.Basic) -> list:
+    """The expression as a node table, each distinct subtree once (a derived expression is a
+    DAG: the ground-state size may occur hundreds of times in one modulus), children before
+    parents, the root last. A node is a leaf ([Symbol, name, assumptions], [Integer, p],
+    [Rational, p, q], [Float, ...], [Singleton, name]) or [class, [child indices]]."""
+    nodes: list = []
+    index: dict[int, int] = {}
+    keep: list = []  # the visited objects stay alive, so their ids stay unique
+
+    def visit(x: sp.Basic) -> int:
+        found = index.get(id(x))
+        if found is not None:
+            return found
+        node = _leaf(x)
+        if node is None:
+            children = [visit(a) for a in x.args]
+            if isinstance(x, AppliedUndef):
+                node = ["Undefined", type(x).__name__, children]
+            else:
+                name = type(x).__name__
+                if _sympy_classes().get(name) is not type(x):
+                    raise TypeError(f"cannot store the SymPy class {name} in the cache")
+                node = [name, children]
+        keep.append(x)
+        index[id(x)] = len(nodes)
+        nodes.append(node)
+        return index[id(x)]
+
+    visit(e)
+    return nodes
+
+
+def _leaf(e: sp.Basic) -> list | None:
     if isinstance(e, sp.Symbol):
         assumptions = {k: v for k, v in e._assumptions_orig.items() if v is not None}
         return ["Symbol", e.name, list(assumptions.items())]  # in their original order
@@ -100,14 +132,12 @@ def _encode_sympy(e: sp.Basic):
     if isinstance(e, sp.Float):
         sign, man, exp, bc = e._mpf_
         return ["Float", sign, str(man), exp, bc, e._prec]
-    if isinstance(e, AppliedUndef):
-        return ["Undefined", type(e).__name__, [_encode_sympy(a) for a in e.args]]
-    name = type(e).__name__
-    if _sympy_classes().get(name) is not type(e):
-        raise TypeError(f"cannot store the SymPy class {name} in the cache")
-    if not e.args:
+    if not e.args and not isinstance(e, AppliedUndef):
+        name = type(e).__name__
+        if _sympy_classes().get(name) is not type(e):
+            raise TypeError(f"cannot store the SymPy class {name} in the cache")
         return ["Singleton", name]
-    return [name, [_encode_sympy(a) for a in e.args]]
+    return None
 
 
 def decode(tree):
@@ -152,7 +182,27 @@ def _decode(tree):
     raise EntryError(f"unknown node kind {kind!r}")
 
 
-def _decode_sympy(node):
+def _decode_sympy(nodes):
+    """The expression of a node table (see _encode_sympy); every child index must point to
+    an earlier node."""
+    if not isinstance(nodes, list) or not nodes:
+        raise EntryError("malformed expression table")
+    built: list = []
+    for node in nodes:
+        built.append(_decode_node(node, built))
+    return built[-1]
+
+
+def _children(ids, built) -> list:
+    if not isinstance(ids, list) or not all(isinstance(k, int) and 0 <= k < len(built)
+                                            for k in ids):
+        raise EntryError("malformed expression table: a child that is not an earlier node")
+    return [built[k] for k in ids]
+
+
+def _decode_node(node, built):
+    if not isinstance(node, list) or not node or not isinstance(node[0], str):
+        raise EntryError(f"malformed expression node {str(node)[:60]!r}")
     head = node[0]
     if head == "Symbol":
         _, name, assumptions = node
@@ -165,7 +215,7 @@ def _decode_sympy(node):
         _, sign, man, exp, bc, prec = node
         return sp.Float._new((int(sign), int(man), int(exp), int(bc)), int(prec))
     if head == "Undefined":
-        return sp.Function(str(node[1]))(*[_decode_sympy(a) for a in node[2]])
+        return sp.Function(str(node[1]))(*_children(node[2], built))
     if head == "Singleton":
         if node[1] not in _sympy_classes():
             raise EntryError(f"unknown SymPy class {node[1]!r}")
@@ -173,7 +223,7 @@ def _decode_sympy(node):
     cls = _sympy_classes().get(head)
     if cls is None:
         raise EntryError(f"unknown SymPy class {head!r}")
-    return cls(*[_decode_sympy(a) for a in node[1]])
+    return cls(*_children(node[1], built))
 
 
 def dumps(obj) -> bytes:

@@ -22,7 +22,7 @@ from .. import EmitInputs
 from ..latex.printer import latex
 from ..staging import Staging, environment, header_lines
 from .formatting import format_python
-from .printer import KernelPrinter, float_literal, numerical_form
+from .printer import KernelPrinter, dag_atoms, float_literal, numerical_form
 
 TEMPLATES = Path(__file__).parent / "templates"
 PACKAGE = "vmelastic"
@@ -207,10 +207,10 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
     source = variant.expr if within is None else within[0].expr
     integers = frozenset(a.symbol for a in family.free_args(variant)
                          if a.notation.domain.integer)
-    integers |= frozenset(b for s in source.atoms(sp.Sum) for b, *_ in s.limits)
+    integers |= frozenset(b for s in dag_atoms(source, sp.Sum) for b, *_ in s.limits)
     expr = numerical_form(source, integers)
     helpers: list[dict] = []
-    sums = sorted(expr.atoms(sp.Sum), key=sp.default_sort_key)
+    sums = sorted(dag_atoms(expr, sp.Sum), key=sp.default_sort_key)
     placeholders = {}
     for k, s in enumerate(sums):
         (bound, lower, upper), = s.limits
@@ -226,7 +226,7 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
         helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
                                  f"{printer.doprint(upper)})")})
         placeholders[s] = sp.Symbol(f"edge_sum{k}", real=True)
-    nodes = sorted(expr.atoms(ConvexRoot), key=sp.default_sort_key)
+    nodes = sorted(dag_atoms(expr, ConvexRoot), key=sp.default_sort_key)
     for k, node in enumerate(nodes):
         fn, target, start = node.args
         (var,), body = fn.args[0], fn.args[1]
@@ -277,7 +277,7 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
         result=result,
         helpers=helpers,
         ops=ops,
-        guarded=bool(variant.expr.atoms(sp.Piecewise)),
+        guarded=bool(dag_atoms(variant.expr, sp.Piecewise)),
         summary=f"{family.name}, fixed: {fixed}; {ops} operations, {len(reps)} intermediates",
         comments=comments,
         outputs=outputs,

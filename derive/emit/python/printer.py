@@ -52,6 +52,51 @@ class Hypot(sp.Function):
         return sp.sqrt(a**2 + b**2)
 
 
+def dag_replace(expr: sp.Basic, query, value) -> sp.Basic:
+    """``expr.replace(query, value)`` (bottom up: a node is rebuilt from its replaced
+    arguments, then replaced if it matches), each distinct subtree visited once. A derived
+    expression is a DAG (a root may occur hundreds of times in a modulus); SymPy's replace
+    walks it as the tree written out."""
+    memo: dict = {}
+
+    def walk(e):
+        found = memo.get(e)
+        if found is not None:
+            return found
+        out = e
+        if e.args:  # SymPy's walk, rule for rule (same results, so the same bits)
+            args = tuple(walk(a) for a in e.args)
+            if args != e.args:
+                out = e.func(*args)
+                if any(out == old and old != new for old, new in zip(e.args, args)):
+                    memo[e] = out
+                    return out  # already a replacement: not matched again
+        if query(out):
+            replaced = value(out)
+            if replaced is not None and replaced != out:
+                out = replaced
+        memo[e] = out
+        return out
+
+    return walk(expr)
+
+
+def dag_atoms(expr: sp.Basic, *types: type) -> set:
+    """``expr.atoms(*types)`` visiting each distinct subtree once."""
+    seen: set = set()
+    found: set = set()
+    stack = [expr]
+    while stack:
+        e = stack.pop()
+        if e in seen:
+            continue
+        seen.add(e)
+        if isinstance(e, types):
+            found.add(e)
+        stack.extend(e.args)
+    return found
+
+
 def _square_root_of(term: sp.Expr) -> sp.Expr | None:
     """x if term == x**2 (or a positive number c, giving sqrt(c)), else None."""
     if term.is_Pow and term.exp == 2:
@@ -75,7 +120,7 @@ def to_hypot(expr: sp.Expr) -> sp.Expr:
         a, b = (_square_root_of(t) for t in e.base.args)
         return Hypot(a, b)
 
-    return expr.replace(is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace)
 
 
 @cache
@@ -137,7 +182,7 @@ def root_minus_one(expr: sp.Expr) -> sp.Expr:
         root = e.args[0] if e.args[1] == -1 else e.args[1]
         return (root.base - 1) / (root + 1)
 
-    return expr.replace(is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace)
 
 
 def exp_minus_one(expr: sp.Expr) -> sp.Expr:
@@ -156,7 +201,7 @@ def exp_minus_one(expr: sp.Expr) -> sp.Expr:
     def replace(e):
         sign, arg = parts(e)
         return sign * expm1(arg)
-    return expr.replace(lambda e: parts(e) is not None, replace)
+    return dag_replace(expr, lambda e: parts(e) is not None, replace)
 
 
 def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
@@ -181,7 +226,7 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
             return sp.cos(x_) * sp.cos(c) - sp.sin(x_) * sp.sin(c)
         return sp.sin(x_) * sp.cos(c) + sp.cos(x_) * sp.sin(c)
 
-    return expr.replace(is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace)
 
 
 def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
