@@ -175,10 +175,13 @@ def memory(reg: Registry) -> list[dict]:
         inputs = [rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
         outputs = len(fam.depends) if fam.bundle else 1
         fn = getattr(vm, fam.name)
-        fn(*[a[:10] for a in inputs])
+        # required integer arguments (n of polygon_area): the hexagon, the first moment
+        ints = {a.name: (6 if a.name == "n" else 1) for a in fam.args
+                if a.notation.domain.integer and a.default is None}
+        fn(*[a[:10] for a in inputs], **ints)
         tracemalloc.start()
         t0 = time.perf_counter()
-        fn(*inputs)
+        fn(*inputs, **ints)
         seconds = time.perf_counter() - t0
         _, peak = tracemalloc.get_traced_memory()
         tracemalloc.stop()
