@@ -260,7 +260,7 @@ def run_kernels(reg: Registry) -> list[dict]:
         floor = timed(lambda *a, m=outputs: tuple(a[0] + a[-1] for _ in range(m)), *big)
         gen_t = timed(k["generated"], *big)
         lam_t = timed(lam, *big)
-        unchecked_t = _unchecked(lambda: timed(k["generated"], *big))
+        unchecked_t = _unchecked(lambda k=k, big=big: timed(k["generated"], *big))
         row = {"kernel": k["name"], "outputs": len(k["exprs"]),
                "generated_ns": gen_t, "lambdify_ns": lam_t, "numpy_floor_ns": floor,
                "speedup_vs_lambdify": lam_t[0] / gen_t[0],

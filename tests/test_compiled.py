@@ -15,7 +15,8 @@ rng = np.random.default_rng(3)
 
 POINTS = {
     "eps": np.concatenate([rng.uniform(-0.5, 0.5, 200), [-1 + 1e-12, 1e3]]),
-    "theta": np.concatenate([rng.uniform(-1.4, 1.4, 200), [np.nextafter(np.pi / 2, 0), -1.5707963]]),
+    "theta": np.concatenate([rng.uniform(-1.4, 1.4, 200),
+                             [np.nextafter(np.pi / 2, 0), -1.5707963]]),
     "ell": np.concatenate([rng.uniform(0.3, 1.5, 200), [1e-8, 1e8]]),
     "s0": np.concatenate([rng.uniform(2.0, 5.0, 200), [3.7224194364083982, 1e-3]]),
     "r": np.concatenate([10 ** rng.uniform(-3, 3, 200), [0.0, 1e8]]),

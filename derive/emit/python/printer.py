@@ -68,7 +68,8 @@ def dag_replace(expr: sp.Basic, query, value) -> sp.Basic:
             args = tuple(walk(a) for a in e.args)
             if args != e.args:
                 out = e.func(*args)
-                if any(out == old and old != new for old, new in zip(e.args, args)):
+                if any(out == old and old != new
+                       for old, new in zip(e.args, args, strict=True)):
                     memo[e] = out
                     return out  # already a replacement: not matched again
         if query(out):
