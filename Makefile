@@ -18,7 +18,9 @@ help:
 	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
-	@echo "make lint             ruff on derive/ and tests/"
+	@echo "make lint             ruff on derive/, tests/ and bench/"
+	@echo "make clean            remove .venv, build/ and .pytest_cache (the derivation cache stays)"
+	@echo "make help             this list"
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -52,7 +54,7 @@ check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
 
 lint: $(STAMP)
-	$(BIN)/ruff check derive tests
+	$(BIN)/ruff check derive tests bench
 
 clean:
 	rm -rf $(VENV) build .pytest_cache

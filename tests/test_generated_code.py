@@ -86,3 +86,29 @@ def test_every_hi_lo_constant_carries_a_comment(path):
         assert any("# hi + lo = " in c for c in above), f"{path.name}:{node.lineno}"
     if path.name in ("energy.py", "elasticity.py", "geometry.py"):
         assert found  # the pattern is really there to be checked
+
+
+def test_the_package_version_is_the_projects():
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+
+    import vmelastic
+
+    project = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))
+    assert vmelastic.__version__ == project["project"]["version"]
+
+
+def test_make_help_lists_every_target():
+    import re
+    import subprocess
+
+    makefile = (REPO / "Makefile").read_text(encoding="utf-8")
+    phony = set(re.search(r"^\.PHONY:(.*)$", makefile, re.M).group(1).split())
+    targets = set(re.findall(r"^([a-z][a-z-]*):", makefile, re.M))
+    assert phony == targets
+    shown = subprocess.run(["make", "-s", "help"], cwd=REPO, capture_output=True, text=True,
+                           check=True).stdout
+    listed = set(re.findall(r"^make ([a-z-]+)", shown, re.M))
+    assert listed == targets

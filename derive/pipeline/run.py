@@ -19,6 +19,7 @@ from pathlib import Path
 
 from ..core.registry import Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
+from ..emit.python.emitter import project_version
 from ..emit.staging import Staging, recover
 from . import cache, destination, parallel
 from . import scene as scenes
@@ -78,7 +79,8 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         cache.module_closure("derive.paper"))) if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
-                        scene.compiled, scene.figures, scene.example, errata_key)
+                        scene.compiled, scene.figures, scene.example, errata_key,
+                        project_version())
     if use_cache:
         staged = cache.load("outputs", out_key)
         if isinstance(staged, Staging):

@@ -93,5 +93,8 @@ __all__ = [
     "printed_pentagon_shift",
 ]
 
+#: The package version (pyproject.toml) the functions were derived for.
+__version__ = "0.1.0"
+
 #: The SymPy version the functions were derived with.
 DERIVED_WITH_SYMPY = "1.14.0"

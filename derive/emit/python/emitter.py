@@ -697,6 +697,16 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
     staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
 
 
+def project_version() -> str:
+    """The version in pyproject.toml (the repository's; read as TOML, nothing executed)."""
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    path = Path(__file__).resolve().parents[3] / "pyproject.toml"
+    return str(tomllib.loads(path.read_text(encoding="utf-8"))["project"]["version"])
+
+
 def emit_package_files(registry, staging: Staging, root: str = "generated",
                        package: str = PACKAGE, title: str = "") -> None:
     """The runtime module and the package ``__init__`` exporting every public function."""
@@ -712,5 +722,6 @@ def emit_package_files(registry, staging: Staging, root: str = "generated",
         header=header_lines("derive/emit/python/templates/init.py.jinja",
                             [f.source for f in registry.families.values() if f.python]),
         exported=sorted(exported), sympy_version=sp.__version__, package=package,
+        version=project_version(),
         title=title or "derived functions"),
         "__init__.py"))
