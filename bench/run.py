@@ -211,7 +211,9 @@ def dask_sweep() -> dict | None:
     r = da.linspace(0.1, 10.0, side, chunks=side).reshape(1, side, 1)
     e = da.linspace(-0.3, 0.3, side, chunks=58).reshape(1, 1, side)
     lazy = vm.bulk_modulus(e, s0, r)
-    with dask.config.set(scheduler="threads"):
+    from dask.diagnostics import ProgressBar
+
+    with dask.config.set(scheduler="threads"), ProgressBar():  # progress on stdout
         t0 = time.perf_counter()
         total = float(lazy.sum().compute())
         lazy_s = time.perf_counter() - t0
