@@ -12,6 +12,7 @@ import math
 from functools import cache
 
 import mpmath
+import numpy as np
 import sympy as sp
 
 from derive.core.forms import MPMATH_FORMS
@@ -47,9 +48,25 @@ def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int 
     return total / abs(value)
 
 
-def _float_bound(bound, integers):
-    value = sp.sympify(bound).subs({ARGUMENTS[k].symbol: v for k, v in integers.items()})
-    return float(value)
+def float_bound(bound, integers: dict) -> float:
+    """A domain bound as a float, with the integer arguments it depends on (n) substituted."""
+    sub = {ARGUMENTS[k].symbol: v for k, v in integers.items() if v is not None}
+    return float(sp.sympify(bound).subs(sub))
+
+
+@cache
+def _parameter_function(parameter: sp.Expr, names: tuple[str, ...]):
+    return sp.lambdify([ARGUMENTS[k].symbol for k in names], parameter, "numpy")
+
+
+def within_series_range(valid, values: dict) -> bool:
+    """Whether |parameter| <= bound of a SeriesRange at ``values`` (argument name -> number
+    or array; names that are not arguments are ignored)."""
+    names = tuple(k for k in values if k in ARGUMENTS)
+    f = _parameter_function(sp.sympify(valid.parameter), names)
+    with np.errstate(all="ignore"):
+        parameter = np.asarray(f(*(values[k] for k in names)), dtype=float)
+    return bool(np.all(np.abs(parameter) <= float(valid.bound)))
 
 
 def admissible(fam, var, point: dict, integers: dict) -> dict | None:
@@ -63,20 +80,15 @@ def admissible(fam, var, point: dict, integers: dict) -> dict | None:
     for name, value in point.items():
         dom = ARGUMENTS[name].domain
         if dom.upper is not None and dom.upper_open:
-            hi = _float_bound(dom.upper, integers)
+            hi = float_bound(dom.upper, integers)
             if value >= hi:
                 out[name] = math.nextafter(hi, -math.inf)
         if dom.lower is not None and dom.lower_open:
-            lo = _float_bound(dom.lower, integers)
+            lo = float_bound(dom.lower, integers)
             if value <= lo:
                 out[name] = math.nextafter(lo, math.inf)
     valid = fam.series_valid
     order = var.fixed_map.get("order")
     if valid is None or order is None or order == DEFAULT:
         return out
-    values = {**out, **integers}
-    subs = {ARGUMENTS[k].symbol: v for k, v in values.items() if k in ARGUMENTS}
-    parameter = sp.sympify(valid.parameter).subs(subs)
-    if parameter.free_symbols or abs(float(parameter)) > float(valid.bound):
-        return None
-    return out
+    return out if within_series_range(valid, {**out, **integers}) else None

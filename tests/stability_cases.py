@@ -91,18 +91,16 @@ def evaluate(vm, fam, case_name):
             continue
         free = [a for a in fam.free_args(var) if not a.notation.domain.integer]
         point = {a.name: overrides.get(a.name, BASE[a.name]) for a in free}
-        integers = {a.name: (fixed[a.name] if a.name in fixed else sides) for a in fam.args
-                    if a.notation.domain.integer and a.name == "n" and sides is not None
-                    and fixed.get(a.name) != DEFAULT}
+        integers = {}
+        for a in fam.args:
+            if a.notation.domain.integer and a.name in fixed and fixed[a.name] != DEFAULT:
+                integers[a.name] = fixed[a.name]
+            elif a.name == "n" and sides is not None:
+                integers["n"] = sides
         point = numerics.admissible(fam, var, point, integers)
         if point is None:
             continue  # outside the range of this truncated series: refused, by design
-        kwargs = dict(point)
-        for a in fam.args:
-            if a.notation.domain.integer and a.name in fixed and fixed[a.name] != DEFAULT:
-                kwargs[a.name] = fixed[a.name]
-            elif a.name == "n" and sides is not None:
-                kwargs["n"] = sides
+        kwargs = {**point, **integers}
         for k, v in fixed.items():
             if v == DEFAULT:
                 kwargs.pop(k, None)

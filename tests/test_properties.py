@@ -15,13 +15,14 @@ import math
 
 import numpy as np
 import pytest
-import sympy as sp
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
 
 import vmelastic as vm
 from derive.core.registry import Orders, Orientation, Sides, Values, declarations
 from derive.core.symbols import ARGUMENTS
+
+from . import numerics
 
 DECLS = {name: d for name, d in sorted(declarations().items()) if d.python}
 SETTINGS = settings(max_examples=30, deadline=None, derandomize=True, database=None,
@@ -52,10 +53,9 @@ def _integer_choices(decl, name):
 
 def _bounds(name, ints):
     domain = ARGUMENTS[name].domain
-    sub = {ARGUMENTS[k].symbol: v for k, v in ints.items() if v is not None}
 
     def value(b):
-        return None if b is None else float(sp.sympify(b).subs(sub))
+        return None if b is None else numerics.float_bound(b, ints)
 
     return value(domain.lower), value(domain.upper), domain.lower_open, domain.upper_open
 
@@ -102,12 +102,7 @@ def _assume_series_range(decl, kwargs):
     order = kwargs.get("order", _default(decl, "order"))
     if order is None:
         return
-    valid = orders.valid
-    values = {ARGUMENTS[k].symbol: v for k, v in kwargs.items() if k in ARGUMENTS}
-    f = sp.lambdify(list(values), valid.parameter, "numpy")
-    with np.errstate(all="ignore"):
-        parameter = np.asarray(f(*values.values()), dtype=float)
-    assume(bool(np.all(np.abs(parameter) <= float(valid.bound))))
+    assume(numerics.within_series_range(orders.valid, kwargs))
 
 
 def _default(decl, name):

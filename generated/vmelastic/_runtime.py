@@ -20,9 +20,13 @@ class ArgumentTypeError(TypeError, ValueError):
     keeps working."""
 
 
-def _first_bad(mask):
-    index = np.argwhere(mask)[0]
-    return tuple(int(i) for i in index)
+def _offending(arr, bad):
+    """(" at index (i, j)", value) of the first element where ``bad`` holds; ("", value) for
+    a scalar."""
+    if arr.ndim == 0:
+        return "", float(arr)
+    index = tuple(int(i) for i in np.argwhere(bad)[0])
+    return f" at index {index}", float(arr[index])
 
 
 def _short(value, limit=80):
@@ -171,27 +175,13 @@ class Domain:
             )
 
 
-def real(
-    name, value, lower=None, upper=None, lower_open=False, upper_open=False, allowed="(-inf, inf)"
-):
-    """``value`` as a float array, or an error naming the argument, value and range."""
-    domain = Domain(name, lower, upper, lower_open, upper_open, allowed)
-    arr = domain.convert(value)
-    domain.check(arr)
-    return arr
-
-
 def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
     bad = ~np.isfinite(arr)
     if lower is not None:
         bad |= (arr <= lower) if lower_open else (arr < lower)
     if upper is not None:
         bad |= (arr >= upper) if upper_open else (arr > upper)
-    if arr.ndim == 0:
-        where, offending = "", float(arr)
-    else:
-        index = _first_bad(bad)
-        where, offending = f" at index {index}", float(arr[index])
+    where, offending = _offending(arr, bad)
     kind = "is not finite" if not np.isfinite(offending) else "is out of range"
     raise ValueError(
         f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
@@ -206,11 +196,7 @@ def within_series(value, bound, text, why):
         value = np.asarray(value, dtype=float)
         bad = np.isfinite(value) & (np.abs(value) > bound)
     if bad.any():
-        if value.ndim == 0:
-            where, offending = "", float(value)
-        else:
-            index = _first_bad(bad)
-            where, offending = f" at index {index}", float(value[index])
+        where, offending = _offending(value, bad)
         raise ValueError(
             f"{text} = {offending!r}{where} is outside the range of the "
             f"truncated series: |{text}| <= {bound!r} ({why})"
@@ -223,18 +209,8 @@ def _lazy(kernel, args, domains, extra, outputs):
     ValueError at compute time. A bundle gives one lazy array per output."""
     import dask.array as da
 
-    _broadcast_shape(
-        [
-            np.empty(a.shape, dtype=bool)
-            if not _is_dask(a)
-            else np.broadcast_to(np.empty((), dtype=bool), a.shape)
-            for a in args
-        ],
-        domains,
-    )
-    arrays = da.broadcast_arrays(
-        *(a if _is_dask(a) else da.asarray(np.asarray(a, dtype=float)) for a in args)
-    )
+    _broadcast_shape(args, domains)
+    arrays = da.broadcast_arrays(*(a if _is_dask(a) else da.asarray(a) for a in args))
     meta = np.empty((0,) * arrays[0].ndim, dtype=float)
 
     def block(*blocks, j=None, block_info=None):
@@ -278,6 +254,11 @@ def _broadcast_shape(args, domains):
     raise ValueError(f"the array arguments do not broadcast together: {shapes}")
 
 
+def _check_all(args, domains):
+    for a, d in zip(args, domains):
+        d.check(a)
+
+
 def evaluate(kernel, args, domains, extra=(), outputs=1):
     """``kernel(*blocks, *extra)`` over the broadcast ``args``, checked against ``domains``.
 
@@ -288,14 +269,15 @@ def evaluate(kernel, args, domains, extra=(), outputs=1):
     arrays, by the same NumPy loops as arrays: a value does not depend on how it was passed.
     Returns a float for scalar arguments, else an array of the broadcast shape (a tuple of
     them for ``outputs`` > 1)."""
+    args = [
+        a if isinstance(a, np.ndarray) or _is_dask(a) else np.asarray(a, dtype=float) for a in args
+    ]
     if any(_is_dask(a) for a in args):
         return _lazy(kernel, args, domains, extra, outputs)
-    args = [a if isinstance(a, np.ndarray) else np.asarray(a, dtype=float) for a in args]
     shape = _broadcast_shape(args, domains)
     size = math.prod(shape)
     if size <= BLOCK:
-        for a, d in zip(args, domains):
-            d.check(a)
+        _check_all(args, domains)
         flat = [
             a.reshape(-1) if a.shape == shape else np.broadcast_to(a, shape).reshape(-1)
             for a in args
@@ -318,8 +300,7 @@ def evaluate(kernel, args, domains, extra=(), outputs=1):
             for ops in it:
                 blocks = ops[:k]
                 if not all(d.holds(b) for b, d in zip(blocks, domains)):
-                    for a, d in zip(args, domains):
-                        d.check(a)
+                    _check_all(args, domains)  # the error of the whole arrays, in order
                 res = kernel(*blocks, *extra)
                 for o, x in zip(ops[k:], (res,) if outputs == 1 else res):
                     o[...] = x

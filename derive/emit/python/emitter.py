@@ -160,14 +160,8 @@ def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
         return reps, outs, []
     reps = [(sym, e.xreplace(swap)) for sym, e in reps]
     outs = [e.xreplace(swap) for e in outs]
-    # drop what nothing uses any more (the roots' coefficients), last to first
-    used = set().union(*(e.free_symbols for e in outs))
-    kept = []
-    for sym, e in reversed(reps):
-        if sym in used:
-            kept.append((sym, e))
-            used |= e.free_symbols
-    return list(reversed(kept)), outs, calls
+    # drop what nothing uses any more (the roots' coefficients)
+    return _needed(reps, outs), outs, calls
 
 
 def _needed(reps: list, outs: list) -> list:
@@ -179,16 +173,6 @@ def _needed(reps: list, outs: list) -> list:
             kept.append((sym, e))
             used |= e.free_symbols
     return list(reversed(kept))
-
-
-def _helper_used(helper: dict, used: set) -> bool:
-    """Whether an edge-sum or root helper of a kernel is still referenced."""
-    names = {s.name for s in used}
-    if "call" in helper:
-        return helper["call"].split(" = ", 1)[0] in names
-    k = helper["name"].lstrip("_").lstrip("termdf")
-    tag = "edge_sum" if helper["name"].startswith("_term") else "fn"
-    return f"{tag}{k}" in names
 
 
 def _integer_hint(family: Family, variant: Variant) -> str:
@@ -221,10 +205,10 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
             "name": name,
             "var": printer.doprint(bound),
             "statements": statements, "comments": comments,
-            "result": result,
+            "result": result, "provides": f"edge_sum{k}",
         })
         helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
-                                 f"{printer.doprint(upper)})")})
+                                 f"{printer.doprint(upper)})"), "provides": f"edge_sum{k}"})
         placeholders[s] = sp.Symbol(f"edge_sum{k}", real=True)
     nodes = sorted(dag_atoms(expr, ConvexRoot), key=sp.default_sort_key)
     for k, node in enumerate(nodes):
@@ -237,7 +221,7 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
                 "name": f"_{tag}{k}",
                 "var": printer.doprint(var),
                 "statements": statements, "comments": comments,
-                "result": result,
+                "result": result, "provides": f"fn{k}",
             })
         # the Lambda becomes a name for the helper pair; target and start stay in the tree
         # so that they share the kernel's common subexpressions
@@ -251,8 +235,9 @@ def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
     if within is not None:  # one output of the bundle: keep what it uses, nothing else
         outs = [outs[within[1]]]
         reps = _needed(reps, outs)
-        used = set().union(*(e.free_symbols for _, e in reps), *(e.free_symbols for e in outs))
-        helpers = [h for h in helpers if _helper_used(h, used)]
+        used = {x.name for x in set().union(*(e.free_symbols for _, e in reps),
+                                           *(e.free_symbols for e in outs))}
+        helpers = [h for h in helpers if h["provides"] in used]
         expr = outs[0]
     shared_calls: list[str] = []
     if roots is not None:
@@ -320,23 +305,22 @@ def domain_constant(arg: Argument) -> tuple[str, str]:
     return name, f"{name} = _rt.Domain({', '.join(parts)})"
 
 
-def _call_domain(arg: Argument, printer: KernelPrinter) -> str | None:
+def _call_domain(arg: Argument, printer: KernelPrinter) -> list[str]:
     """``_<arg> = _<ARG>.at(...)`` for an argument whose bounds depend on an integer argument
     (checked before it), with the range the error message shows evaluated at its value."""
     dom: Domain = arg.notation.domain
-    parts, allowed = [], dom.describe()
+    lines, keywords, allowed = [], [], dom.describe()
     for side, bound in (("lower", dom.lower), ("upper", dom.upper)):
         if _symbolic(bound):
-            parts.append(f"{side}={printer.doprint(sp.sympify(bound))}")
+            local = f"_{arg.name}_{side}"
+            lines.append(f"{local} = {printer.doprint(sp.sympify(bound))}")
+            keywords.append(f"{side}={local}")
             shown = sp.sstr(sp.sympify(bound))
-            allowed = allowed.replace(shown, f"{shown} = {{_{arg.name}_{side}!r}}", 1)
-    if not parts:
-        return None
-    values = [f"_{arg.name}_{p.split('=', 1)[0]} = {p.split('=', 1)[1]}" for p in parts]
-    keywords = ", ".join(f"{p.split('=', 1)[0]}=_{arg.name}_{p.split('=', 1)[0]}"
-                         for p in parts)
-    return "\n".join(values + [f'_{arg.name} = {_constant_name(arg)}.at({keywords}, '
-                                f'allowed=f"{allowed}")'])
+            allowed = allowed.replace(shown, f"{shown} = {{{local}!r}}", 1)
+    if not lines:
+        return []
+    return lines + [f'_{arg.name} = {_constant_name(arg)}.at({", ".join(keywords)}, '
+                    f'allowed=f"{allowed}")']
 
 
 def _domain_ref(arg: Argument) -> str:
@@ -372,16 +356,17 @@ def series_domain(family: Family) -> tuple[str, str] | None:
     arg = next(a for a in family.args if a.name == name)
     dom: Domain = arg.notation.domain
     bound = sp.sympify(valid.bound)
-    def tightest(b, side):  # a bound in n (-(n - 2) pi) is at its tightest for the least n
+
+    def tightest(b):  # a bound in n (-(n - 2) pi) is at its tightest for the least n
         b = sp.sympify(b)
         return sp.N(b.subs({s: ARGUMENTS[s.name].domain.lower for s in b.free_symbols}))
 
-    lower = -bound if dom.lower is None or tightest(dom.lower, "lower") <= -bound else dom.lower
-    upper = bound if dom.upper is None or tightest(dom.upper, "upper") >= bound else dom.upper
-    within = Domain(lower=lower, upper=upper)
-    allowed = (f"{within.describe()}, where the truncated series holds ({valid.why}; "
-               "omit order for the exact form)" if any(not _is_series(v) for v in family.variants)
-               else f"{within.describe()}, where the truncated series holds ({valid.why})")
+    lower = -bound if dom.lower is None or tightest(dom.lower) <= -bound else dom.lower
+    upper = bound if dom.upper is None or tightest(dom.upper) >= bound else dom.upper
+    exact = "; omit order for the exact form" if any(not _is_series(v)
+                                                     for v in family.variants) else ""
+    allowed = (f"{Domain(lower=lower, upper=upper).describe()}, where the truncated series "
+               f"holds ({valid.why}{exact})")
     parts = [f'"{name}"', f"lower={float_literal(lower)}", f"upper={float_literal(upper)}",
              f'allowed="{allowed}"']
     const = _series_constant(family)
@@ -415,21 +400,19 @@ def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
     lines: list[str] = []
     ints = [a for a in family.args if a.notation.domain.integer]
     reals = [a for a in family.args if not a.notation.domain.integer]
+    def unless_omitted(arg: Argument, line: str) -> list[str]:
+        return [f"if {arg.name} is not None:", f"    {line}"] if arg.name in defaulted \
+            else [line]
+
     for arg in ints:
         dom: Domain = arg.notation.domain
         upper = "" if dom.upper is None else f", upper={int(dom.upper)}"
-        line = (f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, '
-                f'lower={int(dom.lower)}{upper})')
-        lines += ([f"if {arg.name} is not None:", f"    {line}"] if arg.name in defaulted
-                  else [line])
+        lines += unless_omitted(arg, f'{arg.name} = _rt.integer("{arg.name}", {arg.name}, '
+                                     f'lower={int(dom.lower)}{upper})')
     for arg in reals:
-        line = f"{arg.name} = {_constant_name(arg)}.convert({arg.name})"
-        lines += ([f"if {arg.name} is not None:", f"    {line}"] if arg.name in defaulted
-                  else [line])
+        lines += unless_omitted(arg, f"{arg.name} = {_constant_name(arg)}.convert({arg.name})")
     for arg in reals:
-        extra = _call_domain(arg, printer)
-        if extra:
-            lines += extra.split("\n")
+        lines += _call_domain(arg, printer)
     return lines + _series_check_lines(family, printer)
 
 
