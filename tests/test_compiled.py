@@ -98,13 +98,13 @@ def test_floor_kernels_move_the_same_data(floors):
 
 
 def test_library_call_floor_makes_the_kernels_library_calls(floors):
-    """The second floor evaluates exactly the libm calls of the kernel (tan and cos for the
-    hexagon's perimeter), so its value is their sum."""
+    """The second floor evaluates exactly the libm calls of the kernel (one tan for the
+    hexagon's perimeter and its derivatives), so its value is their sum."""
     name = "perimeter_with_derivatives__n6_phidefault"
     e, t, l_ = (POINTS[k] for k in ("eps", "theta", "ell"))
     outs = getattr(floors, name + "_calls_floor")(e, t, l_)
     assert len(outs) == 5
-    want = np.cos(t) + np.tan(t)
+    want = np.tan(t)
     assert np.all(np.abs(outs[0] - want) <= 4 * EPS * np.abs(want))
 
 

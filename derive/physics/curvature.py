@@ -268,26 +268,93 @@ def geodesic_shape_index_expr(sides: int | None) -> sp.Expr:
                         (hyper, True))
 
 
+class _Truncated:
+    """Power series in one variable through a fixed order, coefficients rational functions
+    (each kept in lowest terms): the few operations the geodesic series needs, without
+    SymPy's general series machinery (which takes minutes on the nested radicals)."""
+
+    def __init__(self, coeffs, top: int):
+        self.top = top
+        self.c = [sp.cancel(x) for x in list(coeffs)[: top + 1]]
+        self.c += [sp.Integer(0)] * (top + 1 - len(self.c))
+
+    def __add__(self, other):
+        return _Truncated([a + b for a, b in zip(self.c, other.c, strict=True)], self.top)
+
+    def scale(self, factor):
+        return _Truncated([factor * a for a in self.c], self.top)
+
+    def __mul__(self, other):
+        out = [sp.Integer(0)] * (self.top + 1)
+        for i, a in enumerate(self.c):
+            for j, b in enumerate(other.c[: self.top + 1 - i]):
+                out[i + j] += a * b
+        return _Truncated(out, self.top)
+
+    def power(self, exponent):
+        """self**exponent for a series with a non-zero constant term (the binomial series)."""
+        lead = self.c[0]
+        rest = _Truncated([sp.Integer(0)] + [a / lead for a in self.c[1:]], self.top)
+        out, term = _Truncated([1], self.top), _Truncated([1], self.top)
+        for k in range(1, self.top + 1):
+            term = (term * rest).scale((exponent - k + 1) / sp.Integer(k))
+            out = out + term
+        return out.scale(lead**exponent)
+
+    def compose(self, coeffs):
+        """sum_k coeffs[k] self**k, for a series without constant term."""
+        assert self.c[0] == 0
+        out, term = _Truncated([coeffs[0]], self.top), _Truncated([1], self.top)
+        for k in range(1, self.top + 1):
+            term = term * self
+            out = out + term.scale(coeffs[k])
+        return out
+
+
 @cache
-def _geodesic_shape_series_coefficients(top: int):
-    """Coefficients of P/sqrt(A) of the geodesic n-gon in powers of K A (sphere form; the
-    same analytic series holds for K A < 0), with P = pi/n and nn = n kept as symbols."""
-    y, P, nn = sp.Symbol("y", positive=True), _P, sp.Symbol("nn", positive=True)
-    T = sp.tan(P)
-    delta = y**2 / (2 * nn)
-    w = (1 + T**2) * sp.tan(delta) / (2 * T * (1 + T * sp.tan(delta)))
-    expr = 2 * nn * sp.asin(2 * sp.sqrt(w * (1 - w)) * sp.sin(P)) / y
-    ser = sp.expand(sp.series(expr, y, 0, 2 * top + 1).removeO())
-    assert all(ser.coeff(y, 2 * j + 1) == 0 for j in range(top))
-    return tuple(ser.coeff(y, 2 * j) for j in range(top + 1)), nn
+def _geodesic_shape_series_coefficients(top: int) -> tuple[sp.Expr, ...]:
+    """r_j(T) with P/sqrt(A) = 2 sqrt(n T) sum_j r_j(T) delta^j of the regular geodesic
+    n-gon, delta = K A/(2n), T = tan(pi/n): rational functions of T, r_0 = 1.
+
+    In the closed form (geodesic_shape_index_expr) P/sqrt(A) = 2n h/sqrt(K A) with sin h = u,
+    u^2 = 4 sin^2(pi/n) w (1 - w) = 2 T tan(delta) (1 - w)/(1 + T tan(delta)) (sin^2(pi/n)
+    (1 + T^2) = T^2); so P/sqrt(A) = 2 sqrt(n T) sqrt(u^2/(2 T delta)) g(u^2) with g(z) =
+    asin(sqrt z)/sqrt z = sum_k (2k)!/(4^k k!^2 (2k + 1)) z^k. Every factor is a power series
+    in delta whose coefficients are rational in T. Checked against the closed form at 40
+    digits (n = 5, K A = 0.01: the remainder is O(delta^(top + 1)))."""
+    t = _TAN
+    taylor = sp.series(sp.tan(_DELTA), _DELTA, 0, top + 2).removeO()
+    quotient = _Truncated([taylor.coeff(_DELTA, k + 1) for k in range(top + 1)], top)
+    tan_delta = _Truncated([sp.Integer(0)] + quotient.c[:-1], top)  # tan(delta)
+    inverse = (_Truncated([1], top) + tan_delta.scale(t)).power(-1)
+    w = (tan_delta * inverse).scale((1 + t**2) / (2 * t))
+    ratio = quotient * inverse * (_Truncated([1], top) + w.scale(-1))  # u^2/(2 T delta)
+    u2 = _Truncated([sp.Integer(0)] + ratio.c[:-1], top).scale(2 * t)
+    g = [sp.factorial(2 * k) / (4**k * sp.factorial(k) ** 2 * (2 * k + 1))
+         for k in range(top + 1)]
+    coeffs = tuple(sp.factor(c) for c in (ratio.power(sp.Rational(1, 2)) * u2.compose(g)).c)
+    # the check: the closed form at n = 5, K A = 1/100, against the truncated sum
+    area, sides = sp.Rational(1, 100), sp.Integer(5)
+    delta, tan_n = area / (2 * sides), sp.tan(sp.pi / sides)
+    exact = geodesic_shape_index_expr(5).subs(curvature_area, area)
+    summed = 2 * sp.sqrt(sides * tan_n) * sp.Add(*[c.subs(t, tan_n) * delta**j
+                                                   for j, c in enumerate(coeffs)])
+    assert abs(sp.N(exact - summed, 40)) < 10 * delta ** (top + 1)
+    assert coeffs[0] == 1
+    return coeffs
+
+
+_TAN = sp.Symbol("T", positive=True)  # tan(pi/n) while the geodesic series is built
+_DELTA = sp.Symbol("delta", positive=True)
 
 
 @cache
 def _geodesic_shape_series_term(j: int, sides: int | None, top: int) -> sp.Expr:
-    """The coefficient of (K A)^j, simplified once for every order that includes it."""
-    coeffs, nn = _geodesic_shape_series_coefficients(top)
+    """The coefficient of (K A)^j: 2 sqrt(n T) r_j(T)/(2n)^j at T = tan(pi/n)."""
     nval = n if sides is None else sp.Integer(sides)
-    return sp.simplify(coeffs[j].subs({nn: nval, _P: sp.pi / nval}).rewrite(sp.cos))
+    tan_n = sp.tan(sp.pi / nval)
+    r_j = _geodesic_shape_series_coefficients(top)[j].subs(_TAN, tan_n)
+    return 2 * sp.sqrt(nval * tan_n) * r_j / (2 * nval) ** j
 
 
 @cache

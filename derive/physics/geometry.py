@@ -286,8 +286,12 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
           depends=("perimeter",),
           notes="Exact; d^2p/d eps^2 vanishes identically and is not emitted. " + ORIENTATION_NOTE)
 def perimeter_d_eps(n, phi, need):
-    # simplify puts the edge terms in the form the perimeter's other derivatives share
-    return sp.simplify(sp.diff(need("perimeter", n=n, phi=phi).expr, eps))
+    # p = (1 + eps) q with q free of eps: dp/d eps = q, the perimeter's own edge terms (which
+    # the bundle then shares with p)
+    factors = sp.Mul.make_args(need("perimeter", n=n, phi=phi).expr)
+    q = sp.Mul(*[f for f in factors if f != 1 + eps])
+    assert factors.count(1 + eps) == 1 and not q.has(eps)
+    return q
 
 
 @quantity("perimeter_d_theta", topic="geometry", args=perimeter_args(),

@@ -2865,14 +2865,11 @@ def _geodesic_shape_index__orderdefault_n8_body(curvature_area):
 
 
 def _geodesic_shape_index__order1(curvature_area, n):
-    # geodesic_shape_index, fixed: order = 1; 27 operations, 4 intermediates
+    # geodesic_shape_index, fixed: order = 1; 16 operations, 3 intermediates
     x0 = np.sqrt(n)
-    x1 = 3.1415926535897931 / n
-    x2 = np.tan(x1)
-    x3 = np.cos(x1)
-    return (1 / 12) * curvature_area * x3**3 * (2 * x3**2 - 5) / (
-        x0 * (np.sqrt(1 / (x2)) * (1 / (x2)) ** 3) * np.sin(x1) ** 4 * abs(x3)
-    ) + 2 * x0 * np.sqrt(x2)
+    x1 = np.tan(3.1415926535897931 / n)
+    x2 = np.sqrt(x1)
+    return -1 / 12 * curvature_area * (5 * x1**2 + 3) / (x0 * x2) + 2 * x0 * x2
 
 
 def _geodesic_shape_index__order1_n3(curvature_area):
@@ -2911,28 +2908,18 @@ def _geodesic_shape_index__order1_n8(curvature_area):
 
 
 def _geodesic_shape_index__order2(curvature_area, n):
-    # geodesic_shape_index, fixed: order = 2; 47 operations, 8 intermediates
+    # geodesic_shape_index, fixed: order = 2; 31 operations, 4 intermediates
     x0 = np.sqrt(n)
-    x1 = 3.1415926535897931 / n
-    x2 = np.tan(x1)
-    x3 = np.sin(x1)
-    x4 = x3**4
-    x5 = np.cos(x1)
-    x6 = abs(x5)
-    x7 = 1 / (x2)
+    x1 = np.tan(3.1415926535897931 / n)
+    x2 = np.sqrt(x1)
+    x3 = x1**2
     return (
         (1 / 960)
         * curvature_area**2
-        * x5**4
-        * x6
-        * (140 * x3**2 + 4 * x4 - 15)
-        / ((np.sqrt(n) * (n)) * x3**9 * (np.sqrt(x7) * (x7) ** 7))
-        + (1 / 12)
-        * curvature_area
-        * x5**3
-        * (2 * x5**2 - 5)
-        / (x0 * x4 * x6 * (np.sqrt(x7) * (x7) ** 3))
-        + 2 * x0 * np.sqrt(x2)
+        * (129 * x1**4 + 110 * x3 - 15)
+        / ((np.sqrt(n) * (n)) * (np.sqrt(x1) * (x1)))
+        - 1 / 12 * curvature_area * (5 * x3 + 3) / (x0 * x2)
+        + 2 * x0 * x2
     )
 
 
@@ -2992,45 +2979,24 @@ def _geodesic_shape_index__order2_n8(curvature_area):
 
 
 def _geodesic_shape_index__order3(curvature_area, n):
-    # geodesic_shape_index, fixed: order = 3; 82 operations, 10 intermediates
+    # geodesic_shape_index, fixed: order = 3; 48 operations, 5 intermediates
     x0 = np.sqrt(n)
-    x1 = 3.1415926535897931 / n
-    x2 = np.tan(x1)
-    x3 = np.sin(x1)
-    x4 = x3**4
-    x5 = np.cos(x1)
-    x6 = abs(x5)
-    x7 = 1 / (x2)
-    x8 = x3**2
-    x9 = x3**6
+    x1 = np.tan(3.1415926535897931 / n)
+    x2 = np.sqrt(x1)
+    x3 = x1**2
+    x4 = x1**4
     return (
-        (1 / 10752)
+        -1
+        / 10752
         * curvature_area**3
-        * x5**7
-        * x6
-        * (
-            960 * x3**12
-            - 2880 * x3**10
-            + 2880 * x3**8
-            - 476 * x4
-            + 960 * x5**6 * x9
-            - 42 * x8
-            - 952 * x9
-            - 21
-        )
-        / ((np.sqrt(n) * (n) ** 2) * x3**14 * (np.sqrt(x7) * (x7) ** 11))
+        * (531 * x1**6 + 105 * x3 + 623 * x4 + 21)
+        / ((np.sqrt(n) * (n) ** 2) * (np.sqrt(x1) * (x1) ** 2))
         + (1 / 960)
         * curvature_area**2
-        * x5**4
-        * x6
-        * (4 * x4 + 140 * x8 - 15)
-        / ((np.sqrt(n) * (n)) * x3**9 * (np.sqrt(x7) * (x7) ** 7))
-        + (1 / 12)
-        * curvature_area
-        * x5**3
-        * (2 * x5**2 - 5)
-        / (x0 * x4 * x6 * (np.sqrt(x7) * (x7) ** 3))
-        + 2 * x0 * np.sqrt(x2)
+        * (110 * x3 + 129 * x4 - 15)
+        / ((np.sqrt(n) * (n)) * (np.sqrt(x1) * (x1)))
+        - 1 / 12 * curvature_area * (5 * x3 + 3) / (x0 * x2)
+        + 2 * x0 * x2
     )
 
 
@@ -3097,70 +3063,29 @@ def _geodesic_shape_index__order3_n8(curvature_area):
 
 
 def _geodesic_shape_index__order4(curvature_area, n):
-    # geodesic_shape_index, fixed: order = 4; 127 operations, 15 intermediates
+    # geodesic_shape_index, fixed: order = 4; 67 operations, 6 intermediates
     x0 = np.sqrt(n)
-    x1 = 3.1415926535897931 / n
-    x2 = np.tan(x1)
-    x3 = np.sin(x1)
-    x4 = x3**4
-    x5 = np.cos(x1)
-    x6 = abs(x5)
-    x7 = 1 / (x2)
-    x8 = x3**2
-    x9 = x3**14
-    x10 = x3**6
-    x11 = x3**8
-    x12 = x3**10
-    x13 = x3**12
-    x14 = x5**6
+    x1 = np.tan(3.1415926535897931 / n)
+    x2 = np.sqrt(x1)
+    x3 = x1**2
+    x4 = x1**4
+    x5 = x1**6
     return (
         (1 / 737280)
         * curvature_area**4
-        * x5**17
-        * x6
-        * (
-            -34560 * x10 * x14
-            + 41632 * x10
-            - 115200 * x11 * x14
-            + 44800 * x11 * x5**8
-            - 33296 * x11
-            + 179200 * x12 * x14
-            - 241920 * x12
-            + 579840 * x13
-            + 134400 * x3**16
-            + 7144 * x4
-            + 360 * x8
-            - 473600 * x9
-            - 225
-        )
-        / ((np.sqrt(n) * (n) ** 3) * x3**26 * (np.sqrt(x7) * (x7) ** 22))
-        + (1 / 10752)
+        * (14335 * x1**8 - 540 * x3 + 6874 * x4 + 21540 * x5 - 225)
+        / ((np.sqrt(n) * (n) ** 3) * (np.sqrt(x1) * (x1) ** 3))
+        - 1
+        / 10752
         * curvature_area**3
-        * x5**7
-        * x6
-        * (
-            960 * x10 * x14
-            - 952 * x10
-            + 2880 * x11
-            - 2880 * x12
-            + 960 * x13
-            - 476 * x4
-            - 42 * x8
-            - 21
-        )
-        / ((np.sqrt(n) * (n) ** 2) * (np.sqrt(x7) * (x7) ** 11) * x9)
+        * (105 * x3 + 623 * x4 + 531 * x5 + 21)
+        / ((np.sqrt(n) * (n) ** 2) * (np.sqrt(x1) * (x1) ** 2))
         + (1 / 960)
         * curvature_area**2
-        * x5**4
-        * x6
-        * (4 * x4 + 140 * x8 - 15)
-        / ((np.sqrt(n) * (n)) * x3**9 * (np.sqrt(x7) * (x7) ** 7))
-        + (1 / 12)
-        * curvature_area
-        * x5**3
-        * (2 * x5**2 - 5)
-        / (x0 * x4 * x6 * (np.sqrt(x7) * (x7) ** 3))
-        + 2 * x0 * np.sqrt(x2)
+        * (110 * x3 + 129 * x4 - 15)
+        / ((np.sqrt(n) * (n)) * (np.sqrt(x1) * (x1)))
+        - 1 / 12 * curvature_area * (5 * x3 + 3) / (x0 * x2)
+        + 2 * x0 * x2
     )
 
 

@@ -435,8 +435,8 @@ def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter__general(eps, theta, ell, phi, n):
-    # perimeter, fixed: none (general form); 345 operations, 4 intermediates
-    def _term3(alpha):
+    # perimeter, fixed: none (general form); 275 operations, 4 intermediates
+    def _term2(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
         y2 = np.cos(y1)
@@ -445,12 +445,12 @@ def _perimeter__general(eps, theta, ell, phi, n):
         y5 = y0 * y2 + y3 * y4
         return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
-    edge_sum3 = _rt.edge_sum(_term3, 0, n - 1)
+    edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
     x0 = eps + 1
     x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
     x2 = 2 * x1
-    x3 = x0 * x2
-    return edge_sum3 * x3
+    x3 = edge_sum2 * x2
+    return x0 * x3
 
 
 def _perimeter__n3(eps, theta, ell, phi):
@@ -482,38 +482,43 @@ def _perimeter__n3(eps, theta, ell, phi):
 
 
 def _perimeter__n3_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 3, phi = default; 14 operations, 5 intermediates
-    x0 = np.tan(theta)
+    # perimeter, fixed: n = 3, phi = default; 14 operations, 4 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-    x3 = 1.5196713713031851 * ell
-    x4 = x3 * (eps + 1)
-    return x4 * ((1 / 2) * x1 + (1 / 2) * x2 + _rt.hypot(1, x0))
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + (1 / 2) * _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + (1 / 2) * _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+    )
+    return x0 * x3
 
 
 def _perimeter__n4(eps, theta, ell, phi):
-    # perimeter, fixed: n = 4; 15 operations, 9 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = ell * (eps + 1)
-    return x8 * (2 * x5 + 2 * x7)
+    # perimeter, fixed: n = 4; 15 operations, 10 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = ell * (2 * x6 + 2 * x8)
+    return x0 * x9
 
 
 def _perimeter__n4_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 4, phi = default; 7 operations, 4 intermediates
-    x0 = np.tan(theta)
-    x1 = _rt.hypot(1, x0)
-    x2 = 2 * x1
-    x3 = ell * (eps + 1)
-    return x3 * (x2 + 2)
+    # perimeter, fixed: n = 4, phi = default; 7 operations, 5 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x4 = ell * (x3 + 2)
+    return x0 * x4
 
 
 def _perimeter__n5(eps, theta, ell, phi):
@@ -557,65 +562,65 @@ def _perimeter__n5(eps, theta, ell, phi):
 
 
 def _perimeter__n5_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 5, phi = default; 22 operations, 7 intermediates
-    x0 = np.tan(theta)
+    # perimeter, fixed: n = 5, phi = default; 22 operations, 4 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
     # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
     # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
-    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
     # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-    x5 = 0.76238705550677388 * ell
-    x6 = x5 * (eps + 1)
-    return x6 * (
-        0.30901699437494745 * x1
-        + 0.80901699437494745 * x2
-        + 0.80901699437494745 * x3
-        + 0.30901699437494745 * x4
-        + _rt.hypot(1, x0)
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 + 3.0776835371752536) - 1.5604510480123677e-16)
     )
+    return x0 * x3
 
 
 def _perimeter__n6(eps, theta, ell, phi):
-    # perimeter, fixed: n = 6; 30 operations, 22 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    x20 = 0.62040323940139974 * ell
-    x21 = x20 * (eps + 1)
-    return x21 * (2 * x13 + 2 * x19 + 2 * x5)
+    # perimeter, fixed: n = 6; 30 operations, 23 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x22 = x21 * (2 * x14 + 2 * x20 + 2 * x6)
+    return x0 * x22
 
 
 def _perimeter__n6_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 6, phi = default; 13 operations, 4 intermediates
-    x0 = np.tan(theta)
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.62040323940139974 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
-        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
     )
-    x2 = 0.62040323940139974 * ell
-    x3 = x2 * (eps + 1)
-    return x3 * (x1 + 2 * _rt.hypot(1, x0))
+    return x0 * x3
 
 
 def _perimeter__n7(eps, theta, ell, phi):
@@ -676,65 +681,65 @@ def _perimeter__n7(eps, theta, ell, phi):
 
 def _perimeter__n7_phidefault(eps, theta, ell):
     # perimeter, fixed: n = 7, phi = default; 30 operations, 4 intermediates
-    x0 = np.tan(theta)
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.52458125820643353 * ell
     # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
     # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-    x1 = (
-        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 + 4.381286267534823) + 9.6671411668011828e-17)
     )
-    x2 = 0.52458125820643353 * ell
-    x3 = x2 * (eps + 1)
-    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
-    return x3 * (
-        x1
-        + _rt.hypot(1, x0)
-        + 0.90096886790241915 * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
-    )
+    return x0 * x3
 
 
 def _perimeter__n8(eps, theta, ell, phi):
-    # perimeter, fixed: n = 8; 32 operations, 20 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    x18 = 0.45508986056222733 * ell
-    x19 = x18 * (eps + 1)
-    return x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7)
+    # perimeter, fixed: n = 8; 32 operations, 21 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x20 = x19 * (2 * x14 + 2 * x18 + 2 * x6 + 2 * x8)
+    return x0 * x20
 
 
 def _perimeter__n8_phidefault(eps, theta, ell):
-    # perimeter, fixed: n = 8, phi = default; 16 operations, 3 intermediates
-    x0 = np.tan(theta)
-    x1 = 0.45508986056222733 * ell
-    x2 = x1 * (eps + 1)
-    return x2 * (
-        2 * _rt.hypot(1, x0)
-        + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
-        + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
+    # perimeter, fixed: n = 8, phi = default; 16 operations, 4 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 - 1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 + 1)
         + 2
     )
+    return x0 * x3
 
 
 def isoperimetric_quotient(n):
@@ -1133,7 +1138,7 @@ def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter_d_theta__general(eps, theta, ell, phi, n):
-    # perimeter_d_theta, fixed: none (general form); 350 operations, 7 intermediates
+    # perimeter_d_theta, fixed: none (general form); 280 operations, 7 intermediates
     def _term1(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -1205,18 +1210,19 @@ def _perimeter_d_theta__n3(eps, theta, ell, phi):
 
 
 def _perimeter_d_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 3, phi = default; 46 operations, 15 intermediates
-    x0 = np.tan(theta)
-    x3 = 1.5196713713031851 * ell
-    x4 = x3 * (eps + 1)
-    x5 = x0**2
+    # perimeter_d_theta, fixed: n = 3, phi = default; 46 operations, 16 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
+    x4 = x0 * x2
+    x5 = x1**2
     x6 = x5 + 1
-    x7 = (1 / 2) * x0
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
     x9 = x8**2 + 1 / 4
     x10 = _rt.hypot(1 / 2, x8)
-    x11 = 0.10825317547305482 * x0
+    x11 = 0.10825317547305482 * x1
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
@@ -1226,46 +1232,48 @@ def _perimeter_d_theta__n3_phidefault(eps, theta, ell):
         + 1 / np.sqrt(x6)
         + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
     )
-    x16 = x0 * x15
+    x16 = x1 * x15
     return x16 * x4
 
 
 def _perimeter_d_theta__n4(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 4; 55 operations, 23 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = ell * (eps + 1)
-    x9 = x2**2
-    x10 = x9 + 1
-    x11 = x1**2
-    x12 = x11 + x4**2
-    x13 = x0**2
-    x14 = x0 * x3
-    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
-    x16 = x13 + x6**2
-    x17 = x7 + 1
-    x18 = x13 * (-2 * x11 + x14 + x17) / x17
-    x19 = x11 + x4**2
-    x20 = x13 + x6**2
-    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
-    x22 = x2 * x21
-    return x22 * x8
+    # perimeter_d_theta, fixed: n = 4; 55 operations, 24 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x10 = ell * x0
+    x11 = x3**2
+    x12 = x11 + 1
+    x13 = x2**2
+    x14 = x13 + x5**2
+    x15 = x1**2
+    x16 = x1 * x4
+    x17 = x13 * (-2 * x15 - x16 + x6 + 1) / (x6 + 1)
+    x18 = x15 + x7**2
+    x19 = x8 + 1
+    x20 = x15 * (-2 * x13 + x16 + x19) / x19
+    x21 = x13 + x5**2
+    x22 = x15 + x7**2
+    x23 = x12 * (x17 / np.sqrt(x21) + x20 / np.sqrt(x22) + x20 / np.sqrt(x18) + x17 / np.sqrt(x14))
+    x24 = x23 * x3
+    return x10 * x24
 
 
 def _perimeter_d_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 4, phi = default; 7 operations, 5 intermediates
-    x0 = np.tan(theta)
-    x1 = _rt.hypot(1, x0)
-    x2 = 2 * x1
-    x3 = ell * (eps + 1)
-    x4 = x0 * x2
-    return x3 * x4
+    # perimeter_d_theta, fixed: n = 4, phi = default; 7 operations, 6 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x5 = ell * x0
+    x6 = x1 * x3
+    return x5 * x6
 
 
 def _perimeter_d_theta__n5(eps, theta, ell, phi):
@@ -1333,139 +1341,142 @@ def _perimeter_d_theta__n5(eps, theta, ell, phi):
 
 
 def _perimeter_d_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 5, phi = default; 72 operations, 23 intermediates
-    x0 = np.tan(theta)
-    x5 = 0.76238705550677388 * ell
-    x6 = x5 * (eps + 1)
-    x7 = x0**2
-    x8 = x7 + 1
-    x9 = 0.80901699437494745 * x0
+    # perimeter_d_theta, fixed: n = 5, phi = default; 72 operations, 24 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.80901699437494745 * x1
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+    x8 = (x7 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x12 = _rt.hypot(0.80901699437494745, x10)
-    x13 = 0.47552825814757677 * x0
+    x9 = (x8**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x10 = _rt.hypot(0.80901699437494745, x8)
+    x11 = 0.47552825814757677 * x1
     # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    x12 = (x7 + 0.58778525229247314) - 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x16 = _rt.hypot(0.80901699437494745, x14)
-    x17 = 0.30901699437494745 * x0
+    x13 = (x12**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x14 = _rt.hypot(0.80901699437494745, x12)
+    x15 = 0.30901699437494745 * x1
     # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+    x16 = (x15 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x20 = _rt.hypot(0.30901699437494745, x18)
-    x21 = 0.29389262614623657 * x0
+    x17 = (x16**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x18 = _rt.hypot(0.30901699437494745, x16)
+    x19 = 0.29389262614623657 * x1
     # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    x20 = (x15 + 0.95105651629515353) + 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x24 = _rt.hypot(0.30901699437494745, x22)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x21 = (x20**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x22 = _rt.hypot(0.30901699437494745, x20)
     # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
-    x25 = x8 * (
-        1 / np.sqrt(x8)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x23 = x6 * (
+        0.65450849718747373
+        * ((x10 + x11 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.095491502812526288
-        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x23) * (x24 + 1))
+        * ((-x19 + x22 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.095491502812526288
-        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x19) * (x20 + 1))
+        * ((x18 + x19 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x17) * (x18 + 1))
         + 0.65450849718747373
-        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x15) * (x16 + 1))
-        + 0.65450849718747373
-        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x11) * (x12 + 1))
+        * ((-x11 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x13) * (x14 + 1))
     )
-    x26 = x0 * x25
-    return x26 * x6
+    x24 = x1 * x23
+    return x24 * x4
 
 
 def _perimeter_d_theta__n6(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 6; 94 operations, 40 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    x20 = 0.62040323940139974 * ell
-    x21 = x20 * (eps + 1)
-    x22 = x2**2
-    x23 = x22 + 1
-    x24 = x1**2
-    x25 = x24 + x4**2
-    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x4**2
-    x28 = x8**2
-    x29 = x12**2 + x28
-    x30 = x10 - x9
-    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
-    x32 = x15**2
-    x33 = x18**2 + x32
-    x34 = x19 + 1
-    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
-    x36 = x12**2 + x28
-    x37 = x18**2 + x32
-    x38 = x23 * (
-        x26 / np.sqrt(x27)
-        + x31 / np.sqrt(x36)
-        + x35 / np.sqrt(x37)
-        + x35 / np.sqrt(x33)
-        + x31 / np.sqrt(x29)
-        + x26 / np.sqrt(x25)
+    # perimeter_d_theta, fixed: n = 6; 94 operations, 41 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x5**2
+    x30 = x9**2
+    x31 = x13**2 + x30
+    x32 = -x10 + x11
+    x33 = x30 * (-x12 * x32 + x14 - 2 * x32**2 + 1) / (x14 + 1)
+    x34 = x16**2
+    x35 = x19**2 + x34
+    x36 = x20 + 1
+    x37 = x34 * (x17 * x18 - 2 * x18**2 + x36) / x36
+    x38 = x13**2 + x30
+    x39 = x19**2 + x34
+    x40 = x25 * (
+        x28 / np.sqrt(x29)
+        + x33 / np.sqrt(x38)
+        + x37 / np.sqrt(x39)
+        + x37 / np.sqrt(x35)
+        + x33 / np.sqrt(x31)
+        + x28 / np.sqrt(x27)
     )
-    x39 = x2 * x38
-    return x21 * x39
+    x41 = x3 * x40
+    return x23 * x41
 
 
 def _perimeter_d_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 6, phi = default; 60 operations, 19 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_theta, fixed: n = 6, phi = default; 60 operations, 20 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
     x2 = 0.62040323940139974 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = (1 / 2) * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-    x8 = x7**2 + 1 / 4
-    x9 = _rt.hypot(1 / 2, x7)
-    x10 = 0.10825317547305482 * x0
-    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x1
+    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + 1 / 4
-    x14 = _rt.hypot(1 / 2, x12)
-    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
-    x16 = x7**2 + 1 / 4
-    x17 = x12**2 + 1 / 4
-    x18 = x5 * (
-        x11 / np.sqrt(x8)
-        + x11 / np.sqrt(x16)
-        + x15 / np.sqrt(x17)
-        + 2 / np.sqrt(x5)
-        + x15 / np.sqrt(x13)
+    x13 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x14 = x13**2 + 1 / 4
+    x15 = _rt.hypot(1 / 2, x13)
+    x16 = (-x11 + (1 / 4) * x15 - 1 / 8) / (x15 + 1)
+    x17 = x8**2 + 1 / 4
+    x18 = x13**2 + 1 / 4
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
-    x19 = x0 * x18
-    return x19 * x3
+    x20 = x1 * x19
+    return x20 * x4
 
 
 def _perimeter_d_theta__n7(eps, theta, ell, phi):
@@ -1557,147 +1568,150 @@ def _perimeter_d_theta__n7(eps, theta, ell, phi):
 
 
 def _perimeter_d_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 7, phi = default; 102 operations, 31 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_theta, fixed: n = 7, phi = default; 102 operations, 32 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
     x2 = 0.52458125820643353 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = 0.90096886790241915 * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.90096886790241915 * x1
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    x8 = (x7 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x9 = _rt.hypot(x7, 0.90096886790241915)
-    x10 = 0.3909157412340149 * x0
-    x11 = 0.22252093395631439 * x0
+    x9 = (x8**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x10 = _rt.hypot(x8, 0.90096886790241915)
+    x11 = 0.3909157412340149 * x1
+    x12 = 0.22252093395631439 * x1
     # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    x13 = (x12 - 0.97492791218182362) + 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x14 = _rt.hypot(x12, 0.22252093395631439)
-    x15 = 0.21694186955877906 * x0
+    x14 = (x13**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x15 = _rt.hypot(x13, 0.22252093395631439)
+    x16 = 0.21694186955877906 * x1
     # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    x17 = (x7 + 0.43388373911755812) + 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x18 = _rt.hypot(x16, 0.90096886790241915)
+    x18 = (x17**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x19 = _rt.hypot(x17, 0.90096886790241915)
     # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    x20 = (x12 + 0.97492791218182362) - 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x21 = _rt.hypot(x19, 0.22252093395631439)
-    x22 = 0.62348980185873348 * x0
+    x21 = (x20**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x22 = _rt.hypot(x20, 0.22252093395631439)
+    x23 = 0.62348980185873348 * x1
     # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    x24 = (x23 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x25 = _rt.hypot(x23, 0.62348980185873348)
-    x26 = 0.48746395609091181 * x0
+    x25 = (x24**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x26 = _rt.hypot(x24, 0.62348980185873348)
+    x27 = 0.48746395609091181 * x1
     # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    x28 = (x23 + 0.7818314824680298) + 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x29 = _rt.hypot(x27, 0.62348980185873348)
+    x29 = (x28**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x30 = _rt.hypot(x28, 0.62348980185873348)
     # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
     # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
     # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    x30 = x5 * (
+    x31 = x6 * (
         0.8117449009293668
-        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x8) * (x9 + 1))
-        + 1 / np.sqrt(x5)
+        * ((x10 + x11 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.38873953302184278
-        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x28) * (x29 + 1))
+        * ((-x27 + x30 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x29) * (x30 + 1))
         + 0.38873953302184278
-        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x24) * (x25 + 1))
+        * ((x26 + x27 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x25) * (x26 + 1))
         + 0.049515566048790434
-        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x20) * (x21 + 1))
+        * ((-x16 + x22 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.8117449009293668
-        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x17) * (x18 + 1))
+        * ((-x11 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x18) * (x19 + 1))
         + 0.049515566048790434
-        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x13) * (x14 + 1))
+        * ((x15 + x16 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x14) * (x15 + 1))
     )
-    x31 = x0 * x30
-    return x3 * x31
+    x32 = x1 * x31
+    return x32 * x4
 
 
 def _perimeter_d_theta__n8(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 8; 108 operations, 44 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    x18 = 0.45508986056222733 * ell
-    x19 = x18 * (eps + 1)
-    x20 = x2**2
-    x21 = x20 + 1
-    x22 = x1**2
-    x23 = x22 + x4**2
-    x24 = x0**2
-    x25 = x0 * x3
-    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x6**2
-    x28 = x7 + 1
-    x29 = x24 * (-2 * x22 + x25 + x28) / x28
-    x30 = x22 + x4**2
-    x31 = x24 + x6**2
-    x32 = x10**2
-    x33 = x12**2 + x32
-    x34 = x15**2
-    x35 = x11 * x15
-    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
-    x37 = x16**2 + x34
-    x38 = x17 + 1
-    x39 = x34 * (-2 * x32 + x35 + x38) / x38
-    x40 = x12**2 + x32
-    x41 = x16**2 + x34
-    x42 = x21 * (
-        x26 / np.sqrt(x30)
-        + x29 / np.sqrt(x31)
-        + x36 / np.sqrt(x40)
-        + x39 / np.sqrt(x41)
-        + x39 / np.sqrt(x37)
-        + x36 / np.sqrt(x33)
-        + x29 / np.sqrt(x27)
-        + x26 / np.sqrt(x23)
+    # perimeter_d_theta, fixed: n = 8; 108 operations, 45 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x21 = x0 * x19
+    x22 = x3**2
+    x23 = x22 + 1
+    x24 = x2**2
+    x25 = x24 + x5**2
+    x26 = x1**2
+    x27 = x1 * x4
+    x28 = x24 * (-2 * x26 - x27 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x7**2
+    x30 = x8 + 1
+    x31 = x26 * (-2 * x24 + x27 + x30) / x30
+    x32 = x24 + x5**2
+    x33 = x26 + x7**2
+    x34 = x11**2
+    x35 = x13**2 + x34
+    x36 = x16**2
+    x37 = x12 * x16
+    x38 = x34 * (x14 - 2 * x36 - x37 + 1) / (x14 + 1)
+    x39 = x17**2 + x36
+    x40 = x18 + 1
+    x41 = x36 * (-2 * x34 + x37 + x40) / x40
+    x42 = x13**2 + x34
+    x43 = x17**2 + x36
+    x44 = x23 * (
+        x28 / np.sqrt(x32)
+        + x31 / np.sqrt(x33)
+        + x38 / np.sqrt(x42)
+        + x41 / np.sqrt(x43)
+        + x41 / np.sqrt(x39)
+        + x38 / np.sqrt(x35)
+        + x31 / np.sqrt(x29)
+        + x28 / np.sqrt(x25)
     )
-    x43 = x2 * x42
-    return x19 * x43
+    x45 = x3 * x44
+    return x21 * x45
 
 
 def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d_theta, fixed: n = 8, phi = default; 54 operations, 19 intermediates
-    x0 = np.tan(theta)
-    x1 = 0.45508986056222733 * ell
-    x2 = x1 * (eps + 1)
-    x4 = x0**2
-    x6 = x4 + 1
-    x7 = 0.70710678118654757 * x0
+    # perimeter_d_theta, fixed: n = 8, phi = default; 54 operations, 20 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.70710678118654757 * x1
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
     x9 = x8**2 + 1 / 2
     x10 = _rt.hypot(0.70710678118654757, x8)
-    x11 = (1 / 4) * x0
+    x11 = (1 / 4) * x1
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
@@ -1713,8 +1727,8 @@ def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
         + 2 / np.sqrt(x6)
         + x16 / np.sqrt(x14)
     )
-    x20 = x0 * x19
-    return x2 * x20
+    x20 = x1 * x19
+    return x20 * x4
 
 
 def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
@@ -2009,7 +2023,7 @@ def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter_d2_eps_theta__general(eps, theta, ell, phi, n):
-    # perimeter_d2_eps_theta, fixed: none (general form); 348 operations, 6 intermediates
+    # perimeter_d2_eps_theta, fixed: none (general form); 278 operations, 6 intermediates
     def _term1(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -2079,16 +2093,16 @@ def _perimeter_d2_eps_theta__n3(eps, theta, ell, phi):
 
 def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 3, phi = default; 44 operations, 14 intermediates
-    x0 = np.tan(theta)
-    x3 = 1.5196713713031851 * ell
-    x5 = x0**2
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
+    x5 = x1**2
     x6 = x5 + 1
-    x7 = (1 / 2) * x0
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
     x9 = x8**2 + 1 / 4
     x10 = _rt.hypot(1 / 2, x8)
-    x11 = 0.10825317547305482 * x0
+    x11 = 0.10825317547305482 * x1
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
@@ -2098,44 +2112,44 @@ def _perimeter_d2_eps_theta__n3_phidefault(eps, theta, ell):
         + 1 / np.sqrt(x6)
         + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
     )
-    x16 = x0 * x15
-    return x16 * x3
+    x16 = x1 * x15
+    return x16 * x2
 
 
 def _perimeter_d2_eps_theta__n4(eps, theta, ell, phi):
     # perimeter_d2_eps_theta, fixed: n = 4; 53 operations, 22 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x9 = x2**2
-    x10 = x9 + 1
-    x11 = x1**2
-    x12 = x11 + x4**2
-    x13 = x0**2
-    x14 = x0 * x3
-    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
-    x16 = x13 + x6**2
-    x17 = x7 + 1
-    x18 = x13 * (-2 * x11 + x14 + x17) / x17
-    x19 = x11 + x4**2
-    x20 = x13 + x6**2
-    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
-    x22 = x2 * x21
-    return ell * x22
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x11 = x3**2
+    x12 = x11 + 1
+    x13 = x2**2
+    x14 = x13 + x5**2
+    x15 = x1**2
+    x16 = x1 * x4
+    x17 = x13 * (-2 * x15 - x16 + x6 + 1) / (x6 + 1)
+    x18 = x15 + x7**2
+    x19 = x8 + 1
+    x20 = x15 * (-2 * x13 + x16 + x19) / x19
+    x21 = x13 + x5**2
+    x22 = x15 + x7**2
+    x23 = x12 * (x17 / np.sqrt(x21) + x20 / np.sqrt(x22) + x20 / np.sqrt(x18) + x17 / np.sqrt(x14))
+    x24 = x23 * x3
+    return ell * x24
 
 
 def _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 4, phi = default; 5 operations, 4 intermediates
-    x0 = np.tan(theta)
-    x1 = _rt.hypot(1, x0)
-    x2 = 2 * x1
-    x4 = x0 * x2
-    return ell * x4
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x6 = x1 * x3
+    return ell * x6
 
 
 def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
@@ -2202,135 +2216,135 @@ def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
 
 def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 5, phi = default; 70 operations, 22 intermediates
-    x0 = np.tan(theta)
-    x5 = 0.76238705550677388 * ell
-    x7 = x0**2
-    x8 = x7 + 1
-    x9 = 0.80901699437494745 * x0
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.80901699437494745 * x1
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+    x8 = (x7 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x12 = _rt.hypot(0.80901699437494745, x10)
-    x13 = 0.47552825814757677 * x0
+    x9 = (x8**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x10 = _rt.hypot(0.80901699437494745, x8)
+    x11 = 0.47552825814757677 * x1
     # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    x12 = (x7 + 0.58778525229247314) - 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x16 = _rt.hypot(0.80901699437494745, x14)
-    x17 = 0.30901699437494745 * x0
+    x13 = (x12**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x14 = _rt.hypot(0.80901699437494745, x12)
+    x15 = 0.30901699437494745 * x1
     # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+    x16 = (x15 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x20 = _rt.hypot(0.30901699437494745, x18)
-    x21 = 0.29389262614623657 * x0
+    x17 = (x16**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x18 = _rt.hypot(0.30901699437494745, x16)
+    x19 = 0.29389262614623657 * x1
     # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    x20 = (x15 + 0.95105651629515353) + 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x24 = _rt.hypot(0.30901699437494745, x22)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x21 = (x20**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x22 = _rt.hypot(0.30901699437494745, x20)
     # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
-    x25 = x8 * (
-        1 / np.sqrt(x8)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x23 = x6 * (
+        0.65450849718747373
+        * ((x10 + x11 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.095491502812526288
-        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x23) * (x24 + 1))
+        * ((-x19 + x22 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.095491502812526288
-        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x19) * (x20 + 1))
+        * ((x18 + x19 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x17) * (x18 + 1))
         + 0.65450849718747373
-        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x15) * (x16 + 1))
-        + 0.65450849718747373
-        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x11) * (x12 + 1))
+        * ((-x11 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x13) * (x14 + 1))
     )
-    x26 = x0 * x25
-    return x26 * x5
+    x24 = x1 * x23
+    return x2 * x24
 
 
 def _perimeter_d2_eps_theta__n6(eps, theta, ell, phi):
     # perimeter_d2_eps_theta, fixed: n = 6; 92 operations, 39 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    x20 = 0.62040323940139974 * ell
-    x22 = x2**2
-    x23 = x22 + 1
-    x24 = x1**2
-    x25 = x24 + x4**2
-    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x4**2
-    x28 = x8**2
-    x29 = x12**2 + x28
-    x30 = x10 - x9
-    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
-    x32 = x15**2
-    x33 = x18**2 + x32
-    x34 = x19 + 1
-    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
-    x36 = x12**2 + x28
-    x37 = x18**2 + x32
-    x38 = x23 * (
-        x26 / np.sqrt(x27)
-        + x31 / np.sqrt(x36)
-        + x35 / np.sqrt(x37)
-        + x35 / np.sqrt(x33)
-        + x31 / np.sqrt(x29)
-        + x26 / np.sqrt(x25)
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x5**2
+    x30 = x9**2
+    x31 = x13**2 + x30
+    x32 = -x10 + x11
+    x33 = x30 * (-x12 * x32 + x14 - 2 * x32**2 + 1) / (x14 + 1)
+    x34 = x16**2
+    x35 = x19**2 + x34
+    x36 = x20 + 1
+    x37 = x34 * (x17 * x18 - 2 * x18**2 + x36) / x36
+    x38 = x13**2 + x30
+    x39 = x19**2 + x34
+    x40 = x25 * (
+        x28 / np.sqrt(x29)
+        + x33 / np.sqrt(x38)
+        + x37 / np.sqrt(x39)
+        + x37 / np.sqrt(x35)
+        + x33 / np.sqrt(x31)
+        + x28 / np.sqrt(x27)
     )
-    x39 = x2 * x38
-    return x20 * x39
+    x41 = x3 * x40
+    return x21 * x41
 
 
 def _perimeter_d2_eps_theta__n6_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 6, phi = default; 58 operations, 18 intermediates
-    x0 = np.tan(theta)
+    x1 = np.tan(theta)
     x2 = 0.62040323940139974 * ell
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = (1 / 2) * x0
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-    x8 = x7**2 + 1 / 4
-    x9 = _rt.hypot(1 / 2, x7)
-    x10 = 0.10825317547305482 * x0
-    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x1
+    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + 1 / 4
-    x14 = _rt.hypot(1 / 2, x12)
-    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
-    x16 = x7**2 + 1 / 4
-    x17 = x12**2 + 1 / 4
-    x18 = x5 * (
-        x11 / np.sqrt(x8)
-        + x11 / np.sqrt(x16)
-        + x15 / np.sqrt(x17)
-        + 2 / np.sqrt(x5)
-        + x15 / np.sqrt(x13)
+    x13 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x14 = x13**2 + 1 / 4
+    x15 = _rt.hypot(1 / 2, x13)
+    x16 = (-x11 + (1 / 4) * x15 - 1 / 8) / (x15 + 1)
+    x17 = x8**2 + 1 / 4
+    x18 = x13**2 + 1 / 4
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
-    x19 = x0 * x18
-    return x19 * x2
+    x20 = x1 * x19
+    return x2 * x20
 
 
 def _perimeter_d2_eps_theta__n7(eps, theta, ell, phi):
@@ -2421,143 +2435,143 @@ def _perimeter_d2_eps_theta__n7(eps, theta, ell, phi):
 
 def _perimeter_d2_eps_theta__n7_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 7, phi = default; 100 operations, 30 intermediates
-    x0 = np.tan(theta)
+    x1 = np.tan(theta)
     x2 = 0.52458125820643353 * ell
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = 0.90096886790241915 * x0
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.90096886790241915 * x1
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    x8 = (x7 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x9 = _rt.hypot(x7, 0.90096886790241915)
-    x10 = 0.3909157412340149 * x0
-    x11 = 0.22252093395631439 * x0
+    x9 = (x8**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x10 = _rt.hypot(x8, 0.90096886790241915)
+    x11 = 0.3909157412340149 * x1
+    x12 = 0.22252093395631439 * x1
     # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    x13 = (x12 - 0.97492791218182362) + 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x14 = _rt.hypot(x12, 0.22252093395631439)
-    x15 = 0.21694186955877906 * x0
+    x14 = (x13**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x15 = _rt.hypot(x13, 0.22252093395631439)
+    x16 = 0.21694186955877906 * x1
     # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    x17 = (x7 + 0.43388373911755812) + 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x18 = _rt.hypot(x16, 0.90096886790241915)
+    x18 = (x17**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x19 = _rt.hypot(x17, 0.90096886790241915)
     # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    x20 = (x12 + 0.97492791218182362) - 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x21 = _rt.hypot(x19, 0.22252093395631439)
-    x22 = 0.62348980185873348 * x0
+    x21 = (x20**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x22 = _rt.hypot(x20, 0.22252093395631439)
+    x23 = 0.62348980185873348 * x1
     # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    x24 = (x23 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x25 = _rt.hypot(x23, 0.62348980185873348)
-    x26 = 0.48746395609091181 * x0
+    x25 = (x24**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x26 = _rt.hypot(x24, 0.62348980185873348)
+    x27 = 0.48746395609091181 * x1
     # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    x28 = (x23 + 0.7818314824680298) + 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x29 = _rt.hypot(x27, 0.62348980185873348)
+    x29 = (x28**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x30 = _rt.hypot(x28, 0.62348980185873348)
     # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
     # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
     # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    x30 = x5 * (
+    x31 = x6 * (
         0.8117449009293668
-        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x8) * (x9 + 1))
-        + 1 / np.sqrt(x5)
+        * ((x10 + x11 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.38873953302184278
-        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x28) * (x29 + 1))
+        * ((-x27 + x30 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x29) * (x30 + 1))
         + 0.38873953302184278
-        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x24) * (x25 + 1))
+        * ((x26 + x27 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x25) * (x26 + 1))
         + 0.049515566048790434
-        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x20) * (x21 + 1))
+        * ((-x16 + x22 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.8117449009293668
-        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x17) * (x18 + 1))
+        * ((-x11 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x18) * (x19 + 1))
         + 0.049515566048790434
-        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x13) * (x14 + 1))
+        * ((x15 + x16 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x14) * (x15 + 1))
     )
-    x31 = x0 * x30
-    return x2 * x31
+    x32 = x1 * x31
+    return x2 * x32
 
 
 def _perimeter_d2_eps_theta__n8(eps, theta, ell, phi):
     # perimeter_d2_eps_theta, fixed: n = 8; 106 operations, 43 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    x18 = 0.45508986056222733 * ell
-    x20 = x2**2
-    x21 = x20 + 1
-    x22 = x1**2
-    x23 = x22 + x4**2
-    x24 = x0**2
-    x25 = x0 * x3
-    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x6**2
-    x28 = x7 + 1
-    x29 = x24 * (-2 * x22 + x25 + x28) / x28
-    x30 = x22 + x4**2
-    x31 = x24 + x6**2
-    x32 = x10**2
-    x33 = x12**2 + x32
-    x34 = x15**2
-    x35 = x11 * x15
-    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
-    x37 = x16**2 + x34
-    x38 = x17 + 1
-    x39 = x34 * (-2 * x32 + x35 + x38) / x38
-    x40 = x12**2 + x32
-    x41 = x16**2 + x34
-    x42 = x21 * (
-        x26 / np.sqrt(x30)
-        + x29 / np.sqrt(x31)
-        + x36 / np.sqrt(x40)
-        + x39 / np.sqrt(x41)
-        + x39 / np.sqrt(x37)
-        + x36 / np.sqrt(x33)
-        + x29 / np.sqrt(x27)
-        + x26 / np.sqrt(x23)
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x22 = x3**2
+    x23 = x22 + 1
+    x24 = x2**2
+    x25 = x24 + x5**2
+    x26 = x1**2
+    x27 = x1 * x4
+    x28 = x24 * (-2 * x26 - x27 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x7**2
+    x30 = x8 + 1
+    x31 = x26 * (-2 * x24 + x27 + x30) / x30
+    x32 = x24 + x5**2
+    x33 = x26 + x7**2
+    x34 = x11**2
+    x35 = x13**2 + x34
+    x36 = x16**2
+    x37 = x12 * x16
+    x38 = x34 * (x14 - 2 * x36 - x37 + 1) / (x14 + 1)
+    x39 = x17**2 + x36
+    x40 = x18 + 1
+    x41 = x36 * (-2 * x34 + x37 + x40) / x40
+    x42 = x13**2 + x34
+    x43 = x17**2 + x36
+    x44 = x23 * (
+        x28 / np.sqrt(x32)
+        + x31 / np.sqrt(x33)
+        + x38 / np.sqrt(x42)
+        + x41 / np.sqrt(x43)
+        + x41 / np.sqrt(x39)
+        + x38 / np.sqrt(x35)
+        + x31 / np.sqrt(x29)
+        + x28 / np.sqrt(x25)
     )
-    x43 = x2 * x42
-    return x18 * x43
+    x45 = x3 * x44
+    return x19 * x45
 
 
 def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
     # perimeter_d2_eps_theta, fixed: n = 8, phi = default; 52 operations, 18 intermediates
-    x0 = np.tan(theta)
-    x1 = 0.45508986056222733 * ell
-    x4 = x0**2
-    x6 = x4 + 1
-    x7 = 0.70710678118654757 * x0
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.70710678118654757 * x1
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
     x9 = x8**2 + 1 / 2
     x10 = _rt.hypot(0.70710678118654757, x8)
-    x11 = (1 / 4) * x0
+    x11 = (1 / 4) * x1
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
@@ -2573,8 +2587,8 @@ def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
         + 2 / np.sqrt(x6)
         + x16 / np.sqrt(x14)
     )
-    x20 = x0 * x19
-    return x1 * x20
+    x20 = x1 * x19
+    return x2 * x20
 
 
 def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
@@ -2877,7 +2891,7 @@ def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter_d2_theta__general(eps, theta, ell, phi, n):
-    # perimeter_d2_theta, fixed: none (general form); 354 operations, 8 intermediates
+    # perimeter_d2_theta, fixed: none (general form); 284 operations, 7 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -2911,12 +2925,11 @@ def _perimeter_d2_theta__general(eps, theta, ell, phi, n):
     x0 = eps + 1
     x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
     x2 = 2 * x1
-    x3 = x0 * x2
     x4 = np.tan(theta)
     x5 = x4**2
     x6 = x5 + 1
     x7 = 2 * edge_sum1 * x6
-    return x3 * (edge_sum0 * x6**2 + x5 * x7)
+    return x0 * x2 * (edge_sum0 * x6**2 + x5 * x7)
 
 
 def _perimeter_d2_theta__n3(eps, theta, ell, phi):
@@ -2971,18 +2984,19 @@ def _perimeter_d2_theta__n3(eps, theta, ell, phi):
 
 
 def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 14 intermediates
-    x0 = np.tan(theta)
-    x3 = 1.5196713713031851 * ell
-    x4 = x3 * (eps + 1)
-    x5 = x0**2
+    # perimeter_d2_theta, fixed: n = 3, phi = default; 63 operations, 15 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
+    x4 = x0 * x2
+    x5 = x1**2
     x6 = x5 + 1
-    x7 = (1 / 2) * x0
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
     x9 = x8**2 + 1 / 4
     x10 = _rt.hypot(1 / 2, x8)
-    x11 = 0.10825317547305482 * x0
+    x11 = 0.10825317547305482 * x1
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
@@ -3000,50 +3014,52 @@ def _perimeter_d2_theta__n3_phidefault(eps, theta, ell):
 
 
 def _perimeter_d2_theta__n4(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 4; 76 operations, 24 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = ell * (eps + 1)
-    x9 = x2**2
-    x10 = x9 + 1
-    x11 = x1**2
-    x12 = x11 + x4**2
-    x13 = x0**2
-    x14 = x0 * x3
-    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
-    x16 = x13 + x6**2
-    x17 = x7 + 1
-    x18 = x13 * (-2 * x11 + x14 + x17) / x17
-    x19 = x11 + x4**2
-    x20 = x13 + x6**2
-    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
-    x23 = x1**4
-    x24 = x0**4
-    return x8 * (
-        x10**2
+    # perimeter_d2_theta, fixed: n = 4; 76 operations, 25 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x10 = ell * x0
+    x11 = x3**2
+    x12 = x11 + 1
+    x13 = x2**2
+    x14 = x13 + x5**2
+    x15 = x1**2
+    x16 = x1 * x4
+    x17 = x13 * (-2 * x15 - x16 + x6 + 1) / (x6 + 1)
+    x18 = x15 + x7**2
+    x19 = x8 + 1
+    x20 = x15 * (-2 * x13 + x16 + x19) / x19
+    x21 = x13 + x5**2
+    x22 = x15 + x7**2
+    x23 = x12 * (x17 / np.sqrt(x21) + x20 / np.sqrt(x22) + x20 / np.sqrt(x18) + x17 / np.sqrt(x14))
+    x25 = x2**4
+    x26 = x1**4
+    return x10 * (
+        2 * x11 * x23
+        + x12**2
         * (
-            x24 / (np.sqrt(x20) * (x20))
-            + x23 / (np.sqrt(x19) * (x19))
-            + x24 / (np.sqrt(x16) * (x16))
-            + x23 / (np.sqrt(x12) * (x12))
+            x26 / (np.sqrt(x22) * (x22))
+            + x25 / (np.sqrt(x21) * (x21))
+            + x26 / (np.sqrt(x18) * (x18))
+            + x25 / (np.sqrt(x14) * (x14))
         )
-        + 2 * x21 * x9
     )
 
 
 def _perimeter_d2_theta__n4_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 4 intermediates
-    x0 = np.tan(theta)
-    x1 = _rt.hypot(1, x0)
-    x2 = 2 * x1
-    x3 = ell * (eps + 1)
-    return x3 * (4 * x0**2 * x1 + x2)
+    # perimeter_d2_theta, fixed: n = 4, phi = default; 10 operations, 5 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x5 = ell * x0
+    return x5 * (4 * x1**2 * x2 + x3)
 
 
 def _perimeter_d2_theta__n5(eps, theta, ell, phi):
@@ -3120,168 +3136,171 @@ def _perimeter_d2_theta__n5(eps, theta, ell, phi):
 
 
 def _perimeter_d2_theta__n5_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 22 intermediates
-    x0 = np.tan(theta)
-    x5 = 0.76238705550677388 * ell
-    x6 = x5 * (eps + 1)
-    x7 = x0**2
-    x8 = x7 + 1
-    x9 = 0.80901699437494745 * x0
+    # perimeter_d2_theta, fixed: n = 5, phi = default; 95 operations, 23 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.80901699437494745 * x1
     # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
+    x8 = (x7 - 0.58778525229247314) + 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x12 = _rt.hypot(0.80901699437494745, x10)
-    x13 = 0.47552825814757677 * x0
+    x9 = (x8**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x10 = _rt.hypot(0.80901699437494745, x8)
+    x11 = 0.47552825814757677 * x1
     # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
+    x12 = (x7 + 0.58778525229247314) - 7.9347508381900201e-18
     # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x16 = _rt.hypot(0.80901699437494745, x14)
-    x17 = 0.30901699437494745 * x0
+    x13 = (x12**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x14 = _rt.hypot(0.80901699437494745, x12)
+    x15 = 0.30901699437494745 * x1
     # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
+    x16 = (x15 - 0.95105651629515353) - 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x20 = _rt.hypot(0.30901699437494745, x18)
-    x21 = 0.29389262614623657 * x0
+    x17 = (x16**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x18 = _rt.hypot(0.30901699437494745, x16)
+    x19 = 0.29389262614623657 * x1
     # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
+    x20 = (x15 + 0.95105651629515353) + 4.0934500900087295e-17
     # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x24 = _rt.hypot(0.30901699437494745, x22)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x21 = (x20**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x22 = _rt.hypot(0.30901699437494745, x20)
     # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
-    x25 = x8 * (
-        1 / np.sqrt(x8)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x23 = x6 * (
+        0.65450849718747373
+        * ((x10 + x11 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.095491502812526288
-        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x23) * (x24 + 1))
+        * ((-x19 + x22 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.095491502812526288
-        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x19) * (x20 + 1))
+        * ((x18 + x19 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x17) * (x18 + 1))
         + 0.65450849718747373
-        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x15) * (x16 + 1))
-        + 0.65450849718747373
-        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x11) * (x12 + 1))
+        * ((-x11 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x13) * (x14 + 1))
     )
-    return x6 * (
-        2 * x25 * x7
-        + x8**2
+    return x4 * (
+        2 * x23 * x5
+        + x6**2
         * (
-            x8 ** (-3 / 2)
-            + 0.0091186271093947162 / (np.sqrt(x23) * (x23))
-            + 0.0091186271093947162 / (np.sqrt(x19) * (x19))
-            + 0.42838137289060529 / (np.sqrt(x15) * (x15))
-            + 0.42838137289060529 / (np.sqrt(x11) * (x11))
+            0.42838137289060529 / (np.sqrt(x9) * (x9))
+            + x6 ** (-3 / 2)
+            + 0.0091186271093947162 / (np.sqrt(x21) * (x21))
+            + 0.0091186271093947162 / (np.sqrt(x17) * (x17))
+            + 0.42838137289060529 / (np.sqrt(x13) * (x13))
         )
     )
 
 
 def _perimeter_d2_theta__n6(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 6; 124 operations, 42 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    x20 = 0.62040323940139974 * ell
-    x21 = x20 * (eps + 1)
-    x22 = x2**2
-    x23 = x22 + 1
-    x24 = x1**2
-    x25 = x24 + x4**2
-    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x4**2
-    x28 = x8**2
-    x29 = x12**2 + x28
-    x30 = x10 - x9
-    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
-    x32 = x15**2
-    x33 = x18**2 + x32
-    x34 = x19 + 1
-    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
-    x36 = x12**2 + x28
-    x37 = x18**2 + x32
-    x38 = x23 * (
-        x26 / np.sqrt(x27)
-        + x31 / np.sqrt(x36)
-        + x35 / np.sqrt(x37)
-        + x35 / np.sqrt(x33)
-        + x31 / np.sqrt(x29)
-        + x26 / np.sqrt(x25)
+    # perimeter_d2_theta, fixed: n = 6; 124 operations, 43 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x5**2
+    x30 = x9**2
+    x31 = x13**2 + x30
+    x32 = -x10 + x11
+    x33 = x30 * (-x12 * x32 + x14 - 2 * x32**2 + 1) / (x14 + 1)
+    x34 = x16**2
+    x35 = x19**2 + x34
+    x36 = x20 + 1
+    x37 = x34 * (x17 * x18 - 2 * x18**2 + x36) / x36
+    x38 = x13**2 + x30
+    x39 = x19**2 + x34
+    x40 = x25 * (
+        x28 / np.sqrt(x29)
+        + x33 / np.sqrt(x38)
+        + x37 / np.sqrt(x39)
+        + x37 / np.sqrt(x35)
+        + x33 / np.sqrt(x31)
+        + x28 / np.sqrt(x27)
     )
-    x40 = x1**4
-    x41 = x15**4
-    x42 = x8**4
-    return x21 * (
-        2 * x22 * x38
-        + x23**2
+    x42 = x2**4
+    x43 = x16**4
+    x44 = x9**4
+    return x23 * (
+        2 * x24 * x40
+        + x25**2
         * (
-            x41 / (np.sqrt(x37) * (x37))
-            + x42 / (np.sqrt(x36) * (x36))
-            + x41 / (np.sqrt(x33) * (x33))
+            x43 / (np.sqrt(x39) * (x39))
+            + x44 / (np.sqrt(x38) * (x38))
+            + x43 / (np.sqrt(x35) * (x35))
+            + x44 / (np.sqrt(x31) * (x31))
             + x42 / (np.sqrt(x29) * (x29))
-            + x40 / (np.sqrt(x27) * (x27))
-            + x40 / (np.sqrt(x25) * (x25))
+            + x42 / (np.sqrt(x27) * (x27))
         )
     )
 
 
 def _perimeter_d2_theta__n6_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 18 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d2_theta, fixed: n = 6, phi = default; 87 operations, 19 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
     x2 = 0.62040323940139974 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = (1 / 2) * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-    x8 = x7**2 + 1 / 4
-    x9 = _rt.hypot(1 / 2, x7)
-    x10 = 0.10825317547305482 * x0
-    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x1
+    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + 1 / 4
-    x14 = _rt.hypot(1 / 2, x12)
-    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
-    x16 = x7**2 + 1 / 4
-    x17 = x12**2 + 1 / 4
-    x18 = x5 * (
-        x11 / np.sqrt(x8)
-        + x11 / np.sqrt(x16)
-        + x15 / np.sqrt(x17)
-        + 2 / np.sqrt(x5)
-        + x15 / np.sqrt(x13)
+    x13 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x14 = x13**2 + 1 / 4
+    x15 = _rt.hypot(1 / 2, x13)
+    x16 = (-x11 + (1 / 4) * x15 - 1 / 8) / (x15 + 1)
+    x17 = x8**2 + 1 / 4
+    x18 = x13**2 + 1 / 4
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
-    return x3 * (
-        2 * x18 * x4
-        + x5**2
+    return x4 * (
+        2 * x19 * x5
+        + x6**2
         * (
-            (1 / 16) / (np.sqrt(x8) * (x8))
-            + 2 / (np.sqrt(x5) * (x5))
+            (1 / 16) / (np.sqrt(x9) * (x9))
+            + 2 / (np.sqrt(x6) * (x6))
+            + (1 / 16) / (np.sqrt(x18) * (x18))
             + (1 / 16) / (np.sqrt(x17) * (x17))
-            + (1 / 16) / (np.sqrt(x16) * (x16))
-            + (1 / 16) / (np.sqrt(x13) * (x13))
+            + (1 / 16) / (np.sqrt(x14) * (x14))
         )
     )
 
@@ -3386,174 +3405,177 @@ def _perimeter_d2_theta__n7(eps, theta, ell, phi):
 
 
 def _perimeter_d2_theta__n7_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 30 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d2_theta, fixed: n = 7, phi = default; 133 operations, 31 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
     x2 = 0.52458125820643353 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = 0.90096886790241915 * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.90096886790241915 * x1
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    x8 = (x7 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x9 = _rt.hypot(x7, 0.90096886790241915)
-    x10 = 0.3909157412340149 * x0
-    x11 = 0.22252093395631439 * x0
+    x9 = (x8**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x10 = _rt.hypot(x8, 0.90096886790241915)
+    x11 = 0.3909157412340149 * x1
+    x12 = 0.22252093395631439 * x1
     # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    x13 = (x12 - 0.97492791218182362) + 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x14 = _rt.hypot(x12, 0.22252093395631439)
-    x15 = 0.21694186955877906 * x0
+    x14 = (x13**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x15 = _rt.hypot(x13, 0.22252093395631439)
+    x16 = 0.21694186955877906 * x1
     # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    x17 = (x7 + 0.43388373911755812) + 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x18 = _rt.hypot(x16, 0.90096886790241915)
+    x18 = (x17**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x19 = _rt.hypot(x17, 0.90096886790241915)
     # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    x20 = (x12 + 0.97492791218182362) - 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x21 = _rt.hypot(x19, 0.22252093395631439)
-    x22 = 0.62348980185873348 * x0
+    x21 = (x20**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x22 = _rt.hypot(x20, 0.22252093395631439)
+    x23 = 0.62348980185873348 * x1
     # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    x24 = (x23 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x25 = _rt.hypot(x23, 0.62348980185873348)
-    x26 = 0.48746395609091181 * x0
+    x25 = (x24**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x26 = _rt.hypot(x24, 0.62348980185873348)
+    x27 = 0.48746395609091181 * x1
     # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    x28 = (x23 + 0.7818314824680298) + 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x29 = _rt.hypot(x27, 0.62348980185873348)
+    x29 = (x28**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x30 = _rt.hypot(x28, 0.62348980185873348)
     # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
     # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
     # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    x30 = x5 * (
+    x31 = x6 * (
         0.8117449009293668
-        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x8) * (x9 + 1))
-        + 1 / np.sqrt(x5)
+        * ((x10 + x11 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.38873953302184278
-        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x28) * (x29 + 1))
+        * ((-x27 + x30 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x29) * (x30 + 1))
         + 0.38873953302184278
-        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x24) * (x25 + 1))
+        * ((x26 + x27 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x25) * (x26 + 1))
         + 0.049515566048790434
-        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x20) * (x21 + 1))
+        * ((-x16 + x22 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.8117449009293668
-        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x17) * (x18 + 1))
+        * ((-x11 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x18) * (x19 + 1))
         + 0.049515566048790434
-        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x13) * (x14 + 1))
+        * ((x15 + x16 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x14) * (x15 + 1))
     )
-    return x3 * (
-        2 * x30 * x4
-        + x5**2
+    return x4 * (
+        2 * x31 * x5
+        + x6**2
         * (
-            0.65892978418482751 / (np.sqrt(x8) * (x8))
-            + x5 ** (-3 / 2)
-            + 0.1511184245340404 / (np.sqrt(x28) * (x28))
-            + 0.1511184245340404 / (np.sqrt(x24) * (x24))
-            + 0.002451791281132128 / (np.sqrt(x20) * (x20))
-            + 0.65892978418482751 / (np.sqrt(x17) * (x17))
-            + 0.002451791281132128 / (np.sqrt(x13) * (x13))
+            0.65892978418482751 / (np.sqrt(x9) * (x9))
+            + x6 ** (-3 / 2)
+            + 0.1511184245340404 / (np.sqrt(x29) * (x29))
+            + 0.1511184245340404 / (np.sqrt(x25) * (x25))
+            + 0.002451791281132128 / (np.sqrt(x21) * (x21))
+            + 0.65892978418482751 / (np.sqrt(x18) * (x18))
+            + 0.002451791281132128 / (np.sqrt(x14) * (x14))
         )
     )
 
 
 def _perimeter_d2_theta__n8(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 8; 147 operations, 47 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    x18 = 0.45508986056222733 * ell
-    x19 = x18 * (eps + 1)
-    x20 = x2**2
-    x21 = x20 + 1
-    x22 = x1**2
-    x23 = x22 + x4**2
-    x24 = x0**2
-    x25 = x0 * x3
-    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x6**2
-    x28 = x7 + 1
-    x29 = x24 * (-2 * x22 + x25 + x28) / x28
-    x30 = x22 + x4**2
-    x31 = x24 + x6**2
-    x32 = x10**2
-    x33 = x12**2 + x32
-    x34 = x15**2
-    x35 = x11 * x15
-    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
-    x37 = x16**2 + x34
-    x38 = x17 + 1
-    x39 = x34 * (-2 * x32 + x35 + x38) / x38
-    x40 = x12**2 + x32
-    x41 = x16**2 + x34
-    x42 = x21 * (
-        x26 / np.sqrt(x30)
-        + x29 / np.sqrt(x31)
-        + x36 / np.sqrt(x40)
-        + x39 / np.sqrt(x41)
-        + x39 / np.sqrt(x37)
-        + x36 / np.sqrt(x33)
-        + x29 / np.sqrt(x27)
-        + x26 / np.sqrt(x23)
+    # perimeter_d2_theta, fixed: n = 8; 147 operations, 48 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x21 = x0 * x19
+    x22 = x3**2
+    x23 = x22 + 1
+    x24 = x2**2
+    x25 = x24 + x5**2
+    x26 = x1**2
+    x27 = x1 * x4
+    x28 = x24 * (-2 * x26 - x27 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x7**2
+    x30 = x8 + 1
+    x31 = x26 * (-2 * x24 + x27 + x30) / x30
+    x32 = x24 + x5**2
+    x33 = x26 + x7**2
+    x34 = x11**2
+    x35 = x13**2 + x34
+    x36 = x16**2
+    x37 = x12 * x16
+    x38 = x34 * (x14 - 2 * x36 - x37 + 1) / (x14 + 1)
+    x39 = x17**2 + x36
+    x40 = x18 + 1
+    x41 = x36 * (-2 * x34 + x37 + x40) / x40
+    x42 = x13**2 + x34
+    x43 = x17**2 + x36
+    x44 = x23 * (
+        x28 / np.sqrt(x32)
+        + x31 / np.sqrt(x33)
+        + x38 / np.sqrt(x42)
+        + x41 / np.sqrt(x43)
+        + x41 / np.sqrt(x39)
+        + x38 / np.sqrt(x35)
+        + x31 / np.sqrt(x29)
+        + x28 / np.sqrt(x25)
     )
-    x44 = x1**4
-    x45 = x0**4
-    x46 = x15**4
-    x47 = x10**4
-    return x19 * (
-        2 * x20 * x42
-        + x21**2
+    x46 = x2**4
+    x47 = x1**4
+    x48 = x16**4
+    x49 = x11**4
+    return x21 * (
+        2 * x22 * x44
+        + x23**2
         * (
-            x46 / (np.sqrt(x41) * (x41))
-            + x47 / (np.sqrt(x40) * (x40))
-            + x46 / (np.sqrt(x37) * (x37))
+            x48 / (np.sqrt(x43) * (x43))
+            + x49 / (np.sqrt(x42) * (x42))
+            + x48 / (np.sqrt(x39) * (x39))
+            + x49 / (np.sqrt(x35) * (x35))
             + x47 / (np.sqrt(x33) * (x33))
-            + x45 / (np.sqrt(x31) * (x31))
-            + x44 / (np.sqrt(x30) * (x30))
-            + x45 / (np.sqrt(x27) * (x27))
-            + x44 / (np.sqrt(x23) * (x23))
+            + x46 / (np.sqrt(x32) * (x32))
+            + x47 / (np.sqrt(x29) * (x29))
+            + x46 / (np.sqrt(x25) * (x25))
         )
     )
 
 
 def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
-    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 18 intermediates
-    x0 = np.tan(theta)
-    x1 = 0.45508986056222733 * ell
-    x2 = x1 * (eps + 1)
-    x4 = x0**2
-    x6 = x4 + 1
-    x7 = 0.70710678118654757 * x0
+    # perimeter_d2_theta, fixed: n = 8, phi = default; 81 operations, 19 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.70710678118654757 * x1
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
     x9 = x8**2 + 1 / 2
     x10 = _rt.hypot(0.70710678118654757, x8)
-    x11 = (1 / 4) * x0
+    x11 = (1 / 4) * x1
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
@@ -3569,8 +3591,8 @@ def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
         + 2 / np.sqrt(x6)
         + x16 / np.sqrt(x14)
     )
-    return x2 * (
-        2 * x19 * x4
+    return x4 * (
+        2 * x19 * x5
         + x6**2
         * (
             (1 / 4) / (np.sqrt(x9) * (x9))
@@ -3588,11 +3610,10 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
     .. math::
 
         \partial_{\epsilon} p = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
-        \sum_{\alpha=0}^{n - 1} \sqrt{\sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
-        \right)} \tan^{2}{\left(\theta \right)} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} +
-        \varphi \right)} + 2 \sin{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}
-        \cos{\left(\frac{2 \pi \alpha}{n} + \varphi \right)} \tan{\left(\theta \right)} +
-        \cos^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi \right)}}}{\sqrt{n}}
+        \sum_{\alpha=0}^{n - 1} \sqrt{\left(\sin{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)} \tan{\left(\theta \right)} + \cos{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}\right)^{2} + \sin^{2}{\left(\frac{2 \pi \alpha}{n} + \varphi
+        \right)}}}{\sqrt{n}}
 
     Parameters
     ----------
@@ -3865,7 +3886,7 @@ def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter_d_eps__general(eps, theta, ell, phi, n):
-    # perimeter_d_eps, fixed: none (general form); 343 operations, 2 intermediates
+    # perimeter_d_eps, fixed: none (general form); 273 operations, 3 intermediates
     def _term2(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -3873,15 +3894,13 @@ def _perimeter_d_eps__general(eps, theta, ell, phi, n):
         y3 = np.cos(phi)
         y4 = np.sin(y1)
         y5 = y0 * y2 + y3 * y4
-        y6 = y5**2
-        y7 = -y0 * y4 + y2 * y3
-        y8 = np.tan(theta)
-        return np.sqrt(2 * y5 * y7 * y8 + y6 * y8**2 + y6 + y7**2)
+        return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
     edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
     x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
     x2 = 2 * x1
-    return edge_sum2 * x2
+    x3 = edge_sum2 * x2
+    return x3
 
 
 def _perimeter_d_eps__n3(eps, theta, ell, phi):
@@ -3913,30 +3932,39 @@ def _perimeter_d_eps__n3(eps, theta, ell, phi):
 
 def _perimeter_d_eps__n3_phidefault(eps, theta, ell):
     # perimeter_d_eps, fixed: n = 3, phi = default; 12 operations, 3 intermediates
-    x0 = np.tan(theta)
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-    return 0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta)))
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + (1 / 2) * _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + (1 / 2) * _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+    )
+    return x3
 
 
 def _perimeter_d_eps__n4(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 4; 12 operations, 8 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    return 2 * ell * (x5 + x7)
+    # perimeter_d_eps, fixed: n = 4; 13 operations, 9 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = ell * (2 * x6 + 2 * x8)
+    return x9
 
 
 def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 4, phi = default; 6 operations, 0 intermediates
-    return 2 * ell * (1 + 1 / (abs(np.cos(theta))))
+    # perimeter_d_eps, fixed: n = 4, phi = default; 5 operations, 4 intermediates
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x4 = ell * (x3 + 2)
+    return x4
 
 
 def _perimeter_d_eps__n5(eps, theta, ell, phi):
@@ -3979,64 +4007,62 @@ def _perimeter_d_eps__n5(eps, theta, ell, phi):
 
 
 def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 5, phi = default; 22 operations, 5 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_eps, fixed: n = 5, phi = default; 20 operations, 3 intermediates
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
     # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
     # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
-    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
     # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-    return (
-        0.19059676387669347
-        * ell
-        * (
-            1.2360679774997898 * x1
-            + 3.2360679774997898 * x2
-            + 3.2360679774997898 * x3
-            + 1.2360679774997898 * x4
-            + 4 / abs(np.cos(theta))
-        )
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 + 3.0776835371752536) - 1.5604510480123677e-16)
     )
+    return x3
 
 
 def _perimeter_d_eps__n6(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 6; 25 operations, 20 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    return 1.2408064788027995 * ell * (x13 + x19 + x5)
+    # perimeter_d_eps, fixed: n = 6; 28 operations, 22 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x22 = x21 * (2 * x14 + 2 * x20 + 2 * x6)
+    return x22
 
 
 def _perimeter_d_eps__n6_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 6, phi = default; 12 operations, 3 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_eps, fixed: n = 6, phi = default; 11 operations, 3 intermediates
+    x1 = np.tan(theta)
+    x2 = 0.62040323940139974 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
-        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
     )
-    x2 = 0.62040323940139974 * ell
-    return x2 * (x1 + 2 / abs(np.cos(theta)))
+    return x3
 
 
 def _perimeter_d_eps__n7(eps, theta, ell, phi):
@@ -4095,79 +4121,63 @@ def _perimeter_d_eps__n7(eps, theta, ell, phi):
 
 
 def _perimeter_d_eps__n7_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 7, phi = default; 32 operations, 2 intermediates
-    x0 = np.tan(theta)
+    # perimeter_d_eps, fixed: n = 7, phi = default; 28 operations, 3 intermediates
+    x1 = np.tan(theta)
+    x2 = 0.52458125820643353 * ell
     # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
     # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-    x1 = (
-        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 + 4.381286267534823) + 9.6671411668011828e-17)
     )
-    # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
-    return (
-        0.670964613180417
-        * ell
-        * (
-            0.7818314824680298 * x1
-            + 0.90096886790241915
-            * _rt.hypot(
-                (0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18,
-                0.7818314824680298,
-            )
-            + 0.7818314824680298 / abs(np.cos(theta))
-        )
-    )
+    return x3
 
 
 def _perimeter_d_eps__n8(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 8; 26 operations, 18 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    return 0.91017972112445467 * ell * (x13 + x17 + x5 + x7)
+    # perimeter_d_eps, fixed: n = 8; 30 operations, 20 intermediates
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x20 = x19 * (2 * x14 + 2 * x18 + 2 * x6 + 2 * x8)
+    return x20
 
 
 def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
-    # perimeter_d_eps, fixed: n = 8, phi = default; 18 operations, 4 intermediates
-    x0 = np.tan(theta)
-    x3 = 2 * x0
-    x4 = x0**2
-    x5 = x4 + 2
-    # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
-    return (
-        0.64359425290558259
-        * ell
-        * (
-            (
-                np.sqrt(-x3 + x5)
-                + np.sqrt(x3 + x5)
-                + 1.4142135623730951 / abs(np.cos(theta))
-                + 1.4142135623730951
-            )
-            - 9.6672933134529135e-17
-        )
+    # perimeter_d_eps, fixed: n = 8, phi = default; 14 operations, 3 intermediates
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 - 1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 + 1)
+        + 2
     )
+    return x3
 
 
 def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
@@ -4460,7 +4470,7 @@ def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
 
 
 def _perimeter_with_derivatives__general(eps, theta, ell, phi, n):
-    # perimeter_with_derivatives, fixed: none (general form); 359 operations, 9 intermediates
+    # perimeter_with_derivatives, fixed: none (general form); 289 operations, 9 intermediates
     def _term0(alpha):
         y0 = np.sin(phi)
         y1 = 6.2831853071795862 * alpha / n
@@ -4499,33 +4509,19 @@ def _perimeter_with_derivatives__general(eps, theta, ell, phi, n):
         y3 = np.cos(phi)
         y4 = np.sin(y1)
         y5 = y0 * y2 + y3 * y4
-        y6 = y5**2
-        y7 = -y0 * y4 + y2 * y3
-        y8 = np.tan(theta)
-        return np.sqrt(2 * y5 * y7 * y8 + y6 * y8**2 + y6 + y7**2)
-
-    edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
-
-    def _term3(alpha):
-        y0 = np.sin(phi)
-        y1 = 6.2831853071795862 * alpha / n
-        y2 = np.cos(y1)
-        y3 = np.cos(phi)
-        y4 = np.sin(y1)
-        y5 = y0 * y2 + y3 * y4
         return _rt.hypot(y5, -y0 * y4 + y2 * y3 + y5 * np.tan(theta))
 
-    edge_sum3 = _rt.edge_sum(_term3, 0, n - 1)
+    edge_sum2 = _rt.edge_sum(_term2, 0, n - 1)
     x0 = eps + 1
     x1 = ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
     x2 = 2 * x1
-    x3 = x0 * x2
+    x3 = edge_sum2 * x2
     x4 = np.tan(theta)
     x5 = x4**2
     x6 = x5 + 1
     x7 = 2 * edge_sum1 * x6
     x8 = x1 * x4 * x7
-    return edge_sum3 * x3, edge_sum2 * x2, x0 * x8, x3 * (edge_sum0 * x6**2 + x5 * x7), x8
+    return x0 * x3, x3, x0 * x8, x0 * x2 * (edge_sum0 * x6**2 + x5 * x7), x8
 
 
 def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
@@ -4589,22 +4585,26 @@ def _perimeter_with_derivatives__n3(eps, theta, ell, phi):
 
 
 def _perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 3, phi = default; 83 operations, 17 intermediates
-    x0 = np.tan(theta)
+    # perimeter_with_derivatives, fixed: n = 3, phi = default; 77 operations, 17 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 1.5196713713031851 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16)
-    x3 = 1.5196713713031851 * ell
-    x4 = x3 * (eps + 1)
-    x5 = x0**2
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + (1 / 2) * _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + (1 / 2) * _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
+    )
+    x4 = x0 * x2
+    x5 = x1**2
     x6 = x5 + 1
-    x7 = (1 / 2) * x0
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
     x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
     x9 = x8**2 + 1 / 4
     x10 = _rt.hypot(1 / 2, x8)
-    x11 = 0.10825317547305482 * x0
+    x11 = 0.10825317547305482 * x1
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
     x12 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
     x13 = x12**2 + 1 / 4
@@ -4614,10 +4614,10 @@ def _perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
         + 1 / np.sqrt(x6)
         + (-x11 + (1 / 4) * x14 - 1 / 8) / (np.sqrt(x13) * (x14 + 1))
     )
-    x16 = x0 * x15
+    x16 = x1 * x15
     return (
-        x4 * ((1 / 2) * x1 + (1 / 2) * x2 + _rt.hypot(1, x0)),
-        0.75983568565159254 * ell * (x1 + x2 + 2 / abs(np.cos(theta))),
+        x0 * x3,
+        x3,
         x16 * x4,
         x4
         * (
@@ -4625,70 +4625,68 @@ def _perimeter_with_derivatives__n3_phidefault(eps, theta, ell):
             + x6**2
             * ((1 / 16) / (np.sqrt(x9) * (x9)) + x6 ** (-3 / 2) + (1 / 16) / (np.sqrt(x13) * (x13)))
         ),
-        x16 * x3,
+        x16 * x2,
     )
 
 
 def _perimeter_with_derivatives__n4(eps, theta, ell, phi):
-    # perimeter_with_derivatives, fixed: n = 4; 86 operations, 25 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = ell * (eps + 1)
-    x9 = x2**2
-    x10 = x9 + 1
-    x11 = x1**2
-    x12 = x11 + x4**2
-    x13 = x0**2
-    x14 = x0 * x3
-    x15 = x11 * (-2 * x13 - x14 + x5 + 1) / (x5 + 1)
-    x16 = x13 + x6**2
-    x17 = x7 + 1
-    x18 = x13 * (-2 * x11 + x14 + x17) / x17
-    x19 = x11 + x4**2
-    x20 = x13 + x6**2
-    x21 = x10 * (x15 / np.sqrt(x19) + x18 / np.sqrt(x20) + x18 / np.sqrt(x16) + x15 / np.sqrt(x12))
-    x22 = x2 * x21
-    x23 = x1**4
-    x24 = x0**4
+    # perimeter_with_derivatives, fixed: n = 4; 84 operations, 27 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = ell * (2 * x6 + 2 * x8)
+    x10 = ell * x0
+    x11 = x3**2
+    x12 = x11 + 1
+    x13 = x2**2
+    x14 = x13 + x5**2
+    x15 = x1**2
+    x16 = x1 * x4
+    x17 = x13 * (-2 * x15 - x16 + x6 + 1) / (x6 + 1)
+    x18 = x15 + x7**2
+    x19 = x8 + 1
+    x20 = x15 * (-2 * x13 + x16 + x19) / x19
+    x21 = x13 + x5**2
+    x22 = x15 + x7**2
+    x23 = x12 * (x17 / np.sqrt(x21) + x20 / np.sqrt(x22) + x20 / np.sqrt(x18) + x17 / np.sqrt(x14))
+    x24 = x23 * x3
+    x25 = x2**4
+    x26 = x1**4
     return (
-        x8 * (2 * x5 + 2 * x7),
-        2 * ell * (x5 + x7),
-        x22 * x8,
-        x8
+        x0 * x9,
+        x9,
+        x10 * x24,
+        x10
         * (
-            x10**2
+            2 * x11 * x23
+            + x12**2
             * (
-                x24 / (np.sqrt(x20) * (x20))
-                + x23 / (np.sqrt(x19) * (x19))
-                + x24 / (np.sqrt(x16) * (x16))
-                + x23 / (np.sqrt(x12) * (x12))
+                x26 / (np.sqrt(x22) * (x22))
+                + x25 / (np.sqrt(x21) * (x21))
+                + x26 / (np.sqrt(x18) * (x18))
+                + x25 / (np.sqrt(x14) * (x14))
             )
-            + 2 * x21 * x9
         ),
-        ell * x22,
+        ell * x24,
     )
 
 
 def _perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 4, phi = default; 21 operations, 5 intermediates
-    x0 = np.tan(theta)
-    x1 = _rt.hypot(1, x0)
-    x2 = 2 * x1
-    x3 = ell * (eps + 1)
-    x4 = x0 * x2
-    return (
-        x3 * (x2 + 2),
-        2 * ell * (1 + 1 / (abs(np.cos(theta)))),
-        x3 * x4,
-        x3 * (4 * x0**2 * x1 + x2),
-        ell * x4,
-    )
+    # perimeter_with_derivatives, fixed: n = 4, phi = default; 16 operations, 7 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = _rt.hypot(1, x1)
+    x3 = 2 * x2
+    x4 = ell * (x3 + 2)
+    x5 = ell * x0
+    x6 = x1 * x3
+    return x0 * x4, x4, x5 * x6, x5 * (4 * x1**2 * x2 + x3), ell * x6
 
 
 def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
@@ -4774,221 +4772,215 @@ def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
 
 
 def _perimeter_with_derivatives__n5_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 5, phi = default; 129 operations, 27 intermediates
-    x0 = np.tan(theta)
+    # perimeter_with_derivatives, fixed: n = 5, phi = default; 117 operations, 25 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.76238705550677388 * ell
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 3.0776835371752536) + 1.5604510480123677e-16)
     # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
-    x2 = _rt.hypot(1, (x0 - 0.7265425280053609) + 1.3283798985961028e-17)
     # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
-    x3 = _rt.hypot(1, (x0 + 0.7265425280053609) - 1.3283798985961028e-17)
     # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
-    x4 = _rt.hypot(1, (x0 + 3.0776835371752536) - 1.5604510480123677e-16)
-    x5 = 0.76238705550677388 * ell
-    x6 = x5 * (eps + 1)
-    x7 = x0**2
-    x8 = x7 + 1
-    x9 = 0.80901699437494745 * x0
-    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-    x10 = (x9 - 0.58778525229247314) + 7.9347508381900201e-18
-    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x11 = (x10**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x12 = _rt.hypot(0.80901699437494745, x10)
-    x13 = 0.47552825814757677 * x0
-    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-    x14 = (x9 + 0.58778525229247314) - 7.9347508381900201e-18
-    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
-    x15 = (x14**2 + 0.65450849718747373) - 1.3580288009206265e-17
-    x16 = _rt.hypot(0.80901699437494745, x14)
-    x17 = 0.30901699437494745 * x0
-    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-    x18 = (x17 - 0.95105651629515353) - 4.0934500900087295e-17
-    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x19 = (x18**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x20 = _rt.hypot(0.30901699437494745, x18)
-    x21 = 0.29389262614623657 * x0
-    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-    x22 = (x17 + 0.95105651629515353) + 4.0934500900087295e-17
-    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
-    x23 = (x22**2 + 0.095491502812526288) - 2.9749979860819206e-19
-    x24 = _rt.hypot(0.30901699437494745, x22)
-    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
-    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
-    x25 = x8 * (
-        1 / np.sqrt(x8)
-        + 0.095491502812526288
-        * ((-x21 + x24 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x23) * (x24 + 1))
-        + 0.095491502812526288
-        * ((x20 + x21 - 0.80901699437494745) + 2.7160576018412531e-17)
-        / (np.sqrt(x19) * (x20 + 1))
-        + 0.65450849718747373
-        * ((-x13 + x16 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x15) * (x16 + 1))
-        + 0.65450849718747373
-        * ((x12 + x13 + 0.30901699437494745) - 2.7160576018412531e-17)
-        / (np.sqrt(x11) * (x12 + 1))
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 - 3.0776835371752536) + 1.5604510480123677e-16)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 - 0.7265425280053609) + 1.3283798985961028e-17)
+        + 0.80901699437494745 * _rt.hypot(1, (x1 + 0.7265425280053609) - 1.3283798985961028e-17)
+        + 0.30901699437494745 * _rt.hypot(1, (x1 + 3.0776835371752536) - 1.5604510480123677e-16)
     )
-    x26 = x0 * x25
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.80901699437494745 * x1
+    # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+    x8 = (x7 - 0.58778525229247314) + 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x9 = (x8**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x10 = _rt.hypot(0.80901699437494745, x8)
+    x11 = 0.47552825814757677 * x1
+    # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+    x12 = (x7 + 0.58778525229247314) - 7.9347508381900201e-18
+    # hi + lo = 0.65450849718747371205 (the rounding of hi added back)
+    x13 = (x12**2 + 0.65450849718747373) - 1.3580288009206265e-17
+    x14 = _rt.hypot(0.80901699437494745, x12)
+    x15 = 0.30901699437494745 * x1
+    # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+    x16 = (x15 - 0.95105651629515353) - 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x17 = (x16**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x18 = _rt.hypot(0.30901699437494745, x16)
+    x19 = 0.29389262614623657 * x1
+    # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+    x20 = (x15 + 0.95105651629515353) + 4.0934500900087295e-17
+    # hi + lo = 0.095491502812526287949 (the rounding of hi added back)
+    x21 = (x20**2 + 0.095491502812526288) - 2.9749979860819206e-19
+    x22 = _rt.hypot(0.30901699437494745, x20)
+    # hi + lo = 0.30901699437494742410 (the rounding of hi added back)
+    # hi + lo = -0.80901699437494742410 (the rounding of hi added back)
+    x23 = x6 * (
+        0.65450849718747373
+        * ((x10 + x11 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
+        + 0.095491502812526288
+        * ((-x19 + x22 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x21) * (x22 + 1))
+        + 0.095491502812526288
+        * ((x18 + x19 - 0.80901699437494745) + 2.7160576018412531e-17)
+        / (np.sqrt(x17) * (x18 + 1))
+        + 0.65450849718747373
+        * ((-x11 + x14 + 0.30901699437494745) - 2.7160576018412531e-17)
+        / (np.sqrt(x13) * (x14 + 1))
+    )
+    x24 = x1 * x23
     return (
-        x6
+        x0 * x3,
+        x3,
+        x24 * x4,
+        x4
         * (
-            0.30901699437494745 * x1
-            + 0.80901699437494745 * x2
-            + 0.80901699437494745 * x3
-            + 0.30901699437494745 * x4
-            + _rt.hypot(1, x0)
-        ),
-        0.19059676387669347
-        * ell
-        * (
-            1.2360679774997898 * x1
-            + 3.2360679774997898 * x2
-            + 3.2360679774997898 * x3
-            + 1.2360679774997898 * x4
-            + 4 / abs(np.cos(theta))
-        ),
-        x26 * x6,
-        x6
-        * (
-            2 * x25 * x7
-            + x8**2
+            2 * x23 * x5
+            + x6**2
             * (
-                x8 ** (-3 / 2)
-                + 0.0091186271093947162 / (np.sqrt(x23) * (x23))
-                + 0.0091186271093947162 / (np.sqrt(x19) * (x19))
-                + 0.42838137289060529 / (np.sqrt(x15) * (x15))
-                + 0.42838137289060529 / (np.sqrt(x11) * (x11))
+                0.42838137289060529 / (np.sqrt(x9) * (x9))
+                + x6 ** (-3 / 2)
+                + 0.0091186271093947162 / (np.sqrt(x21) * (x21))
+                + 0.0091186271093947162 / (np.sqrt(x17) * (x17))
+                + 0.42838137289060529 / (np.sqrt(x13) * (x13))
             )
         ),
-        x26 * x5,
+        x2 * x24,
     )
 
 
 def _perimeter_with_derivatives__n6(eps, theta, ell, phi):
-    # perimeter_with_derivatives, fixed: n = 6; 137 operations, 43 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = 0.8660254037844386 * x0
-    x7 = (1 / 2) * x1
-    x8 = x6 + x7
-    x9 = 0.8660254037844386 * x1
-    x10 = (1 / 2) * x0
-    x11 = x2 * x8
-    x12 = x10 + x11 - x9
-    x13 = _rt.hypot(x8, x12)
-    x14 = -x6 + x7
-    x15 = -x14
-    x16 = x15 * x2
-    x17 = x10 + x9
-    x18 = -x16 + x17
-    x19 = _rt.hypot(x14, x18)
-    x20 = 0.62040323940139974 * ell
-    x21 = x20 * (eps + 1)
-    x22 = x2**2
-    x23 = x22 + 1
-    x24 = x1**2
-    x25 = x24 + x4**2
-    x26 = x24 * (-2 * x0**2 - x0 * x3 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x4**2
-    x28 = x8**2
-    x29 = x12**2 + x28
-    x30 = x10 - x9
-    x31 = x28 * (-x11 * x30 + x13 - 2 * x30**2 + 1) / (x13 + 1)
-    x32 = x15**2
-    x33 = x18**2 + x32
-    x34 = x19 + 1
-    x35 = x32 * (x16 * x17 - 2 * x17**2 + x34) / x34
-    x36 = x12**2 + x28
-    x37 = x18**2 + x32
-    x38 = x23 * (
-        x26 / np.sqrt(x27)
-        + x31 / np.sqrt(x36)
-        + x35 / np.sqrt(x37)
-        + x35 / np.sqrt(x33)
-        + x31 / np.sqrt(x29)
-        + x26 / np.sqrt(x25)
+    # perimeter_with_derivatives, fixed: n = 6; 134 operations, 45 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = 0.8660254037844386 * x1
+    x8 = (1 / 2) * x2
+    x9 = x7 + x8
+    x10 = 0.8660254037844386 * x2
+    x11 = (1 / 2) * x1
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = -x7 + x8
+    x16 = -x15
+    x17 = x16 * x3
+    x18 = x10 + x11
+    x19 = -x17 + x18
+    x20 = _rt.hypot(x15, x19)
+    x21 = 0.62040323940139974 * ell
+    x22 = x21 * (2 * x14 + 2 * x20 + 2 * x6)
+    x23 = x0 * x21
+    x24 = x3**2
+    x25 = x24 + 1
+    x26 = x2**2
+    x27 = x26 + x5**2
+    x28 = x26 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x5**2
+    x30 = x9**2
+    x31 = x13**2 + x30
+    x32 = -x10 + x11
+    x33 = x30 * (-x12 * x32 + x14 - 2 * x32**2 + 1) / (x14 + 1)
+    x34 = x16**2
+    x35 = x19**2 + x34
+    x36 = x20 + 1
+    x37 = x34 * (x17 * x18 - 2 * x18**2 + x36) / x36
+    x38 = x13**2 + x30
+    x39 = x19**2 + x34
+    x40 = x25 * (
+        x28 / np.sqrt(x29)
+        + x33 / np.sqrt(x38)
+        + x37 / np.sqrt(x39)
+        + x37 / np.sqrt(x35)
+        + x33 / np.sqrt(x31)
+        + x28 / np.sqrt(x27)
     )
-    x39 = x2 * x38
-    x40 = x1**4
-    x41 = x15**4
-    x42 = x8**4
+    x41 = x3 * x40
+    x42 = x2**4
+    x43 = x16**4
+    x44 = x9**4
     return (
-        x21 * (2 * x13 + 2 * x19 + 2 * x5),
-        1.2408064788027995 * ell * (x13 + x19 + x5),
-        x21 * x39,
-        x21
+        x0 * x22,
+        x22,
+        x23 * x41,
+        x23
         * (
-            2 * x22 * x38
-            + x23**2
+            2 * x24 * x40
+            + x25**2
             * (
-                x41 / (np.sqrt(x37) * (x37))
-                + x42 / (np.sqrt(x36) * (x36))
-                + x41 / (np.sqrt(x33) * (x33))
+                x43 / (np.sqrt(x39) * (x39))
+                + x44 / (np.sqrt(x38) * (x38))
+                + x43 / (np.sqrt(x35) * (x35))
+                + x44 / (np.sqrt(x31) * (x31))
                 + x42 / (np.sqrt(x29) * (x29))
-                + x40 / (np.sqrt(x27) * (x27))
-                + x40 / (np.sqrt(x25) * (x25))
+                + x42 / (np.sqrt(x27) * (x27))
             )
         ),
-        x20 * x39,
+        x21 * x41,
     )
 
 
 def _perimeter_with_derivatives__n6_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 6, phi = default; 104 operations, 20 intermediates
-    x0 = np.tan(theta)
+    # perimeter_with_derivatives, fixed: n = 6, phi = default; 100 operations, 21 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.62040323940139974 * ell
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
     # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
-    x1 = _rt.hypot(1, (x0 - 1.7320508075688772) - 1.0035084221806903e-16) + _rt.hypot(
-        1, (x0 + 1.7320508075688772) + 1.0035084221806903e-16
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + _rt.hypot(1, (x1 - 1.7320508075688772) - 1.0035084221806903e-16)
+        + _rt.hypot(1, (x1 + 1.7320508075688772) + 1.0035084221806903e-16)
     )
-    x2 = 0.62040323940139974 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = (1 / 2) * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = (1 / 2) * x1
     # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-    x7 = (x6 - 0.8660254037844386) - 5.0175421109034514e-17
-    x8 = x7**2 + 1 / 4
-    x9 = _rt.hypot(1 / 2, x7)
-    x10 = 0.10825317547305482 * x0
-    x11 = (x10 + (1 / 4) * x9 - 1 / 8) / (x9 + 1)
+    x8 = (x7 - 0.8660254037844386) - 5.0175421109034514e-17
+    x9 = x8**2 + 1 / 4
+    x10 = _rt.hypot(1 / 2, x8)
+    x11 = 0.10825317547305482 * x1
+    x12 = ((1 / 4) * x10 + x11 - 1 / 8) / (x10 + 1)
     # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-    x12 = (x6 + 0.8660254037844386) + 5.0175421109034514e-17
-    x13 = x12**2 + 1 / 4
-    x14 = _rt.hypot(1 / 2, x12)
-    x15 = (-x10 + (1 / 4) * x14 - 1 / 8) / (x14 + 1)
-    x16 = x7**2 + 1 / 4
-    x17 = x12**2 + 1 / 4
-    x18 = x5 * (
-        x11 / np.sqrt(x8)
-        + x11 / np.sqrt(x16)
-        + x15 / np.sqrt(x17)
-        + 2 / np.sqrt(x5)
-        + x15 / np.sqrt(x13)
+    x13 = (x7 + 0.8660254037844386) + 5.0175421109034514e-17
+    x14 = x13**2 + 1 / 4
+    x15 = _rt.hypot(1 / 2, x13)
+    x16 = (-x11 + (1 / 4) * x15 - 1 / 8) / (x15 + 1)
+    x17 = x8**2 + 1 / 4
+    x18 = x13**2 + 1 / 4
+    x19 = x6 * (
+        x12 / np.sqrt(x9)
+        + x12 / np.sqrt(x17)
+        + x16 / np.sqrt(x18)
+        + 2 / np.sqrt(x6)
+        + x16 / np.sqrt(x14)
     )
-    x19 = x0 * x18
+    x20 = x1 * x19
     return (
-        x3 * (x1 + 2 * _rt.hypot(1, x0)),
-        x2 * (x1 + 2 / abs(np.cos(theta))),
-        x19 * x3,
-        x3
+        x0 * x3,
+        x3,
+        x20 * x4,
+        x4
         * (
-            2 * x18 * x4
-            + x5**2
+            2 * x19 * x5
+            + x6**2
             * (
-                (1 / 16) / (np.sqrt(x8) * (x8))
-                + 2 / (np.sqrt(x5) * (x5))
+                (1 / 16) / (np.sqrt(x9) * (x9))
+                + 2 / (np.sqrt(x6) * (x6))
+                + (1 / 16) / (np.sqrt(x18) * (x18))
                 + (1 / 16) / (np.sqrt(x17) * (x17))
-                + (1 / 16) / (np.sqrt(x16) * (x16))
-                + (1 / 16) / (np.sqrt(x13) * (x13))
+                + (1 / 16) / (np.sqrt(x14) * (x14))
             )
         ),
-        x19 * x2,
+        x2 * x20,
     )
 
 
@@ -5101,222 +5093,215 @@ def _perimeter_with_derivatives__n7(eps, theta, ell, phi):
 
 
 def _perimeter_with_derivatives__n7_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 7, phi = default; 174 operations, 32 intermediates
-    x0 = np.tan(theta)
+    # perimeter_with_derivatives, fixed: n = 7, phi = default; 163 operations, 33 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.52458125820643353 * ell
     # hi + lo = -4.3812862675348230724 (the rounding of hi added back)
     # hi + lo = -1.2539603376627038376 (the rounding of hi added back)
+    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 0.48157461880752864433 (the rounding of hi added back)
     # hi + lo = 1.2539603376627038376 (the rounding of hi added back)
     # hi + lo = 4.3812862675348230724 (the rounding of hi added back)
-    x1 = (
-        0.22252093395631439 * _rt.hypot(1, (x0 - 4.381286267534823) - 9.6671411668011828e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 - 1.2539603376627038) - 7.6374130217680354e-17)
-        + 0.90096886790241915 * _rt.hypot(1, (x0 + 0.48157461880752866) - 2.0566691423264659e-17)
-        + 0.62348980185873348 * _rt.hypot(1, (x0 + 1.2539603376627038) + 7.6374130217680354e-17)
-        + 0.22252093395631439 * _rt.hypot(1, (x0 + 4.381286267534823) + 9.6671411668011828e-17)
+    x3 = x2 * (
+        _rt.hypot(1, x1)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 - 4.381286267534823) - 9.6671411668011828e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 - 1.2539603376627038) - 7.6374130217680354e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 - 0.48157461880752866) + 2.0566691423264659e-17)
+        + 0.90096886790241915 * _rt.hypot(1, (x1 + 0.48157461880752866) - 2.0566691423264659e-17)
+        + 0.62348980185873348 * _rt.hypot(1, (x1 + 1.2539603376627038) + 7.6374130217680354e-17)
+        + 0.22252093395631439 * _rt.hypot(1, (x1 + 4.381286267534823) + 9.6671411668011828e-17)
     )
-    x2 = 0.52458125820643353 * ell
-    x3 = x2 * (eps + 1)
-    x4 = x0**2
-    x5 = x4 + 1
-    x6 = 0.90096886790241915 * x0
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.90096886790241915 * x1
     # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-    x7 = (x6 - 0.43388373911755812) - 7.4071890789466767e-20
+    x8 = (x7 - 0.43388373911755812) - 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x8 = (x7**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x9 = _rt.hypot(x7, 0.90096886790241915)
-    x10 = 0.3909157412340149 * x0
-    x11 = 0.22252093395631439 * x0
+    x9 = (x8**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x10 = _rt.hypot(x8, 0.90096886790241915)
+    x11 = 0.3909157412340149 * x1
+    x12 = 0.22252093395631439 * x1
     # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-    x12 = (x11 - 0.97492791218182362) + 1.2323837650624249e-17
+    x13 = (x12 - 0.97492791218182362) + 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x13 = (x12**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x14 = _rt.hypot(x12, 0.22252093395631439)
-    x15 = 0.21694186955877906 * x0
+    x14 = (x13**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x15 = _rt.hypot(x13, 0.22252093395631439)
+    x16 = 0.21694186955877906 * x1
     # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-    x16 = (x6 + 0.43388373911755812) + 7.4071890789466767e-20
+    x17 = (x7 + 0.43388373911755812) + 7.4071890789466767e-20
     # hi + lo = 0.81174490092936676526 (the rounding of hi added back)
-    x17 = (x16**2 + 0.8117449009293668) - 3.1930651628553347e-17
-    x18 = _rt.hypot(x16, 0.90096886790241915)
+    x18 = (x17**2 + 0.8117449009293668) - 3.1930651628553347e-17
+    x19 = _rt.hypot(x17, 0.90096886790241915)
     # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-    x19 = (x11 + 0.97492791218182362) - 1.2323837650624249e-17
+    x20 = (x12 + 0.97492791218182362) - 1.2323837650624249e-17
     # hi + lo = 0.049515566048790436882 (the rounding of hi added back)
-    x20 = (x19**2 + 0.049515566048790434) + 2.9424295226275172e-18
-    x21 = _rt.hypot(x19, 0.22252093395631439)
-    x22 = 0.62348980185873348 * x0
+    x21 = (x20**2 + 0.049515566048790434) + 2.9424295226275172e-18
+    x22 = _rt.hypot(x20, 0.22252093395631439)
+    x23 = 0.62348980185873348 * x1
     # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-    x23 = (x22 - 0.7818314824680298) - 5.0743203625828678e-18
+    x24 = (x23 - 0.7818314824680298) - 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x24 = (x23**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x25 = _rt.hypot(x23, 0.62348980185873348)
-    x26 = 0.48746395609091181 * x0
+    x25 = (x24**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x26 = _rt.hypot(x24, 0.62348980185873348)
+    x27 = 0.48746395609091181 * x1
     # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-    x27 = (x22 + 0.7818314824680298) + 5.0743203625828678e-18
+    x28 = (x23 + 0.7818314824680298) + 5.0743203625828678e-18
     # hi + lo = 0.38873953302184279786 (the rounding of hi added back)
-    x28 = (x27**2 + 0.38873953302184278) + 2.2049328202018601e-17
-    x29 = _rt.hypot(x27, 0.62348980185873348)
+    x29 = (x28**2 + 0.38873953302184278) + 2.2049328202018601e-17
+    x30 = _rt.hypot(x28, 0.62348980185873348)
     # hi + lo = 0.62348980185873353053 (the rounding of hi added back)
     # hi + lo = -0.22252093395631440429 (the rounding of hi added back)
     # hi + lo = -0.90096886790241912624 (the rounding of hi added back)
-    x30 = x5 * (
+    x31 = x6 * (
         0.8117449009293668
-        * ((x10 + x9 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x8) * (x9 + 1))
-        + 1 / np.sqrt(x5)
+        * ((x10 + x11 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x9) * (x10 + 1))
+        + 1 / np.sqrt(x6)
         + 0.38873953302184278
-        * ((-x26 + x29 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x28) * (x29 + 1))
+        * ((-x27 + x30 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x29) * (x30 + 1))
         + 0.38873953302184278
-        * ((x25 + x26 - 0.22252093395631439) - 1.1412494827220627e-17)
-        / (np.sqrt(x24) * (x25 + 1))
+        * ((x26 + x27 - 0.22252093395631439) - 1.1412494827220627e-17)
+        / (np.sqrt(x25) * (x26 + 1))
         + 0.049515566048790434
-        * ((-x15 + x21 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x20) * (x21 + 1))
+        * ((-x16 + x22 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x21) * (x22 + 1))
         + 0.8117449009293668
-        * ((-x10 + x18 + 0.62348980185873348) + 4.7160999205408961e-17)
-        / (np.sqrt(x17) * (x18 + 1))
+        * ((-x11 + x19 + 0.62348980185873348) + 4.7160999205408961e-17)
+        / (np.sqrt(x18) * (x19 + 1))
         + 0.049515566048790434
-        * ((x14 + x15 - 0.90096886790241915) + 1.9762646853069492e-17)
-        / (np.sqrt(x13) * (x14 + 1))
+        * ((x15 + x16 - 0.90096886790241915) + 1.9762646853069492e-17)
+        / (np.sqrt(x14) * (x15 + 1))
     )
-    x31 = x0 * x30
-    # hi + lo = -0.48157461880752864433 (the rounding of hi added back)
-    # hi + lo = -0.37651019814126646947 (the rounding of hi added back)
+    x32 = x1 * x31
     return (
-        x3
+        x0 * x3,
+        x3,
+        x32 * x4,
+        x4
         * (
-            x1
-            + _rt.hypot(1, x0)
-            + 0.90096886790241915
-            * _rt.hypot(1, (x0 - 0.48157461880752866) + 2.0566691423264659e-17)
-        ),
-        0.670964613180417
-        * ell
-        * (
-            0.7818314824680298 * x1
-            + 0.90096886790241915
-            * _rt.hypot(
-                (0.7818314824680298 * x0 - 0.37651019814126646) - 8.3501520258488634e-18,
-                0.7818314824680298,
-            )
-            + 0.7818314824680298 / abs(np.cos(theta))
-        ),
-        x3 * x31,
-        x3
-        * (
-            2 * x30 * x4
-            + x5**2
+            2 * x31 * x5
+            + x6**2
             * (
-                0.65892978418482751 / (np.sqrt(x8) * (x8))
-                + x5 ** (-3 / 2)
-                + 0.1511184245340404 / (np.sqrt(x28) * (x28))
-                + 0.1511184245340404 / (np.sqrt(x24) * (x24))
-                + 0.002451791281132128 / (np.sqrt(x20) * (x20))
-                + 0.65892978418482751 / (np.sqrt(x17) * (x17))
-                + 0.002451791281132128 / (np.sqrt(x13) * (x13))
+                0.65892978418482751 / (np.sqrt(x9) * (x9))
+                + x6 ** (-3 / 2)
+                + 0.1511184245340404 / (np.sqrt(x29) * (x29))
+                + 0.1511184245340404 / (np.sqrt(x25) * (x25))
+                + 0.002451791281132128 / (np.sqrt(x21) * (x21))
+                + 0.65892978418482751 / (np.sqrt(x18) * (x18))
+                + 0.002451791281132128 / (np.sqrt(x14) * (x14))
             )
         ),
-        x2 * x31,
+        x2 * x32,
     )
 
 
 def _perimeter_with_derivatives__n8(eps, theta, ell, phi):
-    # perimeter_with_derivatives, fixed: n = 8; 163 operations, 48 intermediates
-    x0 = np.cos(phi)
-    x1 = np.sin(phi)
-    x2 = np.tan(theta)
-    x3 = x1 * x2
-    x4 = x0 + x3
-    x5 = _rt.hypot(x4, x1)
-    x6 = -x0 * x2 + x1
-    x7 = _rt.hypot(x6, x0)
-    x8 = 0.70710678118654757 * x1
-    x9 = 0.70710678118654757 * x0
-    x10 = x8 + x9
-    x11 = x10 * x2
-    x12 = x11 - x8 + x9
-    x13 = _rt.hypot(x10, x12)
-    x14 = x8 - x9
-    x15 = -x14
-    x16 = x10 - x15 * x2
-    x17 = _rt.hypot(x14, x16)
-    x18 = 0.45508986056222733 * ell
-    x19 = x18 * (eps + 1)
-    x20 = x2**2
-    x21 = x20 + 1
-    x22 = x1**2
-    x23 = x22 + x4**2
-    x24 = x0**2
-    x25 = x0 * x3
-    x26 = x22 * (-2 * x24 - x25 + x5 + 1) / (x5 + 1)
-    x27 = x24 + x6**2
-    x28 = x7 + 1
-    x29 = x24 * (-2 * x22 + x25 + x28) / x28
-    x30 = x22 + x4**2
-    x31 = x24 + x6**2
-    x32 = x10**2
-    x33 = x12**2 + x32
-    x34 = x15**2
-    x35 = x11 * x15
-    x36 = x32 * (x13 - 2 * x34 - x35 + 1) / (x13 + 1)
-    x37 = x16**2 + x34
-    x38 = x17 + 1
-    x39 = x34 * (-2 * x32 + x35 + x38) / x38
-    x40 = x12**2 + x32
-    x41 = x16**2 + x34
-    x42 = x21 * (
-        x26 / np.sqrt(x30)
-        + x29 / np.sqrt(x31)
-        + x36 / np.sqrt(x40)
-        + x39 / np.sqrt(x41)
-        + x39 / np.sqrt(x37)
-        + x36 / np.sqrt(x33)
-        + x29 / np.sqrt(x27)
-        + x26 / np.sqrt(x23)
+    # perimeter_with_derivatives, fixed: n = 8; 159 operations, 50 intermediates
+    x0 = eps + 1
+    x1 = np.cos(phi)
+    x2 = np.sin(phi)
+    x3 = np.tan(theta)
+    x4 = x2 * x3
+    x5 = x1 + x4
+    x6 = _rt.hypot(x5, x2)
+    x7 = -x1 * x3 + x2
+    x8 = _rt.hypot(x7, x1)
+    x9 = 0.70710678118654757 * x2
+    x10 = 0.70710678118654757 * x1
+    x11 = x10 + x9
+    x12 = x11 * x3
+    x13 = x10 + x12 - x9
+    x14 = _rt.hypot(x11, x13)
+    x15 = -x10 + x9
+    x16 = -x15
+    x17 = x11 - x16 * x3
+    x18 = _rt.hypot(x15, x17)
+    x19 = 0.45508986056222733 * ell
+    x20 = x19 * (2 * x14 + 2 * x18 + 2 * x6 + 2 * x8)
+    x21 = x0 * x19
+    x22 = x3**2
+    x23 = x22 + 1
+    x24 = x2**2
+    x25 = x24 + x5**2
+    x26 = x1**2
+    x27 = x1 * x4
+    x28 = x24 * (-2 * x26 - x27 + x6 + 1) / (x6 + 1)
+    x29 = x26 + x7**2
+    x30 = x8 + 1
+    x31 = x26 * (-2 * x24 + x27 + x30) / x30
+    x32 = x24 + x5**2
+    x33 = x26 + x7**2
+    x34 = x11**2
+    x35 = x13**2 + x34
+    x36 = x16**2
+    x37 = x12 * x16
+    x38 = x34 * (x14 - 2 * x36 - x37 + 1) / (x14 + 1)
+    x39 = x17**2 + x36
+    x40 = x18 + 1
+    x41 = x36 * (-2 * x34 + x37 + x40) / x40
+    x42 = x13**2 + x34
+    x43 = x17**2 + x36
+    x44 = x23 * (
+        x28 / np.sqrt(x32)
+        + x31 / np.sqrt(x33)
+        + x38 / np.sqrt(x42)
+        + x41 / np.sqrt(x43)
+        + x41 / np.sqrt(x39)
+        + x38 / np.sqrt(x35)
+        + x31 / np.sqrt(x29)
+        + x28 / np.sqrt(x25)
     )
-    x43 = x2 * x42
-    x44 = x1**4
-    x45 = x0**4
-    x46 = x15**4
-    x47 = x10**4
+    x45 = x3 * x44
+    x46 = x2**4
+    x47 = x1**4
+    x48 = x16**4
+    x49 = x11**4
     return (
-        x19 * (2 * x13 + 2 * x17 + 2 * x5 + 2 * x7),
-        0.91017972112445467 * ell * (x13 + x17 + x5 + x7),
-        x19 * x43,
-        x19
+        x0 * x20,
+        x20,
+        x21 * x45,
+        x21
         * (
-            2 * x20 * x42
-            + x21**2
+            2 * x22 * x44
+            + x23**2
             * (
-                x46 / (np.sqrt(x41) * (x41))
-                + x47 / (np.sqrt(x40) * (x40))
-                + x46 / (np.sqrt(x37) * (x37))
+                x48 / (np.sqrt(x43) * (x43))
+                + x49 / (np.sqrt(x42) * (x42))
+                + x48 / (np.sqrt(x39) * (x39))
+                + x49 / (np.sqrt(x35) * (x35))
                 + x47 / (np.sqrt(x33) * (x33))
-                + x45 / (np.sqrt(x31) * (x31))
-                + x44 / (np.sqrt(x30) * (x30))
-                + x45 / (np.sqrt(x27) * (x27))
-                + x44 / (np.sqrt(x23) * (x23))
+                + x46 / (np.sqrt(x32) * (x32))
+                + x47 / (np.sqrt(x29) * (x29))
+                + x46 / (np.sqrt(x25) * (x25))
             )
         ),
-        x18 * x43,
+        x19 * x45,
     )
 
 
 def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
-    # perimeter_with_derivatives, fixed: n = 8, phi = default; 112 operations, 21 intermediates
-    x0 = np.tan(theta)
-    x1 = 0.45508986056222733 * ell
-    x2 = x1 * (eps + 1)
-    x3 = 2 * x0
-    x4 = x0**2
-    x5 = x4 + 2
-    x6 = x4 + 1
-    x7 = 0.70710678118654757 * x0
+    # perimeter_with_derivatives, fixed: n = 8, phi = default; 97 operations, 21 intermediates
+    x0 = eps + 1
+    x1 = np.tan(theta)
+    x2 = 0.45508986056222733 * ell
+    x3 = x2 * (
+        2 * _rt.hypot(1, x1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 - 1)
+        + 1.4142135623730951 * _rt.hypot(1, x1 + 1)
+        + 2
+    )
+    x4 = x0 * x2
+    x5 = x1**2
+    x6 = x5 + 1
+    x7 = 0.70710678118654757 * x1
     # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
     x8 = (x7 - 0.70710678118654757) + 4.8336466567264567e-17
     x9 = x8**2 + 1 / 2
     x10 = _rt.hypot(0.70710678118654757, x8)
-    x11 = (1 / 4) * x0
+    x11 = (1 / 4) * x1
     x12 = ((1 / 2) * x10 + x11) / (x10 + 1)
     # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
     x13 = (x7 + 0.70710678118654757) - 4.8336466567264567e-17
@@ -5332,31 +5317,14 @@ def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
         + 2 / np.sqrt(x6)
         + x16 / np.sqrt(x14)
     )
-    x20 = x0 * x19
-    # hi + lo = 1.4142135623730950488 (the rounding of hi added back)
+    x20 = x1 * x19
     return (
-        x2
+        x0 * x3,
+        x3,
+        x20 * x4,
+        x4
         * (
-            2 * _rt.hypot(1, x0)
-            + 1.4142135623730951 * _rt.hypot(1, x0 - 1)
-            + 1.4142135623730951 * _rt.hypot(1, x0 + 1)
-            + 2
-        ),
-        0.64359425290558259
-        * ell
-        * (
-            (
-                np.sqrt(-x3 + x5)
-                + np.sqrt(x3 + x5)
-                + 1.4142135623730951 / abs(np.cos(theta))
-                + 1.4142135623730951
-            )
-            - 9.6672933134529135e-17
-        ),
-        x2 * x20,
-        x2
-        * (
-            2 * x19 * x4
+            2 * x19 * x5
             + x6**2
             * (
                 (1 / 4) / (np.sqrt(x9) * (x9))
@@ -5366,5 +5334,5 @@ def _perimeter_with_derivatives__n8_phidefault(eps, theta, ell):
                 + (1 / 4) / (np.sqrt(x14) * (x14))
             )
         ),
-        x1 * x20,
+        x2 * x20,
     )
