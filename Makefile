@@ -1,6 +1,7 @@
 # Two commands set everything up on a fresh machine: `make derive` and `make test`.
 # The first call creates .venv from pyproject.toml (with the dev extras) and installs
-# vmelastic in editable mode; later calls reuse it.
+# vmelastic in editable mode; later calls reuse it. The installed packages are byte-compiled
+# on every core (pip compiles them one file at a time).
 
 PYTHON ?= python3
 VENV   := .venv
@@ -25,7 +26,8 @@ help:
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip install --quiet --no-compile -e '.[dev]'
+	$(BIN)/python -m compileall -q -j 0 $(VENV)/lib >/dev/null
 	touch $@
 
 derive: $(STAMP)

@@ -97,7 +97,7 @@ def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
 
 
 def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
-    from derive.emit.latex import emitter as latex_emitter
+    from derive.emit.python import emitter as python_emitter
     from derive.pipeline import run as pipeline
 
     for item in OUTPUTS:
@@ -108,10 +108,16 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
             shutil.copy(src, tmp_path / item)
     before = _tree(tmp_path)
 
-    def broken(*args, **kwargs):
-        raise RuntimeError("emitter failed half-way")
+    # the Python emitter writes its first module for real, then fails on the second
+    real, calls = python_emitter.emit_topic, []
 
-    monkeypatch.setattr(latex_emitter.EMITTER, "emit", broken)
+    def broken(*args, **kwargs):
+        calls.append(args[1])
+        if len(calls) > 1:
+            raise RuntimeError("emitter failed half-way")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(python_emitter, "emit_topic", broken)
     # the derivation is not what fails here: reuse the session's instead of deriving again
     from derive.core.registry import Registry
     from derive.pipeline import parallel
@@ -121,7 +127,8 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
     monkeypatch.setattr(parallel, "prebuild",
                         lambda *a, side=None, **k: side() if side is not None else None)
     with pytest.raises(RuntimeError, match="half-way"):
-        pipeline.run(out=tmp_path, quiet=True, use_cache=False)
+        pipeline.run(out=tmp_path, quiet=True, use_cache=False, jobs=1)
+    assert len(calls) == 2  # one module staged, then the failure
     assert _tree(tmp_path) == before
 
 
@@ -256,7 +263,7 @@ def test_a_killed_derive_leaves_the_old_or_the_new_tree(tmp_path):
     rng = random.Random(5)
     for _ in range(5):
         proc = subprocess.Popen(cmd + ["--no-cache"], cwd=REPO, env=env)
-        time.sleep(rng.uniform(0.5, 6.0))
+        time.sleep(rng.uniform(0.3, 3.0))  # a cold run of this scene takes about 3 s
         proc.kill()
         proc.wait()
         from derive.emit.staging import recover

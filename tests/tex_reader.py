@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 import antlr4
 import sympy as sp
 from antlr4.atn.PredictionMode import PredictionMode
-from sympy.parsing.latex import parse_latex
+from sympy.parsing.latex import _parse_latex_antlr, parse_latex
 from sympy.parsing.latex._parse_latex_antlr import (
     LaTeXLexer,
     LaTeXParser,
@@ -25,6 +25,27 @@ from sympy.parsing.latex._parse_latex_antlr import (
 )
 
 from derive.core.symbols import ARGUMENTS, QUANTITY_NOTATION
+
+
+
+class _SymPyWithPlainNumbers:
+    """``sympy`` as the parser's conversion sees it, except ``Number(text)``: the conversion
+    turns every number token into ``sympy.Number(text)``, which runs SymPy's whole expression
+    parser (half a millisecond a token, a third of the reading time). A token is digits, with
+    a point and an exponent for a float: Integer(text) and Float(text) give the same number,
+    at the same precision."""
+
+    def __getattr__(self, name):
+        return getattr(sp, name)
+
+    @staticmethod
+    def Number(text):  # noqa: N802 - the name the conversion calls
+        if isinstance(text, str):
+            return sp.Integer(text) if text.isdigit() else sp.Float(text)
+        return sp.Number(text)
+
+
+_parse_latex_antlr.sympy = _SymPyWithPlainNumbers()
 
 ARGUMENT_MACROS = {x.macro: x.name for x in ARGUMENTS.values()}
 QUANTITY_MACROS = {macro: name for name, (_, macro) in QUANTITY_NOTATION.items() if macro}
