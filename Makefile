@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures bench tex check-generated lint clean help
+.PHONY: derive test figures bench sphere tex check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -18,6 +18,7 @@ help:
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
 	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
+	@echo "make sphere           vertex model on the sphere: tiling thresholds, table, Fig. 2 D"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
 	@echo "make lint             ruff on derive/, tests/ and bench/"
 	@echo "make clean            remove .venv, build/ and .pytest_cache (the derivation cache stays)"
@@ -33,13 +34,20 @@ $(STAMP): pyproject.toml
 derive: $(STAMP)
 	$(BIN)/python -m derive $(if $(SCENE),--scene $(SCENE))
 
-# every core (pytest-xdist); tests that share a costly fixture run in one worker (loadgroup)
+# every core (pytest-xdist); tests that share a costly fixture run in one worker (loadgroup);
+# one BLAS thread per worker (the workers already fill the cores)
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n auto --dist loadgroup
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n auto --dist loadgroup
 
 figures: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python figures/fig2.py
+
+# the vertex model on the sphere: thresholds of the ordered and disordered tilings, the table
+# (figures/sphere_thresholds.json, .csv) and Fig. 2 D redrawn with them
+sphere: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python figures/sphere.py $(if $(MAXCELLS),--max-cells $(MAXCELLS))
 
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
@@ -56,7 +64,7 @@ check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
 
 lint: $(STAMP)
-	$(BIN)/ruff check derive tests bench
+	$(BIN)/ruff check derive tests bench simulation figures
 
 clean:
 	rm -rf $(VENV) build .pytest_cache

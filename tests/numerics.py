@@ -8,6 +8,7 @@ a condition number, so the numerical derivative stays."""
 
 from __future__ import annotations
 
+import functools
 import math
 from functools import cache
 
@@ -55,6 +56,7 @@ def float_bound(bound, integers: dict) -> float:
 
 
 @cache
+@functools.cache
 def _parameter_function(parameter: sp.Expr, names: tuple[str, ...]):
     return sp.lambdify([ARGUMENTS[k].symbol for k in names], parameter, "numpy")
 
@@ -69,13 +71,26 @@ def within_series_range(valid, values: dict) -> bool:
     return bool(np.all(np.abs(parameter) <= float(valid.bound)))
 
 
+def meets_requirements(requires, values: dict) -> bool:
+    """Whether every precondition (ir.Requires: value > bound) holds at ``values``."""
+    names = tuple(k for k in values if k in ARGUMENTS)
+    for need in requires:
+        f = _parameter_function(sp.sympify(need.value), names)
+        with np.errstate(all="ignore"):
+            value = np.asarray(f(*(values[k] for k in names)), dtype=float)
+        if not np.all(value > float(need.bound)):
+            return False
+    return True
+
+
 def admissible(fam, var, point: dict, integers: dict) -> dict | None:
     """``point`` as a valid call of ``var``, or None.
 
     A value on an open bound's float (theta = fl(pi/2), which the functions refuse as the
     documented open interval says) moves to the next double inside. A point outside the
     range where a truncated series holds (variants with an explicit order) is None: the
-    functions refuse it, so there is nothing to compare."""
+    functions refuse it, so there is nothing to compare; nor is a point where a declared
+    precondition (Requires) fails."""
     out = dict(point)
     for name, value in point.items():
         dom = ARGUMENTS[name].domain
@@ -87,6 +102,8 @@ def admissible(fam, var, point: dict, integers: dict) -> dict | None:
             lo = float_bound(dom.lower, integers)
             if value <= lo:
                 out[name] = math.nextafter(lo, math.inf)
+    if not meets_requirements(fam.requires, out):
+        return None  # a precondition on several arguments fails: the function refuses it
     valid = fam.series_valid
     order = var.fixed_map.get("order")
     if valid is None or order is None or order == DEFAULT:

@@ -38,6 +38,12 @@ EXTREME = {"eps": [-1 + 1e-12, -0.999999, 1e6], "theta": [1.5707963267948966, -1
            "kappa": [1e-12, -1e-12, 2.4, -30.0], "curvature_area": [1e-12, -1e-12, 6.2, -3.1],
            "radius": [1e-6, 1e3], "cells": [3.0, 1e8]}
 
+# vertex coordinates of the sphere kernels: directions anywhere, one coordinate extreme
+for _v in ("a", "b", "c"):
+    for _k in "xyz":
+        TYPICAL[_v + _k] = (-1.0, 1.0)
+        EXTREME[_v + _k] = [0.0, 1e-9, -1e5]
+
 ROWS: list[tuple] = []
 
 

@@ -91,6 +91,7 @@ def calls(draw, decl, size=None):
         if phi is not None:
             kwargs["phi"] = phi
     _assume_series_range(decl, kwargs)
+    assume(numerics.meets_requirements(decl.requires, kwargs))
     return kwargs
 
 
@@ -240,7 +241,9 @@ def test_a_bundle_equals_its_single_functions_bit_for_bit(name):
     @given(calls(decl, size=5))
     def check(kwargs):
         together = getattr(vm, name)(**kwargs)
-        for member, out in zip(decl.depends, together, strict=True):
+        # the members come first (a value-and-gradient bundle has more outputs than members)
+        assert len(together) >= len(decl.depends)
+        for member, out in zip(decl.depends, together[:len(decl.depends)], strict=True):
             alone = getattr(vm, member)(**kwargs)
             assert out.tobytes() == alone.tobytes(), (member, kwargs)
 

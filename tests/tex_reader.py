@@ -27,7 +27,6 @@ from sympy.parsing.latex._parse_latex_antlr import (
 from derive.core.symbols import ARGUMENTS, QUANTITY_NOTATION
 
 
-
 class _SymPyWithPlainNumbers:
     """``sympy`` as the parser's conversion sees it, except ``Number(text)``: the conversion
     turns every number token into ``sympy.Number(text)``, which runs SymPy's whole expression

@@ -104,6 +104,19 @@ class SeriesRange:
 
 
 @dataclass(frozen=True)
+class Requires:
+    """A precondition on several arguments at once: ``value > bound``, with ``value`` an
+    expression in the family's real arguments, ``text`` how messages name it and ``why`` what
+    fails without it. The generated function checks it over the whole array, after the
+    arguments' own domains, and raises a ValueError naming the value and its index."""
+
+    value: sp.Expr
+    bound: sp.Expr
+    text: str
+    why: str
+
+
+@dataclass(frozen=True)
 class Family:
     name: str
     topic: str  # the generated module it lives in ("geometry", "energy")
@@ -123,6 +136,8 @@ class Family:
     compiled: bool = False  # a compiled (numba) kernel is wanted where the scene asks
     #: where the truncated series (variants with an explicit order) hold: |parameter| <= bound
     series_valid: SeriesRange | None = None
+    #: preconditions on several arguments together (a vertex not at the origin)
+    requires: tuple[Requires, ...] = ()
 
     @property
     def notation(self) -> tuple[str, str]:

@@ -163,6 +163,7 @@ class Declaration:
     general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = ()
     bundle: bool = False
     compiled: bool = False
+    requires: tuple = ()  # ir.Requires: preconditions on several arguments together
 
     @property
     def wants_need(self) -> bool:
@@ -202,7 +203,7 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              paper_ref: str, variants: Iterable[Axis] = (), depends: Iterable[str] = (),
              notes: Text = "", python: bool = True, lhs: sp.Expr | None = None,
              general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
-             bundle: bool = False, compiled: bool = False):
+             bundle: bool = False, compiled: bool = False, requires: Iterable = ()):
     """Declare a quantity: decorate its pure builder (see the module docstring)."""
 
     def wrap(build: Callable) -> Callable:
@@ -221,7 +222,8 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             name=name, topic=topic, args=tuple(args), axes=axes, description=description,
             paper_ref=paper_ref, build=build, module=build.__module__,
             depends=tuple(depends), notes=notes, python=python, lhs=lhs,
-            general_invalid=general_invalid, bundle=bundle, compiled=compiled)
+            general_invalid=general_invalid, bundle=bundle, compiled=compiled,
+            requires=tuple(requires))
         return build
 
     return wrap
@@ -399,7 +401,8 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         notes=_text(decl.notes), python=decl.python, lhs=decl.lhs, source=decl.module,
         general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
         bundle=decl.bundle, compiled=decl.compiled,
-        series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None))
+        series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
+        requires=decl.requires)
 
 
 def _text_tuple(value) -> tuple[int, ...]:

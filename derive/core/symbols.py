@@ -151,9 +151,15 @@ ORDER = _notation("order", Domain(lower=sp.Integer(1), integer=True), "m", "vmor
 MOMENT = _notation("m", Domain(lower=sp.Integer(0), integer=True), "m", "vmmoment",
                    "order of the polygon moment: the integral of |x|^(2m)")
 
+#: Cartesian coordinates of the vertices a, b, c of an arc or a triangle on a sphere centred
+#: at the origin (any non-zero vectors: only their directions matter)
+VERTEX = tuple(_notation(f"{v}{k}", REALS, f"{v}_{k}", f"vm{v}{k}",
+                         f"{k} coordinate of vertex {v} (only its direction from the centre "
+                         "counts)") for v in "abc" for k in "xyz")
+
 ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
                                                       STRAIN, X, Y, GAUSS, KAPPA, KAPPA_AREA,
-                                                      RADIUS, CELLS, ORDER, MOMENT)}
+                                                      RADIUS, CELLS, ORDER, MOMENT, *VERTEX)}
 
 eps, theta, ell, ell0, s0, r, n, phi, strain = (
     x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
@@ -202,4 +208,6 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}", "vmprintedshift"),
     "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
     "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
+    "arc_angle": (r"\psi", "vmarc"),
+    "triangle_solid_angle": (r"\Omega", "vmsolid"),
 }

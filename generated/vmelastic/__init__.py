@@ -7,7 +7,7 @@ This file was written by `make derive` (python -m derive); do not edit it by han
 Template: derive/emit/python/templates/init.py.jinja
 Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
   derive.physics.geometry, derive.physics.landau, derive.physics.minimisation,
-  derive.physics.printed, derive.physics.transition
+  derive.physics.printed, derive.physics.sphere, derive.physics.transition
 SymPy 1.14.0
 """
 
@@ -50,6 +50,10 @@ from .geometry import perimeter_d_theta
 from .geometry import perimeter_with_derivatives
 from .geometry import polygon_area
 from .printed import printed_pentagon_shift
+from .sphere import arc_angle
+from .sphere import arc_angle_with_gradient
+from .sphere import triangle_solid_angle
+from .sphere import triangle_solid_angle_with_gradient
 
 __all__ = [
     "area_element",
@@ -91,6 +95,10 @@ __all__ = [
     "perimeter_with_derivatives",
     "polygon_area",
     "printed_pentagon_shift",
+    "arc_angle",
+    "arc_angle_with_gradient",
+    "triangle_solid_angle",
+    "triangle_solid_angle_with_gradient",
 ]
 
 #: The package version (pyproject.toml) the functions were derived for.

@@ -203,6 +203,17 @@ def within_series(value, bound, text, why):
         )
 
 
+def require(value, bound, text, why):
+    """A ValueError where a precondition on several arguments, ``value() > bound``, fails (a
+    NaN value fails it too); ``value`` is evaluated with floating-point warnings off."""
+    with np.errstate(all="ignore"):
+        value = np.asarray(value(), dtype=float)
+        bad = ~(value > bound)
+    if bad.any():
+        where, offending = _offending(value, bad)
+        raise ValueError(f"{text} = {offending!r}{where} must be > {bound!r} ({why})")
+
+
 def _lazy(kernel, args, domains, extra, outputs):
     """The dask route of ``evaluate``: one task per block (dask.array.map_blocks), each
     evaluated and checked by ``evaluate`` when computed, so a bad value raises the same

@@ -413,7 +413,22 @@ def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
         lines += unless_omitted(arg, f"{arg.name} = {_constant_name(arg)}.convert({arg.name})")
     for arg in reals:
         lines += _call_domain(arg, printer)
-    return lines + _series_check_lines(family, printer)
+    return lines + _series_check_lines(family, printer) + _requires_lines(family, printer)
+
+
+def _requires_lines(family: Family, printer: KernelPrinter) -> list[str]:
+    """Each precondition on several arguments, over the whole array, once every argument's
+    own domain has been checked (their errors come first)."""
+    lines, checked = [], set()
+    for need in family.requires:
+        names = {s.name for s in sp.sympify(need.value).free_symbols} - checked
+        lines += [f"{_domain_ref(a)}.check({a.name})" for a in family.args
+                  if a.name in names and not a.notation.domain.integer]
+        checked |= names
+        value = printer.doprint(numerical_form(sp.sympify(need.value)))
+        lines.append(f"_rt.require(lambda: {value}, {float_literal(need.bound)}, "
+                     f'"{need.text}", "{need.why}")')
+    return lines
 
 
 def _defaulted(family: Family) -> set[str]:
@@ -575,10 +590,12 @@ def _docstring(family: Family) -> str:
         lines += _arg_doc(family, a)
     arrays = [a.name for a in family.args if not a.notation.domain.integer]
     if family.bundle:
-        members = ", ".join(family.depends)
+        count = len(family.variants[0].expr)
+        what = (f"The values of {', '.join(family.depends)}, in that order"
+                if count == len(family.depends) else
+                f"The {count} values {family.description.split(' in one call')[0]}")
         lines += ["", "Returns", "-------", "tuple of float or ndarray",
-                  *_wrap(f"The values of {members}, in that order, from one evaluation.",
-                         indent="    ")]
+                  *_wrap(f"{what}, from one evaluation.", indent="    ")]
     else:
         lines += ["", "Returns", "-------", "float or ndarray"]
     if arrays:
@@ -589,6 +606,9 @@ def _docstring(family: Family) -> str:
               "    If an argument is outside its domain or is not finite (NaN and infinities",
               "    are rejected, not propagated: mask them before calling), or if the array",
               "    arguments do not broadcast together. The message names the argument.",
+              *[line for need in family.requires for line in _wrap(
+                  f"Also where {need.text} is not > {float(need.bound):g} ({need.why}).",
+                  indent="    ")],
               "TypeError",
               "    If an argument is not a real number or an array of them (a string, a bool,",
               "    None, a complex number). The exception is also a ValueError.", "",

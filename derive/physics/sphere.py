@@ -1,0 +1,213 @@
+"""Geodesic cells on the sphere: the arcs and triangles a vertex model on the sphere sums.
+
+A cell of a tiling of the sphere has great-circle edges; on the sphere of radius L its
+perimeter is L times the sum of its edges' central angles, and its area L^2 times its
+spherical excess, which is the sum of the solid angles of a fan of triangles (vertex 0 to
+each edge). The simulation (simulation/sphere.py) evaluates these kernels over every edge and
+triangle of a tiling and adds up E = sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 and its gradient
+by the chain rule, dE = sum (A - 1) dA + r (P - s0) dP.
+
+The vertices are any non-zero vectors from the centre: both kernels depend on directions only
+(homogeneous of degree 0 in each vertex), so their gradients are tangent to the sphere and a
+minimiser may move the vertices freely in space.
+
+* the central angle between a and b: psi = 2 asin(|a/|a| - b/|b||/2), the chord form (no
+  cancellation for short edges, unlike acos of the dot product);
+* the solid angle of the triangle abc (Van Oosterom and Strackee's formula) on the unit
+  vectors u, v, w: tan(Omega/2) = u.(v x w)/(1 + u.v + v.w + w.u), positive for abc
+  counter-clockwise seen from outside; the arctangent form holds while the denominator is
+  positive (every pairwise angle below 2 pi/3 suffices: the triangles of a tiling's cells).
+
+Each kernel is checked against an independent formula at 40 digits (the dot-product arccos,
+and the excess of the triangle's angles by the spherical law of cosines).
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from ..core.ir import Requires, argument
+from ..core.registry import quantity
+from ..core.symbols import VERTEX
+
+_A, _B, _C = (sp.Matrix([v.symbol for v in VERTEX[3 * i:3 * i + 3]]) for i in range(3))
+
+
+def _norm(v: sp.Matrix) -> sp.Expr:
+    return sp.sqrt(v.dot(v))
+
+
+@cache
+def arc_angle_expr() -> sp.Expr:
+    psi = _on_units("arc").xreplace(_units(2))
+    rng = [sp.Rational(k, 7) for k in (3, -5, 2, 1, 4, -6)]
+    at = dict(zip([v.symbol for v in VERTEX[:6]], rng, strict=True))
+    direct = sp.acos(_A.dot(_B) / (_norm(_A) * _norm(_B)))
+    assert abs(sp.N((psi - direct).subs(at), 40)) < 1e-35
+    return psi
+
+
+@cache
+def triangle_solid_angle_expr() -> sp.Expr:
+    omega = _on_units("triangle").xreplace(_units(3))
+    # the excess of the angles: cos of a side from the dot products, the angles by the
+    # spherical law of cosines
+    vals = [sp.Rational(k, 9) for k in (9, 1, 2, 2, 8, 1, 1, 3, 9)]
+    at = dict(zip([v.symbol for v in VERTEX], vals, strict=True))
+    u = [sp.Matrix([at[s] for s in m]) for m in (_A, _B, _C)]
+    u = [w / _norm(w) for w in u]
+    side = [sp.acos(u[(i + 1) % 3].dot(u[(i + 2) % 3])) for i in range(3)]  # opposite i
+    angles = [sp.acos((sp.cos(side[i]) - sp.cos(side[(i + 1) % 3]) * sp.cos(side[(i + 2) % 3]))
+                      / (sp.sin(side[(i + 1) % 3]) * sp.sin(side[(i + 2) % 3])))
+              for i in range(3)]
+    excess = sp.Add(*angles) - sp.pi
+    assert abs(sp.N(omega.subs(at) - excess, 40)) < 1e-35
+    return omega
+
+
+def _args(count: int) -> tuple:
+    return tuple(argument(v.name) for v in VERTEX[:3 * count])
+
+
+_U = [sp.Matrix(sp.symbols(f"{v}_x {v}_y {v}_z", real=True)) for v in "uvw"]  # unit vectors
+
+
+def _unit_jacobian(vec: sp.Matrix) -> sp.Matrix:
+    """d(v/|v|)/dv with the diagonal as the other two squares, (|v|^2 - v_i^2) =
+    v_j^2 + v_k^2: no cancellation when v lies along an axis (the naive 1/|v| - v_i^2/|v|^3
+    loses every digit there)."""
+    sq = [c**2 for c in vec]
+    norm3 = vec.dot(vec) ** sp.Rational(3, 2)
+    return sp.Matrix(3, 3, lambda i, j: (sq[(i + 1) % 3] + sq[(i + 2) % 3] if i == j
+                                         else -vec[i] * vec[j]) / norm3)
+
+
+def _gradient(on_units: sp.Expr, count: int) -> sp.Tuple:
+    """The value and its gradient in the vertex vectors, by the chain rule through the unit
+    vectors u = a/|a|, ...: d f/d a = J(a)^T (d f/d u). Checked against SymPy's direct
+    derivative at 40 digits."""
+    verts = (_A, _B, _C)[:count]
+    units = _units(count)
+    value = on_units.xreplace(units)
+    grads = []
+    for k, (u, vec) in enumerate(zip(_U, verts, strict=False)):
+        outer = (_OUTER[count](k) if count in _OUTER
+                 else sp.Matrix([sp.diff(on_units, c) for c in u])).xreplace(units)
+        grads += list(_unit_jacobian(vec).T * outer)
+    at = dict(zip([v.symbol for v in VERTEX[:3 * count]],
+                  [sp.Rational(k, 11) for k in (7, 2, 3, 5, 6, 1, 2, 3, 9)][:3 * count],
+                  strict=True))
+    for g, v in zip(grads, VERTEX, strict=False):
+        assert abs(sp.N((g - sp.diff(value, v.symbol)).subs(at), 40)) < 1e-35
+    return sp.Tuple(value, *grads)
+
+
+def _units(count: int) -> dict:
+    """u = a/|a|, v = b/|b|, w = c/|c| for the first ``count`` vertices."""
+    out = {}
+    for u, vec in zip(_U, (_A, _B, _C)[:count], strict=False):
+        out.update({u[i]: vec[i] / _norm(vec) for i in range(3)})
+    return out
+
+
+def _arc_outer(k: int) -> sp.Matrix:
+    """d psi/d u (k = 0) and d psi/d v (k = 1) of psi = 2 asin(|u - v|/2), tangential parts:
+    2 (u - v)/(|u - v| |u + v|). On unit vectors cos(psi/2) = |u + v|/2 exactly, and this form
+    keeps its accuracy near antipodal vertices, where sqrt(1 - |u - v|^2/4) cancels. (The
+    radial parts differ, and J^T removes them; the 40-digit check below compares the full
+    gradients.)"""
+    u, v, _ = _U
+    g = 2 * (u - v) / (_norm(u - v) * _norm(u + v))
+    return g if k == 0 else -g
+
+
+_OUTER = {2: _arc_outer}  # the vertex count -> its hand-chosen outer derivative
+
+
+def _on_units(kind: str) -> sp.Expr:
+    """The kernel in terms of unit vectors (the chord and Van Oosterom-Strackee forms)."""
+    u, v, w = _U
+    if kind == "arc":
+        return 2 * sp.asin(_norm(u - v) / 2)
+    return 2 * sp.atan(u.dot(v.cross(w)) / (1 + u.dot(v) + v.dot(w) + w.dot(u)))
+
+
+def _not_at_origin(count: int) -> tuple[Requires, ...]:
+    """Each vertex away from the origin: its squared length above 1e-200 (far below any use;
+    the gradients scale as 1/|a|, and |a|^3 must not underflow)."""
+    out = []
+    for name, vec in zip("abc", (_A, _B, _C)[:count], strict=False):
+        out.append(Requires(vec.dot(vec), sp.Float("1e-200"),
+                            f"{name}x**2 + {name}y**2 + {name}z**2",
+                            f"vertex {name} at the origin has no direction"))
+    return tuple(out)
+
+
+def _apart() -> Requires:
+    """For the arc's gradient: a and b neither coincident nor antipodal."""
+    ua, ub = _A / _norm(_A), _B / _norm(_B)
+    d2 = (ua - ub).dot(ua - ub)
+    return Requires(d2 * (4 - d2), sp.Float("1e-200"),
+                    "|a/|a| - b/|b||**2*(4 - |a/|a| - b/|b||**2)",
+                    "coincident or antipodal vertices: the gradient has no limit")
+
+
+def _forward() -> Requires:
+    """The triangle's denominator positive: where the arctangent form holds."""
+    u, v, w = _U
+    den = (1 + u.dot(v) + v.dot(w) + w.dot(u)).xreplace(_units(3))
+    return Requires(den, sp.Float("1e-100"), "1 + cos(ab) + cos(bc) + cos(ca)",
+                    "the arctangent form of the solid angle holds where it is positive")
+
+
+_DIRECTIONS = "Only the directions of the vertex vectors count."
+
+
+@quantity("arc_angle", topic="sphere", args=_args(2), requires=_not_at_origin(2),
+          description="Central angle psi between vertices a and b: the great-circle edge "
+          "ab has length L psi on the sphere of radius L",
+          paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
+          notes=_DIRECTIONS + " The chord form 2 asin(|a/|a| - b/|b||/2): full relative "
+          "accuracy for short edges.")
+def arc_angle():
+    return arc_angle_expr()
+
+
+@quantity("arc_angle_with_gradient", topic="sphere", args=_args(2), bundle=True,
+          depends=("arc_angle",), requires=(*_not_at_origin(2), _apart()),
+          description="psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a "
+          "tuple of 7",
+          paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
+          notes=_DIRECTIONS + " The gradient is orthogonal to a and to b; it is formed by "
+          "the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d u, with "
+          "J = (|a|^2 I - a a^T)/|a|^3 written without cancellation.")
+def arc_angle_with_gradient():
+    return _gradient(_on_units("arc"), 2)
+
+
+@quantity("triangle_solid_angle", topic="sphere", args=_args(3),
+          requires=(*_not_at_origin(3), _forward()),
+          description="Solid angle Omega of the geodesic triangle abc (positive when abc "
+          "turns counter-clockwise seen from outside): its area on the sphere of radius L is "
+          "L^2 Omega",
+          paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
+          notes=_DIRECTIONS + " Van Oosterom and Strackee's arctangent on the unit vectors, "
+          "valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above 1e-100), "
+          "cos(ab) the cosine of the angle between a and b (pairwise angles below 2 pi/3 "
+          "suffice): checked.")
+def triangle_solid_angle():
+    return triangle_solid_angle_expr()
+
+
+@quantity("triangle_solid_angle_with_gradient", topic="sphere", args=_args(3), bundle=True,
+          depends=("triangle_solid_angle",), requires=(*_not_at_origin(3), _forward()),
+          description="Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one "
+          "call, as a tuple of 10",
+          paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
+          notes=_DIRECTIONS + " As triangle_solid_angle; the gradient by the chain rule "
+          "through the unit vectors (see arc_angle_with_gradient), orthogonal to each "
+          "vertex's own vector.")
+def triangle_solid_angle_with_gradient():
+    return _gradient(_on_units("triangle"), 3)

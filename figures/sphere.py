@@ -1,0 +1,146 @@
+"""The vertex model on the sphere against section V: thresholds of real tilings (make sphere).
+
+For each tiling (Goldberg polyhedra, 12 pentagons plus hexagons; spherical Voronoi tilings
+of uniform random points, several seeds) the compatibility threshold s0c by bisection
+(simulation/sphere.py), beside the models at the same N: the paper's eq. (24) as printed, the
+corrected first-order series and its fourth order, the exact regular geodesic pentagon, and
+the flat s0*(5), s0*(6). Writes figures/sphere_thresholds.json and .csv, and
+figures/fig2D_tilings.png/.pdf (Fig. 2 D with the tilings as points). Progress on stderr.
+
+The bracket of an ordered tiling starts at the regular geodesic pentagon (a lower bound by
+isoperimetry); that of a disordered one at the regular geodesic k-gon of its fewest sides k.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import vmelastic as vm  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+from simulation.sphere import E_ZERO, threshold  # noqa: E402
+from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
+
+OUT = Path(__file__).resolve().parent
+TOL = 2.5e-4  # bisection half-width: the error bar of every threshold
+DISORDERED = (50, 100, 200)  # N of the Voronoi tilings
+SEEDS = (0, 1, 2)
+
+
+def _models(cells: int) -> dict:
+    return {"printed_eq24": float(vm.printed.printed_pentagon_shift(cells)),
+            "first_order": float(vm.sphere_critical_shape_index(cells, order=1)),
+            "fourth_order": float(vm.sphere_critical_shape_index(cells, order=4)),
+            "geodesic_pentagon": float(vm.sphere_geodesic_shape_index(cells, n=5)),
+            "sstar5": float(vm.isoperimetric_quotient(5)),
+            "sstar6": float(vm.isoperimetric_quotient(6))}
+
+
+def _row(tiling, kind: str, seed, lower_bound: float, log) -> dict:
+    cells = len(tiling.cells)
+    start = time.perf_counter()
+    found = threshold(tiling, lower_bound - 2e-3, lower_bound + 2e-2, tol=TOL,
+                      progress=log)
+    row = {"tiling": tiling.name, "kind": kind, "cells": cells, "seed": seed,
+           "fewest_sides": int(tiling.sides.min()), "most_sides": int(tiling.sides.max()),
+           "s0c": found.value, "error": found.error, "lower": found.lower,
+           "upper": found.upper, "regular_fewest": lower_bound,
+           "shape_below_threshold": {str(k): v for k, v in found.shape_by_sides.items()},
+           "evaluations": found.evaluations, "seconds": round(time.perf_counter() - start, 1)}
+    row.update(_models(cells))
+    log(f"{tiling.name}: s0c = {found.value:.5f} +- {found.error:.1e} "
+        f"({row['seconds']} s)")
+    return row
+
+
+def sweep(max_cells: int, log) -> list[dict]:
+    rows = []
+    for t_number in sorted(GOLDBERG):
+        if 10 * t_number + 2 > max_cells:
+            continue
+        tiling = goldberg(t_number)
+        bound = float(vm.sphere_geodesic_shape_index(len(tiling.cells), n=5))
+        rows.append(_row(tiling, "ordered", None, bound, log))
+    for cells in DISORDERED:
+        if cells > max_cells:
+            continue
+        for seed in SEEDS:
+            tiling = random_tiling(cells, seed)
+            fewest = int(tiling.sides.min())
+            bound = float(vm.sphere_geodesic_shape_index(cells, n=fewest))
+            rows.append(_row(tiling, "disordered", seed, bound, log))
+    return rows
+
+
+def write(rows: list[dict], max_cells: int) -> None:
+    meta = {"written_by": "make sphere (figures/sphere.py)", "bisection_half_width": TOL,
+            "compatible_when_energy_per_cell_below": E_ZERO, "max_cells": max_cells}
+    (OUT / "sphere_thresholds.json").write_text(
+        json.dumps({"about": meta, "rows": rows}, indent=1) + "\n", encoding="utf-8")
+    keys = [k for k in rows[0] if k != "shape_below_threshold"]
+    with open(OUT / "sphere_thresholds.csv", "w", newline="", encoding="utf-8") as fh:
+        w = csv.DictWriter(fh, keys, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+
+
+def figure(rows: list[dict]) -> None:
+    cells = np.logspace(np.log10(12), 3, 400)
+    fig, ax = plt.subplots(figsize=(4.6, 3.4))
+    ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--", lw=1,
+            label="paper, eq. (24) as printed")
+    ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue", lw=1,
+            label="corrected first order")
+    ax.plot(cells, vm.sphere_geodesic_shape_index(cells), color="tab:green", lw=1,
+            label="regular geodesic pentagon (exact)")
+    ax.axhline(vm.isoperimetric_quotient(5), color="0.6", lw=0.8)
+    ax.axhline(vm.isoperimetric_quotient(6), color="0.6", lw=0.8, ls=":")
+    ordered = [r for r in rows if r["kind"] == "ordered"]
+    ax.errorbar([r["cells"] for r in ordered], [r["s0c"] for r in ordered],
+                yerr=[r["error"] for r in ordered], fmt="o", ms=3.5, color="tab:red",
+                label="Goldberg tilings (vertex model)")
+    dis = [r for r in rows if r["kind"] == "disordered"]
+    if dis:
+        ax.plot([r["cells"] for r in dis], [r["s0c"] for r in dis], "s", ms=3,
+                color="tab:purple", alpha=0.7, label="Voronoi tilings (vertex model)")
+    ax.set_xscale("log")
+    ax.set_xlabel("N (cells on the sphere)")
+    ax.set_ylabel(r"threshold $s_{0c}$")
+    ax.set_title("D: curvature shift, with tilings of the sphere", fontsize=8)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(OUT / "fig2D_tilings.png", dpi=150, metadata={"Software": None})
+    fig.savefig(OUT / "fig2D_tilings.pdf", metadata={"CreationDate": None, "ModDate": None,
+                                                     "Producer": None, "Creator": None})
+    plt.close(fig)
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--max-cells", type=int, default=1002,
+                        help="largest N of the tilings swept (default 1002: every tiling)")
+    args = parser.parse_args(argv)
+    if args.max_cells < 12:
+        parser.error(f"--max-cells {args.max_cells}: at least 12 (the dodecahedron)")
+    start = time.perf_counter()
+    rows = sweep(args.max_cells, lambda msg: print(msg, file=sys.stderr, flush=True))
+    write(rows, args.max_cells)
+    figure(rows)
+    print(f"wrote figures/sphere_thresholds.json, .csv, fig2D_tilings.png/.pdf "
+          f"({len(rows)} tilings, {time.perf_counter() - start:.0f} s)")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

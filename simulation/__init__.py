@@ -1,0 +1,1 @@
+"""Vertex-model simulations that check the mean-field theory against real tilings."""
