@@ -34,7 +34,7 @@ from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
 OUT = Path(__file__).resolve().parent
 TOL = 2.5e-4  # bisection half-width: the error bar of every threshold
-DISORDERED = (50, 100, 200)  # N of the Voronoi tilings
+DISORDERED = (50, 100)  # N of the Voronoi tilings
 SEEDS = (0, 1, 2)
 
 
@@ -50,8 +50,17 @@ def _models(cells: int) -> dict:
 def _row(tiling, kind: str, seed, lower_bound: float, log) -> dict:
     cells = len(tiling.cells)
     start = time.perf_counter()
-    found = threshold(tiling, lower_bound - 2e-3, lower_bound + 2e-2, tol=TOL,
-                      progress=log)
+    for margin in (2e-2, 1e-1, 4e-1):  # widen the bracket until its upper end relaxes
+        try:
+            found = threshold(tiling, lower_bound - 2e-3, lower_bound + margin, tol=TOL,
+                              progress=log)
+            break
+        except ValueError as err:
+            if "is not compatible" not in str(err):
+                raise
+            log(f"{err}; widening the bracket")
+    else:
+        raise RuntimeError(f"{tiling.name}: no compatible s0 up to {lower_bound + margin}")
     row = {"tiling": tiling.name, "kind": kind, "cells": cells, "seed": seed,
            "fewest_sides": int(tiling.sides.min()), "most_sides": int(tiling.sides.max()),
            "s0c": found.value, "error": found.error, "lower": found.lower,

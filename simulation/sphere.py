@@ -82,7 +82,7 @@ class SphereModel:
         self.scatter = csr_matrix((np.ones(len(rows)), (rows, cols)),
                                   shape=(self.nverts, 2 * ne + 3 * nt))
 
-    def x0(self, jitter: float = 1e-2, seed: int = 0) -> np.ndarray:
+    def x0(self, jitter: float = 1e-3, seed: int = 0) -> np.ndarray:
         """The tiling's vertices, each moved by a random ``jitter`` (relative to the mean
         edge): a symmetric tiling is a critical point of E at every s0 (the regular
         dodecahedron, for instance), where a minimiser would stay."""
@@ -105,7 +105,13 @@ class SphereModel:
 
     def energy_and_gradient(self, flat: np.ndarray, s0: float) -> tuple[float, np.ndarray]:
         self.evaluations += 1
-        area, perim, arc, solid = self.geometry(flat)
+        try:
+            area, perim, arc, solid = self.geometry(flat)
+        except ValueError:
+            # a trial step of the line search folded a triangle past the kernels' domain (a
+            # denominator or an edge through zero): a value above any reachable one sends it
+            # back; the relaxed states themselves are far inside
+            return 1e30, np.zeros_like(flat)
         da, dp = area - 1.0, perim - s0
         energy = 0.5 * np.dot(da, da) + 0.5 * self.r * np.dot(dp, dp)
         w_edge = self.r * self.radius * dp[self.edge_cells].sum(axis=1)
