@@ -8,7 +8,6 @@ a condition number, so the numerical derivative stays."""
 
 from __future__ import annotations
 
-import functools
 import math
 from functools import cache
 
@@ -56,31 +55,27 @@ def float_bound(bound, integers: dict) -> float:
 
 
 @cache
-@functools.cache
 def _parameter_function(parameter: sp.Expr, names: tuple[str, ...]):
     return sp.lambdify([ARGUMENTS[k].symbol for k in names], parameter, "numpy")
 
 
-def within_series_range(valid, values: dict) -> bool:
-    """Whether |parameter| <= bound of a SeriesRange at ``values`` (argument name -> number
-    or array; names that are not arguments are ignored)."""
+def _evaluated(expr, values: dict) -> np.ndarray:
+    """An expression in the arguments at ``values`` (argument name -> number or array; names
+    that are not arguments are ignored), floating-point warnings off."""
     names = tuple(k for k in values if k in ARGUMENTS)
-    f = _parameter_function(sp.sympify(valid.parameter), names)
+    f = _parameter_function(sp.sympify(expr), names)
     with np.errstate(all="ignore"):
-        parameter = np.asarray(f(*(values[k] for k in names)), dtype=float)
-    return bool(np.all(np.abs(parameter) <= float(valid.bound)))
+        return np.asarray(f(*(values[k] for k in names)), dtype=float)
+
+
+def within_series_range(valid, values: dict) -> bool:
+    """Whether |parameter| <= bound of a SeriesRange at ``values``."""
+    return bool(np.all(np.abs(_evaluated(valid.parameter, values)) <= float(valid.bound)))
 
 
 def meets_requirements(requires, values: dict) -> bool:
     """Whether every precondition (ir.Requires: value > bound) holds at ``values``."""
-    names = tuple(k for k in values if k in ARGUMENTS)
-    for need in requires:
-        f = _parameter_function(sp.sympify(need.value), names)
-        with np.errstate(all="ignore"):
-            value = np.asarray(f(*(values[k] for k in names)), dtype=float)
-        if not np.all(value > float(need.bound)):
-            return False
-    return True
+    return all(np.all(_evaluated(need.value, values) > float(need.bound)) for need in requires)
 
 
 def admissible(fam, var, point: dict, integers: dict) -> dict | None:

@@ -268,6 +268,10 @@ def geodesic_shape_index_expr(sides: int | None) -> sp.Expr:
                         (hyper, True))
 
 
+_TAN = sp.Symbol("T", positive=True)  # tan(pi/n) while the geodesic series is built
+_DELTA = sp.Symbol("delta", positive=True)
+
+
 class _Truncated:
     """Power series in one variable through a fixed order, coefficients rational functions
     (each kept in lowest terms): the few operations the geodesic series needs, without
@@ -342,10 +346,6 @@ def _geodesic_shape_series_coefficients(top: int) -> tuple[sp.Expr, ...]:
     assert abs(sp.N(exact - summed, 40)) < 10 * delta ** (top + 1)
     assert coeffs[0] == 1
     return coeffs
-
-
-_TAN = sp.Symbol("T", positive=True)  # tan(pi/n) while the geodesic series is built
-_DELTA = sp.Symbol("delta", positive=True)
 
 
 @cache

@@ -84,18 +84,18 @@ def _unit_jacobian(vec: sp.Matrix) -> sp.Matrix:
                                          else -vec[i] * vec[j]) / norm3)
 
 
-def _gradient(on_units: sp.Expr, count: int) -> sp.Tuple:
+def _gradient(on_units: sp.Expr, count: int, outer=None) -> sp.Tuple:
     """The value and its gradient in the vertex vectors, by the chain rule through the unit
-    vectors u = a/|a|, ...: d f/d a = J(a)^T (d f/d u). Checked against SymPy's direct
-    derivative at 40 digits."""
+    vectors u = a/|a|, ...: d f/d a = J(a)^T (d f/d u), with d f/d u SymPy's unless
+    ``outer(k)`` gives it for the k-th vertex. Checked against SymPy's direct derivative at
+    40 digits."""
     verts = (_A, _B, _C)[:count]
     units = _units(count)
     value = on_units.xreplace(units)
     grads = []
     for k, (u, vec) in enumerate(zip(_U, verts, strict=False)):
-        outer = (_OUTER[count](k) if count in _OUTER
-                 else sp.Matrix([sp.diff(on_units, c) for c in u])).xreplace(units)
-        grads += list(_unit_jacobian(vec).T * outer)
+        d_unit = outer(k) if outer else sp.Matrix([sp.diff(on_units, c) for c in u])
+        grads += list(_unit_jacobian(vec).T * d_unit.xreplace(units))
     at = dict(zip([v.symbol for v in VERTEX[:3 * count]],
                   [sp.Rational(k, 11) for k in (7, 2, 3, 5, 6, 1, 2, 3, 9)][:3 * count],
                   strict=True))
@@ -123,9 +123,6 @@ def _arc_outer(k: int) -> sp.Matrix:
     return g if k == 0 else -g
 
 
-_OUTER = {2: _arc_outer}  # the vertex count -> its hand-chosen outer derivative
-
-
 def _on_units(kind: str) -> sp.Expr:
     """The kernel in terms of unit vectors (the chord and Van Oosterom-Strackee forms)."""
     u, v, w = _U
@@ -147,8 +144,8 @@ def _not_at_origin(count: int) -> tuple[Requires, ...]:
 
 def _apart() -> Requires:
     """For the arc's gradient: a and b neither coincident nor antipodal."""
-    ua, ub = _A / _norm(_A), _B / _norm(_B)
-    d2 = (ua - ub).dot(ua - ub)
+    u, v, _ = _U
+    d2 = (u - v).dot(u - v).xreplace(_units(2))
     return Requires(d2 * (4 - d2), sp.Float("1e-200"),
                     "|a/|a| - b/|b||**2*(4 - |a/|a| - b/|b||**2)",
                     "coincident or antipodal vertices: the gradient has no limit")
@@ -184,7 +181,7 @@ def arc_angle():
           "the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d u, with "
           "J = (|a|^2 I - a a^T)/|a|^3 written without cancellation.")
 def arc_angle_with_gradient():
-    return _gradient(_on_units("arc"), 2)
+    return _gradient(_on_units("arc"), 2, _arc_outer)
 
 
 @quantity("triangle_solid_angle", topic="sphere", args=_args(3),

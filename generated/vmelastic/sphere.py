@@ -189,8 +189,7 @@ def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
     Returns
     -------
     tuple of float or ndarray
-        The 7 values psi and its gradient (d psi/d a_x, ..., d psi/d b_z), from one
-        evaluation.
+        The 7 values described above, arc_angle first, from one evaluation.
         Broadcast over the array arguments; a float for scalar arguments.
 
     Raises
@@ -597,8 +596,7 @@ def triangle_solid_angle_with_gradient(ax, ay, az, bx, by, bz, cx, cy, cz):
     Returns
     -------
     tuple of float or ndarray
-        The 10 values Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z), from one
-        evaluation.
+        The 10 values described above, triangle_solid_angle first, from one evaluation.
         Broadcast over the array arguments; a float for scalar arguments.
 
     Raises

@@ -373,6 +373,14 @@ def series_domain(family: Family) -> tuple[str, str] | None:
     return const, f"{const} = _rt.Domain({', '.join(parts)})"
 
 
+def _checks_first(family: Family, expr) -> list[str]:
+    """Domain checks of the real arguments ``expr`` is made of, so that their errors come
+    before a check of ``expr`` itself."""
+    names = {s.name for s in sp.sympify(expr).free_symbols}
+    return [f"{_domain_ref(a)}.check({a.name})" for a in family.args
+            if a.name in names and not a.notation.domain.integer]
+
+
 def _series_check_lines(family: Family, printer: KernelPrinter) -> list[str]:
     """For a series parameter that is an expression of several arguments (K_G (x^2 + y^2)):
     its values checked against the bound when an order is given (non-finite values are left
@@ -382,10 +390,7 @@ def _series_check_lines(family: Family, printer: KernelPrinter) -> list[str]:
         return []
     parameter = sp.sympify(valid.parameter)
     value = printer.doprint(numerical_form(parameter))
-    # the arguments it is made of are checked first: their domain errors come first
-    names = {s.name for s in parameter.free_symbols}
-    lines = [f"{_domain_ref(a)}.check({a.name})" for a in family.args
-             if a.name in names and not a.notation.domain.integer]
+    lines = _checks_first(family, parameter)
     lines.append(f"_rt.within_series({value}, {float_literal(valid.bound)}, "
                  f'"{valid.text}", "{valid.why}")')
     if any(not _is_series(v) for v in family.variants):
@@ -419,12 +424,9 @@ def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
 def _requires_lines(family: Family, printer: KernelPrinter) -> list[str]:
     """Each precondition on several arguments, over the whole array, once every argument's
     own domain has been checked (their errors come first)."""
-    lines, checked = [], set()
+    lines: list[str] = []
     for need in family.requires:
-        names = {s.name for s in sp.sympify(need.value).free_symbols} - checked
-        lines += [f"{_domain_ref(a)}.check({a.name})" for a in family.args
-                  if a.name in names and not a.notation.domain.integer]
-        checked |= names
+        lines += [line for line in _checks_first(family, need.value) if line not in lines]
         value = printer.doprint(numerical_form(sp.sympify(need.value)))
         lines.append(f"_rt.require(lambda: {value}, {float_literal(need.bound)}, "
                      f'"{need.text}", "{need.why}")')
@@ -593,7 +595,7 @@ def _docstring(family: Family) -> str:
         count = len(family.variants[0].expr)
         what = (f"The values of {', '.join(family.depends)}, in that order"
                 if count == len(family.depends) else
-                f"The {count} values {family.description.split(' in one call')[0]}")
+                f"The {count} values described above, {family.depends[0]} first")
         lines += ["", "Returns", "-------", "tuple of float or ndarray",
                   *_wrap(f"{what}, from one evaluation.", indent="    ")]
     else:
