@@ -9,6 +9,8 @@ figures/fig2D_tilings.png/.pdf (Fig. 2 D with the tilings as points). Progress o
 
 The bracket of an ordered tiling starts at the regular geodesic pentagon (a lower bound by
 isoperimetry); that of a disordered one at the regular geodesic k-gon of its fewest sides k.
+Tilings are independent: ``--jobs`` processes share them out, and the table is the same
+whatever their number (rows in a fixed order, no timings in it; timings go to stderr).
 """
 
 from __future__ import annotations
@@ -16,8 +18,10 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import sys
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import matplotlib
@@ -34,8 +38,8 @@ from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
 OUT = Path(__file__).resolve().parent
 TOL = 2.5e-4  # bisection half-width: the error bar of every threshold
-DISORDERED = (50, 100)  # N of the Voronoi tilings
-SEEDS = (0, 1, 2)
+DISORDERED = (50, 100, 200, 500, 1000)  # N of the Voronoi tilings
+SEEDS = (0, 1, 2, 3, 4)
 
 
 def _models(cells: int) -> dict:
@@ -66,37 +70,72 @@ def _row(tiling, kind: str, seed, lower_bound: float, log) -> dict:
            "s0c": found.value, "error": found.error, "lower": found.lower,
            "upper": found.upper, "regular_fewest": lower_bound,
            "shape_below_threshold": {str(k): v for k, v in found.shape_by_sides.items()},
-           "evaluations": found.evaluations, "seconds": round(time.perf_counter() - start, 1)}
+           "evaluations": found.evaluations}
     row.update(_models(cells))
     log(f"{tiling.name}: s0c = {found.value:.5f} +- {found.error:.1e} "
-        f"({row['seconds']} s)")
+        f"({time.perf_counter() - start:.1f} s, {found.evaluations} evaluations)")
     return row
 
 
-def sweep(max_cells: int, log) -> list[dict]:
-    rows = []
-    for t_number in sorted(GOLDBERG):
-        if 10 * t_number + 2 > max_cells:
-            continue
-        tiling = goldberg(t_number)
+def _log(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+def _one(task: tuple) -> dict:
+    """One tiling's row: ``("ordered", T)`` or ``("disordered", N, seed)``."""
+    if task[0] == "ordered":
+        tiling = goldberg(task[1])
         bound = float(vm.sphere_geodesic_shape_index(len(tiling.cells), n=5))
-        rows.append(_row(tiling, "ordered", None, bound, log))
-    for cells in DISORDERED:
-        if cells > max_cells:
-            continue
-        for seed in SEEDS:
-            tiling = random_tiling(cells, seed)
-            fewest = int(tiling.sides.min())
-            bound = float(vm.sphere_geodesic_shape_index(cells, n=fewest))
-            rows.append(_row(tiling, "disordered", seed, bound, log))
-    return rows
+        return _row(tiling, "ordered", None, bound, _log)
+    _, cells, seed = task
+    tiling = random_tiling(cells, seed)
+    bound = float(vm.sphere_geodesic_shape_index(cells, n=int(tiling.sides.min())))
+    return _row(tiling, "disordered", seed, bound, _log)
+
+
+def tasks(max_cells: int) -> list[tuple]:
+    """The tilings of the sweep up to ``max_cells``, in the table's order."""
+    ordered = [("ordered", t) for t in sorted(GOLDBERG) if 10 * t + 2 <= max_cells]
+    return ordered + [("disordered", n, seed) for n in DISORDERED if n <= max_cells
+                      for seed in SEEDS]
+
+
+def sweep(todo: list[tuple], jobs: int = 1) -> list[dict]:
+    """The row of each tiling of ``todo`` (see :func:`tasks`), in that order, whatever the
+    number of processes; the largest tilings start first."""
+    if jobs == 1:
+        return [_one(t) for t in todo]
+    by_size = sorted(range(len(todo)), key=lambda i: -_cells(todo[i]))
+    with ProcessPoolExecutor(jobs) as pool:
+        done = dict(zip(by_size, pool.map(_one, [todo[i] for i in by_size]), strict=True))
+    return [done[i] for i in range(len(todo))]
+
+
+def _cells(task: tuple) -> int:
+    return 10 * task[1] + 2 if task[0] == "ordered" else task[1]
+
+
+def aggregates(rows: list[dict]) -> list[dict]:
+    """The disordered tilings by N: mean, standard deviation (ddof = 1), least and largest
+    s0c over the seeds, and how many seeds had each fewest number of sides."""
+    out = []
+    for cells in sorted({r["cells"] for r in rows if r["kind"] == "disordered"}):
+        group = [r for r in rows if r["kind"] == "disordered" and r["cells"] == cells]
+        values = np.array([r["s0c"] for r in group])
+        fewest = [r["fewest_sides"] for r in group]
+        out.append({"cells": cells, "seeds": len(group), "mean": float(values.mean()),
+                    "std": float(values.std(ddof=1)) if len(group) > 1 else 0.0,
+                    "least": float(values.min()), "largest": float(values.max()),
+                    "fewest_sides": {str(k): fewest.count(k) for k in sorted(set(fewest))}})
+    return out
 
 
 def write(rows: list[dict], max_cells: int) -> None:
     meta = {"written_by": "make sphere (figures/sphere.py)", "bisection_half_width": TOL,
             "compatible_when_energy_per_cell_below": E_ZERO, "max_cells": max_cells}
-    (OUT / "sphere_thresholds.json").write_text(
-        json.dumps({"about": meta, "rows": rows}, indent=1) + "\n", encoding="utf-8")
+    table = {"about": meta, "rows": rows, "disordered_by_cells": aggregates(rows)}
+    (OUT / "sphere_thresholds.json").write_text(json.dumps(table, indent=1) + "\n",
+                                                encoding="utf-8")
     keys = [k for k in rows[0] if k != "shape_below_threshold"]
     with open(OUT / "sphere_thresholds.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, keys, extrasaction="ignore", lineterminator="\n")
@@ -121,8 +160,12 @@ def figure(rows: list[dict]) -> None:
                 label="Goldberg tilings (vertex model)")
     dis = [r for r in rows if r["kind"] == "disordered"]
     if dis:
-        ax.plot([r["cells"] for r in dis], [r["s0c"] for r in dis], "s", ms=3,
-                color="tab:purple", alpha=0.7, label="Voronoi tilings (vertex model)")
+        ax.plot([r["cells"] for r in dis], [r["s0c"] for r in dis], "s", ms=2.5,
+                color="tab:purple", alpha=0.35, ls="none")
+        agg = aggregates(rows)
+        ax.errorbar([a["cells"] for a in agg], [a["mean"] for a in agg],
+                    yerr=[a["std"] for a in agg], fmt="s", ms=3.5, color="tab:purple",
+                    capsize=2, label="Voronoi tilings, mean and s.d. over seeds")
     ax.set_xscale("log")
     ax.set_xlabel("N (cells on the sphere)")
     ax.set_ylabel(r"threshold $s_{0c}$")
@@ -139,11 +182,15 @@ def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--max-cells", type=int, default=1002,
                         help="largest N of the tilings swept (default 1002: every tiling)")
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                        help="processes sharing out the tilings (default: the cores)")
     args = parser.parse_args(argv)
     if args.max_cells < 12:
         parser.error(f"--max-cells {args.max_cells}: at least 12 (the dodecahedron)")
+    if args.jobs < 1:
+        parser.error(f"--jobs {args.jobs}: at least 1")
     start = time.perf_counter()
-    rows = sweep(args.max_cells, lambda msg: print(msg, file=sys.stderr, flush=True))
+    rows = sweep(tasks(args.max_cells), args.jobs)
     write(rows, args.max_cells)
     figure(rows)
     print(f"wrote figures/sphere_thresholds.json, .csv, fig2D_tilings.png/.pdf "

@@ -9,7 +9,11 @@ the paper's, in its rescaled units:
 
 The per-edge and per-triangle kernels and their gradients are derived by SymPy and emitted
 into the package (vmelastic.sphere: arc_angle_with_gradient,
-triangle_solid_angle_with_gradient); this module only adds them up (the chain rule
+triangle_solid_angle_with_gradient, and their numba loops in vmelastic.compiled, which the
+model uses when numba is installed: the same arithmetic without the per-call argument
+checks, which cost more than the kernels on small tilings; the two preconditions that matter
+here, finite values and a positive solid-angle denominator, are checked by the model
+itself); this module only adds them up (the chain rule
 dE = sum (A - 1) dA + r (P - s0) dP) and minimises with scipy's L-BFGS. The kernels depend on
 the vertices' directions only, so the vertices are free vectors in space and the minimiser
 needs no constraint.
@@ -37,6 +41,29 @@ from .tilings import Tiling
 #: criterion alone places the threshold within about 1e-6
 E_ZERO = 1e-13
 
+#: iterations of one relaxation in the bisection: near the threshold the landscape is flat
+#: (E ~ d^2) and L-BFGS converges slowly; 4000 left GP(1,1) above E_ZERO at s0c + 6e-5,
+#: which a longer run (from the same start) brings to 1e-17. Compatible runs stop as soon
+#: as they are below E_ZERO/100, so the allowance costs only the incompatible ones.
+MAXITER = 20000
+
+
+def _backend(name: str):
+    """(arc kernel, triangle kernel, checked) of a backend: "numpy" (the checked public
+    functions), "compiled" (numba loops, unchecked) or "auto" (compiled where numba is)."""
+    if name not in ("auto", "numpy", "compiled"):
+        raise ValueError(f"backend = {name!r}: one of 'auto', 'numpy', 'compiled'")
+    if name != "numpy":
+        try:
+            from vmelastic import compiled
+        except ModuleNotFoundError:
+            if name == "compiled":
+                raise
+        else:
+            return (compiled.arc_angle_with_gradient__general,
+                    compiled.triangle_solid_angle_with_gradient__general, False)
+    return kernels.arc_angle_with_gradient, kernels.triangle_solid_angle_with_gradient, True
+
 
 @dataclass
 class SphereModel:
@@ -44,9 +71,11 @@ class SphereModel:
 
     tiling: Tiling
     r: float = 1.0
+    backend: str = "auto"
     evaluations: int = field(default=0, init=False)
 
     def __post_init__(self):
+        self._arc, self._solid, self._checked = _backend(self.backend)
         t = self.tiling
         self.radius = t.radius
         self.ncells = len(t.cells)
@@ -95,9 +124,13 @@ class SphereModel:
         """(areas, perimeters, edge kernel outputs, triangle kernel outputs)."""
         x = flat.reshape(-1, 3)
         a, b = x[self.edges[:, 0]], x[self.edges[:, 1]]
-        arc = kernels.arc_angle_with_gradient(*a.T, *b.T)
         p, q, s = x[self.tri[:, 0]], x[self.tri[:, 1]], x[self.tri[:, 2]]
-        solid = kernels.triangle_solid_angle_with_gradient(*p.T, *q.T, *s.T)
+        if not self._checked:
+            _forward(x, self.tri)
+        arc = self._arc(*a.T, *b.T)
+        solid = self._solid(*p.T, *q.T, *s.T)
+        if not self._checked and not (np.isfinite(arc).all() and np.isfinite(solid).all()):
+            raise ValueError("a vertex at the origin, or two antipodal or coincident")
         lengths = self.radius * arc[0]
         perim = np.bincount(self.hcell, lengths[self.hedge], minlength=self.ncells)
         area = self.radius**2 * np.bincount(self.tcell, solid[0], minlength=self.ncells)
@@ -125,15 +158,36 @@ class SphereModel:
                 parts[2 * ne + j * nt:2 * ne + (j + 1) * nt, k] = w_tri * solid[1 + 3 * j + k]
         return float(energy), (self.scatter @ parts).ravel()
 
-    def relax(self, s0: float, start: np.ndarray | None = None, maxiter: int = 4000):
-        """The minimised energy at s0 and its vertex vectors (scaled back onto the sphere)."""
+    def relax(self, s0: float, start: np.ndarray | None = None, maxiter: int = 4000,
+              stop_below: float | None = None):
+        """The minimised energy at s0 and its vertex vectors (scaled back onto the sphere).
+        With ``stop_below``, the minimiser stops as soon as the energy is below it (the
+        question is then only whether it gets there)."""
         flat = self.x0() if start is None else start
+
+        def reached(intermediate_result):
+            if stop_below is not None and intermediate_result.fun < stop_below:
+                raise StopIteration
+
         res = minimize(self.energy_and_gradient, flat, args=(s0,), jac=True, method="L-BFGS-B",
+                       callback=reached,
                        options={"maxiter": maxiter, "maxfun": 2 * maxiter, "ftol": 1e-20,
                                 "gtol": 1e-12, "maxcor": 30})
         x = res.x.reshape(-1, 3)
         x = self.radius * x / np.linalg.norm(x, axis=1)[:, None]
         return float(res.fun), x.ravel()
+
+
+def _forward(x: np.ndarray, tri: np.ndarray) -> None:
+    """The solid-angle kernels' precondition, 1 + cos(ab) + cos(bc) + cos(ca) > 0 on every
+    triangle (the arctangent form holds there), as the checked kernels raise it."""
+    with np.errstate(all="ignore"):
+        u = x / np.linalg.norm(x, axis=1)[:, None]
+        p, q, s = u[tri[:, 0]], u[tri[:, 1]], u[tri[:, 2]]
+        denominator = 1 + np.einsum("ij,ij->i", p, q) + np.einsum("ij,ij->i", q, s) \
+            + np.einsum("ij,ij->i", s, p)
+    if not np.all(denominator > 1e-100):
+        raise ValueError("a triangle outside the solid-angle kernels' domain")
 
 
 @dataclass(frozen=True)
@@ -162,23 +216,28 @@ class Threshold:
 
 
 def threshold(tiling: Tiling, lower: float, upper: float, tol: float = 1e-4,
-              r: float = 1.0, progress=None) -> Threshold:
+              r: float = 1.0, progress=None, backend: str = "auto") -> Threshold:
     """Bisection for s0c in [lower, upper] to half-width ``tol``; both ends are checked
     (lower incompatible, upper compatible), else a ValueError says which fails."""
-    model = SphereModel(tiling, r)
-    e_low, x_low = model.relax(lower)
+    model = SphereModel(tiling, r, backend)
+    stop = 1e-2 * E_ZERO * model.ncells
+
+    def relax(s0, start=None):
+        return model.relax(s0, start, maxiter=MAXITER, stop_below=stop)
+
+    e_low, x_low = relax(lower)
     if e_low / model.ncells < E_ZERO:
         raise ValueError(f"{tiling.name}: s0 = {lower} is already compatible")
     # not from x_low: below the threshold a symmetric tiling relaxes to its symmetric state
     # (the regular dodecahedron), a critical point at every s0
-    e_up, x_up = model.relax(upper)
+    e_up, x_up = relax(upper)
     if e_up / model.ncells >= E_ZERO:
         raise ValueError(f"{tiling.name}: s0 = {upper} is not compatible "
                          f"(E/N = {e_up / model.ncells:.3g})")
     steps = 0
     while upper - lower > 2 * tol:
         mid = 0.5 * (lower + upper)
-        e_mid, x_mid = model.relax(mid, x_up)
+        e_mid, x_mid = relax(mid, x_up)
         steps += 1
         if e_mid / model.ncells < E_ZERO:
             upper, x_up = mid, x_mid

@@ -114,3 +114,127 @@ def test_a_disordered_tiling_is_incompatible_below_its_fewest_sided_cell():
     # (r/2) 0.01^2 per few-sided cell, far above E_ZERO
     energy, _ = SphereModel(tiling).relax(bound - 0.01, maxiter=1000)
     assert energy / cells > E_ZERO
+
+
+def test_the_compiled_and_numpy_kernels_give_the_same_energy_and_gradient():
+    tiling = goldberg(3)
+    numpy_model, compiled_model = (SphereModel(tiling, backend=b) for b in ("numpy", "compiled"))
+    x = numpy_model.x0(jitter=0.05, seed=2)
+    e_np, g_np = numpy_model.energy_and_gradient(x, 3.7)
+    e_c, g_c = compiled_model.energy_and_gradient(x, 3.7)
+    assert abs(e_np - e_c) <= 8 * np.finfo(float).eps * e_np
+    assert np.max(np.abs(g_np - g_c)) <= 64 * np.finfo(float).eps * np.max(np.abs(g_np))
+
+
+def test_an_unknown_backend_is_refused():
+    with pytest.raises(ValueError, match="backend = 'gpu'"):
+        SphereModel(goldberg(1), backend="gpu")
+
+
+def test_both_backends_refuse_the_same_folded_triangle():
+    """The unchecked compiled route checks the solid angle's precondition itself: the same
+    triangle the checked kernel refuses gives the line search's 'too high' energy."""
+    from simulation.sphere import _forward
+
+    folded = np.array([[1.0, 0.0, 0.0], [-1.0, 0.01, 0.0], [0.0, -1.0, 0.0]])
+    with pytest.raises(ValueError, match=r"1 \+ cos\(ab\)"):
+        vm.sphere.triangle_solid_angle_with_gradient(*folded.ravel())
+    with pytest.raises(ValueError, match="solid-angle"):
+        _forward(folded, np.array([[0, 1, 2]]))
+    _forward(np.eye(3), np.array([[0, 1, 2]]))  # an octant: denominator 1
+    for backend in ("numpy", "compiled"):
+        model = SphereModel(goldberg(1), backend=backend)
+        x = model.x0().reshape(-1, 3)
+        x[0] = 0.0  # a vertex at the centre has no direction
+        assert model.energy_and_gradient(x.ravel(), 3.6)[0] == 1e30
+
+
+def _sweep_module():
+    """figures/sphere.py (a script, not in a package), importable by the pool's workers."""
+    import importlib.util
+    import sys
+
+    from .conftest import REPO
+
+    if "sphere_sweep" not in sys.modules:
+        spec = importlib.util.spec_from_file_location("sphere_sweep",
+                                                      REPO / "figures" / "sphere.py")
+        module = importlib.util.module_from_spec(spec)
+        sys.modules["sphere_sweep"] = module
+        spec.loader.exec_module(module)
+    return sys.modules["sphere_sweep"]
+
+
+def test_the_sweep_table_is_the_same_whatever_the_number_of_processes():
+    sweep = _sweep_module()
+    todo = [("ordered", 1), ("disordered", 50, 1)]
+    serial = sweep.sweep(todo, jobs=1)
+    assert [row["cells"] for row in serial] == [12, 50]
+    assert sweep.sweep(todo, jobs=2) == serial
+    assert sweep.tasks(12) == [("ordered", 1)]
+    assert ("disordered", 1000, 4) in sweep.tasks(1002)
+
+
+def test_the_disordered_aggregates_are_the_mean_and_spread_over_seeds():
+    sweep = _sweep_module()
+    rows = [{"kind": "disordered", "cells": 50, "s0c": v, "fewest_sides": k}
+            for v, k in ((4.0, 4), (4.2, 3), (4.4, 3))]
+    rows.append({"kind": "ordered", "cells": 50, "s0c": 1.0, "fewest_sides": 5})
+    (agg,) = sweep.aggregates(rows)
+    assert agg["seeds"] == 3 and agg["fewest_sides"] == {"3": 2, "4": 1}
+    assert agg["mean"] == pytest.approx(4.2) and agg["std"] == pytest.approx(0.2)
+    assert (agg["least"], agg["largest"]) == (4.0, 4.4)
+
+
+def test_the_committed_table_puts_every_goldberg_threshold_at_the_geodesic_pentagon():
+    """The table make sphere wrote (and the errata read): each ordered tiling's bracket holds
+    the regular geodesic pentagon's shape index; each disordered one lies at or above its
+    fewest-sided cell's regular geodesic polygon."""
+    from derive.paper.sphere import load_table
+
+    rows = load_table()
+    ordered = [r for r in rows if r["kind"] == "ordered"]
+    assert len(ordered) >= 5
+    for row in ordered:
+        pentagon = float(vm.sphere_geodesic_shape_index(row["cells"], n=5))
+        assert row["lower"] - 1e-9 <= pentagon <= row["upper"] + 1e-9, row["tiling"]
+    for row in rows:
+        if row["kind"] == "disordered":
+            fewest = float(vm.sphere_geodesic_shape_index(row["cells"], n=row["fewest_sides"]))
+            assert row["upper"] >= fewest - 1e-9, row["tiling"]
+
+
+@pytest.mark.parametrize(("text", "message"), [
+    ("{not json", "not a readable JSON table"),
+    ('{"rows": []}', "no 'rows' list"),
+    ('{"rows": [{"tiling": "t", "kind": "ordered", "cells": 12, "s0c": NaN, "error": 0.1, '
+     '"fewest_sides": 5}]}', "s0c = nan is not a finite float"),
+    ('{"rows": [{"tiling": "t", "kind": "ordered", "cells": true, "s0c": 3.5, "error": 0.1, '
+     '"fewest_sides": 5}]}', "cells = True is not a finite int"),
+    ('{"rows": [{"tiling": "t", "kind": "odd", "cells": 12, "s0c": 3.5, "error": 0.1, '
+     '"fewest_sides": 5}]}', "kind = 'odd'"),
+    ('{"rows": [{"tiling": "t", "kind": "ordered", "cells": 3, "s0c": 3.5, "error": 0.1, '
+     '"fewest_sides": 5}]}', "cells = 3"),
+])
+def test_a_bad_thresholds_table_is_refused_naming_the_file_and_field(tmp_path, text, message):
+    from derive.paper.sphere import load_table
+
+    path = tmp_path / "thresholds.json"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(ValueError, match="thresholds.json") as err:
+        load_table(path)
+    assert message in str(err.value)
+
+
+def test_the_errata_cache_key_follows_the_thresholds_table(tmp_path, monkeypatch):
+    import derive.paper as paper
+    from derive.pipeline.run import _errata_data
+
+    (tmp_path / "figures").mkdir()
+    table = tmp_path / paper.DATA[0]
+    monkeypatch.setattr(paper, "ROOT", tmp_path)
+    assert _errata_data() == ["missing"]
+    table.write_text('{"rows": []}', encoding="utf-8")
+    first = _errata_data()
+    table.write_text('{"rows": [] }', encoding="utf-8")
+    assert _errata_data() != first != ["missing"]

@@ -173,6 +173,7 @@ def arc_angle():
 
 
 @quantity("arc_angle_with_gradient", topic="sphere", args=_args(2), bundle=True,
+          compiled=True,
           depends=("arc_angle",), requires=(*_not_at_origin(2), _apart()),
           description="psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a "
           "tuple of 7",
@@ -199,6 +200,7 @@ def triangle_solid_angle():
 
 
 @quantity("triangle_solid_angle_with_gradient", topic="sphere", args=_args(3), bundle=True,
+          compiled=True,
           depends=("triangle_solid_angle",), requires=(*_not_at_origin(3), _forward()),
           description="Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one "
           "call, as a tuple of 10",

@@ -3,7 +3,7 @@
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/numba/templates/compiled.py.jinja
 Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
-  derive.physics.geometry, derive.physics.landau
+  derive.physics.geometry, derive.physics.landau, derive.physics.sphere
 SymPy 1.14.0
 
 Each public function takes float arrays (or scalars) that broadcast together, and returns
@@ -26,6 +26,7 @@ except ModuleNotFoundError as err:  # the extra is optional; say which one provi
     ) from err
 
 __all__ = [
+    "arc_angle_with_gradient__general",
     "bulk_modulus__n3",
     "bulk_modulus__n4",
     "bulk_modulus__n5",
@@ -114,6 +115,7 @@ __all__ = [
     "perimeter_with_derivatives__n7_phidefault",
     "perimeter_with_derivatives__n8",
     "perimeter_with_derivatives__n8_phidefault",
+    "triangle_solid_angle_with_gradient__general",
 ]
 
 _JIT = numba.njit(error_model="numpy", fastmath=False, cache=False)
@@ -152,6 +154,98 @@ def _prepare(*args):
     arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in args))
     shape = arrays[0].shape
     return shape, [np.ascontiguousarray(a).ravel() for a in arrays]
+
+
+@_JIT
+def _arc_angle_with_gradient__general_point(ax, ay, az, bx, by, bz):
+    x0 = ax**2
+    x1 = ay**2
+    x2 = az**2
+    x3 = x1 + x2
+    x4 = x0 + x3
+    x5 = 1 / np.sqrt(x4)
+    x6 = ax * x5
+    x7 = bx**2
+    x8 = by**2
+    x9 = bz**2
+    x10 = x8 + x9
+    x11 = x10 + x7
+    x12 = 1 / np.sqrt(x11)
+    x13 = bx * x12
+    x14 = ay * x5
+    x15 = by * x12
+    x16 = az * x5
+    x17 = bz * x12
+    x18 = np.sqrt((-x13 + x6) ** 2 + (x14 - x15) ** 2 + (x16 - x17) ** 2)
+    x19 = 2 * x14 - 2 * x15
+    x20 = x4 ** (-3 / 2)
+    x21 = 1 / np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
+    x22 = 1 / (x18)
+    x23 = x21 * x22
+    x24 = x20 * x23
+    x25 = x19 * x24
+    x26 = ax * ay
+    x27 = 2 * x16 - 2 * x17
+    x28 = az * x24 * x27
+    x29 = -2 * x13 + 2 * x6
+    x30 = x24 * x29
+    x31 = x23 / (np.sqrt(x11) * (x11))
+    x32 = x19 * x31
+    x33 = bx * by
+    x34 = x27 * x31
+    x35 = bz * x34
+    x36 = x29 * x31
+    return (
+        2 * np.arcsin((1 / 2) * x18),
+        -ax * x28 + x20 * x21 * x22 * x29 * x3 - x25 * x26,
+        -ay * x28 + x19 * x20 * x21 * x22 * (x0 + x2) - x26 * x30,
+        -ax * az * x30 - ay * az * x25 + x20 * x21 * x22 * x27 * (x0 + x1),
+        bx * x35 - x10 * x36 + x32 * x33,
+        by * x35 - x32 * (x7 + x9) + x33 * x36,
+        bx * bz * x36 + by * bz * x32 - x34 * (x7 + x8),
+    )
+
+
+def _arc_angle_with_gradient__general_loop(loop):
+    def run(ax_in, ay_in, az_in, bx_in, by_in, bz_in, out0, out1, out2, out3, out4, out5, out6):
+        for i in loop(ax_in.shape[0]):
+            res = _arc_angle_with_gradient__general_point(
+                ax_in[i], ay_in[i], az_in[i], bx_in[i], by_in[i], bz_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+            out5[i] = res[5]
+            out6[i] = res[6]
+
+    return run
+
+
+_arc_angle_with_gradient__general_serial = _JIT(_arc_angle_with_gradient__general_loop(range))
+_arc_angle_with_gradient__general_parallel = _PARALLEL(
+    _arc_angle_with_gradient__general_loop(numba.prange)
+)
+
+
+def arc_angle_with_gradient__general(ax, ay, az, bx, by, bz, *, parallel=False):
+    """arc_angle_with_gradient, general, compiled: psi and its gradient (d psi/d a_x, ..., d
+    psi/d b_z) in one call, as a tuple of 7.
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.arc_angle_with_gradient first.
+    """
+    shape, flat = _prepare(ax, ay, az, bx, by, bz)
+    outs = [np.empty(flat[0].shape) for _ in range(7)]
+    (
+        _arc_angle_with_gradient__general_parallel
+        if parallel
+        else _arc_angle_with_gradient__general_serial
+    )(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return tuple(outs)
 
 
 @_JIT
@@ -5727,6 +5821,174 @@ def perimeter_with_derivatives__n8_phidefault(eps, theta, ell, *, parallel=False
         _perimeter_with_derivatives__n8_phidefault_parallel
         if parallel
         else _perimeter_with_derivatives__n8_phidefault_serial
+    )(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return tuple(outs)
+
+
+@_JIT
+def _triangle_solid_angle_with_gradient__general_point(ax, ay, az, bx, by, bz, cx, cy, cz):
+    x0 = bx**2
+    x1 = by**2
+    x2 = bz**2
+    x3 = x1 + x2
+    x4 = x0 + x3
+    x5 = 1 / np.sqrt(x4)
+    x6 = by * x5
+    x7 = cx**2
+    x8 = cy**2
+    x9 = cz**2
+    x10 = x8 + x9
+    x11 = x10 + x7
+    x12 = 1 / np.sqrt(x11)
+    x13 = cz * x12
+    x14 = cy * x12
+    x15 = bz * x5
+    x16 = x13 * x6 - x14 * x15
+    x17 = ax**2
+    x18 = ay**2
+    x19 = az**2
+    x20 = x18 + x19
+    x21 = x17 + x20
+    x22 = 1 / np.sqrt(x21)
+    x23 = ax * x22
+    x24 = bx * x5
+    x25 = bz * cx * x12 * x5 - x13 * x24
+    x26 = ay * x22
+    x27 = cx * x12
+    x28 = x14 * x24 - x27 * x6
+    x29 = az * x22
+    x30 = x16 * x23 + x25 * x26 + x28 * x29
+    x31 = (
+        x13 * x15
+        + x13 * x29
+        + x14 * x26
+        + x14 * x6
+        + x15 * x29
+        + x23 * x24
+        + x23 * x27
+        + x24 * x27
+        + x26 * x6
+        + 1
+    )
+    x32 = 1 / (x31)
+    x33 = 1 / x31**2
+    x34 = x30 * x33
+    x35 = x25 * x32 + x34 * (-x14 - x6)
+    x36 = x21 ** (-3 / 2)
+    x37 = 1 / (x30**2 * x33 + 1)
+    x38 = 2 * x37
+    x39 = x36 * x38
+    x40 = x35 * x39
+    x41 = ax * ay
+    x42 = x28 * x32 + x34 * (-x13 - x15)
+    x43 = az * x39 * x42
+    x44 = x16 * x32 + x34 * (-x24 - x27)
+    x45 = x39 * x44
+    x46 = x32 * (x13 * x23 - x27 * x29) + x34 * (-x14 - x26)
+    x47 = x4 ** (-3 / 2)
+    x48 = x38 * x47
+    x49 = x46 * x48
+    x50 = bx * by
+    x51 = x32 * (ay * cx * x12 * x22 - x14 * x23) + x34 * (-x13 - x29)
+    x52 = bz * x48 * x51
+    x53 = x32 * (az * cy * x12 * x22 - x13 * x26) + x34 * (-x23 - x27)
+    x54 = x48 * x53
+    x55 = x32 * (az * bx * x22 * x5 - x15 * x23) + x34 * (-x26 - x6)
+    x56 = x11 ** (-3 / 2)
+    x57 = x38 * x56
+    x58 = x55 * x57
+    x59 = cx * cy
+    x60 = x32 * (x23 * x6 - x24 * x26) + x34 * (-x15 - x29)
+    x61 = cz * x57 * x60
+    x62 = x32 * (x15 * x26 - x29 * x6) + x34 * (-x23 - x24)
+    x63 = x57 * x62
+    return (
+        2 * np.arctan(x30 * x32),
+        -ax * x43 + 2 * x20 * x36 * x37 * x44 - x40 * x41,
+        -ay * x43 + 2 * x35 * x36 * x37 * (x17 + x19) - x41 * x45,
+        -ax * az * x45 - ay * az * x40 + 2 * x36 * x37 * x42 * (x17 + x18),
+        -bx * x52 + 2 * x3 * x37 * x47 * x53 - x49 * x50,
+        -by * x52 + 2 * x37 * x46 * x47 * (x0 + x2) - x50 * x54,
+        -bx * bz * x54 - by * bz * x49 + 2 * x37 * x47 * x51 * (x0 + x1),
+        -cx * x61 + 2 * x10 * x37 * x56 * x62 - x58 * x59,
+        -cy * x61 + 2 * x37 * x55 * x56 * (x7 + x9) - x59 * x63,
+        -cx * cz * x63 - cy * cz * x58 + 2 * x37 * x56 * x60 * (x7 + x8),
+    )
+
+
+def _triangle_solid_angle_with_gradient__general_loop(loop):
+    def run(
+        ax_in,
+        ay_in,
+        az_in,
+        bx_in,
+        by_in,
+        bz_in,
+        cx_in,
+        cy_in,
+        cz_in,
+        out0,
+        out1,
+        out2,
+        out3,
+        out4,
+        out5,
+        out6,
+        out7,
+        out8,
+        out9,
+    ):
+        for i in loop(ax_in.shape[0]):
+            res = _triangle_solid_angle_with_gradient__general_point(
+                ax_in[i],
+                ay_in[i],
+                az_in[i],
+                bx_in[i],
+                by_in[i],
+                bz_in[i],
+                cx_in[i],
+                cy_in[i],
+                cz_in[i],
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+            out5[i] = res[5]
+            out6[i] = res[6]
+            out7[i] = res[7]
+            out8[i] = res[8]
+            out9[i] = res[9]
+
+    return run
+
+
+_triangle_solid_angle_with_gradient__general_serial = _JIT(
+    _triangle_solid_angle_with_gradient__general_loop(range)
+)
+_triangle_solid_angle_with_gradient__general_parallel = _PARALLEL(
+    _triangle_solid_angle_with_gradient__general_loop(numba.prange)
+)
+
+
+def triangle_solid_angle_with_gradient__general(
+    ax, ay, az, bx, by, bz, cx, cy, cz, *, parallel=False
+):
+    """triangle_solid_angle_with_gradient, general, compiled: omega and its gradient (d Omega/d
+    a_x, ..., d Omega/d c_z) in one call, as a tuple of 10.
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.triangle_solid_angle_with_gradient first.
+    """
+    shape, flat = _prepare(ax, ay, az, bx, by, bz, cx, cy, cz)
+    outs = [np.empty(flat[0].shape) for _ in range(10)]
+    (
+        _triangle_solid_angle_with_gradient__general_parallel
+        if parallel
+        else _triangle_solid_angle_with_gradient__general_serial
     )(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return tuple(outs)
