@@ -37,9 +37,11 @@ from simulation.sphere import E_ZERO, threshold  # noqa: E402
 from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
 OUT = Path(__file__).resolve().parent
-TOL = 2.5e-4  # bisection half-width: the error bar of every threshold
+TOL = 2.5e-4  # bisection half-width: the error bar of an ordered tiling's threshold
+#: the disordered tilings' error bar: their thresholds spread over seeds by 0.1 to 0.5
+DISORDERED_TOL = 1e-3
 DISORDERED = (50, 100, 200, 500, 1000)  # N of the Voronoi tilings
-SEEDS = (0, 1, 2, 3, 4)
+SEEDS = (0, 1, 2)
 
 
 def _models(cells: int) -> dict:
@@ -54,9 +56,11 @@ def _models(cells: int) -> dict:
 def _row(tiling, kind: str, seed, lower_bound: float, log) -> dict:
     cells = len(tiling.cells)
     start = time.perf_counter()
-    for margin in (2e-2, 1e-1, 4e-1):  # widen the bracket until its upper end relaxes
+    margins, tol = ((2e-2, 1e-1, 4e-1), TOL) if kind == "ordered" else (
+        (5e-2, 2e-1, 6e-1), DISORDERED_TOL)
+    for margin in margins:  # widen the bracket until its upper end relaxes
         try:
-            found = threshold(tiling, lower_bound - 2e-3, lower_bound + margin, tol=TOL,
+            found = threshold(tiling, lower_bound - 2e-3, lower_bound + margin, tol=tol,
                               progress=log)
             break
         except ValueError as err:
@@ -132,6 +136,7 @@ def aggregates(rows: list[dict]) -> list[dict]:
 
 def write(rows: list[dict], max_cells: int) -> None:
     meta = {"written_by": "make sphere (figures/sphere.py)", "bisection_half_width": TOL,
+            "bisection_half_width_disordered": DISORDERED_TOL,
             "compatible_when_energy_per_cell_below": E_ZERO, "max_cells": max_cells}
     table = {"about": meta, "rows": rows, "disordered_by_cells": aggregates(rows)}
     (OUT / "sphere_thresholds.json").write_text(json.dumps(table, indent=1) + "\n",

@@ -186,7 +186,7 @@ def _forward(x: np.ndarray, tri: np.ndarray) -> None:
         p, q, s = u[tri[:, 0]], u[tri[:, 1]], u[tri[:, 2]]
         denominator = 1 + np.einsum("ij,ij->i", p, q) + np.einsum("ij,ij->i", q, s) \
             + np.einsum("ij,ij->i", s, p)
-    if not np.all(denominator > 1e-100):
+    if not np.all(denominator > 1e-12):
         raise ValueError("a triangle outside the solid-angle kernels' domain")
 
 

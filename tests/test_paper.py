@@ -49,3 +49,39 @@ def test_errata_file_lists_every_disagreement(comparisons):
     text = (REPO / "ERRATA.md").read_text()
     for c in comparisons.values():
         assert c.name in text
+
+
+def test_leading_shift_coefficients_match_the_models_at_large_n():
+    """c in s0c ~ s0*(5)(1 - c/N): the geodesic pentagon's from its exact series against the
+    closed form at N = 1e8, the corrected model's against the generated first-order series,
+    the printed one against eq. (24) itself."""
+    import mpmath
+
+    import vmelastic as vm
+    from derive.paper import printed as paper
+    from derive.paper.sphere import leading_coefficients
+    from reference import polygon as ref
+
+    c = {k: float(v) for k, v in leading_coefficients().items()}
+    big = mpmath.mpf(10) ** 8
+    with mpmath.workdps(50):
+        sstar = ref.isoperimetric_quotient(5)
+        geodesic = big * (1 - ref.geodesic_shape_index(4 * mpmath.pi / big, 5) / sstar)
+    assert abs(float(geodesic) - c["geodesic"]) < 1e-6
+    first = 1e8 * (1 - float(vm.sphere_critical_shape_index(1e8, order=1))
+                   / float(vm.isoperimetric_quotient(5)))
+    assert abs(first - c["first"]) < 1e-6
+    printed = float(paper.PENTAGON_SHIFT.expr.subs(paper.PENTAGON_SYMBOL, 10**8))
+    assert abs(1e8 * (1 - printed / 3.812) - c["printed"]) < 1e-6
+    assert 4.7 < c["geodesic"] / c["first"] < 4.9 and 1.1 < c["geodesic"] / c["printed"] < 1.3
+
+
+def test_sphere_claims_are_decided_by_the_tilings(comparisons):
+    down = comparisons["sphere_shift_downward"]
+    assert down.agrees and down.kind == "statement" and "each equals" in down.notes
+    fig = comparisons["fig2d_agreement"]
+    assert not fig.agrees and len(fig.evidence) >= 5
+    for row in fig.evidence:  # the tilings sit at the geodesic pentagon, not at eq. (24)
+        s0c, bar = float(row["tilings s0c"]), float(row["error bar"])
+        assert abs(s0c - float(row["regular geodesic pentagon"])) <= bar + 1e-6
+        assert abs(s0c - float(row["the paper's model, corrected"])) > 10 * bar

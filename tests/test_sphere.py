@@ -172,7 +172,7 @@ def test_the_sweep_table_is_the_same_whatever_the_number_of_processes():
     assert [row["cells"] for row in serial] == [12, 50]
     assert sweep.sweep(todo, jobs=2) == serial
     assert sweep.tasks(12) == [("ordered", 1)]
-    assert ("disordered", 1000, 4) in sweep.tasks(1002)
+    assert ("disordered", 1000, 2) in sweep.tasks(1002)
 
 
 def test_the_disordered_aggregates_are_the_mean_and_spread_over_seeds():

@@ -4,8 +4,15 @@ flat cell, ``curved``: curvature). Each comparison is declared under a stable ke
 
 from __future__ import annotations
 
+from pathlib import Path
+
 #: The modules the comparisons are made in (the provenance of the errata).
 SOURCES = ("derive.paper", "reference.polygon")
+
+#: The data the comparisons read, relative to the repository (inputs of the errata, so part
+#: of their cache key): the tilings' thresholds that make sphere writes.
+DATA = ("figures/sphere_thresholds.json",)
+ROOT = Path(__file__).resolve().parents[2]
 
 #: What the comparisons compare, and what decides a disagreement (the errata's preamble).
 ABOUT = (
@@ -15,7 +22,9 @@ ABOUT = (
     "first definitions in `derive/physics/`. Disagreements are decided by an independent "
     "reference that shares no code with the derivation: the polygon built vertex by vertex "
     "and measured at 50 digits, and the geodesic polygon by spherical trigonometry "
-    "(`reference/polygon.py`)."
+    "(`reference/polygon.py`); the claims about cells on a sphere, by the vertex model on the "
+    "sphere (`simulation/`, its thresholds in `figures/sphere_thresholds.json`, written by "
+    "`make sphere`)."
 )
 
 
@@ -25,7 +34,7 @@ def compare_all() -> dict:
     from dataclasses import replace
 
     # imported by name, so that the cache's source digest of this package covers them
-    from . import curved, flat  # noqa: F401 - importing declares the comparisons
+    from . import curved, flat, sphere  # noqa: F401 - importing declares the comparisons
     from .compare import COMPARISONS, MODULES
 
     ordered = sorted(COMPARISONS.items(), key=lambda kv: MODULES.index(kv[1].__module__))

@@ -229,3 +229,13 @@ PENTAGON_SHIFT = Printed(
 PENTAGON_SYMBOL = _N
 SCALAR_CURVATURE = _R
 CELL_RADIUS = _Rc
+STATEMENT_SPHERE_DOWNWARD = (
+    "section I: 'a VM constrained on a sphere has a downward shifted s_0^* dependent on "
+    "curvature magnitude and relative cell size'; section V, eq. (24): the predicted "
+    "critical shape index of pentagons, 3.812 (1 - (7 + sqrt 5)/36 4 pi/(2.377 N))^(1/2), "
+    "below s_0^*(5) by an amount that falls as 1/N."
+)
+STATEMENT_FIG2D = (
+    "section V: 'Comparison to simulation data is shown in Fig. 2 Plot D.'; section VI: 'We "
+    "compare our result to simulation done by [Sussman 2020] and find good agreement.'"
+)

@@ -152,11 +152,15 @@ def _apart() -> Requires:
 
 
 def _forward() -> Requires:
-    """The triangle's denominator positive: where the arctangent form holds."""
+    """The triangle's denominator positive, where the arctangent form holds (|Omega| < pi),
+    by more than its rounding: the check and the kernel sum the cosines in different orders,
+    so a denominator that is zero in exact arithmetic (b antipodal to c, a in their plane)
+    can pass a check at 1e-100 as 2e-16 and still divide by an exact 0 in the kernel."""
     u, v, w = _U
     den = (1 + u.dot(v) + v.dot(w) + w.dot(u)).xreplace(_units(3))
-    return Requires(den, sp.Float("1e-100"), "1 + cos(ab) + cos(bc) + cos(ca)",
-                    "the arctangent form of the solid angle holds where it is positive")
+    return Requires(den, sp.Float("1e-12"), "1 + cos(ab) + cos(bc) + cos(ca)",
+                    "the arctangent form of the solid angle holds where it is positive, "
+                    "|Omega| < pi")
 
 
 _DIRECTIONS = "Only the directions of the vertex vectors count."
@@ -192,7 +196,7 @@ def arc_angle_with_gradient():
           "L^2 Omega",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
           notes=_DIRECTIONS + " Van Oosterom and Strackee's arctangent on the unit vectors, "
-          "valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above 1e-100), "
+          "valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above 1e-12: |Omega| < pi), "
           "cos(ab) the cosine of the angle between a and b (pairwise angles below 2 pi/3 "
           "suffice): checked.")
 def triangle_solid_angle():

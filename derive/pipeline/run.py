@@ -53,7 +53,18 @@ def _errata_about() -> str:
 def _errata_sources() -> tuple[str, ...]:
     from .. import paper
 
-    return paper.SOURCES
+    return paper.SOURCES + paper.DATA
+
+
+def _errata_data() -> list[str]:
+    """The digest of each data file the comparisons read (a missing one: its comparison
+    raises, naming it)."""
+    import hashlib
+
+    from .. import paper
+
+    return [hashlib.sha256(path.read_bytes()).hexdigest() if path.is_file() else "missing"
+            for path in (paper.ROOT / rel for rel in paper.DATA)]
 
 
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
@@ -76,7 +87,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     variant_keys = [cache.variant_key(decl, kwargs)
                     for decl, kwargs, _ in variant_specs(scene.quantities, selection)]
     errata_key = cache.key("errata", cache.source_digest(
-        cache.module_closure("derive.paper"))) if "errata" in scene.outputs else ""
+        cache.module_closure("derive.paper")), _errata_data()) if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
                         scene.compiled, scene.figures, scene.example, errata_key,

@@ -410,8 +410,8 @@ def triangle_solid_angle(ax, ay, az, bx, by, bz, cx, cy, cz):
         direction).
         Also where cx**2 + cy**2 + cz**2 is not > 1e-200 (vertex c at the origin has no
         direction).
-        Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-100 (the arctangent form of
-        the solid angle holds where it is positive).
+        Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-12 (the arctangent form of
+        the solid angle holds where it is positive, |Omega| < pi).
     TypeError
         If an argument is not a real number or an array of them (a string, a bool,
         None, a complex number). The exception is also a ValueError.
@@ -420,8 +420,8 @@ def triangle_solid_angle(ax, ay, az, bx, by, bz, cx, cy, cz):
     -----
     Only the directions of the vertex vectors count. Van Oosterom and Strackee's arctangent
     on the unit vectors, valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above
-    1e-100), cos(ab) the cosine of the angle between a and b (pairwise angles below 2 pi/3
-    suffice): checked.
+    1e-12: |Omega| < pi), cos(ab) the cosine of the angle between a and b (pairwise angles
+    below 2 pi/3 suffice): checked.
 
     Equations in tex/ (labels):
 
@@ -479,9 +479,9 @@ def triangle_solid_angle(ax, ay, az, bx, by, bz, cx, cy, cz):
             + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
             + 1
         ),
-        1e-100,
+        9.9999999999999998e-13,
         "1 + cos(ab) + cos(bc) + cos(ca)",
-        "the arctangent form of the solid angle holds where it is positive",
+        "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
     )
     return _rt.evaluate(
         _triangle_solid_angle__general,
@@ -611,8 +611,8 @@ def triangle_solid_angle_with_gradient(ax, ay, az, bx, by, bz, cx, cy, cz):
         direction).
         Also where cx**2 + cy**2 + cz**2 is not > 1e-200 (vertex c at the origin has no
         direction).
-        Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-100 (the arctangent form of
-        the solid angle holds where it is positive).
+        Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-12 (the arctangent form of
+        the solid angle holds where it is positive, |Omega| < pi).
     TypeError
         If an argument is not a real number or an array of them (a string, a bool,
         None, a complex number). The exception is also a ValueError.
@@ -679,9 +679,9 @@ def triangle_solid_angle_with_gradient(ax, ay, az, bx, by, bz, cx, cy, cz):
             + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
             + 1
         ),
-        1e-100,
+        9.9999999999999998e-13,
         "1 + cos(ab) + cos(bc) + cos(ca)",
-        "the arctangent form of the solid angle holds where it is positive",
+        "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
     )
     return _rt.evaluate(
         _triangle_solid_angle_with_gradient__general,

@@ -15,7 +15,10 @@ from sympy.printing.latex import LatexPrinter
 from ...core.forms import PositiveCubicRoot
 from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION
 
-EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}"}
+#: symbols outside the arguments' notation: ell_+, sstar and the printed side's own
+#: (derive/paper/printed.py; SymPy would print mathcal_R as \mathcal{math}_R)
+EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}", "mathcal_R": r"\mathcal{R}",
+                 "R_cell": r"R_{\text{cell}}"}
 
 
 def notation_macros() -> list[tuple[str, str, str]]:
