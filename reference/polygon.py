@@ -95,15 +95,17 @@ def energy_appendix_geometry(eps, theta, s0, r, ell_app, sides: int):
 
 
 def minimise_over_tilt(eps, s0, r, ell, sides: int, phi, tol=None):
-    """Golden-section search of E over theta in [0, 1.5]: E is unimodal there, since p is
-    smallest at theta = 0 and grows with |theta|. Returns (theta, E)."""
+    """Golden-section search of E over theta in [0, pi/2): E is unimodal there, since p is
+    smallest at theta = 0 and grows with |theta| without bound. (A strongly compressed cell
+    needs theta near pi/2: eps = -0.9, s0 = 3.6 gives 1.518 for the square.) Returns
+    (theta, E)."""
     tol = mpmath.mpf(10) ** (-(mpmath.mp.dps // 2 + 2)) if tol is None else tol
     golden = (mpmath.sqrt(5) - 1) / 2
 
     def f(th):
         return energy(eps, th, s0, r, ell, sides, phi)
 
-    a, b = mpmath.mpf(0), mpmath.mpf("1.5")
+    a, b = mpmath.mpf(0), mpmath.pi / 2 - mpmath.mpf(10) ** (-(mpmath.mp.dps // 3))
     c, d = b - golden * (b - a), a + golden * (b - a)
     fc, fd = f(c), f(d)
     while b - a > tol:
@@ -240,3 +242,37 @@ def geodesic_shape_index(curvature_area, sides: int):
                         guess)
     area, perimeter = geodesic_polygon_measures(c, sides, sign)
     return perimeter / mpmath.sqrt(area)
+
+
+# --- the incremental elastic tensor of the mean-field cell -------------------------------
+
+def incremental_moduli(eps, s0, r, sides: int, phi):
+    """The moduli of the mean-field cell about its state, by differentiating the energy of the
+    vertex-built polygon under (I + H) numerically: the state is the ground-state cell under
+    the pre-strain at the tilt found by golden-section search. Returns (C, simple x, simple
+    y): the Voigt tensor d^2 W/de_a de_b (e = (e_xx, e_yy, g_xy), H = [[e_xx, g/2],
+    [g/2, e_yy]]) and d^2 W/dg^2 for H = g e_x e_y^T and g e_y e_x^T, W = E/a per unit
+    current area."""
+    s0, r = mpmath.mpf(s0), mpmath.mpf(r)
+    ell = ground_state_size(s0, r, sides)
+    theta, _ = minimise_over_tilt(eps, s0, r, ell, sides, phi)
+    base = cell(eps, theta, ell, sides, phi)
+    a = area_of(base)
+
+    def w(h00, h01, h10, h11):
+        verts = [((1 + h00) * x + h01 * y, h10 * x + (1 + h11) * y) for x, y in base]
+        return ((area_of(verts) - 1) ** 2 / 2 + r * (perimeter_of(verts) - s0) ** 2 / 2) / a
+
+    def voigt(exx, eyy, gxy):
+        return w(exx, gxy / 2, gxy / 2, eyy)
+
+    c = [[None] * 3 for _ in range(3)]
+    for i in range(3):
+        for j in range(i, 3):
+            orders = [0, 0, 0]
+            orders[i] += 1
+            orders[j] += 1
+            c[i][j] = c[j][i] = mpmath.diff(voigt, (0, 0, 0), tuple(orders))
+    simple_x = mpmath.diff(lambda g: w(0, g, 0, 0), 0, 2)
+    simple_y = mpmath.diff(lambda g: w(0, 0, g, 0), 0, 2)
+    return c, simple_x, simple_y

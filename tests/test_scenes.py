@@ -143,8 +143,8 @@ def _write(tmp_path, text: str):
 
 @pytest.mark.parametrize("text,pieces", [
     ('quantities = ["bulk_modulus"]\ncolour = "red"\n', ["bad.toml", "'colour'", "unknown key"]),
-    ('quantities = ["bulk_modulus", "shear_modulus"]\n',
-     ["bad.toml", "'quantities'", "unknown quantity 'shear_modulus'", "bulk_modulus"]),
+    ('quantities = ["bulk_modulus", "stiffness"]\n',
+     ["bad.toml", "'quantities'", "unknown quantity 'stiffness'", "bulk_modulus"]),
     ('quantities = "bulk_modulus"\n', ["bad.toml", "'quantities'", "list of str"]),
     ('sides = [6, 2]\n', ["bad.toml", "'sides'", "n = 2 < 3"]),
     ('sides = [6.5]\n', ["bad.toml", "'sides'", "list of int"]),

@@ -28,7 +28,7 @@ from derive.core.forms import PositiveCubicRoot
 from derive.core.symbols import QUANTITY_NOTATION, eps, theta
 from derive.emit.latex.emitter import equation_families, filename
 from derive.emit.latex.layout import COLUMN, Layout
-from derive.emit.latex.printer import NotationPrinter
+from derive.emit.latex.printer import EXTRA_SYMBOLS, NotationPrinter
 
 from .tex_reader import Reader, read
 
@@ -127,8 +127,12 @@ def _close(a, b, exact: bool) -> bool:
 @pytest.mark.parametrize("name", EQUATION_FILES)
 def test_equation_reads_back_to_its_expression(name, sources):
     source = sources[name]
-    opaque = {NotationPrinter(macros=True)._print(s): s.name
-              for s in source.free_symbols if "\\" in s.name}
+    # display-only symbols (C_{11}, \partial_{\gamma}^{2} W_{xy}, a: no macro of the notation)
+    # are read as opaque tokens: the display states a result in terms of them
+    printer = NotationPrinter(macros=True)
+    opaque = {printer._print(s): s.name for s in source.free_symbols
+              if "\\" in s.name or s.name not in printer.by_name | QUANTITY_NOTATION
+              | EXTRA_SYMBOLS}
     reader = Reader(opaque)
     reading = reader.read((TEX / name).read_text(encoding="utf-8"))
     if isinstance(source, sp.Equality):  # lhs = rhs: the rhs read as usual, then the lhs

@@ -172,10 +172,13 @@ class Reader:
         for name, replacement in FUNCTIONS.items():
             tex = tex.replace(name, replacement)
         for text, name in self.opaque.items():
-            if text in tex:
+            # a plain name (a) only as a whole token, not the a of \frac
+            pattern = (rf"(?<![\\A-Za-z]){re.escape(text)}(?![A-Za-z])" if text.isalnum()
+                       else re.escape(text))
+            if re.search(pattern, tex):
                 key = self.key(f"symbol {name}")
                 self.reading.symbols[key] = name
-                tex = tex.replace(text, rf"\mathit{{{key}}}")
+                tex = re.sub(pattern, lambda _m, k=key: rf"\mathit{{{k}}}", tex)
         tex = self._roots(tex)
         tex = self._derivatives(tex)
         tex = self._calls(tex)

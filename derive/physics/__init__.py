@@ -11,12 +11,14 @@ from ..core.registry import topic
 TITLE = "the mean-field finite elasticity of the vertex model"
 
 #: The modules that declare quantities, in the order the registry imports them.
-MODULES = ("geometry", "energy", "transition", "landau", "minimisation", "bulk", "curvature",
-           "sphere", "printed")
+MODULES = ("geometry", "energy", "transition", "landau", "minimisation", "bulk", "moduli",
+           "curvature", "sphere", "printed")
 
 topic("geometry", "Geometry of the deformed polygon", rank=1)
 topic("energy", "Energy and ground state", rank=2)
 topic("elasticity", "Nonlinear elasticity and the rigidity transition", rank=3)
-topic("curvature", "Curvature", rank=4)
-topic("sphere", "Geodesic cells on the sphere (the vertex-model simulation's kernels)", rank=5)
-topic("printed", "Expressions as printed in the paper", rank=6)
+topic("moduli", "The incremental elastic tensor: shear and Young's moduli, Poisson's ratio",
+      rank=4)
+topic("curvature", "Curvature", rank=5)
+topic("sphere", "Geodesic cells on the sphere (the vertex-model simulation's kernels)", rank=6)
+topic("printed", "Expressions as printed in the paper", rank=7)

@@ -7,7 +7,8 @@ This file was written by `make derive` (python -m derive); do not edit it by han
 Template: derive/emit/python/templates/init.py.jinja
 Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
   derive.physics.geometry, derive.physics.landau, derive.physics.minimisation,
-  derive.physics.printed, derive.physics.sphere, derive.physics.transition
+  derive.physics.moduli, derive.physics.printed, derive.physics.sphere,
+  derive.physics.transition
 SymPy 1.14.0
 """
 
@@ -49,6 +50,14 @@ from .geometry import perimeter_d_eps
 from .geometry import perimeter_d_theta
 from .geometry import perimeter_with_derivatives
 from .geometry import polygon_area
+from .moduli import diagonal_shear_modulus
+from .moduli import poissons_ratio
+from .moduli import relaxed_bulk_modulus
+from .moduli import shear_modulus
+from .moduli import simple_shear_modulus
+from .moduli import tensor_bulk_modulus
+from .moduli import transverse_simple_shear_modulus
+from .moduli import youngs_modulus
 from .printed import printed_pentagon_shift
 from .sphere import arc_angle
 from .sphere import arc_angle_with_gradient
@@ -94,6 +103,14 @@ __all__ = [
     "perimeter_d_theta",
     "perimeter_with_derivatives",
     "polygon_area",
+    "diagonal_shear_modulus",
+    "poissons_ratio",
+    "relaxed_bulk_modulus",
+    "shear_modulus",
+    "simple_shear_modulus",
+    "tensor_bulk_modulus",
+    "transverse_simple_shear_modulus",
+    "youngs_modulus",
     "printed_pentagon_shift",
     "arc_angle",
     "arc_angle_with_gradient",

@@ -522,7 +522,7 @@ def _perimeter__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter__n5(eps, theta, ell, phi):
-    # perimeter, fixed: n = 5; 44 operations, 35 intermediates
+    # perimeter, fixed: n = 5; 44 operations, 37 intermediates
     x0 = eps + 1
     x1 = np.cos(phi)
     x2 = np.sin(phi)
@@ -535,30 +535,32 @@ def _perimeter__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
-    return x0 * x34
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x36 = x35 * (x14 + x22 + x28 + x34 + x6)
+    return x0 * x36
 
 
 def _perimeter__n5_phidefault(eps, theta, ell):
@@ -1277,7 +1279,7 @@ def _perimeter_d_theta__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_d_theta__n5(eps, theta, ell, phi):
-    # perimeter_d_theta, fixed: n = 5; 126 operations, 53 intermediates
+    # perimeter_d_theta, fixed: n = 5; 124 operations, 55 intermediates
     x0 = eps + 1
     x1 = np.cos(phi)
     x2 = np.sin(phi)
@@ -1290,54 +1292,56 @@ def _perimeter_d_theta__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x35 = x0 * x33
-    x36 = x3**2
-    x37 = x36 + 1
-    x38 = x2**2
-    x39 = x38 + x5**2
-    x40 = x9**2
-    x41 = x12**2 + x40
-    x42 = 0.30901699437494745 * x1 - x10
-    x43 = x28**2
-    x44 = x32 + 1
-    x45 = x31**2 + x43
-    x46 = x16**2
-    x47 = x19**2 + x46
-    x48 = -x17 + x18
-    x49 = x22**2
-    x50 = x26 + 1
-    x51 = x25**2 + x49
-    x52 = x37 * (
-        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
-        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
-        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
-        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
-        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x37 = x0 * x35
+    x38 = x3**2
+    x39 = x38 + 1
+    x40 = x2**2
+    x41 = x40 + x5**2
+    x42 = x9**2
+    x43 = x13**2 + x42
+    x44 = 0.30901699437494745 * x1 - x10
+    x45 = x30**2
+    x46 = x34 + 1
+    x47 = x33**2 + x45
+    x48 = x17**2
+    x49 = x21**2 + x48
+    x50 = -x18 + x19
+    x51 = x24**2
+    x52 = x28 + 1
+    x53 = x27**2 + x51
+    x54 = x39 * (
+        x40 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x41) * (x6 + 1))
+        + x42 * (-x12 * x44 + x14 - 2 * x44**2 + 1) / (np.sqrt(x43) * (x14 + 1))
+        + x45 * (x31 * x32 - 2 * x32**2 + x46) / (x46 * np.sqrt(x47))
+        + x48 * (-x20 * x50 + x22 - 2 * x50**2 + 1) / (np.sqrt(x49) * (x22 + 1))
+        + x51 * (x25 * x26 - 2 * x26**2 + x52) / (x52 * np.sqrt(x53))
     )
-    x53 = x3 * x52
-    return x35 * x53
+    x55 = x3 * x54
+    return x37 * x55
 
 
 def _perimeter_d_theta__n5_phidefault(eps, theta, ell):
@@ -2153,7 +2157,7 @@ def _perimeter_d2_eps_theta__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_eps_theta, fixed: n = 5; 124 operations, 51 intermediates
+    # perimeter_d2_eps_theta, fixed: n = 5; 122 operations, 53 intermediates
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
@@ -2165,53 +2169,55 @@ def _perimeter_d2_eps_theta__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x36 = x3**2
-    x37 = x36 + 1
-    x38 = x2**2
-    x39 = x38 + x5**2
-    x40 = x9**2
-    x41 = x12**2 + x40
-    x42 = 0.30901699437494745 * x1 - x10
-    x43 = x28**2
-    x44 = x32 + 1
-    x45 = x31**2 + x43
-    x46 = x16**2
-    x47 = x19**2 + x46
-    x48 = -x17 + x18
-    x49 = x22**2
-    x50 = x26 + 1
-    x51 = x25**2 + x49
-    x52 = x37 * (
-        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
-        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
-        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
-        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
-        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x38 = x3**2
+    x39 = x38 + 1
+    x40 = x2**2
+    x41 = x40 + x5**2
+    x42 = x9**2
+    x43 = x13**2 + x42
+    x44 = 0.30901699437494745 * x1 - x10
+    x45 = x30**2
+    x46 = x34 + 1
+    x47 = x33**2 + x45
+    x48 = x17**2
+    x49 = x21**2 + x48
+    x50 = -x18 + x19
+    x51 = x24**2
+    x52 = x28 + 1
+    x53 = x27**2 + x51
+    x54 = x39 * (
+        x40 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x41) * (x6 + 1))
+        + x42 * (-x12 * x44 + x14 - 2 * x44**2 + 1) / (np.sqrt(x43) * (x14 + 1))
+        + x45 * (x31 * x32 - 2 * x32**2 + x46) / (x46 * np.sqrt(x47))
+        + x48 * (-x20 * x50 + x22 - 2 * x50**2 + 1) / (np.sqrt(x49) * (x22 + 1))
+        + x51 * (x25 * x26 - 2 * x26**2 + x52) / (x52 * np.sqrt(x53))
     )
-    x53 = x3 * x52
-    return x33 * x53
+    x55 = x3 * x54
+    return x35 * x55
 
 
 def _perimeter_d2_eps_theta__n5_phidefault(eps, theta, ell):
@@ -3063,7 +3069,7 @@ def _perimeter_d2_theta__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_d2_theta__n5(eps, theta, ell, phi):
-    # perimeter_d2_theta, fixed: n = 5; 154 operations, 52 intermediates
+    # perimeter_d2_theta, fixed: n = 5; 152 operations, 54 intermediates
     x0 = eps + 1
     x1 = np.cos(phi)
     x2 = np.sin(phi)
@@ -3076,61 +3082,63 @@ def _perimeter_d2_theta__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x35 = x0 * x33
-    x36 = x3**2
-    x37 = x36 + 1
-    x38 = x2**2
-    x39 = x38 + x5**2
-    x40 = x9**2
-    x41 = x12**2 + x40
-    x42 = 0.30901699437494745 * x1 - x10
-    x43 = x28**2
-    x44 = x32 + 1
-    x45 = x31**2 + x43
-    x46 = x16**2
-    x47 = x19**2 + x46
-    x48 = -x17 + x18
-    x49 = x22**2
-    x50 = x26 + 1
-    x51 = x25**2 + x49
-    x52 = x37 * (
-        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
-        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
-        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
-        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
-        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x37 = x0 * x35
+    x38 = x3**2
+    x39 = x38 + 1
+    x40 = x2**2
+    x41 = x40 + x5**2
+    x42 = x9**2
+    x43 = x13**2 + x42
+    x44 = 0.30901699437494745 * x1 - x10
+    x45 = x30**2
+    x46 = x34 + 1
+    x47 = x33**2 + x45
+    x48 = x17**2
+    x49 = x21**2 + x48
+    x50 = -x18 + x19
+    x51 = x24**2
+    x52 = x28 + 1
+    x53 = x27**2 + x51
+    x54 = x39 * (
+        x40 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x41) * (x6 + 1))
+        + x42 * (-x12 * x44 + x14 - 2 * x44**2 + 1) / (np.sqrt(x43) * (x14 + 1))
+        + x45 * (x31 * x32 - 2 * x32**2 + x46) / (x46 * np.sqrt(x47))
+        + x48 * (-x20 * x50 + x22 - 2 * x50**2 + 1) / (np.sqrt(x49) * (x22 + 1))
+        + x51 * (x25 * x26 - 2 * x26**2 + x52) / (x52 * np.sqrt(x53))
     )
-    return x35 * (
-        2 * x36 * x52
-        + x37**2
+    return x37 * (
+        2 * x38 * x54
+        + x39**2
         * (
-            x16**4 / (np.sqrt(x47) * (x47))
-            + x2**4 / (np.sqrt(x39) * (x39))
-            + x22**4 / (np.sqrt(x51) * (x51))
-            + x28**4 / (np.sqrt(x45) * (x45))
-            + x9**4 / (np.sqrt(x41) * (x41))
+            x17**4 / (np.sqrt(x49) * (x49))
+            + x2**4 / (np.sqrt(x41) * (x41))
+            + x24**4 / (np.sqrt(x53) * (x53))
+            + x30**4 / (np.sqrt(x47) * (x47))
+            + x9**4 / (np.sqrt(x43) * (x43))
         )
     )
 
@@ -3968,7 +3976,7 @@ def _perimeter_d_eps__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_d_eps__n5(eps, theta, ell, phi):
-    # perimeter_d_eps, fixed: n = 5; 42 operations, 34 intermediates
+    # perimeter_d_eps, fixed: n = 5; 42 operations, 36 intermediates
     x1 = np.cos(phi)
     x2 = np.sin(phi)
     x3 = np.tan(theta)
@@ -3980,30 +3988,32 @@ def _perimeter_d_eps__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
-    return x34
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x36 = x35 * (x14 + x22 + x28 + x34 + x6)
+    return x36
 
 
 def _perimeter_d_eps__n5_phidefault(eps, theta, ell):
@@ -4690,7 +4700,7 @@ def _perimeter_with_derivatives__n4_phidefault(eps, theta, ell):
 
 
 def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
-    # perimeter_with_derivatives, fixed: n = 5; 163 operations, 54 intermediates
+    # perimeter_with_derivatives, fixed: n = 5; 161 operations, 56 intermediates
     x0 = eps + 1
     x1 = np.cos(phi)
     x2 = np.sin(phi)
@@ -4703,71 +4713,73 @@ def _perimeter_with_derivatives__n5(eps, theta, ell, phi):
     x9 = x7 + x8
     x10 = 0.95105651629515353 * x2
     x11 = 0.30901699437494745 * x1
-    x12 = -x10 + x11 + x3 * x9
-    x13 = _rt.hypot(x9, x12)
-    x14 = 0.80901699437494745 * x2
-    x15 = 0.58778525229247314 * x1
-    x16 = x14 + x15
-    x17 = 0.58778525229247314 * x2
-    x18 = 0.80901699437494745 * x1
-    x19 = x16 * x3 - x17 + x18
-    x20 = _rt.hypot(x16, x19)
-    x21 = x7 - x8
-    x22 = -x21
-    x23 = x22 * x3
-    x24 = x10 + x11
-    x25 = -x23 + x24
-    x26 = _rt.hypot(x21, x25)
-    x27 = x14 - x15
-    x28 = -x27
-    x29 = x28 * x3
-    x30 = x17 + x18
-    x31 = -x29 + x30
-    x32 = _rt.hypot(x27, x31)
-    x33 = 0.76238705550677388 * ell
-    x34 = x33 * (x13 + x20 + x26 + x32 + x6)
-    x35 = x0 * x33
-    x36 = x3**2
-    x37 = x36 + 1
-    x38 = x2**2
-    x39 = x38 + x5**2
-    x40 = x9**2
-    x41 = x12**2 + x40
-    x42 = 0.30901699437494745 * x1 - x10
-    x43 = x28**2
-    x44 = x32 + 1
-    x45 = x31**2 + x43
-    x46 = x16**2
-    x47 = x19**2 + x46
-    x48 = -x17 + x18
-    x49 = x22**2
-    x50 = x26 + 1
-    x51 = x25**2 + x49
-    x52 = x37 * (
-        x38 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x39) * (x6 + 1))
-        + x40 * (x13 - x3 * x42 * x9 - 2 * x42**2 + 1) / (np.sqrt(x41) * (x13 + 1))
-        + x43 * (x29 * x30 - 2 * x30**2 + x44) / (x44 * np.sqrt(x45))
-        + x46 * (-x16 * x3 * x48 + x20 - 2 * x48**2 + 1) / (np.sqrt(x47) * (x20 + 1))
-        + x49 * (x23 * x24 - 2 * x24**2 + x50) / (x50 * np.sqrt(x51))
+    x12 = x3 * x9
+    x13 = -x10 + x11 + x12
+    x14 = _rt.hypot(x9, x13)
+    x15 = 0.80901699437494745 * x2
+    x16 = 0.58778525229247314 * x1
+    x17 = x15 + x16
+    x18 = 0.58778525229247314 * x2
+    x19 = 0.80901699437494745 * x1
+    x20 = x17 * x3
+    x21 = -x18 + x19 + x20
+    x22 = _rt.hypot(x17, x21)
+    x23 = x7 - x8
+    x24 = -x23
+    x25 = x24 * x3
+    x26 = x10 + x11
+    x27 = -x25 + x26
+    x28 = _rt.hypot(x23, x27)
+    x29 = x15 - x16
+    x30 = -x29
+    x31 = x3 * x30
+    x32 = x18 + x19
+    x33 = -x31 + x32
+    x34 = _rt.hypot(x29, x33)
+    x35 = 0.76238705550677388 * ell
+    x36 = x35 * (x14 + x22 + x28 + x34 + x6)
+    x37 = x0 * x35
+    x38 = x3**2
+    x39 = x38 + 1
+    x40 = x2**2
+    x41 = x40 + x5**2
+    x42 = x9**2
+    x43 = x13**2 + x42
+    x44 = 0.30901699437494745 * x1 - x10
+    x45 = x30**2
+    x46 = x34 + 1
+    x47 = x33**2 + x45
+    x48 = x17**2
+    x49 = x21**2 + x48
+    x50 = -x18 + x19
+    x51 = x24**2
+    x52 = x28 + 1
+    x53 = x27**2 + x51
+    x54 = x39 * (
+        x40 * (-2 * x1**2 - x1 * x4 + x6 + 1) / (np.sqrt(x41) * (x6 + 1))
+        + x42 * (-x12 * x44 + x14 - 2 * x44**2 + 1) / (np.sqrt(x43) * (x14 + 1))
+        + x45 * (x31 * x32 - 2 * x32**2 + x46) / (x46 * np.sqrt(x47))
+        + x48 * (-x20 * x50 + x22 - 2 * x50**2 + 1) / (np.sqrt(x49) * (x22 + 1))
+        + x51 * (x25 * x26 - 2 * x26**2 + x52) / (x52 * np.sqrt(x53))
     )
-    x53 = x3 * x52
+    x55 = x3 * x54
     return (
-        x0 * x34,
-        x34,
-        x35 * x53,
-        x35
+        x0 * x36,
+        x36,
+        x37 * x55,
+        x37
         * (
-            2 * x36 * x52
-            + x37**2
+            2 * x38 * x54
+            + x39**2
             * (
-                x16**4 / (np.sqrt(x47) * (x47))
-                + x2**4 / (np.sqrt(x39) * (x39))
-                + x22**4 / (np.sqrt(x51) * (x51))
-                + x28**4 / (np.sqrt(x45) * (x45))
-                + x9**4 / (np.sqrt(x41) * (x41))
+                x17**4 / (np.sqrt(x49) * (x49))
+                + x2**4 / (np.sqrt(x41) * (x41))
+                + x24**4 / (np.sqrt(x53) * (x53))
+                + x30**4 / (np.sqrt(x47) * (x47))
+                + x9**4 / (np.sqrt(x43) * (x43))
             )
         ),
-        x33 * x53,
+        x35 * x55,
     )
 
 

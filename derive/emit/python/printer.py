@@ -130,6 +130,24 @@ def _constant(e: sp.Expr) -> sp.Float:
     return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
 
 
+def _like_terms_merged(terms: list[sp.Expr]) -> list[sp.Expr]:
+    """Terms of an unevaluated sum with like terms added up: folding can turn two different
+    numbers times the same factor (sqrt(5)/8 r and cos(pi/5)/(2 + 2 sqrt 5) r) into equal
+    Floats times it, and an unevaluated Add keeps both; SymPy's cse then counts such a pair
+    once (it rebuilt 0.91 r + 0.91 r + 1.82 r as 1.82 r + 0.91 r)."""
+    coefficient: dict[sp.Expr, sp.Expr] = {}
+    for term in terms:
+        c, factor = term.as_coeff_Mul()
+        coefficient[factor] = coefficient[factor] + c if factor in coefficient else c
+    out = []
+    for rest, c in coefficient.items():  # first-seen order (dicts keep it)
+        if c == 1:
+            out.append(rest)
+        elif c != 0:
+            out.append(sp.Mul(c, rest, evaluate=False) if c.is_Float else c * rest)
+    return out
+
+
 @lru_cache(maxsize=4096)
 def freeze_constants(expr: sp.Expr) -> sp.Expr:
     """Fold numeric, non-rational subexpressions into 40-digit Floats (bottom-up)."""
@@ -163,6 +181,8 @@ def freeze_constants(expr: sp.Expr) -> sp.Expr:
             rest = [fold(a) for a in e.args if not is_number(a)]
             if len(numeric) and not all(a.is_Rational for a in numeric):
                 numeric = [_constant(e.func(*numeric))]
+            if e.is_Add:
+                rest = _like_terms_merged(rest)
             return e.func(*numeric, *rest, evaluate=False) if numeric else e.func(*rest)
         return e.func(*[fold(a) for a in e.args])
 

@@ -1,0 +1,389 @@
+"""The incremental elastic tensor of the mean-field cell, and the moduli from it.
+
+Definitions (nothing else assumed):
+
+* the state: the cell of ground-state size ell under the isotropic pre-strain 1 + eps, at
+  the tilt theta* that minimises its energy (theta* = 0 for eps >= eps*, the rigid branch;
+  p(eps, theta*) = s0 below, the floppy branch): F0 = (1 + eps) F_theta*, area a = ell^2
+  (1 + eps)^2 (the shear keeps the area);
+* an incremental deformation I + H is applied to that state, F = (I + H) F0; the moduli are
+  the second derivatives of the energy per unit current area, W(H) = E((I + H) F0)/a, at
+  H = 0. The pre-stress terms ((a - 1) times the area's second derivative, r (p - s0) times
+  the perimeter's) are included: these are the moduli a mechanical test about the state
+  measures;
+* the cell follows the tissue (affine): theta stays at theta* while H is applied. With theta
+  relaxed as well, simple shear along the shear axis is absorbed exactly ((I + g e_x e_y^T)
+  F_theta is again an F_theta'), so that modulus is zero on both branches; the relaxed
+  tensor's isotropic part is the paper's bulk modulus (checked below);
+* symmetric strain e = (e_xx, e_yy, g_xy), H = [[e_xx, g/2], [g/2, e_yy]], C_ab = d^2 W/de_a
+  de_b (Voigt). From it: the isotropic stiffness B = (C11 + C22 + 2 C12)/4 (W = 2 B d^2 under
+  H = d I), the pure-shear moduli along the axes (C11 + C22 - 2 C12)/4 and along the
+  diagonals C33, Young's modulus and Poisson's ratio of uniaxial stress along x (1/S11 and
+  -S12/S11, S = C^-1); simple shear H = g e_x e_y^T or g e_y e_x^T (a rotation included)
+  gives d^2 W/dg^2.
+
+Conversion to the paper's convention K = (1/2 ell^2) d^2 E/d eps^2: d/d(delta) = (1 + eps)
+d/d eps under H = delta I, so B = K/2 (for the relaxed tensor, where the paper's K minimises
+over the tilt first). The thermodynamic bulk modulus A d^2E/dA^2 at fixed tilt is B + Pi/2
+with Pi = -dE/dA the two-dimensional pressure. For an isotropic tensor (n != 4 on the rigid
+branch) E = 4 B mu/(B + mu) and nu = (B - mu)/(B + mu), with mu the shear modulus.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+
+import sympy as sp
+
+from ..core.ir import Requires, argument
+from ..core.registry import Form, Orientation, Sides, quantity
+from ..core.symbols import STRETCH, ell, eps, phi, r
+from . import geometry
+from .energy import ground_state_expr
+from .minimisation import minimising_tilt_expr
+from .transition import EPS_STAR, critical_strain_expr, sstar
+
+_T = sp.Symbol("t", real=True)  # tan(theta) of the state
+_D = sp.Symbol("Dp", real=True)  # (p - s0)/(ell lambda) of the state (tension per size)
+_P = sp.Symbol("Pt", real=True)  # p - s0 of the state (the perimeter tension)
+_E = sp.symbols("e_xx e_yy g_xy", real=True)
+_G = sp.Symbol("g", real=True)
+
+#: moduli are derived for these polygons (more n: add them here; each costs ~1 s of emission)
+MODULI_SIDES = (4, 5, 6)  # the square (anisotropic), the pentagon and the hexagon
+MODULI_VARIANTS = (Sides(MODULI_SIDES), Orientation())
+
+
+_W = sp.symbols("w1 w2", real=True)  # a generic edge vector of the state
+_LEN = sp.Symbol("L", positive=True)  # its length
+
+
+@cache
+def edge_length_derivatives() -> dict[str, object]:
+    """First and second derivatives of |(I + H) w| at H = 0 for a generic edge w, in w and
+    L = |w|: along the symmetric strain e = (e_xx, e_yy, g_xy) and along the simple shears
+    H = g e_x e_y^T and g e_y e_x^T."""
+    w = sp.Matrix(_W)
+    exx, eyy, gxy = _E
+    h = sp.Matrix([[exx, gxy / 2], [gxy / 2, eyy]])
+    moved = (sp.eye(2) + h) * w
+    length = sp.sqrt(moved.dot(moved))
+    zero = dict.fromkeys(_E, 0)
+
+    def at_rest(expr):
+        return sp.factor(expr.subs(zero).subs(sp.sqrt(_W[0] ** 2 + _W[1] ** 2), _LEN))
+
+    grad = [at_rest(sp.diff(length, v)) for v in _E]
+    hess = sp.Matrix(3, 3, lambda i, j: at_rest(sp.diff(length, _E[i], _E[j])))
+    simple = []
+    for hg in (sp.Matrix([[0, _G], [0, 0]]), sp.Matrix([[0, 0], [_G, 0]])):
+        moved_g = (sp.eye(2) + hg) * w
+        len_g = sp.sqrt(moved_g.dot(moved_g))
+        simple.append(tuple(sp.factor(sp.diff(len_g, _G, k).subs(_G, 0).subs(
+            sp.sqrt(_W[0] ** 2 + _W[1] ** 2), _LEN)) for k in (1, 2)))
+    # the area: det(I + H) along the same directions (the simple shears keep it)
+    det = (sp.eye(2) + h).det()
+    area_grad = [sp.diff(det, v).subs(zero) for v in _E]
+    area_hess = sp.Matrix(3, 3, lambda i, j: sp.diff(det, _E[i], _E[j]).subs(zero))
+    return {"grad": grad, "hess": hess, "simple": simple, "area_grad": area_grad,
+            "area_hess": area_hess}
+
+
+def _edges(sides: int, orientation: sp.Expr, tilted: bool
+           ) -> list[tuple[sp.Expr, sp.Expr, sp.Expr]]:
+    """(w1, w2, |w|) of each edge of the state divided by its size ell lambda: F0 = lambda
+    F_t on the regular polygon of area ell^2 (t = 0 unless ``tilted``); |w| in the
+    cancellation-free form of geometry.sheared_edge_length. The derivatives of an edge's
+    length are of degree one in w, so the state's are ell lambda times these."""
+    scale = geometry._edge_scale(sp.Integer(sides))
+    t = _T if tilted else sp.Integer(0)
+    out = []
+    for alpha in range(sides):
+        psi = geometry.edge_angle(alpha, sides, orientation)
+        w = scale * geometry.shear(t) * geometry.edge_direction(psi)
+        out.append((w[0], w[1], scale * geometry.sheared_edge_length(psi, t)
+                    if tilted else scale))
+    return out
+
+
+@cache
+def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True) -> tuple:
+    """(C, simple-shear x, simple-shear y, C - r v v^T, v) per unit current area, with v =
+    dP1 the perimeter's gradient (the last two for the uniaxial moduli: see _uniaxial); in
+    t = tan(theta*), the
+    tension per unit size _D = (p - s0)/(ell lambda), lambda and ell (symbols).
+
+    d^2 E = dA dA + (A - 1) d^2A + r dP dP + r (P - s0) d^2P, with dA, d^2A of det(I + H)
+    times the area a = ell^2 lambda^2 and dP, d^2P the sums of the edges' derivatives
+    (edge_length_derivatives), ell lambda times those of the unit-size edges. Divided by a
+    term by term, so that no entry divides by the size (which underflows for a vanishing
+    cell: s0 = 1e-323 gives ell = 5e-324 and a = 0):
+    C = a dA1 dA1 + (a - 1) d^2A1 + r dP1 dP1 + r _D d^2P1 (1: per unit area and size)."""
+    parts = edge_length_derivatives()
+    edges = _edges(sides, orientation, tilted)
+
+    def total(expr):
+        return sp.Add(*[expr.subs({_W[0]: w1, _W[1]: w2, _LEN: length})
+                        for w1, w2, length in edges])
+
+    area = ell**2 * STRETCH**2
+    dp = [total(g) for g in parts["grad"]]
+    d2p = sp.Matrix(3, 3, lambda i, j: total(parts["hess"][i, j]))
+    da = parts["area_grad"]
+    # a - 1 as (ell lambda - 1)(ell lambda + 1): a product, which SymPy does not distribute a
+    # number over, so that a sum r D + (1 - a)/2 keeps its parts (as -a/2 + 1/2 + r D it lost
+    # r D = 3e-30 at a = 1 and gave 0/0 for Young's modulus at r = 1e-30)
+    deficit = (ell * STRETCH - 1) * (ell * STRETCH + 1)
+    rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
+                     * parts["area_hess"][i, j] + r * _D * d2p[i, j])
+    dp = sp.Matrix(dp)
+    c = rest + r * dp * dp.T
+    simple = []
+    for first, second in parts["simple"]:
+        simple.append(r * total(first) ** 2 + r * _D * total(second))
+    return c, simple[0], simple[1], rest, dp
+
+
+@cache
+def relaxed_isotropic_stiffness(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, ...]:
+    """(E_dd, E_dt, E_tt, a) for H = delta I with the tilt's tangent t2 as a second variable,
+    at delta = 0, t2 = t: the perimeter of the dilated, re-tilted cell is (1 + delta) p(t2),
+    written as (1 + delta)(p(t2) - p(t)) + delta p(t) + (p(t) - s0), the last the symbol _P."""
+    delta, t2 = sp.symbols("delta t2", real=True)
+    scale = geometry._edge_scale(sp.Integer(sides)) * ell
+
+    def p_of(tt):
+        return sp.Add(*[scale * STRETCH * geometry.sheared_edge_length(
+            geometry.edge_angle(a, sides, orientation), tt) for a in range(sides)])
+
+    tension = (1 + delta) * (p_of(t2) - p_of(_T)) + delta * p_of(_T) + _P
+    area = (1 + delta) ** 2 * ell**2 * STRETCH**2
+    energy = sp.Rational(1, 2) * (area - 1) ** 2 + r / 2 * tension**2
+    at = {delta: 0, t2: _T}
+    e_dd = sp.diff(energy, delta, 2).subs(at)
+    e_dt = sp.diff(energy, delta, t2).subs(at)
+    e_tt = sp.diff(energy, t2, 2).subs(at)
+    return e_dd, e_dt, e_tt, ell**2 * STRETCH**2
+
+
+@cache
+def rigid_tensor(sides: int, orientation: sp.Expr) -> tuple:
+    """The tensor on the rigid branch (t = 0), p - s0 = s0* ell (eps - eps*) (the tension
+    form), so _D = s0* (eps - eps*)/lambda. The sums over the edges stay sums (of numbers, or
+    of trigonometric terms in a free phi): the printer folds the numbers, and simplifying
+    them costs more than it saves."""
+    tension = {_D: sstar(sides) * (eps - EPS_STAR) / STRETCH}
+    return tuple(part.xreplace(tension) for part in voigt_tensor(sides, orientation,
+                                                                 tilted=False))
+
+
+def _ground(pre: sp.Expr, sides: int) -> sp.Expr:
+    """at_ground_state by xreplace (the same substitutions; subs is slow on large trees)."""
+    out = pre.xreplace({EPS_STAR: critical_strain_expr(sides)}).xreplace({STRETCH: 1 + eps})
+    return out.xreplace({ell: ground_state_expr(sides)})
+
+
+def _branches(make, sides: int, orientation) -> sp.Expr:
+    """``make(tensor)`` on the rigid branch (t = 0, p - s0 = s0* ell (eps - eps*)) for
+    eps >= eps*, and on the floppy one (t = tan theta*, p - s0 = 0) below, at the ground
+    state."""
+    rigid = make(rigid_tensor(sides, orientation))
+    floppy = make(voigt_tensor(sides, orientation)).xreplace({_D: 0})
+    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
+    pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
+    return _ground(pre, sides).xreplace({_T: tilt})
+
+
+#: the tensor's entries as they are shown (the closed forms are long: sums over the edges
+#: at the state's tilt and size); displays state each modulus in terms of them
+_SHOWN_C = sp.Matrix(3, 3, lambda i, j: sp.Symbol(f"C_{{{min(i, j) + 1}{max(i, j) + 1}}}",
+                                                  real=True))
+_SHOWN_SIMPLE = (sp.Symbol(r"\partial_{\gamma}^{2} W_{xy}", real=True),
+                 sp.Symbol(r"\partial_{\gamma}^{2} W_{yx}", real=True))
+
+
+# how each modulus is formed from (C, simple-shear x, simple-shear y)
+
+
+def _isotropic(t):
+    return (t[0][0, 0] + t[0][1, 1] + 2 * t[0][0, 1]) / 4
+
+
+def _pure_shear(t):
+    return (t[0][0, 0] + t[0][1, 1] - 2 * t[0][0, 1]) / 4
+
+
+def _diagonal_shear(t):
+    return t[0][2, 2]
+
+
+def _simple_x(t):
+    return t[1]
+
+
+def _simple_y(t):
+    return t[2]
+
+
+def _young(t):
+    return _uniaxial(*t[3:])[0] if len(t) > 3 else _uniaxial_shown(t[0])[0]
+
+
+def _poisson(t):
+    return _uniaxial(*t[3:])[1] if len(t) > 3 else _uniaxial_shown(t[0])[1]
+
+
+def _shown(make) -> sp.Expr:
+    return make((_SHOWN_C, *_SHOWN_SIMPLE))
+
+
+def _orientation(n, phi_):
+    return phi if phi_ is None else phi_
+
+
+def moduli_args() -> tuple:
+    return (argument("eps"), argument("s0"), argument("r"), argument("n", 6),
+            argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
+
+
+NOTES = ("The cell follows the tissue (affine: the tilt stays at the state's theta*); the "
+         "state is the ground-state cell under the isotropic pre-strain at its minimising "
+         "tilt. Per unit current area, pre-stress terms included. See "
+         "derive/physics/moduli.py for the definitions.")
+
+
+@quantity("tensor_bulk_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS, depends=("minimising_tilt", "ground_state_size",
+                                             "critical_strain"),
+          description="Isotropic stiffness B = (C11 + C22 + 2 C12)/4 of the incremental "
+          "elastic tensor (W = 2 B delta^2 under H = delta I)",
+          paper_ref="abstract, section II (finite elasticity); K of eq. (8) is 2 B of the "
+          "relaxed tensor",
+          notes=NOTES + " With the tilt held, B differs from the paper's K/2 on the floppy "
+          "branch (there the tilt follows the strain); see relaxed_bulk_modulus.")
+def tensor_bulk_modulus(n, phi):
+    return Form(_branches(_isotropic, n, _orientation(n, phi)), _shown(_isotropic))
+
+
+@quantity("relaxed_bulk_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS, depends=("minimising_tilt", "ground_state_size",
+                                             "critical_strain"),
+          description="Isotropic stiffness with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a): "
+          "half the paper's bulk modulus",
+          paper_ref="eq. (8) (K = 2 B: the conversion to the tensor's convention)",
+          notes="The Schur complement of the tilt: on the rigid branch the tilt does not "
+          "couple to dilation (B of the affine tensor); on the floppy branch only the area "
+          "term is left. tests/test_moduli.py checks 2 B = bulk_modulus on both branches.")
+def relaxed_bulk_modulus(n, phi):
+    e_dd, e_dt, e_tt, area = relaxed_isotropic_stiffness(n, _orientation(n, phi))
+    rigid = sp.simplify(e_dd.subs({_T: 0, _P: sstar(n) * ell * (eps - EPS_STAR)}) / (4 * area))
+    # the floppy branch: p = s0, where E_dt^2/E_tt = r p^2 exactly (E_dt = r p p', E_tt =
+    # r p'^2): only the area term is left
+    floppy = (e_dd - e_dt**2 / e_tt).xreplace({_P: 0})
+    floppy = sp.simplify(sp.cancel(floppy.xreplace({sp.Symbol("p_t"): 0})) / (4 * area))
+    pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
+    tilt = sp.tan(minimising_tilt_expr(n, _orientation(n, phi)))
+    e_dd, e_dt, e_tt = (sp.Symbol(rf"E_{{{k}}}", real=True)
+                        for k in (r"\delta\delta", r"\delta\theta", r"\theta\theta"))
+    shown = (e_dd - e_dt**2 / e_tt) / (4 * sp.Symbol("a", positive=True))
+    return Form(_ground(pre, n).xreplace({_T: tilt}), shown)
+
+
+@quantity("shear_modulus", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 (H = g "
+          "diag(1, -1): W = 2 mu g^2)",
+          paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
+def shear_modulus(n, phi):
+    return Form(_branches(_pure_shear, n, _orientation(n, phi)), _shown(_pure_shear))
+
+
+@quantity("diagonal_shear_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Pure-shear modulus along the diagonals, C33 (H = (g/2)(e_x e_y^T + "
+          "e_y e_x^T): W = mu g^2/2)",
+          paper_ref="abstract (shear modulus under finite strain)",
+          notes=NOTES + " Equal to shear_modulus where the tensor is isotropic (n != 4 on the "
+          "rigid branch); the square's two shear moduli differ.")
+def diagonal_shear_modulus(n, phi):
+    return Form(_branches(_diagonal_shear, n, _orientation(n, phi)), _shown(_diagonal_shear))
+
+
+@quantity("simple_shear_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
+          "along the shear axis x)",
+          paper_ref="abstract (shear modulus under finite strain)",
+          notes=NOTES + " A simple shear is the diagonal pure shear plus a rotation; the "
+          "rotation costs nothing, but the pre-stress makes it count: the moduli along x and "
+          "along y differ by the normal stress difference.")
+def simple_shear_modulus(n, phi):
+    return Form(_branches(_simple_x, n, _orientation(n, phi)), _shown(_simple_x))
+
+
+@quantity("transverse_simple_shear_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement "
+          "along y, across the shear axis)",
+          paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
+def transverse_simple_shear_modulus(n, phi):
+    return Form(_branches(_simple_y, n, _orientation(n, phi)), _shown(_simple_y))
+
+
+def _uniaxial_shown(c: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """Young's modulus 1/S11 = det C/M and Poisson's ratio -S12/S11 = X/M of uniaxial stress
+    along x (S = C^-1), M = C22 C33 - C23^2 and X = C12 C33 - C13 C23: the displayed form."""
+    minor = c[1, 1] * c[2, 2] - c[1, 2] ** 2
+    cross = c[0, 1] * c[2, 2] - c[0, 2] * c[1, 2]
+    # det C by its first row (no symbolic elimination: the entries are large)
+    det = c[0, 0] * minor - c[0, 1] * cross + c[0, 2] * (c[0, 1] * c[1, 2] - c[1, 1] * c[0, 2])
+    return det / minor, cross / minor
+
+
+def _uniaxial(rest: sp.Matrix, v: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
+    """The same for C = A + r v v^T (A = rest, v the perimeter's gradient), computed as
+    polynomials in r whose r^2 and r^3 terms vanish identically and are left out (the
+    determinant lemma): det C = det A + r v^T adj(A) v, and likewise M and X. Assembled from
+    C, the three would cancel terms of order r^2 |v|^4 and r^3 |v|^6 between them: at r = 1e6
+    on the floppy branch Young's modulus lost three digits so."""
+    a11, a12, a13, a22, a23, a33 = (rest[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1),
+                                                             (1, 2), (2, 2)))
+    # the adjugate of the symmetric A, by its cofactors
+    adj = sp.Matrix([[a22 * a33 - a23**2, a13 * a23 - a12 * a33, a12 * a23 - a13 * a22],
+                     [a13 * a23 - a12 * a33, a11 * a33 - a13**2, a12 * a13 - a11 * a23],
+                     [a12 * a23 - a13 * a22, a12 * a13 - a11 * a23, a11 * a22 - a12**2]])
+    det = a11 * adj[0, 0] + a12 * adj[0, 1] + a13 * adj[0, 2] + r * (v.T * adj * v)[0, 0]
+    minor = adj[0, 0] + r * (a33 * v[1] ** 2 - 2 * a23 * v[1] * v[2] + a22 * v[2] ** 2)
+    cross = (a12 * a33 - a13 * a23
+             + r * (v[0] * v[1] * a33 + a12 * v[2] ** 2 - v[0] * v[2] * a23 - a13 * v[1] * v[2]))
+    return det / minor, cross / minor
+
+
+#: uniaxial stress needs a shear stiffness: at r = 0 the cell is a fluid (C33 = C23 = 0 at
+#: its ground state), the compliance does not exist and 1/S11 is 0/0
+_SHEAR_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the cell has no shear stiffness: "
+                        "Young's modulus vanishes and Poisson's ratio has no value")
+
+
+@quantity("youngs_modulus", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
+          requires=(_SHEAR_STIFF,),
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1",
+          paper_ref="section II (Young's modulus, StaddonHernandez)",
+          notes=NOTES + " For an isotropic tensor 4 B mu/(B + mu).")
+def youngs_modulus(n, phi):
+    return Form(_branches(_young, n, _orientation(n, phi)), _shown(_young))
+
+
+@quantity("poissons_ratio", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
+          requires=(_SHEAR_STIFF,),
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1",
+          paper_ref="section II (finite elasticity)",
+          notes=NOTES + " For an isotropic tensor (B - mu)/(B + mu): negative where the "
+          "shear modulus exceeds the isotropic stiffness.")
+def poissons_ratio(n, phi):
+    return Form(_branches(_poisson, n, _orientation(n, phi)), _shown(_poisson))

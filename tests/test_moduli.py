@@ -1,0 +1,124 @@
+"""The incremental elastic tensor of the mean-field cell against the vertex-built polygon.
+
+reference.polygon.incremental_moduli differentiates the energy of the polygon built vertex
+by vertex under (I + H) numerically at 50 digits, about the state found by brute-force
+minimisation over the tilt; the emitted moduli must agree on both branches, in the
+compatible and the incompatible regime, for an isotropic and an anisotropic polygon."""
+
+from __future__ import annotations
+
+import mpmath
+import numpy as np
+import pytest
+
+import vmelastic as vm
+from reference import polygon as exact
+
+#: (s0, r, eps): compatible (s0 > s0*) and incompatible, each on both sides of eps*
+STATES = [(3.9, 1.0, 0.1), (3.9, 1.0, -0.05), (3.6, 1.0, 0.02), (3.6, 10.0, -0.3)]
+SIDES = [(6, None), (4, None), (5, 0.3), (4, 0.4)]
+REL = 1e-9  # the tilt is a double (Newton's root), the reference's differences are exact
+
+
+def _reference(eps, s0, r, sides, phi):
+    with mpmath.workdps(40):
+        return exact.incremental_moduli(eps, s0, r, sides,
+                                        mpmath.pi / 2 if phi is None else mpmath.mpf(phi))
+
+
+def _moduli(c, sx, sy):
+    with mpmath.workdps(40):  # the compliance at 40 digits: 1/S11 can cancel strongly
+        s = mpmath.matrix(c) ** -1
+        young, poisson = float(1 / s[0, 0]), float(-s[0, 1] / s[0, 0])
+    c = [[float(x) for x in row] for row in c]
+    return {"tensor_bulk_modulus": (c[0][0] + c[1][1] + 2 * c[0][1]) / 4,
+            "shear_modulus": (c[0][0] + c[1][1] - 2 * c[0][1]) / 4,
+            "diagonal_shear_modulus": c[2][2],
+            "simple_shear_modulus": float(sx),
+            "transverse_simple_shear_modulus": float(sy),
+            "youngs_modulus": young, "poissons_ratio": poisson}
+
+
+@pytest.mark.parametrize("sides,phi", SIDES)
+@pytest.mark.parametrize("s0,r,eps", STATES)
+def test_the_moduli_are_those_of_the_vertex_built_polygon(sides, phi, s0, r, eps):
+    want = _moduli(*_reference(eps, s0, r, sides, phi))
+    kwargs = {"n": sides} if phi is None else {"n": sides, "phi": phi}
+    for name, value in want.items():
+        got = getattr(vm, name)(eps, s0, r, **kwargs)
+        scale = max(abs(value), 1e-3 * abs(want["tensor_bulk_modulus"]))
+        assert abs(got - value) <= REL * scale, (name, got, value)
+
+
+#: (eps, s0, r, n): stiff and soft perimeters, strong compression (a tilt near pi/2) and
+#: dilation, both branches. Each once broke an emitted modulus: Young's modulus lost three
+#: digits at r = 1e6 (the r^2 terms of det C cancelling), the pentagon's rigid bulk and
+#: shear moduli were off by 7e-5 (like terms that SymPy's cse counted once), and r = 1e-30
+#: gave 0/0 at a = 1 (r D lost beside -a/2 + 1/2)
+EXTREME = [(-0.5, 3.0, 1e6, 6), (-0.9, 3.6, 100.0, 4), (2.0, 3.9, 1e-3, 5),
+           (0.1, 3.6, 1e-14, 6), (-0.2, 3.6, 1e-30, 6), (0.3, 3.9, 1e-30, 4)]
+
+
+@pytest.mark.parametrize("eps,s0,r,sides", EXTREME)
+def test_the_moduli_hold_at_extreme_parameters(eps, s0, r, sides):
+    want = _moduli(*_reference(eps, s0, r, sides, None))
+    for name, value in want.items():
+        got = getattr(vm, name)(eps, s0, r, n=sides)
+        scale = max(abs(value), 1e-3 * abs(want["tensor_bulk_modulus"]))
+        assert abs(got - value) <= 1e-12 * scale, (name, got, value)
+
+
+def test_youngs_modulus_and_poissons_ratio_need_a_shear_stiffness():
+    for fn in (vm.youngs_modulus, vm.poissons_ratio):
+        with pytest.raises(ValueError, match=r"r = 0.0 must be > 0.*no shear stiffness"):
+            fn(0.1, 3.6, 0.0)
+    # at a tension-free area (eps = 0, ell = 1) only r is left: finite, not 0/0
+    assert np.isfinite(vm.youngs_modulus(0.0, 1.0, 5e-324, n=4))
+
+
+@pytest.mark.parametrize("sides", [4, 5, 6])
+def test_the_relaxed_isotropic_stiffness_is_half_the_papers_bulk_modulus(sides):
+    for s0, r, eps in STATES:
+        got = vm.relaxed_bulk_modulus(eps, s0, r, n=sides)
+        assert got == pytest.approx(vm.bulk_modulus(eps, s0, r, n=sides) / 2, rel=1e-12)
+
+
+@pytest.mark.parametrize("sides", [5, 6])
+def test_on_the_rigid_branch_the_tensor_is_isotropic_except_for_the_square(sides):
+    s0, r = 3.6, 2.0
+    eps = vm.critical_strain(s0, r, n=sides) + 0.05
+    b = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
+    mu = vm.shear_modulus(eps, s0, r, n=sides)
+    for phi in (None, 0.0, 0.7):
+        kw = {"n": sides} if phi is None else {"n": sides, "phi": phi}
+        assert vm.diagonal_shear_modulus(eps, s0, r, **kw) == pytest.approx(mu, rel=1e-12)
+        assert vm.youngs_modulus(eps, s0, r, **kw) == pytest.approx(4 * b * mu / (b + mu),
+                                                                     rel=1e-12)
+        assert vm.poissons_ratio(eps, s0, r, **kw) == pytest.approx((b - mu) / (b + mu),
+                                                                    rel=1e-12)
+
+
+def test_the_square_has_two_shear_moduli_that_trade_places_with_its_orientation():
+    s0, r = 3.6, 2.0
+    eps = vm.critical_strain(s0, r, n=4) + 0.05
+    along = vm.shear_modulus(eps, s0, r, n=4, phi=0.0)
+    diagonal = vm.diagonal_shear_modulus(eps, s0, r, n=4, phi=0.0)
+    assert abs(along - diagonal) > 1e-3 * along
+    turned = vm.shear_modulus(eps, s0, r, n=4, phi=np.pi / 4)
+    assert turned == pytest.approx(diagonal, rel=1e-12)
+
+
+def test_relaxing_the_tilt_frees_only_what_the_tilt_is_and_softens_the_bulk():
+    """Simple shear along the shear axis is a change of the tilt itself; with the tilt held
+    (the cell follows the tissue) it has a positive modulus on both branches, and the bulk
+    stiffness with the tilt held exceeds the relaxed one on the floppy branch only."""
+    s0, r = 3.9, 1.0
+    estar = vm.critical_strain(s0, r)
+    for eps in (estar - 0.05, estar + 0.05):
+        assert vm.simple_shear_modulus(eps, s0, r) > 0
+        held, relaxed = (vm.tensor_bulk_modulus(eps, s0, r),
+                         vm.relaxed_bulk_modulus(eps, s0, r))
+        if eps < estar:
+            assert held > relaxed * (1 + 1e-6)
+        else:
+            assert held == pytest.approx(relaxed, rel=1e-12)
