@@ -9,6 +9,7 @@ import pickle
 
 import pytest
 import sympy as sp
+from sympy.core.function import AppliedUndef
 
 from derive.core.registry import variant_specs
 from derive.pipeline import cache, entries
@@ -16,11 +17,37 @@ from derive.pipeline import run as pipeline
 from derive.pipeline import scene as scenes
 
 
+def _identical(a, b, seen: set) -> bool:
+    """a and b the same tree, atom for atom as srepr prints them (Float precision, symbol
+    assumptions), each distinct pair of subtrees compared once: the moduli are DAGs whose
+    srepr, written out as a tree, takes a minute."""
+    key = (id(a), id(b))
+    if key in seen:
+        return True
+    if type(a) is not type(b) or len(a.args) != len(b.args):
+        return False
+    if not a.args:
+        same = sp.srepr(a) == sp.srepr(b)
+    elif isinstance(a, AppliedUndef):
+        same = a.func.__name__ == b.func.__name__ and all(
+            _identical(x, y, seen) for x, y in zip(a.args, b.args, strict=True))
+    else:
+        same = all(_identical(x, y, seen) for x, y in zip(a.args, b.args, strict=True))
+    if same:
+        seen.add(key)
+    return same
+
+
 def test_every_variant_and_the_comparisons_round_trip_exactly(registry):
     for family in registry.families.values():
         for variant in family.variants:
             back = entries.loads(entries.dumps(variant))
-            assert back == variant and sp.srepr(back.expr) == sp.srepr(variant.expr)
+            assert back.fixed == variant.fixed
+            assert _identical(back.expr, variant.expr, set()), (family.name, variant.fixed)
+            if variant.display is None:
+                assert back.display is None
+            else:
+                assert _identical(back.display, variant.display, set())
 
 
 class _Hostile:

@@ -8,7 +8,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -60,9 +59,13 @@ def test_a_signal_ends_the_run_with_one_line_and_its_status(tmp_path, sig, statu
     out = tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "derive", "--out", str(out), "--no-cache",
                              "--jobs", "2"], cwd=REPO, stderr=subprocess.PIPE, text=True)
-    time.sleep(4)
+    # the signal comes while families are being derived: after the first one is reported
+    # (a fixed delay raced with a loaded machine's start-up)
+    first = proc.stderr.readline()
+    assert first.startswith("derived"), first
     proc.send_signal(sig)
     _, err = proc.communicate(timeout=120)
+    err = first + err
     assert proc.returncode == status
     assert err.strip().splitlines()[-1] == f"python -m derive: {word}"
     assert "Traceback" not in err

@@ -85,3 +85,27 @@ def test_sphere_claims_are_decided_by_the_tilings(comparisons):
         s0c, bar = float(row["tilings s0c"]), float(row["error bar"])
         assert abs(s0c - float(row["regular geodesic pentagon"])) <= bar + 1e-6
         assert abs(s0c - float(row["the paper's model, corrected"])) > 10 * bar
+
+
+@pytest.mark.parametrize("key", ["compression_softens", "dilation_stiffens"])
+def test_the_abstracts_moduli_claims_are_decided_by_the_vertex_built_cell(comparisons, key):
+    """The evidence comes from the reference; the emitted moduli must say the same, and the
+    bulk part of each claim holds while the shear part does not."""
+    import vmelastic as vm
+
+    c = comparisons[key]
+    assert not c.agrees and "bulk modulus: confirmed" in c.verdict
+    for above, below in zip(c.evidence[::2], c.evidence[1::2], strict=True):
+        s0, r = float(above["s0"]), float(above["r"])
+        star = vm.critical_strain(s0, r)
+        for row, eps in ((above, star + 0.02), (below, star - 0.02)):
+            assert vm.bulk_modulus(eps, s0, r) / 2 == pytest.approx(
+                float(row["K/2 (tilt relaxed)"]), rel=1e-9)
+            assert vm.tensor_bulk_modulus(eps, s0, r) == pytest.approx(
+                float(row["B (tilt held)"]), rel=1e-9)
+            assert vm.diagonal_shear_modulus(eps, s0, r) == pytest.approx(
+                float(row["mu_d (diagonals)"]), rel=1e-9)
+        softer = below["K/2 (tilt relaxed)"] < above["K/2 (tilt relaxed)"]
+        assert softer  # compression past eps* softens; dilation past it stiffens
+        # the shear moduli with the tilt held move the other way along the diagonals
+        assert below["mu_d (diagonals)"] > above["mu_d (diagonals)"]

@@ -110,7 +110,8 @@ def compare(name: str, item: paper.Printed, derived: sp.Expr,
 COMPARISONS: dict[str, Callable[[], Comparison]] = {}
 
 #: The modules that declare comparisons, in the order the errata list them.
-MODULES = ("derive.paper.flat", "derive.paper.curved", "derive.paper.sphere")
+MODULES = ("derive.paper.flat", "derive.paper.moduli", "derive.paper.curved",
+           "derive.paper.sphere")
 
 
 def comparison(key: str):

@@ -239,3 +239,11 @@ STATEMENT_FIG2D = (
     "section V: 'Comparison to simulation data is shown in Fig. 2 Plot D.'; section VI: 'We "
     "compare our result to simulation done by [Sussman 2020] and find good agreement.'"
 )
+STATEMENT_COMPRESSION_SOFTENS = (
+    "abstract: 'Under finite compression, an initially solid VM can totally relax perimeter "
+    "tension, and thereby have reduced bulk and shear modulus.'"
+)
+STATEMENT_DILATION_STIFFENS = (
+    "abstract: 'Conversely, an initially floppy VM under dilation can rigidify and have a "
+    "higher bulk and shear modulus.'"
+)

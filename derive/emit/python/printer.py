@@ -52,12 +52,18 @@ class Hypot(sp.Function):
         return sp.sqrt(a**2 + b**2)
 
 
-def dag_replace(expr: sp.Basic, query, value) -> sp.Basic:
+#: dag_replace's results by rewrite and subexpression, kept for the process (quantities built
+#: on shared subexpressions rewrite them once): a rewrite is a pure function of the subtree
+_REPLACED: dict[object, dict] = {}
+
+
+def dag_replace(expr: sp.Basic, query, value, rule: object = None) -> sp.Basic:
     """``expr.replace(query, value)`` (bottom up: a node is rebuilt from its replaced
     arguments, then replaced if it matches), each distinct subtree visited once. A derived
     expression is a DAG (a root may occur hundreds of times in a modulus); SymPy's replace
-    walks it as the tree written out."""
-    memo: dict = {}
+    walks it as the tree written out. With ``rule`` (a key naming the rewrite and whatever
+    it depends on) the results are shared with every later call of the same rule."""
+    memo: dict = {} if rule is None else _REPLACED.setdefault(rule, {})
 
     def walk(e):
         found = memo.get(e)
@@ -121,7 +127,7 @@ def to_hypot(expr: sp.Expr) -> sp.Expr:
         a, b = (_square_root_of(t) for t in e.base.args)
         return Hypot(a, b)
 
-    return dag_replace(expr, is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace, rule="hypot")
 
 
 @cache
@@ -148,11 +154,16 @@ def _like_terms_merged(terms: list[sp.Expr]) -> list[sp.Expr]:
     return out
 
 
+#: freeze_constants' results by subexpression, kept for the process: quantities built on
+#: shared subexpressions have them folded once, not once per quantity and variant
+_FROZEN: dict[sp.Expr, sp.Expr] = {}
+_NUMBERS: dict[sp.Expr, bool] = {}
+
+
 @lru_cache(maxsize=4096)
 def freeze_constants(expr: sp.Expr) -> sp.Expr:
     """Fold numeric, non-rational subexpressions into 40-digit Floats (bottom-up)."""
-    memo: dict[sp.Expr, sp.Expr] = {}
-    numbers: dict[sp.Expr, bool] = {}
+    memo, numbers = _FROZEN, _NUMBERS
 
     def is_number(e) -> bool:  # Expr.is_number walks the whole subtree on every call
         found = numbers.get(e)
@@ -203,7 +214,7 @@ def root_minus_one(expr: sp.Expr) -> sp.Expr:
         root = e.args[0] if e.args[1] == -1 else e.args[1]
         return (root.base - 1) / (root + 1)
 
-    return dag_replace(expr, is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace, rule="sqrt - 1")
 
 
 def exp_minus_one(expr: sp.Expr) -> sp.Expr:
@@ -222,7 +233,7 @@ def exp_minus_one(expr: sp.Expr) -> sp.Expr:
     def replace(e):
         sign, arg = parts(e)
         return sign * expm1(arg)
-    return dag_replace(expr, lambda e: parts(e) is not None, replace)
+    return dag_replace(expr, lambda e: parts(e) is not None, replace, rule="expm1")
 
 
 def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
@@ -247,7 +258,7 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
             return sp.cos(x_) * sp.cos(c) - sp.sin(x_) * sp.sin(c)
         return sp.sin(x_) * sp.cos(c) + sp.cos(x_) * sp.sin(c)
 
-    return dag_replace(expr, is_candidate, replace)
+    return dag_replace(expr, is_candidate, replace, rule=("shifted angles", exact))
 
 
 def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
