@@ -42,6 +42,7 @@ test: $(STAMP)
 figures: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python figures/fig2.py
+	$(BIN)/python figures/moduli.py
 
 # the vertex model on the sphere: thresholds of the ordered and disordered tilings, the table
 # (figures/sphere_thresholds.json, .csv) and Fig. 2 D redrawn with them

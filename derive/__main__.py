@@ -60,9 +60,10 @@ def main(argv: list[str] | None = None) -> int:
         print(f"python -m derive: {err}", file=sys.stderr)
         return 2
     signal.signal(signal.SIGTERM, _terminated)
+    signal.signal(signal.SIGINT, _interrupted)
     try:
         pipeline.run(chosen, out, quiet=args.quiet, use_cache=not args.no_cache,
-                     jobs=args.jobs)
+                     jobs=args.jobs, before_commit=_raise_if_signalled)
     except KeyboardInterrupt:
         print("python -m derive: interrupted", file=sys.stderr)
         return 130
@@ -76,8 +77,26 @@ class _Terminated(BaseException):
     """SIGTERM, raised where the run is, so that it unwinds like an interrupt."""
 
 
+#: the signals received: an exception raised where the run happens to be can be caught by
+#: library code there (a bare except); the run checks this list again before it commits
+_SIGNALLED: list[int] = []
+
+
 def _terminated(signum, frame):
+    _SIGNALLED.append(signum)
     raise _Terminated()
+
+
+def _interrupted(signum, frame):
+    _SIGNALLED.append(signum)
+    raise KeyboardInterrupt
+
+
+def _raise_if_signalled() -> None:
+    if signal.SIGTERM in _SIGNALLED:
+        raise _Terminated()
+    if _SIGNALLED:
+        raise KeyboardInterrupt
 
 
 if __name__ == "__main__":

@@ -24,13 +24,9 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import vmelastic as vm  # noqa: E402
+import vmelastic as vm
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from simulation.sphere import E_ZERO, threshold  # noqa: E402
@@ -149,6 +145,10 @@ def write(rows: list[dict], max_cells: int) -> None:
 
 
 def figure(rows: list[dict]) -> None:
+    import matplotlib  # the figures extra: the sweep itself (and its tests) runs without it
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
     cells = np.logspace(np.log10(12), 3, 400)
     fig, ax = plt.subplots(figsize=(4.6, 3.4))
     ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--", lw=1,

@@ -82,3 +82,29 @@ def test_two_runs_into_one_folder_take_turns(tmp_path):
     assert [run.returncode for run in runs] == [0, 0], errors
     assert (out / "generated" / "vmelastic" / "__init__.py").is_file()
     assert not list(out.rglob("*.tmp"))
+
+
+@pytest.mark.parametrize("sig,status", [(signal.SIGINT, 130), (signal.SIGTERM, 143)])
+def test_a_signal_caught_by_library_code_still_stops_the_commit(monkeypatch, tmp_path, sig,
+                                                               status):
+    """The exception a signal raises lands wherever the run is; a bare except there (in a
+    library) could swallow it. The run looks again before it commits."""
+    import derive.__main__ as cli
+
+    def run_swallowing(scene, out, quiet, use_cache, jobs, before_commit):
+        handler = cli._interrupted if sig == signal.SIGINT else cli._terminated
+        try:
+            handler(sig, None)
+        except BaseException:  # noqa: BLE001 - what a careless library does
+            pass
+        before_commit()
+        raise AssertionError("the run went on to commit")
+
+    saved = {s: signal.getsignal(s) for s in (signal.SIGINT, signal.SIGTERM)}
+    monkeypatch.setattr(cli.pipeline, "run", run_swallowing)
+    monkeypatch.setattr(cli, "_SIGNALLED", [])
+    try:
+        assert cli.main(["--scene", "fig2b", "--out", str(tmp_path / "out"), "--quiet"]) == status
+    finally:
+        for s, h in saved.items():
+            signal.signal(s, h)

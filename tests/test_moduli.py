@@ -122,3 +122,16 @@ def test_relaxing_the_tilt_frees_only_what_the_tilt_is_and_softens_the_bulk():
             assert held > relaxed * (1 + 1e-6)
         else:
             assert held == pytest.approx(relaxed, rel=1e-12)
+
+
+def test_make_figures_draws_the_moduli_figure(tmp_path):
+    import importlib.util
+
+    from .conftest import REPO
+
+    spec = importlib.util.spec_from_file_location("fig_moduli", REPO / "figures" / "moduli.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    module.figure(tmp_path)
+    for suffix in (".png", ".pdf"):
+        assert (tmp_path / f"fig_moduli{suffix}").stat().st_size > 10_000

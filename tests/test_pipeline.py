@@ -33,34 +33,29 @@ def _tree(root: Path) -> dict[str, bytes]:
 
 @pytest.fixture(scope="module")
 def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
-    """Two derivations into empty folders, side by side, under different hash seeds and
-    worker counts: one with every variant derived afresh (two processes), one from the cached
-    variants with every emitter run afresh (one process). The committed files were written
-    under yet another (random) seed.
+    """The paper scene derived into an empty folder under PYTHONHASHSEED=4242 with two
+    workers. The committed files were written by `make derive` under a random seed, so
+    comparing the two (test_committed_outputs_match_a_fresh_derive) checks two seeds of the
+    whole scene, errata included; the seed test below checks two fixed seeds and worker
+    counts on a smaller scene.
 
     On a fresh clone this session has just derived every variant from an empty cache (see
-    conftest.pytest_configure); the first run then emits afresh from those instead of
-    deriving them all a second time."""
+    conftest.pytest_configure); the run then emits afresh from those instead of deriving
+    them all a second time."""
     from derive.pipeline import cache
 
-    runs, procs = {}, {}
     emit_cache = tmp_path_factory.mktemp("emit-afresh-cache")
     if (cache.DEFAULT_DIR / "variant").is_dir():  # variants only: the emitters run again
         shutil.copytree(cache.DEFAULT_DIR / "variant", emit_cache / "variant")
-    fresh = ((["--jobs", "2"], {"VMELASTIC_CACHE": str(emit_cache)})
-             if os.environ.get(FRESH_THIS_SESSION) == "1" else (["--no-cache", "--jobs", "2"], {}))
-    for seed, flags, env in (("4242", *fresh),
-                             ("0", ["--jobs", "1"], {"VMELASTIC_CACHE": str(emit_cache)})):
-        out = tmp_path_factory.mktemp(f"derive_seed{seed}")
-        procs[seed] = (out, subprocess.Popen(
-            [sys.executable, "-m", "derive", "--out", str(out), "--quiet", *flags],
-            cwd=REPO, env={**os.environ, "PYTHONHASHSEED": seed, **env},
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE))
-    for seed, (out, proc) in procs.items():
-        _, err = proc.communicate(timeout=900)
-        assert proc.returncode == 0, err.decode()
-        runs[seed] = _tree(out)
-    return runs
+    flags, env = ((["--jobs", "2"], {"VMELASTIC_CACHE": str(emit_cache)})
+                  if os.environ.get(FRESH_THIS_SESSION) == "1"
+                  else (["--no-cache", "--jobs", "2"], {}))
+    out = tmp_path_factory.mktemp("derive_seed4242")
+    proc = subprocess.run([sys.executable, "-m", "derive", "--out", str(out), "--quiet", *flags],
+                          cwd=REPO, env={**os.environ, "PYTHONHASHSEED": "4242", **env},
+                          capture_output=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr.decode()
+    return {"4242": _tree(out)}
 
 
 @pytest.mark.xdist_group("fresh_trees")
@@ -81,16 +76,29 @@ def test_committed_outputs_match_a_fresh_derive(fresh_trees):
     assert not problems, "stale outputs; run `make derive`:\n" + "\n".join(problems)
 
 
-@pytest.mark.xdist_group("fresh_trees")
-def test_derive_is_byte_identical_whatever_the_hash_seed(fresh_trees):
-    a, b = fresh_trees["0"], fresh_trees["4242"]
-    assert a.keys() == b.keys()
+def test_derive_is_byte_identical_whatever_the_hash_seed_and_the_workers(tmp_path):
+    """A scene with derivations and both main emitters, derived with no cache at all under
+    two hash seeds, by one process and by two workers, side by side."""
+    procs = {}
+    for seed, jobs in (("0", "1"), ("4242", "2")):
+        out = tmp_path / f"seed{seed}"
+        procs[seed] = (out, subprocess.Popen(
+            [sys.executable, "-m", "derive", "--scene", "fig2c", "--out", str(out), "--quiet",
+             "--no-cache", "--jobs", jobs], cwd=REPO,
+            env={**os.environ, "PYTHONHASHSEED": seed}, stderr=subprocess.PIPE))
+    trees = {}
+    for seed, (out, proc) in procs.items():
+        _, err = proc.communicate(timeout=600)
+        assert proc.returncode == 0, err.decode()
+        trees[seed] = _tree(out)
+    a, b = trees["0"], trees["4242"]
+    assert a and a.keys() == b.keys()
     assert [k for k in a if a[k] != b[k]] == []
 
 
 @pytest.mark.xdist_group("fresh_trees")
 def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
-    for rel, data in fresh_trees["0"].items():
+    for rel, data in fresh_trees["4242"].items():
         head = "\n".join(data.decode().splitlines()[:8])
         assert MARKER in head, rel
         assert "Template:" in head and "SymPy" in head, rel

@@ -130,7 +130,11 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
 
 
 def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool = False,
-        use_cache: bool = True, jobs: int | None = None) -> list[str]:
+        use_cache: bool = True, jobs: int | None = None,
+        before_commit: Callable[[], None] | None = None) -> list[str]:
+    """Render the scene and commit it into ``out``. ``before_commit`` is called between the
+    two and may raise to stop the run with nothing written (python -m derive re-raises there
+    an interrupt that library code caught on its way)."""
     def report(msg: str) -> None:
         if not quiet:
             print(msg, file=sys.stderr, flush=True)
@@ -140,6 +144,8 @@ def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool
         if recover(out) == "finished":
             report(f"finished the switch an interrupted run had begun in {out}")
         staging = render(scene, use_cache, report, jobs)
+        if before_commit is not None:
+            before_commit()
         changed = staging.commit(out)
     report(f"wrote {len(changed)} changed file(s) of {len(staging.files)} into {out}")
     for rel in changed:
