@@ -65,7 +65,7 @@ check-generated: $(STAMP)
 	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
 
 lint: $(STAMP)
-	$(BIN)/ruff check derive tests bench simulation figures
+	$(BIN)/ruff check derive tests bench simulation figures reference
 
 clean:
 	rm -rf $(VENV) build .pytest_cache

@@ -159,6 +159,18 @@ TYPICAL = {"eps": (-0.3, 0.3), "theta": (-1.2, 1.2), "ell": (0.5, 1.5), "ell0": 
 N_MEMORY = 10**7
 
 
+def _vertices(names: list[str]) -> list[np.ndarray]:
+    """Coordinates ax..cz of the sphere kernels: vertices about a common random direction
+    (inside the solid angle's domain, |Omega| < pi), one array per name."""
+    centre = rng.normal(size=(N_MEMORY, 3))
+    centre /= np.linalg.norm(centre, axis=1)[:, None]
+    out = {}
+    for v in "abc":
+        point = centre + 0.05 * rng.normal(size=(N_MEMORY, 3))
+        out.update({f"{v}{axis}": point[:, k].copy() for k, axis in enumerate("xyz")})
+    return [out[name] for name in names]
+
+
 def memory(reg: Registry) -> list[dict]:
     """Peak traced memory (tracemalloc: NumPy's buffers included) of every public function
     on N_MEMORY points, against its inputs plus outputs."""
@@ -172,13 +184,14 @@ def memory(reg: Registry) -> list[dict]:
                  and a.default is None]
         if not names:
             continue
-        inputs = [rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
-        outputs = len(fam.depends) if fam.bundle else 1
+        inputs = _vertices(names) if names[0] == "ax" else [
+            rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
         fn = getattr(vm, fam.name)
         # required integer arguments (n of polygon_area): the hexagon, the first moment
         ints = {a.name: (6 if a.name == "n" else 1) for a in fam.args
                 if a.notation.domain.integer and a.default is None}
-        fn(*[a[:10] for a in inputs], **ints)
+        probe = fn(*[a[:10] for a in inputs], **ints)  # a bundle may return more than its members
+        outputs = len(probe) if isinstance(probe, tuple) else 1
         tracemalloc.start()
         t0 = time.perf_counter()
         fn(*inputs, **ints)

@@ -109,3 +109,13 @@ def test_the_abstracts_moduli_claims_are_decided_by_the_vertex_built_cell(compar
         assert softer  # compression past eps* softens; dilation past it stiffens
         # the shear moduli with the tilt held move the other way along the diagonals
         assert below["mu_d (diagonals)"] > above["mu_d (diagonals)"]
+
+
+def test_non_affine_relaxation_softens_shear_by_a_third_at_rest(comparisons):
+    c = comparisons["nonaffine_softening"]
+    assert c.agrees
+    for row in c.evidence:
+        assert float(row["B change"]) == pytest.approx(0, abs=1e-6)
+        if row["eps"] == "0":
+            assert float(row["ratio"]) == pytest.approx(2 / 3, abs=1e-4)
+    assert c.evidence[-1]["mu relaxed"] < 0 < c.evidence[-1]["mu affine"]

@@ -1,4 +1,5 @@
-"""The mean-field cell against a relaxed periodic hexagonal tiling (8 cells, all vertices free).
+"""The mean-field cell against a relaxed periodic hexagonal tiling (8 cells, all vertices free;
+reference/tiling.py).
 
 Where the single-cell affine picture is exact: for isotropic dilation of the ordered
 hexagonal tiling the relaxed energy per cell equals the mean-field minimised energy on both
@@ -17,8 +18,7 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 import vmelastic as vm
-
-from .vertex_tiling import HexTiling
+from reference.tiling import HexTiling, tensors
 
 
 @pytest.fixture(scope="module")
@@ -76,3 +76,21 @@ def test_regular_tiling_is_a_saddle_in_the_compatible_regime(tiling):
     assert stuck == pytest.approx(r / 2 * (vm.isoperimetric_quotient(6) - s0) ** 2, rel=1e-9)
     relaxed = tiling.relax(1.0, s0, r, restarts=3)[0]
     assert relaxed < 1e-14  # perturbed restarts find the tension-free, unit-area shapes
+
+
+# --- the elastic tensor of the tiling: affine and with the vertices relaxed ---------------
+
+@pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.6, 10.0, 0.02), (3.9, 10.0, 0.1)])
+def test_the_tilings_affine_tensor_is_the_mean_field_cells(tiling, s0, r, eps):
+    """On the rigid branch every cell of the tiling is the mean-field cell, and an affine
+    deformation deforms each alike: the tiling's affine tensor is the derived one."""
+    assert eps > vm.critical_strain(s0, r)
+    c, _ = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
+    b = vm.tensor_bulk_modulus(eps, s0, r)
+    scale = abs(b)
+    assert (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4 == pytest.approx(b, abs=1e-6 * scale)
+    assert (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4 == pytest.approx(
+        vm.shear_modulus(eps, s0, r), abs=1e-6 * scale)
+    assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
+    assert 1 / np.linalg.inv(c)[0, 0] == pytest.approx(vm.youngs_modulus(eps, s0, r),
+                                                       abs=1e-6 * scale)

@@ -110,3 +110,58 @@ def _dilation_stiffens() -> Comparison:
         "with its tilt held is unstable to it there): the floppy cell's shear stiffness "
         "comes from its tilt, which rigidification removes.",
         notes=_HELD + f" s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
+
+
+#: (s0, r, eps): the incompatible regime at rest, and two dilated states past eps*
+NONAFFINE_STATES = (("3.0", "1", "0"), ("3.4", "1", "0"), ("3.6", "1", "0"), ("3.6", "10", "0"),
+                    ("3.7", "10", "0"), ("3.6", "10", "0.02"), ("3.6", "1", "0.05"))
+
+
+@comparison("nonaffine_softening")
+def _nonaffine_softening() -> Comparison:
+    from reference.tiling import HexTiling, moduli, tensors
+
+    tiling = HexTiling(2, 2)  # 8 cells, 16 vertices: a supercell of the two-vertex honeycomb
+    rows = []
+    for s0v, rv, ev in NONAFFINE_STATES:
+        with mpmath.workdps(DIGITS):
+            size = float(ref.ground_state_size(mpmath.mpf(s0v), mpmath.mpf(rv), 6)
+                         * (1 + mpmath.mpf(ev)))
+        affine, relaxed = (moduli(c) for c in tensors(tiling, size, float(s0v), float(rv)))
+        rows.append({"s0": s0v, "r": rv, "eps": ev, "B (both)": affine["B"],
+                     "B change": f"{relaxed['B'] / affine['B'] - 1:.0e}",
+                     "mu affine": affine["mu"], "mu relaxed": relaxed["mu"],
+                     "ratio": f"{relaxed['mu'] / affine['mu']:.4f}",
+                     "E affine": affine["E"], "E relaxed": relaxed["E"]})
+    # the same at a 3 x 3 supercell (18 cells): a softer mode of longer period would show
+    big = HexTiling(3, 3)
+    largest = 0.0
+    for row in rows[:2]:
+        with mpmath.workdps(DIGITS):
+            size = float(ref.ground_state_size(mpmath.mpf(row["s0"]), mpmath.mpf(row["r"]), 6))
+        relaxed = moduli(tensors(big, size, float(row["s0"]), float(row["r"]))[1])
+        largest = max(largest, abs(relaxed["mu"] / row["mu relaxed"] - 1))
+    at_rest = [row for row in rows if row["eps"] == "0"]
+    softer = all(row["mu relaxed"] < row["mu affine"] and row["E relaxed"] < row["E affine"]
+                 for row in rows)
+    ratios = sorted(float(row["ratio"]) for row in at_rest)
+    return Comparison(
+        "Non-affine responses soften the shear and Young's moduli (incompatible regime)",
+        "section II", paper.STATEMENT_NONAFFINE_SOFTER, sp.Integer(0), sp.Integer(0),
+        agrees=softer,
+        method="the ordered hexagonal tiling (reference/tiling.py, 8 cells, every vertex free): "
+        "its elastic tensor about the regular state, affine and with the vertices relaxed "
+        "(Schur complement of the vertices' Hessian, finite differences of the analytic "
+        "forces)", evidence=rows, columns=tuple(rows[0]), kind="statement",
+        notes=f"At rest (eps = 0) the relaxed shear modulus is {ratios[0]:.4f} to "
+        f"{ratios[-1]:.4f} of the affine one (2/3 to the differences' accuracy) and Young's "
+        "modulus falls with it; the bulk modulus does not change (dilation moves no vertex "
+        "off its affine place). Dilated past eps* the internal relaxation takes more: at "
+        f"s0 = 3.6, r = 1, eps = 0.05 the relaxed shear modulus is "
+        f"{rows[-1]['mu relaxed']:.3g} against {rows[-1]['mu affine']:.3g} affine"
+        f"{', the regular tiling unstable to shear' if rows[-1]['mu relaxed'] < 0 else ''}. "
+        "An 18-cell supercell gives the same relaxed shear modulus "
+        f"(relative difference {largest:.0e}): no softer mode of longer period. The affine "
+        "tensor equals the mean-field cell's "
+        "(tests/test_tiling.py), so the single cell overestimates the tissue's shear "
+        "stiffness by 3/2 at rest.")

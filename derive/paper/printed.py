@@ -247,3 +247,7 @@ STATEMENT_DILATION_STIFFENS = (
     "abstract: 'Conversely, an initially floppy VM under dilation can rigidify and have a "
     "higher bulk and shear modulus.'"
 )
+STATEMENT_NONAFFINE_SOFTER = (
+    "section II: 'these non-affine responses yield softer shear and Young's moduli in the "
+    "incompatible regime'"
+)

@@ -1,9 +1,10 @@
 """A periodic hexagonal vertex-model tiling, relaxed over all vertex positions.
 
 Independent of derive/ and of the generated code: cells are hexagons of a honeycomb in a
-periodic rectangular box; the energy is sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of
-A0 = 1); the box is dilated by (1 + eps) times the cell size ell and every vertex is free.
-scipy's L-BFGS minimises it with the analytic gradient.
+periodic box (a rectangle, or any parallelogram: a sheared one); the energy is
+sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of A0 = 1); every vertex is free. scipy's
+L-BFGS minimises it with the analytic gradient. ``tensors`` gives its incremental elastic
+tensor about the regular state, affine and with the vertices relaxed (non-affine).
 """
 
 from __future__ import annotations
@@ -43,6 +44,11 @@ class HexTiling:
         self.ncells = len(cells)
 
     def polygons(self, x, box):
+        """The cells' vertices: ``box`` the box's side lengths (a rectangle), or a 2 x 2
+        matrix whose columns are its two periods (any parallelogram: a sheared box)."""
+        box = np.asarray(box, dtype=float)
+        if box.ndim == 2:
+            return x[self.cells] + self.offsets @ box.T
         return x[self.cells] + self.offsets * box
 
     def energy_and_gradient(self, flat, box, s0, r):
@@ -82,3 +88,58 @@ class HexTiling:
                 best = res
         e, _, area, perim = self.energy_and_gradient(best.x, box, s0, r)
         return e / self.ncells, area, perim, best.x.reshape(-1, 2)
+
+
+def _voigt(e) -> np.ndarray:
+    exx, eyy, g = e
+    return np.array([[exx, g / 2], [g / 2, eyy]])
+
+
+def tensors(tiling: HexTiling, size: float, s0: float, r: float, h: float = 2e-4):
+    """(affine C, relaxed C): the Voigt tensors of the tiling about its regular state, every
+    cell the regular hexagon of area size^2 (an equilibrium), per unit current area.
+
+    Affine: every vertex follows I + H, by central second differences of the energy (step
+    h). Relaxed: the affine tensor minus the internal displacements' response G^T K^+ G, K the
+    vertices' Hessian and G the strain derivative of their forces, both by central
+    differences of the analytic gradient (K's two null directions, the translations, are
+    left out by the pseudo-inverse)."""
+    lattice0 = size * np.diag(tiling.box0)
+    x0 = size * tiling.x0
+    area = tiling.ncells * size**2
+
+    def energy(e):
+        f = np.eye(2) + _voigt(e)
+        return tiling.energy_and_gradient((x0 @ f.T).ravel(), f @ lattice0, s0, r)[0] / area
+
+    def force(e, dx=None):
+        f = np.eye(2) + _voigt(e)
+        x = (x0 @ f.T).ravel() + (0 if dx is None else dx)
+        return tiling.energy_and_gradient(x, f @ lattice0, s0, r)[1] / area
+
+    if np.max(np.abs(force((0, 0, 0)))) > 1e-12:
+        raise ValueError("the regular state is not an equilibrium of the tiling")
+    basis = np.eye(3)
+    c = np.empty((3, 3))
+    for a in range(3):
+        for b in range(3):
+            ea, eb = basis[a] * h, basis[b] * h
+            c[a, b] = (energy(ea + eb) - energy(ea - eb) - energy(eb - ea)
+                       + energy(-ea - eb)) / (4 * h * h)
+    n = x0.size
+    k = np.empty((n, n))
+    for i in range(n):
+        step = np.zeros(n)
+        step[i] = 1e-6
+        k[:, i] = (force((0, 0, 0), step) - force((0, 0, 0), -step)) / 2e-6
+    g = np.stack([(force(basis[a] * 1e-6) - force(-basis[a] * 1e-6)) / 2e-6
+                  for a in range(3)])
+    k = 0.5 * (k + k.T)
+    return c, c - g @ np.linalg.pinv(k, rcond=1e-10) @ g.T
+
+
+def moduli(c: np.ndarray) -> dict[str, float]:
+    """B, the two pure-shear moduli, Young's modulus and Poisson's ratio of a Voigt tensor."""
+    s = np.linalg.inv(c)
+    return {"B": (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4, "mu": (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4,
+            "mu_d": c[2, 2], "E": 1 / s[0, 0], "nu": -s[0, 1] / s[0, 0]}
