@@ -119,3 +119,26 @@ def test_non_affine_relaxation_softens_shear_by_a_third_at_rest(comparisons):
         if row["eps"] == "0":
             assert float(row["ratio"]) == pytest.approx(2 / 3, abs=1e-4)
     assert c.evidence[-1]["mu relaxed"] < 0 < c.evidence[-1]["mu affine"]
+
+
+def test_the_coverage_table_has_a_row_for_every_displayed_equation(comparisons):
+    """Each align/equation environment of the paper's source, in order, by its first line;
+    every key a row names is a comparison, and ERRATA.md shows the table."""
+    import re
+
+    from derive.paper.coverage import COVERAGE
+
+    from .conftest import REPO
+
+    source = (REPO.parent / "shared" / "paper" / "finite-elasticity-vertex-model.tex")
+    if not source.is_file():
+        pytest.skip("the paper's source is not beside the repository")
+    lines = source.read_text(encoding="utf-8").splitlines()
+    displays = [k for k, line in enumerate(lines, 1)
+                if re.search(r"\\begin\{(align|equation)\*?\}", line)]
+    assert [row[0] for row in COVERAGE] == displays
+    for _, what, keys, reason in COVERAGE:
+        assert keys or reason, what
+        assert all(key in comparisons for key in keys), what
+    text = (REPO / "ERRATA.md").read_text(encoding="utf-8")
+    assert text.count("\n| line ") == len(COVERAGE)

@@ -41,6 +41,8 @@ class EmitInputs:
     title: str = ""  # what the package and the manuscripts are about (from the physics)
     about_errata: str = ""  # what the comparisons compare, and against what (from paper/)
     errata_sources: tuple[str, ...] = ()  # the modules the comparisons come from
+    #: (where, what, comparison keys, reason) per displayed equation of the source (paper/)
+    coverage: tuple = ()
 
 
 class Emitter(Protocol):

@@ -29,15 +29,32 @@ class ErrataEmitter:
         if inputs.comparisons is None:
             raise ValueError("the errata emitter needs the comparisons (scene output 'errata')")
         emit_errata(list(inputs.comparisons.values()), staging, about=inputs.about_errata,
-                    sources=list(inputs.errata_sources))
+                    sources=list(inputs.errata_sources), coverage=inputs.coverage)
 
 
 EMITTER = ErrataEmitter()
 
 
+def _coverage_rows(coverage, errata: list[dict], agreements: list[dict]) -> list[dict]:
+    """One row per display: its verdicts from the entries it names (erratum E<n> or
+    confirmed), or the reason none decides it. A key no comparison has is an error."""
+    verdict = {e["key"]: f"erratum E{k}" for k, e in enumerate(errata, 1)}
+    verdict.update({a["key"]: "confirmed" for a in agreements})
+    rows = []
+    for where, what, keys, reason in coverage:
+        missing = [key for key in keys if key not in verdict]
+        if missing:
+            raise ValueError(f"coverage of line {where} names unknown comparisons {missing}")
+        decided = "; ".join(f"{verdict[key]} (`{key}`)" for key in keys)
+        rows.append({"where": f"line {where}", "what": what.replace("|", "\\|"),
+                     "verdict": "; ".join(part for part in (decided, reason) if part)
+                     or "-"})
+    return rows
+
+
 def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
                 table: str | None = "tex/errata.tex", about: str = "",
-                sources: list[str] | None = None) -> None:
+                sources: list[str] | None = None, coverage=()) -> None:
     sources = sources or ["derive.paper"]
     env = environment(TEMPLATES)
     env.filters["tex"] = escape
@@ -56,7 +73,9 @@ def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
     staging.add(path, env.get_template("ERRATA.md.jinja").render(
         header=header_lines("derive/emit/errata/templates/ERRATA.md.jinja",
                             sources),
-        errata=errata, agreements=agreements, about=about))
+        errata=errata, agreements=agreements, about=about,
+        coverage=_coverage_rows(coverage, errata, agreements),
+        statements=[e for e in errata + agreements if e["kind"] == "statement"]))
     if table is not None:
         staging.add(table, env.get_template("errata.tex.jinja").render(
             header=header_lines("derive/emit/errata/templates/errata.tex.jinja",
