@@ -238,3 +238,19 @@ def test_the_errata_cache_key_follows_the_thresholds_table(tmp_path, monkeypatch
     first = _errata_data()
     table.write_text('{"rows": [] }', encoding="utf-8")
     assert _errata_data() != first != ["missing"]
+
+
+def test_the_arc_kernels_hold_at_antipodal_and_coincident_directions():
+    """The half-angle form gives pi at exactly antipodal vertices (the chord form rounded
+    its arcsine's argument above 1 there: NaN), and the gradient bundle refuses directions
+    that coincide or are antipodal to rounding, which it once let through to divide by an
+    exact 0 (b = 3 a, b = -a)."""
+    a = np.array([-0.5, 0.5, 0.5])
+    with np.errstate(all="raise", under="ignore"):
+        assert vm.sphere.arc_angle(*a, *(-a / 2)) == pytest.approx(np.pi, rel=1e-15)
+        c = np.array([1e-3, -15.0, 3.0])
+        for first, second in ((a, 3 * a), (a, -a), (c, -c), (c, 3 * c)):
+            with pytest.raises(ValueError, match="coincident or antipodal"):
+                vm.sphere.arc_angle_with_gradient(*first, *second)
+        near = vm.sphere.arc_angle_with_gradient(*a, *(-a + [1e-9, 0.0, 0.0]))
+        assert all(np.isfinite(near)) and near[0] == pytest.approx(np.pi, abs=1e-8)

@@ -169,6 +169,7 @@ class Reader:
         tex = tex.replace(r"\left|", "{|").replace(r"\right|", "|}")
         # and it reads \pi (a + b) as a function pi applied to a + b
         tex = re.sub(r"\\pi(?![a-zA-Z])", r"{\\pi}", tex)
+        tex = self._atan2(tex)
         for name, replacement in FUNCTIONS.items():
             tex = tex.replace(name, replacement)
         for text, name in self.opaque.items():
@@ -227,6 +228,19 @@ class Reader:
             key = self.key(f"cases {len(self.reading.piecewise)}")
             self.reading.piecewise[key] = sp.Piecewise(*self._rows(tex[start:i]))
             tex = tex[:start] + rf" \mathit{{{key}}} " + tex[i:]
+        return tex
+
+    def _atan2(self, tex: str) -> str:
+        r"""\operatorname{atan2}\left(Y, X\right) -> \arctan\left(\frac{Y}{X}\right): the same
+        where X > 0, as at the points the round trip draws (the emitted atan2s take norms)."""
+        head = r"\operatorname{atan2}"
+        while head in tex:
+            start = tex.index(head)
+            open_at = tex.index(r"\left(", start)
+            end = _matching(tex, open_at)
+            inner = tex[open_at + len(r"\left("):end - len(r"\right)")]
+            y, x = _split_top(inner, ",")
+            tex = tex[:start] + rf"\arctan\left(\frac{{{y}}}{{{x}}}\right)" + tex[end:]
         return tex
 
     def _roots(self, tex: str) -> str:

@@ -11,8 +11,10 @@ The vertices are any non-zero vectors from the centre: both kernels depend on di
 (homogeneous of degree 0 in each vertex), so their gradients are tangent to the sphere and a
 minimiser may move the vertices freely in space.
 
-* the central angle between a and b: psi = 2 asin(|a/|a| - b/|b||/2), the chord form (no
-  cancellation for short edges, unlike acos of the dot product);
+* the central angle between a and b: psi = 2 atan2(|u - v|, |u + v|) on the unit vectors
+  u = a/|a|, v = b/|b| (no cancellation for short edges, unlike acos of the dot product, and
+  none near antipodal vertices either, where the chord form 2 asin(|u - v|/2) rounded its
+  argument above 1: NaN at b = -a/2);
 * the solid angle of the triangle abc (Van Oosterom and Strackee's formula) on the unit
   vectors u, v, w: tan(Omega/2) = u.(v x w)/(1 + u.v + v.w + w.u), positive for abc
   counter-clockwise seen from outside; the arctangent form holds while the denominator is
@@ -113,7 +115,8 @@ def _units(count: int) -> dict:
 
 
 def _arc_outer(k: int) -> sp.Matrix:
-    """d psi/d u (k = 0) and d psi/d v (k = 1) of psi = 2 asin(|u - v|/2), tangential parts:
+    """d psi/d u (k = 0) and d psi/d v (k = 1) of psi = 2 atan2(|u - v|, |u + v|), tangential
+    parts:
     2 (u - v)/(|u - v| |u + v|). On unit vectors cos(psi/2) = |u + v|/2 exactly, and this form
     keeps its accuracy near antipodal vertices, where sqrt(1 - |u - v|^2/4) cancels. (The
     radial parts differ, and J^T removes them; the 40-digit check below compares the full
@@ -127,7 +130,7 @@ def _on_units(kind: str) -> sp.Expr:
     """The kernel in terms of unit vectors (the chord and Van Oosterom-Strackee forms)."""
     u, v, w = _U
     if kind == "arc":
-        return 2 * sp.asin(_norm(u - v) / 2)
+        return 2 * sp.atan2(_norm(u - v), _norm(u + v))
     return 2 * sp.atan(u.dot(v.cross(w)) / (1 + u.dot(v) + v.dot(w) + w.dot(u)))
 
 
@@ -143,12 +146,20 @@ def _not_at_origin(count: int) -> tuple[Requires, ...]:
 
 
 def _apart() -> Requires:
-    """For the arc's gradient: a and b neither coincident nor antipodal."""
+    """For the arc's gradient: a and b neither coincident nor antipodal. As |u - v|^2
+    |u + v|^2, each formed from its own difference or sum as the kernel forms them (the
+    equal d2 (4 - d2) rounded 4 - 4 to 4e-16 at b = -a exactly, passed, and the kernel
+    divided by an exact 0)."""
     u, v, _ = _U
     d2 = (u - v).dot(u - v).xreplace(_units(2))
-    return Requires(d2 * (4 - d2), sp.Float("1e-200"),
-                    "|a/|a| - b/|b||**2*(4 - |a/|a| - b/|b||**2)",
-                    "coincident or antipodal vertices: the gradient has no limit")
+    s2 = (u + v).dot(u + v).xreplace(_units(2))
+    # above 1e-28: |u - v| (or |u + v|) at least 5e-15, fifty times the rounding of the unit
+    # vectors, which the check and the kernel round differently (b = 3 a passed at 1e-200
+    # with |u - v| = 1e-17 and the kernel's difference was 0)
+    return Requires(d2 * s2, sp.Float("1e-28"),
+                    "|a/|a| - b/|b||**2*|a/|a| + b/|b||**2",
+                    "coincident or antipodal directions, to rounding: the gradient has no "
+                    "limit")
 
 
 def _forward() -> Requires:
@@ -170,8 +181,8 @@ _DIRECTIONS = "Only the directions of the vertex vectors count."
           description="Central angle psi between vertices a and b: the great-circle edge "
           "ab has length L psi on the sphere of radius L",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
-          notes=_DIRECTIONS + " The chord form 2 asin(|a/|a| - b/|b||/2): full relative "
-          "accuracy for short edges.")
+          notes=_DIRECTIONS + " The half-angle form 2 atan2(|u - v|, |u + v|) on the unit "
+          "vectors: full relative accuracy for short edges and for nearly antipodal ones.")
 def arc_angle():
     return arc_angle_expr()
 

@@ -177,32 +177,33 @@ def _arc_angle_with_gradient__general_point(ax, ay, az, bx, by, bz):
     x16 = az * x5
     x17 = bz * x12
     x18 = np.sqrt((-x13 + x6) ** 2 + (x14 - x15) ** 2 + (x16 - x17) ** 2)
-    x19 = 2 * x14 - 2 * x15
-    x20 = x4 ** (-3 / 2)
-    x21 = 1 / np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
-    x22 = 1 / (x18)
-    x23 = x21 * x22
-    x24 = x20 * x23
-    x25 = x19 * x24
-    x26 = ax * ay
-    x27 = 2 * x16 - 2 * x17
-    x28 = az * x24 * x27
-    x29 = -2 * x13 + 2 * x6
-    x30 = x24 * x29
-    x31 = x23 / (np.sqrt(x11) * (x11))
-    x32 = x19 * x31
-    x33 = bx * by
-    x34 = x27 * x31
-    x35 = bz * x34
-    x36 = x29 * x31
+    x19 = np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
+    x20 = 2 * x14 - 2 * x15
+    x21 = x4 ** (-3 / 2)
+    x22 = 1 / (x19)
+    x23 = 1 / (x18)
+    x24 = x22 * x23
+    x25 = x21 * x24
+    x26 = x20 * x25
+    x27 = ax * ay
+    x28 = 2 * x16 - 2 * x17
+    x29 = az * x25 * x28
+    x30 = -2 * x13 + 2 * x6
+    x31 = x25 * x30
+    x32 = x24 / (np.sqrt(x11) * (x11))
+    x33 = x20 * x32
+    x34 = bx * by
+    x35 = x28 * x32
+    x36 = bz * x35
+    x37 = x30 * x32
     return (
-        2 * np.arcsin((1 / 2) * x18),
-        -ax * x28 + x20 * x21 * x22 * x29 * x3 - x25 * x26,
-        -ay * x28 + x19 * x20 * x21 * x22 * (x0 + x2) - x26 * x30,
-        -ax * az * x30 - ay * az * x25 + x20 * x21 * x22 * x27 * (x0 + x1),
-        bx * x35 - x10 * x36 + x32 * x33,
-        by * x35 - x32 * (x7 + x9) + x33 * x36,
-        bx * bz * x36 + by * bz * x32 - x34 * (x7 + x8),
+        2 * np.arctan2(x18, x19),
+        -ax * x29 + x21 * x22 * x23 * x3 * x30 - x26 * x27,
+        -ay * x29 + x20 * x21 * x22 * x23 * (x0 + x2) - x27 * x31,
+        -ax * az * x31 - ay * az * x26 + x21 * x22 * x23 * x28 * (x0 + x1),
+        bx * x36 - x10 * x37 + x33 * x34,
+        by * x36 - x33 * (x7 + x9) + x34 * x37,
+        bx * bz * x37 + by * bz * x33 - x35 * (x7 + x8),
     )
 
 

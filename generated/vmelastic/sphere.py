@@ -35,11 +35,16 @@ def arc_angle(ax, ay, az, bx, by, bz):
 
     .. math::
 
-        \psi = 2 \operatorname{asin}{\left(\frac{\sqrt{\left(\frac{a_x}{\sqrt{a_x^{2} +
-        a_y^{2} + a_z^{2}}} - \frac{b_x}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2} +
+        \psi = 2 \operatorname{atan2}\left(\sqrt{\left(\frac{a_x}{\sqrt{a_x^{2} + a_y^{2} +
+        a_z^{2}}} - \frac{b_x}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2} +
         \left(\frac{a_y}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} - \frac{b_y}{\sqrt{b_x^{2} +
         b_y^{2} + b_z^{2}}}\right)^{2} + \left(\frac{a_z}{\sqrt{a_x^{2} + a_y^{2} +
-        a_z^{2}}} - \frac{b_z}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2}}}{2} \right)}
+        a_z^{2}}} - \frac{b_z}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2}},
+        \sqrt{\left(\frac{a_x}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} +
+        \frac{b_x}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2} +
+        \left(\frac{a_y}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} + \frac{b_y}{\sqrt{b_x^{2} +
+        b_y^{2} + b_z^{2}}}\right)^{2} + \left(\frac{a_z}{\sqrt{a_x^{2} + a_y^{2} +
+        a_z^{2}}} + \frac{b_z}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2}}\right)
 
     Parameters
     ----------
@@ -83,8 +88,9 @@ def arc_angle(ax, ay, az, bx, by, bz):
 
     Notes
     -----
-    Only the directions of the vertex vectors count. The chord form 2 asin(|a/|a| -
-    b/|b||/2): full relative accuracy for short edges.
+    Only the directions of the vertex vectors count. The half-angle form 2 atan2(|u - v|, |u
+    + v|) on the unit vectors: full relative accuracy for short edges and for nearly
+    antipodal ones.
 
     Equations in tex/ (labels):
 
@@ -139,7 +145,7 @@ def arc_angle(ax, ay, az, bx, by, bz):
 
 
 def _arc_angle__general(ax, ay, az, bx, by, bz):
-    # arc_angle, fixed: none (general form); 35 operations, 19 intermediates
+    # arc_angle, fixed: none (general form); 44 operations, 20 intermediates
     x0 = ax**2
     x1 = ay**2
     x2 = az**2
@@ -159,7 +165,8 @@ def _arc_angle__general(ax, ay, az, bx, by, bz):
     x16 = az * x5
     x17 = bz * x12
     x18 = np.sqrt((-x13 + x6) ** 2 + (x14 - x15) ** 2 + (x16 - x17) ** 2)
-    return 2 * np.arcsin((1 / 2) * x18)
+    x19 = np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
+    return 2 * np.arctan2(x18, x19)
 
 
 def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
@@ -202,8 +209,8 @@ def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
         direction).
         Also where bx**2 + by**2 + bz**2 is not > 1e-200 (vertex b at the origin has no
         direction).
-        Also where |a/|a| - b/|b||**2*(4 - |a/|a| - b/|b||**2) is not > 1e-200 (coincident
-        or antipodal vertices: the gradient has no limit).
+        Also where |a/|a| - b/|b||**2*|a/|a| + b/|b||**2 is not > 1e-28 (coincident or
+        antipodal directions, to rounding: the gradient has no limit).
     TypeError
         If an argument is not a real number or an array of them (a string, a bool,
         None, a complex number). The exception is also a ValueError.
@@ -253,15 +260,14 @@ def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
                 + (az / np.sqrt(ax**2 + ay**2 + az**2) - bz / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
             )
             * (
-                -((ax / np.sqrt(ax**2 + ay**2 + az**2) - bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2)
-                - (ay / np.sqrt(ax**2 + ay**2 + az**2) - by / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                - (az / np.sqrt(ax**2 + ay**2 + az**2) - bz / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                + 4
+                (ax / np.sqrt(ax**2 + ay**2 + az**2) + bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
+                + (ay / np.sqrt(ax**2 + ay**2 + az**2) + by / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
+                + (az / np.sqrt(ax**2 + ay**2 + az**2) + bz / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
             )
         ),
-        9.9999999999999998e-201,
-        "|a/|a| - b/|b||**2*(4 - |a/|a| - b/|b||**2)",
-        "coincident or antipodal vertices: the gradient has no limit",
+        9.9999999999999997e-29,
+        "|a/|a| - b/|b||**2*|a/|a| + b/|b||**2",
+        "coincident or antipodal directions, to rounding: the gradient has no limit",
     )
     return _rt.evaluate(
         _arc_angle_with_gradient__general,
@@ -286,7 +292,7 @@ def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
 
 
 def _arc_angle_with_gradient__general(ax, ay, az, bx, by, bz):
-    # arc_angle_with_gradient, fixed: none (general form); 121 operations, 37 intermediates
+    # arc_angle_with_gradient, fixed: none (general form); 120 operations, 38 intermediates
     x0 = ax**2
     x1 = ay**2
     x2 = az**2
@@ -306,32 +312,33 @@ def _arc_angle_with_gradient__general(ax, ay, az, bx, by, bz):
     x16 = az * x5
     x17 = bz * x12
     x18 = np.sqrt((-x13 + x6) ** 2 + (x14 - x15) ** 2 + (x16 - x17) ** 2)
-    x19 = 2 * x14 - 2 * x15
-    x20 = x4 ** (-3 / 2)
-    x21 = 1 / np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
-    x22 = 1 / (x18)
-    x23 = x21 * x22
-    x24 = x20 * x23
-    x25 = x19 * x24
-    x26 = ax * ay
-    x27 = 2 * x16 - 2 * x17
-    x28 = az * x24 * x27
-    x29 = -2 * x13 + 2 * x6
-    x30 = x24 * x29
-    x31 = x23 / (np.sqrt(x11) * (x11))
-    x32 = x19 * x31
-    x33 = bx * by
-    x34 = x27 * x31
-    x35 = bz * x34
-    x36 = x29 * x31
+    x19 = np.sqrt((x13 + x6) ** 2 + (x14 + x15) ** 2 + (x16 + x17) ** 2)
+    x20 = 2 * x14 - 2 * x15
+    x21 = x4 ** (-3 / 2)
+    x22 = 1 / (x19)
+    x23 = 1 / (x18)
+    x24 = x22 * x23
+    x25 = x21 * x24
+    x26 = x20 * x25
+    x27 = ax * ay
+    x28 = 2 * x16 - 2 * x17
+    x29 = az * x25 * x28
+    x30 = -2 * x13 + 2 * x6
+    x31 = x25 * x30
+    x32 = x24 / (np.sqrt(x11) * (x11))
+    x33 = x20 * x32
+    x34 = bx * by
+    x35 = x28 * x32
+    x36 = bz * x35
+    x37 = x30 * x32
     return (
-        2 * np.arcsin((1 / 2) * x18),
-        -ax * x28 + x20 * x21 * x22 * x29 * x3 - x25 * x26,
-        -ay * x28 + x19 * x20 * x21 * x22 * (x0 + x2) - x26 * x30,
-        -ax * az * x30 - ay * az * x25 + x20 * x21 * x22 * x27 * (x0 + x1),
-        bx * x35 - x10 * x36 + x32 * x33,
-        by * x35 - x32 * (x7 + x9) + x33 * x36,
-        bx * bz * x36 + by * bz * x32 - x34 * (x7 + x8),
+        2 * np.arctan2(x18, x19),
+        -ax * x29 + x21 * x22 * x23 * x3 * x30 - x26 * x27,
+        -ay * x29 + x20 * x21 * x22 * x23 * (x0 + x2) - x27 * x31,
+        -ax * az * x31 - ay * az * x26 + x21 * x22 * x23 * x28 * (x0 + x1),
+        bx * x36 - x10 * x37 + x33 * x34,
+        by * x36 - x33 * (x7 + x9) + x34 * x37,
+        bx * bz * x37 + by * bz * x33 - x35 * (x7 + x8),
     )
 
 

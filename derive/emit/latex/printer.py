@@ -60,6 +60,12 @@ class NotationPrinter(LatexPrinter):
     def _print_Pi(self, expr):
         return r"\pi"
 
+    def _print_atan2(self, expr, exp=None):
+        # SymPy prints \operatorname{atan}_{2}, which reads as a subscripted arctangent
+        y, x = (self._print(a) for a in expr.args)
+        out = rf"\operatorname{{atan2}}\left({y}, {x}\right)"
+        return rf"{out}^{{{exp}}}" if exp else out
+
     def _print_Function(self, expr, exp=None):
         name = type(expr).__name__
         if name in QUANTITY_NOTATION:
