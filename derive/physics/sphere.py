@@ -31,7 +31,7 @@ from functools import cache
 import sympy as sp
 
 from ..core.ir import Requires, argument
-from ..core.registry import quantity
+from ..core.registry import Form, quantity
 from ..core.symbols import VERTEX
 
 _A, _B, _C = (sp.Matrix([v.symbol for v in VERTEX[3 * i:3 * i + 3]]) for i in range(3))
@@ -181,10 +181,14 @@ _DIRECTIONS = "Only the directions of the vertex vectors count."
           description="Central angle psi between vertices a and b: the great-circle edge "
           "ab has length L psi on the sphere of radius L",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
-          notes=_DIRECTIONS + " The half-angle form 2 atan2(|u - v|, |u + v|) on the unit "
-          "vectors: full relative accuracy for short edges and for nearly antipodal ones.")
+          notes=_DIRECTIONS + " The half-angle form 2 atan2(d_ab, s_ab), d_ab = |a/|a| - b/|b||"
+          " and s_ab = |a/|a| + b/|b||: full relative accuracy for short edges and for nearly "
+          "antipodal ones.")
 def arc_angle():
-    return arc_angle_expr()
+    # displayed in terms of the unit vectors' difference and sum (written out, the two norms
+    # of normalised vectors overfill a manuscript's line)
+    chord, sum_ = (sp.Symbol(rf"{name}_{{ab}}", nonnegative=True) for name in ("d", "s"))
+    return Form(arc_angle_expr(), 2 * sp.atan2(chord, sum_))
 
 
 @quantity("arc_angle_with_gradient", topic="sphere", args=_args(2), bundle=True,

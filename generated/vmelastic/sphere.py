@@ -35,16 +35,7 @@ def arc_angle(ax, ay, az, bx, by, bz):
 
     .. math::
 
-        \psi = 2 \operatorname{atan2}\left(\sqrt{\left(\frac{a_x}{\sqrt{a_x^{2} + a_y^{2} +
-        a_z^{2}}} - \frac{b_x}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2} +
-        \left(\frac{a_y}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} - \frac{b_y}{\sqrt{b_x^{2} +
-        b_y^{2} + b_z^{2}}}\right)^{2} + \left(\frac{a_z}{\sqrt{a_x^{2} + a_y^{2} +
-        a_z^{2}}} - \frac{b_z}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2}},
-        \sqrt{\left(\frac{a_x}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} +
-        \frac{b_x}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2} +
-        \left(\frac{a_y}{\sqrt{a_x^{2} + a_y^{2} + a_z^{2}}} + \frac{b_y}{\sqrt{b_x^{2} +
-        b_y^{2} + b_z^{2}}}\right)^{2} + \left(\frac{a_z}{\sqrt{a_x^{2} + a_y^{2} +
-        a_z^{2}}} + \frac{b_z}{\sqrt{b_x^{2} + b_y^{2} + b_z^{2}}}\right)^{2}}\right)
+        \psi = 2 \operatorname{atan2}\left(d_{ab}, s_{ab}\right)
 
     Parameters
     ----------
@@ -88,9 +79,9 @@ def arc_angle(ax, ay, az, bx, by, bz):
 
     Notes
     -----
-    Only the directions of the vertex vectors count. The half-angle form 2 atan2(|u - v|, |u
-    + v|) on the unit vectors: full relative accuracy for short edges and for nearly
-    antipodal ones.
+    Only the directions of the vertex vectors count. The half-angle form 2 atan2(d_ab,
+    s_ab), d_ab = |a/|a| - b/|b|| and s_ab = |a/|a| + b/|b||: full relative accuracy for
+    short edges and for nearly antipodal ones.
 
     Equations in tex/ (labels):
 
