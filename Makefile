@@ -16,11 +16,11 @@ help:
 	@echo "make derive SCENE=x   derive only scene x (derive/scenes/x.toml) into build/scenes/x"
 	@echo "make test             run the test suite (the README's test command)"
 	@echo "make check-generated  fail if the committed generated/ and tex/ are stale"
-	@echo "make figures          draw figures/ from the generated package (installs matplotlib)"
+	@echo "make figures          draw Fig. 2 A-D and the moduli figure from the generated package"
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make sphere           vertex model on the sphere: tiling thresholds, table, Fig. 2 D"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
-	@echo "make lint             ruff on derive/, tests/ and bench/"
+	@echo "make lint             ruff on derive/, tests/, bench/, simulation/, figures/, reference/"
 	@echo "make clean            remove .venv, build/ and .pytest_cache (the derivation cache stays)"
 	@echo "make help             this list"
 
