@@ -88,6 +88,11 @@ def ground_state_size(s0, r, sides: int):
     return mpmath.findroot(slope, (lo, hi), solver="anderson", tol=mpmath.mpf(10) ** (-DPS + 5))
 
 
+def critical_strain(s0, ell, sides: int):
+    """eps* = s0/(s0*(n) ell) - 1: where the dilated ground-state cell's perimeter is s0."""
+    return s0 / (isoperimetric_quotient(sides) * ell) - 1
+
+
 def energy_appendix_geometry(eps, theta, s0, r, ell_app, sides: int):
     """The appendix's energy from its definitions with its own ell = ell0/sqrt(A0), A0 = 1."""
     c = deform(vertices(sides, 0, ell_app), theta, eps)
@@ -276,3 +281,16 @@ def incremental_moduli(eps, s0, r, sides: int, phi):
     simple_x = mpmath.diff(lambda g: w(0, g, 0, 0), 0, 2)
     simple_y = mpmath.diff(lambda g: w(0, 0, g, 0), 0, 2)
     return c, simple_x, simple_y
+
+
+def voigt_moduli(c) -> dict:
+    """Of a Voigt tensor (3 x 3, nested rows or an array; e = (e_xx, e_yy, g_xy)): the
+    isotropic stiffness B = (C11 + C22 + 2 C12)/4, the pure-shear moduli along the axes
+    (C11 + C22 - 2 C12)/4 and the diagonals C33, and Young's modulus 1/S11 and Poisson's ratio
+    -S12/S11 of uniaxial stress along x from the compliance S = C^-1 at the working precision
+    (1/S11 can cancel strongly: raise mpmath's precision for it)."""
+    rows = [[c[i][j] for j in range(3)] for i in range(3)]
+    s = mpmath.matrix([[mpmath.mpf(x) for x in row] for row in rows]) ** -1
+    return {"B": (rows[0][0] + rows[1][1] + 2 * rows[0][1]) / 4,
+            "mu": (rows[0][0] + rows[1][1] - 2 * rows[0][1]) / 4, "mu_d": rows[2][2],
+            "E": 1 / s[0, 0], "nu": -s[0, 1] / s[0, 0]}

@@ -9,8 +9,11 @@ tensor about the regular state, affine and with the vertices relaxed (non-affine
 
 from __future__ import annotations
 
+import mpmath
 import numpy as np
 from scipy.optimize import minimize
+
+from .polygon import voigt_moduli
 
 EDGE_UNIT = np.sqrt(2 / (3 * np.sqrt(3)))  # edge of the regular hexagon of unit area
 
@@ -139,7 +142,6 @@ def tensors(tiling: HexTiling, size: float, s0: float, r: float, h: float = 2e-4
 
 
 def moduli(c: np.ndarray) -> dict[str, float]:
-    """B, the two pure-shear moduli, Young's modulus and Poisson's ratio of a Voigt tensor."""
-    s = np.linalg.inv(c)
-    return {"B": (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4, "mu": (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4,
-            "mu_d": c[2, 2], "E": 1 / s[0, 0], "nu": -s[0, 1] / s[0, 0]}
+    """polygon.voigt_moduli of a tiling's tensor, as floats (the compliance at 30 digits)."""
+    with mpmath.workdps(30):
+        return {k: float(v) for k, v in voigt_moduli(c).items()}

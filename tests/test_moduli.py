@@ -28,15 +28,11 @@ def _reference(eps, s0, r, sides, phi):
 
 def _moduli(c, sx, sy):
     with mpmath.workdps(40):  # the compliance at 40 digits: 1/S11 can cancel strongly
-        s = mpmath.matrix(c) ** -1
-        young, poisson = float(1 / s[0, 0]), float(-s[0, 1] / s[0, 0])
-    c = [[float(x) for x in row] for row in c]
-    return {"tensor_bulk_modulus": (c[0][0] + c[1][1] + 2 * c[0][1]) / 4,
-            "shear_modulus": (c[0][0] + c[1][1] - 2 * c[0][1]) / 4,
-            "diagonal_shear_modulus": c[2][2],
-            "simple_shear_modulus": float(sx),
-            "transverse_simple_shear_modulus": float(sy),
-            "youngs_modulus": young, "poissons_ratio": poisson}
+        m = {k: float(v) for k, v in exact.voigt_moduli(c).items()}
+    return {"tensor_bulk_modulus": m["B"], "shear_modulus": m["mu"],
+            "diagonal_shear_modulus": m["mu_d"], "simple_shear_modulus": float(sx),
+            "transverse_simple_shear_modulus": float(sy), "youngs_modulus": m["E"],
+            "poissons_ratio": m["nu"]}
 
 
 @pytest.mark.parametrize("sides,phi", SIDES)

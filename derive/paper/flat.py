@@ -267,11 +267,10 @@ def _bulk_modulus_formula() -> Comparison:
 def _critical_strain_table(s0v: str, rs: tuple[str, ...]) -> list[dict]:
     rows = []
     with mpmath.workdps(DPS):
-        sstar = ref.isoperimetric_quotient(6)
         for rv in rs:
             le = ref.ground_state_size(mpmath.mpf(s0v), mpmath.mpf(rv), 6)
             rows.append({"s0": s0v, "r": rv, "ell": le,
-                         "eps*": mpmath.mpf(s0v) / (sstar * le) - 1})
+                         "eps*": ref.critical_strain(mpmath.mpf(s0v), le, 6)})
     return rows
 
 

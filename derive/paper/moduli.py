@@ -22,21 +22,15 @@ COLUMNS = ("s0", "r", "eps - eps*", "K/2 (tilt relaxed)", "B (tilt held)", "mu (
            "mu_d (diagonals)", "mu_xy (simple shear)")
 
 
-def _critical_strain(s0, r):
-    """eps* = s0/(s0*(6) ell) - 1 for s0 < s0*(6) (the ground state's size ell), s0/s0* - 1
-    above (ell = 1)."""
-    return s0 / (ref.isoperimetric_quotient(6) * ref.ground_state_size(s0, r, 6)) - 1
-
-
 def _row(s0v: str, rv: str, side: int) -> dict:
     s0, r = mpmath.mpf(s0v), mpmath.mpf(rv)
-    eps = _critical_strain(s0, r) + side * STEP
+    eps = ref.critical_strain(s0, ref.ground_state_size(s0, r, 6), 6) + side * STEP
     c, sx, _ = ref.incremental_moduli(eps, s0, r, 6, mpmath.pi / 2)
+    m = ref.voigt_moduli(c)
     return {"s0": s0v, "r": rv, "eps - eps*": f"{float(side * STEP):+.2f}",
             "K/2 (tilt relaxed)": ref.bulk_modulus(eps, s0, r, 6, mpmath.pi / 2) / 2,
-            "B (tilt held)": (c[0][0] + c[1][1] + 2 * c[0][1]) / 4,
-            "mu (axes)": (c[0][0] + c[1][1] - 2 * c[0][1]) / 4,
-            "mu_d (diagonals)": c[2][2], "mu_xy (simple shear)": sx}
+            "B (tilt held)": m["B"], "mu (axes)": m["mu"], "mu_d (diagonals)": m["mu_d"],
+            "mu_xy (simple shear)": sx}
 
 
 def _table(s0v: str) -> list[dict]:
