@@ -273,26 +273,36 @@ def _induced_strain() -> Comparison:
         corrected=corrected, notes="")
 
 
+def pentagon_models(cells: int) -> dict:
+    """The pentagon on a sphere of ``cells`` unit cells, at the working precision: eq. (24)
+    as printed, the paper's model carried out correctly (first order), kappa = K_G R_cell^2
+    with R_cell that of the flat unit pentagon, and the regular geodesic pentagon's own
+    P/sqrt(A) at unit area."""
+    N = mpmath.mpf(cells)
+    printed = mpmath.mpf(sp.N(paper.PENTAGON_SHIFT.expr.subs(paper.PENTAGON_SYMBOL, cells),
+                              mpmath.mp.dps))
+    r2 = 1 / (5 * mpmath.cos(mpmath.pi / 5) ** 2 * mpmath.tan(mpmath.pi / 5))
+    kappa = 4 * mpmath.pi / N * r2
+    first = ref.isoperimetric_quotient(5) * mpmath.sqrt(1 - kappa * (7 + mpmath.sqrt(5)) / 144)
+    return {"printed": printed, "first": first, "kappa": kappa,
+            "geodesic": ref.geodesic_shape_index(4 * mpmath.pi / N, 5)}
+
+
 @comparison("pentagon_shift")
 def _pentagon_shift() -> Comparison:
     item = paper.PENTAGON_SHIFT
     rows = []
     with mpmath.workdps(DPS):
+        sstar = ref.isoperimetric_quotient(5)
         for nv in ("20", "50", "100", "1000"):
-            N = mpmath.mpf(nv)
-            printed = mpmath.mpf(sp.N(item.expr.subs(paper.PENTAGON_SYMBOL, int(nv)), DPS))
-            r2 = 1 / (5 * mpmath.cos(mpmath.pi / 5) ** 2 * mpmath.tan(mpmath.pi / 5))
-            k = 4 * mpmath.pi / N * r2
-            sstar = ref.isoperimetric_quotient(5)
-            rows.append({"N": nv, "printed": printed,
-                         "derived first order": sstar * mpmath.sqrt(
-                             1 - k * (7 + mpmath.sqrt(5)) / 144),
+            m = pentagon_models(int(nv))
+            k = m["kappa"]
+            rows.append({"N": nv, "printed": m["printed"], "derived first order": m["first"],
                          "exact straight pentagon": sstar * mpmath.sqrt(
                              ref.straight_polygon_area_ratio(k, 5)),
                          "geodesic pentagon, same R": sstar * mpmath.sqrt(
                              ref.geodesic_area_ratio(k, 5)),
-                         "geodesic pentagon's own P/sqrt(A)": ref.geodesic_shape_index(
-                             4 * mpmath.pi / N, 5)})
+                         "geodesic pentagon's own P/sqrt(A)": m["geodesic"]})
     return Comparison(
         "Critical shape index of pentagons on a sphere of N cells", item.where, item.latex,
         item.expr, sp.Integer(0), agrees=False,

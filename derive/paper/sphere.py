@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import math
+from functools import cache
 from itertools import pairwise
 from pathlib import Path
 
@@ -25,6 +26,7 @@ from ..physics import curvature as curv
 from . import DATA, ROOT
 from . import printed as paper
 from .compare import DPS, Comparison, comparison
+from .curved import pentagon_models
 
 #: the table of thresholds (written by make sphere, committed; an input of the errata)
 TABLE = ROOT / DATA[0]
@@ -63,17 +65,7 @@ def load_table(path: Path = TABLE) -> list[dict]:
     return rows
 
 
-def _models(cells: int) -> dict:
-    """The models at N cells, at 50 digits."""
-    N = mpmath.mpf(cells)
-    printed = mpmath.mpf(sp.N(paper.PENTAGON_SHIFT.expr.subs(paper.PENTAGON_SYMBOL, cells), DPS))
-    r2 = 1 / (5 * mpmath.cos(mpmath.pi / 5) ** 2 * mpmath.tan(mpmath.pi / 5))
-    first = ref.isoperimetric_quotient(5) * mpmath.sqrt(
-        1 - 4 * mpmath.pi / N * r2 * (7 + mpmath.sqrt(5)) / 144)
-    return {"printed": printed, "first": first,
-            "geodesic": ref.geodesic_shape_index(4 * mpmath.pi / N, 5)}
-
-
+@cache
 def leading_coefficients() -> dict[str, sp.Expr]:
     """c in s0c ~ s0*(5) (1 - c/N) for large N: the regular geodesic pentagon's (exact, from
     its derived series), the paper's model carried out correctly, and eq. (24) as printed
@@ -102,7 +94,7 @@ def _sphere_downward() -> Comparison:
         sstar = ref.isoperimetric_quotient(5)
         below = [r for r in ordered if r["s0c"] + r["error"] < sstar]
         falling = all(a["s0c"] < b["s0c"] for a, b in pairwise(ordered))
-        bound = all(abs(r["s0c"] - _models(r["cells"])["geodesic"]) <= r["error"]
+        bound = all(abs(r["s0c"] - pentagon_models(r["cells"])["geodesic"]) <= r["error"]
                     for r in ordered)
         coeff = {k: sp.N(v, 6) for k, v in leading_coefficients().items()}
         disordered = [r for r in rows if r["kind"] == "disordered"]
@@ -144,7 +136,7 @@ def _fig2d() -> Comparison:
     evidence, dev = [], {"printed": [], "first": []}
     with mpmath.workdps(DPS):
         for r in ordered:
-            m = _models(r["cells"])
+            m = pentagon_models(r["cells"])
             s0c = mpmath.mpf(r["s0c"])
             for k in dev:
                 dev[k].append(abs(m[k] - s0c) / max(mpmath.mpf(r["error"]), mpmath.mpf(1e-30)))
@@ -153,10 +145,10 @@ def _fig2d() -> Comparison:
                              "eq. (24) as printed": m["printed"],
                              "the paper's model, corrected": m["first"],
                              "regular geodesic pentagon": m["geodesic"]})
-        coeff = {k: sp.N(v, 6) for k, v in leading_coefficients().items()}
-        ratio_first = sp.N(leading_coefficients()["geodesic"] / leading_coefficients()["first"], 3)
-        ratio_printed = sp.N(leading_coefficients()["geodesic"]
-                             / leading_coefficients()["printed"], 3)
+        exact = leading_coefficients()
+        coeff = {k: sp.N(v, 6) for k, v in exact.items()}
+        ratio_first = sp.N(exact["geodesic"] / exact["first"], 3)
+        ratio_printed = sp.N(exact["geodesic"] / exact["printed"], 3)
     worst = {k: mpmath.nstr(max(v), 3) if v else "-" for k, v in dev.items()}
     return Comparison(
         "Agreement of eq. (24) with the vertex model on the sphere (Fig. 2 D)",
