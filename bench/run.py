@@ -32,6 +32,7 @@ from derive.core.forms import MPMATH_FORMS  # noqa: E402
 from derive.core.registry import Registry  # noqa: E402
 from derive.core.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
 from derive.physics import geometry  # noqa: E402
+from tests.numerics import vertex_points  # noqa: E402
 from vmelastic import _runtime  # noqa: E402
 
 try:
@@ -159,16 +160,6 @@ TYPICAL = {"eps": (-0.3, 0.3), "theta": (-1.2, 1.2), "ell": (0.5, 1.5), "ell0": 
 N_MEMORY = 10**7
 
 
-def _vertices(names: list[str]) -> list[np.ndarray]:
-    """Coordinates ax..cz of the sphere kernels: vertices about a common random direction
-    (inside the solid angle's domain, |Omega| < pi), one array per name."""
-    centre = rng.normal(size=(N_MEMORY, 3))
-    centre /= np.linalg.norm(centre, axis=1)[:, None]
-    out = {}
-    for v in "abc":
-        point = centre + 0.05 * rng.normal(size=(N_MEMORY, 3))
-        out.update({f"{v}{axis}": point[:, k].copy() for k, axis in enumerate("xyz")})
-    return [out[name] for name in names]
 
 
 def memory(reg: Registry) -> list[dict]:
@@ -184,8 +175,11 @@ def memory(reg: Registry) -> list[dict]:
                  and a.default is None]
         if not names:
             continue
-        inputs = _vertices(names) if names[0] == "ax" else [
-            rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
+        if names[0] == "ax":  # the sphere kernels: vertices inside their domain
+            points = vertex_points(rng, N_MEMORY, 0.05)
+            inputs = [points[a] for a in names]
+        else:
+            inputs = [rng.uniform(*TYPICAL[a], N_MEMORY) for a in names]
         fn = getattr(vm, fam.name)
         # required integer arguments (n of polygon_area): the hexagon, the first moment
         ints = {a.name: (6 if a.name == "n" else 1) for a in fam.args

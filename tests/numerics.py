@@ -104,3 +104,18 @@ def admissible(fam, var, point: dict, integers: dict) -> dict | None:
     if valid is None or order is None or order == DEFAULT:
         return out
     return out if within_series_range(valid, {**out, **integers}) else None
+
+
+def vertex_points(rng: np.random.Generator, count: int, spread: float,
+                  magnitudes: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Arguments ax..cz of the sphere kernels: three vertices about a common random direction,
+    each off it by ``spread`` times a normal deviate (well inside the solid angle's domain,
+    |Omega| < pi, for a spread well below 1), scaled point by point by ``magnitudes``."""
+    centre = rng.normal(size=(count, 3))
+    centre /= np.linalg.norm(centre, axis=1)[:, None]
+    scale = np.ones(count) if magnitudes is None else magnitudes
+    out = {}
+    for v in "abc":
+        point = (centre + spread * rng.normal(size=(count, 3))) * scale[:, None]
+        out.update({f"{v}{axis}": point[:, k].copy() for k, axis in enumerate("xyz")})
+    return out

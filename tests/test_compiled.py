@@ -10,6 +10,8 @@ import vmelastic as vm
 numba = pytest.importorskip("numba")
 from vmelastic import compiled  # noqa: E402
 
+from .numerics import vertex_points  # noqa: E402
+
 EPS = 2.0**-53
 rng = np.random.default_rng(3)
 
@@ -25,20 +27,9 @@ POINTS = {
 }
 
 
-def _vertices(count: int = 202) -> dict[str, np.ndarray]:
-    """Vertex coordinates ax..cz of the sphere kernels: three directions about a common
-    random one (inside the solid angle's domain), at magnitudes from 1e-90 to 1e100."""
-    centre = rng.normal(size=(count, 3))
-    centre /= np.linalg.norm(centre, axis=1)[:, None]
-    size = 10 ** np.concatenate([rng.uniform(-3, 3, count - 2), [-90, 100]])
-    out = {}
-    for v in "abc":
-        point = (centre + 0.3 * rng.normal(size=(count, 3))) * size[:, None]
-        out.update({f"{v}{axis}": point[:, k] for k, axis in enumerate("xyz")})
-    return out
-
-
-POINTS.update(_vertices())
+# the sphere kernels' vertices about a common direction, at magnitudes from 1e-90 to 1e100
+POINTS.update(vertex_points(rng, 202, 0.3,
+                            10 ** np.concatenate([rng.uniform(-3, 3, 200), [-90, 100]])))
 
 
 def _public(name: str):
