@@ -13,6 +13,7 @@ Hexagons in the main-text orientation for A-C; the critical strain is marked. Ru
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -23,17 +24,16 @@ import numpy as np  # noqa: E402
 
 import vmelastic as vm  # noqa: E402
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from output import save  # noqa: E402 - figures/output.py
+
 OUT = Path(__file__).resolve().parent
 RS = (1.0, 10.0, 100.0)
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
 
 
 def _save(fig, name: str) -> None:
-    fig.tight_layout()
-    fig.savefig(OUT / f"{name}.png", dpi=150, metadata={"Software": None})
-    fig.savefig(OUT / f"{name}.pdf", metadata={"CreationDate": None, "ModDate": None,
-                                               "Producer": None, "Creator": None})
-    plt.close(fig)
+    save(fig, OUT / name)
 
 
 def panel_a() -> None:

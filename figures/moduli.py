@@ -12,6 +12,7 @@ package only. Writes figures/fig_moduli.png and .pdf.
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -21,6 +22,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import vmelastic as vm  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from output import save  # noqa: E402 - figures/output.py
 
 OUT = Path(__file__).resolve().parent
 RS = (1.0, 10.0, 100.0)
@@ -49,11 +53,7 @@ def figure(out: Path = OUT) -> None:
                 ax.set_title(rf"{regime}, $s_0 = {s0}$ (dotted: $\epsilon_*$)", fontsize=9)
         axes[-1, col].set_xlabel(r"pre-strain $\epsilon$")
     axes[0, 0].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(out / "fig_moduli.png", dpi=130, metadata={"Software": None})
-    fig.savefig(out / "fig_moduli.pdf", metadata={"CreationDate": None, "ModDate": None,
-                                                 "Producer": None, "Creator": None})
-    plt.close(fig)
+    save(fig, out / "fig_moduli", dpi=130)
 
 
 if __name__ == "__main__":

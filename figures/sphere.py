@@ -28,7 +28,7 @@ import numpy as np
 
 import vmelastic as vm
 
-sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
 from simulation.sphere import E_ZERO, threshold  # noqa: E402
 from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
@@ -176,11 +176,9 @@ def figure(rows: list[dict]) -> None:
     ax.set_ylabel(r"threshold $s_{0c}$")
     ax.set_title("D: curvature shift, with tilings of the sphere", fontsize=8)
     ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(OUT / "fig2D_tilings.png", dpi=150, metadata={"Software": None})
-    fig.savefig(OUT / "fig2D_tilings.pdf", metadata={"CreationDate": None, "ModDate": None,
-                                                     "Producer": None, "Creator": None})
-    plt.close(fig)
+    from output import save  # figures/output.py (matplotlib: only to draw)
+
+    save(fig, OUT / "fig2D_tilings")
 
 
 def main(argv=None) -> int:
