@@ -32,6 +32,21 @@ def pytest_configure(config):
 
 
 @functools.cache
+def script(relative: str, name: str):
+    """A script of the repository (figures/*.py: not in a package) loaded as module ``name``,
+    once, and registered in sys.modules (so that a process pool's workers can pickle what it
+    defines)."""
+    import importlib.util
+    import sys
+
+    if name not in sys.modules:
+        spec = importlib.util.spec_from_file_location(name, REPO / relative)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[name] = module
+        spec.loader.exec_module(module)
+    return sys.modules[name]
+
+
 def shared_registry():
     """Every quantity, built once per test session: the parametrised modules need it at
     collection time, the fixture after. Variants come from the derivation cache, which is

@@ -121,13 +121,8 @@ def test_relaxing_the_tilt_frees_only_what_the_tilt_is_and_softens_the_bulk():
 
 
 def test_make_figures_draws_the_moduli_figure(tmp_path):
-    import importlib.util
+    from .conftest import script
 
-    from .conftest import REPO
-
-    spec = importlib.util.spec_from_file_location("fig_moduli", REPO / "figures" / "moduli.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    module.figure(tmp_path)
+    script("figures/moduli.py", "fig_moduli").figure(tmp_path)
     for suffix in (".png", ".pdf"):
         assert (tmp_path / f"fig_moduli{suffix}").stat().st_size > 10_000

@@ -150,19 +150,10 @@ def test_both_backends_refuse_the_same_folded_triangle():
 
 
 def _sweep_module():
-    """figures/sphere.py (a script, not in a package), importable by the pool's workers."""
-    import importlib.util
-    import sys
+    """figures/sphere.py, importable by the pool's workers."""
+    from .conftest import script
 
-    from .conftest import REPO
-
-    if "sphere_sweep" not in sys.modules:
-        spec = importlib.util.spec_from_file_location("sphere_sweep",
-                                                      REPO / "figures" / "sphere.py")
-        module = importlib.util.module_from_spec(spec)
-        sys.modules["sphere_sweep"] = module
-        spec.loader.exec_module(module)
-    return sys.modules["sphere_sweep"]
+    return script("figures/sphere.py", "sphere_sweep")
 
 
 def test_the_sweep_table_is_the_same_whatever_the_number_of_processes():
