@@ -19,7 +19,7 @@ The printer subclasses SymPy's NumPy printer and overrides ``_print_X`` methods.
 
 from __future__ import annotations
 
-from functools import cache, lru_cache
+from functools import cache
 
 import sympy as sp
 from sympy.codegen.cfunctions import expm1
@@ -160,7 +160,6 @@ _FROZEN: dict[sp.Expr, sp.Expr] = {}
 _NUMBERS: dict[sp.Expr, bool] = {}
 
 
-@lru_cache(maxsize=4096)
 def freeze_constants(expr: sp.Expr) -> sp.Expr:
     """Fold numeric, non-rational subexpressions into 40-digit Floats (bottom-up)."""
     memo, numbers = _FROZEN, _NUMBERS
