@@ -9,26 +9,69 @@ from pathlib import Path
 import pytest
 
 REPO = Path(__file__).resolve().parent.parent
-#: set by pytest_configure: "1" when this session derived every variant from an empty cache
-FRESH_THIS_SESSION = "VMELASTIC_TEST_DERIVED_AFRESH"
+#: set by pytest_configure when the cache was empty: the folder of the paper scene it derived
+#: afresh (tests/test_pipeline.py compares it with the committed files), or the derive's error
+FRESH_TREE = "VMELASTIC_TEST_FRESH_TREE"
+FRESH_ERROR = "VMELASTIC_TEST_FRESH_ERROR"
+#: the hash seed of that derive (the committed files were written under another)
+FRESH_SEED = "4242"
+
+
+#: the kinds of cache entry the tests share with the developer's cache: keyed by the content
+#: of every source that made them, so that a hit is what a fresh run would compute
+SHARED_KINDS = ("variant", "errata")
 
 
 def pytest_configure(config):
     """Before any worker collects (with pytest-xdist, in the controller only): build the
     variants the derivation cache lacks, in parallel processes, so that every worker's
-    collection loads the registry from the cache instead of deriving it."""
+    collection loads the registry from the cache instead of deriving it.
+
+    On an empty cache (a fresh clone) that build is a whole derive of the paper scene into a
+    temporary folder, from nothing, under a fixed hash seed: the freshness test compares its
+    files with the committed ones instead of deriving and emitting everything a second time,
+    and its variants fill the cache."""
     if os.environ.get("PYTEST_XDIST_WORKER"):
         return
     from derive.core.registry import Selection, variant_specs
     from derive.pipeline import cache, parallel
 
     keys = [cache.variant_key(d, k) for d, k, _ in variant_specs(None, Selection())]
-    cold = not any(cache.has("variant", key, cache.DEFAULT_DIR) for key in keys)
+    if not any(cache.has("variant", key, cache.DEFAULT_DIR) for key in keys):
+        _derive_afresh(config, parallel.default_jobs())
     parallel.prebuild(None, Selection(), cache.DEFAULT_DIR, parallel.default_jobs(),
                       lambda _msg: None)
-    # every variant was derived afresh just now (a fresh clone): the freshness test may use
-    # them instead of deriving everything a second time (tests/test_pipeline.py)
-    os.environ[FRESH_THIS_SESSION] = "1" if cold else "0"
+
+
+def _derive_afresh(config, jobs: int) -> None:
+    """The paper scene derived with an empty private cache into a temporary folder; the
+    variants it built are then copied into the shared cache (content-keyed: safe to share)."""
+    import shutil
+    import subprocess
+    import sys
+    import tempfile
+
+    from derive.pipeline import cache
+
+    work = Path(tempfile.mkdtemp(prefix="vmelastic-fresh-"))
+    config.add_cleanup(lambda: shutil.rmtree(work, ignore_errors=True))
+    private = work / "cache"
+    proc = subprocess.run(
+        [sys.executable, "-m", "derive", "--out", str(work / "out"), "--quiet",
+         "--jobs", str(jobs)], cwd=REPO, capture_output=True, timeout=900,
+        env={**os.environ, "PYTHONHASHSEED": FRESH_SEED, "VMELASTIC_CACHE": str(private)})
+    if proc.returncode != 0:  # reported by the freshness test, not by the whole session
+        os.environ[FRESH_ERROR] = proc.stderr.decode(errors="replace")[-4000:]
+        return
+    os.environ[FRESH_TREE] = str(work / "out")
+    for kind in SHARED_KINDS:
+        shared = cache.DEFAULT_DIR / kind
+        shared.mkdir(parents=True, exist_ok=True)
+        for entry in sorted((private / kind).glob(f"*{cache.SUFFIX}")):
+            if not (shared / entry.name).exists():  # whole files only: copy, then rename
+                tmp = shared / f"{entry.name}.{os.getpid()}.tmp"
+                shutil.copyfile(entry, tmp)
+                os.replace(tmp, shared / entry.name)
 
 
 @functools.cache
@@ -56,6 +99,23 @@ def shared_registry():
     from derive.pipeline import cache
 
     return Registry.derive(store=cache.Store(cache.DEFAULT_DIR))
+
+
+@functools.cache
+def shared_comparisons() -> dict:
+    """The comparisons with the paper, made once per test session (or loaded from the
+    derivation cache, keyed by the content of the modules they are made in and the data
+    they read)."""
+    from derive.paper import compare_all
+    from derive.pipeline import cache
+    from derive.pipeline.run import comparisons_key
+
+    key = comparisons_key()
+    found = cache.load("errata", key, cache.DEFAULT_DIR)
+    if not isinstance(found, dict):
+        found = compare_all()
+        cache.store("errata", key, found, cache.DEFAULT_DIR)
+    return found
 
 
 @pytest.fixture(scope="session")

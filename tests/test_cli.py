@@ -57,8 +57,9 @@ def test_a_destination_in_the_way_is_refused_before_anything_is_written(tmp_path
                                              (signal.SIGTERM, 143, "terminated")])
 def test_a_signal_ends_the_run_with_one_line_and_its_status(tmp_path, sig, status, word):
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "derive", "--out", str(out), "--no-cache",
-                             "--jobs", "2"], cwd=REPO, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([sys.executable, "-m", "derive", "--scene", "fig2b", "--out",
+                             str(out), "--no-cache", "--jobs", "2"], cwd=REPO,
+                            stderr=subprocess.PIPE, text=True)
     # the signal comes while families are being derived: after the first one is reported
     # (a fixed delay raced with a loaded machine's start-up)
     first = proc.stderr.readline()

@@ -4,14 +4,12 @@ from __future__ import annotations
 
 import pytest
 
-from derive.paper import compare_all
-
-from .conftest import REPO
+from .conftest import REPO, shared_comparisons
 
 
 @pytest.fixture(scope="module")
 def comparisons():
-    return compare_all()
+    return shared_comparisons()
 
 
 def test_printed_hexagon_perimeter_is_refuted_by_vertex_geometry(comparisons):

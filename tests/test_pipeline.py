@@ -14,7 +14,14 @@ import pytest
 
 from derive.emit.staging import MARKER
 
-from .conftest import FRESH_THIS_SESSION, REPO, shared_registry
+from .conftest import (
+    FRESH_ERROR,
+    FRESH_SEED,
+    FRESH_TREE,
+    REPO,
+    shared_comparisons,
+    shared_registry,
+)
 
 OUTPUTS = ("generated/vmelastic", "tex", "ERRATA.md")
 
@@ -33,35 +40,31 @@ def _tree(root: Path) -> dict[str, bytes]:
 
 @pytest.fixture(scope="module")
 def fresh_trees(tmp_path_factory) -> dict[str, dict[str, bytes]]:
-    """The paper scene derived into an empty folder under PYTHONHASHSEED=4242 with two
-    workers. The committed files were written by `make derive` under a random seed, so
-    comparing the two (test_committed_outputs_match_a_fresh_derive) checks two seeds of the
-    whole scene, errata included; the seed test below checks two fixed seeds and worker
+    """The paper scene derived from nothing into an empty folder under PYTHONHASHSEED=4242,
+    in parallel processes. The committed files were written by `make derive` under a random seed,
+    so comparing the two (test_committed_outputs_match_a_fresh_derive) checks two seeds of
+    the whole scene, errata included; the seed test below checks two fixed seeds and worker
     counts on a smaller scene.
 
-    On a fresh clone this session has just derived every variant from an empty cache (see
-    conftest.pytest_configure); the run then emits afresh from those instead of deriving
-    them all a second time."""
-    from derive.pipeline import cache
-
-    emit_cache = tmp_path_factory.mktemp("emit-afresh-cache")
-    if (cache.DEFAULT_DIR / "variant").is_dir():  # variants only: the emitters run again
-        shutil.copytree(cache.DEFAULT_DIR / "variant", emit_cache / "variant")
-    flags, env = ((["--jobs", "2"], {"VMELASTIC_CACHE": str(emit_cache)})
-                  if os.environ.get(FRESH_THIS_SESSION) == "1"
-                  else (["--no-cache", "--jobs", "2"], {}))
-    out = tmp_path_factory.mktemp("derive_seed4242")
-    proc = subprocess.run([sys.executable, "-m", "derive", "--out", str(out), "--quiet", *flags],
-                          cwd=REPO, env={**os.environ, "PYTHONHASHSEED": "4242", **env},
+    On a fresh clone the session has already run that derive to fill the empty cache (see
+    conftest.pytest_configure); otherwise it runs here with no cache."""
+    if os.environ.get(FRESH_ERROR):
+        pytest.fail("the fresh derive of the paper scene failed:\n" + os.environ[FRESH_ERROR])
+    if os.environ.get(FRESH_TREE):
+        return {FRESH_SEED: _tree(Path(os.environ[FRESH_TREE]))}
+    out = tmp_path_factory.mktemp(f"derive_seed{FRESH_SEED}")
+    proc = subprocess.run([sys.executable, "-m", "derive", "--out", str(out), "--quiet",
+                           "--no-cache", "--jobs", "2"], cwd=REPO,
+                          env={**os.environ, "PYTHONHASHSEED": FRESH_SEED},
                           capture_output=True, timeout=900)
     assert proc.returncode == 0, proc.stderr.decode()
-    return {"4242": _tree(out)}
+    return {FRESH_SEED: _tree(out)}
 
 
 @pytest.mark.xdist_group("fresh_trees")
 def test_committed_outputs_match_a_fresh_derive(fresh_trees):
     committed = _tree(REPO)
-    fresh = fresh_trees["4242"]
+    fresh = fresh_trees[FRESH_SEED]
     problems = []
     for rel in sorted(set(committed) | set(fresh)):
         if rel not in fresh:
@@ -98,7 +101,7 @@ def test_derive_is_byte_identical_whatever_the_hash_seed_and_the_workers(tmp_pat
 
 @pytest.mark.xdist_group("fresh_trees")
 def test_every_emitted_file_carries_the_provenance_header(fresh_trees):
-    for rel, data in fresh_trees["4242"].items():
+    for rel, data in fresh_trees[FRESH_SEED].items():
         head = "\n".join(data.decode().splitlines()[:8])
         assert MARKER in head, rel
         assert "Template:" in head and "SymPy" in head, rel
@@ -132,8 +135,9 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
 
     registry = shared_registry()
     monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: registry))
+    comparisons = shared_comparisons()
     monkeypatch.setattr(parallel, "prebuild",
-                        lambda *a, side=None, **k: side() if side is not None else None)
+                        lambda *a, side=None, **k: comparisons if side is not None else None)
     with pytest.raises(RuntimeError, match="half-way"):
         pipeline.run(out=tmp_path, quiet=True, use_cache=False, jobs=1)
     assert len(calls) == 2  # one module staged, then the failure
@@ -266,6 +270,10 @@ def test_a_killed_derive_leaves_the_old_or_the_new_tree(tmp_path):
     cmd = [sys.executable, "-m", "derive", "--scene", "fig2b", "--out", str(out),
            "--jobs", "1", "--quiet"]
     env = {**os.environ, "VMELASTIC_CACHE": str(tmp_path / "cache")}
+    from derive.pipeline import cache
+
+    if (cache.DEFAULT_DIR / "variant").is_dir():  # the derivations, not the emission, shared
+        shutil.copytree(cache.DEFAULT_DIR / "variant", tmp_path / "cache" / "variant")
     subprocess.run(cmd, cwd=REPO, env=env, check=True, timeout=300)
     complete = _tree(out)
     rng = random.Random(5)

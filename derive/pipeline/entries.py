@@ -200,6 +200,10 @@ def _children(ids, built) -> list:
     return [built[k] for k in ids]
 
 
+#: classes rebuilt with evaluate=False (Min and Max compare and factor their arguments)
+_AS_STORED = (sp.Pow, sp.Function, sp.Min, sp.Max)
+
+
 def _decode_node(node, built):
     if not isinstance(node, list) or not node or not isinstance(node[0], str):
         raise EntryError(f"malformed expression node {str(node)[:60]!r}")
@@ -223,7 +227,15 @@ def _decode_node(node, built):
     cls = _sympy_classes().get(head)
     if cls is None:
         raise EntryError(f"unknown SymPy class {head!r}")
-    return cls(*_children(node[1], built))
+    children = _children(node[1], built)
+    # the stored node was canonical when it was encoded: a sum, product or power is rebuilt
+    # as it stood, without evaluating it again (evaluation, and the assumptions it queries,
+    # took most of the time a registry took to load; it could also only change the node)
+    if cls is sp.Add or cls is sp.Mul:
+        return cls._from_args(children)
+    if issubclass(cls, _AS_STORED):
+        return cls(*children, evaluate=False)
+    return cls(*children)
 
 
 def dumps(obj) -> bytes:

@@ -73,6 +73,13 @@ def _errata_data() -> list[str]:
             for path in (paper.ROOT / rel for rel in paper.DATA)]
 
 
+def comparisons_key() -> str:
+    """The cache key of the comparisons with the paper: the content of every module they are
+    made in and of the data they read."""
+    return cache.key("errata", cache.source_digest(cache.module_closure("derive.paper")),
+                     _errata_data())
+
+
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
            report: Callable[[str], None] | None = None, jobs: int | None = None) -> Staging:
     """The scene's files, staged. ``jobs`` processes (default: the cores) derive the families
@@ -92,8 +99,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     emitters = emitters_for(scene.outputs, bool(scene.compiled))
     variant_keys = [cache.variant_key(decl, kwargs)
                     for decl, kwargs, _ in variant_specs(scene.quantities, selection)]
-    errata_key = cache.key("errata", cache.source_digest(
-        cache.module_closure("derive.paper")), _errata_data()) if "errata" in scene.outputs else ""
+    errata_key = comparisons_key() if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
                         scene.compiled, scene.figures, scene.example, errata_key,
