@@ -29,8 +29,14 @@ def outputs(expr: sp.Expr) -> list[sp.Expr]:
 
 @cache
 def reference(expr: sp.Expr, symbols: tuple[sp.Symbol, ...]):
-    """The expression (each output of a tuple) as an mpmath function of ``symbols``."""
-    return [sp.lambdify(symbols, out, modules=MODULES) for out in outputs(expr)]
+    """The expression (each output of a tuple) as an mpmath function of ``symbols``.
+
+    Derived expressions are DAGs: common subexpressions are computed once (lambdify's cse),
+    except in a sum over edges, whose terms cse would hoist out of the sum."""
+    from derive.emit.python.printer import dag_atoms
+
+    shared = not dag_atoms(expr, sp.Sum)
+    return [sp.lambdify(symbols, out, modules=MODULES, cse=shared) for out in outputs(expr)]
 
 
 def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int = 0,
@@ -50,7 +56,13 @@ def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int 
 
 def float_bound(bound, integers: dict) -> float:
     """A domain bound as a float, with the integer arguments it depends on (n) substituted."""
-    sub = {ARGUMENTS[k].symbol: v for k, v in integers.items() if v is not None}
+    return _float_bound(bound, tuple(sorted((k, v) for k, v in integers.items()
+                                            if v is not None)))
+
+
+@cache
+def _float_bound(bound, integers: tuple) -> float:
+    sub = {ARGUMENTS[k].symbol: v for k, v in integers}
     return float(sp.sympify(bound).subs(sub))
 
 

@@ -18,6 +18,7 @@ import pytest
 import vmelastic as vm
 from derive.core.forms import ConvexRoot
 from derive.core.ir import DEFAULT
+from derive.emit.python.printer import dag_atoms
 
 from . import numerics
 from .conftest import shared_registry
@@ -101,7 +102,7 @@ def _call(fam, var, point, integers):
 
 @pytest.mark.parametrize("fam,var", list(_variants()))
 def test_generated_kernel_matches_50_digit_reference(fam, var):
-    if var.expr.atoms(ConvexRoot):
+    if dag_atoms(var.expr, ConvexRoot):
         pytest.skip("an iterative root: checked against vertex geometry in test_elasticity.py")
     integers = _integer_args(fam, var)
     sides = integers.get("n")

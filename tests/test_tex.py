@@ -29,6 +29,7 @@ from derive.core.symbols import QUANTITY_NOTATION, eps, theta
 from derive.emit.latex.emitter import equation_families, filename
 from derive.emit.latex.layout import COLUMN, Layout
 from derive.emit.latex.printer import EXTRA_SYMBOLS, NotationPrinter
+from derive.emit.python.printer import dag_atoms
 
 from .tex_reader import Reader, read
 
@@ -141,7 +142,7 @@ def test_equation_reads_back_to_its_expression(name, sources):
     branches = (list(source.args) if isinstance(source, sp.Piecewise)
                 else [(source, sp.true)])
     assert len(reading.branches) == len(branches), name
-    exact = not source.atoms(sp.Float)
+    exact = not dag_atoms(source, sp.Float)
     rng = random.Random(name)
     for _ in range(POINTS):
         meanings = set()
