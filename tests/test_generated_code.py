@@ -112,3 +112,25 @@ def test_make_help_lists_every_target():
                            check=True).stdout
     listed = set(re.findall(r"^make ([a-z-]+)", shown, re.M))
     assert listed == targets
+
+
+def test_constants_are_folded_to_40_digits_and_exact_zeros_vanish():
+    import sympy as sp
+
+    from derive.emit.python.printer import freeze_constants
+
+    x, y = sp.symbols("x y", real=True)
+    zero = sp.sin(sp.pi / 7) ** 2 + sp.cos(sp.pi / 7) ** 2 - 1  # stays unevaluated
+    assert zero != 0
+    # a term that is exactly zero leaves the sum, a factor that is zero the product: no
+    # 0.0 * x in a kernel (NaN where x is infinite)
+    assert freeze_constants(zero * x + y) == y
+    assert freeze_constants(x + zero) == x
+    folded = freeze_constants(sp.sqrt(2) * x + sp.cos(sp.pi / 9) * y)
+    floats = sorted(float(f) for f in folded.atoms(sp.Float))
+    assert floats == sorted([2**0.5, float(sp.cos(sp.pi / 9).evalf(30))])
+    assert all(f._prec >= 130 for f in folded.atoms(sp.Float))  # 40 digits, not a double
+    # a constant cancelling far below 40 digits is decided by SymPy's adaptive evaluation
+    tiny = sp.exp(sp.pi * sp.sqrt(163)) - 640320**3 - 744  # -7.5e-13, 30 digits cancel
+    (value,) = freeze_constants(tiny * x).atoms(sp.Float)
+    assert abs(float(value) - float(sp.N(tiny, 30))) < 1e-25

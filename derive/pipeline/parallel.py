@@ -4,9 +4,9 @@ Builders are pure functions of their explicit arguments, and emitters pure funct
 IR, so neither result depends on which process computed it or on how many there are:
 ``--jobs 1`` and ``--jobs 8`` write the same bytes (a test checks it).
 
-* :func:`prebuild` builds every variant the cache does not hold yet, one family a task (the
-  family's variants then share the module-level caches of one worker), largest families
-  first, and stores them in the content cache; the registry is then assembled from the
+* :func:`prebuild` builds every variant the cache does not hold yet, one physics module a
+  task (its families then share the module-level caches of one worker), largest first, and
+  stores them in the content cache; the registry is then assembled from the
   cache in the main process.
 * :func:`emit_all` runs each emitter in its own process and merges their staged files in the
   emitters' order.
@@ -76,12 +76,16 @@ def _start_worker(folder: str | None = None) -> None:
         _BUILDER = Builder(cache.Store(Path(folder)))
 
 
-def _build_family(task: tuple[str, list[dict]]) -> float:
-    name, specs = task
-    start = time.perf_counter()
-    for kwargs in specs:
-        _BUILDER.variant(name, kwargs)
-    return time.perf_counter() - start
+def _build_group(task: list[tuple[str, list[dict]]]) -> list[tuple[str, int, float]]:
+    """Families of one module, dependencies first, in this worker: they share the module's
+    caches (the Landau coefficients share one perimeter series, the moduli one tensor)."""
+    out = []
+    for name, specs in task:
+        start = time.perf_counter()
+        for kwargs in specs:
+            _BUILDER.variant(name, kwargs)
+        out.append((name, len(specs), time.perf_counter() - start))
+    return out
 
 
 def prebuild(names, selection: Selection, folder: Path, jobs: int,
@@ -89,47 +93,86 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     """Build, in ``jobs`` processes, the variants the cache in ``folder`` lacks, and return
     ``side()`` computed in a worker alongside them (the comparisons with the paper).
 
-    A family starts once the families it depends on are built, so that a builder's ``need``
-    finds them in the cache instead of deriving them again; ready families start largest
-    first."""
+    A task is the missing families of one physics module, built in dependency order in one
+    worker, so that what the module computes once for several families (its caches) is
+    computed once in the run, not once per worker. A task starts once the families it
+    depends on in other modules are built, so that a builder's ``need`` finds them in the
+    cache instead of deriving them again; ready tasks start largest first. (Were the
+    modules' dependencies ever circular, the task with the fewest unbuilt dependencies
+    starts when nothing else can: its worker then derives them itself, to the same
+    result.)"""
     missing: dict[str, list[dict]] = {}
     depends: dict[str, tuple[str, ...]] = {}
+    module: dict[str, str] = {}
+    order: list[str] = []
     for decl, kwargs, _ in variant_specs(names, selection):
         depends[decl.name] = decl.depends
+        module[decl.name] = decl.module
+        if decl.name not in order:
+            order.append(decl.name)
         if not cache.has("variant", cache.variant_key(decl, kwargs), folder):
             missing.setdefault(decl.name, []).append(kwargs)
     if jobs <= 1 or len(missing) + (side is not None) < 2:
         return side() if side is not None else None
+    groups: dict[str, list[str]] = {}
+    for name in _dependency_order(order, depends):
+        if name in missing:
+            groups.setdefault(module[name], []).append(name)
+    needs = {g: {d for n in members for d in _closure(n, depends)
+                 if d in missing and module[d] != g} for g, members in groups.items()}
     start = time.perf_counter()
-    waiting = set(missing)
+    waiting = set(groups)
     done: set[str] = set()
     running: dict = {}
     side_result = None
-    with _pool(min(jobs, len(missing) + 1), initializer=_start_worker,
+    with _pool(min(jobs, len(groups) + (side is not None)), initializer=_start_worker,
                initargs=(str(folder),)) as pool:
         side_future = pool.submit(side) if side is not None else None
 
+        def size(group: str) -> int:
+            return sum(len(missing[n]) for n in groups[group])
+
         def submit_ready() -> None:
-            ready = [n for n in waiting
-                     if all(d in done or d not in missing for d in _closure(n, depends))]
-            for name in sorted(ready, key=lambda n: (-len(missing[n]), n)):
-                waiting.discard(name)
-                running[pool.submit(_build_family, (name, missing[name]))] = name
+            ready = [g for g in waiting if needs[g] <= done]
+            if not ready and not running and waiting:  # circular: the least blocked one
+                ready = [min(waiting, key=lambda g: (len(needs[g] - done), g))]
+            for group in sorted(ready, key=lambda g: (-size(g), g)):
+                waiting.discard(group)
+                task = [(n, missing[n]) for n in groups[group]]
+                running[pool.submit(_build_group, task)] = group
 
         submit_ready()
         while running:
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for future in finished:
-                name = running.pop(future)
-                report(f"derived {name:<28} {len(missing[name]):2d} variant(s) "
-                       f"{future.result():7.2f} s (worker)")
-                done.add(name)
+                group = running.pop(future)
+                for name, count, seconds in future.result():
+                    report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)")
+                done.update(groups[group])
             submit_ready()
         if side_future is not None:
             side_result = side_future.result()
     report(f"derived {len(missing)} families in {jobs} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_result
+
+
+def _dependency_order(names: list[str], depends: dict[str, tuple[str, ...]]) -> list[str]:
+    """``names``, each after everything it depends on (the declarations have no cycles)."""
+    out: list[str] = []
+    seen: set[str] = set()
+
+    def visit(name: str) -> None:
+        if name in seen:
+            return
+        seen.add(name)
+        for dep in depends.get(name, ()):
+            visit(dep)
+        out.append(name)
+
+    for name in names:
+        visit(name)
+    return [n for n in out if n in depends]
 
 
 def _closure(name: str, depends: dict[str, tuple[str, ...]]) -> set[str]:

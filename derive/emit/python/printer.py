@@ -21,6 +21,7 @@ from __future__ import annotations
 
 from functools import cache
 
+import mpmath
 import sympy as sp
 from sympy.codegen.cfunctions import expm1
 from sympy.printing.numpy import NumPyPrinter
@@ -131,9 +132,87 @@ def to_hypot(expr: sp.Expr) -> sp.Expr:
 
 
 @cache
-def _constant(e: sp.Expr) -> sp.Float:
-    """A numeric expression at 40 digits (the same constants recur across kernels)."""
+def _constant(e: sp.Expr) -> sp.Expr:
+    """A numeric expression at 40 digits (the same constants recur across kernels), or the
+    integer 0 for one that is zero.
+
+    Evaluated by mpmath over the expression's DAG at two working precisions (each distinct
+    subexpression once, no SymPy objects built on the way). When the two agree far beyond 40
+    digits, that is the value. When both vanish to their precision, relative to the largest
+    intermediate value, the number is zero (the test SymPy's evalf makes, which returned
+    it as a zero-mantissa Float after raising the precision to its limit: a second per
+    constant, and a 0.0 * x term in the kernel, NaN where x is infinite). Otherwise (a
+    cancellation deeper than the guard digits, a complex intermediate, a function not in
+    the table) SymPy's adaptive evalf decides."""
+    values = []
+    for dps in (CONSTANT_DIGITS + 20, CONSTANT_DIGITS + 50):
+        with mpmath.workdps(dps):
+            values.append(_mpmath_value(e))
+    (low, low_scale), (high, high_scale) = values
+    if isinstance(low, mpmath.mpf) and isinstance(high, mpmath.mpf):
+        with mpmath.workdps(CONSTANT_DIGITS + 50):
+            if high != 0 and abs(high - low) <= abs(high) * mpmath.mpf(10) ** -(
+                    CONSTANT_DIGITS + 10):
+                return sp.Float(high, CONSTANT_DIGITS)
+            if (abs(low) <= low_scale * mpmath.mpf(10) ** -(CONSTANT_DIGITS + 10)
+                    and abs(high) <= high_scale * mpmath.mpf(10) ** -(CONSTANT_DIGITS + 40)):
+                return sp.Integer(0)
     return sp.Float(sp.N(e, CONSTANT_DIGITS), CONSTANT_DIGITS)
+
+
+#: the functions the mpmath evaluation of a constant knows
+_MPMATH_FUNCTIONS = {sp.sin: "sin", sp.cos: "cos", sp.tan: "tan", sp.cot: "cot",
+                     sp.asin: "asin", sp.acos: "acos", sp.atan: "atan", sp.exp: "exp",
+                     sp.log: "log", sp.sinh: "sinh", sp.cosh: "cosh", sp.tanh: "tanh",
+                     sp.Abs: "fabs"}
+
+
+def _mpmath_value(e: sp.Expr) -> tuple:
+    """``e`` (a number) in mpmath at the working precision and the largest magnitude of its
+    subexpressions; (None, 0) where the table ends."""
+    memo: dict = {}
+    scale = [mpmath.mpf(0)]
+
+    def value(x):
+        found = memo.get(x)
+        if found is None:
+            found = memo[x] = _node(x)
+            if isinstance(found, mpmath.mpf):
+                scale[0] = max(scale[0], abs(found))
+        return found
+
+    def _node(x):
+        if x.is_Integer:
+            return mpmath.mpf(int(x))
+        if x.is_Rational:
+            return mpmath.mpf(int(x.p)) / int(x.q)
+        if x.is_Float:
+            return mpmath.mpf(x._mpf_)
+        if x is sp.pi:
+            return +mpmath.pi
+        if x is sp.E:
+            return mpmath.e()
+        args = [value(a) for a in x.args]
+        if any(a is None or not isinstance(a, mpmath.mpf) for a in args):
+            return None
+        if x.is_Add:
+            return mpmath.fsum(args)
+        if x.is_Mul:
+            return mpmath.fprod(args)
+        if x.is_Pow:
+            base, exponent = args
+            if x.exp.is_Integer:
+                return base ** int(x.exp)
+            return base ** exponent if base > 0 else None
+        name = _MPMATH_FUNCTIONS.get(type(x))
+        if name is None or len(args) != 1:
+            return None
+        return getattr(mpmath, name)(args[0])
+
+    try:
+        return value(e), scale[0]
+    except (ValueError, ZeroDivisionError, TypeError):
+        return None, scale[0]
 
 
 def _like_terms_merged(terms: list[sp.Expr]) -> list[sp.Expr]:
@@ -191,8 +270,11 @@ def freeze_constants(expr: sp.Expr) -> sp.Expr:
             rest = [fold(a) for a in e.args if not is_number(a)]
             if len(numeric) and not all(a.is_Rational for a in numeric):
                 numeric = [_constant(e.func(*numeric))]
+            if e.is_Mul and any(a == 0 for a in numeric + rest):
+                return sp.Integer(0)  # a factor that is exactly zero
+            numeric = [a for a in numeric if a != 0] if e.is_Add else numeric
             if e.is_Add:
-                rest = _like_terms_merged(rest)
+                rest = _like_terms_merged([a for a in rest if a != 0])
             return e.func(*numeric, *rest, evaluate=False) if numeric else e.func(*rest)
         return e.func(*[fold(a) for a in e.args])
 
