@@ -6,8 +6,10 @@ the incompatible (s0 = 3.6) and the compatible (s0 = 3.9) regime, r = 1, 10, 100
 critical strain is dotted. The cell follows the tissue (affine, the tilt held at the state's
 theta*): derive/physics/moduli.py. Young's modulus and Poisson's ratio have poles where
 C22 C33 - C23^2 changes sign (the tensor stops being positive definite there; compatible
-regime, r = 1, eps = 0.0333: checked against the vertex-built cell). From the generated
-package only. Writes figures/fig_moduli.png and .pdf.
+regime, r = 1, eps = 0.0333: checked against the vertex-built cell). Dashed: the honeycomb
+with its sublattice shift relaxed (non-affine; defined for eps >= eps*, where the regular
+tiling is stable to dilation; the relaxed shear modulus is (1 - a)/2 and is shared by both
+shear rows). From the generated package only. Writes figures/fig_moduli.png and .pdf.
 """
 
 from __future__ import annotations
@@ -31,6 +33,11 @@ RS = (1.0, 10.0, 100.0)
 COLOURS = ("tab:blue", "tab:orange", "tab:green")
 ROWS = (("shear_modulus", r"$\mu$ (axes)"), ("diagonal_shear_modulus", r"$\mu_d$ (diagonals)"),
         ("youngs_modulus", r"$E_Y$"), ("poissons_ratio", r"$\nu$"))
+#: the non-affine counterpart of each row (the relaxed honeycomb is isotropic)
+NONAFFINE = {"shear_modulus": "nonaffine_shear_modulus",
+             "diagonal_shear_modulus": "nonaffine_shear_modulus",
+             "youngs_modulus": "nonaffine_youngs_modulus",
+             "poissons_ratio": "nonaffine_poissons_ratio"}
 
 
 def figure(out: Path = OUT) -> None:
@@ -41,6 +48,8 @@ def figure(out: Path = OUT) -> None:
             ax = axes[row, col]
             for r, c in zip(RS, COLOURS, strict=True):
                 ax.plot(eps, getattr(vm, name)(eps, s0, r), color=c, lw=1, label=f"r = {r:g}")
+                ax.plot(eps, getattr(vm, NONAFFINE[name])(eps, s0, r), color=c, lw=1,
+                        ls="--", label="non-affine" if r == RS[-1] else None)
                 ax.axvline(vm.critical_strain(s0, r), color=c, ls=":", lw=0.8)
             ax.axhline(0, color="0.7", lw=0.6)
             ax.set_ylabel(label)

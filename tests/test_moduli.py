@@ -126,3 +126,51 @@ def test_make_figures_draws_the_moduli_figure(tmp_path):
     script("figures/moduli.py", "fig_moduli").figure(tmp_path)
     for suffix in (".png", ".pdf"):
         assert (tmp_path / f"fig_moduli{suffix}").stat().st_size > 10_000
+
+
+def test_the_sublattice_shift_couples_to_shear_only_and_alike_at_every_orientation():
+    import sympy as sp
+
+    from derive.core.symbols import phi
+    from derive.physics.geometry import MAIN_TEXT_PHI
+    from derive.physics.moduli import sublattice_response
+
+    m, k, _ = sublattice_response(phi)
+    assert sp.simplify(m[0, 0] + m[1, 1] + 2 * m[0, 1]) == 0  # no isotropic part
+    assert sp.simplify(m[2, 2] - (m[0, 0] + m[1, 1] - 2 * m[0, 1]) / 4) == 0  # isotropic
+    assert m[0, 2] == m[1, 2] == 0 and not m.free_symbols
+    assert k.is_diagonal() and k[0, 0] == k[1, 1] and k[0, 0].is_positive
+    assert sublattice_response(MAIN_TEXT_PHI)[0] == m
+
+
+def test_at_rest_the_honeycomb_keeps_two_thirds_of_its_affine_shear_modulus():
+    rng = np.random.default_rng(8)
+    s0 = rng.uniform(1.0, 3.7, 200)
+    r = 10 ** rng.uniform(-2, 2, 200)
+    ratio = vm.nonaffine_shear_modulus(0.0, s0, r) / vm.shear_modulus(0.0, s0, r)
+    assert np.all(np.abs(ratio - 2 / 3) < 1e-12)
+    # dilated past eps* the relaxation takes more, then all: the regular tiling goes unstable
+    eps = np.linspace(0.0, 0.2, 41)
+    mu = vm.nonaffine_shear_modulus(eps, 3.6, 1.0)
+    assert mu[0] > 0 > mu[-1] and np.all(mu < vm.shear_modulus(eps, 3.6, 1.0))
+
+
+def test_below_eps_star_the_regular_honeycomb_has_no_non_affine_moduli():
+    below = vm.critical_strain(3.9, 1.0) - 0.01
+    for fn in (vm.nonaffine_shear_modulus, vm.nonaffine_youngs_modulus,
+               vm.nonaffine_poissons_ratio):
+        assert np.isnan(fn(below, 3.9, 1.0))
+        assert np.isfinite(fn(below + 0.02, 3.9, 1.0))
+
+
+def test_relaxed_the_tension_stiffens_nothing_and_the_shear_modulus_is_the_area_term():
+    from derive.core.symbols import phi
+    from derive.physics.moduli import relaxed_perimeter_hessian
+
+    assert relaxed_perimeter_hessian(phi).is_zero_matrix  # d^2P = M at every orientation
+    rng = np.random.default_rng(9)
+    s0, r = rng.uniform(1.0, 3.7, 100), 10 ** rng.uniform(-2, 2, 100)
+    eps = vm.critical_strain(s0, r) + rng.uniform(0.0, 0.3, 100)
+    area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
+    mu = vm.nonaffine_shear_modulus(eps, s0, r)
+    assert np.allclose(mu, (1 - area) / 2, rtol=1e-13, atol=1e-15)

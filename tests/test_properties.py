@@ -127,8 +127,16 @@ def _no_quartic_minimum(kwargs):
     return vm.landau_alpha(**kwargs) < 0 and vm.landau_beta(**kwargs) <= 0
 
 
+def _below_eps_star(kwargs):
+    """Where the honeycomb's non-affine moduli are NaN: eps < eps*, where the regular tiling
+    is a saddle."""
+    return kwargs["eps"] < vm.critical_strain(kwargs["s0"], kwargs["r"])
+
+
 #: NaN results that a docstring documents, with the condition it states
-DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum}
+DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum,
+                  **dict.fromkeys(("nonaffine_shear_modulus", "nonaffine_youngs_modulus",
+                                   "nonaffine_poissons_ratio"), _below_eps_star)}
 
 
 def _outputs(result, bundle):

@@ -94,3 +94,25 @@ def test_the_tilings_affine_tensor_is_the_mean_field_cells(tiling, s0, r, eps):
     assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
     assert 1 / np.linalg.inv(c)[0, 0] == pytest.approx(vm.youngs_modulus(eps, s0, r),
                                                        abs=1e-6 * scale)
+
+
+@pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.6, 10.0, 0.02), (3.0, 1.0, 0.0),
+                                      (3.9, 10.0, 0.1)])
+def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r, eps):
+    """Every vertex of the 8-cell supercell relaxed (16 vertices, 32 degrees of freedom, not
+    only the two-vertex primitive cell's shift): the tensor is the derived Schur complement
+    of the sublattice shift, so no mode of a longer period softens it further."""
+    assert eps >= vm.critical_strain(s0, r)
+    _, relaxed = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
+    scale = abs(vm.tensor_bulk_modulus(eps, s0, r)) + abs(vm.shear_modulus(eps, s0, r))
+    mu = vm.nonaffine_shear_modulus(eps, s0, r)
+    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
+        mu, abs=1e-6 * scale)
+    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)  # isotropic
+    assert (relaxed[0, 0] + relaxed[1, 1] + 2 * relaxed[0, 1]) / 4 == pytest.approx(
+        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-6 * scale)  # dilation moves no vertex
+    compliance = np.linalg.inv(relaxed)
+    assert 1 / compliance[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
+                                                 abs=1e-6 * scale)
+    assert -compliance[0, 1] / compliance[0, 0] == pytest.approx(
+        vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)

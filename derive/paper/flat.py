@@ -137,8 +137,8 @@ def _rotation_statement() -> Comparison:
         "orientation phi relative to that axis. Appendix C's edges nu_alpha (phi = 0, an edge "
         "along the shear axis) and the main text's hexagon (phi = pi/2, an edge perpendicular "
         "to it) are different cells for theta != 0. The table is computed from the polygons "
-        "built vertex by vertex. Issue 3 works out at which order in theta the dependence "
-        "starts for each n."
+        "built vertex by vertex. derive/physics/tilt_series.py derives at which order in "
+        "theta the dependence starts for each n (the Landau coefficients' orientation notes)."
     )
     return Comparison(
         "Orientation invariance of the mean-field model", "appendix C",

@@ -125,6 +125,8 @@ def _nonaffine_softening() -> Comparison:
         rows.append({"s0": s0v, "r": rv, "eps": ev, "B (both)": affine["B"],
                      "B change": f"{relaxed['B'] / affine['B'] - 1:.0e}",
                      "mu affine": affine["mu"], "mu relaxed": relaxed["mu"],
+                     # the derived non-affine modulus, (1 - a)/2 (derive/physics/moduli.py)
+                     "mu derived": (1 - size**2) / 2,
                      "ratio": f"{relaxed['mu'] / affine['mu']:.4f}",
                      "E affine": affine["E"], "E relaxed": relaxed["E"]})
     # the same at a 3 x 3 supercell (18 cells): a softer mode of longer period would show
@@ -139,6 +141,8 @@ def _nonaffine_softening() -> Comparison:
     softer = all(row["mu relaxed"] < row["mu affine"] and row["E relaxed"] < row["E affine"]
                  for row in rows)
     ratios = sorted(float(row["ratio"]) for row in at_rest)
+    derived_off = max(abs(row["mu relaxed"] - row["mu derived"]) / abs(row["mu affine"])
+                      for row in rows)
     return Comparison(
         "Non-affine responses soften the shear and Young's moduli (incompatible regime)",
         "section II", paper.STATEMENT_NONAFFINE_SOFTER, sp.Integer(0), sp.Integer(0),
@@ -158,4 +162,9 @@ def _nonaffine_softening() -> Comparison:
         f"(relative difference {largest:.0e}): no softer mode of longer period. The affine "
         "tensor equals the mean-field cell's "
         "(tests/test_tiling.py), so the single cell overestimates the tissue's shear "
-        "stiffness by 3/2 at rest.")
+        "stiffness by 3/2 at rest. The relaxed moduli are derived in closed form "
+        "(nonaffine_shear_modulus, _youngs_modulus, _poissons_ratio): relaxing the "
+        "honeycomb's sublattice shift cancels the tension's second-order stiffness exactly "
+        "(d^2P = G K^-1 G^T), leaving the shear modulus (1 - a)/2 of the area term, a the "
+        "current cell area; the supercells agree with it to "
+        f"{derived_off:.0e} of the affine modulus.")

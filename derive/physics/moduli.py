@@ -22,6 +22,24 @@ Definitions (nothing else assumed):
   -S12/S11, S = C^-1); simple shear H = g e_x e_y^T or g e_y e_x^T (a rotation included)
   gives d^2 W/dg^2.
 
+Non-affine (the honeycomb, n = 6): the tiling of the mean-field hexagon has two vertices per
+primitive cell, and its one internal mode is the shift u of one sublattice against the other
+(every other vertex of each hexagon moves by u). The shift keeps every cell's area exactly
+(the shoelace sum is linear in u and its terms cancel in pairs) and, at the regular state,
+the perimeter's first derivative (the edges' unit vectors cancel in alternating sums): the
+regular honeycomb is an equilibrium for every u-direction, and the non-affine tensor is the
+Schur complement C - E_eu E_uu^-1 E_ue / a. With E_uu = r (p - s0) K and E_eu = r (p - s0) G
+(K, G the perimeter's second derivatives in u and in (e, u), of unit size), it is
+C - r D M with M = G K^-1 G^T and D = (p - s0)/(ell lambda); M = m0 [[1, -1, 0], [-1, 1, 0],
+[0, 0, 1]] has no isotropic part (the bulk modulus does not change) and is independent of the
+orientation. More: d^2P1 = M exactly (derived: relaxed_perimeter_hessian), so with the shift
+relaxed the tension stiffens nothing to second order; the non-affine tensor is a dA dA + (a - 1)
+d^2A + r dP dP, isotropic, with shear modulus (1 - a)/2 (a the current area) and the affine
+bulk modulus. It is derived on the rigid branch, where the regular honeycomb is a minimum
+(p > s0, K > 0); below eps* its tension is negative, E_uu is not positive (the regular tiling
+is a saddle, tests/test_tiling.py) and the non-affine moduli are NaN. reference/tiling.py
+relaxes every vertex of a periodic supercell and checks them.
+
 Conversion to the paper's convention K = (1/2 ell^2) d^2 E/d eps^2: d/d(delta) = (1 + eps)
 d/d eps under H = delta I, so B = K/2 (for the relaxed tensor, where the paper's K minimises
 over the tilt first). The thermodynamic bulk modulus A d^2E/dA^2 at fixed tilt is B + Pi/2
@@ -48,6 +66,7 @@ _D = sp.Symbol("Dp", real=True)  # (p - s0)/(ell lambda) of the state (tension p
 _P = sp.Symbol("Pt", real=True)  # p - s0 of the state (the perimeter tension)
 _E = sp.symbols("e_xx e_yy g_xy", real=True)
 _G = sp.Symbol("g", real=True)
+_DEFICIT = sp.Symbol("delta_ell", real=True)  # 1 - ell of the ground state
 
 #: moduli are derived for these polygons (more n: add them here; each costs ~1 s of emission)
 MODULI_SIDES = (4, 5, 6)  # the square (anisotropic), the pentagon and the hexagon
@@ -107,7 +126,8 @@ def _edges(sides: int, orientation: sp.Expr, tilted: bool
 
 
 @cache
-def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True) -> tuple:
+def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
+                 relaxed: bool = False) -> tuple:
     """(C, simple-shear x, simple-shear y, C - r v v^T, v) per unit current area, with v =
     dP1 the perimeter's gradient (the last two for the uniaxial moduli: see _uniaxial); in
     t = tan(theta*), the
@@ -129,14 +149,18 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True) -> tuple
     area = ell**2 * STRETCH**2
     dp = [total(g) for g in parts["grad"]]
     d2p = sp.Matrix(3, 3, lambda i, j: total(parts["hess"][i, j]))
+    if relaxed:  # the honeycomb's sublattice shift relaxed: r D (d^2P1 - M), exactly 0
+        d2p = relaxed_perimeter_hessian(orientation)
     da = parts["area_grad"]
     # a - 1 as (ell lambda - 1)(ell lambda + 1): a product, which SymPy does not distribute a
     # number over, so that a sum r D + (1 - a)/2 keeps its parts (as -a/2 + 1/2 + r D it lost
     # r D = 3e-30 at a = 1 and gave 0/0 for Young's modulus at r = 1e-30)
     deficit = (ell * STRETCH - 1) * (ell * STRETCH + 1)
+    if relaxed:  # (ell lambda - 1) = eps - lambda (1 - ell), with the deficit 1 - ell exact
+        deficit = (eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)
     rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
                      * parts["area_hess"][i, j] + r * _D * d2p[i, j])
-    dp = sp.Matrix(dp)
+    dp = sp.Matrix(dp).applyfunc(_canonical_trig) if relaxed else sp.Matrix(dp)
     c = rest + r * dp * dp.T
     simple = []
     for first, second in parts["simple"]:
@@ -167,14 +191,14 @@ def relaxed_isotropic_stiffness(sides: int, orientation: sp.Expr) -> tuple[sp.Ex
 
 
 @cache
-def rigid_tensor(sides: int, orientation: sp.Expr) -> tuple:
+def rigid_tensor(sides: int, orientation: sp.Expr, relaxed: bool = False) -> tuple:
     """The tensor on the rigid branch (t = 0), p - s0 = s0* ell (eps - eps*) (the tension
     form), so _D = s0* (eps - eps*)/lambda. The sums over the edges stay sums (of numbers, or
     of trigonometric terms in a free phi): the printer folds the numbers, and simplifying
     them costs more than it saves."""
     tension = {_D: sstar(sides) * (eps - EPS_STAR) / STRETCH}
     return tuple(part.xreplace(tension) for part in voigt_tensor(sides, orientation,
-                                                                 tilted=False))
+                                                                 tilted=False, relaxed=relaxed))
 
 
 def _ground(pre: sp.Expr, sides: int) -> sp.Expr:
@@ -387,3 +411,139 @@ def youngs_modulus(n, phi):
           "shear modulus exceeds the isotropic stiffness.")
 def poissons_ratio(n, phi):
     return Form(_branches(_poisson, n, _orientation(n, phi)), _shown(_poisson))
+
+
+# --- non-affine: the honeycomb's sublattice shift -----------------------------------------
+
+#: the tiling of the hexagon (the two-vertex honeycomb) is the one with a derived internal mode
+HONEYCOMB_VARIANTS = (Sides((6,)), Orientation())
+
+
+@cache
+def sublattice_response(orientation: sp.Expr) -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
+    """(M, K, G) of the honeycomb's sublattice shift u at the regular state, unit size: K =
+    d^2 p/du du = sum_alpha (I - w^ w^T)/|w|, G = d^2 p/de du = sum_alpha s_alpha (I - w^ w^T)
+    dH/de w/|w| (s_alpha = +-1 alternately: the edge from a moved vertex or to one) and
+    M = G K^-1 G^T. The perimeter's first derivative in u, sum_alpha s_alpha w^, vanishes."""
+    strains = (sp.Matrix([[1, 0], [0, 0]]), sp.Matrix([[0, 0], [0, 1]]),
+               sp.Matrix([[0, sp.Rational(1, 2)], [sp.Rational(1, 2), 0]]))
+    k = sp.zeros(2, 2)
+    g = sp.zeros(3, 2)
+    first = sp.zeros(2, 1)
+    for alpha, (w1, w2, length) in enumerate(_edges(6, orientation, tilted=False)):
+        sign = (-1) ** alpha
+        w = sp.Matrix([w1, w2])
+        unit = w / length
+        projector = (sp.eye(2) - unit * unit.T) / length
+        first += sign * unit
+        k += projector
+        for a, strain in enumerate(strains):
+            g[a, :] += (sign * projector * strain * w).T
+    if any(sp.simplify(c) != 0 for c in first):
+        raise ArithmeticError("the regular honeycomb is not an equilibrium of the shift")
+    k = k.applyfunc(sp.simplify)
+    g = g.applyfunc(sp.simplify)
+    return (g * k.inv() * g.T).applyfunc(sp.simplify), k, g
+
+
+@cache
+def relaxed_perimeter_hessian(orientation: sp.Expr) -> sp.Matrix:
+    """d^2P1 - M: the honeycomb's perimeter Hessian in the strain (unit size) with the
+    sublattice shift relaxed. Each entry is a trigonometric sum in the orientation, brought
+    to its canonical form through exponentials (exact, and fast where simplify is not). It
+    is the zero matrix: relaxed, the tension stiffens nothing to second order, and the
+    non-affine tensor is the area's terms and the perimeter's first-order one alone."""
+    parts = edge_length_derivatives()
+    edges = _edges(6, orientation, tilted=False)
+
+    def total(expr):
+        return sp.Add(*[expr.subs({_W[0]: w1, _W[1]: w2, _LEN: length})
+                        for w1, w2, length in edges])
+
+    d2p = sp.Matrix(3, 3, lambda i, j: total(parts["hess"][i, j]))
+    return (d2p - sublattice_response(orientation)[0]).applyfunc(_canonical_trig)
+
+
+def _canonical_trig(x: sp.Expr) -> sp.Expr:
+    """A trigonometric sum over the edges in its canonical form, through exponentials: an
+    orientation-independent sum becomes its constant, so that equal sums are one number
+    (the shear part of r dP dP is then exactly 0 instead of r (x - y)^2 with x = y)."""
+    return sp.expand(sp.expand_complex(sp.expand(x.rewrite(sp.exp))))
+
+
+def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
+    """``make(tensor)`` of the honeycomb with the shift relaxed: the rigid-branch tensor less
+    r D M; NaN below eps* (no stable regular state), at the ground state."""
+    # r D M subtracted inside r D d^2P1: each entry keeps one product r D (d^2P1 - M)
+    # instead of two that cancel in part (700 double-epsilons at r = 100 so)
+    c, _, _, rest, dp = rigid_tensor(6, orientation, relaxed=True)
+    relaxed = make((c, None, None, rest, dp))
+    pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (sp.nan, True))
+    # a - 1 from the ground state's deficit: where the current size ell (1 + eps) is near 1,
+    # forming it from ell cancels (444 double-epsilons at r = 34, condition number 6)
+    return _ground(pre.xreplace({_DEFICIT: ground_state_expr(6, deficit=True)}), 6)
+
+
+def _young_isotropic(t):
+    """4 B mu/(B + mu): Young's modulus of an isotropic tensor (no 0/0 where mu = 0)."""
+    b, mu = _isotropic(t), _pure_shear(t)
+    return 4 * b * mu / (b + mu)
+
+
+def _poisson_isotropic(t):
+    b, mu = _isotropic(t), _pure_shear(t)
+    return (b - mu) / (b + mu)
+
+
+_SHOWN_B, _SHOWN_MU_NA = sp.Symbol("B", real=True), sp.Symbol(r"\mu^{\mathrm{na}}", real=True)
+
+_SHOWN_NA = sp.Matrix(3, 3, lambda i, j: sp.Symbol(
+    rf"C^{{\mathrm{{na}}}}_{{{min(i, j) + 1}{max(i, j) + 1}}}", real=True))
+
+NONAFFINE_NOTES = ("The honeycomb tiling of the hexagon with its sublattice shift relaxed "
+                   "(the Schur complement of the internal mode): defined on the rigid branch "
+                   "eps >= eps*, NaN below (the regular honeycomb is a saddle there). See "
+                   "derive/physics/moduli.py for the definitions.")
+
+
+def _honeycomb_args() -> tuple:
+    return (argument("eps"), argument("s0"), argument("r"), argument("n", 6),
+            argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
+
+
+@quantity("nonaffine_shear_modulus", topic="moduli", args=_honeycomb_args(),
+          variants=HONEYCOMB_VARIANTS,
+          depends=("ground_state_size", "critical_strain"),
+          description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
+          "(C11 + C22 - 2 C12)/4 of C - r D M (isotropic: equal to C33)",
+          paper_ref="section II (non-affine responses, StaddonHernandez)",
+          notes=NONAFFINE_NOTES + " The relaxed shift cancels the tension's shear "
+          "stiffness exactly (d^2P - M = 0), leaving (1 - a)/2, a the cell's current area: "
+          "at rest (eps = 0) 2/3 of the affine shear_modulus; negative once a > 1.")
+def nonaffine_shear_modulus(n, phi):
+    return Form(_nonaffine(_pure_shear, _orientation(n, phi)),
+                _pure_shear((_SHOWN_NA, None, None)))
+
+
+@quantity("nonaffine_youngs_modulus", topic="moduli", args=_honeycomb_args(),
+          variants=HONEYCOMB_VARIANTS,
+          depends=("ground_state_size", "critical_strain"),
+          description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
+          "4 B mu/(B + mu) of the isotropic C - r D M (B: tensor_bulk_modulus, unchanged)",
+          paper_ref="section II (non-affine responses yield softer Young's moduli)",
+          notes=NONAFFINE_NOTES)
+def nonaffine_youngs_modulus(n, phi):
+    return Form(_nonaffine(_young_isotropic, _orientation(n, phi)),
+                4 * _SHOWN_B * _SHOWN_MU_NA / (_SHOWN_B + _SHOWN_MU_NA))
+
+
+@quantity("nonaffine_poissons_ratio", topic="moduli", args=_honeycomb_args(),
+          variants=HONEYCOMB_VARIANTS,
+          depends=("ground_state_size", "critical_strain"),
+          description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
+          "(B - mu)/(B + mu) of the isotropic C - r D M",
+          paper_ref="section II (finite elasticity, non-affine)",
+          notes=NONAFFINE_NOTES)
+def nonaffine_poissons_ratio(n, phi):
+    return Form(_nonaffine(_poisson_isotropic, _orientation(n, phi)),
+                (_SHOWN_B - _SHOWN_MU_NA) / (_SHOWN_B + _SHOWN_MU_NA))

@@ -12,6 +12,9 @@ from . import _runtime as _rt
 
 __all__ = [
     "diagonal_shear_modulus",
+    "nonaffine_poissons_ratio",
+    "nonaffine_shear_modulus",
+    "nonaffine_youngs_modulus",
     "poissons_ratio",
     "relaxed_bulk_modulus",
     "shear_modulus",
@@ -1018,6 +1021,508 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
         1.7320508075688772 * r * x13 * x9 + x8,
         r * (1.2408064788027995 * x15 / np.sqrt(x15**2 + 1) + 2 * x17 * x18 + 2 * x19 * x20) ** 2
         + x8,
+    )
+
+
+def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
+    r"""Poisson's ratio of the honeycomb with the sublattice shift relaxed, (B - mu)/(B + mu) of
+    the isotropic C - r D M.
+
+    .. math::
+
+        nonaffine_{poissons ratio} = \frac{B - \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
+
+    Shown (n = 6); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
+    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
+    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
+    definitions.
+
+    Equations in tex/ (labels):
+
+    - n = 6: ``eq:vm:nonaffine_poissons_ratio:n6``
+    - n = 6, phi omitted: ``eq:vm:nonaffine_poissons_ratio:n6_phidefault``
+
+    Paper: section II (finite elasticity, non-affine).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _nonaffine_poissons_ratio__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 6:
+        return _rt.evaluate(
+            _nonaffine_poissons_ratio__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"nonaffine_poissons_ratio: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
+    )
+
+
+def _nonaffine_poissons_ratio__n6(eps, s0, r, phi):
+    # nonaffine_poissons_ratio, fixed: n = 6; 31 operations, 6 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi)
+
+
+def _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = 3.4641016151377544 * r + x0**2 * np.where(x1, 1, root0**2)
+    x8 = deficit0
+    x9 = eps - x0 * np.where(x1, 0, x8)
+    return np.where(
+        np.where(
+            x1,
+            np.greater_equal(eps, 0.2686424829558855 * x5),
+            np.greater_equal(
+                eps,
+                -0.537284965911771
+                * x5
+                * (x8 - 2)
+                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4),
+            ),
+        ),
+        (x7 + x9 * (x9 + 2)) / x7,
+        np.nan,
+    )
+
+
+def _nonaffine_poissons_ratio__n6_phidefault(eps, s0, r):
+    # nonaffine_poissons_ratio, fixed: n = 6, phi = default; 31 operations, 6 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r)
+
+
+def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = 3.4641016151377544 * r + x0**2 * np.where(x1, 1, root0**2)
+    x8 = deficit0
+    x9 = eps - x0 * np.where(x1, 0, x8)
+    return np.where(
+        np.where(
+            x1,
+            np.greater_equal(eps, 0.2686424829558855 * x5),
+            np.greater_equal(
+                eps,
+                -0.537284965911771
+                * x5
+                * (x8 - 2)
+                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4),
+            ),
+        ),
+        (x7 + x9 * (x9 + 2)) / x7,
+        np.nan,
+    )
+
+
+def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
+    r"""Shear modulus of the honeycomb with the sublattice shift relaxed, (C11 + C22 - 2 C12)/4
+    of C - r D M (isotropic: equal to C33).
+
+    .. math::
+
+        nonaffine_{shear modulus} = \frac{C^{\mathrm{na}}_{11}}{4} -
+        \frac{C^{\mathrm{na}}_{12}}{2} + \frac{C^{\mathrm{na}}_{22}}{4}
+
+    Shown (n = 6); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
+    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
+    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
+    definitions. The relaxed shift cancels the tension's shear stiffness exactly (d^2P - M =
+    0), leaving (1 - a)/2, a the cell's current area: at rest (eps = 0) 2/3 of the affine
+    shear_modulus; negative once a > 1.
+
+    Equations in tex/ (labels):
+
+    - n = 6: ``eq:vm:nonaffine_shear_modulus:n6``
+    - n = 6, phi omitted: ``eq:vm:nonaffine_shear_modulus:n6_phidefault``
+
+    Paper: section II (non-affine responses, StaddonHernandez).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _nonaffine_shear_modulus__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 6:
+        return _rt.evaluate(
+            _nonaffine_shear_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"nonaffine_shear_modulus: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
+    )
+
+
+def _nonaffine_shear_modulus__n6(eps, s0, r, phi):
+    # nonaffine_shear_modulus, fixed: n = 6; 25 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_shear_modulus__n6_body(eps, s0, r, phi)
+
+
+def _nonaffine_shear_modulus__n6_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x3 = deficit0
+    x4 = eps - (eps + 1) * np.where(x0, 0, x3)
+    return np.where(
+        np.where(
+            x0,
+            np.greater_equal(eps, 0.2686424829558855 * x2),
+            np.greater_equal(
+                eps,
+                -0.537284965911771
+                * x2
+                * (x3 - 2)
+                / (13.856406460551018 * r + 2 * x3**2 - 6 * x3 + 4),
+            ),
+        ),
+        -1 / 2 * x4 * (x4 + 2),
+        np.nan,
+    )
+
+
+def _nonaffine_shear_modulus__n6_phidefault(eps, s0, r):
+    # nonaffine_shear_modulus, fixed: n = 6, phi = default; 25 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r)
+
+
+def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x3 = deficit0
+    x4 = eps - (eps + 1) * np.where(x0, 0, x3)
+    return np.where(
+        np.where(
+            x0,
+            np.greater_equal(eps, 0.2686424829558855 * x2),
+            np.greater_equal(
+                eps,
+                -0.537284965911771
+                * x2
+                * (x3 - 2)
+                / (13.856406460551018 * r + 2 * x3**2 - 6 * x3 + 4),
+            ),
+        ),
+        -1 / 2 * x4 * (x4 + 2),
+        np.nan,
+    )
+
+
+def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
+    r"""Young's modulus of the honeycomb with the sublattice shift relaxed, 4 B mu/(B + mu) of
+    the isotropic C - r D M (B: tensor_bulk_modulus, unchanged).
+
+    .. math::
+
+        nonaffine_{youngs modulus} = \frac{4 B \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
+
+    Shown (n = 6); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
+    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
+    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
+    definitions.
+
+    Equations in tex/ (labels):
+
+    - n = 6: ``eq:vm:nonaffine_youngs_modulus:n6``
+    - n = 6, phi omitted: ``eq:vm:nonaffine_youngs_modulus:n6_phidefault``
+
+    Paper: section II (non-affine responses yield softer Young's moduli).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _nonaffine_youngs_modulus__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 6:
+        return _rt.evaluate(
+            _nonaffine_youngs_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"nonaffine_youngs_modulus: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
+    )
+
+
+def _nonaffine_youngs_modulus__n6(eps, s0, r, phi):
+    # nonaffine_youngs_modulus, fixed: n = 6; 37 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi)
+
+
+def _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = x0**2 * np.where(x1, 1, root0**2)
+    x8 = 13.856406460551018 * r
+    x9 = deficit0
+    x10 = eps - x0 * np.where(x1, 0, x9)
+    x11 = x10 * (x10 + 2)
+    return np.where(
+        np.where(
+            x1,
+            np.greater_equal(eps, 0.2686424829558855 * x5),
+            np.greater_equal(
+                eps, -0.537284965911771 * x5 * (x9 - 2) / (x8 + 2 * x9**2 - 6 * x9 + 4)
+            ),
+        ),
+        -1 / 2 * x11 * (2 * x11 + 4 * x7 + x8) / (3.4641016151377544 * r + x7),
+        np.nan,
+    )
+
+
+def _nonaffine_youngs_modulus__n6_phidefault(eps, s0, r):
+    # nonaffine_youngs_modulus, fixed: n = 6, phi = default; 37 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r)
+
+
+def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = x0**2 * np.where(x1, 1, root0**2)
+    x8 = 13.856406460551018 * r
+    x9 = deficit0
+    x10 = eps - x0 * np.where(x1, 0, x9)
+    x11 = x10 * (x10 + 2)
+    return np.where(
+        np.where(
+            x1,
+            np.greater_equal(eps, 0.2686424829558855 * x5),
+            np.greater_equal(
+                eps, -0.537284965911771 * x5 * (x9 - 2) / (x8 + 2 * x9**2 - 6 * x9 + 4)
+            ),
+        ),
+        -1 / 2 * x11 * (2 * x11 + 4 * x7 + x8) / (3.4641016151377544 * r + x7),
+        np.nan,
     )
 
 
