@@ -137,6 +137,13 @@ def kernels(reg: Registry) -> list[dict]:
         out.append({"name": name, "args": args, "exprs": [pick(name, **fixed)],
                     "generated": _bound(getattr(vm, name), kw),
                     "compiled": f"{name}__{suffix}", "typical": typical, "wide": wide})
+    # a modulus of the finite elasticity (no numba loop emitted for it)
+    fixed = {"n": 6, "phi": DEFAULT}
+    out.append({"name": "nonaffine_shear_modulus", "args": (eps, s0, r),
+                "exprs": [pick("nonaffine_shear_modulus", **fixed)],
+                "generated": _bound(vm.nonaffine_shear_modulus, {"n": 6}), "compiled": None,
+                "typical": [(0.05, 0.3), (3.0, 3.7), (0.1, 10)],
+                "wide": [(0.3, 10.0), (1e-3, 3.7), "log:1e-6:1e8"]})
     return out
 
 
