@@ -1,7 +1,8 @@
-"""A periodic hexagonal vertex-model tiling, relaxed over all vertex positions.
+"""Periodic vertex-model tilings (hexagonal, square, triangular), relaxed over all vertex
+positions.
 
-Independent of derive/ and of the generated code: cells are hexagons of a honeycomb in a
-periodic box (a rectangle, or any parallelogram: a sheared one); the energy is
+Independent of derive/ and of the generated code: cells are the regular polygons of a tiling
+in a periodic box (a rectangle, or any parallelogram: a sheared one); the energy is
 sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of A0 = 1); every vertex is free. scipy's
 L-BFGS minimises it with the analytic gradient. ``tensors`` gives its incremental elastic
 tensor about the regular state, affine and with the vertices relaxed (non-affine).
@@ -18,33 +19,35 @@ from .polygon import voigt_moduli
 EDGE_UNIT = np.sqrt(2 / (3 * np.sqrt(3)))  # edge of the regular hexagon of unit area
 
 
-class HexTiling:
-    def __init__(self, mx: int = 2, my: int = 2):
-        a = EDGE_UNIT
-        self.box0 = np.array([mx * np.sqrt(3) * a, my * 3 * a])
+class Tiling:
+    """The energy, its gradient and relaxations of any periodic tiling: subclasses set box0
+    (the box's sides), x0 (the vertices), cells (vertex indices, counter-clockwise), offsets
+    (each cell vertex's box period) and ncells."""
+
+    def _from_points(self, cells_points: list[np.ndarray], unit: float) -> None:
+        """Cells given by their unwrapped corner positions (counter-clockwise): vertices
+        are identified modulo the box."""
         verts: dict[tuple, int] = {}
         positions, cells, offsets = [], [], []
-        for i in range(mx):
-            for j in range(2 * my):
-                centre = np.array([(i + 0.5 * (j % 2)) * np.sqrt(3) * a, j * 1.5 * a])
-                ids, offs = [], []
-                for k in range(6):
-                    ang = np.pi / 2 - k * np.pi / 3  # clockwise from the top vertex
-                    p = centre + a * np.array([np.cos(ang), np.sin(ang)])
-                    shift = np.floor(p / self.box0 + 1e-9)
-                    q = p - shift * self.box0
-                    key = tuple(np.round(q / a, 6) % np.round(self.box0 / a, 6))
-                    if key not in verts:
-                        verts[key] = len(positions)
-                        positions.append(q)
-                    ids.append(verts[key])
-                    offs.append(shift)
-                cells.append(ids[::-1])  # counter-clockwise
-                offsets.append(offs[::-1])
+        period = np.round(self.box0 / unit, 6)
+        for corners in cells_points:
+            ids, offs = [], []
+            for p in corners:
+                shift = np.floor(p / self.box0 + 1e-9)
+                q = p - shift * self.box0
+                key = tuple(np.round(q / unit, 6) % period)
+                if key not in verts:
+                    verts[key] = len(positions)
+                    positions.append(q)
+                ids.append(verts[key])
+                offs.append(shift)
+            cells.append(ids)
+            offsets.append(offs)
         self.x0 = np.array(positions)
         self.cells = np.array(cells)
         self.offsets = np.array(offsets)
         self.ncells = len(cells)
+
 
     def polygons(self, x, box):
         """The cells' vertices: ``box`` the box's side lengths (a rectangle), or a 2 x 2
@@ -92,6 +95,70 @@ class HexTiling:
         e, _, area, perim = self.energy_and_gradient(best.x, box, s0, r)
         return e / self.ncells, area, perim, best.x.reshape(-1, 2)
 
+
+class SquareTiling(Tiling):
+    """mx x my unit squares (edges along the axes): one vertex and one cell per primitive
+    cell, so no internal mode of the primitive cell."""
+
+    def __init__(self, mx: int = 3, my: int = 3):
+        self.box0 = np.array([float(mx), float(my)])
+        corners = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], dtype=float)
+        self._from_points([corners + [i, j] for i in range(mx) for j in range(my)], 1.0)
+
+
+TRIANGLE_UNIT = 2 / 3**0.25  # edge of the equilateral triangle of unit area
+
+
+class TriangleTiling(Tiling):
+    """Unit-area equilateral triangles, an edge along x, 2 mx my of them (my even): one vertex
+    and two cells (up, down) per primitive cell, no internal mode of the primitive cell."""
+
+    def __init__(self, mx: int = 3, my: int = 2):
+        a, h = TRIANGLE_UNIT, TRIANGLE_UNIT * np.sqrt(3) / 2
+        self.box0 = np.array([mx * a, my * h])
+
+        def v(i, j):
+            return np.array([(i + 0.5 * (j % 2)) * a, j * h])
+
+        cells = []
+        for i in range(mx):
+            for j in range(my):
+                if j % 2 == 0:
+                    cells += [np.array([v(i, j), v(i + 1, j), v(i, j + 1)]),
+                              np.array([v(i + 1, j), v(i + 1, j + 1), v(i, j + 1)])]
+                else:
+                    cells += [np.array([v(i, j), v(i + 1, j), v(i + 1, j + 1)]),
+                              np.array([v(i, j), v(i + 1, j + 1), v(i, j + 1)])]
+        self._from_points(cells, a)
+
+
+class HexTiling(Tiling):
+    def __init__(self, mx: int = 2, my: int = 2):
+        a = EDGE_UNIT
+        self.box0 = np.array([mx * np.sqrt(3) * a, my * 3 * a])
+        verts: dict[tuple, int] = {}
+        positions, cells, offsets = [], [], []
+        for i in range(mx):
+            for j in range(2 * my):
+                centre = np.array([(i + 0.5 * (j % 2)) * np.sqrt(3) * a, j * 1.5 * a])
+                ids, offs = [], []
+                for k in range(6):
+                    ang = np.pi / 2 - k * np.pi / 3  # clockwise from the top vertex
+                    p = centre + a * np.array([np.cos(ang), np.sin(ang)])
+                    shift = np.floor(p / self.box0 + 1e-9)
+                    q = p - shift * self.box0
+                    key = tuple(np.round(q / a, 6) % np.round(self.box0 / a, 6))
+                    if key not in verts:
+                        verts[key] = len(positions)
+                        positions.append(q)
+                    ids.append(verts[key])
+                    offs.append(shift)
+                cells.append(ids[::-1])  # counter-clockwise
+                offsets.append(offs[::-1])
+        self.x0 = np.array(positions)
+        self.cells = np.array(cells)
+        self.offsets = np.array(offsets)
+        self.ncells = len(cells)
 
 def _voigt(e) -> np.ndarray:
     exx, eyy, g = e

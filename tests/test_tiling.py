@@ -1,5 +1,6 @@
-"""The mean-field cell against a relaxed periodic hexagonal tiling (8 cells, all vertices free;
-reference/tiling.py).
+"""The mean-field cell against relaxed periodic tilings (reference/tiling.py, all vertices
+free): the hexagonal one (8 cells) throughout, the square and triangular ones for the elastic
+tensor.
 
 Where the single-cell affine picture is exact: for isotropic dilation of the ordered
 hexagonal tiling the relaxed energy per cell equals the mean-field minimised energy on both
@@ -116,3 +117,32 @@ def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r,
                                                  abs=1e-6 * scale)
     assert -compliance[0, 1] / compliance[0, 0] == pytest.approx(
         vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
+
+
+@pytest.mark.parametrize("kind,sides", [("square", 4), ("triangle", 3)])
+@pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.0, 1.0, 0.0), (3.9, 10.0, 0.1)])
+def test_square_and_triangular_tilings_have_no_softening_internal_mode(kind, sides, s0, r,
+                                                                     eps):
+    """One vertex per primitive cell (and one or two cells): no internal mode of the primitive
+    cell, and none of a 4 x 4 supercell (16 vertices; 32 triangles) softens the tensor either:
+    relaxed = affine = the mean-field cell's, the vertex-built polygon at 40 digits (rigid
+    branch; the square's two shear moduli differ, the triangle's tensor is isotropic)."""
+    import mpmath
+
+    from reference import polygon as exact
+    from reference.tiling import SquareTiling, TriangleTiling
+
+    assert eps >= vm.critical_strain(s0, r, n=sides)
+    tiling = SquareTiling(4, 4) if kind == "square" else TriangleTiling(4, 4)
+    affine, relaxed = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r, n=sides), s0, r)
+    with mpmath.workdps(40):
+        c, _, _ = exact.incremental_moduli(eps, s0, r, sides, mpmath.pi / 2)
+        c = np.array([[float(v) for v in row] for row in c])
+    scale = np.abs(c).max()
+    assert np.allclose(affine, c, rtol=0, atol=2e-6 * scale)
+    assert np.allclose(relaxed, affine, rtol=0, atol=2e-6 * scale)
+    if kind == "square":
+        assert (affine[0, 0] + affine[1, 1] - 2 * affine[0, 1]) / 4 == pytest.approx(
+            vm.shear_modulus(eps, s0, r, n=4), abs=2e-6 * scale)
+        assert affine[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r, n=4),
+                                             abs=2e-6 * scale)

@@ -143,6 +143,16 @@ def _nonaffine_softening() -> Comparison:
     ratios = sorted(float(row["ratio"]) for row in at_rest)
     derived_off = max(abs(row["mu relaxed"] - row["mu derived"]) / abs(row["mu affine"])
                       for row in rows)
+    # the square and triangular tilings: one vertex per primitive cell, no internal mode
+    from reference.tiling import SquareTiling, TriangleTiling
+
+    others = 0.0
+    for other, sides in ((SquareTiling(4, 4), 4), (TriangleTiling(4, 4), 3)):
+        with mpmath.workdps(DIGITS):
+            size = float(ref.ground_state_size(mpmath.mpf("3.6"), mpmath.mpf("1"), sides)
+                         * mpmath.mpf("1.05"))
+        affine_c, relaxed_c = tensors(other, size, 3.6, 1.0)
+        others = max(others, float(abs(relaxed_c - affine_c).max() / abs(affine_c).max()))
     return Comparison(
         "Non-affine responses soften the shear and Young's moduli (incompatible regime)",
         "section II", paper.STATEMENT_NONAFFINE_SOFTER, sp.Integer(0), sp.Integer(0),
@@ -167,4 +177,9 @@ def _nonaffine_softening() -> Comparison:
         "honeycomb's sublattice shift cancels the tension's second-order stiffness exactly "
         "(d^2P = G K^-1 G^T), leaving the shear modulus (1 - a)/2 of the area term, a the "
         "current cell area; the supercells agree with it to "
-        f"{derived_off:.0e} of the affine modulus.")
+        f"{derived_off:.0e} of the affine modulus. The softening is the honeycomb's: the "
+        "square and triangular tilings have one vertex per primitive cell and no internal "
+        "mode, and relaxing every vertex of their 4 x 4 supercells leaves the affine tensor "
+        "(s0 = 3.6, r = 1, eps = 0.05: relative change "
+        f"{'below 1e-12' if others < 1e-12 else f'{others:.0e}'}), which is the "
+        "mean-field square's and triangle's (tests/test_tiling.py).")
