@@ -133,32 +133,20 @@ class TriangleTiling(Tiling):
 
 
 class HexTiling(Tiling):
+    """The honeycomb: 2 mx my unit hexagons (a vertex at the top), two vertices per primitive
+    cell: the sublattice shift is its internal mode."""
+
     def __init__(self, mx: int = 2, my: int = 2):
         a = EDGE_UNIT
         self.box0 = np.array([mx * np.sqrt(3) * a, my * 3 * a])
-        verts: dict[tuple, int] = {}
-        positions, cells, offsets = [], [], []
-        for i in range(mx):
-            for j in range(2 * my):
-                centre = np.array([(i + 0.5 * (j % 2)) * np.sqrt(3) * a, j * 1.5 * a])
-                ids, offs = [], []
-                for k in range(6):
-                    ang = np.pi / 2 - k * np.pi / 3  # clockwise from the top vertex
-                    p = centre + a * np.array([np.cos(ang), np.sin(ang)])
-                    shift = np.floor(p / self.box0 + 1e-9)
-                    q = p - shift * self.box0
-                    key = tuple(np.round(q / a, 6) % np.round(self.box0 / a, 6))
-                    if key not in verts:
-                        verts[key] = len(positions)
-                        positions.append(q)
-                    ids.append(verts[key])
-                    offs.append(shift)
-                cells.append(ids[::-1])  # counter-clockwise
-                offsets.append(offs[::-1])
-        self.x0 = np.array(positions)
-        self.cells = np.array(cells)
-        self.offsets = np.array(offsets)
-        self.ncells = len(cells)
+        clockwise = np.pi / 2 - np.arange(6) * np.pi / 3  # from the top vertex
+        corners = a * np.stack([np.cos(clockwise), np.sin(clockwise)], axis=1)
+        centres = [np.array([(i + 0.5 * (j % 2)) * np.sqrt(3) * a, j * 1.5 * a])
+                   for i in range(mx) for j in range(2 * my)]
+        self._from_points([centre + corners for centre in centres], a)
+        self.cells = self.cells[:, ::-1]  # counter-clockwise
+        self.offsets = self.offsets[:, ::-1]
+
 
 def _voigt(e) -> np.ndarray:
     exx, eyy, g = e

@@ -123,20 +123,24 @@ def registry():
     return shared_registry()
 
 
-@pytest.fixture(autouse=True, scope="session")
-def _private_cache(tmp_path_factory):
-    """Tests never read or write the developer's derivation cache, except the session's
-    registry above (content-keyed variants, safe to share)."""
-
+def cache_with_shared_variants(folder: Path) -> Path:
+    """A derivation cache in ``folder`` that starts with the shared cache's variants (keyed
+    by content and shared by every scene: a run then derives nothing twice) and no rendered
+    outputs (its emitters run)."""
     import shutil
 
     from derive.pipeline import cache
 
-    folder = tmp_path_factory.mktemp("derive-cache")
-    # the derived variants are keyed by content and shared by every scene: start from them,
-    # so that the scene tests derive nothing twice; rendered outputs start empty
     if (cache.DEFAULT_DIR / "variant").is_dir():
         shutil.copytree(cache.DEFAULT_DIR / "variant", folder / "variant")
+    return folder
+
+
+@pytest.fixture(autouse=True, scope="session")
+def _private_cache(tmp_path_factory):
+    """Tests never read or write the developer's derivation cache, except through the
+    session's registry and comparisons above (SHARED_KINDS: content-keyed, safe to share)."""
+    folder = cache_with_shared_variants(tmp_path_factory.mktemp("derive-cache"))
     old = os.environ.get("VMELASTIC_CACHE")
     os.environ["VMELASTIC_CACHE"] = str(folder)
     yield folder

@@ -19,6 +19,7 @@ from .conftest import (
     FRESH_SEED,
     FRESH_TREE,
     REPO,
+    cache_with_shared_variants,
     shared_comparisons,
     shared_registry,
 )
@@ -269,11 +270,8 @@ def test_a_killed_derive_leaves_the_old_or_the_new_tree(tmp_path):
     out = tmp_path / "out"
     cmd = [sys.executable, "-m", "derive", "--scene", "fig2b", "--out", str(out),
            "--jobs", "1", "--quiet"]
-    env = {**os.environ, "VMELASTIC_CACHE": str(tmp_path / "cache")}
-    from derive.pipeline import cache
-
-    if (cache.DEFAULT_DIR / "variant").is_dir():  # the derivations, not the emission, shared
-        shutil.copytree(cache.DEFAULT_DIR / "variant", tmp_path / "cache" / "variant")
+    env = {**os.environ,
+           "VMELASTIC_CACHE": str(cache_with_shared_variants(tmp_path / "cache"))}
     subprocess.run(cmd, cwd=REPO, env=env, check=True, timeout=300)
     complete = _tree(out)
     rng = random.Random(5)

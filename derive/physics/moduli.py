@@ -125,6 +125,20 @@ def _edges(sides: int, orientation: sp.Expr, tilted: bool
     return out
 
 
+def _edge_sum(expr: sp.Expr, edges: list) -> sp.Expr:
+    """An edge's derivative (in _W, _LEN) summed over the state's edges."""
+    return sp.Add(*[expr.subs({_W[0]: w1, _W[1]: w2, _LEN: length})
+                    for w1, w2, length in edges])
+
+
+@cache
+def perimeter_hessian(sides: int, orientation: sp.Expr, tilted: bool) -> sp.Matrix:
+    """d^2P1: the perimeter's second derivatives in the strain, unit size."""
+    hess = edge_length_derivatives()["hess"]
+    edges = _edges(sides, orientation, tilted)
+    return sp.Matrix(3, 3, lambda i, j: _edge_sum(hess[i, j], edges))
+
+
 @cache
 def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
                  relaxed: bool = False) -> tuple:
@@ -143,14 +157,13 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
     edges = _edges(sides, orientation, tilted)
 
     def total(expr):
-        return sp.Add(*[expr.subs({_W[0]: w1, _W[1]: w2, _LEN: length})
-                        for w1, w2, length in edges])
+        return _edge_sum(expr, edges)
 
     area = ell**2 * STRETCH**2
     dp = [total(g) for g in parts["grad"]]
-    d2p = sp.Matrix(3, 3, lambda i, j: total(parts["hess"][i, j]))
-    if relaxed:  # the honeycomb's sublattice shift relaxed: r D (d^2P1 - M), exactly 0
-        d2p = relaxed_perimeter_hessian(orientation)
+    # the honeycomb's sublattice shift relaxed: r D (d^2P1 - M), exactly 0
+    d2p = (relaxed_perimeter_hessian(orientation) if relaxed
+           else perimeter_hessian(sides, orientation, tilted))
     da = parts["area_grad"]
     # a - 1 as (ell lambda - 1)(ell lambda + 1): a product, which SymPy does not distribute a
     # number over, so that a sum r D + (1 - a)/2 keeps its parts (as -a/2 + 1/2 + r D it lost
@@ -453,14 +466,7 @@ def relaxed_perimeter_hessian(orientation: sp.Expr) -> sp.Matrix:
     to its canonical form through exponentials (exact, and fast where simplify is not). It
     is the zero matrix: relaxed, the tension stiffens nothing to second order, and the
     non-affine tensor is the area's terms and the perimeter's first-order one alone."""
-    parts = edge_length_derivatives()
-    edges = _edges(6, orientation, tilted=False)
-
-    def total(expr):
-        return sp.Add(*[expr.subs({_W[0]: w1, _W[1]: w2, _LEN: length})
-                        for w1, w2, length in edges])
-
-    d2p = sp.Matrix(3, 3, lambda i, j: total(parts["hess"][i, j]))
+    d2p = perimeter_hessian(6, orientation, False)
     return (d2p - sublattice_response(orientation)[0]).applyfunc(_canonical_trig)
 
 
@@ -506,12 +512,7 @@ NONAFFINE_NOTES = ("The honeycomb tiling of the hexagon with its sublattice shif
                    "derive/physics/moduli.py for the definitions.")
 
 
-def _honeycomb_args() -> tuple:
-    return (argument("eps"), argument("s0"), argument("r"), argument("n", 6),
-            argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
-
-
-@quantity("nonaffine_shear_modulus", topic="moduli", args=_honeycomb_args(),
+@quantity("nonaffine_shear_modulus", topic="moduli", args=moduli_args(),
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
@@ -525,7 +526,7 @@ def nonaffine_shear_modulus(n, phi):
                 _pure_shear((_SHOWN_NA, None, None)))
 
 
-@quantity("nonaffine_youngs_modulus", topic="moduli", args=_honeycomb_args(),
+@quantity("nonaffine_youngs_modulus", topic="moduli", args=moduli_args(),
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
@@ -537,7 +538,7 @@ def nonaffine_youngs_modulus(n, phi):
                 4 * _SHOWN_B * _SHOWN_MU_NA / (_SHOWN_B + _SHOWN_MU_NA))
 
 
-@quantity("nonaffine_poissons_ratio", topic="moduli", args=_honeycomb_args(),
+@quantity("nonaffine_poissons_ratio", topic="moduli", args=moduli_args(),
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "

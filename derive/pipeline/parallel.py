@@ -26,7 +26,7 @@ from collections.abc import Callable
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
-from ..core.registry import Builder, Selection, variant_specs
+from ..core.registry import Builder, Selection, closure, variant_specs
 from ..emit.staging import Staging
 from . import cache
 
@@ -104,18 +104,15 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     missing: dict[str, list[dict]] = {}
     depends: dict[str, tuple[str, ...]] = {}
     module: dict[str, str] = {}
-    order: list[str] = []
     for decl, kwargs, _ in variant_specs(names, selection):
         depends[decl.name] = decl.depends
         module[decl.name] = decl.module
-        if decl.name not in order:
-            order.append(decl.name)
         if not cache.has("variant", cache.variant_key(decl, kwargs), folder):
             missing.setdefault(decl.name, []).append(kwargs)
     if jobs <= 1 or len(missing) + (side is not None) < 2:
         return side() if side is not None else None
     groups: dict[str, list[str]] = {}
-    for name in _dependency_order(order, depends):
+    for name in closure(missing):  # dependencies first
         if name in missing:
             groups.setdefault(module[name], []).append(name)
     needs = {g: {d for n in members for d in _closure(n, depends)
@@ -155,24 +152,6 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     report(f"derived {len(missing)} families in {jobs} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_result
-
-
-def _dependency_order(names: list[str], depends: dict[str, tuple[str, ...]]) -> list[str]:
-    """``names``, each after everything it depends on (the declarations have no cycles)."""
-    out: list[str] = []
-    seen: set[str] = set()
-
-    def visit(name: str) -> None:
-        if name in seen:
-            return
-        seen.add(name)
-        for dep in depends.get(name, ()):
-            visit(dep)
-        out.append(name)
-
-    for name in names:
-        visit(name)
-    return [n for n in out if n in depends]
 
 
 def _closure(name: str, depends: dict[str, tuple[str, ...]]) -> set[str]:
