@@ -174,3 +174,63 @@ def test_relaxed_the_tension_stiffens_nothing_and_the_shear_modulus_is_the_area_
     area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
     mu = vm.nonaffine_shear_modulus(eps, s0, r)
     assert np.allclose(mu, (1 - area) / 2, rtol=1e-13, atol=1e-15)
+
+
+def _shear_extremes(c):
+    """Brute force over the stretch axis alpha of the pure shear e = (cos 2a, -cos 2a,
+    2 sin 2a) (mu(alpha) = e C e/4): a grid of 721 axes, then golden-section refinement of
+    the largest; returns (largest, smallest, axis of the largest in (-pi/4, pi/4])."""
+    def mu(a):
+        cc, ss = mpmath.cos(2 * a), mpmath.sin(2 * a)
+        e = (cc, -cc, 2 * ss)
+        return sum(e[i] * c[i][j] * e[j] for i in range(3) for j in range(3)) / 4
+
+    with mpmath.workdps(40):
+        grid = [-mpmath.pi / 4 + k * mpmath.pi / 1440 for k in range(721)]
+        values = [mu(a) for a in grid]
+        k = max(range(len(grid)), key=values.__getitem__)
+        best = mpmath.findroot(lambda a: mpmath.diff(mu, a), grid[k])
+        top = mu(best)
+        low = mu(best + mpmath.pi / 4)  # mu(alpha) = m + g cos 4 (alpha - alpha_s)
+        assert low <= min(values) + mpmath.mpf(10) ** -30
+        axis = (best + mpmath.pi / 4) % (mpmath.pi / 2) - mpmath.pi / 4
+        return float(top), float(low), float(axis)
+
+
+@pytest.mark.parametrize("sides,phi", SIDES + [(6, 0.3)])
+@pytest.mark.parametrize("s0,r,eps", STATES)
+def test_the_principal_shear_moduli_and_axis_are_the_extremes_over_every_axis(sides, phi, s0,
+                                                                               r, eps):
+    """Largest and smallest pure-shear modulus of the vertex-built polygon's tensor over the
+    shear axis, by brute force; the axis too, except where every axis is principal: on the
+    rigid branch of the pentagon and the hexagon (isotropic), where it is NaN."""
+    c, _, _ = _reference(eps, s0, r, sides, phi)
+    top, low, axis = _shear_extremes(c)
+    kwargs = {"n": sides} if phi is None else {"n": sides, "phi": phi}
+    scale = abs(top) + abs(low)
+    assert vm.stiffest_shear_modulus(eps, s0, r, **kwargs) == pytest.approx(top, abs=REL * scale)
+    assert vm.softest_shear_modulus(eps, s0, r, **kwargs) == pytest.approx(low, abs=REL * scale)
+    got = vm.stiffest_shear_axis(eps, s0, r, **kwargs)
+    if sides != 4 and eps >= vm.critical_strain(s0, r, n=sides):
+        assert np.isnan(got) and top - low < 1e-12 * scale
+    else:
+        # axes are defined modulo pi/2 (a pure shear and its negative): -pi/4 is pi/4
+        assert abs((got - axis + np.pi / 4) % (np.pi / 2) - np.pi / 4) < 1e-7, (got, axis)
+        assert -np.pi / 4 < got <= np.pi / 4
+
+
+def test_on_the_floppy_branch_the_softest_shear_is_the_area_term_alone():
+    """The tilted cell keeps its area and its perimeter, to first order, under one pure shear:
+    there only the area's pre-stress is left, (1 - a)/2, for every n, tilt and r."""
+    rng = np.random.default_rng(10)
+    for sides in (4, 5, 6):
+        s0, r = rng.uniform(3.0, 4.5, 100), 10 ** rng.uniform(-2, 2, 100)
+        eps = vm.critical_strain(s0, r, n=sides) - rng.uniform(1e-3, 0.3, 100)
+        area = (vm.ground_state_size(s0, r, n=sides) * (1 + eps)) ** 2
+        low = vm.softest_shear_modulus(eps, s0, r, n=sides, phi=rng.uniform(0, 7))
+        assert np.allclose(low, (1 - area) / 2, rtol=1e-13, atol=1e-15)
+
+
+def test_the_principal_shear_axis_needs_a_perimeter_stiffness():
+    with pytest.raises(ValueError, match=r"r = 0.0 must be > 0.*no axis is principal"):
+        vm.stiffest_shear_axis(-0.1, 3.9, 0.0)

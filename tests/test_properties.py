@@ -130,11 +130,17 @@ def _no_quartic_minimum(kwargs):
 def _below_eps_star(kwargs):
     """Where the honeycomb's non-affine moduli are NaN: eps < eps*, where the regular tiling
     is a saddle."""
-    return kwargs["eps"] < vm.critical_strain(kwargs["s0"], kwargs["r"])
+    return kwargs["eps"] < vm.critical_strain(kwargs["s0"], kwargs["r"], n=kwargs.get("n", 6))
+
+
+def _isotropic_in_shear(kwargs):
+    """Where stiffest_shear_axis is NaN: the rigid branch of a polygon other than the
+    square, where every axis is principal."""
+    return kwargs.get("n", 6) != 4 and not _below_eps_star({**kwargs, "n": kwargs.get("n", 6)})
 
 
 #: NaN results that a docstring documents, with the condition it states
-DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum,
+DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum, "stiffest_shear_axis": _isotropic_in_shear,
                   **dict.fromkeys(("nonaffine_shear_modulus", "nonaffine_youngs_modulus",
                                    "nonaffine_poissons_ratio"), _below_eps_star)}
 

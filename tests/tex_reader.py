@@ -231,8 +231,9 @@ class Reader:
         return tex
 
     def _atan2(self, tex: str) -> str:
-        r"""\operatorname{atan2}\left(Y, X\right) -> \arctan\left(\frac{Y}{X}\right): the same
-        where X > 0, as at the points the round trip draws (the emitted atan2s take norms)."""
+        r"""\operatorname{atan2}\left(Y, X\right) -> 2 \arctan(Y/(\sqrt{X^2 + Y^2} + X)): the
+        half-angle identity, exact in every quadrant (the parser knows no atan2) except on the
+        cut X < 0, Y = 0, where no random point falls."""
         head = r"\operatorname{atan2}"
         while head in tex:
             start = tex.index(head)
@@ -240,7 +241,10 @@ class Reader:
             end = _matching(tex, open_at)
             inner = tex[open_at + len(r"\left("):end - len(r"\right)")]
             y, x = _split_top(inner, ",")
-            tex = tex[:start] + rf"\arctan\left(\frac{{{y}}}{{{x}}}\right)" + tex[end:]
+            norm = rf"\sqrt{{\left({x}\right)^{{2}} + \left({y}\right)^{{2}}}}"
+            # in parentheses: "2 atan2" would read as 22 arctan
+            tex = (tex[:start] + rf"\left(2 \arctan\left(\frac{{{y}}}{{{norm} + "
+                   rf"\left({x}\right)}}\right)\right)" + tex[end:])
         return tex
 
     def _roots(self, tex: str) -> str:

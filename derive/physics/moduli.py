@@ -426,6 +426,130 @@ def poissons_ratio(n, phi):
     return Form(_branches(_poisson, n, _orientation(n, phi)), _shown(_poisson))
 
 
+# --- principal shear moduli: the pure shear along every axis ------------------------------
+
+def _shear_block(k: sp.Matrix) -> sp.Matrix:
+    """The pure-shear block of a Voigt tensor k. For the pure shear with its stretch axis at
+    the angle alpha from x, H = g R(alpha) diag(1, -1) R(alpha)^T, W = 2 g^2 (c, s) S (c, s)^T
+    with (c, s) = (cos 2 alpha, sin 2 alpha) and S = [[(k11 + k22 - 2 k12)/4, (k13 - k23)/2],
+    [(k13 - k23)/2, k33]]: its eigenvalues are the largest and the smallest pure-shear
+    moduli, its eigenvectors their axes (shear_modulus is S11, diagonal_shear_modulus S22)."""
+    off = (k[0, 2] - k[1, 2]) / 2
+    return sp.Matrix([[(k[0, 0] + k[1, 1] - 2 * k[0, 1]) / 4, off], [off, k[2, 2]]])
+
+
+@cache
+def tilted_shear_gradient(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr]:
+    """q/t, with q = ((v1 - v2)/2, v3) the pure-shear part of the perimeter's gradient v =
+    dP1 in the state of tilt t (unit size). q vanishes at t = 0 (a regular polygon's edges
+    have an isotropic second moment) and is formed here divided by t, without the sums that
+    cancel: with u the untilted edge (|u| = L0), w = F_t u and L^2 - L0^2 = t h, h = 2 u1 u2 +
+    t u2^2, 1/L = 1/L0 - t h/(L L0 (L + L0)), and the t-free sums of (u1^2 - u2^2)/L0 and
+    u1 u2/L0 are 0. Checked against q as the tensor forms it."""
+    scale = geometry._edge_scale(sp.Integer(sides))
+    q1 = q3 = sp.Integer(0)
+    for alpha in range(sides):
+        psi = geometry.edge_angle(alpha, sides, orientation)
+        u1, u2 = scale * sp.cos(psi), scale * sp.sin(psi)
+        w1 = u1 + _T * u2
+        length = scale * geometry.sheared_edge_length(psi, _T)
+        h = 2 * u1 * u2 + _T * u2**2
+        denom = length * scale * (length + scale)
+        q1 += h * (1 / scale - (w1**2 - u2**2) / denom) / 2
+        q3 += u2**2 / length - u1 * u2 * h / denom
+    v = voigt_tensor(sides, orientation)[4]
+    for t_, phi_ in ((sp.Rational(37, 100), sp.Rational(1, 5)), (-sp.Rational(3, 2), 2)):
+        at = {_T: t_, phi: phi_}
+        for mine, theirs in ((q1, (v[0] - v[1]) / 2), (q3, v[2])):
+            if abs(sp.N((t_ * mine - theirs).xreplace(at), 30)) > 1e-25:
+                raise ArithmeticError("q/t does not match the perimeter's gradient")
+    return q1, q3
+
+
+@cache
+def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """(largest, smallest pure-shear modulus, axis of the largest) at the ground state, both
+    branches. The shear block of C = a dA dA + (a - 1) d^2A + r D d^2P1 + r v v^T is
+    (1 - a)/2 I + r D S(d^2P1) + r q q^T (dA is a dilation: no shear part; d^2A's is -I/2).
+    Floppy branch (D = 0): the eigenvalues are (1 - a)/2, whatever the tilt, and (1 - a)/2 +
+    r |q|^2, the stiffest axis along q. Rigid branch (q = 0): (1 - a)/2 + r D times the
+    eigenvalues of S(d^2P1), numbers (trigonometric sums in a free orientation, brought to
+    their constants); equal for n != 4, where the shear response is isotropic and no axis is
+    principal (NaN). Each is formed from its parts: no difference of the two eigenvalues'
+    large terms is taken."""
+    deficit = ((eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)).xreplace(
+        {_DEFICIT: ground_state_expr(sides, deficit=True)})
+    soft = -deficit / 2  # (1 - a)/2 from the ground state's deficit 1 - ell: exact near a = 1
+    q1, q3 = tilted_shear_gradient(sides, orientation)
+    floppy = (soft + r * _T**2 * (q1**2 + q3**2), soft,
+              sp.atan2(2 * q1 * q3, (q1 - q3) * (q1 + q3)) / 4)
+    block = _shear_block(perimeter_hessian(sides, orientation, False)).applyfunc(
+        _canonical_trig)
+    mean = _canonical_trig((block[0, 0] + block[1, 1]) / 2)
+    gap = sp.sqrt(sp.nsimplify(_canonical_trig(((block[0, 0] - block[1, 1]) / 2) ** 2
+                                               + block[0, 1] ** 2)))
+    tension = r * sstar(sides) * (eps - EPS_STAR) / STRETCH
+    axis = (sp.nan if gap == 0 else
+            sp.atan2(2 * block[0, 1], block[0, 0] - block[1, 1]) / 4)
+    rigid = (soft + tension * (mean + gap), soft + tension * (mean - gap), axis)
+    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
+    out = []
+    for stiff, flop in zip(rigid, floppy):
+        pre = sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
+        out.append(_ground(pre, sides).xreplace({_T: tilt}))
+    return tuple(out)
+
+
+_SHOWN_S = _shear_block(_SHOWN_C)
+_SHOWN_MEAN = (_SHOWN_S[0, 0] + _SHOWN_S[1, 1]) / 2
+_SHOWN_GAP = sp.sqrt(((_SHOWN_S[0, 0] - _SHOWN_S[1, 1]) / 2) ** 2 + _SHOWN_S[0, 1] ** 2)
+
+PRINCIPAL_NOTES = (NOTES + " The pure-shear modulus along the stretch axis alpha is mu(alpha)"
+                   " = mean + half-gap cos(4 (alpha - alpha_mu)): the extremes are 45 degrees "
+                   "apart. On the floppy branch the smallest is (1 - a)/2 exactly, a the "
+                   "current cell area: the strain that keeps both the area and the perimeter "
+                   "to first order.")
+
+_AXIS_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the shear response is isotropic "
+                       "((1 - a)/2 along every axis): no axis is principal")
+
+
+@quantity("stiffest_shear_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Largest pure-shear modulus over the orientation of the shear axis "
+          "(the larger eigenvalue of the tensor's pure-shear block)",
+          paper_ref="abstract (shear modulus under finite strain)",
+          notes=PRINCIPAL_NOTES + " Its axis: stiffest_shear_axis.")
+def stiffest_shear_modulus(n, phi):
+    return Form(principal_shear(n, _orientation(n, phi))[0], _SHOWN_MEAN + _SHOWN_GAP)
+
+
+@quantity("softest_shear_modulus", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS,
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Smallest pure-shear modulus over the orientation of the shear axis "
+          "(the smaller eigenvalue of the tensor's pure-shear block), 45 degrees from the "
+          "stiffest",
+          paper_ref="abstract (shear modulus under finite strain)", notes=PRINCIPAL_NOTES)
+def softest_shear_modulus(n, phi):
+    return Form(principal_shear(n, _orientation(n, phi))[1], _SHOWN_MEAN - _SHOWN_GAP)
+
+
+@quantity("stiffest_shear_axis", topic="moduli", args=moduli_args(),
+          variants=MODULI_VARIANTS, requires=(_AXIS_STIFF,),
+          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+          description="Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the "
+          "stretch axis of the stiffest pure shear; NaN where every axis is principal",
+          paper_ref="abstract (shear modulus under finite strain)",
+          notes=PRINCIPAL_NOTES + " NaN on the rigid branch for n != 4, where the tensor is "
+          "isotropic; for the square there it is the axis of its cubic symmetry that is "
+          "stiffer in shear.")
+def stiffest_shear_axis(n, phi):
+    return Form(principal_shear(n, _orientation(n, phi))[2],
+                sp.atan2(2 * _SHOWN_S[0, 1], _SHOWN_S[0, 0] - _SHOWN_S[1, 1]) / 4)
+
+
 # --- non-affine: the honeycomb's sublattice shift -----------------------------------------
 
 #: the tiling of the hexagon (the two-vertex honeycomb) is the one with a derived internal mode

@@ -58,6 +58,9 @@ from .moduli import poissons_ratio
 from .moduli import relaxed_bulk_modulus
 from .moduli import shear_modulus
 from .moduli import simple_shear_modulus
+from .moduli import softest_shear_modulus
+from .moduli import stiffest_shear_axis
+from .moduli import stiffest_shear_modulus
 from .moduli import tensor_bulk_modulus
 from .moduli import transverse_simple_shear_modulus
 from .moduli import youngs_modulus
@@ -114,6 +117,9 @@ __all__ = [
     "relaxed_bulk_modulus",
     "shear_modulus",
     "simple_shear_modulus",
+    "softest_shear_modulus",
+    "stiffest_shear_axis",
+    "stiffest_shear_modulus",
     "tensor_bulk_modulus",
     "transverse_simple_shear_modulus",
     "youngs_modulus",

@@ -19,6 +19,9 @@ __all__ = [
     "relaxed_bulk_modulus",
     "shear_modulus",
     "simple_shear_modulus",
+    "softest_shear_modulus",
+    "stiffest_shear_axis",
+    "stiffest_shear_modulus",
     "tensor_bulk_modulus",
     "transverse_simple_shear_modulus",
     "youngs_modulus",
@@ -1030,7 +1033,7 @@ def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
 
     .. math::
 
-        nonaffine_{poissons ratio} = \frac{B - \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
+        \nu^{\mathrm{na}} = \frac{B - \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
 
     Shown (n = 6); every variant's equation is listed in the notes.
 
@@ -1199,8 +1202,8 @@ def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
 
     .. math::
 
-        nonaffine_{shear modulus} = \frac{C^{\mathrm{na}}_{11}}{4} -
-        \frac{C^{\mathrm{na}}_{12}}{2} + \frac{C^{\mathrm{na}}_{22}}{4}
+        \mu^{\mathrm{na}} = \frac{C^{\mathrm{na}}_{11}}{4} - \frac{C^{\mathrm{na}}_{12}}{2}
+        + \frac{C^{\mathrm{na}}_{22}}{4}
 
     Shown (n = 6); every variant's equation is listed in the notes.
 
@@ -1367,7 +1370,7 @@ def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
 
     .. math::
 
-        nonaffine_{youngs modulus} = \frac{4 B \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
+        E_{\mathrm{Y}}^{\mathrm{na}} = \frac{4 B \mu^{\mathrm{na}}}{B + \mu^{\mathrm{na}}}
 
     Shown (n = 6); every variant's equation is listed in the notes.
 
@@ -4959,6 +4962,2767 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
         np.where(x3, np.greater_equal(eps, x2), np.greater_equal(eps, x6)),
         5.196152422706632 * r * x0 * x7,
         r * (2 * x11 * x12 + 2 * x13 * x14 + 1.2408064788027995 * x9 / np.sqrt(x9**2 + 1)) ** 2,
+    )
+
+
+def softest_shear_modulus(eps, s0, r, *, n=6, phi=None):
+    r"""Smallest pure-shear modulus over the orientation of the shear axis (the smaller
+    eigenvalue of the tensor's pure-shear block), 45 degrees from the stiffest.
+
+    .. math::
+
+        \mu_{\min} = \frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} +
+        \frac{C_{33}}{2} - \sqrt{\left(\frac{C_{13}}{2} - \frac{C_{23}}{2}\right)^{2} +
+        \left(\frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} -
+        \frac{C_{33}}{2}\right)^{2}}
+
+    Shown (n = 4); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [4, 5, 6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The cell follows the tissue (affine: the tilt stays at the state's theta*); the state is
+    the ground-state cell under the isotropic pre-strain at its minimising tilt. Per unit
+    current area, pre-stress terms included. See derive/physics/moduli.py for the
+    definitions. The pure-shear modulus along the stretch axis alpha is mu(alpha) = mean +
+    half-gap cos(4 (alpha - alpha_mu)): the extremes are 45 degrees apart. On the floppy
+    branch the smallest is (1 - a)/2 exactly, a the current cell area: the strain that keeps
+    both the area and the perimeter to first order.
+
+    Equations in tex/ (labels):
+
+    - n = 4: ``eq:vm:softest_shear_modulus:n4``
+    - n = 4, phi omitted: ``eq:vm:softest_shear_modulus:n4_phidefault``
+    - n = 5: ``eq:vm:softest_shear_modulus:n5``
+    - n = 5, phi omitted: ``eq:vm:softest_shear_modulus:n5_phidefault``
+    - n = 6: ``eq:vm:softest_shear_modulus:n6``
+    - n = 6, phi omitted: ``eq:vm:softest_shear_modulus:n6_phidefault``
+
+    Paper: abstract (shear modulus under finite strain).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    if n == 4 and phi is None:
+        return _rt.evaluate(
+            _softest_shear_modulus__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5 and phi is None:
+        return _rt.evaluate(
+            _softest_shear_modulus__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _softest_shear_modulus__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 4:
+        return _rt.evaluate(
+            _softest_shear_modulus__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _softest_shear_modulus__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _softest_shear_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"softest_shear_modulus: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
+        f"n=6, phi=omitted"
+    )
+
+
+def _softest_shear_modulus__n4(eps, s0, r, phi):
+    # softest_shear_modulus, fixed: n = 4; 8 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n4_body(eps, s0, r, phi)
+
+
+def _softest_shear_modulus__n4_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 4), 0, deficit0)
+    return -1 / 2 * x1 * (x1 + 2)
+
+
+def _softest_shear_modulus__n4_phidefault(eps, s0, r):
+    # softest_shear_modulus, fixed: n = 4, phi = default; 8 operations, 1 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n4_phidefault_body(eps, s0, r)
+
+
+def _softest_shear_modulus__n4_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 4), 0, deficit0)
+    return -1 / 2 * x1 * (x1 + 2)
+
+
+def _softest_shear_modulus__n5(eps, s0, r, phi):
+    # softest_shear_modulus, fixed: n = 5; 31 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n5_body(eps, s0, r, phi)
+
+
+def _softest_shear_modulus__n5_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 0.26233393990019416 * x3
+    x8 = -0.52466787980038831 * x3 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        1.8163563200134023 * r * (eps - np.where(x1, x7, x8)) / x0 + x6,
+        x6,
+    )
+
+
+def _softest_shear_modulus__n5_phidefault(eps, s0, r):
+    # softest_shear_modulus, fixed: n = 5, phi = default; 31 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n5_phidefault_body(eps, s0, r)
+
+
+def _softest_shear_modulus__n5_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 0.26233393990019416 * x3
+    x8 = -0.52466787980038831 * x3 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        1.8163563200134023 * r * (eps - np.where(x1, x7, x8)) / x0 + x6,
+        x6,
+    )
+
+
+def _softest_shear_modulus__n6(eps, s0, r, phi):
+    # softest_shear_modulus, fixed: n = 6; 31 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n6_body(eps, s0, r, phi)
+
+
+def _softest_shear_modulus__n6_body(eps, s0, r, phi):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 0.2686424829558855 * x3
+    x8 = -0.537284965911771 * x3 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        1.7320508075688772 * r * (eps - np.where(x1, x7, x8)) / x0 + x6,
+        x6,
+    )
+
+
+def _softest_shear_modulus__n6_phidefault(eps, s0, r):
+    # softest_shear_modulus, fixed: n = 6, phi = default; 31 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _softest_shear_modulus__n6_phidefault_body(eps, s0, r)
+
+
+def _softest_shear_modulus__n6_phidefault_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 0.2686424829558855 * x3
+    x8 = -0.537284965911771 * x3 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        1.7320508075688772 * r * (eps - np.where(x1, x7, x8)) / x0 + x6,
+        x6,
+    )
+
+
+def stiffest_shear_axis(eps, s0, r, *, n=6, phi=None):
+    r"""Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the stretch axis of
+    the stiffest pure shear; NaN where every axis is principal.
+
+    .. math::
+
+        \alpha_{\mu} = \frac{\operatorname{atan2}\left(C_{13} - C_{23}, \frac{C_{11}}{4} -
+        \frac{C_{12}}{2} + \frac{C_{22}}{4} - C_{33}\right)}{4}
+
+    Shown (n = 4); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [4, 5, 6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+        Also where r is not > 0 (at r = 0 the shear response is isotropic ((1 - a)/2 along
+        every axis): no axis is principal).
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The cell follows the tissue (affine: the tilt stays at the state's theta*); the state is
+    the ground-state cell under the isotropic pre-strain at its minimising tilt. Per unit
+    current area, pre-stress terms included. See derive/physics/moduli.py for the
+    definitions. The pure-shear modulus along the stretch axis alpha is mu(alpha) = mean +
+    half-gap cos(4 (alpha - alpha_mu)): the extremes are 45 degrees apart. On the floppy
+    branch the smallest is (1 - a)/2 exactly, a the current cell area: the strain that keeps
+    both the area and the perimeter to first order. NaN on the rigid branch for n != 4,
+    where the tensor is isotropic; for the square there it is the axis of its cubic symmetry
+    that is stiffer in shear.
+
+    Equations in tex/ (labels):
+
+    - n = 4: ``eq:vm:stiffest_shear_axis:n4``
+    - n = 4, phi omitted: ``eq:vm:stiffest_shear_axis:n4_phidefault``
+    - n = 5: ``eq:vm:stiffest_shear_axis:n5``
+    - n = 5, phi omitted: ``eq:vm:stiffest_shear_axis:n5_phidefault``
+    - n = 6: ``eq:vm:stiffest_shear_axis:n6``
+    - n = 6, phi omitted: ``eq:vm:stiffest_shear_axis:n6_phidefault``
+
+    Paper: abstract (shear modulus under finite strain).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    _R.check(r)
+    _rt.require(
+        lambda: r,
+        0.0,
+        "r",
+        "at r = 0 the shear response is isotropic ((1 - a)/2 along every axis): no axis is principal",
+    )
+    if n == 4 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 4:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _stiffest_shear_axis__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"stiffest_shear_axis: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
+        f"n=6, phi=omitted"
+    )
+
+
+def _stiffest_shear_axis__n4(eps, s0, r, phi):
+    # stiffest_shear_axis, fixed: n = 4; 120 operations, 35 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n4_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_axis__n4_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        return 2 * np.where(
+            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
+        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        return 2 * np.where(
+            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+        ) + 2 * np.where(
+            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+        )
+
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x0 = 4 * phi
+    x1 = np.greater_equal(s0, 4)
+    x2 = (1 / 4) * s0 - 1
+    x3 = s0 - 4
+    x5 = deficit0
+    x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
+    x7 = np.sin(phi)
+    x8 = x7**2
+    x9 = np.cos(phi)
+    x10 = 4 * (-eps + np.where(x1, x2, x6)) / (eps + 1)
+    x11 = _rt.convex_root(_f0, _df0, x10, np.sqrt(np.maximum(0, x10)) / np.sqrt(x7**4 + x9**4))
+    x12 = x11 * x7 + x9
+    x13 = x12**2
+    x14 = 1 / np.sqrt(x13 + x8)
+    x15 = 2 * x14 * x8
+    x16 = x9**2
+    x17 = -x11 * x9 + x7
+    x18 = x17**2
+    x19 = 1 / np.sqrt(x16 + x18)
+    x20 = 2 * x16 * x19
+    x21 = 2 * x7 * x9
+    x22 = x11 * x8 + x21
+    x23 = x14 / (_rt.hypot(x12, x7) + 1)
+    x24 = x21 * x22 * x23
+    x25 = x11 * x16 - x21
+    x26 = x19 / (_rt.hypot(x17, x9) + 1)
+    x27 = x21 * x25 * x26
+    x28 = x15 + x20 - x24 + x27
+    x29 = -x8
+    x30 = x22 * (-x23 * (x13 + x29) + 1)
+    x31 = x22 * (-x23 * (x12**2 + x29) + 1)
+    x32 = -x16
+    x33 = x25 * (-x26 * (x17**2 + x32) + 1)
+    x34 = x25 * (-x26 * (x18 + x32) + 1)
+    x35 = (1 / 2) * x30 + (1 / 2) * x31 + (1 / 2) * x33 + (1 / 2) * x34
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x2), np.greater_equal(eps, x6)),
+        (1 / 4) * np.arctan2(-np.sin(x0), -np.cos(x0)),
+        (1 / 4)
+        * np.arctan2(x28 * (x30 + x31 + x33 + x34), (x28 + x35) * (-x15 - x20 + x24 - x27 + x35)),
+    )
+
+
+def _stiffest_shear_axis__n4_phidefault(eps, s0, r):
+    # stiffest_shear_axis, fixed: n = 4, phi = default; 47 operations, 11 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n4_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_axis__n4_phidefault_body(eps, s0, r):
+    def _f0(t):
+        return 2 * t**2 / (_rt.hypot(1, t) + 1)
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
+
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x0 = np.greater_equal(s0, 4)
+    x1 = (1 / 4) * s0 - 1
+    x2 = s0 - 4
+    x4 = deficit0
+    x5 = -1 / 2 * x2 * (x4 - 2) / (16 * r + 2 * x4**2 - 6 * x4 + 4)
+    x6 = 4 * (-eps + np.where(x0, x1, x5)) / (eps + 1)
+    x7 = _rt.convex_root(_f0, _df0, x6, np.sqrt(np.maximum(0, x6)))
+    x8 = x7**2
+    x9 = 1 / np.sqrt(x8 + 1)
+    x10 = x7 * (-x9 * (x8 - 1) / (_rt.hypot(1, x7) + 1) + 1)
+    x11 = 2 * x9
+    return np.where(
+        np.where(x0, np.greater_equal(eps, x1), np.greater_equal(eps, x5)),
+        0.78539816339744828,
+        (1 / 4) * np.arctan2(4 * x10 * x9, (x10 - x11) * (x10 + x11)),
+    )
+
+
+def _stiffest_shear_axis__n5(eps, s0, r, phi):
+    # stiffest_shear_axis, fixed: n = 5; 258 operations, 80 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n5_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.30901699437494745 * y1
+        y8 = 0.95105651629515353 * y2 + y7
+        y9 = 0.95105651629515353 * y1
+        y10 = 0.30901699437494745 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.30901699437494745 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.80901699437494745 * y1
+        y16 = y15 + 0.58778525229247314 * y2
+        y17 = 0.58778525229247314 * y1
+        y18 = 0.80901699437494745 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
+        y22 = y21 + 1
+        y23 = y15 - 0.58778525229247314 * y2
+        y24 = -y23
+        y25 = y17 + y18
+        y26 = t * y24
+        y27 = y25 * y26
+        y28 = _rt.hypot(y23, y25 - y26)
+        y29 = -0.95105651629515353 * y2 + y7
+        y30 = -y29
+        y31 = y10 + y9
+        y32 = t * y30
+        y33 = y31 * y32
+        y34 = _rt.hypot(y29, y31 - y32)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
+            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.30901699437494745 * y1
+        y13 = 0.95105651629515353 * y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353 * y1
+        y16 = 0.30901699437494745 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.30901699437494745 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.80901699437494745 * y1
+        y26 = 0.58778525229247314 * y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314 * y1
+        y29 = 0.80901699437494745 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.80901699437494745 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = -0.58778525229247314 * y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t * y39
+        y43 = y41 * y42
+        y44 = y41 - y42
+        y45 = _rt.hypot(y38, y44)
+        y46 = -y43 + y45 + 1
+        y47 = y39 * y41
+        y48 = y38 * y44 / y45
+        y49 = -0.95105651629515353 * y0 + y12
+        y50 = -y49
+        y51 = y50**4
+        y52 = y15 + y19
+        y53 = t * y50
+        y54 = y52 * y53
+        y55 = y52 - y53
+        y56 = _rt.hypot(y49, y55)
+        y57 = -y54 + y56 + 1
+        y58 = y50 * y52
+        y59 = y49 * y55 / y56
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + np.where(
+                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
+            )
+            + np.where(
+                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x2 = 0.26233393990019416 * x1
+    x4 = deficit0
+    x5 = -0.52466787980038831 * x1 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    x6 = np.sin(phi)
+    x7 = np.cos(phi)
+    x8 = x6 * x7
+    x9 = 5 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
+    x10 = 0.80901699437494745 * x6
+    x11 = x10 - 0.58778525229247314 * x7
+    x12 = -x11
+    x13 = 0.30901699437494745 * x6
+    x14 = x13 - 0.95105651629515353 * x7
+    x15 = -x14
+    x16 = x13 + 0.95105651629515353 * x7
+    x17 = x10 + 0.58778525229247314 * x7
+    x18 = _rt.convex_root(
+        _f0,
+        _df0,
+        x9,
+        np.sqrt(np.maximum(0, x9))
+        / np.sqrt(
+            (1 / 2) * x12**4
+            + (1 / 2) * x15**4
+            + (1 / 2) * x16**4
+            + (1 / 2) * x17**4
+            + (1 / 2) * x6**4
+        ),
+    )
+    x19 = x6**2
+    x20 = 0.58123402240428867 * x19
+    x21 = x18 * x20 + 1.1624680448085773 * x8
+    x22 = x18 * x6
+    x23 = x22 + x7
+    x24 = 1 / np.sqrt(x19 + x23**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x25 = x24 / (
+        (0.76238705550677388 * _rt.hypot(x23, x6) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x26 = x21 * (
+        (
+            -1.7204774005889669
+            * x25
+            * (-x20 + (0.76238705550677388 * x22 + 0.76238705550677388 * x7) ** 2)
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x27 = 0.95105651629515353 * x6
+    x28 = 0.30901699437494745 * x7
+    x29 = -x27 + x28
+    x30 = x16 * x29
+    x31 = x16**2
+    x32 = 0.58123402240428867 * x31
+    x33 = x18 * x32 + 1.1624680448085773 * x30
+    x34 = x16 * x18
+    x35 = -x27 + x28 + x34
+    x36 = 1 / np.sqrt(x31 + x35**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x37 = x36 / (
+        (0.76238705550677388 * _rt.hypot(x16, x35) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x38 = x33 * (
+        (
+            -1.7204774005889669
+            * x37
+            * (-x32 + (0.76238705550677388 * x29 + 0.76238705550677388 * x34) ** 2)
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x39 = 0.58778525229247314 * x6
+    x40 = 0.80901699437494745 * x7
+    x41 = -x39 + x40
+    x42 = x17**2
+    x43 = 0.58123402240428867 * x42
+    x44 = 1.1624680448085773 * x17 * x41 + x18 * x43
+    x45 = x17 * x18
+    x46 = -x39 + x40 + x45
+    x47 = 1 / np.sqrt(x42 + x46**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x48 = x47 / (
+        (0.76238705550677388 * _rt.hypot(x17, x46) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x49 = x44 * (
+        (
+            -1.7204774005889669
+            * x48
+            * (-x43 + (-0.76238705550677388 * x41 - 0.76238705550677388 * x45) ** 2)
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x50 = x39 + x40
+    x51 = x12**2
+    x52 = 0.58123402240428867 * x51
+    x53 = -1.1624680448085773 * x12 * x50 + x18 * x52
+    x54 = x12 * x18
+    x55 = x50 - x54
+    x56 = 1 / np.sqrt(x51 + x55**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x57 = x56 / (
+        (0.76238705550677388 * _rt.hypot(x11, x55) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x58 = x53 * (
+        (
+            -1.7204774005889669
+            * x57
+            * (-x52 + (-0.76238705550677388 * x50 + 0.76238705550677388 * x54) ** 2)
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x59 = x27 + x28
+    x60 = x15 * x59
+    x61 = x15**2
+    x62 = 0.58123402240428867 * x61
+    x63 = x18 * x62 - 1.1624680448085773 * x60
+    x64 = x15 * x18
+    x65 = x59 - x64
+    x66 = 1 / np.sqrt(x61 + x65**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x67 = x66 / (
+        (0.76238705550677388 * _rt.hypot(x14, x65) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x68 = x63 * (
+        (
+            -1.7204774005889669
+            * x67
+            * (-x62 + (0.76238705550677388 * x59 - 0.76238705550677388 * x64) ** 2)
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x69 = 0.76238705550677388 * x19 * x24
+    x70 = 0.76238705550677388 * x51 * x56
+    x71 = 0.76238705550677388 * x61 * x66
+    x72 = 0.76238705550677388 * x31 * x36
+    x73 = 0.76238705550677388 * x42 * x47
+    x74 = x21 * x25 * x8
+    x75 = x30 * x33 * x37
+    x76 = x12 * x50 * x53 * x57
+    x77 = x17 * x41 * x44 * x48
+    x78 = x60 * x63 * x67
+    x79 = x69 + x70 + x71 + x72 + x73 - x74 - x75 + x76 - x77 + x78
+    x80 = (1 / 2) * x26 + (1 / 2) * x38 + (1 / 2) * x49 + (1 / 2) * x58 + (1 / 2) * x68
+    return np.where(
+        np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x5)),
+        np.nan,
+        (1 / 4)
+        * np.arctan2(
+            x79 * (x26 + x38 + x49 + x58 + x68),
+            (x79 + x80) * (-x69 - x70 - x71 - x72 - x73 + x74 + x75 - x76 + x77 - x78 + x80),
+        ),
+    )
+
+
+def _stiffest_shear_axis__n5_phidefault(eps, s0, r):
+    # stiffest_shear_axis, fixed: n = 5, phi = default; 169 operations, 45 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n5_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.47552825814757677 * t
+        y2 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529 * y0
+        y5 = 0.29389262614623657 * t
+        y6 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162 * y0
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
+            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
+            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657 * t
+        y3 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = _rt.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.0091186271093947162 * y9
+        y11 = 0.47552825814757677 * t
+        y12 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
+        y14 = _rt.hypot(0.80901699437494745, y13)
+        y15 = -y11 + y14 + 1
+        y16 = 0.85676274578121059 * t
+        y17 = y13 / y14
+        y18 = 0.42838137289060529 * y9
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y20 = _rt.hypot(0.30901699437494745, y19)
+        y21 = y2 + y20 + 1
+        y22 = y19 / y20
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = _rt.hypot(0.80901699437494745, y23)
+        y25 = y11 + y24 + 1
+        y26 = y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
+                / y15**2,
+                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y11, -1),
+                y16 / y25
+                + y18
+                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
+                / y25**2,
+                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
+                / y21**2
+                + y7 / y21,
+                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
+            )
+            + np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+                / y6**2
+                + y7 / y6,
+                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x2 = 0.26233393990019416 * x1
+    x4 = deficit0
+    x5 = -0.52466787980038831 * x1 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    x6 = 5 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
+    x7 = _rt.convex_root(_f0, _df0, x6, 1.0327955589886446 * np.sqrt(np.maximum(0, x6)))
+    x8 = x7**2
+    x9 = 1 / np.sqrt(x8 + 1)
+    x10 = 0.76238705550677388 * x9
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    x11 = (x7 - 3.0776835371752536) + 1.5604510480123677e-16
+    x12 = 1 / np.sqrt(x11**2 + 1)
+    x13 = 0.23559055644306948 * x12
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    x14 = (x7 - 0.7265425280053609) + 1.3283798985961028e-17
+    x15 = 1 / np.sqrt(x14**2 + 1)
+    x16 = 0.61678408419645636 * x15
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    x17 = (x7 + 0.7265425280053609) - 1.3283798985961028e-17
+    x18 = 1 / np.sqrt(x17**2 + 1)
+    x19 = 0.61678408419645636 * x18
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
+    x20 = (x7 + 3.0776835371752536) - 1.5604510480123677e-16
+    x21 = 1 / np.sqrt(x20**2 + 1)
+    x22 = 0.23559055644306948 * x21
+    x23 = 0.055502910285155103 * x7
+    # hi + lo = -0.34164078649987381785 (the rounding of hi added back)
+    x24 = (x23 - 0.34164078649987384) + 2.077646145918381e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x25 = x12 / (
+        (0.23559055644306948 * _rt.hypot(1, x11) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x26 = 0.95105651629515353 * x24 * x25
+    x27 = 0.38042260651806142 * x7
+    # hi + lo = -0.55278640450004206072 (the rounding of hi added back)
+    x28 = (x27 - 0.55278640450004202) - 4.3932921307233157e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x29 = x15 / (
+        (0.61678408419645636 * _rt.hypot(1, x14) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x30 = 0.58778525229247314 * x28 * x29
+    # hi + lo = 0.55278640450004206072 (the rounding of hi added back)
+    x31 = (x27 + 0.55278640450004202) + 4.3932921307233157e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x32 = x18 / (
+        (0.61678408419645636 * _rt.hypot(1, x17) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x33 = 0.58778525229247314 * x31 * x32
+    # hi + lo = 0.34164078649987381785 (the rounding of hi added back)
+    x34 = (x23 + 0.34164078649987384) - 2.077646145918381e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x35 = x21 / (
+        (0.23559055644306948 * _rt.hypot(1, x20) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x36 = 0.95105651629515353 * x34 * x35
+    x37 = x10 + x13 + x16 + x19 + x22 + x26 + x30 - x33 - x36
+    # hi + lo = -0.58123402240428870872 (the rounding of hi added back)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x38 = x7 * (
+        (
+            -1.7204774005889669
+            * x9
+            * ((0.58123402240428867 * x8 - 0.58123402240428867) - 3.3781881796237438e-17)
+            / (
+                (0.76238705550677388 * _rt.hypot(1, x7) + 0.76238705550677388)
+                - 6.2879948304067507e-18
+            )
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x39 = 0.61678408419645636 * x7
+    # hi + lo = 0.44811986776556479729 (the rounding of hi added back)
+    # hi + lo = -0.38042260651806142885 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x40 = x28 * (
+        (
+            -2.1266270208800999
+            * x29
+            * (
+                (((-x39 + 0.44811986776556478) + 1.4000142741478882e-17) ** 2 - 0.38042260651806142)
+                - 5.2715701137833515e-18
+            )
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    # hi + lo = -0.44811986776556479729 (the rounding of hi added back)
+    # hi + lo = -0.38042260651806142885 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x41 = x31 * (
+        (
+            -2.1266270208800999
+            * x32
+            * (
+                (((-x39 - 0.44811986776556478) - 1.4000142741478882e-17) ** 2 - 0.38042260651806142)
+                - 5.2715701137833515e-18
+            )
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x42 = 0.23559055644306948 * x7
+    # hi + lo = -0.72507317707879223825 (the rounding of hi added back)
+    # hi + lo = -0.055502910285155102691 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x43 = x24 * (
+        (
+            -5.5675818220580338
+            * x25
+            * (
+                (((x42 - 0.72507317707879226) + 2.5401656102459546e-17) ** 2 - 0.055502910285155103)
+                + 7.5184047832695768e-19
+            )
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    # hi + lo = 0.72507317707879223825 (the rounding of hi added back)
+    # hi + lo = -0.055502910285155102691 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    x44 = x34 * (
+        (
+            -5.5675818220580338
+            * x35
+            * (
+                (((x42 + 0.72507317707879226) - 2.5401656102459546e-17) ** 2 - 0.055502910285155103)
+                + 7.5184047832695768e-19
+            )
+            + 1.3116696995009707
+        )
+        + 7.991988967956578e-17
+    )
+    x45 = 0.29061701120214434 * x38 + (1 / 2) * x40 + (1 / 2) * x41 + (1 / 2) * x43 + (1 / 2) * x44
+    return np.where(
+        np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x5)),
+        np.nan,
+        (1 / 4)
+        * np.arctan2(
+            x37 * (0.58123402240428867 * x38 + x40 + x41 + x43 + x44),
+            (x37 + x45) * (-x10 - x13 - x16 - x19 - x22 - x26 - x30 + x33 + x36 + x45),
+        ),
+    )
+
+
+def _stiffest_shear_axis__n6(eps, s0, r, phi):
+    # stiffest_shear_axis, fixed: n = 6; 191 operations, 64 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n6_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = (1 / 2) * y1
+        y8 = 0.8660254037844386 * y2 + y7
+        y9 = 0.8660254037844386 * y1
+        y10 = (1 / 2) * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * ((1 / 2) * y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386 * y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t * y16
+        y19 = y17 * y18
+        y20 = _rt.hypot(y15, y17 - y18)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
+            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = (1 / 2) * y1
+        y13 = 0.8660254037844386 * y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386 * y1
+        y16 = (1 / 2) * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = (1 / 2) * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = -0.8660254037844386 * y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t * y26
+        y30 = y28 * y29
+        y31 = y28 - y29
+        y32 = _rt.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26 * y28
+        y35 = y25 * y31 / y32
+        return (
+            2
+            * np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x2 = 0.2686424829558855 * x1
+    x4 = deficit0
+    x5 = -0.537284965911771 * x1 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    x6 = np.sin(phi)
+    x7 = x6**2
+    x8 = np.cos(phi)
+    x9 = 6 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
+    x10 = (1 / 2) * x6
+    x11 = x10 - 0.8660254037844386 * x8
+    x12 = -x11
+    x13 = x10 + 0.8660254037844386 * x8
+    x14 = _rt.convex_root(
+        _f0, _df0, x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x12**4 + x13**4 + x6**4)
+    )
+    x15 = x14 * x6
+    x16 = x15 + x8
+    x17 = 1 / np.sqrt(x16**2 + x7)
+    x18 = 1.2408064788027995 * x17 * x7
+    x19 = x12**2
+    x20 = x12 * x14
+    x21 = 0.8660254037844386 * x6
+    x22 = (1 / 2) * x8
+    x23 = x21 + x22
+    x24 = -x20 + x23
+    x25 = 1 / np.sqrt(x19 + x24**2)
+    x26 = 1.2408064788027995 * x19 * x25
+    x27 = x13**2
+    x28 = x13 * x14
+    x29 = -x21 + x22 + x28
+    x30 = 1 / np.sqrt(x27 + x29**2)
+    x31 = 1.2408064788027995 * x27 * x30
+    x32 = x6 * x8
+    x33 = 0.38490017945975052 * x7
+    x34 = x14 * x33 + 0.76980035891950105 * x32
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x35 = x17 / (
+        (0.62040323940139974 * _rt.hypot(x16, x6) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x36 = 2 * x32 * x34 * x35
+    x37 = -x21 + x22
+    x38 = x13 * x37
+    x39 = 0.38490017945975052 * x27
+    x40 = x14 * x39 + 0.76980035891950105 * x38
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x41 = x30 / (
+        (0.62040323940139974 * _rt.hypot(x13, x29) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x42 = 2 * x38 * x40 * x41
+    x43 = x12 * x23
+    x44 = 0.38490017945975052 * x19
+    x45 = x14 * x44 - 0.76980035891950105 * x43
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x46 = x25 / (
+        (0.62040323940139974 * _rt.hypot(x11, x24) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x47 = 2 * x43 * x45 * x46
+    x48 = x18 + x26 + x31 - x36 - x42 + x47
+    x49 = -x33
+    x50 = 0.62040323940139974 * x15 + 0.62040323940139974 * x8
+    x51 = 2.598076211353316 * x35
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x52 = x34 * ((-x51 * (x49 + x50**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x53 = x34 * ((-x51 * (x49 + x50**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    x54 = -x39
+    x55 = 0.62040323940139974 * x28 + 0.62040323940139974 * x37
+    x56 = 2.598076211353316 * x41
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x57 = x40 * ((-x56 * (x54 + x55**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x58 = x40 * ((-x56 * (x54 + x55**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    x59 = -x44
+    x60 = 0.62040323940139974 * x20 - 0.62040323940139974 * x23
+    x61 = 2.598076211353316 * x46
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x62 = x45 * ((-x61 * (x59 + x60**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x63 = x45 * ((-x61 * (x59 + x60**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+    x64 = (
+        (1 / 2) * x52
+        + (1 / 2) * x53
+        + (1 / 2) * x57
+        + (1 / 2) * x58
+        + (1 / 2) * x62
+        + (1 / 2) * x63
+    )
+    return np.where(
+        np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x5)),
+        np.nan,
+        (1 / 4)
+        * np.arctan2(
+            x48 * (x52 + x53 + x57 + x58 + x62 + x63),
+            (x48 + x64) * (-x18 - x26 - x31 + x36 + x42 - x47 + x64),
+        ),
+    )
+
+
+def _stiffest_shear_axis__n6_phidefault(eps, s0, r):
+    # stiffest_shear_axis, fixed: n = 6, phi = default; 133 operations, 36 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_axis__n6_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.4330127018922193 * t
+        y2 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = (1 / 16) * y0
+        y5 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
+            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193 * t
+        y3 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = _rt.hypot(1 / 2, y4)
+        y6 = -y2 + y5 + 1
+        y7 = (1 / 8) * t
+        y8 = (1 / 2) * y4 / y5
+        y9 = (1 / 16) * t**2
+        y10 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = _rt.hypot(1 / 2, y11)
+        y13 = y12 + y2 + 1
+        y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.greater_equal(y10, -4),
+                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
+                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y10, 4),
+                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
+                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x2 = 0.2686424829558855 * x1
+    x4 = deficit0
+    x5 = -0.537284965911771 * x1 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    x6 = 6 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
+    x7 = _rt.convex_root(_f0, _df0, x6, 0.94280904158206336 * np.sqrt(np.maximum(0, x6)))
+    x8 = x7**2
+    x9 = 1 / np.sqrt(x8 + 1)
+    x10 = 1.2408064788027995 * x9
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    x11 = (x7 - 1.7320508075688772) - 1.0035084221806903e-16
+    x12 = 1 / np.sqrt(x11**2 + 1)
+    x13 = 0.62040323940139974 * x12
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    x14 = (x7 + 1.7320508075688772) + 1.0035084221806903e-16
+    x15 = 1 / np.sqrt(x14**2 + 1)
+    x16 = 0.62040323940139974 * x15
+    x17 = 0.016037507477489603 * x7
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x18 = x12 / (
+        (0.31020161970069987 * _rt.hypot(1, x11) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x19 = 10.392304845413264 * x18 * (1 / 18 - x17)
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x20 = x15 / (
+        (0.31020161970069987 * _rt.hypot(1, x14) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x21 = 10.392304845413264 * x20 * (x17 + 1 / 18)
+    x22 = x10 + x13 + x16 - x19 - x21
+    # hi + lo = -0.38490017945975050967 (the rounding of hi added back)
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x23 = x7 * (
+        (
+            -2.598076211353316
+            * x9
+            * ((0.38490017945975052 * x8 - 0.38490017945975052) + 1.4707246994600991e-17)
+            / (
+                (0.62040323940139974 * _rt.hypot(1, x7) + 0.62040323940139974)
+                - 9.3870964576509492e-18
+            )
+            + 1.6118548977353129
+        )
+        + 4.5009016678718252e-18
+    )
+    x24 = 0.096225044864937631 * x7
+    x25 = x24 - 1 / 3
+    x26 = 0.31020161970069987 * x7
+    # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
+    x27 = (x26 - 0.537284965911771) + 3.5507133598214609e-17
+    x28 = 5.196152422706632 * x18
+    # hi + lo = -0.096225044864937627418 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x29 = x25 * (
+        (-x28 * ((x27**2 - 0.096225044864937631) + 3.6768117486502478e-18) + 1.6118548977353129)
+        + 4.5009016678718252e-18
+    )
+    x30 = x24 + 1 / 3
+    # hi + lo = 0.53728496591177095978 (the rounding of hi added back)
+    x31 = (x26 + 0.537284965911771) - 3.5507133598214609e-17
+    x32 = 5.196152422706632 * x20
+    # hi + lo = -0.096225044864937627418 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x33 = x30 * (
+        (-x32 * ((x31**2 - 0.096225044864937631) + 3.6768117486502478e-18) + 1.6118548977353129)
+        + 4.5009016678718252e-18
+    )
+    # hi + lo = -0.096225044864937627418 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x34 = x25 * (
+        (-x28 * ((x27**2 - 0.096225044864937631) + 3.6768117486502478e-18) + 1.6118548977353129)
+        + 4.5009016678718252e-18
+    )
+    # hi + lo = -0.096225044864937627418 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    x35 = x30 * (
+        (-x32 * ((x31**2 - 0.096225044864937631) + 3.6768117486502478e-18) + 1.6118548977353129)
+        + 4.5009016678718252e-18
+    )
+    x36 = 0.38490017945975052 * x23 + (1 / 2) * x29 + (1 / 2) * x33 + (1 / 2) * x34 + (1 / 2) * x35
+    return np.where(
+        np.where(x0, np.greater_equal(eps, x2), np.greater_equal(eps, x5)),
+        np.nan,
+        (1 / 4)
+        * np.arctan2(
+            x22 * (0.76980035891950105 * x23 + x29 + x33 + x34 + x35),
+            (x22 + x36) * (-x10 - x13 - x16 + x19 + x21 + x36),
+        ),
+    )
+
+
+def stiffest_shear_modulus(eps, s0, r, *, n=6, phi=None):
+    r"""Largest pure-shear modulus over the orientation of the shear axis (the larger eigenvalue
+    of the tensor's pure-shear block).
+
+    .. math::
+
+        \mu_{\max} = \frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} +
+        \frac{C_{33}}{2} + \sqrt{\left(\frac{C_{13}}{2} - \frac{C_{23}}{2}\right)^{2} +
+        \left(\frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} -
+        \frac{C_{33}}{2}\right)^{2}}
+
+    Shown (n = 4); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Emitted for n in [4, 5, 6].
+        A scalar integer (not an array).
+    phi : float or array_like, default omitted
+        orientation of the polygon: edge alpha points along 2 pi alpha/n + phi.
+        Domain: (-inf, inf).
+        Omitted: pi/2 (main-text orientation), evaluated in closed form.
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), or if the array
+        arguments do not broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, a bool,
+        None, a complex number). The exception is also a ValueError.
+
+    Notes
+    -----
+    The cell follows the tissue (affine: the tilt stays at the state's theta*); the state is
+    the ground-state cell under the isotropic pre-strain at its minimising tilt. Per unit
+    current area, pre-stress terms included. See derive/physics/moduli.py for the
+    definitions. The pure-shear modulus along the stretch axis alpha is mu(alpha) = mean +
+    half-gap cos(4 (alpha - alpha_mu)): the extremes are 45 degrees apart. On the floppy
+    branch the smallest is (1 - a)/2 exactly, a the current cell area: the strain that keeps
+    both the area and the perimeter to first order. Its axis: stiffest_shear_axis.
+
+    Equations in tex/ (labels):
+
+    - n = 4: ``eq:vm:stiffest_shear_modulus:n4``
+    - n = 4, phi omitted: ``eq:vm:stiffest_shear_modulus:n4_phidefault``
+    - n = 5: ``eq:vm:stiffest_shear_modulus:n5``
+    - n = 5, phi omitted: ``eq:vm:stiffest_shear_modulus:n5_phidefault``
+    - n = 6: ``eq:vm:stiffest_shear_modulus:n6``
+    - n = 6, phi omitted: ``eq:vm:stiffest_shear_modulus:n6_phidefault``
+
+    Paper: abstract (shear modulus under finite strain).
+    Derived in: derive.physics.moduli.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if phi is not None:
+        phi = _PHI.convert(phi)
+    if n == 4 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n4_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n5_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6 and phi is None:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n6_phidefault,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if phi is None:
+        phi = 1.5707963267948966
+    if n == 4:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n4,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n5,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _stiffest_shear_modulus__n6,
+            (
+                eps,
+                s0,
+                r,
+                phi,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+                _PHI,
+            ),
+        )
+    raise ValueError(
+        f"stiffest_shear_modulus: no closed form emitted for n = {n!r}, phi = "
+        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
+        f"n=6, phi=omitted"
+    )
+
+
+def _stiffest_shear_modulus__n4(eps, s0, r, phi):
+    # stiffest_shear_modulus, fixed: n = 4; 116 operations, 31 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n4_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_modulus__n4_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        return 2 * np.where(
+            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
+        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        return 2 * np.where(
+            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+        ) + 2 * np.where(
+            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+        )
+
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 4)
+    x3 = s0 - 4
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = (1 / 4) * s0 - 1
+    x8 = -1 / 2 * x3 * (x4 - 2) / (16 * r + 2 * x4**2 - 6 * x4 + 4)
+    x9 = eps - np.where(x1, x7, x8)
+    x10 = 4 / x0
+    x11 = -x10 * x9
+    x12 = np.sin(phi)
+    x13 = np.cos(phi)
+    x14 = _rt.convex_root(_f0, _df0, x11, np.sqrt(np.maximum(0, x11)) / np.sqrt(x12**4 + x13**4))
+    x15 = x12**2
+    x16 = x12 * x14 + x13
+    x17 = x16**2
+    x18 = 1 / np.sqrt(x15 + x17)
+    x19 = x13**2
+    x20 = x12 - x13 * x14
+    x21 = x20**2
+    x22 = 1 / np.sqrt(x19 + x21)
+    x23 = 2 * x12 * x13
+    x24 = x14 * x15 + x23
+    x25 = x18 / (_rt.hypot(x16, x12) + 1)
+    x26 = x14 * x19 - x23
+    x27 = x22 / (_rt.hypot(x20, x13) + 1)
+    x28 = -x15
+    x29 = (1 / 2) * x24
+    x30 = -x19
+    x31 = (1 / 2) * x26
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        r * x10 * x9 + x6,
+        r
+        * x14**2
+        * (
+            (2 * x15 * x18 + 2 * x19 * x22 - x23 * x24 * x25 + x23 * x26 * x27) ** 2
+            + (
+                x29 * (-x25 * (x16**2 + x28) + 1)
+                + x29 * (-x25 * (x17 + x28) + 1)
+                + x31 * (-x27 * (x20**2 + x30) + 1)
+                + x31 * (-x27 * (x21 + x30) + 1)
+            )
+            ** 2
+        )
+        + x6,
+    )
+
+
+def _stiffest_shear_modulus__n4_phidefault(eps, s0, r):
+    # stiffest_shear_modulus, fixed: n = 4, phi = default; 54 operations, 14 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r):
+    def _f0(t):
+        return 2 * t**2 / (_rt.hypot(1, t) + 1)
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
+
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 4)
+    x3 = s0 - 4
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = (1 / 4) * s0 - 1
+    x8 = -1 / 2 * x3 * (x4 - 2) / (16 * r + 2 * x4**2 - 6 * x4 + 4)
+    x9 = eps - np.where(x1, x7, x8)
+    x10 = 4 / x0
+    x11 = -x10 * x9
+    x12 = _rt.convex_root(_f0, _df0, x11, np.sqrt(np.maximum(0, x11)))
+    x13 = x12**2
+    x14 = x13 + 1
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x7), np.greater_equal(eps, x8)),
+        r * x10 * x9 + x6,
+        r * x13 * (x13 * (1 - (x13 - 1) / (np.sqrt(x14) * (_rt.hypot(1, x12) + 1))) ** 2 + 4 / x14)
+        + x6,
+    )
+
+
+def _stiffest_shear_modulus__n5(eps, s0, r, phi):
+    # stiffest_shear_modulus, fixed: n = 5; 258 operations, 68 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n5_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.30901699437494745 * y1
+        y8 = 0.95105651629515353 * y2 + y7
+        y9 = 0.95105651629515353 * y1
+        y10 = 0.30901699437494745 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.30901699437494745 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.80901699437494745 * y1
+        y16 = y15 + 0.58778525229247314 * y2
+        y17 = 0.58778525229247314 * y1
+        y18 = 0.80901699437494745 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
+        y22 = y21 + 1
+        y23 = y15 - 0.58778525229247314 * y2
+        y24 = -y23
+        y25 = y17 + y18
+        y26 = t * y24
+        y27 = y25 * y26
+        y28 = _rt.hypot(y23, y25 - y26)
+        y29 = -0.95105651629515353 * y2 + y7
+        y30 = -y29
+        y31 = y10 + y9
+        y32 = t * y30
+        y33 = y31 * y32
+        y34 = _rt.hypot(y29, y31 - y32)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
+            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.30901699437494745 * y1
+        y13 = 0.95105651629515353 * y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353 * y1
+        y16 = 0.30901699437494745 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.30901699437494745 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.80901699437494745 * y1
+        y26 = 0.58778525229247314 * y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314 * y1
+        y29 = 0.80901699437494745 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.80901699437494745 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = -0.58778525229247314 * y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t * y39
+        y43 = y41 * y42
+        y44 = y41 - y42
+        y45 = _rt.hypot(y38, y44)
+        y46 = -y43 + y45 + 1
+        y47 = y39 * y41
+        y48 = y38 * y44 / y45
+        y49 = -0.95105651629515353 * y0 + y12
+        y50 = -y49
+        y51 = y50**4
+        y52 = y15 + y19
+        y53 = t * y50
+        y54 = y52 * y53
+        y55 = y52 - y53
+        y56 = _rt.hypot(y49, y55)
+        y57 = -y54 + y56 + 1
+        y58 = y50 * y52
+        y59 = y49 * y55 / y56
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + np.where(
+                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
+            )
+            + np.where(
+                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 1 / (x0)
+    x8 = 0.26233393990019416 * x3
+    x9 = -0.52466787980038831 * x3 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    x10 = eps - np.where(x1, x8, x9)
+    x11 = -5 * x10 * x7
+    x12 = np.sin(phi)
+    x13 = 0.80901699437494745 * x12
+    x14 = np.cos(phi)
+    x15 = x13 - 0.58778525229247314 * x14
+    x16 = -x15
+    x17 = 0.30901699437494745 * x12
+    x18 = -0.95105651629515353 * x14 + x17
+    x19 = -x18
+    x20 = 0.95105651629515353 * x14 + x17
+    x21 = x13 + 0.58778525229247314 * x14
+    x22 = _rt.convex_root(
+        _f0,
+        _df0,
+        x11,
+        np.sqrt(np.maximum(0, x11))
+        / np.sqrt(
+            (1 / 2) * x12**4
+            + (1 / 2) * x16**4
+            + (1 / 2) * x19**4
+            + (1 / 2) * x20**4
+            + (1 / 2) * x21**4
+        ),
+    )
+    x23 = x12 * x14
+    x24 = x12**2
+    x25 = 0.58123402240428867 * x24
+    x26 = x22 * x25 + 1.1624680448085773 * x23
+    x27 = x12 * x22
+    x28 = x14 + x27
+    x29 = 1 / np.sqrt(x24 + x28**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x30 = x29 / (
+        (0.76238705550677388 * _rt.hypot(x28, x12) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x31 = 0.95105651629515353 * x12
+    x32 = 0.30901699437494745 * x14
+    x33 = -x31 + x32
+    x34 = x20 * x33
+    x35 = x20**2
+    x36 = 0.58123402240428867 * x35
+    x37 = x22 * x36 + 1.1624680448085773 * x34
+    x38 = x20 * x22
+    x39 = -x31 + x32 + x38
+    x40 = 1 / np.sqrt(x35 + x39**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x41 = x40 / (
+        (0.76238705550677388 * _rt.hypot(x20, x39) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x42 = 0.58778525229247314 * x12
+    x43 = 0.80901699437494745 * x14
+    x44 = -x42 + x43
+    x45 = x21**2
+    x46 = 0.58123402240428867 * x45
+    x47 = 1.1624680448085773 * x21 * x44 + x22 * x46
+    x48 = x21 * x22
+    x49 = -x42 + x43 + x48
+    x50 = 1 / np.sqrt(x45 + x49**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x51 = x50 / (
+        (0.76238705550677388 * _rt.hypot(x21, x49) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x52 = x42 + x43
+    x53 = x16**2
+    x54 = 0.58123402240428867 * x53
+    x55 = -1.1624680448085773 * x16 * x52 + x22 * x54
+    x56 = x16 * x22
+    x57 = x52 - x56
+    x58 = 1 / np.sqrt(x53 + x57**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x59 = x58 / (
+        (0.76238705550677388 * _rt.hypot(x15, x57) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x60 = x31 + x32
+    x61 = x19 * x60
+    x62 = x19**2
+    x63 = 0.58123402240428867 * x62
+    x64 = x22 * x63 - 1.1624680448085773 * x61
+    x65 = x19 * x22
+    x66 = x60 - x65
+    x67 = 1 / np.sqrt(x62 + x66**2)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x68 = x67 / (
+        (0.76238705550677388 * _rt.hypot(x18, x66) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x8), np.greater_equal(eps, x9)),
+        1.8163563200134023 * r * x10 * x7 + x6,
+        r
+        * x22**2
+        * (
+            (
+                (1 / 2)
+                * x26
+                * (
+                    (
+                        -1.7204774005889669
+                        * x30
+                        * (-x25 + (0.76238705550677388 * x14 + 0.76238705550677388 * x27) ** 2)
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x37
+                * (
+                    (
+                        -1.7204774005889669
+                        * x41
+                        * (-x36 + (0.76238705550677388 * x33 + 0.76238705550677388 * x38) ** 2)
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x47
+                * (
+                    (
+                        -1.7204774005889669
+                        * x51
+                        * (-x46 + (-0.76238705550677388 * x44 - 0.76238705550677388 * x48) ** 2)
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x55
+                * (
+                    (
+                        -1.7204774005889669
+                        * x59
+                        * (-x54 + (-0.76238705550677388 * x52 + 0.76238705550677388 * x56) ** 2)
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x64
+                * (
+                    (
+                        -1.7204774005889669
+                        * x68
+                        * (-x63 + (0.76238705550677388 * x60 - 0.76238705550677388 * x65) ** 2)
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+            )
+            ** 2
+            + (
+                x16 * x52 * x55 * x59
+                - x21 * x44 * x47 * x51
+                - x23 * x26 * x30
+                + 0.76238705550677388 * x24 * x29
+                - x34 * x37 * x41
+                + 0.76238705550677388 * x35 * x40
+                + 0.76238705550677388 * x45 * x50
+                + 0.76238705550677388 * x53 * x58
+                + x61 * x64 * x68
+                + 0.76238705550677388 * x62 * x67
+            )
+            ** 2
+        )
+        + x6,
+    )
+
+
+def _stiffest_shear_modulus__n5_phidefault(eps, s0, r):
+    # stiffest_shear_modulus, fixed: n = 5, phi = default; 168 operations, 34 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.47552825814757677 * t
+        y2 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529 * y0
+        y5 = 0.29389262614623657 * t
+        y6 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162 * y0
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
+            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
+            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657 * t
+        y3 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = _rt.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.0091186271093947162 * y9
+        y11 = 0.47552825814757677 * t
+        y12 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
+        y14 = _rt.hypot(0.80901699437494745, y13)
+        y15 = -y11 + y14 + 1
+        y16 = 0.85676274578121059 * t
+        y17 = y13 / y14
+        y18 = 0.42838137289060529 * y9
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y20 = _rt.hypot(0.30901699437494745, y19)
+        y21 = y2 + y20 + 1
+        y22 = y19 / y20
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = _rt.hypot(0.80901699437494745, y23)
+        y25 = y11 + y24 + 1
+        y26 = y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
+                / y15**2,
+                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y11, -1),
+                y16 / y25
+                + y18
+                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
+                / y25**2,
+                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
+                / y21**2
+                + y7 / y21,
+                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
+            )
+            + np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+                / y6**2
+                + y7 / y6,
+                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.8119352775338693)
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 1 / (x0)
+    x8 = 0.26233393990019416 * x3
+    x9 = -0.52466787980038831 * x3 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
+    x10 = eps - np.where(x1, x8, x9)
+    x11 = -5 * x10 * x7
+    x12 = _rt.convex_root(_f0, _df0, x11, 1.0327955589886446 * np.sqrt(np.maximum(0, x11)))
+    x13 = x12**2
+    x14 = 1 / np.sqrt(x13 + 1)
+    # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
+    x15 = (x12 - 3.0776835371752536) + 1.5604510480123677e-16
+    x16 = 1 / np.sqrt(x15**2 + 1)
+    # hi + lo = -0.72654252800536088590 (the rounding of hi added back)
+    x17 = (x12 - 0.7265425280053609) + 1.3283798985961028e-17
+    x18 = 1 / np.sqrt(x17**2 + 1)
+    # hi + lo = 0.72654252800536088590 (the rounding of hi added back)
+    x19 = (x12 + 0.7265425280053609) - 1.3283798985961028e-17
+    x20 = 1 / np.sqrt(x19**2 + 1)
+    # hi + lo = 3.0776835371752534026 (the rounding of hi added back)
+    x21 = (x12 + 3.0776835371752536) - 1.5604510480123677e-16
+    x22 = 1 / np.sqrt(x21**2 + 1)
+    x23 = 0.055502910285155103 * x12
+    # hi + lo = -0.34164078649987381785 (the rounding of hi added back)
+    x24 = (x23 - 0.34164078649987384) + 2.077646145918381e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x25 = x16 / (
+        (0.23559055644306948 * _rt.hypot(1, x15) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x26 = 0.38042260651806142 * x12
+    # hi + lo = -0.55278640450004206072 (the rounding of hi added back)
+    x27 = (x26 - 0.55278640450004202) - 4.3932921307233157e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x28 = x18 / (
+        (0.61678408419645636 * _rt.hypot(1, x17) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 0.55278640450004206072 (the rounding of hi added back)
+    x29 = (x26 + 0.55278640450004202) + 4.3932921307233157e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x30 = x20 / (
+        (0.61678408419645636 * _rt.hypot(1, x19) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    # hi + lo = 0.34164078649987381785 (the rounding of hi added back)
+    x31 = (x23 + 0.34164078649987384) - 2.077646145918381e-17
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    x32 = x22 / (
+        (0.23559055644306948 * _rt.hypot(1, x21) + 0.76238705550677388) - 6.2879948304067507e-18
+    )
+    x33 = 0.61678408419645636 * x12
+    x34 = 0.23559055644306948 * x12
+    # hi + lo = -0.58123402240428870872 (the rounding of hi added back)
+    # hi + lo = 0.76238705550677387450 (the rounding of hi added back)
+    # hi + lo = 1.3116696995009707560 (the rounding of hi added back)
+    # hi + lo = -0.72507317707879223825 (the rounding of hi added back)
+    # hi + lo = -0.055502910285155102691 (the rounding of hi added back)
+    # hi + lo = 0.44811986776556479729 (the rounding of hi added back)
+    # hi + lo = -0.38042260651806142885 (the rounding of hi added back)
+    # hi + lo = -0.44811986776556479729 (the rounding of hi added back)
+    # hi + lo = 0.72507317707879223825 (the rounding of hi added back)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x8), np.greater_equal(eps, x9)),
+        1.8163563200134023 * r * x10 * x7 + x6,
+        r
+        * x13
+        * (
+            (
+                0.29061701120214434
+                * x12
+                * (
+                    (
+                        -1.7204774005889669
+                        * x14
+                        * (
+                            (0.58123402240428867 * x13 - 0.58123402240428867)
+                            - 3.3781881796237438e-17
+                        )
+                        / (
+                            (0.76238705550677388 * _rt.hypot(1, x12) + 0.76238705550677388)
+                            - 6.2879948304067507e-18
+                        )
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x24
+                * (
+                    (
+                        -5.5675818220580338
+                        * x25
+                        * (
+                            (
+                                ((x34 - 0.72507317707879226) + 2.5401656102459546e-17) ** 2
+                                - 0.055502910285155103
+                            )
+                            + 7.5184047832695768e-19
+                        )
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x27
+                * (
+                    (
+                        -2.1266270208800999
+                        * x28
+                        * (
+                            (
+                                ((-x33 + 0.44811986776556478) + 1.4000142741478882e-17) ** 2
+                                - 0.38042260651806142
+                            )
+                            - 5.2715701137833515e-18
+                        )
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x29
+                * (
+                    (
+                        -2.1266270208800999
+                        * x30
+                        * (
+                            (
+                                ((-x33 - 0.44811986776556478) - 1.4000142741478882e-17) ** 2
+                                - 0.38042260651806142
+                            )
+                            - 5.2715701137833515e-18
+                        )
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+                + (1 / 2)
+                * x31
+                * (
+                    (
+                        -5.5675818220580338
+                        * x32
+                        * (
+                            (
+                                ((x34 + 0.72507317707879226) - 2.5401656102459546e-17) ** 2
+                                - 0.055502910285155103
+                            )
+                            + 7.5184047832695768e-19
+                        )
+                        + 1.3116696995009707
+                    )
+                    + 7.991988967956578e-17
+                )
+            )
+            ** 2
+            + (
+                0.76238705550677388 * x14
+                + 0.23559055644306948 * x16
+                + 0.61678408419645636 * x18
+                + 0.61678408419645636 * x20
+                + 0.23559055644306948 * x22
+                + 0.95105651629515353 * x24 * x25
+                + 0.58778525229247314 * x27 * x28
+                - 0.58778525229247314 * x29 * x30
+                - 0.95105651629515353 * x31 * x32
+            )
+            ** 2
+        )
+        + x6,
+    )
+
+
+def _stiffest_shear_modulus__n6(eps, s0, r, phi):
+    # stiffest_shear_modulus, fixed: n = 6; 176 operations, 58 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n6_body(eps, s0, r, phi)
+
+
+def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
+    def _f0(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = (1 / 2) * y1
+        y8 = 0.8660254037844386 * y2 + y7
+        y9 = 0.8660254037844386 * y1
+        y10 = (1 / 2) * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * ((1 / 2) * y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386 * y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t * y16
+        y19 = y17 * y18
+        y20 = _rt.hypot(y15, y17 - y18)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
+            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df0(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = (1 / 2) * y1
+        y13 = 0.8660254037844386 * y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386 * y1
+        y16 = (1 / 2) * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = (1 / 2) * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = -0.8660254037844386 * y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t * y26
+        y30 = y28 * y29
+        y31 = y28 - y29
+        y32 = _rt.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26 * y28
+        y35 = y25 * y31 / y32
+        return (
+            2
+            * np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 1 / (x0)
+    x8 = 0.2686424829558855 * x3
+    x9 = -0.537284965911771 * x3 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    x10 = eps - np.where(x1, x8, x9)
+    x11 = -6 * x10 * x7
+    x12 = np.sin(phi)
+    x13 = np.cos(phi)
+    x14 = (1 / 2) * x12
+    x15 = -0.8660254037844386 * x13 + x14
+    x16 = -x15
+    x17 = 0.8660254037844386 * x13 + x14
+    x18 = _rt.convex_root(
+        _f0, _df0, x11, np.sqrt(np.maximum(0, x11)) / np.sqrt(x12**4 + x16**4 + x17**4)
+    )
+    x19 = x12**2
+    x20 = x12 * x18
+    x21 = x13 + x20
+    x22 = 1 / np.sqrt(x19 + x21**2)
+    x23 = x16**2
+    x24 = x16 * x18
+    x25 = 0.8660254037844386 * x12
+    x26 = (1 / 2) * x13
+    x27 = x25 + x26
+    x28 = -x24 + x27
+    x29 = 1 / np.sqrt(x23 + x28**2)
+    x30 = x17**2
+    x31 = x17 * x18
+    x32 = -x25 + x26 + x31
+    x33 = 1 / np.sqrt(x30 + x32**2)
+    x34 = x12 * x13
+    x35 = 0.38490017945975052 * x19
+    x36 = x18 * x35 + 0.76980035891950105 * x34
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x37 = x22 / (
+        (0.62040323940139974 * _rt.hypot(x21, x12) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x38 = -x25 + x26
+    x39 = x17 * x38
+    x40 = 0.38490017945975052 * x30
+    x41 = x18 * x40 + 0.76980035891950105 * x39
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x42 = x33 / (
+        (0.62040323940139974 * _rt.hypot(x17, x32) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x43 = x16 * x27
+    x44 = 0.38490017945975052 * x23
+    x45 = x18 * x44 - 0.76980035891950105 * x43
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x46 = x29 / (
+        (0.62040323940139974 * _rt.hypot(x15, x28) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x47 = -x35
+    x48 = 0.62040323940139974 * x13 + 0.62040323940139974 * x20
+    x49 = 2.598076211353316 * x37
+    x50 = (1 / 2) * x36
+    x51 = -x40
+    x52 = 0.62040323940139974 * x31 + 0.62040323940139974 * x38
+    x53 = 2.598076211353316 * x42
+    x54 = (1 / 2) * x41
+    x55 = -x44
+    x56 = 0.62040323940139974 * x24 - 0.62040323940139974 * x27
+    x57 = 2.598076211353316 * x46
+    x58 = (1 / 2) * x45
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x8), np.greater_equal(eps, x9)),
+        1.7320508075688772 * r * x10 * x7 + x6,
+        r
+        * x18**2
+        * (
+            (
+                2 * x50 * ((-x49 * (x47 + x48**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+                + 2 * x54 * ((-x53 * (x51 + x52**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+                + 2 * x58 * ((-x57 * (x55 + x56**2) + 1.6118548977353129) + 4.5009016678718252e-18)
+            )
+            ** 2
+            + (
+                1.2408064788027995 * x19 * x22
+                + 1.2408064788027995 * x23 * x29
+                + 1.2408064788027995 * x30 * x33
+                - 2 * x34 * x36 * x37
+                - 2 * x39 * x41 * x42
+                + 2 * x43 * x45 * x46
+            )
+            ** 2
+        )
+        + x6,
+    )
+
+
+def _stiffest_shear_modulus__n6_phidefault(eps, s0, r):
+    # stiffest_shear_modulus, fixed: n = 6, phi = default; 124 operations, 29 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r)
+
+
+def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
+    def _f0(t):
+        y0 = t**2
+        y1 = 0.4330127018922193 * t
+        y2 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = (1 / 16) * y0
+        y5 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
+            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df0(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193 * t
+        y3 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = _rt.hypot(1 / 2, y4)
+        y6 = -y2 + y5 + 1
+        y7 = (1 / 8) * t
+        y8 = (1 / 2) * y4 / y5
+        y9 = (1 / 16) * t**2
+        y10 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = _rt.hypot(1 / 2, y11)
+        y13 = y12 + y2 + 1
+        y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.greater_equal(y10, -4),
+                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
+                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y10, 4),
+                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
+                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = eps + 1
+    x1 = np.greater_equal(s0, 3.7224194364083982)
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x4 = deficit0
+    x5 = eps - x0 * np.where(x1, 0, x4)
+    x6 = -1 / 2 * x5 * (x5 + 2)
+    x7 = 1 / (x0)
+    x8 = 0.2686424829558855 * x3
+    x9 = -0.537284965911771 * x3 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
+    x10 = eps - np.where(x1, x8, x9)
+    x11 = -6 * x10 * x7
+    x12 = _rt.convex_root(_f0, _df0, x11, 0.94280904158206336 * np.sqrt(np.maximum(0, x11)))
+    x13 = x12**2
+    x14 = 1 / np.sqrt(x13 + 1)
+    # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
+    x15 = (x12 - 1.7320508075688772) - 1.0035084221806903e-16
+    x16 = 1 / np.sqrt(x15**2 + 1)
+    # hi + lo = 1.7320508075688772935 (the rounding of hi added back)
+    x17 = (x12 + 1.7320508075688772) + 1.0035084221806903e-16
+    x18 = 1 / np.sqrt(x17**2 + 1)
+    x19 = 0.016037507477489603 * x12
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x20 = x16 / (
+        (0.31020161970069987 * _rt.hypot(1, x15) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    x21 = x18 / (
+        (0.31020161970069987 * _rt.hypot(1, x17) + 0.62040323940139974) - 9.3870964576509492e-18
+    )
+    x22 = 0.31020161970069987 * x12
+    # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
+    x23 = (x22 - 0.537284965911771) + 3.5507133598214609e-17
+    x24 = 5.196152422706632 * x20
+    x25 = 0.096225044864937631 * x12
+    x26 = (1 / 2) * x25 - 1 / 6
+    # hi + lo = 0.53728496591177095978 (the rounding of hi added back)
+    x27 = (x22 + 0.537284965911771) - 3.5507133598214609e-17
+    x28 = 5.196152422706632 * x21
+    x29 = (1 / 2) * x25 + 1 / 6
+    # hi + lo = -0.38490017945975050967 (the rounding of hi added back)
+    # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
+    # hi + lo = 1.6118548977353128793 (the rounding of hi added back)
+    # hi + lo = -0.096225044864937627418 (the rounding of hi added back)
+    return np.where(
+        np.where(x1, np.greater_equal(eps, x8), np.greater_equal(eps, x9)),
+        1.7320508075688772 * r * x10 * x7 + x6,
+        r
+        * x13
+        * (
+            (
+                0.38490017945975052
+                * x12
+                * (
+                    (
+                        -2.598076211353316
+                        * x14
+                        * (
+                            (0.38490017945975052 * x13 - 0.38490017945975052)
+                            + 1.4707246994600991e-17
+                        )
+                        / (
+                            (0.62040323940139974 * _rt.hypot(1, x12) + 0.62040323940139974)
+                            - 9.3870964576509492e-18
+                        )
+                        + 1.6118548977353129
+                    )
+                    + 4.5009016678718252e-18
+                )
+                + 2
+                * x26
+                * (
+                    (
+                        -x24 * ((x23**2 - 0.096225044864937631) + 3.6768117486502478e-18)
+                        + 1.6118548977353129
+                    )
+                    + 4.5009016678718252e-18
+                )
+                + 2
+                * x29
+                * (
+                    (
+                        -x28 * ((x27**2 - 0.096225044864937631) + 3.6768117486502478e-18)
+                        + 1.6118548977353129
+                    )
+                    + 4.5009016678718252e-18
+                )
+            )
+            ** 2
+            + (
+                1.2408064788027995 * x14
+                + 0.62040323940139974 * x16
+                + 0.62040323940139974 * x18
+                - 10.392304845413264 * x20 * (1 / 18 - x19)
+                - 10.392304845413264 * x21 * (x19 + 1 / 18)
+            )
+            ** 2
+        )
+        + x6,
     )
 
 
