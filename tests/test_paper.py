@@ -139,4 +139,30 @@ def test_the_coverage_table_has_a_row_for_every_displayed_equation(comparisons):
         assert keys or reason, what
         assert all(key in comparisons for key in keys), what
     text = (REPO / "ERRATA.md").read_text(encoding="utf-8")
-    assert text.count("\n| line ") == len(COVERAGE)
+    from derive.paper.coverage import CLAIMS
+
+    assert text.count("\n| line ") == len(COVERAGE) + len(CLAIMS)
+
+
+def test_every_claim_row_names_words_of_its_line_and_a_verdict(comparisons):
+    """Each prose claim's row points at a line that has its words, in the source's order, and
+    is decided by comparisons that exist or says what else checks it."""
+    from derive.paper.coverage import CLAIMS
+
+    from .conftest import REPO
+
+    source = (REPO.parent / "shared" / "paper" / "finite-elasticity-vertex-model.tex")
+    if not source.is_file():
+        pytest.skip("the paper's source is not beside the repository")
+    lines = source.read_text(encoding="utf-8").splitlines()
+    assert [row[0] for row in CLAIMS] == sorted(row[0] for row in CLAIMS)
+    for where, words, what, keys, reason in CLAIMS:
+        assert words in lines[where - 1], (where, words)
+        assert keys or reason, what
+        assert all(key in comparisons for key in keys), what
+    # every statement the comparisons decide is some claim's or display's verdict
+    from derive.paper.coverage import COVERAGE
+
+    named = {key for row in CLAIMS + COVERAGE for key in row[-2]}
+    statements = {k for k, c in comparisons.items() if c.kind == "statement"}
+    assert statements <= named, statements - named

@@ -43,6 +43,9 @@ class EmitInputs:
     errata_sources: tuple[str, ...] = ()  # the modules the comparisons come from
     #: (where, what, comparison keys, reason) per displayed equation of the source (paper/)
     coverage: tuple = ()
+    #: (where, words that locate it, what it claims, comparison keys, reason) per claim of
+    #: the prose (paper/)
+    claims: tuple = ()
 
 
 class Emitter(Protocol):

@@ -111,7 +111,7 @@ COMPARISONS: dict[str, Callable[[], Comparison]] = {}
 
 #: The modules that declare comparisons, in the order the errata list them.
 MODULES = ("derive.paper.flat", "derive.paper.moduli", "derive.paper.curved",
-           "derive.paper.sphere")
+           "derive.paper.sphere", "derive.paper.claims")
 
 
 def comparison(key: str):

@@ -251,3 +251,28 @@ STATEMENT_NONAFFINE_SOFTER = (
     "section II: 'these non-affine responses yield softer shear and Young's moduli in the "
     "incompatible regime'"
 )
+
+# Statements of the text decided in derive/paper/claims.py (as printed)
+STATEMENT_GAPPED_GROUND_STATE = (
+    "section II: 'If we set epsilon=0 and minimize with respect to theta we recover the "
+    "previous ground states results ... where the ground state energy is gapped for s_0<s_0^* "
+    "and vanishes for s_0 >= s_0^*'"
+)
+STATEMENT_UNIT_SIZE = (
+    "section V, after the shifted critical shape index: 'Where we've set ell approx 1, which "
+    "restricts our prediction near the planar critical point or large rigidity ratio r>>1.'"
+)
+STATEMENT_METRIC_COMPATIBILITY = (
+    "appendix A: 'Symmetry of the metric implies the covariant derivative of the metric "
+    "vanishes, i.e. nabla g = 0'"
+)
+STATEMENT_FLAT_IF_QUADRATIC_VANISHES = (
+    "appendix A, after det(g): 'Higher order terms contain gradients and higher order "
+    "invariants of R_ijkl, and therefore are completely determined by K. Thus it follows that "
+    "if the quadratic contribution vanishes, then the metric is totally flat in the "
+    "neighborhood.'"
+)
+STATEMENT_AFFINE_MAPS_COMMUTE = (
+    "appendix C: 'Additionally, if we include other affine transformation, all their "
+    "respectively matrices F will commute with one another.'"
+)

@@ -62,6 +62,12 @@ def _errata_coverage() -> tuple:
     return COVERAGE
 
 
+def _errata_claims() -> tuple:
+    from ..paper.coverage import CLAIMS
+
+    return CLAIMS
+
+
 def _errata_data() -> list[str]:
     """The digest of each data file the comparisons read (a missing one: its comparison
     raises, naming it)."""
@@ -133,7 +139,8 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
                         errata="errata" in scene.outputs, title=_physics_title(),
                         about_errata=_errata_about() if "errata" in scene.outputs else "",
                         errata_sources=_errata_sources(),
-                        coverage=_errata_coverage() if "errata" in scene.outputs else ())
+                        coverage=_errata_coverage() if "errata" in scene.outputs else (),
+                        claims=_errata_claims() if "errata" in scene.outputs else ())
     staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
     report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")

@@ -29,32 +29,35 @@ class ErrataEmitter:
         if inputs.comparisons is None:
             raise ValueError("the errata emitter needs the comparisons (scene output 'errata')")
         emit_errata(list(inputs.comparisons.values()), staging, about=inputs.about_errata,
-                    sources=list(inputs.errata_sources), coverage=inputs.coverage)
+                    sources=list(inputs.errata_sources), coverage=inputs.coverage,
+                    claims=inputs.claims)
 
 
 EMITTER = ErrataEmitter()
 
 
 def _coverage_rows(coverage, errata: list[dict], agreements: list[dict]) -> list[dict]:
-    """One row per display: its verdicts from the entries it names (erratum E<n> or
+    """One row per display or claim ((where, what, keys, reason), or (where, words, what,
+    keys, reason) for a claim): its verdicts from the entries it names (erratum E<n> or
     confirmed), or the reason none decides it. A key no comparison has is an error."""
     verdict = {e["key"]: f"erratum E{k}" for k, e in enumerate(errata, 1)}
     verdict.update({a["key"]: "confirmed" for a in agreements})
     rows = []
-    for where, what, keys, reason in coverage:
+    for row in coverage:
+        where, what, keys, reason = row[0], row[-3], row[-2], row[-1]
         missing = [key for key in keys if key not in verdict]
         if missing:
             raise ValueError(f"coverage of line {where} names unknown comparisons {missing}")
         decided = "; ".join(f"{verdict[key]} (`{key}`)" for key in keys)
+        text = "; ".join(part for part in (decided, reason) if part) or "-"
         rows.append({"where": f"line {where}", "what": what.replace("|", "\\|"),
-                     "verdict": "; ".join(part for part in (decided, reason) if part)
-                     or "-"})
+                     "verdict": text.replace("|", "\\|")})
     return rows
 
 
 def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
                 table: str | None = "tex/errata.tex", about: str = "",
-                sources: list[str] | None = None, coverage=()) -> None:
+                sources: list[str] | None = None, coverage=(), claims=()) -> None:
     sources = sources or ["derive.paper"]
     env = environment(TEMPLATES)
     env.filters["tex"] = escape
@@ -75,6 +78,7 @@ def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
                             sources),
         errata=errata, agreements=agreements, about=about,
         coverage=_coverage_rows(coverage, errata, agreements),
+        claims=_coverage_rows(claims, errata, agreements),
         statements=[e for e in errata + agreements if e["kind"] == "statement"]))
     if table is not None:
         staging.add(table, env.get_template("errata.tex.jinja").render(
