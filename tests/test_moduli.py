@@ -234,3 +234,40 @@ def test_on_the_floppy_branch_the_softest_shear_is_the_area_term_alone():
 def test_the_principal_shear_axis_needs_a_perimeter_stiffness():
     with pytest.raises(ValueError, match=r"r = 0.0 must be > 0.*no axis is principal"):
         vm.stiffest_shear_axis(-0.1, 3.9, 0.0)
+
+
+def test_poissons_ratio_is_negative_only_for_cells_compressed_below_half_their_area():
+    """On the rigid branch (isotropic: n = 5, 6) B = (3a - 1)/2 + r s0*^2/4 and mu = (1 - a)/2
+    + r D s0*/8, so nu < 0 needs a < 1/2; the relaxed honeycomb's needs a < 1/2 - r s0*^2/8.
+    On the floppy branch, where the softest shear and Young's moduli are positive, nu < 0
+    only at eps <= -0.35 with r <= 1 (the ERRATA's finding)."""
+    rng = np.random.default_rng(11)
+    for sides in (5, 6):
+        sstar = vm.isoperimetric_quotient(sides)
+        s0, r = rng.uniform(1.0, 3.7, 400), 10 ** rng.uniform(-2, 2, 400)
+        star = vm.critical_strain(s0, r, n=sides)
+        eps = star + rng.uniform(0.0, 0.5, 400)
+        area = (vm.ground_state_size(s0, r, n=sides) * (1 + eps)) ** 2
+        tension = sstar * (eps - star) / (1 + eps)
+        b = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
+        mu = vm.shear_modulus(eps, s0, r, n=sides)
+        assert np.allclose(b, (3 * area - 1) / 2 + r * sstar**2 / 4, rtol=1e-12)
+        assert np.allclose(mu, (1 - area) / 2 + r * tension * sstar / 8, rtol=1e-12, atol=1e-14)
+        nu = vm.poissons_ratio(eps, s0, r, n=sides)
+        assert np.all(area[nu < 0] < 0.5) and np.any(nu < 0) and np.any(nu > 0)
+        # below -1 only where the bulk stiffness itself is negative (a < 1/3 - r s0*^2/6)
+        assert np.array_equal(nu < -1, b < 0)
+    s0, r = rng.uniform(1.0, 3.7, 400), 10 ** rng.uniform(-2, 0, 400)
+    eps = vm.critical_strain(s0, r) + rng.uniform(0.0, 0.5, 400)
+    area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
+    negative = vm.nonaffine_poissons_ratio(eps, s0, r) < 0
+    assert np.array_equal(negative, area < 0.5 - r * vm.isoperimetric_quotient(6) ** 2 / 8)
+    grid = np.meshgrid(np.linspace(3.0, 4.4, 57), np.array([0.1, 1.0, 10.0, 100.0]),
+                       np.linspace(-0.4, 0.2, 121), indexing="ij")
+    for sides in (4, 5, 6):
+        s0, r, eps = grid
+        floppy = eps < vm.critical_strain(s0, r, n=sides)
+        stable = (floppy & (vm.softest_shear_modulus(eps, s0, r, n=sides) > 0)
+                  & (vm.youngs_modulus(eps, s0, r, n=sides) > 0))
+        negative = stable & (vm.poissons_ratio(eps, s0, r, n=sides) < 0)
+        assert negative.any() and np.all(eps[negative] <= -0.35) and np.all(r[negative] <= 1)

@@ -166,3 +166,19 @@ def test_every_claim_row_names_words_of_its_line_and_a_verdict(comparisons):
     named = {key for row in CLAIMS + COVERAGE for key in row[-2]}
     statements = {k for k, c in comparisons.items() if c.kind == "statement"}
     assert statements <= named, statements - named
+
+
+def test_a_finding_beyond_the_paper_has_its_own_section_and_evidence(comparisons):
+    """Where Poisson's ratio is negative: the paper states nothing, so it is neither an
+    erratum nor a confirmation; the vertex-built cells' signs agree with the derived rule."""
+    from .conftest import REPO
+
+    c = comparisons["negative_poissons_ratio"]
+    assert c.kind == "finding" and c.agrees
+    rigid = [row for row in c.evidence if row["branch"] == "rigid"]
+    assert any(float(row["nu (vertex-built)"]) < 0 for row in rigid)
+    assert any(float(row["nu (vertex-built)"]) > 0 for row in rigid)
+    text = (REPO / "ERRATA.md").read_text(encoding="utf-8")
+    beyond = text.index("## Beyond the paper")
+    assert text.index("### Where Poisson's ratio is negative") > beyond
+    assert "Where Poisson's ratio is negative" not in text[:beyond]

@@ -34,7 +34,7 @@ def compare_all() -> dict:
     from dataclasses import replace
 
     # imported by name, so that the cache's source digest of this package covers them
-    from . import claims, curved, flat, moduli, sphere  # noqa: F401 - importing declares them
+    from . import claims, curved, findings, flat, moduli, sphere  # noqa: F401 - importing declares them
     from .compare import COMPARISONS, MODULES
 
     ordered = sorted(COMPARISONS.items(), key=lambda kv: MODULES.index(kv[1].__module__))

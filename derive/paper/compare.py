@@ -41,7 +41,8 @@ class Comparison:
     verdict: str = ""
     corrected: sp.Expr | None = None
     notes: str = ""
-    kind: str = "expression"  # or "statement"
+    #: "expression", "statement" (of the text), or "finding" (what the paper does not state)
+    kind: str = "expression"
     key: str = ""  # the stable key it is declared under (filled in by compare_all)
 
 
@@ -111,7 +112,7 @@ COMPARISONS: dict[str, Callable[[], Comparison]] = {}
 
 #: The modules that declare comparisons, in the order the errata list them.
 MODULES = ("derive.paper.flat", "derive.paper.moduli", "derive.paper.curved",
-           "derive.paper.sphere", "derive.paper.claims")
+           "derive.paper.sphere", "derive.paper.claims", "derive.paper.findings")
 
 
 def comparison(key: str):

@@ -61,7 +61,7 @@ def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
     sources = sources or ["derive.paper"]
     env = environment(TEMPLATES)
     env.filters["tex"] = escape
-    errata, agreements = [], []
+    errata, agreements, findings = [], [], []
     for c in comparisons:
         entry = {
             "key": c.key, "name": c.name, "where": c.where, "printed_latex": c.printed_latex,
@@ -72,11 +72,14 @@ def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
             "max_rel_diff": "" if c.max_rel_diff is None else mpmath.nstr(c.max_rel_diff, 3),
             "max_rel_diff_short": "" if c.max_rel_diff is None else f"{float(c.max_rel_diff):.2g}",
         }
-        (agreements if c.agrees else errata).append(entry)
+        if c.kind == "finding":
+            findings.append(entry)
+        else:
+            (agreements if c.agrees else errata).append(entry)
     staging.add(path, env.get_template("ERRATA.md.jinja").render(
         header=header_lines("derive/emit/errata/templates/ERRATA.md.jinja",
                             sources),
-        errata=errata, agreements=agreements, about=about,
+        errata=errata, agreements=agreements, findings=findings, about=about,
         coverage=_coverage_rows(coverage, errata, agreements),
         claims=_coverage_rows(claims, errata, agreements),
         statements=[e for e in errata + agreements if e["kind"] == "statement"]))
