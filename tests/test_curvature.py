@@ -223,3 +223,18 @@ def test_the_hyperbolic_area_ratio_does_not_overflow_for_large_negative_kappa():
     for kappa in (-1e12, -1e300):
         ideal = 2 * 3 * np.pi / (5 * -kappa * np.sin(2 * np.pi / 5))
         assert vm.geodesic_area_ratio(kappa, n=5) == pytest.approx(ideal, rel=8 * EPS)
+
+
+@pytest.mark.parametrize("sides", [3, 5, 8, 40])
+def test_subnormal_and_tiny_curvature_keep_the_flat_limit(sides):
+    """The closed forms' 1/kappa and sin^2(sqrt(kappa)/2) leave the double range for a
+    subnormal kappa (inf, and a shape index 1e-3 off, before the series branch): against the
+    geodesic polygon (at 60 digits more than kappa has decades), on both sides of the branch's threshold and of zero."""
+    for value in (5e-324, 1e-320, 2.2250738585072014e-308, 1e-200, 1e-9, 1.1e-8, 1e-7):
+        for k in (value, -value):
+            # the vertex-built polygon loses as many digits as kappa has decades
+            with mpmath.workdps(60 + int(-np.log10(value))):
+                ratio = exact.geodesic_area_ratio(mpmath.mpf(k), sides)
+                index = exact.geodesic_shape_index(mpmath.mpf(k), sides)
+            assert vm.geodesic_area_ratio(k, n=sides) == pytest.approx(float(ratio), rel=4e-16)
+            assert vm.geodesic_shape_index(k, n=sides) == pytest.approx(float(index), rel=4e-16)

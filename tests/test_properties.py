@@ -128,8 +128,7 @@ def _no_quartic_minimum(kwargs):
 
 
 def _below_eps_star(kwargs):
-    """Where the honeycomb's non-affine moduli are NaN: eps < eps*, where the regular tiling
-    is a saddle."""
+    """eps < eps*: the floppy branch."""
     return kwargs["eps"] < vm.critical_strain(kwargs["s0"], kwargs["r"], n=kwargs.get("n", 6))
 
 
@@ -140,9 +139,20 @@ def _isotropic_in_shear(kwargs):
 
 
 #: NaN results that a docstring documents, with the condition it states
-DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum, "stiffest_shear_axis": _isotropic_in_shear,
-                  **dict.fromkeys(("nonaffine_shear_modulus", "nonaffine_youngs_modulus",
-                                   "nonaffine_poissons_ratio"), _below_eps_star)}
+DOCUMENTED_NAN = {"landau_tilt": _no_quartic_minimum, "stiffest_shear_axis": _isotropic_in_shear}
+
+
+def _vanishing_tilted_cell(kwargs):
+    """Where the honeycomb's non-affine Young's modulus and Poisson's ratio, about -1/a on the
+    floppy branch, exceed the double range (their docstrings say so): a current cell side
+    ell (1 + eps) below 1e-150, so a < 1e-300."""
+    side = vm.ground_state_size(kwargs["s0"], kwargs["r"]) * (1 + kwargs["eps"])
+    return _below_eps_star(kwargs) and side < 1e-150
+
+
+#: results beyond the double range that a docstring documents, with the condition it states
+DOCUMENTED_OVERFLOW = dict.fromkeys(("nonaffine_youngs_modulus", "nonaffine_poissons_ratio"),
+                                    _vanishing_tilted_cell)
 
 
 def _outputs(result, bundle):
@@ -161,6 +171,8 @@ def test_valid_scalars_give_finite_floats(name):
             try:
                 result = _call(decl, kwargs)
             except FloatingPointError as err:
+                if name in DOCUMENTED_OVERFLOW and DOCUMENTED_OVERFLOW[name](kwargs):
+                    return
                 raise AssertionError(f"{name}({kwargs}): floating-point {err}") from None
         for out in _outputs(result, decl.bundle):
             assert type(out) is float, (kwargs, type(out))

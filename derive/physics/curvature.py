@@ -33,7 +33,7 @@ import sympy as sp
 
 from ..core.decide import vanishes
 from ..core.ir import SeriesRange, argument
-from ..core.registry import Orders, Sides, Values, quantity
+from ..core.registry import Form, Orders, Sides, Values, quantity
 from ..core.symbols import cells, curvature, curvature_area, kappa, n, radius, x, y
 from ..core.symbols import n as symbols_n
 from . import geometry
@@ -496,6 +496,21 @@ def curved_critical_shape_index(order, n):
     return _sstar_of(n) * sp.sqrt(straight_area_ratio(order, n))
 
 
+#: below this |K_G R^2| (or |K_G A|) the first-order series replaces the closed form: the
+#: latter's 1/kappa and sin^2(sqrt(kappa)/2) leave the double range for subnormal kappa
+#: (1e-320 gave inf, and a shape index 1e-3 off) and cost an ulp or two well before; the
+#: series' next term is below 1e-17 relative here (|c2| < 0.07 for n = 3..8)
+TINY_CURVATURE = sp.Float("1e-8")
+
+
+def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, order: int | None, series):
+    """The exact closed form, evaluated as its first-order series below |x| = TINY_CURVATURE
+    (equal there to rounding); the equation shows the closed form."""
+    if order is not None:
+        return series
+    return Form(sp.Piecewise((series, sp.Abs(x) < TINY_CURVATURE), (exact, True)), exact)
+
+
 @quantity("geodesic_area_ratio", topic="curvature",
           args=(argument("kappa"), argument("n", 5),
                 argument("order", sp.Integer(0), "exact (closed form)")),
@@ -504,12 +519,13 @@ def curved_critical_shape_index(order, n):
           "circumradius, kappa = K_G R^2: exact, or its series",
           paper_ref="section V (the exact geometry the expansion approximates)",
           notes=MODEL_NOTE_GEODESIC + " Omit order for the exact closed form (angle excess, "
-          "written without cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c))); "
-          "order = m gives the series through kappa^m.")
+          "written without cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c)); "
+          "below |kappa| = 1e-8 its first-order series, exact to rounding there: 1/kappa and "
+          "sin^2 would leave the double range for subnormal kappa); order = m gives the series through "
+          "kappa^m.")
 def geodesic_area_ratio(order, n):
-    if order is None:
-        return geodesic_area_ratio_expr(n)
-    return geodesic_area_ratio_series(order, n)
+    series = geodesic_area_ratio_series(1 if order is None else order, n)
+    return _tiny_curvature_guard(geodesic_area_ratio_expr(n), kappa, order, series)
 
 
 @quantity("geodesic_shape_index", topic="curvature",
@@ -523,11 +539,11 @@ def geodesic_area_ratio(order, n):
           depends=("isoperimetric_quotient",),
           notes=MODEL_NOTE_GEODESIC + " s0*(n) at K_G A = 0; below it on the sphere, above it "
           "on the hyperbolic plane. Closed form without cancellation for tiny K_G A (omit "
-          "order); order = m gives its series through (K_G A)^m.")
+          "order; below |K_G A| = 1e-8 its first-order series, exact to rounding there); "
+          "order = m gives its series through (K_G A)^m.")
 def geodesic_shape_index(order, n):
-    if order is None:
-        return geodesic_shape_index_expr(n)
-    return geodesic_shape_index_series(order, n)
+    series = geodesic_shape_index_series(1 if order is None else order, n)
+    return _tiny_curvature_guard(geodesic_shape_index_expr(n), curvature_area, order, series)
 
 
 @quantity("sphere_critical_shape_index", topic="curvature",
@@ -557,8 +573,13 @@ def sphere_critical_shape_index(order, n):
           notes=MODEL_NOTE_GEODESIC + " K_G A = 4 pi/N.")
 def sphere_geodesic_shape_index(n, need):
     sides = symbols_n if n is None else sp.Integer(n)
-    exact = need("geodesic_shape_index", order=None, n=n).expr
-    return exact.subs(curvature_area, 4 * sp.pi / cells).subs(symbols_n, sides)
+    variant = need("geodesic_shape_index", order=None, n=n)
+
+    def on_sphere(expr):
+        return expr.subs(curvature_area, 4 * sp.pi / cells).subs(symbols_n, sides)
+
+    # evaluated with the tiny-area series branch (huge N), shown as the closed form
+    return Form(on_sphere(variant.expr), on_sphere(variant.shown))
 
 
 def first_order_coefficients() -> dict[str, sp.Expr]:

@@ -1788,8 +1788,9 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
     coordinates. Omit order for the exact closed form (angle excess, written without
-    cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c))); order = m gives the
-    series through kappa^m.
+    cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c)); below |kappa| = 1e-8 its
+    first-order series, exact to rounding there: 1/kappa and sin^2 would leave the double
+    range for subnormal kappa); order = m gives the series through kappa^m.
 
     Equations in tex/ (labels):
 
@@ -1978,32 +1979,38 @@ def geodesic_area_ratio(kappa, *, n=5, order=None):
 
 
 def _geodesic_area_ratio__orderdefault(kappa, n):
-    # geodesic_area_ratio, fixed: order = default; 40 operations, 7 intermediates
+    # geodesic_area_ratio, fixed: order = default; 52 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_body(kappa, n)
 
 
 def _geodesic_area_ratio__orderdefault_body(kappa, n):
     x0 = 1 / (n)
-    x1 = np.tan(3.1415926535897931 * x0)
-    x2 = np.sqrt(kappa)
-    x3 = x1**2
-    x4 = 4 / (kappa * np.sin(6.2831853071795862 * x0))
-    x5 = np.sqrt(-kappa)
-    x6 = -x5
+    x1 = 3.1415926535897931 * x0
+    x2 = np.tan(x1)
+    x3 = np.sqrt(kappa)
+    x4 = x2**2
+    x5 = 4 / (kappa * np.sin(6.2831853071795862 * x0))
+    x6 = np.sqrt(-kappa)
+    x7 = -x6
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        kappa * ((5 / 12) * np.sin(x1) ** 2 - 1 / 12 * np.cos(x1) ** 2) + 1,
         np.where(
-            np.greater(kappa, 0),
-            x4 * np.arctan(2 * x1 * np.sin((1 / 2) * x2) ** 2 / (x3 * np.cos(x2) + 1)),
-            -x4 * np.arctan(x1 * np.expm1(x6) ** 2 / (x3 + x3 * np.exp(-2 * x5) + 2 * np.exp(x6))),
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x5 * np.arctan(2 * x2 * np.sin((1 / 2) * x3) ** 2 / (x4 * np.cos(x3) + 1)),
+                -x5
+                * np.arctan(x2 * np.expm1(x7) ** 2 / (x4 + x4 * np.exp(-2 * x6) + 2 * np.exp(x7))),
+            ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n3(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 3; 32 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 3; 37 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n3_body(kappa)
 
@@ -2014,21 +2021,28 @@ def _geodesic_area_ratio__orderdefault_n3_body(kappa):
     x2 = np.sqrt(-kappa)
     x3 = -x2
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        (7 / 24) * kappa + 1,
         np.where(
-            np.greater(kappa, 0),
-            x1 * np.arctan(3.4641016151377544 * np.sin((1 / 2) * x0) ** 2 / (3 * np.cos(x0) + 1)),
-            -x1
-            * np.arctan(
-                1.7320508075688772 * np.expm1(x3) ** 2 / (2 * np.exp(x3) + 3 + 3 * np.exp(-2 * x2))
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1
+                * np.arctan(3.4641016151377544 * np.sin((1 / 2) * x0) ** 2 / (3 * np.cos(x0) + 1)),
+                -x1
+                * np.arctan(
+                    1.7320508075688772
+                    * np.expm1(x3) ** 2
+                    / (2 * np.exp(x3) + 3 + 3 * np.exp(-2 * x2))
+                ),
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n4(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 4; 30 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 4; 34 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n4_body(kappa)
 
@@ -2039,18 +2053,22 @@ def _geodesic_area_ratio__orderdefault_n4_body(kappa):
     x2 = np.sqrt(-kappa)
     x3 = -x2
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        (1 / 6) * kappa + 1,
         np.where(
-            np.greater(kappa, 0),
-            x1 * np.arctan(2 * np.sin((1 / 2) * x0) ** 2 / (np.cos(x0) + 1)),
-            -x1 * np.arctan(np.expm1(x3) ** 2 / (2 * np.exp(x3) + 1 + np.exp(-2 * x2))),
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1 * np.arctan(2 * np.sin((1 / 2) * x0) ** 2 / (np.cos(x0) + 1)),
+                -x1 * np.arctan(np.expm1(x3) ** 2 / (2 * np.exp(x3) + 1 + np.exp(-2 * x2))),
+            ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n5(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 5; 32 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 5; 36 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n5_body(kappa)
 
@@ -2062,31 +2080,39 @@ def _geodesic_area_ratio__orderdefault_n5_body(kappa):
     x3 = -x2
     # hi + lo = 0.52786404500042060718 (the rounding of hi added back)
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        0.089412418072929808 * kappa + 1,
         np.where(
-            np.greater(kappa, 0),
-            x1
-            * np.arctan(
-                1.4530850560107218
-                * np.sin((1 / 2) * x0) ** 2
-                / (0.52786404500042061 * np.cos(x0) + 1)
-            ),
-            -x1
-            * np.arctan(
-                0.7265425280053609
-                * np.expm1(x3) ** 2
-                / (
-                    (2 * np.exp(x3) + 0.52786404500042061 * np.exp(-2 * x2) + 0.52786404500042061)
-                    - 4.7599967777310729e-18
-                )
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1
+                * np.arctan(
+                    1.4530850560107218
+                    * np.sin((1 / 2) * x0) ** 2
+                    / (0.52786404500042061 * np.cos(x0) + 1)
+                ),
+                -x1
+                * np.arctan(
+                    0.7265425280053609
+                    * np.expm1(x3) ** 2
+                    / (
+                        (
+                            2 * np.exp(x3)
+                            + 0.52786404500042061 * np.exp(-2 * x2)
+                            + 0.52786404500042061
+                        )
+                        - 4.7599967777310729e-18
+                    )
+                ),
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n6(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 6; 34 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 6; 38 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n6_body(kappa)
 
@@ -2097,26 +2123,30 @@ def _geodesic_area_ratio__orderdefault_n6_body(kappa):
     x2 = np.sqrt(-kappa)
     x3 = -x2
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        (1 / 24) * kappa + 1,
         np.where(
-            np.greater(kappa, 0),
-            x1
-            * np.arctan(
-                1.1547005383792515 * np.sin((1 / 2) * x0) ** 2 / ((1 / 3) * np.cos(x0) + 1)
-            ),
-            -x1
-            * np.arctan(
-                0.57735026918962573
-                * np.expm1(x3) ** 2
-                / (2 * np.exp(x3) + 1 / 3 + (1 / 3) * np.exp(-2 * x2))
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1
+                * np.arctan(
+                    1.1547005383792515 * np.sin((1 / 2) * x0) ** 2 / ((1 / 3) * np.cos(x0) + 1)
+                ),
+                -x1
+                * np.arctan(
+                    0.57735026918962573
+                    * np.expm1(x3) ** 2
+                    / (2 * np.exp(x3) + 1 / 3 + (1 / 3) * np.exp(-2 * x2))
+                ),
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n7(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 7; 32 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 7; 36 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n7_body(kappa)
 
@@ -2128,31 +2158,39 @@ def _geodesic_area_ratio__orderdefault_n7_body(kappa):
     x3 = -x2
     # hi + lo = 0.23191411347961652149 (the rounding of hi added back)
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        0.010794216201983285 * kappa + 1,
         np.where(
-            np.greater(kappa, 0),
-            x1
-            * np.arctan(
-                0.96314923761505733
-                * np.sin((1 / 2) * x0) ** 2
-                / (0.23191411347961652 * np.cos(x0) + 1)
-            ),
-            -x1
-            * np.arctan(
-                0.48157461880752866
-                * np.expm1(x3) ** 2
-                / (
-                    (2 * np.exp(x3) + 0.23191411347961652 * np.exp(-2 * x2) + 0.23191411347961652)
-                    + 3.2568332046548063e-18
-                )
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1
+                * np.arctan(
+                    0.96314923761505733
+                    * np.sin((1 / 2) * x0) ** 2
+                    / (0.23191411347961652 * np.cos(x0) + 1)
+                ),
+                -x1
+                * np.arctan(
+                    0.48157461880752866
+                    * np.expm1(x3) ** 2
+                    / (
+                        (
+                            2 * np.exp(x3)
+                            + 0.23191411347961652 * np.exp(-2 * x2)
+                            + 0.23191411347961652
+                        )
+                        + 3.2568332046548063e-18
+                    )
+                ),
             ),
         ),
     )
 
 
 def _geodesic_area_ratio__orderdefault_n8(kappa):
-    # geodesic_area_ratio, fixed: order = default, n = 8; 32 operations, 4 intermediates
+    # geodesic_area_ratio, fixed: order = default, n = 8; 36 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_area_ratio__orderdefault_n8_body(kappa)
 
@@ -2164,24 +2202,28 @@ def _geodesic_area_ratio__orderdefault_n8_body(kappa):
     x3 = -x2
     # hi + lo = 0.17157287525380990240 (the rounding of hi added back)
     return np.where(
-        np.equal(kappa, 0),
-        1,
+        np.less(abs(kappa), 1e-08),
+        1 - 0.010110028629970215 * kappa,
         np.where(
-            np.greater(kappa, 0),
-            x1
-            * np.arctan(
-                0.82842712474619007
-                * np.sin((1 / 2) * x0) ** 2
-                / (0.1715728752538099 * np.cos(x0) + 1)
-            ),
-            -x1
-            * np.arctan(
-                0.41421356237309503
-                * np.expm1(x3) ** 2
-                / (
-                    (2 * np.exp(x3) + 0.1715728752538099 * np.exp(-2 * x2) + 0.1715728752538099)
-                    - 9.4316304034413383e-19
-                )
+            np.equal(kappa, 0),
+            1,
+            np.where(
+                np.greater(kappa, 0),
+                x1
+                * np.arctan(
+                    0.82842712474619007
+                    * np.sin((1 / 2) * x0) ** 2
+                    / (0.1715728752538099 * np.cos(x0) + 1)
+                ),
+                -x1
+                * np.arctan(
+                    0.41421356237309503
+                    * np.expm1(x3) ** 2
+                    / (
+                        (2 * np.exp(x3) + 0.1715728752538099 * np.exp(-2 * x2) + 0.1715728752538099)
+                        - 9.4316304034413383e-19
+                    )
+                ),
             ),
         ),
     )
@@ -2491,8 +2533,9 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
     coordinates. s0*(n) at K_G A = 0; below it on the sphere, above it on the hyperbolic
-    plane. Closed form without cancellation for tiny K_G A (omit order); order = m gives its
-    series through (K_G A)^m.
+    plane. Closed form without cancellation for tiny K_G A (omit order; below |K_G A| = 1e-8
+    its first-order series, exact to rounding there); order = m gives its series through
+    (K_G A)^m.
 
     Equations in tex/ (labels):
 
@@ -2712,33 +2755,40 @@ def geodesic_shape_index(curvature_area, *, n=5, order=None):
 
 
 def _geodesic_shape_index__orderdefault(curvature_area, n):
-    # geodesic_shape_index, fixed: order = default; 46 operations, 8 intermediates
+    # geodesic_shape_index, fixed: order = default; 57 operations, 11 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_body(curvature_area, n)
 
 
 def _geodesic_shape_index__orderdefault_body(curvature_area, n):
-    x0 = 1 / (n)
-    x1 = 3.1415926535897931 * x0
-    x2 = np.tan(x1)
-    x3 = np.tan((1 / 2) * curvature_area * x0)
-    x4 = x3 / (x2 * (x2 * x3 + 1))
-    x5 = x4 * (-1 / 2 * x4 * (x2**2 + 1) + 1)
-    x6 = 1.4142135623730951 * np.sin(x1) * _rt.hypot(1, x2)
-    x7 = 2 * n
+    x0 = np.sqrt(n)
+    x1 = 1 / (n)
+    x2 = 3.1415926535897931 * x1
+    x3 = np.tan(x2)
+    x4 = np.sqrt(x3)
+    x5 = x3**2
+    x6 = np.tan((1 / 2) * curvature_area * x1)
+    x7 = x6 / (x3 * (x3 * x6 + 1))
+    x8 = x7 * (-1 / 2 * x7 * (x5 + 1) + 1)
+    x9 = 1.4142135623730951 * np.sin(x2) * _rt.hypot(1, x3)
+    x10 = 2 * n
     return np.where(
-        np.equal(curvature_area, 0),
-        2 * np.sqrt(n) * np.sqrt(x2),
+        np.less(abs(curvature_area), 1e-08),
+        -1 / 12 * curvature_area * (5 * x5 + 3) / (x0 * x4) + 2 * x0 * x4,
         np.where(
-            np.greater(curvature_area, 0),
-            x7 * np.arcsin(np.sqrt(x5) * x6) / np.sqrt(curvature_area),
-            x7 * np.arcsinh(x6 * np.sqrt(-x5)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            2 * x0 * x4,
+            np.where(
+                np.greater(curvature_area, 0),
+                x10 * np.arcsin(np.sqrt(x8) * x9) / np.sqrt(curvature_area),
+                x10 * np.arcsinh(x9 * np.sqrt(-x8)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n3(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 3; 27 operations, 3 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 3; 31 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n3_body(curvature_area)
 
@@ -2747,19 +2797,24 @@ def _geodesic_shape_index__orderdefault_n3_body(curvature_area):
     x0 = np.tan((1 / 6) * curvature_area)
     x1 = x0 / (1.7320508075688772 * x0 + 1)
     x2 = x1 * (1 - 1.1547005383792515 * x1)
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
     return np.where(
-        np.equal(curvature_area, 0),
-        4.559014113909555,
+        np.less(abs(curvature_area), 1e-08),
+        (-0.65803700647624619 * curvature_area + 4.559014113909555) + 2.6242282493491248e-16,
         np.where(
-            np.greater(curvature_area, 0),
-            6 * np.arcsin(1.8612097182041991 * np.sqrt(x2)) / np.sqrt(curvature_area),
-            6 * np.arcsinh(1.8612097182041991 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            4.559014113909555,
+            np.where(
+                np.greater(curvature_area, 0),
+                6 * np.arcsin(1.8612097182041991 * np.sqrt(x2)) / np.sqrt(curvature_area),
+                6 * np.arcsinh(1.8612097182041991 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n4(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 4; 28 operations, 4 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 4; 32 operations, 4 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n4_body(curvature_area)
 
@@ -2770,18 +2825,22 @@ def _geodesic_shape_index__orderdefault_n4_body(curvature_area):
     x2 = 1 / (x1 + 2)
     x3 = x0 * x2 * (-x1 * x2 + 1)
     return np.where(
-        np.equal(curvature_area, 0),
-        4,
+        np.less(abs(curvature_area), 1e-08),
+        4 - 1 / 3 * curvature_area,
         np.where(
-            np.greater(curvature_area, 0),
-            8 * np.arcsin(2 * np.sqrt(x3)) / np.sqrt(curvature_area),
-            8 * np.arcsinh(2 * np.sqrt(-x3)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            4,
+            np.where(
+                np.greater(curvature_area, 0),
+                8 * np.arcsin(2 * np.sqrt(x3)) / np.sqrt(curvature_area),
+                8 * np.arcsinh(2 * np.sqrt(-x3)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n5(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 5; 27 operations, 3 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 5; 31 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n5_body(curvature_area)
 
@@ -2790,19 +2849,24 @@ def _geodesic_shape_index__orderdefault_n5_body(curvature_area):
     x0 = np.tan((1 / 10) * curvature_area)
     x1 = x0 / (0.7265425280053609 * x0 + 1)
     x2 = x1 * (1 - 1.0514622242382672 * x1)
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
     return np.where(
-        np.equal(curvature_area, 0),
-        3.8119352775338693,
+        np.less(abs(curvature_area), 1e-08),
+        (-0.24656418216394185 * curvature_area + 3.8119352775338693) + 7.9582328310481897e-17,
         np.where(
-            np.greater(curvature_area, 0),
-            10 * np.arcsin(1.2054397770153107 * np.sqrt(x2)) / np.sqrt(curvature_area),
-            10 * np.arcsinh(1.2054397770153107 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            3.8119352775338693,
+            np.where(
+                np.greater(curvature_area, 0),
+                10 * np.arcsin(1.2054397770153107 * np.sqrt(x2)) / np.sqrt(curvature_area),
+                10 * np.arcsinh(1.2054397770153107 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n6(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 6; 27 operations, 3 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 6; 31 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n6_body(curvature_area)
 
@@ -2811,19 +2875,24 @@ def _geodesic_shape_index__orderdefault_n6_body(curvature_area):
     x0 = np.tan((1 / 12) * curvature_area)
     x1 = x0 / (0.57735026918962573 * x0 + 1)
     x2 = x1 * (1 - 1.1547005383792515 * x1)
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
     return np.where(
-        np.equal(curvature_area, 0),
-        3.7224194364083982,
+        np.less(abs(curvature_area), 1e-08),
+        (-0.20894415341013314 * curvature_area + 3.7224194364083982) + 1.6572202617912562e-16,
         np.where(
-            np.greater(curvature_area, 0),
-            12 * np.arcsin(1.074569931823542 * np.sqrt(x2)) / np.sqrt(curvature_area),
-            12 * np.arcsinh(1.074569931823542 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            3.7224194364083982,
+            np.where(
+                np.greater(curvature_area, 0),
+                12 * np.arcsin(1.074569931823542 * np.sqrt(x2)) / np.sqrt(curvature_area),
+                12 * np.arcsinh(1.074569931823542 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n7(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 7; 27 operations, 3 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 7; 31 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n7_body(curvature_area)
 
@@ -2832,19 +2901,24 @@ def _geodesic_shape_index__orderdefault_n7_body(curvature_area):
     x0 = np.tan((1 / 14) * curvature_area)
     x1 = x0 / (0.48157461880752866 * x0 + 1)
     x2 = x1 * (1 - 1.2790480076899327 * x1)
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
     return np.where(
-        np.equal(curvature_area, 0),
-        3.6720688074450352,
+        np.less(abs(curvature_area), 1e-08),
+        (-0.18879323824963232 * curvature_area + 3.6720688074450352) - 9.6356182788849407e-17,
         np.where(
-            np.greater(curvature_area, 0),
-            14 * np.arcsin(0.98140166986563526 * np.sqrt(x2)) / np.sqrt(curvature_area),
-            14 * np.arcsinh(0.98140166986563526 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            3.6720688074450352,
+            np.where(
+                np.greater(curvature_area, 0),
+                14 * np.arcsin(0.98140166986563526 * np.sqrt(x2)) / np.sqrt(curvature_area),
+                14 * np.arcsinh(0.98140166986563526 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
 
 def _geodesic_shape_index__orderdefault_n8(curvature_area):
-    # geodesic_shape_index, fixed: order = default, n = 8; 27 operations, 3 intermediates
+    # geodesic_shape_index, fixed: order = default, n = 8; 31 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _geodesic_shape_index__orderdefault_n8_body(curvature_area)
 
@@ -2853,13 +2927,18 @@ def _geodesic_shape_index__orderdefault_n8_body(curvature_area):
     x0 = np.tan((1 / 16) * curvature_area)
     x1 = x0 / (0.41421356237309503 * x0 + 1)
     x2 = x1 * (1 - 1.4142135623730951 * x1)
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
     return np.where(
-        np.equal(curvature_area, 0),
-        3.6407188844978187,
+        np.less(abs(curvature_area), 1e-08),
+        (-0.17660726258834192 * curvature_area + 3.6407188844978187) + 6.6731278765260039e-17,
         np.where(
-            np.greater(curvature_area, 0),
-            16 * np.arcsin(0.91017972112445467 * np.sqrt(x2)) / np.sqrt(curvature_area),
-            16 * np.arcsinh(0.91017972112445467 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            np.equal(curvature_area, 0),
+            3.6407188844978187,
+            np.where(
+                np.greater(curvature_area, 0),
+                16 * np.arcsin(0.91017972112445467 * np.sqrt(x2)) / np.sqrt(curvature_area),
+                16 * np.arcsinh(0.91017972112445467 * np.sqrt(-x2)) / np.sqrt(-curvature_area),
+            ),
         ),
     )
 
@@ -3855,83 +3934,149 @@ def sphere_geodesic_shape_index(cells, *, n=5):
 
 
 def _sphere_geodesic_shape_index__general(cells, n):
-    # sphere_geodesic_shape_index, fixed: none (general form); 29 operations, 5 intermediates
-    x0 = 1 / (n)
-    x1 = 3.1415926535897931 * x0
-    x2 = np.tan(x1)
-    x3 = np.tan(6.2831853071795862 * x0 / cells)
-    x4 = x3 / (x2 * (x2 * x3 + 1))
-    return (
+    # sphere_geodesic_shape_index, fixed: none (general form); 45 operations, 9 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__general_body(cells, n)
+
+
+def _sphere_geodesic_shape_index__general_body(cells, n):
+    x0 = np.sqrt(n)
+    x1 = 1 / (n)
+    x2 = 3.1415926535897931 * x1
+    x3 = np.tan(x2)
+    x4 = np.sqrt(x3)
+    x5 = 1 / (cells)
+    x6 = x3**2
+    x7 = np.tan(6.2831853071795862 * x1 * x5)
+    x8 = x7 / (x3 * (x3 * x7 + 1))
+    return np.where(
+        np.less(3.1415926535897931 * x5, 2.5000000000000001e-09),
+        2 * x0 * x4 - 1.0471975511965979 * x5 * (5 * x6 + 3) / (x0 * x4),
         0.56418958354775628
         * np.sqrt(cells)
         * n
         * np.arcsin(
             1.4142135623730951
-            * np.sqrt(x4 * (-1 / 2 * x4 * (x2**2 + 1) + 1))
-            * np.sin(x1)
-            * _rt.hypot(1, x2)
-        )
+            * np.sqrt(x8 * (-1 / 2 * x8 * (x6 + 1) + 1))
+            * np.sin(x2)
+            * _rt.hypot(1, x3)
+        ),
     )
 
 
 def _sphere_geodesic_shape_index__n3(cells):
-    # sphere_geodesic_shape_index, fixed: n = 3; 16 operations, 2 intermediates
-    x0 = np.tan(2.0943951023931957 / cells)
-    x1 = x0 / (1.7320508075688772 * x0 + 1)
-    return (
+    # sphere_geodesic_shape_index, fixed: n = 3; 21 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n3_body(cells)
+
+
+def _sphere_geodesic_shape_index__n3_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(2.0943951023931957 * x0)
+    x2 = x1 / (1.7320508075688772 * x1 + 1)
+    # hi + lo = 4.5590141139095552840 (the rounding of hi added back)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        (-8.2691369013439768 * x0 + 4.559014113909555) + 2.6242282493491248e-16,
         1.6925687506432689
         * np.sqrt(cells)
-        * np.arcsin(1.8612097182041991 * np.sqrt(x1 * (1 - 1.1547005383792515 * x1)))
+        * np.arcsin(1.8612097182041991 * np.sqrt(x2 * (1 - 1.1547005383792515 * x2))),
     )
 
 
 def _sphere_geodesic_shape_index__n4(cells):
-    # sphere_geodesic_shape_index, fixed: n = 4; 17 operations, 3 intermediates
-    x0 = np.tan(1.5707963267948966 / cells)
-    x1 = 2 * x0
-    x2 = 1 / (x1 + 2)
-    return 2.2567583341910251 * np.sqrt(cells) * np.arcsin(2 * np.sqrt(x0 * x2 * (-x1 * x2 + 1)))
+    # sphere_geodesic_shape_index, fixed: n = 4; 22 operations, 4 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n4_body(cells)
+
+
+def _sphere_geodesic_shape_index__n4_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(1.5707963267948966 * x0)
+    x2 = 2 * x1
+    x3 = 1 / (x2 + 2)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        4 - 4.1887902047863914 * x0,
+        2.2567583341910251 * np.sqrt(cells) * np.arcsin(2 * np.sqrt(x1 * x3 * (-x2 * x3 + 1))),
+    )
 
 
 def _sphere_geodesic_shape_index__n5(cells):
-    # sphere_geodesic_shape_index, fixed: n = 5; 16 operations, 2 intermediates
-    x0 = np.tan(1.2566370614359172 / cells)
-    x1 = x0 / (0.7265425280053609 * x0 + 1)
-    return (
+    # sphere_geodesic_shape_index, fixed: n = 5; 21 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n5_body(cells)
+
+
+def _sphere_geodesic_shape_index__n5_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(1.2566370614359172 * x0)
+    x2 = x1 / (0.7265425280053609 * x1 + 1)
+    # hi + lo = 3.8119352775338693725 (the rounding of hi added back)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        (-3.0984168932984608 * x0 + 3.8119352775338693) + 7.9582328310481897e-17,
         2.8209479177387813
         * np.sqrt(cells)
-        * np.arcsin(1.2054397770153107 * np.sqrt(x1 * (1 - 1.0514622242382672 * x1)))
+        * np.arcsin(1.2054397770153107 * np.sqrt(x2 * (1 - 1.0514622242382672 * x2))),
     )
 
 
 def _sphere_geodesic_shape_index__n6(cells):
-    # sphere_geodesic_shape_index, fixed: n = 6; 16 operations, 2 intermediates
-    x0 = np.tan(1.0471975511965979 / cells)
-    x1 = x0 / (0.57735026918962573 * x0 + 1)
-    return (
+    # sphere_geodesic_shape_index, fixed: n = 6; 21 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n6_body(cells)
+
+
+def _sphere_geodesic_shape_index__n6_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(1.0471975511965979 * x0)
+    x2 = x1 / (0.57735026918962573 * x1 + 1)
+    # hi + lo = 3.7224194364083983958 (the rounding of hi added back)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        (-2.6256696694552524 * x0 + 3.7224194364083982) + 1.6572202617912562e-16,
         3.3851375012865379
         * np.sqrt(cells)
-        * np.arcsin(1.074569931823542 * np.sqrt(x1 * (1 - 1.1547005383792515 * x1)))
+        * np.arcsin(1.074569931823542 * np.sqrt(x2 * (1 - 1.1547005383792515 * x2))),
     )
 
 
 def _sphere_geodesic_shape_index__n7(cells):
-    # sphere_geodesic_shape_index, fixed: n = 7; 16 operations, 2 intermediates
-    x0 = np.tan(0.89759790102565518 / cells)
-    x1 = x0 / (0.48157461880752866 * x0 + 1)
-    return (
+    # sphere_geodesic_shape_index, fixed: n = 7; 21 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n7_body(cells)
+
+
+def _sphere_geodesic_shape_index__n7_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(0.89759790102565518 * x0)
+    x2 = x1 / (0.48157461880752866 * x1 + 1)
+    # hi + lo = 3.6720688074450350693 (the rounding of hi added back)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        (-2.3724458013298899 * x0 + 3.6720688074450352) - 9.6356182788849407e-17,
         3.9493270848342941
         * np.sqrt(cells)
-        * np.arcsin(0.98140166986563526 * np.sqrt(x1 * (1 - 1.2790480076899327 * x1)))
+        * np.arcsin(0.98140166986563526 * np.sqrt(x2 * (1 - 1.2790480076899327 * x2))),
     )
 
 
 def _sphere_geodesic_shape_index__n8(cells):
-    # sphere_geodesic_shape_index, fixed: n = 8; 16 operations, 2 intermediates
-    x0 = np.tan(0.78539816339744828 / cells)
-    x1 = x0 / (0.41421356237309503 * x0 + 1)
-    return (
+    # sphere_geodesic_shape_index, fixed: n = 8; 21 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _sphere_geodesic_shape_index__n8_body(cells)
+
+
+def _sphere_geodesic_shape_index__n8_body(cells):
+    x0 = 1 / (cells)
+    x1 = np.tan(0.78539816339744828 * x0)
+    x2 = x1 / (0.41421356237309503 * x1 + 1)
+    # hi + lo = 3.6407188844978187304 (the rounding of hi added back)
+    return np.where(
+        np.less(3.1415926535897931 * x0, 2.5000000000000001e-09),
+        (-2.2193123148725542 * x0 + 3.6407188844978187) + 6.6731278765260039e-17,
         4.5135166683820502
         * np.sqrt(cells)
-        * np.arcsin(0.91017972112445467 * np.sqrt(x1 * (1 - 1.4142135623730951 * x1)))
+        * np.arcsin(0.91017972112445467 * np.sqrt(x2 * (1 - 1.4142135623730951 * x2))),
     )
