@@ -153,17 +153,21 @@ def _voigt(e) -> np.ndarray:
     return np.array([[exx, g / 2], [g / 2, eyy]])
 
 
-def tensors(tiling: HexTiling, size: float, s0: float, r: float, h: float = 2e-4):
+def tensors(tiling: HexTiling, size: float, s0: float, r: float, h: float = 2e-4,
+            shape: np.ndarray | None = None):
     """(affine C, relaxed C): the Voigt tensors of the tiling about its regular state, every
-    cell the regular hexagon of area size^2 (an equilibrium), per unit current area.
+    cell the regular hexagon of area size^2 (an equilibrium), per unit current area; or,
+    with ``shape`` (a 2 x 2 matrix of determinant 1, such as the mean-field tilt F_theta),
+    about the regular tiling deformed by it.
 
     Affine: every vertex follows I + H, by central second differences of the energy (step
     h). Relaxed: the affine tensor minus the internal displacements' response G^T K^+ G, K the
     vertices' Hessian and G the strain derivative of their forces, both by central
     differences of the analytic gradient (K's two null directions, the translations, are
     left out by the pseudo-inverse)."""
-    lattice0 = size * np.diag(tiling.box0)
-    x0 = size * tiling.x0
+    shape = np.eye(2) if shape is None else np.asarray(shape, dtype=float)
+    lattice0 = size * shape @ np.diag(tiling.box0)
+    x0 = size * tiling.x0 @ shape.T
     area = tiling.ncells * size**2
 
     def energy(e):

@@ -155,12 +155,23 @@ def test_at_rest_the_honeycomb_keeps_two_thirds_of_its_affine_shear_modulus():
     assert mu[0] > 0 > mu[-1] and np.all(mu < vm.shear_modulus(eps, 3.6, 1.0))
 
 
-def test_below_eps_star_the_regular_honeycomb_has_no_non_affine_moduli():
-    below = vm.critical_strain(3.9, 1.0) - 0.01
-    for fn in (vm.nonaffine_shear_modulus, vm.nonaffine_youngs_modulus,
-               vm.nonaffine_poissons_ratio):
-        assert np.isnan(fn(below, 3.9, 1.0))
-        assert np.isfinite(fn(below + 0.02, 3.9, 1.0))
+def test_below_eps_star_the_relaxed_honeycomb_keeps_only_the_area_terms():
+    """Tilted and tension-free, the relaxed shift removes the perimeter's stiffness entirely:
+    B = (3a - 1)/2 and mu = (1 - a)/2, so E = 4 B mu/a and nu = (2a - 1)/a."""
+    rng = np.random.default_rng(12)
+    s0, r = rng.uniform(3.0, 4.5, 200), 10 ** rng.uniform(-2, 2, 200)
+    eps = vm.critical_strain(s0, r) - rng.uniform(1e-3, 0.4, 200)
+    area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
+    b, mu = (3 * area - 1) / 2, (1 - area) / 2
+    assert np.allclose(vm.nonaffine_shear_modulus(eps, s0, r), mu, rtol=1e-13, atol=1e-15)
+    assert np.allclose(vm.nonaffine_youngs_modulus(eps, s0, r), 4 * b * mu / area, rtol=1e-12,
+                       atol=1e-15)
+    assert np.allclose(vm.nonaffine_poissons_ratio(eps, s0, r), (2 * area - 1) / area,
+                       rtol=1e-12, atol=1e-15)
+    # the affine cell's softest pure shear already costs only the area term: relaxing the
+    # shift makes every axis as soft as that one
+    assert np.allclose(vm.softest_shear_modulus(eps, s0, r), mu, rtol=1e-13, atol=1e-15)
+    assert np.all(mu < vm.stiffest_shear_modulus(eps, s0, r))
 
 
 def test_relaxed_the_tension_stiffens_nothing_and_the_shear_modulus_is_the_area_term():

@@ -113,6 +113,9 @@ def test_non_affine_relaxation_softens_shear_by_a_third_at_rest(comparisons):
     c = comparisons["nonaffine_softening"]
     assert c.agrees
     for row in c.evidence:
+        if row["eps"].startswith("-"):  # past eps*, tilted: the perimeter's part goes
+            assert float(row["B change"]) < -0.1
+            continue
         assert float(row["B change"]) == pytest.approx(0, abs=1e-6)
         if row["eps"] == "0":
             assert float(row["ratio"]) == pytest.approx(2 / 3, abs=1e-4)

@@ -119,6 +119,35 @@ def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r,
         vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
 
 
+@pytest.mark.parametrize("s0,r,eps", [(3.9, 10.0, -0.05), (3.6, 1.0, -0.1), (3.9, 1.0, 0.0)])
+def test_about_the_tilted_state_the_tiling_is_the_mean_field_cell_and_relaxes_to_area_terms(
+        tiling, s0, r, eps):
+    """Below eps*: the supercell deformed by the mean-field tilt F_theta*. Affine, it has the
+    mean-field cell's anisotropic tensor; relaxed over all 32 coordinates, the derived
+    non-affine one (the area terms alone: isotropic)."""
+    assert eps < vm.critical_strain(s0, r)
+    shape = np.array([[1.0, np.tan(vm.minimising_tilt(eps, s0, r))], [0.0, 1.0]])
+    size = (1 + eps) * vm.ground_state_size(s0, r)
+    c, relaxed = tensors(tiling, size, s0, r, shape=shape)
+    scale = abs(vm.tensor_bulk_modulus(eps, s0, r)) + abs(vm.stiffest_shear_modulus(eps, s0, r))
+    assert (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4 == pytest.approx(
+        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-6 * scale)
+    assert (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4 == pytest.approx(
+        vm.shear_modulus(eps, s0, r), abs=1e-6 * scale)
+    assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
+    mu = vm.nonaffine_shear_modulus(eps, s0, r)
+    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
+        mu, abs=1e-6 * scale)
+    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)
+    assert abs(relaxed[0, 2]) < 1e-6 * scale and abs(relaxed[1, 2]) < 1e-6 * scale
+    if mu > 1e-3:  # at eps = 0 in the compatible regime E = 0: no compliance to take
+        compliance = np.linalg.inv(relaxed)
+        assert 1 / compliance[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
+                                                     abs=1e-6 * scale)
+        assert -compliance[0, 1] / compliance[0, 0] == pytest.approx(
+            vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
+
+
 @pytest.mark.parametrize("kind,sides", [("square", 4), ("triangle", 3)])
 @pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.0, 1.0, 0.0), (3.9, 10.0, 0.1)])
 def test_square_and_triangular_tilings_have_no_softening_internal_mode(kind, sides, s0, r,

@@ -108,7 +108,8 @@ def _dilation_stiffens() -> Comparison:
 
 #: (s0, r, eps): the incompatible regime at rest, and two dilated states past eps*
 NONAFFINE_STATES = (("3.0", "1", "0"), ("3.4", "1", "0"), ("3.6", "1", "0"), ("3.6", "10", "0"),
-                    ("3.7", "10", "0"), ("3.6", "10", "0.02"), ("3.6", "1", "0.05"))
+                    ("3.7", "10", "0"), ("3.6", "1", "-0.1"), ("3.6", "10", "0.02"),
+                    ("3.6", "1", "0.05"))
 
 
 @comparison("nonaffine_softening")
@@ -119,9 +120,15 @@ def _nonaffine_softening() -> Comparison:
     rows = []
     for s0v, rv, ev in NONAFFINE_STATES:
         with mpmath.workdps(DIGITS):
-            size = float(ref.ground_state_size(mpmath.mpf(s0v), mpmath.mpf(rv), 6)
-                         * (1 + mpmath.mpf(ev)))
-        affine, relaxed = (moduli(c) for c in tensors(tiling, size, float(s0v), float(rv)))
+            s0, r, eps = mpmath.mpf(s0v), mpmath.mpf(rv), mpmath.mpf(ev)
+            ell = ref.ground_state_size(s0, r, 6)
+            size = float(ell * (1 + eps))
+            # past eps* (compressed) the state is the tilted cell of the reference's search
+            theta = (ref.minimise_over_tilt(eps, s0, r, ell, 6, mpmath.pi / 2)[0]
+                     if eps < ref.critical_strain(s0, ell, 6) else 0)
+        shape = [[1.0, float(mpmath.tan(theta))], [0.0, 1.0]]
+        affine, relaxed = (moduli(c) for c in tensors(tiling, size, float(s0v), float(rv),
+                                                      shape=shape))
         rows.append({"s0": s0v, "r": rv, "eps": ev, "B (both)": affine["B"],
                      "B change": f"{relaxed['B'] / affine['B'] - 1:.0e}",
                      "mu affine": affine["mu"], "mu relaxed": relaxed["mu"],
@@ -163,8 +170,10 @@ def _nonaffine_softening() -> Comparison:
         "forces)", evidence=rows, columns=tuple(rows[0]), kind="statement",
         notes=f"At rest (eps = 0) the relaxed shear modulus is {ratios[0]:.4f} to "
         f"{ratios[-1]:.4f} of the affine one (2/3 to the differences' accuracy) and Young's "
-        "modulus falls with it; the bulk modulus does not change (dilation moves no vertex "
-        "off its affine place). Dilated past eps* the internal relaxation takes more: at "
+        "modulus falls with it; on the rigid branch the bulk modulus does not change "
+        "(dilation moves no vertex off its affine place). Compressed past eps* (eps = -0.1, "
+        "about the tilted cell, tension-free) the relaxation removes the perimeter's part of "
+        "both: B = (3a - 1)/2 and mu = (1 - a)/2, the area terms alone. Dilated past eps* the internal relaxation takes more: at "
         f"s0 = 3.6, r = 1, eps = 0.05 the relaxed shear modulus is "
         f"{rows[-1]['mu relaxed']:.3g} against {rows[-1]['mu affine']:.3g} affine"
         f"{', the regular tiling unstable to shear' if rows[-1]['mu relaxed'] < 0 else ''}. "

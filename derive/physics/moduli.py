@@ -35,10 +35,13 @@ C - r D M with M = G K^-1 G^T and D = (p - s0)/(ell lambda); M = m0 [[1, -1, 0],
 orientation. More: d^2P1 = M exactly (derived: relaxed_perimeter_hessian), so with the shift
 relaxed the tension stiffens nothing to second order; the non-affine tensor is a dA dA + (a - 1)
 d^2A + r dP dP, isotropic, with shear modulus (1 - a)/2 (a the current area) and the affine
-bulk modulus. It is derived on the rigid branch, where the regular honeycomb is a minimum
-(p > s0, K > 0); below eps* its tension is negative, E_uu is not positive (the regular tiling
-is a saddle, tests/test_tiling.py) and the non-affine moduli are NaN. reference/tiling.py
-relaxes every vertex of a periodic supercell and checks them.
+bulk modulus, on the rigid branch, where the regular honeycomb is a minimum (p > s0, K > 0).
+Below eps* the mean-field state is the tilted cell, with p = s0: no tension, the perimeter's
+Hessian r dP dP^T (strain and shift together), and the shift, which changes P to first order
+once the cell is tilted, relaxes that term away entirely; the non-affine tensor is the area's
+terms alone, isotropic, B = (3a - 1)/2 and mu = (1 - a)/2 (tension_free_area_tensor). (The
+regular tiling is a saddle there, tests/test_tiling.py.) reference/tiling.py relaxes every
+vertex of a periodic supercell, about the regular and about the tilted state, and checks both.
 
 Conversion to the paper's convention K = (1/2 ell^2) d^2 E/d eps^2: d/d(delta) = (1 + eps)
 d/d eps under H = delta I, so B = K/2 (for the relaxed tensor, where the paper's K minimises
@@ -601,14 +604,30 @@ def _canonical_trig(x: sp.Expr) -> sp.Expr:
     return sp.expand(sp.expand_complex(sp.expand(x.rewrite(sp.exp))))
 
 
+@cache
+def tension_free_area_tensor() -> sp.Matrix:
+    """a dA1 dA1 + (a - 1) d^2A1: the non-affine tensor of the honeycomb on the floppy branch.
+    There p = s0 (no tension) and the perimeter term's Hessian is r dP dP^T in the strain and
+    the vertices together; the sublattice shift changes P to first order in the tilted state
+    (its gradient, 2 (w0^ - w1^ + w2^) over opposite edge pairs, vanishes only untilted) and
+    keeps every area exactly, so relaxing it cancels r dP dP entirely: isotropic, B = (3a -
+    1)/2, mu = (1 - a)/2. a - 1 from the deficit, as on the rigid branch."""
+    parts = edge_length_derivatives()
+    da, d2a = parts["area_grad"], parts["area_hess"]
+    area = ell**2 * STRETCH**2
+    deficit = (eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)
+    return sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit * d2a[i, j])
+
+
 def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
-    """``make(tensor)`` of the honeycomb with the shift relaxed: the rigid-branch tensor less
-    r D M; NaN below eps* (no stable regular state), at the ground state."""
+    """``make(tensor)`` of the honeycomb with the shift relaxed, at the ground state: the
+    rigid-branch tensor less r D M above eps*, the tension-free area terms below."""
     # r D M subtracted inside r D d^2P1: each entry keeps one product r D (d^2P1 - M)
     # instead of two that cancel in part (700 double-epsilons at r = 100 so)
     c, _, _, rest, dp = rigid_tensor(6, orientation, relaxed=True)
     relaxed = make((c, None, None, rest, dp))
-    pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (sp.nan, True))
+    floppy = make((tension_free_area_tensor(), None, None))
+    pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (floppy, True))
     # a - 1 from the ground state's deficit: where the current size ell (1 + eps) is near 1,
     # forming it from ell cancels (444 double-epsilons at r = 34, condition number 6)
     return _ground(pre.xreplace({_DEFICIT: ground_state_expr(6, deficit=True)}), 6)
@@ -631,20 +650,30 @@ _SHOWN_NA = sp.Matrix(3, 3, lambda i, j: sp.Symbol(
     rf"C^{{\mathrm{{na}}}}_{{{min(i, j) + 1}{max(i, j) + 1}}}", real=True))
 
 NONAFFINE_NOTES = ("The honeycomb tiling of the hexagon with its sublattice shift relaxed "
-                   "(the Schur complement of the internal mode): defined on the rigid branch "
-                   "eps >= eps*, NaN below (the regular honeycomb is a saddle there). See "
+                   "(the Schur complement of the internal mode), about the mean-field state: "
+                   "the regular cell on the rigid branch, the tilted one below eps*, where "
+                   "no tension is left and only the area terms remain (B = (3a - 1)/2, "
+                   "mu = (1 - a)/2). See "
                    "derive/physics/moduli.py for the definitions.")
+
+
+#: B + mu = a below eps*: a pole at a vanishing cell
+_VANISHING = (" Below eps* it is about -1/a for a tiny cell (B + mu = a there): beyond the "
+              "double range, an overflow, once the current cell side ell (1 + eps) is below "
+              "about 1e-150.")
 
 
 @quantity("nonaffine_shear_modulus", topic="moduli", args=moduli_args(),
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
-          "(C11 + C22 - 2 C12)/4 of C - r D M (isotropic: equal to C33)",
+          "(C11 + C22 - 2 C12)/4 of C - r D M, or of the area terms below eps* (isotropic: "
+          "equal to C33)",
           paper_ref="section II (non-affine responses, StaddonHernandez)",
-          notes=NONAFFINE_NOTES + " The relaxed shift cancels the tension's shear "
-          "stiffness exactly (d^2P - M = 0), leaving (1 - a)/2, a the cell's current area: "
-          "at rest (eps = 0) 2/3 of the affine shear_modulus; negative once a > 1.")
+          notes=NONAFFINE_NOTES + " On both branches the relaxed shift leaves the shear "
+          "modulus (1 - a)/2, a the cell's current area (above eps* it cancels the "
+          "tension's shear stiffness exactly, d^2P - M = 0): at rest in the incompatible "
+          "regime 2/3 of the affine shear_modulus; negative once a > 1.")
 def nonaffine_shear_modulus(n, phi):
     return Form(_nonaffine(_pure_shear, _orientation(n, phi)),
                 _pure_shear((_SHOWN_NA, None, None)))
@@ -654,9 +683,10 @@ def nonaffine_shear_modulus(n, phi):
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
-          "4 B mu/(B + mu) of the isotropic C - r D M (B: tensor_bulk_modulus, unchanged)",
+          "4 B mu/(B + mu) of the isotropic non-affine tensor (B: tensor_bulk_modulus above "
+          "eps*, (3a - 1)/2 below)",
           paper_ref="section II (non-affine responses yield softer Young's moduli)",
-          notes=NONAFFINE_NOTES)
+          notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_youngs_modulus(n, phi):
     return Form(_nonaffine(_young_isotropic, _orientation(n, phi)),
                 4 * _SHOWN_B * _SHOWN_MU_NA / (_SHOWN_B + _SHOWN_MU_NA))
@@ -666,9 +696,9 @@ def nonaffine_youngs_modulus(n, phi):
           variants=HONEYCOMB_VARIANTS,
           depends=("ground_state_size", "critical_strain"),
           description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
-          "(B - mu)/(B + mu) of the isotropic C - r D M",
+          "(B - mu)/(B + mu) of the isotropic non-affine tensor",
           paper_ref="section II (finite elasticity, non-affine)",
-          notes=NONAFFINE_NOTES)
+          notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_poissons_ratio(n, phi):
     return Form(_nonaffine(_poisson_isotropic, _orientation(n, phi)),
                 (_SHOWN_B - _SHOWN_MU_NA) / (_SHOWN_B + _SHOWN_MU_NA))

@@ -1029,7 +1029,7 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
 
 def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
     r"""Poisson's ratio of the honeycomb with the sublattice shift relaxed, (B - mu)/(B + mu) of
-    the isotropic C - r D M.
+    the isotropic non-affine tensor.
 
     .. math::
 
@@ -1076,9 +1076,12 @@ def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
     Notes
     -----
     The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
-    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
-    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
-    definitions.
+    complement of the internal mode), about the mean-field state: the regular cell on the
+    rigid branch, the tilted one below eps*, where no tension is left and only the area
+    terms remain (B = (3a - 1)/2, mu = (1 - a)/2). See derive/physics/moduli.py for the
+    definitions. Below eps* it is about -1/a for a tiny cell (B + mu = a there): beyond the
+    double range, an overflow, once the current cell side ell (1 + eps) is below about
+    1e-150.
 
     Equations in tex/ (labels):
 
@@ -1133,7 +1136,7 @@ def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
 
 
 def _nonaffine_poissons_ratio__n6(eps, s0, r, phi):
-    # nonaffine_poissons_ratio, fixed: n = 6; 31 operations, 6 intermediates
+    # nonaffine_poissons_ratio, fixed: n = 6; 36 operations, 10 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi)
 
@@ -1141,31 +1144,35 @@ def _nonaffine_poissons_ratio__n6(eps, s0, r, phi):
 def _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x7 = 3.4641016151377544 * r + x0**2 * np.where(x1, 1, root0**2)
-    x8 = deficit0
-    x9 = eps - x0 * np.where(x1, 0, x8)
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x8 = root0**2
+    x9 = x1 * np.where(x2, 1, x8)
+    x10 = 3.4641016151377544 * r + x9
+    x11 = deficit0
+    x12 = eps - x0 * np.where(x2, 0, x11)
+    x13 = x12 * (x12 + 2)
     return np.where(
         np.where(
-            x1,
-            np.greater_equal(eps, 0.2686424829558855 * x5),
+            x2,
+            np.greater_equal(eps, 0.2686424829558855 * x6),
             np.greater_equal(
                 eps,
                 -0.537284965911771
-                * x5
-                * (x8 - 2)
-                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4),
+                * x6
+                * (x11 - 2)
+                / (13.856406460551018 * r + 2 * x11**2 - 6 * x11 + 4),
             ),
         ),
-        (x7 + x9 * (x9 + 2)) / x7,
-        np.nan,
+        (x10 + x13) / x10,
+        (x13 + x9) * np.where(x2, 1, 1 / (x8)) / x1,
     )
 
 
 def _nonaffine_poissons_ratio__n6_phidefault(eps, s0, r):
-    # nonaffine_poissons_ratio, fixed: n = 6, phi = default; 31 operations, 6 intermediates
+    # nonaffine_poissons_ratio, fixed: n = 6, phi = default; 36 operations, 10 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r)
 
@@ -1173,32 +1180,36 @@ def _nonaffine_poissons_ratio__n6_phidefault(eps, s0, r):
 def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x7 = 3.4641016151377544 * r + x0**2 * np.where(x1, 1, root0**2)
-    x8 = deficit0
-    x9 = eps - x0 * np.where(x1, 0, x8)
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x8 = root0**2
+    x9 = x1 * np.where(x2, 1, x8)
+    x10 = 3.4641016151377544 * r + x9
+    x11 = deficit0
+    x12 = eps - x0 * np.where(x2, 0, x11)
+    x13 = x12 * (x12 + 2)
     return np.where(
         np.where(
-            x1,
-            np.greater_equal(eps, 0.2686424829558855 * x5),
+            x2,
+            np.greater_equal(eps, 0.2686424829558855 * x6),
             np.greater_equal(
                 eps,
                 -0.537284965911771
-                * x5
-                * (x8 - 2)
-                / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4),
+                * x6
+                * (x11 - 2)
+                / (13.856406460551018 * r + 2 * x11**2 - 6 * x11 + 4),
             ),
         ),
-        (x7 + x9 * (x9 + 2)) / x7,
-        np.nan,
+        (x10 + x13) / x10,
+        (x13 + x9) * np.where(x2, 1, 1 / (x8)) / x1,
     )
 
 
 def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
     r"""Shear modulus of the honeycomb with the sublattice shift relaxed, (C11 + C22 - 2 C12)/4
-    of C - r D M (isotropic: equal to C33).
+    of C - r D M, or of the area terms below eps* (isotropic: equal to C33).
 
     .. math::
 
@@ -1246,11 +1257,13 @@ def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
     Notes
     -----
     The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
-    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
-    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
-    definitions. The relaxed shift cancels the tension's shear stiffness exactly (d^2P - M =
-    0), leaving (1 - a)/2, a the cell's current area: at rest (eps = 0) 2/3 of the affine
-    shear_modulus; negative once a > 1.
+    complement of the internal mode), about the mean-field state: the regular cell on the
+    rigid branch, the tilted one below eps*, where no tension is left and only the area
+    terms remain (B = (3a - 1)/2, mu = (1 - a)/2). See derive/physics/moduli.py for the
+    definitions. On both branches the relaxed shift leaves the shear modulus (1 - a)/2, a
+    the cell's current area (above eps* it cancels the tension's shear stiffness exactly,
+    d^2P - M = 0): at rest in the incompatible regime 2/3 of the affine shear_modulus;
+    negative once a > 1.
 
     Equations in tex/ (labels):
 
@@ -1305,68 +1318,32 @@ def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
 
 
 def _nonaffine_shear_modulus__n6(eps, s0, r, phi):
-    # nonaffine_shear_modulus, fixed: n = 6; 25 operations, 4 intermediates
+    # nonaffine_shear_modulus, fixed: n = 6; 8 operations, 1 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _nonaffine_shear_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x3 = deficit0
-    x4 = eps - (eps + 1) * np.where(x0, 0, x3)
-    return np.where(
-        np.where(
-            x0,
-            np.greater_equal(eps, 0.2686424829558855 * x2),
-            np.greater_equal(
-                eps,
-                -0.537284965911771
-                * x2
-                * (x3 - 2)
-                / (13.856406460551018 * r + 2 * x3**2 - 6 * x3 + 4),
-            ),
-        ),
-        -1 / 2 * x4 * (x4 + 2),
-        np.nan,
-    )
+    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
+    return -1 / 2 * x1 * (x1 + 2)
 
 
 def _nonaffine_shear_modulus__n6_phidefault(eps, s0, r):
-    # nonaffine_shear_modulus, fixed: n = 6, phi = default; 25 operations, 4 intermediates
+    # nonaffine_shear_modulus, fixed: n = 6, phi = default; 8 operations, 1 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
-    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x3 = deficit0
-    x4 = eps - (eps + 1) * np.where(x0, 0, x3)
-    return np.where(
-        np.where(
-            x0,
-            np.greater_equal(eps, 0.2686424829558855 * x2),
-            np.greater_equal(
-                eps,
-                -0.537284965911771
-                * x2
-                * (x3 - 2)
-                / (13.856406460551018 * r + 2 * x3**2 - 6 * x3 + 4),
-            ),
-        ),
-        -1 / 2 * x4 * (x4 + 2),
-        np.nan,
-    )
+    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
+    return -1 / 2 * x1 * (x1 + 2)
 
 
 def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
     r"""Young's modulus of the honeycomb with the sublattice shift relaxed, 4 B mu/(B + mu) of
-    the isotropic C - r D M (B: tensor_bulk_modulus, unchanged).
+    the isotropic non-affine tensor (B: tensor_bulk_modulus above eps*, (3a - 1)/2 below).
 
     .. math::
 
@@ -1413,9 +1390,12 @@ def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
     Notes
     -----
     The honeycomb tiling of the hexagon with its sublattice shift relaxed (the Schur
-    complement of the internal mode): defined on the rigid branch eps >= eps*, NaN below
-    (the regular honeycomb is a saddle there). See derive/physics/moduli.py for the
-    definitions.
+    complement of the internal mode), about the mean-field state: the regular cell on the
+    rigid branch, the tilted one below eps*, where no tension is left and only the area
+    terms remain (B = (3a - 1)/2, mu = (1 - a)/2). See derive/physics/moduli.py for the
+    definitions. Below eps* it is about -1/a for a tiny cell (B + mu = a there): beyond the
+    double range, an overflow, once the current cell side ell (1 + eps) is below about
+    1e-150.
 
     Equations in tex/ (labels):
 
@@ -1470,7 +1450,7 @@ def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
 
 
 def _nonaffine_youngs_modulus__n6(eps, s0, r, phi):
-    # nonaffine_youngs_modulus, fixed: n = 6; 37 operations, 8 intermediates
+    # nonaffine_youngs_modulus, fixed: n = 6; 43 operations, 12 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi)
 
@@ -1478,29 +1458,33 @@ def _nonaffine_youngs_modulus__n6(eps, s0, r, phi):
 def _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x7 = x0**2 * np.where(x1, 1, root0**2)
-    x8 = 13.856406460551018 * r
-    x9 = deficit0
-    x10 = eps - x0 * np.where(x1, 0, x9)
-    x11 = x10 * (x10 + 2)
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x8 = root0**2
+    x9 = x1 * np.where(x2, 1, x8)
+    x10 = 13.856406460551018 * r
+    x11 = deficit0
+    x12 = eps - x0 * np.where(x2, 0, x11)
+    x13 = x12 * (x12 + 2)
+    x14 = 2 * x13 + 4 * x9
+    x15 = (1 / 2) * x13
     return np.where(
         np.where(
-            x1,
-            np.greater_equal(eps, 0.2686424829558855 * x5),
+            x2,
+            np.greater_equal(eps, 0.2686424829558855 * x6),
             np.greater_equal(
-                eps, -0.537284965911771 * x5 * (x9 - 2) / (x8 + 2 * x9**2 - 6 * x9 + 4)
+                eps, -0.537284965911771 * x6 * (x11 - 2) / (x10 + 2 * x11**2 - 6 * x11 + 4)
             ),
         ),
-        -1 / 2 * x11 * (2 * x11 + 4 * x7 + x8) / (3.4641016151377544 * r + x7),
-        np.nan,
+        -x15 * (x10 + x14) / (3.4641016151377544 * r + x9),
+        -x14 * x15 * np.where(x2, 1, 1 / (x8)) / x1,
     )
 
 
 def _nonaffine_youngs_modulus__n6_phidefault(eps, s0, r):
-    # nonaffine_youngs_modulus, fixed: n = 6, phi = default; 37 operations, 8 intermediates
+    # nonaffine_youngs_modulus, fixed: n = 6, phi = default; 43 operations, 12 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r)
 
@@ -1508,24 +1492,28 @@ def _nonaffine_youngs_modulus__n6_phidefault(eps, s0, r):
 def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = x0**2
+    x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x7 = x0**2 * np.where(x1, 1, root0**2)
-    x8 = 13.856406460551018 * r
-    x9 = deficit0
-    x10 = eps - x0 * np.where(x1, 0, x9)
-    x11 = x10 * (x10 + 2)
+    x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x8 = root0**2
+    x9 = x1 * np.where(x2, 1, x8)
+    x10 = 13.856406460551018 * r
+    x11 = deficit0
+    x12 = eps - x0 * np.where(x2, 0, x11)
+    x13 = x12 * (x12 + 2)
+    x14 = 2 * x13 + 4 * x9
+    x15 = (1 / 2) * x13
     return np.where(
         np.where(
-            x1,
-            np.greater_equal(eps, 0.2686424829558855 * x5),
+            x2,
+            np.greater_equal(eps, 0.2686424829558855 * x6),
             np.greater_equal(
-                eps, -0.537284965911771 * x5 * (x9 - 2) / (x8 + 2 * x9**2 - 6 * x9 + 4)
+                eps, -0.537284965911771 * x6 * (x11 - 2) / (x10 + 2 * x11**2 - 6 * x11 + 4)
             ),
         ),
-        -1 / 2 * x11 * (2 * x11 + 4 * x7 + x8) / (3.4641016151377544 * r + x7),
-        np.nan,
+        -x15 * (x10 + x14) / (3.4641016151377544 * r + x9),
+        -x14 * x15 * np.where(x2, 1, 1 / (x8)) / x1,
     )
 
 
