@@ -461,11 +461,12 @@ def tilted_shear_gradient(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp
         q1 += h * (1 / scale - (w1**2 - u2**2) / denom) / 2
         q3 += u2**2 / length - u1 * u2 * h / denom
     v = voigt_tensor(sides, orientation)[4]
-    for t_, phi_ in ((sp.Rational(37, 100), sp.Rational(1, 5)), (-sp.Rational(3, 2), 2)):
-        at = {_T: t_, phi: phi_}
-        for mine, theirs in ((q1, (v[0] - v[1]) / 2), (q3, v[2])):
-            if abs(sp.N((t_ * mine - theirs).xreplace(at), 30)) > 1e-25:
-                raise ArithmeticError("q/t does not match the perimeter's gradient")
+    # an identity check, so doubles suffice (a wrong form is off by O(1)); sp.N at 30
+    # digits of these trees took 5 s
+    check = sp.lambdify((_T, phi), (_T * q1 - (v[0] - v[1]) / 2, _T * q3 - v[2]), "math")
+    for t_, phi_ in ((0.37, 0.2), (-1.5, 2.0)):
+        if max(abs(x) for x in check(t_, phi_)) > 1e-12:
+            raise ArithmeticError("q/t does not match the perimeter's gradient")
     return q1, q3
 
 
