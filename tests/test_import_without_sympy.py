@@ -40,3 +40,49 @@ def test_generated_sources_never_mention_sympy_imports():
     for path in (REPO / "generated" / "vmelastic").glob("*.py"):
         text = path.read_text()
         assert "import sympy" not in text and "from sympy" not in text, path
+
+
+def test_the_generated_folder_builds_a_wheel_that_needs_numpy_only(tmp_path):
+    """`pip install ./generated`: the folder is a project of its own; its wheel holds the
+    package and py.typed, requires NumPy alone, and runs with SymPy blocked."""
+    import email
+    import zipfile
+
+    proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
+                           "--no-build-isolation", "--wheel-dir", str(tmp_path / "wheel"),
+                           str(REPO / "generated")], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    (wheel,) = (tmp_path / "wheel").glob("vmelastic-*.whl")
+    with zipfile.ZipFile(wheel) as archive:
+        names = set(archive.namelist())
+        (meta,) = [n for n in names if n.endswith(".dist-info/METADATA")]
+        metadata = email.message_from_bytes(archive.read(meta))
+        archive.extractall(tmp_path / "site")
+    modules = {p.name for p in (REPO / "generated" / "vmelastic").glob("*.py")}
+    assert {f"vmelastic/{m}" for m in modules} | {"vmelastic/py.typed"} <= names
+    required = [r for r in metadata.get_all("Requires-Dist") if "extra ==" not in r]
+    assert [r.split(">")[0].strip() for r in required] == ["numpy"]
+    run = subprocess.run([sys.executable, "-c", SCRIPT], cwd=tmp_path / "site",
+                         capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "ok 8"
+
+
+def test_every_public_function_is_typed():
+    """ArrayLike (or int for n, order) in, float | ndarray out: hints a type checker reads
+    (py.typed marks the package as typed)."""
+    import inspect
+    import typing
+
+    import vmelastic as vm
+
+    assert (REPO / "generated" / "vmelastic" / "py.typed").is_file()
+    for name in vm.__all__:
+        fn = getattr(vm, name)
+        if not inspect.isfunction(fn):
+            continue
+        hints = typing.get_type_hints(fn)
+        params = inspect.signature(fn).parameters
+        assert set(params) <= set(hints) and "return" in hints, name
+        assert "ndarray" in str(hints["return"]), (name, hints["return"])

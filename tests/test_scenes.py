@@ -211,8 +211,15 @@ def test_a_derive_writes_the_same_bytes_whatever_the_number_of_processes():
     # no cache at all: every variant derived afresh, by one process or by two workers
     scene = scenes.load("fig2c")
     one = pipeline.render(scene, use_cache=False, jobs=1).files
-    two = pipeline.render(scene, use_cache=False, jobs=2).files
+    lines: list[str] = []
+    two = pipeline.render(scene, use_cache=False, jobs=2, report=lines.append).files
     assert one.keys() == two.keys() and one == two
+    # the workers' progress: each family as it is built, counted, with the time left
+    progress = [line for line in lines if line.startswith("derived ") and " families, " in line]
+    counts = [line.split("[")[1].split(" families")[0] for line in progress]
+    total = int(counts[0].split("/")[1])
+    assert counts == [f"{k}/{total}" for k in range(1, total + 1)] and total > 1
+    assert all("s left" in line for line in progress[:-1]) and progress[-1].endswith("done]")
 
 
 def test_a_file_that_is_not_a_scene_gets_one_line_naming_it(tmp_path):

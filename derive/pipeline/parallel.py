@@ -139,12 +139,19 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
                 running[pool.submit(_build_group, task)] = group
 
         submit_ready()
+        # progress: families done of all, and what is left by the time spent per variant
+        total = sum(len(specs) for specs in missing.values())
+        built = 0
         while running:
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             for future in finished:
                 group = running.pop(future)
                 for name, count, seconds in future.result():
-                    report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)")
+                    built += count
+                    report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)"
+                           f"  [{len(done) + 1}/{len(missing)} families, "
+                           f"{_left(time.perf_counter() - start, built, total)}]")
+                    done.add(name)
                 done.update(groups[group])
             submit_ready()
         if side_future is not None:
@@ -152,6 +159,13 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     report(f"derived {len(missing)} families in {jobs} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_result
+
+
+def _left(elapsed: float, built: int, total: int) -> str:
+    """An estimate of the time left: the variants still to build at the rate so far."""
+    if built >= total:
+        return "done"
+    return f"about {elapsed / built * (total - built):.0f} s left"
 
 
 def _closure(name: str, depends: dict[str, tuple[str, ...]]) -> set[str]:

@@ -6,7 +6,10 @@ Derived in: derive.physics.curvature
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -75,7 +78,9 @@ _X = _rt.Domain("x", allowed="(-inf, inf)")
 _Y = _rt.Domain("y", allowed="(-inf, inf)")
 
 
-def area_element(x, y, curvature, *, order=1):
+def area_element(
+    x: ArrayLike, y: ArrayLike, curvature: ArrayLike, *, order: int = 1
+) -> float | np.ndarray:
     r"""Area element sqrt(det g) in Riemann normal coordinates, series in K_G |x|^2.
 
     .. math::
@@ -240,7 +245,7 @@ def _area_element__order4(x, y, curvature):
     )
 
 
-def curvature_shape_factor(n):
+def curvature_shape_factor(n: int) -> float | np.ndarray:
     r"""f(n) = 2 M_1/(R^2 M_0): the polygon's second moment relative to the disc's.
 
     .. math::
@@ -289,7 +294,7 @@ def _curvature_shape_factor__general(n):
     return (1 / 3) * np.cos(6.2831853071795862 / n) + 2 / 3
 
 
-def polygon_moment(radius, n, *, m=1):
+def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarray:
     r"""Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of circumradius R.
 
     .. math::
@@ -413,7 +418,7 @@ def _polygon_moment__m4(radius, n):
     )
 
 
-def curved_area_ratio(kappa, *, n=5, order=1):
+def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
     r"""Area of the straight-edged n-gon in normal coordinates over its flat area, series in
     kappa = K_G R^2.
 
@@ -803,7 +808,7 @@ def _curved_area_ratio__order4_n8(kappa):
     )
 
 
-def induced_strain(kappa, *, n=5, order=1):
+def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
     r"""Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R.
 
     .. math::
@@ -1202,7 +1207,9 @@ def _induced_strain__order4_n8(kappa):
     return x0 / (np.sqrt(x0 + 1) + 1)
 
 
-def curved_critical_shape_index(kappa, *, n=5, order=1):
+def curved_critical_shape_index(
+    kappa: ArrayLike, *, n: int = 5, order: int = 1
+) -> float | np.ndarray:
     r"""Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1.
 
     .. math::
@@ -1731,7 +1738,9 @@ def _curved_critical_shape_index__order4_n8(kappa):
     )
 
 
-def geodesic_area_ratio(kappa, *, n=5, order=None):
+def geodesic_area_ratio(
+    kappa: ArrayLike, *, n: int = 5, order: int | None = None
+) -> float | np.ndarray:
     r"""Area of the regular geodesic n-gon over the flat one at equal circumradius, kappa = K_G
     R^2: exact, or its series.
 
@@ -2468,7 +2477,9 @@ def _geodesic_area_ratio__order4_n8(kappa):
     )
 
 
-def geodesic_shape_index(curvature_area, *, n=5, order=None):
+def geodesic_shape_index(
+    curvature_area: ArrayLike, *, n: int = 5, order: int | None = None
+) -> float | np.ndarray:
     r"""Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon with K_G A given.
 
     .. math::
@@ -3239,7 +3250,9 @@ def _geodesic_shape_index__order4_n8(curvature_area):
     ) + 6.6731278765260039e-17
 
 
-def metric_determinant(x, y, curvature, *, order=1):
+def metric_determinant(
+    x: ArrayLike, y: ArrayLike, curvature: ArrayLike, *, order: int = 1
+) -> float | np.ndarray:
     r"""det g of the metric in Riemann normal coordinates, constant curvature, series in K_G
     |x|^2.
 
@@ -3407,7 +3420,9 @@ def _metric_determinant__order4(x, y, curvature):
     )
 
 
-def sphere_critical_shape_index(cells, *, n=5, order=1):
+def sphere_critical_shape_index(
+    cells: ArrayLike, *, n: int = 5, order: int = 1
+) -> float | np.ndarray:
     r"""Critical shape index of cells of unit mean area on a sphere of radius sqrt(N/(4 pi)),
     straight-edged model.
 
@@ -3855,7 +3870,7 @@ def _sphere_critical_shape_index__order4_n8(cells):
     )
 
 
-def sphere_geodesic_shape_index(cells, *, n=5):
+def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.ndarray:
     r"""Shape index of the regular geodesic n-gon of unit area on the sphere of N unit cells.
 
     .. math::

@@ -7,7 +7,10 @@ Derived in: derive.physics.bulk, derive.physics.landau, derive.physics.minimisat
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -137,7 +140,7 @@ def _positive_cubic_root__n12(s0, r):
     )
 
 
-def critical_strain(s0, r, *, n=6):
+def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Critical strain eps*(s0, r; n) where alpha changes sign.
 
     .. math::
@@ -478,7 +481,9 @@ def _critical_strain__n12_body(s0, r):
     )
 
 
-def minimised_energy(eps, s0, r, *, n=6):
+def minimised_energy(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
+) -> float | np.ndarray:
     r"""Energy minimised over the tilt, E(eps) = min_theta E(eps, theta).
 
     .. math::
@@ -908,7 +913,7 @@ def _minimised_energy__n12_body(eps, s0, r):
     )
 
 
-def bulk_modulus(eps, s0, r, *, n=6):
+def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2.
 
     .. math::
@@ -1376,7 +1381,9 @@ def _bulk_modulus__n12_body(eps, s0, r):
     )
 
 
-def bulk_modulus_asymmetry(strain, s0, r, *, n=6):
+def bulk_modulus_asymmetry(
+    strain: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
+) -> float | np.ndarray:
     r"""Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|).
 
     .. math::
@@ -1765,7 +1772,7 @@ def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
     )
 
 
-def bulk_modulus_jump(r, *, n=6):
+def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-).
 
     .. math::
@@ -1884,7 +1891,7 @@ def _bulk_modulus_jump__n12(r):
     return 6.4307806183469447 * r
 
 
-def critical_shape_index(eps, ell=1.0, *, n=6):
+def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) -> float | np.ndarray:
     r"""Effective critical shape index s0crit = s0*(n) ell (1 + eps), from alpha = 0.
 
     .. math::
@@ -1954,7 +1961,9 @@ def _critical_shape_index__general(eps, ell, n):
     return 2 * ell * np.sqrt(n) * (eps + 1) * np.sqrt(np.tan(3.1415926535897931 / n))
 
 
-def minimising_tilt(eps, s0, r, *, n=6, phi=None):
+def minimising_tilt(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0.
 
     .. math::
@@ -4314,7 +4323,9 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
     return np.arctan(_rt.convex_root(_f0, _df0, x3, (2 / 3) * np.sqrt(np.maximum(0, x3))))
 
 
-def landau_alpha(eps, s0, r, *, n=6, phi=None):
+def landau_alpha(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Landau coefficient alpha (theta^2 term alpha/2 theta^2).
 
     .. math::
@@ -5175,7 +5186,9 @@ def _landau_alpha__n12_phidefault_body(eps, s0, r):
     )
 
 
-def landau_beta(eps, s0, r, *, n=6, phi=None):
+def landau_beta(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Landau coefficient beta (theta^4 term beta/4 theta^4).
 
     .. math::
@@ -6137,7 +6150,9 @@ def _landau_beta__n12_phidefault_body(eps, s0, r):
     )
 
 
-def landau_bulk_modulus(eps, s0, r, *, n=6, phi=None):
+def landau_bulk_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Bulk modulus of the quartic Landau energy (the approximation to K).
 
     .. math::
@@ -7216,7 +7231,9 @@ def _landau_bulk_modulus__n12_phidefault_body(eps, s0, r):
     )
 
 
-def landau_cubic_term(eps, s0, r, *, n=6, phi=None):
+def landau_cubic_term(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Coefficient of theta^3 in the energy (odd order).
 
     .. math::
@@ -7718,7 +7735,9 @@ def _landau_cubic_term__n12_phidefault(eps, s0, r):
     return 0
 
 
-def landau_gamma(eps, s0, r, *, n=6, phi=None):
+def landau_gamma(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Landau coefficient gamma (theta^6 term gamma/6 theta^6).
 
     .. math::
@@ -8699,7 +8718,9 @@ def _landau_gamma__n12_phidefault_body(eps, s0, r):
     )
 
 
-def landau_quintic_term(eps, s0, r, *, n=6, phi=None):
+def landau_quintic_term(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Coefficient of theta^5 in the energy (odd order).
 
     .. math::
@@ -9299,7 +9320,9 @@ def _landau_quintic_term__n12_phidefault(eps, s0, r):
     return 0
 
 
-def landau_tilt(eps, s0, r, *, n=6, phi=None):
+def landau_tilt(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta).
 
     .. math::

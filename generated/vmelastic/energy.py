@@ -6,7 +6,10 @@ Derived in: derive.physics.energy
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -102,7 +105,16 @@ def _positive_cubic_root__n8(s0, r):
     )
 
 
-def energy(eps, theta, s0, r, ell, *, n=6, phi=None):
+def energy(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    s0: ArrayLike,
+    r: ArrayLike,
+    ell: ArrayLike,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell).
 
     .. math::
@@ -732,7 +744,7 @@ def _energy__n8_phidefault(eps, theta, s0, r, ell):
     ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
 
 
-def ground_state_size(s0, r, *, n=6):
+def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Ground-state size ell(s0, r; n) of the regular n-gon.
 
     .. math::
@@ -963,7 +975,7 @@ def _ground_state_size__n8_body(s0, r):
     return np.where(np.greater_equal(s0, 3.6407188844978187), 1, root0)
 
 
-def ground_state_deficit(s0, r, *, n=6):
+def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
 
     .. math::

@@ -6,7 +6,10 @@ Derived in: derive.physics.geometry
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -38,7 +41,7 @@ _THETA = _rt.Domain(
 )
 
 
-def polygon_area(ell0, n):
+def polygon_area(ell0: ArrayLike, n: int) -> float | np.ndarray:
     r"""Area of the regular n-gon of edge length ell0.
 
     .. math::
@@ -92,7 +95,7 @@ def _polygon_area__general(ell0, n):
     return (1 / 4) * ell0**2 * n * (1 / (np.tan(3.1415926535897931 / n)))
 
 
-def area(eps, ell):
+def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
     r"""Rescaled area a of the deformed cell (units of A0).
 
     .. math::
@@ -154,7 +157,14 @@ def _area__general(eps, ell):
     return ell**2 * (eps + 1) ** 2
 
 
-def perimeter(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Rescaled perimeter p of the regular n-gon under dilation eps and self-shear theta.
 
     .. math::
@@ -744,7 +754,7 @@ def _perimeter__n8_phidefault(eps, theta, ell):
     return x0 * x3
 
 
-def isoperimetric_quotient(n):
+def isoperimetric_quotient(n: int) -> float | np.ndarray:
     r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
 
     .. math::
@@ -793,7 +803,7 @@ def _isoperimetric_quotient__general(n):
     return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
 
 
-def edge_length(ell, n):
+def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
     r"""Edge length ell0 of the regular n-gon of area ell^2.
 
     .. math::
@@ -846,7 +856,14 @@ def _edge_length__general(ell, n):
     return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
-def perimeter_d_theta(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter_d_theta(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Tilt derivative of the perimeter, dp/d theta.
 
     .. math::
@@ -1735,7 +1752,14 @@ def _perimeter_d_theta__n8_phidefault(eps, theta, ell):
     return x20 * x4
 
 
-def perimeter_d2_eps_theta(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter_d2_eps_theta(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps).
 
     .. math::
@@ -2597,7 +2621,14 @@ def _perimeter_d2_eps_theta__n8_phidefault(eps, theta, ell):
     return x2 * x20
 
 
-def perimeter_d2_theta(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter_d2_theta(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Second tilt derivative of the perimeter, d^2p/d theta^2.
 
     .. math::
@@ -3612,7 +3643,14 @@ def _perimeter_d2_theta__n8_phidefault(eps, theta, ell):
     )
 
 
-def perimeter_d_eps(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter_d_eps(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> float | np.ndarray:
     r"""Strain derivative of the perimeter, dp/d eps = p/(1 + eps).
 
     .. math::
@@ -4190,7 +4228,14 @@ def _perimeter_d_eps__n8_phidefault(eps, theta, ell):
     return x3
 
 
-def perimeter_with_derivatives(eps, theta, ell=1.0, *, n=6, phi=None):
+def perimeter_with_derivatives(
+    eps: ArrayLike,
+    theta: ArrayLike,
+    ell: ArrayLike = 1.0,
+    *,
+    n: int = 6,
+    phi: ArrayLike | None = None,
+) -> tuple[float | np.ndarray, ...]:
     r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared
     subexpressions), as a tuple.
 

@@ -6,7 +6,10 @@ Derived in: derive.physics.moduli
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -64,7 +67,9 @@ def _positive_cubic_root__n6(s0, r):
     )
 
 
-def diagonal_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def diagonal_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Pure-shear modulus along the diagonals, C33 (H = (g/2)(e_x e_y^T + e_y e_x^T): W = mu
     g^2/2).
 
@@ -1027,7 +1032,9 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def nonaffine_poissons_ratio(eps, s0, r, *, n=6, phi=None):
+def nonaffine_poissons_ratio(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Poisson's ratio of the honeycomb with the sublattice shift relaxed, (B - mu)/(B + mu) of
     the isotropic non-affine tensor.
 
@@ -1207,7 +1214,9 @@ def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
     )
 
 
-def nonaffine_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def nonaffine_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Shear modulus of the honeycomb with the sublattice shift relaxed, (C11 + C22 - 2 C12)/4
     of C - r D M, or of the area terms below eps* (isotropic: equal to C33).
 
@@ -1341,7 +1350,9 @@ def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
     return -1 / 2 * x1 * (x1 + 2)
 
 
-def nonaffine_youngs_modulus(eps, s0, r, *, n=6, phi=None):
+def nonaffine_youngs_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Young's modulus of the honeycomb with the sublattice shift relaxed, 4 B mu/(B + mu) of
     the isotropic non-affine tensor (B: tensor_bulk_modulus above eps*, (3a - 1)/2 below).
 
@@ -1517,7 +1528,9 @@ def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def poissons_ratio(eps, s0, r, *, n=6, phi=None):
+def poissons_ratio(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1.
 
     .. math::
@@ -2718,7 +2731,9 @@ def _poissons_ratio__n6_phidefault_body(eps, s0, r):
     )
 
 
-def relaxed_bulk_modulus(eps, s0, r, *, n=6, phi=None):
+def relaxed_bulk_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Isotropic stiffness with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a): half the paper's
     bulk modulus.
 
@@ -3054,7 +3069,9 @@ def _relaxed_bulk_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def shear_modulus(eps, s0, r, *, n=6, phi=None):
+def shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 (H = g diag(1, -1): W = 2 mu
     g^2).
 
@@ -4037,7 +4054,9 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def simple_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def simple_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement along the shear axis
     x).
 
@@ -4953,7 +4972,9 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def softest_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def softest_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Smallest pure-shear modulus over the orientation of the shear axis (the smaller
     eigenvalue of the tensor's pure-shear block), 45 degrees from the stiffest.
 
@@ -5249,7 +5270,9 @@ def _softest_shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def stiffest_shear_axis(eps, s0, r, *, n=6, phi=None):
+def stiffest_shear_axis(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the stretch axis of
     the stiffest pure shear; NaN where every axis is principal.
 
@@ -6456,7 +6479,9 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
     )
 
 
-def stiffest_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def stiffest_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Largest pure-shear modulus over the orientation of the shear axis (the larger eigenvalue
     of the tensor's pure-shear block).
 
@@ -7714,7 +7739,9 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def tensor_bulk_modulus(eps, s0, r, *, n=6, phi=None):
+def tensor_bulk_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Isotropic stiffness B = (C11 + C22 + 2 C12)/4 of the incremental elastic tensor (W = 2 B
     delta^2 under H = delta I).
 
@@ -8636,7 +8663,9 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def transverse_simple_shear_modulus(eps, s0, r, *, n=6, phi=None):
+def transverse_simple_shear_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement along y, across the
     shear axis).
 
@@ -9549,7 +9578,9 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     )
 
 
-def youngs_modulus(eps, s0, r, *, n=6, phi=None):
+def youngs_modulus(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
+) -> float | np.ndarray:
     r"""Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1.
 
     .. math::

@@ -6,7 +6,10 @@ Derived in: derive.physics.printed
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -16,7 +19,7 @@ __all__ = ["printed_pentagon_shift"]
 _CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
 
 
-def printed_pentagon_shift(cells):
+def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
     r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
     times the first-order result: see ERRATA.md).
 

@@ -6,7 +6,10 @@ Derived in: derive.physics.sphere
 SymPy 1.14.0
 """
 
+from __future__ import annotations
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
@@ -29,7 +32,9 @@ _CY = _rt.Domain("cy", allowed="(-inf, inf)")
 _CZ = _rt.Domain("cz", allowed="(-inf, inf)")
 
 
-def arc_angle(ax, ay, az, bx, by, bz):
+def arc_angle(
+    ax: ArrayLike, ay: ArrayLike, az: ArrayLike, bx: ArrayLike, by: ArrayLike, bz: ArrayLike
+) -> float | np.ndarray:
     r"""Central angle psi between vertices a and b: the great-circle edge ab has length L psi on
     the sphere of radius L.
 
@@ -160,7 +165,9 @@ def _arc_angle__general(ax, ay, az, bx, by, bz):
     return 2 * np.arctan2(x18, x19)
 
 
-def arc_angle_with_gradient(ax, ay, az, bx, by, bz):
+def arc_angle_with_gradient(
+    ax: ArrayLike, ay: ArrayLike, az: ArrayLike, bx: ArrayLike, by: ArrayLike, bz: ArrayLike
+) -> tuple[float | np.ndarray, ...]:
     r"""psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a tuple of 7.
 
     Parameters
@@ -333,7 +340,17 @@ def _arc_angle_with_gradient__general(ax, ay, az, bx, by, bz):
     )
 
 
-def triangle_solid_angle(ax, ay, az, bx, by, bz, cx, cy, cz):
+def triangle_solid_angle(
+    ax: ArrayLike,
+    ay: ArrayLike,
+    az: ArrayLike,
+    bx: ArrayLike,
+    by: ArrayLike,
+    bz: ArrayLike,
+    cx: ArrayLike,
+    cy: ArrayLike,
+    cz: ArrayLike,
+) -> float | np.ndarray:
     r"""Solid angle Omega of the geodesic triangle abc (positive when abc turns counter-
     clockwise seen from outside): its area on the sphere of radius L is L^2 Omega.
 
@@ -557,7 +574,17 @@ def _triangle_solid_angle__general(ax, ay, az, bx, by, bz, cx, cy, cz):
     return 2 * np.arctan(x30 * x32)
 
 
-def triangle_solid_angle_with_gradient(ax, ay, az, bx, by, bz, cx, cy, cz):
+def triangle_solid_angle_with_gradient(
+    ax: ArrayLike,
+    ay: ArrayLike,
+    az: ArrayLike,
+    bx: ArrayLike,
+    by: ArrayLike,
+    bz: ArrayLike,
+    cx: ArrayLike,
+    cy: ArrayLike,
+    cz: ArrayLike,
+) -> tuple[float | np.ndarray, ...]:
     r"""Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one call, as a tuple of
     10.
 

@@ -438,18 +438,31 @@ def _defaulted(family: Family) -> set[str]:
     return {k for v in family.variants for k, val in v.fixed if val == DEFAULT}
 
 
+def _annotation(arg, optional: bool) -> str:
+    """The type hint of an argument: a scalar integer (n, order) or anything NumPy turns
+    into a float array; ``| None`` where None selects the closed form of a default."""
+    kind = "int" if arg.notation.domain.integer else "ArrayLike"
+    return f"{kind} | None" if optional else kind
+
+
+def _returns(family: Family) -> str:
+    """float for scalar arguments, an array otherwise; a tuple of them for a bundle."""
+    one = "float | np.ndarray"
+    return f"tuple[{one}, ...]" if family.bundle else one
+
+
 def _signature(family: Family) -> str:
     defaulted = _defaulted(family)
     positional, keyword = [], []
     for a in family.args:
         if a.default is None:
-            positional.append(a.name)
+            positional.append(f"{a.name}: {_annotation(a, False)}")
         elif a.name in defaulted:
-            keyword.append(f"{a.name}=None")
+            keyword.append(f"{a.name}: {_annotation(a, True)} = None")
         elif a.notation.domain.integer:
-            keyword.append(f"{a.name}={int(a.default)}")
+            keyword.append(f"{a.name}: {_annotation(a, False)} = {int(a.default)}")
         else:
-            keyword.append(f"{a.name}={float_literal(a.default)}")
+            keyword.append(f"{a.name}: {_annotation(a, False)} = {float_literal(a.default)}")
     # optional arguments are keyword-only, except those declared positional
     sig = list(positional)
     optional = [a for a in family.args if a.default is not None]
@@ -689,6 +702,7 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
         functions.append({
             "name": fam.name,
             "signature": _signature(fam),
+            "returns": _returns(fam),
             "doc": _docstring(fam),
             "checks": checks,
             "dispatch": _dispatch_lines(fam),
@@ -702,14 +716,38 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
     staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
 
 
-def project_version() -> str:
-    """The version in pyproject.toml (the repository's; read as TOML, nothing executed)."""
+def _project() -> dict:
+    """The [project] table of the repository's pyproject.toml (read as TOML, nothing run)."""
     try:
         import tomllib
     except ModuleNotFoundError:  # Python 3.10
         import tomli as tomllib
     path = Path(__file__).resolve().parents[3] / "pyproject.toml"
-    return str(tomllib.loads(path.read_text(encoding="utf-8"))["project"]["version"])
+    return tomllib.loads(path.read_text(encoding="utf-8"))["project"]
+
+
+def project_version() -> str:
+    """The version in pyproject.toml."""
+    return str(_project()["version"])
+
+
+#: the repository's extras the generated package keeps: its run-time options
+RUNTIME_EXTRAS = ("compiled", "dask")
+
+
+def _emit_standalone_project(env, staging: Staging, root: str, package: str) -> None:
+    """generated/pyproject.toml (the package installable on its own, NumPy its only
+    requirement) and the package's py.typed, from the repository's pyproject.toml."""
+    project = _project()
+    extras = project.get("optional-dependencies", {})
+    staging.add(f"{root}/pyproject.toml", env.get_template("pyproject.toml.jinja").render(
+        header=header_lines("derive/emit/python/templates/pyproject.toml.jinja",
+                            ["pyproject.toml"]),
+        package=package, version=project["version"], description=project["description"],
+        python=project["requires-python"], dependencies=project["dependencies"],
+        extras=[(name, extras[name]) for name in RUNTIME_EXTRAS if name in extras]))
+    staging.add(f"{root}/{package}/py.typed", env.get_template("py.typed.jinja").render(
+        header=header_lines("derive/emit/python/templates/py.typed.jinja", [])))
 
 
 def emit_package_files(registry, staging: Staging, root: str = "generated",
@@ -720,6 +758,7 @@ def emit_package_files(registry, staging: Staging, root: str = "generated",
     staging.owned_dirs.add(pkg)
     exported = [(topic, f.name) for topic, fams in registry.by_topic().items()
                 for f in fams if f.python]
+    _emit_standalone_project(env, staging, root, package)
     staging.add(f"{pkg}/_runtime.py", format_python(env.get_template("runtime.py.jinja").render(
         header=header_lines("derive/emit/python/templates/runtime.py.jinja",
                             ["derive/core/forms.py"]), package=package), "_runtime.py"))
