@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures bench sphere tex check-generated lint clean help
+.PHONY: derive test figures bench sphere tex docs check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -20,6 +20,7 @@ help:
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make sphere           vertex model on the sphere: tiling thresholds, table, Fig. 2 D"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
+	@echo "make docs             the documentation site into build/docs (Sphinx, warnings are errors)"
 	@echo "make lint             ruff on derive/, tests/, bench/, simulation/, figures/, reference/"
 	@echo "make clean            remove .venv, build/ and .pytest_cache (the derivation cache stays)"
 	@echo "make help             this list"
@@ -49,6 +50,11 @@ figures: $(STAMP)
 sphere: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	OPENBLAS_NUM_THREADS=1 $(BIN)/python figures/sphere.py $(if $(MAXCELLS),--max-cells $(MAXCELLS))
+
+# the site: the repository's Markdown pages, the API and the equation catalogue (docs/conf.py)
+docs: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,docs]'
+	$(BIN)/python -m sphinx -W --keep-going -q -j auto -c docs -b html . build/docs
 
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
