@@ -229,7 +229,8 @@ def test_the_hyperbolic_area_ratio_does_not_overflow_for_large_negative_kappa():
 def test_subnormal_and_tiny_curvature_keep_the_flat_limit(sides):
     """The closed forms' 1/kappa and sin^2(sqrt(kappa)/2) leave the double range for a
     subnormal kappa (inf, and a shape index 1e-3 off, before the series branch): against the
-    geodesic polygon (at 60 digits more than kappa has decades), on both sides of the branch's threshold and of zero."""
+    geodesic polygon (at 60 digits more than kappa has decades), on both sides of the branch's
+    threshold and of zero."""
     for value in (5e-324, 1e-320, 2.2250738585072014e-308, 1e-200, 1e-9, 1.1e-8, 1e-7):
         for k in (value, -value):
             # the vertex-built polygon loses as many digits as kappa has decades

@@ -521,8 +521,8 @@ def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, order: int | None, serie
           notes=MODEL_NOTE_GEODESIC + " Omit order for the exact closed form (angle excess, "
           "written without cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c)); "
           "below |kappa| = 1e-8 its first-order series, exact to rounding there: 1/kappa and "
-          "sin^2 would leave the double range for subnormal kappa); order = m gives the series through "
-          "kappa^m.")
+          "sin^2 would leave the double range for subnormal kappa); order = m gives the series "
+          "through kappa^m.")
 def geodesic_area_ratio(order, n):
     series = geodesic_area_ratio_series(1 if order is None else order, n)
     return _tiny_curvature_guard(geodesic_area_ratio_expr(n), kappa, order, series)

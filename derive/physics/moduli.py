@@ -498,7 +498,7 @@ def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     rigid = (soft + tension * (mean + gap), soft + tension * (mean - gap), axis)
     tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     out = []
-    for stiff, flop in zip(rigid, floppy):
+    for stiff, flop in zip(rigid, floppy, strict=True):
         pre = sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
         out.append(_ground(pre, sides).xreplace({_T: tilt}))
     return tuple(out)
