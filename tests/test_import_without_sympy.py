@@ -46,12 +46,16 @@ def test_the_generated_folder_builds_a_wheel_that_needs_numpy_only(tmp_path):
     """`pip install ./generated`: the folder is a project of its own; its wheel holds the
     package and py.typed, requires NumPy alone, and runs with SymPy blocked."""
     import email
+    import shutil
     import zipfile
 
+    # a copy: setuptools writes its build/ and egg-info beside the project it builds
+    project = tmp_path / "generated"
+    shutil.copytree(REPO / "generated", project,
+                    ignore=shutil.ignore_patterns("__pycache__", "*.egg-info", "build"))
     proc = subprocess.run([sys.executable, "-m", "pip", "wheel", "--quiet", "--no-deps",
                            "--no-build-isolation", "--wheel-dir", str(tmp_path / "wheel"),
-                           str(REPO / "generated")], capture_output=True, text=True,
-                          timeout=300)
+                           str(project)], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr
     (wheel,) = (tmp_path / "wheel").glob("vmelastic-*.whl")
     with zipfile.ZipFile(wheel) as archive:

@@ -70,7 +70,12 @@ def edge_sum_coefficient(m: int, sides: int | None, orientation: sp.Expr = phi) 
     for k, a in coeffs.items():
         if k != 0 and k % sides == 0:
             total += a * sp.exp(sp.I * k * orientation)
-    return sp.simplify(sp.expand_complex(sides * total).rewrite(sp.cos))
+    # a real trigonometric polynomial in the orientation: expanded, not simplified (exact,
+    # and simplify cost most of the Landau families' time)
+    out = sp.expand(sp.expand_complex(sides * total))
+    if sp.im(out) != 0:
+        raise ArithmeticError(f"the edge sum of order {m} is not real")
+    return out
 
 
 @cache
@@ -79,11 +84,23 @@ def perimeter_series(sides: int | None, orientation: sp.Expr | None = None,
     """p = sum_m P_m theta^m to the given order (coefficients in eps, ell, n, phi)."""
     orient = phi if orientation is None else orientation
     scale = geometry._edge_scale(n if sides is None else sp.Integer(sides))
-    in_t = sum(edge_sum_coefficient(m, sides, orient) * _t**m for m in range(order + 1))
-    tan_series = sp.series(sp.tan(theta), theta, 0, order + 1).removeO()
-    in_theta = sp.expand(sp.series(in_t.subs(_t, tan_series), theta, 0, order + 1).removeO())
+    # t = tan(theta) as its series, composed into the polynomial in t and truncated: the
+    # series of a polynomial is its truncation (no sp.series, no simplify of the result)
+    tan_series = sp.Poly(sp.series(sp.tan(theta), theta, 0, order + 1).removeO(), theta)
+    in_theta = sp.Poly(0, theta, domain="EX")
+    power = sp.Poly(1, theta, domain="EX")
+    for m in range(order + 1):
+        term = sp.Poly(edge_sum_coefficient(m, sides, orient), theta, domain="EX")
+        in_theta += term * power
+        power = _truncate(power * tan_series, order)
     pref = ell * STRETCH * scale
-    return {m: sp.simplify(pref * in_theta.coeff(theta, m)) for m in range(order + 1)}
+    return {m: pref * sp.expand(in_theta.coeff_monomial(theta**m)) for m in range(order + 1)}
+
+
+def _truncate(poly: sp.Poly, order: int) -> sp.Poly:
+    """The terms of degree at most ``order``."""
+    gen = poly.gens[0]
+    return sp.Poly(sum(c * gen**k for (k,), c in poly.terms() if k <= order), gen, domain="EX")
 
 
 #: Every n >= 3 for which some coefficient through theta^ORDER depends on the orientation.
