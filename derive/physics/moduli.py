@@ -286,15 +286,17 @@ def moduli_args() -> tuple:
             argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
 
 
+#: what every affine modulus of the mean-field cell declares alike
+AFFINE = {"topic": "moduli", "args": moduli_args(), "variants": MODULI_VARIANTS,
+          "depends": ("minimising_tilt", "ground_state_size", "critical_strain")}
+
 NOTES = ("The cell follows the tissue (affine: the tilt stays at the state's theta*); the "
          "state is the ground-state cell under the isotropic pre-strain at its minimising "
          "tilt. Per unit current area, pre-stress terms included. See "
          "derive/physics/moduli.py for the definitions.")
 
 
-@quantity("tensor_bulk_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS, depends=("minimising_tilt", "ground_state_size",
-                                             "critical_strain"),
+@quantity("tensor_bulk_modulus", **AFFINE,
           description="Isotropic stiffness B = (C11 + C22 + 2 C12)/4 of the incremental "
           "elastic tensor (W = 2 B delta^2 under H = delta I)",
           paper_ref="abstract, section II (finite elasticity); K of eq. (8) is 2 B of the "
@@ -305,9 +307,7 @@ def tensor_bulk_modulus(n, phi):
     return Form(_branches(_isotropic, n, _orientation(n, phi)), _shown(_isotropic))
 
 
-@quantity("relaxed_bulk_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS, depends=("minimising_tilt", "ground_state_size",
-                                             "critical_strain"),
+@quantity("relaxed_bulk_modulus", **AFFINE,
           description="Isotropic stiffness with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a): "
           "half the paper's bulk modulus",
           paper_ref="eq. (8) (K = 2 B: the conversion to the tensor's convention)",
@@ -329,8 +329,7 @@ def relaxed_bulk_modulus(n, phi):
     return Form(_ground(pre, n).xreplace({_T: tilt}), shown)
 
 
-@quantity("shear_modulus", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("shear_modulus", **AFFINE,
           description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 (H = g "
           "diag(1, -1): W = 2 mu g^2)",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
@@ -338,9 +337,7 @@ def shear_modulus(n, phi):
     return Form(_branches(_pure_shear, n, _orientation(n, phi)), _shown(_pure_shear))
 
 
-@quantity("diagonal_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("diagonal_shear_modulus", **AFFINE,
           description="Pure-shear modulus along the diagonals, C33 (H = (g/2)(e_x e_y^T + "
           "e_y e_x^T): W = mu g^2/2)",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -350,9 +347,7 @@ def diagonal_shear_modulus(n, phi):
     return Form(_branches(_diagonal_shear, n, _orientation(n, phi)), _shown(_diagonal_shear))
 
 
-@quantity("simple_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("simple_shear_modulus", **AFFINE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
           "along the shear axis x)",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -363,9 +358,7 @@ def simple_shear_modulus(n, phi):
     return Form(_branches(_simple_x, n, _orientation(n, phi)), _shown(_simple_x))
 
 
-@quantity("transverse_simple_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("transverse_simple_shear_modulus", **AFFINE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement "
           "along y, across the shear axis)",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
@@ -408,9 +401,8 @@ _SHEAR_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the cell has no shear s
                         "Young's modulus vanishes and Poisson's ratio has no value")
 
 
-@quantity("youngs_modulus", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
+@quantity("youngs_modulus", **AFFINE,
           requires=(_SHEAR_STIFF,),
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
           description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1",
           paper_ref="section II (Young's modulus, StaddonHernandez)",
           notes=NOTES + " For an isotropic tensor 4 B mu/(B + mu).")
@@ -418,9 +410,8 @@ def youngs_modulus(n, phi):
     return Form(_branches(_young, n, _orientation(n, phi)), _shown(_young))
 
 
-@quantity("poissons_ratio", topic="moduli", args=moduli_args(), variants=MODULI_VARIANTS,
+@quantity("poissons_ratio", **AFFINE,
           requires=(_SHEAR_STIFF,),
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
           description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1",
           paper_ref="section II (finite elasticity)",
           notes=NOTES + " For an isotropic tensor (B - mu)/(B + mu): negative where the "
@@ -518,9 +509,7 @@ _AXIS_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the shear response is is
                        "((1 - a)/2 along every axis): no axis is principal")
 
 
-@quantity("stiffest_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("stiffest_shear_modulus", **AFFINE,
           description="Largest pure-shear modulus over the orientation of the shear axis "
           "(the larger eigenvalue of the tensor's pure-shear block)",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -529,9 +518,7 @@ def stiffest_shear_modulus(n, phi):
     return Form(principal_shear(n, _orientation(n, phi))[0], _SHOWN_MEAN + _SHOWN_GAP)
 
 
-@quantity("softest_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS,
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("softest_shear_modulus", **AFFINE,
           description="Smallest pure-shear modulus over the orientation of the shear axis "
           "(the smaller eigenvalue of the tensor's pure-shear block), 45 degrees from the "
           "stiffest",
@@ -540,9 +527,8 @@ def softest_shear_modulus(n, phi):
     return Form(principal_shear(n, _orientation(n, phi))[1], _SHOWN_MEAN - _SHOWN_GAP)
 
 
-@quantity("stiffest_shear_axis", topic="moduli", args=moduli_args(),
-          variants=MODULI_VARIANTS, requires=(_AXIS_STIFF,),
-          depends=("minimising_tilt", "ground_state_size", "critical_strain"),
+@quantity("stiffest_shear_axis", **AFFINE,
+          requires=(_AXIS_STIFF,),
           description="Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the "
           "stretch axis of the stiffest pure shear; NaN where every axis is principal",
           paper_ref="abstract (shear modulus under finite strain)",
