@@ -566,11 +566,17 @@ def sublattice_response(orientation: sp.Expr) -> tuple[sp.Matrix, sp.Matrix, sp.
         k += projector
         for a, strain in enumerate(strains):
             g[a, :] += (sign * projector * strain * w).T
-    if any(sp.simplify(c) != 0 for c in first):
+    # trigonometric sums in the orientation: brought to their canonical forms through
+    # exponentials, then tidied (numbers, or few terms: simplify is cheap on them; on the raw
+    # sums it took most of the non-affine families' time)
+    def canonical(x):
+        return sp.simplify(_canonical_trig(x))
+
+    if any(canonical(c) != 0 for c in first):
         raise ArithmeticError("the regular honeycomb is not an equilibrium of the shift")
-    k = k.applyfunc(sp.simplify)
-    g = g.applyfunc(sp.simplify)
-    return (g * k.inv() * g.T).applyfunc(sp.simplify), k, g
+    k = k.applyfunc(canonical)
+    g = g.applyfunc(canonical)
+    return (g * k.inv() * g.T).applyfunc(canonical), k, g
 
 
 @cache
