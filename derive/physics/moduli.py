@@ -462,6 +462,24 @@ def tilted_shear_gradient(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp
 
 
 @cache
+def _untilted_shear_block(sides: int, orientation: sp.Expr) -> tuple[sp.Matrix, sp.Expr,
+                                                                     sp.Expr]:
+    """(S(d^2P1), its mean eigenvalue, half the gap) of the untilted polygon: canonical
+    trigonometric polynomials in a free orientation, brought there once and evaluated at an
+    explicit one (the canonical form of the numeric sums themselves cost seconds)."""
+    if orientation != phi:
+        block, mean, gap = _untilted_shear_block(sides, phi)
+        at = {phi: orientation}
+        return (block.xreplace(at).applyfunc(sp.nsimplify), sp.nsimplify(mean.xreplace(at)),
+                sp.nsimplify(gap.xreplace(at)))
+    block = _shear_block(perimeter_hessian(sides, phi, False)).applyfunc(_canonical_trig)
+    mean = _canonical_trig((block[0, 0] + block[1, 1]) / 2)
+    gap = sp.sqrt(sp.nsimplify(_canonical_trig(((block[0, 0] - block[1, 1]) / 2) ** 2
+                                               + block[0, 1] ** 2)))
+    return block, mean, gap
+
+
+@cache
 def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """(largest, smallest pure-shear modulus, axis of the largest) at the ground state, both
     branches. The shear block of C = a dA dA + (a - 1) d^2A + r D d^2P1 + r v v^T is
@@ -478,21 +496,16 @@ def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     q1, q3 = tilted_shear_gradient(sides, orientation)
     floppy = (soft + r * _T**2 * (q1**2 + q3**2), soft,
               sp.atan2(2 * q1 * q3, (q1 - q3) * (q1 + q3)) / 4)
-    block = _shear_block(perimeter_hessian(sides, orientation, False)).applyfunc(
-        _canonical_trig)
-    mean = _canonical_trig((block[0, 0] + block[1, 1]) / 2)
-    gap = sp.sqrt(sp.nsimplify(_canonical_trig(((block[0, 0] - block[1, 1]) / 2) ** 2
-                                               + block[0, 1] ** 2)))
+    block, mean, gap = _untilted_shear_block(sides, orientation)
     tension = r * sstar(sides) * (eps - EPS_STAR) / STRETCH
     axis = (sp.nan if gap == 0 else
             sp.atan2(2 * block[0, 1], block[0, 0] - block[1, 1]) / 4)
     rigid = (soft + tension * (mean + gap), soft + tension * (mean - gap), axis)
     tilt = sp.tan(minimising_tilt_expr(sides, orientation))
-    out = []
-    for stiff, flop in zip(rigid, floppy, strict=True):
-        pre = sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
-        out.append(_ground(pre, sides).xreplace({_T: tilt}))
-    return tuple(out)
+    # the three at once: one substitution pass over their shared subtrees
+    pre = sp.Tuple(*(sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
+                     for stiff, flop in zip(rigid, floppy, strict=True)))
+    return tuple(_ground(pre, sides).xreplace({_T: tilt}))
 
 
 _SHOWN_S = _shear_block(_SHOWN_C)
