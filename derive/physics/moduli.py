@@ -39,7 +39,7 @@ bulk modulus, on the rigid branch, where the regular honeycomb is a minimum (p >
 Below eps* the mean-field state is the tilted cell, with p = s0: no tension, the perimeter's
 Hessian r dP dP^T (strain and shift together), and the shift, which changes P to first order
 once the cell is tilted, relaxes that term away entirely; the non-affine tensor is the area's
-terms alone, isotropic, B = (3a - 1)/2 and mu = (1 - a)/2 (tension_free_area_tensor). (The
+terms alone, isotropic, B = (3a - 1)/2 and mu = (1 - a)/2 (_nonaffine). (The
 regular tiling is a saddle there, tests/test_tiling.py.) reference/tiling.py relaxes every
 vertex of a periodic supercell, about the regular and about the tilted state, and checks both.
 
@@ -70,6 +70,10 @@ _P = sp.Symbol("Pt", real=True)  # p - s0 of the state (the perimeter tension)
 _E = sp.symbols("e_xx e_yy g_xy", real=True)
 _G = sp.Symbol("g", real=True)
 _DEFICIT = sp.Symbol("delta_ell", real=True)  # 1 - ell of the ground state
+#: a - 1 = (ell lambda - 1)(ell lambda + 1) with ell lambda - 1 = eps - lambda (1 - ell): from
+#: the ground state's deficit, exact where the current size is near 1 (formed from ell it
+#: cancelled: 444 double-epsilons at r = 34, condition number 6)
+_AREA_DEFICIT = (eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)
 
 #: moduli are derived for these polygons (more n: add them here; each costs ~1 s of emission)
 MODULI_SIDES = (4, 5, 6)  # the square (anisotropic), the pentagon and the hexagon
@@ -172,8 +176,8 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
     # number over, so that a sum r D + (1 - a)/2 keeps its parts (as -a/2 + 1/2 + r D it lost
     # r D = 3e-30 at a = 1 and gave 0/0 for Young's modulus at r = 1e-30)
     deficit = (ell * STRETCH - 1) * (ell * STRETCH + 1)
-    if relaxed:  # (ell lambda - 1) = eps - lambda (1 - ell), with the deficit 1 - ell exact
-        deficit = (eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)
+    if relaxed:
+        deficit = _AREA_DEFICIT
     rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
                      * parts["area_hess"][i, j] + r * _D * d2p[i, j])
     dp = sp.Matrix(dp).applyfunc(_canonical_trig) if relaxed else sp.Matrix(dp)
@@ -490,9 +494,7 @@ def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     their constants); equal for n != 4, where the shear response is isotropic and no axis is
     principal (NaN). Each is formed from its parts: no difference of the two eigenvalues'
     large terms is taken."""
-    deficit = ((eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)).xreplace(
-        {_DEFICIT: ground_state_expr(sides, deficit=True)})
-    soft = -deficit / 2  # (1 - a)/2 from the ground state's deficit 1 - ell: exact near a = 1
+    soft = -_AREA_DEFICIT.xreplace({_DEFICIT: ground_state_expr(sides, deficit=True)}) / 2
     q1, q3 = tilted_shear_gradient(sides, orientation)
     floppy = (soft + r * _T**2 * (q1**2 + q3**2), soft,
               sp.atan2(2 * q1 * q3, (q1 - q3) * (q1 + q3)) / 4)
@@ -610,32 +612,23 @@ def _canonical_trig(x: sp.Expr) -> sp.Expr:
     return sp.expand(sp.expand_complex(sp.expand(x.rewrite(sp.exp))))
 
 
-@cache
-def tension_free_area_tensor() -> sp.Matrix:
-    """a dA1 dA1 + (a - 1) d^2A1: the non-affine tensor of the honeycomb on the floppy branch.
-    There p = s0 (no tension) and the perimeter term's Hessian is r dP dP^T in the strain and
-    the vertices together; the sublattice shift changes P to first order in the tilted state
-    (its gradient, 2 (w0^ - w1^ + w2^) over opposite edge pairs, vanishes only untilted) and
-    keeps every area exactly, so relaxing it cancels r dP dP entirely: isotropic, B = (3a -
-    1)/2, mu = (1 - a)/2. a - 1 from the deficit, as on the rigid branch."""
-    parts = edge_length_derivatives()
-    da, d2a = parts["area_grad"], parts["area_hess"]
-    area = ell**2 * STRETCH**2
-    deficit = (eps - STRETCH * _DEFICIT) * (2 + eps - STRETCH * _DEFICIT)
-    return sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit * d2a[i, j])
-
-
 def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
     """``make(tensor)`` of the honeycomb with the shift relaxed, at the ground state: the
-    rigid-branch tensor less r D M above eps*, the tension-free area terms below."""
+    rigid-branch tensor less r D M above eps*, the tension-free area terms below.
+
+    Relaxed, d^2P1 - M = 0, so the tensor's ``rest`` (C - r v v^T) is the area terms a dA1 dA1
+    + (a - 1) d^2A1 alone, which depend on no tilt. Below eps* (p = s0, no tension) the
+    perimeter term's Hessian is r dP dP^T in the strain and the shift together; the shift
+    changes P to first order in the tilted state (its gradient, 2 (w0^ - w1^ + w2^) over
+    opposite edge pairs, vanishes only untilted) and keeps every area exactly, so relaxing it
+    cancels r dP dP entirely: the non-affine tensor there is ``rest``, isotropic, B = (3a -
+    1)/2, mu = (1 - a)/2."""
     # r D M subtracted inside r D d^2P1: each entry keeps one product r D (d^2P1 - M)
     # instead of two that cancel in part (700 double-epsilons at r = 100 so)
     c, _, _, rest, dp = rigid_tensor(6, orientation, relaxed=True)
     relaxed = make((c, None, None, rest, dp))
-    floppy = make((tension_free_area_tensor(), None, None))
+    floppy = make((rest, None, None))
     pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (floppy, True))
-    # a - 1 from the ground state's deficit: where the current size ell (1 + eps) is near 1,
-    # forming it from ell cancels (444 double-epsilons at r = 34, condition number 6)
     return _ground(pre.xreplace({_DEFICIT: ground_state_expr(6, deficit=True)}), 6)
 
 
@@ -663,15 +656,17 @@ NONAFFINE_NOTES = ("The honeycomb tiling of the hexagon with its sublattice shif
                    "derive/physics/moduli.py for the definitions.")
 
 
+#: what every non-affine modulus of the honeycomb declares alike
+NONAFFINE = {"topic": "moduli", "args": moduli_args(), "variants": HONEYCOMB_VARIANTS,
+             "depends": ("ground_state_size", "critical_strain")}
+
 #: B + mu = a below eps*: a pole at a vanishing cell
 _VANISHING = (" Below eps* it is about -1/a for a tiny cell (B + mu = a there): beyond the "
               "double range, an overflow, once the current cell side ell (1 + eps) is below "
               "about 1e-150.")
 
 
-@quantity("nonaffine_shear_modulus", topic="moduli", args=moduli_args(),
-          variants=HONEYCOMB_VARIANTS,
-          depends=("ground_state_size", "critical_strain"),
+@quantity("nonaffine_shear_modulus", **NONAFFINE,
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
           "(C11 + C22 - 2 C12)/4 of C - r D M, or of the area terms below eps* (isotropic: "
           "equal to C33)",
@@ -685,9 +680,7 @@ def nonaffine_shear_modulus(n, phi):
                 _pure_shear((_SHOWN_NA, None, None)))
 
 
-@quantity("nonaffine_youngs_modulus", topic="moduli", args=moduli_args(),
-          variants=HONEYCOMB_VARIANTS,
-          depends=("ground_state_size", "critical_strain"),
+@quantity("nonaffine_youngs_modulus", **NONAFFINE,
           description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
           "4 B mu/(B + mu) of the isotropic non-affine tensor (B: tensor_bulk_modulus above "
           "eps*, (3a - 1)/2 below)",
@@ -698,9 +691,7 @@ def nonaffine_youngs_modulus(n, phi):
                 4 * _SHOWN_B * _SHOWN_MU_NA / (_SHOWN_B + _SHOWN_MU_NA))
 
 
-@quantity("nonaffine_poissons_ratio", topic="moduli", args=moduli_args(),
-          variants=HONEYCOMB_VARIANTS,
-          depends=("ground_state_size", "critical_strain"),
+@quantity("nonaffine_poissons_ratio", **NONAFFINE,
           description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
           "(B - mu)/(B + mu) of the isotropic non-affine tensor",
           paper_ref="section II (finite elasticity, non-affine)",
