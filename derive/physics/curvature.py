@@ -503,11 +503,9 @@ def curved_critical_shape_index(order, n):
 TINY_CURVATURE = sp.Float("1e-8")
 
 
-def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, order: int | None, series):
+def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, series: sp.Expr) -> Form:
     """The exact closed form, evaluated as its first-order series below |x| = TINY_CURVATURE
     (equal there to rounding); the equation shows the closed form."""
-    if order is not None:
-        return series
     return Form(sp.Piecewise((series, sp.Abs(x) < TINY_CURVATURE), (exact, True)), exact)
 
 
@@ -524,8 +522,10 @@ def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, order: int | None, serie
           "sin^2 would leave the double range for subnormal kappa); order = m gives the series "
           "through kappa^m.")
 def geodesic_area_ratio(order, n):
-    series = geodesic_area_ratio_series(1 if order is None else order, n)
-    return _tiny_curvature_guard(geodesic_area_ratio_expr(n), kappa, order, series)
+    if order is not None:
+        return geodesic_area_ratio_series(order, n)
+    return _tiny_curvature_guard(geodesic_area_ratio_expr(n), kappa,
+                                 geodesic_area_ratio_series(1, n))
 
 
 @quantity("geodesic_shape_index", topic="curvature",
@@ -542,8 +542,10 @@ def geodesic_area_ratio(order, n):
           "order; below |K_G A| = 1e-8 its first-order series, exact to rounding there); "
           "order = m gives its series through (K_G A)^m.")
 def geodesic_shape_index(order, n):
-    series = geodesic_shape_index_series(1 if order is None else order, n)
-    return _tiny_curvature_guard(geodesic_shape_index_expr(n), curvature_area, order, series)
+    if order is not None:
+        return geodesic_shape_index_series(order, n)
+    return _tiny_curvature_guard(geodesic_shape_index_expr(n), curvature_area,
+                                 geodesic_shape_index_series(1, n))
 
 
 @quantity("sphere_critical_shape_index", topic="curvature",
