@@ -5,14 +5,17 @@ closed form (derive.physics) with evidence from the cell built vertex by vertex
 
 from __future__ import annotations
 
+from functools import cache
+
 import mpmath
 import sympy as sp
 
 from reference import polygon as ref
 
-from ..core.symbols import STRETCH, ell, r
+from ..core.symbols import STRETCH, ell, eps, r
 from ..physics import moduli
 from ..physics.geometry import MAIN_TEXT_PHI
+from ..physics.transition import EPS_STAR
 from .compare import Comparison, comparison
 
 DIGITS = 40
@@ -22,44 +25,41 @@ STATES = ((6, "2.0", "0.01", "+0.01"), (6, "2.0", "0.01", "+0.06"), (6, "2.0", "
           (6, "3.9", "0.1", "eps = -0.4"), (6, "3.9", "1", "eps = -0.1"))
 
 
-def _rigid_moduli(sides: int) -> tuple[sp.Expr, sp.Expr]:
-    """(B, mu) of the affine tensor on the rigid branch, unit size: derived, then brought to
-    (3a - 1)/2 + r s0*^2/4 and (1 - a)/2 + r D s0*/8 (checked to vanish exactly)."""
-    c = moduli.voigt_tensor(sides, MAIN_TEXT_PHI, tilted=False)[0]
+@cache
+def _rigid_moduli(sides: int):
+    """(B, mu) of the derived affine tensor on the rigid branch (unit size), as an mpmath
+    function of (ell, lambda, r, eps, eps*); checked to be exactly the forms the notes state,
+    (3a - 1)/2 + r s0*^2/4 and (1 - a)/2 + r D s0*/8 with D = s0* (eps - eps*)/lambda."""
+    c = moduli.rigid_tensor(sides, MAIN_TEXT_PHI)[0]
+    bulk, shear = moduli._isotropic((c,)), moduli._pure_shear((c,))
     a, sstar = ell**2 * STRETCH**2, moduli.sstar(sides)
-    bulk = (3 * a - 1) / 2 + r * sstar**2 / 4
-    shear = (1 - a) / 2 + r * moduli._D * sstar / 8
-    if (sp.simplify(moduli._isotropic((c,)) - bulk) != 0
-            or sp.simplify(moduli._pure_shear((c,)) - shear) != 0):
+    tension = sstar * (eps - EPS_STAR) / STRETCH
+    stated = ((3 * a - 1) / 2 + r * sstar**2 / 4, (1 - a) / 2 + r * tension * sstar / 8)
+    if any(sp.simplify(x - y) != 0 for x, y in zip((bulk, shear), stated, strict=True)):
         raise ArithmeticError("the rigid branch's moduli are not in the stated form")
-    return bulk, shear
+    return sp.lambdify((ell, STRETCH, r, eps, EPS_STAR), (bulk, shear), "mpmath")
 
 
 def _row(sides: int, s0v: str, rv: str, where: str) -> dict:
     s0, rr = mpmath.mpf(s0v), mpmath.mpf(rv)
     size = ref.ground_state_size(s0, rr, sides)
     star = ref.critical_strain(s0, size, sides)
-    eps = mpmath.mpf(where.split("=")[1]) if "=" in where else star + mpmath.mpf(where)
-    area = (size * (1 + eps)) ** 2
-    c, _, _ = ref.incremental_moduli(eps, s0, rr, sides, mpmath.pi / 2)
+    eps_ = mpmath.mpf(where.split("=")[1]) if "=" in where else star + mpmath.mpf(where)
+    area = (size * (1 + eps_)) ** 2
+    c, _, _ = ref.incremental_moduli(eps_, s0, rr, sides, mpmath.pi / 2)
     nu = ref.voigt_moduli(c)["nu"]
-    rigid = eps >= star
-    if rigid:  # mu - B of the derived closed forms, at the vertex-built state
-        sstar = ref.isoperimetric_quotient(sides)
-        tension = sstar * (eps - star) / (1 + eps)
-        gap = 1 - 2 * area + rr * sstar / 8 * (tension - 2 * sstar)
-        bulk = (3 * area - 1) / 2 + rr * sstar**2 / 4
-    return {"n": sides, "s0": s0v, "r": rv, "eps": mpmath.nstr(eps, 4),
+    rigid = eps_ >= star
+    if rigid:  # the derived B and mu at the vertex-built state
+        bulk, shear = _rigid_moduli(sides)(size, 1 + eps_, rr, eps_, star)
+    return {"n": sides, "s0": s0v, "r": rv, "eps": mpmath.nstr(eps_, 4),
             "branch": "rigid" if rigid else "floppy", "a": mpmath.nstr(area, 4),
             "B (derived)": mpmath.nstr(bulk, 4) if rigid else "-",
-            "mu - B (derived)": mpmath.nstr(gap, 4) if rigid else "-",
+            "mu - B (derived)": mpmath.nstr(shear - bulk, 4) if rigid else "-",
             "nu (vertex-built)": mpmath.nstr(nu, 6)}
 
 
 @comparison("negative_poissons_ratio")
 def _negative_poissons_ratio() -> Comparison:
-    for sides in (5, 6):
-        _rigid_moduli(sides)
     with mpmath.workdps(DIGITS):
         rows = [_row(*state) for state in STATES]
     rigid_signs = all((mpmath.mpf(row["mu - B (derived)"]) > 0)
