@@ -97,6 +97,22 @@ def test_the_tilings_affine_tensor_is_the_mean_field_cells(tiling, s0, r, eps):
                                                        abs=1e-6 * scale)
 
 
+def _assert_derived_non_affine(relaxed, eps, s0, r, scale, compliance=True):
+    """The relaxed supercell's tensor has the derived non-affine shear modulus along the axes
+    and the diagonals (isotropic) and, with ``compliance``, its Young's modulus and Poisson's
+    ratio."""
+    mu = vm.nonaffine_shear_modulus(eps, s0, r)
+    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
+        mu, abs=1e-6 * scale)
+    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)  # isotropic
+    if compliance:
+        inverse = np.linalg.inv(relaxed)
+        assert 1 / inverse[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
+                                                  abs=1e-6 * scale)
+        assert -inverse[0, 1] / inverse[0, 0] == pytest.approx(
+            vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
+
+
 @pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.6, 10.0, 0.02), (3.0, 1.0, 0.0),
                                       (3.9, 10.0, 0.1)])
 def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r, eps):
@@ -106,17 +122,9 @@ def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r,
     assert eps >= vm.critical_strain(s0, r)
     _, relaxed = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
     scale = abs(vm.tensor_bulk_modulus(eps, s0, r)) + abs(vm.shear_modulus(eps, s0, r))
-    mu = vm.nonaffine_shear_modulus(eps, s0, r)
-    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
-        mu, abs=1e-6 * scale)
-    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)  # isotropic
+    _assert_derived_non_affine(relaxed, eps, s0, r, scale)
     assert (relaxed[0, 0] + relaxed[1, 1] + 2 * relaxed[0, 1]) / 4 == pytest.approx(
         vm.tensor_bulk_modulus(eps, s0, r), abs=1e-6 * scale)  # dilation moves no vertex
-    compliance = np.linalg.inv(relaxed)
-    assert 1 / compliance[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
-                                                 abs=1e-6 * scale)
-    assert -compliance[0, 1] / compliance[0, 0] == pytest.approx(
-        vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
 
 
 @pytest.mark.parametrize("s0,r,eps", [(3.9, 10.0, -0.05), (3.6, 1.0, -0.1), (3.9, 1.0, 0.0)])
@@ -135,17 +143,10 @@ def test_about_the_tilted_state_the_tiling_is_the_mean_field_cell_and_relaxes_to
     assert (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4 == pytest.approx(
         vm.shear_modulus(eps, s0, r), abs=1e-6 * scale)
     assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
-    mu = vm.nonaffine_shear_modulus(eps, s0, r)
-    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
-        mu, abs=1e-6 * scale)
-    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)
+    # at eps = 0 in the compatible regime E = 0: no compliance to take
+    _assert_derived_non_affine(relaxed, eps, s0, r, scale,
+                               compliance=vm.nonaffine_shear_modulus(eps, s0, r) > 1e-3)
     assert abs(relaxed[0, 2]) < 1e-6 * scale and abs(relaxed[1, 2]) < 1e-6 * scale
-    if mu > 1e-3:  # at eps = 0 in the compatible regime E = 0: no compliance to take
-        compliance = np.linalg.inv(relaxed)
-        assert 1 / compliance[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
-                                                     abs=1e-6 * scale)
-        assert -compliance[0, 1] / compliance[0, 0] == pytest.approx(
-            vm.nonaffine_poissons_ratio(eps, s0, r), abs=1e-5)
 
 
 @pytest.mark.parametrize("kind,sides", [("square", 4), ("triangle", 3)])
