@@ -139,17 +139,29 @@ def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
     Runs after CSE, so that the kernel's other statements are exactly those it would have
     without sharing (same operations, same rounding); each root node is replaced by the
     helper's result, and the intermediates only the root's coefficients used are dropped."""
+    nodes = [sorted(e.atoms(PositiveCubicRoot), key=sp.default_sort_key)
+             for e in [e for _, e in reps] + outs]
+    if not any(nodes):
+        return reps, outs, []
+    defined = dict(reps)
     full: dict[sp.Symbol, sp.Expr] = {}
-    for sym, e in reps:
-        full[sym] = e.xreplace(full)
+
+    def expanded(e: sp.Expr) -> sp.Expr:
+        """``e`` with the CSE symbols it uses written out (only those: a kernel's other
+        intermediates are not rebuilt)."""
+        for sym in sorted(e.free_symbols & defined.keys() - full.keys(),
+                          key=sp.default_sort_key):
+            full[sym] = expanded(defined[sym])
+        return e.xreplace({s: full[s] for s in e.free_symbols & full.keys()})
+
     swap: dict[sp.Expr, sp.Symbol] = {}
     calls: list[str] = []
     helpers: dict[str, int] = {}
-    for e in [e for _, e in reps] + outs:
-        for node in sorted(e.atoms(PositiveCubicRoot), key=sp.default_sort_key):
+    for found in nodes:
+        for node in found:
             if node in swap:
                 continue
-            coeffs = tuple(a.xreplace(full) for a in node.args[:3])
+            coeffs = tuple(expanded(a) for a in node.args[:3])
             helper = roots.helper(coeffs, hint)
             if helper.name not in helpers:
                 k = helpers[helper.name] = len(helpers)

@@ -7,6 +7,8 @@ The rewrites change *how* an expression is evaluated, never *what* it is:
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
 * ``exp(x) - 1`` and ``1 - exp(x)`` become ``expm1(x)`` and ``-expm1(x)`` (the same);
 * ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
+* ``atan2(y, x)`` is held inert (``Atan2``): the value is the same, but the rewrites and CSE
+  that rebuild it no longer ask SymPy for the signs of its (large) arguments each time;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
   ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits and printed with 17
   significant digits;
@@ -51,6 +53,22 @@ class Hypot(sp.Function):
 
     def _eval_rewrite_as_sqrt(self, a, b, **kwargs):
         return sp.sqrt(a**2 + b**2)
+
+
+class Atan2(sp.Function):
+    """atan2(y, x) that never evaluates: SymPy's atan2 decides the signs of both arguments
+    each time it is built (a second per rebuild of a modulus' principal axis), to the same
+    unevaluated result. Prints as atan2 does; evaluates numerically as atan2."""
+
+    nargs = 2
+
+    def _eval_evalf(self, prec):
+        return sp.atan2(*self.args)._eval_evalf(prec)
+
+
+def inert_atan2(expr: sp.Expr) -> sp.Expr:
+    return dag_replace(expr, lambda e: isinstance(e, sp.atan2), lambda e: Atan2(*e.args),
+                       rule="atan2")
 
 
 #: dag_replace's results by rewrite and subexpression, kept for the process (quantities built
@@ -344,8 +362,8 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
 
 def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """The rewrites above, in order."""
-    return freeze_constants(to_hypot(exp_minus_one(root_minus_one(shifted_angles(expr,
-                                                                              exact)))))
+    return freeze_constants(to_hypot(exp_minus_one(root_minus_one(shifted_angles(
+        inert_atan2(expr), exact)))))
 
 
 def float_literal(value: sp.Expr) -> str:
@@ -427,6 +445,9 @@ class KernelPrinter(NumPyPrinter):
         if exp.is_Rational and exp.q == 3 and exp.p == 1:
             return f"{self._module_format('numpy.cbrt')}({self._print(base)})"
         return super()._print_Pow(expr, rational=rational)
+
+    def _print_Atan2(self, expr):
+        return self._print(sp.atan2(*expr.args, evaluate=False))
 
     def _print_Hypot(self, expr):
         # a sum of two squares, never expanded: no cancellation. A runtime call evaluates
