@@ -11,6 +11,8 @@ with these.
 
 from __future__ import annotations
 
+import functools
+
 import mpmath
 
 DPS = 50
@@ -18,11 +20,22 @@ DPS = 50
 
 def vertices(sides: int, phi, edge=1):
     verts = [(mpmath.mpf(0), mpmath.mpf(0))]
+    for c, s in _directions(sides, phi, mpmath.mp.prec):
+        x, y = verts[-1]
+        verts.append((x + edge * c, y + edge * s))
+    return verts
+
+
+@functools.lru_cache(maxsize=4096)
+def _directions(sides: int, phi, prec: int) -> tuple:
+    """(cos psi, sin psi) of the first sides - 1 edges, psi = 2 pi a/n + phi, at the working
+    precision ``prec`` (the same numbers vertices computed on each call: the minimisations
+    build the same polygon thousands of times)."""
+    out = []
     for a in range(sides - 1):
         psi = 2 * mpmath.pi * a / sides + phi
-        x, y = verts[-1]
-        verts.append((x + edge * mpmath.cos(psi), y + edge * mpmath.sin(psi)))
-    return verts
+        out.append((mpmath.cos(psi), mpmath.sin(psi)))
+    return tuple(out)
 
 
 def deform(verts, theta, eps):
@@ -45,6 +58,11 @@ def area_of(verts):
 
 def unit_area_edge(sides: int):
     """Edge length of the regular polygon of area 1, measured (not from a formula)."""
+    return _unit_area_edge(sides, mpmath.mp.prec)
+
+
+@functools.lru_cache(maxsize=256)
+def _unit_area_edge(sides: int, prec: int):
     return 1 / mpmath.sqrt(area_of(vertices(sides, 0)))
 
 
