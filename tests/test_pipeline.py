@@ -138,7 +138,7 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
     monkeypatch.setattr(Registry, "derive", classmethod(lambda cls, *a, **k: registry))
     comparisons = shared_comparisons()
     monkeypatch.setattr(parallel, "prebuild",
-                        lambda *a, side=None, **k: comparisons if side is not None else None)
+                        lambda *a, sides=(), **k: [comparisons] if sides else [])
     with pytest.raises(RuntimeError, match="half-way"):
         pipeline.run(out=tmp_path, quiet=True, use_cache=False, jobs=1)
     assert len(calls) == 2  # one module staged, then the failure
@@ -287,3 +287,38 @@ def test_a_killed_derive_leaves_the_old_or_the_new_tree(tmp_path):
         assert not list(out.rglob("*.tmp")) and not (out / ".derive-switch").exists()
     subprocess.run(cmd, cwd=REPO, env=env, check=True, timeout=300)
     assert _tree(out) == complete
+
+
+def test_prebuild_runs_the_side_tasks_beside_the_families_and_reports_each_group(tmp_path):
+    """The comparisons run as independent side tasks among the derivations: their results
+    come back in the order given, whatever finished first, and the families of each finished
+    group reach this process (the pipeline loads them while the others are derived)."""
+    import functools
+
+    from derive.core.registry import Selection
+    from derive.pipeline import cache, parallel
+
+    loaded = []
+    sides = [functools.partial(sorted, "cba"), functools.partial(max, 3, 7)]
+    out = parallel.prebuild(["edge_length", "printed_pentagon_shift"], Selection(), tmp_path,
+                            2, lambda _msg: None, sides=sides, done_hook=loaded.extend)
+    assert out == [["a", "b", "c"], 7]
+    from derive.core.registry import closure, variant_specs
+
+    # every family the two need (edge_length needs polygon_area), each reported once
+    assert sorted(loaded) == sorted(closure(["edge_length", "printed_pentagon_shift"]))
+    for decl, kwargs, _ in variant_specs(["edge_length"], Selection()):
+        assert cache.has("variant", cache.variant_key(decl, kwargs), tmp_path)
+
+
+def test_each_comparison_module_is_a_part_of_the_whole_in_order():
+    from derive.paper import compare_module
+    from derive.paper.compare import COMPARISONS, MODULES
+
+    with pytest.raises(ValueError, match="module = 'derive.paper.nowhere'"):
+        compare_module("derive.paper.nowhere")
+    owners = [make.__module__ for make in COMPARISONS.values()]
+    assert set(owners) <= set(MODULES)  # every comparison is in one of the parts
+    # the errata list the parts' keys in MODULES order, each part in declaration order
+    assert list(shared_comparisons()) == [k for m in MODULES for k, make in
+                                          COMPARISONS.items() if make.__module__ == m]

@@ -307,7 +307,8 @@ class Builder:
         self.known = declarations()
         self.store = store
         self.memo: dict[tuple[str, tuple], Variant] = {}
-        self.hits = 0
+        self.hits = 0  # variants loaded from the store
+        self.built = 0  # variants built here
 
     def variant(self, name: str, kwargs: dict, fixed: tuple = ()) -> Variant:
         key = (name, _frozen(kwargs))
@@ -317,6 +318,7 @@ class Builder:
             found = self.store.load(decl, kwargs) if self.store is not None else None
             if found is None:
                 found = self._build(decl, kwargs)
+                self.built += 1
                 if self.store is not None:
                     self.store.store(decl, kwargs, found)
             else:
@@ -350,21 +352,25 @@ class Registry:
     @classmethod
     def derive(cls, names: Iterable[str] | None = None, selection: Selection | None = None,
                report: Callable[[str], None] | None = None,
-               store: VariantStore | None = None) -> Registry:
+               store: VariantStore | None = None,
+               builder: Builder | None = None) -> Registry:
         """Build the named quantities and their dependencies for ``selection`` (default:
-        every declared variant), reusing variants that ``store`` holds."""
+        every declared variant), reusing variants that ``store`` holds (or that ``builder``,
+        given instead, has built or loaded already)."""
         selection = selection or Selection()
-        builder = Builder(store)
+        if builder is not None and store is not None:
+            raise TypeError("store and builder are exclusive: a builder has its store")
+        builder = builder or Builder(store)
         known = builder.known
         reg = cls(topics=topics())
         for name in closure(sorted(known) if names is None else names):
             start = time.perf_counter()
-            hits = builder.hits
+            built = builder.built
             family = assemble(known[name], selection, builder)
             reg.seconds[name] = time.perf_counter() - start
             reg.families[name] = family
             if report:
-                how = "cached " if builder.hits - hits == len(family.variants) else "derived"
+                how = "cached " if builder.built == built else "derived"
                 report(f"{how} {name:<28} {len(family.variants):2d} variant(s) "
                        f"{reg.seconds[name]:7.2f} s")
         return reg

@@ -31,11 +31,25 @@ ABOUT = (
 def compare_all() -> dict:
     """Every comparison, by key: the modules in MODULES order (flat cell, then curvature),
     each in declaration order (whatever imported them first)."""
+    from .compare import MODULES
+
+    out: dict = {}
+    for module in MODULES:
+        out.update(compare_module(module))
+    return out
+
+
+def compare_module(module: str) -> dict:
+    """The comparisons one module of MODULES declares, by key, in declaration order: a part
+    of :func:`compare_all` that any process can make on its own (each comparison draws its
+    points from its own seed)."""
     from dataclasses import replace
 
     # imported by name, so that the cache's source digest of this package covers them
     from . import claims, curved, findings, flat, moduli, sphere  # noqa: F401 - importing declares them
     from .compare import COMPARISONS, MODULES
 
-    ordered = sorted(COMPARISONS.items(), key=lambda kv: MODULES.index(kv[1].__module__))
-    return {key: replace(make(), key=key) for key, make in ordered}
+    if module not in MODULES:
+        raise ValueError(f"module = {module!r} declares no comparison; one of {MODULES}")
+    return {key: replace(make(), key=key) for key, make in COMPARISONS.items()
+            if make.__module__ == module}

@@ -22,7 +22,7 @@ import os
 import signal
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from pathlib import Path
 
@@ -89,18 +89,23 @@ def _build_group(task: list[tuple[str, list[dict]]]) -> list[tuple[str, int, flo
 
 
 def prebuild(names, selection: Selection, folder: Path, jobs: int,
-             report: Callable[[str], None], side: Callable[[], object] | None = None):
+             report: Callable[[str], None], sides: Sequence[Callable[[], object]] = (),
+             done_hook: Callable[[list[str]], None] | None = None) -> list:
     """Build, in ``jobs`` processes, the variants the cache in ``folder`` lacks, and return
-    ``side()`` computed in a worker alongside them (the comparisons with the paper).
+    the results of ``sides`` (independent zero-argument tasks: the comparisons with the
+    paper, a module each) computed in workers alongside them, in their order.
 
     A task is the missing families of one physics module, built in dependency order in one
     worker, so that what the module computes once for several families (its caches) is
     computed once in the run, not once per worker. A task starts once the families it
     depends on in other modules are built, so that a builder's ``need`` finds them in the
-    cache instead of deriving them again; ready tasks start largest first. (Were the
-    modules' dependencies ever circular, the task with the fewest unbuilt dependencies
-    starts when nothing else can: its worker then derives them itself, to the same
-    result.)"""
+    cache instead of deriving them again. A worker that frees up takes the ready task that
+    most other tasks wait on (directly or not; then the largest): the chain of modules that
+    the longest derivations hang from is started first, and the side tasks, which nothing
+    waits on, fill the gaps. (Were the modules' dependencies ever circular, the task with
+    the fewest unbuilt dependencies starts when nothing else can: its worker then derives
+    them itself, to the same result.) ``done_hook`` is called in this process with the
+    families of each finished task, while the others run (the pipeline loads them then)."""
     missing: dict[str, list[dict]] = {}
     depends: dict[str, tuple[str, ...]] = {}
     module: dict[str, str] = {}
@@ -109,34 +114,46 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
         module[decl.name] = decl.module
         if not cache.has("variant", cache.variant_key(decl, kwargs), folder):
             missing.setdefault(decl.name, []).append(kwargs)
-    if jobs <= 1 or len(missing) + (side is not None) < 2:
-        return side() if side is not None else None
+    sides = list(sides)
+    if jobs <= 1 or len(missing) + len(sides) < 2:
+        return [side() for side in sides]
     groups: dict[str, list[str]] = {}
     for name in closure(missing):  # dependencies first
         if name in missing:
             groups.setdefault(module[name], []).append(name)
     needs = {g: {d for n in members for d in _closure(n, depends)
                  if d in missing and module[d] != g} for g, members in groups.items()}
+    # how many other tasks wait on a group, directly or not
+    waited = {g: sum(1 for h in groups if h != g and any(module[d] == g for d in needs[h]))
+              for g in groups}
     start = time.perf_counter()
     waiting = set(groups)
     done: set[str] = set()
     running: dict = {}
-    side_result = None
-    with _pool(min(jobs, len(groups) + (side is not None)), initializer=_start_worker,
-               initargs=(str(folder),)) as pool:
-        side_future = pool.submit(side) if side is not None else None
+    pending_sides = list(range(len(sides)))
+    side_results: list = [None] * len(sides)
+    workers = min(jobs, len(groups) + len(sides))
+    with _pool(workers, initializer=_start_worker, initargs=(str(folder),)) as pool:
 
         def size(group: str) -> int:
             return sum(len(missing[n]) for n in groups[group])
 
         def submit_ready() -> None:
-            ready = [g for g in waiting if needs[g] <= done]
-            if not ready and not running and waiting:  # circular: the least blocked one
-                ready = [min(waiting, key=lambda g: (len(needs[g] - done), g))]
-            for group in sorted(ready, key=lambda g: (-size(g), g)):
-                waiting.discard(group)
-                task = [(n, missing[n]) for n in groups[group]]
-                running[pool.submit(_build_group, task)] = group
+            while len(running) < workers:
+                ready = [g for g in waiting if needs[g] <= done]
+                if not ready and not running and waiting and not pending_sides:
+                    # circular: the least blocked one
+                    ready = [min(waiting, key=lambda g: (len(needs[g] - done), g))]
+                if ready:
+                    group = min(ready, key=lambda g: (-waited[g], -size(g), g))
+                    waiting.discard(group)
+                    task = [(n, missing[n]) for n in groups[group]]
+                    running[pool.submit(_build_group, task)] = ("group", group)
+                elif pending_sides:
+                    k = pending_sides.pop(0)
+                    running[pool.submit(sides[k])] = ("side", k)
+                else:
+                    return
 
         submit_ready()
         # progress: families done of all, and what is left by the time spent per variant
@@ -144,21 +161,27 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
         built = 0
         while running:
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
+            finished_groups = []
             for future in finished:
-                group = running.pop(future)
+                kind, what = running.pop(future)
+                if kind == "side":
+                    side_results[what] = future.result()
+                    continue
                 for name, count, seconds in future.result():
                     built += count
                     report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)"
                            f"  [{len(done) + 1}/{len(missing)} families, "
                            f"{_left(time.perf_counter() - start, built, total)}]")
                     done.add(name)
-                done.update(groups[group])
-            submit_ready()
-        if side_future is not None:
-            side_result = side_future.result()
+                done.update(groups[what])
+                finished_groups.append(what)
+            submit_ready()  # the workers first, then this process's own work
+            if done_hook is not None:
+                for group in sorted(finished_groups):
+                    done_hook(groups[group])
     report(f"derived {len(missing)} families in {jobs} processes "
            f"{time.perf_counter() - start:7.2f} s")
-    return side_result
+    return side_results
 
 
 def _left(elapsed: float, built: int, total: int) -> str:

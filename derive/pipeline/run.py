@@ -10,6 +10,7 @@ guarantees). A re-run with nothing changed reuses the rendered files and does no
 
 from __future__ import annotations
 
+import functools
 import os
 import sys
 import tempfile
@@ -17,7 +18,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from ..core.registry import Registry, variant_specs
+from ..core.registry import Builder, Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
 from ..emit.python.emitter import project_version
 from ..emit.staging import Staging, recover
@@ -119,20 +120,38 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     comparisons = None
     if "errata" in scene.outputs and use_cache:
         comparisons = cache.load("errata", errata_key)
-    side = None
+    sides: list = []
     if "errata" in scene.outputs and not isinstance(comparisons, dict):
-        from ..paper import compare_all as side
+        from ..paper import compare_module
+        from ..paper.compare import MODULES
+
+        sides = [functools.partial(compare_module, module) for module in MODULES]
+    # the families are loaded from the cache here as their workers finish them, while the
+    # others are still being derived; the registry is then assembled from what is loaded
+    builder = Builder(cache.Store(folder))
+    specs = {}
+    for decl, kwargs, _ in variant_specs(scene.quantities, selection):
+        specs.setdefault(decl.name, []).append(kwargs)
+
+    def load(names: list[str]) -> None:
+        for name in names:
+            for kwargs in specs.get(name, ()):
+                builder.variant(name, kwargs)
+
     t0 = time.perf_counter()
-    compared = parallel.prebuild(scene.quantities, selection, folder, jobs, report, side=side)
-    if side is not None:
-        comparisons = compared
+    compared = parallel.prebuild(scene.quantities, selection, folder, jobs, report,
+                                 sides=sides, done_hook=load)
+    if sides:
+        comparisons = {}
+        for part in compared:
+            comparisons.update(part)
         if use_cache:
             cache.store("errata", errata_key, comparisons)
         found = list(comparisons.values())
         report(f"compared with paper {time.perf_counter() - t0:7.2f} s "
                f"({sum(not c.agrees for c in found)} disagreement(s) of {len(found)}; "
                "alongside the derivations)")
-    registry = Registry.derive(scene.quantities, selection, report, cache.Store(folder))
+    registry = Registry.derive(scene.quantities, selection, report, builder=builder)
     inputs = EmitInputs(registry=registry, comparisons=comparisons, scene=scene.name,
                         package=scene.package, compiled=scene.compiled,
                         figures=_figures(scene), example=scene.example,
