@@ -45,6 +45,19 @@ class NotationPrinter(LatexPrinter):
         super().__init__(settings or {})
         self.macros = macros
         self.by_name = {x.name: x for x in ARGUMENTS.values()}
+        self._printed: dict[sp.Basic, str] = {}
+
+    def _print(self, expr, **kwargs) -> str:
+        """SymPy's dispatch, each distinct subexpression printed once: the line breaker
+        prints every level of a long display, and SymPy's printer prints a node's children
+        anew each time (a string depends on the expression and the printer's settings only;
+        keyword arguments, such as an exponent, are not cached)."""
+        if kwargs or not isinstance(expr, sp.Basic):
+            return super()._print(expr, **kwargs)
+        found = self._printed.get(expr)
+        if found is None:
+            found = self._printed[expr] = super()._print(expr)
+        return found
 
     def _print_Symbol(self, expr, style="plain"):
         note = self.by_name.get(expr.name)
