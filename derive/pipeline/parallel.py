@@ -100,7 +100,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     computed once in the run, not once per worker. A task starts once the families it
     depends on in other modules are built, so that a builder's ``need`` finds them in the
     cache instead of deriving them again. A worker that frees up takes the ready task that
-    most other tasks wait on (directly or not; then the largest): the chain of modules that
+    most other tasks wait on (directly or not; then the one of most families): the chain of modules that
     the longest derivations hang from is started first, and the side tasks, which nothing
     waits on, fill the gaps. (Were the modules' dependencies ever circular, the task with
     the fewest unbuilt dependencies starts when nothing else can: its worker then derives
@@ -135,8 +135,10 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     workers = min(jobs, len(groups) + len(sides))
     with _pool(workers, initializer=_start_worker, initargs=(str(folder),)) as pool:
 
-        def size(group: str) -> int:
-            return sum(len(missing[n]) for n in groups[group])
+        def size(group: str) -> tuple[int, int]:
+            # families, then variants: a family's cost is its derivation, shared by its
+            # variants (the moduli's 14 families take longer than the Landau 119 variants)
+            return len(groups[group]), sum(len(missing[n]) for n in groups[group])
 
         def submit_ready() -> None:
             while len(running) < workers:
@@ -145,7 +147,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
                     # circular: the least blocked one
                     ready = [min(waiting, key=lambda g: (len(needs[g] - done), g))]
                 if ready:
-                    group = min(ready, key=lambda g: (-waited[g], -size(g), g))
+                    group = min(ready, key=lambda g: (-waited[g], *(-x for x in size(g)), g))
                     waiting.discard(group)
                     task = [(n, missing[n]) for n in groups[group]]
                     running[pool.submit(_build_group, task)] = ("group", group)
