@@ -103,3 +103,16 @@ def test_the_cost_of_a_call_is_bounded_by_refusing_huge_n(n):
     with pytest.raises(ValueError, match=r"^n = .* must be an integer from 3 to 1000000"):
         vm.perimeter(0.1, 0.1, n=n)
     assert np.isfinite(vm.perimeter(0.1, 0.1, n=10_000))
+
+
+def test_an_unemitted_closed_form_names_what_chooses_it_not_a_filled_in_default():
+    """The mean-field moduli are emitted for n = 4, 5, 6: another n is refused naming n and
+    what exists; the omitted orientation (filled in with its default by then) is not shown
+    as if the caller had passed it."""
+    with pytest.raises(ValueError) as err:
+        vm.stiffest_shear_axis(0.1, 3.7, 1.0, n=3)
+    message = str(err.value)
+    assert "for n = 3;" in message and message.endswith("emitted: n=4; n=5; n=6")
+    assert "phi" not in message and "1.57" not in message
+    with pytest.raises(ValueError, match=r"order omitted; n=3 \(with order omitted\)"):
+        vm.geodesic_area_ratio(0.1, n=5, order=7)

@@ -100,12 +100,13 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     computed once in the run, not once per worker. A task starts once the families it
     depends on in other modules are built, so that a builder's ``need`` finds them in the
     cache instead of deriving them again. A worker that frees up takes the ready task that
-    most other tasks wait on (directly or not; then the one of most families): the chain of modules that
-    the longest derivations hang from is started first, and the side tasks, which nothing
-    waits on, fill the gaps. (Were the modules' dependencies ever circular, the task with
-    the fewest unbuilt dependencies starts when nothing else can: its worker then derives
-    them itself, to the same result.) ``done_hook`` is called in this process with the
-    families of each finished task, while the others run (the pipeline loads them then)."""
+    most other tasks wait on (directly or not; then the one of most families): the chain of
+    modules that the longest derivations hang from is started first, and the side tasks,
+    which nothing waits on, fill the gaps. (Were the modules' dependencies ever circular,
+    the task with the fewest unbuilt dependencies starts when nothing else can: its worker
+    then derives them itself, to the same result.) ``done_hook`` is called in this process
+    with the families of each finished task, while the others run (the pipeline loads them
+    then)."""
     missing: dict[str, list[dict]] = {}
     depends: dict[str, tuple[str, ...]] = {}
     module: dict[str, str] = {}

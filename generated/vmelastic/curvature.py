@@ -1976,14 +1976,15 @@ def geodesic_area_ratio(
         )
     raise ValueError(
         f"geodesic_area_ratio: no closed form emitted for n = {n!r}, order = "
-        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
-        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
-        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
-        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
-        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
-        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; "
-        f"order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; "
-        f"order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
+        f"{order!r}; emitted: order omitted; n=3 (with order omitted); n=4 (with "
+        f"order omitted); n=5 (with order omitted); n=6 (with order omitted); n=7 "
+        f"(with order omitted); n=8 (with order omitted); order=1; order=1, n=3; "
+        f"order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; "
+        f"order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; "
+        f"order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; "
+        f"order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; "
+        f"order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; "
+        f"order=4, n=8"
     )
 
 
@@ -2754,14 +2755,15 @@ def geodesic_shape_index(
         )
     raise ValueError(
         f"geodesic_shape_index: no closed form emitted for n = {n!r}, order = "
-        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
-        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
-        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
-        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
-        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
-        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8; order=omitted; "
-        f"order=omitted, n=3; order=omitted, n=4; order=omitted, n=5; "
-        f"order=omitted, n=6; order=omitted, n=7; order=omitted, n=8"
+        f"{order!r}; emitted: order omitted; n=3 (with order omitted); n=4 (with "
+        f"order omitted); n=5 (with order omitted); n=6 (with order omitted); n=7 "
+        f"(with order omitted); n=8 (with order omitted); order=1; order=1, n=3; "
+        f"order=1, n=4; order=1, n=5; order=1, n=6; order=1, n=7; order=1, n=8; "
+        f"order=2; order=2, n=3; order=2, n=4; order=2, n=5; order=2, n=6; "
+        f"order=2, n=7; order=2, n=8; order=3; order=3, n=3; order=3, n=4; "
+        f"order=3, n=5; order=3, n=6; order=3, n=7; order=3, n=8; order=4; "
+        f"order=4, n=3; order=4, n=4; order=4, n=5; order=4, n=6; order=4, n=7; "
+        f"order=4, n=8"
     )
 
 

@@ -2288,10 +2288,8 @@ def minimising_tilt(
             ),
         )
     raise ValueError(
-        f"minimising_tilt: no closed form emitted for n = {n!r}, phi = {phi!r}; "
-        f"emitted: n=10; n=10, phi=omitted; n=12; n=12, phi=omitted; n=3; n=3, "
-        f"phi=omitted; n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, "
-        f"phi=omitted; n=7; n=7, phi=omitted; n=8; n=8, phi=omitted"
+        f"minimising_tilt: no closed form emitted for n = {n!r}; emitted: n=10; "
+        f"n=12; n=3; n=4; n=5; n=6; n=7; n=8"
     )
 
 

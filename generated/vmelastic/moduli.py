@@ -234,9 +234,7 @@ def diagonal_shear_modulus(
             ),
         )
     raise ValueError(
-        f"diagonal_shear_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"diagonal_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -1137,8 +1135,7 @@ def nonaffine_poissons_ratio(
             ),
         )
     raise ValueError(
-        f"nonaffine_poissons_ratio: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
+        f"nonaffine_poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=6"
     )
 
 
@@ -1320,10 +1317,7 @@ def nonaffine_shear_modulus(
                 _PHI,
             ),
         )
-    raise ValueError(
-        f"nonaffine_shear_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
-    )
+    raise ValueError(f"nonaffine_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=6")
 
 
 def _nonaffine_shear_modulus__n6(eps, s0, r, phi):
@@ -1455,8 +1449,7 @@ def nonaffine_youngs_modulus(
             ),
         )
     raise ValueError(
-        f"nonaffine_youngs_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=6; n=6, phi=omitted"
+        f"nonaffine_youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=6"
     )
 
 
@@ -1703,9 +1696,7 @@ def poissons_ratio(
             ),
         )
     raise ValueError(
-        f"poissons_ratio: no closed form emitted for n = {n!r}, phi = {phi!r}; "
-        f"emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, "
-        f"phi=omitted"
+        f"poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -2897,9 +2888,7 @@ def relaxed_bulk_modulus(
             ),
         )
     raise ValueError(
-        f"relaxed_bulk_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"relaxed_bulk_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -3234,11 +3223,7 @@ def shear_modulus(
                 _PHI,
             ),
         )
-    raise ValueError(
-        f"shear_modulus: no closed form emitted for n = {n!r}, phi = {phi!r}; "
-        f"emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, "
-        f"phi=omitted"
-    )
+    raise ValueError(f"shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6")
 
 
 def _shear_modulus__n4(eps, s0, r, phi):
@@ -4222,9 +4207,7 @@ def simple_shear_modulus(
             ),
         )
     raise ValueError(
-        f"simple_shear_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"simple_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -5144,9 +5127,7 @@ def softest_shear_modulus(
             ),
         )
     raise ValueError(
-        f"softest_shear_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"softest_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -5451,9 +5432,7 @@ def stiffest_shear_axis(
             ),
         )
     raise ValueError(
-        f"stiffest_shear_axis: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"stiffest_shear_axis: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -6651,9 +6630,7 @@ def stiffest_shear_modulus(
             ),
         )
     raise ValueError(
-        f"stiffest_shear_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"stiffest_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -7906,9 +7883,7 @@ def tensor_bulk_modulus(
             ),
         )
     raise ValueError(
-        f"tensor_bulk_modulus: no closed form emitted for n = {n!r}, phi = "
-        f"{phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; "
-        f"n=6, phi=omitted"
+        f"tensor_bulk_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 
@@ -8829,9 +8804,8 @@ def transverse_simple_shear_modulus(
             ),
         )
     raise ValueError(
-        f"transverse_simple_shear_modulus: no closed form emitted for n = {n!r}, "
-        f"phi = {phi!r}; emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; "
-        f"n=6; n=6, phi=omitted"
+        f"transverse_simple_shear_modulus: no closed form emitted for n = {n!r}; "
+        f"emitted: n=4; n=5; n=6"
     )
 
 
@@ -9754,9 +9728,7 @@ def youngs_modulus(
             ),
         )
     raise ValueError(
-        f"youngs_modulus: no closed form emitted for n = {n!r}, phi = {phi!r}; "
-        f"emitted: n=4; n=4, phi=omitted; n=5; n=5, phi=omitted; n=6; n=6, "
-        f"phi=omitted"
+        f"youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
 
 

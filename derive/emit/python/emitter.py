@@ -535,10 +535,23 @@ def _dispatch_lines(family: Family) -> list[str]:
                               "scene whose sides include it", indent="    ")]
         lines.append(call(general[0]))
     else:
-        keys = sorted({k for v in family.variants for k, _ in v.fixed})
-        shown = ", ".join(f"{k} = {{{k}!r}}" for k in keys)
-        combos = sorted({", ".join(f"{k}={'omitted' if val == DEFAULT else val}"
-                                   for k, val in v.fixed) for v in family.variants})
+        # the values that choose a closed form (a defaulted argument, such as the
+        # orientation, has its default by now: the message says which were emitted only
+        # with it omitted)
+        keys = sorted({k for v in family.variants for k, val in v.fixed if val != DEFAULT})
+        omitted_only: dict[str, set[str] | None] = {}
+        for v in family.variants:
+            combo = ", ".join(f"{k}={val}" for k, val in v.fixed if val != DEFAULT)
+            defaults = {k for k, val in v.fixed if val == DEFAULT}
+            if not defaults:
+                omitted_only[combo] = None
+            elif omitted_only.get(combo, set()) is not None:
+                omitted_only[combo] = omitted_only.get(combo, set()) | defaults
+        combos = [combo if only is None else
+                  f"{combo} (with {', '.join(sorted(only))} omitted)" if combo else
+                  f"{', '.join(sorted(only))} omitted"
+                  for combo, only in sorted(omitted_only.items())]
+        shown = ", ".join(f"{k} = {{{k}!r}}" for k in keys) or "these arguments"
         lines += _raise(f"{family.name}: no closed form emitted for {shown}; emitted: "
                         f"{'; '.join(combos)}")
     return lines
