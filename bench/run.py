@@ -58,6 +58,21 @@ def timed(fn, *args) -> tuple[float, float, float]:
     return times[len(times) // 2], times[0], times[-1]
 
 
+def fastest(fn, *args, warm=3, repeats=15) -> float:
+    """The least ns per point over ``repeats`` calls after ``warm`` untimed ones: for the
+    thread-count rows, where the threads' start-up and the other load of the machine only
+    ever add time (a median of 5 calls mixed both in: a 2-thread row once read slower than
+    1 thread)."""
+    for _ in range(warm):
+        fn(*args)
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn(*args)
+        best = min(best, time.perf_counter() - t0)
+    return best / len(args[0]) * 1e9
+
+
 def max_rel_error(fn_outputs, ref_fn, points) -> float:
     worst = 0.0
     got = [np.atleast_1d(np.asarray(g, dtype=float)) for g in fn_outputs(*points)]
@@ -296,7 +311,7 @@ def run_kernels(reg: Registry) -> list[dict]:
             scaling = {}
             for threads in sorted({1, numba.config.NUMBA_NUM_THREADS}):
                 numba.set_num_threads(threads)
-                scaling[threads] = timed(lambda *a, fn=fn: fn(*a, parallel=True), *big)[0]
+                scaling[threads] = fastest(lambda *a, fn=fn: fn(*a, parallel=True), *big)
             numba.set_num_threads(before)
             row["compiled_parallel_ns"] = scaling
             row["compiled_parallel_per_core_over_calls_floor"] = {
@@ -471,7 +486,8 @@ def main() -> None:
                                                   "memory": mem, "dask": sweep,
                                                   "ladder": lad, "stability": stab}, indent=1))
     text = markdown(rows, lad)
-    text += ("\nCompiled backend on all cores (parallel=True): ns/pt by thread count, and "
+    text += ("\nCompiled backend on all cores (parallel=True): ns/pt by thread count (the "
+             "least of 15 calls after 3 warm-up calls), and "
              "per core (ns/pt times threads) over the library-call floor\n\n| kernel | "
              "threads: ns/pt | per core over call floor |\n|---|---|---|\n")
     for r_ in rows:
