@@ -127,6 +127,7 @@ def kernels(reg: Registry) -> list[dict]:
         "name": "perimeter with derivatives (hexagon)", "args": (eps, theta, ell),
         "exprs": naive,
         "generated": vm.perimeter_with_derivatives,
+        "kernel": (vm.perimeter_with_derivatives, "perimeter_with_derivatives__n6_phidefault"),
         "compiled": "perimeter_with_derivatives__n6_phidefault",
         "typical": [(-0.3, 0.3), (-1.2, 1.2), (0.5, 1.5)],
         "wide": [(-0.999, 10.0), "tan:1e8", (1e-3, 1e3)],
@@ -151,12 +152,14 @@ def kernels(reg: Registry) -> list[dict]:
         suffix = "_".join(f"{k}{v}" for k, v in fixed.items())
         out.append({"name": name, "args": args, "exprs": [pick(name, **fixed)],
                     "generated": _bound(getattr(vm, name), kw),
+                    "kernel": (getattr(vm, name), f"{name}__{suffix}"),
                     "compiled": f"{name}__{suffix}", "typical": typical, "wide": wide})
     # a modulus of the finite elasticity (no numba loop emitted for it)
     fixed = {"n": 6, "phi": DEFAULT}
     out.append({"name": "nonaffine_shear_modulus", "args": (eps, s0, r),
                 "exprs": [pick("nonaffine_shear_modulus", **fixed)],
                 "generated": _bound(vm.nonaffine_shear_modulus, {"n": 6}), "compiled": None,
+                "kernel": (vm.nonaffine_shear_modulus, "nonaffine_shear_modulus__n6_phidefault"),
                 "typical": [(0.05, 0.3), (3.0, 3.7), (0.1, 10)],
                 "wide": [(0.3, 10.0), (1e-3, 3.7), "log:1e-6:1e8"]})
     return out
@@ -292,11 +295,17 @@ def run_kernels(reg: Registry) -> list[dict]:
         gen_t = timed(k["generated"], *big)
         lam_t = timed(lam, *big)
         unchecked_t = _unchecked(lambda k=k, big=big: timed(k["generated"], *big))
+        # the kernel's own arithmetic: one block already in cache, no checks, no copying
+        public, kernel_name = k["kernel"]
+        kernel = getattr(sys.modules[public.__module__], f"_{kernel_name}")
+        cached = fastest(kernel, *[b[:_runtime.BLOCK] for b in big], repeats=200)
         row = {"kernel": k["name"], "outputs": len(k["exprs"]),
                "generated_ns": gen_t, "lambdify_ns": lam_t, "numpy_floor_ns": floor,
                "speedup_vs_lambdify": lam_t[0] / gen_t[0],
                "unchecked_ns": unchecked_t,
-               "check_share": max(0.0, 1 - unchecked_t[0] / gen_t[0])}
+               "check_share": max(0.0, 1 - unchecked_t[0] / gen_t[0]),
+               "kernel_in_cache_ns": cached,
+               "speedup_bound_in_cache": lam_t[0] / cached}
         if k.get("compiled") and compiled is not None:
             fn = getattr(compiled, k["compiled"])
             fl = getattr(floors, k["compiled"] + "_floor")
@@ -497,11 +506,16 @@ def main() -> None:
                 + ", ".join(f"{t}: {v:.2f}x" for t, v in
                             r_["compiled_parallel_per_core_over_calls_floor"].items()) + " |\n")
     text += ("\nDomain checks' share of a call (the same call with the checks made free), "
-             "10^6 points\n\n| kernel | checked ns/pt | unchecked ns/pt | check share |\n"
-             "|---|---|---|---|\n")
+             "10^6 points; and the kernel's arithmetic alone (its NumPy calls on one block of "
+             f"{_runtime.BLOCK} points already in cache: no checks, no reading from memory, no "
+             "copying out), which bounds the speed-up any evaluation by NumPy calls of this "
+             "program can reach over lambdify\n\n| kernel | checked ns/pt | unchecked ns/pt | "
+             "check share | arithmetic alone ns/pt | bound on the speed-up |\n"
+             "|---|---|---|---|---|---|\n")
     for r_ in rows:
         text += (f"| {r_['kernel']} | {r_['generated_ns'][0]:.1f} | {r_['unchecked_ns'][0]:.1f}"
-                 f" | {100 * r_['check_share']:.0f} % |\n")
+                 f" | {100 * r_['check_share']:.0f} % | {r_['kernel_in_cache_ns']:.1f} | "
+                 f"{r_['speedup_bound_in_cache']:.2f}x |\n")
     text += (f"\nPeak memory on {N_MEMORY:.0e} points (tracemalloc), over the inputs plus "
              "outputs\n\n| function | arrays in | out | peak MB | ratio | ns/pt |\n"
              "|---|---|---|---|---|---|\n")
