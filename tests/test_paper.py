@@ -185,3 +185,19 @@ def test_a_finding_beyond_the_paper_has_its_own_section_and_evidence(comparisons
     beyond = text.index("## Beyond the paper")
     assert text.index("### Where Poisson's ratio is negative") > beyond
     assert "Where Poisson's ratio is negative" not in text[:beyond]
+
+
+def test_a_coverage_row_of_another_shape_is_refused_not_misread():
+    """A display's row is (where, what, keys, reason), a claim's (where, words, what, keys,
+    reason): the errata read both by their shape, and any other is an error naming the line
+    (read by position from the end, a row that grew a field would have been misread)."""
+    from derive.emit.errata.emitter import _coverage_rows
+
+    display = (12, "the perimeter", (), "shown by the tests")
+    claim = (40, "small r", "ell ~ 1 for small r", (), "checked")
+    rows = _coverage_rows([display, claim], [], [])
+    assert [r["what"] for r in rows] == ["the perimeter", "ell ~ 1 for small r"]
+    with pytest.raises(ValueError, match="line 7 has 6 fields"):
+        _coverage_rows([(7, "words", "what", (), "reason", "extra")], [], [])
+    with pytest.raises(ValueError, match="unknown comparisons"):
+        _coverage_rows([(9, "what", ("no_such_key",), "")], [], [])

@@ -44,7 +44,14 @@ def _coverage_rows(coverage, errata: list[dict], agreements: list[dict]) -> list
     verdict.update({a["key"]: "confirmed" for a in agreements})
     rows = []
     for row in coverage:
-        where, what, keys, reason = row[0], row[-3], row[-2], row[-1]
+        if len(row) == 4:
+            where, what, keys, reason = row
+        elif len(row) == 5:
+            where, _words, what, keys, reason = row
+        else:
+            raise ValueError(f"coverage row of line {row[0] if row else '?'} has {len(row)} "
+                             "fields: a display has 4 (where, what, keys, reason), a claim 5 "
+                             "(where, words, what, keys, reason)")
         missing = [key for key in keys if key not in verdict]
         if missing:
             raise ValueError(f"coverage of line {where} names unknown comparisons {missing}")
