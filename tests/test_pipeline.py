@@ -322,3 +322,25 @@ def test_each_comparison_module_is_a_part_of_the_whole_in_order():
     # the errata list the parts' keys in MODULES order, each part in declaration order
     assert list(shared_comparisons()) == [k for m in MODULES for k, make in
                                           COMPARISONS.items() if make.__module__ == m]
+
+
+def test_a_freed_worker_takes_the_module_most_others_wait_on_then_the_largest():
+    """The order ready modules start in: what most other modules wait on (directly or not),
+    then the most families, then the most variants."""
+    from derive.pipeline.parallel import _rank
+
+    module = {"p": "geometry", "e": "energy", "m1": "moduli", "m2": "moduli", "m3": "moduli",
+              "l1": "landau", "c1": "curvature", "c2": "curvature"}
+    groups = {"geometry": ["p"], "energy": ["e"], "moduli": ["m1", "m2", "m3"],
+              "landau": ["l1"], "curvature": ["c1", "c2"]}
+    # everything needs geometry; moduli and landau also need energy
+    needs = {"geometry": set(), "energy": {"p"}, "curvature": {"p"},
+             "moduli": {"p", "e"}, "landau": {"p", "e"}}
+    missing = {"p": [{}], "e": [{}], "m1": [{}], "m2": [{}], "m3": [{}],
+               "l1": [{}] * 40, "c1": [{}] * 9, "c2": [{}] * 9}
+    rank = _rank(groups, needs, module, missing)
+    assert sorted(groups, key=rank.__getitem__) == [
+        "geometry",  # four wait on it
+        "energy",  # two
+        "moduli",  # then three families before two, before one of 40 variants
+        "curvature", "landau"]

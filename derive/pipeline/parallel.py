@@ -124,9 +124,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
             groups.setdefault(module[name], []).append(name)
     needs = {g: {d for n in members for d in _closure(n, depends)
                  if d in missing and module[d] != g} for g, members in groups.items()}
-    # how many other tasks wait on a group, directly or not
-    waited = {g: sum(1 for h in groups if h != g and any(module[d] == g for d in needs[h]))
-              for g in groups}
+    rank = _rank(groups, needs, module, missing)
     start = time.perf_counter()
     waiting = set(groups)
     done: set[str] = set()
@@ -136,11 +134,6 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     workers = min(jobs, len(groups) + len(sides))
     with _pool(workers, initializer=_start_worker, initargs=(str(folder),)) as pool:
 
-        def size(group: str) -> tuple[int, int]:
-            # families, then variants: a family's cost is its derivation, shared by its
-            # variants (the moduli's 14 families take longer than the Landau 119 variants)
-            return len(groups[group]), sum(len(missing[n]) for n in groups[group])
-
         def submit_ready() -> None:
             while len(running) < workers:
                 ready = [g for g in waiting if needs[g] <= done]
@@ -148,7 +141,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
                     # circular: the least blocked one
                     ready = [min(waiting, key=lambda g: (len(needs[g] - done), g))]
                 if ready:
-                    group = min(ready, key=lambda g: (-waited[g], *(-x for x in size(g)), g))
+                    group = min(ready, key=rank.__getitem__)
                     waiting.discard(group)
                     task = [(n, missing[n]) for n in groups[group]]
                     running[pool.submit(_build_group, task)] = ("group", group)
@@ -185,6 +178,18 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     report(f"derived {len(missing)} families in {jobs} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_results
+
+
+def _rank(groups: dict[str, list[str]], needs: dict[str, set[str]], module: dict[str, str],
+          missing: dict[str, list]) -> dict[str, tuple]:
+    """The key a freed worker picks the next ready group by (least first): the most other
+    groups waiting on it, directly or not; then the most families (a family's cost is its
+    derivation, shared by its variants: the moduli's 14 families take longer than the Landau
+    coefficients' 119 variants); then the most variants; then the name."""
+    waited = {g: sum(1 for h in groups if h != g and any(module[d] == g for d in needs[h]))
+              for g in groups}
+    return {g: (-waited[g], -len(groups[g]), -sum(len(missing[n]) for n in groups[g]), g)
+            for g in groups}
 
 
 def _left(elapsed: float, built: int, total: int) -> str:
