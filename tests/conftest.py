@@ -36,8 +36,9 @@ def pytest_configure(config):
     from derive.core.registry import Selection, variant_specs
     from derive.pipeline import cache, parallel
 
-    keys = [cache.variant_key(d, k) for d, k, _ in variant_specs(None, Selection())]
-    if not any(cache.has("variant", key, cache.DEFAULT_DIR) for key in keys):
+    # one cached variant says the cache is in use (keys are computed until the first hit)
+    if not any(cache.has("variant", cache.variant_key(d, k), cache.DEFAULT_DIR)
+               for d, k, _ in variant_specs(None, Selection())):
         _derive_afresh(config, parallel.default_jobs())
     parallel.prebuild(None, Selection(), cache.DEFAULT_DIR, parallel.default_jobs(),
                       lambda _msg: None)
@@ -90,11 +91,13 @@ def script(relative: str, name: str):
     return sys.modules[name]
 
 
+@functools.cache
 def shared_registry():
-    """Every quantity, built once per test session: the parametrised modules need it at
-    collection time, the fixture after. Variants come from the derivation cache, which is
-    keyed by the content of every source a builder reads (safe to share); a cold cache
-    derives them (about 100 s) and fills it."""
+    """Every quantity, built once per test session and loaded once per process: the
+    parametrised modules need it at collection time, the fixture after (nothing mutates
+    it). Variants come from the derivation cache, which is keyed by the content of every
+    source a builder reads (safe to share); a cold cache derives them (about 65 s in one
+    process) and fills it."""
     from derive.core.registry import Registry
     from derive.pipeline import cache
 
