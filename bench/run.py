@@ -8,7 +8,8 @@ points, median of repeats with the spread. Accuracy: maximum relative error agai
 50 digits on 10^3 points of a typical and of a wide domain, next to the median condition
 number of the problem there. Then the approximation ladder: Landau against the exact tilt and
 bulk modulus as eps* - eps shrinks, and curvature series orders against exact geodesic
-geometry as R_cell/L grows. Writes bench/results.json, bench/results.md and
+geometry as R_cell/L grows. Last, the cold derive of the paper scene (--no-cache, every
+core) and its slowest families. Writes bench/results.json, bench/results.md and
 bench/work_precision.png.
 """
 
@@ -228,6 +229,32 @@ def memory(reg: Registry) -> list[dict]:
               f"inputs + outputs", flush=True)
         del inputs
     return rows
+
+
+def cold_derive() -> dict:
+    """The paper scene derived and emitted from nothing (``--no-cache``) into a temporary
+    folder, on every core this machine gives the run: its wall time and the ten slowest
+    families (worker seconds, from the run's own report)."""
+    import subprocess
+    import tempfile
+
+    from derive.pipeline.parallel import default_jobs
+
+    jobs = default_jobs()
+    with tempfile.TemporaryDirectory(prefix="vmelastic-bench-") as folder:
+        t0 = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-m", "derive", "--no-cache", "--out", folder,
+                               "--jobs", str(jobs)], cwd=ROOT, capture_output=True, text=True,
+                              check=True, timeout=1800)
+        seconds = time.perf_counter() - t0
+    families = []
+    for line in proc.stderr.splitlines():  # the run reports on stderr
+        words = line.split()
+        if len(words) > 5 and words[0] == "derived" and words[5:7] == ["s", "(worker)"]:
+            families.append((float(words[4]), words[1]))
+    slowest = [{"family": name, "seconds": t} for t, name in sorted(families, reverse=True)[:10]]
+    print(f"cold derive of the paper scene, {jobs} processes: {seconds:.1f} s", flush=True)
+    return {"jobs": jobs, "seconds": seconds, "slowest": slowest}
 
 
 def dask_sweep() -> dict | None:
@@ -488,12 +515,14 @@ def main() -> None:
     sweep = dask_sweep()
     lad = ladder()
     stab = stability(reg)
+    derive_run = cold_derive()
     meta = {"python": platform.python_version(), "numpy": np.__version__,
             "sympy": sp.__version__, "machine": platform.machine(), "points": N_TIME,
             "repeats": REPEATS}
     (OUT / "results.json").write_text(json.dumps({"meta": meta, "kernels": rows,
                                                   "memory": mem, "dask": sweep,
-                                                  "ladder": lad, "stability": stab}, indent=1))
+                                                  "ladder": lad, "stability": stab,
+                                                  "cold_derive": derive_run}, indent=1))
     text = markdown(rows, lad)
     text += ("\nCompiled backend on all cores (parallel=True): ns/pt by thread count (the "
              "least of 15 calls after 3 warm-up calls), and "
@@ -522,6 +551,10 @@ def main() -> None:
     for m in mem:
         text += (f"| {m['function']} | {m['arguments']} | {m['outputs']} | "
                  f"{m['peak_bytes'] / 1e6:.0f} | {m['ratio']:.2f} | {m['ns_per_point']:.1f} |\n")
+    text += (f"\nCold derive of the paper scene (`python -m derive --no-cache`, "
+             f"{derive_run['jobs']} processes): {derive_run['seconds']:.1f} s. Slowest "
+             "families (worker seconds): " + ", ".join(
+                 f"{f['family']} {f['seconds']:.1f}" for f in derive_run["slowest"]) + ".\n")
     if sweep:
         text += (f"\nDask: bulk_modulus on a {sweep['points']:.1e}-point (s0, r, eps) grid, "
                  f"{sweep['chunks']} blocks, threaded scheduler: {sweep['seconds']:.1f} s, "
