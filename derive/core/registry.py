@@ -307,8 +307,7 @@ class Builder:
         self.known = declarations()
         self.store = store
         self.memo: dict[tuple[str, tuple], Variant] = {}
-        self.hits = 0  # variants loaded from the store
-        self.built = 0  # variants built here
+        self.built = 0  # variants built here (not loaded from the store)
 
     def variant(self, name: str, kwargs: dict, fixed: tuple = ()) -> Variant:
         key = (name, _frozen(kwargs))
@@ -321,8 +320,6 @@ class Builder:
                 self.built += 1
                 if self.store is not None:
                     self.store.store(decl, kwargs, found)
-            else:
-                self.hits += 1
             self.memo[key] = found
         return found if found.fixed == fixed else replace(found, fixed=fixed)
 

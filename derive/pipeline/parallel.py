@@ -169,7 +169,6 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
                            f"  [{len(done) + 1}/{len(missing)} families, "
                            f"{_left(time.perf_counter() - start, built, total)}]")
                     done.add(name)
-                done.update(groups[what])
                 finished_groups.append(what)
             submit_ready()  # the workers first, then this process's own work
             if done_hook is not None:

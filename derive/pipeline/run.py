@@ -104,8 +104,11 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     start = time.perf_counter()
     selection = scene.selection()
     emitters = emitters_for(scene.outputs, bool(scene.compiled))
-    variant_keys = [cache.variant_key(decl, kwargs)
-                    for decl, kwargs, _ in variant_specs(scene.quantities, selection)]
+    variant_keys = []
+    specs: dict[str, list[dict]] = {}  # each family's builder arguments
+    for decl, kwargs, _ in variant_specs(scene.quantities, selection):
+        variant_keys.append(cache.variant_key(decl, kwargs))
+        specs.setdefault(decl.name, []).append(kwargs)
     errata_key = comparisons_key() if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
@@ -129,9 +132,6 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     # the families are loaded from the cache here as their workers finish them, while the
     # others are still being derived; the registry is then assembled from what is loaded
     builder = Builder(cache.Store(folder))
-    specs = {}
-    for decl, kwargs, _ in variant_specs(scene.quantities, selection):
-        specs.setdefault(decl.name, []).append(kwargs)
 
     def load(names: list[str]) -> None:
         for name in names:
