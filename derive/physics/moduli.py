@@ -1,53 +1,64 @@
-"""The incremental elastic tensor of the mean-field cell, and the moduli from it.
+"""The moduli a mechanical test measures on the mean-field cell: stress-response moduli of
+the pre-stressed state.
 
 Definitions (nothing else assumed):
 
 * the state: the cell of ground-state size ell under the isotropic pre-strain 1 + eps, at
   the tilt theta* that minimises its energy (theta* = 0 for eps >= eps*, the rigid branch;
   p(eps, theta*) = s0 below, the floppy branch): F0 = (1 + eps) F_theta*, area a = ell^2
-  (1 + eps)^2 (the shear keeps the area);
-* an incremental deformation I + H is applied to that state, F = (I + H) F0; the moduli are
-  the second derivatives of the energy per unit current area, W(H) = E((I + H) F0)/a, at
-  H = 0. The pre-stress terms ((a - 1) times the area's second derivative, r (p - s0) times
-  the perimeter's) are included: these are the moduli a mechanical test about the state
-  measures;
-* the cell follows the tissue (affine): theta stays at theta* while H is applied. With theta
-  relaxed as well, simple shear along the shear axis is absorbed exactly ((I + g e_x e_y^T)
-  F_theta is again an F_theta'), so that modulus is zero on both branches; the relaxed
-  tensor's isotropic part is the paper's bulk modulus (checked below);
-* symmetric strain e = (e_xx, e_yy, g_xy), H = [[e_xx, g/2], [g/2, e_yy]], C_ab = d^2 W/de_a
-  de_b (Voigt). From it: the isotropic stiffness B = (C11 + C22 + 2 C12)/4 (W = 2 B d^2 under
-  H = d I), the pure-shear moduli along the axes (C11 + C22 - 2 C12)/4 and along the
-  diagonals C33, Young's modulus and Poisson's ratio of uniaxial stress along x (1/S11 and
-  -S12/S11, S = C^-1); simple shear H = g e_x e_y^T or g e_y e_x^T (a rotation included)
-  gives d^2 W/dg^2.
+  (1 + eps)^2 (the shear keeps the area). Its Cauchy stress sigma = (1/A) dE/dF F^T is
+  hydrostatic on both branches, sigma = (a - 1) + r D dP1_xx (D the perimeter tension per
+  size, zero on the floppy branch; dP1_xx = s0*/2): positive under tension;
+* an incremental deformation F = (I + H) F0 of that state; the moduli are the response of
+  the Cauchy stress to it, B_ab = d sigma_a/d e_b at H = 0 (e = (e_xx, e_yy, g_xy) the
+  symmetric part of H, Voigt order for sigma too): the stress-strain coefficients of a
+  pre-stressed solid (Wallace's, Birch's). They are the energy Hessian in the linear strain,
+  C^H_ab = d^2 W/de_a de_b of W = E/a per current area, plus T(sigma), derived once for any
+  pre-stress (stress_response_correction): for sigma I, B12 = C^H12 - sigma and B33 = C^H33
+  + sigma/2. C^H alone is no modulus: the linear pure shear H = g diag(1, -1) changes the
+  area by -g^2, and C^H counts the pre-stress times that change as stiffness;
+* with a hydrostatic pre-stress B is symmetric, its positive-definiteness is the state's
+  stability, and for a six-fold (or five-fold) state it is isotropic: one bulk modulus K =
+  (B11 + B22 + 2 B12)/4 = A d^2E/dA^2 and one shear modulus mu = (B11 + B22 - 2 B12)/4 = B33,
+  which equals the simple-shear modulus d^2E/dgamma^2 /A of F = [[1, gamma], [0, 1]] (exact,
+  area-preserving; what a rheometer or a Lees-Edwards simulation measures) and d^2E/dg^2
+  /(4A) of F = diag(e^g, e^-g) along any axis. For the tilted, anisotropic state: the pure
+  shear along the axes, along the diagonals (B33), the principal pair over the axis, and
+  Young's modulus and Poisson's ratio of uniaxial stress along x (1/S11 and -S12/S11, S =
+  B^-1);
+* which internal variables relax: the affine moduli hold the tilt at theta* (the cell
+  follows the tissue); the tilt-relaxed bulk modulus minimises over the tilt as the paper's
+  K does (with the tilt relaxed, simple shear along the shear axis is absorbed exactly,
+  (I + g e_x e_y^T) F_theta = F_theta' with tan theta' = tan theta + g: that shear costs
+  nothing on either branch); the non-affine moduli (the honeycomb, n = 6) relax the
+  sublattice shift at fixed tilt.
 
 Non-affine (the honeycomb, n = 6): the tiling of the mean-field hexagon has two vertices per
 primitive cell, and its one internal mode is the shift u of one sublattice against the other
 (every other vertex of each hexagon moves by u). The shift keeps every cell's area exactly
 (the shoelace sum is linear in u and its terms cancel in pairs) and, at the regular state,
 the perimeter's first derivative (the edges' unit vectors cancel in alternating sums): the
-regular honeycomb is an equilibrium for every u-direction, and the non-affine tensor is the
-Schur complement C - E_eu E_uu^-1 E_ue / a. With E_uu = r (p - s0) K and E_eu = r (p - s0) G
+regular honeycomb is an equilibrium for every u-direction, and the non-affine Hessian is the
+Schur complement C^H - E_eu E_uu^-1 E_ue / a. With E_uu = r (p - s0) K and E_eu = r (p - s0) G
 (K, G the perimeter's second derivatives in u and in (e, u), of unit size), it is
-C - r D M with M = G K^-1 G^T and D = (p - s0)/(ell lambda); M = m0 [[1, -1, 0], [-1, 1, 0],
+C^H - r D M with M = G K^-1 G^T and D = (p - s0)/(ell lambda); M = m0 [[1, -1, 0], [-1, 1, 0],
 [0, 0, 1]] has no isotropic part (the bulk modulus does not change) and is independent of the
 orientation. More: d^2P1 = M exactly (derived: relaxed_perimeter_hessian), so with the shift
-relaxed the tension stiffens nothing to second order; the non-affine tensor is a dA dA + (a - 1)
-d^2A + r dP dP, isotropic, with shear modulus (1 - a)/2 (a the current area) and the affine
-bulk modulus, on the rigid branch, where the regular honeycomb is a minimum (p > s0, K > 0).
-Below eps* the mean-field state is the tilted cell, with p = s0: no tension, the perimeter's
-Hessian r dP dP^T (strain and shift together), and the shift, which changes P to first order
-once the cell is tilted, relaxes that term away entirely; the non-affine tensor is the area's
-terms alone, isotropic, B = (3a - 1)/2 and mu = (1 - a)/2 (_nonaffine). (The
-regular tiling is a saddle there, tests/test_tiling.py.) reference/tiling.py relaxes every
-vertex of a periodic supercell, about the regular and about the tilted state, and checks both.
+relaxed the tension stiffens nothing to second order: the Hessian is a dA dA + (a - 1) d^2A +
+r dP dP, and with the stress response the shear modulus is r D s0*/4, the tension's alone
+(the area terms cancel), positive wherever the tissue is under tension. Below eps* the
+mean-field state is the tilted cell, with p = s0: no tension, the perimeter's Hessian r dP
+dP^T (strain and shift together), and the shift, which changes P to first order once the cell
+is tilted, relaxes that term away entirely: the bulk modulus is a and the shear modulus 0
+(_nonaffine). reference/tiling.py relaxes every vertex of a periodic supercell, about the
+regular and about the tilted state, and checks both.
 
-Conversion to the paper's convention K = (1/2 ell^2) d^2 E/d eps^2: d/d(delta) = (1 + eps)
-d/d eps under H = delta I, so B = K/2 (for the relaxed tensor, where the paper's K minimises
-over the tilt first). The thermodynamic bulk modulus A d^2E/dA^2 at fixed tilt is B + Pi/2
-with Pi = -dE/dA the two-dimensional pressure. For an isotropic tensor (n != 4 on the rigid
-branch) E = 4 B mu/(B + mu) and nu = (B - mu)/(B + mu), with mu the shear modulus.
+Conversions. The paper's K = (1/2 ell^2) d^2 E/d eps^2 (tilt minimised first) is 2 K + sigma
+with K the tilt-relaxed bulk modulus here (d/d(delta) = (1 + eps) d/d eps under H = delta I
+gives the Hessian's isotropic stiffness K^H = K_paper/2, and K = K^H - sigma/2); at rest
+(eps = 0: sigma = 0 at the ground state) K_paper = 2 K. The thermodynamic A d^2E/dA^2 at
+fixed tilt is the bulk modulus of B itself. For an isotropic tensor E = 4 K mu/(K + mu) and
+nu = (K - mu)/(K + mu).
 """
 
 from __future__ import annotations
@@ -58,7 +69,7 @@ import sympy as sp
 
 from ..core.ir import Requires, argument
 from ..core.registry import Form, Orientation, Sides, quantity
-from ..core.symbols import STRETCH, ell, eps, phi, r
+from ..core.symbols import STRETCH, ell, eps, phi, r, s0
 from . import geometry
 from .energy import ground_state_expr
 from .minimisation import minimising_tilt_expr
@@ -88,7 +99,9 @@ _LEN = sp.Symbol("L", positive=True)  # its length
 def edge_length_derivatives() -> dict[str, object]:
     """First and second derivatives of |(I + H) w| at H = 0 for a generic edge w, in w and
     L = |w|: along the symmetric strain e = (e_xx, e_yy, g_xy) and along the simple shears
-    H = g e_x e_y^T and g e_y e_x^T."""
+    H = g e_x e_y^T and g e_y e_x^T; and the mixed ones of |(I + H)(I + g e_x e_y^T) w| in e
+    and g ("tilt"): a change of the tilt by g is the simple shear (I + g e_x e_y^T) applied
+    before the increment, F_(t + g) = (I + g e_x e_y^T) F_t exactly."""
     w = sp.Matrix(_W)
     exx, eyy, gxy = _E
     h = sp.Matrix([[exx, gxy / 2], [gxy / 2, eyy]])
@@ -107,12 +120,15 @@ def edge_length_derivatives() -> dict[str, object]:
         len_g = sp.sqrt(moved_g.dot(moved_g))
         simple.append(tuple(sp.factor(sp.diff(len_g, _G, k).subs(_G, 0).subs(
             sp.sqrt(_W[0] ** 2 + _W[1] ** 2), _LEN)) for k in (1, 2)))
+    tilted = (sp.eye(2) + h) * sp.Matrix([[1, _G], [0, 1]]) * w
+    len_t = sp.sqrt(tilted.dot(tilted))
+    tilt = [at_rest(sp.diff(len_t, v, _G).subs(_G, 0)) for v in _E]
     # the area: det(I + H) along the same directions (the simple shears keep it)
     det = (sp.eye(2) + h).det()
     area_grad = [sp.diff(det, v).subs(zero) for v in _E]
     area_hess = sp.Matrix(3, 3, lambda i, j: sp.diff(det, _E[i], _E[j]).subs(zero))
     return {"grad": grad, "hess": hess, "simple": simple, "area_grad": area_grad,
-            "area_hess": area_hess}
+            "area_hess": area_hess, "tilt": tilt}
 
 
 def _edges(sides: int, orientation: sp.Expr, tilted: bool
@@ -147,19 +163,76 @@ def perimeter_hessian(sides: int, orientation: sp.Expr, tilted: bool) -> sp.Matr
 
 
 @cache
+def stress_response_correction() -> sp.Matrix:
+    """T(sigma): the stress-response (Birch) coefficients of a pre-stressed state less the
+    energy Hessian in the linear strain, B = C^H + T, derived for a generic state: an energy
+    per current area W(eta) = sigma:eta + eta:C:eta/2 of the Green strain eta = (F^T F - I)/2
+    of the increment F = I + H (H symmetric, Voigt e = (e_xx, e_yy, g_xy)). C^H = d^2
+    W(eta(H))/de de; B = d sigma'/de with sigma' = F S F^T/det F the Cauchy stress after the
+    increment, S = dW/deta. T depends on the stress alone (checked), linearly, in the
+    symbols of STRESS; for a hydrostatic stress sigma I it is sigma [[0, -1, 0], [-1, 0, 0],
+    [0, 0, 1/2]]: the linear pure shear H = g diag(1, -1) changes the area by -g^2, and the
+    pre-stress times that change is in C^H but is no stiffness."""
+    cs = sp.symbols("c0:6", real=True)
+    c = sp.Matrix([[cs[0], cs[1], cs[2]], [cs[1], cs[3], cs[4]], [cs[2], cs[4], cs[5]]])
+    exx, eyy, gxy = _E
+    f = sp.eye(2) + sp.Matrix([[exx, gxy / 2], [gxy / 2, eyy]])
+    green = (f.T * f - sp.eye(2)) / 2
+    eta = sp.Matrix([green[0, 0], green[1, 1], 2 * green[0, 1]])
+    stress = sp.Matrix(STRESS)
+    w = (stress.T * eta)[0] + (eta.T * c * eta)[0] / 2
+    second = stress + c * eta  # S in Voigt order (xx, yy, xy)
+    cauchy = f * sp.Matrix([[second[0], second[2]], [second[2], second[1]]]) * f.T / f.det()
+    zero = dict.fromkeys(_E, 0)
+    hessian = sp.Matrix(3, 3, lambda i, j: sp.diff(w, _E[i], _E[j]).subs(zero))
+    response = sp.Matrix(3, 3, lambda i, j: sp.diff(
+        (cauchy[0, 0], cauchy[1, 1], cauchy[0, 1])[i], _E[j]).subs(zero))
+    out = (response - hessian).applyfunc(sp.expand)
+    if out.free_symbols - set(STRESS):
+        raise ArithmeticError("the stress-response correction depends on the tensor")
+    return out
+
+
+#: the Cauchy stress of the state in Voigt order, as the symbols stress_response_correction
+#: is written in
+STRESS = sp.symbols("sigma_xx sigma_yy sigma_xy", real=True)
+
+
+def measured(hessian: sp.Matrix, stress: sp.Matrix) -> sp.Matrix:
+    """The stress-response tensor B = C^H + T(sigma) of an energy Hessian in the linear strain
+    (per current area) and the state's Cauchy stress (Voigt)."""
+    return hessian + stress_response_correction().xreplace(dict(zip(STRESS, stress,
+                                                                    strict=True)))
+
+
+def hydrostatic(stress: sp.Matrix) -> sp.Expr:
+    """sigma of a stress sigma I (Voigt); refused for any other (every state of the mean-field
+    cell is hydrostatic: the regular polygon's edges have an isotropic second moment for n >=
+    3, and the tilted cell has no perimeter tension)."""
+    sxx, syy, sxy = (_canonical_trig(sp.expand(x)) for x in stress)
+    if sp.simplify(sxx - syy) != 0 or sp.simplify(sxy) != 0:
+        raise ArithmeticError("the state's stress is not hydrostatic")
+    return (stress[0] + stress[1]) / 2
+
+
+@cache
 def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
                  relaxed: bool = False) -> tuple:
-    """(C, simple-shear x, simple-shear y, C - r v v^T, v) per unit current area, with v =
-    dP1 the perimeter's gradient (the last two for the uniaxial moduli: see _uniaxial); in
-    t = tan(theta*), the
-    tension per unit size _D = (p - s0)/(ell lambda), lambda and ell (symbols).
+    """(B, simple-shear x, simple-shear y, B - r v v^T, v, sigma) per unit current area: B the
+    stress-response tensor of the state (measured moduli), v = dP1 the perimeter's gradient
+    (the two for the uniaxial moduli: see _uniaxial) and sigma the state's Cauchy stress
+    (Voigt); in t = tan(theta*), the tension per unit size _D = (p - s0)/(ell lambda), lambda
+    and ell (symbols).
 
-    d^2 E = dA dA + (A - 1) d^2A + r dP dP + r (P - s0) d^2P, with dA, d^2A of det(I + H)
-    times the area a = ell^2 lambda^2 and dP, d^2P the sums of the edges' derivatives
-    (edge_length_derivatives), ell lambda times those of the unit-size edges. Divided by a
-    term by term, so that no entry divides by the size (which underflows for a vanishing
-    cell: s0 = 1e-323 gives ell = 5e-324 and a = 0):
-    C = a dA1 dA1 + (a - 1) d^2A1 + r dP1 dP1 + r _D d^2P1 (1: per unit area and size)."""
+    The energy Hessian in the linear strain first: d^2 E = dA dA + (A - 1) d^2A + r dP dP + r
+    (P - s0) d^2P, with dA, d^2A of det(I + H) times the area a = ell^2 lambda^2 and dP, d^2P
+    the sums of the edges' derivatives (edge_length_derivatives), ell lambda times those of
+    the unit-size edges. Divided by a term by term, so that no entry divides by the size
+    (which underflows for a vanishing cell: s0 = 1e-323 gives ell = 5e-324 and a = 0):
+    C^H = a dA1 dA1 + (a - 1) d^2A1 + r dP1 dP1 + r _D d^2P1 (1: per unit area and size). The
+    stress is the first derivative, sigma = (a - 1) dA1 + r _D dP1, and B = C^H + T(sigma)
+    (stress_response_correction). The simple-shear moduli d^2 W/dg^2 of H = g e_x e_y^T and
+    g e_y e_x^T are exact simple shears (det = 1): the measured ones as they are."""
     parts = edge_length_derivatives()
     edges = _edges(sides, orientation, tilted)
 
@@ -178,21 +251,24 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
     deficit = (ell * STRETCH - 1) * (ell * STRETCH + 1)
     if relaxed:
         deficit = _AREA_DEFICIT
-    rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
-                     * parts["area_hess"][i, j] + r * _D * d2p[i, j])
     dp = sp.Matrix(dp).applyfunc(_canonical_trig) if relaxed else sp.Matrix(dp)
+    stress = sp.Matrix([deficit * da[i] + r * _D * dp[i] for i in range(3)])
+    correction = measured(sp.zeros(3, 3), stress)
+    rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
+                     * parts["area_hess"][i, j] + r * _D * d2p[i, j] + correction[i, j])
     c = rest + r * dp * dp.T
     simple = []
     for first, second in parts["simple"]:
         simple.append(r * total(first) ** 2 + r * _D * total(second))
-    return c, simple[0], simple[1], rest, dp
+    return c, simple[0], simple[1], rest, dp, stress
 
 
 @cache
 def relaxed_isotropic_stiffness(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, ...]:
-    """(E_dd, E_dt, E_tt, a) for H = delta I with the tilt's tangent t2 as a second variable,
-    at delta = 0, t2 = t: the perimeter of the dilated, re-tilted cell is (1 + delta) p(t2),
-    written as (1 + delta)(p(t2) - p(t)) + delta p(t) + (p(t) - s0), the last the symbol _P."""
+    """(E_dd, E_dt, E_tt, a, E_d) for H = delta I with the tilt's tangent t2 as a second
+    variable, at delta = 0, t2 = t: the perimeter of the dilated, re-tilted cell is (1 +
+    delta) p(t2), written as (1 + delta)(p(t2) - p(t)) + delta p(t) + (p(t) - s0), the last
+    the symbol _P."""
     delta, t2 = sp.symbols("delta t2", real=True)
     scale = geometry._edge_scale(sp.Integer(sides)) * ell
 
@@ -207,7 +283,22 @@ def relaxed_isotropic_stiffness(sides: int, orientation: sp.Expr) -> tuple[sp.Ex
     e_dd = sp.diff(energy, delta, 2).subs(at)
     e_dt = sp.diff(energy, delta, t2).subs(at)
     e_tt = sp.diff(energy, t2, 2).subs(at)
-    return e_dd, e_dt, e_tt, ell**2 * STRETCH**2
+    return e_dd, e_dt, e_tt, ell**2 * STRETCH**2, sp.diff(energy, delta).subs(at)
+
+
+@cache
+def tilt_coupling(sides: int, orientation: sp.Expr, tilted: bool) -> tuple:
+    """(c_e, c_tt, dP_t, d^2P_et, d^2P_tt): the energy Hessian's coupling of the strain e to
+    a change g of the tilt, per current area and unit size, c_e = r dP1_e dP_t + r _D
+    d^2P_et and c_tt = r dP_t^2 + r _D d^2P_tt (the area does not depend on the tilt:
+    det F_t = 1), with the perimeter's parts beside them."""
+    parts = edge_length_derivatives()
+    edges = _edges(sides, orientation, tilted)
+    first, second = (_edge_sum(x, edges) for x in parts["simple"][0])
+    mixed = sp.Matrix([_edge_sum(x, edges) for x in parts["tilt"]])
+    dp = sp.Matrix([_edge_sum(g, edges) for g in parts["grad"]])
+    return (r * dp * first + r * _D * mixed, r * first**2 + r * _D * second, first, mixed,
+            second)
 
 
 @cache
@@ -235,6 +326,33 @@ def _branches(make, sides: int, orientation) -> sp.Expr:
     floppy = make(voigt_tensor(sides, orientation)).xreplace({_D: 0})
     tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
+    return _ground(pre, sides).xreplace({_T: tilt})
+
+
+_SHOWN_SIGMA = sp.Symbol(r"\sigma", real=True)
+_SHOWN_REL = sp.Matrix(3, 3, lambda i, j: sp.Symbol(
+    rf"C^{{\mathrm{{rel}}}}_{{{min(i, j) + 1}{max(i, j) + 1}}}", real=True))
+_SHOWN_A = sp.Symbol("a", positive=True)
+_SHOWN_P = sp.Symbol("p", positive=True)
+
+def _tilt_relaxed(make, sides: int, orientation) -> sp.Expr:
+    """``make(tensor)`` with the tilt relaxed at each increment (the Schur complement of the
+    tilt in the energy Hessian, B - c_e c_e^T/c_tt; the stress is unchanged, the state being
+    stationary in the tilt), on both branches at the ground state. Rigid: the regular
+    polygon is stationary in the tilt (dP_t = 0, checked), so c_e c_e^T/c_tt = r D d^2P_et
+    d^2P_et^T/d^2P_tt. Floppy (D = 0): c_e c_e^T/c_tt = r dP1 dP1^T exactly, the perimeter's
+    whole term: the tilt keeps p = s0 under every increment."""
+    rigid = rigid_tensor(sides, orientation)
+    _, _, first, mixed, second = tilt_coupling(sides, orientation, False)
+    if sp.nsimplify(sp.simplify(_canonical_trig(first))) != 0:
+        raise ArithmeticError("the regular polygon is not stationary in the tilt")
+    tension = r * sstar(sides) * (eps - EPS_STAR) / STRETCH
+    rigid_b = rigid[0] - tension * mixed * mixed.T / second
+    floppy = tuple(x.xreplace({_D: 0}) for x in voigt_tensor(sides, orientation))
+    c_e, c_tt = (x.xreplace({_D: 0}) for x in tilt_coupling(sides, orientation, True)[:2])
+    floppy_b = floppy[0] - c_e * c_e.T / c_tt
+    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
+    pre = sp.Piecewise((make((rigid_b,)), eps >= EPS_STAR), (make((floppy_b,)), True))
     return _ground(pre, sides).xreplace({_T: tilt})
 
 
@@ -270,11 +388,15 @@ def _simple_y(t):
 
 
 def _young(t):
-    return _uniaxial(*t[3:])[0] if len(t) > 3 else _uniaxial_shown(t[0])[0]
+    return _uniaxial(t[3], t[4])[0] if len(t) > 3 else _uniaxial_shown(t[0])[0]
 
 
 def _poisson(t):
-    return _uniaxial(*t[3:])[1] if len(t) > 3 else _uniaxial_shown(t[0])[1]
+    return _uniaxial(t[3], t[4])[1] if len(t) > 3 else _uniaxial_shown(t[0])[1]
+
+
+def _stress(t):
+    return (t[5][0] + t[5][1]) / 2
 
 
 def _shown(make) -> sp.Expr:
@@ -294,56 +416,100 @@ def moduli_args() -> tuple:
 AFFINE = {"topic": "moduli", "args": moduli_args(), "variants": MODULI_VARIANTS,
           "depends": ("minimising_tilt", "ground_state_size", "critical_strain")}
 
-NOTES = ("The cell follows the tissue (affine: the tilt stays at the state's theta*); the "
+NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremental strain of "
+         "the pre-stressed state, as a mechanical test measures it), per unit current area. "
+         "The cell follows the tissue (affine: the tilt stays at the state's theta*); the "
          "state is the ground-state cell under the isotropic pre-strain at its minimising "
-         "tilt. Per unit current area, pre-stress terms included. See "
-         "derive/physics/moduli.py for the definitions.")
+         "tilt. See derive/physics/moduli.py for the definitions.")
+
+
+@quantity("isotropic_stress", **AFFINE,
+          description="Cauchy stress sigma of the state, hydrostatic: sigma = (a - 1) + r D "
+          "s0*/2 on the rigid branch, a - 1 below eps* (positive: tension; the 2D pressure "
+          "is -sigma)",
+          paper_ref="section III (perimeter tension r (p - s0))",
+          notes="sigma = (1/A) dE/dF F^T of the state, per unit current area: the first "
+          "derivative of the energy in the strain. The pre-stress the measured moduli "
+          "differ from the energy Hessian by.")
+def isotropic_stress(n, phi):
+    _check_hydrostatic(n, _orientation(n, phi))
+    return Form(_branches(_stress, n, _orientation(n, phi)),
+                _SHOWN_A - 1 + r * (_SHOWN_P - s0) * _SHOWN_P / (2 * _SHOWN_A))
 
 
 @quantity("tensor_bulk_modulus", **AFFINE,
-          description="Isotropic stiffness B = (C11 + C22 + 2 C12)/4 of the incremental "
-          "elastic tensor (W = 2 B delta^2 under H = delta I)",
-          paper_ref="abstract, section II (finite elasticity); K of eq. (8) is 2 B of the "
-          "relaxed tensor",
-          notes=NOTES + " With the tilt held, B differs from the paper's K/2 on the floppy "
-          "branch (there the tilt follows the strain); see relaxed_bulk_modulus.")
+          description="Bulk modulus with the tilt held, K = (C11 + C22 + 2 C12)/4 of the "
+          "stress-response tensor (= A d^2E/dA^2 at fixed tilt)",
+          paper_ref="abstract, section III (finite elasticity); the paper's K is 2 K + "
+          "sigma of the tilt-relaxed K",
+          notes=NOTES + " With the tilt held, it differs from the tilt-relaxed bulk modulus "
+          "on the floppy branch (there the tilt follows the strain); see "
+          "relaxed_bulk_modulus.")
 def tensor_bulk_modulus(n, phi):
     return Form(_branches(_isotropic, n, _orientation(n, phi)), _shown(_isotropic))
 
 
 @quantity("relaxed_bulk_modulus", **AFFINE,
-          description="Isotropic stiffness with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a): "
-          "half the paper's bulk modulus",
-          paper_ref="eq. (8) (K = 2 B: the conversion to the tensor's convention)",
-          notes="The Schur complement of the tilt: on the rigid branch the tilt does not "
-          "couple to dilation (B of the affine tensor); on the floppy branch only the area "
-          "term is left. tests/test_moduli.py checks 2 B = bulk_modulus on both branches.")
+          description="Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - "
+          "sigma/2 (the stress response to dilation as the tilt follows it)",
+          paper_ref="eq. (8) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
+          notes="The Schur complement of the tilt in the energy Hessian, then the stress "
+          "response: on the rigid branch the tilt does not couple to dilation (the affine "
+          "bulk modulus); on the floppy branch only the area term is left, K = a. "
+          "tests/test_moduli.py checks 2 K + sigma = bulk_modulus on both branches.")
 def relaxed_bulk_modulus(n, phi):
-    e_dd, e_dt, e_tt, area = relaxed_isotropic_stiffness(n, _orientation(n, phi))
-    rigid = sp.simplify(e_dd.subs({_T: 0, _P: sstar(n) * ell * (eps - EPS_STAR)}) / (4 * area))
+    e_dd, e_dt, e_tt, area, e_d = relaxed_isotropic_stiffness(n, _orientation(n, phi))
+    rigid_state = {_T: 0, _P: sstar(n) * ell * (eps - EPS_STAR)}
+    # the Hessian's isotropic stiffness, then the stress response: + iso T(sigma), sigma =
+    # E_d/(2 a) the state's isotropic stress (W = E/a, dW/d delta = tr sigma)
+    rigid = sp.simplify(e_dd.subs(rigid_state) / (4 * area)
+                         + _isotropic_correction(e_d.subs(rigid_state) / (2 * area)))
     # the floppy branch: p = s0, where E_dt^2/E_tt = r p^2 exactly (E_dt = r p p', E_tt =
     # r p'^2): only the area term is left
     floppy = (e_dd - e_dt**2 / e_tt).xreplace({_P: 0})
-    floppy = sp.simplify(sp.cancel(floppy.xreplace({sp.Symbol("p_t"): 0})) / (4 * area))
+    floppy = sp.simplify(sp.cancel(floppy.xreplace({sp.Symbol("p_t"): 0})) / (4 * area)
+                         + _isotropic_correction(e_d.xreplace({_P: 0}) / (2 * area)))
     pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
     tilt = sp.tan(minimising_tilt_expr(n, _orientation(n, phi)))
     e_dd, e_dt, e_tt = (sp.Symbol(rf"E_{{{k}}}", real=True)
                         for k in (r"\delta\delta", r"\delta\theta", r"\theta\theta"))
-    shown = (e_dd - e_dt**2 / e_tt) / (4 * sp.Symbol("a", positive=True))
+    shown = ((e_dd - e_dt**2 / e_tt) / (4 * sp.Symbol("a", positive=True))
+             + _isotropic_correction(_SHOWN_SIGMA))
     return Form(_ground(pre, n).xreplace({_T: tilt}), shown)
 
 
+def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
+    """The isotropic part of T(sigma I): what the stress response adds to the Hessian's
+    isotropic stiffness (-sigma/2)."""
+    return _isotropic((measured(sp.zeros(3, 3), sp.Matrix([sigma, sigma, 0])),))
+
+
 @quantity("shear_modulus", **AFFINE,
-          description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 (H = g "
-          "diag(1, -1): W = 2 mu g^2)",
+          description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 of the "
+          "stress-response tensor (= d^2E/dg^2/(4A) of F = diag(e^g, e^-g))",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
 def shear_modulus(n, phi):
     return Form(_branches(_pure_shear, n, _orientation(n, phi)), _shown(_pure_shear))
 
 
+@quantity("relaxed_shear_modulus", **AFFINE,
+          description="Pure-shear modulus along the axes with the tilt relaxed, (C11 + C22 - "
+          "2 C12)/4 of the stress-response tensor with the tilt's Schur complement taken",
+          paper_ref="abstract (shear modulus under finite strain)",
+          notes="The tilt re-minimises at each increment, as it does in the paper's bulk "
+          "modulus. Below eps* it keeps p = s0 under every increment and no shear costs "
+          "anything (0); above, it couples only to the shear along its own axis, so the pure "
+          "shear along the axes keeps its affine modulus for n != 4. The shear along the "
+          "tilt's axis (the diagonal pure shear, and the simple shear, which is a change of "
+          "the tilt itself) relaxes to 0 on both branches.")
+def relaxed_shear_modulus(n, phi):
+    return Form(_tilt_relaxed(_pure_shear, n, _orientation(n, phi)),
+                _pure_shear((_SHOWN_REL, None, None)))
+
+
 @quantity("diagonal_shear_modulus", **AFFINE,
-          description="Pure-shear modulus along the diagonals, C33 (H = (g/2)(e_x e_y^T + "
-          "e_y e_x^T): W = mu g^2/2)",
+          description="Pure-shear modulus along the diagonals, C33 of the stress-response "
+          "tensor (d sigma_xy/d g_xy)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=NOTES + " Equal to shear_modulus where the tensor is isotropic (n != 4 on the "
           "rigid branch); the square's two shear moduli differ.")
@@ -355,9 +521,9 @@ def diagonal_shear_modulus(n, phi):
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
           "along the shear axis x)",
           paper_ref="abstract (shear modulus under finite strain)",
-          notes=NOTES + " A simple shear is the diagonal pure shear plus a rotation; the "
-          "rotation costs nothing, but the pre-stress makes it count: the moduli along x and "
-          "along y differ by the normal stress difference.")
+          notes=NOTES + " An exact simple shear (area-preserving): d^2E/dgamma^2/A = d "
+          "sigma_xy/d gamma. It is the diagonal pure shear plus a rotation, which costs "
+          "nothing under the state's hydrostatic stress: equal to diagonal_shear_modulus.")
 def simple_shear_modulus(n, phi):
     return Form(_branches(_simple_x, n, _orientation(n, phi)), _shown(_simple_x))
 
@@ -407,19 +573,23 @@ _SHEAR_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the cell has no shear s
 
 @quantity("youngs_modulus", **AFFINE,
           requires=(_SHEAR_STIFF,),
-          description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1",
+          description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the "
+          "compliance of the stress-response tensor",
           paper_ref="section II (Young's modulus, StaddonHernandez)",
-          notes=NOTES + " For an isotropic tensor 4 B mu/(B + mu).")
+          notes=NOTES + " For an isotropic tensor 4 K mu/(K + mu). Below eps* the tilted "
+          "cell has a pure shear of zero cost, which uniaxial stress along x excites: 0.")
 def youngs_modulus(n, phi):
     return Form(_branches(_young, n, _orientation(n, phi)), _shown(_young))
 
 
 @quantity("poissons_ratio", **AFFINE,
           requires=(_SHEAR_STIFF,),
-          description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1",
+          description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the "
+          "compliance of the stress-response tensor",
           paper_ref="section II (finite elasticity)",
-          notes=NOTES + " For an isotropic tensor (B - mu)/(B + mu): negative where the "
-          "shear modulus exceeds the isotropic stiffness.")
+          notes=NOTES + " For an isotropic tensor (K - mu)/(K + mu): negative where the "
+          "shear modulus exceeds the bulk modulus (strongly dilated cells with a stiff "
+          "perimeter). Below eps* the tilted cell's zero-cost shear makes it 1.")
 def poissons_ratio(n, phi):
     return Form(_branches(_poisson, n, _orientation(n, phi)), _shown(_poisson))
 
@@ -486,28 +656,62 @@ def _untilted_shear_block(sides: int, orientation: sp.Expr) -> tuple[sp.Matrix, 
 @cache
 def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """(largest, smallest pure-shear modulus, axis of the largest) at the ground state, both
-    branches. The shear block of C = a dA dA + (a - 1) d^2A + r D d^2P1 + r v v^T is
-    (1 - a)/2 I + r D S(d^2P1) + r q q^T (dA is a dilation: no shear part; d^2A's is -I/2).
-    Floppy branch (D = 0): the eigenvalues are (1 - a)/2, whatever the tilt, and (1 - a)/2 +
-    r |q|^2, the stiffest axis along q. Rigid branch (q = 0): (1 - a)/2 + r D times the
-    eigenvalues of S(d^2P1), numbers (trigonometric sums in a free orientation, brought to
-    their constants); equal for n != 4, where the shear response is isotropic and no axis is
-    principal (NaN). Each is formed from its parts: no difference of the two eigenvalues'
-    large terms is taken."""
-    soft = -_AREA_DEFICIT.xreplace({_DEFICIT: ground_state_expr(sides, deficit=True)}) / 2
+    branches. The shear block of the Hessian C^H = a dA dA + (a - 1) d^2A + r D d^2P1 + r v
+    v^T is (1 - a)/2 I + r D S(d^2P1) + r q q^T (dA is a dilation: no shear part; d^2A's is
+    -I/2), and the stress response adds S(T(sigma I)) = sigma/2 I, sigma = (a - 1) + r D
+    dP1_xx the state's stress (stress_response_correction): the area terms cancel.
+    Floppy branch (D = 0): the eigenvalues are 0, whatever the tilt (the pure shear that keeps
+    the area and the perimeter: a zero mode), and r |q|^2, the stiffest axis along q. Rigid
+    branch (q = 0): r D times dP1_xx/2 plus the eigenvalues of S(d^2P1), numbers
+    (trigonometric sums in a free orientation, brought to their constants); equal for n !=
+    4, where the shear response is isotropic and no axis is principal (NaN). Each is formed
+    from its parts: no difference of the two eigenvalues' large terms is taken."""
+    deficit = _AREA_DEFICIT.xreplace({_DEFICIT: ground_state_expr(sides, deficit=True)})
+    soft = -deficit / 2
     q1, q3 = tilted_shear_gradient(sides, orientation)
-    floppy = (soft + r * _T**2 * (q1**2 + q3**2), soft,
+    floppy_shift = _shear_shift(deficit)  # sigma = a - 1: no perimeter tension
+    floppy = (soft + floppy_shift + r * _T**2 * (q1**2 + q3**2), soft + floppy_shift,
               sp.atan2(2 * q1 * q3, (q1 - q3) * (q1 + q3)) / 4)
     block, mean, gap = _untilted_shear_block(sides, orientation)
     tension = r * sstar(sides) * (eps - EPS_STAR) / STRETCH
     axis = (sp.nan if gap == 0 else
             sp.atan2(2 * block[0, 1], block[0, 0] - block[1, 1]) / 4)
-    rigid = (soft + tension * (mean + gap), soft + tension * (mean - gap), axis)
+    # sigma = (a - 1) + r D dP1_xx: its area part cancels soft, its tension part adds to the
+    # perimeter's eigenvalues
+    own = soft + _shear_shift(deficit)
+    mean = mean + _shear_shift(_untilted_tension_stress(sides, orientation))
+    rigid = (own + tension * (mean + gap), own + tension * (mean - gap), axis)
     tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     # the three at once: one substitution pass over their shared subtrees
     pre = sp.Tuple(*(sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
                      for stiff, flop in zip(rigid, floppy, strict=True)))
     return tuple(_ground(pre, sides).xreplace({_T: tilt}))
+
+
+@cache
+def _check_hydrostatic(sides: int, orientation: sp.Expr) -> None:
+    """The state's stress is sigma I on both branches (raises otherwise): the measured tensor
+    is then symmetric and its moduli are the ones the declarations form."""
+    hydrostatic(rigid_tensor(sides, orientation)[5])
+    hydrostatic(voigt_tensor(sides, orientation)[5].xreplace({_D: 0}))
+
+
+def _shear_shift(sigma: sp.Expr) -> sp.Expr:
+    """What the stress response adds to every pure-shear modulus of a state under the
+    hydrostatic stress sigma: the pure-shear block of T(sigma I), a multiple of the identity
+    (checked)."""
+    block = _shear_block(measured(sp.zeros(3, 3), sp.Matrix([sigma, sigma, 0])))
+    if block[0, 1] != 0 or sp.expand(block[0, 0] - block[1, 1]) != 0:
+        raise ArithmeticError("the stress response of sigma I is not isotropic in shear")
+    return block[0, 0]
+
+
+@cache
+def _untilted_tension_stress(sides: int, orientation: sp.Expr) -> sp.Expr:
+    """dP1_xx = dP1_yy of the regular polygon of unit area (a number: s0*/2): the stress of
+    its perimeter tension per r D, hydrostatic (checked)."""
+    grad = voigt_tensor(sides, orientation, tilted=False)[4]
+    return sp.nsimplify(sp.simplify(_canonical_trig(hydrostatic(grad))))
 
 
 _SHOWN_S = _shear_block(_SHOWN_C)
@@ -516,12 +720,12 @@ _SHOWN_GAP = sp.sqrt(((_SHOWN_S[0, 0] - _SHOWN_S[1, 1]) / 2) ** 2 + _SHOWN_S[0, 
 
 PRINCIPAL_NOTES = (NOTES + " The pure-shear modulus along the stretch axis alpha is mu(alpha)"
                    " = mean + half-gap cos(4 (alpha - alpha_mu)): the extremes are 45 degrees "
-                   "apart. On the floppy branch the smallest is (1 - a)/2 exactly, a the "
-                   "current cell area: the strain that keeps both the area and the perimeter "
-                   "to first order.")
+                   "apart. On the floppy branch the smallest is 0 exactly: the pure shear that "
+                   "keeps both the area and the perimeter to first order is a zero mode of "
+                   "the tilted cell.")
 
 _AXIS_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the shear response is isotropic "
-                       "((1 - a)/2 along every axis): no axis is principal")
+                       "(0 along every axis): no axis is principal")
 
 
 @quantity("stiffest_shear_modulus", **AFFINE,
@@ -621,13 +825,17 @@ def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
     perimeter term's Hessian is r dP dP^T in the strain and the shift together; the shift
     changes P to first order in the tilted state (its gradient, 2 (w0^ - w1^ + w2^) over
     opposite edge pairs, vanishes only untilted) and keeps every area exactly, so relaxing it
-    cancels r dP dP entirely: the non-affine tensor there is ``rest``, isotropic, B = (3a -
-    1)/2, mu = (1 - a)/2."""
+    cancels r dP dP entirely: the non-affine Hessian there is the area terms, isotropic, and
+    with the stress response (sigma = a - 1) the measured tensor has the bulk modulus a and
+    no shear stiffness at all."""
     # r D M subtracted inside r D d^2P1: each entry keeps one product r D (d^2P1 - M)
     # instead of two that cancel in part (700 double-epsilons at r = 100 so)
-    c, _, _, rest, dp = rigid_tensor(6, orientation, relaxed=True)
-    relaxed = make((c, None, None, rest, dp))
-    floppy = make((rest, None, None))
+    c, _, _, rest, dp, stress = rigid_tensor(6, orientation, relaxed=True)
+    relaxed = make((c, None, None, rest, dp, stress))
+    # below eps*: no tension (D = 0), the area terms and their stress alone
+    area_terms = voigt_tensor(6, orientation, tilted=False, relaxed=True)
+    floppy = make((area_terms[3].xreplace({_D: 0}), None, None, None, None,
+                   area_terms[5].xreplace({_D: 0})))
     pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (floppy, True))
     return _ground(pre.xreplace({_DEFICIT: ground_state_expr(6, deficit=True)}), 6)
 
@@ -643,47 +851,56 @@ def _poisson_isotropic(t):
     return (b - mu) / (b + mu)
 
 
-_SHOWN_B, _SHOWN_MU_NA = sp.Symbol("B", real=True), sp.Symbol(r"\mu^{\mathrm{na}}", real=True)
+_SHOWN_B = sp.Symbol(r"K^{\mathrm{na}}", real=True)
+_SHOWN_MU_NA = sp.Symbol(r"\mu^{\mathrm{na}}", real=True)
 
 _SHOWN_NA = sp.Matrix(3, 3, lambda i, j: sp.Symbol(
     rf"C^{{\mathrm{{na}}}}_{{{min(i, j) + 1}{max(i, j) + 1}}}", real=True))
 
-NONAFFINE_NOTES = ("The honeycomb tiling of the hexagon with its sublattice shift relaxed "
-                   "(the Schur complement of the internal mode), about the mean-field state: "
-                   "the regular cell on the rigid branch, the tilted one below eps*, where "
-                   "no tension is left and only the area terms remain (B = (3a - 1)/2, "
-                   "mu = (1 - a)/2). See "
-                   "derive/physics/moduli.py for the definitions.")
+NONAFFINE_NOTES = ("A stress-response modulus of the honeycomb tiling of the hexagon with its "
+                   "sublattice shift relaxed (the Schur complement of the internal mode), "
+                   "about the mean-field state: the regular cell on the rigid branch, the "
+                   "tilted one below eps*, where no tension is left and only the area terms "
+                   "remain (K = a, mu = 0). See derive/physics/moduli.py for the "
+                   "definitions.")
 
 
 #: what every non-affine modulus of the honeycomb declares alike
 NONAFFINE = {"topic": "moduli", "args": moduli_args(), "variants": HONEYCOMB_VARIANTS,
              "depends": ("ground_state_size", "critical_strain")}
 
-#: B + mu = a below eps*: a pole at a vanishing cell
-_VANISHING = (" Below eps* it is about -1/a for a tiny cell (B + mu = a there): beyond the "
-              "double range, an overflow, once the current cell side ell (1 + eps) is below "
-              "about 1e-150.")
+#: K + mu = a below eps*
+_VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young's modulus "
+              "is 0 and Poisson's ratio 1 there.")
 
 
 @quantity("nonaffine_shear_modulus", **NONAFFINE,
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
-          "(C11 + C22 - 2 C12)/4 of C - r D M, or of the area terms below eps* (isotropic: "
-          "equal to C33)",
+          "(C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - r D M, or "
+          "of the area terms below eps* (isotropic: equal to C33)",
           paper_ref="section II (non-affine responses, StaddonHernandez)",
-          notes=NONAFFINE_NOTES + " On both branches the relaxed shift leaves the shear "
-          "modulus (1 - a)/2, a the cell's current area (above eps* it cancels the "
-          "tension's shear stiffness exactly, d^2P - M = 0): at rest in the incompatible "
-          "regime 2/3 of the affine shear_modulus; negative once a > 1.")
+          notes=NONAFFINE_NOTES + " Above eps* the relaxed shift cancels the tension's "
+          "second-order stiffness exactly (d^2P - M = 0) and the shear modulus is r D s0*/4, "
+          "the tension's alone (D = s0* (eps - eps*)/(1 + eps)): positive under tension, 2/3 "
+          "of the affine shear_modulus at rest in the incompatible regime, and 0 at and "
+          "below eps*.")
 def nonaffine_shear_modulus(n, phi):
     return Form(_nonaffine(_pure_shear, _orientation(n, phi)),
                 _pure_shear((_SHOWN_NA, None, None)))
 
 
+@quantity("nonaffine_bulk_modulus", **NONAFFINE,
+          description="Bulk modulus of the honeycomb with the sublattice shift relaxed, "
+          "(C11 + C22 + 2 C12)/4 of its stress-response tensor",
+          paper_ref="section II (non-affine responses, StaddonHernandez)",
+          notes=NONAFFINE_NOTES + " Above eps* dilation moves no vertex off its affine "
+          "place: the affine bulk modulus (tensor_bulk_modulus); below, the area term's a.")
+def nonaffine_bulk_modulus(n, phi):
+    return Form(_nonaffine(_isotropic, _orientation(n, phi)),
+                _isotropic((_SHOWN_NA, None, None)))
 @quantity("nonaffine_youngs_modulus", **NONAFFINE,
           description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
-          "4 B mu/(B + mu) of the isotropic non-affine tensor (B: tensor_bulk_modulus above "
-          "eps*, (3a - 1)/2 below)",
+          "4 K mu/(K + mu) of the isotropic non-affine tensor (K: nonaffine_bulk_modulus)",
           paper_ref="section II (non-affine responses yield softer Young's moduli)",
           notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_youngs_modulus(n, phi):
@@ -693,7 +910,7 @@ def nonaffine_youngs_modulus(n, phi):
 
 @quantity("nonaffine_poissons_ratio", **NONAFFINE,
           description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
-          "(B - mu)/(B + mu) of the isotropic non-affine tensor",
+          "(K - mu)/(K + mu) of the isotropic non-affine tensor",
           paper_ref="section II (finite elasticity, non-affine)",
           notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_poissons_ratio(n, phi):
