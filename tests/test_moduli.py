@@ -1,11 +1,14 @@
-"""The incremental elastic tensor of the mean-field cell against the vertex-built polygon.
+"""The measured moduli of the mean-field cell against the vertex-built polygon.
 
-reference.polygon.incremental_moduli differentiates the energy of the polygon built vertex
-by vertex under (I + H) numerically at 50 digits, about the state found by brute-force
-minimisation over the tilt; the emitted moduli must agree on both branches, in the
+reference.polygon.stress_moduli measures the polygon built vertex by vertex at 40 digits,
+about the state found by brute-force minimisation over the tilt: its Cauchy stress from the
+vertex forces (virial form), differentiated under an incremental strain, and its energy
+under exact simple and pure shears. The emitted moduli must agree on both branches, in the
 compatible and the incompatible regime, for an isotropic and an anisotropic polygon."""
 
 from __future__ import annotations
+
+import csv
 
 import mpmath
 import numpy as np
@@ -17,28 +20,31 @@ from reference import polygon as exact
 #: (s0, r, eps): compatible (s0 > s0*) and incompatible, each on both sides of eps*
 STATES = [(3.9, 1.0, 0.1), (3.9, 1.0, -0.05), (3.6, 1.0, 0.02), (3.6, 10.0, -0.3)]
 SIDES = [(6, None), (4, None), (5, 0.3), (4, 0.4)]
-REL = 1e-9  # the tilt is a double (Newton's root), the reference's differences are exact
+REL = 1e-9  # the emitted tilt is a double (Newton's root), the reference's exact
 
 
 def _reference(eps, s0, r, sides, phi):
     with mpmath.workdps(40):
-        return exact.incremental_moduli(eps, s0, r, sides,
-                                        mpmath.pi / 2 if phi is None else mpmath.mpf(phi))
+        return exact.stress_moduli(eps, s0, r, sides,
+                                   mpmath.pi / 2 if phi is None else mpmath.mpf(phi),
+                                   alphas=())
 
 
-def _moduli(c, sx, sy):
-    with mpmath.workdps(40):  # the compliance at 40 digits: 1/S11 can cancel strongly
-        m = {k: float(v) for k, v in exact.voigt_moduli(c).items()}
-    return {"tensor_bulk_modulus": m["B"], "shear_modulus": m["mu"],
-            "diagonal_shear_modulus": m["mu_d"], "simple_shear_modulus": float(sx),
-            "transverse_simple_shear_modulus": float(sy), "youngs_modulus": m["E"],
-            "poissons_ratio": m["nu"]}
+def _moduli(m):
+    return {"isotropic_stress": float(m["isotropic_stress"]),
+            "tensor_bulk_modulus": float(m["bulk"]), "shear_modulus": float(m["shear_axes"]),
+            "diagonal_shear_modulus": float(m["shear_diagonal"]),
+            "simple_shear_modulus": float(m["simple_shear"]),
+            "transverse_simple_shear_modulus": float(m["simple_shear_transverse"]),
+            "softest_shear_modulus": float(m["shear_principal"][0]),
+            "stiffest_shear_modulus": float(m["shear_principal"][1]),
+            "youngs_modulus": float(m["youngs"]), "poissons_ratio": float(m["poisson"])}
 
 
 @pytest.mark.parametrize("sides,phi", SIDES)
 @pytest.mark.parametrize("s0,r,eps", STATES)
 def test_the_moduli_are_those_of_the_vertex_built_polygon(sides, phi, s0, r, eps):
-    want = _moduli(*_reference(eps, s0, r, sides, phi))
+    want = _moduli(_reference(eps, s0, r, sides, phi))
     kwargs = {"n": sides} if phi is None else {"n": sides, "phi": phi}
     for name, value in want.items():
         got = getattr(vm, name)(eps, s0, r, **kwargs)
@@ -57,7 +63,7 @@ EXTREME = [(-0.5, 3.0, 1e6, 6), (-0.9, 3.6, 100.0, 4), (2.0, 3.9, 1e-3, 5),
 
 @pytest.mark.parametrize("eps,s0,r,sides", EXTREME)
 def test_the_moduli_hold_at_extreme_parameters(eps, s0, r, sides):
-    want = _moduli(*_reference(eps, s0, r, sides, None))
+    want = _moduli(_reference(eps, s0, r, sides, None))
     for name, value in want.items():
         got = getattr(vm, name)(eps, s0, r, n=sides)
         scale = max(abs(value), 1e-3 * abs(want["tensor_bulk_modulus"]))
@@ -73,24 +79,52 @@ def test_youngs_modulus_and_poissons_ratio_need_a_shear_stiffness():
 
 
 @pytest.mark.parametrize("sides", [4, 5, 6])
-def test_the_relaxed_isotropic_stiffness_is_half_the_papers_bulk_modulus(sides):
+def test_the_papers_bulk_modulus_is_twice_the_relaxed_one_plus_the_stress(sides):
+    """K_paper = (1/2 ell^2) d^2 E/d eps^2 = 2 K + sigma, K the tilt-relaxed stress-response
+    bulk modulus; at rest (sigma = 0) K_paper = 2 K."""
     for s0, r, eps in STATES:
-        got = vm.relaxed_bulk_modulus(eps, s0, r, n=sides)
-        assert got == pytest.approx(vm.bulk_modulus(eps, s0, r, n=sides) / 2, rel=1e-12)
+        got = (2 * vm.relaxed_bulk_modulus(eps, s0, r, n=sides)
+               + vm.isotropic_stress(eps, s0, r, n=sides))
+        assert got == pytest.approx(vm.bulk_modulus(eps, s0, r, n=sides), rel=1e-12)
+    s0, r = 3.6, 2.0
+    assert abs(vm.isotropic_stress(0.0, s0, r, n=sides)) < 1e-15
+    assert 2 * vm.relaxed_bulk_modulus(0.0, s0, r, n=sides) == pytest.approx(
+        vm.bulk_modulus(0.0, s0, r, n=sides), rel=1e-13)
+
+
+def test_the_tilt_relaxed_bulk_modulus_is_a_d2e_da2_of_the_minimised_energy():
+    """The tilt re-minimised at each area: A d^2E_min/dA^2 by brute force (golden-section
+    search at 30 digits), on both branches."""
+    for s0, r, eps in STATES:
+        with mpmath.workdps(30):
+            ell = exact.ground_state_size(s0, r, 6)
+
+            def at_area(area, ell=ell, s0=s0, r=r):
+                return exact.minimise_over_tilt(mpmath.sqrt(area) / ell - 1, s0, r, ell, 6,
+                                                mpmath.pi / 2)[1]
+
+            area = (ell * (1 + mpmath.mpf(eps))) ** 2
+            want = float(area * mpmath.diff(at_area, area, 2))
+        assert vm.relaxed_bulk_modulus(eps, s0, r) == pytest.approx(want, rel=1e-9)
 
 
 @pytest.mark.parametrize("sides", [5, 6])
 def test_on_the_rigid_branch_the_tensor_is_isotropic_except_for_the_square(sides):
+    """One shear modulus, whichever shear measures it: pure along any axis, simple along
+    either axis; and E, nu from K and mu."""
     s0, r = 3.6, 2.0
     eps = vm.critical_strain(s0, r, n=sides) + 0.05
-    b = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
+    k = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
     mu = vm.shear_modulus(eps, s0, r, n=sides)
     for phi in (None, 0.0, 0.7):
         kw = {"n": sides} if phi is None else {"n": sides, "phi": phi}
-        assert vm.diagonal_shear_modulus(eps, s0, r, **kw) == pytest.approx(mu, rel=1e-12)
-        assert vm.youngs_modulus(eps, s0, r, **kw) == pytest.approx(4 * b * mu / (b + mu),
+        for name in ("diagonal_shear_modulus", "simple_shear_modulus",
+                     "transverse_simple_shear_modulus", "softest_shear_modulus",
+                     "stiffest_shear_modulus"):
+            assert getattr(vm, name)(eps, s0, r, **kw) == pytest.approx(mu, rel=1e-12), name
+        assert vm.youngs_modulus(eps, s0, r, **kw) == pytest.approx(4 * k * mu / (k + mu),
                                                                      rel=1e-12)
-        assert vm.poissons_ratio(eps, s0, r, **kw) == pytest.approx((b - mu) / (b + mu),
+        assert vm.poissons_ratio(eps, s0, r, **kw) == pytest.approx((k - mu) / (k + mu),
                                                                     rel=1e-12)
 
 
@@ -104,28 +138,65 @@ def test_the_square_has_two_shear_moduli_that_trade_places_with_its_orientation(
     assert turned == pytest.approx(diagonal, rel=1e-12)
 
 
-def test_relaxing_the_tilt_frees_only_what_the_tilt_is_and_softens_the_bulk():
-    """Simple shear along the shear axis is a change of the tilt itself; with the tilt held
-    (the cell follows the tissue) it has a positive modulus on both branches, and the bulk
-    stiffness with the tilt held exceeds the relaxed one on the floppy branch only."""
-    s0, r = 3.9, 1.0
-    estar = vm.critical_strain(s0, r)
-    for eps in (estar - 0.05, estar + 0.05):
-        assert vm.simple_shear_modulus(eps, s0, r) > 0
-        held, relaxed = (vm.tensor_bulk_modulus(eps, s0, r),
-                         vm.relaxed_bulk_modulus(eps, s0, r))
-        if eps < estar:
-            assert held > relaxed * (1 + 1e-6)
+@pytest.mark.parametrize("sides", [4, 5, 6])
+def test_relaxing_the_tilt_frees_only_what_the_tilt_is_and_softens_the_bulk(sides):
+    """With the tilt held (the cell follows the tissue) simple shear has a positive modulus on
+    both branches; relaxed, the tilt keeps p = s0 below eps* (no shear costs anything, the
+    bulk modulus is the area term's a) and above it couples only to the shear along its own
+    axis (the pure shear along the axes keeps its affine modulus)."""
+    rng = np.random.default_rng(7)
+    s0, r = rng.uniform(3.0, 4.4, 50), 10 ** rng.uniform(-1, 2, 50)
+    star = vm.critical_strain(s0, r, n=sides)
+    for eps, floppy in ((star - rng.uniform(1e-3, 0.2, 50), True),
+                        (star + rng.uniform(1e-3, 0.2, 50), False)):
+        assert np.all(vm.simple_shear_modulus(eps, s0, r, n=sides) > 0)
+        held, relaxed = (vm.tensor_bulk_modulus(eps, s0, r, n=sides),
+                         vm.relaxed_bulk_modulus(eps, s0, r, n=sides))
+        shear = vm.relaxed_shear_modulus(eps, s0, r, n=sides)
+        if floppy:
+            area = (vm.ground_state_size(s0, r, n=sides) * (1 + eps)) ** 2
+            assert np.all(held > relaxed * (1 + 1e-6))
+            assert np.allclose(relaxed, area, rtol=1e-12)
+            assert np.all(shear == 0)
         else:
-            assert held == pytest.approx(relaxed, rel=1e-12)
+            assert np.allclose(held, relaxed, rtol=1e-12)
+            assert np.allclose(shear, vm.shear_modulus(eps, s0, r, n=sides), rtol=1e-12)
 
 
-def test_make_figures_draws_the_moduli_figure(tmp_path):
-    from .conftest import script
+def test_relaxed_the_tilt_absorbs_the_shear_along_its_own_axis():
+    """The Schur complement of the tilt has no diagonal shear stiffness on the rigid branch
+    (the simple shear along x is a change of the tilt) and no stiffness at all below eps*."""
+    import sympy as sp
 
-    script("figures/moduli.py", "fig_moduli").figure(tmp_path)
+    from derive.physics import moduli
+    from derive.physics.geometry import MAIN_TEXT_PHI
+
+    for sides in (4, 5, 6):
+        rigid = moduli.rigid_tensor(sides, MAIN_TEXT_PHI)[0]
+        mixed, second = moduli.tilt_coupling(sides, MAIN_TEXT_PHI, False)[3:]
+        rest = rigid[2, 2] - (moduli.r * moduli.sstar(sides) * (moduli.eps - moduli.EPS_STAR)
+                              / moduli.STRETCH) * mixed[2] ** 2 / second
+        assert sp.nsimplify(sp.simplify(rest)) == 0
+
+
+def test_make_figures_draws_the_moduli_figure_and_its_data_are_the_functions(tmp_path):
+    from .conftest import REPO, script
+
+    module = script("figures/moduli.py", "fig_moduli")
+    module.figure(tmp_path)
     for suffix in (".png", ".pdf"):
         assert (tmp_path / f"fig_moduli{suffix}").stat().st_size > 10_000
+    # the committed figure's data are today's functions (a stale figure fails here)
+    with open(REPO / "figures" / "fig_moduli.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(module.S0S) * len(module.RS) * len(module.EPS)
+    for row in rows[::97]:
+        s0, r, eps = (float(row[k]) for k in ("s0", "r", "eps"))
+        fresh = module.curves(s0, r, np.array([eps]))
+        for name in module.COLUMNS[3:]:
+            want, got = float(row[name]), float(fresh[name][0])
+            assert (np.isnan(want) and np.isnan(got)) or got == pytest.approx(want, rel=1e-12,
+                                                                               abs=1e-14)
 
 
 def test_the_sublattice_shift_couples_to_shear_only_and_alike_at_every_orientation():
@@ -143,48 +214,53 @@ def test_the_sublattice_shift_couples_to_shear_only_and_alike_at_every_orientati
     assert sublattice_response(MAIN_TEXT_PHI)[0] == m
 
 
-def test_at_rest_the_honeycomb_keeps_two_thirds_of_its_affine_shear_modulus():
+def test_on_the_rigid_branch_the_honeycomb_keeps_two_thirds_of_its_affine_shear_modulus():
+    """mu^na = r D s0*/4 against the affine 3 r D s0*/8: 2/3 at rest and under any tension,
+    positive wherever the tissue is under tension; the bulk modulus unchanged."""
     rng = np.random.default_rng(8)
-    s0 = rng.uniform(1.0, 3.7, 200)
-    r = 10 ** rng.uniform(-2, 2, 200)
-    ratio = vm.nonaffine_shear_modulus(0.0, s0, r) / vm.shear_modulus(0.0, s0, r)
+    s0 = rng.uniform(1.0, 4.4, 300)
+    r = 10 ** rng.uniform(-2, 2, 300)
+    eps = vm.critical_strain(s0, r) + rng.uniform(1e-4, 0.5, 300)
+    ratio = vm.nonaffine_shear_modulus(eps, s0, r) / vm.shear_modulus(eps, s0, r)
     assert np.all(np.abs(ratio - 2 / 3) < 1e-12)
-    # dilated past eps* the relaxation takes more, then all: the regular tiling goes unstable
-    eps = np.linspace(0.0, 0.2, 41)
-    mu = vm.nonaffine_shear_modulus(eps, 3.6, 1.0)
-    assert mu[0] > 0 > mu[-1] and np.all(mu < vm.shear_modulus(eps, 3.6, 1.0))
+    assert np.all(vm.nonaffine_shear_modulus(eps, s0, r) > 0)
+    assert np.allclose(vm.nonaffine_bulk_modulus(eps, s0, r), vm.tensor_bulk_modulus(eps, s0, r),
+                       rtol=1e-13)
+    ratio = vm.nonaffine_shear_modulus(0.0, s0[s0 < 3.7], r[s0 < 3.7]) / vm.shear_modulus(
+        0.0, s0[s0 < 3.7], r[s0 < 3.7])
+    assert np.all(np.abs(ratio - 2 / 3) < 1e-12)
 
 
 def test_below_eps_star_the_relaxed_honeycomb_keeps_only_the_area_terms():
     """Tilted and tension-free, the relaxed shift removes the perimeter's stiffness entirely:
-    B = (3a - 1)/2 and mu = (1 - a)/2, so E = 4 B mu/a and nu = (2a - 1)/a."""
+    K = a and mu = 0, so E = 0 and nu = 1; the affine cell's softest pure shear already costs
+    nothing."""
     rng = np.random.default_rng(12)
     s0, r = rng.uniform(3.0, 4.5, 200), 10 ** rng.uniform(-2, 2, 200)
     eps = vm.critical_strain(s0, r) - rng.uniform(1e-3, 0.4, 200)
     area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
-    b, mu = (3 * area - 1) / 2, (1 - area) / 2
-    assert np.allclose(vm.nonaffine_shear_modulus(eps, s0, r), mu, rtol=1e-13, atol=1e-15)
-    assert np.allclose(vm.nonaffine_youngs_modulus(eps, s0, r), 4 * b * mu / area, rtol=1e-12,
-                       atol=1e-15)
-    assert np.allclose(vm.nonaffine_poissons_ratio(eps, s0, r), (2 * area - 1) / area,
-                       rtol=1e-12, atol=1e-15)
-    # the affine cell's softest pure shear already costs only the area term: relaxing the
-    # shift makes every axis as soft as that one
-    assert np.allclose(vm.softest_shear_modulus(eps, s0, r), mu, rtol=1e-13, atol=1e-15)
-    assert np.all(mu < vm.stiffest_shear_modulus(eps, s0, r))
+    assert np.all(vm.nonaffine_shear_modulus(eps, s0, r) == 0)
+    assert np.allclose(vm.nonaffine_bulk_modulus(eps, s0, r), area, rtol=1e-13)
+    assert np.all(vm.nonaffine_youngs_modulus(eps, s0, r) == 0)
+    assert np.all(vm.nonaffine_poissons_ratio(eps, s0, r) == 1)
+    assert np.all(vm.softest_shear_modulus(eps, s0, r) == 0)
+    assert np.all(vm.stiffest_shear_modulus(eps, s0, r) > 0)
+    assert np.allclose(vm.isotropic_stress(eps, s0, r), area - 1, rtol=1e-13, atol=1e-16)
 
 
-def test_relaxed_the_tension_stiffens_nothing_and_the_shear_modulus_is_the_area_term():
+def test_relaxed_the_tension_stiffens_nothing_and_the_shear_modulus_is_the_tensions():
     from derive.core.symbols import phi
     from derive.physics.moduli import relaxed_perimeter_hessian
 
     assert relaxed_perimeter_hessian(phi).is_zero_matrix  # d^2P = M at every orientation
     rng = np.random.default_rng(9)
     s0, r = rng.uniform(1.0, 3.7, 100), 10 ** rng.uniform(-2, 2, 100)
-    eps = vm.critical_strain(s0, r) + rng.uniform(0.0, 0.3, 100)
-    area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
-    mu = vm.nonaffine_shear_modulus(eps, s0, r)
-    assert np.allclose(mu, (1 - area) / 2, rtol=1e-13, atol=1e-15)
+    star = vm.critical_strain(s0, r)
+    eps = star + rng.uniform(0.0, 0.3, 100)
+    sstar = vm.isoperimetric_quotient(6)
+    tension = sstar * (eps - star) / (1 + eps)
+    assert np.allclose(vm.nonaffine_shear_modulus(eps, s0, r), r * tension * sstar / 4,
+                       rtol=1e-12, atol=1e-15)
 
 
 def _shear_extremes(c):
@@ -212,10 +288,11 @@ def _shear_extremes(c):
 @pytest.mark.parametrize("s0,r,eps", STATES)
 def test_the_principal_shear_moduli_and_axis_are_the_extremes_over_every_axis(sides, phi, s0,
                                                                                r, eps):
-    """Largest and smallest pure-shear modulus of the vertex-built polygon's tensor over the
-    shear axis, by brute force; the axis too, except where every axis is principal: on the
-    rigid branch of the pentagon and the hexagon (isotropic), where it is NaN."""
-    c, _, _ = _reference(eps, s0, r, sides, phi)
+    """Largest and smallest pure-shear modulus of the vertex-built polygon's stress-response
+    tensor over the shear axis, by brute force; the axis too, except where every axis is
+    principal: on the rigid branch of the pentagon and the hexagon (isotropic), where it is
+    NaN."""
+    c = _reference(eps, s0, r, sides, phi)["B"]
     top, low, axis = _shear_extremes(c)
     kwargs = {"n": sides} if phi is None else {"n": sides, "phi": phi}
     scale = abs(top) + abs(low)
@@ -230,16 +307,16 @@ def test_the_principal_shear_moduli_and_axis_are_the_extremes_over_every_axis(si
         assert -np.pi / 4 < got <= np.pi / 4
 
 
-def test_on_the_floppy_branch_the_softest_shear_is_the_area_term_alone():
+def test_on_the_floppy_branch_the_softest_shear_costs_nothing():
     """The tilted cell keeps its area and its perimeter, to first order, under one pure shear:
-    there only the area's pre-stress is left, (1 - a)/2, for every n, tilt and r."""
+    a zero mode, for every n, tilt and r (its Young's modulus along x is then 0)."""
     rng = np.random.default_rng(10)
     for sides in (4, 5, 6):
         s0, r = rng.uniform(3.0, 4.5, 100), 10 ** rng.uniform(-2, 2, 100)
         eps = vm.critical_strain(s0, r, n=sides) - rng.uniform(1e-3, 0.3, 100)
-        area = (vm.ground_state_size(s0, r, n=sides) * (1 + eps)) ** 2
-        low = vm.softest_shear_modulus(eps, s0, r, n=sides, phi=rng.uniform(0, 7))
-        assert np.allclose(low, (1 - area) / 2, rtol=1e-13, atol=1e-15)
+        phi = rng.uniform(0, 7)
+        assert np.all(vm.softest_shear_modulus(eps, s0, r, n=sides, phi=phi) == 0)
+        assert np.all(vm.stiffest_shear_modulus(eps, s0, r, n=sides, phi=phi) > 0)
 
 
 def test_the_principal_shear_axis_needs_a_perimeter_stiffness():
@@ -247,38 +324,35 @@ def test_the_principal_shear_axis_needs_a_perimeter_stiffness():
         vm.stiffest_shear_axis(-0.1, 3.9, 0.0)
 
 
-def test_poissons_ratio_is_negative_only_for_cells_compressed_below_half_their_area():
-    """On the rigid branch (isotropic: n = 5, 6) B = (3a - 1)/2 + r s0*^2/4 and mu = (1 - a)/2
-    + r D s0*/8, so nu < 0 needs a < 1/2; the relaxed honeycomb's needs a < 1/2 - r s0*^2/8.
-    On the floppy branch, where the softest shear and Young's moduli are positive, nu < 0
-    only at eps <= -0.35 with r <= 1 (the ERRATA's finding)."""
+def test_poissons_ratio_is_negative_only_for_strongly_dilated_cells_with_a_stiff_perimeter():
+    """On the rigid branch (isotropic: n = 5, 6) K = a + r s0* (s0* - D)/4 and mu = 3 r D
+    s0*/8, so nu < 0 exactly where r s0* (5 D/8 - s0*/4) > a (the ERRATA's finding), and the
+    tensor is positive definite throughout (-1 < nu < 1); the relaxed honeycomb's mu = r D
+    s0*/4 gives nu < 0 where r s0* (2 D - s0*)/4 > a."""
     rng = np.random.default_rng(11)
     for sides in (5, 6):
         sstar = vm.isoperimetric_quotient(sides)
         s0, r = rng.uniform(1.0, 3.7, 400), 10 ** rng.uniform(-2, 2, 400)
         star = vm.critical_strain(s0, r, n=sides)
-        eps = star + rng.uniform(0.0, 0.5, 400)
+        eps = star + rng.uniform(1e-4, 3.0, 400)
         area = (vm.ground_state_size(s0, r, n=sides) * (1 + eps)) ** 2
         tension = sstar * (eps - star) / (1 + eps)
-        b = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
+        k = vm.tensor_bulk_modulus(eps, s0, r, n=sides)
         mu = vm.shear_modulus(eps, s0, r, n=sides)
-        assert np.allclose(b, (3 * area - 1) / 2 + r * sstar**2 / 4, rtol=1e-12)
-        assert np.allclose(mu, (1 - area) / 2 + r * tension * sstar / 8, rtol=1e-12, atol=1e-14)
+        assert np.allclose(k, area + r * sstar * (sstar - tension) / 4, rtol=1e-12)
+        assert np.allclose(mu, 3 * r * tension * sstar / 8, rtol=1e-12, atol=1e-14)
         nu = vm.poissons_ratio(eps, s0, r, n=sides)
-        assert np.all(area[nu < 0] < 0.5) and np.any(nu < 0) and np.any(nu > 0)
-        # below -1 only where the bulk stiffness itself is negative (a < 1/3 - r s0*^2/6)
-        assert np.array_equal(nu < -1, b < 0)
-    s0, r = rng.uniform(1.0, 3.7, 400), 10 ** rng.uniform(-2, 0, 400)
-    eps = vm.critical_strain(s0, r) + rng.uniform(0.0, 0.5, 400)
+        margin = r * sstar * (5 * tension / 8 - sstar / 4) - area
+        clear = np.abs(margin) > 1e-9 * area
+        assert np.array_equal((nu < 0)[clear], (margin > 0)[clear])
+        assert np.any(nu < 0) and np.any(nu > 0) and np.all((nu > -1) & (nu < 1))
+    s0, r = rng.uniform(1.0, 3.7, 400), 10 ** rng.uniform(-2, 2, 400)
+    star = vm.critical_strain(s0, r)
+    eps = star + rng.uniform(1e-4, 3.0, 400)
     area = (vm.ground_state_size(s0, r) * (1 + eps)) ** 2
+    sstar = vm.isoperimetric_quotient(6)
+    tension = sstar * (eps - star) / (1 + eps)
+    margin = r * sstar * (2 * tension - sstar) / 4 - area
+    clear = np.abs(margin) > 1e-9 * area
     negative = vm.nonaffine_poissons_ratio(eps, s0, r) < 0
-    assert np.array_equal(negative, area < 0.5 - r * vm.isoperimetric_quotient(6) ** 2 / 8)
-    grid = np.meshgrid(np.linspace(3.0, 4.4, 57), np.array([0.1, 1.0, 10.0, 100.0]),
-                       np.linspace(-0.4, 0.2, 121), indexing="ij")
-    for sides in (4, 5, 6):
-        s0, r, eps = grid
-        floppy = eps < vm.critical_strain(s0, r, n=sides)
-        stable = (floppy & (vm.softest_shear_modulus(eps, s0, r, n=sides) > 0)
-                  & (vm.youngs_modulus(eps, s0, r, n=sides) > 0))
-        negative = stable & (vm.poissons_ratio(eps, s0, r, n=sides) < 0)
-        assert negative.any() and np.all(eps[negative] <= -0.35) and np.all(r[negative] <= 1)
+    assert np.array_equal(negative[clear], (margin > 0)[clear]) and negative.any()

@@ -19,7 +19,7 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 import vmelastic as vm
-from reference.tiling import HexTiling, tensors
+from reference.tiling import HexTiling
 
 
 @pytest.fixture(scope="module")
@@ -79,34 +79,68 @@ def test_regular_tiling_is_a_saddle_in_the_compatible_regime(tiling):
     assert relaxed < 1e-14  # perturbed restarts find the tension-free, unit-area shapes
 
 
-# --- the elastic tensor of the tiling: affine and with the vertices relaxed ---------------
+# --- the moduli of the tiling: affine and with the vertices relaxed ----------------------
+#
+# Measured as a mechanical test does, independently of the derivation: the affine response
+# by central differences of the tiling's virial stress (from its vertex forces) under an
+# incremental strain that moves every vertex affinely; the relaxed one by exact simple shear
+# of the periodic box with every vertex relaxed (reference.tiling.simple_shear_response: the
+# energy's second derivative, the virial stress's slope and the Schur complement of the
+# vertices' Hessian).
+
+STRAINS = (np.array([[1.0, 0.0], [0.0, 0.0]]), np.array([[0.0, 0.0], [0.0, 1.0]]),
+           np.array([[0.0, 0.5], [0.5, 0.0]]))
+
+
+def _affine_response(tiling, size, s0, r, shape=None, h=1e-6):
+    """The stress-response tensor (Voigt) of the tiling with every vertex following the
+    increment: d sigma/d e by central differences of its virial stress."""
+    from reference.tiling import virial_stress
+
+    shape = np.eye(2) if shape is None else np.asarray(shape, dtype=float)
+    lattice0 = size * shape @ np.diag(tiling.box0)
+    x0 = size * tiling.x0 @ shape.T
+    b = np.empty((3, 3))
+    for k, strain in enumerate(STRAINS):
+        sig = []
+        for sign in (1, -1):
+            f = np.eye(2) + sign * h * strain
+            st = virial_stress(tiling, x0 @ f.T, f @ lattice0, s0, r)
+            sig.append(np.array([st[0, 0], st[1, 1], st[0, 1]]))
+        b[:, k] = (sig[0] - sig[1]) / (2 * h)
+    return b
+
 
 @pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.6, 10.0, 0.02), (3.9, 10.0, 0.1)])
-def test_the_tilings_affine_tensor_is_the_mean_field_cells(tiling, s0, r, eps):
+def test_the_tilings_affine_response_is_the_mean_field_cells(tiling, s0, r, eps):
     """On the rigid branch every cell of the tiling is the mean-field cell, and an affine
-    deformation deforms each alike: the tiling's affine tensor is the derived one."""
+    deformation deforms each alike: the tiling's measured affine moduli are the derived
+    ones."""
     assert eps > vm.critical_strain(s0, r)
-    c, _ = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
-    b = vm.tensor_bulk_modulus(eps, s0, r)
-    scale = abs(b)
-    assert (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4 == pytest.approx(b, abs=1e-6 * scale)
-    assert (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4 == pytest.approx(
-        vm.shear_modulus(eps, s0, r), abs=1e-6 * scale)
-    assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
-    assert 1 / np.linalg.inv(c)[0, 0] == pytest.approx(vm.youngs_modulus(eps, s0, r),
-                                                       abs=1e-6 * scale)
+    b = _affine_response(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
+    scale = abs(vm.tensor_bulk_modulus(eps, s0, r))
+    assert (b[0, 0] + b[1, 1] + 2 * b[0, 1]) / 4 == pytest.approx(
+        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-7 * scale)
+    assert (b[0, 0] + b[1, 1] - 2 * b[0, 1]) / 4 == pytest.approx(
+        vm.shear_modulus(eps, s0, r), abs=1e-7 * scale)
+    assert b[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-7 * scale)
+    assert 1 / np.linalg.inv(b)[0, 0] == pytest.approx(vm.youngs_modulus(eps, s0, r),
+                                                       abs=1e-7 * scale)
 
 
-def _assert_derived_non_affine(relaxed, eps, s0, r, scale, compliance=True):
-    """The relaxed supercell's tensor has the derived non-affine shear modulus along the axes
-    and the diagonals (isotropic) and, with ``compliance``, its Young's modulus and Poisson's
-    ratio."""
+def _assert_derived_non_affine(tissue, eps, s0, r, scale, compliance=True):
+    """The relaxed supercell's shear modulus, read three ways, is the derived non-affine one;
+    its stress response is isotropic, with the derived bulk modulus and, with
+    ``compliance``, Young's modulus and Poisson's ratio."""
     mu = vm.nonaffine_shear_modulus(eps, s0, r)
-    assert (relaxed[0, 0] + relaxed[1, 1] - 2 * relaxed[0, 1]) / 4 == pytest.approx(
-        mu, abs=1e-6 * scale)
-    assert relaxed[2, 2] == pytest.approx(mu, abs=1e-6 * scale)  # isotropic
+    for reading in ("energy", "virial", "hessian", "hessian_b33"):
+        assert tissue[reading] == pytest.approx(mu, abs=1e-6 * scale), reading
+    b = tissue["B"]
+    assert (b[0, 0] + b[1, 1] - 2 * b[0, 1]) / 4 == pytest.approx(mu, abs=1e-6 * scale)
+    assert tissue["bulk"] == pytest.approx(vm.nonaffine_bulk_modulus(eps, s0, r),
+                                           abs=1e-6 * scale)
     if compliance:
-        inverse = np.linalg.inv(relaxed)
+        inverse = np.linalg.inv(b)
         assert 1 / inverse[0, 0] == pytest.approx(vm.nonaffine_youngs_modulus(eps, s0, r),
                                                   abs=1e-6 * scale)
         assert -inverse[0, 1] / inverse[0, 0] == pytest.approx(
@@ -115,38 +149,43 @@ def _assert_derived_non_affine(relaxed, eps, s0, r, scale, compliance=True):
 
 @pytest.mark.parametrize("s0,r,eps", [(3.6, 1.0, 0.05), (3.6, 10.0, 0.02), (3.0, 1.0, 0.0),
                                       (3.9, 10.0, 0.1)])
-def test_the_tilings_relaxed_tensor_is_the_derived_non_affine_one(tiling, s0, r, eps):
-    """Every vertex of the 8-cell supercell relaxed (16 vertices, 32 degrees of freedom, not
-    only the two-vertex primitive cell's shift): the tensor is the derived Schur complement
-    of the sublattice shift, so no mode of a longer period softens it further."""
+def test_the_tilings_relaxed_shear_modulus_is_the_derived_non_affine_one(s0, r, eps):
+    """Every vertex of an 18-cell supercell relaxed under exact simple shear of its box: the
+    shear modulus from the energy, from the virial stress's slope and from the Schur
+    complement is the derived one, r D s0*/4 (positive under tension: a dilated tiling is
+    stiffer, not unstable), so no mode of a longer period softens it further."""
+    from reference.tiling import simple_shear_response
+
     assert eps >= vm.critical_strain(s0, r)
-    _, relaxed = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r), s0, r)
+    tissue = simple_shear_response(HexTiling(3, 3), (1 + eps) * vm.ground_state_size(s0, r),
+                                   s0, r)
     scale = abs(vm.tensor_bulk_modulus(eps, s0, r)) + abs(vm.shear_modulus(eps, s0, r))
-    _assert_derived_non_affine(relaxed, eps, s0, r, scale)
-    assert (relaxed[0, 0] + relaxed[1, 1] + 2 * relaxed[0, 1]) / 4 == pytest.approx(
-        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-6 * scale)  # dilation moves no vertex
+    _assert_derived_non_affine(tissue, eps, s0, r, scale)
+    assert tissue["virial"] > 0
+    assert tissue["isotropic_stress"] == pytest.approx(vm.isotropic_stress(eps, s0, r),
+                                                       abs=1e-9 * scale)
 
 
 @pytest.mark.parametrize("s0,r,eps", [(3.9, 10.0, -0.05), (3.6, 1.0, -0.1), (3.9, 1.0, 0.0)])
-def test_about_the_tilted_state_the_tiling_is_the_mean_field_cell_and_relaxes_to_area_terms(
+def test_about_the_tilted_state_the_tiling_is_the_mean_field_cell_and_loses_its_shear(
         tiling, s0, r, eps):
     """Below eps*: the supercell deformed by the mean-field tilt F_theta*. Affine, it has the
-    mean-field cell's anisotropic tensor; relaxed over all 32 coordinates, the derived
-    non-affine one (the area terms alone: isotropic)."""
+    mean-field cell's anisotropic moduli; relaxed (exact simple shear, every vertex free),
+    no shear stiffness at all and the area term's bulk modulus a."""
+    from reference.tiling import simple_shear_response
+
     assert eps < vm.critical_strain(s0, r)
     shape = np.array([[1.0, np.tan(vm.minimising_tilt(eps, s0, r))], [0.0, 1.0]])
     size = (1 + eps) * vm.ground_state_size(s0, r)
-    c, relaxed = tensors(tiling, size, s0, r, shape=shape)
+    b = _affine_response(tiling, size, s0, r, shape=shape)
     scale = abs(vm.tensor_bulk_modulus(eps, s0, r)) + abs(vm.stiffest_shear_modulus(eps, s0, r))
-    assert (c[0, 0] + c[1, 1] + 2 * c[0, 1]) / 4 == pytest.approx(
-        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-6 * scale)
-    assert (c[0, 0] + c[1, 1] - 2 * c[0, 1]) / 4 == pytest.approx(
-        vm.shear_modulus(eps, s0, r), abs=1e-6 * scale)
-    assert c[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-6 * scale)
-    # at eps = 0 in the compatible regime E = 0: no compliance to take
-    _assert_derived_non_affine(relaxed, eps, s0, r, scale,
-                               compliance=vm.nonaffine_shear_modulus(eps, s0, r) > 1e-3)
-    assert abs(relaxed[0, 2]) < 1e-6 * scale and abs(relaxed[1, 2]) < 1e-6 * scale
+    assert (b[0, 0] + b[1, 1] + 2 * b[0, 1]) / 4 == pytest.approx(
+        vm.tensor_bulk_modulus(eps, s0, r), abs=1e-7 * scale)
+    assert (b[0, 0] + b[1, 1] - 2 * b[0, 1]) / 4 == pytest.approx(
+        vm.shear_modulus(eps, s0, r), abs=1e-7 * scale)
+    assert b[2, 2] == pytest.approx(vm.diagonal_shear_modulus(eps, s0, r), abs=1e-7 * scale)
+    tissue = simple_shear_response(HexTiling(3, 3), size, s0, r, shape=shape)
+    _assert_derived_non_affine(tissue, eps, s0, r, scale, compliance=False)
 
 
 @pytest.mark.parametrize("kind,sides", [("square", 4), ("triangle", 3)])
@@ -154,19 +193,23 @@ def test_about_the_tilted_state_the_tiling_is_the_mean_field_cell_and_relaxes_to
 def test_square_and_triangular_tilings_have_no_softening_internal_mode(kind, sides, s0, r,
                                                                      eps):
     """One vertex per primitive cell (and one or two cells): no internal mode of the primitive
-    cell, and none of a 4 x 4 supercell (16 vertices; 32 triangles) softens the tensor either:
-    relaxed = affine = the mean-field cell's, the vertex-built polygon at 40 digits (rigid
-    branch; the square's two shear moduli differ, the triangle's tensor is isotropic)."""
+    cell, and none of a 4 x 4 supercell (16 vertices; 32 triangles) softens the response
+    either: relaxed = affine = the mean-field cell's, the vertex-built polygon's measured
+    moduli at 40 digits (rigid branch; the square's two shear moduli differ, the triangle's
+    response is isotropic)."""
     import mpmath
 
     from reference import polygon as exact
-    from reference.tiling import SquareTiling, TriangleTiling
+    from reference.tiling import SquareTiling, TriangleTiling, relaxed_elastic_tensors
 
     assert eps >= vm.critical_strain(s0, r, n=sides)
     tiling = SquareTiling(4, 4) if kind == "square" else TriangleTiling(4, 4)
-    affine, relaxed = tensors(tiling, (1 + eps) * vm.ground_state_size(s0, r, n=sides), s0, r)
+    size = (1 + eps) * vm.ground_state_size(s0, r, n=sides)
+    affine = _affine_response(tiling, size, s0, r)
+    relaxed = relaxed_elastic_tensors(tiling, size * tiling.x0, size * np.diag(tiling.box0),
+                                      s0, r)[2]
     with mpmath.workdps(40):
-        c, _, _ = exact.incremental_moduli(eps, s0, r, sides, mpmath.pi / 2)
+        c = exact.stress_moduli(eps, s0, r, sides, mpmath.pi / 2, alphas=())["B"]
         c = np.array([[float(v) for v in row] for row in c])
     scale = np.abs(c).max()
     assert np.allclose(affine, c, rtol=0, atol=2e-6 * scale)

@@ -83,10 +83,12 @@ COVERAGE: tuple[tuple[int, str, tuple[str, ...], str], ...] = (
 CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
     (47, "can totally relax perimeter tension",
      "finite compression of a solid cell lowers its bulk and shear modulus",
-     ("compression_softens",), "the bulk modulus falls as claimed; the shear moduli do not"),
+     ("compression_softens",), "confirmed for the measured moduli: the tension vanishes, the "
+     "bulk modulus falls, the shear modulus falls to zero"),
     (47, "can rigidify and have a higher bulk",
      "finite dilation of a floppy cell raises its bulk and shear modulus",
-     ("dilation_stiffens",), "the bulk modulus rises as claimed; the shear moduli do not"),
+     ("dilation_stiffens",), "confirmed for the measured moduli: the cell rigidifies, the "
+     "bulk modulus jumps up, the shear modulus rises from zero"),
     (47, "re-scaling of cell area shifts the transition",
      "rescaling the cell's area shifts the rigidity transition", ("critical_strain",),
      "s0crit = s0*(n) ell (1 + eps) (eq:curvedcriticalshape) follows from eps*"),

@@ -19,22 +19,23 @@ from ..physics.transition import EPS_STAR
 from .compare import Comparison, comparison
 
 DIGITS = 40
-#: (n, s0, r, strain: above eps* by this much, or "eps = x" on the floppy branch)
-STATES = ((6, "2.0", "0.01", "+0.01"), (6, "2.0", "0.01", "+0.06"), (6, "2.0", "0.01", "eps = 0"),
-          (6, "3.6", "1", "+0.05"), (5, "2.0", "0.01", "+0.06"), (6, "3.0", "0.1", "eps = -0.4"),
-          (6, "3.9", "0.1", "eps = -0.4"), (6, "3.9", "1", "eps = -0.1"))
+#: (n, s0, r, strain: above eps* by this much, or "eps = x"): at rest, dilated (auxetic with a
+#: stiff perimeter), a pentagon, and the floppy branch
+STATES = ((6, "3.6", "1", "eps = 0"), (6, "3.6", "1", "+0.05"), (6, "3.6", "10", "+0.5"),
+          (6, "3.6", "10", "+1.0"), (6, "3.9", "100", "+1.0"), (5, "3.6", "10", "+1.0"),
+          (6, "3.6", "1", "eps = -0.1"), (6, "3.9", "1", "eps = 0"))
 
 
 @cache
 def _rigid_moduli(sides: int):
-    """(B, mu) of the derived affine tensor on the rigid branch (unit size), as an mpmath
-    function of (ell, lambda, r, eps, eps*); checked to be exactly the forms the notes state,
-    (3a - 1)/2 + r s0*^2/4 and (1 - a)/2 + r D s0*/8 with D = s0* (eps - eps*)/lambda."""
+    """(K, mu) of the derived stress-response tensor on the rigid branch (unit size), as an
+    mpmath function of (ell, lambda, r, eps, eps*); checked to be exactly the forms the notes
+    state, a + r s0* (s0* - D)/4 and 3 r D s0*/8 with D = s0* (eps - eps*)/lambda."""
     c = moduli.rigid_tensor(sides, MAIN_TEXT_PHI)[0]
     bulk, shear = moduli._isotropic((c,)), moduli._pure_shear((c,))
     a, sstar = ell**2 * STRETCH**2, moduli.sstar(sides)
     tension = sstar * (eps - EPS_STAR) / STRETCH
-    stated = ((3 * a - 1) / 2 + r * sstar**2 / 4, (1 - a) / 2 + r * tension * sstar / 8)
+    stated = (a + r * sstar * (sstar - tension) / 4, 3 * r * tension * sstar / 8)
     if any(sp.simplify(x - y) != 0 for x, y in zip((bulk, shear), stated, strict=True)):
         raise ArithmeticError("the rigid branch's moduli are not in the stated form")
     return sp.lambdify((ell, STRETCH, r, eps, EPS_STAR), (bulk, shear), "mpmath")
@@ -46,49 +47,47 @@ def _row(sides: int, s0v: str, rv: str, where: str) -> dict:
     star = ref.critical_strain(s0, size, sides)
     eps_ = mpmath.mpf(where.split("=")[1]) if "=" in where else star + mpmath.mpf(where)
     area = (size * (1 + eps_)) ** 2
-    c, _, _ = ref.incremental_moduli(eps_, s0, rr, sides, mpmath.pi / 2)
-    nu = ref.voigt_moduli(c)["nu"]
+    measured = ref.stress_moduli(eps_, s0, rr, sides, mpmath.pi / 2, alphas=())
     rigid = eps_ >= star
-    if rigid:  # the derived B and mu at the vertex-built state
+    if rigid:  # the derived K and mu at the vertex-built state
         bulk, shear = _rigid_moduli(sides)(size, 1 + eps_, rr, eps_, star)
     return {"n": sides, "s0": s0v, "r": rv, "eps": mpmath.nstr(eps_, 4),
             "branch": "rigid" if rigid else "floppy", "a": mpmath.nstr(area, 4),
-            "B (derived)": mpmath.nstr(bulk, 4) if rigid else "-",
-            "mu - B (derived)": mpmath.nstr(shear - bulk, 4) if rigid else "-",
-            "nu (vertex-built)": mpmath.nstr(nu, 6)}
+            "K (derived)": mpmath.nstr(bulk, 4) if rigid else "-",
+            "mu - K (derived)": mpmath.nstr(shear - bulk, 4) if rigid else "-",
+            "mu_min (vertex-built)": mpmath.nstr(measured["shear_principal"][0], 4),
+            "nu (vertex-built)": mpmath.nstr(measured["poisson"], 6)}
 
 
 @comparison("negative_poissons_ratio")
 def _negative_poissons_ratio() -> Comparison:
     with mpmath.workdps(DIGITS):
         rows = [_row(*state) for state in STATES]
-    rigid_signs = all((mpmath.mpf(row["mu - B (derived)"]) > 0)
+    rigid_signs = all((mpmath.mpf(row["mu - K (derived)"]) > 0)
                       == (mpmath.mpf(row["nu (vertex-built)"]) < 0)
                       for row in rows if row["branch"] == "rigid")
+    auxetic = [row for row in rows if mpmath.mpf(row["nu (vertex-built)"]) < 0]
     return Comparison(
         "Where Poisson's ratio is negative", "not stated (the abstract's finite elasticity)",
         "(the paper gives no Poisson's ratio)", sp.Integer(0), sp.Integer(0),
-        agrees=rigid_signs, method="derived closed forms of the rigid branch; Poisson's ratio "
-        "of the vertex-built cell's tensor at 40 digits", evidence=rows, columns=tuple(rows[0]),
-        kind="finding",
-        verdict="Auxetic only when strongly compressed with a soft perimeter: on the rigid "
-        "branch nu < 0 exactly where mu > B, which needs a < 1/2, and the tensor stays stable "
-        "(B > 0, so nu > -1) only above a = 1/3 - r s0*^2/6: a window of areas between about "
-        "a third and a half of the target, open for r < 4/s0*^2 (0.29 for the hexagon) and "
-        "reached on the rigid branch (a >= (s0/s0*)^2 there) only for s0 < s0*/sqrt(2). "
-        "The vertex-built cells' signs agree with the derived mu - B in every rigid row "
-        "(the first, with B < 0, is past the window: nu < -1).",
-        notes=("On the rigid branch the tensor of the pentagon and the hexagon is isotropic, "
-               "with B = (3a - 1)/2 + r s0*^2/4 and mu = (1 - a)/2 + r D s0*/8 (derived from the"
-               " tensor and checked to be exact for n = 5 and 6), D = s0* (eps - eps*)/(1 + eps)"
-               " < s0* the tension per size, a the current area. So mu - B = 1 - 2a + (r "
-               "s0*/8)(D - 2 s0*) < 1 - 2a: nu = (B - mu)/(B + mu) is negative only for a < 1/2 "
-               "and r < 8 (1 - 2a)/(s0* (2 s0* - D)). The relaxed honeycomb "
-               "(nonaffine_poissons_ratio) has mu = (1 - a)/2: negative for a < 1/2 - r s0*^2/8 "
-               "(and B > 0 as before). On the floppy branch (tilted, anisotropic; nu of uniaxial"
-               " stress along x) a scan of the emitted poissons_ratio over s0 in [3, 4.4], r = "
-               "0.1 to 100 finds nu < 0, where the softest shear and Young's moduli are "
-               "positive, only at eps <= -0.35 with r <= 1 (tests/test_moduli.py); near the "
-               "transition nu is close to 1, the two-dimensional bound (the area term "
-               "dominates). Dilated floppy cells (a > 1) have a negative softest shear modulus, "
-               "where nu has poles and is no material constant."))
+        agrees=rigid_signs and bool(auxetic), method="derived closed forms of the rigid "
+        "branch's stress-response moduli; Poisson's ratio of the vertex-built cell's stress "
+        "response (its virial stress differentiated) at 40 digits",
+        evidence=rows, columns=tuple(rows[0]), kind="finding",
+        verdict="Auxetic only when strongly dilated with a stiff perimeter: on the rigid "
+        "branch nu < 0 exactly where mu > K, that is r s0* (5 D/8 - s0*/4) > a, which needs "
+        "the tension per size D > 2 s0*/5 ((eps - eps*)/(1 + eps) > 2/5). The rigid branch "
+        "is stable throughout (K > 0 since D < s0*, and mu > 0 under tension), so nu stays in "
+        "(-1, 1). The vertex-built cells' signs agree with the derived mu - K in every rigid "
+        f"row ({len(auxetic)} auxetic). On the floppy branch the tilted cell has a pure shear "
+        "of zero cost: Young's modulus along x is 0 and nu = 1.",
+        notes=("On the rigid branch the stress-response tensor of the pentagon and the "
+               "hexagon is isotropic, with K = a + r s0* (s0* - D)/4 and mu = 3 r D s0*/8 "
+               "(derived from the tensor and checked to be exact for n = 5 and 6), D = s0* "
+               "(eps - eps*)/(1 + eps) < s0* the tension per size, a the current area. The "
+               "relaxed honeycomb (nonaffine_poissons_ratio) has mu = r D s0*/4 and the same "
+               "K: negative nu for r s0* (2 D - s0*)/4 > a. Counted with the energy Hessian "
+               "in the linear strain instead (pre-stress times the linear shear's area change "
+               "taken for stiffness), Poisson's ratio came out negative for compressed cells "
+               "with a soft perimeter (a < 1/2) and below -1 where that Hessian's bulk "
+               "stiffness was negative: neither is a property of the measured moduli."))

@@ -1,11 +1,17 @@
 """The abstract's claims about the moduli under finite strain, decided by the cell built vertex
-by vertex: its incremental elastic tensor by differentiating its energy at 30 digits
-(reference.polygon.incremental_moduli, the tilt found by golden-section search), on both sides
-of the critical strain. Shares no code with derive.physics.moduli."""
+by vertex at 30 digits, on both sides of the critical strain: its stress-response moduli (the
+virial stress of its vertices differentiated under an incremental strain, and the energy
+under exact simple and pure shears: reference.polygon.stress_moduli), the tilt found by
+golden-section search and refined by a root of dE/dtheta; the tilt-relaxed bulk modulus as
+A d^2E/dA^2 of the energy minimised over the tilt at each area; and, for the non-affine
+responses, the periodic honeycomb relaxed under exact simple shear (reference.tiling). The
+references share no code with derive.physics.moduli, whose derived forms they are set
+against."""
 
 from __future__ import annotations
 
 import mpmath
+import numpy as np
 import sympy as sp
 
 from reference import polygon as ref
@@ -18,19 +24,32 @@ DIGITS = 30
 SOLID, FLOPPY = "3.6", "3.9"
 RIGIDITIES = ("1", "10")
 STEP = mpmath.mpf("0.02")  # the strains on either side of eps*
-COLUMNS = ("s0", "r", "eps - eps*", "K/2 (tilt relaxed)", "B (tilt held)", "mu (axes)",
-           "mu_d (diagonals)", "mu_xy (simple shear)")
+COLUMNS = ("s0", "r", "eps - eps*", "r (p - s0)", "K (tilt relaxed)", "K (tilt held)",
+           "mu_xy (simple shear, held)", "mu_min (held)", "mu_max (held)")
+
+
+def _relaxed_bulk(eps, s0, r, sides, phi):
+    """A d^2E/dA^2 of the energy minimised over the tilt at each area A = ell^2 (1 + eps)^2."""
+    ell = ref.ground_state_size(s0, r, sides)
+
+    def at_area(area):
+        return ref.minimise_over_tilt(mpmath.sqrt(area) / ell - 1, s0, r, ell, sides, phi)[1]
+
+    area = (ell * (1 + eps)) ** 2
+    return area * mpmath.diff(at_area, area, 2)
 
 
 def _row(s0v: str, rv: str, side: int) -> dict:
     s0, r = mpmath.mpf(s0v), mpmath.mpf(rv)
-    eps = ref.critical_strain(s0, ref.ground_state_size(s0, r, 6), 6) + side * STEP
-    c, sx, _ = ref.incremental_moduli(eps, s0, r, 6, mpmath.pi / 2)
-    m = ref.voigt_moduli(c)
+    ell = ref.ground_state_size(s0, r, 6)
+    eps = ref.critical_strain(s0, ell, 6) + side * STEP
+    m = ref.stress_moduli(eps, s0, r, 6, mpmath.pi / 2, alphas=())
+    tension = r * (ref.perimeter(eps, m["theta"], ell, 6, mpmath.pi / 2) - s0)
     return {"s0": s0v, "r": rv, "eps - eps*": f"{float(side * STEP):+.2f}",
-            "K/2 (tilt relaxed)": ref.bulk_modulus(eps, s0, r, 6, mpmath.pi / 2) / 2,
-            "B (tilt held)": m["B"], "mu (axes)": m["mu"], "mu_d (diagonals)": m["mu_d"],
-            "mu_xy (simple shear)": sx}
+            "r (p - s0)": tension,
+            "K (tilt relaxed)": _relaxed_bulk(eps, s0, r, 6, mpmath.pi / 2),
+            "K (tilt held)": m["bulk"], "mu_xy (simple shear, held)": m["simple_shear"],
+            "mu_min (held)": m["shear_principal"][0], "mu_max (held)": m["shear_principal"][1]}
 
 
 def _table(s0v: str) -> list[dict]:
@@ -38,158 +57,183 @@ def _table(s0v: str) -> list[dict]:
         return [_row(s0v, rv, side) for rv in RIGIDITIES for side in (1, -1)]
 
 
-def _ratios(rows: list[dict], column: str) -> list[mpmath.mpf]:
-    """The column below eps* over the column above, per r (rows come in pairs: above, below)."""
-    return [rows[k + 1][column] / rows[k][column] for k in range(0, len(rows), 2)]
+def _pairs(rows: list[dict]) -> list[tuple[dict, dict]]:
+    """(above eps*, below eps*) per r (rows come in pairs: above, below)."""
+    return [(rows[k], rows[k + 1]) for k in range(0, len(rows), 2)]
 
 
 def _changes(rows: list[dict], column: str, below_first: bool = True) -> str:
     """'from x to y at r = ...' across eps*, per r: from below eps* to above (dilation) or
     from above to below (compression)."""
     parts = []
-    for k in range(0, len(rows), 2):
-        above, below = rows[k][column], rows[k + 1][column]
-        start, end = (below, above) if below_first else (above, below)
-        parts.append(f"from {mpmath.nstr(start, 3)} to {mpmath.nstr(end, 3)} at r = "
-                     f"{rows[k]['r']}")
+    for above, below in _pairs(rows):
+        start, end = ((below, above) if below_first else (above, below))
+        parts.append(f"from {mpmath.nstr(start[column], 3)} to {mpmath.nstr(end[column], 3)} "
+                     f"at r = {above['r']}")
     return ", ".join(parts)
 
 
-_HELD = ("The moduli with the tilt held are the mean-field cell's affine response (the cell "
-         "follows the tissue); with the tilt relaxed, simple shear along the shear axis is a "
-         "change of the tilt itself and costs nothing on either side of eps*, so the tilt's "
-         "relaxation cannot make a shear modulus drop at eps*. Hexagon; moduli per unit "
-         "current area, pre-stress included (derive/physics/moduli.py).")
+_DEFINITIONS = (
+    "Moduli are stress-response moduli (derive/physics/moduli.py): the Cauchy stress's "
+    "response to an incremental strain of the pre-stressed state, per unit current area; the "
+    "shear modulus of an isotropic state is one number, d^2E/dgamma^2/A of an exact simple "
+    "shear, equal to the pure shear along every axis. 'Held': the tilt stays at its value "
+    "(the cell follows the tissue); 'relaxed': it re-minimises at each increment, as in the "
+    "paper's K. The tissue's own non-affine mode (the honeycomb's sublattice shift) is "
+    "decided in the entry on non-affine responses: below eps* it leaves no shear stiffness "
+    "at all (nonaffine_shear_modulus = 0), above it the tension's r D s0*/4. Under the "
+    "energy Hessian in the linear strain, which an earlier version of this report used, the "
+    "linear pure shear's area change -g^2 times the pre-stress was counted as stiffness: the "
+    "tilted cell's softest shear read (1 - a)/2 instead of 0, and dilated cells read negative "
+    "shear moduli (the pre-stress is a tension there); that reading rejected the shear half of "
+    "both claims.")
+
+
+def _shear_verdict(rows: list[dict], dilation: bool) -> tuple[bool, str]:
+    """Whether the softest shear modulus is 0 on the floppy side and positive on the rigid
+    side (what 'reduced' and 'higher' claim), and the sentence that says so."""
+    pairs = _pairs(rows)
+    floppy_zero = all(abs(below["mu_min (held)"]) < mpmath.mpf(10) ** (-DIGITS // 2)
+                      for _, below in pairs)
+    rigid_positive = all(above["mu_min (held)"] > 0 for above, _ in pairs)
+    change = _changes(rows, "mu_min (held)", below_first=dilation)
+    return floppy_zero and rigid_positive, (
+        f"The shear modulus: the softest shear modulus goes {change}: below eps* the tilted, "
+        "tension-free cell has a pure shear that costs nothing (it keeps the area and the "
+        "perimeter), above it the tension makes every shear cost the same positive modulus "
+        "(it vanishes continuously at eps*: no jump). With the tilt held, the cell's "
+        "stiffest shear (across its tilt) and its simple shear along the tilt are larger "
+        "below eps* (simple shear "
+        f"{_changes(rows, 'mu_xy (simple shear, held)', below_first=dilation)}), an "
+        "anisotropy of the affine single cell that the tissue's non-affine mode relaxes to 0.")
 
 
 @comparison("compression_softens")
 def _compression_softens() -> Comparison:
     rows = _table(SOLID)
-    bulk = _ratios(rows, "K/2 (tilt relaxed)")
-    diagonal = _ratios(rows, "mu_d (diagonals)")
-    axes = _ratios(rows, "mu (axes)")
+    pairs = _pairs(rows)
+    relaxed_drop = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"]
+                       for above, below in pairs)
+    no_tension = all(abs(below["r (p - s0)"]) < mpmath.mpf(10) ** (-DIGITS // 2)
+                     and above["r (p - s0)"] > 0 for above, below in pairs)
+    shear_ok, shear = _shear_verdict(rows, dilation=False)
     return Comparison(
         "Finite compression reduces the bulk and shear moduli of a solid cell", "abstract",
-        paper.STATEMENT_COMPRESSION_SOFTENS, sp.Integer(0), sp.Integer(0), agrees=False,
-        method="the vertex-built hexagon's elastic tensor at 30 digits, 0.02 on either side "
-        "of eps*", evidence=rows, columns=COLUMNS, kind="statement",
-        verdict="The bulk modulus: confirmed, once the tilt relaxes (K/2 falls by a factor "
-        f"{mpmath.nstr(1 / max(bulk), 3)} or more past eps*); with the tilt held it does not "
-        "fall. The shear modulus: not supported by the mean-field cell. Past eps* the "
-        f"diagonal shear modulus rises by a factor {mpmath.nstr(min(diagonal), 3)} to "
-        f"{mpmath.nstr(max(diagonal), 3)}, the pure shear along the axes changes by a factor "
-        f"{mpmath.nstr(min(axes), 3)} to {mpmath.nstr(max(axes), 3)}, and the simple shear "
-        f"modulus rises ({_changes(rows, 'mu_xy (simple shear)', below_first=False)}): "
-        "the tilted cell is anisotropic and stiffer against shear across its tilt. A softer "
-        "shear response needs the tissue's non-affine modes, which the single cell lacks.",
-        notes=_HELD + f" s0 = {SOLID} < s0*(6) = 3.7224: solid at rest, eps* < 0.")
+        paper.STATEMENT_COMPRESSION_SOFTENS, sp.Integer(0), sp.Integer(0),
+        agrees=no_tension and relaxed_drop > 1 and shear_ok,
+        method="the vertex-built hexagon's stress-response moduli at 30 digits, 0.02 on "
+        "either side of eps*", evidence=rows, columns=COLUMNS, kind="statement",
+        verdict="Confirmed. Past eps* the perimeter tension r (p - s0) is exactly 0 (the "
+        "tilt makes p = s0). The bulk modulus with the tilt relaxed, the paper's, falls by a "
+        f"factor {mpmath.nstr(relaxed_drop, 3)} or more; with the tilt held it does not fall "
+        f"({_changes(rows, 'K (tilt held)', below_first=False)}). " + shear,
+        notes=_DEFINITIONS + f" s0 = {SOLID} < s0*(6) = 3.7224: solid at rest, eps* < 0.")
 
 
 @comparison("dilation_stiffens")
 def _dilation_stiffens() -> Comparison:
     rows = _table(FLOPPY)
-    bulk = _ratios(rows, "K/2 (tilt relaxed)")
-    negative = [row for row in rows if row["mu (axes)"] < 0]
+    pairs = _pairs(rows)
+    relaxed_rise = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"]
+                       for above, below in pairs)
+    tension = all(above["r (p - s0)"] > 0 for above, _ in pairs)
+    shear_ok, shear = _shear_verdict(rows, dilation=True)
     return Comparison(
         "Finite dilation raises the bulk and shear moduli of a floppy cell", "abstract",
-        paper.STATEMENT_DILATION_STIFFENS, sp.Integer(0), sp.Integer(0), agrees=False,
-        method="the vertex-built hexagon's elastic tensor at 30 digits, 0.02 on either side "
-        "of eps*", evidence=rows, columns=COLUMNS, kind="statement",
-        verdict="The bulk modulus: confirmed (with the tilt relaxed K/2 rises by a factor "
-        f"{mpmath.nstr(1 / max(bulk), 3)} or more as the cell rigidifies past eps*). The "
-        "shear modulus: not supported by the mean-field cell. The diagonal shear modulus "
-        f"falls as the cell rigidifies ({_changes(rows, 'mu_d (diagonals)')}), and the pure "
-        "shear "
-        f"along the axes is negative in {len(negative)} of the {len(rows)} states (the cell "
-        "with its tilt held is unstable to it there): the floppy cell's shear stiffness "
-        "comes from its tilt, which rigidification removes.",
-        notes=_HELD + f" s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
+        paper.STATEMENT_DILATION_STIFFENS, sp.Integer(0), sp.Integer(0),
+        agrees=tension and relaxed_rise > 1 and shear_ok,
+        method="the vertex-built hexagon's stress-response moduli at 30 digits, 0.02 on "
+        "either side of eps*", evidence=rows, columns=COLUMNS, kind="statement",
+        verdict="Confirmed. Past eps* the cell can no longer reach p = s0 and carries a "
+        "perimeter tension (it rigidifies). The bulk modulus with the tilt relaxed, the "
+        f"paper's, rises by a factor {mpmath.nstr(relaxed_rise, 3)} or more; with the tilt "
+        f"held it does not rise ({_changes(rows, 'K (tilt held)')}). " + shear,
+        notes=_DEFINITIONS + f" s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
 
 
-#: (s0, r, eps): the incompatible regime at rest, and two dilated states past eps*
+#: (s0, r, eps): the incompatible regime at rest, dilated and rigidified states past eps*,
+#: and compressed floppy ones below it ("*+x": eps* + x)
 NONAFFINE_STATES = (("3.0", "1", "0"), ("3.4", "1", "0"), ("3.6", "1", "0"), ("3.6", "10", "0"),
-                    ("3.7", "10", "0"), ("3.6", "1", "-0.1"), ("3.6", "10", "0.02"),
-                    ("3.6", "1", "0.05"))
+                    ("3.7", "10", "0"), ("3.6", "1", "0.05"), ("3.6", "10", "0.02"),
+                    ("3.9", "1", "*+0.02"), ("3.6", "1", "-0.1"), ("3.9", "1", "-0.05"))
+
+
+def _derived_shear(sides: int = 6):
+    """(affine, non-affine) shear modulus of the derived stress-response tensors on the rigid
+    branch, as mpmath functions of (ell, lambda, r, eps, eps*); below eps* the non-affine one
+    is 0 (derive/physics/moduli.py, _nonaffine)."""
+    from ..core.symbols import STRETCH, ell, eps, r
+    from ..physics import moduli
+    from ..physics.geometry import MAIN_TEXT_PHI
+    from ..physics.transition import EPS_STAR
+
+    affine = moduli._pure_shear((moduli.rigid_tensor(sides, MAIN_TEXT_PHI)[0],))
+    relaxed = moduli._pure_shear((moduli.rigid_tensor(sides, MAIN_TEXT_PHI, relaxed=True)[0],))
+    return sp.lambdify((ell, STRETCH, r, eps, EPS_STAR), (affine, relaxed), "mpmath")
 
 
 @comparison("nonaffine_softening")
 def _nonaffine_softening() -> Comparison:
-    from reference.tiling import HexTiling, moduli, tensors
+    from reference.tiling import HexTiling, simple_shear_response
 
-    tiling = HexTiling(2, 2)  # 8 cells, 16 vertices: a supercell of the two-vertex honeycomb
+    tiling = HexTiling(3, 3)  # 18 cells, 36 vertices: a supercell of the two-vertex honeycomb
+    derived = _derived_shear()
     rows = []
     for s0v, rv, ev in NONAFFINE_STATES:
         with mpmath.workdps(DIGITS):
-            s0, r, eps = mpmath.mpf(s0v), mpmath.mpf(rv), mpmath.mpf(ev)
+            s0, r = mpmath.mpf(s0v), mpmath.mpf(rv)
             ell = ref.ground_state_size(s0, r, 6)
-            size = float(ell * (1 + eps))
-            # past eps* (compressed) the state is the tilted cell of the reference's search
-            theta = (ref.minimise_over_tilt(eps, s0, r, ell, 6, mpmath.pi / 2)[0]
-                     if eps < ref.critical_strain(s0, ell, 6) else 0)
-        shape = [[1.0, float(mpmath.tan(theta))], [0.0, 1.0]]
-        affine, relaxed = (moduli(c) for c in tensors(tiling, size, float(s0v), float(rv),
-                                                      shape=shape))
-        rows.append({"s0": s0v, "r": rv, "eps": ev, "B (both)": affine["B"],
-                     "B change": f"{relaxed['B'] / affine['B'] - 1:.0e}",
-                     "mu affine": affine["mu"], "mu relaxed": relaxed["mu"],
-                     # the derived non-affine modulus, (1 - a)/2 (derive/physics/moduli.py)
-                     "mu derived": (1 - size**2) / 2,
-                     "ratio": f"{relaxed['mu'] / affine['mu']:.4f}",
-                     "E affine": affine["E"], "E relaxed": relaxed["E"]})
-    # the same at a 3 x 3 supercell (18 cells): a softer mode of longer period would show
-    big = HexTiling(3, 3)
-    largest = 0.0
-    for row in rows[:2]:
-        with mpmath.workdps(DIGITS):
-            size = float(ref.ground_state_size(mpmath.mpf(row["s0"]), mpmath.mpf(row["r"]), 6))
-        relaxed = moduli(tensors(big, size, float(row["s0"]), float(row["r"]))[1])
-        largest = max(largest, abs(relaxed["mu"] / row["mu relaxed"] - 1))
-    at_rest = [row for row in rows if row["eps"] == "0"]
-    softer = all(row["mu relaxed"] < row["mu affine"] and row["E relaxed"] < row["E affine"]
-                 for row in rows)
-    ratios = sorted(float(row["ratio"]) for row in at_rest)
-    derived_off = max(abs(row["mu relaxed"] - row["mu derived"]) / abs(row["mu affine"])
-                      for row in rows)
-    # the square and triangular tilings: one vertex per primitive cell, no internal mode
-    from reference.tiling import SquareTiling, TriangleTiling
-
-    others = 0.0
-    for other, sides in ((SquareTiling(4, 4), 4), (TriangleTiling(4, 4), 3)):
-        with mpmath.workdps(DIGITS):
-            size = float(ref.ground_state_size(mpmath.mpf("3.6"), mpmath.mpf("1"), sides)
-                         * mpmath.mpf("1.05"))
-        affine_c, relaxed_c = tensors(other, size, 3.6, 1.0)
-        others = max(others, float(abs(relaxed_c - affine_c).max() / abs(affine_c).max()))
+            star = ref.critical_strain(s0, ell, 6)
+            eps = star + mpmath.mpf(ev[2:]) if ev.startswith("*") else mpmath.mpf(ev)
+            cell = ref.stress_moduli(eps, s0, r, 6, mpmath.pi / 2, alphas=())
+            rigid = eps >= star
+            affine, relaxed = (derived(ell, 1 + eps, r, eps, star) if rigid
+                               else (cell["shear_principal"][0], 0))
+        size = float(ell * (1 + eps))
+        # below eps* the state is the mean-field tilted cell, the tiling deformed by its tilt
+        shape = [[1.0, float(mpmath.tan(cell["theta"]))], [0.0, 1.0]]
+        tissue = simple_shear_response(tiling, size, float(s0v), float(rv), shape=shape)
+        inverse = np.linalg.inv(tissue["B"]) if rigid else None
+        rows.append({"s0": s0v, "r": rv, "eps": mpmath.nstr(eps, 4),
+                     "branch": "rigid" if rigid else "floppy",
+                     "mu (cell, affine)": float(cell["simple_shear"]),
+                     "mu_min (cell, affine)": float(cell["shear_principal"][0]),
+                     "mu (tissue, d2E/dg2)": tissue["energy"],
+                     "mu (tissue, virial)": tissue["virial"],
+                     "mu (tissue, Hessian)": tissue["hessian"], "mu derived": float(relaxed),
+                     "E (cell)": float(cell["youngs"]),
+                     "E (tissue)": 1 / inverse[0, 0] if rigid else "-"})
+    at_rest = [row for row in rows if row["eps"] == "0.0"]
+    scale = max(abs(row["mu (cell, affine)"]) for row in rows)
+    off = max(max(abs(row[k] - row["mu derived"]) for k in ("mu (tissue, d2E/dg2)",
+                                                          "mu (tissue, virial)",
+                                                          "mu (tissue, Hessian)"))
+              for row in rows) / scale
+    ratios = [row["mu (tissue, Hessian)"] / row["mu (cell, affine)"] for row in at_rest]
+    softer = all(row["mu (tissue, Hessian)"] < row["mu (cell, affine)"]
+                 and row["E (tissue)"] < row["E (cell)"] for row in at_rest)
+    positive = all(row["mu (tissue, virial)"] > 0 for row in rows if row["branch"] == "rigid")
     return Comparison(
         "Non-affine responses soften the shear and Young's moduli (incompatible regime)",
         "section II", paper.STATEMENT_NONAFFINE_SOFTER, sp.Integer(0), sp.Integer(0),
-        agrees=softer,
-        method="the ordered hexagonal tiling (reference/tiling.py, 8 cells, every vertex free): "
-        "its elastic tensor about the regular state, affine and with the vertices relaxed "
-        "(Schur complement of the vertices' Hessian, finite differences of the analytic "
-        "forces)", evidence=rows, columns=tuple(rows[0]), kind="statement",
-        notes=f"At rest (eps = 0) the relaxed shear modulus is {ratios[0]:.4f} to "
-        f"{ratios[-1]:.4f} of the affine one (2/3 to the differences' accuracy) and Young's "
-        "modulus falls with it; on the rigid branch the bulk modulus does not change "
-        "(dilation moves no vertex off its affine place). Compressed past eps* (eps = -0.1, "
-        "about the tilted cell, tension-free) the relaxation removes the perimeter's part of "
-        "both: B = (3a - 1)/2 and mu = (1 - a)/2, the area terms alone. Dilated past eps* "
-        "the internal relaxation takes more: at "
-        f"s0 = 3.6, r = 1, eps = 0.05 the relaxed shear modulus is "
-        f"{rows[-1]['mu relaxed']:.3g} against {rows[-1]['mu affine']:.3g} affine"
-        f"{', the regular tiling unstable to shear' if rows[-1]['mu relaxed'] < 0 else ''}. "
-        "An 18-cell supercell gives the same relaxed shear modulus "
-        f"(relative difference {largest:.0e}): no softer mode of longer period. The affine "
-        "tensor equals the mean-field cell's "
-        "(tests/test_tiling.py), so the single cell overestimates the tissue's shear "
-        "stiffness by 3/2 at rest. The relaxed moduli are derived in closed form "
-        "(nonaffine_shear_modulus, _youngs_modulus, _poissons_ratio): relaxing the "
-        "honeycomb's sublattice shift cancels the tension's second-order stiffness exactly "
-        "(d^2P = G K^-1 G^T), leaving the shear modulus (1 - a)/2 of the area term, a the "
-        "current cell area; the supercells agree with it to "
-        f"{derived_off:.0e} of the affine modulus. The softening is the honeycomb's: the "
-        "square and triangular tilings have one vertex per primitive cell and no internal "
-        "mode, and relaxing every vertex of their 4 x 4 supercells leaves the affine tensor "
-        "(s0 = 3.6, r = 1, eps = 0.05: relative change "
-        f"{'below 1e-12' if others < 1e-12 else f'{others:.0e}'}), which is the "
-        "mean-field square's and triangle's (tests/test_tiling.py).")
+        agrees=softer and off < 1e-5,
+        method="the ordered honeycomb (reference/tiling.py, 18 cells, every vertex free) under "
+        "exact simple shear of its periodic box (Lees-Edwards), relaxed: its shear modulus "
+        "from the energy, from the slope of its virial stress and from the Schur complement "
+        "of the vertices' Hessian; the mean-field cell built vertex by vertex (affine) beside "
+        "it", evidence=rows, columns=tuple(rows[0]), kind="statement",
+        notes=f"At rest (eps = 0) the relaxed tissue's shear modulus is {min(ratios):.4f} to "
+        f"{max(ratios):.4f} of the affine cell's and its Young's modulus is lower too. The "
+        "three readings of the tissue's shear modulus agree with the derived non-affine one, "
+        "nonaffine_shear_modulus, to "
+        f"{off:.0e} of the affine modulus, on both sides of eps*: above it r D s0*/4, the "
+        "tension's (relaxing the sublattice shift cancels the tension's second-order "
+        "stiffness exactly, d^2P = G K^-1 G^T, and the area terms cancel in the stress "
+        "response), 2/3 of the affine cell's on the whole rigid branch and "
+        f"{'positive in every tensioned state' if positive else 'NOT positive everywhere'} "
+        "(dilated tissues are stiffer, not unstable); below eps*, about the tilted cell, 0: "
+        "the tension-free tissue has no shear stiffness, as the affine cell's softest shear "
+        "has none. Measured with the energy Hessian in the linear strain instead, as an "
+        "earlier version of this report did, the relaxed modulus read (1 - a)/2: negative for "
+        "dilated cells (a > 1), which that version took for an instability of the tiling; it "
+        "was the tension times the linear shear's area change.")
