@@ -312,3 +312,149 @@ def voigt_moduli(c) -> dict:
     return {"B": (rows[0][0] + rows[1][1] + 2 * rows[0][1]) / 4,
             "mu": (rows[0][0] + rows[1][1] - 2 * rows[0][1]) / 4, "mu_d": rows[2][2],
             "E": 1 / s[0, 0], "nu": -s[0, 1] / s[0, 0]}
+
+
+# --- the moduli a mechanical test measures: the stress response of the pre-stressed cell ---
+
+def vertex_gradients(verts, s0, r):
+    """dE/dx_v of E = (A - 1)^2/2 + r (P - s0)^2/2 at each vertex of the polygon (any
+    orientation), written from the geometry: dA/dx_v = (y_{v+1} - y_{v-1}, x_{v-1} -
+    x_{v+1})/2 for a counter-clockwise polygon (the negative for a clockwise one), dP/dx_v
+    the unit vector of the edge into v minus that of the edge out of it. Returns (the
+    gradients, A, P)."""
+    m = len(verts)
+    signed = mpmath.fsum(verts[k][0] * verts[(k + 1) % m][1]
+                         - verts[(k + 1) % m][0] * verts[k][1] for k in range(m)) / 2
+    orient = 1 if signed > 0 else -1
+    a = abs(signed)
+    units = []
+    for k in range(m):
+        dx = verts[(k + 1) % m][0] - verts[k][0]
+        dy = verts[(k + 1) % m][1] - verts[k][1]
+        length = mpmath.hypot(dx, dy)
+        units.append((dx / length, dy / length, length))
+    p = mpmath.fsum(u[2] for u in units)
+    grads = []
+    for k in range(m):
+        nxt, prv = verts[(k + 1) % m], verts[(k - 1) % m]
+        da = (orient * (nxt[1] - prv[1]) / 2, orient * (prv[0] - nxt[0]) / 2)
+        into, out = units[(k - 1) % m], units[k]
+        dp = (into[0] - out[0], into[1] - out[1])
+        grads.append(((a - 1) * da[0] + r * (p - s0) * dp[0],
+                      (a - 1) * da[1] + r * (p - s0) * dp[1]))
+    return grads, a, p
+
+
+def cauchy_stress(verts, s0, r):
+    """The Cauchy stress of the cell, virial form: sigma_ij = (1/A) sum_v (dE/dx_v)_i x_v,j
+    (= (1/A) dE/dF F^T at F = I; independent of the origin since the gradients sum to zero).
+    Returns the 2 x 2 nested list."""
+    grads, a, _ = vertex_gradients(verts, s0, r)
+    pairs = list(zip(grads, verts, strict=True))
+    return [[mpmath.fsum(g[i] * x[j] for g, x in pairs) / a for j in range(2)] for i in range(2)]
+
+
+def _mapped(verts, f):
+    return [(f[0][0] * x + f[0][1] * y, f[1][0] * x + f[1][1] * y) for x, y in verts]
+
+
+def _energy_of(verts, s0, r):
+    return (area_of(verts) - 1) ** 2 / 2 + r * (perimeter_of(verts) - s0) ** 2 / 2
+
+
+def measured_state(eps, s0, r, sides: int, phi):
+    """The mean-field state the moduli are measured about: the cell of ground-state size
+    under (1 + eps) I at its minimising tilt, the golden-section tilt refined by a root of
+    dE/dtheta (the search alone leaves theta good to half the digits). Returns (theta,
+    vertices)."""
+    s0, r, phi = mpmath.mpf(s0), mpmath.mpf(r), mpmath.mpf(phi)
+    ell = ground_state_size(s0, r, sides)
+    theta, _ = minimise_over_tilt(eps, s0, r, ell, sides, phi)
+    if theta != 0:
+        def slope(th):
+            with mpmath.extradps(mpmath.mp.dps):
+                return mpmath.diff(lambda t: energy(eps, t, s0, r, ell, sides, phi), th)
+        theta = mpmath.findroot(slope, theta, tol=mpmath.mpf(10) ** (-2 * mpmath.mp.dps + 4))
+        # near eps* the search can stop at a tilt that the root sends to ~0: the regular
+        # cell, unless the tilt lowers the energy at the working precision
+        if not (energy(eps, theta, s0, r, ell, sides, phi)
+                < energy(eps, 0, s0, r, ell, sides, phi)):
+            theta = mpmath.mpf(0)
+    return theta, cell(eps, theta, ell, sides, phi)
+
+
+def stress_moduli(eps, s0, r, sides: int, phi, alphas=None) -> dict:
+    """The moduli a mechanical test measures about the mean-field state (measured_state: tilt
+    held), at the working precision.
+
+    From the Cauchy stress sigma (cauchy_stress, from the vertex gradients): the stress-
+    response tensor B_ab = d sigma_a/d e_b of the state deformed by I + H, H = [[e_xx,
+    g/2], [g/2, e_yy]] (Voigt: sigma = (s_xx, s_yy, s_xy), e = (e_xx, e_yy, g_xy)), by
+    numerical first derivatives of sigma; from it the bulk modulus (B11 + B22 + 2 B12)/4,
+    the pure-shear modulus along the axes (B11 + B22 - B12 - B21)/4 and along the diagonals
+    B33, the principal pair (min, max over the axis alpha of the pure shear R(alpha) diag(1,
+    -1) R(alpha)^T: the eigenvalues of the 2 x 2 form in (cos 2 alpha, sin 2 alpha)), Young's
+    modulus and Poisson's ratio of uniaxial stress along x (1/S11 and -S21/S11, S = B^-1,
+    written as minors of B so that a singular B gives E = 0).
+
+    Independently of B, from the energy under exact finite deformations of the state:
+    d^2E/dg^2/A for the simple shears [[1, g], [0, 1]] and [[1, 0], [g, 1]], d^2E/dg^2/(4A)
+    for the pure shears R(alpha) diag(e^g, e^-g) R(alpha)^T (alphas: default 0, pi/12, pi/8,
+    pi/4, pi/3), and A d^2E/dA^2 under the isotropic dilation sqrt(A'/A) I."""
+    s0, r = mpmath.mpf(s0), mpmath.mpf(r)
+    theta, base = measured_state(eps, s0, r, sides, phi)
+    a = area_of(base)
+    sigma = cauchy_stress(base, s0, r)
+
+    def sigma_voigt(e):
+        exx, eyy, g = e
+        s = cauchy_stress(_mapped(base, [[1 + exx, g / 2], [g / 2, 1 + eyy]]), s0, r)
+        return (s[0][0], s[1][1], s[0][1])
+
+    b = [[None] * 3 for _ in range(3)]
+    for col in range(3):
+        for row in range(3):
+            def comp(h, row=row, col=col):
+                e = [mpmath.mpf(0)] * 3
+                e[col] = h
+                return sigma_voigt(e)[row]
+            b[row][col] = mpmath.diff(comp, 0)
+
+    def det2(m, rows, cols):
+        return m[rows[0]][cols[0]] * m[rows[1]][cols[1]] - m[rows[0]][cols[1]] * m[rows[1]][cols[0]]
+
+    det = mpmath.det(mpmath.matrix(b))
+    minor11 = det2(b, (1, 2), (1, 2))
+    minor12 = det2(b, (1, 2), (0, 2))  # row 1 and column 2 struck out (the cofactor of S21)
+    mu_axes = (b[0][0] + b[1][1] - b[0][1] - b[1][0]) / 4
+    off = (b[0][2] - b[1][2] + b[2][0] - b[2][1]) / 4
+    centre, half = (mu_axes + b[2][2]) / 2, mpmath.sqrt(((mu_axes - b[2][2]) / 2) ** 2 + off**2)
+
+    def simple(f_of):
+        return mpmath.diff(lambda g: _energy_of(_mapped(base, f_of(g)), s0, r), 0, 2) / a
+
+    def pure(alpha):
+        c, s = mpmath.cos(alpha), mpmath.sin(alpha)
+
+        def f_of(g):
+            p, q = mpmath.exp(g), mpmath.exp(-g)
+            return [[p * c * c + q * s * s, (p - q) * c * s],
+                    [(p - q) * c * s, p * s * s + q * c * c]]
+        return mpmath.diff(lambda g: _energy_of(_mapped(base, f_of(g)), s0, r), 0, 2) / (4 * a)
+
+    def dilated(area_new):
+        k = mpmath.sqrt(area_new / a)
+        return _energy_of([(k * x, k * y) for x, y in base], s0, r)
+
+    alphas = ([0, mpmath.pi / 12, mpmath.pi / 8, mpmath.pi / 4, mpmath.pi / 3]
+              if alphas is None else alphas)
+    return {"theta": theta, "area": a, "stress": sigma,
+            "isotropic_stress": (sigma[0][0] + sigma[1][1]) / 2, "B": b,
+            "bulk": (b[0][0] + b[1][1] + b[0][1] + b[1][0]) / 4,
+            "shear_axes": mu_axes, "shear_diagonal": b[2][2],
+            "shear_principal": (centre - half, centre + half),
+            "youngs": det / minor11, "poisson": minor12 / minor11,
+            "simple_shear": simple(lambda g: [[1, g], [0, 1]]),
+            "simple_shear_transverse": simple(lambda g: [[1, 0], [g, 1]]),
+            "pure_shear": {alpha: pure(mpmath.mpf(alpha)) for alpha in alphas},
+            "bulk_energy": a * mpmath.diff(dilated, a, 2)}

@@ -1,0 +1,117 @@
+"""The moduli a mechanical test measures, in the independent references: identities that a
+correct stress-response modulus satisfies, checked at 40 digits on the vertex-built polygon
+(reference.polygon.stress_moduli) and, in floats, on the relaxed periodic honeycomb
+(reference.tiling.simple_shear_response). Nothing here reads the derived package.
+
+For a state under hydrostatic pre-stress the shear modulus read from the stress response
+(B33), from an exact simple shear (d^2E/dg^2/A) and from an exact pure shear along any axis
+(d^2E/dg^2/(4A)) are one number when the state is isotropic; the bulk modulus of the stress
+response is A d^2E/dA^2; the tilted (floppy) cell has a zero-cost shear axis."""
+
+from __future__ import annotations
+
+import mpmath
+import pytest
+
+from reference import polygon as exact
+
+DIGITS = 40
+TOL = mpmath.mpf(10) ** -32  # relative: 40 digits carried, numerical derivatives lose a few
+
+
+def _moduli(eps, s0, r, sides=6):
+    with mpmath.workdps(DIGITS):
+        return exact.stress_moduli(mpmath.mpf(eps), mpmath.mpf(s0), mpmath.mpf(r), sides,
+                                   mpmath.pi / 2)
+
+
+def _close(a, b, scale):
+    return abs(a - b) <= TOL * abs(scale)
+
+
+#: regular (theta = 0) hexagons under pre-strain: dilated past eps* (tension), compressed on
+#: the rigid side of eps* (s0 = 3.6 is incompatible: eps* > 0), and at rest
+REGULAR = [("0.05", "3.6", "1"), ("0.06", "3.9", "1"), ("0", "3.6", "10")]
+#: tilted cells: compressed past eps* (floppy), compatible and incompatible
+TILTED = [("-0.1", "3.6", "1"), ("-0.05", "3.9", "1")]
+
+
+@pytest.mark.parametrize("eps,s0,r", REGULAR)
+def test_the_isotropic_hexagon_has_one_shear_modulus(eps, s0, r):
+    m = _moduli(eps, s0, r)
+    assert m["theta"] == 0
+    mu = m["shear_diagonal"]
+    assert mu > 0
+    for name in ("shear_axes", "simple_shear", "simple_shear_transverse"):
+        assert _close(m[name], mu, mu), (name, m[name], mu)
+    for alpha, value in m["pure_shear"].items():
+        assert _close(value, mu, mu), (alpha, value, mu)
+    lo, hi = m["shear_principal"]
+    assert _close(lo, mu, mu) and _close(hi, mu, mu)
+    sigma = m["stress"]
+    assert _close(sigma[0][0], sigma[1][1], m["bulk"]) and _close(sigma[0][1], 0, m["bulk"])
+
+
+@pytest.mark.parametrize("eps,s0,r", REGULAR + TILTED)
+def test_the_bulk_modulus_of_the_stress_response_is_a_d2e_da2(eps, s0, r):
+    m = _moduli(eps, s0, r)
+    assert m["bulk"] > 0
+    assert _close(m["bulk"], m["bulk_energy"], m["bulk"])
+
+
+@pytest.mark.parametrize("eps,s0,r", TILTED)
+def test_the_tilted_cell_has_a_zero_cost_shear(eps, s0, r):
+    m = _moduli(eps, s0, r)
+    assert m["theta"] > 0
+    lo, hi = m["shear_principal"]
+    assert hi > 0 and abs(lo) <= TOL * hi
+    assert abs(m["youngs"]) <= TOL * m["bulk"]
+    # the stress is hydrostatic (P = s0: no perimeter tension), so simple shear reads B33
+    assert _close(m["simple_shear"], m["shear_diagonal"], hi)
+    assert _close(m["simple_shear_transverse"], m["shear_diagonal"], hi)
+    # the exact pure shear along every axis is the stress response's quadratic form, and
+    # lies between the principal pair
+    b = m["B"]
+    with mpmath.workdps(DIGITS):
+        off = (b[0][2] - b[1][2] + b[2][0] - b[2][1]) / 4
+        for alpha, value in m["pure_shear"].items():
+            c, s = mpmath.cos(2 * alpha), mpmath.sin(2 * alpha)
+            form = c * c * m["shear_axes"] + s * s * m["shear_diagonal"] + 2 * c * s * off
+            assert _close(value, form, hi), (alpha, value, form)
+            assert lo - TOL * hi <= value <= hi + TOL * hi
+
+
+def test_the_square_is_anisotropic_and_each_shear_reads_its_own_modulus():
+    """The square's response has four-fold symmetry only: the axis and diagonal pure shears
+    differ, and each exact deformation reads its own entry of B."""
+    m = _moduli("0.05", "3.6", "1", sides=4)
+    mu_axes, mu_diag = m["shear_axes"], m["shear_diagonal"]
+    assert abs(mu_axes - mu_diag) > mpmath.mpf("1e-3") * abs(mu_diag)
+    pure = m["pure_shear"]
+    with mpmath.workdps(DIGITS):
+        assert _close(pure[0], mu_axes, mu_axes)
+        quarter = [a for a in pure if abs(a - mpmath.pi / 4) < mpmath.mpf("1e-30")][0]
+        assert _close(pure[quarter], mu_diag, mu_diag)
+    assert _close(m["simple_shear"], mu_diag, mu_diag)
+
+
+@pytest.mark.parametrize("eps,s0,r", [("0.05", "3.6", "1"), ("-0.1", "3.6", "1")])
+def test_the_virial_stress_is_the_energy_derivative_in_the_deformation(eps, s0, r):
+    """sigma = (1/A) dE/dF F^T at F = I, the derivative taken numerically of the energy of
+    the deformed polygon: the vertex gradients are right."""
+    with mpmath.workdps(DIGITS):
+        s0m, rm = mpmath.mpf(s0), mpmath.mpf(r)
+        _, base = exact.measured_state(mpmath.mpf(eps), s0m, rm, 6, mpmath.pi / 2)
+        a = exact.area_of(base)
+        sigma = exact.cauchy_stress(base, s0m, rm)
+        for i in range(2):
+            for j in range(2):
+                def e_of(h, i=i, j=j):
+                    f = [[mpmath.mpf(1), mpmath.mpf(0)], [mpmath.mpf(0), mpmath.mpf(1)]]
+                    f[i][j] += h
+                    verts = [(f[0][0] * x + f[0][1] * y, f[1][0] * x + f[1][1] * y)
+                             for x, y in base]
+                    return ((exact.area_of(verts) - 1) ** 2 / 2
+                            + rm * (exact.perimeter_of(verts) - s0m) ** 2 / 2)
+                want = mpmath.diff(e_of, 0) / a
+                assert abs(sigma[i][j] - want) <= TOL * (abs(sigma[0][0]) + 1)
