@@ -11,9 +11,18 @@ response is A d^2E/dA^2; the tilted (floppy) cell has a zero-cost shear axis."""
 from __future__ import annotations
 
 import mpmath
+import numpy as np
 import pytest
 
 from reference import polygon as exact
+from reference.tiling import (
+    GAMMAS,
+    HexTiling,
+    edge_stress,
+    simple_shear_response,
+    vertex_hessian,
+    virial_stress,
+)
 
 DIGITS = 40
 TOL = mpmath.mpf(10) ** -32  # relative: 40 digits carried, numerical derivatives lose a few
@@ -115,3 +124,108 @@ def test_the_virial_stress_is_the_energy_derivative_in_the_deformation(eps, s0, 
                             + rm * (exact.perimeter_of(verts) - s0m) ** 2 / 2)
                 want = mpmath.diff(e_of, 0) / a
                 assert abs(sigma[i][j] - want) <= TOL * (abs(sigma[0][0]) + 1)
+
+
+# --- the relaxed periodic honeycomb under exact simple shear (floats) ---------------------
+
+@pytest.fixture(scope="module")
+def honeycomb():
+    t = HexTiling(3, 3)
+    assert t.ncells == 18
+    return t
+
+
+def _state(s0, r, eps, star):
+    """(size, shape) of the tiling's state: the ground-state size ell under (1 + eps), eps
+    counted from eps* when star, the tiling sheared by the mean-field cell's tilt."""
+    with mpmath.workdps(30):
+        s0m, rm = mpmath.mpf(s0), mpmath.mpf(r)
+        ell = exact.ground_state_size(s0m, rm, 6)
+        e = mpmath.mpf(eps) + (exact.critical_strain(s0m, ell, 6) if star else 0)
+        theta, _ = exact.measured_state(e, s0m, rm, 6, mpmath.pi / 2)
+        return float(ell * (1 + e)), np.array([[1.0, float(mpmath.tan(theta))], [0.0, 1.0]])
+
+
+def _perturbed(tiling, size, seed=1):
+    rng = np.random.default_rng(seed)
+    lattice = size * np.array([[1.0, 0.3], [0.1, 1.2]]) @ np.diag(tiling.box0)
+    x = size * tiling.x0 @ np.array([[1.0, 0.1], [0.3, 1.2]]) + 0.05 * size * rng.standard_normal(
+        tiling.x0.shape)
+    return x, lattice
+
+
+def test_the_virial_stress_is_the_energy_derivative_in_the_box_shape(honeycomb):
+    """sigma = (1/A_box) dE/dF F^T, the vertices at fixed fractional coordinates (every corner
+    maps as p -> F p), by central differences of the energy, at a state far from equilibrium
+    and a sheared box; the edge-tension form agrees."""
+    s0, r = 3.7, 2.0
+    x, lattice = _perturbed(honeycomb, 0.97)
+    area = abs(np.linalg.det(lattice))
+    h = 1e-5
+    want = np.empty((2, 2))
+    for i in range(2):
+        for j in range(2):
+            step = np.zeros((2, 2))
+            step[i, j] = h
+            e = [honeycomb.energy_and_gradient((x @ f.T).ravel(), f @ lattice, s0, r)[0]
+                 for f in (np.eye(2) + step, np.eye(2) - step)]
+            want[i, j] = (e[0] - e[1]) / (2 * h) / area
+    got = virial_stress(honeycomb, x, lattice, s0, r)
+    scale = np.max(np.abs(want))
+    assert np.max(np.abs(got - want)) < 1e-8 * scale
+    assert np.max(np.abs(edge_stress(honeycomb, x, lattice, s0, r) - got)) < 1e-13 * scale
+
+
+def test_the_vertex_hessian_is_the_gradients_derivative(honeycomb):
+    s0, r = 3.7, 2.0
+    x, lattice = _perturbed(honeycomb, 0.97, seed=2)
+    k = vertex_hessian(honeycomb, x, lattice, s0, r)
+    h = 1e-6
+    flat = x.ravel()
+    fd = np.empty_like(k)
+    for i in range(flat.size):
+        step = np.zeros(flat.size)
+        step[i] = h
+        fd[:, i] = (honeycomb.energy_and_gradient(flat + step, lattice, s0, r)[1]
+                    - honeycomb.energy_and_gradient(flat - step, lattice, s0, r)[1]) / (2 * h)
+    assert np.max(np.abs(k - k.T)) <= 1e-14 * np.max(np.abs(k))
+    assert np.max(np.abs(k - fd)) < 1e-7 * np.max(np.abs(k))
+
+
+#: rigid (regular) honeycombs: dilated past eps* (tension) at s0 = 3.6 and s0 = 3.9
+RIGID = [(3.6, 1.0, 0.05, False), (3.9, 10.0, 0.02, True)]
+
+
+@pytest.mark.parametrize("s0,r,eps,star", RIGID)
+def test_the_relaxed_simple_shear_modulus_is_one_number_three_ways(honeycomb, s0, r, eps, star):
+    """d^2E/dgamma^2/A of the relaxed energies, the slope of the relaxed virial stress and the
+    Schur complement over the vertices agree; under hydrostatic stress B33 is the same."""
+    size, shape = _state(s0, r, eps, star)
+    assert shape[0, 1] == 0
+    d = simple_shear_response(honeycomb, size, s0, r, shape=shape)
+    mu = d["hessian"]
+    assert mu > 0 and d["isotropic_stress"] > 0
+    assert np.max(d["residuals"]) < 1e-12
+    assert d["null_coupling"] < 1e-12
+    assert abs(d["energy"] - mu) < 1e-9 * mu
+    assert abs(d["virial"] - mu) < 1e-9 * mu
+    assert abs(d["hessian_b33"] - mu) < 1e-12 * mu
+
+
+def test_the_compressed_floppy_honeycomb_shears_at_no_cost(honeycomb):
+    """Compressed past eps* (s0 = 3.6, eps = -0.1), from the mean-field tilted state: the
+    relaxed energy does not depend on gamma (to rounding), the virial stress stays
+    hydrostatic, and all three readings of the shear modulus vanish beside the bulk modulus;
+    the vertices' Hessian has 2 N + 1 null directions (N cells) and the box's shear does not
+    push along them."""
+    size, shape = _state(3.6, 1.0, -0.1, False)
+    assert shape[0, 1] > 0.5
+    d = simple_shear_response(honeycomb, size, 3.6, 1.0, shape=shape,
+                              gammas=tuple(10 * g for g in GAMMAS))
+    assert np.ptp(d["energies"]) < 1e-13 * d["energies"][0]
+    assert np.max(np.abs(d["stresses"][:, 0, 1])) < 1e-12
+    for name in ("energy", "virial", "hessian", "hessian_b33"):
+        assert abs(d[name]) < 1e-12 * d["bulk"], (name, d[name])
+    lam = d["hessian_eigenvalues"]
+    assert np.sum(np.abs(lam) < 1e-9 * np.max(lam)) == 2 * honeycomb.ncells + 1
+    assert d["null_coupling"] < 1e-12
