@@ -293,33 +293,46 @@ def vertex_hessian(tiling, x, lattice, s0, r) -> np.ndarray:
 
 
 def relax_vertices(tiling, x, lattice, s0, r, gtol=1e-12, maxiter=200):
-    """Every vertex relaxed in the fixed box: L-BFGS (scipy) from x, then Newton steps on the
-    analytic gradient and Hessian (the least-squares step: the Hessian's null directions,
-    the translations and any floppy modes, are not moved along) with a backtracking line
-    search, until the largest gradient component is below gtol. Returns (x, energy, the
-    largest gradient component)."""
+    """Every vertex relaxed in the fixed box, until the largest gradient component is below
+    gtol: Newton steps on the analytic gradient and Hessian K with a backtracking line
+    search. The step is -V |Lambda|^+ V^T g over K's eigenpairs (the pseudo-inverse: K's null
+    directions, the translations and any floppy modes, are not moved along; |Lambda|: the
+    round-off negative eigenvalues of a floppy state do not turn the step uphill). From a
+    saddle (an eigenvalue below -1e-4 times the largest, such as the regular tiling
+    compressed past eps*), or when the line search stalls, scipy's L-BFGS first, once.
+    Returns (x, energy, the largest gradient component)."""
     def fun(flat):
         e, g, _, _ = tiling.energy_and_gradient(flat, lattice, s0, r)
         return e, g
 
-    flat = np.asarray(x, dtype=float).ravel()
-    e, g = fun(flat)
-    if np.max(np.abs(g)) > 1e-6:
+    def lbfgs(flat):
         res = minimize(fun, flat, jac=True, method="L-BFGS-B",
                        options={"gtol": 1e-10, "ftol": 1e-16, "maxiter": 20000, "maxcor": 30})
-        flat = res.x
-        e, g = fun(flat)
+        return res.x
+
+    flat = np.asarray(x, dtype=float).ravel()
+    e, g = fun(flat)
+    used_lbfgs = False
     for _ in range(maxiter):
         if np.max(np.abs(g)) < gtol:
             break
-        k = vertex_hessian(tiling, flat.reshape(-1, 2), lattice, s0, r)
-        step = np.linalg.lstsq(k, -g, rcond=1e-10)[0]
+        lam, vec = np.linalg.eigh(vertex_hessian(tiling, flat.reshape(-1, 2), lattice, s0, r))
+        if lam[0] < -1e-4 * lam[-1] and not used_lbfgs:
+            flat, used_lbfgs = lbfgs(flat), True
+            e, g = fun(flat)
+            continue
+        keep = np.abs(lam) > 1e-10 * lam[-1]
+        step = -vec[:, keep] @ ((vec[:, keep].T @ g) / np.abs(lam[keep]))
         t = 1.0
         while t > 1e-8:
             e_new, g_new = fun(flat + t * step)
             if e_new <= e + 1e-15 * abs(e) or np.max(np.abs(g_new)) < np.max(np.abs(g)):
                 break
             t /= 2
+        if t <= 1e-8 and not used_lbfgs:  # Newton stalled
+            flat, used_lbfgs = lbfgs(flat), True
+            e, g = fun(flat)
+            continue
         flat, e, g = flat + t * step, e_new, g_new
     return flat.reshape(-1, 2), e, float(np.max(np.abs(g)))
 
@@ -436,3 +449,23 @@ def simple_shear_response(tiling, size, s0, r, shape=None, gammas=GAMMAS, noise=
             "residuals": np.array(residuals), "hessian_eigenvalues": eig,
             "null_coupling": coupling,
             "x": x0, "lattice": lattice0, "energy_per_cell": e0 / tiling.ncells}
+
+
+def dilation_bulk_modulus(tiling, size, s0, r, shape=None, steps=(-2e-3, -1e-3, 0.0, 1e-3, 2e-3),
+                          noise=0.0, seed=0, gtol=1e-12) -> float:
+    """A d^2E/dA^2 of the relaxed energy under isotropic dilation of the box (the state as in
+    simple_shear_response; the box and the relaxed vertices scaled by sqrt(1 + step) in
+    turn, every vertex relaxed again): the bulk modulus read from energies alone."""
+    shape = np.eye(2) if shape is None else np.asarray(shape, dtype=float)
+    lattice0 = size * shape @ np.diag(tiling.box0)
+    x = size * tiling.x0 @ shape.T
+    if noise:
+        x = x + noise * size * np.random.default_rng(seed).standard_normal(x.shape)
+    x0, _, _ = relax_vertices(tiling, x, lattice0, s0, r, gtol=gtol)
+    area = abs(np.linalg.det(lattice0))
+    energies = []
+    for step in steps:
+        k = np.sqrt(1 + step)
+        energies.append(relax_vertices(tiling, k * x0, k * lattice0, s0, r, gtol=gtol)[1])
+    # E as a function of A = area (1 + step): A d^2E/dA^2 = (1/area) d^2E/dstep^2 at 0
+    return _fit_derivative(steps, energies, 2) / area

@@ -18,6 +18,7 @@ from reference import polygon as exact
 from reference.tiling import (
     GAMMAS,
     HexTiling,
+    dilation_bulk_modulus,
     edge_stress,
     simple_shear_response,
     vertex_hessian,
@@ -210,12 +211,16 @@ def test_the_relaxed_simple_shear_modulus_is_one_number_three_ways(honeycomb, s0
     assert abs(d["energy"] - mu) < 1e-9 * mu
     assert abs(d["virial"] - mu) < 1e-9 * mu
     assert abs(d["hessian_b33"] - mu) < 1e-12 * mu
+    # the bulk modulus of the relaxed stress response is A d^2E/dA^2 of relaxed energies
+    bulk = dilation_bulk_modulus(honeycomb, size, s0, r, shape=shape)
+    assert abs(bulk - d["bulk"]) < 1e-9 * d["bulk"]
 
 
 def test_the_compressed_floppy_honeycomb_shears_at_no_cost(honeycomb):
     """Compressed past eps* (s0 = 3.6, eps = -0.1), from the mean-field tilted state: the
     relaxed energy does not depend on gamma (to rounding), the virial stress stays
-    hydrostatic, and all three readings of the shear modulus vanish beside the bulk modulus;
+    hydrostatic, all three readings of the shear modulus vanish beside the bulk modulus, and
+    the bulk modulus is the area term's alone;
     the vertices' Hessian has 2 N + 1 null directions (N cells) and the box's shear does not
     push along them."""
     size, shape = _state(3.6, 1.0, -0.1, False)
@@ -226,6 +231,8 @@ def test_the_compressed_floppy_honeycomb_shears_at_no_cost(honeycomb):
     assert np.max(np.abs(d["stresses"][:, 0, 1])) < 1e-12
     for name in ("energy", "virial", "hessian", "hessian_b33"):
         assert abs(d[name]) < 1e-12 * d["bulk"], (name, d[name])
+    # the perimeters stay at s0: only the area term resists dilation, K = A_cell
+    assert abs(d["bulk"] - size**2) < 1e-10 * size**2
     lam = d["hessian_eigenvalues"]
     assert np.sum(np.abs(lam) < 1e-9 * np.max(lam)) == 2 * honeycomb.ncells + 1
     assert d["null_coupling"] < 1e-12
