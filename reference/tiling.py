@@ -346,10 +346,11 @@ def relaxed_elastic_tensors(tiling, x, lattice, s0, r, rcond=1e-9):
 
         d sigma_ij/d H_kl = C_ijkl + sigma_il delta_jk - sigma_ij delta_kl,
 
-    (sigma = P F^T/det F, P = dE/dF/A_box, differentiated at F = I). Returns (C, sigma, B,
-    the eigenvalues of K, the largest push of the box's deformation along K's null
-    directions relative to the largest push: ~1e-16 where the Schur complement is the
-    relaxed response)."""
+    (sigma = P F^T/det F, P = dE/dF/A_box, differentiated at F = I). Returns a dict: C, B,
+    their affine parts C_affine = E_FF/A_box and B_affine (every vertex following F), the
+    stress, K's eigenvalues, and null_coupling: the largest push of the box's deformation
+    along K's null directions over the largest push (~1e-16 where the Schur complement is
+    the relaxed response)."""
     poly, _, _, _, hess = _cell_terms(tiling, x, lattice, s0, r)
     area = abs(np.linalg.det(lattice))
     nc, m = poly.shape[:2]
@@ -370,17 +371,25 @@ def relaxed_elastic_tensors(tiling, x, lattice, s0, r, rcond=1e-9):
     null = vec[:, np.abs(lam) <= rcond * np.max(np.abs(lam))]
     coupling = np.max(np.abs(null.T @ e_uf), initial=0.0) / np.max(np.abs(e_uf))
     sigma = virial_stress(tiling, x, lattice, s0, r)
-    c4 = c.reshape(2, 2, 2, 2)
+    return {"C": c, "C_affine": e_ff / area, "B": stress_response(c, sigma),
+            "B_affine": stress_response(e_ff / area, sigma), "stress": sigma,
+            "hessian_eigenvalues": lam, "null_coupling": coupling}
+
+
+def stress_response(c, sigma) -> np.ndarray:
+    """The Voigt stress-response tensor B (sigma = (s_xx, s_yy, s_xy), e = (e_xx, e_yy,
+    g_xy), H = [[e_xx, g/2], [g/2, e_yy]]) of the energy Hessian per area C (4 x 4 over F's
+    entries xx, xy, yx, yy) at the stress sigma: d sigma_ij/dH_kl = C_ijkl + sigma_il
+    delta_jk - sigma_ij delta_kl."""
     delta = np.eye(2)
-    dsig = (c4 + np.einsum("il,jk->ijkl", sigma, delta)
+    dsig = (np.asarray(c).reshape(2, 2, 2, 2) + np.einsum("il,jk->ijkl", sigma, delta)
             - np.einsum("ij,kl->ijkl", sigma, delta))
-    voigt = [(0, 0), (1, 1), (0, 1)]
     b = np.empty((3, 3))
-    for a, (i, j) in enumerate(voigt):
+    for a, (i, j) in enumerate([(0, 0), (1, 1), (0, 1)]):
         b[a, 0] = dsig[i, j, 0, 0]
         b[a, 1] = dsig[i, j, 1, 1]
         b[a, 2] = 0.5 * (dsig[i, j, 0, 1] + dsig[i, j, 1, 0])
-    return c, sigma, b, lam, coupling
+    return b
 
 
 def _fit_derivative(steps, values, order):
@@ -414,7 +423,8 @@ def simple_shear_response(tiling, size, s0, r, shape=None, gammas=GAMMAS, noise=
     - virial: d sigma_xy/dgamma of the relaxed states' virial stress (virial_stress);
     - hessian: C_xyxy of relaxed_elastic_tensors at gamma = 0 (the Schur complement over the
       vertices; an exact simple shear is linear in F, so no stress correction enters), and
-      hessian_b33, the stress response B33 (equal to it when the stress is hydrostatic).
+      hessian_b33, the stress response B33 (equal to it when the stress is hydrostatic);
+      affine, the same with every vertex following F (the single cell's simple shear).
 
     Also the stress at gamma = 0, its isotropic part, the bulk modulus (B11 + B22 + 2 B12)/4
     of the relaxed stress response, the energies, stresses and gradient residuals per gamma,
@@ -438,16 +448,18 @@ def simple_shear_response(tiling, size, s0, r, shape=None, gammas=GAMMAS, noise=
         energies.append(eg)
         stresses.append(virial_stress(tiling, xg, lattice, s0, r))
         residuals.append(resg)
-    c, sigma, b, eig, coupling = relaxed_elastic_tensors(tiling, x0, lattice0, s0, r)
+    t = relaxed_elastic_tensors(tiling, x0, lattice0, s0, r)
+    c, b, sigma = t["C"], t["B"], t["stress"]
     sxy = [s[0, 1] for s in stresses]
     return {"energy": _fit_derivative(gammas, energies, 2) / area,
             "virial": _fit_derivative(gammas, sxy, 1),
-            "hessian": c[1, 1], "hessian_b33": b[2, 2], "C": c, "B": b,
+            "hessian": c[1, 1], "hessian_b33": b[2, 2], "affine": t["C_affine"][1, 1],
+            "C": c, "B": b, "C_affine": t["C_affine"], "B_affine": t["B_affine"],
             "stress": sigma, "isotropic_stress": 0.5 * np.trace(sigma),
             "bulk": 0.25 * (b[0, 0] + b[1, 1] + b[0, 1] + b[1, 0]),
             "energies": np.array(energies), "stresses": np.array(stresses),
-            "residuals": np.array(residuals), "hessian_eigenvalues": eig,
-            "null_coupling": coupling,
+            "residuals": np.array(residuals), "hessian_eigenvalues": t["hessian_eigenvalues"],
+            "null_coupling": t["null_coupling"],
             "x": x0, "lattice": lattice0, "energy_per_cell": e0 / tiling.ncells}
 
 

@@ -236,3 +236,23 @@ def test_the_compressed_floppy_honeycomb_shears_at_no_cost(honeycomb):
     lam = d["hessian_eigenvalues"]
     assert np.sum(np.abs(lam) < 1e-9 * np.max(lam)) == 2 * honeycomb.ncells + 1
     assert d["null_coupling"] < 1e-12
+
+
+@pytest.mark.parametrize("s0,r,eps,star", RIGID + [(3.6, 1.0, -0.1, False)])
+def test_the_affine_tiling_is_the_single_cell(honeycomb, s0, r, eps, star):
+    """Every vertex following F, the tiling's stress response is the vertex-built polygon's
+    at the same state (the two references share no code): the tilted one included."""
+    size, shape = _state(s0, r, eps, star)
+    d = simple_shear_response(honeycomb, size, s0, r, shape=shape, gammas=(-0.01, 0.0, 0.01))
+    m = _moduli(mpmath.mpf(eps) + (_critical(s0, r) if star else 0), s0, r)
+    want = np.array([[float(v) for v in row] for row in m["B"]])
+    scale = np.max(np.abs(want))
+    assert np.max(np.abs(d["B_affine"] - want)) < 1e-10 * scale
+    assert abs(d["affine"] - float(m["simple_shear"])) < 1e-10 * scale
+    assert np.max(np.abs(d["stress"] - np.array(m["stress"], dtype=float))) < 1e-12 * scale
+
+
+def _critical(s0, r):
+    with mpmath.workdps(DIGITS):
+        s0m = mpmath.mpf(s0)
+        return exact.critical_strain(s0m, exact.ground_state_size(s0m, mpmath.mpf(r), 6), 6)
