@@ -6,6 +6,13 @@ in a periodic box (a rectangle, or any parallelogram: a sheared one); the energy
 sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of A0 = 1); every vertex is free. scipy's
 L-BFGS minimises it with the analytic gradient. ``tensors`` gives its incremental elastic
 tensor about the regular state, affine and with the vertices relaxed (non-affine).
+
+The moduli a mechanical test measures: ``simple_shear_response`` shears the box exactly
+(Lees-Edwards, F = [[1, gamma], [0, 1]]) and relaxes every vertex (Newton on the analytic
+Hessian), and reads the shear modulus from the relaxed energies, from the slope of the
+virial stress (``virial_stress``) and from the Schur complement of the analytic Hessian
+(``relaxed_elastic_tensors``, with the stress-response tensor B); ``dilation_bulk_modulus``
+reads A d^2E/dA^2 from relaxed energies.
 """
 
 from __future__ import annotations
