@@ -6,6 +6,13 @@ in a periodic box (a rectangle, or any parallelogram: a sheared one); the energy
 sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of A0 = 1); every vertex is free. scipy's
 L-BFGS minimises it with the analytic gradient. ``tensors`` gives its incremental elastic
 tensor about the regular state, affine and with the vertices relaxed (non-affine).
+
+The moduli a mechanical test measures: ``simple_shear_response`` shears the box exactly
+(Lees-Edwards, F = [[1, gamma], [0, 1]]) and relaxes every vertex (Newton on the analytic
+Hessian), and reads the shear modulus from the relaxed energies, from the slope of the
+virial stress (``virial_stress``) and from the Schur complement of the analytic Hessian
+(``relaxed_elastic_tensors``, with the stress-response tensor B); ``dilation_bulk_modulus``
+reads A d^2E/dA^2 from relaxed energies.
 """
 
 from __future__ import annotations
@@ -293,33 +300,46 @@ def vertex_hessian(tiling, x, lattice, s0, r) -> np.ndarray:
 
 
 def relax_vertices(tiling, x, lattice, s0, r, gtol=1e-12, maxiter=200):
-    """Every vertex relaxed in the fixed box: L-BFGS (scipy) from x, then Newton steps on the
-    analytic gradient and Hessian (the least-squares step: the Hessian's null directions,
-    the translations and any floppy modes, are not moved along) with a backtracking line
-    search, until the largest gradient component is below gtol. Returns (x, energy, the
-    largest gradient component)."""
+    """Every vertex relaxed in the fixed box, until the largest gradient component is below
+    gtol: Newton steps on the analytic gradient and Hessian K with a backtracking line
+    search. The step is -V |Lambda|^+ V^T g over K's eigenpairs (the pseudo-inverse: K's null
+    directions, the translations and any floppy modes, are not moved along; |Lambda|: the
+    round-off negative eigenvalues of a floppy state do not turn the step uphill). From a
+    saddle (an eigenvalue below -1e-4 times the largest, such as the regular tiling
+    compressed past eps*), or when the line search stalls, scipy's L-BFGS first, once.
+    Returns (x, energy, the largest gradient component)."""
     def fun(flat):
         e, g, _, _ = tiling.energy_and_gradient(flat, lattice, s0, r)
         return e, g
 
-    flat = np.asarray(x, dtype=float).ravel()
-    e, g = fun(flat)
-    if np.max(np.abs(g)) > 1e-6:
+    def lbfgs(flat):
         res = minimize(fun, flat, jac=True, method="L-BFGS-B",
                        options={"gtol": 1e-10, "ftol": 1e-16, "maxiter": 20000, "maxcor": 30})
-        flat = res.x
-        e, g = fun(flat)
+        return res.x
+
+    flat = np.asarray(x, dtype=float).ravel()
+    e, g = fun(flat)
+    used_lbfgs = False
     for _ in range(maxiter):
         if np.max(np.abs(g)) < gtol:
             break
-        k = vertex_hessian(tiling, flat.reshape(-1, 2), lattice, s0, r)
-        step = np.linalg.lstsq(k, -g, rcond=1e-10)[0]
+        lam, vec = np.linalg.eigh(vertex_hessian(tiling, flat.reshape(-1, 2), lattice, s0, r))
+        if lam[0] < -1e-4 * lam[-1] and not used_lbfgs:
+            flat, used_lbfgs = lbfgs(flat), True
+            e, g = fun(flat)
+            continue
+        keep = np.abs(lam) > 1e-10 * lam[-1]
+        step = -vec[:, keep] @ ((vec[:, keep].T @ g) / np.abs(lam[keep]))
         t = 1.0
         while t > 1e-8:
             e_new, g_new = fun(flat + t * step)
             if e_new <= e + 1e-15 * abs(e) or np.max(np.abs(g_new)) < np.max(np.abs(g)):
                 break
             t /= 2
+        if t <= 1e-8 and not used_lbfgs:  # Newton stalled
+            flat, used_lbfgs = lbfgs(flat), True
+            e, g = fun(flat)
+            continue
         flat, e, g = flat + t * step, e_new, g_new
     return flat.reshape(-1, 2), e, float(np.max(np.abs(g)))
 
@@ -333,10 +353,11 @@ def relaxed_elastic_tensors(tiling, x, lattice, s0, r, rcond=1e-9):
 
         d sigma_ij/d H_kl = C_ijkl + sigma_il delta_jk - sigma_ij delta_kl,
 
-    (sigma = P F^T/det F, P = dE/dF/A_box, differentiated at F = I). Returns (C, sigma, B,
-    the eigenvalues of K, the largest push of the box's deformation along K's null
-    directions relative to the largest push: ~1e-16 where the Schur complement is the
-    relaxed response)."""
+    (sigma = P F^T/det F, P = dE/dF/A_box, differentiated at F = I). Returns a dict: C, B,
+    their affine parts C_affine = E_FF/A_box and B_affine (every vertex following F), the
+    stress, K's eigenvalues, and null_coupling: the largest push of the box's deformation
+    along K's null directions over the largest push (~1e-16 where the Schur complement is
+    the relaxed response)."""
     poly, _, _, _, hess = _cell_terms(tiling, x, lattice, s0, r)
     area = abs(np.linalg.det(lattice))
     nc, m = poly.shape[:2]
@@ -357,17 +378,25 @@ def relaxed_elastic_tensors(tiling, x, lattice, s0, r, rcond=1e-9):
     null = vec[:, np.abs(lam) <= rcond * np.max(np.abs(lam))]
     coupling = np.max(np.abs(null.T @ e_uf), initial=0.0) / np.max(np.abs(e_uf))
     sigma = virial_stress(tiling, x, lattice, s0, r)
-    c4 = c.reshape(2, 2, 2, 2)
+    return {"C": c, "C_affine": e_ff / area, "B": stress_response(c, sigma),
+            "B_affine": stress_response(e_ff / area, sigma), "stress": sigma,
+            "hessian_eigenvalues": lam, "null_coupling": coupling}
+
+
+def stress_response(c, sigma) -> np.ndarray:
+    """The Voigt stress-response tensor B (sigma = (s_xx, s_yy, s_xy), e = (e_xx, e_yy,
+    g_xy), H = [[e_xx, g/2], [g/2, e_yy]]) of the energy Hessian per area C (4 x 4 over F's
+    entries xx, xy, yx, yy) at the stress sigma: d sigma_ij/dH_kl = C_ijkl + sigma_il
+    delta_jk - sigma_ij delta_kl."""
     delta = np.eye(2)
-    dsig = (c4 + np.einsum("il,jk->ijkl", sigma, delta)
+    dsig = (np.asarray(c).reshape(2, 2, 2, 2) + np.einsum("il,jk->ijkl", sigma, delta)
             - np.einsum("ij,kl->ijkl", sigma, delta))
-    voigt = [(0, 0), (1, 1), (0, 1)]
     b = np.empty((3, 3))
-    for a, (i, j) in enumerate(voigt):
+    for a, (i, j) in enumerate([(0, 0), (1, 1), (0, 1)]):
         b[a, 0] = dsig[i, j, 0, 0]
         b[a, 1] = dsig[i, j, 1, 1]
         b[a, 2] = 0.5 * (dsig[i, j, 0, 1] + dsig[i, j, 1, 0])
-    return c, sigma, b, lam, coupling
+    return b
 
 
 def _fit_derivative(steps, values, order):
@@ -401,7 +430,8 @@ def simple_shear_response(tiling, size, s0, r, shape=None, gammas=GAMMAS, noise=
     - virial: d sigma_xy/dgamma of the relaxed states' virial stress (virial_stress);
     - hessian: C_xyxy of relaxed_elastic_tensors at gamma = 0 (the Schur complement over the
       vertices; an exact simple shear is linear in F, so no stress correction enters), and
-      hessian_b33, the stress response B33 (equal to it when the stress is hydrostatic).
+      hessian_b33, the stress response B33 (equal to it when the stress is hydrostatic);
+      affine, the same with every vertex following F (the single cell's simple shear).
 
     Also the stress at gamma = 0, its isotropic part, the bulk modulus (B11 + B22 + 2 B12)/4
     of the relaxed stress response, the energies, stresses and gradient residuals per gamma,
@@ -425,14 +455,36 @@ def simple_shear_response(tiling, size, s0, r, shape=None, gammas=GAMMAS, noise=
         energies.append(eg)
         stresses.append(virial_stress(tiling, xg, lattice, s0, r))
         residuals.append(resg)
-    c, sigma, b, eig, coupling = relaxed_elastic_tensors(tiling, x0, lattice0, s0, r)
+    t = relaxed_elastic_tensors(tiling, x0, lattice0, s0, r)
+    c, b, sigma = t["C"], t["B"], t["stress"]
     sxy = [s[0, 1] for s in stresses]
     return {"energy": _fit_derivative(gammas, energies, 2) / area,
             "virial": _fit_derivative(gammas, sxy, 1),
-            "hessian": c[1, 1], "hessian_b33": b[2, 2], "C": c, "B": b,
+            "hessian": c[1, 1], "hessian_b33": b[2, 2], "affine": t["C_affine"][1, 1],
+            "C": c, "B": b, "C_affine": t["C_affine"], "B_affine": t["B_affine"],
             "stress": sigma, "isotropic_stress": 0.5 * np.trace(sigma),
             "bulk": 0.25 * (b[0, 0] + b[1, 1] + b[0, 1] + b[1, 0]),
             "energies": np.array(energies), "stresses": np.array(stresses),
-            "residuals": np.array(residuals), "hessian_eigenvalues": eig,
-            "null_coupling": coupling,
+            "residuals": np.array(residuals), "hessian_eigenvalues": t["hessian_eigenvalues"],
+            "null_coupling": t["null_coupling"],
             "x": x0, "lattice": lattice0, "energy_per_cell": e0 / tiling.ncells}
+
+
+def dilation_bulk_modulus(tiling, size, s0, r, shape=None, steps=(-2e-3, -1e-3, 0.0, 1e-3, 2e-3),
+                          noise=0.0, seed=0, gtol=1e-12) -> float:
+    """A d^2E/dA^2 of the relaxed energy under isotropic dilation of the box (the state as in
+    simple_shear_response; the box and the relaxed vertices scaled by sqrt(1 + step) in
+    turn, every vertex relaxed again): the bulk modulus read from energies alone."""
+    shape = np.eye(2) if shape is None else np.asarray(shape, dtype=float)
+    lattice0 = size * shape @ np.diag(tiling.box0)
+    x = size * tiling.x0 @ shape.T
+    if noise:
+        x = x + noise * size * np.random.default_rng(seed).standard_normal(x.shape)
+    x0, _, _ = relax_vertices(tiling, x, lattice0, s0, r, gtol=gtol)
+    area = abs(np.linalg.det(lattice0))
+    energies = []
+    for step in steps:
+        k = np.sqrt(1 + step)
+        energies.append(relax_vertices(tiling, k * x0, k * lattice0, s0, r, gtol=gtol)[1])
+    # E as a function of A = area (1 + step): A d^2E/dA^2 = (1/area) d^2E/dstep^2 at 0
+    return _fit_derivative(steps, energies, 2) / area
