@@ -67,7 +67,7 @@ NONAFFINE_STABLE = ("nonaffine_bulk_modulus", "nonaffine_shear_modulus")
 def curves(s0: float, r: float, eps: np.ndarray = EPS) -> dict[str, np.ndarray]:
     """Every drawn function at (eps, s0, r), NaN where its tensor is not positive
     semi-definite."""
-    out = {name: np.asarray(getattr(vm, name)(eps, s0, r), dtype=float)
+    out = {name: np.array(getattr(vm, name)(eps, s0, r), dtype=float)
            for _, row in ROWS for name, _, _ in row}
     stable = {kind: np.logical_and.reduce([out[name] >= 0 for name in names])
               for kind, names in (("affine", AFFINE_STABLE), ("nonaffine", NONAFFINE_STABLE))}
@@ -97,14 +97,15 @@ def figure(out: Path = OUT) -> None:
             ax.set_ylabel(label)
             if row < 3:
                 ax.set_yscale("symlog", linthresh=0.01)
+                ax.set_ylim(bottom=0)  # every drawn modulus is >= 0
             else:
                 ax.set_ylim(-0.2, 1.1)
         regime = "incompatible" if s0 < vm.isoperimetric_quotient(6) else "compatible"
-        axes[0, col].set_title(rf"{regime}, $s_0 = {s0}$ (dotted: $\epsilon_*$;"
-                               r" blue, orange, green: $r$ = 1, 10, 100)", fontsize=8)
+        axes[0, col].set_title(rf"{regime}, $s_0 = {s0}$", fontsize=9)
         axes[-1, col].set_xlabel(r"pre-strain $\epsilon$")
     for row in range(len(ROWS)):
         axes[row, 0].legend(fontsize=6, loc="best")
+    fig.suptitle(r"dotted: $\epsilon_*$; blue, orange, green: $r$ = 1, 10, 100", fontsize=8)
     save(fig, out / "fig_moduli", dpi=130)
     with open(out / "fig_moduli.csv", "w", newline="") as f:
         writer = csv.writer(f, lineterminator="\n")

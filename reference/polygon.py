@@ -269,51 +269,6 @@ def geodesic_shape_index(curvature_area, sides: int):
 
 # --- the incremental elastic tensor of the mean-field cell -------------------------------
 
-def incremental_moduli(eps, s0, r, sides: int, phi):
-    """The moduli of the mean-field cell about its state, by differentiating the energy of the
-    vertex-built polygon under (I + H) numerically: the state is the ground-state cell under
-    the pre-strain at the tilt found by golden-section search. Returns (C, simple x, simple
-    y): the Voigt tensor d^2 W/de_a de_b (e = (e_xx, e_yy, g_xy), H = [[e_xx, g/2],
-    [g/2, e_yy]]) and d^2 W/dg^2 for H = g e_x e_y^T and g e_y e_x^T, W = E/a per unit
-    current area."""
-    s0, r = mpmath.mpf(s0), mpmath.mpf(r)
-    ell = ground_state_size(s0, r, sides)
-    theta, _ = minimise_over_tilt(eps, s0, r, ell, sides, phi)
-    base = cell(eps, theta, ell, sides, phi)
-    a = area_of(base)
-
-    def w(h00, h01, h10, h11):
-        verts = [((1 + h00) * x + h01 * y, h10 * x + (1 + h11) * y) for x, y in base]
-        return ((area_of(verts) - 1) ** 2 / 2 + r * (perimeter_of(verts) - s0) ** 2 / 2) / a
-
-    def voigt(exx, eyy, gxy):
-        return w(exx, gxy / 2, gxy / 2, eyy)
-
-    c = [[None] * 3 for _ in range(3)]
-    for i in range(3):
-        for j in range(i, 3):
-            orders = [0, 0, 0]
-            orders[i] += 1
-            orders[j] += 1
-            c[i][j] = c[j][i] = mpmath.diff(voigt, (0, 0, 0), tuple(orders))
-    simple_x = mpmath.diff(lambda g: w(0, g, 0, 0), 0, 2)
-    simple_y = mpmath.diff(lambda g: w(0, 0, g, 0), 0, 2)
-    return c, simple_x, simple_y
-
-
-def voigt_moduli(c) -> dict:
-    """Of a Voigt tensor (3 x 3, nested rows or an array; e = (e_xx, e_yy, g_xy)): the
-    isotropic stiffness B = (C11 + C22 + 2 C12)/4, the pure-shear moduli along the axes
-    (C11 + C22 - 2 C12)/4 and the diagonals C33, and Young's modulus 1/S11 and Poisson's ratio
-    -S12/S11 of uniaxial stress along x from the compliance S = C^-1 at the working precision
-    (1/S11 can cancel strongly: raise mpmath's precision for it)."""
-    rows = [[c[i][j] for j in range(3)] for i in range(3)]
-    s = mpmath.matrix([[mpmath.mpf(x) for x in row] for row in rows]) ** -1
-    return {"B": (rows[0][0] + rows[1][1] + 2 * rows[0][1]) / 4,
-            "mu": (rows[0][0] + rows[1][1] - 2 * rows[0][1]) / 4, "mu_d": rows[2][2],
-            "E": 1 / s[0, 0], "nu": -s[0, 1] / s[0, 0]}
-
-
 # --- the moduli a mechanical test measures: the stress response of the pre-stressed cell ---
 
 def vertex_gradients(verts, s0, r):

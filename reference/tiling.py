@@ -4,8 +4,7 @@ positions.
 Independent of derive/ and of the generated code: cells are the regular polygons of a tiling
 in a periodic box (a rectangle, or any parallelogram: a sheared one); the energy is
 sum_cells 1/2 (A - 1)^2 + r/2 (P - s0)^2 (units of A0 = 1); every vertex is free. scipy's
-L-BFGS minimises it with the analytic gradient. ``tensors`` gives its incremental elastic
-tensor about the regular state, affine and with the vertices relaxed (non-affine).
+L-BFGS minimises it with the analytic gradient.
 
 The moduli a mechanical test measures: ``simple_shear_response`` shears the box exactly
 (Lees-Edwards, F = [[1, gamma], [0, 1]]) and relaxes every vertex (Newton on the analytic
@@ -19,11 +18,8 @@ from __future__ import annotations
 
 import math
 
-import mpmath
 import numpy as np
 from scipy.optimize import minimize
-
-from .polygon import voigt_moduli
 
 EDGE_UNIT = np.sqrt(2 / (3 * np.sqrt(3)))  # edge of the regular hexagon of unit area
 
@@ -155,64 +151,6 @@ class HexTiling(Tiling):
         self._from_points([centre + corners for centre in centres], a)
         self.cells = self.cells[:, ::-1]  # counter-clockwise
         self.offsets = self.offsets[:, ::-1]
-
-
-def _voigt(e) -> np.ndarray:
-    exx, eyy, g = e
-    return np.array([[exx, g / 2], [g / 2, eyy]])
-
-
-def tensors(tiling: HexTiling, size: float, s0: float, r: float, h: float = 2e-4,
-            shape: np.ndarray | None = None):
-    """(affine C, relaxed C): the Voigt tensors of the tiling about its regular state, every
-    cell the regular hexagon of area size^2 (an equilibrium), per unit current area; or,
-    with ``shape`` (a 2 x 2 matrix of determinant 1, such as the mean-field tilt F_theta),
-    about the regular tiling deformed by it.
-
-    Affine: every vertex follows I + H, by central second differences of the energy (step
-    h). Relaxed: the affine tensor minus the internal displacements' response G^T K^+ G, K the
-    vertices' Hessian and G the strain derivative of their forces, both by central
-    differences of the analytic gradient (K's two null directions, the translations, are
-    left out by the pseudo-inverse)."""
-    shape = np.eye(2) if shape is None else np.asarray(shape, dtype=float)
-    lattice0 = size * shape @ np.diag(tiling.box0)
-    x0 = size * tiling.x0 @ shape.T
-    area = tiling.ncells * size**2
-
-    def energy(e):
-        f = np.eye(2) + _voigt(e)
-        return tiling.energy_and_gradient((x0 @ f.T).ravel(), f @ lattice0, s0, r)[0] / area
-
-    def force(e, dx=None):
-        f = np.eye(2) + _voigt(e)
-        x = (x0 @ f.T).ravel() + (0 if dx is None else dx)
-        return tiling.energy_and_gradient(x, f @ lattice0, s0, r)[1] / area
-
-    if np.max(np.abs(force((0, 0, 0)))) > 1e-12:
-        raise ValueError("the regular state is not an equilibrium of the tiling")
-    basis = np.eye(3)
-    c = np.empty((3, 3))
-    for a in range(3):
-        for b in range(3):
-            ea, eb = basis[a] * h, basis[b] * h
-            c[a, b] = (energy(ea + eb) - energy(ea - eb) - energy(eb - ea)
-                       + energy(-ea - eb)) / (4 * h * h)
-    n = x0.size
-    k = np.empty((n, n))
-    for i in range(n):
-        step = np.zeros(n)
-        step[i] = 1e-6
-        k[:, i] = (force((0, 0, 0), step) - force((0, 0, 0), -step)) / 2e-6
-    g = np.stack([(force(basis[a] * 1e-6) - force(-basis[a] * 1e-6)) / 2e-6
-                  for a in range(3)])
-    k = 0.5 * (k + k.T)
-    return c, c - g @ np.linalg.pinv(k, rcond=1e-10) @ g.T
-
-
-def moduli(c: np.ndarray) -> dict[str, float]:
-    """polygon.voigt_moduli of a tiling's tensor, as floats (the compliance at 30 digits)."""
-    with mpmath.workdps(30):
-        return {k: float(v) for k, v in voigt_moduli(c).items()}
 
 
 # --- the measured shear modulus: exact simple shear of the box, every vertex relaxed -------

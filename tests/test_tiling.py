@@ -207,7 +207,7 @@ def test_square_and_triangular_tilings_have_no_softening_internal_mode(kind, sid
     size = (1 + eps) * vm.ground_state_size(s0, r, n=sides)
     affine = _affine_response(tiling, size, s0, r)
     relaxed = relaxed_elastic_tensors(tiling, size * tiling.x0, size * np.diag(tiling.box0),
-                                      s0, r)[2]
+                                      s0, r)["B"]
     with mpmath.workdps(40):
         c = exact.stress_moduli(eps, s0, r, sides, mpmath.pi / 2, alphas=())["B"]
         c = np.array([[float(v) for v in row] for row in c])

@@ -216,7 +216,7 @@ def _nonaffine_softening() -> Comparison:
     return Comparison(
         "Non-affine responses soften the shear and Young's moduli (incompatible regime)",
         "section II", paper.STATEMENT_NONAFFINE_SOFTER, sp.Integer(0), sp.Integer(0),
-        agrees=softer and off < 1e-5,
+        agrees=bool(softer and off < 1e-5),
         method="the ordered honeycomb (reference/tiling.py, 18 cells, every vertex free) under "
         "exact simple shear of its periodic box (Lees-Edwards), relaxed: its shear modulus "
         "from the energy, from the slope of its virial stress and from the Schur complement "

@@ -51,11 +51,14 @@ from .geometry import perimeter_d_theta
 from .geometry import perimeter_with_derivatives
 from .geometry import polygon_area
 from .moduli import diagonal_shear_modulus
+from .moduli import isotropic_stress
+from .moduli import nonaffine_bulk_modulus
 from .moduli import nonaffine_poissons_ratio
 from .moduli import nonaffine_shear_modulus
 from .moduli import nonaffine_youngs_modulus
 from .moduli import poissons_ratio
 from .moduli import relaxed_bulk_modulus
+from .moduli import relaxed_shear_modulus
 from .moduli import shear_modulus
 from .moduli import simple_shear_modulus
 from .moduli import softest_shear_modulus
@@ -110,11 +113,14 @@ __all__ = [
     "perimeter_with_derivatives",
     "polygon_area",
     "diagonal_shear_modulus",
+    "isotropic_stress",
+    "nonaffine_bulk_modulus",
     "nonaffine_poissons_ratio",
     "nonaffine_shear_modulus",
     "nonaffine_youngs_modulus",
     "poissons_ratio",
     "relaxed_bulk_modulus",
+    "relaxed_shear_modulus",
     "shear_modulus",
     "simple_shear_modulus",
     "softest_shear_modulus",
