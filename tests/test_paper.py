@@ -87,39 +87,51 @@ def test_sphere_claims_are_decided_by_the_tilings(comparisons):
 
 @pytest.mark.parametrize("key", ["compression_softens", "dilation_stiffens"])
 def test_the_abstracts_moduli_claims_are_decided_by_the_vertex_built_cell(comparisons, key):
-    """The evidence comes from the reference; the emitted moduli must say the same, and the
-    bulk part of each claim holds while the shear part does not."""
+    """The evidence comes from the reference; the emitted moduli must say the same, and both
+    claims hold for the measured moduli: past eps* under compression the tension vanishes,
+    the tilt-relaxed bulk modulus falls and the softest shear modulus falls to zero; under
+    dilation the reverse."""
     import vmelastic as vm
 
     c = comparisons[key]
-    assert not c.agrees and "bulk modulus: confirmed" in c.verdict
+    assert c.agrees and c.verdict.startswith("Confirmed")
     for above, below in zip(c.evidence[::2], c.evidence[1::2], strict=True):
         s0, r = float(above["s0"]), float(above["r"])
         star = vm.critical_strain(s0, r)
         for row, eps in ((above, star + 0.02), (below, star - 0.02)):
-            assert vm.bulk_modulus(eps, s0, r) / 2 == pytest.approx(
-                float(row["K/2 (tilt relaxed)"]), rel=1e-9)
+            assert vm.relaxed_bulk_modulus(eps, s0, r) == pytest.approx(
+                float(row["K (tilt relaxed)"]), rel=1e-9)
             assert vm.tensor_bulk_modulus(eps, s0, r) == pytest.approx(
-                float(row["B (tilt held)"]), rel=1e-9)
-            assert vm.diagonal_shear_modulus(eps, s0, r) == pytest.approx(
-                float(row["mu_d (diagonals)"]), rel=1e-9)
-        softer = below["K/2 (tilt relaxed)"] < above["K/2 (tilt relaxed)"]
-        assert softer  # compression past eps* softens; dilation past it stiffens
-        # the shear moduli with the tilt held move the other way along the diagonals
-        assert below["mu_d (diagonals)"] > above["mu_d (diagonals)"]
+                float(row["K (tilt held)"]), rel=1e-9)
+            assert vm.simple_shear_modulus(eps, s0, r) == pytest.approx(
+                float(row["mu_xy (simple shear, held)"]), rel=1e-9)
+            assert vm.softest_shear_modulus(eps, s0, r) == pytest.approx(
+                float(row["mu_min (held)"]), rel=1e-9, abs=1e-15)
+        assert below["K (tilt relaxed)"] < above["K (tilt relaxed)"]
+        assert below["r (p - s0)"] == 0 < above["r (p - s0)"]
+        assert below["mu_min (held)"] == 0 < above["mu_min (held)"]
+        # with the tilt held the single cell is stiffer across its tilt below eps*
+        assert below["mu_max (held)"] > above["mu_max (held)"]
 
 
-def test_non_affine_relaxation_softens_shear_by_a_third_at_rest(comparisons):
+def test_non_affine_relaxation_softens_shear_by_a_third_on_the_rigid_branch(comparisons):
+    """The relaxed honeycomb's shear modulus, read from its energy, its virial stress and its
+    Hessian, is 2/3 of the affine cell's wherever the cell is rigid, positive under tension
+    and 0 about the tilted state; its Young's modulus is lower at rest."""
     c = comparisons["nonaffine_softening"]
     assert c.agrees
+    readings = ("mu (tissue, d2E/dg2)", "mu (tissue, virial)", "mu (tissue, Hessian)")
     for row in c.evidence:
-        if row["eps"].startswith("-"):  # past eps*, tilted: the perimeter's part goes
-            assert float(row["B change"]) < -0.1
-            continue
-        assert float(row["B change"]) == pytest.approx(0, abs=1e-6)
-        if row["eps"] == "0":
-            assert float(row["ratio"]) == pytest.approx(2 / 3, abs=1e-4)
-    assert c.evidence[-1]["mu relaxed"] < 0 < c.evidence[-1]["mu affine"]
+        scale = abs(row["mu (cell, affine)"])
+        for reading in readings:
+            assert row[reading] == pytest.approx(row["mu derived"], abs=1e-6 * scale)
+        if row["branch"] == "rigid":
+            assert row["mu (tissue, virial)"] / row["mu (cell, affine)"] == pytest.approx(
+                2 / 3, rel=1e-6)
+            assert row["E (tissue)"] < row["E (cell)"]
+        else:
+            assert row["mu derived"] == 0
+    assert any(float(row["eps"]) > 0 and row["branch"] == "rigid" for row in c.evidence)
 
 
 def test_the_coverage_table_has_a_row_for_every_displayed_equation(comparisons):

@@ -24,6 +24,7 @@ DIGITS = 30
 SOLID, FLOPPY = "3.6", "3.9"
 RIGIDITIES = ("1", "10")
 STEP = mpmath.mpf("0.02")  # the strains on either side of eps*
+ZERO = mpmath.mpf(10) ** (-DIGITS // 2)  # below this a tension or a modulus is 0
 COLUMNS = ("s0", "r", "eps - eps*", "r (p - s0)", "K (tilt relaxed)", "K (tilt held)",
            "mu_xy (simple shear, held)", "mu_min (held)", "mu_max (held)")
 
@@ -45,11 +46,14 @@ def _row(s0v: str, rv: str, side: int) -> dict:
     eps = ref.critical_strain(s0, ell, 6) + side * STEP
     m = ref.stress_moduli(eps, s0, r, 6, mpmath.pi / 2, alphas=())
     tension = r * (ref.perimeter(eps, m["theta"], ell, 6, mpmath.pi / 2) - s0)
+    values = {"r (p - s0)": tension,
+              "K (tilt relaxed)": _relaxed_bulk(eps, s0, r, 6, mpmath.pi / 2),
+              "K (tilt held)": m["bulk"], "mu_xy (simple shear, held)": m["simple_shear"],
+              "mu_min (held)": m["shear_principal"][0],
+              "mu_max (held)": m["shear_principal"][1]}
+    # zeros at the working precision shown as 0 (the moduli are of order 0.1 to 100)
     return {"s0": s0v, "r": rv, "eps - eps*": f"{float(side * STEP):+.2f}",
-            "r (p - s0)": tension,
-            "K (tilt relaxed)": _relaxed_bulk(eps, s0, r, 6, mpmath.pi / 2),
-            "K (tilt held)": m["bulk"], "mu_xy (simple shear, held)": m["simple_shear"],
-            "mu_min (held)": m["shear_principal"][0], "mu_max (held)": m["shear_principal"][1]}
+            **{k: mpmath.chop(v, ZERO) for k, v in values.items()}}
 
 
 def _table(s0v: str) -> list[dict]:
@@ -93,8 +97,7 @@ def _shear_verdict(rows: list[dict], dilation: bool) -> tuple[bool, str]:
     """Whether the softest shear modulus is 0 on the floppy side and positive on the rigid
     side (what 'reduced' and 'higher' claim), and the sentence that says so."""
     pairs = _pairs(rows)
-    floppy_zero = all(abs(below["mu_min (held)"]) < mpmath.mpf(10) ** (-DIGITS // 2)
-                      for _, below in pairs)
+    floppy_zero = all(below["mu_min (held)"] == 0 for _, below in pairs)
     rigid_positive = all(above["mu_min (held)"] > 0 for above, _ in pairs)
     change = _changes(rows, "mu_min (held)", below_first=dilation)
     return floppy_zero and rigid_positive, (
@@ -114,8 +117,8 @@ def _compression_softens() -> Comparison:
     pairs = _pairs(rows)
     relaxed_drop = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"]
                        for above, below in pairs)
-    no_tension = all(abs(below["r (p - s0)"]) < mpmath.mpf(10) ** (-DIGITS // 2)
-                     and above["r (p - s0)"] > 0 for above, below in pairs)
+    no_tension = all(below["r (p - s0)"] == 0 and above["r (p - s0)"] > 0
+                     for above, below in pairs)
     shear_ok, shear = _shear_verdict(rows, dilation=False)
     return Comparison(
         "Finite compression reduces the bulk and shear moduli of a solid cell", "abstract",
@@ -148,7 +151,8 @@ def _dilation_stiffens() -> Comparison:
         "perimeter tension (it rigidifies). The bulk modulus with the tilt relaxed, the "
         f"paper's, rises by a factor {mpmath.nstr(relaxed_rise, 3)} or more; with the tilt "
         f"held it does not rise ({_changes(rows, 'K (tilt held)')}). " + shear,
-        notes=_DEFINITIONS + f" s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
+        notes="Moduli and protocols as in the entry on compression (stress-response moduli; "
+        f"'held' and 'relaxed' tilt). s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
 
 
 #: (s0, r, eps): the incompatible regime at rest, dilated and rigidified states past eps*,

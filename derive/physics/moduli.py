@@ -251,7 +251,10 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
     deficit = (ell * STRETCH - 1) * (ell * STRETCH + 1)
     if relaxed:
         deficit = _AREA_DEFICIT
-    dp = sp.Matrix(dp).applyfunc(_canonical_trig) if relaxed else sp.Matrix(dp)
+    # untilted, the gradient is (s0*/2, s0*/2, 0) at every orientation: brought to those
+    # constants, so that r dP dP has no shear part to cancel (in a free phi its trigonometric
+    # sums left r (dP_x - dP_y)^2/4, rounding of order r, beside a shear modulus of order r D)
+    dp = sp.Matrix(dp).applyfunc(_constant if not tilted else (lambda x: x))
     stress = sp.Matrix([deficit * da[i] + r * _D * dp[i] for i in range(3)])
     correction = measured(sp.zeros(3, 3), stress)
     rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
@@ -343,8 +346,11 @@ def _tilt_relaxed(make, sides: int, orientation) -> sp.Expr:
     d^2P_et^T/d^2P_tt. Floppy (D = 0): c_e c_e^T/c_tt = r dP1 dP1^T exactly, the perimeter's
     whole term: the tilt keeps p = s0 under every increment."""
     rigid = rigid_tensor(sides, orientation)
-    _, _, first, mixed, second = tilt_coupling(sides, orientation, False)
-    if sp.nsimplify(sp.simplify(_canonical_trig(first))) != 0:
+    # numbers (trigonometric sums in a free orientation): brought to their constants, so that
+    # the shear they do not couple to gets exactly nothing from them
+    first, mixed, second = tilt_coupling(sides, orientation, False)[2:]
+    first, mixed, second = _constant(first), mixed.applyfunc(_constant), _constant(second)
+    if first != 0:
         raise ArithmeticError("the regular polygon is not stationary in the tilt")
     tension = r * sstar(sides) * (eps - EPS_STAR) / STRETCH
     rigid_b = rigid[0] - tension * mixed * mixed.T / second
@@ -546,23 +552,45 @@ def _uniaxial_shown(c: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
     return det / minor, cross / minor
 
 
+#: strain in the (dilation, pure shear, diagonal shear) basis: e = P w, w = (u, v, g), e_xx = u
+#: + v, e_yy = u - v
+_ROTATE = sp.Matrix([[1, 1, 0], [1, -1, 0], [0, 0, 1]])
+
+
+def _adjugate_rank_one(a: sp.Matrix, v: sp.Matrix) -> tuple[sp.Matrix, sp.Expr]:
+    """(adj(C), det C) of C = A + r v v^T (A symmetric 3 x 3) as polynomials in r whose r^2 and
+    r^3 terms vanish identically and are left out: each cofactor is a 2 x 2 determinant of a
+    rank-one update, det(A_s) + r v_J^T adj(A_s) v_I, and det C = det A + r v^T adj(A) v (the
+    determinant lemma)."""
+    def cofactor(i, j, update):
+        rows, cols = [k for k in range(3) if k != j], [k for k in range(3) if k != i]
+        sub = a.extract(rows, cols)
+        minor = sub[0, 0] * sub[1, 1] - sub[0, 1] * sub[1, 0]
+        if update:
+            adj2 = sp.Matrix([[sub[1, 1], -sub[0, 1]], [-sub[1, 0], sub[0, 0]]])
+            minor += r * (v.extract(cols, [0]).T * adj2 * v.extract(rows, [0]))[0, 0]
+        return (-1) ** (i + j) * minor
+
+    adj_a = sp.Matrix(3, 3, lambda i, j: cofactor(i, j, False))
+    adj_c = sp.Matrix(3, 3, lambda i, j: cofactor(i, j, True))
+    det = (a[0, :] * adj_a[:, 0])[0, 0] + r * (v.T * adj_a * v)[0, 0]
+    return adj_c, det
+
+
 def _uniaxial(rest: sp.Matrix, v: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
-    """The same for C = A + r v v^T (A = rest, v the perimeter's gradient), computed as
-    polynomials in r whose r^2 and r^3 terms vanish identically and are left out (the
-    determinant lemma): det C = det A + r v^T adj(A) v, and likewise M and X. Assembled from
-    C, the three would cancel terms of order r^2 |v|^4 and r^3 |v|^6 between them: at r = 1e6
-    on the floppy branch Young's modulus lost three digits so."""
-    a11, a12, a13, a22, a23, a33 = (rest[i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1),
-                                                             (1, 2), (2, 2)))
-    # the adjugate of the symmetric A, by its cofactors
-    adj = sp.Matrix([[a22 * a33 - a23**2, a13 * a23 - a12 * a33, a12 * a23 - a13 * a22],
-                     [a13 * a23 - a12 * a33, a11 * a33 - a13**2, a12 * a13 - a11 * a23],
-                     [a12 * a23 - a13 * a22, a12 * a13 - a11 * a23, a11 * a22 - a12**2]])
-    det = a11 * adj[0, 0] + a12 * adj[0, 1] + a13 * adj[0, 2] + r * (v.T * adj * v)[0, 0]
-    minor = adj[0, 0] + r * (a33 * v[1] ** 2 - 2 * a23 * v[1] * v[2] + a22 * v[2] ** 2)
-    cross = (a12 * a33 - a13 * a23
-             + r * (v[0] * v[1] * a33 + a12 * v[2] ** 2 - v[0] * v[2] * a23 - a13 * v[1] * v[2]))
-    return det / minor, cross / minor
+    """The same for C = A + r v v^T (A = rest, v the perimeter's gradient). In the basis of
+    dilation, pure shear and diagonal shear (C' = P^T C P, S = P C'^-1 P^T): 1/S11 = det C'/(q1^T
+    adj(C') q1) and -S12/S11 = -q1^T adj(C') q2/(q1^T adj(C') q1), q1 = (1, 1, 0), q2 = (1, -1,
+    0). There the area's stiffness a dA dA sits in one entry, and no minor subtracts two of
+    its products (in the x, y basis the minors cancel terms of order a^2: at eps = 1e6 every
+    digit went). The adjugate and the determinant are polynomials in r (_adjugate_rank_one):
+    assembled from C they would cancel terms of order r^2 |v|^4 and r^3 |v|^6 (at r = 1e6 on
+    the floppy branch Young's modulus lost three digits so)."""
+    rotated = _ROTATE.T * rest * _ROTATE
+    adj, det = _adjugate_rank_one(rotated, _ROTATE.T * v)
+    q1, q2 = sp.Matrix([1, 1, 0]), sp.Matrix([1, -1, 0])
+    minor = (q1.T * adj * q1)[0, 0]
+    return det / minor, -(q1.T * adj * q2)[0, 0] / minor
 
 
 #: uniaxial stress needs a shear stiffness: at r = 0 the cell is a fluid (C33 = C23 = 0 at
@@ -710,8 +738,7 @@ def _shear_shift(sigma: sp.Expr) -> sp.Expr:
 def _untilted_tension_stress(sides: int, orientation: sp.Expr) -> sp.Expr:
     """dP1_xx = dP1_yy of the regular polygon of unit area (a number: s0*/2): the stress of
     its perimeter tension per r D, hydrostatic (checked)."""
-    grad = voigt_tensor(sides, orientation, tilted=False)[4]
-    return sp.nsimplify(sp.simplify(_canonical_trig(hydrostatic(grad))))
+    return _constant(hydrostatic(voigt_tensor(sides, orientation, tilted=False)[4]))
 
 
 _SHOWN_S = _shear_block(_SHOWN_C)
@@ -807,6 +834,12 @@ def relaxed_perimeter_hessian(orientation: sp.Expr) -> sp.Matrix:
     non-affine tensor is the area's terms and the perimeter's first-order one alone."""
     d2p = perimeter_hessian(6, orientation, False)
     return (d2p - sublattice_response(orientation)[0]).applyfunc(_canonical_trig)
+
+
+def _constant(x: sp.Expr) -> sp.Expr:
+    """A sum over the untilted polygon's edges that is a constant (numbers, or trigonometric
+    terms in a free orientation that add up to one), as that constant, exactly."""
+    return sp.nsimplify(sp.simplify(_canonical_trig(x)))
 
 
 def _canonical_trig(x: sp.Expr) -> sp.Expr:
