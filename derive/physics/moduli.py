@@ -597,10 +597,16 @@ def _uniaxial(rest: sp.Matrix, v: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
 #: its ground state), the compliance does not exist and 1/S11 is 0/0
 _SHEAR_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the cell has no shear stiffness: "
                         "Young's modulus vanishes and Poisson's ratio has no value")
+#: the compliance's minors are products of three entries of order r: beyond 1e100 they leave
+#: the double range (the moduli themselves are of order r)
+_R_BOUND = sp.Integer(10) ** 100
+_COMPLIANCE_RANGE = Requires(_R_BOUND - r, sp.Integer(0), "1e100 - r",
+                             "r must be at most 1e100: the compliance's minors, of order r^3, "
+                             "overflow beyond")
 
 
 @quantity("youngs_modulus", **AFFINE,
-          requires=(_SHEAR_STIFF,),
+          requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
           paper_ref="section II (Young's modulus, StaddonHernandez)",
@@ -611,7 +617,7 @@ def youngs_modulus(n, phi):
 
 
 @quantity("poissons_ratio", **AFFINE,
-          requires=(_SHEAR_STIFF,),
+          requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
           paper_ref="section II (finite elasticity)",
@@ -874,9 +880,10 @@ def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
 
 
 def _young_isotropic(t):
-    """4 B mu/(B + mu): Young's modulus of an isotropic tensor (no 0/0 where mu = 0)."""
+    """4 K mu/(K + mu) as 4 mu/(1 + mu/K): Young's modulus of an isotropic tensor (no 0/0
+    where mu = 0, and no overflow of K mu, both of order r, beyond r = 1e154)."""
     b, mu = _isotropic(t), _pure_shear(t)
-    return 4 * b * mu / (b + mu)
+    return 4 * mu / (1 + mu / b)
 
 
 def _poisson_isotropic(t):
