@@ -7,6 +7,10 @@ corrected first-order series and its fourth order, the exact regular geodesic pe
 the flat s0*(5), s0*(6). Writes figures/sphere_thresholds.json and .csv, and
 figures/fig2D_tilings.png/.pdf (Fig. 2 D with the tilings as points). Progress on stderr.
 
+A partial sweep (``--max-cells`` below the largest tiling) writes into build/sphere unless
+told otherwise (``--out``), and refuses to replace the committed full table in figures/
+without ``--replace``. An interrupt (Ctrl-C) stops the workers at once and writes nothing.
+
 The bracket of an ordered tiling starts at the regular geodesic pentagon (a lower bound by
 isoperimetry); that of a disordered one at the regular geodesic k-gon of its fewest sides k.
 Tilings are independent: ``--jobs`` processes share them out, and the table is the same
@@ -19,6 +23,7 @@ import argparse
 import csv
 import json
 import os
+import signal
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -33,6 +38,11 @@ from simulation.sphere import E_ZERO, threshold  # noqa: E402
 from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
 OUT = Path(__file__).resolve().parent
+#: where a partial sweep writes unless told (the committed figures/ holds the full sweep)
+PARTIAL_OUT = OUT.parent / "build" / "sphere"
+#: the files a sweep writes into its output folder
+WRITTEN = ("sphere_thresholds.json", "sphere_thresholds.csv", "fig2D_tilings.png",
+           "fig2D_tilings.pdf")
 TOL = 2.5e-4  # bisection half-width: the error bar of an ordered tiling's threshold
 #: the disordered tilings' error bar: their thresholds spread over seeds by 0.1 to 0.5
 DISORDERED_TOL = 1e-3
@@ -100,14 +110,35 @@ def tasks(max_cells: int) -> list[tuple]:
                       for seed in SEEDS]
 
 
+def _start_worker(parent: int) -> None:
+    """A worker ignores Ctrl-C (its parent stops it) and ends when its parent ends."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        import ctypes
+
+        ctypes.CDLL(None).prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG (Linux)
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
+    if os.getppid() != parent:
+        os._exit(1)
+
+
 def sweep(todo: list[tuple], jobs: int = 1) -> list[dict]:
     """The row of each tiling of ``todo`` (see :func:`tasks`), in that order, whatever the
-    number of processes; the largest tilings start first."""
+    number of processes; the largest tilings start first. An interrupt stops the workers
+    at once (it does not wait for the tilings they are relaxing)."""
     if jobs == 1:
         return [_one(t) for t in todo]
     by_size = sorted(range(len(todo)), key=lambda i: -_cells(todo[i]))
-    with ProcessPoolExecutor(jobs) as pool:
+    pool = ProcessPoolExecutor(jobs, initializer=_start_worker, initargs=(os.getpid(),))
+    try:
         done = dict(zip(by_size, pool.map(_one, [todo[i] for i in by_size]), strict=True))
+    except BaseException:
+        for process in list((pool._processes or {}).values()):
+            process.terminate()
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown()
     return [done[i] for i in range(len(todo))]
 
 
@@ -130,21 +161,21 @@ def aggregates(rows: list[dict]) -> list[dict]:
     return out
 
 
-def write(rows: list[dict], max_cells: int) -> None:
+def write(rows: list[dict], max_cells: int, out: Path = OUT) -> None:
     meta = {"written_by": "make sphere (figures/sphere.py)", "bisection_half_width": TOL,
             "bisection_half_width_disordered": DISORDERED_TOL,
             "compatible_when_energy_per_cell_below": E_ZERO, "max_cells": max_cells}
     table = {"about": meta, "rows": rows, "disordered_by_cells": aggregates(rows)}
-    (OUT / "sphere_thresholds.json").write_text(json.dumps(table, indent=1) + "\n",
+    (out / "sphere_thresholds.json").write_text(json.dumps(table, indent=1) + "\n",
                                                 encoding="utf-8")
     keys = [k for k in rows[0] if k != "shape_below_threshold"]
-    with open(OUT / "sphere_thresholds.csv", "w", newline="", encoding="utf-8") as fh:
+    with open(out / "sphere_thresholds.csv", "w", newline="", encoding="utf-8") as fh:
         w = csv.DictWriter(fh, keys, extrasaction="ignore", lineterminator="\n")
         w.writeheader()
         w.writerows(rows)
 
 
-def figure(rows: list[dict]) -> None:
+def figure(rows: list[dict], out: Path = OUT) -> None:
     import matplotlib  # the figures extra: the sweep itself (and its tests) runs without it
 
     matplotlib.use("Agg")
@@ -178,7 +209,24 @@ def figure(rows: list[dict]) -> None:
     ax.legend(fontsize=6)
     from output import save  # figures/output.py (matplotlib: only to draw)
 
-    save(fig, OUT / "fig2D_tilings")
+    save(fig, out / "fig2D_tilings")
+
+
+def destination(max_cells: int, out: str | None, replace: bool) -> Path:
+    """Where the sweep writes: ``out``, else figures/ for the full sweep and build/sphere for
+    a partial one; ValueError (naming the files) for a partial sweep that would replace the
+    committed full table without ``replace``."""
+    partial = tasks(max_cells) != tasks(10**9)
+    folder = (PARTIAL_OUT if partial else OUT) if out is None else Path(out)
+    if folder.exists() and not folder.is_dir():
+        raise ValueError(f"--out {folder} is not a folder")
+    existing = [name for name in WRITTEN if (folder / name).exists()]
+    if partial and folder.resolve() == OUT and existing and not replace:
+        raise ValueError(f"--max-cells {max_cells} is a partial sweep ({len(tasks(max_cells))} "
+                         f"of {len(tasks(10**9))} tilings); it would replace the committed "
+                         f"{', '.join(existing)} in {folder}: pass --replace to do so, or "
+                         "--out another folder")
+    return folder
 
 
 def main(argv=None) -> int:
@@ -187,16 +235,30 @@ def main(argv=None) -> int:
                         help="largest N of the tilings swept (default 1002: every tiling)")
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
                         help="processes sharing out the tilings (default: the cores)")
+    parser.add_argument("--out", default=None,
+                        help="folder to write the table and figure into (default: figures/ "
+                        "for the full sweep, build/sphere for a partial one)")
+    parser.add_argument("--replace", action="store_true",
+                        help="let a partial sweep replace the committed table in figures/")
     args = parser.parse_args(argv)
     if args.max_cells < 12:
         parser.error(f"--max-cells {args.max_cells}: at least 12 (the dodecahedron)")
     if args.jobs < 1:
         parser.error(f"--jobs {args.jobs}: at least 1")
+    try:
+        out = destination(args.max_cells, args.out, args.replace)
+    except ValueError as err:
+        parser.error(str(err))
     start = time.perf_counter()
-    rows = sweep(tasks(args.max_cells), args.jobs)
-    write(rows, args.max_cells)
-    figure(rows)
-    print(f"wrote figures/sphere_thresholds.json, .csv, fig2D_tilings.png/.pdf "
+    try:
+        rows = sweep(tasks(args.max_cells), args.jobs)
+    except KeyboardInterrupt:
+        print("figures/sphere.py: interrupted; nothing written", file=sys.stderr)
+        return 130
+    out.mkdir(parents=True, exist_ok=True)
+    write(rows, args.max_cells, out)
+    figure(rows, out)
+    print(f"wrote {', '.join(WRITTEN)} into {out} "
           f"({len(rows)} tilings, {time.perf_counter() - start:.0f} s)")
     return 0
 

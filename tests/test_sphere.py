@@ -245,3 +245,33 @@ def test_the_arc_kernels_hold_at_antipodal_and_coincident_directions():
                 vm.sphere.arc_angle_with_gradient(*first, *second)
         near = vm.sphere.arc_angle_with_gradient(*a, *(-a + [1e-9, 0.0, 0.0]))
         assert all(np.isfinite(near)) and near[0] == pytest.approx(np.pi, abs=1e-8)
+
+
+def test_a_partial_sweep_never_replaces_the_committed_table_unasked(tmp_path):
+    sweep = _sweep_module()
+    assert sweep.destination(1002, None, False) == sweep.OUT  # the full sweep: figures/
+    assert sweep.destination(12, None, False) == sweep.PARTIAL_OUT
+    assert sweep.destination(12, str(tmp_path), False) == tmp_path
+    with pytest.raises(ValueError, match="partial sweep .* replace the committed "
+                                         "sphere_thresholds.json"):
+        sweep.destination(12, str(sweep.OUT), False)
+    assert sweep.destination(12, str(sweep.OUT), True) == sweep.OUT
+
+
+def test_an_interrupted_sweep_stops_its_workers_at_once_and_writes_nothing(tmp_path):
+    import signal
+    import subprocess
+    import sys
+
+    from .conftest import REPO
+
+    proc = subprocess.Popen([sys.executable, "figures/sphere.py", "--max-cells", "50",
+                             "--jobs", "2", "--out", str(tmp_path)], cwd=REPO,
+                            stderr=subprocess.PIPE, text=True)
+    first = proc.stderr.readline()  # a worker is relaxing a tiling
+    assert first.strip(), first
+    proc.send_signal(signal.SIGINT)  # to the parent alone
+    err = first + proc.stderr.read()
+    assert proc.wait(timeout=60) == 130, err
+    assert err.strip().splitlines()[-1] == "figures/sphere.py: interrupted; nothing written"
+    assert "Traceback" not in err and list(tmp_path.iterdir()) == []
