@@ -3,11 +3,12 @@
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 
 from .core import registry
-from .pipeline import destination
+from .pipeline import destination, parallel
 from .pipeline import run as pipeline
 from .pipeline import scene as scenes
 
@@ -31,21 +32,16 @@ def main(argv: list[str] | None = None) -> int:
                         help="derive everything afresh, reading and writing no cache")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="processes for the derivations and the emitters (default: the "
-                        "cores, at most 8); the output is the same for every N")
+                        "cores, at most 8; never more than a stage has tasks); the output is "
+                        "the same for every N")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
     if args.list:
-        print("scenes:")
-        for name, path in scenes.available().items():
-            try:
-                desc = scenes.load(str(path)).description
-            except scenes.SceneError as err:
-                desc = f"(invalid: {err})"
-            print(f"  {name:<16} {desc}")
-        print("quantities:")
-        for name, decl in sorted(registry.declarations().items()):
-            deps = ", ".join(decl.depends) or "-"
-            print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
+        try:
+            _list()
+            sys.stdout.flush()
+        except BrokenPipeError:  # `--list | head`: the reader has what it wanted
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
     try:
         chosen = scenes.load(args.scene)
@@ -54,6 +50,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.jobs is not None and args.jobs < 1:
         parser.error(f"--jobs must be at least 1; got {args.jobs}")
+    cores = parallel.cores()
+    if args.jobs is not None and args.jobs > cores and not args.quiet:
+        print(f"python -m derive: --jobs {args.jobs} is more than the {cores} core(s) this "
+              "process may use; each stage starts at most one process per task it has (the "
+              "report says how many)", file=sys.stderr)
     try:
         out = destination.check(chosen, args.out)
     except destination.DestinationError as err:
@@ -64,6 +65,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         pipeline.run(chosen, out, quiet=args.quiet, use_cache=not args.no_cache,
                      jobs=args.jobs, before_commit=_raise_if_signalled)
+    except (pipeline.EnvironmentProblem, destination.DestinationError,
+            scenes.SceneError) as err:
+        print(f"python -m derive: {err}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("python -m derive: interrupted", file=sys.stderr)
         return 130
@@ -71,6 +76,20 @@ def main(argv: list[str] | None = None) -> int:
         print("python -m derive: terminated", file=sys.stderr)
         return 143
     return 0
+
+
+def _list() -> None:
+    print("scenes:")
+    for name, path in scenes.available().items():
+        try:
+            desc = scenes.load(str(path)).description
+        except scenes.SceneError as err:
+            desc = f"(invalid: {err})"
+        print(f"  {name:<16} {desc}")
+    print("quantities:")
+    for name, decl in sorted(registry.declarations().items()):
+        deps = ", ".join(decl.depends) or "-"
+        print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
 
 
 class _Terminated(BaseException):

@@ -8,6 +8,8 @@ import os
 import signal
 import subprocess
 import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -109,3 +111,183 @@ def test_a_signal_caught_by_library_code_still_stops_the_commit(monkeypatch, tmp
     finally:
         for s, h in saved.items():
             signal.signal(s, h)
+
+
+def _marked(marker: str) -> list[int]:
+    """The live processes whose environment carries ``marker`` (a run and its workers)."""
+    found = []
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit():
+            try:
+                environ = (proc / "environ").read_bytes()
+                state = (proc / "stat").read_text().rsplit(")", 1)[1].split()[0]
+            except OSError:
+                continue
+            if marker.encode() in environ.split(b"\0") and state != "Z":
+                found.append(int(proc.name))
+    return found
+
+
+def _gone(marker: str, within: float = 20.0) -> list[int]:
+    """The marked processes still alive after ``within`` seconds (a guard, not a timing)."""
+    deadline = time.monotonic() + within
+    while (alive := _marked(marker)) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    return alive
+
+
+@pytest.mark.skipif(not Path("/proc/self/environ").exists(), reason="needs /proc (Linux)")
+def test_a_killed_run_leaves_no_worker_and_never_blocks_the_next(tmp_path):
+    """SIGKILL of the main process only (the OOM killer, a closed terminal) at random moments
+    of a multi-process cold derive: its workers end with it, and the next derive into the
+    same folder does not wait for anyone."""
+    import random
+    import uuid
+
+    out = tmp_path / "out"
+    cmd = [sys.executable, "-m", "derive", "--scene", "fig2b", "--out", str(out),
+           "--no-cache", "--jobs", "2"]
+    rng = random.Random(27)
+    for attempt in range(2):
+        marker = f"VMELASTIC_TEST_RUN={uuid.uuid4().hex}"
+        env = {**os.environ, marker.split("=")[0]: marker.split("=")[1]}
+        proc = subprocess.Popen(cmd, cwd=REPO, env=env, stderr=subprocess.PIPE, text=True)
+        first = proc.stderr.readline()  # the workers exist once a family is reported
+        assert first.startswith("derived"), first
+        time.sleep(rng.uniform(0.0, 1.0))
+        proc.kill()
+        proc.wait()
+        proc.stderr.close()
+        assert _gone(marker) == [], f"attempt {attempt}: workers outlived their run"
+    marker = f"VMELASTIC_TEST_RUN={uuid.uuid4().hex}"
+    env = {**os.environ, marker.split("=")[0]: marker.split("=")[1]}
+    after = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True,
+                           timeout=240)
+    assert after.returncode == 0, after.stderr
+    assert "waiting" not in after.stderr
+    assert (out / "generated" / "vmelastic" / "__init__.py").is_file()
+    assert _gone(marker) == []
+
+
+def test_the_lock_is_the_runs_alone_and_ends_with_it(tmp_path):
+    """A run's lock is not inherited by a process it forks, and a record left by a killed
+    holder is named stale, not waited on."""
+    from derive.pipeline import destination
+
+    root = tmp_path / "out"
+    holder = subprocess.Popen(
+        [sys.executable, "-c",
+         "import os, sys, time\n"
+         "from pathlib import Path\n"
+         "from derive.pipeline import destination\n"
+         f"with destination.locked(Path({str(root)!r})):\n"
+         "    if os.fork() == 0:\n"
+         "        time.sleep(120); os._exit(0)\n"  # a worker that outlives its parent
+         "    print('held', flush=True); time.sleep(120)\n"],
+        cwd=REPO, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        holder.kill()
+        holder.wait()
+        waiter = subprocess.run(
+            [sys.executable, "-c",
+             "from pathlib import Path\nfrom derive.pipeline import destination\n"
+             f"with destination.locked(Path({str(root)!r})):\n    print('got it')\n"],
+            cwd=REPO, capture_output=True, text=True, timeout=60)
+        assert waiter.stdout.strip() == "got it" and "waiting" not in waiter.stderr
+    finally:
+        holder.kill()
+        for pid in _marked_by_lock(root):
+            os.kill(pid, signal.SIGKILL)
+    # a record naming a process that no longer runs: the waiter says so
+    with open(root / destination.LOCK, "w") as fh:
+        fh.write("999999999 12345\n")
+    with destination.locked(root):
+        assert (root / destination.LOCK).read_text().split()[0] == str(os.getpid())
+    fd = os.open(root / destination.LOCK, os.O_RDONLY)
+    try:
+        assert "no longer running" in destination._describe(fd, "999999999 12345")
+    finally:
+        os.close(fd)
+
+
+def _marked_by_lock(root) -> list[int]:
+    """Processes whose command line names ``root`` (the forked child of the holder above)."""
+    out = []
+    for proc in Path("/proc").iterdir():
+        if proc.name.isdigit() and int(proc.name) != os.getpid():
+            try:
+                if str(root).encode() in (proc / "cmdline").read_bytes():
+                    out.append(int(proc.name))
+            except OSError:
+                pass
+    return out
+
+
+@pytest.mark.parametrize("where", ["dangling", "generated", "tex", "git", "cache"])
+def test_an_out_that_would_write_into_the_repository_or_nowhere_is_refused(tmp_path, where):
+    from derive.pipeline import cache
+
+    link = tmp_path / "link"
+    link.symlink_to(tmp_path / "missing")
+    out = {"dangling": link, "generated": REPO / "generated",
+           "tex": REPO / "tex" / "equations", "git": REPO / ".git",
+           "cache": cache.DEFAULT_DIR / "x"}[where]
+    piece = "does not exist" if where == "dangling" else "inside"
+    _one_line(_derive("--scene", "fig2b", "--out", str(out)), piece)
+    assert not (REPO / "generated" / "generated").exists()
+    assert not (tmp_path / "missing").exists()
+
+
+def test_an_out_through_a_missing_folder_makes_no_stray_folder(tmp_path, monkeypatch):
+    from derive.pipeline import destination, scene
+
+    monkeypatch.chdir(tmp_path)
+    root = destination.check(scene.load("fig2b"), "x/../y")
+    assert root == tmp_path / "y"
+    with destination.locked(root):
+        pass
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["y"]
+
+
+def test_listing_into_a_pipe_closed_early_ends_quietly():
+    proc = subprocess.Popen([sys.executable, "-m", "derive", "--list"], cwd=REPO,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert proc.stdout.readline().startswith(b"scenes:")
+    proc.stdout.close()  # `| head -1`
+    err = proc.stderr.read().decode()
+    assert proc.wait(timeout=60) == 0 and err == "", err
+
+
+@pytest.mark.parametrize("kind", ["a file", "a symlink loop", "under a file",
+                                  "unwritable", "empty"])
+def test_an_unusable_cache_folder_gets_one_line_before_any_work(tmp_path, kind):
+    afile = tmp_path / "file"
+    afile.write_text("mine")
+    loop = tmp_path / "loop"
+    loop.symlink_to(loop)
+    locked_dir = tmp_path / "locked"
+    locked_dir.mkdir()
+    locked_dir.chmod(0o500)
+    value = {"a file": str(afile), "a symlink loop": str(loop / "cache"),
+             "under a file": str(afile / "cache"),
+             # root writes anywhere it may: /proc refuses it too
+             "unwritable": "/proc/1/cache" if os.geteuid() == 0 else str(locked_dir),
+             "empty": ""}[kind]
+    proc = _derive("--scene", "fig2b", "--out", str(tmp_path / "out"), "--jobs", "2",
+                   env={**os.environ, "VMELASTIC_CACHE": value})
+    _one_line(proc, "VMELASTIC_CACHE")
+    assert afile.read_text() == "mine" and not (tmp_path / "cache").exists()
+    assert not list(tmp_path.glob("*.json")) and not (REPO / "variant").exists()
+
+
+def test_a_missing_build_tool_is_found_before_any_derivation(tmp_path):
+    # a ruff that cannot run (as when it is not installed) ahead of the real one
+    shadow = tmp_path / "shadow" / "ruff"
+    shadow.mkdir(parents=True)
+    (shadow / "__init__.py").write_text("raise ImportError('No module named ruff')\n")
+    env = {**os.environ, "PYTHONPATH": str(shadow.parent)}
+    proc = _derive("--scene", "fig2b", "--out", str(tmp_path / "out"), "--no-cache",
+                   "--jobs", "2", env=env)
+    _one_line(proc, "ruff")
+    assert not (tmp_path / "out" / "generated").exists()

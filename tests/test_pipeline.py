@@ -311,6 +311,35 @@ def test_prebuild_runs_the_side_tasks_beside_the_families_and_reports_each_group
         assert cache.has("variant", cache.variant_key(decl, kwargs), tmp_path)
 
 
+def test_the_report_names_the_processes_started_not_the_ones_asked_for(tmp_path):
+    """--jobs 1000 on a machine of a few cores: a stage starts one process per task at
+    most, and says how many it started."""
+    import functools
+
+    from derive.core.registry import Selection
+    from derive.emit.staging import MARKER, Staging
+    from derive.pipeline import parallel
+
+    lines: list[str] = []
+    parallel.prebuild(["edge_length", "printed_pentagon_shift"], Selection(), tmp_path, 1000,
+                      lines.append, sides=[functools.partial(max, 1, 2)])
+    assert lines[-1].split(" processes")[0].endswith(" in 3"), lines[-1]
+
+    class Two:
+        name = "two"
+
+        def parts(self, inputs):
+            return ["a", "b"]
+
+        def emit(self, inputs, staging, part=None):
+            staging.add(f"tex/{part}.tex", f"% {MARKER}\n")
+
+    lines.clear()
+    staged = parallel.emit_all([Two()], None, 1000, lines.append)
+    assert isinstance(staged, Staging) and sorted(staged.files) == ["tex/a.tex", "tex/b.tex"]
+    assert lines == [lines[0]] and lines[0].endswith("(in 2 processes)"), lines
+
+
 def test_each_comparison_module_is_a_part_of_the_whole_in_order():
     from derive.paper import compare_module
     from derive.paper.compare import COMPARISONS, MODULES

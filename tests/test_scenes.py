@@ -87,12 +87,13 @@ def test_pruned_kernels_and_equations_equal_those_of_the_paper_scene(rendered, n
             assert text == (REPO / rel).read_text(), rel
 
 
-def test_scene_runs_are_cached_by_content(tmp_path, monkeypatch):
+def test_scene_runs_are_cached_by_content(tmp_path, monkeypatch, capsys):
     monkeypatch.setenv("VMELASTIC_CACHE", str(tmp_path / "cache"))
     scene = scenes.load("fig2b")
-    first, second = [], []
-    pipeline.render(scene, True, first.append)
-    pipeline.render(scene, True, second.append)
+    pipeline.run(scene, tmp_path / "out")
+    first = capsys.readouterr().err.splitlines()
+    pipeline.run(scene, tmp_path / "out")  # the rendered files were cached at the commit
+    second = capsys.readouterr().err.splitlines()
     assert any(line.startswith("derived") for line in first)
     assert not any(line.startswith("derived") for line in second)
     assert "nothing changed" in second[0]
@@ -144,7 +145,19 @@ def _write(tmp_path, text: str):
 @pytest.mark.parametrize("text,pieces", [
     ('quantities = ["bulk_modulus"]\ncolour = "red"\n', ["bad.toml", "'colour'", "unknown key"]),
     ('quantities = ["bulk_modulus", "stiffness"]\n',
-     ["bad.toml", "'quantities'", "unknown quantity 'stiffness'", "bulk_modulus"]),
+     ["bad.toml", "'quantities'", "unknown quantity 'stiffness'", "--list names all"]),
+    ('quantities = ["bulk_modulos"]\n', ["'quantities'", "did you mean 'bulk_modulus'?"]),
+    ('quantities = ["bulk_modulus"]\nexmaple = "bulk_modulus-n6"\n',
+     ["'exmaple'", "unknown key (did you mean 'example'?)"]),
+    ('quantities = ["polygon_area"]\ncompiled = ["polygon_area"]\n',
+     ["'compiled'", "'polygon_area' has no compiled kernel"]),
+    ('quantities = ["bulk_modulus"]\ncompiled = ["energy", "landau_alpha"]\n',
+     ["'compiled'", "'landau_alpha' is not among the scene's quantities"]),
+    ('package = "numpy"\n', ["'package'", "'numpy' is already importable"]),
+    ('package = "json"\n', ["'package'", "standard library"]),
+    ('package = "derive"\n', ["'package'", "already importable"]),
+    ('sides = [1000000]\n', ["'sides'", "n = 1000000 > 24"]),
+    ('series_orders = [60]\n', ["'series_orders'", "order 60 > 8"]),
     ('quantities = "bulk_modulus"\n', ["bad.toml", "'quantities'", "list of str"]),
     ('sides = [6, 2]\n', ["bad.toml", "'sides'", "n = 2 < 3"]),
     ('sides = [6.5]\n', ["bad.toml", "'sides'", "list of int"]),
@@ -162,6 +175,18 @@ def test_bad_scene_files_name_file_key_and_problem(tmp_path, text, pieces):
         scenes.load(_write(tmp_path, text))
     for piece in pieces:
         assert piece in str(info.value), str(info.value)
+
+
+def test_an_example_that_names_no_equation_of_the_scene_is_refused_before_deriving(tmp_path):
+    bad = _write(tmp_path, 'quantities = ["bulk_modulus"]\nsides = [6]\nsymbolic = false\n'
+                 'orientations = ["default"]\noutputs = ["latex"]\n'
+                 'example = "bulk_modulus-n7"\n')
+    proc = subprocess.run([sys.executable, "-m", "derive", "--scene", bad, "--out",
+                           str(tmp_path / "out"), "--no-cache"], cwd=REPO,
+                          capture_output=True, text=True)
+    lines = proc.stderr.strip().splitlines()
+    assert proc.returncode == 2 and len(lines) == 1, proc.stderr
+    assert "'example'" in lines[0] and "did you mean 'bulk_modulus-n6'?" in lines[0]
 
 
 def test_unknown_scene_lists_the_valid_names():

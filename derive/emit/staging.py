@@ -50,6 +50,20 @@ def environment(templates: Path) -> jinja2.Environment:
     return env
 
 
+def path_problem(rel) -> str | None:
+    """Why ``rel`` is not a path a run may write (relative, forward slashes, no ``..``, no
+    empty or ``.`` part), or None."""
+    if not isinstance(rel, str) or not rel:
+        return "not a relative path"
+    if "\\" in rel or "\0" in rel:
+        return "a backslash or NUL in it"
+    if rel.startswith("/"):
+        return "an absolute path"
+    if any(part in ("", ".", "..") for part in rel.split("/")):
+        return "an empty, '.' or '..' part"
+    return None
+
+
 @dataclass
 class Staging:
     """Rendered files, keyed by path relative to the output root."""
@@ -68,9 +82,22 @@ class Staging:
         self.files[relpath] = text
 
     def validate(self) -> None:
+        for rel in [*self.files, *self.owned_dirs]:
+            problem = path_problem(rel)
+            if problem:
+                raise ValueError(f"staged path {rel!r}: {problem}")
         for rel, text in self.files.items():
             if rel.endswith(".py"):
                 compile(text, rel, "exec")
+
+    def check_confined(self, root: Path) -> None:
+        """ValueError unless every staged path, followed through the symlinks that exist
+        below ``root``, stays inside ``root``."""
+        top = Path(root).resolve()
+        for rel in [*self.files, *self.owned_dirs]:
+            if not (top / rel).resolve().is_relative_to(top):
+                raise ValueError(f"staged path {rel!r} leads outside {root} (through a "
+                                 "symbolic link); nothing was written")
 
     def sweep_temporaries(self, root: Path) -> list[Path]:
         """Remove the temporary files an interrupted commit left in the owned folders (the
@@ -126,6 +153,7 @@ class Staging:
         root's lock."""
         self.validate()
         root = Path(root)
+        self.check_confined(root)
         recover(root)
         self.sweep_temporaries(root)
         writes, removes = self.changes(root)

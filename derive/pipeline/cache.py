@@ -10,9 +10,11 @@ by all its variant keys plus the emitters' sources and templates, so a re-run wi
 changed does no SymPy work at all.
 
 The cache lives in ``.cache/derive`` (override with ``VMELASTIC_CACHE``); ``--no-cache``
-bypasses it. Entries are JSON decoded against a whitelist, with a digest of their payload
-(:mod:`derive.pipeline.entries`): loading one cannot run code, and a corrupt, foreign or
-tampered entry is a miss. Entries are written atomically.
+bypasses it. Entries are JSON decoded against a whitelist, signed with this user's key
+(:mod:`derive.pipeline.entries`, :mod:`derive.pipeline.signing`): loading one cannot run
+code, and a corrupt, foreign or tampered entry is a miss (one this user's key did not sign is
+also reported, once). Entries are written atomically; one that cannot be written (a full
+disk, a file-size limit) is reported, once, and the run goes on without it.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import ast
 import hashlib
 import json
 import os
+import sys
 import tempfile
 from functools import cache
 from pathlib import Path
@@ -29,7 +32,7 @@ import sympy
 
 from ..core.ir import Variant
 from ..core.registry import VariantStore
-from . import entries
+from . import entries, signing
 
 ROOT = Path(__file__).resolve().parent.parent.parent  # the repository
 DEFAULT_DIR = ROOT / ".cache" / "derive"
@@ -37,8 +40,54 @@ DEFAULT_DIR = ROOT / ".cache" / "derive"
 TRACKED = ("derive", "reference")
 
 
+class CacheFolderError(OSError):
+    """A cache folder a run cannot use: names it and the problem."""
+
+
 def cache_dir() -> Path:
-    return Path(os.environ.get("VMELASTIC_CACHE", DEFAULT_DIR))
+    given = os.environ.get("VMELASTIC_CACHE")
+    return DEFAULT_DIR if given is None else Path(given)
+
+
+def check_folder() -> Path:
+    """The cache folder, created if need be, or CacheFolderError saying in one line why it
+    cannot serve (before any work: a run must not fail for it after deriving)."""
+    given = os.environ.get("VMELASTIC_CACHE")
+    name = f"VMELASTIC_CACHE={given!r}" if given is not None else f"the cache {DEFAULT_DIR}"
+    if given is not None and given.strip() == "":
+        raise CacheFolderError("VMELASTIC_CACHE is empty: name a folder, or unset it for "
+                               f"the default {DEFAULT_DIR} (--no-cache: no cache at all)")
+    folder = cache_dir()
+    try:
+        resolved = folder.resolve()
+    except (OSError, RuntimeError) as err:  # a symlink loop
+        raise CacheFolderError(f"{name}: cannot be resolved ({err})") from None
+    if resolved.exists() and not resolved.is_dir():
+        raise CacheFolderError(f"{name}: is not a folder")
+    try:
+        resolved.mkdir(parents=True, exist_ok=True)
+        probe = tempfile.TemporaryFile(dir=resolved)
+        probe.close()
+    except OSError as err:
+        raise CacheFolderError(f"{name}: cannot be used as the cache folder "
+                               f"({err.strerror or err}); choose another or use --no-cache") \
+            from None
+    try:
+        signing.check_location(signing.key_path(), resolved)
+        signing.key()
+    except signing.KeyFileError as err:
+        raise CacheFolderError(str(err)) from None
+    return folder
+
+
+#: what has been reported already in this process (each problem once)
+_REPORTED: set[str] = set()
+
+
+def _warn(what: str, message: str) -> None:
+    if what not in _REPORTED:
+        _REPORTED.add(what)
+        print(f"python -m derive: warning: {message}", file=sys.stderr, flush=True)
 
 
 def _module_path(name: str) -> Path:
@@ -128,7 +177,16 @@ SUFFIX = ".json"
 
 
 def has(kind: str, digest: str, folder: Path | None = None) -> bool:
-    return ((folder or cache_dir()) / kind / f"{digest}{SUFFIX}").is_file()
+    """Whether the cache holds an entry of this format for ``digest`` (its head alone is
+    read: an entry of an older format is derived again by the workers, not by this
+    process one variant at a time; the signature is checked when it is loaded)."""
+    path = (folder or cache_dir()) / kind / f"{digest}{SUFFIX}"
+    try:
+        with open(path, "rb") as fh:
+            head = fh.read(64)
+    except OSError:
+        return False
+    return f'"format": "{entries.FORMAT}"'.encode() in head
 
 
 def load(kind: str, digest: str, folder: Path | None = None):
@@ -136,22 +194,36 @@ def load(kind: str, digest: str, folder: Path | None = None):
     path = (folder or cache_dir()) / kind / f"{digest}{SUFFIX}"
     try:
         return entries.loads(path.read_bytes())
+    except entries.UnsignedEntry as err:
+        _warn(str(path), f"ignored the cache entry {path}: {err}; deriving it again")
+        return None
     except (OSError, entries.EntryError):
         return None
 
 
-def store(kind: str, digest: str, value, folder: Path | None = None) -> None:
-    folder = (folder or cache_dir()) / kind
-    folder.mkdir(parents=True, exist_ok=True)
+def store(kind: str, digest: str, value, folder: Path | None = None) -> bool:
+    """Write the entry (atomically); False, with a warning the first time, if it cannot be
+    written: the cache is an aid, and a run that has its results does not fail for it."""
     data = entries.dumps(value)
-    fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
+    folder = (folder or cache_dir()) / kind
+    tmp = None
     try:
+        folder.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=folder, suffix=".tmp")
         with os.fdopen(fd, "wb") as fh:
             fh.write(data)
         os.replace(tmp, folder / f"{digest}{SUFFIX}")
+    except OSError as err:
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
+        _warn("store", f"could not write to the cache {folder.parent} "
+              f"({err.strerror or err}); going on without caching")
+        return False
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        if tmp is not None:
+            Path(tmp).unlink(missing_ok=True)
         raise
+    return True
 
 
 class Store(VariantStore):

@@ -1,8 +1,12 @@
 """Cache entries as data that cannot run code: JSON, decoded against a whitelist.
 
 Unpickling a file executes whatever its author chose; the cache folder can be set by an
-environment variable, so its entries are untrusted input. An entry here is JSON with a
-SHA-256 of its payload; decoding rebuilds only:
+environment variable, so its entries are untrusted input. An entry here is JSON with an
+HMAC-SHA256 of its payload under this user's key (:mod:`derive.pipeline.signing`: a file
+outside the repository and the cache, readable by its owner alone), so that only this
+user's derive can have written it: a digest anyone can compute proves integrity, not origin,
+and a rendered file taken from a forged entry would be committed into the package. Decoding
+rebuilds only:
 
 * JSON's own values, tuples, dicts and ``mpmath.mpf`` numbers;
 * SymPy expressions, node by node, from classes that SymPy itself exports (and this
@@ -11,14 +15,15 @@ SHA-256 of its payload; decoding rebuilds only:
   (Float by its binary mantissa and exponent), undefined functions by name;
 * the dataclass records the cache holds (variants, staged files, comparisons), by a fixed map.
 
-Anything else (an unknown class, a malformed tree, a digest that does not match) raises
-:class:`EntryError`, which the cache treats as a miss.
+Anything else (an unknown class, a malformed tree, a signature that does not match) raises
+:class:`EntryError`, which the cache treats as a miss (and reports, for an entry of this
+format that this user's key did not sign: :class:`UnsignedEntry`).
 """
 
 from __future__ import annotations
 
 import dataclasses
-import hashlib
+import hmac
 import json
 from functools import cache
 
@@ -29,12 +34,18 @@ from sympy.core.function import AppliedUndef
 from ..core import forms
 from ..core.ir import Variant
 from ..emit.staging import Staging
+from . import signing
 
-FORMAT = "vmelastic-cache-2"  # 2: expressions as node tables (DAGs)
+FORMAT = "vmelastic-cache-3"  # 2: expressions as node tables (DAGs); 3: signed
 
 
 class EntryError(ValueError):
     """A cache entry that is not a well-formed, untampered entry of this format."""
+
+
+class UnsignedEntry(EntryError):
+    """An entry of this format whose signature is not this user's: written by hand, by
+    another user, or with another key."""
 
 
 @cache
@@ -238,25 +249,35 @@ def _decode_node(node, built):
     return cls(*children)
 
 
-def dumps(obj) -> bytes:
-    """The entry's bytes: format, digest of the payload, payload."""
+def dumps(obj, key: bytes | None = None) -> bytes:
+    """The entry's bytes: format, signature of the payload (this user's key unless given),
+    payload."""
     payload = json.dumps(encode(obj), separators=(",", ":"), sort_keys=False)
-    digest = hashlib.sha256(payload.encode()).hexdigest()
-    return json.dumps({"format": FORMAT, "sha256": digest, "payload": payload}).encode()
+    return sign(payload, key)
 
 
-def loads(data: bytes):
-    """The object of an entry; EntryError if it is malformed or its digest does not match."""
+def sign(payload: str, key: bytes | None = None) -> bytes:
+    """An entry holding ``payload`` (already encoded), signed."""
+    mac = hmac.new(key or signing.key(), payload.encode(), "sha256").hexdigest()
+    return json.dumps({"format": FORMAT, "hmac": mac, "payload": payload}).encode()
+
+
+def loads(data: bytes, key: bytes | None = None):
+    """The object of an entry; EntryError if it is malformed, UnsignedEntry if this user's
+    key (or ``key``) did not sign it."""
     try:
         outer = json.loads(data.decode("utf-8"))
     except (UnicodeDecodeError, json.JSONDecodeError) as err:
         raise EntryError(f"not a cache entry: {err}") from None
     if not isinstance(outer, dict) or outer.get("format") != FORMAT:
         raise EntryError("not a cache entry of this format")
-    payload = outer.get("payload")
-    if not isinstance(payload, str) or \
-            hashlib.sha256(payload.encode()).hexdigest() != outer.get("sha256"):
-        raise EntryError("cache entry digest does not match its payload")
+    payload, mac = outer.get("payload"), outer.get("hmac")
+    if not isinstance(payload, str):
+        raise EntryError("malformed cache entry: no payload")
+    want = hmac.new(key or signing.key(), payload.encode(), "sha256").hexdigest()
+    if not isinstance(mac, str) or not hmac.compare_digest(mac, want):
+        raise UnsignedEntry("its signature is not this user's (written by hand, by another "
+                            "user or with another key)")
     try:
         tree = json.loads(payload)
     except json.JSONDecodeError as err:

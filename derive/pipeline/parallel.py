@@ -21,6 +21,7 @@ import multiprocessing
 import os
 import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -31,13 +32,17 @@ from ..emit.staging import Staging
 from . import cache
 
 
+def cores() -> int:
+    """The cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return os.cpu_count() or 1
+
+
 def default_jobs() -> int:
     """The processes a run uses unless told: the cores this process may run on, at most 8."""
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - not Linux
-        cores = os.cpu_count() or 1
-    return max(1, min(8, cores))
+    return max(1, min(8, cores()))
 
 
 def _context():
@@ -66,8 +71,38 @@ _BUILDER: Builder | None = None
 RECURSION_LIMIT = 4000
 
 
-def _start_worker(folder: str | None = None) -> None:
+#: prctl(2) option: the signal the kernel sends this process when its parent ends (Linux)
+PR_SET_PDEATHSIG = 1
+
+
+def die_with_parent(parent: int) -> None:
+    """End this process when ``parent`` ends, however it ends (a SIGKILL included): the
+    kernel sends SIGKILL on the parent's death (prctl PR_SET_PDEATHSIG, Linux), and a
+    watchdog thread, for the platforms without it, exits once the parent is gone. A parent
+    that died before this call is caught by the first look."""
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
+    if os.getppid() != parent:
+        os._exit(1)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
+
+
+def _start_worker(folder: str | None = None, parent: int | None = None) -> None:
     global _BUILDER
+    # a worker never outlives the run: a killed run leaves no process behind
+    if parent is not None:
+        die_with_parent(parent)
     # an interrupt or a termination is the parent's to handle: it stops the workers
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
@@ -132,7 +167,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     pending_sides = list(range(len(sides)))
     side_results: list = [None] * len(sides)
     workers = min(jobs, len(groups) + len(sides))
-    with _pool(workers, initializer=_start_worker, initargs=(str(folder),)) as pool:
+    with _pool(workers, initializer=_start_worker, initargs=(str(folder), os.getpid())) as pool:
 
         def submit_ready() -> None:
             while len(running) < workers:
@@ -174,7 +209,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
             if done_hook is not None:
                 for group in sorted(finished_groups):
                     done_hook(groups[group])
-    report(f"derived {len(missing)} families in {jobs} processes "
+    report(f"derived {len(missing)} families in {workers} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_results
 
@@ -247,9 +282,11 @@ def emit_all(emitters: list, inputs, jobs: int,
             report(f"emitted {emitter.name:<12}{time.perf_counter() - start:7.2f} s")
         return staging
     tasks = _tasks(emitters, inputs)
+    workers = min(jobs, len(tasks))
     _EMIT = (emitters, inputs)
     try:
-        with _pool(min(jobs, len(tasks)), initializer=_start_worker) as pool:
+        with _pool(workers, initializer=_start_worker,
+                   initargs=(None, os.getpid())) as pool:
             results = list(pool.map(_emit_one, tasks))
     finally:
         _EMIT = None
@@ -260,5 +297,5 @@ def emit_all(emitters: list, inputs, jobs: int,
         staging.owned_dirs |= owned
         seconds[emitters[k].name] = seconds.get(emitters[k].name, 0.0) + spent
     for name, spent in seconds.items():
-        report(f"emitted {name:<12}{spent:7.2f} s (in {jobs} processes)")
+        report(f"emitted {name:<12}{spent:7.2f} s (in {workers} processes)")
     return staging

@@ -10,6 +10,7 @@ guarantees). A re-run with nothing changed reuses the rendered files and does no
 
 from __future__ import annotations
 
+import difflib
 import functools
 import os
 import sys
@@ -22,7 +23,7 @@ from ..core.registry import Builder, Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
 from ..emit.python.emitter import project_version
 from ..emit.staging import Staging, recover
-from . import cache, destination, parallel
+from . import cache, destination, parallel, signing
 from . import scene as scenes
 
 REPO = scenes.REPO
@@ -90,17 +91,28 @@ def comparisons_key() -> str:
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
            report: Callable[[str], None] | None = None, jobs: int | None = None) -> Staging:
     """The scene's files, staged. ``jobs`` processes (default: the cores) derive the families
-    the cache lacks and run the emitters; without the cache, a temporary one serves the run."""
+    the cache lacks and run the emitters; without the cache, a temporary one serves the run.
+    The rendered files are taken from the cache when it holds them, but are stored there
+    only by :func:`run`, once they are committed."""
+    return _render_keyed(scene, use_cache, report, jobs)[0]
+
+
+def _render_keyed(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None] | None,
+                  jobs: int | None) -> tuple[Staging, str | None]:
+    """The staged files and the cache key to store them under (None: they came from the
+    cache, or the cache is not used)."""
     report = report or (lambda _msg: None)
     jobs = parallel.default_jobs() if jobs is None else jobs
     if use_cache:
         return _render(scene, True, report, jobs, cache.cache_dir())
-    with tempfile.TemporaryDirectory(prefix="vmelastic-derive-") as folder:
+    # a private cache and a key of this run's own: nothing of it outlives the run
+    with tempfile.TemporaryDirectory(prefix="vmelastic-derive-") as folder, \
+            signing.ephemeral():
         return _render(scene, False, report, jobs, Path(folder))
 
 
 def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None], jobs: int,
-            folder: Path) -> Staging:
+            folder: Path) -> tuple[Staging, str | None]:
     start = time.perf_counter()
     selection = scene.selection()
     emitters = emitters_for(scene.outputs, bool(scene.compiled))
@@ -110,7 +122,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         variant_keys.append(cache.variant_key(decl, kwargs))
         specs.setdefault(decl.name, []).append(kwargs)
     errata_key = comparisons_key() if "errata" in scene.outputs else ""
-    out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
+    out_key = cache.key("outputs", scene.name, variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
                         scene.compiled, scene.figures, scene.example, errata_key,
                         project_version())
@@ -119,7 +131,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         if isinstance(staged, Staging):
             report(f"scene {scene.name}: nothing changed, {len(staged.files)} cached "
                    f"file(s), {time.perf_counter() - start:.2f} s")
-            return staged
+            return staged, None
     comparisons = None
     if "errata" in scene.outputs and use_cache:
         comparisons = cache.load("errata", errata_key)
@@ -163,9 +175,39 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
     report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")
+    return staging, out_key if use_cache else None
+
+
+class EnvironmentProblem(RuntimeError):
+    """Something the run needs that this machine lacks (a build tool, a usable cache
+    folder): found before any derivation, said in one line."""
+
+
+def preflight(scene: scenes.Scene, use_cache: bool) -> None:
+    """EnvironmentProblem if the run would fail for want of something it needs, checked
+    before any work: the formatter of the generated Python, and the cache folder (and
+    SceneError for an ``example`` that names no equation of the scene)."""
+    if scene.example and "latex" in scene.outputs:
+        stems = {decl.name if not fixed else
+                 f"{decl.name}-" + "_".join(f"{k}{v}" for k, v in fixed).replace("_", "-")
+                 for decl, _, fixed in variant_specs(scene.quantities, scene.selection())}
+        if scene.example not in stems:
+            close = difflib.get_close_matches(scene.example, sorted(stems), n=1)
+            raise scenes.SceneError(
+                f"{scene.path or scene.name}: key 'example': no equation {scene.example!r} "
+                "in the scene" + (f" (did you mean {close[0]!r}?)" if close else "") +
+                "; its equation files are named <quantity>-<variant>, as in tex/equations/")
+    if "python" in scene.outputs:
+        from ..emit.python.formatting import formatter_problem
+
+        problem = formatter_problem()
+        if problem:
+            raise EnvironmentProblem(problem)
     if use_cache:
-        cache.store("outputs", out_key, staging)
-    return staging
+        try:
+            cache.check_folder()
+        except cache.CacheFolderError as err:
+            raise EnvironmentProblem(str(err)) from None
 
 
 def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool = False,
@@ -179,13 +221,17 @@ def run(scene: scenes.Scene = scenes.PAPER, out: Path | None = None, quiet: bool
             print(msg, file=sys.stderr, flush=True)
 
     out = destination.check(scene, out)
+    preflight(scene, use_cache)
     with destination.locked(out):
         if recover(out) == "finished":
             report(f"finished the switch an interrupted run had begun in {out}")
-        staging = render(scene, use_cache, report, jobs)
+        staging, out_key = _render_keyed(scene, use_cache, report, jobs)
         if before_commit is not None:
             before_commit()
+        destination.confine(staging, out)
         changed = staging.commit(out)
+        if out_key is not None:  # only what committed: a run that fails there leaves none
+            cache.store("outputs", out_key, staging)
     report(f"wrote {len(changed)} changed file(s) of {len(staging.files)} into {out}")
     for rel in changed:
         report(f"  {rel}")

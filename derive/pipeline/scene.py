@@ -22,6 +22,8 @@ declared variant axes, so a scene derives only what it emits. Physics never sees
 
 from __future__ import annotations
 
+import difflib
+import importlib.util
 import keyword
 import sys
 from dataclasses import asdict, dataclass
@@ -122,6 +124,48 @@ def _fail(path: Path, key: str, problem: str) -> SceneError:
     return SceneError(f"{path}: key {key!r}: {problem}")
 
 
+def _suggest(word: str, choices) -> str:
+    """ " (did you mean 'x'?)" for the closest of ``choices`` (difflib), or ""."""
+    close = difflib.get_close_matches(word, sorted(choices), n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def _unknown_quantity(q: str, names) -> str | None:
+    if q in names:
+        return None
+    return (f"unknown quantity {q!r}{_suggest(q, names)}; python -m derive --list names "
+            f"all {len(names)}")
+
+
+#: the largest explicit n and series order a scene may ask for: a closed form costs more
+#: with n (its radicals grow) and a series with its order, and beyond these a derivation
+#: runs for many minutes; the symbolic-n forms serve every n
+MAX_SIDES = 24
+MAX_SERIES_ORDER = 8
+
+
+def _package_problem(package: str) -> str | None:
+    """Why ``package`` cannot be the generated package's name: not an identifier, a
+    keyword, or a module that Python would import instead of it (the standard library, an
+    installed package, a folder of the repository)."""
+    if not package.isidentifier() or keyword.iskeyword(package):
+        return f"{package!r} is not a valid Python package name"
+    if package in sys.stdlib_module_names or package in sys.builtin_module_names:
+        return (f"{package!r} is a module of Python's standard library: `import {package}` "
+                "would not import the generated package")
+    if package == "vmelastic":
+        return None
+    try:
+        found = importlib.util.find_spec(package)
+    except (ImportError, ValueError):
+        found = None
+    if found is not None:
+        where = found.origin or ", ".join(found.submodule_search_locations or ()) or "?"
+        return (f"{package!r} is already importable here ({where}): `import {package}` "
+                "could import that instead of the generated package; choose another name")
+    return None
+
+
 def _list_of(path, data, key, kind, check=None, allow_paper=False, allow_all=False):
     if key not in data:
         return None
@@ -153,11 +197,11 @@ def _figure_problem(figure: str) -> str | None:
 def parse(data: dict, path: Path) -> Scene:
     unknown = sorted(set(data) - _KEYS)
     if unknown:
-        raise _fail(path, unknown[0], f"unknown key; allowed keys: {', '.join(sorted(_KEYS))}")
+        raise _fail(path, unknown[0], f"unknown key{_suggest(unknown[0], _KEYS)}; allowed "
+                    f"keys: {', '.join(sorted(_KEYS))}")
     names = registry.declarations()
     quantities = _list_of(path, data, "quantities", str, allow_all=True,
-                          check=lambda q: None if q in names else
-                          f"unknown quantity {q!r}; known: {', '.join(sorted(names))}")
+                          check=lambda q: _unknown_quantity(q, names))
     if quantities is not None:
         try:
             registry.closure(quantities)
@@ -170,15 +214,26 @@ def parse(data: dict, path: Path) -> Scene:
         compiled = ()
     else:
         compiled = _list_of(path, data, "compiled", str,
-                            check=lambda q: None if q in names else
-                            f"unknown quantity {q!r}; known: {', '.join(sorted(names))}") or ()
+                            check=lambda q: _unknown_quantity(q, names)) or ()
     missing = [q for q in compiled if q not in wanted]
     if missing:
         raise _fail(path, "compiled", f"{missing[0]!r} is not among the scene's quantities")
+    plain = [q for q in compiled if not names[q].compiled]
+    if plain:
+        able = sorted(q for q in wanted if names[q].compiled)
+        raise _fail(path, "compiled", f"{plain[0]!r} has no compiled kernel (only quantities "
+                    "declared compiled do); of the scene's quantities: "
+                    f"{', '.join(able) or 'none'}")
     sides_ = _list_of(path, data, "sides", int, allow_paper=True,
-                      check=lambda k: None if k >= 3 else f"n = {k} < 3: a polygon has n >= 3")
+                      check=lambda k: f"n = {k} < 3: a polygon has n >= 3" if k < 3 else
+                      f"n = {k} > {MAX_SIDES}: explicit closed forms are derived up to "
+                      f"n = {MAX_SIDES} (symbolic = true gives the form for every n)"
+                      if k > MAX_SIDES else None)
     orders_ = _list_of(path, data, "series_orders", int, allow_paper=True,
-                       check=lambda k: None if k >= 1 else f"order {k} < 1")
+                       check=lambda k: f"order {k} < 1" if k < 1 else
+                       f"order {k} > {MAX_SERIES_ORDER}: series are derived up to order "
+                       f"{MAX_SERIES_ORDER} (omit the order for the exact form)"
+                       if k > MAX_SERIES_ORDER else None)
     orientations = _list_of(path, data, "orientations", str,
                             check=lambda o: None if o in ORIENTATIONS else
                             f"unknown orientation {o!r}; allowed: {', '.join(ORIENTATIONS)}")
@@ -191,8 +246,9 @@ def parse(data: dict, path: Path) -> Scene:
         if key in data and not isinstance(data[key], kind):
             raise _fail(path, key, f"must be a {kind.__name__}; got {data[key]!r}")
     package = data.get("package", "vmelastic")
-    if not package.isidentifier() or keyword.iskeyword(package):
-        raise _fail(path, "package", f"{package!r} is not a valid Python package name")
+    problem = _package_problem(package)
+    if problem:
+        raise _fail(path, "package", problem)
     if orientations is not None and not orientations:
         raise _fail(path, "orientations", "must name at least one orientation")
     for key, value in (("quantities", quantities), ("outputs", outputs), ("sides", sides_),

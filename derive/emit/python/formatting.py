@@ -18,17 +18,27 @@ LINE_LENGTH = 100
 
 
 @cache
-def _check_version() -> None:
+def formatter_problem() -> str | None:
+    """Why the generated Python cannot be formatted here (ruff missing, or another release
+    than the pinned one), in one line; None when it can. A run asks before it derives."""
     try:
         out = subprocess.run([sys.executable, "-m", "ruff", "--version"], capture_output=True,
                              text=True, check=True).stdout.split()
-    except (OSError, subprocess.CalledProcessError) as err:
-        raise RuntimeError("formatting the generated Python needs ruff "
-                           f"{RUFF_VERSION} (pip install -e '.[derive]')") from err
-    if out[-1] != RUFF_VERSION:
-        raise RuntimeError(f"ruff {out[-1]} is installed; the generated Python is formatted "
-                           f"with ruff {RUFF_VERSION} (pinned in pyproject.toml) so that it "
-                           "is byte-identical everywhere")
+    except (OSError, subprocess.CalledProcessError):
+        return (f"formatting the generated Python needs ruff {RUFF_VERSION}, which "
+                f"{sys.executable} cannot run (pip install -e '.[derive]')")
+    if not out or out[-1] != RUFF_VERSION:
+        found = out[-1] if out else "of no known version"
+        return (f"ruff {found} is installed; the generated Python is formatted with ruff "
+                f"{RUFF_VERSION} (pinned in pyproject.toml) so that it is byte-identical "
+                "everywhere")
+    return None
+
+
+def _check_version() -> None:
+    problem = formatter_problem()
+    if problem:
+        raise RuntimeError(problem)
 
 
 def format_python(text: str, name: str = "module.py") -> str:
