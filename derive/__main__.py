@@ -19,6 +19,12 @@ def main(argv: list[str] | None = None) -> int:
         description="Derive the vertex-model quantities with SymPy and emit the NumPy package "
         "(generated/vmelastic), the LaTeX equations (tex/) and the errata report (ERRATA.md). "
         "Files are written only when every step succeeded; unchanged files are not touched.",
+        epilog="The scene, --out, the build tools and the cache folder are checked before any "
+        "work (one line, status 2). The cache is .cache/derive, or $VMELASTIC_CACHE; its "
+        "entries are signed with a key of the user's own ($VMELASTIC_CACHE_KEY, default "
+        "~/.config/vmelastic/cache-key, made on first use), and an entry the key did not "
+        "sign is reported and derived again. One run at a time writes into an output folder; "
+        "a killed run leaves no worker behind and never blocks the next.",
     )
     parser.add_argument("--scene", default="paper",
                         help="scene name (derive/scenes/NAME.toml) or path to a scene file; "

@@ -138,8 +138,9 @@ def _unknown_quantity(q: str, names) -> str | None:
 
 
 #: the largest explicit n and series order a scene may ask for: a closed form costs more
-#: with n (its radicals grow) and a series with its order, and beyond these a derivation
-#: runs for many minutes; the symbolic-n forms serve every n
+#: with n and a series with its order (measured on a loaded 2-core machine: bulk_modulus at
+#: n = 24 in 57 s, area_element to order 8 in 14 s; n = 10^6 or order 60 ran for minutes
+#: without an end in sight); the symbolic-n forms serve every n
 MAX_SIDES = 24
 MAX_SERIES_ORDER = 8
 
