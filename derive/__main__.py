@@ -8,7 +8,7 @@ import signal
 import sys
 
 from .core import registry
-from .pipeline import destination, parallel
+from .pipeline import destination
 from .pipeline import run as pipeline
 from .pipeline import scene as scenes
 
@@ -56,11 +56,6 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     if args.jobs is not None and args.jobs < 1:
         parser.error(f"--jobs must be at least 1; got {args.jobs}")
-    cores = parallel.cores()
-    if args.jobs is not None and args.jobs > cores and not args.quiet:
-        print(f"python -m derive: --jobs {args.jobs} is more than the {cores} core(s) this "
-              "process may use; each stage starts at most one process per task it has (the "
-              "report says how many)", file=sys.stderr)
     try:
         out = destination.check(chosen, args.out)
     except destination.DestinationError as err:

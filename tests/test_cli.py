@@ -224,17 +224,20 @@ def _marked_by_lock(root) -> list[int]:
     return out
 
 
-@pytest.mark.parametrize("where", ["dangling", "generated", "tex", "git", "cache"])
-def test_an_out_that_would_write_into_the_repository_or_nowhere_is_refused(tmp_path, where):
-    from derive.pipeline import cache
+def test_an_out_that_would_write_into_the_repository_or_nowhere_is_refused(tmp_path):
+    from derive.pipeline import cache, destination, scene
 
     link = tmp_path / "link"
     link.symlink_to(tmp_path / "missing")
-    out = {"dangling": link, "generated": REPO / "generated",
-           "tex": REPO / "tex" / "equations", "git": REPO / ".git",
-           "cache": cache.DEFAULT_DIR / "x"}[where]
-    piece = "does not exist" if where == "dangling" else "inside"
-    _one_line(_derive("--scene", "fig2b", "--out", str(out)), piece)
+    fig2b = scene.load("fig2b")
+    for out, piece in ((link, "does not exist"), (REPO / "generated", "inside the repository"),
+                       (REPO / "tex" / "equations", "inside the repository's tex/"),
+                       (REPO / ".git", "inside the repository's .git"),
+                       (cache.DEFAULT_DIR / "x", "inside the repository's cache folder")):
+        with pytest.raises(destination.DestinationError, match=piece):
+            destination.check(fig2b, out)
+    # the command line says it in one line, before any work
+    _one_line(_derive("--scene", "fig2b", "--out", str(REPO / "generated")), "inside")
     assert not (REPO / "generated" / "generated").exists()
     assert not (tmp_path / "missing").exists()
 
@@ -259,9 +262,9 @@ def test_listing_into_a_pipe_closed_early_ends_quietly():
     assert proc.wait(timeout=60) == 0 and err == "", err
 
 
-@pytest.mark.parametrize("kind", ["a file", "a symlink loop", "under a file",
-                                  "unwritable", "empty"])
-def test_an_unusable_cache_folder_gets_one_line_before_any_work(tmp_path, kind):
+def test_an_unusable_cache_folder_gets_one_line_before_any_work(tmp_path, monkeypatch):
+    from derive.pipeline import cache
+
     afile = tmp_path / "file"
     afile.write_text("mine")
     loop = tmp_path / "loop"
@@ -269,16 +272,23 @@ def test_an_unusable_cache_folder_gets_one_line_before_any_work(tmp_path, kind):
     locked_dir = tmp_path / "locked"
     locked_dir.mkdir()
     locked_dir.chmod(0o500)
-    value = {"a file": str(afile), "a symlink loop": str(loop / "cache"),
-             "under a file": str(afile / "cache"),
-             # root writes anywhere it may: /proc refuses it too
-             "unwritable": "/proc/1/cache" if os.geteuid() == 0 else str(locked_dir),
-             "empty": ""}[kind]
+    for value, piece in ((str(afile), "is not a folder"),
+                         (str(loop / "cache"), "cannot be resolved"),
+                         (str(afile / "cache"), "cannot be used"),
+                         # root writes anywhere it may: /proc refuses it too
+                         ("/proc/1/cache" if os.geteuid() == 0 else str(locked_dir),
+                          "cannot be used"),
+                         ("", "VMELASTIC_CACHE is empty"), ("  ", "VMELASTIC_CACHE is empty")):
+        monkeypatch.setenv("VMELASTIC_CACHE", value)
+        with pytest.raises(cache.CacheFolderError, match=piece) as info:
+            cache.check_folder()
+        assert len(str(info.value).splitlines()) == 1
+    assert afile.read_text() == "mine" and not (REPO / "variant").exists()
+    # the command line: one line and status 2, before any derivation
     proc = _derive("--scene", "fig2b", "--out", str(tmp_path / "out"), "--jobs", "2",
-                   env={**os.environ, "VMELASTIC_CACHE": value})
-    _one_line(proc, "VMELASTIC_CACHE")
-    assert afile.read_text() == "mine" and not (tmp_path / "cache").exists()
-    assert not list(tmp_path.glob("*.json")) and not (REPO / "variant").exists()
+                   env={**os.environ, "VMELASTIC_CACHE": str(afile)})
+    _one_line(proc, "VMELASTIC_CACHE", "is not a folder")
+    assert afile.read_text() == "mine"
 
 
 def test_a_missing_build_tool_is_found_before_any_derivation(tmp_path):
