@@ -122,22 +122,21 @@ def _command(pid: int) -> str:
         raw = Path(f"/proc/{pid}/cmdline").read_bytes()
     except OSError:
         return ""
-    return raw.replace(b"\0", b" ").decode(errors="replace").strip()
+    return " ".join(raw.replace(b"\0", b" ").decode(errors="replace").split())
 
 
 def _holder(fd: int) -> int | None:
     """The process the kernel says holds the POSIX lock on ``fd``'s file (Linux), or None."""
     st = os.fstat(fd)
+    file_id = f"{os.major(st.st_dev):02x}:{os.minor(st.st_dev):02x}:{st.st_ino}"
     try:
         lines = Path("/proc/locks").read_text(encoding="ascii", errors="replace").splitlines()
     except OSError:
         return None
     for line in lines:
-        parts = line.split()
-        if len(parts) < 6 or parts[1] != "POSIX" or "->" in parts:
-            continue
-        _, _, inode = parts[5].rpartition(":")
-        if inode.isdigit() and int(inode) == st.st_ino:
+        parts = line.split()  # "1: POSIX  ADVISORY  WRITE 8560 fe:00:5409019 0 EOF"
+        if len(parts) >= 6 and parts[1] == "POSIX" and "->" not in parts and \
+                parts[5] == file_id and parts[4].isdigit():
             return int(parts[4])
     return None
 
@@ -169,7 +168,8 @@ def locked(root: Path, report=None):
     alone (a forked worker does not inherit it, and the descriptor is closed on exec), and
     the kernel releases it when this process ends, however it ends. The file records the
     holder's pid and start time; a waiter names the holder (the kernel's answer, so that a
-    stale record left by a killed run is recognised and said to be one)."""
+    stale record left by a killed run is recognised and said to be one). A POSIX lock ends
+    when its process closes any descriptor of the file: nothing else in the run opens it."""
     root.mkdir(parents=True, exist_ok=True)
     fd = os.open(root / LOCK, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
     try:
