@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from .conftest import REPO
+from .conftest import REPO, cache_with_shared_variants
 
 
 def _derive(*args, **kwargs):
@@ -159,10 +159,13 @@ def test_a_killed_run_leaves_no_worker_and_never_blocks_the_next(tmp_path):
         proc.wait()
         proc.stderr.close()
         assert _gone(marker) == [], f"attempt {attempt}: workers outlived their run"
+    # the next run (its variants cached, its emitters in two processes) neither waits nor
+    # fails
     marker = f"VMELASTIC_TEST_RUN={uuid.uuid4().hex}"
-    env = {**os.environ, marker.split("=")[0]: marker.split("=")[1]}
-    after = subprocess.run(cmd, cwd=REPO, env=env, capture_output=True, text=True,
-                           timeout=240)
+    env = {**os.environ, marker.split("=")[0]: marker.split("=")[1],
+           "VMELASTIC_CACHE": str(cache_with_shared_variants(tmp_path / "cache"))}
+    after = subprocess.run(cmd[:-3] + ["--jobs", "2"], cwd=REPO, env=env,
+                           capture_output=True, text=True, timeout=240)
     assert after.returncode == 0, after.stderr
     assert "waiting" not in after.stderr
     assert (out / "generated" / "vmelastic" / "__init__.py").is_file()
