@@ -92,8 +92,9 @@ def _user_key() -> bytes:
         finally:
             tmp.unlink(missing_ok=True)
     except OSError as err:
-        raise KeyFileError(f"cannot create the cache key {path}: {err.strerror or err}") \
-            from None
+        raise KeyFileError(f"cannot create the cache key {path}: {err.strerror or err} (set "
+                           "VMELASTIC_CACHE_KEY to a file in a private folder, or derive "
+                           "with --no-cache)") from None
     try:
         return _read(path)
     except KeyFileError:
