@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import signal
 import sys
 
@@ -18,6 +19,12 @@ def main(argv: list[str] | None = None) -> int:
         description="Derive the vertex-model quantities with SymPy and emit the NumPy package "
         "(generated/vmelastic), the LaTeX equations (tex/) and the errata report (ERRATA.md). "
         "Files are written only when every step succeeded; unchanged files are not touched.",
+        epilog="The scene, --out, the build tools and the cache folder are checked before any "
+        "work (one line, status 2). The cache is .cache/derive, or $VMELASTIC_CACHE; its "
+        "entries are signed with a key of the user's own ($VMELASTIC_CACHE_KEY, default "
+        "~/.config/vmelastic/cache-key, made on first use), and an entry the key did not "
+        "sign is reported and derived again. One run at a time writes into an output folder; "
+        "a killed run leaves no worker behind and never blocks the next.",
     )
     parser.add_argument("--scene", default="paper",
                         help="scene name (derive/scenes/NAME.toml) or path to a scene file; "
@@ -31,21 +38,16 @@ def main(argv: list[str] | None = None) -> int:
                         help="derive everything afresh, reading and writing no cache")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
                         help="processes for the derivations and the emitters (default: the "
-                        "cores, at most 8); the output is the same for every N")
+                        "cores, at most 8; never more than a stage has tasks); the output is "
+                        "the same for every N")
     parser.add_argument("--quiet", action="store_true", help="print nothing on success")
     args = parser.parse_args(argv)
     if args.list:
-        print("scenes:")
-        for name, path in scenes.available().items():
-            try:
-                desc = scenes.load(str(path)).description
-            except scenes.SceneError as err:
-                desc = f"(invalid: {err})"
-            print(f"  {name:<16} {desc}")
-        print("quantities:")
-        for name, decl in sorted(registry.declarations().items()):
-            deps = ", ".join(decl.depends) or "-"
-            print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
+        try:
+            _list()
+            sys.stdout.flush()
+        except BrokenPipeError:  # `--list | head`: the reader has what it wanted
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 0
     try:
         chosen = scenes.load(args.scene)
@@ -64,6 +66,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         pipeline.run(chosen, out, quiet=args.quiet, use_cache=not args.no_cache,
                      jobs=args.jobs, before_commit=_raise_if_signalled)
+    except (pipeline.EnvironmentProblem, destination.DestinationError,
+            scenes.SceneError) as err:
+        print(f"python -m derive: {err}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("python -m derive: interrupted", file=sys.stderr)
         return 130
@@ -71,6 +77,20 @@ def main(argv: list[str] | None = None) -> int:
         print("python -m derive: terminated", file=sys.stderr)
         return 143
     return 0
+
+
+def _list() -> None:
+    print("scenes:")
+    for name, path in scenes.available().items():
+        try:
+            desc = scenes.load(str(path)).description
+        except scenes.SceneError as err:
+            desc = f"(invalid: {err})"
+        print(f"  {name:<16} {desc}")
+    print("quantities:")
+    for name, decl in sorted(registry.declarations().items()):
+        deps = ", ".join(decl.depends) or "-"
+        print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
 
 
 class _Terminated(BaseException):
