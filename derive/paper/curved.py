@@ -13,6 +13,7 @@ from ..core.symbols import n
 from ..physics import curvature as curv
 from ..physics.curvature import riemann
 from . import printed as paper
+from .citations import eq
 from .compare import DPS, Comparison, compare, comparison
 
 
@@ -186,7 +187,8 @@ def _metric_determinant() -> Comparison:
         verdict="det g = (sin r/r)^2 = 1 - K_G|x|^2/3 + ... = 1 - R|x|^2/6: the printed "
         "coefficient is right for K_G, not for R = 2 K_G.",
         corrected=1 - paper.SCALAR_CURVATURE / 6 * sp.Symbol("|x|^2"),
-        notes="Both the appendix and eq. (17) print R/3.")
+        notes=f"Both the appendix ({eq('metric_determinant_appendix')}) and section V "
+        f"({eq('metric_determinant')}) print R/3.")
 
 
 @comparison("gauss_from_scalar")
@@ -274,10 +276,10 @@ def _induced_strain() -> Comparison:
 
 
 def pentagon_models(cells: int) -> dict:
-    """The pentagon on a sphere of ``cells`` unit cells, at the working precision: eq. (24)
-    as printed, the paper's model carried out correctly (first order), kappa = K_G R_cell^2
-    with R_cell that of the flat unit pentagon, and the regular geodesic pentagon's own
-    P/sqrt(A) at unit area."""
+    """The pentagon on a sphere of ``cells`` unit cells, at the working precision:
+    eq:pentagonshift as printed, the paper's model carried out correctly (first order),
+    kappa = K_G R_cell^2 with R_cell that of the flat unit pentagon, and the regular geodesic
+    pentagon's own P/sqrt(A) at unit area."""
     N = mpmath.mpf(cells)
     printed = mpmath.mpf(sp.N(paper.PENTAGON_SHIFT.expr.subs(paper.PENTAGON_SYMBOL, cells),
                               mpmath.mp.dps))

@@ -11,6 +11,7 @@ from reference import polygon as ref
 from ..core.symbols import ell, ell0, eps, n, r, s0, theta
 from ..physics import bulk, energy, geometry, landau
 from . import printed as paper
+from .citations import eq
 from .compare import AGREE, DPS, Comparison, _mp, _rel, compare, comparison
 
 
@@ -201,19 +202,20 @@ def _a_cell() -> Comparison:
             edge = mpmath.sqrt(2) * le / mpmath.mpf(3) ** mpmath.mpf("0.75")
             rows.append({"ell": value,
                          "printed a_cell": 3 * mpmath.sqrt(3) / 2 * le**2,
-                         "area of the hexagon of eq. (3), edge sqrt(2) ell/3^(3/4)":
+                         f"area of the hexagon of {eq('perimeter')}, edge sqrt(2) ell/3^(3/4)":
                              ref.area_of(ref.vertices(6, mpmath.pi / 2, edge)),
                          "ell^2": le**2})
     return Comparison(
         "Cell area a_cell in the bulk modulus", item.where, item.latex, item.expr,
         ell**2, agrees=False, method="exact geometry at 50 digits", evidence=rows,
         columns=tuple(rows[0]),
-        verdict="In the units of eqs. (3)-(4) the undeformed cell has area ell^2: the "
-        "printed (3 sqrt(3)/2) ell^2 is the area of a hexagon of edge ell, the appendix's "
-        "unit. The generated bulk modulus uses a_cell = ell^2; the printed value divides K "
-        "by a further 3 sqrt(3)/2 = 2.598.",
+        verdict=f"In the units of {eq('energy', 'perimeter')} the undeformed cell has area "
+        "ell^2: the printed (3 sqrt(3)/2) ell^2 is the area of a hexagon of edge ell, the "
+        "appendix's unit. The generated bulk modulus uses a_cell = ell^2; the printed value "
+        "divides K by a further 3 sqrt(3)/2 = 2.598.",
         corrected=ell**2,
-        notes="Eq. (4)'s area term 1/2[ell^2 (1+eps)^2 - 1]^2 and eq. (3)'s prefactor "
+        notes=f"The area term 1/2[ell^2 (1+eps)^2 - 1]^2 of {eq('energy')} and the prefactor "
+        f"of {eq('perimeter')}, "
         "sqrt(2)/3^(3/4) (the edge of the unit-area hexagon) both fix the cell area at ell^2.")
 
 

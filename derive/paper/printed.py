@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from ..core.symbols import ALPHA, ell, ell0, eps, n, r, s0, theta
+from .citations import eq
 
 t = sp.tan(theta)
 
@@ -30,7 +31,7 @@ HEXAGON_PERIMETER = Printed(
     "hexagon_perimeter",
     sp.sqrt(2) * ell / 3 ** sp.Rational(3, 4) * (1 + eps)
     * (2 * (1 + t) + sp.sqrt(1 + (t - sp.sqrt(3)) ** 2) + sp.sqrt(1 + (t + sp.sqrt(3)) ** 2)),
-    "section II, the deformed perimeter p(epsilon, theta, ell) (eq. 3)",
+    f"section II, the deformed perimeter p(epsilon, theta, ell) ({eq('perimeter')})",
     r"p(\epsilon,\theta,\ell)= \frac{\sqrt{2}\ell}{3^{3/4}}(1+\epsilon)\bigg(2\left(1+t\right)"
     r" +\sqrt{1+(t(\theta)-\sqrt{3})^{2}} +\sqrt{1+(t(\theta) +\sqrt{3})^{2}}\bigg)",
 )
@@ -38,7 +39,7 @@ HEXAGON_PERIMETER = Printed(
 ISOPERIMETRIC_QUOTIENT = Printed(
     "isoperimetric_quotient",
     sp.sqrt(4 * n * sp.tan(sp.pi / n)),
-    "section I, after eq. (1) (eq:isoperimetric)",
+    f"section I, after {eq('isoperimetric')} (eq:isoperimetric)",
     r"s_0^*=\sqrt{4n\tan\left(\frac{\pi}{n}\right)}",
 )
 
@@ -54,7 +55,7 @@ ENERGY_MAIN_TEXT = Printed(
     "energy",
     sp.Rational(1, 2) * (ell**2 * (1 + eps) ** 2 - 1) ** 2
     + r / 2 * (_p(eps, theta, ell) - s0) ** 2,
-    "section II, the deformed energy E(epsilon, theta; s0, r) (eq. 4)",
+    f"section II, the deformed energy E(epsilon, theta; s0, r) ({eq('energy')})",
     r"E(\epsilon,\theta; s_0, r) = \frac{1}{2} \left[\ell^2(1+ \epsilon)^2-1\right]^2"
     r" + \frac{r}{2}\left[p(\epsilon,t(\theta),\ell)-s_0\right]^2",
 )
@@ -89,12 +90,12 @@ ALL = (HEXAGON_PERIMETER, ISOPERIMETRIC_QUOTIENT, POLYGON_AREA, ENERGY_MAIN_TEXT
        ENERGY_APPENDIX_C)
 
 _lam = 1 + eps
-_sstar6 = sp.sqrt(4 * 6 * sp.tan(sp.pi / 6))  # s0*(6) as the paper writes it, eq. (1)
+_sstar6 = sp.sqrt(4 * 6 * sp.tan(sp.pi / 6))  # s0*(6) as printed below eq:isoperimetric
 
 LANDAU_ALPHA = Printed(
     "landau_alpha",
     3 ** sp.Rational(5, 4) / (2 * sp.sqrt(2)) * r * ell * _lam * (_sstar6 * ell * _lam - s0),
-    "section IV, eq. (10) (eq:landauparameter), hexagon",
+    f"section IV, {eq('landau_alpha')} (eq:landauparameter), hexagon",
     r"\alpha =\frac{3^\frac{5}{4}}{2\sqrt{2}}r\ell(1+\epsilon) \bigg(s_0^*(6)\ell(1+\epsilon)"
     r"-s_0\bigg)",
 )
@@ -103,7 +104,7 @@ LANDAU_BETA = Printed(
     "landau_beta",
     sp.Rational(3, 128) * 3 ** sp.Rational(1, 4) * r * ell * _lam
     * (13 * sp.sqrt(2) * s0 - 28 * 3 ** sp.Rational(1, 4) * _lam * ell),
-    "section IV, the quartic coefficient beta below eq. (10), hexagon",
+    f"section IV, the quartic coefficient beta, {eq('landau_beta')}, hexagon",
     r"\beta = \frac{3}{128}3^{\frac{1}{4}} r \ell (1+\epsilon)\bigg(13\sqrt{2}s_0-28\times "
     r"3^{\frac{1}{4}}(1+\epsilon)\ell\bigg)",
 )
@@ -111,14 +112,14 @@ LANDAU_BETA = Printed(
 CRITICAL_STRAIN = Printed(
     "critical_strain",
     s0 / (ell * _sstar6) - 1,
-    "section IV, eq. (11) (eq:criticalstrain), hexagon",
+    f"section IV, {eq('critical_strain')} (eq:criticalstrain), hexagon",
     r"\epsilon_{*}=\frac{1}{\ell}\frac{s_0}{s_0^{*}(6)}-1",
 )
 
 A_CELL = Printed(
     "a_cell",
     3 * sp.sqrt(3) / 2 * ell**2,
-    "section III, below eq. (8): the rescaled cell area in the bulk modulus",
+    f"section III, below {eq('bulk_modulus')}: the rescaled cell area in the bulk modulus",
     r"a_{\text{cell}} = \frac{3\sqrt{3}}{2} \ell^2",
 )
 
@@ -127,7 +128,7 @@ BULK_MODULUS_EXPLICIT = Printed(
     "bulk_modulus_explicit",
     (_a**2 + r * (_pp - s0) * sp.diff(_pp, eps, 2) + r * sp.diff(_pp, eps) ** 2)
     / (2 * sp.Symbol("a_cell")),
-    "section III, 'writing out Eq. 8 explicitly' (partial derivatives at theta_min)",
+    f"section III, {eq('bulk_modulus_explicit')}, 'writing out Eq.8 explicitly'",
     r"K =\frac{1}{2 a_{\text{cell}}} \left(a^2 + r\big(p(\theta_{min}) - s_0\big)\frac{\partial^2"
     r" p(\theta_{min})}{\partial \epsilon^2} + r\left(\frac{\partial p(\theta_{min})}"
     r"{\partial \epsilon}\right)^2\right)",
@@ -166,11 +167,12 @@ RIEMANN_2D = (
 METRIC_DETERMINANT = Printed(
     "metric_determinant",
     1 - _R / 3 * sp.Symbol("r2", positive=True),
-    "appendix A and section V (eq. 17): det(g) = 1 - R|x|^2/3 + O(|x|^3)",
+    f"appendix A and section V ({eq('metric_determinant', 'metric_determinant_appendix')}): "
+    "det(g) = 1 - R|x|^2/3 + O(|x|^3)",
     r"\det (g) = 1-\frac{1}{3} \mathcal{R}|x|^2  +\mathcal{O}(|x|^3)",
 )
-GAUSS_FROM_SCALAR = "section V, after eq. (17): 'the scalar curvature which is twice the " \
-    "Gaussian curvature K_G = 2 R'"
+GAUSS_FROM_SCALAR = (f"section V, after {eq('metric_determinant')}: 'the scalar curvature "
+                     "which is twice the Gaussian curvature K_G = 2 R'")
 AREA_EXPANSION = Printed(
     "area_expansion",
     1 - _R / 3 * sp.Symbol("M1_over_A", positive=True),
@@ -180,13 +182,13 @@ AREA_EXPANSION = Printed(
 CURVED_AREA = Printed(
     "curved_area",
     1 - _R / 6 * _Rc**2 * _fn,
-    "section V, eq. (20) (eq:curvedarea), as A/A_flat",
+    f"section V, {eq('curved_area')} (eq:curvedarea), as A/A_flat",
     r"A = \Bar{A}\left(1- \frac{\mathcal{R}}{6}R_{\text{cell}}^2 f(n) +\mathcal{O}"
     r"(R_{\text{cell}}^4) \right)",
 )
 SHAPE_FACTOR = Printed(
     "curvature_shape_factor", _fn,
-    "section V, f(n) below eq. (20)",
+    f"section V, f(n) below {eq('curved_area')}",
     r"f(n)\equiv \cos^2\left(\frac{\pi}{n}\right)\left(\frac{2}{3}+\frac{1}{3}\sec^2\left("
     r"\frac{\pi}{n}\right)\right)",
 )
@@ -213,7 +215,7 @@ INDUCED_STRAIN_LINES = (
 )
 INDUCED_STRAIN = Printed(
     "induced_strain", INDUCED_STRAIN_LINES[0],
-    "section V, eq. (21), both lines",
+    f"section V, {eq('induced_strain')}, both lines",
     r"\epsilon_{\mathcal{R}}(n)=-1+ \sqrt{1-\frac{\mathcal{R}}{6}R_{\text{cell}}^2 f(n)}"
     r"=-1+\sqrt{ 1-\cos^2\left(\frac{\pi}{n}\right)\left(\frac{2}{3}+\frac{1}{3}\sec^2\left("
     r"\frac{\pi}{n}\right)\right)\frac{\mathcal{R}}{12} R^2_{\text{cell}}}",
@@ -222,7 +224,7 @@ PENTAGON_SHIFT = Printed(
     "printed_pentagon_shift",
     sp.Float("3.812") * (1 - (7 + sp.sqrt(5)) / 36 * 4 * sp.pi / sp.Float("2.377") / _N)
     ** sp.Rational(1, 2),
-    "section V, eq. (24) (eq:pentagonshift)",
+    f"section V, {eq('pentagon_shift')} (eq:pentagonshift)",
     r"s_0^{\text{critical}}(n=5,K_G) \approx 3.812 \left(1-\frac{(7+\sqrt{5})}{36}"
     r"\frac{4\pi}{2.377 }\frac{1}{N}\right)^{1/2}",
 )
@@ -231,7 +233,8 @@ SCALAR_CURVATURE = _R
 CELL_RADIUS = _Rc
 STATEMENT_SPHERE_DOWNWARD = (
     "section I: 'a VM constrained on a sphere has a downward shifted s_0^* dependent on "
-    "curvature magnitude and relative cell size'; section V, eq. (24): the predicted "
+    "curvature magnitude and relative cell size'; section V, "
+    f"{eq('pentagon_shift')}: the predicted "
     "critical shape index of pentagons, 3.812 (1 - (7 + sqrt 5)/36 4 pi/(2.377 N))^(1/2), "
     "below s_0^*(5) by an amount that falls as 1/N."
 )

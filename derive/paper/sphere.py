@@ -3,7 +3,8 @@
 The evidence is the table that ``make sphere`` writes (figures/sphere_thresholds.json: the
 compatibility threshold s0c of Goldberg and Voronoi tilings of N unit cells, by bisection on
 the relaxed energy; simulation/). It is read as data (JSON, checked field by field), and the
-models beside it are evaluated here at 50 digits: the printed eq. (24), the paper's own model
+models beside it are evaluated here at 50 digits: the printed eq:pentagonshift, the paper's own
+model
 carried out correctly (erratum 'pentagon_shift'), and the regular geodesic pentagon by
 spherical trigonometry (reference.polygon).
 """
@@ -25,6 +26,7 @@ from ..core.symbols import curvature_area
 from ..physics import curvature as curv
 from . import DATA, ROOT
 from . import printed as paper
+from .citations import eq
 from .compare import DPS, Comparison, comparison
 from .curved import pentagon_models
 
@@ -68,7 +70,7 @@ def load_table(path: Path = TABLE) -> list[dict]:
 @cache
 def leading_coefficients() -> dict[str, sp.Expr]:
     """c in s0c ~ s0*(5) (1 - c/N) for large N: the regular geodesic pentagon's (exact, from
-    its derived series), the paper's model carried out correctly, and eq. (24) as printed
+    its derived series), the paper's model carried out correctly, and eq:pentagonshift as printed
     (whose prefactor 3.812 stands for s0*(5))."""
     sstar = sp.sqrt(20 * sp.tan(sp.pi / 5))
     geodesic = -curv.geodesic_shape_index_series(1, 5).coeff(curvature_area, 1) * 4 * sp.pi / sstar
@@ -105,7 +107,7 @@ def _sphere_downward() -> Comparison:
     span = f"N = {ordered[0]['cells']}..{ordered[-1]['cells']}" if ordered else "none"
     return Comparison(
         "The rigidity transition on the sphere is shifted downward by curvature",
-        "section I and section V, eq. (24)", paper.STATEMENT_SPHERE_DOWNWARD,
+        f"section I and section V, {eq('pentagon_shift')}", paper.STATEMENT_SPHERE_DOWNWARD,
         sp.Integer(0), sp.Integer(0), agrees=agrees,
         method=f"the vertex model on the sphere, {len(ordered)} Goldberg tilings ({span}; "
         "figures/sphere_thresholds.json, make sphere)", kind="statement",
@@ -118,7 +120,8 @@ def _sphere_downward() -> Comparison:
         "and a geodesic k-gon of unit area has P/sqrt(A) at least the regular one's, which "
         "falls with k; so s0c >= the regular geodesic pentagon's for every such tiling, and "
         "the Goldberg tilings attain the bound. For large N, s0c ~ s0*(5) (1 - c/N) with c "
-        f"= {coeff['geodesic']} (the geodesic pentagon's exact series); eq. (24) as printed "
+        f"= {coeff['geodesic']} (the geodesic pentagon's exact series); "
+        f"{eq('pentagon_shift')} as printed "
         f"has c = {coeff['printed']} and the paper's model, carried out correctly, c = "
         f"{coeff['first']}: the direction is right, the size comes from the geometry of "
         f"geodesic cells, not from the model. Voronoi tilings of random points with fixed "
@@ -142,7 +145,7 @@ def _fig2d() -> Comparison:
                 dev[k].append(abs(m[k] - s0c) / max(mpmath.mpf(r["error"]), mpmath.mpf(1e-30)))
             evidence.append({"N": str(r["cells"]), "tilings s0c": _fmt(s0c, 7),
                              "error bar": mpmath.nstr(mpmath.mpf(r["error"]), 2),
-                             "eq. (24) as printed": m["printed"],
+                             f"{eq('pentagon_shift')} as printed": m["printed"],
                              "the paper's model, corrected": m["first"],
                              "regular geodesic pentagon": m["geodesic"]})
         exact = leading_coefficients()
@@ -151,7 +154,7 @@ def _fig2d() -> Comparison:
         ratio_printed = sp.N(exact["geodesic"] / exact["printed"], 3)
     worst = {k: mpmath.nstr(max(v), 3) if v else "-" for k, v in dev.items()}
     return Comparison(
-        "Agreement of eq. (24) with the vertex model on the sphere (Fig. 2 D)",
+        f"Agreement of {eq('pentagon_shift')} with the vertex model on the sphere (Fig. 2 D)",
         "section V (Fig. 2 D) and section VI", paper.STATEMENT_FIG2D,
         sp.Integer(0), sp.Integer(0), agrees=False,
         method="thresholds of Goldberg tilings by the vertex model on the sphere "

@@ -1,4 +1,5 @@
-"""The bulk modulus of the cell minimised over its tilt (paper: section III, eq. 8, Fig. 2 A-C).
+"""The bulk modulus of the cell minimised over its tilt (paper: section III, the bulk
+modulus K and its explicit form, Fig. 2 A-C).
 
 K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2 the undeformed area: minimisation
 before differentiation. Below eps* the tilt takes up all perimeter tension (the floppy branch,
@@ -14,6 +15,7 @@ import sympy as sp
 from ..core.ir import argument
 from ..core.registry import quantity
 from ..core.symbols import STRETCH, ell, eps, strain
+from ..paper.citations import eq
 from .energy import energy_from
 from .transition import EPS_STAR, FLAT_VARIANTS, flat_args, ground_state_form, sstar
 
@@ -54,7 +56,7 @@ def _bulk_notes() -> str:
 @quantity("bulk_modulus", topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
           compiled=True,
           description="Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2",
-          paper_ref="eq. (8), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md)",
+          paper_ref=f"{eq('bulk_modulus')}, eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md)",
           depends=("minimised_energy", "ground_state_size", "critical_strain"),
           notes=_bulk_notes)
 def bulk_modulus(n):

@@ -36,6 +36,7 @@ from ..core.ir import SeriesRange, argument
 from ..core.registry import Form, Orders, Sides, Values, quantity
 from ..core.symbols import cells, curvature, curvature_area, kappa, n, radius, x, y
 from ..core.symbols import n as symbols_n
+from ..paper.citations import eq
 from . import geometry
 
 #: series orders emitted (number of curvature corrections), and the moments
@@ -456,7 +457,7 @@ def polygon_moment(m):
 
 @quantity("curvature_shape_factor", topic="curvature", args=(argument("n"),),
           description="f(n) = 2 M_1/(R^2 M_0): the polygon's second moment relative to the disc's",
-          paper_ref="eq. (20), eq:curvedarea, f(n)",
+          paper_ref=f"{eq('curved_area')}, eq:curvedarea, f(n)",
           notes="f(n) = cos^2(pi/n) (2/3 + sec^2(pi/n)/3), tending to 1 (the disc).")
 def curvature_shape_factor():
     return shape_factor_expr()
@@ -466,7 +467,7 @@ def curvature_shape_factor():
           variants=SERIES_VARIANTS,
           description="Area of the straight-edged n-gon in normal coordinates over its flat "
           "area, series in kappa = K_G R^2",
-          paper_ref="eq. (20), eq:curvedarea (see ERRATA.md)",
+          paper_ref=f"{eq('curved_area')}, eq:curvedarea (see ERRATA.md)",
           depends=("area_element", "polygon_moment"),
           notes=MODEL_NOTE_STRAIGHT + " First order: 1 - kappa f(n)/12.")
 def curved_area_ratio(order, n):
@@ -476,7 +477,7 @@ def curved_area_ratio(order, n):
 @quantity("induced_strain", topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS,
           description="Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R",
-          paper_ref="eq. (21)", depends=("curved_area_ratio",),
+          paper_ref=f"{eq('induced_strain')}, the induced strain", depends=("curved_area_ratio",),
           notes=MODEL_NOTE_STRAIGHT + " Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, "
           "so it keeps full relative accuracy for tiny kappa.")
 def induced_strain(order, n, need):
@@ -490,7 +491,8 @@ def _sstar_of(sides: int | None) -> sp.Expr:
 @quantity("curved_critical_shape_index", topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS, compiled=True,
           description="Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1",
-          paper_ref="eq. (22)", depends=("induced_strain", "isoperimetric_quotient"),
+          paper_ref=f"{eq('shifted_critical_shape_index')}, the shifted critical shape index",
+          depends=("induced_strain", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT)
 def curved_critical_shape_index(order, n):
     return _sstar_of(n) * sp.sqrt(straight_area_ratio(order, n))
@@ -555,7 +557,7 @@ def geodesic_shape_index(order, n):
               KAPPA_SERIES.why)), Sides(CURVED_SIDES, general=True)),
           description="Critical shape index of cells of unit mean area on a sphere of radius "
           "sqrt(N/(4 pi)), straight-edged model",
-          paper_ref="eq. (24), eq:pentagonshift (see ERRATA.md)",
+          paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift (see ERRATA.md)",
           depends=("curved_critical_shape_index",),
           notes=MODEL_NOTE_STRAIGHT + " K_G = 4 pi/N and R_cell is the circumradius of the "
           "flat unit-area n-gon (R^2 = 1/2.3776 for the pentagon).")

@@ -25,6 +25,7 @@ from ..core.forms import PositiveCubicRoot
 from ..core.ir import argument
 from ..core.registry import Form, Sides, quantity
 from ..core.symbols import ell, eps, n, r, s0, theta
+from ..paper.citations import eq
 from . import geometry
 
 SSTAR = sp.Symbol("sstar", positive=True)  # s0*(n) while the cubic is manipulated
@@ -117,7 +118,8 @@ def _ground_state_notes() -> str:
           variants=geometry.PERIMETER_VARIANTS, compiled=True,
           description="Rescaled vertex-model energy of the deformed cell, "
           "E(eps, theta; s0, r, ell)",
-          paper_ref="eq. (2) and eq. (4); appendix C, last energy (normalisation: see ERRATA.md)",
+          paper_ref=f"{eq('energy_rescaled', 'energy')}, the energy; appendix C, last energy "
+          "(normalisation: see ERRATA.md)",
           depends=("area", "perimeter"), notes=geometry.ORIENTATION_NOTE)
 def energy(n, phi, need):
     area = need("area").expr

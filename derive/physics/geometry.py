@@ -27,6 +27,7 @@ from ..core.decide import vanishes
 from ..core.ir import argument
 from ..core.registry import Orientation, Sides, quantity
 from ..core.symbols import ALPHA, STRETCH, T, ell, ell0, eps, n, phi, theta
+from ..paper.citations import eq
 
 #: Polygons derived in closed form for the paper (triangle to octagon; the hexagon is the main
 #: text's cell, the pentagon the curved-tissue comparison's).
@@ -166,7 +167,7 @@ PERIMETER_VARIANTS = (Sides(EXPLICIT_SIDES, general=True), Orientation())
 
 @quantity("isoperimetric_quotient", topic="geometry", args=(argument("n"),),
           description="Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon",
-          paper_ref="eq. (1), eq:isoperimetric",
+          paper_ref=f"{eq('isoperimetric')}, eq:isoperimetric",
           notes="Tends to 2 sqrt(pi) as n -> infinity (the disc).")
 def isoperimetric_quotient():
     return isoperimetric_quotient_expr()
@@ -203,7 +204,8 @@ def area_expr() -> sp.Expr:
 
 @quantity("edge_length", topic="geometry", args=(argument("ell"), argument("n")),
           description="Edge length ell0 of the regular n-gon of area ell^2",
-          paper_ref="section II, the prefactor of eq. (3); appendix C, ell = ell0/sqrt(A0)",
+          paper_ref=f"section II, the prefactor of {eq('perimeter')}; appendix C, "
+          "ell = ell0/sqrt(A0)",
           depends=("polygon_area",),
           notes="ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.")
 def edge_length():
@@ -213,7 +215,8 @@ def edge_length():
 @quantity("perimeter", topic="geometry", args=perimeter_args(), variants=PERIMETER_VARIANTS,
           description="Rescaled perimeter p of the regular n-gon under dilation eps and "
           "self-shear theta",
-          paper_ref="eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n)",
+          paper_ref=f"{eq('perimeter')}, the perimeter (hexagon, main text; see ERRATA.md), "
+          "appendix C (general n)",
           depends=("polygon_area",), notes=ORIENTATION_NOTE)
 def perimeter(n, phi):
     return perimeter_expr(n, phi)
@@ -297,7 +300,7 @@ def perimeter_d_eps(n, phi, need):
 @quantity("perimeter_d_theta", topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
           description="Tilt derivative of the perimeter, dp/d theta",
-          paper_ref="eq. (6), eq:analyticalminimization", depends=("perimeter",),
+          paper_ref=f"{eq('stationarity')}, eq:analyticalminimization", depends=("perimeter",),
           notes="A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts "
           "(which add up to zero) are removed, so small theta keeps full relative accuracy. "
           + ORIENTATION_NOTE)

@@ -17,6 +17,7 @@ import sympy as sp
 from ..core.ir import argument
 from ..core.registry import Form, Orientation, Sides, quantity
 from ..core.symbols import STRETCH, ell, eps, r, s0, theta
+from ..paper.citations import eq
 from . import geometry, tilt_series
 from .bulk import bulk_modulus_branches, flat_branches
 from .transition import (
@@ -104,7 +105,7 @@ _COEFFICIENT = dict(
 
 @quantity("landau_alpha", **_COEFFICIENT, compiled=True,
           description="Landau coefficient alpha (theta^2 term alpha/2 theta^2)",
-          paper_ref="eq. (10), eq:landauparameter", notes=_notes(2),
+          paper_ref=f"{eq('landau_alpha')}, eq:landauparameter", notes=_notes(2),
           general_invalid=invalid_through(2))
 def landau_alpha(n, phi):
     return coefficient(2, n, phi)

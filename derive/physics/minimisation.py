@@ -1,4 +1,5 @@
-"""The tilt that minimises the energy, and the energy it leaves (paper: section III, eq. 5-6).
+"""The tilt that minimises the energy, and the energy it leaves (paper: section II, the
+minimised energy and its stationarity condition).
 
 dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for every n and
 phi) and where p = s0. The minimised energy is therefore exact in closed form,
@@ -17,6 +18,7 @@ from ..core.decide import vanishes
 from ..core.forms import ConvexRoot
 from ..core.registry import Form, Orientation, Sides, quantity
 from ..core.symbols import ell, eps, phi, r, s0
+from ..paper.citations import eq
 from . import geometry
 from .energy import energy_from
 from .landau import landau_args
@@ -77,7 +79,7 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None) -> sp.Expr:
 @quantity("minimising_tilt", topic="elasticity", args=landau_args(),
           variants=(Sides(LANDAU_SIDES), Orientation()),
           description="Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0",
-          paper_ref="eq. (6), eq:analyticalminimization",
+          paper_ref=f"{eq('stationarity')}, eq:analyticalminimization",
           depends=("perimeter", "critical_strain"),
           notes="dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for "
           "every n and phi) and where p = s0. For eps < eps* the minimiser is the positive root "
@@ -105,7 +107,8 @@ def minimised_energy_expr(sides: int | None) -> sp.Expr:
 
 @quantity("minimised_energy", topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
           description="Energy minimised over the tilt, E(eps) = min_theta E(eps, theta)",
-          paper_ref="eq. (5)", depends=("energy", "ground_state_size", "critical_strain"),
+          paper_ref=f"{eq('minimised_energy')}, the minimised energy",
+          depends=("energy", "ground_state_size", "critical_strain"),
           notes="Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state "
           "size, for every n and orientation (the tilt removes all perimeter tension below "
           "eps* and none above).")

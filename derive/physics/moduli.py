@@ -303,7 +303,7 @@ NOTES = ("The cell follows the tissue (affine: the tilt stays at the state's the
 @quantity("tensor_bulk_modulus", **AFFINE,
           description="Isotropic stiffness B = (C11 + C22 + 2 C12)/4 of the incremental "
           "elastic tensor (W = 2 B delta^2 under H = delta I)",
-          paper_ref="abstract, section II (finite elasticity); K of eq. (8) is 2 B of the "
+          paper_ref="abstract, section II (finite elasticity); K of eq. (7) is 2 B of the "
           "relaxed tensor",
           notes=NOTES + " With the tilt held, B differs from the paper's K/2 on the floppy "
           "branch (there the tilt follows the strain); see relaxed_bulk_modulus.")
@@ -314,7 +314,7 @@ def tensor_bulk_modulus(n, phi):
 @quantity("relaxed_bulk_modulus", **AFFINE,
           description="Isotropic stiffness with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a): "
           "half the paper's bulk modulus",
-          paper_ref="eq. (8) (K = 2 B: the conversion to the tensor's convention)",
+          paper_ref="eq. (7) (K = 2 B: the conversion to the tensor's convention)",
           notes="The Schur complement of the tilt: on the rigid branch the tilt does not "
           "couple to dilation (B of the affine tensor); on the floppy branch only the area "
           "term is left. tests/test_moduli.py checks 2 B = bulk_modulus on both branches.")

@@ -11,11 +11,12 @@ from ..core.ir import argument
 from ..core.registry import quantity
 from ..core.symbols import cells
 from ..paper import printed as paper
+from ..paper.citations import eq
 
 
 @quantity("printed_pentagon_shift", topic="printed", args=(argument("cells"),),
-          description="The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED "
-          "(its shift is four times the first-order result: see ERRATA.md)",
+          description=f"The paper's {eq('pentagon_shift')} for pentagons on a sphere of N "
+          "cells, AS PRINTED (its shift is four times the first-order result: see ERRATA.md)",
           paper_ref=paper.PENTAGON_SHIFT.where,
           notes="For comparison only; use sphere_critical_shape_index for the derived value.")
 def printed_pentagon_shift():

@@ -25,6 +25,7 @@ from ..core.forms import PositiveCubicRoot
 from ..core.ir import argument
 from ..core.registry import Form, Sides, quantity
 from ..core.symbols import STRETCH, U, ell, eps, n, r, s0
+from ..paper.citations import eq
 from . import geometry, tilt_series
 from .energy import SSTAR, ground_state_cubic, ground_state_expr
 
@@ -117,7 +118,7 @@ FLAT_VARIANTS = (Sides(LANDAU_SIDES, general=True),)
 @quantity("critical_strain", topic="elasticity",
           args=(argument("s0"), argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
           description="Critical strain eps*(s0, r; n) where alpha changes sign",
-          paper_ref="eq. (11), eq:criticalstrain (for the hexagon; general n here)",
+          paper_ref=f"{eq('critical_strain')}, eq:criticalstrain (for the hexagon; general n here)",
           depends=("ground_state_size",),
           notes=("eps* = s0/(s0*(n) ell) - 1 with ell the ground-state size: positive "
                  "(dilation) in the compatible regime, where it is s0/s0* - 1 and independent "
@@ -135,7 +136,8 @@ def critical_strain(n):
           args=(argument("eps"), argument("ell", 1, positional=True), argument("n", 6)),
           description="Effective critical shape index s0crit = s0*(n) ell (1 + eps), "
           "from alpha = 0",
-          paper_ref="eq. (14), eq:curvedcriticalshape", depends=("isoperimetric_quotient",),
+          paper_ref=f"{eq('critical_shape_index')}, eq:curvedcriticalshape",
+          depends=("isoperimetric_quotient",),
           notes="The target shape index at which alpha vanishes for a cell of size ell under "
           "strain eps; the paper sets ell = 1 (the default) for curved tissues.")
 def critical_shape_index():
