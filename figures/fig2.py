@@ -4,7 +4,7 @@ A: bulk modulus against compression, incompatible regime (s0 = 3.6), r = 1, 10, 
 B: bulk modulus against dilation, compatible regime (s0 = 3.9), r = 1, 10, 100.
 C: Delta K = K(+|eps|) - K(-|eps|) against s0 for several strain magnitudes (r = 10).
 D: critical shape index of pentagons against N (cells of unit mean area on a sphere of
-   radius sqrt(N/4 pi)): the paper's printed eq. (24), the corrected first-order formula, the
+   radius sqrt(N/4 pi)): the paper's printed eq. (25), the corrected first-order formula, the
    fourth-order series of the same straight-edged model, and two exact geodesic pentagons.
    No simulation data is public, so none is shown (the paper's plot D digitised nothing we
    could check).
@@ -91,7 +91,7 @@ def panel_d() -> None:
     kappa = 4 * np.pi / cells * radius2
     fig, ax = plt.subplots(figsize=(4.4, 3.2))
     ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--",
-            label="paper, eq. (24) as printed")
+            label="paper, eq. (25) as printed")
     ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue",
             label="corrected first order")
     ax.plot(cells, vm.sphere_critical_shape_index(cells, order=4), color="tab:cyan", ls=":",

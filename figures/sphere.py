@@ -2,7 +2,7 @@
 
 For each tiling (Goldberg polyhedra, 12 pentagons plus hexagons; spherical Voronoi tilings
 of uniform random points, several seeds) the compatibility threshold s0c by bisection
-(simulation/sphere.py), beside the models at the same N: the paper's eq. (24) as printed, the
+(simulation/sphere.py), beside the models at the same N: the paper's eq. (25) as printed, the
 corrected first-order series and its fourth order, the exact regular geodesic pentagon, and
 the flat s0*(5), s0*(6). Writes figures/sphere_thresholds.json and .csv, and
 figures/fig2D_tilings.png/.pdf (Fig. 2 D with the tilings as points). Progress on stderr.
@@ -152,7 +152,7 @@ def figure(rows: list[dict]) -> None:
     cells = np.logspace(np.log10(12), 3, 400)
     fig, ax = plt.subplots(figsize=(4.6, 3.4))
     ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--", lw=1,
-            label="paper, eq. (24) as printed")
+            label="paper, eq. (25) as printed")
     ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue", lw=1,
             label="corrected first order")
     ax.plot(cells, vm.sphere_geodesic_shape_index(cells), color="tab:green", lw=1,

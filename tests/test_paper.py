@@ -52,7 +52,7 @@ def test_errata_file_lists_every_disagreement(comparisons):
 def test_leading_shift_coefficients_match_the_models_at_large_n():
     """c in s0c ~ s0*(5)(1 - c/N): the geodesic pentagon's from its exact series against the
     closed form at N = 1e8, the corrected model's against the generated first-order series,
-    the printed one against eq. (24) itself."""
+    the printed one against the pentagon shift as printed."""
     import mpmath
 
     import vmelastic as vm
@@ -79,7 +79,7 @@ def test_sphere_claims_are_decided_by_the_tilings(comparisons):
     assert down.agrees and down.kind == "statement" and "each equals" in down.notes
     fig = comparisons["fig2d_agreement"]
     assert not fig.agrees and len(fig.evidence) >= 5
-    for row in fig.evidence:  # the tilings sit at the geodesic pentagon, not at eq. (24)
+    for row in fig.evidence:  # the tilings sit at the geodesic pentagon, not at the printed shift
         s0c, bar = float(row["tilings s0c"]), float(row["error bar"])
         assert abs(s0c - float(row["regular geodesic pentagon"])) <= bar + 1e-6
         assert abs(s0c - float(row["the paper's model, corrected"])) > 10 * bar

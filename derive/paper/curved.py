@@ -9,6 +9,7 @@ import sympy as sp
 
 from reference import polygon as ref
 
+from ..core.decide import vanishes
 from ..core.symbols import n
 from ..physics import curvature as curv
 from ..physics.curvature import riemann
@@ -97,6 +98,51 @@ def _metric_expansion() -> Comparison:
         notes="", kind="expression")
 
 
+@comparison("christoffel_derivative")
+def _christoffel_derivative() -> Comparison:
+    """appendix A: d_l Gamma^k_ij = -(1/3)(R^k_ijl + R^k_jil) at the origin of normal
+    coordinates, every component, with the paper's own Riemann definition (its quadratic
+    terms vanish there, since Gamma(x0) = 0)."""
+    g = curv.normal_metric(2)
+    X = (curv.x, curv.y)
+    gi = g.inv()
+    gamma = [[[sum(gi[k, m] * (sp.diff(g[m, i], X[j]) + sp.diff(g[m, j], X[i])
+                               - sp.diff(g[i, j], X[m])) for m in range(2)) / 2
+               for j in range(2)] for i in range(2)] for k in range(2)]
+    origin = {curv.x: 0, curv.y: 0}
+    at_origin = [sp.simplify(gamma[k][i][j].subs(origin))
+                 for k in range(2) for i in range(2) for j in range(2)]
+    d = {(k, i, j, l): sp.simplify(sp.diff(gamma[k][i][j], X[l]).subs(origin))
+         for k in range(2) for i in range(2) for j in range(2) for l in range(2)}  # noqa: E741
+
+    def riem(a, b, c, e):  # the paper's R^a_bce at x0: d_c G^a_be - d_e G^a_bc (+ 0)
+        return d[(a, b, e, c)] - d[(a, b, c, e)]
+
+    rows, agree = [], 0
+    for (k, i, j, l), value in d.items():  # noqa: E741
+        printed = sp.simplify(-(riem(k, i, j, l) + riem(k, j, i, l)) / 3)
+        agree += sp.simplify(printed - value) == 0
+        if i <= j:
+            rows.append({"k ij l": f"{k + 1} {i + 1}{j + 1} {l + 1}",
+                         "d_l Gamma^k_ij (exact)": sp.sstr(value),
+                         "-(R^k_ijl + R^k_jil)/3": sp.sstr(printed)})
+    flat = all(v == 0 for v in at_origin)
+    return Comparison(
+        "Derivatives of the Christoffel symbols at the origin of normal coordinates",
+        "appendix A", "appendix A: d_l Gamma^k_ij = -(1/3)(R^k_ijl + R^k_jil)",
+        sp.Integer(0), sp.Integer(0), agrees=agree == 16 and flat,
+        method="symbolic, the Christoffel symbols of the constant-curvature metric in normal "
+        "coordinates (derive.physics.curvature.normal_metric), all 16 components",
+        evidence=rows, columns=("k ij l", "d_l Gamma^k_ij (exact)", "-(R^k_ijl + R^k_jil)/3"),
+        notes=f"Gamma(x0) = 0 in every component ({'true' if flat else 'false'}), so the "
+        "quadratic terms of the paper's Riemann definition vanish at x0, whatever their "
+        "indices, and R^k_ijl = d_j Gamma^k_il - d_l Gamma^k_ij there. With it the printed "
+        f"relation holds in {agree} of the 16 components (the table shows those with "
+        "i <= j; Gamma is symmetric in i, j). The appendix's error starts at the next "
+        "step, the metric's second derivatives.",
+        kind="expression")
+
+
 @comparison("metric_second_derivative")
 def _metric_second_derivative() -> Comparison:
     """appendix A: d_kl g_ij = -(1/3)(R_klij + R_jlik), against the exact normal-coordinate
@@ -166,6 +212,58 @@ def _riemann_2d_and_ricci() -> Comparison:
         "(g_ik g_lj) is not that of R_iklj. (The sign of the Ricci contraction depends on the "
         "convention; the standard contraction over the first and third index is shown.)",
         notes="", kind="expression")
+
+
+@comparison("metric_2d")
+def _metric_2d() -> Comparison:
+    """appendix A, to lowest order: g_ij = delta_ij - (1/3) R (d_ik d_lj - d_ij d_kl) x^k x^l
+    with R = 2 K_G, against the exact metric of constant curvature in normal coordinates."""
+    xs = (curv.x, curv.y)
+    K = curv.K
+    scalar = 2 * K  # the paper's R = 2 K_G
+    d = sp.eye(2)
+    printed = sp.Matrix(2, 2, lambda i, j: sp.expand(d[i, j] - scalar / 3 * sum(
+        (d[i, k] * d[l, j] - d[i, j] * d[k, l]) * xs[k] * xs[l]
+        for k in range(2) for l in range(2))))  # noqa: E741
+    exact = curv.normal_metric(1)
+    r2 = curv.x**2 + curv.y**2
+    exact = exact.applyfunc(lambda e: sp.expand(sp.simplify(e)))
+    # both as delta + c (delta |x|^2 - x x^T): c from the 1,1 component at x = 0
+    c_printed = sp.simplify((printed[0, 0] - 1) / curv.y**2)
+    c_exact = sp.simplify((exact[0, 0] - 1) / curv.y**2)
+    shape = sp.Matrix(2, 2, lambda i, j: d[i, j] * r2 - xs[i] * xs[j])
+    if not (vanishes_matrix(printed - d - c_printed * shape)
+            and vanishes_matrix(exact - d - c_exact * shape)):
+        raise ValueError("a 2D metric of the comparison is not delta + c (delta |x|^2 - x x^T)")
+    rho2 = sp.Symbol("r2", positive=True)
+
+    def det_first_order(m):
+        value = sp.expand(m.det()).subs({curv.x: sp.sqrt(rho2), curv.y: 0})
+        return sp.series(value, K, 0, 2).removeO()
+    rows = [{"component": f"g_{i + 1}{j + 1}", "printed (R = 2 K_G)": sp.sstr(printed[i, j]),
+             "exact, first order": sp.sstr(exact[i, j])} for i in range(2) for j in range(2)]
+    rows.append({"component": "det g, first order (|x|^2 = r2)",
+                 "printed (R = 2 K_G)": sp.sstr(det_first_order(printed)),
+                 "exact, first order": sp.sstr(det_first_order(exact))})
+    ratio = sp.simplify(c_printed / c_exact)
+    return Comparison(
+        "Lowest-order metric of a surface in normal coordinates", "appendix A",
+        "appendix A: g_ij = delta_ij - (1/3) R (delta_ik delta_lj - delta_ij delta_kl) x^k x^l "
+        "+ O(|x|^3)", sp.Integer(0), sp.Integer(0), agrees=ratio == 1,
+        method="symbolic, against the exact constant-curvature metric in normal coordinates",
+        evidence=rows, columns=("component", "printed (R = 2 K_G)", "exact, first order"),
+        verdict=f"As printed, g = delta + ({sp.sstr(c_printed)}) (delta |x|^2 - x x^T); the "
+        f"sphere's is delta + ({sp.sstr(c_exact)}) (delta |x|^2 - x x^T): the printed "
+        f"correction is {sp.sstr(ratio)} times it, the wrong sign and twice the size. Its "
+        "determinant is 1 + R|x|^2/3, which contradicts the det g = 1 - R|x|^2/3 printed "
+        "right after it (itself wrong by a factor 2, erratum 'Determinant of the metric in "
+        "normal coordinates'). The erratum 'Second-order metric in normal coordinates' is "
+        "about the general expansion before it, which vanishes identically as printed; this "
+        "display is a separate error.", kind="expression")
+
+
+def vanishes_matrix(m: sp.Matrix) -> bool:
+    return all(sp.simplify(e) == 0 for e in m)
 
 
 @comparison("metric_determinant")
@@ -241,12 +339,31 @@ def _bdp_claim() -> Comparison:
              "first-order coefficient in kappa": sp.sstr(geodesic)},
             {"model": "paper, n -> infinity: -(R/6) R^2 = -kappa/3",
              "first-order coefficient in kappa": "-1/3"}]
+    # the regular geodesic n-gon for every n: 5/12 - cos^2(pi/n)/2, and where it changes sign
+    closed = sp.Rational(5, 12) - sp.cos(sp.pi / n) ** 2 / 2
+    general = curv.first_order_coefficients()["geodesic"]
+    if not vanishes(general - closed):
+        raise ValueError(f"the geodesic polygon's coefficient {general} is not {closed}")
+    rows.append({"model": "geodesic polygon, any n (derived)",
+                 "first-order coefficient in kappa": "5/12 - cos(pi/n)^2/2"})
+    signs = {}
+    for k in range(3, 10):
+        value = sp.nsimplify(general.subs(n, k))
+        signs[k] = sp.N(value, 30) > 0
+        rows.append({"model": f"geodesic polygon, n = {k}",
+                     "first-order coefficient in kappa": f"{sp.N(value, 6)}"})
+    last = max(k for k, positive in signs.items() if positive)
     return Comparison(
         "The disc limit and Bertrand-Diguet-Puiseux", "section V", paper.BDP_CLAIM,
         sp.Integer(0), sp.Integer(0), agrees=False, method="symbolic limits", evidence=rows,
         columns=("model", "first-order coefficient in kappa"),
         verdict="A geodesic disc has A = pi R^2 (1 - K_G R^2/12 + ...); both derived models "
-        "reproduce -1/12 as n -> infinity; the printed coefficient gives -1/3.",
+        "reproduce -1/12 as n -> infinity; the printed coefficient gives -1/3. At finite n "
+        "the two cell models differ even in sign: the straight-edged n-gon in normal "
+        "coordinates (the paper's model) has -f(n)/12 < 0 for every n, while the regular "
+        "geodesic n-gon of circumradius R has A = A_flat [1 + K_G R^2 (5/12 - cos^2(pi/n)/2) "
+        f"+ O(R^4)], positive (a larger cell on the sphere) for n <= {last} and negative from "
+        f"n = {last + 1} on, tending to -1/12.",
         notes="", kind="statement")
 
 

@@ -8,11 +8,12 @@ import sympy as sp
 
 from reference import polygon as ref
 
+from ..core.decide import vanishes
 from ..core.symbols import ell, ell0, eps, n, r, s0, theta
 from ..physics import bulk, energy, geometry, landau
 from . import printed as paper
 from .citations import eq
-from .compare import AGREE, DPS, Comparison, _mp, _rel, compare, comparison
+from .compare import AGREE, DPS, Comparison, _mp, _points, _rel, compare, comparison
 
 
 @comparison("hexagon_perimeter")
@@ -66,6 +67,45 @@ def _energy_main_text() -> Comparison:
                    printed=printed,
                    notes="The main-text energy is right as printed once p is the corrected "
                    "perimeter (erratum above); with the printed p it inherits that error.")
+
+
+@comparison("stationarity_condition")
+def _stationarity_condition() -> Comparison:
+    """dE/dtheta of the main-text energy against the printed (p - s0) dp/dtheta: SymPy proves
+    dE/dtheta = r (p - s0) dp/dtheta; the table evaluates both and the vertex-built cell."""
+    item = paper.STATIONARITY
+    perimeter = geometry.perimeter_expr(6, geometry.MAIN_TEXT_PHI)
+    derived = sp.diff(energy.energy_expr(6, geometry.MAIN_TEXT_PHI), theta)
+    printed = item.expr.replace(
+        paper.PERIMETER_PLACEHOLDER, sp.Lambda((eps, theta, ell), perimeter)).doit()
+    factor_r = vanishes(derived - r * printed)
+    variables = [eps, theta, s0, r, ell]
+    f_p, f_d = _mp(printed, variables), _mp(derived, variables)
+    rows, worst = [], mpmath.mpf(0)
+    with mpmath.workdps(DPS):
+        for pt in _points({eps: (-0.3, 0.3), theta: (-1.0, 1.0), s0: (3.0, 4.5),
+                           r: (0.1, 20), ell: (0.6, 1.2)}, 4, 1):
+            args = [pt[v] for v in variables]
+            row = {str(v): mpmath.nstr(pt[v], 6) for v in variables}
+            row.update(printed=f_p(*args), derived=f_d(*args), independent=mpmath.diff(
+                lambda th, pt=pt: ref.energy(pt[eps], th, pt[s0], pt[r], pt[ell], 6,
+                                             mpmath.pi / 2), pt[theta]))
+            worst = max(worst, _rel(row["derived"], row["independent"]))
+            rows.append(row)
+    return Comparison(
+        "Stationarity condition of the tilt", item.where, item.latex, item.expr,
+        derived, agrees=False,
+        method="symbolic (SymPy proves dE/dtheta - r (p - s0) dp/dtheta vanishes"
+        + ("" if factor_r else ": it does not") + "), evaluated at 50 digits",
+        evidence=rows, columns=tuple(str(v) for v in variables)
+        + ("printed", "derived", "independent"),
+        verdict="The derived dE/dtheta agrees with the vertex-built cell's (max relative "
+        f"deviation {mpmath.nstr(worst, 3)}); the printed one is 1/r times it.",
+        corrected=r * (sp.Function("p")(theta) - s0)
+        * sp.Derivative(sp.Function("p")(theta), theta),
+        notes="dE/dtheta = r (p - s0) dp/dtheta: the printed condition lacks the factor r "
+        "of the perimeter term of the energy. Its zero set, p = s0 or dp/dtheta = 0, is the "
+        "same for every r > 0, so the two branches the text derives from it are right.")
 
 
 @comparison("energy_appendix")
@@ -126,12 +166,14 @@ def _rotation_statement() -> Comparison:
     rows = []
     with mpmath.workdps(DPS):
         for k in (4, 6):
-            for th in ("0.2", "0.6"):
+            for th in ("0.2", "-0.2", "0.6", "-0.6"):
                 a = ref.perimeter(0, mpmath.mpf(th), 1, k, 0)
                 b = ref.perimeter(0, mpmath.mpf(th), 1, k, mpmath.pi / 2)
                 c = ref.perimeter(0, mpmath.mpf(th), 1, k, mpmath.pi / (2 * k))
                 rows.append({"n": str(k), "theta": th, "p(phi = 0)": a,
                              "p(phi = pi/2)": b, "p(phi = pi/(2n))": c})
+        odd = (ref.perimeter(0, mpmath.mpf("0.2"), 1, 6, mpmath.pi / 12)
+               - ref.perimeter(0, mpmath.mpf("-0.2"), 1, 6, mpmath.pi / 12))
     notes = (
         "Area and perimeter are invariant under a rotation of the whole configuration, but "
         "the self-shear F_theta has a fixed axis, so p(eps, theta) depends on the polygon's "
@@ -139,7 +181,11 @@ def _rotation_statement() -> Comparison:
         "along the shear axis) and the main text's hexagon (phi = pi/2, an edge perpendicular "
         "to it) are different cells for theta != 0. The table is computed from the polygons "
         "built vertex by vertex. derive/physics/tilt_series.py derives at which order in "
-        "theta the dependence starts for each n (the Landau coefficients' orientation notes)."
+        "theta the dependence starts for each n (the Landau coefficients' orientation notes). "
+        f"The hexagon with an edge at 15 degrees to the axis (phi = pi/12) is not even in "
+        f"theta: p(0.2) - p(-0.2) = {mpmath.nstr(odd, 3)} there (0 for phi = 0 and pi/2, "
+        "mirror-symmetric about the axis), so its energy has odd powers of theta and the "
+        "even Landau form E0 + alpha theta^2/2 + beta theta^4/4 does not hold for it."
     )
     return Comparison(
         "Orientation invariance of the mean-field model", "appendix C",
@@ -179,7 +225,48 @@ def _landau_alpha() -> Comparison:
 
 @comparison("landau_beta")
 def _landau_beta() -> Comparison:
-    return _landau_hexagon(4, paper.LANDAU_BETA)
+    """beta against the print, with the diagnosis: the printed beta is the quartic
+    coefficient in t = tan(theta), and beta depends on the hexagon's orientation."""
+    c = _landau_hexagon(4, paper.LANDAU_BETA)
+    alpha = landau.coefficient(2, 6, geometry.MAIN_TEXT_PHI).display
+    t = sp.Symbol("t", real=True)
+    in_t = energy.energy_expr(6, geometry.MAIN_TEXT_PHI).subs(sp.tan(theta), t)
+    if theta in in_t.free_symbols:
+        raise ValueError("the main-text energy depends on theta other than through tan(theta)")
+    beta_t = sp.diff(in_t, t, 4).subs(t, 0) / 6  # E = ... + (beta_t/4) t^4
+    alpha_c = landau.coefficient(2, 6, 0).display  # appendix C: an edge along the shear axis
+    beta_c = landau.coefficient(4, 6, 0).display
+    printed_is_tan = vanishes(paper.LANDAU_BETA.expr - beta_t)
+    slip = vanishes(c.derived - paper.LANDAU_BETA.expr - sp.Rational(4, 3) * alpha)
+    same_alpha = vanishes(alpha_c - alpha)
+    orientation = sp.factor(sp.simplify((beta_c - c.derived) / alpha))
+    f_alpha, f_c = _mp(alpha, [eps, s0, r, ell]), _mp(beta_c, [eps, s0, r, ell])
+    with mpmath.workdps(DPS):
+        for row, pt in zip(c.evidence, _points({eps: (-0.3, 0.3), s0: (3.0, 4.5),
+                                                r: (0.1, 20), ell: (0.6, 1.2)}, 4, 1),
+                           strict=False):
+            args = [pt[v] for v in (eps, s0, r, ell)]
+            row["printed + 4 alpha/3"] = row["printed"] + 4 * f_alpha(*args) / 3
+            row["phi = 0 (appendix C)"] = f_c(*args)
+            row["phi = 0, independent"] = ref.tilt_derivative(
+                pt[eps], pt[s0], pt[r], pt[ell], 6, 0, 4) / 6
+    c.columns = c.columns + ("printed + 4 alpha/3", "phi = 0 (appendix C)",
+                             "phi = 0, independent")
+    diagnosis = (
+        " Diagnosis: the energy depends on the tilt through t = tan(theta) only, and the "
+        "printed beta is exactly the coefficient of t^4/4 (SymPy: "
+        f"{'identical' if printed_is_tan else 'not identical'}); since "
+        "t^2 = theta^2 + 2 theta^4/3 + ..., the coefficient of theta^4/4 is that plus "
+        f"4 alpha/3 (SymPy: {'identical to the derived beta' if slip else 'not identical'}): "
+        "the print expands in t and reads the result as a series in theta. The main text's "
+        "hexagon has an edge perpendicular to the shear axis (phi = pi/2); appendix C's edges "
+        f"(phi = 0, an edge along the axis) give the same alpha "
+        f"({'identical' if same_alpha else 'not identical'}) but beta = "
+        f"{sp.sstr(sp.factor(beta_c))}, which is the main text's beta + "
+        f"({sp.sstr(orientation)}) alpha: for the hexagon beta depends on the orientation, "
+        "alpha does not, and the two agree only where alpha = 0.")
+    c.notes = c.notes + diagnosis
+    return c
 
 
 @comparison("critical_strain")
@@ -238,12 +325,20 @@ def _bulk_modulus_formula() -> Comparison:
             a = le**2 * (1 + e) ** 2
             dp, d2p = p / (1 + e), 0  # p is linear in (1 + eps) at fixed theta
             bracket = a**2 + rm * (p - s0m) * d2p + rm * dp**2
+            # read as total derivatives along theta_min(eps): p = s0 on the floppy branch
+            on_floppy = not branch.startswith("rigid")
+            dpt, d2pt = (0, 0) if on_floppy else (dp, d2p)
+            total = a**2 + rm * (p - s0m) * d2pt + rm * dpt**2
+            da, d2a = 2 * le**2 * (1 + e), 2 * le**2
+            area = da**2 + (a - 1) * d2a
             form = rigid if branch.startswith("rigid") else floppy
             derived = form.subs({lam: 1 + sp.Float(e, DPS), eps: sp.Float(e, DPS),
                                  ell: sp.Float(le, DPS), r: sp.Float(rm, DPS)})
             rows.append({"branch": branch, "s0": s0v, "r": rv, "eps": mpmath.nstr(e, 8),
                          "printed": bracket / (3 * mpmath.sqrt(3) * le**2),
-                         "printed, a_cell = ell^2": bracket / (2 * le**2),
+                         "partial, a_cell = ell^2": bracket / (2 * le**2),
+                         "total, a_cell = ell^2": total / (2 * le**2),
+                         "total, area term corrected": (area + total - a**2) / (2 * le**2),
                          "derived": mpmath.mpf(sp.N(derived, DPS)),
                          "independent": ref.bulk_modulus(e, s0m, rm, 6, mpmath.pi / 2)})
     g_rigid, g_floppy = bulk.bulk_modulus_branches(None)
@@ -253,17 +348,28 @@ def _bulk_modulus_formula() -> Comparison:
         "Explicit bulk modulus formula", item.where, item.latex, item.expr, corrected,
         agrees=False, method="numeric at 50 digits against finite differences of a "
         "brute-force minimisation over theta", evidence=rows,
-        columns=("branch", "s0", "r", "eps", "printed", "printed, a_cell = ell^2", "derived",
+        columns=("branch", "s0", "r", "eps", "printed", "partial, a_cell = ell^2",
+                 "total, a_cell = ell^2", "total, area term corrected", "derived",
                  "independent"),
         verdict="The derived branches agree with the brute-force modulus to the finite "
-        "difference's accuracy (about 1e-17); the printed formula does not on either branch.",
+        "difference's accuracy (about 1e-17); the printed formula does not on either branch, "
+        "under either reading of its derivatives, because of its area term. With the area "
+        "term corrected and the derivatives read as total ones, it is the derived modulus on "
+        "both branches.",
         corrected=corrected,
-        notes="Two errors: the area term must be (da/deps)^2 + (a - 1) d^2a/deps^2 = "
-        "6 ell^4 (1+eps)^2 - 2 ell^2, not a^2; and on the floppy branch the partial "
-        "derivatives at fixed theta_min miss the implicit dependence theta_min(eps): there "
-        "p = s0 along the whole branch, so the perimeter contributes nothing, whereas the "
-        "printed r (dp/deps)^2 stays finite. K = 3 ell^2 (1+eps)^2 - 1 (floppy) and "
-        "3 ell^2 (1+eps)^2 - 1 + r s0*^2/2 (rigid), with a_cell = ell^2.")
+        notes="The area term must be (da/deps)^2 + (a - 1) d^2a/deps^2 = "
+        "6 ell^4 (1+eps)^2 - 2 ell^2, not a^2. The perimeter terms depend on how "
+        "dp(theta_min)/deps is read. As partial derivatives at fixed theta_min they miss the "
+        "implicit dependence theta_min(eps) on the floppy branch, where r (dp/deps)^2 stays "
+        "finite ('partial' column). As total derivatives along theta_min(eps) they are "
+        "exactly d^2/deps^2 of r (p - s0)^2/2, and right: p = s0 along the floppy branch, so "
+        "both vanish there, and on the rigid branch (theta_min = 0) the readings coincide "
+        "('total' column). The paper means the total derivative: the sentence before the "
+        "formula says the minimisation must precede the differentiation because theta_min "
+        "depends on eps, and the text after it reads the drop of K from the vanishing "
+        "perimeter tension. So the area term is the one error of the formula (with a_cell, "
+        "erratum above). K = 3 ell^2 (1+eps)^2 - 1 (floppy) and 3 ell^2 (1+eps)^2 - 1 + "
+        "r s0*^2/2 (rigid), with a_cell = ell^2.")
 
 
 def _critical_strain_table(s0v: str, rs: tuple[str, ...]) -> list[dict]:

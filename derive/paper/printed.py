@@ -63,6 +63,15 @@ ENERGY_MAIN_TEXT = Printed(
 #: The placeholder p in ENERGY_MAIN_TEXT: the comparison substitutes a perimeter for it.
 PERIMETER_PLACEHOLDER = _p
 
+STATIONARITY = Printed(
+    "stationarity",
+    (_p(eps, theta, ell) - s0) * sp.Derivative(_p(eps, theta, ell), theta),
+    f"section II, the stationarity condition dE/dtheta = 0 ({eq('stationarity')}, "
+    "eq:analyticalminimization)",
+    r"\frac{\partial E}{\partial \theta}\bigg|_{s,r,\epsilon} = \left(p-s_0\right)"
+    r"\frac{\partial p}{\partial \theta}\bigg|_{s_0,r,\epsilon}=0",
+)
+
 
 def _appendix_edges() -> sp.Expr:
     """sum_alpha sqrt((F nu_alpha).(F nu_alpha)) with nu_alpha = ell0 (cos 2 pi alpha/n, ...)."""
