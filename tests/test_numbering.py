@@ -53,6 +53,7 @@ def test_the_committed_table_is_what_tex_live_compiles_the_source_to(compiled):
     assert compiled["rows"] == equation_numbers.ROWS
     assert compiled["figures"] == equation_numbers.FIGURES
     assert compiled["equations"] == equation_numbers.EQUATIONS
+    assert dict(compiled["census"]) == equation_numbers.CENSUS
     assert numbering.render(compiled) == numbering.TABLE.read_text(encoding="utf-8")
 
 
@@ -106,9 +107,8 @@ def _tracked() -> list[str]:
 def _words(value: int) -> set[str]:
     words: set[str] = set()
     for name in citations.names_of(value):
-        display, index, keys = citations.NAMES[name]
-        words.update(keys)
-    for display, index, _line, label, number in equation_numbers.ROWS:
+        words.update(citations.NAMES[name][2])
+    for _display, _index, _line, label, number in equation_numbers.ROWS:
         if number == value and label:
             words.add(label)
     return {w.lower() for w in words}

@@ -46,6 +46,11 @@ class EmitInputs:
     #: (where, words that locate it, what it claims, comparison keys, reason) per claim of
     #: the prose (paper/)
     claims: tuple = ()
+    #: (where, words that locate it, why it is not a claim) per sentence of the prose that
+    #: the census finds checkable by its words but that states nothing decidable (paper/)
+    not_claims: tuple = ()
+    #: what the coverage tables cover, counted (paper/)
+    census: str = ""
 
 
 class Emitter(Protocol):

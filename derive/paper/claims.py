@@ -4,13 +4,17 @@ and one of appendix C about the deformation gradients."""
 
 from __future__ import annotations
 
+import re
+
 import mpmath
 import sympy as sp
 
 from reference import polygon as ref
 
 from . import printed as paper
+from .citations import figure_number, names_of, number
 from .compare import DPS, Comparison, comparison
+from .equation_numbers import FIGURES, ROWS
 
 
 def _fmt(x, digits: int = 12) -> str:
@@ -142,4 +146,55 @@ def _affine_maps_commute() -> Comparison:
         "shear along the other axis or a uniaxial stretch does not. F = F_theta F_eps is "
         "unambiguous because of F_eps's isotropy alone; it is also why the model is not "
         "rotation invariant (erratum 'Orientation invariance of the mean-field model').",
+        kind="statement")
+
+
+def _resolve(printed: str) -> tuple[str, int]:
+    """('eq' or 'fig', the number) a reference of the prose resolves to in the compiled
+    paper: a \\ref by its label, a typed number as it stands."""
+    kind = "fig" if printed.lower().startswith(("fig", "figure")) else "eq"
+    label = re.search(r"\\ref\{([^}]*)\}", printed)
+    if label is None:
+        return kind, int(re.search(r"\d+", printed).group(0))
+    rows = FIGURES if kind == "fig" else [(row[3], row[4]) for row in ROWS]
+    for entry in rows:
+        name, value = (entry[1], entry[2]) if kind == "fig" else entry
+        if name == label.group(1):
+            return kind, value
+    raise ValueError(f"\\ref{{{label.group(1)}}} names no label of the paper")
+
+
+@comparison("cross_references")
+def _cross_references() -> Comparison:
+    """Every reference of the prose to an equation or a figure against what it cites, with
+    the numbers TeX Live gives the source (derive/paper/equation_numbers.py)."""
+    from .coverage import REFERENCES
+
+    rows, wrong = [], []
+    for line, printed, meant, cited_for in REFERENCES:
+        kind, value = _resolve(printed)
+        if meant.startswith("figure:"):
+            target = figure_number(int(meant.split(":")[1]))
+            shown = f"Fig. {target}"
+        else:
+            target = number(meant)
+            shown = f"eq. ({target}), {meant}"
+        got = f"Fig. {value}" if kind == "fig" else (
+            f"eq. ({value}), {', '.join(names_of(value)) or 'unnamed'}")
+        right = value == target
+        if not right:
+            wrong.append(f"line {line}, '{printed}' is {got}, cited for {cited_for} "
+                         f"({shown})")
+        rows.append({"line": str(line), "as printed": printed, "points at": got,
+                     "cited for": cited_for, "should be": shown,
+                     "verdict": "right" if right else "wrong"})
+    return Comparison(
+        "References to equations and figures", "sections III, IV, V and appendix A",
+        "the prose's references: Eq. N, Eq. \\ref{...}, Fig. N", sp.Integer(0), sp.Integer(0),
+        agrees=not wrong, method="the source compiled by TeX Live (revtex4-2): each "
+        "reference's number against the display or figure it is cited for",
+        evidence=rows, columns=tuple(rows[0]),
+        verdict=f"{len(rows) - len(wrong)} of {len(rows)} references are right; "
+        f"{len(wrong)} point elsewhere: {'; '.join(wrong)}.",
+        notes="A \\ref resolves to its label's number; a typed number is read as printed.",
         kind="statement")

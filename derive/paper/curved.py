@@ -127,10 +127,13 @@ def _christoffel_derivative() -> Comparison:
                          "d_l Gamma^k_ij (exact)": sp.sstr(value),
                          "-(R^k_ijl + R^k_jil)/3": sp.sstr(printed)})
     flat = all(v == 0 for v in at_origin)
+    constraint = all(sp.simplify(d[(i, k, l, j)] + d[(i, l, j, k)] + d[(i, j, k, l)]) == 0
+                     for i in range(2) for j in range(2) for k in range(2)
+                     for l in range(2))  # noqa: E741 - d_j G^i_kl + d_k G^i_lj + d_l G^i_jk
     return Comparison(
         "Derivatives of the Christoffel symbols at the origin of normal coordinates",
         "appendix A", "appendix A: d_l Gamma^k_ij = -(1/3)(R^k_ijl + R^k_jil)",
-        sp.Integer(0), sp.Integer(0), agrees=agree == 16 and flat,
+        sp.Integer(0), sp.Integer(0), agrees=agree == 16 and flat and constraint,
         method="symbolic, the Christoffel symbols of the constant-curvature metric in normal "
         "coordinates (derive.physics.curvature.normal_metric), all 16 components",
         evidence=rows, columns=("k ij l", "d_l Gamma^k_ij (exact)", "-(R^k_ijl + R^k_jil)/3"),
@@ -138,7 +141,9 @@ def _christoffel_derivative() -> Comparison:
         "quadratic terms of the paper's Riemann definition vanish at x0, whatever their "
         "indices, and R^k_ijl = d_j Gamma^k_il - d_l Gamma^k_ij there. With it the printed "
         f"relation holds in {agree} of the 16 components (the table shows those with "
-        "i <= j; Gamma is symmetric in i, j). The appendix's error starts at the next "
+        "i <= j; Gamma is symmetric in i, j), and the differential constraint before it "
+        "(d_j Gamma^i_kl + d_k Gamma^i_lj + d_l Gamma^i_jk = 0 at x0) holds in every component "
+        f"({'true' if constraint else 'false'}). The appendix's error starts at the next "
         "step, the metric's second derivatives.",
         kind="expression")
 

@@ -83,3 +83,7 @@ FIGURES = (
 
 #: the equation counter's final value
 EQUATIONS = 55
+
+#: the census of the prose (derive.paper.census): sentences, those with a number, a comparison
+#: or a claim, references to equations and figures
+CENSUS = {'sentences': 247, 'checkable': 204, 'references': 20}

@@ -208,8 +208,14 @@ def compile_numbers(source_path: Path = SOURCE) -> dict:
                            f"1..{total} in order: {numbers}")
     if [f[2] for f in table_figures] != list(range(1, figure_total + 1)):
         raise RuntimeError(f"figures out of order: {table_figures}")
+    from . import census
+
+    found = census.sentences(source)
+    counts = (("sentences", len(found)),
+              ("checkable", sum(bool(census.checkable(x)) for x in found)),
+              ("references", len(census.references(source))))
     return {"sha256": hashlib.sha256(source.encode()).hexdigest(), "rows": tuple(table_rows),
-            "figures": tuple(table_figures), "equations": total}
+            "figures": tuple(table_figures), "equations": total, "census": counts}
 
 
 def render(table: dict) -> str:
@@ -229,7 +235,10 @@ def render(table: dict) -> str:
         "#: (line of the figure's \\begin, the paper's label in it or \"\", its number)\n"
         f"FIGURES = (\n{figures}\n)\n\n"
         "#: the equation counter's final value\n"
-        f"EQUATIONS = {table['equations']}\n"
+        f"EQUATIONS = {table['equations']}\n\n"
+        "#: the census of the prose (derive.paper.census): sentences, those with a number, a "
+        "comparison\n#: or a claim, references to equations and figures\n"
+        f"CENSUS = {dict(table['census'])!r}\n"
     )
 
 

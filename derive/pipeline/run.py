@@ -58,9 +58,21 @@ def _errata_sources() -> tuple[str, ...]:
 
 
 def _errata_coverage() -> tuple:
-    from ..paper.coverage import COVERAGE
+    from ..paper.coverage import displays_numbered
 
-    return COVERAGE
+    return displays_numbered()
+
+
+def _errata_not_claims() -> tuple:
+    from ..paper.coverage import NOT_CLAIMS
+
+    return NOT_CLAIMS
+
+
+def _errata_census() -> str:
+    from ..paper.coverage import census_summary
+
+    return census_summary()
 
 
 def _errata_claims() -> tuple:
@@ -85,6 +97,12 @@ def comparisons_key() -> str:
     made in and of the data they read."""
     return cache.key("errata", cache.source_digest(cache.module_closure("derive.paper")),
                      _errata_data())
+
+
+def coverage_key() -> str:
+    """The sources of the coverage tables and the census the errata show (not inputs of the
+    comparisons: changing them re-renders the errata, it does not rerun the comparisons)."""
+    return cache.source_digest(cache.module_closure("derive.paper.coverage"))
 
 
 def render(scene: scenes.Scene = scenes.PAPER, use_cache: bool = True,
@@ -113,6 +131,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     out_key = cache.key("outputs", variant_keys, scene.fingerprint(),
                         cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
                         scene.compiled, scene.figures, scene.example, errata_key,
+                        coverage_key() if errata_key else "",
                         project_version())
     if use_cache:
         staged = cache.load("outputs", out_key)
@@ -159,7 +178,9 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
                         about_errata=_errata_about() if "errata" in scene.outputs else "",
                         errata_sources=_errata_sources(),
                         coverage=_errata_coverage() if "errata" in scene.outputs else (),
-                        claims=_errata_claims() if "errata" in scene.outputs else ())
+                        claims=_errata_claims() if "errata" in scene.outputs else (),
+                        not_claims=_errata_not_claims() if "errata" in scene.outputs else (),
+                        census=_errata_census() if "errata" in scene.outputs else "")
     staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
     report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")

@@ -30,7 +30,8 @@ class ErrataEmitter:
             raise ValueError("the errata emitter needs the comparisons (scene output 'errata')")
         emit_errata(list(inputs.comparisons.values()), staging, about=inputs.about_errata,
                     sources=list(inputs.errata_sources), coverage=inputs.coverage,
-                    claims=inputs.claims)
+                    claims=inputs.claims, not_claims=inputs.not_claims,
+                    census=inputs.census)
 
 
 EMITTER = ErrataEmitter()
@@ -64,7 +65,8 @@ def _coverage_rows(coverage, errata: list[dict], agreements: list[dict]) -> list
 
 def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
                 table: str | None = "tex/errata.tex", about: str = "",
-                sources: list[str] | None = None, coverage=(), claims=()) -> None:
+                sources: list[str] | None = None, coverage=(), claims=(), not_claims=(),
+                census: str = "") -> None:
     sources = sources or ["derive.paper"]
     env = environment(TEMPLATES)
     env.filters["tex"] = escape
@@ -89,6 +91,9 @@ def emit_errata(comparisons, staging: Staging, path: str = "ERRATA.md",
         errata=errata, agreements=agreements, findings=findings, about=about,
         coverage=_coverage_rows(coverage, errata, agreements),
         claims=_coverage_rows(claims, errata, agreements),
+        not_claims=[{"where": f"line {where}", "words": words.replace("|", "\\|"),
+                     "why": why.replace("|", "\\|")} for where, words, why in not_claims],
+        census=census,
         statements=[e for e in errata + agreements if e["kind"] == "statement"]))
     if table is not None:
         staging.add(table, env.get_template("errata.tex.jinja").render(
