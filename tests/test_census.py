@@ -92,7 +92,8 @@ def test_the_word_list_flags_numbers_comparisons_and_claims_only():
     assert one("The bulk modulus drops at the transition.") == ["comparison: drop"]
     assert one("This implies that it is so.") == ["claim: impl"]
     assert one("See \\cite{x2020} and \\ref{eq:a1}.") == []
-    text = "First one. Then Eq. 3 and Fig. 2 apply, e.g. here. Last $x$ one."
+    text = "First one. Then Eq. 3 (the energy) and Fig. 2 apply, e.g. here. Last $x$ one."
     assert [s.text for s in census.sentences(
         "\\begin{document}\n" + text + "\n\\bibliography{x}")] == [
-        "First one.", "Then Eq. 3 and Fig. 2 apply, e.g. here.", "Last $x$ one."]
+        "First one.", "Then Eq. 3 (the energy) and Fig. 2 apply, e.g. here.",
+        "Last $x$ one."]

@@ -8,6 +8,7 @@ VMELASTIC_REQUIRE_TEX=1 (set by .ci/run), where a missing TeX or source is a fai
 
 from __future__ import annotations
 
+import functools
 import os
 import re
 import subprocess
@@ -15,6 +16,7 @@ import subprocess
 import pytest
 
 from derive.paper import citations, equation_numbers, numbering
+from derive.paper.coverage import REFERENCES
 
 from .conftest import REPO
 
@@ -26,6 +28,8 @@ CITATION = re.compile(
 SKIP = {"derive/paper/equation_numbers.py"}
 TEXT = (".md", ".py", ".tex", ".ipynb", ".toml", ".jinja", ".txt", ".cfg", ".rst")
 WINDOW = 250  # characters either side of a citation where the display's words must appear
+#: the paper's own references as printed (decided by the errata's 'cross_references')
+QUOTED = {row[1] for row in REFERENCES}
 
 
 def _need_tex() -> None:
@@ -104,14 +108,22 @@ def _tracked() -> list[str]:
     return sorted(p for p in out if p.endswith(TEXT) and p not in SKIP)
 
 
-def _words(value: int) -> set[str]:
+@functools.cache
+def _words(value: int) -> frozenset[str]:
+    """What a sentence citing eq. (value) may name: the words of the display's names
+    (citations.NAMES, and the names themselves), its label, its coverage row's description."""
+    from derive.paper.coverage import COVERAGE
+
     words: set[str] = set()
     for name in citations.names_of(value):
         words.update(citations.NAMES[name][2])
-    for _display, _index, _line, label, number in equation_numbers.ROWS:
-        if number == value and label:
-            words.add(label)
-    return {w.lower() for w in words}
+        words.update({name, name.replace("_", " ")})
+    for display, _index, _line, label, number in equation_numbers.ROWS:
+        if number == value:
+            words.update({label} if label else set())
+            words.update(what[:12] for line, what, _keys, _reason in COVERAGE
+                         if line == display)
+    return frozenset(w.lower() for w in words if w)
 
 
 def test_every_equation_number_the_repository_prints_is_the_compiled_one_for_its_display():
@@ -124,6 +136,8 @@ def test_every_equation_number_the_repository_prints_is_the_compiled_one_for_its
         text = (REPO / path).read_text(encoding="utf-8", errors="replace")
         for m in CITATION.finditer(text):
             numbers = [int(g) for g in m.groups() if g]
+            if text[m.start() - 1: m.start()] in "\"'" and m.group(0) in QUOTED:
+                continue  # one of the paper's own references, quoted as printed
             around = text[max(0, m.start() - WINDOW): m.end() + WINDOW].lower()
             if any(_words(k) and any(w in around for w in _words(k)) for k in numbers):
                 continue

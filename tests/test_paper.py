@@ -142,9 +142,9 @@ def test_the_coverage_table_has_a_row_for_every_displayed_equation(comparisons):
         assert keys or reason, what
         assert all(key in comparisons for key in keys), what
     text = (REPO / "ERRATA.md").read_text(encoding="utf-8")
-    from derive.paper.coverage import CLAIMS
+    from derive.paper.coverage import CLAIMS, NOT_CLAIMS
 
-    assert text.count("\n| line ") == len(COVERAGE) + len(CLAIMS)
+    assert text.count("\n| line ") == len(COVERAGE) + len(CLAIMS) + len(NOT_CLAIMS)
 
 
 def test_every_claim_row_names_words_of_its_line_and_a_verdict(comparisons):
@@ -201,3 +201,73 @@ def test_a_coverage_row_of_another_shape_is_refused_not_misread():
         _coverage_rows([(7, "words", "what", (), "reason", "extra")], [], [])
     with pytest.raises(ValueError, match="unknown comparisons"):
         _coverage_rows([(9, "what", ("no_such_key",), "")], [], [])
+
+
+def test_the_christoffel_relation_holds_and_the_chain_breaks_at_the_metric(comparisons):
+    c = comparisons["christoffel_derivative"]
+    assert c.agrees and "16 of the 16" in c.notes
+    assert all(row["d_l Gamma^k_ij (exact)"] == row["-(R^k_ijl + R^k_jil)/3"]
+               for row in c.evidence)
+    assert not comparisons["metric_second_derivative"].agrees
+
+
+def test_the_printed_2d_metric_has_the_wrong_sign_and_twice_the_size(comparisons):
+    c = comparisons["metric_2d"]
+    assert not c.agrees and "-2 times" in c.verdict
+    det = c.evidence[-1]
+    assert det["printed (R = 2 K_G)"] == "2*K*r2/3 + 1"
+    assert det["exact, first order"] == "-K*r2/3 + 1"
+
+
+def test_the_printed_stationarity_condition_lacks_the_factor_r(comparisons):
+    c = comparisons["stationarity_condition"]
+    assert not c.agrees
+    for row in c.evidence:
+        assert abs(row["derived"] - row["independent"]) < 1e-40 * abs(row["independent"])
+        assert float(row["derived"] / row["printed"]) == pytest.approx(float(row["r"]),
+                                                                          rel=1e-5)
+
+
+def test_the_printed_beta_is_the_quartic_coefficient_in_tan_theta(comparisons):
+    """derived beta = printed + 4 alpha/3 at every point, and appendix C's orientation has
+    its own beta (the vertex-built cell at phi = 0 agrees with it)."""
+    c = comparisons["landau_beta"]
+    assert "SymPy: identical" in c.notes and "identical to the derived beta" in c.notes
+    for row in c.evidence:
+        assert abs(row["printed + 4 alpha/3"] - row["derived"]) < 1e-40 * abs(row["derived"])
+        assert abs(row["phi = 0 (appendix C)"] - row["phi = 0, independent"]) < 1e-30
+        assert abs(row["phi = 0 (appendix C)"] - row["derived"]) > 1e-3
+
+
+def test_the_hexagon_at_fifteen_degrees_is_not_even_in_theta(comparisons):
+    rows = {row["theta"]: row for row in comparisons["orientation_invariance"].evidence
+            if row["n"] == "6"}
+    for th in ("0.2", "0.6"):
+        plus, minus = rows[th], rows["-" + th]
+        assert abs(plus["p(phi = pi/(2n))"] - minus["p(phi = pi/(2n))"]) > 1e-4
+        assert plus["p(phi = 0)"] == minus["p(phi = 0)"]
+        assert plus["p(phi = pi/2)"] == minus["p(phi = pi/2)"]
+
+
+def test_the_explicit_bulk_modulus_read_with_total_derivatives_needs_only_its_area_term(
+        comparisons):
+    for row in comparisons["bulk_modulus_formula"].evidence:
+        fixed = row["total, area term corrected"]
+        assert abs(fixed - row["independent"]) < 1e-12 * abs(row["independent"])
+        if row["branch"].startswith("floppy"):
+            assert abs(row["partial, a_cell = ell^2"] - row["independent"]) > 1
+
+
+def test_three_references_of_the_prose_point_at_the_wrong_display_or_figure(comparisons):
+    c = comparisons["cross_references"]
+    assert not c.agrees
+    assert [row["source line"] for row in c.evidence if row["verdict"] == "wrong"] == [
+        "156", "205", "340"]
+
+
+def test_the_geodesic_polygon_coefficient_changes_sign_between_seven_and_eight_sides(
+        comparisons):
+    rows = {row["model"]: row["first-order coefficient in kappa"]
+            for row in comparisons["bertrand_diguet_puiseux"].evidence}
+    assert float(rows["geodesic polygon, n = 7"]) > 0 > float(rows["geodesic polygon, n = 8"])
+    assert "n <= 7" in comparisons["bertrand_diguet_puiseux"].verdict

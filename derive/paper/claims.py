@@ -185,7 +185,7 @@ def _cross_references() -> Comparison:
         if not right:
             wrong.append(f"line {line}, '{printed}' is {got}, cited for {cited_for} "
                          f"({shown})")
-        rows.append({"line": str(line), "as printed": printed, "points at": got,
+        rows.append({"source line": str(line), "as printed": printed, "points at": got,
                      "cited for": cited_for, "should be": shown,
                      "verdict": "right" if right else "wrong"})
     return Comparison(

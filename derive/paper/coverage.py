@@ -570,7 +570,7 @@ REFERENCES: tuple[tuple[int, str, str, str], ...] = (
 
 def displays_numbered() -> tuple:
     """COVERAGE with each display's place as the reader finds it: its line and the numbers
-    TeX Live gives it ("118, eq. (4)")."""
+    TeX Live gives it (the line, then "eq. (N)")."""
     from .citations import display_numbers
 
     out = []

@@ -180,7 +180,7 @@ METRIC_DETERMINANT = Printed(
     "det(g) = 1 - R|x|^2/3 + O(|x|^3)",
     r"\det (g) = 1-\frac{1}{3} \mathcal{R}|x|^2  +\mathcal{O}(|x|^3)",
 )
-GAUSS_FROM_SCALAR = (f"section V, after {eq('metric_determinant')}: 'the scalar curvature "
+GAUSS_FROM_SCALAR = (f"section V, after det g ({eq('metric_determinant')}): 'the scalar curvature "
                      "which is twice the Gaussian curvature K_G = 2 R'")
 AREA_EXPANSION = Printed(
     "area_expansion",

@@ -282,7 +282,7 @@ def curvature_shape_factor(n: int) -> float | np.ndarray:
 
     - general form: ``eq:vm:curvature_shape_factor``
 
-    Paper: eq. (20), eq:curvedarea, f(n).
+    Paper: eq. (21), eq:curvedarea, f(n).
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -498,7 +498,7 @@ def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float 
     - order = 4, n = 7: ``eq:vm:curved_area_ratio:order4_n7``
     - order = 4, n = 8: ``eq:vm:curved_area_ratio:order4_n8``
 
-    Paper: eq. (20), eq:curvedarea (see ERRATA.md).
+    Paper: eq. (21), eq:curvedarea (see ERRATA.md).
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -888,7 +888,7 @@ def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | n
     - order = 4, n = 7: ``eq:vm:induced_strain:order4_n7``
     - order = 4, n = 8: ``eq:vm:induced_strain:order4_n8``
 
-    Paper: eq. (21).
+    Paper: eq. (22), the induced strain.
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -1288,7 +1288,7 @@ def curved_critical_shape_index(
     - order = 4, n = 7: ``eq:vm:curved_critical_shape_index:order4_n7``
     - order = 4, n = 8: ``eq:vm:curved_critical_shape_index:order4_n8``
 
-    Paper: eq. (22).
+    Paper: eq. (23), the shifted critical shape index.
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -3505,7 +3505,7 @@ def sphere_critical_shape_index(
     - order = 4, n = 7: ``eq:vm:sphere_critical_shape_index:order4_n7``
     - order = 4, n = 8: ``eq:vm:sphere_critical_shape_index:order4_n8``
 
-    Paper: eq. (24), eq:pentagonshift (see ERRATA.md).
+    Paper: eq. (25), eq:pentagonshift (see ERRATA.md).
     Derived in: derive.physics.curvature.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)

@@ -197,7 +197,7 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
     - n = 10: ``eq:vm:critical_strain:n10``
     - n = 12: ``eq:vm:critical_strain:n12``
 
-    Paper: eq. (11), eq:criticalstrain (for the hexagon; general n here).
+    Paper: eq. (12), eq:criticalstrain (for the hexagon; general n here).
     Derived in: derive.physics.transition.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -544,7 +544,7 @@ def minimised_energy(
     - n = 10: ``eq:vm:minimised_energy:n10``
     - n = 12: ``eq:vm:minimised_energy:n12``
 
-    Paper: eq. (5).
+    Paper: eq. (5), the minimised energy.
     Derived in: derive.physics.minimisation.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -973,7 +973,7 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     - n = 10: ``eq:vm:bulk_modulus:n10``
     - n = 12: ``eq:vm:bulk_modulus:n12``
 
-    Paper: eq. (8), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md).
+    Paper: eq. (7), eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md).
     Derived in: derive.physics.bulk.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -1936,7 +1936,7 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
 
     - general form: ``eq:vm:critical_shape_index``
 
-    Paper: eq. (14), eq:curvedcriticalshape.
+    Paper: eq. (16), eq:curvedcriticalshape.
     Derived in: derive.physics.transition.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)

@@ -188,7 +188,7 @@ def energy(
     - n = 8: ``eq:vm:energy:n8``
     - n = 8, phi omitted: ``eq:vm:energy:n8_phidefault``
 
-    Paper: eq. (2) and eq. (4); appendix C, last energy (normalisation: see ERRATA.md).
+    Paper: eqs. (2)-(3), the energy; appendix C, last energy (normalisation: see ERRATA.md).
     Derived in: derive.physics.energy.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)

@@ -235,7 +235,7 @@ def perimeter(
     - n = 8: ``eq:vm:perimeter:n8``
     - n = 8, phi omitted: ``eq:vm:perimeter:n8_phidefault``
 
-    Paper: eq. (3) (hexagon, main text; see ERRATA.md), appendix C (general n).
+    Paper: eq. (4), the perimeter (hexagon, main text; see ERRATA.md), appendix C (general n).
     Derived in: derive.physics.geometry.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -843,7 +843,7 @@ def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
 
     - general form: ``eq:vm:edge_length``
 
-    Paper: section II, the prefactor of eq. (3); appendix C, ell = ell0/sqrt(A0).
+    Paper: section II, the prefactor of eq. (4); appendix C, ell = ell0/sqrt(A0).
     Derived in: derive.physics.geometry.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)

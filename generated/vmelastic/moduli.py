@@ -2786,7 +2786,7 @@ def relaxed_bulk_modulus(
     - n = 6: ``eq:vm:relaxed_bulk_modulus:n6``
     - n = 6, phi omitted: ``eq:vm:relaxed_bulk_modulus:n6_phidefault``
 
-    Paper: eq. (8) (K = 2 B: the conversion to the tensor's convention).
+    Paper: eq. (7) (K = 2 B: the conversion to the tensor's convention).
     Derived in: derive.physics.moduli.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -7781,7 +7781,7 @@ def tensor_bulk_modulus(
     - n = 6: ``eq:vm:tensor_bulk_modulus:n6``
     - n = 6, phi omitted: ``eq:vm:tensor_bulk_modulus:n6_phidefault``
 
-    Paper: abstract, section II (finite elasticity); K of eq. (8) is 2 B of the relaxed tensor.
+    Paper: abstract, section II (finite elasticity); K of eq. (7) is 2 B of the relaxed tensor.
     Derived in: derive.physics.moduli.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)

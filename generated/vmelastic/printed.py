@@ -20,7 +20,7 @@ _CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
 
 
 def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
-    r"""The paper's eq. (24) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
+    r"""The paper's eq. (25) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
     times the first-order result: see ERRATA.md).
 
     .. math::
@@ -57,7 +57,7 @@ def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
 
     - general form: ``eq:vm:printed_pentagon_shift``
 
-    Paper: section V, eq. (24) (eq:pentagonshift).
+    Paper: section V, eq. (25) (eq:pentagonshift).
     Derived in: derive.physics.printed.
     """
     cells = _CELLS.convert(cells)
