@@ -10,7 +10,7 @@ import os
 
 import pytest
 
-from derive.paper import census, coverage, equation_numbers
+from derive.paper import census, coverage, equation_numbers, references
 
 from .conftest import REPO
 
@@ -62,7 +62,7 @@ def test_every_row_locates_a_sentence_and_none_is_both_claim_and_not(paper):
 def test_every_reference_is_a_row_of_the_references_table(paper):
     text, *_ = paper
     found = census.references(text)
-    assert found == [(row[0], row[1]) for row in coverage.REFERENCES]
+    assert found == [(row[0], row[1]) for row in references.REFERENCES]
 
 
 def test_every_display_is_a_row_and_the_counts_are_the_source_s(paper):

@@ -16,7 +16,7 @@ import subprocess
 import pytest
 
 from derive.paper import citations, equation_numbers, numbering
-from derive.paper.coverage import REFERENCES
+from derive.paper.references import REFERENCES
 
 from .conftest import REPO
 

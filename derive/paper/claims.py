@@ -168,7 +168,7 @@ def _resolve(printed: str) -> tuple[str, int]:
 def _cross_references() -> Comparison:
     """Every reference of the prose to an equation or a figure against what it cites, with
     the numbers TeX Live gives the source (derive/paper/equation_numbers.py)."""
-    from .coverage import REFERENCES
+    from .references import REFERENCES
 
     rows, wrong = [], []
     for line, printed, meant, cited_for in REFERENCES:

@@ -22,6 +22,7 @@ compares.
 from __future__ import annotations
 
 import hashlib
+import os
 import re
 import shutil
 import subprocess
@@ -182,8 +183,7 @@ def compile_numbers(source_path: Path = SOURCE) -> dict:
         proc = subprocess.run(
             ["pdflatex", "-interaction=nonstopmode", "-draftmode", "-no-shell-escape",
              "paper.tex"], cwd=work, capture_output=True, text=True, timeout=300,
-            env={"PATH": "/usr/bin:/bin:/usr/local/bin", "HOME": tmp,
-                 "max_print_line": "100000"})
+            env={**os.environ, "HOME": tmp, "max_print_line": "100000"})
         log = (work / "paper.log").read_text(errors="replace")
         errors = [m.group(0) for m in re.finditer(r"^! .*$", log, flags=re.M)]
         if errors or "VMELASTIC-EQUATIONS=" not in log:
