@@ -458,7 +458,7 @@ def tensor_bulk_modulus(n, phi):
 @quantity("relaxed_bulk_modulus", **AFFINE,
           description="Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - "
           "sigma/2 (the stress response to dilation as the tilt follows it)",
-          paper_ref="eq. (8) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
+          paper_ref="eq. (7) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
           notes="The Schur complement of the tilt in the energy Hessian, then the stress "
           "response: on the rigid branch the tilt does not couple to dilation (the affine "
           "bulk modulus); on the floppy branch only the area term is left, K = a. "
