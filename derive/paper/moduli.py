@@ -162,6 +162,14 @@ NONAFFINE_STATES = (("3.0", "1", "0"), ("3.4", "1", "0"), ("3.6", "1", "0"), ("3
                     ("3.9", "1", "*+0.02"), ("3.6", "1", "-0.1"), ("3.9", "1", "-0.05"))
 
 
+def _shown(x, scale: float) -> float:
+    """A reading of the relaxed tiling (double precision, from an iterative relaxation whose
+    last bits depend on the machine's arithmetic) as shown: 9 significant digits, and 0 below
+    1e-9 of the state's modulus (the relaxation's rounding about a floppy state)."""
+    x = float(x)
+    return 0.0 if abs(x) < 1e-9 * scale else float(f"{x:.9g}")
+
+
 def _derived_shear(sides: int = 6):
     """(affine, non-affine) shear modulus of the derived stress-response tensors on the rigid
     branch, as mpmath functions of (ell, lambda, r, eps, eps*); below eps* the non-affine one
@@ -198,17 +206,19 @@ def _nonaffine_softening() -> Comparison:
         shape = [[1.0, float(mpmath.tan(cell["theta"]))], [0.0, 1.0]]
         tissue = simple_shear_response(tiling, size, float(s0v), float(rv), shape=shape)
         inverse = np.linalg.inv(tissue["B"]) if rigid else None
+        scale = abs(float(cell["simple_shear"]))
         rows.append({"s0": s0v, "r": rv, "eps": mpmath.nstr(eps, 4),
                      "branch": "rigid" if rigid else "floppy",
                      "mu (cell, affine)": float(cell["simple_shear"]),
-                     "mu_min (cell, affine)": float(cell["shear_principal"][0]),
-                     "mu (tissue, d2E/dg2)": tissue["energy"],
-                     "mu (tissue, virial)": tissue["virial"],
-                     "mu (tissue, Hessian)": tissue["hessian"], "mu derived": float(relaxed),
-                     "E (cell)": float(cell["youngs"]),
-                     "E (tissue)": 1 / inverse[0, 0] if rigid else "-"})
+                     "mu_min (cell, affine)": _shown(cell["shear_principal"][0], scale),
+                     "mu (tissue, d2E/dg2)": _shown(tissue["energy"], scale),
+                     "mu (tissue, virial)": _shown(tissue["virial"], scale),
+                     "mu (tissue, Hessian)": _shown(tissue["hessian"], scale),
+                     "mu derived": float(relaxed), "E (cell)": _shown(cell["youngs"], scale),
+                     "E (tissue)": _shown(1 / inverse[0, 0], scale) if rigid else "-"})
     at_rest = [row for row in rows if row["eps"] == "0.0"]
     scale = max(abs(row["mu (cell, affine)"]) for row in rows)
+    # rounded to 9 digits (the readings agree to 1e-11): a bound, not the rounding, is shown
     off = max(max(abs(row[k] - row["mu derived"]) for k in ("mu (tissue, d2E/dg2)",
                                                           "mu (tissue, virial)",
                                                           "mu (tissue, Hessian)"))
@@ -230,7 +240,8 @@ def _nonaffine_softening() -> Comparison:
         f"{max(ratios):.4f} of the affine cell's and its Young's modulus is lower too. The "
         "three readings of the tissue's shear modulus agree with the derived non-affine one, "
         "nonaffine_shear_modulus, to "
-        f"{off:.0e} of the affine modulus, on both sides of eps*: above it r D s0*/4, the "
+        f"{'better than 1e-8' if off < 1e-8 else f'{off:.0e}'} of the affine modulus, on both "
+        "sides of eps*: above it r D s0*/4, the "
         "tension's (relaxing the sublattice shift cancels the tension's second-order "
         "stiffness exactly, d^2P = G K^-1 G^T, and the area terms cancel in the stress "
         "response), 2/3 of the affine cell's on the whole rigid branch and "

@@ -1888,7 +1888,7 @@ def nonaffine_youngs_modulus(
 
 
 def _nonaffine_youngs_modulus__n6(eps, s0, r, phi):
-    # nonaffine_youngs_modulus, fixed: n = 6; 34 operations, 10 intermediates
+    # nonaffine_youngs_modulus, fixed: n = 6; 35 operations, 9 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi)
 
@@ -1900,21 +1900,22 @@ def _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi):
     x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x8 = x1**2 * np.where(x2, 1, root0**2)
-    x9 = 13.856406460551018 * r
-    x10 = 0.2686424829558855 * x6
-    x11 = deficit0
-    x12 = -0.537284965911771 * x6 * (x11 - 2) / (2 * x11**2 - 6 * x11 + x9 + 4)
-    x13 = (eps - np.where(x2, x10, x12)) / x1
+    x8 = 0.2686424829558855 * x6
+    x9 = deficit0
+    x10 = 13.856406460551018 * r
+    x11 = -0.537284965911771 * x6 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)
+    x12 = (eps - np.where(x2, x8, x11)) / x1
     return np.where(
-        np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)),
-        x0 * x13 * (-x13 * x9 + 4 * x8 + x9) / (x0 + x8),
+        np.where(x2, np.greater_equal(eps, x8), np.greater_equal(eps, x11)),
+        x10
+        * x12
+        / (3.4641016151377544 * r * x12 / (-x0 * x12 + x0 + x1**2 * np.where(x2, 1, root0**2)) + 1),
         0,
     )
 
 
 def _nonaffine_youngs_modulus__n6_phidefault(eps, s0, r):
-    # nonaffine_youngs_modulus, fixed: n = 6, phi = default; 34 operations, 10 intermediates
+    # nonaffine_youngs_modulus, fixed: n = 6, phi = default; 35 operations, 9 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r)
 
@@ -1926,15 +1927,16 @@ def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
     x2 = np.greater_equal(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x8 = x1**2 * np.where(x2, 1, root0**2)
-    x9 = 13.856406460551018 * r
-    x10 = 0.2686424829558855 * x6
-    x11 = deficit0
-    x12 = -0.537284965911771 * x6 * (x11 - 2) / (2 * x11**2 - 6 * x11 + x9 + 4)
-    x13 = (eps - np.where(x2, x10, x12)) / x1
+    x8 = 0.2686424829558855 * x6
+    x9 = deficit0
+    x10 = 13.856406460551018 * r
+    x11 = -0.537284965911771 * x6 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)
+    x12 = (eps - np.where(x2, x8, x11)) / x1
     return np.where(
-        np.where(x2, np.greater_equal(eps, x10), np.greater_equal(eps, x12)),
-        x0 * x13 * (-x13 * x9 + 4 * x8 + x9) / (x0 + x8),
+        np.where(x2, np.greater_equal(eps, x8), np.greater_equal(eps, x11)),
+        x10
+        * x12
+        / (3.4641016151377544 * r * x12 / (-x0 * x12 + x0 + x1**2 * np.where(x2, 1, root0**2)) + 1),
         0,
     )
 
@@ -1985,6 +1987,8 @@ def poissons_ratio(
         arguments do not broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
+        Also where 1e100 - r is not > 0 (r must be at most 1e100: the compliance's minors,
+        of order r^3, overflow beyond).
     TypeError
         If an argument is not a real number or an array of them (a string, a bool,
         None, a complex number). The exception is also a ValueError.
@@ -2023,6 +2027,15 @@ def poissons_ratio(
         0.0,
         "r",
         "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+    )
+    _rt.require(
+        lambda: (
+            10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
+            - r
+        ),
+        0.0,
+        "1e100 - r",
+        "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -2531,7 +2544,7 @@ def relaxed_bulk_modulus(
     - n = 6: ``eq:vm:relaxed_bulk_modulus:n6``
     - n = 6, phi omitted: ``eq:vm:relaxed_bulk_modulus:n6_phidefault``
 
-    Paper: eq. (8) (the paper's K = 2 K + sigma; at rest K_paper = 2 K).
+    Paper: eq. (7) (the paper's K = 2 K + sigma; at rest K_paper = 2 K).
     Derived in: derive.physics.moduli.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
@@ -9670,6 +9683,8 @@ def youngs_modulus(
         arguments do not broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
+        Also where 1e100 - r is not > 0 (r must be at most 1e100: the compliance's minors,
+        of order r^3, overflow beyond).
     TypeError
         If an argument is not a real number or an array of them (a string, a bool,
         None, a complex number). The exception is also a ValueError.
@@ -9708,6 +9723,15 @@ def youngs_modulus(
         0.0,
         "r",
         "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+    )
+    _rt.require(
+        lambda: (
+            10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
+            - r
+        ),
+        0.0,
+        "1e100 - r",
+        "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
