@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures bench sphere tex docs check-generated lint clean help
+.PHONY: derive test figures bench sphere tex demo-page docs check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -20,6 +20,7 @@ help:
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make sphere           vertex model on the sphere: tiling thresholds, table, Fig. 2 D"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
+	@echo "make demo-page        redraw figures/demo_page.png (the demo's first page) from make tex"
 	@echo "make docs             the documentation site into build/docs (Sphinx, warnings are errors)"
 	@echo "make lint             ruff on derive/, tests/, bench/, simulation/, figures/, reference/"
 	@echo "make clean            remove .venv, build/ and .pytest_cache (the derivation cache stays)"
@@ -60,11 +61,15 @@ bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python bench/run.py
 
-# The demo manuscript (revtex4-2) and the minimal article, with TeX Live's latexmk; the PNG of
-# the demo's first page is the README's picture. max_print_line: unwrapped log lines.
+# The demo manuscript (revtex4-2) and the minimal article, with TeX Live's latexmk, into
+# build/tex only (the tree stays clean). max_print_line: unwrapped log lines.
 tex:
 	cd tex && max_print_line=100000 latexmk -pdf -interaction=nonstopmode -halt-on-error \
 	  -outdir=../build/tex demo.tex minimal.tex
+
+# the PNG of the demo's first page, the picture of docs/latex.md: committed, so redrawn only
+# when asked (poppler-utils)
+demo-page: tex
 	pdftoppm -r 80 -f 1 -l 1 -png -singlefile build/tex/demo.pdf figures/demo_page
 
 check-generated: $(STAMP)

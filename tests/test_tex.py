@@ -205,11 +205,13 @@ def _compile(document: str, outdir: Path, folder: Path = TEX) -> str:
 
 
 def _problems(log: str) -> list[str]:
-    """LaTeX errors, undefined references and overfull boxes, each with its file."""
+    """LaTeX errors, undefined or multiply defined labels and overfull boxes, each with its
+    file (an overfull vbox: a display taller than the page, which runs off its bottom)."""
     out, current = [], None
     for m in re.finditer(r"\(\.{1,2}/([\w\-/.]+\.tex)|^(!.*|.*:\d+: .*)$|LaTeX Warning: (Reference|"
                          r"Citation) `([^']*)' on page \d+ undefined|Overfull \\hbox \(([\d.]+)"
-                         r"pt too wide\)", log, flags=re.M):
+                         r"pt too wide\)|Overfull \\vbox \(([\d.]+)pt too high\)|LaTeX Warning: "
+                         r"Label `([^']*)' multiply defined", log, flags=re.M):
         if m.group(1):
             current = m.group(1)
         elif m.group(2):
@@ -218,18 +220,73 @@ def _problems(log: str) -> list[str]:
             out.append(f"undefined {m.group(3).lower()} {m.group(4)} in {current}")
         elif m.group(5):
             out.append(f"overfull box, {m.group(5)} pt too wide, in {current}")
+        elif m.group(6):
+            out.append(f"overfull vbox, {m.group(6)} pt too high, in {current}")
+        elif m.group(7):
+            out.append(f"label {m.group(7)} multiply defined")
     return out
 
 
-def test_demo_manuscript_compiles_with_no_error_undefined_reference_or_overfull_box(
-        tmp_path):
-    log = _compile("demo.tex", tmp_path)
+def test_the_log_reader_sees_tall_displays_and_labels_set_twice():
+    log = ("(./equations/a/a.tex\nOverfull \\vbox (1667.77pt too high) has occurred while "
+           "\\output is active\n)\nLaTeX Warning: Label `eq:vm:a' multiply defined.\n")
+    assert _problems(log) == ["overfull vbox, 1667.77 pt too high, in equations/a/a.tex",
+                              "label eq:vm:a multiply defined"]
+
+
+@pytest.fixture(scope="module")
+def demo(tmp_path_factory):
+    """The demo manuscript compiled once: its log and its folder."""
+    outdir = tmp_path_factory.mktemp("demo")
+    return _compile("demo.tex", outdir), outdir
+
+
+def test_demo_manuscript_compiles_with_no_error_undefined_reference_or_overfull_box(demo):
+    log, _ = demo
     assert "Output written" in log
     assert _problems(log) == []
     pages = int(re.search(r"Output written on .*?\((\d+) pages", log, flags=re.S).group(1))
     assert pages > 10  # every equation, not an empty shell
     inputs = set(re.findall(r"\(\./([\w\-/]+)\.tex", log))
     assert {name[:-4] for name in EQUATION_FILES} <= inputs  # every equation was set
+
+
+def _words(pdf: Path) -> list[tuple[int, float, float, float, float, float, str]]:
+    """Every word of the PDF: page, page height, and its box in bp from the top left."""
+    tool = shutil.which("pdftotext")
+    if tool is None:
+        if os.environ.get("VMELASTIC_REQUIRE_TEX") == "1":
+            pytest.fail("pdftotext (poppler-utils) not found but VMELASTIC_REQUIRE_TEX=1")
+        pytest.skip("pdftotext (poppler-utils) is not installed")
+    html = subprocess.run([tool, "-bbox", str(pdf), "-"], capture_output=True, text=True,
+                          check=True, timeout=300).stdout
+    out = []
+    for number, page in enumerate(html.split("<page ")[1:], start=1):
+        width, height = map(float, re.match(r'width="([\d.]+)" height="([\d.]+)"',
+                                            page).groups())
+        for box in re.finditer(r'xMin="([\d.-]+)" yMin="([\d.-]+)" xMax="([\d.-]+)" '
+                               r'yMax="([\d.-]+)">([^<]*)<', page):
+            x0, y0, x1, y1 = map(float, box.groups()[:4])
+            out.append((number, width, height, x0, y0, x1, y1, box.group(5)))
+    return out
+
+
+def test_no_text_of_the_demo_falls_outside_the_text_block(demo):
+    # revtex sets \vfuzz to \maxdimen in its output routine: a display taller than a column
+    # runs off the page with no overfull vbox in the log; the PDF shows where it went
+    log, outdir = demo
+    found = re.search(r"vmelastic text block: ([\d.]+)pt,\s*([\d.]+)pt, ([\d.]+)pt, ([\d.]+)pt",
+                      log)
+    top, height, left, width = (float(x) * 72 / 72.27 for x in found.groups())  # pt to bp
+    bottom, right = top + height, left + width
+    outside = []
+    for page, page_width, page_height, x0, y0, x1, y1, word in _words(outdir / "demo.pdf"):
+        # the head (the page number) stands above the block; below it, a word may reach the
+        # bottom by its descent only (a subscript, a big delimiter: under 10 bp)
+        if (x0 < left - 1 or x1 > right + 1 or y0 > bottom or y1 > bottom + 10
+                or y0 < 0 or x0 < 0 or x1 > page_width or y1 > page_height):
+            outside.append((page, word, round(x0), round(y0), round(x1), round(y1)))
+    assert outside == []
 
 
 def test_minimal_article_compiles(tmp_path):
@@ -252,34 +309,45 @@ def test_a_scene_demo_compiles_with_only_its_equations(tmp_path, scene):
     assert equations and equations <= set(re.findall(r"\(\./([\w\-/]+)\.tex", log))
 
 
-def _manuscript(folder: Path, tex_path: str) -> str:
-    """A plain article that inputs the macros and the whole index by paths from ``folder``."""
-    return (
-        "\\documentclass{article}\n\\usepackage{amsmath}\n"
-        f"\\input{{{tex_path}/macros}}\n"
-        "\\begin{document}\n"
-        f"\\input{{{tex_path}/index}}\n"
-        "See Eq.~\\eqref{eq:vm:bulk_modulus:n6}.\n"
-        "\\end{document}\n")
-
-
-@pytest.mark.parametrize("where", ["repository root", "another folder"])
-def test_index_is_usable_from_a_manuscript_in_any_folder(tmp_path, where):
+def test_index_is_usable_from_a_manuscript_in_another_folder(tmp_path):
     # every equation, by the path of index.tex alone: \vmtexdir defaults to its folder
     _latexmk()
     tree = tmp_path / "tree"
     shutil.copytree(TEX, tree / "tex")
-    if where == "repository root":
-        folder, tex_path = tree, "tex"
-    else:
-        folder, tex_path = tree / "papers" / "draft", "../../tex"
-        folder.mkdir(parents=True)
-    (folder / "manuscript.tex").write_text(_manuscript(folder, tex_path))
+    folder = tree / "papers" / "draft"
+    folder.mkdir(parents=True)
+    (folder / "manuscript.tex").write_text(
+        "\\documentclass{article}\n\\usepackage{amsmath}\n\\input{../../tex/macros}\n"
+        "\\begin{document}\n\\input{../../tex/index}\n"
+        "See Eq.~\\eqref{eq:vm:bulk_modulus:n6}.\n\\end{document}\n")
     log = _compile("manuscript.tex", tmp_path / "build", folder)
-    problems = [p for p in _problems(log) if "overfull" not in p]  # article margins, not ours
-    assert problems == []
+    assert _problems(log) == []  # no overfull vbox either: long displays break across pages
     read = set(re.findall(r"equations/([\w\-]+/[\w\-]+)\.tex", log))
     assert {name[len("equations/"):-4] for name in EQUATION_FILES} <= read
+
+
+def test_the_readme_manuscript_compiles_outside_the_repository_with_the_index(tmp_path):
+    # the README's snippet as it stands, \vmtexdir pointed at a copy of tex/ beside the
+    # manuscript's folder, then the whole index: the equation already input is not set again
+    _latexmk()
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    snippet = re.search(r"In a manuscript.*?```latex\n(.*?)```", readme, flags=re.S).group(1)
+    definition = re.search(r"\\newcommand\{\\vmtexdir\}\{[^}]*\}", snippet).group(0)
+    shutil.copytree(TEX, tmp_path / "vmelastic" / "tex")
+    folder = tmp_path / "paper"
+    folder.mkdir()
+    body = snippet.replace(definition, "\\newcommand{\\vmtexdir}{../vmelastic/tex/}")
+    first, _, rest = body.partition("\\input{\\vmtexdir macros}")
+    assert rest, "the README's snippet inputs the macros through \\vmtexdir"
+    (folder / "manuscript.tex").write_text(
+        "\\documentclass{article}\n\\usepackage{amsmath}\n" + first
+        + "\\input{\\vmtexdir macros}\n\\begin{document}\n" + rest
+        + "\\input{\\vmtexdir index}\n\\end{document}\n")
+    log = _compile("manuscript.tex", tmp_path / "build", folder)
+    assert _problems(log) == []
+    labels = re.findall(r"\\label\{([^}]*)\}", snippet)
+    assert labels and all(f"\\newlabel{{{x}}}" in (tmp_path / "build" / "manuscript.aux")
+                          .read_text() for x in labels)
 
 
 def test_index_lists_general_forms_first_and_n_in_natural_order():
@@ -292,3 +360,18 @@ def test_index_lists_general_forms_first_and_n_in_natural_order():
     bulk = [line for line in lines if "/bulk_modulus/" in line]
     assert bulk.index(next(x for x in bulk if "-n3}" in x)) < bulk.index(
         next(x for x in bulk if "-n10}" in x))
+
+
+def _recipe(target: str) -> list[str]:
+    """The command lines of a Makefile target."""
+    text = (REPO / "Makefile").read_text(encoding="utf-8").replace("\\\n", " ")
+    block = re.search(rf"^{re.escape(target)}:.*\n((?:\t.*\n)*)", text, flags=re.M).group(1)
+    return [line.strip() for line in block.splitlines()]
+
+
+def test_make_tex_writes_into_build_only_and_the_committed_picture_only_when_asked():
+    # make tex leaves git status clean: latexmk writes every output into build/tex
+    (compile_line,) = _recipe("tex")
+    assert "-outdir=../build/tex" in compile_line and compile_line.startswith("cd tex && ")
+    assert "figures/" not in compile_line
+    assert any("figures/demo_page" in line for line in _recipe("demo-page"))

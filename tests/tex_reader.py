@@ -299,8 +299,12 @@ class Reader:
 
     # -- the file --------------------------------------------------------------------------
     def read(self, source: str) -> Reading:
-        body = source.split(r"\label{", 1)[1].split("}", 1)[1]
-        body = body.rsplit(r"\end{equation}", 1)[0]
+        if r"\begin{align}" in source:  # rows a page may break between, label on the last
+            body = source.split(r"\begin{align}", 1)[1].rsplit(r"\end{align}", 1)[0]
+            body = re.sub(r"\\label\{[^}]*\}|\\notag", " ", body)
+        else:
+            body = source.split(r"\label{", 1)[1].split("}", 1)[1]
+            body = body.rsplit(r"\end{equation}", 1)[0]
         body = re.sub(r"\\begin\{split\}|\\end\{split\}", " ", body)
         body = re.sub(r"\\qquad \(.*\)\s*$", " ", body.strip(), flags=re.S)  # (n = 6)
         body = re.sub(r"\\\\\s*&\s*$", " ", body.strip())

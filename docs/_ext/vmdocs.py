@@ -30,14 +30,16 @@ def _variant(quantity: str, stem: str) -> str:
     return ", ".join(parts)
 
 
-def _body(tex: str) -> tuple[str, str, str]:
-    """(label, description, the equation's body without its label) of an equation file."""
+def _body(tex: str) -> tuple[str, str, str, str]:
+    """(label, description, environment, the display's body without its label) of an
+    equation file: an ``equation``, or an ``align`` of rows for a long display."""
     comments = [line[1:].strip() for line in tex.splitlines() if line.startswith("%")]
-    description = comments[-1] if comments else ""
-    start, end = tex.index("\\begin{equation}"), tex.rindex("\\end{equation}")
-    body = tex[start + len("\\begin{equation}"):end]
+    description = next((c for c in comments if "Paper:" in c), "")
+    env = "align" if "\\begin{align}" in tex else "equation"
+    start, end = tex.index(f"\\begin{{{env}}}"), tex.rindex(f"\\end{{{env}}}")
+    body = tex[start + len(f"\\begin{{{env}}}"):end]
     label = LABEL.search(body).group(1)
-    return label, description, LABEL.sub("", body).strip()
+    return label, description, env, LABEL.sub("", body).replace("\\notag", "").strip()
 
 
 def catalogue(functions: set[str]) -> None:
@@ -59,14 +61,14 @@ def catalogue(functions: set[str]) -> None:
         files = sorted((ROOT / "tex" / "equations" / quantity).glob("*.tex"),
                        key=lambda p: (len(p.stem), p.stem))
         for path in files:
-            label, description, body = _body(path.read_text(encoding="utf-8"))
+            label, description, env, body = _body(path.read_text(encoding="utf-8"))
             rel = path.relative_to(ROOT / "tex").with_suffix("").as_posix()
             lines += [f"## {path.stem}", "", description, "",
                       f"- label: `{label}`",
                       f"- input: `\\input{{tex/{rel}}}`",
                       f"- variant: {_variant(quantity, path.stem)}", "",
-                      "```{math}", ":nowrap:", "", "\\begin{equation*}", body,
-                      "\\end{equation*}", "```", ""]
+                      "```{math}", ":nowrap:", "", f"\\begin{{{env}*}}", body,
+                      f"\\end{{{env}*}}", "```", ""]
         (folder / f"{quantity}.md").write_text("\n".join(lines), encoding="utf-8")
 
 

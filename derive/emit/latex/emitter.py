@@ -79,9 +79,12 @@ def equation(family: Family, variant: Variant, layout: Layout | None = None) -> 
         lhs, rhs = latex(expr.lhs), expr.rhs
     else:
         lhs, rhs = _lhs(family, variant), expr
-    body = layout.equation(lhs, rhs, _condition(family, variant))
-    return {"label": family.label(variant), "body": body, "description": family.description,
-            "paper_ref": family.paper_ref}
+    rows = layout.rows(lhs, rhs, _condition(family, variant))
+    # several rows: an align whose rows a page may break between (a split is one box)
+    body = rows[0] if len(rows) == 1 and "&" not in rows[0] else (
+        "\\begin{split}\n  " + rows[0] + "\n\\end{split}" if len(rows) == 1 else "")
+    return {"label": family.label(variant), "body": body, "rows": rows if not body else [],
+            "description": family.description, "paper_ref": family.paper_ref}
 
 
 def equation_families(registry: Registry):

@@ -273,28 +273,36 @@ class Layout:
                 rows.append(rf"\quad \begin{{aligned}}[t] &{body} \end{{aligned}}")
         return r"\begin{cases} " + r" \\ ".join(rows) + r" \end{cases}"
 
-    def equation(self, lhs: str, rhs: sp.Expr, condition: str = "") -> str:
-        """The body of an equation environment: one line, or a ``split`` of several."""
+    def rows(self, lhs: str, rhs: sp.Expr, condition: str = "") -> list[str]:
+        """The display's rows: one formula that fits the column, or the rows of an aligned
+        display (``&`` marks the alignment point), each within the column."""
         cond = rf"\qquad ({condition})" if condition else ""
         one = f"{lhs} = {self._tex(rhs)}"
         if self.width(one + cond) <= self.column:
-            return one + cond
+            return [one + cond]
         lhs_width = self.width(lhs) + RELATION
         if lhs_width <= 0.25 * self.column:
-            head, first = f"{lhs} &= ", self.column - lhs_width
+            head, first = [f"{lhs} &= "], self.column - lhs_width
             rest = first - INDENT
         else:
-            head, first = f"&{lhs} = {{}} \\\\\n  &\\quad ", self.column - INDENT
+            head, first = [f"&{lhs} = {{}}", r"&\quad "], self.column - INDENT
             rest = first
         if isinstance(rhs, sp.Piecewise):
             lines = [self.piecewise(rhs, first)]
         else:
             lines = self.lines(rhs, first, rest)
-        rows = [head + lines[0]] + [r"&\quad " + line for line in lines[1:]]
+        rows = head[:-1] + [head[-1] + lines[0]] + [r"&\quad " + line for line in lines[1:]]
         if cond:
-            last = rest if len(rows) > 1 else first
+            last = rest if len(lines) > 1 else first
             if self.width(lines[-1] + cond) <= last:
                 rows[-1] += cond
             else:
                 rows.append(r"&" + cond)
+        return rows
+
+    def equation(self, lhs: str, rhs: sp.Expr, condition: str = "") -> str:
+        """The body of an equation environment: one line, or a ``split`` of several."""
+        rows = self.rows(lhs, rhs, condition)
+        if len(rows) == 1 and "&" not in rows[0]:
+            return rows[0]
         return "\\begin{split}\n  " + " \\\\\n  ".join(rows) + "\n\\end{split}"
