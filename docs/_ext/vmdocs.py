@@ -1,6 +1,6 @@
-"""Pages written when the documentation is built: the API reference, the equation catalogue
-and the executed example notebooks (docs/_generated/, not committed), from the generated
-package, tex/ and examples/ as they are.
+"""Pages written when the documentation is built: the API reference (docs/api/), the equation
+catalogue (docs/catalogue/) and the executed example notebooks (docs/examples/), none of them
+committed, from the generated package, tex/ and examples/ as they are.
 Nothing here derives anything: it lists what `make derive` wrote."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-OUT = ROOT / "docs" / "_generated"
+OUT = ROOT / "docs"  # each kind of page in a folder of its own, ignored by git
 LABEL = re.compile(r"\\label\{([^}]*)\}")
 
 
@@ -72,8 +72,15 @@ def catalogue(functions: set[str]) -> None:
         (folder / f"{quantity}.md").write_text("\n".join(lines), encoding="utf-8")
 
 
+def _summary_table(names: list[str]) -> list[str]:
+    """A table of functions, each with the first line of its docstring (autosummary)."""
+    return ["```{eval-rst}", ".. autosummary::", "",
+            *[f"   vmelastic.{name}" for name in names], "```", ""]
+
+
 def api(package) -> set[str]:
-    """One page per topic module, every public function by autodoc (numpydoc sections)."""
+    """The index (every function with its one-line summary, by topic) and one page per topic
+    module, every public function by autodoc (numpydoc sections), [source] by viewcode."""
     folder = OUT / "api"
     folder.mkdir(parents=True, exist_ok=True)
     topics: dict[str, list[str]] = {}
@@ -84,10 +91,12 @@ def api(package) -> set[str]:
              "Every public function of `vmelastic`, with its formula, domain, variants and "
              "paper reference, from its generated docstring. `import vmelastic as vm`; the "
              "functions are also in their topic modules.", "",
-             "```{toctree}", ":maxdepth: 1", "", *sorted(topics), "```", ""]
+             "```{toctree}", ":hidden:", "", *sorted(topics), "```", ""]
+    for module, names in sorted(topics.items()):
+        index += [f"## [{module}]({module}.md)", "", *_summary_table(sorted(names))]
     (folder / "index.md").write_text("\n".join(index), encoding="utf-8")
     for module, names in sorted(topics.items()):
-        lines = [f"# {module}", "", "```{eval-rst}"]
+        lines = [f"# {module}", "", *_summary_table(sorted(names)), "```{eval-rst}"]
         lines += [f".. autofunction:: vmelastic.{name}" for name in sorted(names)]
         lines += ["```", ""]
         (folder / f"{module}.md").write_text("\n".join(lines), encoding="utf-8")
