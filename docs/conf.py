@@ -33,7 +33,9 @@ source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 # everything that is not a page: the sources, the generated code, the build, the venv
 include_patterns = ["README.md", "ERRATA.md", "CONTRIBUTING.md", "CHANGELOG.md", "docs/**",
                     "figures/*.png"]
-exclude_patterns = ["docs/_ext/**", "docs/conf.py", "docs/_templates/**", "docs/_static/**"]
+# docs/_generated: where earlier builds wrote the generated pages, left in older clones
+exclude_patterns = ["docs/_ext/**", "docs/conf.py", "docs/_templates/**", "docs/_static/**",
+                    "docs/_generated/**"]
 myst_heading_anchors = 3
 myst_enable_extensions = ["dollarmath"]
 numpydoc_show_class_members = False
