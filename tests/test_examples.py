@@ -33,7 +33,8 @@ def test_the_example_notebook_runs_and_draws_its_figures():
 def test_the_notebooks_last_figure_has_no_overlapping_text_and_says_where_curves_coincide(
         monkeypatch):
     # the last cell drawn in this process (Agg): every tick label, axis label and title of
-    # its figure apart from every other; two curves that coincide over a stretch are said to
+    # its figure apart from every other, with a tenth of its width to spare; two curves that
+    # coincide over a stretch are said to
     nbformat = pytest.importorskip("nbformat")
     matplotlib = pytest.importorskip("matplotlib")
     matplotlib.use("Agg")
@@ -59,7 +60,7 @@ def test_the_notebooks_last_figure_has_no_overlapping_text_and_says_where_curves
             texts += [t for t, at in zip(axis.get_ticklabels(), axis.get_ticklocs(), strict=True)
                       if t.get_visible() and t.get_text() and low <= at <= high]
         texts += [t for t in (ax.xaxis.label, ax.yaxis.label, ax.title) if t.get_text()]
-    boxes = [(t.get_text(), t.get_window_extent(renderer)) for t in texts]
+    boxes = [(t.get_text(), t.get_window_extent(renderer).expanded(1.1, 1.0)) for t in texts]
     overlapping = [(a, b) for (a, box_a), (b, box_b) in itertools.combinations(boxes, 2)
                    if box_a.overlaps(box_b)]
     assert overlapping == []
@@ -84,8 +85,8 @@ def test_the_docs_site_has_an_entry_point_source_links_summaries_and_the_licence
     assert "(ROOT / \"LICENSE\")" in conf and "copyright = " in conf
     index = (REPO / "docs" / "index.md").read_text(encoding="utf-8")
     tutorial = (REPO / "docs" / "tutorial.md").read_text(encoding="utf-8")
-    assert "_generated" not in index + tutorial + conf  # page URLs without it
     vmdocs = (REPO / "docs" / "_ext" / "vmdocs.py").read_text(encoding="utf-8")
+    assert "_generated" not in index + tutorial + vmdocs  # page URLs without it
     assert ".. autosummary::" in vmdocs
     css = (REPO / "docs" / "_static" / "vmdocs.css").read_text(encoding="utf-8")
     assert "overflow-x: auto" in css and "max-width: 100%" in css
