@@ -80,10 +80,10 @@ def equation(family: Family, variant: Variant, layout: Layout | None = None) -> 
     else:
         lhs, rhs = _lhs(family, variant), expr
     rows = layout.rows(lhs, rhs, _condition(family, variant))
-    # several rows: an align whose rows a page may break between (a split is one box)
-    body = rows[0] if len(rows) == 1 and "&" not in rows[0] else (
-        "\\begin{split}\n  " + rows[0] + "\n\\end{split}" if len(rows) == 1 else "")
-    return {"label": family.label(variant), "body": body, "rows": rows if not body else [],
+    # several rows: an align, whose rows a page may break between (a split is one box)
+    several = len(rows) > 1
+    return {"label": family.label(variant), "rows": rows if several else [],
+            "body": "" if several else Layout.body(rows),
             "description": family.description, "paper_ref": family.paper_ref}
 
 

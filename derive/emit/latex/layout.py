@@ -300,9 +300,14 @@ class Layout:
                 rows.append(r"&" + cond)
         return rows
 
-    def equation(self, lhs: str, rhs: sp.Expr, condition: str = "") -> str:
-        """The body of an equation environment: one line, or a ``split`` of several."""
-        rows = self.rows(lhs, rhs, condition)
+    @staticmethod
+    def body(rows: list[str]) -> str:
+        """The body of an equation environment for ``rows``: the formula, or a ``split`` of
+        the rows (an aligned one, or several)."""
         if len(rows) == 1 and "&" not in rows[0]:
             return rows[0]
         return "\\begin{split}\n  " + " \\\\\n  ".join(rows) + "\n\\end{split}"
+
+    def equation(self, lhs: str, rhs: sp.Expr, condition: str = "") -> str:
+        """The body of an equation environment: one line, or a ``split`` of several."""
+        return self.body(self.rows(lhs, rhs, condition))
