@@ -1,6 +1,6 @@
-"""Pages written when the documentation is built: the API reference, the equation catalogue
-and the executed example notebooks (docs/_generated/, not committed), from the generated
-package, tex/ and examples/ as they are.
+"""Pages written when the documentation is built: the API reference (docs/api/), the equation
+catalogue (docs/catalogue/) and the executed example notebooks (docs/examples/), none of them
+committed, from the generated package, tex/ and examples/ as they are.
 Nothing here derives anything: it lists what `make derive` wrote."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import re
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-OUT = ROOT / "docs" / "_generated"
+OUT = ROOT / "docs"  # each kind of page in a folder of its own, ignored by git
 LABEL = re.compile(r"\\label\{([^}]*)\}")
 
 
@@ -30,14 +30,16 @@ def _variant(quantity: str, stem: str) -> str:
     return ", ".join(parts)
 
 
-def _body(tex: str) -> tuple[str, str, str]:
-    """(label, description, the equation's body without its label) of an equation file."""
+def _body(tex: str) -> tuple[str, str, str, str]:
+    """(label, description, environment, the display's body without its label) of an
+    equation file: an ``equation``, or an ``align`` of rows for a long display."""
     comments = [line[1:].strip() for line in tex.splitlines() if line.startswith("%")]
-    description = comments[-1] if comments else ""
-    start, end = tex.index("\\begin{equation}"), tex.rindex("\\end{equation}")
-    body = tex[start + len("\\begin{equation}"):end]
+    description = next((c for c in comments if "Paper:" in c), "")
+    env = "align" if "\\begin{align}" in tex else "equation"
+    start, end = tex.index(f"\\begin{{{env}}}"), tex.rindex(f"\\end{{{env}}}")
+    body = tex[start + len(f"\\begin{{{env}}}"):end]
     label = LABEL.search(body).group(1)
-    return label, description, LABEL.sub("", body).strip()
+    return label, description, env, LABEL.sub("", body).replace("\\notag", "").strip()
 
 
 def catalogue(functions: set[str]) -> None:
@@ -59,19 +61,26 @@ def catalogue(functions: set[str]) -> None:
         files = sorted((ROOT / "tex" / "equations" / quantity).glob("*.tex"),
                        key=lambda p: (len(p.stem), p.stem))
         for path in files:
-            label, description, body = _body(path.read_text(encoding="utf-8"))
+            label, description, env, body = _body(path.read_text(encoding="utf-8"))
             rel = path.relative_to(ROOT / "tex").with_suffix("").as_posix()
             lines += [f"## {path.stem}", "", description, "",
                       f"- label: `{label}`",
                       f"- input: `\\input{{tex/{rel}}}`",
                       f"- variant: {_variant(quantity, path.stem)}", "",
-                      "```{math}", ":nowrap:", "", "\\begin{equation*}", body,
-                      "\\end{equation*}", "```", ""]
+                      "```{math}", ":nowrap:", "", f"\\begin{{{env}*}}", body,
+                      f"\\end{{{env}*}}", "```", ""]
         (folder / f"{quantity}.md").write_text("\n".join(lines), encoding="utf-8")
 
 
+def _summary_table(names: list[str]) -> list[str]:
+    """A table of functions, each with the first line of its docstring (autosummary)."""
+    return ["```{eval-rst}", ".. autosummary::", "",
+            *[f"   vmelastic.{name}" for name in names], "```", ""]
+
+
 def api(package) -> set[str]:
-    """One page per topic module, every public function by autodoc (numpydoc sections)."""
+    """The index (every function with its one-line summary, by topic) and one page per topic
+    module, every public function by autodoc (numpydoc sections), [source] by viewcode."""
     folder = OUT / "api"
     folder.mkdir(parents=True, exist_ok=True)
     topics: dict[str, list[str]] = {}
@@ -82,10 +91,12 @@ def api(package) -> set[str]:
              "Every public function of `vmelastic`, with its formula, domain, variants and "
              "paper reference, from its generated docstring. `import vmelastic as vm`; the "
              "functions are also in their topic modules.", "",
-             "```{toctree}", ":maxdepth: 1", "", *sorted(topics), "```", ""]
+             "```{toctree}", ":hidden:", "", *sorted(topics), "```", ""]
+    for module, names in sorted(topics.items()):
+        index += [f"## [{module}]({module}.md)", "", *_summary_table(sorted(names))]
     (folder / "index.md").write_text("\n".join(index), encoding="utf-8")
     for module, names in sorted(topics.items()):
-        lines = [f"# {module}", "", "```{eval-rst}"]
+        lines = [f"# {module}", "", *_summary_table(sorted(names)), "```{eval-rst}"]
         lines += [f".. autofunction:: vmelastic.{name}" for name in sorted(names)]
         lines += ["```", ""]
         (folder / f"{module}.md").write_text("\n".join(lines), encoding="utf-8")

@@ -79,9 +79,12 @@ def equation(family: Family, variant: Variant, layout: Layout | None = None) -> 
         lhs, rhs = latex(expr.lhs), expr.rhs
     else:
         lhs, rhs = _lhs(family, variant), expr
-    body = layout.equation(lhs, rhs, _condition(family, variant))
-    return {"label": family.label(variant), "body": body, "description": family.description,
-            "paper_ref": family.paper_ref}
+    rows = layout.rows(lhs, rhs, _condition(family, variant))
+    # several rows: an align, whose rows a page may break between (a split is one box)
+    several = len(rows) > 1
+    return {"label": family.label(variant), "rows": rows if several else [],
+            "body": "" if several else Layout.body(rows),
+            "description": family.description, "paper_ref": family.paper_ref}
 
 
 def equation_families(registry: Registry):
