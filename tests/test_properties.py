@@ -10,6 +10,7 @@ from ``derive.core.symbols.ARGUMENTS`` and the declarations' axes (no derivation
 
 from __future__ import annotations
 
+import fractions
 import inspect
 import math
 
@@ -236,6 +237,63 @@ def test_a_value_outside_the_domain_is_a_value_error_naming_the_argument(name):
     check()
 
 
+#: what is not a real number: text, raw bytes in any container, bools, complex numbers,
+#: dates and durations, a matrix (whose * is a matrix product)
+WRONG_KINDS = ["0.5", None, 0.5 + 0.5j, True, b"1", bytearray(b"1"), memoryview(b"1"),
+               np.array(["x"]), [0.5, "x"], np.matrix([[0.5]]), np.timedelta64(1, "s"),
+               np.datetime64("2026-12-17"), np.array([1], dtype="m8[s]")]
+
+#: real numbers that no float64 holds, and arrays numpy.nditer cannot iterate
+UNREPRESENTABLE = [np.longdouble("1e400"), np.array([np.longdouble("-1e400")]), 10**400,
+                   [0.5, -(10**400)], np.zeros((1,) * 33)]
+
+
+@pytest.mark.parametrize("name", DECLS)
+def test_a_value_beyond_the_double_range_is_a_value_error_naming_the_argument(name):
+    decl = DECLS[name]
+    reals = _real_names(decl)
+
+    @SETTINGS
+    @given(calls(decl), st.data())
+    def check(kwargs, data):
+        arg = data.draw(st.sampled_from(reals))
+        kwargs[arg] = data.draw(st.sampled_from(UNREPRESENTABLE))
+        with pytest.raises(ValueError) as info:
+            getattr(vm, name)(**kwargs)
+        assert str(info.value).startswith(f"{arg} "), str(info.value)
+        assert "too large for a float" in str(info.value) or "dimensions" in str(info.value)
+
+    if not reals:
+        pytest.skip(f"{name} takes no real argument")
+    check()
+
+
+@pytest.mark.parametrize("name", DECLS)
+def test_the_same_values_in_another_kind_or_layout_give_the_same_bits(name):
+    decl = DECLS[name]
+
+    @SETTINGS
+    @given(calls(decl, size=3), st.sampled_from(["reversed", "fractions", "strided"]))
+    def check(kwargs, how):
+        want = _outputs(_call(decl, kwargs), decl.bundle)
+        if how == "reversed":  # a view with negative strides
+            other = {k: v[::-1].copy()[::-1] if isinstance(v, np.ndarray) else v
+                     for k, v in kwargs.items()}
+        elif how == "fractions":  # exact rationals of the same values
+            other = {k: [fractions.Fraction(float(x)) for x in v]
+                     if isinstance(v, np.ndarray) else v for k, v in kwargs.items()}
+        else:  # every other element of a longer array
+            other = {k: np.repeat(v, 2)[::2] if isinstance(v, np.ndarray) else v
+                     for k, v in kwargs.items()}
+        got = _outputs(_call(decl, other), decl.bundle)
+        for g, w in zip(got, want, strict=True):
+            assert np.asarray(g).tobytes() == np.asarray(w).tobytes(), (how, kwargs)
+
+    if not _real_names(decl):
+        pytest.skip(f"{name} takes no array argument")
+    check()
+
+
 @pytest.mark.parametrize("name", DECLS)
 def test_a_value_of_the_wrong_kind_is_a_type_error_naming_the_argument(name):
     decl = DECLS[name]
@@ -245,8 +303,7 @@ def test_a_value_of_the_wrong_kind_is_a_type_error_naming_the_argument(name):
     @given(calls(decl), st.data())
     def check(kwargs, data):
         arg = data.draw(st.sampled_from(reals))
-        kwargs[arg] = data.draw(st.sampled_from(["0.5", None, 0.5 + 0.5j, True, b"1",
-                                                 np.array(["x"]), [0.5, "x"]]))
+        kwargs[arg] = data.draw(st.sampled_from(WRONG_KINDS))
         with pytest.raises(TypeError) as info:
             getattr(vm, name)(**kwargs)
         assert str(info.value).startswith(f"{arg} must be a real number"), str(info.value)

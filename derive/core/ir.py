@@ -138,6 +138,9 @@ class Family:
     series_valid: SeriesRange | None = None
     #: preconditions on several arguments together (a vertex not at the origin)
     requires: tuple[Requires, ...] = ()
+    #: groups of arguments that are the components of a vector of which only the direction
+    #: counts (a vertex on the sphere): the functions scale each vector before evaluating
+    directions: tuple[tuple[str, ...], ...] = ()
 
     @property
     def notation(self) -> tuple[str, str]:

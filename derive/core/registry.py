@@ -164,6 +164,7 @@ class Declaration:
     bundle: bool = False
     compiled: bool = False
     requires: tuple = ()  # ir.Requires: preconditions on several arguments together
+    directions: tuple = ()  # argument names of the vectors of which only the direction counts
 
     @property
     def wants_need(self) -> bool:
@@ -203,7 +204,8 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              paper_ref: str, variants: Iterable[Axis] = (), depends: Iterable[str] = (),
              notes: Text = "", python: bool = True, lhs: sp.Expr | None = None,
              general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
-             bundle: bool = False, compiled: bool = False, requires: Iterable = ()):
+             bundle: bool = False, compiled: bool = False, requires: Iterable = (),
+             directions: Iterable[Iterable[str]] = ()):
     """Declare a quantity: decorate its pure builder (see the module docstring)."""
 
     def wrap(build: Callable) -> Callable:
@@ -223,7 +225,7 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             paper_ref=paper_ref, build=build, module=build.__module__,
             depends=tuple(depends), notes=notes, python=python, lhs=lhs,
             general_invalid=general_invalid, bundle=bundle, compiled=compiled,
-            requires=tuple(requires))
+            requires=tuple(requires), directions=tuple(tuple(g) for g in directions))
         return build
 
     return wrap
@@ -405,7 +407,7 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
         bundle=decl.bundle, compiled=decl.compiled,
         series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
-        requires=decl.requires)
+        requires=decl.requires, directions=decl.directions)
 
 
 def _text_tuple(value) -> tuple[int, ...]:

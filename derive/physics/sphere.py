@@ -134,15 +134,26 @@ def _on_units(kind: str) -> sp.Expr:
     return 2 * sp.atan(u.dot(v.cross(w)) / (1 + u.dot(v) + v.dot(w) + w.dot(u)))
 
 
-def _not_at_origin(count: int) -> tuple[Requires, ...]:
-    """Each vertex away from the origin: its squared length above 1e-200 (far below any use;
-    the gradients scale as 1/|a|, and |a|^3 must not underflow)."""
+def _not_at_origin(count: int, gradient: bool = False) -> tuple[Requires, ...]:
+    """Each vertex away from the origin: its largest component above zero (any non-zero
+    vector has a direction: the functions scale each vertex by a power of two before
+    evaluating, so that neither 1e155 nor 1e-170 over- or underflows its squares). For a
+    gradient, which scales as 1/|a| (times at most about 1e14 where the arc's or the
+    triangle's own requirement is nearly met), above 1e-280: below it the gradient would
+    leave the double range."""
     out = []
+    bound, why = (sp.Float("1e-280"), "the gradient, of order 1/|{0}|, would leave the "
+                  "double range") if gradient else (sp.Integer(0), "vertex {0} at the origin "
+                                                    "has no direction")
     for name, vec in zip("abc", (_A, _B, _C)[:count], strict=False):
-        out.append(Requires(vec.dot(vec), sp.Float("1e-200"),
-                            f"{name}x**2 + {name}y**2 + {name}z**2",
-                            f"vertex {name} at the origin has no direction"))
+        out.append(Requires(sp.Max(*(sp.Abs(c) for c in vec)), bound,
+                            f"max(|{name}x|, |{name}y|, |{name}z|)", why.format(name)))
     return tuple(out)
+
+
+def _directions(count: int) -> tuple[tuple[str, ...], ...]:
+    """The vertices' components, a vector each: only their directions count."""
+    return tuple(tuple(v.name for v in VERTEX[3 * i:3 * i + 3]) for i in range(count))
 
 
 def _apart() -> Requires:
@@ -178,6 +189,7 @@ _DIRECTIONS = "Only the directions of the vertex vectors count."
 
 
 @quantity("arc_angle", topic="sphere", args=_args(2), requires=_not_at_origin(2),
+          directions=_directions(2),
           description="Central angle psi between vertices a and b: the great-circle edge "
           "ab has length L psi on the sphere of radius L",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
@@ -193,7 +205,8 @@ def arc_angle():
 
 @quantity("arc_angle_with_gradient", topic="sphere", args=_args(2), bundle=True,
           compiled=True,
-          depends=("arc_angle",), requires=(*_not_at_origin(2), _apart()),
+          depends=("arc_angle",), requires=(*_not_at_origin(2, gradient=True), _apart()),
+          directions=_directions(2),
           description="psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a "
           "tuple of 7",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
@@ -205,7 +218,7 @@ def arc_angle_with_gradient():
 
 
 @quantity("triangle_solid_angle", topic="sphere", args=_args(3),
-          requires=(*_not_at_origin(3), _forward()),
+          requires=(*_not_at_origin(3), _forward()), directions=_directions(3),
           description="Solid angle Omega of the geodesic triangle abc (positive when abc "
           "turns counter-clockwise seen from outside): its area on the sphere of radius L is "
           "L^2 Omega",
@@ -220,7 +233,8 @@ def triangle_solid_angle():
 
 @quantity("triangle_solid_angle_with_gradient", topic="sphere", args=_args(3), bundle=True,
           compiled=True,
-          depends=("triangle_solid_angle",), requires=(*_not_at_origin(3), _forward()),
+          depends=("triangle_solid_angle",), directions=_directions(3),
+          requires=(*_not_at_origin(3, gradient=True), _forward()),
           description="Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one "
           "call, as a tuple of 10",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",

@@ -9,6 +9,7 @@ The primitives know nothing of the physics: a finite sum, a polynomial root.
 """
 
 import math
+import numbers
 import operator
 
 import numpy as np
@@ -48,14 +49,37 @@ def _is_dask(value):
     return hasattr(value, "__dask_graph__") and hasattr(value, "map_blocks")
 
 
+#: the kinds refused outright, as their type names: text and raw bytes (a bytearray or a
+#: memoryview would be read as small integers), bools, complex numbers, dates and durations
+_NOT_REAL = (
+    bool,
+    np.bool_,
+    str,
+    bytes,
+    bytearray,
+    memoryview,
+    complex,
+    np.complexfloating,
+    np.datetime64,
+    np.timedelta64,
+)
+
+#: the most dimensions an argument may have (numpy.nditer's limit)
+MAX_DIMS = 32
+
+
 def _as_reals(name, value, allowed):
-    """``value`` as a float64 array, refusing what is not a real number (never converting
-    a string, a bool, a complex number or None silently)."""
+    """``value`` as a real array (float64, or a narrower float or integer dtype that the
+    kernel converts block by block: a float32 array is never copied whole), refusing what is
+    not a real number (never converting a string, a bool, a complex number or None
+    silently)."""
     if value is None:
         raise _kind_error(name, allowed, "None")
     if _is_dask(value):  # stays lazy: checked block by block when computed
         if value.dtype.kind not in "fiu":
             raise _kind_error(name, allowed, f"a dask array of dtype {value.dtype}")
+        if value.ndim > MAX_DIMS:
+            raise _dims_error(name, value.ndim, allowed)
         return value.astype(float) if value.dtype != np.float64 else value
     if isinstance(value, np.ma.MaskedArray):
         raise _kind_error(
@@ -64,21 +88,30 @@ def _as_reals(name, value, allowed):
             f"a masked array of shape {value.shape} (fill or "
             "compress it first: the functions would not keep its mask)",
         )
-    if isinstance(value, (bool, np.bool_, str, bytes, complex, np.complexfloating)):
+    if isinstance(value, np.matrix):
+        raise _kind_error(
+            name,
+            allowed,
+            f"a numpy.matrix of shape {value.shape} (its * and "
+            "** are matrix products: pass numpy.asarray of it)",
+        )
+    if isinstance(value, _NOT_REAL):
         raise _kind_error(name, allowed, f"a {type(value).__name__} {_short(value)}")
     if isinstance(value, np.ndarray) and value.dtype.kind in "fiu":
-        return value.astype(float, copy=False)
-    if isinstance(value, (float, int, np.floating, np.integer)):
-        try:
-            return np.asarray(float(value))
-        except OverflowError:
-            raise ValueError(
-                f"{name} = {_short(value)} is too large for a float: {name} must lie in {allowed}"
-            ) from None
+        if value.ndim > MAX_DIMS:
+            raise _dims_error(name, value.ndim, allowed)
+        value = np.asarray(value)  # a subclass (memmap ...) as a plain array, no copy
+        if value.dtype.kind == "f" and value.dtype.itemsize > 8:
+            return _from_wide(name, value, allowed)
+        return value
+    if isinstance(value, (float, int, np.floating, np.integer, numbers.Real)):
+        return np.asarray(_real_scalar(name, value, allowed))
     try:
         arr = np.asarray(value)
     except (TypeError, ValueError) as err:
         raise _kind_error(name, allowed, f"{_short(value)}, not an array ({err})") from None
+    if arr.ndim > MAX_DIMS:
+        raise _dims_error(name, arr.ndim, allowed)
     if arr.dtype.kind not in "fiu":
         if arr.dtype.kind == "O":
             none = object()
@@ -86,25 +119,69 @@ def _as_reals(name, value, allowed):
                 (
                     v
                     for v in arr.flat
-                    if isinstance(v, (bool, np.bool_, str, bytes))
-                    or not isinstance(v, (float, int, np.floating, np.integer))
+                    if isinstance(v, _NOT_REAL)
+                    or not isinstance(v, (float, int, np.floating, np.integer, numbers.Real))
                 ),
                 none,
             )
             if bad is none:
-                try:
-                    return arr.astype(float)
-                except OverflowError:
-                    raise ValueError(
-                        f"{name} holds an integer too large for a float: {name} "
-                        f"must lie in {allowed}"
-                    ) from None
+                out = np.empty(arr.shape)
+                for index, v in np.ndenumerate(arr):
+                    out[index] = _real_scalar(name, v, allowed, index)
+                return out
+            if arr.ndim == 0:  # a scalar of a kind NumPy does not know (a Decimal)
+                raise _kind_error(name, allowed, f"a {type(bad).__name__} {_short(bad)}")
             raise _kind_error(name, allowed, f"an array holding {_short(bad)}: {_short(value)}")
-        kind = {"b": "bools", "U": "strings", "S": "bytes", "c": "complex numbers"}.get(
-            arr.dtype.kind, f"dtype {arr.dtype}"
-        )
+        kind = {
+            "b": "bools",
+            "U": "strings",
+            "S": "bytes",
+            "c": "complex numbers",
+            "m": "durations (timedelta64)",
+            "M": "dates (datetime64)",
+        }.get(arr.dtype.kind, f"dtype {arr.dtype}")
         raise _kind_error(name, allowed, f"an array of {kind}: {_short(value)}")
-    return arr.astype(float, copy=False)
+    if arr.dtype.kind == "f" and arr.dtype.itemsize > 8:
+        return _from_wide(name, arr, allowed)
+    return arr
+
+
+def _dims_error(name, ndim, allowed):
+    return ValueError(
+        f"{name} has {ndim} dimensions: at most {MAX_DIMS} are supported "
+        f"(each value must lie in {allowed})"
+    )
+
+
+def _too_large(name, value, allowed, where=""):
+    return ValueError(
+        f"{name} = {value}{where} is too large for a float (float64): {name} must lie in {allowed}"
+    )
+
+
+def _real_scalar(name, value, allowed, index=None):
+    """A real scalar (a float, an integer of any size, a Fraction, a long double) as a
+    float, refusing one beyond the double range instead of rounding it to an infinity."""
+    where = "" if index is None else f" at index {tuple(int(i) for i in index)}"
+    try:
+        out = float(value)
+    except OverflowError:
+        raise _too_large(name, _short(value), allowed, where) from None
+    if not math.isfinite(out) and isinstance(value, np.floating) and np.isfinite(value):
+        raise _too_large(name, _short(value), allowed, where)  # a long double beyond it
+    return out
+
+
+def _from_wide(name, arr, allowed):
+    """A long-double array as float64, refusing values beyond the double range."""
+    with np.errstate(over="ignore"):
+        out = arr.astype(float)
+    beyond = np.isfinite(arr) & ~np.isfinite(out)
+    if beyond.any():
+        where, _ = _offending(out, beyond)
+        value = arr[tuple(int(i) for i in np.argwhere(beyond)[0])] if arr.ndim else arr[()]
+        raise _too_large(name, value, allowed, where)
+    return out
 
 
 #: points per block: the temporaries of one block stay in a core's cache, so that a long
@@ -189,53 +266,148 @@ def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
     )
 
 
-def within_series(value, bound, text, why):
-    """A ValueError where a truncated series' parameter exceeds ``bound`` in magnitude
-    (non-finite values are the domain checks' to report)."""
-    with np.errstate(all="ignore"):
-        value = np.asarray(value, dtype=float)
-        bad = np.isfinite(value) & (np.abs(value) > bound)
-    if bad.any():
-        where, offending = _offending(value, bad)
-        raise ValueError(
-            f"{text} = {offending!r}{where} is outside the range of the "
-            f"truncated series: |{text}| <= {bound!r} ({why})"
-        )
+class Check:
+    """A precondition on several arguments, checked block by block as the kernel reads them.
+
+    ``value`` is a function of the arguments named in ``names`` (a subset of the call's, in
+    that order). A series range (``series``) holds where |value| <= bound: a value that
+    overflows the double range although its arguments are finite is evaluated again in
+    extended precision (long double), so that an overflow is never taken for a value inside
+    the range. Otherwise the check holds where value > bound (NaN fails it). ``scaled``: the
+    value depends on the directions of the vector arguments only, and is evaluated on them
+    scaled as the kernel sees them."""
+
+    __slots__ = ("value", "names", "bound", "text", "why", "series", "scaled")
+
+    def __init__(self, value, names, bound, text, why, series=False, scaled=False):
+        self.value, self.names, self.bound = value, tuple(names), bound
+        self.text, self.why, self.series, self.scaled = text, why, series, scaled
+
+    def values(self, blocks):
+        with np.errstate(all="ignore"):
+            value = np.asarray(self.value(*blocks), dtype=float)
+            if self.series and not np.isfinite(value).all():
+                wide = np.asarray(self.value(*(np.asarray(b, dtype=np.longdouble) for b in blocks)))
+                value = np.where(np.isfinite(value), value, wide)
+        return value
+
+    def bad(self, blocks):
+        value = self.values(blocks)
+        with np.errstate(all="ignore"):
+            return (~(np.abs(value) <= self.bound) if self.series else ~(value > self.bound)), value
+
+    def check(self, blocks):
+        bad, value = self.bad(blocks)
+        if bad.any():
+            where = (
+                "" if value.ndim == 0 else f" at index {tuple(int(i) for i in np.argwhere(bad)[0])}"
+            )
+            offending = value[()] if value.ndim == 0 else value[np.nonzero(bad)][0]
+            with np.errstate(all="ignore"):
+                near = float(offending)
+            # a value beyond the double range (found in long double) is shown as such
+            shown = (
+                repr(near)
+                if math.isfinite(near) or not np.isfinite(offending)
+                else np.format_float_scientific(offending, precision=6, trim="-").replace(".e", "e")
+            )
+            if self.series:
+                raise ValueError(
+                    f"{self.text} = {shown}{where} is outside the range of the "
+                    f"truncated series: |{self.text}| <= {self.bound!r} "
+                    f"({self.why})"
+                )
+            raise ValueError(f"{self.text} = {shown}{where} must be > {self.bound!r} ({self.why})")
 
 
-def require(value, bound, text, why):
-    """A ValueError where a precondition on several arguments, ``value() > bound``, fails (a
-    NaN value fails it too); ``value`` is evaluated with floating-point warnings off."""
-    with np.errstate(all="ignore"):
-        value = np.asarray(value(), dtype=float)
-        bad = ~(value > bound)
-    if bad.any():
-        where, offending = _offending(value, bad)
-        raise ValueError(f"{text} = {offending!r}{where} must be > {bound!r} ({why})")
+class Directions:
+    """Vector arguments of which only the direction counts (a point on a sphere given by
+    any vector from its centre): ``groups`` the argument positions of each vector, ``degrees[j][g]`` the degree
+    of output j in vector g (0 for an angle, -1 for its gradient in that vector). Each vector
+    is scaled by a power of two that brings its largest component into [0.5, 1) before the
+    kernel sees it, which is exact: neither its squares overflow (1e155) nor underflow
+    (1e-170), and each output is scaled back, exactly, by 2**(degree * exponent)."""
+
+    __slots__ = ("groups", "degrees")
+
+    def __init__(self, groups, degrees):
+        self.groups, self.degrees = groups, degrees
+
+    def scale(self, blocks):
+        blocks = list(blocks)
+        exponents = []
+        for group in self.groups:
+            largest = np.abs(blocks[group[0]])
+            for i in group[1:]:
+                largest = np.maximum(largest, np.abs(blocks[i]))
+            _, e = np.frexp(largest)
+            for i in group:
+                blocks[i] = np.ldexp(blocks[i], -e)
+            exponents.append(e)
+        return blocks, exponents
+
+    def unscale(self, outputs, exponents):
+        out = []
+        for x, degrees in zip(outputs, self.degrees):
+            shift = sum(d * e for d, e in zip(degrees, exponents) if d)
+            out.append(x if isinstance(shift, int) else np.ldexp(x, shift))
+        return out
 
 
-def _lazy(kernel, args, domains, extra, outputs):
+def _lazy(kernel, args, domains, extra, outputs, checks, directions):
     """The dask route of ``evaluate``: one task per block (dask.array.map_blocks), each
     evaluated and checked by ``evaluate`` when computed, so a bad value raises the same
-    ValueError at compute time. A bundle gives one lazy array per output."""
+    ValueError at compute time. A bundle gives one lazy array per output. Dask arrays of
+    unknown chunk sizes (a boolean selection) are evaluated block by block as they come,
+    with the other arguments as scalars."""
     import dask.array as da
 
-    _broadcast_shape(args, domains)
-    arrays = da.broadcast_arrays(*(a if _is_dask(a) else da.asarray(a) for a in args))
+    unknown = any(_is_dask(a) and any(math.isnan(s) for s in a.shape) for a in args)
+    if unknown:
+        lazy = [a for a in args if _is_dask(a)]
+        fixed = [i for i, a in enumerate(args) if not _is_dask(a)]
+        for i in fixed:
+            if args[i].ndim:
+                raise ValueError(
+                    f"{domains[i].name} (shape {args[i].shape}) cannot be broadcast against "
+                    "a dask array of unknown chunk sizes: call compute_chunk_sizes() on the "
+                    "dask array first, or pass a scalar"
+                )
+        if len({a.ndim for a in lazy}) > 1 or len({a.numblocks for a in lazy}) > 1:
+            raise ValueError(
+                "dask arrays of unknown chunk sizes must have the same blocks: "
+                "call compute_chunk_sizes() on them first"
+            )
+        arrays = lazy
+    else:
+        _broadcast_shape(args, domains)
+        arrays = da.broadcast_arrays(*(a if _is_dask(a) else da.asarray(a) for a in args))
+        fixed = []
     meta = np.empty((0,) * arrays[0].ndim, dtype=float)
 
     def block(*blocks, j=None, block_info=None):
+        if fixed:
+            blocks = list(blocks)
+            for i in fixed:
+                blocks.insert(i, args[i])
         try:
             out = evaluate(
-                kernel, [np.asarray(b, dtype=float) for b in blocks], domains, extra, outputs
+                kernel,
+                [np.asarray(b, dtype=float) for b in blocks],
+                domains,
+                extra,
+                outputs,
+                checks,
+                directions,
             )
         except ValueError as err:  # say where the block is in the whole array
-            where = (
-                tuple(lo for lo, _ in block_info[None]["array-location"])
-                if (block_info and None in block_info)
-                else "?"
-            )
-            raise ValueError(f"{err}, in the dask block that starts at index {where}") from None
+            info = (block_info or {}).get(None) or {}
+            location = info.get("array-location") or ()
+            if location and not any(isinstance(lo, float) and math.isnan(lo) for lo, _ in location):
+                where = f"that starts at index {tuple(lo for lo, _ in location)}"
+            else:  # chunk sizes unknown: the block's number along each axis
+                where = f"number {tuple(info.get('chunk-location', ('?',)))}"
+            raise ValueError(f"{err}, in the dask block {where}") from None
         out = out if j is None else out[j]
         return np.asarray(out, dtype=float).reshape(
             np.broadcast_shapes(*(np.shape(b) for b in blocks))
@@ -270,32 +442,114 @@ def _check_all(args, domains):
         d.check(a)
 
 
-def evaluate(kernel, args, domains, extra=(), outputs=1):
-    """``kernel(*blocks, *extra)`` over the broadcast ``args``, checked against ``domains``.
+def _positions(checks, domains):
+    """For each check, the positions of its arguments among the call's."""
+    names = [d.name for d in domains]
+    return [[names.index(n) for n in c.names] for c in checks]
+
+
+def _holds(blocks, domains, checks, where, directions):
+    """Whether a block (contiguous float64 arrays) passes every check; the blocks the kernel
+    is to see (scaled, with ``directions``) and their exponents."""
+    if not all(d.holds(b) for b, d in zip(blocks, domains)):
+        return False, blocks, None
+    for c, at in zip(checks, where):
+        if not c.scaled and c.bad([blocks[i] for i in at])[0].any():
+            return False, blocks, None
+    exponents = None
+    if directions is not None:
+        blocks, exponents = directions.scale(blocks)
+    for c, at in zip(checks, where):
+        if c.scaled and c.bad([blocks[i] for i in at])[0].any():
+            return False, blocks, None
+    return True, blocks, exponents
+
+
+def _fail(args, domains, checks, where, directions, shape):
+    """The error a failed block stands for, found over the whole arguments in order: each
+    argument's interval, then each check (on contiguous float64 copies, evaluated as the
+    blocks were)."""
+    _check_all(args, domains)
+    whole = [np.array(np.broadcast_to(a, shape), dtype=float, order="C") for a in args]
+    for c, at in zip(checks, where):
+        if not c.scaled:
+            c.check([whole[i] for i in at])
+    if directions is not None:
+        whole, _ = directions.scale(whole)
+    for c, at in zip(checks, where):
+        if c.scaled:
+            c.check([whole[i] for i in at])
+    raise AssertionError("a block failed a check that the whole arguments pass")
+
+
+def _contiguous(block):
+    """A block as the kernel reads it: contiguous float64 (NumPy's SIMD and scalar loops for
+    sin, cos, tan ... differ in the last bit: a value must not depend on the layout or the
+    strides of the array it came in)."""
+    if block.dtype == np.float64 and block.flags.c_contiguous:
+        return block
+    return np.ascontiguousarray(block, dtype=float)
+
+
+def _run(kernel, blocks, extra, outputs, directions, exponents):
+    """The kernel on checked blocks, its outputs as float64 arrays of the blocks' length. A
+    point whose output is not finite although its arguments are (an intermediate beyond the
+    double range: 3e307 times a constant 7, the square of 1e-200, the cosine of 6 x at
+    x = 1e308) is evaluated again in extended precision (long double, where the platform
+    has one), and that output is its rounding to float64 (an infinity where the value itself
+    is beyond the double range, NaN where it has none)."""
+    res = kernel(*blocks, *extra)
+    res = (res,) if outputs == 1 else res
+    size = blocks[0].shape[0] if blocks else 1
+    res = [np.broadcast_to(np.asarray(x, dtype=float), (size,)) for x in res]
+    bad = [~np.isfinite(x) for x in res]
+    if any(b.any() for b in bad):
+        at = np.flatnonzero(np.logical_or.reduce(bad))
+        with np.errstate(all="ignore"):
+            again = kernel(*(np.asarray(b[at], dtype=np.longdouble) for b in blocks), *extra)
+            again = (again,) if outputs == 1 else again
+            for j, (b, y) in enumerate(zip(bad, again)):
+                if b.any():  # a copy: an output may be a view of an argument
+                    x = res[j] = np.array(res[j])
+                    y = np.broadcast_to(np.asarray(y), at.shape).astype(float)
+                    x[at] = np.where(b[at], y, x[at])
+    if directions is not None:
+        res = directions.unscale(res, exponents)
+    return res
+
+
+def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=None):
+    """``kernel(*blocks, *extra)`` over the broadcast ``args``, checked against ``domains``
+    and the ``checks`` (preconditions on several arguments), with the vectors of
+    ``directions`` scaled first.
 
     Arguments of at most BLOCK points are checked whole and evaluated as one flat block;
-    larger ones block by block (numpy.nditer: broadcasting without copies), each block
-    checked as it is read. On a failed block the whole arguments are checked in order, so
-    that the error is the one an unblocked check gives. Scalars are evaluated as 1-element
-    arrays, by the same NumPy loops as arrays: a value does not depend on how it was passed.
-    Returns a float for scalar arguments, else an array of the broadcast shape (a tuple of
-    them for ``outputs`` > 1)."""
+    larger ones block by block (numpy.nditer: broadcasting without copies of the whole
+    arguments, and a float32 argument converted a block at a time), each block checked as it
+    is read. Every block reaches the kernel as contiguous float64 arrays, whatever the
+    arguments' layout and strides. On a failed block the whole arguments are checked in
+    order, so that the error is the one an unblocked check gives. Scalars are evaluated as
+    1-element arrays, by the same NumPy loops as arrays: a value does not depend on how it
+    was passed. Returns a float for scalar arguments, else an array of the broadcast shape
+    (a tuple of them for ``outputs`` > 1)."""
     args = [
         a if isinstance(a, np.ndarray) or _is_dask(a) else np.asarray(a, dtype=float) for a in args
     ]
     if any(_is_dask(a) for a in args):
-        return _lazy(kernel, args, domains, extra, outputs)
+        return _lazy(kernel, args, domains, extra, outputs, checks, directions)
     shape = _broadcast_shape(args, domains)
     size = math.prod(shape)
+    where = _positions(checks, domains)
     if size <= BLOCK:
         _check_all(args, domains)
         flat = [
-            a.reshape(-1) if a.shape == shape else np.broadcast_to(a, shape).reshape(-1)
-            for a in args
+            np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).reshape(-1) for a in args
         ]
-        res = kernel(*flat, *extra)
-        res = (res,) if outputs == 1 else res
-        outs = [np.broadcast_to(np.asarray(x, dtype=float), (size,)).reshape(shape) for x in res]
+        ok, flat, exponents = _holds(flat, domains, checks, where, directions)
+        if not ok:
+            _fail(args, domains, checks, where, directions, shape)
+        res = _run(kernel, flat, extra, outputs, directions, exponents)
+        outs = [np.asarray(x, dtype=float).reshape(shape) for x in res]
         outs = [float(o) if o.ndim == 0 else o for o in outs]
     else:
         k = len(args)
@@ -306,14 +560,16 @@ def evaluate(kernel, args, domains, extra=(), outputs=1):
             op_dtypes=["float64"] * (k + outputs),
             order="C",
             buffersize=BLOCK,
+            casting="same_kind",
         )
         with it:
             for ops in it:
-                blocks = ops[:k]
-                if not all(d.holds(b) for b, d in zip(blocks, domains)):
-                    _check_all(args, domains)  # the error of the whole arrays, in order
-                res = kernel(*blocks, *extra)
-                for o, x in zip(ops[k:], (res,) if outputs == 1 else res):
+                blocks = [_contiguous(b) for b in ops[:k]]
+                ok, blocks, exponents = _holds(blocks, domains, checks, where, directions)
+                if not ok:
+                    _fail(args, domains, checks, where, directions, shape)
+                res = _run(kernel, blocks, extra, outputs, directions, exponents)
+                for o, x in zip(ops[k:], res):
                     o[...] = x
             outs = list(it.operands[k:])
     return outs[0] if outputs == 1 else tuple(outs)
@@ -377,7 +633,8 @@ def positive_cubic_root(p, q, c, deficit=False, both=False):
     f(x) = x**3 + p x + q where x < 1/2, and on h(u) = f(1 - u) = c - (3 + p) u + 3 u**2 - u**3
     where x >= 1/2, so that both x and 1 - x come out with full relative accuracy.
     """
-    p, q, c = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (p, q, c)))
+    kind = np.result_type(p, q, c, 1.0)  # float64, or long double when evaluated again in it
+    p, q, c = np.broadcast_arrays(*(np.asarray(v, dtype=kind) for v in (p, q, c)))
     with np.errstate(all="ignore"):
         third = p / 3.0
         half = -q / 2.0
@@ -414,8 +671,9 @@ def convex_root(f, df, target, start, max_steps=200):
     monotonically to the root, so the iteration stops when every step is below four ulps of
     t. Where target <= 0 the result is 0.
     """
+    kind = np.result_type(target, start, 1.0)
     target, start = np.broadcast_arrays(
-        np.asarray(target, dtype=float), np.asarray(start, dtype=float)
+        np.asarray(target, dtype=kind), np.asarray(start, dtype=kind)
     )
     active = target > 0.0
     t = np.where(active, start, 0.0)
@@ -426,5 +684,5 @@ def convex_root(f, df, target, start, max_steps=200):
             step = np.where(active, (f(t) - target) / df(t), 0.0)
             step = np.where(np.isfinite(step), step, 0.0)
             t = np.where(active, t - step, t)
-            active &= np.abs(step) > 4 * np.finfo(float).eps * np.abs(t)
+            active &= np.abs(step) > 4 * np.finfo(kind).eps * np.abs(t)
     return np.where(target > 0.0, t, 0.0)

@@ -151,13 +151,34 @@ def _cubic_root(p, q, c, deficit):
 
 
 def _prepare(*args):
-    arrays = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in args))
-    shape = arrays[0].shape
-    return shape, [np.ascontiguousarray(a).ravel() for a in arrays]
+    # each argument as a flat contiguous float64 array of the broadcast shape: the caller's
+    # array itself where it has that shape, else a writable copy (numba refuses to read the
+    # read-only views numpy.broadcast_arrays returns, with a FutureWarning)
+    arrays = [np.asarray(a, dtype=float) for a in args]
+    shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    return shape, [
+        a.reshape(-1)
+        if a.shape == shape and a.flags.c_contiguous
+        else np.array(np.broadcast_to(a, shape), order="C").reshape(-1)
+        for a in arrays
+    ]
+
+
+def _results(shape, outs):
+    # arrays of the broadcast shape; floats for scalar arguments, as the NumPy functions
+    return [float(o[0]) if shape == () else o.reshape(shape) for o in outs]
 
 
 @_JIT
 def _arc_angle_with_gradient__general_point(ax, ay, az, bx, by, bz):
+    _e0 = math.frexp(max(abs(ax), abs(ay), abs(az)))[1]
+    ax = math.ldexp(ax, -_e0)
+    ay = math.ldexp(ay, -_e0)
+    az = math.ldexp(az, -_e0)
+    _e1 = math.frexp(max(abs(bx), abs(by), abs(bz)))[1]
+    bx = math.ldexp(bx, -_e1)
+    by = math.ldexp(by, -_e1)
+    bz = math.ldexp(bz, -_e1)
     x0 = ax**2
     x1 = ay**2
     x2 = az**2
@@ -198,12 +219,12 @@ def _arc_angle_with_gradient__general_point(ax, ay, az, bx, by, bz):
     x37 = x30 * x32
     return (
         2 * np.arctan2(x18, x19),
-        -ax * x29 + x21 * x22 * x23 * x3 * x30 - x26 * x27,
-        -ay * x29 + x20 * x21 * x22 * x23 * (x0 + x2) - x27 * x31,
-        -ax * az * x31 - ay * az * x26 + x21 * x22 * x23 * x28 * (x0 + x1),
-        bx * x36 - x10 * x37 + x33 * x34,
-        by * x36 - x33 * (x7 + x9) + x34 * x37,
-        bx * bz * x37 + by * bz * x33 - x35 * (x7 + x8),
+        math.ldexp(-ax * x29 + x21 * x22 * x23 * x3 * x30 - x26 * x27, -1 * _e0),
+        math.ldexp(-ay * x29 + x20 * x21 * x22 * x23 * (x0 + x2) - x27 * x31, -1 * _e0),
+        math.ldexp(-ax * az * x31 - ay * az * x26 + x21 * x22 * x23 * x28 * (x0 + x1), -1 * _e0),
+        math.ldexp(bx * x36 - x10 * x37 + x33 * x34, -1 * _e1),
+        math.ldexp(by * x36 - x33 * (x7 + x9) + x34 * x37, -1 * _e1),
+        math.ldexp(bx * bz * x37 + by * bz * x33 - x35 * (x7 + x8), -1 * _e1),
     )
 
 
@@ -245,13 +266,13 @@ def arc_angle_with_gradient__general(ax, ay, az, bx, by, bz, *, parallel=False):
         if parallel
         else _arc_angle_with_gradient__general_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
 @_JIT
 def _bulk_modulus__n3_point(eps, s0, r):
-    x0 = s0 >= 4.559014113909555
+    x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
     x2 = 2.2795070569547775 * r
     x3 = -s0 * x2
@@ -303,7 +324,7 @@ def bulk_modulus__n3(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n3_parallel if parallel else _bulk_modulus__n3_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -354,13 +375,13 @@ def bulk_modulus__n4(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n4_parallel if parallel else _bulk_modulus__n4_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _bulk_modulus__n5_point(eps, s0, r):
-    x0 = s0 >= 3.8119352775338693
+    x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
     x2 = 1.9059676387669346 * r
     x3 = -s0 * x2
@@ -412,13 +433,13 @@ def bulk_modulus__n5(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n5_parallel if parallel else _bulk_modulus__n5_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _bulk_modulus__n6_point(eps, s0, r):
-    x0 = s0 >= 3.7224194364083982
+    x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
     x2 = 1.8612097182041991 * r
     x3 = -s0 * x2
@@ -470,7 +491,7 @@ def bulk_modulus__n6(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n6_parallel if parallel else _bulk_modulus__n6_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -528,13 +549,13 @@ def bulk_modulus__n7(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n7_parallel if parallel else _bulk_modulus__n7_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _bulk_modulus__n8_point(eps, s0, r):
-    x0 = s0 >= 3.6407188844978187
+    x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
     x2 = 1.8203594422489093 * r
     x3 = -s0 * x2
@@ -586,7 +607,7 @@ def bulk_modulus__n8(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n8_parallel if parallel else _bulk_modulus__n8_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -644,7 +665,7 @@ def bulk_modulus__n10(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n10_parallel if parallel else _bulk_modulus__n10_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -702,7 +723,7 @@ def bulk_modulus__n12(eps, s0, r, *, parallel=False):
     shape, flat = _prepare(eps, s0, r)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n12_parallel if parallel else _bulk_modulus__n12_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -743,7 +764,7 @@ def curved_critical_shape_index__order1_n3(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n3_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -784,7 +805,7 @@ def curved_critical_shape_index__order1_n4(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n4_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -825,7 +846,7 @@ def curved_critical_shape_index__order1_n5(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n5_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -866,7 +887,7 @@ def curved_critical_shape_index__order1_n6(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n6_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -907,7 +928,7 @@ def curved_critical_shape_index__order1_n7(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n7_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -948,7 +969,7 @@ def curved_critical_shape_index__order1_n8(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order1_n8_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -989,7 +1010,7 @@ def curved_critical_shape_index__order2_n3(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n3_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1030,7 +1051,7 @@ def curved_critical_shape_index__order2_n4(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n4_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1074,7 +1095,7 @@ def curved_critical_shape_index__order2_n5(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n5_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1115,7 +1136,7 @@ def curved_critical_shape_index__order2_n6(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n6_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1159,7 +1180,7 @@ def curved_critical_shape_index__order2_n7(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n7_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1203,7 +1224,7 @@ def curved_critical_shape_index__order2_n8(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order2_n8_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1247,7 +1268,7 @@ def curved_critical_shape_index__order3_n3(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n3_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1288,7 +1309,7 @@ def curved_critical_shape_index__order3_n4(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n4_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1337,7 +1358,7 @@ def curved_critical_shape_index__order3_n5(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n5_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1381,7 +1402,7 @@ def curved_critical_shape_index__order3_n6(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n6_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1430,7 +1451,7 @@ def curved_critical_shape_index__order3_n7(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n7_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1479,7 +1500,7 @@ def curved_critical_shape_index__order3_n8(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order3_n8_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1529,7 +1550,7 @@ def curved_critical_shape_index__order4_n3(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n3_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1579,7 +1600,7 @@ def curved_critical_shape_index__order4_n4(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n4_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1629,7 +1650,7 @@ def curved_critical_shape_index__order4_n5(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n5_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1679,7 +1700,7 @@ def curved_critical_shape_index__order4_n6(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n6_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1729,7 +1750,7 @@ def curved_critical_shape_index__order4_n7(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n7_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1779,7 +1800,7 @@ def curved_critical_shape_index__order4_n8(kappa, *, parallel=False):
         if parallel
         else _curved_critical_shape_index__order4_n8_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1838,7 +1859,7 @@ def energy__n3(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n3_parallel if parallel else _energy__n3_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1901,7 +1922,7 @@ def energy__n3_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n3_phidefault_parallel if parallel else _energy__n3_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1952,7 +1973,7 @@ def energy__n4(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n4_parallel if parallel else _energy__n4_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -1991,7 +2012,7 @@ def energy__n4_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n4_phidefault_parallel if parallel else _energy__n4_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2058,7 +2079,7 @@ def energy__n5(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n5_parallel if parallel else _energy__n5_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2135,7 +2156,7 @@ def energy__n5_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n5_phidefault_parallel if parallel else _energy__n5_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2194,7 +2215,7 @@ def energy__n6(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n6_parallel if parallel else _energy__n6_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2255,7 +2276,7 @@ def energy__n6_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n6_phidefault_parallel if parallel else _energy__n6_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2330,7 +2351,7 @@ def energy__n7(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n7_parallel if parallel else _energy__n7_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2421,7 +2442,7 @@ def energy__n7_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n7_phidefault_parallel if parallel else _energy__n7_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2479,7 +2500,7 @@ def energy__n8(eps, theta, s0, r, ell, phi, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n8_parallel if parallel else _energy__n8_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2531,13 +2552,13 @@ def energy__n8_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     shape, flat = _prepare(eps, theta, s0, r, ell)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_energy__n8_phidefault_parallel if parallel else _energy__n8_phidefault_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n3_point(eps, s0, r, phi):
-    x0 = s0 >= 4.559014113909555
+    x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
     x2 = 2.2795070569547775 * r
     x3 = -s0 * x2
@@ -2587,13 +2608,13 @@ def landau_alpha__n3(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n3_parallel if parallel else _landau_alpha__n3_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n3_phidefault_point(eps, s0, r):
-    x0 = s0 >= 4.559014113909555
+    x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
     x2 = 2.2795070569547775 * r
     x3 = -s0 * x2
@@ -2646,7 +2667,7 @@ def landau_alpha__n3_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n3_phidefault_parallel if parallel else _landau_alpha__n3_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2698,7 +2719,7 @@ def landau_alpha__n4(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n4_parallel if parallel else _landau_alpha__n4_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -2753,13 +2774,13 @@ def landau_alpha__n4_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n4_phidefault_parallel if parallel else _landau_alpha__n4_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n5_point(eps, s0, r, phi):
-    x0 = s0 >= 3.8119352775338693
+    x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
     x2 = 1.9059676387669346 * r
     x3 = -s0 * x2
@@ -2809,13 +2830,13 @@ def landau_alpha__n5(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n5_parallel if parallel else _landau_alpha__n5_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n5_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.8119352775338693
+    x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
     x2 = 1.9059676387669346 * r
     x3 = -s0 * x2
@@ -2868,13 +2889,13 @@ def landau_alpha__n5_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n5_phidefault_parallel if parallel else _landau_alpha__n5_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n6_point(eps, s0, r, phi):
-    x0 = s0 >= 3.7224194364083982
+    x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
     x2 = 1.8612097182041991 * r
     x3 = -s0 * x2
@@ -2924,13 +2945,13 @@ def landau_alpha__n6(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n6_parallel if parallel else _landau_alpha__n6_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n6_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.7224194364083982
+    x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
     x2 = 1.8612097182041991 * r
     x3 = -s0 * x2
@@ -2983,7 +3004,7 @@ def landau_alpha__n6_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n6_phidefault_parallel if parallel else _landau_alpha__n6_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3039,7 +3060,7 @@ def landau_alpha__n7(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n7_parallel if parallel else _landau_alpha__n7_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3098,13 +3119,13 @@ def landau_alpha__n7_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n7_phidefault_parallel if parallel else _landau_alpha__n7_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n8_point(eps, s0, r, phi):
-    x0 = s0 >= 3.6407188844978187
+    x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
     x2 = 1.8203594422489093 * r
     x3 = -s0 * x2
@@ -3154,13 +3175,13 @@ def landau_alpha__n8(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n8_parallel if parallel else _landau_alpha__n8_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_alpha__n8_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.6407188844978187
+    x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
     x2 = 1.8203594422489093 * r
     x3 = -s0 * x2
@@ -3213,7 +3234,7 @@ def landau_alpha__n8_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n8_phidefault_parallel if parallel else _landau_alpha__n8_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3269,7 +3290,7 @@ def landau_alpha__n10(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n10_parallel if parallel else _landau_alpha__n10_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3328,7 +3349,7 @@ def landau_alpha__n10_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n10_phidefault_parallel if parallel else _landau_alpha__n10_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3384,7 +3405,7 @@ def landau_alpha__n12(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n12_parallel if parallel else _landau_alpha__n12_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3443,13 +3464,13 @@ def landau_alpha__n12_phidefault(eps, s0, r, *, parallel=False):
     (_landau_alpha__n12_phidefault_parallel if parallel else _landau_alpha__n12_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n3_point(eps, s0, r, phi):
-    x0 = s0 >= 4.559014113909555
+    x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
     x2 = 2.2795070569547775 * r
     x3 = -s0 * x2
@@ -3505,13 +3526,13 @@ def landau_beta__n3(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n3_parallel if parallel else _landau_beta__n3_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n3_phidefault_point(eps, s0, r):
-    x0 = s0 >= 4.559014113909555
+    x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
     x2 = 2.2795070569547775 * r
     x3 = -s0 * x2
@@ -3570,7 +3591,7 @@ def landau_beta__n3_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n3_phidefault_parallel if parallel else _landau_beta__n3_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3628,7 +3649,7 @@ def landau_beta__n4(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n4_parallel if parallel else _landau_beta__n4_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -3689,13 +3710,13 @@ def landau_beta__n4_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n4_phidefault_parallel if parallel else _landau_beta__n4_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n5_point(eps, s0, r, phi):
-    x0 = s0 >= 3.8119352775338693
+    x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
     x2 = 1.9059676387669346 * r
     x3 = -s0 * x2
@@ -3751,13 +3772,13 @@ def landau_beta__n5(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n5_parallel if parallel else _landau_beta__n5_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n5_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.8119352775338693
+    x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
     x2 = 1.9059676387669346 * r
     x3 = -s0 * x2
@@ -3816,13 +3837,13 @@ def landau_beta__n5_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n5_phidefault_parallel if parallel else _landau_beta__n5_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n6_point(eps, s0, r, phi):
-    x0 = s0 >= 3.7224194364083982
+    x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
     x2 = 1.8612097182041991 * r
     x3 = -s0 * x2
@@ -3878,13 +3899,13 @@ def landau_beta__n6(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n6_parallel if parallel else _landau_beta__n6_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n6_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.7224194364083982
+    x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
     x2 = 1.8612097182041991 * r
     x3 = -s0 * x2
@@ -3943,7 +3964,7 @@ def landau_beta__n6_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n6_phidefault_parallel if parallel else _landau_beta__n6_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4005,7 +4026,7 @@ def landau_beta__n7(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n7_parallel if parallel else _landau_beta__n7_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4070,13 +4091,13 @@ def landau_beta__n7_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n7_phidefault_parallel if parallel else _landau_beta__n7_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n8_point(eps, s0, r, phi):
-    x0 = s0 >= 3.6407188844978187
+    x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
     x2 = 1.8203594422489093 * r
     x3 = -s0 * x2
@@ -4130,13 +4151,13 @@ def landau_beta__n8(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n8_parallel if parallel else _landau_beta__n8_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
 def _landau_beta__n8_phidefault_point(eps, s0, r):
-    x0 = s0 >= 3.6407188844978187
+    x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
     x2 = 1.8203594422489093 * r
     x3 = -s0 * x2
@@ -4195,7 +4216,7 @@ def landau_beta__n8_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n8_phidefault_parallel if parallel else _landau_beta__n8_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4257,7 +4278,7 @@ def landau_beta__n10(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n10_parallel if parallel else _landau_beta__n10_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4322,7 +4343,7 @@ def landau_beta__n10_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n10_phidefault_parallel if parallel else _landau_beta__n10_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4384,7 +4405,7 @@ def landau_beta__n12(eps, s0, r, phi, *, parallel=False):
     shape, flat = _prepare(eps, s0, r, phi)
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n12_parallel if parallel else _landau_beta__n12_serial)(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4449,7 +4470,7 @@ def landau_beta__n12_phidefault(eps, s0, r, *, parallel=False):
     (_landau_beta__n12_phidefault_parallel if parallel else _landau_beta__n12_phidefault_serial)(
         *flat, *outs
     )
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return outs[0]
 
 
@@ -4549,7 +4570,7 @@ def perimeter_with_derivatives__n3(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n3_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -4646,7 +4667,7 @@ def perimeter_with_derivatives__n3_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n3_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -4734,7 +4755,7 @@ def perimeter_with_derivatives__n4(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n4_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -4788,7 +4809,7 @@ def perimeter_with_derivatives__n4_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n4_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -4912,7 +4933,7 @@ def perimeter_with_derivatives__n5(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n5_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5055,7 +5076,7 @@ def perimeter_with_derivatives__n5_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n5_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5170,7 +5191,7 @@ def perimeter_with_derivatives__n6(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n6_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5277,7 +5298,7 @@ def perimeter_with_derivatives__n6_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n6_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5425,7 +5446,7 @@ def perimeter_with_derivatives__n7(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n7_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5603,7 +5624,7 @@ def perimeter_with_derivatives__n7_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n7_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5727,7 +5748,7 @@ def perimeter_with_derivatives__n8(eps, theta, ell, phi, *, parallel=False):
         if parallel
         else _perimeter_with_derivatives__n8_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -5825,12 +5846,24 @@ def perimeter_with_derivatives__n8_phidefault(eps, theta, ell, *, parallel=False
         if parallel
         else _perimeter_with_derivatives__n8_phidefault_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
 @_JIT
 def _triangle_solid_angle_with_gradient__general_point(ax, ay, az, bx, by, bz, cx, cy, cz):
+    _e0 = math.frexp(max(abs(ax), abs(ay), abs(az)))[1]
+    ax = math.ldexp(ax, -_e0)
+    ay = math.ldexp(ay, -_e0)
+    az = math.ldexp(az, -_e0)
+    _e1 = math.frexp(max(abs(bx), abs(by), abs(bz)))[1]
+    bx = math.ldexp(bx, -_e1)
+    by = math.ldexp(by, -_e1)
+    bz = math.ldexp(bz, -_e1)
+    _e2 = math.frexp(max(abs(cx), abs(cy), abs(cz)))[1]
+    cx = math.ldexp(cx, -_e2)
+    cy = math.ldexp(cy, -_e2)
+    cz = math.ldexp(cz, -_e2)
     x0 = bx**2
     x1 = by**2
     x2 = bz**2
@@ -5908,15 +5941,15 @@ def _triangle_solid_angle_with_gradient__general_point(ax, ay, az, bx, by, bz, c
     x63 = x57 * x62
     return (
         2 * np.arctan(x30 * x32),
-        -ax * x43 + 2 * x20 * x36 * x37 * x44 - x40 * x41,
-        -ay * x43 + 2 * x35 * x36 * x37 * (x17 + x19) - x41 * x45,
-        -ax * az * x45 - ay * az * x40 + 2 * x36 * x37 * x42 * (x17 + x18),
-        -bx * x52 + 2 * x3 * x37 * x47 * x53 - x49 * x50,
-        -by * x52 + 2 * x37 * x46 * x47 * (x0 + x2) - x50 * x54,
-        -bx * bz * x54 - by * bz * x49 + 2 * x37 * x47 * x51 * (x0 + x1),
-        -cx * x61 + 2 * x10 * x37 * x56 * x62 - x58 * x59,
-        -cy * x61 + 2 * x37 * x55 * x56 * (x7 + x9) - x59 * x63,
-        -cx * cz * x63 - cy * cz * x58 + 2 * x37 * x56 * x60 * (x7 + x8),
+        math.ldexp(-ax * x43 + 2 * x20 * x36 * x37 * x44 - x40 * x41, -1 * _e0),
+        math.ldexp(-ay * x43 + 2 * x35 * x36 * x37 * (x17 + x19) - x41 * x45, -1 * _e0),
+        math.ldexp(-ax * az * x45 - ay * az * x40 + 2 * x36 * x37 * x42 * (x17 + x18), -1 * _e0),
+        math.ldexp(-bx * x52 + 2 * x3 * x37 * x47 * x53 - x49 * x50, -1 * _e1),
+        math.ldexp(-by * x52 + 2 * x37 * x46 * x47 * (x0 + x2) - x50 * x54, -1 * _e1),
+        math.ldexp(-bx * bz * x54 - by * bz * x49 + 2 * x37 * x47 * x51 * (x0 + x1), -1 * _e1),
+        math.ldexp(-cx * x61 + 2 * x10 * x37 * x56 * x62 - x58 * x59, -1 * _e2),
+        math.ldexp(-cy * x61 + 2 * x37 * x55 * x56 * (x7 + x9) - x59 * x63, -1 * _e2),
+        math.ldexp(-cx * cz * x63 - cy * cz * x58 + 2 * x37 * x56 * x60 * (x7 + x8), -1 * _e2),
     )
 
 
@@ -5993,5 +6026,5 @@ def triangle_solid_angle_with_gradient__general(
         if parallel
         else _triangle_solid_angle_with_gradient__general_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)

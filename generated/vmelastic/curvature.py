@@ -115,11 +115,13 @@ def area_element(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -140,14 +142,19 @@ def area_element(
     x = _X.convert(x)
     y = _Y.convert(y)
     curvature = _CURVATURE.convert(curvature)
-    _X.check(x)
-    _Y.check(y)
-    _CURVATURE.check(curvature)
-    _rt.within_series(
-        curvature * (x**2 + y**2),
-        1.0,
-        "curvature*(x**2 + y**2)",
-        "K_G |x|^2 at most 1: the point within a radius of curvature",
+    series = (
+        _rt.Check(
+            lambda x, y, curvature: curvature * (x**2 + y**2),
+            (
+                "x",
+                "y",
+                "curvature",
+            ),
+            1.0,
+            "curvature*(x**2 + y**2)",
+            "K_G |x|^2 at most 1: the point within a radius of curvature",
+            series=True,
+        ),
     )
     if order == 1:
         return _rt.evaluate(
@@ -162,6 +169,7 @@ def area_element(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 2:
         return _rt.evaluate(
@@ -176,6 +184,7 @@ def area_element(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 3:
         return _rt.evaluate(
@@ -190,6 +199,7 @@ def area_element(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 4:
         return _rt.evaluate(
@@ -204,6 +214,7 @@ def area_element(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     raise ValueError(
         f"area_element: no closed form emitted for order = {order!r}; emitted: "
@@ -268,11 +279,13 @@ def curvature_shape_factor(n: int) -> float | np.ndarray:
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -327,11 +340,13 @@ def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarr
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -455,11 +470,13 @@ def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float 
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -844,11 +861,13 @@ def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | n
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1246,11 +1265,13 @@ def curved_critical_shape_index(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1785,11 +1806,13 @@ def geodesic_area_ratio(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2533,11 +2556,13 @@ def geodesic_shape_index(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3290,11 +3315,13 @@ def metric_determinant(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3317,14 +3344,19 @@ def metric_determinant(
     x = _X.convert(x)
     y = _Y.convert(y)
     curvature = _CURVATURE.convert(curvature)
-    _X.check(x)
-    _Y.check(y)
-    _CURVATURE.check(curvature)
-    _rt.within_series(
-        curvature * (x**2 + y**2),
-        1.0,
-        "curvature*(x**2 + y**2)",
-        "K_G |x|^2 at most 1: the point within a radius of curvature",
+    series = (
+        _rt.Check(
+            lambda x, y, curvature: curvature * (x**2 + y**2),
+            (
+                "x",
+                "y",
+                "curvature",
+            ),
+            1.0,
+            "curvature*(x**2 + y**2)",
+            "K_G |x|^2 at most 1: the point within a radius of curvature",
+            series=True,
+        ),
     )
     if order == 1:
         return _rt.evaluate(
@@ -3339,6 +3371,7 @@ def metric_determinant(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 2:
         return _rt.evaluate(
@@ -3353,6 +3386,7 @@ def metric_determinant(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 3:
         return _rt.evaluate(
@@ -3367,6 +3401,7 @@ def metric_determinant(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     if order == 4:
         return _rt.evaluate(
@@ -3381,6 +3416,7 @@ def metric_determinant(
                 _Y,
                 _CURVATURE,
             ),
+            checks=series,
         )
     raise ValueError(
         f"metric_determinant: no closed form emitted for order = {order!r}; "
@@ -3461,11 +3497,13 @@ def sphere_critical_shape_index(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3511,69 +3549,128 @@ def sphere_critical_shape_index(
     n = _rt.integer("n", n, lower=3, upper=1000000)
     order = _rt.integer("order", order, lower=1)
     cells = _CELLS.convert(cells)
-    _CELLS.check(cells)
-    _rt.within_series(
-        25.132741228718345 / (cells * n * np.sin(6.2831853071795862 / n)),
-        1.0,
-        "kappa = 4*pi*R_cell**2/cells",
-        "K_G R^2 at most 1: the cell no larger than the radius of curvature",
+    series = (
+        _rt.Check(
+            lambda cells: 25.132741228718345 / (cells * n * np.sin(6.2831853071795862 / n)),
+            ("cells",),
+            1.0,
+            "kappa = 4*pi*R_cell**2/cells",
+            "K_G R^2 at most 1: the cell no larger than the radius of curvature",
+            series=True,
+        ),
     )
     if order == 1 and n == 3:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n3, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n3, (cells,), (_CELLS,), checks=series
+        )
     if order == 1 and n == 4:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n4, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n4, (cells,), (_CELLS,), checks=series
+        )
     if order == 1 and n == 5:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n5, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n5, (cells,), (_CELLS,), checks=series
+        )
     if order == 1 and n == 6:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n6, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n6, (cells,), (_CELLS,), checks=series
+        )
     if order == 1 and n == 7:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n7, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n7, (cells,), (_CELLS,), checks=series
+        )
     if order == 1 and n == 8:
-        return _rt.evaluate(_sphere_critical_shape_index__order1_n8, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1_n8, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 3:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n3, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n3, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 4:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n4, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n4, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 5:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n5, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n5, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 6:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n6, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n6, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 7:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n7, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n7, (cells,), (_CELLS,), checks=series
+        )
     if order == 2 and n == 8:
-        return _rt.evaluate(_sphere_critical_shape_index__order2_n8, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2_n8, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 3:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n3, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n3, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 4:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n4, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n4, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 5:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n5, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n5, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 6:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n6, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n6, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 7:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n7, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n7, (cells,), (_CELLS,), checks=series
+        )
     if order == 3 and n == 8:
-        return _rt.evaluate(_sphere_critical_shape_index__order3_n8, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3_n8, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 3:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n3, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n3, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 4:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n4, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n4, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 5:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n5, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n5, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 6:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n6, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n6, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 7:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n7, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n7, (cells,), (_CELLS,), checks=series
+        )
     if order == 4 and n == 8:
-        return _rt.evaluate(_sphere_critical_shape_index__order4_n8, (cells,), (_CELLS,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4_n8, (cells,), (_CELLS,), checks=series
+        )
     if order == 1:
-        return _rt.evaluate(_sphere_critical_shape_index__order1, (cells,), (_CELLS,), extra=(n,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order1, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
     if order == 2:
-        return _rt.evaluate(_sphere_critical_shape_index__order2, (cells,), (_CELLS,), extra=(n,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order2, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
     if order == 3:
-        return _rt.evaluate(_sphere_critical_shape_index__order3, (cells,), (_CELLS,), extra=(n,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order3, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
     if order == 4:
-        return _rt.evaluate(_sphere_critical_shape_index__order4, (cells,), (_CELLS,), extra=(n,))
+        return _rt.evaluate(
+            _sphere_critical_shape_index__order4, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
     raise ValueError(
         f"sphere_critical_shape_index: no closed form emitted for n = {n!r}, order"
         f" = {order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, "
@@ -3907,11 +4004,13 @@ def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.n
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----

@@ -170,11 +170,13 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -350,7 +352,7 @@ def _critical_strain__n3_body(s0, r):
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = deficit0
     return np.where(
-        np.greater_equal(s0, 4.559014113909555),
+        np.greater(s0, 4.559014113909555),
         0.2193456688254154 * x0,
         -0.43869133765083079 * x0 * (x2 - 2) / (20.784609690826528 * r + 2 * x2**2 - 6 * x2 + 4),
     )
@@ -385,7 +387,7 @@ def _critical_strain__n5_body(s0, r):
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = deficit0
     return np.where(
-        np.greater_equal(s0, 3.8119352775338693),
+        np.greater(s0, 3.8119352775338693),
         0.26233393990019416 * x0,
         -0.52466787980038831 * x0 * (x2 - 2) / (14.530850560107218 * r + 2 * x2**2 - 6 * x2 + 4),
     )
@@ -403,7 +405,7 @@ def _critical_strain__n6_body(s0, r):
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = deficit0
     return np.where(
-        np.greater_equal(s0, 3.7224194364083982),
+        np.greater(s0, 3.7224194364083982),
         0.2686424829558855 * x0,
         -0.537284965911771 * x0 * (x2 - 2) / (13.856406460551018 * r + 2 * x2**2 - 6 * x2 + 4),
     )
@@ -439,7 +441,7 @@ def _critical_strain__n8_body(s0, r):
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = deficit0
     return np.where(
-        np.greater_equal(s0, 3.6407188844978187),
+        np.greater(s0, 3.6407188844978187),
         0.27467102836695251 * x0,
         -0.54934205673390502 * x0 * (x2 - 2) / (13.254833995939041 * r + 2 * x2**2 - 6 * x2 + 4),
     )
@@ -520,11 +522,13 @@ def minimised_energy(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -718,7 +722,7 @@ def _minimised_energy__n3(eps, s0, r):
 
 def _minimised_energy__n3_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -767,7 +771,7 @@ def _minimised_energy__n5(eps, s0, r):
 
 def _minimised_energy__n5_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -793,7 +797,7 @@ def _minimised_energy__n6(eps, s0, r):
 
 def _minimised_energy__n6_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -843,7 +847,7 @@ def _minimised_energy__n8(eps, s0, r):
 
 def _minimised_energy__n8_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -949,11 +953,13 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1148,7 +1154,7 @@ def _bulk_modulus__n3(eps, s0, r):
 
 def _bulk_modulus__n3_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r - 1
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -1203,7 +1209,7 @@ def _bulk_modulus__n5(eps, s0, r):
 
 def _bulk_modulus__n5_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r - 1
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -1234,7 +1240,7 @@ def _bulk_modulus__n6(eps, s0, r):
 
 def _bulk_modulus__n6_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r - 1
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1296,7 +1302,7 @@ def _bulk_modulus__n8(eps, s0, r):
 
 def _bulk_modulus__n8_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r - 1
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -1419,11 +1425,13 @@ def bulk_modulus_asymmetry(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1613,7 +1621,7 @@ def _bulk_modulus_asymmetry__n3(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -1654,7 +1662,7 @@ def _bulk_modulus_asymmetry__n5(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -1675,7 +1683,7 @@ def _bulk_modulus_asymmetry__n6(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1717,7 +1725,7 @@ def _bulk_modulus_asymmetry__n8(strain, s0, r):
 
 def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -1799,11 +1807,13 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1921,11 +1931,13 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2003,11 +2015,13 @@ def minimising_tilt(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2388,7 +2402,7 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 4.559014113909555),
+                np.greater(s0, 4.559014113909555),
                 0.2193456688254154 * x0,
                 -0.43869133765083079
                 * x0
@@ -2484,7 +2498,7 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 4.559014113909555),
+                np.greater(s0, 4.559014113909555),
                 0.2193456688254154 * x0,
                 -0.43869133765083079
                 * x0
@@ -2740,7 +2754,7 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.8119352775338693),
+                np.greater(s0, 3.8119352775338693),
                 0.26233393990019416 * x0,
                 -0.52466787980038831
                 * x0
@@ -2886,7 +2900,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.8119352775338693),
+                np.greater(s0, 3.8119352775338693),
                 0.26233393990019416 * x0,
                 -0.52466787980038831
                 * x0
@@ -2999,7 +3013,7 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.7224194364083982),
+                np.greater(s0, 3.7224194364083982),
                 0.2686424829558855 * x0,
                 -0.537284965911771
                 * x0
@@ -3095,7 +3109,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.7224194364083982),
+                np.greater(s0, 3.7224194364083982),
                 0.2686424829558855 * x0,
                 -0.537284965911771
                 * x0
@@ -3607,7 +3621,7 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.6407188844978187),
+                np.greater(s0, 3.6407188844978187),
                 0.27467102836695251 * x0,
                 -0.54934205673390502
                 * x0
@@ -3694,7 +3708,7 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         * (
             -eps
             + np.where(
-                np.greater_equal(s0, 3.6407188844978187),
+                np.greater(s0, 3.6407188844978187),
                 0.27467102836695251 * x0,
                 -0.54934205673390502
                 * x0
@@ -4362,11 +4376,13 @@ def landau_alpha(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -4707,7 +4723,7 @@ def _landau_alpha__n3(eps, s0, r, phi):
 
 def _landau_alpha__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
@@ -4738,7 +4754,7 @@ def _landau_alpha__n3_phidefault(eps, s0, r):
 
 def _landau_alpha__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
@@ -4820,7 +4836,7 @@ def _landau_alpha__n5(eps, s0, r, phi):
 
 def _landau_alpha__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
@@ -4851,7 +4867,7 @@ def _landau_alpha__n5_phidefault(eps, s0, r):
 
 def _landau_alpha__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
@@ -4882,7 +4898,7 @@ def _landau_alpha__n6(eps, s0, r, phi):
 
 def _landau_alpha__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
@@ -4913,7 +4929,7 @@ def _landau_alpha__n6_phidefault(eps, s0, r):
 
 def _landau_alpha__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
@@ -5006,7 +5022,7 @@ def _landau_alpha__n8(eps, s0, r, phi):
 
 def _landau_alpha__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
@@ -5037,7 +5053,7 @@ def _landau_alpha__n8_phidefault(eps, s0, r):
 
 def _landau_alpha__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
@@ -5226,11 +5242,13 @@ def landau_beta(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -5582,7 +5600,7 @@ def _landau_beta__n3(eps, s0, r, phi):
 
 def _landau_beta__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
@@ -5619,7 +5637,7 @@ def _landau_beta__n3_phidefault(eps, s0, r):
 
 def _landau_beta__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
@@ -5720,7 +5738,7 @@ def _landau_beta__n5(eps, s0, r, phi):
 
 def _landau_beta__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
@@ -5757,7 +5775,7 @@ def _landau_beta__n5_phidefault(eps, s0, r):
 
 def _landau_beta__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
@@ -5794,7 +5812,7 @@ def _landau_beta__n6(eps, s0, r, phi):
 
 def _landau_beta__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
@@ -5828,7 +5846,7 @@ def _landau_beta__n6_phidefault(eps, s0, r):
 
 def _landau_beta__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
@@ -5939,7 +5957,7 @@ def _landau_beta__n8(eps, s0, r, phi):
 
 def _landau_beta__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
@@ -5971,7 +5989,7 @@ def _landau_beta__n8_phidefault(eps, s0, r):
 
 def _landau_beta__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
@@ -6190,11 +6208,13 @@ def landau_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -6552,7 +6572,7 @@ def _landau_bulk_modulus__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 4.559014113909555)
+    x2 = np.greater(s0, 4.559014113909555)
     x3 = 10.392304845413264 * r - 1
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -6597,7 +6617,7 @@ def _landau_bulk_modulus__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 4.559014113909555)
+    x2 = np.greater(s0, 4.559014113909555)
     x3 = 10.392304845413264 * r - 1
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x6 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -6728,7 +6748,7 @@ def _landau_bulk_modulus__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x3 = 7.2654252800536092 * r - 1
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -6771,7 +6791,7 @@ def _landau_bulk_modulus__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x3 = 7.2654252800536092 * r - 1
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -6814,7 +6834,7 @@ def _landau_bulk_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x3 = 6.9282032302755088 * r - 1
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -6857,7 +6877,7 @@ def _landau_bulk_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x3 = 6.9282032302755088 * r - 1
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -6983,7 +7003,7 @@ def _landau_bulk_modulus__n8(eps, s0, r, phi):
 def _landau_bulk_modulus__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = np.greater(s0, 3.6407188844978187)
     x2 = 6.6274169979695206 * r - 1
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -7028,7 +7048,7 @@ def _landau_bulk_modulus__n8_phidefault(eps, s0, r):
 def _landau_bulk_modulus__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.6407188844978187)
+    x1 = np.greater(s0, 3.6407188844978187)
     x2 = 6.6274169979695206 * r - 1
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -7268,11 +7288,13 @@ def landau_cubic_term(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -7587,7 +7609,7 @@ def _landau_cubic_term__n3(eps, s0, r, phi):
 
 def _landau_cubic_term__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = deficit0
@@ -7664,7 +7686,7 @@ def _landau_cubic_term__n6(eps, s0, r, phi):
 
 def _landau_cubic_term__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = deficit0
@@ -7775,11 +7797,13 @@ def landau_gamma(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -8131,7 +8155,7 @@ def _landau_gamma__n3(eps, s0, r, phi):
 
 def _landau_gamma__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
@@ -8173,7 +8197,7 @@ def _landau_gamma__n3_phidefault(eps, s0, r):
 
 def _landau_gamma__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
@@ -8283,7 +8307,7 @@ def _landau_gamma__n5(eps, s0, r, phi):
 
 def _landau_gamma__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
@@ -8315,7 +8339,7 @@ def _landau_gamma__n5_phidefault(eps, s0, r):
 
 def _landau_gamma__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = np.where(x0, 1, root0)
@@ -8352,7 +8376,7 @@ def _landau_gamma__n6(eps, s0, r, phi):
 
 def _landau_gamma__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
@@ -8394,7 +8418,7 @@ def _landau_gamma__n6_phidefault(eps, s0, r):
 
 def _landau_gamma__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
@@ -8505,7 +8529,7 @@ def _landau_gamma__n8(eps, s0, r, phi):
 
 def _landau_gamma__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
@@ -8544,7 +8568,7 @@ def _landau_gamma__n8_phidefault(eps, s0, r):
 
 def _landau_gamma__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = np.where(x0, 1, root0)
@@ -8755,11 +8779,13 @@ def landau_quintic_term(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9074,7 +9100,7 @@ def _landau_quintic_term__n3(eps, s0, r, phi):
 
 def _landau_quintic_term__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x6 = np.where(x0, 1, root0)
@@ -9152,7 +9178,7 @@ def _landau_quintic_term__n5(eps, s0, r, phi):
 
 def _landau_quintic_term__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = deficit0
@@ -9189,7 +9215,7 @@ def _landau_quintic_term__n6(eps, s0, r, phi):
 
 def _landau_quintic_term__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = np.where(x0, 1, root0)
@@ -9242,7 +9268,7 @@ def _landau_quintic_term__n8(eps, s0, r, phi):
 
 def _landau_quintic_term__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x6 = deficit0
@@ -9358,11 +9384,13 @@ def landau_tilt(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9723,7 +9751,7 @@ def _landau_tilt__n3(eps, s0, r, phi):
 
 def _landau_tilt__n3_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = 0.2193456688254154 * x1
@@ -9773,7 +9801,7 @@ def _landau_tilt__n3_phidefault(eps, s0, r):
 
 def _landau_tilt__n3_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater_equal(s0, 4.559014113909555)
+    x0 = np.greater(s0, 4.559014113909555)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x1 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
     x2 = 0.2193456688254154 * x1
@@ -9932,7 +9960,7 @@ def _landau_tilt__n5(eps, s0, r, phi):
 
 def _landau_tilt__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -9978,7 +10006,7 @@ def _landau_tilt__n5_phidefault(eps, s0, r):
 
 def _landau_tilt__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -10024,7 +10052,7 @@ def _landau_tilt__n6(eps, s0, r, phi):
 
 def _landau_tilt__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -10074,7 +10102,7 @@ def _landau_tilt__n6_phidefault(eps, s0, r):
 
 def _landau_tilt__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -10212,7 +10240,7 @@ def _landau_tilt__n8(eps, s0, r, phi):
 
 def _landau_tilt__n8_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = 0.27467102836695251 * x1
@@ -10262,7 +10290,7 @@ def _landau_tilt__n8_phidefault(eps, s0, r):
 
 def _landau_tilt__n8_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater_equal(s0, 3.6407188844978187)
+    x0 = np.greater(s0, 3.6407188844978187)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x1 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
     x2 = 0.27467102836695251 * x1

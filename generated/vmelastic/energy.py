@@ -158,11 +158,13 @@ def energy(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -777,11 +779,13 @@ def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -917,7 +921,7 @@ def _ground_state_size__n3(s0, r):
 
 def _ground_state_size__n3_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    return np.where(np.greater_equal(s0, 4.559014113909555), 1, root0)
+    return np.where(np.greater(s0, 4.559014113909555), 1, root0)
 
 
 def _ground_state_size__n4(s0, r):
@@ -939,7 +943,7 @@ def _ground_state_size__n5(s0, r):
 
 def _ground_state_size__n5_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    return np.where(np.greater_equal(s0, 3.8119352775338693), 1, root0)
+    return np.where(np.greater(s0, 3.8119352775338693), 1, root0)
 
 
 def _ground_state_size__n6(s0, r):
@@ -950,7 +954,7 @@ def _ground_state_size__n6(s0, r):
 
 def _ground_state_size__n6_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    return np.where(np.greater_equal(s0, 3.7224194364083982), 1, root0)
+    return np.where(np.greater(s0, 3.7224194364083982), 1, root0)
 
 
 def _ground_state_size__n7(s0, r):
@@ -972,7 +976,7 @@ def _ground_state_size__n8(s0, r):
 
 def _ground_state_size__n8_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    return np.where(np.greater_equal(s0, 3.6407188844978187), 1, root0)
+    return np.where(np.greater(s0, 3.6407188844978187), 1, root0)
 
 
 def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
@@ -1009,11 +1013,13 @@ def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | 
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1148,7 +1154,7 @@ def _ground_state_deficit__n3(s0, r):
 
 def _ground_state_deficit__n3_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    return np.where(np.greater_equal(s0, 4.559014113909555), 0, deficit0)
+    return np.where(np.greater(s0, 4.559014113909555), 0, deficit0)
 
 
 def _ground_state_deficit__n4(s0, r):
@@ -1170,7 +1176,7 @@ def _ground_state_deficit__n5(s0, r):
 
 def _ground_state_deficit__n5_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    return np.where(np.greater_equal(s0, 3.8119352775338693), 0, deficit0)
+    return np.where(np.greater(s0, 3.8119352775338693), 0, deficit0)
 
 
 def _ground_state_deficit__n6(s0, r):
@@ -1181,7 +1187,7 @@ def _ground_state_deficit__n6(s0, r):
 
 def _ground_state_deficit__n6_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    return np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
+    return np.where(np.greater(s0, 3.7224194364083982), 0, deficit0)
 
 
 def _ground_state_deficit__n7(s0, r):
@@ -1203,4 +1209,4 @@ def _ground_state_deficit__n8(s0, r):
 
 def _ground_state_deficit__n8_body(s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    return np.where(np.greater_equal(s0, 3.6407188844978187), 0, deficit0)
+    return np.where(np.greater(s0, 3.6407188844978187), 0, deficit0)

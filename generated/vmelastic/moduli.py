@@ -109,11 +109,13 @@ def diagonal_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -490,7 +492,7 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = x0 * np.where(x1, 1, root0)
@@ -724,7 +726,7 @@ def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = x0 * np.where(x1, 1, root0)
@@ -870,7 +872,7 @@ def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
     x7 = 0.8660254037844386 * x1 - x5
     x8 = x2 + x3
     x9 = eps + 1
-    x10 = np.greater_equal(s0, 3.7224194364083982)
+    x10 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x14 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x16 = x9 * np.where(x10, 1, root0)
@@ -1001,7 +1003,7 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = x0 * np.where(x1, 1, root0)
@@ -1072,11 +1074,13 @@ def nonaffine_poissons_ratio(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1149,7 +1153,7 @@ def _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0**2
@@ -1185,7 +1189,7 @@ def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0**2
@@ -1254,11 +1258,13 @@ def nonaffine_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1328,7 +1334,7 @@ def _nonaffine_shear_modulus__n6(eps, s0, r, phi):
 
 def _nonaffine_shear_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
+    x1 = eps - (eps + 1) * np.where(np.greater(s0, 3.7224194364083982), 0, deficit0)
     return -1 / 2 * x1 * (x1 + 2)
 
 
@@ -1340,7 +1346,7 @@ def _nonaffine_shear_modulus__n6_phidefault(eps, s0, r):
 
 def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x1 = eps - (eps + 1) * np.where(np.greater_equal(s0, 3.7224194364083982), 0, deficit0)
+    x1 = eps - (eps + 1) * np.where(np.greater(s0, 3.7224194364083982), 0, deficit0)
     return -1 / 2 * x1 * (x1 + 2)
 
 
@@ -1386,11 +1392,13 @@ def nonaffine_youngs_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1463,7 +1471,7 @@ def _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0**2
@@ -1497,7 +1505,7 @@ def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = x0**2
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = root0**2
@@ -1562,13 +1570,15 @@ def poissons_ratio(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1596,12 +1606,14 @@ def poissons_ratio(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -1616,6 +1628,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -1630,6 +1643,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -1644,6 +1658,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -1662,6 +1677,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -1678,6 +1694,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -1694,6 +1711,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -2061,7 +2079,7 @@ def _poissons_ratio__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x55 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x56 = 0.26233393990019416 * x55
-    x57 = np.greater_equal(s0, 3.8119352775338693)
+    x57 = np.greater(s0, 3.8119352775338693)
     x62 = deficit0
     x63 = (
         -0.52466787980038831 * x55 * (x62 - 2) / (14.530850560107218 * r + 2 * x62**2 - 6 * x62 + 4)
@@ -2290,7 +2308,7 @@ def _poissons_ratio__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = root0
@@ -2504,7 +2522,7 @@ def _poissons_ratio__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x42 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x43 = 0.2686424829558855 * x42
-    x44 = np.greater_equal(s0, 3.7224194364083982)
+    x44 = np.greater(s0, 3.7224194364083982)
     x49 = deficit0
     x50 = -0.537284965911771 * x42 * (x49 - 2) / (13.856406460551018 * r + 2 * x49**2 - 6 * x49 + 4)
     x51 = eps - np.where(x44, x43, x50)
@@ -2671,7 +2689,7 @@ def _poissons_ratio__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = root0
@@ -2765,11 +2783,13 @@ def relaxed_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2946,7 +2966,7 @@ def _relaxed_bulk_modulus__n5(eps, s0, r, phi):
 
 def _relaxed_bulk_modulus__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = (3 / 2) * (eps + 1) ** 2 * np.where(x0, 1, root0**2) - 1 / 2
@@ -2976,7 +2996,7 @@ def _relaxed_bulk_modulus__n5_phidefault(eps, s0, r):
 
 def _relaxed_bulk_modulus__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x6 = (3 / 2) * (eps + 1) ** 2 * np.where(x0, 1, root0**2) - 1 / 2
@@ -3006,7 +3026,7 @@ def _relaxed_bulk_modulus__n6(eps, s0, r, phi):
 
 def _relaxed_bulk_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = (3 / 2) * (eps + 1) ** 2 * np.where(x0, 1, root0**2) - 1 / 2
@@ -3036,7 +3056,7 @@ def _relaxed_bulk_modulus__n6_phidefault(eps, s0, r):
 
 def _relaxed_bulk_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x6 = (3 / 2) * (eps + 1) ** 2 * np.where(x0, 1, root0**2) - 1 / 2
@@ -3100,11 +3120,13 @@ def shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3476,7 +3498,7 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     x3 = 1.9059676387669346 * r
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -3717,7 +3739,7 @@ def _shear_modulus__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = x0 * np.where(x1, 1, root0)
@@ -3881,7 +3903,7 @@ def _shear_modulus__n6_body(eps, s0, r, phi):
     x19 = 1.2408064788027995 * x18
     x20 = x12 + x16 + x19
     x21 = eps + 1
-    x22 = np.greater_equal(s0, 3.7224194364083982)
+    x22 = np.greater(s0, 3.7224194364083982)
     x24 = 1.8612097182041991 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x26 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -4004,7 +4026,7 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = x0 * np.where(x1, 1, root0)
@@ -4081,11 +4103,13 @@ def simple_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -4475,7 +4499,7 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x18 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x19 = 0.26233393990019416 * x18
-    x20 = np.greater_equal(s0, 3.8119352775338693)
+    x20 = np.greater(s0, 3.8119352775338693)
     x22 = deficit0
     x23 = (
         -0.52466787980038831 * x18 * (x22 - 2) / (14.530850560107218 * r + 2 * x22**2 - 6 * x22 + 4)
@@ -4671,7 +4695,7 @@ def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -4811,7 +4835,7 @@ def _simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x10 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x11 = 0.2686424829558855 * x10
-    x12 = np.greater_equal(s0, 3.7224194364083982)
+    x12 = np.greater(s0, 3.7224194364083982)
     x14 = deficit0
     x15 = -0.537284965911771 * x10 * (x14 - 2) / (13.856406460551018 * r + 2 * x14**2 - 6 * x14 + 4)
     x16 = eps - np.where(x12, x11, x15)
@@ -4933,7 +4957,7 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -5000,11 +5024,13 @@ def softest_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -5164,7 +5190,7 @@ def _softest_shear_modulus__n5(eps, s0, r, phi):
 def _softest_shear_modulus__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x4 = deficit0
@@ -5188,7 +5214,7 @@ def _softest_shear_modulus__n5_phidefault(eps, s0, r):
 def _softest_shear_modulus__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x4 = deficit0
@@ -5212,7 +5238,7 @@ def _softest_shear_modulus__n6(eps, s0, r, phi):
 def _softest_shear_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x4 = deficit0
@@ -5236,7 +5262,7 @@ def _softest_shear_modulus__n6_phidefault(eps, s0, r):
 def _softest_shear_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x4 = deficit0
@@ -5294,13 +5320,15 @@ def stiffest_shear_axis(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the shear response is isotropic ((1 - a)/2 along
         every axis): no axis is principal).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -5332,12 +5360,14 @@ def stiffest_shear_axis(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the shear response is isotropic ((1 - a)/2 along every axis): no axis is principal",
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the shear response is isotropic ((1 - a)/2 along every axis): no axis is principal",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -5352,6 +5382,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -5366,6 +5397,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -5380,6 +5412,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -5398,6 +5431,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -5414,6 +5448,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -5430,6 +5465,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"stiffest_shear_axis: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -5694,7 +5730,7 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -5965,7 +6001,7 @@ def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -6203,7 +6239,7 @@ def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -6365,7 +6401,7 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -6503,11 +6539,13 @@ def stiffest_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -6904,7 +6942,7 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x4 = deficit0
@@ -7190,7 +7228,7 @@ def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x3 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x4 = deficit0
@@ -7456,7 +7494,7 @@ def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x4 = deficit0
@@ -7615,7 +7653,7 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x3 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x4 = deficit0
@@ -7758,11 +7796,13 @@ def tensor_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -8184,7 +8224,7 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x38 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x39 = 0.26233393990019416 * x38
-    x40 = np.greater_equal(s0, 3.8119352775338693)
+    x40 = np.greater(s0, 3.8119352775338693)
     x45 = deficit0
     x46 = (
         -0.52466787980038831 * x38 * (x45 - 2) / (14.530850560107218 * r + 2 * x45**2 - 6 * x45 + 4)
@@ -8342,7 +8382,7 @@ def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = root0
@@ -8510,7 +8550,7 @@ def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x25 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x26 = 0.2686424829558855 * x25
-    x27 = np.greater_equal(s0, 3.7224194364083982)
+    x27 = np.greater(s0, 3.7224194364083982)
     x32 = deficit0
     x33 = -0.537284965911771 * x25 * (x32 - 2) / (13.856406460551018 * r + 2 * x32**2 - 6 * x32 + 4)
     x34 = eps - np.where(x27, x26, x33)
@@ -8604,7 +8644,7 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = root0
@@ -8680,11 +8720,13 @@ def transverse_simple_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9073,7 +9115,7 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x18 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x19 = 0.26233393990019416 * x18
-    x20 = np.greater_equal(s0, 3.8119352775338693)
+    x20 = np.greater(s0, 3.8119352775338693)
     x22 = deficit0
     x23 = (
         -0.52466787980038831 * x18 * (x22 - 2) / (14.530850560107218 * r + 2 * x22**2 - 6 * x22 + 4)
@@ -9269,7 +9311,7 @@ def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -9409,7 +9451,7 @@ def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x10 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x11 = 0.2686424829558855 * x10
-    x12 = np.greater_equal(s0, 3.7224194364083982)
+    x12 = np.greater(s0, 3.7224194364083982)
     x14 = deficit0
     x15 = -0.537284965911771 * x10 * (x14 - 2) / (13.856406460551018 * r + 2 * x14**2 - 6 * x14 + 4)
     x16 = eps - np.where(x12, x11, x15)
@@ -9530,7 +9572,7 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -9595,13 +9637,15 @@ def youngs_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9628,12 +9672,14 @@ def youngs_modulus(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -9648,6 +9694,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -9662,6 +9709,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -9676,6 +9724,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -9694,6 +9743,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -9710,6 +9760,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -9726,6 +9777,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -10137,7 +10189,7 @@ def _youngs_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x55 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x56 = 0.26233393990019416 * x55
-    x57 = np.greater_equal(s0, 3.8119352775338693)
+    x57 = np.greater(s0, 3.8119352775338693)
     x62 = deficit0
     x63 = (
         -0.52466787980038831 * x55 * (x62 - 2) / (14.530850560107218 * r + 2 * x62**2 - 6 * x62 + 4)
@@ -10387,7 +10439,7 @@ def _youngs_modulus__n5_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = root0
@@ -10614,7 +10666,7 @@ def _youngs_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x42 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x43 = 0.2686424829558855 * x42
-    x44 = np.greater_equal(s0, 3.7224194364083982)
+    x44 = np.greater(s0, 3.7224194364083982)
     x49 = deficit0
     x50 = -0.537284965911771 * x42 * (x49 - 2) / (13.856406460551018 * r + 2 * x49**2 - 6 * x49 + 4)
     x51 = eps - np.where(x44, x43, x50)
@@ -10799,7 +10851,7 @@ def _youngs_modulus__n6_phidefault_body(eps, s0, r):
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x7 = root0

@@ -43,11 +43,13 @@ def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----

@@ -21,6 +21,10 @@ __all__ = [
 ]
 
 # the real arguments' intervals, as the functions below check them
+_ARC_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS = _rt.Directions(
+    ((0, 1, 2), (3, 4, 5)), ((0, 0), (-1, 0), (-1, 0), (-1, 0), (0, -1), (0, -1), (0, -1))
+)
+_ARC_ANGLE__GENERAL_DIRECTIONS = _rt.Directions(((0, 1, 2), (3, 4, 5)), ((0, 0),))
 _AX = _rt.Domain("ax", allowed="(-inf, inf)")
 _AY = _rt.Domain("ay", allowed="(-inf, inf)")
 _AZ = _rt.Domain("az", allowed="(-inf, inf)")
@@ -30,6 +34,24 @@ _BZ = _rt.Domain("bz", allowed="(-inf, inf)")
 _CX = _rt.Domain("cx", allowed="(-inf, inf)")
 _CY = _rt.Domain("cy", allowed="(-inf, inf)")
 _CZ = _rt.Domain("cz", allowed="(-inf, inf)")
+_TRIANGLE_SOLID_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS = _rt.Directions(
+    ((0, 1, 2), (3, 4, 5), (6, 7, 8)),
+    (
+        (0, 0, 0),
+        (-1, 0, 0),
+        (-1, 0, 0),
+        (-1, 0, 0),
+        (0, -1, 0),
+        (0, -1, 0),
+        (0, -1, 0),
+        (0, 0, -1),
+        (0, 0, -1),
+        (0, 0, -1),
+    ),
+)
+_TRIANGLE_SOLID_ANGLE__GENERAL_DIRECTIONS = _rt.Directions(
+    ((0, 1, 2), (3, 4, 5), (6, 7, 8)), ((0, 0, 0),)
+)
 
 
 def arc_angle(
@@ -72,15 +94,17 @@ def arc_angle(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
-        Also where ax**2 + ay**2 + az**2 is not > 1e-200 (vertex a at the origin has no
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+        Also where max(|ax|, |ay|, |az|) is not > 0 (vertex a at the origin has no
         direction).
-        Also where bx**2 + by**2 + bz**2 is not > 1e-200 (vertex b at the origin has no
+        Also where max(|bx|, |by|, |bz|) is not > 0 (vertex b at the origin has no
         direction).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -101,23 +125,29 @@ def arc_angle(
     bx = _BX.convert(bx)
     by = _BY.convert(by)
     bz = _BZ.convert(bz)
-    _AX.check(ax)
-    _AY.check(ay)
-    _AZ.check(az)
-    _rt.require(
-        lambda: ax**2 + ay**2 + az**2,
-        9.9999999999999998e-201,
-        "ax**2 + ay**2 + az**2",
-        "vertex a at the origin has no direction",
-    )
-    _BX.check(bx)
-    _BY.check(by)
-    _BZ.check(bz)
-    _rt.require(
-        lambda: bx**2 + by**2 + bz**2,
-        9.9999999999999998e-201,
-        "bx**2 + by**2 + bz**2",
-        "vertex b at the origin has no direction",
+    requires = (
+        _rt.Check(
+            lambda ax, ay, az: np.maximum(np.maximum(abs(ax), abs(ay)), abs(az)),
+            (
+                "ax",
+                "ay",
+                "az",
+            ),
+            0.0,
+            "max(|ax|, |ay|, |az|)",
+            "vertex a at the origin has no direction",
+        ),
+        _rt.Check(
+            lambda bx, by, bz: np.maximum(np.maximum(abs(bx), abs(by)), abs(bz)),
+            (
+                "bx",
+                "by",
+                "bz",
+            ),
+            0.0,
+            "max(|bx|, |by|, |bz|)",
+            "vertex b at the origin has no direction",
+        ),
     )
     return _rt.evaluate(
         _arc_angle__general,
@@ -137,6 +167,8 @@ def arc_angle(
             _BY,
             _BZ,
         ),
+        checks=requires,
+        directions=_ARC_ANGLE__GENERAL_DIRECTIONS,
     )
 
 
@@ -201,17 +233,19 @@ def arc_angle_with_gradient(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
-        Also where ax**2 + ay**2 + az**2 is not > 1e-200 (vertex a at the origin has no
-        direction).
-        Also where bx**2 + by**2 + bz**2 is not > 1e-200 (vertex b at the origin has no
-        direction).
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+        Also where max(|ax|, |ay|, |az|) is not > 1e-280 (the gradient, of order 1/|a|,
+        would leave the double range).
+        Also where max(|bx|, |by|, |bz|) is not > 1e-280 (the gradient, of order 1/|b|,
+        would leave the double range).
         Also where |a/|a| - b/|b||**2*|a/|a| + b/|b||**2 is not > 1e-28 (coincident or
         antipodal directions, to rounding: the gradient has no limit).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -232,40 +266,59 @@ def arc_angle_with_gradient(
     bx = _BX.convert(bx)
     by = _BY.convert(by)
     bz = _BZ.convert(bz)
-    _AX.check(ax)
-    _AY.check(ay)
-    _AZ.check(az)
-    _rt.require(
-        lambda: ax**2 + ay**2 + az**2,
-        9.9999999999999998e-201,
-        "ax**2 + ay**2 + az**2",
-        "vertex a at the origin has no direction",
-    )
-    _BX.check(bx)
-    _BY.check(by)
-    _BZ.check(bz)
-    _rt.require(
-        lambda: bx**2 + by**2 + bz**2,
-        9.9999999999999998e-201,
-        "bx**2 + by**2 + bz**2",
-        "vertex b at the origin has no direction",
-    )
-    _rt.require(
-        lambda: (
+    requires = (
+        _rt.Check(
+            lambda ax, ay, az: np.maximum(np.maximum(abs(ax), abs(ay)), abs(az)),
             (
-                (ax / np.sqrt(ax**2 + ay**2 + az**2) - bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                + (ay / np.sqrt(ax**2 + ay**2 + az**2) - by / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                + (az / np.sqrt(ax**2 + ay**2 + az**2) - bz / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-            )
-            * (
-                (ax / np.sqrt(ax**2 + ay**2 + az**2) + bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                + (ay / np.sqrt(ax**2 + ay**2 + az**2) + by / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-                + (az / np.sqrt(ax**2 + ay**2 + az**2) + bz / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
-            )
+                "ax",
+                "ay",
+                "az",
+            ),
+            9.9999999999999996e-281,
+            "max(|ax|, |ay|, |az|)",
+            "the gradient, of order 1/|a|, would leave the double range",
         ),
-        9.9999999999999997e-29,
-        "|a/|a| - b/|b||**2*|a/|a| + b/|b||**2",
-        "coincident or antipodal directions, to rounding: the gradient has no limit",
+        _rt.Check(
+            lambda bx, by, bz: np.maximum(np.maximum(abs(bx), abs(by)), abs(bz)),
+            (
+                "bx",
+                "by",
+                "bz",
+            ),
+            9.9999999999999996e-281,
+            "max(|bx|, |by|, |bz|)",
+            "the gradient, of order 1/|b|, would leave the double range",
+        ),
+        _rt.Check(
+            lambda ax, ay, az, bx, by, bz: (
+                (
+                    (ax / np.sqrt(ax**2 + ay**2 + az**2) - bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
+                    + (ay / np.sqrt(ax**2 + ay**2 + az**2) - by / np.sqrt(bx**2 + by**2 + bz**2))
+                    ** 2
+                    + (az / np.sqrt(ax**2 + ay**2 + az**2) - bz / np.sqrt(bx**2 + by**2 + bz**2))
+                    ** 2
+                )
+                * (
+                    (ax / np.sqrt(ax**2 + ay**2 + az**2) + bx / np.sqrt(bx**2 + by**2 + bz**2)) ** 2
+                    + (ay / np.sqrt(ax**2 + ay**2 + az**2) + by / np.sqrt(bx**2 + by**2 + bz**2))
+                    ** 2
+                    + (az / np.sqrt(ax**2 + ay**2 + az**2) + bz / np.sqrt(bx**2 + by**2 + bz**2))
+                    ** 2
+                )
+            ),
+            (
+                "ax",
+                "ay",
+                "az",
+                "bx",
+                "by",
+                "bz",
+            ),
+            9.9999999999999997e-29,
+            "|a/|a| - b/|b||**2*|a/|a| + b/|b||**2",
+            "coincident or antipodal directions, to rounding: the gradient has no limit",
+            scaled=True,
+        ),
     )
     return _rt.evaluate(
         _arc_angle_with_gradient__general,
@@ -286,6 +339,8 @@ def arc_angle_with_gradient(
             _BZ,
         ),
         outputs=7,
+        checks=requires,
+        directions=_ARC_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS,
     )
 
 
@@ -417,19 +472,21 @@ def triangle_solid_angle(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
-        Also where ax**2 + ay**2 + az**2 is not > 1e-200 (vertex a at the origin has no
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+        Also where max(|ax|, |ay|, |az|) is not > 0 (vertex a at the origin has no
         direction).
-        Also where bx**2 + by**2 + bz**2 is not > 1e-200 (vertex b at the origin has no
+        Also where max(|bx|, |by|, |bz|) is not > 0 (vertex b at the origin has no
         direction).
-        Also where cx**2 + cy**2 + cz**2 is not > 1e-200 (vertex c at the origin has no
+        Also where max(|cx|, |cy|, |cz|) is not > 0 (vertex c at the origin has no
         direction).
         Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-12 (the arctangent form of
         the solid angle holds where it is positive, |Omega| < pi).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -454,49 +511,69 @@ def triangle_solid_angle(
     cx = _CX.convert(cx)
     cy = _CY.convert(cy)
     cz = _CZ.convert(cz)
-    _AX.check(ax)
-    _AY.check(ay)
-    _AZ.check(az)
-    _rt.require(
-        lambda: ax**2 + ay**2 + az**2,
-        9.9999999999999998e-201,
-        "ax**2 + ay**2 + az**2",
-        "vertex a at the origin has no direction",
-    )
-    _BX.check(bx)
-    _BY.check(by)
-    _BZ.check(bz)
-    _rt.require(
-        lambda: bx**2 + by**2 + bz**2,
-        9.9999999999999998e-201,
-        "bx**2 + by**2 + bz**2",
-        "vertex b at the origin has no direction",
-    )
-    _CX.check(cx)
-    _CY.check(cy)
-    _CZ.check(cz)
-    _rt.require(
-        lambda: cx**2 + cy**2 + cz**2,
-        9.9999999999999998e-201,
-        "cx**2 + cy**2 + cz**2",
-        "vertex c at the origin has no direction",
-    )
-    _rt.require(
-        lambda: (
-            ax * bx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + ax * cx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + ay * by / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + ay * cy / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + az * bz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + az * cz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + bx * cx / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + by * cy / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + 1
+    requires = (
+        _rt.Check(
+            lambda ax, ay, az: np.maximum(np.maximum(abs(ax), abs(ay)), abs(az)),
+            (
+                "ax",
+                "ay",
+                "az",
+            ),
+            0.0,
+            "max(|ax|, |ay|, |az|)",
+            "vertex a at the origin has no direction",
         ),
-        9.9999999999999998e-13,
-        "1 + cos(ab) + cos(bc) + cos(ca)",
-        "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
+        _rt.Check(
+            lambda bx, by, bz: np.maximum(np.maximum(abs(bx), abs(by)), abs(bz)),
+            (
+                "bx",
+                "by",
+                "bz",
+            ),
+            0.0,
+            "max(|bx|, |by|, |bz|)",
+            "vertex b at the origin has no direction",
+        ),
+        _rt.Check(
+            lambda cx, cy, cz: np.maximum(np.maximum(abs(cx), abs(cy)), abs(cz)),
+            (
+                "cx",
+                "cy",
+                "cz",
+            ),
+            0.0,
+            "max(|cx|, |cy|, |cz|)",
+            "vertex c at the origin has no direction",
+        ),
+        _rt.Check(
+            lambda ax, ay, az, bx, by, bz, cx, cy, cz: (
+                ax * bx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + ax * cx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + ay * by / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + ay * cy / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + az * bz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + az * cz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + bx * cx / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + by * cy / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + 1
+            ),
+            (
+                "ax",
+                "ay",
+                "az",
+                "bx",
+                "by",
+                "bz",
+                "cx",
+                "cy",
+                "cz",
+            ),
+            9.9999999999999998e-13,
+            "1 + cos(ab) + cos(bc) + cos(ca)",
+            "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
+            scaled=True,
+        ),
     )
     return _rt.evaluate(
         _triangle_solid_angle__general,
@@ -522,6 +599,8 @@ def triangle_solid_angle(
             _CY,
             _CZ,
         ),
+        checks=requires,
+        directions=_TRIANGLE_SOLID_ANGLE__GENERAL_DIRECTIONS,
     )
 
 
@@ -628,19 +707,21 @@ def triangle_solid_angle_with_gradient(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
-        Also where ax**2 + ay**2 + az**2 is not > 1e-200 (vertex a at the origin has no
-        direction).
-        Also where bx**2 + by**2 + bz**2 is not > 1e-200 (vertex b at the origin has no
-        direction).
-        Also where cx**2 + cy**2 + cz**2 is not > 1e-200 (vertex c at the origin has no
-        direction).
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+        Also where max(|ax|, |ay|, |az|) is not > 1e-280 (the gradient, of order 1/|a|,
+        would leave the double range).
+        Also where max(|bx|, |by|, |bz|) is not > 1e-280 (the gradient, of order 1/|b|,
+        would leave the double range).
+        Also where max(|cx|, |cy|, |cz|) is not > 1e-280 (the gradient, of order 1/|c|,
+        would leave the double range).
         Also where 1 + cos(ab) + cos(bc) + cos(ca) is not > 1e-12 (the arctangent form of
         the solid angle holds where it is positive, |Omega| < pi).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -664,49 +745,69 @@ def triangle_solid_angle_with_gradient(
     cx = _CX.convert(cx)
     cy = _CY.convert(cy)
     cz = _CZ.convert(cz)
-    _AX.check(ax)
-    _AY.check(ay)
-    _AZ.check(az)
-    _rt.require(
-        lambda: ax**2 + ay**2 + az**2,
-        9.9999999999999998e-201,
-        "ax**2 + ay**2 + az**2",
-        "vertex a at the origin has no direction",
-    )
-    _BX.check(bx)
-    _BY.check(by)
-    _BZ.check(bz)
-    _rt.require(
-        lambda: bx**2 + by**2 + bz**2,
-        9.9999999999999998e-201,
-        "bx**2 + by**2 + bz**2",
-        "vertex b at the origin has no direction",
-    )
-    _CX.check(cx)
-    _CY.check(cy)
-    _CZ.check(cz)
-    _rt.require(
-        lambda: cx**2 + cy**2 + cz**2,
-        9.9999999999999998e-201,
-        "cx**2 + cy**2 + cz**2",
-        "vertex c at the origin has no direction",
-    )
-    _rt.require(
-        lambda: (
-            ax * bx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + ax * cx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + ay * by / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + ay * cy / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + az * bz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
-            + az * cz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + bx * cx / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + by * cy / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
-            + 1
+    requires = (
+        _rt.Check(
+            lambda ax, ay, az: np.maximum(np.maximum(abs(ax), abs(ay)), abs(az)),
+            (
+                "ax",
+                "ay",
+                "az",
+            ),
+            9.9999999999999996e-281,
+            "max(|ax|, |ay|, |az|)",
+            "the gradient, of order 1/|a|, would leave the double range",
         ),
-        9.9999999999999998e-13,
-        "1 + cos(ab) + cos(bc) + cos(ca)",
-        "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
+        _rt.Check(
+            lambda bx, by, bz: np.maximum(np.maximum(abs(bx), abs(by)), abs(bz)),
+            (
+                "bx",
+                "by",
+                "bz",
+            ),
+            9.9999999999999996e-281,
+            "max(|bx|, |by|, |bz|)",
+            "the gradient, of order 1/|b|, would leave the double range",
+        ),
+        _rt.Check(
+            lambda cx, cy, cz: np.maximum(np.maximum(abs(cx), abs(cy)), abs(cz)),
+            (
+                "cx",
+                "cy",
+                "cz",
+            ),
+            9.9999999999999996e-281,
+            "max(|cx|, |cy|, |cz|)",
+            "the gradient, of order 1/|c|, would leave the double range",
+        ),
+        _rt.Check(
+            lambda ax, ay, az, bx, by, bz, cx, cy, cz: (
+                ax * bx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + ax * cx / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + ay * by / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + ay * cy / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + az * bz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(bx**2 + by**2 + bz**2))
+                + az * cz / (np.sqrt(ax**2 + ay**2 + az**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + bx * cx / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + by * cy / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + bz * cz / (np.sqrt(bx**2 + by**2 + bz**2) * np.sqrt(cx**2 + cy**2 + cz**2))
+                + 1
+            ),
+            (
+                "ax",
+                "ay",
+                "az",
+                "bx",
+                "by",
+                "bz",
+                "cx",
+                "cy",
+                "cz",
+            ),
+            9.9999999999999998e-13,
+            "1 + cos(ab) + cos(bc) + cos(ca)",
+            "the arctangent form of the solid angle holds where it is positive, |Omega| < pi",
+            scaled=True,
+        ),
     )
     return _rt.evaluate(
         _triangle_solid_angle_with_gradient__general,
@@ -733,6 +834,8 @@ def triangle_solid_angle_with_gradient(
             _CZ,
         ),
         outputs=10,
+        checks=requires,
+        directions=_TRIANGLE_SOLID_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS,
     )
 
 

@@ -24,9 +24,9 @@ from sympy.functions.elementary.trigonometric import (
 
 from ...core.forms import ConvexRoot, PositiveCubicRoot
 from .. import EmitInputs
-from ..python.emitter import build_kernel
+from ..python.emitter import build_kernel, direction_degrees
 from ..python.formatting import format_python
-from ..python.printer import KernelPrinter, numerical_form
+from ..python.printer import KernelPrinter, exact_relational, numerical_form
 from ..staging import Staging, environment, header_lines
 
 TEMPLATES = Path(__file__).parent / "templates"
@@ -45,6 +45,7 @@ class ScalarPrinter(KernelPrinter):
         return out
 
     def _print_Relational(self, expr):
+        expr = exact_relational(expr)
         return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
 
     def _print_PositiveCubicRoot(self, expr):
@@ -107,17 +108,39 @@ def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
             if not eligible(var) or any(a.notation.domain.integer for a in fam.free_args(var)):
                 continue  # per-point loops over float arrays only
             kernel = build_kernel(fam, var, printer)
+            prologue, returned = _scaled(fam, var, kernel.args, kernel.outputs)
             kernels.append({
                 "name": f"{fam.name}__{var.suffix()}",
                 "family": fam.name, "fixed": var.suffix(), "args": kernel.args,
                 "statements": kernel.statements, "comments": kernel.comments,
                 "outputs": kernel.outputs, "description": fam.description,
+                "prologue": prologue, "returned": returned,
                 "doc": textwrap.wrap(f"{fam.name}, {var.suffix()}, compiled: "
                                      f"{fam.description[:1].lower()}{fam.description[1:]}.",
                                      88),
                 "variant": var,
             })
     return kernels
+
+
+def _scaled(family, variant, args: list[str], outputs: list[str]):
+    """For a family of direction vectors: the lines that scale each vector by the power of
+    two that brings its largest component into [0.5, 1) (exact), and the outputs scaled back
+    by 2**(degree * exponent), as the NumPy runtime does (_runtime.Directions)."""
+    if not family.directions:
+        return [], list(outputs)
+    lines = []
+    for g, group in enumerate(family.directions):
+        largest = ", ".join(f"abs({a})" for a in group)
+        lines += [f"_e{g} = math.frexp(max({largest}))[1]",
+                  *(f"{a} = math.ldexp({a}, -_e{g})" for a in group)]
+    exprs = list(variant.expr) if isinstance(variant.expr, sp.Tuple) else [variant.expr]
+    returned = []
+    for out, expr in zip(outputs, exprs, strict=True):
+        shift = " + ".join(f"{d} * _e{g}" if d != 1 else f"_e{g}"
+                           for g, d in enumerate(direction_degrees(family, expr)) if d)
+        returned.append(f"math.ldexp({out}, {shift})" if shift else out)
+    return lines, returned
 
 
 def emit_compiled(registry, staging: Staging, names: tuple[str, ...],

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import textwrap
 from dataclasses import dataclass, field
+from functools import cache
 from pathlib import Path
 
 import sympy as sp
@@ -385,34 +386,44 @@ def series_domain(family: Family) -> tuple[str, str] | None:
     return const, f"{const} = _rt.Domain({', '.join(parts)})"
 
 
-def _checks_first(family: Family, expr) -> list[str]:
-    """Domain checks of the real arguments ``expr`` is made of, so that their errors come
-    before a check of ``expr`` itself."""
+def _names_in(family: Family, expr) -> list[str]:
+    """The real arguments ``expr`` is made of, in the family's order."""
     names = {s.name for s in sp.sympify(expr).free_symbols}
-    return [f"{_domain_ref(a)}.check({a.name})" for a in family.args
-            if a.name in names and not a.notation.domain.integer]
+    return [a.name for a in family.args if a.name in names and not a.notation.domain.integer]
 
 
-def _series_check_lines(family: Family, printer: KernelPrinter) -> list[str]:
+def _check_constructor(family: Family, printer: KernelPrinter, value, bound, text: str,
+                       why: str, series: bool) -> str:
+    """``_rt.Check(...)`` of a precondition: checked by _rt.evaluate block by block as the
+    kernel reads the arguments (no temporary as large as the arguments, and a dask array
+    stays lazy), after every argument's own interval."""
+    value = sp.sympify(value)
+    names = _names_in(family, value)
+    printed = printer.doprint(numerical_form(value))
+    flags = ", series=True" if series else ""
+    if family.directions and direction_degrees(family, value) == (0,) * len(
+            family.directions):
+        flags += ", scaled=True"
+    quoted = "".join(f'"{n}", ' for n in names)
+    return (f"_rt.Check(lambda {', '.join(names)}: {printed}, ({quoted.rstrip(' ')}), "
+            f'{float_literal(bound)}, "{text}", "{why}"{flags})')
+
+
+def _series_check(family: Family, printer: KernelPrinter) -> str | None:
     """For a series parameter that is an expression of several arguments (K_G (x^2 + y^2)):
-    its values checked against the bound when an order is given (non-finite values are left
-    to the domain checks)."""
+    the Check of its values against the bound, for the variants with an order."""
     valid = family.series_valid
     if valid is None or _series_argument(family) is not None:
-        return []
-    parameter = sp.sympify(valid.parameter)
-    value = printer.doprint(numerical_form(parameter))
-    lines = _checks_first(family, parameter)
-    lines.append(f"_rt.within_series({value}, {float_literal(valid.bound)}, "
-                 f'"{valid.text}", "{valid.why}")')
-    if any(not _is_series(v) for v in family.variants):
-        return ["if order is not None:", *(f"    {line}" for line in lines)]
-    return lines
+        return None
+    return _check_constructor(family, printer, valid.parameter, valid.bound, valid.text,
+                              valid.why, series=True)
 
 
 def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
     """Integer arguments first (a real argument's bounds may depend on one), then each real
-    argument converted (its interval is checked as the kernel reads it, in _rt.evaluate)."""
+    argument converted (its interval is checked as the kernel reads it, in _rt.evaluate),
+    then the preconditions on several arguments (``requires``, ``series``), also checked as
+    the kernel reads the arguments."""
     defaulted = _defaulted(family)
     lines: list[str] = []
     ints = [a for a in family.args if a.notation.domain.integer]
@@ -430,19 +441,66 @@ def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
         lines += unless_omitted(arg, f"{arg.name} = {_constant_name(arg)}.convert({arg.name})")
     for arg in reals:
         lines += _call_domain(arg, printer)
-    return lines + _series_check_lines(family, printer) + _requires_lines(family, printer)
-
-
-def _requires_lines(family: Family, printer: KernelPrinter) -> list[str]:
-    """Each precondition on several arguments, over the whole array, once every argument's
-    own domain has been checked (their errors come first)."""
-    lines: list[str] = []
-    for need in family.requires:
-        lines += [line for line in _checks_first(family, need.value) if line not in lines]
-        value = printer.doprint(numerical_form(sp.sympify(need.value)))
-        lines.append(f"_rt.require(lambda: {value}, {float_literal(need.bound)}, "
-                     f'"{need.text}", "{need.why}")')
+    if family.requires:
+        lines.append("requires = (")
+        for n in family.requires:
+            made = _check_constructor(family, printer, n.value, n.bound, n.text, n.why,
+                                      series=False)
+            lines.append(f"    {made},")
+        lines.append(")")
+    series = _series_check(family, printer)
+    if series is not None:
+        lines.append(f"series = ({series},)")
     return lines
+
+
+def direction_degrees(family: Family, expr: sp.Expr) -> tuple[int, ...]:
+    """The degree d of ``expr`` in each of the family's direction vectors: expr(2 a) =
+    2**d expr(a), derived at 40 digits at two points (an angle has degree 0, its gradient in
+    one vector degree -1); a ValueError if ``expr`` is not homogeneous in one of them."""
+    return _degrees(sp.sympify(expr), family.directions)
+
+
+@cache
+def _degrees(expr: sp.Expr, groups: tuple[tuple[str, ...], ...]) -> tuple[int, ...]:
+    import mpmath
+
+    symbols = sorted(expr.free_symbols, key=lambda s: s.name)
+    f = sp.lambdify(symbols, expr, "mpmath")
+    out = []
+    with mpmath.workdps(40):
+        for group in groups:
+            found = set()
+            for seed in range(6):
+                point = {s: mpmath.mpf(((7 * k + 3 * seed) % 11) - 5) / 7 + mpmath.mpf(seed) / 13
+                         for k, s in enumerate(symbols)}
+                base = f(*(point[s] for s in symbols))
+                scaled = f(*(2 * point[s] if s.name in group else point[s] for s in symbols))
+                if base == 0 or not mpmath.isfinite(base):
+                    continue
+                d = mpmath.log(abs(scaled / base), 2)
+                if abs(d - mpmath.nint(d)) > mpmath.mpf(10) ** -30 or scaled / base < 0:
+                    raise ValueError(f"{expr} is not homogeneous in {group}")
+                found.add(int(mpmath.nint(d)))
+                if len(found) == 1 and seed >= 1:
+                    break
+            if len(found) != 1:
+                raise ValueError(f"no degree of {expr} in {group} found")
+            out.append(found.pop())
+    return tuple(out)
+
+
+def directions_constant(family: Family, variant: Variant) -> tuple[str, str] | None:
+    """The module-level ``_rt.Directions`` of a variant: the positions of each vector's
+    components among the kernel's arguments, and the degree of each output in each vector."""
+    if not family.directions:
+        return None
+    reals = [a.name for a in family.free_args(variant) if not a.notation.domain.integer]
+    groups = tuple(tuple(reals.index(n) for n in g) for g in family.directions)
+    outs = list(variant.expr) if isinstance(variant.expr, sp.Tuple) else [variant.expr]
+    degrees = tuple(direction_degrees(family, o) for o in outs)
+    name = f"{_kernel_name(family, variant).upper()}_DIRECTIONS"
+    return name, f"{name} = _rt.Directions({groups!r}, {degrees!r})"
 
 
 def _defaulted(family: Family) -> set[str]:
@@ -493,6 +551,7 @@ def _dispatch_lines(family: Family) -> list[str]:
     multi = any(isinstance(v.expr, sp.Tuple) for v in family.variants)
 
     series_arg = _series_argument(family)
+    has_series_check = family.series_valid is not None and series_arg is None
 
     def call(variant: Variant) -> str:
         free = family.free_args(variant)
@@ -506,6 +565,12 @@ def _dispatch_lines(family: Family) -> list[str]:
         tail = f", extra=({''.join(f'{i}, ' for i in ints)})" if ints else ""
         if multi:
             tail += f", outputs={len(variant.expr)}"
+        checks = (["requires"] if family.requires else []) + (
+            ["series"] if series and has_series_check else [])
+        if checks:
+            tail += f", checks={' + '.join(checks)}"
+        if family.directions:
+            tail += f", directions={directions_constant(family, variant)[0]}"
         return (f"return _rt.evaluate({_kernel_name(family, variant)}, ({values.rstrip(' ')}), "
                 f"({domains.rstrip(' ')}){tail})")
 
@@ -644,14 +709,16 @@ def _docstring(family: Family) -> str:
         lines.append("    A float.")
     lines += ["", "Raises", "------", "ValueError",
               "    If an argument is outside its domain or is not finite (NaN and infinities",
-              "    are rejected, not propagated: mask them before calling), or if the array",
-              "    arguments do not broadcast together. The message names the argument.",
+              "    are rejected, not propagated: mask them before calling), is beyond the",
+              "    double range (a long double of 1e400), or if the array arguments do not",
+              "    broadcast together. The message names the argument.",
               *[line for need in family.requires for line in _wrap(
                   f"Also where {need.text} is not > {float(need.bound):g} ({need.why}).",
                   indent="    ")],
               "TypeError",
-              "    If an argument is not a real number or an array of them (a string, a bool,",
-              "    None, a complex number). The exception is also a ValueError.", "",
+              "    If an argument is not a real number or an array of them (a string, bytes,",
+              "    a bool, None, a complex number, a date or a duration, a numpy.matrix). The",
+              "    exception is also a ValueError.", "",
               "Notes", "-----"]
     if family.notes:
         lines += _wrap(family.notes) + [""]
@@ -724,6 +791,10 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
         series = series_domain(fam)
         if series:
             domains.setdefault(*series)
+        for v in fam.variants:
+            found = directions_constant(fam, v)
+            if found:
+                domains.setdefault(*found)
         functions.append({
             "name": fam.name,
             "signature": _signature(fam),

@@ -366,6 +366,31 @@ def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
         inert_atan2(expr), exact)))))
 
 
+_FLIPPED = {">=": "<=", "<=": ">=", ">": "<", "<": ">"}
+
+
+def exact_relational(expr: sp.Expr) -> sp.Expr:
+    """A comparison of a computed value x with a constant c = hi + lo (40 digits, hi its
+    float) that decides x against c itself, not against hi: for a float x, x >= c is x > hi
+    where lo > 0 and x >= hi where lo < 0 (likewise for the other relations). Where the
+    constant is an irrational threshold (x >= c), the float just below it (fl(c) < c) is on
+    the side it belongs to."""
+    if not isinstance(expr, sp.core.relational.Relational) or expr.rel_op not in _FLIPPED:
+        return expr
+    lhs, rhs, op = expr.lhs, expr.rhs, expr.rel_op
+    if lhs.is_Float and not rhs.is_Float:
+        lhs, rhs, op = rhs, lhs, _FLIPPED[op]
+    if not rhs.is_Float or lhs.is_number:
+        return expr
+    hi = float(rhs)
+    lo = sp.Float(rhs, CONSTANT_DIGITS) - sp.Float(hi, CONSTANT_DIGITS)
+    if lo > 0:
+        op = {">=": ">", "<": "<="}.get(op, op)
+    elif lo < 0:
+        op = {">": ">=", "<=": "<"}.get(op, op)
+    return sp.Rel(lhs, sp.Float(hi, 17), op)
+
+
 def float_literal(value: sp.Expr) -> str:
     text = f"{float(value):.17g}"
     if not any(ch in text for ch in ".en"):
@@ -445,6 +470,9 @@ class KernelPrinter(NumPyPrinter):
         if exp.is_Rational and exp.q == 3 and exp.p == 1:
             return f"{self._module_format('numpy.cbrt')}({self._print(base)})"
         return super()._print_Pow(expr, rational=rational)
+
+    def _print_Relational(self, expr):
+        return super()._print_Relational(exact_relational(expr))
 
     def _print_Atan2(self, expr):
         return self._print(sp.atan2(*expr.args, evaluate=False))
