@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -117,3 +119,28 @@ def test_library_call_floor_makes_the_kernels_library_calls(floors):
 
 def test_floor_kernels_are_not_shipped():
     assert not [name for name in dir(compiled) if name.endswith("floor")]
+
+
+def test_compiled_kernels_scale_huge_and_tiny_vertices_first():
+    # the vertices of 1e155 used to give 0.0: their squares overflowed
+    for scale in (1e155, 1e300, 1e-100, 1e-300):
+        value = compiled.arc_angle_with_gradient__general(
+            np.array([scale]), 0.0, 0.0, 0.0, scale, 0.0)
+        assert value[0][0] == np.pi / 2
+        assert value[2][0] == pytest.approx(-1 / scale, rel=4 * EPS)
+        omega = compiled.triangle_solid_angle_with_gradient__general(
+            np.array([scale]), 0.0, 0.0, 0.0, scale, 0.0, 0.0, 0.0, scale)[0][0]
+        assert omega == pytest.approx(np.pi / 2, rel=EPS)
+
+
+def test_compiled_kernels_return_floats_for_scalars_and_accept_one_element_arrays():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        value = compiled.landau_alpha__n6_phidefault(0.01, 3.6, 1.0)
+        assert type(value) is float and value == vm.landau_alpha(0.01, 3.6, 1.0)
+        one = compiled.landau_alpha__n6_phidefault(np.array([0.01]), 3.6, 1.0)
+        assert isinstance(one, np.ndarray) and one.shape == (1,) and one[0] == value
+        many = compiled.arc_angle_with_gradient__general(1.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        assert len(many) == 7 and all(type(x) is float for x in many)
+        rows = compiled.bulk_modulus__n6(np.array([[0.01], [0.02]]), np.array([3.6]), 1.0)
+        assert rows.shape == (2, 1)

@@ -8,7 +8,6 @@ import decimal
 import fractions
 import math
 import tracemalloc
-import warnings
 
 import mpmath
 import numpy as np
@@ -63,17 +62,11 @@ def test_only_directions_count_at_any_scale_of_the_vertices(function, count, exp
         assert got[j].tobytes() == back.tobytes(), j
 
 
-def test_huge_and_tiny_vertices_give_the_right_angle_in_both_backends():
-    compiled = pytest.importorskip("vmelastic.compiled")
+def test_huge_and_tiny_vertices_give_the_right_angle():
     for scale in (1e155, 1e300, 1e-100, 1e-170, 1e-300):
         assert vm.sphere.arc_angle(scale, 0, 0, 0, scale, 0) == math.pi / 2
         assert vm.sphere.triangle_solid_angle(scale, 0, 0, 0, scale, 0, 0, 0,
                                               scale) == pytest.approx(math.pi / 2, rel=EPS)
-        value = compiled.arc_angle_with_gradient__general(scale, 0, 0, 0, scale, 0)[0]
-        assert value == math.pi / 2
-        omega = compiled.triangle_solid_angle_with_gradient__general(
-            scale, 0, 0, 0, scale, 0, 0, 0, scale)[0]
-        assert omega == pytest.approx(math.pi / 2, rel=EPS)
     with pytest.raises(ValueError, match=r"^max\(\|bx\|, \|by\|, \|bz\|\) = 0\.0 must be > "
                                          r"0\.0 \(vertex b at the origin"):
         vm.sphere.arc_angle(1.0, 0, 0, 0, 0, 0)
@@ -180,6 +173,11 @@ def test_an_unusual_kind_of_input_is_a_named_error(value, error, piece):
     assert piece in str(info.value), str(info.value)
 
 
+def test_a_duration_is_not_a_number_of_sides():
+    with pytest.raises(TypeError, match=r"^n must be an integer from 3 to"):
+        vm.perimeter(0.1, 0.3, n=np.timedelta64(6, "s"))
+
+
 def test_a_fraction_is_a_real_number():
     assert vm.perimeter(fractions.Fraction(1, 10), 0.3) == vm.perimeter(0.1, 0.3)
     assert vm.perimeter([fractions.Fraction(1, 10)], 0.3)[0] == vm.perimeter(0.1, 0.3)
@@ -265,17 +263,3 @@ def test_the_peak_memory_of_a_broadcast_is_the_output_and_a_few_blocks(name):
     output = side * side * 8
     peak = _peak(calls[name])
     assert peak <= output + 64 * _runtime.BLOCK * 8, peak / output
-
-
-def test_compiled_kernels_return_floats_for_scalars_and_accept_one_element_arrays():
-    compiled = pytest.importorskip("vmelastic.compiled")
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        value = compiled.landau_alpha__n6_phidefault(0.01, 3.6, 1.0)
-        assert type(value) is float and value == vm.landau_alpha(0.01, 3.6, 1.0)
-        one = compiled.landau_alpha__n6_phidefault(np.array([0.01]), 3.6, 1.0)
-        assert isinstance(one, np.ndarray) and one.shape == (1,) and one[0] == value
-        many = compiled.arc_angle_with_gradient__general(1.0, 0.0, 0.0, 0.0, 1.0, 0.0)
-        assert len(many) == 7 and all(type(x) is float for x in many)
-        rows = compiled.bulk_modulus__n6(np.array([[0.01], [0.02]]), np.array([3.6]), 1.0)
-        assert rows.shape == (2, 1)

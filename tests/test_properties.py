@@ -279,8 +279,8 @@ def test_the_same_values_in_another_kind_or_layout_give_the_same_bits(name):
         if how == "reversed":  # a view with negative strides
             other = {k: v[::-1].copy()[::-1] if isinstance(v, np.ndarray) else v
                      for k, v in kwargs.items()}
-        elif how == "fractions":  # exact rationals of the same values
-            other = {k: [fractions.Fraction(float(x)) for x in v]
+        elif how == "fractions":  # exact rationals of the same values (zeros keep their sign)
+            other = {k: [fractions.Fraction(float(x)) if x else x for x in v]
                      if isinstance(v, np.ndarray) else v for k, v in kwargs.items()}
         else:  # every other element of a longer array
             other = {k: np.repeat(v, 2)[::2] if isinstance(v, np.ndarray) else v

@@ -579,7 +579,8 @@ def integer(name, value, lower, upper=None):
     """A scalar integer in [lower, upper]; ArgumentTypeError for another kind, ValueError
     outside the range."""
     allowed = f">= {lower}" if upper is None else f"from {lower} to {upper}"
-    if isinstance(value, (bool, np.bool_)) or value is None:
+    if isinstance(value, (bool, np.bool_, np.timedelta64)) or value is None:
+        # numpy.timedelta64 is a numpy integer: a duration is not a count
         raise ArgumentTypeError(f"{name} must be an integer {allowed}; got {_short(value)}")
     try:
         out = operator.index(value)
