@@ -485,7 +485,10 @@ def _fail(args, domains, checks, where, directions, shape):
 def _contiguous(block):
     """A block as the kernel reads it: contiguous float64 (NumPy's SIMD and scalar loops for
     sin, cos, tan ... differ in the last bit: a value must not depend on the layout or the
-    strides of the array it came in)."""
+    strides of the array it came in). A broadcast constant comes as one element, as a scalar
+    argument does."""
+    if block.ndim == 1 and block.size > 1 and block.strides[0] == 0:
+        block = block[:1]  # a broadcast constant: one element, which the kernel broadcasts
     if block.dtype == np.float64 and block.flags.c_contiguous:
         return block
     return np.ascontiguousarray(block, dtype=float)
@@ -500,13 +503,16 @@ def _run(kernel, blocks, extra, outputs, directions, exponents):
     is beyond the double range, NaN where it has none)."""
     res = kernel(*blocks, *extra)
     res = (res,) if outputs == 1 else res
-    size = blocks[0].shape[0] if blocks else 1
+    size = np.broadcast_shapes(*(b.shape for b in blocks))[0] if blocks else 1
     res = [np.broadcast_to(np.asarray(x, dtype=float), (size,)) for x in res]
     bad = [~np.isfinite(x) for x in res]
     if any(b.any() for b in bad):
         at = np.flatnonzero(np.logical_or.reduce(bad))
         with np.errstate(all="ignore"):
-            again = kernel(*(np.asarray(b[at], dtype=np.longdouble) for b in blocks), *extra)
+            again = kernel(
+                *(np.asarray(b if b.shape[0] == 1 else b[at], dtype=np.longdouble) for b in blocks),
+                *extra,
+            )
             again = (again,) if outputs == 1 else again
             for j, (b, y) in enumerate(zip(bad, again)):
                 if b.any():  # a copy: an output may be a view of an argument
@@ -543,7 +549,10 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
     if size <= BLOCK:
         _check_all(args, domains)
         flat = [
-            np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).reshape(-1) for a in args
+            _contiguous(a.reshape(-1))
+            if a.size == 1
+            else np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).reshape(-1)
+            for a in args
         ]
         ok, flat, exponents = _holds(flat, domains, checks, where, directions)
         if not ok:
