@@ -45,6 +45,11 @@ for _v in ("a", "b", "c"):
         TYPICAL[_v + _k] = (-1.0, 1.0)
         EXTREME[_v + _k] = [0.0, 1e-9, -1e5]
 
+# the flat edges' ends: anywhere in a box of a large tiling, one coordinate extreme
+for _name in ("xa", "ya", "xb", "yb"):
+    TYPICAL[_name] = (-40.0, 40.0)
+    EXTREME[_name] = [0.0, 1e-9, -1e5]
+
 ROWS: list[tuple] = []
 
 

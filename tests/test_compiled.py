@@ -30,6 +30,13 @@ POINTS = {
 # the sphere kernels' vertices about a common direction, at magnitudes from 1e-90 to 1e100
 POINTS.update(vertex_points(rng, 202, 0.3,
                             10 ** np.concatenate([rng.uniform(-3, 3, 200), [-90, 100]])))
+# the flat edges' ends: a random corner and an edge of random direction and length (the
+# last two, and their corners, at 1e-90 and 1e100)
+_size = 10 ** np.concatenate([rng.uniform(-3, 1, 200), [-90, 100]])[:, None]
+_corner = rng.uniform(-40, 40, (202, 2)) * np.where(_size > 1e-3, np.minimum(_size, 1e99), _size)
+_edge = rng.normal(size=(202, 2)) * _size
+POINTS.update(xa=_corner[:, 0], ya=_corner[:, 1], xb=_corner[:, 0] + _edge[:, 0],
+              yb=_corner[:, 1] + _edge[:, 1])
 
 
 def _public(name: str):

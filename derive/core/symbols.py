@@ -157,9 +157,16 @@ VERTEX = tuple(_notation(f"{v}{k}", REALS, f"{v}_{k}", f"vm{v}{k}",
                          f"{k} coordinate of vertex {v} (only its direction from the centre "
                          "counts)") for v in "abc" for k in "xyz")
 
+#: Cartesian coordinates of the two ends a, b of a straight edge of a flat cell (the periodic
+#: vertex model's kernels)
+FLAT_VERTEX = tuple(_notation(f"{k}{v}", REALS, f"{k}_{v}", f"vmflat{k}{v}",
+                              f"{k} coordinate of end {v} of a flat edge")
+                    for v in "ab" for k in "xy")
+
 ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
                                                       STRAIN, X, Y, GAUSS, KAPPA, KAPPA_AREA,
-                                                      RADIUS, CELLS, ORDER, MOMENT, *VERTEX)}
+                                                      RADIUS, CELLS, ORDER, MOMENT, *VERTEX,
+                                                      *FLAT_VERTEX)}
 
 eps, theta, ell, ell0, s0, r, n, phi, strain = (
     x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
@@ -224,4 +231,6 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
     "arc_angle": (r"\psi", "vmarc"),
     "triangle_solid_angle": (r"\Omega", "vmsolid"),
+    "flat_edge_length": (r"l_{ab}", "vmflatlength"),
+    "flat_edge_area": (r"a_{ab}", "vmflatarea"),
 }

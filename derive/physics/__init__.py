@@ -12,7 +12,7 @@ TITLE = "the mean-field finite elasticity of the vertex model"
 
 #: The modules that declare quantities, in the order the registry imports them.
 MODULES = ("geometry", "energy", "transition", "landau", "minimisation", "bulk", "moduli",
-           "curvature", "sphere", "printed")
+           "curvature", "sphere", "tissue", "printed")
 
 topic("geometry", "Geometry of the deformed polygon", rank=1)
 topic("energy", "Energy and ground state", rank=2)
@@ -21,4 +21,5 @@ topic("moduli", "The incremental elastic tensor: shear and Young's moduli, Poiss
       rank=4)
 topic("curvature", "Curvature", rank=5)
 topic("sphere", "Geodesic cells on the sphere (the vertex-model simulation's kernels)", rank=6)
-topic("printed", "Expressions as printed in the paper", rank=7)
+topic("tissue", "Straight edges of flat cells (the periodic vertex model's kernels)", rank=7)
+topic("printed", "Expressions as printed in the paper", rank=8)

@@ -8,7 +8,7 @@ Template: derive/emit/python/templates/init.py.jinja
 Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
   derive.physics.geometry, derive.physics.landau, derive.physics.minimisation,
   derive.physics.moduli, derive.physics.printed, derive.physics.sphere,
-  derive.physics.transition
+  derive.physics.tissue, derive.physics.transition
 SymPy 1.14.0
 """
 
@@ -69,6 +69,11 @@ from .sphere import arc_angle
 from .sphere import arc_angle_with_gradient
 from .sphere import triangle_solid_angle
 from .sphere import triangle_solid_angle_with_gradient
+from .tissue import flat_edge_area
+from .tissue import flat_edge_area_with_gradient
+from .tissue import flat_edge_length
+from .tissue import flat_edge_length_with_gradient
+from .tissue import flat_edge_length_with_hessian
 
 __all__ = [
     "area_element",
@@ -128,6 +133,11 @@ __all__ = [
     "arc_angle_with_gradient",
     "triangle_solid_angle",
     "triangle_solid_angle_with_gradient",
+    "flat_edge_area",
+    "flat_edge_area_with_gradient",
+    "flat_edge_length",
+    "flat_edge_length_with_gradient",
+    "flat_edge_length_with_hessian",
 ]
 
 #: The package version (pyproject.toml) the functions were derived for.

@@ -3,7 +3,8 @@
 This file was written by `make derive` (python -m derive); do not edit it by hand.
 Template: derive/emit/numba/templates/compiled.py.jinja
 Derived in: derive.physics.bulk, derive.physics.curvature, derive.physics.energy,
-  derive.physics.geometry, derive.physics.landau, derive.physics.sphere
+  derive.physics.geometry, derive.physics.landau, derive.physics.sphere,
+  derive.physics.tissue
 SymPy 1.14.0
 
 Each public function takes float arrays (or scalars) that broadcast together, and returns
@@ -71,6 +72,9 @@ __all__ = [
     "energy__n7_phidefault",
     "energy__n8",
     "energy__n8_phidefault",
+    "flat_edge_area_with_gradient__general",
+    "flat_edge_length_with_gradient__general",
+    "flat_edge_length_with_hessian__general",
     "landau_alpha__n3",
     "landau_alpha__n3_phidefault",
     "landau_alpha__n4",
@@ -2533,6 +2537,213 @@ def energy__n8_phidefault(eps, theta, s0, r, ell, *, parallel=False):
     (_energy__n8_phidefault_parallel if parallel else _energy__n8_phidefault_serial)(*flat, *outs)
     outs = [o.reshape(shape) for o in outs]
     return outs[0]
+
+
+@_JIT
+def _flat_edge_area_with_gradient__general_point(xa, ya, xb, yb):
+    x0 = (1 / 2) * yb
+    x1 = (1 / 2) * xb
+    return x0 * xa - x1 * ya, x0, -x1, -1 / 2 * ya, (1 / 2) * xa
+
+
+def _flat_edge_area_with_gradient__general_loop(loop):
+    def run(xa_in, ya_in, xb_in, yb_in, out0, out1, out2, out3, out4):
+        for i in loop(xa_in.shape[0]):
+            res = _flat_edge_area_with_gradient__general_point(
+                xa_in[i], ya_in[i], xb_in[i], yb_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_flat_edge_area_with_gradient__general_serial = _JIT(
+    _flat_edge_area_with_gradient__general_loop(range)
+)
+_flat_edge_area_with_gradient__general_parallel = _PARALLEL(
+    _flat_edge_area_with_gradient__general_loop(numba.prange)
+)
+
+
+def flat_edge_area_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
+    """flat_edge_area_with_gradient, general, compiled: the shoelace term and its gradient
+    (d/dxa, d/dya, d/dxb, d/dyb) in one call, as a tuple of 5.
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.flat_edge_area_with_gradient first.
+    """
+    shape, flat = _prepare(xa, ya, xb, yb)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    (
+        _flat_edge_area_with_gradient__general_parallel
+        if parallel
+        else _flat_edge_area_with_gradient__general_serial
+    )(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return tuple(outs)
+
+
+@_JIT
+def _flat_edge_length_with_gradient__general_point(xa, ya, xb, yb):
+    x0 = xa - xb
+    x1 = ya - yb
+    x2 = -x0
+    x3 = -x1
+    x4 = 1 / np.sqrt(x2**2 + x3**2)
+    return math.sqrt((x0) * (x0) + (x1) * (x1)), x0 * x4, x1 * x4, x2 * x4, x3 * x4
+
+
+def _flat_edge_length_with_gradient__general_loop(loop):
+    def run(xa_in, ya_in, xb_in, yb_in, out0, out1, out2, out3, out4):
+        for i in loop(xa_in.shape[0]):
+            res = _flat_edge_length_with_gradient__general_point(
+                xa_in[i], ya_in[i], xb_in[i], yb_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+
+    return run
+
+
+_flat_edge_length_with_gradient__general_serial = _JIT(
+    _flat_edge_length_with_gradient__general_loop(range)
+)
+_flat_edge_length_with_gradient__general_parallel = _PARALLEL(
+    _flat_edge_length_with_gradient__general_loop(numba.prange)
+)
+
+
+def flat_edge_length_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
+    """flat_edge_length_with_gradient, general, compiled: l and its gradient (dl/dxa, dl/dya,
+    dl/dxb, dl/dyb) in one call, as a tuple of 5.
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.flat_edge_length_with_gradient first.
+    """
+    shape, flat = _prepare(xa, ya, xb, yb)
+    outs = [np.empty(flat[0].shape) for _ in range(5)]
+    (
+        _flat_edge_length_with_gradient__general_parallel
+        if parallel
+        else _flat_edge_length_with_gradient__general_serial
+    )(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return tuple(outs)
+
+
+@_JIT
+def _flat_edge_length_with_hessian__general_point(xa, ya, xb, yb):
+    x0 = xa - xb
+    x1 = ya - yb
+    x2 = -x0
+    x3 = -x1
+    x4 = x2**2 + x3**2
+    x5 = 1 / np.sqrt(x4)
+    x6 = x4 ** (-3 / 2)
+    x7 = x1**2 * x6
+    x8 = x0 * x1 * x6
+    x9 = -x8
+    x10 = x0**2 * x6
+    return (
+        math.sqrt((x0) * (x0) + (x1) * (x1)),
+        x0 * x5,
+        x1 * x5,
+        x2 * x5,
+        x3 * x5,
+        x7,
+        x9,
+        -x7,
+        x8,
+        x10,
+        x8,
+        -x10,
+        x7,
+        x9,
+        x10,
+    )
+
+
+def _flat_edge_length_with_hessian__general_loop(loop):
+    def run(
+        xa_in,
+        ya_in,
+        xb_in,
+        yb_in,
+        out0,
+        out1,
+        out2,
+        out3,
+        out4,
+        out5,
+        out6,
+        out7,
+        out8,
+        out9,
+        out10,
+        out11,
+        out12,
+        out13,
+        out14,
+    ):
+        for i in loop(xa_in.shape[0]):
+            res = _flat_edge_length_with_hessian__general_point(
+                xa_in[i], ya_in[i], xb_in[i], yb_in[i]
+            )
+            out0[i] = res[0]
+            out1[i] = res[1]
+            out2[i] = res[2]
+            out3[i] = res[3]
+            out4[i] = res[4]
+            out5[i] = res[5]
+            out6[i] = res[6]
+            out7[i] = res[7]
+            out8[i] = res[8]
+            out9[i] = res[9]
+            out10[i] = res[10]
+            out11[i] = res[11]
+            out12[i] = res[12]
+            out13[i] = res[13]
+            out14[i] = res[14]
+
+    return run
+
+
+_flat_edge_length_with_hessian__general_serial = _JIT(
+    _flat_edge_length_with_hessian__general_loop(range)
+)
+_flat_edge_length_with_hessian__general_parallel = _PARALLEL(
+    _flat_edge_length_with_hessian__general_loop(numba.prange)
+)
+
+
+def flat_edge_length_with_hessian__general(xa, ya, xb, yb, *, parallel=False):
+    """flat_edge_length_with_hessian, general, compiled: l, its gradient (as
+    flat_edge_length_with_gradient) and its second derivatives in (xa, ya, xb, yb), upper
+    triangle row by row (xa xa, xa ya, xa xb, xa yb, ya ya, ya xb, ya yb, xb xb, xb yb, yb
+    yb), in one call, as a tuple of 15.
+
+    ``parallel=True``: the loop over points runs on every core numba is given
+    (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
+    No domain checks: validate with vmelastic.flat_edge_length_with_hessian first.
+    """
+    shape, flat = _prepare(xa, ya, xb, yb)
+    outs = [np.empty(flat[0].shape) for _ in range(15)]
+    (
+        _flat_edge_length_with_hessian__general_parallel
+        if parallel
+        else _flat_edge_length_with_hessian__general_serial
+    )(*flat, *outs)
+    outs = [o.reshape(shape) for o in outs]
+    return tuple(outs)
 
 
 @_JIT
