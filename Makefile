@@ -9,7 +9,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-stamp
 SCENE  ?=
 
-.PHONY: derive test figures bench sphere tex docs check-generated lint clean help
+.PHONY: derive test figures bench sphere tissue tex docs check-generated lint clean help
 
 help:
 	@echo "make derive           derive with SymPy and rewrite generated/, tex/, ERRATA.md"
@@ -19,6 +19,7 @@ help:
 	@echo "make figures          draw Fig. 2 A-D and the moduli figure from the generated package"
 	@echo "make bench            error against run time, generated vs lambdify (bench/results.md)"
 	@echo "make sphere           vertex model on the sphere: tiling thresholds, table, Fig. 2 D"
+	@echo "make tissue           disordered periodic vertex model: onsets, moduli, fig_tissue (dask)"
 	@echo "make tex              compile tex/demo.tex and tex/minimal.tex into build/tex (TeX Live)"
 	@echo "make docs             the documentation site into build/docs (Sphinx, warnings are errors)"
 	@echo "make lint             ruff on derive/, tests/, bench/, simulation/, figures/, reference/"
@@ -59,6 +60,15 @@ docs: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[dev,figures]'
 	$(BIN)/python bench/run.py
+
+# the disordered periodic vertex model at fixed topology: onsets, moduli at rest and against
+# strain, on a local dask cluster of WORKERS processes (or the scheduler at ADDRESS); the table
+# (figures/tissue_sweep.json, .csv) and figures/fig_tissue
+WORKERS ?= 2
+tissue: $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,tissue]'
+	OPENBLAS_NUM_THREADS=1 $(BIN)/python figures/tissue.py --workers $(WORKERS) \
+	  $(if $(ADDRESS),--address $(ADDRESS))
 
 # The demo manuscript (revtex4-2) and the minimal article, with TeX Live's latexmk; the PNG of
 # the demo's first page is the README's picture. max_print_line: unwrapped log lines.

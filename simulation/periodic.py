@@ -495,9 +495,10 @@ COLLAPSED = 1e-3
 
 
 def merge_collapsed(tiling: PeriodicTiling, vertices: np.ndarray, box: np.ndarray,
-                    tol: float = COLLAPSED) -> tuple[PeriodicTiling, np.ndarray, int]:
+                    tol: float = COLLAPSED) -> tuple[PeriodicTiling, np.ndarray, int, tuple]:
     """The tiling with the ends of every edge shorter than ``tol`` merged (each cell's ring
-    loses the repeated corner), its vertices, and the number of edges merged."""
+    loses the repeated corner), its vertices, the number of edges merged, and where each old
+    vertex went: (new index, period shift), x_old = x_new[index] + box @ shift."""
     x = np.asarray(vertices, dtype=float).reshape(-1, 2)
     parent = list(range(len(x)))
     shift = [np.zeros(2, dtype=np.int64) for _ in range(len(x))]  # x[v] = x[root] + B shift
@@ -523,7 +524,7 @@ def merge_collapsed(tiling: PeriodicTiling, vertices: np.ndarray, box: np.ndarra
             shift[rb] = sa + offs[i] - offs[nxt[i]] - sb
             merged += 1
     if merged == 0:
-        return tiling, x, 0
+        return tiling, x, 0, (np.arange(len(x)), np.zeros((len(x), 2), dtype=np.int64))
     roots = sorted({find(v)[0] for v in range(len(x))})
     index = {v: k for k, v in enumerate(roots)}
     cells, offsets = [], []
@@ -544,7 +545,9 @@ def merge_collapsed(tiling: PeriodicTiling, vertices: np.ndarray, box: np.ndarra
         cells.append(np.array(ring))
         offsets.append(np.array(ring_off))
     new = PeriodicTiling(tiling.name, tiling.box, x[roots], tuple(cells), tuple(offsets))
-    return new, x[roots], merged
+    where = [find(v) for v in range(len(x))]
+    mapping = (np.array([index[w[0]] for w in where]), np.array([w[1] for w in where]))
+    return new, x[roots], merged, mapping
 
 
 @dataclass(frozen=True)
@@ -555,6 +558,13 @@ class Relaxed:
     model: PeriodicModel
     state: State
     collapsed: int
+    #: where each vertex of the tiling relaxed went: (index in the model's tiling, shift)
+    mapping: tuple
+
+    def original_vertices(self) -> np.ndarray:
+        """The relaxed positions of the starting tiling's vertices (merged ones coincide)."""
+        index, shift = self.mapping
+        return self.state.vertices[index] + shift @ self.state.box.T
 
 
 def relax(tiling: PeriodicTiling, s0: float, r: float, box: np.ndarray,
@@ -568,20 +578,26 @@ def relax(tiling: PeriodicTiling, s0: float, r: float, box: np.ndarray,
         start = tiling.vertices @ (box @ np.linalg.inv(tiling.box)).T
     x = np.asarray(start, dtype=float).reshape(-1, 2)
     collapsed = 0
+    index, shift = np.arange(len(x)), np.zeros((len(x), 2), dtype=np.int64)
+
+    def merge(state):
+        nonlocal tiling, x, collapsed, index, shift
+        tiling, x, merged, (new_index, new_shift) = merge_collapsed(tiling, state.vertices, box)
+        collapsed += merged
+        index, shift = new_index[index], shift + new_shift[index]
+        return merged
+
     for _ in range(rounds):
         model = PeriodicModel(tiling, s0, r, backend)
         # until no edge collapses: short runs, stopped as soon as one has (at its cusp the
         # minimiser would crawl), then the collapsed edges merged
         state = model.relax(box, x, maxiter=1000, force_tol=force_tol,
                             stop_collapsed=COLLAPSED, attempts=1)
-        tiling, x, merged = merge_collapsed(tiling, state.vertices, box)
-        collapsed += merged
-        if merged:
+        if merge(state):
             continue
         state = model.relax(box, x, maxiter=maxiter, force_tol=force_tol,
                             stop_collapsed=0.1 * COLLAPSED)
-        tiling, x, merged = merge_collapsed(tiling, state.vertices, box)
-        collapsed += merged
-        if merged == 0:
-            return Relaxed(model, model.polish(state, force_tol=force_tol), collapsed)
+        if merge(state) == 0:
+            return Relaxed(model, model.polish(state, force_tol=force_tol), collapsed,
+                           (index, shift))
     raise RuntimeError(f"{tiling.name}: edges still collapsing after {rounds} rounds")

@@ -182,3 +182,17 @@ def test_bad_arguments_are_refused_naming_them(disordered):
         PeriodicModel(disordered, 3.7, "1")
     with pytest.raises(ValueError, match="backend = 'c'"):
         PeriodicModel(disordered, 3.7, backend="c")
+
+
+def test_the_sweep_table_is_the_same_whatever_the_number_of_workers():
+    pytest.importorskip("distributed")
+    from simulation.sweep import Plan, run
+
+    plan = Plan(onset_cells=(), seeds=(0, 1), rest_cells=(16,), rest_large=(),
+                rest_s0=(4.8,), strain_cells=(), honeycomb_cells=0,
+                backend="numpy")
+    # in-process workers (threads): a worker process would import the package anew
+    one = run(plan, workers=1, progress=False, processes=False)
+    two = run(plan, workers=2, progress=False, processes=False)
+    assert [(r["kind"], r["seed"]) for r in one] == [("rest", 0), ("rest", 1)]
+    assert one == two

@@ -1,0 +1,146 @@
+"""The disordered periodic vertex model against the mean field (make tissue).
+
+Runs the sweep of simulation/sweep.py on dask (a local cluster of ``--workers`` processes, or
+the scheduler at ``--address``), writes figures/tissue_sweep.json and .csv (rows sorted by
+task: the same whatever the number of workers), and draws figures/fig_tissue.png/.pdf: the
+disordered counterpart of Fig. 2 A-B (bulk and shear moduli against strain, s0 = 3.6 and 3.9,
+r = 1 and 10) beside the mean-field bulk modulus from the generated package, and the moduli at
+rest against s0. ``--plot-only`` redraws from the committed table.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import sys
+import time
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import vmelastic as vm  # noqa: E402
+
+sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
+from output import save  # noqa: E402 - figures/output.py
+
+from simulation.sweep import Plan, plan_dict, run  # noqa: E402
+
+OUT = Path(__file__).resolve().parent
+TABLE = OUT / "tissue_sweep.json"
+
+
+def write(rows: list[dict], plan: Plan) -> None:
+    TABLE.write_text(json.dumps({"plan": plan_dict(plan), "rows": rows}, indent=1,
+                                sort_keys=True) + "\n")
+    keys = sorted({k for row in rows for k in row})
+    with open(OUT / "tissue_sweep.csv", "w", newline="") as handle:
+        out = csv.DictWriter(handle, fieldnames=keys, lineterminator="\n")
+        out.writeheader()
+        for row in rows:
+            out.writerow({k: (f"{v:.10g}" if isinstance(v, float) else v)
+                          for k, v in row.items()})
+
+
+def _paper_bulk(row: dict) -> float:
+    """The paper's K = (1/2 ell^2) d^2 e/d eps^2 (e per cell, eps on the cell side) from the
+    stress-response K = A d^2E/dA^2 and the isotropic stress sigma = dE/dA: 2 K + sigma."""
+    return 2 * row["bulk_modulus"] + row["isotropic_stress"]
+
+
+def _mean_spread(rows, key, by):
+    xs = sorted({r[by] for r in rows})
+    mean = [np.mean([key(r) for r in rows if r[by] == x]) for x in xs]
+    spread = [np.std([key(r) for r in rows if r[by] == x]) for x in xs]
+    return np.array(xs), np.array(mean), np.array(spread)
+
+
+def draw(rows: list[dict]) -> None:
+    strain = [r for r in rows if r["kind"] == "strain"]
+    fig, axes = plt.subplots(2, 3, figsize=(12, 6.5))
+    colours = {1.0: "tab:blue", 10.0: "tab:red"}
+    for col, s0 in enumerate((3.6, 3.9)):
+        eps = np.linspace(-0.3, 0.1, 801)
+        for r, c in colours.items():
+            axes[0, col].plot(eps, vm.bulk_modulus(eps, s0, r), color=c, lw=1,
+                              label=f"mean field, r = {r:g}")
+            axes[0, col].axvline(vm.critical_strain(s0, r), color=c, ls=":", lw=1)
+            for n, marker in ((64, "s"), (256, "o")):
+                sel = [q for q in strain if q["s0"] == s0 and q["r"] == r
+                       and q["ncells"] == n and q["seed"] >= 0]
+                if not sel:
+                    continue
+                x, m, sd = _mean_spread(sel, _paper_bulk, "eps")
+                axes[0, col].errorbar(x, m, sd, color=c, marker=marker, ls="none", ms=4,
+                                      label=f"disordered N = {n}, r = {r:g}")
+                x, m, sd = _mean_spread(sel, lambda q: q["shear_modulus"], "eps")
+                axes[1, col].errorbar(x, m, sd, color=c, marker=marker, ls="-", ms=4,
+                                      label=f"disordered N = {n}, r = {r:g}")
+            hc = [q for q in strain if q["s0"] == s0 and q["r"] == r and q["seed"] < 0]
+            if hc:
+                x, m, _ = _mean_spread(hc, lambda q: q["shear_modulus"], "eps")
+                axes[1, col].plot(x, m, color=c, marker="*", ls="--", lw=1,
+                                  label=f"honeycomb (18 cells), r = {r:g}")
+        axes[0, col].set_yscale("log")
+        axes[0, col].set_title(rf"bulk modulus, $s_0 = {s0}$ (paper's K; dotted: $\epsilon_*$)",
+                               fontsize=9)
+        axes[1, col].set_title(rf"shear modulus $\mu$ (stress response), $s_0 = {s0}$",
+                               fontsize=9)
+        axes[1, col].set_xlabel(r"isotropic strain $\epsilon$ about the rest size")
+        for ax in axes[:, col]:
+            ax.legend(fontsize=6)
+    rest = [r for r in rows if r["kind"] == "rest"]
+    for n, marker in ((64, "s"), (256, "o"), (1024, "^")):
+        sel = [q for q in rest if q["ncells"] == n and q["seed"] >= 0]
+        if sel:
+            x, m, sd = _mean_spread(sel, lambda q: q["shear_modulus"], "s0")
+            axes[0, 2].errorbar(x, m, sd, marker=marker, ms=4, label=f"disordered N = {n}")
+            x, m, sd = _mean_spread(sel, lambda q: q["energy_per_cell"], "s0")
+            axes[1, 2].errorbar(x, m, sd, marker=marker, ms=4, label=f"disordered N = {n}")
+    hc = [q for q in rest if q["seed"] < 0]
+    if hc:
+        x, m, _ = _mean_spread(hc, lambda q: q["shear_modulus"], "s0")
+        axes[0, 2].plot(x, m, "k*--", lw=1, label="honeycomb (18 cells)")
+        x, m, _ = _mean_spread(hc, lambda q: q["energy_per_cell"], "s0")
+        axes[1, 2].plot(x, m, "k*--", lw=1, label="honeycomb (18 cells)")
+    s0 = np.linspace(3.5, 3.72, 200)
+    axes[0, 2].plot(s0, vm.nonaffine_shear_modulus(0.0, s0, 1.0), "k-", lw=1,
+                    label="mean field, non-affine, eps = 0")
+    for ax in axes[:, 2]:
+        ax.axvline(vm.isoperimetric_quotient(6), color="k", ls=":", lw=1)
+        ax.axvline(vm.isoperimetric_quotient(5), color="grey", ls=":", lw=1)
+        ax.legend(fontsize=6)
+    axes[0, 2].set_title(r"at rest (mean area 1), r = 1: $\mu$ (dotted: $s_0^*(6)$, $s_0^*(5)$)",
+                         fontsize=9)
+    axes[1, 2].set_title("energy per cell at rest, r = 1", fontsize=9)
+    axes[1, 2].set_yscale("log")
+    axes[1, 2].set_xlabel(r"$s_0$")
+    fig.tight_layout()
+    save(fig, OUT / "fig_tissue")
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--workers", type=int, default=2, help="local dask worker processes")
+    parser.add_argument("--address", default=None, help="a dask scheduler to use instead")
+    parser.add_argument("--plot-only", action="store_true", help="redraw from the table")
+    args = parser.parse_args()
+    if args.plot_only:
+        rows = json.loads(TABLE.read_text())["rows"]
+    else:
+        plan = Plan()
+        start = time.perf_counter()
+        rows = run(plan, workers=args.workers, address=args.address)
+        print(f"sweep: {len(rows)} rows in {time.perf_counter() - start:.0f} s",
+              file=sys.stderr)
+        write(rows, plan)
+    draw(rows)
+
+
+if __name__ == "__main__":
+    main()
