@@ -2605,7 +2605,7 @@ def flat_edge_area_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
         if parallel
         else _flat_edge_area_with_gradient__general_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -2657,7 +2657,7 @@ def flat_edge_length_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
         if parallel
         else _flat_edge_length_with_gradient__general_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 
@@ -2763,7 +2763,7 @@ def flat_edge_length_with_hessian__general(xa, ya, xb, yb, *, parallel=False):
         if parallel
         else _flat_edge_length_with_hessian__general_serial
     )(*flat, *outs)
-    outs = [o.reshape(shape) for o in outs]
+    outs = _results(shape, outs)
     return tuple(outs)
 
 

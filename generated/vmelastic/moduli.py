@@ -112,11 +112,13 @@ def diagonal_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -493,7 +495,7 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -711,7 +713,7 @@ def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -842,7 +844,7 @@ def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -971,7 +973,7 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -1035,11 +1037,13 @@ def isotropic_stress(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1219,7 +1223,7 @@ def _isotropic_stress__n5(eps, s0, r, phi):
 def _isotropic_stress__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     x2 = 7.2654252800536092 * r
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -1246,7 +1250,7 @@ def _isotropic_stress__n5_phidefault(eps, s0, r):
 def _isotropic_stress__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     x2 = 7.2654252800536092 * r
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -1273,7 +1277,7 @@ def _isotropic_stress__n6(eps, s0, r, phi):
 def _isotropic_stress__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     x2 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1298,7 +1302,7 @@ def _isotropic_stress__n6_phidefault(eps, s0, r):
 def _isotropic_stress__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     x2 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1357,11 +1361,13 @@ def nonaffine_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1431,7 +1437,7 @@ def _nonaffine_bulk_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -1455,7 +1461,7 @@ def _nonaffine_bulk_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -1512,11 +1518,13 @@ def nonaffine_poissons_ratio(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1587,7 +1595,7 @@ def _nonaffine_poissons_ratio__n6(eps, s0, r, phi):
 def _nonaffine_poissons_ratio__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     x2 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1611,7 +1619,7 @@ def _nonaffine_poissons_ratio__n6_phidefault(eps, s0, r):
 def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.7224194364083982)
+    x1 = np.greater(s0, 3.7224194364083982)
     x2 = 6.9282032302755088 * r
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -1670,11 +1678,13 @@ def nonaffine_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1747,7 +1757,7 @@ def _nonaffine_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -1768,7 +1778,7 @@ def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -1821,11 +1831,13 @@ def nonaffine_youngs_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -1897,7 +1909,7 @@ def _nonaffine_youngs_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = 0.2686424829558855 * x6
@@ -1924,7 +1936,7 @@ def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = 0.2686424829558855 * x6
@@ -1983,15 +1995,17 @@ def poissons_ratio(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
         Also where 1e100 - r is not > 0 (r must be at most 1e100: the compliance's minors,
         of order r^3, overflow beyond).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2021,21 +2035,24 @@ def poissons_ratio(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
-    )
-    _rt.require(
-        lambda: (
-            10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
-            - r
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
         ),
-        0.0,
-        "1e100 - r",
-        "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
+        _rt.Check(
+            lambda r: (
+                10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
+                - r
+            ),
+            ("r",),
+            0.0,
+            "1e100 - r",
+            "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -2050,6 +2067,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -2064,6 +2082,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -2078,6 +2097,7 @@ def poissons_ratio(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -2096,6 +2116,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -2112,6 +2133,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -2128,6 +2150,7 @@ def poissons_ratio(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -2285,7 +2308,7 @@ def _poissons_ratio__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x49 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x50 = 0.26233393990019416 * x49
-    x51 = np.greater_equal(s0, 3.8119352775338693)
+    x51 = np.greater(s0, 3.8119352775338693)
     x56 = deficit0
     x57 = 14.530850560107218 * r
     x58 = -0.52466787980038831 * x49 * (x56 - 2) / (2 * x56**2 - 6 * x56 + x57 + 4)
@@ -2337,7 +2360,7 @@ def _poissons_ratio__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x2 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x3 = 0.26233393990019416 * x2
-    x4 = np.greater_equal(s0, 3.8119352775338693)
+    x4 = np.greater(s0, 3.8119352775338693)
     x9 = deficit0
     x10 = 14.530850560107218 * r
     x11 = -0.52466787980038831 * x2 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)
@@ -2410,7 +2433,7 @@ def _poissons_ratio__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x37 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x38 = 0.2686424829558855 * x37
-    x39 = np.greater_equal(s0, 3.7224194364083982)
+    x39 = np.greater(s0, 3.7224194364083982)
     x44 = deficit0
     x45 = 13.856406460551018 * r
     x46 = -0.537284965911771 * x37 * (x44 - 2) / (2 * x44**2 - 6 * x44 + x45 + 4)
@@ -2460,7 +2483,7 @@ def _poissons_ratio__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x3 = 0.2686424829558855 * x2
-    x4 = np.greater_equal(s0, 3.7224194364083982)
+    x4 = np.greater(s0, 3.7224194364083982)
     x9 = deficit0
     x10 = 13.856406460551018 * r
     x11 = -0.537284965911771 * x2 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)
@@ -2522,11 +2545,13 @@ def relaxed_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -2706,7 +2731,7 @@ def _relaxed_bulk_modulus__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
     x1 = 3.6327126400268046 * r
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x8 = np.where(x2, 1, root0**2)
@@ -2731,7 +2756,7 @@ def _relaxed_bulk_modulus__n5_phidefault(eps, s0, r):
 def _relaxed_bulk_modulus__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = eps + 1
-    x1 = np.greater_equal(s0, 3.8119352775338693)
+    x1 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x7 = x0**2 * np.where(x1, 1, root0**2)
@@ -2760,7 +2785,7 @@ def _relaxed_bulk_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = 3.4641016151377544 * r
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = np.where(x2, 1, root0**2)
@@ -2784,7 +2809,7 @@ def _relaxed_bulk_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = eps + 1
     x1 = 3.4641016151377544 * r
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = np.where(x2, 1, root0**2)
@@ -2841,11 +2866,13 @@ def relaxed_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3029,7 +3056,7 @@ def _relaxed_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x1 = 0.26233393990019416 * x0
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x3 = 1.9059676387669346 * r
     x4 = deficit0
     x5 = -0.52466787980038831 * x0 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
@@ -3106,7 +3133,7 @@ def _relaxed_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x1 = 0.26233393990019416 * x0
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x4 = deficit0
     x5 = -0.52466787980038831 * x0 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -3127,7 +3154,7 @@ def _relaxed_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x3 = 1.8612097182041991 * r
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
@@ -3184,7 +3211,7 @@ def _relaxed_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -3236,11 +3263,13 @@ def shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -3613,7 +3642,7 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x4 = 1.9059676387669346 * r
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
@@ -3842,7 +3871,7 @@ def _shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -3980,7 +4009,7 @@ def _shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x4 = 1.8612097182041991 * r
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
@@ -4120,7 +4149,7 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -4191,11 +4220,13 @@ def simple_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -4587,7 +4618,7 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x18 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x19 = 0.26233393990019416 * x18
-    x20 = np.greater_equal(s0, 3.8119352775338693)
+    x20 = np.greater(s0, 3.8119352775338693)
     x22 = deficit0
     x23 = (
         -0.52466787980038831 * x18 * (x22 - 2) / (14.530850560107218 * r + 2 * x22**2 - 6 * x22 + 4)
@@ -4783,7 +4814,7 @@ def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -4923,7 +4954,7 @@ def _simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x10 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x11 = 0.2686424829558855 * x10
-    x12 = np.greater_equal(s0, 3.7224194364083982)
+    x12 = np.greater(s0, 3.7224194364083982)
     x14 = deficit0
     x15 = -0.537284965911771 * x10 * (x14 - 2) / (13.856406460551018 * r + 2 * x14**2 - 6 * x14 + 4)
     x16 = eps - np.where(x12, x11, x15)
@@ -5045,7 +5076,7 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -5112,11 +5143,13 @@ def softest_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -5295,7 +5328,7 @@ def _softest_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x1 = 0.26233393990019416 * x0
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x4 = deficit0
     x5 = -0.52466787980038831 * x0 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -5316,7 +5349,7 @@ def _softest_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x1 = 0.26233393990019416 * x0
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     x4 = deficit0
     x5 = -0.52466787980038831 * x0 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -5337,7 +5370,7 @@ def _softest_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -5358,7 +5391,7 @@ def _softest_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x1 = 0.2686424829558855 * x0
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     x4 = deficit0
     x5 = -0.537284965911771 * x0 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     return np.where(
@@ -5411,13 +5444,15 @@ def stiffest_shear_axis(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the shear response is isotropic (0 along every
         axis): no axis is principal).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -5450,12 +5485,14 @@ def stiffest_shear_axis(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the shear response is isotropic (0 along every axis): no axis is principal",
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the shear response is isotropic (0 along every axis): no axis is principal",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -5470,6 +5507,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -5484,6 +5522,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -5498,6 +5537,7 @@ def stiffest_shear_axis(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -5516,6 +5556,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -5532,6 +5573,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -5548,6 +5590,7 @@ def stiffest_shear_axis(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"stiffest_shear_axis: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -5812,7 +5855,7 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -6083,7 +6126,7 @@ def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater_equal(s0, 3.8119352775338693)
+    x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
@@ -6321,7 +6364,7 @@ def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -6483,7 +6526,7 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
         )
 
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater_equal(s0, 3.7224194364083982)
+    x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
@@ -6621,11 +6664,13 @@ def stiffest_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -7021,7 +7066,7 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -7303,7 +7348,7 @@ def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -7565,7 +7610,7 @@ def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -7720,7 +7765,7 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -7856,11 +7901,13 @@ def tensor_bulk_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -8238,7 +8285,7 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 3.6327126400268046 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -8428,7 +8475,7 @@ def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 3.6327126400268046 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.8119352775338693)
+    x2 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x6 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -8571,7 +8618,7 @@ def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -8686,7 +8733,7 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
-    x2 = np.greater_equal(s0, 3.7224194364083982)
+    x2 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x6 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x8 = x1**2 * np.where(x2, 1, root0**2)
@@ -8762,11 +8809,13 @@ def transverse_simple_shear_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9156,7 +9205,7 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x18 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x19 = 0.26233393990019416 * x18
-    x20 = np.greater_equal(s0, 3.8119352775338693)
+    x20 = np.greater(s0, 3.8119352775338693)
     x22 = deficit0
     x23 = (
         -0.52466787980038831 * x18 * (x22 - 2) / (14.530850560107218 * r + 2 * x22**2 - 6 * x22 + 4)
@@ -9352,7 +9401,7 @@ def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x1 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x2 = 0.26233393990019416 * x1
-    x3 = np.greater_equal(s0, 3.8119352775338693)
+    x3 = np.greater(s0, 3.8119352775338693)
     x5 = deficit0
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -9492,7 +9541,7 @@ def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x10 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x11 = 0.2686424829558855 * x10
-    x12 = np.greater_equal(s0, 3.7224194364083982)
+    x12 = np.greater(s0, 3.7224194364083982)
     x14 = deficit0
     x15 = -0.537284965911771 * x10 * (x14 - 2) / (13.856406460551018 * r + 2 * x14**2 - 6 * x14 + 4)
     x16 = eps - np.where(x12, x11, x15)
@@ -9613,7 +9662,7 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x1 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x2 = 0.2686424829558855 * x1
-    x3 = np.greater_equal(s0, 3.7224194364083982)
+    x3 = np.greater(s0, 3.7224194364083982)
     x5 = deficit0
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
@@ -9679,15 +9728,17 @@ def youngs_modulus(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where r is not > 0 (at r = 0 the cell has no shear stiffness: Young's modulus
         vanishes and Poisson's ratio has no value).
         Also where 1e100 - r is not > 0 (r must be at most 1e100: the compliance's minors,
         of order r^3, overflow beyond).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -9717,21 +9768,24 @@ def youngs_modulus(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    _R.check(r)
-    _rt.require(
-        lambda: r,
-        0.0,
-        "r",
-        "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
-    )
-    _rt.require(
-        lambda: (
-            10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
-            - r
+    requires = (
+        _rt.Check(
+            lambda r: r,
+            ("r",),
+            0.0,
+            "r",
+            "at r = 0 the cell has no shear stiffness: Young's modulus vanishes and Poisson's ratio has no value",
         ),
-        0.0,
-        "1e100 - r",
-        "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
+        _rt.Check(
+            lambda r: (
+                10000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000000
+                - r
+            ),
+            ("r",),
+            0.0,
+            "1e100 - r",
+            "r must be at most 1e100: the compliance's minors, of order r^3, overflow beyond",
+        ),
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
@@ -9746,6 +9800,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
@@ -9760,6 +9815,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
@@ -9774,6 +9830,7 @@ def youngs_modulus(
                 _S0,
                 _R,
             ),
+            checks=requires,
         )
     if phi is None:
         phi = 1.5707963267948966
@@ -9792,6 +9849,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 5:
         return _rt.evaluate(
@@ -9808,6 +9866,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     if n == 6:
         return _rt.evaluate(
@@ -9824,6 +9883,7 @@ def youngs_modulus(
                 _R,
                 _PHI,
             ),
+            checks=requires,
         )
     raise ValueError(
         f"youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -9933,7 +9993,7 @@ def _youngs_modulus__n5_body(eps, s0, r, phi):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x2 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x3 = 0.26233393990019416 * x2
-    x4 = np.greater_equal(s0, 3.8119352775338693)
+    x4 = np.greater(s0, 3.8119352775338693)
     x9 = deficit0
     x10 = -0.52466787980038831 * x2 * (x9 - 2) / (x0 + 2 * x9**2 - 6 * x9 + 4)
     x11 = (eps - np.where(x4, x3, x10)) / x1
@@ -10039,7 +10099,7 @@ def _youngs_modulus__n5_phidefault_body(eps, s0, r):
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x2 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
     x3 = 0.26233393990019416 * x2
-    x4 = np.greater_equal(s0, 3.8119352775338693)
+    x4 = np.greater(s0, 3.8119352775338693)
     x9 = deficit0
     x10 = 14.530850560107218 * r
     x11 = -0.52466787980038831 * x2 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)
@@ -10070,7 +10130,7 @@ def _youngs_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x3 = 0.2686424829558855 * x2
-    x4 = np.greater_equal(s0, 3.7224194364083982)
+    x4 = np.greater(s0, 3.7224194364083982)
     x9 = deficit0
     x10 = -0.537284965911771 * x2 * (x9 - 2) / (x0 + 2 * x9**2 - 6 * x9 + 4)
     x11 = (eps - np.where(x4, x3, x10)) / x1
@@ -10163,7 +10223,7 @@ def _youngs_modulus__n6_phidefault_body(eps, s0, r):
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x2 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
     x3 = 0.2686424829558855 * x2
-    x4 = np.greater_equal(s0, 3.7224194364083982)
+    x4 = np.greater(s0, 3.7224194364083982)
     x9 = deficit0
     x10 = 13.856406460551018 * r
     x11 = -0.537284965911771 * x2 * (x9 - 2) / (x10 + 2 * x9**2 - 6 * x9 + 4)

@@ -62,11 +62,13 @@ def flat_edge_area(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -139,11 +141,13 @@ def flat_edge_area_with_gradient(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -219,11 +223,13 @@ def flat_edge_length(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -294,13 +300,15 @@ def flat_edge_length_with_gradient(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where (xb - xa)**2 + (yb - ya)**2 is not > 1e-200 (an edge of zero length has
         no direction: the gradient has no limit).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -317,15 +325,19 @@ def flat_edge_length_with_gradient(
     ya = _YA.convert(ya)
     xb = _XB.convert(xb)
     yb = _YB.convert(yb)
-    _XA.check(xa)
-    _YA.check(ya)
-    _XB.check(xb)
-    _YB.check(yb)
-    _rt.require(
-        lambda: (-xa + xb) ** 2 + (-ya + yb) ** 2,
-        9.9999999999999998e-201,
-        "(xb - xa)**2 + (yb - ya)**2",
-        "an edge of zero length has no direction: the gradient has no limit",
+    requires = (
+        _rt.Check(
+            lambda xa, ya, xb, yb: (-xa + xb) ** 2 + (-ya + yb) ** 2,
+            (
+                "xa",
+                "ya",
+                "xb",
+                "yb",
+            ),
+            9.9999999999999998e-201,
+            "(xb - xa)**2 + (yb - ya)**2",
+            "an edge of zero length has no direction: the gradient has no limit",
+        ),
     )
     return _rt.evaluate(
         _flat_edge_length_with_gradient__general,
@@ -342,6 +354,7 @@ def flat_edge_length_with_gradient(
             _YB,
         ),
         outputs=5,
+        checks=requires,
     )
 
 
@@ -387,13 +400,15 @@ def flat_edge_length_with_hessian(
     ------
     ValueError
         If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), or if the array
-        arguments do not broadcast together. The message names the argument.
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
         Also where (xb - xa)**2 + (yb - ya)**2 is not > 1e-200 (an edge of zero length has
         no direction: the gradient has no limit).
     TypeError
-        If an argument is not a real number or an array of them (a string, a bool,
-        None, a complex number). The exception is also a ValueError.
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
 
     Notes
     -----
@@ -411,15 +426,19 @@ def flat_edge_length_with_hessian(
     ya = _YA.convert(ya)
     xb = _XB.convert(xb)
     yb = _YB.convert(yb)
-    _XA.check(xa)
-    _YA.check(ya)
-    _XB.check(xb)
-    _YB.check(yb)
-    _rt.require(
-        lambda: (-xa + xb) ** 2 + (-ya + yb) ** 2,
-        9.9999999999999998e-201,
-        "(xb - xa)**2 + (yb - ya)**2",
-        "an edge of zero length has no direction: the gradient has no limit",
+    requires = (
+        _rt.Check(
+            lambda xa, ya, xb, yb: (-xa + xb) ** 2 + (-ya + yb) ** 2,
+            (
+                "xa",
+                "ya",
+                "xb",
+                "yb",
+            ),
+            9.9999999999999998e-201,
+            "(xb - xa)**2 + (yb - ya)**2",
+            "an edge of zero length has no direction: the gradient has no limit",
+        ),
     )
     return _rt.evaluate(
         _flat_edge_length_with_hessian__general,
@@ -436,6 +455,7 @@ def flat_edge_length_with_hessian(
             _YB,
         ),
         outputs=15,
+        checks=requires,
     )
 
 
