@@ -111,48 +111,51 @@ def _shear_verdict(rows: list[dict], dilation: bool) -> tuple[bool, str]:
         "anisotropy of the affine single cell that the tissue's non-affine mode relaxes to 0.")
 
 
-@comparison("compression_softens")
-def _compression_softens() -> Comparison:
-    rows = _table(SOLID)
+def _abstract_claim(compression: bool) -> Comparison:
+    """One of the abstract's two claims, decided on its table: the solid cell compressed past
+    eps* (tension gone, bulk and shear moduli down) or the floppy one dilated past it (tension
+    back, both up)."""
+    rows = _table(SOLID if compression else FLOPPY)
     pairs = _pairs(rows)
-    relaxed_drop = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"]
-                       for above, below in pairs)
-    no_tension = all(below["r (p - s0)"] == 0 and above["r (p - s0)"] > 0
-                     for above, below in pairs)
-    shear_ok, shear = _shear_verdict(rows, dilation=False)
+    change = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"] for above, below in pairs)
+    tension = all(below["r (p - s0)"] == 0 and above["r (p - s0)"] > 0
+                  for above, below in pairs)
+    shear_ok, shear = _shear_verdict(rows, dilation=not compression)
+    held = _changes(rows, "K (tilt held)", below_first=not compression)
+    if compression:
+        name, printed = ("Finite compression reduces the bulk and shear moduli of a solid cell",
+                         paper.STATEMENT_COMPRESSION_SOFTENS)
+        found = ("Past eps* the perimeter tension r (p - s0) is exactly 0 (the tilt makes p = "
+                 "s0). The bulk modulus with the tilt relaxed, the paper's, falls by a factor "
+                 f"{mpmath.nstr(change, 3)} or more; with the tilt held it does not fall "
+                 f"({held}). ")
+        notes = _DEFINITIONS + f" s0 = {SOLID} < s0*(6) = 3.7224: solid at rest, eps* < 0."
+    else:
+        name, printed = ("Finite dilation raises the bulk and shear moduli of a floppy cell",
+                         paper.STATEMENT_DILATION_STIFFENS)
+        found = ("Past eps* the cell can no longer reach p = s0 and carries a perimeter "
+                 "tension (it rigidifies). The bulk modulus with the tilt relaxed, the paper's, "
+                 f"rises by a factor {mpmath.nstr(change, 3)} or more; with the tilt held it "
+                 f"does not rise ({held}). ")
+        notes = ("Moduli and protocols as in the entry on compression (stress-response "
+                 f"moduli; 'held' and 'relaxed' tilt). s0 = {FLOPPY} > s0*(6): floppy at rest, "
+                 "eps* > 0.")
     return Comparison(
-        "Finite compression reduces the bulk and shear moduli of a solid cell", "abstract",
-        paper.STATEMENT_COMPRESSION_SOFTENS, sp.Integer(0), sp.Integer(0),
-        agrees=no_tension and relaxed_drop > 1 and shear_ok,
+        name, "abstract", printed, sp.Integer(0), sp.Integer(0),
+        agrees=tension and change > 1 and shear_ok,
         method="the vertex-built hexagon's stress-response moduli at 30 digits, 0.02 on "
         "either side of eps*", evidence=rows, columns=COLUMNS, kind="statement",
-        verdict="Confirmed. Past eps* the perimeter tension r (p - s0) is exactly 0 (the "
-        "tilt makes p = s0). The bulk modulus with the tilt relaxed, the paper's, falls by a "
-        f"factor {mpmath.nstr(relaxed_drop, 3)} or more; with the tilt held it does not fall "
-        f"({_changes(rows, 'K (tilt held)', below_first=False)}). " + shear,
-        notes=_DEFINITIONS + f" s0 = {SOLID} < s0*(6) = 3.7224: solid at rest, eps* < 0.")
+        verdict="Confirmed. " + found + shear, notes=notes)
+
+
+@comparison("compression_softens")
+def _compression_softens() -> Comparison:
+    return _abstract_claim(compression=True)
 
 
 @comparison("dilation_stiffens")
 def _dilation_stiffens() -> Comparison:
-    rows = _table(FLOPPY)
-    pairs = _pairs(rows)
-    relaxed_rise = min(above["K (tilt relaxed)"] / below["K (tilt relaxed)"]
-                       for above, below in pairs)
-    tension = all(above["r (p - s0)"] > 0 for above, _ in pairs)
-    shear_ok, shear = _shear_verdict(rows, dilation=True)
-    return Comparison(
-        "Finite dilation raises the bulk and shear moduli of a floppy cell", "abstract",
-        paper.STATEMENT_DILATION_STIFFENS, sp.Integer(0), sp.Integer(0),
-        agrees=tension and relaxed_rise > 1 and shear_ok,
-        method="the vertex-built hexagon's stress-response moduli at 30 digits, 0.02 on "
-        "either side of eps*", evidence=rows, columns=COLUMNS, kind="statement",
-        verdict="Confirmed. Past eps* the cell can no longer reach p = s0 and carries a "
-        "perimeter tension (it rigidifies). The bulk modulus with the tilt relaxed, the "
-        f"paper's, rises by a factor {mpmath.nstr(relaxed_rise, 3)} or more; with the tilt "
-        f"held it does not rise ({_changes(rows, 'K (tilt held)')}). " + shear,
-        notes="Moduli and protocols as in the entry on compression (stress-response moduli; "
-        f"'held' and 'relaxed' tilt). s0 = {FLOPPY} > s0*(6): floppy at rest, eps* > 0.")
+    return _abstract_claim(compression=False)
 
 
 #: (s0, r, eps): the incompatible regime at rest, dilated and rigidified states past eps*,
