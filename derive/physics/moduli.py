@@ -198,11 +198,15 @@ def stress_response_correction() -> sp.Matrix:
 STRESS = sp.symbols("sigma_xx sigma_yy sigma_xy", real=True)
 
 
-def measured(hessian: sp.Matrix, stress: sp.Matrix) -> sp.Matrix:
-    """The stress-response tensor B = C^H + T(sigma) of an energy Hessian in the linear strain
-    (per current area) and the state's Cauchy stress (Voigt)."""
-    return hessian + stress_response_correction().xreplace(dict(zip(STRESS, stress,
-                                                                    strict=True)))
+def stress_correction(stress: sp.Matrix) -> sp.Matrix:
+    """T(sigma) for the state's Cauchy stress (Voigt): what turns an energy Hessian in the
+    linear strain (per current area) into the stress-response tensor, B = C^H + T(sigma)."""
+    return stress_response_correction().xreplace(dict(zip(STRESS, stress, strict=True)))
+
+
+def _hydrostatic_correction(sigma: sp.Expr) -> sp.Matrix:
+    """T(sigma I)."""
+    return stress_correction(sp.Matrix([sigma, sigma, 0]))
 
 
 def hydrostatic(stress: sp.Matrix) -> sp.Expr:
@@ -256,7 +260,7 @@ def voigt_tensor(sides: int, orientation: sp.Expr, tilted: bool = True,
     # sums left r (dP_x - dP_y)^2/4, rounding of order r, beside a shear modulus of order r D)
     dp = sp.Matrix(dp).applyfunc(_constant if not tilted else (lambda x: x))
     stress = sp.Matrix([deficit * da[i] + r * _D * dp[i] for i in range(3)])
-    correction = measured(sp.zeros(3, 3), stress)
+    correction = stress_correction(stress)
     rest = sp.Matrix(3, 3, lambda i, j: area * da[i] * da[j] + deficit
                      * parts["area_hess"][i, j] + r * _D * d2p[i, j] + correction[i, j])
     c = rest + r * dp * dp.T
@@ -487,7 +491,7 @@ def relaxed_bulk_modulus(n, phi):
 def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
     """The isotropic part of T(sigma I): what the stress response adds to the Hessian's
     isotropic stiffness (-sigma/2)."""
-    return _isotropic((measured(sp.zeros(3, 3), sp.Matrix([sigma, sigma, 0])),))
+    return _isotropic((_hydrostatic_correction(sigma),))
 
 
 @quantity("shear_modulus", **AFFINE,
@@ -734,7 +738,7 @@ def _shear_shift(sigma: sp.Expr) -> sp.Expr:
     """What the stress response adds to every pure-shear modulus of a state under the
     hydrostatic stress sigma: the pure-shear block of T(sigma I), a multiple of the identity
     (checked)."""
-    block = _shear_block(measured(sp.zeros(3, 3), sp.Matrix([sigma, sigma, 0])))
+    block = _shear_block(_hydrostatic_correction(sigma))
     if block[0, 1] != 0 or sp.expand(block[0, 0] - block[1, 1]) != 0:
         raise ArithmeticError("the stress response of sigma I is not isotropic in shear")
     return block[0, 0]
