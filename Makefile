@@ -83,7 +83,7 @@ demo-page: tex
 	pdftoppm -r 80 -f 1 -l 1 -png -singlefile build/tex/demo.pdf figures/demo_page
 
 check-generated: $(STAMP)
-	$(BIN)/python -m pytest -q tests/test_pipeline.py -k committed
+	$(BIN)/python -m pytest -q tests/pipeline/test_pipeline.py -k committed
 
 lint: $(STAMP)
 	$(BIN)/ruff check derive tests bench simulation figures reference

@@ -487,11 +487,10 @@ def plot(rows, lad) -> None:
 
 
 def stability(reg: Registry) -> list[dict]:
-    """The named extreme cases of tests/stability_cases.py, reported per function."""
-    sys.path.insert(0, str(ROOT / "tests"))
-    from stability_cases import CASES, applicable, evaluate
-
+    """The named extreme cases of tests/support/stability_cases.py, reported per function."""
+    sys.path.insert(0, str(ROOT))
     from derive.core.forms import ConvexRoot
+    from tests.support.stability_cases import CASES, applicable, evaluate
 
     rows = []
     for case in CASES:
@@ -561,7 +560,7 @@ def main() -> None:
                  f"{sweep['ns_per_point']:.1f} ns/pt; in-memory NumPy on "
                  f"{sweep['numpy_points']:.1e} points: {sweep['numpy_ns_per_point']:.1f} "
                  f"ns/pt (ratio {sweep['ns_per_point'] / sweep['numpy_ns_per_point']:.2f}).\n")
-    text += ("\nStability catalogue (tests/stability_cases.py): worst error per case over "
+    text += ("\nStability catalogue (tests/support/stability_cases.py): worst error per case over "
              "the functions it applies to, in double epsilons, with the condition number "
              "where the error exceeded 16 eps\n\n| case | functions | worst error (eps) | "
              "function | condition |\n|---|---|---|---|---|\n")

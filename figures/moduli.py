@@ -19,7 +19,7 @@ the states drawn, since the rigid branch is positive definite (K = a + r s0* (s0
 mu = 3 r D s0*/8 with D > 0) and the floppy one semi-definite.
 
 From the generated package only. Writes figures/fig_moduli.png and .pdf, and the curves'
-values as figures/fig_moduli.csv (tests/test_moduli.py compares them with the functions).
+values as figures/fig_moduli.csv (tests/physics/test_moduli.py compares them with the functions).
 """
 
 from __future__ import annotations

@@ -10,7 +10,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parent.parent
 #: set by pytest_configure when the cache was empty: the folder of the paper scene it derived
-#: afresh (tests/test_pipeline.py compares it with the committed files), or the derive's error
+#: afresh (tests/pipeline/test_pipeline.py compares it with the committed files), or the
+#: derive's error
 FRESH_TREE = "VMELASTIC_TEST_FRESH_TREE"
 FRESH_ERROR = "VMELASTIC_TEST_FRESH_ERROR"
 #: the hash seed of that derive (the committed files were written under another)

@@ -9,7 +9,7 @@ A sentence is checkable when it carries a number, a comparison or a claim:
 * a claim: one of CLAIM_WORDS (a verb or adverb that asserts: shows, implies, yields, holds,
   always, only, exactly, independent, invariant, ...).
 
-tests/test_census.py fails unless each checkable sentence is a row of the claims table
+tests/paper/test_census.py fails unless each checkable sentence is a row of the claims table
 (``coverage.CLAIMS``: decided, with its evidence) or of ``coverage.NOT_CLAIMS`` (why it is not
 a claim the package can check: a definition, a plan, a citation of other work), every display
 is a row of ``coverage.COVERAGE`` and every reference to an equation or a figure a row of

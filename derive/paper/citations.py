@@ -2,7 +2,7 @@
 
 Every "eq. (N)" the package prints (paper references of the quantities, the errata, their
 tables) is made here from ``equation_numbers`` (written by ``python -m derive.paper.numbering``
-and checked against a fresh compile by tests/test_numbering.py), never typed: a display is
+and checked against a fresh compile by tests/paper/test_numbering.py), never typed: a display is
 named by what it states, and :func:`eq` gives its number. Each name also lists words that a
 sentence citing it by number uses, so that a hand-written citation (README, docs, figures) can
 be checked against the table too.

@@ -20,7 +20,7 @@ COVERAGE: tuple[tuple[int, str, tuple[str, ...], str], ...] = (
     (134, "stationarity (p - s0) dp/dtheta = 0 (eq:analyticalminimization)",
      ("stationarity_condition",),
      "the zero set is right: minimising_tilt is the root of p = s0, checked against "
-     "brute-force minimisation (tests/test_elasticity.py)"),
+     "brute-force minimisation (tests/physics/test_elasticity.py)"),
     (142, "bulk modulus K (eq:Bulkmodulusmeanfield)", ("a_cell",), ""),
     (157, "explicit bulk modulus formula", ("bulk_modulus_formula",), ""),
     (166, "Landau expansion of E in theta", ("landau_alpha", "landau_beta"), ""),
@@ -75,7 +75,7 @@ COVERAGE: tuple[tuple[int, str, tuple[str, ...], str], ...] = (
     (442, "rescaled energy (appendix C)", ("energy_appendix",), ""),
     (448, "ground state dE/dell = 0", (),
      "definition: the derivation's ground_state_size, checked against brute force "
-     "(tests/test_ground_state.py)"),
+     "(tests/physics/test_ground_state.py)"),
     (456, "isotropic strain F_eps", (), "definition"),
     (464, "det F_cell = 1", (), "definition (the cell's shape change keeps its area)"),
     (468, "shear F_theta", (), "definition"),
@@ -135,17 +135,18 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
     (138, "Which has two solutions",
      "the stationarity condition has two branches, p = s0 or no tilt", (),
      "derived: minimising_tilt (the root of p = s0) and the rigid branch, checked against "
-     "brute-force minimisation (tests/test_elasticity.py)"),
+     "brute-force minimisation (tests/physics/test_elasticity.py)"),
     (148, "crucial that the minimization occurs",
      "minimising over the tilt before differentiating matters", (),
      "confirmed: with the tilt held, the bulk stiffness exceeds the relaxed one on the floppy "
-     "branch (tensor_bulk_modulus against relaxed_bulk_modulus, tests/test_moduli.py)"),
+     "branch (tensor_bulk_modulus against relaxed_bulk_modulus, tests/physics/test_moduli.py)"),
     (150, "discontinuous drop in the bulk modulus",
      "incompatible cells' bulk modulus drops at a critical compression",
      ("compression_softens",), "the bulk modulus drops as stated"),
     (150, "under dilation the bulks modulus remains",
      "incompatible cells' bulk modulus stays continuous under dilation", (),
-     "true: eps* < 0 in the incompatible regime (ell > s0/s0*, tests/test_ground_state.py), "
+     "true: eps* < 0 in the incompatible regime (ell > s0/s0*, "
+     "tests/physics/test_ground_state.py), "
      "so dilation never leaves the rigid branch"),
     (150, "Larger choices of $r$", "larger r moves the critical strain up and supports more "
      "compression", ("r_shifts_critical_strain",), ""),
@@ -153,12 +154,12 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      "compatible cells' bulk modulus jumps at a critical dilation", (),
      "confirmed by the evidence of the Fig. 2 caption's erratum (line 199): eps* = s0/s0* - 1 "
      "> 0, a dilation; the jump itself is the bulk modulus's branch change (bulk_modulus, "
-     "tests/test_elasticity.py)"),
+     "tests/physics/test_elasticity.py)"),
     (152, "insensitive to $r$", "the critical dilation does not depend on r",
      ("critical_dilation_r_insensitive",), ""),
     (154, "arbitrarily small strains",
      "at s0* hardening and softening are present for arbitrarily small strains",
-     ("critical_strain",), "eps* -> 0 as s0 -> s0* (tests/test_elasticity.py)"),
+     ("critical_strain",), "eps* -> 0 as s0 -> s0* (tests/physics/test_elasticity.py)"),
     (154, "modest strain values", "the asymmetry extends away from s0* for strains > 0.002", (),
      "a reading of Fig. 2C, which figures/fig2.py redraws from the derived bulk modulus"),
     (154, "not left-right symmetric",
@@ -183,7 +184,7 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      ("critical_dilation_r_insensitive",), ""),
     (190, "reduce the overall response", "the tilt's contributions lower the harmonic "
      "coefficient", (), "confirmed: relaxed_bulk_modulus <= tensor_bulk_modulus, strictly on "
-     "the floppy branch (tests/test_moduli.py)"),
+     "the floppy branch (tests/physics/test_moduli.py)"),
     (199, "there is sudden discontinuous softening",
      "Fig. 2A: a sudden softening at eps*, which depends on r", ("r_shifts_critical_strain",),
      "the softening is confirmed (compression_softens, bulk modulus); figures/fig2.py "
@@ -204,7 +205,7 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      "erratum), so eps = 0 is below it"),
     (217, "there will always be areal tension",
      "with the perimeter tension relaxed, the area keeps a tension", (),
-     "true in the incompatible regime: ell < 1 (tests/test_ground_state.py), so a != 1 at "
+     "true in the incompatible regime: ell < 1 (tests/physics/test_ground_state.py), so a != 1 at "
      "eps = 0"),
     (221, "has a downward shifted", "on a sphere the transition shifts downward",
      ("sphere_shift_downward",), ""),
@@ -215,7 +216,7 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      ("gauss_from_scalar",), ""),
     (257, "will hold best for", "the approximation is best for moderate curvature or small "
      "cells", (), "qualitative; the series converge to the exact normal-coordinate and "
-     "geodesic areas with the next power (tests/test_curvature.py)"),
+     "geodesic areas with the next power (tests/physics/test_curvature.py)"),
     (273, "In the limit of either very small",
      "small cells or small curvature give the planar area", ("curved_area",),
      "true of every form (the correction vanishes with R_cell^2 K_G)"),
@@ -261,7 +262,7 @@ CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
     (451, "The relevant solution obeys",
      "incompatible: ell <= 1; compatible: ell = 1", (),
      "confirmed: s0/s0* < ell < 1 below s0*, ell = 1 with zero energy above "
-     "(tests/test_ground_state.py)"),
+     "(tests/physics/test_ground_state.py)"),
     (467, "three components", "det F_cell = 1 leaves three components free", (),
      "counting, true"),
     (475, "invariant under rotations", "the mean-field model is rotation invariant",
@@ -320,7 +321,7 @@ _MORE_CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
     (190, "If we did not minimize over $\\theta$",
      "without minimising first the energy misses the self-shear", (),
      "confirmed as for line 148: tensor_bulk_modulus (tilt held) differs from "
-     "relaxed_bulk_modulus on the floppy branch (tests/test_moduli.py)"),
+     "relaxed_bulk_modulus on the floppy branch (tests/physics/test_moduli.py)"),
     (199, "The critical strain depends on rigidity",
      "Fig. 2A: eps* depends on r (r = 1, 10, 100)", ("r_shifts_critical_strain",), ""),
     (199, "Note that $\\epsilon_*$ in the",
@@ -367,7 +368,7 @@ _MORE_CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      "appendix A derives eq. (18), det g", ("cross_references",), "the reference is right"),
     (252, "Our approximation is controlled by the",
      "the expansion parameter is R_cell/L_K", (),
-     "true: the area series are in K_G R_cell^2 = +-C^2 (tests/test_curvature.py)"),
+     "true: the area series are in K_G R_cell^2 = +-C^2 (tests/physics/test_curvature.py)"),
     (264, "The first term yields the flat case",
      "the zeroth-order term is the flat area", ("flat_area",), ""),
     (266, "To parameterize the polygonal n-sided",
@@ -443,7 +444,8 @@ _MORE_CLAIMS: tuple[tuple[int, str, str, tuple[str, ...], str], ...] = (
      ("energy_appendix",), "with this ell the printed energy is wrong"),
     (447, "This involves solving the following",
      "the ground state solves a cubic", (),
-     "true: ground_state_size is the positive root of a cubic (tests/test_ground_state.py)"),
+     "true: ground_state_size is the positive root of a cubic "
+     "(tests/physics/test_ground_state.py)"),
     (451, "In the compatible state energy",
      "compatible: ell = 1 for every r", ("critical_dilation_r_insensitive",), ""),
     (453, "We assume that all shape distortions of",
@@ -570,7 +572,7 @@ def displays_numbered() -> tuple:
 
 def census_summary() -> str:
     """What the coverage tables cover, counted (the census of derive.paper.census, read from
-    the compiled table and checked against the source by tests/test_census.py)."""
+    the compiled table and checked against the source by tests/paper/test_census.py)."""
     from .equation_numbers import CENSUS, EQUATIONS
 
     return (

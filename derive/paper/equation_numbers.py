@@ -1,5 +1,5 @@
 """The paper's equation and figure numbers as TeX Live compiles its source (do not edit:
-written by `python -m derive.paper.numbering --write`; tests/test_numbering.py compiles
+written by `python -m derive.paper.numbering --write`; tests/paper/test_numbering.py compiles
 the source again and compares)."""
 
 #: SHA-256 of the source the numbers were read from

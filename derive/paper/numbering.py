@@ -15,7 +15,7 @@ empty files where TeX Live lacks them, and ``\\includegraphics`` is a no-op (the
 name no file); neither changes a number.
 
 ``python -m derive.paper.numbering --write`` compiles the source and writes the table
-(``derive/paper/equation_numbers.py``); ``tests/test_numbering.py`` compiles it again and
+(``derive/paper/equation_numbers.py``); ``tests/paper/test_numbering.py`` compiles it again and
 compares.
 """
 
@@ -224,7 +224,8 @@ def render(table: dict) -> str:
     figures = "\n".join(f"    {fig!r}," for fig in table["figures"])
     return (
         '"""The paper\'s equation and figure numbers as TeX Live compiles its source (do not '
-        'edit:\nwritten by `python -m derive.paper.numbering --write`; tests/test_numbering.py '
+        'edit:\nwritten by `python -m derive.paper.numbering --write`; '
+        'tests/paper/test_numbering.py '
         'compiles\nthe source again and compares)."""\n\n'
         "#: SHA-256 of the source the numbers were read from\n"
         f"SOURCE_SHA256 = {table['sha256']!r}\n\n"

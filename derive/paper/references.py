@@ -1,5 +1,5 @@
 """The paper's references to its own equations and figures, each with what it is cited for
-(the evidence of the errata's 'References to equations and figures'; tests/test_census.py
+(the evidence of the errata's 'References to equations and figures'; tests/paper/test_census.py
 finds every reference of the prose here)."""
 
 from __future__ import annotations

@@ -384,7 +384,7 @@ def _sphere_kappa(sides: sp.Expr) -> sp.Expr:
 #: every emitted order is within 8 % of the exact geodesic polygon (n = 3; 2 % for n >= 4)
 #: and within 0.3 % of the exact straight-edged area; at |K_G A| = 2 within 15 % (n = 3;
 #: 3.5 % for n >= 4). Beyond, a truncated series can turn negative (an area ratio at
-#: kappa = -10). tests/test_curvature.py measures these claims.
+#: kappa = -10). tests/physics/test_curvature.py measures these claims.
 KAPPA_SERIES = SeriesRange(kappa, sp.Integer(1), "kappa",
                            "K_G R^2 at most 1: the cell no larger than the radius of curvature")
 AREA_SERIES = SeriesRange(curvature_area, sp.Integer(2), "curvature_area",

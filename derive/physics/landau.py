@@ -201,7 +201,7 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None) -> 
           general_invalid=invalid_through(4),
           notes="(1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; "
           "equal to the exact K at eps* from below and differing from it by O(eps* - eps) "
-          "further away (tests/test_elasticity.py measures the rate). Meaningless where "
+          "further away (tests/physics/test_elasticity.py measures the rate). Meaningless where "
           "beta <= 0.")
 def landau_bulk_modulus(n, phi):
     e0 = sp.Symbol("E_0")

@@ -466,7 +466,7 @@ def tensor_bulk_modulus(n, phi):
           notes="The Schur complement of the tilt in the energy Hessian, then the stress "
           "response: on the rigid branch the tilt does not couple to dilation (the affine "
           "bulk modulus); on the floppy branch only the area term is left, K = a. "
-          "tests/test_moduli.py checks 2 K + sigma = bulk_modulus on both branches.")
+          "tests/physics/test_moduli.py checks 2 K + sigma = bulk_modulus on both branches.")
 def relaxed_bulk_modulus(n, phi):
     e_dd, e_dt, e_tt, area, e_d = relaxed_isotropic_stiffness(n, _orientation(n, phi))
     rigid_state = {_T: 0, _P: sstar(n) * ell * (eps - EPS_STAR)}

@@ -6220,7 +6220,7 @@ def landau_bulk_modulus(
     -----
     (1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; equal to
     the exact K at eps* from below and differing from it by O(eps* - eps) further away
-    (tests/test_elasticity.py measures the rate). Meaningless where beta <= 0.
+    (tests/physics/test_elasticity.py measures the rate). Meaningless where beta <= 0.
 
     Equations in tex/ (labels):
 

@@ -2557,8 +2557,8 @@ def relaxed_bulk_modulus(
     -----
     The Schur complement of the tilt in the energy Hessian, then the stress response: on the
     rigid branch the tilt does not couple to dilation (the affine bulk modulus); on the
-    floppy branch only the area term is left, K = a. tests/test_moduli.py checks 2 K + sigma
-    = bulk_modulus on both branches.
+    floppy branch only the area term is left, K = a. tests/physics/test_moduli.py checks 2 K
+    + sigma = bulk_modulus on both branches.
 
     Equations in tex/ (labels):
 

@@ -9,7 +9,7 @@ line reopens them with ``\\left.``, so every line is a complete TeX formula (ams
 sets each line in its own group).
 
 Only the layout changes: the pieces are the printer's own output for each sub-expression, in
-the printer's order of terms and factors, so the broken equation reads back (tests/test_tex.py
+the printer's order of terms and factors, so the broken equation reads back (tests/emit/test_tex.py
 parses it with SymPy's LaTeX parser) to the same expression as the one-line form. Where a factor
 is opened up, a square root prints as the power 1/2 and a denominator as a power -1 of its
 bracket; nothing else is rewritten.

@@ -5,7 +5,7 @@ two-column revtex page. Running TeX for each candidate line would make ``make de
 a TeX installation, so the width is estimated here from the source, in points at 10 pt
 (Computer Modern math, display style): glyph widths from the cmmi10/cmr10/cmsy10 metrics,
 rounded up, the medium and thick spaces TeX puts around binary operators and relations, and the
-script size for super- and subscripts. The estimate errs wide. tests/test_tex.py compiles the
+script size for super- and subscripts. The estimate errs wide. tests/emit/test_tex.py compiles the
 demo manuscript and fails on any overfull box, so an estimate that errs narrow is caught there.
 """
 

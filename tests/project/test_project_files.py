@@ -1,0 +1,83 @@
+"""The files that let a researcher reuse and cite the package: the licence, the citation
+record, the changelog, and one version everywhere it is printed. Nothing here needs the
+network or a build."""
+
+from __future__ import annotations
+
+import re
+import subprocess
+from pathlib import Path
+
+import pytest
+import yaml
+
+try:
+    import tomllib
+except ModuleNotFoundError:  # Python 3.10
+    import tomli as tomllib
+
+REPO = Path(__file__).resolve().parents[2]
+PROJECT = tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+VERSION = PROJECT["version"]
+PAPER = ("Finite Elasticity of the Vertex Model and its Role in Rigidity of Curved Cellular "
+         "Tissues")
+
+# the files that repeat the version, each written from pyproject.toml or checked here
+REPEATS_THE_VERSION = {"pyproject.toml", "CITATION.cff", "CHANGELOG.md",
+                       "generated/pyproject.toml", "generated/vmelastic/__init__.py"}
+
+
+@pytest.fixture(scope="module")
+def citation() -> dict:
+    return yaml.safe_load((REPO / "CITATION.cff").read_text(encoding="utf-8"))
+
+
+def test_the_licence_is_bsd_3_clause_in_the_file_the_metadata_and_the_readme(citation):
+    text = (REPO / "LICENSE").read_text(encoding="utf-8")
+    assert text.startswith("BSD 3-Clause License")
+    assert re.search(r"^Copyright \(c\) \d{4}, \S", text, flags=re.M)
+    assert PROJECT["license"] == "BSD-3-Clause" == citation["license"]
+    assert PROJECT["license-files"] == ["LICENSE"]
+    readme = (REPO / "README.md").read_text(encoding="utf-8")
+    assert "BSD 3-Clause" in readme and "(LICENSE)" in readme and "(CITATION.cff)" in readme
+
+
+def test_the_citation_record_names_the_package_its_version_and_the_paper(citation):
+    assert str(citation["cff-version"]).startswith("1.2")
+    assert citation["title"].startswith("vmelastic")
+    assert str(citation["version"]) == VERSION
+    assert citation["authors"] and all(a.get("name") or a.get("family-names")
+                                       for a in citation["authors"])
+    paper = [ref for ref in citation["references"] if ref["title"] == PAPER]
+    assert len(paper) == 1 and paper[0]["type"] == "article"
+    assert [a["family-names"] for a in paper[0]["authors"]] == [
+        "Hernandez", "Staddon", "Moshe", "Marchetti"]
+    assert PAPER in (REPO / "README.md").read_text(encoding="utf-8")  # the same paper
+
+
+def test_the_changelog_opens_with_the_current_version_and_cites_no_issue():
+    text = (REPO / "CHANGELOG.md").read_text(encoding="utf-8")
+    versions = re.findall(r"^## (\S+)", text, flags=re.M)
+    assert versions and versions[0] == VERSION
+    assert not re.search(r"#\d+|\bissue\b", text, flags=re.I)
+
+
+def test_the_version_is_written_in_pyproject_only_and_repeated_where_it_is_derived():
+    init = (REPO / "generated" / "vmelastic" / "__init__.py").read_text(encoding="utf-8")
+    assert f'__version__ = "{VERSION}"' in init  # written by make derive from pyproject.toml
+    standalone = tomllib.loads((REPO / "generated" / "pyproject.toml").read_text("utf-8"))
+    assert standalone["project"]["version"] == VERSION
+    conf = (REPO / "docs" / "conf.py").read_text(encoding="utf-8")
+    assert re.search(r"^version = release = vmelastic\.__version__$", conf, flags=re.M)
+    tracked = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard"],
+                             cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
+    quoted = re.compile(r"""(["'` ]|^)v?""" + re.escape(VERSION) + r"""(["'` ]|$)""", re.M)
+    holders = set()
+    for name in tracked:
+        path = REPO / name
+        if path.suffix in {".png", ".pdf", ".svg", ".ipynb", ".csv", ".json"} or \
+                not path.is_file():
+            continue
+        if quoted.search(path.read_text(encoding="utf-8", errors="replace")):
+            holders.add(name)
+    assert holders == REPEATS_THE_VERSION
