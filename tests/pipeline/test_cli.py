@@ -76,11 +76,14 @@ def test_a_signal_ends_the_run_with_one_line_and_its_status(tmp_path, sig, statu
 
 
 def test_two_runs_into_one_folder_take_turns(tmp_path):
+    """Two runs with caches of their own (each starting from the session's variants: the
+    derivation is not what is tested, the turn-taking at the commit is)."""
     out = tmp_path / "out"
+    caches = [cache_with_shared_variants(tmp_path / c) for c in ("cache-a", "cache-b")]
     runs = [subprocess.Popen([sys.executable, "-m", "derive", "--scene", "fig2a", "--out",
                               str(out), "--jobs", "1"], cwd=REPO, stderr=subprocess.PIPE,
-                             text=True, env={**os.environ, "VMELASTIC_CACHE": str(tmp_path / c)})
-            for c in ("cache-a", "cache-b")]
+                             text=True, env={**os.environ, "VMELASTIC_CACHE": str(c)})
+            for c in caches]
     errors = [run.communicate(timeout=300)[1] for run in runs]
     assert [run.returncode for run in runs] == [0, 0], errors
     assert (out / "generated" / "vmelastic" / "__init__.py").is_file()

@@ -119,14 +119,17 @@ def test_failing_derive_leaves_previous_outputs_intact(tmp_path, monkeypatch):
             shutil.copy(src, tmp_path / item)
     before = _tree(tmp_path)
 
-    # the Python emitter writes its first module for real, then fails on the second
+    # the Python emitter writes its first module for real (the smallest topic's, whichever
+    # topic comes first: what is staged matters here, not which), then fails on the second
     real, calls = python_emitter.emit_topic, []
 
-    def broken(*args, **kwargs):
-        calls.append(args[1])
+    def broken(registry, topic, staging, *args, **kwargs):
+        calls.append(topic)
         if len(calls) > 1:
             raise RuntimeError("emitter failed half-way")
-        return real(*args, **kwargs)
+        before = len(staging.files)
+        real(registry, "printed", staging, *args, **kwargs)
+        assert len(staging.files) > before
 
     monkeypatch.setattr(python_emitter, "emit_topic", broken)
     # the derivation is not what fails here: reuse the session's instead of deriving again

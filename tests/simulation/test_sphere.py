@@ -93,15 +93,21 @@ def test_dodecahedron_threshold_is_the_regular_geodesic_pentagon():
 @pytest.mark.parametrize("t_number", [3, 4])
 def test_ordered_thresholds_are_set_by_the_pentagons(t_number):
     """N = 32, 42: s0c is the regular geodesic pentagon's shape index on that sphere, above
-    the hexagon's: the hexagons take P = s0 > their own minimum."""
+    the hexagon's: the hexagons take P = s0 > their own minimum. Just above the pentagon's
+    index the tiling relaxes to zero energy; just below, isoperimetry keeps every pentagon's
+    perimeter above s0 (its relaxed energy only comes down towards a positive minimum, so a
+    short relaxation shows it; a bisection to the threshold is test_dodecahedron's)."""
     tiling = goldberg(t_number)
     cells = len(tiling.cells)
     pentagon = float(vm.sphere_geodesic_shape_index(cells, n=5))
     hexagon = float(vm.sphere_geodesic_shape_index(cells, n=6))
-    found = threshold(tiling, pentagon - 2e-3, pentagon + 2e-2, tol=1e-3)
-    assert found.lower - 1e-6 <= pentagon <= found.upper + 1e-6
-    assert found.upper < float(vm.isoperimetric_quotient(n=5))  # below the flat s0*(5)
-    assert hexagon < found.lower
+    model = SphereModel(tiling)
+    above, _ = model.relax(pentagon + 1e-3, stop_below=1e-2 * E_ZERO * cells)
+    assert above / cells < E_ZERO
+    below, _ = model.relax(pentagon - 1e-3, maxiter=1000)
+    assert below / cells > E_ZERO
+    assert pentagon + 1e-3 < float(vm.isoperimetric_quotient(n=5))  # below the flat s0*(5)
+    assert hexagon < pentagon - 1e-3
 
 
 def test_a_disordered_tiling_is_incompatible_below_its_fewest_sided_cell():
