@@ -18,10 +18,10 @@ BUILD = HERE.parent / "build" / "bench"
 
 def load(registry, names: tuple[str, ...]):
     """The floors module for the named families' compiled kernels."""
-    kernels = [{**k, "calls": printed_library_calls(k["variant"])}
-               for k in compiled_kernels(registry, names)]
+    kernels = [(k, printed_library_calls(k.variant)) for k in compiled_kernels(registry, names)]
+    helpers = sorted({h for k, _ in kernels for h in k.helpers})
     text = environment(HERE / "templates").get_template("floors.py.jinja").render(
-        kernels=kernels)
+        kernels=kernels, helpers=helpers)
     BUILD.mkdir(parents=True, exist_ok=True)
     path = BUILD / "floors.py"
     path.write_text(text, encoding="utf-8")

@@ -33,7 +33,7 @@ def reference(expr: sp.Expr, symbols: tuple[sp.Symbol, ...]):
 
     Derived expressions are DAGs: common subexpressions are computed once (lambdify's cse),
     except in a sum over edges, whose terms cse would hoist out of the sum."""
-    from derive.emit.python.printer import dag_atoms
+    from derive.numeric.rewrites import dag_atoms
 
     shared = not dag_atoms(expr, sp.Sum)
     return [sp.lambdify(symbols, out, modules=MODULES, cse=shared) for out in outputs(expr)]

@@ -18,7 +18,7 @@ import pytest
 import vmelastic as vm
 from derive.core.forms import ConvexRoot
 from derive.core.ir import DEFAULT
-from derive.emit.python.printer import dag_atoms
+from derive.numeric.rewrites import dag_atoms
 
 from . import numerics
 from .conftest import shared_registry

@@ -117,7 +117,7 @@ def test_make_help_lists_every_target():
 def test_constants_are_folded_to_40_digits_and_exact_zeros_vanish():
     import sympy as sp
 
-    from derive.emit.python.printer import freeze_constants
+    from derive.numeric.rewrites import freeze_constants
 
     x, y = sp.symbols("x y", real=True)
     zero = sp.sin(sp.pi / 7) ** 2 + sp.cos(sp.pi / 7) ** 2 - 1  # stays unevaluated

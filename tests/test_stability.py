@@ -23,7 +23,7 @@ def _pairs():
 @pytest.mark.parametrize("fam,case", list(_pairs()))
 def test_extreme_case_error_is_bounded_by_the_condition_number(fam, case):
     from derive.core.forms import ConvexRoot
-    from derive.emit.python.printer import dag_atoms
+    from derive.numeric.rewrites import dag_atoms
 
     if any(dag_atoms(v.expr, ConvexRoot) for v in fam.variants):
         pytest.skip("iterative root: its extreme cases are in test_elasticity.py")

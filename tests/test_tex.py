@@ -29,7 +29,7 @@ from derive.core.symbols import QUANTITY_NOTATION, eps, theta
 from derive.emit.latex.emitter import equation_families, filename
 from derive.emit.latex.layout import COLUMN, Layout
 from derive.emit.latex.printer import EXTRA_SYMBOLS, NotationPrinter
-from derive.emit.python.printer import dag_atoms
+from derive.numeric.rewrites import dag_atoms
 
 from .tex_reader import Reader, read
 

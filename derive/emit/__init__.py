@@ -11,6 +11,7 @@ runs the list :func:`emitters_for` gives, in order, into one
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -51,6 +52,10 @@ class EmitInputs:
     not_claims: tuple = ()
     #: what the coverage tables cover, counted (paper/)
     census: str = ""
+    #: the repository's [project] table (pyproject.toml): version, requirements, extras
+    project: dict | None = None
+    #: an expression in the paper's notation, without macros (for docstrings)
+    math: Callable[[object], str] | None = None
 
 
 class Emitter(Protocol):

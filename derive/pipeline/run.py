@@ -21,14 +21,30 @@ from pathlib import Path
 
 from ..core.registry import Builder, Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
-from ..emit.python.emitter import project_version
 from ..emit.staging import Staging, recover
 from . import cache, destination, parallel, signing
 from . import scene as scenes
 
 REPO = scenes.REPO
 EMIT_DIR = REPO / "derive" / "emit"
+NUMERIC_DIR = REPO / "derive" / "numeric"
 TEX_ROOT = "tex"
+
+
+def _project() -> dict:
+    """The [project] table of the repository's pyproject.toml (read as TOML, nothing run)."""
+    try:
+        import tomllib
+    except ModuleNotFoundError:  # Python 3.10
+        import tomli as tomllib
+    return tomllib.loads((REPO / "pyproject.toml").read_text(encoding="utf-8"))["project"]
+
+
+def _math():
+    """The paper's notation without macros, as the equation files show it (docstrings)."""
+    from ..emit.latex.printer import latex
+
+    return functools.partial(latex, macros=False)
 
 
 def _figures(scene: scenes.Scene) -> tuple[Figure, ...]:
@@ -141,10 +157,11 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         specs.setdefault(decl.name, []).append(kwargs)
     errata_key = comparisons_key() if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", scene.name, variant_keys, scene.fingerprint(),
-                        cache.tree_digest(EMIT_DIR), scene.outputs, scene.package,
+                        cache.tree_digest(EMIT_DIR), cache.tree_digest(NUMERIC_DIR),
+                        scene.outputs, scene.package,
                         scene.compiled, scene.figures, scene.example, errata_key,
                         coverage_key() if errata_key else "",
-                        project_version())
+                        str(_project()["version"]))
     if use_cache:
         staged = cache.load("outputs", out_key)
         if isinstance(staged, Staging):
@@ -192,7 +209,8 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
                         coverage=_errata_coverage() if "errata" in scene.outputs else (),
                         claims=_errata_claims() if "errata" in scene.outputs else (),
                         not_claims=_errata_not_claims() if "errata" in scene.outputs else (),
-                        census=_errata_census() if "errata" in scene.outputs else "")
+                        census=_errata_census() if "errata" in scene.outputs else "",
+                        project=_project(), math=_math())
     staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
     report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")

@@ -1,7 +1,7 @@
 """vmelastic._runtime: domain checks, broadcasting and numerical primitives for the kernels.
 
 This file was written by `make derive` (python -m derive); do not edit it by hand.
-Template: derive/emit/python/templates/runtime.py.jinja
+Template: derive/emit/python/runtime.py
 Derived in: derive/core/forms.py
 SymPy 1.14.0
 
@@ -322,11 +322,12 @@ class Check:
 
 class Directions:
     """Vector arguments of which only the direction counts (a point on a sphere given by
-    any vector from its centre): ``groups`` the argument positions of each vector, ``degrees[j][g]`` the degree
-    of output j in vector g (0 for an angle, -1 for its gradient in that vector). Each vector
-    is scaled by a power of two that brings its largest component into [0.5, 1) before the
-    kernel sees it, which is exact: neither its squares overflow (1e155) nor underflow
-    (1e-170), and each output is scaled back, exactly, by 2**(degree * exponent)."""
+    any vector from its centre): ``groups`` the argument positions of each vector,
+    ``degrees[j][g]`` the degree of output j in vector g (0 for an angle, -1 for its gradient
+    in that vector). Each vector is scaled by a power of two that brings its largest
+    component into [0.5, 1) before the kernel sees it, which is exact: neither its squares
+    overflow (1e155) nor underflow (1e-170), and each output is scaled back, exactly, by
+    2**(degree * exponent)."""
 
     __slots__ = ("groups", "degrees")
 
@@ -348,8 +349,8 @@ class Directions:
 
     def unscale(self, outputs, exponents):
         out = []
-        for x, degrees in zip(outputs, self.degrees):
-            shift = sum(d * e for d, e in zip(degrees, exponents) if d)
+        for x, degrees in zip(outputs, self.degrees, strict=True):
+            shift = sum(d * e for d, e in zip(degrees, exponents, strict=True) if d)
             out.append(x if isinstance(shift, int) else np.ldexp(x, shift))
         return out
 
@@ -433,12 +434,12 @@ def _broadcast_shape(args, domains):
                     f"{args[i].shape}) do not broadcast together: the array arguments must "
                     "have shapes that broadcast (NumPy's rules)"
                 ) from None
-    shapes = ", ".join(f"{d.name} {a.shape}" for a, d in zip(args, domains))
+    shapes = ", ".join(f"{d.name} {a.shape}" for a, d in zip(args, domains, strict=True))
     raise ValueError(f"the array arguments do not broadcast together: {shapes}")
 
 
 def _check_all(args, domains):
-    for a, d in zip(args, domains):
+    for a, d in zip(args, domains, strict=True):
         d.check(a)
 
 
@@ -451,15 +452,15 @@ def _positions(checks, domains):
 def _holds(blocks, domains, checks, where, directions):
     """Whether a block (contiguous float64 arrays) passes every check; the blocks the kernel
     is to see (scaled, with ``directions``) and their exponents."""
-    if not all(d.holds(b) for b, d in zip(blocks, domains)):
+    if not all(d.holds(b) for b, d in zip(blocks, domains, strict=True)):
         return False, blocks, None
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if not c.scaled and c.bad([blocks[i] for i in at])[0].any():
             return False, blocks, None
     exponents = None
     if directions is not None:
         blocks, exponents = directions.scale(blocks)
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if c.scaled and c.bad([blocks[i] for i in at])[0].any():
             return False, blocks, None
     return True, blocks, exponents
@@ -471,12 +472,12 @@ def _fail(args, domains, checks, where, directions, shape):
     blocks were)."""
     _check_all(args, domains)
     whole = [np.array(np.broadcast_to(a, shape), dtype=float, order="C") for a in args]
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if not c.scaled:
             c.check([whole[i] for i in at])
     if directions is not None:
         whole, _ = directions.scale(whole)
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if c.scaled:
             c.check([whole[i] for i in at])
     raise AssertionError("a block failed a check that the whole arguments pass")
@@ -514,7 +515,7 @@ def _run(kernel, blocks, extra, outputs, directions, exponents):
                 *extra,
             )
             again = (again,) if outputs == 1 else again
-            for j, (b, y) in enumerate(zip(bad, again)):
+            for j, (b, y) in enumerate(zip(bad, again, strict=True)):
                 if b.any():  # a copy: an output may be a view of an argument
                     x = res[j] = np.array(res[j])
                     y = np.broadcast_to(np.asarray(y), at.shape).astype(float)
@@ -578,7 +579,7 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
                 if not ok:
                     _fail(args, domains, checks, where, directions, shape)
                 res = _run(kernel, blocks, extra, outputs, directions, exponents)
-                for o, x in zip(ops[k:], res):
+                for o, x in zip(ops[k:], res, strict=True):
                     o[...] = x
             outs = list(it.operands[k:])
     return outs[0] if outputs == 1 else tuple(outs)

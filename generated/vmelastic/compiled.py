@@ -9,13 +9,17 @@ SymPy 1.14.0
 
 Each public function takes float arrays (or scalars) that broadcast together, and returns
 what the NumPy function of the same name returns for that variant, to rounding: the same
-common subexpressions, evaluated per point with error_model="numpy" and no fastmath. No
-domain checks are made here: validate with the NumPy functions first.
+common subexpressions, evaluated per point with error_model="numpy" and no fastmath. The
+roots the kernels share (the helpers below) are solved once per call, over the whole arrays,
+by the package's runtime, as the NumPy functions solve them. No domain checks are made here:
+validate with the NumPy functions first.
 """
 
 import math
 
 import numpy as np
+
+from . import _runtime as _rt
 
 try:
     import numba
@@ -126,34 +130,6 @@ _JIT = numba.njit(error_model="numpy", fastmath=False, cache=False)
 _PARALLEL = numba.njit(error_model="numpy", fastmath=False, cache=False, parallel=True)
 
 
-@_JIT
-def _cubic_root(p, q, c, deficit):
-    # scalar twin of _runtime.positive_cubic_root: positive root of x^3 + p x + q (q < 0)
-    third = p / 3.0
-    half = -q / 2.0
-    disc = half * half + third * third * third
-    if disc >= 0.0:
-        a = np.cbrt(half + math.sqrt(disc))
-        b = third / a if a > 0.0 else 0.0
-        denom = a * a + third + b * b
-        x = 2.0 * half / denom if denom > 0.0 else 0.0
-    else:
-        m = math.sqrt(-third)
-        x = 2.0 * m * math.cos(math.acos(min(1.0, max(-1.0, half / (m * m * m)))) / 3.0)
-    xs = x
-    u = 1.0 - x
-    for _ in range(3):
-        df = 3.0 * xs * xs + p
-        if df != 0.0:
-            xs = xs - (q + xs * (p + xs * xs)) / df
-        dh = -3.0 * u * u + 6.0 * u - (3.0 + p)
-        if dh != 0.0:
-            u = u - (c + u * (-(3.0 + p) + u * (3.0 - u))) / dh
-    if deficit:
-        return 1.0 - xs if x < 0.5 else u
-    return xs if x < 0.5 else 1.0 - u
-
-
 def _prepare(*args):
     # each argument as a flat contiguous float64 array of the broadcast shape: the caller's
     # array itself where it has that shape, else a writable copy (numba refuses to read the
@@ -171,6 +147,96 @@ def _prepare(*args):
 def _results(shape, outs):
     # arrays of the broadcast shape; floats for scalar arguments, as the NumPy functions
     return [float(o[0]) if shape == () else o.reshape(shape) for o in outs]
+
+
+def _positive_cubic_root__n3(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 2.2795070569547775 * r
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        10.392304845413264 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 4.559014113909555) - 2.6242282493491248e-16),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n4(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 2 * r
+    return _rt.positive_cubic_root(8 * r - 1, -s0 * x0, -x0 * (s0 - 4), both=True)
+
+
+def _positive_cubic_root__n5(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.9059676387669346 * r
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        7.2654252800536092 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.8119352775338693) - 7.9582328310481897e-17),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n6(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8612097182041991 * r
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        6.9282032302755088 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.7224194364083982) - 1.6572202617912562e-16),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n7(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8360344037225176 * r
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        6.7420446633054008 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.6720688074450352) + 9.6356182788849407e-17),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n8(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8203594422489093 * r
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        6.6274169979695206 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.6407188844978187) - 6.6731278765260039e-17),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n10(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.8025529013954247 * r
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        6.4983939246581262 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.6051058027908494) + 1.8930242548484907e-16),
+        both=True,
+    )
+
+
+def _positive_cubic_root__n12(s0, r):
+    # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
+    x0 = 1.7931509443361071 * r
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    return _rt.positive_cubic_root(
+        6.4307806183469447 * r - 1,
+        -s0 * x0,
+        -x0 * ((s0 - 3.5863018886722142) + 1.2558248272769879e-16),
+        both=True,
+    )
 
 
 @_JIT
@@ -275,16 +341,13 @@ def arc_angle_with_gradient__general(ax, ay, az, bx, by, bz, *, parallel=False):
 
 
 @_JIT
-def _bulk_modulus__n3_point(eps, s0, r):
+def _bulk_modulus__n3_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 4.559014113909555
     x1 = 10.392304845413264 * r - 1
-    x2 = 2.2795070569547775 * r
-    x3 = -s0 * x2
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -305,9 +368,9 @@ def _bulk_modulus__n3_point(eps, s0, r):
 
 
 def _bulk_modulus__n3_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n3_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n3_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -326,22 +389,22 @@ def bulk_modulus__n3(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n3_parallel if parallel else _bulk_modulus__n3_serial)(*flat, *outs)
+    (_bulk_modulus__n3_parallel if parallel else _bulk_modulus__n3_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n4_point(eps, s0, r):
+def _bulk_modulus__n4_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 4
     x1 = 8 * r - 1
-    x2 = 2 * r
-    x3 = -s0 * x2
     x4 = s0 - 4
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -356,9 +419,9 @@ def _bulk_modulus__n4_point(eps, s0, r):
 
 
 def _bulk_modulus__n4_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n4_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n4_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -377,23 +440,23 @@ def bulk_modulus__n4(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n4_parallel if parallel else _bulk_modulus__n4_serial)(*flat, *outs)
+    (_bulk_modulus__n4_parallel if parallel else _bulk_modulus__n4_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n5_point(eps, s0, r):
+def _bulk_modulus__n5_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.8119352775338693
     x1 = 7.2654252800536092 * r - 1
-    x2 = 1.9059676387669346 * r
-    x3 = -s0 * x2
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -414,9 +477,9 @@ def _bulk_modulus__n5_point(eps, s0, r):
 
 
 def _bulk_modulus__n5_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n5_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n5_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -435,23 +498,23 @@ def bulk_modulus__n5(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n5_parallel if parallel else _bulk_modulus__n5_serial)(*flat, *outs)
+    (_bulk_modulus__n5_parallel if parallel else _bulk_modulus__n5_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n6_point(eps, s0, r):
+def _bulk_modulus__n6_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.7224194364083982
     x1 = 6.9282032302755088 * r - 1
-    x2 = 1.8612097182041991 * r
-    x3 = -s0 * x2
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -472,9 +535,9 @@ def _bulk_modulus__n6_point(eps, s0, r):
 
 
 def _bulk_modulus__n6_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n6_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n6_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -493,23 +556,23 @@ def bulk_modulus__n6(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n6_parallel if parallel else _bulk_modulus__n6_serial)(*flat, *outs)
+    (_bulk_modulus__n6_parallel if parallel else _bulk_modulus__n6_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n7_point(eps, s0, r):
+def _bulk_modulus__n7_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6720688074450352
     x1 = 6.7420446633054008 * r - 1
-    x2 = 1.8360344037225176 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -530,9 +593,9 @@ def _bulk_modulus__n7_point(eps, s0, r):
 
 
 def _bulk_modulus__n7_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n7_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n7_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -551,23 +614,23 @@ def bulk_modulus__n7(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n7_parallel if parallel else _bulk_modulus__n7_serial)(*flat, *outs)
+    (_bulk_modulus__n7_parallel if parallel else _bulk_modulus__n7_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n8_point(eps, s0, r):
+def _bulk_modulus__n8_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.6407188844978187
     x1 = 6.6274169979695206 * r - 1
-    x2 = 1.8203594422489093 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -588,9 +651,9 @@ def _bulk_modulus__n8_point(eps, s0, r):
 
 
 def _bulk_modulus__n8_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n8_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n8_point(eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i])
             out0[i] = res[0]
 
     return run
@@ -609,23 +672,23 @@ def bulk_modulus__n8(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n8_parallel if parallel else _bulk_modulus__n8_serial)(*flat, *outs)
+    (_bulk_modulus__n8_parallel if parallel else _bulk_modulus__n8_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n10_point(eps, s0, r):
+def _bulk_modulus__n10_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6051058027908494
     x1 = 6.4983939246581262 * r - 1
-    x2 = 1.8025529013954247 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -646,9 +709,11 @@ def _bulk_modulus__n10_point(eps, s0, r):
 
 
 def _bulk_modulus__n10_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n10_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n10_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -667,23 +732,23 @@ def bulk_modulus__n10(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n10_parallel if parallel else _bulk_modulus__n10_serial)(*flat, *outs)
+    (_bulk_modulus__n10_parallel if parallel else _bulk_modulus__n10_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _bulk_modulus__n12_point(eps, s0, r):
+def _bulk_modulus__n12_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.5863018886722142
     x1 = 6.4307806183469447 * r - 1
-    x2 = 1.7931509443361071 * r
-    x3 = -s0 * x2
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x5 = -x2 * x4
-    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2)
-    x7 = _cubic_root(x1, x3, x5, True)
+    x6 = 3 * (eps + 1) ** 2 * (1 if x0 else root0**2)
+    x7 = deficit0
     return (
         (
             x1 + x6
@@ -704,9 +769,11 @@ def _bulk_modulus__n12_point(eps, s0, r):
 
 
 def _bulk_modulus__n12_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _bulk_modulus__n12_point(eps_in[i], s0_in[i], r_in[i])
+            res = _bulk_modulus__n12_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -725,8 +792,11 @@ def bulk_modulus__n12(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_bulk_modulus__n12_parallel if parallel else _bulk_modulus__n12_serial)(*flat, *outs)
+    (_bulk_modulus__n12_parallel if parallel else _bulk_modulus__n12_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
@@ -2768,15 +2838,11 @@ def flat_edge_length_with_hessian__general(xa, ya, xb, yb, *, parallel=False):
 
 
 @_JIT
-def _landau_alpha__n3_point(eps, s0, r, phi):
+def _landau_alpha__n3_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 4.559014113909555
-    x1 = 10.392304845413264 * r - 1
-    x2 = 2.2795070569547775 * r
-    x3 = -s0 * x2
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         7.794228634059948
         * r
@@ -2792,14 +2858,16 @@ def _landau_alpha__n3_point(eps, s0, r, phi):
                 / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n3_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n3_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n3_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -2817,22 +2885,21 @@ def landau_alpha__n3(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n3_parallel if parallel else _landau_alpha__n3_serial)(*flat, *outs)
+    (_landau_alpha__n3_parallel if parallel else _landau_alpha__n3_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n3_phidefault_point(eps, s0, r):
+def _landau_alpha__n3_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 4.559014113909555
-    x1 = 10.392304845413264 * r - 1
-    x2 = 2.2795070569547775 * r
-    x3 = -s0 * x2
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         7.794228634059948
         * r
@@ -2848,14 +2915,16 @@ def _landau_alpha__n3_phidefault_point(eps, s0, r):
                 / (20.784609690826528 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n3_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n3_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n3_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -2874,23 +2943,21 @@ def landau_alpha__n3_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n3_phidefault_parallel if parallel else _landau_alpha__n3_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n4_point(eps, s0, r, phi):
+def _landau_alpha__n4_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 4
     x1 = s0 - 4
-    x2 = 8 * r - 1
     x3 = 2 * r
-    x4 = -s0 * x3
-    x5 = -x1 * x3
-    x6 = _cubic_root(x2, x4, x5, True)
+    x6 = deficit0
     return (
         x3
         * (eps + 1)
@@ -2903,14 +2970,16 @@ def _landau_alpha__n4_point(eps, s0, r, phi):
             )
         )
         * (np.cos(4 * phi) + 3)
-        * (1 if x0 else _cubic_root(x2, x4, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n4_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n4_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n4_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -2928,22 +2997,21 @@ def landau_alpha__n4(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n4_parallel if parallel else _landau_alpha__n4_serial)(*flat, *outs)
+    (_landau_alpha__n4_parallel if parallel else _landau_alpha__n4_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n4_phidefault_point(eps, s0, r):
+def _landau_alpha__n4_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 4
     x1 = s0 - 4
     x2 = 8 * r
-    x3 = x2 - 1
-    x4 = 2 * r
-    x5 = -s0 * x4
-    x6 = -x1 * x4
-    x7 = _cubic_root(x3, x5, x6, True)
+    x7 = deficit0
     return (
         x2
         * (eps + 1)
@@ -2955,14 +3023,16 @@ def _landau_alpha__n4_phidefault_point(eps, s0, r):
                 else -1 / 2 * x1 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x3, x5, x6, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n4_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n4_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n4_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -2981,24 +3051,21 @@ def landau_alpha__n4_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n4_phidefault_parallel if parallel else _landau_alpha__n4_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n5_point(eps, s0, r, phi):
+def _landau_alpha__n5_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.8119352775338693
-    x1 = 7.2654252800536092 * r - 1
-    x2 = 1.9059676387669346 * r
-    x3 = -s0 * x2
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.4490689600402069
         * r
@@ -3014,14 +3081,16 @@ def _landau_alpha__n5_point(eps, s0, r, phi):
                 / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n5_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n5_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n5_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3039,22 +3108,21 @@ def landau_alpha__n5(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n5_parallel if parallel else _landau_alpha__n5_serial)(*flat, *outs)
+    (_landau_alpha__n5_parallel if parallel else _landau_alpha__n5_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n5_phidefault_point(eps, s0, r):
+def _landau_alpha__n5_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.8119352775338693
-    x1 = 7.2654252800536092 * r - 1
-    x2 = 1.9059676387669346 * r
-    x3 = -s0 * x2
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.4490689600402069
         * r
@@ -3070,14 +3138,16 @@ def _landau_alpha__n5_phidefault_point(eps, s0, r):
                 / (14.530850560107218 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n5_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n5_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n5_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3096,24 +3166,21 @@ def landau_alpha__n5_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n5_phidefault_parallel if parallel else _landau_alpha__n5_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n6_point(eps, s0, r, phi):
+def _landau_alpha__n6_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.7224194364083982
-    x1 = 6.9282032302755088 * r - 1
-    x2 = 1.8612097182041991 * r
-    x3 = -s0 * x2
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.196152422706632
         * r
@@ -3129,14 +3196,16 @@ def _landau_alpha__n6_point(eps, s0, r, phi):
                 / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n6_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n6_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n6_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3154,22 +3223,21 @@ def landau_alpha__n6(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n6_parallel if parallel else _landau_alpha__n6_serial)(*flat, *outs)
+    (_landau_alpha__n6_parallel if parallel else _landau_alpha__n6_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n6_phidefault_point(eps, s0, r):
+def _landau_alpha__n6_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.7224194364083982
-    x1 = 6.9282032302755088 * r - 1
-    x2 = 1.8612097182041991 * r
-    x3 = -s0 * x2
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.196152422706632
         * r
@@ -3185,14 +3253,16 @@ def _landau_alpha__n6_phidefault_point(eps, s0, r):
                 / (13.856406460551018 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n6_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n6_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n6_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3211,24 +3281,21 @@ def landau_alpha__n6_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n6_phidefault_parallel if parallel else _landau_alpha__n6_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n7_point(eps, s0, r, phi):
+def _landau_alpha__n7_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.6720688074450352
-    x1 = 6.7420446633054008 * r - 1
-    x2 = 1.8360344037225176 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.0565334974790508
         * r
@@ -3244,14 +3311,16 @@ def _landau_alpha__n7_point(eps, s0, r, phi):
                 / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n7_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n7_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n7_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3269,22 +3338,21 @@ def landau_alpha__n7(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n7_parallel if parallel else _landau_alpha__n7_serial)(*flat, *outs)
+    (_landau_alpha__n7_parallel if parallel else _landau_alpha__n7_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n7_phidefault_point(eps, s0, r):
+def _landau_alpha__n7_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6720688074450352
-    x1 = 6.7420446633054008 * r - 1
-    x2 = 1.8360344037225176 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         5.0565334974790508
         * r
@@ -3300,14 +3368,16 @@ def _landau_alpha__n7_phidefault_point(eps, s0, r):
                 / (13.484089326610802 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n7_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n7_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n7_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3326,24 +3396,21 @@ def landau_alpha__n7_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n7_phidefault_parallel if parallel else _landau_alpha__n7_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n8_point(eps, s0, r, phi):
+def _landau_alpha__n8_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.6407188844978187
-    x1 = 6.6274169979695206 * r - 1
-    x2 = 1.8203594422489093 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.9705627484771409
         * r
@@ -3359,14 +3426,16 @@ def _landau_alpha__n8_point(eps, s0, r, phi):
                 / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n8_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n8_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n8_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3384,22 +3453,21 @@ def landau_alpha__n8(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n8_parallel if parallel else _landau_alpha__n8_serial)(*flat, *outs)
+    (_landau_alpha__n8_parallel if parallel else _landau_alpha__n8_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n8_phidefault_point(eps, s0, r):
+def _landau_alpha__n8_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.6407188844978187
-    x1 = 6.6274169979695206 * r - 1
-    x2 = 1.8203594422489093 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.9705627484771409
         * r
@@ -3415,14 +3483,16 @@ def _landau_alpha__n8_phidefault_point(eps, s0, r):
                 / (13.254833995939041 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n8_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n8_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n8_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3441,24 +3511,21 @@ def landau_alpha__n8_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n8_phidefault_parallel if parallel else _landau_alpha__n8_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n10_point(eps, s0, r, phi):
+def _landau_alpha__n10_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.6051058027908494
-    x1 = 6.4983939246581262 * r - 1
-    x2 = 1.8025529013954247 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.8737954434935951
         * r
@@ -3474,14 +3541,16 @@ def _landau_alpha__n10_point(eps, s0, r, phi):
                 / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n10_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n10_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n10_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3499,22 +3568,21 @@ def landau_alpha__n10(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n10_parallel if parallel else _landau_alpha__n10_serial)(*flat, *outs)
+    (_landau_alpha__n10_parallel if parallel else _landau_alpha__n10_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n10_phidefault_point(eps, s0, r):
+def _landau_alpha__n10_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6051058027908494
-    x1 = 6.4983939246581262 * r - 1
-    x2 = 1.8025529013954247 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.8737954434935951
         * r
@@ -3530,14 +3598,16 @@ def _landau_alpha__n10_phidefault_point(eps, s0, r):
                 / (12.996787849316252 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n10_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n10_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n10_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3556,24 +3626,21 @@ def landau_alpha__n10_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n10_phidefault_parallel if parallel else _landau_alpha__n10_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n12_point(eps, s0, r, phi):
+def _landau_alpha__n12_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.5863018886722142
-    x1 = 6.4307806183469447 * r - 1
-    x2 = 1.7931509443361071 * r
-    x3 = -s0 * x2
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.8230854637602087
         * r
@@ -3589,14 +3656,16 @@ def _landau_alpha__n12_point(eps, s0, r, phi):
                 / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n12_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n12_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_alpha__n12_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3614,22 +3683,21 @@ def landau_alpha__n12(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_alpha__n12_parallel if parallel else _landau_alpha__n12_serial)(*flat, *outs)
+    (_landau_alpha__n12_parallel if parallel else _landau_alpha__n12_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_alpha__n12_phidefault_point(eps, s0, r):
+def _landau_alpha__n12_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.5863018886722142
-    x1 = 6.4307806183469447 * r - 1
-    x2 = 1.7931509443361071 * r
-    x3 = -s0 * x2
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x5 = -x2 * x4
-    x6 = _cubic_root(x1, x3, x5, True)
+    x6 = deficit0
     return (
         4.8230854637602087
         * r
@@ -3645,14 +3713,16 @@ def _landau_alpha__n12_phidefault_point(eps, s0, r):
                 / (12.861561236693889 * r + 2 * x6**2 - 6 * x6 + 4)
             )
         )
-        * (1 if x0 else _cubic_root(x1, x3, x5, False) ** 2),
+        * (1 if x0 else root0**2),
     )
 
 
 def _landau_alpha__n12_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_alpha__n12_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_alpha__n12_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3671,26 +3741,23 @@ def landau_alpha__n12_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n12_phidefault_parallel if parallel else _landau_alpha__n12_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n3_point(eps, s0, r, phi):
+def _landau_beta__n3_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 4.559014113909555
-    x1 = 10.392304845413264 * r - 1
-    x2 = 2.2795070569547775 * r
-    x3 = -s0 * x2
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     x9 = x6 * (
         eps
         - (
@@ -3715,9 +3782,11 @@ def _landau_beta__n3_point(eps, s0, r, phi):
 
 
 def _landau_beta__n3_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n3_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n3_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3735,24 +3804,23 @@ def landau_beta__n3(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n3_parallel if parallel else _landau_beta__n3_serial)(*flat, *outs)
+    (_landau_beta__n3_parallel if parallel else _landau_beta__n3_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n3_phidefault_point(eps, s0, r):
+def _landau_beta__n3_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 4.559014113909555
-    x1 = 10.392304845413264 * r - 1
-    x2 = 2.2795070569547775 * r
-    x3 = -s0 * x2
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x4 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -3777,9 +3845,11 @@ def _landau_beta__n3_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n3_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n3_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n3_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3798,26 +3868,23 @@ def landau_beta__n3_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n3_phidefault_parallel if parallel else _landau_beta__n3_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n4_point(eps, s0, r, phi):
+def _landau_beta__n4_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 4
-    x1 = 8 * r - 1
-    x2 = 2 * r
-    x3 = -s0 * x2
     x4 = s0 - 4
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
     x8 = np.cos(4 * phi)
-    x9 = _cubic_root(x1, x3, x5, True)
+    x9 = deficit0
     x10 = eps - (
         (1 / 4) * s0 - 1 if x0 else -1 / 2 * x4 * (x9 - 2) / (16 * r + 2 * x9**2 - 6 * x9 + 4)
     )
@@ -3838,9 +3905,11 @@ def _landau_beta__n4_point(eps, s0, r, phi):
 
 
 def _landau_beta__n4_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n4_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n4_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3858,23 +3927,22 @@ def landau_beta__n4(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n4_parallel if parallel else _landau_beta__n4_serial)(*flat, *outs)
+    (_landau_beta__n4_parallel if parallel else _landau_beta__n4_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n4_phidefault_point(eps, s0, r):
+def _landau_beta__n4_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 4
-    x1 = 8 * r - 1
-    x2 = 2 * r
-    x3 = -s0 * x2
     x4 = s0 - 4
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 3)
         * r
@@ -3896,9 +3964,11 @@ def _landau_beta__n4_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n4_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n4_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n4_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3917,26 +3987,23 @@ def landau_beta__n4_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n4_phidefault_parallel if parallel else _landau_beta__n4_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n5_point(eps, s0, r, phi):
+def _landau_beta__n5_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.8119352775338693
-    x1 = 7.2654252800536092 * r - 1
-    x2 = 1.9059676387669346 * r
-    x3 = -s0 * x2
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -3961,9 +4028,11 @@ def _landau_beta__n5_point(eps, s0, r, phi):
 
 
 def _landau_beta__n5_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n5_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n5_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -3981,24 +4050,23 @@ def landau_beta__n5(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n5_parallel if parallel else _landau_beta__n5_serial)(*flat, *outs)
+    (_landau_beta__n5_parallel if parallel else _landau_beta__n5_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n5_phidefault_point(eps, s0, r):
+def _landau_beta__n5_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.8119352775338693
-    x1 = 7.2654252800536092 * r - 1
-    x2 = 1.9059676387669346 * r
-    x3 = -s0 * x2
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x4 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4023,9 +4091,11 @@ def _landau_beta__n5_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n5_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n5_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n5_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4044,26 +4114,23 @@ def landau_beta__n5_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n5_phidefault_parallel if parallel else _landau_beta__n5_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n6_point(eps, s0, r, phi):
+def _landau_beta__n6_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.7224194364083982
-    x1 = 6.9282032302755088 * r - 1
-    x2 = 1.8612097182041991 * r
-    x3 = -s0 * x2
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     x9 = x6 * (
         eps
         - (
@@ -4088,9 +4155,11 @@ def _landau_beta__n6_point(eps, s0, r, phi):
 
 
 def _landau_beta__n6_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n6_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n6_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4108,24 +4177,23 @@ def landau_beta__n6(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n6_parallel if parallel else _landau_beta__n6_serial)(*flat, *outs)
+    (_landau_beta__n6_parallel if parallel else _landau_beta__n6_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n6_phidefault_point(eps, s0, r):
+def _landau_beta__n6_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.7224194364083982
-    x1 = 6.9282032302755088 * r - 1
-    x2 = 1.8612097182041991 * r
-    x3 = -s0 * x2
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x4 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4150,9 +4218,11 @@ def _landau_beta__n6_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n6_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n6_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n6_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4171,26 +4241,23 @@ def landau_beta__n6_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n6_phidefault_parallel if parallel else _landau_beta__n6_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n7_point(eps, s0, r, phi):
+def _landau_beta__n7_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.6720688074450352
-    x1 = 6.7420446633054008 * r - 1
-    x2 = 1.8360344037225176 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4215,9 +4282,11 @@ def _landau_beta__n7_point(eps, s0, r, phi):
 
 
 def _landau_beta__n7_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n7_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n7_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4235,24 +4304,23 @@ def landau_beta__n7(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n7_parallel if parallel else _landau_beta__n7_serial)(*flat, *outs)
+    (_landau_beta__n7_parallel if parallel else _landau_beta__n7_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n7_phidefault_point(eps, s0, r):
+def _landau_beta__n7_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6720688074450352
-    x1 = 6.7420446633054008 * r - 1
-    x2 = 1.8360344037225176 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x4 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4277,9 +4345,11 @@ def _landau_beta__n7_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n7_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n7_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n7_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4298,26 +4368,23 @@ def landau_beta__n7_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n7_phidefault_parallel if parallel else _landau_beta__n7_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n8_point(eps, s0, r, phi):
+def _landau_beta__n8_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 > 3.6407188844978187
-    x1 = 6.6274169979695206 * r - 1
-    x2 = 1.8203594422489093 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     x9 = eps - (
         0.27467102836695251 * x4
         if x0
@@ -4340,9 +4407,11 @@ def _landau_beta__n8_point(eps, s0, r, phi):
 
 
 def _landau_beta__n8_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n8_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n8_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4360,24 +4429,23 @@ def landau_beta__n8(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n8_parallel if parallel else _landau_beta__n8_serial)(*flat, *outs)
+    (_landau_beta__n8_parallel if parallel else _landau_beta__n8_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n8_phidefault_point(eps, s0, r):
+def _landau_beta__n8_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 > 3.6407188844978187
-    x1 = 6.6274169979695206 * r - 1
-    x2 = 1.8203594422489093 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x4 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (9 / 16)
         * r
@@ -4402,9 +4470,11 @@ def _landau_beta__n8_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n8_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n8_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n8_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4423,26 +4493,23 @@ def landau_beta__n8_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n8_phidefault_parallel if parallel else _landau_beta__n8_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n10_point(eps, s0, r, phi):
+def _landau_beta__n10_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.6051058027908494
-    x1 = 6.4983939246581262 * r - 1
-    x2 = 1.8025529013954247 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4467,9 +4534,11 @@ def _landau_beta__n10_point(eps, s0, r, phi):
 
 
 def _landau_beta__n10_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n10_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n10_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4487,24 +4556,23 @@ def landau_beta__n10(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n10_parallel if parallel else _landau_beta__n10_serial)(*flat, *outs)
+    (_landau_beta__n10_parallel if parallel else _landau_beta__n10_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n10_phidefault_point(eps, s0, r):
+def _landau_beta__n10_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.6051058027908494
-    x1 = 6.4983939246581262 * r - 1
-    x2 = 1.8025529013954247 * r
-    x3 = -s0 * x2
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x4 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 128)
         * r
@@ -4529,9 +4597,11 @@ def _landau_beta__n10_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n10_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n10_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n10_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4550,26 +4620,23 @@ def landau_beta__n10_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n10_phidefault_parallel if parallel else _landau_beta__n10_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n12_point(eps, s0, r, phi):
+def _landau_beta__n12_point(eps, s0, r, phi, root0, deficit0):
     x0 = s0 >= 3.5863018886722142
-    x1 = 6.4307806183469447 * r - 1
-    x2 = 1.7931509443361071 * r
-    x3 = -s0 * x2
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 64)
         * r
@@ -4594,9 +4661,11 @@ def _landau_beta__n12_point(eps, s0, r, phi):
 
 
 def _landau_beta__n12_loop(loop):
-    def run(eps_in, s0_in, r_in, phi_in, out0):
+    def run(eps_in, s0_in, r_in, phi_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n12_point(eps_in[i], s0_in[i], r_in[i], phi_in[i])
+            res = _landau_beta__n12_point(
+                eps_in[i], s0_in[i], r_in[i], phi_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4614,24 +4683,23 @@ def landau_beta__n12(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
+    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
-    (_landau_beta__n12_parallel if parallel else _landau_beta__n12_serial)(*flat, *outs)
+    (_landau_beta__n12_parallel if parallel else _landau_beta__n12_serial)(
+        *flat, root0, deficit0, *outs
+    )
     outs = _results(shape, outs)
     return outs[0]
 
 
 @_JIT
-def _landau_beta__n12_phidefault_point(eps, s0, r):
+def _landau_beta__n12_phidefault_point(eps, s0, r, root0, deficit0):
     x0 = s0 >= 3.5863018886722142
-    x1 = 6.4307806183469447 * r - 1
-    x2 = 1.7931509443361071 * r
-    x3 = -s0 * x2
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x4 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x5 = -x2 * x4
-    x6 = 1 if x0 else _cubic_root(x1, x3, x5, False)
+    x6 = 1 if x0 else root0
     x7 = x6 * (eps + 1)
-    x8 = _cubic_root(x1, x3, x5, True)
+    x8 = deficit0
     return (
         (1 / 64)
         * r
@@ -4656,9 +4724,11 @@ def _landau_beta__n12_phidefault_point(eps, s0, r):
 
 
 def _landau_beta__n12_phidefault_loop(loop):
-    def run(eps_in, s0_in, r_in, out0):
+    def run(eps_in, s0_in, r_in, root0_in, deficit0_in, out0):
         for i in loop(eps_in.shape[0]):
-            res = _landau_beta__n12_phidefault_point(eps_in[i], s0_in[i], r_in[i])
+            res = _landau_beta__n12_phidefault_point(
+                eps_in[i], s0_in[i], r_in[i], root0_in[i], deficit0_in[i]
+            )
             out0[i] = res[0]
 
     return run
@@ -4677,9 +4747,10 @@ def landau_beta__n12_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
+    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n12_phidefault_parallel if parallel else _landau_beta__n12_phidefault_serial)(
-        *flat, *outs
+        *flat, root0, deficit0, *outs
     )
     outs = _results(shape, outs)
     return outs[0]

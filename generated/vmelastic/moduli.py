@@ -46,6 +46,62 @@ def _positive_cubic_root__n4(s0, r):
     return _rt.positive_cubic_root(8 * r - 1, -s0 * x0, -x0 * (s0 - 4), both=True)
 
 
+def _convex_root__n4(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        return 2 * np.where(
+            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
+        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        return 2 * np.where(
+            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+        ) + 2 * np.where(
+            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n4_2(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        return 2 * t**2 / (_rt.hypot(1, t) + 1)
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
 def _positive_cubic_root__n5(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.9059676387669346 * r
@@ -58,6 +114,242 @@ def _positive_cubic_root__n5(s0, r):
     )
 
 
+def _convex_root__n5(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.30901699437494745 * y1
+        y8 = 0.95105651629515353 * y2 + y7
+        y9 = 0.95105651629515353 * y1
+        y10 = 0.30901699437494745 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.30901699437494745 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.80901699437494745 * y1
+        y16 = y15 + 0.58778525229247314 * y2
+        y17 = 0.58778525229247314 * y1
+        y18 = 0.80901699437494745 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
+        y22 = y21 + 1
+        y23 = y15 - 0.58778525229247314 * y2
+        y24 = -y23
+        y25 = y17 + y18
+        y26 = t * y24
+        y27 = y25 * y26
+        y28 = _rt.hypot(y23, y25 - y26)
+        y29 = -0.95105651629515353 * y2 + y7
+        y30 = -y29
+        y31 = y10 + y9
+        y32 = t * y30
+        y33 = y31 * y32
+        y34 = _rt.hypot(y29, y31 - y32)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
+            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.30901699437494745 * y1
+        y13 = 0.95105651629515353 * y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353 * y1
+        y16 = 0.30901699437494745 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.30901699437494745 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.80901699437494745 * y1
+        y26 = 0.58778525229247314 * y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314 * y1
+        y29 = 0.80901699437494745 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.80901699437494745 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = -0.58778525229247314 * y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t * y39
+        y43 = y41 * y42
+        y44 = y41 - y42
+        y45 = _rt.hypot(y38, y44)
+        y46 = -y43 + y45 + 1
+        y47 = y39 * y41
+        y48 = y38 * y44 / y45
+        y49 = -0.95105651629515353 * y0 + y12
+        y50 = -y49
+        y51 = y50**4
+        y52 = y15 + y19
+        y53 = t * y50
+        y54 = y52 * y53
+        y55 = y52 - y53
+        y56 = _rt.hypot(y49, y55)
+        y57 = -y54 + y56 + 1
+        y58 = y50 * y52
+        y59 = y49 * y55 / y56
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + np.where(
+                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
+            )
+            + np.where(
+                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n5_2(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.47552825814757677 * t
+        y2 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529 * y0
+        y5 = 0.29389262614623657 * t
+        y6 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162 * y0
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
+            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
+            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657 * t
+        y3 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = _rt.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.0091186271093947162 * y9
+        y11 = 0.47552825814757677 * t
+        y12 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
+        y14 = _rt.hypot(0.80901699437494745, y13)
+        y15 = -y11 + y14 + 1
+        y16 = 0.85676274578121059 * t
+        y17 = y13 / y14
+        y18 = 0.42838137289060529 * y9
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y20 = _rt.hypot(0.30901699437494745, y19)
+        y21 = y2 + y20 + 1
+        y22 = y19 / y20
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = _rt.hypot(0.80901699437494745, y23)
+        y25 = y11 + y24 + 1
+        y26 = y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
+                / y15**2,
+                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y11, -1),
+                y16 / y25
+                + y18
+                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
+                / y25**2,
+                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
+                / y21**2
+                + y7 / y21,
+                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
+            )
+            + np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+                / y6**2
+                + y7 / y6,
+                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
 def _positive_cubic_root__n6(s0, r):
     # the positive root of a cubic shared by the kernels below, and its deficit 1 - root
     x0 = 1.8612097182041991 * r
@@ -68,6 +360,152 @@ def _positive_cubic_root__n6(s0, r):
         -x0 * ((s0 - 3.7224194364083982) - 1.6572202617912562e-16),
         both=True,
     )
+
+
+def _convex_root__n6(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = (1 / 2) * y1
+        y8 = 0.8660254037844386 * y2 + y7
+        y9 = 0.8660254037844386 * y1
+        y10 = (1 / 2) * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * ((1 / 2) * y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386 * y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t * y16
+        y19 = y17 * y18
+        y20 = _rt.hypot(y15, y17 - y18)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
+            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = (1 / 2) * y1
+        y13 = 0.8660254037844386 * y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386 * y1
+        y16 = (1 / 2) * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = (1 / 2) * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = -0.8660254037844386 * y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t * y26
+        y30 = y28 * y29
+        y31 = y28 - y29
+        y32 = _rt.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26 * y28
+        y35 = y25 * y31 / y32
+        return (
+            2
+            * np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n6_2(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.4330127018922193 * t
+        y2 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = (1 / 16) * y0
+        y5 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
+            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193 * t
+        y3 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = _rt.hypot(1 / 2, y4)
+        y6 = -y2 + y5 + 1
+        y7 = (1 / 8) * t
+        y8 = (1 / 2) * y4 / y5
+        y9 = (1 / 16) * t**2
+        y10 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = _rt.hypot(1 / 2, y11)
+        y13 = y12 + y2 + 1
+        y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.greater_equal(y10, -4),
+                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
+                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y10, 4),
+                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
+                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
 
 
 def diagonal_shear_modulus(
@@ -245,50 +683,12 @@ def diagonal_shear_modulus(
 
 
 def _diagonal_shear_modulus__n4(eps, s0, r, phi):
-    # diagonal_shear_modulus, fixed: n = 4; 90 operations, 26 intermediates
+    # diagonal_shear_modulus, fixed: n = 4; 89 operations, 26 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n4_body(eps, s0, r, phi)
 
 
 def _diagonal_shear_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -310,7 +710,8 @@ def _diagonal_shear_modulus__n4_body(eps, s0, r, phi):
     x18 = x11**2
     x19 = x13**2 * x16
     x20 = 4 * x0 * (-eps + x7)
-    x21 = _rt.convex_root(_f0, _df0, x20, np.sqrt(np.maximum(0, x20)) / np.sqrt(x10**4 + x9**4))
+    root1 = _convex_root__n4(x20, np.sqrt(np.maximum(0, x20)) / np.sqrt(x10**4 + x9**4), phi)
+    x21 = root1
     x22 = x10 + x21 * x9
     x23 = 1 / np.sqrt(x14 + x22**2)
     x24 = -x10 * x21 + x9
@@ -324,20 +725,12 @@ def _diagonal_shear_modulus__n4_body(eps, s0, r, phi):
 
 
 def _diagonal_shear_modulus__n4_phidefault(eps, s0, r):
-    # diagonal_shear_modulus, fixed: n = 4, phi = default; 38 operations, 10 intermediates
+    # diagonal_shear_modulus, fixed: n = 4, phi = default; 37 operations, 10 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _diagonal_shear_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -348,7 +741,8 @@ def _diagonal_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    x9 = _rt.convex_root(_f0, _df0, x8, np.sqrt(np.maximum(0, x8))) ** 2
+    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
         x0 * x4 * (4 * eps - 4 * x7),
@@ -357,139 +751,12 @@ def _diagonal_shear_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _diagonal_shear_modulus__n5(eps, s0, r, phi):
-    # diagonal_shear_modulus, fixed: n = 5; 224 operations, 44 intermediates
+    # diagonal_shear_modulus, fixed: n = 5; 223 operations, 44 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n5_body(eps, s0, r, phi)
 
 
 def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -533,9 +800,7 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
     x39 = -0.76238705550677388 * x38
     x40 = x36**2
     x41 = -5 * x0 * x7
-    x42 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x41,
         np.sqrt(np.maximum(0, x41))
         / np.sqrt(
@@ -545,7 +810,9 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x36**4
             + (1 / 2) * x9**4
         ),
+        phi,
     )
+    x42 = root1
     x43 = x19 * x42
     x44 = x33 * x42
     return np.where(
@@ -603,111 +870,12 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
 
 
 def _diagonal_shear_modulus__n5_phidefault(eps, s0, r):
-    # diagonal_shear_modulus, fixed: n = 5, phi = default; 77 operations, 11 intermediates
+    # diagonal_shear_modulus, fixed: n = 5, phi = default; 76 operations, 11 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -718,7 +886,8 @@ def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
     # hi + lo = 0.44811986776556479729 (the rounding of hi added back)
@@ -751,94 +920,12 @@ def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _diagonal_shear_modulus__n6(eps, s0, r, phi):
-    # diagonal_shear_modulus, fixed: n = 6; 152 operations, 45 intermediates
+    # diagonal_shear_modulus, fixed: n = 6; 151 operations, 45 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -887,9 +974,10 @@ def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
         * (0.38490017945975052 * x30**2 + 0.38490017945975052 * x35)
     )
     x37 = -6 * x0 * x7
-    x38 = _rt.convex_root(
-        _f0, _df0, x37, np.sqrt(np.maximum(0, x37)) / np.sqrt(x22**4 + x28**4 + x9**4)
+    root1 = _convex_root__n6(
+        x37, np.sqrt(np.maximum(0, x37)) / np.sqrt(x22**4 + x28**4 + x9**4), phi
     )
+    x38 = root1
     x39 = x10 * x38 + x12
     x40 = 1 / np.sqrt(x15 + (x11 + x38 * x9) ** 2)
     x41 = 0.62040323940139974 * x28 * x38 + x32
@@ -908,66 +996,12 @@ def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
 
 
 def _diagonal_shear_modulus__n6_phidefault(eps, s0, r):
-    # diagonal_shear_modulus, fixed: n = 6, phi = default; 61 operations, 14 intermediates
+    # diagonal_shear_modulus, fixed: n = 6, phi = default; 60 operations, 14 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -978,7 +1012,8 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
     x11 = (x10 - 0.537284965911771) + 3.5507133598214609e-17
@@ -3393,50 +3428,12 @@ def shear_modulus(
 
 
 def _shear_modulus__n4(eps, s0, r, phi):
-    # shear_modulus, fixed: n = 4; 88 operations, 23 intermediates
+    # shear_modulus, fixed: n = 4; 87 operations, 23 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n4_body(eps, s0, r, phi)
 
 
 def _shear_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -3451,7 +3448,8 @@ def _shear_modulus__n4_body(eps, s0, r, phi):
     x11 = np.sin(phi)
     x12 = x11**2
     x13 = 4 * x0 * (-eps + x7)
-    x14 = _rt.convex_root(_f0, _df0, x13, np.sqrt(np.maximum(0, x13)) / np.sqrt(x11**4 + x9**4))
+    root1 = _convex_root__n4(x13, np.sqrt(np.maximum(0, x13)) / np.sqrt(x11**4 + x9**4), phi)
+    x14 = root1
     x15 = x11 * x14 + x9
     x16 = x15**2
     x17 = 1 / np.sqrt(x12 + x16)
@@ -3469,20 +3467,12 @@ def _shear_modulus__n4_body(eps, s0, r, phi):
 
 
 def _shear_modulus__n4_phidefault(eps, s0, r):
-    # shear_modulus, fixed: n = 4, phi = default; 48 operations, 12 intermediates
+    # shear_modulus, fixed: n = 4, phi = default; 47 operations, 12 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _shear_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -3492,7 +3482,8 @@ def _shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    x9 = _rt.convex_root(_f0, _df0, x8, np.sqrt(np.maximum(0, x8))) ** 2
+    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    x9 = root1**2
     x10 = x9 + 1
     x11 = 1 / np.sqrt(x10)
     x12 = 2 * x11 * x9 + 2
@@ -3504,139 +3495,12 @@ def _shear_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _shear_modulus__n5(eps, s0, r, phi):
-    # shear_modulus, fixed: n = 5; 225 operations, 50 intermediates
+    # shear_modulus, fixed: n = 5; 224 operations, 50 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n5_body(eps, s0, r, phi)
 
 
 def _shear_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -3713,9 +3577,7 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
     )
     x36 = x4 * x8
     x37 = -5 * x0 * x7
-    x38 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x37,
         np.sqrt(np.maximum(0, x37))
         / np.sqrt(
@@ -3725,7 +3587,9 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x31**4
             + (1 / 2) * x9**4
         ),
+        phi,
     )
+    x38 = root1
     x39 = x38 * x9
     x40 = 1 / np.sqrt(x10 + (x11 + x39) ** 2)
     x41 = 1 / np.sqrt(x22 + (x21 * x38 - x25) ** 2)
@@ -3761,111 +3625,12 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
 
 
 def _shear_modulus__n5_phidefault(eps, s0, r):
-    # shear_modulus, fixed: n = 5, phi = default; 103 operations, 20 intermediates
+    # shear_modulus, fixed: n = 5, phi = default; 102 operations, 20 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _shear_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -3876,7 +3641,8 @@ def _shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = x9**2
     x11 = 0.76238705550677388 / np.sqrt(x10 + 1)
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
@@ -3916,94 +3682,12 @@ def _shear_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _shear_modulus__n6(eps, s0, r, phi):
-    # shear_modulus, fixed: n = 6; 154 operations, 42 intermediates
+    # shear_modulus, fixed: n = 6; 153 operations, 42 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _shear_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -4055,9 +3739,10 @@ def _shear_modulus__n6_body(eps, s0, r, phi):
     )
     x25 = x4 * x8
     x26 = -6 * x0 * x7
-    x27 = _rt.convex_root(
-        _f0, _df0, x26, np.sqrt(np.maximum(0, x26)) / np.sqrt(x18**4 + x20**4 + x9**4)
+    root1 = _convex_root__n6(
+        x26, np.sqrt(np.maximum(0, x26)) / np.sqrt(x18**4 + x20**4 + x9**4), phi
     )
+    x27 = root1
     x28 = x27 * x9
     x29 = 1 / np.sqrt(x10 + (x11 + x28) ** 2)
     x30 = 1 / np.sqrt(x21 + (x20 * x27 - x22) ** 2)
@@ -4084,66 +3769,12 @@ def _shear_modulus__n6_body(eps, s0, r, phi):
 
 
 def _shear_modulus__n6_phidefault(eps, s0, r):
-    # shear_modulus, fixed: n = 6, phi = default; 77 operations, 21 intermediates
+    # shear_modulus, fixed: n = 6, phi = default; 76 operations, 21 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _shear_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -4154,7 +3785,8 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = x9**2
     x11 = 1.2408064788027995 / np.sqrt(x10 + 1)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
@@ -4355,50 +3987,12 @@ def simple_shear_modulus(
 
 
 def _simple_shear_modulus__n4(eps, s0, r, phi):
-    # simple_shear_modulus, fixed: n = 4; 81 operations, 22 intermediates
+    # simple_shear_modulus, fixed: n = 4; 80 operations, 22 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n4_body(eps, s0, r, phi)
 
 
 def _simple_shear_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = np.sin(phi)
@@ -4416,7 +4010,8 @@ def _simple_shear_modulus__n4_body(eps, s0, r, phi):
     x14 = -1 / 2 * x11 * (x13 - 2) / (16 * r + 2 * x13**2 - 6 * x13 + 4)
     x15 = np.where(x10, x9, x14)
     x16 = 4 * x0 * (-eps + x15)
-    x17 = _rt.convex_root(_f0, _df0, x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4))
+    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
+    x17 = root1
     x18 = x1 * x17 + x4
     x19 = 1 / np.sqrt(x18**2 + x8)
     x20 = x1 - x17 * x4
@@ -4430,20 +4025,12 @@ def _simple_shear_modulus__n4_body(eps, s0, r, phi):
 
 
 def _simple_shear_modulus__n4_phidefault(eps, s0, r):
-    # simple_shear_modulus, fixed: n = 4, phi = default; 38 operations, 10 intermediates
+    # simple_shear_modulus, fixed: n = 4, phi = default; 37 operations, 10 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _simple_shear_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -4454,7 +4041,8 @@ def _simple_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    x9 = _rt.convex_root(_f0, _df0, x8, np.sqrt(np.maximum(0, x8))) ** 2
+    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
         x0 * x4 * (4 * eps - 4 * x7),
@@ -4463,139 +4051,12 @@ def _simple_shear_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _simple_shear_modulus__n5(eps, s0, r, phi):
-    # simple_shear_modulus, fixed: n = 5; 189 operations, 38 intermediates
+    # simple_shear_modulus, fixed: n = 5; 188 operations, 38 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n5_body(eps, s0, r, phi)
 
 
 def _simple_shear_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.sin(phi)
     x1 = np.cos(phi)
@@ -4634,9 +4095,7 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
     x32 = x15**2
     x33 = 0.76238705550677388 * x16
     x34 = -5 * x17 * x24
-    x35 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x34,
         np.sqrt(np.maximum(0, x34))
         / np.sqrt(
@@ -4646,7 +4105,9 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x7**4
             + (1 / 2) * x9**4
         ),
+        phi,
     )
+    x35 = root1
     x36 = x0 * x35
     x37 = x35 * x7
     x38 = x14 * x35
@@ -4704,111 +4165,12 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
 
 
 def _simple_shear_modulus__n5_phidefault(eps, s0, r):
-    # simple_shear_modulus, fixed: n = 5, phi = default; 77 operations, 11 intermediates
+    # simple_shear_modulus, fixed: n = 5, phi = default; 76 operations, 11 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -4819,7 +4181,8 @@ def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
     # hi + lo = 0.44811986776556479729 (the rounding of hi added back)
@@ -4852,94 +4215,12 @@ def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _simple_shear_modulus__n6(eps, s0, r, phi):
-    # simple_shear_modulus, fixed: n = 6; 128 operations, 38 intermediates
+    # simple_shear_modulus, fixed: n = 6; 127 operations, 38 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _simple_shear_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.sin(phi)
     x1 = np.cos(phi)
@@ -4977,9 +4258,8 @@ def _simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
     x28 = (x26 + 0.62040323940139974) - 9.3870964576509492e-18
     x29 = -6 * x16 * x9
-    x30 = _rt.convex_root(
-        _f0, _df0, x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4)
-    )
+    root1 = _convex_root__n6(x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi)
+    x30 = root1
     x31 = x0 * x30
     x32 = x18 + 0.62040323940139974 * x31
     x33 = 1 / np.sqrt(x17 + (x1 + x31) ** 2)
@@ -5011,66 +4291,12 @@ def _simple_shear_modulus__n6_body(eps, s0, r, phi):
 
 
 def _simple_shear_modulus__n6_phidefault(eps, s0, r):
-    # simple_shear_modulus, fixed: n = 6, phi = default; 61 operations, 14 intermediates
+    # simple_shear_modulus, fixed: n = 6, phi = default; 60 operations, 14 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _simple_shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -5081,7 +4307,8 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
     x11 = (x10 - 0.537284965911771) + 3.5507133598214609e-17
@@ -5598,50 +4825,12 @@ def stiffest_shear_axis(
 
 
 def _stiffest_shear_axis__n4(eps, s0, r, phi):
-    # stiffest_shear_axis, fixed: n = 4; 120 operations, 35 intermediates
+    # stiffest_shear_axis, fixed: n = 4; 119 operations, 35 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n4_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_axis__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 4 * phi
     x1 = np.greater_equal(s0, 4)
@@ -5653,7 +4842,8 @@ def _stiffest_shear_axis__n4_body(eps, s0, r, phi):
     x8 = x7**2
     x9 = np.cos(phi)
     x10 = 4 * (-eps + np.where(x1, x2, x6)) / (eps + 1)
-    x11 = _rt.convex_root(_f0, _df0, x10, np.sqrt(np.maximum(0, x10)) / np.sqrt(x7**4 + x9**4))
+    root1 = _convex_root__n4(x10, np.sqrt(np.maximum(0, x10)) / np.sqrt(x7**4 + x9**4), phi)
+    x11 = root1
     x12 = x11 * x7 + x9
     x13 = x12**2
     x14 = 1 / np.sqrt(x13 + x8)
@@ -5687,20 +4877,12 @@ def _stiffest_shear_axis__n4_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_axis__n4_phidefault(eps, s0, r):
-    # stiffest_shear_axis, fixed: n = 4, phi = default; 47 operations, 11 intermediates
+    # stiffest_shear_axis, fixed: n = 4, phi = default; 46 operations, 11 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n4_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_axis__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = np.greater_equal(s0, 4)
     x1 = (1 / 4) * s0 - 1
@@ -5708,7 +4890,8 @@ def _stiffest_shear_axis__n4_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -1 / 2 * x2 * (x4 - 2) / (16 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 4 * (-eps + np.where(x0, x1, x5)) / (eps + 1)
-    x7 = _rt.convex_root(_f0, _df0, x6, np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n4_2(x6, np.sqrt(np.maximum(0, x6)))
+    x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
     x10 = x7 * (-x9 * (x8 - 1) / (_rt.hypot(1, x7) + 1) + 1)
@@ -5721,139 +4904,12 @@ def _stiffest_shear_axis__n4_phidefault_body(eps, s0, r):
 
 
 def _stiffest_shear_axis__n5(eps, s0, r, phi):
-    # stiffest_shear_axis, fixed: n = 5; 258 operations, 80 intermediates
+    # stiffest_shear_axis, fixed: n = 5; 257 operations, 80 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n5_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -5873,9 +4929,7 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
     x15 = -x14
     x16 = x13 + 0.95105651629515353 * x7
     x17 = x10 + 0.58778525229247314 * x7
-    x18 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x9,
         np.sqrt(np.maximum(0, x9))
         / np.sqrt(
@@ -5885,7 +4939,9 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
             + (1 / 2) * x17**4
             + (1 / 2) * x6**4
         ),
+        phi,
     )
+    x18 = root1
     x19 = x6**2
     x20 = 0.58123402240428867 * x19
     x21 = x18 * x20 + 1.1624680448085773 * x8
@@ -6020,111 +5076,12 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_axis__n5_phidefault(eps, s0, r):
-    # stiffest_shear_axis, fixed: n = 5, phi = default; 169 operations, 45 intermediates
+    # stiffest_shear_axis, fixed: n = 5, phi = default; 168 operations, 45 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n5_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater(s0, 3.8119352775338693)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -6133,7 +5090,8 @@ def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -0.52466787980038831 * x1 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 5 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
-    x7 = _rt.convex_root(_f0, _df0, x6, 1.0327955589886446 * np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n5_2(x6, 1.0327955589886446 * np.sqrt(np.maximum(0, x6)))
+    x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
     x10 = 0.76238705550677388 * x9
@@ -6275,94 +5233,12 @@ def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
 
 
 def _stiffest_shear_axis__n6(eps, s0, r, phi):
-    # stiffest_shear_axis, fixed: n = 6; 191 operations, 64 intermediates
+    # stiffest_shear_axis, fixed: n = 6; 190 operations, 64 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n6_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -6378,9 +5254,8 @@ def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
     x11 = x10 - 0.8660254037844386 * x8
     x12 = -x11
     x13 = x10 + 0.8660254037844386 * x8
-    x14 = _rt.convex_root(
-        _f0, _df0, x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x12**4 + x13**4 + x6**4)
-    )
+    root1 = _convex_root__n6(x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x12**4 + x13**4 + x6**4), phi)
+    x14 = root1
     x15 = x14 * x6
     x16 = x15 + x8
     x17 = 1 / np.sqrt(x16**2 + x7)
@@ -6465,66 +5340,12 @@ def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_axis__n6_phidefault(eps, s0, r):
-    # stiffest_shear_axis, fixed: n = 6, phi = default; 133 operations, 36 intermediates
+    # stiffest_shear_axis, fixed: n = 6, phi = default; 132 operations, 36 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_axis__n6_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater(s0, 3.7224194364083982)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -6533,7 +5354,8 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -0.537284965911771 * x1 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 6 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
-    x7 = _rt.convex_root(_f0, _df0, x6, 0.94280904158206336 * np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n6_2(x6, 0.94280904158206336 * np.sqrt(np.maximum(0, x6)))
+    x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
     x10 = 1.2408064788027995 * x9
@@ -6800,50 +5622,12 @@ def stiffest_shear_modulus(
 
 
 def _stiffest_shear_modulus__n4(eps, s0, r, phi):
-    # stiffest_shear_modulus, fixed: n = 4; 109 operations, 29 intermediates
+    # stiffest_shear_modulus, fixed: n = 4; 108 operations, 29 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n4_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -6856,7 +5640,8 @@ def _stiffest_shear_modulus__n4_body(eps, s0, r, phi):
     x9 = -4 * x0 * x8
     x10 = np.sin(phi)
     x11 = np.cos(phi)
-    x12 = _rt.convex_root(_f0, _df0, x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x10**4 + x11**4))
+    root1 = _convex_root__n4(x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x10**4 + x11**4), phi)
+    x12 = root1
     x13 = x10**2
     x14 = x10 * x12 + x11
     x15 = x14**2
@@ -6893,20 +5678,12 @@ def _stiffest_shear_modulus__n4_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_modulus__n4_phidefault(eps, s0, r):
-    # stiffest_shear_modulus, fixed: n = 4, phi = default; 47 operations, 12 intermediates
+    # stiffest_shear_modulus, fixed: n = 4, phi = default; 46 operations, 12 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -6917,7 +5694,8 @@ def _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r):
     x7 = -1 / 2 * x3 * (x6 - 2) / (16 * r + 2 * x6**2 - 6 * x6 + 4)
     x8 = eps - np.where(x2, x1, x7)
     x9 = -4 * x0 * x8
-    x10 = _rt.convex_root(_f0, _df0, x9, np.sqrt(np.maximum(0, x9)))
+    root1 = _convex_root__n4_2(x9, np.sqrt(np.maximum(0, x9)))
+    x10 = root1
     x11 = x10**2
     x12 = x11 + 1
     return np.where(
@@ -6928,139 +5706,12 @@ def _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _stiffest_shear_modulus__n5(eps, s0, r, phi):
-    # stiffest_shear_modulus, fixed: n = 5; 249 operations, 65 intermediates
+    # stiffest_shear_modulus, fixed: n = 5; 248 operations, 65 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n5_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -7081,9 +5732,7 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
     x16 = -x15
     x17 = 0.95105651629515353 * x11 + x14
     x18 = x10 + 0.58778525229247314 * x11
-    x19 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x8,
         np.sqrt(np.maximum(0, x8))
         / np.sqrt(
@@ -7093,7 +5742,9 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x18**4
             + (1 / 2) * x9**4
         ),
+        phi,
     )
+    x19 = root1
     x20 = x11 * x9
     x21 = x9**2
     x22 = 0.58123402240428867 * x21
@@ -7238,111 +5889,12 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_modulus__n5_phidefault(eps, s0, r):
-    # stiffest_shear_modulus, fixed: n = 5, phi = default; 159 operations, 31 intermediates
+    # stiffest_shear_modulus, fixed: n = 5, phi = default; 158 operations, 31 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -7353,7 +5905,8 @@ def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = x9**2
     x11 = 1 / np.sqrt(x10 + 1)
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
@@ -7517,94 +6070,12 @@ def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _stiffest_shear_modulus__n6(eps, s0, r, phi):
-    # stiffest_shear_modulus, fixed: n = 6; 167 operations, 55 intermediates
+    # stiffest_shear_modulus, fixed: n = 6; 166 operations, 55 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -7621,9 +6092,8 @@ def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
     x12 = -0.8660254037844386 * x10 + x11
     x13 = -x12
     x14 = 0.8660254037844386 * x10 + x11
-    x15 = _rt.convex_root(
-        _f0, _df0, x8, np.sqrt(np.maximum(0, x8)) / np.sqrt(x13**4 + x14**4 + x9**4)
-    )
+    root1 = _convex_root__n6(x8, np.sqrt(np.maximum(0, x8)) / np.sqrt(x13**4 + x14**4 + x9**4), phi)
+    x15 = root1
     x16 = x9**2
     x17 = x15 * x9
     x18 = x10 + x17
@@ -7700,66 +6170,12 @@ def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
 
 
 def _stiffest_shear_modulus__n6_phidefault(eps, s0, r):
-    # stiffest_shear_modulus, fixed: n = 6, phi = default; 115 operations, 26 intermediates
+    # stiffest_shear_modulus, fixed: n = 6, phi = default; 114 operations, 26 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -7770,7 +6186,8 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = x9**2
     x11 = 1 / np.sqrt(x10 + 1)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
@@ -8035,50 +6452,12 @@ def tensor_bulk_modulus(
 
 
 def _tensor_bulk_modulus__n4(eps, s0, r, phi):
-    # tensor_bulk_modulus, fixed: n = 4; 88 operations, 24 intermediates
+    # tensor_bulk_modulus, fixed: n = 4; 87 operations, 24 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n4_body(eps, s0, r, phi)
 
 
 def _tensor_bulk_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = eps + 1
     x1 = np.greater_equal(s0, 4)
@@ -8093,7 +6472,8 @@ def _tensor_bulk_modulus__n4_body(eps, s0, r, phi):
     x14 = x13**2
     x15 = np.cos(phi)
     x16 = 4 * x8 * (-eps + x12)
-    x17 = _rt.convex_root(_f0, _df0, x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x13**4 + x15**4))
+    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x13**4 + x15**4), phi)
+    x17 = root1
     x18 = x13 * x17 + x15
     x19 = x18**2
     x20 = 1 / np.sqrt(x14 + x19)
@@ -8112,20 +6492,12 @@ def _tensor_bulk_modulus__n4_body(eps, s0, r, phi):
 
 
 def _tensor_bulk_modulus__n4_phidefault(eps, s0, r):
-    # tensor_bulk_modulus, fixed: n = 4, phi = default; 56 operations, 14 intermediates
+    # tensor_bulk_modulus, fixed: n = 4, phi = default; 55 operations, 14 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _tensor_bulk_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = eps + 1
     x1 = np.greater_equal(s0, 4)
@@ -8137,7 +6509,8 @@ def _tensor_bulk_modulus__n4_phidefault_body(eps, s0, r):
     x11 = -1 / 2 * x5 * (x10 - 2) / (16 * r + 2 * x10**2 - 6 * x10 + 4)
     x12 = np.where(x1, x9, x11)
     x13 = 4 * x8 * (-eps + x12)
-    x14 = _rt.convex_root(_f0, _df0, x13, np.sqrt(np.maximum(0, x13))) ** 2
+    root1 = _convex_root__n4_2(x13, np.sqrt(np.maximum(0, x13)))
+    x14 = root1**2
     x15 = x14 + 1
     x16 = 1 / np.sqrt(x15)
     x17 = 2 * x14 * x16 + 2
@@ -8149,139 +6522,12 @@ def _tensor_bulk_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _tensor_bulk_modulus__n5(eps, s0, r, phi):
-    # tensor_bulk_modulus, fixed: n = 5; 178 operations, 45 intermediates
+    # tensor_bulk_modulus, fixed: n = 5; 177 operations, 45 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n5_body(eps, s0, r, phi)
 
 
 def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 3.6327126400268046 * r
     x1 = eps + 1
@@ -8319,9 +6565,7 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
     x38 = x37**2
     x39 = x19 + x20
     x43 = -5 * x13 * x9
-    x44 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x43,
         np.sqrt(np.maximum(0, x43))
         / np.sqrt(
@@ -8331,7 +6575,9 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x35**4
             + (1 / 2) * x37**4
         ),
+        phi,
     )
+    x44 = root1
     x45 = x15 * x44
     x46 = 1 / np.sqrt(x16 + (x17 + x45) ** 2)
     x47 = 1 / np.sqrt(x28 + (x27 * x44 - x31) ** 2)
@@ -8367,111 +6613,12 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
 
 
 def _tensor_bulk_modulus__n5_phidefault(eps, s0, r):
-    # tensor_bulk_modulus, fixed: n = 5, phi = default; 110 operations, 23 intermediates
+    # tensor_bulk_modulus, fixed: n = 5, phi = default; 109 operations, 23 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 3.6327126400268046 * r
     x1 = eps + 1
@@ -8487,7 +6634,8 @@ def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
     )
     x13 = eps - np.where(x2, x10, x12)
     x14 = -5 * x13 * x9
-    x15 = _rt.convex_root(_f0, _df0, x14, 1.0327955589886446 * np.sqrt(np.maximum(0, x14)))
+    root1 = _convex_root__n5_2(x14, 1.0327955589886446 * np.sqrt(np.maximum(0, x14)))
+    x15 = root1
     x16 = x15**2
     x17 = 0.76238705550677388 / np.sqrt(x16 + 1)
     # hi + lo = -3.0776835371752534026 (the rounding of hi added back)
@@ -8527,94 +6675,12 @@ def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _tensor_bulk_modulus__n6(eps, s0, r, phi):
-    # tensor_bulk_modulus, fixed: n = 6; 124 operations, 39 intermediates
+    # tensor_bulk_modulus, fixed: n = 6; 123 operations, 39 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n6_body(eps, s0, r, phi)
 
 
 def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
@@ -8641,9 +6707,10 @@ def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
     x27 = x26**2
     x28 = x19 + x20
     x32 = -6 * x13 * x9
-    x33 = _rt.convex_root(
-        _f0, _df0, x32, np.sqrt(np.maximum(0, x32)) / np.sqrt(x15**4 + x24**4 + x26**4)
+    root1 = _convex_root__n6(
+        x32, np.sqrt(np.maximum(0, x32)) / np.sqrt(x15**4 + x24**4 + x26**4), phi
     )
+    x33 = root1
     x34 = x15 * x33
     x35 = 1 / np.sqrt(x16 + (x17 + x34) ** 2)
     x36 = 1 / np.sqrt(x27 + (x26 * x33 - x28) ** 2)
@@ -8670,66 +6737,12 @@ def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
 
 
 def _tensor_bulk_modulus__n6_phidefault(eps, s0, r):
-    # tensor_bulk_modulus, fixed: n = 6, phi = default; 84 operations, 24 intermediates
+    # tensor_bulk_modulus, fixed: n = 6, phi = default; 83 operations, 24 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 3.4641016151377544 * r
     x1 = eps + 1
@@ -8743,7 +6756,8 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
     x12 = -0.537284965911771 * x6 * (x11 - 2) / (13.856406460551018 * r + 2 * x11**2 - 6 * x11 + 4)
     x13 = eps - np.where(x2, x10, x12)
     x14 = -6 * x13 * x9
-    x15 = _rt.convex_root(_f0, _df0, x14, 0.94280904158206336 * np.sqrt(np.maximum(0, x14)))
+    root1 = _convex_root__n6_2(x14, 0.94280904158206336 * np.sqrt(np.maximum(0, x14)))
+    x15 = root1
     x16 = x15**2
     x17 = 1.2408064788027995 / np.sqrt(x16 + 1)
     # hi + lo = -1.7320508075688772935 (the rounding of hi added back)
@@ -8942,50 +6956,12 @@ def transverse_simple_shear_modulus(
 
 
 def _transverse_simple_shear_modulus__n4(eps, s0, r, phi):
-    # transverse_simple_shear_modulus, fixed: n = 4; 81 operations, 22 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 4; 80 operations, 22 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n4_body(eps, s0, r, phi)
 
 
 def _transverse_simple_shear_modulus__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = np.sin(phi)
@@ -9003,7 +6979,8 @@ def _transverse_simple_shear_modulus__n4_body(eps, s0, r, phi):
     x14 = -1 / 2 * x11 * (x13 - 2) / (16 * r + 2 * x13**2 - 6 * x13 + 4)
     x15 = np.where(x10, x9, x14)
     x16 = 4 * x0 * (-eps + x15)
-    x17 = _rt.convex_root(_f0, _df0, x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4))
+    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
+    x17 = root1
     x18 = x1 * x17 + x4
     x19 = 1 / np.sqrt(x18**2 + x8)
     x20 = x1 - x17 * x4
@@ -9017,20 +6994,12 @@ def _transverse_simple_shear_modulus__n4_body(eps, s0, r, phi):
 
 
 def _transverse_simple_shear_modulus__n4_phidefault(eps, s0, r):
-    # transverse_simple_shear_modulus, fixed: n = 4, phi = default; 38 operations, 10 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 4, phi = default; 37 operations, 10 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n4_phidefault_body(eps, s0, r)
 
 
 def _transverse_simple_shear_modulus__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = 1 / (eps + 1)
     x1 = (1 / 4) * s0 - 1
@@ -9041,7 +7010,8 @@ def _transverse_simple_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    x9 = _rt.convex_root(_f0, _df0, x8, np.sqrt(np.maximum(0, x8))) ** 2
+    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
         x0 * x4 * (4 * eps - 4 * x7),
@@ -9050,139 +7020,12 @@ def _transverse_simple_shear_modulus__n4_phidefault_body(eps, s0, r):
 
 
 def _transverse_simple_shear_modulus__n5(eps, s0, r, phi):
-    # transverse_simple_shear_modulus, fixed: n = 5; 198 operations, 32 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 5; 197 operations, 32 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi)
 
 
 def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.cos(phi)
     x1 = np.sin(phi)
@@ -9216,9 +7059,7 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
     x27 = 0.76238705550677388 * x9
     x28 = 0.76238705550677388 * x7
     x29 = -5 * x17 * x24
-    x30 = _rt.convex_root(
-        _f0,
-        _df0,
+    root1 = _convex_root__n5(
         x29,
         np.sqrt(np.maximum(0, x29))
         / np.sqrt(
@@ -9228,7 +7069,9 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
             + (1 / 2) * x7**4
             + (1 / 2) * x9**4
         ),
+        phi,
     )
+    x30 = root1
     x31 = x30 * x7
     x32 = x14 * x30
     # hi + lo = -0.76238705550677387450 (the rounding of hi added back)
@@ -9291,111 +7134,12 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
 
 
 def _transverse_simple_shear_modulus__n5_phidefault(eps, s0, r):
-    # transverse_simple_shear_modulus, fixed: n = 5, phi = default; 77 operations, 11 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 5, phi = default; 76 operations, 11 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r)
 
 
 def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
@@ -9406,7 +7150,8 @@ def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
     # hi + lo = 0.44811986776556479729 (the rounding of hi added back)
@@ -9439,94 +7184,12 @@ def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
 
 
 def _transverse_simple_shear_modulus__n6(eps, s0, r, phi):
-    # transverse_simple_shear_modulus, fixed: n = 6; 134 operations, 37 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 6; 133 operations, 37 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi)
 
 
 def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.sin(phi)
     x1 = np.cos(phi)
@@ -9564,9 +7227,8 @@ def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
     x28 = (x26 + 0.62040323940139974) - 9.3870964576509492e-18
     x29 = -6 * x16 * x9
-    x30 = _rt.convex_root(
-        _f0, _df0, x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4)
-    )
+    root1 = _convex_root__n6(x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi)
+    x30 = root1
     x31 = 0.62040323940139974 * x1 + x18 * x30
     x32 = 1 / np.sqrt(x0**2 + (x0 * x30 + x1) ** 2)
     x33 = 0.62040323940139974 * x30 * x7 - 0.62040323940139974 * x8
@@ -9597,66 +7259,12 @@ def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
 
 
 def _transverse_simple_shear_modulus__n6_phidefault(eps, s0, r):
-    # transverse_simple_shear_modulus, fixed: n = 6, phi = default; 61 operations, 14 intermediates
+    # transverse_simple_shear_modulus, fixed: n = 6, phi = default; 60 operations, 14 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r)
 
 
 def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = 1 / (eps + 1)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
@@ -9667,7 +7275,8 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    x9 = _rt.convex_root(_f0, _df0, x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
     x11 = (x10 - 0.537284965911771) + 3.5507133598214609e-17

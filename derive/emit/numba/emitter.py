@@ -4,15 +4,19 @@ For each variant of the families a scene lists under ``compiled`` (closed forms 
 edge sums, no iterative roots), a ``@numba.njit(error_model="numpy")`` loop evaluates the
 same common subexpressions per point in scalar code; fastmath is off, so results match the
 NumPy kernels to rounding. The module is ``vmelastic.compiled``; importing it needs numba,
-importing ``vmelastic`` does not. The kernels come from the NumPy backend's kernel builder
-(the same rewrites and common subexpressions), printed as scalar code. The benchmark's floor
-kernels (``bench/floors.py``) are built from :func:`compiled_kernels` too, and are not
+importing ``vmelastic`` does not. The kernels are the numerical stage's (:mod:`derive.numeric`:
+the same rewrites, common subexpressions and shared roots as the NumPy backend's), printed as
+scalar code. A kernel's shared roots are solved before its loop, over the whole arrays, by
+the module's helpers (printed as the NumPy backend prints them, calling the same runtime), and
+read per point: each root once, and the same roots as the NumPy functions. The benchmark's
+floor kernels (``bench/floors.py``) are built from :func:`compiled_kernels` too, and are not
 shipped.
 """
 
 from __future__ import annotations
 
 import textwrap
+from dataclasses import dataclass
 from pathlib import Path
 
 import sympy as sp
@@ -23,15 +27,45 @@ from sympy.functions.elementary.trigonometric import (
 )
 
 from ...core.forms import ConvexRoot, PositiveCubicRoot
+from ...numeric import Program, SharedRoots, build_kernel
+from ...numeric.program import SharedCall, targets
 from .. import EmitInputs
-from ..python.emitter import build_kernel, direction_degrees
+from ..python.emitter import Code, RootCode, direction_degrees, print_program, print_root
 from ..python.formatting import format_python
 from ..python.printer import KernelPrinter, exact_relational, numerical_form
 from ..staging import Staging, environment, header_lines
 
 TEMPLATES = Path(__file__).parent / "templates"
+#: the library calls a point of a kernel makes (the shared roots are solved before the loop)
 LIBRARY = (TrigonometricFunction, InverseTrigonometricFunction, HyperbolicFunction, sp.log,
-           sp.exp, PositiveCubicRoot)
+           sp.exp)
+
+
+@dataclass(frozen=True)
+class CompiledKernel:
+    """A printed compiled kernel (the template's record): ``pre`` solves its shared roots
+    over the flat arrays (``flat``) before the loop, and ``roots`` are the arrays the loop
+    then reads per point, after the arguments."""
+
+    name: str
+    family: str
+    fixed: str
+    description: str
+    args: tuple[str, ...]
+    roots: tuple[str, ...]
+    pre: tuple[str, ...]
+    helpers: tuple[str, ...]
+    code: Code
+    outputs: tuple[str, ...]
+    prologue: tuple[str, ...]
+    returned: tuple[str, ...]
+    doc: tuple[str, ...]
+    variant: object
+
+    @property
+    def inputs(self) -> tuple[str, ...]:
+        """What the point function takes: the arguments, then the roots."""
+        return self.args + self.roots
 
 
 class ScalarPrinter(KernelPrinter):
@@ -48,10 +82,6 @@ class ScalarPrinter(KernelPrinter):
         expr = exact_relational(expr)
         return f"({self._print(expr.lhs)} {expr.rel_op} {self._print(expr.rhs)})"
 
-    def _print_PositiveCubicRoot(self, expr):
-        args = ", ".join(self._print(a) for a in expr.args[:3])
-        return f"_cubic_root({args}, {expr.is_deficit})"
-
     def _print_Hypot(self, expr):
         # scalar code: the compiler evaluates a repeated argument once
         a, b = (self.parenthesize(x, 1000) for x in expr.args)
@@ -62,6 +92,8 @@ def printed_library_calls(variant) -> list[str]:
     """The library calls of a variant's kernel, printed as the compiled code prints them
     (for the benchmark's call floors)."""
     outs = numerical_form(variant.expr)
+    # a shared root is solved before the loop (its own calls with it): not a call of a point
+    outs = outs.xreplace({r: sp.Dummy() for r in outs.atoms(PositiveCubicRoot)})
     return [ScalarPrinter().doprint(c) for c in library_calls(
         list(outs) if isinstance(outs, sp.Tuple) else [outs])]
 
@@ -95,10 +127,13 @@ class NumbaEmitter:
 EMITTER = NumbaEmitter()
 
 
-def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
-    """The per-point kernels of the named families: the NumPy backend's kernel builder (same
-    rewrites, same CSE), printed as scalar code. Closed forms over float arguments only."""
+def compiled_kernels(registry, names: tuple[str, ...],
+                     roots: SharedRoots | None = None) -> list[CompiledKernel]:
+    """The per-point kernels of the named families: the numerical stage's kernels (same
+    rewrites, same CSE, roots shared in ``roots``), printed as scalar code. Closed forms over
+    float arguments only."""
     printer = ScalarPrinter()
+    roots = SharedRoots() if roots is None else roots
     kernels = []
     for name in names:
         fam = registry.families.get(name)
@@ -107,19 +142,34 @@ def compiled_kernels(registry, names: tuple[str, ...]) -> list[dict]:
         for var in fam.variants:
             if not eligible(var) or any(a.notation.domain.integer for a in fam.free_args(var)):
                 continue  # per-point loops over float arrays only
-            kernel = build_kernel(fam, var, printer)
-            prologue, returned = _scaled(fam, var, kernel.args, kernel.outputs)
-            kernels.append({
-                "name": f"{fam.name}__{var.suffix()}",
-                "family": fam.name, "fixed": var.suffix(), "args": kernel.args,
-                "statements": kernel.statements, "comments": kernel.comments,
-                "outputs": kernel.outputs, "description": fam.description,
-                "prologue": prologue, "returned": returned,
-                "doc": textwrap.wrap(f"{fam.name}, {var.suffix()}, compiled: "
-                                     f"{fam.description[:1].lower()}{fam.description[1:]}.",
-                                     88),
-                "variant": var,
-            })
+            kernel = build_kernel(fam, var, roots)
+            calls = kernel.calls
+            if calls and fam.directions:
+                raise ValueError(f"{fam.name}: a family of direction vectors with a shared "
+                                 "root (solved before the loop, on unscaled vectors)")
+            pre, solved = [], []
+            for lhs, call in calls:
+                if not all(isinstance(a, sp.Symbol) and a.name in kernel.args
+                           for a in call.inputs):
+                    raise ValueError(f"{fam.name}: a shared root of intermediates "
+                                     f"({call.helper}) cannot be solved before the loop")
+                outs = [t.name for t in targets(lhs)]
+                given = ", ".join(f"flat[{kernel.args.index(a.name)}]" for a in call.inputs)
+                pre.append(f"{', '.join(outs)} = {call.helper}({given})")
+                solved += outs
+            body = Program(tuple((lhs, e) for lhs, e in kernel.body.statements
+                                 if not isinstance(e, SharedCall)), kernel.body.results)
+            code = print_program(printer, body)
+            prologue, returned = _scaled(fam, var, list(kernel.args), list(code.results))
+            kernels.append(CompiledKernel(
+                name=f"{fam.name}__{var.suffix()}", family=fam.name, fixed=var.suffix(),
+                description=fam.description, args=kernel.args, roots=tuple(solved),
+                pre=tuple(pre), helpers=tuple(kernel.helpers), code=code,
+                outputs=code.results, prologue=tuple(prologue), returned=tuple(returned),
+                doc=tuple(textwrap.wrap(f"{fam.name}, {var.suffix()}, compiled: "
+                                        f"{fam.description[:1].lower()}"
+                                        f"{fam.description[1:]}.", 88)),
+                variant=var))
     return kernels
 
 
@@ -145,12 +195,14 @@ def _scaled(family, variant, args: list[str], outputs: list[str]):
 
 def emit_compiled(registry, staging: Staging, names: tuple[str, ...],
                   root: str = "generated", package: str = "vmelastic") -> None:
-    kernels = compiled_kernels(registry, names)
+    roots = SharedRoots()
+    kernels = compiled_kernels(registry, names, roots)
     if not kernels:
         return
+    helpers: list[RootCode] = [print_root(KernelPrinter(), r) for r in roots.all()]
     env = environment(TEMPLATES)
     staging.add(f"{root}/{package}/compiled.py", format_python(env.get_template(
         "compiled.py.jinja").render(
         header=header_lines("derive/emit/numba/templates/compiled.py.jinja",
-                            sorted({registry.families[k["family"]].source for k in kernels})),
-        kernels=kernels, package=package), "compiled.py"))
+                            sorted({registry.families[k.family].source for k in kernels})),
+        kernels=kernels, roots=helpers, package=package), "compiled.py"))

@@ -1,7 +1,8 @@
 """Python emitter: one NumPy module per topic, a runtime module, and the package ``__init__``.
 
-For every variant of a family it writes a private *kernel* (common subexpressions named
-``x0, x1, ...``, one statement a line, constants with 17 significant digits); for every family
+For every variant of a family it prints the numerical stage's kernel (:mod:`derive.numeric`:
+common subexpressions named ``x0, x1, ...``, roots shared by the module's helpers) as a
+private function, one statement a line, constants with 17 significant digits; for every family
 one public function that checks its arguments' domains, dispatches to the most specialised
 kernel for the fixed arguments (an integer, an omitted argument) and broadcasts the
 result. It knows quantities, domains and variants; nothing of the physics.
@@ -10,276 +11,155 @@ result. It knows quantities, domains and variants; nothing of the physics.
 from __future__ import annotations
 
 import textwrap
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
 
 import sympy as sp
 
-from ...core.forms import ConvexRoot, PositiveCubicRoot
 from ...core.ir import DEFAULT, Argument, Family, Variant
 from ...core.symbols import ARGUMENTS, Domain
+from ...numeric import Kernel, Program, SharedRoot, SharedRoots, build_kernel
+from ...numeric.kernel import kernel_name
+from ...numeric.program import targets
 from .. import EmitInputs
-from ..latex.printer import latex
 from ..staging import Staging, environment, header_lines
 from .formatting import format_python
-from .printer import KernelPrinter, dag_atoms, float_literal, numerical_form
+from .printer import KernelPrinter, float_literal, numerical_form
 
 TEMPLATES = Path(__file__).parent / "templates"
 PACKAGE = "vmelastic"
+#: the runtime module the emitter copies into the package (real, linted, tested source)
+RUNTIME = Path(__file__).parent / "runtime.py"
 
 
-@dataclass
-class Kernel:
-    name: str
-    args: list[str]
-    statements: list[tuple[str, str]]
-    result: str
-    helpers: list[dict] = field(default_factory=list)  # nested edge-sum term functions
-    ops: int = 0
-    summary: str = ""
-    guarded: bool = False  # evaluates np.where branches that may be invalid where unused
-    #: one-line comments to place before statements, by statement index
-    comments: dict[int, list[str]] = field(default_factory=dict)
-    outputs: list[str] = field(default_factory=list)  # the result, one entry per output
+@dataclass(frozen=True)
+class Line:
+    """One printed statement, with the printer's notes (hi + lo constants) before it."""
 
-    @property
-    def result_notes(self) -> list[str]:
-        """The notes of every output, once each (for a single return statement)."""
-        out: list[str] = []
-        for j in range(len(self.outputs)):
-            out += [c for c in self.comments.get(len(self.statements) + j, []) if c not in out]
-        return out
+    lhs: str
+    rhs: str
+    notes: tuple[str, ...] = ()
 
 
-@dataclass
-class SharedRoot:
-    """A polynomial root that several kernels of a module need, solved once per call by a
-    module-level helper that returns the root and its deficit 1 - root together."""
+@dataclass(frozen=True)
+class Code:
+    """A printed program: its statements, its results, and the results' notes (once each,
+    for a single return statement)."""
 
-    name: str
-    args: list[str]
-    statements: list[tuple[str, str]]
-    call: str  # the runtime call the helper returns
-    comments: dict[int, list[str]] = field(default_factory=dict)
+    lines: tuple[Line, ...]
+    results: tuple[str, ...]
+    result_notes: tuple[str, ...] = ()
 
     @property
-    def result_notes(self) -> list[str]:
-        out: list[str] = []
-        for k in sorted(k for k in self.comments if k >= len(self.statements)):
-            out += [c for c in self.comments[k] if c not in out]
-        return out
+    def result(self) -> str:
+        return ", ".join(self.results)
 
 
-class SharedRoots:
-    """The module's shared roots, by their coefficients."""
+@dataclass(frozen=True)
+class TermCode:
+    """A printed term function of an edge sum, and the statement that sums it."""
 
-    def __init__(self, printer: KernelPrinter):
-        self.printer = printer
-        self.by_key: dict[str, SharedRoot] = {}
-        self.names: set[str] = set()
-
-    def helper(self, coeffs: tuple[sp.Expr, ...], hint: str) -> SharedRoot:
-        key = sp.srepr(coeffs)
-        found = self.by_key.get(key)
-        if found is not None:
-            return found
-        name, k = f"_positive_cubic_root__{hint}", 1
-        while name in self.names:
-            k += 1
-            name = f"_positive_cubic_root__{hint}_{k}"
-        order = {a: i for i, a in enumerate(ARGUMENTS)}
-        free = sorted({s.name for c in coeffs for s in c.free_symbols},
-                      key=lambda a: (order.get(a, len(order)), a))
-        reps, reduced = sp.cse(list(coeffs), symbols=sp.numbered_symbols("x"),
-                               order="canonical")
-        statements, comments, printed = _print_block(self.printer, reps, reduced)
-        call = f"_rt.positive_cubic_root({', '.join(printed)}, both=True)"
-        found = SharedRoot(name, free, statements, call, comments)
-        self.by_key[key] = found
-        self.names.add(name)
-        return found
-
-    def all(self) -> list[SharedRoot]:
-        return list(self.by_key.values())
+    name: str
+    var: str
+    code: Code
+    call: str
 
 
-def _kernel_name(family: Family, variant: Variant) -> str:
-    return f"_{family.name}__{variant.suffix()}"
+@dataclass(frozen=True)
+class KernelCode:
+    """A printed kernel (the template's record)."""
+
+    name: str
+    args: tuple[str, ...]
+    summary: str
+    guarded: bool
+    terms: tuple[TermCode, ...]
+    code: Code
 
 
-def _cse(expr: sp.Expr, prefix: str) -> tuple[list[tuple[sp.Symbol, sp.Expr]], sp.Expr]:
-    replacements, (reduced,) = sp.cse([expr], symbols=sp.numbered_symbols(prefix),
-                                      order="canonical")
-    return replacements, reduced
+@dataclass(frozen=True)
+class RootCode:
+    """A printed shared root: the helper's name, parameters and body lines (indented)."""
+
+    name: str
+    params: tuple[str, ...]
+    body: tuple[str, ...]
 
 
-def _print_block(printer: KernelPrinter, reps, results) -> tuple[
-        list[tuple[str, str]], dict[int, list[str]], list[str]]:
-    """Printed (lhs, rhs) pairs and results, and the printer's notes (hi + lo constants) by
-    statement index; result j's notes are at index len(statements) + j."""
-    statements, comments = [], {}
+@dataclass(frozen=True)
+class FunctionCode:
+    """A printed public function and its kernels (the template's record)."""
+
+    name: str
+    signature: str
+    returns: str
+    doc: str
+    checks: tuple[str, ...]
+    dispatch: tuple[str, ...]
+    kernels: tuple[KernelCode, ...]
+
+
+def _lhs(printer: KernelPrinter, lhs: sp.Expr) -> str:
+    return ", ".join(printer.doprint(t) for t in targets(lhs))
+
+
+def print_program(printer: KernelPrinter, program: Program) -> Code:
+    """The program printed, with the printer's notes (hi + lo constants) on the statement
+    that made them; a result's notes come after the statements."""
+    lines, notes = [], []
     printer.take_notes()
-    for k, (a, b) in enumerate(reps):
-        statements.append((printer.doprint(a), printer.doprint(b)))
-        notes = printer.take_notes()
-        if notes:
-            comments[k] = notes
-    printed = []
-    for j, x in enumerate(results):  # result j's notes at index len(statements) + j
-        printed.append(printer.doprint(x))
-        notes = printer.take_notes()
-        if notes:
-            comments[len(statements) + j] = notes
-    return statements, comments, printed
+    for lhs, rhs in program.statements:
+        lines.append(Line(_lhs(printer, lhs), printer.doprint(rhs)))
+        lines[-1] = Line(lines[-1].lhs, lines[-1].rhs, tuple(printer.take_notes()))
+    results = []
+    for x in program.results:
+        results.append(printer.doprint(x))
+        notes += [n for n in printer.take_notes() if n not in notes]
+    return Code(tuple(lines), tuple(results), tuple(notes))
 
 
-def _share_roots(reps: list, outs: list, roots: SharedRoots, hint: str):
-    """Polynomial roots solved once per call by a module-level helper, shared by the kernels.
-
-    Runs after CSE, so that the kernel's other statements are exactly those it would have
-    without sharing (same operations, same rounding); each root node is replaced by the
-    helper's result, and the intermediates only the root's coefficients used are dropped."""
-    nodes = [sorted(e.atoms(PositiveCubicRoot), key=sp.default_sort_key)
-             for e in [e for _, e in reps] + outs]
-    if not any(nodes):
-        return reps, outs, []
-    defined = dict(reps)
-    full: dict[sp.Symbol, sp.Expr] = {}
-
-    def expanded(e: sp.Expr) -> sp.Expr:
-        """``e`` with the CSE symbols it uses written out (only those: a kernel's other
-        intermediates are not rebuilt)."""
-        for sym in sorted(e.free_symbols & defined.keys() - full.keys(),
-                          key=sp.default_sort_key):
-            full[sym] = expanded(defined[sym])
-        return e.xreplace({s: full[s] for s in e.free_symbols & full.keys()})
-
-    swap: dict[sp.Expr, sp.Symbol] = {}
-    calls: list[str] = []
-    helpers: dict[str, int] = {}
-    for found in nodes:
-        for node in found:
-            if node in swap:
-                continue
-            coeffs = tuple(expanded(a) for a in node.args[:3])
-            helper = roots.helper(coeffs, hint)
-            if helper.name not in helpers:
-                k = helpers[helper.name] = len(helpers)
-                calls.append(f"root{k}, deficit{k} = {helper.name}({', '.join(helper.args)})")
-            k = helpers[helper.name]
-            swap[node] = sp.Symbol(f"deficit{k}" if node.is_deficit else f"root{k}", real=True)
-    if not swap:
-        return reps, outs, []
-    reps = [(sym, e.xreplace(swap)) for sym, e in reps]
-    outs = [e.xreplace(swap) for e in outs]
-    # drop what nothing uses any more (the roots' coefficients)
-    return _needed(reps, outs), outs, calls
+def print_kernel(printer: KernelPrinter, kernel: Kernel) -> KernelCode:
+    terms = tuple(TermCode(t.name, printer.doprint(t.var), print_program(printer, t.body),
+                           f"{printer.doprint(t.total)} = _rt.edge_sum({t.name}, "
+                           f"{printer.doprint(t.lower)}, {printer.doprint(t.upper)})")
+                  for t in kernel.sums)
+    return KernelCode(kernel.name, kernel.args, kernel.summary, kernel.guarded, terms,
+                      print_program(printer, kernel.body))
 
 
-def _needed(reps: list, outs: list) -> list:
-    """The CSE statements the outputs depend on, in their order."""
-    used = set().union(*(e.free_symbols for e in outs))
-    kept = []
-    for sym, e in reversed(reps):
-        if sym in used:
-            kept.append((sym, e))
-            used |= e.free_symbols
-    return list(reversed(kept))
+def _block(code: Code, indent: str) -> list[str]:
+    """The statements and the return of a printed program, as lines."""
+    out = []
+    for line in code.lines:
+        out += [f"{indent}# {n}" for n in line.notes] + [f"{indent}{line.lhs} = {line.rhs}"]
+    return out + [f"{indent}# {n}" for n in code.result_notes]
 
 
-def _integer_hint(family: Family, variant: Variant) -> str:
-    """The variant's integer arguments as a name fragment (n6), or "general"."""
-    integers = {a.name for a in family.args if a.notation.domain.integer}
-    parts = [f"{k}{v}" for k, v in variant.fixed if k in integers and v != DEFAULT]
-    return "_".join(parts) or "general"
+def _cubic_root_lines(printer: KernelPrinter, root: SharedRoot) -> list[str]:
+    code = print_program(printer, root.program("coefficients"))
+    return ["    # the positive root of a cubic shared by the kernels below, and its deficit "
+            "1 - root", *_block(code, "    "),
+            f"    return _rt.positive_cubic_root({', '.join(code.results)}, both=True)"]
 
 
-def build_kernel(family: Family, variant: Variant, printer: KernelPrinter,
-                 roots: SharedRoots | None = None,
-                 within: tuple[Variant, int] | None = None) -> Kernel:
-    """The kernel of one variant. ``within = (bundle_variant, j)``: the variant is output j of
-    a bundle; its kernel is the bundle's program (one CSE over every output) cut down to what
-    output j needs, so that the single function and the bundle give the same bits."""
-    source = variant.expr if within is None else within[0].expr
-    integers = frozenset(a.symbol for a in family.free_args(variant)
-                         if a.notation.domain.integer)
-    integers |= frozenset(b for s in dag_atoms(source, sp.Sum) for b, *_ in s.limits)
-    expr = numerical_form(source, integers)
-    helpers: list[dict] = []
-    sums = sorted(dag_atoms(expr, sp.Sum), key=sp.default_sort_key)
-    placeholders = {}
-    for k, s in enumerate(sums):
-        (bound, lower, upper), = s.limits
-        reps, reduced = _cse(s.function, "y")
-        name = f"_term{k}"
-        statements, comments, (result,) = _print_block(printer, reps, [reduced])
-        helpers.append({
-            "name": name,
-            "var": printer.doprint(bound),
-            "statements": statements, "comments": comments,
-            "result": result, "provides": f"edge_sum{k}",
-        })
-        helpers.append({"call": (f"edge_sum{k} = _rt.edge_sum({name}, {printer.doprint(lower)}, "
-                                 f"{printer.doprint(upper)})"), "provides": f"edge_sum{k}"})
-        placeholders[s] = sp.Symbol(f"edge_sum{k}", real=True)
-    nodes = sorted(dag_atoms(expr, ConvexRoot), key=sp.default_sort_key)
-    for k, node in enumerate(nodes):
-        fn, target, start = node.args
-        (var,), body = fn.args[0], fn.args[1]
-        for tag, part in (("f", body), ("df", sp.diff(body, var))):
-            reps, reduced = _cse(numerical_form(part), "y")
-            statements, comments, (result,) = _print_block(printer, reps, [reduced])
-            helpers.append({
-                "name": f"_{tag}{k}",
-                "var": printer.doprint(var),
-                "statements": statements, "comments": comments,
-                "result": result, "provides": f"fn{k}",
-            })
-        # the Lambda becomes a name for the helper pair; target and start stay in the tree
-        # so that they share the kernel's common subexpressions
-        placeholders[node] = ConvexRoot(sp.Symbol(f"fn{k}"), target, start)
-    expr = expr.xreplace(placeholders)
-    if isinstance(expr, sp.Tuple):  # several outputs: one CSE across all of them
-        reps, outs = sp.cse(list(expr), symbols=sp.numbered_symbols("x"), order="canonical")
-    else:
-        reps, outs = _cse(expr, "x")
-        outs = [outs]
-    if within is not None:  # one output of the bundle: keep what it uses, nothing else
-        outs = [outs[within[1]]]
-        reps = _needed(reps, outs)
-        used = {x.name for x in set().union(*(e.free_symbols for _, e in reps),
-                                           *(e.free_symbols for e in outs))}
-        helpers = [h for h in helpers if h["provides"] in used]
-        expr = outs[0]
-    shared_calls: list[str] = []
-    if roots is not None:
-        reps, outs, shared_calls = _share_roots(reps, list(outs), roots,
-                                                _integer_hint(family, variant))
-    reduced = sp.Tuple(*outs) if isinstance(expr, sp.Tuple) else outs[0]
-    ops = int(sp.count_ops([b for _, b in reps] + [reduced]))
-    ops += sum(int(sp.count_ops(s.function)) for s in sums)
-    free = family.free_args(variant)
-    args = ([a.name for a in free if not a.notation.domain.integer]
-            + [a.name for a in free if a.notation.domain.integer])
-    fixed = ", ".join(f"{k} = {v}" for k, v in variant.fixed) or "none (general form)"
-    statements, comments, outputs = _print_block(
-        printer, reps, list(reduced) if isinstance(reduced, sp.Tuple) else [reduced])
-    result = ", ".join(outputs)
-    if shared_calls:
-        helpers += [{"call": c} for c in shared_calls]
-    return Kernel(
-        name=_kernel_name(family, variant),
-        args=args,
-        statements=statements,
-        result=result,
-        helpers=helpers,
-        ops=ops,
-        guarded=bool(dag_atoms(variant.expr, sp.Piecewise)),
-        summary=f"{family.name}, fixed: {fixed}; {ops} operations, {len(reps)} intermediates",
-        comments=comments,
-        outputs=outputs,
-    )
+def _convex_root_lines(printer: KernelPrinter, root: SharedRoot) -> list[str]:
+    lines = ["    # the root t > 0 of f(t) = target shared by the kernels below (Newton's "
+             "method from start)"]
+    var = printer.doprint(root.var)
+    for role in ("f", "df"):
+        code = print_program(printer, root.program(role))
+        lines += [f"    def _{role}({var}):", *_block(code, "        "),
+                  f"        return {code.result}", ""]
+    return lines + ["    return _rt.convex_root(_f, _df, target, start)"]
+
+
+#: how this backend prints each kind of shared root (derive.numeric.roots)
+ROOT_PRINTERS = {"positive_cubic_root": _cubic_root_lines, "convex_root": _convex_root_lines}
+
+
+def print_root(printer: KernelPrinter, root: SharedRoot) -> RootCode:
+    return RootCode(root.name, root.params, tuple(ROOT_PRINTERS[root.kind](printer, root)))
 
 
 def _bound_literal(bound: sp.Expr, is_open: bool, upper: bool) -> tuple[str, bool]:
@@ -499,7 +379,7 @@ def directions_constant(family: Family, variant: Variant) -> tuple[str, str] | N
     groups = tuple(tuple(reals.index(n) for n in g) for g in family.directions)
     outs = list(variant.expr) if isinstance(variant.expr, sp.Tuple) else [variant.expr]
     degrees = tuple(direction_degrees(family, o) for o in outs)
-    name = f"{_kernel_name(family, variant).upper()}_DIRECTIONS"
+    name = f"{kernel_name(family, variant).upper()}_DIRECTIONS"
     return name, f"{name} = _rt.Directions({groups!r}, {degrees!r})"
 
 
@@ -571,7 +451,7 @@ def _dispatch_lines(family: Family) -> list[str]:
             tail += f", checks={' + '.join(checks)}"
         if family.directions:
             tail += f", directions={directions_constant(family, variant)[0]}"
-        return (f"return _rt.evaluate({_kernel_name(family, variant)}, ({values.rstrip(' ')}), "
+        return (f"return _rt.evaluate({kernel_name(family, variant)}, ({values.rstrip(' ')}), "
                 f"({domains.rstrip(' ')}){tail})")
 
     def cond(variant: Variant) -> str:
@@ -631,11 +511,6 @@ def _raise(message: str, indent: str = "") -> list[str]:
     return [f"{indent}raise ValueError(", *body, f"{indent})"]
 
 
-def _latex(expr: sp.Expr) -> str:
-    """The paper's notation (no macros), as the equation files show it."""
-    return latex(expr, macros=False)
-
-
 def _arg_doc(family: Family, arg: Argument) -> list[str]:
     dom = arg.notation.domain
     closed = sorted({val for v in family.variants for k, val in v.fixed if k == arg.name
@@ -678,11 +553,12 @@ def _variant_label_lines(family: Family) -> list[str]:
     return lines
 
 
-def _docstring(family: Family) -> str:
+def _docstring(family: Family, math) -> str:
+    """The public function's docstring; ``math(expr)`` writes the displayed equation."""
     general = next((v for v in family.variants if not v.fixed), family.variants[0])
     lines = [*_wrap(f"{family.description}."), ""]
     if not family.bundle:
-        shown = textwrap.wrap(f"{family.notation[0]} = {_latex(general.shown)}", MATH_WIDTH,
+        shown = textwrap.wrap(f"{family.notation[0]} = {math(general.shown)}", MATH_WIDTH,
                               break_long_words=False, break_on_hyphens=False)
         where = "" if not general.fixed else " (" + ", ".join(
             f"{k} omitted" if val == DEFAULT else f"{k} = {val}"
@@ -749,9 +625,10 @@ class PythonEmitter:
         for name in [part] if part is not None else self.parts(inputs):
             if name == "__package__":
                 emit_package_files(inputs.registry, staging, self.root, inputs.package,
-                                   inputs.title)
+                                   inputs.title, inputs.project)
             else:
-                emit_topic(inputs.registry, name, staging, self.root, inputs.package)
+                emit_topic(inputs.registry, name, staging, self.root, inputs.package,
+                           math=inputs.math)
 
 
 EMITTER = PythonEmitter()
@@ -769,8 +646,13 @@ def _bundle_source(family: Family, variant: Variant, members: dict):
 
 
 def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
-               package: str = PACKAGE) -> None:
-    """The module of one topic: a public function per family, a kernel per variant."""
+               package: str = PACKAGE, math=None) -> None:
+    """The module of one topic: a public function per family, a kernel per variant, and the
+    roots its kernels share. ``math(expr)``: an expression in the paper's notation, for the
+    docstrings (the emit inputs' ``math``)."""
+    if math is None:
+        raise ValueError("math: a function that writes an expression in the paper's notation "
+                         "is needed for the docstrings; got None")
     env = environment(TEMPLATES)
     printer = KernelPrinter()
     pkg = f"{root}/{package}"
@@ -778,10 +660,11 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
     families = [f for f in registry.by_topic()[topic] if f.python]
     functions = []
     domains: dict[str, str] = {}
-    roots = SharedRoots(printer)
+    roots = SharedRoots()
     members = {m: (b, j) for b in families if b.bundle for j, m in enumerate(b.depends)}
     for fam in families:
-        kernels = [build_kernel(fam, v, printer, roots, _bundle_source(fam, v, members))
+        kernels = [print_kernel(printer, build_kernel(fam, v, roots,
+                                                      _bundle_source(fam, v, members)))
                    for v in fam.variants]
         checks = _check_lines(fam, printer)
         for a in fam.args:
@@ -795,46 +678,27 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
             found = directions_constant(fam, v)
             if found:
                 domains.setdefault(*found)
-        functions.append({
-            "name": fam.name,
-            "signature": _signature(fam),
-            "returns": _returns(fam),
-            "doc": _docstring(fam),
-            "checks": checks,
-            "dispatch": _dispatch_lines(fam),
-            "kernels": kernels,
-        })
+        functions.append(FunctionCode(
+            name=fam.name, signature=_signature(fam), returns=_returns(fam),
+            doc=_docstring(fam, math), checks=tuple(checks),
+            dispatch=tuple(_dispatch_lines(fam)), kernels=tuple(kernels)))
     sources = [f.source for f in families]
     text = env.get_template("module.py.jinja").render(
         header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
-        topic=topic, functions=functions, roots=roots.all(), package=package,
+        topic=topic, functions=functions,
+        roots=[print_root(printer, r) for r in roots.all()], package=package,
         domains=[domains[k] for k in sorted(domains)])
     staging.add(f"{pkg}/{topic}.py", format_python(text, f"{topic}.py"))
-
-
-def _project() -> dict:
-    """The [project] table of the repository's pyproject.toml (read as TOML, nothing run)."""
-    try:
-        import tomllib
-    except ModuleNotFoundError:  # Python 3.10
-        import tomli as tomllib
-    path = Path(__file__).resolve().parents[3] / "pyproject.toml"
-    return tomllib.loads(path.read_text(encoding="utf-8"))["project"]
-
-
-def project_version() -> str:
-    """The version in pyproject.toml."""
-    return str(_project()["version"])
 
 
 #: the repository's extras the generated package keeps: its run-time options
 RUNTIME_EXTRAS = ("compiled", "dask")
 
 
-def _emit_standalone_project(env, staging: Staging, root: str, package: str) -> None:
+def _emit_standalone_project(env, staging: Staging, root: str, package: str,
+                             project: dict) -> None:
     """generated/pyproject.toml (the package installable on its own, NumPy its only
-    requirement) and the package's py.typed, from the repository's pyproject.toml."""
-    project = _project()
+    requirement) and the package's py.typed, from the repository's [project] table."""
     extras = project.get("optional-dependencies", {})
     staging.add(f"{root}/pyproject.toml", env.get_template("pyproject.toml.jinja").render(
         header=header_lines("derive/emit/python/templates/pyproject.toml.jinja",
@@ -846,22 +710,37 @@ def _emit_standalone_project(env, staging: Staging, root: str, package: str) -> 
         header=header_lines("derive/emit/python/templates/py.typed.jinja", [])))
 
 
+def runtime_text(package: str = PACKAGE) -> str:
+    """The runtime module as the package ships it: :data:`RUNTIME` with the package's name
+    in its first line and the provenance header after it, nothing else changed."""
+    source = RUNTIME.read_text(encoding="utf-8")
+    first, rest = source.split("\n", 1)
+    if not first.startswith(f'"""{PACKAGE}._runtime:'):
+        raise ValueError(f"{RUNTIME} must start with the line '\"\"\"{PACKAGE}._runtime: ...'")
+    first = first.replace(f'"""{PACKAGE}.', f'"""{package}.', 1)
+    header = header_lines("derive/emit/python/runtime.py", ["derive/core/forms.py"])
+    return "\n".join([first, "", *header, rest])
+
+
 def emit_package_files(registry, staging: Staging, root: str = "generated",
-                       package: str = PACKAGE, title: str = "") -> None:
-    """The runtime module and the package ``__init__`` exporting every public function."""
+                       package: str = PACKAGE, title: str = "",
+                       project: dict | None = None) -> None:
+    """The runtime module and the package ``__init__`` exporting every public function.
+    ``project``: the repository's [project] table (the emit inputs' ``project``)."""
+    if project is None:
+        raise ValueError("project: the repository's [project] table is needed (the version "
+                         "and the requirements of the package); got None")
     env = environment(TEMPLATES)
     pkg = f"{root}/{package}"
     staging.owned_dirs.add(pkg)
     exported = [(topic, f.name) for topic, fams in registry.by_topic().items()
                 for f in fams if f.python]
-    _emit_standalone_project(env, staging, root, package)
-    staging.add(f"{pkg}/_runtime.py", format_python(env.get_template("runtime.py.jinja").render(
-        header=header_lines("derive/emit/python/templates/runtime.py.jinja",
-                            ["derive/core/forms.py"]), package=package), "_runtime.py"))
+    _emit_standalone_project(env, staging, root, package, project)
+    staging.add(f"{pkg}/_runtime.py", format_python(runtime_text(package), "_runtime.py"))
     staging.add(f"{pkg}/__init__.py", format_python(env.get_template("init.py.jinja").render(
         header=header_lines("derive/emit/python/templates/init.py.jinja",
                             [f.source for f in registry.families.values() if f.python]),
         exported=sorted(exported), sympy_version=sp.__version__, package=package,
-        version=project_version(),
+        version=str(project["version"]),
         title=title or "derived functions"),
         "__init__.py"))

@@ -1,8 +1,4 @@
-"""{{ package }}._runtime: domain checks, broadcasting and numerical primitives for the kernels.
-
-{% for line in header %}
-{{ line }}
-{% endfor %}
+"""vmelastic._runtime: domain checks, broadcasting and numerical primitives for the kernels.
 
 The primitives know nothing of the physics: a finite sum, a polynomial root.
 """
@@ -36,8 +32,10 @@ def _short(value, limit=80):
 
 
 def _kind_error(name, allowed, got):
-    return ArgumentTypeError(f"{name} must be a real number or an array of real numbers; got "
-                             f"{got}; allowed range {allowed}")
+    return ArgumentTypeError(
+        f"{name} must be a real number or an array of real numbers; got "
+        f"{got}; allowed range {allowed}"
+    )
 
 
 def _is_dask(value):
@@ -48,8 +46,18 @@ def _is_dask(value):
 
 #: the kinds refused outright, as their type names: text and raw bytes (a bytearray or a
 #: memoryview would be read as small integers), bools, complex numbers, dates and durations
-_NOT_REAL = (bool, np.bool_, str, bytes, bytearray, memoryview, complex, np.complexfloating,
-             np.datetime64, np.timedelta64)
+_NOT_REAL = (
+    bool,
+    np.bool_,
+    str,
+    bytes,
+    bytearray,
+    memoryview,
+    complex,
+    np.complexfloating,
+    np.datetime64,
+    np.timedelta64,
+)
 
 #: the most dimensions an argument may have (numpy.nditer's limit)
 MAX_DIMS = 32
@@ -69,11 +77,19 @@ def _as_reals(name, value, allowed):
             raise _dims_error(name, value.ndim, allowed)
         return value.astype(float) if value.dtype != np.float64 else value
     if isinstance(value, np.ma.MaskedArray):
-        raise _kind_error(name, allowed, f"a masked array of shape {value.shape} (fill or "
-                          "compress it first: the functions would not keep its mask)")
+        raise _kind_error(
+            name,
+            allowed,
+            f"a masked array of shape {value.shape} (fill or "
+            "compress it first: the functions would not keep its mask)",
+        )
     if isinstance(value, np.matrix):
-        raise _kind_error(name, allowed, f"a numpy.matrix of shape {value.shape} (its * and "
-                          "** are matrix products: pass numpy.asarray of it)")
+        raise _kind_error(
+            name,
+            allowed,
+            f"a numpy.matrix of shape {value.shape} (its * and "
+            "** are matrix products: pass numpy.asarray of it)",
+        )
     if isinstance(value, _NOT_REAL):
         raise _kind_error(name, allowed, f"a {type(value).__name__} {_short(value)}")
     if isinstance(value, np.ndarray) and value.dtype.kind in "fiu":
@@ -94,9 +110,15 @@ def _as_reals(name, value, allowed):
     if arr.dtype.kind not in "fiu":
         if arr.dtype.kind == "O":
             none = object()
-            bad = next((v for v in arr.flat if isinstance(v, _NOT_REAL)
-                        or not isinstance(v, (float, int, np.floating, np.integer,
-                                              numbers.Real))), none)
+            bad = next(
+                (
+                    v
+                    for v in arr.flat
+                    if isinstance(v, _NOT_REAL)
+                    or not isinstance(v, (float, int, np.floating, np.integer, numbers.Real))
+                ),
+                none,
+            )
             if bad is none:
                 out = np.empty(arr.shape)
                 for index, v in np.ndenumerate(arr):
@@ -104,11 +126,15 @@ def _as_reals(name, value, allowed):
                 return out
             if arr.ndim == 0:  # a scalar of a kind NumPy does not know (a Decimal)
                 raise _kind_error(name, allowed, f"a {type(bad).__name__} {_short(bad)}")
-            raise _kind_error(name, allowed, f"an array holding {_short(bad)}: "
-                              f"{_short(value)}")
-        kind = {"b": "bools", "U": "strings", "S": "bytes", "c": "complex numbers",
-                "m": "durations (timedelta64)", "M": "dates (datetime64)"}.get(
-            arr.dtype.kind, f"dtype {arr.dtype}")
+            raise _kind_error(name, allowed, f"an array holding {_short(bad)}: {_short(value)}")
+        kind = {
+            "b": "bools",
+            "U": "strings",
+            "S": "bytes",
+            "c": "complex numbers",
+            "m": "durations (timedelta64)",
+            "M": "dates (datetime64)",
+        }.get(arr.dtype.kind, f"dtype {arr.dtype}")
         raise _kind_error(name, allowed, f"an array of {kind}: {_short(value)}")
     if arr.dtype.kind == "f" and arr.dtype.itemsize > 8:
         return _from_wide(name, arr, allowed)
@@ -116,13 +142,16 @@ def _as_reals(name, value, allowed):
 
 
 def _dims_error(name, ndim, allowed):
-    return ValueError(f"{name} has {ndim} dimensions: at most {MAX_DIMS} are supported "
-                      f"(each value must lie in {allowed})")
+    return ValueError(
+        f"{name} has {ndim} dimensions: at most {MAX_DIMS} are supported "
+        f"(each value must lie in {allowed})"
+    )
 
 
 def _too_large(name, value, allowed, where=""):
-    return ValueError(f"{name} = {value}{where} is too large for a float (float64): {name} "
-                      f"must lie in {allowed}")
+    return ValueError(
+        f"{name} = {value}{where} is too large for a float (float64): {name} must lie in {allowed}"
+    )
 
 
 def _real_scalar(name, value, allowed, index=None):
@@ -167,16 +196,28 @@ class Domain:
 
     __slots__ = ("name", "lower", "upper", "lower_open", "upper_open", "allowed")
 
-    def __init__(self, name, lower=None, upper=None, lower_open=False, upper_open=False,
-                 allowed="(-inf, inf)"):
+    def __init__(
+        self,
+        name,
+        lower=None,
+        upper=None,
+        lower_open=False,
+        upper_open=False,
+        allowed="(-inf, inf)",
+    ):
         self.name, self.allowed = name, allowed
         self.lower, self.upper = lower, upper
         self.lower_open, self.upper_open = lower_open, upper_open
 
     def at(self, lower=None, upper=None, allowed=None):
-        return Domain(self.name, self.lower if lower is None else lower,
-                      self.upper if upper is None else upper, self.lower_open,
-                      self.upper_open, self.allowed if allowed is None else allowed)
+        return Domain(
+            self.name,
+            self.lower if lower is None else lower,
+            self.upper if upper is None else upper,
+            self.lower_open,
+            self.upper_open,
+            self.allowed if allowed is None else allowed,
+        )
 
     def convert(self, value):
         return _as_reals(self.name, value, self.allowed)
@@ -195,8 +236,15 @@ class Domain:
 
     def check(self, arr):
         if not self.holds(arr):
-            _domain_error(self.name, arr, self.lower, self.upper, self.lower_open,
-                          self.upper_open, self.allowed)
+            _domain_error(
+                self.name,
+                arr,
+                self.lower,
+                self.upper,
+                self.lower_open,
+                self.upper_open,
+                self.allowed,
+            )
 
 
 def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
@@ -207,8 +255,10 @@ def _domain_error(name, arr, lower, upper, lower_open, upper_open, allowed):
         bad |= (arr >= upper) if upper_open else (arr > upper)
     where, offending = _offending(arr, bad)
     kind = "is not finite" if not np.isfinite(offending) else "is out of range"
-    raise ValueError(f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
-                     "(NaN and infinities are rejected)")
+    raise ValueError(
+        f"{name} = {offending!r}{where} {kind}: {name} must lie in {allowed} "
+        "(NaN and infinities are rejected)"
+    )
 
 
 class Check:
@@ -232,43 +282,47 @@ class Check:
         with np.errstate(all="ignore"):
             value = np.asarray(self.value(*blocks), dtype=float)
             if self.series and not np.isfinite(value).all():
-                wide = np.asarray(self.value(*(np.asarray(b, dtype=np.longdouble)
-                                               for b in blocks)))
+                wide = np.asarray(self.value(*(np.asarray(b, dtype=np.longdouble) for b in blocks)))
                 value = np.where(np.isfinite(value), value, wide)
         return value
 
     def bad(self, blocks):
         value = self.values(blocks)
         with np.errstate(all="ignore"):
-            return (~(np.abs(value) <= self.bound) if self.series else ~(value > self.bound)), \
-                value
+            return (~(np.abs(value) <= self.bound) if self.series else ~(value > self.bound)), value
 
     def check(self, blocks):
         bad, value = self.bad(blocks)
         if bad.any():
-            where = "" if value.ndim == 0 else \
-                f" at index {tuple(int(i) for i in np.argwhere(bad)[0])}"
+            where = (
+                "" if value.ndim == 0 else f" at index {tuple(int(i) for i in np.argwhere(bad)[0])}"
+            )
             offending = value[()] if value.ndim == 0 else value[np.nonzero(bad)][0]
             with np.errstate(all="ignore"):
                 near = float(offending)
             # a value beyond the double range (found in long double) is shown as such
-            shown = repr(near) if math.isfinite(near) or not np.isfinite(offending) else \
-                np.format_float_scientific(offending, precision=6, trim="-").replace(".e", "e")
+            shown = (
+                repr(near)
+                if math.isfinite(near) or not np.isfinite(offending)
+                else np.format_float_scientific(offending, precision=6, trim="-").replace(".e", "e")
+            )
             if self.series:
-                raise ValueError(f"{self.text} = {shown}{where} is outside the range of the "
-                                 f"truncated series: |{self.text}| <= {self.bound!r} "
-                                 f"({self.why})")
-            raise ValueError(f"{self.text} = {shown}{where} must be > {self.bound!r} "
-                             f"({self.why})")
+                raise ValueError(
+                    f"{self.text} = {shown}{where} is outside the range of the "
+                    f"truncated series: |{self.text}| <= {self.bound!r} "
+                    f"({self.why})"
+                )
+            raise ValueError(f"{self.text} = {shown}{where} must be > {self.bound!r} ({self.why})")
 
 
 class Directions:
     """Vector arguments of which only the direction counts (a point on a sphere given by
-    any vector from its centre): ``groups`` the argument positions of each vector, ``degrees[j][g]`` the degree
-    of output j in vector g (0 for an angle, -1 for its gradient in that vector). Each vector
-    is scaled by a power of two that brings its largest component into [0.5, 1) before the
-    kernel sees it, which is exact: neither its squares overflow (1e155) nor underflow
-    (1e-170), and each output is scaled back, exactly, by 2**(degree * exponent)."""
+    any vector from its centre): ``groups`` the argument positions of each vector,
+    ``degrees[j][g]`` the degree of output j in vector g (0 for an angle, -1 for its gradient
+    in that vector). Each vector is scaled by a power of two that brings its largest
+    component into [0.5, 1) before the kernel sees it, which is exact: neither its squares
+    overflow (1e155) nor underflow (1e-170), and each output is scaled back, exactly, by
+    2**(degree * exponent)."""
 
     __slots__ = ("groups", "degrees")
 
@@ -290,8 +344,8 @@ class Directions:
 
     def unscale(self, outputs, exponents):
         out = []
-        for x, degrees in zip(outputs, self.degrees):
-            shift = sum(d * e for d, e in zip(degrees, exponents) if d)
+        for x, degrees in zip(outputs, self.degrees, strict=True):
+            shift = sum(d * e for d, e in zip(degrees, exponents, strict=True) if d)
             out.append(x if isinstance(shift, int) else np.ldexp(x, shift))
         return out
 
@@ -313,10 +367,13 @@ def _lazy(kernel, args, domains, extra, outputs, checks, directions):
                 raise ValueError(
                     f"{domains[i].name} (shape {args[i].shape}) cannot be broadcast against "
                     "a dask array of unknown chunk sizes: call compute_chunk_sizes() on the "
-                    "dask array first, or pass a scalar")
+                    "dask array first, or pass a scalar"
+                )
         if len({a.ndim for a in lazy}) > 1 or len({a.numblocks for a in lazy}) > 1:
-            raise ValueError("dask arrays of unknown chunk sizes must have the same blocks: "
-                             "call compute_chunk_sizes() on them first")
+            raise ValueError(
+                "dask arrays of unknown chunk sizes must have the same blocks: "
+                "call compute_chunk_sizes() on them first"
+            )
         arrays = lazy
     else:
         _broadcast_shape(args, domains)
@@ -330,25 +387,31 @@ def _lazy(kernel, args, domains, extra, outputs, checks, directions):
             for i in fixed:
                 blocks.insert(i, args[i])
         try:
-            out = evaluate(kernel, [np.asarray(b, dtype=float) for b in blocks], domains,
-                           extra, outputs, checks, directions)
+            out = evaluate(
+                kernel,
+                [np.asarray(b, dtype=float) for b in blocks],
+                domains,
+                extra,
+                outputs,
+                checks,
+                directions,
+            )
         except ValueError as err:  # say where the block is in the whole array
             info = (block_info or {}).get(None) or {}
             location = info.get("array-location") or ()
-            if location and not any(isinstance(lo, float) and math.isnan(lo)
-                                    for lo, _ in location):
+            if location and not any(isinstance(lo, float) and math.isnan(lo) for lo, _ in location):
                 where = f"that starts at index {tuple(lo for lo, _ in location)}"
             else:  # chunk sizes unknown: the block's number along each axis
                 where = f"number {tuple(info.get('chunk-location', ('?',)))}"
             raise ValueError(f"{err}, in the dask block {where}") from None
         out = out if j is None else out[j]
-        return np.asarray(out, dtype=float).reshape(np.broadcast_shapes(
-            *(np.shape(b) for b in blocks)))
+        return np.asarray(out, dtype=float).reshape(
+            np.broadcast_shapes(*(np.shape(b) for b in blocks))
+        )
 
     if outputs == 1:
         return da.map_blocks(block, *arrays, dtype=float, meta=meta)
-    return tuple(da.map_blocks(block, *arrays, j=j, dtype=float, meta=meta)
-                 for j in range(outputs))
+    return tuple(da.map_blocks(block, *arrays, j=j, dtype=float, meta=meta) for j in range(outputs))
 
 
 def _broadcast_shape(args, domains):
@@ -364,13 +427,14 @@ def _broadcast_shape(args, domains):
                 raise ValueError(
                     f"{domains[j].name} (shape {args[j].shape}) and {domains[i].name} (shape "
                     f"{args[i].shape}) do not broadcast together: the array arguments must "
-                    "have shapes that broadcast (NumPy's rules)") from None
-    shapes = ", ".join(f"{d.name} {a.shape}" for a, d in zip(args, domains))
+                    "have shapes that broadcast (NumPy's rules)"
+                ) from None
+    shapes = ", ".join(f"{d.name} {a.shape}" for a, d in zip(args, domains, strict=True))
     raise ValueError(f"the array arguments do not broadcast together: {shapes}")
 
 
 def _check_all(args, domains):
-    for a, d in zip(args, domains):
+    for a, d in zip(args, domains, strict=True):
         d.check(a)
 
 
@@ -383,15 +447,15 @@ def _positions(checks, domains):
 def _holds(blocks, domains, checks, where, directions):
     """Whether a block (contiguous float64 arrays) passes every check; the blocks the kernel
     is to see (scaled, with ``directions``) and their exponents."""
-    if not all(d.holds(b) for b, d in zip(blocks, domains)):
+    if not all(d.holds(b) for b, d in zip(blocks, domains, strict=True)):
         return False, blocks, None
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if not c.scaled and c.bad([blocks[i] for i in at])[0].any():
             return False, blocks, None
     exponents = None
     if directions is not None:
         blocks, exponents = directions.scale(blocks)
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if c.scaled and c.bad([blocks[i] for i in at])[0].any():
             return False, blocks, None
     return True, blocks, exponents
@@ -403,12 +467,12 @@ def _fail(args, domains, checks, where, directions, shape):
     blocks were)."""
     _check_all(args, domains)
     whole = [np.array(np.broadcast_to(a, shape), dtype=float, order="C") for a in args]
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if not c.scaled:
             c.check([whole[i] for i in at])
     if directions is not None:
         whole, _ = directions.scale(whole)
-    for c, at in zip(checks, where):
+    for c, at in zip(checks, where, strict=True):
         if c.scaled:
             c.check([whole[i] for i in at])
     raise AssertionError("a block failed a check that the whole arguments pass")
@@ -441,10 +505,12 @@ def _run(kernel, blocks, extra, outputs, directions, exponents):
     if any(b.any() for b in bad):
         at = np.flatnonzero(np.logical_or.reduce(bad))
         with np.errstate(all="ignore"):
-            again = kernel(*(np.asarray(b if b.shape[0] == 1 else b[at], dtype=np.longdouble)
-                             for b in blocks), *extra)
+            again = kernel(
+                *(np.asarray(b if b.shape[0] == 1 else b[at], dtype=np.longdouble) for b in blocks),
+                *extra,
+            )
             again = (again,) if outputs == 1 else again
-            for j, (b, y) in enumerate(zip(bad, again)):
+            for j, (b, y) in enumerate(zip(bad, again, strict=True)):
                 if b.any():  # a copy: an output may be a view of an argument
                     x = res[j] = np.array(res[j])
                     y = np.broadcast_to(np.asarray(y), at.shape).astype(float)
@@ -468,8 +534,9 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
     1-element arrays, by the same NumPy loops as arrays: a value does not depend on how it
     was passed. Returns a float for scalar arguments, else an array of the broadcast shape
     (a tuple of them for ``outputs`` > 1)."""
-    args = [a if isinstance(a, np.ndarray) or _is_dask(a) else np.asarray(a, dtype=float)
-            for a in args]
+    args = [
+        a if isinstance(a, np.ndarray) or _is_dask(a) else np.asarray(a, dtype=float) for a in args
+    ]
     if any(_is_dask(a) for a in args):
         return _lazy(kernel, args, domains, extra, outputs, checks, directions)
     shape = _broadcast_shape(args, domains)
@@ -477,9 +544,12 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
     where = _positions(checks, domains)
     if size <= BLOCK:
         _check_all(args, domains)
-        flat = [_contiguous(a.reshape(-1)) if a.size == 1 else
-                np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).reshape(-1)
-                for a in args]
+        flat = [
+            _contiguous(a.reshape(-1))
+            if a.size == 1
+            else np.ascontiguousarray(np.broadcast_to(a, shape), dtype=float).reshape(-1)
+            for a in args
+        ]
         ok, flat, exponents = _holds(flat, domains, checks, where, directions)
         if not ok:
             _fail(args, domains, checks, where, directions, shape)
@@ -488,11 +558,15 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
         outs = [float(o) if o.ndim == 0 else o for o in outs]
     else:
         k = len(args)
-        it = np.nditer([*args, *([None] * outputs)],
-                       flags=["external_loop", "buffered"],
-                       op_flags=[["readonly"]] * k + [["writeonly", "allocate"]] * outputs,
-                       op_dtypes=["float64"] * (k + outputs), order="C", buffersize=BLOCK,
-                       casting="same_kind")
+        it = np.nditer(
+            [*args, *([None] * outputs)],
+            flags=["external_loop", "buffered"],
+            op_flags=[["readonly"]] * k + [["writeonly", "allocate"]] * outputs,
+            op_dtypes=["float64"] * (k + outputs),
+            order="C",
+            buffersize=BLOCK,
+            casting="same_kind",
+        )
         with it:
             for ops in it:
                 blocks = [_contiguous(b) for b in ops[:k]]
@@ -500,7 +574,7 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
                 if not ok:
                     _fail(args, domains, checks, where, directions, shape)
                 res = _run(kernel, blocks, extra, outputs, directions, exponents)
-                for o, x in zip(ops[k:], res):
+                for o, x in zip(ops[k:], res, strict=True):
                     o[...] = x
             outs = list(it.operands[k:])
     return outs[0] if outputs == 1 else tuple(outs)
@@ -516,11 +590,13 @@ def integer(name, value, lower, upper=None):
     try:
         out = operator.index(value)
     except TypeError:
-        raise ArgumentTypeError(f"{name} must be a scalar integer {allowed}; got "
-                                f"{_short(value)}") from None
+        raise ArgumentTypeError(
+            f"{name} must be a scalar integer {allowed}; got {_short(value)}"
+        ) from None
     if out < lower or (upper is not None and out > upper):
-        raise ValueError(f"{name} = {_short(out)} is out of range: {name} must be an integer "
-                         f"{allowed}")
+        raise ValueError(
+            f"{name} = {_short(out)} is out of range: {name} must be an integer {allowed}"
+        )
     return out
 
 
@@ -602,8 +678,9 @@ def convex_root(f, df, target, start, max_steps=200):
     t. Where target <= 0 the result is 0.
     """
     kind = np.result_type(target, start, 1.0)
-    target, start = np.broadcast_arrays(np.asarray(target, dtype=kind),
-                                        np.asarray(start, dtype=kind))
+    target, start = np.broadcast_arrays(
+        np.asarray(target, dtype=kind), np.asarray(start, dtype=kind)
+    )
     active = target > 0.0
     t = np.where(active, start, 0.0)
     with np.errstate(all="ignore"):
