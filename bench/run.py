@@ -6,7 +6,9 @@ derivatives, SymPy's own ``diff`` of the perimeter); and a trivial NumPy kernel 
 inputs and outputs (the memory floor of a NumPy evaluation). Throughput: ns per point on 10^6
 points, median of repeats with the spread. Accuracy: maximum relative error against mpmath at
 50 digits on 10^3 points of a typical and of a wide domain, next to the median condition
-number of the problem there. Then the approximation ladder: Landau against the exact tilt and
+number of the problem there, and, point by point on 40 of them, the worst of the error over
+u times that point's own condition number (what the table's accuracy claim is measured
+against). Then the approximation ladder: Landau against the exact tilt and
 bulk modulus as eps* - eps shrinks, and curvature series orders against exact geodesic
 geometry as R_cell/L grows. Last, the cold derive of the paper scene (--no-cache, every
 core) and its slowest families. Writes bench/results.json, bench/results.md and
@@ -89,24 +91,57 @@ def max_rel_error(fn_outputs, ref_fn, points) -> float:
     return worst
 
 
+def _conditions(ref_fn, x) -> list:
+    """The componentwise condition number of each output at the point ``x`` (50 digits),
+    None where the output vanishes."""
+    f0 = ref_fn(*x)
+    out = []
+    for k, value in enumerate(f0):
+        if value == 0:
+            out.append(None)
+            continue
+        tot = 0
+        for j in range(len(x)):
+            def g(y, j=j, k=k):
+                z = list(x)
+                z[j] = y
+                return ref_fn(*z)[k]
+            tot += abs(x[j] * mpmath.diff(g, x[j])) / abs(value)
+        out.append(tot)
+    return out
+
+
 def condition(ref_fn, points, count=40) -> float:
     """Median componentwise condition number of the first output (50 digits)."""
     vals = []
     with mpmath.workdps(50):
         for i in range(min(count, len(points[0]))):
-            x = [mpmath.mpf(float(p[i])) for p in points]
-            f0 = ref_fn(*x)[0]
-            if f0 == 0:
-                continue
-            tot = 0
-            for j in range(len(x)):
-                def g(y, j=j, x=x):
-                    z = list(x)
-                    z[j] = y
-                    return ref_fn(*z)[0]
-                tot += abs(x[j] * mpmath.diff(g, x[j])) / abs(f0)
-            vals.append(float(tot))
+            cond = _conditions(ref_fn, [mpmath.mpf(float(p[i])) for p in points])[0]
+            if cond is not None:
+                vals.append(float(cond))
     return float(np.median(vals)) if vals else float("nan")
+
+
+def error_in_condition_units(fn_outputs, ref_fn, points, count=40) -> float:
+    """The worst, over the first ``count`` points and every output, of the relative error
+    over u times that point's own condition number (u = 2**-53; a condition below 1 counts
+    as 1): what a backward-stable evaluation keeps of order one, whatever the condition of
+    the other points."""
+    u = np.finfo(float).eps / 2
+    got = [np.atleast_1d(np.asarray(g, dtype=float)) for g in fn_outputs(*points)]
+    worst = 0.0
+    with mpmath.workdps(50):
+        for i in range(min(count, len(points[0]))):
+            x = [mpmath.mpf(float(p[i])) for p in points]
+            refs = ref_fn(*x)
+            for g, ref, cond in zip(got, refs, _conditions(ref_fn, x), strict=True):
+                if ref == 0 or cond is None:
+                    continue
+                if not np.isfinite(g[i]):
+                    return float("inf")
+                err = float(abs(mpmath.mpf(float(g[i])) - ref) / abs(ref))
+                worst = max(worst, err / (u * max(float(cond), 1.0)))
+    return worst
 
 
 def kernels(reg: Registry) -> list[dict]:
@@ -370,6 +405,8 @@ def run_kernels(reg: Registry) -> list[dict]:
                     lambda *a, lam=lam: [np.broadcast_to(v, a[0].shape) for v in lam(*a)],
                     ref, pts)
             row[f"{domain}_condition"] = condition(ref, pts)
+            row[f"{domain}_error_in_condition_units"] = error_in_condition_units(
+                k["generated"], ref, pts)
         rows.append(row)
         print(f"{row['kernel']:<40} gen {gen_t[0]:8.1f} ns  lambdify {lam_t[0]:8.1f} ns  "
               f"x{row['speedup_vs_lambdify']:.2f}  wide err {row['wide_error_generated']:.2e}"
@@ -414,8 +451,9 @@ def markdown(rows, lad) -> str:
     lines = ["| kernel | outputs | generated ns/pt (min-max) | lambdify ns/pt | NumPy floor "
              "ns/pt | speed-up | compiled ns/pt (over memory floor) | compiled: library-call "
              "floor ns/pt (over memory floor; compiled over it) | typical max rel. error gen "
-             "/ lambdify (cond.) | wide max rel. error gen / lambdify (cond.) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "/ lambdify (median cond.) | wide max rel. error gen / lambdify (median cond.) | "
+             "worst error / (u cond) per point, typical / wide |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r_ in rows:
         g, lmb, fl = r_["generated_ns"], r_["lambdify_ns"], r_["numpy_floor_ns"]
         lines.append(
@@ -427,7 +465,9 @@ def markdown(rows, lad) -> str:
                if "compiled_ns" in r_ else "- | - | ") +
             f"{r_['typical_error_generated']:.1e} / {r_['typical_error_lambdify']:.1e} "
             f"({r_['typical_condition']:.1f}) | {r_['wide_error_generated']:.1e} / "
-            f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) |")
+            f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) | "
+            f"{r_['typical_error_in_condition_units']:.1f} / "
+            f"{r_['wide_error_in_condition_units']:.1f} |")
     c = lad["landau"]["cost_ns"]
     lines += ["", "Approximation ladder (hexagon, s0 = 3.6, r = 10): relative error of the "
               "Landau quartic against the exact minimisation",

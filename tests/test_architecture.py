@@ -47,12 +47,15 @@ def test_the_references_share_no_code_with_the_derivation():
 
 PHYSICS_WORDS = re.compile(
     r"vertex|hexagon|pentagon|polygon|perimeter|tilt|strain|bulk|shear|landau|curvature|"
-    r"ground.state|shape.index|s0\*", re.I)
+    r"ground.state|shape.index|s0\*|orientation|ell_\+|sstar|R_cell|\bcell\b|"
+    # an argument's name in code: an emitter reads the names from the IR
+    r"\bif n\b|\bn ==|[\"']n[\"']|\{\{n\}\}", re.I)
 
 
-def test_emitters_contain_no_physics_vocabulary():
+@pytest.mark.parametrize("stage", ["emit", "numeric"])
+def test_emitters_and_the_numerical_stage_contain_no_physics_vocabulary(stage):
     found = []
-    for path in (DERIVE / "emit").rglob("*"):
+    for path in (DERIVE / stage).rglob("*"):
         if path.is_file() and path.suffix in (".py", ".jinja"):
             for k, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
                 if PHYSICS_WORDS.search(line):

@@ -117,6 +117,16 @@ class Requires:
 
 
 @dataclass(frozen=True)
+class Excluded:
+    """Values of an integer argument the general form does not hold for: the generated
+    function refuses them where their closed forms were not emitted, saying ``why``."""
+
+    argument: str
+    values: tuple[int, ...]
+    why: str  # what the family does at such a value ("depends on ... for this n")
+
+
+@dataclass(frozen=True)
 class Family:
     name: str
     topic: str  # the generated module it lives in ("geometry", "energy")
@@ -130,7 +140,7 @@ class Family:
     lhs: sp.Expr | None = None  # LaTeX left-hand side; defaults to q(args)
     source: str = ""  # the physics module that derived it
     #: n for which the general (symbolic-n) form is not valid and no closed form is emitted
-    general_excludes: tuple[int, ...] = ()
+    general_excludes: Excluded | None = None
     #: several outputs in one call (a tuple); its members have equation files of their own
     bundle: bool = False
     compiled: bool = False  # a compiled (numba) kernel is wanted where the scene asks

@@ -35,7 +35,7 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from .ir import DEFAULT, Argument, Family, SeriesRange, Topic, Variant
+from .ir import DEFAULT, Argument, Excluded, Family, SeriesRange, Topic, Variant
 
 # --- what a scene may select -----------------------------------------------------------------
 
@@ -161,6 +161,8 @@ class Declaration:
     lhs: sp.Expr | None = None
     #: n for which a general form is invalid (a tuple, or a function returning one)
     general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = ()
+    #: what the family does at such an n, for the generated function's message
+    general_invalid_why: str = "has no valid general form for this n"
     bundle: bool = False
     compiled: bool = False
     requires: tuple = ()  # ir.Requires: preconditions on several arguments together
@@ -204,6 +206,7 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              paper_ref: str, variants: Iterable[Axis] = (), depends: Iterable[str] = (),
              notes: Text = "", python: bool = True, lhs: sp.Expr | None = None,
              general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
+             general_invalid_why: str = "has no valid general form for this n",
              bundle: bool = False, compiled: bool = False, requires: Iterable = (),
              directions: Iterable[Iterable[str]] = ()):
     """Declare a quantity: decorate its pure builder (see the module docstring)."""
@@ -224,7 +227,8 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             name=name, topic=topic, args=tuple(args), axes=axes, description=description,
             paper_ref=paper_ref, build=build, module=build.__module__,
             depends=tuple(depends), notes=notes, python=python, lhs=lhs,
-            general_invalid=general_invalid, bundle=bundle, compiled=compiled,
+            general_invalid=general_invalid, general_invalid_why=general_invalid_why,
+            bundle=bundle, compiled=compiled,
             requires=tuple(requires), directions=tuple(tuple(g) for g in directions))
         return build
 
@@ -404,7 +408,9 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         name=decl.name, topic=decl.topic, args=args, variants=variants,
         description=decl.description, paper_ref=decl.paper_ref, depends=decl.depends,
         notes=_text(decl.notes), python=decl.python, lhs=decl.lhs, source=decl.module,
-        general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
+        general_excludes=Excluded("n", tuple(sorted(set(invalid) - sides)),
+                                  decl.general_invalid_why)
+        if "n" in general and set(invalid) - sides else None,
         bundle=decl.bundle, compiled=decl.compiled,
         series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
         requires=decl.requires, directions=decl.directions)

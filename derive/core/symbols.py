@@ -237,3 +237,10 @@ QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
     "flat_edge_length": (r"l_{ab}", "vmflatlength"),
     "flat_edge_area": (r"a_{ab}", "vmflatarea"),
 }
+
+
+#: LaTeX of the symbols displays use that are neither arguments nor quantities: the larger
+#: root ell_+ and the threshold sstar of the derivations, and the printed side's own
+#: (derive/paper/printed.py; SymPy would print mathcal_R as \mathcal{math}_R)
+SYMBOL_NOTATION = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}", "mathcal_R": r"\mathcal{R}",
+                   "R_cell": r"R_{\text{cell}}"}

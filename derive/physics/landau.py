@@ -55,6 +55,10 @@ def landau_args() -> tuple:
 LANDAU_VARIANTS = (Sides(LANDAU_SIDES, general=True), Orientation())
 
 
+#: what a Landau coefficient does at an n its symbolic-n form does not hold for
+ORIENTATION_DEPENDENT = "depends on the orientation for this n"
+
+
 def invalid_through(max_order: int):
     """The n for which the symbolic-n form is wrong through max_order (orientation
     harmonics): the general kernel must refuse them where no closed form is emitted."""
@@ -106,7 +110,8 @@ _COEFFICIENT = dict(
 @quantity("landau_alpha", **_COEFFICIENT, compiled=True,
           description="Landau coefficient alpha (theta^2 term alpha/2 theta^2)",
           paper_ref=f"{eq('landau_alpha')}, eq:landauparameter", notes=_notes(2),
-          general_invalid=invalid_through(2))
+          general_invalid=invalid_through(2),
+          general_invalid_why=ORIENTATION_DEPENDENT)
 def landau_alpha(n, phi):
     return coefficient(2, n, phi)
 
@@ -114,7 +119,8 @@ def landau_alpha(n, phi):
 @quantity("landau_beta", **_COEFFICIENT, compiled=True,
           description="Landau coefficient beta (theta^4 term beta/4 theta^4)",
           paper_ref="section IV, beta (see ERRATA.md)", notes=_notes(4),
-          general_invalid=invalid_through(4))
+          general_invalid=invalid_through(4),
+          general_invalid_why=ORIENTATION_DEPENDENT)
 def landau_beta(n, phi):
     return coefficient(4, n, phi)
 
@@ -122,7 +128,8 @@ def landau_beta(n, phi):
 @quantity("landau_gamma", **_COEFFICIENT,
           description="Landau coefficient gamma (theta^6 term gamma/6 theta^6)",
           paper_ref="section IV, the O(theta^6) remainder", notes=_notes(6),
-          general_invalid=invalid_through(6))
+          general_invalid=invalid_through(6),
+          general_invalid_why=ORIENTATION_DEPENDENT)
 def landau_gamma(n, phi):
     return coefficient(6, n, phi)
 
@@ -130,7 +137,8 @@ def landau_gamma(n, phi):
 @quantity("landau_cubic_term", **_COEFFICIENT,
           description="Coefficient of theta^3 in the energy (odd order)",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(3),
-          general_invalid=invalid_through(3))
+          general_invalid=invalid_through(3),
+          general_invalid_why=ORIENTATION_DEPENDENT)
 def landau_cubic_term(n, phi):
     return coefficient(3, n, phi)
 
@@ -138,7 +146,8 @@ def landau_cubic_term(n, phi):
 @quantity("landau_quintic_term", **_COEFFICIENT,
           description="Coefficient of theta^5 in the energy (odd order)",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(5),
-          general_invalid=invalid_through(5))
+          general_invalid=invalid_through(5),
+          general_invalid_why=ORIENTATION_DEPENDENT)
 def landau_quintic_term(n, phi):
     return coefficient(5, n, phi)
 
@@ -160,6 +169,7 @@ def _without_factor(expr: sp.Expr, factor: sp.Symbol) -> sp.Expr:
           description="Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta)",
           paper_ref="section IV, theta_min = +-sqrt(-alpha/beta)",
           depends=("landau_alpha", "landau_beta"), general_invalid=invalid_through(4),
+          general_invalid_why=ORIENTATION_DEPENDENT,
           notes="The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). "
           "NaN where alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for "
           "the hexagon beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r "
@@ -199,6 +209,7 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None) -> 
           paper_ref="section IV, the Landau route to K",
           depends=("landau_alpha", "landau_beta", "bulk_modulus"),
           general_invalid=invalid_through(4),
+          general_invalid_why=ORIENTATION_DEPENDENT,
           notes="(1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; "
           "equal to the exact K at eps* from below and differing from it by O(eps* - eps) "
           "further away (tests/test_elasticity.py measures the rate). Meaningless where "

@@ -158,63 +158,19 @@ def area_element(
     )
     if order == 1:
         return _rt.evaluate(
-            _area_element__order1,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _area_element__order1, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 2:
         return _rt.evaluate(
-            _area_element__order2,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _area_element__order2, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 3:
         return _rt.evaluate(
-            _area_element__order3,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _area_element__order3, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 4:
         return _rt.evaluate(
-            _area_element__order4,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _area_element__order4, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     raise ValueError(
         f"area_element: no closed form emitted for order = {order!r}; emitted: "
@@ -3360,63 +3316,19 @@ def metric_determinant(
     )
     if order == 1:
         return _rt.evaluate(
-            _metric_determinant__order1,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _metric_determinant__order1, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 2:
         return _rt.evaluate(
-            _metric_determinant__order2,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _metric_determinant__order2, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 3:
         return _rt.evaluate(
-            _metric_determinant__order3,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _metric_determinant__order3, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     if order == 4:
         return _rt.evaluate(
-            _metric_determinant__order4,
-            (
-                x,
-                y,
-                curvature,
-            ),
-            (
-                _X,
-                _Y,
-                _CURVATURE,
-            ),
-            checks=series,
+            _metric_determinant__order4, (x, y, curvature), (_X, _Y, _CURVATURE), checks=series
         )
     raise ValueError(
         f"metric_determinant: no closed form emitted for order = {order!r}; "

@@ -1723,114 +1723,23 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
     n = _rt.integer("n", n, lower=3, upper=1000000)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _critical_strain__n10,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _critical_strain__n12,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _critical_strain__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n3, (s0, r), (_S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _critical_strain__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n4, (s0, r), (_S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _critical_strain__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n5, (s0, r), (_S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _critical_strain__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n6, (s0, r), (_S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _critical_strain__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n7, (s0, r), (_S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _critical_strain__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _critical_strain__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_critical_strain__n8, (s0, r), (_S0, _R))
+    if n == 10:
+        return _rt.evaluate(_critical_strain__n10, (s0, r), (_S0, _R))
+    if n == 12:
+        return _rt.evaluate(_critical_strain__n12, (s0, r), (_S0, _R))
+    return _rt.evaluate(_critical_strain__general, (s0, r), (_S0, _R), extra=(n,))
 
 
 def _critical_strain__general(s0, r, n):
@@ -2073,132 +1982,23 @@ def minimised_energy(
     eps = _EPS.convert(eps)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _minimised_energy__n10,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _minimised_energy__n12,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _minimised_energy__n3,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n3, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _minimised_energy__n4,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n4, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _minimised_energy__n5,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n5, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _minimised_energy__n6,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n6, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _minimised_energy__n7,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n7, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _minimised_energy__n8,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _minimised_energy__general,
-        (
-            eps,
-            s0,
-            r,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_minimised_energy__n8, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_minimised_energy__n10, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_minimised_energy__n12, (eps, s0, r), (_EPS, _S0, _R))
+    return _rt.evaluate(_minimised_energy__general, (eps, s0, r), (_EPS, _S0, _R), extra=(n,))
 
 
 def _minimised_energy__general(eps, s0, r, n):
@@ -2504,132 +2304,23 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     eps = _EPS.convert(eps)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _bulk_modulus__n10,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _bulk_modulus__n12,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _bulk_modulus__n3,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n3, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n4, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n5, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n6, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _bulk_modulus__n7,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n7, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _bulk_modulus__n8,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _bulk_modulus__general,
-        (
-            eps,
-            s0,
-            r,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_bulk_modulus__n8, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus__n10, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus__n12, (eps, s0, r), (_EPS, _S0, _R))
+    return _rt.evaluate(_bulk_modulus__general, (eps, s0, r), (_EPS, _S0, _R), extra=(n,))
 
 
 def _bulk_modulus__general(eps, s0, r, n):
@@ -2975,131 +2666,24 @@ def bulk_modulus_asymmetry(
     strain = _STRAIN.convert(strain)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n10,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n12,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n3,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n3, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n4,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n4, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n5,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n5, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n6,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n6, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n7,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n7, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n8,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n8, (strain, s0, r), (_STRAIN, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus_asymmetry__n10, (strain, s0, r), (_STRAIN, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus_asymmetry__n12, (strain, s0, r), (_STRAIN, _S0, _R))
     return _rt.evaluate(
-        _bulk_modulus_asymmetry__general,
-        (
-            strain,
-            s0,
-            r,
-        ),
-        (
-            _STRAIN,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
+        _bulk_modulus_asymmetry__general, (strain, s0, r), (_STRAIN, _S0, _R), extra=(n,)
     )
 
 
@@ -3355,10 +2939,6 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(_bulk_modulus_jump__n10, (r,), (_R,))
-    if n == 12:
-        return _rt.evaluate(_bulk_modulus_jump__n12, (r,), (_R,))
     if n == 3:
         return _rt.evaluate(_bulk_modulus_jump__n3, (r,), (_R,))
     if n == 4:
@@ -3371,6 +2951,10 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
         return _rt.evaluate(_bulk_modulus_jump__n7, (r,), (_R,))
     if n == 8:
         return _rt.evaluate(_bulk_modulus_jump__n8, (r,), (_R,))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus_jump__n10, (r,), (_R,))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus_jump__n12, (r,), (_R,))
     return _rt.evaluate(_bulk_modulus_jump__general, (r,), (_R,), extra=(n,))
 
 
@@ -3472,18 +3056,7 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
     n = _rt.integer("n", n, lower=3, upper=1000000)
     eps = _EPS.convert(eps)
     ell = _ELL.convert(ell)
-    return _rt.evaluate(
-        _critical_shape_index__general,
-        (
-            eps,
-            ell,
-        ),
-        (
-            _EPS,
-            _ELL,
-        ),
-        extra=(n,),
-    )
+    return _rt.evaluate(_critical_shape_index__general, (eps, ell), (_EPS, _ELL), extra=(n,))
 
 
 def _critical_shape_index__general(eps, ell, n):
@@ -3577,248 +3150,40 @@ def minimising_tilt(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_minimising_tilt__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_minimising_tilt__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _minimising_tilt__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _minimising_tilt__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _minimising_tilt__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _minimising_tilt__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _minimising_tilt__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _minimising_tilt__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _minimising_tilt__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _minimising_tilt__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_minimising_tilt__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_minimising_tilt__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"minimising_tilt: no closed form emitted for n = {n!r}; emitted: n=10; "
         f"n=12; n=3; n=4; n=5; n=6; n=7; n=8"
@@ -4485,263 +3850,42 @@ def landau_alpha(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_alpha__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_alpha__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_alpha__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_alpha__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_alpha__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_alpha__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_alpha__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_alpha__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_alpha__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_alpha__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_alpha__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_alpha__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_alpha__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_alpha__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -5351,264 +4495,41 @@ def landau_beta(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_beta__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_beta__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_beta__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_beta__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_beta__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_beta__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_beta__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_beta__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_beta__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_beta__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    return _rt.evaluate(
-        _landau_beta__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_landau_beta__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_beta__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_beta__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    return _rt.evaluate(_landau_beta__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,))
 
 
 def _landau_beta__general(eps, s0, r, phi, n):
@@ -6314,263 +5235,42 @@ def landau_bulk_modulus(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_bulk_modulus__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_bulk_modulus__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_bulk_modulus__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_bulk_modulus__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_bulk_modulus__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_bulk_modulus__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -7399,263 +6099,42 @@ def landau_cubic_term(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_cubic_term__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_cubic_term__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_cubic_term__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_cubic_term__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_cubic_term__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_cubic_term__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_cubic_term__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_cubic_term__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_cubic_term__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_cubic_term__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_cubic_term__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_cubic_term__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_cubic_term__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_cubic_term__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -7906,263 +6385,42 @@ def landau_gamma(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_gamma__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_gamma__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_gamma__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_gamma__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_gamma__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_gamma__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_gamma__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_gamma__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_gamma__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_gamma__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_gamma__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_gamma__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_gamma__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_gamma__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -8890,263 +7148,42 @@ def landau_quintic_term(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_quintic_term__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_quintic_term__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_quintic_term__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_quintic_term__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_quintic_term__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_quintic_term__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_quintic_term__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_quintic_term__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_quintic_term__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_quintic_term__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_quintic_term__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_quintic_term__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_quintic_term__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_quintic_term__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -9491,264 +7528,41 @@ def landau_tilt(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_tilt__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_tilt__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_tilt__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_tilt__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_tilt__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_tilt__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_tilt__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_tilt__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_tilt__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_tilt__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    return _rt.evaluate(
-        _landau_tilt__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_landau_tilt__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_tilt__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_tilt__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    return _rt.evaluate(_landau_tilt__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,))
 
 
 def _landau_tilt__general(eps, s0, r, phi, n):

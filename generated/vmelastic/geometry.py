@@ -143,17 +143,7 @@ def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
     """
     eps = _EPS.convert(eps)
     ell = _ELL.convert(ell)
-    return _rt.evaluate(
-        _area__general,
-        (
-            eps,
-            ell,
-        ),
-        (
-            _EPS,
-            _ELL,
-        ),
-    )
+    return _rt.evaluate(_area__general, (eps, ell), (_EPS, _ELL))
 
 
 def _area__general(eps, ell):
@@ -251,202 +241,33 @@ def perimeter(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n3_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n4_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n5_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n6_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n7_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _perimeter__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n8_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL))
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
-        return _rt.evaluate(
-            _perimeter__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n3, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _perimeter__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n4, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _perimeter__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n5, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _perimeter__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n6, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _perimeter__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n7, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _perimeter__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_perimeter__n8, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI))
     return _rt.evaluate(
-        _perimeter__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
-        extra=(n,),
+        _perimeter__general, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI), extra=(n,)
     )
 
 
@@ -970,201 +791,56 @@ def perimeter_d_theta(
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n3_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n4_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n5_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n6_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n7_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_theta__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_theta__n8_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
         return _rt.evaluate(
-            _perimeter_d_theta__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n3, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 4:
         return _rt.evaluate(
-            _perimeter_d_theta__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n4, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _perimeter_d_theta__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n5, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _perimeter_d_theta__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n6, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 7:
         return _rt.evaluate(
-            _perimeter_d_theta__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n7, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 8:
         return _rt.evaluate(
-            _perimeter_d_theta__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_theta__n8, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     return _rt.evaluate(
-        _perimeter_d_theta__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
-        extra=(n,),
+        _perimeter_d_theta__general, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI), extra=(n,)
     )
 
 
@@ -1866,200 +1542,58 @@ def perimeter_d2_eps_theta(
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n3_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n4_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n5_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n6_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n7_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_eps_theta__n8_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n3, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 4:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n4, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n5, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n6, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 7:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n7, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 8:
         return _rt.evaluate(
-            _perimeter_d2_eps_theta__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_eps_theta__n8, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     return _rt.evaluate(
         _perimeter_d2_eps_theta__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
+        (eps, theta, ell, phi),
+        (_EPS, _THETA, _ELL, _PHI),
         extra=(n,),
     )
 
@@ -2745,201 +2279,56 @@ def perimeter_d2_theta(
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n3_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n4_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n5_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n6_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n7_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
-            _perimeter_d2_theta__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d2_theta__n8_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
         return _rt.evaluate(
-            _perimeter_d2_theta__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n3, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 4:
         return _rt.evaluate(
-            _perimeter_d2_theta__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n4, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _perimeter_d2_theta__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n5, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _perimeter_d2_theta__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n6, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 7:
         return _rt.evaluate(
-            _perimeter_d2_theta__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n7, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 8:
         return _rt.evaluate(
-            _perimeter_d2_theta__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d2_theta__n8, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     return _rt.evaluate(
-        _perimeter_d2_theta__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
-        extra=(n,),
+        _perimeter_d2_theta__general, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI), extra=(n,)
     )
 
 
@@ -3751,201 +3140,56 @@ def perimeter_d_eps(
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n3_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n4_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n5_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n6_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n7_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
-            _perimeter_d_eps__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            _perimeter_d_eps__n8_phidefault, (eps, theta, ell), (_EPS, _THETA, _ELL)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
         return _rt.evaluate(
-            _perimeter_d_eps__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n3, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 4:
         return _rt.evaluate(
-            _perimeter_d_eps__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n4, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _perimeter_d_eps__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n5, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _perimeter_d_eps__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n6, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 7:
         return _rt.evaluate(
-            _perimeter_d_eps__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n7, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     if n == 8:
         return _rt.evaluate(
-            _perimeter_d_eps__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            _perimeter_d_eps__n8, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI)
         )
     return _rt.evaluate(
-        _perimeter_d_eps__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
-        extra=(n,),
+        _perimeter_d_eps__general, (eps, theta, ell, phi), (_EPS, _THETA, _ELL, _PHI), extra=(n,)
     )
 
 
@@ -4334,91 +3578,43 @@ def perimeter_with_derivatives(
     if n == 3 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n3_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n4_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n5_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n6_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n7_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
             _perimeter_with_derivatives__n8_phidefault,
-            (
-                eps,
-                theta,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-            ),
+            (eps, theta, ell),
+            (_EPS, _THETA, _ELL),
             outputs=5,
         )
     if phi is None:
@@ -4426,119 +3622,49 @@ def perimeter_with_derivatives(
     if n == 3:
         return _rt.evaluate(
             _perimeter_with_derivatives__n3,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     if n == 4:
         return _rt.evaluate(
             _perimeter_with_derivatives__n4,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     if n == 5:
         return _rt.evaluate(
             _perimeter_with_derivatives__n5,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     if n == 6:
         return _rt.evaluate(
             _perimeter_with_derivatives__n6,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     if n == 7:
         return _rt.evaluate(
             _perimeter_with_derivatives__n7,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     if n == 8:
         return _rt.evaluate(
             _perimeter_with_derivatives__n8,
-            (
-                eps,
-                theta,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _ELL,
-                _PHI,
-            ),
+            (eps, theta, ell, phi),
+            (_EPS, _THETA, _ELL, _PHI),
             outputs=5,
         )
     return _rt.evaluate(
         _perimeter_with_derivatives__general,
-        (
-            eps,
-            theta,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _ELL,
-            _PHI,
-        ),
+        (eps, theta, ell, phi),
+        (_EPS, _THETA, _ELL, _PHI),
         extra=(n,),
         outputs=5,
     )

@@ -586,97 +586,19 @@ def diagonal_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _diagonal_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_diagonal_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"diagonal_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -1105,97 +1027,19 @@ def isotropic_stress(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _isotropic_stress__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _isotropic_stress__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _isotropic_stress__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _isotropic_stress__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _isotropic_stress__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _isotropic_stress__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_isotropic_stress__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"isotropic_stress: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -1428,37 +1272,11 @@ def nonaffine_bulk_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _nonaffine_bulk_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_bulk_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 6:
-        return _rt.evaluate(
-            _nonaffine_bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_bulk_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(f"nonaffine_bulk_modulus: no closed form emitted for n = {n!r}; emitted: n=6")
 
 
@@ -1585,37 +1403,11 @@ def nonaffine_poissons_ratio(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _nonaffine_poissons_ratio__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_poissons_ratio__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 6:
-        return _rt.evaluate(
-            _nonaffine_poissons_ratio__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_poissons_ratio__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"nonaffine_poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=6"
     )
@@ -1747,37 +1539,11 @@ def nonaffine_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _nonaffine_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 6:
-        return _rt.evaluate(
-            _nonaffine_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(f"nonaffine_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=6")
 
 
@@ -1898,37 +1664,11 @@ def nonaffine_youngs_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _nonaffine_youngs_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_youngs_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 6:
-        return _rt.evaluate(
-            _nonaffine_youngs_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_nonaffine_youngs_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"nonaffine_youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=6"
     )
@@ -2091,101 +1831,29 @@ def poissons_ratio(
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _poissons_ratio__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _poissons_ratio__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _poissons_ratio__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _poissons_ratio__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _poissons_ratio__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _poissons_ratio__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
         return _rt.evaluate(
-            _poissons_ratio__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _poissons_ratio__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 5:
         return _rt.evaluate(
-            _poissons_ratio__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _poissons_ratio__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 6:
         return _rt.evaluate(
-            _poissons_ratio__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _poissons_ratio__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     raise ValueError(
         f"poissons_ratio: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -2614,97 +2282,19 @@ def relaxed_bulk_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _relaxed_bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_bulk_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"relaxed_bulk_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -2936,97 +2526,19 @@ def relaxed_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _relaxed_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_relaxed_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"relaxed_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -3333,97 +2845,19 @@ def shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(f"shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6")
 
 
@@ -3890,97 +3324,19 @@ def simple_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _simple_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _simple_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _simple_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _simple_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _simple_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _simple_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_simple_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"simple_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -4408,97 +3764,19 @@ def softest_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _softest_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _softest_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _softest_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _softest_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _softest_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _softest_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_softest_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"softest_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -4723,101 +4001,29 @@ def stiffest_shear_axis(
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _stiffest_shear_axis__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _stiffest_shear_axis__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _stiffest_shear_axis__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
         return _rt.evaluate(
-            _stiffest_shear_axis__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 5:
         return _rt.evaluate(
-            _stiffest_shear_axis__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 6:
         return _rt.evaluate(
-            _stiffest_shear_axis__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _stiffest_shear_axis__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     raise ValueError(
         f"stiffest_shear_axis: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
@@ -5525,97 +4731,19 @@ def stiffest_shear_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _stiffest_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_stiffest_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"stiffest_shear_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -6355,97 +5483,19 @@ def tensor_bulk_modulus(
     if phi is not None:
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _tensor_bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_tensor_bulk_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"tensor_bulk_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"
     )
@@ -6859,95 +5909,29 @@ def transverse_simple_shear_modulus(
         phi = _PHI.convert(phi)
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
+            _transverse_simple_shear_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
+            _transverse_simple_shear_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
+            _transverse_simple_shear_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
+            _transverse_simple_shear_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
+            _transverse_simple_shear_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _transverse_simple_shear_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
+            _transverse_simple_shear_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI)
         )
     raise ValueError(
         f"transverse_simple_shear_modulus: no closed form emitted for n = {n!r}; "
@@ -7398,101 +6382,29 @@ def youngs_modulus(
     )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _youngs_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _youngs_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _youngs_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _youngs_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _youngs_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-            checks=requires,
+            _youngs_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R), checks=requires
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 4:
         return _rt.evaluate(
-            _youngs_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _youngs_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 5:
         return _rt.evaluate(
-            _youngs_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _youngs_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     if n == 6:
         return _rt.evaluate(
-            _youngs_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-            checks=requires,
+            _youngs_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), checks=requires
         )
     raise ValueError(
         f"youngs_modulus: no closed form emitted for n = {n!r}; emitted: n=4; n=5; n=6"

@@ -151,22 +151,8 @@ def arc_angle(
     )
     return _rt.evaluate(
         _arc_angle__general,
-        (
-            ax,
-            ay,
-            az,
-            bx,
-            by,
-            bz,
-        ),
-        (
-            _AX,
-            _AY,
-            _AZ,
-            _BX,
-            _BY,
-            _BZ,
-        ),
+        (ax, ay, az, bx, by, bz),
+        (_AX, _AY, _AZ, _BX, _BY, _BZ),
         checks=requires,
         directions=_ARC_ANGLE__GENERAL_DIRECTIONS,
     )
@@ -322,22 +308,8 @@ def arc_angle_with_gradient(
     )
     return _rt.evaluate(
         _arc_angle_with_gradient__general,
-        (
-            ax,
-            ay,
-            az,
-            bx,
-            by,
-            bz,
-        ),
-        (
-            _AX,
-            _AY,
-            _AZ,
-            _BX,
-            _BY,
-            _BZ,
-        ),
+        (ax, ay, az, bx, by, bz),
+        (_AX, _AY, _AZ, _BX, _BY, _BZ),
         outputs=7,
         checks=requires,
         directions=_ARC_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS,
@@ -577,28 +549,8 @@ def triangle_solid_angle(
     )
     return _rt.evaluate(
         _triangle_solid_angle__general,
-        (
-            ax,
-            ay,
-            az,
-            bx,
-            by,
-            bz,
-            cx,
-            cy,
-            cz,
-        ),
-        (
-            _AX,
-            _AY,
-            _AZ,
-            _BX,
-            _BY,
-            _BZ,
-            _CX,
-            _CY,
-            _CZ,
-        ),
+        (ax, ay, az, bx, by, bz, cx, cy, cz),
+        (_AX, _AY, _AZ, _BX, _BY, _BZ, _CX, _CY, _CZ),
         checks=requires,
         directions=_TRIANGLE_SOLID_ANGLE__GENERAL_DIRECTIONS,
     )
@@ -811,28 +763,8 @@ def triangle_solid_angle_with_gradient(
     )
     return _rt.evaluate(
         _triangle_solid_angle_with_gradient__general,
-        (
-            ax,
-            ay,
-            az,
-            bx,
-            by,
-            bz,
-            cx,
-            cy,
-            cz,
-        ),
-        (
-            _AX,
-            _AY,
-            _AZ,
-            _BX,
-            _BY,
-            _BZ,
-            _CX,
-            _CY,
-            _CZ,
-        ),
+        (ax, ay, az, bx, by, bz, cx, cy, cz),
+        (_AX, _AY, _AZ, _BX, _BY, _BZ, _CX, _CY, _CZ),
         outputs=10,
         checks=requires,
         directions=_TRIANGLE_SOLID_ANGLE_WITH_GRADIENT__GENERAL_DIRECTIONS,

@@ -86,21 +86,7 @@ def flat_edge_area(
     ya = _YA.convert(ya)
     xb = _XB.convert(xb)
     yb = _YB.convert(yb)
-    return _rt.evaluate(
-        _flat_edge_area__general,
-        (
-            xa,
-            ya,
-            xb,
-            yb,
-        ),
-        (
-            _XA,
-            _YA,
-            _XB,
-            _YB,
-        ),
-    )
+    return _rt.evaluate(_flat_edge_area__general, (xa, ya, xb, yb), (_XA, _YA, _XB, _YB))
 
 
 def _flat_edge_area__general(xa, ya, xb, yb):
@@ -166,20 +152,7 @@ def flat_edge_area_with_gradient(
     xb = _XB.convert(xb)
     yb = _YB.convert(yb)
     return _rt.evaluate(
-        _flat_edge_area_with_gradient__general,
-        (
-            xa,
-            ya,
-            xb,
-            yb,
-        ),
-        (
-            _XA,
-            _YA,
-            _XB,
-            _YB,
-        ),
-        outputs=5,
+        _flat_edge_area_with_gradient__general, (xa, ya, xb, yb), (_XA, _YA, _XB, _YB), outputs=5
     )
 
 
@@ -246,21 +219,7 @@ def flat_edge_length(
     ya = _YA.convert(ya)
     xb = _XB.convert(xb)
     yb = _YB.convert(yb)
-    return _rt.evaluate(
-        _flat_edge_length__general,
-        (
-            xa,
-            ya,
-            xb,
-            yb,
-        ),
-        (
-            _XA,
-            _YA,
-            _XB,
-            _YB,
-        ),
-    )
+    return _rt.evaluate(_flat_edge_length__general, (xa, ya, xb, yb), (_XA, _YA, _XB, _YB))
 
 
 def _flat_edge_length__general(xa, ya, xb, yb):
@@ -341,18 +300,8 @@ def flat_edge_length_with_gradient(
     )
     return _rt.evaluate(
         _flat_edge_length_with_gradient__general,
-        (
-            xa,
-            ya,
-            xb,
-            yb,
-        ),
-        (
-            _XA,
-            _YA,
-            _XB,
-            _YB,
-        ),
+        (xa, ya, xb, yb),
+        (_XA, _YA, _XB, _YB),
         outputs=5,
         checks=requires,
     )
@@ -442,18 +391,8 @@ def flat_edge_length_with_hessian(
     )
     return _rt.evaluate(
         _flat_edge_length_with_hessian__general,
-        (
-            xa,
-            ya,
-            xb,
-            yb,
-        ),
-        (
-            _XA,
-            _YA,
-            _XB,
-            _YB,
-        ),
+        (xa, ya, xb, yb),
+        (_XA, _YA, _XB, _YB),
         outputs=15,
         checks=requires,
     )

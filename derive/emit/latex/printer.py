@@ -13,12 +13,10 @@ import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
 from ...core.forms import PositiveCubicRoot
-from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION
+from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION, SYMBOL_NOTATION
 
-#: symbols outside the arguments' notation: ell_+, sstar and the printed side's own
-#: (derive/paper/printed.py; SymPy would print mathcal_R as \mathcal{math}_R)
-EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}", "mathcal_R": r"\mathcal{R}",
-                 "R_cell": r"R_{\text{cell}}"}
+#: symbols outside the arguments' notation, as the declarations' side names them
+EXTRA_SYMBOLS = SYMBOL_NOTATION
 
 
 def notation_macros() -> list[tuple[str, str, str]]:

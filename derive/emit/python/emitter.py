@@ -115,7 +115,7 @@ def print_program(printer: KernelPrinter, program: Program) -> Code:
     results = []
     for x in program.results:
         results.append(printer.doprint(x))
-        notes += [n for n in printer.take_notes() if n not in notes]
+        notes += [note for note in printer.take_notes() if note not in notes]
     return Code(tuple(lines), tuple(results), tuple(notes))
 
 
@@ -423,6 +423,20 @@ def _signature(family: Family) -> str:
     return ", ".join(sig)
 
 
+def _tuple(items) -> str:
+    """A tuple display: ``(a, b)``, ``(a,)``; no trailing comma after several items (the
+    formatter would then put each item on a line of its own)."""
+    items = list(items)
+    return f"({items[0]},)" if len(items) == 1 else f"({', '.join(items)})"
+
+
+def _fixed_order(variant: Variant) -> tuple:
+    """A variant's fixed values in their natural order: integers as numbers (3 before 10),
+    the default after every value."""
+    return tuple((k, 1, "") if v == DEFAULT else (k, 0, v) if isinstance(v, int) else
+                 (k, 0.5, str(v)) for k, v in variant.fixed)
+
+
 def _dispatch_lines(family: Family) -> list[str]:
     """if-chains from most to least specialised variant."""
     defaulted = _defaulted(family)
@@ -437,12 +451,12 @@ def _dispatch_lines(family: Family) -> list[str]:
         free = family.free_args(variant)
         reals = [a for a in free if not a.notation.domain.integer]
         ints = [a.name for a in free if a.notation.domain.integer]
-        values = "".join(f"{a.name}, " for a in reals)
+        values = _tuple(a.name for a in reals)
         series = _is_series(variant)
-        domains = "".join(
-            f"{_series_constant(family) if series and a.name == series_arg else _domain_ref(a)}, "
+        domains = _tuple(
+            _series_constant(family) if series and a.name == series_arg else _domain_ref(a)
             for a in reals)
-        tail = f", extra=({''.join(f'{i}, ' for i in ints)})" if ints else ""
+        tail = f", extra={_tuple(ints)}" if ints else ""
         if multi:
             tail += f", outputs={len(variant.expr)}"
         checks = (["requires"] if family.requires else []) + (
@@ -451,8 +465,7 @@ def _dispatch_lines(family: Family) -> list[str]:
             tail += f", checks={' + '.join(checks)}"
         if family.directions:
             tail += f", directions={directions_constant(family, variant)[0]}"
-        return (f"return _rt.evaluate({kernel_name(family, variant)}, ({values.rstrip(' ')}), "
-                f"({domains.rstrip(' ')}){tail})")
+        return f"return _rt.evaluate({kernel_name(family, variant)}, {values}, {domains}{tail})"
 
     def cond(variant: Variant) -> str:
         parts = []
@@ -460,7 +473,7 @@ def _dispatch_lines(family: Family) -> list[str]:
             parts.append(f"{k} is None" if v == DEFAULT else f"{k} == {v}")
         return " and ".join(parts)
 
-    ordered = sorted(family.variants, key=lambda v: (-len(v.fixed), v.suffix()))
+    ordered = sorted(family.variants, key=lambda v: (-len(v.fixed), _fixed_order(v)))
     with_default = [v for v in ordered if any(val == DEFAULT for _, val in v.fixed)]
     without = [v for v in ordered if v.fixed and v not in with_default]
     general = [v for v in ordered if not v.fixed]
@@ -472,17 +485,17 @@ def _dispatch_lines(family: Family) -> list[str]:
     for v in without:
         lines += [f"if {cond(v)}:", f"    {call(v)}"]
     if general:
-        if family.general_excludes:
-            excluded = ", ".join(map(str, family.general_excludes))
-            lines += [f"if n in ({excluded},):",
-                      *_raise(f"n = {{n}}: {family.name} depends on the orientation for this "
-                              "n and its closed form was not emitted in this scene; derive a "
-                              "scene whose sides include it", indent="    ")]
+        excluded = family.general_excludes
+        if excluded is not None:
+            k = excluded.argument
+            lines += [f"if {k} in {_tuple(map(str, excluded.values))}:",
+                      *_raise(f"{k} = {{{k}}}: {family.name} {excluded.why} and its closed "
+                              "form was not emitted in this scene; derive a scene whose sides "
+                              "include it", indent="    ")]
         lines.append(call(general[0]))
     else:
-        # the values that choose a closed form (a defaulted argument, such as the
-        # orientation, has its default by now: the message says which were emitted only
-        # with it omitted)
+        # the values that choose a closed form (a defaulted argument has its default by
+        # now: the message says which were emitted only with it omitted)
         keys = sorted({k for v in family.variants for k, val in v.fixed if val != DEFAULT})
         omitted_only: dict[str, set[str] | None] = {}
         for v in family.variants:
