@@ -1,5 +1,6 @@
 """The generated package reads as a person would write it: formatted, short docstring lines
-with the display form and the tex labels, the cubic solved once per call in shared helpers."""
+with the display form and the tex labels, every root solved once per call in shared helpers,
+the dispatch in natural order."""
 
 from __future__ import annotations
 
@@ -43,7 +44,7 @@ def _kernels(path):
     tree = ast.parse(path.read_text(encoding="utf-8"))
     for node in tree.body:
         if isinstance(node, ast.FunctionDef) and "__" in node.name and \
-                not node.name.startswith("_positive_cubic_root__"):
+                not node.name.startswith(("_positive_cubic_root__", "_convex_root__")):
             yield node
 
 
@@ -62,6 +63,75 @@ def test_kernels_call_the_shared_root_helpers_instead_of_solving_the_cubic_inlin
     helpers = [n for n in tree.body if isinstance(n, ast.FunctionDef)
                and n.name.startswith("_positive_cubic_root__")]
     assert helpers and all(_calls(h, "positive_cubic_root") == 1 for h in helpers)
+
+
+@pytest.mark.parametrize("module", ["moduli.py", "elasticity.py"])
+def test_kernels_call_one_shared_helper_per_distinct_convex_root(module):
+    tree = ast.parse((PACKAGE / module).read_text(encoding="utf-8"))
+    kernels = list(_kernels(PACKAGE / module))
+    helpers = [n for n in tree.body if isinstance(n, ast.FunctionDef)
+               and n.name.startswith("_convex_root__")]
+    assert helpers and all(_calls(h, "convex_root") == 1 for h in helpers)
+    assert sum(_calls(k, "convex_root") for k in kernels) == 0
+    # no kernel defines a function of its own but an edge sum's term, and no two helpers
+    # solve the same equation
+    assert not [k.name for k in kernels for n in ast.walk(k) if isinstance(n, ast.FunctionDef)
+                and n is not k and not n.name.startswith("_term")]
+    bodies = [ast.dump(ast.Module(h.body, [])) for h in helpers]
+    assert len(set(bodies)) == len(bodies)
+    called = {n.func.id for k in kernels for n in ast.walk(k) if isinstance(n, ast.Call)
+              and isinstance(n.func, ast.Name)}
+    assert {h.name for h in helpers} <= called
+
+
+def test_the_compiled_kernels_solve_each_cubic_once_before_the_loop_with_the_runtime():
+    text = (PACKAGE / "compiled.py").read_text(encoding="utf-8")
+    tree = ast.parse(text)
+    functions = {n.name: n for n in tree.body if isinstance(n, ast.FunctionDef)}
+    helpers = [f for name, f in functions.items() if name.startswith("_positive_cubic_root__")]
+    assert helpers and all(_calls(h, "positive_cubic_root") == 1 for h in helpers)
+    assert sum(_calls(f, "positive_cubic_root") for f in functions.values()) == len(helpers)
+    assert "cubic" not in " ".join(n for n in functions if n.endswith("_point")) and \
+        not any(isinstance(n, ast.Name) and "cubic" in n.id
+                for f in functions.values() if f.name.endswith("_point") for n in ast.walk(f))
+    names = {h.name for h in helpers}
+    for f in functions.values():  # a public kernel calls each of its helpers once
+        calls = [n.func.id for n in ast.walk(f) if isinstance(n, ast.Call)
+                 and isinstance(n.func, ast.Name) and n.func.id in names]
+        assert len(calls) == len(set(calls)), f.name
+
+
+def _public_functions():
+    for path in MODULES:
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        for node in tree.body:
+            if isinstance(node, ast.FunctionDef) and node.name in vm.__all__:
+                yield path.name, node
+
+
+def test_the_dispatch_tries_integer_values_in_their_natural_order():
+    checked = 0
+    for _, fn in _public_functions():
+        for body in [fn.body] + [n.body for n in ast.walk(fn) if isinstance(n, ast.If)]:
+            values = [node.test.comparators[0].value for node in body
+                      if isinstance(node, ast.If) and isinstance(node.test, ast.Compare)
+                      and isinstance(node.test.ops[0], ast.Eq)
+                      and isinstance(node.test.comparators[0], ast.Constant)]
+            checked += len(values) > 2
+            assert values == sorted(values), fn.name
+    assert checked > 10
+
+
+def test_an_evaluate_call_that_fits_on_a_line_is_on_one_line():
+    found = 0
+    for module, fn in _public_functions():
+        for node in ast.walk(fn):
+            if isinstance(node, ast.Return) and isinstance(node.value, ast.Call) and \
+                    ast.unparse(node.value.func) == "_rt.evaluate":
+                found += 1
+                if node.col_offset + len(ast.unparse(node)) <= 100:
+                    assert node.end_lineno == node.lineno, (module, fn.name, node.lineno)
+    assert found > 100
 
 
 HI_LO = re.compile(r"\)\s*[-+]\s*\d\.\d+e-\d\d\b")  # (x - hi) - lo, lo a tiny correction
@@ -134,3 +204,22 @@ def test_constants_are_folded_to_40_digits_and_exact_zeros_vanish():
     tiny = sp.exp(sp.pi * sp.sqrt(163)) - 640320**3 - 744  # -7.5e-13, 30 digits cancel
     (value,) = freeze_constants(tiny * x).atoms(sp.Float)
     assert abs(float(value) - float(sp.N(tiny, 30))) < 1e-25
+
+
+def test_the_values_the_general_form_excludes_are_refused_with_the_declared_reason():
+    from derive.core.ir import Excluded, Family, Variant, argument
+    from derive.emit.python.emitter import _dispatch_lines
+
+    n = argument("n").symbol
+    fam = Family("toy_excluding", "geometry", (argument("s0"), argument("n")),
+                 (Variant(argument("s0").symbol * n),), "a toy family", "none",
+                 general_excludes=Excluded("n", (4, 10), "takes another branch for this n"))
+    text = "\n".join(_dispatch_lines(fam))
+    assert text.startswith("if n in (4, 10):")
+    assert "toy_excluding takes another branch for this n" in "".join(
+        re.findall(r"f'([^']*)'", text))
+    namespace = {"_rt": None}
+    exec("def f(s0, n):\n" + "\n".join(f"    {line}" for line in _dispatch_lines(fam)),
+         namespace)  # noqa: S102 - the printed dispatch, run
+    with pytest.raises(ValueError, match="n = 10: toy_excluding takes another branch"):
+        namespace["f"](1.0, 10)

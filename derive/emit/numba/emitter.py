@@ -29,10 +29,11 @@ from sympy.functions.elementary.trigonometric import (
 from ...core.forms import ConvexRoot, PositiveCubicRoot
 from ...numeric import Program, SharedRoots, build_kernel
 from ...numeric.program import SharedCall, targets
+from ...numeric.rewrites import exact_relational, numerical_form
 from .. import EmitInputs
 from ..python.emitter import Code, RootCode, direction_degrees, print_program, print_root
 from ..python.formatting import format_python
-from ..python.printer import KernelPrinter, exact_relational, numerical_form
+from ..python.printer import KernelPrinter
 from ..staging import Staging, environment, header_lines
 
 TEMPLATES = Path(__file__).parent / "templates"

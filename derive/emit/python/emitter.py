@@ -22,10 +22,11 @@ from ...core.symbols import ARGUMENTS, Domain
 from ...numeric import Kernel, Program, SharedRoot, SharedRoots, build_kernel
 from ...numeric.kernel import kernel_name
 from ...numeric.program import targets
+from ...numeric.rewrites import numerical_form
 from .. import EmitInputs
 from ..staging import Staging, environment, header_lines
 from .formatting import format_python
-from .printer import KernelPrinter, float_literal, numerical_form
+from .printer import KernelPrinter, float_literal
 
 TEMPLATES = Path(__file__).parent / "templates"
 PACKAGE = "vmelastic"

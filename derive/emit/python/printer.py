@@ -13,9 +13,7 @@ from sympy.printing.numpy import NumPyPrinter
 
 from ...core.forms import PositiveCubicRoot
 from ...numeric.kernel import SharedCall
-from ...numeric.rewrites import CONSTANT_DIGITS, dag_atoms, exact_relational, numerical_form
-
-__all__ = ["KernelPrinter", "dag_atoms", "exact_relational", "float_literal", "numerical_form"]
+from ...numeric.rewrites import CONSTANT_DIGITS, exact_relational
 
 
 def float_literal(value: sp.Expr) -> str:
