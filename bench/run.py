@@ -6,13 +6,12 @@ derivatives, SymPy's own ``diff`` of the perimeter); and a trivial NumPy kernel 
 inputs and outputs (the memory floor of a NumPy evaluation). Throughput: ns per point on 10^6
 points, median of repeats with the spread. Accuracy: maximum relative error against mpmath at
 50 digits on 10^3 points of a typical and of a wide domain, next to the median condition
-number of the problem there, and, point by point on 40 of them, the worst of the error over
-u times that point's own condition number (what the table's accuracy claim is measured
-against). Then the approximation ladder: Landau against the exact tilt and
-bulk modulus as eps* - eps shrinks, and curvature series orders against exact geodesic
-geometry as R_cell/L grows. Last, the cold derive of the paper scene (--no-cache, every
-core) and its slowest families. Writes bench/results.json, bench/results.md and
-bench/work_precision.png.
+number of the problem there, and, point by point (the first 40 points and the 40 of largest
+error), the worst of the error over u times that point's own condition number. Then the
+approximation ladder: Landau against the exact tilt and bulk modulus as eps* - eps shrinks,
+and curvature series orders against exact geodesic geometry as R_cell/L grows. Last, the
+cold derive of the paper scene (--no-cache, every core) and its slowest families. Writes
+bench/results.json, bench/results.md and bench/work_precision.png.
 """
 
 from __future__ import annotations
@@ -122,25 +121,41 @@ def condition(ref_fn, points, count=40) -> float:
     return float(np.median(vals)) if vals else float("nan")
 
 
+def _relative_errors(got, refs) -> list[float]:
+    """The relative error of each output at one point (inf where the value is not finite;
+    the absolute value where the reference is zero)."""
+    out = []
+    for g, ref in zip(got, refs, strict=True):
+        if not np.isfinite(g):
+            out.append(float("inf"))
+        elif ref == 0:
+            out.append(abs(float(g)))
+        else:
+            out.append(float(abs(mpmath.mpf(float(g)) - ref) / abs(ref)))
+    return out
+
+
 def error_in_condition_units(fn_outputs, ref_fn, points, count=40) -> float:
-    """The worst, over the first ``count`` points and every output, of the relative error
-    over u times that point's own condition number (u = 2**-53; a condition below 1 counts
-    as 1): what a backward-stable evaluation keeps of order one, whatever the condition of
-    the other points."""
+    """The worst, over points and outputs, of the relative error over u times that point's
+    own condition number (u = 2**-53; a condition below 1 counts as 1): what a
+    backward-stable evaluation keeps of order one, whatever the condition of the other
+    points. Measured on the first ``count`` points and on the ``count`` of largest error (the
+    condition costs a 50-digit derivative per argument)."""
     u = np.finfo(float).eps / 2
     got = [np.atleast_1d(np.asarray(g, dtype=float)) for g in fn_outputs(*points)]
-    worst = 0.0
+    size = len(points[0])
     with mpmath.workdps(50):
-        for i in range(min(count, len(points[0]))):
+        refs = [ref_fn(*[mpmath.mpf(float(p[i])) for p in points]) for i in range(size)]
+        errors = [_relative_errors([g[i] for g in got], refs[i]) for i in range(size)]
+        largest = sorted(range(size), key=lambda i: -max(errors[i]))[:count]
+        worst = 0.0
+        for i in sorted(set(range(min(count, size))) | set(largest)):
             x = [mpmath.mpf(float(p[i])) for p in points]
-            refs = ref_fn(*x)
-            for g, ref, cond in zip(got, refs, _conditions(ref_fn, x), strict=True):
-                if ref == 0 or cond is None:
-                    continue
-                if not np.isfinite(g[i]):
-                    return float("inf")
-                err = float(abs(mpmath.mpf(float(g[i])) - ref) / abs(ref))
-                worst = max(worst, err / (u * max(float(cond), 1.0)))
+            for err, ref, cond in zip(errors[i], refs[i], _conditions(ref_fn, x), strict=True):
+                if err == float("inf"):
+                    return err
+                if ref != 0 and cond is not None:
+                    worst = max(worst, err / (u * max(float(cond), 1.0)))
     return worst
 
 

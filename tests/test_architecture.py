@@ -33,11 +33,19 @@ def _imports(path) -> set[str]:
     return out
 
 
-@pytest.mark.parametrize("stage", ["physics", "paper", "core"])
-def test_physics_paper_and_core_never_import_the_pipeline_or_the_emitters(stage):
+@pytest.mark.parametrize("stage", ["physics", "paper", "core", "numeric"])
+def test_physics_paper_core_and_numeric_never_import_the_pipeline_or_the_emitters(stage):
     for path in (DERIVE / stage).rglob("*.py"):
         bad = {m for m in _imports(path) if m.startswith(("derive.pipeline", "derive.emit"))}
         assert not bad, f"{path.relative_to(REPO)} imports {sorted(bad)}"
+
+
+def test_the_backends_print_kernels_and_take_no_common_subexpressions_themselves():
+    # the numerical stage (derive/numeric) takes them and shares the roots; a backend that
+    # did either would give its kernels other bits than the others'
+    for path in (DERIVE / "emit").rglob("*.py"):
+        assert not re.search(r"\bcse\(", path.read_text(encoding="utf-8")), path
+    assert re.search(r"\bcse\(", (DERIVE / "numeric" / "program.py").read_text())
 
 
 def test_the_references_share_no_code_with_the_derivation():
