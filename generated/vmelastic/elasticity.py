@@ -140,7 +140,7 @@ def _positive_cubic_root__n12(s0, r):
     )
 
 
-def _convex_root__n3(target, start, phi):
+def _convex_root__n3_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -224,7 +224,7 @@ def _convex_root__n3(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n3_2(target, start):
+def _convex_root__n3(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -281,7 +281,7 @@ def _convex_root__n3_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n4(target, start, phi):
+def _convex_root__n4_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -324,7 +324,7 @@ def _convex_root__n4(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n4_2(target, start):
+def _convex_root__n4(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         return 2 * t**2 / (_rt.hypot(1, t) + 1)
@@ -337,7 +337,7 @@ def _convex_root__n4_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n5(target, start, phi):
+def _convex_root__n5_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -469,7 +469,7 @@ def _convex_root__n5(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n5_2(target, start):
+def _convex_root__n5(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -573,7 +573,7 @@ def _convex_root__n5_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n6(target, start, phi):
+def _convex_root__n6_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -660,7 +660,7 @@ def _convex_root__n6(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n6_2(target, start):
+def _convex_root__n6(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -719,7 +719,7 @@ def _convex_root__n6_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n7(target, start, phi):
+def _convex_root__n7_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -899,7 +899,7 @@ def _convex_root__n7(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n7_2(target, start):
+def _convex_root__n7(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1045,7 +1045,7 @@ def _convex_root__n7_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n8(target, start, phi):
+def _convex_root__n8_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1134,7 +1134,7 @@ def _convex_root__n8(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n8_2(target, start):
+def _convex_root__n8(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1181,7 +1181,7 @@ def _convex_root__n8_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n10(target, start, phi):
+def _convex_root__n10_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1318,7 +1318,7 @@ def _convex_root__n10(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n10_2(target, start):
+def _convex_root__n10(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1426,7 +1426,7 @@ def _convex_root__n10_2(target, start):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n12(target, start, phi):
+def _convex_root__n12_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -1555,7 +1555,7 @@ def _convex_root__n12(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n12_2(target, start):
+def _convex_root__n12(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -3219,7 +3219,7 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = (1 / 2) * x4
-    root1 = _convex_root__n3(
+    root1 = _convex_root__n3_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3258,7 +3258,7 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n3_2(x3, (4 / 3) * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n3(x3, (4 / 3) * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3284,7 +3284,7 @@ def _minimising_tilt__n4_body(eps, s0, r, phi):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n4(
+    root1 = _convex_root__n4_phi(
         x3, np.sqrt(np.maximum(0, x3)) / np.sqrt(np.sin(phi) ** 4 + np.cos(phi) ** 4), phi
     )
     return np.arctan(root1)
@@ -3312,7 +3312,7 @@ def _minimising_tilt__n4_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n4_2(x3, np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n4(x3, np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3346,7 +3346,7 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
     x5 = 0.80901699437494745 * x4
     x6 = np.cos(phi)
     x7 = 0.30901699437494745 * x4
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3387,7 +3387,7 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n5_2(x3, 1.0327955589886446 * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n5(x3, 1.0327955589886446 * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3420,7 +3420,7 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = (1 / 2) * x4
-    root1 = _convex_root__n6(
+    root1 = _convex_root__n6_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3457,7 +3457,7 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n6_2(x3, 0.94280904158206336 * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n6(x3, 0.94280904158206336 * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3492,7 +3492,7 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
     x6 = np.cos(phi)
     x7 = 0.62348980185873348 * x4
     x8 = 0.22252093395631439 * x4
-    root1 = _convex_root__n7(
+    root1 = _convex_root__n7_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3535,7 +3535,7 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n7_2(x3, 0.87287156094396956 * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n7(x3, 0.87287156094396956 * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3568,7 +3568,7 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = 0.70710678118654757 * x4
-    root1 = _convex_root__n8(
+    root1 = _convex_root__n8_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3608,7 +3608,7 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n8_2(x3, 0.81649658092772603 * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n8(x3, 0.81649658092772603 * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3642,7 +3642,7 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
     x5 = 0.80901699437494745 * x4
     x6 = np.cos(phi)
     x7 = 0.30901699437494745 * x4
-    root1 = _convex_root__n10(
+    root1 = _convex_root__n10_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3683,7 +3683,7 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n10_2(x3, 0.73029674334022143 * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n10(x3, 0.73029674334022143 * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 
@@ -3717,7 +3717,7 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
     x5 = np.cos(phi)
     x6 = 0.8660254037844386 * x4
     x7 = (1 / 2) * x4
-    root1 = _convex_root__n12(
+    root1 = _convex_root__n12_phi(
         x3,
         np.sqrt(np.maximum(0, x3))
         / np.sqrt(
@@ -3759,7 +3759,7 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    root1 = _convex_root__n12_2(x3, (2 / 3) * np.sqrt(np.maximum(0, x3)))
+    root1 = _convex_root__n12(x3, (2 / 3) * np.sqrt(np.maximum(0, x3)))
     return np.arctan(root1)
 
 

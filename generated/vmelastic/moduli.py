@@ -46,7 +46,7 @@ def _positive_cubic_root__n4(s0, r):
     return _rt.positive_cubic_root(8 * r - 1, -s0 * x0, -x0 * (s0 - 4), both=True)
 
 
-def _convex_root__n4(target, start, phi):
+def _convex_root__n4_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -89,7 +89,7 @@ def _convex_root__n4(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n4_2(target, start):
+def _convex_root__n4(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         return 2 * t**2 / (_rt.hypot(1, t) + 1)
@@ -114,7 +114,7 @@ def _positive_cubic_root__n5(s0, r):
     )
 
 
-def _convex_root__n5(target, start, phi):
+def _convex_root__n5_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -246,7 +246,7 @@ def _convex_root__n5(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n5_2(target, start):
+def _convex_root__n5(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -362,7 +362,7 @@ def _positive_cubic_root__n6(s0, r):
     )
 
 
-def _convex_root__n6(target, start, phi):
+def _convex_root__n6_phi(target, start, phi):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -449,7 +449,7 @@ def _convex_root__n6(target, start, phi):
     return _rt.convex_root(_f, _df, target, start)
 
 
-def _convex_root__n6_2(target, start):
+def _convex_root__n6(target, start):
     # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
     def _f(t):
         y0 = t**2
@@ -632,7 +632,7 @@ def _diagonal_shear_modulus__n4_body(eps, s0, r, phi):
     x18 = x11**2
     x19 = x13**2 * x16
     x20 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4(x20, np.sqrt(np.maximum(0, x20)) / np.sqrt(x10**4 + x9**4), phi)
+    root1 = _convex_root__n4_phi(x20, np.sqrt(np.maximum(0, x20)) / np.sqrt(x10**4 + x9**4), phi)
     x21 = root1
     x22 = x10 + x21 * x9
     x23 = 1 / np.sqrt(x14 + x22**2)
@@ -663,7 +663,7 @@ def _diagonal_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n4(x8, np.sqrt(np.maximum(0, x8)))
     x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
@@ -722,7 +722,7 @@ def _diagonal_shear_modulus__n5_body(eps, s0, r, phi):
     x39 = -0.76238705550677388 * x38
     x40 = x36**2
     x41 = -5 * x0 * x7
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x41,
         np.sqrt(np.maximum(0, x41))
         / np.sqrt(
@@ -808,7 +808,7 @@ def _diagonal_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
@@ -896,7 +896,7 @@ def _diagonal_shear_modulus__n6_body(eps, s0, r, phi):
         * (0.38490017945975052 * x30**2 + 0.38490017945975052 * x35)
     )
     x37 = -6 * x0 * x7
-    root1 = _convex_root__n6(
+    root1 = _convex_root__n6_phi(
         x37, np.sqrt(np.maximum(0, x37)) / np.sqrt(x22**4 + x28**4 + x9**4), phi
     )
     x38 = root1
@@ -934,7 +934,7 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
@@ -2882,7 +2882,7 @@ def _shear_modulus__n4_body(eps, s0, r, phi):
     x11 = np.sin(phi)
     x12 = x11**2
     x13 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4(x13, np.sqrt(np.maximum(0, x13)) / np.sqrt(x11**4 + x9**4), phi)
+    root1 = _convex_root__n4_phi(x13, np.sqrt(np.maximum(0, x13)) / np.sqrt(x11**4 + x9**4), phi)
     x14 = root1
     x15 = x11 * x14 + x9
     x16 = x15**2
@@ -2916,7 +2916,7 @@ def _shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n4(x8, np.sqrt(np.maximum(0, x8)))
     x9 = root1**2
     x10 = x9 + 1
     x11 = 1 / np.sqrt(x10)
@@ -3011,7 +3011,7 @@ def _shear_modulus__n5_body(eps, s0, r, phi):
     )
     x36 = x4 * x8
     x37 = -5 * x0 * x7
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x37,
         np.sqrt(np.maximum(0, x37))
         / np.sqrt(
@@ -3075,7 +3075,7 @@ def _shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = x9**2
     x11 = 0.76238705550677388 / np.sqrt(x10 + 1)
@@ -3173,7 +3173,7 @@ def _shear_modulus__n6_body(eps, s0, r, phi):
     )
     x25 = x4 * x8
     x26 = -6 * x0 * x7
-    root1 = _convex_root__n6(
+    root1 = _convex_root__n6_phi(
         x26, np.sqrt(np.maximum(0, x26)) / np.sqrt(x18**4 + x20**4 + x9**4), phi
     )
     x27 = root1
@@ -3219,7 +3219,7 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = x9**2
     x11 = 1.2408064788027995 / np.sqrt(x10 + 1)
@@ -3366,7 +3366,7 @@ def _simple_shear_modulus__n4_body(eps, s0, r, phi):
     x14 = -1 / 2 * x11 * (x13 - 2) / (16 * r + 2 * x13**2 - 6 * x13 + 4)
     x15 = np.where(x10, x9, x14)
     x16 = 4 * x0 * (-eps + x15)
-    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
+    root1 = _convex_root__n4_phi(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
     x17 = root1
     x18 = x1 * x17 + x4
     x19 = 1 / np.sqrt(x18**2 + x8)
@@ -3397,7 +3397,7 @@ def _simple_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n4(x8, np.sqrt(np.maximum(0, x8)))
     x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
@@ -3451,7 +3451,7 @@ def _simple_shear_modulus__n5_body(eps, s0, r, phi):
     x32 = x15**2
     x33 = 0.76238705550677388 * x16
     x34 = -5 * x17 * x24
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x34,
         np.sqrt(np.maximum(0, x34))
         / np.sqrt(
@@ -3537,7 +3537,7 @@ def _simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
@@ -3614,7 +3614,9 @@ def _simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
     x28 = (x26 + 0.62040323940139974) - 9.3870964576509492e-18
     x29 = -6 * x16 * x9
-    root1 = _convex_root__n6(x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi)
+    root1 = _convex_root__n6_phi(
+        x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi
+    )
     x30 = root1
     x31 = x0 * x30
     x32 = x18 + 0.62040323940139974 * x31
@@ -3663,7 +3665,7 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)
@@ -4048,7 +4050,7 @@ def _stiffest_shear_axis__n4_body(eps, s0, r, phi):
     x8 = x7**2
     x9 = np.cos(phi)
     x10 = 4 * (-eps + np.where(x1, x2, x6)) / (eps + 1)
-    root1 = _convex_root__n4(x10, np.sqrt(np.maximum(0, x10)) / np.sqrt(x7**4 + x9**4), phi)
+    root1 = _convex_root__n4_phi(x10, np.sqrt(np.maximum(0, x10)) / np.sqrt(x7**4 + x9**4), phi)
     x11 = root1
     x12 = x11 * x7 + x9
     x13 = x12**2
@@ -4096,7 +4098,7 @@ def _stiffest_shear_axis__n4_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -1 / 2 * x2 * (x4 - 2) / (16 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 4 * (-eps + np.where(x0, x1, x5)) / (eps + 1)
-    root1 = _convex_root__n4_2(x6, np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n4(x6, np.sqrt(np.maximum(0, x6)))
     x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
@@ -4135,7 +4137,7 @@ def _stiffest_shear_axis__n5_body(eps, s0, r, phi):
     x15 = -x14
     x16 = x13 + 0.95105651629515353 * x7
     x17 = x10 + 0.58778525229247314 * x7
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x9,
         np.sqrt(np.maximum(0, x9))
         / np.sqrt(
@@ -4296,7 +4298,7 @@ def _stiffest_shear_axis__n5_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -0.52466787980038831 * x1 * (x4 - 2) / (14.530850560107218 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 5 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
-    root1 = _convex_root__n5_2(x6, 1.0327955589886446 * np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n5(x6, 1.0327955589886446 * np.sqrt(np.maximum(0, x6)))
     x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
@@ -4460,7 +4462,9 @@ def _stiffest_shear_axis__n6_body(eps, s0, r, phi):
     x11 = x10 - 0.8660254037844386 * x8
     x12 = -x11
     x13 = x10 + 0.8660254037844386 * x8
-    root1 = _convex_root__n6(x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x12**4 + x13**4 + x6**4), phi)
+    root1 = _convex_root__n6_phi(
+        x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x12**4 + x13**4 + x6**4), phi
+    )
     x14 = root1
     x15 = x14 * x6
     x16 = x15 + x8
@@ -4560,7 +4564,7 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
     x4 = deficit0
     x5 = -0.537284965911771 * x1 * (x4 - 2) / (13.856406460551018 * r + 2 * x4**2 - 6 * x4 + 4)
     x6 = 6 * (-eps + np.where(x0, x2, x5)) / (eps + 1)
-    root1 = _convex_root__n6_2(x6, 0.94280904158206336 * np.sqrt(np.maximum(0, x6)))
+    root1 = _convex_root__n6(x6, 0.94280904158206336 * np.sqrt(np.maximum(0, x6)))
     x7 = root1
     x8 = x7**2
     x9 = 1 / np.sqrt(x8 + 1)
@@ -4768,7 +4772,7 @@ def _stiffest_shear_modulus__n4_body(eps, s0, r, phi):
     x9 = -4 * x0 * x8
     x10 = np.sin(phi)
     x11 = np.cos(phi)
-    root1 = _convex_root__n4(x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x10**4 + x11**4), phi)
+    root1 = _convex_root__n4_phi(x9, np.sqrt(np.maximum(0, x9)) / np.sqrt(x10**4 + x11**4), phi)
     x12 = root1
     x13 = x10**2
     x14 = x10 * x12 + x11
@@ -4822,7 +4826,7 @@ def _stiffest_shear_modulus__n4_phidefault_body(eps, s0, r):
     x7 = -1 / 2 * x3 * (x6 - 2) / (16 * r + 2 * x6**2 - 6 * x6 + 4)
     x8 = eps - np.where(x2, x1, x7)
     x9 = -4 * x0 * x8
-    root1 = _convex_root__n4_2(x9, np.sqrt(np.maximum(0, x9)))
+    root1 = _convex_root__n4(x9, np.sqrt(np.maximum(0, x9)))
     x10 = root1
     x11 = x10**2
     x12 = x11 + 1
@@ -4860,7 +4864,7 @@ def _stiffest_shear_modulus__n5_body(eps, s0, r, phi):
     x16 = -x15
     x17 = 0.95105651629515353 * x11 + x14
     x18 = x10 + 0.58778525229247314 * x11
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x8,
         np.sqrt(np.maximum(0, x8))
         / np.sqrt(
@@ -5033,7 +5037,7 @@ def _stiffest_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = x9**2
     x11 = 1 / np.sqrt(x10 + 1)
@@ -5220,7 +5224,9 @@ def _stiffest_shear_modulus__n6_body(eps, s0, r, phi):
     x12 = -0.8660254037844386 * x10 + x11
     x13 = -x12
     x14 = 0.8660254037844386 * x10 + x11
-    root1 = _convex_root__n6(x8, np.sqrt(np.maximum(0, x8)) / np.sqrt(x13**4 + x14**4 + x9**4), phi)
+    root1 = _convex_root__n6_phi(
+        x8, np.sqrt(np.maximum(0, x8)) / np.sqrt(x13**4 + x14**4 + x9**4), phi
+    )
     x15 = root1
     x16 = x9**2
     x17 = x15 * x9
@@ -5314,7 +5320,7 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = x9**2
     x11 = 1 / np.sqrt(x10 + 1)
@@ -5522,7 +5528,7 @@ def _tensor_bulk_modulus__n4_body(eps, s0, r, phi):
     x14 = x13**2
     x15 = np.cos(phi)
     x16 = 4 * x8 * (-eps + x12)
-    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x13**4 + x15**4), phi)
+    root1 = _convex_root__n4_phi(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x13**4 + x15**4), phi)
     x17 = root1
     x18 = x13 * x17 + x15
     x19 = x18**2
@@ -5559,7 +5565,7 @@ def _tensor_bulk_modulus__n4_phidefault_body(eps, s0, r):
     x11 = -1 / 2 * x5 * (x10 - 2) / (16 * r + 2 * x10**2 - 6 * x10 + 4)
     x12 = np.where(x1, x9, x11)
     x13 = 4 * x8 * (-eps + x12)
-    root1 = _convex_root__n4_2(x13, np.sqrt(np.maximum(0, x13)))
+    root1 = _convex_root__n4(x13, np.sqrt(np.maximum(0, x13)))
     x14 = root1**2
     x15 = x14 + 1
     x16 = 1 / np.sqrt(x15)
@@ -5615,7 +5621,7 @@ def _tensor_bulk_modulus__n5_body(eps, s0, r, phi):
     x38 = x37**2
     x39 = x19 + x20
     x43 = -5 * x13 * x9
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x43,
         np.sqrt(np.maximum(0, x43))
         / np.sqrt(
@@ -5684,7 +5690,7 @@ def _tensor_bulk_modulus__n5_phidefault_body(eps, s0, r):
     )
     x13 = eps - np.where(x2, x10, x12)
     x14 = -5 * x13 * x9
-    root1 = _convex_root__n5_2(x14, 1.0327955589886446 * np.sqrt(np.maximum(0, x14)))
+    root1 = _convex_root__n5(x14, 1.0327955589886446 * np.sqrt(np.maximum(0, x14)))
     x15 = root1
     x16 = x15**2
     x17 = 0.76238705550677388 / np.sqrt(x16 + 1)
@@ -5757,7 +5763,7 @@ def _tensor_bulk_modulus__n6_body(eps, s0, r, phi):
     x27 = x26**2
     x28 = x19 + x20
     x32 = -6 * x13 * x9
-    root1 = _convex_root__n6(
+    root1 = _convex_root__n6_phi(
         x32, np.sqrt(np.maximum(0, x32)) / np.sqrt(x15**4 + x24**4 + x26**4), phi
     )
     x33 = root1
@@ -5806,7 +5812,7 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
     x12 = -0.537284965911771 * x6 * (x11 - 2) / (13.856406460551018 * r + 2 * x11**2 - 6 * x11 + 4)
     x13 = eps - np.where(x2, x10, x12)
     x14 = -6 * x13 * x9
-    root1 = _convex_root__n6_2(x14, 0.94280904158206336 * np.sqrt(np.maximum(0, x14)))
+    root1 = _convex_root__n6(x14, 0.94280904158206336 * np.sqrt(np.maximum(0, x14)))
     x15 = root1
     x16 = x15**2
     x17 = 1.2408064788027995 / np.sqrt(x16 + 1)
@@ -5963,7 +5969,7 @@ def _transverse_simple_shear_modulus__n4_body(eps, s0, r, phi):
     x14 = -1 / 2 * x11 * (x13 - 2) / (16 * r + 2 * x13**2 - 6 * x13 + 4)
     x15 = np.where(x10, x9, x14)
     x16 = 4 * x0 * (-eps + x15)
-    root1 = _convex_root__n4(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
+    root1 = _convex_root__n4_phi(x16, np.sqrt(np.maximum(0, x16)) / np.sqrt(x1**4 + x4**4), phi)
     x17 = root1
     x18 = x1 * x17 + x4
     x19 = 1 / np.sqrt(x18**2 + x8)
@@ -5994,7 +6000,7 @@ def _transverse_simple_shear_modulus__n4_phidefault_body(eps, s0, r):
     x6 = -1 / 2 * x3 * (x5 - 2) / (16 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = np.where(x2, x1, x6)
     x8 = 4 * x0 * (-eps + x7)
-    root1 = _convex_root__n4_2(x8, np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n4(x8, np.sqrt(np.maximum(0, x8)))
     x9 = root1**2
     return np.where(
         np.where(x2, np.greater_equal(eps, x1), np.greater_equal(eps, x6)),
@@ -6043,7 +6049,7 @@ def _transverse_simple_shear_modulus__n5_body(eps, s0, r, phi):
     x27 = 0.76238705550677388 * x9
     x28 = 0.76238705550677388 * x7
     x29 = -5 * x17 * x24
-    root1 = _convex_root__n5(
+    root1 = _convex_root__n5_phi(
         x29,
         np.sqrt(np.maximum(0, x29))
         / np.sqrt(
@@ -6134,7 +6140,7 @@ def _transverse_simple_shear_modulus__n5_phidefault_body(eps, s0, r):
     x6 = -0.52466787980038831 * x1 * (x5 - 2) / (14.530850560107218 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -5 * x0 * x7
-    root1 = _convex_root__n5_2(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n5(x8, 1.0327955589886446 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.23559055644306948 * x9
     x11 = 0.61678408419645636 * x9
@@ -6211,7 +6217,9 @@ def _transverse_simple_shear_modulus__n6_body(eps, s0, r, phi):
     # hi + lo = 0.62040323940139973263 (the rounding of hi added back)
     x28 = (x26 + 0.62040323940139974) - 9.3870964576509492e-18
     x29 = -6 * x16 * x9
-    root1 = _convex_root__n6(x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi)
+    root1 = _convex_root__n6_phi(
+        x29, np.sqrt(np.maximum(0, x29)) / np.sqrt(x0**4 + x6**4 + x7**4), phi
+    )
     x30 = root1
     x31 = 0.62040323940139974 * x1 + x18 * x30
     x32 = 1 / np.sqrt(x0**2 + (x0 * x30 + x1) ** 2)
@@ -6259,7 +6267,7 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
     x6 = -0.537284965911771 * x1 * (x5 - 2) / (13.856406460551018 * r + 2 * x5**2 - 6 * x5 + 4)
     x7 = eps - np.where(x3, x2, x6)
     x8 = -6 * x0 * x7
-    root1 = _convex_root__n6_2(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
+    root1 = _convex_root__n6(x8, 0.94280904158206336 * np.sqrt(np.maximum(0, x8)))
     x9 = root1
     x10 = 0.31020161970069987 * x9
     # hi + lo = -0.53728496591177095978 (the rounding of hi added back)

@@ -45,7 +45,10 @@ class ConvexRoots:
                              for role, part in (("f", body), ("df", sp.diff(body, var))))
             return SharedRoot(self.name, name, INPUTS + params, programs, ("root",), var)
 
-        helper = roots.add(self.name, sp.srepr(fn), f"_{self.name}__{hint}", make)
+        # named by what it depends on, so that a scene that emits fewer kernels gives the
+        # helpers the names the full scene gives them
+        stem = "_".join([f"_{self.name}__{hint}", *params])
+        helper = roots.add(self.name, sp.srepr(fn), stem, make)
         return Share(helper, (node.args[1], node.args[2],
                               *(sp.Symbol(a, real=True) for a in params)), 0)
 
