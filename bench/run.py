@@ -6,11 +6,12 @@ derivatives, SymPy's own ``diff`` of the perimeter); and a trivial NumPy kernel 
 inputs and outputs (the memory floor of a NumPy evaluation). Throughput: ns per point on 10^6
 points, median of repeats with the spread. Accuracy: maximum relative error against mpmath at
 50 digits on 10^3 points of a typical and of a wide domain, next to the median condition
-number of the problem there. Then the approximation ladder: Landau against the exact tilt and
-bulk modulus as eps* - eps shrinks, and curvature series orders against exact geodesic
-geometry as R_cell/L grows. Last, the cold derive of the paper scene (--no-cache, every
-core) and its slowest families. Writes bench/results.json, bench/results.md and
-bench/work_precision.png.
+number of the problem there, and, point by point (the first 40 points and the 40 of largest
+error), the worst of the error over u times that point's own condition number. Then the
+approximation ladder: Landau against the exact tilt and bulk modulus as eps* - eps shrinks,
+and curvature series orders against exact geodesic geometry as R_cell/L grows. Last, the
+cold derive of the paper scene (--no-cache, every core) and its slowest families. Writes
+bench/results.json, bench/results.md and bench/work_precision.png.
 """
 
 from __future__ import annotations
@@ -89,24 +90,73 @@ def max_rel_error(fn_outputs, ref_fn, points) -> float:
     return worst
 
 
+def _conditions(ref_fn, x) -> list:
+    """The componentwise condition number of each output at the point ``x`` (50 digits),
+    None where the output vanishes."""
+    f0 = ref_fn(*x)
+    out = []
+    for k, value in enumerate(f0):
+        if value == 0:
+            out.append(None)
+            continue
+        tot = 0
+        for j in range(len(x)):
+            def g(y, j=j, k=k):
+                z = list(x)
+                z[j] = y
+                return ref_fn(*z)[k]
+            tot += abs(x[j] * mpmath.diff(g, x[j])) / abs(value)
+        out.append(tot)
+    return out
+
+
 def condition(ref_fn, points, count=40) -> float:
     """Median componentwise condition number of the first output (50 digits)."""
     vals = []
     with mpmath.workdps(50):
         for i in range(min(count, len(points[0]))):
-            x = [mpmath.mpf(float(p[i])) for p in points]
-            f0 = ref_fn(*x)[0]
-            if f0 == 0:
-                continue
-            tot = 0
-            for j in range(len(x)):
-                def g(y, j=j, x=x):
-                    z = list(x)
-                    z[j] = y
-                    return ref_fn(*z)[0]
-                tot += abs(x[j] * mpmath.diff(g, x[j])) / abs(f0)
-            vals.append(float(tot))
+            cond = _conditions(ref_fn, [mpmath.mpf(float(p[i])) for p in points])[0]
+            if cond is not None:
+                vals.append(float(cond))
     return float(np.median(vals)) if vals else float("nan")
+
+
+def _relative_errors(got, refs) -> list[float]:
+    """The relative error of each output at one point (inf where the value is not finite;
+    the absolute value where the reference is zero)."""
+    out = []
+    for g, ref in zip(got, refs, strict=True):
+        if not np.isfinite(g):
+            out.append(float("inf"))
+        elif ref == 0:
+            out.append(abs(float(g)))
+        else:
+            out.append(float(abs(mpmath.mpf(float(g)) - ref) / abs(ref)))
+    return out
+
+
+def error_in_condition_units(fn_outputs, ref_fn, points, count=40) -> float:
+    """The worst, over points and outputs, of the relative error over u times that point's
+    own condition number (u = 2**-53; a condition below 1 counts as 1): what a
+    backward-stable evaluation keeps of order one, whatever the condition of the other
+    points. Measured on the first ``count`` points and on the ``count`` of largest error (the
+    condition costs a 50-digit derivative per argument)."""
+    u = np.finfo(float).eps / 2
+    got = [np.atleast_1d(np.asarray(g, dtype=float)) for g in fn_outputs(*points)]
+    size = len(points[0])
+    with mpmath.workdps(50):
+        refs = [ref_fn(*[mpmath.mpf(float(p[i])) for p in points]) for i in range(size)]
+        errors = [_relative_errors([g[i] for g in got], refs[i]) for i in range(size)]
+        largest = sorted(range(size), key=lambda i: -max(errors[i]))[:count]
+        worst = 0.0
+        for i in sorted(set(range(min(count, size))) | set(largest)):
+            x = [mpmath.mpf(float(p[i])) for p in points]
+            for err, ref, cond in zip(errors[i], refs[i], _conditions(ref_fn, x), strict=True):
+                if err == float("inf"):
+                    return err
+                if ref != 0 and cond is not None:
+                    worst = max(worst, err / (u * max(float(cond), 1.0)))
+    return worst
 
 
 def kernels(reg: Registry) -> list[dict]:
@@ -370,6 +420,8 @@ def run_kernels(reg: Registry) -> list[dict]:
                     lambda *a, lam=lam: [np.broadcast_to(v, a[0].shape) for v in lam(*a)],
                     ref, pts)
             row[f"{domain}_condition"] = condition(ref, pts)
+            row[f"{domain}_error_in_condition_units"] = error_in_condition_units(
+                k["generated"], ref, pts)
         rows.append(row)
         print(f"{row['kernel']:<40} gen {gen_t[0]:8.1f} ns  lambdify {lam_t[0]:8.1f} ns  "
               f"x{row['speedup_vs_lambdify']:.2f}  wide err {row['wide_error_generated']:.2e}"
@@ -414,8 +466,9 @@ def markdown(rows, lad) -> str:
     lines = ["| kernel | outputs | generated ns/pt (min-max) | lambdify ns/pt | NumPy floor "
              "ns/pt | speed-up | compiled ns/pt (over memory floor) | compiled: library-call "
              "floor ns/pt (over memory floor; compiled over it) | typical max rel. error gen "
-             "/ lambdify (cond.) | wide max rel. error gen / lambdify (cond.) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "/ lambdify (median cond.) | wide max rel. error gen / lambdify (median cond.) | "
+             "worst error / (u cond) per point, typical / wide |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r_ in rows:
         g, lmb, fl = r_["generated_ns"], r_["lambdify_ns"], r_["numpy_floor_ns"]
         lines.append(
@@ -427,7 +480,9 @@ def markdown(rows, lad) -> str:
                if "compiled_ns" in r_ else "- | - | ") +
             f"{r_['typical_error_generated']:.1e} / {r_['typical_error_lambdify']:.1e} "
             f"({r_['typical_condition']:.1f}) | {r_['wide_error_generated']:.1e} / "
-            f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) |")
+            f"{r_['wide_error_lambdify']:.1e} ({r_['wide_condition']:.1e}) | "
+            f"{r_['typical_error_in_condition_units']:.1f} / "
+            f"{r_['wide_error_in_condition_units']:.1f} |")
     c = lad["landau"]["cost_ns"]
     lines += ["", "Approximation ladder (hexagon, s0 = 3.6, r = 10): relative error of the "
               "Landau quartic against the exact minimisation",
