@@ -25,7 +25,8 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from derive.core.forms import PositiveCubicRoot
-from derive.core.symbols import QUANTITY_NOTATION, eps, theta
+from derive.core.registry import quantity_notation
+from derive.core.symbols import eps, theta
 from derive.emit.latex.emitter import equation_families, filename
 from derive.emit.latex.layout import COLUMN, Layout
 from derive.emit.latex.printer import EXTRA_SYMBOLS, NotationPrinter
@@ -71,7 +72,7 @@ def _by_meaning(expr: sp.Basic) -> sp.Basic:
             and not s.name.startswith("derivative ")}
     expr = expr.xreplace({s: sp.Symbol(f"symbol {s.name}") for s in free})
     return expr.replace(lambda e: isinstance(e, AppliedUndef)
-                        and type(e).__name__ in QUANTITY_NOTATION,
+                        and type(e).__name__ in quantity_notation(),
                         lambda e: sp.Symbol(f"call {type(e).__name__}"))
 
 
@@ -132,7 +133,7 @@ def test_equation_reads_back_to_its_expression(name, sources):
     # are read as opaque tokens: the display states a result in terms of them
     printer = NotationPrinter(macros=True)
     opaque = {printer._print(s): s.name for s in source.free_symbols
-              if "\\" in s.name or s.name not in printer.by_name | QUANTITY_NOTATION
+              if "\\" in s.name or s.name not in printer.by_name | printer.quantities
               | EXTRA_SYMBOLS}
     reader = Reader(opaque)
     reading = reader.read((TEX / name).read_text(encoding="utf-8"))

@@ -24,7 +24,8 @@ from sympy.parsing.latex._parse_latex_antlr import (
     convert_relation,
 )
 
-from derive.core.symbols import ARGUMENTS, QUANTITY_NOTATION
+from derive.core.registry import quantity_notation
+from derive.core.symbols import ARGUMENTS
 
 
 class _SymPyWithPlainNumbers:
@@ -47,7 +48,7 @@ class _SymPyWithPlainNumbers:
 _parse_latex_antlr.sympy = _SymPyWithPlainNumbers()
 
 ARGUMENT_MACROS = {x.macro: x.name for x in ARGUMENTS.values()}
-QUANTITY_MACROS = {macro: name for name, (_, macro) in QUANTITY_NOTATION.items() if macro}
+QUANTITY_MACROS = {macro: name for name, (_, macro) in quantity_notation().items() if macro}
 FUNCTIONS = {r"\operatorname{asin}": r"\arcsin", r"\operatorname{acos}": r"\arccos",
              r"\operatorname{atan}": r"\arctan", r"\operatorname{asinh}": r"\arsinh",
              r"\operatorname{acosh}": r"\arcosh", r"\operatorname{atanh}": r"\artanh"}

@@ -13,14 +13,23 @@ each; physics modules never build them, and emitters never see a declaration.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import sympy as sp
 
-from .symbols import ARGUMENTS, QUANTITY_NOTATION, Notation
+from .symbols import ARGUMENTS, Notation
 
 #: Marker in ``Variant.fixed``: the argument is fixed at the family's default value, and the
 #: dispatcher selects this variant when the caller omits it.
 DEFAULT = "default"
+
+
+class QuantityNotation(NamedTuple):
+    """How a quantity is written: its LaTeX, and the macro (without the backslash; "" for
+    none) that tex/macros.tex defines for it. Stated in the quantity's declaration."""
+
+    latex: str
+    macro: str
 
 
 @dataclass(frozen=True)
@@ -59,12 +68,15 @@ class Variant:
     ``fixed`` maps argument names to an explicit value (an ``int`` for ``n``) or to
     :data:`DEFAULT`. ``expr`` is in terms of the remaining arguments. ``display`` is an optional
     compact form for LaTeX and docstrings (it may contain undefined functions naming other
-    quantities).
+    quantities). ``reads`` names the quantities its builder read through ``need`` (a subset of
+    the declared dependencies; the registry checks that every dependency is read by some
+    variant).
     """
 
     expr: sp.Expr
     fixed: tuple[tuple[str, object], ...] = ()
     display: sp.Expr | None = None
+    reads: tuple[str, ...] = ()
 
     @property
     def fixed_map(self) -> dict[str, object]:
@@ -141,10 +153,15 @@ class Family:
     #: groups of arguments that are the components of a vector of which only the direction
     #: counts (a vertex on the sphere): the functions scale each vector before evaluating
     directions: tuple[tuple[str, ...], ...] = ()
+    #: as the declaration states it (None: a bundle, or a relation with its own lhs)
+    declared_notation: QuantityNotation | None = None
 
     @property
-    def notation(self) -> tuple[str, str]:
-        return QUANTITY_NOTATION.get(self.name, (sp.latex(sp.Symbol(self.name)), ""))
+    def notation(self) -> QuantityNotation:
+        """(LaTeX, macro): the declared notation, else the name as a symbol, without macro."""
+        if self.declared_notation is not None:
+            return self.declared_notation
+        return QuantityNotation(sp.latex(sp.Symbol(self.name)), "")
 
     def free_args(self, variant: Variant) -> tuple[Argument, ...]:
         fixed = variant.fixed_map

@@ -29,13 +29,15 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import re
 import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
-from .ir import DEFAULT, Argument, Family, SeriesRange, Topic, Variant
+from .ir import DEFAULT, Argument, Family, QuantityNotation, SeriesRange, Topic, Variant
+from .symbols import ARGUMENTS
 
 # --- what a scene may select -----------------------------------------------------------------
 
@@ -165,6 +167,9 @@ class Declaration:
     compiled: bool = False
     requires: tuple = ()  # ir.Requires: preconditions on several arguments together
     directions: tuple = ()  # argument names of the vectors of which only the direction counts
+    #: how equations and displays write the quantity (None: a bundle, or an equation with its
+    #: own left-hand side)
+    notation: QuantityNotation | None = None
 
     @property
     def wants_need(self) -> bool:
@@ -205,8 +210,11 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              notes: Text = "", python: bool = True, lhs: sp.Expr | None = None,
              general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
              bundle: bool = False, compiled: bool = False, requires: Iterable = (),
-             directions: Iterable[Iterable[str]] = ()):
-    """Declare a quantity: decorate its pure builder (see the module docstring)."""
+             directions: Iterable[Iterable[str]] = (), notation: tuple[str, str] | None = None):
+    """Declare a quantity: decorate its pure builder (see the module docstring).
+
+    ``notation`` is (LaTeX, macro): how equations and displays write the quantity, and the
+    macro (without its backslash; "" for none) that tex/macros.tex defines for it."""
 
     def wrap(build: Callable) -> Callable:
         if name in _DECLARATIONS:
@@ -220,12 +228,20 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
         missing = [a.key for a in axes if a.key not in names]
         if missing:
             raise TypeError(f"{name!r}: axis {missing[0]!r} is not one of its arguments")
+        takes_need = "need" in inspect.signature(build).parameters
+        deps = tuple(depends)
+        if deps and not takes_need:
+            raise TypeError(f"{name!r} declares depends={deps} but its builder takes no need "
+                            "argument: it can read them only through need")
+        if takes_need and not deps:
+            raise TypeError(f"{name!r}: its builder takes need but declares no depends")
         _DECLARATIONS[name] = Declaration(
             name=name, topic=topic, args=tuple(args), axes=axes, description=description,
             paper_ref=paper_ref, build=build, module=build.__module__,
-            depends=tuple(depends), notes=notes, python=python, lhs=lhs,
+            depends=deps, notes=notes, python=python, lhs=lhs,
             general_invalid=general_invalid, bundle=bundle, compiled=compiled,
-            requires=tuple(requires), directions=tuple(tuple(g) for g in directions))
+            requires=tuple(requires), directions=tuple(tuple(g) for g in directions),
+            notation=None if notation is None else QuantityNotation(*notation))
         return build
 
     return wrap
@@ -235,12 +251,69 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
 PHYSICS = "derive.physics"
 
 
+class DeclarationError(ValueError):
+    """A declaration that contradicts another, or what its builder does: names the quantity."""
+
+
+#: the declarations whose notation has been checked (all of them, once imported)
+_CHECKED: set[str] = set()
+
+
 def declarations() -> dict[str, Declaration]:
     """Every declared quantity (importing the physics modules declares them)."""
     package = importlib.import_module(PHYSICS)
     for module in package.MODULES:
         importlib.import_module(f"{PHYSICS}.{module}")
+    if set(_DECLARATIONS) != _CHECKED:
+        check_notation(_DECLARATIONS)
+        _CHECKED.update(_DECLARATIONS)
     return dict(_DECLARATIONS)
+
+
+#: a TeX macro name as tex/macros.tex defines them (letters only)
+_MACRO = re.compile(r"vm[a-z]+")
+
+
+def check_notation(known: dict[str, Declaration]) -> None:
+    """DeclarationError unless every quantity with an equation of its own states its notation,
+    every macro is a TeX name, and a macro means one thing: a quantity's macro is no other
+    quantity's, except with the same LaTeX, and an argument's only with the argument's LaTeX
+    (the ground-state size is the argument ell)."""
+    meaning = {x.macro: (x.latex, f"argument {x.name!r}") for x in ARGUMENTS.values()}
+    for name, decl in known.items():
+        if decl.notation is None:
+            if not (decl.bundle or decl.lhs is not None):
+                raise DeclarationError(
+                    f"quantity {name!r} states no notation: declare notation=(LaTeX, macro)")
+            continue
+        tex, macro = decl.notation
+        if not macro:
+            continue
+        if not _MACRO.fullmatch(macro):
+            raise DeclarationError(f"quantity {name!r}: macro {macro!r} is not a TeX name "
+                                   "of the form vm<letters>")
+        found = meaning.setdefault(macro, (tex, f"quantity {name!r}"))
+        if found[0] != tex:
+            raise DeclarationError(f"quantity {name!r} writes \\{macro} as {tex!r}, but "
+                                   f"{found[1]} writes it as {found[0]!r}")
+
+
+def quantity_notation() -> dict[str, QuantityNotation]:
+    """Each quantity's notation by name, for the printers (displays name other quantities)."""
+    return {name: d.notation for name, d in declarations().items() if d.notation is not None}
+
+
+def notation_macros() -> list[tuple[str, str, str]]:
+    """(macro, definition, description) of every macro tex/macros.tex defines: the arguments'
+    notation, then the quantities' in the order of their declarations (a macro that two
+    declarations share is defined once). Each belongs to an argument or a quantity."""
+    out = [(x.macro, x.latex, x.description) for x in ARGUMENTS.values()]
+    seen = {macro for macro, _, _ in out}
+    for name, note in quantity_notation().items():
+        if note.macro and note.macro not in seen:
+            out.append((note.macro, note.latex, name.replace("_", " ")))
+            seen.add(note.macro)
+    return out
 
 
 def topics() -> dict[str, Topic]:
@@ -293,17 +366,24 @@ def _frozen(kwargs: dict) -> tuple:
 
 
 class VariantStore:
-    """Where built variants may be kept between runs (see :mod:`derive.pipeline.cache`)."""
+    """Where built variants are kept between runs (see :mod:`derive.pipeline.cache`): the one
+    owner of a variant's key, asked once per variant."""
 
-    def load(self, decl: Declaration, kwargs: dict) -> Variant | None:  # pragma: no cover
-        return None
+    def fetch(self, decl: Declaration, kwargs: dict, build: Callable[[], Variant]) -> Variant:
+        """The stored variant, or ``build()``'s, stored (this base class keeps nothing)."""
+        return build()  # pragma: no cover
 
-    def store(self, decl: Declaration, kwargs: dict, variant: Variant) -> None:
-        pass  # pragma: no cover
+
+class DependencyError(DeclarationError):
+    """A builder that reads a quantity it does not declare in ``depends``, or that declares one
+    it never reads: names the quantity, the dependency and the variant."""
 
 
 class Builder:
-    """Builds variants on demand, each once; supplies ``need`` to the builders."""
+    """Builds variants on demand, each once; supplies ``need`` to the builders and refuses a
+    read of a quantity the builder does not declare in ``depends``. Each variant records
+    what it read (``Variant.reads``): :func:`unread_dependencies` finds the declared
+    dependencies that no variant reads."""
 
     def __init__(self, store: VariantStore | None = None):
         self.known = declarations()
@@ -316,28 +396,32 @@ class Builder:
         found = self.memo.get(key)
         if found is None:
             decl = self.known[name]
-            found = self.store.load(decl, kwargs) if self.store is not None else None
-            if found is None:
+            if self.store is None:
                 found = self._build(decl, kwargs)
-                self.built += 1
-                if self.store is not None:
-                    self.store.store(decl, kwargs, found)
+            else:
+                found = self.store.fetch(decl, kwargs, lambda: self._build(decl, kwargs))
             self.memo[key] = found
         return found if found.fixed == fixed else replace(found, fixed=fixed)
 
     def _build(self, decl: Declaration, kwargs: dict) -> Variant:
         call = dict(kwargs)
+        read: set[str] = set()
+        where = ", ".join(f"{k}={v}" for k, v in kwargs.items()) or "its only variant"
         if decl.wants_need:
             def need(dep: str, **dep_kwargs) -> Variant:
                 if dep not in decl.depends:
-                    raise KeyError(f"{decl.name!r} needs {dep!r} but does not declare it in "
-                                   f"depends={decl.depends}")
+                    raise DependencyError(
+                        f"quantity {decl.name!r} ({where}) reads {dep!r} through need but "
+                        f"does not declare it: add it to depends={decl.depends}")
+                read.add(dep)
                 return self.variant(dep, dep_kwargs)
 
             call["need"] = need
         out = decl.build(**call)
+        self.built += 1
         form = out if isinstance(out, Form) else Form(sp.sympify(out))
-        return Variant(form.expr, (), form.display)
+        return Variant(form.expr, (), form.display,
+                       tuple(dep for dep in decl.depends if dep in read))
 
 
 @dataclass
@@ -407,7 +491,8 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         general_excludes=tuple(sorted(set(invalid) - sides)) if "n" in general else (),
         bundle=decl.bundle, compiled=decl.compiled,
         series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
-        requires=decl.requires, directions=decl.directions)
+        requires=decl.requires, directions=decl.directions,
+        declared_notation=decl.notation)
 
 
 def _text_tuple(value) -> tuple[int, ...]:
@@ -424,6 +509,33 @@ def _default_that_exists(arg: Argument, emitted: dict[str, set], general: set[st
     if not numbers or arg.default in numbers:
         return arg
     return replace(arg, default=sp.Integer(numbers[0]))
+
+
+def unread_dependencies(builder: Builder | None = None,
+                        names: Iterable[str] | None = None) -> dict[str, tuple[str, ...]]:
+    """The declared dependencies that no declared variant of the quantity reads, by quantity
+    (every variant is built, or loaded from ``builder``'s store). A dependency may be read by
+    some variants only (an odd Landau order vanishes for most n): the union over every
+    variant is what must cover ``depends``, so this is decided over the declared variants,
+    not a scene's selection."""
+    builder = builder or Builder()
+    out: dict[str, tuple[str, ...]] = {}
+    for decl, kwargs, _ in variant_specs(names, Selection()):
+        if decl.name not in out:
+            out[decl.name] = decl.depends
+        reads = builder.variant(decl.name, kwargs).reads
+        out[decl.name] = tuple(d for d in out[decl.name] if d not in reads)
+    return {name: unread for name, unread in out.items() if unread}
+
+
+def check_dependencies(builder: Builder | None = None,
+                       names: Iterable[str] | None = None) -> None:
+    """DependencyError naming the first quantity that declares a dependency none of its
+    variants reads."""
+    for name, unread in unread_dependencies(builder, names).items():
+        raise DependencyError(
+            f"quantity {name!r} declares {unread[0]!r} in depends but no variant of its "
+            "builder reads it: read it with need, or remove it from depends")
 
 
 def variant_specs(names: Iterable[str] | None, selection: Selection

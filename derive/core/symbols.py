@@ -3,7 +3,7 @@
 Each domain is used twice: as SymPy assumptions on the symbol (so that, for example,
 ``sqrt(ell**2)`` simplifies to ``ell``), and by the emitters for the domain checks of the
 generated functions. The LaTeX notation and the macro that carries it into ``tex/macros.tex``
-are stated here once.
+are stated here once (a derived quantity states its own in its declaration).
 """
 
 from __future__ import annotations
@@ -172,68 +172,3 @@ eps, theta, ell, ell0, s0, r, n, phi, strain = (
     x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
 x, y, curvature, kappa, curvature_area, radius, cells = (
     v.symbol for v in (X, Y, GAUSS, KAPPA, KAPPA_AREA, RADIUS, CELLS))
-
-# Notation of derived quantities: name -> (LaTeX, macro). The emitters turn this and the
-# argument table into tex/macros.tex.
-QUANTITY_NOTATION: dict[str, tuple[str, str]] = {
-    "perimeter": ("p", "vmperimeter"),
-    "perimeter_d_eps": (r"\partial_{\epsilon} p", "vmperimeterdeps"),
-    "perimeter_d_theta": (r"\partial_{\theta} p", "vmperimeterdtheta"),
-    "perimeter_d2_theta": (r"\partial_{\theta}^{2} p", "vmperimeterdthetatheta"),
-    "perimeter_d2_eps_theta": (r"\partial_{\epsilon}\partial_{\theta} p", "vmperimeterdepstheta"),
-    "area": ("a", "vmarea"),
-    "polygon_area": ("A", "vmpolygonarea"),
-    "edge_length": (r"\ell_0", "vmedge"),
-    "energy": ("E", "vmenergy"),
-    "isotropic_stress": (r"\sigma", "vmstress"),
-    "tensor_bulk_modulus": ("B", "vmtensorbulk"),
-    "relaxed_bulk_modulus": (r"B_{\mathrm{rel}}", "vmrelaxedbulk"),
-    "shear_modulus": (r"\mu", "vmshear"),
-    "diagonal_shear_modulus": (r"\mu_{\mathrm{d}}", "vmdiagonalshear"),
-    "relaxed_shear_modulus": (r"\mu_{\mathrm{rel}}", "vmrelaxedshear"),
-    "simple_shear_modulus": (r"\mu_{xy}", "vmsimpleshear"),
-    "transverse_simple_shear_modulus": (r"\mu_{yx}", "vmtransverseshear"),
-    "youngs_modulus": (r"E_{\mathrm{Y}}", "vmyoung"),
-    "poissons_ratio": (r"\nu", "vmpoisson"),
-    "stiffest_shear_modulus": (r"\mu_{\max}", "vmshearmax"),
-    "softest_shear_modulus": (r"\mu_{\min}", "vmshearmin"),
-    "stiffest_shear_axis": (r"\alpha_{\mu}", "vmshearaxis"),
-    "nonaffine_bulk_modulus": (r"B^{\mathrm{na}}", "vmbulkna"),
-    "nonaffine_shear_modulus": (r"\mu^{\mathrm{na}}", "vmshearna"),
-    "nonaffine_youngs_modulus": (r"E_{\mathrm{Y}}^{\mathrm{na}}", "vmyoungna"),
-    "nonaffine_poissons_ratio": (r"\nu^{\mathrm{na}}", "vmpoissonna"),
-    "isoperimetric_quotient": ("s_0^{*}", "vmsstar"),
-    "ground_state_size": (r"\ell", "vmsize"),
-    "ground_state_deficit": (r"1 - \ell", ""),
-    "shape_index": ("s", "vmshapeindex"),
-    "critical_strain": (r"\epsilon_{*}", "vmcritstrain"),
-    "critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcritshape"),
-    "landau_alpha": (r"\alpha", "vmalpha"),
-    "landau_beta": (r"\beta", "vmbeta"),
-    "landau_gamma": (r"\gamma", "vmgamma"),
-    "landau_cubic_term": (r"e_{3}", "vmethree"),
-    "landau_quintic_term": (r"e_{5}", "vmefive"),
-    "landau_tilt": (r"\theta_{\min}^{\mathrm{L}}", "vmtiltlandau"),
-    "minimising_tilt": (r"\theta_{\min}", "vmtiltmin"),
-    "minimised_energy": (r"E_{\min}", "vmenergymin"),
-    "bulk_modulus": ("K", "vmbulk"),
-    "landau_bulk_modulus": (r"K^{\mathrm{L}}", "vmbulklandau"),
-    "metric_determinant": (r"\det g", "vmdetg"),
-    "area_element": (r"\sqrt{\det g}", "vmareaelement"),
-    "polygon_moment": (r"M_m", "vmpolymoment"),
-    "curvature_shape_factor": ("f", "vmshapefactor"),
-    "curved_area_ratio": (r"A/\bar{A}", "vmarearatio"),
-    "induced_strain": (r"\epsilon_{\mathcal{R}}", "vminducedstrain"),
-    "curved_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
-    "geodesic_area_ratio": (r"A_{\mathrm{geo}}/\bar{A}", "vmgeoarearatio"),
-    "geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmgeoshape"),
-    "sphere_geodesic_shape_index": (r"s_{\mathrm{geo}}", "vmspheregeoshape"),
-    "sphere_critical_shape_index": (r"s_0^{\mathrm{critical}}", "vmspherecrit"),
-    "printed_pentagon_shift": (r"s_0^{\mathrm{printed}}", "vmprintedshift"),
-    "bulk_modulus_jump": (r"\Delta K_{*}", "vmbulkjump"),
-    "bulk_modulus_asymmetry": (r"\Delta K", "vmbulkasym"),
-    "arc_angle": (r"\psi", "vmarc"),
-    "triangle_solid_angle": (r"\Omega", "vmsolid"),
-    "flat_edge_length": (r"l_{ab}", "vmflatlength"),
-    "flat_edge_area": (r"a_{ab}", "vmflatarea"),
-}

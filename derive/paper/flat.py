@@ -197,7 +197,7 @@ def _rotation_statement() -> Comparison:
 
 
 def _landau_hexagon(order: int, item: paper.Printed) -> Comparison:
-    derived = landau.coefficient(order, 6, geometry.MAIN_TEXT_PHI).display
+    derived = landau.coefficient_shown(order, 6, geometry.MAIN_TEXT_PHI)
     factorial = {2: 1, 4: 6}[order]  # alpha = d2E/dtheta2 at 0, beta = (d4E/dtheta4)/6
 
     def independent(pt):
@@ -228,14 +228,14 @@ def _landau_beta() -> Comparison:
     """beta against the print, with the diagnosis: the printed beta is the quartic
     coefficient in t = tan(theta), and beta depends on the hexagon's orientation."""
     c = _landau_hexagon(4, paper.LANDAU_BETA)
-    alpha = landau.coefficient(2, 6, geometry.MAIN_TEXT_PHI).display
+    alpha = landau.coefficient_shown(2, 6, geometry.MAIN_TEXT_PHI)
     t = sp.Symbol("t", real=True)
     in_t = energy.energy_expr(6, geometry.MAIN_TEXT_PHI).subs(sp.tan(theta), t)
     if theta in in_t.free_symbols:
         raise ValueError("the main-text energy depends on theta other than through tan(theta)")
     beta_t = sp.diff(in_t, t, 4).subs(t, 0) / 6  # E = ... + (beta_t/4) t^4
-    alpha_c = landau.coefficient(2, 6, 0).display  # appendix C: an edge along the shear axis
-    beta_c = landau.coefficient(4, 6, 0).display
+    alpha_c = landau.coefficient_shown(2, 6, 0)  # appendix C: an edge along the shear axis
+    beta_c = landau.coefficient_shown(4, 6, 0)
     printed_is_tan = vanishes(paper.LANDAU_BETA.expr - beta_t)
     slip = vanishes(c.derived - paper.LANDAU_BETA.expr - sp.Rational(4, 3) * alpha)
     same_alpha = vanishes(alpha_c - alpha)

@@ -17,7 +17,13 @@ from ..core.registry import quantity
 from ..core.symbols import STRETCH, ell, eps, strain
 from ..paper.citations import eq
 from .energy import energy_from
-from .transition import EPS_STAR, FLAT_VARIANTS, flat_args, ground_state_form, sstar
+from .transition import (
+    EPS_STAR,
+    FLAT_VARIANTS,
+    flat_args,
+    ground_state_form,
+    sstar,
+)
 
 
 def flat_branches(sides: int | None) -> tuple[sp.Expr, sp.Expr]:
@@ -53,20 +59,21 @@ def _bulk_notes() -> str:
             "the ground-state size. The jump at eps* is r s0*(n)^2/2.")
 
 
-@quantity("bulk_modulus", topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
+@quantity("bulk_modulus", notation=("K", "vmbulk"),
+          topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
           compiled=True,
           description="Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2",
           paper_ref=f"{eq('bulk_modulus')}, eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md)",
-          depends=("minimised_energy", "ground_state_size", "critical_strain"),
-          notes=_bulk_notes)
-def bulk_modulus(n):
-    return ground_state_form(bulk_modulus_expr(n), n)
+          depends=("ground_state_size", "critical_strain"), notes=_bulk_notes)
+def bulk_modulus(n, need):
+    return ground_state_form(bulk_modulus_expr(n), n, need)
 
 
-@quantity("bulk_modulus_jump", topic="elasticity",
+@quantity("bulk_modulus_jump", notation=(r"\Delta K_{*}", "vmbulkjump"),
+          topic="elasticity",
           args=(argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
           description="Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-)",
-          paper_ref="section III (the discontinuity of K)", depends=("bulk_modulus",),
+          paper_ref="section III (the discontinuity of K)",
           notes="Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 "
           "switched on (dilation, compatible regime) or off (compression, incompatible regime).")
 def bulk_modulus_jump(n):
@@ -74,14 +81,15 @@ def bulk_modulus_jump(n):
     return ground_state_form(sp.simplify(rigid - floppy), n)
 
 
-@quantity("bulk_modulus_asymmetry", topic="elasticity",
+@quantity("bulk_modulus_asymmetry", notation=(r"\Delta K", "vmbulkasym"),
+          topic="elasticity",
           args=(argument("strain"), argument("s0"), argument("r"), argument("n", 6)),
           variants=FLAT_VARIANTS,
           description="Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|)",
-          paper_ref="section III, Fig. 2 C", depends=("bulk_modulus",),
+          paper_ref="section III, Fig. 2 C", depends=("ground_state_size", "critical_strain"),
           notes="Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies "
           "between -|eps| and +|eps|.")
-def bulk_modulus_asymmetry(n):
+def bulk_modulus_asymmetry(n, need):
     # K = K_floppy + jump [eps > eps*] with a strain-independent jump, so the smooth
     # part of K(+x) - K(-x) is formed symbolically (12 ell^2 x): no cancellation at small x
     rigid, floppy = bulk_modulus_branches(n)
@@ -90,4 +98,4 @@ def bulk_modulus_asymmetry(n):
     smooth = sp.factor(sp.expand(floppy.subs(eps, strain) - floppy.subs(eps, -strain)))
     step = sp.Piecewise((1, strain > EPS_STAR), (0, True)) \
         - sp.Piecewise((1, -strain > EPS_STAR), (0, True))
-    return ground_state_form(smooth + jump * step, n)
+    return ground_state_form(smooth + jump * step, n, need)

@@ -240,14 +240,15 @@ def geodesic_area_ratio_series(order: int, sides: int | None) -> sp.Expr:
 
 
 @cache
-def geodesic_shape_index_expr(sides: int | None) -> sp.Expr:
+def geodesic_shape_index_expr(sides: int | None, quotient: sp.Expr) -> sp.Expr:
     """P/sqrt(A) of the regular geodesic n-gon with K A = curvature_area, exact.
 
     The angle excess fixes B = B0 + delta, delta = K A/(2n). Then
     sin^2(c/2) = (1 - cos c)/2 = (1 - cot(B) cot(pi/n))/2
                = (1 + T^2) tan(delta)/(2T (1 + T tan delta))
     (checked below), w for short; sphere: sin c = 2 sqrt(w (1 - w)); hyperbolic: the same with
-    sinh, -w in place of w. The half edge h obeys sin h = sin c sin(pi/n).
+    sinh, -w in place of w. The half edge h obeys sin h = sin c sin(pi/n). ``quotient`` is the
+    value of isoperimetric_quotient (the flat polygon's).
     """
     nn = n if sides is None else sp.Integer(sides)
     T = sp.tan(sp.pi / nn)
@@ -264,7 +265,7 @@ def geodesic_shape_index_expr(sides: int | None) -> sp.Expr:
     s_n = sp.sin(sp.pi / nn)
     sphere = 2 * nn * sp.asin(2 * sp.sqrt(v) * s_n) / sp.sqrt(curvature_area)
     hyper = 2 * nn * sp.asinh(2 * sp.sqrt(-v) * s_n) / sp.sqrt(-curvature_area)
-    flat = geometry.isoperimetric_quotient_expr().subs(n, nn)
+    flat = quotient.subs(n, nn)
     return sp.Piecewise((flat, sp.Eq(curvature_area, 0)), (sphere, curvature_area > 0),
                         (hyper, True))
 
@@ -341,7 +342,8 @@ def _geodesic_shape_series_coefficients(top: int) -> tuple[sp.Expr, ...]:
     # the check: the closed form at n = 5, K A = 1/100, against the truncated sum
     area, sides = sp.Rational(1, 100), sp.Integer(5)
     delta, tan_n = area / (2 * sides), sp.tan(sp.pi / sides)
-    exact = geodesic_shape_index_expr(5).subs(curvature_area, area)
+    exact = geodesic_shape_index_expr(5, geometry.isoperimetric_quotient_expr()).subs(
+        curvature_area, area)
     summed = 2 * sp.sqrt(sides * tan_n) * sp.Add(*[c.subs(t, tan_n) * delta**j
                                                    for j, c in enumerate(coeffs)])
     assert abs(sp.N(exact - summed, 40)) < 10 * delta ** (top + 1)
@@ -359,12 +361,15 @@ def _geodesic_shape_series_term(j: int, sides: int | None, top: int) -> sp.Expr:
 
 
 @cache
-def geodesic_shape_index_series(order: int, sides: int | None) -> sp.Expr:
-    """The series of geodesic_shape_index in K A through (K A)^order."""
+def geodesic_shape_index_series(order: int, sides: int | None,
+                                quotient: sp.Expr | None = None) -> sp.Expr:
+    """The series of geodesic_shape_index in K A through (K A)^order (its constant term from
+    ``quotient``, the value of isoperimetric_quotient; derived here by default)."""
     nval = n if sides is None else sp.Integer(sides)
     terms = [_geodesic_shape_series_term(j, sides, max(4, order)) * curvature_area**j
              for j in range(1, order + 1)]
-    return geometry.isoperimetric_quotient_expr().subs(n, nval) + sp.Add(*terms)
+    flat = geometry.isoperimetric_quotient_expr() if quotient is None else quotient
+    return flat.subs(n, nval) + sp.Add(*terms)
 
 
 def _unit_area_radius2(sides: sp.Expr) -> sp.Expr:
@@ -416,7 +421,8 @@ MODEL_NOTE_GEODESIC = (
 )
 
 
-@quantity("metric_determinant", topic="curvature",
+@quantity("metric_determinant", notation=(r"\det g", "vmdetg"),
+          topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
           variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
           description="det g of the metric in Riemann normal coordinates, constant curvature, "
@@ -431,7 +437,8 @@ def metric_determinant(order):
     return metric_determinant_series(order, curvature * (x**2 + y**2))
 
 
-@quantity("area_element", topic="curvature",
+@quantity("area_element", notation=(r"\sqrt{\det g}", "vmareaelement"),
+          topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
           variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
           description="Area element sqrt(det g) in Riemann normal coordinates, series in "
@@ -443,7 +450,8 @@ def area_element(order):
     return area_element_series(order, curvature * (x**2 + y**2))
 
 
-@quantity("polygon_moment", topic="curvature",
+@quantity("polygon_moment", notation=("M_m", "vmpolymoment"),
+          topic="curvature",
           args=(argument("radius"), argument("n"), argument("m", 1)),
           variants=(Values("m", MOMENTS),),
           description="Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of "
@@ -455,7 +463,8 @@ def polygon_moment(m):
     return polygon_moment_expr(m)
 
 
-@quantity("curvature_shape_factor", topic="curvature", args=(argument("n"),),
+@quantity("curvature_shape_factor", notation=("f", "vmshapefactor"),
+          topic="curvature", args=(argument("n"),),
           description="f(n) = 2 M_1/(R^2 M_0): the polygon's second moment relative to the disc's",
           paper_ref=f"{eq('curved_area')}, eq:curvedarea, f(n)",
           notes="f(n) = cos^2(pi/n) (2/3 + sec^2(pi/n)/3), tending to 1 (the disc).")
@@ -463,18 +472,19 @@ def curvature_shape_factor():
     return shape_factor_expr()
 
 
-@quantity("curved_area_ratio", topic="curvature", args=curved_cell_args(),
+@quantity("curved_area_ratio", notation=(r"A/\bar{A}", "vmarearatio"),
+          topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS,
           description="Area of the straight-edged n-gon in normal coordinates over its flat "
           "area, series in kappa = K_G R^2",
           paper_ref=f"{eq('curved_area')}, eq:curvedarea (see ERRATA.md)",
-          depends=("area_element", "polygon_moment"),
           notes=MODEL_NOTE_STRAIGHT + " First order: 1 - kappa f(n)/12.")
 def curved_area_ratio(order, n):
     return straight_area_ratio(order, n)
 
 
-@quantity("induced_strain", topic="curvature", args=curved_cell_args(),
+@quantity("induced_strain", notation=(r"\epsilon_{\mathcal{R}}", "vminducedstrain"),
+          topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS,
           description="Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R",
           paper_ref=f"{eq('induced_strain')}, the induced strain", depends=("curved_area_ratio",),
@@ -484,18 +494,20 @@ def induced_strain(order, n, need):
     return sp.sqrt(need("curved_area_ratio", order=order, n=n).expr) - 1
 
 
-def _sstar_of(sides: int | None) -> sp.Expr:
-    return geometry.isoperimetric_quotient_expr().subs(n, n if sides is None else sides)
+def _sstar_of(sides: int | None, need) -> sp.Expr:
+    """s0*(n) from the value of isoperimetric_quotient."""
+    return need("isoperimetric_quotient").expr.subs(n, n if sides is None else sides)
 
 
-@quantity("curved_critical_shape_index", topic="curvature", args=curved_cell_args(),
+@quantity("curved_critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
+          topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS, compiled=True,
           description="Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1",
           paper_ref=f"{eq('shifted_critical_shape_index')}, the shifted critical shape index",
-          depends=("induced_strain", "isoperimetric_quotient"),
+          depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT)
-def curved_critical_shape_index(order, n):
-    return _sstar_of(n) * sp.sqrt(straight_area_ratio(order, n))
+def curved_critical_shape_index(order, n, need):
+    return _sstar_of(n, need) * sp.sqrt(need("curved_area_ratio", order=order, n=n).expr)
 
 
 #: below this |K_G R^2| (or |K_G A|) the first-order series replaces the closed form: the
@@ -511,7 +523,8 @@ def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, series: sp.Expr) -> Form
     return Form(sp.Piecewise((series, sp.Abs(x) < TINY_CURVATURE), (exact, True)), exact)
 
 
-@quantity("geodesic_area_ratio", topic="curvature",
+@quantity("geodesic_area_ratio", notation=(r"A_{\mathrm{geo}}/\bar{A}", "vmgeoarearatio"),
+          topic="curvature",
           args=(argument("kappa"), argument("n", 5),
                 argument("order", sp.Integer(0), "exact (closed form)")),
           variants=EXACT_AND_SERIES,
@@ -530,7 +543,8 @@ def geodesic_area_ratio(order, n):
                                  geodesic_area_ratio_series(1, n))
 
 
-@quantity("geodesic_shape_index", topic="curvature",
+@quantity("geodesic_shape_index", notation=(r"s_{\mathrm{geo}}", "vmgeoshape"),
+          topic="curvature",
           args=(argument("curvature_area"), argument("n", 5),
                 argument("order", sp.Integer(0), "exact (closed form)")),
           variants=(Orders(SERIES_ORDERS, exact=True, valid=AREA_SERIES),
@@ -543,14 +557,16 @@ def geodesic_area_ratio(order, n):
           "on the hyperbolic plane. Closed form without cancellation for tiny K_G A (omit "
           "order; below |K_G A| = 1e-8 its first-order series, exact to rounding there); "
           "order = m gives its series through (K_G A)^m.")
-def geodesic_shape_index(order, n):
+def geodesic_shape_index(order, n, need):
+    quotient = need("isoperimetric_quotient").expr
     if order is not None:
-        return geodesic_shape_index_series(order, n)
-    return _tiny_curvature_guard(geodesic_shape_index_expr(n), curvature_area,
-                                 geodesic_shape_index_series(1, n))
+        return geodesic_shape_index_series(order, n, quotient)
+    return _tiny_curvature_guard(geodesic_shape_index_expr(n, quotient), curvature_area,
+                                 geodesic_shape_index_series(1, n, quotient))
 
 
-@quantity("sphere_critical_shape_index", topic="curvature",
+@quantity("sphere_critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmspherecrit"),
+          topic="curvature",
           args=(argument("cells"), argument("n", 5), argument("order", 1)),
           variants=(Orders(SERIES_ORDERS, valid=SeriesRange(
               _sphere_kappa(symbols_n), sp.Integer(1), "kappa = 4*pi*R_cell**2/cells",
@@ -558,16 +574,17 @@ def geodesic_shape_index(order, n):
           description="Critical shape index of cells of unit mean area on a sphere of radius "
           "sqrt(N/(4 pi)), straight-edged model",
           paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift (see ERRATA.md)",
-          depends=("curved_critical_shape_index",),
+          depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT + " K_G = 4 pi/N and R_cell is the circumradius of the "
           "flat unit-area n-gon (R^2 = 1/2.3776 for the pentagon).")
-def sphere_critical_shape_index(order, n):
+def sphere_critical_shape_index(order, n, need):
     sides = symbols_n if n is None else sp.Integer(n)
-    return _sstar_of(n) * sp.sqrt(
-        straight_area_ratio(order, n).subs(kappa, _sphere_kappa(sides)))
+    ratio = need("curved_area_ratio", order=order, n=n).expr
+    return _sstar_of(n, need) * sp.sqrt(ratio.subs(kappa, _sphere_kappa(sides)))
 
 
-@quantity("sphere_geodesic_shape_index", topic="curvature",
+@quantity("sphere_geodesic_shape_index", notation=(r"s_{\mathrm{geo}}", "vmspheregeoshape"),
+          topic="curvature",
           args=(argument("cells"), argument("n", 5)),
           variants=(Sides(CURVED_SIDES, general=True),),
           description="Shape index of the regular geodesic n-gon of unit area on the sphere of "

@@ -78,10 +78,11 @@ def ground_state_cubic() -> dict[str, sp.Expr]:
 
 
 @cache
-def ground_state_expr(sides: int | None = None, deficit: bool = False) -> sp.Expr:
-    """ell(s0, r) (or 1 - ell with ``deficit``), for explicit ``sides`` or symbolic n."""
+def ground_state_expr(sides: int | None, quotient: sp.Expr, deficit: bool = False) -> sp.Expr:
+    """ell(s0, r) (or 1 - ell with ``deficit``), for explicit ``sides`` or symbolic n, with
+    ``quotient`` the value of isoperimetric_quotient (s0*(n))."""
     cubic = ground_state_cubic()
-    sstar = geometry.isoperimetric_quotient_expr()
+    sstar = quotient
     if sides is not None:
         sstar = sp.nsimplify(sp.simplify(sstar.subs(n, sides)))
     coeffs = [cubic[k].subs(SSTAR, sstar) for k in ("p", "q", "c")]
@@ -111,7 +112,8 @@ def _ground_state_notes() -> str:
     )
 
 
-@quantity("energy", topic="energy",
+@quantity("energy", notation=("E", "vmenergy"),
+          topic="energy",
           args=(argument("eps"), argument("theta"), argument("s0"), argument("r"),
                 argument("ell"), argument("n", 6),
                 argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation")),
@@ -131,27 +133,29 @@ def energy(n, phi, need):
     return Form(expr, display)
 
 
-@quantity("ground_state_size", topic="energy", args=ground_state_args(),
+@quantity("ground_state_size", notation=(r"\ell", "vmsize"),
+          topic="energy", args=ground_state_args(),
           variants=GROUND_STATE_VARIANTS,
           description="Ground-state size ell(s0, r; n) of the regular n-gon",
           paper_ref="appendix C, dE/d ell = 0 (cubic); section II",
-          depends=("energy", "isoperimetric_quotient"), notes=_ground_state_notes)
-def ground_state_size(n):
+          depends=("isoperimetric_quotient",), notes=_ground_state_notes)
+def ground_state_size(n, need):
     cubic = ground_state_cubic()
     sstar_call = _quantity_call("isoperimetric_quotient", symbols.n)
     display = sp.Piecewise(
         (sp.Integer(1), s0 >= sstar_call),
         (PositiveCubicRoot(*(cubic[k].subs(SSTAR, sstar_call) for k in ("p", "q", "c"))),
          True))
-    return Form(ground_state_expr(n), display)
+    return Form(ground_state_expr(n, need("isoperimetric_quotient").expr), display)
 
 
-@quantity("ground_state_deficit", topic="energy", args=ground_state_args(),
+@quantity("ground_state_deficit", notation=(r"1 - \ell", ""),
+          topic="energy", args=ground_state_args(),
           variants=GROUND_STATE_VARIANTS,
           description="Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative "
           "accuracy",
           paper_ref="appendix C (the same root as ground_state_size)",
-          depends=("ground_state_size",),
+          depends=("isoperimetric_quotient",),
           notes=(
               "1 - ell vanishes as s0 -> s0*(n) from below (linearly, about "
               "r s0* (s0* - s0)/(r s0*^2 + 4)); forming 1 - ground_state_size would lose "
@@ -161,14 +165,14 @@ def ground_state_size(n):
               "the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the compatible "
               "regime."
           ))
-def ground_state_deficit(n):
-    return ground_state_expr(n, deficit=True)
+def ground_state_deficit(n, need):
+    return ground_state_expr(n, need("isoperimetric_quotient").expr, deficit=True)
 
 
 @quantity("ground_state_condition", topic="energy",
           args=(argument("s0"), argument("r"), argument("ell"), argument("n")),
           description="Stationarity of the regular polygon's energy in its size, dE/d ell = 0",
-          paper_ref="appendix C, the cubic dE/d ell = 0", depends=("energy",), python=False,
+          paper_ref="appendix C, the cubic dE/d ell = 0", python=False,
           lhs=sp.Derivative(sp.Symbol("E"), ell))
 def ground_state_condition():
     cubic = ground_state_cubic()

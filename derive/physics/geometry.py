@@ -108,12 +108,21 @@ def regular_polygon_area_by_shoelace(sides: int) -> sp.Expr:
 @cache
 def edge_length_for_unit_scale() -> sp.Expr:
     """The edge length ell0 of the regular n-gon whose area is ell**2 (symbolic n)."""
-    (sol,) = sp.solve(sp.Eq(regular_polygon_area_by_triangles(), ell**2), ell0)
+    return edge_length_of_area(regular_polygon_area_by_triangles())
+
+
+@cache
+def edge_length_of_area(polygon: sp.Expr) -> sp.Expr:
+    """ell0 solved from ``polygon`` (the area of the regular n-gon of edge ell0) = ell**2."""
+    (sol,) = sp.solve(sp.Eq(polygon, ell**2), ell0)
     return sp.simplify(sol)
 
 
-def _edge_scale(sides: sp.Expr) -> sp.Expr:
-    return sp.simplify(edge_length_for_unit_scale().subs(n, sides) / ell)
+def _edge_scale(sides: sp.Expr, polygon: sp.Expr | None = None) -> sp.Expr:
+    """ell0/ell of the regular polygon of area ell**2, from ``polygon`` (the value of
+    polygon_area; by default derived here)."""
+    edge = edge_length_for_unit_scale() if polygon is None else edge_length_of_area(polygon)
+    return sp.simplify(edge.subs(n, sides) / ell)
 
 
 def _to_paper_variables(expr: sp.Expr) -> sp.Expr:
@@ -121,17 +130,18 @@ def _to_paper_variables(expr: sp.Expr) -> sp.Expr:
 
 
 @cache
-def perimeter_expr(sides: int | None = None, orientation: sp.Expr | None = None) -> sp.Expr:
+def perimeter_expr(sides: int | None = None, orientation: sp.Expr | None = None,
+                   polygon: sp.Expr | None = None) -> sp.Expr:
     """p(eps, theta, ell) for explicit ``sides`` (else symbolic n, as a sum over edges) and an
-    explicit orientation (else the symbol phi)."""
+    explicit orientation (else the symbol phi); ``polygon`` as for :func:`_edge_scale`."""
     orient = phi if orientation is None else orientation
     if sides is None:
         edge_sum = sp.Sum(sheared_edge_length(edge_angle(ALPHA, n, orient)), (ALPHA, 0, n - 1))
-        scale = _edge_scale(n)
+        scale = _edge_scale(n, polygon)
     else:
         edge_sum = sp.Add(*[sheared_edge_length(sp.simplify(edge_angle(a, sides, orient)))
                             for a in range(sides)])
-        scale = _edge_scale(sp.Integer(sides))
+        scale = _edge_scale(sp.Integer(sides), polygon)
     # |F nu| = (1 + eps) |F_theta nu| since F_eps is a positive multiple of the identity
     return _to_paper_variables(ell * STRETCH * scale * edge_sum)
 
@@ -165,7 +175,8 @@ def perimeter_args() -> tuple:
 PERIMETER_VARIANTS = (Sides(EXPLICIT_SIDES, general=True), Orientation())
 
 
-@quantity("isoperimetric_quotient", topic="geometry", args=(argument("n"),),
+@quantity("isoperimetric_quotient", notation=("s_0^{*}", "vmsstar"),
+          topic="geometry", args=(argument("n"),),
           description="Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon",
           paper_ref=f"{eq('isoperimetric')}, eq:isoperimetric",
           notes="Tends to 2 sqrt(pi) as n -> infinity (the disc).")
@@ -173,7 +184,8 @@ def isoperimetric_quotient():
     return isoperimetric_quotient_expr()
 
 
-@quantity("polygon_area", topic="geometry", args=(argument("ell0"), argument("n")),
+@quantity("polygon_area", notation=("A", "vmpolygonarea"),
+          topic="geometry", args=(argument("ell0"), argument("n")),
           description="Area of the regular n-gon of edge length ell0",
           paper_ref="appendix C, A = (n/4) ell0^2 cot(pi/n)",
           notes="Derived from n triangles about the centre; equal to the shoelace area of the "
@@ -186,10 +198,10 @@ def polygon_area():
     return general
 
 
-@quantity("area", topic="geometry", args=(argument("eps"), argument("ell")),
+@quantity("area", notation=("a", "vmarea"),
+          topic="geometry", args=(argument("eps"), argument("ell")),
           description="Rescaled area a of the deformed cell (units of A0)",
           paper_ref="section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular",
-          depends=("polygon_area",),
           notes="Independent of theta (det F_theta = 1) and of n.")
 def area():
     return area_expr()
@@ -202,24 +214,26 @@ def area_expr() -> sp.Expr:
     return sp.factor(deformation(sp.tan(theta), 1 + eps).det()) * ell**2
 
 
-@quantity("edge_length", topic="geometry", args=(argument("ell"), argument("n")),
+@quantity("edge_length", notation=(r"\ell_0", "vmedge"),
+          topic="geometry", args=(argument("ell"), argument("n")),
           description="Edge length ell0 of the regular n-gon of area ell^2",
           paper_ref=f"section II, the prefactor of {eq('perimeter')}; appendix C, "
           "ell = ell0/sqrt(A0)",
           depends=("polygon_area",),
           notes="ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.")
-def edge_length():
-    return edge_length_for_unit_scale()
+def edge_length(need):
+    return edge_length_of_area(need("polygon_area").expr)
 
 
-@quantity("perimeter", topic="geometry", args=perimeter_args(), variants=PERIMETER_VARIANTS,
+@quantity("perimeter", notation=("p", "vmperimeter"),
+          topic="geometry", args=perimeter_args(), variants=PERIMETER_VARIANTS,
           description="Rescaled perimeter p of the regular n-gon under dilation eps and "
           "self-shear theta",
           paper_ref=f"{eq('perimeter')}, the perimeter (hexagon, main text; see ERRATA.md), "
           "appendix C (general n)",
           depends=("polygon_area",), notes=ORIENTATION_NOTE)
-def perimeter(n, phi):
-    return perimeter_expr(n, phi)
+def perimeter(n, phi, need):
+    return perimeter_expr(n, phi, need("polygon_area").expr)
 
 
 # --- derivatives of the perimeter, in forms free of cancellation -------------------------
@@ -236,7 +250,8 @@ def _edge_terms(sides: int | None, orientation: sp.Expr | None):
 
 
 @cache
-def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
+def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None,
+                               polygon: sp.Expr):
     """(dp/dtheta, d^2p/dtheta^2), each a sum of non-negative edge terms times t or 1.
 
     With g the sheared edge length, dg/dt = (c + ts) s/g and d^2g/dt^2 = s^4/g^3. Near t = 0
@@ -271,10 +286,10 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
     if symbolic_n:
         sum1 = sp.Sum(first[0], (ALPHA, 0, n - 1))
         sum2 = sp.Sum(second[0], (ALPHA, 0, n - 1))
-        scale = _edge_scale(n)
+        scale = _edge_scale(n, polygon)
     else:
         sum1, sum2 = sp.Add(*first), sp.Add(*second)
-        scale = _edge_scale(sp.Integer(sides))
+        scale = _edge_scale(sp.Integer(sides), polygon)
     sec2 = 1 + T**2
     pref = ell * STRETCH * scale
     d_theta = pref * sec2 * T * sum1
@@ -282,7 +297,8 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None):
     return _to_paper_variables(d_theta), _to_paper_variables(d2_theta)
 
 
-@quantity("perimeter_d_eps", topic="geometry", args=perimeter_args(),
+@quantity("perimeter_d_eps", notation=(r"\partial_{\epsilon} p", "vmperimeterdeps"),
+          topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
           description="Strain derivative of the perimeter, dp/d eps = p/(1 + eps)",
           paper_ref="section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0)",
@@ -297,31 +313,36 @@ def perimeter_d_eps(n, phi, need):
     return q
 
 
-@quantity("perimeter_d_theta", topic="geometry", args=perimeter_args(),
+@quantity("perimeter_d_theta", notation=(r"\partial_{\theta} p", "vmperimeterdtheta"),
+          topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
           description="Tilt derivative of the perimeter, dp/d theta",
-          paper_ref=f"{eq('stationarity')}, eq:analyticalminimization", depends=("perimeter",),
+          paper_ref=f"{eq('stationarity')}, eq:analyticalminimization",
+          depends=("polygon_area",),
           notes="A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts "
           "(which add up to zero) are removed, so small theta keeps full relative accuracy. "
           + ORIENTATION_NOTE)
-def perimeter_d_theta(n, phi):
-    return perimeter_tilt_derivatives(n, phi)[0]
+def perimeter_d_theta(n, phi, need):
+    return perimeter_tilt_derivatives(n, phi, need("polygon_area").expr)[0]
 
 
-@quantity("perimeter_d2_theta", topic="geometry", args=perimeter_args(),
+@quantity("perimeter_d2_theta", notation=(r"\partial_{\theta}^{2} p", "vmperimeterdthetatheta"),
+          topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
           description="Second tilt derivative of the perimeter, d^2p/d theta^2",
           paper_ref="section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0)",
-          depends=("perimeter",),
+          depends=("polygon_area",),
           notes="Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and "
           "1/sqrt(1+u^2)) plus 2 tan^2(theta) sec^2 times the first-derivative sum: every term "
           "non-negative. Ill-conditioned by nature only as |theta| -> pi/2, through tan. "
           + ORIENTATION_NOTE)
-def perimeter_d2_theta(n, phi):
-    return perimeter_tilt_derivatives(n, phi)[1]
+def perimeter_d2_theta(n, phi, need):
+    return perimeter_tilt_derivatives(n, phi, need("polygon_area").expr)[1]
 
 
-@quantity("perimeter_d2_eps_theta", topic="geometry", args=perimeter_args(),
+@quantity("perimeter_d2_eps_theta",
+          notation=(r"\partial_{\epsilon}\partial_{\theta} p", "vmperimeterdepstheta"),
+          topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
           description="Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps)",
           paper_ref="section III (the coupling of strain and tilt)",

@@ -92,55 +92,65 @@ def _notes(order: int):
     return notes
 
 
-def coefficient(order: int, n: int | None, phi: sp.Expr | None) -> Form:
+def coefficient(order: int, n: int | None, phi: sp.Expr | None, need) -> Form:
     """LANDAU_SCALE[order] e_order at the ground state, with its display."""
     coeff = LANDAU_SCALE[order] * energy_coefficients(n, phi)[order]
-    return Form(at_ground_state_tension(coeff, n), display_form(coeff, n))
+    return Form(at_ground_state_tension(coeff, n, need), display_form(coeff, n))
+
+
+def coefficient_shown(order: int, n: int | None, phi: sp.Expr | None) -> sp.Expr:
+    """The display of :func:`coefficient` (ell and the tension as they stand)."""
+    return display_form(LANDAU_SCALE[order] * energy_coefficients(n, phi)[order], n)
 
 
 _COEFFICIENT = dict(
     topic="elasticity", args=landau_args(), variants=LANDAU_VARIANTS,
-    depends=("perimeter", "ground_state_size", "critical_strain"))
+    depends=("ground_state_size", "critical_strain"))
 
 
-@quantity("landau_alpha", **_COEFFICIENT, compiled=True,
+@quantity("landau_alpha", notation=(r"\alpha", "vmalpha"),
+          **_COEFFICIENT, compiled=True,
           description="Landau coefficient alpha (theta^2 term alpha/2 theta^2)",
           paper_ref=f"{eq('landau_alpha')}, eq:landauparameter", notes=_notes(2),
           general_invalid=invalid_through(2))
-def landau_alpha(n, phi):
-    return coefficient(2, n, phi)
+def landau_alpha(n, phi, need):
+    return coefficient(2, n, phi, need)
 
 
-@quantity("landau_beta", **_COEFFICIENT, compiled=True,
+@quantity("landau_beta", notation=(r"\beta", "vmbeta"),
+          **_COEFFICIENT, compiled=True,
           description="Landau coefficient beta (theta^4 term beta/4 theta^4)",
           paper_ref="section IV, beta (see ERRATA.md)", notes=_notes(4),
           general_invalid=invalid_through(4))
-def landau_beta(n, phi):
-    return coefficient(4, n, phi)
+def landau_beta(n, phi, need):
+    return coefficient(4, n, phi, need)
 
 
-@quantity("landau_gamma", **_COEFFICIENT,
+@quantity("landau_gamma", notation=(r"\gamma", "vmgamma"),
+          **_COEFFICIENT,
           description="Landau coefficient gamma (theta^6 term gamma/6 theta^6)",
           paper_ref="section IV, the O(theta^6) remainder", notes=_notes(6),
           general_invalid=invalid_through(6))
-def landau_gamma(n, phi):
-    return coefficient(6, n, phi)
+def landau_gamma(n, phi, need):
+    return coefficient(6, n, phi, need)
 
 
-@quantity("landau_cubic_term", **_COEFFICIENT,
+@quantity("landau_cubic_term", notation=("e_{3}", "vmethree"),
+          **_COEFFICIENT,
           description="Coefficient of theta^3 in the energy (odd order)",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(3),
           general_invalid=invalid_through(3))
-def landau_cubic_term(n, phi):
-    return coefficient(3, n, phi)
+def landau_cubic_term(n, phi, need):
+    return coefficient(3, n, phi, need)
 
 
-@quantity("landau_quintic_term", **_COEFFICIENT,
+@quantity("landau_quintic_term", notation=("e_{5}", "vmefive"),
+          **_COEFFICIENT,
           description="Coefficient of theta^5 in the energy (odd order)",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(5),
           general_invalid=invalid_through(5))
-def landau_quintic_term(n, phi):
-    return coefficient(5, n, phi)
+def landau_quintic_term(n, phi, need):
+    return coefficient(5, n, phi, need)
 
 
 #: The Landau coefficients as they appear in compact displays (printed with their notation).
@@ -156,26 +166,26 @@ def _without_factor(expr: sp.Expr, factor: sp.Symbol) -> sp.Expr:
     return rest
 
 
-@quantity("landau_tilt", topic="elasticity", args=landau_args(), variants=LANDAU_VARIANTS,
+@quantity("landau_tilt", notation=(r"\theta_{\min}^{\mathrm{L}}", "vmtiltlandau"),
+          topic="elasticity", args=landau_args(), variants=LANDAU_VARIANTS,
           description="Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta)",
           paper_ref="section IV, theta_min = +-sqrt(-alpha/beta)",
-          depends=("landau_alpha", "landau_beta"), general_invalid=invalid_through(4),
+          depends=("ground_state_size", "critical_strain"), general_invalid=invalid_through(4),
           notes="The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). "
           "NaN where alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for "
           "the hexagon beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r "
           "as a factor, which cancels from the tilt: at r = 0 it is the limit r -> 0+.")
-def landau_tilt(n, phi):
+def landau_tilt(n, phi, need):
     coeffs = energy_coefficients(n, phi)
     # alpha and beta carry the perimeter stiffness r as a factor (shear keeps the area): r
     # cancels from their ratio, which then holds at r = 0 too (its limit r -> 0+)
     a, b = (_without_factor(tension_form(k * coeffs[m], n), r) for k, m in ((2, 2), (4, 4)))
     pre = sp.Piecewise((0, eps >= EPS_STAR), (sp.sqrt(-a / b), b > 0), (sp.nan, True))
     display = sp.Piecewise((0, ALPHA >= 0), (sp.sqrt(-ALPHA / BETA), True))
-    return Form(at_ground_state(pre, n), display)
+    return Form(at_ground_state(pre, n, need), display)
 
 
-@cache
-def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None) -> sp.Expr:
+def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None, need) -> sp.Expr:
     """K from the quartic Landau energy: min_theta (E0 + alpha/2 theta^2 + beta/4 theta^4)
     = E0 - alpha^2/(4 beta) below eps*, E0 above; differentiated twice in eps."""
     coeffs = energy_coefficients(sides, orientation)
@@ -190,22 +200,22 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None) -> 
     second = second.subs(s0, star * ell * STRETCH - TENSION)
     k_rigid, _ = bulk_modulus_branches(sides)
     pre = sp.Piecewise((k_rigid, eps >= EPS_STAR), (tension_form(second, sides), True))
-    return at_ground_state(pre, sides)
+    return at_ground_state(pre, sides, need)
 
 
-@quantity("landau_bulk_modulus", topic="elasticity", args=landau_args(),
+@quantity("landau_bulk_modulus", notation=(r"K^{\mathrm{L}}", "vmbulklandau"),
+          topic="elasticity", args=landau_args(),
           variants=LANDAU_VARIANTS,
           description="Bulk modulus of the quartic Landau energy (the approximation to K)",
           paper_ref="section IV, the Landau route to K",
-          depends=("landau_alpha", "landau_beta", "bulk_modulus"),
-          general_invalid=invalid_through(4),
+          depends=("ground_state_size", "critical_strain"), general_invalid=invalid_through(4),
           notes="(1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; "
           "equal to the exact K at eps* from below and differing from it by O(eps* - eps) "
           "further away (tests/test_elasticity.py measures the rate). Meaningless where "
           "beta <= 0.")
-def landau_bulk_modulus(n, phi):
+def landau_bulk_modulus(n, phi, need):
     e0 = sp.Symbol("E_0")
     display = sp.Piecewise(
         (sp.Derivative(e0, eps, 2) / (2 * ell**2), eps >= call("critical_strain", s0, r)),
         (sp.Derivative(e0 - ALPHA**2 / (4 * BETA), eps, 2) / (2 * ell**2), True))
-    return Form(landau_bulk_modulus_expr(n, phi), display)
+    return Form(landau_bulk_modulus_expr(n, phi, need), display)

@@ -27,7 +27,6 @@ from .transition import (
     FLAT_VARIANTS,
     LANDAU_SIDES,
     call,
-    critical_strain_expr,
     flat_args,
     ground_state_form,
     sstar,
@@ -61,7 +60,9 @@ def edge_excess(psi: sp.Expr, t: sp.Expr = _T) -> sp.Expr:
 
 
 @cache
-def minimising_tilt_expr(sides: int, orientation: sp.Expr | None) -> sp.Expr:
+def minimising_tilt_expr(sides: int, orientation: sp.Expr | None,
+                         critical_strain: sp.Expr) -> sp.Expr:
+    """The root of p = s0 in the tilt, with ``critical_strain`` the value of eps* for n."""
     orient = phi if orientation is None else orientation
     psis = [sp.simplify(geometry.edge_angle(a, sides, orient)) for a in range(sides)]
     assert vanishes(sp.expand(sp.expand_trig(sum(sp.sin(2 * p) for p in psis))))
@@ -69,27 +70,28 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None) -> sp.Expr:
     # p(theta) = s0 <=> sum_alpha (g_alpha - 1) = n (eps* - eps)/(1 + eps)
     # (written so that SymPy does not distribute n over eps* - eps: that difference must be
     # formed first, exactly, or the target loses its relative accuracy near eps*)
-    target = (critical_strain_expr(sides) - eps) * (sides / (1 + eps))
+    target = (critical_strain - eps) * (sides / (1 + eps))
     curvature = sp.Add(*[sp.sin(p) ** 4 for p in psis]) / 2
     t_root = ConvexRoot(sp.Lambda(_T, excess), target,
                         sp.sqrt(sp.Max(target, 0) / curvature))
     return sp.atan(t_root)
 
 
-@quantity("minimising_tilt", topic="elasticity", args=landau_args(),
+@quantity("minimising_tilt", notation=(r"\theta_{\min}", "vmtiltmin"),
+          topic="elasticity", args=landau_args(),
           variants=(Sides(LANDAU_SIDES), Orientation()),
           description="Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0",
           paper_ref=f"{eq('stationarity')}, eq:analyticalminimization",
-          depends=("perimeter", "critical_strain"),
+          depends=("critical_strain",),
           notes="dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for "
           "every n and phi) and where p = s0. For eps < eps* the minimiser is the positive root "
           "of p(theta) = s0 (-theta is the mirror image), found by Newton's method on the sum "
           "of the edges' excess lengths, a sum of non-negative terms; for eps >= eps* it is 0. "
           "Emitted for explicit n only.")
-def minimising_tilt(n, phi):
+def minimising_tilt(n, phi, need):
     shown = sp.Piecewise((0, eps >= call("critical_strain", s0, r)),
                          (sp.Symbol(r"\theta_{p = s_0}"), True))
-    return Form(minimising_tilt_expr(n, phi), shown)
+    return Form(minimising_tilt_expr(n, phi, need("critical_strain", n=n).expr), shown)
 
 
 @cache
@@ -105,12 +107,13 @@ def minimised_energy_expr(sides: int | None) -> sp.Expr:
     return sp.Piecewise((rigid, eps > eps_star), (floppy, True))
 
 
-@quantity("minimised_energy", topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
+@quantity("minimised_energy", notation=(r"E_{\min}", "vmenergymin"),
+          topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
           description="Energy minimised over the tilt, E(eps) = min_theta E(eps, theta)",
           paper_ref=f"{eq('minimised_energy')}, the minimised energy",
-          depends=("energy", "ground_state_size", "critical_strain"),
+          depends=("ground_state_size", "critical_strain"),
           notes="Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state "
           "size, for every n and orientation (the tilt removes all perimeter tension below "
           "eps* and none above).")
-def minimised_energy(n):
-    return ground_state_form(minimised_energy_expr(n), n)
+def minimised_energy(n, need):
+    return ground_state_form(minimised_energy_expr(n), n, need)

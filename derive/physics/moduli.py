@@ -71,9 +71,7 @@ from ..core.ir import Requires, argument
 from ..core.registry import Form, Orientation, Sides, quantity
 from ..core.symbols import STRETCH, ell, eps, phi, r, s0
 from . import geometry
-from .energy import ground_state_expr
-from .minimisation import minimising_tilt_expr
-from .transition import EPS_STAR, critical_strain_expr, sstar
+from .transition import EPS_STAR, sstar
 
 _T = sp.Symbol("t", real=True)  # tan(theta) of the state
 _D = sp.Symbol("Dp", real=True)  # (p - s0)/(ell lambda) of the state (tension per size)
@@ -319,21 +317,52 @@ def rigid_tensor(sides: int, orientation: sp.Expr, relaxed: bool = False) -> tup
                                                                  tilted=False, relaxed=relaxed))
 
 
-def _ground(pre: sp.Expr, sides: int) -> sp.Expr:
+class State:
+    """The state the moduli are taken at, as the values of other quantities, each read
+    through the builder's ``need`` when a form first asks for it (a builder reads what its
+    form contains): eps*, the ground-state size and its deficit, and the minimising tilt."""
+
+    def __init__(self, need, n: int, phi_):
+        self.need, self.n, self.phi = need, n, phi_
+
+    def critical_strain(self) -> sp.Expr:
+        return self.need("critical_strain", n=self.n).expr
+
+    def size(self) -> sp.Expr:
+        return self.need("ground_state_size", n=self.n).expr
+
+    def deficit(self) -> sp.Expr:
+        return self.need("ground_state_deficit", n=self.n).expr
+
+    def tilt(self) -> sp.Expr:
+        """tan theta* (the value of minimising_tilt)."""
+        return sp.tan(self.need("minimising_tilt", n=self.n, phi=self.phi).expr)
+
+
+def _ground(pre: sp.Expr, state: State) -> sp.Expr:
     """at_ground_state by xreplace (the same substitutions; subs is slow on large trees)."""
-    out = pre.xreplace({EPS_STAR: critical_strain_expr(sides)}).xreplace({STRETCH: 1 + eps})
-    return out.xreplace({ell: ground_state_expr(sides)})
+    out = pre.xreplace({EPS_STAR: state.critical_strain()}) if pre.has(EPS_STAR) else pre
+    out = out.xreplace({STRETCH: 1 + eps})
+    return _at_size(out, state.size() if out.has(ell) else None)
 
 
-def _branches(make, sides: int, orientation) -> sp.Expr:
+def _at_size(out: sp.Expr, size: sp.Expr | None) -> sp.Expr:
+    return out if size is None else out.xreplace({ell: size})
+
+
+def _at_tilt(out: sp.Expr, state: State) -> sp.Expr:
+    return out.xreplace({_T: state.tilt()}) if out.has(_T) else out
+
+
+def _branches(make, sides: int, phi_, need) -> sp.Expr:
     """``make(tensor)`` on the rigid branch (t = 0, p - s0 = s0* ell (eps - eps*)) for
     eps >= eps*, and on the floppy one (t = tan theta*, p - s0 = 0) below, at the ground
     state."""
+    orientation, state = _orientation(sides, phi_), State(need, sides, phi_)
     rigid = make(rigid_tensor(sides, orientation))
     floppy = make(voigt_tensor(sides, orientation)).xreplace({_D: 0})
-    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
-    return _ground(pre, sides).xreplace({_T: tilt})
+    return _at_tilt(_ground(pre, state), state)
 
 
 _SHOWN_SIGMA = sp.Symbol(r"\sigma", real=True)
@@ -342,13 +371,14 @@ _SHOWN_REL = sp.Matrix(3, 3, lambda i, j: sp.Symbol(
 _SHOWN_A = sp.Symbol("a", positive=True)
 _SHOWN_P = sp.Symbol("p", positive=True)
 
-def _tilt_relaxed(make, sides: int, orientation) -> sp.Expr:
+def _tilt_relaxed(make, sides: int, phi_, need) -> sp.Expr:
     """``make(tensor)`` with the tilt relaxed at each increment (the Schur complement of the
     tilt in the energy Hessian, B - c_e c_e^T/c_tt; the stress is unchanged, the state being
     stationary in the tilt), on both branches at the ground state. Rigid: the regular
     polygon is stationary in the tilt (dP_t = 0, checked), so c_e c_e^T/c_tt = r D d^2P_et
     d^2P_et^T/d^2P_tt. Floppy (D = 0): c_e c_e^T/c_tt = r dP1 dP1^T exactly, the perimeter's
     whole term: the tilt keeps p = s0 under every increment."""
+    orientation, state = _orientation(sides, phi_), State(need, sides, phi_)
     rigid = rigid_tensor(sides, orientation)
     # numbers (trigonometric sums in a free orientation): brought to their constants, so that
     # the shear they do not couple to gets exactly nothing from them
@@ -361,9 +391,8 @@ def _tilt_relaxed(make, sides: int, orientation) -> sp.Expr:
     floppy = tuple(x.xreplace({_D: 0}) for x in voigt_tensor(sides, orientation))
     c_e, c_tt = (x.xreplace({_D: 0}) for x in tilt_coupling(sides, orientation, True)[:2])
     floppy_b = floppy[0] - c_e * c_e.T / c_tt
-    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     pre = sp.Piecewise((make((rigid_b,)), eps >= EPS_STAR), (make((floppy_b,)), True))
-    return _ground(pre, sides).xreplace({_T: tilt})
+    return _at_tilt(_ground(pre, state), state)
 
 
 #: the tensor's entries as they are shown (the closed forms are long: sums over the edges
@@ -426,6 +455,9 @@ def moduli_args() -> tuple:
 AFFINE = {"topic": "moduli", "args": moduli_args(), "variants": MODULI_VARIANTS,
           "depends": ("minimising_tilt", "ground_state_size", "critical_strain")}
 
+#: the principal shear moduli also read the ground state's deficit
+PRINCIPAL = {**AFFINE, "depends": (*AFFINE["depends"], "ground_state_deficit")}
+
 NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremental strain of "
          "the pre-stressed state, as a mechanical test measures it), per unit current area. "
          "The cell follows the tissue (affine: the tilt stays at the state's theta*); the "
@@ -433,7 +465,8 @@ NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremen
          "tilt. See derive/physics/moduli.py for the definitions.")
 
 
-@quantity("isotropic_stress", **AFFINE,
+@quantity("isotropic_stress", notation=(r"\sigma", "vmstress"),
+          **AFFINE,
           description="Cauchy stress sigma of the state, hydrostatic: sigma = (a - 1) + r D "
           "s0*/2 on the rigid branch, a - 1 below eps* (positive: tension; the 2D pressure "
           "is -sigma)",
@@ -441,13 +474,14 @@ NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremen
           notes="sigma = (1/A) dE/dF F^T of the state, per unit current area: the first "
           "derivative of the energy in the strain. The pre-stress the measured moduli "
           "differ from the energy Hessian by.")
-def isotropic_stress(n, phi):
+def isotropic_stress(n, phi, need):
     _check_hydrostatic(n, _orientation(n, phi))
-    return Form(_branches(_stress, n, _orientation(n, phi)),
+    return Form(_branches(_stress, n, phi, need),
                 _SHOWN_A - 1 + r * (_SHOWN_P - s0) * _SHOWN_P / (2 * _SHOWN_A))
 
 
-@quantity("tensor_bulk_modulus", **AFFINE,
+@quantity("tensor_bulk_modulus", notation=("B", "vmtensorbulk"),
+          **AFFINE,
           description="Bulk modulus with the tilt held, K = (C11 + C22 + 2 C12)/4 of the "
           "stress-response tensor (= A d^2E/dA^2 at fixed tilt)",
           paper_ref="abstract, section III (finite elasticity); the paper's K is 2 K + "
@@ -455,11 +489,12 @@ def isotropic_stress(n, phi):
           notes=NOTES + " With the tilt held, it differs from the tilt-relaxed bulk modulus "
           "on the floppy branch (there the tilt follows the strain); see "
           "relaxed_bulk_modulus.")
-def tensor_bulk_modulus(n, phi):
-    return Form(_branches(_isotropic, n, _orientation(n, phi)), _shown(_isotropic))
+def tensor_bulk_modulus(n, phi, need):
+    return Form(_branches(_isotropic, n, phi, need), _shown(_isotropic))
 
 
-@quantity("relaxed_bulk_modulus", **AFFINE,
+@quantity("relaxed_bulk_modulus", notation=(r"B_{\mathrm{rel}}", "vmrelaxedbulk"),
+          **AFFINE,
           description="Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - "
           "sigma/2 (the stress response to dilation as the tilt follows it)",
           paper_ref="eq. (7) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
@@ -467,7 +502,7 @@ def tensor_bulk_modulus(n, phi):
           "response: on the rigid branch the tilt does not couple to dilation (the affine "
           "bulk modulus); on the floppy branch only the area term is left, K = a. "
           "tests/test_moduli.py checks 2 K + sigma = bulk_modulus on both branches.")
-def relaxed_bulk_modulus(n, phi):
+def relaxed_bulk_modulus(n, phi, need):
     e_dd, e_dt, e_tt, area, e_d = relaxed_isotropic_stiffness(n, _orientation(n, phi))
     rigid_state = {_T: 0, _P: sstar(n) * ell * (eps - EPS_STAR)}
     # the Hessian's isotropic stiffness, then the stress response: + iso T(sigma), sigma =
@@ -480,12 +515,12 @@ def relaxed_bulk_modulus(n, phi):
     floppy = sp.simplify(sp.cancel(floppy.xreplace({sp.Symbol("p_t"): 0})) / (4 * area)
                          + _isotropic_correction(e_d.xreplace({_P: 0}) / (2 * area)))
     pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
-    tilt = sp.tan(minimising_tilt_expr(n, _orientation(n, phi)))
     e_dd, e_dt, e_tt = (sp.Symbol(rf"E_{{{k}}}", real=True)
                         for k in (r"\delta\delta", r"\delta\theta", r"\theta\theta"))
     shown = ((e_dd - e_dt**2 / e_tt) / (4 * sp.Symbol("a", positive=True))
              + _isotropic_correction(_SHOWN_SIGMA))
-    return Form(_ground(pre, n).xreplace({_T: tilt}), shown)
+    state = State(need, n, phi)
+    return Form(_at_tilt(_ground(pre, state), state), shown)
 
 
 def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
@@ -494,15 +529,17 @@ def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
     return _isotropic((_hydrostatic_correction(sigma),))
 
 
-@quantity("shear_modulus", **AFFINE,
+@quantity("shear_modulus", notation=(r"\mu", "vmshear"),
+          **AFFINE,
           description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 of the "
           "stress-response tensor (= d^2E/dg^2/(4A) of F = diag(e^g, e^-g))",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
-def shear_modulus(n, phi):
-    return Form(_branches(_pure_shear, n, _orientation(n, phi)), _shown(_pure_shear))
+def shear_modulus(n, phi, need):
+    return Form(_branches(_pure_shear, n, phi, need), _shown(_pure_shear))
 
 
-@quantity("relaxed_shear_modulus", **AFFINE,
+@quantity("relaxed_shear_modulus", notation=(r"\mu_{\mathrm{rel}}", "vmrelaxedshear"),
+          **AFFINE,
           description="Pure-shear modulus along the axes with the tilt relaxed, (C11 + C22 - "
           "2 C12)/4 of the stress-response tensor with the tilt's Schur complement taken",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -512,38 +549,41 @@ def shear_modulus(n, phi):
           "shear along the axes keeps its affine modulus for n != 4. The shear along the "
           "tilt's axis (the diagonal pure shear, and the simple shear, which is a change of "
           "the tilt itself) relaxes to 0 on both branches.")
-def relaxed_shear_modulus(n, phi):
-    return Form(_tilt_relaxed(_pure_shear, n, _orientation(n, phi)),
+def relaxed_shear_modulus(n, phi, need):
+    return Form(_tilt_relaxed(_pure_shear, n, phi, need),
                 _pure_shear((_SHOWN_REL, None, None)))
 
 
-@quantity("diagonal_shear_modulus", **AFFINE,
+@quantity("diagonal_shear_modulus", notation=(r"\mu_{\mathrm{d}}", "vmdiagonalshear"),
+          **AFFINE,
           description="Pure-shear modulus along the diagonals, C33 of the stress-response "
           "tensor (d sigma_xy/d g_xy)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=NOTES + " Equal to shear_modulus where the tensor is isotropic (n != 4 on the "
           "rigid branch); the square's two shear moduli differ.")
-def diagonal_shear_modulus(n, phi):
-    return Form(_branches(_diagonal_shear, n, _orientation(n, phi)), _shown(_diagonal_shear))
+def diagonal_shear_modulus(n, phi, need):
+    return Form(_branches(_diagonal_shear, n, phi, need), _shown(_diagonal_shear))
 
 
-@quantity("simple_shear_modulus", **AFFINE,
+@quantity("simple_shear_modulus", notation=(r"\mu_{xy}", "vmsimpleshear"),
+          **AFFINE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
           "along the shear axis x)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=NOTES + " An exact simple shear (area-preserving): d^2E/dgamma^2/A = d "
           "sigma_xy/d gamma. It is the diagonal pure shear plus a rotation, which costs "
           "nothing under the state's hydrostatic stress: equal to diagonal_shear_modulus.")
-def simple_shear_modulus(n, phi):
-    return Form(_branches(_simple_x, n, _orientation(n, phi)), _shown(_simple_x))
+def simple_shear_modulus(n, phi, need):
+    return Form(_branches(_simple_x, n, phi, need), _shown(_simple_x))
 
 
-@quantity("transverse_simple_shear_modulus", **AFFINE,
+@quantity("transverse_simple_shear_modulus", notation=(r"\mu_{yx}", "vmtransverseshear"),
+          **AFFINE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement "
           "along y, across the shear axis)",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
-def transverse_simple_shear_modulus(n, phi):
-    return Form(_branches(_simple_y, n, _orientation(n, phi)), _shown(_simple_y))
+def transverse_simple_shear_modulus(n, phi, need):
+    return Form(_branches(_simple_y, n, phi, need), _shown(_simple_y))
 
 
 def _uniaxial_shown(c: sp.Matrix) -> tuple[sp.Expr, sp.Expr]:
@@ -609,18 +649,20 @@ _COMPLIANCE_RANGE = Requires(_R_BOUND - r, sp.Integer(0), "1e100 - r",
                              "overflow beyond")
 
 
-@quantity("youngs_modulus", **AFFINE,
+@quantity("youngs_modulus", notation=(r"E_{\mathrm{Y}}", "vmyoung"),
+          **AFFINE,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
           paper_ref="section II (Young's modulus, StaddonHernandez)",
           notes=NOTES + " For an isotropic tensor 4 K mu/(K + mu). Below eps* the tilted "
           "cell has a pure shear of zero cost, which uniaxial stress along x excites: 0.")
-def youngs_modulus(n, phi):
-    return Form(_branches(_young, n, _orientation(n, phi)), _shown(_young))
+def youngs_modulus(n, phi, need):
+    return Form(_branches(_young, n, phi, need), _shown(_young))
 
 
-@quantity("poissons_ratio", **AFFINE,
+@quantity("poissons_ratio", notation=(r"\nu", "vmpoisson"),
+          **AFFINE,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
@@ -628,8 +670,8 @@ def youngs_modulus(n, phi):
           notes=NOTES + " For an isotropic tensor (K - mu)/(K + mu): negative where the "
           "shear modulus exceeds the bulk modulus (strongly dilated cells with a stiff "
           "perimeter). Below eps* the tilted cell's zero-cost shear makes it 1.")
-def poissons_ratio(n, phi):
-    return Form(_branches(_poisson, n, _orientation(n, phi)), _shown(_poisson))
+def poissons_ratio(n, phi, need):
+    return Form(_branches(_poisson, n, phi, need), _shown(_poisson))
 
 
 # --- principal shear moduli: the pure shear along every axis ------------------------------
@@ -691,8 +733,18 @@ def _untilted_shear_block(sides: int, orientation: sp.Expr) -> tuple[sp.Matrix, 
     return block, mean, gap
 
 
+def principal_shear(sides: int, phi_, need) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+    """:func:`_principal_shear` at the state's values (three quantities share it)."""
+    state = State(need, sides, phi_)
+    return _principal_shear(sides, _orientation(sides, phi_), state.deficit(),
+                            state.critical_strain(),
+                            state.size(), state.tilt())
+
+
 @cache
-def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
+def _principal_shear(sides: int, orientation: sp.Expr, ground_deficit: sp.Expr,
+                     critical_strain: sp.Expr, size: sp.Expr, tilt: sp.Expr
+                     ) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
     """(largest, smallest pure-shear modulus, axis of the largest) at the ground state, both
     branches. The shear block of the Hessian C^H = a dA dA + (a - 1) d^2A + r D d^2P1 + r v
     v^T is (1 - a)/2 I + r D S(d^2P1) + r q q^T (dA is a dilation: no shear part; d^2A's is
@@ -704,7 +756,7 @@ def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     (trigonometric sums in a free orientation, brought to their constants); equal for n !=
     4, where the shear response is isotropic and no axis is principal (NaN). Each is formed
     from its parts: no difference of the two eigenvalues' large terms is taken."""
-    deficit = _AREA_DEFICIT.xreplace({_DEFICIT: ground_state_expr(sides, deficit=True)})
+    deficit = _AREA_DEFICIT.xreplace({_DEFICIT: ground_deficit})
     soft = -deficit / 2
     q1, q3 = tilted_shear_gradient(sides, orientation)
     floppy_shift = _shear_shift(deficit)  # sigma = a - 1: no perimeter tension
@@ -719,11 +771,11 @@ def principal_shear(sides: int, orientation: sp.Expr) -> tuple[sp.Expr, sp.Expr,
     own = soft + _shear_shift(deficit)
     mean = mean + _shear_shift(_untilted_tension_stress(sides, orientation))
     rigid = (own + tension * (mean + gap), own + tension * (mean - gap), axis)
-    tilt = sp.tan(minimising_tilt_expr(sides, orientation))
     # the three at once: one substitution pass over their shared subtrees
     pre = sp.Tuple(*(sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
                      for stiff, flop in zip(rigid, floppy, strict=True)))
-    return tuple(_ground(pre, sides).xreplace({_T: tilt}))
+    out = pre.xreplace({EPS_STAR: critical_strain}).xreplace({STRETCH: 1 + eps})
+    return tuple(out.xreplace({ell: size}).xreplace({_T: tilt}))
 
 
 @cache
@@ -765,25 +817,28 @@ _AXIS_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the shear response is is
                        "(0 along every axis): no axis is principal")
 
 
-@quantity("stiffest_shear_modulus", **AFFINE,
+@quantity("stiffest_shear_modulus", notation=(r"\mu_{\max}", "vmshearmax"),
+          **PRINCIPAL,
           description="Largest pure-shear modulus over the orientation of the shear axis "
           "(the larger eigenvalue of the tensor's pure-shear block)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=PRINCIPAL_NOTES + " Its axis: stiffest_shear_axis.")
-def stiffest_shear_modulus(n, phi):
-    return Form(principal_shear(n, _orientation(n, phi))[0], _SHOWN_MEAN + _SHOWN_GAP)
+def stiffest_shear_modulus(n, phi, need):
+    return Form(principal_shear(n, phi, need)[0], _SHOWN_MEAN + _SHOWN_GAP)
 
 
-@quantity("softest_shear_modulus", **AFFINE,
+@quantity("softest_shear_modulus", notation=(r"\mu_{\min}", "vmshearmin"),
+          **PRINCIPAL,
           description="Smallest pure-shear modulus over the orientation of the shear axis "
           "(the smaller eigenvalue of the tensor's pure-shear block), 45 degrees from the "
           "stiffest",
           paper_ref="abstract (shear modulus under finite strain)", notes=PRINCIPAL_NOTES)
-def softest_shear_modulus(n, phi):
-    return Form(principal_shear(n, _orientation(n, phi))[1], _SHOWN_MEAN - _SHOWN_GAP)
+def softest_shear_modulus(n, phi, need):
+    return Form(principal_shear(n, phi, need)[1], _SHOWN_MEAN - _SHOWN_GAP)
 
 
-@quantity("stiffest_shear_axis", **AFFINE,
+@quantity("stiffest_shear_axis", notation=(r"\alpha_{\mu}", "vmshearaxis"),
+          **PRINCIPAL,
           requires=(_AXIS_STIFF,),
           description="Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the "
           "stretch axis of the stiffest pure shear; NaN where every axis is principal",
@@ -791,8 +846,8 @@ def softest_shear_modulus(n, phi):
           notes=PRINCIPAL_NOTES + " NaN on the rigid branch for n != 4, where the tensor is "
           "isotropic; for the square there it is the axis of its cubic symmetry that is "
           "stiffer in shear.")
-def stiffest_shear_axis(n, phi):
-    return Form(principal_shear(n, _orientation(n, phi))[2],
+def stiffest_shear_axis(n, phi, need):
+    return Form(principal_shear(n, phi, need)[2],
                 sp.atan2(2 * _SHOWN_S[0, 1], _SHOWN_S[0, 0] - _SHOWN_S[1, 1]) / 4)
 
 
@@ -859,7 +914,7 @@ def _canonical_trig(x: sp.Expr) -> sp.Expr:
     return sp.expand(sp.expand_complex(sp.expand(x.rewrite(sp.exp))))
 
 
-def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
+def _nonaffine(make, phi_, need) -> sp.Expr:
     """``make(tensor)`` of the honeycomb with the shift relaxed, at the ground state: the
     rigid-branch tensor less r D M above eps*, the tension-free area terms below.
 
@@ -871,6 +926,7 @@ def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
     cancels r dP dP entirely: the non-affine Hessian there is the area terms, isotropic, and
     with the stress response (sigma = a - 1) the measured tensor has the bulk modulus a and
     no shear stiffness at all."""
+    orientation, state = _orientation(6, phi_), State(need, 6, phi_)
     # r D M subtracted inside r D d^2P1: each entry keeps one product r D (d^2P1 - M)
     # instead of two that cancel in part (700 double-epsilons at r = 100 so)
     c, _, _, rest, dp, stress = rigid_tensor(6, orientation, relaxed=True)
@@ -880,7 +936,9 @@ def _nonaffine(make, orientation: sp.Expr) -> sp.Expr:
     floppy = make((area_terms[3].xreplace({_D: 0}), None, None, None, None,
                    area_terms[5].xreplace({_D: 0})))
     pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (floppy, True))
-    return _ground(pre.xreplace({_DEFICIT: ground_state_expr(6, deficit=True)}), 6)
+    if pre.has(_DEFICIT):
+        pre = pre.xreplace({_DEFICIT: state.deficit()})
+    return _ground(pre, state)
 
 
 def _young_isotropic(t):
@@ -911,14 +969,15 @@ NONAFFINE_NOTES = ("A stress-response modulus of the honeycomb tiling of the hex
 
 #: what every non-affine modulus of the honeycomb declares alike
 NONAFFINE = {"topic": "moduli", "args": moduli_args(), "variants": HONEYCOMB_VARIANTS,
-             "depends": ("ground_state_size", "critical_strain")}
+             "depends": ("ground_state_size", "critical_strain", "ground_state_deficit")}
 
 #: K + mu = a below eps*
 _VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young's modulus "
               "is 0 and Poisson's ratio 1 there.")
 
 
-@quantity("nonaffine_shear_modulus", **NONAFFINE,
+@quantity("nonaffine_shear_modulus", notation=(r"\mu^{\mathrm{na}}", "vmshearna"),
+          **NONAFFINE,
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
           "(C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - r D M, or "
           "of the area terms below eps* (isotropic: equal to C33)",
@@ -928,35 +987,38 @@ _VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young'
           "the tension's alone (D = s0* (eps - eps*)/(1 + eps)): positive under tension, 2/3 "
           "of the affine shear_modulus at rest in the incompatible regime, and 0 at and "
           "below eps*.")
-def nonaffine_shear_modulus(n, phi):
-    return Form(_nonaffine(_pure_shear, _orientation(n, phi)),
+def nonaffine_shear_modulus(n, phi, need):
+    return Form(_nonaffine(_pure_shear, phi, need),
                 _pure_shear((_SHOWN_NA, None, None)))
 
 
-@quantity("nonaffine_bulk_modulus", **NONAFFINE,
+@quantity("nonaffine_bulk_modulus", notation=(r"B^{\mathrm{na}}", "vmbulkna"),
+          **NONAFFINE,
           description="Bulk modulus of the honeycomb with the sublattice shift relaxed, "
           "(C11 + C22 + 2 C12)/4 of its stress-response tensor",
           paper_ref="section II (non-affine responses, StaddonHernandez)",
           notes=NONAFFINE_NOTES + " Above eps* dilation moves no vertex off its affine "
           "place: the affine bulk modulus (tensor_bulk_modulus); below, the area term's a.")
-def nonaffine_bulk_modulus(n, phi):
-    return Form(_nonaffine(_isotropic, _orientation(n, phi)),
+def nonaffine_bulk_modulus(n, phi, need):
+    return Form(_nonaffine(_isotropic, phi, need),
                 _isotropic((_SHOWN_NA, None, None)))
-@quantity("nonaffine_youngs_modulus", **NONAFFINE,
+@quantity("nonaffine_youngs_modulus", notation=(r"E_{\mathrm{Y}}^{\mathrm{na}}", "vmyoungna"),
+          **NONAFFINE,
           description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
           "4 K mu/(K + mu) of the isotropic non-affine tensor (K: nonaffine_bulk_modulus)",
           paper_ref="section II (non-affine responses yield softer Young's moduli)",
           notes=NONAFFINE_NOTES + _VANISHING)
-def nonaffine_youngs_modulus(n, phi):
-    return Form(_nonaffine(_young_isotropic, _orientation(n, phi)),
+def nonaffine_youngs_modulus(n, phi, need):
+    return Form(_nonaffine(_young_isotropic, phi, need),
                 4 * _SHOWN_B * _SHOWN_MU_NA / (_SHOWN_B + _SHOWN_MU_NA))
 
 
-@quantity("nonaffine_poissons_ratio", **NONAFFINE,
+@quantity("nonaffine_poissons_ratio", notation=(r"\nu^{\mathrm{na}}", "vmpoissonna"),
+          **NONAFFINE,
           description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
           "(K - mu)/(K + mu) of the isotropic non-affine tensor",
           paper_ref="section II (finite elasticity, non-affine)",
           notes=NONAFFINE_NOTES + _VANISHING)
-def nonaffine_poissons_ratio(n, phi):
-    return Form(_nonaffine(_poisson_isotropic, _orientation(n, phi)),
+def nonaffine_poissons_ratio(n, phi, need):
+    return Form(_nonaffine(_poisson_isotropic, phi, need),
                 (_SHOWN_B - _SHOWN_MU_NA) / (_SHOWN_B + _SHOWN_MU_NA))

@@ -14,7 +14,8 @@ from ..paper import printed as paper
 from ..paper.citations import eq
 
 
-@quantity("printed_pentagon_shift", topic="printed", args=(argument("cells"),),
+@quantity("printed_pentagon_shift", notation=(r"s_0^{\mathrm{printed}}", "vmprintedshift"),
+          topic="printed", args=(argument("cells"),),
           description=f"The paper's {eq('pentagon_shift')} for pentagons on a sphere of N "
           "cells, AS PRINTED (its shift is four times the first-order result: see ERRATA.md)",
           paper_ref=paper.PENTAGON_SHIFT.where,

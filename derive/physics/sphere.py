@@ -86,14 +86,17 @@ def _unit_jacobian(vec: sp.Matrix) -> sp.Matrix:
                                          else -vec[i] * vec[j]) / norm3)
 
 
-def _gradient(on_units: sp.Expr, count: int, outer=None) -> sp.Tuple:
+def _gradient(on_units: sp.Expr, count: int, outer=None, value: sp.Expr | None = None
+              ) -> sp.Tuple:
     """The value and its gradient in the vertex vectors, by the chain rule through the unit
     vectors u = a/|a|, ...: d f/d a = J(a)^T (d f/d u), with d f/d u SymPy's unless
     ``outer(k)`` gives it for the k-th vertex. Checked against SymPy's direct derivative at
-    40 digits."""
+    40 digits. ``value``: the kernel itself (the member quantity's value), if not formed
+    here from ``on_units``."""
     verts = (_A, _B, _C)[:count]
     units = _units(count)
-    value = on_units.xreplace(units)
+    if value is None:
+        value = on_units.xreplace(units)
     grads = []
     for k, (u, vec) in enumerate(zip(_U, verts, strict=False)):
         d_unit = outer(k) if outer else sp.Matrix([sp.diff(on_units, c) for c in u])
@@ -188,7 +191,8 @@ def _forward() -> Requires:
 _DIRECTIONS = "Only the directions of the vertex vectors count."
 
 
-@quantity("arc_angle", topic="sphere", args=_args(2), requires=_not_at_origin(2),
+@quantity("arc_angle", notation=(r"\psi", "vmarc"),
+          topic="sphere", args=_args(2), requires=_not_at_origin(2),
           directions=_directions(2),
           description="Central angle psi between vertices a and b: the great-circle edge "
           "ab has length L psi on the sphere of radius L",
@@ -213,11 +217,12 @@ def arc_angle():
           notes=_DIRECTIONS + " The gradient is orthogonal to a and to b; it is formed by "
           "the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d u, with "
           "J = (|a|^2 I - a a^T)/|a|^3 written without cancellation.")
-def arc_angle_with_gradient():
-    return _gradient(_on_units("arc"), 2, _arc_outer)
+def arc_angle_with_gradient(need):
+    return _gradient(_on_units("arc"), 2, _arc_outer, need("arc_angle").expr)
 
 
-@quantity("triangle_solid_angle", topic="sphere", args=_args(3),
+@quantity("triangle_solid_angle", notation=(r"\Omega", "vmsolid"),
+          topic="sphere", args=_args(3),
           requires=(*_not_at_origin(3), _forward()), directions=_directions(3),
           description="Solid angle Omega of the geodesic triangle abc (positive when abc "
           "turns counter-clockwise seen from outside): its area on the sphere of radius L is "
@@ -241,5 +246,5 @@ def triangle_solid_angle():
           notes=_DIRECTIONS + " As triangle_solid_angle; the gradient by the chain rule "
           "through the unit vectors (see arc_angle_with_gradient), orthogonal to each "
           "vertex's own vector.")
-def triangle_solid_angle_with_gradient():
-    return _gradient(_on_units("triangle"), 3)
+def triangle_solid_angle_with_gradient(need):
+    return _gradient(_on_units("triangle"), 3, value=need("triangle_solid_angle").expr)

@@ -87,7 +87,8 @@ def _not_degenerate() -> Requires:
                     "an edge of zero length has no direction: the gradient has no limit")
 
 
-@quantity("flat_edge_length", topic="tissue", args=_ARGS,
+@quantity("flat_edge_length", notation=("l_{ab}", "vmflatlength"),
+          topic="tissue", args=_ARGS,
           description="Length l of the straight edge from a to b",
           paper_ref=_REF,
           notes="A cell's perimeter is the sum of its edges' lengths.")
@@ -102,8 +103,8 @@ def flat_edge_length():
           paper_ref=_REF,
           notes="The gradient is the unit vector along the edge, (a - b)/l at a and (b - a)/l "
           "at b.")
-def flat_edge_length_with_gradient():
-    return _gradient(flat_edge_length_expr())
+def flat_edge_length_with_gradient(need):
+    return _gradient(need("flat_edge_length").expr)
 
 
 @quantity("flat_edge_length_with_hessian", topic="tissue", args=_ARGS, bundle=True,
@@ -115,11 +116,12 @@ def flat_edge_length_with_gradient():
           notes="Each second derivative is a product of edge-vector components over l^3 (the "
           "projector orthogonal to the edge, over l), with no cancellation for an edge along "
           "an axis.")
-def flat_edge_length_with_hessian():
-    return sp.Tuple(*_gradient(flat_edge_length_expr()), *flat_edge_length_hessian_expr())
+def flat_edge_length_with_hessian(need):
+    return sp.Tuple(*_gradient(need("flat_edge_length").expr), *flat_edge_length_hessian_expr())
 
 
-@quantity("flat_edge_area", topic="tissue", args=_ARGS,
+@quantity("flat_edge_area", notation=("a_{ab}", "vmflatarea"),
+          topic="tissue", args=_ARGS,
           description="Signed area of the triangle (origin, a, b), positive when it turns "
           "counter-clockwise: the shoelace term of the edge ab",
           paper_ref=_REF,
@@ -137,5 +139,5 @@ def flat_edge_area():
           paper_ref=_REF,
           notes="Bilinear: its gradient is linear in the coordinates and its Hessian constant "
           "(the gradient at the unit vectors).")
-def flat_edge_area_with_gradient():
-    return _gradient(flat_edge_area_expr())
+def flat_edge_area_with_gradient(need):
+    return _gradient(need("flat_edge_area").expr)

@@ -27,7 +27,7 @@ from ..core.registry import Form, Sides, quantity
 from ..core.symbols import STRETCH, U, ell, eps, n, r, s0
 from ..paper.citations import eq
 from . import geometry, tilt_series
-from .energy import SSTAR, ground_state_cubic, ground_state_expr
+from .energy import SSTAR, ground_state_cubic
 
 #: n with closed forms for the flat elastic quantities: the paper's, plus every n for which a
 #: Landau coefficient through theta^6 depends on the orientation (see
@@ -68,19 +68,40 @@ def critical_strain_incompatible() -> sp.Expr:
 
 
 @cache
-def critical_strain_expr(sides: int | None) -> sp.Expr:
+def critical_strain_expr(sides: int | None, deficit: sp.Expr) -> sp.Expr:
+    """eps* from ``deficit``, the value of ground_state_deficit: its root u = 1 - ell in the
+    incompatible regime."""
     star = sstar(sides)
-    cubic = ground_state_cubic()
-    u = PositiveCubicRoot(*(cubic[k].subs(SSTAR, star) for k in ("p", "q", "c")),
-                          sp.Integer(1))
+    u = _incompatible_piece(deficit, star)
     stable = critical_strain_incompatible().subs({SSTAR: star, U: u, _D: star - s0})
     return sp.Piecewise(((s0 - star) / star, s0 >= star), (stable, True))
 
 
-def at_ground_state(pre: sp.Expr, sides: int | None) -> sp.Expr:
-    """The emitted form: eps* and ell replaced by their evaluations, lambda = 1 + eps."""
-    out = pre.subs(EPS_STAR, critical_strain_expr(sides)).subs(STRETCH, 1 + eps)
-    return out.subs(ell, ground_state_expr(sides))
+def _incompatible_piece(deficit: sp.Expr, star: sp.Expr) -> sp.Expr:
+    """The root of ground_state_deficit's value (0 for s0 >= s0*, the root below)."""
+    (zero, compatible), (root, rest) = deficit.args
+    if zero != 0 or compatible != (s0 >= star) or rest is not sp.true \
+            or not isinstance(root, PositiveCubicRoot):
+        raise ArithmeticError(f"ground_state_deficit is not 0 for s0 >= s0*, else a root: "
+                              f"{deficit}")
+    return root
+
+
+def at_ground_state(pre: sp.Expr, sides: int | None, need=None) -> sp.Expr:
+    """The emitted form: eps* and ell replaced by the values of critical_strain and
+    ground_state_size (read through ``need`` where the form has them), lambda = 1 + eps."""
+    out = pre
+    if out.has(EPS_STAR):
+        out = out.subs(EPS_STAR, _read(need, "critical_strain", sides))
+    out = out.subs(STRETCH, 1 + eps)
+    return out.subs(ell, _read(need, "ground_state_size", sides)) if out.has(ell) else out
+
+
+def _read(need, name: str, sides: int | None) -> sp.Expr:
+    if need is None:
+        raise TypeError(f"the form has the value of {name!r}: its builder must read it "
+                        "through need (and declare it in depends)")
+    return need(name, n=sides).expr
 
 
 def shown_at_ground_state(pre: sp.Expr, sides: int | None) -> sp.Expr:
@@ -93,18 +114,18 @@ def tension_form(expr: sp.Expr, sides: int | None) -> sp.Expr:
     return expr.subs(TENSION, sstar(sides) * ell * (eps - EPS_STAR))
 
 
-def at_ground_state_tension(expr: sp.Expr, sides: int | None) -> sp.Expr:
-    return at_ground_state(tension_form(expr, sides), sides)
+def at_ground_state_tension(expr: sp.Expr, sides: int | None, need=None) -> sp.Expr:
+    return at_ground_state(tension_form(expr, sides), sides, need)
 
 
 def display_form(expr: sp.Expr, sides: int | None) -> sp.Expr:
     return expr.subs(TENSION, sstar(sides) * ell * STRETCH - s0).subs(STRETCH, 1 + eps)
 
 
-def ground_state_form(pre: sp.Expr, sides: int | None) -> Form:
-    """A form built with eps* and ell as symbols: emitted at the ground state, shown with ell
-    and eps* as they stand."""
-    return Form(at_ground_state(pre, sides), shown_at_ground_state(pre, sides))
+def ground_state_form(pre: sp.Expr, sides: int | None, need=None) -> Form:
+    """A form built with eps* and ell as symbols: emitted at the ground state (their values
+    read through ``need``), shown with ell and eps* as they stand."""
+    return Form(at_ground_state(pre, sides, need), shown_at_ground_state(pre, sides))
 
 
 def flat_args() -> tuple:
@@ -115,11 +136,12 @@ def flat_args() -> tuple:
 FLAT_VARIANTS = (Sides(LANDAU_SIDES, general=True),)
 
 
-@quantity("critical_strain", topic="elasticity",
+@quantity("critical_strain", notation=(r"\epsilon_{*}", "vmcritstrain"),
+          topic="elasticity",
           args=(argument("s0"), argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
           description="Critical strain eps*(s0, r; n) where alpha changes sign",
           paper_ref=f"{eq('critical_strain')}, eq:criticalstrain (for the hexagon; general n here)",
-          depends=("ground_state_size",),
+          depends=("ground_state_deficit",),
           notes=("eps* = s0/(s0*(n) ell) - 1 with ell the ground-state size: positive "
                  "(dilation) in the compatible regime, where it is s0/s0* - 1 and independent "
                  "of r; negative (compression) in the incompatible regime, where it depends on "
@@ -127,12 +149,14 @@ FLAT_VARIANTS = (Sides(LANDAU_SIDES, general=True),)
                  "derive/physics/transition.py. The same for every orientation phi. For n "
                  "without a closed form, s0*(n) is computed at run time and its rounding adds "
                  "an absolute error of about one ulp of 1 + eps*."))
-def critical_strain(n):
+def critical_strain(n, need):
     shown = sstar(n) if n is not None else call("isoperimetric_quotient", symbols.n)
-    return Form(critical_strain_expr(n), s0 / (shown * ell) - 1)
+    return Form(critical_strain_expr(n, need("ground_state_deficit", n=n).expr),
+                s0 / (shown * ell) - 1)
 
 
-@quantity("critical_shape_index", topic="elasticity",
+@quantity("critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmcritshape"),
+          topic="elasticity",
           args=(argument("eps"), argument("ell", 1, positional=True), argument("n", 6)),
           description="Effective critical shape index s0crit = s0*(n) ell (1 + eps), "
           "from alpha = 0",
@@ -140,5 +164,5 @@ def critical_strain(n):
           depends=("isoperimetric_quotient",),
           notes="The target shape index at which alpha vanishes for a cell of size ell under "
           "strain eps; the paper sets ell = 1 (the default) for curved tissues.")
-def critical_shape_index():
-    return geometry.isoperimetric_quotient_expr() * ell * (1 + eps)
+def critical_shape_index(need):
+    return need("isoperimetric_quotient").expr * ell * (1 + eps)

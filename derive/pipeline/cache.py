@@ -227,15 +227,30 @@ def store(kind: str, digest: str, value, folder: Path | None = None) -> bool:
 
 
 class Store(VariantStore):
-    """Built variants in the cache folder (default: :func:`cache_dir`), keyed by
-    :func:`variant_key`."""
+    """Built variants in the cache folder (default: :func:`cache_dir`): the one owner of a
+    variant's key (:func:`variant_key`, computed once per variant and kept) and of its entry.
+    The registry asks it once per variant (:meth:`fetch`); the run and the scheduler ask it
+    for the same keys (:meth:`key`, :meth:`holds`). Forked workers inherit the keys."""
 
     def __init__(self, folder: Path | None = None):
         self.folder = folder
+        self._keys: dict[tuple, str] = {}
 
-    def load(self, decl, kwargs):
-        found = load("variant", variant_key(decl, kwargs), self.folder)
-        return found if isinstance(found, Variant) else None
+    def key(self, decl, kwargs: dict) -> str:
+        found = self._keys.get(ident := (decl.name, tuple(sorted(kwargs.items()))))
+        if found is None:
+            found = self._keys[ident] = variant_key(decl, kwargs)
+        return found
 
-    def store(self, decl, kwargs, variant):
-        store("variant", variant_key(decl, kwargs), variant, self.folder)
+    def holds(self, decl, kwargs: dict) -> bool:
+        """Whether the folder has the variant's entry (its head alone is read)."""
+        return has("variant", self.key(decl, kwargs), self.folder)
+
+    def fetch(self, decl, kwargs, build):
+        digest = self.key(decl, kwargs)
+        found = load("variant", digest, self.folder)
+        if isinstance(found, Variant):
+            return found
+        variant = build()
+        store("variant", digest, variant, self.folder)
+        return variant

@@ -36,7 +36,7 @@ from ..core.ir import Variant
 from ..emit.staging import Staging
 from . import signing
 
-FORMAT = "vmelastic-cache-3"  # 2: expressions as node tables (DAGs); 3: signed
+FORMAT = "vmelastic-cache-4"  # 2: expressions as node tables (DAGs); 3: signed; 4: reads
 
 
 class EntryError(ValueError):

@@ -98,7 +98,7 @@ def die_with_parent(parent: int) -> None:
     threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
 
 
-def _start_worker(folder: str | None = None, parent: int | None = None) -> None:
+def _start_worker(store: cache.Store | None = None, parent: int | None = None) -> None:
     global _BUILDER
     # a worker never outlives the run: a killed run leaves no process behind
     if parent is not None:
@@ -107,8 +107,8 @@ def _start_worker(folder: str | None = None, parent: int | None = None) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
-    if folder is not None:
-        _BUILDER = Builder(cache.Store(Path(folder)))
+    if store is not None:
+        _BUILDER = Builder(store)
 
 
 def _build_group(task: list[tuple[str, list[dict]]]) -> list[tuple[str, int, float]]:
@@ -123,7 +123,7 @@ def _build_group(task: list[tuple[str, list[dict]]]) -> list[tuple[str, int, flo
     return out
 
 
-def prebuild(names, selection: Selection, folder: Path, jobs: int,
+def prebuild(names, selection: Selection, folder: Path | cache.Store, jobs: int,
              report: Callable[[str], None], sides: Sequence[Callable[[], object]] = (),
              done_hook: Callable[[list[str]], None] | None = None) -> list:
     """Build, in ``jobs`` processes, the variants the cache in ``folder`` lacks, and return
@@ -141,14 +141,16 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     the task with the fewest unbuilt dependencies starts when nothing else can: its worker
     then derives them itself, to the same result.) ``done_hook`` is called in this process
     with the families of each finished task, while the others run (the pipeline loads them
-    then)."""
+    then). ``folder`` is the cache folder, or the :class:`~derive.pipeline.cache.Store` that
+    owns it (and the variants' keys, which the workers then inherit)."""
+    store = folder if isinstance(folder, cache.Store) else cache.Store(folder)
     missing: dict[str, list[dict]] = {}
     depends: dict[str, tuple[str, ...]] = {}
     module: dict[str, str] = {}
     for decl, kwargs, _ in variant_specs(names, selection):
         depends[decl.name] = decl.depends
         module[decl.name] = decl.module
-        if not cache.has("variant", cache.variant_key(decl, kwargs), folder):
+        if not store.holds(decl, kwargs):
             missing.setdefault(decl.name, []).append(kwargs)
     sides = list(sides)
     if jobs <= 1 or len(missing) + len(sides) < 2:
@@ -167,7 +169,7 @@ def prebuild(names, selection: Selection, folder: Path, jobs: int,
     pending_sides = list(range(len(sides)))
     side_results: list = [None] * len(sides)
     workers = min(jobs, len(groups) + len(sides))
-    with _pool(workers, initializer=_start_worker, initargs=(str(folder), os.getpid())) as pool:
+    with _pool(workers, initializer=_start_worker, initargs=(store, os.getpid())) as pool:
 
         def submit_ready() -> None:
             while len(running) < workers:

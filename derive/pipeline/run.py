@@ -134,10 +134,11 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     start = time.perf_counter()
     selection = scene.selection()
     emitters = emitters_for(scene.outputs, bool(scene.compiled))
+    store = cache.Store(folder)  # owns each variant's key, computed here once
     variant_keys = []
     specs: dict[str, list[dict]] = {}  # each family's builder arguments
     for decl, kwargs, _ in variant_specs(scene.quantities, selection):
-        variant_keys.append(cache.variant_key(decl, kwargs))
+        variant_keys.append(store.key(decl, kwargs))
         specs.setdefault(decl.name, []).append(kwargs)
     errata_key = comparisons_key() if "errata" in scene.outputs else ""
     out_key = cache.key("outputs", scene.name, variant_keys, scene.fingerprint(),
@@ -162,7 +163,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         sides = [functools.partial(compare_module, module) for module in MODULES]
     # the families are loaded from the cache here as their workers finish them, while the
     # others are still being derived; the registry is then assembled from what is loaded
-    builder = Builder(cache.Store(folder))
+    builder = Builder(store)
 
     def load(names: list[str]) -> None:
         for name in names:
@@ -170,7 +171,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
                 builder.variant(name, kwargs)
 
     t0 = time.perf_counter()
-    compared = parallel.prebuild(scene.quantities, selection, folder, jobs, report,
+    compared = parallel.prebuild(scene.quantities, selection, store, jobs, report,
                                  sides=sides, done_hook=load)
     if sides:
         comparisons = {}

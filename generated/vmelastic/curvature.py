@@ -16,13 +16,13 @@ from . import _runtime as _rt
 __all__ = [
     "area_element",
     "curvature_shape_factor",
-    "polygon_moment",
     "curved_area_ratio",
-    "induced_strain",
     "curved_critical_shape_index",
     "geodesic_area_ratio",
     "geodesic_shape_index",
+    "induced_strain",
     "metric_determinant",
+    "polygon_moment",
     "sphere_critical_shape_index",
     "sphere_geodesic_shape_index",
 ]
@@ -305,132 +305,6 @@ def curvature_shape_factor(n: int) -> float | np.ndarray:
 def _curvature_shape_factor__general(n):
     # curvature_shape_factor, fixed: none (general form); 5 operations, 0 intermediates
     return (1 / 3) * np.cos(6.2831853071795862 / n) + 2 / 3
-
-
-def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarray:
-    r"""Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of circumradius R.
-
-    .. math::
-
-        M_m = \frac{n R_{\mathrm{cell}}^{2} \sin{\left(\frac{2 \pi}{n} \right)}}{2}
-
-    Shown (m = 0); every variant's equation is listed in the notes.
-
-    Parameters
-    ----------
-    radius : float or array_like
-        circumradius of the cell.
-        Domain: (0, inf).
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-    m : int, default 1
-        order of the polygon moment: the integral of |x|^(2m).
-        Domain: integers >= 0.
-        Emitted for m in [0, 1, 2, 3, 4].
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Over 2n right triangles about the centre, in symbolic n. As n -> infinity it tends to
-    the disc's pi R^(2m+2)/(m+1).
-
-    Equations in tex/ (labels):
-
-    - m = 0: ``eq:vm:polygon_moment:m0``
-    - m = 1: ``eq:vm:polygon_moment:m1``
-    - m = 2: ``eq:vm:polygon_moment:m2``
-    - m = 3: ``eq:vm:polygon_moment:m3``
-    - m = 4: ``eq:vm:polygon_moment:m4``
-
-    Paper: appendix B (m = 0, 1).
-    Derived in: derive.physics.curvature.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    m = _rt.integer("m", m, lower=0)
-    radius = _RADIUS.convert(radius)
-    if m == 0:
-        return _rt.evaluate(_polygon_moment__m0, (radius,), (_RADIUS,), extra=(n,))
-    if m == 1:
-        return _rt.evaluate(_polygon_moment__m1, (radius,), (_RADIUS,), extra=(n,))
-    if m == 2:
-        return _rt.evaluate(_polygon_moment__m2, (radius,), (_RADIUS,), extra=(n,))
-    if m == 3:
-        return _rt.evaluate(_polygon_moment__m3, (radius,), (_RADIUS,), extra=(n,))
-    if m == 4:
-        return _rt.evaluate(_polygon_moment__m4, (radius,), (_RADIUS,), extra=(n,))
-    raise ValueError(
-        f"polygon_moment: no closed form emitted for m = {m!r}; emitted: m=0; m=1; m=2; m=3; m=4"
-    )
-
-
-def _polygon_moment__m0(radius, n):
-    # polygon_moment, fixed: m = 0; 6 operations, 0 intermediates
-    return (1 / 2) * n * radius**2 * np.sin(6.2831853071795862 / n)
-
-
-def _polygon_moment__m1(radius, n):
-    # polygon_moment, fixed: m = 1; 11 operations, 1 intermediates
-    x0 = 1 / (n)
-    return (
-        (1 / 6)
-        * n
-        * radius**4
-        * (np.sin(6.2831853071795862 * x0) + (1 / 4) * np.sin(12.566370614359172 * x0))
-    )
-
-
-def _polygon_moment__m2(radius, n):
-    # polygon_moment, fixed: m = 2; 15 operations, 2 intermediates
-    x0 = 3.1415926535897931 / n
-    x1 = np.sin(x0)
-    return (1 / 45) * n * radius**6 * x1 * (8 * x1**4 - 20 * x1**2 + 15) * np.cos(x0)
-
-
-def _polygon_moment__m3(radius, n):
-    # polygon_moment, fixed: m = 3; 19 operations, 2 intermediates
-    x0 = 3.1415926535897931 / n
-    x1 = np.tan(x0)
-    return (
-        (1 / 140)
-        * n
-        * radius**8
-        * x1
-        * (5 * x1**6 + 21 * x1**4 + 35 * x1**2 + 35)
-        * np.cos(x0) ** 8
-    )
-
-
-def _polygon_moment__m4(radius, n):
-    # polygon_moment, fixed: m = 4; 22 operations, 2 intermediates
-    x0 = 3.1415926535897931 / n
-    x1 = np.tan(x0)
-    return (
-        (1 / 1575)
-        * n
-        * radius**10
-        * x1
-        * (35 * x1**8 + 180 * x1**6 + 378 * x1**4 + 420 * x1**2 + 315)
-        * np.cos(x0) ** 10
-    )
 
 
 def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
@@ -823,407 +697,6 @@ def _curved_area_ratio__order4_n8(kappa):
         - 0.075197410588515215 * kappa
         + 1
     )
-
-
-def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
-    r"""Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R.
-
-    .. math::
-
-        \epsilon_{\mathcal{R}} = \sqrt{- \frac{\kappa \left(\frac{\cos{\left(\frac{2 \pi}{n}
-        \right)}}{6} + \frac{1}{3}\right)}{6} + 1} - 1
-
-    Shown (order = 1); every variant's equation is listed in the notes.
-
-    Parameters
-    ----------
-    kappa : float or array_like
-        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
-        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
-        Domain: (-inf, pi**2/4 = 2.4674011002723395).
-    n : int, default 5
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
-        A scalar integer (not an array).
-    order : int, default 1
-        order of the series in the curvature (number of correction terms).
-        Domain: integers >= 1.
-        Emitted for order in [1, 2, 3, 4].
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
-    about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
-    Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, so it keeps full relative accuracy
-    for tiny kappa.
-
-    Equations in tex/ (labels):
-
-    - order = 1: ``eq:vm:induced_strain:order1``
-    - order = 1, n = 3: ``eq:vm:induced_strain:order1_n3``
-    - order = 1, n = 4: ``eq:vm:induced_strain:order1_n4``
-    - order = 1, n = 5: ``eq:vm:induced_strain:order1_n5``
-    - order = 1, n = 6: ``eq:vm:induced_strain:order1_n6``
-    - order = 1, n = 7: ``eq:vm:induced_strain:order1_n7``
-    - order = 1, n = 8: ``eq:vm:induced_strain:order1_n8``
-    - order = 2: ``eq:vm:induced_strain:order2``
-    - order = 2, n = 3: ``eq:vm:induced_strain:order2_n3``
-    - order = 2, n = 4: ``eq:vm:induced_strain:order2_n4``
-    - order = 2, n = 5: ``eq:vm:induced_strain:order2_n5``
-    - order = 2, n = 6: ``eq:vm:induced_strain:order2_n6``
-    - order = 2, n = 7: ``eq:vm:induced_strain:order2_n7``
-    - order = 2, n = 8: ``eq:vm:induced_strain:order2_n8``
-    - order = 3: ``eq:vm:induced_strain:order3``
-    - order = 3, n = 3: ``eq:vm:induced_strain:order3_n3``
-    - order = 3, n = 4: ``eq:vm:induced_strain:order3_n4``
-    - order = 3, n = 5: ``eq:vm:induced_strain:order3_n5``
-    - order = 3, n = 6: ``eq:vm:induced_strain:order3_n6``
-    - order = 3, n = 7: ``eq:vm:induced_strain:order3_n7``
-    - order = 3, n = 8: ``eq:vm:induced_strain:order3_n8``
-    - order = 4: ``eq:vm:induced_strain:order4``
-    - order = 4, n = 3: ``eq:vm:induced_strain:order4_n3``
-    - order = 4, n = 4: ``eq:vm:induced_strain:order4_n4``
-    - order = 4, n = 5: ``eq:vm:induced_strain:order4_n5``
-    - order = 4, n = 6: ``eq:vm:induced_strain:order4_n6``
-    - order = 4, n = 7: ``eq:vm:induced_strain:order4_n7``
-    - order = 4, n = 8: ``eq:vm:induced_strain:order4_n8``
-
-    Paper: eq. (22), the induced strain.
-    Derived in: derive.physics.curvature.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    order = _rt.integer("order", order, lower=1)
-    kappa = _KAPPA.convert(kappa)
-    if order == 1 and n == 3:
-        return _rt.evaluate(_induced_strain__order1_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1 and n == 4:
-        return _rt.evaluate(_induced_strain__order1_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1 and n == 5:
-        return _rt.evaluate(_induced_strain__order1_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1 and n == 6:
-        return _rt.evaluate(_induced_strain__order1_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1 and n == 7:
-        return _rt.evaluate(_induced_strain__order1_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1 and n == 8:
-        return _rt.evaluate(_induced_strain__order1_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 3:
-        return _rt.evaluate(_induced_strain__order2_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 4:
-        return _rt.evaluate(_induced_strain__order2_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 5:
-        return _rt.evaluate(_induced_strain__order2_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 6:
-        return _rt.evaluate(_induced_strain__order2_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 7:
-        return _rt.evaluate(_induced_strain__order2_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 2 and n == 8:
-        return _rt.evaluate(_induced_strain__order2_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 3:
-        return _rt.evaluate(_induced_strain__order3_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 4:
-        return _rt.evaluate(_induced_strain__order3_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 5:
-        return _rt.evaluate(_induced_strain__order3_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 6:
-        return _rt.evaluate(_induced_strain__order3_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 7:
-        return _rt.evaluate(_induced_strain__order3_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 3 and n == 8:
-        return _rt.evaluate(_induced_strain__order3_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 3:
-        return _rt.evaluate(_induced_strain__order4_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 4:
-        return _rt.evaluate(_induced_strain__order4_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 5:
-        return _rt.evaluate(_induced_strain__order4_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 6:
-        return _rt.evaluate(_induced_strain__order4_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 7:
-        return _rt.evaluate(_induced_strain__order4_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 4 and n == 8:
-        return _rt.evaluate(_induced_strain__order4_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
-    if order == 1:
-        return _rt.evaluate(
-            _induced_strain__order1, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
-        )
-    if order == 2:
-        return _rt.evaluate(
-            _induced_strain__order2, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
-        )
-    if order == 3:
-        return _rt.evaluate(
-            _induced_strain__order3, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
-        )
-    if order == 4:
-        return _rt.evaluate(
-            _induced_strain__order4, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
-        )
-    raise ValueError(
-        f"induced_strain: no closed form emitted for n = {n!r}, order = {order!r};"
-        f" emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, "
-        f"n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; "
-        f"order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; "
-        f"order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; "
-        f"order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; "
-        f"order=4, n=6; order=4, n=7; order=4, n=8"
-    )
-
-
-def _induced_strain__order1(kappa, n):
-    # induced_strain, fixed: order = 1; 13 operations, 1 intermediates
-    x0 = (1 / 6) * kappa * ((1 / 6) * np.cos(6.2831853071795862 / n) + 1 / 3)
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n3(kappa):
-    # induced_strain, fixed: order = 1, n = 3; 7 operations, 1 intermediates
-    x0 = (1 / 24) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n4(kappa):
-    # induced_strain, fixed: order = 1, n = 4; 7 operations, 1 intermediates
-    x0 = (1 / 18) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n5(kappa):
-    # induced_strain, fixed: order = 1, n = 5; 7 operations, 1 intermediates
-    x0 = 0.064139360954859656 * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n6(kappa):
-    # induced_strain, fixed: order = 1, n = 6; 8 operations, 1 intermediates
-    x0 = (5 / 72) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n7(kappa):
-    # induced_strain, fixed: order = 1, n = 7; 7 operations, 1 intermediates
-    x0 = 0.072874716718298149 * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order1_n8(kappa):
-    # induced_strain, fixed: order = 1, n = 8; 7 operations, 1 intermediates
-    x0 = 0.075197410588515215 * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order2(kappa, n):
-    # induced_strain, fixed: order = 2; 28 operations, 3 intermediates
-    x0 = 1 / (n)
-    x1 = np.sin(3.1415926535897931 * x0)
-    x2 = (1 / 120) * kappa**2 * ((8 / 45) * x1**4 - 4 / 9 * x1**2 + 1 / 3) - 1 / 6 * kappa * (
-        (1 / 6) * np.cos(6.2831853071795862 * x0) + 1 / 3
-    )
-    return x2 / (np.sqrt(x2 + 1) + 1)
-
-
-def _induced_strain__order2_n3(kappa):
-    # induced_strain, fixed: order = 2, n = 3; 9 operations, 1 intermediates
-    x0 = (1 / 1200) * kappa**2 - 1 / 24 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order2_n4(kappa):
-    # induced_strain, fixed: order = 2, n = 4; 10 operations, 1 intermediates
-    x0 = (7 / 5400) * kappa**2 - 1 / 18 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order2_n5(kappa):
-    # induced_strain, fixed: order = 2, n = 5; 9 operations, 1 intermediates
-    x0 = 0.0016750157355323587 * kappa**2 - 0.064139360954859656 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order2_n6(kappa):
-    # induced_strain, fixed: order = 2, n = 6; 11 operations, 1 intermediates
-    x0 = (7 / 3600) * kappa**2 - 5 / 72 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order2_n7(kappa):
-    # induced_strain, fixed: order = 2, n = 7; 9 operations, 1 intermediates
-    x0 = 0.0021330403476289049 * kappa**2 - 0.072874716718298149 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order2_n8(kappa):
-    # induced_strain, fixed: order = 2, n = 8; 9 operations, 1 intermediates
-    x0 = 0.0022671556827998677 * kappa**2 - 0.075197410588515215 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order3(kappa, n):
-    # induced_strain, fixed: order = 3; 47 operations, 5 intermediates
-    x0 = 1 / (n)
-    x1 = 3.1415926535897931 * x0
-    x2 = np.sin(x1)
-    x3 = np.cos(x1)
-    x4 = (
-        (1 / 5040)
-        * kappa**3
-        * ((1 / 28) * x2**6 + (3 / 20) * x3**6 - 1 / 20 * x3**4 + (3 / 20) * x3**2)
-        - 1 / 120 * kappa**2 * ((8 / 45) * x2**4 - 4 / 9 * x2**2 + 1 / 3)
-        + (1 / 6) * kappa * ((1 / 6) * np.cos(6.2831853071795862 * x0) + 1 / 3)
-    )
-    return -x4 / (np.sqrt(1 - x4) + 1)
-
-
-def _induced_strain__order3_n3(kappa):
-    # induced_strain, fixed: order = 3, n = 3; 14 operations, 1 intermediates
-    x0 = (29 / 2822400) * kappa**3 - 1 / 1200 * kappa**2 + (1 / 24) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order3_n4(kappa):
-    # induced_strain, fixed: order = 3, n = 4; 14 operations, 1 intermediates
-    x0 = (1 / 58800) * kappa**3 - 7 / 5400 * kappa**2 + (1 / 18) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order3_n5(kappa):
-    # induced_strain, fixed: order = 3, n = 5; 13 operations, 1 intermediates
-    x0 = (
-        2.3866454001912519e-05 * kappa**3
-        - 0.0016750157355323587 * kappa**2
-        + 0.064139360954859656 * kappa
-    )
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order3_n6(kappa):
-    # induced_strain, fixed: order = 3, n = 6; 16 operations, 1 intermediates
-    x0 = (83 / 2822400) * kappa**3 - 7 / 3600 * kappa**2 + (5 / 72) * kappa
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order3_n7(kappa):
-    # induced_strain, fixed: order = 3, n = 7; 13 operations, 1 intermediates
-    x0 = (
-        3.3588483499397912e-05 * kappa**3
-        - 0.0021330403476289049 * kappa**2
-        + 0.072874716718298149 * kappa
-    )
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order3_n8(kappa):
-    # induced_strain, fixed: order = 3, n = 8; 13 operations, 1 intermediates
-    x0 = (
-        3.6705633413565287e-05 * kappa**3
-        - 0.0022671556827998677 * kappa**2
-        + 0.075197410588515215 * kappa
-    )
-    return -x0 / (np.sqrt(1 - x0) + 1)
-
-
-def _induced_strain__order4(kappa, n):
-    # induced_strain, fixed: order = 4; 68 operations, 7 intermediates
-    x0 = 1 / (n)
-    x1 = 6.2831853071795862 * x0
-    x2 = 3.1415926535897931 * x0
-    x3 = np.sin(x2)
-    x4 = np.cos(x2)
-    x5 = np.tan(x2)
-    x6 = (
-        (1 / 285768000)
-        * kappa**4
-        * x4**10
-        * x5
-        * (35 * x5**8 + 180 * x5**6 + 378 * x5**4 + 420 * x5**2 + 315)
-        / np.sin(x1)
-        - 1
-        / 5040
-        * kappa**3
-        * ((1 / 28) * x3**6 + (3 / 20) * x4**6 - 1 / 20 * x4**4 + (3 / 20) * x4**2)
-        + (1 / 120) * kappa**2 * ((8 / 45) * x3**4 - 4 / 9 * x3**2 + 1 / 3)
-        - 1 / 6 * kappa * ((1 / 6) * np.cos(x1) + 1 / 3)
-    )
-    return x6 / (np.sqrt(x6 + 1) + 1)
-
-
-def _induced_strain__order4_n3(kappa):
-    # induced_strain, fixed: order = 4, n = 3; 17 operations, 1 intermediates
-    x0 = (
-        (11 / 127008000) * kappa**4
-        - 29 / 2822400 * kappa**3
-        + (1 / 1200) * kappa**2
-        - 1 / 24 * kappa
-    )
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order4_n4(kappa):
-    # induced_strain, fixed: order = 4, n = 4; 17 operations, 1 intermediates
-    x0 = (83 / 571536000) * kappa**4 - 1 / 58800 * kappa**3 + (7 / 5400) * kappa**2 - 1 / 18 * kappa
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order4_n5(kappa):
-    # induced_strain, fixed: order = 4, n = 5; 15 operations, 1 intermediates
-    x0 = (
-        2.1551796313464254e-07 * kappa**4
-        - 2.3866454001912519e-05 * kappa**3
-        + 0.0016750157355323587 * kappa**2
-        - 0.064139360954859656 * kappa
-    )
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order4_n6(kappa):
-    # induced_strain, fixed: order = 4, n = 6; 19 operations, 1 intermediates
-    x0 = (
-        (319 / 1143072000) * kappa**4
-        - 83 / 2822400 * kappa**3
-        + (7 / 3600) * kappa**2
-        - 5 / 72 * kappa
-    )
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order4_n7(kappa):
-    # induced_strain, fixed: order = 4, n = 7; 15 operations, 1 intermediates
-    x0 = (
-        3.3052520529366178e-07 * kappa**4
-        - 3.3588483499397912e-05 * kappa**3
-        + 0.0021330403476289049 * kappa**2
-        - 0.072874716718298149 * kappa
-    )
-    return x0 / (np.sqrt(x0 + 1) + 1)
-
-
-def _induced_strain__order4_n8(kappa):
-    # induced_strain, fixed: order = 4, n = 8; 15 operations, 1 intermediates
-    x0 = (
-        3.7067273757451095e-07 * kappa**4
-        - 3.6705633413565287e-05 * kappa**3
-        + 0.0022671556827998677 * kappa**2
-        - 0.075197410588515215 * kappa
-    )
-    return x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def curved_critical_shape_index(
@@ -3277,6 +2750,407 @@ def _geodesic_shape_index__order4_n8(curvature_area):
     ) + 6.6731278765260039e-17
 
 
+def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
+    r"""Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R.
+
+    .. math::
+
+        \epsilon_{\mathcal{R}} = \sqrt{- \frac{\kappa \left(\frac{\cos{\left(\frac{2 \pi}{n}
+        \right)}}{6} + \frac{1}{3}\right)}{6} + 1} - 1
+
+    Shown (order = 1); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    kappa : float or array_like
+        dimensionless curvature K_G R_cell^2 (R_cell the circumradius); > 0 sphere, < 0
+        hyperbolic plane; below (pi/2)^2, where a regular geodesic polygon fits.
+        Domain: (-inf, pi**2/4 = 2.4674011002723395).
+    n : int, default 5
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    order : int, default 1
+        order of the series in the curvature (number of correction terms).
+        Domain: integers >= 1.
+        Emitted for order in [1, 2, 3, 4].
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
+    about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
+    Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, so it keeps full relative accuracy
+    for tiny kappa.
+
+    Equations in tex/ (labels):
+
+    - order = 1: ``eq:vm:induced_strain:order1``
+    - order = 1, n = 3: ``eq:vm:induced_strain:order1_n3``
+    - order = 1, n = 4: ``eq:vm:induced_strain:order1_n4``
+    - order = 1, n = 5: ``eq:vm:induced_strain:order1_n5``
+    - order = 1, n = 6: ``eq:vm:induced_strain:order1_n6``
+    - order = 1, n = 7: ``eq:vm:induced_strain:order1_n7``
+    - order = 1, n = 8: ``eq:vm:induced_strain:order1_n8``
+    - order = 2: ``eq:vm:induced_strain:order2``
+    - order = 2, n = 3: ``eq:vm:induced_strain:order2_n3``
+    - order = 2, n = 4: ``eq:vm:induced_strain:order2_n4``
+    - order = 2, n = 5: ``eq:vm:induced_strain:order2_n5``
+    - order = 2, n = 6: ``eq:vm:induced_strain:order2_n6``
+    - order = 2, n = 7: ``eq:vm:induced_strain:order2_n7``
+    - order = 2, n = 8: ``eq:vm:induced_strain:order2_n8``
+    - order = 3: ``eq:vm:induced_strain:order3``
+    - order = 3, n = 3: ``eq:vm:induced_strain:order3_n3``
+    - order = 3, n = 4: ``eq:vm:induced_strain:order3_n4``
+    - order = 3, n = 5: ``eq:vm:induced_strain:order3_n5``
+    - order = 3, n = 6: ``eq:vm:induced_strain:order3_n6``
+    - order = 3, n = 7: ``eq:vm:induced_strain:order3_n7``
+    - order = 3, n = 8: ``eq:vm:induced_strain:order3_n8``
+    - order = 4: ``eq:vm:induced_strain:order4``
+    - order = 4, n = 3: ``eq:vm:induced_strain:order4_n3``
+    - order = 4, n = 4: ``eq:vm:induced_strain:order4_n4``
+    - order = 4, n = 5: ``eq:vm:induced_strain:order4_n5``
+    - order = 4, n = 6: ``eq:vm:induced_strain:order4_n6``
+    - order = 4, n = 7: ``eq:vm:induced_strain:order4_n7``
+    - order = 4, n = 8: ``eq:vm:induced_strain:order4_n8``
+
+    Paper: eq. (22), the induced strain.
+    Derived in: derive.physics.curvature.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    order = _rt.integer("order", order, lower=1)
+    kappa = _KAPPA.convert(kappa)
+    if order == 1 and n == 3:
+        return _rt.evaluate(_induced_strain__order1_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1 and n == 4:
+        return _rt.evaluate(_induced_strain__order1_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1 and n == 5:
+        return _rt.evaluate(_induced_strain__order1_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1 and n == 6:
+        return _rt.evaluate(_induced_strain__order1_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1 and n == 7:
+        return _rt.evaluate(_induced_strain__order1_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1 and n == 8:
+        return _rt.evaluate(_induced_strain__order1_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 3:
+        return _rt.evaluate(_induced_strain__order2_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 4:
+        return _rt.evaluate(_induced_strain__order2_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 5:
+        return _rt.evaluate(_induced_strain__order2_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 6:
+        return _rt.evaluate(_induced_strain__order2_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 7:
+        return _rt.evaluate(_induced_strain__order2_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 2 and n == 8:
+        return _rt.evaluate(_induced_strain__order2_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 3:
+        return _rt.evaluate(_induced_strain__order3_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 4:
+        return _rt.evaluate(_induced_strain__order3_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 5:
+        return _rt.evaluate(_induced_strain__order3_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 6:
+        return _rt.evaluate(_induced_strain__order3_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 7:
+        return _rt.evaluate(_induced_strain__order3_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 3 and n == 8:
+        return _rt.evaluate(_induced_strain__order3_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 3:
+        return _rt.evaluate(_induced_strain__order4_n3, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 4:
+        return _rt.evaluate(_induced_strain__order4_n4, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 5:
+        return _rt.evaluate(_induced_strain__order4_n5, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 6:
+        return _rt.evaluate(_induced_strain__order4_n6, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 7:
+        return _rt.evaluate(_induced_strain__order4_n7, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 4 and n == 8:
+        return _rt.evaluate(_induced_strain__order4_n8, (kappa,), (_INDUCED_STRAIN_SERIES,))
+    if order == 1:
+        return _rt.evaluate(
+            _induced_strain__order1, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
+    if order == 2:
+        return _rt.evaluate(
+            _induced_strain__order2, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
+    if order == 3:
+        return _rt.evaluate(
+            _induced_strain__order3, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
+    if order == 4:
+        return _rt.evaluate(
+            _induced_strain__order4, (kappa,), (_INDUCED_STRAIN_SERIES,), extra=(n,)
+        )
+    raise ValueError(
+        f"induced_strain: no closed form emitted for n = {n!r}, order = {order!r};"
+        f" emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; order=1, "
+        f"n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; order=2, n=4; "
+        f"order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; order=3; "
+        f"order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; order=3, n=7; "
+        f"order=3, n=8; order=4; order=4, n=3; order=4, n=4; order=4, n=5; "
+        f"order=4, n=6; order=4, n=7; order=4, n=8"
+    )
+
+
+def _induced_strain__order1(kappa, n):
+    # induced_strain, fixed: order = 1; 13 operations, 1 intermediates
+    x0 = (1 / 6) * kappa * ((1 / 6) * np.cos(6.2831853071795862 / n) + 1 / 3)
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n3(kappa):
+    # induced_strain, fixed: order = 1, n = 3; 7 operations, 1 intermediates
+    x0 = (1 / 24) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n4(kappa):
+    # induced_strain, fixed: order = 1, n = 4; 7 operations, 1 intermediates
+    x0 = (1 / 18) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n5(kappa):
+    # induced_strain, fixed: order = 1, n = 5; 7 operations, 1 intermediates
+    x0 = 0.064139360954859656 * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n6(kappa):
+    # induced_strain, fixed: order = 1, n = 6; 8 operations, 1 intermediates
+    x0 = (5 / 72) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n7(kappa):
+    # induced_strain, fixed: order = 1, n = 7; 7 operations, 1 intermediates
+    x0 = 0.072874716718298149 * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order1_n8(kappa):
+    # induced_strain, fixed: order = 1, n = 8; 7 operations, 1 intermediates
+    x0 = 0.075197410588515215 * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order2(kappa, n):
+    # induced_strain, fixed: order = 2; 28 operations, 3 intermediates
+    x0 = 1 / (n)
+    x1 = np.sin(3.1415926535897931 * x0)
+    x2 = (1 / 120) * kappa**2 * ((8 / 45) * x1**4 - 4 / 9 * x1**2 + 1 / 3) - 1 / 6 * kappa * (
+        (1 / 6) * np.cos(6.2831853071795862 * x0) + 1 / 3
+    )
+    return x2 / (np.sqrt(x2 + 1) + 1)
+
+
+def _induced_strain__order2_n3(kappa):
+    # induced_strain, fixed: order = 2, n = 3; 9 operations, 1 intermediates
+    x0 = (1 / 1200) * kappa**2 - 1 / 24 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order2_n4(kappa):
+    # induced_strain, fixed: order = 2, n = 4; 10 operations, 1 intermediates
+    x0 = (7 / 5400) * kappa**2 - 1 / 18 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order2_n5(kappa):
+    # induced_strain, fixed: order = 2, n = 5; 9 operations, 1 intermediates
+    x0 = 0.0016750157355323587 * kappa**2 - 0.064139360954859656 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order2_n6(kappa):
+    # induced_strain, fixed: order = 2, n = 6; 11 operations, 1 intermediates
+    x0 = (7 / 3600) * kappa**2 - 5 / 72 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order2_n7(kappa):
+    # induced_strain, fixed: order = 2, n = 7; 9 operations, 1 intermediates
+    x0 = 0.0021330403476289049 * kappa**2 - 0.072874716718298149 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order2_n8(kappa):
+    # induced_strain, fixed: order = 2, n = 8; 9 operations, 1 intermediates
+    x0 = 0.0022671556827998677 * kappa**2 - 0.075197410588515215 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order3(kappa, n):
+    # induced_strain, fixed: order = 3; 47 operations, 5 intermediates
+    x0 = 1 / (n)
+    x1 = 3.1415926535897931 * x0
+    x2 = np.sin(x1)
+    x3 = np.cos(x1)
+    x4 = (
+        (1 / 5040)
+        * kappa**3
+        * ((1 / 28) * x2**6 + (3 / 20) * x3**6 - 1 / 20 * x3**4 + (3 / 20) * x3**2)
+        - 1 / 120 * kappa**2 * ((8 / 45) * x2**4 - 4 / 9 * x2**2 + 1 / 3)
+        + (1 / 6) * kappa * ((1 / 6) * np.cos(6.2831853071795862 * x0) + 1 / 3)
+    )
+    return -x4 / (np.sqrt(1 - x4) + 1)
+
+
+def _induced_strain__order3_n3(kappa):
+    # induced_strain, fixed: order = 3, n = 3; 14 operations, 1 intermediates
+    x0 = (29 / 2822400) * kappa**3 - 1 / 1200 * kappa**2 + (1 / 24) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order3_n4(kappa):
+    # induced_strain, fixed: order = 3, n = 4; 14 operations, 1 intermediates
+    x0 = (1 / 58800) * kappa**3 - 7 / 5400 * kappa**2 + (1 / 18) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order3_n5(kappa):
+    # induced_strain, fixed: order = 3, n = 5; 13 operations, 1 intermediates
+    x0 = (
+        2.3866454001912519e-05 * kappa**3
+        - 0.0016750157355323587 * kappa**2
+        + 0.064139360954859656 * kappa
+    )
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order3_n6(kappa):
+    # induced_strain, fixed: order = 3, n = 6; 16 operations, 1 intermediates
+    x0 = (83 / 2822400) * kappa**3 - 7 / 3600 * kappa**2 + (5 / 72) * kappa
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order3_n7(kappa):
+    # induced_strain, fixed: order = 3, n = 7; 13 operations, 1 intermediates
+    x0 = (
+        3.3588483499397912e-05 * kappa**3
+        - 0.0021330403476289049 * kappa**2
+        + 0.072874716718298149 * kappa
+    )
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order3_n8(kappa):
+    # induced_strain, fixed: order = 3, n = 8; 13 operations, 1 intermediates
+    x0 = (
+        3.6705633413565287e-05 * kappa**3
+        - 0.0022671556827998677 * kappa**2
+        + 0.075197410588515215 * kappa
+    )
+    return -x0 / (np.sqrt(1 - x0) + 1)
+
+
+def _induced_strain__order4(kappa, n):
+    # induced_strain, fixed: order = 4; 68 operations, 7 intermediates
+    x0 = 1 / (n)
+    x1 = 6.2831853071795862 * x0
+    x2 = 3.1415926535897931 * x0
+    x3 = np.sin(x2)
+    x4 = np.cos(x2)
+    x5 = np.tan(x2)
+    x6 = (
+        (1 / 285768000)
+        * kappa**4
+        * x4**10
+        * x5
+        * (35 * x5**8 + 180 * x5**6 + 378 * x5**4 + 420 * x5**2 + 315)
+        / np.sin(x1)
+        - 1
+        / 5040
+        * kappa**3
+        * ((1 / 28) * x3**6 + (3 / 20) * x4**6 - 1 / 20 * x4**4 + (3 / 20) * x4**2)
+        + (1 / 120) * kappa**2 * ((8 / 45) * x3**4 - 4 / 9 * x3**2 + 1 / 3)
+        - 1 / 6 * kappa * ((1 / 6) * np.cos(x1) + 1 / 3)
+    )
+    return x6 / (np.sqrt(x6 + 1) + 1)
+
+
+def _induced_strain__order4_n3(kappa):
+    # induced_strain, fixed: order = 4, n = 3; 17 operations, 1 intermediates
+    x0 = (
+        (11 / 127008000) * kappa**4
+        - 29 / 2822400 * kappa**3
+        + (1 / 1200) * kappa**2
+        - 1 / 24 * kappa
+    )
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order4_n4(kappa):
+    # induced_strain, fixed: order = 4, n = 4; 17 operations, 1 intermediates
+    x0 = (83 / 571536000) * kappa**4 - 1 / 58800 * kappa**3 + (7 / 5400) * kappa**2 - 1 / 18 * kappa
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order4_n5(kappa):
+    # induced_strain, fixed: order = 4, n = 5; 15 operations, 1 intermediates
+    x0 = (
+        2.1551796313464254e-07 * kappa**4
+        - 2.3866454001912519e-05 * kappa**3
+        + 0.0016750157355323587 * kappa**2
+        - 0.064139360954859656 * kappa
+    )
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order4_n6(kappa):
+    # induced_strain, fixed: order = 4, n = 6; 19 operations, 1 intermediates
+    x0 = (
+        (319 / 1143072000) * kappa**4
+        - 83 / 2822400 * kappa**3
+        + (7 / 3600) * kappa**2
+        - 5 / 72 * kappa
+    )
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order4_n7(kappa):
+    # induced_strain, fixed: order = 4, n = 7; 15 operations, 1 intermediates
+    x0 = (
+        3.3052520529366178e-07 * kappa**4
+        - 3.3588483499397912e-05 * kappa**3
+        + 0.0021330403476289049 * kappa**2
+        - 0.072874716718298149 * kappa
+    )
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _induced_strain__order4_n8(kappa):
+    # induced_strain, fixed: order = 4, n = 8; 15 operations, 1 intermediates
+    x0 = (
+        3.7067273757451095e-07 * kappa**4
+        - 3.6705633413565287e-05 * kappa**3
+        + 0.0022671556827998677 * kappa**2
+        - 0.075197410588515215 * kappa
+    )
+    return x0 / (np.sqrt(x0 + 1) + 1)
+
+
 def metric_determinant(
     x: ArrayLike, y: ArrayLike, curvature: ArrayLike, *, order: int = 1
 ) -> float | np.ndarray:
@@ -3455,6 +3329,132 @@ def _metric_determinant__order4(x, y, curvature):
         + (2 / 45) * curvature**2 * x0**2
         - 1 / 3 * curvature * x0
         + 1
+    )
+
+
+def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarray:
+    r"""Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of circumradius R.
+
+    .. math::
+
+        M_m = \frac{n R_{\mathrm{cell}}^{2} \sin{\left(\frac{2 \pi}{n} \right)}}{2}
+
+    Shown (m = 0); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    radius : float or array_like
+        circumradius of the cell.
+        Domain: (0, inf).
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
+    m : int, default 1
+        order of the polygon moment: the integral of |x|^(2m).
+        Domain: integers >= 0.
+        Emitted for m in [0, 1, 2, 3, 4].
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Over 2n right triangles about the centre, in symbolic n. As n -> infinity it tends to
+    the disc's pi R^(2m+2)/(m+1).
+
+    Equations in tex/ (labels):
+
+    - m = 0: ``eq:vm:polygon_moment:m0``
+    - m = 1: ``eq:vm:polygon_moment:m1``
+    - m = 2: ``eq:vm:polygon_moment:m2``
+    - m = 3: ``eq:vm:polygon_moment:m3``
+    - m = 4: ``eq:vm:polygon_moment:m4``
+
+    Paper: appendix B (m = 0, 1).
+    Derived in: derive.physics.curvature.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    m = _rt.integer("m", m, lower=0)
+    radius = _RADIUS.convert(radius)
+    if m == 0:
+        return _rt.evaluate(_polygon_moment__m0, (radius,), (_RADIUS,), extra=(n,))
+    if m == 1:
+        return _rt.evaluate(_polygon_moment__m1, (radius,), (_RADIUS,), extra=(n,))
+    if m == 2:
+        return _rt.evaluate(_polygon_moment__m2, (radius,), (_RADIUS,), extra=(n,))
+    if m == 3:
+        return _rt.evaluate(_polygon_moment__m3, (radius,), (_RADIUS,), extra=(n,))
+    if m == 4:
+        return _rt.evaluate(_polygon_moment__m4, (radius,), (_RADIUS,), extra=(n,))
+    raise ValueError(
+        f"polygon_moment: no closed form emitted for m = {m!r}; emitted: m=0; m=1; m=2; m=3; m=4"
+    )
+
+
+def _polygon_moment__m0(radius, n):
+    # polygon_moment, fixed: m = 0; 6 operations, 0 intermediates
+    return (1 / 2) * n * radius**2 * np.sin(6.2831853071795862 / n)
+
+
+def _polygon_moment__m1(radius, n):
+    # polygon_moment, fixed: m = 1; 11 operations, 1 intermediates
+    x0 = 1 / (n)
+    return (
+        (1 / 6)
+        * n
+        * radius**4
+        * (np.sin(6.2831853071795862 * x0) + (1 / 4) * np.sin(12.566370614359172 * x0))
+    )
+
+
+def _polygon_moment__m2(radius, n):
+    # polygon_moment, fixed: m = 2; 15 operations, 2 intermediates
+    x0 = 3.1415926535897931 / n
+    x1 = np.sin(x0)
+    return (1 / 45) * n * radius**6 * x1 * (8 * x1**4 - 20 * x1**2 + 15) * np.cos(x0)
+
+
+def _polygon_moment__m3(radius, n):
+    # polygon_moment, fixed: m = 3; 19 operations, 2 intermediates
+    x0 = 3.1415926535897931 / n
+    x1 = np.tan(x0)
+    return (
+        (1 / 140)
+        * n
+        * radius**8
+        * x1
+        * (5 * x1**6 + 21 * x1**4 + 35 * x1**2 + 35)
+        * np.cos(x0) ** 8
+    )
+
+
+def _polygon_moment__m4(radius, n):
+    # polygon_moment, fixed: m = 4; 22 operations, 2 intermediates
+    x0 = 3.1415926535897931 / n
+    x1 = np.tan(x0)
+    return (
+        (1 / 1575)
+        * n
+        * radius**10
+        * x1
+        * (35 * x1**8 + 180 * x1**6 + 378 * x1**4 + 420 * x1**2 + 315)
+        * np.cos(x0) ** 10
     )
 
 

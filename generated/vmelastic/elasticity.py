@@ -16,7 +16,6 @@ from . import _runtime as _rt
 
 __all__ = [
     "critical_strain",
-    "minimised_energy",
     "bulk_modulus",
     "bulk_modulus_asymmetry",
     "bulk_modulus_jump",
@@ -29,6 +28,7 @@ __all__ = [
     "landau_gamma",
     "landau_quintic_term",
     "landau_tilt",
+    "minimised_energy",
 ]
 
 # the real arguments' intervals, as the functions below check them
@@ -480,440 +480,6 @@ def _critical_strain__n12_body(s0, r):
         np.greater_equal(s0, 3.5863018886722142),
         0.27883876791260265 * x0,
         -0.55767753582520529 * x0 * (x2 - 2) / (12.861561236693889 * r + 2 * x2**2 - 6 * x2 + 4),
-    )
-
-
-def minimised_energy(
-    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
-) -> float | np.ndarray:
-    r"""Energy minimised over the tilt, E(eps) = min_theta E(eps, theta).
-
-    .. math::
-
-        E_{\min} = \begin{cases} 2 \ell^{2} n r \left(\epsilon -
-        \epsilon_{*}\left(s_0,r\right)\right)^{2} \tan{\left(\frac{\pi}{n} \right)} +
-        \frac{\left(\ell^{2} \left(\epsilon + 1\right)^{2} - 1\right)^{2}}{2} & \text{for}\:
-        \epsilon > \epsilon_{*}\left(s_0,r\right) \\\frac{\left(\ell^{2} \left(\epsilon +
-        1\right)^{2} - 1\right)^{2}}{2} & \text{otherwise} \end{cases}
-
-    Parameters
-    ----------
-    eps : float or array_like
-        imposed isotropic strain (dilation > 0, compression < 0).
-        Domain: (-1, inf).
-    s0 : float or array_like
-        target shape index P0/sqrt(A0).
-        Domain: (0, inf).
-    r : float or array_like
-        rigidity ratio kappa_P/(kappa_A A0).
-        Domain: [0, inf).
-    n : int, default 6
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state size,
-    for every n and orientation (the tilt removes all perimeter tension below eps* and none
-    above).
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:minimised_energy``
-    - n = 3: ``eq:vm:minimised_energy:n3``
-    - n = 4: ``eq:vm:minimised_energy:n4``
-    - n = 5: ``eq:vm:minimised_energy:n5``
-    - n = 6: ``eq:vm:minimised_energy:n6``
-    - n = 7: ``eq:vm:minimised_energy:n7``
-    - n = 8: ``eq:vm:minimised_energy:n8``
-    - n = 10: ``eq:vm:minimised_energy:n10``
-    - n = 12: ``eq:vm:minimised_energy:n12``
-
-    Paper: eq. (5), the minimised energy.
-    Derived in: derive.physics.minimisation.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    eps = _EPS.convert(eps)
-    s0 = _S0.convert(s0)
-    r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _minimised_energy__n10,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _minimised_energy__n12,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 3:
-        return _rt.evaluate(
-            _minimised_energy__n3,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 4:
-        return _rt.evaluate(
-            _minimised_energy__n4,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 5:
-        return _rt.evaluate(
-            _minimised_energy__n5,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 6:
-        return _rt.evaluate(
-            _minimised_energy__n6,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 7:
-        return _rt.evaluate(
-            _minimised_energy__n7,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 8:
-        return _rt.evaluate(
-            _minimised_energy__n8,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _minimised_energy__general,
-        (
-            eps,
-            s0,
-            r,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
-
-
-def _minimised_energy__general(eps, s0, r, n):
-    # minimised_energy, fixed: none (general form); 45 operations, 16 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__general_body(eps, s0, r, n)
-
-
-def _minimised_energy__general_body(eps, s0, r, n):
-    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
-    x0 = np.sqrt(n)
-    x1 = np.tan(3.1415926535897931 / n)
-    x2 = np.sqrt(x1)
-    x3 = x0 * x2
-    x4 = 2 * x3
-    x5 = np.greater_equal(s0, x4)
-    x6 = n * r * x1
-    x7 = 2 * x6
-    x11 = -s0 + x4
-    x12 = -x11
-    x14 = np.where(x5, 1, root0**2)
-    x15 = (1 / 2) * (x14 * (eps + 1) ** 2 - 1) ** 2
-    x16 = 1 / (x0 * x2)
-    x17 = (1 / 2) * x12 * x16
-    x18 = deficit0
-    x19 = x11 * x16 * (x18 - 2) / (2 * x18**2 - 6 * x18 + 4 * x6 + 4)
-    return np.where(
-        np.where(x5, np.greater(eps, x17), np.greater(eps, x19)),
-        x14 * x7 * (eps - np.where(x5, x17, x19)) ** 2 + x15,
-        x15,
-    )
-
-
-def _minimised_energy__n3(eps, s0, r):
-    # minimised_energy, fixed: n = 3; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n3_body(eps, s0, r)
-
-
-def _minimised_energy__n3_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    x0 = np.greater(s0, 4.559014113909555)
-    x1 = 10.392304845413264 * r
-    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
-    x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.2193456688254154 * x5
-    x10 = deficit0
-    x11 = (
-        -0.43869133765083079 * x5 * (x10 - 2) / (20.784609690826528 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n4(eps, s0, r):
-    # minimised_energy, fixed: n = 4; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n4_body(eps, s0, r)
-
-
-def _minimised_energy__n4_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n4(s0, r)
-    x0 = np.greater_equal(s0, 4)
-    x1 = 8 * r
-    x5 = s0 - 4
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = (1 / 4) * s0 - 1
-    x10 = deficit0
-    x11 = -1 / 2 * x5 * (x10 - 2) / (16 * r + 2 * x10**2 - 6 * x10 + 4)
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n5(eps, s0, r):
-    # minimised_energy, fixed: n = 5; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n5_body(eps, s0, r)
-
-
-def _minimised_energy__n5_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    x0 = np.greater(s0, 3.8119352775338693)
-    x1 = 7.2654252800536092 * r
-    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
-    x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.26233393990019416 * x5
-    x10 = deficit0
-    x11 = (
-        -0.52466787980038831 * x5 * (x10 - 2) / (14.530850560107218 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n6(eps, s0, r):
-    # minimised_energy, fixed: n = 6; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n6_body(eps, s0, r)
-
-
-def _minimised_energy__n6_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    x0 = np.greater(s0, 3.7224194364083982)
-    x1 = 6.9282032302755088 * r
-    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
-    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.2686424829558855 * x5
-    x10 = deficit0
-    x11 = -0.537284965911771 * x5 * (x10 - 2) / (13.856406460551018 * r + 2 * x10**2 - 6 * x10 + 4)
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n7(eps, s0, r):
-    # minimised_energy, fixed: n = 7; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n7_body(eps, s0, r)
-
-
-def _minimised_energy__n7_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    x0 = np.greater_equal(s0, 3.6720688074450352)
-    x1 = 6.7420446633054008 * r
-    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
-    x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.27232605172662422 * x5
-    x10 = deficit0
-    x11 = (
-        -0.54465210345324844 * x5 * (x10 - 2) / (13.484089326610802 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n8(eps, s0, r):
-    # minimised_energy, fixed: n = 8; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n8_body(eps, s0, r)
-
-
-def _minimised_energy__n8_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    x0 = np.greater(s0, 3.6407188844978187)
-    x1 = 6.6274169979695206 * r
-    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
-    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.27467102836695251 * x5
-    x10 = deficit0
-    x11 = (
-        -0.54934205673390502 * x5 * (x10 - 2) / (13.254833995939041 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n10(eps, s0, r):
-    # minimised_energy, fixed: n = 10; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n10_body(eps, s0, r)
-
-
-def _minimised_energy__n10_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n10(s0, r)
-    x0 = np.greater_equal(s0, 3.6051058027908494)
-    x1 = 6.4983939246581262 * r
-    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
-    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.27738436947560929 * x5
-    x10 = deficit0
-    x11 = (
-        -0.55476873895121859 * x5 * (x10 - 2) / (12.996787849316252 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
-    )
-
-
-def _minimised_energy__n12(eps, s0, r):
-    # minimised_energy, fixed: n = 12; 32 operations, 8 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _minimised_energy__n12_body(eps, s0, r)
-
-
-def _minimised_energy__n12_body(eps, s0, r):
-    root0, deficit0 = _positive_cubic_root__n12(s0, r)
-    x0 = np.greater_equal(s0, 3.5863018886722142)
-    x1 = 6.4307806183469447 * r
-    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
-    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
-    x7 = np.where(x0, 1, root0**2)
-    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
-    x9 = 0.27883876791260265 * x5
-    x10 = deficit0
-    x11 = (
-        -0.55767753582520529 * x5 * (x10 - 2) / (12.861561236693889 * r + 2 * x10**2 - 6 * x10 + 4)
-    )
-    return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
-        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
-        x8,
     )
 
 
@@ -10509,4 +10075,438 @@ def _landau_tilt__n12_phidefault_body(eps, s0, r):
             * np.where(x0, 1, np.sqrt(x9)),
             np.nan,
         ),
+    )
+
+
+def minimised_energy(
+    eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
+) -> float | np.ndarray:
+    r"""Energy minimised over the tilt, E(eps) = min_theta E(eps, theta).
+
+    .. math::
+
+        E_{\min} = \begin{cases} 2 \ell^{2} n r \left(\epsilon -
+        \epsilon_{*}\left(s_0,r\right)\right)^{2} \tan{\left(\frac{\pi}{n} \right)} +
+        \frac{\left(\ell^{2} \left(\epsilon + 1\right)^{2} - 1\right)^{2}}{2} & \text{for}\:
+        \epsilon > \epsilon_{*}\left(s_0,r\right) \\\frac{\left(\ell^{2} \left(\epsilon +
+        1\right)^{2} - 1\right)^{2}}{2} & \text{otherwise} \end{cases}
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Closed forms for n in [3, 4, 5, 6, 7, 8, 10, 12]; other values use the general form.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state size,
+    for every n and orientation (the tilt removes all perimeter tension below eps* and none
+    above).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:minimised_energy``
+    - n = 3: ``eq:vm:minimised_energy:n3``
+    - n = 4: ``eq:vm:minimised_energy:n4``
+    - n = 5: ``eq:vm:minimised_energy:n5``
+    - n = 6: ``eq:vm:minimised_energy:n6``
+    - n = 7: ``eq:vm:minimised_energy:n7``
+    - n = 8: ``eq:vm:minimised_energy:n8``
+    - n = 10: ``eq:vm:minimised_energy:n10``
+    - n = 12: ``eq:vm:minimised_energy:n12``
+
+    Paper: eq. (5), the minimised energy.
+    Derived in: derive.physics.minimisation.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    eps = _EPS.convert(eps)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if n == 10:
+        return _rt.evaluate(
+            _minimised_energy__n10,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 12:
+        return _rt.evaluate(
+            _minimised_energy__n12,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 3:
+        return _rt.evaluate(
+            _minimised_energy__n3,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 4:
+        return _rt.evaluate(
+            _minimised_energy__n4,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _minimised_energy__n5,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _minimised_energy__n6,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 7:
+        return _rt.evaluate(
+            _minimised_energy__n7,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    if n == 8:
+        return _rt.evaluate(
+            _minimised_energy__n8,
+            (
+                eps,
+                s0,
+                r,
+            ),
+            (
+                _EPS,
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _minimised_energy__general,
+        (
+            eps,
+            s0,
+            r,
+        ),
+        (
+            _EPS,
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
+
+
+def _minimised_energy__general(eps, s0, r, n):
+    # minimised_energy, fixed: none (general form); 45 operations, 16 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__general_body(eps, s0, r, n)
+
+
+def _minimised_energy__general_body(eps, s0, r, n):
+    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
+    x0 = np.sqrt(n)
+    x1 = np.tan(3.1415926535897931 / n)
+    x2 = np.sqrt(x1)
+    x3 = x0 * x2
+    x4 = 2 * x3
+    x5 = np.greater_equal(s0, x4)
+    x6 = n * r * x1
+    x7 = 2 * x6
+    x11 = -s0 + x4
+    x12 = -x11
+    x14 = np.where(x5, 1, root0**2)
+    x15 = (1 / 2) * (x14 * (eps + 1) ** 2 - 1) ** 2
+    x16 = 1 / (x0 * x2)
+    x17 = (1 / 2) * x12 * x16
+    x18 = deficit0
+    x19 = x11 * x16 * (x18 - 2) / (2 * x18**2 - 6 * x18 + 4 * x6 + 4)
+    return np.where(
+        np.where(x5, np.greater(eps, x17), np.greater(eps, x19)),
+        x14 * x7 * (eps - np.where(x5, x17, x19)) ** 2 + x15,
+        x15,
+    )
+
+
+def _minimised_energy__n3(eps, s0, r):
+    # minimised_energy, fixed: n = 3; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n3_body(eps, s0, r)
+
+
+def _minimised_energy__n3_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n3(s0, r)
+    x0 = np.greater(s0, 4.559014113909555)
+    x1 = 10.392304845413264 * r
+    # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
+    x5 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.2193456688254154 * x5
+    x10 = deficit0
+    x11 = (
+        -0.43869133765083079 * x5 * (x10 - 2) / (20.784609690826528 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n4(eps, s0, r):
+    # minimised_energy, fixed: n = 4; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n4_body(eps, s0, r)
+
+
+def _minimised_energy__n4_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    x0 = np.greater_equal(s0, 4)
+    x1 = 8 * r
+    x5 = s0 - 4
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = (1 / 4) * s0 - 1
+    x10 = deficit0
+    x11 = -1 / 2 * x5 * (x10 - 2) / (16 * r + 2 * x10**2 - 6 * x10 + 4)
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n5(eps, s0, r):
+    # minimised_energy, fixed: n = 5; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n5_body(eps, s0, r)
+
+
+def _minimised_energy__n5_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    x0 = np.greater(s0, 3.8119352775338693)
+    x1 = 7.2654252800536092 * r
+    # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
+    x5 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.26233393990019416 * x5
+    x10 = deficit0
+    x11 = (
+        -0.52466787980038831 * x5 * (x10 - 2) / (14.530850560107218 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n6(eps, s0, r):
+    # minimised_energy, fixed: n = 6; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n6_body(eps, s0, r)
+
+
+def _minimised_energy__n6_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    x0 = np.greater(s0, 3.7224194364083982)
+    x1 = 6.9282032302755088 * r
+    # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
+    x5 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.2686424829558855 * x5
+    x10 = deficit0
+    x11 = -0.537284965911771 * x5 * (x10 - 2) / (13.856406460551018 * r + 2 * x10**2 - 6 * x10 + 4)
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n7(eps, s0, r):
+    # minimised_energy, fixed: n = 7; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n7_body(eps, s0, r)
+
+
+def _minimised_energy__n7_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n7(s0, r)
+    x0 = np.greater_equal(s0, 3.6720688074450352)
+    x1 = 6.7420446633054008 * r
+    # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
+    x5 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.27232605172662422 * x5
+    x10 = deficit0
+    x11 = (
+        -0.54465210345324844 * x5 * (x10 - 2) / (13.484089326610802 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n8(eps, s0, r):
+    # minimised_energy, fixed: n = 8; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n8_body(eps, s0, r)
+
+
+def _minimised_energy__n8_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n8(s0, r)
+    x0 = np.greater(s0, 3.6407188844978187)
+    x1 = 6.6274169979695206 * r
+    # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
+    x5 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.27467102836695251 * x5
+    x10 = deficit0
+    x11 = (
+        -0.54934205673390502 * x5 * (x10 - 2) / (13.254833995939041 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n10(eps, s0, r):
+    # minimised_energy, fixed: n = 10; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n10_body(eps, s0, r)
+
+
+def _minimised_energy__n10_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n10(s0, r)
+    x0 = np.greater_equal(s0, 3.6051058027908494)
+    x1 = 6.4983939246581262 * r
+    # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
+    x5 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.27738436947560929 * x5
+    x10 = deficit0
+    x11 = (
+        -0.55476873895121859 * x5 * (x10 - 2) / (12.996787849316252 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
+    )
+
+
+def _minimised_energy__n12(eps, s0, r):
+    # minimised_energy, fixed: n = 12; 32 operations, 8 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _minimised_energy__n12_body(eps, s0, r)
+
+
+def _minimised_energy__n12_body(eps, s0, r):
+    root0, deficit0 = _positive_cubic_root__n12(s0, r)
+    x0 = np.greater_equal(s0, 3.5863018886722142)
+    x1 = 6.4307806183469447 * r
+    # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
+    x5 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
+    x7 = np.where(x0, 1, root0**2)
+    x8 = (1 / 2) * (x7 * (eps + 1) ** 2 - 1) ** 2
+    x9 = 0.27883876791260265 * x5
+    x10 = deficit0
+    x11 = (
+        -0.55767753582520529 * x5 * (x10 - 2) / (12.861561236693889 * r + 2 * x10**2 - 6 * x10 + 4)
+    )
+    return np.where(
+        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
+        x8,
     )

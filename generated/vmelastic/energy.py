@@ -13,7 +13,7 @@ from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
-__all__ = ["energy", "ground_state_size", "ground_state_deficit"]
+__all__ = ["ground_state_size", "ground_state_deficit", "energy"]
 
 # the real arguments' intervals, as the functions below check them
 _ELL = _rt.Domain("ell", lower=0.0, lower_open=True, allowed="(0, inf)")
@@ -103,6 +103,472 @@ def _positive_cubic_root__n8(s0, r):
         -x0 * ((s0 - 3.6407188844978187) - 6.6731278765260039e-17),
         both=True,
     )
+
+
+def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
+    r"""Ground-state size ell(s0, r; n) of the regular n-gon.
+
+    .. math::
+
+        \ell = \begin{cases} 1 & \text{for}\: s_0 \geq s_0^{*}\left(n\right)
+        \\\operatorname{root}_{+}\left[- \frac{r s_0 s_0^{*}\left(n\right)}{2} + x^{3} + x
+        \left(\frac{r s_0^{*}\left(n\right)^{2}}{2} - 1\right)\right] & \text{otherwise}
+        \end{cases}
+
+    Parameters
+    ----------
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Incompatible regime s0 < s0*(n): the unique positive root ell_+ of the cubic 2*ell**3 +
+    ell*r*sstar**2 - 2*ell - r*s0*sstar = 0 (with sstar = s0*(n)); it lies in (s0/s0*(n),
+    1). Compatible regime s0 >= s0*(n): ell = 1. The root is computed by a cancellation-free
+    Cardano/trigonometric start and Newton polish; near s0*(n) the deficit 1 - ell comes
+    from the factored value of the cubic at ell = 1, so it keeps full relative accuracy. The
+    size is well conditioned except for small ell with r s0*^2 close to 2, where its
+    sensitivity to r is about 1/(3 ell^2).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:ground_state_size``
+    - n = 3: ``eq:vm:ground_state_size:n3``
+    - n = 4: ``eq:vm:ground_state_size:n4``
+    - n = 5: ``eq:vm:ground_state_size:n5``
+    - n = 6: ``eq:vm:ground_state_size:n6``
+    - n = 7: ``eq:vm:ground_state_size:n7``
+    - n = 8: ``eq:vm:ground_state_size:n8``
+
+    Paper: appendix C, dE/d ell = 0 (cubic); section II.
+    Derived in: derive.physics.energy.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if n == 3:
+        return _rt.evaluate(
+            _ground_state_size__n3,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 4:
+        return _rt.evaluate(
+            _ground_state_size__n4,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _ground_state_size__n5,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _ground_state_size__n6,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 7:
+        return _rt.evaluate(
+            _ground_state_size__n7,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 8:
+        return _rt.evaluate(
+            _ground_state_size__n8,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _ground_state_size__general,
+        (
+            s0,
+            r,
+        ),
+        (
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
+
+
+def _ground_state_size__general(s0, r, n):
+    # ground_state_size, fixed: none (general form); 9 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__general_body(s0, r, n)
+
+
+def _ground_state_size__general_body(s0, r, n):
+    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
+    x0 = np.tan(3.1415926535897931 / n)
+    x1 = np.sqrt(n) * np.sqrt(x0)
+    x2 = 2 * x1
+    return np.where(np.greater_equal(s0, x2), 1, root0)
+
+
+def _ground_state_size__n3(s0, r):
+    # ground_state_size, fixed: n = 3; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n3_body(s0, r)
+
+
+def _ground_state_size__n3_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n3(s0, r)
+    return np.where(np.greater(s0, 4.559014113909555), 1, root0)
+
+
+def _ground_state_size__n4(s0, r):
+    # ground_state_size, fixed: n = 4; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n4_body(s0, r)
+
+
+def _ground_state_size__n4_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    return np.where(np.greater_equal(s0, 4), 1, root0)
+
+
+def _ground_state_size__n5(s0, r):
+    # ground_state_size, fixed: n = 5; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n5_body(s0, r)
+
+
+def _ground_state_size__n5_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    return np.where(np.greater(s0, 3.8119352775338693), 1, root0)
+
+
+def _ground_state_size__n6(s0, r):
+    # ground_state_size, fixed: n = 6; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n6_body(s0, r)
+
+
+def _ground_state_size__n6_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    return np.where(np.greater(s0, 3.7224194364083982), 1, root0)
+
+
+def _ground_state_size__n7(s0, r):
+    # ground_state_size, fixed: n = 7; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n7_body(s0, r)
+
+
+def _ground_state_size__n7_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n7(s0, r)
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 1, root0)
+
+
+def _ground_state_size__n8(s0, r):
+    # ground_state_size, fixed: n = 8; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_size__n8_body(s0, r)
+
+
+def _ground_state_size__n8_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n8(s0, r)
+    return np.where(np.greater(s0, 3.6407188844978187), 1, root0)
+
+
+def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
+    r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
+
+    .. math::
+
+        1 - \ell = \begin{cases} 0 & \text{for}\: s_0 \geq 2 \sqrt{n}
+        \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\left(1 - \operatorname{root}_{+}\left[-
+        \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + x^{3} + x \left(2 n r
+        \tan{\left(\frac{\pi}{n} \right)} - 1\right)\right]\right) & \text{otherwise}
+        \end{cases}
+
+    Parameters
+    ----------
+    s0 : float or array_like
+        target shape index P0/sqrt(A0).
+        Domain: (0, inf).
+    r : float or array_like
+        rigidity ratio kappa_P/(kappa_A A0).
+        Domain: [0, inf).
+    n : int, default 6
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    1 - ell vanishes as s0 -> s0*(n) from below (linearly, about r s0* (s0* - s0)/(r s0*^2 +
+    4)); forming 1 - ground_state_size would lose every digit there. This function keeps
+    full relative accuracy for s0 within 1e-12 of s0*(n) for the closed-form n, whose s0* is
+    carried as a two-term constant; for other n, s0*(n) is computed at run time and its
+    rounding limits the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the
+    compatible regime.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:ground_state_deficit``
+    - n = 3: ``eq:vm:ground_state_deficit:n3``
+    - n = 4: ``eq:vm:ground_state_deficit:n4``
+    - n = 5: ``eq:vm:ground_state_deficit:n5``
+    - n = 6: ``eq:vm:ground_state_deficit:n6``
+    - n = 7: ``eq:vm:ground_state_deficit:n7``
+    - n = 8: ``eq:vm:ground_state_deficit:n8``
+
+    Paper: appendix C (the same root as ground_state_size).
+    Derived in: derive.physics.energy.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    s0 = _S0.convert(s0)
+    r = _R.convert(r)
+    if n == 3:
+        return _rt.evaluate(
+            _ground_state_deficit__n3,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 4:
+        return _rt.evaluate(
+            _ground_state_deficit__n4,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 5:
+        return _rt.evaluate(
+            _ground_state_deficit__n5,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 6:
+        return _rt.evaluate(
+            _ground_state_deficit__n6,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 7:
+        return _rt.evaluate(
+            _ground_state_deficit__n7,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    if n == 8:
+        return _rt.evaluate(
+            _ground_state_deficit__n8,
+            (
+                s0,
+                r,
+            ),
+            (
+                _S0,
+                _R,
+            ),
+        )
+    return _rt.evaluate(
+        _ground_state_deficit__general,
+        (
+            s0,
+            r,
+        ),
+        (
+            _S0,
+            _R,
+        ),
+        extra=(n,),
+    )
+
+
+def _ground_state_deficit__general(s0, r, n):
+    # ground_state_deficit, fixed: none (general form); 9 operations, 3 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__general_body(s0, r, n)
+
+
+def _ground_state_deficit__general_body(s0, r, n):
+    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
+    x0 = np.tan(3.1415926535897931 / n)
+    x1 = np.sqrt(n) * np.sqrt(x0)
+    x2 = 2 * x1
+    return np.where(np.greater_equal(s0, x2), 0, deficit0)
+
+
+def _ground_state_deficit__n3(s0, r):
+    # ground_state_deficit, fixed: n = 3; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n3_body(s0, r)
+
+
+def _ground_state_deficit__n3_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n3(s0, r)
+    return np.where(np.greater(s0, 4.559014113909555), 0, deficit0)
+
+
+def _ground_state_deficit__n4(s0, r):
+    # ground_state_deficit, fixed: n = 4; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n4_body(s0, r)
+
+
+def _ground_state_deficit__n4_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n4(s0, r)
+    return np.where(np.greater_equal(s0, 4), 0, deficit0)
+
+
+def _ground_state_deficit__n5(s0, r):
+    # ground_state_deficit, fixed: n = 5; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n5_body(s0, r)
+
+
+def _ground_state_deficit__n5_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n5(s0, r)
+    return np.where(np.greater(s0, 3.8119352775338693), 0, deficit0)
+
+
+def _ground_state_deficit__n6(s0, r):
+    # ground_state_deficit, fixed: n = 6; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n6_body(s0, r)
+
+
+def _ground_state_deficit__n6_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n6(s0, r)
+    return np.where(np.greater(s0, 3.7224194364083982), 0, deficit0)
+
+
+def _ground_state_deficit__n7(s0, r):
+    # ground_state_deficit, fixed: n = 7; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n7_body(s0, r)
+
+
+def _ground_state_deficit__n7_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n7(s0, r)
+    return np.where(np.greater_equal(s0, 3.6720688074450352), 0, deficit0)
+
+
+def _ground_state_deficit__n8(s0, r):
+    # ground_state_deficit, fixed: n = 8; 1 operations, 0 intermediates
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
+        return _ground_state_deficit__n8_body(s0, r)
+
+
+def _ground_state_deficit__n8_body(s0, r):
+    root0, deficit0 = _positive_cubic_root__n8(s0, r)
+    return np.where(np.greater(s0, 3.6407188844978187), 0, deficit0)
 
 
 def energy(
@@ -744,469 +1210,3 @@ def _energy__n8_phidefault(eps, theta, s0, r, ell):
         )
         - s0
     ) ** 2 + (1 / 2) * (ell**2 * x0**2 - 1) ** 2
-
-
-def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Ground-state size ell(s0, r; n) of the regular n-gon.
-
-    .. math::
-
-        \ell = \begin{cases} 1 & \text{for}\: s_0 \geq s_0^{*}\left(n\right)
-        \\\operatorname{root}_{+}\left[- \frac{r s_0 s_0^{*}\left(n\right)}{2} + x^{3} + x
-        \left(\frac{r s_0^{*}\left(n\right)^{2}}{2} - 1\right)\right] & \text{otherwise}
-        \end{cases}
-
-    Parameters
-    ----------
-    s0 : float or array_like
-        target shape index P0/sqrt(A0).
-        Domain: (0, inf).
-    r : float or array_like
-        rigidity ratio kappa_P/(kappa_A A0).
-        Domain: [0, inf).
-    n : int, default 6
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Incompatible regime s0 < s0*(n): the unique positive root ell_+ of the cubic 2*ell**3 +
-    ell*r*sstar**2 - 2*ell - r*s0*sstar = 0 (with sstar = s0*(n)); it lies in (s0/s0*(n),
-    1). Compatible regime s0 >= s0*(n): ell = 1. The root is computed by a cancellation-free
-    Cardano/trigonometric start and Newton polish; near s0*(n) the deficit 1 - ell comes
-    from the factored value of the cubic at ell = 1, so it keeps full relative accuracy. The
-    size is well conditioned except for small ell with r s0*^2 close to 2, where its
-    sensitivity to r is about 1/(3 ell^2).
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:ground_state_size``
-    - n = 3: ``eq:vm:ground_state_size:n3``
-    - n = 4: ``eq:vm:ground_state_size:n4``
-    - n = 5: ``eq:vm:ground_state_size:n5``
-    - n = 6: ``eq:vm:ground_state_size:n6``
-    - n = 7: ``eq:vm:ground_state_size:n7``
-    - n = 8: ``eq:vm:ground_state_size:n8``
-
-    Paper: appendix C, dE/d ell = 0 (cubic); section II.
-    Derived in: derive.physics.energy.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    s0 = _S0.convert(s0)
-    r = _R.convert(r)
-    if n == 3:
-        return _rt.evaluate(
-            _ground_state_size__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 4:
-        return _rt.evaluate(
-            _ground_state_size__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 5:
-        return _rt.evaluate(
-            _ground_state_size__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 6:
-        return _rt.evaluate(
-            _ground_state_size__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 7:
-        return _rt.evaluate(
-            _ground_state_size__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 8:
-        return _rt.evaluate(
-            _ground_state_size__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _ground_state_size__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
-
-
-def _ground_state_size__general(s0, r, n):
-    # ground_state_size, fixed: none (general form); 9 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__general_body(s0, r, n)
-
-
-def _ground_state_size__general_body(s0, r, n):
-    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
-    x0 = np.tan(3.1415926535897931 / n)
-    x1 = np.sqrt(n) * np.sqrt(x0)
-    x2 = 2 * x1
-    return np.where(np.greater_equal(s0, x2), 1, root0)
-
-
-def _ground_state_size__n3(s0, r):
-    # ground_state_size, fixed: n = 3; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n3_body(s0, r)
-
-
-def _ground_state_size__n3_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    return np.where(np.greater(s0, 4.559014113909555), 1, root0)
-
-
-def _ground_state_size__n4(s0, r):
-    # ground_state_size, fixed: n = 4; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n4_body(s0, r)
-
-
-def _ground_state_size__n4_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n4(s0, r)
-    return np.where(np.greater_equal(s0, 4), 1, root0)
-
-
-def _ground_state_size__n5(s0, r):
-    # ground_state_size, fixed: n = 5; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n5_body(s0, r)
-
-
-def _ground_state_size__n5_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    return np.where(np.greater(s0, 3.8119352775338693), 1, root0)
-
-
-def _ground_state_size__n6(s0, r):
-    # ground_state_size, fixed: n = 6; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n6_body(s0, r)
-
-
-def _ground_state_size__n6_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    return np.where(np.greater(s0, 3.7224194364083982), 1, root0)
-
-
-def _ground_state_size__n7(s0, r):
-    # ground_state_size, fixed: n = 7; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n7_body(s0, r)
-
-
-def _ground_state_size__n7_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    return np.where(np.greater_equal(s0, 3.6720688074450352), 1, root0)
-
-
-def _ground_state_size__n8(s0, r):
-    # ground_state_size, fixed: n = 8; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_size__n8_body(s0, r)
-
-
-def _ground_state_size__n8_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    return np.where(np.greater(s0, 3.6407188844978187), 1, root0)
-
-
-def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
-
-    .. math::
-
-        1 - \ell = \begin{cases} 0 & \text{for}\: s_0 \geq 2 \sqrt{n}
-        \sqrt{\tan{\left(\frac{\pi}{n} \right)}} \\\left(1 - \operatorname{root}_{+}\left[-
-        \sqrt{n} r s_0 \sqrt{\tan{\left(\frac{\pi}{n} \right)}} + x^{3} + x \left(2 n r
-        \tan{\left(\frac{\pi}{n} \right)} - 1\right)\right]\right) & \text{otherwise}
-        \end{cases}
-
-    Parameters
-    ----------
-    s0 : float or array_like
-        target shape index P0/sqrt(A0).
-        Domain: (0, inf).
-    r : float or array_like
-        rigidity ratio kappa_P/(kappa_A A0).
-        Domain: [0, inf).
-    n : int, default 6
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    1 - ell vanishes as s0 -> s0*(n) from below (linearly, about r s0* (s0* - s0)/(r s0*^2 +
-    4)); forming 1 - ground_state_size would lose every digit there. This function keeps
-    full relative accuracy for s0 within 1e-12 of s0*(n) for the closed-form n, whose s0* is
-    carried as a two-term constant; for other n, s0*(n) is computed at run time and its
-    rounding limits the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the
-    compatible regime.
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:ground_state_deficit``
-    - n = 3: ``eq:vm:ground_state_deficit:n3``
-    - n = 4: ``eq:vm:ground_state_deficit:n4``
-    - n = 5: ``eq:vm:ground_state_deficit:n5``
-    - n = 6: ``eq:vm:ground_state_deficit:n6``
-    - n = 7: ``eq:vm:ground_state_deficit:n7``
-    - n = 8: ``eq:vm:ground_state_deficit:n8``
-
-    Paper: appendix C (the same root as ground_state_size).
-    Derived in: derive.physics.energy.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    s0 = _S0.convert(s0)
-    r = _R.convert(r)
-    if n == 3:
-        return _rt.evaluate(
-            _ground_state_deficit__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 4:
-        return _rt.evaluate(
-            _ground_state_deficit__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 5:
-        return _rt.evaluate(
-            _ground_state_deficit__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 6:
-        return _rt.evaluate(
-            _ground_state_deficit__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 7:
-        return _rt.evaluate(
-            _ground_state_deficit__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 8:
-        return _rt.evaluate(
-            _ground_state_deficit__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _ground_state_deficit__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
-
-
-def _ground_state_deficit__general(s0, r, n):
-    # ground_state_deficit, fixed: none (general form); 9 operations, 3 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__general_body(s0, r, n)
-
-
-def _ground_state_deficit__general_body(s0, r, n):
-    root0, deficit0 = _positive_cubic_root__general(s0, r, n)
-    x0 = np.tan(3.1415926535897931 / n)
-    x1 = np.sqrt(n) * np.sqrt(x0)
-    x2 = 2 * x1
-    return np.where(np.greater_equal(s0, x2), 0, deficit0)
-
-
-def _ground_state_deficit__n3(s0, r):
-    # ground_state_deficit, fixed: n = 3; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n3_body(s0, r)
-
-
-def _ground_state_deficit__n3_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n3(s0, r)
-    return np.where(np.greater(s0, 4.559014113909555), 0, deficit0)
-
-
-def _ground_state_deficit__n4(s0, r):
-    # ground_state_deficit, fixed: n = 4; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n4_body(s0, r)
-
-
-def _ground_state_deficit__n4_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n4(s0, r)
-    return np.where(np.greater_equal(s0, 4), 0, deficit0)
-
-
-def _ground_state_deficit__n5(s0, r):
-    # ground_state_deficit, fixed: n = 5; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n5_body(s0, r)
-
-
-def _ground_state_deficit__n5_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n5(s0, r)
-    return np.where(np.greater(s0, 3.8119352775338693), 0, deficit0)
-
-
-def _ground_state_deficit__n6(s0, r):
-    # ground_state_deficit, fixed: n = 6; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n6_body(s0, r)
-
-
-def _ground_state_deficit__n6_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n6(s0, r)
-    return np.where(np.greater(s0, 3.7224194364083982), 0, deficit0)
-
-
-def _ground_state_deficit__n7(s0, r):
-    # ground_state_deficit, fixed: n = 7; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n7_body(s0, r)
-
-
-def _ground_state_deficit__n7_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n7(s0, r)
-    return np.where(np.greater_equal(s0, 3.6720688074450352), 0, deficit0)
-
-
-def _ground_state_deficit__n8(s0, r):
-    # ground_state_deficit, fixed: n = 8; 1 operations, 0 intermediates
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _ground_state_deficit__n8_body(s0, r)
-
-
-def _ground_state_deficit__n8_body(s0, r):
-    root0, deficit0 = _positive_cubic_root__n8(s0, r)
-    return np.where(np.greater(s0, 3.6407188844978187), 0, deficit0)

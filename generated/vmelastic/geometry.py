@@ -14,11 +14,11 @@ from numpy.typing import ArrayLike
 from . import _runtime as _rt
 
 __all__ = [
-    "polygon_area",
     "area",
-    "perimeter",
     "isoperimetric_quotient",
+    "polygon_area",
     "edge_length",
+    "perimeter",
     "perimeter_d_theta",
     "perimeter_d2_eps_theta",
     "perimeter_d2_theta",
@@ -39,62 +39,6 @@ _THETA = _rt.Domain(
     upper_open=True,
     allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
 )
-
-
-def polygon_area(ell0: ArrayLike, n: int) -> float | np.ndarray:
-    r"""Area of the regular n-gon of edge length ell0.
-
-    .. math::
-
-        A = \frac{\ell_0^{2} n \cot{\left(\frac{\pi}{n} \right)}}{4}
-
-    Parameters
-    ----------
-    ell0 : float or array_like
-        edge length of the regular polygon.
-        Domain: (0, inf).
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Derived from n triangles about the centre; equal to the shoelace area of the vertices
-    built from the edges nu_alpha for every explicit n the pipeline derives.
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:polygon_area``
-
-    Paper: appendix C, A = (n/4) ell0^2 cot(pi/n).
-    Derived in: derive.physics.geometry.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    ell0 = _ELL0.convert(ell0)
-    return _rt.evaluate(_polygon_area__general, (ell0,), (_ELL0,), extra=(n,))
-
-
-def _polygon_area__general(ell0, n):
-    # polygon_area, fixed: none (general form); 6 operations, 0 intermediates
-    return (1 / 4) * ell0**2 * n * (1 / (np.tan(3.1415926535897931 / n)))
 
 
 def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
@@ -159,6 +103,168 @@ def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
 def _area__general(eps, ell):
     # area, fixed: none (general form); 4 operations, 0 intermediates
     return ell**2 * (eps + 1) ** 2
+
+
+def isoperimetric_quotient(n: int) -> float | np.ndarray:
+    r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
+
+    .. math::
+
+        s_0^{*} = 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+
+    Parameters
+    ----------
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        A float.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Tends to 2 sqrt(pi) as n -> infinity (the disc).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:isoperimetric_quotient``
+
+    Paper: eq. (1), eq:isoperimetric.
+    Derived in: derive.physics.geometry.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    return _rt.evaluate(_isoperimetric_quotient__general, (), (), extra=(n,))
+
+
+def _isoperimetric_quotient__general(n):
+    # isoperimetric_quotient, fixed: none (general form); 8 operations, 0 intermediates
+    return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
+
+
+def polygon_area(ell0: ArrayLike, n: int) -> float | np.ndarray:
+    r"""Area of the regular n-gon of edge length ell0.
+
+    .. math::
+
+        A = \frac{\ell_0^{2} n \cot{\left(\frac{\pi}{n} \right)}}{4}
+
+    Parameters
+    ----------
+    ell0 : float or array_like
+        edge length of the regular polygon.
+        Domain: (0, inf).
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Derived from n triangles about the centre; equal to the shoelace area of the vertices
+    built from the edges nu_alpha for every explicit n the pipeline derives.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:polygon_area``
+
+    Paper: appendix C, A = (n/4) ell0^2 cot(pi/n).
+    Derived in: derive.physics.geometry.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    ell0 = _ELL0.convert(ell0)
+    return _rt.evaluate(_polygon_area__general, (ell0,), (_ELL0,), extra=(n,))
+
+
+def _polygon_area__general(ell0, n):
+    # polygon_area, fixed: none (general form); 6 operations, 0 intermediates
+    return (1 / 4) * ell0**2 * n * (1 / (np.tan(3.1415926535897931 / n)))
+
+
+def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
+    r"""Edge length ell0 of the regular n-gon of area ell^2.
+
+    .. math::
+
+        \ell_0 = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
+
+    Parameters
+    ----------
+    ell : float or array_like
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:edge_length``
+
+    Paper: section II, the prefactor of eq. (4); appendix C, ell = ell0/sqrt(A0).
+    Derived in: derive.physics.geometry.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    ell = _ELL.convert(ell)
+    return _rt.evaluate(_edge_length__general, (ell,), (_ELL,), extra=(n,))
+
+
+def _edge_length__general(ell, n):
+    # edge_length, fixed: none (general form); 9 operations, 0 intermediates
+    return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def perimeter(
@@ -758,112 +864,6 @@ def _perimeter__n8_phidefault(eps, theta, ell):
         + 2
     )
     return x0 * x3
-
-
-def isoperimetric_quotient(n: int) -> float | np.ndarray:
-    r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
-
-    .. math::
-
-        s_0^{*} = 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
-
-    Parameters
-    ----------
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        A float.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Tends to 2 sqrt(pi) as n -> infinity (the disc).
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:isoperimetric_quotient``
-
-    Paper: eq. (1), eq:isoperimetric.
-    Derived in: derive.physics.geometry.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.evaluate(_isoperimetric_quotient__general, (), (), extra=(n,))
-
-
-def _isoperimetric_quotient__general(n):
-    # isoperimetric_quotient, fixed: none (general form); 8 operations, 0 intermediates
-    return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
-
-
-def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
-    r"""Edge length ell0 of the regular n-gon of area ell^2.
-
-    .. math::
-
-        \ell_0 = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
-
-    Parameters
-    ----------
-    ell : float or array_like
-        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
-        Domain: (0, inf).
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:edge_length``
-
-    Paper: section II, the prefactor of eq. (4); appendix C, ell = ell0/sqrt(A0).
-    Derived in: derive.physics.geometry.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    ell = _ELL.convert(ell)
-    return _rt.evaluate(_edge_length__general, (ell,), (_ELL,), extra=(n,))
-
-
-def _edge_length__general(ell, n):
-    # edge_length, fixed: none (general form); 9 operations, 0 intermediates
-    return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def perimeter_d_theta(

@@ -19,7 +19,7 @@ import sympy as sp
 
 from ...core.ir import DEFAULT, Family, Variant
 from ...core.registry import Registry
-from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION
+from ...core.symbols import ARGUMENTS
 from .. import EmitInputs
 from ..staging import Staging, environment, header_lines
 from .layout import Layout
@@ -55,7 +55,7 @@ def ordered_variants(family: Family) -> list[Variant]:
 def _lhs(family: Family, variant: Variant) -> str:
     if family.lhs is not None:
         return latex(family.lhs)
-    tex, macro = QUANTITY_NOTATION.get(family.name, (family.name, ""))
+    tex, macro = family.notation if family.declared_notation else (family.name, "")
     args = [a for a in family.free_args(variant) if not a.notation.parameter]
     shown = ",".join("\\" + a.notation.macro for a in args)
     if not macro:  # notation without a macro of its own: written out

@@ -12,8 +12,9 @@ from __future__ import annotations
 import sympy as sp
 from sympy.printing.latex import LatexPrinter
 
+from ...core import registry
 from ...core.forms import PositiveCubicRoot
-from ...core.symbols import ARGUMENTS, QUANTITY_NOTATION
+from ...core.symbols import ARGUMENTS
 
 #: symbols outside the arguments' notation: ell_+, sstar and the printed side's own
 #: (derive/paper/printed.py; SymPy would print mathcal_R as \mathcal{math}_R)
@@ -22,15 +23,9 @@ EXTRA_SYMBOLS = {"ell_+": r"\ell_{+}", "sstar": r"s_0^{*}", "mathcal_R": r"\math
 
 
 def notation_macros() -> list[tuple[str, str, str]]:
-    """(macro, definition, description) of every macro tex/macros.tex defines: the arguments'
-    notation, then the quantities' (a macro two quantities share is defined once)."""
-    out = [(x.macro, x.latex, x.description) for x in ARGUMENTS.values()]
-    seen = {macro for macro, _, _ in out}
-    for name, (tex, macro) in QUANTITY_NOTATION.items():
-        if macro and macro not in seen:
-            out.append((macro, tex, name.replace("_", " ")))
-            seen.add(macro)
-    return out
+    """(macro, definition, description) of every macro tex/macros.tex defines: each an
+    argument's or a declared quantity's (see :func:`derive.core.registry.notation_macros`)."""
+    return registry.notation_macros()
 
 
 def macro_definitions() -> dict[str, str]:
@@ -45,6 +40,8 @@ class NotationPrinter(LatexPrinter):
         super().__init__(settings or {})
         self.macros = macros
         self.by_name = {x.name: x for x in ARGUMENTS.values()}
+        #: every declared quantity's (LaTeX, macro): displays name other quantities
+        self.quantities = registry.quantity_notation()
         self._printed: dict[sp.Basic, str] = {}
 
     def _print(self, expr, **kwargs) -> str:
@@ -63,8 +60,8 @@ class NotationPrinter(LatexPrinter):
         note = self.by_name.get(expr.name)
         if note is not None:
             return "\\" + note.macro if self.macros else note.latex
-        if expr.name in QUANTITY_NOTATION:  # a quantity standing alone in a display
-            latex, macro = QUANTITY_NOTATION[expr.name]
+        if expr.name in self.quantities:  # a quantity standing alone in a display
+            latex, macro = self.quantities[expr.name]
             return "\\" + macro if self.macros and macro else latex
         if expr.name in EXTRA_SYMBOLS:
             return EXTRA_SYMBOLS[expr.name]
@@ -81,8 +78,8 @@ class NotationPrinter(LatexPrinter):
 
     def _print_Function(self, expr, exp=None):
         name = type(expr).__name__
-        if name in QUANTITY_NOTATION:
-            latex, macro = QUANTITY_NOTATION[name]
+        if name in self.quantities:
+            latex, macro = self.quantities[name]
             head = "\\" + macro if self.macros else latex
             args = ",".join(self._print(a) for a in expr.args)
             out = rf"{head}\left({args}\right)"
