@@ -3,8 +3,9 @@
 Every backend (``python``, ``numba``, ``latex``, ``errata``) has an ``emitter.py`` with an
 object ``EMITTER`` that has a ``name`` and ``emit(inputs, staging)``, a printer where it prints
 expressions, and its ``templates/`` beside it. Emitters know quantities, arguments, domains,
-variants and notation, all read from the IR; they know nothing of the physics. The pipeline
-runs the list :func:`emitters_for` gives, in order, into one
+variants and notation, all read from the IR; they know nothing of the physics. A backend is
+registered once, for the output kind a scene names (:func:`register_backend`); the pipeline
+runs the list :func:`emitters_for` gives, in the kinds' order of registration, into one
 :class:`~derive.emit.staging.Staging`.
 """
 
@@ -59,15 +60,41 @@ class Emitter(Protocol):
     def emit(self, inputs: EmitInputs, staging: Staging) -> None: ...
 
 
-#: output kind -> backends that produce it, in order
-BACKENDS = {"python": ("python",), "compiled": ("numba",), "latex": ("latex",),
-            "errata": ("errata",)}
+#: output kind -> the modules whose ``EMITTER`` produces it, kinds in registration order
+BACKENDS: dict[str, tuple[str, ...]] = {}
+
+#: the output kind that follows the python package when a scene asks for compiled kernels
+COMPILED = "compiled"
+
+
+def register_backend(kind: str, module: str) -> None:
+    """Register ``module`` (a module path holding an ``EMITTER``) as a producer of the output
+    kind ``kind``, which a scene's ``outputs`` may then name. Registering it again is a no-op;
+    kinds run in the order they were first registered, a kind's modules in theirs."""
+    if not kind.isidentifier():
+        raise ValueError(f"output kind {kind!r} is not a name")
+    if module not in BACKENDS.get(kind, ()):
+        BACKENDS[kind] = (*BACKENDS.get(kind, ()), module)
+
+
+for _kind, _backend in (("python", "python"), (COMPILED, "numba"), ("latex", "latex"),
+                        ("errata", "errata")):
+    register_backend(_kind, f"{__name__}.{_backend}.emitter")
+
+
+def output_kinds() -> tuple[str, ...]:
+    """The output kinds a scene may name (the compiled kernels come with ``compiled =``)."""
+    return tuple(kind for kind in BACKENDS if kind != COMPILED)
 
 
 def emitters_for(outputs: tuple[str, ...], compiled: bool) -> list[Emitter]:
     """The emitters for a scene's outputs (numba with Python, when it asks for compiled
-    kernels), each backend's ``EMITTER``."""
-    kinds = [k for k in ("python", "compiled", "latex", "errata")
-             if k in outputs or (k == "compiled" and compiled and "python" in outputs)]
-    return [importlib.import_module(f"{__name__}.{backend}.emitter").EMITTER
-            for kind in kinds for backend in BACKENDS[kind]]
+    kernels), each registered module's ``EMITTER``."""
+    unknown = [kind for kind in outputs if kind not in BACKENDS]
+    if unknown:
+        raise ValueError(f"no backend produces output {unknown[0]!r}; registered: "
+                         f"{', '.join(BACKENDS)}")
+    kinds = [k for k in BACKENDS
+             if k in outputs or (k == COMPILED and compiled and "python" in outputs)]
+    return [importlib.import_module(module).EMITTER for kind in kinds
+            for module in BACKENDS[kind]]

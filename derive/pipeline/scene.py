@@ -36,9 +36,11 @@ else:  # pragma: no cover - Python 3.10
 
 from ..core import registry
 from ..core.registry import ORIENTATIONS, Selection
+from ..emit import output_kinds
 
 REPO = Path(__file__).resolve().parent.parent.parent
 SCENES_DIR = REPO / "derive" / "scenes"
+#: a scene's outputs unless it names them (any registered output kind may be named)
 OUTPUTS = ("python", "latex", "errata")
 
 
@@ -239,8 +241,8 @@ def parse(data: dict, path: Path) -> Scene:
                             check=lambda o: None if o in ORIENTATIONS else
                             f"unknown orientation {o!r}; allowed: {', '.join(ORIENTATIONS)}")
     outputs = _list_of(path, data, "outputs", str,
-                       check=lambda o: None if o in OUTPUTS else
-                       f"unknown output {o!r}; allowed: {', '.join(OUTPUTS)}")
+                       check=lambda o: None if o in output_kinds() else
+                       f"unknown output {o!r}; allowed: {', '.join(output_kinds())}")
     figures = _list_of(path, data, "figures", str, check=_figure_problem) or ()
     for key, kind in (("symbolic", bool), ("description", str), ("package", str),
                       ("example", str)):
