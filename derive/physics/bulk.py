@@ -18,10 +18,10 @@ from ..core.symbols import STRETCH, ell, eps, strain
 from ..paper.citations import eq
 from .energy import energy_from
 from .transition import (
-    EPS_STAR,
     FLAT_VARIANTS,
     flat_args,
     ground_state_form,
+    on_rigid_branch,
     sstar,
 )
 
@@ -48,15 +48,16 @@ def bulk_modulus_branches(sides: int | None) -> tuple[sp.Expr, sp.Expr]:
 @cache
 def bulk_modulus_expr(sides: int | None, at: sp.Expr = eps) -> sp.Expr:
     rigid, floppy = bulk_modulus_branches(sides)
-    return sp.Piecewise((rigid.subs(eps, at), at > EPS_STAR), (floppy.subs(eps, at), True))
+    return sp.Piecewise((rigid.subs(eps, at), on_rigid_branch(at)),
+                        (floppy.subs(eps, at), True))
 
 
 def _bulk_notes() -> str:
     rigid, floppy = bulk_modulus_branches(None)
-    return (f"Minimisation before differentiation. Rigid branch eps > eps*: "
-            f"{sp.sstr(rigid.subs(STRETCH, 1 + eps))}; floppy branch eps <= eps*: "
-            f"{sp.sstr(floppy.subs(STRETCH, 1 + eps))} (the value at eps* itself), with ell "
-            "the ground-state size. The jump at eps* is r s0*(n)^2/2.")
+    return (f"Minimisation before differentiation. Rigid branch eps >= eps*: "
+            f"{sp.sstr(rigid.subs(STRETCH, 1 + eps))} (the value at eps* itself: the untilted "
+            f"cell); floppy branch eps < eps*: {sp.sstr(floppy.subs(STRETCH, 1 + eps))}, with "
+            "ell the ground-state size. The jump at eps* is r s0*(n)^2/2.")
 
 
 @quantity("bulk_modulus", notation=("K", "vmbulk"),
@@ -90,12 +91,12 @@ def bulk_modulus_jump(n):
           notes="Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies "
           "between -|eps| and +|eps|.")
 def bulk_modulus_asymmetry(n, need):
-    # K = K_floppy + jump [eps > eps*] with a strain-independent jump, so the smooth
+    # K = K_floppy + jump [eps >= eps*] with a strain-independent jump, so the smooth
     # part of K(+x) - K(-x) is formed symbolically (12 ell^2 x): no cancellation at small x
     rigid, floppy = bulk_modulus_branches(n)
     jump = sp.simplify(rigid - floppy)
     assert eps not in jump.free_symbols and STRETCH not in jump.free_symbols
     smooth = sp.factor(sp.expand(floppy.subs(eps, strain) - floppy.subs(eps, -strain)))
-    step = sp.Piecewise((1, strain > EPS_STAR), (0, True)) \
-        - sp.Piecewise((1, -strain > EPS_STAR), (0, True))
+    step = sp.Piecewise((1, on_rigid_branch(strain)), (0, True)) \
+        - sp.Piecewise((1, on_rigid_branch(-strain)), (0, True))
     return ground_state_form(smooth + jump * step, n, need)

@@ -21,13 +21,13 @@ from ..paper.citations import eq
 from . import geometry, tilt_series
 from .bulk import bulk_modulus_branches, flat_branches
 from .transition import (
-    EPS_STAR,
     LANDAU_SIDES,
     TENSION,
     at_ground_state,
     at_ground_state_tension,
     call,
     display_form,
+    on_rigid_branch,
     sstar,
     tension_form,
 )
@@ -180,7 +180,7 @@ def landau_tilt(n, phi, need):
     # alpha and beta carry the perimeter stiffness r as a factor (shear keeps the area): r
     # cancels from their ratio, which then holds at r = 0 too (its limit r -> 0+)
     a, b = (_without_factor(tension_form(k * coeffs[m], n), r) for k, m in ((2, 2), (4, 4)))
-    pre = sp.Piecewise((0, eps >= EPS_STAR), (sp.sqrt(-a / b), b > 0), (sp.nan, True))
+    pre = sp.Piecewise((0, on_rigid_branch()), (sp.sqrt(-a / b), b > 0), (sp.nan, True))
     display = sp.Piecewise((0, ALPHA >= 0), (sp.sqrt(-ALPHA / BETA), True))
     return Form(at_ground_state(pre, n, need), display)
 
@@ -199,7 +199,7 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None, nee
     # back to the tension form (s0 = s0* ell lambda - Delta) for a stable evaluation
     second = second.subs(s0, star * ell * STRETCH - TENSION)
     k_rigid, _ = bulk_modulus_branches(sides)
-    pre = sp.Piecewise((k_rigid, eps >= EPS_STAR), (tension_form(second, sides), True))
+    pre = sp.Piecewise((k_rigid, on_rigid_branch()), (tension_form(second, sides), True))
     return at_ground_state(pre, sides, need)
 
 
@@ -216,6 +216,7 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None, nee
 def landau_bulk_modulus(n, phi, need):
     e0 = sp.Symbol("E_0")
     display = sp.Piecewise(
-        (sp.Derivative(e0, eps, 2) / (2 * ell**2), eps >= call("critical_strain", s0, r)),
+        (sp.Derivative(e0, eps, 2) / (2 * ell**2),
+         on_rigid_branch(eps, call("critical_strain", s0, r))),
         (sp.Derivative(e0 - ALPHA**2 / (4 * BETA), eps, 2) / (2 * ell**2), True))
     return Form(landau_bulk_modulus_expr(n, phi, need), display)

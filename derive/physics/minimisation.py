@@ -29,6 +29,7 @@ from .transition import (
     call,
     flat_args,
     ground_state_form,
+    on_rigid_branch,
     sstar,
 )
 
@@ -89,7 +90,7 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None,
           "of the edges' excess lengths, a sum of non-negative terms; for eps >= eps* it is 0. "
           "Emitted for explicit n only.")
 def minimising_tilt(n, phi, need):
-    shown = sp.Piecewise((0, eps >= call("critical_strain", s0, r)),
+    shown = sp.Piecewise((0, on_rigid_branch(eps, call("critical_strain", s0, r))),
                          (sp.Symbol(r"\theta_{p = s_0}"), True))
     return Form(minimising_tilt_expr(n, phi, need("critical_strain", n=n).expr), shown)
 
@@ -104,7 +105,7 @@ def minimised_energy_expr(sides: int | None) -> sp.Expr:
     check = energy_from(ell**2 * (1 + eps) ** 2, star * ell * (1 + eps)) - floppy \
         - r / 2 * (star * ell * (eps - (s0 / (star * ell) - 1))) ** 2
     assert sp.simplify(check) == 0
-    return sp.Piecewise((rigid, eps > eps_star), (floppy, True))
+    return sp.Piecewise((rigid, on_rigid_branch(eps, eps_star)), (floppy, True))
 
 
 @quantity("minimised_energy", notation=(r"E_{\min}", "vmenergymin"),

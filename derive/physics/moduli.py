@@ -71,7 +71,7 @@ from ..core.ir import Requires, argument
 from ..core.registry import Form, Orientation, Sides, quantity
 from ..core.symbols import STRETCH, ell, eps, phi, r, s0
 from . import geometry
-from .transition import EPS_STAR, sstar
+from .transition import EPS_STAR, on_rigid_branch, sstar
 
 _T = sp.Symbol("t", real=True)  # tan(theta) of the state
 _D = sp.Symbol("Dp", real=True)  # (p - s0)/(ell lambda) of the state (tension per size)
@@ -361,7 +361,7 @@ def _branches(make, sides: int, phi_, need) -> sp.Expr:
     orientation, state = _orientation(sides, phi_), State(need, sides, phi_)
     rigid = make(rigid_tensor(sides, orientation))
     floppy = make(voigt_tensor(sides, orientation)).xreplace({_D: 0})
-    pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
+    pre = sp.Piecewise((rigid, on_rigid_branch()), (floppy, True))
     return _at_tilt(_ground(pre, state), state)
 
 
@@ -391,7 +391,7 @@ def _tilt_relaxed(make, sides: int, phi_, need) -> sp.Expr:
     floppy = tuple(x.xreplace({_D: 0}) for x in voigt_tensor(sides, orientation))
     c_e, c_tt = (x.xreplace({_D: 0}) for x in tilt_coupling(sides, orientation, True)[:2])
     floppy_b = floppy[0] - c_e * c_e.T / c_tt
-    pre = sp.Piecewise((make((rigid_b,)), eps >= EPS_STAR), (make((floppy_b,)), True))
+    pre = sp.Piecewise((make((rigid_b,)), on_rigid_branch()), (make((floppy_b,)), True))
     return _at_tilt(_ground(pre, state), state)
 
 
@@ -451,12 +451,15 @@ def moduli_args() -> tuple:
             argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation"))
 
 
-#: what every affine modulus of the mean-field cell declares alike
-AFFINE = {"topic": "moduli", "args": moduli_args(), "variants": MODULI_VARIANTS,
-          "depends": ("minimising_tilt", "ground_state_size", "critical_strain")}
+#: what every affine modulus of the mean-field cell declares alike (its dependencies are
+#: the state's values its form contains: eps* always, the size and the tilt where they stay)
+AFFINE = {"topic": "moduli", "args": moduli_args(), "variants": MODULI_VARIANTS}
+_EVERY = ("minimising_tilt", "ground_state_size", "critical_strain")
+_UNTILTED = ("ground_state_size", "critical_strain")  # the tilt cancels from the form
+_SIZE_FREE = ("minimising_tilt", "critical_strain")  # the size cancels from the form
 
 #: the principal shear moduli also read the ground state's deficit
-PRINCIPAL = {**AFFINE, "depends": (*AFFINE["depends"], "ground_state_deficit")}
+PRINCIPAL = {**AFFINE, "depends": (*_EVERY, "ground_state_deficit")}
 
 NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremental strain of "
          "the pre-stressed state, as a mechanical test measures it), per unit current area. "
@@ -466,7 +469,7 @@ NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremen
 
 
 @quantity("isotropic_stress", notation=(r"\sigma", "vmstress"),
-          **AFFINE,
+          **AFFINE, depends=_UNTILTED,
           description="Cauchy stress sigma of the state, hydrostatic: sigma = (a - 1) + r D "
           "s0*/2 on the rigid branch, a - 1 below eps* (positive: tension; the 2D pressure "
           "is -sigma)",
@@ -481,7 +484,7 @@ def isotropic_stress(n, phi, need):
 
 
 @quantity("tensor_bulk_modulus", notation=("B", "vmtensorbulk"),
-          **AFFINE,
+          **AFFINE, depends=_EVERY,
           description="Bulk modulus with the tilt held, K = (C11 + C22 + 2 C12)/4 of the "
           "stress-response tensor (= A d^2E/dA^2 at fixed tilt)",
           paper_ref="abstract, section III (finite elasticity); the paper's K is 2 K + "
@@ -494,7 +497,7 @@ def tensor_bulk_modulus(n, phi, need):
 
 
 @quantity("relaxed_bulk_modulus", notation=(r"B_{\mathrm{rel}}", "vmrelaxedbulk"),
-          **AFFINE,
+          **AFFINE, depends=_UNTILTED,
           description="Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - "
           "sigma/2 (the stress response to dilation as the tilt follows it)",
           paper_ref="eq. (7) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
@@ -514,7 +517,7 @@ def relaxed_bulk_modulus(n, phi, need):
     floppy = (e_dd - e_dt**2 / e_tt).xreplace({_P: 0})
     floppy = sp.simplify(sp.cancel(floppy.xreplace({sp.Symbol("p_t"): 0})) / (4 * area)
                          + _isotropic_correction(e_d.xreplace({_P: 0}) / (2 * area)))
-    pre = sp.Piecewise((rigid, eps >= EPS_STAR), (floppy, True))
+    pre = sp.Piecewise((rigid, on_rigid_branch()), (floppy, True))
     e_dd, e_dt, e_tt = (sp.Symbol(rf"E_{{{k}}}", real=True)
                         for k in (r"\delta\delta", r"\delta\theta", r"\theta\theta"))
     shown = ((e_dd - e_dt**2 / e_tt) / (4 * sp.Symbol("a", positive=True))
@@ -530,7 +533,7 @@ def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
 
 
 @quantity("shear_modulus", notation=(r"\mu", "vmshear"),
-          **AFFINE,
+          **AFFINE, depends=_SIZE_FREE,
           description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 of the "
           "stress-response tensor (= d^2E/dg^2/(4A) of F = diag(e^g, e^-g))",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
@@ -539,7 +542,7 @@ def shear_modulus(n, phi, need):
 
 
 @quantity("relaxed_shear_modulus", notation=(r"\mu_{\mathrm{rel}}", "vmrelaxedshear"),
-          **AFFINE,
+          **AFFINE, depends=("critical_strain",),
           description="Pure-shear modulus along the axes with the tilt relaxed, (C11 + C22 - "
           "2 C12)/4 of the stress-response tensor with the tilt's Schur complement taken",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -555,7 +558,7 @@ def relaxed_shear_modulus(n, phi, need):
 
 
 @quantity("diagonal_shear_modulus", notation=(r"\mu_{\mathrm{d}}", "vmdiagonalshear"),
-          **AFFINE,
+          **AFFINE, depends=_SIZE_FREE,
           description="Pure-shear modulus along the diagonals, C33 of the stress-response "
           "tensor (d sigma_xy/d g_xy)",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -566,7 +569,7 @@ def diagonal_shear_modulus(n, phi, need):
 
 
 @quantity("simple_shear_modulus", notation=(r"\mu_{xy}", "vmsimpleshear"),
-          **AFFINE,
+          **AFFINE, depends=_SIZE_FREE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
           "along the shear axis x)",
           paper_ref="abstract (shear modulus under finite strain)",
@@ -578,7 +581,7 @@ def simple_shear_modulus(n, phi, need):
 
 
 @quantity("transverse_simple_shear_modulus", notation=(r"\mu_{yx}", "vmtransverseshear"),
-          **AFFINE,
+          **AFFINE, depends=_SIZE_FREE,
           description="Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement "
           "along y, across the shear axis)",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
@@ -650,7 +653,7 @@ _COMPLIANCE_RANGE = Requires(_R_BOUND - r, sp.Integer(0), "1e100 - r",
 
 
 @quantity("youngs_modulus", notation=(r"E_{\mathrm{Y}}", "vmyoung"),
-          **AFFINE,
+          **AFFINE, depends=_UNTILTED,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
@@ -662,7 +665,7 @@ def youngs_modulus(n, phi, need):
 
 
 @quantity("poissons_ratio", notation=(r"\nu", "vmpoisson"),
-          **AFFINE,
+          **AFFINE, depends=_UNTILTED,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
           description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the "
           "compliance of the stress-response tensor",
@@ -772,7 +775,7 @@ def _principal_shear(sides: int, orientation: sp.Expr, ground_deficit: sp.Expr,
     mean = mean + _shear_shift(_untilted_tension_stress(sides, orientation))
     rigid = (own + tension * (mean + gap), own + tension * (mean - gap), axis)
     # the three at once: one substitution pass over their shared subtrees
-    pre = sp.Tuple(*(sp.Piecewise((stiff, eps >= EPS_STAR), (flop, True))
+    pre = sp.Tuple(*(sp.Piecewise((stiff, on_rigid_branch()), (flop, True))
                      for stiff, flop in zip(rigid, floppy, strict=True)))
     out = pre.xreplace({EPS_STAR: critical_strain}).xreplace({STRETCH: 1 + eps})
     return tuple(out.xreplace({ell: size}).xreplace({_T: tilt}))
@@ -935,7 +938,7 @@ def _nonaffine(make, phi_, need) -> sp.Expr:
     area_terms = voigt_tensor(6, orientation, tilted=False, relaxed=True)
     floppy = make((area_terms[3].xreplace({_D: 0}), None, None, None, None,
                    area_terms[5].xreplace({_D: 0})))
-    pre = sp.Piecewise((relaxed, eps >= EPS_STAR), (floppy, True))
+    pre = sp.Piecewise((relaxed, on_rigid_branch()), (floppy, True))
     if pre.has(_DEFICIT):
         pre = pre.xreplace({_DEFICIT: state.deficit()})
     return _ground(pre, state)
@@ -969,7 +972,7 @@ NONAFFINE_NOTES = ("A stress-response modulus of the honeycomb tiling of the hex
 
 #: what every non-affine modulus of the honeycomb declares alike
 NONAFFINE = {"topic": "moduli", "args": moduli_args(), "variants": HONEYCOMB_VARIANTS,
-             "depends": ("ground_state_size", "critical_strain", "ground_state_deficit")}
+             "depends": ("ground_state_size", "critical_strain")}
 
 #: K + mu = a below eps*
 _VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young's modulus "
@@ -977,7 +980,7 @@ _VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young'
 
 
 @quantity("nonaffine_shear_modulus", notation=(r"\mu^{\mathrm{na}}", "vmshearna"),
-          **NONAFFINE,
+          **{**NONAFFINE, "depends": ("critical_strain",)},
           description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
           "(C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - r D M, or "
           "of the area terms below eps* (isotropic: equal to C33)",

@@ -39,6 +39,20 @@ _D = sp.Symbol("d", positive=True)  # s0* - s0 while eps* is rewritten
 EPS_STAR = sp.Symbol("eps_star", real=True)  # eps* while a form is built
 
 
+def on_rigid_branch(at: sp.Expr = eps, star: sp.Expr = EPS_STAR) -> sp.Expr:
+    """The condition of the rigid branch, ``at >= star``: the one convention for the value at
+    eps* exactly, which every quantity with two branches follows.
+
+    At eps = eps* the perimeter tension s0* ell (eps - eps*) is zero and the minimising tilt
+    is 0: the state is the untilted cell, the endpoint of the rigid branch (theta* = 0 for
+    every eps >= eps*; theta* > 0 for every eps < eps*). Quantities continuous at eps* (the
+    minimised energy, the tilt, the stress) take the same value on both branches there; those
+    that jump (the bulk modulus K, by r s0*^2/2, and the moduli with the tilt relaxed) take
+    the rigid branch's, the response of that untilted state to a dilation. ``star`` is eps*
+    (the symbol while a form is built, or a display's call)."""
+    return at >= star
+
+
 def sstar(sides: int | None) -> sp.Expr:
     """s0*(n): symbolic n, or the explicit number."""
     expr = geometry.isoperimetric_quotient_expr()

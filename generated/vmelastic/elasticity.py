@@ -489,7 +489,7 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     .. math::
 
         K = \begin{cases} 3 \ell^{2} \left(\epsilon + 1\right)^{2} + 2 n r
-        \tan{\left(\frac{\pi}{n} \right)} - 1 & \text{for}\: \epsilon >
+        \tan{\left(\frac{\pi}{n} \right)} - 1 & \text{for}\: \epsilon \geq
         \epsilon_{*}\left(s_0,r\right) \\3 \ell^{2} \left(\epsilon + 1\right)^{2} - 1 &
         \text{otherwise} \end{cases}
 
@@ -529,9 +529,10 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
 
     Notes
     -----
-    Minimisation before differentiation. Rigid branch eps > eps*: 3*ell**2*(eps + 1)**2 +
-    2*n*r*tan(pi/n) - 1; floppy branch eps <= eps*: 3*ell**2*(eps + 1)**2 - 1 (the value at
-    eps* itself), with ell the ground-state size. The jump at eps* is r s0*(n)^2/2.
+    Minimisation before differentiation. Rigid branch eps >= eps*: 3*ell**2*(eps + 1)**2 +
+    2*n*r*tan(pi/n) - 1 (the value at eps* itself: the untilted cell); floppy branch eps <
+    eps*: 3*ell**2*(eps + 1)**2 - 1, with ell the ground-state size. The jump at eps* is r
+    s0*(n)^2/2.
 
     Equations in tex/ (labels):
 
@@ -704,8 +705,8 @@ def _bulk_modulus__general_body(eps, s0, r, n):
     return np.where(
         np.where(
             x5,
-            np.greater(eps, (1 / 2) * x11 * x14),
-            np.greater(eps, x10 * x14 * (x15 - 2) / (2 * x15**2 - 6 * x15 + 4 * x6 + 4)),
+            np.greater_equal(eps, (1 / 2) * x11 * x14),
+            np.greater_equal(eps, x10 * x14 * (x15 - 2) / (2 * x15**2 - 6 * x15 + 4 * x6 + 4)),
         ),
         x13 + x7,
         x13 - 1,
@@ -729,8 +730,8 @@ def _bulk_modulus__n3_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.2193456688254154 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.2193456688254154 * x4),
+            np.greater_equal(
                 eps,
                 -0.43869133765083079
                 * x4
@@ -759,8 +760,8 @@ def _bulk_modulus__n4_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, (1 / 4) * s0 - 1),
-            np.greater(eps, -1 / 2 * x4 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)),
+            np.greater_equal(eps, (1 / 4) * s0 - 1),
+            np.greater_equal(eps, -1 / 2 * x4 * (x7 - 2) / (16 * r + 2 * x7**2 - 6 * x7 + 4)),
         ),
         x1 + x6,
         x6 - 1,
@@ -784,8 +785,8 @@ def _bulk_modulus__n5_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.26233393990019416 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.26233393990019416 * x4),
+            np.greater_equal(
                 eps,
                 -0.52466787980038831
                 * x4
@@ -815,8 +816,8 @@ def _bulk_modulus__n6_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.2686424829558855 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.2686424829558855 * x4),
+            np.greater_equal(
                 eps,
                 -0.537284965911771
                 * x4
@@ -846,8 +847,8 @@ def _bulk_modulus__n7_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.27232605172662422 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.27232605172662422 * x4),
+            np.greater_equal(
                 eps,
                 -0.54465210345324844
                 * x4
@@ -877,8 +878,8 @@ def _bulk_modulus__n8_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.27467102836695251 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.27467102836695251 * x4),
+            np.greater_equal(
                 eps,
                 -0.54934205673390502
                 * x4
@@ -908,8 +909,8 @@ def _bulk_modulus__n10_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.27738436947560929 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.27738436947560929 * x4),
+            np.greater_equal(
                 eps,
                 -0.55476873895121859
                 * x4
@@ -939,8 +940,8 @@ def _bulk_modulus__n12_body(eps, s0, r):
     return np.where(
         np.where(
             x0,
-            np.greater(eps, 0.27883876791260265 * x4),
-            np.greater(
+            np.greater_equal(eps, 0.27883876791260265 * x4),
+            np.greater_equal(
                 eps,
                 -0.55767753582520529
                 * x4
@@ -961,9 +962,9 @@ def bulk_modulus_asymmetry(
     .. math::
 
         \Delta K = 12 \ell^{2} |\epsilon| + 2 n r \left(\begin{cases} 1 & \text{for}\:
-        |\epsilon| > \epsilon_{*}\left(s_0,r\right) \\0 & \text{otherwise} \end{cases} -
-        \begin{cases} 1 & \text{for}\: |\epsilon| < - \epsilon_{*}\left(s_0,r\right) \\0 &
-        \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}
+        |\epsilon| \geq \epsilon_{*}\left(s_0,r\right) \\0 & \text{otherwise} \end{cases} -
+        \begin{cases} 1 & \text{for}\: |\epsilon| \leq - \epsilon_{*}\left(s_0,r\right) \\0
+        & \text{otherwise} \end{cases}\right) \tan{\left(\frac{\pi}{n} \right)}
 
     Parameters
     ----------
@@ -1174,8 +1175,8 @@ def _bulk_modulus_asymmetry__general_body(strain, s0, r, n):
     x16 = deficit0
     x17 = x11 * x14 * (x16 - 2) / (2 * x16**2 - 6 * x16 + 4 * x6 + 4)
     return 12 * strain * np.where(x5, 1, root0**2) + x7 * (
-        np.where(np.where(x5, np.greater(strain, x15), np.greater(strain, x17)), 1, 0)
-        - np.where(np.where(x5, np.less(strain, -x15), np.less(strain, -x17)), 1, 0)
+        np.where(np.where(x5, np.greater_equal(strain, x15), np.greater_equal(strain, x17)), 1, 0)
+        - np.where(np.where(x5, np.less_equal(strain, -x15), np.less_equal(strain, -x17)), 1, 0)
     )
 
 
@@ -1195,8 +1196,8 @@ def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.43869133765083079 * x5 * (x8 - 2) / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1215,8 +1216,8 @@ def _bulk_modulus_asymmetry__n4_body(strain, s0, r):
     x8 = deficit0
     x9 = -1 / 2 * x5 * (x8 - 2) / (16 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1236,8 +1237,8 @@ def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.52466787980038831 * x5 * (x8 - 2) / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1257,8 +1258,8 @@ def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.537284965911771 * x5 * (x8 - 2) / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1278,8 +1279,8 @@ def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.54465210345324844 * x5 * (x8 - 2) / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1299,8 +1300,8 @@ def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.54934205673390502 * x5 * (x8 - 2) / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1320,8 +1321,8 @@ def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.55476873895121859 * x5 * (x8 - 2) / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -1341,8 +1342,8 @@ def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
     x8 = deficit0
     x9 = -0.55767753582520529 * x5 * (x8 - 2) / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
     return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater(strain, x7), np.greater(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less(strain, -x7), np.less(strain, -x9)), 1, 0)
+        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
     )
 
 
@@ -10088,7 +10089,7 @@ def minimised_energy(
         E_{\min} = \begin{cases} 2 \ell^{2} n r \left(\epsilon -
         \epsilon_{*}\left(s_0,r\right)\right)^{2} \tan{\left(\frac{\pi}{n} \right)} +
         \frac{\left(\ell^{2} \left(\epsilon + 1\right)^{2} - 1\right)^{2}}{2} & \text{for}\:
-        \epsilon > \epsilon_{*}\left(s_0,r\right) \\\frac{\left(\ell^{2} \left(\epsilon +
+        \epsilon \geq \epsilon_{*}\left(s_0,r\right) \\\frac{\left(\ell^{2} \left(\epsilon +
         1\right)^{2} - 1\right)^{2}}{2} & \text{otherwise} \end{cases}
 
     Parameters
@@ -10303,7 +10304,7 @@ def _minimised_energy__general_body(eps, s0, r, n):
     x18 = deficit0
     x19 = x11 * x16 * (x18 - 2) / (2 * x18**2 - 6 * x18 + 4 * x6 + 4)
     return np.where(
-        np.where(x5, np.greater(eps, x17), np.greater(eps, x19)),
+        np.where(x5, np.greater_equal(eps, x17), np.greater_equal(eps, x19)),
         x14 * x7 * (eps - np.where(x5, x17, x19)) ** 2 + x15,
         x15,
     )
@@ -10329,7 +10330,7 @@ def _minimised_energy__n3_body(eps, s0, r):
         -0.43869133765083079 * x5 * (x10 - 2) / (20.784609690826528 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10352,7 +10353,7 @@ def _minimised_energy__n4_body(eps, s0, r):
     x10 = deficit0
     x11 = -1 / 2 * x5 * (x10 - 2) / (16 * r + 2 * x10**2 - 6 * x10 + 4)
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10378,7 +10379,7 @@ def _minimised_energy__n5_body(eps, s0, r):
         -0.52466787980038831 * x5 * (x10 - 2) / (14.530850560107218 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10402,7 +10403,7 @@ def _minimised_energy__n6_body(eps, s0, r):
     x10 = deficit0
     x11 = -0.537284965911771 * x5 * (x10 - 2) / (13.856406460551018 * r + 2 * x10**2 - 6 * x10 + 4)
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10428,7 +10429,7 @@ def _minimised_energy__n7_body(eps, s0, r):
         -0.54465210345324844 * x5 * (x10 - 2) / (13.484089326610802 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10454,7 +10455,7 @@ def _minimised_energy__n8_body(eps, s0, r):
         -0.54934205673390502 * x5 * (x10 - 2) / (13.254833995939041 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10480,7 +10481,7 @@ def _minimised_energy__n10_body(eps, s0, r):
         -0.55476873895121859 * x5 * (x10 - 2) / (12.996787849316252 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
@@ -10506,7 +10507,7 @@ def _minimised_energy__n12_body(eps, s0, r):
         -0.55767753582520529 * x5 * (x10 - 2) / (12.861561236693889 * r + 2 * x10**2 - 6 * x10 + 4)
     )
     return np.where(
-        np.where(x0, np.greater(eps, x9), np.greater(eps, x11)),
+        np.where(x0, np.greater_equal(eps, x9), np.greater_equal(eps, x11)),
         x1 * x7 * (eps - np.where(x0, x9, x11)) ** 2 + x8,
         x8,
     )
