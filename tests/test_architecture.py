@@ -101,7 +101,8 @@ def test_need_refuses_a_dependency_that_is_not_declared(monkeypatch):
     decl = replace(registry.declarations()["perimeter"], build=sneaky, name="sneaky")
     monkeypatch.setitem(registry._DECLARATIONS, "sneaky", decl)
     builder = registry.Builder()
-    with pytest.raises(KeyError, match="does not declare it"):
+    with pytest.raises(registry.DependencyError, match="'sneaky'.*reads 'energy'.*does not "
+                       "declare it"):
         builder.variant("sneaky", {"n": 6, "phi": None})
 
 
@@ -109,14 +110,48 @@ def test_a_variant_is_built_once_however_many_quantities_need_it(monkeypatch):
     calls = []
     real = registry.declarations()["perimeter"]
 
-    def counting(n, phi):
+    def counting(n, phi, need):
         calls.append((n, phi))
-        return real.build(n, phi)
+        return real.build(n, phi, need)
 
     monkeypatch.setitem(registry._DECLARATIONS, "perimeter", replace(real, build=counting))
     registry.Registry.derive(["perimeter", "perimeter_d_eps", "energy"],
                              Selection(sides=(6,), symbolic=False, orientations=("default",)))
     assert calls == [(6, sp.pi / 2)]
+
+
+PHYSICS = DERIVE / "physics"
+
+#: building blocks that modules still take from a sibling although a quantity publishes the
+#: same value (each a constant of the regular polygon or its energy at rest): s0*(n) in the
+#: forms built with it, the unit-area edge scale, and the regular polygon's area and
+#: perimeter in the ground-state cubic. Builders read every other quantity through need.
+SHARED_BUILDING_BLOCKS = {
+    "energy": {"geometry.area_expr", "geometry.perimeter_expr",
+               "geometry.isoperimetric_quotient_expr"},
+    "transition": {"geometry.isoperimetric_quotient_expr"},
+    "curvature": {"geometry.isoperimetric_quotient_expr"},
+}
+
+
+def test_physics_modules_take_no_quantity_value_from_a_sibling():
+    """A sibling's value helpers (``*_expr``) are neither imported nor called, except the
+    building blocks listed above; another quantity's value comes through ``need``."""
+    siblings = {p.stem for p in PHYSICS.glob("*.py")}
+    found: dict[str, set[str]] = {}
+    for path in PHYSICS.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ImportFrom) and node.level == 1 and node.module in siblings:
+                names = {f"{node.module}.{a.name}" for a in node.names
+                         if a.name.endswith("_expr")}
+            elif (isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name)
+                  and node.value.id in siblings and node.attr.endswith("_expr")):
+                names = {f"{node.value.id}.{node.attr}"}
+            else:
+                continue
+            if names:
+                found.setdefault(path.stem, set()).update(names)
+    assert found == SHARED_BUILDING_BLOCKS
 
 
 def test_builders_return_forms_with_displays_where_declared():

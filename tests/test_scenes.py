@@ -66,9 +66,10 @@ def test_a_flat_scene_has_no_curvature_code_and_no_unrequested_n(rendered):
     assert general == {"area", "polygon_area", "isoperimetric_quotient"}, general
 
 
-def test_bulk_modulus_pulls_in_ground_state_and_perimeter_and_nothing_from_curvature():
+def test_bulk_modulus_pulls_in_what_it_reads_and_nothing_from_curvature():
     closure = registry.closure(["bulk_modulus"])
-    assert {"ground_state_size", "perimeter", "critical_strain"} <= set(closure)
+    assert {"ground_state_size", "critical_strain", "ground_state_deficit",
+            "isoperimetric_quotient"} == set(closure) - {"bulk_modulus"}
     assert not any(registry.declarations()[q].topic == "curvature" for q in closure)
 
 
@@ -151,7 +152,7 @@ def _write(tmp_path, text: str):
      ["'exmaple'", "unknown key (did you mean 'example'?)"]),
     ('quantities = ["polygon_area"]\ncompiled = ["polygon_area"]\n',
      ["'compiled'", "'polygon_area' has no compiled kernel"]),
-    ('quantities = ["bulk_modulus"]\ncompiled = ["energy", "landau_alpha"]\n',
+    ('quantities = ["bulk_modulus"]\ncompiled = ["bulk_modulus", "landau_alpha"]\n',
      ["'compiled'", "'landau_alpha' is not among the scene's quantities"]),
     ('package = "numpy"\n', ["'package'", "'numpy' is already importable"]),
     ('package = "json"\n', ["'package'", "standard library"]),

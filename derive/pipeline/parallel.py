@@ -5,9 +5,11 @@ IR, so neither result depends on which process computed it or on how many there 
 ``--jobs 1`` and ``--jobs 8`` write the same bytes (a test checks it).
 
 * :func:`prebuild` builds every variant the cache does not hold yet, one physics module a
-  task (its families then share the module-level caches of one worker), largest first, and
-  stores them in the content cache; the registry is then assembled from the
-  cache in the main process.
+  task (its families then share the module's private helpers in one worker), in the order
+  of the declared dependency graph, and stores them in the content cache; what a builder
+  reads of another quantity comes through ``need``, from the cache, once the task that
+  builds it has finished. The registry is then assembled from the cache in the main
+  process.
 * :func:`emit_all` runs each emitter in its own process and merges their staged files in the
   emitters' order.
 
