@@ -2,13 +2,13 @@
 
 A quantity is declared once, by decorating a pure builder::
 
-    @quantity("perimeter", topic="geometry",
+    @quantity("perimeter", topic="geometry", notation=("p", "vmperimeter"),
               args=(argument("eps"), argument("theta"), argument("ell", 1, positional=True),
                     argument("n", 6), argument("phi", MAIN_TEXT_PHI, "main-text orientation")),
               variants=(Sides(EXPLICIT_SIDES, general=True), Orientation()),
               description="...", paper_ref="...", depends=("polygon_area",))
-    def perimeter(n, phi):
-        return perimeter_expr(n, phi)
+    def perimeter(n, phi, need):
+        return perimeter_expr(n, phi, need("polygon_area").expr)
 
 The declaration states the name, topic, arguments with their domains, description, paper
 reference, dependencies and the *variant axes*: which explicit ``n`` have closed forms and
@@ -18,7 +18,11 @@ whether a symbolic-n form exists (:class:`Sides`), whether the orientation is sp
 general form; ``phi=None`` for phi left free, or the default orientation) and returns a SymPy
 expression, or a :class:`Form` with a compact display beside it. A builder that needs another
 quantity asks for it with the ``need`` argument (``need("perimeter", n=n, phi=phi)``), which
-the registry supplies; it never calls another builder.
+the registry supplies; it never calls another builder. ``depends`` is exactly what the
+builder reads so: a read of anything else is refused (:class:`DependencyError`), each variant
+records what it read, and :func:`unread_dependencies` names a declared dependency that no
+variant reads. ``notation`` is how equations write the quantity, and the macro that
+tex/macros.tex defines for it (:func:`notation_macros`; checked by :func:`check_notation`).
 
 The registry intersects the axes with a :class:`Selection` (what a scene asks for), builds
 only those variants, memoises each one, and assembles the :class:`~derive.core.ir.Family`
