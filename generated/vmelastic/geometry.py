@@ -14,11 +14,11 @@ from numpy.typing import ArrayLike
 from . import _runtime as _rt
 
 __all__ = [
-    "polygon_area",
     "area",
-    "perimeter",
     "isoperimetric_quotient",
+    "polygon_area",
     "edge_length",
+    "perimeter",
     "perimeter_d_theta",
     "perimeter_d2_eps_theta",
     "perimeter_d2_theta",
@@ -39,6 +39,111 @@ _THETA = _rt.Domain(
     upper_open=True,
     allowed="(-pi/2 = -1.5707963267948966, pi/2 = 1.5707963267948966)",
 )
+
+
+def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
+    r"""Rescaled area a of the deformed cell (units of A0).
+
+    .. math::
+
+        a = \ell^{2} \left(\epsilon + 1\right)^{2}
+
+    Parameters
+    ----------
+    eps : float or array_like
+        imposed isotropic strain (dilation > 0, compression < 0).
+        Domain: (-1, inf).
+    ell : float or array_like
+        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
+        Domain: (0, inf).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Independent of theta (det F_theta = 1) and of n.
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:area``
+
+    Paper: section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular.
+    Derived in: derive.physics.geometry.
+    """
+    eps = _EPS.convert(eps)
+    ell = _ELL.convert(ell)
+    return _rt.evaluate(_area__general, (eps, ell), (_EPS, _ELL))
+
+
+def _area__general(eps, ell):
+    # area, fixed: none (general form); 4 operations, 0 intermediates
+    return ell**2 * (eps + 1) ** 2
+
+
+def isoperimetric_quotient(n: int) -> float | np.ndarray:
+    r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
+
+    .. math::
+
+        s_0^{*} = 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
+
+    Parameters
+    ----------
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        A float.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Tends to 2 sqrt(pi) as n -> infinity (the disc).
+
+    Equations in tex/ (labels):
+
+    - general form: ``eq:vm:isoperimetric_quotient``
+
+    Paper: eq. (1), eq:isoperimetric.
+    Derived in: derive.physics.geometry.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    return _rt.evaluate(_isoperimetric_quotient__general, (), (), extra=(n,))
+
+
+def _isoperimetric_quotient__general(n):
+    # isoperimetric_quotient, fixed: none (general form); 8 operations, 0 intermediates
+    return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
 
 
 def polygon_area(ell0: ArrayLike, n: int) -> float | np.ndarray:
@@ -97,21 +202,22 @@ def _polygon_area__general(ell0, n):
     return (1 / 4) * ell0**2 * n * (1 / (np.tan(3.1415926535897931 / n)))
 
 
-def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
-    r"""Rescaled area a of the deformed cell (units of A0).
+def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
+    r"""Edge length ell0 of the regular n-gon of area ell^2.
 
     .. math::
 
-        a = \ell^{2} \left(\epsilon + 1\right)^{2}
+        \ell_0 = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
 
     Parameters
     ----------
-    eps : float or array_like
-        imposed isotropic strain (dilation > 0, compression < 0).
-        Domain: (-1, inf).
     ell : float or array_like
         rescaled cell size: the undeformed cell has area ell**2 (units of A0).
         Domain: (0, inf).
+    n : int
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        A scalar integer (not an array).
 
     Returns
     -------
@@ -132,23 +238,23 @@ def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
 
     Notes
     -----
-    Independent of theta (det F_theta = 1) and of n.
+    ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
 
     Equations in tex/ (labels):
 
-    - general form: ``eq:vm:area``
+    - general form: ``eq:vm:edge_length``
 
-    Paper: section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular.
+    Paper: section II, the prefactor of eq. (4); appendix C, ell = ell0/sqrt(A0).
     Derived in: derive.physics.geometry.
     """
-    eps = _EPS.convert(eps)
+    n = _rt.integer("n", n, lower=3, upper=1000000)
     ell = _ELL.convert(ell)
-    return _rt.evaluate(_area__general, (eps, ell), (_EPS, _ELL))
+    return _rt.evaluate(_edge_length__general, (ell,), (_ELL,), extra=(n,))
 
 
-def _area__general(eps, ell):
-    # area, fixed: none (general form); 4 operations, 0 intermediates
-    return ell**2 * (eps + 1) ** 2
+def _edge_length__general(ell, n):
+    # edge_length, fixed: none (general form); 9 operations, 0 intermediates
+    return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def perimeter(
@@ -579,112 +685,6 @@ def _perimeter__n8_phidefault(eps, theta, ell):
         + 2
     )
     return x0 * x3
-
-
-def isoperimetric_quotient(n: int) -> float | np.ndarray:
-    r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
-
-    .. math::
-
-        s_0^{*} = 2 \sqrt{n} \sqrt{\tan{\left(\frac{\pi}{n} \right)}}
-
-    Parameters
-    ----------
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        A float.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    Tends to 2 sqrt(pi) as n -> infinity (the disc).
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:isoperimetric_quotient``
-
-    Paper: eq. (1), eq:isoperimetric.
-    Derived in: derive.physics.geometry.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    return _rt.evaluate(_isoperimetric_quotient__general, (), (), extra=(n,))
-
-
-def _isoperimetric_quotient__general(n):
-    # isoperimetric_quotient, fixed: none (general form); 8 operations, 0 intermediates
-    return 2 * np.sqrt(n) * np.sqrt(np.tan(3.1415926535897931 / n))
-
-
-def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
-    r"""Edge length ell0 of the regular n-gon of area ell^2.
-
-    .. math::
-
-        \ell_0 = \frac{2 \ell \sqrt{\tan{\left(\frac{\pi}{n} \right)}}}{\sqrt{n}}
-
-    Parameters
-    ----------
-    ell : float or array_like
-        rescaled cell size: the undeformed cell has area ell**2 (units of A0).
-        Domain: (0, inf).
-    n : int
-        number of sides of the regular polygon.
-        Domain: integers from 3 to 1000000.
-        A scalar integer (not an array).
-
-    Returns
-    -------
-    float or ndarray
-        Broadcast over the array arguments; a float for scalar arguments.
-
-    Raises
-    ------
-    ValueError
-        If an argument is outside its domain or is not finite (NaN and infinities
-        are rejected, not propagated: mask them before calling), is beyond the
-        double range (a long double of 1e400), or if the array arguments do not
-        broadcast together. The message names the argument.
-    TypeError
-        If an argument is not a real number or an array of them (a string, bytes,
-        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
-        exception is also a ValueError.
-
-    Notes
-    -----
-    ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
-
-    Equations in tex/ (labels):
-
-    - general form: ``eq:vm:edge_length``
-
-    Paper: section II, the prefactor of eq. (4); appendix C, ell = ell0/sqrt(A0).
-    Derived in: derive.physics.geometry.
-    """
-    n = _rt.integer("n", n, lower=3, upper=1000000)
-    ell = _ELL.convert(ell)
-    return _rt.evaluate(_edge_length__general, (ell,), (_ELL,), extra=(n,))
-
-
-def _edge_length__general(ell, n):
-    # edge_length, fixed: none (general form); 9 operations, 0 intermediates
-    return 2 * ell * np.sqrt(np.tan(3.1415926535897931 / n)) / np.sqrt(n)
 
 
 def perimeter_d_theta(
