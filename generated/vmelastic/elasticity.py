@@ -140,6 +140,1524 @@ def _positive_cubic_root__n12(s0, r):
     )
 
 
+def _convex_root__n3_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = (1 / 2) * y1
+        y8 = 0.8660254037844386 * y2 + y7
+        y9 = 0.8660254037844386 * y1
+        y10 = (1 / 2) * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * ((1 / 2) * y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386 * y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t * y16
+        y19 = y17 * y18
+        y20 = _rt.hypot(y15, y17 - y18)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = (1 / 2) * y1
+        y13 = 0.8660254037844386 * y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386 * y1
+        y16 = (1 / 2) * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = (1 / 2) * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = -0.8660254037844386 * y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t * y26
+        y30 = y28 * y29
+        y31 = y28 - y29
+        y32 = _rt.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26 * y28
+        y35 = y25 * y31 / y32
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n3(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.4330127018922193 * t
+        y2 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = (1 / 16) * y0
+        y5 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
+            + np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193 * t
+        y3 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = _rt.hypot(1 / 2, y4)
+        y6 = -y2 + y5 + 1
+        y7 = (1 / 8) * t
+        y8 = (1 / 2) * y4 / y5
+        y9 = (1 / 16) * t**2
+        y10 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = _rt.hypot(1 / 2, y11)
+        y13 = y12 + y2 + 1
+        y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.greater_equal(y10, -4),
+                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
+                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + np.where(
+                np.less_equal(y10, 4),
+                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
+                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n4_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        return 2 * np.where(
+            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
+        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        return 2 * np.where(
+            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+        ) + 2 * np.where(
+            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n4(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        return 2 * t**2 / (_rt.hypot(1, t) + 1)
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n5_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.30901699437494745 * y1
+        y8 = 0.95105651629515353 * y2 + y7
+        y9 = 0.95105651629515353 * y1
+        y10 = 0.30901699437494745 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.30901699437494745 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.80901699437494745 * y1
+        y16 = y15 + 0.58778525229247314 * y2
+        y17 = 0.58778525229247314 * y1
+        y18 = 0.80901699437494745 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
+        y22 = y21 + 1
+        y23 = y15 - 0.58778525229247314 * y2
+        y24 = -y23
+        y25 = y17 + y18
+        y26 = t * y24
+        y27 = y25 * y26
+        y28 = _rt.hypot(y23, y25 - y26)
+        y29 = -0.95105651629515353 * y2 + y7
+        y30 = -y29
+        y31 = y10 + y9
+        y32 = t * y30
+        y33 = y31 * y32
+        y34 = _rt.hypot(y29, y31 - y32)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
+            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.30901699437494745 * y1
+        y13 = 0.95105651629515353 * y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353 * y1
+        y16 = 0.30901699437494745 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.30901699437494745 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.80901699437494745 * y1
+        y26 = 0.58778525229247314 * y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314 * y1
+        y29 = 0.80901699437494745 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.80901699437494745 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = -0.58778525229247314 * y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t * y39
+        y43 = y41 * y42
+        y44 = y41 - y42
+        y45 = _rt.hypot(y38, y44)
+        y46 = -y43 + y45 + 1
+        y47 = y39 * y41
+        y48 = y38 * y44 / y45
+        y49 = -0.95105651629515353 * y0 + y12
+        y50 = -y49
+        y51 = y50**4
+        y52 = y15 + y19
+        y53 = t * y50
+        y54 = y52 * y53
+        y55 = y52 - y53
+        y56 = _rt.hypot(y49, y55)
+        y57 = -y54 + y56 + 1
+        y58 = y50 * y52
+        y59 = y49 * y55 / y56
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + np.where(
+                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
+            )
+            + np.where(
+                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n5(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.47552825814757677 * t
+        y2 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529 * y0
+        y5 = 0.29389262614623657 * t
+        y6 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162 * y0
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
+            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
+            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657 * t
+        y3 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = _rt.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.0091186271093947162 * y9
+        y11 = 0.47552825814757677 * t
+        y12 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
+        y14 = _rt.hypot(0.80901699437494745, y13)
+        y15 = -y11 + y14 + 1
+        y16 = 0.85676274578121059 * t
+        y17 = y13 / y14
+        y18 = 0.42838137289060529 * y9
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y20 = _rt.hypot(0.30901699437494745, y19)
+        y21 = y2 + y20 + 1
+        y22 = y19 / y20
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = _rt.hypot(0.80901699437494745, y23)
+        y25 = y11 + y24 + 1
+        y26 = y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
+                / y15**2,
+                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y11, -1),
+                y16 / y25
+                + y18
+                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
+                / y25**2,
+                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
+            )
+            + np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
+                / y21**2
+                + y7 / y21,
+                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
+            )
+            + np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+                / y6**2
+                + y7 / y6,
+                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n6_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = (1 / 2) * y1
+        y8 = 0.8660254037844386 * y2 + y7
+        y9 = 0.8660254037844386 * y1
+        y10 = (1 / 2) * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * ((1 / 2) * y2 - y9)
+        y14 = y13 + 1
+        y15 = -0.8660254037844386 * y2 + y7
+        y16 = -y15
+        y17 = y10 + y9
+        y18 = t * y16
+        y19 = y17 * y18
+        y20 = _rt.hypot(y15, y17 - y18)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
+            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = (1 / 2) * y1
+        y13 = 0.8660254037844386 * y0 + y12
+        y14 = y13**4
+        y15 = 0.8660254037844386 * y1
+        y16 = (1 / 2) * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = (1 / 2) * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = -0.8660254037844386 * y0 + y12
+        y26 = -y25
+        y27 = y26**4
+        y28 = y15 + y19
+        y29 = t * y26
+        y30 = y28 * y29
+        y31 = y28 - y29
+        y32 = _rt.hypot(y25, y31)
+        y33 = -y30 + y32 + 1
+        y34 = y26 * y28
+        y35 = y25 * y31 / y32
+        return (
+            2
+            * np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n6(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.4330127018922193 * t
+        y2 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y4 = (1 / 16) * y0
+        y5 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
+        y7 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
+            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.4330127018922193 * t
+        y3 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
+        y5 = _rt.hypot(1 / 2, y4)
+        y6 = -y2 + y5 + 1
+        y7 = (1 / 8) * t
+        y8 = (1 / 2) * y4 / y5
+        y9 = (1 / 16) * t**2
+        y10 = 1.7320508075688772 * t
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
+        y12 = _rt.hypot(1 / 2, y11)
+        y13 = y12 + y2 + 1
+        y14 = (1 / 2) * y11 / y12
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.greater_equal(y10, -4),
+                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
+                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y10, 4),
+                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
+                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n7_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.22252093395631439 * y1
+        y8 = 0.97492791218182362 * y2 + y7
+        y9 = 0.97492791218182362 * y1
+        y10 = 0.22252093395631439 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.22252093395631439 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.62348980185873348 * y1
+        y16 = y15 + 0.7818314824680298 * y2
+        y17 = 0.7818314824680298 * y1
+        y18 = 0.62348980185873348 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.62348980185873348 * y2)
+        y22 = y21 + 1
+        y23 = 0.90096886790241915 * y1
+        y24 = 0.43388373911755812 * y2 + y23
+        y25 = 0.43388373911755812 * y1
+        y26 = 0.90096886790241915 * y2
+        y27 = t * y24
+        y28 = _rt.hypot(y24, -y25 + y26 + y27)
+        y29 = y27 * (0.90096886790241915 * y2 - y25)
+        y30 = y29 + 1
+        y31 = -0.43388373911755812 * y2 + y23
+        y32 = -y31
+        y33 = y25 + y26
+        y34 = t * y32
+        y35 = y33 * y34
+        y36 = _rt.hypot(y31, y33 - y34)
+        y37 = y15 - 0.7818314824680298 * y2
+        y38 = -y37
+        y39 = y17 + y18
+        y40 = t * y38
+        y41 = y39 * y40
+        y42 = _rt.hypot(y37, y39 - y40)
+        y43 = -0.97492791218182362 * y2 + y7
+        y44 = -y43
+        y45 = y10 + y9
+        y46 = t * y44
+        y47 = y45 * y46
+        y48 = _rt.hypot(y43, y45 - y46)
+        return (
+            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + np.where(np.greater_equal(y29, -1), y0 * y24**4 / (y28 + y30), y28 - y30)
+            + np.where(np.less_equal(y35, 1), y0 * y32**4 / (-y35 + y36 + 1), y35 + y36 - 1)
+            + np.where(np.less_equal(y41, 1), y0 * y38**4 / (-y41 + y42 + 1), y41 + y42 - 1)
+            + np.where(np.less_equal(y47, 1), y0 * y44**4 / (-y47 + y48 + 1), y47 + y48 - 1)
+            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.22252093395631439 * y1
+        y13 = 0.97492791218182362 * y0 + y12
+        y14 = y13**4
+        y15 = 0.97492791218182362 * y1
+        y16 = 0.22252093395631439 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.22252093395631439 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.62348980185873348 * y1
+        y26 = 0.7818314824680298 * y0 + y25
+        y27 = y26**4
+        y28 = 0.7818314824680298 * y1
+        y29 = 0.62348980185873348 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.62348980185873348 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = 0.90096886790241915 * y1
+        y39 = 0.43388373911755812 * y0 + y38
+        y40 = y39**4
+        y41 = 0.43388373911755812 * y1
+        y42 = 0.90096886790241915 * y0 - y41
+        y43 = t * y39
+        y44 = y42 * y43
+        y45 = 0.90096886790241915 * y0
+        y46 = -y41 + y43 + y45
+        y47 = _rt.hypot(y39, y46)
+        y48 = y44 + y47 + 1
+        y49 = y39 * y42
+        y50 = y39 * y46 / y47
+        y51 = -0.43388373911755812 * y0 + y38
+        y52 = -y51
+        y53 = y52**4
+        y54 = y41 + y45
+        y55 = t * y52
+        y56 = y54 * y55
+        y57 = y54 - y55
+        y58 = _rt.hypot(y51, y57)
+        y59 = -y56 + y58 + 1
+        y60 = y52 * y54
+        y61 = y51 * y57 / y58
+        y62 = -0.7818314824680298 * y0 + y25
+        y63 = -y62
+        y64 = y63**4
+        y65 = y28 + y32
+        y66 = t * y63
+        y67 = y65 * y66
+        y68 = y65 - y66
+        y69 = _rt.hypot(y62, y68)
+        y70 = -y67 + y69 + 1
+        y71 = y63 * y65
+        y72 = y62 * y68 / y69
+        y73 = -0.97492791218182362 * y0 + y12
+        y74 = -y73
+        y75 = y74**4
+        y76 = y15 + y19
+        y77 = t * y74
+        y78 = y76 * y77
+        y79 = y76 - y77
+        y80 = _rt.hypot(y73, y79)
+        y81 = -y78 + y80 + 1
+        y82 = y74 * y76
+        y83 = y73 * y79 / y80
+        return (
+            np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + np.where(
+                np.greater_equal(y44, -1),
+                y40 * y8 / y48 + y40 * y9 * (-y49 - y50) / y48**2,
+                -y49 + y50,
+            )
+            + np.where(
+                np.less_equal(y56, 1), y53 * y8 / y59 + y53 * y9 * (y60 - y61) / y59**2, y60 + y61
+            )
+            + np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+            + np.where(
+                np.less_equal(y67, 1), y64 * y8 / y70 + y64 * y9 * (y71 - y72) / y70**2, y71 + y72
+            )
+            + np.where(
+                np.less_equal(y78, 1), y75 * y8 / y81 + y75 * y9 * (y82 - y83) / y81**2, y82 + y83
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n7(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.48746395609091181 * t
+        y2 = 0.62348980185873348 * t
+        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
+        y3 = _rt.hypot((y2 - 0.7818314824680298) - 5.0743203625828678e-18, 0.62348980185873348)
+        y4 = 0.1511184245340404 * y0
+        y5 = 0.3909157412340149 * t
+        y6 = 0.90096886790241915 * t
+        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
+        y7 = _rt.hypot((y6 - 0.43388373911755812) - 7.4071890789466767e-20, 0.90096886790241915)
+        y8 = 0.65892978418482751 * y0
+        y9 = 0.21694186955877906 * t
+        y10 = 0.22252093395631439 * t
+        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
+        y11 = _rt.hypot((y10 - 0.97492791218182362) + 1.2323837650624249e-17, 0.22252093395631439)
+        y12 = 0.002451791281132128 * y0
+        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
+        y13 = _rt.hypot((y10 + 0.97492791218182362) - 1.2323837650624249e-17, 0.22252093395631439)
+        y14 = y9 + 1
+        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
+        y15 = _rt.hypot((y6 + 0.43388373911755812) + 7.4071890789466767e-20, 0.90096886790241915)
+        y16 = y5 + 1
+        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
+        y17 = _rt.hypot((y2 + 0.7818314824680298) + 5.0743203625828678e-18, 0.62348980185873348)
+        y18 = y1 + 1
+        return (
+            y0 / (_rt.hypot(1, t) + 1)
+            + np.where(np.greater_equal(y9, -1), y12 / (y13 + y14), y13 - y14)
+            + np.where(np.less_equal(y9, 1), y12 / (y11 - y9 + 1), y11 + y9 - 1)
+            + np.where(np.greater_equal(y1, -1), y4 / (y17 + y18), y17 - y18)
+            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + np.where(np.greater_equal(y5, -1), y8 / (y15 + y16), y15 - y16)
+            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.21694186955877906 * t
+        y3 = 0.22252093395631439 * t
+        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
+        y4 = (y3 - 0.97492791218182362) + 1.2323837650624249e-17
+        y5 = _rt.hypot(y4, 0.22252093395631439)
+        y6 = -y2 + y5 + 1
+        y7 = 0.0049035825622642561 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.002451791281132128 * y9
+        y11 = 0.3909157412340149 * t
+        y12 = 0.90096886790241915 * t
+        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
+        y13 = (y12 - 0.43388373911755812) - 7.4071890789466767e-20
+        y14 = _rt.hypot(y13, 0.90096886790241915)
+        y15 = -y11 + y14 + 1
+        y16 = 1.317859568369655 * t
+        y17 = y13 / y14
+        y18 = 0.65892978418482751 * y9
+        y19 = 0.48746395609091181 * t
+        y20 = 0.62348980185873348 * t
+        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
+        y21 = (y20 - 0.7818314824680298) - 5.0743203625828678e-18
+        y22 = _rt.hypot(y21, 0.62348980185873348)
+        y23 = -y19 + y22 + 1
+        y24 = 0.30223684906808079 * t
+        y25 = y21 / y22
+        y26 = 0.1511184245340404 * y9
+        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
+        y27 = (y3 + 0.97492791218182362) - 1.2323837650624249e-17
+        y28 = _rt.hypot(y27, 0.22252093395631439)
+        y29 = y2 + y28 + 1
+        y30 = y27 / y28
+        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
+        y31 = (y20 + 0.7818314824680298) + 5.0743203625828678e-18
+        y32 = _rt.hypot(y31, 0.62348980185873348)
+        y33 = y19 + y32 + 1
+        y34 = y31 / y32
+        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
+        y35 = (y12 + 0.43388373911755812) + 7.4071890789466767e-20
+        y36 = _rt.hypot(y35, 0.90096886790241915)
+        y37 = y11 + y36 + 1
+        y38 = y35 / y36
+        # hi + lo = 0.39091574123401490435 (the rounding of hi added back)
+        # hi + lo = -0.39091574123401490435 (the rounding of hi added back)
+        # hi + lo = 0.48746395609091180351 (the rounding of hi added back)
+        # hi + lo = -0.48746395609091180351 (the rounding of hi added back)
+        # hi + lo = -0.21694186955877906024 (the rounding of hi added back)
+        # hi + lo = 0.21694186955877906024 (the rounding of hi added back)
+        return (
+            -(t**3) / (y0 * y1**2)
+            + 2 * t / y1
+            + np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.90096886790241915 * y17 + 0.3909157412340149) + 2.5371601812914339e-18)
+                / y15**2,
+                (0.90096886790241915 * y17 + 0.3909157412340149) + 2.5371601812914339e-18,
+            )
+            + np.where(
+                np.greater_equal(y11, -1),
+                y16 / y37
+                + y18
+                * ((-0.90096886790241915 * y38 - 0.3909157412340149) - 2.5371601812914339e-18)
+                / y37**2,
+                (0.90096886790241915 * y38 - 0.3909157412340149) - 2.5371601812914339e-18,
+            )
+            + np.where(
+                np.less_equal(y19, 1),
+                y24 / y23
+                + y26
+                * ((-0.62348980185873348 * y25 + 0.48746395609091181) - 6.1619188253121246e-18)
+                / y23**2,
+                (0.62348980185873348 * y25 + 0.48746395609091181) - 6.1619188253121246e-18,
+            )
+            + np.where(
+                np.greater_equal(y19, -1),
+                y24 / y33
+                + y26
+                * ((-0.62348980185873348 * y34 - 0.48746395609091181) + 6.1619188253121246e-18)
+                / y33**2,
+                (0.62348980185873348 * y34 - 0.48746395609091181) + 6.1619188253121246e-18,
+            )
+            + np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.22252093395631439 * y30 - 0.21694186955877906) - 3.7035945394733383e-20)
+                / y29**2
+                + y7 / y29,
+                (0.22252093395631439 * y30 - 0.21694186955877906) - 3.7035945394733383e-20,
+            )
+            + np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.22252093395631439 * y8 + 0.21694186955877906) + 3.7035945394733383e-20)
+                / y6**2
+                + y7 / y6,
+                (0.22252093395631439 * y8 + 0.21694186955877906) + 3.7035945394733383e-20,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n8_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        y8 = 0.70710678118654757 * y1
+        y9 = 0.70710678118654757 * y2
+        y10 = y8 + y9
+        y11 = t * y10
+        y12 = _rt.hypot(y10, y11 - y8 + y9)
+        y13 = -0.70710678118654757 * y2 + y8
+        y14 = -y13
+        y15 = y11 * y14
+        y16 = y15 + 1
+        y17 = _rt.hypot(y13, t * y14 - y10)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.greater_equal(y15, -1), y0 * y10**4 / (y12 + y16), y12 - y16)
+            + 2 * np.where(np.less_equal(y15, 1), y0 * y14**4 / (-y15 + y17 + 1), y15 + y17 - 1)
+            + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        y18 = 0.70710678118654757 * y1
+        y19 = 0.70710678118654757 * y0
+        y20 = y18 + y19
+        y21 = y20**4
+        y22 = -0.70710678118654757 * y0 + y18
+        y23 = -y22
+        y24 = t * y20
+        y25 = y23 * y24
+        y26 = -y18 + y19 + y24
+        y27 = _rt.hypot(y20, y26)
+        y28 = y25 + y27 + 1
+        y29 = y20 * y23
+        y30 = y20 * y26 / y27
+        y31 = y23**4
+        y32 = -t * y23 + y20
+        y33 = _rt.hypot(y22, y32)
+        y34 = -y25 + y33 + 1
+        y35 = y22 * y32 / y33
+        return (
+            2
+            * np.where(
+                np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y25, -1),
+                y21 * y8 / y28 + y21 * y9 * (-y29 - y30) / y28**2,
+                -y29 + y30,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y25, 1), y31 * y8 / y34 + y31 * y9 * (y29 - y35) / y34**2, y29 + y35
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n8(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = (1 / 2) * t
+        y2 = 0.70710678118654757 * t
+        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
+        y3 = _rt.hypot(0.70710678118654757, (y2 - 0.70710678118654757) + 4.8336466567264567e-17)
+        y4 = (1 / 4) * y0
+        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
+        y5 = _rt.hypot(0.70710678118654757, (y2 + 0.70710678118654757) - 4.8336466567264567e-17)
+        y6 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(t, -2), y4 / (y5 + y6), y5 - y6)
+            + 2 * np.where(np.less_equal(t, 2), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = (1 / 2) * t
+        y3 = 0.70710678118654757 * t
+        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
+        y4 = (y3 - 0.70710678118654757) + 4.8336466567264567e-17
+        y5 = _rt.hypot(0.70710678118654757, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.70710678118654757 * y4 / y5
+        y8 = (1 / 4) * t**2
+        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
+        y9 = (y3 + 0.70710678118654757) - 4.8336466567264567e-17
+        y10 = _rt.hypot(0.70710678118654757, y9)
+        y11 = y10 + y2 + 1
+        y12 = 0.70710678118654757 * y9 / y10
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.greater_equal(t, -2), y2 / y11 + y8 * (-y12 - 1 / 2) / y11**2, y12 - 1 / 2
+            )
+            + 2 * np.where(np.less_equal(t, 2), y2 / y6 + y8 * (1 / 2 - y7) / y6**2, y7 + 1 / 2)
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n10_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = 0.30901699437494745 * y1
+        y8 = 0.95105651629515353 * y2 + y7
+        y9 = 0.95105651629515353 * y1
+        y10 = 0.30901699437494745 * y2
+        y11 = t * y8
+        y12 = _rt.hypot(y8, y10 + y11 - y9)
+        y13 = y11 * (0.30901699437494745 * y2 - y9)
+        y14 = y13 + 1
+        y15 = 0.80901699437494745 * y1
+        y16 = y15 + 0.58778525229247314 * y2
+        y17 = 0.58778525229247314 * y1
+        y18 = 0.80901699437494745 * y2
+        y19 = t * y16
+        y20 = _rt.hypot(y16, -y17 + y18 + y19)
+        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
+        y22 = y21 + 1
+        y23 = y15 - 0.58778525229247314 * y2
+        y24 = -y23
+        y25 = y17 + y18
+        y26 = t * y24
+        y27 = y25 * y26
+        y28 = _rt.hypot(y23, y25 - y26)
+        y29 = -0.95105651629515353 * y2 + y7
+        y30 = -y29
+        y31 = y10 + y9
+        y32 = t * y30
+        y33 = y31 * y32
+        y34 = _rt.hypot(y29, y31 - y32)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
+            + 2 * np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
+            + 2 * np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
+            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = 0.30901699437494745 * y1
+        y13 = 0.95105651629515353 * y0 + y12
+        y14 = y13**4
+        y15 = 0.95105651629515353 * y1
+        y16 = 0.30901699437494745 * y0 - y15
+        y17 = t * y13
+        y18 = y16 * y17
+        y19 = 0.30901699437494745 * y0
+        y20 = -y15 + y17 + y19
+        y21 = _rt.hypot(y13, y20)
+        y22 = y18 + y21 + 1
+        y23 = y13 * y16
+        y24 = y13 * y20 / y21
+        y25 = 0.80901699437494745 * y1
+        y26 = 0.58778525229247314 * y0 + y25
+        y27 = y26**4
+        y28 = 0.58778525229247314 * y1
+        y29 = 0.80901699437494745 * y0 - y28
+        y30 = t * y26
+        y31 = y29 * y30
+        y32 = 0.80901699437494745 * y0
+        y33 = -y28 + y30 + y32
+        y34 = _rt.hypot(y26, y33)
+        y35 = y31 + y34 + 1
+        y36 = y26 * y29
+        y37 = y26 * y33 / y34
+        y38 = -0.58778525229247314 * y0 + y25
+        y39 = -y38
+        y40 = y39**4
+        y41 = y28 + y32
+        y42 = t * y39
+        y43 = y41 * y42
+        y44 = y41 - y42
+        y45 = _rt.hypot(y38, y44)
+        y46 = -y43 + y45 + 1
+        y47 = y39 * y41
+        y48 = y38 * y44 / y45
+        y49 = -0.95105651629515353 * y0 + y12
+        y50 = -y49
+        y51 = y50**4
+        y52 = y15 + y19
+        y53 = t * y50
+        y54 = y52 * y53
+        y55 = y52 - y53
+        y56 = _rt.hypot(y49, y55)
+        y57 = -y54 + y56 + 1
+        y58 = y50 * y52
+        y59 = y49 * y55 / y56
+        return (
+            2
+            * np.where(
+                np.greater_equal(y18, -1),
+                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
+                -y23 + y24,
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y31, -1),
+                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
+                -y36 + y37,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
+            )
+            + 2
+            * np.where(
+                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n10(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.47552825814757677 * t
+        y2 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
+        y4 = 0.42838137289060529 * y0
+        y5 = 0.29389262614623657 * t
+        y6 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
+        y8 = 0.0091186271093947162 * y0
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
+        y10 = y5 + 1
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
+        y12 = y1 + 1
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
+            + 2 * np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
+            + 2 * np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
+            + 2 * np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.29389262614623657 * t
+        y3 = 0.30901699437494745 * t
+        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
+        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
+        y5 = _rt.hypot(0.30901699437494745, y4)
+        y6 = -y2 + y5 + 1
+        y7 = 0.018237254218789432 * t
+        y8 = y4 / y5
+        y9 = t**2
+        y10 = 0.0091186271093947162 * y9
+        y11 = 0.47552825814757677 * t
+        y12 = 0.80901699437494745 * t
+        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
+        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
+        y14 = _rt.hypot(0.80901699437494745, y13)
+        y15 = -y11 + y14 + 1
+        y16 = 0.85676274578121059 * t
+        y17 = y13 / y14
+        y18 = 0.42838137289060529 * y9
+        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
+        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
+        y20 = _rt.hypot(0.30901699437494745, y19)
+        y21 = y2 + y20 + 1
+        y22 = y19 / y20
+        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
+        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
+        y24 = _rt.hypot(0.80901699437494745, y23)
+        y25 = y11 + y24 + 1
+        y26 = y23 / y24
+        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
+        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
+        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                np.less_equal(y11, 1),
+                y16 / y15
+                + y18
+                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
+                / y15**2,
+                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y11, -1),
+                y16 / y25
+                + y18
+                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
+                / y25**2,
+                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y2, -1),
+                y10
+                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
+                / y21**2
+                + y7 / y21,
+                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y2, 1),
+                y10
+                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
+                / y6**2
+                + y7 / y6,
+                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n12_phi(target, start, phi):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = np.sin(phi)
+        y2 = np.cos(phi)
+        y3 = t * y1
+        y4 = _rt.hypot(y2 + y3, y1)
+        y5 = y2 * y3
+        y6 = y5 + 1
+        y7 = _rt.hypot(t * y2 - y1, y2)
+        y8 = 0.8660254037844386 * y2
+        y9 = (1 / 2) * y1
+        y10 = y8 + y9
+        y11 = 0.8660254037844386 * y1
+        y12 = (1 / 2) * y2
+        y13 = _rt.hypot(y10, t * y10 - y11 + y12)
+        y14 = y11 - 1 / 2 * y2
+        y15 = -y14
+        y16 = t * y15
+        y17 = y10 * y16
+        y18 = y17 + 1
+        y19 = y11 + y12
+        y20 = t * y19
+        y21 = _rt.hypot(y19, y20 + y8 - y9)
+        y22 = -0.8660254037844386 * y2 + y9
+        y23 = -y22
+        y24 = y20 * y23
+        y25 = y24 + 1
+        y26 = _rt.hypot(y14, y10 - y16)
+        y27 = _rt.hypot(y22, t * y23 - y19)
+        return (
+            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
+            + 2 * np.where(np.greater_equal(y17, -1), y0 * y10**4 / (y13 + y18), y13 - y18)
+            + 2 * np.where(np.less_equal(y17, 1), y0 * y15**4 / (-y17 + y26 + 1), y17 + y26 - 1)
+            + 2 * np.where(np.greater_equal(y24, -1), y0 * y19**4 / (y21 + y25), y21 - y25)
+            + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
+            + 2 * np.where(np.less_equal(y24, 1), y0 * y23**4 / (-y24 + y27 + 1), y24 + y27 - 1)
+        )
+
+    def _df(t):
+        y0 = np.cos(phi)
+        y1 = np.sin(phi)
+        y2 = t * y1
+        y3 = y0 * y2
+        y4 = y0 + y2
+        y5 = _rt.hypot(y4, y1)
+        y6 = y3 + y5 + 1
+        y7 = y1**4
+        y8 = 2 * t
+        y9 = t**2
+        y10 = y0 * y1
+        y11 = y1 * y4 / y5
+        y12 = -y10
+        y13 = t * y0 - y1
+        y14 = _rt.hypot(y13, y0)
+        y15 = y14 - y3 + 1
+        y16 = y0**4
+        y17 = y0 * y13 / y14
+        y18 = 0.8660254037844386 * y0
+        y19 = (1 / 2) * y1
+        y20 = y18 + y19
+        y21 = y20**4
+        y22 = 0.8660254037844386 * y1
+        y23 = -1 / 2 * y0 + y22
+        y24 = -y23
+        y25 = t * y24
+        y26 = y20 * y25
+        y27 = (1 / 2) * y0
+        y28 = t * y20 - y22 + y27
+        y29 = _rt.hypot(y20, y28)
+        y30 = y26 + y29 + 1
+        y31 = y20 * y24
+        y32 = y20 * y28 / y29
+        y33 = y22 + y27
+        y34 = y33**4
+        y35 = -0.8660254037844386 * y0 + y19
+        y36 = -y35
+        y37 = t * y33
+        y38 = y36 * y37
+        y39 = y18 - y19 + y37
+        y40 = _rt.hypot(y33, y39)
+        y41 = y38 + y40 + 1
+        y42 = y33 * y36
+        y43 = y33 * y39 / y40
+        y44 = y24**4
+        y45 = y20 - y25
+        y46 = _rt.hypot(y23, y45)
+        y47 = -y26 + y46 + 1
+        y48 = y23 * y45 / y46
+        y49 = y36**4
+        y50 = -t * y36 + y33
+        y51 = _rt.hypot(y35, y50)
+        y52 = -y38 + y51 + 1
+        y53 = y35 * y50 / y51
+        return (
+            2
+            * np.where(
+                np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y26, -1),
+                y21 * y8 / y30 + y21 * y9 * (-y31 - y32) / y30**2,
+                -y31 + y32,
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y38, -1),
+                y34 * y8 / y41 + y34 * y9 * (-y42 - y43) / y41**2,
+                -y42 + y43,
+            )
+            + 2
+            * np.where(
+                np.less_equal(y26, 1), y44 * y8 / y47 + y44 * y9 * (y31 - y48) / y47**2, y31 + y48
+            )
+            + 2
+            * np.where(
+                np.less_equal(y38, 1), y49 * y8 / y52 + y49 * y9 * (y42 - y53) / y52**2, y42 + y53
+            )
+            + 2
+            * np.where(
+                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
+def _convex_root__n12(target, start):
+    # the root t > 0 of f(t) = target shared by the kernels below (Newton's method from start)
+    def _f(t):
+        y0 = t**2
+        y1 = 0.8660254037844386 * t
+        y2 = _rt.hypot(0.8660254037844386, y1 - 1 / 2)
+        y3 = 0.4330127018922193 * t
+        y4 = 1 - y3
+        y5 = (9 / 16) * y0
+        y6 = 1.7320508075688772 * t
+        y7 = np.less_equal(y6, 4)
+        y8 = y3 - 1
+        y9 = _rt.hypot(0.8660254037844386, y1 + 1 / 2)
+        y10 = y3 + 1
+        y11 = np.greater_equal(y6, -4)
+        y12 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y13 = _rt.hypot(1 / 2, (y12 - 0.8660254037844386) - 5.0175421109034514e-17)
+        y14 = (1 / 16) * y0
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y15 = _rt.hypot(1 / 2, (y12 + 0.8660254037844386) + 5.0175421109034514e-17)
+        return (
+            2 * y0 / (_rt.hypot(1, t) + 1)
+            + 2 * np.where(y11, y14 / (y10 + y15), -y10 + y15)
+            + 2 * np.where(y7, y14 / (y13 + y4), y13 + y8)
+            + 2 * np.where(y11, y5 / (y10 + y9), -y10 + y9)
+            + 2 * np.where(y7, y5 / (y2 + y4), y2 + y8)
+        )
+
+    def _df(t):
+        y0 = _rt.hypot(1, t)
+        y1 = y0 + 1
+        y2 = 0.8660254037844386 * t
+        y3 = y2 - 1 / 2
+        y4 = _rt.hypot(0.8660254037844386, y3)
+        y5 = 0.4330127018922193 * t
+        y6 = 1 - y5
+        y7 = y4 + y6
+        y8 = (9 / 8) * t
+        y9 = y3 / y4
+        y10 = t**2
+        y11 = (9 / 16) * y10
+        y12 = 1.7320508075688772 * t
+        y13 = np.less_equal(y12, 4)
+        y14 = y2 + 1 / 2
+        y15 = _rt.hypot(0.8660254037844386, y14)
+        y16 = y5 + 1
+        y17 = y15 + y16
+        y18 = y14 / y15
+        y19 = np.greater_equal(y12, -4)
+        y20 = (1 / 2) * t
+        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
+        y21 = (y20 - 0.8660254037844386) - 5.0175421109034514e-17
+        y22 = _rt.hypot(1 / 2, y21)
+        y23 = y22 + y6
+        y24 = (1 / 8) * t
+        y25 = (1 / 2) * y21 / y22
+        y26 = (1 / 16) * y10
+        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
+        y27 = (y20 + 0.8660254037844386) + 5.0175421109034514e-17
+        y28 = _rt.hypot(1 / 2, y27)
+        y29 = y16 + y28
+        y30 = (1 / 2) * y27 / y28
+        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
+        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
+        return (
+            -2 * t**3 / (y0 * y1**2)
+            + 4 * t / y1
+            + 2
+            * np.where(
+                y13,
+                y24 / y23 + y26 * ((-y25 + 0.4330127018922193) + 2.5087710554517257e-17) / y23**2,
+                (y25 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                y19,
+                y24 / y29 + y26 * ((-y30 - 0.4330127018922193) - 2.5087710554517257e-17) / y29**2,
+                (y30 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                y19,
+                y11
+                * ((-0.8660254037844386 * y18 - 0.4330127018922193) - 2.5087710554517257e-17)
+                / y17**2
+                + y8 / y17,
+                (0.8660254037844386 * y18 - 0.4330127018922193) - 2.5087710554517257e-17,
+            )
+            + 2
+            * np.where(
+                y13,
+                y11
+                * ((-0.8660254037844386 * y9 + 0.4330127018922193) + 2.5087710554517257e-17)
+                / y7**2
+                + y8 / y7,
+                (0.8660254037844386 * y9 + 0.4330127018922193) + 2.5087710554517257e-17,
+            )
+        )
+
+    return _rt.convex_root(_f, _df, target, start)
+
+
 def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     r"""Critical strain eps*(s0, r; n) where alpha changes sign.
 
@@ -205,114 +1723,23 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
     n = _rt.integer("n", n, lower=3, upper=1000000)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _critical_strain__n10,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _critical_strain__n12,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _critical_strain__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n3, (s0, r), (_S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _critical_strain__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n4, (s0, r), (_S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _critical_strain__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n5, (s0, r), (_S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _critical_strain__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n6, (s0, r), (_S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _critical_strain__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_critical_strain__n7, (s0, r), (_S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _critical_strain__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _critical_strain__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_critical_strain__n8, (s0, r), (_S0, _R))
+    if n == 10:
+        return _rt.evaluate(_critical_strain__n10, (s0, r), (_S0, _R))
+    if n == 12:
+        return _rt.evaluate(_critical_strain__n12, (s0, r), (_S0, _R))
+    return _rt.evaluate(_critical_strain__general, (s0, r), (_S0, _R), extra=(n,))
 
 
 def _critical_strain__general(s0, r, n):
@@ -553,132 +1980,23 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     eps = _EPS.convert(eps)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _bulk_modulus__n10,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _bulk_modulus__n12,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _bulk_modulus__n3,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n3, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n4, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n5, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n6, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _bulk_modulus__n7,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus__n7, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _bulk_modulus__n8,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _bulk_modulus__general,
-        (
-            eps,
-            s0,
-            r,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_bulk_modulus__n8, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus__n10, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus__n12, (eps, s0, r), (_EPS, _S0, _R))
+    return _rt.evaluate(_bulk_modulus__general, (eps, s0, r), (_EPS, _S0, _R), extra=(n,))
 
 
 def _bulk_modulus__general(eps, s0, r, n):
@@ -1024,131 +2342,24 @@ def bulk_modulus_asymmetry(
     strain = _STRAIN.convert(strain)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n10,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n12,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n3,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n3, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n4,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n4, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n5,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n5, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n6,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n6, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n7,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n7, (strain, s0, r), (_STRAIN, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _bulk_modulus_asymmetry__n8,
-            (
-                strain,
-                s0,
-                r,
-            ),
-            (
-                _STRAIN,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_bulk_modulus_asymmetry__n8, (strain, s0, r), (_STRAIN, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus_asymmetry__n10, (strain, s0, r), (_STRAIN, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus_asymmetry__n12, (strain, s0, r), (_STRAIN, _S0, _R))
     return _rt.evaluate(
-        _bulk_modulus_asymmetry__general,
-        (
-            strain,
-            s0,
-            r,
-        ),
-        (
-            _STRAIN,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
+        _bulk_modulus_asymmetry__general, (strain, s0, r), (_STRAIN, _S0, _R), extra=(n,)
     )
 
 
@@ -1404,10 +2615,6 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(_bulk_modulus_jump__n10, (r,), (_R,))
-    if n == 12:
-        return _rt.evaluate(_bulk_modulus_jump__n12, (r,), (_R,))
     if n == 3:
         return _rt.evaluate(_bulk_modulus_jump__n3, (r,), (_R,))
     if n == 4:
@@ -1420,6 +2627,10 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
         return _rt.evaluate(_bulk_modulus_jump__n7, (r,), (_R,))
     if n == 8:
         return _rt.evaluate(_bulk_modulus_jump__n8, (r,), (_R,))
+    if n == 10:
+        return _rt.evaluate(_bulk_modulus_jump__n10, (r,), (_R,))
+    if n == 12:
+        return _rt.evaluate(_bulk_modulus_jump__n12, (r,), (_R,))
     return _rt.evaluate(_bulk_modulus_jump__general, (r,), (_R,), extra=(n,))
 
 
@@ -1521,18 +2732,7 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
     n = _rt.integer("n", n, lower=3, upper=1000000)
     eps = _EPS.convert(eps)
     ell = _ELL.convert(ell)
-    return _rt.evaluate(
-        _critical_shape_index__general,
-        (
-            eps,
-            ell,
-        ),
-        (
-            _EPS,
-            _ELL,
-        ),
-        extra=(n,),
-    )
+    return _rt.evaluate(_critical_shape_index__general, (eps, ell), (_EPS, _ELL), extra=(n,))
 
 
 def _critical_shape_index__general(eps, ell, n):
@@ -1626,248 +2826,40 @@ def minimising_tilt(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _minimising_tilt__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_minimising_tilt__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_minimising_tilt__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _minimising_tilt__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _minimising_tilt__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _minimising_tilt__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _minimising_tilt__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _minimising_tilt__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _minimising_tilt__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _minimising_tilt__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _minimising_tilt__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_minimising_tilt__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_minimising_tilt__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_minimising_tilt__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     raise ValueError(
         f"minimising_tilt: no closed form emitted for n = {n!r}; emitted: n=10; "
         f"n=12; n=3; n=4; n=5; n=6; n=7; n=8"
@@ -1875,91 +2867,12 @@ def minimising_tilt(
 
 
 def _minimising_tilt__n3(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 3; 43 operations, 6 intermediates
+    # minimising_tilt, fixed: n = 3; 42 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n3_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n3_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -1982,80 +2895,26 @@ def _minimising_tilt__n3_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = (1 / 2) * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                (1 / 2) * x4**4
-                + (1 / 2) * (0.8660254037844386 * x5 - x6) ** 4
-                + (1 / 2) * (0.8660254037844386 * x5 + x6) ** 4
-            ),
-        )
+    root1 = _convex_root__n3_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            (1 / 2) * x4**4
+            + (1 / 2) * (0.8660254037844386 * x5 - x6) ** 4
+            + (1 / 2) * (0.8660254037844386 * x5 + x6) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n3_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 3, phi = default; 27 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 3, phi = default; 26 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n3_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n3_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     # hi + lo = -4.5590141139095552840 (the rounding of hi added back)
     x0 = (s0 - 4.559014113909555) - 2.6242282493491248e-16
@@ -2075,54 +2934,17 @@ def _minimising_tilt__n3_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, (4 / 3) * np.sqrt(np.maximum(0, x3))))
+    root1 = _convex_root__n3(x3, (4 / 3) * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n4(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 4; 33 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 4; 32 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n4_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n4_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        return 2 * np.where(
-            np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6
-        ) + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        return 2 * np.where(
-            np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-        ) + 2 * np.where(
-            np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-        )
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = s0 - 4
     x2 = deficit0
@@ -2138,28 +2960,19 @@ def _minimising_tilt__n4_body(eps, s0, r, phi):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(
-            _f0, _df0, x3, np.sqrt(np.maximum(0, x3)) / np.sqrt(np.sin(phi) ** 4 + np.cos(phi) ** 4)
-        )
+    root1 = _convex_root__n4_phi(
+        x3, np.sqrt(np.maximum(0, x3)) / np.sqrt(np.sin(phi) ** 4 + np.cos(phi) ** 4), phi
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n4_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 4, phi = default; 25 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 4, phi = default; 24 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n4_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n4_phidefault_body(eps, s0, r):
-    def _f0(t):
-        return 2 * t**2 / (_rt.hypot(1, t) + 1)
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        return -2 * t**3 / (y0 * y1**2) + 4 * t / y1
-
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = s0 - 4
     x2 = deficit0
@@ -2175,143 +2988,17 @@ def _minimising_tilt__n4_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, np.sqrt(np.maximum(0, x3))))
+    root1 = _convex_root__n4(x3, np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n5(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 5; 54 operations, 7 intermediates
+    # minimising_tilt, fixed: n = 5; 53 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n5_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n5_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -2335,129 +3022,28 @@ def _minimising_tilt__n5_body(eps, s0, r, phi):
     x5 = 0.80901699437494745 * x4
     x6 = np.cos(phi)
     x7 = 0.30901699437494745 * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                (1 / 2) * x4**4
-                + (1 / 2) * (-x5 + 0.58778525229247314 * x6) ** 4
-                + (1 / 2) * (x5 + 0.58778525229247314 * x6) ** 4
-                + (1 / 2) * (0.95105651629515353 * x6 - x7) ** 4
-                + (1 / 2) * (0.95105651629515353 * x6 + x7) ** 4
-            ),
-        )
+    root1 = _convex_root__n5_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            (1 / 2) * x4**4
+            + (1 / 2) * (-x5 + 0.58778525229247314 * x6) ** 4
+            + (1 / 2) * (x5 + 0.58778525229247314 * x6) ** 4
+            + (1 / 2) * (0.95105651629515353 * x6 - x7) ** 4
+            + (1 / 2) * (0.95105651629515353 * x6 + x7) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n5_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 5, phi = default; 26 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 5, phi = default; 25 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n5_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n5_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     # hi + lo = -3.8119352775338693725 (the rounding of hi added back)
     x0 = (s0 - 3.8119352775338693) - 7.9582328310481897e-17
@@ -2477,100 +3063,17 @@ def _minimising_tilt__n5_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(_f0, _df0, x3, 1.0327955589886446 * np.sqrt(np.maximum(0, x3)))
-    )
+    root1 = _convex_root__n5(x3, 1.0327955589886446 * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n6(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 6; 40 operations, 6 intermediates
+    # minimising_tilt, fixed: n = 6; 39 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n6_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n6_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = (1 / 2) * y1
-        y8 = 0.8660254037844386 * y2 + y7
-        y9 = 0.8660254037844386 * y1
-        y10 = (1 / 2) * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * ((1 / 2) * y2 - y9)
-        y14 = y13 + 1
-        y15 = -0.8660254037844386 * y2 + y7
-        y16 = -y15
-        y17 = y10 + y9
-        y18 = t * y16
-        y19 = y17 * y18
-        y20 = _rt.hypot(y15, y17 - y18)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.less_equal(y19, 1), y0 * y16**4 / (-y19 + y20 + 1), y19 + y20 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = (1 / 2) * y1
-        y13 = 0.8660254037844386 * y0 + y12
-        y14 = y13**4
-        y15 = 0.8660254037844386 * y1
-        y16 = (1 / 2) * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = (1 / 2) * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = -0.8660254037844386 * y0 + y12
-        y26 = -y25
-        y27 = y26**4
-        y28 = y15 + y19
-        y29 = t * y26
-        y30 = y28 * y29
-        y31 = y28 - y29
-        y32 = _rt.hypot(y25, y31)
-        y33 = -y30 + y32 + 1
-        y34 = y26 * y28
-        y35 = y25 * y31 / y32
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y30, 1), y27 * y8 / y33 + y27 * y9 * (y34 - y35) / y33**2, y34 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -2593,80 +3096,24 @@ def _minimising_tilt__n6_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = (1 / 2) * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                x4**4 + (0.8660254037844386 * x5 - x6) ** 4 + (0.8660254037844386 * x5 + x6) ** 4
-            ),
-        )
+    root1 = _convex_root__n6_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            x4**4 + (0.8660254037844386 * x5 - x6) ** 4 + (0.8660254037844386 * x5 + x6) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n6_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 6, phi = default; 26 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 6, phi = default; 25 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n6_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n6_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.4330127018922193 * t
-        y2 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y3 = _rt.hypot(1 / 2, (y2 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y4 = (1 / 16) * y0
-        y5 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y6 = _rt.hypot(1 / 2, (y2 + 0.8660254037844386) + 5.0175421109034514e-17)
-        y7 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y5, -4), y4 / (y6 + y7), y6 - y7)
-            + 2 * np.where(np.less_equal(y5, 4), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.4330127018922193 * t
-        y3 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y4 = (y3 - 0.8660254037844386) - 5.0175421109034514e-17
-        y5 = _rt.hypot(1 / 2, y4)
-        y6 = -y2 + y5 + 1
-        y7 = (1 / 8) * t
-        y8 = (1 / 2) * y4 / y5
-        y9 = (1 / 16) * t**2
-        y10 = 1.7320508075688772 * t
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y11 = (y3 + 0.8660254037844386) + 5.0175421109034514e-17
-        y12 = _rt.hypot(1 / 2, y11)
-        y13 = y12 + y2 + 1
-        y14 = (1 / 2) * y11 / y12
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(y10, -4),
-                y7 / y13 + y9 * ((-y14 - 0.4330127018922193) - 2.5087710554517257e-17) / y13**2,
-                (y14 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y10, 4),
-                y7 / y6 + y9 * ((-y8 + 0.4330127018922193) + 2.5087710554517257e-17) / y6**2,
-                (y8 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     # hi + lo = -3.7224194364083983958 (the rounding of hi added back)
     x0 = (s0 - 3.7224194364083982) - 1.6572202617912562e-16
@@ -2686,193 +3133,17 @@ def _minimising_tilt__n6_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(_f0, _df0, x3, 0.94280904158206336 * np.sqrt(np.maximum(0, x3)))
-    )
+    root1 = _convex_root__n6(x3, 0.94280904158206336 * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n7(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 7; 65 operations, 8 intermediates
+    # minimising_tilt, fixed: n = 7; 64 operations, 8 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n7_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n7_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.22252093395631439 * y1
-        y8 = 0.97492791218182362 * y2 + y7
-        y9 = 0.97492791218182362 * y1
-        y10 = 0.22252093395631439 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.22252093395631439 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.62348980185873348 * y1
-        y16 = y15 + 0.7818314824680298 * y2
-        y17 = 0.7818314824680298 * y1
-        y18 = 0.62348980185873348 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.62348980185873348 * y2)
-        y22 = y21 + 1
-        y23 = 0.90096886790241915 * y1
-        y24 = 0.43388373911755812 * y2 + y23
-        y25 = 0.43388373911755812 * y1
-        y26 = 0.90096886790241915 * y2
-        y27 = t * y24
-        y28 = _rt.hypot(y24, -y25 + y26 + y27)
-        y29 = y27 * (0.90096886790241915 * y2 - y25)
-        y30 = y29 + 1
-        y31 = -0.43388373911755812 * y2 + y23
-        y32 = -y31
-        y33 = y25 + y26
-        y34 = t * y32
-        y35 = y33 * y34
-        y36 = _rt.hypot(y31, y33 - y34)
-        y37 = y15 - 0.7818314824680298 * y2
-        y38 = -y37
-        y39 = y17 + y18
-        y40 = t * y38
-        y41 = y39 * y40
-        y42 = _rt.hypot(y37, y39 - y40)
-        y43 = -0.97492791218182362 * y2 + y7
-        y44 = -y43
-        y45 = y10 + y9
-        y46 = t * y44
-        y47 = y45 * y46
-        y48 = _rt.hypot(y43, y45 - y46)
-        return (
-            np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + np.where(np.greater_equal(y29, -1), y0 * y24**4 / (y28 + y30), y28 - y30)
-            + np.where(np.less_equal(y35, 1), y0 * y32**4 / (-y35 + y36 + 1), y35 + y36 - 1)
-            + np.where(np.less_equal(y41, 1), y0 * y38**4 / (-y41 + y42 + 1), y41 + y42 - 1)
-            + np.where(np.less_equal(y47, 1), y0 * y44**4 / (-y47 + y48 + 1), y47 + y48 - 1)
-            + np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.22252093395631439 * y1
-        y13 = 0.97492791218182362 * y0 + y12
-        y14 = y13**4
-        y15 = 0.97492791218182362 * y1
-        y16 = 0.22252093395631439 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.22252093395631439 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.62348980185873348 * y1
-        y26 = 0.7818314824680298 * y0 + y25
-        y27 = y26**4
-        y28 = 0.7818314824680298 * y1
-        y29 = 0.62348980185873348 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.62348980185873348 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = 0.90096886790241915 * y1
-        y39 = 0.43388373911755812 * y0 + y38
-        y40 = y39**4
-        y41 = 0.43388373911755812 * y1
-        y42 = 0.90096886790241915 * y0 - y41
-        y43 = t * y39
-        y44 = y42 * y43
-        y45 = 0.90096886790241915 * y0
-        y46 = -y41 + y43 + y45
-        y47 = _rt.hypot(y39, y46)
-        y48 = y44 + y47 + 1
-        y49 = y39 * y42
-        y50 = y39 * y46 / y47
-        y51 = -0.43388373911755812 * y0 + y38
-        y52 = -y51
-        y53 = y52**4
-        y54 = y41 + y45
-        y55 = t * y52
-        y56 = y54 * y55
-        y57 = y54 - y55
-        y58 = _rt.hypot(y51, y57)
-        y59 = -y56 + y58 + 1
-        y60 = y52 * y54
-        y61 = y51 * y57 / y58
-        y62 = -0.7818314824680298 * y0 + y25
-        y63 = -y62
-        y64 = y63**4
-        y65 = y28 + y32
-        y66 = t * y63
-        y67 = y65 * y66
-        y68 = y65 - y66
-        y69 = _rt.hypot(y62, y68)
-        y70 = -y67 + y69 + 1
-        y71 = y63 * y65
-        y72 = y62 * y68 / y69
-        y73 = -0.97492791218182362 * y0 + y12
-        y74 = -y73
-        y75 = y74**4
-        y76 = y15 + y19
-        y77 = t * y74
-        y78 = y76 * y77
-        y79 = y76 - y77
-        y80 = _rt.hypot(y73, y79)
-        y81 = -y78 + y80 + 1
-        y82 = y74 * y76
-        y83 = y73 * y79 / y80
-        return (
-            np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + np.where(
-                np.greater_equal(y44, -1),
-                y40 * y8 / y48 + y40 * y9 * (-y49 - y50) / y48**2,
-                -y49 + y50,
-            )
-            + np.where(
-                np.less_equal(y56, 1), y53 * y8 / y59 + y53 * y9 * (y60 - y61) / y59**2, y60 + y61
-            )
-            + np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-            + np.where(
-                np.less_equal(y67, 1), y64 * y8 / y70 + y64 * y9 * (y71 - y72) / y70**2, y71 + y72
-            )
-            + np.where(
-                np.less_equal(y78, 1), y75 * y8 / y81 + y75 * y9 * (y82 - y83) / y81**2, y82 + y83
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
@@ -2897,173 +3168,30 @@ def _minimising_tilt__n7_body(eps, s0, r, phi):
     x6 = np.cos(phi)
     x7 = 0.62348980185873348 * x4
     x8 = 0.22252093395631439 * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                (1 / 2) * x4**4
-                + (1 / 2) * (-x5 + 0.43388373911755812 * x6) ** 4
-                + (1 / 2) * (x5 + 0.43388373911755812 * x6) ** 4
-                + (1 / 2) * (0.7818314824680298 * x6 - x7) ** 4
-                + (1 / 2) * (0.7818314824680298 * x6 + x7) ** 4
-                + (1 / 2) * (0.97492791218182362 * x6 - x8) ** 4
-                + (1 / 2) * (0.97492791218182362 * x6 + x8) ** 4
-            ),
-        )
+    root1 = _convex_root__n7_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            (1 / 2) * x4**4
+            + (1 / 2) * (-x5 + 0.43388373911755812 * x6) ** 4
+            + (1 / 2) * (x5 + 0.43388373911755812 * x6) ** 4
+            + (1 / 2) * (0.7818314824680298 * x6 - x7) ** 4
+            + (1 / 2) * (0.7818314824680298 * x6 + x7) ** 4
+            + (1 / 2) * (0.97492791218182362 * x6 - x8) ** 4
+            + (1 / 2) * (0.97492791218182362 * x6 + x8) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n7_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 7, phi = default; 26 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 7, phi = default; 25 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n7_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n7_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.48746395609091181 * t
-        y2 = 0.62348980185873348 * t
-        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-        y3 = _rt.hypot((y2 - 0.7818314824680298) - 5.0743203625828678e-18, 0.62348980185873348)
-        y4 = 0.1511184245340404 * y0
-        y5 = 0.3909157412340149 * t
-        y6 = 0.90096886790241915 * t
-        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-        y7 = _rt.hypot((y6 - 0.43388373911755812) - 7.4071890789466767e-20, 0.90096886790241915)
-        y8 = 0.65892978418482751 * y0
-        y9 = 0.21694186955877906 * t
-        y10 = 0.22252093395631439 * t
-        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-        y11 = _rt.hypot((y10 - 0.97492791218182362) + 1.2323837650624249e-17, 0.22252093395631439)
-        y12 = 0.002451791281132128 * y0
-        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-        y13 = _rt.hypot((y10 + 0.97492791218182362) - 1.2323837650624249e-17, 0.22252093395631439)
-        y14 = y9 + 1
-        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-        y15 = _rt.hypot((y6 + 0.43388373911755812) + 7.4071890789466767e-20, 0.90096886790241915)
-        y16 = y5 + 1
-        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-        y17 = _rt.hypot((y2 + 0.7818314824680298) + 5.0743203625828678e-18, 0.62348980185873348)
-        y18 = y1 + 1
-        return (
-            y0 / (_rt.hypot(1, t) + 1)
-            + np.where(np.greater_equal(y9, -1), y12 / (y13 + y14), y13 - y14)
-            + np.where(np.less_equal(y9, 1), y12 / (y11 - y9 + 1), y11 + y9 - 1)
-            + np.where(np.greater_equal(y1, -1), y4 / (y17 + y18), y17 - y18)
-            + np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + np.where(np.greater_equal(y5, -1), y8 / (y15 + y16), y15 - y16)
-            + np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.21694186955877906 * t
-        y3 = 0.22252093395631439 * t
-        # hi + lo = -0.97492791218182360702 (the rounding of hi added back)
-        y4 = (y3 - 0.97492791218182362) + 1.2323837650624249e-17
-        y5 = _rt.hypot(y4, 0.22252093395631439)
-        y6 = -y2 + y5 + 1
-        y7 = 0.0049035825622642561 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.002451791281132128 * y9
-        y11 = 0.3909157412340149 * t
-        y12 = 0.90096886790241915 * t
-        # hi + lo = -0.43388373911755812048 (the rounding of hi added back)
-        y13 = (y12 - 0.43388373911755812) - 7.4071890789466767e-20
-        y14 = _rt.hypot(y13, 0.90096886790241915)
-        y15 = -y11 + y14 + 1
-        y16 = 1.317859568369655 * t
-        y17 = y13 / y14
-        y18 = 0.65892978418482751 * y9
-        y19 = 0.48746395609091181 * t
-        y20 = 0.62348980185873348 * t
-        # hi + lo = -0.78183148246802980871 (the rounding of hi added back)
-        y21 = (y20 - 0.7818314824680298) - 5.0743203625828678e-18
-        y22 = _rt.hypot(y21, 0.62348980185873348)
-        y23 = -y19 + y22 + 1
-        y24 = 0.30223684906808079 * t
-        y25 = y21 / y22
-        y26 = 0.1511184245340404 * y9
-        # hi + lo = 0.97492791218182360702 (the rounding of hi added back)
-        y27 = (y3 + 0.97492791218182362) - 1.2323837650624249e-17
-        y28 = _rt.hypot(y27, 0.22252093395631439)
-        y29 = y2 + y28 + 1
-        y30 = y27 / y28
-        # hi + lo = 0.78183148246802980871 (the rounding of hi added back)
-        y31 = (y20 + 0.7818314824680298) + 5.0743203625828678e-18
-        y32 = _rt.hypot(y31, 0.62348980185873348)
-        y33 = y19 + y32 + 1
-        y34 = y31 / y32
-        # hi + lo = 0.43388373911755812048 (the rounding of hi added back)
-        y35 = (y12 + 0.43388373911755812) + 7.4071890789466767e-20
-        y36 = _rt.hypot(y35, 0.90096886790241915)
-        y37 = y11 + y36 + 1
-        y38 = y35 / y36
-        # hi + lo = 0.39091574123401490435 (the rounding of hi added back)
-        # hi + lo = -0.39091574123401490435 (the rounding of hi added back)
-        # hi + lo = 0.48746395609091180351 (the rounding of hi added back)
-        # hi + lo = -0.48746395609091180351 (the rounding of hi added back)
-        # hi + lo = -0.21694186955877906024 (the rounding of hi added back)
-        # hi + lo = 0.21694186955877906024 (the rounding of hi added back)
-        return (
-            -(t**3) / (y0 * y1**2)
-            + 2 * t / y1
-            + np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.90096886790241915 * y17 + 0.3909157412340149) + 2.5371601812914339e-18)
-                / y15**2,
-                (0.90096886790241915 * y17 + 0.3909157412340149) + 2.5371601812914339e-18,
-            )
-            + np.where(
-                np.greater_equal(y11, -1),
-                y16 / y37
-                + y18
-                * ((-0.90096886790241915 * y38 - 0.3909157412340149) - 2.5371601812914339e-18)
-                / y37**2,
-                (0.90096886790241915 * y38 - 0.3909157412340149) - 2.5371601812914339e-18,
-            )
-            + np.where(
-                np.less_equal(y19, 1),
-                y24 / y23
-                + y26
-                * ((-0.62348980185873348 * y25 + 0.48746395609091181) - 6.1619188253121246e-18)
-                / y23**2,
-                (0.62348980185873348 * y25 + 0.48746395609091181) - 6.1619188253121246e-18,
-            )
-            + np.where(
-                np.greater_equal(y19, -1),
-                y24 / y33
-                + y26
-                * ((-0.62348980185873348 * y34 - 0.48746395609091181) + 6.1619188253121246e-18)
-                / y33**2,
-                (0.62348980185873348 * y34 - 0.48746395609091181) + 6.1619188253121246e-18,
-            )
-            + np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.22252093395631439 * y30 - 0.21694186955877906) - 3.7035945394733383e-20)
-                / y29**2
-                + y7 / y29,
-                (0.22252093395631439 * y30 - 0.21694186955877906) - 3.7035945394733383e-20,
-            )
-            + np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.22252093395631439 * y8 + 0.21694186955877906) + 3.7035945394733383e-20)
-                / y6**2
-                + y7 / y6,
-                (0.22252093395631439 * y8 + 0.21694186955877906) + 3.7035945394733383e-20,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     # hi + lo = -3.6720688074450350693 (the rounding of hi added back)
     x0 = (s0 - 3.6720688074450352) + 9.6356182788849407e-17
@@ -3083,102 +3211,17 @@ def _minimising_tilt__n7_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(_f0, _df0, x3, 0.87287156094396956 * np.sqrt(np.maximum(0, x3)))
-    )
+    root1 = _convex_root__n7(x3, 0.87287156094396956 * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n8(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 8; 42 operations, 6 intermediates
+    # minimising_tilt, fixed: n = 8; 41 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n8_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n8_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        y8 = 0.70710678118654757 * y1
-        y9 = 0.70710678118654757 * y2
-        y10 = y8 + y9
-        y11 = t * y10
-        y12 = _rt.hypot(y10, y11 - y8 + y9)
-        y13 = -0.70710678118654757 * y2 + y8
-        y14 = -y13
-        y15 = y11 * y14
-        y16 = y15 + 1
-        y17 = _rt.hypot(y13, t * y14 - y10)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.greater_equal(y15, -1), y0 * y10**4 / (y12 + y16), y12 - y16)
-            + 2 * np.where(np.less_equal(y15, 1), y0 * y14**4 / (-y15 + y17 + 1), y15 + y17 - 1)
-            + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        y18 = 0.70710678118654757 * y1
-        y19 = 0.70710678118654757 * y0
-        y20 = y18 + y19
-        y21 = y20**4
-        y22 = -0.70710678118654757 * y0 + y18
-        y23 = -y22
-        y24 = t * y20
-        y25 = y23 * y24
-        y26 = -y18 + y19 + y24
-        y27 = _rt.hypot(y20, y26)
-        y28 = y25 + y27 + 1
-        y29 = y20 * y23
-        y30 = y20 * y26 / y27
-        y31 = y23**4
-        y32 = -t * y23 + y20
-        y33 = _rt.hypot(y22, y32)
-        y34 = -y25 + y33 + 1
-        y35 = y22 * y32 / y33
-        return (
-            2
-            * np.where(
-                np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y25, -1),
-                y21 * y8 / y28 + y21 * y9 * (-y29 - y30) / y28**2,
-                -y29 + y30,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y25, 1), y31 * y8 / y34 + y31 * y9 * (y29 - y35) / y34**2, y29 + y35
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -3201,71 +3244,27 @@ def _minimising_tilt__n8_body(eps, s0, r, phi):
     x4 = np.sin(phi)
     x5 = np.cos(phi)
     x6 = 0.70710678118654757 * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                x4**4
-                + x5**4
-                + (0.70710678118654757 * x5 - x6) ** 4
-                + (0.70710678118654757 * x5 + x6) ** 4
-            ),
-        )
+    root1 = _convex_root__n8_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            x4**4
+            + x5**4
+            + (0.70710678118654757 * x5 - x6) ** 4
+            + (0.70710678118654757 * x5 + x6) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n8_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 8, phi = default; 26 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 8, phi = default; 25 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n8_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n8_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = (1 / 2) * t
-        y2 = 0.70710678118654757 * t
-        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-        y3 = _rt.hypot(0.70710678118654757, (y2 - 0.70710678118654757) + 4.8336466567264567e-17)
-        y4 = (1 / 4) * y0
-        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-        y5 = _rt.hypot(0.70710678118654757, (y2 + 0.70710678118654757) - 4.8336466567264567e-17)
-        y6 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(t, -2), y4 / (y5 + y6), y5 - y6)
-            + 2 * np.where(np.less_equal(t, 2), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = (1 / 2) * t
-        y3 = 0.70710678118654757 * t
-        # hi + lo = -0.70710678118654752440 (the rounding of hi added back)
-        y4 = (y3 - 0.70710678118654757) + 4.8336466567264567e-17
-        y5 = _rt.hypot(0.70710678118654757, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.70710678118654757 * y4 / y5
-        y8 = (1 / 4) * t**2
-        # hi + lo = 0.70710678118654752440 (the rounding of hi added back)
-        y9 = (y3 + 0.70710678118654757) - 4.8336466567264567e-17
-        y10 = _rt.hypot(0.70710678118654757, y9)
-        y11 = y10 + y2 + 1
-        y12 = 0.70710678118654757 * y9 / y10
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.greater_equal(t, -2), y2 / y11 + y8 * (-y12 - 1 / 2) / y11**2, y12 - 1 / 2
-            )
-            + 2 * np.where(np.less_equal(t, 2), y2 / y6 + y8 * (1 / 2 - y7) / y6**2, y7 + 1 / 2)
-        )
-
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     # hi + lo = -3.6407188844978187304 (the rounding of hi added back)
     x0 = (s0 - 3.6407188844978187) - 6.6731278765260039e-17
@@ -3285,150 +3284,17 @@ def _minimising_tilt__n8_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(_f0, _df0, x3, 0.81649658092772603 * np.sqrt(np.maximum(0, x3)))
-    )
+    root1 = _convex_root__n8(x3, 0.81649658092772603 * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n10(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 10; 49 operations, 7 intermediates
+    # minimising_tilt, fixed: n = 10; 48 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n10_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n10_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = 0.30901699437494745 * y1
-        y8 = 0.95105651629515353 * y2 + y7
-        y9 = 0.95105651629515353 * y1
-        y10 = 0.30901699437494745 * y2
-        y11 = t * y8
-        y12 = _rt.hypot(y8, y10 + y11 - y9)
-        y13 = y11 * (0.30901699437494745 * y2 - y9)
-        y14 = y13 + 1
-        y15 = 0.80901699437494745 * y1
-        y16 = y15 + 0.58778525229247314 * y2
-        y17 = 0.58778525229247314 * y1
-        y18 = 0.80901699437494745 * y2
-        y19 = t * y16
-        y20 = _rt.hypot(y16, -y17 + y18 + y19)
-        y21 = y19 * (-y17 + 0.80901699437494745 * y2)
-        y22 = y21 + 1
-        y23 = y15 - 0.58778525229247314 * y2
-        y24 = -y23
-        y25 = y17 + y18
-        y26 = t * y24
-        y27 = y25 * y26
-        y28 = _rt.hypot(y23, y25 - y26)
-        y29 = -0.95105651629515353 * y2 + y7
-        y30 = -y29
-        y31 = y10 + y9
-        y32 = t * y30
-        y33 = y31 * y32
-        y34 = _rt.hypot(y29, y31 - y32)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.greater_equal(y21, -1), y0 * y16**4 / (y20 + y22), y20 - y22)
-            + 2 * np.where(np.less_equal(y27, 1), y0 * y24**4 / (-y27 + y28 + 1), y27 + y28 - 1)
-            + 2 * np.where(np.less_equal(y33, 1), y0 * y30**4 / (-y33 + y34 + 1), y33 + y34 - 1)
-            + 2 * np.where(np.greater_equal(y13, -1), y0 * y8**4 / (y12 + y14), y12 - y14)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = 0.30901699437494745 * y1
-        y13 = 0.95105651629515353 * y0 + y12
-        y14 = y13**4
-        y15 = 0.95105651629515353 * y1
-        y16 = 0.30901699437494745 * y0 - y15
-        y17 = t * y13
-        y18 = y16 * y17
-        y19 = 0.30901699437494745 * y0
-        y20 = -y15 + y17 + y19
-        y21 = _rt.hypot(y13, y20)
-        y22 = y18 + y21 + 1
-        y23 = y13 * y16
-        y24 = y13 * y20 / y21
-        y25 = 0.80901699437494745 * y1
-        y26 = 0.58778525229247314 * y0 + y25
-        y27 = y26**4
-        y28 = 0.58778525229247314 * y1
-        y29 = 0.80901699437494745 * y0 - y28
-        y30 = t * y26
-        y31 = y29 * y30
-        y32 = 0.80901699437494745 * y0
-        y33 = -y28 + y30 + y32
-        y34 = _rt.hypot(y26, y33)
-        y35 = y31 + y34 + 1
-        y36 = y26 * y29
-        y37 = y26 * y33 / y34
-        y38 = -0.58778525229247314 * y0 + y25
-        y39 = -y38
-        y40 = y39**4
-        y41 = y28 + y32
-        y42 = t * y39
-        y43 = y41 * y42
-        y44 = y41 - y42
-        y45 = _rt.hypot(y38, y44)
-        y46 = -y43 + y45 + 1
-        y47 = y39 * y41
-        y48 = y38 * y44 / y45
-        y49 = -0.95105651629515353 * y0 + y12
-        y50 = -y49
-        y51 = y50**4
-        y52 = y15 + y19
-        y53 = t * y50
-        y54 = y52 * y53
-        y55 = y52 - y53
-        y56 = _rt.hypot(y49, y55)
-        y57 = -y54 + y56 + 1
-        y58 = y50 * y52
-        y59 = y49 * y55 / y56
-        return (
-            2
-            * np.where(
-                np.greater_equal(y18, -1),
-                y14 * y8 / y22 + y14 * y9 * (-y23 - y24) / y22**2,
-                -y23 + y24,
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y31, -1),
-                y27 * y8 / y35 + y27 * y9 * (-y36 - y37) / y35**2,
-                -y36 + y37,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y43, 1), y40 * y8 / y46 + y40 * y9 * (y47 - y48) / y46**2, y47 + y48
-            )
-            + 2
-            * np.where(
-                np.less_equal(y54, 1), y51 * y8 / y57 + y51 * y9 * (y58 - y59) / y57**2, y58 + y59
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, -y10 + y11
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
@@ -3452,133 +3318,28 @@ def _minimising_tilt__n10_body(eps, s0, r, phi):
     x5 = 0.80901699437494745 * x4
     x6 = np.cos(phi)
     x7 = 0.30901699437494745 * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                x4**4
-                + (-x5 + 0.58778525229247314 * x6) ** 4
-                + (x5 + 0.58778525229247314 * x6) ** 4
-                + (0.95105651629515353 * x6 - x7) ** 4
-                + (0.95105651629515353 * x6 + x7) ** 4
-            ),
-        )
+    root1 = _convex_root__n10_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            x4**4
+            + (-x5 + 0.58778525229247314 * x6) ** 4
+            + (x5 + 0.58778525229247314 * x6) ** 4
+            + (0.95105651629515353 * x6 - x7) ** 4
+            + (0.95105651629515353 * x6 + x7) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n10_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 10, phi = default; 26 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 10, phi = default; 25 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n10_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n10_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.47552825814757677 * t
-        y2 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y3 = _rt.hypot(0.80901699437494745, (y2 - 0.58778525229247314) + 7.9347508381900201e-18)
-        y4 = 0.42838137289060529 * y0
-        y5 = 0.29389262614623657 * t
-        y6 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y7 = _rt.hypot(0.30901699437494745, (y6 - 0.95105651629515353) - 4.0934500900087295e-17)
-        y8 = 0.0091186271093947162 * y0
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y9 = _rt.hypot(0.30901699437494745, (y6 + 0.95105651629515353) + 4.0934500900087295e-17)
-        y10 = y5 + 1
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y11 = _rt.hypot(0.80901699437494745, (y2 + 0.58778525229247314) - 7.9347508381900201e-18)
-        y12 = y1 + 1
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(np.greater_equal(y1, -1), y4 / (y11 + y12), y11 - y12)
-            + 2 * np.where(np.less_equal(y1, 1), y4 / (-y1 + y3 + 1), y1 + y3 - 1)
-            + 2 * np.where(np.greater_equal(y5, -1), y8 / (y10 + y9), -y10 + y9)
-            + 2 * np.where(np.less_equal(y5, 1), y8 / (-y5 + y7 + 1), y5 + y7 - 1)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.29389262614623657 * t
-        y3 = 0.30901699437494745 * t
-        # hi + lo = -0.95105651629515357212 (the rounding of hi added back)
-        y4 = (y3 - 0.95105651629515353) - 4.0934500900087295e-17
-        y5 = _rt.hypot(0.30901699437494745, y4)
-        y6 = -y2 + y5 + 1
-        y7 = 0.018237254218789432 * t
-        y8 = y4 / y5
-        y9 = t**2
-        y10 = 0.0091186271093947162 * y9
-        y11 = 0.47552825814757677 * t
-        y12 = 0.80901699437494745 * t
-        # hi + lo = -0.58778525229247312917 (the rounding of hi added back)
-        y13 = (y12 - 0.58778525229247314) + 7.9347508381900201e-18
-        y14 = _rt.hypot(0.80901699437494745, y13)
-        y15 = -y11 + y14 + 1
-        y16 = 0.85676274578121059 * t
-        y17 = y13 / y14
-        y18 = 0.42838137289060529 * y9
-        # hi + lo = 0.95105651629515357212 (the rounding of hi added back)
-        y19 = (y3 + 0.95105651629515353) + 4.0934500900087295e-17
-        y20 = _rt.hypot(0.30901699437494745, y19)
-        y21 = y2 + y20 + 1
-        y22 = y19 / y20
-        # hi + lo = 0.58778525229247312917 (the rounding of hi added back)
-        y23 = (y12 + 0.58778525229247314) - 7.9347508381900201e-18
-        y24 = _rt.hypot(0.80901699437494745, y23)
-        y25 = y11 + y24 + 1
-        y26 = y23 / y24
-        # hi + lo = 0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.47552825814757678606 (the rounding of hi added back)
-        # hi + lo = -0.29389262614623656458 (the rounding of hi added back)
-        # hi + lo = 0.29389262614623656458 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                np.less_equal(y11, 1),
-                y16 / y15
-                + y18
-                * ((-0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17)
-                / y15**2,
-                (0.80901699437494745 * y17 + 0.47552825814757677) + 2.0467250450043648e-17,
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y11, -1),
-                y16 / y25
-                + y18
-                * ((-0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17)
-                / y25**2,
-                (0.80901699437494745 * y26 - 0.47552825814757677) - 2.0467250450043648e-17,
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y2, -1),
-                y10
-                * ((-0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18)
-                / y21**2
-                + y7 / y21,
-                (0.30901699437494745 * y22 - 0.29389262614623657) + 3.9673754190950101e-18,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y2, 1),
-                y10
-                * ((-0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18)
-                / y6**2
-                + y7 / y6,
-                (0.30901699437494745 * y8 + 0.29389262614623657) - 3.9673754190950101e-18,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     # hi + lo = -3.6051058027908491671 (the rounding of hi added back)
     x0 = (s0 - 3.6051058027908494) + 1.8930242548484907e-16
@@ -3598,142 +3359,17 @@ def _minimising_tilt__n10_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(
-        _rt.convex_root(_f0, _df0, x3, 0.73029674334022143 * np.sqrt(np.maximum(0, x3)))
-    )
+    root1 = _convex_root__n10(x3, 0.73029674334022143 * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n12(eps, s0, r, phi):
-    # minimising_tilt, fixed: n = 12; 51 operations, 7 intermediates
+    # minimising_tilt, fixed: n = 12; 50 operations, 7 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n12_body(eps, s0, r, phi)
 
 
 def _minimising_tilt__n12_body(eps, s0, r, phi):
-    def _f0(t):
-        y0 = t**2
-        y1 = np.sin(phi)
-        y2 = np.cos(phi)
-        y3 = t * y1
-        y4 = _rt.hypot(y2 + y3, y1)
-        y5 = y2 * y3
-        y6 = y5 + 1
-        y7 = _rt.hypot(t * y2 - y1, y2)
-        y8 = 0.8660254037844386 * y2
-        y9 = (1 / 2) * y1
-        y10 = y8 + y9
-        y11 = 0.8660254037844386 * y1
-        y12 = (1 / 2) * y2
-        y13 = _rt.hypot(y10, t * y10 - y11 + y12)
-        y14 = y11 - 1 / 2 * y2
-        y15 = -y14
-        y16 = t * y15
-        y17 = y10 * y16
-        y18 = y17 + 1
-        y19 = y11 + y12
-        y20 = t * y19
-        y21 = _rt.hypot(y19, y20 + y8 - y9)
-        y22 = -0.8660254037844386 * y2 + y9
-        y23 = -y22
-        y24 = y20 * y23
-        y25 = y24 + 1
-        y26 = _rt.hypot(y14, y10 - y16)
-        y27 = _rt.hypot(y22, t * y23 - y19)
-        return (
-            2 * np.where(np.greater_equal(y5, -1), y0 * y1**4 / (y4 + y6), y4 - y6)
-            + 2 * np.where(np.greater_equal(y17, -1), y0 * y10**4 / (y13 + y18), y13 - y18)
-            + 2 * np.where(np.less_equal(y17, 1), y0 * y15**4 / (-y17 + y26 + 1), y17 + y26 - 1)
-            + 2 * np.where(np.greater_equal(y24, -1), y0 * y19**4 / (y21 + y25), y21 - y25)
-            + 2 * np.where(np.less_equal(y5, 1), y0 * y2**4 / (-y5 + y7 + 1), y5 + y7 - 1)
-            + 2 * np.where(np.less_equal(y24, 1), y0 * y23**4 / (-y24 + y27 + 1), y24 + y27 - 1)
-        )
-
-    def _df0(t):
-        y0 = np.cos(phi)
-        y1 = np.sin(phi)
-        y2 = t * y1
-        y3 = y0 * y2
-        y4 = y0 + y2
-        y5 = _rt.hypot(y4, y1)
-        y6 = y3 + y5 + 1
-        y7 = y1**4
-        y8 = 2 * t
-        y9 = t**2
-        y10 = y0 * y1
-        y11 = y1 * y4 / y5
-        y12 = -y10
-        y13 = t * y0 - y1
-        y14 = _rt.hypot(y13, y0)
-        y15 = y14 - y3 + 1
-        y16 = y0**4
-        y17 = y0 * y13 / y14
-        y18 = 0.8660254037844386 * y0
-        y19 = (1 / 2) * y1
-        y20 = y18 + y19
-        y21 = y20**4
-        y22 = 0.8660254037844386 * y1
-        y23 = -1 / 2 * y0 + y22
-        y24 = -y23
-        y25 = t * y24
-        y26 = y20 * y25
-        y27 = (1 / 2) * y0
-        y28 = t * y20 - y22 + y27
-        y29 = _rt.hypot(y20, y28)
-        y30 = y26 + y29 + 1
-        y31 = y20 * y24
-        y32 = y20 * y28 / y29
-        y33 = y22 + y27
-        y34 = y33**4
-        y35 = -0.8660254037844386 * y0 + y19
-        y36 = -y35
-        y37 = t * y33
-        y38 = y36 * y37
-        y39 = y18 - y19 + y37
-        y40 = _rt.hypot(y33, y39)
-        y41 = y38 + y40 + 1
-        y42 = y33 * y36
-        y43 = y33 * y39 / y40
-        y44 = y24**4
-        y45 = y20 - y25
-        y46 = _rt.hypot(y23, y45)
-        y47 = -y26 + y46 + 1
-        y48 = y23 * y45 / y46
-        y49 = y36**4
-        y50 = -t * y36 + y33
-        y51 = _rt.hypot(y35, y50)
-        y52 = -y38 + y51 + 1
-        y53 = y35 * y50 / y51
-        return (
-            2
-            * np.where(
-                np.less_equal(y3, 1), y16 * y8 / y15 + y16 * y9 * (-y12 - y17) / y15**2, y10 + y17
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y26, -1),
-                y21 * y8 / y30 + y21 * y9 * (-y31 - y32) / y30**2,
-                -y31 + y32,
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y38, -1),
-                y34 * y8 / y41 + y34 * y9 * (-y42 - y43) / y41**2,
-                -y42 + y43,
-            )
-            + 2
-            * np.where(
-                np.less_equal(y26, 1), y44 * y8 / y47 + y44 * y9 * (y31 - y48) / y47**2, y31 + y48
-            )
-            + 2
-            * np.where(
-                np.less_equal(y38, 1), y49 * y8 / y52 + y49 * y9 * (y42 - y53) / y52**2, y42 + y53
-            )
-            + 2
-            * np.where(
-                np.greater_equal(y3, -1), y7 * y8 / y6 + y7 * y9 * (-y10 - y11) / y6**2, y11 + y12
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
@@ -3757,129 +3393,29 @@ def _minimising_tilt__n12_body(eps, s0, r, phi):
     x5 = np.cos(phi)
     x6 = 0.8660254037844386 * x4
     x7 = (1 / 2) * x4
-    return np.arctan(
-        _rt.convex_root(
-            _f0,
-            _df0,
-            x3,
-            np.sqrt(np.maximum(0, x3))
-            / np.sqrt(
-                x4**4
-                + x5**4
-                + ((1 / 2) * x5 - x6) ** 4
-                + ((1 / 2) * x5 + x6) ** 4
-                + (0.8660254037844386 * x5 - x7) ** 4
-                + (0.8660254037844386 * x5 + x7) ** 4
-            ),
-        )
+    root1 = _convex_root__n12_phi(
+        x3,
+        np.sqrt(np.maximum(0, x3))
+        / np.sqrt(
+            x4**4
+            + x5**4
+            + ((1 / 2) * x5 - x6) ** 4
+            + ((1 / 2) * x5 + x6) ** 4
+            + (0.8660254037844386 * x5 - x7) ** 4
+            + (0.8660254037844386 * x5 + x7) ** 4
+        ),
+        phi,
     )
+    return np.arctan(root1)
 
 
 def _minimising_tilt__n12_phidefault(eps, s0, r):
-    # minimising_tilt, fixed: n = 12, phi = default; 27 operations, 3 intermediates
+    # minimising_tilt, fixed: n = 12, phi = default; 26 operations, 3 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
         return _minimising_tilt__n12_phidefault_body(eps, s0, r)
 
 
 def _minimising_tilt__n12_phidefault_body(eps, s0, r):
-    def _f0(t):
-        y0 = t**2
-        y1 = 0.8660254037844386 * t
-        y2 = _rt.hypot(0.8660254037844386, y1 - 1 / 2)
-        y3 = 0.4330127018922193 * t
-        y4 = 1 - y3
-        y5 = (9 / 16) * y0
-        y6 = 1.7320508075688772 * t
-        y7 = np.less_equal(y6, 4)
-        y8 = y3 - 1
-        y9 = _rt.hypot(0.8660254037844386, y1 + 1 / 2)
-        y10 = y3 + 1
-        y11 = np.greater_equal(y6, -4)
-        y12 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y13 = _rt.hypot(1 / 2, (y12 - 0.8660254037844386) - 5.0175421109034514e-17)
-        y14 = (1 / 16) * y0
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y15 = _rt.hypot(1 / 2, (y12 + 0.8660254037844386) + 5.0175421109034514e-17)
-        return (
-            2 * y0 / (_rt.hypot(1, t) + 1)
-            + 2 * np.where(y11, y14 / (y10 + y15), -y10 + y15)
-            + 2 * np.where(y7, y14 / (y13 + y4), y13 + y8)
-            + 2 * np.where(y11, y5 / (y10 + y9), -y10 + y9)
-            + 2 * np.where(y7, y5 / (y2 + y4), y2 + y8)
-        )
-
-    def _df0(t):
-        y0 = _rt.hypot(1, t)
-        y1 = y0 + 1
-        y2 = 0.8660254037844386 * t
-        y3 = y2 - 1 / 2
-        y4 = _rt.hypot(0.8660254037844386, y3)
-        y5 = 0.4330127018922193 * t
-        y6 = 1 - y5
-        y7 = y4 + y6
-        y8 = (9 / 8) * t
-        y9 = y3 / y4
-        y10 = t**2
-        y11 = (9 / 16) * y10
-        y12 = 1.7320508075688772 * t
-        y13 = np.less_equal(y12, 4)
-        y14 = y2 + 1 / 2
-        y15 = _rt.hypot(0.8660254037844386, y14)
-        y16 = y5 + 1
-        y17 = y15 + y16
-        y18 = y14 / y15
-        y19 = np.greater_equal(y12, -4)
-        y20 = (1 / 2) * t
-        # hi + lo = -0.86602540378443864676 (the rounding of hi added back)
-        y21 = (y20 - 0.8660254037844386) - 5.0175421109034514e-17
-        y22 = _rt.hypot(1 / 2, y21)
-        y23 = y22 + y6
-        y24 = (1 / 8) * t
-        y25 = (1 / 2) * y21 / y22
-        y26 = (1 / 16) * y10
-        # hi + lo = 0.86602540378443864676 (the rounding of hi added back)
-        y27 = (y20 + 0.8660254037844386) + 5.0175421109034514e-17
-        y28 = _rt.hypot(1 / 2, y27)
-        y29 = y16 + y28
-        y30 = (1 / 2) * y27 / y28
-        # hi + lo = 0.43301270189221932338 (the rounding of hi added back)
-        # hi + lo = -0.43301270189221932338 (the rounding of hi added back)
-        return (
-            -2 * t**3 / (y0 * y1**2)
-            + 4 * t / y1
-            + 2
-            * np.where(
-                y13,
-                y24 / y23 + y26 * ((-y25 + 0.4330127018922193) + 2.5087710554517257e-17) / y23**2,
-                (y25 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                y19,
-                y24 / y29 + y26 * ((-y30 - 0.4330127018922193) - 2.5087710554517257e-17) / y29**2,
-                (y30 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                y19,
-                y11
-                * ((-0.8660254037844386 * y18 - 0.4330127018922193) - 2.5087710554517257e-17)
-                / y17**2
-                + y8 / y17,
-                (0.8660254037844386 * y18 - 0.4330127018922193) - 2.5087710554517257e-17,
-            )
-            + 2
-            * np.where(
-                y13,
-                y11
-                * ((-0.8660254037844386 * y9 + 0.4330127018922193) + 2.5087710554517257e-17)
-                / y7**2
-                + y8 / y7,
-                (0.8660254037844386 * y9 + 0.4330127018922193) + 2.5087710554517257e-17,
-            )
-        )
-
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     # hi + lo = -3.5863018886722140964 (the rounding of hi added back)
     x0 = (s0 - 3.5863018886722142) + 1.2558248272769879e-16
@@ -3899,7 +3435,8 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
         )
         / (eps + 1)
     )
-    return np.arctan(_rt.convex_root(_f0, _df0, x3, (2 / 3) * np.sqrt(np.maximum(0, x3))))
+    root1 = _convex_root__n12(x3, (2 / 3) * np.sqrt(np.maximum(0, x3)))
+    return np.arctan(root1)
 
 
 def landau_alpha(
@@ -3989,263 +3526,42 @@ def landau_alpha(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_alpha__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_alpha__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_alpha__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_alpha__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_alpha__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_alpha__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_alpha__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_alpha__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_alpha__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_alpha__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_alpha__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_alpha__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_alpha__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_alpha__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_alpha__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_alpha__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -4855,264 +4171,41 @@ def landau_beta(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_beta__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_beta__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_beta__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_beta__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_beta__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_beta__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_beta__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_beta__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_beta__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_beta__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_beta__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_beta__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    return _rt.evaluate(
-        _landau_beta__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_landau_beta__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_beta__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_beta__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    return _rt.evaluate(_landau_beta__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,))
 
 
 def _landau_beta__general(eps, s0, r, phi, n):
@@ -5787,7 +4880,7 @@ def landau_bulk_modulus(
     -----
     (1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; equal to
     the exact K at eps* from below and differing from it by O(eps* - eps) further away
-    (tests/test_elasticity.py measures the rate). Meaningless where beta <= 0.
+    (tests/physics/test_elasticity.py measures the rate). Meaningless where beta <= 0.
 
     Equations in tex/ (labels):
 
@@ -5818,263 +4911,42 @@ def landau_bulk_modulus(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_bulk_modulus__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_bulk_modulus__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_bulk_modulus__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_bulk_modulus__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_bulk_modulus__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_bulk_modulus__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_bulk_modulus__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_bulk_modulus__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -6903,263 +5775,42 @@ def landau_cubic_term(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_cubic_term__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_cubic_term__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_cubic_term__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_cubic_term__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_cubic_term__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_cubic_term__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_cubic_term__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_cubic_term__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_cubic_term__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_cubic_term__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_cubic_term__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_cubic_term__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_cubic_term__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_cubic_term__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_cubic_term__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_cubic_term__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -7410,263 +6061,42 @@ def landau_gamma(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_gamma__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_gamma__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_gamma__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_gamma__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_gamma__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_gamma__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_gamma__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_gamma__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_gamma__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_gamma__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_gamma__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_gamma__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_gamma__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_gamma__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_gamma__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_gamma__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -8394,263 +6824,42 @@ def landau_quintic_term(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_quintic_term__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_quintic_term__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_quintic_term__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_quintic_term__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_quintic_term__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_quintic_term__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_quintic_term__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_quintic_term__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_quintic_term__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_quintic_term__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_quintic_term__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_quintic_term__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_quintic_term__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_quintic_term__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     return _rt.evaluate(
-        _landau_quintic_term__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
+        _landau_quintic_term__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,)
     )
 
 
@@ -8995,264 +7204,41 @@ def landau_tilt(
     r = _R.convert(r)
     if phi is not None:
         phi = _PHI.convert(phi)
-    if n == 10 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n10_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n12_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n3_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n3_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n4_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n4_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n5_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n5_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n6_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n6_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n7_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n7_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8 and phi is None:
-        return _rt.evaluate(
-            _landau_tilt__n8_phidefault,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n8_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10 and phi is None:
+        return _rt.evaluate(_landau_tilt__n10_phidefault, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12 and phi is None:
+        return _rt.evaluate(_landau_tilt__n12_phidefault, (eps, s0, r), (_EPS, _S0, _R))
     if phi is None:
         phi = 1.5707963267948966
-    if n == 10:
-        return _rt.evaluate(
-            _landau_tilt__n10,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _landau_tilt__n12,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _landau_tilt__n3,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n3, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 4:
-        return _rt.evaluate(
-            _landau_tilt__n4,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n4, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 5:
-        return _rt.evaluate(
-            _landau_tilt__n5,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n5, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 6:
-        return _rt.evaluate(
-            _landau_tilt__n6,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n6, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 7:
-        return _rt.evaluate(
-            _landau_tilt__n7,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
+        return _rt.evaluate(_landau_tilt__n7, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
     if n == 8:
-        return _rt.evaluate(
-            _landau_tilt__n8,
-            (
-                eps,
-                s0,
-                r,
-                phi,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-                _PHI,
-            ),
-        )
-    return _rt.evaluate(
-        _landau_tilt__general,
-        (
-            eps,
-            s0,
-            r,
-            phi,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-            _PHI,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_landau_tilt__n8, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 10:
+        return _rt.evaluate(_landau_tilt__n10, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    if n == 12:
+        return _rt.evaluate(_landau_tilt__n12, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI))
+    return _rt.evaluate(_landau_tilt__general, (eps, s0, r, phi), (_EPS, _S0, _R, _PHI), extra=(n,))
 
 
 def _landau_tilt__general(eps, s0, r, phi, n):
@@ -10151,132 +8137,23 @@ def minimised_energy(
     eps = _EPS.convert(eps)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
-    if n == 10:
-        return _rt.evaluate(
-            _minimised_energy__n10,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    if n == 12:
-        return _rt.evaluate(
-            _minimised_energy__n12,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
     if n == 3:
-        return _rt.evaluate(
-            _minimised_energy__n3,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n3, (eps, s0, r), (_EPS, _S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _minimised_energy__n4,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n4, (eps, s0, r), (_EPS, _S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _minimised_energy__n5,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n5, (eps, s0, r), (_EPS, _S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _minimised_energy__n6,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n6, (eps, s0, r), (_EPS, _S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _minimised_energy__n7,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_minimised_energy__n7, (eps, s0, r), (_EPS, _S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _minimised_energy__n8,
-            (
-                eps,
-                s0,
-                r,
-            ),
-            (
-                _EPS,
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _minimised_energy__general,
-        (
-            eps,
-            s0,
-            r,
-        ),
-        (
-            _EPS,
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_minimised_energy__n8, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 10:
+        return _rt.evaluate(_minimised_energy__n10, (eps, s0, r), (_EPS, _S0, _R))
+    if n == 12:
+        return _rt.evaluate(_minimised_energy__n12, (eps, s0, r), (_EPS, _S0, _R))
+    return _rt.evaluate(_minimised_energy__general, (eps, s0, r), (_EPS, _S0, _R), extra=(n,))
 
 
 def _minimised_energy__general(eps, s0, r, n):

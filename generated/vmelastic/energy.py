@@ -173,89 +173,18 @@ def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.
     s0 = _S0.convert(s0)
     r = _R.convert(r)
     if n == 3:
-        return _rt.evaluate(
-            _ground_state_size__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_size__n3, (s0, r), (_S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _ground_state_size__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_size__n4, (s0, r), (_S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _ground_state_size__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_size__n5, (s0, r), (_S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _ground_state_size__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_size__n6, (s0, r), (_S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _ground_state_size__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_size__n7, (s0, r), (_S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _ground_state_size__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _ground_state_size__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_ground_state_size__n8, (s0, r), (_S0, _R))
+    return _rt.evaluate(_ground_state_size__general, (s0, r), (_S0, _R), extra=(n,))
 
 
 def _ground_state_size__general(s0, r, n):
@@ -406,89 +335,18 @@ def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | 
     s0 = _S0.convert(s0)
     r = _R.convert(r)
     if n == 3:
-        return _rt.evaluate(
-            _ground_state_deficit__n3,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_deficit__n3, (s0, r), (_S0, _R))
     if n == 4:
-        return _rt.evaluate(
-            _ground_state_deficit__n4,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_deficit__n4, (s0, r), (_S0, _R))
     if n == 5:
-        return _rt.evaluate(
-            _ground_state_deficit__n5,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_deficit__n5, (s0, r), (_S0, _R))
     if n == 6:
-        return _rt.evaluate(
-            _ground_state_deficit__n6,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_deficit__n6, (s0, r), (_S0, _R))
     if n == 7:
-        return _rt.evaluate(
-            _ground_state_deficit__n7,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
+        return _rt.evaluate(_ground_state_deficit__n7, (s0, r), (_S0, _R))
     if n == 8:
-        return _rt.evaluate(
-            _ground_state_deficit__n8,
-            (
-                s0,
-                r,
-            ),
-            (
-                _S0,
-                _R,
-            ),
-        )
-    return _rt.evaluate(
-        _ground_state_deficit__general,
-        (
-            s0,
-            r,
-        ),
-        (
-            _S0,
-            _R,
-        ),
-        extra=(n,),
-    )
+        return _rt.evaluate(_ground_state_deficit__n8, (s0, r), (_S0, _R))
+    return _rt.evaluate(_ground_state_deficit__general, (s0, r), (_S0, _R), extra=(n,))
 
 
 def _ground_state_deficit__general(s0, r, n):
@@ -669,252 +527,58 @@ def energy(
         phi = _PHI.convert(phi)
     if n == 3 and phi is None:
         return _rt.evaluate(
-            _energy__n3_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n3_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if n == 4 and phi is None:
         return _rt.evaluate(
-            _energy__n4_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n4_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if n == 5 and phi is None:
         return _rt.evaluate(
-            _energy__n5_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n5_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if n == 6 and phi is None:
         return _rt.evaluate(
-            _energy__n6_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n6_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if n == 7 and phi is None:
         return _rt.evaluate(
-            _energy__n7_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n7_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if n == 8 and phi is None:
         return _rt.evaluate(
-            _energy__n8_phidefault,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-            ),
+            _energy__n8_phidefault, (eps, theta, s0, r, ell), (_EPS, _THETA, _S0, _R, _ELL)
         )
     if phi is None:
         phi = 1.5707963267948966
     if n == 3:
         return _rt.evaluate(
-            _energy__n3,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n3, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     if n == 4:
         return _rt.evaluate(
-            _energy__n4,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n4, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     if n == 5:
         return _rt.evaluate(
-            _energy__n5,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n5, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     if n == 6:
         return _rt.evaluate(
-            _energy__n6,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n6, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     if n == 7:
         return _rt.evaluate(
-            _energy__n7,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n7, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     if n == 8:
         return _rt.evaluate(
-            _energy__n8,
-            (
-                eps,
-                theta,
-                s0,
-                r,
-                ell,
-                phi,
-            ),
-            (
-                _EPS,
-                _THETA,
-                _S0,
-                _R,
-                _ELL,
-                _PHI,
-            ),
+            _energy__n8, (eps, theta, s0, r, ell, phi), (_EPS, _THETA, _S0, _R, _ELL, _PHI)
         )
     return _rt.evaluate(
         _energy__general,
-        (
-            eps,
-            theta,
-            s0,
-            r,
-            ell,
-            phi,
-        ),
-        (
-            _EPS,
-            _THETA,
-            _S0,
-            _R,
-            _ELL,
-            _PHI,
-        ),
+        (eps, theta, s0, r, ell, phi),
+        (_EPS, _THETA, _S0, _R, _ELL, _PHI),
         extra=(n,),
     )
 
