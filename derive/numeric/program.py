@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from .memo import memoised
+
 
 class SharedCall(sp.Function):
     """``helper(*inputs)``: the call of a helper shared by the kernels of a module (its first
@@ -44,10 +46,24 @@ def targets(lhs: sp.Expr) -> tuple[sp.Symbol, ...]:
     return tuple(lhs) if isinstance(lhs, sp.Tuple) else (lhs,)
 
 
+def _is_program(kept) -> bool:
+    return (isinstance(kept, tuple) and len(kept) == 2
+            and all(isinstance(part, tuple) for part in kept)
+            and all(isinstance(s, tuple) and len(s) == 2 for s in kept[0])
+            and all(isinstance(x, sp.Basic) for s in kept[0] for x in s)
+            and all(isinstance(x, sp.Basic) for x in kept[1]))
+
+
+@memoised("cse", encode=lambda p: (p.statements, p.results),
+          decode=lambda kept: Program(*kept), valid=_is_program)
+def _cse(exprs: tuple[sp.Expr, ...], prefix: str) -> Program:
+    reps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(prefix), order="canonical")
+    return Program(tuple((a, b) for a, b in reps), tuple(reduced))
+
+
 def cse(exprs: list[sp.Expr], prefix: str) -> Program:
     """One CSE over ``exprs`` (canonical order: the same program on every run)."""
-    reps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(prefix), order="canonical")
-    return Program(tuple(reps), tuple(reduced))
+    return _cse(tuple(exprs), prefix)
 
 
 def needed(statements: list, results: list) -> list:

@@ -27,6 +27,8 @@ import mpmath
 import sympy as sp
 from sympy.codegen.cfunctions import expm1
 
+from .memo import memoised
+
 CONSTANT_DIGITS = 40
 
 
@@ -357,6 +359,7 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     return dag_replace(expr, is_candidate, replace, rule=("shifted angles", exact))
 
 
+@memoised("numerical_form", valid=lambda kept: isinstance(kept, sp.Basic))
 def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
     """The rewrites above, in order."""
     return freeze_constants(to_hypot(exp_minus_one(root_minus_one(shifted_angles(

@@ -64,7 +64,12 @@ def _sympy_classes() -> dict[str, type]:
             obj = getattr(module, name)
             if isinstance(obj, type) and issubclass(obj, sp.Basic):
                 out.setdefault(obj.__name__, obj)
-    for form in (forms.PositiveCubicRoot, forms.ConvexRoot):
+    from sympy.codegen import cfunctions
+
+    from ..numeric import program, rewrites
+
+    for form in (forms.PositiveCubicRoot, forms.ConvexRoot, rewrites.Hypot, rewrites.Atan2,
+                 program.SharedCall, cfunctions.expm1, cfunctions.log1p):
         out[form.__name__] = form
     return out
 

@@ -22,12 +22,23 @@ from pathlib import Path
 from ..core.registry import Builder, Registry, variant_specs
 from ..emit import EmitInputs, Figure, emitters_for
 from ..emit.staging import Staging, recover
+from ..numeric import memo
 from . import cache, destination, parallel, signing
 from . import scene as scenes
 
 REPO = scenes.REPO
 EMIT_DIR = REPO / "derive" / "emit"
 NUMERIC_DIR = REPO / "derive" / "numeric"
+
+
+@functools.cache
+def numeric_salt() -> str:
+    """The numerical stage's source and the forms it rewrites: a memo of its steps is valid
+    while these are unchanged."""
+    return cache.key("numeric", cache.tree_digest(NUMERIC_DIR),
+                     cache.tree_digest(REPO / "derive" / "core"))
+
+
 TEX_ROOT = "tex"
 
 
@@ -212,7 +223,12 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
                         not_claims=_errata_not_claims() if "errata" in scene.outputs else (),
                         census=_errata_census() if "errata" in scene.outputs else "",
                         project=_project(), math=_math())
-    staging = parallel.emit_all(emitters, inputs, jobs, report)
+    # the numerical stage's rewrites and CSE, by the content of what they are given: the
+    # same variant's kernel in another scene or run reads them (a private cache for a run
+    # without the cache: nothing of it outlives the run)
+    with memo.installed(lambda k: cache.load("numeric", k, folder),
+                        lambda k, v: cache.store("numeric", k, v, folder), numeric_salt()):
+        staging = parallel.emit_all(emitters, inputs, jobs, report)
     staging.validate()
     report(f"rendered {len(staging.files)} file(s) in {time.perf_counter() - start:.2f} s")
     return staging, out_key if use_cache else None
