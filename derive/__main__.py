@@ -81,16 +81,21 @@ def main(argv: list[str] | None = None) -> int:
 
 def _list() -> None:
     print("scenes:")
-    for name, path in scenes.available().items():
+    found = scenes.available()
+    width = max((len(name) for name in found), default=0)
+    for name, path in found.items():
         try:
             desc = scenes.load(str(path)).description
         except scenes.SceneError as err:
             desc = f"(invalid: {err})"
-        print(f"  {name:<16} {desc}")
+        print(f"  {name:<{width}}  {desc}")
     print("quantities:")
-    for name, decl in sorted(registry.declarations().items()):
+    declared = sorted(registry.declarations().items())
+    width = max(len(name) for name, _ in declared)
+    topic = max(len(decl.topic) for _, decl in declared)
+    for name, decl in declared:
         deps = ", ".join(decl.depends) or "-"
-        print(f"  {name:<28} topic={decl.topic:<10} depends on: {deps}")
+        print(f"  {name:<{width}}  topic={decl.topic:<{topic}}  depends on: {deps}")
 
 
 class _Terminated(BaseException):

@@ -59,7 +59,7 @@ def _digest(e, memo: dict[int, bytes]) -> bytes:
         if e.args:
             body = b"".join(_digest(a, memo) for a in e.args)
             # an undefined function's class is named by the function
-            out = _sha(b"N", tag, kind.__name__.encode(), body)
+            out = _sha(b"F", tag, kind.__name__.encode(), body)
         else:
             out = _sha(b"A", tag, sp.srepr(e).encode())
     elif isinstance(e, (tuple, list)):

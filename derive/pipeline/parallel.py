@@ -31,7 +31,7 @@ from pathlib import Path
 
 from ..core.registry import Builder, Selection, closure, variant_specs
 from ..emit.staging import Staging
-from . import cache
+from . import cache, signing
 
 
 def cores() -> int:
@@ -191,9 +191,10 @@ def prebuild(names, selection: Selection, folder: Path | cache.Store, jobs: int,
                     return
 
         submit_ready()
-        # progress: families done of all, and what is left by the time spent per variant
-        total = sum(len(specs) for specs in missing.values())
-        built = 0
+        # progress: families done of all, and what is left by what each family cost the
+        # last time it was derived (the cost record of the cache)
+        costs = last_costs()
+        spent: dict[str, float] = {}
         while running:
             finished, _ = wait(running, return_when=FIRST_COMPLETED)
             finished_groups = []
@@ -203,19 +204,52 @@ def prebuild(names, selection: Selection, folder: Path | cache.Store, jobs: int,
                     side_results[what] = future.result()
                     continue
                 for name, count, seconds in future.result():
-                    built += count
-                    report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)"
-                           f"  [{len(done) + 1}/{len(missing)} families, "
-                           f"{_left(time.perf_counter() - start, built, total)}]")
                     done.add(name)
+                    spent[name] = seconds
+                    left = _left(costs, [n for n in missing if n not in done], workers)
+                    report(f"derived {name:<28} {count:2d} variant(s) {seconds:7.2f} s (worker)"
+                           f"  [{len(done)}/{len(missing)} families, {left}]")
                 finished_groups.append(what)
             submit_ready()  # the workers first, then this process's own work
             if done_hook is not None:
                 for group in sorted(finished_groups):
                     done_hook(groups[group])
+    remember_costs(spent)
     report(f"derived {len(missing)} families in {workers} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_results
+
+
+#: the name of the cost record: seconds each family's derivation took the last time
+COSTS = "families"
+
+
+def last_costs() -> dict[str, float]:
+    """Seconds each family took the last time it was derived (in the user's cache, whatever
+    cache the run uses: the record is timing, never a result), or nothing (also in a run that
+    keeps nothing: it has no key to read the record with)."""
+    if signing.is_ephemeral():
+        return {}
+    try:
+        found = cache.load("costs", COSTS, cache.cache_dir())
+    except OSError:
+        return {}
+    if not isinstance(found, dict):
+        return {}
+    return {k: float(v) for k, v in found.items()
+            if isinstance(k, str) and isinstance(v, (int, float)) and v >= 0}
+
+
+def remember_costs(seconds: dict[str, float]) -> None:
+    """Update the cost record with this run's derivations (silently skipped if the cache
+    cannot be written)."""
+    if not seconds or signing.is_ephemeral():
+        return
+    try:
+        record = {**last_costs(), **seconds}
+        cache.store("costs", COSTS, dict(sorted(record.items())), cache.cache_dir())
+    except OSError:
+        pass
 
 
 def _rank(groups: dict[str, list[str]], needs: dict[str, set[str]], module: dict[str, str],
@@ -230,11 +264,16 @@ def _rank(groups: dict[str, list[str]], needs: dict[str, set[str]], module: dict
             for g in groups}
 
 
-def _left(elapsed: float, built: int, total: int) -> str:
-    """An estimate of the time left: the variants still to build at the rate so far."""
-    if built >= total:
+def _left(costs: dict[str, float], remaining: list[str], workers: int) -> str:
+    """What is left, by the families' costs the last time (shared among the workers); no
+    estimate for a family never derived before, rather than a guess from the first ones."""
+    if not remaining:
         return "done"
-    return f"about {elapsed / built * (total - built):.0f} s left"
+    known = [costs[n] for n in remaining if n in costs]
+    if len(known) < len(remaining):
+        return (f"{len(remaining)} left, {len(remaining) - len(known)} never timed: "
+                "no estimate")
+    return f"about {sum(known) / max(1, workers):.0f} s left by the last run's times"
 
 
 def _closure(name: str, depends: dict[str, tuple[str, ...]]) -> set[str]:

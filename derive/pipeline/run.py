@@ -192,11 +192,18 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
     # the families are loaded from the cache here as their workers finish them, while the
     # others are still being derived; the registry is then assembled from what is loaded
     builder = Builder(store)
+    by_workers: set[str] = set()  # reported by the workers as derived: not "cached" again
 
     def load(names: list[str]) -> None:
+        by_workers.update(names)
         for name in names:
             for kwargs in specs.get(name, ()):
                 builder.variant(name, kwargs)
+
+    def assembled(msg: str) -> None:
+        words = msg.split(maxsplit=2)
+        if not (words[0] == "cached" and len(words) > 1 and words[1] in by_workers):
+            report(msg)
 
     t0 = time.perf_counter()
     compared = parallel.prebuild(scene.quantities, selection, store, jobs, report,
@@ -211,7 +218,7 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         report(f"compared with paper {time.perf_counter() - t0:7.2f} s "
                f"({sum(not c.agrees for c in found)} disagreement(s) of {len(found)}; "
                "alongside the derivations)")
-    registry = Registry.derive(scene.quantities, selection, report, builder=builder)
+    registry = Registry.derive(scene.quantities, selection, assembled, builder=builder)
     inputs = EmitInputs(registry=registry, comparisons=comparisons, scene=scene.name,
                         package=scene.package, compiled=scene.compiled,
                         figures=_figures(scene), example=scene.example,

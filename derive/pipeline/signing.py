@@ -59,6 +59,11 @@ def ephemeral():
         _EPHEMERAL.pop()
 
 
+def is_ephemeral() -> bool:
+    """Whether this is a run that keeps nothing (inside :func:`ephemeral`)."""
+    return bool(_EPHEMERAL)
+
+
 def key() -> bytes:
     """This user's key (created on first use), or the run's own inside :func:`ephemeral`."""
     return _EPHEMERAL[-1] if _EPHEMERAL else _user_key()

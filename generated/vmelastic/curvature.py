@@ -128,6 +128,10 @@ def area_element(
     J(r)/r = 1 - K r^2/6 + K^2 r^4/120 - ...: sin(sqrt(K) r)/(sqrt(K) r) on the sphere, sinh
     on the hyperbolic plane.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - order = 1: ``eq:vm:area_element:order1``
@@ -247,6 +251,10 @@ def curvature_shape_factor(n: int) -> float | np.ndarray:
     -----
     f(n) = cos^2(pi/n) (2/3 + sec^2(pi/n)/3), tending to 1 (the disc).
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:curvature_shape_factor``
@@ -313,6 +321,10 @@ def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float 
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
     First order: 1 - kappa f(n)/12.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -706,6 +718,10 @@ def curved_critical_shape_index(
     -----
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -1252,6 +1268,10 @@ def geodesic_area_ratio(
     cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c)); below |kappa| = 1e-8 its
     first-order series, exact to rounding there: 1/kappa and sin^2 would leave the double
     range for subnormal kappa); order = m gives the series through kappa^m.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2002,6 +2022,10 @@ def geodesic_shape_index(
     plane. Closed form without cancellation for tiny K_G A (omit order; below |K_G A| = 1e-8
     its first-order series, exact to rounding there); order = m gives its series through
     (K_G A)^m.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2757,6 +2781,10 @@ def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | n
     Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, so it keeps full relative accuracy
     for tiny kappa.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - order = 1: ``eq:vm:induced_strain:order1``
@@ -3160,6 +3188,10 @@ def metric_determinant(
     order = number of curvature corrections. Normal coordinates cover K_G |x|^2 < pi^2 on
     the sphere; the polynomial is defined everywhere.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - order = 1: ``eq:vm:metric_determinant:order1``
@@ -3249,9 +3281,10 @@ def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarr
 
     .. math::
 
-        M_m = \frac{n R_{\mathrm{cell}}^{2} \sin{\left(\frac{2 \pi}{n} \right)}}{2}
+        M_m = \frac{n R_{\mathrm{cell}}^{4} \left(\sin{\left(\frac{2 \pi}{n} \right)} +
+        \frac{\sin{\left(\frac{4 \pi}{n} \right)}}{4}\right)}{6}
 
-    Shown (m = 0); every variant's equation is listed in the notes.
+    Shown (m = 1); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -3289,6 +3322,10 @@ def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarr
     -----
     Over 2n right triangles about the centre, in symbolic n. As n -> infinity it tends to
     the disc's pi R^(2m+2)/(m+1).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3423,6 +3460,10 @@ def sphere_critical_shape_index(
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g). K_G
     = 4 pi/N and R_cell is the circumradius of the flat unit-area n-gon (R^2 = 1/2.3776 for
     the pentagon).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3930,6 +3971,10 @@ def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.n
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
     coordinates. K_G A = 4 pi/N.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

@@ -1705,6 +1705,10 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
     orientation phi. For n without a closed form, s0*(n) is computed at run time and its
     rounding adds an absolute error of about one ulp of 1 + eps*.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:critical_strain``
@@ -1960,6 +1964,10 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
     2*n*r*tan(pi/n) - 1 (the value at eps* itself: the untilted cell); floppy branch eps <
     eps*: 3*ell**2*(eps + 1)**2 - 1, with ell the ground-state size. The jump at eps* is r
     s0*(n)^2/2.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2323,6 +2331,10 @@ def bulk_modulus_asymmetry(
     Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies between
     -|eps| and +|eps|.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:bulk_modulus_asymmetry``
@@ -2598,6 +2610,10 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
     Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 switched on
     (dilation, compatible regime) or off (compression, incompatible regime).
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:bulk_modulus_jump``
@@ -2722,6 +2738,10 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
     The target shape index at which alpha vanishes for a cell of size ell under strain eps;
     the paper sets ell = 1 (the default) for curved tissues.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:critical_shape_index``
@@ -2750,7 +2770,7 @@ def minimising_tilt(
         \theta_{\min} = \begin{cases} 0 & \text{for}\: \epsilon \geq
         \epsilon_{*}\left(s_0,r\right) \\\theta_{p = s_0} & \text{otherwise} \end{cases}
 
-    Shown (n = 3); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -2797,6 +2817,10 @@ def minimising_tilt(
     = s0 (-theta is the mirror image), found by Newton's method on the sum of the edges'
     excess lengths, a sum of non-negative terms; for eps >= eps* it is 0. Emitted for
     explicit n only.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3497,6 +3521,10 @@ def landau_alpha(
     closed form; it is exact for those n. Near eps* the tension p0 - s0 is evaluated as s0*
     ell (eps - eps*), so the coefficient keeps its relative accuracy.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:landau_alpha``
@@ -4141,6 +4169,10 @@ def landau_beta(
     those n with phi as an argument. The general form (symbolic n) is used for every n
     without a closed form; it is exact for those n. Near eps* the tension p0 - s0 is
     evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative accuracy.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -4881,6 +4913,10 @@ def landau_bulk_modulus(
     (1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; equal to
     the exact K at eps* from below and differing from it by O(eps* - eps) further away
     (tests/physics/test_elasticity.py measures the rate). Meaningless where beta <= 0.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -5746,6 +5782,10 @@ def landau_cubic_term(
     p0 - s0 is evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative
     accuracy.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:landau_cubic_term``
@@ -6031,6 +6071,10 @@ def landau_gamma(
     emitted for those n with phi as an argument. The general form (symbolic n) is used for
     every n without a closed form; it is exact for those n. Near eps* the tension p0 - s0 is
     evaluated as s0* ell (eps - eps*), so the coefficient keeps its relative accuracy.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -6795,6 +6839,10 @@ def landau_quintic_term(
     tension p0 - s0 is evaluated as s0* ell (eps - eps*), so the coefficient keeps its
     relative accuracy.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:landau_quintic_term``
@@ -7174,6 +7222,10 @@ def landau_tilt(
     alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for the hexagon
     beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r as a factor, which
     cancels from the tilt: at r = 0 it is the limit r -> 0+.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -8117,6 +8169,10 @@ def minimised_energy(
     Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state size,
     for every n and orientation (the tilt removes all perimeter tension below eps* and none
     above).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

@@ -156,6 +156,10 @@ def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.
     size is well conditioned except for small ell with r s0*^2 close to 2, where its
     sensitivity to r is about 1/(3 ell^2).
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:ground_state_size``
@@ -317,6 +321,10 @@ def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | 
     carried as a two-term constant; for other n, s0*(n) is computed at run time and its
     rounding limits the relative accuracy to about 1e-16 s0*/(s0* - s0). Zero in the
     compatible regime.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -497,6 +505,10 @@ def energy(
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
     the perimeter is invariant under rotating the whole configuration, not under rotating
     the polygon relative to the shear axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

@@ -78,6 +78,10 @@ def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
     -----
     Independent of theta (det F_theta = 1) and of n.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:area``
@@ -129,6 +133,10 @@ def isoperimetric_quotient(n: int) -> float | np.ndarray:
     Notes
     -----
     Tends to 2 sqrt(pi) as n -> infinity (the disc).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -185,6 +193,10 @@ def polygon_area(ell0: ArrayLike, n: int) -> float | np.ndarray:
     Derived from n triangles about the centre; equal to the shoelace area of the vertices
     built from the edges nu_alpha for every explicit n the pipeline derives.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:polygon_area``
@@ -239,6 +251,10 @@ def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
     Notes
     -----
     ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -320,6 +336,10 @@ def perimeter(
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
     the perimeter is invariant under rotating the whole configuration, not under rotating
     the polygon relative to the shear axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -763,6 +783,10 @@ def perimeter_d_theta(
     text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the
     perimeter is invariant under rotating the whole configuration, not under rotating the
     polygon relative to the shear axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -1515,6 +1539,10 @@ def perimeter_d2_eps_theta(
     = 0. For theta != 0 the two differ: the perimeter is invariant under rotating the whole
     configuration, not under rotating the polygon relative to the shear axis.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:perimeter_d2_eps_theta``
@@ -2251,6 +2279,10 @@ def perimeter_d2_theta(
     text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ: the
     perimeter is invariant under rotating the whole configuration, not under rotating the
     polygon relative to the shear axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3113,6 +3145,10 @@ def perimeter_d_eps(
     is invariant under rotating the whole configuration, not under rotating the polygon
     relative to the shear axis.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:perimeter_d_eps``
@@ -3549,6 +3585,10 @@ def perimeter_with_derivatives(
     edge perpendicular to the shear axis) is the main text's hexagon; appendix C's edges
     have phi = 0. For theta != 0 the two differ: the perimeter is invariant under rotating
     the whole configuration, not under rotating the polygon relative to the shear axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

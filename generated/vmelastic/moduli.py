@@ -518,7 +518,7 @@ def diagonal_shear_modulus(
 
         \mu_{\mathrm{d}} = C_{33}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -566,6 +566,10 @@ def diagonal_shear_modulus(
     ground-state cell under the isotropic pre-strain at its minimising tilt. See
     derive/physics/moduli.py for the definitions. Equal to shear_modulus where the tensor is
     isotropic (n != 4 on the rigid branch); the square's two shear moduli differ.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -962,7 +966,7 @@ def isotropic_stress(
 
         \sigma = a - 1 + \frac{p r \left(p - s_0\right)}{2 a}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -1007,6 +1011,10 @@ def isotropic_stress(
     sigma = (1/A) dE/dF F^T of the state, per unit current area: the first derivative of the
     energy in the strain. The pre-stress the measured moduli differ from the energy Hessian
     by.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -1257,6 +1265,10 @@ def nonaffine_bulk_modulus(
     the definitions. Above eps* dilation moves no vertex off its affine place: the affine
     bulk modulus (tensor_bulk_modulus); below, the area term's a.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - n = 6: ``eq:vm:nonaffine_bulk_modulus:n6``
@@ -1387,6 +1399,10 @@ def nonaffine_poissons_ratio(
     left and only the area terms remain (K = a, mu = 0). See derive/physics/moduli.py for
     the definitions. Below eps* the shear modulus is 0 and the bulk modulus a: Young's
     modulus is 0 and Poisson's ratio 1 there.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -1524,6 +1540,10 @@ def nonaffine_shear_modulus(
     (D = s0* (eps - eps*)/(1 + eps)): positive under tension, 2/3 of the affine
     shear_modulus at rest in the incompatible regime, and 0 at and below eps*.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - n = 6: ``eq:vm:nonaffine_shear_modulus:n6``
@@ -1649,6 +1669,10 @@ def nonaffine_youngs_modulus(
     the definitions. Below eps* the shear modulus is 0 and the bulk modulus a: Young's
     modulus is 0 and Poisson's ratio 1 there.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - n = 6: ``eq:vm:nonaffine_youngs_modulus:n6``
@@ -1738,7 +1762,7 @@ def poissons_ratio(
 
         \nu = \frac{C_{12} C_{33} - C_{13} C_{23}}{C_{22} C_{33} - C_{23}^{2}}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -1791,6 +1815,10 @@ def poissons_ratio(
     derive/physics/moduli.py for the definitions. For an isotropic tensor (K - mu)/(K + mu):
     negative where the shear modulus exceeds the bulk modulus (strongly dilated cells with a
     stiff perimeter). Below eps* the tilted cell's zero-cost shear makes it 1.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2216,7 +2244,7 @@ def relaxed_bulk_modulus(
         B_{\mathrm{rel}} = - \frac{\sigma}{2} + \frac{E_{\delta\delta} -
         \frac{E_{\delta\theta}^{2}}{E_{\theta\theta}}}{4 a}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -2262,6 +2290,10 @@ def relaxed_bulk_modulus(
     rigid branch the tilt does not couple to dilation (the affine bulk modulus); on the
     floppy branch only the area term is left, K = a. tests/physics/test_moduli.py checks 2 K
     + sigma = bulk_modulus on both branches.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2459,7 +2491,7 @@ def relaxed_shear_modulus(
         \mu_{\mathrm{rel}} = \frac{C^{\mathrm{rel}}_{11}}{4} -
         \frac{C^{\mathrm{rel}}_{12}}{2} + \frac{C^{\mathrm{rel}}_{22}}{4}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -2506,6 +2538,10 @@ def relaxed_shear_modulus(
     couples only to the shear along its own axis, so the pure shear along the axes keeps its
     affine modulus for n != 4. The shear along the tilt's axis (the diagonal pure shear, and
     the simple shear, which is a change of the tilt itself) relaxes to 0 on both branches.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -2778,7 +2814,7 @@ def shear_modulus(
 
         \mu = \frac{C_{11}}{4} - \frac{C_{12}}{2} + \frac{C_{22}}{4}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -2825,6 +2861,10 @@ def shear_modulus(
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
     ground-state cell under the isotropic pre-strain at its minimising tilt. See
     derive/physics/moduli.py for the definitions.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3254,7 +3294,7 @@ def simple_shear_modulus(
 
         \mu_{xy} = \partial_{\gamma}^{2} W_{xy}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -3304,6 +3344,10 @@ def simple_shear_modulus(
     d^2E/dgamma^2/A = d sigma_xy/d gamma. It is the diagonal pure shear plus a rotation,
     which costs nothing under the state's hydrostatic stress: equal to
     diagonal_shear_modulus.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3696,7 +3740,7 @@ def softest_shear_modulus(
         \left(\frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} -
         \frac{C_{33}}{2}\right)^{2}}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -3746,6 +3790,10 @@ def softest_shear_modulus(
     axis alpha is mu(alpha) = mean + half-gap cos(4 (alpha - alpha_mu)): the extremes are 45
     degrees apart. On the floppy branch the smallest is 0 exactly: the pure shear that keeps
     both the area and the perimeter to first order is a zero mode of the tilted cell.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -3919,7 +3967,7 @@ def stiffest_shear_axis(
         \alpha_{\mu} = \frac{\operatorname{atan2}\left(C_{13} - C_{23}, \frac{C_{11}}{4} -
         \frac{C_{12}}{2} + \frac{C_{22}}{4} - C_{33}\right)}{4}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -3973,6 +4021,10 @@ def stiffest_shear_axis(
     both the area and the perimeter to first order is a zero mode of the tilted cell. NaN on
     the rigid branch for n != 4, where the tensor is isotropic; for the square there it is
     the axis of its cubic symmetry that is stiffer in shear.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -4664,7 +4716,7 @@ def stiffest_shear_modulus(
         \left(\frac{C_{11}}{8} - \frac{C_{12}}{4} + \frac{C_{22}}{8} -
         \frac{C_{33}}{2}\right)^{2}}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -4715,6 +4767,10 @@ def stiffest_shear_modulus(
     degrees apart. On the floppy branch the smallest is 0 exactly: the pure shear that keeps
     both the area and the perimeter to first order is a zero mode of the tilted cell. Its
     axis: stiffest_shear_axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -5420,7 +5476,7 @@ def tensor_bulk_modulus(
 
         B = \frac{C_{11}}{4} + \frac{C_{12}}{2} + \frac{C_{22}}{4}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -5469,6 +5525,10 @@ def tensor_bulk_modulus(
     derive/physics/moduli.py for the definitions. With the tilt held, it differs from the
     tilt-relaxed bulk modulus on the floppy branch (there the tilt follows the strain); see
     relaxed_bulk_modulus.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -5847,7 +5907,7 @@ def transverse_simple_shear_modulus(
 
         \mu_{yx} = \partial_{\gamma}^{2} W_{yx}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -5894,6 +5954,10 @@ def transverse_simple_shear_modulus(
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
     ground-state cell under the isotropic pre-strain at its minimising tilt. See
     derive/physics/moduli.py for the definitions.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -6297,7 +6361,7 @@ def youngs_modulus(
         \left(C_{12} C_{33} - C_{13} C_{23}\right) + C_{13} \left(C_{12} C_{23} - C_{13}
         C_{22}\right)}{C_{22} C_{33} - C_{23}^{2}}
 
-    Shown (n = 4); every variant's equation is listed in the notes.
+    Shown (n = 6); every variant's equation is listed in the notes.
 
     Parameters
     ----------
@@ -6350,6 +6414,10 @@ def youngs_modulus(
     derive/physics/moduli.py for the definitions. For an isotropic tensor 4 K mu/(K + mu).
     Below eps* the tilted cell has a pure shear of zero cost, which uniaxial stress along x
     excites: 0.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

@@ -55,6 +55,10 @@ def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
     -----
     For comparison only; use sphere_critical_shape_index for the derived value.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:printed_pentagon_shift``

@@ -112,6 +112,10 @@ def arc_angle(
     s_ab), d_ab = |a/|a| - b/|b|| and s_ab = |a/|a| + b/|b||: full relative accuracy for
     short edges and for nearly antipodal ones.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:arc_angle``
@@ -238,6 +242,10 @@ def arc_angle_with_gradient(
     Only the directions of the vertex vectors count. The gradient is orthogonal to a and to
     b; it is formed by the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d
     u, with J = (|a|^2 I - a a^T)/|a|^3 written without cancellation.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -467,6 +475,10 @@ def triangle_solid_angle(
     1e-12: |Omega| < pi), cos(ab) the cosine of the angle between a and b (pairwise angles
     below 2 pi/3 suffice): checked.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:triangle_solid_angle``
@@ -680,6 +692,10 @@ def triangle_solid_angle_with_gradient(
     Only the directions of the vertex vectors count. As triangle_solid_angle; the gradient
     by the chain rule through the unit vectors (see arc_angle_with_gradient), orthogonal to
     each vertex's own vector.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

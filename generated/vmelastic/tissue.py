@@ -75,6 +75,10 @@ def flat_edge_area(
     A cell's area is the sum of its edges' terms (corners counter-clockwise), whatever the
     origin; taken from a corner of the cell, the terms stay of the size of the cell.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:flat_edge_area``
@@ -139,6 +143,10 @@ def flat_edge_area_with_gradient(
     -----
     Bilinear: its gradient is linear in the coordinates and its Hessian constant (the
     gradient at the unit vectors).
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -208,6 +216,10 @@ def flat_edge_length(
     -----
     A cell's perimeter is the sum of its edges' lengths.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - general form: ``eq:vm:flat_edge_length``
@@ -272,6 +284,10 @@ def flat_edge_length_with_gradient(
     Notes
     -----
     The gradient is the unit vector along the edge, (a - b)/l at a and (b - a)/l at b.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 
@@ -363,6 +379,10 @@ def flat_edge_length_with_hessian(
     -----
     Each second derivative is a product of edge-vector components over l^3 (the projector
     orthogonal to the edge, over l), with no cancellation for an edge along an axis.
+
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
 
     Equations in tex/ (labels):
 

@@ -33,6 +33,24 @@ def test_public_docstring_is_readable(name):
     assert "Paper:" in doc and "Domain:" in doc
 
 
+@pytest.mark.parametrize("name", vm.__all__)
+def test_public_docstring_points_at_the_conventions_and_shows_the_default_call(name):
+    """Every Notes section names the conventions page (units, areas, ell, the moduli's
+    conversions); a function without a general form shows the equation a call with the
+    defaults evaluates (bulk_modulus(...) is n = 6, not the first variant's n = 4)."""
+    function = getattr(vm, name)
+    doc = inspect.getdoc(function)
+    notes = doc.split("Notes\n-----", 1)[1]
+    assert "docs/conventions.md" in notes
+    shown = re.search(r"^Shown \((.*?)\);", doc, flags=re.M)
+    parameters = inspect.signature(function).parameters
+    for item in shown.group(1).split(", ") if shown else ():
+        argument, _, value = item.partition(" = ")
+        default = parameters[argument.split()[0]].default
+        if value and default is not inspect.Parameter.empty and default is not None:
+            assert value == str(default), (shown.group(0), argument, default)
+
+
 def test_docstring_shows_the_compact_display_not_the_expanded_expression():
     doc = inspect.getdoc(vm.critical_strain)
     assert r"\frac{s_0}{\ell s_0^{*}\left(n\right)}" in doc  # eps* = s0/(s0* ell) - 1

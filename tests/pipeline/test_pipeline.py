@@ -86,7 +86,7 @@ def test_derive_is_byte_identical_whatever_the_hash_seed_and_the_workers(tmp_pat
     for seed, jobs in (("0", "1"), ("4242", "2")):
         out = tmp_path / f"seed{seed}"
         procs[seed] = (out, subprocess.Popen(
-            [sys.executable, "-m", "derive", "--scene", "fig2c", "--out", str(out), "--quiet",
+            [sys.executable, "-m", "derive", "--scene", "fig2c", "--out", str(out),
              "--no-cache", "--jobs", jobs], cwd=REPO,
             env={**os.environ, "PYTHONHASHSEED": seed}, stderr=subprocess.PIPE))
     trees = {}
@@ -94,6 +94,12 @@ def test_derive_is_byte_identical_whatever_the_hash_seed_and_the_workers(tmp_pat
         _, err = proc.communicate(timeout=600)
         assert proc.returncode == 0, err.decode()
         trees[seed] = _tree(out)
+        # without the cache nothing is "cached": each family is reported once, as derived
+        lines = err.decode().splitlines()
+        assert not [line for line in lines if line.startswith("cached")]
+        derived = [line.split()[1] for line in lines if line.startswith("derived ")
+                   and "families in" not in line]
+        assert derived and len(derived) == len(set(derived))
     a, b = trees["0"], trees["4242"]
     assert a and a.keys() == b.keys()
     assert [k for k in a if a[k] != b[k]] == []
@@ -197,6 +203,32 @@ def test_cli_help_and_list_describe_the_pipeline():
                              capture_output=True, text=True, check=True).stdout
     for name in ("perimeter", "energy", "ground_state_size", "isoperimetric_quotient"):
         assert name in listing
+    # the columns line up whatever the longest name
+    scenes_part, quantities = listing.split("quantities:\n")
+    columns = {line.index("topic=") for line in quantities.splitlines()}
+    assert len(columns) == 1, columns
+    assert len({line.index("depends on:") for line in quantities.splitlines()}) == 1
+    described = [line for line in scenes_part.splitlines()[1:] if line.strip()]
+    starts = {len(line) - len(line.split(maxsplit=1)[1]) for line in described}
+    assert len(starts) == 1, starts
+
+
+def test_the_estimate_of_what_is_left_comes_from_the_last_run_or_is_not_made(tmp_path,
+                                                                             monkeypatch):
+    from derive.pipeline import parallel
+
+    left = parallel._left
+    assert left({}, ["a", "b"], 2) == "2 left, 2 never timed: no estimate"
+    assert left({"a": 30.0}, ["a", "b"], 2) == "2 left, 1 never timed: no estimate"
+    assert left({"a": 30.0, "b": 10.0}, ["a", "b"], 2) == "about 20 s left by the last run's times"
+    assert left({"a": 30.0}, [], 2) == "done"
+    # the record: written after a run's derivations, read by the next, merged with what it had
+    monkeypatch.setenv("VMELASTIC_CACHE", str(tmp_path))
+    parallel.remember_costs({"a": 3.0})
+    parallel.remember_costs({"b": 4.5})
+    assert parallel.last_costs() == {"a": 3.0, "b": 4.5}
+    (tmp_path / "costs" / next(iter(os.listdir(tmp_path / "costs")))).write_text("junk")
+    assert parallel.last_costs() == {}  # a bad record is no record
 
 
 def _stage(n: int, text: str):

@@ -567,9 +567,30 @@ def _variant_label_lines(family: Family) -> list[str]:
     return lines
 
 
+#: every public docstring's pointer to the conventions page
+CONVENTIONS = ("Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), "
+               "per reference or current area, which size ell, how the moduli convert): the "
+               "Conventions page, docs/conventions.md.")
+
+
+def _shown_variant(family: Family) -> Variant:
+    """The variant a docstring shows: the general form, else the one a call that leaves
+    every optional argument at its default evaluates, else the first."""
+    general = next((v for v in family.variants if not v.fixed), None)
+    if general is not None:
+        return general
+    defaults = {a.name: a.default for a in family.args if a.default is not None}
+
+    def by_default(variant: Variant) -> bool:
+        return all(k in defaults and (value == DEFAULT or value == defaults[k])
+                   for k, value in variant.fixed)
+
+    return next((v for v in family.variants if by_default(v)), family.variants[0])
+
+
 def _docstring(family: Family, math) -> str:
     """The public function's docstring; ``math(expr)`` writes the displayed equation."""
-    general = next((v for v in family.variants if not v.fixed), family.variants[0])
+    general = _shown_variant(family)
     lines = [*_wrap(f"{family.description}."), ""]
     if not family.bundle:
         shown = textwrap.wrap(f"{family.notation[0]} = {math(general.shown)}", MATH_WIDTH,
@@ -612,6 +633,7 @@ def _docstring(family: Family, math) -> str:
               "Notes", "-----"]
     if family.notes:
         lines += _wrap(family.notes) + [""]
+    lines += _wrap(CONVENTIONS) + [""]
     lines += ["Equations in tex/ (labels):", ""] + _variant_label_lines(family) + [""]
     lines += [f"Paper: {family.paper_ref}.", f"Derived in: {family.source}."]
     first, *rest = (line.rstrip() for line in lines)
