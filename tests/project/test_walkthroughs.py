@@ -66,7 +66,7 @@ def test_a_quantity_declared_as_contributing_says_reaches_package_equations_and_
 # --- add an erratum ------------------------------------------------------------------------
 
 
-TOY_PRINTED = Printed("toy_square", (1 + sp.Symbol("x")) ** 2 - 1, "section 0, eq. (0)",
+TOY_PRINTED = Printed("toy_square", (1 + sp.Symbol("x")) ** 2 - 1, "a toy section, no equation",
                       r"(1+x)^2 - 1")
 
 
