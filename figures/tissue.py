@@ -124,6 +124,34 @@ def draw(rows: list[dict]) -> None:
     plt.close(fig)
 
 
+def summarise(rows: list[dict]) -> dict:
+    """The onsets by N (mean and spread of the bracket's midpoint, and how many sit at the
+    fewest-sided cell's bound) and, per (N, s0, r) of the strain sweeps, the bracket of the
+    critical strain: the grid strains either side of where the shear modulus (the mean over
+    seeds) vanishes."""
+    out: dict = {"onset": {}, "critical_strain": {}}
+    onsets = [r for r in rows if r["kind"] == "onset"]
+    for n in sorted({r["ncells"] for r in onsets}):
+        sel = [r for r in onsets if r["ncells"] == n]
+        mid = [0.5 * (r["s0c_lower"] + r["s0c_upper"]) for r in sel]
+        out["onset"][str(n) + ("-honeycomb" if sel[0]["seed"] < 0 else "")] = {
+            "tilings": len(sel), "mean": float(np.mean(mid)), "spread": float(np.std(mid)),
+            "fewest_sides": sorted({r["fewest_sides"] for r in sel}),
+            "at_bound": sum(r["at_bound"] for r in sel)}
+    strain = [r for r in rows if r["kind"] == "strain"]
+    for key in sorted({(r["ncells"], r["seed"] < 0, r["s0"], r["r"]) for r in strain}):
+        sel = [r for r in strain if (r["ncells"], r["seed"] < 0, r["s0"], r["r"]) == key]
+        eps, mu, _ = _mean_spread(sel, lambda q: q["shear_modulus"], "eps")
+        rigid = mu > 1e-6
+        cross = [(float(eps[i]), float(eps[i + 1])) for i in range(len(eps) - 1)
+                 if rigid[i] != rigid[i + 1]]
+        name = f"N{key[0]}{'-honeycomb' if key[1] else ''}-s0{key[2]}-r{key[3]:g}"
+        out["critical_strain"][name] = {
+            "brackets": cross, "mean_field": float(vm.critical_strain(key[2], key[3])),
+            "rest_scale": float(np.mean([r["scale"] for r in sel]))}
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--workers", type=int, default=2, help="local dask worker processes")
@@ -135,10 +163,13 @@ def main() -> None:
     else:
         plan = Plan()
         start = time.perf_counter()
-        rows = run(plan, workers=args.workers, address=args.address)
+        rows = run(plan, workers=args.workers, address=args.address,
+                   partial=lambda so_far: write(so_far, plan))
         print(f"sweep: {len(rows)} rows in {time.perf_counter() - start:.0f} s",
               file=sys.stderr)
         write(rows, plan)
+    (OUT / "tissue_summary.json").write_text(json.dumps(summarise(rows), indent=1,
+                                                        sort_keys=True) + "\n")
     draw(rows)
 
 

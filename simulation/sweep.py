@@ -107,6 +107,8 @@ def rest(task: Task, s0_values: tuple[float, ...]) -> list[dict]:
     for s0 in s0_values:
         relaxed = relax(tiling, s0, task.r, tiling.box, start, task.backend)
         start = relaxed.original_vertices()
+        if task.seed < 0:  # the regular honeycomb is a critical point at every s0
+            start = start + _jittered(tiling, task.seed) - tiling.vertices
         rows.append(_row(Task("rest", task.ncells, task.seed, s0, task.r), relaxed, 0.0, 1.0))
     return rows
 
@@ -135,8 +137,11 @@ def strain(task: Task, eps_values: tuple[float, ...]) -> list[dict]:
     rows = []
     for eps in eps_values:
         factor = 1.0 + eps
-        relaxed = relax(tiling, task.s0, task.r, scale * factor * tiling.box,
-                        at_rest.original_vertices() * factor, task.backend)
+        start = at_rest.original_vertices() * factor
+        if task.seed < 0:  # the regular honeycomb scaled is a critical point again
+            start = start + _jittered(tiling, task.seed) - tiling.vertices
+        relaxed = relax(tiling, task.s0, task.r, scale * factor * tiling.box, start,
+                        task.backend)
         rows.append(_row(task, relaxed, eps, scale))
     return rows
 
@@ -148,9 +153,9 @@ class Plan:
     onset_cells: tuple[int, ...] = (64, 256, 1024)
     seeds: tuple[int, ...] = (0, 1, 2, 3, 4)
     rest_cells: tuple[int, ...] = (64, 256)
-    rest_large: tuple[int, ...] = (1024,)  # with the first two seeds only
+    rest_large: tuple[int, ...] = ()  # with the first two seeds only
     rest_s0: tuple[float, ...] = (3.5, 3.6, 3.7, 3.8, 3.9, 4.0)
-    strain_cells: tuple[int, ...] = (64, 256)
+    strain_cells: tuple[int, ...] = (64,)
     strain_seeds: tuple[int, ...] = (0, 1, 2)
     strain_s0: tuple[float, ...] = (3.6, 3.9)
     strain_r: tuple[float, ...] = (1.0, 10.0)
@@ -163,12 +168,6 @@ class Plan:
         out = [(Task("onset", n, s, backend=b), ()) for n in self.onset_cells for s in self.seeds]
         if self.honeycomb_cells:
             out.append((Task("onset", self.honeycomb_cells, -1, backend=self.backend), ()))
-        out += [(Task("rest", n, s, backend=b), self.rest_s0) for n in self.rest_cells
-                for s in self.seeds]
-        out += [(Task("rest", n, s, backend=self.backend), self.rest_s0) for n in self.rest_large
-                for s in self.seeds[:2]]
-        if self.honeycomb_cells:
-            out.append((Task("rest", self.honeycomb_cells, -1, backend=self.backend), self.rest_s0))
         for n in self.strain_cells:
             for s in (*self.strain_seeds, -1):
                 if s < 0 and (n != self.strain_cells[0] or not self.honeycomb_cells):
@@ -176,6 +175,12 @@ class Plan:
                 cells = self.honeycomb_cells if s < 0 else n
                 out += [(Task("strain", cells, s, s0, r, self.backend), self.eps)
                         for s0 in self.strain_s0 for r in self.strain_r]
+        out += [(Task("rest", n, s, backend=b), self.rest_s0) for n in self.rest_cells
+                for s in self.seeds]
+        out += [(Task("rest", n, s, backend=self.backend), self.rest_s0) for n in self.rest_large
+                for s in self.seeds[:2]]
+        if self.honeycomb_cells:
+            out.append((Task("rest", self.honeycomb_cells, -1, backend=self.backend), self.rest_s0))
         return out
 
 
@@ -188,10 +193,11 @@ def run_task(task: Task, values: tuple) -> list[dict]:
 
 
 def run(plan: Plan, workers: int = 2, address: str | None = None, progress: bool = True,
-        processes: bool = True):
+        processes: bool = True, partial=None):
     """Every task of ``plan`` on dask (a LocalCluster of ``workers`` single-threaded
     processes, or threads with ``processes=False``, or the scheduler at ``address``); the rows
-    sorted by task, then as each task returns them."""
+    sorted by task, then as each task returns them. ``partial(rows)`` is called with the
+    rows so far (in the same order) as each task completes."""
     from dask.distributed import Client, LocalCluster, as_completed
 
     jobs = plan.tasks()
@@ -210,6 +216,8 @@ def run(plan: Plan, workers: int = 2, address: str | None = None, progress: bool
         for done, future in enumerate(as_completed(futures), 1):
             i, task = futures[future]
             results[i] = future.result()
+            if partial is not None:
+                partial([row for k in sorted(results) for row in results[k]])
             if progress:
                 print(f"[{done}/{len(jobs)}] {task.kind} N={task.ncells} seed={task.seed}"
                       + (f" s0={task.s0} r={task.r}" if task.kind == "strain" else ""),
