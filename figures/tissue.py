@@ -107,9 +107,6 @@ def draw(rows: list[dict]) -> None:
         axes[0, 2].plot(x, m, "k*--", lw=1, label="honeycomb (18 cells)")
         x, m, _ = _mean_spread(hc, lambda q: q["energy_per_cell"], "s0")
         axes[1, 2].plot(x, m, "k*--", lw=1, label="honeycomb (18 cells)")
-    s0 = np.linspace(3.5, 3.72, 200)
-    axes[0, 2].plot(s0, vm.nonaffine_shear_modulus(0.0, s0, 1.0), "k-", lw=1,
-                    label="mean field, non-affine, eps = 0")
     for ax in axes[:, 2]:
         ax.axvline(vm.isoperimetric_quotient(6), color="k", ls=":", lw=1)
         ax.axvline(vm.isoperimetric_quotient(5), color="grey", ls=":", lw=1)
