@@ -196,3 +196,12 @@ def test_the_sweep_table_is_the_same_whatever_the_number_of_workers():
     two = run(plan, workers=2, progress=False, processes=False)
     assert [(r["kind"], r["seed"]) for r in one] == [("rest", 0), ("rest", 1)]
     assert one == two
+
+
+def test_the_honeycomb_onset_is_the_regular_hexagon():
+    from simulation.sweep import Task, onset
+
+    row = onset(Task("onset", 6, -1, backend="numpy"))[0]  # 6 hexagons
+    assert row["fewest_sides"] == 6 and row["at_bound"]
+    assert row["s0c_lower"] == pytest.approx(vm.isoperimetric_quotient(6), abs=1e-12)
+    assert row["s0c_upper"] - row["s0c_lower"] <= 5e-3 + 1e-12
