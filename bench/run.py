@@ -506,7 +506,106 @@ def stability(reg: Registry) -> list[dict]:
     return rows
 
 
+def tissue_against_tyssue(ncells: int = 256, seed: int = 0, lloyd: int = 20, s0: float = 3.6,
+                          r: float = 1.0) -> dict | None:
+    """The periodic vertex model (simulation/periodic.py) against tyssue on the same tiling
+    (N = 256, Lloyd-relaxed, s0 = 3.6, r = 1, mean cell area 1: no edge collapses): one
+    energy-and-gradient evaluation (median of repeats) and one full relaxation from the same
+    start, each one's final energy and the largest vertex difference between them."""
+    from reference import tyssue_sheet
+    from simulation.periodic import PeriodicModel, random_tiling, relax
+
+    if not tyssue_sheet.available():
+        return None
+    tiling = random_tiling(ncells, seed, lloyd)
+    model = PeriodicModel(tiling, s0, r)
+    flat = tiling.vertices.ravel()
+    sheet, tmodel = tyssue_sheet.sheet(tiling, s0, r), tyssue_sheet.model()
+
+    def ours():
+        return model.energy_and_gradient(flat, tiling.box)
+
+    def theirs():
+        sheet.vert_df[["x", "y"]] = np.mod(tiling.vertices, np.diag(tiling.box))
+        return tyssue_sheet.energy_and_gradient(sheet, tmodel)
+
+    def median_seconds(fn, repeats):
+        fn()
+        times = []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t0)
+        return sorted(times)[len(times) // 2]
+
+    eval_ours, eval_theirs = median_seconds(ours, 51), median_seconds(theirs, 11)
+    e_ours, e_theirs = ours()[0], theirs()[0]
+    t0 = time.perf_counter()
+    relaxed = relax(tiling, s0, r, tiling.box)
+    relax_ours = time.perf_counter() - t0
+    sheet = tyssue_sheet.sheet(tiling, s0, r)
+    t0 = time.perf_counter()
+    energy, force, vertices, result = tyssue_sheet.relax(sheet, tmodel, gtol=1e-9)
+    relax_theirs = time.perf_counter() - t0
+    side = np.diag(tiling.box)
+    diff = vertices - relaxed.original_vertices()
+    diff -= np.rint(diff / side) * side
+    diff -= diff.mean(axis=0)  # the translation both leave free
+    out = {"ncells": ncells, "seed": seed, "lloyd": lloyd, "s0": s0, "r": r,
+           "collapsed": relaxed.collapsed,
+           "eval_seconds": eval_ours, "tyssue_eval_seconds": eval_theirs,
+           "eval_ratio": eval_theirs / eval_ours, "start_energy": e_ours,
+           "tyssue_start_energy": e_theirs,
+           "relax_seconds": relax_ours, "tyssue_relax_seconds": relax_theirs,
+           "relax_ratio": relax_theirs / relax_ours,
+           "energy": relaxed.state.energy, "tyssue_energy": energy,
+           "force": relaxed.state.force, "tyssue_force": force,
+           "tyssue_evaluations": int(result.nfev),
+           "max_vertex_difference": float(np.max(np.abs(diff)))}
+    print(f"tissue against tyssue, N = {ncells}: evaluation {eval_ours * 1e3:.2f} ms against "
+          f"{eval_theirs * 1e3:.1f} ms, relaxation {relax_ours:.2f} s against "
+          f"{relax_theirs:.1f} s", flush=True)
+    return out
+
+
+def tissue_markdown(t: dict | None) -> str:
+    if not t:
+        return "\nPeriodic vertex model against tyssue: not run (tyssue not installed).\n"
+    return (f"\nPeriodic vertex model (`simulation/periodic.py`) against tyssue "
+            f"{_tyssue_version()}, the same tiling (N = {t['ncells']}, seed {t['seed']}, "
+            f"{t['lloyd']} Lloyd steps; s0 = {t['s0']}, r = {t['r']}, mean cell area 1), in "
+            "one run\n\n| | this package | tyssue | ratio |\n|---|---|---|---|\n"
+            f"| one energy and gradient (ms, median) | {t['eval_seconds'] * 1e3:.2f} | "
+            f"{t['tyssue_eval_seconds'] * 1e3:.1f} | {t['eval_ratio']:.0f}x |\n"
+            f"| energy at the start | {t['start_energy']:.15g} | "
+            f"{t['tyssue_start_energy']:.15g} | |\n"
+            f"| full relaxation (s) | {t['relax_seconds']:.2f} | "
+            f"{t['tyssue_relax_seconds']:.1f} ({t['tyssue_evaluations']} evaluations) | "
+            f"{t['relax_ratio']:.0f}x |\n"
+            f"| relaxed energy | {t['energy']:.15g} | {t['tyssue_energy']:.15g} | |\n"
+            f"| largest force component | {t['force']:.1e} | {t['tyssue_force']:.1e} | |\n"
+            f"\nLargest difference of the relaxed vertices (modulo the box, the common "
+            f"translation removed): {t['max_vertex_difference']:.1e}.\n")
+
+
+def _tyssue_version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("tyssue")
+    except PackageNotFoundError:  # pragma: no cover
+        return "(not installed)"
+
+
 def main() -> None:
+    if sys.argv[1:] == ["--only", "tissue"]:  # this section alone, into the last results
+        results = json.loads((OUT / "results.json").read_text())
+        results["tissue"] = tissue_against_tyssue()
+        (OUT / "results.json").write_text(json.dumps(results, indent=1))
+        text = (OUT / "results.md").read_text()
+        head, mark, _ = text.partition("\nPeriodic vertex model")
+        (OUT / "results.md").write_text(head + tissue_markdown(results["tissue"]))
+        return
     from derive.pipeline import cache
 
     reg = Registry.derive(store=cache.Store())  # variants from the content cache
@@ -516,13 +615,15 @@ def main() -> None:
     lad = ladder()
     stab = stability(reg)
     derive_run = cold_derive()
+    tissue = tissue_against_tyssue()
     meta = {"python": platform.python_version(), "numpy": np.__version__,
             "sympy": sp.__version__, "machine": platform.machine(), "points": N_TIME,
             "repeats": REPEATS}
     (OUT / "results.json").write_text(json.dumps({"meta": meta, "kernels": rows,
                                                   "memory": mem, "dask": sweep,
                                                   "ladder": lad, "stability": stab,
-                                                  "cold_derive": derive_run}, indent=1))
+                                                  "cold_derive": derive_run,
+                                                  "tissue": tissue}, indent=1))
     text = markdown(rows, lad)
     text += ("\nCompiled backend on all cores (parallel=True): ns/pt by thread count (the "
              "least of 15 calls after 3 warm-up calls), and "
@@ -570,6 +671,7 @@ def main() -> None:
         top = max(mine, key=lambda r_: r_["error_eps"])
         text += (f"| {case} | {len(mine)} | {top['error_eps']:.1f} | {top['function']} | "
                  f"{top['condition']:.3g} |\n")
+    text += tissue_markdown(tissue)  # last: --only tissue rewrites from here on
     (OUT / "results.md").write_text(text)
     plot(rows, lad)
     print((OUT / "results.md").read_text())
