@@ -13,6 +13,14 @@ seed inside the task), so that the table is the same whatever runs them and in w
   by Newton steps on ln A with the relaxed bulk modulus), the relaxed moduli at isotropic
   strains eps (box side scaled by 1 + eps), each from the rest state scaled affinely.
 
+* ``shear``: a floppy tissue at rest (E = 0 at mean cell area 1) under simple shear gamma
+  (the Lees-Edwards box): the critical shears gamma*+ > 0 > gamma*- where it turns rigid
+  (bisected on compatibility, E/N < E_ZERO), and the relaxed shear modulus G and shear
+  stress sigma_xy just past each, for Merkel et al.'s relation G - dG = 3 sigma/gamma*.
+
+Each task's strains are also bisected: ``strain`` rows of kind ``critical`` bracket, per
+tiling, the strain where the shear modulus vanishes (to ``CRITICAL_WIDTH``).
+
 ``run`` maps the tasks onto a dask cluster (a LocalCluster of ``workers`` processes by default,
 or the scheduler at ``address``), shows progress, and returns the rows sorted by task.
 """
@@ -24,10 +32,15 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from .periodic import E_ZERO, PeriodicModel, honeycomb, random_tiling, relax
+from .periodic import E_ZERO, PeriodicModel, honeycomb, random_tiling, relax, sheared
 
 ONSET_STEP = 5e-3  # s0 above the fewest-sided cell's bound where compatibility is first tried
 ONSET_MAXITER = 6000  # L-BFGS iterations allowed to reach E/N < E_ZERO at one s0
+#: a shear modulus above this (package units) counts as rigid; a floppy state's Schur
+#: complement is zero to rounding (about 1e-12 here)
+RIGID_MU = 1e-6
+CRITICAL_WIDTH = 4e-3  # the critical strains' brackets, per tiling
+SHEAR_WIDTH = 5e-4  # the critical shears' brackets
 
 
 def regular_shape_index(k: int) -> float:
@@ -42,11 +55,12 @@ def _jittered(tiling, seed: int) -> np.ndarray:
     return tiling.vertices + 1e-3 * rng.normal(size=tiling.vertices.shape)
 
 
-def tiling_of(ncells: int, seed: int):
-    """The sweep's tilings: seed -1 is the honeycomb of ncells = 2 mx my cells, mx = 3."""
+def tiling_of(ncells: int, seed: int, lloyd: int = 0):
+    """The sweep's tilings: seed -1 is the honeycomb of ncells = 2 mx my cells, mx = 3; else
+    the periodic Voronoi tiling of random points, after ``lloyd`` Lloyd steps."""
     if seed < 0:
         return honeycomb(3, ncells // 6)
-    return random_tiling(ncells, seed)
+    return random_tiling(ncells, seed, lloyd)
 
 
 @dataclass(frozen=True, order=True)
@@ -57,6 +71,18 @@ class Task:
     s0: float = 0.0
     r: float = 1.0
     backend: str = "auto"  # the kernels (simulation.periodic): the same numbers either way
+    lloyd: int = 0  # Lloyd steps of the random tiling (0: the raw Voronoi tiling)
+
+    @property
+    def group(self) -> str:
+        """The task's group, by which figures/tissue.py reruns part of a sweep."""
+        return self.kind + ("-lloyd" if self.lloyd else "")
+
+
+def row_group(row: dict) -> str:
+    """The group of the task a row came from (see Task.group)."""
+    kind = "strain" if row["kind"] == "critical" else row["kind"]
+    return kind + ("-lloyd" if row.get("lloyd") else "")
 
 
 def _compatible(tiling, s0: float, r: float, start=None,
@@ -69,7 +95,7 @@ def _compatible(tiling, s0: float, r: float, start=None,
 
 
 def onset(task: Task) -> list[dict]:
-    tiling = tiling_of(task.ncells, task.seed)
+    tiling = tiling_of(task.ncells, task.seed, task.lloyd)
     kmin = int(tiling.sides.min())
     bound = regular_shape_index(kmin)
     start = _jittered(tiling, task.seed)
@@ -83,7 +109,7 @@ def onset(task: Task) -> list[dict]:
         mid = 0.5 * (lower + upper)
         ok, _ = _compatible(tiling, mid, task.r, start, task.backend)
         lower, upper = (lower, mid) if ok else (mid, upper)
-    return [{"kind": "onset", "ncells": task.ncells, "seed": task.seed,
+    return [{"kind": "onset", "ncells": task.ncells, "seed": task.seed, "lloyd": task.lloyd,
              "fewest_sides": kmin, "bound": bound, "s0c_lower": lower, "s0c_upper": upper,
              "at_bound": bool(lower == bound)}]
 
@@ -93,7 +119,7 @@ def _row(task: Task, relaxed, eps: float, scale: float) -> dict:
     moduli = model.moduli(state)
     area, perim = model.areas_perimeters(state.vertices, state.box)
     return {"kind": task.kind, "ncells": task.ncells, "seed": task.seed, "s0": task.s0,
-            "r": task.r, "eps": eps, "scale": scale,
+            "r": task.r, "lloyd": task.lloyd, "eps": eps, "scale": scale,
             "energy_per_cell": state.energy / task.ncells,
             "mean_shape_index": float(np.mean(perim / np.sqrt(area))),
             "tension": float(np.mean(np.abs(perim - task.s0))),
@@ -102,14 +128,15 @@ def _row(task: Task, relaxed, eps: float, scale: float) -> dict:
 
 
 def rest(task: Task, s0_values: tuple[float, ...]) -> list[dict]:
-    tiling = tiling_of(task.ncells, task.seed)
+    tiling = tiling_of(task.ncells, task.seed, task.lloyd)
     rows, start = [], _jittered(tiling, task.seed)
     for s0 in s0_values:
         relaxed = relax(tiling, s0, task.r, tiling.box, start, task.backend)
         start = relaxed.original_vertices()
         if task.seed < 0:  # the regular honeycomb is a critical point at every s0
             start = start + _jittered(tiling, task.seed) - tiling.vertices
-        rows.append(_row(Task("rest", task.ncells, task.seed, s0, task.r), relaxed, 0.0, 1.0))
+        rows.append(_row(Task("rest", task.ncells, task.seed, s0, task.r, lloyd=task.lloyd),
+                         relaxed, 0.0, 1.0))
     return rows
 
 
@@ -132,17 +159,83 @@ def rest_scale(tiling, s0: float, r: float, seed: int, backend: str = "auto",
 
 
 def strain(task: Task, eps_values: tuple[float, ...]) -> list[dict]:
-    tiling = tiling_of(task.ncells, task.seed)
+    tiling = tiling_of(task.ncells, task.seed, task.lloyd)
     scale, at_rest = rest_scale(tiling, task.s0, task.r, task.seed, task.backend)
-    rows = []
-    for eps in eps_values:
+
+    def at(eps):
         factor = 1.0 + eps
         start = at_rest.original_vertices() * factor
         if task.seed < 0:  # the regular honeycomb scaled is a critical point again
             start = start + _jittered(tiling, task.seed) - tiling.vertices
-        relaxed = relax(tiling, task.s0, task.r, scale * factor * tiling.box, start,
-                        task.backend)
-        rows.append(_row(task, relaxed, eps, scale))
+        return relax(tiling, task.s0, task.r, scale * factor * tiling.box, start,
+                     task.backend)
+
+    rows = [_row(task, at(eps), eps, scale) for eps in eps_values]
+    rigid = [row["shear_modulus"] > RIGID_MU for row in rows]
+    for i in range(len(rows) - 1):
+        if rigid[i] == rigid[i + 1]:
+            continue
+        lower, upper = eps_values[i], eps_values[i + 1]
+        while upper - lower > CRITICAL_WIDTH:
+            mid = 0.5 * (lower + upper)
+            relaxed = at(mid)
+            if (relaxed.model.moduli(relaxed.state)["shear_modulus"] > RIGID_MU) == rigid[i]:
+                lower = mid
+            else:
+                upper = mid
+        rows.append({"kind": "critical", "ncells": task.ncells, "seed": task.seed,
+                     "s0": task.s0, "r": task.r, "lloyd": task.lloyd, "scale": scale,
+                     "eps_lower": lower, "eps_upper": upper,
+                     "rigid_below": bool(rigid[i])})
+    return rows
+
+
+def _sheared_relax(tiling, task: Task, gamma: float):
+    box = sheared(tiling.box, gamma)
+    start = _jittered(tiling, task.seed) @ (box @ np.linalg.inv(tiling.box)).T
+    return relax(tiling, task.s0, task.r, box, start, task.backend)
+
+
+def _sheared_compatible(tiling, task: Task, gamma: float) -> bool:
+    box = sheared(tiling.box, gamma)
+    start = _jittered(tiling, task.seed) @ (box @ np.linalg.inv(tiling.box)).T
+    model = PeriodicModel(tiling, task.s0, task.r, task.backend)
+    state = model.relax(box, start, maxiter=ONSET_MAXITER,
+                        stop_below=1e-2 * E_ZERO * tiling.ncells, attempts=1)
+    return state.energy / tiling.ncells < E_ZERO
+
+
+def shear(task: Task, past: tuple[float, ...], signs: tuple[float, ...] = (1.0,)) -> list[dict]:
+    """Merkel et al.'s test: for each sign of the shear, the critical shear gamma* (bisected
+    on compatibility from gamma = 0, where the floppy tissue is compatible) and, at gamma* +
+    sign * d for each d of ``past``, the relaxed shear modulus and shear stress."""
+    tiling = tiling_of(task.ncells, task.seed, task.lloyd)
+    if not _sheared_compatible(tiling, task, 0.0):
+        return [{"kind": "shear", "ncells": task.ncells, "seed": task.seed, "s0": task.s0,
+                 "r": task.r, "lloyd": task.lloyd, "floppy_at_rest": False}]
+    rows = []
+    for sign in signs:
+        lower, step = 0.0, 0.04
+        upper = step
+        while _sheared_compatible(tiling, task, sign * upper):
+            lower, step = upper, 2 * step
+            upper = lower + step
+        while upper - lower > SHEAR_WIDTH:
+            mid = 0.5 * (lower + upper)
+            lower, upper = (mid, upper) if _sheared_compatible(tiling, task, sign * mid) \
+                else (lower, mid)
+        for d in past:
+            gamma = sign * (upper + d)
+            relaxed = _sheared_relax(tiling, task, gamma)
+            moduli = relaxed.model.moduli(relaxed.state)
+            rows.append({"kind": "shear", "ncells": task.ncells, "seed": task.seed,
+                         "s0": task.s0, "r": task.r, "lloyd": task.lloyd,
+                         "floppy_at_rest": True, "sign": sign,
+                         "gamma_c_lower": sign * lower, "gamma_c_upper": sign * upper,
+                         "gamma": gamma, "energy_per_cell": relaxed.state.energy / task.ncells,
+                         "collapsed": relaxed.collapsed, "force": relaxed.state.force,
+                         "shear_modulus": float(moduli["shear_modulus"]),
+                         "shear_stress": float(moduli["virial_shear_stress"])})
     return rows
 
 
@@ -152,14 +245,22 @@ class Plan:
 
     onset_cells: tuple[int, ...] = (64, 256, 1024)
     seeds: tuple[int, ...] = (0, 1, 2, 3, 4)
+    lloyd: int = 20  # the Lloyd steps of the more regular tilings
+    onset_lloyd_cells: tuple[int, ...] = (64, 256)
     rest_cells: tuple[int, ...] = (64, 256)
     rest_large: tuple[int, ...] = ()  # with the first two seeds only
     rest_s0: tuple[float, ...] = (3.5, 3.6, 3.7, 3.8, 3.9, 4.0)
-    strain_cells: tuple[int, ...] = (64,)
-    strain_seeds: tuple[int, ...] = (0, 1, 2)
+    strain_cells: tuple[int, ...] = (64, 256)
+    strain_seeds: tuple[int, ...] = (0, 1, 2, 3, 4)
+    strain_lloyd: tuple[int, ...] = (0, 20)  # raw tilings and Lloyd-relaxed ones
     strain_s0: tuple[float, ...] = (3.6, 3.9)
     strain_r: tuple[float, ...] = (1.0, 10.0)
-    eps: tuple[float, ...] = (-0.3, -0.2, -0.1, -0.05, 0.0, 0.05, 0.1)
+    eps: tuple[float, ...] = (-0.3, -0.2, -0.1, -0.06, -0.03, 0.0, 0.02, 0.04, 0.06, 0.1)
+    shear_cells: tuple[int, ...] = (64,)
+    shear_s0: tuple[float, ...] = (3.85, 3.9)
+    shear_r: tuple[float, ...] = (1.0, 10.0)
+    shear_honeycomb_s0: tuple[float, ...] = (3.73, 3.75, 3.8, 3.9)
+    shear_past: tuple[float, ...] = (0.001, 0.002, 0.004, 0.008)
     honeycomb_cells: int = 18  # the control (0: none)
     backend: str = "auto"
 
@@ -167,20 +268,29 @@ class Plan:
         b = self.backend
         out = [(Task("onset", n, s, backend=b), ()) for n in self.onset_cells for s in self.seeds]
         if self.honeycomb_cells:
-            out.append((Task("onset", self.honeycomb_cells, -1, backend=self.backend), ()))
+            out.append((Task("onset", self.honeycomb_cells, -1, backend=b), ()))
+        out += [(Task("onset", n, s, backend=b, lloyd=self.lloyd), ())
+                for n in self.onset_lloyd_cells for s in self.seeds]
+        if self.honeycomb_cells and self.shear_cells:
+            out += [(Task("shear", self.honeycomb_cells, -1, s0, r, b), self.shear_past)
+                    for s0 in self.shear_honeycomb_s0 for r in self.shear_r]
+        out += [(Task("shear", n, s, s0, r, b, self.lloyd), self.shear_past)
+                for n in self.shear_cells for s in self.seeds for s0 in self.shear_s0
+                for r in self.shear_r]
+        if self.honeycomb_cells and self.strain_cells:
+            out += [(Task("strain", self.honeycomb_cells, -1, s0, r, b), self.eps)
+                    for s0 in self.strain_s0 for r in self.strain_r]
         for n in self.strain_cells:
-            for s in (*self.strain_seeds, -1):
-                if s < 0 and (n != self.strain_cells[0] or not self.honeycomb_cells):
-                    continue
-                cells = self.honeycomb_cells if s < 0 else n
-                out += [(Task("strain", cells, s, s0, r, self.backend), self.eps)
-                        for s0 in self.strain_s0 for r in self.strain_r]
+            for lloyd in self.strain_lloyd:
+                out += [(Task("strain", n, s, s0, r, b, lloyd), self.eps)
+                        for s in self.strain_seeds for s0 in self.strain_s0
+                        for r in self.strain_r]
         out += [(Task("rest", n, s, backend=b), self.rest_s0) for n in self.rest_cells
                 for s in self.seeds]
-        out += [(Task("rest", n, s, backend=self.backend), self.rest_s0) for n in self.rest_large
+        out += [(Task("rest", n, s, backend=b), self.rest_s0) for n in self.rest_large
                 for s in self.seeds[:2]]
         if self.honeycomb_cells:
-            out.append((Task("rest", self.honeycomb_cells, -1, backend=self.backend), self.rest_s0))
+            out.append((Task("rest", self.honeycomb_cells, -1, backend=b), self.rest_s0))
         return out
 
 
@@ -189,18 +299,21 @@ def run_task(task: Task, values: tuple) -> list[dict]:
         return onset(task)
     if task.kind == "rest":
         return rest(task, values)
+    if task.kind == "shear":
+        return shear(task, values)
     return strain(task, values)
 
 
 def run(plan: Plan, workers: int = 2, address: str | None = None, progress: bool = True,
-        processes: bool = True, partial=None):
+        processes: bool = True, partial=None, groups: tuple[str, ...] | None = None):
     """Every task of ``plan`` on dask (a LocalCluster of ``workers`` single-threaded
     processes, or threads with ``processes=False``, or the scheduler at ``address``); the rows
     sorted by task, then as each task returns them. ``partial(rows)`` is called with the
-    rows so far (in the same order) as each task completes."""
+    rows so far (in the same order) as each task completes. With ``groups``, only the tasks
+    of those groups (Task.group) run."""
     from dask.distributed import Client, LocalCluster, as_completed
 
-    jobs = plan.tasks()
+    jobs = [(t, v) for t, v in plan.tasks() if groups is None or t.group in groups]
     if address is None:
         # one BLAS and numba thread a worker process: the workers already fill the cores
         single = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
