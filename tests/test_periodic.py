@@ -205,3 +205,18 @@ def test_the_honeycomb_onset_is_the_regular_hexagon():
     assert row["fewest_sides"] == 6 and row["at_bound"]
     assert row["s0c_lower"] == pytest.approx(vm.isoperimetric_quotient(6), abs=1e-12)
     assert row["s0c_upper"] - row["s0c_lower"] <= 5e-3 + 1e-12
+
+
+@pytest.mark.parametrize("s0,eps", [(3.9, (0.0, 0.1)), (3.6, (-0.05, 0.0))])
+def test_the_honeycomb_critical_strain_is_the_mean_field_one(s0, eps):
+    """The sweep's bisected critical strain of 6 hexagons (about their own rest size) brackets
+    the mean field's eps*(s0, r): dilated out of the floppy state at s0 = 3.9, compressed into
+    it at s0 = 3.6."""
+    from simulation.sweep import Task, strain
+
+    rows = strain(Task("strain", 6, -1, s0, 1.0, "numpy"), eps)
+    critical = [row for row in rows if row["kind"] == "critical"]
+    assert len(critical) == 1 and not critical[0]["rigid_below"]
+    star = float(vm.critical_strain(s0, 1.0))
+    assert critical[0]["eps_lower"] <= star <= critical[0]["eps_upper"]
+    assert critical[0]["eps_upper"] - critical[0]["eps_lower"] <= 4e-3 + 1e-12
