@@ -235,17 +235,22 @@ def main() -> None:
                         help="rerun only these task groups (comma-separated: onset, "
                              "onset-lloyd, rest, strain, strain-lloyd, shear-lloyd, shear), "
                              "keeping the table's other rows")
+    parser.add_argument("--cells", default=None,
+                        help="with --groups: only the tasks of these tiling sizes "
+                             "(comma-separated)")
     args = parser.parse_args()
     if args.plot_only:
         rows = json.loads(TABLE.read_text())["rows"]
     else:
         plan = Plan()
         groups = None if args.groups is None else tuple(args.groups.split(","))
+        cells = None if args.cells is None else tuple(int(n) for n in args.cells.split(","))
         kept = [] if groups is None else [
-            row for row in json.loads(TABLE.read_text())["rows"] if row_group(row) not in groups]
+            row for row in json.loads(TABLE.read_text())["rows"]
+            if row_group(row) not in groups or (cells is not None and row["ncells"] not in cells)]
         start = time.perf_counter()
         rows = kept + run(plan, workers=args.workers, address=args.address, groups=groups,
-                          partial=lambda so_far: write(kept + so_far, plan))
+                          cells=cells, partial=lambda so_far: write(kept + so_far, plan))
         print(f"sweep: {len(rows)} rows in {time.perf_counter() - start:.0f} s",
               file=sys.stderr)
         write(rows, plan)

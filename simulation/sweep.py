@@ -256,6 +256,10 @@ class Plan:
     strain_s0: tuple[float, ...] = (3.6, 3.9)
     strain_r: tuple[float, ...] = (1.0, 10.0)
     eps: tuple[float, ...] = (-0.3, -0.2, -0.1, -0.06, -0.03, 0.0, 0.02, 0.04, 0.06, 0.1)
+    # the larger tilings (strain_cells after the first): Lloyd only, a coarser grid (each
+    # tiling's critical strain is bisected all the same)
+    strain_large_lloyd: tuple[int, ...] = (20,)
+    eps_large: tuple[float, ...] = (-0.15, -0.06, -0.02, 0.0, 0.02, 0.06, 0.1)
     shear_cells: tuple[int, ...] = (64,)
     shear_s0: tuple[float, ...] = (3.85, 3.9)
     shear_r: tuple[float, ...] = (1.0, 10.0)
@@ -281,8 +285,10 @@ class Plan:
             out += [(Task("strain", self.honeycomb_cells, -1, s0, r, b), self.eps)
                     for s0 in self.strain_s0 for r in self.strain_r]
         for n in self.strain_cells:
-            for lloyd in self.strain_lloyd:
-                out += [(Task("strain", n, s, s0, r, b, lloyd), self.eps)
+            small = n == self.strain_cells[0]
+            for lloyd in self.strain_lloyd if small else self.strain_large_lloyd:
+                out += [(Task("strain", n, s, s0, r, b, lloyd),
+                         self.eps if small else self.eps_large)
                         for s in self.strain_seeds for s0 in self.strain_s0
                         for r in self.strain_r]
         out += [(Task("rest", n, s, backend=b), self.rest_s0) for n in self.rest_cells
@@ -305,15 +311,17 @@ def run_task(task: Task, values: tuple) -> list[dict]:
 
 
 def run(plan: Plan, workers: int = 2, address: str | None = None, progress: bool = True,
-        processes: bool = True, partial=None, groups: tuple[str, ...] | None = None):
+        processes: bool = True, partial=None, groups: tuple[str, ...] | None = None,
+        cells: tuple[int, ...] | None = None):
     """Every task of ``plan`` on dask (a LocalCluster of ``workers`` single-threaded
     processes, or threads with ``processes=False``, or the scheduler at ``address``); the rows
     sorted by task, then as each task returns them. ``partial(rows)`` is called with the
     rows so far (in the same order) as each task completes. With ``groups``, only the tasks
-    of those groups (Task.group) run."""
+    of those groups (Task.group) run; with ``cells``, only those of these tilings' sizes."""
     from dask.distributed import Client, LocalCluster, as_completed
 
-    jobs = [(t, v) for t, v in plan.tasks() if groups is None or t.group in groups]
+    jobs = [(t, v) for t, v in plan.tasks() if (groups is None or t.group in groups)
+            and (cells is None or t.ncells in cells)]
     if address is None:
         # one BLAS and numba thread a worker process: the workers already fill the cores
         single = {"OPENBLAS_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
