@@ -10,8 +10,9 @@ from pathlib import Path
 SOURCES = ("derive.paper", "reference.polygon")
 
 #: The data the comparisons read, relative to the repository (inputs of the errata, so part
-#: of their cache key): the tilings' thresholds that make sphere writes.
-DATA = ("figures/sphere_thresholds.json",)
+#: of their cache key): the tilings' thresholds that make sphere writes, and the disordered
+#: periodic tissue's sweep that make tissue writes.
+DATA = ("figures/sphere_thresholds.json", "figures/tissue_sweep.json")
 ROOT = Path(__file__).resolve().parents[2]
 
 #: What the comparisons compare, and what decides a disagreement (the errata's preamble).
@@ -24,7 +25,8 @@ ABOUT = (
     "and measured at 50 digits, and the geodesic polygon by spherical trigonometry "
     "(`reference/polygon.py`); the claims about cells on a sphere, by the vertex model on the "
     "sphere (`simulation/`, its thresholds in `figures/sphere_thresholds.json`, written by "
-    "`make sphere`)."
+    "`make sphere`); the findings about a disordered tissue, by the flat periodic vertex model "
+    "(`simulation/`, its sweep in `figures/tissue_sweep.json`, written by `make tissue`)."
 )
 
 
@@ -46,7 +48,7 @@ def compare_module(module: str) -> dict:
     from dataclasses import replace
 
     # imported by name, so that the cache's source digest of this package covers them
-    from . import claims, curved, findings, flat, moduli, sphere  # noqa: F401 - importing declares them
+    from . import claims, curved, findings, flat, moduli, sphere, tissue  # noqa: F401 - importing declares them
     from .compare import COMPARISONS, MODULES
 
     if module not in MODULES:

@@ -112,7 +112,8 @@ COMPARISONS: dict[str, Callable[[], Comparison]] = {}
 
 #: The modules that declare comparisons, in the order the errata list them.
 MODULES = ("derive.paper.flat", "derive.paper.moduli", "derive.paper.curved",
-           "derive.paper.sphere", "derive.paper.claims", "derive.paper.findings")
+           "derive.paper.sphere", "derive.paper.claims", "derive.paper.findings",
+           "derive.paper.tissue")
 
 
 def comparison(key: str):
