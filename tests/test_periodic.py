@@ -188,9 +188,9 @@ def test_the_sweep_table_is_the_same_whatever_the_number_of_workers():
     pytest.importorskip("distributed")
     from simulation.sweep import Plan, run
 
-    plan = Plan(onset_cells=(), seeds=(0, 1), rest_cells=(16,), rest_large=(),
-                rest_s0=(4.8,), strain_cells=(), honeycomb_cells=0,
-                backend="numpy")
+    plan = Plan(onset_cells=(), onset_lloyd_cells=(), seeds=(0, 1), rest_cells=(16,),
+                rest_large=(), rest_s0=(4.8,), strain_cells=(), shear_cells=(),
+                honeycomb_cells=0, backend="numpy")
     # in-process workers (threads): a worker process would import the package anew
     one = run(plan, workers=1, progress=False, processes=False)
     two = run(plan, workers=2, progress=False, processes=False)
