@@ -188,11 +188,35 @@ def test_the_sweep_table_is_the_same_whatever_the_number_of_workers():
     pytest.importorskip("distributed")
     from simulation.sweep import Plan, run
 
-    plan = Plan(onset_cells=(), seeds=(0, 1), rest_cells=(16,), rest_large=(),
-                rest_s0=(4.8,), strain_cells=(), honeycomb_cells=0,
-                backend="numpy")
+    plan = Plan(onset_cells=(), onset_lloyd_cells=(), seeds=(0, 1), rest_cells=(16,),
+                rest_large=(), rest_s0=(4.8,), strain_cells=(), shear_cells=(),
+                honeycomb_cells=0, backend="numpy")
     # in-process workers (threads): a worker process would import the package anew
     one = run(plan, workers=1, progress=False, processes=False)
     two = run(plan, workers=2, progress=False, processes=False)
     assert [(r["kind"], r["seed"]) for r in one] == [("rest", 0), ("rest", 1)]
     assert one == two
+
+
+def test_the_honeycomb_onset_is_the_regular_hexagon():
+    from simulation.sweep import Task, onset
+
+    row = onset(Task("onset", 6, -1, backend="numpy"))[0]  # 6 hexagons
+    assert row["fewest_sides"] == 6 and row["at_bound"]
+    assert row["s0c_lower"] == pytest.approx(vm.isoperimetric_quotient(6), abs=1e-12)
+    assert row["s0c_upper"] - row["s0c_lower"] <= 5e-3 + 1e-12
+
+
+@pytest.mark.parametrize("s0,eps", [(3.9, (0.0, 0.1)), (3.6, (-0.05, 0.0))])
+def test_the_honeycomb_critical_strain_is_the_mean_field_one(s0, eps):
+    """The sweep's bisected critical strain of 6 hexagons (about their own rest size) brackets
+    the mean field's eps*(s0, r): dilated out of the floppy state at s0 = 3.9, compressed into
+    it at s0 = 3.6."""
+    from simulation.sweep import Task, strain
+
+    rows = strain(Task("strain", 6, -1, s0, 1.0, "numpy"), eps)
+    critical = [row for row in rows if row["kind"] == "critical"]
+    assert len(critical) == 1 and not critical[0]["rigid_below"]
+    star = float(vm.critical_strain(s0, 1.0))
+    assert critical[0]["eps_lower"] <= star <= critical[0]["eps_upper"]
+    assert critical[0]["eps_upper"] - critical[0]["eps_lower"] <= 4e-3 + 1e-12
