@@ -32,7 +32,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet --no-compile -e '.[dev]'
 	$(BIN)/python -m pip install --quiet --no-compile -e '.[dev,tyssue]' || echo "tyssue \
-	  did not install (it builds from source: a C++ compiler, CMake): tests/test_tyssue.py skips"
+	  did not install (it builds from source: a C++ compiler, CMake): tests/simulation/test_tyssue.py skips"
 	$(BIN)/python -m compileall -q -j 0 $(VENV)/lib >/dev/null
 	touch $@
 
