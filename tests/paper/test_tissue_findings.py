@@ -13,7 +13,6 @@ import pytest
 
 from derive.paper import tissue
 from derive.paper.compare import COMPARISONS
-
 from tests.conftest import REPO
 
 KEYS = ("disordered_onset", "disordered_critical_strain", "merkel_factor_three")
