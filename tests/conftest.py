@@ -116,8 +116,10 @@ def shared_comparisons() -> dict:
 
     key = comparisons_key()
     found = cache.load("errata", key, cache.DEFAULT_DIR)
-    if not isinstance(found, dict):
+    if not isinstance(found, dict) or not found:
         found = compare_all()
+        if not found:  # the registry of comparisons is broken in this process: keep nothing
+            raise RuntimeError("no comparison with the paper is declared in this process")
         cache.store("errata", key, found, cache.DEFAULT_DIR)
     return found
 

@@ -71,7 +71,15 @@ TOY_PRINTED = Printed("toy_square", (1 + sp.Symbol("x")) ** 2 - 1, "a toy sectio
 
 
 def test_an_erratum_declared_as_contributing_says_reaches_the_errata(monkeypatch):
+    import importlib
+
     x = sp.Symbol("x")
+    # the paper's modules declare their comparisons once, on first import: imported while
+    # the registry below is patched, they would declare into the copy, and leave this
+    # process's real registry empty for every later test (and the comparisons cache)
+    for module in paper_compare.MODULES:
+        importlib.import_module(module)
+    before = dict(paper_compare.COMPARISONS)
     monkeypatch.setattr(paper_compare, "COMPARISONS", dict(paper_compare.COMPARISONS))
     monkeypatch.setattr(paper_compare, "MODULES", (*paper_compare.MODULES, __name__))
 
@@ -93,6 +101,8 @@ def test_an_erratum_declared_as_contributing_says_reaches_the_errata(monkeypatch
     errata = staging.files["ERRATA.md"]
     assert "Toy square (printed with a wrong sign)" in errata
     assert "erratum E1 (`toy_square_expansion`)" in errata
+    monkeypatch.undo()
+    assert paper_compare.COMPARISONS == before  # the real registry is whole
 
 
 # --- add a backend -------------------------------------------------------------------------
