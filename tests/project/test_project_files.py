@@ -81,3 +81,27 @@ def test_the_version_is_written_in_pyproject_only_and_repeated_where_it_is_deriv
         if quoted.search(path.read_text(encoding="utf-8", errors="replace")):
             holders.add(name)
     assert holders == REPEATS_THE_VERSION
+
+
+def test_the_generated_package_carries_the_repositorys_licence():
+    standalone = tomllib.loads((REPO / "generated" / "pyproject.toml").read_text("utf-8"))
+    assert standalone["project"]["license"] == PROJECT["license"] == "BSD-3-Clause"
+    # an SPDX expression needs setuptools 77, in the build requirement and in the dev extras
+    # (the test that builds generated/ into a wheel builds it without isolation)
+    assert "setuptools>=77" in standalone["build-system"]["requires"][0]
+    assert "setuptools>=77" in PROJECT["optional-dependencies"]["dev"]
+
+
+def test_the_licence_of_the_generated_package_is_the_project_tables():
+    from derive.emit.python.emitter import TEMPLATES, _emit_standalone_project
+    from derive.emit.staging import Staging, environment
+
+    table = {**PROJECT, "license": "MIT"}
+    staging = Staging()
+    _emit_standalone_project(environment(TEMPLATES), staging, "generated", "vmelastic", table)
+    emitted = tomllib.loads(staging.files["generated/pyproject.toml"])
+    assert emitted["project"]["license"] == "MIT"
+    unlicensed = {k: v for k, v in PROJECT.items() if k != "license"}
+    with pytest.raises(ValueError, match="licence as an SPDX expression"):
+        _emit_standalone_project(environment(TEMPLATES), Staging(), "generated", "vmelastic",
+                                 unlicensed)

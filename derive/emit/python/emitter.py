@@ -712,13 +712,18 @@ RUNTIME_EXTRAS = ("compiled", "dask")
 def _emit_standalone_project(env, staging: Staging, root: str, package: str,
                              project: dict) -> None:
     """generated/pyproject.toml (the package installable on its own, NumPy its only
-    requirement) and the package's py.typed, from the repository's [project] table."""
+    requirement, under the repository's licence) and the package's py.typed, from the
+    repository's [project] table."""
     extras = project.get("optional-dependencies", {})
+    licence = project.get("license")
+    if not isinstance(licence, str) or not licence:
+        raise ValueError("project: the repository's [project] table must state its licence as "
+                         f"an SPDX expression (license = \"BSD-3-Clause\"); got {licence!r}")
     staging.add(f"{root}/pyproject.toml", env.get_template("pyproject.toml.jinja").render(
         header=header_lines("derive/emit/python/templates/pyproject.toml.jinja",
                             ["pyproject.toml"]),
         package=package, version=project["version"], description=project["description"],
-        python=project["requires-python"], dependencies=project["dependencies"],
+        license=licence, python=project["requires-python"], dependencies=project["dependencies"],
         extras=[(name, extras[name]) for name in RUNTIME_EXTRAS if name in extras]))
     staging.add(f"{root}/{package}/py.typed", env.get_template("py.typed.jinja").render(
         header=header_lines("derive/emit/python/templates/py.typed.jinja", [])))
