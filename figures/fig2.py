@@ -90,7 +90,7 @@ def panel_d() -> None:
     radius2 = 1 / vm.polygon_moment(1.0, 5, m=0)  # unit-area flat pentagon: R^2 = 1/2.3776
     kappa = 4 * np.pi / cells * radius2
     fig, ax = plt.subplots(figsize=(4.4, 3.2))
-    ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--",
+    ax.plot(cells, vm.printed.printed_pentagon_shape_index(cells), "k--",
             label="paper, eq. (25) as printed")
     ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue",
             label="corrected first order")

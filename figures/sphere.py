@@ -51,7 +51,7 @@ SEEDS = (0, 1, 2)
 
 
 def _models(cells: int) -> dict:
-    return {"printed_eq24": float(vm.printed.printed_pentagon_shift(cells)),
+    return {"printed_eq24": float(vm.printed.printed_pentagon_shape_index(cells)),
             "first_order": float(vm.sphere_critical_shape_index(cells, order=1)),
             "fourth_order": float(vm.sphere_critical_shape_index(cells, order=4)),
             "geodesic_pentagon": float(vm.sphere_geodesic_shape_index(cells, n=5)),
@@ -182,7 +182,7 @@ def figure(rows: list[dict], out: Path = OUT) -> None:
     import matplotlib.pyplot as plt
     cells = np.logspace(np.log10(12), 3, 400)
     fig, ax = plt.subplots(figsize=(4.6, 3.4))
-    ax.plot(cells, vm.printed.printed_pentagon_shift(cells), "k--", lw=1,
+    ax.plot(cells, vm.printed.printed_pentagon_shape_index(cells), "k--", lw=1,
             label="paper, eq. (25) as printed")
     ax.plot(cells, vm.sphere_critical_shape_index(cells, order=1), color="tab:blue", lw=1,
             label="corrected first order")

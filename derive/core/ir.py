@@ -165,6 +165,9 @@ class Family:
     directions: tuple[tuple[str, ...], ...] = ()
     #: as the declaration states it (None: a bundle, or a relation with its own lhs)
     declared_notation: QuantityNotation | None = None
+    #: arguments a caller might pass that the quantity does not depend on: its docstring's
+    #: first line says so, and so does the error of a call that passes one
+    independent_of: tuple[str, ...] = ()
 
     @property
     def notation(self) -> QuantityNotation:

@@ -176,6 +176,10 @@ class Declaration:
     #: how equations and displays write the quantity (None: a bundle, or an equation with its
     #: own left-hand side)
     notation: QuantityNotation | None = None
+    #: arguments of the symbol table the quantity does not depend on although a caller might
+    #: expect it to (the jump of K and s0): named in its docstring's first line and in the
+    #: error of a call that passes them
+    independent_of: tuple[str, ...] = ()
 
     @property
     def wants_need(self) -> bool:
@@ -217,11 +221,14 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              general_invalid: tuple[int, ...] | Callable[[], tuple[int, ...]] = (),
              general_invalid_why: str = "has no valid general form for this n",
              bundle: bool = False, compiled: bool = False, requires: Iterable = (),
-             directions: Iterable[Iterable[str]] = (), notation: tuple[str, str] | None = None):
+             directions: Iterable[Iterable[str]] = (), notation: tuple[str, str] | None = None,
+             independent_of: Iterable[str] = ()):
     """Declare a quantity: decorate its pure builder (see the module docstring).
 
     ``notation`` is (LaTeX, macro): how equations and displays write the quantity, and the
-    macro (without its backslash; "" for none) that tex/macros.tex defines for it."""
+    macro (without its backslash; "" for none) that tex/macros.tex defines for it.
+    ``independent_of`` names arguments of the symbol table that are not the quantity's
+    although a caller might pass them (s0 to the jump of K)."""
 
     def wrap(build: Callable) -> Callable:
         if name in _DECLARATIONS:
@@ -235,6 +242,11 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
         missing = [a.key for a in axes if a.key not in names]
         if missing:
             raise TypeError(f"{name!r}: axis {missing[0]!r} is not one of its arguments")
+        unknown = [a for a in independent_of if a not in ARGUMENTS or a in names]
+        if unknown:
+            raise TypeError(f"{name!r}: independent_of names {unknown[0]!r}, which is "
+                            + ("one of its arguments" if unknown[0] in names else
+                               "not an argument of the symbol table"))
         takes_need = "need" in inspect.signature(build).parameters
         deps = tuple(depends)
         if deps and not takes_need:
@@ -249,7 +261,8 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             general_invalid=general_invalid, general_invalid_why=general_invalid_why,
             bundle=bundle, compiled=compiled,
             requires=tuple(requires), directions=tuple(tuple(g) for g in directions),
-            notation=None if notation is None else QuantityNotation(*notation))
+            notation=None if notation is None else QuantityNotation(*notation),
+            independent_of=tuple(independent_of))
         return build
 
     return wrap
@@ -502,7 +515,7 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         bundle=decl.bundle, compiled=decl.compiled,
         series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
         requires=decl.requires, directions=decl.directions,
-        declared_notation=decl.notation)
+        declared_notation=decl.notation, independent_of=decl.independent_of)
 
 
 def _text_tuple(value) -> tuple[int, ...]:

@@ -127,9 +127,10 @@ STRETCH = sp.Symbol("lambda", positive=True)  # 1 + eps
 ALPHA = sp.Symbol("alpha", integer=True, nonnegative=True)  # edge index
 U = sp.Symbol("u", real=True)  # deficit 1 - ell of the ground state
 
-STRAIN = _notation("strain", Domain(lower=sp.Integer(0), upper=sp.Integer(1), lower_open=True,
-                                    upper_open=True), r"|\epsilon|", "vmstrainmag",
-                   "strain magnitude: dilation +strain against compression -strain")
+EPS_ABS = _notation("eps_abs", Domain(lower=sp.Integer(0), upper=sp.Integer(1), lower_open=True,
+                                      upper_open=True), r"|\epsilon|", "vmstrainmag",
+                    "magnitude |eps| of the imposed strain: dilation +eps_abs against "
+                    "compression -eps_abs")
 
 X = _notation("x", REALS, "x", "vmx", "first normal coordinate")
 Y = _notation("y", REALS, "y", "vmy", "second normal coordinate")
@@ -163,13 +164,17 @@ FLAT_VERTEX = tuple(_notation(f"{k}{v}", REALS, f"{k}_{v}", f"vmflat{k}{v}",
                               f"{k} coordinate of end {v} of a flat edge")
                     for v in "ab" for k in "xy")
 
-ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI,
-                                                      STRAIN, X, Y, GAUSS, KAPPA, KAPPA_AREA,
-                                                      RADIUS, CELLS, ORDER, MOMENT, *VERTEX,
-                                                      *FLAT_VERTEX)}
+#: every argument, in the one order the public functions take them (a test checks each
+#: declaration against it): the strain and the tilt, the material (s0, r), the sizes, the
+#: coordinates and the curvature, then the parameters that select a closed form (n, phi) and
+#: the orders of series and moments
+ARGUMENTS: dict[str, Notation] = {x.name: x for x in (EPS, EPS_ABS, THETA, S0, R, ELL, ELL0,
+                                                      X, Y, GAUSS, KAPPA, KAPPA_AREA, RADIUS,
+                                                      CELLS, *VERTEX, *FLAT_VERTEX, N, PHI,
+                                                      ORDER, MOMENT)}
 
-eps, theta, ell, ell0, s0, r, n, phi, strain = (
-    x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, STRAIN))
+eps, theta, ell, ell0, s0, r, n, phi, eps_abs = (
+    x.symbol for x in (EPS, THETA, ELL, ELL0, S0, R, N, PHI, EPS_ABS))
 x, y, curvature, kappa, curvature_area, radius, cells = (
     v.symbol for v in (X, Y, GAUSS, KAPPA, KAPPA_AREA, RADIUS, CELLS))
 

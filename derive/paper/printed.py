@@ -230,7 +230,7 @@ INDUCED_STRAIN = Printed(
     r"\frac{\pi}{n}\right)\right)\frac{\mathcal{R}}{12} R^2_{\text{cell}}}",
 )
 PENTAGON_SHIFT = Printed(
-    "printed_pentagon_shift",
+    "printed_pentagon_shape_index",
     sp.Float("3.812") * (1 - (7 + sp.sqrt(5)) / 36 * 4 * sp.pi / sp.Float("2.377") / _N)
     ** sp.Rational(1, 2),
     f"section V, {eq('pentagon_shift')} (eq:pentagonshift)",

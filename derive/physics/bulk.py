@@ -14,7 +14,7 @@ import sympy as sp
 
 from ..core.ir import argument
 from ..core.registry import quantity
-from ..core.symbols import STRETCH, ell, eps, strain
+from ..core.symbols import STRETCH, ell, eps, eps_abs
 from ..paper.citations import eq
 from .energy import energy_from
 from .transition import (
@@ -73,8 +73,8 @@ def bulk_modulus(n, need):
 @quantity("bulk_modulus_jump", notation=(r"\Delta K_{*}", "vmbulkjump"),
           topic="elasticity",
           args=(argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
-          description="Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-)",
-          paper_ref="section III (the discontinuity of K)",
+          description="Jump of K at eps*, K(eps*+) - K(eps*-) = r s0*(n)^2/2",
+          paper_ref="section III (the discontinuity of K)", independent_of=("s0", "ell"),
           notes="Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 "
           "switched on (dilation, compatible regime) or off (compression, incompatible regime).")
 def bulk_modulus_jump(n):
@@ -84,19 +84,20 @@ def bulk_modulus_jump(n):
 
 @quantity("bulk_modulus_asymmetry", notation=(r"\Delta K", "vmbulkasym"),
           topic="elasticity",
-          args=(argument("strain"), argument("s0"), argument("r"), argument("n", 6)),
+          args=(argument("eps_abs"), argument("s0"), argument("r"), argument("n", 6)),
           variants=FLAT_VARIANTS,
           description="Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|)",
           paper_ref="section III, Fig. 2 C", depends=("ground_state_size", "critical_strain"),
-          notes="Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies "
-          "between -|eps| and +|eps|.")
+          notes="eps_abs is the magnitude |eps| of the strain (not a distance from eps*): the "
+          "dilation +eps_abs against the compression -eps_abs. Sum of the smooth part "
+          "12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies between -|eps| and +|eps|.")
 def bulk_modulus_asymmetry(n, need):
     # K = K_floppy + jump [eps >= eps*] with a strain-independent jump, so the smooth
     # part of K(+x) - K(-x) is formed symbolically (12 ell^2 x): no cancellation at small x
     rigid, floppy = bulk_modulus_branches(n)
     jump = sp.simplify(rigid - floppy)
     assert eps not in jump.free_symbols and STRETCH not in jump.free_symbols
-    smooth = sp.factor(sp.expand(floppy.subs(eps, strain) - floppy.subs(eps, -strain)))
-    step = sp.Piecewise((1, on_rigid_branch(strain)), (0, True)) \
-        - sp.Piecewise((1, on_rigid_branch(-strain)), (0, True))
+    smooth = sp.factor(sp.expand(floppy.subs(eps, eps_abs) - floppy.subs(eps, -eps_abs)))
+    step = sp.Piecewise((1, on_rigid_branch(eps_abs)), (0, True)) \
+        - sp.Piecewise((1, on_rigid_branch(-eps_abs)), (0, True))
     return ground_state_form(smooth + jump * step, n, need)

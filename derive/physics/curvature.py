@@ -565,22 +565,66 @@ def geodesic_shape_index(order, n, need):
                                  geodesic_shape_index_series(1, n, quotient))
 
 
+#: which of the two sphere models to use, in both functions' docstrings
+SPHERE_GUIDANCE = (
+    "Which to use: sphere_geodesic_shape_index for the rigidity threshold of a vertex model on "
+    "the sphere (cells with great-circle edges): it is the exact lower bound of the threshold, "
+    "which the Goldberg tilings (12 pentagons) attain. sphere_critical_shape_index (and "
+    f"sphere_critical_shift) is the paper's own model of its {eq('pentagon_shift')}, carried "
+    "out correctly: a flat cell drawn with straight edges in normal coordinates, a series in the "
+    "curvature (order = 1, 2, ...; there is no exact form to omit order for). Its downward "
+    "shift from s0*(n) is about five times smaller than the geodesic polygon's at large N, "
+    "because straight edges in normal coordinates are not geodesics: the geodesic cell's edges "
+    "bow outward, which changes its area at first order in the curvature."
+)
+
+#: the series variants of the sphere of N unit cells (kappa = 4 pi R_cell^2/N)
+SPHERE_SERIES_VARIANTS = (
+    Orders(SERIES_ORDERS, valid=SeriesRange(
+        _sphere_kappa(symbols_n), sp.Integer(1), "kappa = 4*pi*R_cell**2/cells",
+        KAPPA_SERIES.why)),
+    Sides(CURVED_SIDES, general=True))
+
+
 @quantity("sphere_critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmspherecrit"),
           topic="curvature",
           args=(argument("cells"), argument("n", 5), argument("order", 1)),
-          variants=(Orders(SERIES_ORDERS, valid=SeriesRange(
-              _sphere_kappa(symbols_n), sp.Integer(1), "kappa = 4*pi*R_cell**2/cells",
-              KAPPA_SERIES.why)), Sides(CURVED_SIDES, general=True)),
+          variants=SPHERE_SERIES_VARIANTS,
           description="Critical shape index of cells of unit mean area on a sphere of radius "
-          "sqrt(N/(4 pi)), straight-edged model",
+          "sqrt(N/(4 pi)), straight-edged model (the paper's), a series in the curvature",
           paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift (see ERRATA.md)",
           depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT + " K_G = 4 pi/N and R_cell is the circumradius of the "
-          "flat unit-area n-gon (R^2 = 1/2.3776 for the pentagon).")
+          "flat unit-area n-gon (R^2 = 1/2.3776 for the pentagon). " + SPHERE_GUIDANCE)
 def sphere_critical_shape_index(order, n, need):
     sides = symbols_n if n is None else sp.Integer(n)
     ratio = need("curved_area_ratio", order=order, n=n).expr
     return _sstar_of(n, need) * sp.sqrt(ratio.subs(kappa, _sphere_kappa(sides)))
+
+
+@quantity("sphere_critical_shift", notation=(r"\Delta s_0^{\mathrm{critical}}",
+                                             "vmspherecritshift"),
+          topic="curvature",
+          args=(argument("cells"), argument("n", 5), argument("order", 1)),
+          variants=SPHERE_SERIES_VARIANTS,
+          description="Shift of the critical shape index by the curvature of a sphere of N unit "
+          "cells, s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the "
+          "paper's), a series in the curvature",
+          paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift, the shift (see ERRATA.md)",
+          depends=("curved_area_ratio", "isoperimetric_quotient"),
+          notes=MODEL_NOTE_STRAIGHT + " s0*(n) (sqrt(A/A_flat) - 1) at kappa = 4 pi "
+          "R_cell^2/N: sphere_critical_shape_index minus s0*(n), evaluated as s0*(n) y/(1 + "
+          "sqrt(1 + y)), y = A/A_flat - 1, without the cancellation of that difference at "
+          "large N. " + SPHERE_GUIDANCE)
+def sphere_critical_shift(order, n, need):
+    sides = symbols_n if n is None else sp.Integer(n)
+    ratio = need("curved_area_ratio", order=order, n=n).expr.subs(kappa, _sphere_kappa(sides))
+    sstar = _sstar_of(n, need)
+    # y = A/A_flat - 1 as a polynomial in 1/N without its constant term: s0* (sqrt(1 + y) - 1)
+    # would cancel at large N (and SymPy distributes an integer s0*, 4 for the square, over
+    # the difference, where the numerical stage no longer sees it)
+    excess = sp.expand(ratio - 1)
+    return Form(sstar * excess / (sp.sqrt(1 + excess) + 1), sstar * (sp.sqrt(ratio) - 1))
 
 
 @quantity("sphere_geodesic_shape_index", notation=(r"s_{\mathrm{geo}}", "vmspheregeoshape"),
@@ -588,10 +632,11 @@ def sphere_critical_shape_index(order, n, need):
           args=(argument("cells"), argument("n", 5)),
           variants=(Sides(CURVED_SIDES, general=True),),
           description="Shape index of the regular geodesic n-gon of unit area on the sphere of "
-          "N unit cells",
+          "N unit cells, exact: the lower bound of the vertex model's rigidity threshold there",
           paper_ref="section V, comparison with simulation (exact geodesic counterpart)",
           depends=("geodesic_shape_index",),
-          notes=MODEL_NOTE_GEODESIC + " K_G A = 4 pi/N.")
+          notes=MODEL_NOTE_GEODESIC + " K_G A = 4 pi/N: exact (closed form), no order to "
+          "choose. " + SPHERE_GUIDANCE)
 def sphere_geodesic_shape_index(n, need):
     sides = symbols_n if n is None else sp.Integer(n)
     variant = need("geodesic_shape_index", order=None, n=n)

@@ -14,11 +14,17 @@ from ..paper import printed as paper
 from ..paper.citations import eq
 
 
-@quantity("printed_pentagon_shift", notation=(r"s_0^{\mathrm{printed}}", "vmprintedshift"),
+@quantity("printed_pentagon_shape_index",
+          notation=(r"s_0^{\mathrm{printed}}", "vmprintedcrit"),
           topic="printed", args=(argument("cells"),),
-          description=f"The paper's {eq('pentagon_shift')} for pentagons on a sphere of N "
-          "cells, AS PRINTED (its shift is four times the first-order result: see ERRATA.md)",
+          description=f"Critical shape index of pentagons on a sphere of N cells by the paper's "
+          f"{eq('pentagon_shift')}, AS PRINTED (its shift is four times the first-order result: "
+          "see ERRATA.md)",
           paper_ref=paper.PENTAGON_SHIFT.where,
-          notes="For comparison only; use sphere_critical_shape_index for the derived value.")
-def printed_pentagon_shift():
+          notes="For comparison only: a shape index (about 3.8), not the shift itself. The "
+          "derived values: sphere_critical_shape_index (the paper's straight-edged model, "
+          "corrected), sphere_critical_shift (its shift from s0*(5)) and "
+          "sphere_geodesic_shape_index (the regular geodesic pentagon, which the vertex model "
+          "on the sphere attains).")
+def printed_pentagon_shape_index():
     return paper.PENTAGON_SHIFT.expr.subs(paper.PENTAGON_SYMBOL, cells)

@@ -22,6 +22,7 @@ from .curvature import induced_strain
 from .curvature import metric_determinant
 from .curvature import polygon_moment
 from .curvature import sphere_critical_shape_index
+from .curvature import sphere_critical_shift
 from .curvature import sphere_geodesic_shape_index
 from .elasticity import bulk_modulus
 from .elasticity import bulk_modulus_asymmetry
@@ -67,7 +68,7 @@ from .moduli import stiffest_shear_modulus
 from .moduli import tensor_bulk_modulus
 from .moduli import transverse_simple_shear_modulus
 from .moduli import youngs_modulus
-from .printed import printed_pentagon_shift
+from .printed import printed_pentagon_shape_index
 from .sphere import arc_angle
 from .sphere import arc_angle_with_gradient
 from .sphere import triangle_solid_angle
@@ -89,6 +90,7 @@ __all__ = [
     "metric_determinant",
     "polygon_moment",
     "sphere_critical_shape_index",
+    "sphere_critical_shift",
     "sphere_geodesic_shape_index",
     "bulk_modulus",
     "bulk_modulus_asymmetry",
@@ -134,7 +136,7 @@ __all__ = [
     "tensor_bulk_modulus",
     "transverse_simple_shear_modulus",
     "youngs_modulus",
-    "printed_pentagon_shift",
+    "printed_pentagon_shape_index",
     "arc_angle",
     "arc_angle_with_gradient",
     "triangle_solid_angle",

@@ -8,6 +8,8 @@ SymPy 1.14.0
 The primitives know nothing of the physics: a finite sum, a polynomial root.
 """
 
+import functools
+import inspect
 import math
 import numbers
 import operator
@@ -583,6 +585,41 @@ def evaluate(kernel, args, domains, extra=(), outputs=1, checks=(), directions=N
                     o[...] = x
             outs = list(it.operands[k:])
     return outs[0] if outputs == 1 else tuple(outs)
+
+
+def independent_of(*names):
+    """Decorate a public function that does not depend on the arguments ``names`` although a
+    caller might pass them: a call with too many positional arguments, or with one of those
+    names as a keyword, is a TypeError that says what the function depends on, and why the
+    extra argument is refused. Other calls pass straight through."""
+
+    def wrap(func):
+        params = list(inspect.signature(func).parameters.values())
+        positional = [p.name for p in params if p.kind is p.POSITIONAL_OR_KEYWORD]
+        accepted = {p.name for p in params}
+        shown = " or ".join(names)
+        plain = inspect.Signature([p.replace(annotation=p.empty) for p in params])
+
+        @functools.wraps(func)
+        def call(*args, **kwargs):
+            if len(args) > len(positional) or not accepted.issuperset(kwargs):
+                count = len(positional)
+                took = (
+                    f"takes {count} positional argument{'s' if count != 1 else ''} "
+                    f"({', '.join(positional)}) but {len(args)} were given"
+                )
+                if len(args) <= count:
+                    extra = sorted(set(kwargs) - accepted)
+                    took = f"got an unexpected keyword argument {extra[0]!r}"
+                raise TypeError(
+                    f"{func.__name__}() {took}: {func.__name__} does not depend on {shown}; "
+                    f"call {func.__name__}{plain}"
+                )
+            return func(*args, **kwargs)
+
+        return call
+
+    return wrap
 
 
 def integer(name, value, lower, upper=None):

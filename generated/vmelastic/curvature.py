@@ -24,6 +24,7 @@ __all__ = [
     "metric_determinant",
     "polygon_moment",
     "sphere_critical_shape_index",
+    "sphere_critical_shift",
     "sphere_geodesic_shape_index",
 ]
 
@@ -3374,7 +3375,7 @@ def sphere_critical_shape_index(
     cells: ArrayLike, *, n: int = 5, order: int = 1
 ) -> float | np.ndarray:
     r"""Critical shape index of cells of unit mean area on a sphere of radius sqrt(N/(4 pi)),
-    straight-edged model.
+    straight-edged model (the paper's), a series in the curvature.
 
     .. math::
 
@@ -3422,7 +3423,16 @@ def sphere_critical_shape_index(
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g). K_G
     = 4 pi/N and R_cell is the circumradius of the flat unit-area n-gon (R^2 = 1/2.3776 for
-    the pentagon).
+    the pentagon). Which to use: sphere_geodesic_shape_index for the rigidity threshold of a
+    vertex model on the sphere (cells with great-circle edges): it is the exact lower bound
+    of the threshold, which the Goldberg tilings (12 pentagons) attain.
+    sphere_critical_shape_index (and sphere_critical_shift) is the paper's own model of its
+    eq. (25), carried out correctly: a flat cell drawn with straight edges in normal
+    coordinates, a series in the curvature (order = 1, 2, ...; there is no exact form to
+    omit order for). Its downward shift from s0*(n) is about five times smaller than the
+    geodesic polygon's at large N, because straight edges in normal coordinates are not
+    geodesics: the geodesic cell's edges bow outward, which changes its area at first order
+    in the curvature.
 
     Equations in tex/ (labels):
 
@@ -3881,8 +3891,617 @@ def _sphere_critical_shape_index__order4_n8(cells):
     )
 
 
+def sphere_critical_shift(cells: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
+    r"""Shift of the critical shape index by the curvature of a sphere of N unit cells,
+    s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the paper's), a
+    series in the curvature.
+
+    .. math::
+
+        \Delta s_0^{\mathrm{critical}} = 2 \sqrt{n} \left(\sqrt{1 - \frac{4 \pi
+        \left(\frac{\cos{\left(\frac{2 \pi}{n} \right)}}{6} + \frac{1}{3}\right)}{3 N n
+        \sin{\left(\frac{2 \pi}{n} \right)}}} - 1\right) \sqrt{\tan{\left(\frac{\pi}{n}
+        \right)}}
+
+    Shown (order = 1); every variant's equation is listed in the notes.
+
+    Parameters
+    ----------
+    cells : float or array_like
+        number of cells of unit mean area on the sphere of radius sqrt(N/(4 pi)).
+        Domain: [3, inf).
+    n : int, default 5
+        number of sides of the regular polygon.
+        Domain: integers from 3 to 1000000.
+        Closed forms for n in [3, 4, 5, 6, 7, 8]; other values use the general form.
+        A scalar integer (not an array).
+    order : int, default 1
+        order of the series in the curvature (number of correction terms).
+        Domain: integers >= 1.
+        Emitted for order in [1, 2, 3, 4].
+        A scalar integer (not an array).
+
+    Returns
+    -------
+    float or ndarray
+        Broadcast over the array arguments; a float for scalar arguments.
+
+    Raises
+    ------
+    ValueError
+        If an argument is outside its domain or is not finite (NaN and infinities
+        are rejected, not propagated: mask them before calling), is beyond the
+        double range (a long double of 1e400), or if the array arguments do not
+        broadcast together. The message names the argument.
+    TypeError
+        If an argument is not a real number or an array of them (a string, bytes,
+        a bool, None, a complex number, a date or a duration, a numpy.matrix). The
+        exception is also a ValueError.
+
+    Notes
+    -----
+    Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
+    about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
+    s0*(n) (sqrt(A/A_flat) - 1) at kappa = 4 pi R_cell^2/N: sphere_critical_shape_index
+    minus s0*(n), evaluated as s0*(n) y/(1 + sqrt(1 + y)), y = A/A_flat - 1, without the
+    cancellation of that difference at large N. Which to use: sphere_geodesic_shape_index
+    for the rigidity threshold of a vertex model on the sphere (cells with great-circle
+    edges): it is the exact lower bound of the threshold, which the Goldberg tilings (12
+    pentagons) attain. sphere_critical_shape_index (and sphere_critical_shift) is the
+    paper's own model of its eq. (25), carried out correctly: a flat cell drawn with
+    straight edges in normal coordinates, a series in the curvature (order = 1, 2, ...;
+    there is no exact form to omit order for). Its downward shift from s0*(n) is about five
+    times smaller than the geodesic polygon's at large N, because straight edges in normal
+    coordinates are not geodesics: the geodesic cell's edges bow outward, which changes its
+    area at first order in the curvature.
+
+    Equations in tex/ (labels):
+
+    - order = 1: ``eq:vm:sphere_critical_shift:order1``
+    - order = 1, n = 3: ``eq:vm:sphere_critical_shift:order1_n3``
+    - order = 1, n = 4: ``eq:vm:sphere_critical_shift:order1_n4``
+    - order = 1, n = 5: ``eq:vm:sphere_critical_shift:order1_n5``
+    - order = 1, n = 6: ``eq:vm:sphere_critical_shift:order1_n6``
+    - order = 1, n = 7: ``eq:vm:sphere_critical_shift:order1_n7``
+    - order = 1, n = 8: ``eq:vm:sphere_critical_shift:order1_n8``
+    - order = 2: ``eq:vm:sphere_critical_shift:order2``
+    - order = 2, n = 3: ``eq:vm:sphere_critical_shift:order2_n3``
+    - order = 2, n = 4: ``eq:vm:sphere_critical_shift:order2_n4``
+    - order = 2, n = 5: ``eq:vm:sphere_critical_shift:order2_n5``
+    - order = 2, n = 6: ``eq:vm:sphere_critical_shift:order2_n6``
+    - order = 2, n = 7: ``eq:vm:sphere_critical_shift:order2_n7``
+    - order = 2, n = 8: ``eq:vm:sphere_critical_shift:order2_n8``
+    - order = 3: ``eq:vm:sphere_critical_shift:order3``
+    - order = 3, n = 3: ``eq:vm:sphere_critical_shift:order3_n3``
+    - order = 3, n = 4: ``eq:vm:sphere_critical_shift:order3_n4``
+    - order = 3, n = 5: ``eq:vm:sphere_critical_shift:order3_n5``
+    - order = 3, n = 6: ``eq:vm:sphere_critical_shift:order3_n6``
+    - order = 3, n = 7: ``eq:vm:sphere_critical_shift:order3_n7``
+    - order = 3, n = 8: ``eq:vm:sphere_critical_shift:order3_n8``
+    - order = 4: ``eq:vm:sphere_critical_shift:order4``
+    - order = 4, n = 3: ``eq:vm:sphere_critical_shift:order4_n3``
+    - order = 4, n = 4: ``eq:vm:sphere_critical_shift:order4_n4``
+    - order = 4, n = 5: ``eq:vm:sphere_critical_shift:order4_n5``
+    - order = 4, n = 6: ``eq:vm:sphere_critical_shift:order4_n6``
+    - order = 4, n = 7: ``eq:vm:sphere_critical_shift:order4_n7``
+    - order = 4, n = 8: ``eq:vm:sphere_critical_shift:order4_n8``
+
+    Paper: eq. (25), eq:pentagonshift, the shift (see ERRATA.md).
+    Derived in: derive.physics.curvature.
+    """
+    n = _rt.integer("n", n, lower=3, upper=1000000)
+    order = _rt.integer("order", order, lower=1)
+    cells = _CELLS.convert(cells)
+    series = (
+        _rt.Check(
+            lambda cells: 25.132741228718345 / (cells * n * np.sin(6.2831853071795862 / n)),
+            ("cells",),
+            1.0,
+            "kappa = 4*pi*R_cell**2/cells",
+            "K_G R^2 at most 1: the cell no larger than the radius of curvature",
+            series=True,
+        ),
+    )
+    if order == 1 and n == 3:
+        return _rt.evaluate(_sphere_critical_shift__order1_n3, (cells,), (_CELLS,), checks=series)
+    if order == 1 and n == 4:
+        return _rt.evaluate(_sphere_critical_shift__order1_n4, (cells,), (_CELLS,), checks=series)
+    if order == 1 and n == 5:
+        return _rt.evaluate(_sphere_critical_shift__order1_n5, (cells,), (_CELLS,), checks=series)
+    if order == 1 and n == 6:
+        return _rt.evaluate(_sphere_critical_shift__order1_n6, (cells,), (_CELLS,), checks=series)
+    if order == 1 and n == 7:
+        return _rt.evaluate(_sphere_critical_shift__order1_n7, (cells,), (_CELLS,), checks=series)
+    if order == 1 and n == 8:
+        return _rt.evaluate(_sphere_critical_shift__order1_n8, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 3:
+        return _rt.evaluate(_sphere_critical_shift__order2_n3, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 4:
+        return _rt.evaluate(_sphere_critical_shift__order2_n4, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 5:
+        return _rt.evaluate(_sphere_critical_shift__order2_n5, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 6:
+        return _rt.evaluate(_sphere_critical_shift__order2_n6, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 7:
+        return _rt.evaluate(_sphere_critical_shift__order2_n7, (cells,), (_CELLS,), checks=series)
+    if order == 2 and n == 8:
+        return _rt.evaluate(_sphere_critical_shift__order2_n8, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 3:
+        return _rt.evaluate(_sphere_critical_shift__order3_n3, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 4:
+        return _rt.evaluate(_sphere_critical_shift__order3_n4, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 5:
+        return _rt.evaluate(_sphere_critical_shift__order3_n5, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 6:
+        return _rt.evaluate(_sphere_critical_shift__order3_n6, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 7:
+        return _rt.evaluate(_sphere_critical_shift__order3_n7, (cells,), (_CELLS,), checks=series)
+    if order == 3 and n == 8:
+        return _rt.evaluate(_sphere_critical_shift__order3_n8, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 3:
+        return _rt.evaluate(_sphere_critical_shift__order4_n3, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 4:
+        return _rt.evaluate(_sphere_critical_shift__order4_n4, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 5:
+        return _rt.evaluate(_sphere_critical_shift__order4_n5, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 6:
+        return _rt.evaluate(_sphere_critical_shift__order4_n6, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 7:
+        return _rt.evaluate(_sphere_critical_shift__order4_n7, (cells,), (_CELLS,), checks=series)
+    if order == 4 and n == 8:
+        return _rt.evaluate(_sphere_critical_shift__order4_n8, (cells,), (_CELLS,), checks=series)
+    if order == 1:
+        return _rt.evaluate(
+            _sphere_critical_shift__order1, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
+    if order == 2:
+        return _rt.evaluate(
+            _sphere_critical_shift__order2, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
+    if order == 3:
+        return _rt.evaluate(
+            _sphere_critical_shift__order3, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
+    if order == 4:
+        return _rt.evaluate(
+            _sphere_critical_shift__order4, (cells,), (_CELLS,), extra=(n,), checks=series
+        )
+    raise ValueError(
+        f"sphere_critical_shift: no closed form emitted for n = {n!r}, order = "
+        f"{order!r}; emitted: order=1; order=1, n=3; order=1, n=4; order=1, n=5; "
+        f"order=1, n=6; order=1, n=7; order=1, n=8; order=2; order=2, n=3; "
+        f"order=2, n=4; order=2, n=5; order=2, n=6; order=2, n=7; order=2, n=8; "
+        f"order=3; order=3, n=3; order=3, n=4; order=3, n=5; order=3, n=6; "
+        f"order=3, n=7; order=3, n=8; order=4; order=4, n=3; order=4, n=4; "
+        f"order=4, n=5; order=4, n=6; order=4, n=7; order=4, n=8"
+    )
+
+
+def _sphere_critical_shift__order1(cells, n):
+    # sphere_critical_shift, fixed: order = 1; 25 operations, 4 intermediates
+    x0 = 1 / (n)
+    x1 = 6.2831853071795862 * x0
+    x2 = x0 / (cells * np.sin(x1))
+    x3 = 0.69813170079773179 * x2 * np.cos(x1) + 1.3962634015954636 * x2
+    return -2 * np.sqrt(n) * x3 * np.sqrt(np.tan(3.1415926535897931 * x0)) / (np.sqrt(1 - x3) + 1)
+
+
+def _sphere_critical_shift__order1_n3(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 3; 9 operations, 1 intermediates
+    x0 = 1 / (cells)
+    return -1.8375859780764394 * x0 / (np.sqrt(1 - 0.40306652538538174 * x0) + 1)
+
+
+def _sphere_critical_shift__order1_n4(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 4; 9 operations, 1 intermediates
+    x0 = 1 / (cells)
+    return -1.3962634015954636 * x0 / (np.sqrt(1 - 0.3490658503988659 * x0) + 1)
+
+
+def _sphere_critical_shift__order1_n5(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 5; 8 operations, 1 intermediates
+    x0 = -0.33899099240356328 / cells
+    return 3.8119352775338693 * x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _sphere_critical_shift__order1_n6(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 6; 9 operations, 1 intermediates
+    x0 = 1 / (cells)
+    return -1.2503188902167868 * x0 / (np.sqrt(1 - 0.33588877115448479 * x0) + 1)
+
+
+def _sphere_critical_shift__order1_n7(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 7; 8 operations, 1 intermediates
+    x0 = -0.33466133933463565 / cells
+    return 3.6720688074450352 * x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _sphere_critical_shift__order1_n8(cells):
+    # sphere_critical_shift, fixed: order = 1, n = 8; 8 operations, 1 intermediates
+    x0 = -0.33409329249740349 / cells
+    return 3.6407188844978187 * x0 / (np.sqrt(x0 + 1) + 1)
+
+
+def _sphere_critical_shift__order2(cells, n):
+    # sphere_critical_shift, fixed: order = 2; 57 operations, 13 intermediates
+    x0 = 1 / (n)
+    x1 = 3.1415926535897931 * x0
+    x2 = 1 / cells**2
+    x3 = 1 / n**2
+    x4 = 6.2831853071795862 * x0
+    x5 = np.sin(x4)
+    x6 = 1 / x5**2
+    x7 = x0 / (cells * x5)
+    x8 = x7 * np.cos(x4)
+    x9 = np.sin(x1)
+    x10 = x2 * x3 * x6
+    x11 = x10 * x9**2
+    x12 = x9**4
+    return (
+        2
+        * np.sqrt(n)
+        * (
+            -2.3394617839619221 * x11
+            + 0.93578471358476878 * x12 * x2 * x3 * x6
+            + 1.7545963379714415 * x2 * x3 * x6
+            - 1.3962634015954636 * x7
+            - 0.69813170079773179 * x8
+        )
+        * np.sqrt(np.tan(x1))
+        / (
+            np.sqrt(
+                0.93578471358476878 * x10 * x12
+                + 1.7545963379714415 * x10
+                - 2.3394617839619221 * x11
+                - 1.3962634015954636 * x7
+                - 0.69813170079773179 * x8
+                + 1
+            )
+            + 1
+        )
+    )
+
+
+def _sphere_critical_shift__order2_n3(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 3; 13 operations, 2 intermediates
+    x0 = 1 / cells**2
+    x1 = 0.40306652538538174 / cells
+    return (
+        4.559014113909555
+        * (0.077982059465397408 * x0 - x1)
+        / (np.sqrt(0.077982059465397408 * x0 - x1 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order2_n4(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 4; 14 operations, 2 intermediates
+    x0 = 1 / cells**2
+    x1 = 1 / (cells)
+    return (0.20470290609666819 * x0 - 1.3962634015954636 * x1) / (
+        np.sqrt(0.051175726524167048 * x0 - 0.3490658503988659 * x1 + 1) + 1
+    )
+
+
+def _sphere_critical_shift__order2_n5(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 5; 13 operations, 2 intermediates
+    x0 = 0.33899099240356328 / cells
+    x1 = 1 / cells**2
+    return (
+        3.8119352775338693
+        * (-x0 + 0.046789235679238442 * x1)
+        / (np.sqrt(-x0 + 0.046789235679238442 * x1 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order2_n6(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 6; 13 operations, 2 intermediates
+    x0 = 1 / cells**2
+    x1 = 0.33588877115448479 / cells
+    return (
+        3.7224194364083982
+        * (0.045489534688148481 * x0 - x1)
+        / (np.sqrt(0.045489534688148481 * x0 - x1 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order2_n7(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 7; 13 operations, 2 intermediates
+    x0 = 1 / cells**2
+    x1 = 0.33466133933463565 / cells
+    return (
+        3.6720688074450352
+        * (0.044983827064919567 * x0 - x1)
+        / (np.sqrt(0.044983827064919567 * x0 - x1 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order2_n8(cells):
+    # sphere_critical_shift, fixed: order = 2, n = 8; 13 operations, 2 intermediates
+    x0 = 1 / cells**2
+    x1 = 0.33409329249740349 / cells
+    return (
+        3.6407188844978187
+        * (0.044751859409832645 * x0 - x1)
+        / (np.sqrt(0.044751859409832645 * x0 - x1 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order3(cells, n):
+    # sphere_critical_shift, fixed: order = 3; 75 operations, 15 intermediates
+    x0 = 1 / (n)
+    x1 = 3.1415926535897931 * x0
+    x2 = 1 / cells**2
+    x3 = 1 / n**2
+    x4 = 6.2831853071795862 * x0
+    x5 = np.sin(x4)
+    x6 = 1 / x5**2
+    x7 = x0 / (cells * x5)
+    x8 = np.sin(x1)
+    x9 = 1 / cells**3
+    x10 = 1 / n**3
+    x11 = 1 / x5**3
+    x12 = x10 * x11 * x9
+    x13 = np.cos(x1)
+    x14 = (
+        -0.15749219901104672 * x10 * x11 * x13**4 * x9
+        + 0.4724765970331401 * x12 * x13**6
+        + 0.4724765970331401 * x12 * x13**2
+        + 0.11249442786503336 * x12 * x8**6
+        - 0.93578471358476878 * x2 * x3 * x6 * x8**4
+        + 2.3394617839619221 * x2 * x3 * x6 * x8**2
+        - 1.7545963379714415 * x2 * x3 * x6
+        + 0.69813170079773179 * x7 * np.cos(x4)
+        + 1.3962634015954636 * x7
+    )
+    return -2 * np.sqrt(n) * x14 * np.sqrt(np.tan(x1)) / (np.sqrt(1 - x14) + 1)
+
+
+def _sphere_critical_shift__order3_n3(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 3; 18 operations, 3 intermediates
+    x0 = 0.0093012936202275971 / cells**3
+    x1 = 1 / cells**2
+    x2 = 0.40306652538538174 / cells
+    return (
+        4.559014113909555
+        * (-x0 + 0.077982059465397408 * x1 - x2)
+        / (np.sqrt(-x0 + 0.077982059465397408 * x1 - x2 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order3_n4(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 4; 20 operations, 3 intermediates
+    x0 = 1 / cells**3
+    x1 = 1 / cells**2
+    x2 = 1 / (cells)
+    return (-0.016874164179755003 * x0 + 0.20470290609666819 * x1 - 1.3962634015954636 * x2) / (
+        np.sqrt(
+            -0.0042185410449387508 * x0 + 0.051175726524167048 * x1 - 0.3490658503988659 * x2 + 1
+        )
+        + 1
+    )
+
+
+def _sphere_critical_shift__order3_n5(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 5; 19 operations, 3 intermediates
+    x0 = 0.33899099240356328 / cells
+    x1 = 1 / cells**3
+    x2 = 1 / cells**2
+    return (
+        3.8119352775338693
+        * (-x0 - 0.0035235341675718874 * x1 + 0.046789235679238442 * x2)
+        / (np.sqrt(-x0 - 0.0035235341675718874 * x1 + 0.046789235679238442 * x2 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order3_n6(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 6; 18 operations, 3 intermediates
+    x0 = 0.0033276179762021145 / cells**3
+    x1 = 1 / cells**2
+    x2 = 0.33588877115448479 / cells
+    return (
+        3.7224194364083982
+        * (-x0 + 0.045489534688148481 * x1 - x2)
+        / (np.sqrt(-x0 + 0.045489534688148481 * x1 - x2 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order3_n7(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 7; 18 operations, 3 intermediates
+    x0 = 0.0032529425390072698 / cells**3
+    x1 = 1 / cells**2
+    x2 = 0.33466133933463565 / cells
+    return (
+        3.6720688074450352
+        * (-x0 + 0.044983827064919567 * x1 - x2)
+        / (np.sqrt(-x0 + 0.044983827064919567 * x1 - x2 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order3_n8(cells):
+    # sphere_critical_shift, fixed: order = 3, n = 8; 18 operations, 3 intermediates
+    x0 = 0.0032190471245004525 / cells**3
+    x1 = 1 / cells**2
+    x2 = 0.33409329249740349 / cells
+    return (
+        3.6407188844978187
+        * (-x0 + 0.044751859409832645 * x1 - x2)
+        / (np.sqrt(-x0 + 0.044751859409832645 * x1 - x2 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order4(cells, n):
+    # sphere_critical_shift, fixed: order = 4; 117 operations, 23 intermediates
+    x0 = 1 / (n)
+    x1 = 3.1415926535897931 * x0
+    x2 = np.tan(x1)
+    x3 = 6.2831853071795862 * x0
+    x4 = np.sin(x3)
+    x5 = 1 / (cells**2 * n**2 * x4**2)
+    x6 = x0 / (cells * x4)
+    x7 = x6 * np.cos(x3)
+    x8 = np.sin(x1)
+    x9 = 1 / (cells**3 * n**3 * x4**3)
+    x10 = x8**6 * x9
+    x11 = np.cos(x1)
+    x12 = x11**2 * x9
+    x13 = x11**4 * x9
+    x14 = x11**6 * x9
+    x15 = x5 * x8**2
+    x16 = x5 * x8**4
+    x17 = x11**10 / (cells**4 * n**4 * x4**5)
+    x18 = x17 * x2
+    x19 = x17 * x2**3
+    x20 = x17 * x2**5
+    x21 = x17 * x2**7
+    x22 = x17 * x2**9
+    return (
+        2
+        * np.sqrt(n)
+        * np.sqrt(x2)
+        * (
+            -0.11249442786503336 * x10
+            - 0.4724765970331401 * x12
+            + 0.15749219901104672 * x13
+            - 0.4724765970331401 * x14
+            - 2.3394617839619221 * x15
+            + 0.93578471358476878 * x16
+            + 0.43980118703182758 * x18
+            + 0.58640158270910347 * x19
+            + 0.52776142443819307 * x20
+            + 0.2513149640181872 * x21
+            + 0.048866798559091956 * x22
+            + 1.7545963379714415 * x5
+            - 1.3962634015954636 * x6
+            - 0.69813170079773179 * x7
+        )
+        / (
+            np.sqrt(
+                -0.11249442786503336 * x10
+                - 0.4724765970331401 * x12
+                + 0.15749219901104672 * x13
+                - 0.4724765970331401 * x14
+                - 2.3394617839619221 * x15
+                + 0.93578471358476878 * x16
+                + 0.43980118703182758 * x18
+                + 0.58640158270910347 * x19
+                + 0.52776142443819307 * x20
+                + 0.2513149640181872 * x21
+                + 0.048866798559091956 * x22
+                + 1.7545963379714415 * x5
+                - 1.3962634015954636 * x6
+                - 0.69813170079773179 * x7
+                + 1
+            )
+            + 1
+        )
+    )
+
+
+def _sphere_critical_shift__order4_n3(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 3; 24 operations, 4 intermediates
+    x0 = 1 / cells**4
+    x1 = 0.0093012936202275971 / cells**3
+    x2 = 1 / cells**2
+    x3 = 0.40306652538538174 / cells
+    return (
+        4.559014113909555
+        * (0.00075842650320989279 * x0 - x1 + 0.077982059465397408 * x2 - x3)
+        / (np.sqrt(0.00075842650320989279 * x0 - x1 + 0.077982059465397408 * x2 - x3 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order4_n4(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 4; 26 operations, 4 intermediates
+    x0 = 1 / cells**4
+    x1 = 1 / cells**3
+    x2 = 1 / cells**2
+    x3 = 1 / (cells)
+    return (
+        0.00090534470544746258 * x0
+        - 0.016874164179755003 * x1
+        + 0.20470290609666819 * x2
+        - 1.3962634015954636 * x3
+    ) / (
+        np.sqrt(
+            0.00022633617636186565 * x0
+            - 0.0042185410449387508 * x1
+            + 0.051175726524167048 * x2
+            - 0.3490658503988659 * x3
+            + 1
+        )
+        + 1
+    )
+
+
+def _sphere_critical_shift__order4_n5(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 5; 26 operations, 4 intermediates
+    x0 = -0.33899099240356328 / cells
+    x1 = 1 / cells**4
+    x2 = 1 / cells**3
+    x3 = 1 / cells**2
+    return (
+        3.8119352775338693
+        * (
+            x0
+            + 0.00016816576725360761 * x1
+            - 0.0035235341675718874 * x2
+            + 0.046789235679238442 * x3
+        )
+        / (
+            np.sqrt(
+                x0
+                + 0.00016816576725360761 * x1
+                - 0.0035235341675718874 * x2
+                + 0.046789235679238442 * x3
+                + 1
+            )
+            + 1
+        )
+    )
+
+
+def _sphere_critical_shift__order4_n6(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 6; 24 operations, 4 intermediates
+    x0 = 1 / cells**4
+    x1 = 0.0033276179762021145 / cells**3
+    x2 = 1 / cells**2
+    x3 = 0.33588877115448479 / cells
+    return (
+        3.7224194364083982
+        * (0.00015273867078532561 * x0 - x1 + 0.045489534688148481 * x2 - x3)
+        / (np.sqrt(0.00015273867078532561 * x0 - x1 + 0.045489534688148481 * x2 - x3 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order4_n7(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 7; 24 operations, 4 intermediates
+    x0 = 1 / cells**4
+    x1 = 0.0032529425390072698 / cells**3
+    x2 = 1 / cells**2
+    x3 = 0.33466133933463565 / cells
+    return (
+        3.6720688074450352
+        * (0.00014700064644019805 * x0 - x1 + 0.044983827064919567 * x2 - x3)
+        / (np.sqrt(0.00014700064644019805 * x0 - x1 + 0.044983827064919567 * x2 - x3 + 1) + 1)
+    )
+
+
+def _sphere_critical_shift__order4_n8(cells):
+    # sphere_critical_shift, fixed: order = 4, n = 8; 24 operations, 4 intermediates
+    x0 = 1 / cells**4
+    x1 = 0.0032190471245004525 / cells**3
+    x2 = 1 / cells**2
+    x3 = 0.33409329249740349 / cells
+    return (
+        3.6407188844978187
+        * (0.00014442757775287373 * x0 - x1 + 0.044751859409832645 * x2 - x3)
+        / (np.sqrt(0.00014442757775287373 * x0 - x1 + 0.044751859409832645 * x2 - x3 + 1) + 1)
+    )
+
+
 def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.ndarray:
-    r"""Shape index of the regular geodesic n-gon of unit area on the sphere of N unit cells.
+    r"""Shape index of the regular geodesic n-gon of unit area on the sphere of N unit cells,
+    exact: the lower bound of the vertex model's rigidity threshold there.
 
     .. math::
 
@@ -3929,7 +4548,16 @@ def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.n
     Model: the regular geodesic polygon (edges are geodesics), exact by spherical or
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
-    coordinates. K_G A = 4 pi/N.
+    coordinates. K_G A = 4 pi/N: exact (closed form), no order to choose. Which to use:
+    sphere_geodesic_shape_index for the rigidity threshold of a vertex model on the sphere
+    (cells with great-circle edges): it is the exact lower bound of the threshold, which the
+    Goldberg tilings (12 pentagons) attain. sphere_critical_shape_index (and
+    sphere_critical_shift) is the paper's own model of its eq. (25), carried out correctly:
+    a flat cell drawn with straight edges in normal coordinates, a series in the curvature
+    (order = 1, 2, ...; there is no exact form to omit order for). Its downward shift from
+    s0*(n) is about five times smaller than the geodesic polygon's at large N, because
+    straight edges in normal coordinates are not geodesics: the geodesic cell's edges bow
+    outward, which changes its area at first order in the curvature.
 
     Equations in tex/ (labels):
 

@@ -34,12 +34,12 @@ __all__ = [
 # the real arguments' intervals, as the functions below check them
 _ELL = _rt.Domain("ell", lower=0.0, lower_open=True, allowed="(0, inf)")
 _EPS = _rt.Domain("eps", lower=-1.0, lower_open=True, allowed="(-1, inf)")
+_EPS_ABS = _rt.Domain(
+    "eps_abs", lower=0.0, lower_open=True, upper=1.0, upper_open=True, allowed="(0, 1)"
+)
 _PHI = _rt.Domain("phi", allowed="(-inf, inf)")
 _R = _rt.Domain("r", lower=0.0, lower_open=False, allowed="[0, inf)")
 _S0 = _rt.Domain("s0", lower=0.0, lower_open=True, allowed="(0, inf)")
-_STRAIN = _rt.Domain(
-    "strain", lower=0.0, lower_open=True, upper=1.0, upper_open=True, allowed="(0, 1)"
-)
 
 
 def _positive_cubic_root__general(s0, r, n):
@@ -2273,7 +2273,7 @@ def _bulk_modulus__n12_body(eps, s0, r):
 
 
 def bulk_modulus_asymmetry(
-    strain: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
+    eps_abs: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
 ) -> float | np.ndarray:
     r"""Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|).
 
@@ -2286,8 +2286,9 @@ def bulk_modulus_asymmetry(
 
     Parameters
     ----------
-    strain : float or array_like
-        strain magnitude: dilation +strain against compression -strain.
+    eps_abs : float or array_like
+        magnitude |eps| of the imposed strain: dilation +eps_abs against compression
+        -eps_abs.
         Domain: (0, 1).
     s0 : float or array_like
         target shape index P0/sqrt(A0).
@@ -2320,8 +2321,9 @@ def bulk_modulus_asymmetry(
 
     Notes
     -----
-    Sum of the smooth part 12 ell^2 |eps| and the jump r s0*^2/2 when eps* lies between
-    -|eps| and +|eps|.
+    eps_abs is the magnitude |eps| of the strain (not a distance from eps*): the dilation
+    +eps_abs against the compression -eps_abs. Sum of the smooth part 12 ell^2 |eps| and the
+    jump r s0*^2/2 when eps* lies between -|eps| and +|eps|.
 
     Equations in tex/ (labels):
 
@@ -2339,37 +2341,37 @@ def bulk_modulus_asymmetry(
     Derived in: derive.physics.bulk.
     """
     n = _rt.integer("n", n, lower=3, upper=1000000)
-    strain = _STRAIN.convert(strain)
+    eps_abs = _EPS_ABS.convert(eps_abs)
     s0 = _S0.convert(s0)
     r = _R.convert(r)
     if n == 3:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n3, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n3, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 4:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n4, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n4, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 5:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n5, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n5, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 6:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n6, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n6, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 7:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n7, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n7, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 8:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n8, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n8, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 10:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n10, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n10, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     if n == 12:
-        return _rt.evaluate(_bulk_modulus_asymmetry__n12, (strain, s0, r), (_STRAIN, _S0, _R))
+        return _rt.evaluate(_bulk_modulus_asymmetry__n12, (eps_abs, s0, r), (_EPS_ABS, _S0, _R))
     return _rt.evaluate(
-        _bulk_modulus_asymmetry__general, (strain, s0, r), (_STRAIN, _S0, _R), extra=(n,)
+        _bulk_modulus_asymmetry__general, (eps_abs, s0, r), (_EPS_ABS, _S0, _R), extra=(n,)
     )
 
 
-def _bulk_modulus_asymmetry__general(strain, s0, r, n):
+def _bulk_modulus_asymmetry__general(eps_abs, s0, r, n):
     # bulk_modulus_asymmetry, fixed: none (general form); 42 operations, 14 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__general_body(strain, s0, r, n)
+        return _bulk_modulus_asymmetry__general_body(eps_abs, s0, r, n)
 
 
-def _bulk_modulus_asymmetry__general_body(strain, s0, r, n):
+def _bulk_modulus_asymmetry__general_body(eps_abs, s0, r, n):
     root0, deficit0 = _positive_cubic_root__general(s0, r, n)
     x0 = np.sqrt(n)
     x1 = np.tan(3.1415926535897931 / n)
@@ -2385,19 +2387,19 @@ def _bulk_modulus_asymmetry__general_body(strain, s0, r, n):
     x15 = (1 / 2) * x12 * x14
     x16 = deficit0
     x17 = x11 * x14 * (x16 - 2) / (2 * x16**2 - 6 * x16 + 4 * x6 + 4)
-    return 12 * strain * np.where(x5, 1, root0**2) + x7 * (
-        np.where(np.where(x5, np.greater_equal(strain, x15), np.greater_equal(strain, x17)), 1, 0)
-        - np.where(np.where(x5, np.less_equal(strain, -x15), np.less_equal(strain, -x17)), 1, 0)
+    return 12 * eps_abs * np.where(x5, 1, root0**2) + x7 * (
+        np.where(np.where(x5, np.greater_equal(eps_abs, x15), np.greater_equal(eps_abs, x17)), 1, 0)
+        - np.where(np.where(x5, np.less_equal(eps_abs, -x15), np.less_equal(eps_abs, -x17)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n3(strain, s0, r):
+def _bulk_modulus_asymmetry__n3(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 3; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n3_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n3_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n3_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n3(s0, r)
     x0 = np.greater(s0, 4.559014113909555)
     x1 = 10.392304845413264 * r
@@ -2406,19 +2408,19 @@ def _bulk_modulus_asymmetry__n3_body(strain, s0, r):
     x7 = 0.2193456688254154 * x5
     x8 = deficit0
     x9 = -0.43869133765083079 * x5 * (x8 - 2) / (20.784609690826528 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n4(strain, s0, r):
+def _bulk_modulus_asymmetry__n4(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 4; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n4_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n4_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n4_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n4_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n4(s0, r)
     x0 = np.greater_equal(s0, 4)
     x1 = 8 * r
@@ -2426,19 +2428,19 @@ def _bulk_modulus_asymmetry__n4_body(strain, s0, r):
     x7 = (1 / 4) * s0 - 1
     x8 = deficit0
     x9 = -1 / 2 * x5 * (x8 - 2) / (16 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n5(strain, s0, r):
+def _bulk_modulus_asymmetry__n5(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 5; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n5_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n5_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n5_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n5(s0, r)
     x0 = np.greater(s0, 3.8119352775338693)
     x1 = 7.2654252800536092 * r
@@ -2447,19 +2449,19 @@ def _bulk_modulus_asymmetry__n5_body(strain, s0, r):
     x7 = 0.26233393990019416 * x5
     x8 = deficit0
     x9 = -0.52466787980038831 * x5 * (x8 - 2) / (14.530850560107218 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n6(strain, s0, r):
+def _bulk_modulus_asymmetry__n6(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 6; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n6_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n6_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n6_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n6(s0, r)
     x0 = np.greater(s0, 3.7224194364083982)
     x1 = 6.9282032302755088 * r
@@ -2468,19 +2470,19 @@ def _bulk_modulus_asymmetry__n6_body(strain, s0, r):
     x7 = 0.2686424829558855 * x5
     x8 = deficit0
     x9 = -0.537284965911771 * x5 * (x8 - 2) / (13.856406460551018 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n7(strain, s0, r):
+def _bulk_modulus_asymmetry__n7(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 7; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n7_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n7_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n7_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n7(s0, r)
     x0 = np.greater_equal(s0, 3.6720688074450352)
     x1 = 6.7420446633054008 * r
@@ -2489,19 +2491,19 @@ def _bulk_modulus_asymmetry__n7_body(strain, s0, r):
     x7 = 0.27232605172662422 * x5
     x8 = deficit0
     x9 = -0.54465210345324844 * x5 * (x8 - 2) / (13.484089326610802 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n8(strain, s0, r):
+def _bulk_modulus_asymmetry__n8(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 8; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n8_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n8_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n8_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n8(s0, r)
     x0 = np.greater(s0, 3.6407188844978187)
     x1 = 6.6274169979695206 * r
@@ -2510,19 +2512,19 @@ def _bulk_modulus_asymmetry__n8_body(strain, s0, r):
     x7 = 0.27467102836695251 * x5
     x8 = deficit0
     x9 = -0.54934205673390502 * x5 * (x8 - 2) / (13.254833995939041 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n10(strain, s0, r):
+def _bulk_modulus_asymmetry__n10(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 10; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n10_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n10_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n10_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n10(s0, r)
     x0 = np.greater_equal(s0, 3.6051058027908494)
     x1 = 6.4983939246581262 * r
@@ -2531,19 +2533,19 @@ def _bulk_modulus_asymmetry__n10_body(strain, s0, r):
     x7 = 0.27738436947560929 * x5
     x8 = deficit0
     x9 = -0.55476873895121859 * x5 * (x8 - 2) / (12.996787849316252 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
-def _bulk_modulus_asymmetry__n12(strain, s0, r):
+def _bulk_modulus_asymmetry__n12(eps_abs, s0, r):
     # bulk_modulus_asymmetry, fixed: n = 12; 29 operations, 6 intermediates
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # discarded branches
-        return _bulk_modulus_asymmetry__n12_body(strain, s0, r)
+        return _bulk_modulus_asymmetry__n12_body(eps_abs, s0, r)
 
 
-def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
+def _bulk_modulus_asymmetry__n12_body(eps_abs, s0, r):
     root0, deficit0 = _positive_cubic_root__n12(s0, r)
     x0 = np.greater_equal(s0, 3.5863018886722142)
     x1 = 6.4307806183469447 * r
@@ -2552,14 +2554,15 @@ def _bulk_modulus_asymmetry__n12_body(strain, s0, r):
     x7 = 0.27883876791260265 * x5
     x8 = deficit0
     x9 = -0.55767753582520529 * x5 * (x8 - 2) / (12.861561236693889 * r + 2 * x8**2 - 6 * x8 + 4)
-    return 12 * strain * np.where(x0, 1, root0**2) + x1 * (
-        np.where(np.where(x0, np.greater_equal(strain, x7), np.greater_equal(strain, x9)), 1, 0)
-        - np.where(np.where(x0, np.less_equal(strain, -x7), np.less_equal(strain, -x9)), 1, 0)
+    return 12 * eps_abs * np.where(x0, 1, root0**2) + x1 * (
+        np.where(np.where(x0, np.greater_equal(eps_abs, x7), np.greater_equal(eps_abs, x9)), 1, 0)
+        - np.where(np.where(x0, np.less_equal(eps_abs, -x7), np.less_equal(eps_abs, -x9)), 1, 0)
     )
 
 
+@_rt.independent_of("s0", "ell")
 def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Jump of the bulk modulus at the critical strain, K(eps*+) - K(eps*-).
+    r"""Jump of K at eps*, K(eps*+) - K(eps*-) = r s0*(n)^2/2; independent of s0 and ell.
 
     .. math::
 

@@ -13,15 +13,15 @@ from numpy.typing import ArrayLike
 
 from . import _runtime as _rt
 
-__all__ = ["printed_pentagon_shift"]
+__all__ = ["printed_pentagon_shape_index"]
 
 # the real arguments' intervals, as the functions below check them
 _CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
 
 
-def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
-    r"""The paper's eq. (25) for pentagons on a sphere of N cells, AS PRINTED (its shift is four
-    times the first-order result: see ERRATA.md).
+def printed_pentagon_shape_index(cells: ArrayLike) -> float | np.ndarray:
+    r"""Critical shape index of pentagons on a sphere of N cells by the paper's eq. (25), AS
+    PRINTED (its shift is four times the first-order result: see ERRATA.md).
 
     .. math::
 
@@ -53,19 +53,22 @@ def printed_pentagon_shift(cells: ArrayLike) -> float | np.ndarray:
 
     Notes
     -----
-    For comparison only; use sphere_critical_shape_index for the derived value.
+    For comparison only: a shape index (about 3.8), not the shift itself. The derived
+    values: sphere_critical_shape_index (the paper's straight-edged model, corrected),
+    sphere_critical_shift (its shift from s0*(5)) and sphere_geodesic_shape_index (the
+    regular geodesic pentagon, which the vertex model on the sphere attains).
 
     Equations in tex/ (labels):
 
-    - general form: ``eq:vm:printed_pentagon_shift``
+    - general form: ``eq:vm:printed_pentagon_shape_index``
 
     Paper: section V, eq. (25) (eq:pentagonshift).
     Derived in: derive.physics.printed.
     """
     cells = _CELLS.convert(cells)
-    return _rt.evaluate(_printed_pentagon_shift__general, (cells,), (_CELLS,))
+    return _rt.evaluate(_printed_pentagon_shape_index__general, (cells,), (_CELLS,))
 
 
-def _printed_pentagon_shift__general(cells):
-    # printed_pentagon_shift, fixed: none (general form); 5 operations, 0 intermediates
+def _printed_pentagon_shape_index__general(cells):
+    # printed_pentagon_shape_index, fixed: none (general form); 5 operations, 0 intermediates
     return 3.8119999999999998 * np.sqrt(1 - 1.3563297950810678 / cells)

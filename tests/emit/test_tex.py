@@ -42,7 +42,7 @@ POINTS = 2
 
 # typical values of each argument, inside its domain (symbols.py)
 TYPICAL = {"eps": (-0.3, 0.4), "theta": (-1.2, 1.2), "ell": (0.6, 1.2), "ell0": (0.5, 1.5),
-           "s0": (3.0, 4.5), "r": (0.1, 2.0), "phi": (0.0, 6.28), "strain": (0.05, 0.5),
+           "s0": (3.0, 4.5), "r": (0.1, 2.0), "phi": (0.0, 6.28), "eps_abs": (0.05, 0.5),
            "x": (-0.4, 0.4), "y": (-0.4, 0.4), "curvature": (-0.8, 0.8),
            "kappa": (-1.5, 1.5), "curvature_area": (-1.5, 1.5), "radius": (0.5, 1.5),
            "cells": (20.0, 200.0), "landau_alpha": (-1.0, 1.0), "landau_beta": (0.5, 2.0)}

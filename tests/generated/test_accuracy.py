@@ -28,13 +28,13 @@ ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
 GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
 
 TYPICAL = {"eps": (-0.5, 0.5), "theta": (-1.2, 1.2), "ell": (0.3, 1.5), "ell0": (0.1, 10.0),
-           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0), "strain": (1e-3, 0.5),
+           "s0": (2.0, 5.0), "r": (0.01, 100.0), "phi": (-3.0, 3.0), "eps_abs": (1e-3, 0.5),
            "x": (-1.0, 1.0), "y": (-1.0, 1.0), "curvature": (-2.0, 2.0), "kappa": (-1.0, 1.0),
            "curvature_area": (-1.0, 1.0), "radius": (0.1, 3.0), "cells": (10.0, 1000.0)}
 EXTREME = {"eps": [-1 + 1e-12, -0.999999, 1e6], "theta": [1.5707963267948966, -1.5707963,
                                                          1.5, 1e-9],
            "ell": [1e-8, 1e8], "ell0": [1e-8, 1e8], "s0": [1e-6, 1e3],
-           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9], "strain": [1e-12, 0.999999],
+           "r": [0.0, 1e-8, 1e-6, 1e8], "phi": [0.0, 1e3, -1e-9], "eps_abs": [1e-12, 0.999999],
            "x": [0.0, 1e-8], "y": [0.0, -1e-8], "curvature": [0.0, 1e-12, -1e-12],
            "kappa": [1e-12, -1e-12, 2.4, -30.0], "curvature_area": [1e-12, -1e-12, 6.2, -3.1],
            "radius": [1e-6, 1e3], "cells": [3.0, 1e8]}

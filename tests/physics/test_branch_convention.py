@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 from derive.core import registry
-from derive.core.symbols import eps, r, s0, strain
+from derive.core.symbols import eps, eps_abs, r, s0
 from derive.physics import transition
 from derive.pipeline import cache
 
@@ -32,11 +32,11 @@ def _pieces(star: sp.Expr) -> list[sp.Expr]:
 
 
 def _branch_conditions(expr: sp.Expr, star: sp.Expr) -> list[tuple[sp.Rel, sp.Expr]]:
-    """The relations of ``expr`` that compare the strain (eps, or +-strain) with eps*."""
+    """The relations of ``expr`` that compare the strain (eps, or +-eps_abs) with eps*."""
     out = []
     pieces = _pieces(star)
     for node in sp.preorder_traversal(expr):
-        if isinstance(node, sp.Rel) and node.has(eps, strain):
+        if isinstance(node, sp.Rel) and node.has(eps, eps_abs):
             for piece in pieces:
                 if {piece, -piece} & {node.lhs, node.rhs}:
                     out.append((node, piece))
@@ -45,7 +45,7 @@ def _branch_conditions(expr: sp.Expr, star: sp.Expr) -> list[tuple[sp.Rel, sp.Ex
 
 def _takes_the_rigid_side(rel: sp.Rel, star: sp.Expr) -> bool:
     """x >= eps* (or eps* <= x, -x <= -eps*), with x the strain: equality on the rigid side."""
-    for x in (eps, strain, -strain):
+    for x in (eps, eps_abs, -eps_abs):
         if rel in (sp.Ge(x, star, evaluate=False), sp.Le(-x, -star, evaluate=False),
                    sp.Le(star, x, evaluate=False), sp.Ge(-star, -x, evaluate=False)):
             return True
@@ -56,7 +56,7 @@ def test_the_helper_puts_eps_star_itself_on_the_rigid_branch():
     at = transition.on_rigid_branch()
     assert at == sp.Ge(eps, transition.EPS_STAR)
     assert at.subs(eps, transition.EPS_STAR) is sp.true
-    assert transition.on_rigid_branch(strain).subs(strain, transition.EPS_STAR) is sp.true
+    assert transition.on_rigid_branch(eps_abs).subs(eps_abs, transition.EPS_STAR) is sp.true
 
 
 def test_every_quantity_evaluated_at_eps_star_takes_the_rigid_branch(builder):

@@ -119,7 +119,7 @@ def test_first_order_pentagon_formula_on_the_sphere():
                                                       * r2 / n_cells)
     np.testing.assert_allclose(vm.sphere_critical_shape_index(n_cells, order=1), expected,
                                rtol=1e-14)
-    printed = vm.printed.printed_pentagon_shift(n_cells)
+    printed = vm.printed.printed_pentagon_shape_index(n_cells)
     assert np.all(vm.isoperimetric_quotient(5) - printed
                   > 3.5 * (vm.isoperimetric_quotient(5) - expected))
 

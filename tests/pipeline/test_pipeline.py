@@ -302,13 +302,13 @@ def test_prebuild_runs_the_side_tasks_beside_the_families_and_reports_each_group
 
     loaded = []
     sides = [functools.partial(sorted, "cba"), functools.partial(max, 3, 7)]
-    out = parallel.prebuild(["edge_length", "printed_pentagon_shift"], Selection(), tmp_path,
+    out = parallel.prebuild(["edge_length", "printed_pentagon_shape_index"], Selection(), tmp_path,
                             2, lambda _msg: None, sides=sides, done_hook=loaded.extend)
     assert out == [["a", "b", "c"], 7]
     from derive.core.registry import closure, variant_specs
 
     # every family the two need (edge_length needs polygon_area), each reported once
-    assert sorted(loaded) == sorted(closure(["edge_length", "printed_pentagon_shift"]))
+    assert sorted(loaded) == sorted(closure(["edge_length", "printed_pentagon_shape_index"]))
     for decl, kwargs, _ in variant_specs(["edge_length"], Selection()):
         assert cache.has("variant", cache.variant_key(decl, kwargs), tmp_path)
 
@@ -323,7 +323,7 @@ def test_the_report_names_the_processes_started_not_the_ones_asked_for(tmp_path)
     from derive.pipeline import parallel
 
     lines: list[str] = []
-    parallel.prebuild(["edge_length", "printed_pentagon_shift"], Selection(), tmp_path, 1000,
+    parallel.prebuild(["edge_length", "printed_pentagon_shape_index"], Selection(), tmp_path, 1000,
                       lines.append, sides=[functools.partial(max, 1, 2)])
     assert lines[-1].split(" processes")[0].endswith(" in 3"), lines[-1]
 

@@ -13,7 +13,7 @@ import mpmath
 EPS = 2.0**-53
 SSTAR6 = 2 * math.sqrt(6 * math.tan(math.pi / 6))
 BASE = {"eps": -0.02, "theta": 0.4, "ell": 0.97, "s0": 3.6, "r": 10.0, "phi": 0.3,
-        "strain": 0.01, "kappa": 0.05, "curvature_area": 0.1, "cells": 100.0,
+        "eps_abs": 0.01, "kappa": 0.05, "curvature_area": 0.1, "cells": 100.0,
         "x": 0.3, "y": -0.2, "curvature": 0.5, "radius": 1.0, "ell0": 1.0}
 
 

@@ -99,6 +99,8 @@ class FunctionCode:
     checks: tuple[str, ...]
     dispatch: tuple[str, ...]
     kernels: tuple[KernelCode, ...]
+    #: arguments it does not depend on (its calls that pass them are told so)
+    independent_of: tuple[str, ...] = ()
 
 
 def _lhs(printer: KernelPrinter, lhs: sp.Expr) -> str:
@@ -570,7 +572,10 @@ def _variant_label_lines(family: Family) -> list[str]:
 def _docstring(family: Family, math) -> str:
     """The public function's docstring; ``math(expr)`` writes the displayed equation."""
     general = next((v for v in family.variants if not v.fixed), family.variants[0])
-    lines = [*_wrap(f"{family.description}."), ""]
+    summary = family.description
+    if family.independent_of:
+        summary += "; independent of " + " and ".join(family.independent_of)
+    lines = [*_wrap(f"{summary}."), ""]
     if not family.bundle:
         shown = textwrap.wrap(f"{family.notation[0]} = {math(general.shown)}", MATH_WIDTH,
                               break_long_words=False, break_on_hyphens=False)
@@ -695,7 +700,8 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
         functions.append(FunctionCode(
             name=fam.name, signature=_signature(fam), returns=_returns(fam),
             doc=_docstring(fam, math), checks=tuple(checks),
-            dispatch=tuple(_dispatch_lines(fam)), kernels=tuple(kernels)))
+            dispatch=tuple(_dispatch_lines(fam)), kernels=tuple(kernels),
+            independent_of=fam.independent_of))
     sources = [f.source for f in families]
     text = env.get_template("module.py.jinja").render(
         header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
