@@ -99,6 +99,8 @@ class FunctionCode:
     checks: tuple[str, ...]
     dispatch: tuple[str, ...]
     kernels: tuple[KernelCode, ...]
+    #: arguments it does not depend on (its calls that pass them are told so)
+    independent_of: tuple[str, ...] = ()
 
 
 def _lhs(printer: KernelPrinter, lhs: sp.Expr) -> str:
@@ -591,7 +593,10 @@ def _shown_variant(family: Family) -> Variant:
 def _docstring(family: Family, math) -> str:
     """The public function's docstring; ``math(expr)`` writes the displayed equation."""
     general = _shown_variant(family)
-    lines = [*_wrap(f"{family.description}."), ""]
+    summary = family.description
+    if family.independent_of:
+        summary += "; independent of " + " and ".join(family.independent_of)
+    lines = [*_wrap(f"{summary}."), ""]
     if not family.bundle:
         shown = textwrap.wrap(f"{family.notation[0]} = {math(general.shown)}", MATH_WIDTH,
                               break_long_words=False, break_on_hyphens=False)
@@ -717,7 +722,8 @@ def emit_topic(registry, topic: str, staging: Staging, root: str = "generated",
         functions.append(FunctionCode(
             name=fam.name, signature=_signature(fam), returns=_returns(fam),
             doc=_docstring(fam, math), checks=tuple(checks),
-            dispatch=tuple(_dispatch_lines(fam)), kernels=tuple(kernels)))
+            dispatch=tuple(_dispatch_lines(fam)), kernels=tuple(kernels),
+            independent_of=fam.independent_of))
     sources = [f.source for f in families]
     text = env.get_template("module.py.jinja").render(
         header=header_lines("derive/emit/python/templates/module.py.jinja", sources),
@@ -734,13 +740,18 @@ RUNTIME_EXTRAS = ("compiled", "dask")
 def _emit_standalone_project(env, staging: Staging, root: str, package: str,
                              project: dict) -> None:
     """generated/pyproject.toml (the package installable on its own, NumPy its only
-    requirement) and the package's py.typed, from the repository's [project] table."""
+    requirement, under the repository's licence) and the package's py.typed, from the
+    repository's [project] table."""
     extras = project.get("optional-dependencies", {})
+    licence = project.get("license")
+    if not isinstance(licence, str) or not licence:
+        raise ValueError("project: the repository's [project] table must state its licence as "
+                         f"an SPDX expression (license = \"BSD-3-Clause\"); got {licence!r}")
     staging.add(f"{root}/pyproject.toml", env.get_template("pyproject.toml.jinja").render(
         header=header_lines("derive/emit/python/templates/pyproject.toml.jinja",
                             ["pyproject.toml"]),
         package=package, version=project["version"], description=project["description"],
-        python=project["requires-python"], dependencies=project["dependencies"],
+        license=licence, python=project["requires-python"], dependencies=project["dependencies"],
         extras=[(name, extras[name]) for name in RUNTIME_EXTRAS if name in extras]))
     staging.add(f"{root}/{package}/py.typed", env.get_template("py.typed.jinja").render(
         header=header_lines("derive/emit/python/templates/py.typed.jinja", [])))
