@@ -3996,6 +3996,10 @@ def sphere_critical_shift(cells: ArrayLike, *, n: int = 5, order: int = 1) -> fl
     coordinates are not geodesics: the geodesic cell's edges bow outward, which changes its
     area at first order in the curvature.
 
+    Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
+    reference or current area, which size ell, how the moduli convert): the Conventions
+    page, docs/conventions.md.
+
     Equations in tex/ (labels):
 
     - order = 1: ``eq:vm:sphere_critical_shift:order1``
