@@ -244,7 +244,9 @@ def test_a_derive_writes_the_same_bytes_whatever_the_number_of_processes():
     counts = [line.split("[")[1].split(" families")[0] for line in progress]
     total = int(counts[0].split("/")[1])
     assert counts == [f"{k}/{total}" for k in range(1, total + 1)] and total > 1
-    assert all("s left" in line for line in progress[:-1]) and progress[-1].endswith("done]")
+    # without the cache the run has no earlier times to go by: it says so, never a guess
+    assert all(line.endswith("never timed: no estimate]") for line in progress[:-1])
+    assert progress[-1].endswith("done]")
 
 
 def test_a_file_that_is_not_a_scene_gets_one_line_naming_it(tmp_path):

@@ -230,11 +230,13 @@ def test_the_errata_cache_key_follows_the_thresholds_table(tmp_path, monkeypatch
     (tmp_path / "figures").mkdir()
     table = tmp_path / paper.DATA[0]
     monkeypatch.setattr(paper, "ROOT", tmp_path)
-    assert _errata_data() == ["missing"]
+    missing = ["missing"] * len(paper.DATA)  # every data file the errata read
+    assert _errata_data() == missing
     table.write_text('{"rows": []}', encoding="utf-8")
     first = _errata_data()
+    assert first[0] != "missing" and first[1:] == missing[1:]
     table.write_text('{"rows": [] }', encoding="utf-8")
-    assert _errata_data() != first != ["missing"]
+    assert _errata_data()[0] != first[0]
 
 
 def test_the_arc_kernels_hold_at_antipodal_and_coincident_directions():
