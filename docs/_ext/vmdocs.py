@@ -159,7 +159,31 @@ def _generate(app) -> None:
     examples()
 
 
+#: a fenced LaTeX block of ERRATA.md (the printed and the derived forms)
+LATEX_BLOCK = re.compile(r"^```latex\n(.*?)\n```$", re.M | re.S)
+
+
+def errata_as_mathematics(text: str) -> str:
+    """ERRATA.md as the site shows it: each printed or derived form rendered as mathematics
+    (a math block: imgmath draws it offline) instead of LaTeX source. The file itself keeps
+    the source, which a code host shows as it is. A block that quotes the paper's prose
+    (it cites with \\ref) stays source."""
+    def render(match: re.Match) -> str:
+        body = match.group(1)
+        if "\\ref" in body:
+            return match.group(0)
+        return "```{math}\n" + body + "\n```"
+
+    return LATEX_BLOCK.sub(render, text)
+
+
+def _render_errata(app, docname: str, source: list[str]) -> None:
+    if docname == "ERRATA":
+        source[0] = errata_as_mathematics(source[0])
+
+
 def setup(app):
     app.connect("builder-inited", _generate)
+    app.connect("source-read", _render_errata)
     app.connect("autodoc-process-docstring", _plain_bars, priority=400)
     return {"parallel_read_safe": True, "parallel_write_safe": True}

@@ -105,3 +105,23 @@ def test_the_licence_of_the_generated_package_is_the_project_tables():
     with pytest.raises(ValueError, match="licence as an SPDX expression"):
         _emit_standalone_project(environment(TEMPLATES), Staging(), "generated", "vmelastic",
                                  unlicensed)
+
+
+def test_the_site_renders_the_errata_forms_as_mathematics_and_the_file_keeps_the_source():
+    """ERRATA.md keeps each printed and derived form as LaTeX source (a code host shows it as
+    written); the site's page draws each as mathematics, except a block quoting the prose."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("vmdocs", REPO / "docs" / "_ext" / "vmdocs.py")
+    vmdocs = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(vmdocs)
+    text = (REPO / "ERRATA.md").read_text(encoding="utf-8")
+    blocks = vmdocs.LATEX_BLOCK.findall(text)
+    assert len(blocks) > 20
+    shown = vmdocs.errata_as_mathematics(text)
+    kept = vmdocs.LATEX_BLOCK.findall(shown)
+    assert shown.count("```{math}") == len(blocks) - len(kept)
+    assert all("\\ref" in block for block in kept)
+    for block in blocks:
+        if "\\ref" not in block:
+            assert f"```{{math}}\n{block}\n```" in shown
