@@ -42,9 +42,17 @@ def _body(tex: str) -> tuple[str, str, str, str]:
     return label, description, env, LABEL.sub("", body).replace("\\notag", "").strip()
 
 
-def catalogue(functions: set[str]) -> None:
-    folder = OUT / "catalogue"
+def _emptied(folder: Path) -> Path:
+    """``folder``, without the pages an earlier build wrote there (a quantity renamed since
+    would otherwise keep a page, and its macro, that no longer exist)."""
     folder.mkdir(parents=True, exist_ok=True)
+    for page in folder.glob("*.md"):
+        page.unlink()
+    return folder
+
+
+def catalogue(functions: set[str]) -> None:
+    folder = _emptied(OUT / "catalogue")
     quantities = sorted(p.name for p in (ROOT / "tex" / "equations").iterdir() if p.is_dir())
     index = ["# Equation catalogue", "",
              "Every equation `make derive` writes into `tex/equations/`, rendered, with its "
@@ -81,8 +89,7 @@ def _summary_table(names: list[str]) -> list[str]:
 def api(package) -> set[str]:
     """The index (every function with its one-line summary, by topic) and one page per topic
     module, every public function by autodoc (numpydoc sections), [source] by viewcode."""
-    folder = OUT / "api"
-    folder.mkdir(parents=True, exist_ok=True)
+    folder = _emptied(OUT / "api")
     topics: dict[str, list[str]] = {}
     for name in package.__all__:
         module = getattr(package, name).__module__
