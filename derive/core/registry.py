@@ -35,7 +35,7 @@ import importlib
 import inspect
 import re
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Collection, Iterable, Iterator
 from dataclasses import dataclass, field, replace
 
 import sympy as sp
@@ -457,10 +457,13 @@ class Registry:
     def derive(cls, names: Iterable[str] | None = None, selection: Selection | None = None,
                report: Callable[[str], None] | None = None,
                store: VariantStore | None = None,
-               builder: Builder | None = None) -> Registry:
+               builder: Builder | None = None,
+               reported: Collection[str] = ()) -> Registry:
         """Build the named quantities and their dependencies for ``selection`` (default:
         every declared variant), reusing variants that ``store`` holds (or that ``builder``,
-        given instead, has built or loaded already)."""
+        given instead, has built or loaded already). ``reported``: families whose derivation
+        was already reported (by the run's workers), given no line of their own when they are
+        only loaded here."""
         selection = selection or Selection()
         if builder is not None and store is not None:
             raise TypeError("store and builder are exclusive: a builder has its store")
@@ -473,8 +476,9 @@ class Registry:
             family = assemble(known[name], selection, builder)
             reg.seconds[name] = time.perf_counter() - start
             reg.families[name] = family
-            if report:
-                how = "cached " if builder.built == built else "derived"
+            loaded = builder.built == built
+            if report and not (loaded and name in reported):
+                how = "cached " if loaded else "derived"
                 report(f"{how} {name:<28} {len(family.variants):2d} variant(s) "
                        f"{reg.seconds[name]:7.2f} s")
         return reg

@@ -58,7 +58,7 @@ def _is_program(kept) -> bool:
           decode=lambda kept: Program(*kept), valid=_is_program)
 def _cse(exprs: tuple[sp.Expr, ...], prefix: str) -> Program:
     reps, reduced = sp.cse(list(exprs), symbols=sp.numbered_symbols(prefix), order="canonical")
-    return Program(tuple((a, b) for a, b in reps), tuple(reduced))
+    return Program(tuple(reps), tuple(reduced))
 
 
 def cse(exprs: list[sp.Expr], prefix: str) -> Program:

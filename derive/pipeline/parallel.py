@@ -214,7 +214,7 @@ def prebuild(names, selection: Selection, folder: Path | cache.Store, jobs: int,
             if done_hook is not None:
                 for group in sorted(finished_groups):
                     done_hook(groups[group])
-    remember_costs(spent)
+    remember_costs(spent, costs)
     report(f"derived {len(missing)} families in {workers} processes "
            f"{time.perf_counter() - start:7.2f} s")
     return side_results
@@ -240,13 +240,13 @@ def last_costs() -> dict[str, float]:
             if isinstance(k, str) and isinstance(v, (int, float)) and v >= 0}
 
 
-def remember_costs(seconds: dict[str, float]) -> None:
+def remember_costs(seconds: dict[str, float], known: dict[str, float] | None = None) -> None:
     """Update the cost record with this run's derivations (silently skipped if the cache
-    cannot be written)."""
+    cannot be written); ``known``: the record as the run read it (else read now)."""
     if not seconds or signing.is_ephemeral():
         return
     try:
-        record = {**last_costs(), **seconds}
+        record = {**(last_costs() if known is None else known), **seconds}
         cache.store("costs", COSTS, dict(sorted(record.items())), cache.cache_dir())
     except OSError:
         pass

@@ -200,11 +200,6 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
             for kwargs in specs.get(name, ()):
                 builder.variant(name, kwargs)
 
-    def assembled(msg: str) -> None:
-        words = msg.split(maxsplit=2)
-        if not (words[0] == "cached" and len(words) > 1 and words[1] in by_workers):
-            report(msg)
-
     t0 = time.perf_counter()
     compared = parallel.prebuild(scene.quantities, selection, store, jobs, report,
                                  sides=sides, done_hook=load)
@@ -218,7 +213,8 @@ def _render(scene: scenes.Scene, use_cache: bool, report: Callable[[str], None],
         report(f"compared with paper {time.perf_counter() - t0:7.2f} s "
                f"({sum(not c.agrees for c in found)} disagreement(s) of {len(found)}; "
                "alongside the derivations)")
-    registry = Registry.derive(scene.quantities, selection, assembled, builder=builder)
+    registry = Registry.derive(scene.quantities, selection, report, builder=builder,
+                               reported=by_workers)
     inputs = EmitInputs(registry=registry, comparisons=comparisons, scene=scene.name,
                         package=scene.package, compiled=scene.compiled,
                         figures=_figures(scene), example=scene.example,
