@@ -23,10 +23,8 @@ import argparse
 import csv
 import json
 import os
-import signal
 import sys
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +32,7 @@ import numpy as np
 import vmelastic as vm
 
 sys.path[:0] = [str(Path(__file__).resolve().parent.parent), str(Path(__file__).resolve().parent)]
+from derive.pipeline import processes  # noqa: E402  (standard library only)
 from simulation.sphere import E_ZERO, threshold  # noqa: E402
 from simulation.tilings import GOLDBERG, goldberg, random_tiling  # noqa: E402
 
@@ -110,19 +109,6 @@ def tasks(max_cells: int) -> list[tuple]:
                       for seed in SEEDS]
 
 
-def _start_worker(parent: int) -> None:
-    """A worker ignores Ctrl-C (its parent stops it) and ends when its parent ends."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    try:
-        import ctypes
-
-        ctypes.CDLL(None).prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG (Linux)
-    except (OSError, AttributeError):  # pragma: no cover - not Linux
-        pass
-    if os.getppid() != parent:
-        os._exit(1)
-
-
 def sweep(todo: list[tuple], jobs: int = 1) -> list[dict]:
     """The row of each tiling of ``todo`` (see :func:`tasks`), in that order, whatever the
     number of processes; the largest tilings start first. An interrupt stops the workers
@@ -130,15 +116,9 @@ def sweep(todo: list[tuple], jobs: int = 1) -> list[dict]:
     if jobs == 1:
         return [_one(t) for t in todo]
     by_size = sorted(range(len(todo)), key=lambda i: -_cells(todo[i]))
-    pool = ProcessPoolExecutor(jobs, initializer=_start_worker, initargs=(os.getpid(),))
-    try:
-        done = dict(zip(by_size, pool.map(_one, [todo[i] for i in by_size]), strict=True))
-    except BaseException:
-        for process in list((pool._processes or {}).values()):
-            process.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown()
+    with processes.pool(jobs) as pool:
+        rows = processes.in_order(pool, _one, [todo[i] for i in by_size])
+    done = dict(zip(by_size, rows, strict=True))
     return [done[i] for i in range(len(todo))]
 
 

@@ -18,20 +18,16 @@ Workers are forked (Linux): they inherit the imported modules and the hash seed.
 
 from __future__ import annotations
 
-import contextlib
-import multiprocessing
 import os
-import signal
 import sys
-import threading
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, wait
 from pathlib import Path
 
 from ..core.registry import Builder, Selection, closure, variant_specs
 from ..emit.staging import Staging
-from . import cache, signing
+from . import cache, processes, signing
 
 
 def cores() -> int:
@@ -47,24 +43,6 @@ def default_jobs() -> int:
     return max(1, min(8, cores()))
 
 
-def _context():
-    return multiprocessing.get_context("fork")
-
-
-@contextlib.contextmanager
-def _pool(workers: int, **kwargs):
-    """A process pool whose workers are stopped at once if the run is interrupted."""
-    pool = ProcessPoolExecutor(workers, mp_context=_context(), **kwargs)
-    try:
-        yield pool
-    except BaseException:
-        for process in list(getattr(pool, "_processes", {}).values()):
-            process.terminate()
-        pool.shutdown(wait=False, cancel_futures=True)
-        raise
-    pool.shutdown(wait=True)
-
-
 _BUILDER: Builder | None = None
 
 
@@ -73,41 +51,11 @@ _BUILDER: Builder | None = None
 RECURSION_LIMIT = 4000
 
 
-#: prctl(2) option: the signal the kernel sends this process when its parent ends (Linux)
-PR_SET_PDEATHSIG = 1
-
-
-def die_with_parent(parent: int) -> None:
-    """End this process when ``parent`` ends, however it ends (a SIGKILL included): the
-    kernel sends SIGKILL on the parent's death (prctl PR_SET_PDEATHSIG, Linux), and a
-    watchdog thread, for the platforms without it, exits once the parent is gone. A parent
-    that died before this call is caught by the first look."""
-    try:
-        import ctypes
-
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-    except (OSError, AttributeError):  # pragma: no cover - not Linux
-        pass
-    if os.getppid() != parent:
-        os._exit(1)
-
-    def watch() -> None:
-        while os.getppid() == parent:
-            time.sleep(1.0)
-        os._exit(1)
-
-    threading.Thread(target=watch, name="die-with-parent", daemon=True).start()
-
-
 def _start_worker(store: cache.Store | None = None, parent: int | None = None) -> None:
     global _BUILDER
-    # a worker never outlives the run: a killed run leaves no process behind
-    if parent is not None:
-        die_with_parent(parent)
-    # an interrupt or a termination is the parent's to handle: it stops the workers
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    # a worker never outlives the run (a killed run leaves no process behind), and an
+    # interrupt or a termination is the parent's to handle: it stops the workers
+    processes.start_worker(parent)
     sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
     if store is not None:
         _BUILDER = Builder(store)
@@ -171,7 +119,8 @@ def prebuild(names, selection: Selection, folder: Path | cache.Store, jobs: int,
     pending_sides = list(range(len(sides)))
     side_results: list = [None] * len(sides)
     workers = min(jobs, len(groups) + len(sides))
-    with _pool(workers, initializer=_start_worker, initargs=(store, os.getpid())) as pool:
+    with processes.pool(workers, initializer=_start_worker,
+                        initargs=(store, os.getpid())) as pool:
 
         def submit_ready() -> None:
             while len(running) < workers:
@@ -328,9 +277,9 @@ def emit_all(emitters: list, inputs, jobs: int,
     workers = min(jobs, len(tasks))
     _EMIT = (emitters, inputs)
     try:
-        with _pool(workers, initializer=_start_worker,
-                   initargs=(None, os.getpid())) as pool:
-            results = list(pool.map(_emit_one, tasks))
+        with processes.pool(workers, initializer=_start_worker,
+                            initargs=(None, os.getpid())) as pool:
+            results = processes.in_order(pool, _emit_one, tasks)
     finally:
         _EMIT = None
     seconds: dict[str, float] = {}
