@@ -23,6 +23,21 @@ from .symbols import ARGUMENTS, Notation
 #: dispatcher selects this variant when the caller omits it.
 DEFAULT = "default"
 
+#: What a quantity's number is measured in (the Conventions page, docs/conventions.md: lengths
+#: in units of sqrt(A0), energies of kappa_A A0^2): the phrase its docstring's first line ends
+#: with. A quantity without units (a ratio, a strain, a shape index) declares none.
+UNITS = {
+    "energy": "in kappa_A A0^2",
+    "stress": "in kappa_A A0 per current area",
+    "stress per reference area": "in kappa_A A0 per reference area",
+    "length": "in sqrt(A0)",
+    "area": "in A0",
+    "angle": "in radians",
+}
+
+#: the longest a docstring's first line may be (a line of help() in an 80-column terminal)
+SUMMARY_WIDTH = 79
+
 
 class QuantityNotation(NamedTuple):
     """How a quantity is written: its LaTeX, and the macro (without the backslash; "" for
@@ -168,6 +183,15 @@ class Family:
     #: arguments a caller might pass that the quantity does not depend on: its docstring's
     #: first line says so, and so does the error of a call that passes one
     independent_of: tuple[str, ...] = ()
+    #: a key of UNITS, or None for a number without units
+    units: str | None = None
+    #: the definition, in words and plain formulas: the first paragraph of the notes
+    defined_as: str = ""
+
+    @property
+    def summary(self) -> str:
+        """The docstring's first line: what the number is, its units, what it ignores."""
+        return summary_line(self.description, self.units, self.independent_of)
 
     @property
     def notation(self) -> QuantityNotation:
@@ -185,3 +209,13 @@ class Family:
         if not variant.fixed:
             return f"eq:vm:{self.name}"
         return f"eq:vm:{self.name}:{variant.suffix()}"
+
+
+def summary_line(description: str, units: str | None,
+                 independent_of: tuple[str, ...] = ()) -> str:
+    """``description``, its units' phrase and the arguments it does not depend on, as one
+    sentence (see :data:`UNITS`)."""
+    out = description + ("" if units is None else f", {UNITS[units]}")
+    if independent_of:
+        out += "; independent of " + " and ".join(independent_of)
+    return out + "."

@@ -40,6 +40,7 @@ from dataclasses import dataclass, field, replace
 
 import sympy as sp
 
+from . import ir
 from .ir import DEFAULT, Argument, Excluded, Family, QuantityNotation, SeriesRange, Topic, Variant
 from .symbols import ARGUMENTS
 
@@ -180,6 +181,10 @@ class Declaration:
     #: expect it to (the jump of K and s0): named in its docstring's first line and in the
     #: error of a call that passes them
     independent_of: tuple[str, ...] = ()
+    #: what the number is measured in (a key of ir.UNITS; None: no units)
+    units: str | None = None
+    #: the definition in words and plain formulas (the docstring's notes begin with it)
+    defined_as: str = ""
 
     @property
     def wants_need(self) -> bool:
@@ -222,13 +227,17 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
              general_invalid_why: str = "has no valid general form for this n",
              bundle: bool = False, compiled: bool = False, requires: Iterable = (),
              directions: Iterable[Iterable[str]] = (), notation: tuple[str, str] | None = None,
-             independent_of: Iterable[str] = ()):
+             independent_of: Iterable[str] = (), units: str | None = None,
+             defined_as: str = ""):
     """Declare a quantity: decorate its pure builder (see the module docstring).
 
     ``notation`` is (LaTeX, macro): how equations and displays write the quantity, and the
     macro (without its backslash; "" for none) that tex/macros.tex defines for it.
     ``independent_of`` names arguments of the symbol table that are not the quantity's
-    although a caller might pass them (s0 to the jump of K)."""
+    although a caller might pass them (s0 to the jump of K). ``description`` says in words
+    what the number is (no formula: the displayed equation and ``defined_as`` give those);
+    with ``units`` (a key of :data:`~derive.core.ir.UNITS`) it makes the docstring's first
+    line, which must fit :data:`~derive.core.ir.SUMMARY_WIDTH`."""
 
     def wrap(build: Callable) -> Callable:
         if name in _DECLARATIONS:
@@ -247,6 +256,7 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             raise TypeError(f"{name!r}: independent_of names {unknown[0]!r}, which is "
                             + ("one of its arguments" if unknown[0] in names else
                                "not an argument of the symbol table"))
+        check_summary(name, description, units, tuple(independent_of))
         takes_need = "need" in inspect.signature(build).parameters
         deps = tuple(depends)
         if deps and not takes_need:
@@ -262,10 +272,35 @@ def quantity(name: str, *, topic: str, args: Iterable[Argument], description: st
             bundle=bundle, compiled=compiled,
             requires=tuple(requires), directions=tuple(tuple(g) for g in directions),
             notation=None if notation is None else QuantityNotation(*notation),
-            independent_of=tuple(independent_of))
+            independent_of=tuple(independent_of), units=units, defined_as=defined_as)
         return build
 
     return wrap
+
+
+#: what a formula in plain text looks like (powers, equations, derivatives, roots, indices):
+#: it belongs in the displayed equation or in ``defined_as``, not in the description
+_FORMULA = re.compile(r"\^|=|\bd\w*/d|sqrt\(|\w_\w|\(\d|\d\)")
+
+
+def check_summary(name: str, description: str, units: str | None,
+                  independent_of: tuple[str, ...] = ()) -> None:
+    """DeclarationError unless ``description`` is words (no plain-text formula, one
+    sentence without its full stop) and the docstring's first line it makes fits."""
+    if units is not None and units not in ir.UNITS:
+        raise DeclarationError(f"quantity {name!r}: units {units!r} is not one of "
+                               f"{sorted(ir.UNITS)}")
+    found = _FORMULA.search(description)
+    if found or not description or description.endswith("."):
+        raise DeclarationError(
+            f"quantity {name!r}: description {description!r} must say in words what the "
+            "number is, without its full stop"
+            + (f" (it has the formula {found.group()!r}: move it to defined_as)"
+               if found else ""))
+    line = ir.summary_line(description, units, independent_of)
+    if len(line) > ir.SUMMARY_WIDTH:
+        raise DeclarationError(f"quantity {name!r}: the docstring's first line {line!r} is "
+                               f"{len(line)} characters, more than {ir.SUMMARY_WIDTH}")
 
 
 #: The package whose ``MODULES`` lists the physics modules that declare quantities.
@@ -519,7 +554,8 @@ def assemble(decl: Declaration, selection: Selection, builder: Builder) -> Famil
         bundle=decl.bundle, compiled=decl.compiled,
         series_valid=next((a.valid for a in decl.axes if isinstance(a, Orders)), None),
         requires=decl.requires, directions=decl.directions,
-        declared_notation=decl.notation, independent_of=decl.independent_of)
+        declared_notation=decl.notation, independent_of=decl.independent_of,
+        units=decl.units, defined_as=decl.defined_as)
 
 
 def _text_tuple(value) -> tuple[int, ...]:

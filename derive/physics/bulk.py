@@ -63,7 +63,12 @@ def _bulk_notes() -> str:
 @quantity("bulk_modulus", notation=("K", "vmbulk"),
           topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
           compiled=True,
-          description="Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2",
+          description="The paper's bulk modulus K, tilt minimised",
+          units="stress per reference area",
+          defined_as="K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2: the tilt "
+                     "minimised before the strain derivative, divided by twice the reference "
+                     "area (K = 2 relaxed_bulk_modulus + isotropic_stress: the Conventions "
+                     "page)",
           paper_ref=f"{eq('bulk_modulus')}, eq:Bulkmodulusmeanfield (a_cell: see ERRATA.md)",
           depends=("ground_state_size", "critical_strain"), notes=_bulk_notes)
 def bulk_modulus(n, need):
@@ -73,7 +78,9 @@ def bulk_modulus(n, need):
 @quantity("bulk_modulus_jump", notation=(r"\Delta K_{*}", "vmbulkjump"),
           topic="elasticity",
           args=(argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
-          description="Jump of K at eps*, K(eps*+) - K(eps*-) = r s0*(n)^2/2",
+          description="Jump of K at eps*", units="stress per reference area",
+          defined_as="K(eps*+) - K(eps*-) = r s0*(n)^2/2, K the paper's bulk modulus "
+                     "(bulk_modulus)",
           paper_ref="section III (the discontinuity of K)", independent_of=("s0", "ell"),
           notes="Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 "
           "switched on (dilation, compatible regime) or off (compression, incompatible regime).")
@@ -86,7 +93,9 @@ def bulk_modulus_jump(n):
           topic="elasticity",
           args=(argument("eps_abs"), argument("s0"), argument("r"), argument("n", 6)),
           variants=FLAT_VARIANTS,
-          description="Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|)",
+          description="Dilation-compression asymmetry of K",
+          units="stress per reference area",
+          defined_as="Delta K = K(+|eps|) - K(-|eps|), K the paper's bulk modulus (bulk_modulus)",
           paper_ref="section III, Fig. 2 C", depends=("ground_state_size", "critical_strain"),
           notes="eps_abs is the magnitude |eps| of the strain (not a distance from eps*): the "
           "dilation +eps_abs against the compression -eps_abs. Sum of the smooth part "

@@ -425,8 +425,8 @@ MODEL_NOTE_GEODESIC = (
           topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
           variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
-          description="det g of the metric in Riemann normal coordinates, constant curvature, "
-          "series in K_G |x|^2",
+          description="Determinant of the metric in Riemann normal coordinates",
+          defined_as="det g for constant curvature, a series in K_G |x|^2",
           paper_ref="appendix A, det(g) = 1 - R|x|^2/3 (see ERRATA.md); section V",
           notes="Derived from the Jacobi equation J'' + K_G J = 0 (geodesic deviation with the 2D "
           "curvature tensor); det g = (J/r)^2 exactly, sin^2(sqrt(K) r)/(K r^2) on the sphere. "
@@ -441,8 +441,8 @@ def metric_determinant(order):
           topic="curvature",
           args=(argument("x"), argument("y"), argument("curvature"), argument("order", 1)),
           variants=(Orders(SERIES_ORDERS, valid=POINT_SERIES),),
-          description="Area element sqrt(det g) in Riemann normal coordinates, series in "
-          "K_G |x|^2",
+          description="Area element of the metric in Riemann normal coordinates",
+          defined_as="sqrt(det g), a series in K_G |x|^2",
           paper_ref="section V, A = int sqrt(det g) d^2x",
           notes="J(r)/r = 1 - K r^2/6 + K^2 r^4/120 - ...: sin(sqrt(K) r)/(sqrt(K) r) on the "
           "sphere, sinh on the hyperbolic plane.")
@@ -454,8 +454,8 @@ def area_element(order):
           topic="curvature",
           args=(argument("radius"), argument("n"), argument("m", 1)),
           variants=(Values("m", MOMENTS),),
-          description="Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of "
-          "circumradius R",
+          description="Moment of the radius's power 2m over the regular n-gon",
+          defined_as="int_D |x|^(2m) d^2x over the regular n-gon of circumradius R",
           paper_ref="appendix B (m = 0, 1)",
           notes="Over 2n right triangles about the centre, in symbolic n. As n -> infinity it "
           "tends to the disc's pi R^(2m+2)/(m+1).")
@@ -465,7 +465,8 @@ def polygon_moment(m):
 
 @quantity("curvature_shape_factor", notation=("f", "vmshapefactor"),
           topic="curvature", args=(argument("n"),),
-          description="f(n) = 2 M_1/(R^2 M_0): the polygon's second moment relative to the disc's",
+          description="Second moment of the regular n-gon relative to the disc's",
+          defined_as="f(n) = 2 M_1/(R^2 M_0)",
           paper_ref=f"{eq('curved_area')}, eq:curvedarea, f(n)",
           notes="f(n) = cos^2(pi/n) (2/3 + sec^2(pi/n)/3), tending to 1 (the disc).")
 def curvature_shape_factor():
@@ -475,8 +476,8 @@ def curvature_shape_factor():
 @quantity("curved_area_ratio", notation=(r"A/\bar{A}", "vmarearatio"),
           topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS,
-          description="Area of the straight-edged n-gon in normal coordinates over its flat "
-          "area, series in kappa = K_G R^2",
+          description="Area of the straight-edged n-gon in normal coordinates over its flat area",
+          defined_as="A series in kappa = K_G R^2",
           paper_ref=f"{eq('curved_area')}, eq:curvedarea (see ERRATA.md)",
           notes=MODEL_NOTE_STRAIGHT + " First order: 1 - kappa f(n)/12.")
 def curved_area_ratio(order, n):
@@ -486,7 +487,8 @@ def curved_area_ratio(order, n):
 @quantity("induced_strain", notation=(r"\epsilon_{\mathcal{R}}", "vminducedstrain"),
           topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS,
-          description="Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R",
+          description="Strain induced by curvature at equal circumradius",
+          defined_as="eps_R = sqrt(A/A_flat) - 1 at equal R",
           paper_ref=f"{eq('induced_strain')}, the induced strain", depends=("curved_area_ratio",),
           notes=MODEL_NOTE_STRAIGHT + " Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, "
           "so it keeps full relative accuracy for tiny kappa.")
@@ -502,7 +504,8 @@ def _sstar_of(sides: int | None, need) -> sp.Expr:
 @quantity("curved_critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmcurvedcrit"),
           topic="curvature", args=curved_cell_args(),
           variants=SERIES_VARIANTS, compiled=True,
-          description="Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1",
+          description="Critical shape index shifted by curvature",
+          defined_as="s0*(n) (1 + eps_R), ell = 1",
           paper_ref=f"{eq('shifted_critical_shape_index')}, the shifted critical shape index",
           depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT)
@@ -528,8 +531,8 @@ def _tiny_curvature_guard(exact: sp.Expr, x: sp.Symbol, series: sp.Expr) -> Form
           args=(argument("kappa"), argument("n", 5),
                 argument("order", sp.Integer(0), "exact (closed form)")),
           variants=EXACT_AND_SERIES,
-          description="Area of the regular geodesic n-gon over the flat one at equal "
-          "circumradius, kappa = K_G R^2: exact, or its series",
+          description="Area of the regular geodesic n-gon over the flat one, equal circumradius",
+          defined_as="A function of kappa = K_G R^2: exact, or its series",
           paper_ref="section V (the exact geometry the expansion approximates)",
           notes=MODEL_NOTE_GEODESIC + " Omit order for the exact closed form (angle excess, "
           "written without cancellation: B - B0 = arctan(2 T sin^2(c/2)/(1 + T^2 cos c)); "
@@ -549,8 +552,8 @@ def geodesic_area_ratio(order, n):
                 argument("order", sp.Integer(0), "exact (closed form)")),
           variants=(Orders(SERIES_ORDERS, exact=True, valid=AREA_SERIES),
                     Sides(CURVED_SIDES, general=True)),
-          description="Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon "
-          "with K_G A given",
+          description="Shape index of the regular geodesic n-gon at a given curvature",
+          defined_as="P/sqrt(A) with K_G A given",
           paper_ref="section V (the geodesic polygon's own isoperimetric quotient)",
           depends=("isoperimetric_quotient",),
           notes=MODEL_NOTE_GEODESIC + " s0*(n) at K_G A = 0; below it on the sphere, above it "
@@ -590,8 +593,9 @@ SPHERE_SERIES_VARIANTS = (
           topic="curvature",
           args=(argument("cells"), argument("n", 5), argument("order", 1)),
           variants=SPHERE_SERIES_VARIANTS,
-          description="Critical shape index of cells of unit mean area on a sphere of radius "
-          "sqrt(N/(4 pi)), straight-edged model (the paper's), a series in the curvature",
+          description="Critical shape index on a sphere of N unit cells, a series",
+          defined_as="Cells of unit mean area on a sphere of radius sqrt(N/(4 pi)), straight-"
+                     "edged model (the paper's), a series in the curvature",
           paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift (see ERRATA.md)",
           depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT + " K_G = 4 pi/N and R_cell is the circumradius of the "
@@ -607,9 +611,9 @@ def sphere_critical_shape_index(order, n, need):
           topic="curvature",
           args=(argument("cells"), argument("n", 5), argument("order", 1)),
           variants=SPHERE_SERIES_VARIANTS,
-          description="Shift of the critical shape index by the curvature of a sphere of N unit "
-          "cells, s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the "
-          "paper's), a series in the curvature",
+          description="Shift of the critical shape index on a sphere of N unit cells",
+          defined_as="s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the "
+                     "paper's), a series in the curvature",
           paper_ref=f"{eq('pentagon_shift')}, eq:pentagonshift, the shift (see ERRATA.md)",
           depends=("curved_area_ratio", "isoperimetric_quotient"),
           notes=MODEL_NOTE_STRAIGHT + " s0*(n) (sqrt(A/A_flat) - 1) at kappa = 4 pi "
@@ -631,8 +635,9 @@ def sphere_critical_shift(order, n, need):
           topic="curvature",
           args=(argument("cells"), argument("n", 5)),
           variants=(Sides(CURVED_SIDES, general=True),),
-          description="Shape index of the regular geodesic n-gon of unit area on the sphere of "
-          "N unit cells, exact: the lower bound of the vertex model's rigidity threshold there",
+          description="Exact shape index of the unit geodesic n-gon on a sphere of N cells",
+          defined_as="The regular geodesic n-gon of unit area on the sphere of N unit cells: "
+                     "the lower bound of the vertex model's rigidity threshold there",
           paper_ref="section V, comparison with simulation (exact geodesic counterpart)",
           depends=("geodesic_shape_index",),
           notes=MODEL_NOTE_GEODESIC + " K_G A = 4 pi/N: exact (closed form), no order to "

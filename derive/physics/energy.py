@@ -118,8 +118,8 @@ def _ground_state_notes() -> str:
                 argument("ell"), argument("n", 6),
                 argument("phi", geometry.MAIN_TEXT_PHI, "main-text orientation")),
           variants=geometry.PERIMETER_VARIANTS, compiled=True,
-          description="Rescaled vertex-model energy of the deformed cell, "
-          "E(eps, theta; s0, r, ell)",
+          description="Vertex-model energy of the deformed cell", units="energy",
+          defined_as="E(eps, theta; s0, r, ell) = (a - 1)^2/2 + r (p - s0)^2/2",
           paper_ref=f"{eq('energy_rescaled', 'energy')}, the energy; appendix C, last energy "
           "(normalisation: see ERRATA.md)",
           depends=("area", "perimeter"), notes=geometry.ORIENTATION_NOTE)
@@ -136,7 +136,8 @@ def energy(n, phi, need):
 @quantity("ground_state_size", notation=(r"\ell", "vmsize"),
           topic="energy", args=ground_state_args(),
           variants=GROUND_STATE_VARIANTS,
-          description="Ground-state size ell(s0, r; n) of the regular n-gon",
+          description="Linear size of the regular n-gon's ground state", units="length",
+          defined_as="ell(s0, r; n): the ground state has area ell^2",
           paper_ref="appendix C, dE/d ell = 0 (cubic); section II",
           depends=("isoperimetric_quotient",), notes=_ground_state_notes)
 def ground_state_size(n, need):
@@ -152,8 +153,8 @@ def ground_state_size(n, need):
 @quantity("ground_state_deficit", notation=(r"1 - \ell", ""),
           topic="energy", args=ground_state_args(),
           variants=GROUND_STATE_VARIANTS,
-          description="Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative "
-          "accuracy",
+          description="Deficit of the ground-state size from 1, to full relative accuracy",
+          defined_as="1 - ell(s0, r; n), in units of sqrt(A0)",
           paper_ref="appendix C (the same root as ground_state_size)",
           depends=("isoperimetric_quotient",),
           notes=(
@@ -171,7 +172,8 @@ def ground_state_deficit(n, need):
 
 @quantity("ground_state_condition", topic="energy",
           args=(argument("s0"), argument("r"), argument("ell"), argument("n")),
-          description="Stationarity of the regular polygon's energy in its size, dE/d ell = 0",
+          description="Stationarity of the regular polygon's energy in its size",
+          defined_as="dE/d ell = 0",
           paper_ref="appendix C, the cubic dE/d ell = 0", python=False,
           lhs=sp.Derivative(sp.Symbol("E"), ell))
 def ground_state_condition():

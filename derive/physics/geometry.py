@@ -177,7 +177,8 @@ PERIMETER_VARIANTS = (Sides(EXPLICIT_SIDES, general=True), Orientation())
 
 @quantity("isoperimetric_quotient", notation=("s_0^{*}", "vmsstar"),
           topic="geometry", args=(argument("n"),),
-          description="Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon",
+          description="Isoperimetric quotient of the regular n-gon",
+          defined_as="s0*(n) = P/sqrt(A)",
           paper_ref=f"{eq('isoperimetric')}, eq:isoperimetric",
           notes="Tends to 2 sqrt(pi) as n -> infinity (the disc).")
 def isoperimetric_quotient():
@@ -200,7 +201,8 @@ def polygon_area():
 
 @quantity("area", notation=("a", "vmarea"),
           topic="geometry", args=(argument("eps"), argument("ell")),
-          description="Rescaled area a of the deformed cell (units of A0)",
+          description="Area of the deformed cell", units="area",
+          defined_as="a = A/A0 of the cell of size ell under the strain eps",
           paper_ref="section II, a = ell^2 (1 + eps)^2; appendix C, A = det(F) A_regular",
           notes="Independent of theta (det F_theta = 1) and of n.")
 def area():
@@ -216,7 +218,8 @@ def area_expr() -> sp.Expr:
 
 @quantity("edge_length", notation=(r"\ell_0", "vmedge"),
           topic="geometry", args=(argument("ell"), argument("n")),
-          description="Edge length ell0 of the regular n-gon of area ell^2",
+          description="Edge length of the regular n-gon of linear size ell", units="length",
+          defined_as="ell0 of the regular n-gon of area ell^2",
           paper_ref=f"section II, the prefactor of {eq('perimeter')}; appendix C, "
           "ell = ell0/sqrt(A0)",
           depends=("polygon_area",),
@@ -227,8 +230,8 @@ def edge_length(need):
 
 @quantity("perimeter", notation=("p", "vmperimeter"),
           topic="geometry", args=perimeter_args(), variants=PERIMETER_VARIANTS,
-          description="Rescaled perimeter p of the regular n-gon under dilation eps and "
-          "self-shear theta",
+          description="Perimeter of the n-gon under dilation and self-shear", units="length",
+          defined_as="p(eps, theta, ell; n, phi), the sum of the deformed edges |F nu_alpha|",
           paper_ref=f"{eq('perimeter')}, the perimeter (hexagon, main text; see ERRATA.md), "
           "appendix C (general n)",
           depends=("polygon_area",), notes=ORIENTATION_NOTE)
@@ -300,7 +303,8 @@ def perimeter_tilt_derivatives(sides: int | None, orientation: sp.Expr | None,
 @quantity("perimeter_d_eps", notation=(r"\partial_{\epsilon} p", "vmperimeterdeps"),
           topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
-          description="Strain derivative of the perimeter, dp/d eps = p/(1 + eps)",
+          description="Strain derivative of the perimeter", units="length",
+          defined_as="dp/d eps = p/(1 + eps)",
           paper_ref="section III, the bulk modulus (p is linear in 1 + eps, so d^2p/d eps^2 = 0)",
           depends=("perimeter",),
           notes="Exact; d^2p/d eps^2 vanishes identically and is not emitted. " + ORIENTATION_NOTE)
@@ -316,7 +320,8 @@ def perimeter_d_eps(n, phi, need):
 @quantity("perimeter_d_theta", notation=(r"\partial_{\theta} p", "vmperimeterdtheta"),
           topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
-          description="Tilt derivative of the perimeter, dp/d theta",
+          description="Tilt derivative of the perimeter", units="length",
+          defined_as="dp/d theta",
           paper_ref=f"{eq('stationarity')}, eq:analyticalminimization",
           depends=("polygon_area",),
           notes="A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts "
@@ -329,7 +334,8 @@ def perimeter_d_theta(n, phi, need):
 @quantity("perimeter_d2_theta", notation=(r"\partial_{\theta}^{2} p", "vmperimeterdthetatheta"),
           topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
-          description="Second tilt derivative of the perimeter, d^2p/d theta^2",
+          description="Second tilt derivative of the perimeter", units="length",
+          defined_as="d^2p/d theta^2",
           paper_ref="section IV (alpha = r (p - s0) d^2p/d theta^2 at theta = 0)",
           depends=("polygon_area",),
           notes="Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and "
@@ -344,7 +350,8 @@ def perimeter_d2_theta(n, phi, need):
           notation=(r"\partial_{\epsilon}\partial_{\theta} p", "vmperimeterdepstheta"),
           topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS,
-          description="Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps)",
+          description="Mixed strain-tilt derivative of the perimeter", units="length",
+          defined_as="d^2p/d eps d theta = (dp/d theta)/(1 + eps)",
           paper_ref="section III (the coupling of strain and tilt)",
           depends=("perimeter_d_theta",),
           notes="Same form as dp/d theta. " + ORIENTATION_NOTE)
@@ -354,8 +361,10 @@ def perimeter_d2_eps_theta(n, phi, need):
 
 @quantity("perimeter_with_derivatives", topic="geometry", args=perimeter_args(),
           variants=PERIMETER_VARIANTS, bundle=True, compiled=True,
-          description="p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one "
-          "call (shared subexpressions), as a tuple",
+          description="Perimeter and its derivatives in strain and tilt, in one call",
+          units="length",
+          defined_as="p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta (shared "
+                     "subexpressions), as a tuple",
           paper_ref="sections III-IV",
           depends=("perimeter", "perimeter_d_eps", "perimeter_d_theta", "perimeter_d2_theta",
                    "perimeter_d2_eps_theta"),

@@ -114,7 +114,8 @@ _COEFFICIENT = dict(
 
 @quantity("landau_alpha", notation=(r"\alpha", "vmalpha"),
           **_COEFFICIENT, compiled=True,
-          description="Landau coefficient alpha (theta^2 term alpha/2 theta^2)",
+          description="Landau coefficient alpha, of the quadratic tilt term", units="energy",
+          defined_as="The energy's term alpha/2 theta^2",
           paper_ref=f"{eq('landau_alpha')}, eq:landauparameter", notes=_notes(2),
           general_invalid=invalid_through(2),
           general_invalid_why=ORIENTATION_DEPENDENT)
@@ -124,7 +125,8 @@ def landau_alpha(n, phi, need):
 
 @quantity("landau_beta", notation=(r"\beta", "vmbeta"),
           **_COEFFICIENT, compiled=True,
-          description="Landau coefficient beta (theta^4 term beta/4 theta^4)",
+          description="Landau coefficient beta, of the quartic tilt term", units="energy",
+          defined_as="The energy's term beta/4 theta^4",
           paper_ref="section IV, beta (see ERRATA.md)", notes=_notes(4),
           general_invalid=invalid_through(4),
           general_invalid_why=ORIENTATION_DEPENDENT)
@@ -134,7 +136,8 @@ def landau_beta(n, phi, need):
 
 @quantity("landau_gamma", notation=(r"\gamma", "vmgamma"),
           **_COEFFICIENT,
-          description="Landau coefficient gamma (theta^6 term gamma/6 theta^6)",
+          description="Landau coefficient gamma, of the sextic tilt term", units="energy",
+          defined_as="The energy's term gamma/6 theta^6",
           paper_ref="section IV, the O(theta^6) remainder", notes=_notes(6),
           general_invalid=invalid_through(6),
           general_invalid_why=ORIENTATION_DEPENDENT)
@@ -144,7 +147,8 @@ def landau_gamma(n, phi, need):
 
 @quantity("landau_cubic_term", notation=("e_{3}", "vmethree"),
           **_COEFFICIENT,
-          description="Coefficient of theta^3 in the energy (odd order)",
+          description="Coefficient of the energy's cubic tilt term (odd order)", units="energy",
+          defined_as="The coefficient of theta^3",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(3),
           general_invalid=invalid_through(3),
           general_invalid_why=ORIENTATION_DEPENDENT)
@@ -154,7 +158,8 @@ def landau_cubic_term(n, phi, need):
 
 @quantity("landau_quintic_term", notation=("e_{5}", "vmefive"),
           **_COEFFICIENT,
-          description="Coefficient of theta^5 in the energy (odd order)",
+          description="Coefficient of the energy's quintic tilt term (odd order)", units="energy",
+          defined_as="The coefficient of theta^5",
           paper_ref="section IV (the paper's expansion has no odd terms)", notes=_notes(5),
           general_invalid=invalid_through(5),
           general_invalid_why=ORIENTATION_DEPENDENT)
@@ -177,7 +182,8 @@ def _without_factor(expr: sp.Expr, factor: sp.Symbol) -> sp.Expr:
 
 @quantity("landau_tilt", notation=(r"\theta_{\min}^{\mathrm{L}}", "vmtiltlandau"),
           topic="elasticity", args=landau_args(), variants=LANDAU_VARIANTS,
-          description="Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta)",
+          description="Tilt minimising the quartic Landau energy", units="angle",
+          defined_as="theta = sqrt(-alpha/beta)",
           paper_ref="section IV, theta_min = +-sqrt(-alpha/beta)",
           depends=("ground_state_size", "critical_strain"), general_invalid=invalid_through(4),
           general_invalid_why=ORIENTATION_DEPENDENT,
@@ -216,7 +222,10 @@ def landau_bulk_modulus_expr(sides: int | None, orientation: sp.Expr | None, nee
 @quantity("landau_bulk_modulus", notation=(r"K^{\mathrm{L}}", "vmbulklandau"),
           topic="elasticity", args=landau_args(),
           variants=LANDAU_VARIANTS,
-          description="Bulk modulus of the quartic Landau energy (the approximation to K)",
+          description="Quartic Landau approximation to K",
+          units="stress per reference area",
+          defined_as="The bulk modulus of the quartic Landau energy, the approximation to "
+                     "bulk_modulus",
           paper_ref="section IV, the Landau route to K",
           depends=("ground_state_size", "critical_strain"), general_invalid=invalid_through(4),
           general_invalid_why=ORIENTATION_DEPENDENT,

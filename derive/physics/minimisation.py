@@ -81,7 +81,8 @@ def minimising_tilt_expr(sides: int, orientation: sp.Expr | None,
 @quantity("minimising_tilt", notation=(r"\theta_{\min}", "vmtiltmin"),
           topic="elasticity", args=landau_args(),
           variants=(Sides(LANDAU_SIDES), Orientation()),
-          description="Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0",
+          description="Exact tilt minimising the energy", units="angle",
+          defined_as="The root of p(eps, theta) = s0",
           paper_ref=f"{eq('stationarity')}, eq:analyticalminimization",
           depends=("critical_strain",),
           notes="dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for "
@@ -110,7 +111,8 @@ def minimised_energy_expr(sides: int | None) -> sp.Expr:
 
 @quantity("minimised_energy", notation=(r"E_{\min}", "vmenergymin"),
           topic="elasticity", args=flat_args(), variants=FLAT_VARIANTS,
-          description="Energy minimised over the tilt, E(eps) = min_theta E(eps, theta)",
+          description="Energy minimised over the tilt", units="energy",
+          defined_as="E(eps) = min_theta E(eps, theta)",
           paper_ref=f"{eq('minimised_energy')}, the minimised energy",
           depends=("ground_state_size", "critical_strain"),
           notes="Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state "

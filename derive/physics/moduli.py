@@ -470,9 +470,9 @@ NOTES = ("A stress-response modulus (the Cauchy stress's response to an incremen
 
 @quantity("isotropic_stress", notation=(r"\sigma", "vmstress"),
           **AFFINE, depends=_UNTILTED,
-          description="Cauchy stress sigma of the state, hydrostatic: sigma = (a - 1) + r D "
-          "s0*/2 on the rigid branch, a - 1 below eps* (positive: tension; the 2D pressure "
-          "is -sigma)",
+          description="Cauchy stress of the state, hydrostatic", units="stress",
+          defined_as="sigma = (a - 1) + r D s0*/2 on the rigid branch, a - 1 below eps* "
+                     "(positive: tension; the 2D pressure is -sigma)",
           paper_ref="section III (perimeter tension r (p - s0))",
           notes="sigma = (1/A) dE/dF F^T of the state, per unit current area: the first "
           "derivative of the energy in the strain. The pre-stress the measured moduli "
@@ -485,8 +485,9 @@ def isotropic_stress(n, phi, need):
 
 @quantity("tensor_bulk_modulus", notation=("B", "vmtensorbulk"),
           **AFFINE, depends=_EVERY,
-          description="Bulk modulus with the tilt held, K = (C11 + C22 + 2 C12)/4 of the "
-          "stress-response tensor (= A d^2E/dA^2 at fixed tilt)",
+          description="Bulk modulus with the tilt held", units="stress",
+          defined_as="K = (C11 + C22 + 2 C12)/4 of the stress-response tensor (= A d^2E/dA^2 at"
+                     " fixed tilt)",
           paper_ref="abstract, section III (finite elasticity); the paper's K is 2 K + "
           "sigma of the tilt-relaxed K",
           notes=NOTES + " With the tilt held, it differs from the tilt-relaxed bulk modulus "
@@ -498,8 +499,9 @@ def tensor_bulk_modulus(n, phi, need):
 
 @quantity("relaxed_bulk_modulus", notation=(r"B_{\mathrm{rel}}", "vmrelaxedbulk"),
           **AFFINE, depends=_UNTILTED,
-          description="Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - "
-          "sigma/2 (the stress response to dilation as the tilt follows it)",
+          description="Bulk modulus with the tilt relaxed", units="stress",
+          defined_as="(E_dd - E_dt^2/E_tt)/(4 a) - sigma/2: the stress response to dilation as "
+                     "the tilt follows it",
           paper_ref="eq. (7) (the paper's K = 2 K + sigma; at rest K_paper = 2 K)",
           notes="The Schur complement of the tilt in the energy Hessian, then the stress "
           "response: on the rigid branch the tilt does not couple to dilation (the affine "
@@ -534,8 +536,9 @@ def _isotropic_correction(sigma: sp.Expr) -> sp.Expr:
 
 @quantity("shear_modulus", notation=(r"\mu", "vmshear"),
           **AFFINE, depends=_SIZE_FREE,
-          description="Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 of the "
-          "stress-response tensor (= d^2E/dg^2/(4A) of F = diag(e^g, e^-g))",
+          description="Pure-shear modulus along the axes, tilt held", units="stress",
+          defined_as="(C11 + C22 - 2 C12)/4 of the stress-response tensor (= d^2E/dg^2/(4A) of "
+                     "F = diag(e^g, e^-g))",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
 def shear_modulus(n, phi, need):
     return Form(_branches(_pure_shear, n, phi, need), _shown(_pure_shear))
@@ -543,8 +546,9 @@ def shear_modulus(n, phi, need):
 
 @quantity("relaxed_shear_modulus", notation=(r"\mu_{\mathrm{rel}}", "vmrelaxedshear"),
           **AFFINE, depends=("critical_strain",),
-          description="Pure-shear modulus along the axes with the tilt relaxed, (C11 + C22 - "
-          "2 C12)/4 of the stress-response tensor with the tilt's Schur complement taken",
+          description="Tilt-relaxed pure-shear modulus along the axes", units="stress",
+          defined_as="(C11 + C22 - 2 C12)/4 of the stress-response tensor with the tilt's Schur"
+                     " complement taken",
           paper_ref="abstract (shear modulus under finite strain)",
           notes="The tilt re-minimises at each increment, as it does in the paper's bulk "
           "modulus. Below eps* it keeps p = s0 under every increment and no shear costs "
@@ -559,8 +563,8 @@ def relaxed_shear_modulus(n, phi, need):
 
 @quantity("diagonal_shear_modulus", notation=(r"\mu_{\mathrm{d}}", "vmdiagonalshear"),
           **AFFINE, depends=_SIZE_FREE,
-          description="Pure-shear modulus along the diagonals, C33 of the stress-response "
-          "tensor (d sigma_xy/d g_xy)",
+          description="Pure-shear modulus along the diagonals", units="stress",
+          defined_as="C33 of the stress-response tensor (d sigma_xy/d g_xy)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=NOTES + " Equal to shear_modulus where the tensor is isotropic (n != 4 on the "
           "rigid branch); the square's two shear moduli differ.")
@@ -570,8 +574,8 @@ def diagonal_shear_modulus(n, phi, need):
 
 @quantity("simple_shear_modulus", notation=(r"\mu_{xy}", "vmsimpleshear"),
           **AFFINE, depends=_SIZE_FREE,
-          description="Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement "
-          "along the shear axis x)",
+          description="Simple-shear modulus along the shear axis x", units="stress",
+          defined_as="d^2 W/dg^2 for H = g e_x e_y^T (displacement along the shear axis x)",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=NOTES + " An exact simple shear (area-preserving): d^2E/dgamma^2/A = d "
           "sigma_xy/d gamma. It is the diagonal pure shear plus a rotation, which costs "
@@ -582,8 +586,9 @@ def simple_shear_modulus(n, phi, need):
 
 @quantity("transverse_simple_shear_modulus", notation=(r"\mu_{yx}", "vmtransverseshear"),
           **AFFINE, depends=_SIZE_FREE,
-          description="Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement "
-          "along y, across the shear axis)",
+          description="Simple-shear modulus across the shear axis", units="stress",
+          defined_as="d^2 W/dg^2 for H = g e_y e_x^T (displacement along y, across the shear "
+                     "axis)",
           paper_ref="abstract (shear modulus under finite strain)", notes=NOTES)
 def transverse_simple_shear_modulus(n, phi, need):
     return Form(_branches(_simple_y, n, phi, need), _shown(_simple_y))
@@ -655,8 +660,8 @@ _COMPLIANCE_RANGE = Requires(_R_BOUND - r, sp.Integer(0), "1e100 - r",
 @quantity("youngs_modulus", notation=(r"E_{\mathrm{Y}}", "vmyoung"),
           **AFFINE, depends=_UNTILTED,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
-          description="Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the "
-          "compliance of the stress-response tensor",
+          description="Young's modulus of uniaxial stress along x", units="stress",
+          defined_as="1/S11 with S = C^-1 the compliance of the stress-response tensor",
           paper_ref="section II (Young's modulus, StaddonHernandez)",
           notes=NOTES + " For an isotropic tensor 4 K mu/(K + mu). Below eps* the tilted "
           "cell has a pure shear of zero cost, which uniaxial stress along x excites: 0.")
@@ -667,8 +672,8 @@ def youngs_modulus(n, phi, need):
 @quantity("poissons_ratio", notation=(r"\nu", "vmpoisson"),
           **AFFINE, depends=_UNTILTED,
           requires=(_SHEAR_STIFF, _COMPLIANCE_RANGE),
-          description="Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the "
-          "compliance of the stress-response tensor",
+          description="Poisson's ratio of uniaxial stress along x",
+          defined_as="-S12/S11 with S = C^-1 the compliance of the stress-response tensor",
           paper_ref="section II (finite elasticity)",
           notes=NOTES + " For an isotropic tensor (K - mu)/(K + mu): negative where the "
           "shear modulus exceeds the bulk modulus (strongly dilated cells with a stiff "
@@ -822,8 +827,8 @@ _AXIS_STIFF = Requires(r, sp.Integer(0), "r", "at r = 0 the shear response is is
 
 @quantity("stiffest_shear_modulus", notation=(r"\mu_{\max}", "vmshearmax"),
           **PRINCIPAL,
-          description="Largest pure-shear modulus over the orientation of the shear axis "
-          "(the larger eigenvalue of the tensor's pure-shear block)",
+          description="Stiffest pure-shear modulus over the axes", units="stress",
+          defined_as="The larger eigenvalue of the tensor's pure-shear block",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=PRINCIPAL_NOTES + " Its axis: stiffest_shear_axis.")
 def stiffest_shear_modulus(n, phi, need):
@@ -832,9 +837,9 @@ def stiffest_shear_modulus(n, phi, need):
 
 @quantity("softest_shear_modulus", notation=(r"\mu_{\min}", "vmshearmin"),
           **PRINCIPAL,
-          description="Smallest pure-shear modulus over the orientation of the shear axis "
-          "(the smaller eigenvalue of the tensor's pure-shear block), 45 degrees from the "
-          "stiffest",
+          description="Softest pure-shear modulus over the axes", units="stress",
+          defined_as="The smaller eigenvalue of the tensor's pure-shear block, 45 degrees from "
+                     "the stiffest",
           paper_ref="abstract (shear modulus under finite strain)", notes=PRINCIPAL_NOTES)
 def softest_shear_modulus(n, phi, need):
     return Form(principal_shear(n, phi, need)[1], _SHOWN_MEAN - _SHOWN_GAP)
@@ -843,8 +848,9 @@ def softest_shear_modulus(n, phi, need):
 @quantity("stiffest_shear_axis", notation=(r"\alpha_{\mu}", "vmshearaxis"),
           **PRINCIPAL,
           requires=(_AXIS_STIFF,),
-          description="Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the "
-          "stretch axis of the stiffest pure shear; NaN where every axis is principal",
+          description="Angle of the stretch axis of the stiffest pure shear", units="angle",
+          defined_as="alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis); NaN where every"
+                     " axis is principal",
           paper_ref="abstract (shear modulus under finite strain)",
           notes=PRINCIPAL_NOTES + " NaN on the rigid branch for n != 4, where the tensor is "
           "isotropic; for the square there it is the axis of its cubic symmetry that is "
@@ -981,9 +987,10 @@ _VANISHING = (" Below eps* the shear modulus is 0 and the bulk modulus a: Young'
 
 @quantity("nonaffine_shear_modulus", notation=(r"\mu^{\mathrm{na}}", "vmshearna"),
           **{**NONAFFINE, "depends": ("critical_strain",)},
-          description="Shear modulus of the honeycomb with the sublattice shift relaxed, "
-          "(C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - r D M, or "
-          "of the area terms below eps* (isotropic: equal to C33)",
+          description="Non-affine shear modulus of the honeycomb", units="stress",
+          defined_as="(C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - "
+                     "r D M, or of the area terms below eps* (isotropic: equal to C33); the "
+                     "sublattice shift relaxed",
           paper_ref="section II (non-affine responses, StaddonHernandez)",
           notes=NONAFFINE_NOTES + " Above eps* the relaxed shift cancels the tension's "
           "second-order stiffness exactly (d^2P - M = 0) and the shear modulus is r D s0*/4, "
@@ -997,8 +1004,9 @@ def nonaffine_shear_modulus(n, phi, need):
 
 @quantity("nonaffine_bulk_modulus", notation=(r"B^{\mathrm{na}}", "vmbulkna"),
           **NONAFFINE,
-          description="Bulk modulus of the honeycomb with the sublattice shift relaxed, "
-          "(C11 + C22 + 2 C12)/4 of its stress-response tensor",
+          description="Non-affine bulk modulus of the honeycomb", units="stress",
+          defined_as="(C11 + C22 + 2 C12)/4 of its stress-response tensor with the sublattice "
+                     "shift relaxed",
           paper_ref="section II (non-affine responses, StaddonHernandez)",
           notes=NONAFFINE_NOTES + " Above eps* dilation moves no vertex off its affine "
           "place: the affine bulk modulus (tensor_bulk_modulus); below, the area term's a.")
@@ -1007,8 +1015,9 @@ def nonaffine_bulk_modulus(n, phi, need):
                 _isotropic((_SHOWN_NA, None, None)))
 @quantity("nonaffine_youngs_modulus", notation=(r"E_{\mathrm{Y}}^{\mathrm{na}}", "vmyoungna"),
           **NONAFFINE,
-          description="Young's modulus of the honeycomb with the sublattice shift relaxed, "
-          "4 K mu/(K + mu) of the isotropic non-affine tensor (K: nonaffine_bulk_modulus)",
+          description="Non-affine Young's modulus of the honeycomb", units="stress",
+          defined_as="4 K mu/(K + mu) of the isotropic non-affine tensor (K: "
+                     "nonaffine_bulk_modulus), the sublattice shift relaxed",
           paper_ref="section II (non-affine responses yield softer Young's moduli)",
           notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_youngs_modulus(n, phi, need):
@@ -1018,8 +1027,9 @@ def nonaffine_youngs_modulus(n, phi, need):
 
 @quantity("nonaffine_poissons_ratio", notation=(r"\nu^{\mathrm{na}}", "vmpoissonna"),
           **NONAFFINE,
-          description="Poisson's ratio of the honeycomb with the sublattice shift relaxed, "
-          "(K - mu)/(K + mu) of the isotropic non-affine tensor",
+          description="Non-affine Poisson's ratio of the honeycomb",
+          defined_as="(K - mu)/(K + mu) of the isotropic non-affine tensor, the sublattice "
+                     "shift relaxed",
           paper_ref="section II (finite elasticity, non-affine)",
           notes=NONAFFINE_NOTES + _VANISHING)
 def nonaffine_poissons_ratio(n, phi, need):

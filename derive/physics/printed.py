@@ -17,9 +17,9 @@ from ..paper.citations import eq
 @quantity("printed_pentagon_shape_index",
           notation=(r"s_0^{\mathrm{printed}}", "vmprintedcrit"),
           topic="printed", args=(argument("cells"),),
-          description=f"Critical shape index of pentagons on a sphere of N cells by the paper's "
-          f"{eq('pentagon_shift')}, AS PRINTED (its shift is four times the first-order result: "
-          "see ERRATA.md)",
+          description="Pentagons' critical shape index on a sphere of N cells, AS PRINTED",
+          defined_as=f"By the paper's {eq('pentagon_shift')}, as printed: its shift is four "
+          "times the first-order result (see ERRATA.md)",
           paper_ref=paper.PENTAGON_SHIFT.where,
           notes="For comparison only: a shape index (about 3.8), not the shift itself. The "
           "derived values: sphere_critical_shape_index (the paper's straight-edged model, "

@@ -194,8 +194,9 @@ _DIRECTIONS = "Only the directions of the vertex vectors count."
 @quantity("arc_angle", notation=(r"\psi", "vmarc"),
           topic="sphere", args=_args(2), requires=_not_at_origin(2),
           directions=_directions(2),
-          description="Central angle psi between vertices a and b: the great-circle edge "
-          "ab has length L psi on the sphere of radius L",
+          description="Central angle between the vertices a and b at the sphere's centre",
+          units="angle",
+          defined_as="psi: the great-circle edge ab has length L psi on the sphere of radius L",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
           notes=_DIRECTIONS + " The half-angle form 2 atan2(d_ab, s_ab), d_ab = |a/|a| - b/|b||"
           " and s_ab = |a/|a| + b/|b||: full relative accuracy for short edges and for nearly "
@@ -211,8 +212,9 @@ def arc_angle():
           compiled=True,
           depends=("arc_angle",), requires=(*_not_at_origin(2, gradient=True), _apart()),
           directions=_directions(2),
-          description="psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a "
-          "tuple of 7",
+          description="Central angle between a and b and its gradient, in one call",
+          defined_as="psi (in radians) and its gradient (d psi/d a_x, ..., d psi/d b_z), as a "
+                     "tuple of 7",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
           notes=_DIRECTIONS + " The gradient is orthogonal to a and to b; it is formed by "
           "the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d u, with "
@@ -224,9 +226,9 @@ def arc_angle_with_gradient(need):
 @quantity("triangle_solid_angle", notation=(r"\Omega", "vmsolid"),
           topic="sphere", args=_args(3),
           requires=(*_not_at_origin(3), _forward()), directions=_directions(3),
-          description="Solid angle Omega of the geodesic triangle abc (positive when abc "
-          "turns counter-clockwise seen from outside): its area on the sphere of radius L is "
-          "L^2 Omega",
+          description="Solid angle of the geodesic triangle abc",
+          defined_as="Omega, positive when abc turns counter-clockwise seen from outside: its "
+                     "area on the sphere of radius L is L^2 Omega",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
           notes=_DIRECTIONS + " Van Oosterom and Strackee's arctangent on the unit vectors, "
           "valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above 1e-12: |Omega| < pi), "
@@ -240,8 +242,8 @@ def triangle_solid_angle():
           compiled=True,
           depends=("triangle_solid_angle",), directions=_directions(3),
           requires=(*_not_at_origin(3, gradient=True), _forward()),
-          description="Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one "
-          "call, as a tuple of 10",
+          description="Solid angle of the triangle abc and its gradient, in one call",
+          defined_as="Omega and (d Omega/d a_x, ..., d Omega/d c_z), as a tuple of 10",
           paper_ref="section V (cells on the sphere); the vertex model of Fig. 2 D",
           notes=_DIRECTIONS + " As triangle_solid_angle; the gradient by the chain rule "
           "through the unit vectors (see arc_angle_with_gradient), orthogonal to each "

@@ -89,7 +89,7 @@ def _not_degenerate() -> Requires:
 
 @quantity("flat_edge_length", notation=("l_{ab}", "vmflatlength"),
           topic="tissue", args=_ARGS,
-          description="Length l of the straight edge from a to b",
+          description="Length of the straight edge from a to b",
           paper_ref=_REF,
           notes="A cell's perimeter is the sum of its edges' lengths.")
 def flat_edge_length():
@@ -98,8 +98,8 @@ def flat_edge_length():
 
 @quantity("flat_edge_length_with_gradient", topic="tissue", args=_ARGS, bundle=True,
           compiled=True, depends=("flat_edge_length",), requires=(_not_degenerate(),),
-          description="l and its gradient (dl/dxa, dl/dya, dl/dxb, dl/dyb) in one call, as a "
-          "tuple of 5",
+          description="Length of the edge ab and its gradient, in one call",
+          defined_as="l and (dl/dxa, dl/dya, dl/dxb, dl/dyb), as a tuple of 5",
           paper_ref=_REF,
           notes="The gradient is the unit vector along the edge, (a - b)/l at a and (b - a)/l "
           "at b.")
@@ -109,9 +109,11 @@ def flat_edge_length_with_gradient(need):
 
 @quantity("flat_edge_length_with_hessian", topic="tissue", args=_ARGS, bundle=True,
           compiled=True, depends=("flat_edge_length",), requires=(_not_degenerate(),),
-          description="l, its gradient (as flat_edge_length_with_gradient) and its second "
-          "derivatives in (xa, ya, xb, yb), upper triangle row by row (xa xa, xa ya, xa xb, "
-          "xa yb, ya ya, ya xb, ya yb, xb xb, xb yb, yb yb), in one call, as a tuple of 15",
+          description="Length of the edge ab, its gradient and Hessian, in one call",
+          defined_as="l, its gradient (as flat_edge_length_with_gradient) and its second "
+                     "derivatives in (xa, ya, xb, yb), upper triangle row by row (xa xa, xa ya,"
+                     " xa xb, xa yb, ya ya, ya xb, ya yb, xb xb, xb yb, yb yb), as a tuple of "
+                     "15",
           paper_ref=_REF,
           notes="Each second derivative is a product of edge-vector components over l^3 (the "
           "projector orthogonal to the edge, over l), with no cancellation for an edge along "
@@ -122,8 +124,8 @@ def flat_edge_length_with_hessian(need):
 
 @quantity("flat_edge_area", notation=("a_{ab}", "vmflatarea"),
           topic="tissue", args=_ARGS,
-          description="Signed area of the triangle (origin, a, b), positive when it turns "
-          "counter-clockwise: the shoelace term of the edge ab",
+          description="Signed area of the triangle (origin, a, b), the shoelace term of edge ab",
+          defined_as="Positive when the triangle turns counter-clockwise",
           paper_ref=_REF,
           notes="A cell's area is the sum of its edges' terms (corners counter-clockwise), "
           "whatever the origin; taken from a corner of the cell, the terms stay of the size of "
@@ -134,8 +136,8 @@ def flat_edge_area():
 
 @quantity("flat_edge_area_with_gradient", topic="tissue", args=_ARGS, bundle=True,
           compiled=True, depends=("flat_edge_area",),
-          description="The shoelace term and its gradient (d/dxa, d/dya, d/dxb, d/dyb) in one "
-          "call, as a tuple of 5",
+          description="The shoelace term of edge ab and its gradient, in one call",
+          defined_as="The term and (d/dxa, d/dya, d/dxb, d/dyb), as a tuple of 5",
           paper_ref=_REF,
           notes="Bilinear: its gradient is linear in the coordinates and its Hessian constant "
           "(the gradient at the unit vectors).")

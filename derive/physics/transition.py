@@ -153,7 +153,8 @@ FLAT_VARIANTS = (Sides(LANDAU_SIDES, general=True),)
 @quantity("critical_strain", notation=(r"\epsilon_{*}", "vmcritstrain"),
           topic="elasticity",
           args=(argument("s0"), argument("r"), argument("n", 6)), variants=FLAT_VARIANTS,
-          description="Critical strain eps*(s0, r; n) where alpha changes sign",
+          description="Critical strain at which the Landau coefficient alpha changes sign",
+          defined_as="eps*(s0, r; n), the root of alpha",
           paper_ref=f"{eq('critical_strain')}, eq:criticalstrain (for the hexagon; general n here)",
           depends=("ground_state_deficit",),
           notes=("eps* = s0/(s0*(n) ell) - 1 with ell the ground-state size: positive "
@@ -172,8 +173,8 @@ def critical_strain(n, need):
 @quantity("critical_shape_index", notation=(r"s_0^{\mathrm{critical}}", "vmcritshape"),
           topic="elasticity",
           args=(argument("eps"), argument("ell", 1, positional=True), argument("n", 6)),
-          description="Effective critical shape index s0crit = s0*(n) ell (1 + eps), "
-          "from alpha = 0",
+          description="Effective critical shape index of the strained cell",
+          defined_as="s0crit = s0*(n) ell (1 + eps), where alpha = 0",
           paper_ref=f"{eq('critical_shape_index')}, eq:curvedcriticalshape",
           depends=("isoperimetric_quotient",),
           notes="The target shape index at which alpha vanishes for a cell of size ell under "

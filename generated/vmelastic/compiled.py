@@ -322,8 +322,8 @@ _arc_angle_with_gradient__general_parallel = _PARALLEL(
 
 
 def arc_angle_with_gradient__general(ax, ay, az, bx, by, bz, *, parallel=False):
-    """arc_angle_with_gradient, general, compiled: psi and its gradient (d psi/d a_x, ..., d
-    psi/d b_z) in one call, as a tuple of 7.
+    """arc_angle_with_gradient, general, compiled: central angle between a and b and its
+    gradient, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -381,8 +381,7 @@ _bulk_modulus__n3_parallel = _PARALLEL(_bulk_modulus__n3_loop(numba.prange))
 
 
 def bulk_modulus__n3(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n3, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n3, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -432,8 +431,7 @@ _bulk_modulus__n4_parallel = _PARALLEL(_bulk_modulus__n4_loop(numba.prange))
 
 
 def bulk_modulus__n4(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n4, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n4, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -490,8 +488,7 @@ _bulk_modulus__n5_parallel = _PARALLEL(_bulk_modulus__n5_loop(numba.prange))
 
 
 def bulk_modulus__n5(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n5, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n5, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -548,8 +545,7 @@ _bulk_modulus__n6_parallel = _PARALLEL(_bulk_modulus__n6_loop(numba.prange))
 
 
 def bulk_modulus__n6(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n6, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n6, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -606,8 +602,7 @@ _bulk_modulus__n7_parallel = _PARALLEL(_bulk_modulus__n7_loop(numba.prange))
 
 
 def bulk_modulus__n7(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n7, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n7, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -664,8 +659,7 @@ _bulk_modulus__n8_parallel = _PARALLEL(_bulk_modulus__n8_loop(numba.prange))
 
 
 def bulk_modulus__n8(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n8, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n8, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -724,8 +718,7 @@ _bulk_modulus__n10_parallel = _PARALLEL(_bulk_modulus__n10_loop(numba.prange))
 
 
 def bulk_modulus__n10(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n10, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n10, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -784,8 +777,7 @@ _bulk_modulus__n12_parallel = _PARALLEL(_bulk_modulus__n12_loop(numba.prange))
 
 
 def bulk_modulus__n12(eps, s0, r, *, parallel=False):
-    """bulk_modulus, n12, compiled: bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E,
-    a_cell = ell^2.
+    """bulk_modulus, n12, compiled: the paper's bulk modulus K, tilt minimised.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -825,7 +817,7 @@ _curved_critical_shape_index__order1_n3_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n3, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -866,7 +858,7 @@ _curved_critical_shape_index__order1_n4_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n4, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -907,7 +899,7 @@ _curved_critical_shape_index__order1_n5_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n5, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -948,7 +940,7 @@ _curved_critical_shape_index__order1_n6_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n6, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -989,7 +981,7 @@ _curved_critical_shape_index__order1_n7_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n7, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1030,7 +1022,7 @@ _curved_critical_shape_index__order1_n8_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order1_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order1_n8, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1071,7 +1063,7 @@ _curved_critical_shape_index__order2_n3_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n3, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1112,7 +1104,7 @@ _curved_critical_shape_index__order2_n4_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n4, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1156,7 +1148,7 @@ _curved_critical_shape_index__order2_n5_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n5, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1197,7 +1189,7 @@ _curved_critical_shape_index__order2_n6_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n6, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1241,7 +1233,7 @@ _curved_critical_shape_index__order2_n7_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n7, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1285,7 +1277,7 @@ _curved_critical_shape_index__order2_n8_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order2_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order2_n8, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1329,7 +1321,7 @@ _curved_critical_shape_index__order3_n3_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n3, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1370,7 +1362,7 @@ _curved_critical_shape_index__order3_n4_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n4, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1419,7 +1411,7 @@ _curved_critical_shape_index__order3_n5_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n5, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1463,7 +1455,7 @@ _curved_critical_shape_index__order3_n6_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n6, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1512,7 +1504,7 @@ _curved_critical_shape_index__order3_n7_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n7, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1561,7 +1553,7 @@ _curved_critical_shape_index__order3_n8_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order3_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order3_n8, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1611,7 +1603,7 @@ _curved_critical_shape_index__order4_n3_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n3(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n3, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1661,7 +1653,7 @@ _curved_critical_shape_index__order4_n4_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n4(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n4, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1711,7 +1703,7 @@ _curved_critical_shape_index__order4_n5_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n5(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n5, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1761,7 +1753,7 @@ _curved_critical_shape_index__order4_n6_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n6(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n6, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1811,7 +1803,7 @@ _curved_critical_shape_index__order4_n7_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n7(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n7, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1861,7 +1853,7 @@ _curved_critical_shape_index__order4_n8_parallel = _PARALLEL(
 
 def curved_critical_shape_index__order4_n8(kappa, *, parallel=False):
     """curved_critical_shape_index, order4_n8, compiled: critical shape index shifted by
-    curvature, s0*(n) (1 + eps_R), ell = 1.
+    curvature.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1923,8 +1915,7 @@ _energy__n3_parallel = _PARALLEL(_energy__n3_loop(numba.prange))
 
 
 def energy__n3(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n3, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n3, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -1986,8 +1977,7 @@ _energy__n3_phidefault_parallel = _PARALLEL(_energy__n3_phidefault_loop(numba.pr
 
 
 def energy__n3_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n3_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n3_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2037,8 +2027,7 @@ _energy__n4_parallel = _PARALLEL(_energy__n4_loop(numba.prange))
 
 
 def energy__n4(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n4, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n4, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2076,8 +2065,7 @@ _energy__n4_phidefault_parallel = _PARALLEL(_energy__n4_phidefault_loop(numba.pr
 
 
 def energy__n4_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n4_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n4_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2143,8 +2131,7 @@ _energy__n5_parallel = _PARALLEL(_energy__n5_loop(numba.prange))
 
 
 def energy__n5(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n5, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n5, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2220,8 +2207,7 @@ _energy__n5_phidefault_parallel = _PARALLEL(_energy__n5_phidefault_loop(numba.pr
 
 
 def energy__n5_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n5_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n5_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2279,8 +2265,7 @@ _energy__n6_parallel = _PARALLEL(_energy__n6_loop(numba.prange))
 
 
 def energy__n6(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n6, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n6, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2340,8 +2325,7 @@ _energy__n6_phidefault_parallel = _PARALLEL(_energy__n6_phidefault_loop(numba.pr
 
 
 def energy__n6_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n6_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n6_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2415,8 +2399,7 @@ _energy__n7_parallel = _PARALLEL(_energy__n7_loop(numba.prange))
 
 
 def energy__n7(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n7, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n7, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2506,8 +2489,7 @@ _energy__n7_phidefault_parallel = _PARALLEL(_energy__n7_phidefault_loop(numba.pr
 
 
 def energy__n7_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n7_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n7_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2564,8 +2546,7 @@ _energy__n8_parallel = _PARALLEL(_energy__n8_loop(numba.prange))
 
 
 def energy__n8(eps, theta, s0, r, ell, phi, *, parallel=False):
-    """energy, n8, compiled: rescaled vertex-model energy of the deformed cell, E(eps, theta;
-    s0, r, ell).
+    """energy, n8, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2616,8 +2597,7 @@ _energy__n8_phidefault_parallel = _PARALLEL(_energy__n8_phidefault_loop(numba.pr
 
 
 def energy__n8_phidefault(eps, theta, s0, r, ell, *, parallel=False):
-    """energy, n8_phidefault, compiled: rescaled vertex-model energy of the deformed cell,
-    E(eps, theta; s0, r, ell).
+    """energy, n8_phidefault, compiled: vertex-model energy of the deformed cell.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2661,8 +2641,8 @@ _flat_edge_area_with_gradient__general_parallel = _PARALLEL(
 
 
 def flat_edge_area_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
-    """flat_edge_area_with_gradient, general, compiled: the shoelace term and its gradient
-    (d/dxa, d/dya, d/dxb, d/dyb) in one call, as a tuple of 5.
+    """flat_edge_area_with_gradient, general, compiled: the shoelace term of edge ab and its
+    gradient, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2713,8 +2693,8 @@ _flat_edge_length_with_gradient__general_parallel = _PARALLEL(
 
 
 def flat_edge_length_with_gradient__general(xa, ya, xb, yb, *, parallel=False):
-    """flat_edge_length_with_gradient, general, compiled: l and its gradient (dl/dxa, dl/dya,
-    dl/dxb, dl/dyb) in one call, as a tuple of 5.
+    """flat_edge_length_with_gradient, general, compiled: length of the edge ab and its
+    gradient, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2817,10 +2797,8 @@ _flat_edge_length_with_hessian__general_parallel = _PARALLEL(
 
 
 def flat_edge_length_with_hessian__general(xa, ya, xb, yb, *, parallel=False):
-    """flat_edge_length_with_hessian, general, compiled: l, its gradient (as
-    flat_edge_length_with_gradient) and its second derivatives in (xa, ya, xb, yb), upper
-    triangle row by row (xa xa, xa ya, xa xb, xa yb, ya ya, ya xb, ya yb, xb xb, xb yb, yb
-    yb), in one call, as a tuple of 15.
+    """flat_edge_length_with_hessian, general, compiled: length of the edge ab, its gradient
+    and Hessian, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2878,7 +2856,7 @@ _landau_alpha__n3_parallel = _PARALLEL(_landau_alpha__n3_loop(numba.prange))
 
 
 def landau_alpha__n3(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n3, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n3, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2935,8 +2913,8 @@ _landau_alpha__n3_phidefault_parallel = _PARALLEL(_landau_alpha__n3_phidefault_l
 
 
 def landau_alpha__n3_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n3_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n3_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -2990,7 +2968,7 @@ _landau_alpha__n4_parallel = _PARALLEL(_landau_alpha__n4_loop(numba.prange))
 
 
 def landau_alpha__n4(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n4, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n4, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3043,8 +3021,8 @@ _landau_alpha__n4_phidefault_parallel = _PARALLEL(_landau_alpha__n4_phidefault_l
 
 
 def landau_alpha__n4_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n4_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n4_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3101,7 +3079,7 @@ _landau_alpha__n5_parallel = _PARALLEL(_landau_alpha__n5_loop(numba.prange))
 
 
 def landau_alpha__n5(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n5, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n5, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3158,8 +3136,8 @@ _landau_alpha__n5_phidefault_parallel = _PARALLEL(_landau_alpha__n5_phidefault_l
 
 
 def landau_alpha__n5_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n5_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n5_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3216,7 +3194,7 @@ _landau_alpha__n6_parallel = _PARALLEL(_landau_alpha__n6_loop(numba.prange))
 
 
 def landau_alpha__n6(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n6, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n6, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3273,8 +3251,8 @@ _landau_alpha__n6_phidefault_parallel = _PARALLEL(_landau_alpha__n6_phidefault_l
 
 
 def landau_alpha__n6_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n6_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n6_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3331,7 +3309,7 @@ _landau_alpha__n7_parallel = _PARALLEL(_landau_alpha__n7_loop(numba.prange))
 
 
 def landau_alpha__n7(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n7, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n7, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3388,8 +3366,8 @@ _landau_alpha__n7_phidefault_parallel = _PARALLEL(_landau_alpha__n7_phidefault_l
 
 
 def landau_alpha__n7_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n7_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n7_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3446,7 +3424,7 @@ _landau_alpha__n8_parallel = _PARALLEL(_landau_alpha__n8_loop(numba.prange))
 
 
 def landau_alpha__n8(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n8, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n8, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3503,8 +3481,8 @@ _landau_alpha__n8_phidefault_parallel = _PARALLEL(_landau_alpha__n8_phidefault_l
 
 
 def landau_alpha__n8_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n8_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n8_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3561,7 +3539,7 @@ _landau_alpha__n10_parallel = _PARALLEL(_landau_alpha__n10_loop(numba.prange))
 
 
 def landau_alpha__n10(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n10, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n10, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3618,8 +3596,8 @@ _landau_alpha__n10_phidefault_parallel = _PARALLEL(_landau_alpha__n10_phidefault
 
 
 def landau_alpha__n10_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n10_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n10_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3676,7 +3654,7 @@ _landau_alpha__n12_parallel = _PARALLEL(_landau_alpha__n12_loop(numba.prange))
 
 
 def landau_alpha__n12(eps, s0, r, phi, *, parallel=False):
-    """landau_alpha, n12, compiled: landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    """landau_alpha, n12, compiled: landau coefficient alpha, of the quadratic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3733,8 +3711,8 @@ _landau_alpha__n12_phidefault_parallel = _PARALLEL(_landau_alpha__n12_phidefault
 
 
 def landau_alpha__n12_phidefault(eps, s0, r, *, parallel=False):
-    """landau_alpha, n12_phidefault, compiled: landau coefficient alpha (theta^2 term alpha/2
-    theta^2).
+    """landau_alpha, n12_phidefault, compiled: landau coefficient alpha, of the quadratic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3797,7 +3775,7 @@ _landau_beta__n3_parallel = _PARALLEL(_landau_beta__n3_loop(numba.prange))
 
 
 def landau_beta__n3(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n3, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n3, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3860,8 +3838,7 @@ _landau_beta__n3_phidefault_parallel = _PARALLEL(_landau_beta__n3_phidefault_loo
 
 
 def landau_beta__n3_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n3_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n3_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3920,7 +3897,7 @@ _landau_beta__n4_parallel = _PARALLEL(_landau_beta__n4_loop(numba.prange))
 
 
 def landau_beta__n4(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n4, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n4, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -3979,8 +3956,7 @@ _landau_beta__n4_phidefault_parallel = _PARALLEL(_landau_beta__n4_phidefault_loo
 
 
 def landau_beta__n4_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n4_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n4_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4043,7 +4019,7 @@ _landau_beta__n5_parallel = _PARALLEL(_landau_beta__n5_loop(numba.prange))
 
 
 def landau_beta__n5(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n5, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n5, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4106,8 +4082,7 @@ _landau_beta__n5_phidefault_parallel = _PARALLEL(_landau_beta__n5_phidefault_loo
 
 
 def landau_beta__n5_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n5_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n5_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4170,7 +4145,7 @@ _landau_beta__n6_parallel = _PARALLEL(_landau_beta__n6_loop(numba.prange))
 
 
 def landau_beta__n6(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n6, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n6, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4233,8 +4208,7 @@ _landau_beta__n6_phidefault_parallel = _PARALLEL(_landau_beta__n6_phidefault_loo
 
 
 def landau_beta__n6_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n6_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n6_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4297,7 +4271,7 @@ _landau_beta__n7_parallel = _PARALLEL(_landau_beta__n7_loop(numba.prange))
 
 
 def landau_beta__n7(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n7, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n7, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4360,8 +4334,7 @@ _landau_beta__n7_phidefault_parallel = _PARALLEL(_landau_beta__n7_phidefault_loo
 
 
 def landau_beta__n7_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n7_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n7_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4422,7 +4395,7 @@ _landau_beta__n8_parallel = _PARALLEL(_landau_beta__n8_loop(numba.prange))
 
 
 def landau_beta__n8(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n8, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n8, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4485,8 +4458,7 @@ _landau_beta__n8_phidefault_parallel = _PARALLEL(_landau_beta__n8_phidefault_loo
 
 
 def landau_beta__n8_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n8_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n8_phidefault, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4549,7 +4521,7 @@ _landau_beta__n10_parallel = _PARALLEL(_landau_beta__n10_loop(numba.prange))
 
 
 def landau_beta__n10(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n10, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n10, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4612,8 +4584,8 @@ _landau_beta__n10_phidefault_parallel = _PARALLEL(_landau_beta__n10_phidefault_l
 
 
 def landau_beta__n10_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n10_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n10_phidefault, compiled: landau coefficient beta, of the quartic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4676,7 +4648,7 @@ _landau_beta__n12_parallel = _PARALLEL(_landau_beta__n12_loop(numba.prange))
 
 
 def landau_beta__n12(eps, s0, r, phi, *, parallel=False):
-    """landau_beta, n12, compiled: landau coefficient beta (theta^4 term beta/4 theta^4).
+    """landau_beta, n12, compiled: landau coefficient beta, of the quartic tilt term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4739,8 +4711,8 @@ _landau_beta__n12_phidefault_parallel = _PARALLEL(_landau_beta__n12_phidefault_l
 
 
 def landau_beta__n12_phidefault(eps, s0, r, *, parallel=False):
-    """landau_beta, n12_phidefault, compiled: landau coefficient beta (theta^4 term beta/4
-    theta^4).
+    """landau_beta, n12_phidefault, compiled: landau coefficient beta, of the quartic tilt
+    term.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4838,8 +4810,8 @@ _perimeter_with_derivatives__n3_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n3(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n3, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n3, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -4935,8 +4907,8 @@ _perimeter_with_derivatives__n3_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n3_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n3_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n3_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5023,8 +4995,8 @@ _perimeter_with_derivatives__n4_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n4(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n4, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n4, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5077,8 +5049,8 @@ _perimeter_with_derivatives__n4_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n4_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n4_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n4_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5201,8 +5173,8 @@ _perimeter_with_derivatives__n5_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n5(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n5, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n5, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5344,8 +5316,8 @@ _perimeter_with_derivatives__n5_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n5_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n5_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n5_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5459,8 +5431,8 @@ _perimeter_with_derivatives__n6_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n6(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n6, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n6, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5566,8 +5538,8 @@ _perimeter_with_derivatives__n6_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n6_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n6_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n6_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5714,8 +5686,8 @@ _perimeter_with_derivatives__n7_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n7(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n7, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n7, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -5892,8 +5864,8 @@ _perimeter_with_derivatives__n7_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n7_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n7_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n7_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -6016,8 +5988,8 @@ _perimeter_with_derivatives__n8_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n8(eps, theta, ell, phi, *, parallel=False):
-    """perimeter_with_derivatives, n8, compiled: p, dp/d eps, dp/d theta, d^2p/d theta^2 and
-    d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n8, compiled: perimeter and its derivatives in strain and
+    tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -6114,8 +6086,8 @@ _perimeter_with_derivatives__n8_phidefault_parallel = _PARALLEL(
 
 
 def perimeter_with_derivatives__n8_phidefault(eps, theta, ell, *, parallel=False):
-    """perimeter_with_derivatives, n8_phidefault, compiled: p, dp/d eps, dp/d theta, d^2p/d
-    theta^2 and d^2p/d eps d theta in one call (shared subexpressions), as a tuple.
+    """perimeter_with_derivatives, n8_phidefault, compiled: perimeter and its derivatives in
+    strain and tilt, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.
@@ -6294,8 +6266,8 @@ _triangle_solid_angle_with_gradient__general_parallel = _PARALLEL(
 def triangle_solid_angle_with_gradient__general(
     ax, ay, az, bx, by, bz, cx, cy, cz, *, parallel=False
 ):
-    """triangle_solid_angle_with_gradient, general, compiled: omega and its gradient (d Omega/d
-    a_x, ..., d Omega/d c_z) in one call, as a tuple of 10.
+    """triangle_solid_angle_with_gradient, general, compiled: solid angle of the triangle abc
+    and its gradient, in one call.
 
     ``parallel=True``: the loop over points runs on every core numba is given
     (numba.set_num_threads), with the same per-point arithmetic: the same bits as serial.

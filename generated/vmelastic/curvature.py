@@ -82,7 +82,7 @@ _Y = _rt.Domain("y", allowed="(-inf, inf)")
 def area_element(
     x: ArrayLike, y: ArrayLike, curvature: ArrayLike, *, order: int = 1
 ) -> float | np.ndarray:
-    r"""Area element sqrt(det g) in Riemann normal coordinates, series in K_G |x|^2.
+    r"""Area element of the metric in Riemann normal coordinates.
 
     .. math::
 
@@ -126,6 +126,8 @@ def area_element(
 
     Notes
     -----
+    sqrt(det g), a series in K_G |x|^2.
+
     J(r)/r = 1 - K r^2/6 + K^2 r^4/120 - ...: sin(sqrt(K) r)/(sqrt(K) r) on the sphere, sinh
     on the hyperbolic plane.
 
@@ -218,7 +220,7 @@ def _area_element__order4(x, y, curvature):
 
 
 def curvature_shape_factor(n: int) -> float | np.ndarray:
-    r"""f(n) = 2 M_1/(R^2 M_0): the polygon's second moment relative to the disc's.
+    r"""Second moment of the regular n-gon relative to the disc's.
 
     .. math::
 
@@ -250,6 +252,8 @@ def curvature_shape_factor(n: int) -> float | np.ndarray:
 
     Notes
     -----
+    f(n) = 2 M_1/(R^2 M_0).
+
     f(n) = cos^2(pi/n) (2/3 + sec^2(pi/n)/3), tending to 1 (the disc).
 
     Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
@@ -273,8 +277,7 @@ def _curvature_shape_factor__general(n):
 
 
 def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
-    r"""Area of the straight-edged n-gon in normal coordinates over its flat area, series in
-    kappa = K_G R^2.
+    r"""Area of the straight-edged n-gon in normal coordinates over its flat area.
 
     .. math::
 
@@ -319,6 +322,8 @@ def curved_area_ratio(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float 
 
     Notes
     -----
+    A series in kappa = K_G R^2.
+
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
     First order: 1 - kappa f(n)/12.
@@ -671,7 +676,7 @@ def _curved_area_ratio__order4_n8(kappa):
 def curved_critical_shape_index(
     kappa: ArrayLike, *, n: int = 5, order: int = 1
 ) -> float | np.ndarray:
-    r"""Critical shape index shifted by curvature, s0*(n) (1 + eps_R), ell = 1.
+    r"""Critical shape index shifted by curvature.
 
     .. math::
 
@@ -717,6 +722,8 @@ def curved_critical_shape_index(
 
     Notes
     -----
+    s0*(n) (1 + eps_R), ell = 1.
+
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
 
@@ -1208,8 +1215,7 @@ def _curved_critical_shape_index__order4_n8(kappa):
 def geodesic_area_ratio(
     kappa: ArrayLike, *, n: int = 5, order: int | None = None
 ) -> float | np.ndarray:
-    r"""Area of the regular geodesic n-gon over the flat one at equal circumradius, kappa = K_G
-    R^2: exact, or its series.
+    r"""Area of the regular geodesic n-gon over the flat one, equal circumradius.
 
     .. math::
 
@@ -1262,6 +1268,8 @@ def geodesic_area_ratio(
 
     Notes
     -----
+    A function of kappa = K_G R^2: exact, or its series.
+
     Model: the regular geodesic polygon (edges are geodesics), exact by spherical or
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
@@ -1954,7 +1962,7 @@ def _geodesic_area_ratio__order4_n8(kappa):
 def geodesic_shape_index(
     curvature_area: ArrayLike, *, n: int = 5, order: int | None = None
 ) -> float | np.ndarray:
-    r"""Perimeter-to-area shape index P/sqrt(A) of the regular geodesic n-gon with K_G A given.
+    r"""Shape index of the regular geodesic n-gon at a given curvature.
 
     .. math::
 
@@ -2016,6 +2024,8 @@ def geodesic_shape_index(
 
     Notes
     -----
+    P/sqrt(A) with K_G A given.
+
     Model: the regular geodesic polygon (edges are geodesics), exact by spherical or
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal
@@ -2732,7 +2742,7 @@ def _geodesic_shape_index__order4_n8(curvature_area):
 
 
 def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
-    r"""Strain induced by curvature, eps_R = sqrt(A/A_flat) - 1 at equal R.
+    r"""Strain induced by curvature at equal circumradius.
 
     .. math::
 
@@ -2777,6 +2787,8 @@ def induced_strain(kappa: ArrayLike, *, n: int = 5, order: int = 1) -> float | n
 
     Notes
     -----
+    eps_R = sqrt(A/A_flat) - 1 at equal R.
+
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
     Evaluated as y/(1 + sqrt(1 + y)), y = A/A_flat - 1, so it keeps full relative accuracy
@@ -3139,8 +3151,7 @@ def _induced_strain__order4_n8(kappa):
 def metric_determinant(
     x: ArrayLike, y: ArrayLike, curvature: ArrayLike, *, order: int = 1
 ) -> float | np.ndarray:
-    r"""det g of the metric in Riemann normal coordinates, constant curvature, series in K_G
-    |x|^2.
+    r"""Determinant of the metric in Riemann normal coordinates.
 
     .. math::
 
@@ -3184,6 +3195,8 @@ def metric_determinant(
 
     Notes
     -----
+    det g for constant curvature, a series in K_G |x|^2.
+
     Derived from the Jacobi equation J'' + K_G J = 0 (geodesic deviation with the 2D
     curvature tensor); det g = (J/r)^2 exactly, sin^2(sqrt(K) r)/(K r^2) on the sphere.
     order = number of curvature corrections. Normal coordinates cover K_G |x|^2 < pi^2 on
@@ -3278,7 +3291,7 @@ def _metric_determinant__order4(x, y, curvature):
 
 
 def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarray:
-    r"""Polygon moment int_D |x|^(2m) d^2x over the regular n-gon of circumradius R.
+    r"""Moment of the radius's power 2m over the regular n-gon.
 
     .. math::
 
@@ -3321,6 +3334,8 @@ def polygon_moment(radius: ArrayLike, n: int, *, m: int = 1) -> float | np.ndarr
 
     Notes
     -----
+    int_D |x|^(2m) d^2x over the regular n-gon of circumradius R.
+
     Over 2n right triangles about the centre, in symbolic n. As n -> infinity it tends to
     the disc's pi R^(2m+2)/(m+1).
 
@@ -3411,8 +3426,7 @@ def _polygon_moment__m4(radius, n):
 def sphere_critical_shape_index(
     cells: ArrayLike, *, n: int = 5, order: int = 1
 ) -> float | np.ndarray:
-    r"""Critical shape index of cells of unit mean area on a sphere of radius sqrt(N/(4 pi)),
-    straight-edged model (the paper's), a series in the curvature.
+    r"""Critical shape index on a sphere of N unit cells, a series.
 
     .. math::
 
@@ -3457,6 +3471,9 @@ def sphere_critical_shape_index(
 
     Notes
     -----
+    Cells of unit mean area on a sphere of radius sqrt(N/(4 pi)), straight-edged model (the
+    paper's), a series in the curvature.
+
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g). K_G
     = 4 pi/N and R_cell is the circumradius of the flat unit-area n-gon (R^2 = 1/2.3776 for
@@ -3933,9 +3950,7 @@ def _sphere_critical_shape_index__order4_n8(cells):
 
 
 def sphere_critical_shift(cells: ArrayLike, *, n: int = 5, order: int = 1) -> float | np.ndarray:
-    r"""Shift of the critical shape index by the curvature of a sphere of N unit cells,
-    s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the paper's), a
-    series in the curvature.
+    r"""Shift of the critical shape index on a sphere of N unit cells.
 
     .. math::
 
@@ -3981,6 +3996,9 @@ def sphere_critical_shift(cells: ArrayLike, *, n: int = 5, order: int = 1) -> fl
 
     Notes
     -----
+    s0^critical(N) - s0*(n) (negative: downward), straight-edged model (the paper's), a
+    series in the curvature.
+
     Model: the flat regular polygon drawn with straight edges in Riemann normal coordinates
     about its centre (the paper's appendix B); its area is the integral of sqrt(det g).
     s0*(n) (sqrt(A/A_flat) - 1) at kappa = 4 pi R_cell^2/N: sphere_critical_shape_index
@@ -4545,8 +4563,7 @@ def _sphere_critical_shift__order4_n8(cells):
 
 
 def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.ndarray:
-    r"""Shape index of the regular geodesic n-gon of unit area on the sphere of N unit cells,
-    exact: the lower bound of the vertex model's rigidity threshold there.
+    r"""Exact shape index of the unit geodesic n-gon on a sphere of N cells.
 
     .. math::
 
@@ -4590,6 +4607,9 @@ def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.n
 
     Notes
     -----
+    The regular geodesic n-gon of unit area on the sphere of N unit cells: the lower bound
+    of the vertex model's rigidity threshold there.
+
     Model: the regular geodesic polygon (edges are geodesics), exact by spherical or
     hyperbolic trigonometry; it differs from the straight-edged model at first order in
     kappa, because its edges bow outward (sphere) or inward (hyperbolic plane) in normal

@@ -1659,7 +1659,7 @@ def _convex_root__n12(target, start):
 
 
 def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Critical strain eps*(s0, r; n) where alpha changes sign.
+    r"""Critical strain at which the Landau coefficient alpha changes sign.
 
     .. math::
 
@@ -1698,6 +1698,8 @@ def critical_strain(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.nd
 
     Notes
     -----
+    eps*(s0, r; n), the root of alpha.
+
     eps* = s0/(s0*(n) ell) - 1 with ell the ground-state size: positive (dilation) in the
     compatible regime, where it is s0/s0* - 1 and independent of r; negative (compression)
     in the incompatible regime, where it depends on r through ell and tends to 0 as r grows.
@@ -1915,7 +1917,7 @@ def _critical_strain__n12_body(s0, r):
 
 
 def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Bulk modulus K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2.
+    r"""The paper's bulk modulus K, tilt minimised, in kappa_A A0 per reference area.
 
     .. math::
 
@@ -1960,6 +1962,10 @@ def bulk_modulus(eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> 
 
     Notes
     -----
+    K(eps) = (1/2 a_cell) d^2/d eps^2 min_theta E, a_cell = ell^2: the tilt minimised before
+    the strain derivative, divided by twice the reference area (K = 2 relaxed_bulk_modulus +
+    isotropic_stress: the Conventions page).
+
     Minimisation before differentiation. Rigid branch eps >= eps*: 3*ell**2*(eps + 1)**2 +
     2*n*r*tan(pi/n) - 1 (the value at eps* itself: the untilted cell); floppy branch eps <
     eps*: 3*ell**2*(eps + 1)**2 - 1, with ell the ground-state size. The jump at eps* is r
@@ -2283,7 +2289,7 @@ def _bulk_modulus__n12_body(eps, s0, r):
 def bulk_modulus_asymmetry(
     eps_abs: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
 ) -> float | np.ndarray:
-    r"""Dilation-compression asymmetry Delta K = K(+|eps|) - K(-|eps|).
+    r"""Dilation-compression asymmetry of K, in kappa_A A0 per reference area.
 
     .. math::
 
@@ -2329,6 +2335,8 @@ def bulk_modulus_asymmetry(
 
     Notes
     -----
+    Delta K = K(+|eps|) - K(-|eps|), K the paper's bulk modulus (bulk_modulus).
+
     eps_abs is the magnitude |eps| of the strain (not a distance from eps*): the dilation
     +eps_abs against the compression -eps_abs. Sum of the smooth part 12 ell^2 |eps| and the
     jump r s0*^2/2 when eps* lies between -|eps| and +|eps|.
@@ -2574,7 +2582,7 @@ def _bulk_modulus_asymmetry__n12_body(eps_abs, s0, r):
 
 @_rt.independent_of("s0", "ell")
 def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Jump of K at eps*, K(eps*+) - K(eps*-) = r s0*(n)^2/2; independent of s0 and ell.
+    r"""Jump of K at eps*, in kappa_A A0 per reference area; independent of s0 and ell.
 
     .. math::
 
@@ -2610,6 +2618,8 @@ def bulk_modulus_jump(r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
 
     Notes
     -----
+    K(eps*+) - K(eps*-) = r s0*(n)^2/2, K the paper's bulk modulus (bulk_modulus).
+
     Independent of s0 and of the cell size: the perimeter stiffness r s0*(n)^2/2 switched on
     (dilation, compatible regime) or off (compression, incompatible regime).
 
@@ -2699,7 +2709,7 @@ def _bulk_modulus_jump__n12(r):
 
 
 def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) -> float | np.ndarray:
-    r"""Effective critical shape index s0crit = s0*(n) ell (1 + eps), from alpha = 0.
+    r"""Effective critical shape index of the strained cell.
 
     .. math::
 
@@ -2738,6 +2748,8 @@ def critical_shape_index(eps: ArrayLike, ell: ArrayLike = 1.0, *, n: int = 6) ->
 
     Notes
     -----
+    s0crit = s0*(n) ell (1 + eps), where alpha = 0.
+
     The target shape index at which alpha vanishes for a cell of size ell under strain eps;
     the paper sets ell = 1 (the default) for curved tissues.
 
@@ -2766,7 +2778,7 @@ def _critical_shape_index__general(eps, ell, n):
 def minimising_tilt(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Exact tilt minimising E(eps, theta): the root of p(eps, theta) = s0.
+    r"""Exact tilt minimising the energy, in radians.
 
     .. math::
 
@@ -2815,6 +2827,8 @@ def minimising_tilt(
 
     Notes
     -----
+    The root of p(eps, theta) = s0.
+
     dE/dtheta = r (p - s0) dp/dtheta vanishes at theta = 0 (the minimum of p, for every n
     and phi) and where p = s0. For eps < eps* the minimiser is the positive root of p(theta)
     = s0 (-theta is the mirror image), found by Newton's method on the sum of the edges'
@@ -3469,7 +3483,7 @@ def _minimising_tilt__n12_phidefault_body(eps, s0, r):
 def landau_alpha(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Landau coefficient alpha (theta^2 term alpha/2 theta^2).
+    r"""Landau coefficient alpha, of the quadratic tilt term, in kappa_A A0^2.
 
     .. math::
 
@@ -3517,6 +3531,8 @@ def landau_alpha(
 
     Notes
     -----
+    The energy's term alpha/2 theta^2.
+
     Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
     state size ell(s0, r; n). Independent of the orientation phi except for n in [4], where
     harmonics cos(k phi) (k a multiple of n) enter; closed forms are emitted for those n
@@ -4117,7 +4133,7 @@ def _landau_alpha__n12_phidefault_body(eps, s0, r):
 def landau_beta(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Landau coefficient beta (theta^4 term beta/4 theta^4).
+    r"""Landau coefficient beta, of the quartic tilt term, in kappa_A A0^2.
 
     .. math::
 
@@ -4166,6 +4182,8 @@ def landau_beta(
 
     Notes
     -----
+    The energy's term beta/4 theta^4.
+
     Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
     state size ell(s0, r; n). Independent of the orientation phi except for n in [3, 4, 6,
     8], where harmonics cos(k phi) (k a multiple of n) enter; closed forms are emitted for
@@ -4864,7 +4882,7 @@ def _landau_beta__n12_phidefault_body(eps, s0, r):
 def landau_bulk_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Bulk modulus of the quartic Landau energy (the approximation to K).
+    r"""Quartic Landau approximation to K, in kappa_A A0 per reference area.
 
     .. math::
 
@@ -4913,6 +4931,8 @@ def landau_bulk_modulus(
 
     Notes
     -----
+    The bulk modulus of the quartic Landau energy, the approximation to bulk_modulus.
+
     (1/2 a_cell) d^2/d eps^2 of E0 - alpha^2/(4 beta) below eps* and of E0 above; equal to
     the exact K at eps* from below and differing from it by O(eps* - eps) further away
     (tests/physics/test_elasticity.py measures the rate). Meaningless where beta <= 0.
@@ -5730,7 +5750,7 @@ def _landau_bulk_modulus__n12_phidefault_body(eps, s0, r):
 def landau_cubic_term(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Coefficient of theta^3 in the energy (odd order).
+    r"""Coefficient of the energy's cubic tilt term (odd order), in kappa_A A0^2.
 
     .. math::
 
@@ -5776,6 +5796,8 @@ def landau_cubic_term(
 
     Notes
     -----
+    The coefficient of theta^3.
+
     Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
     state size ell(s0, r; n). Odd order 3: zero for every n except n in [3, 4, 6]; for those
     it is proportional to sin(k phi) harmonics (k the multiples of n up to 6), so it
@@ -6019,7 +6041,7 @@ def _landau_cubic_term__n12_phidefault(eps, s0, r):
 def landau_gamma(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Landau coefficient gamma (theta^6 term gamma/6 theta^6).
+    r"""Landau coefficient gamma, of the sextic tilt term, in kappa_A A0^2.
 
     .. math::
 
@@ -6068,6 +6090,8 @@ def landau_gamma(
 
     Notes
     -----
+    The energy's term gamma/6 theta^6.
+
     Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
     state size ell(s0, r; n). Independent of the orientation phi except for n in [3, 4, 5,
     6, 8, 10, 12], where harmonics cos(k phi) (k a multiple of n) enter; closed forms are
@@ -6787,7 +6811,7 @@ def _landau_gamma__n12_phidefault_body(eps, s0, r):
 def landau_quintic_term(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Coefficient of theta^5 in the energy (odd order).
+    r"""Coefficient of the energy's quintic tilt term (odd order), in kappa_A A0^2.
 
     .. math::
 
@@ -6833,6 +6857,8 @@ def landau_quintic_term(
 
     Notes
     -----
+    The coefficient of theta^5.
+
     Coefficient of the energy's expansion in theta itself (not tan theta), at the ground-
     state size ell(s0, r; n). Odd order 5: zero for every n except n in [3, 4, 5, 6, 8, 10];
     for those it is proportional to sin(k phi) harmonics (k the multiples of n up to 10), so
@@ -7174,7 +7200,7 @@ def _landau_quintic_term__n12_phidefault(eps, s0, r):
 def landau_tilt(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Tilt minimising the quartic Landau energy, theta = sqrt(-alpha/beta).
+    r"""Tilt minimising the quartic Landau energy, in radians.
 
     .. math::
 
@@ -7221,6 +7247,8 @@ def landau_tilt(
 
     Notes
     -----
+    theta = sqrt(-alpha/beta).
+
     The positive branch (-theta is equivalent). Zero for eps >= eps* (alpha >= 0). NaN where
     alpha < 0 but beta <= 0: the quartic truncation has no minimum there (for the hexagon
     beta changes sign at (1 + eps) s0* ell = (356/428) s0). Both carry r as a factor, which
@@ -8123,7 +8151,7 @@ def _landau_tilt__n12_phidefault_body(eps, s0, r):
 def minimised_energy(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6
 ) -> float | np.ndarray:
-    r"""Energy minimised over the tilt, E(eps) = min_theta E(eps, theta).
+    r"""Energy minimised over the tilt, in kappa_A A0^2.
 
     .. math::
 
@@ -8169,6 +8197,8 @@ def minimised_energy(
 
     Notes
     -----
+    E(eps) = min_theta E(eps, theta).
+
     Exact: 1/2 (a - 1)^2 + r/2 (s0* ell)^2 max(eps - eps*, 0)^2 at the ground-state size,
     for every n and orientation (the tilt removes all perimeter tension below eps* and none
     above).

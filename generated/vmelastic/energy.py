@@ -106,7 +106,7 @@ def _positive_cubic_root__n8(s0, r):
 
 
 def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Ground-state size ell(s0, r; n) of the regular n-gon.
+    r"""Linear size of the regular n-gon's ground state, in sqrt(A0).
 
     .. math::
 
@@ -148,6 +148,8 @@ def ground_state_size(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.
 
     Notes
     -----
+    ell(s0, r; n): the ground state has area ell^2.
+
     Incompatible regime s0 < s0*(n): the unique positive root ell_+ of the cubic 2*ell**3 +
     ell*r*sstar**2 - 2*ell - r*s0*sstar = 0 (with sstar = s0*(n)); it lies in (s0/s0*(n),
     1). Compatible regime s0 >= s0*(n): ell = 1. The root is computed by a cancellation-free
@@ -272,7 +274,7 @@ def _ground_state_size__n8_body(s0, r):
 
 
 def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | np.ndarray:
-    r"""Deficit 1 - ell(s0, r; n) of the ground-state size, to full relative accuracy.
+    r"""Deficit of the ground-state size from 1, to full relative accuracy.
 
     .. math::
 
@@ -315,6 +317,8 @@ def ground_state_deficit(s0: ArrayLike, r: ArrayLike, *, n: int = 6) -> float | 
 
     Notes
     -----
+    1 - ell(s0, r; n), in units of sqrt(A0).
+
     1 - ell vanishes as s0 -> s0*(n) from below (linearly, about r s0* (s0* - s0)/(r s0*^2 +
     4)); forming 1 - ground_state_size would lose every digit there. This function keeps
     full relative accuracy for s0 within 1e-12 of s0*(n) for the closed-form n, whose s0* is
@@ -447,7 +451,7 @@ def energy(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Rescaled vertex-model energy of the deformed cell, E(eps, theta; s0, r, ell).
+    r"""Vertex-model energy of the deformed cell, in kappa_A A0^2.
 
     .. math::
 
@@ -500,6 +504,8 @@ def energy(
 
     Notes
     -----
+    E(eps, theta; s0, r, ell) = (a - 1)^2/2 + r (p - s0)^2/2.
+
     phi is the polygon's orientation relative to the shear axis: edge alpha points along 2
     pi alpha/n + phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:

@@ -42,7 +42,7 @@ _THETA = _rt.Domain(
 
 
 def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
-    r"""Rescaled area a of the deformed cell (units of A0).
+    r"""Area of the deformed cell, in A0.
 
     .. math::
 
@@ -76,6 +76,8 @@ def area(eps: ArrayLike, ell: ArrayLike) -> float | np.ndarray:
 
     Notes
     -----
+    a = A/A0 of the cell of size ell under the strain eps.
+
     Independent of theta (det F_theta = 1) and of n.
 
     Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
@@ -100,7 +102,7 @@ def _area__general(eps, ell):
 
 
 def isoperimetric_quotient(n: int) -> float | np.ndarray:
-    r"""Isoperimetric quotient s0*(n) = P/sqrt(A) of the regular n-gon.
+    r"""Isoperimetric quotient of the regular n-gon.
 
     .. math::
 
@@ -132,6 +134,8 @@ def isoperimetric_quotient(n: int) -> float | np.ndarray:
 
     Notes
     -----
+    s0*(n) = P/sqrt(A).
+
     Tends to 2 sqrt(pi) as n -> infinity (the disc).
 
     Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
@@ -215,7 +219,7 @@ def _polygon_area__general(ell0, n):
 
 
 def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
-    r"""Edge length ell0 of the regular n-gon of area ell^2.
+    r"""Edge length of the regular n-gon of linear size ell, in sqrt(A0).
 
     .. math::
 
@@ -250,6 +254,8 @@ def edge_length(ell: ArrayLike, n: int) -> float | np.ndarray:
 
     Notes
     -----
+    ell0 of the regular n-gon of area ell^2.
+
     ell0 = ell sqrt(4 tan(pi/n)/n): solved from (n/4) ell0^2 cot(pi/n) = ell^2.
 
     Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
@@ -281,7 +287,7 @@ def perimeter(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Rescaled perimeter p of the regular n-gon under dilation eps and self-shear theta.
+    r"""Perimeter of the n-gon under dilation and self-shear, in sqrt(A0).
 
     .. math::
 
@@ -331,6 +337,8 @@ def perimeter(
 
     Notes
     -----
+    p(eps, theta, ell; n, phi), the sum of the deformed edges |F nu_alpha|.
+
     phi is the polygon's orientation relative to the shear axis: edge alpha points along 2
     pi alpha/n + phi. The default phi = pi/2 (one edge perpendicular to the shear axis) is
     the main text's hexagon; appendix C's edges have phi = 0. For theta != 0 the two differ:
@@ -715,7 +723,7 @@ def perimeter_d_theta(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Tilt derivative of the perimeter, dp/d theta.
+    r"""Tilt derivative of the perimeter, in sqrt(A0).
 
     .. math::
 
@@ -776,6 +784,8 @@ def perimeter_d_theta(
 
     Notes
     -----
+    dp/d theta.
+
     A sum of non-negative edge terms times tan(theta): the cancelling cos sin/g parts (which
     add up to zero) are removed, so small theta keeps full relative accuracy. phi is the
     polygon's orientation relative to the shear axis: edge alpha points along 2 pi alpha/n +
@@ -1472,7 +1482,7 @@ def perimeter_d2_eps_theta(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Mixed derivative d^2p/d eps d theta = (dp/d theta)/(1 + eps).
+    r"""Mixed strain-tilt derivative of the perimeter, in sqrt(A0).
 
     .. math::
 
@@ -1533,6 +1543,8 @@ def perimeter_d2_eps_theta(
 
     Notes
     -----
+    d^2p/d eps d theta = (dp/d theta)/(1 + eps).
+
     Same form as dp/d theta. phi is the polygon's orientation relative to the shear axis:
     edge alpha points along 2 pi alpha/n + phi. The default phi = pi/2 (one edge
     perpendicular to the shear axis) is the main text's hexagon; appendix C's edges have phi
@@ -2205,7 +2217,7 @@ def perimeter_d2_theta(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Second tilt derivative of the perimeter, d^2p/d theta^2.
+    r"""Second tilt derivative of the perimeter, in sqrt(A0).
 
     .. math::
 
@@ -2271,6 +2283,8 @@ def perimeter_d2_theta(
 
     Notes
     -----
+    d^2p/d theta^2.
+
     Edge terms s^4/g^3 (radicands grouped: no difference of u^2/(1+u^2)^(3/2) and
     1/sqrt(1+u^2)) plus 2 tan^2(theta) sec^2 times the first-derivative sum: every term non-
     negative. Ill-conditioned by nature only as |theta| -> pi/2, through tan. phi is the
@@ -3088,7 +3102,7 @@ def perimeter_d_eps(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> float | np.ndarray:
-    r"""Strain derivative of the perimeter, dp/d eps = p/(1 + eps).
+    r"""Strain derivative of the perimeter, in sqrt(A0).
 
     .. math::
 
@@ -3138,6 +3152,8 @@ def perimeter_d_eps(
 
     Notes
     -----
+    dp/d eps = p/(1 + eps).
+
     Exact; d^2p/d eps^2 vanishes identically and is not emitted. phi is the polygon's
     orientation relative to the shear axis: edge alpha points along 2 pi alpha/n + phi. The
     default phi = pi/2 (one edge perpendicular to the shear axis) is the main text's
@@ -3534,8 +3550,7 @@ def perimeter_with_derivatives(
     n: int = 6,
     phi: ArrayLike | None = None,
 ) -> tuple[float | np.ndarray, ...]:
-    r"""p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta in one call (shared
-    subexpressions), as a tuple.
+    r"""Perimeter and its derivatives in strain and tilt, in one call, in sqrt(A0).
 
     Parameters
     ----------
@@ -3579,6 +3594,9 @@ def perimeter_with_derivatives(
 
     Notes
     -----
+    p, dp/d eps, dp/d theta, d^2p/d theta^2 and d^2p/d eps d theta (shared subexpressions),
+    as a tuple.
+
     The same forms as perimeter, perimeter_d_eps, perimeter_d_theta, perimeter_d2_theta and
     perimeter_d2_eps_theta, evaluated together. phi is the polygon's orientation relative to
     the shear axis: edge alpha points along 2 pi alpha/n + phi. The default phi = pi/2 (one

@@ -511,8 +511,7 @@ def _convex_root__n6(target, start):
 def diagonal_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Pure-shear modulus along the diagonals, C33 of the stress-response tensor (d sigma_xy/d
-    g_xy).
+    r"""Pure-shear modulus along the diagonals, in kappa_A A0 per current area.
 
     .. math::
 
@@ -560,6 +559,8 @@ def diagonal_shear_modulus(
 
     Notes
     -----
+    C33 of the stress-response tensor (d sigma_xy/d g_xy).
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -959,8 +960,7 @@ def _diagonal_shear_modulus__n6_phidefault_body(eps, s0, r):
 def isotropic_stress(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Cauchy stress sigma of the state, hydrostatic: sigma = (a - 1) + r D s0*/2 on the rigid
-    branch, a - 1 below eps* (positive: tension; the 2D pressure is -sigma).
+    r"""Cauchy stress of the state, hydrostatic, in kappa_A A0 per current area.
 
     .. math::
 
@@ -1008,6 +1008,9 @@ def isotropic_stress(
 
     Notes
     -----
+    sigma = (a - 1) + r D s0*/2 on the rigid branch, a - 1 below eps* (positive: tension;
+    the 2D pressure is -sigma).
+
     sigma = (1/A) dE/dF F^T of the state, per unit current area: the first derivative of the
     energy in the strain. The pre-stress the measured moduli differ from the energy Hessian
     by.
@@ -1208,8 +1211,7 @@ def _isotropic_stress__n6_phidefault_body(eps, s0, r):
 def nonaffine_bulk_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Bulk modulus of the honeycomb with the sublattice shift relaxed, (C11 + C22 + 2 C12)/4
-    of its stress-response tensor.
+    r"""Non-affine bulk modulus of the honeycomb, in kappa_A A0 per current area.
 
     .. math::
 
@@ -1258,6 +1260,8 @@ def nonaffine_bulk_modulus(
 
     Notes
     -----
+    (C11 + C22 + 2 C12)/4 of its stress-response tensor with the sublattice shift relaxed.
+
     A stress-response modulus of the honeycomb tiling of the hexagon with its sublattice
     shift relaxed (the Schur complement of the internal mode), about the mean-field state:
     the regular cell on the rigid branch, the tilted one below eps*, where no tension is
@@ -1343,8 +1347,7 @@ def _nonaffine_bulk_modulus__n6_phidefault_body(eps, s0, r):
 def nonaffine_poissons_ratio(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Poisson's ratio of the honeycomb with the sublattice shift relaxed, (K - mu)/(K + mu) of
-    the isotropic non-affine tensor.
+    r"""Non-affine Poisson's ratio of the honeycomb.
 
     .. math::
 
@@ -1393,6 +1396,8 @@ def nonaffine_poissons_ratio(
 
     Notes
     -----
+    (K - mu)/(K + mu) of the isotropic non-affine tensor, the sublattice shift relaxed.
+
     A stress-response modulus of the honeycomb tiling of the hexagon with its sublattice
     shift relaxed (the Schur complement of the internal mode), about the mean-field state:
     the regular cell on the rigid branch, the tilted one below eps*, where no tension is
@@ -1480,9 +1485,7 @@ def _nonaffine_poissons_ratio__n6_phidefault_body(eps, s0, r):
 def nonaffine_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Shear modulus of the honeycomb with the sublattice shift relaxed, (C11 + C22 - 2 C12)/4
-    of the stress-response tensor with the Hessian C - r D M, or of the area terms below
-    eps* (isotropic: equal to C33).
+    r"""Non-affine shear modulus of the honeycomb, in kappa_A A0 per current area.
 
     .. math::
 
@@ -1531,6 +1534,9 @@ def nonaffine_shear_modulus(
 
     Notes
     -----
+    (C11 + C22 - 2 C12)/4 of the stress-response tensor with the Hessian C - r D M, or of
+    the area terms below eps* (isotropic: equal to C33); the sublattice shift relaxed.
+
     A stress-response modulus of the honeycomb tiling of the hexagon with its sublattice
     shift relaxed (the Schur complement of the internal mode), about the mean-field state:
     the regular cell on the rigid branch, the tilted one below eps*, where no tension is
@@ -1612,8 +1618,7 @@ def _nonaffine_shear_modulus__n6_phidefault_body(eps, s0, r):
 def nonaffine_youngs_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Young's modulus of the honeycomb with the sublattice shift relaxed, 4 K mu/(K + mu) of
-    the isotropic non-affine tensor (K: nonaffine_bulk_modulus).
+    r"""Non-affine Young's modulus of the honeycomb, in kappa_A A0 per current area.
 
     .. math::
 
@@ -1662,6 +1667,9 @@ def nonaffine_youngs_modulus(
 
     Notes
     -----
+    4 K mu/(K + mu) of the isotropic non-affine tensor (K: nonaffine_bulk_modulus), the
+    sublattice shift relaxed.
+
     A stress-response modulus of the honeycomb tiling of the hexagon with its sublattice
     shift relaxed (the Schur complement of the internal mode), about the mean-field state:
     the regular cell on the rigid branch, the tilted one below eps*, where no tension is
@@ -1755,8 +1763,7 @@ def _nonaffine_youngs_modulus__n6_phidefault_body(eps, s0, r):
 def poissons_ratio(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Poisson's ratio of uniaxial stress along x, -S12/S11 with S = C^-1 the compliance of the
-    stress-response tensor.
+    r"""Poisson's ratio of uniaxial stress along x.
 
     .. math::
 
@@ -1808,6 +1815,8 @@ def poissons_ratio(
 
     Notes
     -----
+    -S12/S11 with S = C^-1 the compliance of the stress-response tensor.
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -2236,8 +2245,7 @@ def _poissons_ratio__n6_phidefault_body(eps, s0, r):
 def relaxed_bulk_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Bulk modulus with the tilt relaxed, (E_dd - E_dt^2/E_tt)/(4 a) - sigma/2 (the stress
-    response to dilation as the tilt follows it).
+    r"""Bulk modulus with the tilt relaxed, in kappa_A A0 per current area.
 
     .. math::
 
@@ -2286,6 +2294,9 @@ def relaxed_bulk_modulus(
 
     Notes
     -----
+    (E_dd - E_dt^2/E_tt)/(4 a) - sigma/2: the stress response to dilation as the tilt
+    follows it.
+
     The Schur complement of the tilt in the energy Hessian, then the stress response: on the
     rigid branch the tilt does not couple to dilation (the affine bulk modulus); on the
     floppy branch only the area term is left, K = a. tests/physics/test_moduli.py checks 2 K
@@ -2483,8 +2494,7 @@ def _relaxed_bulk_modulus__n6_phidefault_body(eps, s0, r):
 def relaxed_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Pure-shear modulus along the axes with the tilt relaxed, (C11 + C22 - 2 C12)/4 of the
-    stress-response tensor with the tilt's Schur complement taken.
+    r"""Tilt-relaxed pure-shear modulus along the axes, in kappa_A A0 per current area.
 
     .. math::
 
@@ -2533,6 +2543,9 @@ def relaxed_shear_modulus(
 
     Notes
     -----
+    (C11 + C22 - 2 C12)/4 of the stress-response tensor with the tilt's Schur complement
+    taken.
+
     The tilt re-minimises at each increment, as it does in the paper's bulk modulus. Below
     eps* it keeps p = s0 under every increment and no shear costs anything (0); above, it
     couples only to the shear along its own axis, so the pure shear along the axes keeps its
@@ -2807,8 +2820,7 @@ def _relaxed_shear_modulus__n6_phidefault_body(eps, s0, r):
 def shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Pure-shear modulus along the axes, (C11 + C22 - 2 C12)/4 of the stress-response tensor
-    (= d^2E/dg^2/(4A) of F = diag(e^g, e^-g)).
+    r"""Pure-shear modulus along the axes, tilt held, in kappa_A A0 per current area.
 
     .. math::
 
@@ -2856,6 +2868,9 @@ def shear_modulus(
 
     Notes
     -----
+    (C11 + C22 - 2 C12)/4 of the stress-response tensor (= d^2E/dg^2/(4A) of F = diag(e^g,
+    e^-g)).
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -3287,8 +3302,7 @@ def _shear_modulus__n6_phidefault_body(eps, s0, r):
 def simple_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Simple-shear modulus d^2 W/dg^2 for H = g e_x e_y^T (displacement along the shear axis
-    x).
+    r"""Simple-shear modulus along the shear axis x, in kappa_A A0 per current area.
 
     .. math::
 
@@ -3336,6 +3350,8 @@ def simple_shear_modulus(
 
     Notes
     -----
+    d^2 W/dg^2 for H = g e_x e_y^T (displacement along the shear axis x).
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -3730,8 +3746,7 @@ def _simple_shear_modulus__n6_phidefault_body(eps, s0, r):
 def softest_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Smallest pure-shear modulus over the orientation of the shear axis (the smaller
-    eigenvalue of the tensor's pure-shear block), 45 degrees from the stiffest.
+    r"""Softest pure-shear modulus over the axes, in kappa_A A0 per current area.
 
     .. math::
 
@@ -3782,6 +3797,8 @@ def softest_shear_modulus(
 
     Notes
     -----
+    The smaller eigenvalue of the tensor's pure-shear block, 45 degrees from the stiffest.
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -3959,8 +3976,7 @@ def _softest_shear_modulus__n6_phidefault_body(eps, s0, r):
 def stiffest_shear_axis(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Angle alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis) of the stretch axis of
-    the stiffest pure shear; NaN where every axis is principal.
+    r"""Angle of the stretch axis of the stiffest pure shear, in radians.
 
     .. math::
 
@@ -4011,6 +4027,9 @@ def stiffest_shear_axis(
 
     Notes
     -----
+    alpha_mu in (-pi/4, pi/4] from x (the tilt's shear axis); NaN where every axis is
+    principal.
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -4706,8 +4725,7 @@ def _stiffest_shear_axis__n6_phidefault_body(eps, s0, r):
 def stiffest_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Largest pure-shear modulus over the orientation of the shear axis (the larger eigenvalue
-    of the tensor's pure-shear block).
+    r"""Stiffest pure-shear modulus over the axes, in kappa_A A0 per current area.
 
     .. math::
 
@@ -4758,6 +4776,8 @@ def stiffest_shear_modulus(
 
     Notes
     -----
+    The larger eigenvalue of the tensor's pure-shear block.
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -5469,8 +5489,7 @@ def _stiffest_shear_modulus__n6_phidefault_body(eps, s0, r):
 def tensor_bulk_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Bulk modulus with the tilt held, K = (C11 + C22 + 2 C12)/4 of the stress-response tensor
-    (= A d^2E/dA^2 at fixed tilt).
+    r"""Bulk modulus with the tilt held, in kappa_A A0 per current area.
 
     .. math::
 
@@ -5518,6 +5537,8 @@ def tensor_bulk_modulus(
 
     Notes
     -----
+    K = (C11 + C22 + 2 C12)/4 of the stress-response tensor (= A d^2E/dA^2 at fixed tilt).
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -5900,8 +5921,7 @@ def _tensor_bulk_modulus__n6_phidefault_body(eps, s0, r):
 def transverse_simple_shear_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Simple-shear modulus d^2 W/dg^2 for H = g e_y e_x^T (displacement along y, across the
-    shear axis).
+    r"""Simple-shear modulus across the shear axis, in kappa_A A0 per current area.
 
     .. math::
 
@@ -5949,6 +5969,8 @@ def transverse_simple_shear_modulus(
 
     Notes
     -----
+    d^2 W/dg^2 for H = g e_y e_x^T (displacement along y, across the shear axis).
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the
@@ -6352,8 +6374,7 @@ def _transverse_simple_shear_modulus__n6_phidefault_body(eps, s0, r):
 def youngs_modulus(
     eps: ArrayLike, s0: ArrayLike, r: ArrayLike, *, n: int = 6, phi: ArrayLike | None = None
 ) -> float | np.ndarray:
-    r"""Young's modulus of uniaxial stress along x, 1/S11 with S = C^-1 the compliance of the
-    stress-response tensor.
+    r"""Young's modulus of uniaxial stress along x, in kappa_A A0 per current area.
 
     .. math::
 
@@ -6407,6 +6428,8 @@ def youngs_modulus(
 
     Notes
     -----
+    1/S11 with S = C^-1 the compliance of the stress-response tensor.
+
     A stress-response modulus (the Cauchy stress's response to an incremental strain of the
     pre-stressed state, as a mechanical test measures it), per unit current area. The cell
     follows the tissue (affine: the tilt stays at the state's theta*); the state is the

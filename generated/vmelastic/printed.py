@@ -20,8 +20,7 @@ _CELLS = _rt.Domain("cells", lower=3.0, lower_open=False, allowed="[3, inf)")
 
 
 def printed_pentagon_shape_index(cells: ArrayLike) -> float | np.ndarray:
-    r"""Critical shape index of pentagons on a sphere of N cells by the paper's eq. (25), AS
-    PRINTED (its shift is four times the first-order result: see ERRATA.md).
+    r"""Pentagons' critical shape index on a sphere of N cells, AS PRINTED.
 
     .. math::
 
@@ -53,6 +52,9 @@ def printed_pentagon_shape_index(cells: ArrayLike) -> float | np.ndarray:
 
     Notes
     -----
+    By the paper's eq. (25), as printed: its shift is four times the first-order result (see
+    ERRATA.md).
+
     For comparison only: a shape index (about 3.8), not the shift itself. The derived
     values: sphere_critical_shape_index (the paper's straight-edged model, corrected),
     sphere_critical_shift (its shift from s0*(5)) and sphere_geodesic_shape_index (the

@@ -57,8 +57,7 @@ _TRIANGLE_SOLID_ANGLE__GENERAL_DIRECTIONS = _rt.Directions(
 def arc_angle(
     ax: ArrayLike, ay: ArrayLike, az: ArrayLike, bx: ArrayLike, by: ArrayLike, bz: ArrayLike
 ) -> float | np.ndarray:
-    r"""Central angle psi between vertices a and b: the great-circle edge ab has length L psi on
-    the sphere of radius L.
+    r"""Central angle between the vertices a and b at the sphere's centre, in radians.
 
     .. math::
 
@@ -108,6 +107,8 @@ def arc_angle(
 
     Notes
     -----
+    psi: the great-circle edge ab has length L psi on the sphere of radius L.
+
     Only the directions of the vertex vectors count. The half-angle form 2 atan2(d_ab,
     s_ab), d_ab = |a/|a| - b/|b|| and s_ab = |a/|a| + b/|b||: full relative accuracy for
     short edges and for nearly antipodal ones.
@@ -190,7 +191,7 @@ def _arc_angle__general(ax, ay, az, bx, by, bz):
 def arc_angle_with_gradient(
     ax: ArrayLike, ay: ArrayLike, az: ArrayLike, bx: ArrayLike, by: ArrayLike, bz: ArrayLike
 ) -> tuple[float | np.ndarray, ...]:
-    r"""psi and its gradient (d psi/d a_x, ..., d psi/d b_z) in one call, as a tuple of 7.
+    r"""Central angle between a and b and its gradient, in one call.
 
     Parameters
     ----------
@@ -239,6 +240,8 @@ def arc_angle_with_gradient(
 
     Notes
     -----
+    psi (in radians) and its gradient (d psi/d a_x, ..., d psi/d b_z), as a tuple of 7.
+
     Only the directions of the vertex vectors count. The gradient is orthogonal to a and to
     b; it is formed by the chain rule through the unit vectors, d psi/d a = J(a)^T d psi/d
     u, with J = (|a|^2 I - a a^T)/|a|^3 written without cancellation.
@@ -386,8 +389,7 @@ def triangle_solid_angle(
     cy: ArrayLike,
     cz: ArrayLike,
 ) -> float | np.ndarray:
-    r"""Solid angle Omega of the geodesic triangle abc (positive when abc turns counter-
-    clockwise seen from outside): its area on the sphere of radius L is L^2 Omega.
+    r"""Solid angle of the geodesic triangle abc.
 
     .. math::
 
@@ -470,6 +472,9 @@ def triangle_solid_angle(
 
     Notes
     -----
+    Omega, positive when abc turns counter-clockwise seen from outside: its area on the
+    sphere of radius L is L^2 Omega.
+
     Only the directions of the vertex vectors count. Van Oosterom and Strackee's arctangent
     on the unit vectors, valid where 1 + cos(ab) + cos(bc) + cos(ca) > 0 (required above
     1e-12: |Omega| < pi), cos(ab) the cosine of the angle between a and b (pairwise angles
@@ -628,8 +633,7 @@ def triangle_solid_angle_with_gradient(
     cy: ArrayLike,
     cz: ArrayLike,
 ) -> tuple[float | np.ndarray, ...]:
-    r"""Omega and its gradient (d Omega/d a_x, ..., d Omega/d c_z) in one call, as a tuple of
-    10.
+    r"""Solid angle of the triangle abc and its gradient, in one call.
 
     Parameters
     ----------
@@ -689,6 +693,8 @@ def triangle_solid_angle_with_gradient(
 
     Notes
     -----
+    Omega and (d Omega/d a_x, ..., d Omega/d c_z), as a tuple of 10.
+
     Only the directions of the vertex vectors count. As triangle_solid_angle; the gradient
     by the chain rule through the unit vectors (see arc_angle_with_gradient), orthogonal to
     each vertex's own vector.

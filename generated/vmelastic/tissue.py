@@ -31,8 +31,7 @@ _YB = _rt.Domain("yb", allowed="(-inf, inf)")
 def flat_edge_area(
     xa: ArrayLike, ya: ArrayLike, xb: ArrayLike, yb: ArrayLike
 ) -> float | np.ndarray:
-    r"""Signed area of the triangle (origin, a, b), positive when it turns counter-clockwise:
-    the shoelace term of the edge ab.
+    r"""Signed area of the triangle (origin, a, b), the shoelace term of edge ab.
 
     .. math::
 
@@ -72,6 +71,8 @@ def flat_edge_area(
 
     Notes
     -----
+    Positive when the triangle turns counter-clockwise.
+
     A cell's area is the sum of its edges' terms (corners counter-clockwise), whatever the
     origin; taken from a corner of the cell, the terms stay of the size of the cell.
 
@@ -103,8 +104,7 @@ def _flat_edge_area__general(xa, ya, xb, yb):
 def flat_edge_area_with_gradient(
     xa: ArrayLike, ya: ArrayLike, xb: ArrayLike, yb: ArrayLike
 ) -> tuple[float | np.ndarray, ...]:
-    r"""The shoelace term and its gradient (d/dxa, d/dya, d/dxb, d/dyb) in one call, as a tuple
-    of 5.
+    r"""The shoelace term of edge ab and its gradient, in one call.
 
     Parameters
     ----------
@@ -141,6 +141,8 @@ def flat_edge_area_with_gradient(
 
     Notes
     -----
+    The term and (d/dxa, d/dya, d/dxb, d/dyb), as a tuple of 5.
+
     Bilinear: its gradient is linear in the coordinates and its Hessian constant (the
     gradient at the unit vectors).
 
@@ -174,7 +176,7 @@ def _flat_edge_area_with_gradient__general(xa, ya, xb, yb):
 def flat_edge_length(
     xa: ArrayLike, ya: ArrayLike, xb: ArrayLike, yb: ArrayLike
 ) -> float | np.ndarray:
-    r"""Length l of the straight edge from a to b.
+    r"""Length of the straight edge from a to b.
 
     .. math::
 
@@ -244,7 +246,7 @@ def _flat_edge_length__general(xa, ya, xb, yb):
 def flat_edge_length_with_gradient(
     xa: ArrayLike, ya: ArrayLike, xb: ArrayLike, yb: ArrayLike
 ) -> tuple[float | np.ndarray, ...]:
-    r"""l and its gradient (dl/dxa, dl/dya, dl/dxb, dl/dyb) in one call, as a tuple of 5.
+    r"""Length of the edge ab and its gradient, in one call.
 
     Parameters
     ----------
@@ -283,6 +285,8 @@ def flat_edge_length_with_gradient(
 
     Notes
     -----
+    l and (dl/dxa, dl/dya, dl/dxb, dl/dyb), as a tuple of 5.
+
     The gradient is the unit vector along the edge, (a - b)/l at a and (b - a)/l at b.
 
     Units and conventions (the energy's normalisation, lengths in units of sqrt(A0), per
@@ -336,9 +340,7 @@ def _flat_edge_length_with_gradient__general(xa, ya, xb, yb):
 def flat_edge_length_with_hessian(
     xa: ArrayLike, ya: ArrayLike, xb: ArrayLike, yb: ArrayLike
 ) -> tuple[float | np.ndarray, ...]:
-    r"""l, its gradient (as flat_edge_length_with_gradient) and its second derivatives in (xa,
-    ya, xb, yb), upper triangle row by row (xa xa, xa ya, xa xb, xa yb, ya ya, ya xb, ya yb,
-    xb xb, xb yb, yb yb), in one call, as a tuple of 15.
+    r"""Length of the edge ab, its gradient and Hessian, in one call.
 
     Parameters
     ----------
@@ -377,6 +379,10 @@ def flat_edge_length_with_hessian(
 
     Notes
     -----
+    l, its gradient (as flat_edge_length_with_gradient) and its second derivatives in (xa,
+    ya, xb, yb), upper triangle row by row (xa xa, xa ya, xa xb, xa yb, ya ya, ya xb, ya yb,
+    xb xb, xb yb, yb yb), as a tuple of 15.
+
     Each second derivative is a product of edge-vector components over l^3 (the projector
     orthogonal to the edge, over l), with no cancellation for an edge along an axis.
 

@@ -110,3 +110,21 @@ def test_the_straight_edged_sphere_model_is_a_series_only_the_geodesic_one_exact
     with pytest.raises((TypeError, ValueError), match="order"):
         vm.sphere_critical_shape_index(100.0, order=None)
     assert "order" not in inspect.signature(vm.sphere_geodesic_shape_index).parameters
+
+
+def _public():
+    return sorted(n for n in dir(vm) if not n.startswith("_") and callable(getattr(vm, n))
+                  and getattr(getattr(vm, n), "__module__", "").startswith("vmelastic"))
+
+
+@pytest.mark.parametrize("name", _public())
+def test_each_docstring_opens_with_one_line_that_says_what_the_number_is(name):
+    from derive.core.ir import SUMMARY_WIDTH, UNITS
+
+    doc = getattr(vm, name).__doc__
+    first, second = doc.splitlines()[:2]
+    assert first.endswith(".") and len(first) <= SUMMARY_WIDTH and second.strip() == ""
+    # the units, when it has some, in the words of the Conventions page
+    phrases = [p for p in UNITS.values() if p in first]
+    assert len(phrases) <= 1 and (not phrases or first.endswith(f"{phrases[0]}.")
+                                  or "; independent of" in first), first

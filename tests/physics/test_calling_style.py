@@ -84,3 +84,48 @@ def test_an_independent_argument_is_a_symbol_table_argument_the_quantity_does_no
                  args=(argument("r"),), description="x", paper_ref="x",
                  independent_of=("strain",))(lambda: 0)
     assert "a_test_quantity_never_registered" not in declarations()
+
+
+#: the quantities measured in each unit (the Conventions page): a modulus or a stress is an
+#: energy per area, an energy coefficient of the tilt an energy, a length or a tilt angle its own
+UNIT_OF = {"stress": re.compile(r"modulus|stress|asymmetry|jump"),
+           "energy": re.compile(r"energy|landau_(alpha|beta|gamma|cubic|quintic)"),
+           "length": re.compile(r"perimeter|ground_state_size|^edge_length$"),
+           "angle": re.compile(r"tilt|shear_axis|arc_angle$")}
+
+
+@pytest.mark.parametrize("name", sorted(DECLARATIONS))
+def test_every_summary_is_words_and_states_its_units(name):
+    decl = DECLARATIONS[name]
+    assert decl.description and not decl.description.endswith(".")
+    assert not re.search(r"\^|=|\bd\w*/d|sqrt\(", decl.description), decl.description
+    expected = next((u for u, pattern in UNIT_OF.items() if pattern.search(name)), None)
+    if expected is None:
+        return
+    assert decl.units is not None and decl.units.startswith(expected), (name, decl.units)
+    # the paper's bulk modulus (and what is in its convention) is per reference area; every
+    # other modulus, per current area (the Conventions page)
+    paper = name in {"bulk_modulus", "bulk_modulus_jump", "bulk_modulus_asymmetry",
+                     "landau_bulk_modulus"}
+    if expected == "stress":
+        assert decl.units == ("stress per reference area" if paper else "stress"), name
+
+
+def _declare(name, description, units=None):
+    quantity(name, topic="geometry", args=(argument("r"),), description=description,
+             paper_ref="x", units=units)(lambda: 0)
+
+
+@pytest.mark.parametrize("description,units,words", [
+    ("Bulk modulus K(eps) = d^2E/d eps^2", "stress", "formula"),
+    ("The jump, r s0*^2/2", None, "formula"),
+    ("A bulk modulus.", None, "full stop"),
+    ("A bulk modulus of a very particular kind that needs many words to say it", "stress",
+     "characters"),
+    ("A bulk modulus", "pascal", "units"),
+])
+def test_a_summary_that_is_a_formula_or_too_long_is_refused(description, units, words):
+    from derive.core.registry import DeclarationError
+
+    with pytest.raises(DeclarationError, match=words):
+        _declare("toy_refused_summary", description, units)

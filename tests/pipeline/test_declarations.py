@@ -68,10 +68,10 @@ def test_a_dependency_no_variant_reads_is_named(monkeypatch):
 
 def test_depends_and_need_come_together():
     with pytest.raises(TypeError, match="declares depends=.*no need argument"):
-        registry.quantity("toy_without_need", topic="geometry", args=(), description="",
+        registry.quantity("toy_without_need", topic="geometry", args=(), description="x",
                           paper_ref="", depends=("area",))(lambda: 0)
     with pytest.raises(TypeError, match="takes need but declares no depends"):
-        registry.quantity("toy_without_depends", topic="geometry", args=(), description="",
+        registry.quantity("toy_without_depends", topic="geometry", args=(), description="x",
                           paper_ref="")(lambda need: 0)
     assert "toy_without_need" not in registry.declarations()
 

@@ -37,7 +37,8 @@ def test_a_quantity_declared_as_contributing_says_reaches_package_equations_and_
     @registry.quantity("regular_perimeter", topic="geometry",
                        notation=("P_0", "vmregularperimeter"),
                        args=(argument("ell"), argument("n")),
-                       description="Perimeter n ell0 of the regular n-gon of area ell^2",
+                       description="Perimeter of the regular n-gon of linear size ell",
+                       units="length", defined_as="n ell0, the n-gon of area ell^2",
                        paper_ref="section II", depends=("edge_length",),
                        notes="n times the edge length.")
     def regular_perimeter(need):

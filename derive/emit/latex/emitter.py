@@ -84,7 +84,13 @@ def equation(family: Family, variant: Variant, layout: Layout | None = None) -> 
     several = len(rows) > 1
     return {"label": family.label(variant), "rows": rows if several else [],
             "body": "" if several else Layout.body(rows),
-            "description": family.description, "paper_ref": family.paper_ref}
+            "description": _comment(family), "paper_ref": family.paper_ref}
+
+
+def _comment(family) -> str:
+    """What an equation file's header says the quantity is: its summary and definition."""
+    out = family.summary.rstrip(".")
+    return f"{out}; {family.defined_as.rstrip('.')}" if family.defined_as else out
 
 
 def equation_families(registry: Registry):

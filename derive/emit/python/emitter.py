@@ -593,10 +593,7 @@ def _shown_variant(family: Family) -> Variant:
 def _docstring(family: Family, math) -> str:
     """The public function's docstring; ``math(expr)`` writes the displayed equation."""
     general = _shown_variant(family)
-    summary = family.description
-    if family.independent_of:
-        summary += "; independent of " + " and ".join(family.independent_of)
-    lines = [*_wrap(f"{summary}."), ""]
+    lines = [family.summary, ""]
     if not family.bundle:
         shown = textwrap.wrap(f"{family.notation[0]} = {math(general.shown)}", MATH_WIDTH,
                               break_long_words=False, break_on_hyphens=False)
@@ -636,6 +633,8 @@ def _docstring(family: Family, math) -> str:
               "    a bool, None, a complex number, a date or a duration, a numpy.matrix). The",
               "    exception is also a ValueError.", "",
               "Notes", "-----"]
+    if family.defined_as:
+        lines += _wrap(family.defined_as.rstrip(".") + ".") + [""]
     if family.notes:
         lines += _wrap(family.notes) + [""]
     lines += _wrap(CONVENTIONS) + [""]
