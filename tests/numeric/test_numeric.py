@@ -17,6 +17,7 @@ from derive.core.ir import Family, Variant, argument
 from derive.emit.numba.emitter import compiled_kernels
 from derive.emit.python import emitter as python_emitter
 from derive.emit.python import runtime
+from derive.emit.python import source as python_source
 from derive.emit.python.printer import KernelPrinter
 from derive.numeric import KINDS, SharedRoot, SharedRoots, build_kernel
 from derive.numeric import roots as root_kinds
@@ -85,7 +86,7 @@ def _module(kernel, roots) -> dict:
     printer = KernelPrinter()
     lines = []
     for root in roots.all():
-        code = python_emitter.print_root(printer, root)
+        code = python_source.print_root(printer, root)
         lines += [f"def {code.name}({', '.join(code.params)}):", *code.body]
     code = python_emitter.print_kernel(printer, kernel)
     lines.append(f"def {code.name}({', '.join(code.args)}):")
@@ -131,7 +132,7 @@ class HalfRoots:
 
 
 def _half_root_lines(printer, root):
-    code = python_emitter.print_program(printer, root.program("square"))
+    code = python_source.print_program(printer, root.program("square"))
     return [*(f"    {line.lhs} = {line.rhs}" for line in code.lines),
             f"    return np.sqrt({code.result})"]
 
@@ -139,7 +140,7 @@ def _half_root_lines(printer, root):
 def test_a_new_kind_of_root_is_one_module_and_its_printer(monkeypatch):
     monkeypatch.setattr(root_kinds, "KINDS", list(KINDS))
     monkeypatch.setattr("derive.numeric.kernel.KINDS", root_kinds.KINDS)
-    monkeypatch.setitem(python_emitter.ROOT_PRINTERS, "half_root", _half_root_lines)
+    monkeypatch.setitem(python_source.ROOT_PRINTERS, "half_root", _half_root_lines)
     root_kinds.register(HalfRoots())
     roots = SharedRoots()
     expr = HalfRoot(EPS**2 + 1) + 3 * HalfRoot(EPS**2 + 1) ** 2

@@ -47,6 +47,18 @@ def test_the_backends_print_kernels_and_take_no_common_subexpressions_themselves
     assert re.search(r"\bcse\(", (DERIVE / "numeric" / "program.py").read_text())
 
 
+def test_a_backend_never_imports_another_backends_emitter():
+    """What two backends share is a module of its own (the Python source of programs and
+    roots, which NumPy and numba both print), never one backend's emitter."""
+    backends = [p.name for p in (DERIVE / "emit").iterdir() if (p / "emitter.py").is_file()]
+    assert {"python", "numba", "latex", "errata"} <= set(backends)
+    for backend in backends:
+        for path in (DERIVE / "emit" / backend).rglob("*.py"):
+            bad = {m for m in _imports(path) if m.startswith("derive.emit.")
+                   and m.endswith(".emitter") and m != f"derive.emit.{backend}.emitter"}
+            assert not bad, f"{path.relative_to(REPO)} imports {sorted(bad)}"
+
+
 def test_the_references_share_no_code_with_the_derivation():
     for path in (REPO / "reference").rglob("*.py"):
         assert not {m for m in _imports(path) if m.startswith("derive")}, path

@@ -28,12 +28,13 @@ from sympy.functions.elementary.trigonometric import (
 
 from ...core.forms import ConvexRoot, PositiveCubicRoot
 from ...numeric import Program, SharedRoots, build_kernel
+from ...numeric.homogeneity import direction_degrees
 from ...numeric.program import SharedCall, targets
 from ...numeric.rewrites import exact_relational, numerical_form
 from .. import EmitInputs
-from ..python.emitter import Code, RootCode, direction_degrees, print_program, print_root
 from ..python.formatting import format_python
 from ..python.printer import KernelPrinter
+from ..python.source import Code, RootCode, print_program, print_root
 from ..staging import Staging, environment, header_lines
 
 TEMPLATES = Path(__file__).parent / "templates"

@@ -12,49 +12,26 @@ from __future__ import annotations
 
 import textwrap
 from dataclasses import dataclass
-from functools import cache
 from pathlib import Path
 
 import sympy as sp
 
 from ...core.ir import DEFAULT, Argument, Family, Variant
 from ...core.symbols import ARGUMENTS, Domain
-from ...numeric import Kernel, Program, SharedRoot, SharedRoots, build_kernel
+from ...numeric import Kernel, SharedRoots, build_kernel
+from ...numeric.homogeneity import direction_degrees
 from ...numeric.kernel import kernel_name
-from ...numeric.program import targets
 from ...numeric.rewrites import numerical_form
 from .. import EmitInputs
 from ..staging import Staging, environment, header_lines
 from .formatting import format_python
 from .printer import KernelPrinter, float_literal
+from .source import Code, print_program, print_root
 
 TEMPLATES = Path(__file__).parent / "templates"
 PACKAGE = "vmelastic"
 #: the runtime module the emitter copies into the package (real, linted, tested source)
 RUNTIME = Path(__file__).parent / "runtime.py"
-
-
-@dataclass(frozen=True)
-class Line:
-    """One printed statement, with the printer's notes (hi + lo constants) before it."""
-
-    lhs: str
-    rhs: str
-    notes: tuple[str, ...] = ()
-
-
-@dataclass(frozen=True)
-class Code:
-    """A printed program: its statements, its results, and the results' notes (once each,
-    for a single return statement)."""
-
-    lines: tuple[Line, ...]
-    results: tuple[str, ...]
-    result_notes: tuple[str, ...] = ()
-
-    @property
-    def result(self) -> str:
-        return ", ".join(self.results)
 
 
 @dataclass(frozen=True)
@@ -80,15 +57,6 @@ class KernelCode:
 
 
 @dataclass(frozen=True)
-class RootCode:
-    """A printed shared root: the helper's name, parameters and body lines (indented)."""
-
-    name: str
-    params: tuple[str, ...]
-    body: tuple[str, ...]
-
-
-@dataclass(frozen=True)
 class FunctionCode:
     """A printed public function and its kernels (the template's record)."""
 
@@ -103,25 +71,6 @@ class FunctionCode:
     independent_of: tuple[str, ...] = ()
 
 
-def _lhs(printer: KernelPrinter, lhs: sp.Expr) -> str:
-    return ", ".join(printer.doprint(t) for t in targets(lhs))
-
-
-def print_program(printer: KernelPrinter, program: Program) -> Code:
-    """The program printed, with the printer's notes (hi + lo constants) on the statement
-    that made them; a result's notes come after the statements."""
-    lines, notes = [], []
-    printer.take_notes()
-    for lhs, rhs in program.statements:
-        lines.append(Line(_lhs(printer, lhs), printer.doprint(rhs)))
-        lines[-1] = Line(lines[-1].lhs, lines[-1].rhs, tuple(printer.take_notes()))
-    results = []
-    for x in program.results:
-        results.append(printer.doprint(x))
-        notes += [note for note in printer.take_notes() if note not in notes]
-    return Code(tuple(lines), tuple(results), tuple(notes))
-
-
 def print_kernel(printer: KernelPrinter, kernel: Kernel) -> KernelCode:
     terms = tuple(TermCode(t.name, printer.doprint(t.var), print_program(printer, t.body),
                            f"{printer.doprint(t.total)} = _rt.edge_sum({t.name}, "
@@ -129,40 +78,6 @@ def print_kernel(printer: KernelPrinter, kernel: Kernel) -> KernelCode:
                   for t in kernel.sums)
     return KernelCode(kernel.name, kernel.args, kernel.summary, kernel.guarded, terms,
                       print_program(printer, kernel.body))
-
-
-def _block(code: Code, indent: str) -> list[str]:
-    """The statements and the return of a printed program, as lines."""
-    out = []
-    for line in code.lines:
-        out += [f"{indent}# {n}" for n in line.notes] + [f"{indent}{line.lhs} = {line.rhs}"]
-    return out + [f"{indent}# {n}" for n in code.result_notes]
-
-
-def _cubic_root_lines(printer: KernelPrinter, root: SharedRoot) -> list[str]:
-    code = print_program(printer, root.program("coefficients"))
-    return ["    # the positive root of a cubic shared by the kernels below, and its deficit "
-            "1 - root", *_block(code, "    "),
-            f"    return _rt.positive_cubic_root({', '.join(code.results)}, both=True)"]
-
-
-def _convex_root_lines(printer: KernelPrinter, root: SharedRoot) -> list[str]:
-    lines = ["    # the root t > 0 of f(t) = target shared by the kernels below (Newton's "
-             "method from start)"]
-    var = printer.doprint(root.var)
-    for role in ("f", "df"):
-        code = print_program(printer, root.program(role))
-        lines += [f"    def _{role}({var}):", *_block(code, "        "),
-                  f"        return {code.result}", ""]
-    return lines + ["    return _rt.convex_root(_f, _df, target, start)"]
-
-
-#: how this backend prints each kind of shared root (derive.numeric.roots)
-ROOT_PRINTERS = {"positive_cubic_root": _cubic_root_lines, "convex_root": _convex_root_lines}
-
-
-def print_root(printer: KernelPrinter, root: SharedRoot) -> RootCode:
-    return RootCode(root.name, root.params, tuple(ROOT_PRINTERS[root.kind](printer, root)))
 
 
 def _bound_literal(bound: sp.Expr, is_open: bool, upper: bool) -> tuple[str, bool]:
@@ -335,42 +250,6 @@ def _check_lines(family: Family, printer: KernelPrinter) -> list[str]:
     if series is not None:
         lines.append(f"series = ({series},)")
     return lines
-
-
-def direction_degrees(family: Family, expr: sp.Expr) -> tuple[int, ...]:
-    """The degree d of ``expr`` in each of the family's direction vectors: expr(2 a) =
-    2**d expr(a), derived at 40 digits at two points (an angle has degree 0, its gradient in
-    one vector degree -1); a ValueError if ``expr`` is not homogeneous in one of them."""
-    return _degrees(sp.sympify(expr), family.directions)
-
-
-@cache
-def _degrees(expr: sp.Expr, groups: tuple[tuple[str, ...], ...]) -> tuple[int, ...]:
-    import mpmath
-
-    symbols = sorted(expr.free_symbols, key=lambda s: s.name)
-    f = sp.lambdify(symbols, expr, "mpmath")
-    out = []
-    with mpmath.workdps(40):
-        for group in groups:
-            found = set()
-            for seed in range(6):
-                point = {s: mpmath.mpf(((7 * k + 3 * seed) % 11) - 5) / 7 + mpmath.mpf(seed) / 13
-                         for k, s in enumerate(symbols)}
-                base = f(*(point[s] for s in symbols))
-                scaled = f(*(2 * point[s] if s.name in group else point[s] for s in symbols))
-                if base == 0 or not mpmath.isfinite(base):
-                    continue
-                d = mpmath.log(abs(scaled / base), 2)
-                if abs(d - mpmath.nint(d)) > mpmath.mpf(10) ** -30 or scaled / base < 0:
-                    raise ValueError(f"{expr} is not homogeneous in {group}")
-                found.add(int(mpmath.nint(d)))
-                if len(found) == 1 and seed >= 1:
-                    break
-            if len(found) != 1:
-                raise ValueError(f"no degree of {expr} in {group} found")
-            out.append(found.pop())
-    return tuple(out)
 
 
 def directions_constant(family: Family, variant: Variant) -> tuple[str, str] | None:
