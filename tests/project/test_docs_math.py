@@ -79,8 +79,8 @@ def paragraphs(text: str) -> list[tuple[int, str]]:
 
 
 def _closing(text: str, opening: str, start: int) -> int:
-    """Where the unescaped ``opening`` that closes the span opened before ``start`` begins,
-    or -1."""
+    """The index of the first unescaped ``opening`` (the delimiter that closes a math span)
+    at or after ``start``, or -1 if the span is never closed."""
     k = start
     while True:
         k = text.find(opening, k)
