@@ -17,9 +17,6 @@ DOCS = REPO / "docs"
 # the pages the build writes are in folders of their own (docs/_ext/vmdocs.py): a page at the
 # top of docs/ is written by hand
 PAGES = sorted(path.name for path in DOCS.glob("*.md"))
-# a page whose mathematics is still written in Unicode; remove it here once converted (its
-# test then runs, and fails here first if the page is converted while still listed)
-NOT_YET_CONVERTED = {"errata.md"}
 
 # characters that are mathematics in this project's prose; typography stays allowed
 # (en and em dashes, the ellipsis, arrows between code spans, the degree sign after a number)
@@ -154,21 +151,13 @@ def unbalanced_dollars(text: str) -> list[str]:
     return found
 
 
-def _page(name: str):
-    marks = ()
-    if name in NOT_YET_CONVERTED:
-        marks = pytest.mark.xfail(strict=True, reason="its mathematics is still Unicode")
-    return pytest.param(name, marks=marks)
-
-
 def test_the_pages_are_found_and_none_is_generated():
-    assert {"conventions.md", "quantities.md", "index.md"} <= set(PAGES)
-    assert not NOT_YET_CONVERTED - set(PAGES)
+    assert {"conventions.md", "quantities.md", "errata.md", "index.md"} <= set(PAGES)
     generated = {"api", "catalogue", "examples"}
     assert not {path.parent.name for path in DOCS.glob("*.md")} & generated
 
 
-@pytest.mark.parametrize("name", [_page(name) for name in PAGES])
+@pytest.mark.parametrize("name", PAGES)
 def test_a_hand_written_page_writes_its_mathematics_as_math_spans(name):
     found = unicode_mathematics((DOCS / name).read_text(encoding="utf-8"))
     assert not found, f"docs/{name}: Unicode mathematics outside $...$:\n" + "\n".join(found)
