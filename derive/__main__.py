@@ -8,7 +8,7 @@ import signal
 import sys
 
 from .core import registry
-from .pipeline import destination
+from .pipeline import destination, processes
 from .pipeline import run as pipeline
 from .pipeline import scene as scenes
 
@@ -63,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     signal.signal(signal.SIGTERM, _terminated)
     signal.signal(signal.SIGINT, _interrupted)
+    processes.take_interrupts()  # and neither is blocked, whatever the caller passed on
     try:
         pipeline.run(chosen, out, quiet=args.quiet, use_cache=not args.no_cache,
                      jobs=args.jobs, before_commit=_raise_if_signalled)

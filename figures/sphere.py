@@ -230,6 +230,7 @@ def main(argv=None) -> int:
     except ValueError as err:
         parser.error(str(err))
     start = time.perf_counter()
+    processes.take_interrupts()  # Ctrl-C stops the sweep, whatever the caller ignored
     try:
         rows = sweep(tasks(args.max_cells), args.jobs)
     except KeyboardInterrupt:

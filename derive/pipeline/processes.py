@@ -60,6 +60,17 @@ def start_worker(parent: int | None) -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
+def take_interrupts() -> None:
+    """Let Ctrl-C (SIGINT) and SIGTERM reach this process whatever it inherited: a parent
+    that ignores SIGINT (a shell's background job, a test runner) or blocks it passes that
+    on through exec, and the run would then not stop. SIGINT raises KeyboardInterrupt; a
+    handler already installed is kept."""
+    if hasattr(signal, "pthread_sigmask"):
+        signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    if signal.getsignal(signal.SIGINT) in (signal.SIG_IGN, signal.SIG_DFL, None):
+        signal.signal(signal.SIGINT, signal.default_int_handler)
+
+
 @contextlib.contextmanager
 def pool(workers: int, initializer: Callable[..., None] = start_worker,
          initargs: tuple | None = None) -> Iterator[ProcessPoolExecutor]:

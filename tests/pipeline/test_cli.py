@@ -55,13 +55,22 @@ def test_a_destination_in_the_way_is_refused_before_anything_is_written(tmp_path
     assert not (out / "generated" / "vmelastic").exists()  # nothing half-written
 
 
-@pytest.mark.parametrize("sig,status,word", [(signal.SIGINT, 130, "interrupted"),
-                                             (signal.SIGTERM, 143, "terminated")])
-def test_a_signal_ends_the_run_with_one_line_and_its_status(tmp_path, sig, status, word):
+def _blocking_signals() -> None:
+    """What a careless parent passes on through exec: the signals ignored and blocked."""
+    for s in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(s, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+
+
+@pytest.mark.parametrize("sig,status,word,inherited", [
+    (signal.SIGINT, 130, "interrupted", None), (signal.SIGTERM, 143, "terminated", None),
+    (signal.SIGINT, 130, "interrupted", _blocking_signals)], ids=["int", "term", "int-blocked"])
+def test_a_signal_ends_the_run_with_one_line_and_its_status(tmp_path, sig, status, word,
+                                                           inherited):
     out = tmp_path / "out"
     proc = subprocess.Popen([sys.executable, "-m", "derive", "--scene", "fig2b", "--out",
                              str(out), "--no-cache", "--jobs", "2"], cwd=REPO,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=inherited)
     # the signal comes while families are being derived: after the first one is reported
     # (a fixed delay raced with a loaded machine's start-up)
     first = proc.stderr.readline()

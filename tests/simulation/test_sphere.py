@@ -266,7 +266,16 @@ def test_a_partial_sweep_never_replaces_the_committed_table_unasked(tmp_path):
     assert sweep.destination(12, str(sweep.OUT), True) == sweep.OUT
 
 
-def test_an_interrupted_sweep_stops_its_workers_at_once_and_writes_nothing(tmp_path):
+def _ignoring_interrupts() -> None:
+    """What a shell's background job or a careless parent passes on through exec."""
+    import signal
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+
+
+@pytest.mark.parametrize("inherited", [None, _ignoring_interrupts], ids=["as-is", "ignored"])
+def test_an_interrupted_sweep_stops_its_workers_at_once_and_writes_nothing(tmp_path, inherited):
     import signal
     import subprocess
     import sys
@@ -275,7 +284,7 @@ def test_an_interrupted_sweep_stops_its_workers_at_once_and_writes_nothing(tmp_p
 
     proc = subprocess.Popen([sys.executable, "figures/sphere.py", "--max-cells", "50",
                              "--jobs", "2", "--out", str(tmp_path)], cwd=REPO,
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=inherited)
     first = proc.stderr.readline()  # a worker is relaxing a tiling
     assert first.strip(), first
     proc.send_signal(signal.SIGINT)  # to the parent alone
