@@ -34,7 +34,7 @@ from derive.core.forms import MPMATH_FORMS  # noqa: E402
 from derive.core.registry import Registry  # noqa: E402
 from derive.core.symbols import ell, eps, kappa, r, s0, theta  # noqa: E402
 from derive.physics import geometry  # noqa: E402
-from tests.numerics import vertex_points  # noqa: E402
+from tests.support.numerics import vertex_points  # noqa: E402
 from vmelastic import _runtime  # noqa: E402
 
 try:
@@ -229,8 +229,9 @@ def _unchecked(measure):
 
 #: typical values of each argument for the memory sweep (scalar integers keep defaults)
 TYPICAL = {"eps": (-0.3, 0.3), "theta": (-1.2, 1.2), "ell": (0.5, 1.5), "ell0": (0.5, 2.0),
-           "s0": (3.0, 4.5), "r": (0.1, 10.0), "phi": (-3.0, 3.0), "strain": (0.01, 0.5),
-           "x": (-0.5, 0.5), "y": (-0.5, 0.5), "curvature": (-1.0, 1.0),
+           "s0": (3.0, 4.5), "r": (0.1, 10.0), "phi": (-3.0, 3.0), "eps_abs": (0.01, 0.5),
+           "x": (-0.5, 0.5), "y": (-0.5, 0.5), "xa": (-0.5, 0.5), "ya": (-0.5, 0.5),
+           "xb": (0.6, 1.5), "yb": (0.6, 1.5), "curvature": (-1.0, 1.0),
            "kappa": (-1.0, 1.0), "curvature_area": (-2.0, 2.0), "radius": (0.5, 2.0),
            "cells": (50.0, 1000.0)}
 N_MEMORY = 10**7
