@@ -10,8 +10,8 @@ SymPy 1.14.0
 Each public function takes float arrays (or scalars) that broadcast together, and returns
 what the NumPy function of the same name returns for that variant, to rounding: the same
 common subexpressions, evaluated per point with error_model="numpy" and no fastmath. The
-roots the kernels share (the helpers below) are solved once per call, over the whole arrays,
-by the package's runtime, as the NumPy functions solve them. No domain checks are made here:
+roots the kernels share (the helpers below) are solved once per call, before the loop, block
+by block, by the package's runtime, as the NumPy functions solve them. No domain checks are made here:
 validate with the NumPy functions first.
 """
 
@@ -142,6 +142,24 @@ def _prepare(*args):
         else np.array(np.broadcast_to(a, shape), order="C").reshape(-1)
         for a in arrays
     ]
+
+
+def _by_blocks(helper, *arrays):
+    # a shared root solved block by block of the runtime's BLOCK points, as the NumPy
+    # functions solve it: the same values as over the whole arrays, without whole-array
+    # temporaries (out of cache they cost more than the compiled loop itself)
+    size = arrays[0].shape[0]
+    if size <= _rt.BLOCK:
+        return helper(*arrays)
+    outs = None
+    for start in range(0, size, _rt.BLOCK):
+        part = helper(*(a[start : start + _rt.BLOCK] for a in arrays))
+        part = part if isinstance(part, tuple) else (part,)
+        if outs is None:
+            outs = [np.empty(size) for _ in part]
+        for out, values in zip(outs, part):
+            out[start : start + _rt.BLOCK] = values
+    return outs[0] if len(outs) == 1 else tuple(outs)
 
 
 def _results(shape, outs):
@@ -388,7 +406,7 @@ def bulk_modulus__n3(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n3, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n3_parallel if parallel else _bulk_modulus__n3_serial)(
         *flat, root0, deficit0, *outs
@@ -438,7 +456,7 @@ def bulk_modulus__n4(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n4, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n4_parallel if parallel else _bulk_modulus__n4_serial)(
         *flat, root0, deficit0, *outs
@@ -495,7 +513,7 @@ def bulk_modulus__n5(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n5, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n5_parallel if parallel else _bulk_modulus__n5_serial)(
         *flat, root0, deficit0, *outs
@@ -552,7 +570,7 @@ def bulk_modulus__n6(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n6, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n6_parallel if parallel else _bulk_modulus__n6_serial)(
         *flat, root0, deficit0, *outs
@@ -609,7 +627,7 @@ def bulk_modulus__n7(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n7, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n7_parallel if parallel else _bulk_modulus__n7_serial)(
         *flat, root0, deficit0, *outs
@@ -666,7 +684,7 @@ def bulk_modulus__n8(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n8, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n8_parallel if parallel else _bulk_modulus__n8_serial)(
         *flat, root0, deficit0, *outs
@@ -725,7 +743,7 @@ def bulk_modulus__n10(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n10, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n10_parallel if parallel else _bulk_modulus__n10_serial)(
         *flat, root0, deficit0, *outs
@@ -784,7 +802,7 @@ def bulk_modulus__n12(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.bulk_modulus first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n12, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_bulk_modulus__n12_parallel if parallel else _bulk_modulus__n12_serial)(
         *flat, root0, deficit0, *outs
@@ -2863,7 +2881,7 @@ def landau_alpha__n3(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n3, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n3_parallel if parallel else _landau_alpha__n3_serial)(
         *flat, root0, deficit0, *outs
@@ -2921,7 +2939,7 @@ def landau_alpha__n3_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n3, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n3_phidefault_parallel if parallel else _landau_alpha__n3_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -2975,7 +2993,7 @@ def landau_alpha__n4(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n4, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n4_parallel if parallel else _landau_alpha__n4_serial)(
         *flat, root0, deficit0, *outs
@@ -3029,7 +3047,7 @@ def landau_alpha__n4_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n4, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n4_phidefault_parallel if parallel else _landau_alpha__n4_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3086,7 +3104,7 @@ def landau_alpha__n5(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n5, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n5_parallel if parallel else _landau_alpha__n5_serial)(
         *flat, root0, deficit0, *outs
@@ -3144,7 +3162,7 @@ def landau_alpha__n5_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n5, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n5_phidefault_parallel if parallel else _landau_alpha__n5_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3201,7 +3219,7 @@ def landau_alpha__n6(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n6, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n6_parallel if parallel else _landau_alpha__n6_serial)(
         *flat, root0, deficit0, *outs
@@ -3259,7 +3277,7 @@ def landau_alpha__n6_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n6, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n6_phidefault_parallel if parallel else _landau_alpha__n6_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3316,7 +3334,7 @@ def landau_alpha__n7(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n7, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n7_parallel if parallel else _landau_alpha__n7_serial)(
         *flat, root0, deficit0, *outs
@@ -3374,7 +3392,7 @@ def landau_alpha__n7_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n7, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n7_phidefault_parallel if parallel else _landau_alpha__n7_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3431,7 +3449,7 @@ def landau_alpha__n8(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n8, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n8_parallel if parallel else _landau_alpha__n8_serial)(
         *flat, root0, deficit0, *outs
@@ -3489,7 +3507,7 @@ def landau_alpha__n8_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n8, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n8_phidefault_parallel if parallel else _landau_alpha__n8_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3546,7 +3564,7 @@ def landau_alpha__n10(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n10, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n10_parallel if parallel else _landau_alpha__n10_serial)(
         *flat, root0, deficit0, *outs
@@ -3604,7 +3622,7 @@ def landau_alpha__n10_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n10, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n10_phidefault_parallel if parallel else _landau_alpha__n10_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3661,7 +3679,7 @@ def landau_alpha__n12(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n12, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n12_parallel if parallel else _landau_alpha__n12_serial)(
         *flat, root0, deficit0, *outs
@@ -3719,7 +3737,7 @@ def landau_alpha__n12_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_alpha first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n12, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_alpha__n12_phidefault_parallel if parallel else _landau_alpha__n12_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3782,7 +3800,7 @@ def landau_beta__n3(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n3, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n3_parallel if parallel else _landau_beta__n3_serial)(
         *flat, root0, deficit0, *outs
@@ -3845,7 +3863,7 @@ def landau_beta__n3_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n3(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n3, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n3_phidefault_parallel if parallel else _landau_beta__n3_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -3904,7 +3922,7 @@ def landau_beta__n4(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n4, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n4_parallel if parallel else _landau_beta__n4_serial)(
         *flat, root0, deficit0, *outs
@@ -3963,7 +3981,7 @@ def landau_beta__n4_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n4(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n4, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n4_phidefault_parallel if parallel else _landau_beta__n4_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4026,7 +4044,7 @@ def landau_beta__n5(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n5, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n5_parallel if parallel else _landau_beta__n5_serial)(
         *flat, root0, deficit0, *outs
@@ -4089,7 +4107,7 @@ def landau_beta__n5_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n5(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n5, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n5_phidefault_parallel if parallel else _landau_beta__n5_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4152,7 +4170,7 @@ def landau_beta__n6(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n6, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n6_parallel if parallel else _landau_beta__n6_serial)(
         *flat, root0, deficit0, *outs
@@ -4215,7 +4233,7 @@ def landau_beta__n6_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n6(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n6, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n6_phidefault_parallel if parallel else _landau_beta__n6_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4278,7 +4296,7 @@ def landau_beta__n7(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n7, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n7_parallel if parallel else _landau_beta__n7_serial)(
         *flat, root0, deficit0, *outs
@@ -4341,7 +4359,7 @@ def landau_beta__n7_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n7(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n7, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n7_phidefault_parallel if parallel else _landau_beta__n7_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4402,7 +4420,7 @@ def landau_beta__n8(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n8, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n8_parallel if parallel else _landau_beta__n8_serial)(
         *flat, root0, deficit0, *outs
@@ -4465,7 +4483,7 @@ def landau_beta__n8_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n8(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n8, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n8_phidefault_parallel if parallel else _landau_beta__n8_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4528,7 +4546,7 @@ def landau_beta__n10(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n10, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n10_parallel if parallel else _landau_beta__n10_serial)(
         *flat, root0, deficit0, *outs
@@ -4592,7 +4610,7 @@ def landau_beta__n10_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n10(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n10, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n10_phidefault_parallel if parallel else _landau_beta__n10_phidefault_serial)(
         *flat, root0, deficit0, *outs
@@ -4655,7 +4673,7 @@ def landau_beta__n12(eps, s0, r, phi, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r, phi)
-    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n12, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n12_parallel if parallel else _landau_beta__n12_serial)(
         *flat, root0, deficit0, *outs
@@ -4719,7 +4737,7 @@ def landau_beta__n12_phidefault(eps, s0, r, *, parallel=False):
     No domain checks: validate with vmelastic.landau_beta first.
     """
     shape, flat = _prepare(eps, s0, r)
-    root0, deficit0 = _positive_cubic_root__n12(flat[1], flat[2])
+    root0, deficit0 = _by_blocks(_positive_cubic_root__n12, flat[1], flat[2])
     outs = [np.empty(flat[0].shape) for _ in range(1)]
     (_landau_beta__n12_phidefault_parallel if parallel else _landau_beta__n12_phidefault_serial)(
         *flat, root0, deficit0, *outs

@@ -151,3 +151,17 @@ def test_compiled_kernels_return_floats_for_scalars_and_accept_one_element_array
         assert len(many) == 7 and all(type(x) is float for x in many)
         rows = compiled.bulk_modulus__n6(np.array([[0.01], [0.02]]), np.array([3.6]), 1.0)
         assert rows.shape == (2, 1)
+
+
+@pytest.mark.parametrize("name", ["bulk_modulus__n6", "landau_beta__n5_phidefault"])
+def test_a_root_solved_by_blocks_gives_the_roots_of_one_solve(name, monkeypatch):
+    """Beyond one block the shared root is solved block by block (the last block partial):
+    the values are those of the same helper over the whole arrays at once."""
+    runtime = compiled._rt  # the package's runtime, which owns BLOCK
+    size = 2 * runtime.BLOCK + 123
+    args = [rng.uniform(-0.3, 0.3, size), rng.uniform(3.0, 4.5, size),
+            10 ** rng.uniform(-2, 2, size)]
+    blocked = getattr(compiled, name)(*args)
+    monkeypatch.setattr(runtime, "BLOCK", size)  # one block: the whole arrays
+    whole = getattr(compiled, name)(*args)
+    assert np.array_equal(blocked, whole)

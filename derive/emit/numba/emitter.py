@@ -6,7 +6,7 @@ same common subexpressions per point in scalar code; fastmath is off, so results
 NumPy kernels to rounding. The module is ``vmelastic.compiled``; importing it needs numba,
 importing ``vmelastic`` does not. The kernels are the numerical stage's (:mod:`derive.numeric`:
 the same rewrites, common subexpressions and shared roots as the NumPy backend's), printed as
-scalar code. A kernel's shared roots are solved before its loop, over the whole arrays, by
+scalar code. A kernel's shared roots are solved before its loop, block by block, by
 the module's helpers (printed as the NumPy backend prints them, calling the same runtime), and
 read per point: each root once, and the same roots as the NumPy functions. The benchmark's
 floor kernels (``bench/floors.py``) are built from :func:`compiled_kernels` too, and are not
@@ -157,7 +157,7 @@ def compiled_kernels(registry, names: tuple[str, ...],
                                      f"({call.helper}) cannot be solved before the loop")
                 outs = [t.name for t in targets(lhs)]
                 given = ", ".join(f"flat[{kernel.args.index(a.name)}]" for a in call.inputs)
-                pre.append(f"{', '.join(outs)} = {call.helper}({given})")
+                pre.append(f"{', '.join(outs)} = _by_blocks({call.helper}, {given})")
                 solved += outs
             body = Program(tuple((lhs, e) for lhs, e in kernel.body.statements
                                  if not isinstance(e, SharedCall)), kernel.body.results)
