@@ -103,7 +103,7 @@ def floors():
 
     from tests.conftest import shared_registry
 
-    return floor_module.load(shared_registry(), ("perimeter_with_derivatives",))
+    return floor_module.load(shared_registry(), ("perimeter_with_derivatives", "bulk_modulus"))
 
 
 def test_floor_kernels_move_the_same_data(floors):
@@ -122,6 +122,16 @@ def test_library_call_floor_makes_the_kernels_library_calls(floors):
     assert len(outs) == 5
     want = np.tan(t)
     assert np.all(np.abs(outs[0] - want) <= 4 * EPS * np.abs(want))
+
+
+def test_the_floors_of_a_kernel_with_a_shared_root_solve_it_as_the_kernel_does(floors):
+    """The bulk modulus's calls floor solves the ground-state cubic before its loop, as the
+    compiled kernel does, over more than one block."""
+    size = 2 * compiled._rt.BLOCK + 5
+    args = [rng.uniform(-0.3, 0.3, size), rng.uniform(3.0, 4.5, size), np.full(size, 1.0)]
+    outs = floors.bulk_modulus__n6_calls_floor(*args)
+    outs = list(outs) if isinstance(outs, (list, tuple)) else [outs]
+    assert all(o.shape == (size,) and np.all(np.isfinite(o)) for o in outs)
 
 
 def test_floor_kernels_are_not_shipped():
