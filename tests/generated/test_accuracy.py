@@ -19,9 +19,8 @@ import vmelastic as vm
 from derive.core.forms import ConvexRoot
 from derive.core.ir import DEFAULT
 from derive.numeric.rewrites import dag_atoms
-
-from tests.support import numerics
 from tests.conftest import shared_registry
+from tests.support import numerics
 
 EPS = 2.0**-53
 ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
@@ -135,7 +134,7 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
                     continue
                 err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
                 if err > ULP_BOUND:
-                    kappa = numerics.condition(expr, symbols, args, k, ref)
+                    kappa = numerics.condition(expr, symbols, args, k, ref, refs_of)
                 else:
                     kappa = mpmath.mpf(0)
                 assert err <= ULP_BOUND * (1 + kappa), (

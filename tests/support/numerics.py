@@ -31,18 +31,32 @@ def outputs(expr: sp.Expr) -> list[sp.Expr]:
 def reference(expr: sp.Expr, symbols: tuple[sp.Symbol, ...]):
     """The expression (each output of a tuple) as an mpmath function of ``symbols``.
 
-    Derived expressions are DAGs: common subexpressions are computed once (lambdify's cse),
-    except in a sum over edges, whose terms cse would hoist out of the sum."""
+    Derived expressions are DAGs: common subexpressions are computed once, except in a sum
+    over edges, whose terms a common-subexpression pass would hoist out of the sum. The pass
+    is SymPy's raw tree CSE (:func:`_shared`), not ``lambdify(cse=True)``, whose Add/Mul/Pow
+    canonicalisation re-evaluates powers of sums and costs 0.3-17 s on one large expression,
+    depending on the hash seed."""
     from derive.numeric.rewrites import dag_atoms
 
-    shared = not dag_atoms(expr, sp.Sum)
+    shared = _shared if not dag_atoms(expr, sp.Sum) else False
     return [sp.lambdify(symbols, out, modules=MODULES, cse=shared) for out in outputs(expr)]
 
 
+def _shared(expr):
+    """``expr``'s common subexpressions as (replacements, reduced expression), the form
+    lambdify's ``cse`` argument takes."""
+    from sympy.simplify.cse_main import tree_cse
+
+    replacements, reduced = tree_cse([expr], sp.numbered_symbols("_shared"), opt_subs={},
+                                     order="none")
+    return replacements, reduced[0]
+
+
 def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int = 0,
-              value=None):
-    """sum_i |x_i df/dx_i| / |f| at ``args`` (mpf, at the caller's precision)."""
-    f = reference(expr, symbols)[k]
+              value=None, functions=None):
+    """sum_i |x_i df/dx_i| / |f| at ``args`` (mpf, at the caller's precision); ``functions``:
+    the expression's :func:`reference` if the caller has it (lambdify is the slow part)."""
+    f = (reference(expr, symbols) if functions is None else functions)[k]
     value = f(*args) if value is None else value
     if value == 0:
         return mpmath.inf

@@ -112,7 +112,8 @@ def evaluate(vm, fam, case_name):
         symbols = tuple(a.symbol for a in free)
         with mpmath.workdps(50):
             args = [mpmath.mpf(point[a.name]) for a in free]
-            refs = [f(*args) for f in numerics.reference(expr, symbols)]
+            functions = numerics.reference(expr, symbols)
+            refs = [f(*args) for f in functions]
             many = isinstance(got, tuple)
             for k, (g, ref) in enumerate(zip(got if many else (got,), refs, strict=True)):
                 if mpmath.isnan(ref):
@@ -120,6 +121,6 @@ def evaluate(vm, fam, case_name):
                 err = float(abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS)
                 kappa = 0.0
                 if err > 16:
-                    kappa = float(numerics.condition(expr, symbols, args, k, ref))
+                    kappa = float(numerics.condition(expr, symbols, args, k, ref, functions))
                 worst = max(worst, (err, kappa))
     return worst
