@@ -31,6 +31,7 @@ from functools import cache
 
 import sympy as sp
 
+from ..core.construct import quotient
 from ..core.decide import vanishes
 from ..core.ir import SeriesRange, argument
 from ..core.registry import Form, Orders, Sides, Values, quantity
@@ -628,7 +629,9 @@ def sphere_critical_shift(order, n, need):
     # would cancel at large N (and SymPy distributes an integer s0*, 4 for the square, over
     # the difference, where the numerical stage no longer sees it)
     excess = sp.expand(ratio - 1)
-    return Form(sstar * excess / (sp.sqrt(1 + excess) + 1), sstar * (sp.sqrt(ratio) - 1))
+    # (built as the evaluated quotient is, without its sign queries: 0.4-17 s a variant)
+    return Form(quotient(sstar * excess, sp.sqrt(1 + excess) + 1),
+                sstar * (sp.sqrt(ratio) - 1))
 
 
 @quantity("sphere_geodesic_shape_index", notation=(r"s_{\mathrm{geo}}", "vmspheregeoshape"),
