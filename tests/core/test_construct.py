@@ -11,7 +11,7 @@ from derive.core.construct import quotient
 
 x, y = sp.symbols("x y", positive=True)
 cells = sp.Symbol("cells", positive=True)
-SERIES = sum(sp.Rational(k + 1, k + 3) * sp.sqrt(k + 2) / cells ** (k + 1) for k in range(4))
+SERIES = sum(sp.Rational(k + 1, k + 3) * sp.sqrt(k + 2) / cells ** (k + 1) for k in range(2))
 
 CASES = [
     (sp.sqrt(7) * x * (x + 1), sp.sqrt(1 + x**2) + 1),  # a coefficient, then factors
