@@ -7,6 +7,9 @@ They change *how* an expression is evaluated, never *what* it is:
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
 * ``exp(x) - 1`` and ``1 - exp(x)`` become ``expm1(x)`` and ``-expm1(x)`` (the same);
 * ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
+* a negative power ``x**-k`` (k >= 2) of an argument bounded below by 1 is evaluated as
+  ``(1/x)**k`` (``Reciprocal``): it underflows gracefully where ``x**k`` would overflow
+  (``1/x**2`` at x > 1e154 warned and relied on 1/inf = 0);
 * ``atan2(y, x)`` is held inert (``Atan2``): the value is the same, but the rewrites and CSE
   that rebuild it no longer ask SymPy for the signs of its (large) arguments each time;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
@@ -63,6 +66,33 @@ class Atan2(sp.Function):
 
     def _eval_evalf(self, prec):
         return sp.atan2(*self.args)._eval_evalf(prec)
+
+
+class Reciprocal(sp.Function):
+    """1/x held inert, so that (1/x)**k is not rebuilt into x**-k: for an x bounded below by
+    1 the power of the reciprocal cannot overflow, where x**k overflows for x > 1e308**(1/k).
+    Prints as a parenthesised division; evaluates numerically as 1/x."""
+
+    nargs = 1
+
+    def fdiff(self, argindex=1):
+        return -self**2
+
+    def _eval_evalf(self, prec):
+        return sp.Pow(self.args[0], -1)._eval_evalf(prec)
+
+
+def reciprocal_powers(expr: sp.Expr, large: frozenset = frozenset()) -> sp.Expr:
+    """x**-k (an integer k >= 2) becomes Reciprocal(x)**k for each symbol x of ``large`` (the
+    arguments whose domain is bounded below by 1)."""
+    if not large:
+        return expr
+
+    def is_candidate(e):
+        return e.is_Pow and e.base in large and e.exp.is_Integer and e.exp <= -2
+
+    return dag_replace(expr, is_candidate, lambda e: Reciprocal(e.base) ** -e.exp,
+                       rule=("reciprocal powers", large))
 
 
 def inert_atan2(expr: sp.Expr) -> sp.Expr:
@@ -360,10 +390,14 @@ def shifted_angles(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
 
 
 @memoised("numerical_form", valid=lambda kept: isinstance(kept, sp.Basic))
-def numerical_form(expr: sp.Expr, exact: frozenset = frozenset()) -> sp.Expr:
-    """The rewrites above, in order."""
-    return freeze_constants(to_hypot(exp_minus_one(root_minus_one(shifted_angles(
-        inert_atan2(expr), exact)))))
+def numerical_form(expr: sp.Expr, exact: frozenset = frozenset(),
+                   large: frozenset = frozenset()) -> sp.Expr:
+    """The rewrites above, in order; ``exact``: the integer symbols (their angles are kept
+    exact), ``large``: the symbols bounded below by 1 (their negative powers are taken of
+    their reciprocals)."""
+    # the reciprocals last: folding constants merges like terms into the powers they take
+    return reciprocal_powers(freeze_constants(to_hypot(exp_minus_one(root_minus_one(
+        shifted_angles(inert_atan2(expr), exact))))), large)
 
 
 _FLIPPED = {">=": "<=", "<=": ">=", ">": "<", "<": ">"}

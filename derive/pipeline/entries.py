@@ -69,7 +69,7 @@ def _sympy_classes() -> dict[str, type]:
     from ..numeric import program, rewrites
 
     for form in (forms.PositiveCubicRoot, forms.ConvexRoot, rewrites.Hypot, rewrites.Atan2,
-                 program.SharedCall, cfunctions.expm1, cfunctions.log1p):
+                 rewrites.Reciprocal, program.SharedCall, cfunctions.expm1, cfunctions.log1p):
         out[form.__name__] = form
     return out
 

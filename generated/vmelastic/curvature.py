@@ -3707,7 +3707,7 @@ def _sphere_critical_shape_index__order1_n8(cells):
 
 
 def _sphere_critical_shape_index__order2(cells, n):
-    # sphere_critical_shape_index, fixed: order = 2; 37 operations, 5 intermediates
+    # sphere_critical_shape_index, fixed: order = 2; 42 operations, 5 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
     x2 = 6.2831853071795862 * x0
@@ -3718,234 +3718,254 @@ def _sphere_critical_shape_index__order2(cells, n):
         * np.sqrt(n)
         * np.sqrt(
             1
-            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x2) + 1 / 3) / (cells * x3)
             + 5.2637890139143249
             * ((8 / 45) * x4**4 - 4 / 9 * x4**2 + 1 / 3)
-            / (cells**2 * n**2 * x3**2)
+            * (1 / cells) ** 2
+            / (n**2 * x3**2)
+            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x2) + 1 / 3) / (cells * x3)
         )
         * np.sqrt(np.tan(x1))
     )
 
 
 def _sphere_critical_shape_index__order2_n3(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 3; 8 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 2, n = 3; 9 operations, 0 intermediates
     return 4.559014113909555 * np.sqrt(
-        1 - 0.40306652538538174 / cells + 0.077982059465397408 / cells**2
+        0.077982059465397408 * (1 / cells) ** 2 + 1 - 0.40306652538538174 / cells
     )
 
 
 def _sphere_critical_shape_index__order2_n4(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 4; 8 operations, 0 intermediates
-    return 4 * np.sqrt(1 - 0.3490658503988659 / cells + 0.051175726524167048 / cells**2)
+    # sphere_critical_shape_index, fixed: order = 2, n = 4; 9 operations, 0 intermediates
+    return 4 * np.sqrt(0.051175726524167048 * (1 / cells) ** 2 + 1 - 0.3490658503988659 / cells)
 
 
 def _sphere_critical_shape_index__order2_n5(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 5; 8 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 2, n = 5; 9 operations, 0 intermediates
     return 3.8119352775338693 * np.sqrt(
-        1 - 0.33899099240356328 / cells + 0.046789235679238442 / cells**2
+        0.046789235679238442 * (1 / cells) ** 2 + 1 - 0.33899099240356328 / cells
     )
 
 
 def _sphere_critical_shape_index__order2_n6(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 6; 8 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 2, n = 6; 9 operations, 0 intermediates
     return 3.7224194364083982 * np.sqrt(
-        1 - 0.33588877115448479 / cells + 0.045489534688148481 / cells**2
+        0.045489534688148481 * (1 / cells) ** 2 + 1 - 0.33588877115448479 / cells
     )
 
 
 def _sphere_critical_shape_index__order2_n7(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 7; 8 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 2, n = 7; 9 operations, 0 intermediates
     return 3.6720688074450352 * np.sqrt(
-        1 - 0.33466133933463565 / cells + 0.044983827064919567 / cells**2
+        0.044983827064919567 * (1 / cells) ** 2 + 1 - 0.33466133933463565 / cells
     )
 
 
 def _sphere_critical_shape_index__order2_n8(cells):
-    # sphere_critical_shape_index, fixed: order = 2, n = 8; 8 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 2, n = 8; 9 operations, 0 intermediates
     return 3.6407188844978187 * np.sqrt(
-        1 - 0.33409329249740349 / cells + 0.044751859409832645 / cells**2
+        0.044751859409832645 * (1 / cells) ** 2 + 1 - 0.33409329249740349 / cells
     )
 
 
 def _sphere_critical_shape_index__order3(cells, n):
-    # sphere_critical_shape_index, fixed: order = 3; 56 operations, 6 intermediates
+    # sphere_critical_shape_index, fixed: order = 3; 64 operations, 7 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
     x2 = 6.2831853071795862 * x0
     x3 = np.sin(x2)
-    x4 = np.sin(x1)
-    x5 = np.cos(x1)
+    x4 = 1 / cells
+    x5 = np.sin(x1)
+    x6 = np.cos(x1)
     return (
         2
         * np.sqrt(n)
         * np.sqrt(
             1
-            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x2) + 1 / 3) / (cells * x3)
             + 5.2637890139143249
-            * ((8 / 45) * x4**4 - 4 / 9 * x4**2 + 1 / 3)
-            / (cells**2 * n**2 * x3**2)
+            * x4**2
+            * ((8 / 45) * x5**4 - 4 / 9 * x5**2 + 1 / 3)
+            / (n**2 * x3**2)
             - 3.1498439802209339
-            * ((1 / 28) * x4**6 + (3 / 20) * x5**6 - 1 / 20 * x5**4 + (3 / 20) * x5**2)
-            / (cells**3 * n**3 * x3**3)
+            * x4**3
+            * ((1 / 28) * x5**6 + (3 / 20) * x6**6 - 1 / 20 * x6**4 + (3 / 20) * x6**2)
+            / (n**3 * x3**3)
+            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x2) + 1 / 3) / (cells * x3)
         )
         * np.sqrt(np.tan(x1))
     )
 
 
 def _sphere_critical_shape_index__order3_n3(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 3; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 3; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 4.559014113909555 * np.sqrt(
-        1
+        -0.0093012936202275971 * x0**3
+        + 0.077982059465397408 * x0**2
+        + 1
         - 0.40306652538538174 / cells
-        + 0.077982059465397408 / cells**2
-        - 0.0093012936202275971 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order3_n4(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 4; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 4; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 4 * np.sqrt(
-        1
+        -0.0042185410449387508 * x0**3
+        + 0.051175726524167048 * x0**2
+        + 1
         - 0.3490658503988659 / cells
-        + 0.051175726524167048 / cells**2
-        - 0.0042185410449387508 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order3_n5(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 5; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 5; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.8119352775338693 * np.sqrt(
-        1
+        -0.0035235341675718874 * x0**3
+        + 0.046789235679238442 * x0**2
+        + 1
         - 0.33899099240356328 / cells
-        + 0.046789235679238442 / cells**2
-        - 0.0035235341675718874 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order3_n6(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 6; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 6; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.7224194364083982 * np.sqrt(
-        1
+        -0.0033276179762021145 * x0**3
+        + 0.045489534688148481 * x0**2
+        + 1
         - 0.33588877115448479 / cells
-        + 0.045489534688148481 / cells**2
-        - 0.0033276179762021145 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order3_n7(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 7; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 7; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.6720688074450352 * np.sqrt(
-        1
+        -0.0032529425390072698 * x0**3
+        + 0.044983827064919567 * x0**2
+        + 1
         - 0.33466133933463565 / cells
-        + 0.044983827064919567 / cells**2
-        - 0.0032529425390072698 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order3_n8(cells):
-    # sphere_critical_shape_index, fixed: order = 3, n = 8; 11 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 3, n = 8; 12 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.6407188844978187 * np.sqrt(
-        1
+        -0.0032190471245004525 * x0**3
+        + 0.044751859409832645 * x0**2
+        + 1
         - 0.33409329249740349 / cells
-        + 0.044751859409832645 / cells**2
-        - 0.0032190471245004525 / cells**3
     )
 
 
 def _sphere_critical_shape_index__order4(cells, n):
-    # sphere_critical_shape_index, fixed: order = 4; 79 operations, 7 intermediates
+    # sphere_critical_shape_index, fixed: order = 4; 87 operations, 8 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
     x2 = np.tan(x1)
     x3 = 6.2831853071795862 * x0
     x4 = np.sin(x3)
-    x5 = np.sin(x1)
-    x6 = np.cos(x1)
+    x5 = 1 / cells
+    x6 = np.sin(x1)
+    x7 = np.cos(x1)
     return (
         2
         * np.sqrt(n)
         * np.sqrt(x2)
         * np.sqrt(
             1
-            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x3) + 1 / 3) / (cells * x4)
             + 5.2637890139143249
-            * ((8 / 45) * x5**4 - 4 / 9 * x5**2 + 1 / 3)
-            / (cells**2 * n**2 * x4**2)
+            * x5**2
+            * ((8 / 45) * x6**4 - 4 / 9 * x6**2 + 1 / 3)
+            / (n**2 * x4**2)
             - 3.1498439802209339
-            * ((1 / 28) * x5**6 + (3 / 20) * x6**6 - 1 / 20 * x6**4 + (3 / 20) * x6**2)
-            / (cells**3 * n**3 * x4**3)
+            * x5**3
+            * ((1 / 28) * x6**6 + (3 / 20) * x7**6 - 1 / 20 * x7**4 + (3 / 20) * x7**2)
+            / (n**3 * x4**3)
             + 0.0013961942445454845
             * x2
-            * x6**10
+            * x5**4
+            * x7**10
             * (35 * x2**8 + 180 * x2**6 + 378 * x2**4 + 420 * x2**2 + 315)
-            / (cells**4 * n**4 * x4**5)
+            / (n**4 * x4**5)
+            - 4.1887902047863914 * x0 * ((1 / 6) * np.cos(x3) + 1 / 3) / (cells * x4)
         )
     )
 
 
 def _sphere_critical_shape_index__order4_n3(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 3; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 3; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 4.559014113909555 * np.sqrt(
-        1
+        0.00075842650320989279 * x0**4
+        - 0.0093012936202275971 * x0**3
+        + 0.077982059465397408 * x0**2
+        + 1
         - 0.40306652538538174 / cells
-        + 0.077982059465397408 / cells**2
-        - 0.0093012936202275971 / cells**3
-        + 0.00075842650320989279 / cells**4
     )
 
 
 def _sphere_critical_shape_index__order4_n4(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 4; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 4; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 4 * np.sqrt(
-        1
+        0.00022633617636186565 * x0**4
+        - 0.0042185410449387508 * x0**3
+        + 0.051175726524167048 * x0**2
+        + 1
         - 0.3490658503988659 / cells
-        + 0.051175726524167048 / cells**2
-        - 0.0042185410449387508 / cells**3
-        + 0.00022633617636186565 / cells**4
     )
 
 
 def _sphere_critical_shape_index__order4_n5(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 5; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 5; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.8119352775338693 * np.sqrt(
-        1
+        0.00016816576725360761 * x0**4
+        - 0.0035235341675718874 * x0**3
+        + 0.046789235679238442 * x0**2
+        + 1
         - 0.33899099240356328 / cells
-        + 0.046789235679238442 / cells**2
-        - 0.0035235341675718874 / cells**3
-        + 0.00016816576725360761 / cells**4
     )
 
 
 def _sphere_critical_shape_index__order4_n6(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 6; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 6; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.7224194364083982 * np.sqrt(
-        1
+        0.00015273867078532561 * x0**4
+        - 0.0033276179762021145 * x0**3
+        + 0.045489534688148481 * x0**2
+        + 1
         - 0.33588877115448479 / cells
-        + 0.045489534688148481 / cells**2
-        - 0.0033276179762021145 / cells**3
-        + 0.00015273867078532561 / cells**4
     )
 
 
 def _sphere_critical_shape_index__order4_n7(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 7; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 7; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.6720688074450352 * np.sqrt(
-        1
+        0.00014700064644019805 * x0**4
+        - 0.0032529425390072698 * x0**3
+        + 0.044983827064919567 * x0**2
+        + 1
         - 0.33466133933463565 / cells
-        + 0.044983827064919567 / cells**2
-        - 0.0032529425390072698 / cells**3
-        + 0.00014700064644019805 / cells**4
     )
 
 
 def _sphere_critical_shape_index__order4_n8(cells):
-    # sphere_critical_shape_index, fixed: order = 4, n = 8; 14 operations, 0 intermediates
+    # sphere_critical_shape_index, fixed: order = 4, n = 8; 15 operations, 1 intermediates
+    x0 = 1 / cells
     return 3.6407188844978187 * np.sqrt(
-        1
+        0.00014442757775287373 * x0**4
+        - 0.0032190471245004525 * x0**3
+        + 0.044751859409832645 * x0**2
+        + 1
         - 0.33409329249740349 / cells
-        + 0.044751859409832645 / cells**2
-        - 0.0032190471245004525 / cells**3
-        + 0.00014442757775287373 / cells**4
     )
 
 
@@ -4186,310 +4206,223 @@ def _sphere_critical_shift__order1_n8(cells):
 
 
 def _sphere_critical_shift__order2(cells, n):
-    # sphere_critical_shift, fixed: order = 2; 57 operations, 13 intermediates
+    # sphere_critical_shift, fixed: order = 2; 54 operations, 14 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
-    x2 = 1 / cells**2
-    x3 = 1 / n**2
-    x4 = 6.2831853071795862 * x0
-    x5 = np.sin(x4)
-    x6 = 1 / x5**2
-    x7 = x0 / (cells * x5)
-    x8 = x7 * np.cos(x4)
-    x9 = np.sin(x1)
-    x10 = x2 * x3 * x6
-    x11 = x10 * x9**2
-    x12 = x9**4
+    x2 = 6.2831853071795862 * x0
+    x3 = np.sin(x2)
+    x4 = x0 / (cells * x3)
+    x5 = 1.3962634015954636 * x4
+    x6 = 1 / n**2
+    x7 = (1 / cells) ** 2
+    x8 = 1 / x3**2
+    x9 = 0.69813170079773179 * x4 * np.cos(x2)
+    x10 = np.sin(x1)
+    x11 = x6 * x7 * x8
+    x12 = 2.3394617839619221 * x10**2 * x11
+    x13 = x10**4
     return (
         2
         * np.sqrt(n)
         * (
-            -2.3394617839619221 * x11
-            + 0.93578471358476878 * x12 * x2 * x3 * x6
-            + 1.7545963379714415 * x2 * x3 * x6
-            - 1.3962634015954636 * x7
-            - 0.69813170079773179 * x8
+            -x12
+            + 0.93578471358476878 * x13 * x6 * x7 * x8
+            - x5
+            + 1.7545963379714415 * x6 * x7 * x8
+            - x9
         )
         * np.sqrt(np.tan(x1))
         / (
-            np.sqrt(
-                0.93578471358476878 * x10 * x12
-                + 1.7545963379714415 * x10
-                - 2.3394617839619221 * x11
-                - 1.3962634015954636 * x7
-                - 0.69813170079773179 * x8
-                + 1
-            )
+            np.sqrt(0.93578471358476878 * x11 * x13 + 1.7545963379714415 * x11 - x12 - x5 - x9 + 1)
             + 1
         )
     )
 
 
 def _sphere_critical_shift__order2_n3(cells):
-    # sphere_critical_shift, fixed: order = 2, n = 3; 13 operations, 2 intermediates
-    x0 = 1 / cells**2
-    x1 = 0.40306652538538174 / cells
-    return (
-        4.559014113909555
-        * (0.077982059465397408 * x0 - x1)
-        / (np.sqrt(0.077982059465397408 * x0 - x1 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 2, n = 3; 11 operations, 1 intermediates
+    x0 = 0.077982059465397408 * (1 / cells) ** 2 - 0.40306652538538174 / cells
+    return 4.559014113909555 * x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def _sphere_critical_shift__order2_n4(cells):
     # sphere_critical_shift, fixed: order = 2, n = 4; 14 operations, 2 intermediates
-    x0 = 1 / cells**2
-    x1 = 1 / (cells)
-    return (0.20470290609666819 * x0 - 1.3962634015954636 * x1) / (
-        np.sqrt(0.051175726524167048 * x0 - 0.3490658503988659 * x1 + 1) + 1
+    x0 = 1 / (cells)
+    x1 = (1 / cells) ** 2
+    return (-1.3962634015954636 * x0 + 0.20470290609666819 * x1) / (
+        np.sqrt(-0.3490658503988659 * x0 + 0.051175726524167048 * x1 + 1) + 1
     )
 
 
 def _sphere_critical_shift__order2_n5(cells):
-    # sphere_critical_shift, fixed: order = 2, n = 5; 13 operations, 2 intermediates
-    x0 = 0.33899099240356328 / cells
-    x1 = 1 / cells**2
-    return (
-        3.8119352775338693
-        * (-x0 + 0.046789235679238442 * x1)
-        / (np.sqrt(-x0 + 0.046789235679238442 * x1 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 2, n = 5; 11 operations, 1 intermediates
+    x0 = 0.046789235679238442 * (1 / cells) ** 2 - 0.33899099240356328 / cells
+    return 3.8119352775338693 * x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def _sphere_critical_shift__order2_n6(cells):
-    # sphere_critical_shift, fixed: order = 2, n = 6; 13 operations, 2 intermediates
-    x0 = 1 / cells**2
-    x1 = 0.33588877115448479 / cells
-    return (
-        3.7224194364083982
-        * (0.045489534688148481 * x0 - x1)
-        / (np.sqrt(0.045489534688148481 * x0 - x1 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 2, n = 6; 11 operations, 1 intermediates
+    x0 = 0.045489534688148481 * (1 / cells) ** 2 - 0.33588877115448479 / cells
+    return 3.7224194364083982 * x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def _sphere_critical_shift__order2_n7(cells):
-    # sphere_critical_shift, fixed: order = 2, n = 7; 13 operations, 2 intermediates
-    x0 = 1 / cells**2
-    x1 = 0.33466133933463565 / cells
-    return (
-        3.6720688074450352
-        * (0.044983827064919567 * x0 - x1)
-        / (np.sqrt(0.044983827064919567 * x0 - x1 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 2, n = 7; 11 operations, 1 intermediates
+    x0 = 0.044983827064919567 * (1 / cells) ** 2 - 0.33466133933463565 / cells
+    return 3.6720688074450352 * x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def _sphere_critical_shift__order2_n8(cells):
-    # sphere_critical_shift, fixed: order = 2, n = 8; 13 operations, 2 intermediates
-    x0 = 1 / cells**2
-    x1 = 0.33409329249740349 / cells
-    return (
-        3.6407188844978187
-        * (0.044751859409832645 * x0 - x1)
-        / (np.sqrt(0.044751859409832645 * x0 - x1 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 2, n = 8; 11 operations, 1 intermediates
+    x0 = 0.044751859409832645 * (1 / cells) ** 2 - 0.33409329249740349 / cells
+    return 3.6407188844978187 * x0 / (np.sqrt(x0 + 1) + 1)
 
 
 def _sphere_critical_shift__order3(cells, n):
-    # sphere_critical_shift, fixed: order = 3; 75 operations, 15 intermediates
+    # sphere_critical_shift, fixed: order = 3; 73 operations, 17 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
-    x2 = 1 / cells**2
-    x3 = 1 / n**2
-    x4 = 6.2831853071795862 * x0
-    x5 = np.sin(x4)
-    x6 = 1 / x5**2
-    x7 = x0 / (cells * x5)
-    x8 = np.sin(x1)
-    x9 = 1 / cells**3
+    x2 = 6.2831853071795862 * x0
+    x3 = np.sin(x2)
+    x4 = x0 / (cells * x3)
+    x5 = 1 / n**2
+    x6 = 1 / cells
+    x7 = x6**2
+    x8 = 1 / x3**2
+    x9 = np.sin(x1)
     x10 = 1 / n**3
-    x11 = 1 / x5**3
-    x12 = x10 * x11 * x9
-    x13 = np.cos(x1)
-    x14 = (
-        -0.15749219901104672 * x10 * x11 * x13**4 * x9
-        + 0.4724765970331401 * x12 * x13**6
-        + 0.4724765970331401 * x12 * x13**2
-        + 0.11249442786503336 * x12 * x8**6
-        - 0.93578471358476878 * x2 * x3 * x6 * x8**4
-        + 2.3394617839619221 * x2 * x3 * x6 * x8**2
-        - 1.7545963379714415 * x2 * x3 * x6
-        + 0.69813170079773179 * x7 * np.cos(x4)
-        + 1.3962634015954636 * x7
+    x11 = x6**3
+    x12 = 1 / x3**3
+    x13 = x10 * x11 * x12
+    x14 = np.cos(x1)
+    x15 = 0.4724765970331401 * x13
+    x16 = (
+        -0.15749219901104672 * x10 * x11 * x12 * x14**4
+        + 0.11249442786503336 * x13 * x9**6
+        + x14**6 * x15
+        + x14**2 * x15
+        + 0.69813170079773179 * x4 * np.cos(x2)
+        + 1.3962634015954636 * x4
+        - 0.93578471358476878 * x5 * x7 * x8 * x9**4
+        + 2.3394617839619221 * x5 * x7 * x8 * x9**2
+        - 1.7545963379714415 * x5 * x7 * x8
     )
-    return -2 * np.sqrt(n) * x14 * np.sqrt(np.tan(x1)) / (np.sqrt(1 - x14) + 1)
+    return -2 * np.sqrt(n) * x16 * np.sqrt(np.tan(x1)) / (np.sqrt(1 - x16) + 1)
 
 
 def _sphere_critical_shift__order3_n3(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 3; 18 operations, 3 intermediates
-    x0 = 0.0093012936202275971 / cells**3
-    x1 = 1 / cells**2
-    x2 = 0.40306652538538174 / cells
-    return (
-        4.559014113909555
-        * (-x0 + 0.077982059465397408 * x1 - x2)
-        / (np.sqrt(-x0 + 0.077982059465397408 * x1 - x2 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 3, n = 3; 15 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = 0.0093012936202275971 * x0**3 - 0.077982059465397408 * x0**2 + 0.40306652538538174 / cells
+    return -4.559014113909555 * x1 / (np.sqrt(1 - x1) + 1)
 
 
 def _sphere_critical_shift__order3_n4(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 4; 20 operations, 3 intermediates
-    x0 = 1 / cells**3
-    x1 = 1 / cells**2
-    x2 = 1 / (cells)
-    return (-0.016874164179755003 * x0 + 0.20470290609666819 * x1 - 1.3962634015954636 * x2) / (
+    # sphere_critical_shift, fixed: order = 3, n = 4; 19 operations, 4 intermediates
+    x0 = 1 / (cells)
+    x1 = 1 / cells
+    x2 = x1**2
+    x3 = x1**3
+    return (-1.3962634015954636 * x0 + 0.20470290609666819 * x2 - 0.016874164179755003 * x3) / (
         np.sqrt(
-            -0.0042185410449387508 * x0 + 0.051175726524167048 * x1 - 0.3490658503988659 * x2 + 1
+            -0.3490658503988659 * x0 + 0.051175726524167048 * x2 - 0.0042185410449387508 * x3 + 1
         )
         + 1
     )
 
 
 def _sphere_critical_shift__order3_n5(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 5; 19 operations, 3 intermediates
-    x0 = 0.33899099240356328 / cells
-    x1 = 1 / cells**3
-    x2 = 1 / cells**2
-    return (
-        3.8119352775338693
-        * (-x0 - 0.0035235341675718874 * x1 + 0.046789235679238442 * x2)
-        / (np.sqrt(-x0 - 0.0035235341675718874 * x1 + 0.046789235679238442 * x2 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 3, n = 5; 15 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = 0.0035235341675718874 * x0**3 - 0.046789235679238442 * x0**2 + 0.33899099240356328 / cells
+    return -3.8119352775338693 * x1 / (np.sqrt(1 - x1) + 1)
 
 
 def _sphere_critical_shift__order3_n6(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 6; 18 operations, 3 intermediates
-    x0 = 0.0033276179762021145 / cells**3
-    x1 = 1 / cells**2
-    x2 = 0.33588877115448479 / cells
-    return (
-        3.7224194364083982
-        * (-x0 + 0.045489534688148481 * x1 - x2)
-        / (np.sqrt(-x0 + 0.045489534688148481 * x1 - x2 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 3, n = 6; 15 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = 0.0033276179762021145 * x0**3 - 0.045489534688148481 * x0**2 + 0.33588877115448479 / cells
+    return -3.7224194364083982 * x1 / (np.sqrt(1 - x1) + 1)
 
 
 def _sphere_critical_shift__order3_n7(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 7; 18 operations, 3 intermediates
-    x0 = 0.0032529425390072698 / cells**3
-    x1 = 1 / cells**2
-    x2 = 0.33466133933463565 / cells
-    return (
-        3.6720688074450352
-        * (-x0 + 0.044983827064919567 * x1 - x2)
-        / (np.sqrt(-x0 + 0.044983827064919567 * x1 - x2 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 3, n = 7; 15 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = 0.0032529425390072698 * x0**3 - 0.044983827064919567 * x0**2 + 0.33466133933463565 / cells
+    return -3.6720688074450352 * x1 / (np.sqrt(1 - x1) + 1)
 
 
 def _sphere_critical_shift__order3_n8(cells):
-    # sphere_critical_shift, fixed: order = 3, n = 8; 18 operations, 3 intermediates
-    x0 = 0.0032190471245004525 / cells**3
-    x1 = 1 / cells**2
-    x2 = 0.33409329249740349 / cells
-    return (
-        3.6407188844978187
-        * (-x0 + 0.044751859409832645 * x1 - x2)
-        / (np.sqrt(-x0 + 0.044751859409832645 * x1 - x2 + 1) + 1)
-    )
+    # sphere_critical_shift, fixed: order = 3, n = 8; 15 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = 0.0032190471245004525 * x0**3 - 0.044751859409832645 * x0**2 + 0.33409329249740349 / cells
+    return -3.6407188844978187 * x1 / (np.sqrt(1 - x1) + 1)
 
 
 def _sphere_critical_shift__order4(cells, n):
-    # sphere_critical_shift, fixed: order = 4; 117 operations, 23 intermediates
+    # sphere_critical_shift, fixed: order = 4; 88 operations, 14 intermediates
     x0 = 1 / (n)
     x1 = 3.1415926535897931 * x0
     x2 = np.tan(x1)
     x3 = 6.2831853071795862 * x0
     x4 = np.sin(x3)
-    x5 = 1 / (cells**2 * n**2 * x4**2)
-    x6 = x0 / (cells * x4)
-    x7 = x6 * np.cos(x3)
+    x5 = x0 / (cells * x4)
+    x6 = 1 / cells
+    x7 = x6**2 / (n**2 * x4**2)
     x8 = np.sin(x1)
-    x9 = 1 / (cells**3 * n**3 * x4**3)
-    x10 = x8**6 * x9
-    x11 = np.cos(x1)
-    x12 = x11**2 * x9
-    x13 = x11**4 * x9
-    x14 = x11**6 * x9
-    x15 = x5 * x8**2
-    x16 = x5 * x8**4
-    x17 = x11**10 / (cells**4 * n**4 * x4**5)
-    x18 = x17 * x2
-    x19 = x17 * x2**3
-    x20 = x17 * x2**5
-    x21 = x17 * x2**7
-    x22 = x17 * x2**9
-    return (
-        2
-        * np.sqrt(n)
-        * np.sqrt(x2)
-        * (
-            -0.11249442786503336 * x10
-            - 0.4724765970331401 * x12
-            + 0.15749219901104672 * x13
-            - 0.4724765970331401 * x14
-            - 2.3394617839619221 * x15
-            + 0.93578471358476878 * x16
-            + 0.43980118703182758 * x18
-            + 0.58640158270910347 * x19
-            + 0.52776142443819307 * x20
-            + 0.2513149640181872 * x21
-            + 0.048866798559091956 * x22
-            + 1.7545963379714415 * x5
-            - 1.3962634015954636 * x6
-            - 0.69813170079773179 * x7
-        )
-        / (
-            np.sqrt(
-                -0.11249442786503336 * x10
-                - 0.4724765970331401 * x12
-                + 0.15749219901104672 * x13
-                - 0.4724765970331401 * x14
-                - 2.3394617839619221 * x15
-                + 0.93578471358476878 * x16
-                + 0.43980118703182758 * x18
-                + 0.58640158270910347 * x19
-                + 0.52776142443819307 * x20
-                + 0.2513149640181872 * x21
-                + 0.048866798559091956 * x22
-                + 1.7545963379714415 * x5
-                - 1.3962634015954636 * x6
-                - 0.69813170079773179 * x7
-                + 1
-            )
-            + 1
-        )
+    x9 = x6**3 / (n**3 * x4**3)
+    x10 = np.cos(x1)
+    x11 = 0.4724765970331401 * x9
+    x12 = x10**10 * x6**4 / (n**4 * x4**5)
+    x13 = (
+        -(x10**6) * x11
+        + 0.15749219901104672 * x10**4 * x9
+        - x10**2 * x11
+        + 0.048866798559091956 * x12 * x2**9
+        + 0.2513149640181872 * x12 * x2**7
+        + 0.52776142443819307 * x12 * x2**5
+        + 0.58640158270910347 * x12 * x2**3
+        + 0.43980118703182758 * x12 * x2
+        - 0.69813170079773179 * x5 * np.cos(x3)
+        - 1.3962634015954636 * x5
+        + 0.93578471358476878 * x7 * x8**4
+        - 2.3394617839619221 * x7 * x8**2
+        + 1.7545963379714415 * x7
+        - 0.11249442786503336 * x8**6 * x9
     )
+    return 2 * np.sqrt(n) * x13 * np.sqrt(x2) / (np.sqrt(x13 + 1) + 1)
 
 
 def _sphere_critical_shift__order4_n3(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 3; 24 operations, 4 intermediates
-    x0 = 1 / cells**4
-    x1 = 0.0093012936202275971 / cells**3
-    x2 = 1 / cells**2
-    x3 = 0.40306652538538174 / cells
-    return (
-        4.559014113909555
-        * (0.00075842650320989279 * x0 - x1 + 0.077982059465397408 * x2 - x3)
-        / (np.sqrt(0.00075842650320989279 * x0 - x1 + 0.077982059465397408 * x2 - x3 + 1) + 1)
+    # sphere_critical_shift, fixed: order = 4, n = 3; 17 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = (
+        0.00075842650320989279 * x0**4
+        - 0.0093012936202275971 * x0**3
+        + 0.077982059465397408 * x0**2
+        - 0.40306652538538174 / cells
     )
+    return 4.559014113909555 * x1 / (np.sqrt(x1 + 1) + 1)
 
 
 def _sphere_critical_shift__order4_n4(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 4; 26 operations, 4 intermediates
-    x0 = 1 / cells**4
-    x1 = 1 / cells**3
-    x2 = 1 / cells**2
-    x3 = 1 / (cells)
+    # sphere_critical_shift, fixed: order = 4, n = 4; 24 operations, 5 intermediates
+    x0 = 1 / (cells)
+    x1 = 1 / cells
+    x2 = x1**2
+    x3 = x1**3
+    x4 = x1**4
     return (
-        0.00090534470544746258 * x0
-        - 0.016874164179755003 * x1
+        -1.3962634015954636 * x0
         + 0.20470290609666819 * x2
-        - 1.3962634015954636 * x3
+        - 0.016874164179755003 * x3
+        + 0.00090534470544746258 * x4
     ) / (
         np.sqrt(
-            0.00022633617636186565 * x0
-            - 0.0042185410449387508 * x1
+            -0.3490658503988659 * x0
             + 0.051175726524167048 * x2
-            - 0.3490658503988659 * x3
+            - 0.0042185410449387508 * x3
+            + 0.00022633617636186565 * x4
             + 1
         )
         + 1
@@ -4497,69 +4430,51 @@ def _sphere_critical_shift__order4_n4(cells):
 
 
 def _sphere_critical_shift__order4_n5(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 5; 26 operations, 4 intermediates
-    x0 = -0.33899099240356328 / cells
-    x1 = 1 / cells**4
-    x2 = 1 / cells**3
-    x3 = 1 / cells**2
-    return (
-        3.8119352775338693
-        * (
-            x0
-            + 0.00016816576725360761 * x1
-            - 0.0035235341675718874 * x2
-            + 0.046789235679238442 * x3
-        )
-        / (
-            np.sqrt(
-                x0
-                + 0.00016816576725360761 * x1
-                - 0.0035235341675718874 * x2
-                + 0.046789235679238442 * x3
-                + 1
-            )
-            + 1
-        )
+    # sphere_critical_shift, fixed: order = 4, n = 5; 17 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = (
+        0.00016816576725360761 * x0**4
+        - 0.0035235341675718874 * x0**3
+        + 0.046789235679238442 * x0**2
+        - 0.33899099240356328 / cells
     )
+    return 3.8119352775338693 * x1 / (np.sqrt(x1 + 1) + 1)
 
 
 def _sphere_critical_shift__order4_n6(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 6; 24 operations, 4 intermediates
-    x0 = 1 / cells**4
-    x1 = 0.0033276179762021145 / cells**3
-    x2 = 1 / cells**2
-    x3 = 0.33588877115448479 / cells
-    return (
-        3.7224194364083982
-        * (0.00015273867078532561 * x0 - x1 + 0.045489534688148481 * x2 - x3)
-        / (np.sqrt(0.00015273867078532561 * x0 - x1 + 0.045489534688148481 * x2 - x3 + 1) + 1)
+    # sphere_critical_shift, fixed: order = 4, n = 6; 17 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = (
+        0.00015273867078532561 * x0**4
+        - 0.0033276179762021145 * x0**3
+        + 0.045489534688148481 * x0**2
+        - 0.33588877115448479 / cells
     )
+    return 3.7224194364083982 * x1 / (np.sqrt(x1 + 1) + 1)
 
 
 def _sphere_critical_shift__order4_n7(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 7; 24 operations, 4 intermediates
-    x0 = 1 / cells**4
-    x1 = 0.0032529425390072698 / cells**3
-    x2 = 1 / cells**2
-    x3 = 0.33466133933463565 / cells
-    return (
-        3.6720688074450352
-        * (0.00014700064644019805 * x0 - x1 + 0.044983827064919567 * x2 - x3)
-        / (np.sqrt(0.00014700064644019805 * x0 - x1 + 0.044983827064919567 * x2 - x3 + 1) + 1)
+    # sphere_critical_shift, fixed: order = 4, n = 7; 17 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = (
+        0.00014700064644019805 * x0**4
+        - 0.0032529425390072698 * x0**3
+        + 0.044983827064919567 * x0**2
+        - 0.33466133933463565 / cells
     )
+    return 3.6720688074450352 * x1 / (np.sqrt(x1 + 1) + 1)
 
 
 def _sphere_critical_shift__order4_n8(cells):
-    # sphere_critical_shift, fixed: order = 4, n = 8; 24 operations, 4 intermediates
-    x0 = 1 / cells**4
-    x1 = 0.0032190471245004525 / cells**3
-    x2 = 1 / cells**2
-    x3 = 0.33409329249740349 / cells
-    return (
-        3.6407188844978187
-        * (0.00014442757775287373 * x0 - x1 + 0.044751859409832645 * x2 - x3)
-        / (np.sqrt(0.00014442757775287373 * x0 - x1 + 0.044751859409832645 * x2 - x3 + 1) + 1)
+    # sphere_critical_shift, fixed: order = 4, n = 8; 17 operations, 2 intermediates
+    x0 = 1 / cells
+    x1 = (
+        0.00014442757775287373 * x0**4
+        - 0.0032190471245004525 * x0**3
+        + 0.044751859409832645 * x0**2
+        - 0.33409329249740349 / cells
     )
+    return 3.6407188844978187 * x1 / (np.sqrt(x1 + 1) + 1)
 
 
 def sphere_geodesic_shape_index(cells: ArrayLike, *, n: int = 5) -> float | np.ndarray:

@@ -14,6 +14,7 @@ import random
 import mpmath
 import numpy as np
 import pytest
+import sympy as sp
 
 import vmelastic as vm
 from derive.core.forms import ConvexRoot
@@ -142,6 +143,53 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
                     f"eps, condition {float(kappa):.3g}")
                 worst = max(worst, (float(err), float(kappa)))
     ROWS.append((fam.name, var.suffix(), worst[0], worst[1]))
+
+
+def _bounded_below_by_one(fam, var):
+    """The variant's real arguments whose domain is bounded below by 1 (and not above)."""
+    out = []
+    for a in fam.free_args(var):
+        dom = a.notation.domain
+        if dom.integer or dom.upper is not None or dom.lower is None:
+            continue
+        if sp.sympify(dom.lower).is_number and dom.lower >= 1:
+            out.append(a)
+    return out
+
+
+HUGE = [1e154, 1e200, 1e300, 1.7e308]
+
+
+@pytest.mark.parametrize("fam,var", [p for p in _variants()
+                                     if _bounded_below_by_one(*p.values)
+                                     and not dag_atoms(p.values[1].expr, ConvexRoot)])
+def test_an_argument_bounded_below_by_one_may_be_huge_without_overflow(fam, var):
+    # 1/N**k evaluated as (1/N)**k: no intermediate overflows (N**2 did above 1e154), and
+    # the result is the 50-digit one (the tiny terms underflow gracefully)
+    integers = _integer_args(fam, var)
+    names = [a.name for a in fam.free_args(var) if not a.notation.domain.integer]
+    huge = {a.name for a in _bounded_below_by_one(fam, var)}
+    symbols = tuple(a.symbol for a in fam.free_args(var) if not a.notation.domain.integer)
+    expr = var.expr.subs({a.symbol: integers[a.name] for a in fam.free_args(var)
+                          if a.notation.domain.integer and a.name in integers})
+    functions = numerics.reference(expr, symbols)
+    rng = random.Random(7)
+    checked = 0
+    for value in HUGE:
+        point = {k: (value if k in huge else rng.uniform(*TYPICAL[k])) for k in names}
+        point = numerics.admissible(fam, var, point, integers)
+        if point is None:
+            continue
+        with np.errstate(over="raise", invalid="raise", divide="raise"):
+            got = _call(fam, var, point, integers)
+        with mpmath.workdps(50):
+            args = [mpmath.mpf(point[k]) for k in names]
+            for k, g in enumerate(got if isinstance(got, tuple) else (got,)):
+                ref = functions[k](*args)
+                err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+                assert err <= ULP_BOUND, (fam.name, var.suffix(), point, g, ref)
+        checked += 1
+    assert checked, f"{fam.name}[{var.suffix()}]: no huge value is admissible"
 
 
 def test_vectorised_call_equals_scalar_calls():

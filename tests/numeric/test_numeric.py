@@ -162,3 +162,29 @@ def test_the_runtime_is_the_repository_source_copied_with_its_header():
     assert text.replace(header + "\n\n", "", 1) == source
     with pytest.raises(ValueError, match="project"):
         python_emitter.emit_package_files(None, None, project=None)
+
+
+def test_negative_powers_of_an_argument_bounded_below_by_one_are_powers_of_its_reciprocal():
+    from derive.numeric.rewrites import Reciprocal
+
+    cells, eps = argument("cells").symbol, EPS  # cells >= 3; eps is bounded below by -1
+    expr = 1 + sp.Rational(1, 3) / cells**2 - 2 / cells**3 + eps**-2
+    fam = _family("toy_c", expr, args=("cells", "eps"))
+    kernel = build_kernel(fam, fam.variants[0], SharedRoots())
+    body = [e for _, e in kernel.body.statements] + list(kernel.body.results)
+    pows = {p for e in body for p in e.atoms(sp.Pow)}
+    assert not any(p.base == cells and p.exp.is_negative for p in pows)  # none of cells left
+    assert any(p.base == eps and p.exp == -2 for p in pows)  # eps (lower bound -1): as it was
+    assert any(e.atoms(Reciprocal) for e in body)
+    printer = KernelPrinter()
+    lines = [f"    {lhs} = {printer.doprint(e)}\n" for lhs, e in kernel.body.statements]
+    assert any("(1/cells)" in line.replace(" ", "") for line in lines)
+    code = ("def k(cells, eps):\n" + "".join(lines)
+            + f"    return {printer.doprint(kernel.body.results[0])}\n")
+    namespace = {"numpy": np, "np": np}
+    exec(compile(code, "<toy kernel>", "exec"), namespace)  # the printed kernel itself
+    kernel_fn = namespace["k"]
+    with np.errstate(over="raise"):
+        assert kernel_fn(np.float64(1e300), np.float64(0.5)) == 1 + 4.0
+    assert Reciprocal(cells).diff(cells) == -Reciprocal(cells) ** 2
+    assert sp.N(Reciprocal(sp.Integer(3)), 30) == sp.Float(1, 30) / 3

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
+from sympy.printing.precedence import PRECEDENCE
 
 from ...core.forms import PositiveCubicRoot
 from ...numeric.kernel import SharedCall
@@ -101,6 +102,10 @@ class KernelPrinter(NumPyPrinter):
 
     def _print_Atan2(self, expr):
         return self._print(sp.atan2(*expr.args, evaluate=False))
+
+    def _print_Reciprocal(self, expr):
+        # parenthesised: a power of it applies to the quotient
+        return f"(1/{self.parenthesize(expr.args[0], PRECEDENCE['Mul'], strict=True)})"
 
     def _print_Hypot(self, expr):
         # a sum of two squares, never expanded: no cancellation. A runtime call evaluates
