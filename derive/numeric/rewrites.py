@@ -7,16 +7,16 @@ They change *how* an expression is evaluated, never *what* it is:
 * ``sqrt(1 + y) - 1`` becomes ``y/(sqrt(1 + y) + 1)`` (no cancellation for small y);
 * ``exp(x) - 1`` and ``1 - exp(x)`` become ``expm1(x)`` and ``-expm1(x)`` (the same);
 * ``cos(x + c)`` with a constant ``c`` is expanded, so that ``x`` is reduced once;
-* a negative power ``x**-k`` (k >= 2) of an argument bounded below by 1 is evaluated as
-  ``(1/x)**k`` (``Reciprocal``): it underflows gracefully where ``x**k`` would overflow
-  (``1/x**2`` at x > 1e154 warned and relied on 1/inf = 0);
 * ``atan2(y, x)`` is held inert (``Atan2``): the value is the same, but the rewrites and CSE
   that rebuild it no longer ask SymPy for the signs of its (large) arguments each time;
 * every numeric subexpression that is not an integer or a simple rational (``sqrt(3)/2``,
   ``cos(2*pi/7)``) is folded into one constant, evaluated at 40 digits (a printer writes it
   with 17 significant digits, and adds its rounding error back where it is added to
   variables: the constant is represented as hi + lo);
-* a comparison with such a constant decides against the constant itself, not its float
+* a negative power ``x**-k`` (k >= 2) of an argument bounded below by 1 is evaluated as
+  ``(1/x)**k`` (``Reciprocal``): it underflows gracefully where ``x**k`` would overflow
+  (``1/x**2`` at x > 1e154 warned and relied on 1/inf = 0);
+* a comparison with a folded constant decides against the constant itself, not its float
   (``exact_relational``, applied by the printers).
 
 Backend-neutral: every printer (NumPy, numba) prints the result of these rewrites.
