@@ -16,13 +16,15 @@ from sympy.core.mul import _mulsort
 def quotient(num: sp.Expr, den: sp.Expr) -> sp.Expr:
     """``num / den``, with ``num`` and ``den`` already evaluated, the tree SymPy's evaluated
     quotient gives when ``den**-1`` evaluates to itself (a sum that is not a number)."""
-    if not den.is_Add or den.is_number or num.is_Number:
+    if (not den.is_Add or den.is_number or num.is_Number or num == den
+            or not (num.is_commutative and den.is_commutative)):
         return num / den
     inverse = sp.Pow(den, -1, evaluate=False)
     factors = list(num.args) if num.is_Mul else [num]
     coefficient = [f for f in factors[:1] if f.is_Number]
     rest = factors[len(coefficient):] + [inverse]
-    if any(f.is_Pow and f.base == den for f in rest[:-1]) or not num.is_commutative:
-        return num / den  # powers of den to combine: let SymPy do it
+    if (any(f == den or (f.is_Pow and f.base == den) for f in rest[:-1])
+            or any(f.is_number and f.is_finite is False for f in factors)):
+        return num / den  # den to cancel or combine, or an infinite coefficient: SymPy's
     _mulsort(rest)
     return sp.Mul._from_args(coefficient + rest)

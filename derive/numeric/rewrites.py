@@ -79,7 +79,10 @@ class Reciprocal(sp.Function):
         return -self**2
 
     def _eval_evalf(self, prec):
-        return sp.Pow(self.args[0], -1)._eval_evalf(prec)
+        # a number's value; a symbolic argument stays inside (evalf would undo the rewrite)
+        if self.args[0].is_number:
+            return sp.Pow(self.args[0], -1)._eval_evalf(prec)
+        return None
 
 
 def reciprocal_powers(expr: sp.Expr, large: frozenset = frozenset()) -> sp.Expr:

@@ -24,6 +24,12 @@ CASES = [
     (sp.Integer(3), x + 1),  # a number over a sum
     (x + y, sp.Integer(2)),  # not a sum below
     (x, sp.sqrt(2) + 1),  # a number below: SymPy rationalises
+    (y * (x + 1), x + 1),  # the denominator itself a factor: it cancels
+    (x + 1, x + 1),
+    (x * (x + 1) * sp.exp(x + 1), x + 1),
+    (sp.oo * x, x + 1),  # an infinite coefficient: SymPy's sign decides
+    (sp.zoo * x, x + 1),
+    (sp.sin(x), sp.Symbol("A", commutative=False) + sp.Symbol("B", commutative=False)),
 ]
 
 
@@ -37,14 +43,15 @@ def test_quotient_is_the_evaluated_quotient(num, den):
 def test_a_sum_in_one_symbol_is_divided_without_asking_anything_about_it(monkeypatch):
     assumptions = sys.modules["sympy.core.assumptions"]  # (sympy.core.assumptions: a function)
 
-    fresh = sp.Symbol("fresh", positive=True)  # no fact about the sum is known yet
+    fresh = sp.Dummy("fresh", positive=True)  # no fact about the sum is known yet
     series = SERIES.xreplace({cells: fresh})
     den = sp.sqrt(1 + series) + 1
     asked = []
     ask = assumptions._ask
     monkeypatch.setattr(assumptions, "_ask",
-                        lambda fact, obj: asked.append(fact) or ask(fact, obj))
+                        lambda fact, obj: asked.append((fact, obj)) or ask(fact, obj))
     quotient(sp.sqrt(5) * series, den)
-    assert [f for f in asked if f != "commutative"] == []
+    # nothing about the sum or anything built on it (a number's finiteness is cheap to know)
+    assert [f for f, obj in asked if fresh in obj.free_symbols and f != "commutative"] == []
     (sp.sqrt(5) * series) / den
-    assert asked  # where the evaluated quotient asks (what quotient avoids)
+    assert [f for f, obj in asked if fresh in obj.free_symbols]  # SymPy's own asks

@@ -186,5 +186,11 @@ def test_negative_powers_of_an_argument_bounded_below_by_one_are_powers_of_its_r
     kernel_fn = namespace["k"]
     with np.errstate(over="raise"):
         assert kernel_fn(np.float64(1e300), np.float64(0.5)) == 1 + 4.0
+    for shown, value in ((Reciprocal(EPS * cells), 1 / (0.5 * 3.0)),
+                         (Reciprocal(cells / 3) ** 2, 1.0), (Reciprocal(EPS + cells), 1 / 3.5),
+                         (2 * Reciprocal(cells) ** 3, 2 / 27)):  # precedence in the print
+        assert eval(printer.doprint(shown), {"cells": 3.0, "eps": 0.5, "np": np}) \
+            == pytest.approx(value, rel=1e-15), printer.doprint(shown)
+    assert (Reciprocal(cells) ** 3).evalf().atoms(Reciprocal)  # evalf keeps the form
     assert Reciprocal(cells).diff(cells) == -Reciprocal(cells) ** 2
     assert sp.N(Reciprocal(sp.Integer(3)), 30) == sp.Float(1, 30) / 3

@@ -104,8 +104,8 @@ class KernelPrinter(NumPyPrinter):
         return self._print(sp.atan2(*expr.args, evaluate=False))
 
     def _print_Reciprocal(self, expr):
-        # parenthesised: a power of it applies to the quotient
-        return f"(1/{self.parenthesize(expr.args[0], PRECEDENCE['Mul'], strict=True)})"
+        # parenthesised: a power of it applies to the quotient; and a product below it
+        return f"(1/{self.parenthesize(expr.args[0], PRECEDENCE['Mul'], strict=False)})"
 
     def _print_Hypot(self, expr):
         # a sum of two squares, never expanded: no cancellation. A runtime call evaluates
