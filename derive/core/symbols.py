@@ -41,6 +41,12 @@ class Domain:
                 out["nonnegative"] = True
         return out
 
+    def at_least(self, value) -> bool:
+        """Whether every value of the domain is >= ``value`` (False for a bound in n)."""
+        if self.lower is None or sp.sympify(self.lower).free_symbols:
+            return False
+        return bool(sp.sympify(self.lower) >= value)
+
     def describe(self) -> str:
         """The interval in plain text, as the error messages print it."""
         if self.integer and self.lower is not None:

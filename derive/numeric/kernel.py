@@ -70,11 +70,6 @@ def integer_hint(family: Family, variant: Variant) -> str:
     return "_".join(parts) or "general"
 
 
-def _at_least_one(bound) -> bool:
-    """Whether a domain's lower bound (None, or a number, or an expression in n) is >= 1."""
-    return bound is not None and sp.sympify(bound).is_number and bool(bound >= 1)
-
-
 def build_kernel(family: Family, variant: Variant, roots: SharedRoots,
                  within: tuple[Variant, int] | None = None) -> Kernel:
     """The kernel of one variant, its roots shared in ``roots`` (one per module).
@@ -87,7 +82,7 @@ def build_kernel(family: Family, variant: Variant, roots: SharedRoots,
     integers |= frozenset(b for s in dag_atoms(source, sp.Sum) for b, *_ in s.limits)
     # arguments bounded below by 1: their negative powers are taken of their reciprocals
     large = frozenset(a.symbol for a in family.free_args(variant)
-                      if not a.notation.domain.integer and _at_least_one(a.notation.domain.lower))
+                      if not a.notation.domain.integer and a.notation.domain.at_least(1))
     expr = numerical_form(source, integers, large)
     sums = sorted(dag_atoms(expr, sp.Sum), key=sp.default_sort_key)
     placeholders: dict[sp.Expr, sp.Expr] = {}

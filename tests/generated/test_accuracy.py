@@ -14,7 +14,6 @@ import random
 import mpmath
 import numpy as np
 import pytest
-import sympy as sp
 
 import vmelastic as vm
 from derive.core.forms import ConvexRoot
@@ -147,14 +146,8 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
 
 def _bounded_below_by_one(fam, var):
     """The variant's real arguments whose domain is bounded below by 1 (and not above)."""
-    out = []
-    for a in fam.free_args(var):
-        dom = a.notation.domain
-        if dom.integer or dom.upper is not None or dom.lower is None:
-            continue
-        if sp.sympify(dom.lower).is_number and dom.lower >= 1:
-            out.append(a)
-    return out
+    return [a for a in fam.free_args(var) if not a.notation.domain.integer
+            and a.notation.domain.upper is None and a.notation.domain.at_least(1)]
 
 
 HUGE = [1e154, 1e200, 1e300, 1.7e308]
