@@ -22,7 +22,6 @@ from derive.numeric.rewrites import dag_atoms
 from tests.conftest import shared_registry
 from tests.support import numerics
 
-EPS = 2.0**-53
 ULP_BOUND = 16  # error <= ULP_BOUND * (1 + kappa) double-epsilons
 GENERAL_N = 9  # an n without closed forms: exercises the general (edge-sum) kernels
 
@@ -132,7 +131,7 @@ def test_generated_kernel_matches_50_digit_reference(fam, var):
                 if mpmath.isnan(ref):  # documented NaN (e.g. the quartic has no minimum)
                     assert np.isnan(g), (fam.name, pt)
                     continue
-                err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+                err = numerics.error_in_eps(g, ref)
                 if err > ULP_BOUND:
                     kappa = numerics.condition(expr, symbols, args, k, ref, refs_of)
                 else:
@@ -179,7 +178,7 @@ def test_an_argument_bounded_below_by_one_may_be_huge_without_overflow(fam, var)
             args = [mpmath.mpf(point[k]) for k in names]
             for k, g in enumerate(got if isinstance(got, tuple) else (got,)):
                 ref = functions[k](*args)
-                err = abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+                err = numerics.error_in_eps(g, ref)
                 assert err <= ULP_BOUND, (fam.name, var.suffix(), point, g, ref)
         checked += 1
     assert checked, f"{fam.name}[{var.suffix()}]: no huge value is admissible"

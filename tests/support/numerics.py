@@ -52,6 +52,11 @@ def _shared(expr):
     return replacements, reduced[0]
 
 
+def error_in_eps(got, ref):
+    """|got - ref| / |ref| in double epsilons (mpf; a reference below 1e-300 counts as 1e-300)."""
+    return abs(mpmath.mpf(got) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS
+
+
 def condition(expr: sp.Expr, symbols: tuple[sp.Symbol, ...], args: list, k: int = 0,
               value=None, functions=None):
     """sum_i |x_i df/dx_i| / |f| at ``args`` (mpf, at the caller's precision); ``functions``:

@@ -10,7 +10,6 @@ import math
 
 import mpmath
 
-EPS = 2.0**-53
 SSTAR6 = 2 * math.sqrt(6 * math.tan(math.pi / 6))
 BASE = {"eps": -0.02, "theta": 0.4, "ell": 0.97, "s0": 3.6, "r": 10.0, "phi": 0.3,
         "eps_abs": 0.01, "kappa": 0.05, "curvature_area": 0.1, "cells": 100.0,
@@ -118,7 +117,7 @@ def evaluate(vm, fam, case_name):
             for k, (g, ref) in enumerate(zip(got if many else (got,), refs, strict=True)):
                 if mpmath.isnan(ref):
                     continue
-                err = float(abs(mpmath.mpf(g) - ref) / max(abs(ref), mpmath.mpf(1e-300)) / EPS)
+                err = float(numerics.error_in_eps(g, ref))
                 kappa = 0.0
                 if err > 16:
                     kappa = float(numerics.condition(expr, symbols, args, k, ref, functions))
